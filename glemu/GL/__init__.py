@@ -1,0 +1,278 @@
+"""The PyOpenGL-compatible GL namespace: ``from glemu.GL import *`` offers what
+``from OpenGL.GL import *`` offers for every command glemu implements.
+
+Entry points come from ``glemu.api``; this module adds PyOpenGL's return types and shapes,
+its suffix-less aliases (``glVertex``, ``glColor``, ``glRotate``, ...), its typed helpers
+(``glVertexPointerf``, ``glDrawElementsui``, ``glReadPixelsub``, ...), the ctypes type names
+(``GLfloat``, ``GLfloat_4``, ...), and for every other GL 1.x command a stand-in that is
+false and raises ``NullFunctionError`` naming it.
+"""
+
+# ruff: noqa: F403, F405, N802 - a GL namespace: star exports and GL's names
+
+from __future__ import annotations
+
+import ctypes
+from collections.abc import Callable
+from typing import Any
+
+import numpy as np
+
+from .. import enums as _enums
+from ..api import arrays as _arrays
+from ..api import buffers as _buffers
+from ..api import lists as _lists
+from ..api import modes as _modes
+from ..api import queries as _queries
+from ..api import transform as _transform
+from ..api import vertex as _vertex
+from ..api.command import gl_command as _gl_command
+from ..enums import *
+from ..errors import GLError, NullFunctionError
+
+# -- the entry points --------------------------------------------------------------------
+
+_ENTRIES: dict[str, Callable[..., Any]] = {}
+for _module in (_transform, _vertex, _lists, _arrays, _modes, _buffers, _queries):
+    for _value in vars(_module).values():
+        _name = getattr(_value, "__name__", "")
+        if hasattr(_value, "command") and _name.startswith("gl") and _name.isidentifier():
+            _ENTRIES[_name] = _value
+_ENTRIES.update(_vertex.VARIANTS)
+_ENTRIES["glArrayElement"] = _arrays.glArrayElement
+globals().update(_ENTRIES)
+
+
+# -- PyOpenGL's return types for queries --------------------------------------------------
+
+
+def _shaped(values: np.ndarray | None, pname: int) -> Any:
+    """PyOpenGL's shape: a numpy scalar for one value, 4 x 4 for a matrix, else 1-D."""
+    if values is None:
+        return None
+    if _queries.STATE[pname][1] == _queries.MATRIX:
+        return values.reshape(4, 4)
+    return values[0] if values.size == 1 else values
+
+
+def _pyopengl_getter(raw: Callable[[int], Any]) -> Callable[[int], Any]:
+    def get(pname: int) -> Any:
+        return _shaped(raw(pname), int(pname))
+
+    get.__name__ = get.__qualname__ = raw.__name__
+    return get
+
+
+glGetBooleanv = _pyopengl_getter(_queries.glGetBooleanv)
+glGetIntegerv = _pyopengl_getter(_queries.glGetIntegerv)
+glGetFloatv = _pyopengl_getter(_queries.glGetFloatv)
+glGetDoublev = _pyopengl_getter(_queries.glGetDoublev)
+glGetBoolean, glGetInteger, glGetFloat, glGetDouble = (
+    glGetBooleanv,
+    glGetIntegerv,
+    glGetFloatv,
+    glGetDoublev,
+)
+
+
+@_gl_command("glReadPixels", compiled=False)
+def _read_pixels_owned(ctx: Any, x: int, y: int, width: int, height: int, fmt: int, kind: int):
+    """PyOpenGL's glReadPixels with no array given: it first sets GL_PACK_ALIGNMENT to 1
+    (its rankPacking), and that setting stays."""
+    ctx.pixel_store.values[GL_PACK_ALIGNMENT] = 1
+    return _buffers.read_pixel_values(ctx, x, y, width, height, fmt, kind)
+
+
+def glReadPixels(
+    x: int,
+    y: int,
+    width: int,
+    height: int,
+    format: int,
+    type: int,
+    array: Any = None,
+    outputType: Any = bytes,  # noqa: N803 - PyOpenGL's keyword
+) -> Any:
+    """Pixels as PyOpenGL returns them: bytes for GL_UNSIGNED_BYTE, otherwise a numpy array
+    shaped (width, height[, components]) over GL's bottom-up rows, as PyOpenGL shapes it."""
+    if array is not None:
+        data = _buffers.read_pixels(x, y, width, height, format, type)
+        target = np.asarray(array).reshape(-1).view(np.uint8)
+        target[: len(data)] = np.frombuffer(data, np.uint8)[: target.size]
+        return array
+    pixels = _read_pixels_owned(int(x), int(y), int(width), int(height), int(format), int(type))
+    if pixels is None:
+        return None
+    if type == GL_UNSIGNED_BYTE and outputType is bytes:
+        return pixels.tobytes()
+    height_, width_, channels = pixels.shape
+    shape = (width_, height_) if channels == 1 else (width_, height_, channels)
+    return np.ascontiguousarray(pixels).reshape(shape)
+
+
+def _typed_read_pixels(kind: int) -> Callable[..., Any]:
+    def read(x: int, y: int, width: int, height: int, format: int, array: Any = None) -> Any:
+        return glReadPixels(x, y, width, height, format, kind, array, outputType=None)
+
+    return read
+
+
+for _suffix, _kind in (
+    ("b", GL_BYTE),
+    ("ub", GL_UNSIGNED_BYTE),
+    ("s", GL_SHORT),
+    ("us", GL_UNSIGNED_SHORT),
+    ("i", GL_INT),
+    ("ui", GL_UNSIGNED_INT),
+    ("f", GL_FLOAT),
+    ("d", GL_DOUBLE),
+):
+    globals()[f"glReadPixels{_suffix}"] = _typed_read_pixels(_kind)
+
+
+# -- PyOpenGL's suffix-less aliases -------------------------------------------------------
+
+
+def _by_count(name: str, table: dict[int, Callable[..., Any]]) -> Callable[..., Any]:
+    """glVertex(x, y[, z[, w]]) or glVertex(sequence): the form for that many values."""
+
+    def call(*args: Any) -> Any:
+        if len(args) == 1:
+            args = tuple(np.asarray(args[0]).reshape(-1).tolist())
+        if len(args) not in table:
+            raise TypeError(f"{name} takes {sorted(table)} values, got {len(args)}")
+        return table[len(args)](*args)
+
+    call.__name__ = call.__qualname__ = name
+    return call
+
+
+glVertex = _by_count("glVertex", {2: glVertex2d, 3: glVertex3d, 4: glVertex4d})
+glColor = _by_count("glColor", {3: glColor3d, 4: glColor4d})
+glTexCoord = _by_count(
+    "glTexCoord", {1: glTexCoord1d, 2: glTexCoord2d, 3: glTexCoord3d, 4: glTexCoord4d}
+)
+glNormal = _by_count("glNormal", {3: glNormal3d})
+glRotate = glRotated
+glTranslate = glTranslated
+glScale = glScaled
+glRect = glRectd
+
+
+# -- PyOpenGL's typed pointer and element helpers ----------------------------------------
+
+_POINTER_TYPES = {
+    "b": GL_BYTE,
+    "ub": GL_UNSIGNED_BYTE,
+    "s": GL_SHORT,
+    "us": GL_UNSIGNED_SHORT,
+    "i": GL_INT,
+    "ui": GL_UNSIGNED_INT,
+    "f": GL_FLOAT,
+    "d": GL_DOUBLE,
+}
+
+
+def _typed_pointer(name: str, suffix: str, sized: bool) -> Callable[[Any], None]:
+    """glVertexPointerf(array): the type from the suffix, the size from the array's last
+    dimension, stride 0."""
+    kind = _POINTER_TYPES[suffix]
+    dtype = np.dtype(_arrays.GL_DTYPES[kind])
+    base = globals()[name]
+
+    def set_pointer(array: Any) -> None:
+        data = np.ascontiguousarray(np.asarray(array, dtype=dtype))
+        if sized:
+            size = data.shape[-1] if data.ndim > 1 else 1
+            base(size, kind, 0, data)
+        elif name == "glEdgeFlagPointer":
+            base(0, data)
+        else:
+            base(kind, 0, data)
+
+    set_pointer.__name__ = set_pointer.__qualname__ = f"{name}{suffix}"
+    return set_pointer
+
+
+for _name, _sized, _suffixes in (
+    ("glVertexPointer", True, ("b", "s", "i", "f", "d")),
+    ("glColorPointer", True, ("b", "ub", "s", "us", "i", "ui", "f", "d")),
+    ("glTexCoordPointer", True, ("b", "s", "i", "f", "d")),
+    ("glNormalPointer", False, ("b", "s", "i", "f", "d")),
+    ("glIndexPointer", False, ("b", "ub", "s", "i", "f", "d")),
+):
+    for _suffix in _suffixes:
+        globals()[f"{_name}{_suffix}"] = _typed_pointer(_name, _suffix, _sized)
+glEdgeFlagPointerb = _typed_pointer("glEdgeFlagPointer", "b", False)
+
+
+def _typed_elements(kind: int) -> Callable[[int, Any], None]:
+    def draw(mode: int, indices: Any) -> None:
+        data = np.asarray(indices).reshape(-1)
+        glDrawElements(mode, data.size, kind, data)
+
+    return draw
+
+
+glDrawElementsub = _typed_elements(GL_UNSIGNED_BYTE)
+glDrawElementsus = _typed_elements(GL_UNSIGNED_SHORT)
+glDrawElementsui = _typed_elements(GL_UNSIGNED_INT)
+
+
+# -- ctypes type names, as PyOpenGL exports them -----------------------------------------
+
+GLboolean = ctypes.c_ubyte
+GLbyte = ctypes.c_byte
+GLubyte = ctypes.c_ubyte
+GLshort = ctypes.c_short
+GLushort = ctypes.c_ushort
+GLint = ctypes.c_int
+GLuint = ctypes.c_uint
+GLsizei = ctypes.c_int
+GLenum = ctypes.c_uint
+GLbitfield = ctypes.c_uint
+GLfloat = ctypes.c_float
+GLclampf = ctypes.c_float
+GLdouble = ctypes.c_double
+GLclampd = ctypes.c_double
+GLvoid = None
+for _type_name in (
+    "GLboolean",
+    "GLbyte",
+    "GLubyte",
+    "GLshort",
+    "GLushort",
+    "GLint",
+    "GLuint",
+    "GLfloat",
+    "GLdouble",
+):
+    for _n in (2, 3, 4, 16):
+        globals()[f"{_type_name}_{_n}"] = globals()[_type_name] * _n
+
+
+# -- everything else of GL 1.x: present by name, false, and an error when called --------
+
+
+class _Unimplemented:
+    """A GL command glemu does not implement: false (so probing programs take the other
+    branch), and a NullFunctionError that names it when called."""
+
+    def __init__(self, name: str) -> None:
+        self.__name__ = name
+
+    def __bool__(self) -> bool:
+        return False
+
+    def __call__(self, *args: Any, **kwargs: Any) -> Any:
+        raise NullFunctionError(f"{self.__name__} is not implemented by glemu yet")
+
+    def __repr__(self) -> str:
+        return f"<unimplemented GL command {self.__name__}>"
+
+
+for _name in _enums.COMMANDS:
+    if _name not in globals():
+        globals()[_name] = _Unimplemented(_name)
+
+__all__ = [n for n in globals() if n.startswith(("gl", "GL"))] + ["GLError", "NullFunctionError"]

@@ -1,0 +1,12 @@
+"""glemu: an OpenGL 1.x fixed-function pipeline in Python, drawn as Mesa's llvmpipe draws it.
+
+``glemu.Context(width, height)`` is an offscreen GL context; ``glemu.GL`` is the
+PyOpenGL-compatible namespace of GL commands that act on the current context.
+"""
+
+__version__ = "0.1.0"
+
+from .context import Context, current_context  # noqa: E402
+from .errors import GLError, NullFunctionError  # noqa: E402
+
+__all__ = ["Context", "GLError", "NullFunctionError", "current_context", "__version__"]

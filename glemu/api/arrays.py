@@ -1,0 +1,330 @@
+"""Vertex arrays (GL 2.1 section 2.8): gl*Pointer, glDrawArrays, glDrawElements,
+glArrayElement and glInterleavedArrays, over Python sequences, numpy and ctypes arrays.
+
+As in GL, a pointer names client memory that is read when drawing: a numpy array of the
+declared type is kept without a copy, so later changes to it are drawn. Arrays are read
+with numpy in one gather per attribute; inside a display list they are read when the list
+is compiled.
+"""
+
+from __future__ import annotations
+
+import ctypes
+from typing import Any
+
+import numpy as np
+
+from .. import enums as E
+from ..batch import ATTRIBUTES, Vertices
+from ..context import Context, current_context
+from ..pipeline import draw
+from ..state import ClientArray
+from .command import Command, gl_command, record
+from .convert import GL_DTYPES
+from .vertex import PRIMITIVE_MODES, VARIANTS, glEdgeFlag
+
+_INTEGER_TYPES = (
+    E.GL_BYTE,
+    E.GL_UNSIGNED_BYTE,
+    E.GL_SHORT,
+    E.GL_UNSIGNED_SHORT,
+    E.GL_INT,
+    E.GL_UNSIGNED_INT,
+)
+
+# Which sizes and types each array accepts (GL 2.1 table 2.4).
+_VERTEX_TYPES = (E.GL_SHORT, E.GL_INT, E.GL_FLOAT, E.GL_DOUBLE)
+_COLOR_TYPES = _INTEGER_TYPES + (E.GL_FLOAT, E.GL_DOUBLE)
+_NORMAL_TYPES = (E.GL_BYTE, E.GL_SHORT, E.GL_INT, E.GL_FLOAT, E.GL_DOUBLE)
+_INDEX_TYPES = (E.GL_UNSIGNED_BYTE, E.GL_SHORT, E.GL_INT, E.GL_FLOAT, E.GL_DOUBLE)
+
+
+def client_memory(pointer: Any, kind: int) -> np.ndarray:
+    """The bytes a gl*Pointer argument points at, shared with a numpy array of the right
+    type, copied from anything else (lists, tuples, arrays of another type, ctypes)."""
+    dtype = GL_DTYPES[kind]
+    if isinstance(pointer, np.ndarray) and pointer.dtype == dtype and pointer.flags.c_contiguous:
+        return pointer.reshape(-1).view(np.uint8)
+    if isinstance(pointer, bytes | bytearray | memoryview):
+        return np.frombuffer(bytes(pointer), np.uint8)
+    if isinstance(pointer, ctypes.Array):
+        return np.frombuffer(bytes(pointer), np.uint8)
+    return np.ascontiguousarray(np.asarray(pointer, dtype=dtype)).reshape(-1).view(np.uint8)
+
+
+def _set_pointer(
+    ctx: Context, array: int, size: int, kind: int, stride: int, memory: np.ndarray | None
+) -> None:
+    state = ctx.arrays[array]
+    state.size, state.type, state.stride, state.data = size, kind, stride, memory
+
+
+def _pointer_command(name: str, array: int, sizes: tuple, types: tuple, implied: tuple = ()):
+    """gl{Vertex,Color,TexCoord}Pointer(size, type, stride, pointer). The commands with fewer
+    arguments have the leading ones ``implied``: glNormalPointer's size 3, glIndexPointer's
+    size 1, glEdgeFlagPointer's size 1 and type GLboolean."""
+
+    def convert(*args: Any) -> tuple:
+        size, kind, stride, pointer = (*implied, *args)
+        size, kind, stride = int(size), int(kind), int(stride)
+        valid = kind in types and size in sizes and stride >= 0
+        return size, kind, stride, client_memory(pointer, kind) if valid else None
+
+    def set_pointer(ctx: Context, size: int, kind: int, stride: int, memory: Any) -> None:
+        if size not in sizes or stride < 0:
+            ctx.set_error(E.GL_INVALID_VALUE)
+            return
+        if kind not in types:
+            ctx.set_error(E.GL_INVALID_ENUM)
+            return
+        _set_pointer(ctx, array, size, kind, stride, memory)
+
+    return gl_command(name, convert=convert, compiled=False)(set_pointer)
+
+
+glVertexPointer = _pointer_command("glVertexPointer", E.GL_VERTEX_ARRAY, (2, 3, 4), _VERTEX_TYPES)
+glColorPointer = _pointer_command("glColorPointer", E.GL_COLOR_ARRAY, (3, 4), _COLOR_TYPES)
+glTexCoordPointer = _pointer_command(
+    "glTexCoordPointer", E.GL_TEXTURE_COORD_ARRAY, (1, 2, 3, 4), _VERTEX_TYPES
+)
+glNormalPointer = _pointer_command(
+    "glNormalPointer", E.GL_NORMAL_ARRAY, (3,), _NORMAL_TYPES, implied=(3,)
+)
+glEdgeFlagPointer = _pointer_command(
+    "glEdgeFlagPointer",
+    E.GL_EDGE_FLAG_ARRAY,
+    (1,),
+    (E.GL_UNSIGNED_BYTE,),
+    implied=(1, E.GL_UNSIGNED_BYTE),
+)
+glIndexPointer = _pointer_command(
+    "glIndexPointer", E.GL_INDEX_ARRAY, (1,), _INDEX_TYPES, implied=(1,)
+)
+
+
+def _gather(state: ClientArray, indices: np.ndarray) -> np.ndarray:
+    """The array's elements at ``indices`` as (len, size) of its type."""
+    dtype = GL_DTYPES[state.type]
+    element = dtype.itemsize * state.size
+    stride = state.stride or element
+    memory = state.data
+    if memory is None:
+        raise ValueError("a vertex array is enabled but has no pointer")
+    if len(indices) == 0:
+        return np.zeros((0, state.size), dtype)
+    last = int(indices.max())
+    if int(indices.min()) < 0 or last * stride + element > memory.size:
+        raise IndexError(
+            f"vertex array read out of bounds: element {last} of an array of "
+            f"{(memory.size - element) // stride + 1 if memory.size >= element else 0}"
+        )
+    count = last + 1
+    view = np.lib.stride_tricks.as_strided(
+        memory[: (count - 1) * stride + element], shape=(count, element), strides=(stride, 1)
+    )
+    return view[indices].copy().view(dtype).reshape(len(indices), state.size)
+
+
+def _to_float(values: np.ndarray, kind: int, normalized: bool) -> np.ndarray:
+    """Array components to floats: integer colors and normals normalized as glColor*
+    would (signed: (2c + 1) / (2^b - 1)), everything else converted as is."""
+    out = values.astype(np.float64)
+    if normalized and kind in _INTEGER_TYPES:
+        bits = GL_DTYPES[kind].itemsize * 8
+        if GL_DTYPES[kind].kind == "u":
+            out /= float((1 << bits) - 1)
+        else:
+            out = (2.0 * out + 1.0) / float((1 << bits) - 1)
+    return out
+
+
+_ARRAY_OF_ATTRIBUTE = {
+    "color": E.GL_COLOR_ARRAY,
+    "normal": E.GL_NORMAL_ARRAY,
+    "texcoord": E.GL_TEXTURE_COORD_ARRAY,
+    "edge_flag": E.GL_EDGE_FLAG_ARRAY,
+}
+_DEFAULTS = {"color": (0.0, 0.0, 0.0, 1.0), "texcoord": (0.0, 0.0, 0.0, 1.0)}
+
+
+def fetch_arrays(ctx: Context, indices: np.ndarray) -> dict[str, np.ndarray | None]:
+    """Positions and the enabled attributes at ``indices``, full size (n, 4), (n, 3) ...;
+    a disabled attribute is None (it takes the current value when drawn)."""
+    fetched: dict[str, np.ndarray | None] = {}
+    vertex = ctx.arrays[E.GL_VERTEX_ARRAY]
+    raw = _to_float(_gather(vertex, indices), vertex.type, False)
+    positions = np.tile(np.array([0.0, 0.0, 0.0, 1.0]), (len(indices), 1))
+    positions[:, : vertex.size] = raw
+    fetched["positions"] = positions
+    for name, size in ATTRIBUTES:
+        state = ctx.arrays[_ARRAY_OF_ATTRIBUTE[name]]
+        if not state.enabled:
+            fetched[name] = None
+            continue
+        raw = _gather(state, indices)
+        if name == "edge_flag":
+            fetched[name] = (raw != 0).astype(np.float64)
+            continue
+        values = np.tile(np.array(_DEFAULTS.get(name, (0.0,) * size)), (len(indices), 1))
+        values[:, : state.size] = _to_float(raw, state.type, name in ("color", "normal"))
+        fetched[name] = values
+    return fetched
+
+
+def _draw_fetched(ctx: Context, mode: int, fetched: dict[str, np.ndarray | None]) -> None:
+    n = len(fetched["positions"])  # type: ignore[arg-type]
+    current = ctx.current_values()
+    per_vertex = {
+        name: fetched[name] if fetched[name] is not None else np.tile(current[name], (n, 1))
+        for name, _ in ATTRIBUTES
+    }
+    if n:
+        draw(ctx, mode, Vertices(positions=fetched["positions"], **per_vertex))
+
+
+# What a display list records for glDrawArrays / glDrawElements: the data, already read.
+DRAW_FETCHED = Command("vertex arrays", _draw_fetched, allowed_in_begin=False, compiled=True)
+
+
+def _draw_indices(ctx: Context, mode: int, indices: np.ndarray) -> None:
+    if mode not in PRIMITIVE_MODES:
+        ctx.set_error(E.GL_INVALID_ENUM)
+        return
+    if ctx.primitive_mode is not None:
+        ctx.set_error(E.GL_INVALID_OPERATION)
+        return
+    if not ctx.arrays[E.GL_VERTEX_ARRAY].enabled:
+        return  # nothing to draw without positions
+    fetched = fetch_arrays(ctx, indices)
+    if ctx.compiling is not None:
+        record(ctx, DRAW_FETCHED, (mode, fetched))
+        if not ctx.compile_and_execute:
+            return
+    _draw_fetched(ctx, mode, fetched)
+
+
+@gl_command(
+    "glDrawArrays",
+    convert=lambda mode, first, count: (int(mode), int(first), int(count)),
+    compiled=False,
+)
+def draw_arrays(ctx: Context, mode: int, first: int, count: int) -> None:
+    if count < 0:
+        ctx.set_error(E.GL_INVALID_VALUE)
+        return
+    _draw_indices(ctx, mode, np.arange(first, first + count, dtype=np.int64))
+
+
+_ELEMENT_TYPES = {
+    E.GL_UNSIGNED_BYTE: np.uint8,
+    E.GL_UNSIGNED_SHORT: np.uint16,
+    E.GL_UNSIGNED_INT: np.uint32,
+}
+
+
+def _convert_draw_elements(mode: Any, count: Any, kind: Any, indices: Any) -> tuple:
+    mode, count, kind = int(mode), int(count), int(kind)
+    if kind not in _ELEMENT_TYPES or count < 0:
+        return mode, count, kind, None
+    if isinstance(indices, bytes | bytearray | memoryview | ctypes.Array):
+        array = np.frombuffer(bytes(indices), _ELEMENT_TYPES[kind])
+    else:
+        array = np.asarray(indices, dtype=_ELEMENT_TYPES[kind]).reshape(-1)
+    if array.size < count:
+        raise ValueError(f"glDrawElements: {count} indices requested, {array.size} given")
+    return mode, count, kind, array[:count].astype(np.int64)
+
+
+@gl_command("glDrawElements", convert=_convert_draw_elements, compiled=False)
+def draw_elements(ctx: Context, mode: int, count: int, kind: int, indices: Any) -> None:
+    if count < 0:
+        ctx.set_error(E.GL_INVALID_VALUE)
+        return
+    if kind not in _ELEMENT_TYPES:
+        ctx.set_error(E.GL_INVALID_ENUM)
+        return
+    _draw_indices(ctx, mode, indices)
+
+
+def glArrayElement(i: int) -> None:  # noqa: N802 - GL's name
+    """One vertex from the enabled arrays, as the equivalent glColor/glNormal/.../glVertex
+    calls (so it works in immediate mode and is read at once inside a display list)."""
+    ctx = current_context()
+    if not ctx.arrays[E.GL_VERTEX_ARRAY].enabled:
+        return
+    fetched = fetch_arrays(ctx, np.array([int(i)], dtype=np.int64))
+    for name, _ in ATTRIBUTES:
+        values = fetched[name]
+        if values is None:
+            continue
+        if name == "edge_flag":
+            glEdgeFlag(values[0, 0])
+        else:
+            ctx.set_current(name, tuple(values[0].tolist()))
+    VARIANTS["glVertex4dv"](fetched["positions"][0])  # type: ignore[index]
+
+
+# glInterleavedArrays formats (GL 2.1 table 2.5): (texcoord size, color size, color type,
+# has normal, vertex size).
+_INTERLEAVED = {
+    E.GL_V2F: (0, 0, 0, False, 2),
+    E.GL_V3F: (0, 0, 0, False, 3),
+    E.GL_C4UB_V2F: (0, 4, E.GL_UNSIGNED_BYTE, False, 2),
+    E.GL_C4UB_V3F: (0, 4, E.GL_UNSIGNED_BYTE, False, 3),
+    E.GL_C3F_V3F: (0, 3, E.GL_FLOAT, False, 3),
+    E.GL_N3F_V3F: (0, 0, 0, True, 3),
+    E.GL_C4F_N3F_V3F: (0, 4, E.GL_FLOAT, True, 3),
+    E.GL_T2F_V3F: (2, 0, 0, False, 3),
+    E.GL_T4F_V4F: (4, 0, 0, False, 4),
+    E.GL_T2F_C4UB_V3F: (2, 4, E.GL_UNSIGNED_BYTE, False, 3),
+    E.GL_T2F_C3F_V3F: (2, 3, E.GL_FLOAT, False, 3),
+    E.GL_T2F_N3F_V3F: (2, 0, 0, True, 3),
+    E.GL_T2F_C4F_N3F_V3F: (2, 4, E.GL_FLOAT, True, 3),
+    E.GL_T4F_C4F_N3F_V4F: (4, 4, E.GL_FLOAT, True, 4),
+}
+
+
+def _convert_interleaved(fmt: Any, stride: Any, pointer: Any) -> tuple:
+    fmt, stride = int(fmt), int(stride)
+    if fmt not in _INTERLEAVED or stride < 0:
+        return fmt, stride, None
+    # The caller's floats (and bytes of C4UB colors) as one block of client memory.
+    if isinstance(pointer, np.ndarray) and pointer.dtype != np.float32:
+        pointer = pointer.astype(np.float32)
+    return fmt, stride, client_memory(pointer, E.GL_FLOAT)
+
+
+@gl_command("glInterleavedArrays", convert=_convert_interleaved, compiled=False)
+def interleaved_arrays(ctx: Context, fmt: int, stride: int, memory: Any) -> None:
+    if fmt not in _INTERLEAVED:
+        ctx.set_error(E.GL_INVALID_ENUM)
+        return
+    if stride < 0:
+        ctx.set_error(E.GL_INVALID_VALUE)
+        return
+    tex_size, color_size, color_type, has_normal, vertex_size = _INTERLEAVED[fmt]
+    float_size = 4
+    color_bytes = 4 if color_type == E.GL_UNSIGNED_BYTE else color_size * float_size
+    offsets = {}
+    offset = 0
+    for name, nbytes in (
+        ("texcoord", tex_size * float_size),
+        ("color", color_bytes if color_size else 0),
+        ("normal", 3 * float_size if has_normal else 0),
+        ("vertex", vertex_size * float_size),
+    ):
+        offsets[name] = offset
+        offset += nbytes
+    stride = stride or offset
+    arrays = ctx.arrays
+    for array, enabled, size, kind, name in (
+        (E.GL_TEXTURE_COORD_ARRAY, tex_size > 0, tex_size or 4, E.GL_FLOAT, "texcoord"),
+        (E.GL_COLOR_ARRAY, color_size > 0, color_size or 4, color_type or E.GL_FLOAT, "color"),
+        (E.GL_NORMAL_ARRAY, has_normal, 3, E.GL_FLOAT, "normal"),
+        (E.GL_VERTEX_ARRAY, True, vertex_size, E.GL_FLOAT, "vertex"),
+    ):
+        arrays[array].enabled = enabled
+        if enabled:
+            _set_pointer(ctx, array, size, kind, stride, memory[offsets[name] :])
+    arrays[E.GL_EDGE_FLAG_ARRAY].enabled = False
+    arrays[E.GL_INDEX_ARRAY].enabled = False

@@ -1,0 +1,213 @@
+"""Whole-framebuffer commands: clears, glFlush/glFinish, pixel store and glReadPixels."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from .. import enums as E
+from ..context import Context
+from ..framebuffer import DEPTH_MAX, depth_to_unorm24, float_to_unorm8
+from .command import gl_command
+from .convert import GL_DTYPES
+
+_CLEAR_BITS = (
+    E.GL_COLOR_BUFFER_BIT | E.GL_DEPTH_BUFFER_BIT | E.GL_STENCIL_BUFFER_BIT | E.GL_ACCUM_BUFFER_BIT
+)
+
+
+def _clamp01(value: float) -> float:
+    return min(max(float(value), 0.0), 1.0)
+
+
+@gl_command("glClearColor", convert=lambda r, g, b, a: tuple(_clamp01(c) for c in (r, g, b, a)))
+def clear_color(ctx: Context, r: float, g: float, b: float, a: float) -> None:
+    ctx.color_buffer.clear_color = (r, g, b, a)
+
+
+@gl_command("glClearDepth", convert=lambda depth: (_clamp01(depth),))
+def clear_depth(ctx: Context, depth: float) -> None:
+    ctx.depth.clear_value = depth
+
+
+@gl_command("glClearStencil", convert=lambda s: (int(s),))
+def clear_stencil(ctx: Context, s: int) -> None:
+    ctx.stencil.clear_value = s
+
+
+@gl_command("glClear", convert=lambda mask: (int(mask),))
+def clear(ctx: Context, mask: int) -> None:
+    if mask & ~_CLEAR_BITS:
+        ctx.set_error(E.GL_INVALID_VALUE)
+        return
+    fb = ctx.framebuffer
+    if mask & E.GL_COLOR_BUFFER_BIT:
+        fb.clear_color(float_to_unorm8(ctx.color_buffer.clear_color), ctx.color_buffer.color_mask)
+    if mask & E.GL_DEPTH_BUFFER_BIT and ctx.depth.mask:
+        fb.clear_depth(depth_to_unorm24(ctx.depth.clear_value))
+    if mask & E.GL_STENCIL_BUFFER_BIT:
+        fb.clear_stencil(ctx.stencil.clear_value)
+    # There is no accumulation buffer (GL_ACCUM_RED_BITS is 0): clearing it does nothing.
+
+
+@gl_command("glFlush", compiled=False)
+def flush(ctx: Context) -> None:
+    """Rendering is synchronous: there is nothing to flush."""
+
+
+@gl_command("glFinish", compiled=False)
+def finish(ctx: Context) -> None:
+    """Rendering is synchronous: everything is finished already."""
+
+
+def _pixel_store(ctx: Context, pname: int, value: Any) -> None:
+    values = ctx.pixel_store.values
+    if pname not in values:
+        ctx.set_error(E.GL_INVALID_ENUM)
+        return
+    value = int(value)
+    if pname in (E.GL_PACK_ALIGNMENT, E.GL_UNPACK_ALIGNMENT) and value not in (1, 2, 4, 8):
+        ctx.set_error(E.GL_INVALID_VALUE)
+        return
+    if value < 0:
+        ctx.set_error(E.GL_INVALID_VALUE)
+        return
+    values[pname] = value
+
+
+glPixelStorei = gl_command("glPixelStorei", convert=lambda p, v: (int(p), int(v)), compiled=False)(
+    _pixel_store
+)
+glPixelStoref = gl_command(
+    "glPixelStoref", convert=lambda p, v: (int(p), round(float(v))), compiled=False
+)(_pixel_store)
+
+
+# glReadPixels: the color formats as channels of the RGBA buffer.
+_COLOR_FORMATS: dict[int, tuple[int, ...]] = {
+    E.GL_RED: (0,),
+    E.GL_GREEN: (1,),
+    E.GL_BLUE: (2,),
+    E.GL_ALPHA: (3,),
+    E.GL_RGB: (0, 1, 2),
+    E.GL_RGBA: (0, 1, 2, 3),
+    E.GL_BGR: (2, 1, 0),
+    E.GL_BGRA: (2, 1, 0, 3),
+}
+_PIXEL_FORMATS = frozenset(
+    [
+        *_COLOR_FORMATS,
+        E.GL_DEPTH_COMPONENT,
+        E.GL_STENCIL_INDEX,
+        E.GL_LUMINANCE,
+        E.GL_LUMINANCE_ALPHA,
+        E.GL_COLOR_INDEX,
+    ]
+)
+_PACKED_TYPES = frozenset(
+    {
+        E.GL_UNSIGNED_BYTE_3_3_2,
+        E.GL_UNSIGNED_BYTE_2_3_3_REV,
+        E.GL_UNSIGNED_SHORT_5_6_5,
+        E.GL_UNSIGNED_SHORT_5_6_5_REV,
+        E.GL_UNSIGNED_SHORT_4_4_4_4,
+        E.GL_UNSIGNED_SHORT_4_4_4_4_REV,
+        E.GL_UNSIGNED_SHORT_5_5_5_1,
+        E.GL_UNSIGNED_SHORT_1_5_5_5_REV,
+        E.GL_UNSIGNED_INT_8_8_8_8,
+        E.GL_UNSIGNED_INT_8_8_8_8_REV,
+        E.GL_UNSIGNED_INT_10_10_10_2,
+        E.GL_UNSIGNED_INT_2_10_10_10_REV,
+        E.GL_BITMAP,
+    }
+)
+_COMPONENT_TYPES = (
+    E.GL_UNSIGNED_BYTE,
+    E.GL_BYTE,
+    E.GL_UNSIGNED_SHORT,
+    E.GL_SHORT,
+    E.GL_UNSIGNED_INT,
+    E.GL_INT,
+    E.GL_FLOAT,
+)
+
+
+def _normalized_to_type(values: np.ndarray, kind: int) -> np.ndarray:
+    """Values in [0, 1] as GL stores them in a pixel of type ``kind`` (GL 2.1 table 4.7)."""
+    dtype = GL_DTYPES[kind]
+    if kind == E.GL_FLOAT:
+        return values.astype(np.float32)
+    bits = dtype.itemsize * 8
+    scale = float((1 << bits) - 1) if dtype.kind == "u" else float((1 << (bits - 1)) - 1)
+    return np.rint(values * scale).astype(dtype)
+
+
+def read_pixel_values(
+    ctx: Context, x: int, y: int, width: int, height: int, fmt: int, kind: int
+) -> np.ndarray | None:
+    """Pixels of the window rectangle, bottom row first, (height, width, components) of the
+    numpy type of ``kind``, or None with the error flag set. Pixels outside the window read
+    as zero."""
+    if width < 0 or height < 0:
+        ctx.set_error(E.GL_INVALID_VALUE)
+        return None
+    if fmt not in _PIXEL_FORMATS or kind not in _COMPONENT_TYPES + tuple(_PACKED_TYPES):
+        ctx.set_error(E.GL_INVALID_ENUM)
+        return None
+    if kind in _PACKED_TYPES or fmt not in (*_COLOR_FORMATS, E.GL_DEPTH_COMPONENT):
+        raise NotImplementedError(
+            f"glemu's glReadPixels does not convert to format {fmt:#x} / type {kind:#x} yet"
+        )
+    fb = ctx.framebuffer
+    channels = 1 if fmt == E.GL_DEPTH_COMPONENT else len(_COLOR_FORMATS[fmt])
+    out = np.zeros((height, width, channels), GL_DTYPES[kind])
+    # The part of the rectangle inside the window, in GL's bottom-up rows.
+    x0, x1 = max(x, 0), min(x + width, fb.width)
+    y0, y1 = max(y, 0), min(y + height, fb.height)
+    if x0 >= x1 or y0 >= y1:
+        return out
+    rows = slice(fb.height - y1, fb.height - y0)  # the same rows, top-down in storage
+    if fmt == E.GL_DEPTH_COMPONENT:
+        stored = fb.depth[rows, x0:x1][::-1, :, None]
+        if kind == E.GL_UNSIGNED_INT:
+            # 24 bits widened to 32 by repeating the high bits, as Mesa's unpack does.
+            values = (stored.astype(np.uint64) << 8 | stored >> 16).astype(np.uint32)
+        elif kind == E.GL_UNSIGNED_BYTE:
+            values = (stored >> 16).astype(np.uint8)
+        else:
+            values = _normalized_to_type(stored / DEPTH_MAX, kind)
+    else:
+        stored = fb.color[rows, x0:x1][::-1][:, :, list(_COLOR_FORMATS[fmt])]
+        if kind == E.GL_UNSIGNED_BYTE:
+            values = stored
+        else:
+            values = _normalized_to_type(stored / 255.0, kind)
+    out[y0 - y : y1 - y, x0 - x : x1 - x] = values
+    return out
+
+
+def pack_pixels(ctx: Context, pixels: np.ndarray) -> bytes:
+    """Rows of pixels as client memory: each row padded to GL_PACK_ALIGNMENT bytes."""
+    alignment = ctx.pixel_store.values[E.GL_PACK_ALIGNMENT]
+    height, width, channels = pixels.shape
+    row = pixels.reshape(height, width * channels).view(np.uint8).reshape(height, -1)
+    element = pixels.dtype.itemsize
+    row_bytes = row.shape[1]
+    padded = row_bytes if element >= alignment else -(-row_bytes // alignment) * alignment
+    out = np.zeros((height, padded), np.uint8)
+    out[:, :row_bytes] = row
+    return out.tobytes()
+
+
+@gl_command(
+    "glReadPixels",
+    convert=lambda x, y, w, h, fmt, kind: (int(x), int(y), int(w), int(h), int(fmt), int(kind)),
+    compiled=False,
+)
+def read_pixels(
+    ctx: Context, x: int, y: int, width: int, height: int, fmt: int, kind: int
+) -> bytes | None:
+    """The raw GL command: client memory as bytes, honouring GL_PACK_ALIGNMENT."""
+    pixels = read_pixel_values(ctx, x, y, width, height, fmt, kind)
+    return None if pixels is None else pack_pixels(ctx, pixels)

@@ -1,0 +1,115 @@
+"""Stage 1's one mechanism: every GL command is an op that is executed or compiled.
+
+``gl_command`` turns an implementation ``impl(ctx, *args)`` into a public entry point. The
+entry converts its arguments to plain values (copies, so a display list keeps what it was
+given), then records them into the display list being compiled or executes them, and
+afterwards raises :class:`~glemu.errors.GLError` as PyOpenGL does when the error flag is set
+(never between glBegin and glEnd, where PyOpenGL does not call glGetError either).
+Display lists replay the same ``Command`` objects, so they are not a second implementation
+of the API (TinyGL's op table is the model).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from typing import Any
+
+from .. import enums as E
+from ..context import Context, _current, current_context
+from ..errors import GLError
+
+
+class Settings:
+    """Switches PyOpenGL programs set on the ``OpenGL`` package."""
+
+    error_checking = True
+
+
+class Command:
+    """One GL command: its name, implementation and where it may be called."""
+
+    __slots__ = ("name", "impl", "allowed_in_begin", "compiled")
+
+    def __init__(
+        self, name: str, impl: Callable[..., Any], allowed_in_begin: bool, compiled: bool
+    ) -> None:
+        self.name = name
+        self.impl = impl
+        self.allowed_in_begin = allowed_in_begin
+        self.compiled = compiled
+
+    def execute(self, ctx: Context, args: tuple) -> Any:
+        if ctx.primitive_mode is not None and not self.allowed_in_begin:
+            ctx.set_error(E.GL_INVALID_OPERATION)
+            return None
+        return self.impl(ctx, *args)
+
+
+def record(ctx: Context, command: Command, args: tuple) -> None:
+    """Append an op to the list being compiled, after the vertices collected before it."""
+    flush_list_vertices(ctx)
+    ctx.compiling.append((command, args))  # type: ignore[union-attr]
+
+
+def flush_list_vertices(ctx: Context) -> None:
+    """Record the vertex data collected while compiling as one op (see ``append_segment``)."""
+    pending = ctx.list_vertices
+    if pending is None or ctx.compiling is None:
+        return
+    segment = pending.freeze()
+    if len(segment.positions) or any(len(at) for at, _ in segment.events.values()):
+        from .vertex import APPEND_SEGMENT
+
+        ctx.compiling.append((APPEND_SEGMENT, (segment,)))
+        if ctx.compile_and_execute:
+            APPEND_SEGMENT.execute(ctx, (segment,))
+    ctx.list_vertices = type(pending)()
+    ctx.vertex_sink = ctx.list_vertices
+
+
+def raise_pending_error(ctx: Context, entry: Callable, args: tuple) -> None:
+    """PyOpenGL's check after a call: read the error flag and raise what it held."""
+    if ctx.error_flag and Settings.error_checking and ctx.primitive_mode is None:
+        code, ctx.error_flag = ctx.error_flag, E.GL_NO_ERROR
+        raise GLError(code, cArguments=args, baseOperation=entry)
+
+
+def gl_command(
+    name: str,
+    *,
+    convert: Callable[..., tuple] | None = None,
+    allowed_in_begin: bool = False,
+    compiled: bool = True,
+) -> Callable[[Callable[..., Any]], Callable[..., Any]]:
+    """Make ``impl(ctx, *args)`` the GL command ``name``.
+
+    ``convert(*args)`` gives the tuple of plain arguments ``impl`` takes (the default passes
+    them through). ``compiled=False`` marks the commands GL executes at once even while a
+    list is compiled (GL 2.1 section 5.4: queries, client state, glGenLists, ...).
+    """
+
+    def define(impl: Callable[..., Any]) -> Callable[..., Any]:
+        command = Command(name, impl, allowed_in_begin, compiled)
+
+        def entry(*args: Any) -> Any:
+            ctx = _current.context or current_context()
+            if convert is not None:
+                args = convert(*args)
+            if ctx.compiling is not None:
+                if compiled:
+                    record(ctx, command, args)
+                    if not ctx.compile_and_execute:
+                        return None
+                else:
+                    flush_list_vertices(ctx)
+            result = command.execute(ctx, args)
+            if ctx.error_flag:
+                raise_pending_error(ctx, entry, args)
+            return result
+
+        entry.__name__ = entry.__qualname__ = name
+        entry.__doc__ = impl.__doc__
+        entry.command = command  # type: ignore[attr-defined]
+        return entry
+
+    return define

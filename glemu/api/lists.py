@@ -1,0 +1,168 @@
+"""Display lists (GL 2.1 section 5.4): ops recorded by ``command.gl_command``, replayed here."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from .. import enums as E
+from .. import state as S
+from ..batch import VertexBatch
+from ..context import Context
+from .command import flush_list_vertices, gl_command
+
+# glCallLists' types: numpy dtypes, or the byte counts of GL_2_BYTES .. GL_4_BYTES, whose
+# names are big-endian unsigned integers made of that many bytes.
+_LIST_NAME_TYPES: dict[int, Any] = {
+    E.GL_BYTE: np.int8,
+    E.GL_UNSIGNED_BYTE: np.uint8,
+    E.GL_SHORT: np.int16,
+    E.GL_UNSIGNED_SHORT: np.uint16,
+    E.GL_INT: np.int32,
+    E.GL_UNSIGNED_INT: np.uint32,
+    E.GL_FLOAT: np.float32,
+    E.GL_2_BYTES: 2,
+    E.GL_3_BYTES: 3,
+    E.GL_4_BYTES: 4,
+}
+
+
+# glGenLists reserves every name it returns; a larger request is refused as out of memory
+# rather than taking the process's memory.
+MAX_GEN_LISTS = 1 << 20
+
+
+@gl_command("glGenLists", convert=lambda count: (int(count),), compiled=False)
+def gen_lists(ctx: Context, count: int) -> int:
+    if count < 0:
+        ctx.set_error(E.GL_INVALID_VALUE)
+        return 0
+    if count == 0:
+        return 0
+    if count > MAX_GEN_LISTS:
+        ctx.set_error(E.GL_OUT_OF_MEMORY)
+        return 0
+    first = 1
+    while True:  # the first run of `count` unused names
+        clash = next((n for n in range(first, first + count) if n in ctx.lists), None)
+        if clash is None:
+            break
+        first = clash + 1
+    for name in range(first, first + count):
+        ctx.lists[name] = []  # reserved names are empty lists, as in Mesa
+    return first
+
+
+@gl_command("glNewList", convert=lambda name, mode: (int(name), int(mode)), compiled=False)
+def new_list(ctx: Context, name: int, mode: int) -> None:
+    if name <= 0:
+        ctx.set_error(E.GL_INVALID_VALUE)
+        return
+    if mode not in (E.GL_COMPILE, E.GL_COMPILE_AND_EXECUTE):
+        ctx.set_error(E.GL_INVALID_ENUM)
+        return
+    if ctx.compiling is not None:
+        ctx.set_error(E.GL_INVALID_OPERATION)
+        return
+    ctx.compiling = []
+    ctx.compiling_name = name
+    ctx.compile_and_execute = mode == E.GL_COMPILE_AND_EXECUTE
+    ctx.list_vertices = VertexBatch()
+    ctx.vertex_sink = ctx.list_vertices
+
+
+@gl_command("glEndList", compiled=False)
+def end_list(ctx: Context) -> None:
+    if ctx.compiling is None:
+        ctx.set_error(E.GL_INVALID_OPERATION)
+        return
+    flush_list_vertices(ctx)
+    ctx.lists[ctx.compiling_name] = ctx.compiling
+    ctx.compiling = None
+    ctx.compiling_name = 0
+    ctx.compile_and_execute = False
+    ctx.list_vertices = None
+    ctx.vertex_sink = ctx.batch  # a glBegin executed by COMPILE_AND_EXECUTE may be open
+
+
+def execute_list(ctx: Context, name: int) -> None:
+    ops = ctx.lists.get(name)
+    if not ops or ctx.list_depth >= S.MAX_LIST_NESTING:
+        return  # undefined lists and calls nested too deep are ignored
+    ctx.list_depth += 1
+    try:
+        for command, args in ops:
+            command.execute(ctx, args)
+    finally:
+        ctx.list_depth -= 1
+
+
+@gl_command("glCallList", convert=lambda name: (int(name),), allowed_in_begin=True)
+def call_list(ctx: Context, name: int) -> None:
+    execute_list(ctx, name)
+
+
+def _list_names(count: int, kind: int, names: Any) -> np.ndarray:
+    """glCallLists' array of ``count`` names of type ``kind`` as int64."""
+    if isinstance(names, str):
+        names = names.encode("latin-1")
+    layout = _LIST_NAME_TYPES[kind]
+    if isinstance(layout, int):
+        raw = np.frombuffer(bytes(names), np.uint8)[: count * layout].reshape(-1, layout)
+        weights = 256 ** np.arange(layout - 1, -1, -1)
+        return (raw.astype(np.int64) * weights).sum(axis=1)
+    if isinstance(names, bytes | bytearray | memoryview):
+        array = np.frombuffer(bytes(names), layout)
+    else:
+        array = np.asarray(names, dtype=layout).reshape(-1)
+    return array[:count].astype(np.int64)
+
+
+def _convert_call_lists(*args: Any) -> tuple:
+    # PyOpenGL's forms: glCallLists(names) and glCallLists(n, type, names).
+    if len(args) == 1:
+        names = args[0]
+        if isinstance(names, bytes | bytearray | str):
+            kind = E.GL_UNSIGNED_BYTE
+            count = len(names)
+        else:
+            names = np.asarray(names).reshape(-1)
+            kind = E.GL_UNSIGNED_INT
+            count = names.size
+        args = (count, kind, names)
+    count, kind, names = int(args[0]), int(args[1]), args[2]
+    if count < 0 or kind not in _LIST_NAME_TYPES:
+        return count, kind, None
+    return count, kind, _list_names(count, kind, names)
+
+
+@gl_command("glCallLists", convert=_convert_call_lists, allowed_in_begin=True)
+def call_lists(ctx: Context, count: int, kind: int, names: np.ndarray | None) -> None:
+    if count < 0:
+        ctx.set_error(E.GL_INVALID_VALUE)
+        return
+    if kind not in _LIST_NAME_TYPES:
+        ctx.set_error(E.GL_INVALID_ENUM)
+        return
+    for name in names.tolist():  # type: ignore[union-attr]
+        execute_list(ctx, ctx.list_state.base + int(name))
+
+
+@gl_command("glListBase", convert=lambda base: (int(base),))
+def list_base(ctx: Context, base: int) -> None:
+    ctx.list_state.base = base
+
+
+@gl_command("glDeleteLists", convert=lambda first, count: (int(first), int(count)), compiled=False)
+def delete_lists(ctx: Context, first: int, count: int) -> None:
+    if count < 0:
+        ctx.set_error(E.GL_INVALID_VALUE)
+        return
+    for name in [n for n in ctx.lists if first <= n < first + count]:
+        del ctx.lists[name]
+
+
+@gl_command("glIsList", convert=lambda name: (int(name),), compiled=False)
+def is_list(ctx: Context, name: int) -> int:
+    return int(name in ctx.lists)  # PyOpenGL returns GLboolean results as int

@@ -1,0 +1,114 @@
+"""Capabilities and rendering modes: glEnable, glCullFace, glShadeModel, glDepthFunc, glHint..."""
+
+from __future__ import annotations
+
+from .. import enums as E
+from ..context import Context
+from .command import gl_command
+
+CLIENT_ARRAYS = (
+    E.GL_VERTEX_ARRAY,
+    E.GL_NORMAL_ARRAY,
+    E.GL_COLOR_ARRAY,
+    E.GL_TEXTURE_COORD_ARRAY,
+    E.GL_EDGE_FLAG_ARRAY,
+    E.GL_INDEX_ARRAY,
+)
+
+
+def _enum(value: int) -> tuple:
+    return (int(value),)
+
+
+def _set_capability(ctx: Context, cap: int, value: bool) -> None:
+    if cap not in ctx.enabled:
+        ctx.set_error(E.GL_INVALID_ENUM)
+        return
+    ctx.enabled[cap] = value
+
+
+@gl_command("glEnable", convert=_enum)
+def enable(ctx: Context, cap: int) -> None:
+    _set_capability(ctx, cap, True)
+
+
+@gl_command("glDisable", convert=_enum)
+def disable(ctx: Context, cap: int) -> None:
+    _set_capability(ctx, cap, False)
+
+
+@gl_command("glIsEnabled", convert=_enum, compiled=False)
+def is_enabled(ctx: Context, cap: int) -> int:
+    if cap in ctx.enabled:
+        return int(ctx.enabled[cap])  # PyOpenGL returns GLboolean results as int
+    if cap in ctx.arrays:
+        return int(ctx.arrays[cap].enabled)
+    ctx.set_error(E.GL_INVALID_ENUM)
+    return 0
+
+
+def _set_client_state(ctx: Context, array: int, value: bool) -> None:
+    if array not in ctx.arrays:
+        ctx.set_error(E.GL_INVALID_ENUM)
+        return
+    ctx.arrays[array].enabled = value
+
+
+@gl_command("glEnableClientState", convert=_enum, compiled=False)
+def enable_client_state(ctx: Context, array: int) -> None:
+    _set_client_state(ctx, array, True)
+
+
+@gl_command("glDisableClientState", convert=_enum, compiled=False)
+def disable_client_state(ctx: Context, array: int) -> None:
+    _set_client_state(ctx, array, False)
+
+
+@gl_command("glCullFace", convert=_enum)
+def cull_face(ctx: Context, mode: int) -> None:
+    if mode not in (E.GL_FRONT, E.GL_BACK, E.GL_FRONT_AND_BACK):
+        ctx.set_error(E.GL_INVALID_ENUM)
+        return
+    ctx.polygon.cull_face_mode = mode
+
+
+@gl_command("glFrontFace", convert=_enum)
+def front_face(ctx: Context, mode: int) -> None:
+    if mode not in (E.GL_CW, E.GL_CCW):
+        ctx.set_error(E.GL_INVALID_ENUM)
+        return
+    ctx.polygon.front_face = mode
+
+
+@gl_command("glShadeModel", convert=_enum)
+def shade_model(ctx: Context, mode: int) -> None:
+    if mode not in (E.GL_FLAT, E.GL_SMOOTH):
+        ctx.set_error(E.GL_INVALID_ENUM)
+        return
+    ctx.lighting.shade_model = mode
+
+
+@gl_command("glDepthFunc", convert=_enum)
+def depth_func(ctx: Context, func: int) -> None:
+    if not E.GL_NEVER <= func <= E.GL_ALWAYS:
+        ctx.set_error(E.GL_INVALID_ENUM)
+        return
+    ctx.depth.func = func
+
+
+@gl_command("glDepthMask", convert=lambda flag: (bool(flag),))
+def depth_mask(ctx: Context, flag: bool) -> None:
+    ctx.depth.mask = flag
+
+
+@gl_command("glColorMask", convert=lambda r, g, b, a: (bool(r), bool(g), bool(b), bool(a)))
+def color_mask(ctx: Context, r: bool, g: bool, b: bool, a: bool) -> None:
+    ctx.color_buffer.color_mask = (r, g, b, a)
+
+
+@gl_command("glHint", convert=lambda target, mode: (int(target), int(mode)))
+def hint(ctx: Context, target: int, mode: int) -> None:
+    if target not in ctx.hints.hints or mode not in (E.GL_FASTEST, E.GL_NICEST, E.GL_DONT_CARE):
+        ctx.set_error(E.GL_INVALID_ENUM)
+        return
+    ctx.hints.hints[target] = mode

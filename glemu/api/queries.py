@@ -1,0 +1,197 @@
+"""State queries: glGetError, glGetString and glGet{Boolean,Integer,Float,Double}v.
+
+Every queryable value is one row of ``STATE``: how to read it from the context and its kind,
+which decides the conversions of GL 2.1 section 6.1.2 (as Mesa's ``get.c`` performs them).
+The PyOpenGL layer gives the results numpy's types and PyOpenGL's shapes.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from typing import Any
+
+import numpy as np
+
+from .. import __version__
+from .. import enums as E
+from .. import state as S
+from ..context import Context
+from .command import gl_command
+
+INT, ENUM, BOOL, FLOAT, NORMALIZED, MATRIX = "int", "enum", "bool", "float", "normalized", "matrix"
+
+Getter = Callable[[Context], Any]
+
+
+def _const(*values: Any) -> Getter:
+    return lambda ctx: values
+
+
+def _matrix(mode: int) -> Getter:
+    return lambda ctx: ctx.stacks[mode][-1].T.reshape(-1)  # column-major, as GL returns it
+
+
+def _depth(mode: int) -> Getter:
+    return lambda ctx: (len(ctx.stacks[mode]),)
+
+
+def _array_state(array: int, attribute: str) -> Getter:
+    return lambda ctx: (getattr(ctx.arrays[array], attribute),)
+
+
+STATE: dict[int, tuple[Getter, str]] = {
+    # current values
+    E.GL_CURRENT_COLOR: (lambda ctx: ctx.current.color, NORMALIZED),
+    E.GL_CURRENT_NORMAL: (lambda ctx: ctx.current.normal, NORMALIZED),
+    E.GL_CURRENT_TEXTURE_COORDS: (lambda ctx: ctx.current.texcoord, FLOAT),
+    E.GL_EDGE_FLAG: (lambda ctx: (ctx.current.edge_flag[0] != 0.0,), BOOL),
+    # transform
+    E.GL_MATRIX_MODE: (lambda ctx: (ctx.transform.matrix_mode,), ENUM),
+    E.GL_MODELVIEW_MATRIX: (_matrix(E.GL_MODELVIEW), MATRIX),
+    E.GL_PROJECTION_MATRIX: (_matrix(E.GL_PROJECTION), MATRIX),
+    E.GL_TEXTURE_MATRIX: (_matrix(E.GL_TEXTURE), MATRIX),
+    E.GL_MODELVIEW_STACK_DEPTH: (_depth(E.GL_MODELVIEW), INT),
+    E.GL_PROJECTION_STACK_DEPTH: (_depth(E.GL_PROJECTION), INT),
+    E.GL_TEXTURE_STACK_DEPTH: (_depth(E.GL_TEXTURE), INT),
+    E.GL_VIEWPORT: (
+        lambda ctx: (ctx.viewport.x, ctx.viewport.y, ctx.viewport.width, ctx.viewport.height),
+        INT,
+    ),
+    E.GL_DEPTH_RANGE: (lambda ctx: (ctx.viewport.near, ctx.viewport.far), NORMALIZED),
+    # rasterization and fragments
+    E.GL_CULL_FACE_MODE: (lambda ctx: (ctx.polygon.cull_face_mode,), ENUM),
+    E.GL_FRONT_FACE: (lambda ctx: (ctx.polygon.front_face,), ENUM),
+    E.GL_SHADE_MODEL: (lambda ctx: (ctx.lighting.shade_model,), ENUM),
+    E.GL_DEPTH_FUNC: (lambda ctx: (ctx.depth.func,), ENUM),
+    E.GL_DEPTH_WRITEMASK: (lambda ctx: (ctx.depth.mask,), BOOL),
+    E.GL_DEPTH_CLEAR_VALUE: (lambda ctx: (ctx.depth.clear_value,), NORMALIZED),
+    E.GL_COLOR_CLEAR_VALUE: (lambda ctx: ctx.color_buffer.clear_color, NORMALIZED),
+    E.GL_COLOR_WRITEMASK: (lambda ctx: ctx.color_buffer.color_mask, BOOL),
+    E.GL_STENCIL_CLEAR_VALUE: (lambda ctx: (ctx.stencil.clear_value,), INT),
+    # display lists
+    E.GL_LIST_BASE: (lambda ctx: (ctx.list_state.base,), INT),
+    E.GL_LIST_INDEX: (lambda ctx: (ctx.compiling_name,), INT),
+    E.GL_LIST_MODE: (
+        lambda ctx: (
+            0
+            if ctx.compiling is None
+            else E.GL_COMPILE_AND_EXECUTE
+            if ctx.compile_and_execute
+            else E.GL_COMPILE,
+        ),
+        ENUM,
+    ),
+    # framebuffer and implementation limits, as Mesa's llvmpipe reports them
+    E.GL_RED_BITS: (_const(8), INT),
+    E.GL_GREEN_BITS: (_const(8), INT),
+    E.GL_BLUE_BITS: (_const(8), INT),
+    E.GL_ALPHA_BITS: (_const(8), INT),
+    E.GL_DEPTH_BITS: (_const(24), INT),
+    E.GL_STENCIL_BITS: (_const(8), INT),
+    E.GL_ACCUM_RED_BITS: (_const(0), INT),
+    E.GL_ACCUM_GREEN_BITS: (_const(0), INT),
+    E.GL_ACCUM_BLUE_BITS: (_const(0), INT),
+    E.GL_ACCUM_ALPHA_BITS: (_const(0), INT),
+    E.GL_INDEX_BITS: (_const(0), INT),
+    E.GL_RGBA_MODE: (_const(True), BOOL),
+    E.GL_INDEX_MODE: (_const(False), BOOL),
+    E.GL_DOUBLEBUFFER: (_const(False), BOOL),
+    E.GL_STEREO: (_const(False), BOOL),
+    E.GL_DRAW_BUFFER: (_const(E.GL_FRONT), ENUM),
+    E.GL_READ_BUFFER: (_const(E.GL_FRONT), ENUM),
+    E.GL_SUBPIXEL_BITS: (_const(S.SUBPIXEL_BITS), INT),
+    E.GL_MAX_MODELVIEW_STACK_DEPTH: (_const(S.MAX_MODELVIEW_STACK_DEPTH), INT),
+    E.GL_MAX_PROJECTION_STACK_DEPTH: (_const(S.MAX_PROJECTION_STACK_DEPTH), INT),
+    E.GL_MAX_TEXTURE_STACK_DEPTH: (_const(S.MAX_TEXTURE_STACK_DEPTH), INT),
+    E.GL_MAX_LIST_NESTING: (_const(S.MAX_LIST_NESTING), INT),
+    E.GL_MAX_VIEWPORT_DIMS: (_const(S.MAX_VIEWPORT_DIMS, S.MAX_VIEWPORT_DIMS), INT),
+    # client state
+    E.GL_VERTEX_ARRAY_SIZE: (_array_state(E.GL_VERTEX_ARRAY, "size"), INT),
+    E.GL_VERTEX_ARRAY_TYPE: (_array_state(E.GL_VERTEX_ARRAY, "type"), ENUM),
+    E.GL_VERTEX_ARRAY_STRIDE: (_array_state(E.GL_VERTEX_ARRAY, "stride"), INT),
+    E.GL_NORMAL_ARRAY_TYPE: (_array_state(E.GL_NORMAL_ARRAY, "type"), ENUM),
+    E.GL_NORMAL_ARRAY_STRIDE: (_array_state(E.GL_NORMAL_ARRAY, "stride"), INT),
+    E.GL_COLOR_ARRAY_SIZE: (_array_state(E.GL_COLOR_ARRAY, "size"), INT),
+    E.GL_COLOR_ARRAY_TYPE: (_array_state(E.GL_COLOR_ARRAY, "type"), ENUM),
+    E.GL_COLOR_ARRAY_STRIDE: (_array_state(E.GL_COLOR_ARRAY, "stride"), INT),
+    E.GL_TEXTURE_COORD_ARRAY_SIZE: (_array_state(E.GL_TEXTURE_COORD_ARRAY, "size"), INT),
+    E.GL_TEXTURE_COORD_ARRAY_TYPE: (_array_state(E.GL_TEXTURE_COORD_ARRAY, "type"), ENUM),
+    E.GL_TEXTURE_COORD_ARRAY_STRIDE: (_array_state(E.GL_TEXTURE_COORD_ARRAY, "stride"), INT),
+    E.GL_EDGE_FLAG_ARRAY_STRIDE: (_array_state(E.GL_EDGE_FLAG_ARRAY, "stride"), INT),
+    E.GL_INDEX_ARRAY_TYPE: (_array_state(E.GL_INDEX_ARRAY, "type"), ENUM),
+    E.GL_INDEX_ARRAY_STRIDE: (_array_state(E.GL_INDEX_ARRAY, "stride"), INT),
+}
+# Every capability reads back as a boolean, and so does every client array's enable.
+for _cap in S.INITIAL_CAPABILITIES:
+    STATE[_cap] = ((lambda cap: lambda ctx: (ctx.enabled[cap],))(_cap), BOOL)
+for _array in S._client_arrays():
+    STATE[_array] = ((lambda a: lambda ctx: (ctx.arrays[a].enabled,))(_array), BOOL)
+for _pname in S.PixelStoreState().values:
+    STATE[_pname] = ((lambda p: lambda ctx: (ctx.pixel_store.values[p],))(_pname), INT)
+for _target in S.HintState().hints:
+    STATE[_target] = ((lambda t: lambda ctx: (ctx.hints.hints[t],))(_target), ENUM)
+
+
+def _round_half_up(x: float) -> int:
+    return int(np.floor(x + 0.5))
+
+
+def _as_integers(values: Any, kind: str) -> np.ndarray:
+    if kind == NORMALIZED:  # [-1, 1] onto the full integer range, as Mesa's FLOAT_TO_INT
+        return np.array([int(2147483647.0 * float(v)) for v in values], np.int64).astype(np.int32)
+    if kind in (FLOAT, MATRIX):
+        return np.array([_round_half_up(float(v)) for v in values], np.int64).astype(np.int32)
+    return np.array([int(v) for v in values], np.int64).astype(np.int32)
+
+
+def get_values(ctx: Context, pname: int, as_type: str) -> np.ndarray | None:
+    """The state value ``pname`` converted for glGet{as_type}v, flat; None (and
+    GL_INVALID_ENUM) for an unknown name."""
+    entry = STATE.get(pname)
+    if entry is None:
+        ctx.set_error(E.GL_INVALID_ENUM)
+        return None
+    getter, kind = entry
+    values = getter(ctx)
+    if as_type == "boolean":
+        return np.array([1 if v else 0 for v in values], np.uint8)
+    if as_type == "integer":
+        return _as_integers(values, kind)
+    dtype = np.float32 if as_type == "float" else np.float64
+    return np.array([float(v) for v in values], dtype)
+
+
+def _getter(name: str, as_type: str) -> Callable[..., Any]:
+    @gl_command(name, convert=lambda pname: (int(pname),), compiled=False)
+    def get(ctx: Context, pname: int) -> np.ndarray | None:
+        return get_values(ctx, pname, as_type)
+
+    return get
+
+
+glGetBooleanv = _getter("glGetBooleanv", "boolean")
+glGetIntegerv = _getter("glGetIntegerv", "integer")
+glGetFloatv = _getter("glGetFloatv", "float")
+glGetDoublev = _getter("glGetDoublev", "double")
+
+
+@gl_command("glGetError", allowed_in_begin=False, compiled=False)
+def get_error(ctx: Context) -> int:
+    code, ctx.error_flag = ctx.error_flag, E.GL_NO_ERROR
+    return code
+
+
+STRINGS: dict[int, bytes] = {
+    E.GL_VENDOR: b"glemu",
+    E.GL_RENDERER: b"glemu (Numba scanline rasterizer)",
+    E.GL_VERSION: f"1.5 glemu {__version__}".encode(),
+    E.GL_EXTENSIONS: b"",
+}
+
+
+@gl_command("glGetString", convert=lambda name: (int(name),), compiled=False)
+def get_string(ctx: Context, name: int) -> bytes | None:
+    if name not in STRINGS:
+        ctx.set_error(E.GL_INVALID_ENUM)
+        return None
+    return STRINGS[name]

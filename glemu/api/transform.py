@@ -1,0 +1,189 @@
+"""Matrix stacks, the viewport and the depth range (GL 2.1 sections 2.11.1-2.11.2)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .. import enums as E
+from .. import state as S
+from ..context import Context
+from .command import gl_command
+from .convert import matrix_from_gl
+
+_STACK_LIMITS = {
+    E.GL_MODELVIEW: S.MAX_MODELVIEW_STACK_DEPTH,
+    E.GL_PROJECTION: S.MAX_PROJECTION_STACK_DEPTH,
+    E.GL_TEXTURE: S.MAX_TEXTURE_STACK_DEPTH,
+}
+
+
+def _stack(ctx: Context) -> list[np.ndarray]:
+    return ctx.stacks[ctx.transform.matrix_mode]
+
+
+def _multiply(ctx: Context, matrix: np.ndarray) -> None:
+    stack = _stack(ctx)
+    stack[-1] = stack[-1] @ matrix
+
+
+def _three_floats(x: float, y: float, z: float) -> tuple:
+    return float(x), float(y), float(z)
+
+
+@gl_command("glMatrixMode")
+def matrix_mode(ctx: Context, mode: int) -> None:
+    if mode not in ctx.stacks:
+        ctx.set_error(E.GL_INVALID_ENUM)
+        return
+    ctx.transform.matrix_mode = mode
+
+
+@gl_command("glLoadIdentity")
+def load_identity(ctx: Context) -> None:
+    _stack(ctx)[-1] = S.identity()
+
+
+def _load_matrix(ctx: Context, matrix: np.ndarray) -> None:
+    _stack(ctx)[-1] = matrix.copy()
+
+
+def _mult_matrix(ctx: Context, matrix: np.ndarray) -> None:
+    _multiply(ctx, matrix)
+
+
+def _both_precisions(stem: str, impl, convert) -> tuple:
+    """The ``f`` and ``d`` forms of a command: the same op, only the C type differs."""
+    return tuple(gl_command(f"{stem}{suffix}", convert=convert)(impl) for suffix in "fd")
+
+
+glLoadMatrixf, glLoadMatrixd = _both_precisions(
+    "glLoadMatrix", _load_matrix, lambda m: (matrix_from_gl(m, "glLoadMatrix"),)
+)
+glMultMatrixf, glMultMatrixd = _both_precisions(
+    "glMultMatrix", _mult_matrix, lambda m: (matrix_from_gl(m, "glMultMatrix"),)
+)
+
+
+def translation(x: float, y: float, z: float) -> np.ndarray:
+    m = S.identity()
+    m[:3, 3] = (x, y, z)
+    return m
+
+
+def rotation(angle: float, x: float, y: float, z: float) -> np.ndarray:
+    """GL 2.1 equation 2.8: a rotation of ``angle`` degrees about (x, y, z)."""
+    length = math.sqrt(x * x + y * y + z * z)
+    if not length > 1e-4:  # Mesa leaves the matrix unchanged for a (near) zero axis
+        return S.identity()
+    x, y, z = x / length, y / length, z / length
+    radians = math.radians(angle)
+    c, s = math.cos(radians), math.sin(radians)
+    u = np.array([x, y, z])
+    rot = np.outer(u, u) * (1.0 - c) + c * np.eye(3)
+    rot += s * np.array([[0.0, -z, y], [z, 0.0, -x], [-y, x, 0.0]])
+    m = S.identity()
+    m[:3, :3] = rot
+    return m
+
+
+def scaling(x: float, y: float, z: float) -> np.ndarray:
+    return np.diag([x, y, z, 1.0])
+
+
+def frustum(l: float, r: float, b: float, t: float, n: float, f: float) -> np.ndarray:  # noqa: E741
+    m = np.zeros((4, 4))
+    m[0, 0] = 2.0 * n / (r - l)
+    m[0, 2] = (r + l) / (r - l)
+    m[1, 1] = 2.0 * n / (t - b)
+    m[1, 2] = (t + b) / (t - b)
+    m[2, 2] = -(f + n) / (f - n)
+    m[2, 3] = -2.0 * f * n / (f - n)
+    m[3, 2] = -1.0
+    return m
+
+
+def ortho(l: float, r: float, b: float, t: float, n: float, f: float) -> np.ndarray:  # noqa: E741
+    m = S.identity()
+    m[0, 0] = 2.0 / (r - l)
+    m[1, 1] = 2.0 / (t - b)
+    m[2, 2] = -2.0 / (f - n)
+    m[:3, 3] = (-(r + l) / (r - l), -(t + b) / (t - b), -(f + n) / (f - n))
+    return m
+
+
+def _translate(ctx: Context, x: float, y: float, z: float) -> None:
+    _multiply(ctx, translation(x, y, z))
+
+
+def _scale(ctx: Context, x: float, y: float, z: float) -> None:
+    _multiply(ctx, scaling(x, y, z))
+
+
+def _rotate(ctx: Context, angle: float, x: float, y: float, z: float) -> None:
+    _multiply(ctx, rotation(angle, x, y, z))
+
+
+def _four_floats(a: float, x: float, y: float, z: float) -> tuple:
+    return float(a), float(x), float(y), float(z)
+
+
+glTranslatef, glTranslated = _both_precisions("glTranslate", _translate, _three_floats)
+glScalef, glScaled = _both_precisions("glScale", _scale, _three_floats)
+glRotatef, glRotated = _both_precisions("glRotate", _rotate, _four_floats)
+
+
+def _six_floats(*values: float) -> tuple:
+    return tuple(float(v) for v in values)
+
+
+@gl_command("glFrustum", convert=_six_floats)
+def gl_frustum(ctx: Context, l: float, r: float, b: float, t: float, n: float, f: float) -> None:  # noqa: E741
+    if n <= 0.0 or f <= 0.0 or l == r or b == t or n == f:
+        ctx.set_error(E.GL_INVALID_VALUE)
+        return
+    _multiply(ctx, frustum(l, r, b, t, n, f))
+
+
+@gl_command("glOrtho", convert=_six_floats)
+def gl_ortho(ctx: Context, l: float, r: float, b: float, t: float, n: float, f: float) -> None:  # noqa: E741
+    if l == r or b == t or n == f:
+        ctx.set_error(E.GL_INVALID_VALUE)
+        return
+    _multiply(ctx, ortho(l, r, b, t, n, f))
+
+
+@gl_command("glPushMatrix")
+def push_matrix(ctx: Context) -> None:
+    stack = _stack(ctx)
+    if len(stack) >= _STACK_LIMITS[ctx.transform.matrix_mode]:
+        ctx.set_error(E.GL_STACK_OVERFLOW)
+        return
+    stack.append(stack[-1].copy())
+
+
+@gl_command("glPopMatrix")
+def pop_matrix(ctx: Context) -> None:
+    stack = _stack(ctx)
+    if len(stack) <= 1:
+        ctx.set_error(E.GL_STACK_UNDERFLOW)
+        return
+    stack.pop()
+
+
+@gl_command("glViewport", convert=lambda x, y, w, h: (int(x), int(y), int(w), int(h)))
+def viewport(ctx: Context, x: int, y: int, width: int, height: int) -> None:
+    if width < 0 or height < 0:
+        ctx.set_error(E.GL_INVALID_VALUE)
+        return
+    low, high = S.VIEWPORT_BOUNDS
+    vp = ctx.viewport
+    vp.x, vp.y = min(max(x, low), high), min(max(y, low), high)
+    vp.width, vp.height = min(width, S.MAX_VIEWPORT_DIMS), min(height, S.MAX_VIEWPORT_DIMS)
+
+
+@gl_command("glDepthRange", convert=lambda n, f: (float(n), float(f)))
+def depth_range(ctx: Context, near: float, far: float) -> None:
+    ctx.viewport.near = min(max(near, 0.0), 1.0)
+    ctx.viewport.far = min(max(far, 0.0), 1.0)

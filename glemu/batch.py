@@ -1,0 +1,129 @@
+"""Stage 3, the vertex batch: what immediate mode, display lists and vertex arrays all produce.
+
+Between ``glBegin`` and ``glEnd`` Python touches each vertex once: ``glVertex`` appends its
+coordinates to a flat list, and ``glColor``/``glNormal``/... append an *event* (the index of
+the next vertex and the new value) instead of copying the current value into every vertex.
+``resolve`` turns positions and events into per-vertex arrays with numpy. A display list
+keeps the same data frozen as a :class:`Segment`, which replays by being appended.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+# Per-vertex attributes with their component counts, in the order every array keeps them.
+ATTRIBUTES: tuple[tuple[str, int], ...] = (
+    ("color", 4),
+    ("normal", 3),
+    ("texcoord", 4),
+    ("edge_flag", 1),
+)
+
+
+@dataclass(frozen=True)
+class Vertices:
+    """Resolved per-vertex data of one primitive batch, object space, float64."""
+
+    positions: np.ndarray  # (n, 4)
+    color: np.ndarray  # (n, 4)
+    normal: np.ndarray  # (n, 3)
+    texcoord: np.ndarray  # (n, 4)
+    edge_flag: np.ndarray  # (n, 1), 1.0 where the edge that starts at the vertex is a boundary
+
+    def __len__(self) -> int:
+        return len(self.positions)
+
+
+@dataclass(frozen=True)
+class Segment:
+    """Frozen vertices and attribute events; ``events[name] = (vertex_index, values)`` with
+    indices relative to the segment's first vertex."""
+
+    positions: np.ndarray  # (n, 4)
+    events: dict[str, tuple[np.ndarray, np.ndarray]]
+
+    def last_values(self) -> dict[str, tuple]:
+        """The value each attribute that changed in this segment was left at."""
+        return {
+            name: tuple(values[-1].tolist())
+            for name, (at, values) in self.events.items()
+            if len(at)
+        }
+
+
+class VertexBatch:
+    """Vertices and attribute events being collected, as Python lists until frozen."""
+
+    __slots__ = ("positions", "_segments", "_base") + tuple(
+        f"{name}_{part}" for name, _ in ATTRIBUTES for part in ("at", "values")
+    )
+
+    def __init__(self) -> None:
+        self._segments: list[Segment] = []
+        self._base = 0
+        self._open()
+
+    def _open(self) -> None:
+        self.positions: list[float] = []
+        for name, _ in ATTRIBUTES:
+            setattr(self, f"{name}_at", [])
+            setattr(self, f"{name}_values", [])
+
+    def add_event(self, name: str, values: tuple) -> None:
+        getattr(self, f"{name}_at").append(len(self.positions) >> 2)
+        getattr(self, f"{name}_values").extend(values)
+
+    def add_segment(self, segment: Segment) -> None:
+        self._close()
+        self._segments.append(segment)
+
+    def _close(self) -> None:
+        if self.positions or any(getattr(self, f"{name}_at") for name, _ in ATTRIBUTES):
+            self._segments.append(self._freeze_open())
+            self._open()
+
+    def _freeze_open(self) -> Segment:
+        positions = np.array(self.positions, dtype=np.float64).reshape(-1, 4)
+        events = {
+            name: (
+                np.array(getattr(self, f"{name}_at"), dtype=np.int64),
+                np.array(getattr(self, f"{name}_values"), dtype=np.float64).reshape(-1, size),
+            )
+            for name, size in ATTRIBUTES
+        }
+        return Segment(positions, events)
+
+    def freeze(self) -> Segment:
+        """Everything collected so far as one segment."""
+        self._close()
+        segments = self._segments
+        if len(segments) == 1:
+            return segments[0]
+        offsets = np.cumsum([0] + [len(s.positions) for s in segments])
+        positions = np.concatenate([s.positions for s in segments] or [np.zeros((0, 4))], axis=0)
+        events = {}
+        for name, size in ATTRIBUTES:
+            at = [
+                s.events[name][0] + offset for s, offset in zip(segments, offsets[:-1], strict=True)
+            ]
+            values = [s.events[name][1] for s in segments]
+            events[name] = (
+                np.concatenate(at) if at else np.zeros(0, np.int64),
+                np.concatenate(values) if values else np.zeros((0, size)),
+            )
+        return Segment(positions, events)
+
+    def resolve(self, initial: dict[str, tuple]) -> Vertices:
+        """Per-vertex arrays; before its first event an attribute has its ``initial`` value."""
+        segment = self.freeze()
+        n = len(segment.positions)
+        per_vertex = {}
+        for name, size in ATTRIBUTES:
+            at, values = segment.events[name]
+            table = np.concatenate([np.asarray(initial[name], np.float64).reshape(1, size), values])
+            # Vertex v takes the last event at or before it; row 0 of the table is `initial`.
+            row = np.searchsorted(at, np.arange(n), side="right")
+            per_vertex[name] = table[row]
+        return Vertices(positions=segment.positions, **per_vertex)

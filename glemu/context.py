@@ -1,0 +1,152 @@
+"""The GL context: all state of one offscreen GL, and which context is current."""
+
+from __future__ import annotations
+
+import os
+from dataclasses import fields
+from pathlib import Path
+
+import numpy as np
+
+from . import enums as E
+from . import state as S
+from .batch import VertexBatch
+from .framebuffer import Framebuffer
+
+MAX_CONTEXT_SIZE = 16384
+
+
+class Context:
+    """An offscreen GL 1.x context: RGBA8 color, 24-bit depth and 8-bit stencil buffers.
+
+    Commands act on the current context: call :meth:`make_current` first (a new context is
+    made current if none is). ``shading="phong"`` (or ``GLEMU_SHADING=phong``) is accepted
+    for the per-pixel lighting mode of the lighting stage.
+    """
+
+    def __init__(self, width: int, height: int, *, shading: str | None = None) -> None:
+        width, height = int(width), int(height)
+        if not (1 <= width <= MAX_CONTEXT_SIZE and 1 <= height <= MAX_CONTEXT_SIZE):
+            raise ValueError(
+                f"context size {width}x{height} is outside 1..{MAX_CONTEXT_SIZE} in each direction"
+            )
+        self.shading = shading or os.environ.get("GLEMU_SHADING", "").lower() or None
+        self.framebuffer = Framebuffer(width, height)
+        self.error_flag = E.GL_NO_ERROR
+
+        self.current = S.CurrentState()
+        self.transform = S.TransformState()
+        self.viewport = S.ViewportState(width=width, height=height)
+        self.polygon = S.PolygonState()
+        self.lighting = S.LightingState()
+        self.depth = S.DepthBufferState()
+        self.color_buffer = S.ColorBufferState()
+        self.stencil = S.StencilState()
+        self.hints = S.HintState()
+        self.list_state = S.ListState()
+        self.pixel_store = S.PixelStoreState()
+        self.enabled: dict[int, bool] = dict(S.INITIAL_CAPABILITIES)
+        self.arrays: dict[int, S.ClientArray] = S._client_arrays()
+
+        self.stacks: dict[int, list[np.ndarray]] = {
+            E.GL_MODELVIEW: [S.identity()],
+            E.GL_PROJECTION: [S.identity()],
+            E.GL_TEXTURE: [S.identity()],
+        }
+
+        # Display lists: name -> list of (command, args); None marks a name reserved by
+        # glGenLists but not yet defined.
+        self.lists: dict[int, list | None] = {}
+        self.compiling: list | None = None  # the ops of the list being compiled
+        self.compiling_name = 0
+        self.compile_and_execute = False
+        self.list_vertices: VertexBatch | None = None  # vertex data not yet recorded
+        self.list_depth = 0  # nesting of glCallList being executed
+
+        self.primitive_mode: int | None = None  # set between glBegin and glEnd
+        self.batch: VertexBatch | None = None
+        self.batch_initial: dict[str, tuple] = {}
+        # Where glVertex & co. put their data: the batch between glBegin and glEnd, the
+        # list's vertex batch while compiling, None otherwise.
+        self.vertex_sink: VertexBatch | None = None
+
+        if _current.context is None:
+            self.make_current()
+
+    # -- current context ---------------------------------------------------------------
+
+    def make_current(self) -> None:
+        """Make this the context that GL commands act on."""
+        _current.context = self
+
+    # -- errors --------------------------------------------------------------------------
+
+    def set_error(self, code: int) -> None:
+        """Record ``code`` unless an earlier error is still waiting for glGetError."""
+        if self.error_flag == E.GL_NO_ERROR:
+            self.error_flag = code
+
+    @property
+    def in_begin(self) -> bool:
+        return self.primitive_mode is not None
+
+    # -- current vertex state ------------------------------------------------------------
+
+    def current_values(self) -> dict[str, tuple]:
+        return {f.name: getattr(self.current, f.name) for f in fields(self.current)}
+
+    def set_current(self, name: str, values: tuple) -> None:
+        """A current attribute changes: glColor, glNormal, glTexCoord, glEdgeFlag."""
+        sink = self.vertex_sink
+        if sink is not None:
+            sink.add_event(name, values)
+        if self.compiling is None:
+            setattr(self.current, name, values)
+
+    # -- matrices ------------------------------------------------------------------------
+
+    @property
+    def modelview(self) -> np.ndarray:
+        return self.stacks[E.GL_MODELVIEW][-1]
+
+    @property
+    def projection(self) -> np.ndarray:
+        return self.stacks[E.GL_PROJECTION][-1]
+
+    # -- read-back -----------------------------------------------------------------------
+
+    def read_rgba(self) -> np.ndarray:
+        """The color buffer as uint8 (height, width, 4), top row first (a copy)."""
+        return self.framebuffer.color.copy()
+
+    def read_rgb(self) -> np.ndarray:
+        """The color buffer as uint8 (height, width, 3), top row first (a copy)."""
+        return self.framebuffer.color[:, :, :3].copy()
+
+    def save_png(self, path: str | os.PathLike) -> Path:
+        """Write the color buffer as an RGB PNG; returns the path written."""
+        from PIL import Image
+
+        path = Path(path)
+        Image.fromarray(self.read_rgb(), "RGB").save(path)
+        return path
+
+
+class _CurrentHolder:
+    """The one mutable cell naming the current context."""
+
+    __slots__ = ("context",)
+
+    def __init__(self) -> None:
+        self.context: Context | None = None
+
+
+_current = _CurrentHolder()
+
+
+def current_context() -> Context:
+    """The context GL commands act on; an error if there is none."""
+    context = _current.context
+    if context is None:
+        raise RuntimeError("no current glemu context: create a glemu.Context first")
+    return context

@@ -1,0 +1,46 @@
+"""Stage 7's storage: the color, depth and stencil buffers, and their conversions.
+
+Rows are stored top row first (the order llvmpipe renders a window-system buffer in, and
+the order images are written); GL's window y counts from the bottom, so ``glReadPixels``
+flips.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+DEPTH_MAX = (1 << 24) - 1  # 24-bit depth buffer
+
+
+def float_to_unorm8(values: np.ndarray | tuple) -> np.ndarray:
+    """Color channels in [0, 1] to 8-bit: clamped, then rounded to nearest."""
+    v = np.clip(np.nan_to_num(np.asarray(values, dtype=np.float64), nan=0.0), 0.0, 1.0)
+    return np.rint(v * 255.0).astype(np.uint8)
+
+
+def depth_to_unorm24(z: float) -> int:
+    """A depth value in [0, 1] to the 24-bit buffer's integer."""
+    z = min(max(float(z), 0.0), 1.0)
+    return int(round(z * DEPTH_MAX))
+
+
+class Framebuffer:
+    """RGBA8 color, 24-bit depth (in uint32) and 8-bit stencil, ``height`` x ``width``."""
+
+    def __init__(self, width: int, height: int) -> None:
+        self.width = width
+        self.height = height
+        self.color = np.zeros((height, width, 4), dtype=np.uint8)
+        self.depth = np.zeros((height, width), dtype=np.uint32)
+        self.stencil = np.zeros((height, width), dtype=np.uint8)
+
+    def clear_color(self, rgba: np.ndarray, mask: tuple) -> None:
+        """Fill the color buffer with ``rgba`` (uint8) in the channels ``mask`` enables."""
+        channels = [i for i in range(4) if mask[i]]
+        self.color[:, :, channels] = rgba[channels]
+
+    def clear_depth(self, value: int) -> None:
+        self.depth.fill(value)
+
+    def clear_stencil(self, value: int) -> None:
+        self.stencil.fill(value & 0xFF)

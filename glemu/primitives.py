@@ -1,0 +1,74 @@
+"""Stage 5a, primitive assembly: a primitive mode's vertices as triangles.
+
+Each triangle is (v0, v1, v2, provoking); the order and the split of quads and polygons are
+those of gallium's draw module for GL's last-vertex convention (``draw_decompose_tmp.h``),
+so that smooth shading across a quad's diagonal and flat shading match Mesa: the provoking
+vertex is the last of each triangle, the 4th vertex of each quad, the 1st of a polygon.
+Quads are the exception measured against Mesa 22.3: see ``triangles``.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from . import enums as E
+
+TRIANGLE_MODES = frozenset(
+    {
+        E.GL_TRIANGLES,
+        E.GL_TRIANGLE_STRIP,
+        E.GL_TRIANGLE_FAN,
+        E.GL_QUADS,
+        E.GL_QUAD_STRIP,
+        E.GL_POLYGON,
+    }
+)
+
+
+def _with_provoking_last(tris: np.ndarray) -> np.ndarray:
+    return np.concatenate([tris, tris[:, 2:3]], axis=1)
+
+
+def triangles(mode: int, n: int, clipping: bool) -> np.ndarray:
+    """(m, 4) int64 rows (v0, v1, v2, provoking vertex) for ``n`` vertices of ``mode``.
+
+    ``clipping`` tells whether any vertex of the batch lies outside the view volume: Mesa
+    then sends the whole batch through the draw module's pipeline, which splits quads along
+    the other diagonal (visible in smooth shading).
+    """
+    if mode == E.GL_TRIANGLES:
+        first = np.arange(0, n - 2, 3)
+        tris = first[:, None] + np.arange(3)
+    elif mode == E.GL_TRIANGLE_STRIP:
+        i = np.arange(max(n - 2, 0))
+        odd = i & 1
+        # Odd triangles swap their first two vertices so every triangle keeps the strip's
+        # orientation.
+        tris = np.stack([i + odd, i + 1 - odd, i + 2], axis=1)
+    elif mode == E.GL_TRIANGLE_FAN:
+        i = np.arange(max(n - 2, 0))
+        tris = np.stack([np.zeros_like(i), i + 1, i + 2], axis=1)
+    elif mode == E.GL_QUADS:
+        q = np.arange(0, n - 3, 4)
+        last = q + 3  # both halves are flat shaded from the 4th vertex
+        if clipping:
+            # draw_decompose: (0, 1, 3), (1, 2, 3), split along the 2nd-4th diagonal.
+            halves = [(q, q + 1, last), (q + 1, q + 2, last)]
+        else:
+            # llvmpipe's own setup of unclipped quads splits along the 1st-3rd diagonal.
+            halves = [(q, q + 1, q + 2), (q, q + 2, last)]
+        tris = np.stack([np.stack([*h, last], axis=1) for h in halves], axis=1).reshape(-1, 4)
+        return tris.astype(np.int64)
+    elif mode == E.GL_QUAD_STRIP:
+        q = np.arange(0, n - 3, 2)
+        tris = np.concatenate(
+            [np.stack([q + 2, q, q + 3], axis=1), np.stack([q, q + 1, q + 3], axis=1)], axis=1
+        ).reshape(-1, 3)
+    elif mode == E.GL_POLYGON:
+        i = np.arange(max(n - 2, 0))
+        # Submitted as (i+1, i+2, 0) so that the last vertex, the provoking one, is the first
+        # vertex of the polygon.
+        tris = np.stack([i + 1, i + 2, np.zeros_like(i)], axis=1)
+    else:
+        raise ValueError(f"not a triangle mode: {mode:#x}")
+    return _with_provoking_last(tris.reshape(-1, 3).astype(np.int64))
