@@ -54,9 +54,10 @@ class Context:
             E.GL_TEXTURE: [S.identity()],
         }
 
-        # Display lists: name -> list of (command, args); None marks a name reserved by
-        # glGenLists but not yet defined.
-        self.lists: dict[int, list | None] = {}
+        # Display lists: name -> list of (command, args); glGenLists reserves names as
+        # empty lists.
+        self.lists: dict[int, list] = {}
+        self.highest_list_name = 0
         self.compiling: list | None = None  # the ops of the list being compiled
         self.compiling_name = 0
         self.compile_and_execute = False

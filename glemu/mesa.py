@@ -92,6 +92,11 @@ class MesaRenderer:
         """RGBA uint8 array (height, width, 4), top row first, drawn by Mesa."""
         return self._call(("render", scene, width, height))
 
+    def run(self, probe: str, width: int = 16, height: int = 16) -> Any:
+        """What the function ``probe`` returns when run on a fresh Mesa context (it must be
+        picklable): for comparing errors and state queries, not pixels."""
+        return self._call(("run", probe, width, height))
+
     def close(self) -> None:
         if self._process.poll() is None:
             self._process.stdin.close()  # type: ignore[union-attr]
@@ -127,8 +132,9 @@ def _worker() -> None:
             if request[0] == "info":
                 payload = _mesa_info(GL, arrays, osmesa)
             else:
-                _, scene, width, height = request
-                payload = _render(GL, arrays, osmesa, resolve_scene(scene), width, height)
+                kind, scene, width, height = request
+                result, image = _run(GL, arrays, osmesa, resolve_scene(scene), width, height)
+                payload = image if kind == "render" else result
             _send(replies, ("ok", payload))
         except Exception:
             _send(replies, ("error", traceback.format_exc()))
@@ -154,13 +160,16 @@ def _mesa_info(GL: Any, arrays: Any, osmesa: Any) -> tuple[str, str, str]:
         osmesa.OSMesaDestroyContext(context)
 
 
-def _render(GL: Any, arrays: Any, osmesa: Any, scene: Any, width: int, height: int) -> np.ndarray:
+def _run(
+    GL: Any, arrays: Any, osmesa: Any, scene: Any, width: int, height: int
+) -> tuple[Any, np.ndarray]:
+    """Run ``scene`` on a fresh context: what it returned, and the image it left."""
     context, buffer = _make_current(GL, arrays, osmesa, width, height)
     try:
-        scene(GL)
+        result = scene(GL)
         GL.glFinish()
         # OSMesa's buffer holds the bottom row first, as GL numbers rows.
-        return np.ascontiguousarray(np.asarray(buffer, dtype=np.uint8)[::-1])
+        return result, np.ascontiguousarray(np.asarray(buffer, dtype=np.uint8)[::-1])
     finally:
         osmesa.OSMesaDestroyContext(context)
 

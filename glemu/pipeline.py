@@ -85,7 +85,7 @@ def draw(ctx: Context, mode: int, vertices: Vertices) -> None:
         clip_rect=_clip_rect(ctx),
         depth_test=depth_test,
         depth_func=ctx.depth.func - E.GL_NEVER,
-        depth_write=depth_test and ctx.depth.mask,
+        depth_write=depth_test and bool(ctx.depth.mask),
         color_mask=ctx.color_buffer.color_mask,
         color=fb.color,
         depth=fb.depth,

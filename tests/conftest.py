@@ -40,3 +40,35 @@ def assert_matches_mesa(mesa: MesaRenderer, scene: str, width: int, height: int)
     print(f"{scene} {width}x{height}: {result}")
     assert result.passed, f"{scene}: {result} (rule: {RULE})"
     return ours
+
+
+def run_glemu(probe: str, width: int = 16, height: int = 16):
+    """What ``probe`` returns when run on a fresh glemu context, like MesaRenderer.run."""
+    context = glemu.Context(width, height)
+    context.make_current()
+    return resolve_scene(probe)(glemu.GL)
+
+
+def plain(value):
+    """Query results as plain Python data (numpy scalars and arrays to numbers and lists)."""
+    if isinstance(value, np.ndarray):
+        return [plain(v) for v in value.tolist()] if value.ndim else plain(value.item())
+    if isinstance(value, np.generic):
+        return value.item()
+    if isinstance(value, list | tuple):
+        return [plain(v) for v in value]
+    return value
+
+
+def assert_same_observations(ours, theirs, path="result", rel=1e-6):
+    """Equal, but floats within float32 rounding: glemu keeps matrices in double, Mesa in
+    float."""
+    ours, theirs = plain(ours), plain(theirs)
+    if isinstance(theirs, list):
+        assert isinstance(ours, list) and len(ours) == len(theirs), f"{path}: {ours} != {theirs}"
+        for i, (a, b) in enumerate(zip(ours, theirs, strict=True)):
+            assert_same_observations(a, b, f"{path}[{i}]", rel)
+    elif isinstance(theirs, float) and isinstance(ours, float):
+        assert ours == pytest.approx(theirs, rel=rel, abs=1e-6), f"{path}: {ours} != {theirs}"
+    else:
+        assert ours == theirs and type(ours) is type(theirs), f"{path}: {ours!r} != {theirs!r}"

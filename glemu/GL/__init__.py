@@ -28,7 +28,7 @@ from ..api import transform as _transform
 from ..api import vertex as _vertex
 from ..api.command import gl_command as _gl_command
 from ..enums import *
-from ..errors import GLError, NullFunctionError
+from ..errors import GLError, NullFunctionError  # noqa: F401 - GLError is exported, as PyOpenGL does
 
 # -- the entry points --------------------------------------------------------------------
 
@@ -275,4 +275,4 @@ for _name in _enums.COMMANDS:
     if _name not in globals():
         globals()[_name] = _Unimplemented(_name)
 
-__all__ = [n for n in globals() if n.startswith(("gl", "GL"))] + ["GLError", "NullFunctionError"]
+__all__ = [n for n in globals() if n.startswith(("gl", "GL"))]

@@ -133,14 +133,49 @@ _COMPONENT_TYPES = (
 )
 
 
-def _normalized_to_type(values: np.ndarray, kind: int) -> np.ndarray:
-    """Values in [0, 1] as GL stores them in a pixel of type ``kind`` (GL 2.1 table 4.7)."""
-    dtype = GL_DTYPES[kind]
+def _trunc_int(values: np.ndarray) -> np.ndarray:
+    return np.trunc(values).astype(np.int64)
+
+
+def _color_to_type(u8: np.ndarray, kind: int) -> np.ndarray:
+    """8-bit color channels as Mesa's packing converts them: wider unsigned types repeat
+    the byte, signed types are the unsigned value halved, floats u * (1/255) in float32."""
+    u = u8.astype(np.uint64)
     if kind == E.GL_FLOAT:
-        return values.astype(np.float32)
-    bits = dtype.itemsize * 8
-    scale = float((1 << bits) - 1) if dtype.kind == "u" else float((1 << (bits - 1)) - 1)
-    return np.rint(values * scale).astype(dtype)
+        return u8.astype(np.float32) * np.float32(1.0 / 255.0)
+    wide = {
+        E.GL_UNSIGNED_BYTE: u,
+        E.GL_BYTE: u,
+        E.GL_UNSIGNED_SHORT: u * 0x0101,
+        E.GL_SHORT: u * 0x0101,
+        E.GL_UNSIGNED_INT: u * 0x01010101,
+        E.GL_INT: u * 0x01010101,
+    }[kind]
+    if GL_DTYPES[kind].kind == "i":
+        wide = wide >> 1
+    return wide.astype(GL_DTYPES[kind])
+
+
+def _depth_to_type(z24: np.ndarray, kind: int) -> np.ndarray:
+    """24-bit depth as Mesa's depth packing converts it (measured against Mesa 22.3): the
+    32-bit form repeats the high bits; the others go through the float depth, some
+    truncated, some rounded, the signed ones by Mesa's old (2c + 1) / (2^b - 1) inverse."""
+    if kind == E.GL_UNSIGNED_INT:
+        z = z24.astype(np.uint64)
+        return ((z << 8) | (z >> 16)).astype(np.uint32)
+    if kind == E.GL_UNSIGNED_BYTE:
+        return (z24.astype(np.int64) * 255 // DEPTH_MAX).astype(np.uint8)
+    zf = (z24 / DEPTH_MAX).astype(np.float32)
+    if kind == E.GL_FLOAT:
+        return zf
+    z = zf.astype(np.float64)
+    converted = {
+        E.GL_INT: lambda: _trunc_int(z * 2147483647.0),
+        E.GL_UNSIGNED_SHORT: lambda: np.rint(z * 65535.0).astype(np.int64),
+        E.GL_SHORT: lambda: (_trunc_int(z * 65535.0) - 1) // 2,
+        E.GL_BYTE: lambda: (_trunc_int(z * 255.0) - 1) // 2,
+    }[kind]()
+    return np.maximum(converted, 0).astype(GL_DTYPES[kind])  # C's division: (0 - 1) / 2 = 0
 
 
 def read_pixel_values(
@@ -169,20 +204,9 @@ def read_pixel_values(
         return out
     rows = slice(fb.height - y1, fb.height - y0)  # the same rows, top-down in storage
     if fmt == E.GL_DEPTH_COMPONENT:
-        stored = fb.depth[rows, x0:x1][::-1, :, None]
-        if kind == E.GL_UNSIGNED_INT:
-            # 24 bits widened to 32 by repeating the high bits, as Mesa's unpack does.
-            values = (stored.astype(np.uint64) << 8 | stored >> 16).astype(np.uint32)
-        elif kind == E.GL_UNSIGNED_BYTE:
-            values = (stored >> 16).astype(np.uint8)
-        else:
-            values = _normalized_to_type(stored / DEPTH_MAX, kind)
+        values = _depth_to_type(fb.depth[rows, x0:x1][::-1, :, None], kind)
     else:
-        stored = fb.color[rows, x0:x1][::-1][:, :, list(_COLOR_FORMATS[fmt])]
-        if kind == E.GL_UNSIGNED_BYTE:
-            values = stored
-        else:
-            values = _normalized_to_type(stored / 255.0, kind)
+        values = _color_to_type(fb.color[rows, x0:x1][::-1][:, :, list(_COLOR_FORMATS[fmt])], kind)
     out[y0 - y : y1 - y, x0 - x : x1 - x] = values
     return out
 

@@ -20,9 +20,12 @@ from ..errors import GLError
 
 
 class Settings:
-    """Switches PyOpenGL programs set on the ``OpenGL`` package."""
+    """PyOpenGL's error checking: its switch (``OpenGL.ERROR_CHECKING``) and its own idea
+    of being inside glBegin/glEnd, which follows the *calls* (from a glBegin call to the
+    next glEnd call, whether or not glBegin succeeded), not GL's state."""
 
     error_checking = True
+    between_begin_and_end_calls = False
 
 
 class Command:
@@ -69,7 +72,7 @@ def flush_list_vertices(ctx: Context) -> None:
 
 def raise_pending_error(ctx: Context, entry: Callable, args: tuple) -> None:
     """PyOpenGL's check after a call: read the error flag and raise what it held."""
-    if ctx.error_flag and Settings.error_checking and ctx.primitive_mode is None:
+    if ctx.error_flag and Settings.error_checking and not Settings.between_begin_and_end_calls:
         code, ctx.error_flag = ctx.error_flag, E.GL_NO_ERROR
         raise GLError(code, cArguments=args, baseOperation=entry)
 
@@ -80,13 +83,17 @@ def gl_command(
     convert: Callable[..., tuple] | None = None,
     allowed_in_begin: bool = False,
     compiled: bool = True,
+    brackets: str | None = None,
 ) -> Callable[[Callable[..., Any]], Callable[..., Any]]:
     """Make ``impl(ctx, *args)`` the GL command ``name``.
 
     ``convert(*args)`` gives the tuple of plain arguments ``impl`` takes (the default passes
     them through). ``compiled=False`` marks the commands GL executes at once even while a
     list is compiled (GL 2.1 section 5.4: queries, client state, glGenLists, ...).
+    ``brackets`` is "begin" for glBegin and "end" for glEnd, which PyOpenGL's checking
+    follows.
     """
+    opens, closes = brackets == "begin", brackets == "end"
 
     def define(impl: Callable[..., Any]) -> Callable[..., Any]:
         command = Command(name, impl, allowed_in_begin, compiled)
@@ -95,6 +102,8 @@ def gl_command(
             ctx = _current.context or current_context()
             if convert is not None:
                 args = convert(*args)
+            if opens or closes:
+                Settings.between_begin_and_end_calls = opens
             if ctx.compiling is not None:
                 if compiled:
                     record(ctx, command, args)

@@ -43,14 +43,11 @@ def gen_lists(ctx: Context, count: int) -> int:
     if count > MAX_GEN_LISTS:
         ctx.set_error(E.GL_OUT_OF_MEMORY)
         return 0
-    first = 1
-    while True:  # the first run of `count` unused names
-        clash = next((n for n in range(first, first + count) if n in ctx.lists), None)
-        if clash is None:
-            break
-        first = clash + 1
+    # As Mesa's hash table: names above the highest ever used, freed names not reused.
+    first = ctx.highest_list_name + 1
     for name in range(first, first + count):
         ctx.lists[name] = []  # reserved names are empty lists, as in Mesa
+    ctx.highest_list_name = first + count - 1
     return first
 
 
@@ -79,6 +76,7 @@ def end_list(ctx: Context) -> None:
         return
     flush_list_vertices(ctx)
     ctx.lists[ctx.compiling_name] = ctx.compiling
+    ctx.highest_list_name = max(ctx.highest_list_name, ctx.compiling_name)
     ctx.compiling = None
     ctx.compiling_name = 0
     ctx.compile_and_execute = False

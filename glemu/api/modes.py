@@ -21,6 +21,9 @@ def _enum(value: int) -> tuple:
 
 
 def _set_capability(ctx: Context, cap: int, value: bool) -> None:
+    if cap in ctx.arrays:  # Mesa's compatibility profile takes client arrays here too
+        ctx.arrays[cap].enabled = value
+        return
     if cap not in ctx.enabled:
         ctx.set_error(E.GL_INVALID_ENUM)
         return
@@ -96,9 +99,9 @@ def depth_func(ctx: Context, func: int) -> None:
     ctx.depth.func = func
 
 
-@gl_command("glDepthMask", convert=lambda flag: (bool(flag),))
-def depth_mask(ctx: Context, flag: bool) -> None:
-    ctx.depth.mask = flag
+@gl_command("glDepthMask", convert=lambda flag: (int(flag) & 0xFF,))
+def depth_mask(ctx: Context, flag: int) -> None:
+    ctx.depth.mask = flag  # the GLboolean byte as given: Mesa reads it back unchanged
 
 
 @gl_command("glColorMask", convert=lambda r, g, b, a: (bool(r), bool(g), bool(b), bool(a)))

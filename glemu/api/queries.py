@@ -44,7 +44,7 @@ STATE: dict[int, tuple[Getter, str]] = {
     E.GL_CURRENT_COLOR: (lambda ctx: ctx.current.color, NORMALIZED),
     E.GL_CURRENT_NORMAL: (lambda ctx: ctx.current.normal, NORMALIZED),
     E.GL_CURRENT_TEXTURE_COORDS: (lambda ctx: ctx.current.texcoord, FLOAT),
-    E.GL_EDGE_FLAG: (lambda ctx: (ctx.current.edge_flag[0] != 0.0,), BOOL),
+    E.GL_EDGE_FLAG: (lambda ctx: (ctx.current.edge_flag[0] == 1.0,), BOOL),
     # transform
     E.GL_MATRIX_MODE: (lambda ctx: (ctx.transform.matrix_mode,), ENUM),
     E.GL_MODELVIEW_MATRIX: (_matrix(E.GL_MODELVIEW), MATRIX),
@@ -132,16 +132,33 @@ for _target in S.HintState().hints:
     STATE[_target] = ((lambda t: lambda ctx: (ctx.hints.hints[t],))(_target), ENUM)
 
 
+# State Mesa keeps in double precision; the rest of the float state is GLfloat.
+_KEPT_IN_DOUBLE = frozenset({E.GL_DEPTH_CLEAR_VALUE, E.GL_DEPTH_RANGE})
+
+
 def _round_half_up(x: float) -> int:
     return int(np.floor(x + 0.5))
 
 
+def _scaled_to_int(x: float) -> int:
+    """Mesa's FLOAT_TO_INT: [-1, 1] onto the integer range by truncation; out of range (and
+    NaN) gives INT_MIN, as the x86 conversion Mesa compiles to does."""
+    scaled = 2147483647.0 * x
+    if not -2147483648.0 <= scaled < 2147483648.0:
+        return -2147483648
+    return int(scaled)
+
+
 def _as_integers(values: Any, kind: str) -> np.ndarray:
-    if kind == NORMALIZED:  # [-1, 1] onto the full integer range, as Mesa's FLOAT_TO_INT
-        return np.array([int(2147483647.0 * float(v)) for v in values], np.int64).astype(np.int32)
-    if kind in (FLOAT, MATRIX):
-        return np.array([_round_half_up(float(v)) for v in values], np.int64).astype(np.int32)
-    return np.array([int(v) for v in values], np.int64).astype(np.int32)
+    if kind in (NORMALIZED, MATRIX):
+        # Matrices too: GL 2.1 section 6.1.2 says they are rounded, Mesa scales them like
+        # colors (see conformance/MESA_DEVIATIONS.md).
+        converted = [_scaled_to_int(float(v)) for v in values]
+    elif kind == FLOAT:
+        converted = [_round_half_up(float(v)) for v in values]
+    else:
+        converted = [int(v) for v in values]
+    return np.array(converted, np.int64).astype(np.int32)
 
 
 def get_values(ctx: Context, pname: int, as_type: str) -> np.ndarray | None:
@@ -153,11 +170,18 @@ def get_values(ctx: Context, pname: int, as_type: str) -> np.ndarray | None:
         return None
     getter, kind = entry
     values = getter(ctx)
+    if kind in (FLOAT, NORMALIZED, MATRIX) and pname not in _KEPT_IN_DOUBLE:
+        values = np.asarray(values, np.float64).astype(np.float32).tolist()  # Mesa's GLfloat
     if as_type == "boolean":
-        return np.array([1 if v else 0 for v in values], np.uint8)
+        # A boolean reads back as the byte it was given (Mesa keeps GLboolean as is).
+        return np.array(
+            [(int(v) & 0xFF) if kind == BOOL else (1 if v else 0) for v in values], np.uint8
+        )
     if as_type == "integer":
         return _as_integers(values, kind)
     dtype = np.float32 if as_type == "float" else np.float64
+    if kind == BOOL:
+        values = [1.0 if v else 0.0 for v in values]
     return np.array([float(v) for v in values], dtype)
 
 

@@ -37,7 +37,7 @@ def _context() -> Context:
     return _current.context or current_context()
 
 
-@gl_command("glBegin", convert=lambda mode: (int(mode),))
+@gl_command("glBegin", convert=lambda mode: (int(mode),), brackets="begin")
 def begin(ctx: Context, mode: int) -> None:
     if mode not in PRIMITIVE_MODES:
         ctx.set_error(E.GL_INVALID_ENUM)
@@ -49,7 +49,7 @@ def begin(ctx: Context, mode: int) -> None:
         ctx.vertex_sink = ctx.batch
 
 
-@gl_command("glEnd", allowed_in_begin=True)
+@gl_command("glEnd", allowed_in_begin=True, brackets="end")
 def end(ctx: Context) -> None:
     mode, batch = ctx.primitive_mode, ctx.batch
     if mode is None or batch is None:
@@ -143,7 +143,8 @@ def glNormal3f(x: float, y: float, z: float) -> None:  # noqa: N802
 
 
 def glEdgeFlag(flag: Any) -> None:  # noqa: N802
-    _context().set_current("edge_flag", (1.0 if flag else 0.0,))
+    # A GLboolean byte, kept as Mesa keeps it: a float that means "edge" only when 1.0.
+    _context().set_current("edge_flag", (float(int(flag) & 0xFF),))
 
 
 def glEdgeFlagv(flag: Any) -> None:  # noqa: N802

@@ -1,0 +1,63 @@
+"""The ``glemu`` command."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from collections.abc import Sequence
+
+from . import GL, __version__
+from .context import Context
+
+
+def _size(text: str) -> tuple[int, int]:
+    try:
+        width, height = (int(part) for part in text.lower().split("x"))
+    except ValueError as exc:
+        raise argparse.ArgumentTypeError(f"expected WIDTHxHEIGHT, got {text!r}") from exc
+    return width, height
+
+
+def _render(args: argparse.Namespace) -> int:
+    width, height = args.size
+    context = Context(width, height)
+    context.make_current()
+    start = time.perf_counter()
+    if args.scene:
+        from .mesa import resolve_scene
+
+        resolve_scene(args.scene)(GL)
+    else:
+        from .demo import draw_demo
+
+        draw_demo(GL, width, height)
+    elapsed = time.perf_counter() - start
+    path = context.save_png(args.output)
+    print(f"wrote {path} ({width}x{height}, drawn in {elapsed:.2f} s)")
+    return 0
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(
+        prog="glemu", description="An OpenGL 1.x fixed-function emulator, drawn as Mesa draws."
+    )
+    parser.add_argument("--version", action="version", version=f"glemu {__version__}")
+    commands = parser.add_subparsers(dest="command", required=True)
+
+    render = commands.add_parser(
+        "render", help="draw a scene (the built-in demo by default) into a PNG file"
+    )
+    render.add_argument("output", nargs="?", default="glemu-demo.png", help="the PNG to write")
+    render.add_argument("--size", type=_size, default=(512, 384), help="WIDTHxHEIGHT")
+    render.add_argument(
+        "--scene", help="a scene function 'package.module:function' taking the GL namespace"
+    )
+    render.set_defaults(run=_render)
+
+    args = parser.parse_args(argv)
+    return args.run(args)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,401 @@
+"""Probes: call sequences run on glemu and on Mesa whose observations (errors raised, values
+queried, types returned) must agree. Each probe takes the GL namespace and returns a list."""
+
+from __future__ import annotations
+
+import math
+
+
+def _attempt(gl, function, *args):
+    """('ok', result) or ('error', code): PyOpenGL raises GLError after a failing call."""
+    try:
+        result = function(*args)
+        kept = (type(None), bool, int, float, str, bytes, list, tuple)
+        return ("ok", result if isinstance(result, kept) or hasattr(result, "dtype") else "-")
+    except gl.GLError as error:
+        return ("error", error.err)
+
+
+def _type_name(value):
+    return type(value).__name__ + "/" + str(getattr(value, "dtype", ""))
+
+
+def _get_all(gl, pname):
+    """The value through all four glGet forms, with their types and shapes."""
+    out = []
+    for getter in (gl.glGetBooleanv, gl.glGetIntegerv, gl.glGetFloatv, gl.glGetDoublev):
+        status, value = _attempt(gl, getter, pname)
+        out.append((status, value, _type_name(value), getattr(value, "shape", None)))
+    return out
+
+
+INITIAL_PNAMES = [
+    "GL_CURRENT_COLOR",
+    "GL_CURRENT_NORMAL",
+    "GL_CURRENT_TEXTURE_COORDS",
+    "GL_EDGE_FLAG",
+    "GL_MATRIX_MODE",
+    "GL_MODELVIEW_MATRIX",
+    "GL_PROJECTION_MATRIX",
+    "GL_TEXTURE_MATRIX",
+    "GL_MODELVIEW_STACK_DEPTH",
+    "GL_PROJECTION_STACK_DEPTH",
+    "GL_TEXTURE_STACK_DEPTH",
+    "GL_MAX_MODELVIEW_STACK_DEPTH",
+    "GL_MAX_PROJECTION_STACK_DEPTH",
+    "GL_MAX_TEXTURE_STACK_DEPTH",
+    "GL_VIEWPORT",
+    "GL_DEPTH_RANGE",
+    "GL_MAX_VIEWPORT_DIMS",
+    "GL_CULL_FACE_MODE",
+    "GL_FRONT_FACE",
+    "GL_SHADE_MODEL",
+    "GL_DEPTH_FUNC",
+    "GL_DEPTH_WRITEMASK",
+    "GL_DEPTH_CLEAR_VALUE",
+    "GL_COLOR_CLEAR_VALUE",
+    "GL_COLOR_WRITEMASK",
+    "GL_STENCIL_CLEAR_VALUE",
+    "GL_LIST_BASE",
+    "GL_LIST_INDEX",
+    "GL_LIST_MODE",
+    "GL_MAX_LIST_NESTING",
+    "GL_RED_BITS",
+    "GL_GREEN_BITS",
+    "GL_BLUE_BITS",
+    "GL_ALPHA_BITS",
+    "GL_DEPTH_BITS",
+    "GL_STENCIL_BITS",
+    "GL_SUBPIXEL_BITS",
+    "GL_RGBA_MODE",
+    "GL_INDEX_MODE",
+    "GL_DOUBLEBUFFER",
+    "GL_STEREO",
+    "GL_DRAW_BUFFER",
+    "GL_READ_BUFFER",
+    "GL_PACK_ALIGNMENT",
+    "GL_UNPACK_ALIGNMENT",
+    "GL_PACK_ROW_LENGTH",
+    "GL_PACK_SKIP_ROWS",
+    "GL_PERSPECTIVE_CORRECTION_HINT",
+    "GL_FOG_HINT",
+    "GL_LINE_SMOOTH_HINT",
+    "GL_VERTEX_ARRAY",
+    "GL_COLOR_ARRAY",
+    "GL_NORMAL_ARRAY",
+    "GL_TEXTURE_COORD_ARRAY",
+    "GL_EDGE_FLAG_ARRAY",
+    "GL_VERTEX_ARRAY_SIZE",
+    "GL_VERTEX_ARRAY_TYPE",
+    "GL_VERTEX_ARRAY_STRIDE",
+    "GL_COLOR_ARRAY_SIZE",
+    "GL_COLOR_ARRAY_TYPE",
+    "GL_NORMAL_ARRAY_TYPE",
+    "GL_TEXTURE_COORD_ARRAY_SIZE",
+    "GL_EDGE_FLAG_ARRAY_STRIDE",
+    "GL_DEPTH_TEST",
+    "GL_CULL_FACE",
+    "GL_DITHER",
+    "GL_LIGHTING",
+    "GL_NORMALIZE",
+    "GL_MULTISAMPLE",
+    "GL_TEXTURE_2D",
+    "GL_CLIP_PLANE0",
+    "GL_LIGHT0",
+]
+
+
+def initial_state(gl):
+    return [(name, _get_all(gl, getattr(gl, name))) for name in INITIAL_PNAMES]
+
+
+def transforms_and_stacks(gl):
+    out = []
+
+    def matrices():
+        out.append(gl.glGetDoublev(gl.GL_MODELVIEW_MATRIX))
+        out.append(gl.glGetFloatv(gl.GL_PROJECTION_MATRIX))
+        out.append(gl.glGetIntegerv(gl.GL_MODELVIEW_STACK_DEPTH))
+
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glTranslatef(1, 2, 3)
+    gl.glRotatef(30, 1, 1, 0)
+    gl.glScaled(2, 0.5, -1)
+    matrices()
+    gl.glPushMatrix()
+    gl.glRotated(-77.5, 0.2, -0.3, 0.9)
+    gl.glMultMatrixf([1, 0, 0, 0, 0.5, 1, 0, 0, 0, 0, 1, 0, 3, 4, 5, 1])
+    matrices()
+    gl.glPopMatrix()
+    matrices()
+    gl.glLoadMatrixd([2, 0, 0, 0, 0, 3, 0, 0, 0, 0, 4, 0, 1, 1, 1, 1])
+    gl.glRotatef(45, 0, 0, 0)  # zero axis
+    matrices()
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glFrustum(-1, 1, -0.75, 0.75, 1, 100)
+    matrices()
+    gl.glLoadIdentity()
+    gl.glOrtho(-2, 3, -1, 5, -10, 10)
+    matrices()
+    out.append(gl.glGetIntegerv(gl.GL_MODELVIEW_MATRIX))  # matrices read as integers
+    return out
+
+
+def stack_overflow_and_underflow(gl):
+    out = []
+    for mode in ("GL_MODELVIEW", "GL_PROJECTION", "GL_TEXTURE"):
+        gl.glMatrixMode(getattr(gl, mode))
+        out.append(_attempt(gl, gl.glPopMatrix))
+        pushes = [_attempt(gl, gl.glPushMatrix)[0] for _ in range(40)]
+        out.append((mode, pushes.count("ok"), pushes.count("error")))
+        out.append(_attempt(gl, gl.glPushMatrix))
+        out.append(gl.glGetIntegerv(getattr(gl, f"{mode}_STACK_DEPTH")))
+    return out
+
+
+def invalid_arguments(gl):
+    """Bad enums and values: the error, and the state left unchanged."""
+    out = []
+    cases = [
+        (gl.glMatrixMode, gl.GL_COLOR),
+        (gl.glEnable, gl.GL_VERTEX_ARRAY),
+        (gl.glEnable, 0x1234),
+        (gl.glDisable, gl.GL_TRIANGLES),
+        (gl.glIsEnabled, 0x1234),
+        (gl.glCullFace, gl.GL_CW),
+        (gl.glFrontFace, gl.GL_BACK),
+        (gl.glShadeModel, gl.GL_FILL),
+        (gl.glDepthFunc, gl.GL_ADD),
+        (gl.glGetString, gl.GL_TRIANGLES),
+        (gl.glClear, 0x00000001),
+        (gl.glHint, gl.GL_FOG_HINT, gl.GL_FLOAT),
+        (gl.glHint, gl.GL_TRIANGLES, gl.GL_NICEST),
+        (gl.glPixelStorei, gl.GL_PACK_ALIGNMENT, 3),
+        (gl.glPixelStorei, 0x1234, 1),
+        (gl.glFrustum, -1, 1, -1, 1, 0, 10),
+        (gl.glFrustum, -1, 1, -1, 1, -1, 10),
+        (gl.glFrustum, 1, 1, -1, 1, 1, 10),
+        (gl.glFrustum, -1, 1, -1, 1, 2, 2),
+        (gl.glOrtho, 0, 0, -1, 1, -1, 1),
+        (gl.glOrtho, -1, 1, -1, 1, 3, 3),
+        (gl.glViewport, 0, 0, -1, 10),
+        (gl.glNewList, 0, gl.GL_COMPILE),
+        (gl.glNewList, 1, gl.GL_TRIANGLES),
+        (gl.glEndList,),
+        (gl.glGenLists, -1),
+        (gl.glDeleteLists, 1, -1),
+        (gl.glEnableClientState, gl.GL_LIGHTING),
+        (gl.glVertexPointer, 1, gl.GL_FLOAT, 0, [0.0] * 8),
+        (gl.glVertexPointer, 3, gl.GL_UNSIGNED_BYTE, 0, [0] * 8),
+        (gl.glColorPointer, 2, gl.GL_FLOAT, 0, [0.0] * 8),
+        (gl.glNormalPointer, gl.GL_UNSIGNED_BYTE, 0, [0] * 8),
+        (gl.glDrawArrays, gl.GL_TRIANGLES, 0, -1),
+        (gl.glDrawArrays, 0x1234, 0, 3),
+    ]
+    for function, *args in cases:
+        out.append((function.__name__, _attempt(gl, function, *args)))
+    for name in (
+        "GL_MATRIX_MODE",
+        "GL_CULL_FACE_MODE",
+        "GL_FRONT_FACE",
+        "GL_SHADE_MODEL",
+        "GL_DEPTH_FUNC",
+        "GL_VIEWPORT",
+        "GL_PACK_ALIGNMENT",
+        "GL_FOG_HINT",
+        "GL_PROJECTION_MATRIX",
+        "GL_VERTEX_ARRAY_SIZE",
+        "GL_VERTEX_ARRAY_TYPE",
+    ):
+        out.append((name, gl.glGetDoublev(getattr(gl, name))))
+    out.append(gl.glGetError())
+    return out
+
+
+def failed_begin_stops_pyopengl_checks(gl):
+    """PyOpenGL stops raising from a glBegin call to the next glEnd call, even when glBegin
+    itself failed: errors then wait in the flag."""
+    out = [_attempt(gl, gl.glBegin, gl.GL_LINE)]
+    out.append(_attempt(gl, gl.glMatrixMode, gl.GL_COLOR))
+    out.append(_attempt(gl, gl.glEnd))  # raises the first error waiting: glBegin's
+    out.append(_attempt(gl, gl.glMatrixMode, gl.GL_COLOR))
+    out.append(gl.glGetError())
+    return out
+
+
+def begin_end_errors(gl):
+    """Commands not allowed between glBegin and glEnd: the error waits for glEnd, where
+    PyOpenGL checks it; the command had no effect."""
+    out = []
+    gl.glBegin(gl.GL_TRIANGLES)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glColor3f(0.5, 0.25, 1.0)  # allowed
+    out.append(_attempt(gl, gl.glEnd))
+    out.append(gl.glGetIntegerv(gl.GL_MATRIX_MODE))
+    out.append(gl.glGetFloatv(gl.GL_CURRENT_COLOR))
+    out.append(_attempt(gl, gl.glEnd))  # glEnd without glBegin
+    gl.glBegin(gl.GL_QUADS)
+    gl.glTranslatef(1, 0, 0)
+    gl.glViewport(0, 0, 1, 1)
+    gl.glNewList(5, gl.GL_COMPILE)
+    out.append(_attempt(gl, gl.glEnd))
+    out.append(gl.glGetFloatv(gl.GL_MODELVIEW_MATRIX))
+    out.append(gl.glGetIntegerv(gl.GL_VIEWPORT))
+    out.append(gl.glIsList(5))
+    out.append(gl.glGetError())
+    return out
+
+
+def display_list_state(gl):
+    out = []
+    first = gl.glGenLists(3)
+    out.append(first)
+    out.append([gl.glIsList(first + i) for i in range(4)])
+    gl.glNewList(first, gl.GL_COMPILE)
+    out.append(gl.glGetIntegerv(gl.GL_LIST_INDEX))
+    out.append(gl.glGetIntegerv(gl.GL_LIST_MODE))
+    out.append(_attempt(gl, gl.glNewList, first + 1, gl.GL_COMPILE))
+    gl.glColor3f(0.25, 0.5, 0.75)  # compiled, not executed
+    gl.glMatrixMode(gl.GL_TEXTURE)
+    out.append(gl.glGetFloatv(gl.GL_CURRENT_COLOR))
+    out.append(gl.glGetIntegerv(gl.GL_MATRIX_MODE))
+    gl.glEndList()
+    out.append(gl.glGetIntegerv(gl.GL_LIST_INDEX))
+    gl.glCallList(first)
+    out.append(gl.glGetFloatv(gl.GL_CURRENT_COLOR))
+    out.append(gl.glGetIntegerv(gl.GL_MATRIX_MODE))
+    gl.glNewList(first + 1, gl.GL_COMPILE_AND_EXECUTE)
+    gl.glColor4f(0.1, 0.2, 0.3, 0.4)
+    out.append(gl.glGetFloatv(gl.GL_CURRENT_COLOR))
+    out.append(gl.glGetIntegerv(gl.GL_LIST_MODE))
+    gl.glEndList()
+    gl.glDeleteLists(first, 2)
+    out.append([gl.glIsList(first + i) for i in range(4)])
+    out.append(gl.glGenLists(2))
+    out.append(gl.glGenLists(0))
+    gl.glListBase(7)
+    out.append(gl.glGetIntegerv(gl.GL_LIST_BASE))
+    out.append(gl.glGetError())
+    return out
+
+
+def current_value_conversions(gl):
+    """Integer color and normal forms are normalized by the spec's formulas."""
+    out = []
+    forms = [
+        (gl.glColor3ub, (255, 128, 0)),
+        (gl.glColor4ub, (1, 2, 254, 127)),
+        (gl.glColor3b, (127, -128, 0)),
+        (gl.glColor4s, (32767, -32768, 100, 0)),
+        (gl.glColor3i, (2147483647, 0, -2147483648)),
+        (gl.glColor3us, (65535, 32768, 1)),
+        (gl.glColor4ui, (4294967295, 0, 2147483648, 1)),
+        (gl.glColor3fv, ([0.5, 2.0, -1.0],)),
+        (gl.glColor4dv, ((0.1, 0.2, 0.3, 0.4),)),
+    ]
+    for function, args in forms:
+        function(*args)
+        out.append((function.__name__, gl.glGetFloatv(gl.GL_CURRENT_COLOR)))
+        out.append(gl.glGetIntegerv(gl.GL_CURRENT_COLOR))
+    for function, args in [
+        (gl.glNormal3b, (127, -128, 0)),
+        (gl.glNormal3s, (1000, -1, 0)),
+        (gl.glNormal3i, (0, 2147483647, -5)),
+        (gl.glNormal3f, (3.0, 4.0, 5.0)),
+        (gl.glNormal3dv, ([0.25, -0.5, 9.0],)),
+    ]:
+        function(*args)
+        out.append((function.__name__, gl.glGetFloatv(gl.GL_CURRENT_NORMAL)))
+    for function, args in [
+        (gl.glTexCoord1f, (0.5,)),
+        (gl.glTexCoord2i, (3, -4)),
+        (gl.glTexCoord3sv, ([1, 2, 3],)),
+        (gl.glTexCoord4d, (0.1, 0.2, 0.3, 0.4)),
+    ]:
+        function(*args)
+        out.append((function.__name__, gl.glGetFloatv(gl.GL_CURRENT_TEXTURE_COORDS)))
+    gl.glEdgeFlag(gl.GL_FALSE)
+    out.append(gl.glGetBooleanv(gl.GL_EDGE_FLAG))
+    return out
+
+
+def clamped_values(gl):
+    out = []
+    gl.glClearColor(-0.5, 0.25, 1.5, 2.0)
+    out.append(gl.glGetFloatv(gl.GL_COLOR_CLEAR_VALUE))
+    gl.glClearDepth(3.0)
+    out.append(gl.glGetDoublev(gl.GL_DEPTH_CLEAR_VALUE))
+    gl.glDepthRange(-1.0, 0.5)
+    out.append(gl.glGetDoublev(gl.GL_DEPTH_RANGE))
+    out.append(gl.glGetIntegerv(gl.GL_DEPTH_RANGE))
+    gl.glViewport(-100000, 5, 100000, 7)
+    out.append(gl.glGetIntegerv(gl.GL_VIEWPORT))
+    gl.glViewport(3, 100000, 20000, 0)
+    out.append(gl.glGetIntegerv(gl.GL_VIEWPORT))
+    gl.glColorMask(1, 0, 5, 0)
+    out.append(gl.glGetBooleanv(gl.GL_COLOR_WRITEMASK))
+    gl.glDepthMask(7)
+    out.append(gl.glGetBooleanv(gl.GL_DEPTH_WRITEMASK))
+    return out
+
+
+def read_pixels_forms(gl):
+    """glReadPixels' return types and layouts for each format and type, and alignments."""
+    out = []
+    gl.glViewport(0, 0, 5, 3)
+    gl.glClearColor(0.2, 0.4, 0.6, 0.8)
+    gl.glClearDepth(0.3)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glBegin(gl.GL_TRIANGLES)
+    gl.glColor4f(1.0, 0.5, 0.0, 0.25)
+    gl.glVertex3f(-1, -1, 0.5)
+    gl.glVertex3f(1, -1, 0.5)
+    gl.glVertex3f(-1, 1, -0.5)
+    gl.glEnd()
+    for fmt in ("GL_RGB", "GL_RGBA", "GL_RED", "GL_ALPHA", "GL_BGRA", "GL_DEPTH_COMPONENT"):
+        for kind in (
+            "GL_UNSIGNED_BYTE",
+            "GL_FLOAT",
+            "GL_UNSIGNED_SHORT",
+            "GL_UNSIGNED_INT",
+            "GL_BYTE",
+            "GL_INT",
+        ):
+            value = gl.glReadPixels(0, 0, 5, 3, getattr(gl, fmt), getattr(gl, kind))
+            out.append((fmt, kind, _type_name(value), getattr(value, "shape", None), value))
+    out.append(gl.glGetIntegerv(gl.GL_PACK_ALIGNMENT))  # PyOpenGL leaves it at 1
+    out.append(gl.glReadPixels(-2, 1, 9, 4, gl.GL_RGB, gl.GL_UNSIGNED_BYTE))  # off the edges
+    out.append(gl.glReadPixels(4, 2, 0, 0, gl.GL_RGB, gl.GL_UNSIGNED_BYTE))
+    return out
+
+
+def math_check(gl):
+    """Rotation about an axis that is not a unit vector, read back as doubles."""
+    gl.glRotatef(33.3, 3, 4, 12)
+    return [gl.glGetDoublev(gl.GL_MODELVIEW_MATRIX), math.pi > 3]
+
+
+def read_pixels_conversions(gl):
+    """Depth and color values converted to every component type."""
+    out = []
+    kinds = (
+        "GL_UNSIGNED_BYTE",
+        "GL_BYTE",
+        "GL_UNSIGNED_SHORT",
+        "GL_SHORT",
+        "GL_UNSIGNED_INT",
+        "GL_INT",
+        "GL_FLOAT",
+    )
+    for depth in (0.0, 0.3, 0.5, 0.123456, 0.999, 1.0):
+        gl.glClearDepth(depth)
+        gl.glClear(gl.GL_DEPTH_BUFFER_BIT)
+        for kind in kinds:
+            value = gl.glReadPixels(0, 0, 1, 1, gl.GL_DEPTH_COMPONENT, getattr(gl, kind))
+            out.append((depth, kind, value))
+    for level in (0, 1, 51, 127, 128, 200, 254, 255):
+        gl.glClearColor(level / 255.0, 1.0 - level / 255.0, 0.5, 0.25)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        for kind in kinds:
+            out.append((level, kind, gl.glReadPixels(0, 0, 1, 1, gl.GL_RGBA, getattr(gl, kind))))
+    return out
