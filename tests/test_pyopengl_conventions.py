@@ -1,0 +1,151 @@
+"""The PyOpenGL conventions legacy programs rely on, as glemu.GL offers them."""
+
+from __future__ import annotations
+
+import ctypes
+
+import numpy as np
+import pytest
+
+import glemu
+import glemu.GL as gl
+from glemu.errors import GLError, NullFunctionError
+
+
+@pytest.fixture
+def context():
+    ctx = glemu.Context(8, 8)
+    ctx.make_current()
+    return ctx
+
+
+def current_color():
+    return gl.glGetFloatv(gl.GL_CURRENT_COLOR).tolist()
+
+
+@pytest.mark.parametrize(
+    "call",
+    [
+        lambda: gl.glColor3fv([0.25, 0.5, 0.75]),
+        lambda: gl.glColor3fv((0.25, 0.5, 0.75)),
+        lambda: gl.glColor3fv(np.array([0.25, 0.5, 0.75], np.float32)),
+        lambda: gl.glColor3fv((ctypes.c_float * 3)(0.25, 0.5, 0.75)),
+        lambda: gl.glColor3fv(gl.GLfloat_3(0.25, 0.5, 0.75)),
+        lambda: gl.glColor(0.25, 0.5, 0.75),
+        lambda: gl.glColor((0.25, 0.5, 0.75)),
+        lambda: gl.glColor4f(0.25, 0.5, 0.75, 1.0),
+        lambda: gl.glColor3d(np.float64(0.25), np.float32(0.5), 0.75),
+    ],
+)
+def test_argument_forms(context, call):
+    call()
+    assert current_color() == [0.25, 0.5, 0.75, 1.0]
+
+
+def test_suffixless_aliases(context):
+    gl.glTranslate(1, 2, 3)
+    gl.glRotate(90, 0, 0, 1)
+    gl.glScale(2, 2, 2)
+    expected = np.array([[0, 2, 0, 0], [-2, 0, 0, 0], [0, 0, 2, 0], [1, 2, 3, 1]], dtype=np.float64)
+    assert np.allclose(gl.glGetDoublev(gl.GL_MODELVIEW_MATRIX), expected, atol=1e-6)
+    gl.glNormal(0.0, 1.0, 0.0)
+    assert gl.glGetFloatv(gl.GL_CURRENT_NORMAL).tolist() == [0.0, 1.0, 0.0]
+    gl.glTexCoord(0.5, 0.25)
+    assert gl.glGetFloatv(gl.GL_CURRENT_TEXTURE_COORDS).tolist() == [0.5, 0.25, 0.0, 1.0]
+
+
+def test_matrix_round_trip_through_pyopengl_shapes(context):
+    gl.glRotatef(30, 1, 2, 3)
+    gl.glTranslatef(4, 5, 6)
+    matrix = gl.glGetFloatv(gl.GL_MODELVIEW_MATRIX)
+    assert matrix.shape == (4, 4) and matrix.dtype == np.float32
+    gl.glLoadIdentity()
+    gl.glLoadMatrixf(matrix)
+    assert np.array_equal(gl.glGetFloatv(gl.GL_MODELVIEW_MATRIX), matrix)
+    gl.glLoadMatrixd(matrix.reshape(-1).tolist())
+    assert np.array_equal(gl.glGetFloatv(gl.GL_MODELVIEW_MATRIX), matrix)
+
+
+def test_glerror_carries_code_and_operation(context):
+    with pytest.raises(GLError) as caught:
+        gl.glMatrixMode(gl.GL_LIGHTING)
+    assert caught.value.err == gl.GL_INVALID_ENUM
+    assert caught.value.baseOperation.__name__ == "glMatrixMode"
+    assert caught.value.cArguments == (gl.GL_LIGHTING,)
+    assert caught.value.description == b"invalid enumerant"
+    assert gl.glGetError() == gl.GL_NO_ERROR  # the raise consumed the error
+    assert gl.GLError is GLError
+
+
+def test_error_checking_off_leaves_errors_in_the_flag(context):
+    from glemu.api.command import Settings
+
+    Settings.error_checking = False
+    try:
+        gl.glMatrixMode(gl.GL_LIGHTING)  # recorded
+        gl.glPopMatrix()  # a second error is not recorded over the first
+        assert gl.glGetError() == gl.GL_INVALID_ENUM
+        assert gl.glGetError() == gl.GL_NO_ERROR
+    finally:
+        Settings.error_checking = True
+
+
+def test_unimplemented_commands_are_false_and_name_themselves(context):
+    assert not gl.glTexImage2D
+    assert bool(gl.glVertex3f) and bool(gl.glDrawElements)
+    with pytest.raises(NullFunctionError, match="glTexImage2D"):
+        gl.glTexImage2D(
+            gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 1, 1, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, b"\0\0\0\0"
+        )
+
+
+def test_every_gl1_command_is_present_by_name():
+    from glemu.enums import COMMANDS
+
+    missing = [name for name in COMMANDS if not hasattr(gl, name)]
+    assert missing == []
+    assert len(COMMANDS) > 400
+
+
+def test_commands_act_on_the_current_context():
+    first, second = glemu.Context(4, 4), glemu.Context(4, 4)
+    first.make_current()
+    gl.glClearColor(1, 0, 0, 1)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    second.make_current()
+    gl.glClearColor(0, 0, 1, 1)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    assert first.read_rgb()[0, 0].tolist() == [255, 0, 0]
+    assert second.read_rgb()[0, 0].tolist() == [0, 0, 255]
+    assert glemu.current_context() is second
+
+
+def test_types_of_results(context):
+    assert isinstance(gl.glGenLists(1), int)
+    assert isinstance(gl.glGetString(gl.GL_VERSION), bytes)
+    assert gl.glGetString(gl.GL_VERSION).startswith(b"1.5 ")
+    assert isinstance(gl.glIsEnabled(gl.GL_DEPTH_TEST), int)
+    assert isinstance(gl.glReadPixels(0, 0, 2, 2, gl.GL_RGB, gl.GL_UNSIGNED_BYTE), bytes)
+    assert gl.glReadPixels(0, 0, 2, 3, gl.GL_RGBA, gl.GL_FLOAT).shape == (2, 3, 4)
+
+
+def test_read_pixels_honours_pack_alignment_when_given_an_array(context):
+    gl.glClearColor(1, 0.5, 0, 1)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glPixelStorei(gl.GL_PACK_ALIGNMENT, 4)
+    target = np.full(3 * 8, 9, np.uint8)  # rows of 3 RGB pixels: 9 bytes padded to 12
+    gl.glReadPixels(0, 0, 3, 2, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, target)
+    row = [255, 128, 0] * 3
+    assert target[:24].tolist() == row + [0, 0, 0] + row + [0, 0, 0]
+    assert gl.glGetIntegerv(gl.GL_PACK_ALIGNMENT) == 4
+
+
+def test_save_png_and_read_rgb(context, tmp_path):
+    from PIL import Image
+
+    gl.glClearColor(0, 1, 0, 1)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    path = context.save_png(tmp_path / "out.png")
+    image = np.asarray(Image.open(path))
+    assert image.shape == (8, 8, 3) and image[0, 0].tolist() == [0, 255, 0]
+    assert context.read_rgb().shape == (8, 8, 3)
