@@ -22,6 +22,12 @@ ATTRIBUTES: tuple[tuple[str, int], ...] = (
 )
 
 
+# glMaterial between glBegin and glEnd: events that change some of both faces' packed
+# material values (glemu.lighting.material_change), resolved column by column.
+MATERIAL_CHANNEL = ("material", 4 * 17)
+EVENT_CHANNELS = ATTRIBUTES + (MATERIAL_CHANNEL,)
+
+
 @dataclass(frozen=True)
 class Vertices:
     """Resolved per-vertex data of one primitive batch, object space, float64."""
@@ -31,6 +37,9 @@ class Vertices:
     normal: np.ndarray  # (n, 3)
     texcoord: np.ndarray  # (n, 4)
     edge_flag: np.ndarray  # (n, 1), 1.0 where the edge that starts at the vertex is a boundary
+    # (n, 34) both faces' materials per vertex when glMaterial changed them in the batch,
+    # else None: the lighting state's material holds for every vertex.
+    material: np.ndarray | None = None
 
     def __len__(self) -> int:
         return len(self.positions)
@@ -49,25 +58,28 @@ class Segment:
         return {
             name: tuple(values[-1].tolist())
             for name, (at, values) in self.events.items()
-            if len(at)
+            if len(at) and name != "material"
         }
+
+    def material_changes(self) -> list[tuple]:
+        """The segment's glMaterial changes, in order."""
+        return [tuple(change.tolist()) for change in self.events["material"][1]]
 
 
 class VertexBatch:
     """Vertices and attribute events being collected, as Python lists until frozen."""
 
-    __slots__ = ("positions", "_segments", "_base") + tuple(
-        f"{name}_{part}" for name, _ in ATTRIBUTES for part in ("at", "values")
+    __slots__ = ("positions", "_segments") + tuple(
+        f"{name}_{part}" for name, _ in EVENT_CHANNELS for part in ("at", "values")
     )
 
     def __init__(self) -> None:
         self._segments: list[Segment] = []
-        self._base = 0
         self._open()
 
     def _open(self) -> None:
         self.positions: list[float] = []
-        for name, _ in ATTRIBUTES:
+        for name, _ in EVENT_CHANNELS:
             setattr(self, f"{name}_at", [])
             setattr(self, f"{name}_values", [])
 
@@ -80,7 +92,7 @@ class VertexBatch:
         self._segments.append(segment)
 
     def _close(self) -> None:
-        if self.positions or any(getattr(self, f"{name}_at") for name, _ in ATTRIBUTES):
+        if self.positions or any(getattr(self, f"{name}_at") for name, _ in EVENT_CHANNELS):
             self._segments.append(self._freeze_open())
             self._open()
 
@@ -91,7 +103,7 @@ class VertexBatch:
                 np.array(getattr(self, f"{name}_at"), dtype=np.int64),
                 np.array(getattr(self, f"{name}_values"), dtype=np.float64).reshape(-1, size),
             )
-            for name, size in ATTRIBUTES
+            for name, size in EVENT_CHANNELS
         }
         return Segment(positions, events)
 
@@ -104,7 +116,7 @@ class VertexBatch:
         offsets = np.cumsum([0] + [len(s.positions) for s in segments])
         positions = np.concatenate([s.positions for s in segments] or [np.zeros((0, 4))], axis=0)
         events = {}
-        for name, size in ATTRIBUTES:
+        for name, size in EVENT_CHANNELS:
             at = [
                 s.events[name][0] + offset for s, offset in zip(segments, offsets[:-1], strict=True)
             ]
@@ -115,15 +127,27 @@ class VertexBatch:
             )
         return Segment(positions, events)
 
-    def resolve(self, initial: dict[str, tuple]) -> Vertices:
-        """Per-vertex arrays; before its first event an attribute has its ``initial`` value."""
+    def resolve(self, initial: dict[str, tuple], material: np.ndarray | None = None) -> Vertices:
+        """Per-vertex arrays; before its first event an attribute has its ``initial`` value
+        (``material``: both faces' packed materials when the batch began)."""
         segment = self.freeze()
         n = len(segment.positions)
+        vertex = np.arange(n)
         per_vertex = {}
         for name, size in ATTRIBUTES:
             at, values = segment.events[name]
             table = np.concatenate([np.asarray(initial[name], np.float64).reshape(1, size), values])
             # Vertex v takes the last event at or before it; row 0 of the table is `initial`.
-            row = np.searchsorted(at, np.arange(n), side="right")
-            per_vertex[name] = table[row]
+            per_vertex[name] = table[np.searchsorted(at, vertex, side="right")]
+        at, changes = segment.events["material"]
+        if len(at):
+            assert material is not None, "a batch with glMaterial calls needs the material"
+            width = len(material)
+            per_vertex["material"] = np.tile(material, (n, 1))
+            for column in range(width):
+                given = changes[:, width + column] > 0
+                if given.any():
+                    table = np.concatenate([[material[column]], changes[given, column]])
+                    row = np.searchsorted(at[given], vertex, side="right")
+                    per_vertex["material"][:, column] = table[row]
         return Vertices(positions=segment.positions, **per_vertex)

@@ -1,10 +1,14 @@
-"""Stage 5b, clipping: triangles against the six frustum planes, in clip space.
+"""Stage 5b, clipping: triangles, lines and points against the six frustum planes, in clip
+space.
 
-The planes and the interpolation follow gallium's draw module (``draw_pipe_clip.c``): a new
-vertex is always interpolated from the vertex outside the plane towards the one inside, so
-an edge shared by two triangles is cut at the same point for both. A clipped triangle
-becomes a fan, and every piece keeps the original provoking vertex for flat shading.
-Triangles with a non-finite coordinate are dropped.
+The planes follow gallium's draw module (``draw_pipe_clip.c``); where a triangle's edge
+crosses a plane the new vertex is computed from the edge's two vertices and the plane alone
+(``_cut_edge``), so an edge shared by two triangles is cut at the same point for both. A
+clipped triangle becomes a fan, and every piece keeps the original provoking vertex for
+flat shading.
+A line is cut once at each end, at the largest parameter any plane asks for there
+(``do_clip_line``); a point is kept only when its position is inside every plane
+(``clip_point``), whatever its size. Primitives with a non-finite coordinate are dropped.
 """
 
 from __future__ import annotations
@@ -50,6 +54,29 @@ def _outcodes(vertices: np.ndarray, planes: np.ndarray) -> np.ndarray:
                     code |= 1 << p
         codes[v] = code
     return codes
+
+
+@nb.njit(cache=True, inline="always")
+def _cut_edge(
+    vertices: np.ndarray,
+    new: int,
+    inside: int,
+    outside: int,
+    d_in: float,
+    d_out: float,
+    plane: np.ndarray,
+) -> None:
+    """The point where the edge crosses ``plane``, into row ``new``. It is interpolated
+    from the inside vertex (Mesa goes from the outside one): with a vertex at 1e30 the
+    difference is what keeps the point on the edge instead of cancelling to zero. The
+    coordinate the plane bounds is then set exactly on it (x = w for the right plane...).
+    Every triangle sharing the edge computes the same point."""
+    s = d_in / (d_in - d_out)
+    for k in range(vertices.shape[1]):
+        vertices[new, k] = vertices[inside, k] + s * (vertices[outside, k] - vertices[inside, k])
+    for axis in range(3):
+        if plane[axis] != 0.0:
+            vertices[new, axis] = -vertices[new, 3] * plane[3] / plane[axis]
 
 
 @nb.njit(cache=True)
@@ -106,16 +133,11 @@ def _clip_kernel(
                     clipped[new_count] = previous
                     new_count += 1
                 if (d_cur < 0.0) != (d_prev < 0.0):
-                    # Interpolate from the outside vertex towards the inside one.
                     if d_cur < 0.0:
                         outside, inside, d_out, d_in = current, previous, d_cur, d_prev
                     else:
                         outside, inside, d_out, d_in = previous, current, d_prev, d_cur
-                    s = d_out / (d_out - d_in)
-                    for k in range(width):
-                        out_vertices[nv, k] = out_vertices[outside, k] + s * (
-                            out_vertices[inside, k] - out_vertices[outside, k]
-                        )
+                    _cut_edge(out_vertices, nv, inside, outside, d_in, d_out, planes[p])
                     clipped[new_count] = nv
                     new_count += 1
                     nv += 1
@@ -141,3 +163,85 @@ def clip_triangles(vertices: np.ndarray, triangles: np.ndarray) -> tuple[np.ndar
         np.ascontiguousarray(triangles, dtype=np.int64),
         FRUSTUM_PLANES,
     )
+
+
+@nb.njit(cache=True)
+def _clip_lines_kernel(
+    vertices: np.ndarray, lines: np.ndarray, planes: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """vertices (n, 4 + k): clip position then attributes; lines (m, 3)."""
+    n, width = vertices.shape
+    m = lines.shape[0]
+    codes = _outcodes(vertices, planes)
+    out_vertices = np.empty((n + 2 * m, width))
+    out_vertices[:n] = vertices
+    out_lines = np.empty((m, 3), np.int64)
+    nv = n
+    nl = 0
+    for s in range(m):
+        i0, i1 = lines[s, 0], lines[s, 1]
+        a, b = codes[i0], codes[i1]
+        if (a | b) & _NONFINITE or (a & b) != 0:
+            continue
+        if (a | b) == 0:
+            out_lines[nl] = lines[s]
+            nl += 1
+            continue
+        # Each end moves in by the largest fraction of the segment that any plane it is
+        # outside of cuts off, both measured on the original segment.
+        t0 = 0.0
+        t1 = 0.0
+        finite = True
+        for p in range(planes.shape[0]):
+            if not ((a | b) >> p) & 1:
+                continue
+            d0 = 0.0
+            d1 = 0.0
+            for k in range(4):
+                d0 += planes[p, k] * vertices[i0, k]
+                d1 += planes[p, k] * vertices[i1, k]
+            if not (np.isfinite(d0) and np.isfinite(d1)):
+                finite = False
+                break
+            if d1 < 0.0:
+                t1 = max(t1, d1 / (d1 - d0))
+            if d0 < 0.0:
+                t0 = max(t0, d0 / (d0 - d1))
+            if t0 + t1 >= 1.0:
+                break
+        if not finite or t0 + t1 >= 1.0:
+            continue
+        ends = [i0, i1]
+        for e in range(2):
+            if (a, b)[e] == 0:
+                continue
+            outside, inside = (i0, i1) if e == 0 else (i1, i0)
+            t = t0 if e == 0 else t1
+            for k in range(width):
+                out_vertices[nv, k] = vertices[outside, k] + t * (
+                    vertices[inside, k] - vertices[outside, k]
+                )
+            ends[e] = nv
+            nv += 1
+        out_lines[nl, 0] = ends[0]
+        out_lines[nl, 1] = ends[1]
+        out_lines[nl, 2] = lines[s, 2]  # flat shading keeps the original provoking vertex
+        nl += 1
+    return out_vertices[:nv], out_lines[:nl]
+
+
+def clip_lines(vertices: np.ndarray, lines: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Clip ``lines`` (rows v0, v1, provoking) over ``vertices`` (clip xyzw, then
+    attributes); returns the vertices, with the new ends appended, and the lines left."""
+    return _clip_lines_kernel(
+        np.ascontiguousarray(vertices, dtype=np.float64),
+        np.ascontiguousarray(lines, dtype=np.int64),
+        FRUSTUM_PLANES,
+    )
+
+
+def clip_points(vertices: np.ndarray, points: np.ndarray) -> np.ndarray:
+    """The ``points`` (vertex indices) whose clip position is finite and inside all six
+    planes; a wide point whose center is outside is dropped whole, as Mesa drops it."""
+    codes = _outcodes(np.ascontiguousarray(vertices[:, :4], dtype=np.float64), FRUSTUM_PLANES)
+    return points[codes[points] == 0]

@@ -12,6 +12,8 @@ from . import enums as E
 from . import state as S
 from .batch import VertexBatch
 from .framebuffer import Framebuffer
+from .lighting import apply_material_change
+from .matrices import identity
 
 MAX_CONTEXT_SIZE = 16384
 
@@ -20,17 +22,24 @@ class Context:
     """An offscreen GL 1.x context: RGBA8 color, 24-bit depth and 8-bit stencil buffers.
 
     Commands act on the current context: call :meth:`make_current` first (a new context is
-    made current if none is). ``shading="phong"`` (or ``GLEMU_SHADING=phong``) is accepted
-    for the per-pixel lighting mode of the lighting stage.
+    made current if none is). ``shading="phong"`` (or ``GLEMU_SHADING=phong``) lights
+    smooth-shaded lit triangles per pixel, as ``glShadeModel(GL_PHONG_WIN)`` does, so an
+    unchanged program can be switched to it. ``threads`` sets the number of row bands the
+    rasterizer splits the window into (the image does not depend on it).
     """
 
-    def __init__(self, width: int, height: int, *, shading: str | None = None) -> None:
+    def __init__(
+        self, width: int, height: int, *, shading: str | None = None, threads: int | None = None
+    ) -> None:
         width, height = int(width), int(height)
         if not (1 <= width <= MAX_CONTEXT_SIZE and 1 <= height <= MAX_CONTEXT_SIZE):
             raise ValueError(
                 f"context size {width}x{height} is outside 1..{MAX_CONTEXT_SIZE} in each direction"
             )
         self.shading = shading or os.environ.get("GLEMU_SHADING", "").lower() or None
+        if self.shading not in (None, "phong", "gouraud"):
+            raise ValueError(f"shading must be 'phong' or 'gouraud', not {self.shading!r}")
+        self.threads = threads  # rasterizer bands; None: as many as Numba's threads
         self.framebuffer = Framebuffer(width, height)
         self.error_flag = E.GL_NO_ERROR
 
@@ -45,13 +54,15 @@ class Context:
         self.hints = S.HintState()
         self.list_state = S.ListState()
         self.pixel_store = S.PixelStoreState()
+        self.line = S.LineState()
+        self.point = S.PointState()
         self.enabled: dict[int, bool] = dict(S.INITIAL_CAPABILITIES)
         self.arrays: dict[int, S.ClientArray] = S._client_arrays()
 
         self.stacks: dict[int, list[np.ndarray]] = {
-            E.GL_MODELVIEW: [S.identity()],
-            E.GL_PROJECTION: [S.identity()],
-            E.GL_TEXTURE: [S.identity()],
+            E.GL_MODELVIEW: [identity()],
+            E.GL_PROJECTION: [identity()],
+            E.GL_TEXTURE: [identity()],
         }
 
         # Display lists: name -> list of (command, args); glGenLists reserves names as
@@ -67,6 +78,7 @@ class Context:
         self.primitive_mode: int | None = None  # set between glBegin and glEnd
         self.batch: VertexBatch | None = None
         self.batch_initial: dict[str, tuple] = {}
+        self.batch_material = None  # both faces' packed materials when glBegin was called
         # Where glVertex & co. put their data: the batch between glBegin and glEnd, the
         # list's vertex batch while compiling, None otherwise.
         self.vertex_sink: VertexBatch | None = None
@@ -103,6 +115,14 @@ class Context:
             sink.add_event(name, values)
         if self.compiling is None:
             setattr(self.current, name, values)
+
+    def change_material(self, change: tuple) -> None:
+        """glMaterial: a masked change of the packed materials (lighting.material_change)."""
+        sink = self.vertex_sink
+        if sink is not None:
+            sink.add_event("material", change)
+        if self.compiling is None:
+            apply_material_change(self.lighting, change)
 
     # -- matrices ------------------------------------------------------------------------
 

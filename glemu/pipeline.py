@@ -3,14 +3,19 @@ transform, rasterization into the current context's framebuffer."""
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
 from . import enums as E
-from . import raster
+from . import lighting as L
+from . import matrices as M
+from . import raster, raster_lines
+from .api.lighting import sync_color_material
 from .batch import Vertices
-from .clip import clip_triangles
+from .clip import clip_lines, clip_points, clip_triangles
 from .context import Context
-from .primitives import TRIANGLE_MODES, triangles
+from .primitives import LINE_MODES, lines, points, triangles
 
 _CULL = {
     E.GL_FRONT: raster.CULL_FRONT,
@@ -19,28 +24,121 @@ _CULL = {
 }
 
 
-def vertex_stage(ctx: Context, vertices: Vertices) -> tuple[np.ndarray, np.ndarray]:
-    """Clip-space positions (n, 4) and the colors (n, 4) to rasterize, clamped to [0, 1]."""
-    eye = vertices.positions @ ctx.modelview.T
-    clip = eye @ ctx.projection.T
-    colors = np.clip(vertices.color, 0.0, 1.0)
-    return clip, colors
+@dataclass(frozen=True)
+class Shaded:
+    """The vertex stage's output: clip positions and the values the rasterizer takes."""
+
+    clip: np.ndarray  # (n, 4), float32 values
+    attributes: np.ndarray  # (n, 4 * colors per face [* 2 faces]), or (n, PHONG_WIDTH)
+    shading: int  # raster.SHADE_*
+    colors: int = 1  # RGBA colors per face: 2 with a separate specular color
+    two_sided: bool = False
+    phong: tuple | None = None  # (lights, model, materials, per-vertex materials?)
+
+
+def _shade_model(ctx: Context) -> int:
+    model = ctx.lighting.shade_model
+    if model == E.GL_FLAT:
+        return raster.SHADE_FLAT
+    lit = ctx.enabled[E.GL_LIGHTING]
+    if lit and (model == E.GL_PHONG_WIN or ctx.shading == "phong"):
+        return raster.SHADE_PHONG
+    return raster.SHADE_INTERPOLATED
+
+
+def vertex_stage(ctx: Context, vertices: Vertices, per_pixel_allowed: bool) -> Shaded:
+    """Transform (float32, in Mesa's order: the combined modelview-projection) and light."""
+    positions = vertices.positions.astype(np.float32)
+    with np.errstate(invalid="ignore", over="ignore"):
+        clip = M.transform_points(M.multiply(ctx.projection, ctx.modelview), positions)
+    shading = _shade_model(ctx)
+    if not ctx.enabled[E.GL_LIGHTING]:
+        return Shaded(clip, np.clip(vertices.color, 0.0, 1.0), shading)
+
+    lighting = ctx.lighting
+    sync_color_material(ctx)
+    with np.errstate(invalid="ignore", over="ignore"):
+        eye = M.transform_points(ctx.modelview, positions).astype(np.float64)
+    normals = L.eye_normals(
+        vertices.normal,
+        ctx.modelview.astype(np.float64),
+        ctx.enabled[E.GL_NORMALIZE],
+        ctx.enabled[E.GL_RESCALE_NORMAL],
+    )
+    lights = np.array(
+        [
+            L.pack_light(
+                light.ambient,
+                light.diffuse,
+                light.specular,
+                light.position,
+                light.spot_direction,
+                light.spot_exponent,
+                light.spot_cutoff,
+                light.attenuation,
+            )
+            for i, light in enumerate(lighting.lights)
+            if ctx.enabled[E.GL_LIGHT0 + i]
+        ]
+    ).reshape(-1, L.LIGHT_WIDTH)
+    separate = lighting.color_control == E.GL_SEPARATE_SPECULAR_COLOR
+    tracking = (
+        (lighting.color_material_face, lighting.color_material_mode)
+        if ctx.enabled[E.GL_COLOR_MATERIAL]
+        else None
+    )
+    model = L.pack_model(
+        lighting.model_ambient, lighting.local_viewer, lighting.two_side, separate, tracking
+    )
+    per_vertex = vertices.material is not None
+    materials = vertices.material if per_vertex else L.packed_materials(lighting)[None, :]
+    materials = np.ascontiguousarray(materials[:, : 2 * L.MATERIAL_WIDTH]).reshape(
+        -1, 2, L.MATERIAL_WIDTH
+    )
+    colors = np.ascontiguousarray(vertices.color, np.float64)
+    if shading == raster.SHADE_PHONG and per_pixel_allowed:
+        attributes = np.concatenate([eye[:, :3], normals, colors], axis=1)
+        return Shaded(
+            clip,
+            attributes,
+            shading,
+            two_sided=lighting.two_side,
+            phong=(lights, model, materials, per_vertex),
+        )
+    if shading == raster.SHADE_PHONG:
+        shading = raster.SHADE_INTERPOLATED  # lines and points are lit per vertex
+    lit = L.light_vertices(eye, normals, colors, materials, lights, model)
+    faces = 2 if lighting.two_side else 1
+    parts = 2 if separate else 1
+    # Columns: front primary, front secondary, back primary, back secondary.
+    columns = [
+        lit[:, 8 * f + 4 * c : 8 * f + 4 * c + 4] for f in range(faces) for c in range(parts)
+    ]
+    return Shaded(
+        clip, np.concatenate(columns, axis=1), shading, colors=parts, two_sided=lighting.two_side
+    )
 
 
 def window_coordinates(ctx: Context, clip: np.ndarray) -> np.ndarray:
-    """(n, 4): x, y counted down from the top row, z in the depth range, and 1/w."""
+    """(n, 4): x, y counted down from the top row, z in the depth range, and 1/w, as
+    llvmpipe computes them: 1/w, then fma(ndc, scale, translate) in float32."""
     vp = ctx.viewport
     fb_height = ctx.framebuffer.height
-    with np.errstate(divide="ignore", invalid="ignore"):
-        inv_w = 1.0 / clip[:, 3]
+    clip = clip.astype(np.float32)
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        inv_w = np.float32(1.0) / clip[:, 3]
         ndc = clip[:, :3] * inv_w[:, None]
     half_w, half_h = vp.width / 2.0, vp.height / 2.0
-    window = np.empty((len(clip), 4))
-    window[:, 0] = ndc[:, 0] * half_w + (vp.x + half_w)
     # GL's y counts up from the bottom row; the framebuffer's rows count down, as llvmpipe
     # renders a window-system buffer with the viewport flipped.
-    window[:, 1] = ndc[:, 1] * -half_h + (fb_height - vp.y - half_h)
-    window[:, 2] = ndc[:, 2] * ((vp.far - vp.near) / 2.0) + (vp.near + vp.far) / 2.0
+    scale = np.array([half_w, -half_h, (vp.far - vp.near) / 2.0], np.float32)
+    translate = np.array(
+        [vp.x + half_w, fb_height - (vp.y + half_h), (vp.near + vp.far) / 2.0], np.float32
+    )
+    window = np.empty((len(clip), 4))
+    with np.errstate(invalid="ignore", over="ignore"):
+        fused = ndc.astype(np.float64) * scale.astype(np.float64) + translate.astype(np.float64)
+        window[:, :3] = fused.astype(np.float32)
     window[:, 3] = inv_w
     return window
 
@@ -56,37 +154,106 @@ def _clip_rect(ctx: Context) -> tuple[int, int, int, int]:
     return x0, y0, x1, y1
 
 
-def draw(ctx: Context, mode: int, vertices: Vertices) -> None:
-    """Draw one batch of ``mode`` primitives into the framebuffer."""
-    if mode not in TRIANGLE_MODES:
-        raise NotImplementedError(
-            "glemu does not rasterize points and lines yet (GL_POINTS, GL_LINES, "
-            "GL_LINE_STRIP, GL_LINE_LOOP)"
-        )
-    if ctx.viewport.width == 0 or ctx.viewport.height == 0:
-        return
-    clip, colors = vertex_stage(ctx, vertices)
-    outside = np.abs(clip[:, :3]) > clip[:, 3:4]  # outside -w <= x, y, z <= w
-    tris = triangles(mode, len(vertices), clipping=bool(outside.any()))
-    if len(tris) == 0:
-        return
-    clipped, tris = clip_triangles(np.concatenate([clip, colors], axis=1), tris)
-    window = window_coordinates(ctx, clipped[:, :4])
-    cull = _CULL[ctx.polygon.cull_face_mode] if ctx.enabled[E.GL_CULL_FACE] else raster.CULL_NONE
+def _fragments(ctx: Context) -> raster.Fragments:
+    """The per-fragment operations and buffers of the draw."""
     fb = ctx.framebuffer
     depth_test = ctx.enabled[E.GL_DEPTH_TEST]
-    raster.rasterize_triangles(
-        window,
-        clipped[:, 4:8],
-        tris,
-        cull=cull,
-        front_is_clockwise=ctx.polygon.front_face == E.GL_CW,
-        flat=ctx.lighting.shade_model == E.GL_FLAT,
-        clip_rect=_clip_rect(ctx),
+    return raster.Fragments(
         depth_test=depth_test,
         depth_func=ctx.depth.func - E.GL_NEVER,
         depth_write=depth_test and bool(ctx.depth.mask),
         color_mask=ctx.color_buffer.color_mask,
         color=fb.color,
         depth=fb.depth,
+        threads=ctx.threads,
+    )
+
+
+def _framebuffer_rect(ctx: Context) -> tuple[int, int, int, int]:
+    # Wide lines and points are not cut to the viewport: llvmpipe clips them to its draw
+    # region, the framebuffer (without a scissor).
+    fb = ctx.framebuffer
+    return 0, 0, fb.width - 1, fb.height - 1
+
+
+def draw(ctx: Context, mode: int, vertices: Vertices) -> None:
+    """Draw one batch of ``mode`` primitives into the framebuffer."""
+    if mode == E.GL_POINTS:
+        _draw_points(ctx, vertices)
+    elif mode in LINE_MODES:
+        _draw_lines(ctx, mode, vertices)
+    else:
+        _draw_triangles(ctx, mode, vertices)
+
+
+def _draw_points(ctx: Context, vertices: Vertices) -> None:
+    # Even an empty viewport draws points (all at its corner), as Mesa does.
+    shaded = vertex_stage(ctx, vertices, per_pixel_allowed=False)
+    kept = clip_points(shaded.clip, points(len(vertices)))
+    if len(kept) == 0:
+        return
+    raster_lines.rasterize_points(
+        window_coordinates(ctx, shaded.clip),
+        shaded.attributes[:, : 4 * shaded.colors],
+        kept,
+        _fragments(ctx),
+        size=ctx.point.size,
+        clip_rect=_framebuffer_rect(ctx),
+        colors=shaded.colors,
+    )
+
+
+def _draw_lines(ctx: Context, mode: int, vertices: Vertices) -> None:
+    shaded = vertex_stage(ctx, vertices, per_pixel_allowed=False)
+    segments = lines(mode, len(vertices))
+    if len(segments) == 0:
+        return
+    width = 4 * shaded.colors  # lines always show their front colors
+    clipped, segments = clip_lines(
+        np.concatenate([shaded.clip, shaded.attributes[:, :width]], axis=1), segments
+    )
+    if len(segments) == 0:
+        return
+    raster_lines.rasterize_lines(
+        window_coordinates(ctx, clipped[:, :4]),
+        clipped[:, 4:],
+        segments,
+        _fragments(ctx),
+        width=ctx.line.width,
+        flat=shaded.shading == raster.SHADE_FLAT,
+        clip_rect=_framebuffer_rect(ctx),
+        colors=shaded.colors,
+    )
+
+
+def _draw_triangles(ctx: Context, mode: int, vertices: Vertices) -> None:
+    if ctx.viewport.width == 0 or ctx.viewport.height == 0:
+        return
+    shaded = vertex_stage(ctx, vertices, per_pixel_allowed=True)
+    clip = shaded.clip
+    outside = np.abs(clip[:, :3]) > clip[:, 3:4]  # outside -w <= x, y, z <= w
+    # Clipping and two-sided lighting send Mesa's batch through its draw pipeline, which
+    # splits quads differently (primitives.triangles).
+    tris = triangles(mode, len(vertices), clipping=bool(outside.any()) or shaded.two_sided)
+    if len(tris) == 0:
+        return
+    clipped, tris = clip_triangles(np.concatenate([clip, shaded.attributes], axis=1), tris)
+    cull = _CULL[ctx.polygon.cull_face_mode] if ctx.enabled[E.GL_CULL_FACE] else raster.CULL_NONE
+    phong = None
+    if shaded.phong is not None:
+        lights, model, materials, per_vertex = shaded.phong
+        rows = tris[:, 3] if per_vertex else np.zeros(len(tris), np.int64)
+        phong = (lights, model, materials, np.ascontiguousarray(rows, np.int64))
+    raster.rasterize_triangles(
+        window_coordinates(ctx, clipped[:, :4]),
+        clipped[:, 4:],
+        tris,
+        _fragments(ctx),
+        cull=cull,
+        front_ccw=ctx.polygon.front_face == E.GL_CCW,
+        shading=shaded.shading,
+        clip_rect=_clip_rect(ctx),
+        two_sided=shaded.two_sided,
+        colors=shaded.colors,
+        phong=phong,
     )

@@ -1,10 +1,12 @@
-"""Stage 5a, primitive assembly: a primitive mode's vertices as triangles.
+"""Stage 5a, primitive assembly: a primitive mode's vertices as triangles, lines or points.
 
 Each triangle is (v0, v1, v2, provoking); the order and the split of quads and polygons are
 those of gallium's draw module for GL's last-vertex convention (``draw_decompose_tmp.h``),
 so that smooth shading across a quad's diagonal and flat shading match Mesa: the provoking
 vertex is the last of each triangle, the 4th vertex of each quad, the 1st of a polygon.
-Quads are the exception measured against Mesa 22.3: see ``triangles``.
+Quads are the exception measured against Mesa 22.3: see ``triangles``. Lines are
+(v0, v1, provoking) with the provoking vertex the last of each segment, the first vertex
+for the segment that closes a line loop.
 """
 
 from __future__ import annotations
@@ -23,6 +25,8 @@ TRIANGLE_MODES = frozenset(
         E.GL_POLYGON,
     }
 )
+
+LINE_MODES = frozenset({E.GL_LINES, E.GL_LINE_STRIP, E.GL_LINE_LOOP})
 
 
 def _with_provoking_last(tris: np.ndarray) -> np.ndarray:
@@ -72,3 +76,26 @@ def triangles(mode: int, n: int, clipping: bool) -> np.ndarray:
     else:
         raise ValueError(f"not a triangle mode: {mode:#x}")
     return _with_provoking_last(tris.reshape(-1, 3).astype(np.int64))
+
+
+def lines(mode: int, n: int) -> np.ndarray:
+    """(m, 3) int64 rows (v0, v1, provoking vertex) for ``n`` vertices of a line mode."""
+    if mode == E.GL_LINES:
+        first = np.arange(0, n - 1, 2)
+        segments = np.stack([first, first + 1], axis=1)
+    elif mode in (E.GL_LINE_STRIP, E.GL_LINE_LOOP):
+        i = np.arange(max(n - 1, 0))
+        segments = np.stack([i, i + 1], axis=1)
+        if mode == E.GL_LINE_LOOP and n >= 2:
+            # The closing segment runs from the last vertex back to the first, which
+            # provokes it; two vertices make two segments, there and back (as Mesa draws).
+            segments = np.concatenate([segments, [[n - 1, 0]]])
+    else:
+        raise ValueError(f"not a line mode: {mode:#x}")
+    segments = segments.reshape(-1, 2).astype(np.int64)
+    return np.concatenate([segments, segments[:, 1:2]], axis=1)
+
+
+def points(n: int) -> np.ndarray:
+    """(n,) int64: every vertex of GL_POINTS is a point of its own."""
+    return np.arange(n, dtype=np.int64)

@@ -15,13 +15,19 @@ llvmpipe rasterizes a window-system buffer in; ``pipeline`` flips y before calli
 
 The work is split in two kernels: ``_setup`` (per triangle, in parallel) and ``_rasterize``
 (per band of rows, in parallel, every band visiting the triangles in order), so each pixel
-sees the triangles in submission order whatever the number of threads.
+sees the triangles in submission order whatever the number of threads. ``raster_lines``
+hands lines (four edges) and points (none: their bounds are their squares) to the same
+``_rasterize``.
 """
 
 from __future__ import annotations
 
+import math
+
 import numba as nb
 import numpy as np
+
+from .lighting import shade
 
 FIXED_ONE = 256  # 1/256 pixel subpixel precision (8 bits)
 DEPTH_MAX = float((1 << 24) - 1)
@@ -72,25 +78,63 @@ def _depth_passes(func: int, z: int, stored: int) -> bool:
     return func == DEPTH_ALWAYS
 
 
+@nb.njit(cache=True, inline="always")
+def _fma32(a: np.float32, b: np.float32, c: np.float32) -> np.float32:
+    # fmaf of float32 operands: the product is exact in double, then one rounding to
+    # float32 (a second rounding of the double sum is possible, and negligible).
+    return np.float32(np.float64(a) * np.float64(b) + np.float64(c))
+
+
+@nb.njit(cache=True, inline="always")
+def _plane(
+    a0: np.float32,
+    a1: np.float32,
+    a2: np.float32,
+    x0c: np.float32,
+    y0c: np.float32,
+    dx01o: np.float32,
+    dy01o: np.float32,
+    dx20o: np.float32,
+    dy20o: np.float32,
+    out: np.ndarray,
+) -> None:
+    """An attribute's plane (a at pixel (0, 0), da/dx, da/dy), in float32 in the order of
+    llvmpipe's setup (``lp_state_setup.c``)."""
+    da01 = a0 - a1
+    da20 = a2 - a0
+    dadx = da01 * dy20o - da20 * dy01o
+    dady = da20 * dx01o - da01 * dx20o
+    out[0] = a0 - (dadx * x0c + dady * y0c)
+    out[1] = dadx
+    out[2] = dady
+
+
 @nb.njit(cache=True, parallel=True)
 def _setup(
     window: np.ndarray,
     attributes: np.ndarray,
     triangles: np.ndarray,
     cull: int,
-    front_is_clockwise: bool,
+    front_ccw: bool,
     flat: bool,
+    two_sided: bool,
+    per_face: bool,
+    face_width: int,
     clip_rect: np.ndarray,
     edges: np.ndarray,
     bounds: np.ndarray,
     planes: np.ndarray,
+    faces: np.ndarray,
     live: np.ndarray,
 ) -> None:
     """Per triangle: edges (m, 3, 3) int64 rows (A, B, C) with a pixel inside where
-    A X + B Y + C > 0 at its center; bounds (m, 4) pixel rows/columns; planes (m, 2 + k, 3)
-    for 1/w, z and each attribute (times 1/w unless flat); live (m) whether to draw."""
+    A X + B Y + C > 0 at its center; bounds (m, 4) pixel columns/rows; planes
+    (m, 2 + face_width, 3) for 1/w, z and each attribute (times 1/w unless flat); faces (m)
+    0 front, 1 back (always 0 unless ``two_sided``); live (m) whether to draw.
+    ``attributes`` holds ``face_width`` columns, or with ``per_face`` that many for each
+    face, the back face's after the front's."""
     m = triangles.shape[0]
-    k = attributes.shape[1]
+    half = np.float32(0.5)
     for t in nb.prange(m):
         live[t] = False
         i0, i1, i2 = triangles[t, 0], triangles[t, 1], triangles[t, 2]
@@ -99,32 +143,30 @@ def _setup(
         x0, y0 = _snap(window[i0, WX]), _snap(window[i0, WY])
         x1, y1 = _snap(window[i1, WX]), _snap(window[i1, WY])
         x2, y2 = _snap(window[i2, WX]), _snap(window[i2, WY])
-        # Twice the signed area in the y-down frame; negative means counter-clockwise as
-        # GL sees the window (y up).
-        area = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0)
+        # llvmpipe's area: positive for triangles counter-clockwise in GL's window (y up).
+        area = (x0 - x1) * (y2 - y0) - (x2 - x0) * (y0 - y1)
         if area == 0:
             continue
-        clockwise = area > 0
-        front = clockwise == front_is_clockwise
+        front = (area > 0) == front_ccw
         if cull == CULL_ALL or (cull == CULL_FRONT and front) or (cull == CULL_BACK and not front):
             continue
-        if area < 0:  # orient every triangle the same way: interior on the positive side
-            i1, i2 = i2, i1
-            x1, y1, x2, y2 = x2, y2, x1, y1
+        if area < 0:  # llvmpipe sets every triangle up counter-clockwise: (v1, v0, v2)
+            i0, i1 = i1, i0
+            x0, y0, x1, y1 = x1, y1, x0, y0
+        faces[t] = 0 if front or not two_sided else 1
         xs = (x0, x1, x2)
         ys = (y0, y1, y2)
-        for e in range(3):
-            xa, ya = xs[e], ys[e]
-            xb, yb = xs[(e + 1) % 3], ys[(e + 1) % 3]
-            a = ya - yb
-            b = xb - xa
-            c = -(a * xa + b * ya)
-            # Ties: a left edge (a > 0 here) or a horizontal bottom edge is inside.
-            if a > 0 or (a == 0 and b < 0):
+        for i in range(3):
+            j = (i + 1) % 3
+            dcdx = ys[i] - ys[j]
+            dcdy = xs[i] - xs[j]
+            c = dcdx * xs[i] - dcdy * ys[i]
+            # Ties: left edges and (bottom_edge_rule) GL-bottom edges are inside.
+            if dcdx < 0 or (dcdx == 0 and dcdy < 0):
                 c += 1
-            edges[t, e, 0] = a * FIXED_ONE
-            edges[t, e, 1] = b * FIXED_ONE
-            edges[t, e, 2] = c
+            edges[t, i, 0] = -dcdx * FIXED_ONE
+            edges[t, i, 1] = dcdy * FIXED_ONE
+            edges[t, i, 2] = c
         xmin = min(x0, min(x1, x2))
         xmax = max(x0, max(x1, x2))
         ymin = min(y0, min(y1, y2))
@@ -137,46 +179,78 @@ def _setup(
         if bounds[t, 0] > bounds[t, 2] or bounds[t, 1] > bounds[t, 3]:
             continue
 
-        # Planes through the float positions, relative to pixel (0, 0)'s center.
-        fx0 = window[i0, WX] - 0.5
-        fy0 = window[i0, WY] - 0.5
-        ex1 = window[i1, WX] - window[i0, WX]
-        ey1 = window[i1, WY] - window[i0, WY]
-        ex2 = window[i2, WX] - window[i0, WX]
-        ey2 = window[i2, WY] - window[i0, WY]
-        det = ex1 * ey2 - ex2 * ey1
-        if det == 0.0 or not np.isfinite(det):
+        # Attribute planes through the float positions, in float32 as llvmpipe sets them up.
+        p0x, p0y = np.float32(window[i0, WX]), np.float32(window[i0, WY])
+        p1x, p1y = np.float32(window[i1, WX]), np.float32(window[i1, WY])
+        p2x, p2y = np.float32(window[i2, WX]), np.float32(window[i2, WY])
+        x0c, y0c = p0x - half, p0y - half
+        dx01, dy01 = p0x - p1x, p0y - p1y
+        dx20, dy20 = p2x - p0x, p2y - p0y
+        ooa = np.float32(1.0) / (dx01 * dy20 - dy01 * dx20)
+        if not np.isfinite(ooa):
             continue
-        inv_det = 1.0 / det
-        for p in range(2 + k):
-            provoking = triangles[t, 3]
-            if p == 0:
-                v0, v1, v2 = window[i0, WINV_W], window[i1, WINV_W], window[i2, WINV_W]
-            elif p == 1:
-                v0, v1, v2 = window[i0, WZ], window[i1, WZ], window[i2, WZ]
-            elif flat:
-                v0 = v1 = v2 = attributes[provoking, p - 2]
-            else:
-                v0 = attributes[i0, p - 2] * window[i0, WINV_W]
-                v1 = attributes[i1, p - 2] * window[i1, WINV_W]
-                v2 = attributes[i2, p - 2] * window[i2, WINV_W]
-            d1 = v1 - v0
-            d2 = v2 - v0
-            dx = (d1 * ey2 - d2 * ey1) * inv_det
-            dy = (d2 * ex1 - d1 * ex2) * inv_det
-            planes[t, p, 0] = v0 - dx * fx0 - dy * fy0
-            planes[t, p, 1] = dx
-            planes[t, p, 2] = dy
+        dx01o, dy01o, dx20o, dy20o = dx01 * ooa, dy01 * ooa, dx20 * ooa, dy20 * ooa
+        for p in range(2):
+            column = WINV_W if p == 0 else WZ
+            _plane(
+                np.float32(window[i0, column]),
+                np.float32(window[i1, column]),
+                np.float32(window[i2, column]),
+                x0c,
+                y0c,
+                dx01o,
+                dy01o,
+                dx20o,
+                dy20o,
+                planes[t, p],
+            )
+        offset = face_width * faces[t] if per_face else 0
+        provoking = triangles[t, 3]
+        for a in range(face_width):
+            column = offset + a
+            if flat:
+                planes[t, 2 + a, 0] = np.float32(attributes[provoking, column])
+                planes[t, 2 + a, 1] = 0.0
+                planes[t, 2 + a, 2] = 0.0
+                continue
+            _plane(
+                np.float32(attributes[i0, column]) * np.float32(window[i0, WINV_W]),
+                np.float32(attributes[i1, column]) * np.float32(window[i1, WINV_W]),
+                np.float32(attributes[i2, column]) * np.float32(window[i2, WINV_W]),
+                x0c,
+                y0c,
+                dx01o,
+                dy01o,
+                dx20o,
+                dy20o,
+                planes[t, 2 + a],
+            )
         live[t] = True
 
 
 @nb.njit(cache=True, inline="always")
-def _unorm8(c: float) -> np.uint8:
+def _evaluate(planes: np.ndarray, t: int, p: int, x: np.float32, y: np.float32) -> np.float32:
+    # llvmpipe: fma(dady, y, fma(dadx, x, a0)) at the pixel center.
+    return _fma32(
+        np.float32(planes[t, p, 2]),
+        y,
+        _fma32(np.float32(planes[t, p, 1]), x, np.float32(planes[t, p, 0])),
+    )
+
+
+@nb.njit(cache=True, inline="always")
+def _unorm8(c: np.float32) -> np.uint8:
     if not c > 0.0:
         return np.uint8(0)
     if c >= 1.0:
         return np.uint8(255)
-    return np.uint8(np.rint(c * 255.0))
+    return np.uint8(np.rint(np.float32(c * np.float32(255.0))))
+
+
+# How fragments get their color from the planes.
+SHADE_INTERPOLATED, SHADE_FLAT, SHADE_PHONG = 0, 1, 2
+# Per-pixel lighting's planes after 1/w and z: eye position, normal, vertex color.
+PHONG_EYE, PHONG_NORMAL, PHONG_COLOR, PHONG_WIDTH = 0, 3, 6, 10
 
 
 @nb.njit(cache=True, parallel=True)
@@ -185,7 +259,13 @@ def _rasterize(
     bounds: np.ndarray,
     planes: np.ndarray,
     live: np.ndarray,
-    flat: bool,
+    faces: np.ndarray,
+    shading: int,
+    colors: int,
+    lights: np.ndarray,
+    model: np.ndarray,
+    materials: np.ndarray,
+    material_rows: np.ndarray,
     depth_test: bool,
     depth_func: int,
     depth_write: bool,
@@ -194,13 +274,19 @@ def _rasterize(
     depth: np.ndarray,
     bands: int,
 ) -> None:
+    """Fragments of the primitives set up in (edges, bounds, planes, live), per band of
+    rows. ``colors`` is how many RGBA colors the planes carry (2: primary and secondary,
+    summed per fragment); with SHADE_PHONG the planes carry PHONG_WIDTH values and each
+    fragment is lit (``lighting.shade``) with its primitive's face and material row."""
     height = color.shape[0]
     m = edges.shape[0]
     rows_per_band = (height + bands - 1) // bands
     for band in nb.prange(bands):
         band_top = band * rows_per_band
         band_bottom = min(height, band_top + rows_per_band) - 1
-        rgba = np.empty(4)
+        rgba = np.empty(4, np.float32)
+        lit = np.empty(8)
+        vertex_color = np.empty(4)
         for t in range(m):
             if not live[t]:
                 continue
@@ -209,7 +295,7 @@ def _rasterize(
             for y in range(y_start, y_end + 1):
                 x_first = bounds[t, 0]
                 x_last = bounds[t, 2]
-                for e in range(3):
+                for e in range(edges.shape[1]):  # 3 for triangles; lines and points vary
                     a = edges[t, e, 0]
                     rhs = -(edges[t, e, 1] * y + edges[t, e, 2])  # inside where a x > rhs
                     if a > 0:
@@ -218,85 +304,193 @@ def _rasterize(
                         x_last = min(x_last, -(rhs // -a) - 1)
                     elif rhs >= 0:
                         x_last = x_first - 1
+                fy = np.float32(y)
                 for x in range(x_first, x_last + 1):
-                    z = planes[t, 1, 0] + planes[t, 1, 1] * x + planes[t, 1, 2] * y
-                    z = min(max(z, 0.0), 1.0)
-                    z24 = np.uint32(np.rint(z * DEPTH_MAX))
+                    fx = np.float32(x)
+                    z = _evaluate(planes, t, 1, fx, fy)
+                    z = min(max(z, np.float32(0.0)), np.float32(1.0))
+                    z24 = np.uint32(np.rint(np.float32(z * np.float32(DEPTH_MAX))))
                     if depth_test:
                         if not _depth_passes(depth_func, z24, depth[y, x]):
                             continue
                         if depth_write:
                             depth[y, x] = z24
-                    if flat:
+                    if shading == SHADE_FLAT:
                         for c in range(4):
                             rgba[c] = planes[t, 2 + c, 0]
+                            if colors == 2:
+                                rgba[c] += np.float32(planes[t, 6 + c, 0])
                     else:
-                        inv_w = planes[t, 0, 0] + planes[t, 0, 1] * x + planes[t, 0, 2] * y
-                        for c in range(4):
-                            p = 2 + c
-                            value = planes[t, p, 0] + planes[t, p, 1] * x + planes[t, p, 2] * y
-                            rgba[c] = value / inv_w
+                        rw = np.float32(1.0) / _evaluate(planes, t, 0, fx, fy)
+                        if shading == SHADE_PHONG:
+                            _light_fragment(
+                                planes,
+                                t,
+                                fx,
+                                fy,
+                                rw,
+                                faces[t],
+                                lights,
+                                model,
+                                materials[material_rows[t]],
+                                vertex_color,
+                                lit,
+                            )
+                            for c in range(4):
+                                rgba[c] = np.float32(min(max(lit[c], 0.0), 1.0)) + np.float32(
+                                    min(max(lit[4 + c], 0.0), 1.0)
+                                )
+                        else:
+                            for c in range(4):
+                                rgba[c] = _evaluate(planes, t, 2 + c, fx, fy) * rw
+                                if colors == 2:
+                                    rgba[c] += _evaluate(planes, t, 6 + c, fx, fy) * rw
                     for c in range(4):
                         if color_mask[c]:
                             color[y, x, c] = _unorm8(rgba[c])
+
+
+@nb.njit(cache=True, inline="always")
+def _light_fragment(planes, t, fx, fy, rw, face, lights, model, material, vertex_color, out):
+    """Per-pixel lighting: the perspective-correct eye position and normal (renormalized),
+    and the vertex color for color material, lit by the same ``shade`` as vertices."""
+    px = _evaluate(planes, t, 2 + PHONG_EYE, fx, fy) * rw
+    py = _evaluate(planes, t, 3 + PHONG_EYE, fx, fy) * rw
+    pz = _evaluate(planes, t, 4 + PHONG_EYE, fx, fy) * rw
+    nx = _evaluate(planes, t, 2 + PHONG_NORMAL, fx, fy) * rw
+    ny = _evaluate(planes, t, 3 + PHONG_NORMAL, fx, fy) * rw
+    nz = _evaluate(planes, t, 4 + PHONG_NORMAL, fx, fy) * rw
+    length = math.sqrt(nx * nx + ny * ny + nz * nz)
+    inv = 1.0 / length if length > 0.0 else 0.0
+    for c in range(4):
+        vertex_color[c] = _evaluate(planes, t, 2 + PHONG_COLOR + c, fx, fy) * rw
+    shade(
+        px, py, pz, nx * inv, ny * inv, nz * inv, vertex_color, material, lights, model, out, face
+    )
+
+
+class Fragments:
+    """The per-fragment state and buffers a draw writes with, and how fragments are
+    colored; built once per draw by the pipeline and shared by triangles, lines, points."""
+
+    def __init__(
+        self,
+        *,
+        depth_test: bool,
+        depth_func: int,
+        depth_write: bool,
+        color_mask: tuple,
+        color: np.ndarray,
+        depth: np.ndarray,
+        threads: int | None = None,
+    ) -> None:
+        self.depth_test = depth_test
+        self.depth_func = depth_func
+        self.depth_write = depth_write
+        self.color_mask = np.asarray(color_mask, np.bool_)
+        self.color = color
+        self.depth = depth
+        self.bands = max(1, threads or nb.get_num_threads())
+
+    def run(
+        self,
+        edges: np.ndarray,
+        bounds: np.ndarray,
+        planes: np.ndarray,
+        live: np.ndarray,
+        *,
+        shading: int,
+        colors: int = 1,
+        faces: np.ndarray | None = None,
+        phong: tuple | None = None,
+    ) -> None:
+        """Rasterize set-up primitives; ``phong`` is (lights, model, materials,
+        material_rows) for SHADE_PHONG."""
+        m = len(live)
+        if faces is None:
+            faces = np.zeros(m, np.int64)
+        lights, model, materials, rows = phong if phong is not None else _no_lighting(m)
+        _rasterize(
+            edges,
+            bounds,
+            planes,
+            live,
+            faces,
+            shading,
+            colors,
+            lights,
+            model,
+            materials,
+            rows,
+            self.depth_test,
+            self.depth_func,
+            self.depth_write,
+            self.color_mask,
+            self.color,
+            self.depth,
+            self.bands,
+        )
+
+
+def _no_lighting(m: int) -> tuple:
+    """Empty lighting arguments for draws that are not lit per pixel."""
+    from .lighting import LIGHT_WIDTH, MATERIAL_WIDTH, MODEL_WIDTH
+
+    return (
+        np.zeros((0, LIGHT_WIDTH)),
+        np.zeros(MODEL_WIDTH),
+        np.zeros((1, 2, MATERIAL_WIDTH)),
+        np.zeros(m, np.int64),
+    )
 
 
 def rasterize_triangles(
     window: np.ndarray,
     attributes: np.ndarray,
     triangles: np.ndarray,
+    fragments: Fragments,
     *,
     cull: int,
-    front_is_clockwise: bool,
-    flat: bool,
+    front_ccw: bool,
+    shading: int,
     clip_rect: tuple[int, int, int, int],
-    depth_test: bool,
-    depth_func: int,
-    depth_write: bool,
-    color_mask: tuple,
-    color: np.ndarray,
-    depth: np.ndarray,
-    threads: int | None = None,
+    two_sided: bool = False,
+    colors: int = 1,
+    phong: tuple | None = None,
 ) -> None:
-    """Draw ``triangles`` (m, 4: v0, v1, v2, provoking) into ``color`` and ``depth``.
+    """Draw ``triangles`` (m, 4: v0, v1, v2, provoking).
 
-    ``window`` (n, 4) holds x, y (down), z in [0, 1] and 1/w per vertex; ``attributes``
-    (n, 4) the RGBA colors; ``clip_rect`` the inclusive pixel columns and rows (x0, y0, x1, y1)
-    that may be written.
+    ``window`` (n, 4) holds x, y (down), z in [0, 1] and 1/w per vertex; ``attributes`` the
+    values to interpolate: ``colors`` RGBA colors per face (front, then back when
+    ``two_sided``), or with SHADE_PHONG the PHONG_WIDTH values. ``clip_rect`` is the
+    inclusive pixel columns and rows (x0, y0, x1, y1) that may be written.
     """
     m = len(triangles)
     if m == 0:
         return
-    k = attributes.shape[1]
+    face_width = PHONG_WIDTH if shading == SHADE_PHONG else 4 * colors
     edges = np.empty((m, 3, 3), np.int64)
     bounds = np.empty((m, 4), np.int64)
-    planes = np.empty((m, 2 + k, 3), np.float64)
+    planes = np.empty((m, 2 + face_width, 3), np.float64)
+    faces = np.zeros(m, np.int64)
     live = np.empty(m, np.bool_)
     _setup(
         np.ascontiguousarray(window, np.float64),
         np.ascontiguousarray(attributes, np.float64),
         np.ascontiguousarray(triangles, np.int64),
         cull,
-        front_is_clockwise,
-        flat,
+        front_ccw,
+        shading == SHADE_FLAT,
+        two_sided,
+        two_sided and shading != SHADE_PHONG,
+        face_width,
         np.asarray(clip_rect, np.int64),
         edges,
         bounds,
         planes,
+        faces,
         live,
     )
-    bands = threads or nb.get_num_threads()
-    _rasterize(
-        edges,
-        bounds,
-        planes,
-        live,
-        flat,
-        depth_test,
-        depth_func,
-        depth_write,
-        np.asarray(color_mask, np.bool_),
-        color,
-        depth,
-        max(1, bands),
+    fragments.run(
+        edges, bounds, planes, live, shading=shading, colors=colors, faces=faces, phong=phong
     )

@@ -22,10 +22,6 @@ VIEWPORT_BOUNDS = (-32768, 32767)  # where glViewport clamps x and y
 SUBPIXEL_BITS = 8
 
 
-def identity() -> np.ndarray:
-    return np.eye(4, dtype=np.float64)
-
-
 @dataclass
 class CurrentState:
     """GL_CURRENT_BIT: the values the next vertex takes, as tuples of floats named as
@@ -64,11 +60,54 @@ class PolygonState:
     front_face: int = E.GL_CCW
 
 
+MAX_LIGHTS = 8
+
+
+@dataclass
+class Light:
+    """One light source; position and spot direction are in eye space, transformed by the
+    modelview current when they were set (GL 2.1 section 2.14.1)."""
+
+    ambient: tuple = (0.0, 0.0, 0.0, 1.0)
+    diffuse: tuple = (0.0, 0.0, 0.0, 1.0)
+    specular: tuple = (0.0, 0.0, 0.0, 1.0)
+    position: tuple = (0.0, 0.0, 1.0, 0.0)
+    spot_direction: tuple = (0.0, 0.0, -1.0)
+    spot_exponent: float = 0.0
+    spot_cutoff: float = 180.0
+    attenuation: tuple = (1.0, 0.0, 0.0)  # constant, linear, quadratic
+
+
+def _initial_lights() -> list[Light]:
+    # Light 0 alone is white (GL 2.1 table 2.10).
+    first = Light(diffuse=(1.0, 1.0, 1.0, 1.0), specular=(1.0, 1.0, 1.0, 1.0))
+    return [first] + [Light() for _ in range(MAX_LIGHTS - 1)]
+
+
+@dataclass
+class Material:
+    ambient: tuple = (0.2, 0.2, 0.2, 1.0)
+    diffuse: tuple = (0.8, 0.8, 0.8, 1.0)
+    specular: tuple = (0.0, 0.0, 0.0, 1.0)
+    emission: tuple = (0.0, 0.0, 0.0, 1.0)
+    shininess: float = 0.0
+    color_indexes: tuple = (0.0, 1.0, 1.0)
+
+
 @dataclass
 class LightingState:
-    """GL_LIGHTING_BIT (the parts that exist so far)."""
+    """GL_LIGHTING_BIT: the shade model, lights, materials (front, back), the light model
+    and color material (their enables live in Context.enabled)."""
 
     shade_model: int = E.GL_SMOOTH
+    lights: list = field(default_factory=_initial_lights)
+    materials: list = field(default_factory=lambda: [Material(), Material()])
+    model_ambient: tuple = (0.2, 0.2, 0.2, 1.0)
+    local_viewer: bool = False
+    two_side: bool = False
+    color_control: int = E.GL_SINGLE_COLOR
+    color_material_face: int = E.GL_FRONT_AND_BACK
+    color_material_mode: int = E.GL_AMBIENT_AND_DIFFUSE
 
 
 @dataclass
@@ -206,3 +245,23 @@ INITIAL_CAPABILITIES: dict[int, bool] = {
     **{E.GL_MAP1_COLOR_4 + i: False for i in range(9)},
     **{E.GL_MAP2_COLOR_4 + i: False for i in range(9)},
 }
+
+
+# Line and point limits, the values Mesa 22.3's llvmpipe reports (aliased and smooth alike).
+LINE_WIDTH_RANGE = (1.0, 255.0)
+POINT_SIZE_RANGE = (1.0, 255.0)
+WIDTH_GRANULARITY = float(np.float32(0.1))  # GL_LINE_WIDTH_ and GL_POINT_SIZE_GRANULARITY
+
+
+@dataclass
+class LineState:
+    """GL_LINE_BIT (the width; smooth lines and stipple are not built yet)."""
+
+    width: float = 1.0
+
+
+@dataclass
+class PointState:
+    """GL_POINT_BIT (the size; smooth points are not built yet)."""
+
+    size: float = 1.0

@@ -21,9 +21,11 @@ import numpy as np
 from .. import enums as _enums
 from ..api import arrays as _arrays
 from ..api import buffers as _buffers
+from ..api import lighting as _lighting
 from ..api import lists as _lists
 from ..api import modes as _modes
 from ..api import queries as _queries
+from ..api import rasterization as _rasterization
 from ..api import transform as _transform
 from ..api import vertex as _vertex
 from ..api.command import gl_command as _gl_command
@@ -33,12 +35,23 @@ from ..errors import GLError, NullFunctionError  # noqa: F401 - GLError is expor
 # -- the entry points --------------------------------------------------------------------
 
 _ENTRIES: dict[str, Callable[..., Any]] = {}
-for _module in (_transform, _vertex, _lists, _arrays, _modes, _buffers, _queries):
+for _module in (
+    _transform,
+    _vertex,
+    _lists,
+    _arrays,
+    _modes,
+    _buffers,
+    _queries,
+    _rasterization,
+    _lighting,
+):
     for _value in vars(_module).values():
         _name = getattr(_value, "__name__", "")
         if hasattr(_value, "command") and _name.startswith("gl") and _name.isidentifier():
             _ENTRIES[_name] = _value
 _ENTRIES.update(_vertex.VARIANTS)
+_ENTRIES.update(_lighting.MATERIAL_VARIANTS)
 _ENTRIES["glArrayElement"] = _arrays.glArrayElement
 globals().update(_ENTRIES)
 
@@ -67,6 +80,23 @@ glGetBooleanv = _pyopengl_getter(_queries.glGetBooleanv)
 glGetIntegerv = _pyopengl_getter(_queries.glGetIntegerv)
 glGetFloatv = _pyopengl_getter(_queries.glGetFloatv)
 glGetDoublev = _pyopengl_getter(_queries.glGetDoublev)
+
+
+def _scalar_when_single(raw: Callable[..., Any]) -> Callable[..., Any]:
+    """glGetLightfv & co. as PyOpenGL returns them: a numpy scalar for a single value."""
+
+    def get(*args: Any) -> Any:
+        values = raw(*args)
+        return values[0] if values is not None and values.size == 1 else values
+
+    get.__name__ = get.__qualname__ = raw.__name__
+    return get
+
+
+glGetLightfv = _scalar_when_single(_lighting.get_lightfv)
+glGetLightiv = _scalar_when_single(_lighting.get_lightiv)
+glGetMaterialfv = _scalar_when_single(_lighting.get_materialfv)
+glGetMaterialiv = _scalar_when_single(_lighting.get_materialiv)
 glGetBoolean, glGetInteger, glGetFloat, glGetDouble = (
     glGetBooleanv,
     glGetIntegerv,

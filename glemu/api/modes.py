@@ -5,6 +5,7 @@ from __future__ import annotations
 from .. import enums as E
 from ..context import Context
 from .command import gl_command
+from .lighting import sync_color_material
 
 CLIENT_ARRAYS = (
     E.GL_VERTEX_ARRAY,
@@ -27,6 +28,8 @@ def _set_capability(ctx: Context, cap: int, value: bool) -> None:
     if cap not in ctx.enabled:
         ctx.set_error(E.GL_INVALID_ENUM)
         return
+    if cap == E.GL_COLOR_MATERIAL and not value:
+        sync_color_material(ctx)  # the material keeps the color it tracked last
     ctx.enabled[cap] = value
 
 
@@ -85,7 +88,7 @@ def front_face(ctx: Context, mode: int) -> None:
 
 @gl_command("glShadeModel", convert=_enum)
 def shade_model(ctx: Context, mode: int) -> None:
-    if mode not in (E.GL_FLAT, E.GL_SMOOTH):
+    if mode not in (E.GL_FLAT, E.GL_SMOOTH, E.GL_PHONG_WIN):
         ctx.set_error(E.GL_INVALID_ENUM)
         return
     ctx.lighting.shade_model = mode

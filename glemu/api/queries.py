@@ -62,12 +62,22 @@ STATE: dict[int, tuple[Getter, str]] = {
     E.GL_CULL_FACE_MODE: (lambda ctx: (ctx.polygon.cull_face_mode,), ENUM),
     E.GL_FRONT_FACE: (lambda ctx: (ctx.polygon.front_face,), ENUM),
     E.GL_SHADE_MODEL: (lambda ctx: (ctx.lighting.shade_model,), ENUM),
+    # lighting
+    E.GL_LIGHT_MODEL_AMBIENT: (lambda ctx: ctx.lighting.model_ambient, NORMALIZED),
+    E.GL_LIGHT_MODEL_LOCAL_VIEWER: (lambda ctx: (ctx.lighting.local_viewer,), BOOL),
+    E.GL_LIGHT_MODEL_TWO_SIDE: (lambda ctx: (ctx.lighting.two_side,), BOOL),
+    E.GL_LIGHT_MODEL_COLOR_CONTROL: (lambda ctx: (ctx.lighting.color_control,), ENUM),
+    E.GL_COLOR_MATERIAL_FACE: (lambda ctx: (ctx.lighting.color_material_face,), ENUM),
+    E.GL_COLOR_MATERIAL_PARAMETER: (lambda ctx: (ctx.lighting.color_material_mode,), ENUM),
+    E.GL_MAX_LIGHTS: (_const(S.MAX_LIGHTS), INT),
     E.GL_DEPTH_FUNC: (lambda ctx: (ctx.depth.func,), ENUM),
     E.GL_DEPTH_WRITEMASK: (lambda ctx: (ctx.depth.mask,), BOOL),
     E.GL_DEPTH_CLEAR_VALUE: (lambda ctx: (ctx.depth.clear_value,), NORMALIZED),
     E.GL_COLOR_CLEAR_VALUE: (lambda ctx: ctx.color_buffer.clear_color, NORMALIZED),
     E.GL_COLOR_WRITEMASK: (lambda ctx: ctx.color_buffer.color_mask, BOOL),
     E.GL_STENCIL_CLEAR_VALUE: (lambda ctx: (ctx.stencil.clear_value,), INT),
+    E.GL_LINE_WIDTH: (lambda ctx: (ctx.line.width,), FLOAT),
+    E.GL_POINT_SIZE: (lambda ctx: (ctx.point.size,), FLOAT),
     # display lists
     E.GL_LIST_BASE: (lambda ctx: (ctx.list_state.base,), INT),
     E.GL_LIST_INDEX: (lambda ctx: (ctx.compiling_name,), INT),
@@ -105,6 +115,12 @@ STATE: dict[int, tuple[Getter, str]] = {
     E.GL_MAX_TEXTURE_STACK_DEPTH: (_const(S.MAX_TEXTURE_STACK_DEPTH), INT),
     E.GL_MAX_LIST_NESTING: (_const(S.MAX_LIST_NESTING), INT),
     E.GL_MAX_VIEWPORT_DIMS: (_const(S.MAX_VIEWPORT_DIMS, S.MAX_VIEWPORT_DIMS), INT),
+    E.GL_LINE_WIDTH_RANGE: (_const(*S.LINE_WIDTH_RANGE), FLOAT),
+    E.GL_ALIASED_LINE_WIDTH_RANGE: (_const(*S.LINE_WIDTH_RANGE), FLOAT),
+    E.GL_LINE_WIDTH_GRANULARITY: (_const(S.WIDTH_GRANULARITY), FLOAT),
+    E.GL_POINT_SIZE_RANGE: (_const(*S.POINT_SIZE_RANGE), FLOAT),
+    E.GL_ALIASED_POINT_SIZE_RANGE: (_const(*S.POINT_SIZE_RANGE), FLOAT),
+    E.GL_POINT_SIZE_GRANULARITY: (_const(S.WIDTH_GRANULARITY), FLOAT),
     # client state
     E.GL_VERTEX_ARRAY_SIZE: (_array_state(E.GL_VERTEX_ARRAY, "size"), INT),
     E.GL_VERTEX_ARRAY_TYPE: (_array_state(E.GL_VERTEX_ARRAY, "type"), ENUM),
@@ -137,10 +153,12 @@ _KEPT_IN_DOUBLE = frozenset({E.GL_DEPTH_CLEAR_VALUE, E.GL_DEPTH_RANGE})
 
 
 def _round_half_up(x: float) -> int:
+    if not abs(x) < 2.0**63:  # Mesa's lroundf gives LONG_MIN, whose low 32 bits are 0
+        return 0
     return int(np.floor(x + 0.5))
 
 
-def _scaled_to_int(x: float) -> int:
+def scaled_to_int(x: float) -> int:
     """Mesa's FLOAT_TO_INT: [-1, 1] onto the integer range by truncation; out of range (and
     NaN) gives INT_MIN, as the x86 conversion Mesa compiles to does."""
     scaled = 2147483647.0 * x
@@ -153,7 +171,7 @@ def _as_integers(values: Any, kind: str) -> np.ndarray:
     if kind in (NORMALIZED, MATRIX):
         # Matrices too: GL 2.1 section 6.1.2 says they are rounded, Mesa scales them like
         # colors (see conformance/MESA_DEVIATIONS.md).
-        converted = [_scaled_to_int(float(v)) for v in values]
+        converted = [scaled_to_int(float(v)) for v in values]
     elif kind == FLOAT:
         converted = [_round_half_up(float(v)) for v in values]
     else:
@@ -209,7 +227,7 @@ STRINGS: dict[int, bytes] = {
     E.GL_VENDOR: b"glemu",
     E.GL_RENDERER: b"glemu (Numba scanline rasterizer)",
     E.GL_VERSION: f"1.5 glemu {__version__}".encode(),
-    E.GL_EXTENSIONS: b"",
+    E.GL_EXTENSIONS: b"GL_WIN_phong_shading",
 }
 
 

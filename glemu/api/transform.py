@@ -2,11 +2,10 @@
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
 from .. import enums as E
+from .. import matrices as M
 from .. import state as S
 from ..context import Context
 from .command import gl_command
@@ -25,7 +24,7 @@ def _stack(ctx: Context) -> list[np.ndarray]:
 
 def _multiply(ctx: Context, matrix: np.ndarray) -> None:
     stack = _stack(ctx)
-    stack[-1] = stack[-1] @ matrix
+    stack[-1] = M.multiply(stack[-1], matrix)
 
 
 def _three_floats(x: float, y: float, z: float) -> tuple:
@@ -42,11 +41,11 @@ def matrix_mode(ctx: Context, mode: int) -> None:
 
 @gl_command("glLoadIdentity")
 def load_identity(ctx: Context) -> None:
-    _stack(ctx)[-1] = S.identity()
+    _stack(ctx)[-1] = M.identity()
 
 
 def _load_matrix(ctx: Context, matrix: np.ndarray) -> None:
-    _stack(ctx)[-1] = matrix.copy()
+    _stack(ctx)[-1] = matrix.astype(np.float32)
 
 
 def _mult_matrix(ctx: Context, matrix: np.ndarray) -> None:
@@ -66,63 +65,20 @@ glMultMatrixf, glMultMatrixd = _both_precisions(
 )
 
 
-def translation(x: float, y: float, z: float) -> np.ndarray:
-    m = S.identity()
-    m[:3, 3] = (x, y, z)
-    return m
-
-
-def rotation(angle: float, x: float, y: float, z: float) -> np.ndarray:
-    """GL 2.1 equation 2.8: a rotation of ``angle`` degrees about (x, y, z)."""
-    length = math.sqrt(x * x + y * y + z * z)
-    if not length > 1e-4:  # Mesa leaves the matrix unchanged for a (near) zero axis
-        return S.identity()
-    x, y, z = x / length, y / length, z / length
-    radians = math.radians(angle)
-    c, s = math.cos(radians), math.sin(radians)
-    u = np.array([x, y, z])
-    rot = np.outer(u, u) * (1.0 - c) + c * np.eye(3)
-    rot += s * np.array([[0.0, -z, y], [z, 0.0, -x], [-y, x, 0.0]])
-    m = S.identity()
-    m[:3, :3] = rot
-    return m
-
-
-def scaling(x: float, y: float, z: float) -> np.ndarray:
-    return np.diag([x, y, z, 1.0])
-
-
-def frustum(l: float, r: float, b: float, t: float, n: float, f: float) -> np.ndarray:  # noqa: E741
-    m = np.zeros((4, 4))
-    m[0, 0] = 2.0 * n / (r - l)
-    m[0, 2] = (r + l) / (r - l)
-    m[1, 1] = 2.0 * n / (t - b)
-    m[1, 2] = (t + b) / (t - b)
-    m[2, 2] = -(f + n) / (f - n)
-    m[2, 3] = -2.0 * f * n / (f - n)
-    m[3, 2] = -1.0
-    return m
-
-
-def ortho(l: float, r: float, b: float, t: float, n: float, f: float) -> np.ndarray:  # noqa: E741
-    m = S.identity()
-    m[0, 0] = 2.0 / (r - l)
-    m[1, 1] = 2.0 / (t - b)
-    m[2, 2] = -2.0 / (f - n)
-    m[:3, 3] = (-(r + l) / (r - l), -(t + b) / (t - b), -(f + n) / (f - n))
-    return m
-
-
 def _translate(ctx: Context, x: float, y: float, z: float) -> None:
-    _multiply(ctx, translation(x, y, z))
+    stack = _stack(ctx)
+    stack[-1] = M.translate(stack[-1], x, y, z)
 
 
 def _scale(ctx: Context, x: float, y: float, z: float) -> None:
-    _multiply(ctx, scaling(x, y, z))
+    stack = _stack(ctx)
+    stack[-1] = M.scale(stack[-1], x, y, z)
 
 
 def _rotate(ctx: Context, angle: float, x: float, y: float, z: float) -> None:
-    _multiply(ctx, rotation(angle, x, y, z))
+    rotation = M.rotation(angle, x, y, z)
+    if rotation is not None:
+        _multiply(ctx, rotation)
 
 
 def _four_floats(a: float, x: float, y: float, z: float) -> tuple:
@@ -143,7 +99,7 @@ def gl_frustum(ctx: Context, l: float, r: float, b: float, t: float, n: float, f
     if n <= 0.0 or f <= 0.0 or l == r or b == t or n == f:
         ctx.set_error(E.GL_INVALID_VALUE)
         return
-    _multiply(ctx, frustum(l, r, b, t, n, f))
+    _multiply(ctx, M.frustum(l, r, b, t, n, f))
 
 
 @gl_command("glOrtho", convert=_six_floats)
@@ -151,7 +107,7 @@ def gl_ortho(ctx: Context, l: float, r: float, b: float, t: float, n: float, f: 
     if l == r or b == t or n == f:
         ctx.set_error(E.GL_INVALID_VALUE)
         return
-    _multiply(ctx, ortho(l, r, b, t, n, f))
+    _multiply(ctx, M.ortho(l, r, b, t, n, f))
 
 
 @gl_command("glPushMatrix")

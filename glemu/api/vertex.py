@@ -13,6 +13,7 @@ from typing import Any
 from .. import enums as E
 from ..batch import VertexBatch
 from ..context import Context, _current, current_context
+from ..lighting import apply_material_change, packed_materials
 from ..pipeline import draw
 from .command import Command, gl_command
 from .convert import TYPE_SUFFIXES, components, floats
@@ -45,6 +46,7 @@ def begin(ctx: Context, mode: int) -> None:
     ctx.primitive_mode = mode
     ctx.batch = VertexBatch()
     ctx.batch_initial = ctx.current_values()
+    ctx.batch_material = packed_materials(ctx.lighting)
     if ctx.compiling is None:
         ctx.vertex_sink = ctx.batch
 
@@ -59,7 +61,7 @@ def end(ctx: Context) -> None:
     ctx.batch = None
     if ctx.compiling is None:
         ctx.vertex_sink = None
-    vertices = batch.resolve(ctx.batch_initial)
+    vertices = batch.resolve(ctx.batch_initial, ctx.batch_material)
     if len(vertices):
         draw(ctx, mode, vertices)
 
@@ -70,6 +72,8 @@ def _append_segment(ctx: Context, segment: Any) -> None:
         ctx.batch.add_segment(segment)
     for name, values in segment.last_values().items():
         setattr(ctx.current, name, values)
+    for change in segment.material_changes():
+        apply_material_change(ctx.lighting, change)
 
 
 APPEND_SEGMENT = Command("vertices", _append_segment, allowed_in_begin=True, compiled=True)

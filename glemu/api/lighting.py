@@ -1,0 +1,329 @@
+"""Lighting commands (GL 2.1 section 2.14): glLight, glMaterial, glLightModel,
+glColorMaterial and their queries, with the spec's errors and Mesa's conversions."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+from typing import Any
+
+import numpy as np
+
+from .. import enums as E
+from .. import state as S
+from ..context import Context, _current, current_context
+from ..lighting import FACES, material_change
+from .command import gl_command
+from .convert import components
+from .queries import scaled_to_int
+
+_INT_TO_FLOAT = 1.0 / 4294967295.0
+
+# glLight parameters: name -> (count, is a color)
+_LIGHT_PARAMETERS = {
+    E.GL_AMBIENT: (4, True),
+    E.GL_DIFFUSE: (4, True),
+    E.GL_SPECULAR: (4, True),
+    E.GL_POSITION: (4, False),
+    E.GL_SPOT_DIRECTION: (3, False),
+    E.GL_SPOT_EXPONENT: (1, False),
+    E.GL_SPOT_CUTOFF: (1, False),
+    E.GL_CONSTANT_ATTENUATION: (1, False),
+    E.GL_LINEAR_ATTENUATION: (1, False),
+    E.GL_QUADRATIC_ATTENUATION: (1, False),
+}
+_ATTENUATION = {
+    E.GL_CONSTANT_ATTENUATION: 0,
+    E.GL_LINEAR_ATTENUATION: 1,
+    E.GL_QUADRATIC_ATTENUATION: 2,
+}
+_MATERIAL_PARAMETERS = {
+    E.GL_AMBIENT: 4,
+    E.GL_DIFFUSE: 4,
+    E.GL_SPECULAR: 4,
+    E.GL_EMISSION: 4,
+    E.GL_SHININESS: 1,
+    E.GL_AMBIENT_AND_DIFFUSE: 4,
+    E.GL_COLOR_INDEXES: 3,
+}
+_COLOR_MATERIAL_MODES = (
+    E.GL_EMISSION,
+    E.GL_AMBIENT,
+    E.GL_DIFFUSE,
+    E.GL_SPECULAR,
+    E.GL_AMBIENT_AND_DIFFUSE,
+)
+
+
+def _as_floats(values: tuple, integer: bool, color: bool) -> tuple:
+    """glLightiv & co.: integer colors map [-2^31, 2^31 - 1] onto [-1, 1] (Mesa's
+    INT_TO_FLOAT), other integers convert as they are."""
+    if integer and color:
+        return tuple((2.0 * int(v) + 1.0) * _INT_TO_FLOAT for v in values)
+    return tuple(float(int(v)) if integer else float(v) for v in values)
+
+
+# -- glLight -----------------------------------------------------------------------------
+
+
+def _light_convert(vector: bool, integer: bool):
+    def convert(light: Any, pname: Any, params: Any) -> tuple:
+        light, pname = int(light), int(pname)
+        count, color = _LIGHT_PARAMETERS.get(pname, (1, False))
+        if not vector and count != 1:
+            return light, pname, None  # a vector parameter through glLightf: an error
+        values = components(params, count, "glLight") if vector else (params,)
+        return light, pname, _as_floats(values, integer, color)
+
+    return convert
+
+
+def _set_light(ctx: Context, light: int, pname: int, values: tuple | None) -> None:
+    index = light - E.GL_LIGHT0
+    if not 0 <= index < S.MAX_LIGHTS or pname not in _LIGHT_PARAMETERS or values is None:
+        ctx.set_error(E.GL_INVALID_ENUM)
+        return
+    state = ctx.lighting.lights[index]
+    if pname in (E.GL_AMBIENT, E.GL_DIFFUSE, E.GL_SPECULAR):
+        setattr(
+            state, {E.GL_AMBIENT: "ambient", E.GL_DIFFUSE: "diffuse"}.get(pname, "specular"), values
+        )
+    elif pname == E.GL_POSITION:
+        state.position = tuple((ctx.modelview @ np.array(values)).tolist())
+    elif pname == E.GL_SPOT_DIRECTION:
+        state.spot_direction = tuple((ctx.modelview[:3, :3] @ np.array(values)).tolist())
+    elif pname == E.GL_SPOT_EXPONENT:
+        if not 0.0 <= values[0] <= 128.0:
+            ctx.set_error(E.GL_INVALID_VALUE)
+            return
+        state.spot_exponent = values[0]
+    elif pname == E.GL_SPOT_CUTOFF:
+        if not (0.0 <= values[0] <= 90.0 or values[0] == 180.0):
+            ctx.set_error(E.GL_INVALID_VALUE)
+            return
+        state.spot_cutoff = values[0]
+    else:
+        if not values[0] >= 0.0:
+            ctx.set_error(E.GL_INVALID_VALUE)
+            return
+        attenuation = list(state.attenuation)
+        attenuation[_ATTENUATION[pname]] = values[0]
+        state.attenuation = tuple(attenuation)
+
+
+glLightf = gl_command("glLightf", convert=_light_convert(False, False))(_set_light)
+glLighti = gl_command("glLighti", convert=_light_convert(False, True))(_set_light)
+glLightfv = gl_command("glLightfv", convert=_light_convert(True, False))(_set_light)
+glLightiv = gl_command("glLightiv", convert=_light_convert(True, True))(_set_light)
+
+
+def _light_value(ctx: Context, light: int, pname: int) -> tuple | None:
+    index = light - E.GL_LIGHT0
+    if not 0 <= index < S.MAX_LIGHTS or pname not in _LIGHT_PARAMETERS:
+        ctx.set_error(E.GL_INVALID_ENUM)
+        return None
+    state = ctx.lighting.lights[index]
+    if pname in _ATTENUATION:
+        return (state.attenuation[_ATTENUATION[pname]],)
+    return {
+        E.GL_AMBIENT: state.ambient,
+        E.GL_DIFFUSE: state.diffuse,
+        E.GL_SPECULAR: state.specular,
+        E.GL_POSITION: state.position,
+        E.GL_SPOT_DIRECTION: state.spot_direction,
+        E.GL_SPOT_EXPONENT: (state.spot_exponent,),
+        E.GL_SPOT_CUTOFF: (state.spot_cutoff,),
+    }[pname]
+
+
+def _float_query(values: tuple | None) -> np.ndarray | None:
+    return None if values is None else np.array(values, np.float32)
+
+
+def _int_query(values: tuple | None, color: bool) -> np.ndarray | None:
+    """Mesa's glGet*iv: colors by FLOAT_TO_INT, everything else truncated toward zero."""
+    if values is None:
+        return None
+    floats = np.array(values, np.float32).astype(np.float64)
+    converted = [scaled_to_int(v) if color else int(v) for v in floats]
+    return np.array(converted, np.int64).astype(np.int32)
+
+
+_pair = lambda light, pname: (int(light), int(pname))  # noqa: E731
+
+
+@gl_command("glGetLightfv", convert=_pair, compiled=False)
+def get_lightfv(ctx: Context, light: int, pname: int) -> np.ndarray | None:
+    return _float_query(_light_value(ctx, light, pname))
+
+
+@gl_command("glGetLightiv", convert=_pair, compiled=False)
+def get_lightiv(ctx: Context, light: int, pname: int) -> np.ndarray | None:
+    color = _LIGHT_PARAMETERS.get(pname, (0, False))[1]
+    return _int_query(_light_value(ctx, light, pname), color)
+
+
+# -- glMaterial --------------------------------------------------------------------------
+
+
+def _material(name: str, vector: bool, integer: bool):
+    """glMaterial{f,i}[v]: allowed between glBegin and glEnd, where it changes the material
+    from the next vertex on, so it goes into the vertex sink like glColor."""
+
+    def material(face: Any, pname: Any, params: Any) -> None:
+        ctx = _current.context or current_context()
+        face, pname = int(face), int(pname)
+        count = _MATERIAL_PARAMETERS.get(pname)
+        error = None
+        if face not in FACES or count is None or (not vector and count != 1):
+            error = E.GL_INVALID_ENUM
+        else:
+            values = components(params, count, name) if vector else (params,)
+            color = pname not in (E.GL_SHININESS, E.GL_COLOR_INDEXES)
+            values = _as_floats(values, integer, color)
+            if pname == E.GL_SHININESS and not 0.0 <= values[0] <= 128.0:
+                error = E.GL_INVALID_VALUE
+        if error is not None:
+            _material_error(error)  # through an op, so lists record it and PyOpenGL raises
+            return
+        if ctx.enabled[E.GL_COLOR_MATERIAL]:
+            # Mesa ignores glMaterial for the terms the current color is tracking.
+            tracked = _tracked_terms(ctx.lighting.color_material_mode)
+            if pname in tracked or (
+                pname == E.GL_AMBIENT_AND_DIFFUSE and tracked == (E.GL_AMBIENT, E.GL_DIFFUSE)
+            ):
+                return
+        if pname == E.GL_COLOR_INDEXES:
+            for f in FACES[face]:
+                lighting = ctx.lighting
+                lighting.materials[f] = replace(lighting.materials[f], color_indexes=values)
+            return
+        ctx.change_material(material_change(face, pname, values))
+
+    material.__name__ = material.__qualname__ = name
+    return material
+
+
+@gl_command("glMaterial", allowed_in_begin=True)
+def _material_error(ctx: Context, error: int) -> None:
+    ctx.set_error(error)
+
+
+MATERIAL_VARIANTS = {
+    name: _material(name, vector, integer)
+    for name, vector, integer in (
+        ("glMaterialf", False, False),
+        ("glMateriali", False, True),
+        ("glMaterialfv", True, False),
+        ("glMaterialiv", True, True),
+    )
+}
+
+
+def _tracked_terms(mode: int) -> tuple:
+    return (E.GL_AMBIENT, E.GL_DIFFUSE) if mode == E.GL_AMBIENT_AND_DIFFUSE else (mode,)
+
+
+def sync_color_material(ctx: Context) -> None:
+    """While GL_COLOR_MATERIAL is on, the tracked terms follow the current color; they are
+    copied into the material state whenever that state is read or the tracking changes."""
+    if not ctx.enabled[E.GL_COLOR_MATERIAL]:
+        return
+    lighting = ctx.lighting
+    names = {
+        E.GL_AMBIENT: "ambient",
+        E.GL_DIFFUSE: "diffuse",
+        E.GL_SPECULAR: "specular",
+        E.GL_EMISSION: "emission",
+    }
+    terms = [names[t] for t in _tracked_terms(lighting.color_material_mode)]
+    color = tuple(ctx.current.color)
+    for f in FACES[lighting.color_material_face]:
+        lighting.materials[f] = replace(lighting.materials[f], **dict.fromkeys(terms, color))
+
+
+def _material_value(ctx: Context, face: int, pname: int) -> tuple | None:
+    if (
+        face not in (E.GL_FRONT, E.GL_BACK)
+        or pname not in _MATERIAL_PARAMETERS
+        or (pname == E.GL_AMBIENT_AND_DIFFUSE)
+    ):
+        ctx.set_error(E.GL_INVALID_ENUM)
+        return None
+    sync_color_material(ctx)
+    material = ctx.lighting.materials[0 if face == E.GL_FRONT else 1]
+    return {
+        E.GL_AMBIENT: material.ambient,
+        E.GL_DIFFUSE: material.diffuse,
+        E.GL_SPECULAR: material.specular,
+        E.GL_EMISSION: material.emission,
+        E.GL_SHININESS: (material.shininess,),
+        E.GL_COLOR_INDEXES: material.color_indexes,
+    }[pname]
+
+
+@gl_command("glGetMaterialfv", convert=_pair, compiled=False)
+def get_materialfv(ctx: Context, face: int, pname: int) -> np.ndarray | None:
+    return _float_query(_material_value(ctx, face, pname))
+
+
+@gl_command("glGetMaterialiv", convert=_pair, compiled=False)
+def get_materialiv(ctx: Context, face: int, pname: int) -> np.ndarray | None:
+    color = pname not in (E.GL_SHININESS, E.GL_COLOR_INDEXES)
+    return _int_query(_material_value(ctx, face, pname), color)
+
+
+# -- glLightModel and glColorMaterial ---------------------------------------------------
+
+
+def _light_model_convert(vector: bool, integer: bool):
+    def convert(pname: Any, params: Any) -> tuple:
+        pname = int(pname)
+        if pname == E.GL_LIGHT_MODEL_AMBIENT:
+            if not vector:
+                return pname, None
+            return pname, _as_floats(components(params, 4, "glLightModel"), integer, True)
+        value = components(params, 1, "glLightModel")[0] if vector else params
+        return pname, (float(value),)
+
+    return convert
+
+
+def _light_model(ctx: Context, pname: int, values: tuple | None) -> None:
+    lighting = ctx.lighting
+    if values is None:
+        ctx.set_error(E.GL_INVALID_ENUM)
+    elif pname == E.GL_LIGHT_MODEL_AMBIENT:
+        lighting.model_ambient = values
+    elif pname == E.GL_LIGHT_MODEL_LOCAL_VIEWER:
+        lighting.local_viewer = values[0] != 0.0
+    elif pname == E.GL_LIGHT_MODEL_TWO_SIDE:
+        lighting.two_side = values[0] != 0.0
+    elif pname == E.GL_LIGHT_MODEL_COLOR_CONTROL:
+        if values[0] not in (E.GL_SINGLE_COLOR, E.GL_SEPARATE_SPECULAR_COLOR):
+            ctx.set_error(E.GL_INVALID_ENUM)
+            return
+        lighting.color_control = int(values[0])
+    else:
+        ctx.set_error(E.GL_INVALID_ENUM)
+
+
+glLightModelf = gl_command("glLightModelf", convert=_light_model_convert(False, False))(
+    _light_model
+)
+glLightModeli = gl_command("glLightModeli", convert=_light_model_convert(False, True))(_light_model)
+glLightModelfv = gl_command("glLightModelfv", convert=_light_model_convert(True, False))(
+    _light_model
+)
+glLightModeliv = gl_command("glLightModeliv", convert=_light_model_convert(True, True))(
+    _light_model
+)
+
+
+@gl_command("glColorMaterial", convert=_pair)
+def color_material(ctx: Context, face: int, mode: int) -> None:
+    if face not in FACES or mode not in _COLOR_MATERIAL_MODES:
+        ctx.set_error(E.GL_INVALID_ENUM)
+        return
+    sync_color_material(ctx)
+    ctx.lighting.color_material_face = face
+    ctx.lighting.color_material_mode = mode

@@ -1,0 +1,148 @@
+"""Lighting state probes: glLight, glMaterial, glLightModel, glColorMaterial and their
+queries and errors, run on glemu and on Mesa."""
+
+from __future__ import annotations
+
+from probes_state import _attempt, _get_all
+
+
+def _light_values(gl, light):
+    out = []
+    for pname in (
+        "GL_AMBIENT",
+        "GL_DIFFUSE",
+        "GL_SPECULAR",
+        "GL_POSITION",
+        "GL_SPOT_DIRECTION",
+        "GL_SPOT_EXPONENT",
+        "GL_SPOT_CUTOFF",
+        "GL_CONSTANT_ATTENUATION",
+        "GL_LINEAR_ATTENUATION",
+        "GL_QUADRATIC_ATTENUATION",
+    ):
+        out.append(
+            (
+                pname,
+                gl.glGetLightfv(light, getattr(gl, pname)),
+                gl.glGetLightiv(light, getattr(gl, pname)),
+            )
+        )
+    return out
+
+
+def _material_values(gl, face):
+    out = []
+    for pname in (
+        "GL_AMBIENT",
+        "GL_DIFFUSE",
+        "GL_SPECULAR",
+        "GL_EMISSION",
+        "GL_SHININESS",
+        "GL_COLOR_INDEXES",
+    ):
+        out.append(
+            (
+                pname,
+                gl.glGetMaterialfv(face, getattr(gl, pname)),
+                gl.glGetMaterialiv(face, getattr(gl, pname)),
+            )
+        )
+    return out
+
+
+def light_defaults_and_queries(gl):
+    out = [_light_values(gl, gl.GL_LIGHT0), _light_values(gl, gl.GL_LIGHT5)]
+    for name in (
+        "GL_LIGHT_MODEL_AMBIENT",
+        "GL_LIGHT_MODEL_LOCAL_VIEWER",
+        "GL_LIGHT_MODEL_TWO_SIDE",
+        "GL_LIGHT_MODEL_COLOR_CONTROL",
+        "GL_COLOR_MATERIAL_FACE",
+        "GL_COLOR_MATERIAL_PARAMETER",
+        "GL_MAX_LIGHTS",
+        "GL_COLOR_MATERIAL",
+        "GL_LIGHT7",
+    ):
+        out.append((name, _get_all(gl, getattr(gl, name))))
+    out.append(_material_values(gl, gl.GL_FRONT))
+    return out
+
+
+def light_positions_under_modelview(gl):
+    gl.glTranslatef(1, 2, 3)
+    gl.glRotatef(90, 0, 0, 1)
+    gl.glScalef(2, 2, 2)
+    gl.glLightfv(gl.GL_LIGHT1, gl.GL_POSITION, (1, 0, 0, 1))
+    gl.glLightfv(gl.GL_LIGHT2, gl.GL_POSITION, (0, 1, 0, 0))
+    gl.glLightfv(gl.GL_LIGHT1, gl.GL_SPOT_DIRECTION, (1, 0, 0))
+    gl.glLighti(gl.GL_LIGHT1, gl.GL_SPOT_CUTOFF, 45)
+    gl.glLightiv(gl.GL_LIGHT1, gl.GL_DIFFUSE, (2147483647, 0, -2147483647 - 1, 1073741824))
+    gl.glLightiv(gl.GL_LIGHT2, gl.GL_POSITION, (3, -4, 5, 0))
+    return [_light_values(gl, gl.GL_LIGHT1), _light_values(gl, gl.GL_LIGHT2)]
+
+
+def lighting_errors(gl):
+    out = []
+    light = gl.GL_LIGHT0
+    for function, *args in [
+        (gl.glLightf, light, gl.GL_SPOT_EXPONENT, -1.0),
+        (gl.glLightf, light, gl.GL_SPOT_EXPONENT, 128.5),
+        (gl.glLightf, light, gl.GL_SPOT_CUTOFF, 91.0),
+        (gl.glLightf, light, gl.GL_SPOT_CUTOFF, -0.5),
+        (gl.glLightf, light, gl.GL_SPOT_CUTOFF, 180.0),
+        (gl.glLightf, light, gl.GL_CONSTANT_ATTENUATION, -0.1),
+        (gl.glLightf, light, gl.GL_QUADRATIC_ATTENUATION, -2.0),
+        (gl.glLightf, gl.GL_LIGHT0 + 8, gl.GL_SPOT_CUTOFF, 10.0),
+        (gl.glLightfv, light, gl.GL_SHININESS, (1, 2, 3, 4)),
+        (gl.glMaterialf, gl.GL_FRONT, gl.GL_SHININESS, 129.0),
+        (gl.glMaterialf, gl.GL_FRONT, gl.GL_SHININESS, -1.0),
+        (gl.glMaterialfv, gl.GL_LEFT, gl.GL_DIFFUSE, (1, 1, 1, 1)),
+        (gl.glMaterialfv, gl.GL_FRONT, gl.GL_POSITION, (1, 1, 1, 1)),
+        (gl.glGetMaterialfv, gl.GL_FRONT_AND_BACK, gl.GL_DIFFUSE),
+        (gl.glLightModeli, gl.GL_LIGHT_MODEL_COLOR_CONTROL, gl.GL_FLAT),
+        (gl.glLightModeli, gl.GL_SPOT_CUTOFF, 1),
+        (gl.glColorMaterial, gl.GL_FRONT, gl.GL_SHININESS),
+        (gl.glColorMaterial, gl.GL_LEFT, gl.GL_DIFFUSE),
+    ]:
+        out.append((function.__name__, _attempt(gl, function, *args)))
+    out.append(_light_values(gl, light))
+    out.append(_material_values(gl, gl.GL_FRONT))
+    out.append(gl.glGetIntegerv(gl.GL_LIGHT_MODEL_COLOR_CONTROL))
+    return out
+
+
+def materials_and_color_material(gl):
+    out = []
+    gl.glMaterialfv(gl.GL_FRONT, gl.GL_AMBIENT_AND_DIFFUSE, (0.1, 0.2, 0.3, 0.4))
+    gl.glMaterialiv(gl.GL_BACK, gl.GL_SPECULAR, (2147483647, 1073741824, 0, 2147483647))
+    gl.glMateriali(gl.GL_FRONT_AND_BACK, gl.GL_SHININESS, 17)
+    gl.glMaterialfv(gl.GL_FRONT, gl.GL_COLOR_INDEXES, (1, 2, 3))
+    out += [_material_values(gl, gl.GL_FRONT), _material_values(gl, gl.GL_BACK)]
+    gl.glColorMaterial(gl.GL_BACK, gl.GL_EMISSION)
+    gl.glEnable(gl.GL_COLOR_MATERIAL)
+    gl.glColor4f(0.9, 0.8, 0.7, 0.6)
+    out += [_material_values(gl, gl.GL_FRONT), _material_values(gl, gl.GL_BACK)]
+    gl.glMaterialfv(gl.GL_BACK, gl.GL_EMISSION, (0, 0, 1, 1))  # tracked: ignored
+    gl.glMaterialfv(gl.GL_BACK, gl.GL_DIFFUSE, (0, 1, 0, 1))  # not tracked: taken
+    gl.glColor3f(0.25, 0.5, 0.75)
+    gl.glDisable(gl.GL_COLOR_MATERIAL)
+    gl.glColor3f(1, 1, 1)  # no longer tracked
+    out += [_material_values(gl, gl.GL_BACK)]
+    gl.glLightModelfv(gl.GL_LIGHT_MODEL_AMBIENT, (0.5, 0.25, 0.125, 1))
+    gl.glLightModeli(gl.GL_LIGHT_MODEL_TWO_SIDE, 3)
+    gl.glLightModelf(gl.GL_LIGHT_MODEL_LOCAL_VIEWER, 0.5)
+    gl.glLightModeli(gl.GL_LIGHT_MODEL_COLOR_CONTROL, gl.GL_SEPARATE_SPECULAR_COLOR)
+    for name in (
+        "GL_LIGHT_MODEL_AMBIENT",
+        "GL_LIGHT_MODEL_LOCAL_VIEWER",
+        "GL_LIGHT_MODEL_TWO_SIDE",
+        "GL_LIGHT_MODEL_COLOR_CONTROL",
+        "GL_COLOR_MATERIAL_FACE",
+        "GL_COLOR_MATERIAL_PARAMETER",
+    ):
+        out.append((name, _get_all(gl, getattr(gl, name))))
+    gl.glBegin(gl.GL_TRIANGLES)
+    gl.glMaterialfv(gl.GL_FRONT, gl.GL_EMISSION, (0.3, 0.3, 0.3, 1))
+    gl.glEnd()
+    out.append(_material_values(gl, gl.GL_FRONT))
+    return out

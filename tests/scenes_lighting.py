@@ -1,0 +1,482 @@
+"""Lighting scenes: every light, material and light-model parameter, drawn by glemu and by
+Mesa and compared. Geometry is tessellated here (no GLU), the same for both."""
+
+from __future__ import annotations
+
+import math
+
+SCENES: dict[str, tuple[int, int]] = {}
+
+
+def scene(width: int = 64, height: int = 64):
+    def register(function):
+        SCENES[function.__name__] = (width, height)
+        return function
+
+    return register
+
+
+def sphere(gl, radius=1.0, slices=24, stacks=16):
+    """A sphere of quad strips with unit normals, counter-clockwise from outside."""
+    for j in range(stacks):
+        phi0 = math.pi * j / stacks - math.pi / 2
+        phi1 = math.pi * (j + 1) / stacks - math.pi / 2
+        gl.glBegin(gl.GL_QUAD_STRIP)
+        for i in range(slices + 1):
+            theta = 2 * math.pi * i / slices
+            for phi in (phi1, phi0):
+                x, y, z = (
+                    math.cos(phi) * math.cos(theta),
+                    math.sin(phi),
+                    math.cos(phi) * math.sin(-theta),
+                )
+                gl.glNormal3f(x, y, z)
+                gl.glVertex3f(radius * x, radius * y, radius * z)
+        gl.glEnd()
+
+
+def plane(gl, size=2.0, cells=24, z=0.0):
+    """A square facing +z, finely tessellated so per-vertex lighting shows spots."""
+    step = size / cells
+    gl.glNormal3f(0, 0, 1)
+    for j in range(cells):
+        gl.glBegin(gl.GL_QUAD_STRIP)
+        for i in range(cells + 1):
+            x = -size / 2 + i * step
+            gl.glVertex3f(x, -size / 2 + (j + 1) * step, z)
+            gl.glVertex3f(x, -size / 2 + j * step, z)
+        gl.glEnd()
+
+
+def _setup(gl, perspective=True):
+    gl.glClearColor(0.05, 0.05, 0.1, 1)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    if perspective:
+        gl.glFrustum(-0.6, 0.6, -0.6, 0.6, 1.5, 20)
+    else:
+        gl.glOrtho(-1.3, 1.3, -1.3, 1.3, -5, 5)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    if perspective:
+        gl.glTranslatef(0, 0, -4)
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+
+
+def _material(
+    gl,
+    diffuse=(0.8, 0.6, 0.3, 1),
+    specular=(0, 0, 0, 1),
+    shininess=0.0,
+    ambient=(0.2, 0.2, 0.2, 1),
+    emission=(0, 0, 0, 1),
+    face=None,
+):
+    face = gl.GL_FRONT_AND_BACK if face is None else face
+    gl.glMaterialfv(face, gl.GL_AMBIENT, ambient)
+    gl.glMaterialfv(face, gl.GL_DIFFUSE, diffuse)
+    gl.glMaterialfv(face, gl.GL_SPECULAR, specular)
+    gl.glMaterialfv(face, gl.GL_EMISSION, emission)
+    gl.glMaterialf(face, gl.GL_SHININESS, shininess)
+
+
+@scene()
+def directional_diffuse(gl):
+    """One directional light, diffuse only, on a sphere (the default light 0)."""
+    _setup(gl)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (1, 1, 1, 0))
+    _material(gl)
+    sphere(gl)
+
+
+def _specular(gl, shininess):
+    _setup(gl)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (-1, 1, 2, 0))
+    _material(gl, diffuse=(0.3, 0.4, 0.7, 1), specular=(1, 1, 1, 1), shininess=shininess)
+    sphere(gl, slices=32, stacks=24)
+
+
+for _shininess in (0, 1, 10, 128):
+
+    def _spec(gl, s=float(_shininess)):
+        _specular(gl, s)
+
+    _spec.__name__ = f"specular_shininess_{_shininess}"
+    globals()[_spec.__name__] = scene()(_spec)
+
+
+def _point_light(gl, attenuation):
+    _setup(gl)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (0.6, 0.8, 1.6, 1))
+    for pname, value in zip(
+        (gl.GL_CONSTANT_ATTENUATION, gl.GL_LINEAR_ATTENUATION, gl.GL_QUADRATIC_ATTENUATION),
+        attenuation,
+        strict=True,
+    ):
+        gl.glLightf(gl.GL_LIGHT0, pname, value)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_AMBIENT, (0.1, 0.1, 0.1, 1))
+    _material(gl, specular=(0.6, 0.6, 0.6, 1), shininess=20)
+    sphere(gl)
+
+
+for _label, _att in (
+    ("none", (1, 0, 0)),
+    ("constant", (2.5, 0, 0)),
+    ("linear", (0.2, 0.6, 0)),
+    ("quadratic", (0.1, 0, 0.5)),
+):
+
+    def _point(gl, a=_att):
+        _point_light(gl, a)
+
+    _point.__name__ = f"point_light_attenuation_{_label}"
+    globals()[_point.__name__] = scene()(_point)
+
+
+def _spot(gl, cutoff, exponent, direction=(0, 0, -1), position=(0, 0, 2.5, 1)):
+    _setup(gl, perspective=False)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, position)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_SPOT_DIRECTION, direction)
+    gl.glLightf(gl.GL_LIGHT0, gl.GL_SPOT_CUTOFF, cutoff)
+    gl.glLightf(gl.GL_LIGHT0, gl.GL_SPOT_EXPONENT, exponent)
+    _material(gl, diffuse=(0.9, 0.9, 0.9, 1), ambient=(0.1, 0.1, 0.1, 1))
+    plane(gl, size=2.4, cells=32)
+
+
+for _label, _args in (
+    ("cutoff_20_exponent_0", (20, 0)),
+    ("cutoff_35_exponent_8", (35, 8)),
+    ("cutoff_35_exponent_128", (35, 128)),
+    ("cutoff_90", (90, 2)),
+    ("cutoff_180", (180, 30)),
+    ("tilted", (25, 4, (0.3, -0.2, -1))),
+):
+
+    def _spot_scene(gl, a=_args):
+        _spot(gl, *a)
+
+    _spot_scene.__name__ = f"spot_{_label}"
+    globals()[_spot_scene.__name__] = scene()(_spot_scene)
+
+
+@scene()
+def spot_on_directional_light(gl):
+    """piglit's infinite-spot-light: a spot cutoff applies to a directional light too."""
+    _spot(gl, 30, 2, direction=(0, 0, -1), position=(0, 0, 1, 0))
+
+
+@scene()
+def local_viewer(gl):
+    _setup(gl)
+    gl.glLightModeli(gl.GL_LIGHT_MODEL_LOCAL_VIEWER, gl.GL_TRUE)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (1, 1, 1, 0))
+    _material(gl, specular=(1, 1, 1, 1), shininess=30)
+    gl.glTranslatef(0.6, 0, 0)
+    sphere(gl, radius=0.8)
+    gl.glTranslatef(-1.2, 0, 0)
+    sphere(gl, radius=0.8)
+
+
+@scene()
+def infinite_viewer(gl):
+    _setup(gl)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (1, 1, 1, 0))
+    _material(gl, specular=(1, 1, 1, 1), shininess=30)
+    gl.glTranslatef(0.6, 0, 0)
+    sphere(gl, radius=0.8)
+    gl.glTranslatef(-1.2, 0, 0)
+    sphere(gl, radius=0.8)
+
+
+@scene()
+def separate_specular_color(gl):
+    _setup(gl)
+    gl.glLightModeli(gl.GL_LIGHT_MODEL_COLOR_CONTROL, gl.GL_SEPARATE_SPECULAR_COLOR)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (-1, 1, 1, 0))
+    _material(gl, diffuse=(0.7, 0.1, 0.1, 1), specular=(0.9, 0.9, 0.9, 1), shininess=12)
+    sphere(gl)
+
+
+def _two_sided(gl, front_face):
+    """An open cylinder seen from outside and inside: back faces lit with the back
+    material and the reversed normal."""
+    _setup(gl)
+    gl.glLightModeli(gl.GL_LIGHT_MODEL_TWO_SIDE, gl.GL_TRUE)
+    gl.glFrontFace(front_face)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (0.5, 0.3, 1, 0))
+    _material(gl, diffuse=(0.2, 0.8, 0.2, 1), face=gl.GL_FRONT)
+    _material(gl, diffuse=(0.9, 0.2, 0.7, 1), specular=(1, 1, 1, 1), shininess=8, face=gl.GL_BACK)
+    gl.glRotatef(60, 1, 0, 0)
+    gl.glBegin(gl.GL_QUAD_STRIP)
+    for i in range(25):
+        theta = math.pi * 1.3 * i / 24
+        x, z = math.cos(theta), math.sin(theta)
+        gl.glNormal3f(x, 0, z)
+        gl.glVertex3f(x, -1, z)
+        gl.glVertex3f(x, 1, z)
+    gl.glEnd()
+
+
+@scene()
+def two_sided_ccw(gl):
+    _two_sided(gl, gl.GL_CCW)
+
+
+@scene()
+def two_sided_cw(gl):
+    _two_sided(gl, gl.GL_CW)
+
+
+def _color_material(gl, mode, face=None):
+    _setup(gl)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (1, 1, 1.5, 0))
+    _material(gl, diffuse=(0.5, 0.5, 0.5, 1), specular=(0.5, 0.5, 0.5, 1), shininess=10)
+    gl.glColorMaterial(gl.GL_FRONT_AND_BACK if face is None else face, mode)
+    gl.glEnable(gl.GL_COLOR_MATERIAL)
+    gl.glBegin(gl.GL_TRIANGLES)
+    for k in range(8):
+        angle0, angle1 = k * math.pi / 4, (k + 1) * math.pi / 4
+        gl.glColor3f(k / 7, 1 - k / 7, 0.5)
+        gl.glNormal3f(0, 0, 1)
+        gl.glVertex3f(0, 0, 0.3)
+        gl.glColor3f(0.9, k / 7, 0.2)
+        gl.glNormal3f(math.cos(angle0), math.sin(angle0), 0.4)
+        gl.glVertex3f(math.cos(angle0), math.sin(angle0), 0)
+        gl.glNormal3f(math.cos(angle1), math.sin(angle1), 0.4)
+        gl.glVertex3f(math.cos(angle1), math.sin(angle1), 0)
+    gl.glEnd()
+
+
+for _mode in ("AMBIENT", "DIFFUSE", "SPECULAR", "EMISSION", "AMBIENT_AND_DIFFUSE"):
+
+    def _cm(gl, m=f"GL_{_mode}"):
+        _color_material(gl, getattr(gl, m))
+
+    _cm.__name__ = f"color_material_{_mode.lower()}"
+    globals()[_cm.__name__] = scene()(_cm)
+
+
+@scene()
+def color_material_back_face_only(gl):
+    """Tracking the back material leaves the front material alone."""
+    _color_material(gl, gl.GL_DIFFUSE, face=gl.GL_BACK)
+
+
+def _scaled(gl, scale, normalize, rescale):
+    _setup(gl)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (1, 1, 1, 0))
+    _material(gl, specular=(0.7, 0.7, 0.7, 1), shininess=16)
+    if normalize:
+        gl.glEnable(gl.GL_NORMALIZE)
+    if rescale:
+        gl.glEnable(gl.GL_RESCALE_NORMAL)
+    gl.glScalef(*scale)
+    sphere(gl, radius=1.0 / max(scale))
+
+
+for _label, _args in (
+    ("uniform_neither", ((0.5, 0.5, 0.5), False, False)),
+    ("uniform_rescale", ((0.5, 0.5, 0.5), False, True)),
+    ("uniform_normalize", ((1.6, 1.6, 1.6), True, False)),
+    ("nonuniform_normalize", ((1.2, 0.6, 0.9), True, False)),
+    ("nonuniform_neither", ((1.2, 0.6, 0.9), False, False)),
+    ("nonuniform_rescale", ((1.2, 0.6, 0.9), False, True)),
+):
+
+    def _sc(gl, a=_args):
+        _scaled(gl, *a)
+
+    _sc.__name__ = f"normals_{_label}"
+    globals()[_sc.__name__] = scene()(_sc)
+
+
+@scene()
+def unnormalized_normals(gl):
+    """Normals of length 0.5 and 2 lit as GL lights them when nothing normalizes."""
+    _setup(gl, perspective=False)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (0, 0, 1, 0))
+    _material(gl, specular=(0.5, 0.5, 0.5, 1), shininess=4)
+    for x0, length in ((-1.2, 0.5), (0.0, 2.0)):
+        gl.glBegin(gl.GL_QUADS)
+        gl.glNormal3f(0, 0, length)
+        for x, y in ((x0, -1), (x0 + 1.1, -1), (x0 + 1.1, 1), (x0, 1)):
+            gl.glVertex3f(x, y, 0)
+        gl.glEnd()
+
+
+@scene()
+def lights_under_different_modelviews(gl):
+    """Light positions and spot directions are taken under the modelview of the call."""
+    _setup(gl)
+    gl.glPushMatrix()
+    gl.glRotatef(90, 0, 1, 0)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (0, 0, 1, 0))  # ends up along +x
+    gl.glPopMatrix()
+    gl.glPushMatrix()
+    gl.glTranslatef(0, 2, 0)
+    gl.glEnable(gl.GL_LIGHT1)
+    gl.glLightfv(gl.GL_LIGHT1, gl.GL_DIFFUSE, (0.2, 0.3, 1, 1))
+    gl.glLightfv(gl.GL_LIGHT1, gl.GL_POSITION, (0, 0, 0, 1))  # a point above the sphere
+    gl.glRotatef(-90, 1, 0, 0)
+    gl.glLightfv(gl.GL_LIGHT1, gl.GL_SPOT_DIRECTION, (0, 0, 1))  # rotated to point down
+    gl.glLightf(gl.GL_LIGHT1, gl.GL_SPOT_CUTOFF, 30)
+    gl.glPopMatrix()
+    gl.glRotatef(30, 1, 1, 0)
+    _material(gl)
+    sphere(gl)
+
+
+@scene()
+def eight_lights(gl):
+    """All eight lights at once: directional, point with attenuation, spots, colors."""
+    _setup(gl)
+    colors = [
+        (1, 0, 0, 1),
+        (0, 1, 0, 1),
+        (0, 0, 1, 1),
+        (1, 1, 0, 1),
+        (0, 1, 1, 1),
+        (1, 0, 1, 1),
+        (0.5, 0.5, 0.5, 1),
+        (1, 0.5, 0, 1),
+    ]
+    for i in range(8):
+        light = gl.GL_LIGHT0 + i
+        angle = i * math.pi / 4
+        gl.glEnable(light)
+        gl.glLightfv(light, gl.GL_DIFFUSE, colors[i])
+        gl.glLightfv(light, gl.GL_SPECULAR, (0.4, 0.4, 0.4, 1))
+        gl.glLightfv(light, gl.GL_AMBIENT, (0.02, 0.02, 0.02, 1))
+        w = 0.0 if i % 3 == 0 else 1.0
+        gl.glLightfv(light, gl.GL_POSITION, (2 * math.cos(angle), 2 * math.sin(angle), 1.5, w))
+        if i % 3 == 1:
+            gl.glLightf(light, gl.GL_LINEAR_ATTENUATION, 0.3)
+        if i % 3 == 2:
+            gl.glLightfv(light, gl.GL_SPOT_DIRECTION, (-math.cos(angle), -math.sin(angle), -1))
+            gl.glLightf(light, gl.GL_SPOT_CUTOFF, 40)
+            gl.glLightf(light, gl.GL_SPOT_EXPONENT, 3)
+    _material(gl, diffuse=(0.8, 0.8, 0.8, 1), specular=(0.6, 0.6, 0.6, 1), shininess=25)
+    sphere(gl, slices=32, stacks=24)
+
+
+@scene()
+def global_ambient_and_emission(gl):
+    _setup(gl)
+    gl.glLightModelfv(gl.GL_LIGHT_MODEL_AMBIENT, (0.3, 0.1, 0.4, 1))
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (1, 0, 1, 0))
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_AMBIENT, (0.1, 0.3, 0.1, 1))
+    _material(gl, ambient=(0.8, 0.8, 0.8, 0.5), emission=(0.1, 0.0, 0.2, 1))
+    sphere(gl)
+
+
+@scene()
+def lit_flat_shading(gl):
+    """Flat shading takes the provoking vertex's lit color."""
+    _setup(gl)
+    gl.glShadeModel(gl.GL_FLAT)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (1, 1, 1, 0))
+    _material(gl, specular=(0.5, 0.5, 0.5, 1), shininess=10)
+    sphere(gl, slices=12, stacks=8)
+
+
+@scene()
+def material_changes_inside_begin_end(gl):
+    """glMaterial between glBegin and glEnd changes the material from the next vertex on."""
+    _setup(gl, perspective=False)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (0, 0, 1, 0))
+    gl.glNormal3f(0, 0, 1)
+    gl.glBegin(gl.GL_TRIANGLE_STRIP)
+    for i in range(9):
+        gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, (i / 8, 1 - i / 8, 0.4, 1))
+        if i == 4:
+            gl.glMaterialfv(gl.GL_FRONT, gl.GL_EMISSION, (0, 0, 0.5, 1))
+        x = -1.2 + i * 0.3
+        gl.glVertex3f(x, -1 if i % 2 else 1, 0)
+    gl.glEnd()
+
+
+@scene()
+def materials_in_display_list(gl):
+    """piglit's gl-1.0-dlist-materials: glMaterial compiled outside and inside glBegin."""
+    _setup(gl, perspective=False)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (0, 0, 1, 0))
+    name = gl.glGenLists(1)
+    gl.glNewList(name, gl.GL_COMPILE)
+    gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, (1, 0, 0, 1))
+    gl.glBegin(gl.GL_QUADS)
+    gl.glNormal3f(0, 0, 1)
+    gl.glVertex2f(-1, -1)
+    gl.glVertex2f(0, -1)
+    gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, (0, 1, 0, 1))
+    gl.glVertex2f(0, 0)
+    gl.glVertex2f(-1, 0)
+    gl.glEnd()
+    gl.glEndList()
+    gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, (0, 0, 1, 1))  # overridden by the list
+    gl.glCallList(name)
+    gl.glBegin(gl.GL_QUADS)  # draws with the material the list left: green
+    gl.glVertex2f(0.1, 0.1)
+    gl.glVertex2f(1, 0.1)
+    gl.glVertex2f(1, 1)
+    gl.glVertex2f(0.1, 1)
+    gl.glEnd()
+
+
+@scene()
+def shade_model_in_display_list(gl):
+    """piglit's gl-1.0-dlist-shademodel: glShadeModel compiled into a list."""
+    _setup(gl, perspective=False)
+    gl.glDisable(gl.GL_LIGHTING)
+    name = gl.glGenLists(1)
+    gl.glNewList(name, gl.GL_COMPILE)
+    gl.glShadeModel(gl.GL_FLAT)
+    gl.glEndList()
+    gl.glCallList(name)
+    gl.glBegin(gl.GL_TRIANGLES)
+    gl.glColor3f(1, 0, 0)
+    gl.glVertex2f(-1, -1)
+    gl.glColor3f(0, 1, 0)
+    gl.glVertex2f(1, -1)
+    gl.glColor3f(0, 0, 1)
+    gl.glVertex2f(0, 1)
+    gl.glEnd()
+
+
+@scene()
+def color_material_with_color_array(gl):
+    """piglit's gl-1.1-color-material-array: per-vertex colors from an array tracked by
+    GL_COLOR_MATERIAL."""
+    import numpy as np
+
+    _setup(gl, perspective=False)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (0, 0, 1, 0))
+    gl.glColorMaterial(gl.GL_FRONT, gl.GL_AMBIENT_AND_DIFFUSE)
+    gl.glEnable(gl.GL_COLOR_MATERIAL)
+    vertices = np.array([(-1, -1, 0), (1, -1, 0), (1, 1, 0), (-1, 1, 0)], np.float32)
+    colors = np.array([(1, 0, 0), (0, 1, 0), (0, 0, 1), (1, 1, 0)], np.float32)
+    gl.glNormal3f(0, 0, 1)
+    gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+    gl.glEnableClientState(gl.GL_COLOR_ARRAY)
+    gl.glVertexPointer(3, gl.GL_FLOAT, 0, vertices)
+    gl.glColorPointer(3, gl.GL_FLOAT, 0, colors)
+    gl.glDrawArrays(gl.GL_QUADS, 0, 4)
+    gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
+    gl.glDisableClientState(gl.GL_COLOR_ARRAY)
+
+
+@scene()
+def rescale_normal_piglit(gl):
+    """piglit's gl-1.2-rescale-normal: a uniformly scaled quad with unit normals lights
+    as the unscaled one when GL_RESCALE_NORMAL is on."""
+    _setup(gl, perspective=False)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (0, 0, 1, 0))
+    gl.glEnable(gl.GL_RESCALE_NORMAL)
+    gl.glScalef(0.4, 0.4, 0.4)
+    gl.glBegin(gl.GL_QUADS)
+    gl.glNormal3f(0, 0, 1)
+    for x, y in ((-2.5, -2.5), (2.5, -2.5), (2.5, 2.5), (-2.5, 2.5)):
+        gl.glVertex2f(x, y)
+    gl.glEnd()
