@@ -59,6 +59,8 @@ class Context:
         self.enabled: dict[int, bool] = dict(S.INITIAL_CAPABILITIES)
         self.arrays: dict[int, S.ClientArray] = S._client_arrays()
 
+        self.attrib_stack: list = []  # glPushAttrib's saved groups
+        self.client_attrib_stack: list = []
         self.stacks: dict[int, list[np.ndarray]] = {
             E.GL_MODELVIEW: [identity()],
             E.GL_PROJECTION: [identity()],

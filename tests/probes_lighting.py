@@ -146,3 +146,107 @@ def materials_and_color_material(gl):
     gl.glEnd()
     out.append(_material_values(gl, gl.GL_FRONT))
     return out
+
+
+def push_and_pop_attributes(gl):
+    """Each attribute group comes back from glPopAttrib; the stack overflows at 16."""
+    out = []
+    watched = [
+        "GL_CURRENT_COLOR",
+        "GL_CURRENT_NORMAL",
+        "GL_LIGHT_MODEL_AMBIENT",
+        "GL_SHADE_MODEL",
+        "GL_LIGHTING",
+        "GL_LIGHT3",
+        "GL_COLOR_MATERIAL",
+        "GL_COLOR_MATERIAL_PARAMETER",
+        "GL_DEPTH_TEST",
+        "GL_DEPTH_FUNC",
+        "GL_DEPTH_WRITEMASK",
+        "GL_CULL_FACE",
+        "GL_CULL_FACE_MODE",
+        "GL_FRONT_FACE",
+        "GL_VIEWPORT",
+        "GL_DEPTH_RANGE",
+        "GL_MATRIX_MODE",
+        "GL_NORMALIZE",
+        "GL_COLOR_CLEAR_VALUE",
+        "GL_COLOR_WRITEMASK",
+        "GL_LINE_WIDTH",
+        "GL_POINT_SIZE",
+        "GL_LIST_BASE",
+        "GL_FOG_HINT",
+        "GL_ATTRIB_STACK_DEPTH",
+    ]
+
+    def snapshot():
+        return [(name, gl.glGetFloatv(getattr(gl, name))) for name in watched] + [
+            gl.glGetLightfv(gl.GL_LIGHT3, gl.GL_POSITION),
+            gl.glGetMaterialfv(gl.GL_BACK, gl.GL_EMISSION),
+        ]
+
+    def change():
+        gl.glColor3f(0.1, 0.2, 0.3)
+        gl.glNormal3f(1, 0, 0)
+        gl.glLightModelfv(gl.GL_LIGHT_MODEL_AMBIENT, (0.5, 0.5, 0.5, 1))
+        gl.glShadeModel(gl.GL_FLAT)
+        gl.glEnable(gl.GL_LIGHTING)
+        # (GL_LIGHT3's enable is left alone: Mesa 22.3 does not restore light enables from
+        # GL_ENABLE_BIT; see test_lighting.py and conformance/MESA_DEVIATIONS.md.)
+        gl.glLightfv(gl.GL_LIGHT3, gl.GL_POSITION, (1, 2, 3, 1))
+        gl.glMaterialfv(gl.GL_BACK, gl.GL_EMISSION, (0.3, 0.2, 0.1, 1))
+        gl.glColorMaterial(gl.GL_FRONT, gl.GL_SPECULAR)
+        gl.glEnable(gl.GL_DEPTH_TEST)
+        gl.glDepthFunc(gl.GL_GREATER)
+        gl.glDepthMask(gl.GL_FALSE)
+        gl.glEnable(gl.GL_CULL_FACE)
+        gl.glCullFace(gl.GL_FRONT)
+        gl.glFrontFace(gl.GL_CW)
+        gl.glViewport(1, 2, 3, 4)
+        gl.glDepthRange(0.25, 0.75)
+        gl.glMatrixMode(gl.GL_PROJECTION)
+        gl.glEnable(gl.GL_NORMALIZE)
+        gl.glClearColor(0.5, 0.25, 0.125, 1)
+        gl.glColorMask(0, 1, 0, 1)
+        gl.glLineWidth(3)
+        gl.glPointSize(4)
+        gl.glListBase(9)
+        gl.glHint(gl.GL_FOG_HINT, gl.GL_NICEST)
+
+    before = snapshot()
+    for bits in (
+        "GL_ALL_ATTRIB_BITS",
+        "GL_LIGHTING_BIT",
+        "GL_ENABLE_BIT",
+        "GL_CURRENT_BIT",
+        "GL_DEPTH_BUFFER_BIT",
+        "GL_POLYGON_BIT",
+        "GL_VIEWPORT_BIT",
+        "GL_TRANSFORM_BIT",
+        "GL_COLOR_BUFFER_BIT",
+        "GL_LINE_BIT",
+        "GL_POINT_BIT",
+        "GL_LIST_BIT",
+        "GL_HINT_BIT",
+    ):
+        gl.glPushAttrib(getattr(gl, bits))
+        change()
+        inside = snapshot()
+        gl.glPopAttrib()
+        out.append((bits, inside[-3:], snapshot()))
+        # put everything back for the next bit
+        gl.glPushAttrib(gl.GL_ALL_ATTRIB_BITS)
+        gl.glPopAttrib()
+    out.append(before)
+    out.append(_attempt(gl, gl.glPopAttrib))
+    results = [_attempt(gl, gl.glPushAttrib, gl.GL_CURRENT_BIT)[0] for _ in range(17)]
+    out.append(results)
+    out.append(gl.glGetIntegerv(gl.GL_ATTRIB_STACK_DEPTH))
+    out.append(_get_all(gl, gl.GL_MAX_ATTRIB_STACK_DEPTH))
+    gl.glPushClientAttrib(gl.GL_CLIENT_ALL_ATTRIB_BITS)
+    gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+    gl.glPixelStorei(gl.GL_PACK_ALIGNMENT, 8)
+    gl.glPopClientAttrib()
+    out.append((gl.glIsEnabled(gl.GL_VERTEX_ARRAY), gl.glGetIntegerv(gl.GL_PACK_ALIGNMENT)))
+    out.append(_attempt(gl, gl.glPopClientAttrib))
+    return out

@@ -480,3 +480,35 @@ def rescale_normal_piglit(gl):
     for x, y in ((-2.5, -2.5), (2.5, -2.5), (2.5, 2.5), (-2.5, 2.5)):
         gl.glVertex2f(x, y)
     gl.glEnd()
+
+
+def _highlighted_sphere(gl, slices, stacks):
+    _setup(gl)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (-1, 1.5, 2, 0))
+    _material(gl, diffuse=(0.2, 0.4, 0.8, 1), specular=(1, 1, 1, 1), shininess=40)
+    sphere(gl, slices=slices, stacks=stacks)
+
+
+def sphere_coarse(gl):
+    """A coarse sphere with a tight highlight: where per-pixel lighting shows."""
+    _highlighted_sphere(gl, 10, 7)
+
+
+def sphere_fine(gl):
+    """The same sphere finely tessellated: Gouraud shading approaches the exact image."""
+    _highlighted_sphere(gl, 160, 100)
+
+
+def flat_plane_one_normal(gl):
+    """A plane with one normal under a directional light and an infinite viewer: every
+    point has the same N.L and N.H, so per-pixel and per-vertex lighting agree."""
+    _setup(gl, perspective=False)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (0.3, 0.4, 1, 0))
+    _material(gl, diffuse=(0.7, 0.5, 0.2, 1), specular=(0.8, 0.8, 0.8, 1), shininess=12)
+    plane(gl, size=2.2, cells=3)
+
+
+def phong_shade_model(gl):
+    """The same coarse sphere, asking for per-pixel lighting with glShadeModel(GL_PHONG_WIN)."""
+    gl.glShadeModel(0x80EA)  # GL_PHONG_WIN (GL_WIN_phong_shading)
+    _highlighted_sphere(gl, 10, 7)

@@ -11,6 +11,7 @@ LIGHTING_PROBES = [
     "light_positions_under_modelview",
     "lighting_errors",
     "materials_and_color_material",
+    "push_and_pop_attributes",
 ]
 
 
@@ -24,3 +25,16 @@ def test_lighting_state_agrees_with_mesa(mesa, probe):
 def test_lighting_scene_matches_mesa(mesa, name):
     width, height = SCENES[name]
     assert_matches_mesa(mesa, f"scenes_lighting:{name}", width, height)
+
+
+def test_enable_bit_restores_light_enables():
+    """GL 2.1 table 6.8: GL_ENABLE_BIT saves every enable, LIGHTi included (Mesa 22.3 does
+    not restore those: conformance/MESA_DEVIATIONS.md)."""
+    import glemu
+    import glemu.GL as gl
+
+    glemu.Context(4, 4).make_current()
+    gl.glPushAttrib(gl.GL_ENABLE_BIT)
+    gl.glEnable(gl.GL_LIGHT3)
+    gl.glPopAttrib()
+    assert gl.glIsEnabled(gl.GL_LIGHT3) == 0

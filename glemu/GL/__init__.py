@@ -20,6 +20,7 @@ import numpy as np
 
 from .. import enums as _enums
 from ..api import arrays as _arrays
+from ..api import attrib as _attrib
 from ..api import buffers as _buffers
 from ..api import lighting as _lighting
 from ..api import lists as _lists
@@ -36,6 +37,7 @@ from ..errors import GLError, NullFunctionError  # noqa: F401 - GLError is expor
 
 _ENTRIES: dict[str, Callable[..., Any]] = {}
 for _module in (
+    _attrib,
     _transform,
     _vertex,
     _lists,

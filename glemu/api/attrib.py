@@ -1,0 +1,145 @@
+"""glPushAttrib/glPopAttrib and glPushClientAttrib/glPopClientAttrib (GL 2.1 section 6.1.14).
+
+Each attribute bit names whole state groups of the Context (``state.py`` keeps them as the
+spec's tables group them) and the capabilities that belong to the group; a push copies
+them, a pop puts the copies back.
+"""
+
+from __future__ import annotations
+
+import copy
+from typing import Any
+
+from .. import enums as E
+from ..context import Context
+from .command import gl_command
+from .lighting import sync_color_material
+
+MAX_ATTRIB_STACK_DEPTH = 16
+MAX_CLIENT_ATTRIB_STACK_DEPTH = 16
+
+_LIGHTS = tuple(E.GL_LIGHT0 + i for i in range(8))
+_CLIP_PLANES = tuple(E.GL_CLIP_PLANE0 + i for i in range(6))
+
+# bit -> (Context attributes holding its groups, capabilities it saves)
+_GROUPS: dict[int, tuple[tuple[str, ...], tuple[int, ...]]] = {
+    E.GL_CURRENT_BIT: (("current",), ()),
+    E.GL_POINT_BIT: (("point",), (E.GL_POINT_SMOOTH,)),
+    E.GL_LINE_BIT: (("line",), (E.GL_LINE_SMOOTH, E.GL_LINE_STIPPLE)),
+    E.GL_POLYGON_BIT: (
+        ("polygon",),
+        (
+            E.GL_CULL_FACE,
+            E.GL_POLYGON_SMOOTH,
+            E.GL_POLYGON_STIPPLE,
+            E.GL_POLYGON_OFFSET_FILL,
+            E.GL_POLYGON_OFFSET_LINE,
+            E.GL_POLYGON_OFFSET_POINT,
+        ),
+    ),
+    E.GL_LIGHTING_BIT: (("lighting",), (E.GL_LIGHTING, E.GL_COLOR_MATERIAL, *_LIGHTS)),
+    E.GL_FOG_BIT: ((), (E.GL_FOG,)),
+    E.GL_DEPTH_BUFFER_BIT: (("depth",), (E.GL_DEPTH_TEST,)),
+    E.GL_STENCIL_BUFFER_BIT: (("stencil",), (E.GL_STENCIL_TEST,)),
+    E.GL_VIEWPORT_BIT: (("viewport",), ()),
+    E.GL_TRANSFORM_BIT: (
+        ("transform",),
+        (E.GL_NORMALIZE, E.GL_RESCALE_NORMAL, *_CLIP_PLANES),
+    ),
+    E.GL_COLOR_BUFFER_BIT: (
+        ("color_buffer",),
+        (E.GL_ALPHA_TEST, E.GL_BLEND, E.GL_DITHER, E.GL_COLOR_LOGIC_OP, E.GL_INDEX_LOGIC_OP),
+    ),
+    E.GL_HINT_BIT: (("hints",), ()),
+    E.GL_LIST_BIT: (("list_state",), ()),
+    E.GL_SCISSOR_BIT: ((), (E.GL_SCISSOR_TEST,)),
+    E.GL_MULTISAMPLE_BIT: (
+        (),
+        (
+            E.GL_MULTISAMPLE,
+            E.GL_SAMPLE_ALPHA_TO_COVERAGE,
+            E.GL_SAMPLE_ALPHA_TO_ONE,
+            E.GL_SAMPLE_COVERAGE,
+        ),
+    ),
+    E.GL_TEXTURE_BIT: (
+        (),
+        (
+            E.GL_TEXTURE_1D,
+            E.GL_TEXTURE_2D,
+            E.GL_TEXTURE_3D,
+            E.GL_TEXTURE_GEN_S,
+            E.GL_TEXTURE_GEN_T,
+            E.GL_TEXTURE_GEN_R,
+            E.GL_TEXTURE_GEN_Q,
+        ),
+    ),
+    E.GL_EVAL_BIT: (
+        (),
+        (
+            E.GL_AUTO_NORMAL,
+            *(E.GL_MAP1_COLOR_4 + i for i in range(9)),
+            *(E.GL_MAP2_COLOR_4 + i for i in range(9)),
+        ),
+    ),
+}
+
+
+def _snapshot(ctx: Context, mask: int) -> list[tuple[int, dict[str, Any], dict[int, bool]]]:
+    saved = []
+    for bit, (groups, caps) in _GROUPS.items():
+        if mask & bit:
+            saved.append(
+                (
+                    bit,
+                    {name: copy.deepcopy(getattr(ctx, name)) for name in groups},
+                    {cap: ctx.enabled[cap] for cap in caps},
+                )
+            )
+    if mask & E.GL_ENABLE_BIT:
+        saved.append((E.GL_ENABLE_BIT, {}, dict(ctx.enabled)))
+    return saved
+
+
+@gl_command("glPushAttrib", convert=lambda mask: (int(mask) & 0xFFFFFFFF,))
+def push_attrib(ctx: Context, mask: int) -> None:
+    if len(ctx.attrib_stack) >= MAX_ATTRIB_STACK_DEPTH:
+        ctx.set_error(E.GL_STACK_OVERFLOW)
+        return
+    if mask & E.GL_LIGHTING_BIT:
+        sync_color_material(ctx)
+    ctx.attrib_stack.append(_snapshot(ctx, mask))
+
+
+@gl_command("glPopAttrib")
+def pop_attrib(ctx: Context) -> None:
+    if not ctx.attrib_stack:
+        ctx.set_error(E.GL_STACK_UNDERFLOW)
+        return
+    for _, groups, caps in ctx.attrib_stack.pop():
+        for name, value in groups.items():
+            setattr(ctx, name, value)
+        ctx.enabled.update(caps)
+
+
+@gl_command("glPushClientAttrib", convert=lambda mask: (int(mask) & 0xFFFFFFFF,), compiled=False)
+def push_client_attrib(ctx: Context, mask: int) -> None:
+    if len(ctx.client_attrib_stack) >= MAX_CLIENT_ATTRIB_STACK_DEPTH:
+        ctx.set_error(E.GL_STACK_OVERFLOW)
+        return
+    saved = {}
+    if mask & E.GL_CLIENT_PIXEL_STORE_BIT:
+        saved["pixel_store"] = copy.deepcopy(ctx.pixel_store)
+    if mask & E.GL_CLIENT_VERTEX_ARRAY_BIT:
+        # The arrays' data are client memory: the pointers are saved, not the data.
+        saved["arrays"] = {key: copy.copy(array) for key, array in ctx.arrays.items()}
+    ctx.client_attrib_stack.append(saved)
+
+
+@gl_command("glPopClientAttrib", compiled=False)
+def pop_client_attrib(ctx: Context) -> None:
+    if not ctx.client_attrib_stack:
+        ctx.set_error(E.GL_STACK_UNDERFLOW)
+        return
+    for name, value in ctx.client_attrib_stack.pop().items():
+        setattr(ctx, name, value)
