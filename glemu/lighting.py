@@ -174,7 +174,7 @@ def _material_term(
     return material[face, 4 * term + c]
 
 
-@nb.njit(cache=True)
+@nb.njit(cache=True, inline="always")
 def shade(
     px: float,
     py: float,
@@ -282,27 +282,31 @@ def light_vertices(
     n = eye.shape[0]
     out = np.zeros((n, OUTPUT_WIDTH))
     faces = 2 if model[P_TWO_SIDE] else 1
-    for v in nb.prange(n):
-        material = materials[min(np.int64(v), materials.shape[0] - 1)]  # 1 row: 1 material
+    chunk = 1024  # vertices per task: the scratch row is allocated once per chunk
+    for first in nb.prange((n + chunk - 1) // chunk):
         result = np.empty(8)
-        for face in range(faces):
-            shade(
-                eye[v, 0],
-                eye[v, 1],
-                eye[v, 2],
-                normals[v, 0],
-                normals[v, 1],
-                normals[v, 2],
-                colors[v],
-                material,
-                lights,
-                model,
-                result,
-                face,
-            )
-            for c in range(8):
-                value = result[c]
-                out[v, 8 * face + c] = 0.0 if not value > 0.0 else (1.0 if value > 1.0 else value)
+        for v in range(first * chunk, min(n, (first + 1) * chunk)):
+            material = materials[min(v, materials.shape[0] - 1)]  # 1 row: 1 material for all
+            for face in range(faces):
+                shade(
+                    eye[v, 0],
+                    eye[v, 1],
+                    eye[v, 2],
+                    normals[v, 0],
+                    normals[v, 1],
+                    normals[v, 2],
+                    colors[v],
+                    material,
+                    lights,
+                    model,
+                    result,
+                    face,
+                )
+                for c in range(8):
+                    value = result[c]
+                    out[v, 8 * face + c] = (
+                        0.0 if not value > 0.0 else (1.0 if value > 1.0 else value)
+                    )
     return out
 
 
