@@ -7,7 +7,7 @@ import sys
 import time
 from collections.abc import Sequence
 
-from . import GL, __version__
+from . import GL, __version__, conform
 from .context import Context
 
 
@@ -55,7 +55,18 @@ def main(argv: Sequence[str] | None = None) -> int:
     )
     render.set_defaults(run=_render)
 
+    check = commands.add_parser(
+        "conform",
+        help="draw the conformance scenes and judge them against Mesa's images",
+        description=f"Draw the conformance scenes with glemu and compare them with Mesa's. "
+        f"Rule: {conform.RULE}.",
+    )
+    conform.add_arguments(check)
+    check.set_defaults(run=conform.run)
+
+    argv = list(sys.argv[1:] if argv is None else argv)
     args = parser.parse_args(argv)
+    args.argv = argv  # recorded with each reference: the command that made it
     return args.run(args)
 
 

@@ -7,7 +7,11 @@ top row first, exactly as :meth:`glemu.Context.read_rgba` returns glemu's.
 
 A scene is named ``"package.module:function"``; the function takes one argument, the GL
 namespace (``OpenGL.GL`` here, ``glemu.GL`` in glemu) and draws into a fresh context whose
-viewport is the whole window.
+viewport is the whole window. A conformance scene is a file instead (see
+:mod:`glemu.scenes`), drawn by :meth:`MesaRenderer.render_file`.
+
+Setting ``GLEMU_NO_MESA`` (to anything non-empty) makes the worker behave as if PyOpenGL or
+OSMesa were missing, to check that nothing falls back to glemu where Mesa is required.
 
 PyOpenGL and Debian's ``libosmesa6`` are needed only here, for tests and the conformance
 tool.
@@ -25,6 +29,8 @@ from dataclasses import dataclass
 from typing import Any, BinaryIO
 
 import numpy as np
+
+from .scenes import load_scene
 
 
 class MesaUnavailable(RuntimeError):
@@ -92,6 +98,11 @@ class MesaRenderer:
         """RGBA uint8 array (height, width, 4), top row first, drawn by Mesa."""
         return self._call(("render", scene, width, height))
 
+    def render_file(self, path: str | os.PathLike[str]) -> np.ndarray:
+        """The conformance scene in the file ``path`` drawn by Mesa at its own size, RGBA
+        uint8 (HEIGHT, WIDTH, 4), top row first."""
+        return self._call(("render_file", os.fspath(path)))
+
     def run(self, probe: str, width: int = 16, height: int = 16) -> Any:
         """What the function ``probe`` returns when run on a fresh Mesa context (it must be
         picklable): for comparing errors and state queries, not pixels."""
@@ -114,6 +125,8 @@ def _worker() -> None:
     requests, replies = sys.stdin.buffer, sys.stdout.buffer
     sys.stdout = sys.stderr  # a scene's prints must not corrupt the pipe
     try:
+        if os.environ.get("GLEMU_NO_MESA"):
+            raise ImportError("GLEMU_NO_MESA is set")
         from OpenGL import GL, arrays, osmesa
     except Exception as exc:  # PyOpenGL missing, or libOSMesa.so not found
         GL = None
@@ -131,6 +144,8 @@ def _worker() -> None:
         try:
             if request[0] == "info":
                 payload = _mesa_info(GL, arrays, osmesa)
+            elif request[0] == "render_file":
+                payload = _render_file(GL, arrays, osmesa, request[1])
             else:
                 kind, scene, width, height = request
                 result, image = _run(GL, arrays, osmesa, resolve_scene(scene), width, height)
@@ -172,6 +187,13 @@ def _run(
         return result, np.ascontiguousarray(np.asarray(buffer, dtype=np.uint8)[::-1])
     finally:
         osmesa.OSMesaDestroyContext(context)
+
+
+def _render_file(GL: Any, arrays: Any, osmesa: Any, path: str) -> np.ndarray:
+    """A conformance scene file (see glemu.scenes) drawn at its own size."""
+    program = load_scene(path)
+    _, image = _run(GL, arrays, osmesa, lambda _: program.draw(), program.WIDTH, program.HEIGHT)
+    return image
 
 
 if __name__ == "__main__":

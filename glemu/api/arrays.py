@@ -288,9 +288,11 @@ def _convert_interleaved(fmt: Any, stride: Any, pointer: Any) -> tuple:
     fmt, stride = int(fmt), int(stride)
     if fmt not in _INTERLEAVED or stride < 0:
         return fmt, stride, None
-    # The caller's floats (and bytes of C4UB colors) as one block of client memory.
-    if isinstance(pointer, np.ndarray) and pointer.dtype != np.float32:
-        pointer = pointer.astype(np.float32)
+    # A numpy array is client memory as it is, whatever its dtype (structured records of
+    # C4UB colors and float coordinates included), as PyOpenGL passes its buffer; a
+    # sequence of numbers is taken as floats.
+    if isinstance(pointer, np.ndarray):
+        return fmt, stride, np.ascontiguousarray(pointer).reshape(-1).view(np.uint8)
     return fmt, stride, client_memory(pointer, E.GL_FLOAT)
 
 
