@@ -10,15 +10,9 @@ from __future__ import annotations
 import math
 import random
 
-SCENES: dict[str, tuple[int, int]] = {}
+from scene_registry import scene_registry
 
-
-def scene(width: int = 64, height: int = 64):
-    def register(function):
-        SCENES[function.__name__] = (width, height)
-        return function
-
-    return register
+SCENES, scene = scene_registry(64, 64)
 
 
 def _clear(gl, r=0.0, g=0.0, b=0.0):

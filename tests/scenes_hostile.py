@@ -4,18 +4,12 @@ write out of bounds, and must draw what Mesa draws."""
 
 from __future__ import annotations
 
-SCENES: dict[str, tuple[int, int]] = {}
+from scene_registry import scene_registry
+
+SCENES, scene = scene_registry(48, 48)
 
 INF = float("inf")
 NAN = float("nan")
-
-
-def scene(width: int = 48, height: int = 48):
-    def register(function):
-        SCENES[function.__name__] = (width, height)
-        return function
-
-    return register
 
 
 def _triangles(gl, vertices, colors=((1, 0, 0), (0, 1, 0), (0, 0, 1))):

@@ -5,15 +5,9 @@ from __future__ import annotations
 
 import math
 
-SCENES: dict[str, tuple[int, int]] = {}
+from scene_registry import scene_registry
 
-
-def scene(width: int = 64, height: int = 64):
-    def register(function):
-        SCENES[function.__name__] = (width, height)
-        return function
-
-    return register
+SCENES, scene = scene_registry(64, 64)
 
 
 def sphere(gl, radius=1.0, slices=24, stacks=16):

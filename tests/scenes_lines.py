@@ -12,8 +12,9 @@ import math
 import random
 
 import numpy as np
+from scene_registry import scene_registry
 
-SCENES: dict[str, tuple[int, int]] = {}
+SCENES, scene = scene_registry(64, 64)
 
 INF = float("inf")
 NAN = float("nan")
@@ -28,14 +29,6 @@ _COLORS = [
     (1, 1, 1),
     (0.5, 0.2, 0.9),
 ]
-
-
-def scene(width: int = 64, height: int = 64):
-    def register(function):
-        SCENES[function.__name__] = (width, height)
-        return function
-
-    return register
 
 
 def _clear(gl, r=0.0, g=0.0, b=0.0):
