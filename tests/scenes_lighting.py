@@ -506,3 +506,23 @@ def phong_shade_model(gl):
     """The same coarse sphere, asking for per-pixel lighting with glShadeModel(GL_PHONG_WIN)."""
     gl.glShadeModel(0x80EA)  # GL_PHONG_WIN (GL_WIN_phong_shading)
     _highlighted_sphere(gl, 10, 7)
+
+
+@scene()
+def push_pop_lighting_state(gl):
+    """Lighting state changed between glPushAttrib(GL_LIGHTING_BIT) and glPopAttrib is
+    undone: the right sphere is lit as the left one."""
+    _setup(gl)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (1, 1, 1, 0))
+    _material(gl, specular=(0.5, 0.5, 0.5, 1), shininess=20)
+    gl.glTranslatef(-0.6, 0, 0)
+    sphere(gl, radius=0.55)
+    gl.glPushAttrib(gl.GL_LIGHTING_BIT)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_DIFFUSE, (1, 0, 0, 1))
+    gl.glMaterialfv(gl.GL_FRONT_AND_BACK, gl.GL_EMISSION, (0, 0.3, 0, 1))
+    gl.glShadeModel(gl.GL_FLAT)
+    gl.glTranslatef(0, 0.9, 0)
+    sphere(gl, radius=0.3)  # drawn with the changed state
+    gl.glPopAttrib()
+    gl.glTranslatef(1.2, -0.9, 0)
+    sphere(gl, radius=0.55)

@@ -104,14 +104,15 @@ def test_every_scene_passes_but_the_expected_failures(full_run):
 
 
 def test_live_mesa_agrees_with_the_stored_references(full_run):
-    chosen = ["primitives/quads.py", "clipping/near_plane.py", "lighting/two_sided.py"]
-    status, output, errors = conform("--live", *chosen)
+    """Every scene against Mesa drawing it now: the same figures as against the stored
+    references, so no reference is stale."""
+    status, output, errors = conform("--live", "-j", "2")
     assert status == 0, output + errors
     assert "reference: Mesa drawing now" in output
     stored, live = table(full_run[1]), table(output)
-    assert set(live) == set(chosen)
-    for name in chosen:
-        assert live[name] == stored[name]
+    assert set(live) == set(stored) and len(live) >= 57
+    for name in stored:
+        assert live[name] == stored[name], name
 
 
 def _copy_scene(root: Path, name: str, new_name: str, replace: tuple[str, str] = ("", "")):
