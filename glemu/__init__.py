@@ -9,5 +9,14 @@ __version__ = "0.1.0"
 from .context import Context, current_context  # noqa: E402
 from .errors import GLError, NullFunctionError  # noqa: E402
 from .pyopengl_hook import install  # noqa: E402
+from .run import run_program  # noqa: E402
 
-__all__ = ["Context", "GLError", "NullFunctionError", "current_context", "install", "__version__"]
+__all__ = [
+    "Context",
+    "GLError",
+    "NullFunctionError",
+    "current_context",
+    "install",
+    "run_program",
+    "__version__",
+]

@@ -8,6 +8,7 @@ import time
 from collections.abc import Sequence
 
 from . import GL, __version__, conform
+from . import run as run_command
 from .context import Context
 
 
@@ -64,7 +65,18 @@ def main(argv: Sequence[str] | None = None) -> int:
     conform.add_arguments(check)
     check.set_defaults(run=conform.run)
 
+    runner = commands.add_parser(
+        "run",
+        help="run an unchanged PyOpenGL/GLUT program headless and save its frames as PNGs",
+        description="Run PROGRAM.py as python would, with glemu serving OpenGL.GL, GLU and "
+        "GLUT, and save the frames it draws.",
+    )
+    run_command.add_arguments(runner)
+    runner.set_defaults(run=run_command.run)
+
     argv = list(sys.argv[1:] if argv is None else argv)
+    if argv[:1] == ["run"]:
+        argv = ["run", *run_command.reorder(argv[1:])]
     args = parser.parse_args(argv)
     args.argv = argv  # recorded with each reference: the command that made it
     return args.run(args)

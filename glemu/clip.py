@@ -1,5 +1,5 @@
-"""Stage 5b, clipping: triangles, lines and points against the six frustum planes, in clip
-space.
+"""Stage 5b, clipping: triangles, lines and points against the six frustum planes and the
+enabled user planes (after them, as gallium numbers them), in clip space.
 
 The planes follow gallium's draw module (``draw_pipe_clip.c``); where a triangle's edge
 crosses a plane the new vertex is computed from the edge's two vertices and the plane alone
@@ -29,8 +29,9 @@ FRUSTUM_PLANES = np.array(
     ]
 )
 
+_FRUSTUM = len(FRUSTUM_PLANES)
 _NONFINITE = 1 << 30
-_MAX_POLYGON = 3 + 2 * 8  # room for every plane, with margin, in a clipped polygon
+_MAX_POLYGON = 3 + 6 + 8  # a clipped triangle gains at most one vertex per plane
 
 
 @nb.njit(cache=True)
@@ -50,7 +51,7 @@ def _outcodes(vertices: np.ndarray, planes: np.ndarray) -> np.ndarray:
                     + planes[p, 2] * vertices[v, 2]
                     + planes[p, 3] * vertices[v, 3]
                 )
-                if d < 0.0:
+                if not d >= 0.0:  # a NaN distance (a NaN user plane) is outside, as in Mesa
                     code |= 1 << p
         codes[v] = code
     return codes
@@ -65,25 +66,47 @@ def _cut_edge(
     d_in: float,
     d_out: float,
     plane: np.ndarray,
+    exact: bool,
 ) -> None:
     """The point where the edge crosses ``plane``, into row ``new``. It is interpolated
     from the inside vertex (Mesa goes from the outside one): with a vertex at 1e30 the
-    difference is what keeps the point on the edge instead of cancelling to zero. The
-    coordinate the plane bounds is then set exactly on it (x = w for the right plane...).
-    Every triangle sharing the edge computes the same point."""
+    difference is what keeps the point on the edge instead of cancelling to zero. With
+    ``exact`` (a frustum plane) the coordinate the plane bounds is then set exactly on it
+    (x = w for the right plane...). Every triangle sharing the edge computes the same
+    point."""
     s = d_in / (d_in - d_out)
     for k in range(vertices.shape[1]):
         vertices[new, k] = vertices[inside, k] + s * (vertices[outside, k] - vertices[inside, k])
-    for axis in range(3):
-        if plane[axis] != 0.0:
-            vertices[new, axis] = -vertices[new, 3] * plane[3] / plane[axis]
+    if exact:
+        for axis in range(3):
+            if plane[axis] != 0.0:
+                vertices[new, axis] = -vertices[new, 3] * plane[3] / plane[axis]
+
+
+# Triangle flags, as draw_decompose passes them: the edge from vertex k to vertex k + 1 is a
+# boundary edge (EDGE_k, together with the starting vertex's edge flag), and the line
+# stipple restarts at this triangle.
+EDGE_0, EDGE_1, EDGE_2, RESET_STIPPLE = 1, 2, 4, 8
+EDGES = EDGE_0 | EDGE_1 | EDGE_2
 
 
 @nb.njit(cache=True)
 def _clip_kernel(
-    vertices: np.ndarray, triangles: np.ndarray, planes: np.ndarray
-) -> tuple[np.ndarray, np.ndarray]:
-    """vertices (n, 4 + k): clip position then attributes; triangles (m, 4)."""
+    vertices: np.ndarray,
+    triangles: np.ndarray,
+    flags: np.ndarray,
+    planes: np.ndarray,
+    mesa_order: bool,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """vertices (n, 4 + k): clip position then attributes; triangles (m, 4); flags (m) the
+    EDGE_* bits already masked by the vertices' edge flags, and RESET_STIPPLE. Planes past
+    the six of FRUSTUM_PLANES are user planes.
+
+    A clipped triangle becomes a fan over its polygon. With ``mesa_order`` the polygon and
+    the fan follow draw_pipe_clip.c (polygon from the first vertex, triangles (p[i-1], p[i],
+    p[0])), which decides the order and direction of unfilled polygons' edges; edges along
+    a frustum plane are not boundary edges, edges along a user plane are (as NVIDIA draws
+    them, and Mesa after it)."""
     n, width = vertices.shape
     m = triangles.shape[0]
     codes = _outcodes(vertices, planes)
@@ -101,29 +124,39 @@ def _clip_kernel(
 
     out_vertices = np.empty((n + to_clip * 2 * planes.shape[0], width))
     out_vertices[:n] = vertices
-    out_triangles = np.empty((kept + to_clip * (_MAX_POLYGON - 2), 4), np.int64)
+    capacity = kept + to_clip * (_MAX_POLYGON - 2)
+    out_triangles = np.empty((capacity, 4), np.int64)
+    out_flags = np.empty(capacity, np.int64)
     nv = n
     nt = 0
     polygon = np.empty(_MAX_POLYGON, np.int64)
     clipped = np.empty(_MAX_POLYGON, np.int64)
+    edges = np.empty(_MAX_POLYGON, np.bool_)  # edges[i]: the edge from polygon[i] is drawn
+    clipped_edges = np.empty(_MAX_POLYGON, np.bool_)
+    shift = 1 if mesa_order else 0
     for t in range(m):
         a, b, c = codes[triangles[t, 0]], codes[triangles[t, 1]], codes[triangles[t, 2]]
         if (a | b | c) & _NONFINITE or (a & b & c) != 0:
             continue
         if (a | b | c) == 0:
             out_triangles[nt] = triangles[t]
+            out_flags[nt] = flags[t]
             nt += 1
             continue
         count = 3
         for i in range(3):
             polygon[i] = triangles[t, i]
+            edges[i] = ((flags[t] >> i) & 1) != 0
         for p in range(planes.shape[0]):
             if not ((a | b | c) >> p) & 1:
                 continue
+            user = p >= _FRUSTUM
             new_count = 0
             for i in range(count):
-                current = polygon[i]
-                previous = polygon[i - 1] if i > 0 else polygon[count - 1]
+                # Each edge (previous -> current) once; Mesa's order starts at vertex 0.
+                j = (i - 1 + shift) % count
+                previous = polygon[j]
+                current = polygon[(i + shift) % count]
                 d_cur = 0.0
                 d_prev = 0.0
                 for k in range(4):
@@ -131,44 +164,84 @@ def _clip_kernel(
                     d_prev += planes[p, k] * out_vertices[previous, k]
                 if d_prev >= 0.0:
                     clipped[new_count] = previous
+                    clipped_edges[new_count] = edges[j]
                     new_count += 1
                 if (d_cur < 0.0) != (d_prev < 0.0):
                     if d_cur < 0.0:
                         outside, inside, d_out, d_in = current, previous, d_cur, d_prev
+                        # Leaving: the new edge runs along the plane.
+                        clipped_edges[new_count] = user
                     else:
                         outside, inside, d_out, d_in = previous, current, d_prev, d_cur
-                    _cut_edge(out_vertices, nv, inside, outside, d_in, d_out, planes[p])
+                        clipped_edges[new_count] = edges[j]  # entering: on the old edge
+                    _cut_edge(out_vertices, nv, inside, outside, d_in, d_out, planes[p], not user)
                     clipped[new_count] = nv
                     new_count += 1
                     nv += 1
             count = new_count
             for i in range(count):
                 polygon[i] = clipped[i]
+                edges[i] = clipped_edges[i]
             if count < 3:
                 break
         for i in range(2, count):
-            out_triangles[nt, 0] = polygon[0]
-            out_triangles[nt, 1] = polygon[i - 1]
-            out_triangles[nt, 2] = polygon[i]
+            last = i == count - 1
+            if mesa_order:
+                out_triangles[nt, 0] = polygon[i - 1]
+                out_triangles[nt, 1] = polygon[i]
+                out_triangles[nt, 2] = polygon[0]
+                bits = (EDGE_0 if edges[i - 1] else 0) | (EDGE_1 if last and edges[i] else 0)
+                bits |= EDGE_2 if i == 2 and edges[0] else 0
+            else:
+                out_triangles[nt, 0] = polygon[0]
+                out_triangles[nt, 1] = polygon[i - 1]
+                out_triangles[nt, 2] = polygon[i]
+                bits = (EDGE_0 if i == 2 and edges[0] else 0) | (EDGE_1 if edges[i - 1] else 0)
+                bits |= EDGE_2 if last and edges[i] else 0
+            out_flags[nt] = bits | (RESET_STIPPLE if i == 2 else 0)
             out_triangles[nt, 3] = triangles[t, 3]
             nt += 1
-    return out_vertices[:nv], out_triangles[:nt]
+    return out_vertices[:nv], out_triangles[:nt], out_flags[:nt]
 
 
-def clip_triangles(vertices: np.ndarray, triangles: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def planes_with(user_planes: np.ndarray | None) -> np.ndarray:
+    """The frustum's planes followed by the enabled user planes (clip space, (k, 4))."""
+    if user_planes is None or len(user_planes) == 0:
+        return FRUSTUM_PLANES
+    return np.ascontiguousarray(np.concatenate([FRUSTUM_PLANES, user_planes]), np.float64)
+
+
+def outside(clip: np.ndarray, planes: np.ndarray) -> np.ndarray:
+    """(n,) whether each clip position is outside some plane (or not finite)."""
+    return _outcodes(np.ascontiguousarray(clip[:, :4], np.float64), planes) != 0
+
+
+def clip_triangles(
+    vertices: np.ndarray,
+    triangles: np.ndarray,
+    planes: np.ndarray = FRUSTUM_PLANES,
+    flags: np.ndarray | None = None,
+    mesa_order: bool = False,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Clip ``triangles`` (rows v0, v1, v2, provoking) over ``vertices`` (clip xyzw, then
-    attributes); returns the vertices, with the new ones appended, and the triangles left."""
+    attributes) against ``planes`` (see ``planes_with``); returns the vertices, with the
+    new ones appended, the triangles left and their flags (EDGE_*, RESET_STIPPLE; all
+    edges when ``flags`` is None)."""
+    if flags is None:
+        flags = np.full(len(triangles), EDGES | RESET_STIPPLE, np.int64)
     return _clip_kernel(
         np.ascontiguousarray(vertices, dtype=np.float64),
         np.ascontiguousarray(triangles, dtype=np.int64),
-        FRUSTUM_PLANES,
+        np.ascontiguousarray(flags, dtype=np.int64),
+        planes,
+        mesa_order,
     )
 
 
 @nb.njit(cache=True)
 def _clip_lines_kernel(
     vertices: np.ndarray, lines: np.ndarray, planes: np.ndarray
-) -> tuple[np.ndarray, np.ndarray]:
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """vertices (n, 4 + k): clip position then attributes; lines (m, 3)."""
     n, width = vertices.shape
     m = lines.shape[0]
@@ -176,6 +249,7 @@ def _clip_lines_kernel(
     out_vertices = np.empty((n + 2 * m, width))
     out_vertices[:n] = vertices
     out_lines = np.empty((m, 3), np.int64)
+    kept = np.empty(m, np.int64)
     nv = n
     nl = 0
     for s in range(m):
@@ -185,6 +259,7 @@ def _clip_lines_kernel(
             continue
         if (a | b) == 0:
             out_lines[nl] = lines[s]
+            kept[nl] = s
             nl += 1
             continue
         # Each end moves in by the largest fraction of the segment that any plane it is
@@ -226,22 +301,27 @@ def _clip_lines_kernel(
         out_lines[nl, 0] = ends[0]
         out_lines[nl, 1] = ends[1]
         out_lines[nl, 2] = lines[s, 2]  # flat shading keeps the original provoking vertex
+        kept[nl] = s
         nl += 1
-    return out_vertices[:nv], out_lines[:nl]
+    return out_vertices[:nv], out_lines[:nl], kept[:nl]
 
 
-def clip_lines(vertices: np.ndarray, lines: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def clip_lines(
+    vertices: np.ndarray, lines: np.ndarray, planes: np.ndarray = FRUSTUM_PLANES
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Clip ``lines`` (rows v0, v1, provoking) over ``vertices`` (clip xyzw, then
-    attributes); returns the vertices, with the new ends appended, and the lines left."""
+    attributes) against ``planes``; returns the vertices, with the new ends appended, the
+    lines left and the index in ``lines`` of each."""
     return _clip_lines_kernel(
         np.ascontiguousarray(vertices, dtype=np.float64),
         np.ascontiguousarray(lines, dtype=np.int64),
-        FRUSTUM_PLANES,
+        planes,
     )
 
 
-def clip_points(vertices: np.ndarray, points: np.ndarray) -> np.ndarray:
-    """The ``points`` (vertex indices) whose clip position is finite and inside all six
-    planes; a wide point whose center is outside is dropped whole, as Mesa drops it."""
-    codes = _outcodes(np.ascontiguousarray(vertices[:, :4], dtype=np.float64), FRUSTUM_PLANES)
-    return points[codes[points] == 0]
+def clip_points(
+    vertices: np.ndarray, points: np.ndarray, planes: np.ndarray = FRUSTUM_PLANES
+) -> np.ndarray:
+    """The ``points`` (vertex indices) whose clip position is finite and inside all
+    ``planes``; a wide point whose center is outside is dropped whole, as Mesa drops it."""
+    return points[~outside(vertices, planes)[points]]

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+from collections.abc import Callable
 from dataclasses import fields
 from pathlib import Path
 
@@ -40,6 +41,8 @@ class Context:
         if self.shading not in (None, "phong", "gouraud"):
             raise ValueError(f"shading must be 'phong' or 'gouraud', not {self.shading!r}")
         self.threads = threads  # rasterizer bands; None: as many as Numba's threads
+        # Called by glFlush and glFinish: how a single-buffered GLUT window ends a frame.
+        self.on_flush: Callable[[], None] | None = None
         self.framebuffer = Framebuffer(width, height)
         self.error_flag = E.GL_NO_ERROR
 
@@ -47,6 +50,8 @@ class Context:
         self.transform = S.TransformState()
         self.viewport = S.ViewportState(width=width, height=height)
         self.polygon = S.PolygonState()
+        self.polygon_stipple = S.PolygonStippleState()
+        self.scissor = S.ScissorState(box=(0, 0, width, height))
         self.lighting = S.LightingState()
         self.depth = S.DepthBufferState()
         self.color_buffer = S.ColorBufferState()

@@ -34,13 +34,25 @@ class Framebuffer:
         self.depth = np.zeros((height, width), dtype=np.uint32)
         self.stencil = np.zeros((height, width), dtype=np.uint8)
 
-    def clear_color(self, rgba: np.ndarray, mask: tuple) -> None:
-        """Fill the color buffer with ``rgba`` (uint8) in the channels ``mask`` enables."""
+    def region(self, box: tuple[int, int, int, int] | None) -> tuple[slice, slice]:
+        """The rows and columns of the window rectangle ``box`` (x, y, width, height in
+        GL's bottom-up window coordinates) within the buffers; None is the whole window."""
+        if box is None:
+            return slice(None), slice(None)
+        x, y, width, height = box
+        x0, x1 = min(max(x, 0), self.width), min(max(x + width, 0), self.width)
+        y0, y1 = min(max(y, 0), self.height), min(max(y + height, 0), self.height)
+        return slice(self.height - y1, self.height - y0), slice(x0, x1)
+
+    def clear_color(self, rgba: np.ndarray, mask: tuple, box: tuple | None = None) -> None:
+        """Fill the color buffer (within ``box``, see ``region``) with ``rgba`` (uint8) in
+        the channels ``mask`` enables."""
         channels = [i for i in range(4) if mask[i]]
-        self.color[:, :, channels] = rgba[channels]
+        rows, columns = self.region(box)
+        self.color[rows, columns, channels] = rgba[channels]
 
-    def clear_depth(self, value: int) -> None:
-        self.depth.fill(value)
+    def clear_depth(self, value: int, box: tuple | None = None) -> None:
+        self.depth[self.region(box)] = value
 
-    def clear_stencil(self, value: int) -> None:
-        self.stencil.fill(value & 0xFF)
+    def clear_stencil(self, value: int, box: tuple | None = None) -> None:
+        self.stencil[self.region(box)] = value & 0xFF

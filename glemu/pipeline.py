@@ -11,11 +11,24 @@ from . import enums as E
 from . import lighting as L
 from . import matrices as M
 from . import raster, raster_lines
+from .api.clipping import clip_space_planes
 from .api.lighting import sync_color_material
 from .batch import Vertices
-from .clip import clip_lines, clip_points, clip_triangles
+from .clip import (
+    EDGE_0,
+    EDGE_1,
+    EDGE_2,
+    FRUSTUM_PLANES,
+    RESET_STIPPLE,
+    clip_lines,
+    clip_points,
+    clip_triangles,
+    outside,
+    planes_with,
+)
 from .context import Context
-from .primitives import LINE_MODES, lines, points, triangles
+from .polygon_modes import FILL, LINE, POINT, PolygonModes, draw_polygons
+from .primitives import LINE_MODES, lines, points, triangle_flags, triangles
 
 _CULL = {
     E.GL_FRONT: raster.CULL_FRONT,
@@ -143,15 +156,31 @@ def window_coordinates(ctx: Context, clip: np.ndarray) -> np.ndarray:
     return window
 
 
+def _scissored(ctx: Context, rect: tuple[int, int, int, int]) -> tuple[int, int, int, int]:
+    """``rect`` (inclusive x0, y0, x1, y1, rows counted down) within the scissor box when
+    the scissor test is on (an empty box gives an empty rectangle)."""
+    if not ctx.enabled[E.GL_SCISSOR_TEST]:
+        return rect
+    x, y, width, height = ctx.scissor.box
+    top = ctx.framebuffer.height - (y + height)
+    return (
+        max(rect[0], x),
+        max(rect[1], top),
+        min(rect[2], x + width - 1),
+        min(rect[3], top + height - 1),
+    )
+
+
 def _clip_rect(ctx: Context) -> tuple[int, int, int, int]:
-    """Inclusive pixel bounds (x0, y0, x1, y1), rows counted down, that drawing may touch."""
+    """Inclusive pixel bounds (x0, y0, x1, y1), rows counted down, that triangles may touch:
+    the viewport within the window, and the scissor box."""
     vp, fb = ctx.viewport, ctx.framebuffer
     x0 = max(vp.x, 0)
     x1 = min(vp.x + vp.width, fb.width) - 1
     y_top = fb.height - (vp.y + vp.height)
     y0 = max(y_top, 0)
     y1 = min(fb.height - vp.y, fb.height) - 1
-    return x0, y0, x1, y1
+    return _scissored(ctx, (x0, y0, x1, y1))
 
 
 def _fragments(ctx: Context) -> raster.Fragments:
@@ -166,14 +195,28 @@ def _fragments(ctx: Context) -> raster.Fragments:
         color=fb.color,
         depth=fb.depth,
         threads=ctx.threads,
+        stipple=ctx.polygon_stipple.pattern,
     )
 
 
 def _framebuffer_rect(ctx: Context) -> tuple[int, int, int, int]:
     # Wide lines and points are not cut to the viewport: llvmpipe clips them to its draw
-    # region, the framebuffer (without a scissor).
+    # region, the framebuffer (and the scissor box).
     fb = ctx.framebuffer
-    return 0, 0, fb.width - 1, fb.height - 1
+    return _scissored(ctx, (0, 0, fb.width - 1, fb.height - 1))
+
+
+def _clip_planes(ctx: Context) -> np.ndarray:
+    return planes_with(clip_space_planes(ctx))
+
+
+def _line_stipple(ctx: Context) -> tuple[int, int] | None:
+    """(factor, pattern) when lines are stippled; Mesa's state tracker treats an all-ones
+    pattern as no stipple."""
+    line = ctx.line
+    if ctx.enabled[E.GL_LINE_STIPPLE] and line.stipple_pattern != 0xFFFF:
+        return line.stipple_factor, line.stipple_pattern
+    return None
 
 
 def draw(ctx: Context, mode: int, vertices: Vertices) -> None:
@@ -189,7 +232,7 @@ def draw(ctx: Context, mode: int, vertices: Vertices) -> None:
 def _draw_points(ctx: Context, vertices: Vertices) -> None:
     # Even an empty viewport draws points (all at its corner), as Mesa does.
     shaded = vertex_stage(ctx, vertices, per_pixel_allowed=False)
-    kept = clip_points(shaded.clip, points(len(vertices)))
+    kept = clip_points(shaded.clip, points(len(vertices)), _clip_planes(ctx))
     if len(kept) == 0:
         return
     raster_lines.rasterize_points(
@@ -209,14 +252,25 @@ def _draw_lines(ctx: Context, mode: int, vertices: Vertices) -> None:
     if len(segments) == 0:
         return
     width = 4 * shaded.colors  # lines always show their front colors
-    clipped, segments = clip_lines(
-        np.concatenate([shaded.clip, shaded.attributes[:, :width]], axis=1), segments
+    clipped, segments, source = clip_lines(
+        np.concatenate([shaded.clip, shaded.attributes[:, :width]], axis=1),
+        segments,
+        _clip_planes(ctx),
     )
     if len(segments) == 0:
         return
+    window, attributes = window_coordinates(ctx, clipped[:, :4]), clipped[:, 4:]
+    stipple = _line_stipple(ctx)
+    if stipple is not None:
+        # GL_LINES restart the pattern at every segment, strips and loops only at their
+        # first (draw_decompose's RESET_STIPPLE).
+        reset = source == 0 if mode != E.GL_LINES else np.ones(len(source), np.bool_)
+        window, attributes, segments, _ = raster_lines.stipple_lines(
+            window, attributes, segments, reset, *stipple
+        )
     raster_lines.rasterize_lines(
-        window_coordinates(ctx, clipped[:, :4]),
-        clipped[:, 4:],
+        window,
+        attributes,
         segments,
         _fragments(ctx),
         width=ctx.line.width,
@@ -226,18 +280,108 @@ def _draw_lines(ctx: Context, mode: int, vertices: Vertices) -> None:
     )
 
 
+_FILL_MODES = {E.GL_FILL: FILL, E.GL_LINE: LINE, E.GL_POINT: POINT}
+# GL 2.1 section 2.6.2: edge flags mark the edges of polygons, separate triangles and separate
+# quads; every edge of a strip or fan is a boundary edge (Mesa applies the flags to those
+# too: conformance/MESA_DEVIATIONS.md).
+_FLAGGED_MODES = frozenset({E.GL_TRIANGLES, E.GL_QUADS, E.GL_POLYGON})
+
+
+def _polygon_modes(ctx: Context) -> PolygonModes | None:
+    """The draw pipeline's view of the polygon state, or None when llvmpipe draws the
+    triangles itself (every mode GL_FILL, no stipple: llvmpipe's need_pipeline)."""
+    polygon = ctx.polygon
+    culling = ctx.enabled[E.GL_CULL_FACE]
+    cull_front = culling and polygon.cull_face_mode in (E.GL_FRONT, E.GL_FRONT_AND_BACK)
+    cull_back = culling and polygon.cull_face_mode in (E.GL_BACK, E.GL_FRONT_AND_BACK)
+    front, back = _FILL_MODES[polygon.front_mode], _FILL_MODES[polygon.back_mode]
+    # The state tracker gives a culled face the other face's mode.
+    if cull_front:
+        front = back
+    if cull_back:
+        back = front
+    stipple = ctx.enabled[E.GL_POLYGON_STIPPLE]
+    if front == back == FILL and _line_stipple(ctx) is None and not stipple:
+        return None
+    return PolygonModes(
+        front_mode=front,
+        back_mode=back,
+        front_ccw=polygon.front_face == E.GL_CCW,
+        cull_front=cull_front,
+        cull_back=cull_back,
+        cull=_CULL[polygon.cull_face_mode] if culling else raster.CULL_NONE,
+        offset=_offset(ctx),
+        offset_modes=(
+            ctx.enabled[E.GL_POLYGON_OFFSET_FILL],
+            ctx.enabled[E.GL_POLYGON_OFFSET_LINE],
+            ctx.enabled[E.GL_POLYGON_OFFSET_POINT],
+        ),
+        line_width=ctx.line.width,
+        point_size=ctx.point.size,
+        line_stipple=_line_stipple(ctx),
+        polygon_stipple=stipple,
+    )
+
+
+def _offset(ctx: Context) -> tuple[float, float]:
+    """(units, factor) of the polygon offset, units scaled to depth: units * 2 / (2^24 - 1)
+    in float32 (llvmpipe's and draw's ``offset_units * mrd * 2``)."""
+    units = float(np.float32(ctx.polygon.offset_units * (1.0 / raster.DEPTH_MAX) * 2.0))
+    return units, ctx.polygon.offset_factor
+
+
 def _draw_triangles(ctx: Context, mode: int, vertices: Vertices) -> None:
     if ctx.viewport.width == 0 or ctx.viewport.height == 0:
         return
-    shaded = vertex_stage(ctx, vertices, per_pixel_allowed=True)
+    modes = _polygon_modes(ctx)
+    # The draw pipeline takes over two-sided colors and the offset when it runs at all.
+    through_draw = modes is not None and (
+        modes.front_mode != FILL
+        or modes.back_mode != FILL
+        or modes.polygon_stipple
+        or any(modes.offset_modes)
+        or (ctx.lighting.two_side and ctx.enabled[E.GL_LIGHTING])
+    )
+    shaded = vertex_stage(ctx, vertices, per_pixel_allowed=not through_draw)
     clip = shaded.clip
-    outside = np.abs(clip[:, :3]) > clip[:, 3:4]  # outside -w <= x, y, z <= w
+    planes = _clip_planes(ctx)
     # Clipping and two-sided lighting send Mesa's batch through its draw pipeline, which
     # splits quads differently (primitives.triangles).
-    tris = triangles(mode, len(vertices), clipping=bool(outside.any()) or shaded.two_sided)
+    beyond = np.abs(clip[:, :3]) > clip[:, 3:4]  # outside -w <= x, y, z <= w
+    if len(planes) > len(FRUSTUM_PLANES):
+        beyond = beyond | outside(clip, planes[len(FRUSTUM_PLANES) :])[:, None]
+    split = bool(beyond.any()) or shaded.two_sided or through_draw
+    tris = triangles(mode, len(vertices), clipping=split)
     if len(tris) == 0:
         return
-    clipped, tris = clip_triangles(np.concatenate([clip, shaded.attributes], axis=1), tris)
+    if through_draw:
+        assert modes is not None
+        flags = triangle_flags(mode, len(vertices))
+        if mode in _FLAGGED_MODES:
+            # The edge from a triangle's vertex k is drawn when the primitive's edge is a
+            # boundary and the vertex's edge flag is set (draw_pipe_unfilled.c).
+            starts = vertices.edge_flag[tris[:, :3], 0] != 0.0
+            flags &= (starts * np.array([EDGE_0, EDGE_1, EDGE_2])).sum(axis=1) | RESET_STIPPLE
+        clipped, tris, flags = clip_triangles(
+            np.concatenate([clip, shaded.attributes], axis=1), tris, planes, flags, True
+        )
+        draw_polygons(
+            window_coordinates(ctx, clipped[:, :4]),
+            clipped[:, 4:],
+            tris,
+            flags,
+            modes,
+            _fragments(ctx),
+            flat=shaded.shading == raster.SHADE_FLAT,
+            colors=shaded.colors,
+            two_sided=shaded.two_sided,
+            triangle_rect=_clip_rect(ctx),
+            line_rect=_framebuffer_rect(ctx),
+        )
+        return
+    clipped, tris, _ = clip_triangles(
+        np.concatenate([clip, shaded.attributes], axis=1), tris, planes
+    )
     cull = _CULL[ctx.polygon.cull_face_mode] if ctx.enabled[E.GL_CULL_FACE] else raster.CULL_NONE
     phong = None
     if shaded.phong is not None:
@@ -256,4 +400,6 @@ def _draw_triangles(ctx: Context, mode: int, vertices: Vertices) -> None:
         two_sided=shaded.two_sided,
         colors=shaded.colors,
         phong=phong,
+        offset=_offset(ctx) if ctx.enabled[E.GL_POLYGON_OFFSET_FILL] else (0.0, 0.0),
+        stippled=modes is not None and modes.polygon_stipple,
     )

@@ -14,6 +14,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import enums as E
+from .clip import EDGE_0, EDGE_1, EDGE_2, RESET_STIPPLE
 
 TRIANGLE_MODES = frozenset(
     {
@@ -76,6 +77,30 @@ def triangles(mode: int, n: int, clipping: bool) -> np.ndarray:
     else:
         raise ValueError(f"not a triangle mode: {mode:#x}")
     return _with_provoking_last(tris.reshape(-1, 3).astype(np.int64))
+
+
+def triangle_flags(mode: int, n: int) -> np.ndarray:
+    """(m,) int64 flags of ``triangles(mode, n, clipping=True)``, as draw_decompose gives
+    them: clip.EDGE_k where the edge from the triangle's vertex k to the next is a boundary
+    edge of the primitive (not a quad's or polygon's diagonal), and clip.RESET_STIPPLE
+    where the primitive starts (the line stipple of unfilled edges restarts there)."""
+    all_edges = EDGE_0 | EDGE_1 | EDGE_2 | RESET_STIPPLE
+    if mode in (E.GL_QUADS, E.GL_QUAD_STRIP):
+        count = len(np.arange(0, n - 3, 4 if mode == E.GL_QUADS else 2))
+        # (0, 1, 3): 0-1 and 3-0; (1, 2, 3): 1-2 and 2-3.
+        return np.tile([RESET_STIPPLE | EDGE_0 | EDGE_2, EDGE_0 | EDGE_1], count).astype(np.int64)
+    if mode == E.GL_POLYGON:
+        # (i + 1, i + 2, 0): the outline 1-2, 2-3, ...; the first adds 0-1, the last n-1 - 0.
+        flags = np.full(max(n - 2, 0), EDGE_0, np.int64)
+        if len(flags):
+            flags[0] |= RESET_STIPPLE | EDGE_2
+            flags[-1] |= EDGE_1
+        return flags
+    if mode == E.GL_TRIANGLES:
+        return np.full(len(np.arange(0, n - 2, 3)), all_edges, np.int64)
+    if mode in (E.GL_TRIANGLE_STRIP, E.GL_TRIANGLE_FAN):
+        return np.full(max(n - 2, 0), all_edges, np.int64)
+    raise ValueError(f"not a triangle mode: {mode:#x}")
 
 
 def lines(mode: int, n: int) -> np.ndarray:

@@ -23,6 +23,8 @@ hands lines (four edges) and points (none: their bounds are their squares) to th
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
+from typing import Any
 
 import numba as nb
 import numpy as np
@@ -79,6 +81,11 @@ def _depth_passes(func: int, z: int, stored: int) -> bool:
 
 
 @nb.njit(cache=True, inline="always")
+def _clamp01(v: np.float32) -> np.float32:
+    return min(max(v, np.float32(0.0)), np.float32(1.0))
+
+
+@nb.njit(cache=True, inline="always")
 def _fma32(a: np.float32, b: np.float32, c: np.float32) -> np.float32:
     # fmaf of float32 operands: the product is exact in double, then one rounding to
     # float32 (a second rounding of the double sum is possible, and negligible).
@@ -121,6 +128,8 @@ def _setup(
     per_face: bool,
     face_width: int,
     clip_rect: np.ndarray,
+    offset_units: float,
+    offset_scale: float,
     edges: np.ndarray,
     bounds: np.ndarray,
     planes: np.ndarray,
@@ -132,7 +141,8 @@ def _setup(
     (m, 2 + face_width, 3) for 1/w, z and each attribute (times 1/w unless flat); faces (m)
     0 front, 1 back (always 0 unless ``two_sided``); live (m) whether to draw.
     ``attributes`` holds ``face_width`` columns, or with ``per_face`` that many for each
-    face, the back face's after the front's."""
+    face, the back face's after the front's. A polygon offset (``offset_units`` already in
+    depth units) moves the vertices' depths as llvmpipe's setup does."""
     m = triangles.shape[0]
     half = np.float32(0.5)
     for t in nb.prange(m):
@@ -190,20 +200,34 @@ def _setup(
         if not np.isfinite(ooa):
             continue
         dx01o, dy01o, dx20o, dy20o = dx01 * ooa, dy01 * ooa, dx20 * ooa, dy20 * ooa
-        for p in range(2):
-            column = WINV_W if p == 0 else WZ
-            _plane(
-                np.float32(window[i0, column]),
-                np.float32(window[i1, column]),
-                np.float32(window[i2, column]),
-                x0c,
-                y0c,
-                dx01o,
-                dy01o,
-                dx20o,
-                dy20o,
-                planes[t, p],
-            )
+        _plane(
+            np.float32(window[i0, WINV_W]),
+            np.float32(window[i1, WINV_W]),
+            np.float32(window[i2, WINV_W]),
+            x0c,
+            y0c,
+            dx01o,
+            dy01o,
+            dx20o,
+            dy20o,
+            planes[t, 0],
+        )
+        z0 = np.float32(window[i0, WZ])
+        z1 = np.float32(window[i1, WZ])
+        z2 = np.float32(window[i2, WZ])
+        if offset_units != 0.0 or offset_scale != 0.0:
+            # lp_do_offset_tri: the slopes from cross(v0 - v1, v2 - v0), each vertex moved
+            # and clamped to [0, 1].
+            dz01 = z0 - z1
+            dz20 = z2 - z0
+            dzdx = abs((dz20 * dy01 - dy20 * dz01) * ooa)
+            dzdy = abs((dx20 * dz01 - dz20 * dx01) * ooa)
+            steepest = dzdx if not dzdx <= dzdy else dzdy  # LLVM's unordered "greater"
+            zoffset = np.float32(offset_units) + steepest * np.float32(offset_scale)
+            z0 = _clamp01(z0 + zoffset)
+            z1 = _clamp01(z1 + zoffset)
+            z2 = _clamp01(z2 + zoffset)
+        _plane(z0, z1, z2, x0c, y0c, dx01o, dy01o, dx20o, dy20o, planes[t, 1])
         offset = face_width * faces[t] if per_face else 0
         provoking = triangles[t, 3]
         for a in range(face_width):
@@ -266,6 +290,8 @@ def _rasterize(
     model: np.ndarray,
     materials: np.ndarray,
     material_rows: np.ndarray,
+    stippled: np.ndarray,
+    stipple: np.ndarray,
     depth_test: bool,
     depth_func: int,
     depth_write: bool,
@@ -275,7 +301,9 @@ def _rasterize(
     bands: int,
 ) -> None:
     """Fragments of the primitives set up in (edges, bounds, planes, live), per band of
-    rows. ``colors`` is how many RGBA colors the planes carry (2: primary and secondary,
+    rows. A primitive marked in ``stippled`` keeps only the fragments whose bit of the
+    polygon stipple (32, 32), indexed by GL's window y and x modulo 32, is set. ``colors``
+    is how many RGBA colors the planes carry (2: primary and secondary,
     summed per fragment); with SHADE_PHONG the planes carry PHONG_WIDTH values and each
     fragment is lit (``lighting.shade``) with its primitive's face and material row."""
     height = color.shape[0]
@@ -305,7 +333,10 @@ def _rasterize(
                     elif rhs >= 0:
                         x_last = x_first - 1
                 fy = np.float32(y)
+                pattern = stipple[(height - 1 - y) & 31]  # rows are stored top-down
                 for x in range(x_first, x_last + 1):
+                    if stippled[t] and not pattern[x & 31]:
+                        continue
                     fx = np.float32(x)
                     z = _evaluate(planes, t, 1, fx, fy)
                     z = min(max(z, np.float32(0.0)), np.float32(1.0))
@@ -369,6 +400,47 @@ def _light_fragment(planes, t, fx, fy, rw, face, lights, model, material, vertex
     )
 
 
+@dataclass
+class SetUp:
+    """Primitives ready for ``_rasterize``: edges (m, e, 3), bounds (m, 4), planes
+    (m, 2 + k, 3), live, faces (0 front, 1 back) and stippled (polygon stipple) per
+    primitive."""
+
+    edges: np.ndarray
+    bounds: np.ndarray
+    planes: np.ndarray
+    live: np.ndarray
+    faces: np.ndarray
+    stippled: np.ndarray
+
+    @classmethod
+    def empty(cls, m: int, edge_count: int, plane_count: int) -> SetUp:
+        return cls(
+            np.zeros((m, edge_count, 3), np.int64),
+            np.zeros((m, 4), np.int64),
+            np.zeros((m, plane_count, 3), np.float64),
+            np.zeros(m, np.bool_),
+            np.zeros(m, np.int64),
+            np.zeros(m, np.bool_),
+        )
+
+
+def interleave(parts: list[tuple[SetUp, np.ndarray]], m: int) -> SetUp:
+    """Primitives of several kinds as one sequence: each part's rows go to its positions.
+    Missing edges are padded with an edge every pixel is inside (0 X + 0 Y + 1 > 0)."""
+    edge_count = max(part.edges.shape[1] for part, _ in parts)
+    out = SetUp.empty(m, edge_count, parts[0][0].planes.shape[1])
+    out.edges[:, :, 2] = 1
+    for part, rows in parts:
+        out.edges[rows, : part.edges.shape[1]] = part.edges
+        out.bounds[rows] = part.bounds
+        out.planes[rows] = part.planes
+        out.live[rows] = part.live
+        out.faces[rows] = part.faces
+        out.stippled[rows] = part.stippled
+    return out
+
+
 class Fragments:
     """The per-fragment state and buffers a draw writes with, and how fragments are
     colored; built once per draw by the pipeline and shared by triangles, lines, points."""
@@ -383,7 +455,9 @@ class Fragments:
         color: np.ndarray,
         depth: np.ndarray,
         threads: int | None = None,
+        stipple: np.ndarray | None = None,
     ) -> None:
+        self.stipple = np.ones((32, 32), np.bool_) if stipple is None else stipple
         self.depth_test = depth_test
         self.depth_func = depth_func
         self.depth_write = depth_write
@@ -393,35 +467,26 @@ class Fragments:
         self.bands = max(1, threads or nb.get_num_threads())
 
     def run(
-        self,
-        edges: np.ndarray,
-        bounds: np.ndarray,
-        planes: np.ndarray,
-        live: np.ndarray,
-        *,
-        shading: int,
-        colors: int = 1,
-        faces: np.ndarray | None = None,
-        phong: tuple | None = None,
+        self, prims: SetUp, *, shading: int, colors: int = 1, phong: tuple | None = None
     ) -> None:
         """Rasterize set-up primitives; ``phong`` is (lights, model, materials,
         material_rows) for SHADE_PHONG."""
-        m = len(live)
-        if faces is None:
-            faces = np.zeros(m, np.int64)
+        m = len(prims.live)
         lights, model, materials, rows = phong if phong is not None else _no_lighting(m)
         _rasterize(
-            edges,
-            bounds,
-            planes,
-            live,
-            faces,
+            prims.edges,
+            prims.bounds,
+            prims.planes,
+            prims.live,
+            prims.faces,
             shading,
             colors,
             lights,
             model,
             materials,
             rows,
+            prims.stippled,
+            self.stipple,
             self.depth_test,
             self.depth_func,
             self.depth_write,
@@ -444,11 +509,10 @@ def _no_lighting(m: int) -> tuple:
     )
 
 
-def rasterize_triangles(
+def setup_triangles(
     window: np.ndarray,
     attributes: np.ndarray,
     triangles: np.ndarray,
-    fragments: Fragments,
     *,
     cull: int,
     front_ccw: bool,
@@ -456,24 +520,24 @@ def rasterize_triangles(
     clip_rect: tuple[int, int, int, int],
     two_sided: bool = False,
     colors: int = 1,
-    phong: tuple | None = None,
-) -> None:
-    """Draw ``triangles`` (m, 4: v0, v1, v2, provoking).
+    offset: tuple[float, float] = (0.0, 0.0),
+    stippled: bool = False,
+) -> SetUp:
+    """Set up ``triangles`` (m, 4: v0, v1, v2, provoking).
 
     ``window`` (n, 4) holds x, y (down), z in [0, 1] and 1/w per vertex; ``attributes`` the
     values to interpolate: ``colors`` RGBA colors per face (front, then back when
     ``two_sided``), or with SHADE_PHONG the PHONG_WIDTH values. ``clip_rect`` is the
-    inclusive pixel columns and rows (x0, y0, x1, y1) that may be written.
+    inclusive pixel columns and rows (x0, y0, x1, y1) that may be written; ``offset`` the
+    polygon offset (units in depth units, factor) llvmpipe's setup applies; ``stippled``
+    whether the polygon stipple applies.
     """
     m = len(triangles)
-    if m == 0:
-        return
     face_width = PHONG_WIDTH if shading == SHADE_PHONG else 4 * colors
-    edges = np.empty((m, 3, 3), np.int64)
-    bounds = np.empty((m, 4), np.int64)
-    planes = np.empty((m, 2 + face_width, 3), np.float64)
-    faces = np.zeros(m, np.int64)
-    live = np.empty(m, np.bool_)
+    prims = SetUp.empty(m, 3, 2 + face_width)
+    prims.stippled[:] = stippled
+    if m == 0:
+        return prims
     _setup(
         np.ascontiguousarray(window, np.float64),
         np.ascontiguousarray(attributes, np.float64),
@@ -485,12 +549,30 @@ def rasterize_triangles(
         two_sided and shading != SHADE_PHONG,
         face_width,
         np.asarray(clip_rect, np.int64),
-        edges,
-        bounds,
-        planes,
-        faces,
-        live,
+        np.float32(offset[0]),
+        np.float32(offset[1]),
+        prims.edges,
+        prims.bounds,
+        prims.planes,
+        prims.faces,
+        prims.live,
     )
-    fragments.run(
-        edges, bounds, planes, live, shading=shading, colors=colors, faces=faces, phong=phong
-    )
+    return prims
+
+
+def rasterize_triangles(
+    window: np.ndarray,
+    attributes: np.ndarray,
+    triangles: np.ndarray,
+    fragments: Fragments,
+    *,
+    shading: int,
+    colors: int = 1,
+    phong: tuple | None = None,
+    **setup: Any,
+) -> None:
+    """Set up and draw ``triangles`` (see ``setup_triangles`` for the arguments)."""
+    if len(triangles) == 0:
+        return
+    prims = setup_triangles(window, attributes, triangles, shading=shading, colors=colors, **setup)
+    fragments.run(prims, shading=shading, colors=colors, phong=phong)

@@ -27,6 +27,8 @@ primitives in submission order whatever the number of bands.
 
 from __future__ import annotations
 
+from typing import Any
+
 import numba as nb
 import numpy as np
 
@@ -39,6 +41,7 @@ from .raster import (
     WY,
     WZ,
     Fragments,
+    SetUp,
     _in_range,
 )
 from .state import LINE_WIDTH_RANGE, POINT_SIZE_RANGE
@@ -290,11 +293,15 @@ def _setup_points(
         bounds[t, 3] = min(clip_rect[3], top + size - 1)
         if bounds[t, 0] > bounds[t, 2] or bounds[t, 1] > bounds[t, 3]:
             continue
-        planes[t, 0, 0] = window[i, WINV_W]
+        # 1/w is 1, so that the constant colors also come out of perspective-correct
+        # interpolation (when points are drawn among lines and triangles).
+        planes[t, 0, 0] = 1.0
         planes[t, 1, 0] = window[i, WZ]
         for c in range(k):
             planes[t, 2 + c, 0] = attributes[i, c]
-        planes[t, :, 1:] = 0.0
+        for p in range(2 + k):
+            planes[t, p, 1] = 0.0
+            planes[t, p, 2] = 0.0
         live[t] = True
 
 
@@ -320,32 +327,25 @@ def point_pixel_size(size: float) -> int:
     return max(FIXED_ONE, fixed) // FIXED_ONE
 
 
-def rasterize_lines(
+def setup_lines(
     window: np.ndarray,
     attributes: np.ndarray,
     lines: np.ndarray,
-    fragments: Fragments,
     *,
     width: float,
     flat: bool,
     clip_rect: tuple[int, int, int, int],
-    colors: int = 1,
-) -> None:
-    """Draw ``lines`` (m, 3: v1, v2, provoking) with ``fragments``.
+) -> SetUp:
+    """Set up ``lines`` (m, 3: v1, v2, provoking).
 
     ``window`` (n, 4) holds x, y (down), z in [0, 1] and 1/w per vertex; ``attributes``
-    (n, 4 * colors) the RGBA colors (primary, then secondary); ``width`` is GL_LINE_WIDTH
-    as set; ``clip_rect`` the inclusive pixel columns and rows (x0, y0, x1, y1) that may be
-    written.
+    (n, k) the RGBA colors (primary, then secondary); ``width`` is GL_LINE_WIDTH as set;
+    ``clip_rect`` the inclusive pixel columns and rows (x0, y0, x1, y1) that may be written.
     """
     m = len(lines)
+    prims = SetUp.empty(m, 4, 2 + attributes.shape[1])
     if m == 0:
-        return
-    k = attributes.shape[1]
-    edges = np.empty((m, 4, 3), np.int64)
-    bounds = np.empty((m, 4), np.int64)
-    planes = np.empty((m, 2 + k, 3), np.float64)
-    live = np.empty(m, np.bool_)
+        return prims
     _setup_lines(
         np.ascontiguousarray(window, np.float64),
         np.ascontiguousarray(attributes, np.float64),
@@ -353,19 +353,57 @@ def rasterize_lines(
         line_fixed_width(width),
         flat,
         np.asarray(clip_rect, np.int64),
-        edges,
-        bounds,
-        planes,
-        live,
+        prims.edges,
+        prims.bounds,
+        prims.planes,
+        prims.live,
     )
-    fragments.run(
-        edges,
-        bounds,
-        planes,
-        live,
-        shading=SHADE_FLAT if flat else SHADE_INTERPOLATED,
-        colors=colors,
+    return prims
+
+
+def setup_points(
+    window: np.ndarray,
+    attributes: np.ndarray,
+    points: np.ndarray,
+    *,
+    size: float,
+    clip_rect: tuple[int, int, int, int],
+) -> SetUp:
+    """Set up ``points`` (m vertex indices) as squares, with no edges and constant values;
+    ``size`` is GL_POINT_SIZE as set, the other arguments are those of ``setup_lines``."""
+    m = len(points)
+    prims = SetUp.empty(m, 0, 2 + attributes.shape[1])
+    if m == 0:
+        return prims
+    _setup_points(
+        np.ascontiguousarray(window, np.float64),
+        np.ascontiguousarray(attributes, np.float64),
+        np.ascontiguousarray(points, np.int64),
+        point_pixel_size(size),
+        np.asarray(clip_rect, np.int64),
+        prims.bounds,
+        prims.planes,
+        prims.live,
     )
+    return prims
+
+
+def rasterize_lines(
+    window: np.ndarray,
+    attributes: np.ndarray,
+    lines: np.ndarray,
+    fragments: Fragments,
+    *,
+    flat: bool,
+    colors: int = 1,
+    **setup: Any,
+) -> None:
+    """Set up and draw ``lines`` (see ``setup_lines``)."""
+    if len(lines) == 0:
+        return
+    prims = setup_lines(window, attributes, lines, flat=flat, **setup)
+    shading = SHADE_FLAT if flat else SHADE_INTERPOLATED
+    fragments.run(prims, shading=shading, colors=colors)
 
 
 def rasterize_points(
@@ -374,30 +412,95 @@ def rasterize_points(
     points: np.ndarray,
     fragments: Fragments,
     *,
-    size: float,
-    clip_rect: tuple[int, int, int, int],
     colors: int = 1,
+    **setup: Any,
 ) -> None:
-    """Draw ``points`` (m vertex indices) as squares; ``size`` is GL_POINT_SIZE as set,
-    the other arguments are those of :func:`rasterize_lines`."""
-    m = len(points)
-    if m == 0:
+    """Set up and draw ``points`` (see ``setup_points``): their values are constant."""
+    if len(points) == 0:
         return
-    k = attributes.shape[1]
-    bounds = np.empty((m, 4), np.int64)
-    planes = np.empty((m, 2 + k, 3), np.float64)
-    live = np.empty(m, np.bool_)
-    _setup_points(
-        np.ascontiguousarray(window, np.float64),
-        np.ascontiguousarray(attributes, np.float64),
-        np.ascontiguousarray(points, np.int64),
-        point_pixel_size(size),
-        np.asarray(clip_rect, np.int64),
-        bounds,
-        planes,
-        live,
-    )
-    # A point's square is its bounds: no edges, and its values are constant ("flat").
-    fragments.run(
-        np.zeros((m, 0, 3), np.int64), bounds, planes, live, shading=SHADE_FLAT, colors=colors
-    )
+    prims = setup_points(window, attributes, points, **setup)
+    fragments.run(prims, shading=SHADE_FLAT, colors=colors)
+
+
+@nb.njit(cache=True)
+def _stipple_segments(
+    window: np.ndarray,
+    lines: np.ndarray,
+    reset: np.ndarray,
+    factor: int,
+    pattern: int,
+    out: np.ndarray,
+) -> int:
+    """draw_pipe_stipple.c's stipple_line over the lines in order: the runs of set pattern
+    bits as (line, t0, t1) rows of ``out`` (written while there is room); returns the number
+    of runs. One pattern bit covers ``factor`` pixels along the major axis; the counter
+    starts again at lines marked in ``reset`` and continues over the others."""
+    count = 0
+    counter = 0
+    for s in range(lines.shape[0]):
+        if reset[s]:
+            counter = 0
+        i0, i1 = lines[s, 0], lines[s, 1]
+        dx = abs(np.float32(window[i0, WX]) - np.float32(window[i1, WX]))
+        dy = abs(np.float32(window[i0, WY]) - np.float32(window[i1, WY]))
+        length = max(dx, dy)
+        steps = int(np.ceil(length)) if np.isfinite(length) else 0
+        on = False
+        start = np.float32(0.0)
+        for i in range(steps):
+            bit = ((counter // factor) & 15) if counter >= 0 else 0
+            result = (pattern >> bit) & 1 == 1
+            if result != on:
+                if on:
+                    if count < out.shape[0]:
+                        out[count, 0] = s
+                        out[count, 1] = start / length
+                        out[count, 2] = np.float32(i) / length
+                    count += 1
+                else:
+                    start = np.float32(i)
+                on = result
+            counter += 1
+        if on and start < length:
+            if count < out.shape[0]:
+                out[count, 0] = s
+                out[count, 1] = start / length
+                out[count, 2] = 1.0
+            count += 1
+    return count
+
+
+def stipple_lines(
+    window: np.ndarray,
+    attributes: np.ndarray,
+    lines: np.ndarray,
+    reset: np.ndarray,
+    factor: int,
+    pattern: int,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """The line stipple: each line (v1, v2, provoking) of ``window`` (after the window
+    transform) becomes its dashes. Ends that move are interpolated linearly in window space,
+    every value alike, in float32 (draw's screen_interp); returns (window, attributes,
+    dashes, the line of each dash) with the new ends appended."""
+    runs = np.zeros((max(16, 2 * len(lines)), 3), np.float32)
+    count = _stipple_segments(window, lines, reset, factor, pattern, runs)
+    if count > len(runs):
+        runs = np.zeros((count, 3), np.float32)
+        _stipple_segments(window, lines, reset, factor, pattern, runs)
+    runs = runs[:count]
+    segment = lines[runs[:, 0].astype(np.int64)]
+    values = np.concatenate([window, attributes], axis=1).astype(np.float32)
+    first, second = values[segment[:, 0]], values[segment[:, 1]]
+    ends = []
+    for column in (1, 2):
+        t = runs[:, column : column + 1]
+        with np.errstate(invalid="ignore", over="ignore"):
+            ends.append(first + t * (second - first))
+    n = len(window)
+    k = len(runs)
+    values = np.concatenate([values, ends[0], ends[1]]).astype(np.float64)
+    # Ends at t = 0 and t = 1 stay the original vertices, as emit_segment keeps them.
+    start = np.where(runs[:, 1] > 0.0, n + np.arange(k), segment[:, 0])
+    end = np.where(runs[:, 2] < 1.0, n + k + np.arange(k), segment[:, 1])
+    dashes = np.stack([start, end, segment[:, 2]], axis=1).astype(np.int64)
+    return values[:, :4], values[:, 4:], dashes, runs[:, 0].astype(np.int64)

@@ -20,6 +20,7 @@ MAX_LIST_NESTING = 64
 MAX_VIEWPORT_DIMS = 16384
 VIEWPORT_BOUNDS = (-32768, 32767)  # where glViewport clamps x and y
 SUBPIXEL_BITS = 8
+MAX_CLIP_PLANES = 8  # llvmpipe's, so GL_CLIP_PLANE0 + 6 and + 7 exist too
 
 
 @dataclass
@@ -35,9 +36,12 @@ class CurrentState:
 
 @dataclass
 class TransformState:
-    """GL_TRANSFORM_BIT (the matrix stacks themselves are not pushed by glPushAttrib)."""
+    """GL_TRANSFORM_BIT (the matrix stacks themselves are not pushed by glPushAttrib).
+    ``clip_planes`` are in eye space: transformed by the inverse of the modelview current
+    when glClipPlane was called (GL 2.1 section 2.12)."""
 
     matrix_mode: int = E.GL_MODELVIEW
+    clip_planes: list = field(default_factory=lambda: [(0.0, 0.0, 0.0, 0.0)] * MAX_CLIP_PLANES)
 
 
 @dataclass
@@ -54,10 +58,29 @@ class ViewportState:
 
 @dataclass
 class PolygonState:
-    """GL_POLYGON_BIT (the parts that exist so far)."""
+    """GL_POLYGON_BIT (its enables live in Context.enabled)."""
 
     cull_face_mode: int = E.GL_BACK
     front_face: int = E.GL_CCW
+    front_mode: int = E.GL_FILL
+    back_mode: int = E.GL_FILL
+    offset_factor: float = 0.0
+    offset_units: float = 0.0
+
+
+@dataclass
+class PolygonStippleState:
+    """GL_POLYGON_STIPPLE_BIT: the 32 x 32 pattern, rows from the bottom, as (32, 32) bools
+    indexed [y % 32, x % 32] in window coordinates."""
+
+    pattern: np.ndarray = field(default_factory=lambda: np.ones((32, 32), np.bool_))
+
+
+@dataclass
+class ScissorState:
+    """GL_SCISSOR_BIT (the enable lives in Context.enabled): x, y, width, height."""
+
+    box: tuple = (0, 0, 0, 0)
 
 
 MAX_LIGHTS = 8
@@ -241,7 +264,7 @@ INITIAL_CAPABILITIES: dict[int, bool] = {
     E.GL_TEXTURE_GEN_S: False,
     E.GL_TEXTURE_GEN_T: False,
     **{E.GL_LIGHT0 + i: False for i in range(8)},
-    **{E.GL_CLIP_PLANE0 + i: False for i in range(6)},
+    **{E.GL_CLIP_PLANE0 + i: False for i in range(MAX_CLIP_PLANES)},
     **{E.GL_MAP1_COLOR_4 + i: False for i in range(9)},
     **{E.GL_MAP2_COLOR_4 + i: False for i in range(9)},
 }
@@ -255,9 +278,11 @@ WIDTH_GRANULARITY = float(np.float32(0.1))  # GL_LINE_WIDTH_ and GL_POINT_SIZE_G
 
 @dataclass
 class LineState:
-    """GL_LINE_BIT (the width; smooth lines and stipple are not built yet)."""
+    """GL_LINE_BIT (smooth lines are not built yet)."""
 
     width: float = 1.0
+    stipple_factor: int = 1
+    stipple_pattern: int = 0xFFFF
 
 
 @dataclass

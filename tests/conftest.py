@@ -26,10 +26,17 @@ def mesa():
 
 def render_glemu(scene: str, width: int, height: int) -> np.ndarray:
     """The scene drawn by glemu, RGBA top row first, like MesaRenderer.render."""
-    context = glemu.Context(width, height)
+    return render_with_bands(scene, width, height, None)[0]
+
+
+def render_with_bands(
+    scene: str, width: int, height: int, bands: int | None
+) -> tuple[np.ndarray, np.ndarray]:
+    """The scene drawn by glemu rasterized in ``bands`` row bands: color and depth."""
+    context = glemu.Context(width, height, threads=bands)
     context.make_current()
     resolve_scene(scene)(glemu.GL)
-    return context.read_rgba()
+    return context.read_rgba(), context.framebuffer.depth.copy()
 
 
 def assert_matches_mesa(mesa: MesaRenderer, scene: str, width: int, height: int) -> np.ndarray:

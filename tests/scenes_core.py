@@ -10,29 +10,17 @@ from __future__ import annotations
 import math
 import random
 
-from scene_registry import scene_registry
+from scenekit import COLORS as _COLORS
+from scenekit import clear as _clear
+from scenekit import perspective as _perspective
+from scenekit import scene_registry
 
 SCENES, scene = scene_registry(64, 64)
-
-
-def _clear(gl, r=0.0, g=0.0, b=0.0):
-    gl.glClearColor(r, g, b, 1.0)
-    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
 
 
 # Six vertices with distinct colors, laid out so that every triangle mode draws something
 # non-degenerate: a zig-zag strip across the window.
 _STRIP = [(-0.9, -0.8), (-0.7, 0.7), (-0.3, -0.6), (0.0, 0.85), (0.4, -0.7), (0.8, 0.6)]
-_COLORS = [
-    (1, 0, 0),
-    (0, 1, 0),
-    (0, 0, 1),
-    (1, 1, 0),
-    (0, 1, 1),
-    (1, 0, 1),
-    (1, 1, 1),
-    (0.5, 0.2, 0.9),
-]
 # A convex octagon-ish ring for fans and polygons, counter-clockwise.
 _RING = [(0.0, 0.0)] + [
     (0.85 * math.cos(a), 0.8 * math.sin(a)) for a in [i * 2 * math.pi / 7 for i in range(7)]
@@ -262,15 +250,6 @@ def culling_faces_and_windings(gl):
             _winding_pair(gl, x)
             x += 0.21
         gl.glDisable(gl.GL_CULL_FACE)
-
-
-def _perspective(gl, fovy, aspect, near, far):
-    top = near * math.tan(math.radians(fovy) / 2)
-    gl.glMatrixMode(gl.GL_PROJECTION)
-    gl.glLoadIdentity()
-    gl.glFrustum(-top * aspect, top * aspect, -top, top, near, far)
-    gl.glMatrixMode(gl.GL_MODELVIEW)
-    gl.glLoadIdentity()
 
 
 @scene(80, 64)

@@ -4,7 +4,7 @@ write out of bounds, and must draw what Mesa draws."""
 
 from __future__ import annotations
 
-from scene_registry import scene_registry
+from scenekit import scene_registry
 
 SCENES, scene = scene_registry(48, 48)
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import math
 
-from scene_registry import scene_registry
+from scenekit import scene_registry
 
 SCENES, scene = scene_registry(64, 64)
 

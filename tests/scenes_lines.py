@@ -12,46 +12,16 @@ import math
 import random
 
 import numpy as np
-from scene_registry import scene_registry
+from scenekit import COLORS as _COLORS
+from scenekit import clear as _clear
+from scenekit import perspective as _perspective
+from scenekit import pixel_projection as _pixels
+from scenekit import scene_registry
 
 SCENES, scene = scene_registry(64, 64)
 
 INF = float("inf")
 NAN = float("nan")
-
-_COLORS = [
-    (1, 0, 0),
-    (0, 1, 0),
-    (0, 0, 1),
-    (1, 1, 0),
-    (0, 1, 1),
-    (1, 0, 1),
-    (1, 1, 1),
-    (0.5, 0.2, 0.9),
-]
-
-
-def _clear(gl, r=0.0, g=0.0, b=0.0):
-    gl.glClearColor(r, g, b, 1.0)
-    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
-
-
-def _pixels(gl, width, height):
-    """Object coordinates are window pixels, GL's lower-left origin."""
-    gl.glMatrixMode(gl.GL_PROJECTION)
-    gl.glLoadIdentity()
-    gl.glOrtho(0, width, 0, height, -1, 1)
-    gl.glMatrixMode(gl.GL_MODELVIEW)
-    gl.glLoadIdentity()
-
-
-def _perspective(gl, fovy, aspect, near, far):
-    top = near * math.tan(math.radians(fovy) / 2)
-    gl.glMatrixMode(gl.GL_PROJECTION)
-    gl.glLoadIdentity()
-    gl.glFrustum(-top * aspect, top * aspect, -top, top, near, far)
-    gl.glMatrixMode(gl.GL_MODELVIEW)
-    gl.glLoadIdentity()
 
 
 def _segments(gl, mode, vertices, colors=_COLORS):

@@ -268,12 +268,14 @@ from OpenGL.GL import *
 import glemu.GL
 assert OpenGL.GL is glemu.GL and glClear is glemu.GL.glClear
 assert OpenGL.error.GLError is glemu.GLError
+import OpenGL.GLUT, glemu.GLUT
+assert OpenGL.GLUT is glemu.GLUT
 try:
-    import OpenGL.GLUT
+    import OpenGL.raw.GL
 except ModuleNotFoundError:
     pass
 else:
-    raise AssertionError("OpenGL.GLUT imported")
+    raise AssertionError("OpenGL.raw.GL imported")
 print("ok")
 """
 

@@ -5,12 +5,9 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-import scenes_lines
-from conftest import assert_matches_mesa, assert_same_observations, run_glemu
+from conftest import assert_matches_mesa, assert_same_observations, render_with_bands, run_glemu
 from scenes_lines import SCENES
 
-import glemu
-import glemu.GL as gl
 from glemu import raster_lines
 
 
@@ -35,15 +32,6 @@ def test_probe_agrees_with_mesa(mesa, probe):
     assert_same_observations(run_glemu(name), mesa.run(name))
 
 
-def _draw_with_bands(scene: str, bands: int) -> tuple[np.ndarray, np.ndarray]:
-    """The scene drawn by glemu rasterized in ``bands`` row bands."""
-    width, height = SCENES[scene]
-    context = glemu.Context(width, height, threads=bands)
-    context.make_current()
-    getattr(scenes_lines, scene)(gl)
-    return context.read_rgba(), context.framebuffer.depth.copy()
-
-
 @pytest.mark.parametrize(
     "scene",
     [
@@ -55,10 +43,10 @@ def _draw_with_bands(scene: str, bands: int) -> tuple[np.ndarray, np.ndarray]:
 def test_same_image_for_1_2_and_4_bands(scene):
     """Every band draws the primitives in order, so neither the colors nor the depths
     depend on the number of bands."""
-    color, depth = _draw_with_bands(scene, 1)
+    color, depth = render_with_bands(f"scenes_lines:{scene}", *SCENES[scene], 1)
     assert color[:, :, :3].any()
     for bands in (2, 4):
-        other_color, other_depth = _draw_with_bands(scene, bands)
+        other_color, other_depth = render_with_bands(f"scenes_lines:{scene}", *SCENES[scene], bands)
         assert np.array_equal(other_color, color), bands
         assert np.array_equal(other_depth, depth), bands
 

@@ -149,3 +149,20 @@ def test_save_png_and_read_rgb(context, tmp_path):
     image = np.asarray(Image.open(path))
     assert image.shape == (8, 8, 3) and image[0, 0].tolist() == [0, 255, 0]
     assert context.read_rgb().shape == (8, 8, 3)
+
+
+@pytest.mark.parametrize("suffix", ["s", "i", "f", "d"])
+@pytest.mark.parametrize("size", [2, 3, 4])
+def test_every_glvertex_form_gives_the_same_vertex(context, size, suffix):
+    """glVertex{2,3,4}{s,i,f,d}[v] all fill (x, y, z, w) with z = 0, w = 1 as needed."""
+    from glemu.batch import VertexBatch
+
+    values = (3, -2, 5, 2)[:size]
+    expected = list(values) + [0.0, 1.0][size - 2 :] if size < 4 else list(values)
+    for form in (f"glVertex{size}{suffix}", f"glVertex{size}{suffix}v"):
+        batch = VertexBatch()
+        context.vertex_sink = batch
+        function = getattr(gl, form)
+        function(values) if form.endswith("v") else function(*values)
+        context.vertex_sink = None
+        assert batch.resolve(context.current_values()).positions.tolist() == [expected], form

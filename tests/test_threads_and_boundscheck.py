@@ -66,6 +66,7 @@ def test_pipeline_tests_pass_with_numba_boundscheck(tmp_path):
             "no:cacheprovider",
             str(tests / "test_core_scenes.py"),
             str(tests / "test_hostile_input.py"),
+            str(tests / "test_polygon_modes.py"),
             str(tests / "test_threads_and_boundscheck.py"),
         ],
         env=env,

@@ -22,6 +22,7 @@ from .. import enums as _enums
 from ..api import arrays as _arrays
 from ..api import attrib as _attrib
 from ..api import buffers as _buffers
+from ..api import clipping as _clipping
 from ..api import lighting as _lighting
 from ..api import lists as _lists
 from ..api import modes as _modes
@@ -47,6 +48,7 @@ for _module in (
     _queries,
     _rasterization,
     _lighting,
+    _clipping,
 ):
     for _value in vars(_module).values():
         _name = getattr(_value, "__name__", "")

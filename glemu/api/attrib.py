@@ -11,6 +11,7 @@ import copy
 from typing import Any
 
 from .. import enums as E
+from .. import state as S
 from ..context import Context
 from .command import gl_command
 from .lighting import sync_color_material
@@ -19,7 +20,7 @@ MAX_ATTRIB_STACK_DEPTH = 16
 MAX_CLIENT_ATTRIB_STACK_DEPTH = 16
 
 _LIGHTS = tuple(E.GL_LIGHT0 + i for i in range(8))
-_CLIP_PLANES = tuple(E.GL_CLIP_PLANE0 + i for i in range(6))
+_CLIP_PLANES = tuple(E.GL_CLIP_PLANE0 + i for i in range(S.MAX_CLIP_PLANES))
 
 # bit -> (Context attributes holding its groups, capabilities it saves)
 _GROUPS: dict[int, tuple[tuple[str, ...], tuple[int, ...]]] = {
@@ -37,6 +38,7 @@ _GROUPS: dict[int, tuple[tuple[str, ...], tuple[int, ...]]] = {
             E.GL_POLYGON_OFFSET_POINT,
         ),
     ),
+    E.GL_POLYGON_STIPPLE_BIT: (("polygon_stipple",), ()),
     E.GL_LIGHTING_BIT: (("lighting",), (E.GL_LIGHTING, E.GL_COLOR_MATERIAL, *_LIGHTS)),
     E.GL_FOG_BIT: ((), (E.GL_FOG,)),
     E.GL_DEPTH_BUFFER_BIT: (("depth",), (E.GL_DEPTH_TEST,)),
@@ -52,7 +54,7 @@ _GROUPS: dict[int, tuple[tuple[str, ...], tuple[int, ...]]] = {
     ),
     E.GL_HINT_BIT: (("hints",), ()),
     E.GL_LIST_BIT: (("list_state",), ()),
-    E.GL_SCISSOR_BIT: ((), (E.GL_SCISSOR_TEST,)),
+    E.GL_SCISSOR_BIT: (("scissor",), (E.GL_SCISSOR_TEST,)),
     E.GL_MULTISAMPLE_BIT: (
         (),
         (

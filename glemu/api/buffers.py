@@ -42,23 +42,30 @@ def clear(ctx: Context, mask: int) -> None:
         ctx.set_error(E.GL_INVALID_VALUE)
         return
     fb = ctx.framebuffer
+    box = ctx.scissor.box if ctx.enabled[E.GL_SCISSOR_TEST] else None  # GL 2.1 section 4.2.3
     if mask & E.GL_COLOR_BUFFER_BIT:
-        fb.clear_color(float_to_unorm8(ctx.color_buffer.clear_color), ctx.color_buffer.color_mask)
+        rgba = float_to_unorm8(ctx.color_buffer.clear_color)
+        fb.clear_color(rgba, ctx.color_buffer.color_mask, box)
     if mask & E.GL_DEPTH_BUFFER_BIT and ctx.depth.mask:
-        fb.clear_depth(depth_to_unorm24(ctx.depth.clear_value))
+        fb.clear_depth(depth_to_unorm24(ctx.depth.clear_value), box)
     if mask & E.GL_STENCIL_BUFFER_BIT:
-        fb.clear_stencil(ctx.stencil.clear_value)
+        fb.clear_stencil(ctx.stencil.clear_value, box)
     # There is no accumulation buffer (GL_ACCUM_RED_BITS is 0): clearing it does nothing.
 
 
 @gl_command("glFlush", compiled=False)
 def flush(ctx: Context) -> None:
-    """Rendering is synchronous: there is nothing to flush."""
+    """Rendering is synchronous: nothing waits. A window system listening for the end of
+    a frame (GLUT's single-buffered windows) hears of it."""
+    if ctx.on_flush is not None:
+        ctx.on_flush()
 
 
 @gl_command("glFinish", compiled=False)
 def finish(ctx: Context) -> None:
-    """Rendering is synchronous: everything is finished already."""
+    """As glFlush: rendering is finished already."""
+    if ctx.on_flush is not None:
+        ctx.on_flush()
 
 
 def _pixel_store(ctx: Context, pname: int, value: Any) -> None:

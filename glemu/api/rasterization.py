@@ -1,4 +1,5 @@
-"""Rasterization state: glLineWidth and glPointSize (GL 2.1 sections 3.3 and 3.4).
+"""Rasterization state: glLineWidth, glPointSize, glLineStipple, glPolygonMode,
+glPolygonOffset, glPolygonStipple and glScissor (GL 2.1 sections 3.3 to 3.6 and 4.1.2).
 
 Mesa 22.3 rejects a width or size that is <= 0 with GL_INVALID_VALUE and keeps any other
 float, NaN and infinity included: glGet reads back what was set, and the rasterizer clamps
@@ -7,12 +8,14 @@ it to the supported range when it draws (see ``glemu.raster_lines``).
 
 from __future__ import annotations
 
+import ctypes
+import math
 from typing import Any
 
 import numpy as np
 
 from .. import enums as E
-from ..context import Context
+from ..context import Context, _current, current_context
 from .command import gl_command
 
 
@@ -36,3 +39,110 @@ def point_size(ctx: Context, size: float) -> None:
         ctx.set_error(E.GL_INVALID_VALUE)
         return
     ctx.point.size = size
+
+
+def _glint(value: Any) -> int:
+    # The GLint (or GLsizei) the C call receives: wrapped to 32 bits.
+    return ctypes.c_int32(int(value)).value
+
+
+@gl_command(
+    "glLineStipple", convert=lambda factor, pattern: (_glint(factor), int(pattern) & 0xFFFF)
+)
+def line_stipple(ctx: Context, factor: int, pattern: int) -> None:
+    ctx.line.stipple_factor = min(max(factor, 1), 256)  # GL 2.1 section 3.4.2: clamped
+    ctx.line.stipple_pattern = pattern
+
+
+_FACES = (E.GL_FRONT, E.GL_BACK, E.GL_FRONT_AND_BACK)
+
+
+@gl_command("glPolygonMode", convert=lambda face, mode: (int(face), int(mode)))
+def polygon_mode(ctx: Context, face: int, mode: int) -> None:
+    if face not in _FACES or mode not in (E.GL_POINT, E.GL_LINE, E.GL_FILL):
+        ctx.set_error(E.GL_INVALID_ENUM)
+        return
+    if face != E.GL_BACK:
+        ctx.polygon.front_mode = mode
+    if face != E.GL_FRONT:
+        ctx.polygon.back_mode = mode
+
+
+@gl_command("glPolygonOffset", convert=lambda factor, units: _glfloat(factor) + _glfloat(units))
+def polygon_offset(ctx: Context, factor: float, units: float) -> None:
+    ctx.polygon.offset_factor = factor
+    ctx.polygon.offset_units = units
+
+
+@gl_command("glScissor", convert=lambda *box: tuple(_glint(v) for v in box))
+def scissor(ctx: Context, x: int, y: int, width: int, height: int) -> None:
+    if width < 0 or height < 0:
+        ctx.set_error(E.GL_INVALID_VALUE)
+        return
+    ctx.scissor.box = (x, y, width, height)
+
+
+# -- the polygon stipple: a 32 x 32 bitmap in client memory (GL 2.1 sections 3.6.4, 3.5) --
+
+
+def _bitmap_layout(values: dict, prefix: str) -> tuple[int, int, int, bool]:
+    """(bytes per row, first byte, first bit, lsb first) of a 32 x 32 bitmap under the
+    GL_PACK_* or GL_UNPACK_* pixel store values."""
+    get = lambda name: values[getattr(E, f"GL_{prefix}_{name}")]  # noqa: E731
+    row_pixels = get("ROW_LENGTH") or 32
+    alignment = get("ALIGNMENT")
+    row_bytes = math.ceil(math.ceil(row_pixels / 8) / alignment) * alignment
+    skip_pixels = get("SKIP_PIXELS")
+    first = get("SKIP_ROWS") * row_bytes + skip_pixels // 8
+    return row_bytes, first, skip_pixels % 8, bool(get("LSB_FIRST"))
+
+
+def _bit_positions(layout: tuple[int, int, int, bool]) -> tuple[np.ndarray, np.ndarray]:
+    """Byte index and bit mask of each of the 32 x 32 pattern's pixels."""
+    row_bytes, first, first_bit, lsb_first = layout
+    bit = first_bit + np.arange(32)
+    offsets = first + np.arange(32)[:, None] * row_bytes + bit[None, :] // 8
+    shifts = bit % 8 if lsb_first else 7 - bit % 8
+    return offsets, np.broadcast_to(1 << shifts, (32, 32)).astype(np.uint8)
+
+
+def _unpacked_stipple(mask: Any) -> tuple:
+    """The pattern as (32, 32) bools, unpacked under the current GL_UNPACK_* state when the
+    command is called (as GL unpacks client data even into a display list)."""
+    if isinstance(mask, bytes | bytearray | memoryview):
+        data = np.frombuffer(bytes(mask), np.uint8)
+    else:
+        data = np.asarray(mask).reshape(-1).astype(np.uint8)  # PyOpenGL's GLubyte array
+    ctx = _current.context or current_context()
+    offsets, bits = _bit_positions(_bitmap_layout(ctx.pixel_store.values, "UNPACK"))
+    if offsets.max() >= len(data):
+        raise ValueError(f"glPolygonStipple needs {offsets.max() + 1} bytes, got {len(data)}")
+    return ((data[offsets] & bits) != 0,)
+
+
+@gl_command("glPolygonStipple", convert=_unpacked_stipple)
+def polygon_stipple(ctx: Context, pattern: np.ndarray) -> None:
+    ctx.polygon_stipple.pattern = pattern
+
+
+@gl_command("glGetPolygonStipple", compiled=False)
+def _get_polygon_stipple(ctx: Context) -> np.ndarray:
+    row_bytes, first, first_bit, lsb_first = _bitmap_layout(ctx.pixel_store.values, "PACK")
+    offsets, bits = _bit_positions((row_bytes, first, first_bit, lsb_first))
+    out = np.zeros(offsets.max() + 1, np.uint8)
+    np.bitwise_or.at(out, offsets[ctx.polygon_stipple.pattern], bits[ctx.polygon_stipple.pattern])
+    return out
+
+
+def glGetPolygonStipple(mask: Any = None) -> np.ndarray:  # noqa: N802 - GL's name
+    """The pattern as GLubytes packed under GL_PACK_*; into ``mask`` when given. (PyOpenGL
+    3.1's own wrapper of this command fails without an array passed in.)"""
+    packed = _get_polygon_stipple()
+    if mask is None:
+        return packed
+    target = np.asarray(mask).reshape(-1).view(np.uint8)
+    target[: len(packed)] = packed[: target.size]
+    return mask
+
+
+glGetPolygonStipple.command = _get_polygon_stipple.command  # type: ignore[attr-defined]

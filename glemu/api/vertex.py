@@ -101,7 +101,7 @@ def glVertex4f(x: float, y: float, z: float, w: float) -> None:  # noqa: N802
 
 
 def _vertex_variant(name: str, size: int, suffix: str, vector: bool) -> Callable[..., None]:
-    padding = (0.0, 0.0, 1.0)[size - 2 :] if size < 4 else ()
+    padding = (0.0, 1.0)[size - 2 :] if size < 4 else ()  # to (x, y, z, w): z = 0, w = 1
 
     def vertex(*args: Any) -> None:
         values = components(args[0], size, name) if vector else args

@@ -1,0 +1,74 @@
+"""User clip planes: glClipPlane and glGetClipPlane (GL 2.1 section 2.12).
+
+A plane is stored in eye space, multiplied by the inverse of the modelview current at the
+call as Mesa does it (``_mesa_transform_vector`` in GLfloat); the pipeline takes it to clip
+space with the projection's inverse when it draws (``clip_space_planes``).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .. import enums as E
+from .. import state as S
+from ..context import Context
+from .command import gl_command
+from .convert import components
+
+
+def _plane_index(ctx: Context, plane: int) -> int | None:
+    index = plane - E.GL_CLIP_PLANE0
+    if not 0 <= index < S.MAX_CLIP_PLANES:
+        ctx.set_error(E.GL_INVALID_ENUM)
+        return None
+    return index
+
+
+def _inverse(matrix: np.ndarray) -> np.ndarray:
+    # A singular matrix has no inverse; Mesa then keeps the identity as its inverse.
+    with np.errstate(all="ignore"):
+        if not np.isfinite(matrix).all() or np.linalg.det(matrix.astype(np.float64)) == 0.0:
+            return np.eye(4)
+        return np.linalg.inv(matrix.astype(np.float64))
+
+
+def row_times_matrix(plane: np.ndarray, matrix: np.ndarray) -> np.ndarray:
+    """plane^T M in float32, summed left to right as Mesa's _mesa_transform_vector does."""
+    p = plane.astype(np.float32)
+    m = matrix.astype(np.float32)
+    with np.errstate(all="ignore"):
+        return ((p[0] * m[0] + p[1] * m[1]) + p[2] * m[2]) + p[3] * m[3]
+
+
+@gl_command(
+    "glClipPlane",
+    convert=lambda plane, equation: (int(plane), tuple(components(equation, 4, "glClipPlane"))),
+)
+def clip_plane(ctx: Context, plane: int, equation: tuple) -> None:
+    index = _plane_index(ctx, plane)
+    if index is None:
+        return
+    with np.errstate(over="ignore"):
+        given = np.array(equation, np.float64).astype(np.float32)
+    eye = row_times_matrix(given, _inverse(ctx.modelview))
+    ctx.transform.clip_planes[index] = tuple(float(v) for v in eye)
+
+
+@gl_command("glGetClipPlane", convert=lambda plane, *_: (int(plane),), compiled=False)
+def get_clip_plane(ctx: Context, plane: int) -> np.ndarray | None:
+    index = _plane_index(ctx, plane)
+    if index is None:
+        return None
+    return np.array(ctx.transform.clip_planes[index], np.float64)
+
+
+def clip_space_planes(ctx: Context) -> np.ndarray:
+    """(k, 4) the enabled planes, in index order, in clip space: the eye plane times the
+    inverse of the projection current at the draw (Mesa's _ClipUserPlane)."""
+    inverse = _inverse(ctx.projection)
+    planes = [
+        row_times_matrix(np.array(plane), inverse)
+        for i, plane in enumerate(ctx.transform.clip_planes)
+        if ctx.enabled[E.GL_CLIP_PLANE0 + i]
+    ]
+    return np.array(planes, np.float64).reshape(-1, 4)
