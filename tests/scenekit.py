@@ -57,3 +57,29 @@ def perspective(gl, fovy, aspect, near, far):
     gl.glFrustum(-top * aspect, top * aspect, -top, top, near, far)
     gl.glMatrixMode(gl.GL_MODELVIEW)
     gl.glLoadIdentity()
+
+
+# -- for probes: errors and state, run on glemu and on Mesa --------------------------------
+
+
+def observe(gl, function, *args):
+    """('ok', None) or ('error', code) for one call (PyOpenGL raises after a failing one)."""
+    try:
+        function(*args)
+        return ("ok", None)
+    except gl.GLError as error:
+        return ("error", error.err)
+
+
+def plain_float(value):
+    """A float, or "nan": NaN never equals itself, and a probe's results are compared."""
+    value = float(value)
+    return "nan" if math.isnan(value) else value
+
+
+def read_back(gl, pname):
+    """The value through the four glGet forms, as flat lists."""
+    import numpy as np
+
+    getters = (gl.glGetBooleanv, gl.glGetIntegerv, gl.glGetFloatv, gl.glGetDoublev)
+    return [[plain_float(v) for v in np.asarray(getter(pname)).reshape(-1)] for getter in getters]

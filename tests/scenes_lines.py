@@ -11,11 +11,12 @@ from __future__ import annotations
 import math
 import random
 
-import numpy as np
 from scenekit import COLORS as _COLORS
 from scenekit import clear as _clear
+from scenekit import observe as _observe
 from scenekit import perspective as _perspective
 from scenekit import pixel_projection as _pixels
+from scenekit import read_back as _read_back
 from scenekit import scene_registry
 
 SCENES, scene = scene_registry(64, 64)
@@ -547,27 +548,6 @@ def lines_points_and_triangles_mixed(gl):
 
 
 # -- probes: errors and state, run on glemu and on Mesa -------------------------------------
-
-
-def _observe(gl, function, *args):
-    """('ok', None) or ('error', code) for one call (PyOpenGL raises after a failing one)."""
-    try:
-        function(*args)
-        return ("ok", None)
-    except gl.GLError as error:
-        return ("error", error.err)
-
-
-def _plain(value):
-    """A float, or "nan": NaN never equals itself, and a probe's results are compared."""
-    value = float(value)
-    return "nan" if math.isnan(value) else value
-
-
-def _read_back(gl, pname):
-    """The value through the four glGet forms, as flat lists."""
-    getters = (gl.glGetBooleanv, gl.glGetIntegerv, gl.glGetFloatv, gl.glGetDoublev)
-    return [[_plain(v) for v in np.asarray(getter(pname)).reshape(-1)] for getter in getters]
 
 
 def _width_probe(gl, set_value, pname):

@@ -10,8 +10,11 @@ import math
 import numpy as np
 from scenekit import COLORS as _COLORS
 from scenekit import clear as _clear
+from scenekit import observe as _observe
 from scenekit import perspective as _perspective
 from scenekit import pixel_projection as _pixels
+from scenekit import plain_float as _plain
+from scenekit import read_back as _read_back
 from scenekit import scene_registry
 
 SCENES, scene = scene_registry(64, 64)
@@ -655,26 +658,6 @@ def bad_offsets_planes_and_scissors(gl):
 
 
 # -- probes: errors and state, run on glemu and on Mesa --------------------------------------
-
-
-def _observe(gl, function, *args):
-    """('ok', None) or ('error', code) for one call (PyOpenGL raises after a failing one)."""
-    try:
-        function(*args)
-        return ("ok", None)
-    except gl.GLError as error:
-        return ("error", error.err)
-
-
-def _plain(value):
-    value = float(value)
-    return "nan" if math.isnan(value) else value
-
-
-def _read_back(gl, pname):
-    """The value through the four glGet forms, as flat lists."""
-    getters = (gl.glGetBooleanv, gl.glGetIntegerv, gl.glGetFloatv, gl.glGetDoublev)
-    return [[_plain(v) for v in np.asarray(getter(pname)).reshape(-1)] for getter in getters]
 
 
 _STATE = [
