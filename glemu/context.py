@@ -27,10 +27,17 @@ class Context:
     smooth-shaded lit triangles per pixel, as ``glShadeModel(GL_PHONG_WIN)`` does, so an
     unchanged program can be switched to it. ``threads`` sets the number of row bands the
     rasterizer splits the window into (the image does not depend on it).
+    ``depth_buffer=False`` makes a context without a depth buffer.
     """
 
     def __init__(
-        self, width: int, height: int, *, shading: str | None = None, threads: int | None = None
+        self,
+        width: int,
+        height: int,
+        *,
+        shading: str | None = None,
+        threads: int | None = None,
+        depth_buffer: bool = True,
     ) -> None:
         width, height = int(width), int(height)
         if not (1 <= width <= MAX_CONTEXT_SIZE and 1 <= height <= MAX_CONTEXT_SIZE):
@@ -44,6 +51,9 @@ class Context:
         # Called by glFlush and glFinish: how a single-buffered GLUT window ends a frame.
         self.on_flush: Callable[[], None] | None = None
         self.framebuffer = Framebuffer(width, height)
+        # Without a depth buffer (a GLUT window not asking for GLUT_DEPTH) the depth test
+        # always passes and nothing is written (GL 2.1 section 4.1.5); GL_DEPTH_BITS is 0.
+        self.has_depth_buffer = depth_buffer
         self.error_flag = E.GL_NO_ERROR
 
         self.current = S.CurrentState()

@@ -186,7 +186,7 @@ def _clip_rect(ctx: Context) -> tuple[int, int, int, int]:
 def _fragments(ctx: Context) -> raster.Fragments:
     """The per-fragment operations and buffers of the draw."""
     fb = ctx.framebuffer
-    depth_test = ctx.enabled[E.GL_DEPTH_TEST]
+    depth_test = ctx.enabled[E.GL_DEPTH_TEST] and ctx.has_depth_buffer
     return raster.Fragments(
         depth_test=depth_test,
         depth_func=ctx.depth.func - E.GL_NEVER,

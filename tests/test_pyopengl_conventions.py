@@ -166,3 +166,23 @@ def test_every_glvertex_form_gives_the_same_vertex(context, size, suffix):
         function(values) if form.endswith("v") else function(*values)
         context.vertex_sink = None
         assert batch.resolve(context.current_values()).positions.tolist() == [expected], form
+
+
+def test_a_context_without_a_depth_buffer():
+    """GL 2.1 section 4.1.5: with no depth buffer the depth test always passes and writes
+    nothing; GL_DEPTH_BITS is 0 and reading depth is GL_INVALID_OPERATION."""
+    ctx = glemu.Context(8, 8, depth_buffer=False)
+    ctx.make_current()
+    assert gl.glGetIntegerv(gl.GL_DEPTH_BITS) == 0
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glDepthFunc(gl.GL_NEVER)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glBegin(gl.GL_TRIANGLES)
+    gl.glColor3f(1, 0, 0)
+    for x, y in ((-1, -1), (1, -1), (-1, 1)):
+        gl.glVertex2f(x, y)
+    gl.glEnd()
+    assert ctx.read_rgb()[7, 0].tolist() == [255, 0, 0]  # drawn although GL_NEVER
+    with pytest.raises(GLError) as caught:
+        gl.glReadPixels(0, 0, 1, 1, gl.GL_DEPTH_COMPONENT, gl.GL_FLOAT)
+    assert caught.value.err == gl.GL_INVALID_OPERATION

@@ -173,7 +173,9 @@ class Session:
         window = Window(
             id=next(self.window_ids),
             title=title,
-            context=Context(max(1, width), max(1, height)),
+            context=Context(
+                max(1, width), max(1, height), depth_buffer=bool(self.init_mode & C.GLUT_DEPTH)
+            ),
             x=max(x, 0),
             y=max(y, 0),
             display_mode=self.init_mode,

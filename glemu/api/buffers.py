@@ -46,7 +46,7 @@ def clear(ctx: Context, mask: int) -> None:
     if mask & E.GL_COLOR_BUFFER_BIT:
         rgba = float_to_unorm8(ctx.color_buffer.clear_color)
         fb.clear_color(rgba, ctx.color_buffer.color_mask, box)
-    if mask & E.GL_DEPTH_BUFFER_BIT and ctx.depth.mask:
+    if mask & E.GL_DEPTH_BUFFER_BIT and ctx.depth.mask and ctx.has_depth_buffer:
         fb.clear_depth(depth_to_unorm24(ctx.depth.clear_value), box)
     if mask & E.GL_STENCIL_BUFFER_BIT:
         fb.clear_stencil(ctx.stencil.clear_value, box)
@@ -196,6 +196,9 @@ def read_pixel_values(
         return None
     if fmt not in _PIXEL_FORMATS or kind not in _COMPONENT_TYPES + tuple(_PACKED_TYPES):
         ctx.set_error(E.GL_INVALID_ENUM)
+        return None
+    if fmt == E.GL_DEPTH_COMPONENT and not ctx.has_depth_buffer:
+        ctx.set_error(E.GL_INVALID_OPERATION)  # GL 2.1 section 4.3.2: no depth buffer
         return None
     if kind in _PACKED_TYPES or fmt not in (*_COLOR_FORMATS, E.GL_DEPTH_COMPONENT):
         raise NotImplementedError(

@@ -107,7 +107,7 @@ STATE: dict[int, tuple[Getter, str]] = {
     E.GL_GREEN_BITS: (_const(8), INT),
     E.GL_BLUE_BITS: (_const(8), INT),
     E.GL_ALPHA_BITS: (_const(8), INT),
-    E.GL_DEPTH_BITS: (_const(24), INT),
+    E.GL_DEPTH_BITS: (lambda ctx: (24 if ctx.has_depth_buffer else 0,), INT),
     E.GL_STENCIL_BITS: (_const(8), INT),
     E.GL_ACCUM_RED_BITS: (_const(0), INT),
     E.GL_ACCUM_GREEN_BITS: (_const(0), INT),
