@@ -8,9 +8,10 @@ The conformance directory holds::
 
 A scene is named by its path under ``scenes/`` (``lighting/spot_lights.py``). glemu draws
 each scene in a fresh context, in worker processes that serve it as ``OpenGL.GL``
-(:mod:`glemu.pyopengl_hook`); the images it is judged against are the stored references or,
-with ``--live``, Mesa's drawing of the same file. References are written by Mesa only
-(``--update-references``); nothing here writes one from glemu.
+(:mod:`glemu.pyopengl_hook`), after ``glutInit`` for a scene that uses GLUT; the images it
+is judged against are the stored references or, with ``--live``, Mesa's drawing of the same
+file (with freeglut on an Xvfb display for GLUT scenes, see :mod:`glemu.mesa`). References
+are written by Mesa only (``--update-references``); nothing here writes one from glemu.
 """
 
 from __future__ import annotations
@@ -38,9 +39,9 @@ from PIL import Image
 
 from .compare import RULE, Comparison, compare_images
 from .context import Context
-from .mesa import MesaInfo, MesaRenderer, MesaUnavailable
+from .mesa import OSMESA, MesaInfo, MesaRenderer, MesaUnavailable
 from .pyopengl_hook import install
-from .scenes import load_scene
+from .scenes import load_scene, uses_glut
 
 PASS, FAIL, XFAIL, XPASS, ERROR = "PASS", "FAIL", "XFAIL", "XPASS", "ERROR"
 EXPECTED_FAILURES = "expected_failures.txt"
@@ -127,9 +128,15 @@ class Failure:
 def render_with_glemu(path: str) -> tuple[np.ndarray | None, Failure | None]:
     """The scene file drawn by glemu in a fresh context: (RGBA image, top row first; the
     failure if the scene raised). The image is what was drawn until an error, or None if
-    the scene could not even be loaded. Runs in a worker process: it installs the hook."""
+    the scene could not even be loaded. Runs in a worker process: it installs the hook. A
+    scene that uses GLUT gets a fresh GLUT session, initialized as Mesa's has been."""
     install()
     try:
+        if uses_glut(path):
+            from . import GLUT
+
+            GLUT.SESSION.reset()
+            GLUT.glutInit(["glemu-conform"])
         program = load_scene(path)
         context = Context(program.WIDTH, program.HEIGHT)
     except Exception as exc:
@@ -164,7 +171,7 @@ class Reference:
     problem: Failure | None = None
     notes: tuple[str, ...] = ()
     record: dict | None = None
-    drawn_by: str | None = None  # "renderer, GL_VERSION" of the Mesa that drew it
+    drawn_by: str | None = None  # "renderer, GL_VERSION (platform)" of the Mesa that drew it
 
 
 def load_reference(root: Path, scene: Scene) -> Reference:
@@ -181,7 +188,8 @@ def load_reference(root: Path, scene: Scene) -> Reference:
     notes: tuple[str, ...] = ()
     if record.get("scene_sha256") != _sha256(scene.path):
         notes = ("the scene changed after its reference was drawn: update the reference",)
-    drawn_by = f"{record.get('renderer')}, {record.get('gl_version')}"
+    platform = record.get("platform", OSMESA)
+    drawn_by = f"{record.get('renderer')}, {record.get('gl_version')} ({platform})"
     return Reference(read_png(png), notes=notes, record=record, drawn_by=drawn_by)
 
 
@@ -189,7 +197,8 @@ def live_reference(mesa: MesaRenderer, scene: Scene) -> Reference:
     """Mesa's drawing of ``scene`` now; a scene that fails under Mesa is a broken scene."""
     try:
         image = mesa.render_file(scene.path)
-        return Reference(image, drawn_by=f"{mesa.info.renderer}, {mesa.info.version}")
+        info = mesa.info_for(scene.path)
+        return Reference(image, drawn_by=f"{info.renderer}, {info.version} ({info.platform})")
     except MesaUnavailable:
         raise
     except RuntimeError as exc:
@@ -207,6 +216,7 @@ def reference_record(scene: Scene, image: np.ndarray, info: MesaInfo, command: s
         "renderer": info.renderer,
         "gl_version": info.version,
         "vendor": info.vendor,
+        "platform": info.platform,
         "date": datetime.now(timezone.utc).isoformat(timespec="seconds"),
         "command": command,
         "scene_sha256": _sha256(scene.path),
@@ -393,17 +403,21 @@ def update_references(root: Path, scenes: Sequence[Scene], command: str) -> int:
         )
         return 2
     written = unchanged = failed = 0
+    announced: set[MesaInfo] = set()
     with mesa:
-        print(f"reference renderer: {mesa.info.renderer}, {mesa.info.version}")
         for scene in scenes:
             try:
                 image = mesa.render_file(scene.path)
+                info = mesa.info_for(scene.path)
             except MesaUnavailable:
                 raise
             except RuntimeError as exc:
                 print(f"{scene.name}: FAILED under Mesa, not written\n{exc}", file=sys.stderr)
                 failed += 1
                 continue
+            if info not in announced:
+                print(f"reference renderer: {info.renderer}, {info.version} ({info.platform})")
+                announced.add(info)
             png = scene.reference(root)
             old = load_reference(root, scene)
             if (
@@ -411,13 +425,14 @@ def update_references(root: Path, scenes: Sequence[Scene], command: str) -> int:
                 and not old.notes
                 and np.array_equal(old.image, image)
                 and (old.record["renderer"], old.record["gl_version"])
-                == (mesa.info.renderer, mesa.info.version)
+                == (info.renderer, info.version)
+                and old.record.get("platform", OSMESA) == info.platform
             ):
                 unchanged += 1
                 continue
             png.parent.mkdir(parents=True, exist_ok=True)
             Image.fromarray(image, "RGBA").save(png)
-            record = reference_record(scene, image, mesa.info, command)
+            record = reference_record(scene, image, info, command)
             png.with_suffix(".json").write_text(json.dumps(record, indent=2) + "\n", "utf-8")
             print(f"wrote {png}")
             written += 1

@@ -10,11 +10,19 @@ namespace (``OpenGL.GL`` here, ``glemu.GL`` in glemu) and draws into a fresh con
 viewport is the whole window. A conformance scene is a file instead (see
 :mod:`glemu.scenes`), drawn by :meth:`MesaRenderer.render_file`.
 
+freeglut's shapes draw nothing without ``glutInit`` and a GLX context, so a scene file that
+imports ``OpenGL.GLUT`` is drawn by a second worker instead: real PyOpenGL and freeglut on
+GLX, on an Xvfb display (:mod:`glemu.xvfb`) started when the first such scene comes, with
+Mesa's llvmpipe as OSMesa uses. It calls ``glutInit`` once, and for each scene creates a
+double-buffered window of the scene's size (a fresh context), calls ``draw()`` in the display
+callback and reads the back buffer before swapping. :meth:`MesaRenderer.info_for` says which
+renderer drew a file.
+
 Setting ``GLEMU_NO_MESA`` (to anything non-empty) makes the worker behave as if PyOpenGL or
 OSMesa were missing, to check that nothing falls back to glemu where Mesa is required.
 
-PyOpenGL and Debian's ``libosmesa6`` are needed only here, for tests and the conformance
-tool.
+PyOpenGL and Debian's ``libosmesa6`` (and, for GLUT scenes, ``libglut3.12`` and ``xvfb``) are
+needed only here, for tests and the conformance tool.
 """
 
 from __future__ import annotations
@@ -25,12 +33,17 @@ import pickle
 import struct
 import subprocess
 import sys
+import time
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any, BinaryIO
 
 import numpy as np
 
-from .scenes import load_scene
+from .scenes import load_scene, uses_glut
+from .xvfb import Xvfb
+
+OSMESA = "OSMesa"  # the platform of the main worker, and of references that name none
 
 
 class MesaUnavailable(RuntimeError):
@@ -42,6 +55,7 @@ class MesaInfo:
     renderer: str
     version: str
     vendor: str
+    platform: str = OSMESA  # how the context was made: OSMesa, or freeglut on GLX
 
 
 def _send(stream: BinaryIO, obj: Any) -> None:
@@ -64,35 +78,77 @@ def resolve_scene(name: str) -> Any:
     return getattr(importlib.import_module(module_name), function_name)
 
 
-class MesaRenderer:
-    """A worker process that renders scenes with OSMesa; use as a context manager."""
+class _Worker:
+    """One worker process (``python -m glemu.mesa MODE``) and its pipe."""
 
-    def __init__(self) -> None:
-        env = dict(os.environ, PYOPENGL_PLATFORM="osmesa")
-        env["PYTHONPATH"] = os.pathsep.join(p for p in sys.path if p)
+    def __init__(self, mode: str, env: dict[str, str], advice: str) -> None:
+        env = dict(env, PYTHONPATH=os.pathsep.join(p for p in sys.path if p))
+        self._advice = advice
         self._process = subprocess.Popen(
-            [sys.executable, "-m", "glemu.mesa"],
+            [sys.executable, "-m", "glemu.mesa", mode],
             stdin=subprocess.PIPE,
             stdout=subprocess.PIPE,
             env=env,
         )
-        reply = self._call(("info",))
-        self.info = MesaInfo(*reply)
+        self.info = MesaInfo(*self.call(("info",)))
 
-    def _call(self, request: tuple) -> Any:
+    def call(self, request: tuple) -> Any:
         assert self._process.stdin is not None and self._process.stdout is not None
         try:
             _send(self._process.stdin, request)
             status, payload = _receive(self._process.stdout)
         except (EOFError, BrokenPipeError) as exc:
             self.close()
-            raise MesaUnavailable("the OSMesa worker died; is libosmesa6 installed?") from exc
+            raise MesaUnavailable(self._advice) from exc
         if status == "unavailable":
             self.close()
             raise MesaUnavailable(payload)
         if status == "error":
             raise RuntimeError(f"the scene failed under Mesa:\n{payload}")
         return payload
+
+    def close(self) -> None:
+        if self._process.poll() is None:
+            self._process.stdin.close()  # type: ignore[union-attr]
+            self._process.wait(timeout=30)
+
+
+class MesaRenderer:
+    """A worker process that renders scenes with OSMesa, and one with freeglut on Xvfb for
+    the scene files that use GLUT, started when first needed; use as a context manager."""
+
+    def __init__(self) -> None:
+        env = dict(os.environ, PYOPENGL_PLATFORM="osmesa")
+        self._osmesa = _Worker("osmesa", env, "the OSMesa worker died; is libosmesa6 installed?")
+        self.info = self._osmesa.info
+        self._xvfb: Xvfb | None = None
+        self._freeglut: _Worker | None = None
+
+    def _call(self, request: tuple) -> Any:
+        return self._osmesa.call(request)
+
+    def _worker_for(self, path: str | os.PathLike[str]) -> _Worker:
+        if not uses_glut(path):
+            return self._osmesa
+        if self._freeglut is None:
+            try:
+                self._xvfb = Xvfb()
+            except RuntimeError as exc:
+                raise MesaUnavailable(f"scenes that use GLUT need an X display: {exc}") from exc
+            env = dict(self._xvfb.env(), PYOPENGL_PLATFORM="glx")
+            advice = "the freeglut worker died; are libglut3.12 and xvfb installed?"
+            try:
+                self._freeglut = _Worker("freeglut", env, advice)
+            except BaseException:
+                self._xvfb.close()
+                self._xvfb = None
+                raise
+        return self._freeglut
+
+    def info_for(self, path: str | os.PathLike[str]) -> MesaInfo:
+        """The renderer that draws the scene file ``path``: OSMesa's, or freeglut's on GLX
+        for a scene that uses GLUT."""
+        return self._worker_for(path).info
 
     def render(self, scene: str, width: int, height: int) -> np.ndarray:
         """RGBA uint8 array (height, width, 4), top row first, drawn by Mesa."""
@@ -101,7 +157,7 @@ class MesaRenderer:
     def render_file(self, path: str | os.PathLike[str]) -> np.ndarray:
         """The conformance scene in the file ``path`` drawn by Mesa at its own size, RGBA
         uint8 (HEIGHT, WIDTH, 4), top row first."""
-        return self._call(("render_file", os.fspath(path)))
+        return self._worker_for(path).call(("render_file", os.fspath(path)))
 
     def run(self, probe: str, width: int = 16, height: int = 16) -> Any:
         """What the function ``probe`` returns when run on a fresh Mesa context (it must be
@@ -109,9 +165,11 @@ class MesaRenderer:
         return self._call(("run", probe, width, height))
 
     def close(self) -> None:
-        if self._process.poll() is None:
-            self._process.stdin.close()  # type: ignore[union-attr]
-            self._process.wait(timeout=30)
+        self._osmesa.close()
+        if self._freeglut is not None:
+            self._freeglut.close()
+        if self._xvfb is not None:
+            self._xvfb.close()
 
     def __enter__(self) -> MesaRenderer:
         return self
@@ -120,17 +178,46 @@ class MesaRenderer:
         self.close()
 
 
-def _worker() -> None:
+def _osmesa_handlers() -> dict[str, Callable[..., Any]]:
+    """The OSMesa worker's requests: PyOpenGL on OSMesa (``PYOPENGL_PLATFORM=osmesa``)."""
+    from OpenGL import GL, arrays, osmesa
+
+    def scene_run(kind: str, scene: str, width: int, height: int) -> Any:
+        result, image = _run(GL, arrays, osmesa, resolve_scene(scene), width, height)
+        return image if kind == "render" else result
+
+    return {
+        "info": lambda: _mesa_info(GL, arrays, osmesa),
+        "render_file": lambda path: _render_file(GL, arrays, osmesa, path),
+        "render": lambda *args: scene_run("render", *args),
+        "run": lambda *args: scene_run("run", *args),
+    }
+
+
+def _freeglut_handlers() -> dict[str, Callable[..., Any]]:
+    """The freeglut worker's requests: PyOpenGL and freeglut on GLX (``DISPLAY`` set)."""
+    from OpenGL import GL, GLUT
+
+    GLUT.glutInit(["glemu-mesa"])
+    GLUT.glutSetOption(GLUT.GLUT_ACTION_ON_WINDOW_CLOSE, GLUT.GLUT_ACTION_CONTINUE_EXECUTION)
+    return {
+        "info": lambda: _freeglut_info(GL, GLUT),
+        "render_file": lambda path: _render_glut_file(GL, GLUT, path),
+    }
+
+
+def _worker(mode: str) -> None:
     """The worker's loop: requests on stdin, replies on stdout."""
     requests, replies = sys.stdin.buffer, sys.stdout.buffer
     sys.stdout = sys.stderr  # a scene's prints must not corrupt the pipe
     try:
         if os.environ.get("GLEMU_NO_MESA"):
             raise ImportError("GLEMU_NO_MESA is set")
-        from OpenGL import GL, arrays, osmesa
-    except Exception as exc:  # PyOpenGL missing, or libOSMesa.so not found
-        GL = None
-        failure = f"PyOpenGL with OSMesa is not available: {exc!r}"
+        handlers = _freeglut_handlers() if mode == "freeglut" else _osmesa_handlers()
+    except Exception as exc:  # PyOpenGL missing, or libOSMesa.so / libglut.so not found
+        handlers = None
+        platform = "freeglut on GLX" if mode == "freeglut" else "OSMesa"
+        failure = f"PyOpenGL with {platform} is not available: {exc!r}"
     import traceback
 
     while True:
@@ -138,19 +225,11 @@ def _worker() -> None:
             request = _receive(requests)
         except EOFError:
             return
-        if GL is None:
+        if handlers is None:
             _send(replies, ("unavailable", failure))
             continue
         try:
-            if request[0] == "info":
-                payload = _mesa_info(GL, arrays, osmesa)
-            elif request[0] == "render_file":
-                payload = _render_file(GL, arrays, osmesa, request[1])
-            else:
-                kind, scene, width, height = request
-                result, image = _run(GL, arrays, osmesa, resolve_scene(scene), width, height)
-                payload = image if kind == "render" else result
-            _send(replies, ("ok", payload))
+            _send(replies, ("ok", handlers[request[0]](*request[1:])))
         except Exception:
             _send(replies, ("error", traceback.format_exc()))
 
@@ -196,5 +275,80 @@ def _render_file(GL: Any, arrays: Any, osmesa: Any, path: str) -> np.ndarray:
     return image
 
 
+# -- the freeglut worker ------------------------------------------------------------------
+
+# The window of every GLUT scene: as OSMesa's buffer, RGBA with 24 depth and 8 stencil bits.
+_GLUT_MODE = ("GLUT_RGBA", "GLUT_ALPHA", "GLUT_DOUBLE", "GLUT_DEPTH", "GLUT_STENCIL")
+_GLUT_VERSION = 0x01FC  # freeglut_ext.h's glutGet query, which PyOpenGL does not name
+_DISPLAY_TIMEOUT = 60.0  # seconds for freeglut to call the display callback
+
+
+def _glut_window(GLUT: Any, width: int, height: int, display: Callable[[], None]) -> None:
+    """Create a window of ``width`` x ``height`` (a fresh context), run freeglut's events
+    until ``display`` has been called once, and destroy the window."""
+    mode = 0
+    for name in _GLUT_MODE:
+        mode |= getattr(GLUT, name)
+    GLUT.glutInitDisplayMode(mode)
+    GLUT.glutInitWindowPosition(0, 0)
+    GLUT.glutInitWindowSize(width, height)
+    window = GLUT.glutCreateWindow(b"glemu conform reference")
+    called = []
+    GLUT.glutDisplayFunc(lambda: called.append(display()))
+    try:
+        deadline = time.monotonic() + _DISPLAY_TIMEOUT
+        while not called:
+            if time.monotonic() > deadline:
+                raise RuntimeError("freeglut never called the display callback")
+            GLUT.glutMainLoopEvent()
+    finally:
+        GLUT.glutDestroyWindow(window)
+        GLUT.glutMainLoopEvent()  # let freeglut finish with the window
+
+
+def _freeglut_info(GL: Any, GLUT: Any) -> tuple[str, str, str, str]:
+    strings: list[str] = []
+
+    def display() -> None:
+        strings.extend(
+            GL.glGetString(name).decode() for name in (GL.GL_RENDERER, GL.GL_VERSION, GL.GL_VENDOR)
+        )
+
+    _glut_window(GLUT, 1, 1, display)
+    version = GLUT.glutGet(_GLUT_VERSION)  # e.g. 30400 for freeglut 3.4.0
+    release = f"{version // 10000}.{version // 100 % 100}.{version % 100}"
+    return (*strings, f"freeglut {release} on GLX (Xvfb)")  # type: ignore[return-value]
+
+
+def _render_glut_file(GL: Any, GLUT: Any, path: str) -> np.ndarray:
+    """A conformance scene file that uses GLUT, drawn in a freeglut window of its size: the
+    back buffer read in the display callback before swapping, top row first."""
+    program = load_scene(path)
+    width, height = program.WIDTH, program.HEIGHT
+    drawn: dict[str, Any] = {}
+
+    def display() -> None:
+        # An exception must not escape into freeglut (ctypes would only print it).
+        try:
+            size = (GLUT.glutGet(GLUT.GLUT_WINDOW_WIDTH), GLUT.glutGet(GLUT.GLUT_WINDOW_HEIGHT))
+            if size != (width, height):
+                raise RuntimeError(f"freeglut made a {size[0]}x{size[1]} window")
+            program.draw()
+            GL.glFinish()
+            GL.glReadBuffer(GL.GL_BACK)
+            GL.glPixelStorei(GL.GL_PACK_ALIGNMENT, 1)
+            data = GL.glReadPixels(0, 0, width, height, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE)
+            rows = np.frombuffer(data, np.uint8).reshape(height, width, 4)
+            drawn["image"] = np.ascontiguousarray(rows[::-1])  # GL's bottom row first
+            GLUT.glutSwapBuffers()
+        except Exception as exc:
+            drawn["error"] = exc
+
+    _glut_window(GLUT, width, height, display)
+    if "error" in drawn:
+        raise drawn["error"]
+    return drawn["image"]
+
+
 if __name__ == "__main__":
-    _worker()
+    _worker(sys.argv[1] if len(sys.argv) > 1 else "osmesa")

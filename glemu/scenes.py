@@ -6,14 +6,21 @@ which issues GL calls into the current context, whose viewport is the whole wind
 file runs on Mesa (real PyOpenGL on OSMesa, in :mod:`glemu.mesa`'s worker) and on glemu (with
 :mod:`glemu.pyopengl_hook` installed, in :mod:`glemu.conform`'s workers).
 
+A scene may also do ``from OpenGL.GLUT import *`` to draw GLUT's shapes (and call nothing
+else of GLUT): :func:`uses_glut` tells such a file, which both sides draw after ``glutInit``,
+Mesa with real freeglut in a window of the scene's size, glemu into its context as for any
+scene.
+
 Scenes may share helpers kept in the ``scenes/`` folder itself (not in a group): that folder
 is on ``sys.path`` while scenes load.
 """
 
 from __future__ import annotations
 
+import ast
 import importlib.util
 import itertools
+import os
 import sys
 from pathlib import Path
 from types import ModuleType
@@ -37,3 +44,18 @@ def load_scene(path: str | Path) -> ModuleType:
     if missing:
         raise AttributeError(f"the scene {path} does not define {', '.join(missing)}")
     return module
+
+
+def uses_glut(path: str | os.PathLike[str]) -> bool:
+    """Whether the scene file imports ``OpenGL.GLUT`` (read, not run)."""
+    tree = ast.parse(Path(path).read_text(encoding="utf-8"))
+    for node in ast.walk(tree):
+        if isinstance(node, ast.ImportFrom) and node.module:
+            modules = [node.module]
+        elif isinstance(node, ast.Import):
+            modules = [alias.name for alias in node.names]
+        else:
+            continue
+        if any(m == "OpenGL.GLUT" or m.startswith("OpenGL.GLUT.") for m in modules):
+            return True
+    return False

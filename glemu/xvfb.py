@@ -1,8 +1,9 @@
 """A virtual X display (Debian's xvfb) for running real freeglut with Mesa's llvmpipe.
 
-freeglut needs a window, hence a display; the tests start one Xvfb of their own and give
-its environment to the reference processes: Mesa's software GL (llvmpipe, as OSMesa uses)
-through PyOpenGL's default GLX platform.
+freeglut needs a window, hence a display. The tests, and ``glemu conform`` for the scenes
+that use GLUT (:mod:`glemu.mesa`), start an Xvfb of their own and give its environment to
+the reference processes: Mesa's software GL (llvmpipe, as OSMesa uses) through PyOpenGL's
+GLX platform. Debian's ``xvfb`` is needed only for those.
 """
 
 from __future__ import annotations
