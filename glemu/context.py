@@ -116,10 +116,6 @@ class Context:
         if self.error_flag == E.GL_NO_ERROR:
             self.error_flag = code
 
-    @property
-    def in_begin(self) -> bool:
-        return self.primitive_mode is not None
-
     # -- current vertex state ------------------------------------------------------------
 
     def current_values(self) -> dict[str, tuple]:

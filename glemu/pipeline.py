@@ -12,7 +12,6 @@ from . import lighting as L
 from . import matrices as M
 from . import raster, raster_lines
 from .api.clipping import clip_space_planes
-from .api.lighting import sync_color_material
 from .batch import Vertices
 from .clip import (
     EDGE_0,
@@ -69,7 +68,6 @@ def vertex_stage(ctx: Context, vertices: Vertices, per_pixel_allowed: bool) -> S
         return Shaded(clip, np.clip(vertices.color, 0.0, 1.0), shading)
 
     lighting = ctx.lighting
-    sync_color_material(ctx)
     with np.errstate(invalid="ignore", over="ignore"):
         eye = M.transform_points(ctx.modelview, positions).astype(np.float64)
     normals = L.eye_normals(

@@ -29,7 +29,7 @@ from typing import Any
 import numba as nb
 import numpy as np
 
-from .lighting import shade
+from .lighting import LIGHT_WIDTH, MATERIAL_WIDTH, MODEL_WIDTH, shade
 
 FIXED_ONE = 256  # 1/256 pixel subpixel precision (8 bits)
 DEPTH_MAX = float((1 << 24) - 1)
@@ -499,8 +499,6 @@ class Fragments:
 
 def _no_lighting(m: int) -> tuple:
     """Empty lighting arguments for draws that are not lit per pixel."""
-    from .lighting import LIGHT_WIDTH, MATERIAL_WIDTH, MODEL_WIDTH
-
     return (
         np.zeros((0, LIGHT_WIDTH)),
         np.zeros(MODEL_WIDTH),

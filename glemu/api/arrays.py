@@ -183,7 +183,7 @@ def _draw_fetched(ctx: Context, mode: int, fetched: dict[str, np.ndarray | None]
 
 
 # What a display list records for glDrawArrays / glDrawElements: the data, already read.
-DRAW_FETCHED = Command("vertex arrays", _draw_fetched, allowed_in_begin=False, compiled=True)
+DRAW_FETCHED = Command("vertex arrays", _draw_fetched, allowed_in_begin=False)
 
 
 def _draw_indices(ctx: Context, mode: int, indices: np.ndarray) -> None:

@@ -31,15 +31,12 @@ class Settings:
 class Command:
     """One GL command: its name, implementation and where it may be called."""
 
-    __slots__ = ("name", "impl", "allowed_in_begin", "compiled")
+    __slots__ = ("name", "impl", "allowed_in_begin")
 
-    def __init__(
-        self, name: str, impl: Callable[..., Any], allowed_in_begin: bool, compiled: bool
-    ) -> None:
+    def __init__(self, name: str, impl: Callable[..., Any], allowed_in_begin: bool) -> None:
         self.name = name
         self.impl = impl
         self.allowed_in_begin = allowed_in_begin
-        self.compiled = compiled
 
     def execute(self, ctx: Context, args: tuple) -> Any:
         if ctx.primitive_mode is not None and not self.allowed_in_begin:
@@ -96,7 +93,7 @@ def gl_command(
     opens, closes = brackets == "begin", brackets == "end"
 
     def define(impl: Callable[..., Any]) -> Callable[..., Any]:
-        command = Command(name, impl, allowed_in_begin, compiled)
+        command = Command(name, impl, allowed_in_begin)
 
         def entry(*args: Any) -> Any:
             ctx = _current.context or current_context()

@@ -80,7 +80,3 @@ def as_float_array(values: Any, count: int, name: str) -> np.ndarray:
 def matrix_from_gl(values: Any, name: str) -> np.ndarray:
     """A 4x4 matrix from GL's column-major 16 values (or PyOpenGL's 4x4 of them)."""
     return as_float_array(values, 16, name).reshape(4, 4).T.copy()
-
-
-def gl_bool(value: Any) -> bool:
-    return bool(value)

@@ -48,10 +48,6 @@ def _load_matrix(ctx: Context, matrix: np.ndarray) -> None:
     _stack(ctx)[-1] = matrix.astype(np.float32)
 
 
-def _mult_matrix(ctx: Context, matrix: np.ndarray) -> None:
-    _multiply(ctx, matrix)
-
-
 def _both_precisions(stem: str, impl, convert) -> tuple:
     """The ``f`` and ``d`` forms of a command: the same op, only the C type differs."""
     return tuple(gl_command(f"{stem}{suffix}", convert=convert)(impl) for suffix in "fd")
@@ -61,7 +57,7 @@ glLoadMatrixf, glLoadMatrixd = _both_precisions(
     "glLoadMatrix", _load_matrix, lambda m: (matrix_from_gl(m, "glLoadMatrix"),)
 )
 glMultMatrixf, glMultMatrixd = _both_precisions(
-    "glMultMatrix", _mult_matrix, lambda m: (matrix_from_gl(m, "glMultMatrix"),)
+    "glMultMatrix", _multiply, lambda m: (matrix_from_gl(m, "glMultMatrix"),)
 )
 
 

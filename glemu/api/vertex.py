@@ -76,7 +76,7 @@ def _append_segment(ctx: Context, segment: Any) -> None:
         apply_material_change(ctx.lighting, change)
 
 
-APPEND_SEGMENT = Command("vertices", _append_segment, allowed_in_begin=True, compiled=True)
+APPEND_SEGMENT = Command("vertices", _append_segment, allowed_in_begin=True)
 
 
 # -- glVertex ----------------------------------------------------------------------------
