@@ -9,6 +9,7 @@ from collections.abc import Sequence
 
 from . import GL, __version__, conform
 from . import run as run_command
+from .bench import runner as bench_command
 from .context import Context
 
 
@@ -73,6 +74,16 @@ def main(argv: Sequence[str] | None = None) -> int:
     )
     run_command.add_arguments(runner)
     runner.set_defaults(run=run_command.run)
+
+    bench = commands.add_parser(
+        "bench",
+        help="time benchmark scenes drawn by glemu and by Mesa llvmpipe, side by side",
+        description="Draw each benchmark scene with glemu and with Mesa llvmpipe (separate "
+        "processes, the same scene code and size) and print ms per frame and their ratio; "
+        "with --startup, the time from process start to the first frame of glemu run.",
+    )
+    bench_command.add_arguments(bench)
+    bench.set_defaults(run=bench_command.run)
 
     argv = list(sys.argv[1:] if argv is None else argv)
     if argv[:1] == ["run"]:

@@ -18,6 +18,11 @@ double-buffered window of the scene's size (a fresh context), calls ``draw()`` i
 callback and reads the back buffer before swapping. :meth:`MesaRenderer.info_for` says which
 renderer drew a file.
 
+For ``glemu bench`` (:mod:`glemu.bench`) both workers also keep benchmark sessions: a scene
+set up once in a context of its own, frames drawn and timed on request, its image read at the
+end (``bench_start``, ``bench_frames``, ``bench_finish``). glemu's side of the benchmark runs
+in a process served by the same loop (:func:`serve`).
+
 Setting ``GLEMU_NO_MESA`` (to anything non-empty) makes the worker behave as if PyOpenGL or
 OSMesa were missing, to check that nothing falls back to glemu where Mesa is required.
 
@@ -79,13 +84,15 @@ def resolve_scene(name: str) -> Any:
 
 
 class _Worker:
-    """One worker process (``python -m glemu.mesa MODE``) and its pipe."""
+    """One worker process (``python -m MODULE MODE``, this module by default) and its pipe."""
 
-    def __init__(self, mode: str, env: dict[str, str], advice: str) -> None:
+    def __init__(
+        self, mode: str, env: dict[str, str], advice: str, module: str = "glemu.mesa"
+    ) -> None:
         env = dict(env, PYTHONPATH=os.pathsep.join(p for p in sys.path if p))
         self._advice = advice
         self._process = subprocess.Popen(
-            [sys.executable, "-m", "glemu.mesa", mode],
+            [sys.executable, "-m", module, mode],
             stdin=subprocess.PIPE,
             stdout=subprocess.PIPE,
             env=env,
@@ -128,8 +135,9 @@ class MesaRenderer:
         return self._osmesa.call(request)
 
     def _worker_for(self, path: str | os.PathLike[str]) -> _Worker:
-        if not uses_glut(path):
-            return self._osmesa
+        return self._glut_worker() if uses_glut(path) else self._osmesa
+
+    def _glut_worker(self) -> _Worker:
         if self._freeglut is None:
             try:
                 self._xvfb = Xvfb()
@@ -164,6 +172,11 @@ class MesaRenderer:
         picklable): for comparing errors and state queries, not pixels."""
         return self._call(("run", probe, width, height))
 
+    def bench_worker(self, glut: bool) -> _Worker:
+        """The worker that benchmarks a scene: freeglut's on Xvfb for one that uses GLUT
+        (its requests are :class:`glemu.bench.session.BenchSessions`')."""
+        return self._glut_worker() if glut else self._osmesa
+
     def close(self) -> None:
         self._osmesa.close()
         if self._freeglut is not None:
@@ -182,15 +195,25 @@ def _osmesa_handlers() -> dict[str, Callable[..., Any]]:
     """The OSMesa worker's requests: PyOpenGL on OSMesa (``PYOPENGL_PLATFORM=osmesa``)."""
     from OpenGL import GL, arrays, osmesa
 
+    from .bench.session import BenchSessions
+
     def scene_run(kind: str, scene: str, width: int, height: int) -> Any:
         result, image = _run(GL, arrays, osmesa, resolve_scene(scene), width, height)
         return image if kind == "render" else result
+
+    def namespaces() -> tuple[Any, Any]:
+        from OpenGL import GLU  # only when benchmarking: libGLU is not needed otherwise
+
+        return GLU, None
+
+    bench = BenchSessions(GL, namespaces, lambda w, h, _: _OSMesaSurface(GL, arrays, osmesa, w, h))
 
     return {
         "info": lambda: _mesa_info(GL, arrays, osmesa),
         "render_file": lambda path: _render_file(GL, arrays, osmesa, path),
         "render": lambda *args: scene_run("render", *args),
         "run": lambda *args: scene_run("run", *args),
+        **bench.handlers(),
     }
 
 
@@ -198,26 +221,47 @@ def _freeglut_handlers() -> dict[str, Callable[..., Any]]:
     """The freeglut worker's requests: PyOpenGL and freeglut on GLX (``DISPLAY`` set)."""
     from OpenGL import GL, GLUT
 
+    from .bench.session import BenchSessions
+
     GLUT.glutInit(["glemu-mesa"])
     GLUT.glutSetOption(GLUT.GLUT_ACTION_ON_WINDOW_CLOSE, GLUT.GLUT_ACTION_CONTINUE_EXECUTION)
+
+    def namespaces() -> tuple[Any, Any]:
+        from OpenGL import GLU
+
+        return GLU, GLUT
+
+    bench = BenchSessions(GL, namespaces, lambda w, h, _: _GlutSurface(GL, GLUT, w, h))
     return {
         "info": lambda: _freeglut_info(GL, GLUT),
         "render_file": lambda path: _render_glut_file(GL, GLUT, path),
+        **bench.handlers(),
     }
 
 
 def _worker(mode: str) -> None:
-    """The worker's loop: requests on stdin, replies on stdout."""
+    """The Mesa worker: OSMesa's handlers, or freeglut's for ``mode == "freeglut"``."""
+
+    def handlers() -> dict[str, Callable[..., Any]]:
+        if os.environ.get("GLEMU_NO_MESA"):
+            raise ImportError("GLEMU_NO_MESA is set")
+        return _freeglut_handlers() if mode == "freeglut" else _osmesa_handlers()
+
+    platform = "freeglut on GLX" if mode == "freeglut" else "OSMesa"
+    serve(handlers, f"PyOpenGL with {platform} is not available")
+
+
+def serve(make_handlers: Callable[[], dict[str, Callable[..., Any]]], unavailable: str) -> None:
+    """A worker's loop: requests on stdin, replies on stdout, each request answered by the
+    handler it names. When ``make_handlers`` raises (PyOpenGL missing, libOSMesa.so or
+    libglut.so not found) every request is answered "unavailable" with ``unavailable``."""
     requests, replies = sys.stdin.buffer, sys.stdout.buffer
     sys.stdout = sys.stderr  # a scene's prints must not corrupt the pipe
     try:
-        if os.environ.get("GLEMU_NO_MESA"):
-            raise ImportError("GLEMU_NO_MESA is set")
-        handlers = _freeglut_handlers() if mode == "freeglut" else _osmesa_handlers()
-    except Exception as exc:  # PyOpenGL missing, or libOSMesa.so / libglut.so not found
+        handlers = make_handlers()
+    except Exception as exc:
         handlers = None
-        platform = "freeglut on GLX" if mode == "freeglut" else "OSMesa"
-        failure = f"PyOpenGL with {platform} is not available: {exc!r}"
+        failure = f"{unavailable}: {exc!r}"
     import traceback
 
     while True:
@@ -234,38 +278,57 @@ def _worker(mode: str) -> None:
             _send(replies, ("error", traceback.format_exc()))
 
 
-def _make_current(GL: Any, arrays: Any, osmesa: Any, width: int, height: int) -> tuple:
-    context = osmesa.OSMesaCreateContextExt(osmesa.OSMESA_RGBA, 24, 8, 0, None)
-    if not context:
-        raise RuntimeError("OSMesaCreateContextExt failed")
-    buffer = arrays.GLubyteArray.zeros((height, width, 4))
-    if not osmesa.OSMesaMakeCurrent(context, buffer, GL.GL_UNSIGNED_BYTE, width, height):
-        raise RuntimeError("OSMesaMakeCurrent failed")
-    return context, buffer
+class _OSMesaSurface:
+    """A fresh OSMesa context (RGBA, 24 depth and 8 stencil bits) and its buffer, current."""
+
+    def __init__(self, GL: Any, arrays: Any, osmesa: Any, width: int, height: int) -> None:
+        self._GL, self._osmesa, self._size = GL, osmesa, (width, height)
+        self._context = osmesa.OSMesaCreateContextExt(osmesa.OSMESA_RGBA, 24, 8, 0, None)
+        if not self._context:
+            raise RuntimeError("OSMesaCreateContextExt failed")
+        self._buffer = arrays.GLubyteArray.zeros((height, width, 4))
+        try:
+            self.make_current()
+        except BaseException:
+            self.close()
+            raise
+
+    def make_current(self) -> None:
+        if not self._osmesa.OSMesaMakeCurrent(
+            self._context, self._buffer, self._GL.GL_UNSIGNED_BYTE, *self._size
+        ):
+            raise RuntimeError("OSMesaMakeCurrent failed")
+
+    def read_rgba(self) -> np.ndarray:
+        """The image, top row first (OSMesa's buffer holds the bottom row first, as GL
+        numbers rows)."""
+        return np.ascontiguousarray(np.asarray(self._buffer, dtype=np.uint8)[::-1])
+
+    def close(self) -> None:
+        self._osmesa.OSMesaDestroyContext(self._context)
 
 
 def _mesa_info(GL: Any, arrays: Any, osmesa: Any) -> tuple[str, str, str]:
-    context, _ = _make_current(GL, arrays, osmesa, 1, 1)
+    surface = _OSMesaSurface(GL, arrays, osmesa, 1, 1)
     try:
         return tuple(  # type: ignore[return-value]
             GL.glGetString(name).decode() for name in (GL.GL_RENDERER, GL.GL_VERSION, GL.GL_VENDOR)
         )
     finally:
-        osmesa.OSMesaDestroyContext(context)
+        surface.close()
 
 
 def _run(
     GL: Any, arrays: Any, osmesa: Any, scene: Any, width: int, height: int
 ) -> tuple[Any, np.ndarray]:
     """Run ``scene`` on a fresh context: what it returned, and the image it left."""
-    context, buffer = _make_current(GL, arrays, osmesa, width, height)
+    surface = _OSMesaSurface(GL, arrays, osmesa, width, height)
     try:
         result = scene(GL)
         GL.glFinish()
-        # OSMesa's buffer holds the bottom row first, as GL numbers rows.
-        return result, np.ascontiguousarray(np.asarray(buffer, dtype=np.uint8)[::-1])
+        return result, surface.read_rgba()
     finally:
-        osmesa.OSMesaDestroyContext(context)
+        surface.close()
 
 
 def _render_file(GL: Any, arrays: Any, osmesa: Any, path: str) -> np.ndarray:
@@ -283,9 +346,9 @@ _GLUT_VERSION = 0x01FC  # freeglut_ext.h's glutGet query, which PyOpenGL does no
 _DISPLAY_TIMEOUT = 60.0  # seconds for freeglut to call the display callback
 
 
-def _glut_window(GLUT: Any, width: int, height: int, display: Callable[[], None]) -> None:
-    """Create a window of ``width`` x ``height`` (a fresh context), run freeglut's events
-    until ``display`` has been called once, and destroy the window."""
+def _open_glut_window(GLUT: Any, width: int, height: int, display: Callable[[], None]) -> int:
+    """Create a window of ``width`` x ``height`` (a fresh context, current) and run
+    freeglut's events until ``display`` has been called once; the window stays open."""
     mode = 0
     for name in _GLUT_MODE:
         mode |= getattr(GLUT, name)
@@ -301,9 +364,60 @@ def _glut_window(GLUT: Any, width: int, height: int, display: Callable[[], None]
             if time.monotonic() > deadline:
                 raise RuntimeError("freeglut never called the display callback")
             GLUT.glutMainLoopEvent()
-    finally:
-        GLUT.glutDestroyWindow(window)
-        GLUT.glutMainLoopEvent()  # let freeglut finish with the window
+    except BaseException:
+        _close_glut_window(GLUT, window)
+        raise
+    return window
+
+
+def _close_glut_window(GLUT: Any, window: int) -> None:
+    GLUT.glutDestroyWindow(window)
+    GLUT.glutMainLoopEvent()  # let freeglut finish with the window
+
+
+def _glut_window(GLUT: Any, width: int, height: int, display: Callable[[], None]) -> None:
+    """Create a window of ``width`` x ``height`` (a fresh context), run freeglut's events
+    until ``display`` has been called once, and destroy the window."""
+    _close_glut_window(GLUT, _open_glut_window(GLUT, width, height, display))
+
+
+def _check_glut_window_size(GLUT: Any, width: int, height: int) -> None:
+    size = (GLUT.glutGet(GLUT.GLUT_WINDOW_WIDTH), GLUT.glutGet(GLUT.GLUT_WINDOW_HEIGHT))
+    if size != (width, height):
+        raise RuntimeError(f"freeglut made a {size[0]}x{size[1]} window")
+
+
+def _read_back_buffer(GL: Any, width: int, height: int) -> np.ndarray:
+    """The back buffer, RGBA top row first (GL reads the bottom row first)."""
+    GL.glReadBuffer(GL.GL_BACK)
+    GL.glPixelStorei(GL.GL_PACK_ALIGNMENT, 1)
+    data = GL.glReadPixels(0, 0, width, height, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE)
+    rows = np.frombuffer(data, np.uint8).reshape(height, width, 4)
+    return np.ascontiguousarray(rows[::-1])
+
+
+class _GlutSurface:
+    """A freeglut window of its own (double-buffered, as every GLUT scene's), drawn into
+    outside the display callback once freeglut has shown it; read from the back buffer."""
+
+    def __init__(self, GL: Any, GLUT: Any, width: int, height: int) -> None:
+        self._GL, self._GLUT, self._size = GL, GLUT, (width, height)
+        self._window = _open_glut_window(GLUT, width, height, lambda: None)
+        try:
+            _check_glut_window_size(GLUT, width, height)
+        except BaseException:
+            self.close()
+            raise
+
+    def make_current(self) -> None:
+        self._GLUT.glutSetWindow(self._window)
+
+    def read_rgba(self) -> np.ndarray:
+        self.make_current()
+        return _read_back_buffer(self._GL, *self._size)
+
+    def close(self) -> None:
+        _close_glut_window(self._GLUT, self._window)
 
 
 def _freeglut_info(GL: Any, GLUT: Any) -> tuple[str, str, str, str]:
@@ -330,16 +444,10 @@ def _render_glut_file(GL: Any, GLUT: Any, path: str) -> np.ndarray:
     def display() -> None:
         # An exception must not escape into freeglut (ctypes would only print it).
         try:
-            size = (GLUT.glutGet(GLUT.GLUT_WINDOW_WIDTH), GLUT.glutGet(GLUT.GLUT_WINDOW_HEIGHT))
-            if size != (width, height):
-                raise RuntimeError(f"freeglut made a {size[0]}x{size[1]} window")
+            _check_glut_window_size(GLUT, width, height)
             program.draw()
             GL.glFinish()
-            GL.glReadBuffer(GL.GL_BACK)
-            GL.glPixelStorei(GL.GL_PACK_ALIGNMENT, 1)
-            data = GL.glReadPixels(0, 0, width, height, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE)
-            rows = np.frombuffer(data, np.uint8).reshape(height, width, 4)
-            drawn["image"] = np.ascontiguousarray(rows[::-1])  # GL's bottom row first
+            drawn["image"] = _read_back_buffer(GL, width, height)
             GLUT.glutSwapBuffers()
         except Exception as exc:
             drawn["error"] = exc

@@ -1,0 +1,93 @@
+"""``glemu bench``: every scene gives a complete row, and draws in glemu what Mesa draws.
+
+The command runs as users run it, on a tiny window with one frame per scene; the images it
+saves are judged here by glemu.compare's rule, so the benchmark is known to time the right
+pictures. Timings are never asserted (the machine is shared).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+from PIL import Image
+
+from glemu.bench.runner import GLEMU, GLEMU_GOURAUD, MESA, format_report
+from glemu.bench.scenes import SCENES
+from glemu.compare import RULE, compare_images
+
+SIZE = 48
+
+
+def _bench(*args: str, env: dict[str, str] | None = None) -> subprocess.CompletedProcess:
+    command = [sys.executable, "-m", "glemu.cli", "bench", "--frames", "1", "--repeat", "1"]
+    return subprocess.run(
+        [*command, *args], capture_output=True, text=True, env=env, timeout=300, check=False
+    )
+
+
+@pytest.fixture(scope="module")
+def bench_run(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("bench")
+    run = _bench("--size", str(SIZE), "--warmup", "0", "--json", "--save-images", str(folder))
+    assert run.returncode == 0, run.stderr
+    return json.loads(run.stdout), folder
+
+
+def _image(folder, scene: str, side: str) -> np.ndarray:
+    with Image.open(folder / f"{scene}-{SIZE}-{side}.png") as image:
+        return np.asarray(image)
+
+
+def test_every_scene_has_a_complete_row(bench_run):
+    report, _ = bench_run
+    assert "llvmpipe" in report["mesa"]
+    rows = {row["scene"]: row for row in report["rows"]}
+    assert list(rows) == [scene.name for scene in SCENES]
+    for row in rows.values():
+        assert "error" not in row, row
+        assert row["glemu_ms"] > 0 and row["mesa_ms"] > 0
+        assert row["ratio"] == pytest.approx(row["glemu_ms"] / row["mesa_ms"])
+        assert row["image"]["passed"], row
+    assert rows["teapots"]["window"] == [SIZE, round(SIZE * 6 / 5)]
+    immediate = rows["immediate"]
+    assert immediate["calls_per_frame"] == 2 * 25 * 48 * 49 * 2  # normal + vertex, quad strips
+    assert set(immediate["ns_per_call"]) == {GLEMU, MESA}
+    phong = rows["phong"]
+    assert phong["gouraud_ms"] > 0
+    assert phong["phong_over_gouraud"] == pytest.approx(phong["glemu_ms"] / phong["gouraud_ms"])
+    table = format_report(report)
+    for scene in SCENES:
+        assert f"\n{scene.name} " in table
+    assert "x" in table.splitlines()[2] and "same" in table
+
+
+@pytest.mark.parametrize("scene", SCENES, ids=lambda scene: scene.name)
+def test_glemu_draws_each_bench_scene_as_mesa_does(bench_run, scene):
+    _, folder = bench_run
+    ours = _image(folder, scene.name, GLEMU_GOURAUD if scene.phong else GLEMU)
+    reference = _image(folder, scene.name, MESA)
+    assert len(np.unique(reference.reshape(-1, 4), axis=0)) > 20  # the scene draws something
+    result = compare_images(ours, reference)
+    print(f"{scene.name}: {result}")
+    assert result.passed, f"{scene.name}: {result} (rule: {RULE})"
+
+
+def test_the_phong_row_is_shaded_per_pixel(bench_run):
+    _, folder = bench_run
+    phong, gouraud = _image(folder, "phong", GLEMU), _image(folder, "phong", GLEMU_GOURAUD)
+    assert compare_images(phong, gouraud).bad_pixels > 0
+
+
+def test_without_mesa_it_prints_glemu_figures_alone():
+    run = _bench("fill", "--size", "16", env=dict(os.environ, GLEMU_NO_MESA="1"))
+    assert run.returncode == 0, run.stderr
+    lines = run.stdout.splitlines()
+    assert lines[0].startswith("Mesa is unavailable")
+    fill = next(line for line in lines if line.startswith("fill "))
+    glemu_ms, mesa_ms, ratio = fill.split()[3:6]
+    assert float(glemu_ms) > 0 and mesa_ms == "-" and ratio == "-"
