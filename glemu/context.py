@@ -50,7 +50,11 @@ class Context:
         self.threads = threads  # rasterizer bands; None: as many as Numba's threads
         # Called by glFlush and glFinish: how a single-buffered GLUT window ends a frame.
         self.on_flush: Callable[[], None] | None = None
-        self.framebuffer = Framebuffer(width, height)
+        self._framebuffer = Framebuffer(width, height)
+        # Triangle batches waiting to be drawn together (pipeline.draw): consecutive
+        # glBegin/glEnd batches share all state, so they are drawn as one when a command
+        # that may change state, or a read of the framebuffer, comes.
+        self.deferred_batches: list = []
         # Without a depth buffer (a GLUT window not asking for GLUT_DEPTH) the depth test
         # always passes and nothing is written (GL 2.1 section 4.1.5); GL_DEPTH_BITS is 0.
         self.has_depth_buffer = depth_buffer
@@ -102,6 +106,22 @@ class Context:
 
         if _current.context is None:
             self.make_current()
+
+    # -- drawing -------------------------------------------------------------------------
+
+    @property
+    def framebuffer(self) -> Framebuffer:
+        """The buffers, with every batch drawn so far in them."""
+        if self.deferred_batches:
+            self.finish_drawing()
+        return self._framebuffer
+
+    def finish_drawing(self) -> None:
+        """Draw the batches that wait in ``deferred_batches``."""
+        if self.deferred_batches:
+            from .pipeline import draw_deferred  # the pipeline builds on this module
+
+            draw_deferred(self)
 
     # -- current context ---------------------------------------------------------------
 

@@ -1,5 +1,12 @@
-"""One primitive batch through stages 4-7: vertex stage, assembly and clipping, window
-transform, rasterization into the current context's framebuffer."""
+"""Primitive batches through stages 4-7: vertex stage, assembly and clipping, window
+transform, rasterization into the current context's framebuffer.
+
+Triangle batches are not drawn at once: they wait in ``Context.deferred_batches`` until a
+command that may change state (``api.command``) or a read of the framebuffer, and are then
+drawn together, one vertex stage and one rasterizer call for all of them (a gluSphere is one
+batch per stack). Each keeps what it would have had alone: its own quad split, edge flags and
+material, so the pixels are those of drawing the batches one by one.
+"""
 
 from __future__ import annotations
 
@@ -27,7 +34,7 @@ from .clip import (
 )
 from .context import Context
 from .polygon_modes import FILL, LINE, POINT, PolygonModes, draw_polygons
-from .primitives import LINE_MODES, lines, points, triangle_flags, triangles
+from .primitives import LINE_MODES, TRIANGLE_MODES, lines, points, triangle_flags, triangles
 
 _CULL = {
     E.GL_FRONT: raster.CULL_FRONT,
@@ -58,8 +65,16 @@ def _shade_model(ctx: Context) -> int:
     return raster.SHADE_INTERPOLATED
 
 
-def vertex_stage(ctx: Context, vertices: Vertices, per_pixel_allowed: bool) -> Shaded:
-    """Transform (float32, in Mesa's order: the combined modelview-projection) and light."""
+def vertex_stage(
+    ctx: Context,
+    vertices: Vertices,
+    per_pixel_allowed: bool,
+    material: np.ndarray | None = None,
+) -> Shaded:
+    """Transform (float32, in Mesa's order: the combined modelview-projection) and light.
+
+    Without per-vertex materials, the vertices take ``material`` (both faces, packed), by
+    default the lighting state's."""
     positions = vertices.positions.astype(np.float32)
     with np.errstate(invalid="ignore", over="ignore"):
         clip = M.transform_points(M.multiply(ctx.projection, ctx.modelview), positions)
@@ -102,7 +117,10 @@ def vertex_stage(ctx: Context, vertices: Vertices, per_pixel_allowed: bool) -> S
         lighting.model_ambient, lighting.local_viewer, lighting.two_side, separate, tracking
     )
     per_vertex = vertices.material is not None
-    materials = vertices.material if per_vertex else L.packed_materials(lighting)[None, :]
+    if per_vertex:
+        materials = vertices.material
+    else:
+        materials = (L.packed_materials(lighting) if material is None else material)[None, :]
     materials = np.ascontiguousarray(materials[:, : 2 * L.MATERIAL_WIDTH]).reshape(
         -1, 2, L.MATERIAL_WIDTH
     )
@@ -218,13 +236,24 @@ def _line_stipple(ctx: Context) -> tuple[int, int] | None:
 
 
 def draw(ctx: Context, mode: int, vertices: Vertices) -> None:
-    """Draw one batch of ``mode`` primitives into the framebuffer."""
+    """Draw one batch of ``mode`` primitives into the framebuffer (triangles: later, with
+    the batches that follow it; see the module's doc)."""
+    if mode in TRIANGLE_MODES:
+        if len(vertices):
+            # glMaterial in a later batch changes the state's material before this batch is
+            # drawn, so the batch keeps the one it was given.
+            material = vertices.material
+            if material is None:
+                material = L.packed_materials(ctx.lighting)
+            ctx.deferred_batches.append((mode, vertices, material))
+        return
+    ctx.finish_drawing()
     if mode == E.GL_POINTS:
         _draw_points(ctx, vertices)
     elif mode in LINE_MODES:
         _draw_lines(ctx, mode, vertices)
     else:
-        _draw_triangles(ctx, mode, vertices)
+        raise ValueError(f"not a primitive mode: {mode:#x}")
 
 
 def _draw_points(ctx: Context, vertices: Vertices) -> None:
@@ -328,9 +357,38 @@ def _offset(ctx: Context) -> tuple[float, float]:
     return units, ctx.polygon.offset_factor
 
 
-def _draw_triangles(ctx: Context, mode: int, vertices: Vertices) -> None:
+def draw_deferred(ctx: Context) -> None:
+    """Draw the triangle batches waiting in ``ctx.deferred_batches``, as one."""
+    batches, ctx.deferred_batches = ctx.deferred_batches, []
     if ctx.viewport.width == 0 or ctx.viewport.height == 0:
         return
+    _draw_triangles(ctx, batches)
+
+
+def _joined(batches: list[tuple[int, Vertices, np.ndarray]]) -> Vertices:
+    """One batch's worth of vertices from several, with per-vertex materials when they
+    are not all drawn with the same one."""
+    if len(batches) == 1:
+        return batches[0][1]
+    parts = [vertices for _, vertices, _ in batches]
+    first = batches[0][2]
+    material = None
+    if any(m.ndim == 2 or not np.array_equal(m, first) for _, _, m in batches):
+        material = np.concatenate(
+            [np.broadcast_to(m, (len(v), m.shape[-1])) for _, v, m in batches]
+        )
+    return Vertices(
+        positions=np.concatenate([v.positions for v in parts]),
+        color=np.concatenate([v.color for v in parts]),
+        normal=np.concatenate([v.normal for v in parts]),
+        texcoord=np.concatenate([v.texcoord for v in parts]),
+        edge_flag=np.concatenate([v.edge_flag for v in parts]),
+        material=material,
+    )
+
+
+def _draw_triangles(ctx: Context, batches: list[tuple[int, Vertices, np.ndarray]]) -> None:
+    vertices = _joined(batches)
     modes = _polygon_modes(ctx)
     # The draw pipeline takes over two-sided colors and the offset when it runs at all.
     through_draw = modes is not None and (
@@ -340,26 +398,39 @@ def _draw_triangles(ctx: Context, mode: int, vertices: Vertices) -> None:
         or any(modes.offset_modes)
         or (ctx.lighting.two_side and ctx.enabled[E.GL_LIGHTING])
     )
-    shaded = vertex_stage(ctx, vertices, per_pixel_allowed=not through_draw)
+    material = batches[0][2] if vertices.material is None else None
+    shaded = vertex_stage(ctx, vertices, not through_draw, material)
     clip = shaded.clip
     planes = _clip_planes(ctx)
     # Clipping and two-sided lighting send Mesa's batch through its draw pipeline, which
     # splits quads differently (primitives.triangles).
-    beyond = np.abs(clip[:, :3]) > clip[:, 3:4]  # outside -w <= x, y, z <= w
+    beyond = (np.abs(clip[:, :3]) > clip[:, 3:4]).any(axis=1)  # outside -w <= x, y, z <= w
     if len(planes) > len(FRUSTUM_PLANES):
-        beyond = beyond | outside(clip, planes[len(FRUSTUM_PLANES) :])[:, None]
-    split = bool(beyond.any()) or shaded.two_sided or through_draw
-    tris = triangles(mode, len(vertices), clipping=split)
+        beyond |= outside(clip, planes[len(FRUSTUM_PLANES) :])
+    counts = [len(batch_vertices) for _, batch_vertices, _ in batches]
+    firsts = np.cumsum([0] + counts[:-1])
+    batch_beyond = np.logical_or.reduceat(beyond, firsts)
+    parts, flag_parts = [], []
+    for (mode, _, _), first, count, clipping in zip(
+        batches, firsts, counts, batch_beyond, strict=True
+    ):
+        split = bool(clipping) or shaded.two_sided or through_draw
+        part = triangles(mode, count, clipping=split) + first
+        parts.append(part)
+        if through_draw:
+            flags = triangle_flags(mode, count)
+            if mode in _FLAGGED_MODES:
+                # The edge from a triangle's vertex k is drawn when the primitive's edge is
+                # a boundary and the vertex's edge flag is set (draw_pipe_unfilled.c).
+                starts = vertices.edge_flag[part[:, :3], 0] != 0.0
+                flags &= (starts * np.array([EDGE_0, EDGE_1, EDGE_2])).sum(axis=1) | RESET_STIPPLE
+            flag_parts.append(flags)
+    tris = np.concatenate(parts)
     if len(tris) == 0:
         return
     if through_draw:
         assert modes is not None
-        flags = triangle_flags(mode, len(vertices))
-        if mode in _FLAGGED_MODES:
-            # The edge from a triangle's vertex k is drawn when the primitive's edge is a
-            # boundary and the vertex's edge flag is set (draw_pipe_unfilled.c).
-            starts = vertices.edge_flag[tris[:, :3], 0] != 0.0
-            flags &= (starts * np.array([EDGE_0, EDGE_1, EDGE_2])).sum(axis=1) | RESET_STIPPLE
+        flags = np.concatenate(flag_parts)
         clipped, tris, flags = clip_triangles(
             np.concatenate([clip, shaded.attributes], axis=1), tris, planes, flags, True
         )

@@ -526,3 +526,45 @@ def push_pop_lighting_state(gl):
     gl.glPopAttrib()
     gl.glTranslatef(1.2, -0.9, 0)
     sphere(gl, radius=0.55)
+
+
+@scene(96, 64)
+def consecutive_batches_keep_their_own_state(gl):
+    """Batches with no command between them are drawn together (glemu.pipeline); each
+    keeps what it would have had alone: the quads of the first batch split along the
+    1st-3rd diagonal, the third's, partly outside the view volume, along the 2nd-4th; the
+    second, triangles, changes the material between its vertices after the first batch
+    ended, and the fourth, a fan, is lit with the material the second left."""
+    _setup(gl, perspective=False)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (0.2, 0.3, 1, 0))
+    _material(gl, diffuse=(0.9, 0.5, 0.2, 1))
+
+    def quad(x0, y0, size, order=range(4)):
+        corners = ((x0, y0), (x0 + size, y0), (x0 + size, y0 + size), (x0, y0 + size))
+        for k in order:
+            gl.glNormal3f(*((1, 0, 0.3), (0, 0, 1), (-1, 0, 0.3), (0, 0, 1))[k])
+            gl.glVertex3f(*corners[k], 0)
+
+    gl.glBegin(gl.GL_QUADS)
+    quad(-1.25, 0.05, 0.75)
+    quad(-0.4, 0.05, 0.75)
+    gl.glEnd()
+    # Triangles here: Mesa starts a new draw at a glMaterial between glBegin and glEnd,
+    # which changes how the quads after it are split (glemu does not model that yet).
+    gl.glBegin(gl.GL_TRIANGLES)
+    quad(-1.25, -1.25, 0.75, order=(0, 1, 3, 1, 2, 3))
+    gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, (0.2, 0.6, 0.9, 1))
+    quad(-0.4, -1.25, 0.75, order=(0, 1, 2, 0, 2, 3))
+    gl.glEnd()
+    gl.glBegin(gl.GL_QUADS)
+    quad(0.55, -0.6, 1.2)  # reaches beyond x = 1.3: clipped
+    gl.glEnd()
+    gl.glColor3f(1, 0, 0)  # a current color (not tracked) between batches changes nothing
+    gl.glBegin(gl.GL_TRIANGLE_FAN)
+    gl.glNormal3f(0, 0, 1)
+    gl.glVertex3f(0.75, 0.75, 0.5)
+    for k in range(7):
+        angle = 2 * math.pi * k / 6
+        gl.glNormal3f(math.cos(angle), math.sin(angle), 0.5)
+        gl.glVertex3f(0.75 + 0.3 * math.cos(angle), 0.75 + 0.3 * math.sin(angle), 0.5)
+    gl.glEnd()

@@ -28,17 +28,38 @@ class Settings:
     between_begin_and_end_calls = False
 
 
+# The commands that leave triangle batches waiting to be drawn together (Context.
+# deferred_batches): they change no state a batch is drawn with (a list's own commands
+# finish the drawing themselves when they do). Every other command may change state, so
+# the waiting batches are drawn first.
+_KEEP_BATCHES_WAITING = frozenset(
+    {
+        "glBegin",
+        "glEnd",
+        "vertices",
+        "vertex arrays",
+        "glDrawArrays",
+        "glDrawElements",
+        "glCallList",
+        "glCallLists",
+    }
+)
+
+
 class Command:
     """One GL command: its name, implementation and where it may be called."""
 
-    __slots__ = ("name", "impl", "allowed_in_begin")
+    __slots__ = ("name", "impl", "allowed_in_begin", "keeps_batches_waiting")
 
     def __init__(self, name: str, impl: Callable[..., Any], allowed_in_begin: bool) -> None:
         self.name = name
         self.impl = impl
         self.allowed_in_begin = allowed_in_begin
+        self.keeps_batches_waiting = name in _KEEP_BATCHES_WAITING
 
     def execute(self, ctx: Context, args: tuple) -> Any:
+        if ctx.deferred_batches and not self.keeps_batches_waiting:
+            ctx.finish_drawing()
         if ctx.primitive_mode is not None and not self.allowed_in_begin:
             ctx.set_error(E.GL_INVALID_OPERATION)
             return None
