@@ -100,9 +100,23 @@ class _Worker:
         self.info = MesaInfo(*self.call(("info",)))
 
     def call(self, request: tuple) -> Any:
-        assert self._process.stdin is not None and self._process.stdout is not None
+        self.submit(request)
+        return self.result()
+
+    def submit(self, request: tuple) -> None:
+        """Send a request without waiting for its reply (read it with :meth:`result`), so
+        that the caller can work while the worker does."""
+        assert self._process.stdin is not None
         try:
             _send(self._process.stdin, request)
+        except BrokenPipeError as exc:
+            self.close()
+            raise MesaUnavailable(self._advice) from exc
+
+    def result(self) -> Any:
+        """The reply to the request sent last."""
+        assert self._process.stdout is not None
+        try:
             status, payload = _receive(self._process.stdout)
         except (EOFError, BrokenPipeError) as exc:
             self.close()
@@ -116,7 +130,10 @@ class _Worker:
 
     def close(self) -> None:
         if self._process.poll() is None:
-            self._process.stdin.close()  # type: ignore[union-attr]
+            try:
+                self._process.stdin.close()  # type: ignore[union-attr]
+            except BrokenPipeError:
+                pass
             self._process.wait(timeout=30)
 
 
@@ -124,8 +141,14 @@ class MesaRenderer:
     """A worker process that renders scenes with OSMesa, and one with freeglut on Xvfb for
     the scene files that use GLUT, started when first needed; use as a context manager."""
 
-    def __init__(self) -> None:
-        env = dict(os.environ, PYOPENGL_PLATFORM="osmesa")
+    def __init__(self, *, error_checking: bool = True) -> None:
+        # error_checking=False is PyOpenGL's OpenGL.ERROR_CHECKING off: no GLError is raised,
+        # errors are read with glGetError (which PyOpenGL decides once, at import).
+        env = dict(
+            os.environ,
+            PYOPENGL_PLATFORM="osmesa",
+            PYOPENGL_ERROR_CHECKING="1" if error_checking else "0",
+        )
         self._osmesa = _Worker("osmesa", env, "the OSMesa worker died; is libosmesa6 installed?")
         self.info = self._osmesa.info
         self._xvfb: Xvfb | None = None
@@ -177,6 +200,23 @@ class MesaRenderer:
         (its requests are :class:`glemu.bench.session.BenchSessions`')."""
         return self._glut_worker() if glut else self._osmesa
 
+    def run_each(
+        self, probe: str, arguments: list[tuple], width: int = 16, height: int = 16
+    ) -> list[Any]:
+        """``probe(GL, *args)`` for each ``args``, each on a fresh Mesa context, in one round
+        trip: what they returned, in order."""
+        return self._call(("run_each", probe, arguments, width, height))
+
+    def submit_run_each(
+        self, probe: str, arguments: list[tuple], width: int = 16, height: int = 16
+    ) -> None:
+        """:meth:`run_each` without waiting: collect the results with :meth:`collect`."""
+        self._osmesa.submit(("run_each", probe, arguments, width, height))
+
+    def collect(self) -> Any:
+        """The results of the request :meth:`submit_run_each` sent."""
+        return self._osmesa.result()
+
     def close(self) -> None:
         self._osmesa.close()
         if self._freeglut is not None:
@@ -208,8 +248,16 @@ def _osmesa_handlers() -> dict[str, Callable[..., Any]]:
 
     bench = BenchSessions(GL, namespaces, lambda w, h, _: _OSMesaSurface(GL, arrays, osmesa, w, h))
 
+    def run_each(probe: str, arguments: list[tuple], width: int, height: int) -> list[Any]:
+        function = resolve_scene(probe)
+        return [
+            _run(GL, arrays, osmesa, lambda gl, a=args: function(gl, *a), width, height)[0]
+            for args in arguments
+        ]
+
     return {
         "info": lambda: _mesa_info(GL, arrays, osmesa),
+        "run_each": run_each,
         "render_file": lambda path: _render_file(GL, arrays, osmesa, path),
         "render": lambda *args: scene_run("render", *args),
         "run": lambda *args: scene_run("run", *args),

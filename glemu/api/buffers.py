@@ -68,10 +68,18 @@ def finish(ctx: Context) -> None:
         ctx.on_flush()
 
 
+_BOOLEAN_PIXEL_STORE = frozenset(
+    {E.GL_PACK_SWAP_BYTES, E.GL_UNPACK_SWAP_BYTES, E.GL_PACK_LSB_FIRST, E.GL_UNPACK_LSB_FIRST}
+)
+
+
 def _pixel_store(ctx: Context, pname: int, value: Any) -> None:
     values = ctx.pixel_store.values
     if pname not in values:
         ctx.set_error(E.GL_INVALID_ENUM)
+        return
+    if pname in _BOOLEAN_PIXEL_STORE:
+        values[pname] = int(value != 0)  # Mesa: any value, stored as GL_TRUE or GL_FALSE
         return
     value = int(value)
     if pname in (E.GL_PACK_ALIGNMENT, E.GL_UNPACK_ALIGNMENT) and value not in (1, 2, 4, 8):

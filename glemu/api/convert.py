@@ -32,15 +32,18 @@ _C_INTEGER_TYPES = {
     "ui": ctypes.c_uint32,
 }
 
-# Integer components as normalized colors and normals (GL 2.1 table 2.9; Mesa's
-# BYTE_TO_FLOAT & co. for signed types: (2c + 1) / (2^b - 1)).
+# Integer components as normalized colors and normals (GL 2.1 table 2.9), computed as
+# Mesa's macros compute them (so they round as Mesa's do): BYTE_TO_FLOAT and SHORT_TO_FLOAT
+# (2c + 1) * (1 / (2^b - 1)) in float32, INT_TO_FLOAT and UINT_TO_FLOAT in double then
+# float32, UBYTE_TO_FLOAT c / 255 and USHORT_TO_FLOAT c * (1 / 65535) in float32.
+_f32 = np.float32
 _NORMALIZE = {
-    "b": lambda c: (2.0 * c + 1.0) / 255.0,
-    "s": lambda c: (2.0 * c + 1.0) / 65535.0,
-    "i": lambda c: (2.0 * c + 1.0) / 4294967295.0,
-    "ub": lambda c: c / 255.0,
-    "us": lambda c: c / 65535.0,
-    "ui": lambda c: c / 4294967295.0,
+    "b": lambda c: float((_f32(2.0) * _f32(c) + _f32(1.0)) * _f32(1.0 / 255.0)),
+    "s": lambda c: float((_f32(2.0) * _f32(c) + _f32(1.0)) * _f32(1.0 / 65535.0)),
+    "i": lambda c: float(_f32((2.0 * c + 1.0) * (1.0 / 4294967295.0))),
+    "ub": lambda c: float(_f32(c) / _f32(255.0)),
+    "us": lambda c: float(_f32(c) * _f32(1.0 / 65535.0)),
+    "ui": lambda c: float(_f32(c * (1.0 / 4294967295.0))),
 }
 
 TYPE_SUFFIXES = ("b", "s", "i", "f", "d", "ub", "us", "ui")

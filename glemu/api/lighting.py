@@ -14,7 +14,7 @@ from ..context import Context, _current, current_context
 from ..lighting import FACES, material_change
 from .command import gl_command
 from .convert import components
-from .queries import scaled_to_int
+from .queries import round_half_away, scaled_to_int
 
 _INT_TO_FLOAT = 1.0 / 4294967295.0
 
@@ -139,12 +139,14 @@ def _float_query(values: tuple | None) -> np.ndarray | None:
     return None if values is None else np.array(values, np.float32)
 
 
-def _int_query(values: tuple | None, color: bool) -> np.ndarray | None:
-    """Mesa's glGet*iv: colors by FLOAT_TO_INT, everything else truncated toward zero."""
+def _int_query(values: tuple | None, color: bool, rounded: bool = False) -> np.ndarray | None:
+    """Mesa's glGet*iv: colors by FLOAT_TO_INT, the material's shininess and color indexes
+    rounded (lroundf), everything else truncated toward zero."""
     if values is None:
         return None
     floats = np.array(values, np.float32).astype(np.float64)
-    converted = [scaled_to_int(v) if color else int(v) for v in floats]
+    whole = round_half_away if rounded else int
+    converted = [scaled_to_int(v) if color else whole(v) for v in floats]
     return np.array(converted, np.int64).astype(np.int32)
 
 
@@ -269,7 +271,7 @@ def get_materialfv(ctx: Context, face: int, pname: int) -> np.ndarray | None:
 @gl_command("glGetMaterialiv", convert=_pair, compiled=False)
 def get_materialiv(ctx: Context, face: int, pname: int) -> np.ndarray | None:
     color = pname not in (E.GL_SHININESS, E.GL_COLOR_INDEXES)
-    return _int_query(_material_value(ctx, face, pname), color)
+    return _int_query(_material_value(ctx, face, pname), color, rounded=not color)
 
 
 # -- glLightModel and glColorMaterial ---------------------------------------------------

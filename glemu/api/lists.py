@@ -11,6 +11,7 @@ from .. import state as S
 from ..batch import VertexBatch
 from ..context import Context
 from .command import flush_list_vertices, gl_command
+from .queries import refused_in_begin
 
 # glCallLists' types: numpy dtypes, or the byte counts of GL_2_BYTES .. GL_4_BYTES, whose
 # names are big-endian unsigned integers made of that many bytes.
@@ -33,8 +34,12 @@ _LIST_NAME_TYPES: dict[int, Any] = {
 MAX_GEN_LISTS = 1 << 20
 
 
-@gl_command("glGenLists", convert=lambda count: (int(count),), compiled=False)
+@gl_command(
+    "glGenLists", convert=lambda count: (int(count),), compiled=False, allowed_in_begin=True
+)
 def gen_lists(ctx: Context, count: int) -> int:
+    if refused_in_begin(ctx):
+        return 0
     if count < 0:
         ctx.set_error(E.GL_INVALID_VALUE)
         return 0
@@ -53,14 +58,14 @@ def gen_lists(ctx: Context, count: int) -> int:
 
 @gl_command("glNewList", convert=lambda name, mode: (int(name), int(mode)), compiled=False)
 def new_list(ctx: Context, name: int, mode: int) -> None:
+    if ctx.compiling is not None:  # checked first, as Mesa's save_NewList does
+        ctx.set_error(E.GL_INVALID_OPERATION)
+        return
     if name <= 0:
         ctx.set_error(E.GL_INVALID_VALUE)
         return
     if mode not in (E.GL_COMPILE, E.GL_COMPILE_AND_EXECUTE):
         ctx.set_error(E.GL_INVALID_ENUM)
-        return
-    if ctx.compiling is not None:
-        ctx.set_error(E.GL_INVALID_OPERATION)
         return
     ctx.compiling = []
     ctx.compiling_name = name
@@ -161,6 +166,8 @@ def delete_lists(ctx: Context, first: int, count: int) -> None:
         del ctx.lists[name]
 
 
-@gl_command("glIsList", convert=lambda name: (int(name),), compiled=False)
+@gl_command("glIsList", convert=lambda name: (int(name),), compiled=False, allowed_in_begin=True)
 def is_list(ctx: Context, name: int) -> int:
+    if refused_in_begin(ctx):
+        return 0
     return int(name in ctx.lists)  # PyOpenGL returns GLboolean results as int

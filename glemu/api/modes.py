@@ -6,6 +6,7 @@ from .. import enums as E
 from ..context import Context
 from .command import gl_command
 from .lighting import sync_color_material
+from .queries import refused_in_begin
 
 CLIENT_ARRAYS = (
     E.GL_VERTEX_ARRAY,
@@ -43,8 +44,10 @@ def disable(ctx: Context, cap: int) -> None:
     _set_capability(ctx, cap, False)
 
 
-@gl_command("glIsEnabled", convert=_enum, compiled=False)
+@gl_command("glIsEnabled", convert=_enum, compiled=False, allowed_in_begin=True)
 def is_enabled(ctx: Context, cap: int) -> int:
+    if refused_in_begin(ctx):
+        return 0
     if cap in ctx.enabled:
         return int(ctx.enabled[cap])  # PyOpenGL returns GLboolean results as int
     if cap in ctx.arrays:

@@ -163,10 +163,11 @@ for _target in S.HintState().hints:
 _KEPT_IN_DOUBLE = frozenset({E.GL_DEPTH_CLEAR_VALUE, E.GL_DEPTH_RANGE})
 
 
-def _round_half_up(x: float) -> int:
-    if not abs(x) < 2.0**63:  # Mesa's lroundf gives LONG_MIN, whose low 32 bits are 0
+def round_half_away(x: float) -> int:
+    """Mesa's IROUND (lroundf): to the nearest integer, halves away from zero."""
+    if not abs(x) < 2.0**63:  # lroundf gives LONG_MIN, whose low 32 bits are 0
         return 0
-    return int(np.floor(x + 0.5))
+    return int(np.sign(x) * np.floor(abs(x) + 0.5))
 
 
 def scaled_to_int(x: float) -> int:
@@ -184,10 +185,18 @@ def _as_integers(values: Any, kind: str) -> np.ndarray:
         # colors (see conformance/MESA_DEVIATIONS.md).
         converted = [scaled_to_int(float(v)) for v in values]
     elif kind == FLOAT:
-        converted = [_round_half_up(float(v)) for v in values]
+        converted = [round_half_away(float(v)) for v in values]
+    elif kind == BOOL:
+        converted = [_boolean_byte(v) for v in values]
     else:
         converted = [int(v) for v in values]
     return np.array(converted, np.int64).astype(np.int32)
+
+
+def _boolean_byte(value: Any) -> int:
+    """A boolean state value as the GLboolean byte Mesa keeps: glDepthMask(2) reads back
+    as 2 through glGetBooleanv, glGetIntegerv and glGetDoublev."""
+    return int(value) & 0xFF
 
 
 def get_values(ctx: Context, pname: int, as_type: str) -> np.ndarray | None:
@@ -204,13 +213,13 @@ def get_values(ctx: Context, pname: int, as_type: str) -> np.ndarray | None:
     if as_type == "boolean":
         # A boolean reads back as the byte it was given (Mesa keeps GLboolean as is).
         return np.array(
-            [(int(v) & 0xFF) if kind == BOOL else (1 if v else 0) for v in values], np.uint8
+            [_boolean_byte(v) if kind == BOOL else (1 if v else 0) for v in values], np.uint8
         )
     if as_type == "integer":
         return _as_integers(values, kind)
     dtype = np.float32 if as_type == "float" else np.float64
-    if kind == BOOL:
-        values = [1.0 if v else 0.0 for v in values]
+    if kind == BOOL:  # Mesa: glGetFloatv gives 1.0 for any true byte, glGetDoublev the byte
+        values = [(1.0 if v else 0.0) if as_type == "float" else _boolean_byte(v) for v in values]
     return np.array([float(v) for v in values], dtype)
 
 
@@ -228,10 +237,22 @@ glGetFloatv = _getter("glGetFloatv", "float")
 glGetDoublev = _getter("glGetDoublev", "double")
 
 
-@gl_command("glGetError", allowed_in_begin=False, compiled=False)
+@gl_command("glGetError", allowed_in_begin=True, compiled=False)
 def get_error(ctx: Context) -> int:
+    if refused_in_begin(ctx):
+        return 0
     code, ctx.error_flag = ctx.error_flag, E.GL_NO_ERROR
     return code
+
+
+def refused_in_begin(ctx: Context) -> bool:
+    """For the commands that return a value: between glBegin and glEnd they set
+    GL_INVALID_OPERATION and return 0, as Mesa's ASSERT_OUTSIDE_BEGIN_END_WITH_RETVAL
+    does (made with allowed_in_begin=True, as Command.execute would return None)."""
+    if ctx.primitive_mode is None:
+        return False
+    ctx.set_error(E.GL_INVALID_OPERATION)
+    return True
 
 
 STRINGS: dict[int, bytes] = {

@@ -1,0 +1,172 @@
+"""Run sequences on glemu and Mesa side by side, explain or shrink every difference.
+
+glemu runs in this process while the Mesa worker runs the same batch, so the two cores
+work at once. A sequence that differs is first checked against the deviation list: if
+calls the list names occur up to the first difference and the sequence without them no
+longer differs, it is a known deviation (counted by entry). Otherwise it is shrunk to a
+minimal sequence and reported with a program that reproduces it.
+"""
+
+from __future__ import annotations
+
+import time
+from collections import Counter
+from dataclasses import dataclass, field
+from typing import Any
+
+from glemu.mesa import MesaRenderer
+
+from . import runner
+from .deviations import Deviation, load
+from .generator import generate, is_safe
+from .program import program
+from .runner import EPILOGUE, PROLOGUE, Call, first_mismatch
+from .shrink import shrink
+
+BATCH = 100  # sequences per round trip to the Mesa worker
+_MESA_SIDE = f"{runner.__name__}:run_on_mesa"
+
+
+@dataclass
+class Mismatch:
+    calls: list[Call]  # shrunk
+    index: int  # into PROLOGUE + calls + EPILOGUE
+    ours: Any
+    theirs: Any
+    count: int = 1  # sequences of the run that differed at the same command
+
+    def describe(self) -> str:
+        call = (PROLOGUE + self.calls + EPILOGUE)[self.index]
+        return (
+            f"{call[0]}{call[1]!r}: glemu (error, result) {_short(self.ours)}, "
+            f"Mesa {_short(self.theirs)}"
+        )
+
+    def program(self) -> str:
+        return program(self.calls, self.index, self.describe())
+
+
+@dataclass
+class Report:
+    sequences: int = 0
+    calls: int = 0  # the generated calls, not counting prologue, epilogue and error reads
+    observed: int = 0  # calls observed, snapshots included
+    seconds: float = 0.0
+    known: Counter = field(default_factory=Counter)
+    unexplained: list[Mismatch] = field(default_factory=list)
+
+    def summary(self) -> str:
+        lines = [
+            f"{self.sequences} sequences, {self.calls} calls ({self.observed} observed with "
+            f"the state snapshots) in {self.seconds:.1f} s",
+            f"known deviations: {sum(self.known.values())} sequences"
+            + "".join(f"\n  {n:6d}  {i}" for i, n in self.known.most_common()),
+            f"unexplained mismatches: {sum(m.count for m in self.unexplained)} sequences",
+        ]
+        for m in self.unexplained:
+            lines.append(f"  {m.count:6d}  {m.describe()}")
+        return "\n".join(lines)
+
+
+def _short(value: Any, limit: int = 160) -> str:
+    text = repr(value)
+    return text if len(text) <= limit else text[:limit] + "..."
+
+
+class Differ:
+    """Runs sequences on both GLs (Mesa through ``mesa``, PyOpenGL's checking off)."""
+
+    def __init__(self, mesa: MesaRenderer, deviations: list[Deviation] | None = None) -> None:
+        self.mesa = mesa
+        self.deviations = load() if deviations is None else deviations
+
+    def observe(self, sequences: list[list[Call]]) -> list[tuple[Any, Any]]:
+        """(glemu's observations, Mesa's) for each sequence, the two run at once."""
+        self.mesa.submit_run_each(_MESA_SIDE, [(s,) for s in sequences])
+        ours = runner.run_glemu(sequences)
+        theirs = self.mesa.collect()
+        return list(zip(ours, theirs, strict=True))
+
+    def mismatches(self, sequences: list[list[Call]]) -> list[int | None]:
+        return [first_mismatch(a, b) for a, b in self.observe(sequences)]
+
+    def triggered(self, calls: list[Call], index: int) -> list[Deviation]:
+        """The listed deviations whose calls occur up to the call at ``index``."""
+        upto = (PROLOGUE + calls)[: index + 1]
+        return [d for d in self.deviations if any(d.matches(c) for c in upto)]
+
+    def explain(self, calls: list[Call], index: int) -> tuple[list[str], list[Call], int | None]:
+        """(ids of the deviations explaining the difference, the calls left unexplained, the
+        index of their first difference or None when the deviations explain it all)."""
+        explained: list[str] = []
+        while True:
+            triggers = self.triggered(calls, index)
+            if not triggers:
+                return explained, calls, index
+            explained += [d.id for d in triggers if d.id not in explained]
+            calls = [c for c in calls if not any(d.matches(c) for d in triggers)]
+            if not is_safe(calls):
+                return explained, calls, None
+            (next_index,) = self.mismatches([calls])
+            if next_index is None:
+                return explained, calls, None
+            index = next_index
+
+    def unexplained(self, candidates: list[list[Call]]) -> list[bool]:
+        """For the shrinker: does each candidate differ, without a listed deviation?"""
+        safe = [c for c in candidates if is_safe(c)]
+        verdicts = dict(zip(map(id, safe), self.mismatches(safe), strict=True)) if safe else {}
+        out = []
+        for candidate in candidates:
+            index = verdicts.get(id(candidate))
+            out.append(index is not None and not self.triggered(candidate, index))
+        return out
+
+    def minimal(self, calls: list[Call]) -> Mismatch:
+        calls = shrink(calls, self.unexplained)
+        ((ours, theirs),) = self.observe([calls])
+        index = first_mismatch(ours, theirs)
+        assert index is not None
+        return Mismatch(calls, index, ours[index], theirs[index])
+
+
+def run_campaign(
+    mesa: MesaRenderer,
+    count: int,
+    length: int = 50,
+    seed: int = 0,
+    *,
+    max_shrunk: int = 10,
+    progress: bool = False,
+) -> Report:
+    """``count`` generated sequences of ``length`` calls, seeded with ``seed``."""
+    differ = Differ(mesa)
+    report = Report()
+    start = time.perf_counter()
+    shrunk_by_command: dict[str, Mismatch] = {}
+    for first in range(0, count, BATCH):
+        batch = generate(seed * 1_000_003 + first, min(BATCH, count - first), length)
+        for calls, (ours, theirs) in zip(batch, differ.observe(batch), strict=True):
+            report.sequences += 1
+            report.calls += len(calls)
+            report.observed += len(ours)
+            index = first_mismatch(ours, theirs)
+            if index is None:
+                continue
+            explained, left, left_index = differ.explain(calls, index)
+            if left_index is None:
+                report.known[" + ".join(explained)] += 1
+                continue
+            command = (PROLOGUE + left + EPILOGUE)[left_index][0]
+            if command in shrunk_by_command:
+                shrunk_by_command[command].count += 1
+            elif len(shrunk_by_command) < max_shrunk:
+                shrunk_by_command[command] = differ.minimal(left)
+            else:
+                shrunk_by_command.setdefault("(more)", Mismatch(left, left_index, ours, theirs, 0))
+                shrunk_by_command["(more)"].count += 1
+        if progress:
+            print(f"  {report.sequences}/{count} sequences, {time.perf_counter() - start:.0f} s")
+    report.unexplained = list(shrunk_by_command.values())
+    report.seconds = time.perf_counter() - start
+    return report

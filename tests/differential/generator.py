@@ -1,0 +1,797 @@
+"""Random call sequences over everything glemu implements, valid and invalid.
+
+Each sequence mixes state commands with arguments valid or not (bad enums, out-of-range
+values), queries of any state value through any getter, glBegin/glEnd blocks holding
+commands that are not allowed there, bursts of pushes and pops past the stacks' ends,
+display lists used and misused, vertex arrays and draws.
+
+Some sequences would make Mesa read memory it does not own or run for ever, and are never
+generated (:class:`Safety` says which; the shrinker asks it too): a draw after a vertex-array
+command with bad arguments (Mesa keeps a negative stride), and list calls that could form a
+cycle with more than one way round (a list calling itself twice runs 2^64 times).
+"""
+
+from __future__ import annotations
+
+import random
+from collections.abc import Callable
+
+from glemu import enums as E
+from glemu import state as S
+from glemu.api.arrays import _INTERLEAVED
+
+from .runner import (
+    ARRAY_BYTES,
+    CAPABILITIES,
+    LIGHT_PNAMES,
+    MATERIAL_PNAMES,
+    MAX_LIST_NAME,
+    QUERIED_PNAMES,
+    STIPPLE_BYTES,
+    Call,
+)
+from .values import Data, Enum, Out, Pattern
+
+
+def _enums(*names: str) -> list[Enum]:
+    return [Enum(n) for n in names]
+
+
+def _by_value(values: list[int]) -> list[int]:
+    """The values as named enums where glemu.enums has a name (GL_CLIP_PLANE6 has none)."""
+    names: dict[int, str] = {}
+    for name in sorted(dir(E)):
+        if name.startswith("GL_") and isinstance(getattr(E, name), int):
+            names.setdefault(getattr(E, name), name)
+    return [Enum(names[v]) if v in names else v for v in values]
+
+
+# Values no command of the tested set accepts where an enum is expected (other commands'
+# enums and numbers that name nothing).
+BAD_ENUMS: list[int] = [
+    0x1234,
+    0xFFFF,
+    0x7FFFFFFF,
+    *_enums("GL_FLOAT", "GL_RGBA", "GL_COMPILE", "GL_MODELVIEW", "GL_LINE", "GL_SMOOTH"),
+]
+PNAMES = _by_value(QUERIED_PNAMES)
+CAPS = _by_value(CAPABILITIES)
+CLIENT_ARRAYS = _enums(
+    "GL_VERTEX_ARRAY",
+    "GL_NORMAL_ARRAY",
+    "GL_COLOR_ARRAY",
+    "GL_TEXTURE_COORD_ARRAY",
+    "GL_EDGE_FLAG_ARRAY",
+    "GL_INDEX_ARRAY",
+)
+LIGHTS = [Enum(f"GL_LIGHT{i}") for i in range(S.MAX_LIGHTS)]
+LIGHT_PARAMS = _by_value(LIGHT_PNAMES)
+MATERIAL_PARAMS = _by_value(MATERIAL_PNAMES) + _enums("GL_AMBIENT_AND_DIFFUSE")
+FACES = _enums("GL_FRONT", "GL_BACK", "GL_FRONT_AND_BACK")
+MODES = _enums(
+    "GL_POINTS",
+    "GL_LINES",
+    "GL_LINE_LOOP",
+    "GL_LINE_STRIP",
+    "GL_TRIANGLES",
+    "GL_TRIANGLE_STRIP",
+    "GL_TRIANGLE_FAN",
+    "GL_QUADS",
+    "GL_QUAD_STRIP",
+    "GL_POLYGON",
+)
+MATRIX_MODES = _enums("GL_MODELVIEW", "GL_PROJECTION", "GL_TEXTURE")
+TYPES = _enums(
+    "GL_BYTE", "GL_UNSIGNED_BYTE", "GL_SHORT", "GL_UNSIGNED_SHORT", "GL_INT", "GL_UNSIGNED_INT"
+) + _enums("GL_FLOAT", "GL_DOUBLE")
+_DTYPES = {
+    E.GL_BYTE: "int8",
+    E.GL_UNSIGNED_BYTE: "uint8",
+    E.GL_SHORT: "int16",
+    E.GL_UNSIGNED_SHORT: "uint16",
+    E.GL_INT: "int32",
+    E.GL_UNSIGNED_INT: "uint32",
+    E.GL_FLOAT: "float32",
+    E.GL_DOUBLE: "float64",
+}
+ATTRIB_BITS = _enums(
+    "GL_CURRENT_BIT",
+    "GL_POINT_BIT",
+    "GL_LINE_BIT",
+    "GL_POLYGON_BIT",
+    "GL_POLYGON_STIPPLE_BIT",
+    "GL_LIGHTING_BIT",
+    "GL_FOG_BIT",
+    "GL_DEPTH_BUFFER_BIT",
+    "GL_STENCIL_BUFFER_BIT",
+    "GL_VIEWPORT_BIT",
+    "GL_TRANSFORM_BIT",
+    "GL_ENABLE_BIT",
+    "GL_COLOR_BUFFER_BIT",
+    "GL_HINT_BIT",
+    "GL_EVAL_BIT",
+    "GL_LIST_BIT",
+    "GL_TEXTURE_BIT",
+    "GL_SCISSOR_BIT",
+    "GL_MULTISAMPLE_BIT",
+)
+HINT_TARGETS = _by_value(sorted(S.HintState().hints))
+PIXEL_STORE = _by_value(sorted(S.PixelStoreState().values))
+READ_FORMATS = _enums(
+    "GL_RED", "GL_GREEN", "GL_BLUE", "GL_ALPHA", "GL_RGB", "GL_RGBA", "GL_BGR", "GL_BGRA"
+) + _enums("GL_DEPTH_COMPONENT")
+READ_TYPES = _enums(
+    "GL_UNSIGNED_BYTE", "GL_BYTE", "GL_UNSIGNED_SHORT", "GL_SHORT", "GL_UNSIGNED_INT", "GL_INT"
+) + _enums("GL_FLOAT")
+LIST_TYPES = TYPES[:-1] + _enums("GL_2_BYTES", "GL_3_BYTES", "GL_4_BYTES")
+INTERLEAVED = _by_value(sorted(_INTERLEAVED))
+FLOATS = [0.0, 1.0, -1.0, 0.5, 2.0, -2.5, 0.25, 3.0, 10.0, 100.0, 1e-3, 1e30, float("inf")]
+READBACK = 8192  # bytes of the buffer glReadPixels writes: 4 x 4 floats under any pack state
+
+# Every pointer command: (name, sizes, types, leading arguments it has).
+POINTERS = (
+    ("glVertexPointer", (2, 3, 4), _enums("GL_SHORT", "GL_INT", "GL_FLOAT", "GL_DOUBLE")),
+    ("glColorPointer", (3, 4), TYPES),
+    ("glTexCoordPointer", (1, 2, 3, 4), _enums("GL_SHORT", "GL_INT", "GL_FLOAT", "GL_DOUBLE")),
+    ("glNormalPointer", None, _enums("GL_BYTE", "GL_SHORT", "GL_INT", "GL_FLOAT", "GL_DOUBLE")),
+    ("glIndexPointer", None, _enums("GL_UNSIGNED_BYTE", "GL_SHORT", "GL_INT", "GL_FLOAT")),
+    ("glEdgeFlagPointer", None, None),
+)
+_ARRAY_DRAWS = frozenset({"glDrawArrays", "glDrawElements", "glArrayElement"})
+_POINTER_NAMES = frozenset(p[0] for p in POINTERS) | {"glInterleavedArrays"}
+
+
+class Safety:
+    """What a sequence may do next without making Mesa misbehave (see the module doc),
+    followed call by call. The list rule: while any list may be compiling, glCallList names
+    only lists above every name that may be compiling, at most once per list, and glCallLists
+    is not called; so every list calls at most one other, higher one."""
+
+    def __init__(self) -> None:
+        self.poisoned = False  # a pointer command had bad arguments: no draws from arrays
+        self.compiling: set[int] = set()  # names of glNewList calls that may be compiling
+        self.calls_in_list = 0
+        self.maybe_inside = False  # a glBegin may be open (or a list may have opened one)
+        # Mesa 22.3 crashes at glEndList when a list called a list between glBegin and glEnd.
+        self.begin_in_list = False
+
+    def allows(self, call: Call) -> bool:
+        name, args = call
+        if name in _ARRAY_DRAWS:
+            return not self.poisoned
+        if name == "glCallLists":
+            return not self.compiling
+        if name == "glCallList" and self.compiling:
+            return (
+                self.calls_in_list == 0
+                and int(args[0]) > max(self.compiling)
+                and not self.begin_in_list
+            )
+        return True
+
+    def follow(self, call: Call) -> None:
+        name, args = call
+        if name in _POINTER_NAMES and not _valid_pointer(call):
+            self.poisoned = True
+        elif name == "glNewList":
+            self.compiling.add(int(args[0]))
+            self.calls_in_list = 0
+        elif name == "glEndList" and not self.maybe_inside:
+            self.compiling.clear()
+            self.begin_in_list = False
+        elif name == "glCallList":
+            self.calls_in_list += 1 if self.compiling else 0
+            self.maybe_inside = True
+        elif name in ("glBegin", "glCallLists"):
+            self.maybe_inside = True
+            self.begin_in_list = self.begin_in_list or (name == "glBegin" and bool(self.compiling))
+        elif name == "glEnd":
+            self.maybe_inside = False
+            self.begin_in_list = False
+
+
+def _valid_pointer(call: Call) -> bool:
+    name, args = call
+    if name == "glInterleavedArrays":
+        return args[0] in _INTERLEAVED and args[1] >= 0
+    for pointer, sizes, types in POINTERS:
+        if pointer == name:
+            size = args[0] if sizes else None
+            rest = args[1:] if sizes else args
+            kind = rest[0] if types else None
+            stride = rest[-2]
+            return (
+                (sizes is None or size in sizes)
+                and (types is None or kind in types)
+                and stride >= 0
+            )
+    return True
+
+
+def is_safe(calls: list[Call]) -> bool:
+    safety = Safety()
+    for call in calls:
+        if not safety.allows(call):
+            return False
+        safety.follow(call)
+    return True
+
+
+class Generator:
+    """``sequence(n)``: n calls (a glBegin block or a burst counts its calls)."""
+
+    def __init__(self, rng: random.Random) -> None:
+        self.rng = rng
+        self._makers: list[tuple[float, Callable[[], list[Call]]]] = [
+            (10, self.query),
+            (6, self.capability),
+            (5, self.transform),
+            (2, self.stack_burst),
+            (4, self.attributes),
+            (4, self.current),
+            (4, self.lighting),
+            (4, self.material),
+            (4, self.raster_state),
+            (3, self.framebuffer),
+            (3, self.pixels),
+            (5, self.lists),
+            (4, self.begin_block),
+            (3, self.arrays),
+            (2, self.clip_plane),
+        ]
+        self._weights = [w for w, _ in self._makers]
+
+    def sequence(self, length: int) -> list[Call]:
+        calls: list[Call] = []
+        safety = Safety()
+        while len(calls) < length:
+            (maker,) = self.rng.choices([m for _, m in self._makers], self._weights)
+            for call in maker():
+                if len(calls) < length and safety.allows(call):
+                    safety.follow(call)
+                    calls.append(call)
+        return calls
+
+    # -- choices ------------------------------------------------------------------------
+
+    def pick(self, valid: list, bad: list | None = None, p_bad: float = 0.15):
+        """Mostly a valid value, sometimes a bad one."""
+        if self.rng.random() < p_bad:
+            return self.rng.choice(bad if bad is not None else BAD_ENUMS)
+        return self.rng.choice(valid)
+
+    def number(self) -> float:
+        return self.rng.choice(FLOATS) * self.rng.choice((1, 1, -1))
+
+    def numbers(self, count: int) -> tuple:
+        return tuple(self.number() for _ in range(count))
+
+    # -- makers -------------------------------------------------------------------------
+
+    def query(self) -> list[Call]:
+        r = self.rng.random()
+        if r < 0.6:
+            getter = self.rng.choice(
+                ("glGetBooleanv", "glGetIntegerv", "glGetFloatv", "glGetDoublev")
+            )
+            return [(getter, (self.pick(PNAMES, p_bad=0.08),))]
+        if r < 0.7:
+            return [("glIsEnabled", (self.pick(CAPS),))]
+        if r < 0.82:
+            getter = self.rng.choice(("glGetLightfv", "glGetLightiv"))
+            light = self.pick(LIGHTS, [E.GL_LIGHT0 + 8, 0, *BAD_ENUMS], 0.1)
+            return [(getter, (light, self.pick(LIGHT_PARAMS, p_bad=0.1)))]
+        if r < 0.92:
+            getter = self.rng.choice(("glGetMaterialfv", "glGetMaterialiv"))
+            return [
+                (getter, (self.pick(FACES[:2], FACES[2:] + BAD_ENUMS), self.pick(MATERIAL_PARAMS)))
+            ]
+        if r < 0.96:
+            return [
+                (
+                    "glGetString",
+                    (self.pick(_enums("GL_VENDOR", "GL_RENDERER", "GL_VERSION", "GL_EXTENSIONS")),),
+                )
+            ]
+        return [("glGetPolygonStipple", (Out(STIPPLE_BYTES),))]
+
+    def capability(self) -> list[Call]:
+        r = self.rng.random()
+        if r < 0.7:
+            return [(self.rng.choice(("glEnable", "glDisable")), (self.pick(CAPS),))]
+        return [
+            (
+                self.rng.choice(("glEnableClientState", "glDisableClientState")),
+                (self.pick(CLIENT_ARRAYS),),
+            )
+        ]
+
+    def transform(self) -> list[Call]:
+        rng = self.rng
+        kind = rng.randrange(9)
+        precision = rng.choice("fd")
+        if kind == 0:
+            return [("glMatrixMode", (self.pick(MATRIX_MODES),))]
+        if kind == 1:
+            return [("glLoadIdentity", ())]
+        if kind == 2:
+            name = rng.choice(("glLoadMatrix", "glMultMatrix"))
+            return [
+                (
+                    f"{name}{precision}",
+                    (tuple(rng.choice((0.0, 1.0, -1.0, 0.5, 2.0, 3.0)) for _ in range(16)),),
+                )
+            ]
+        if kind == 3:
+            return [(f"glTranslate{precision}", self.numbers(3))]
+        if kind == 4:
+            return [(f"glScale{precision}", self.numbers(3))]
+        if kind == 5:
+            angle = rng.choice((0.0, 30.0, 45.0, 90.0, 180.0, -60.0, 370.0, 1e-3))
+            axis = rng.choice(
+                (
+                    (0.0, 0.0, 1.0),
+                    (1.0, 0.0, 0.0),
+                    (0.0, 1.0, 0.0),
+                    (1.0, 1.0, 0.0),
+                    (0.0, 0.0, 0.0),
+                    self.numbers(3),
+                )
+            )
+            return [(f"glRotate{precision}", (angle, *axis))]
+        if kind == 6:
+            values = [rng.choice((-1.0, 1.0, 0.0, 0.5, 2.0, 10.0, -2.0)) for _ in range(6)]
+            return [(rng.choice(("glFrustum", "glOrtho")), tuple(values))]
+        if kind == 7:
+            return [
+                (
+                    "glViewport",
+                    tuple(rng.choice((0, 1, 4, 16, -3, 20000, 40000, -40000)) for _ in range(4)),
+                )
+            ]
+        return [
+            (
+                "glDepthRange",
+                (rng.choice((0.0, 1.0, 0.25, -0.5, 2.0)), rng.choice((0.0, 1.0, 0.75, 1.5))),
+            )
+        ]
+
+    def stack_burst(self) -> list[Call]:
+        rng = self.rng
+        mode = [("glMatrixMode", (rng.choice(MATRIX_MODES),))] if rng.random() < 0.5 else []
+        kind = rng.randrange(3)
+        if kind == 0:
+            count = rng.choice((2, 9, 11, 31, 33))
+            return (
+                mode
+                + [("glPushMatrix", ())] * count
+                + [("glPopMatrix", ())] * rng.randrange(count + 3)
+            )
+        if kind == 1:
+            return [("glPushAttrib", (self.mask(),)) for _ in range(rng.choice((2, 16, 17)))] + [
+                ("glPopAttrib", ())
+            ] * rng.randrange(19)
+        return [
+            (
+                "glPushClientAttrib",
+                (
+                    rng.choice(
+                        (
+                            E.GL_CLIENT_ALL_ATTRIB_BITS,
+                            E.GL_CLIENT_PIXEL_STORE_BIT,
+                            E.GL_CLIENT_VERTEX_ARRAY_BIT,
+                        )
+                    ),
+                ),
+            )
+        ] * rng.choice((2, 17)) + [("glPopClientAttrib", ())] * rng.randrange(19)
+
+    def mask(self) -> int:
+        r = self.rng.random()
+        if r < 0.1:
+            return E.GL_ALL_ATTRIB_BITS
+        if r < 0.15:
+            return self.rng.choice((0, self.rng.getrandbits(32)))
+        mask = 0
+        for bit in self.rng.sample(ATTRIB_BITS, self.rng.randint(1, 4)):
+            mask |= bit
+        return mask
+
+    def attributes(self) -> list[Call]:
+        rng = self.rng
+        r = rng.random()
+        if r < 0.35:
+            return [("glPushAttrib", (self.mask(),))]
+        if r < 0.65:
+            return [("glPopAttrib", ())]
+        if r < 0.8:
+            bits = rng.choice(
+                (
+                    E.GL_CLIENT_ALL_ATTRIB_BITS,
+                    E.GL_CLIENT_PIXEL_STORE_BIT,
+                    E.GL_CLIENT_VERTEX_ARRAY_BIT,
+                    0,
+                )
+            )
+            return [("glPushClientAttrib", (bits,))]
+        return [("glPopClientAttrib", ())]
+
+    def current(self) -> list[Call]:
+        rng = self.rng
+        kind = rng.randrange(5)
+        suffix = rng.choice(("b", "s", "i", "f", "d", "ub", "us", "ui"))
+        vector = rng.random() < 0.3
+        integer_values = (0, 1, -1, 127, 255, 32767, -32768, 65535, 2147483647, -2147483648)
+
+        def values(count: int, suffix: str) -> tuple:
+            if suffix in "fd":
+                return self.numbers(count)
+            allowed = [v for v in integer_values if _fits(v, suffix)]
+            return tuple(rng.choice(allowed) for _ in range(count))
+
+        if kind <= 1:
+            size = rng.choice((3, 4))
+            name, args = f"glColor{size}{suffix}", values(size, suffix)
+        elif kind == 2:
+            suffix = rng.choice(("b", "s", "i", "f", "d"))
+            name, args = f"glNormal3{suffix}", values(3, suffix)
+        elif kind == 3:
+            size, suffix = rng.randint(1, 4), rng.choice("sifd")
+            name, args = f"glTexCoord{size}{suffix}", values(size, suffix)
+        else:
+            return [("glEdgeFlag", (rng.choice((0, 1, 2, 255)),))]
+        return [(name + "v", (args,))] if vector else [(name, args)]
+
+    def lighting(self) -> list[Call]:
+        rng = self.rng
+        r = rng.random()
+        light = self.pick(LIGHTS, [E.GL_LIGHT0 + 8, *BAD_ENUMS], 0.05)
+        pname = self.pick(LIGHT_PARAMS, p_bad=0.08)
+        if r < 0.45:
+            name = rng.choice(("glLightfv", "glLightiv"))
+            if name == "glLightiv":
+                params = tuple(
+                    rng.choice((0, 1, -1, 2, 90, 128, 180, 2147483647)) for _ in range(4)
+                )
+            else:
+                params = tuple(
+                    rng.choice((0.0, 1.0, -1.0, 0.5, 2.0, 45.0, 90.0, 128.0, 180.0, 129.0, -0.5))
+                    for _ in range(4)
+                )
+            return [(name, (light, pname, params))]
+        if r < 0.6:
+            name = rng.choice(("glLightf", "glLighti"))
+            value = rng.choice((0, 1, 2, 45, 90, 128, 180, -1, 200))
+            return [(name, (light, pname, float(value) if name == "glLightf" else value))]
+        if r < 0.85:
+            name = rng.choice(
+                ("glLightModelf", "glLightModeli", "glLightModelfv", "glLightModeliv")
+            )
+            model_pname = self.pick(
+                _enums(
+                    "GL_LIGHT_MODEL_AMBIENT",
+                    "GL_LIGHT_MODEL_LOCAL_VIEWER",
+                    "GL_LIGHT_MODEL_TWO_SIDE",
+                    "GL_LIGHT_MODEL_COLOR_CONTROL",
+                )
+            )
+            value = rng.choice((0, 1, 2, E.GL_SINGLE_COLOR, E.GL_SEPARATE_SPECULAR_COLOR))
+            if name.endswith("v"):
+                params = (value, *(rng.choice((0, 1, 2)) for _ in range(3)))
+                return [
+                    (
+                        name,
+                        (model_pname, tuple(float(p) for p in params) if "f" in name else params),
+                    )
+                ]
+            return [(name, (model_pname, float(value) if name == "glLightModelf" else value))]
+        return [
+            (
+                "glColorMaterial",
+                (
+                    self.pick(FACES),
+                    self.pick(
+                        _enums(
+                            "GL_EMISSION",
+                            "GL_AMBIENT",
+                            "GL_DIFFUSE",
+                            "GL_SPECULAR",
+                            "GL_AMBIENT_AND_DIFFUSE",
+                        )
+                    ),
+                ),
+            )
+        ]
+
+    def material(self) -> list[Call]:
+        rng = self.rng
+        name = rng.choice(("glMaterialfv", "glMaterialiv", "glMaterialf", "glMateriali"))
+        face = self.pick(FACES)
+        pname = self.pick(MATERIAL_PARAMS)
+        if name.endswith("v"):
+            if name == "glMaterialiv":
+                params = tuple(rng.choice((0, 1, -1, 64, 128, 129, 2147483647)) for _ in range(4))
+            else:
+                params = tuple(
+                    rng.choice((0.0, 1.0, 0.5, -1.0, 64.0, 128.0, 129.0, 2.0)) for _ in range(4)
+                )
+            return [(name, (face, pname, params))]
+        value = rng.choice((0, 1, 10, 128, 129, -1))
+        return [(name, (face, pname, float(value) if name == "glMaterialf" else value))]
+
+    def raster_state(self) -> list[Call]:
+        rng = self.rng
+        kind = rng.randrange(11)
+        if kind == 0:
+            return [
+                (
+                    rng.choice(("glLineWidth", "glPointSize")),
+                    (rng.choice((1.0, 2.0, 0.5, 0.0, -1.0, 300.0, float("nan"), float("inf"))),),
+                )
+            ]
+        if kind == 1:
+            return [
+                (
+                    "glLineStipple",
+                    (rng.choice((1, 0, -3, 3, 256, 300)), rng.choice((0xFFFF, 0x0F0F, 0, 0x1FFFF))),
+                )
+            ]
+        if kind == 2:
+            return [
+                (
+                    "glPolygonMode",
+                    (
+                        self.pick(FACES),
+                        self.pick(
+                            _enums("GL_POINT", "GL_LINE", "GL_FILL"),
+                            _enums("GL_FLOAT", "GL_SMOOTH"),
+                        ),
+                    ),
+                )
+            ]
+        if kind == 3:
+            return [("glPolygonOffset", (self.number(), self.number()))]
+        if kind == 4:
+            return [("glPolygonStipple", (Pattern("uint8", STIPPLE_BYTES, rng.randrange(11)),))]
+        if kind == 5:
+            return [("glScissor", tuple(rng.choice((0, 1, 4, 16, -2, 40000)) for _ in range(4)))]
+        if kind == 6:
+            return [("glCullFace", (self.pick(FACES),))]
+        if kind == 7:
+            return [("glFrontFace", (self.pick(_enums("GL_CW", "GL_CCW")),))]
+        if kind == 8:
+            return [("glShadeModel", (self.pick(_enums("GL_FLAT", "GL_SMOOTH")),))]
+        if kind == 9:
+            return [
+                (
+                    "glDepthFunc",
+                    (
+                        self.pick(
+                            _enums(
+                                "GL_NEVER",
+                                "GL_LESS",
+                                "GL_EQUAL",
+                                "GL_LEQUAL",
+                                "GL_GREATER",
+                                "GL_NOTEQUAL",
+                                "GL_GEQUAL",
+                                "GL_ALWAYS",
+                            )
+                        ),
+                    ),
+                )
+            ]
+        return [
+            (
+                "glHint",
+                (
+                    self.pick(HINT_TARGETS),
+                    self.pick(_enums("GL_FASTEST", "GL_NICEST", "GL_DONT_CARE")),
+                ),
+            )
+        ]
+
+    def framebuffer(self) -> list[Call]:
+        rng = self.rng
+        kind = rng.randrange(7)
+        if kind == 0:
+            return [
+                ("glClearColor", tuple(rng.choice((0.0, 0.5, 1.0, -1.0, 2.0)) for _ in range(4)))
+            ]
+        if kind == 1:
+            return [("glClearDepth", (rng.choice((0.0, 0.5, 1.0, -1.0, 2.0)),))]
+        if kind == 2:
+            return [("glClearStencil", (rng.choice((0, 1, 255, 256, -1)),))]
+        if kind == 3:
+            bits = rng.choice(
+                (
+                    E.GL_COLOR_BUFFER_BIT,
+                    E.GL_DEPTH_BUFFER_BIT | E.GL_COLOR_BUFFER_BIT,
+                    E.GL_STENCIL_BUFFER_BIT,
+                    E.GL_ACCUM_BUFFER_BIT,
+                    0,
+                    0x8000,
+                    1,
+                )
+            )
+            return [("glClear", (bits,))]
+        if kind == 4:
+            return [("glDepthMask", (rng.choice((0, 1, 2, 255)),))]
+        if kind == 5:
+            return [("glColorMask", tuple(rng.choice((0, 1, 2)) for _ in range(4)))]
+        return [(rng.choice(("glFlush", "glFinish")), ())]
+
+    def pixels(self) -> list[Call]:
+        rng = self.rng
+        if rng.random() < 0.6:
+            name = rng.choice(("glPixelStorei", "glPixelStoref"))
+            pname = self.pick(PIXEL_STORE)
+            value = rng.choice((0, 1, 2, 3, 4, 8, -1, 5))
+            return [(name, (pname, float(value) if name == "glPixelStoref" else value))]
+        rect = (
+            rng.choice((0, 2, -2, 14)),
+            rng.choice((0, 3, -1, 15)),
+            rng.choice((0, 1, 4, -1)),
+            rng.choice((0, 1, 4, -1)),
+        )
+        return [
+            ("glReadPixels", (*rect, self.pick(READ_FORMATS), self.pick(READ_TYPES), Out(READBACK)))
+        ]
+
+    def list_name(self) -> int:
+        return self.rng.choice((*range(1, MAX_LIST_NAME + 1), 0))
+
+    def lists(self) -> list[Call]:
+        rng = self.rng
+        kind = rng.randrange(9)
+        if kind <= 1:
+            return [
+                (
+                    "glNewList",
+                    (self.list_name(), self.pick(_enums("GL_COMPILE", "GL_COMPILE_AND_EXECUTE"))),
+                )
+            ]
+        if kind <= 3:
+            return [("glEndList", ())]
+        if kind == 4:
+            return [("glCallList", (rng.choice((*range(1, MAX_LIST_NAME + 1), 0, 99)),))]
+        if kind == 5:
+            kind_enum = self.pick(LIST_TYPES)
+            count = rng.choice((0, 1, 2, 2, -1))
+            names = [rng.randrange(MAX_LIST_NAME + 1) for _ in range(max(count, 0))]
+            return [("glCallLists", (count, kind_enum, _list_names(kind_enum, names)))]
+        if kind == 6:
+            return [("glGenLists", (rng.choice((0, 1, 2, 5, -1)),))]
+        if kind == 7:
+            return [
+                (
+                    "glDeleteLists",
+                    (rng.choice((0, 1, 3, 7, 4294967295)), rng.choice((0, 1, 2, 10, -1, 1000))),
+                )
+            ]
+        if rng.random() < 0.5:
+            return [("glIsList", (rng.choice((0, 1, 2, 5, 8, 99)),))]
+        return [("glListBase", (rng.choice((0, 1, 2, -1, 100)),))]
+
+    def vertex(self) -> Call:
+        rng = self.rng
+        size = rng.choice((2, 3, 4))
+        suffix = rng.choice("sifd")
+        values = tuple(rng.choice((0, 1, -1, 2)) for _ in range(size))
+        if suffix in "fd":
+            values = tuple(float(v) / 2 for v in values)
+        return (f"glVertex{size}{suffix}", values)
+
+    def begin_block(self) -> list[Call]:
+        rng = self.rng
+        calls: list[Call] = [("glBegin", (self.pick(MODES, p_bad=0.08),))]
+        for _ in range(rng.randrange(7)):
+            r = rng.random()
+            if r < 0.45:
+                calls.append(self.vertex())
+            elif r < 0.6:
+                calls += self.current()
+            elif r < 0.68:
+                calls += self.material()
+            elif r < 0.72:
+                calls.append(("glArrayElement", (rng.randrange(8),)))
+            elif r < 0.76:
+                calls.append(("glCallList", (rng.randrange(1, MAX_LIST_NAME + 1),)))
+            else:  # anything else, which is mostly not allowed here
+                (maker,) = rng.choices(
+                    [m for _, m in self._makers if m != self.begin_block],
+                    self._weights[:12] + self._weights[13:],
+                )
+                calls += maker()[:1]
+        if rng.random() < 0.9:
+            calls.append(("glEnd", ()))
+        return calls
+
+    def arrays(self) -> list[Call]:
+        rng = self.rng
+        kind = rng.randrange(6)
+        if kind <= 1:
+            name, sizes, types = rng.choice(POINTERS)
+            stride = rng.choice((0, 0, 8, 16, 32, 64, -4))
+            if types is None:
+                return [(name, (stride, Pattern("uint8", ARRAY_BYTES, rng.randrange(11))))]
+            kind_enum = self.pick(types, p_bad=0.08)
+            dtype = _DTYPES.get(kind_enum, "float32")
+            memory = Pattern(dtype, ARRAY_BYTES // _itemsize(dtype), rng.randrange(11))
+            if sizes is None:
+                return [(name, (kind_enum, stride, memory))]
+            return [(name, (self.pick(list(sizes), [0, 1, 5], 0.08), kind_enum, stride, memory))]
+        if kind == 2:
+            fmt = self.pick(INTERLEAVED, p_bad=0.08)
+            stride = rng.choice((0, 0, 64, -4))
+            return [
+                (
+                    "glInterleavedArrays",
+                    (fmt, stride, Pattern("float32", ARRAY_BYTES // 4, rng.randrange(11))),
+                )
+            ]
+        if kind == 3:
+            return [
+                (
+                    "glDrawArrays",
+                    (
+                        self.pick(MODES, p_bad=0.08),
+                        rng.randrange(4),
+                        rng.choice((0, 1, 3, 4, 5, -1)),
+                    ),
+                )
+            ]
+        if kind == 4:
+            index_type = self.pick(
+                _enums("GL_UNSIGNED_BYTE", "GL_UNSIGNED_SHORT", "GL_UNSIGNED_INT"), p_bad=0.08
+            )
+            count = rng.choice((0, 1, 3, 4, 6, -1))
+            dtype = _DTYPES.get(index_type, "uint8")
+            indices = Data(dtype, tuple(rng.randrange(8) for _ in range(max(count, 1))))
+            return [("glDrawElements", (self.pick(MODES, p_bad=0.08), count, index_type, indices))]
+        return [("glArrayElement", (rng.randrange(8),))]
+
+    def clip_plane(self) -> list[Call]:
+        plane = self.pick(
+            [Enum(f"GL_CLIP_PLANE{i}") for i in range(6)]
+            + [E.GL_CLIP_PLANE0 + 6, E.GL_CLIP_PLANE0 + 7],
+            [E.GL_CLIP_PLANE0 + 8, *BAD_ENUMS],
+            0.1,
+        )
+        if self.rng.random() < 0.6:
+            return [("glClipPlane", (plane, self.numbers(4)))]
+        return [("glGetClipPlane", (plane,))]
+
+
+def _itemsize(dtype: str) -> int:
+    return {
+        "int8": 1,
+        "uint8": 1,
+        "int16": 2,
+        "uint16": 2,
+        "int32": 4,
+        "uint32": 4,
+        "float32": 4,
+        "float64": 8,
+    }[dtype]
+
+
+def _fits(value: int, suffix: str) -> bool:
+    bits = {"b": 8, "s": 16, "i": 32, "ub": 8, "us": 16, "ui": 32}[suffix]
+    if suffix.startswith("u"):
+        return 0 <= value < 1 << bits
+    return -(1 << (bits - 1)) <= value < 1 << (bits - 1)
+
+
+def _list_names(kind: int, names: list[int]) -> Data:
+    """glCallLists' names as client memory of the type ``kind`` names."""
+    if kind in (E.GL_2_BYTES, E.GL_3_BYTES, E.GL_4_BYTES):
+        width = {E.GL_2_BYTES: 2, E.GL_3_BYTES: 3, E.GL_4_BYTES: 4}[kind]
+        return Data("uint8", tuple(b for n in names for b in n.to_bytes(width, "big")) or (0,))
+    return Data(_DTYPES.get(kind, "uint8"), tuple(names) or (0,))
+
+
+def generate(seed: int, count: int, length: int) -> list[list[Call]]:
+    """``count`` sequences of ``length`` calls, the same for the same seed."""
+    generator = Generator(random.Random(seed))
+    return [generator.sequence(length) for _ in range(count)]

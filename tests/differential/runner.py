@@ -1,0 +1,306 @@
+"""One runner for both GLs: a call sequence executed against a GL namespace, observed.
+
+``run(gl, calls)`` executes ``PROLOGUE + calls + EPILOGUE`` on ``gl`` (``glemu.GL`` with its
+error checking off, or Mesa's ``OpenGL.GL`` with PyOpenGL's off, seen through
+:class:`RawQueries`) and returns one observation per call: the error ``glGetError`` gives
+after it, and its result (query values flat, output buffers as bytes). Between a glBegin
+call and the next glEnd call the error is not read (``glGetError`` there is itself an error,
+and PyOpenGL does not read it either): the glEnd's observation shows the first error made
+inside. The epilogue ends any primitive and list left open and takes a snapshot of every
+state value (:func:`snapshot_calls`).
+"""
+
+from __future__ import annotations
+
+import ctypes
+import math
+from typing import Any
+
+import numpy as np
+
+from glemu import enums as E
+from glemu import state as S
+from glemu.api.lighting import _LIGHT_PARAMETERS, _MATERIAL_PARAMETERS
+from glemu.api.queries import STATE
+
+from .values import Data, Enum, Out, Pattern
+
+Call = tuple[str, tuple]
+Observation = tuple[Any, Any]  # (error or None when not read, result)
+
+WIDTH = HEIGHT = 16  # the window of every sequence
+ARRAY_BYTES = 2048  # each vertex array's memory: enough for index 8 at stride 64 of doubles
+_POINTER_ARRAYS = (
+    ("glVertexPointer", (4, Enum("GL_FLOAT"), 0)),
+    ("glNormalPointer", (Enum("GL_FLOAT"), 0)),
+    ("glColorPointer", (4, Enum("GL_FLOAT"), 0)),
+    ("glTexCoordPointer", (4, Enum("GL_FLOAT"), 0)),
+    ("glEdgeFlagPointer", (0,)),
+    ("glIndexPointer", (Enum("GL_FLOAT"), 0)),
+)
+# Every array gets memory before anything can enable it: Mesa would read address 0.
+PROLOGUE: list[Call] = [
+    (name, (*args, Pattern("uint8" if name == "glEdgeFlagPointer" else "float32", n, i)))
+    for i, (name, args) in enumerate(_POINTER_ARRAYS)
+    for n in [ARRAY_BYTES if name == "glEdgeFlagPointer" else ARRAY_BYTES // 4]
+]
+
+_GETTERS = ("glGetBooleanv", "glGetIntegerv", "glGetFloatv", "glGetDoublev")
+QUERIED_PNAMES = sorted(STATE)
+LIGHT_PNAMES = sorted(_LIGHT_PARAMETERS)
+MATERIAL_PNAMES = sorted(p for p in _MATERIAL_PARAMETERS if p != E.GL_AMBIENT_AND_DIFFUSE)
+CAPABILITIES = sorted(S.INITIAL_CAPABILITIES) + sorted(S._client_arrays())
+MAX_LIST_NAME = 8  # the names sequences define lists under
+
+
+def snapshot_calls() -> list[Call]:
+    """Every state value, each through all the getters that read it."""
+    calls: list[Call] = [(g, (p,)) for p in QUERIED_PNAMES for g in _GETTERS]
+    calls += [("glIsEnabled", (cap,)) for cap in CAPABILITIES]
+    for light in range(S.MAX_LIGHTS):
+        for pname in LIGHT_PNAMES:
+            for getter in ("glGetLightfv", "glGetLightiv"):
+                calls.append((getter, (E.GL_LIGHT0 + light, pname)))
+    for face in (E.GL_FRONT, E.GL_BACK):
+        for pname in MATERIAL_PNAMES:
+            for getter in ("glGetMaterialfv", "glGetMaterialiv"):
+                calls.append((getter, (face, pname)))
+    calls += [("glGetClipPlane", (E.GL_CLIP_PLANE0 + i,)) for i in range(S.MAX_CLIP_PLANES)]
+    calls += [("glIsList", (name,)) for name in range(MAX_LIST_NAME + 2)]
+    calls.append(("glGetPolygonStipple", (Out(STIPPLE_BYTES),)))
+    return calls
+
+
+STIPPLE_BYTES = 4096  # room for the 32 x 32 pattern under any pixel store the generator sets
+EPILOGUE: list[Call] = [("glEndList", ()), ("glEnd", ()), ("glEndList", ())] + snapshot_calls()
+
+# The results that are not compared: strings name the implementation.
+_UNCOMPARED = frozenset({"glGetString"})
+
+
+def _argument(value: Any, alive: list) -> Any:
+    if isinstance(value, Data | Pattern | Out):
+        array = value.array()
+        alive.append(array)  # client memory must outlive the pointers GL keeps to it
+        return array
+    return value
+
+
+_QUERIES = frozenset(
+    {
+        "glGetBooleanv",
+        "glGetIntegerv",
+        "glGetFloatv",
+        "glGetDoublev",
+        "glGetLightfv",
+        "glGetLightiv",
+        "glGetMaterialfv",
+        "glGetMaterialiv",
+        "glGetClipPlane",
+    }
+)
+
+
+def _plain(value: Any, query: bool) -> Any:
+    """A result as plain data: numbers, bytes, and a query's values as a flat tuple."""
+    if query and value is not None:
+        return tuple(np.asarray(value).reshape(-1).tolist()) or None  # None: nothing written
+    if value is None or isinstance(value, bool | int | float | bytes):
+        return value
+    if isinstance(value, np.ndarray):
+        if value.dtype == np.uint8 and value.ndim == 1 and value.size > 64:
+            return value.tobytes()
+        return tuple(value.reshape(-1).tolist())
+    if isinstance(value, np.generic):
+        return value.item()
+    if isinstance(value, list | tuple):
+        return tuple(x for v in value for x in np.asarray(v).reshape(-1).tolist())
+    return repr(type(value))
+
+
+def run(gl: Any, calls: list[Call]) -> list[Observation]:
+    """Execute the prologue, ``calls`` and the epilogue on ``gl``: one observation per call."""
+    alive: list = []
+    observations: list[Observation] = []
+    between = False  # PyOpenGL's rule: from a glBegin call to the next glEnd call
+    for name, args in PROLOGUE + calls + EPILOGUE:
+        converted = [_argument(a, alive) for a in args]
+        try:
+            result = getattr(gl, name)(*converted)
+        except Exception as exc:  # noqa: BLE001 - an exception is an observation too
+            result = ("raised", type(exc).__name__)
+        if any(isinstance(a, Out) for a in args):
+            result = next(c for a, c in zip(args, converted, strict=True) if isinstance(a, Out))
+        if name == "glBegin":
+            between = True
+        elif name == "glEnd":
+            between = False
+        error = None if between else int(gl.glGetError())
+        if error or name in _UNCOMPARED:
+            result = None  # a failed query's output is not defined
+        observations.append((error, _plain(result, name in _QUERIES)))
+    return observations
+
+
+def run_batch(gl: Any, sequences: list[list[Call]]) -> list[list[Observation]]:
+    """For glemu: each sequence on a fresh context."""
+    import glemu
+
+    results = []
+    for calls in sequences:
+        glemu.Context(WIDTH, HEIGHT).make_current()
+        results.append(run(gl, calls))
+    return results
+
+
+def run_glemu(sequences: list[list[Call]]) -> list[list[Observation]]:
+    import glemu.GL
+    from glemu.api.command import Settings
+
+    checking = Settings.error_checking
+    Settings.error_checking = False  # as OpenGL.ERROR_CHECKING = False
+    try:
+        return run_batch(glemu.GL, sequences)
+    finally:
+        Settings.error_checking = checking
+
+
+def run_on_mesa(GL: Any, calls: list[Call]) -> list[Observation]:  # noqa: N803 - GL's name
+    """The Mesa worker's side (``MesaRenderer.run_each``): one sequence on a fresh context."""
+    return run(RawQueries(GL), calls)
+
+
+# -- Mesa through PyOpenGL ----------------------------------------------------------------
+
+_SENTINELS = {  # what an output element holds until GL writes it (a NaN nobody writes)
+    np.uint8: 0xA5,
+    np.int32: -0x5A5A5A5B,
+}
+_FLOAT_SENTINEL_BITS = {
+    np.float32: (np.uint32, 0x7FA5A5A5),
+    np.float64: (np.uint64, 0x7FF4A5A5A5A5A5A5),
+}
+
+
+def _sentinel_buffer(dtype: Any, size: int = 32) -> np.ndarray:
+    if dtype in _FLOAT_SENTINEL_BITS:
+        bits, value = _FLOAT_SENTINEL_BITS[dtype]
+        return np.full(size, value, bits).view(dtype)
+    return np.full(size, _SENTINELS[dtype], dtype)
+
+
+def _written(buffer: np.ndarray) -> np.ndarray:
+    """The elements before the first one GL left as the sentinel."""
+    if buffer.dtype.kind == "f":
+        bits, value = _FLOAT_SENTINEL_BITS[buffer.dtype.type]
+        untouched = buffer.view(bits) == value
+    else:
+        untouched = buffer == _SENTINELS[buffer.dtype.type]
+    return buffer[: int(np.argmax(untouched)) if untouched.any() else buffer.size]
+
+
+class RawQueries:
+    """``OpenGL.GL`` whose queries, pointers and client-memory commands call the C entry
+    points: PyOpenGL's wrappers refuse pnames it has no size for and check arguments, where
+    the tester wants what Mesa itself does. A query's result is the values written into a
+    sentinel-filled buffer, so their number is compared too."""
+
+    def __init__(self, GL: Any) -> None:  # noqa: N803
+        from OpenGL.raw.GL.VERSION import GL_1_0, GL_1_1
+
+        self._gl = GL
+        self._raw = {**vars(GL_1_0), **vars(GL_1_1)}
+        for name, dtype in (
+            ("glGetBooleanv", np.uint8),
+            ("glGetIntegerv", np.int32),
+            ("glGetFloatv", np.float32),
+            ("glGetDoublev", np.float64),
+            ("glGetLightfv", np.float32),
+            ("glGetLightiv", np.int32),
+            ("glGetMaterialfv", np.float32),
+            ("glGetMaterialiv", np.int32),
+            ("glGetClipPlane", np.float64),
+        ):
+            setattr(self, name, self._querier(name, dtype))
+
+    def _querier(self, name: str, dtype: Any) -> Any:
+        raw = self._raw[name]
+
+        def query(*args: Any) -> np.ndarray:
+            buffer = _sentinel_buffer(dtype)
+            raw(*args, buffer.ctypes.data_as(ctypes.c_void_p))
+            return _written(buffer)
+
+        return query
+
+    def __getattr__(self, name: str) -> Any:
+        raw = self._raw.get(name)
+        if raw is not None and name in _RAW_COMMANDS:
+            return lambda *args: raw(*[_pointer(a) for a in args])
+        return getattr(self._gl, name)
+
+
+# Commands taking client memory: called raw with the numpy array's address.
+_RAW_COMMANDS = frozenset(
+    {
+        "glVertexPointer",
+        "glNormalPointer",
+        "glColorPointer",
+        "glTexCoordPointer",
+        "glEdgeFlagPointer",
+        "glIndexPointer",
+        "glInterleavedArrays",
+        "glDrawElements",
+        "glCallLists",
+        "glPolygonStipple",
+        "glGetPolygonStipple",
+        "glReadPixels",
+    }
+)
+
+
+def _pointer(value: Any) -> Any:
+    return value.ctypes.data_as(ctypes.c_void_p) if isinstance(value, np.ndarray) else value
+
+
+# -- comparing --------------------------------------------------------------------------
+
+_FLOAT32_ROUNDING = 4 * 2.0**-24  # a few float32 roundings, relative to the value's scale
+
+
+def same_result(ours: Any, theirs: Any) -> bool:
+    """Equal; floats within float32 rounding of the largest magnitude in the same result
+    (matrices and transformed positions are float32 products on both sides)."""
+    if isinstance(ours, tuple) and isinstance(theirs, tuple):
+        if len(ours) != len(theirs):
+            return False
+        if not any(isinstance(v, float) for v in ours + theirs):
+            return ours == theirs
+        finite = [abs(v) for v in ours + theirs if isinstance(v, float) and math.isfinite(v)]
+        scale = max(finite, default=0.0)
+        return all(_same_number(a, b, scale) for a, b in zip(ours, theirs, strict=True))
+    if isinstance(ours, float) and isinstance(theirs, float):
+        return _same_number(ours, theirs, abs(theirs) if math.isfinite(theirs) else 0.0)
+    return type(ours) is type(theirs) and ours == theirs
+
+
+def _same_number(a: Any, b: Any, scale: float) -> bool:
+    if type(a) is not type(b):
+        return False
+    if isinstance(a, int):
+        return a == b
+    if math.isnan(a) or math.isnan(b):
+        return math.isnan(a) and math.isnan(b)
+    if math.isinf(a) or math.isinf(b):
+        return a == b
+    return abs(a - b) <= _FLOAT32_ROUNDING * scale
+
+
+def first_mismatch(ours: list[Observation], theirs: list[Observation]) -> int | None:
+    """The index (into prologue + calls + epilogue) of the first call observed differently."""
+    for index, ((error_a, result_a), (error_b, result_b)) in enumerate(
+        zip(ours, theirs, strict=True)
+    ):
+        if error_a != error_b or not same_result(result_a, result_b):
+            return index
+    return None

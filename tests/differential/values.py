@@ -1,0 +1,100 @@
+"""The plain values a call sequence is made of: GL enums by name, and client memory.
+
+A sequence is a list of ``(command name, args)``; args are ints, floats, tuples of them, and
+the three classes here. They pickle (a batch goes to the Mesa worker in one message) and
+print as Python source (a shrunk mismatch is printed as a program).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from glemu import enums as E
+
+
+class Enum(int):
+    """A GL enum given by name: an int that prints as its name."""
+
+    name: str
+
+    def __new__(cls, name: str) -> Enum:
+        value = int.__new__(cls, getattr(E, name))
+        value.name = name
+        return value
+
+    def __reduce__(self) -> tuple:
+        return Enum, (self.name,)
+
+    def __repr__(self) -> str:
+        return self.name
+
+
+@dataclass(frozen=True)
+class Data:
+    """Client memory given element by element (indices, list names): a numpy array."""
+
+    dtype: str
+    values: tuple
+
+    def array(self) -> np.ndarray:
+        return np.array(self.values, dtype=self.dtype)
+
+    def source(self) -> str:
+        return f"np.array({list(self.values)!r}, dtype=np.{self.dtype})"
+
+
+@dataclass(frozen=True)
+class Pattern:
+    """A larger block of client memory (vertex arrays, stipples): ``count`` elements of
+    ``dtype`` following a fixed pattern, small values so that draws stay ordinary."""
+
+    dtype: str
+    count: int
+    seed: int
+
+    def array(self) -> np.ndarray:
+        return pattern(self.dtype, self.count, self.seed)
+
+    def source(self) -> str:
+        return f"pattern({self.dtype!r}, {self.count}, {self.seed})"
+
+
+def pattern(dtype: str, count: int, seed: int) -> np.ndarray:
+    """Values -3 .. 7 (halved for floats, 0 .. 10 when unsigned) in a fixed order."""
+    values = (np.arange(count) * 7 + seed) % 11 - 3
+    kind = np.dtype(dtype).kind
+    if kind == "f":
+        return (values / 2.0).astype(dtype)
+    if kind == "u":
+        return (values + 3).astype(dtype)
+    return values.astype(dtype)
+
+
+PATTERN_SOURCE = """def pattern(dtype, count, seed):
+    values = (np.arange(count) * 7 + seed) % 11 - 3
+    kind = np.dtype(dtype).kind
+    if kind == "f":
+        return (values / 2.0).astype(dtype)
+    if kind == "u":
+        return (values + 3).astype(dtype)
+    return values.astype(dtype)
+"""
+
+
+@dataclass(frozen=True)
+class Out:
+    """An output buffer of ``size`` bytes the command writes into (glReadPixels,
+    glGetPolygonStipple), filled with 0xA5 first; what it holds afterwards is compared."""
+
+    size: int
+
+    def array(self) -> np.ndarray:
+        return np.full(self.size, SENTINEL_BYTE, np.uint8)
+
+    def source(self) -> str:
+        return f"np.full({self.size}, {SENTINEL_BYTE:#x}, np.uint8)"
+
+
+SENTINEL_BYTE = 0xA5
