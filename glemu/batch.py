@@ -66,45 +66,62 @@ class Segment:
         return [tuple(change.tolist()) for change in self.events["material"][1]]
 
 
-class VertexBatch:
-    """Vertices and attribute events being collected, as Python lists until frozen."""
+def _float64(values: list) -> np.ndarray:
+    """A flat list of numbers as a new float64 array: ``np.fromiter`` converts a list of
+    Python floats about 1.5 times as fast as ``np.array``, which decides what it refuses
+    (raising as it always did)."""
+    try:
+        return np.fromiter(values, np.float64, len(values))
+    except (TypeError, ValueError):
+        return np.array(values, dtype=np.float64)
 
-    __slots__ = ("positions", "_segments") + tuple(
-        f"{name}_{part}" for name, _ in EVENT_CHANNELS for part in ("at", "values")
-    )
+
+def _rows(at: np.ndarray, n: int) -> np.ndarray:
+    """For each of ``n`` vertices, how many of the (sorted) event indices ``at`` are at or
+    before it: the row of its value in a table whose row 0 is the value before any event."""
+    return np.cumsum(np.bincount(at, minlength=n + 1)[:n])
+
+
+class VertexBatch:
+    """Vertices and attribute events being collected, as flat Python lists until frozen.
+
+    ``positions`` holds four numbers per vertex. Each channel of ``EVENT_CHANNELS`` is a flat
+    list of events, each ``len(positions)`` when it happened (four times the index of the
+    vertex it applies to) followed by the new value: one ``extend`` per call, which is what
+    the immediate-mode entry points (api/vertex.py) do inline.
+    """
+
+    __slots__ = ("positions", "_segments") + tuple(name for name, _ in EVENT_CHANNELS)
 
     def __init__(self) -> None:
         self._segments: list[Segment] = []
         self._open()
 
     def _open(self) -> None:
-        self.positions: list[float] = []
+        self.positions: list = []
         for name, _ in EVENT_CHANNELS:
-            setattr(self, f"{name}_at", [])
-            setattr(self, f"{name}_values", [])
+            setattr(self, name, [])
 
     def add_event(self, name: str, values: tuple) -> None:
-        getattr(self, f"{name}_at").append(len(self.positions) >> 2)
-        getattr(self, f"{name}_values").extend(values)
+        events = getattr(self, name)
+        events.append(len(self.positions))
+        events.extend(values)
 
     def add_segment(self, segment: Segment) -> None:
         self._close()
         self._segments.append(segment)
 
     def _close(self) -> None:
-        if self.positions or any(getattr(self, f"{name}_at") for name, _ in EVENT_CHANNELS):
+        if self.positions or any(getattr(self, name) for name, _ in EVENT_CHANNELS):
             self._segments.append(self._freeze_open())
             self._open()
 
     def _freeze_open(self) -> Segment:
-        positions = np.array(self.positions, dtype=np.float64).reshape(-1, 4)
-        events = {
-            name: (
-                np.array(getattr(self, f"{name}_at"), dtype=np.int64),
-                np.array(getattr(self, f"{name}_values"), dtype=np.float64).reshape(-1, size),
-            )
-            for name, size in EVENT_CHANNELS
-        }
+        positions = _float64(self.positions).reshape(-1, 4)
+        events = {}
+        for name, size in EVENT_CHANNELS:
+            flat = _float64(getattr(self, name)).reshape(-1, 1 + size)
+            events[name] = (flat[:, 0].astype(np.int64) >> 2, flat[:, 1:])
         return Segment(positions, events)
 
     def freeze(self) -> Segment:
@@ -113,17 +130,18 @@ class VertexBatch:
         segments = self._segments
         if len(segments) == 1:
             return segments[0]
+        if not segments:
+            return self._freeze_open()
         offsets = np.cumsum([0] + [len(s.positions) for s in segments])
-        positions = np.concatenate([s.positions for s in segments] or [np.zeros((0, 4))], axis=0)
+        positions = np.concatenate([s.positions for s in segments], axis=0)
         events = {}
-        for name, size in EVENT_CHANNELS:
+        for name, _ in EVENT_CHANNELS:
             at = [
                 s.events[name][0] + offset for s, offset in zip(segments, offsets[:-1], strict=True)
             ]
-            values = [s.events[name][1] for s in segments]
             events[name] = (
-                np.concatenate(at) if at else np.zeros(0, np.int64),
-                np.concatenate(values) if values else np.zeros((0, size)),
+                np.concatenate(at),
+                np.concatenate([s.events[name][1] for s in segments]),
             )
         return Segment(positions, events)
 
@@ -132,13 +150,21 @@ class VertexBatch:
         (``material``: both faces' packed materials when the batch began)."""
         segment = self.freeze()
         n = len(segment.positions)
-        vertex = np.arange(n)
         per_vertex = {}
         for name, size in ATTRIBUTES:
             at, values = segment.events[name]
-            table = np.concatenate([np.asarray(initial[name], np.float64).reshape(1, size), values])
-            # Vertex v takes the last event at or before it; row 0 of the table is `initial`.
-            per_vertex[name] = table[np.searchsorted(at, vertex, side="right")]
+            if not len(at):
+                per_vertex[name] = np.empty((n, size))
+                per_vertex[name][:] = initial[name]
+            elif len(at) == n and at[0] == 0 and (np.diff(at) == 1).all():
+                # The usual immediate-mode batch: one value given before each vertex.
+                per_vertex[name] = np.ascontiguousarray(values)
+            else:
+                table = np.concatenate(
+                    [np.asarray(initial[name], np.float64).reshape(1, size), values]
+                )
+                # Vertex v takes the last event at or before it; row 0 of the table is `initial`.
+                per_vertex[name] = table[_rows(at, n)]
         at, changes = segment.events["material"]
         if len(at):
             assert material is not None, "a batch with glMaterial calls needs the material"
@@ -148,6 +174,5 @@ class VertexBatch:
                 given = changes[:, width + column] > 0
                 if given.any():
                     table = np.concatenate([[material[column]], changes[given, column]])
-                    row = np.searchsorted(at[given], vertex, side="right")
-                    per_vertex["material"][:, column] = table[row]
+                    per_vertex["material"][:, column] = table[_rows(at[given], n)]
         return Vertices(positions=segment.positions, **per_vertex)

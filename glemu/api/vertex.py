@@ -10,13 +10,15 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import Any
 
+import numpy as np
+
 from .. import enums as E
-from ..batch import VertexBatch
+from ..batch import Segment, VertexBatch
 from ..context import Context, _current, current_context
 from ..lighting import apply_material_change, packed_materials
 from ..pipeline import draw
 from .command import Command, gl_command
-from .convert import TYPE_SUFFIXES, components, floats
+from .convert import TYPE_SUFFIXES, components, floats, to_float
 
 PRIMITIVE_MODES = frozenset(
     {
@@ -32,10 +34,6 @@ PRIMITIVE_MODES = frozenset(
         E.GL_POLYGON,
     }
 )
-
-
-def _context() -> Context:
-    return _current.context or current_context()
 
 
 @gl_command("glBegin", convert=lambda mode: (int(mode),), brackets="begin")
@@ -61,17 +59,24 @@ def end(ctx: Context) -> None:
     ctx.batch = None
     if ctx.compiling is None:
         ctx.vertex_sink = None
+    # The attribute calls between glBegin and glEnd only record events (nothing can read
+    # the current values before glEnd): the current values become the last ones given.
+    _set_current_values(ctx, batch.freeze())
     vertices = batch.resolve(ctx.batch_initial, ctx.batch_material)
     if len(vertices):
         draw(ctx, mode, vertices)
 
 
-def _append_segment(ctx: Context, segment: Any) -> None:
+def _set_current_values(ctx: Context, segment: Segment) -> None:
+    for name, values in segment.last_values().items():
+        setattr(ctx.current, name, values)
+
+
+def _append_segment(ctx: Context, segment: Segment) -> None:
     """Replay vertices and attribute changes recorded in a display list."""
     if ctx.batch is not None:
         ctx.batch.add_segment(segment)
-    for name, values in segment.last_values().items():
-        setattr(ctx.current, name, values)
+    _set_current_values(ctx, segment)
     for change in segment.material_changes():
         apply_material_change(ctx.lighting, change)
 
@@ -79,80 +84,186 @@ def _append_segment(ctx: Context, segment: Any) -> None:
 APPEND_SEGMENT = Command("vertices", _append_segment, allowed_in_begin=True)
 
 
-# -- glVertex ----------------------------------------------------------------------------
+# -- the hot path ------------------------------------------------------------------------
+#
+# Each call looks the current context up afresh (``make_current`` may switch it at any
+# time, and ``vertex_sink`` changes at glBegin, glEnd and glNewList), then appends to its
+# sink with one ``extend``: a vertex's four coordinates, or an event (the sink's
+# ``len(positions)`` and the new value, see batch.VertexBatch). With no sink (outside
+# glBegin/glEnd and not compiling) an attribute call sets the current value at once. This
+# is ``Context.set_current`` inlined, except that inside glBegin/glEnd the current value is
+# set by glEnd; while compiling it is set when the list's vertices run.
+#
+# The coordinates of glVertex{2,3,4}f are kept as given (numpy scalars, ints, bools) and
+# converted to float64 with the batch; attribute values are converted with float() at once.
 
 
 def glVertex2f(x: float, y: float) -> None:  # noqa: N802 - GL's names
-    sink = _context().vertex_sink
+    sink = (_current.context or current_context()).vertex_sink
     if sink is not None:
         sink.positions.extend((x, y, 0.0, 1.0))
 
 
 def glVertex3f(x: float, y: float, z: float) -> None:  # noqa: N802
-    sink = _context().vertex_sink
+    sink = (_current.context or current_context()).vertex_sink
     if sink is not None:
         sink.positions.extend((x, y, z, 1.0))
 
 
 def glVertex4f(x: float, y: float, z: float, w: float) -> None:  # noqa: N802
-    sink = _context().vertex_sink
+    sink = (_current.context or current_context()).vertex_sink
     if sink is not None:
         sink.positions.extend((x, y, z, w))
 
 
+def glNormal3f(x: float, y: float, z: float) -> None:  # noqa: N802
+    ctx = _current.context or current_context()
+    sink = ctx.vertex_sink
+    if sink is None:
+        ctx.current.normal = (float(x), float(y), float(z))
+    else:
+        sink.normal.extend((len(sink.positions), float(x), float(y), float(z)))
+
+
+def glColor3f(r: float, g: float, b: float) -> None:  # noqa: N802
+    ctx = _current.context or current_context()
+    sink = ctx.vertex_sink
+    if sink is None:
+        ctx.current.color = (float(r), float(g), float(b), 1.0)
+    else:
+        sink.color.extend((len(sink.positions), float(r), float(g), float(b), 1.0))
+
+
+def glColor4f(r: float, g: float, b: float, a: float) -> None:  # noqa: N802
+    ctx = _current.context or current_context()
+    sink = ctx.vertex_sink
+    if sink is None:
+        ctx.current.color = (float(r), float(g), float(b), float(a))
+    else:
+        sink.color.extend((len(sink.positions), float(r), float(g), float(b), float(a)))
+
+
+# convert.to_float's "ub" conversion (Mesa's UBYTE_TO_FLOAT) of every byte.
+_UBYTE_TO_FLOAT = tuple(to_float("ub", c, True) for c in range(256))
+
+
+def glColor3ub(r: int, g: int, b: int) -> None:  # noqa: N802
+    # Wrapped to a byte as ctypes wraps it, then looked up.
+    table = _UBYTE_TO_FLOAT
+    red, green, blue = table[int(r) & 0xFF], table[int(g) & 0xFF], table[int(b) & 0xFF]
+    ctx = _current.context or current_context()
+    sink = ctx.vertex_sink
+    if sink is None:
+        ctx.current.color = (red, green, blue, 1.0)
+    else:
+        sink.color.extend((len(sink.positions), red, green, blue, 1.0))
+
+
+def glTexCoord2f(s: float, t: float) -> None:  # noqa: N802
+    ctx = _current.context or current_context()
+    sink = ctx.vertex_sink
+    if sink is None:
+        ctx.current.texcoord = (float(s), float(t), 0.0, 1.0)
+    else:
+        sink.texcoord.extend((len(sink.positions), float(s), float(t), 0.0, 1.0))
+
+
+def glEdgeFlag(flag: Any) -> None:  # noqa: N802
+    # A GLboolean byte, kept as Mesa keeps it: a float that means "edge" only when 1.0.
+    value = float(int(flag) & 0xFF)
+    ctx = _current.context or current_context()
+    sink = ctx.vertex_sink
+    if sink is None:
+        ctx.current.edge_flag = (value,)
+    else:
+        sink.edge_flag.extend((len(sink.positions), value))
+
+
+def glEdgeFlagv(flag: Any) -> None:  # noqa: N802
+    glEdgeFlag(components(flag, 1, "glEdgeFlagv")[0])
+
+
+# -- every other form --------------------------------------------------------------------
+
+# Python floats and bools (and the numbers of numeric numpy arrays) convert to float64 in
+# the batch exactly as float() converts them, so the float forms keep them as given and call
+# float() now on anything else: numpy scalars, strings, Python ints (which may be too large
+# for a float: the OverflowError comes from the call), or what float() refuses.
+_PLAIN_NUMBERS = frozenset((float, bool))
+
+
+def _float_components(values: Any, size: int, name: str) -> tuple:
+    """A float v-form's components: convert.components(values, size, name) with float()
+    applied, without numpy's round trip for a 1-D numeric array or a tuple or list of
+    floats (numpy would also flatten nested sequences and stringify mixtures)."""
+    kind = type(values)
+    if (kind is tuple or kind is list) and len(values) >= size:
+        if _PLAIN_NUMBERS.issuperset(map(type, values)):
+            return tuple(values[:size])
+    elif kind is np.ndarray and values.ndim == 1 and len(values) >= size:
+        if values.dtype.kind in "fiub":
+            return tuple(values[:size].tolist())
+    return tuple(map(float, components(values, size, name)))
+
+
+def _float_arguments(args: tuple, size: int, name: str) -> tuple:
+    _counted(args, size, name)
+    if _PLAIN_NUMBERS.issuperset(map(type, args)):
+        return args
+    return tuple(map(float, args))
+
+
+def _values_of(name: str, size: int, suffix: str, normalized: bool, vector: bool):
+    """The function giving a form's values from its arguments: numbers float64 converts
+    as convert.floats(suffix, values, normalized) would."""
+    if suffix in ("f", "d"):
+        if vector:
+            return lambda values: _float_components(values, size, name)
+        return lambda *args: _float_arguments(args, size, name)
+
+    if vector:
+        return lambda values: floats(suffix, components(values, size, name), normalized)
+    return lambda *args: floats(suffix, _counted(args, size, name), normalized)
+
+
+def _counted(args: tuple, size: int, name: str) -> tuple:
+    if len(args) != size:
+        raise TypeError(f"{name} takes {size} values, got {len(args)}")
+    return args
+
+
 def _vertex_variant(name: str, size: int, suffix: str, vector: bool) -> Callable[..., None]:
     padding = (0.0, 1.0)[size - 2 :] if size < 4 else ()  # to (x, y, z, w): z = 0, w = 1
+    values_of = _values_of(name, size, suffix, False, vector)
 
     def vertex(*args: Any) -> None:
-        values = components(args[0], size, name) if vector else args
-        if len(values) != size:
-            raise TypeError(f"{name} takes {size} coordinates, got {len(values)}")
-        sink = _context().vertex_sink
+        values = values_of(*args)
+        sink = (_current.context or current_context()).vertex_sink
         if sink is not None:
-            sink.positions.extend(floats(suffix, values) + padding)
+            sink.positions.extend(values + padding)
 
     vertex.__name__ = vertex.__qualname__ = name
     return vertex
 
 
-# -- attributes --------------------------------------------------------------------------
-
-
 def _attribute_variant(
     name: str, attribute: str, size: int, suffix: str, vector: bool, fill: tuple
 ) -> Callable[..., None]:
-    """glColor3ub & co.: convert, pad to the attribute's full size, set as current."""
-    normalized = attribute in ("color", "normal")
+    """glColor3ub & co.: convert, pad to the attribute's full size, set as current (as
+    glColor3f does; the current value's numbers are floats)."""
+    values_of = _values_of(name, size, suffix, attribute in ("color", "normal"), vector)
 
     def set_attribute(*args: Any) -> None:
-        values = components(args[0], size, name) if vector else args
-        if len(values) != size:
-            raise TypeError(f"{name} takes {size} components, got {len(values)}")
-        _context().set_current(attribute, floats(suffix, values, normalized) + fill)
+        values = values_of(*args)
+        ctx = _current.context or current_context()
+        sink = ctx.vertex_sink
+        if sink is None:
+            setattr(ctx.current, attribute, tuple(map(float, values)) + fill)
+        else:
+            getattr(sink, attribute).extend((len(sink.positions),) + values + fill)
 
     set_attribute.__name__ = set_attribute.__qualname__ = name
     return set_attribute
-
-
-def glColor3f(r: float, g: float, b: float) -> None:  # noqa: N802
-    _context().set_current("color", (float(r), float(g), float(b), 1.0))
-
-
-def glColor4f(r: float, g: float, b: float, a: float) -> None:  # noqa: N802
-    _context().set_current("color", (float(r), float(g), float(b), float(a)))
-
-
-def glNormal3f(x: float, y: float, z: float) -> None:  # noqa: N802
-    _context().set_current("normal", (float(x), float(y), float(z)))
-
-
-def glEdgeFlag(flag: Any) -> None:  # noqa: N802
-    # A GLboolean byte, kept as Mesa keeps it: a float that means "edge" only when 1.0.
-    _context().set_current("edge_flag", (float(int(flag) & 0xFF),))
-
-
-def glEdgeFlagv(flag: Any) -> None:  # noqa: N802
-    glEdgeFlag(components(flag, 1, "glEdgeFlagv")[0])
 
 
 def _variants() -> dict[str, Callable[..., None]]:
@@ -187,7 +298,9 @@ def _variants() -> dict[str, Callable[..., None]]:
         glVertex4f=glVertex4f,
         glColor3f=glColor3f,
         glColor4f=glColor4f,
+        glColor3ub=glColor3ub,
         glNormal3f=glNormal3f,
+        glTexCoord2f=glTexCoord2f,
         glEdgeFlag=glEdgeFlag,
         glEdgeFlagv=glEdgeFlagv,
     )
