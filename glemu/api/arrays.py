@@ -152,9 +152,9 @@ def fetch_arrays(ctx: Context, indices: np.ndarray) -> dict[str, np.ndarray | No
     a disabled attribute is None (it takes the current value when drawn)."""
     fetched: dict[str, np.ndarray | None] = {}
     vertex = ctx.arrays[E.GL_VERTEX_ARRAY]
-    raw = _to_float(_gather(vertex, indices), vertex.type, False)
     positions = np.tile(np.array([0.0, 0.0, 0.0, 1.0]), (len(indices), 1))
-    positions[:, : vertex.size] = raw
+    if vertex.enabled:  # glArrayElement without it still sets the other attributes
+        positions[:, : vertex.size] = _to_float(_gather(vertex, indices), vertex.type, False)
     fetched["positions"] = positions
     for name, size in ATTRIBUTES:
         state = ctx.arrays[_ARRAY_OF_ATTRIBUTE[name]]
@@ -248,10 +248,9 @@ def draw_elements(ctx: Context, mode: int, count: int, kind: int, indices: Any) 
 
 def glArrayElement(i: int) -> None:  # noqa: N802 - GL's name
     """One vertex from the enabled arrays, as the equivalent glColor/glNormal/.../glVertex
-    calls (so it works in immediate mode and is read at once inside a display list)."""
+    calls (so it works in immediate mode and is read at once inside a display list). With
+    the vertex array disabled the attributes are still set, as Mesa sets them."""
     ctx = current_context()
-    if not ctx.arrays[E.GL_VERTEX_ARRAY].enabled:
-        return
     fetched = fetch_arrays(ctx, np.array([int(i)], dtype=np.int64))
     for name, _ in ATTRIBUTES:
         values = fetched[name]
@@ -261,7 +260,8 @@ def glArrayElement(i: int) -> None:  # noqa: N802 - GL's name
             glEdgeFlag(values[0, 0])
         else:
             ctx.set_current(name, tuple(values[0].tolist()))
-    VARIANTS["glVertex4dv"](fetched["positions"][0])  # type: ignore[index]
+    if ctx.arrays[E.GL_VERTEX_ARRAY].enabled:
+        VARIANTS["glVertex4dv"](fetched["positions"][0])  # type: ignore[index]
 
 
 # glInterleavedArrays formats (GL 2.1 table 2.5): (texcoord size, color size, color type,
@@ -298,11 +298,11 @@ def _convert_interleaved(fmt: Any, stride: Any, pointer: Any) -> tuple:
 
 @gl_command("glInterleavedArrays", convert=_convert_interleaved, compiled=False)
 def interleaved_arrays(ctx: Context, fmt: int, stride: int, memory: Any) -> None:
+    if stride < 0:  # checked before the format, as Mesa does
+        ctx.set_error(E.GL_INVALID_VALUE)
+        return
     if fmt not in _INTERLEAVED:
         ctx.set_error(E.GL_INVALID_ENUM)
-        return
-    if stride < 0:
-        ctx.set_error(E.GL_INVALID_VALUE)
         return
     tex_size, color_size, color_type, has_normal, vertex_size = _INTERLEAVED[fmt]
     float_size = 4

@@ -145,12 +145,17 @@ def _int_query(values: tuple | None, color: bool, rounded: bool = False) -> np.n
     if values is None:
         return None
     floats = np.array(values, np.float32).astype(np.float64)
-    whole = round_half_away if rounded else int
+    whole = round_half_away if rounded else _truncated
     converted = [scaled_to_int(v) if color else whole(v) for v in floats]
     return np.array(converted, np.int64).astype(np.int32)
 
 
 _pair = lambda light, pname: (int(light), int(pname))  # noqa: E731
+
+
+def _truncated(value: float) -> int:
+    """C's (GLint) cast as x86 performs it: out of range (and NaN) gives INT_MIN."""
+    return int(value) if -2147483648.0 <= value < 2147483648.0 else -2147483648
 
 
 @gl_command("glGetLightfv", convert=_pair, compiled=False)
@@ -195,6 +200,8 @@ def _material(name: str, vector: bool, integer: bool):
             ):
                 return
         if pname == E.GL_COLOR_INDEXES:
+            if ctx.compiling is not None and not ctx.compile_and_execute:
+                return  # GL_COMPILE: not executed (the list does not keep color indexes)
             for f in FACES[face]:
                 lighting = ctx.lighting
                 lighting.materials[f] = replace(lighting.materials[f], color_indexes=values)

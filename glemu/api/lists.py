@@ -11,6 +11,7 @@ from .. import state as S
 from ..batch import VertexBatch
 from ..context import Context
 from .command import flush_list_vertices, gl_command
+from .list_batches import fuse_batches
 from .queries import refused_in_begin
 
 # glCallLists' types: numpy dtypes, or the byte counts of GL_2_BYTES .. GL_4_BYTES, whose
@@ -74,13 +75,19 @@ def new_list(ctx: Context, name: int, mode: int) -> None:
     ctx.vertex_sink = ctx.list_vertices
 
 
-@gl_command("glEndList", compiled=False)
+@gl_command("glEndList", compiled=False, allowed_in_begin=True)
 def end_list(ctx: Context) -> None:
+    if ctx.primitive_mode is not None:
+        # Inside a glBegin that GL_COMPILE_AND_EXECUTE executed, Mesa's _mesa_EndList sets
+        # the error and still ends the list; inside any other glBegin it does nothing.
+        ctx.set_error(E.GL_INVALID_OPERATION)
+        if ctx.compiling is None:
+            return
     if ctx.compiling is None:
         ctx.set_error(E.GL_INVALID_OPERATION)
         return
     flush_list_vertices(ctx)
-    ctx.lists[ctx.compiling_name] = ctx.compiling
+    ctx.lists[ctx.compiling_name] = fuse_batches(ctx.compiling)
     ctx.highest_list_name = max(ctx.highest_list_name, ctx.compiling_name)
     ctx.compiling = None
     ctx.compiling_name = 0
@@ -103,6 +110,9 @@ def execute_list(ctx: Context, name: int) -> None:
 
 @gl_command("glCallList", convert=lambda name: (int(name),), allowed_in_begin=True)
 def call_list(ctx: Context, name: int) -> None:
+    if name == 0:  # Mesa: "glCallList(list==0)"
+        ctx.set_error(E.GL_INVALID_VALUE)
+        return
     execute_list(ctx, name)
 
 
@@ -142,11 +152,11 @@ def _convert_call_lists(*args: Any) -> tuple:
 
 @gl_command("glCallLists", convert=_convert_call_lists, allowed_in_begin=True)
 def call_lists(ctx: Context, count: int, kind: int, names: np.ndarray | None) -> None:
+    if kind not in _LIST_NAME_TYPES:  # checked before the count, as Mesa does
+        ctx.set_error(E.GL_INVALID_ENUM)
+        return
     if count < 0:
         ctx.set_error(E.GL_INVALID_VALUE)
-        return
-    if kind not in _LIST_NAME_TYPES:
-        ctx.set_error(E.GL_INVALID_ENUM)
         return
     for name in names.tolist():  # type: ignore[union-attr]
         execute_list(ctx, ctx.list_state.base + int(name))

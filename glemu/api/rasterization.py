@@ -125,23 +125,30 @@ def polygon_stipple(ctx: Context, pattern: np.ndarray) -> None:
     ctx.polygon_stipple.pattern = pattern
 
 
-@gl_command("glGetPolygonStipple", compiled=False)
-def _get_polygon_stipple(ctx: Context) -> np.ndarray:
-    row_bytes, first, first_bit, lsb_first = _bitmap_layout(ctx.pixel_store.values, "PACK")
-    offsets, bits = _bit_positions((row_bytes, first, first_bit, lsb_first))
-    out = np.zeros(offsets.max() + 1, np.uint8)
-    np.bitwise_or.at(out, offsets[ctx.polygon_stipple.pattern], bits[ctx.polygon_stipple.pattern])
-    return out
+@gl_command("glGetPolygonStipple", convert=lambda target: (target,), compiled=False)
+def _get_polygon_stipple(ctx: Context, target: np.ndarray | None) -> np.ndarray:
+    """Pack the pattern under GL_PACK_* into ``target`` (a new zeroed array if None) as
+    Mesa's _mesa_pack_bitmap does: row by row, each row's bytes cleared and then written, so
+    a row spilling into the next row's first byte is overwritten by it and the skipped rows
+    and bytes are left as they were."""
+    offsets, bits = _bit_positions(_bitmap_layout(ctx.pixel_store.values, "PACK"))
+    if target is None:
+        target = np.zeros(offsets.max() + 1, np.uint8)
+    if offsets.max() >= target.size:
+        raise ValueError(f"glGetPolygonStipple needs {offsets.max() + 1} bytes")
+    pattern = ctx.polygon_stipple.pattern
+    for row in range(32):
+        target[offsets[row, 0] : offsets[row, -1] + 1] = 0
+        np.bitwise_or.at(target, offsets[row][pattern[row]], bits[row][pattern[row]])
+    return target
 
 
 def glGetPolygonStipple(mask: Any = None) -> np.ndarray:  # noqa: N802 - GL's name
     """The pattern as GLubytes packed under GL_PACK_*; into ``mask`` when given. (PyOpenGL
     3.1's own wrapper of this command fails without an array passed in.)"""
-    packed = _get_polygon_stipple()
     if mask is None:
-        return packed
-    target = np.asarray(mask).reshape(-1).view(np.uint8)
-    target[: len(packed)] = packed[: target.size]
+        return _get_polygon_stipple(None)
+    _get_polygon_stipple(np.asarray(mask).reshape(-1).view(np.uint8))
     return mask
 
 
