@@ -239,21 +239,56 @@ def draw(ctx: Context, mode: int, vertices: Vertices) -> None:
     """Draw one batch of ``mode`` primitives into the framebuffer (triangles: later, with
     the batches that follow it; see the module's doc)."""
     if mode in TRIANGLE_MODES:
-        if len(vertices):
-            # glMaterial in a later batch changes the state's material before this batch is
-            # drawn, so the batch keeps the one it was given.
-            material = vertices.material
-            if material is None:
-                material = L.packed_materials(ctx.lighting)
-            ctx.deferred_batches.append((mode, vertices, material))
+        _defer(ctx, (mode,), (len(vertices),), vertices)
         return
     ctx.finish_drawing()
+    if not len(vertices):
+        return
     if mode == E.GL_POINTS:
         _draw_points(ctx, vertices)
     elif mode in LINE_MODES:
         _draw_lines(ctx, mode, vertices)
     else:
         raise ValueError(f"not a primitive mode: {mode:#x}")
+
+
+def draw_batches(
+    ctx: Context, modes: tuple[int, ...], counts: tuple[int, ...], vertices: Vertices
+) -> None:
+    """Draw consecutive batches (``counts[k]`` vertices of ``modes[k]`` each) whose
+    vertices follow each other in ``vertices``, as drawing them one by one would."""
+    if all(mode in TRIANGLE_MODES for mode in modes):
+        _defer(ctx, modes, counts, vertices)
+        return
+    first = 0
+    for mode, count in zip(modes, counts, strict=True):
+        draw(ctx, mode, _slice(vertices, first, first + count))
+        first += count
+
+
+def _slice(vertices: Vertices, start: int, stop: int) -> Vertices:
+    material = None if vertices.material is None else vertices.material[start:stop]
+    return Vertices(
+        positions=vertices.positions[start:stop],
+        color=vertices.color[start:stop],
+        normal=vertices.normal[start:stop],
+        texcoord=vertices.texcoord[start:stop],
+        edge_flag=vertices.edge_flag[start:stop],
+        material=material,
+    )
+
+
+def _defer(
+    ctx: Context, modes: tuple[int, ...], counts: tuple[int, ...], vertices: Vertices
+) -> None:
+    if not len(vertices):
+        return
+    # glMaterial in a later batch changes the state's material before these are drawn, so
+    # they keep the one they were given.
+    material = vertices.material
+    if material is None:
+        material = L.packed_materials(ctx.lighting)
+    ctx.deferred_batches.append((modes, counts, vertices, material))
 
 
 def _draw_points(ctx: Context, vertices: Vertices) -> None:
@@ -359,23 +394,28 @@ def _offset(ctx: Context) -> tuple[float, float]:
 
 def draw_deferred(ctx: Context) -> None:
     """Draw the triangle batches waiting in ``ctx.deferred_batches``, as one."""
-    batches, ctx.deferred_batches = ctx.deferred_batches, []
+    deferred, ctx.deferred_batches = ctx.deferred_batches, []
     if ctx.viewport.width == 0 or ctx.viewport.height == 0:
         return
-    _draw_triangles(ctx, batches)
+    _draw_triangles(ctx, deferred)
 
 
-def _joined(batches: list[tuple[int, Vertices, np.ndarray]]) -> Vertices:
+# What waits in Context.deferred_batches: batches' modes and vertex counts, their
+# vertices one after the other, and their material: (n, 34) per vertex or (34,) for all.
+Deferred = tuple[tuple[int, ...], tuple[int, ...], Vertices, np.ndarray]
+
+
+def _joined(deferred: list[Deferred]) -> Vertices:
     """One batch's worth of vertices from several, with per-vertex materials when they
     are not all drawn with the same one."""
-    if len(batches) == 1:
-        return batches[0][1]
-    parts = [vertices for _, vertices, _ in batches]
-    first = batches[0][2]
+    if len(deferred) == 1:
+        return deferred[0][2]
+    parts = [vertices for _, _, vertices, _ in deferred]
+    first = deferred[0][3]
     material = None
-    if any(m.ndim == 2 or not np.array_equal(m, first) for _, _, m in batches):
+    if any(m.ndim == 2 or not np.array_equal(m, first) for *_, m in deferred):
         material = np.concatenate(
-            [np.broadcast_to(m, (len(v), m.shape[-1])) for _, v, m in batches]
+            [np.broadcast_to(m, (len(v), m.shape[-1])) for _, _, v, m in deferred]
         )
     return Vertices(
         positions=np.concatenate([v.positions for v in parts]),
@@ -387,8 +427,8 @@ def _joined(batches: list[tuple[int, Vertices, np.ndarray]]) -> Vertices:
     )
 
 
-def _draw_triangles(ctx: Context, batches: list[tuple[int, Vertices, np.ndarray]]) -> None:
-    vertices = _joined(batches)
+def _draw_triangles(ctx: Context, deferred: list[Deferred]) -> None:
+    vertices = _joined(deferred)
     modes = _polygon_modes(ctx)
     # The draw pipeline takes over two-sided colors and the offset when it runs at all.
     through_draw = modes is not None and (
@@ -398,7 +438,7 @@ def _draw_triangles(ctx: Context, batches: list[tuple[int, Vertices, np.ndarray]
         or any(modes.offset_modes)
         or (ctx.lighting.two_side and ctx.enabled[E.GL_LIGHTING])
     )
-    material = batches[0][2] if vertices.material is None else None
+    material = deferred[0][3] if vertices.material is None else None
     shaded = vertex_stage(ctx, vertices, not through_draw, material)
     clip = shaded.clip
     planes = _clip_planes(ctx)
@@ -407,13 +447,19 @@ def _draw_triangles(ctx: Context, batches: list[tuple[int, Vertices, np.ndarray]
     beyond = (np.abs(clip[:, :3]) > clip[:, 3:4]).any(axis=1)  # outside -w <= x, y, z <= w
     if len(planes) > len(FRUSTUM_PLANES):
         beyond |= outside(clip, planes[len(FRUSTUM_PLANES) :])
-    counts = [len(batch_vertices) for _, batch_vertices, _ in batches]
+    batches = [
+        (mode, count)
+        for batch_modes, batch_counts, *_ in deferred
+        for mode, count in zip(batch_modes, batch_counts, strict=True)
+    ]
+    counts = [count for _, count in batches]
     firsts = np.cumsum([0] + counts[:-1])
-    batch_beyond = np.logical_or.reduceat(beyond, firsts)
+    # Whether some vertex of each batch needs clipping (batches without vertices: no).
+    batch_beyond = np.logical_or.reduceat(np.append(beyond, False), firsts) & (
+        np.array(counts) > 0
+    )
     parts, flag_parts = [], []
-    for (mode, _, _), first, count, clipping in zip(
-        batches, firsts, counts, batch_beyond, strict=True
-    ):
+    for (mode, count), first, clipping in zip(batches, firsts, batch_beyond, strict=True):
         split = bool(clipping) or shaded.two_sided or through_draw
         part = triangles(mode, count, clipping=split) + first
         parts.append(part)
@@ -423,7 +469,9 @@ def _draw_triangles(ctx: Context, batches: list[tuple[int, Vertices, np.ndarray]
                 # The edge from a triangle's vertex k is drawn when the primitive's edge is
                 # a boundary and the vertex's edge flag is set (draw_pipe_unfilled.c).
                 starts = vertices.edge_flag[part[:, :3], 0] != 0.0
-                flags &= (starts * np.array([EDGE_0, EDGE_1, EDGE_2])).sum(axis=1) | RESET_STIPPLE
+                flags = flags & (
+                    (starts * np.array([EDGE_0, EDGE_1, EDGE_2])).sum(axis=1) | RESET_STIPPLE
+                )
             flag_parts.append(flags)
     tris = np.concatenate(parts)
     if len(tris) == 0:

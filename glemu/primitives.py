@@ -11,6 +11,8 @@ for the segment that closes a line loop.
 
 from __future__ import annotations
 
+from functools import lru_cache
+
 import numpy as np
 
 from . import enums as E
@@ -34,6 +36,14 @@ def _with_provoking_last(tris: np.ndarray) -> np.ndarray:
     return np.concatenate([tris, tris[:, 2:3]], axis=1)
 
 
+def _read_only(array: np.ndarray) -> np.ndarray:
+    array.flags.writeable = False
+    return array
+
+
+# Batches repeat their sizes (every stack of a sphere has as many vertices), so each
+# assembly is computed once; the results are shared, hence read-only.
+@lru_cache(maxsize=512)
 def triangles(mode: int, n: int, clipping: bool) -> np.ndarray:
     """(m, 4) int64 rows (v0, v1, v2, provoking vertex) for ``n`` vertices of ``mode``.
 
@@ -63,7 +73,7 @@ def triangles(mode: int, n: int, clipping: bool) -> np.ndarray:
             # llvmpipe's own setup of unclipped quads splits along the 1st-3rd diagonal.
             halves = [(q, q + 1, q + 2), (q, q + 2, last)]
         tris = np.stack([np.stack([*h, last], axis=1) for h in halves], axis=1).reshape(-1, 4)
-        return tris.astype(np.int64)
+        return _read_only(tris.astype(np.int64))
     elif mode == E.GL_QUAD_STRIP:
         q = np.arange(0, n - 3, 2)
         tris = np.concatenate(
@@ -76,9 +86,10 @@ def triangles(mode: int, n: int, clipping: bool) -> np.ndarray:
         tris = np.stack([i + 1, i + 2, np.zeros_like(i)], axis=1)
     else:
         raise ValueError(f"not a triangle mode: {mode:#x}")
-    return _with_provoking_last(tris.reshape(-1, 3).astype(np.int64))
+    return _read_only(_with_provoking_last(tris.reshape(-1, 3).astype(np.int64)))
 
 
+@lru_cache(maxsize=512)
 def triangle_flags(mode: int, n: int) -> np.ndarray:
     """(m,) int64 flags of ``triangles(mode, n, clipping=True)``, as draw_decompose gives
     them: clip.EDGE_k where the edge from the triangle's vertex k to the next is a boundary
@@ -88,18 +99,19 @@ def triangle_flags(mode: int, n: int) -> np.ndarray:
     if mode in (E.GL_QUADS, E.GL_QUAD_STRIP):
         count = len(np.arange(0, n - 3, 4 if mode == E.GL_QUADS else 2))
         # (0, 1, 3): 0-1 and 3-0; (1, 2, 3): 1-2 and 2-3.
-        return np.tile([RESET_STIPPLE | EDGE_0 | EDGE_2, EDGE_0 | EDGE_1], count).astype(np.int64)
+        flags = np.tile([RESET_STIPPLE | EDGE_0 | EDGE_2, EDGE_0 | EDGE_1], count)
+        return _read_only(flags.astype(np.int64))
     if mode == E.GL_POLYGON:
         # (i + 1, i + 2, 0): the outline 1-2, 2-3, ...; the first adds 0-1, the last n-1 - 0.
         flags = np.full(max(n - 2, 0), EDGE_0, np.int64)
         if len(flags):
             flags[0] |= RESET_STIPPLE | EDGE_2
             flags[-1] |= EDGE_1
-        return flags
+        return _read_only(flags)
     if mode == E.GL_TRIANGLES:
-        return np.full(len(np.arange(0, n - 2, 3)), all_edges, np.int64)
+        return _read_only(np.full(len(np.arange(0, n - 2, 3)), all_edges, np.int64))
     if mode in (E.GL_TRIANGLE_STRIP, E.GL_TRIANGLE_FAN):
-        return np.full(max(n - 2, 0), all_edges, np.int64)
+        return _read_only(np.full(max(n - 2, 0), all_edges, np.int64))
     raise ValueError(f"not a triangle mode: {mode:#x}")
 
 

@@ -1,0 +1,98 @@
+"""Display lists: runs of glBegin / vertices / glEnd replayed as one op.
+
+A list compiled from a gluSphere holds one glBegin, one frozen vertex segment and one glEnd
+per stack. Replaying those three ops per stack costs a Python round of batch building and
+resolving each; ``fuse_batches`` (called by glEndList) replaces every run of such triples
+with one op that resolves the run's vertices as one stream and hands the pipeline all its
+batches at once. The stream gives each batch what replaying it alone would: a vertex takes
+the last value given before it in the run, or the current value when the list is called.
+
+The op keeps the ops it replaces and replays them instead wherever the fast path would not
+be exact: between glBegin and glEnd (the list's glBegin is then an error and its vertices
+join the open batch) and while a list is being compiled (COMPILE_AND_EXECUTE of a glCallList).
+Runs with glMaterial between their vertices, or a glBegin with a bad mode, are not fused.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from ..batch import Segment, VertexBatch
+from ..context import Context
+from ..pipeline import draw_batches
+from .command import Command
+from .vertex import APPEND_SEGMENT, PRIMITIVE_MODES, begin, end
+
+_BEGIN, _END = begin.command, end.command
+
+
+@dataclass(frozen=True)
+class BatchRun:
+    """Consecutive glBegin/glEnd batches of a list: modes, vertex counts, their vertices
+    and attribute events as one segment, and the ops they were compiled as."""
+
+    modes: tuple[int, ...]
+    counts: tuple[int, ...]
+    segment: Segment
+    ops: tuple
+
+
+def _replay_run(ctx: Context, run: BatchRun) -> None:
+    if ctx.primitive_mode is not None or ctx.compiling is not None:
+        for command, args in run.ops:
+            command.execute(ctx, args)
+        return
+    stream = VertexBatch()
+    stream.add_segment(run.segment)
+    vertices = stream.resolve(ctx.current_values())
+    for name, values in run.segment.last_values().items():
+        setattr(ctx.current, name, values)
+    draw_batches(ctx, run.modes, run.counts, vertices)
+
+
+REPLAY_RUN = Command("batch run", _replay_run, allowed_in_begin=True)
+
+
+def _batch_at(ops: list, i: int) -> tuple[int, Segment | None, int] | None:
+    """(mode, segment or None, ops used) when ops[i:] starts with a glBegin of a valid
+    mode, at most one vertex segment without glMaterial, and glEnd; else None."""
+    command, args = ops[i]
+    if command is not _BEGIN or args[0] not in PRIMITIVE_MODES:
+        return None
+    segment = None
+    j = i + 1
+    if j < len(ops) and ops[j][0] is APPEND_SEGMENT:
+        segment = ops[j][1][0]
+        if len(segment.events["material"][0]):
+            return None
+        j += 1
+    if j < len(ops) and ops[j][0] is _END:
+        return args[0], segment, j + 1 - i
+    return None
+
+
+def fuse_batches(ops: list) -> list:
+    """``ops`` with each run of two or more glBegin/vertices/glEnd batches as one op."""
+    fused: list = []
+    i = 0
+    while i < len(ops):
+        run: list = []
+        j = i
+        while j < len(ops) and (found := _batch_at(ops, j)) is not None:
+            run.append((found, j))
+            j += found[2]
+        if len(run) < 2:
+            fused.append(ops[i])
+            i += 1
+            continue
+        stream = VertexBatch()
+        for (_, segment, _), _ in run:
+            if segment is not None:
+                stream.add_segment(segment)
+        modes = tuple(mode for (mode, _, _), _ in run)
+        counts = tuple(
+            0 if segment is None else len(segment.positions) for (_, segment, _), _ in run
+        )
+        fused.append((REPLAY_RUN, (BatchRun(modes, counts, stream.freeze(), tuple(ops[i:j])),)))
+        i = j
+    return fused
