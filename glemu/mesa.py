@@ -87,10 +87,15 @@ class _Worker:
     """One worker process (``python -m MODULE MODE``, this module by default) and its pipe."""
 
     def __init__(
-        self, mode: str, env: dict[str, str], advice: str, module: str = "glemu.mesa"
+        self,
+        mode: str,
+        env: dict[str, str],
+        advice: str,
+        module: str = "glemu.mesa",
+        renderer: str = "Mesa",  # who draws there, for the messages
     ) -> None:
         env = dict(env, PYTHONPATH=os.pathsep.join(p for p in sys.path if p))
-        self._advice = advice
+        self._advice, self._renderer = advice, renderer
         self._process = subprocess.Popen(
             [sys.executable, "-m", module, mode],
             stdin=subprocess.PIPE,
@@ -125,7 +130,7 @@ class _Worker:
             self.close()
             raise MesaUnavailable(payload)
         if status == "error":
-            raise RuntimeError(f"the scene failed under Mesa:\n{payload}")
+            raise RuntimeError(f"the scene failed under {self._renderer}:\n{payload}")
         return payload
 
     def close(self) -> None:

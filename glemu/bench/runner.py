@@ -57,7 +57,9 @@ def start_glemu(threads: int) -> _Worker:
     """glemu's worker process, ``threads`` Numba threads and row bands."""
     env = {k: v for k, v in os.environ.items() if k not in ("PYOPENGL_PLATFORM", "GLEMU_SHADING")}
     env["NUMBA_NUM_THREADS"] = str(threads)
-    return _Worker("glemu", env, "glemu's bench worker died", module="glemu.bench.worker")
+    return _Worker(
+        "glemu", env, "glemu's bench worker died", module="glemu.bench.worker", renderer="glemu"
+    )
 
 
 def _sides(scene: BenchScene, glemu: _Worker, mesa: MesaRenderer | None) -> list[tuple]:

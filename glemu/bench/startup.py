@@ -4,7 +4,9 @@ Each run is a fresh ``python -m glemu.cli run PROGRAM -o FRAME.png`` timed from 
 before the process is started to the modification time of the PNG it writes (the same
 wall clock), and to its exit. The cold run has an empty Numba cache (``NUMBA_CACHE_DIR``
 a new temporary folder), so every kernel it uses is compiled; the warm runs that follow use
-the cache the cold run filled. Python's own bytecode caches are left as they are.
+the cache the cold run filled. Python's own bytecode caches are left as they are. For
+scale, the warm runs are followed by as many processes that only import glemu's GL, GLU
+and GLUT (no context, no kernel).
 """
 
 from __future__ import annotations
@@ -22,6 +24,7 @@ from typing import Any
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 DEFAULT_PROGRAM = EXAMPLES / "teapots.py"
+IMPORTS = "import glemu.GL, glemu.GLU, glemu.GLUT"  # the imports-alone figure's program
 
 
 def time_run(program: Path, cache: Path, frame: Path) -> dict[str, float]:
@@ -39,12 +42,22 @@ def time_run(program: Path, cache: Path, frame: Path) -> dict[str, float]:
     return {"first_frame": frame.stat().st_mtime - start, "exit": exited}
 
 
+def time_import(cache: Path) -> float:
+    """Seconds for a process that imports glemu's namespaces and exits."""
+    env = dict(os.environ, NUMBA_CACHE_DIR=str(cache))
+    start = time.time()
+    subprocess.run([sys.executable, "-c", IMPORTS], env=env, check=True)
+    return time.time() - start
+
+
 def measure(program: Path, warm_runs: int) -> dict[str, Any]:
-    """One cold run (an empty Numba cache), then ``warm_runs`` runs with the cache it made."""
+    """One cold run (an empty Numba cache), then ``warm_runs`` runs with the cache it made,
+    and as many runs of the imports alone."""
     with tempfile.TemporaryDirectory(prefix="glemu-bench-startup-") as folder:
         cache, frame = Path(folder) / "numba-cache", Path(folder) / "frame.png"
         cold = time_run(program, cache, frame)
         warm = [time_run(program, cache, frame) for _ in range(warm_runs)]
+        imports = [time_import(cache) for _ in range(warm_runs)]
     return {
         "program": str(program),
         "cold": cold,
@@ -53,6 +66,7 @@ def measure(program: Path, warm_runs: int) -> dict[str, Any]:
             "exit": statistics.median(run["exit"] for run in warm),
             "runs": warm,
         },
+        "imports_only": statistics.median(imports),
     }
 
 
@@ -67,9 +81,11 @@ def format_figures(figures: list[dict[str, Any]]) -> str:
         )
         cold = entry["cold"]
         lines.append(f"{name:<28} {'empty':<6} {cold['first_frame']:>13.2f} {cold['exit']:>8.2f}")
+        lines.append(f"{'(imports alone)':<28} {'warm':<6} {'':>13} {entry['imports_only']:>8.2f}")
     lines.append(
         "seconds from process start (python -m glemu.cli run PROGRAM) to the first frame's "
-        "PNG written, and to exit; empty: a fresh NUMBA_CACHE_DIR, warm: the cache it filled"
+        "PNG written, and to exit; empty: a fresh NUMBA_CACHE_DIR, warm: the cache it filled; "
+        f"imports alone: python -c '{IMPORTS}'"
     )
     return "\n".join(lines)
 
