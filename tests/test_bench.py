@@ -60,10 +60,12 @@ def test_every_scene_has_a_complete_row(bench_run):
     phong = rows["phong"]
     assert phong["gouraud_ms"] > 0
     assert phong["phong_over_gouraud"] == pytest.approx(phong["glemu_ms"] / phong["gouraud_ms"])
-    table = format_report(report)
+    table = format_report(report).splitlines()
     for scene in SCENES:
-        assert f"\n{scene.name} " in table
-    assert "x" in table.splitlines()[2] and "same" in table
+        line = next(line for line in table if line.startswith(f"{scene.name} "))
+        glemu_ms, mesa_ms, ratio, image = line.split()[3:7]
+        assert float(glemu_ms) > 0 and float(mesa_ms) > 0
+        assert ratio.endswith("x") and image == "same"
 
 
 @pytest.mark.parametrize("scene", SCENES, ids=lambda scene: scene.name)
@@ -81,6 +83,36 @@ def test_the_phong_row_is_shaded_per_pixel(bench_run):
     _, folder = bench_run
     phong, gouraud = _image(folder, "phong", GLEMU), _image(folder, "phong", GLEMU_GOURAUD)
     assert compare_images(phong, gouraud).bad_pixels > 0
+
+
+def test_startup_figures_time_a_cold_and_a_warm_glemu_run(tmp_path):
+    program = tmp_path / "clear.py"
+    program.write_text(CLEARING_PROGRAM)
+    run = _bench("--startup", "--program", str(program), "--json")
+    assert run.returncode == 0, run.stderr
+    (figures,) = json.loads(run.stdout)
+    assert figures["program"] == str(program)
+    for times in (figures["cold"], figures["warm"], *figures["warm"]["runs"]):
+        assert 0 < times["first_frame"] <= times["exit"]
+    assert len(figures["warm"]["runs"]) == 1 and figures["imports_only"] > 0
+
+
+# A program whose first frame needs no kernel, so that even its cold run is quick.
+CLEARING_PROGRAM = """
+from OpenGL.GL import *
+from OpenGL.GLUT import *
+
+def display():
+    glClearColor(0.2, 0.4, 0.6, 1.0)
+    glClear(GL_COLOR_BUFFER_BIT)
+    glutSwapBuffers()
+
+glutInit()
+glutInitDisplayMode(GLUT_DOUBLE | GLUT_RGB)
+glutCreateWindow(b"clear")
+glutDisplayFunc(display)
+glutMainLoop()
+"""
 
 
 def test_without_mesa_it_prints_glemu_figures_alone():

@@ -227,7 +227,7 @@ def format_report(report: dict[str, Any]) -> str:
     if "mesa" in report:
         lines.append(
             f"Mesa: {report['mesa']}, llvmpipe threads {report['llvmpipe_threads']}; "
-            f"glemu: {report['glemu_threads']} threads; {report['cpus']} CPUs"
+            f"glemu: {report['glemu_threads']} thread(s); {report['cpus']} CPUs"
         )
     else:
         lines.append(f"Mesa is unavailable ({report['mesa_unavailable']}): glemu's figures only")
@@ -263,7 +263,11 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         "scenes", nargs="*", default=["*"], help=f"scene names or patterns (default all: {names})"
     )
     parser.add_argument(
-        "--size", type=_positive, nargs="+", default=[512], help="window sizes (square; 512)"
+        "--size",
+        type=_positive,
+        nargs="+",
+        default=[512],
+        help="window widths, each a run of every scene (512; square, teapots.c's 5:6)",
     )
     parser.add_argument(
         "--threads", type=_positive, default=2, help="glemu's threads and row bands (2)"
