@@ -28,6 +28,8 @@ from typing import Any
 
 import numba as nb
 import numpy as np
+from llvmlite import ir
+from numba.extending import intrinsic
 
 from .lighting import LIGHT_WIDTH, MATERIAL_WIDTH, MODEL_WIDTH, shade
 
@@ -85,11 +87,18 @@ def _clamp01(v: np.float32) -> np.float32:
     return min(max(v, np.float32(0.0)), np.float32(1.0))
 
 
-@nb.njit(cache=True, inline="always")
-def _fma32(a: np.float32, b: np.float32, c: np.float32) -> np.float32:
-    # fmaf of float32 operands: the product is exact in double, then one rounding to
-    # float32 (a second rounding of the double sum is possible, and negligible).
-    return np.float32(np.float64(a) * np.float64(b) + np.float64(c))
+@intrinsic
+def _fma32(typingctx: Any, a: Any, b: Any, c: Any) -> tuple:
+    """fmaf(a, b, c): a x b + c with one rounding to float32, as llvmpipe evaluates planes
+    (LLVM's fma intrinsic: one instruction where the CPU has FMA, else libm's fmaf)."""
+    signature = nb.float32(nb.float32, nb.float32, nb.float32)
+
+    def codegen(context: Any, builder: Any, sig: Any, args: Any) -> Any:
+        f32 = ir.FloatType()
+        fma = builder.module.declare_intrinsic("llvm.fma", [f32], ir.FunctionType(f32, [f32] * 3))
+        return builder.call(fma, args)
+
+    return signature, codegen
 
 
 @nb.njit(cache=True, inline="always")
@@ -403,8 +412,8 @@ def _light_fragment(planes, t, fx, fy, rw, face, lights, model, material, vertex
 @dataclass
 class SetUp:
     """Primitives ready for ``_rasterize``: edges (m, e, 3), bounds (m, 4), planes
-    (m, 2 + k, 3), live, faces (0 front, 1 back) and stippled (polygon stipple) per
-    primitive."""
+    (m, 2 + k, 3) in float32 as llvmpipe keeps them, live, faces (0 front, 1 back) and
+    stippled (polygon stipple) per primitive."""
 
     edges: np.ndarray
     bounds: np.ndarray
@@ -418,7 +427,7 @@ class SetUp:
         return cls(
             np.zeros((m, edge_count, 3), np.int64),
             np.zeros((m, 4), np.int64),
-            np.zeros((m, plane_count, 3), np.float64),
+            np.zeros((m, plane_count, 3), np.float32),
             np.zeros(m, np.bool_),
             np.zeros(m, np.int64),
             np.zeros(m, np.bool_),
