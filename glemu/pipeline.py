@@ -427,6 +427,25 @@ def _joined(deferred: list[Deferred]) -> Vertices:
     )
 
 
+def _clipped(
+    clip: np.ndarray,
+    attributes: np.ndarray,
+    tris: np.ndarray,
+    planes: np.ndarray,
+    beyond: np.ndarray,
+    flags: np.ndarray | None = None,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray | None]:
+    """Clip positions, attributes, triangles and flags after clipping (``flags``: the
+    draw pipeline's edge flags, clipped in Mesa's order); no work when every vertex is
+    finite and inside every plane (``beyond``)."""
+    if not beyond.any() and np.isfinite(clip).all():
+        return clip, attributes, tris, flags
+    clipped, tris, clipped_flags = clip_triangles(
+        np.concatenate([clip, attributes], axis=1), tris, planes, flags, flags is not None
+    )
+    return clipped[:, :4], clipped[:, 4:], tris, clipped_flags
+
+
 def _draw_triangles(ctx: Context, deferred: list[Deferred]) -> None:
     vertices = _joined(deferred)
     modes = _polygon_modes(ctx)
@@ -479,12 +498,12 @@ def _draw_triangles(ctx: Context, deferred: list[Deferred]) -> None:
     if through_draw:
         assert modes is not None
         flags = np.concatenate(flag_parts)
-        clipped, tris, flags = clip_triangles(
-            np.concatenate([clip, shaded.attributes], axis=1), tris, planes, flags, True
+        positions, attributes, tris, flags = _clipped(
+            clip, shaded.attributes, tris, planes, beyond, flags
         )
         draw_polygons(
-            window_coordinates(ctx, clipped[:, :4]),
-            clipped[:, 4:],
+            window_coordinates(ctx, positions),
+            attributes,
             tris,
             flags,
             modes,
@@ -496,9 +515,7 @@ def _draw_triangles(ctx: Context, deferred: list[Deferred]) -> None:
             line_rect=_framebuffer_rect(ctx),
         )
         return
-    clipped, tris, _ = clip_triangles(
-        np.concatenate([clip, shaded.attributes], axis=1), tris, planes
-    )
+    positions, attributes, tris, _ = _clipped(clip, shaded.attributes, tris, planes, beyond)
     cull = _CULL[ctx.polygon.cull_face_mode] if ctx.enabled[E.GL_CULL_FACE] else raster.CULL_NONE
     phong = None
     if shaded.phong is not None:
@@ -506,8 +523,8 @@ def _draw_triangles(ctx: Context, deferred: list[Deferred]) -> None:
         rows = tris[:, 3] if per_vertex else np.zeros(len(tris), np.int64)
         phong = (lights, model, materials, np.ascontiguousarray(rows, np.int64))
     raster.rasterize_triangles(
-        window_coordinates(ctx, clipped[:, :4]),
-        clipped[:, 4:],
+        window_coordinates(ctx, positions),
+        attributes,
         tris,
         _fragments(ctx),
         cull=cull,
