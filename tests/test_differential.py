@@ -11,6 +11,7 @@ import pytest
 from differential import generator, runner
 from differential.campaign import Differ, run_campaign
 from differential.deviations import PAGE, load, page
+from differential.program import program
 from differential.shrink import shrink
 
 import glemu.api.queries as queries
@@ -36,6 +37,8 @@ def test_campaign_has_no_unexplained_mismatch(mesa_unchecked):
     for mismatch in report.unexplained:
         if mismatch.count:
             print(mismatch.program())
+    for calls in report.mesa_crashes:  # Mesa bugs to keep out of the generator
+        print("# crashes Mesa:\n" + program(calls))
     assert report.sequences == CI_SEQUENCES and report.calls == CI_SEQUENCES * CI_CALLS
     assert not report.unexplained, report.summary()
 

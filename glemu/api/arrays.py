@@ -71,11 +71,11 @@ def _pointer_command(name: str, array: int, sizes: tuple, types: tuple, implied:
         return size, kind, stride, client_memory(pointer, kind) if valid else None
 
     def set_pointer(ctx: Context, size: int, kind: int, stride: int, memory: Any) -> None:
+        if kind not in types:  # the type first, as Mesa's validate_array_format
+            ctx.set_error(E.GL_INVALID_ENUM)
+            return
         if size not in sizes or stride < 0:
             ctx.set_error(E.GL_INVALID_VALUE)
-            return
-        if kind not in types:
-            ctx.set_error(E.GL_INVALID_ENUM)
             return
         _set_pointer(ctx, array, size, kind, stride, memory)
 

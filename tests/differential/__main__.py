@@ -9,6 +9,7 @@ from glemu.mesa import MesaRenderer
 
 from .campaign import run_campaign
 from .deviations import PAGE, load, page
+from .program import program
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -30,6 +31,9 @@ def main(argv: list[str] | None = None) -> int:
     with MesaRenderer(error_checking=False) as mesa:
         report = run_campaign(mesa, args.sequences, args.calls, args.seed, progress=True)
     print(report.summary())
+    if args.programs:
+        for calls in report.mesa_crashes:
+            print("\n# ---- crashes Mesa\n" + program(calls))
     for mismatch in report.unexplained:
         if args.programs and mismatch.count and mismatch.calls is not None:
             print("\n# ----\n" + mismatch.program())

@@ -14,7 +14,7 @@ from collections import Counter
 from dataclasses import dataclass, field
 from typing import Any
 
-from glemu.mesa import MesaRenderer
+from glemu.mesa import MesaRenderer, MesaUnavailable
 
 from . import runner
 from .deviations import Deviation, load
@@ -54,6 +54,7 @@ class Report:
     seconds: float = 0.0
     known: Counter = field(default_factory=Counter)
     unexplained: list[Mismatch] = field(default_factory=list)
+    mesa_crashes: list[list[Call]] = field(default_factory=list)  # not compared
 
     def summary(self) -> str:
         lines = [
@@ -62,6 +63,8 @@ class Report:
             f"known deviations: {sum(self.known.values())} sequences"
             + "".join(f"\n  {n:6d}  {i}" for i, n in self.known.most_common()),
             f"unexplained mismatches: {sum(m.count for m in self.unexplained)} sequences",
+            f"sequences that crashed Mesa (not compared; programs with --programs): "
+            f"{len(self.mesa_crashes)}",
         ]
         for m in self.unexplained:
             lines.append(f"  {m.count:6d}  {m.describe()}")
@@ -86,6 +89,31 @@ class Differ:
         ours = runner.run_glemu(sequences)
         theirs = self.mesa.collect()
         return list(zip(ours, theirs, strict=True))
+
+    def observe_each(
+        self, sequences: list[list[Call]], crashed: list[list[Call]]
+    ) -> list[tuple[Any, Any] | None]:
+        """As :meth:`observe`; when a sequence crashes the Mesa worker (a Mesa bug the
+        generator does not know yet), the worker is restarted, the batch is run one by one,
+        and the crashing sequences are put in ``crashed`` (their entry is None)."""
+        try:
+            return self.observe(sequences)
+        except MesaUnavailable:
+            pass
+        results: list[tuple[Any, Any] | None] = []
+        for calls in sequences:
+            self.restart()
+            try:
+                results.append(self.observe([calls])[0])
+            except MesaUnavailable:
+                crashed.append(calls)
+                results.append(None)
+        self.restart()
+        return results
+
+    def restart(self) -> None:
+        self.mesa.close()
+        self.mesa = MesaRenderer(error_checking=False)
 
     def mismatches(self, sequences: list[list[Call]]) -> list[int | None]:
         return [first_mismatch(a, b) for a, b in self.observe(sequences)]
@@ -146,9 +174,14 @@ def run_campaign(
     shrunk_by_command: dict[str, Mismatch] = {}
     for first in range(0, count, BATCH):
         batch = generate(seed * 1_000_003 + first, min(BATCH, count - first), length)
-        for calls, (ours, theirs) in zip(batch, differ.observe(batch), strict=True):
+        for calls, observed in zip(
+            batch, differ.observe_each(batch, report.mesa_crashes), strict=True
+        ):
             report.sequences += 1
             report.calls += len(calls)
+            if observed is None:
+                continue
+            ours, theirs = observed
             report.observed += len(ours)
             index = first_mismatch(ours, theirs)
             if index is None:

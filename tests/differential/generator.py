@@ -152,7 +152,8 @@ class Safety:
         self.compiling: set[int] = set()  # names of glNewList calls that may be compiling
         self.calls_in_list = 0
         self.maybe_inside = False  # a glBegin may be open (or a list may have opened one)
-        # Mesa 22.3 crashes at glEndList when a list called a list between glBegin and glEnd.
+        # Mesa 22.3 crashes at glEndList when a list called a list between glBegin and glEnd,
+        # and when glEndList comes while a glBegin recorded in the list is open.
         self.begin_in_list = False
 
     def allows(self, call: Call) -> bool:
@@ -161,6 +162,8 @@ class Safety:
             return not self.poisoned
         if name == "glCallLists":
             return not self.compiling
+        if name == "glEndList":
+            return not self.begin_in_list
         if name == "glCallList" and self.compiling:
             return (
                 self.calls_in_list == 0

@@ -72,7 +72,8 @@ def snapshot_calls() -> list[Call]:
 
 
 STIPPLE_BYTES = 4096  # room for the 32 x 32 pattern under any pixel store the generator sets
-EPILOGUE: list[Call] = [("glEndList", ()), ("glEnd", ()), ("glEndList", ())] + snapshot_calls()
+# glEnd first: Mesa crashes in a glEndList that comes inside a glBegin recorded in the list.
+EPILOGUE: list[Call] = [("glEnd", ()), ("glEndList", ()), ("glEnd", ())] + snapshot_calls()
 
 # The results that are not compared: strings name the implementation.
 _UNCOMPARED = frozenset({"glGetString"})
