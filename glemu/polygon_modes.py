@@ -51,9 +51,11 @@ def _facing(window: np.ndarray, tris: np.ndarray) -> tuple[np.ndarray, np.ndarra
     """draw_pipe_cull.c: the determinant of (v0 - v2, v1 - v2) in float32, and the vertices."""
     w = window.astype(np.float32)
     v0, v1, v2 = w[tris[:, 0]], w[tris[:, 1]], w[tris[:, 2]]
-    ex, ey = v0[:, 0] - v2[:, 0], v0[:, 1] - v2[:, 1]
-    fx, fy = v1[:, 0] - v2[:, 0], v1[:, 1] - v2[:, 1]
+    # A vertex at w = 1e-45 has an infinite window position (1/w overflows); its triangle
+    # gets a NaN determinant here and is dropped by the setup, without a warning.
     with np.errstate(invalid="ignore", over="ignore"):
+        ex, ey = v0[:, 0] - v2[:, 0], v0[:, 1] - v2[:, 1]
+        fx, fy = v1[:, 0] - v2[:, 0], v1[:, 1] - v2[:, 1]
         det = ex * fy - ey * fx
     return det, np.stack([v0, v1, v2], axis=1)
 

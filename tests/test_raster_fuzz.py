@@ -4,9 +4,30 @@ into a fresh Numba cache. The failing example, shrunk, is printed as a program."
 
 from __future__ import annotations
 
+import warnings
+
 import fuzz_raster
+
+import glemu
+import glemu.GL as gl
 
 
 def test_rasterizer_survives_random_hostile_primitives():
     arguments = ["--examples", str(fuzz_raster.DEFAULT_EXAMPLES), "--derandomize"]
     assert fuzz_raster.main(arguments) == 0
+
+
+def test_unfilled_triangle_with_infinite_window_positions_warns_nothing():
+    """Found by the fuzzer: at w = 1e-45 the window positions overflow to infinity, and the
+    facing of an unfilled triangle subtracted them outside numpy's errstate (a program
+    running with warnings as errors crashed)."""
+    context = glemu.Context(8, 8)
+    context.make_current()
+    gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_LINE)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        gl.glBegin(gl.GL_TRIANGLES)
+        for y in (0.0, 1e-45, -1e-45):
+            gl.glVertex4f(1e-45, y, 0.0, 1e-45)
+        gl.glEnd()
+        context.read_rgba()
