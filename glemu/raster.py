@@ -315,13 +315,19 @@ def _rasterize(
     is how many RGBA colors the planes carry (2: primary and secondary,
     summed per fragment); with SHADE_PHONG the planes carry PHONG_WIDTH values and each
     fragment is lit (``lighting.shade``) with its primitive's face and material row."""
-    height = color.shape[0]
+    height, width = color.shape[0], color.shape[1]
     m = edges.shape[0]
     rows_per_band = (height + bands - 1) // bands
     for band in nb.prange(bands):
         band_top = band * rows_per_band
         band_bottom = min(height, band_top + rows_per_band) - 1
-        rgba = np.empty(4, np.float32)
+        # A row's fragments go through in passes (depth, tests, colors, writes), so the
+        # passes without branches vectorize; these are the passes' values per column.
+        depths = np.empty(width, np.uint32)
+        passed = np.empty(width, np.bool_)
+        inverse_w = np.empty(width, np.float32)
+        values = np.empty((4, width), np.float32)
+        flat_rgba = np.empty(4, np.float32)
         lit = np.empty(8)
         vertex_color = np.empty(4)
         for t in range(m):
@@ -329,6 +335,11 @@ def _rasterize(
                 continue
             y_start = max(bounds[t, 1], band_top)
             y_end = min(bounds[t, 3], band_bottom)
+            if shading == SHADE_FLAT:
+                for c in range(4):
+                    flat_rgba[c] = planes[t, 2 + c, 0]
+                    if colors == 2:
+                        flat_rgba[c] += planes[t, 6 + c, 0]
             for y in range(y_start, y_end + 1):
                 x_first = bounds[t, 0]
                 x_last = bounds[t, 2]
@@ -341,53 +352,68 @@ def _rasterize(
                         x_last = min(x_last, -(rhs // -a) - 1)
                     elif rhs >= 0:
                         x_last = x_first - 1
+                span = x_last - x_first + 1
+                if span <= 0:
+                    continue
                 fy = np.float32(y)
-                pattern = stipple[(height - 1 - y) & 31]  # rows are stored top-down
-                for x in range(x_first, x_last + 1):
-                    if stippled[t] and not pattern[x & 31]:
-                        continue
-                    fx = np.float32(x)
-                    z = _evaluate(planes, t, 1, fx, fy)
+                for i in range(span):
+                    z = _evaluate(planes, t, 1, np.float32(x_first + i), fy)
                     z = min(max(z, np.float32(0.0)), np.float32(1.0))
-                    z24 = np.uint32(np.rint(np.float32(z * np.float32(DEPTH_MAX))))
-                    if depth_test:
-                        if not _depth_passes(depth_func, z24, depth[y, x]):
-                            continue
-                        if depth_write:
-                            depth[y, x] = z24
-                    if shading == SHADE_FLAT:
-                        for c in range(4):
-                            rgba[c] = planes[t, 2 + c, 0]
-                            if colors == 2:
-                                rgba[c] += np.float32(planes[t, 6 + c, 0])
-                    else:
-                        rw = np.float32(1.0) / _evaluate(planes, t, 0, fx, fy)
-                        if shading == SHADE_PHONG:
-                            _light_fragment(
-                                planes,
-                                t,
-                                fx,
-                                fy,
-                                rw,
-                                faces[t],
-                                lights,
-                                model,
-                                materials[material_rows[t]],
-                                vertex_color,
-                                lit,
-                            )
-                            for c in range(4):
-                                rgba[c] = np.float32(min(max(lit[c], 0.0), 1.0)) + np.float32(
-                                    min(max(lit[4 + c], 0.0), 1.0)
-                                )
-                        else:
-                            for c in range(4):
-                                rgba[c] = _evaluate(planes, t, 2 + c, fx, fy) * rw
-                                if colors == 2:
-                                    rgba[c] += _evaluate(planes, t, 6 + c, fx, fy) * rw
+                    depths[i] = np.uint32(np.rint(np.float32(z * np.float32(DEPTH_MAX))))
+                pattern = stipple[(height - 1 - y) & 31]  # rows are stored top-down
+                count = 0
+                for i in range(span):
+                    x = x_first + i
+                    keep = not stippled[t] or pattern[x & 31]
+                    if keep and depth_test:
+                        keep = _depth_passes(depth_func, depths[i], depth[y, x])
+                        if keep and depth_write:
+                            depth[y, x] = depths[i]
+                    passed[i] = keep
+                    count += keep
+                if count == 0:
+                    continue
+                if shading == SHADE_FLAT:
                     for c in range(4):
-                        if color_mask[c]:
-                            color[y, x, c] = _unorm8(rgba[c])
+                        values[c, :span] = flat_rgba[c]
+                else:
+                    for i in range(span):
+                        inverse_w[i] = np.float32(1.0) / _evaluate(
+                            planes, t, 0, np.float32(x_first + i), fy
+                        )
+                if shading == SHADE_INTERPOLATED:
+                    for c in range(4):
+                        for i in range(span):
+                            fx = np.float32(x_first + i)
+                            values[c, i] = _evaluate(planes, t, 2 + c, fx, fy) * inverse_w[i]
+                            if colors == 2:
+                                values[c, i] += _evaluate(planes, t, 6 + c, fx, fy) * inverse_w[i]
+                elif shading == SHADE_PHONG:
+                    for i in range(span):
+                        if not passed[i]:
+                            continue
+                        _light_fragment(
+                            planes,
+                            t,
+                            np.float32(x_first + i),
+                            fy,
+                            inverse_w[i],
+                            faces[t],
+                            lights,
+                            model,
+                            materials[material_rows[t]],
+                            vertex_color,
+                            lit,
+                        )
+                        for c in range(4):
+                            values[c, i] = np.float32(min(max(lit[c], 0.0), 1.0)) + np.float32(
+                                min(max(lit[4 + c], 0.0), 1.0)
+                            )
+                for i in range(span):
+                    if passed[i]:
+                        for c in range(4):
+                            if color_mask[c]:
+                                color[y, x_first + i, c] = _unorm8(values[c, i])
 
 
 @nb.njit(cache=True, inline="always")
