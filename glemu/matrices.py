@@ -52,11 +52,18 @@ def scale(m: np.ndarray, x: float, y: float, z: float) -> np.ndarray:
 
 
 def rotation(angle: float, x: float, y: float, z: float) -> np.ndarray | None:
-    """The rotation of ``angle`` degrees about (x, y, z) (GL 2.1 equation 2.8), or None for a
-    near-zero axis, which leaves the matrix unchanged as in Mesa. Rotations about a
-    coordinate axis take Mesa's exact shortcut (only the axis' sign matters)."""
+    """The rotation of ``angle`` degrees about (x, y, z) (GL 2.1 equation 2.8), or None for
+    an angle that is 0 as a float or a near-zero axis, which leave the matrix unchanged as in
+    Mesa (``matrix_rotate`` skips angle 0, so a matrix holding infinities is not multiplied
+    into NaNs). Rotations about a coordinate axis take Mesa's exact shortcut (only the
+    axis' sign matters)."""
+    if f32(angle) == 0:
+        return None
     radians = f32(angle) * f32(math.pi / 180.0)
-    s, c = f32(math.sin(radians)), f32(math.cos(radians))
+    if not math.isfinite(radians):  # C's sinf and cosf: NaN, where math.sin raises
+        s = c = f32(math.nan)
+    else:
+        s, c = f32(math.sin(radians)), f32(math.cos(radians))
     x, y, z = f32(x), f32(y), f32(z)
     m = identity()
     if x == 0 and y == 0 and z != 0:

@@ -45,7 +45,7 @@ def test_campaign_has_no_unexplained_mismatch(mesa_unchecked):
 
 def test_every_state_value_is_queried_through_all_four_getters():
     """Each pname of queries.STATE is drawn by the generator with each getter, and the
-    snapshot ending every sequence reads each with all four."""
+    snapshot ending every sequence reads each as an integer and as a double."""
     getters = ("glGetBooleanv", "glGetIntegerv", "glGetFloatv", "glGetDoublev")
     drawn = {
         (name, int(args[0]))
@@ -57,7 +57,7 @@ def test_every_state_value_is_queried_through_all_four_getters():
     wanted = {(g, p) for g in getters for p in queries.STATE}
     print(f"\n{len(queries.STATE)} pnames: " + ", ".join(sorted(map(str, generator.PNAMES))))
     assert not wanted - drawn, f"never drawn: {sorted(wanted - drawn)}"
-    assert not wanted - snapshot
+    assert snapshot == {(g, p) for g in runner.SNAPSHOT_GETTERS for p in queries.STATE}
 
 
 def test_the_tester_finds_and_shrinks_a_planted_bug(mesa_unchecked, monkeypatch):

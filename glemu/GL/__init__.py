@@ -117,6 +117,30 @@ def _read_pixels_owned(ctx: Any, x: int, y: int, width: int, height: int, fmt: i
     return _buffers.read_pixel_values(ctx, x, y, width, height, fmt, kind)
 
 
+@_gl_command("glReadPixels", compiled=False)
+def _read_pixels_into(
+    ctx: Any, x: int, y: int, width: int, height: int, fmt: int, kind: int, array: Any
+) -> None:
+    """The array form: as Mesa, only the bytes of the pixels inside the window are written
+    (neither the pixels outside it nor the rows' alignment padding), and none beyond the
+    array's end."""
+    pixels = _buffers.read_pixel_values(ctx, x, y, width, height, fmt, kind)
+    if pixels is None:
+        return
+    data = np.frombuffer(_buffers.pack_pixels(ctx, pixels), np.uint8)
+    # The same packing of a mask: which bytes belong to a pixel inside the window.
+    fb = ctx.framebuffer
+    columns = (np.arange(width) + x >= 0) & (np.arange(width) + x < fb.width)
+    rows = (np.arange(height) + y >= 0) & (np.arange(height) + y < fb.height)
+    inside = np.broadcast_to(rows[:, None, None] & columns[None, :, None], pixels.shape)
+    mask_pixels = np.where(inside, np.array(-1).astype(pixels.dtype), np.zeros((), pixels.dtype))
+    written = np.frombuffer(_buffers.pack_pixels(ctx, mask_pixels), np.uint8) != 0
+    target = np.asarray(array).reshape(-1).view(np.uint8)
+    count = min(len(data), target.size)
+    keep = written[:count]
+    target[:count][keep] = data[:count][keep]
+
+
 def glReadPixels(
     x: int,
     y: int,
@@ -130,9 +154,7 @@ def glReadPixels(
     """Pixels as PyOpenGL returns them: bytes for GL_UNSIGNED_BYTE, otherwise a numpy array
     shaped (width, height[, components]) over GL's bottom-up rows, as PyOpenGL shapes it."""
     if array is not None:
-        data = _buffers.read_pixels(x, y, width, height, format, type)
-        target = np.asarray(array).reshape(-1).view(np.uint8)
-        target[: len(data)] = np.frombuffer(data, np.uint8)[: target.size]
+        _read_pixels_into(int(x), int(y), int(width), int(height), int(format), int(type), array)
         return array
     pixels = _read_pixels_owned(int(x), int(y), int(width), int(height), int(format), int(type))
     if pixels is None:

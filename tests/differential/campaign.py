@@ -94,21 +94,22 @@ class Differ:
         self, sequences: list[list[Call]], crashed: list[list[Call]]
     ) -> list[tuple[Any, Any] | None]:
         """As :meth:`observe`; when a sequence crashes the Mesa worker (a Mesa bug the
-        generator does not know yet), the worker is restarted, the batch is run one by one,
-        and the crashing sequences are put in ``crashed`` (their entry is None)."""
+        generator does not know yet), the worker is restarted, the batch is run one by one
+        (restarting after each crash), and the crashing sequences are put in ``crashed``
+        (their entry is None)."""
         try:
             return self.observe(sequences)
         except MesaUnavailable:
             pass
         results: list[tuple[Any, Any] | None] = []
+        self.restart()
         for calls in sequences:
-            self.restart()
             try:
                 results.append(self.observe([calls])[0])
             except MesaUnavailable:
                 crashed.append(calls)
                 results.append(None)
-        self.restart()
+                self.restart()
         return results
 
     def restart(self) -> None:
@@ -123,22 +124,36 @@ class Differ:
         upto = (PROLOGUE + calls)[: index + 1]
         return [d for d in self.deviations if any(d.matches(c) for c in upto)]
 
-    def explain(self, calls: list[Call], index: int) -> tuple[list[str], list[Call], int | None]:
-        """(ids of the deviations explaining the difference, the calls left unexplained, the
-        index of their first difference or None when the deviations explain it all)."""
-        explained: list[str] = []
-        while True:
-            triggers = self.triggered(calls, index)
-            if not triggers:
-                return explained, calls, index
-            explained += [d.id for d in triggers if d.id not in explained]
-            calls = [c for c in calls if not any(d.matches(c) for d in triggers)]
-            if not is_safe(calls):
-                return explained, calls, None
-            (next_index,) = self.mismatches([calls])
-            if next_index is None:
-                return explained, calls, None
-            index = next_index
+    def explain(
+        self, differing: list[tuple[list[Call], int]]
+    ) -> list[tuple[list[str], list[Call], int | None]]:
+        """For each (calls, index of their first difference): the ids of the deviations
+        explaining it, the calls left unexplained, and the index of their first difference
+        or None when the deviations explain it all. Each round drops the calls of the
+        deviations triggered so far and re-runs every sequence still differing in one batch."""
+        results: list[tuple[list[str], list[Call], int | None]] = [
+            ([], calls, index) for calls, index in differing
+        ]
+        pending = list(range(len(results)))
+        while pending:
+            rerun = []
+            for i in pending:
+                explained, calls, index = results[i]
+                triggers = self.triggered(calls, index)
+                if not triggers:
+                    continue  # final: what is left differs with no listed deviation
+                explained = explained + [d.id for d in triggers if d.id not in explained]
+                calls = [c for c in calls if not any(d.matches(c) for d in triggers)]
+                results[i] = (explained, calls, None)
+                if is_safe(calls):
+                    rerun.append(i)
+            indices = self.mismatches([results[i][1] for i in rerun]) if rerun else []
+            pending = []
+            for i, next_index in zip(rerun, indices, strict=True):
+                if next_index is not None:
+                    results[i] = (results[i][0], results[i][1], next_index)
+                    pending.append(i)
+        return results
 
     def unexplained(self, candidates: list[list[Call]]) -> list[bool]:
         """For the shrinker: does each candidate differ, without a listed deviation?"""
@@ -174,6 +189,7 @@ def run_campaign(
     shrunk_by_command: dict[str, Mismatch] = {}
     for first in range(0, count, BATCH):
         batch = generate(seed * 1_000_003 + first, min(BATCH, count - first), length)
+        differing: list[tuple[list[Call], int]] = []
         for calls, observed in zip(
             batch, differ.observe_each(batch, report.mesa_crashes), strict=True
         ):
@@ -184,9 +200,9 @@ def run_campaign(
             ours, theirs = observed
             report.observed += len(ours)
             index = first_mismatch(ours, theirs)
-            if index is None:
-                continue
-            explained, left, left_index = differ.explain(calls, index)
+            if index is not None:
+                differing.append((calls, index))
+        for explained, left, left_index in differ.explain(differing):
             if left_index is None:
                 report.known[" + ".join(explained)] += 1
                 continue
@@ -196,7 +212,7 @@ def run_campaign(
             elif len(shrunk_by_command) < max_shrunk:
                 shrunk_by_command[command] = differ.minimal(left)
             else:
-                shrunk_by_command.setdefault("(more)", Mismatch(left, left_index, ours, theirs, 0))
+                shrunk_by_command.setdefault("(more)", Mismatch(left, left_index, None, None, 0))
                 shrunk_by_command["(more)"].count += 1
         if progress:
             print(f"  {report.sequences}/{count} sequences, {time.perf_counter() - start:.0f} s")

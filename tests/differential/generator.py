@@ -155,6 +155,11 @@ class Safety:
         # Mesa 22.3 crashes at glEndList when a list called a list between glBegin and glEnd,
         # and when glEndList comes while a glBegin recorded in the list is open.
         self.begin_in_list = False
+        # Mesa 22.3 also crashes at a glCallList compiled after a glBegin/glEnd in the list
+        # in which an attribute was first given after a vertex (the saved vertex format
+        # grows inside the primitive), until the list ends.
+        self.vertex_in_list_begin = False
+        self.format_grew_in_list = False
 
     def allows(self, call: Call) -> bool:
         name, args = call
@@ -169,6 +174,7 @@ class Safety:
                 self.calls_in_list == 0
                 and int(args[0]) > max(self.compiling)
                 and not self.begin_in_list
+                and not self.format_grew_in_list
             )
         return True
 
@@ -182,6 +188,11 @@ class Safety:
         elif name == "glEndList" and not self.maybe_inside:
             self.compiling.clear()
             self.begin_in_list = False
+            self.format_grew_in_list = False
+        elif self.begin_in_list and _is_vertex(name):
+            self.vertex_in_list_begin = True
+        elif self.begin_in_list and self.vertex_in_list_begin and _is_attribute(name):
+            self.format_grew_in_list = True
         elif name == "glCallList":
             self.calls_in_list += 1 if self.compiling else 0
             self.maybe_inside = True
@@ -191,6 +202,25 @@ class Safety:
         elif name == "glEnd":
             self.maybe_inside = False
             self.begin_in_list = False
+            self.vertex_in_list_begin = False
+
+
+_ATTRIBUTES = ("glColor", "glNormal", "glTexCoord", "glEdgeFlag", "glIndex", "glMaterial")
+_NOT_ATTRIBUTES = ("glColorMaterial", "glColorMask", "glIndexMask")
+
+
+def _is_vertex(name: str) -> bool:
+    return (name.startswith("glVertex") and not name.endswith("Pointer")) or (
+        name == "glArrayElement"
+    )
+
+
+def _is_attribute(name: str) -> bool:
+    return (
+        name.startswith(_ATTRIBUTES)
+        and not name.endswith("Pointer")
+        and not name.startswith(_NOT_ATTRIBUTES)
+    )
 
 
 def _valid_pointer(call: Call) -> bool:

@@ -45,7 +45,6 @@ PROLOGUE: list[Call] = [
     for n in [ARRAY_BYTES if name == "glEdgeFlagPointer" else ARRAY_BYTES // 4]
 ]
 
-_GETTERS = ("glGetBooleanv", "glGetIntegerv", "glGetFloatv", "glGetDoublev")
 QUERIED_PNAMES = sorted(STATE)
 LIGHT_PNAMES = sorted(_LIGHT_PARAMETERS)
 MATERIAL_PNAMES = sorted(p for p in _MATERIAL_PARAMETERS if p != E.GL_AMBIENT_AND_DIFFUSE)
@@ -53,9 +52,17 @@ CAPABILITIES = sorted(S.INITIAL_CAPABILITIES) + sorted(S._client_arrays())
 MAX_LIST_NAME = 8  # the names sequences define lists under
 
 
+# The snapshot reads each state value as an integer and as a double: together they show
+# every value's conversions apart from the boolean and float ones, which the generator's own
+# queries cover (test_every_state_value_is_queried_through_all_four_getters); reading all
+# four here would make the snapshot most of the tester's time.
+SNAPSHOT_GETTERS = ("glGetIntegerv", "glGetDoublev")
+
+
 def snapshot_calls() -> list[Call]:
-    """Every state value, each through all the getters that read it."""
-    calls: list[Call] = [(g, (p,)) for p in QUERIED_PNAMES for g in _GETTERS]
+    """Every state value, through :data:`SNAPSHOT_GETTERS` and the light, material, clip
+    plane, list and stipple queries."""
+    calls: list[Call] = [(g, (p,)) for p in QUERIED_PNAMES for g in SNAPSHOT_GETTERS]
     calls += [("glIsEnabled", (cap,)) for cap in CAPABILITIES]
     for light in range(S.MAX_LIGHTS):
         for pname in LIGHT_PNAMES:
