@@ -9,7 +9,10 @@ State is packed into arrays by ``pack_lights``/``pack_materials``/``pack_model``
 
 * a light row: ambient, diffuse, specular (4 each), position (4, eye space), spot direction
   (3, eye space, normalized here), spot exponent, cos(cutoff) (or -1 for cutoff 180),
-  constant, linear and quadratic attenuation;
+  constant, linear and quadratic attenuation; then what is the same at every point,
+  computed here as ``shade`` would: for a positional light its position divided by w, for
+  a directional one (w = 0) the unit direction, its attenuation (the spot factor) and, for
+  a viewer at infinity, the half vector and the inverse of its length;
 * a material row per face: ambient, diffuse, specular, emission (4 each), shininess;
 * the model: global ambient (4), local viewer, two-sided, separate specular, and the color
   material mode as one flag per tracked term and face.
@@ -30,7 +33,9 @@ from . import enums as E
 L_AMBIENT, L_DIFFUSE, L_SPECULAR, L_POSITION = 0, 4, 8, 12
 L_SPOT_DIRECTION, L_SPOT_EXPONENT, L_SPOT_COS_CUTOFF = 16, 19, 20
 L_CONSTANT, L_LINEAR, L_QUADRATIC = 21, 22, 23
-LIGHT_WIDTH = 24
+L_DIRECTION, L_DIRECTIONAL_ATTENUATION, L_HALF, L_HALF_INVERSE = 24, 27, 28, 31
+L_POINT = 24  # (x/w, y/w, z/w) of a positional light, in the columns of L_DIRECTION
+LIGHT_WIDTH = 32
 
 # Columns of a packed material (one face).
 M_AMBIENT, M_DIFFUSE, M_SPECULAR, M_EMISSION, M_SHININESS = 0, 4, 8, 12, 16
@@ -105,7 +110,37 @@ def pack_light(
         -1.0 if spot_cutoff == 180.0 else max(math.cos(math.radians(spot_cutoff)), 0.0)
     )
     row[L_CONSTANT], row[L_LINEAR], row[L_QUADRATIC] = attenuation
+    w = float(position[3])
+    if w == 0.0:
+        _directional_constants(row)
+    else:
+        row[L_POINT : L_POINT + 3] = [float(v) / w for v in row[L_POSITION : L_POSITION + 3]]
     return row
+
+
+def _directional_constants(row: np.ndarray) -> None:
+    """A directional light's per-point values, with ``shade``'s operations in its order
+    (Python's float arithmetic, sqrt and pow are the same IEEE double operations)."""
+    lx, ly, lz = (float(v) for v in row[L_POSITION : L_POSITION + 3])
+    length = math.sqrt(lx * lx + ly * ly + lz * lz)
+    inv = 1.0 / length if length > 0.0 else 0.0
+    lx, ly, lz = lx * inv, ly * inv, lz * inv
+    row[L_DIRECTION : L_DIRECTION + 3] = lx, ly, lz
+    attenuation = 1.0
+    cos_cutoff = float(row[L_SPOT_COS_CUTOFF])
+    if cos_cutoff >= 0.0:
+        dx, dy, dz = (float(v) for v in row[L_SPOT_DIRECTION : L_SPOT_DIRECTION + 3])
+        s = -(lx * dx + ly * dy + lz * dz)
+        if s > cos_cutoff:
+            exponent = float(row[L_SPOT_EXPONENT])
+            attenuation *= (0.0 if s <= 0.0 else s**exponent) if exponent else 1.0
+        else:
+            attenuation = 0.0
+    row[L_DIRECTIONAL_ATTENUATION] = attenuation
+    hx, hy, hz = lx + 0.0, ly + 0.0, lz + 1.0  # the eye direction (0, 0, 1) at infinity
+    length = math.sqrt(hx * hx + hy * hy + hz * hz)
+    row[L_HALF : L_HALF + 3] = hx, hy, hz
+    row[L_HALF_INVERSE] = 1.0 / length if length > 0.0 else 0.0
 
 
 def material_change(face: int, pname: int, values: tuple) -> tuple:
@@ -157,8 +192,15 @@ def apply_material_change(lighting: Any, change: tuple) -> None:
 
 @nb.njit(cache=True, inline="always")
 def _power(base: float, exponent: float) -> float:
+    """base ** exponent for the spot and specular factors (exponent in (0, 128])."""
     # pow(0, y) is 0 for every y (Mesa's LIT), including y = 0 handled by the caller.
     if base <= 0.0:
+        return 0.0
+    # base < 2^k, so the power is below 2^(k * exponent): below 2^-30 it is taken as 0
+    # instead of calling pow (most specular factors of a shiny surface). That moves a
+    # color by less than 1e-9, far less than llvmpipe's own pow (polynomial exp2 and log2)
+    # errs by.
+    if math.frexp(base)[1] * exponent < -30.0:
         return 0.0
     return base**exponent
 
@@ -195,9 +237,25 @@ def shade(
     if face == 1:
         nx, ny, nz = -nx, -ny, -nz
     shininess = material[face, M_SHININESS]
+    # The material's ambient, diffuse and specular RGB, or the color where tracked.
+    ambient = (
+        _material_term(model, color, material, face, 0, 0),
+        _material_term(model, color, material, face, 0, 1),
+        _material_term(model, color, material, face, 0, 2),
+    )
+    diffuse = (
+        _material_term(model, color, material, face, 1, 0),
+        _material_term(model, color, material, face, 1, 1),
+        _material_term(model, color, material, face, 1, 2),
+    )
+    specular = (
+        _material_term(model, color, material, face, 2, 0),
+        _material_term(model, color, material, face, 2, 1),
+        _material_term(model, color, material, face, 2, 2),
+    )
     for c in range(3):
-        out[c] = _material_term(model, color, material, face, 3, c) + model[P_AMBIENT + c] * (
-            _material_term(model, color, material, face, 0, c)
+        out[c] = (
+            _material_term(model, color, material, face, 3, c) + model[P_AMBIENT + c] * (ambient[c])
         )
         out[4 + c] = 0.0
     out[3] = _material_term(model, color, material, face, 1, 3)  # diffuse alpha, never lit
@@ -205,7 +263,8 @@ def shade(
     secondary = 4 if model[P_SEPARATE_SPECULAR] else 0
 
     # The direction to the eye, for a local viewer.
-    if model[P_LOCAL_VIEWER]:
+    local_viewer = model[P_LOCAL_VIEWER] != 0.0
+    if local_viewer:
         length = math.sqrt(px * px + py * py + pz * pz)
         inv = 1.0 / length if length > 0.0 else 0.0
         ex, ey, ez = -px * inv, -py * inv, -pz * inv
@@ -215,56 +274,51 @@ def shade(
     for i in range(lights.shape[0]):
         light = lights[i]
         w = light[L_POSITION + 3]
-        attenuation = 1.0
-        if w != 0.0:
-            lx = light[L_POSITION] / w - px
-            ly = light[L_POSITION + 1] / w - py
-            lz = light[L_POSITION + 2] / w - pz
+        if w == 0.0:
+            lx, ly, lz = light[L_DIRECTION], light[L_DIRECTION + 1], light[L_DIRECTION + 2]
+            attenuation = light[L_DIRECTIONAL_ATTENUATION]
+        else:
+            attenuation = 1.0
+            lx = light[L_POINT] - px
+            ly = light[L_POINT + 1] - py
+            lz = light[L_POINT + 2] - pz
             distance = math.sqrt(lx * lx + ly * ly + lz * lz)
             inv = 1.0 / distance if distance > 0.0 else 0.0
             lx, ly, lz = lx * inv, ly * inv, lz * inv
             k0, k1, k2 = light[L_CONSTANT], light[L_LINEAR], light[L_QUADRATIC]
             if not (k0 == 1.0 and k1 == 0.0 and k2 == 0.0):
                 attenuation = 1.0 / (k0 + k1 * distance + k2 * distance * distance)
-        else:
-            lx, ly, lz = light[L_POSITION], light[L_POSITION + 1], light[L_POSITION + 2]
-            length = math.sqrt(lx * lx + ly * ly + lz * lz)
-            inv = 1.0 / length if length > 0.0 else 0.0
-            lx, ly, lz = lx * inv, ly * inv, lz * inv
-        cos_cutoff = light[L_SPOT_COS_CUTOFF]
-        if cos_cutoff >= 0.0:  # a spot light (directional lights too, as in Mesa)
-            s = -(
-                lx * light[L_SPOT_DIRECTION]
-                + ly * light[L_SPOT_DIRECTION + 1]
-                + lz * light[L_SPOT_DIRECTION + 2]
-            )
-            if s > cos_cutoff:
-                exponent = light[L_SPOT_EXPONENT]
-                attenuation *= _power(s, exponent) if exponent else 1.0
-            else:
-                attenuation = 0.0
+            cos_cutoff = light[L_SPOT_COS_CUTOFF]
+            if cos_cutoff >= 0.0:  # a spot light
+                s = -(
+                    lx * light[L_SPOT_DIRECTION]
+                    + ly * light[L_SPOT_DIRECTION + 1]
+                    + lz * light[L_SPOT_DIRECTION + 2]
+                )
+                if s > cos_cutoff:
+                    exponent = light[L_SPOT_EXPONENT]
+                    attenuation *= _power(s, exponent) if exponent else 1.0
+                else:
+                    attenuation = 0.0
         n_dot_l = nx * lx + ny * ly + nz * lz
         diffuse_factor = n_dot_l if n_dot_l > 0.0 else 0.0
         for c in range(3):
-            lit = light[L_AMBIENT + c] * _material_term(model, color, material, face, 0, c)
-            lit += (
-                diffuse_factor
-                * light[L_DIFFUSE + c]
-                * _material_term(model, color, material, face, 1, c)
-            )
+            lit = light[L_AMBIENT + c] * ambient[c]
+            lit += diffuse_factor * light[L_DIFFUSE + c] * diffuse[c]
             out[c] += attenuation * lit
         if n_dot_l > 0.0:
-            hx, hy, hz = lx + ex, ly + ey, lz + ez
-            length = math.sqrt(hx * hx + hy * hy + hz * hz)
-            inv = 1.0 / length if length > 0.0 else 0.0
+            if w == 0.0 and not local_viewer:
+                hx, hy, hz = light[L_HALF], light[L_HALF + 1], light[L_HALF + 2]
+                inv = light[L_HALF_INVERSE]
+            else:
+                hx, hy, hz = lx + ex, ly + ey, lz + ez
+                length = math.sqrt(hx * hx + hy * hy + hz * hz)
+                inv = 1.0 / length if length > 0.0 else 0.0
             n_dot_h = (nx * hx + ny * hy + nz * hz) * inv
             specular_factor = 1.0 if shininess == 0.0 else _power(n_dot_h, shininess)
             for c in range(3):
                 out[secondary + c] += (
-                    attenuation
-                    * specular_factor
-                    * light[L_SPECULAR + c]
-                    * _material_term(model, color, material, face, 2, c)
+                    attenuation * specular_factor * light[L_SPECULAR + c] * specular[c]
                 )
 
 
@@ -316,12 +370,13 @@ def eye_normals(normals: np.ndarray, modelview: np.ndarray, normalize: bool, res
     inverse = np.linalg.inv(modelview[:3, :3]) if np.linalg.det(modelview[:3, :3]) else None
     if inverse is None:
         inverse = np.linalg.pinv(modelview[:3, :3])
-    eye = normals @ inverse  # row vectors: n^T M^-1 = (M^-T n)^T
-    if rescale and not normalize:
-        # Mesa: 1 / length of the inverse's third row (entries 2, 6, 10 column-major).
-        eye = eye / math.sqrt(float(inverse[2] @ inverse[2]))
-    if normalize:
-        lengths = np.sqrt((eye * eye).sum(axis=1))
-        with np.errstate(divide="ignore", invalid="ignore"):
+    # Infinite or NaN normals are GL's "undefined results", never a warning.
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        eye = normals @ inverse  # row vectors: n^T M^-1 = (M^-T n)^T
+        if rescale and not normalize:
+            # Mesa: 1 / length of the inverse's third row (entries 2, 6, 10 column-major).
+            eye = eye / math.sqrt(float(inverse[2] @ inverse[2]))
+        if normalize:
+            lengths = np.sqrt((eye * eye).sum(axis=1))
             eye = np.where(lengths[:, None] > 0, eye / lengths[:, None], eye)
     return eye

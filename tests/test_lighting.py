@@ -38,3 +38,28 @@ def test_enable_bit_restores_light_enables():
     gl.glEnable(gl.GL_LIGHT3)
     gl.glPopAttrib()
     assert gl.glIsEnabled(gl.GL_LIGHT3) == 0
+
+
+def test_infinite_normals_light_without_warnings():
+    """GL leaves the result of an infinite normal undefined; glemu must not raise (a
+    program run with warnings as errors would stop). Found by tests/fuzz_raster.py."""
+    import warnings
+
+    import glemu
+    from glemu import GL as gl
+
+    context = glemu.Context(16, 16)
+    context.make_current()
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        gl.glEnable(gl.GL_LIGHTING)
+        gl.glEnable(gl.GL_LIGHT0)
+        gl.glEnable(gl.GL_NORMALIZE)
+        gl.glBegin(gl.GL_TRIANGLES)
+        gl.glNormal3f(float("inf"), 0, 0)
+        gl.glVertex2f(-1, -1)
+        gl.glVertex2f(1, -1)
+        gl.glVertex2f(0, 1)
+        gl.glEnd()
+        context.read_rgba()
+    assert gl.glGetError() == gl.GL_NO_ERROR
