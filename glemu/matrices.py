@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import math
 
+import numba as nb
 import numpy as np
 
 f32 = np.float32
@@ -30,10 +31,19 @@ def multiply(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 
 def transform_points(m: np.ndarray, points: np.ndarray) -> np.ndarray:
     """m x p for rows p (n, 4): ((x m0 + y m1) + z m2) + w m3 per row of m, in float32."""
-    p = points.astype(np.float32)
-    out = p[:, 0:1] * m[:, 0]
-    for k in range(1, 4):
-        out = out + p[:, k : k + 1] * m[:, k]
+    return _transform_points(
+        np.ascontiguousarray(m, np.float32), np.ascontiguousarray(points, np.float32)
+    )
+
+
+@nb.njit(cache=True)
+def _transform_points(m: np.ndarray, p: np.ndarray) -> np.ndarray:
+    # float32 operations, each rounded (no fused multiply-add: Mesa's C code has none).
+    out = np.empty((p.shape[0], 4), np.float32)
+    for i in range(p.shape[0]):
+        x, y, z, w = p[i, 0], p[i, 1], p[i, 2], p[i, 3]
+        for r in range(4):
+            out[i, r] = x * m[r, 0] + y * m[r, 1] + z * m[r, 2] + w * m[r, 3]
     return out
 
 
