@@ -18,6 +18,7 @@ import json
 import os
 import statistics
 import sys
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -158,7 +159,7 @@ def _save_images(folder: Path, name: str, size: int, images: dict[str, np.ndarra
         Image.fromarray(image, "RGBA").save(folder / f"{name}-{size}-{label}.png")
 
 
-def run_bench(options: Options, progress: Any = None) -> dict[str, Any]:
+def run_bench(options: Options, progress: Callable[[str], None] | None = None) -> dict[str, Any]:
     """Every selected scene at every size: the header facts and the rows."""
     scenes = selected_scenes(options.scenes)
     glemu = start_glemu(options.threads)
@@ -179,7 +180,8 @@ def run_bench(options: Options, progress: Any = None) -> dict[str, Any]:
         for size in options.sizes:
             for scene in scenes:
                 if progress:
-                    progress(f"{scene.name} at {size}x{size} ...")
+                    width, height = scene.window(size)
+                    progress(f"{scene.name} at {width}x{height} ...")
                 report["rows"].append(bench_scene(scene, size, options, glemu, mesa))
     finally:
         glemu.close()
@@ -309,6 +311,10 @@ def run(args: argparse.Namespace) -> int:
     except ValueError as exc:
         print(f"glemu bench: {exc}", file=sys.stderr)
         return 2
-    report = run_bench(options, progress=lambda text: print(text, file=sys.stderr, flush=True))
+    try:
+        report = run_bench(options, lambda text: print(text, file=sys.stderr, flush=True))
+    except MesaUnavailable as exc:  # what glemu's own worker raises when it cannot start
+        print(f"glemu bench: {exc}", file=sys.stderr)
+        return 1
     print(json.dumps(report, indent=2) if args.json else format_report(report))
     return 1 if any("error" in row for row in report["rows"]) else 0
