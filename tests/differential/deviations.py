@@ -42,7 +42,8 @@ class Deviation:
         name, args = call
         if name not in self.calls:
             return False
-        return bool(eval(self.when, {"__builtins__": {"len": len}}, {**_NAMES, "args": args}))  # noqa: S307
+        scope = {**_NAMES, "args": args}
+        return bool(eval(self.when, {"__builtins__": {"len": len, "all": all}}, scope))  # noqa: S307
 
 
 def load(path: Path = LIST) -> list[Deviation]:
