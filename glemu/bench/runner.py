@@ -168,6 +168,8 @@ def run_bench(options: Options, progress: Callable[[str], None] | None = None) -
         "glemu_threads": options.threads,
         "llvmpipe_threads": os.environ.get("LP_NUM_THREADS", f"default ({os.cpu_count()})"),
         "cpus": os.cpu_count(),
+        # How Numba's OpenMP threads wait between parallel regions (see the README).
+        "omp_wait_policy": os.environ.get("OMP_WAIT_POLICY", "default"),
         "rows": [],
     }
     try:
@@ -229,7 +231,8 @@ def format_report(report: dict[str, Any]) -> str:
     if "mesa" in report:
         lines.append(
             f"Mesa: {report['mesa']}, llvmpipe threads {report['llvmpipe_threads']}; "
-            f"glemu: {report['glemu_threads']} thread(s); {report['cpus']} CPUs"
+            f"glemu: {report['glemu_threads']} thread(s), OMP_WAIT_POLICY "
+            f"{report['omp_wait_policy']}; {report['cpus']} CPUs"
         )
     else:
         lines.append(f"Mesa is unavailable ({report['mesa_unavailable']}): glemu's figures only")
