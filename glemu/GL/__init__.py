@@ -133,8 +133,9 @@ def _read_pixels_into(
     columns = (np.arange(width) + x >= 0) & (np.arange(width) + x < fb.width)
     rows = (np.arange(height) + y >= 0) & (np.arange(height) + y < fb.height)
     inside = np.broadcast_to(rows[:, None, None] & columns[None, :, None], pixels.shape)
-    mask_pixels = np.where(inside, np.array(-1).astype(pixels.dtype), np.zeros((), pixels.dtype))
-    written = np.frombuffer(_buffers.pack_pixels(ctx, mask_pixels), np.uint8) != 0
+    bits = np.zeros(pixels.shape, f"u{pixels.dtype.itemsize}")
+    bits[inside] = np.iinfo(bits.dtype).max  # every byte of an inside pixel non-zero
+    written = np.frombuffer(_buffers.pack_pixels(ctx, bits.view(pixels.dtype)), np.uint8) != 0
     target = np.asarray(array).reshape(-1).view(np.uint8)
     count = min(len(data), target.size)
     keep = written[:count]
