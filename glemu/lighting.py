@@ -328,11 +328,12 @@ def light_vertices(
     normals: np.ndarray,
     colors: np.ndarray,
     materials: np.ndarray,
+    material_rows: np.ndarray,
     lights: np.ndarray,
     model: np.ndarray,
 ) -> np.ndarray:
     """(n, 16): front primary, front secondary, back primary, back secondary, each clamped
-    to [0, 1]. ``materials`` is (n, 2, 17) or (1, 2, 17) for one material for all."""
+    to [0, 1]. ``materials`` is (k, 2, 17); vertex v takes materials[material_rows[v]]."""
     n = eye.shape[0]
     out = np.zeros((n, OUTPUT_WIDTH))
     faces = 2 if model[P_TWO_SIDE] else 1
@@ -340,7 +341,7 @@ def light_vertices(
     for first in nb.prange((n + chunk - 1) // chunk):
         result = np.empty(8)
         for v in range(first * chunk, min(n, (first + 1) * chunk)):
-            material = materials[min(v, materials.shape[0] - 1)]  # 1 row: 1 material for all
+            material = materials[material_rows[v]]
             for face in range(faces):
                 shade(
                     eye[v, 0],

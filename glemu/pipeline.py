@@ -52,7 +52,7 @@ class Shaded:
     shading: int  # raster.SHADE_*
     colors: int = 1  # RGBA colors per face: 2 with a separate specular color
     two_sided: bool = False
-    phong: tuple | None = None  # (lights, model, materials, per-vertex materials?)
+    phong: tuple | None = None  # (lights, model, materials (k, 2, 17), each vertex's row)
 
 
 def _shade_model(ctx: Context) -> int:
@@ -69,27 +69,49 @@ def vertex_stage(
     ctx: Context,
     vertices: Vertices,
     per_pixel_allowed: bool,
-    material: np.ndarray | None = None,
+    materials: tuple[np.ndarray, np.ndarray] | None = None,
+    matrices: tuple[np.ndarray, list[tuple[int, np.ndarray]]] | None = None,
 ) -> Shaded:
     """Transform (float32, in Mesa's order: the combined modelview-projection) and light.
 
-    Without per-vertex materials, the vertices take ``material`` (both faces, packed), by
-    default the lighting state's."""
+    ``materials`` is (table, rows): both faces' packed materials (k, 34) and each vertex's
+    row in the table; by default the batch's own per-vertex materials, or the lighting
+    state's for all. ``matrices`` is (projection, [(count, modelview), ...]):
+    the first ``count`` vertices take the first modelview, and so on; by default all take
+    the current ones."""
+    projection, modelviews = matrices or (ctx.projection, [(len(vertices), ctx.modelview)])
     positions = vertices.positions.astype(np.float32)
+    parts = np.cumsum([0] + [count for count, _ in modelviews])
+    ranges = [
+        (slice(first, last), modelview)
+        for first, last, (_, modelview) in zip(parts[:-1], parts[1:], modelviews, strict=True)
+    ]
     with np.errstate(invalid="ignore", over="ignore"):
-        clip = M.transform_points(M.multiply(ctx.projection, ctx.modelview), positions)
+        clip = np.concatenate(
+            [
+                M.transform_points(M.multiply(projection, modelview), positions[rows])
+                for rows, modelview in ranges
+            ]
+        )
     shading = _shade_model(ctx)
     if not ctx.enabled[E.GL_LIGHTING]:
         return Shaded(clip, np.clip(vertices.color, 0.0, 1.0), shading)
 
     lighting = ctx.lighting
     with np.errstate(invalid="ignore", over="ignore"):
-        eye = M.transform_points(ctx.modelview, positions).astype(np.float64)
-    normals = L.eye_normals(
-        vertices.normal,
-        ctx.modelview.astype(np.float64),
-        ctx.enabled[E.GL_NORMALIZE],
-        ctx.enabled[E.GL_RESCALE_NORMAL],
+        eye = np.concatenate(
+            [M.transform_points(modelview, positions[rows]) for rows, modelview in ranges]
+        ).astype(np.float64)
+    normals = np.concatenate(
+        [
+            L.eye_normals(
+                vertices.normal[rows],
+                modelview.astype(np.float64),
+                ctx.enabled[E.GL_NORMALIZE],
+                ctx.enabled[E.GL_RESCALE_NORMAL],
+            )
+            for rows, modelview in ranges
+        ]
     )
     lights = np.array(
         [
@@ -116,14 +138,13 @@ def vertex_stage(
     model = L.pack_model(
         lighting.model_ambient, lighting.local_viewer, lighting.two_side, separate, tracking
     )
-    per_vertex = vertices.material is not None
-    if per_vertex:
-        materials = vertices.material
-    else:
-        materials = (L.packed_materials(lighting) if material is None else material)[None, :]
-    materials = np.ascontiguousarray(materials[:, : 2 * L.MATERIAL_WIDTH]).reshape(
-        -1, 2, L.MATERIAL_WIDTH
-    )
+    if materials is None:
+        if vertices.material is not None:
+            materials = vertices.material, np.arange(len(vertices))
+        else:
+            materials = L.packed_materials(lighting)[None, :], np.zeros(len(vertices), np.int64)
+    table, rows = materials
+    table = np.ascontiguousarray(table[:, : 2 * L.MATERIAL_WIDTH]).reshape(-1, 2, L.MATERIAL_WIDTH)
     colors = np.ascontiguousarray(vertices.color, np.float64)
     if shading == raster.SHADE_PHONG and per_pixel_allowed:
         attributes = np.concatenate([eye[:, :3], normals, colors], axis=1)
@@ -132,11 +153,11 @@ def vertex_stage(
             attributes,
             shading,
             two_sided=lighting.two_side,
-            phong=(lights, model, materials, per_vertex),
+            phong=(lights, model, table, rows),
         )
     if shading == raster.SHADE_PHONG:
         shading = raster.SHADE_INTERPOLATED  # lines and points are lit per vertex
-    lit = L.light_vertices(eye, normals, colors, materials, lights, model)
+    lit = L.light_vertices(eye, normals, colors, table, rows, lights, model)
     faces = 2 if lighting.two_side else 1
     parts = 2 if separate else 1
     # Columns: front primary, front secondary, back primary, back secondary.
@@ -154,9 +175,6 @@ def window_coordinates(ctx: Context, clip: np.ndarray) -> np.ndarray:
     vp = ctx.viewport
     fb_height = ctx.framebuffer.height
     clip = clip.astype(np.float32)
-    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-        inv_w = np.float32(1.0) / clip[:, 3]
-        ndc = clip[:, :3] * inv_w[:, None]
     half_w, half_h = vp.width / 2.0, vp.height / 2.0
     # GL's y counts up from the bottom row; the framebuffer's rows count down, as llvmpipe
     # renders a window-system buffer with the viewport flipped.
@@ -164,12 +182,7 @@ def window_coordinates(ctx: Context, clip: np.ndarray) -> np.ndarray:
     translate = np.array(
         [vp.x + half_w, fb_height - (vp.y + half_h), (vp.near + vp.far) / 2.0], np.float32
     )
-    window = np.empty((len(clip), 4))
-    with np.errstate(invalid="ignore", over="ignore"):
-        fused = ndc.astype(np.float64) * scale.astype(np.float64) + translate.astype(np.float64)
-        window[:, :3] = fused.astype(np.float32)
-    window[:, 3] = inv_w
-    return window
+    return raster.window_positions(np.ascontiguousarray(clip), scale, translate)
 
 
 def _scissored(ctx: Context, rect: tuple[int, int, int, int]) -> tuple[int, int, int, int]:
@@ -222,8 +235,10 @@ def _framebuffer_rect(ctx: Context) -> tuple[int, int, int, int]:
     return _scissored(ctx, (0, 0, fb.width - 1, fb.height - 1))
 
 
-def _clip_planes(ctx: Context) -> np.ndarray:
-    return planes_with(clip_space_planes(ctx))
+def _clip_planes(ctx: Context, projection: np.ndarray | None = None) -> np.ndarray:
+    """The clip volume's planes in clip space, under ``projection`` (default: the current
+    one)."""
+    return planes_with(clip_space_planes(ctx, ctx.projection if projection is None else projection))
 
 
 def _line_stipple(ctx: Context) -> tuple[int, int] | None:
@@ -283,12 +298,17 @@ def _defer(
 ) -> None:
     if not len(vertices):
         return
-    # glMaterial in a later batch changes the state's material before these are drawn, so
-    # they keep the one they were given.
+    # Matrix commands and glMaterial let batches wait, so each batch keeps the matrices and
+    # the material it was given; batches are drawn together only under one projection.
+    projection = ctx.projection
+    if ctx.deferred_batches and not np.array_equal(ctx.deferred_batches[-1][4], projection):
+        ctx.finish_drawing()
     material = vertices.material
     if material is None:
         material = L.packed_materials(ctx.lighting)
-    ctx.deferred_batches.append((modes, counts, vertices, material))
+    ctx.deferred_batches.append(
+        (modes, counts, vertices, material, projection.copy(), ctx.modelview.copy())
+    )
 
 
 def _draw_points(ctx: Context, vertices: Vertices) -> None:
@@ -401,29 +421,45 @@ def draw_deferred(ctx: Context) -> None:
 
 
 # What waits in Context.deferred_batches: batches' modes and vertex counts, their
-# vertices one after the other, and their material: (n, 34) per vertex or (34,) for all.
-Deferred = tuple[tuple[int, ...], tuple[int, ...], Vertices, np.ndarray]
+# vertices one after the other, their material ((n, 34) per vertex or (34,) for all), and
+# the projection and modelview they were given.
+Deferred = tuple[tuple[int, ...], tuple[int, ...], Vertices, np.ndarray, np.ndarray, np.ndarray]
 
 
-def _joined(deferred: list[Deferred]) -> Vertices:
-    """One batch's worth of vertices from several, with per-vertex materials when they
-    are not all drawn with the same one."""
+def _joined(deferred: list[Deferred]) -> tuple[Vertices, tuple[np.ndarray, np.ndarray]]:
+    """One batch's worth of vertices from several, and their materials as (table, each
+    vertex's row): one row per batch, or per vertex for batches that changed it."""
+    tables, rows = [], []
+    count = 0
+    for entry in deferred:
+        vertices, material = entry[2], entry[3]
+        n = len(vertices)
+        if material.ndim == 2:  # glMaterial between this batch's vertices
+            tables.append(material)
+            rows.append(np.arange(count, count + n))
+            count += n
+        else:
+            if (
+                not tables
+                or tables[-1].shape[0] != 1
+                or not np.array_equal(tables[-1][0], material)
+            ):
+                tables.append(material[None, :])
+                count += 1
+            rows.append(np.full(n, count - 1, np.int64))
+    materials = (np.concatenate(tables), np.concatenate(rows))
     if len(deferred) == 1:
-        return deferred[0][2]
-    parts = [vertices for _, _, vertices, _ in deferred]
-    first = deferred[0][3]
-    material = None
-    if any(m.ndim == 2 or not np.array_equal(m, first) for *_, m in deferred):
-        material = np.concatenate(
-            [np.broadcast_to(m, (len(v), m.shape[-1])) for _, _, v, m in deferred]
-        )
-    return Vertices(
-        positions=np.concatenate([v.positions for v in parts]),
-        color=np.concatenate([v.color for v in parts]),
-        normal=np.concatenate([v.normal for v in parts]),
-        texcoord=np.concatenate([v.texcoord for v in parts]),
-        edge_flag=np.concatenate([v.edge_flag for v in parts]),
-        material=material,
+        return deferred[0][2], materials
+    parts = [entry[2] for entry in deferred]
+    return (
+        Vertices(
+            positions=np.concatenate([v.positions for v in parts]),
+            color=np.concatenate([v.color for v in parts]),
+            normal=np.concatenate([v.normal for v in parts]),
+            texcoord=np.concatenate([v.texcoord for v in parts]),
+            edge_flag=np.concatenate([v.edge_flag for v in parts]),
+        ),
+        materials,
     )
 
 
@@ -447,7 +483,7 @@ def _clipped(
 
 
 def _draw_triangles(ctx: Context, deferred: list[Deferred]) -> None:
-    vertices = _joined(deferred)
+    vertices, materials = _joined(deferred)
     modes = _polygon_modes(ctx)
     # The draw pipeline takes over two-sided colors and the offset when it runs at all.
     through_draw = modes is not None and (
@@ -457,10 +493,11 @@ def _draw_triangles(ctx: Context, deferred: list[Deferred]) -> None:
         or any(modes.offset_modes)
         or (ctx.lighting.two_side and ctx.enabled[E.GL_LIGHTING])
     )
-    material = deferred[0][3] if vertices.material is None else None
-    shaded = vertex_stage(ctx, vertices, not through_draw, material)
+    projection = deferred[0][4]
+    modelviews = [(len(entry[2]), entry[5]) for entry in deferred]
+    shaded = vertex_stage(ctx, vertices, not through_draw, materials, (projection, modelviews))
     clip = shaded.clip
-    planes = _clip_planes(ctx)
+    planes = _clip_planes(ctx, projection)
     # Clipping and two-sided lighting send Mesa's batch through its draw pipeline, which
     # splits quads differently (primitives.triangles).
     beyond = (np.abs(clip[:, :3]) > clip[:, 3:4]).any(axis=1)  # outside -w <= x, y, z <= w
@@ -474,9 +511,7 @@ def _draw_triangles(ctx: Context, deferred: list[Deferred]) -> None:
     counts = [count for _, count in batches]
     firsts = np.cumsum([0] + counts[:-1])
     # Whether some vertex of each batch needs clipping (batches without vertices: no).
-    batch_beyond = np.logical_or.reduceat(np.append(beyond, False), firsts) & (
-        np.array(counts) > 0
-    )
+    batch_beyond = np.logical_or.reduceat(np.append(beyond, False), firsts) & (np.array(counts) > 0)
     parts, flag_parts = [], []
     for (mode, count), first, clipping in zip(batches, firsts, batch_beyond, strict=True):
         split = bool(clipping) or shaded.two_sided or through_draw
@@ -519,9 +554,8 @@ def _draw_triangles(ctx: Context, deferred: list[Deferred]) -> None:
     cull = _CULL[ctx.polygon.cull_face_mode] if ctx.enabled[E.GL_CULL_FACE] else raster.CULL_NONE
     phong = None
     if shaded.phong is not None:
-        lights, model, materials, per_vertex = shaded.phong
-        rows = tris[:, 3] if per_vertex else np.zeros(len(tris), np.int64)
-        phong = (lights, model, materials, np.ascontiguousarray(rows, np.int64))
+        lights, model, table, rows = shaded.phong
+        phong = (lights, model, table, np.ascontiguousarray(rows[tris[:, 3]], np.int64))
     raster.rasterize_triangles(
         window_coordinates(ctx, positions),
         attributes,

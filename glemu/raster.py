@@ -125,6 +125,20 @@ def _plane(
     out[2] = dady
 
 
+@nb.njit(cache=True, error_model="numpy")
+def window_positions(clip: np.ndarray, scale: np.ndarray, translate: np.ndarray) -> np.ndarray:
+    """(n, 4) window x, y, z and 1/w from float32 clip positions, as llvmpipe computes
+    them: 1/w, ndc = clip * (1/w), then fma(ndc, scale, translate), all in float32."""
+    n = clip.shape[0]
+    window = np.empty((n, 4))
+    for v in range(n):
+        inv_w = np.float32(1.0) / clip[v, 3]
+        for k in range(3):
+            window[v, k] = _fma32(clip[v, k] * inv_w, scale[k], translate[k])
+        window[v, 3] = inv_w
+    return window
+
+
 @nb.njit(cache=True, parallel=True)
 def _setup(
     window: np.ndarray,

@@ -568,3 +568,39 @@ def consecutive_batches_keep_their_own_state(gl):
         gl.glNormal3f(math.cos(angle), math.sin(angle), 0.5)
         gl.glVertex3f(0.75 + 0.3 * math.cos(angle), 0.75 + 0.3 * math.sin(angle), 0.5)
     gl.glEnd()
+
+
+@scene(64, 64)
+def batches_keep_their_matrices_and_materials(gl):
+    """Matrix commands and glMaterial let batches wait to be drawn together (glemu.
+    pipeline), so each batch must keep the modelview, projection and material it was
+    given: two spheres under different modelviews and materials, then a third under a new
+    projection, which is changed again before anything is read; a user clip plane cuts all
+    three, taken to clip space by each batch's own projection."""
+    _setup(gl)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (1, 1, 1, 0))
+    gl.glClipPlane(gl.GL_CLIP_PLANE0, (1, 0.3, 0, 0.45))
+    gl.glEnable(gl.GL_CLIP_PLANE0)
+    _material(gl, diffuse=(0.9, 0.2, 0.2, 1))
+    gl.glPushMatrix()
+    gl.glTranslatef(-0.6, 0.5, 0)
+    sphere(gl, radius=0.4, slices=12, stacks=8)
+    gl.glPopMatrix()
+    gl.glPushMatrix()
+    gl.glTranslatef(0.6, 0.5, 0)
+    gl.glRotatef(30, 0, 1, 0)
+    gl.glMaterialfv(gl.GL_FRONT_AND_BACK, gl.GL_DIFFUSE, (0.2, 0.3, 0.9, 1))
+    sphere(gl, radius=0.4, slices=12, stacks=8)
+    gl.glPopMatrix()
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.glFrustum(-0.8, 0.8, -0.8, 0.8, 1.5, 20)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glPushMatrix()
+    gl.glTranslatef(0, -0.6, 0)
+    gl.glMaterialfv(gl.GL_FRONT_AND_BACK, gl.GL_DIFFUSE, (0.3, 0.9, 0.3, 1))
+    sphere(gl, radius=0.5, slices=12, stacks=8)
+    gl.glPopMatrix()
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.glMatrixMode(gl.GL_MODELVIEW)

@@ -62,10 +62,10 @@ def get_clip_plane(ctx: Context, plane: int) -> np.ndarray | None:
     return np.array(ctx.transform.clip_planes[index], np.float64)
 
 
-def clip_space_planes(ctx: Context) -> np.ndarray:
+def clip_space_planes(ctx: Context, projection: np.ndarray) -> np.ndarray:
     """(k, 4) the enabled planes, in index order, in clip space: the eye plane times the
-    inverse of the projection current at the draw (Mesa's _ClipUserPlane)."""
-    inverse = _inverse(ctx.projection)
+    inverse of the projection the primitives were given (Mesa's _ClipUserPlane)."""
+    inverse = _inverse(projection)
     planes = [
         row_times_matrix(np.array(plane), inverse)
         for i, plane in enumerate(ctx.transform.clip_planes)

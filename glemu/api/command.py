@@ -29,19 +29,33 @@ class Settings:
 
 
 # The commands that leave triangle batches waiting to be drawn together (Context.
-# deferred_batches): they change no state a batch is drawn with (a list's own commands
-# finish the drawing themselves when they do). Every other command may change state, so
-# the waiting batches are drawn first.
+# deferred_batches): they change no state a waiting batch is drawn with. Matrices and
+# materials are kept with each batch (pipeline.draw), so matrix commands and glMaterial
+# wait too; a list's own commands finish the drawing themselves when they must. Every other
+# command may change state, so the waiting batches are drawn first.
 _KEEP_BATCHES_WAITING = frozenset(
     {
         "glBegin",
         "glEnd",
         "vertices",
         "vertex arrays",
+        "batch run",
         "glDrawArrays",
         "glDrawElements",
         "glCallList",
         "glCallLists",
+        "glMaterial",
+        "glMatrixMode",
+        "glLoadIdentity",
+        "glPushMatrix",
+        "glPopMatrix",
+        "glFrustum",
+        "glOrtho",
+        *(
+            f"gl{stem}{suffix}"
+            for stem in ("LoadMatrix", "MultMatrix", "Translate", "Scale", "Rotate")
+            for suffix in "fd"
+        ),
     }
 )
 

@@ -7,10 +7,13 @@ with one op that resolves the run's vertices as one stream and hands the pipelin
 batches at once. The stream gives each batch what replaying it alone would: a vertex takes
 the last value given before it in the run, or the current value when the list is called.
 
-The op keeps the ops it replaces and replays them instead wherever the fast path would not
-be exact: between glBegin and glEnd (the list's glBegin is then an error and its vertices
-join the open batch) and while a list is being compiled (COMPILE_AND_EXECUTE of a glCallList).
-Runs with glMaterial between their vertices, or a glBegin with a bad mode, are not fused.
+Attribute calls between the batches (a gluSphere's glNormal before each glBegin) are frozen
+as segments without vertices; they join the run, as their values are the next batch's
+current values. The op keeps the ops it replaces and replays them instead wherever the fast
+path would not be exact: between glBegin and glEnd (the list's glBegin is then an error and
+its vertices join the open batch) and while a list is being compiled (COMPILE_AND_EXECUTE
+of a glCallList). Runs with glMaterial between their vertices, or a glBegin with a bad
+mode, are not fused.
 """
 
 from __future__ import annotations
@@ -53,17 +56,28 @@ def _replay_run(ctx: Context, run: BatchRun) -> None:
 REPLAY_RUN = Command("batch run", _replay_run, allowed_in_begin=True)
 
 
-def _batch_at(ops: list, i: int) -> tuple[int, Segment | None, int] | None:
-    """(mode, segment or None, ops used) when ops[i:] starts with a glBegin of a valid
-    mode, at most one vertex segment without glMaterial, and glEnd; else None."""
+def _plain(segment: Segment) -> bool:
+    return not len(segment.events["material"][0])
+
+
+def _item_at(ops: list, i: int) -> tuple[int | None, Segment | None, int] | None:
+    """What ops[i:] starts with that a run can hold, as (mode, segment, ops used): a
+    glBegin of a valid mode, at most one vertex segment and glEnd; or (None, segment, 1)
+    for attribute values given between batches (a segment without vertices). Segments with
+    glMaterial events end a run."""
     command, args = ops[i]
+    if command is APPEND_SEGMENT:
+        segment = args[0]
+        if _plain(segment) and not len(segment.positions):
+            return None, segment, 1
+        return None
     if command is not _BEGIN or args[0] not in PRIMITIVE_MODES:
         return None
     segment = None
     j = i + 1
     if j < len(ops) and ops[j][0] is APPEND_SEGMENT:
         segment = ops[j][1][0]
-        if len(segment.events["material"][0]):
+        if not _plain(segment):
             return None
         j += 1
     if j < len(ops) and ops[j][0] is _END:
@@ -72,26 +86,29 @@ def _batch_at(ops: list, i: int) -> tuple[int, Segment | None, int] | None:
 
 
 def fuse_batches(ops: list) -> list:
-    """``ops`` with each run of two or more glBegin/vertices/glEnd batches as one op."""
+    """``ops`` with each run of two or more glBegin/vertices/glEnd batches (and the
+    attribute values between them) as one op."""
     fused: list = []
     i = 0
     while i < len(ops):
-        run: list = []
+        items: list = []
         j = i
-        while j < len(ops) and (found := _batch_at(ops, j)) is not None:
-            run.append((found, j))
-            j += found[2]
-        if len(run) < 2:
+        while j < len(ops) and (item := _item_at(ops, j)) is not None:
+            items.append(item)
+            j += item[2]
+        modes = tuple(mode for mode, _, _ in items if mode is not None)
+        if len(modes) < 2:
             fused.append(ops[i])
             i += 1
             continue
         stream = VertexBatch()
-        for (_, segment, _), _ in run:
+        for _, segment, _ in items:
             if segment is not None:
                 stream.add_segment(segment)
-        modes = tuple(mode for (mode, _, _), _ in run)
         counts = tuple(
-            0 if segment is None else len(segment.positions) for (_, segment, _), _ in run
+            0 if segment is None else len(segment.positions)
+            for mode, segment, _ in items
+            if mode is not None
         )
         fused.append((REPLAY_RUN, (BatchRun(modes, counts, stream.freeze(), tuple(ops[i:j])),)))
         i = j
