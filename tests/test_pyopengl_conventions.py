@@ -136,7 +136,8 @@ def test_read_pixels_honours_pack_alignment_when_given_an_array(context):
     target = np.full(3 * 8, 9, np.uint8)  # rows of 3 RGB pixels: 9 bytes padded to 12
     gl.glReadPixels(0, 0, 3, 2, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, target)
     row = [255, 128, 0] * 3
-    assert target[:24].tolist() == row + [0, 0, 0] + row + [0, 0, 0]
+    # The padding is left as it was, as Mesa 22.3 leaves it (measured through PyOpenGL).
+    assert target[:24].tolist() == row + [9, 9, 9] + row + [9, 9, 9]
     assert gl.glGetIntegerv(gl.GL_PACK_ALIGNMENT) == 4
 
 
