@@ -15,9 +15,10 @@ llvmpipe rasterizes a window-system buffer in; ``pipeline`` flips y before calli
 
 The work is split in two kernels: ``_setup`` (per triangle, in parallel) and ``_rasterize``
 (per band of rows, in parallel, every band visiting the triangles in order), so each pixel
-sees the triangles in submission order whatever the number of threads. ``raster_lines``
-hands lines (four edges) and points (none: their bounds are their squares) to the same
-``_rasterize``.
+sees the triangles in submission order whatever the number of threads; per-pixel lighting
+has its own ``_rasterize_phong`` (the same rows, lit per fragment), so that programs
+without it do not wait for its compilation. ``raster_lines`` hands lines (four edges) and
+points (none: their bounds are their squares) to the same ``Fragments.run``.
 """
 
 from __future__ import annotations
@@ -31,7 +32,7 @@ import numpy as np
 from llvmlite import ir
 from numba.extending import intrinsic
 
-from .lighting import LIGHT_WIDTH, MATERIAL_WIDTH, MODEL_WIDTH, shade
+from .lighting import shade
 
 FIXED_ONE = 256  # 1/256 pixel subpixel precision (8 bits)
 DEPTH_MAX = float((1 << 24) - 1)
@@ -300,15 +301,144 @@ SHADE_INTERPOLATED, SHADE_FLAT, SHADE_PHONG = 0, 1, 2
 PHONG_EYE, PHONG_NORMAL, PHONG_COLOR, PHONG_WIDTH = 0, 3, 6, 10
 
 
+@nb.njit(cache=True, inline="always")
+def _row_fragments(
+    edges: np.ndarray,
+    bounds: np.ndarray,
+    planes: np.ndarray,
+    t: int,
+    y: int,
+    stippled: np.ndarray,
+    stipple: np.ndarray,
+    depth_test: bool,
+    depth_func: int,
+    depth_write: bool,
+    depth: np.ndarray,
+    depths: np.ndarray,
+    passed: np.ndarray,
+) -> tuple[int, int, int]:
+    """Row ``y`` of primitive ``t``: its first column, its span of columns, and how many
+    of them pass the stipple and depth tests (``passed``; depths written as they pass).
+    A row's fragments go through in passes (depth, tests, then the caller's colors and
+    writes), so the passes without branches vectorize."""
+    x_first = bounds[t, 0]
+    x_last = bounds[t, 2]
+    for e in range(edges.shape[1]):  # 3 for triangles; lines and points vary
+        a = edges[t, e, 0]
+        rhs = -(edges[t, e, 1] * y + edges[t, e, 2])  # inside where a x > rhs
+        if a > 0:
+            x_first = max(x_first, rhs // a + 1)
+        elif a < 0:
+            x_last = min(x_last, -(rhs // -a) - 1)
+        elif rhs >= 0:
+            x_last = x_first - 1
+    span = x_last - x_first + 1
+    if span <= 0:
+        return x_first, 0, 0
+    fy = np.float32(y)
+    for i in range(span):
+        z = _evaluate(planes, t, 1, np.float32(x_first + i), fy)
+        z = min(max(z, np.float32(0.0)), np.float32(1.0))
+        depths[i] = np.uint32(np.rint(np.float32(z * np.float32(DEPTH_MAX))))
+    pattern = stipple[(depth.shape[0] - 1 - y) & 31]  # rows are stored top-down
+    count = 0
+    for i in range(span):
+        x = x_first + i
+        keep = not stippled[t] or pattern[x & 31]
+        if keep and depth_test:
+            keep = _depth_passes(depth_func, depths[i], depth[y, x])
+            if keep and depth_write:
+                depth[y, x] = depths[i]
+        passed[i] = keep
+        count += keep
+    return x_first, span, count
+
+
+@nb.njit(cache=True, inline="always")
+def _inverse_w(planes: np.ndarray, t: int, x_first: int, span: int, fy: np.float32, out):
+    for i in range(span):
+        out[i] = np.float32(1.0) / _evaluate(planes, t, 0, np.float32(x_first + i), fy)
+
+
+@nb.njit(cache=True, inline="always")
+def _write_row(color, y, x_first, span, passed, values, color_mask) -> None:
+    for i in range(span):
+        if passed[i]:
+            for c in range(4):
+                if color_mask[c]:
+                    color[y, x_first + i, c] = _unorm8(values[c, i])
+
+
 @nb.njit(cache=True, parallel=True)
 def _rasterize(
     edges: np.ndarray,
     bounds: np.ndarray,
     planes: np.ndarray,
     live: np.ndarray,
-    faces: np.ndarray,
-    shading: int,
+    flat: bool,
     colors: int,
+    stippled: np.ndarray,
+    stipple: np.ndarray,
+    depth_test: bool,
+    depth_func: int,
+    depth_write: bool,
+    color_mask: np.ndarray,
+    color: np.ndarray,
+    depth: np.ndarray,
+    bands: int,
+) -> None:
+    """Fragments of the primitives set up in (edges, bounds, planes, live), per band of
+    rows, colored by their planes (``flat``: by the planes' constants). A primitive marked
+    in ``stippled`` keeps only the fragments whose bit of the polygon stipple (32, 32),
+    indexed by GL's window y and x modulo 32, is set. ``colors`` is how many RGBA colors the
+    planes carry (2: primary and secondary, summed per fragment)."""
+    height, width = color.shape[0], color.shape[1]
+    rows_per_band = (height + bands - 1) // bands
+    for band in nb.prange(bands):
+        band_top = band * rows_per_band
+        band_bottom = min(height, band_top + rows_per_band) - 1
+        depths = np.empty(width, np.uint32)
+        passed = np.empty(width, np.bool_)
+        inverse_w = np.empty(width, np.float32)
+        values = np.empty((4, width), np.float32)
+        flat_rgba = np.empty(4, np.float32)
+        for t in range(edges.shape[0]):
+            if not live[t]:
+                continue
+            if flat:
+                for c in range(4):
+                    flat_rgba[c] = planes[t, 2 + c, 0]
+                    if colors == 2:
+                        flat_rgba[c] += planes[t, 6 + c, 0]
+            for y in range(max(bounds[t, 1], band_top), min(bounds[t, 3], band_bottom) + 1):
+                x_first, span, count = _row_fragments(
+                    edges, bounds, planes, t, y, stippled, stipple,
+                    depth_test, depth_func, depth_write, depth, depths, passed,
+                )  # fmt: skip
+                if count == 0:
+                    continue
+                fy = np.float32(y)
+                if flat:
+                    for c in range(4):
+                        values[c, :span] = flat_rgba[c]
+                else:
+                    _inverse_w(planes, t, x_first, span, fy, inverse_w)
+                    for c in range(4):
+                        for i in range(span):
+                            fx = np.float32(x_first + i)
+                            values[c, i] = _evaluate(planes, t, 2 + c, fx, fy) * inverse_w[i]
+                            if colors == 2:
+                                values[c, i] += _evaluate(planes, t, 6 + c, fx, fy) * inverse_w[i]
+                _write_row(color, y, x_first, span, passed, values, color_mask)
+
+
+@nb.njit(cache=True, parallel=True)
+def _rasterize_phong(
+    edges: np.ndarray,
+    bounds: np.ndarray,
+    planes: np.ndarray,
+    live: np.ndarray,
+    faces: np.ndarray,
     lights: np.ndarray,
     model: np.ndarray,
     materials: np.ndarray,
@@ -323,111 +453,53 @@ def _rasterize(
     depth: np.ndarray,
     bands: int,
 ) -> None:
-    """Fragments of the primitives set up in (edges, bounds, planes, live), per band of
-    rows. A primitive marked in ``stippled`` keeps only the fragments whose bit of the
-    polygon stipple (32, 32), indexed by GL's window y and x modulo 32, is set. ``colors``
-    is how many RGBA colors the planes carry (2: primary and secondary,
-    summed per fragment); with SHADE_PHONG the planes carry PHONG_WIDTH values and each
-    fragment is lit (``lighting.shade``) with its primitive's face and material row."""
+    """``_rasterize`` for per-pixel lighting: the planes carry PHONG_WIDTH values and each
+    fragment is lit (``lighting.shade``) with its primitive's face and material row. A
+    kernel of its own, as the lighting makes it slow to compile."""
     height, width = color.shape[0], color.shape[1]
-    m = edges.shape[0]
     rows_per_band = (height + bands - 1) // bands
     for band in nb.prange(bands):
         band_top = band * rows_per_band
         band_bottom = min(height, band_top + rows_per_band) - 1
-        # A row's fragments go through in passes (depth, tests, colors, writes), so the
-        # passes without branches vectorize; these are the passes' values per column.
         depths = np.empty(width, np.uint32)
         passed = np.empty(width, np.bool_)
         inverse_w = np.empty(width, np.float32)
         values = np.empty((4, width), np.float32)
-        flat_rgba = np.empty(4, np.float32)
         lit = np.empty(8)
         vertex_color = np.empty(4)
-        for t in range(m):
+        for t in range(edges.shape[0]):
             if not live[t]:
                 continue
-            y_start = max(bounds[t, 1], band_top)
-            y_end = min(bounds[t, 3], band_bottom)
-            if shading == SHADE_FLAT:
-                for c in range(4):
-                    flat_rgba[c] = planes[t, 2 + c, 0]
-                    if colors == 2:
-                        flat_rgba[c] += planes[t, 6 + c, 0]
-            for y in range(y_start, y_end + 1):
-                x_first = bounds[t, 0]
-                x_last = bounds[t, 2]
-                for e in range(edges.shape[1]):  # 3 for triangles; lines and points vary
-                    a = edges[t, e, 0]
-                    rhs = -(edges[t, e, 1] * y + edges[t, e, 2])  # inside where a x > rhs
-                    if a > 0:
-                        x_first = max(x_first, rhs // a + 1)
-                    elif a < 0:
-                        x_last = min(x_last, -(rhs // -a) - 1)
-                    elif rhs >= 0:
-                        x_last = x_first - 1
-                span = x_last - x_first + 1
-                if span <= 0:
-                    continue
-                fy = np.float32(y)
-                for i in range(span):
-                    z = _evaluate(planes, t, 1, np.float32(x_first + i), fy)
-                    z = min(max(z, np.float32(0.0)), np.float32(1.0))
-                    depths[i] = np.uint32(np.rint(np.float32(z * np.float32(DEPTH_MAX))))
-                pattern = stipple[(height - 1 - y) & 31]  # rows are stored top-down
-                count = 0
-                for i in range(span):
-                    x = x_first + i
-                    keep = not stippled[t] or pattern[x & 31]
-                    if keep and depth_test:
-                        keep = _depth_passes(depth_func, depths[i], depth[y, x])
-                        if keep and depth_write:
-                            depth[y, x] = depths[i]
-                    passed[i] = keep
-                    count += keep
+            for y in range(max(bounds[t, 1], band_top), min(bounds[t, 3], band_bottom) + 1):
+                x_first, span, count = _row_fragments(
+                    edges, bounds, planes, t, y, stippled, stipple,
+                    depth_test, depth_func, depth_write, depth, depths, passed,
+                )  # fmt: skip
                 if count == 0:
                     continue
-                if shading == SHADE_FLAT:
-                    for c in range(4):
-                        values[c, :span] = flat_rgba[c]
-                else:
-                    for i in range(span):
-                        inverse_w[i] = np.float32(1.0) / _evaluate(
-                            planes, t, 0, np.float32(x_first + i), fy
-                        )
-                if shading == SHADE_INTERPOLATED:
-                    for c in range(4):
-                        for i in range(span):
-                            fx = np.float32(x_first + i)
-                            values[c, i] = _evaluate(planes, t, 2 + c, fx, fy) * inverse_w[i]
-                            if colors == 2:
-                                values[c, i] += _evaluate(planes, t, 6 + c, fx, fy) * inverse_w[i]
-                elif shading == SHADE_PHONG:
-                    for i in range(span):
-                        if not passed[i]:
-                            continue
-                        _light_fragment(
-                            planes,
-                            t,
-                            np.float32(x_first + i),
-                            fy,
-                            inverse_w[i],
-                            faces[t],
-                            lights,
-                            model,
-                            materials[material_rows[t]],
-                            vertex_color,
-                            lit,
-                        )
-                        for c in range(4):
-                            values[c, i] = np.float32(min(max(lit[c], 0.0), 1.0)) + np.float32(
-                                min(max(lit[4 + c], 0.0), 1.0)
-                            )
+                fy = np.float32(y)
+                _inverse_w(planes, t, x_first, span, fy, inverse_w)
                 for i in range(span):
-                    if passed[i]:
-                        for c in range(4):
-                            if color_mask[c]:
-                                color[y, x_first + i, c] = _unorm8(values[c, i])
+                    if not passed[i]:
+                        continue
+                    _light_fragment(
+                        planes,
+                        t,
+                        np.float32(x_first + i),
+                        fy,
+                        inverse_w[i],
+                        faces[t],
+                        lights,
+                        model,
+                        materials[material_rows[t]],
+                        vertex_color,
+                        lit,
+                    )
+                    for c in range(4):
+                        values[c, i] = np.float32(min(max(lit[c], 0.0), 1.0)) + np.float32(
+                            min(max(lit[4 + c], 0.0), 1.0)
+                        )
+                _write_row(color, y, x_first, span, passed, values, color_mask)
 
 
 @nb.njit(cache=True, inline="always")
@@ -520,20 +592,37 @@ class Fragments:
     ) -> None:
         """Rasterize set-up primitives; ``phong`` is (lights, model, materials,
         material_rows) for SHADE_PHONG."""
-        m = len(prims.live)
-        lights, model, materials, rows = phong if phong is not None else _no_lighting(m)
+        if shading == SHADE_PHONG:
+            assert phong is not None, "per-pixel lighting needs its lights and materials"
+            lights, model, materials, rows = phong
+            _rasterize_phong(
+                prims.edges,
+                prims.bounds,
+                prims.planes,
+                prims.live,
+                prims.faces,
+                lights,
+                model,
+                materials,
+                rows,
+                prims.stippled,
+                self.stipple,
+                self.depth_test,
+                self.depth_func,
+                self.depth_write,
+                self.color_mask,
+                self.color,
+                self.depth,
+                self.bands,
+            )
+            return
         _rasterize(
             prims.edges,
             prims.bounds,
             prims.planes,
             prims.live,
-            prims.faces,
-            shading,
+            shading == SHADE_FLAT,
             colors,
-            lights,
-            model,
-            materials,
-            rows,
             prims.stippled,
             self.stipple,
             self.depth_test,
@@ -544,16 +633,6 @@ class Fragments:
             self.depth,
             self.bands,
         )
-
-
-def _no_lighting(m: int) -> tuple:
-    """Empty lighting arguments for draws that are not lit per pixel."""
-    return (
-        np.zeros((0, LIGHT_WIDTH)),
-        np.zeros(MODEL_WIDTH),
-        np.zeros((1, 2, MATERIAL_WIDTH)),
-        np.zeros(m, np.int64),
-    )
 
 
 def setup_triangles(
