@@ -293,6 +293,10 @@ def _slice(vertices: Vertices, start: int, stop: int) -> Vertices:
     )
 
 
+def _same(a: np.ndarray, b: np.ndarray) -> bool:
+    return a is b or np.array_equal(a, b)
+
+
 def _defer(
     ctx: Context, modes: tuple[int, ...], counts: tuple[int, ...], vertices: Vertices
 ) -> None:
@@ -300,15 +304,21 @@ def _defer(
         return
     # Matrix commands and glMaterial let batches wait, so each batch keeps the matrices and
     # the material it was given; batches are drawn together only under one projection.
-    projection = ctx.projection
-    if ctx.deferred_batches and not np.array_equal(ctx.deferred_batches[-1][4], projection):
+    # The matrices themselves are kept: matrix commands replace a stack's matrix, never
+    # change it in place (api/transform.py). A batch under the same modelview as the one
+    # before shares it, so the vertex stage transforms such batches together.
+    projection, modelview = ctx.projection, ctx.modelview
+    if ctx.deferred_batches and not _same(ctx.deferred_batches[-1][4], projection):
         ctx.finish_drawing()
+    waiting = ctx.deferred_batches
+    if waiting:
+        projection = waiting[-1][4]
+        if _same(waiting[-1][5], modelview):
+            modelview = waiting[-1][5]
     material = vertices.material
     if material is None:
         material = L.packed_materials(ctx.lighting)
-    ctx.deferred_batches.append(
-        (modes, counts, vertices, material, projection.copy(), ctx.modelview.copy())
-    )
+    waiting.append((modes, counts, vertices, material, projection, modelview))
 
 
 def _draw_points(ctx: Context, vertices: Vertices) -> None:
@@ -494,7 +504,12 @@ def _draw_triangles(ctx: Context, deferred: list[Deferred]) -> None:
         or (ctx.lighting.two_side and ctx.enabled[E.GL_LIGHTING])
     )
     projection = deferred[0][4]
-    modelviews = [(len(entry[2]), entry[5]) for entry in deferred]
+    modelviews: list[tuple[int, np.ndarray]] = []
+    for entry in deferred:  # consecutive batches under one (shared) modelview, as one
+        if modelviews and modelviews[-1][1] is entry[5]:
+            modelviews[-1] = (modelviews[-1][0] + len(entry[2]), entry[5])
+        else:
+            modelviews.append((len(entry[2]), entry[5]))
     shaded = vertex_stage(ctx, vertices, not through_draw, materials, (projection, modelviews))
     clip = shaded.clip
     planes = _clip_planes(ctx, projection)
