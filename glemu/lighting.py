@@ -368,11 +368,11 @@ def light_vertices(
 def eye_normals(normals: np.ndarray, modelview: np.ndarray, normalize: bool, rescale: bool):
     """Normals to eye space by the inverse transpose of the modelview's upper 3x3 (GL 2.1
     section 2.11.3), rescaled (GL_RESCALE_NORMAL) and normalized (GL_NORMALIZE) as enabled."""
-    inverse = np.linalg.inv(modelview[:3, :3]) if np.linalg.det(modelview[:3, :3]) else None
-    if inverse is None:
-        inverse = np.linalg.pinv(modelview[:3, :3])
-    # Infinite or NaN normals are GL's "undefined results", never a warning.
+    # Infinite or NaN normals or matrices are GL's "undefined results", never a warning.
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        inverse = np.linalg.inv(modelview[:3, :3]) if np.linalg.det(modelview[:3, :3]) else None
+        if inverse is None:
+            inverse = np.linalg.pinv(modelview[:3, :3])
         eye = normals @ inverse  # row vectors: n^T M^-1 = (M^-T n)^T
         if rescale and not normalize:
             # Mesa: 1 / length of the inverse's third row (entries 2, 6, 10 column-major).

@@ -8,12 +8,29 @@ column vectors; GL's column-major array is ``M.T.reshape(16)``.
 
 from __future__ import annotations
 
+import functools
 import math
+from collections.abc import Callable
+from typing import Any, TypeVar
 
 import numba as nb
 import numpy as np
 
 f32 = np.float32
+T = TypeVar("T")
+
+# Infinite or NaN arguments give GL's undefined results; they never raise numpy warnings
+# (which a program running with warnings as errors would die of).
+_QUIET = {"over": "ignore", "invalid": "ignore", "divide": "ignore"}
+
+
+def _quietly(function: Callable[..., T]) -> Callable[..., T]:
+    @functools.wraps(function)
+    def quiet(*args: Any) -> T:
+        with np.errstate(**_QUIET):
+            return function(*args)
+
+    return quiet
 
 
 def identity() -> np.ndarray:
@@ -23,9 +40,10 @@ def identity() -> np.ndarray:
 def multiply(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """a x b, each element summed left to right in float32 (Mesa's matmul4)."""
     a, b = a.astype(np.float32), b.astype(np.float32)
-    product = a[:, 0:1] * b[0:1, :]
-    for k in range(1, 4):
-        product = product + a[:, k : k + 1] * b[k : k + 1, :]
+    with np.errstate(**_QUIET):
+        product = a[:, 0:1] * b[0:1, :]
+        for k in range(1, 4):
+            product = product + a[:, k : k + 1] * b[k : k + 1, :]
     return product
 
 
@@ -49,18 +67,21 @@ def _transform_points(m: np.ndarray, p: np.ndarray) -> np.ndarray:
 
 def translate(m: np.ndarray, x: float, y: float, z: float) -> np.ndarray:
     out = m.copy()
-    out[:, 3] = m[:, 0] * f32(x) + m[:, 1] * f32(y) + m[:, 2] * f32(z) + m[:, 3]
+    with np.errstate(**_QUIET):
+        out[:, 3] = m[:, 0] * f32(x) + m[:, 1] * f32(y) + m[:, 2] * f32(z) + m[:, 3]
     return out
 
 
 def scale(m: np.ndarray, x: float, y: float, z: float) -> np.ndarray:
     out = m.copy()
-    out[:, 0] *= f32(x)
-    out[:, 1] *= f32(y)
-    out[:, 2] *= f32(z)
+    with np.errstate(**_QUIET):
+        out[:, 0] *= f32(x)
+        out[:, 1] *= f32(y)
+        out[:, 2] *= f32(z)
     return out
 
 
+@_quietly
 def rotation(angle: float, x: float, y: float, z: float) -> np.ndarray | None:
     """The rotation of ``angle`` degrees about (x, y, z) (GL 2.1 equation 2.8), or None for
     an angle that is 0 as a float or a near-zero axis, which leave the matrix unchanged as in
@@ -103,6 +124,7 @@ def rotation(angle: float, x: float, y: float, z: float) -> np.ndarray | None:
     return m
 
 
+@_quietly
 def frustum(l: float, r: float, b: float, t: float, n: float, f: float) -> np.ndarray:  # noqa: E741
     l, r, b, t, n, f = (f32(v) for v in (l, r, b, t, n, f))  # noqa: E741
     m = np.zeros((4, 4), np.float32)
@@ -116,6 +138,7 @@ def frustum(l: float, r: float, b: float, t: float, n: float, f: float) -> np.nd
     return m
 
 
+@_quietly
 def ortho(l: float, r: float, b: float, t: float, n: float, f: float) -> np.ndarray:  # noqa: E741
     l, r, b, t, n, f = (f32(v) for v in (l, r, b, t, n, f))  # noqa: E741
     m = identity()

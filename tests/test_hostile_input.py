@@ -101,3 +101,34 @@ def test_nothing_outside_the_viewport_is_written():
     written = context.framebuffer.color[:, :, 0] > 0
     rows, cols = np.nonzero(written)
     assert (cols.min(), cols.max(), 31 - rows.max(), 31 - rows.min()) == (8, 17, 4, 15)
+
+
+def test_non_finite_matrices_raise_no_warnings():
+    """Infinite and huge matrix arguments give GL's undefined results, never a numpy warning
+    (a program run with warnings as errors would stop). Found by the differential tester."""
+    import warnings
+
+    import glemu
+    from glemu import GL as gl
+
+    context = glemu.Context(16, 16)
+    context.make_current()
+    inf = float("inf")
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        gl.glMatrixMode(gl.GL_PROJECTION)
+        gl.glFrustum(-1e38, 1e38, -1, 1, 1e-38, 3e38)
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        gl.glTranslatef(0, inf, 0)
+        gl.glRotatef(1e38, 1e38, 1e38, 1)
+        gl.glScalef(inf, 0, 1)
+        gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (inf, 0, 0, 0))
+        gl.glGetLightiv(gl.GL_LIGHT0, gl.GL_POSITION)
+        gl.glEnable(gl.GL_LIGHTING)
+        gl.glEnable(gl.GL_LIGHT0)
+        gl.glBegin(gl.GL_TRIANGLES)
+        gl.glVertex2f(-1, -1)
+        gl.glVertex2f(1, -1)
+        gl.glVertex2f(0, 1)
+        gl.glEnd()
+        context.read_rgba()

@@ -88,9 +88,11 @@ def _set_light(ctx: Context, light: int, pname: int, values: tuple | None) -> No
             state, {E.GL_AMBIENT: "ambient", E.GL_DIFFUSE: "diffuse"}.get(pname, "specular"), values
         )
     elif pname == E.GL_POSITION:
-        state.position = tuple((ctx.modelview @ np.array(values)).tolist())
+        with np.errstate(over="ignore", invalid="ignore"):  # infinities: undefined, quietly
+            state.position = tuple((ctx.modelview @ np.array(values)).tolist())
     elif pname == E.GL_SPOT_DIRECTION:
-        state.spot_direction = tuple((ctx.modelview[:3, :3] @ np.array(values)).tolist())
+        with np.errstate(over="ignore", invalid="ignore"):
+            state.spot_direction = tuple((ctx.modelview[:3, :3] @ np.array(values)).tolist())
     elif pname == E.GL_SPOT_EXPONENT:
         if not 0.0 <= values[0] <= 128.0:
             ctx.set_error(E.GL_INVALID_VALUE)
@@ -144,7 +146,8 @@ def _int_query(values: tuple | None, color: bool, rounded: bool = False) -> np.n
     rounded (lroundf), everything else truncated toward zero."""
     if values is None:
         return None
-    floats = np.array(values, np.float32).astype(np.float64)
+    with np.errstate(over="ignore"):  # beyond float32: infinity, as Mesa's GLfloat state
+        floats = np.array(values, np.float32).astype(np.float64)
     whole = round_half_away if rounded else _truncated
     converted = [scaled_to_int(v) if color else whole(v) for v in floats]
     return np.array(converted, np.int64).astype(np.int32)
