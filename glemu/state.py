@@ -204,8 +204,9 @@ def _client_arrays() -> dict[int, ClientArray]:
 
 @dataclass
 class PixelStoreState:
-    """GL_CLIENT_PIXEL_STORE_BIT (alignments only; the other pixel-store values are kept so
-    they can be read back)."""
+    """GL_CLIENT_PIXEL_STORE_BIT. glReadPixels and the polygon stipple honour the skips,
+    row lengths and alignments, glReadPixels GL_PACK_SWAP_BYTES, the stipple
+    GL_*_LSB_FIRST; GL_UNPACK_SWAP_BYTES is only stored (no command unpacks components)."""
 
     values: dict = field(
         default_factory=lambda: {

@@ -399,3 +399,90 @@ def read_pixels_conversions(gl):
         for kind in kinds:
             out.append((level, kind, gl.glReadPixels(0, 0, 1, 1, gl.GL_RGBA, getattr(gl, kind))))
     return out
+
+
+def _distinct_pixels(gl):
+    """Each pixel of the 16 x 16 window a color of its own: one point per pixel."""
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glOrtho(0, 16, 0, 16, -1, 1)
+    gl.glBegin(gl.GL_POINTS)
+    for i in range(16):
+        for j in range(16):
+            gl.glColor4ub(i * 16 + 1, j * 16 + 2, (i * 7 + j * 3) % 256, 255 - i - j)
+            gl.glVertex2f(i + 0.5, j + 0.5)
+    gl.glEnd()
+
+
+# (skip pixels, skip rows, row length, alignment) of the GL_PACK_* state.
+PACK_LAYOUTS = [
+    (0, 0, 0, 4),
+    (1, 0, 0, 4),
+    (0, 2, 0, 4),
+    (3, 1, 0, 1),
+    (0, 0, 7, 4),
+    (2, 3, 5, 8),
+    (1, 1, 9, 2),
+    (0, 0, 1, 4),  # rows shorter than the rectangle: they overlap
+    (2, 1, 2, 1),
+]
+
+
+def _set_pack(gl, layout):
+    for name, value in zip(
+        ("GL_PACK_SKIP_PIXELS", "GL_PACK_SKIP_ROWS", "GL_PACK_ROW_LENGTH", "GL_PACK_ALIGNMENT"),
+        layout,
+        strict=True,
+    ):
+        gl.glPixelStorei(getattr(gl, name), value)
+
+
+def read_pixels_pack_layout(gl):
+    """glReadPixels into an array under GL_PACK_SKIP_PIXELS, _SKIP_ROWS, _ROW_LENGTH and
+    _ALIGNMENT, the rectangle inside the window and across its edges, and under
+    GL_PACK_SWAP_BYTES: which elements are written, and with what."""
+    import numpy as np
+
+    _distinct_pixels(gl)
+    out = []
+    kinds = {"GL_UNSIGNED_BYTE": np.uint8, "GL_UNSIGNED_SHORT": np.uint16, "GL_FLOAT": np.float32}
+    for layout in PACK_LAYOUTS:
+        _set_pack(gl, layout)
+        for fmt, kind in (
+            ("GL_RGB", "GL_UNSIGNED_BYTE"),
+            ("GL_RGBA", "GL_UNSIGNED_BYTE"),
+            ("GL_RED", "GL_UNSIGNED_BYTE"),
+            ("GL_BGRA", "GL_UNSIGNED_SHORT"),
+            ("GL_DEPTH_COMPONENT", "GL_FLOAT"),
+        ):
+            for rect in ((2, 3, 3, 2), (14, -1, 4, 3), (5, 5, 1, 1)):
+                array = np.full(700, 77, kinds[kind])
+                gl.glReadPixels(*rect, getattr(gl, fmt), getattr(gl, kind), array)
+                out.append((layout, fmt, kind, rect, array.tolist()))
+    gl.glPixelStorei(gl.GL_PACK_SWAP_BYTES, 1)  # each component's bytes reversed
+    for kind, dtype in kinds.items():
+        array = np.full(700, 77, dtype)
+        gl.glReadPixels(2, 3, 3, 2, gl.GL_RGBA, getattr(gl, kind), array)
+        out.append(("GL_PACK_SWAP_BYTES", kind, array.tolist()))
+    return out
+
+
+def read_pixels_pack_layout_owned(gl):
+    """PyOpenGL's glReadPixels with no array: it sizes its array from the rectangle alone
+    and sets GL_PACK_ALIGNMENT to 1 (and GL_PACK_SWAP_BYTES, _LSB_FIRST to 0) first, so
+    the skips and row length place the pixels inside it. Only layouts that keep every
+    written byte inside PyOpenGL's array are measured: Mesa would write past its end."""
+    _distinct_pixels(gl)
+    out = []
+    for layout in ((0, 0, 1, 4), (1, 0, 1, 4), (0, 1, 1, 1), (1, 0, 2, 4), (0, 0, 2, 4)):
+        _set_pack(gl, layout)
+        gl.glPixelStorei(gl.GL_PACK_SWAP_BYTES, 1)
+        gl.glPixelStorei(gl.GL_PACK_LSB_FIRST, 1)
+        value = gl.glReadPixels(2, 3, 3, 2, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
+        out.append((layout, _type_name(value), value))
+        value = gl.glReadPixels(2, 3, 3, 2, gl.GL_RGB, gl.GL_FLOAT)
+        out.append((layout, _type_name(value), getattr(value, "shape", None), value))
+        value = gl.glReadPixelsub(2, 3, 3, 2, gl.GL_RGBA)
+        out.append((layout, _type_name(value), getattr(value, "shape", None), value))
+        for name in ("GL_PACK_ALIGNMENT", "GL_PACK_SWAP_BYTES", "GL_PACK_LSB_FIRST"):
+            out.append((name, gl.glGetIntegerv(getattr(gl, name))))
+    return out

@@ -17,6 +17,8 @@ PROBES = [
     "clamped_values",
     "read_pixels_forms",
     "read_pixels_conversions",
+    "read_pixels_pack_layout",
+    "read_pixels_pack_layout_owned",
     "math_check",
 ]
 

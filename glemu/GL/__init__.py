@@ -109,37 +109,24 @@ glGetBoolean, glGetInteger, glGetFloat, glGetDouble = (
 )
 
 
+# What PyOpenGL's glReadPixels sets before reading into an array of its own
+# (setupDefaultTransferMode and rankPacking(3) in OpenGL/images.py); the settings stay.
+_PYOPENGL_READ_PACKING = {GL_PACK_SWAP_BYTES: 0, GL_PACK_LSB_FIRST: 0, GL_PACK_ALIGNMENT: 1}
+
+
 @_gl_command("glReadPixels", compiled=False)
 def _read_pixels_owned(ctx: Any, x: int, y: int, width: int, height: int, fmt: int, kind: int):
-    """PyOpenGL's glReadPixels with no array given: it first sets GL_PACK_ALIGNMENT to 1
-    (its rankPacking), and that setting stays."""
-    ctx.pixel_store.values[GL_PACK_ALIGNMENT] = 1
-    return _buffers.read_pixel_values(ctx, x, y, width, height, fmt, kind)
-
-
-@_gl_command("glReadPixels", compiled=False)
-def _read_pixels_into(
-    ctx: Any, x: int, y: int, width: int, height: int, fmt: int, kind: int, array: Any
-) -> None:
-    """The array form: as Mesa, only the bytes of the pixels inside the window are written
-    (neither the pixels outside it nor the rows' alignment padding), and none beyond the
-    array's end."""
+    """PyOpenGL's glReadPixels with no array given: it sets the pack state above, then reads
+    into an array it sizes from the rectangle alone, (height, width, components) here; the
+    skips and row length still place the pixels in it, and what would fall beyond its end
+    is not written (Mesa would write past PyOpenGL's array)."""
+    ctx.pixel_store.values.update(_PYOPENGL_READ_PACKING)
     pixels = _buffers.read_pixel_values(ctx, x, y, width, height, fmt, kind)
     if pixels is None:
-        return
-    data = np.frombuffer(_buffers.pack_pixels(ctx, pixels), np.uint8)
-    # The same packing of a mask: which bytes belong to a pixel inside the window.
-    fb = ctx.framebuffer
-    columns = (np.arange(width) + x >= 0) & (np.arange(width) + x < fb.width)
-    rows = (np.arange(height) + y >= 0) & (np.arange(height) + y < fb.height)
-    inside = np.broadcast_to(rows[:, None, None] & columns[None, :, None], pixels.shape)
-    bits = np.zeros(pixels.shape, f"u{pixels.dtype.itemsize}")
-    bits[inside] = np.iinfo(bits.dtype).max  # every byte of an inside pixel non-zero
-    written = np.frombuffer(_buffers.pack_pixels(ctx, bits.view(pixels.dtype)), np.uint8) != 0
-    target = np.asarray(array).reshape(-1).view(np.uint8)
-    count = min(len(data), target.size)
-    keep = written[:count]
-    target[:count][keep] = data[:count][keep]
+        return None
+    target = np.zeros(pixels.nbytes, np.uint8)  # PyOpenGL's array starts as zeros
+    _buffers.pack_into(ctx, x, y, pixels, target)
+    return target.view(pixels.dtype).reshape(pixels.shape)
 
 
 def glReadPixels(
@@ -155,7 +142,7 @@ def glReadPixels(
     """Pixels as PyOpenGL returns them: bytes for GL_UNSIGNED_BYTE, otherwise a numpy array
     shaped (width, height[, components]) over GL's bottom-up rows, as PyOpenGL shapes it."""
     if array is not None:
-        _read_pixels_into(int(x), int(y), int(width), int(height), int(format), int(type), array)
+        _buffers.read_pixels(x, y, width, height, format, type, array)
         return array
     pixels = _read_pixels_owned(int(x), int(y), int(width), int(height), int(format), int(type))
     if pixels is None:
@@ -164,12 +151,22 @@ def glReadPixels(
         return pixels.tobytes()
     height_, width_, channels = pixels.shape
     shape = (width_, height_) if channels == 1 else (width_, height_, channels)
-    return np.ascontiguousarray(pixels).reshape(shape)
+    return pixels.reshape(shape)
 
 
 def _typed_read_pixels(kind: int) -> Callable[..., Any]:
-    def read(x: int, y: int, width: int, height: int, format: int, array: Any = None) -> Any:
-        return glReadPixels(x, y, width, height, format, kind, array, outputType=None)
+    """glReadPixelsub & co.: glReadPixels of one type (glReadPixelsub gives bytes too)."""
+
+    def read(
+        x: int,
+        y: int,
+        width: int,
+        height: int,
+        format: int,
+        array: Any = None,
+        outputType: Any = bytes,  # noqa: N803 - PyOpenGL's keyword
+    ) -> Any:
+        return glReadPixels(x, y, width, height, format, kind, array, outputType)
 
     return read
 

@@ -229,27 +229,74 @@ def read_pixel_values(
     return out
 
 
-def pack_pixels(ctx: Context, pixels: np.ndarray) -> bytes:
-    """Rows of pixels as client memory: each row padded to GL_PACK_ALIGNMENT bytes."""
-    alignment = ctx.pixel_store.values[E.GL_PACK_ALIGNMENT]
+def pack_layout(ctx: Context, width: int, pixel_bytes: int) -> tuple[int, int]:
+    """(byte offset of the first pixel, bytes from one row to the next) of an image ``width``
+    pixels wide in client memory under the GL_PACK_* state (GL 2.1 section 4.3.2, with the
+    rules of section 3.6.4): rows GL_PACK_ROW_LENGTH pixels long (the width if 0), padded to
+    GL_PACK_ALIGNMENT, after GL_PACK_SKIP_ROWS rows and GL_PACK_SKIP_PIXELS pixels. (The
+    spec pads only when a component is smaller than the alignment; as both are powers of
+    two, a row of larger components is a multiple of the alignment already.)"""
+    values = ctx.pixel_store.values
+    row_bytes = (values[E.GL_PACK_ROW_LENGTH] or width) * pixel_bytes
+    row_bytes += -row_bytes % values[E.GL_PACK_ALIGNMENT]
+    first = values[E.GL_PACK_SKIP_ROWS] * row_bytes + values[E.GL_PACK_SKIP_PIXELS] * pixel_bytes
+    return first, row_bytes
+
+
+def pack_into(ctx: Context, x: int, y: int, pixels: np.ndarray, target: np.ndarray) -> None:
+    """Write the pixels read at (x, y) (``read_pixel_values``) into the client memory
+    ``target`` (a flat uint8 array) as Mesa does (measured): only the bytes of the pixels
+    inside the window, neither those outside it nor the rows' padding; row after row from
+    the bottom, so where a short GL_PACK_ROW_LENGTH makes rows overlap the upper row wins;
+    under GL_PACK_SWAP_BYTES (section 4.3.2) each row's components are then byte-swapped in
+    place, row after row, so a component where rows overlap is swapped twice. Nothing is
+    written beyond the end of ``target``."""
     height, width, channels = pixels.shape
-    row = pixels.reshape(height, width * channels).view(np.uint8).reshape(height, -1)
-    element = pixels.dtype.itemsize
-    row_bytes = row.shape[1]
-    padded = row_bytes if element >= alignment else -(-row_bytes // alignment) * alignment
-    out = np.zeros((height, padded), np.uint8)
-    out[:, :row_bytes] = row
-    return out.tobytes()
+    item = pixels.dtype.itemsize
+    first, row_bytes = pack_layout(ctx, width, channels * item)
+    fb = ctx.framebuffer
+    columns = range(max(-x, 0), min(fb.width - x, width))
+    rows = range(max(-y, 0), min(fb.height - y, height))
+    if not columns or not rows:
+        return
+    starts = [first + r * row_bytes + columns.start * channels * item for r in rows]
+    length = len(columns) * channels * item
+    low, high = starts[0], min(starts[-1] + length, target.size)  # row_bytes is never < 0
+    if low >= high:
+        return
+    # The bytes from the first written to the last (one component more, so a component
+    # across the end of ``target`` can be swapped whole), starting as they are.
+    work = np.zeros(high - low + item, np.uint8)
+    work[: high - low] = target[low:high]
+    for row, start in zip(rows, starts, strict=True):
+        data = pixels[row, columns.start : columns.stop].reshape(-1).view(np.uint8)
+        part = data[: max(min(length, work.size - (start - low)), 0)]
+        work[start - low : start - low + part.size] = part
+    if item > 1 and ctx.pixel_store.values[E.GL_PACK_SWAP_BYTES]:
+        for start in starts:
+            count = max(min(length, work.size - (start - low)), 0) // item
+            swapped = work[start - low : start - low + count * item].reshape(count, item)
+            swapped[:] = swapped[:, ::-1]
+    target[low:high] = work[: high - low]
+
+
+def client_bytes(array: Any) -> np.ndarray:
+    """The bytes of a client array, to be written in place."""
+    return np.asarray(array).reshape(-1).view(np.uint8)
 
 
 @gl_command(
     "glReadPixels",
-    convert=lambda x, y, w, h, fmt, kind: (int(x), int(y), int(w), int(h), int(fmt), int(kind)),
+    convert=lambda x, y, w, h, fmt, kind, array: (
+        *(int(v) for v in (x, y, w, h, fmt, kind)),
+        client_bytes(array),
+    ),
     compiled=False,
 )
 def read_pixels(
-    ctx: Context, x: int, y: int, width: int, height: int, fmt: int, kind: int
-) -> bytes | None:
-    """The raw GL command: client memory as bytes, honouring GL_PACK_ALIGNMENT."""
+    ctx: Context, x: int, y: int, width: int, height: int, fmt: int, kind: int, target: np.ndarray
+) -> None:
+    """The GL command: the pixels into the client memory ``target``."""
     pixels = read_pixel_values(ctx, x, y, width, height, fmt, kind)
-    return None if pixels is None else pack_pixels(ctx, pixels)
+    if pixels is not None:
+        pack_into(ctx, x, y, pixels, target)
