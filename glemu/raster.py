@@ -336,8 +336,10 @@ def _row_fragments(
     if span <= 0:
         return x_first, 0, 0
     fy = np.float32(y)
+    # The plane's terms as locals, so the loop keeps them in registers and vectorizes.
+    z0, dzdx, dzdy = planes[t, 1, 0], planes[t, 1, 1], planes[t, 1, 2]
     for i in range(span):
-        z = _evaluate(planes, t, 1, np.float32(x_first + i), fy)
+        z = _fma32(dzdy, fy, _fma32(dzdx, np.float32(x_first + i), z0))
         z = min(max(z, np.float32(0.0)), np.float32(1.0))
         depths[i] = np.uint32(np.rint(np.float32(z * np.float32(DEPTH_MAX))))
     pattern = stipple[(depth.shape[0] - 1 - y) & 31]  # rows are stored top-down
@@ -356,8 +358,19 @@ def _row_fragments(
 
 @nb.njit(cache=True, inline="always")
 def _inverse_w(planes: np.ndarray, t: int, x_first: int, span: int, fy: np.float32, out):
+    w0, dwdx, dwdy = planes[t, 0, 0], planes[t, 0, 1], planes[t, 0, 2]
     for i in range(span):
-        out[i] = np.float32(1.0) / _evaluate(planes, t, 0, np.float32(x_first + i), fy)
+        out[i] = np.float32(1.0) / _fma32(dwdy, fy, _fma32(dwdx, np.float32(x_first + i), w0))
+
+
+@nb.njit(cache=True, inline="always")
+def _perspective_span(planes, t, p, x_first, span, fy, inverse_w, out, add=False) -> None:
+    """out[:span] = (or, with ``add``, +=) plane p at the row's pixel centers times 1/w; the
+    plane's terms are locals so that the loop keeps them in registers and vectorizes."""
+    a0, dadx, dady = planes[t, p, 0], planes[t, p, 1], planes[t, p, 2]
+    for i in range(span):
+        a = _fma32(dady, fy, _fma32(dadx, np.float32(x_first + i), a0)) * inverse_w[i]
+        out[i] = out[i] + a if add else a
 
 
 @nb.njit(cache=True, inline="always")
@@ -424,11 +437,11 @@ def _rasterize(
                 else:
                     _inverse_w(planes, t, x_first, span, fy, inverse_w)
                     for c in range(4):
-                        for i in range(span):
-                            fx = np.float32(x_first + i)
-                            values[c, i] = _evaluate(planes, t, 2 + c, fx, fy) * inverse_w[i]
-                            if colors == 2:
-                                values[c, i] += _evaluate(planes, t, 6 + c, fx, fy) * inverse_w[i]
+                        _perspective_span(planes, t, 2 + c, x_first, span, fy, inverse_w, values[c])
+                        if colors == 2:  # the secondary color, added
+                            _perspective_span(
+                                planes, t, 6 + c, x_first, span, fy, inverse_w, values[c], True
+                            )
                 _write_row(color, y, x_first, span, passed, values, color_mask)
 
 
