@@ -55,6 +55,8 @@ class Report:
     known: Counter = field(default_factory=Counter)
     unexplained: list[Mismatch] = field(default_factory=list)
     mesa_crashes: list[list[Call]] = field(default_factory=list)  # not compared
+    # Re-runs (while explaining a difference, or shrinking) that crashed Mesa's worker.
+    rerun_crashes: int = 0
 
     def summary(self) -> str:
         lines = [
@@ -65,6 +67,8 @@ class Report:
             f"unexplained mismatches: {sum(m.count for m in self.unexplained)} sequences",
             f"sequences that crashed Mesa (not compared; programs with --programs): "
             f"{len(self.mesa_crashes)}",
+            f"re-runs that crashed Mesa while explaining or shrinking (taken as agreeing): "
+            f"{self.rerun_crashes}",
         ]
         for m in self.unexplained:
             lines.append(f"  {m.count:6d}  {m.describe()}")
@@ -82,6 +86,8 @@ class Differ:
     def __init__(self, mesa: MesaRenderer, deviations: list[Deviation] | None = None) -> None:
         self.mesa = mesa
         self.deviations = load() if deviations is None else deviations
+        # Sequences that crashed the Mesa worker while explaining or shrinking.
+        self.crashed: list[list[Call]] = []
 
     def observe(self, sequences: list[list[Call]]) -> list[tuple[Any, Any]]:
         """(glemu's observations, Mesa's) for each sequence, the two run at once."""
@@ -117,7 +123,11 @@ class Differ:
         self.mesa = MesaRenderer(error_checking=False)
 
     def mismatches(self, sequences: list[list[Call]]) -> list[int | None]:
-        return [first_mismatch(a, b) for a, b in self.observe(sequences)]
+        """The index of each sequence's first difference (None: none). A sequence that
+        crashes Mesa here (a re-run with calls taken out, or a shrinker's candidate) is
+        counted in ``crashed`` and reported as agreeing: nothing can be compared."""
+        observed = self.observe_each(sequences, self.crashed)
+        return [None if o is None else first_mismatch(*o) for o in observed]
 
     def triggered(self, calls: list[Call], index: int) -> list[Deviation]:
         """The listed deviations whose calls occur up to the call at ``index``."""
@@ -217,5 +227,6 @@ def run_campaign(
         if progress:
             print(f"  {report.sequences}/{count} sequences, {time.perf_counter() - start:.0f} s")
     report.unexplained = list(shrunk_by_command.values())
+    report.rerun_crashes = len(differ.crashed)
     report.seconds = time.perf_counter() - start
     return report
