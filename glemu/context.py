@@ -55,6 +55,7 @@ class Context:
         # glBegin/glEnd batches share all state, so they are drawn as one when a command
         # that may change state, or a read of the framebuffer, comes.
         self.deferred_batches: list = []
+        self.deferred_vertices = 0  # their vertices, bounded by pipeline.MAX_DEFERRED_VERTICES
         # Without a depth buffer (a GLUT window not asking for GLUT_DEPTH) the depth test
         # always passes and nothing is written (GL 2.1 section 4.1.5); GL_DEPTH_BITS is 0.
         self.has_depth_buffer = depth_buffer

@@ -293,6 +293,11 @@ def _slice(vertices: Vertices, start: int, stop: int) -> Vertices:
     )
 
 
+# Waiting batches are drawn once they hold this many vertices: enough to amortize a
+# pipeline run, few enough to bound the memory a program that never reads back ties up.
+MAX_DEFERRED_VERTICES = 1 << 18
+
+
 def _same(a: np.ndarray, b: np.ndarray) -> bool:
     return a is b or np.array_equal(a, b)
 
@@ -308,7 +313,10 @@ def _defer(
     # change it in place (api/transform.py). A batch under the same modelview as the one
     # before shares it, so the vertex stage transforms such batches together.
     projection, modelview = ctx.projection, ctx.modelview
-    if ctx.deferred_batches and not _same(ctx.deferred_batches[-1][4], projection):
+    if ctx.deferred_batches and (
+        not _same(ctx.deferred_batches[-1][4], projection)
+        or ctx.deferred_vertices + len(vertices) > MAX_DEFERRED_VERTICES
+    ):
         ctx.finish_drawing()
     waiting = ctx.deferred_batches
     if waiting:
@@ -319,6 +327,7 @@ def _defer(
     if material is None:
         material = L.packed_materials(ctx.lighting)
     waiting.append((modes, counts, vertices, material, projection, modelview))
+    ctx.deferred_vertices += len(vertices)
 
 
 def _draw_points(ctx: Context, vertices: Vertices) -> None:
@@ -425,6 +434,7 @@ def _offset(ctx: Context) -> tuple[float, float]:
 def draw_deferred(ctx: Context) -> None:
     """Draw the triangle batches waiting in ``ctx.deferred_batches``, as one."""
     deferred, ctx.deferred_batches = ctx.deferred_batches, []
+    ctx.deferred_vertices = 0
     if ctx.viewport.width == 0 or ctx.viewport.height == 0:
         return
     _draw_triangles(ctx, deferred)

@@ -132,3 +132,24 @@ def test_non_finite_matrices_raise_no_warnings():
         gl.glVertex2f(0, 1)
         gl.glEnd()
         context.read_rgba()
+
+
+def test_waiting_batches_are_bounded():
+    """Triangle batches wait to be drawn together (glemu.pipeline), but a program that never
+    reads back does not make them pile up: past MAX_DEFERRED_VERTICES they are drawn."""
+    import glemu
+    from glemu import GL as gl
+    from glemu.pipeline import MAX_DEFERRED_VERTICES
+
+    context = glemu.Context(8, 8)
+    context.make_current()
+    batch = 3000
+    for _ in range(2 * MAX_DEFERRED_VERTICES // batch + 1):
+        gl.glBegin(gl.GL_TRIANGLES)
+        for _ in range(batch // 3):
+            gl.glVertex2f(-1, -1)
+            gl.glVertex2f(1, -1)
+            gl.glVertex2f(-1, 1)
+        gl.glEnd()
+        assert context.deferred_vertices <= MAX_DEFERRED_VERTICES
+    assert context.read_rgb()[7, 0].tolist() == [255, 255, 255]  # drawn, bottom left
