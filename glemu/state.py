@@ -168,6 +168,8 @@ class HintState:
             E.GL_LINE_SMOOTH_HINT: E.GL_DONT_CARE,
             E.GL_POLYGON_SMOOTH_HINT: E.GL_DONT_CARE,
             E.GL_FOG_HINT: E.GL_DONT_CARE,
+            E.GL_GENERATE_MIPMAP_HINT: E.GL_DONT_CARE,
+            E.GL_TEXTURE_COMPRESSION_HINT: E.GL_DONT_CARE,
         }
     )
 
@@ -222,6 +224,11 @@ class PixelStoreState:
             E.GL_UNPACK_SWAP_BYTES: 0,
             E.GL_PACK_LSB_FIRST: 0,
             E.GL_UNPACK_LSB_FIRST: 0,
+            # 3D images only (none in glemu): kept to be read back
+            E.GL_PACK_IMAGE_HEIGHT: 0,
+            E.GL_UNPACK_IMAGE_HEIGHT: 0,
+            E.GL_PACK_SKIP_IMAGES: 0,
+            E.GL_UNPACK_SKIP_IMAGES: 0,
         }
     )
 

@@ -102,6 +102,22 @@ INITIAL_PNAMES = [
     "GL_TEXTURE_2D",
     "GL_CLIP_PLANE0",
     "GL_LIGHT0",
+    "GL_TRANSPOSE_MODELVIEW_MATRIX",
+    "GL_TRANSPOSE_PROJECTION_MATRIX",
+    "GL_TRANSPOSE_TEXTURE_MATRIX",
+    "GL_MAX_ELEMENTS_VERTICES",
+    "GL_MAX_ELEMENTS_INDICES",
+    "GL_AUX_BUFFERS",
+    "GL_SAMPLES",
+    "GL_SAMPLE_BUFFERS",
+    "GL_PACK_IMAGE_HEIGHT",
+    "GL_PACK_SKIP_IMAGES",
+    "GL_UNPACK_IMAGE_HEIGHT",
+    "GL_UNPACK_SKIP_IMAGES",
+    "GL_INDEX_WRITEMASK",
+    "GL_STENCIL_WRITEMASK",
+    "GL_GENERATE_MIPMAP_HINT",
+    "GL_TEXTURE_COMPRESSION_HINT",
 ]
 
 
@@ -115,6 +131,8 @@ def transforms_and_stacks(gl):
     def matrices():
         out.append(gl.glGetDoublev(gl.GL_MODELVIEW_MATRIX))
         out.append(gl.glGetFloatv(gl.GL_PROJECTION_MATRIX))
+        out.append(gl.glGetDoublev(gl.GL_TRANSPOSE_MODELVIEW_MATRIX))
+        out.append(gl.glGetFloatv(gl.GL_TRANSPOSE_PROJECTION_MATRIX))
         out.append(gl.glGetIntegerv(gl.GL_MODELVIEW_STACK_DEPTH))
 
     gl.glMatrixMode(gl.GL_MODELVIEW)
@@ -485,4 +503,38 @@ def read_pixels_pack_layout_owned(gl):
         out.append((layout, _type_name(value), getattr(value, "shape", None), value))
         for name in ("GL_PACK_ALIGNMENT", "GL_PACK_SWAP_BYTES", "GL_PACK_LSB_FIRST"):
             out.append((name, gl.glGetIntegerv(getattr(gl, name))))
+    return out
+
+
+def image_pixel_store_and_hints(gl):
+    """The 3D-image pixel-store values and the GL 1.4 / 1.3 hints: set, refused, pushed and
+    popped, and reset by PyOpenGL's own glReadPixels."""
+    out = []
+    names = (
+        "GL_PACK_IMAGE_HEIGHT",
+        "GL_PACK_SKIP_IMAGES",
+        "GL_UNPACK_IMAGE_HEIGHT",
+        "GL_UNPACK_SKIP_IMAGES",
+    )
+    for value, name in enumerate(names, start=3):
+        gl.glPixelStorei(getattr(gl, name), value)
+        out.append(_attempt(gl, gl.glPixelStorei, getattr(gl, name), -1))
+        gl.glPixelStoref(getattr(gl, name), value + 0.6)
+    out.append([_get_all(gl, getattr(gl, name)) for name in names])
+    gl.glPushClientAttrib(gl.GL_CLIENT_PIXEL_STORE_BIT)
+    for name in names:
+        gl.glPixelStorei(getattr(gl, name), 1)
+    gl.glPopClientAttrib()
+    out.append([gl.glGetIntegerv(getattr(gl, name)) for name in names])
+    gl.glReadPixels(0, 0, 1, 1, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
+    out.append([gl.glGetIntegerv(getattr(gl, name)) for name in names])
+    for name in ("GL_GENERATE_MIPMAP_HINT", "GL_TEXTURE_COMPRESSION_HINT"):
+        gl.glHint(getattr(gl, name), gl.GL_NICEST)
+        out.append(_attempt(gl, gl.glHint, getattr(gl, name), gl.GL_RGBA))
+        out.append(_get_all(gl, getattr(gl, name)))
+    # (Mesa's glPopAttrib does not restore GL_GENERATE_MIPMAP_HINT: MESA_DEVIATIONS.md)
+    gl.glPushAttrib(gl.GL_HINT_BIT)
+    gl.glHint(gl.GL_TEXTURE_COMPRESSION_HINT, gl.GL_FASTEST)
+    gl.glPopAttrib()
+    out.append(_get_all(gl, gl.GL_TEXTURE_COMPRESSION_HINT))
     return out

@@ -19,6 +19,7 @@ PROBES = [
     "read_pixels_conversions",
     "read_pixels_pack_layout",
     "read_pixels_pack_layout_owned",
+    "image_pixel_store_and_hints",
     "math_check",
 ]
 
@@ -27,3 +28,17 @@ PROBES = [
 def test_probe_agrees_with_mesa(mesa, probe):
     name = f"probes_state:{probe}"
     assert_same_observations(run_glemu(name), mesa.run(name))
+
+
+def test_hint_bit_restores_the_generate_mipmap_hint():
+    """GL 2.1 section 6.2, the hints table: GL_HINT_BIT saves GL_GENERATE_MIPMAP_HINT too
+    (Mesa 22.3 does not restore it: conformance/MESA_DEVIATIONS.md)."""
+    import glemu
+    import glemu.GL as gl
+
+    glemu.Context(4, 4).make_current()
+    gl.glHint(gl.GL_GENERATE_MIPMAP_HINT, gl.GL_NICEST)
+    gl.glPushAttrib(gl.GL_HINT_BIT)
+    gl.glHint(gl.GL_GENERATE_MIPMAP_HINT, gl.GL_FASTEST)
+    gl.glPopAttrib()
+    assert gl.glGetIntegerv(gl.GL_GENERATE_MIPMAP_HINT) == gl.GL_NICEST

@@ -111,7 +111,13 @@ glGetBoolean, glGetInteger, glGetFloat, glGetDouble = (
 
 # What PyOpenGL's glReadPixels sets before reading into an array of its own
 # (setupDefaultTransferMode and rankPacking(3) in OpenGL/images.py); the settings stay.
-_PYOPENGL_READ_PACKING = {GL_PACK_SWAP_BYTES: 0, GL_PACK_LSB_FIRST: 0, GL_PACK_ALIGNMENT: 1}
+_PYOPENGL_READ_PACKING = {
+    GL_PACK_SWAP_BYTES: 0,
+    GL_PACK_LSB_FIRST: 0,
+    GL_PACK_SKIP_IMAGES: 0,
+    GL_PACK_IMAGE_HEIGHT: 0,
+    GL_PACK_ALIGNMENT: 1,
+}
 
 
 @_gl_command("glReadPixels", compiled=False)

@@ -9,6 +9,7 @@ from typing import Any
 import numpy as np
 
 from .. import enums as E
+from .. import matrices as M
 from .. import state as S
 from ..context import Context, _current, current_context
 from ..lighting import FACES, material_change
@@ -88,11 +89,19 @@ def _set_light(ctx: Context, light: int, pname: int, values: tuple | None) -> No
             state, {E.GL_AMBIENT: "ambient", E.GL_DIFFUSE: "diffuse"}.get(pname, "specular"), values
         )
     elif pname == E.GL_POSITION:
+        # In float32 as Mesa's TRANSFORM_POINT: a double product can round differently
+        # (and glGetLightiv truncates: 17.999998 against Mesa's 18.0).
         with np.errstate(over="ignore", invalid="ignore"):  # infinities: undefined, quietly
-            state.position = tuple((ctx.modelview @ np.array(values)).tolist())
+            state.position = tuple(
+                M.transform_points(ctx.modelview, np.array([values]))[0].tolist()
+            )
     elif pname == E.GL_SPOT_DIRECTION:
+        # TRANSFORM_DIRECTION: the upper 3 x 3 only, in float32.
+        linear = ctx.modelview.copy()
+        linear[:, 3] = 0.0
         with np.errstate(over="ignore", invalid="ignore"):
-            state.spot_direction = tuple((ctx.modelview[:3, :3] @ np.array(values)).tolist())
+            moved = M.transform_points(linear, np.array([[*values, 0.0]]))[0, :3]
+        state.spot_direction = tuple(moved.tolist())
     elif pname == E.GL_SPOT_EXPONENT:
         if not 0.0 <= values[0] <= 128.0:
             ctx.set_error(E.GL_INVALID_VALUE)

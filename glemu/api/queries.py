@@ -31,6 +31,10 @@ def _matrix(mode: int) -> Getter:
     return lambda ctx: ctx.stacks[mode][-1].T.reshape(-1)  # column-major, as GL returns it
 
 
+def _transpose_matrix(mode: int) -> Getter:
+    return lambda ctx: ctx.stacks[mode][-1].reshape(-1)  # row-major (GL 1.3's TRANSPOSE_*)
+
+
 def _depth(mode: int) -> Getter:
     return lambda ctx: (len(ctx.stacks[mode]),)
 
@@ -50,6 +54,9 @@ STATE: dict[int, tuple[Getter, str]] = {
     E.GL_MODELVIEW_MATRIX: (_matrix(E.GL_MODELVIEW), MATRIX),
     E.GL_PROJECTION_MATRIX: (_matrix(E.GL_PROJECTION), MATRIX),
     E.GL_TEXTURE_MATRIX: (_matrix(E.GL_TEXTURE), MATRIX),
+    E.GL_TRANSPOSE_MODELVIEW_MATRIX: (_transpose_matrix(E.GL_MODELVIEW), MATRIX),
+    E.GL_TRANSPOSE_PROJECTION_MATRIX: (_transpose_matrix(E.GL_PROJECTION), MATRIX),
+    E.GL_TRANSPOSE_TEXTURE_MATRIX: (_transpose_matrix(E.GL_TEXTURE), MATRIX),
     E.GL_MODELVIEW_STACK_DEPTH: (_depth(E.GL_MODELVIEW), INT),
     E.GL_PROJECTION_STACK_DEPTH: (_depth(E.GL_PROJECTION), INT),
     E.GL_TEXTURE_STACK_DEPTH: (_depth(E.GL_TEXTURE), INT),
@@ -87,6 +94,9 @@ STATE: dict[int, tuple[Getter, str]] = {
     E.GL_COLOR_CLEAR_VALUE: (lambda ctx: ctx.color_buffer.clear_color, NORMALIZED),
     E.GL_COLOR_WRITEMASK: (lambda ctx: ctx.color_buffer.color_mask, BOOL),
     E.GL_STENCIL_CLEAR_VALUE: (lambda ctx: (ctx.stencil.clear_value,), INT),
+    # glIndexMask and glStencilMask are not built: the masks keep Mesa's initial values.
+    E.GL_INDEX_WRITEMASK: (_const(-1), INT),
+    E.GL_STENCIL_WRITEMASK: (_const(0xFF), INT),
     E.GL_LINE_WIDTH: (lambda ctx: (ctx.line.width,), FLOAT),
     E.GL_POINT_SIZE: (lambda ctx: (ctx.point.size,), FLOAT),
     # display lists
@@ -118,6 +128,9 @@ STATE: dict[int, tuple[Getter, str]] = {
     E.GL_INDEX_MODE: (_const(False), BOOL),
     E.GL_DOUBLEBUFFER: (_const(False), BOOL),
     E.GL_STEREO: (_const(False), BOOL),
+    E.GL_AUX_BUFFERS: (_const(0), INT),
+    E.GL_SAMPLE_BUFFERS: (_const(0), INT),
+    E.GL_SAMPLES: (_const(0), INT),
     E.GL_DRAW_BUFFER: (_const(E.GL_FRONT), ENUM),
     E.GL_READ_BUFFER: (_const(E.GL_FRONT), ENUM),
     E.GL_SUBPIXEL_BITS: (_const(S.SUBPIXEL_BITS), INT),
@@ -126,6 +139,9 @@ STATE: dict[int, tuple[Getter, str]] = {
     E.GL_MAX_TEXTURE_STACK_DEPTH: (_const(S.MAX_TEXTURE_STACK_DEPTH), INT),
     E.GL_MAX_LIST_NESTING: (_const(S.MAX_LIST_NESTING), INT),
     E.GL_MAX_VIEWPORT_DIMS: (_const(S.MAX_VIEWPORT_DIMS, S.MAX_VIEWPORT_DIMS), INT),
+    # glDrawRangeElements' recommended limits: Mesa's Const.MaxArrayLockSize
+    E.GL_MAX_ELEMENTS_VERTICES: (_const(3000), INT),
+    E.GL_MAX_ELEMENTS_INDICES: (_const(3000), INT),
     E.GL_LINE_WIDTH_RANGE: (_const(*S.LINE_WIDTH_RANGE), FLOAT),
     E.GL_ALIASED_LINE_WIDTH_RANGE: (_const(*S.LINE_WIDTH_RANGE), FLOAT),
     E.GL_LINE_WIDTH_GRANULARITY: (_const(S.WIDTH_GRANULARITY), FLOAT),
