@@ -9,7 +9,7 @@ keeps the same data frozen as a :class:`Segment`, which replays by being appende
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -52,6 +52,28 @@ class Segment:
 
     positions: np.ndarray  # (n, 4)
     events: dict[str, tuple[np.ndarray, np.ndarray]]
+    # Per-vertex values of the attributes whose first event comes at the first vertex: they
+    # do not depend on the current values, so a display list resolves them once.
+    _given: dict[str, np.ndarray] = field(default_factory=dict, compare=False, repr=False)
+
+    def attribute(self, name: str, size: int, initial: tuple) -> np.ndarray:
+        """(n, size): each vertex's value of attribute ``name``, the last event at or before
+        it, or ``initial`` before the first event."""
+        if name in self._given:
+            return self._given[name]
+        n = len(self.positions)
+        at, values = self.events[name]
+        if not len(at) or at[0] > 0:
+            table = np.concatenate([np.asarray(initial, np.float64).reshape(1, size), values])
+            # Vertex v takes the last event at or before it; row 0 of the table is `initial`.
+            return table[_rows(at, n)] if len(at) else np.broadcast_to(table[0], (n, size)).copy()
+        if len(at) == n and (np.diff(at) == 1).all():
+            given = np.ascontiguousarray(values)  # one value given before each vertex
+        else:
+            given = values[_rows(at, n) - 1]
+        given.flags.writeable = False  # shared by every call of a list
+        self._given[name] = given
+        return given
 
     def last_values(self) -> dict[str, tuple]:
         """The value each attribute that changed in this segment was left at."""
@@ -150,21 +172,9 @@ class VertexBatch:
         (``material``: both faces' packed materials when the batch began)."""
         segment = self.freeze()
         n = len(segment.positions)
-        per_vertex = {}
-        for name, size in ATTRIBUTES:
-            at, values = segment.events[name]
-            if not len(at):
-                per_vertex[name] = np.empty((n, size))
-                per_vertex[name][:] = initial[name]
-            elif len(at) == n and at[0] == 0 and (np.diff(at) == 1).all():
-                # The usual immediate-mode batch: one value given before each vertex.
-                per_vertex[name] = np.ascontiguousarray(values)
-            else:
-                table = np.concatenate(
-                    [np.asarray(initial[name], np.float64).reshape(1, size), values]
-                )
-                # Vertex v takes the last event at or before it; row 0 of the table is `initial`.
-                per_vertex[name] = table[_rows(at, n)]
+        per_vertex = {
+            name: segment.attribute(name, size, initial[name]) for name, size in ATTRIBUTES
+        }
         at, changes = segment.events["material"]
         if len(at):
             assert material is not None, "a batch with glMaterial calls needs the material"
