@@ -20,9 +20,10 @@ from glemu.mesa import MesaRenderer, MesaUnavailable
 CI_SEQUENCES, CI_CALLS, CI_SEED = 2000, 50, 20240
 
 
-@pytest.fixture(scope="module")
+@pytest.fixture
 def mesa_unchecked():
-    """Mesa with PyOpenGL's error checking off, as the tester needs it."""
+    """Mesa with PyOpenGL's error checking off, as the tester needs it; one per test, as a
+    sequence that crashes Mesa makes the Differ close this renderer and start another."""
     try:
         renderer = MesaRenderer(error_checking=False)
     except MesaUnavailable as exc:
