@@ -370,9 +370,15 @@ def eye_normals(normals: np.ndarray, modelview: np.ndarray, normalize: bool, res
     section 2.11.3), rescaled (GL_RESCALE_NORMAL) and normalized (GL_NORMALIZE) as enabled."""
     # Infinite or NaN normals or matrices are GL's "undefined results", never a warning.
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-        inverse = np.linalg.inv(modelview[:3, :3]) if np.linalg.det(modelview[:3, :3]) else None
-        if inverse is None:
-            inverse = np.linalg.pinv(modelview[:3, :3])
+        upper = modelview[:3, :3]
+        if not np.isfinite(upper).all():
+            # No inverse (LAPACK's SVD fails or never ends on infinities): Mesa then keeps
+            # the identity, as for clip planes (api/clipping.py).
+            inverse = np.eye(3)
+        elif np.linalg.det(upper):
+            inverse = np.linalg.inv(upper)
+        else:
+            inverse = np.linalg.pinv(upper)
         eye = normals @ inverse  # row vectors: n^T M^-1 = (M^-T n)^T
         if rescale and not normalize:
             # Mesa: 1 / length of the inverse's third row (entries 2, 6, 10 column-major).

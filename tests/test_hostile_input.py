@@ -153,3 +153,28 @@ def test_waiting_batches_are_bounded():
         gl.glEnd()
         assert context.deferred_vertices <= MAX_DEFERRED_VERTICES
     assert context.read_rgb()[7, 0].tolist() == [255, 255, 255]  # drawn, bottom left
+
+
+def test_lighting_under_a_matrix_with_infinities_ends():
+    """glScalef(inf, 0, 1) leaves no inverse to transform normals by; LAPACK's pseudo-
+    inverse failed on it, or never returned (found by the 20,000-sequence differential
+    run). Run in a child process so that a hang fails the test instead of the suite."""
+    import subprocess
+    import sys
+
+    program = (
+        "import glemu, glemu.GL as gl\n"
+        "c = glemu.Context(8, 8)\n"
+        "gl.glEnable(gl.GL_LIGHTING); gl.glEnable(gl.GL_LIGHT0)\n"
+        "for m in ([float('inf'), 0, 1], [float('nan'), 1, 1]):\n"
+        "    gl.glLoadIdentity(); gl.glScalef(*m)\n"
+        "    gl.glBegin(gl.GL_TRIANGLES)\n"
+        "    gl.glVertex2f(0, 0); gl.glVertex2f(1, 0); gl.glVertex2f(0, 1)\n"
+        "    gl.glEnd()\n"
+        "    c.read_rgba()\n"
+        "print('drawn')\n"
+    )
+    done = subprocess.run(
+        [sys.executable, "-c", program], capture_output=True, text=True, timeout=120
+    )
+    assert done.returncode == 0 and "drawn" in done.stdout, done.stderr
