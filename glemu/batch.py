@@ -9,7 +9,7 @@ keeps the same data frozen as a :class:`Segment`, which replays by being appende
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields
 
 import numpy as np
 
@@ -44,6 +44,27 @@ class Vertices:
     def __len__(self) -> int:
         return len(self.positions)
 
+    def rows(self, start: int, stop: int) -> Vertices:
+        """Vertices start..stop-1."""
+        return Vertices(
+            **{
+                f.name: None if getattr(self, f.name) is None else getattr(self, f.name)[start:stop]
+                for f in fields(self)
+            }
+        )
+
+    @staticmethod
+    def joined(parts: list[Vertices]) -> Vertices:
+        """The vertices of ``parts`` one after the other (their per-vertex materials are
+        left out: see pipeline's material table)."""
+        return Vertices(
+            **{
+                f.name: np.concatenate([getattr(v, f.name) for v in parts])
+                for f in fields(Vertices)
+                if f.name != "material"
+            }
+        )
+
 
 @dataclass(frozen=True)
 class Segment:
@@ -74,6 +95,23 @@ class Segment:
         given.flags.writeable = False  # shared by every call of a list
         self._given[name] = given
         return given
+
+    def resolve(self, initial: dict[str, tuple], material: np.ndarray | None = None) -> Vertices:
+        """Per-vertex arrays; before its first event an attribute has its ``initial`` value
+        (``material``: both faces' packed materials when the batch began)."""
+        n = len(self.positions)
+        per_vertex = {name: self.attribute(name, size, initial[name]) for name, size in ATTRIBUTES}
+        at, changes = self.events["material"]
+        if len(at):
+            assert material is not None, "a batch with glMaterial calls needs the material"
+            width = len(material)
+            per_vertex["material"] = np.tile(material, (n, 1))
+            for column in range(width):
+                given = changes[:, width + column] > 0
+                if given.any():
+                    table = np.concatenate([[material[column]], changes[given, column]])
+                    per_vertex["material"][:, column] = table[_rows(at[given], n)]
+        return Vertices(positions=self.positions, **per_vertex)
 
     def last_values(self) -> dict[str, tuple]:
         """The value each attribute that changed in this segment was left at."""
@@ -168,21 +206,5 @@ class VertexBatch:
         return Segment(positions, events)
 
     def resolve(self, initial: dict[str, tuple], material: np.ndarray | None = None) -> Vertices:
-        """Per-vertex arrays; before its first event an attribute has its ``initial`` value
-        (``material``: both faces' packed materials when the batch began)."""
-        segment = self.freeze()
-        n = len(segment.positions)
-        per_vertex = {
-            name: segment.attribute(name, size, initial[name]) for name, size in ATTRIBUTES
-        }
-        at, changes = segment.events["material"]
-        if len(at):
-            assert material is not None, "a batch with glMaterial calls needs the material"
-            width = len(material)
-            per_vertex["material"] = np.tile(material, (n, 1))
-            for column in range(width):
-                given = changes[:, width + column] > 0
-                if given.any():
-                    table = np.concatenate([[material[column]], changes[given, column]])
-                    per_vertex["material"][:, column] = table[_rows(at[given], n)]
-        return Vertices(positions=segment.positions, **per_vertex)
+        """Everything collected so far as per-vertex arrays (see ``Segment.resolve``)."""
+        return self.freeze().resolve(initial, material)

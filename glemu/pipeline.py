@@ -277,20 +277,8 @@ def draw_batches(
         return
     first = 0
     for mode, count in zip(modes, counts, strict=True):
-        draw(ctx, mode, _slice(vertices, first, first + count))
+        draw(ctx, mode, vertices.rows(first, first + count))
         first += count
-
-
-def _slice(vertices: Vertices, start: int, stop: int) -> Vertices:
-    material = None if vertices.material is None else vertices.material[start:stop]
-    return Vertices(
-        positions=vertices.positions[start:stop],
-        color=vertices.color[start:stop],
-        normal=vertices.normal[start:stop],
-        texcoord=vertices.texcoord[start:stop],
-        edge_flag=vertices.edge_flag[start:stop],
-        material=material,
-    )
 
 
 # Waiting batches are drawn once they hold this many vertices: enough to amortize a
@@ -470,17 +458,7 @@ def _joined(deferred: list[Deferred]) -> tuple[Vertices, tuple[np.ndarray, np.nd
     materials = (np.concatenate(tables), np.concatenate(rows))
     if len(deferred) == 1:
         return deferred[0][2], materials
-    parts = [entry[2] for entry in deferred]
-    return (
-        Vertices(
-            positions=np.concatenate([v.positions for v in parts]),
-            color=np.concatenate([v.color for v in parts]),
-            normal=np.concatenate([v.normal for v in parts]),
-            texcoord=np.concatenate([v.texcoord for v in parts]),
-            edge_flag=np.concatenate([v.edge_flag for v in parts]),
-        ),
-        materials,
-    )
+    return Vertices.joined([entry[2] for entry in deferred]), materials
 
 
 def _clipped(

@@ -45,9 +45,7 @@ def _replay_run(ctx: Context, run: BatchRun) -> None:
         for command, args in run.ops:
             command.execute(ctx, args)
         return
-    stream = VertexBatch()
-    stream.add_segment(run.segment)
-    vertices = stream.resolve(ctx.current_values())
+    vertices = run.segment.resolve(ctx.current_values())
     for name, values in run.segment.last_values().items():
         setattr(ctx.current, name, values)
     draw_batches(ctx, run.modes, run.counts, vertices)
