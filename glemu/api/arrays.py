@@ -162,8 +162,8 @@ def fetch_arrays(ctx: Context, indices: np.ndarray) -> dict[str, np.ndarray | No
             fetched[name] = None
             continue
         raw = _gather(state, indices)
-        if name == "edge_flag":
-            fetched[name] = (raw != 0).astype(np.float64)
+        if name == "edge_flag":  # as edge_flag_value: only the byte 1 is an edge
+            fetched[name] = (raw == 1).astype(np.float64)
             continue
         values = np.tile(np.array(_DEFAULTS.get(name, (0.0,) * size)), (len(indices), 1))
         values[:, : state.size] = _to_float(raw, state.type, name in ("color", "normal"))

@@ -168,9 +168,16 @@ def glTexCoord2f(s: float, t: float) -> None:  # noqa: N802
         sink.texcoord.extend((len(sink.positions), float(s), float(t), 0.0, 1.0))
 
 
+def edge_flag_value(byte: int) -> float:
+    """The edge flag a GLboolean byte (wrapped as ctypes wraps it) sets: Mesa keeps the
+    float of the byte and takes it as "edge" only when it is 1.0 (for GL_EDGE_FLAG and when
+    drawing), so any byte other than 1 is false. Kept as 1.0 or 0.0, which nothing tells
+    apart from Mesa's float."""
+    return 1.0 if int(byte) & 0xFF == 1 else 0.0
+
+
 def glEdgeFlag(flag: Any) -> None:  # noqa: N802
-    # A GLboolean byte, kept as Mesa keeps it: a float that means "edge" only when 1.0.
-    value = float(int(flag) & 0xFF)
+    value = edge_flag_value(flag)
     ctx = _current.context or current_context()
     sink = ctx.vertex_sink
     if sink is None:
