@@ -9,6 +9,7 @@ keeps the same data frozen as a :class:`Segment`, which replays by being appende
 
 from __future__ import annotations
 
+import struct
 from dataclasses import dataclass, field, fields
 
 import numpy as np
@@ -56,14 +57,22 @@ class Vertices:
     @staticmethod
     def joined(parts: list[Vertices]) -> Vertices:
         """The vertices of ``parts`` one after the other (their per-vertex materials are
-        left out: see pipeline's material table)."""
-        return Vertices(
-            **{
-                f.name: np.concatenate([getattr(v, f.name) for v in parts])
-                for f in fields(Vertices)
-                if f.name != "material"
-            }
-        )
+        left out: see pipeline's material table). An attribute every part has as the same
+        constant (see ``_constant``) stays one."""
+        n = sum(len(v) for v in parts)
+        columns = {}
+        for f in fields(Vertices):
+            if f.name == "material":
+                continue
+            arrays = [getattr(v, f.name) for v in parts]
+            row = _common_row(arrays)
+            if row is not None:
+                columns[f.name] = _constant(row, n)
+            else:
+                # Into a C-ordered array: numpy orders the concatenation of constants by
+                # their strides (Fortran order), which the kernels would see as another type.
+                columns[f.name] = np.concatenate(arrays, out=np.empty((n, arrays[0].shape[1])))
+        return Vertices(**columns)
 
 
 @dataclass(frozen=True)
@@ -73,37 +82,74 @@ class Segment:
 
     positions: np.ndarray  # (n, 4)
     events: dict[str, tuple[np.ndarray, np.ndarray]]
-    # Per-vertex values of the attributes whose first event comes at the first vertex: they
-    # do not depend on the current values, so a display list resolves them once.
-    _given: dict[str, np.ndarray] = field(default_factory=dict, compare=False, repr=False)
+    # What depends on the segment alone, computed once (a display list's segment is
+    # resolved at every call): "given:<name>" the per-vertex values of an attribute from
+    # its first event on; "resolved" the last (key, Vertices) of ``resolve``; "last" and
+    # "materials" the values of ``last_values`` and ``material_changes``.
+    _cache: dict = field(default_factory=dict, compare=False, repr=False)
+
+    def _given(self, name: str) -> np.ndarray:
+        """Vertex at[0] on: each vertex's value of attribute ``name``, the last event at or
+        before it (read-only: shared by every call of a list)."""
+        key = "given:" + name
+        given = self._cache.get(key)
+        if given is None:
+            n = len(self.positions)
+            at, values = self.events[name]
+            if len(at) == n - at[0] and (np.diff(at) == 1).all():
+                given = np.ascontiguousarray(values)  # one value given before each vertex
+            else:
+                given = values[_rows(at, n)[at[0] :] - 1]
+            self._cache[key] = _read_only(given)
+        return given
 
     def attribute(self, name: str, size: int, initial: tuple) -> np.ndarray:
         """(n, size): each vertex's value of attribute ``name``, the last event at or before
-        it, or ``initial`` before the first event."""
-        if name in self._given:
-            return self._given[name]
+        it, or ``initial`` before the first event. Without events, a read-only broadcast of
+        ``initial``."""
         n = len(self.positions)
-        at, values = self.events[name]
-        if not len(at) or at[0] > 0:
-            table = np.concatenate([np.asarray(initial, np.float64).reshape(1, size), values])
-            # Vertex v takes the last event at or before it; row 0 of the table is `initial`.
-            return table[_rows(at, n)] if len(at) else np.broadcast_to(table[0], (n, size)).copy()
-        if len(at) == n and (np.diff(at) == 1).all():
-            given = np.ascontiguousarray(values)  # one value given before each vertex
-        else:
-            given = values[_rows(at, n) - 1]
-        given.flags.writeable = False  # shared by every call of a list
-        self._given[name] = given
-        return given
+        at = self.events[name][0]
+        if not len(at) or at[0] >= n:
+            return _constant(initial, n)
+        given = self._given(name)
+        if at[0] == 0:
+            return given
+        values = np.empty((n, size))
+        values[: at[0]] = initial
+        values[at[0] :] = given
+        return _read_only(values)
+
+    def _depends_on(self) -> tuple[str, ...]:
+        """The attributes whose values before the first event some vertex takes."""
+        names = self._cache.get("depends")
+        if names is None:
+            n = len(self.positions)
+            names = tuple(
+                name
+                for name, _ in ATTRIBUTES
+                if n and (not len(self.events[name][0]) or self.events[name][0][0] > 0)
+            )
+            self._cache["depends"] = names
+        return names
 
     def resolve(self, initial: dict[str, tuple], material: np.ndarray | None = None) -> Vertices:
         """Per-vertex arrays; before its first event an attribute has its ``initial`` value
-        (``material``: both faces' packed materials when the batch began)."""
-        n = len(self.positions)
-        per_vertex = {name: self.attribute(name, size, initial[name]) for name, size in ATTRIBUTES}
+        (``material``: both faces' packed materials when the batch began). Called again
+        with the same values that matter, the same (read-only) Vertices."""
         at, changes = self.events["material"]
+        # Bits, not values: -0.0 == 0.0 and NaN != NaN.
+        key = b"".join(
+            struct.pack(f"{len(initial[name])}d", *initial[name]) for name in self._depends_on()
+        )
         if len(at):
             assert material is not None, "a batch with glMaterial calls needs the material"
+            key += np.asarray(material, np.float64).tobytes()
+        cached = self._cache.get("resolved")
+        if cached is not None and cached[0] == key:
+            return cached[1]
+        n = len(self.positions)
+        per_vertex = {name: self.attribute(name, size, initial[name]) for name, size in ATTRIBUTES}
+        if len(at):
             width = len(material)
             per_vertex["material"] = np.tile(material, (n, 1))
             for column in range(width):
@@ -111,19 +157,50 @@ class Segment:
                 if given.any():
                     table = np.concatenate([[material[column]], changes[given, column]])
                     per_vertex["material"][:, column] = table[_rows(at[given], n)]
-        return Vertices(positions=self.positions, **per_vertex)
+            _read_only(per_vertex["material"])
+        vertices = Vertices(positions=self.positions, **per_vertex)
+        self._cache["resolved"] = key, vertices
+        return vertices
 
     def last_values(self) -> dict[str, tuple]:
         """The value each attribute that changed in this segment was left at."""
-        return {
-            name: tuple(values[-1].tolist())
-            for name, (at, values) in self.events.items()
-            if len(at) and name != "material"
-        }
+        last = self._cache.get("last")
+        if last is None:
+            last = {
+                name: tuple(values[-1].tolist())
+                for name, (at, values) in self.events.items()
+                if len(at) and name != "material"
+            }
+            self._cache["last"] = last
+        return last
 
     def material_changes(self) -> list[tuple]:
         """The segment's glMaterial changes, in order."""
-        return [tuple(change.tolist()) for change in self.events["material"][1]]
+        changes = self._cache.get("materials")
+        if changes is None:
+            changes = [tuple(change.tolist()) for change in self.events["material"][1]]
+            self._cache["materials"] = changes
+        return changes
+
+
+def _constant(values: tuple | np.ndarray, n: int) -> np.ndarray:
+    """(n, len(values)): ``values`` at every vertex, as a read-only view of one row."""
+    row = np.array(values, np.float64)
+    constant = np.ndarray((n, len(row)), np.float64, row, 0, (0, row.itemsize))
+    constant.flags.writeable = False
+    return constant
+
+
+def _common_row(arrays: list[np.ndarray]) -> np.ndarray | None:
+    """The row when every one of ``arrays`` is a constant of it (bit for bit), else None."""
+    first = arrays[0]
+    if first.strides[0] != 0 or not len(first):
+        return None
+    row = first[0].tobytes()
+    for array in arrays[1:]:
+        if array.strides[0] != 0 or not len(array) or array[0].tobytes() != row:
+            return None
+    return first[0]
 
 
 def _float64(values: list) -> np.ndarray:
@@ -140,6 +217,18 @@ def _rows(at: np.ndarray, n: int) -> np.ndarray:
     """For each of ``n`` vertices, how many of the (sorted) event indices ``at`` are at or
     before it: the row of its value in a table whose row 0 is the value before any event."""
     return np.cumsum(np.bincount(at, minlength=n + 1)[:n])
+
+
+def _read_only(array: np.ndarray) -> np.ndarray:
+    array.flags.writeable = False
+    return array
+
+
+# A channel without events, shared by the segments that have none in it.
+_NO_EVENTS = {
+    name: (_read_only(np.empty(0, np.int64)), _read_only(np.empty((0, size))))
+    for name, size in EVENT_CHANNELS
+}
 
 
 class VertexBatch:
@@ -180,7 +269,11 @@ class VertexBatch:
         positions = _float64(self.positions).reshape(-1, 4)
         events = {}
         for name, size in EVENT_CHANNELS:
-            flat = _float64(getattr(self, name)).reshape(-1, 1 + size)
+            flat = getattr(self, name)
+            if not flat:  # most batches give only some attributes
+                events[name] = _NO_EVENTS[name]
+                continue
+            flat = _float64(flat).reshape(-1, 1 + size)
             events[name] = (flat[:, 0].astype(np.int64) >> 2, flat[:, 1:])
         return Segment(positions, events)
 

@@ -10,6 +10,7 @@ material, so the pixels are those of drawing the batches one by one.
 
 from __future__ import annotations
 
+import operator
 from dataclasses import dataclass
 
 import numpy as np
@@ -34,7 +35,14 @@ from .clip import (
 )
 from .context import Context
 from .polygon_modes import FILL, LINE, POINT, PolygonModes, draw_polygons
-from .primitives import LINE_MODES, TRIANGLE_MODES, lines, points, triangle_flags, triangles
+from .primitives import (
+    LINE_MODES,
+    TRIANGLE_MODES,
+    batch_triangles,
+    lines,
+    points,
+    triangle_flags,
+)
 
 _CULL = {
     E.GL_FRONT: raster.CULL_FRONT,
@@ -290,6 +298,10 @@ def _same(a: np.ndarray, b: np.ndarray) -> bool:
     return a is b or np.array_equal(a, b)
 
 
+def _same_bits(a: np.ndarray, b: np.ndarray) -> bool:
+    return a is b or (a.shape == b.shape and a.tobytes() == b.tobytes())
+
+
 def _defer(
     ctx: Context, modes: tuple[int, ...], counts: tuple[int, ...], vertices: Vertices
 ) -> None:
@@ -314,6 +326,9 @@ def _defer(
     material = vertices.material
     if material is None:
         material = L.packed_materials(ctx.lighting)
+        # The same material as the batch before: the same array, one row of the table.
+        if waiting and _same_bits(waiting[-1][3], material):
+            material = waiting[-1][3]
     waiting.append((modes, counts, vertices, material, projection, modelview))
     ctx.deferred_vertices += len(vertices)
 
@@ -434,31 +449,54 @@ def draw_deferred(ctx: Context) -> None:
 Deferred = tuple[tuple[int, ...], tuple[int, ...], Vertices, np.ndarray, np.ndarray, np.ndarray]
 
 
-def _joined(deferred: list[Deferred]) -> tuple[Vertices, tuple[np.ndarray, np.ndarray]]:
+# Joined vertices of recent draws, kept for a draw of the same batches (a display list
+# called every frame replays the same resolved vertices, batch.Segment.resolve), up to this
+# many vertices in all.
+MAX_JOINED_VERTICES = MAX_DEFERRED_VERTICES
+
+
+def _joined(
+    ctx: Context, deferred: list[Deferred]
+) -> tuple[Vertices, tuple[np.ndarray, np.ndarray]]:
     """One batch's worth of vertices from several, and their materials as (table, each
-    vertex's row): one row per batch, or per vertex for batches that changed it."""
-    tables, rows = [], []
+    vertex's row): one row per run of batches with the same material, or per vertex for
+    batches that changed it."""
+    parts = [entry[2] for entry in deferred]
+    tables, firsts = [], []
     count = 0
+    last = None
     for entry in deferred:
-        vertices, material = entry[2], entry[3]
-        n = len(vertices)
-        if material.ndim == 2:  # glMaterial between this batch's vertices
+        material = entry[3]
+        if material.ndim == 2:  # glMaterial between this batch's vertices: a row per vertex
             tables.append(material)
-            rows.append(np.arange(count, count + n))
-            count += n
-        else:
-            if (
-                not tables
-                or tables[-1].shape[0] != 1
-                or not np.array_equal(tables[-1][0], material)
-            ):
-                tables.append(material[None, :])
-                count += 1
-            rows.append(np.full(n, count - 1, np.int64))
-    materials = (np.concatenate(tables), np.concatenate(rows))
-    if len(deferred) == 1:
-        return deferred[0][2], materials
-    return Vertices.joined([entry[2] for entry in deferred]), materials
+            count += len(material)
+        elif material is not last:  # _defer shares equal materials
+            tables.append(material[None, :])
+            count += 1
+        last = material
+        firsts.append(count - len(tables[-1]))
+    counts = [len(v) for v in parts]
+    rows = np.repeat(np.array(firsts, np.int64), counts)
+    for entry, offset in zip(deferred, np.cumsum([0] + counts[:-1]), strict=True):
+        if entry[3].ndim == 2:  # row first + k for the batch's vertex k
+            rows[offset : offset + len(entry[3])] += np.arange(len(entry[3]))
+    materials = (np.concatenate(tables), rows)
+    if len(parts) == 1:
+        return parts[0], materials
+    kept = ctx.joined_vertices
+    for i, (kept_parts, vertices) in enumerate(kept):
+        if len(kept_parts) == len(parts) and all(map(operator.is_, kept_parts, parts)):
+            kept.insert(0, kept.pop(i))
+            return vertices, materials
+    vertices = Vertices.joined(parts)
+    kept.insert(0, (parts, vertices))
+    total = 0
+    for i, (_, held) in enumerate(kept):
+        total += len(held)
+        if total > MAX_JOINED_VERTICES:
+            del kept[i:]
+            break
+    return vertices, materials
 
 
 def _clipped(
@@ -480,8 +518,24 @@ def _clipped(
     return clipped[:, :4], clipped[:, 4:], tris, clipped_flags
 
 
+def _triangle_flags(
+    modes: tuple[int, ...], counts: tuple[int, ...], tris: np.ndarray, edge_flags: np.ndarray
+) -> np.ndarray:
+    """The draw pipeline's flags of each of ``tris``, the batches' triangles split as
+    clipped ones are: boundary edges and primitive starts (primitives.triangle_flags), the
+    vertices' edge flags and-ed in for the modes that have them."""
+    parts = [triangle_flags(mode, count) for mode, count in zip(modes, counts, strict=True)]
+    flags = np.concatenate(parts)
+    flagged = np.repeat([mode in _FLAGGED_MODES for mode in modes], [len(p) for p in parts])
+    # The edge from a triangle's vertex k is drawn when the primitive's edge is a boundary
+    # and the vertex's edge flag is set (draw_pipe_unfilled.c).
+    starts = edge_flags[tris[:, :3], 0] != 0.0
+    edges = (starts * np.array([EDGE_0, EDGE_1, EDGE_2])).sum(axis=1) | RESET_STIPPLE
+    return np.where(flagged, flags & edges, flags)
+
+
 def _draw_triangles(ctx: Context, deferred: list[Deferred]) -> None:
-    vertices, materials = _joined(deferred)
+    vertices, materials = _joined(ctx, deferred)
     modes = _polygon_modes(ctx)
     # The draw pipeline takes over two-sided colors and the offset when it runs at all.
     through_draw = modes is not None and (
@@ -503,39 +557,26 @@ def _draw_triangles(ctx: Context, deferred: list[Deferred]) -> None:
     planes = _clip_planes(ctx, projection)
     # Clipping and two-sided lighting send Mesa's batch through its draw pipeline, which
     # splits quads differently (primitives.triangles).
-    beyond = (np.abs(clip[:, :3]) > clip[:, 3:4]).any(axis=1)  # outside -w <= x, y, z <= w
+    w = clip[:, 3]  # outside -w <= x, y, z <= w
+    beyond = (np.abs(clip[:, 0]) > w) | (np.abs(clip[:, 1]) > w) | (np.abs(clip[:, 2]) > w)
     if len(planes) > len(FRUSTUM_PLANES):
         beyond |= outside(clip, planes[len(FRUSTUM_PLANES) :])
-    batches = [
-        (mode, count)
-        for batch_modes, batch_counts, *_ in deferred
-        for mode, count in zip(batch_modes, batch_counts, strict=True)
-    ]
-    counts = [count for _, count in batches]
-    firsts = np.cumsum([0] + counts[:-1])
-    # Whether some vertex of each batch needs clipping (batches without vertices: no).
-    batch_beyond = np.logical_or.reduceat(np.append(beyond, False), firsts) & (np.array(counts) > 0)
-    parts, flag_parts = [], []
-    for (mode, count), first, clipping in zip(batches, firsts, batch_beyond, strict=True):
-        split = bool(clipping) or shaded.two_sided or through_draw
-        part = triangles(mode, count, clipping=split) + first
-        parts.append(part)
-        if through_draw:
-            flags = triangle_flags(mode, count)
-            if mode in _FLAGGED_MODES:
-                # The edge from a triangle's vertex k is drawn when the primitive's edge is
-                # a boundary and the vertex's edge flag is set (draw_pipe_unfilled.c).
-                starts = vertices.edge_flag[part[:, :3], 0] != 0.0
-                flags = flags & (
-                    (starts * np.array([EDGE_0, EDGE_1, EDGE_2])).sum(axis=1) | RESET_STIPPLE
-                )
-            flag_parts.append(flags)
-    tris = np.concatenate(parts)
+    batch_modes = tuple(mode for entry in deferred for mode in entry[0])
+    counts = tuple(count for entry in deferred for count in entry[1])
+    if shaded.two_sided or through_draw:
+        split = np.ones(len(counts), np.bool_)
+    else:
+        # Whether some vertex of each batch needs clipping (batches without vertices: no).
+        firsts = np.cumsum((0,) + counts[:-1])
+        split = np.logical_or.reduceat(np.append(beyond, False), firsts) & (np.array(counts) > 0)
+    # A copy: the assembly is shared, and kernels given a read-only array would compile
+    # for another type.
+    tris = batch_triangles(batch_modes, counts, split.tobytes()).copy()
     if len(tris) == 0:
         return
     if through_draw:
         assert modes is not None
-        flags = np.concatenate(flag_parts)
+        flags = _triangle_flags(batch_modes, counts, tris, vertices.edge_flag)
         positions, attributes, tris, flags = _clipped(
             clip, shaded.attributes, tris, planes, beyond, flags
         )

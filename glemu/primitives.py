@@ -89,6 +89,22 @@ def triangles(mode: int, n: int, clipping: bool) -> np.ndarray:
     return _read_only(_with_provoking_last(tris.reshape(-1, 3).astype(np.int64)))
 
 
+# A frame of a program draws the same batches again: their assembly is computed once too.
+@lru_cache(maxsize=4)
+def batch_triangles(modes: tuple[int, ...], counts: tuple[int, ...], split: bytes) -> np.ndarray:
+    """``triangles`` of consecutive batches, ``counts[k]`` vertices of ``modes[k]`` each,
+    whose vertices follow each other; ``split[k]`` (a byte per batch) is batch k's
+    ``clipping``."""
+    parts = [
+        triangles(mode, count, clipping=bool(clipping))
+        for mode, count, clipping in zip(modes, counts, split, strict=True)
+    ]
+    tris = np.concatenate(parts) if parts else np.empty((0, 4), np.int64)
+    firsts = np.cumsum((0,) + counts[:-1])
+    tris += np.repeat(firsts, [len(part) for part in parts])[:, None]
+    return _read_only(tris)
+
+
 @lru_cache(maxsize=512)
 def triangle_flags(mode: int, n: int) -> np.ndarray:
     """(m,) int64 flags of ``triangles(mode, n, clipping=True)``, as draw_decompose gives

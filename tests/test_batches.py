@@ -1,0 +1,249 @@
+"""What a display list's replay and the waiting batches keep from one draw to the next
+(batch.Segment.resolve, batch.Vertices.joined, pipeline._joined, primitives.batch_triangles):
+kept values are the values recomputing them would give, and never stand in for others."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from conftest import assert_matches_mesa, render_glemu
+from test_immediate_mode import INITIAL, _vertex
+
+import glemu
+import glemu.enums as E
+from glemu import pipeline
+from glemu.batch import VertexBatch, Vertices
+from glemu.primitives import batch_triangles
+
+
+def _segment_normal_after_the_first_vertex():
+    batch = VertexBatch()
+    _vertex(batch, 0)  # takes the current normal
+    batch.add_event("normal", (1.0, 0.0, 0.0))
+    _vertex(batch, 1)
+    _vertex(batch, 2)
+    return batch.freeze()
+
+
+# -- Segment.resolve -------------------------------------------------------------------------
+
+
+def test_a_segment_resolves_once_for_the_same_current_values():
+    segment = _segment_normal_after_the_first_vertex()
+    first = segment.resolve(dict(INITIAL))
+    assert segment.resolve(dict(INITIAL)) is first
+    assert first.normal.tolist() == [[0, 0, 1], [1, 0, 0], [1, 0, 0]]
+    assert first.color.tolist() == [[1, 1, 1, 1]] * 3
+
+
+@pytest.mark.parametrize(
+    "name, value",
+    [
+        ("normal", (0.0, 1.0, 0.0)),  # taken by the first vertex only
+        ("color", (0.5, 0.25, 0.0, 1.0)),  # no event: taken by every vertex
+        ("normal", (-0.0, 0.0, 1.0)),  # equal to the initial normal, but another value
+    ],
+)
+def test_other_current_values_resolve_again(name, value):
+    segment = _segment_normal_after_the_first_vertex()
+    first = segment.resolve(dict(INITIAL))
+    other = segment.resolve({**INITIAL, name: value})
+    assert other is not first
+    column = getattr(other, name)
+    assert column[0].tolist() == list(value)
+    assert np.signbit(column[0]).tolist() == np.signbit(value).tolist()
+    # ... and the values first given are still those of the first call.
+    assert first.normal[0].tolist() == [0, 0, 1] and not np.signbit(first.normal[0, 0])
+    assert first.color[0].tolist() == [1, 1, 1, 1]
+
+
+def test_values_given_before_the_first_vertex_do_not_depend_on_the_current_ones():
+    batch = VertexBatch()
+    batch.add_event("normal", (0.0, 1.0, 0.0))
+    _vertex(batch, 0)
+    _vertex(batch, 1)
+    segment = batch.freeze()
+    first = segment.resolve(dict(INITIAL))
+    assert segment.resolve({**INITIAL, "normal": (1.0, 0.0, 0.0)}).normal is first.normal
+    assert first.normal.tolist() == [[0, 1, 0], [0, 1, 0]]
+
+
+def test_resolved_values_are_read_only():
+    vertices = _segment_normal_after_the_first_vertex().resolve(dict(INITIAL))
+    for values in (vertices.color, vertices.normal, vertices.texcoord, vertices.edge_flag):
+        with pytest.raises(ValueError):
+            values[0, 0] = 2.0
+
+
+def test_material_changes_resolve_again_for_another_material():
+    batch = VertexBatch()
+    _vertex(batch, 0)
+    change = np.zeros(4 * 17)
+    change[0], change[34] = 0.5, 1.0  # front ambient red, given
+    batch.add_event("material", tuple(change))
+    _vertex(batch, 1)
+    segment = batch.freeze()
+    before = np.arange(34, dtype=np.float64)
+    first = segment.resolve(dict(INITIAL), before)
+    assert first.material[:, 0].tolist() == [0.0, 0.5]
+    other = segment.resolve(dict(INITIAL), before + 100)
+    assert other.material[:, 0].tolist() == [100.0, 0.5]
+    assert other.material[:, 1].tolist() == [101.0, 101.0]
+
+
+# -- Vertices.joined -------------------------------------------------------------------------
+
+
+def _plain_batch(xs):
+    batch = VertexBatch()
+    for x in xs:
+        batch.add_event("normal", (float(x), 0.0, 0.0))
+        _vertex(batch, x)
+    return batch.freeze()
+
+
+def test_joined_constants_stay_constant_and_the_rest_is_c_ordered():
+    a = _plain_batch([0, 1]).resolve(dict(INITIAL))
+    b = _plain_batch([2]).resolve(dict(INITIAL))
+    c = _plain_batch([3]).resolve({**INITIAL, "color": (0.0, 0.0, 0.0, 1.0)})
+    same = Vertices.joined([a, b])
+    assert same.color.strides[0] == 0 and same.color.tolist() == [[1, 1, 1, 1]] * 3
+    assert same.normal.tolist() == [[0, 0, 0], [1, 0, 0], [2, 0, 0]]
+    mixed = Vertices.joined([a, b, c])
+    assert mixed.color.tolist() == [[1, 1, 1, 1]] * 3 + [[0, 0, 0, 1]]
+    for values in (mixed.positions, mixed.color, mixed.normal):
+        assert values.flags.c_contiguous
+    assert mixed.texcoord.strides[0] == 0  # the same in all three
+
+
+def test_constants_equal_in_value_but_not_in_bits_are_not_joined_as_one():
+    a = _plain_batch([0]).resolve({**INITIAL, "color": (0.0, 0.0, 0.0, 1.0)})
+    b = _plain_batch([1]).resolve({**INITIAL, "color": (-0.0, 0.0, 0.0, 1.0)})
+    joined = Vertices.joined([a, b])
+    assert np.signbit(joined.color[:, 0]).tolist() == [False, True]
+
+
+# -- the waiting batches ------------------------------------------------------------------
+
+
+@pytest.fixture
+def context():
+    ctx = glemu.Context(8, 8)
+    ctx.make_current()
+    return ctx
+
+
+def _entry(vertices, material):
+    n = len(vertices)
+    return ((E.GL_TRIANGLES,), (n,), vertices, material, np.eye(4), np.eye(4))
+
+
+def test_the_material_table_has_a_row_per_material_run_or_per_vertex(context):
+    a = _plain_batch([0, 1]).resolve(dict(INITIAL))
+    b = _plain_batch([2]).resolve(dict(INITIAL))
+    red, blue = np.full(34, 1.0), np.full(34, 2.0)
+    per_vertex = np.stack([np.full(34, 3.0), np.full(34, 4.0)])
+    deferred = [_entry(a, red), _entry(b, red), _entry(a, per_vertex), _entry(b, blue)]
+    _, (table, rows) = pipeline._joined(context, deferred)
+    assert table[:, 0].tolist() == [1.0, 3.0, 4.0, 2.0]
+    assert rows.tolist() == [0, 0, 0, 1, 2, 3]
+
+
+def test_joined_vertices_are_kept_for_the_same_batches_only(context):
+    a = _plain_batch([0, 1]).resolve(dict(INITIAL))
+    b = _plain_batch([2]).resolve(dict(INITIAL))
+    c = _plain_batch([2]).resolve(dict(INITIAL))
+    material = np.zeros(34)
+    first, _ = pipeline._joined(context, [_entry(a, material), _entry(b, material)])
+    again, _ = pipeline._joined(context, [_entry(a, material), _entry(b, material)])
+    assert again is first
+    other, _ = pipeline._joined(context, [_entry(a, material), _entry(c, material)])
+    assert other is not first
+    assert other.positions[:, 0].tolist() == [0, 1, 2]
+
+
+def test_batch_triangles_follow_each_batch():
+    modes = (E.GL_TRIANGLES, E.GL_QUAD_STRIP, E.GL_TRIANGLE_FAN, E.GL_QUADS, E.GL_QUADS)
+    counts = (3, 4, 4, 0, 4)
+    tris = batch_triangles(modes, counts, bytes([0, 0, 0, 0, 1]))
+    assert tris.tolist() == [
+        [0, 1, 2, 2],
+        [5, 3, 6, 6],  # the quad strip's (2, 0, 3) and (0, 1, 3) from vertex 3
+        [3, 4, 6, 6],
+        [7, 8, 9, 9],  # the fan from vertex 7
+        [7, 9, 10, 10],
+        [11, 12, 14, 14],  # a quad split as clipped ones are: (0, 1, 3), (1, 2, 3)
+        [12, 13, 14, 14],
+    ]
+    with pytest.raises(ValueError):
+        tris[0, 0] = 1  # shared by the draws that have these batches
+
+
+# -- against Mesa --------------------------------------------------------------------------
+
+
+def _lit_list(gl):
+    """Lighting with color material, and a list of two batches whose vertices take the
+    current color; the first batch's the current normal, the second's the list's."""
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    gl.glEnable(gl.GL_COLOR_MATERIAL)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (0.3, 0.4, 1.0, 0.0))
+    name = gl.glGenLists(1)
+    gl.glNewList(name, gl.GL_COMPILE)
+    for y in (-0.9, -0.6):
+        if y > -0.9:
+            gl.glNormal3f(0.0, 0.0, 1.0)
+        gl.glBegin(gl.GL_TRIANGLE_STRIP)
+        gl.glVertex2f(-0.9, y)
+        gl.glVertex2f(-0.3, y)
+        gl.glVertex2f(-0.9, y + 0.25)
+        gl.glVertex2f(-0.3, y + 0.25)
+        gl.glEnd()
+    gl.glEndList()
+    return name
+
+
+def _frame(gl, name):
+    """The list called with one normal and color, another, the first again, then in a
+    draw of its own (after glFlush) twice."""
+    gl.glClearColor(0, 0, 0, 1)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glLoadIdentity()
+    for normal, color in (
+        ((1.0, 0.0, 0.2), (0.9, 0.3, 0.1)),
+        ((0.0, 1.0, 0.5), (0.2, 0.8, 0.4)),
+        ((1.0, 0.0, 0.2), (0.9, 0.3, 0.1)),
+    ):
+        gl.glNormal3f(*normal)
+        gl.glColor3f(*color)
+        gl.glCallList(name)
+        gl.glTranslatef(0.6, 0.0, 0.0)
+    gl.glFlush()
+    gl.glTranslatef(-1.8, 0.9, 0.0)
+    gl.glCallList(name)
+    gl.glTranslatef(0.6, 0.0, 0.0)
+    gl.glCallList(name)
+
+
+def list_under_changing_current_values_one_frame(gl):
+    _frame(gl, _lit_list(gl))
+
+
+def list_under_changing_current_values_three_frames(gl):
+    """The frame drawn three times: the later ones from what the first kept."""
+    name = _lit_list(gl)
+    for _ in range(3):
+        _frame(gl, name)
+
+
+def test_list_under_changing_current_values_matches_mesa(mesa):
+    scene = "test_batches:list_under_changing_current_values_three_frames"
+    image = assert_matches_mesa(mesa, scene, 64, 64)
+    assert image[:, :, :3].any()
+
+
+def test_a_frame_drawn_again_draws_the_same():
+    once = render_glemu("test_batches:list_under_changing_current_values_one_frame", 64, 64)
+    again = render_glemu("test_batches:list_under_changing_current_values_three_frames", 64, 64)
+    assert np.array_equal(once, again)
