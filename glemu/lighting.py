@@ -54,9 +54,6 @@ P_AMBIENT, P_LOCAL_VIEWER, P_TWO_SIDE, P_SEPARATE_SPECULAR = 0, 4, 5, 6
 P_TRACK = 7  # 2 faces x 4 terms (ambient, diffuse, specular, emission): 1.0 where tracked
 MODEL_WIDTH = 15
 
-# Outputs per vertex: front primary, front secondary, back primary, back secondary.
-OUTPUT_WIDTH = 16
-
 
 def pack_model(
     ambient: tuple,
@@ -205,124 +202,155 @@ def _power(base: float, exponent: float) -> float:
     return base**exponent
 
 
-@nb.njit(cache=True, inline="always")
-def _material_term(
-    model: np.ndarray, color: np.ndarray, material: np.ndarray, face: int, term: int, c: int
-) -> float:
-    """Material term ``term`` (0 ambient .. 3 emission), channel ``c``, of ``face``: the
-    vertex color where GL_COLOR_MATERIAL tracks it, else the material's."""
-    if model[P_TRACK + 4 * face + term]:
-        return color[c]
-    return material[face, 4 * term + c]
+# Rows of the scratch array lighting works in: one column per point (structure of arrays,
+# so that the loops over points vectorize). Filled by ``load_point``: the eye-space
+# position and normal (reversed for the back face), and the material's terms with the
+# point's color where GL_COLOR_MATERIAL tracks it; then ``shade_points``' values per light.
+S_POSITION, S_NORMAL, S_AMBIENT, S_DIFFUSE, S_SPECULAR, S_EMISSION, S_SHININESS = (
+    0, 3, 6, 9, 13, 16, 19,
+)  # fmt: skip
+S_EYE = 20  # the unit direction to a local viewer
+S_ATTENUATION, S_SPOT, S_N_DOT_L, S_N_DOT_H = 23, 24, 25, 26
+S_SPOT_FACTOR = 27  # 1 inside a spot's cone where its exponent is not 0: S_SPOT is raised
+SCRATCH_ROWS = 28
 
 
 @nb.njit(cache=True, inline="always")
-def shade(
-    px: float,
-    py: float,
-    pz: float,
-    nx: float,
-    ny: float,
-    nz: float,
+def load_point(
+    points: np.ndarray,
+    i: int,
+    position: tuple,
+    normal: tuple,
     color: np.ndarray,
     material: np.ndarray,
-    lights: np.ndarray,
     model: np.ndarray,
-    out: np.ndarray,
     face: int,
 ) -> None:
-    """Light one point for one face (0 front, 1 back: the normal reversed and the back
-    material); writes primary RGBA into out[0:4] and secondary into out[4:8], unclamped.
-    Allocates nothing: it runs once per fragment in per-pixel shading."""
-    if face == 1:
-        nx, ny, nz = -nx, -ny, -nz
-    shininess = material[face, M_SHININESS]
-    # The material's ambient, diffuse and specular RGB, or the color where tracked.
-    ambient = (
-        _material_term(model, color, material, face, 0, 0),
-        _material_term(model, color, material, face, 0, 1),
-        _material_term(model, color, material, face, 0, 2),
-    )
-    diffuse = (
-        _material_term(model, color, material, face, 1, 0),
-        _material_term(model, color, material, face, 1, 1),
-        _material_term(model, color, material, face, 1, 2),
-    )
-    specular = (
-        _material_term(model, color, material, face, 2, 0),
-        _material_term(model, color, material, face, 2, 1),
-        _material_term(model, color, material, face, 2, 2),
-    )
-    for c in range(3):
-        out[c] = (
-            _material_term(model, color, material, face, 3, c) + model[P_AMBIENT + c] * (ambient[c])
-        )
-        out[4 + c] = 0.0
-    out[3] = _material_term(model, color, material, face, 1, 3)  # diffuse alpha, never lit
-    out[7] = 0.0
-    secondary = 4 if model[P_SEPARATE_SPECULAR] else 0
+    """Column ``i`` of ``points``: a point to light for ``face`` (0 front, 1 back: the
+    normal reversed and the back material)."""
+    for k in range(3):
+        points[S_POSITION + k, i] = position[k]
+        points[S_NORMAL + k, i] = -normal[k] if face == 1 else normal[k]
+    for term, row, channels in (
+        (0, S_AMBIENT, 3), (1, S_DIFFUSE, 4), (2, S_SPECULAR, 3), (3, S_EMISSION, 3),
+    ):  # fmt: skip
+        tracked = model[P_TRACK + 4 * face + term] != 0.0
+        for c in range(channels):
+            points[row + c, i] = color[c] if tracked else material[face, 4 * term + c]
+    points[S_SHININESS, i] = material[face, M_SHININESS]
 
-    # The direction to the eye, for a local viewer.
+
+@nb.njit(cache=True, inline="always", error_model="numpy")
+def _half_vector_term(nx, ny, nz, lx, ly, lz, ex, ey, ez) -> float:
+    """n.h with h the normalized sum of the directions to the light and to the eye."""
+    hx, hy, hz = lx + ex, ly + ey, lz + ez
+    length = math.sqrt(hx * hx + hy * hy + hz * hz)
+    inv = 1.0 / length if length > 0.0 else 0.0
+    return (nx * hx + ny * hy + nz * hz) * inv
+
+
+@nb.njit(cache=True, error_model="numpy")
+def shade_points(
+    points: np.ndarray, count: int, lights: np.ndarray, model: np.ndarray, out: np.ndarray
+) -> None:
+    """Light the first ``count`` points loaded in ``points``: primary RGBA into out[0:4, i]
+    and secondary into out[4:8, i], unclamped. Vertices (flat and Gouraud shading) and
+    fragments (per-pixel Phong shading) are lit by this one routine. Light by light, in
+    passes over the points; each point's operations are those of GL 2.1 section 2.14.1 in
+    Mesa's order (ffvertex_prog.c), in double precision. The passes read rows as 1-D
+    arrays and the light's values as locals, and choose by selects rather than branches,
+    so that LLVM vectorizes them; the numpy error model lets a division by 0 give inf."""
+    px, py, pz = points[S_POSITION], points[S_POSITION + 1], points[S_POSITION + 2]
+    nx, ny, nz = points[S_NORMAL], points[S_NORMAL + 1], points[S_NORMAL + 2]
+    ex, ey, ez = points[S_EYE], points[S_EYE + 1], points[S_EYE + 2]
+    attenuation, spot_cosine = points[S_ATTENUATION], points[S_SPOT]
+    n_dot_l, n_dot_h, shininess = points[S_N_DOT_L], points[S_N_DOT_H], points[S_SHININESS]
+    spot_factor = points[S_SPOT_FACTOR]
+    for c in range(3):
+        emission, ambient = points[S_EMISSION + c], points[S_AMBIENT + c]
+        global_ambient = model[P_AMBIENT + c]
+        for i in range(count):
+            out[c, i] = emission[i] + global_ambient * ambient[i]
+            out[4 + c, i] = 0.0
+    out[3, :count] = points[S_DIFFUSE + 3, :count]  # diffuse alpha, never lit
+    out[7, :count] = 0.0
+    secondary = 4 if model[P_SEPARATE_SPECULAR] else 0
     local_viewer = model[P_LOCAL_VIEWER] != 0.0
     if local_viewer:
-        length = math.sqrt(px * px + py * py + pz * pz)
-        inv = 1.0 / length if length > 0.0 else 0.0
-        ex, ey, ez = -px * inv, -py * inv, -pz * inv
+        for i in range(count):
+            length = math.sqrt(px[i] * px[i] + py[i] * py[i] + pz[i] * pz[i])
+            inv = 1.0 / length if length > 0.0 else 0.0
+            ex[i], ey[i], ez[i] = -px[i] * inv, -py[i] * inv, -pz[i] * inv
     else:
-        ex, ey, ez = 0.0, 0.0, 1.0
-
-    for i in range(lights.shape[0]):
-        light = lights[i]
-        w = light[L_POSITION + 3]
-        if w == 0.0:
+        ex[:count], ey[:count], ez[:count] = 0.0, 0.0, 1.0
+    for light in lights:
+        # Pass 1: the direction to the light, its attenuation, the spot's cosine, n.l and
+        # n.h for every point.
+        if light[L_POSITION + 3] == 0.0:  # directional: one direction and attenuation
+            spot = False
             lx, ly, lz = light[L_DIRECTION], light[L_DIRECTION + 1], light[L_DIRECTION + 2]
-            attenuation = light[L_DIRECTIONAL_ATTENUATION]
+            attenuation[:count] = light[L_DIRECTIONAL_ATTENUATION]
+            hx, hy, hz = light[L_HALF], light[L_HALF + 1], light[L_HALF + 2]
+            half_inverse = light[L_HALF_INVERSE]
+            for i in range(count):
+                n_dot_l[i] = nx[i] * lx + ny[i] * ly + nz[i] * lz
+                from_light = (nx[i] * hx + ny[i] * hy + nz[i] * hz) * half_inverse
+                local = _half_vector_term(nx[i], ny[i], nz[i], lx, ly, lz, ex[i], ey[i], ez[i])
+                n_dot_h[i] = local if local_viewer else from_light
         else:
-            attenuation = 1.0
-            lx = light[L_POINT] - px
-            ly = light[L_POINT + 1] - py
-            lz = light[L_POINT + 2] - pz
-            distance = math.sqrt(lx * lx + ly * ly + lz * lz)
-            inv = 1.0 / distance if distance > 0.0 else 0.0
-            lx, ly, lz = lx * inv, ly * inv, lz * inv
+            spot = light[L_SPOT_COS_CUTOFF] >= 0.0
+            x0, y0, z0 = light[L_POINT], light[L_POINT + 1], light[L_POINT + 2]
             k0, k1, k2 = light[L_CONSTANT], light[L_LINEAR], light[L_QUADRATIC]
-            if not (k0 == 1.0 and k1 == 0.0 and k2 == 0.0):
-                attenuation = 1.0 / (k0 + k1 * distance + k2 * distance * distance)
-            cos_cutoff = light[L_SPOT_COS_CUTOFF]
-            if cos_cutoff >= 0.0:  # a spot light
-                s = -(
-                    lx * light[L_SPOT_DIRECTION]
-                    + ly * light[L_SPOT_DIRECTION + 1]
-                    + lz * light[L_SPOT_DIRECTION + 2]
-                )
-                if s > cos_cutoff:
-                    exponent = light[L_SPOT_EXPONENT]
-                    attenuation *= _power(s, exponent) if exponent else 1.0
-                else:
-                    attenuation = 0.0
-        n_dot_l = nx * lx + ny * ly + nz * lz
-        diffuse_factor = n_dot_l if n_dot_l > 0.0 else 0.0
+            attenuated = not (k0 == 1.0 and k1 == 0.0 and k2 == 0.0)
+            dx, dy, dz = (
+                light[L_SPOT_DIRECTION],
+                light[L_SPOT_DIRECTION + 1],
+                light[L_SPOT_DIRECTION + 2],
+            )
+            for i in range(count):
+                lx, ly, lz = x0 - px[i], y0 - py[i], z0 - pz[i]
+                distance = math.sqrt(lx * lx + ly * ly + lz * lz)
+                inv = 1.0 / distance if distance > 0.0 else 0.0
+                lx, ly, lz = lx * inv, ly * inv, lz * inv
+                by_distance = 1.0 / (k0 + k1 * distance + k2 * distance * distance)
+                attenuation[i] = by_distance if attenuated else 1.0
+                spot_cosine[i] = -(lx * dx + ly * dy + lz * dz)
+                n_dot_l[i] = nx[i] * lx + ny[i] * ly + nz[i] * lz
+                n_dot_h[i] = _half_vector_term(nx[i], ny[i], nz[i], lx, ly, lz, ex[i], ey[i], ez[i])
+        # Pass 2: the spot's cosine and n.h raised to their exponents (pow does not
+        # vectorize; most points need neither).
+        if spot:
+            cos_cutoff, exponent = light[L_SPOT_COS_CUTOFF], light[L_SPOT_EXPONENT]
+            for i in range(count):
+                inside = spot_cosine[i] > cos_cutoff
+                spot_factor[i] = 1.0 if inside and exponent != 0.0 else 0.0
+                if not inside:
+                    attenuation[i] = 0.0
+                elif exponent != 0.0:
+                    spot_cosine[i] = _power(spot_cosine[i], exponent)
+        for i in range(count):
+            if n_dot_l[i] > 0.0:
+                n_dot_h[i] = 1.0 if shininess[i] == 0.0 else _power(n_dot_h[i], shininess[i])
+        # Pass 3: the sums; the specular term only where n.l > 0.
         for c in range(3):
-            lit = light[L_AMBIENT + c] * ambient[c]
-            lit += diffuse_factor * light[L_DIFFUSE + c] * diffuse[c]
-            out[c] += attenuation * lit
-        if n_dot_l > 0.0:
-            if w == 0.0 and not local_viewer:
-                hx, hy, hz = light[L_HALF], light[L_HALF + 1], light[L_HALF + 2]
-                inv = light[L_HALF_INVERSE]
-            else:
-                hx, hy, hz = lx + ex, ly + ey, lz + ez
-                length = math.sqrt(hx * hx + hy * hy + hz * hz)
-                inv = 1.0 / length if length > 0.0 else 0.0
-            n_dot_h = (nx * hx + ny * hy + nz * hz) * inv
-            specular_factor = 1.0 if shininess == 0.0 else _power(n_dot_h, shininess)
-            for c in range(3):
-                out[secondary + c] += (
-                    attenuation * specular_factor * light[L_SPECULAR + c] * specular[c]
-                )
+            light_ambient, light_diffuse = light[L_AMBIENT + c], light[L_DIFFUSE + c]
+            light_specular = light[L_SPECULAR + c]
+            ambient, diffuse = points[S_AMBIENT + c], points[S_DIFFUSE + c]
+            specular = points[S_SPECULAR + c]
+            for i in range(count):
+                a = attenuation[i]
+                spotted = a * spot_cosine[i]
+                a = spotted if spot and spot_factor[i] != 0.0 else a
+                diffuse_factor = n_dot_l[i] if n_dot_l[i] > 0.0 else 0.0
+                lit = light_ambient * ambient[i]
+                lit += diffuse_factor * light_diffuse * diffuse[i]
+                out[c, i] += a * lit
+                term = a * n_dot_h[i] * light_specular * specular[i]
+                value = out[secondary + c, i]
+                out[secondary + c, i] = value + term if n_dot_l[i] > 0.0 else value
 
 
-@nb.njit(cache=True, parallel=True)
+@nb.njit(cache=True, parallel=True, error_model="numpy")
 def light_vertices(
     eye: np.ndarray,
     normals: np.ndarray,
@@ -332,34 +360,38 @@ def light_vertices(
     lights: np.ndarray,
     model: np.ndarray,
 ) -> np.ndarray:
-    """(n, 16): front primary, front secondary, back primary, back secondary, each clamped
-    to [0, 1]. ``materials`` is (k, 2, 17); vertex v takes materials[material_rows[v]]."""
+    """Each vertex's colors, clamped to [0, 1]: front primary RGBA, then with a separate
+    specular color the front secondary, then for two-sided lighting the back's the same
+    way: (n, 4), (n, 8) or (n, 16). ``materials`` is (k, 2, 17); vertex v takes
+    materials[material_rows[v]]."""
     n = eye.shape[0]
-    out = np.zeros((n, OUTPUT_WIDTH))
     faces = 2 if model[P_TWO_SIDE] else 1
-    chunk = 1024  # vertices per task: the scratch row is allocated once per chunk
+    parts = 2 if model[P_SEPARATE_SPECULAR] else 1
+    out = np.empty((n, 4 * parts * faces))
+    chunk = 256  # vertices lit together: the scratch rows stay in the cache
     for first in nb.prange((n + chunk - 1) // chunk):
-        result = np.empty(8)
-        for v in range(first * chunk, min(n, (first + 1) * chunk)):
-            material = materials[material_rows[v]]
-            for face in range(faces):
-                shade(
-                    eye[v, 0],
-                    eye[v, 1],
-                    eye[v, 2],
-                    normals[v, 0],
-                    normals[v, 1],
-                    normals[v, 2],
+        points = np.empty((SCRATCH_ROWS, chunk))
+        lit = np.empty((8, chunk))
+        start = first * chunk
+        count = min(n, start + chunk) - start
+        for face in range(faces):
+            for i in range(count):
+                v = start + i
+                load_point(
+                    points,
+                    i,
+                    (eye[v, 0], eye[v, 1], eye[v, 2]),
+                    (normals[v, 0], normals[v, 1], normals[v, 2]),
                     colors[v],
-                    material,
-                    lights,
+                    materials[material_rows[v]],
                     model,
-                    result,
                     face,
                 )
-                for c in range(8):
-                    value = result[c]
-                    out[v, 8 * face + c] = (
+            shade_points(points, count, lights, model, lit)
+            for i in range(count):
+                for c in range(4 * parts):
+                    value = lit[c, i]
+                    out[start + i, 4 * parts * face + c] = (
                         0.0 if not value > 0.0 else (1.0 if value > 1.0 else value)
                     )
     return out

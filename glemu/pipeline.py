@@ -166,15 +166,7 @@ def vertex_stage(
     if shading == raster.SHADE_PHONG:
         shading = raster.SHADE_INTERPOLATED  # lines and points are lit per vertex
     lit = L.light_vertices(eye, normals, colors, table, rows, lights, model)
-    faces = 2 if lighting.two_side else 1
-    parts = 2 if separate else 1
-    # Columns: front primary, front secondary, back primary, back secondary.
-    columns = [
-        lit[:, 8 * f + 4 * c : 8 * f + 4 * c + 4] for f in range(faces) for c in range(parts)
-    ]
-    return Shaded(
-        clip, np.concatenate(columns, axis=1), shading, colors=parts, two_sided=lighting.two_side
-    )
+    return Shaded(clip, lit, shading, colors=2 if separate else 1, two_sided=lighting.two_side)
 
 
 def window_coordinates(ctx: Context, clip: np.ndarray) -> np.ndarray:

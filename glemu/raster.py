@@ -32,7 +32,7 @@ import numpy as np
 from llvmlite import ir
 from numba.extending import intrinsic
 
-from .lighting import shade
+from .lighting import SCRATCH_ROWS, load_point, shade_points
 
 FIXED_ONE = 256  # 1/256 pixel subpixel precision (8 bits)
 DEPTH_MAX = float((1 << 24) - 1)
@@ -467,22 +467,28 @@ def _rasterize_phong(
     bands: int,
 ) -> None:
     """``_rasterize`` for per-pixel lighting: the planes carry PHONG_WIDTH values and each
-    fragment is lit (``lighting.shade``) with its primitive's face and material row. A
-    kernel of its own, as the lighting makes it slow to compile."""
+    fragment is lit (``lighting.shade_points``) with its primitive's face and material row.
+    The fragments that pass the tests in a band are gathered, from primitive to primitive,
+    and lit and written together, ``capacity`` at a time and in the order they passed: the
+    tests see every earlier depth at once, and a later fragment's color still overwrites
+    an earlier one's. A kernel of its own, as the lighting makes it slow to compile."""
     height, width = color.shape[0], color.shape[1]
     rows_per_band = (height + bands - 1) // bands
+    capacity = max(width, 1024)  # at least a row
     for band in nb.prange(bands):
         band_top = band * rows_per_band
         band_bottom = min(height, band_top + rows_per_band) - 1
         depths = np.empty(width, np.uint32)
         passed = np.empty(width, np.bool_)
         inverse_w = np.empty(width, np.float32)
-        values = np.empty((4, width), np.float32)
-        lit = np.empty(8)
-        vertex_color = np.empty(4)
+        points = np.empty((SCRATCH_ROWS, capacity))
+        lit = np.empty((8, capacity))
+        at = np.empty((capacity, 2), np.int64)  # each gathered fragment's (y, x)
+        gathered = 0
         for t in range(edges.shape[0]):
             if not live[t]:
                 continue
+            material = materials[material_rows[t]]
             for y in range(max(bounds[t, 1], band_top), min(bounds[t, 3], band_bottom) + 1):
                 x_first, span, count = _row_fragments(
                     edges, bounds, planes, t, y, stippled, stipple,
@@ -490,35 +496,27 @@ def _rasterize_phong(
                 )  # fmt: skip
                 if count == 0:
                     continue
+                if gathered + count > capacity:
+                    _light_fragments(points, lit, at, gathered, lights, model, color, color_mask)
+                    gathered = 0
                 fy = np.float32(y)
                 _inverse_w(planes, t, x_first, span, fy, inverse_w)
                 for i in range(span):
-                    if not passed[i]:
-                        continue
-                    _light_fragment(
-                        planes,
-                        t,
-                        np.float32(x_first + i),
-                        fy,
-                        inverse_w[i],
-                        faces[t],
-                        lights,
-                        model,
-                        materials[material_rows[t]],
-                        vertex_color,
-                        lit,
-                    )
-                    for c in range(4):
-                        values[c, i] = np.float32(min(max(lit[c], 0.0), 1.0)) + np.float32(
-                            min(max(lit[4 + c], 0.0), 1.0)
-                        )
-                _write_row(color, y, x_first, span, passed, values, color_mask)
+                    if passed[i]:
+                        fx = np.float32(x_first + i)
+                        _load_fragment(
+                            points, gathered, planes, t, fx, fy, inverse_w[i], faces[t],
+                            material, model,
+                        )  # fmt: skip
+                        at[gathered, 0], at[gathered, 1] = y, x_first + i
+                        gathered += 1
+        _light_fragments(points, lit, at, gathered, lights, model, color, color_mask)
 
 
 @nb.njit(cache=True, inline="always")
-def _light_fragment(planes, t, fx, fy, rw, face, lights, model, material, vertex_color, out):
-    """Per-pixel lighting: the perspective-correct eye position and normal (renormalized),
-    and the vertex color for color material, lit by the same ``shade`` as vertices."""
+def _load_fragment(points, k, planes, t, fx, fy, rw, face, material, model) -> None:
+    """Per-pixel lighting's point k: the perspective-correct eye position and normal
+    (renormalized), and the vertex color for color material."""
     px = _evaluate(planes, t, 2 + PHONG_EYE, fx, fy) * rw
     py = _evaluate(planes, t, 3 + PHONG_EYE, fx, fy) * rw
     pz = _evaluate(planes, t, 4 + PHONG_EYE, fx, fy) * rw
@@ -527,11 +525,31 @@ def _light_fragment(planes, t, fx, fy, rw, face, lights, model, material, vertex
     nz = _evaluate(planes, t, 4 + PHONG_NORMAL, fx, fy) * rw
     length = math.sqrt(nx * nx + ny * ny + nz * nz)
     inv = 1.0 / length if length > 0.0 else 0.0
-    for c in range(4):
-        vertex_color[c] = _evaluate(planes, t, 2 + PHONG_COLOR + c, fx, fy) * rw
-    shade(
-        px, py, pz, nx * inv, ny * inv, nz * inv, vertex_color, material, lights, model, out, face
+    vertex_color = (
+        np.float64(_evaluate(planes, t, 2 + PHONG_COLOR, fx, fy) * rw),
+        np.float64(_evaluate(planes, t, 3 + PHONG_COLOR, fx, fy) * rw),
+        np.float64(_evaluate(planes, t, 4 + PHONG_COLOR, fx, fy) * rw),
+        np.float64(_evaluate(planes, t, 5 + PHONG_COLOR, fx, fy) * rw),
     )
+    load_point(
+        points, k, (px, py, pz), (nx * inv, ny * inv, nz * inv), vertex_color, material, model,
+        face,
+    )  # fmt: skip
+
+
+@nb.njit(cache=True, inline="always")
+def _light_fragments(points, lit, at, count, lights, model, color, color_mask) -> None:
+    """Light the ``count`` gathered fragments and write them: primary plus secondary,
+    each clamped, in float32."""
+    shade_points(points, count, lights, model, lit)
+    for k in range(count):
+        y, x = at[k, 0], at[k, 1]
+        for c in range(4):
+            if color_mask[c]:
+                value = np.float32(min(max(lit[c, k], 0.0), 1.0)) + np.float32(
+                    min(max(lit[4 + c, k], 0.0), 1.0)
+                )
+                color[y, x, c] = _unorm8(value)
 
 
 @dataclass
