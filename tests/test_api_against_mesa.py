@@ -66,13 +66,59 @@ def edge_flag_bytes_read_back(gl) -> list:
     return results
 
 
+# -- draw errors while compiling: recorded into the list ---------------------------------
+
+_BAD_DRAWS = [
+    ("glDrawArrays", (0x0010, 0, 3)),  # a bad mode
+    ("glDrawArrays", (0x0004, 0, -1)),  # a negative count
+    ("glDrawArrays", (0x0010, 0, -1)),  # both: the mode first while compiling
+    ("glDrawElements", (0x0010, 3, 0x1405)),
+    ("glDrawElements", (0x0004, -1, 0x1405)),
+    ("glDrawElements", (0x0004, 3, 0x1406)),  # GL_FLOAT indices: GL_INVALID_VALUE compiled
+    ("glDrawElements", (0x0010, -1, 0x1406)),
+    ("glDrawElements", (0x0004, -1, 0x1406)),
+]
+
+
+def _attempt(gl, function, *args):
+    """None, or the error code PyOpenGL raised after the call."""
+    try:
+        function(*args)
+    except gl.GLError as error:
+        return error.err
+    return None
+
+
+def draw_errors_while_compiling(gl) -> list:
+    """The error of each bad draw: compiled alone, in a list with a command after it, and
+    outside a list; at the call, at glEndList and when the list is called."""
+    gl.glVertexPointer(2, gl.GL_FLOAT, 0, np.zeros(16, np.float32))
+    gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+    indices = np.zeros(4, np.uint32)
+    results = []
+    for name, args in _BAD_DRAWS:
+        draw = getattr(gl, name)
+        full = args + (indices,) if name == "glDrawElements" else args
+        for mode in (gl.GL_COMPILE, gl.GL_COMPILE_AND_EXECUTE):
+            gl.glNewList(5, mode)
+            at_call = _attempt(gl, draw, *full)
+            gl.glLineWidth(3.0)  # still compiled after the error
+            at_end = _attempt(gl, gl.glEndList)
+            gl.glLineWidth(1.0)
+            called = _attempt(gl, gl.glCallList, 5)
+            width = float(gl.glGetFloatv(gl.GL_LINE_WIDTH))
+            results.append((name, args, int(mode), at_call, at_end, called, width))
+        results.append((name, args, _attempt(gl, draw, *full)))
+    return results
+
+
 @pytest.mark.parametrize("scene", ["edge_flag_bytes_immediate", "edge_flag_bytes_from_arrays"])
 def test_edge_flag_bytes_draw_as_mesa(mesa, scene):
     image = assert_matches_mesa(mesa, f"test_api_against_mesa:{scene}", 64, 32)
     assert image[:, :, :3].any()
 
 
-PROBES = ["edge_flag_bytes_read_back"]
+PROBES = ["edge_flag_bytes_read_back", "draw_errors_while_compiling"]
 
 
 @pytest.mark.parametrize("probe", PROBES)

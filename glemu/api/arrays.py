@@ -19,7 +19,7 @@ from ..batch import ATTRIBUTES, Vertices
 from ..context import Context, current_context
 from ..pipeline import draw
 from ..state import ClientArray
-from .command import Command, gl_command, record
+from .command import Command, compile_error, gl_command, record
 from .convert import GL_DTYPES
 from .vertex import PRIMITIVE_MODES, VARIANTS, glEdgeFlag
 
@@ -186,10 +186,23 @@ def _draw_fetched(ctx: Context, mode: int, fetched: dict[str, np.ndarray | None]
 DRAW_FETCHED = Command("vertex arrays", _draw_fetched, allowed_in_begin=False)
 
 
+def _draw_error(ctx: Context, mode: int, count: int, kind: int = E.GL_UNSIGNED_INT) -> int:
+    """The error of a draw's arguments (GL_NO_ERROR: none), in Mesa's order: while
+    compiling as vbo_save's ``_save_OBE_DrawArrays``/``DrawElements`` check them (the mode,
+    the count, then the index type, whose error there is GL_INVALID_VALUE), otherwise as its
+    draw validation (the count first; the mode and the type are both GL_INVALID_ENUM)."""
+    mode_error = E.GL_NO_ERROR if mode in PRIMITIVE_MODES else E.GL_INVALID_ENUM
+    count_error = E.GL_INVALID_VALUE if count < 0 else E.GL_NO_ERROR
+    if kind not in _ELEMENT_TYPES:
+        type_error = E.GL_INVALID_VALUE if ctx.compiling is not None else E.GL_INVALID_ENUM
+    else:
+        type_error = E.GL_NO_ERROR
+    if ctx.compiling is not None:
+        return mode_error or count_error or type_error
+    return count_error or mode_error or type_error
+
+
 def _draw_indices(ctx: Context, mode: int, indices: np.ndarray) -> None:
-    if mode not in PRIMITIVE_MODES:
-        ctx.set_error(E.GL_INVALID_ENUM)
-        return
     if ctx.primitive_mode is not None:
         ctx.set_error(E.GL_INVALID_OPERATION)
         return
@@ -209,8 +222,9 @@ def _draw_indices(ctx: Context, mode: int, indices: np.ndarray) -> None:
     compiled=False,
 )
 def draw_arrays(ctx: Context, mode: int, first: int, count: int) -> None:
-    if count < 0:
-        ctx.set_error(E.GL_INVALID_VALUE)
+    error = _draw_error(ctx, mode, count)
+    if error:
+        compile_error(ctx, error)
         return
     _draw_indices(ctx, mode, np.arange(first, first + count, dtype=np.int64))
 
@@ -237,11 +251,9 @@ def _convert_draw_elements(mode: Any, count: Any, kind: Any, indices: Any) -> tu
 
 @gl_command("glDrawElements", convert=_convert_draw_elements, compiled=False)
 def draw_elements(ctx: Context, mode: int, count: int, kind: int, indices: Any) -> None:
-    if count < 0:
-        ctx.set_error(E.GL_INVALID_VALUE)
-        return
-    if kind not in _ELEMENT_TYPES:
-        ctx.set_error(E.GL_INVALID_ENUM)
+    error = _draw_error(ctx, mode, count, kind)
+    if error:
+        compile_error(ctx, error)
         return
     _draw_indices(ctx, mode, indices)
 

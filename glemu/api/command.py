@@ -102,6 +102,25 @@ def flush_list_vertices(ctx: Context) -> None:
     ctx.vertex_sink = ctx.list_vertices
 
 
+def _set_error(ctx: Context, code: int) -> None:
+    ctx.set_error(code)
+
+
+# A recorded error (Mesa's OPCODE_ERROR): set when the list runs, inside glBegin/glEnd too.
+RECORDED_ERROR = Command("error", _set_error, allowed_in_begin=True)
+
+
+def compile_error(ctx: Context, code: int) -> None:
+    """An error of a command executed at once while compiling, as Mesa's
+    ``_mesa_compile_error``: recorded into the list and set when it runs, and set now
+    only when the list is executed as it is compiled (outside a list: set now)."""
+    if ctx.compiling is not None:
+        record(ctx, RECORDED_ERROR, (code,))
+        if not ctx.compile_and_execute:
+            return
+    ctx.set_error(code)
+
+
 def raise_pending_error(ctx: Context, entry: Callable, args: tuple) -> None:
     """PyOpenGL's check after a call: read the error flag and raise what it held."""
     if ctx.error_flag and Settings.error_checking and not Settings.between_begin_and_end_calls:
