@@ -112,13 +112,134 @@ def draw_errors_while_compiling(gl) -> list:
     return results
 
 
+# -- matrices: Mesa's flags decide the product, its analysis the inverse -------------------
+
+_INF = float("inf")
+
+
+def _named(values) -> list:
+    """Floats as numbers, non-finite ones by name (NaN is equal to nothing)."""
+    return [v if np.isfinite(v) else repr(float(v)) for v in np.asarray(values).reshape(-1)]
+
+
+def _draw_nothing(gl) -> None:
+    """A draw: Mesa validates its state, which analyses the matrices."""
+    gl.glBegin(gl.GL_POINTS)
+    gl.glEnd()
+
+
+def _after(gl, setup, mode=None) -> list:
+    gl.glMatrixMode(mode or gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    setup(gl)
+    name = {gl.GL_MODELVIEW: gl.GL_MODELVIEW_MATRIX, gl.GL_PROJECTION: gl.GL_PROJECTION_MATRIX}
+    return _named(gl.glGetFloatv(name[mode or gl.GL_MODELVIEW]))
+
+
+_AFFINE_WITH_INF = [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, _INF, 0, 1]
+_PRODUCTS = {
+    "translate inf, rotate": lambda gl: (gl.glTranslatef(0, _INF, 0), gl.glRotatef(1, 0, 0, 1)),
+    "scale inf, ortho": lambda gl: (gl.glScalef(_INF, 1, 1), gl.glOrtho(-1, 1, -1, 1, -1, 1)),
+    "scale nan, rotate": lambda gl: (gl.glScalef(float("nan"), 1, 1), gl.glRotatef(30, 1, 1, 0)),
+    "load affine inf, rotate": lambda gl: (
+        gl.glLoadMatrixf(_AFFINE_WITH_INF),
+        gl.glRotatef(1, 0, 0, 1),
+    ),
+    "load affine inf, draw, rotate": lambda gl: (
+        gl.glLoadMatrixf(_AFFINE_WITH_INF),
+        _draw_nothing(gl),
+        gl.glRotatef(1, 0, 0, 1),
+    ),
+    "load affine inf, push, rotate": lambda gl: (
+        gl.glLoadMatrixf(_AFFINE_WITH_INF),
+        gl.glPushMatrix(),
+        gl.glRotatef(1, 0, 0, 1),
+        gl.glPopMatrix(),
+    ),
+    "mult general, identity, translate inf, rotate": lambda gl: (
+        gl.glMultMatrixf([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1.5]),
+        gl.glLoadIdentity(),  # keeps Mesa's general flag
+        gl.glTranslatef(0, _INF, 0),
+        gl.glRotatef(1, 0, 0, 1),
+    ),
+    "mult identity, translate inf, rotate": lambda gl: (
+        gl.glMultMatrixf([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]),  # skipped
+        gl.glTranslatef(0, _INF, 0),
+        gl.glRotatef(1, 0, 0, 1),
+    ),
+    "frustum, translate inf, rotate": lambda gl: (
+        gl.glFrustum(-1, 1, -1, 1, 1, 10),
+        gl.glTranslatef(0, _INF, 0),
+        gl.glRotatef(1, 0, 0, 1),
+    ),
+}
+
+
+def matrix_products_with_infinities(gl) -> list:
+    """Matrices read back after products with infinities in the matrix: NaNs appear where
+    Mesa multiplies 4 x 4, not where its flags let it multiply 3 x 4."""
+    results = [(name, _after(gl, setup)) for name, setup in _PRODUCTS.items()]
+    results.append(("projection", _after(gl, _PRODUCTS["scale inf, ortho"], gl.GL_PROJECTION)))
+    return results
+
+
+_MODELVIEWS = {
+    "identity": lambda gl: None,
+    "rotate, translate": lambda gl: (gl.glRotatef(30, 1, 1, 0), gl.glTranslatef(1, 2, 3)),
+    "uniform scale, rotate": lambda gl: (gl.glScalef(2, 2, 2), gl.glRotatef(45, 0, 1, 0)),
+    "scale, translate": lambda gl: (gl.glScalef(2, 3, 4), gl.glTranslatef(1, 2, 3)),
+    "2d scale": lambda gl: (gl.glScalef(2, 3, 1), gl.glTranslatef(1, 2, 0)),
+    "singular scale": lambda gl: gl.glScalef(0, 1, 1),
+    "singular uniform scale": lambda gl: gl.glScalef(0, 0, 0),
+    "tiny determinant": lambda gl: (gl.glRotatef(10, 1, 2, 3), gl.glScalef(1e-9, 1e-9, 1e-9)),
+    "shear": lambda gl: gl.glMultMatrixf([1, 0, 0, 0, 0.5, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]),
+    "frustum": lambda gl: gl.glFrustum(-1, 1, -1, 1, 1, 10),
+    "general": lambda gl: gl.glLoadMatrixf([2, 1, 0, 0.5, 0, 3, 1, 0, 1, 0, 4, 0.25, 1, 2, 3, 1]),
+    "general singular": lambda gl: gl.glLoadMatrixf([1, 2, 3, 4] * 2 + [0, 1, 0, 0, 0, 0, 0, 1]),
+    "translate inf": lambda gl: gl.glTranslatef(0, _INF, 0),
+    "load inf translation": lambda gl: gl.glLoadMatrixf(_AFFINE_WITH_INF),
+    "scale nan": lambda gl: gl.glScalef(float("nan"), 1, 1),
+    "load nan": lambda gl: gl.glLoadMatrixf([float("nan")] + [0.0] * 14 + [1.0]),
+    "identity after general, translate": lambda gl: (
+        gl.glLoadMatrixf([2, 1, 0, 0.5, 0, 3, 1, 0, 1, 0, 4, 0.25, 1, 2, 3, 1]),
+        gl.glClipPlane(gl.GL_CLIP_PLANE1, (0, 0, 1, 0)),
+        gl.glLoadIdentity(),
+        gl.glTranslatef(1, 2, 3),
+    ),
+    "rotation after a general inverse": lambda gl: (
+        gl.glLoadMatrixf([2, 1, 0, 0.5, 0, 3, 1, 0, 1, 0, 4, 0.25, 1, 2, 3, 1]),
+        gl.glClipPlane(gl.GL_CLIP_PLANE1, (0, 0, 1, 0)),
+        gl.glLoadMatrixf([0, 1, 0, 0, -1, 0, 0, 0, 0, 0, 1, 0, 1, 2, 3, 1]),
+    ),
+}
+
+
+def clip_planes_under_odd_modelviews(gl) -> list:
+    """glClipPlane read back under modelviews of every type Mesa tells apart, singular and
+    non-finite ones among them; planes with infinite coefficients too."""
+    results = []
+    for name, setup in _MODELVIEWS.items():
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        gl.glLoadIdentity()
+        setup(gl)
+        for plane in ((1, 2, 3, 4), (0, 0, 1, _INF)):
+            gl.glClipPlane(gl.GL_CLIP_PLANE0, plane)
+            results.append((name, plane, _named(gl.glGetClipPlane(gl.GL_CLIP_PLANE0))))
+    return results
+
+
 @pytest.mark.parametrize("scene", ["edge_flag_bytes_immediate", "edge_flag_bytes_from_arrays"])
 def test_edge_flag_bytes_draw_as_mesa(mesa, scene):
     image = assert_matches_mesa(mesa, f"test_api_against_mesa:{scene}", 64, 32)
     assert image[:, :, :3].any()
 
 
-PROBES = ["edge_flag_bytes_read_back", "draw_errors_while_compiling"]
+PROBES = [
+    "edge_flag_bytes_read_back",
+    "draw_errors_while_compiling",
+    "matrix_products_with_infinities",
+    "clip_planes_under_odd_modelviews",
+]
 
 
 @pytest.mark.parametrize("probe", PROBES)

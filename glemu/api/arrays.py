@@ -19,7 +19,7 @@ from ..batch import ATTRIBUTES, Vertices
 from ..context import Context, current_context
 from ..pipeline import draw
 from ..state import ClientArray
-from .command import Command, compile_error, gl_command, record
+from .command import Command, compile_error, gl_command, record, validate_state
 from .convert import GL_DTYPES
 from .vertex import PRIMITIVE_MODES, VARIANTS, glEdgeFlag
 
@@ -202,6 +202,20 @@ def _draw_error(ctx: Context, mode: int, count: int, kind: int = E.GL_UNSIGNED_I
     return count_error or mode_error or type_error
 
 
+def _validated(ctx: Context, error: int) -> bool:
+    """Whether a draw with this argument error goes on, the state validated where Mesa
+    validates it: before checking the arguments, but while compiling (vbo_save) only
+    after they passed."""
+    if ctx.compiling is None:
+        validate_state(ctx)
+    if error:
+        compile_error(ctx, error)
+        return False
+    if ctx.compiling is not None:
+        validate_state(ctx)
+    return True
+
+
 def _draw_indices(ctx: Context, mode: int, indices: np.ndarray) -> None:
     if ctx.primitive_mode is not None:
         ctx.set_error(E.GL_INVALID_OPERATION)
@@ -222,9 +236,7 @@ def _draw_indices(ctx: Context, mode: int, indices: np.ndarray) -> None:
     compiled=False,
 )
 def draw_arrays(ctx: Context, mode: int, first: int, count: int) -> None:
-    error = _draw_error(ctx, mode, count)
-    if error:
-        compile_error(ctx, error)
+    if not _validated(ctx, _draw_error(ctx, mode, count)):
         return
     _draw_indices(ctx, mode, np.arange(first, first + count, dtype=np.int64))
 
@@ -251,9 +263,7 @@ def _convert_draw_elements(mode: Any, count: Any, kind: Any, indices: Any) -> tu
 
 @gl_command("glDrawElements", convert=_convert_draw_elements, compiled=False)
 def draw_elements(ctx: Context, mode: int, count: int, kind: int, indices: Any) -> None:
-    error = _draw_error(ctx, mode, count, kind)
-    if error:
-        compile_error(ctx, error)
+    if not _validated(ctx, _draw_error(ctx, mode, count, kind)):
         return
     _draw_indices(ctx, mode, indices)
 

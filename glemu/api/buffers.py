@@ -9,7 +9,7 @@ import numpy as np
 from .. import enums as E
 from ..context import Context
 from ..framebuffer import DEPTH_MAX, depth_to_unorm24, float_to_unorm8
-from .command import gl_command
+from .command import gl_command, validate_state
 from .convert import GL_DTYPES
 
 _CLEAR_BITS = (
@@ -41,6 +41,7 @@ def clear(ctx: Context, mask: int) -> None:
     if mask & ~_CLEAR_BITS:
         ctx.set_error(E.GL_INVALID_VALUE)
         return
+    validate_state(ctx)  # after the mask is checked, as Mesa's glClear
     fb = ctx.framebuffer
     box = ctx.scissor.box if ctx.enabled[E.GL_SCISSOR_TEST] else None  # GL 2.1 section 4.2.3
     if mask & E.GL_COLOR_BUFFER_BIT:
@@ -202,6 +203,7 @@ def read_pixel_values(
     if width < 0 or height < 0:
         ctx.set_error(E.GL_INVALID_VALUE)
         return None
+    validate_state(ctx)  # after the size is checked, as Mesa's glReadPixels
     if fmt not in _PIXEL_FORMATS or kind not in _COMPONENT_TYPES + tuple(_PACKED_TYPES):
         ctx.set_error(E.GL_INVALID_ENUM)
         return None

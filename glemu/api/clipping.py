@@ -1,8 +1,10 @@
 """User clip planes: glClipPlane and glGetClipPlane (GL 2.1 section 2.12).
 
 A plane is stored in eye space, multiplied by the inverse of the modelview current at the
-call as Mesa does it (``_mesa_transform_vector`` in GLfloat); the pipeline takes it to clip
-space with the projection's inverse when it draws (``clip_space_planes``).
+call as Mesa does it (``_mesa_transform_vector`` in GLfloat, by the inverse Mesa's matrix
+analysis keeps: ``matrices.analysed_inverse``, the identity for a matrix it finds
+singular); the pipeline takes it to clip space with the projection's inverse when it draws
+(``clip_space_planes``).
 """
 
 from __future__ import annotations
@@ -10,6 +12,7 @@ from __future__ import annotations
 import numpy as np
 
 from .. import enums as E
+from .. import matrices as M
 from .. import state as S
 from ..context import Context
 from .command import gl_command
@@ -50,7 +53,7 @@ def clip_plane(ctx: Context, plane: int, equation: tuple) -> None:
         return
     with np.errstate(over="ignore"):
         given = np.array(equation, np.float64).astype(np.float32)
-    eye = row_times_matrix(given, _inverse(ctx.modelview))
+    eye = row_times_matrix(given, M.analysed_inverse(ctx.modelview))
     ctx.transform.clip_planes[index] = tuple(float(v) for v in eye)
 
 

@@ -15,6 +15,7 @@ from collections.abc import Callable
 from typing import Any
 
 from .. import enums as E
+from .. import matrices as M
 from ..context import Context, _current, current_context
 from ..errors import GLError
 
@@ -60,16 +61,30 @@ _KEEP_BATCHES_WAITING = frozenset(
 )
 
 
+# The commands that begin with Mesa's state validation whatever their arguments (a glBegin,
+# and a list's primitives and arrays played back); glDrawArrays, glDrawElements, glClear
+# and glReadPixels call validate_state themselves, where Mesa does.
+_VALIDATE_STATE = frozenset({"glBegin", "glRect", "vertex arrays", "batch run"})
+
+
+def validate_state(ctx: Context) -> None:
+    """What Mesa's state validation (``_mesa_update_state``) does that can be seen: it
+    analyses the matrix on top of each stack (matrices.analyse)."""
+    for stack in ctx.stacks.values():
+        M.analyse(stack[-1])
+
+
 class Command:
     """One GL command: its name, implementation and where it may be called."""
 
-    __slots__ = ("name", "impl", "allowed_in_begin", "keeps_batches_waiting")
+    __slots__ = ("name", "impl", "allowed_in_begin", "keeps_batches_waiting", "validates")
 
     def __init__(self, name: str, impl: Callable[..., Any], allowed_in_begin: bool) -> None:
         self.name = name
         self.impl = impl
         self.allowed_in_begin = allowed_in_begin
         self.keeps_batches_waiting = name in _KEEP_BATCHES_WAITING
+        self.validates = name in _VALIDATE_STATE
 
     def execute(self, ctx: Context, args: tuple) -> Any:
         if ctx.deferred_batches and not self.keeps_batches_waiting:
@@ -77,6 +92,8 @@ class Command:
         if ctx.primitive_mode is not None and not self.allowed_in_begin:
             ctx.set_error(E.GL_INVALID_OPERATION)
             return None
+        if self.validates:
+            validate_state(ctx)
         return self.impl(ctx, *args)
 
 

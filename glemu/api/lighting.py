@@ -96,8 +96,9 @@ def _set_light(ctx: Context, light: int, pname: int, values: tuple | None) -> No
                 M.transform_points(ctx.modelview, np.array([values]))[0].tolist()
             )
     elif pname == E.GL_SPOT_DIRECTION:
+        M.analyse(ctx.modelview)  # as Mesa's _mesa_light does, though it uses the values
         # TRANSFORM_DIRECTION: the upper 3 x 3 only, in float32.
-        linear = ctx.modelview.copy()
+        linear = np.array(ctx.modelview)
         linear[:, 3] = 0.0
         with np.errstate(over="ignore", invalid="ignore"):
             moved = M.transform_points(linear, np.array([[*values, 0.0]]))[0, :3]

@@ -28,11 +28,11 @@ def _const(*values: Any) -> Getter:
 
 
 def _matrix(mode: int) -> Getter:
-    return lambda ctx: ctx.stacks[mode][-1].T.reshape(-1)  # column-major, as GL returns it
+    return lambda ctx: np.asarray(ctx.stacks[mode][-1]).T.reshape(-1)  # column-major, as GL
 
 
 def _transpose_matrix(mode: int) -> Getter:
-    return lambda ctx: ctx.stacks[mode][-1].reshape(-1)  # row-major (GL 1.3's TRANSPOSE_*)
+    return lambda ctx: np.asarray(ctx.stacks[mode][-1]).reshape(-1)  # row-major (TRANSPOSE_*)
 
 
 def _depth(mode: int) -> Getter:

@@ -22,9 +22,9 @@ def _stack(ctx: Context) -> list[np.ndarray]:
     return ctx.stacks[ctx.transform.matrix_mode]
 
 
-def _multiply(ctx: Context, matrix: np.ndarray) -> None:
+def _multiply_by(ctx: Context, factor: np.ndarray, flags: int) -> None:
     stack = _stack(ctx)
-    stack[-1] = M.multiply(stack[-1], matrix)
+    stack[-1] = M.multiplied_by(stack[-1], factor, flags)
 
 
 def _three_floats(x: float, y: float, z: float) -> tuple:
@@ -41,11 +41,30 @@ def matrix_mode(ctx: Context, mode: int) -> None:
 
 @gl_command("glLoadIdentity")
 def load_identity(ctx: Context) -> None:
-    _stack(ctx)[-1] = M.identity()
+    stack = _stack(ctx)
+    stack[-1] = M.load_identity(stack[-1])
+
+
+def _same_bits(a: np.ndarray, b: np.ndarray) -> bool:
+    """Mesa's memcmp of two GLfloat matrices (so -0.0 is not 0.0; NaNs may be equal)."""
+    return np.asarray(a, np.float32).tobytes() == np.asarray(b, np.float32).tobytes()
 
 
 def _load_matrix(ctx: Context, matrix: np.ndarray) -> None:
-    _stack(ctx)[-1] = matrix.astype(np.float32)
+    stack = _stack(ctx)
+    with np.errstate(over="ignore"):
+        matrix = matrix.astype(np.float32)
+    if not _same_bits(matrix, stack[-1]):  # Mesa ignores a load of the same bits
+        stack[-1] = M.loaded(stack[-1], matrix)
+
+
+def _mult_matrix(ctx: Context, matrix: np.ndarray) -> None:
+    with np.errstate(over="ignore"):
+        matrix = matrix.astype(np.float32)
+    if _same_bits(matrix, np.eye(4)):  # Mesa skips the identity (matrix_mult)
+        return
+    stack = _stack(ctx)
+    stack[-1] = M.multiplied(stack[-1], matrix)
 
 
 def _both_precisions(stem: str, impl, convert) -> tuple:
@@ -57,7 +76,7 @@ glLoadMatrixf, glLoadMatrixd = _both_precisions(
     "glLoadMatrix", _load_matrix, lambda m: (matrix_from_gl(m, "glLoadMatrix"),)
 )
 glMultMatrixf, glMultMatrixd = _both_precisions(
-    "glMultMatrix", _multiply, lambda m: (matrix_from_gl(m, "glMultMatrix"),)
+    "glMultMatrix", _mult_matrix, lambda m: (matrix_from_gl(m, "glMultMatrix"),)
 )
 
 
@@ -74,7 +93,7 @@ def _scale(ctx: Context, x: float, y: float, z: float) -> None:
 def _rotate(ctx: Context, angle: float, x: float, y: float, z: float) -> None:
     rotation = M.rotation(angle, x, y, z)
     if rotation is not None:
-        _multiply(ctx, rotation)
+        _multiply_by(ctx, rotation, M.ROTATION)
 
 
 def _four_floats(a: float, x: float, y: float, z: float) -> tuple:
@@ -95,7 +114,7 @@ def gl_frustum(ctx: Context, l: float, r: float, b: float, t: float, n: float, f
     if n <= 0.0 or f <= 0.0 or l == r or b == t or n == f:
         ctx.set_error(E.GL_INVALID_VALUE)
         return
-    _multiply(ctx, M.frustum(l, r, b, t, n, f))
+    _multiply_by(ctx, M.frustum(l, r, b, t, n, f), M.PERSPECTIVE)
 
 
 @gl_command("glOrtho", convert=_six_floats)
@@ -103,7 +122,7 @@ def gl_ortho(ctx: Context, l: float, r: float, b: float, t: float, n: float, f: 
     if l == r or b == t or n == f:
         ctx.set_error(E.GL_INVALID_VALUE)
         return
-    _multiply(ctx, M.ortho(l, r, b, t, n, f))
+    _multiply_by(ctx, M.ortho(l, r, b, t, n, f), M.GENERAL_SCALE | M.TRANSLATION)
 
 
 @gl_command("glPushMatrix")
@@ -112,7 +131,7 @@ def push_matrix(ctx: Context) -> None:
     if len(stack) >= _STACK_LIMITS[ctx.transform.matrix_mode]:
         ctx.set_error(E.GL_STACK_OVERFLOW)
         return
-    stack.append(stack[-1].copy())
+    stack.append(M.copied(stack[-1]))
 
 
 @gl_command("glPopMatrix")
