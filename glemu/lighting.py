@@ -1,8 +1,9 @@
 """Stage 4's lighting: GL 2.1 section 2.14's equation, as Mesa's fixed-function vertex
-program computes it (``ffvertex_prog.c``), in one Numba pass over all vertices and lights.
+program computes it (``ffvertex_prog.c``), in double precision, in Numba passes that
+vectorize.
 
-The same ``shade`` function lights a vertex (flat and Gouraud shading) or a fragment (per-
-pixel Phong shading, from the eye-space position and normal interpolated across the
+The same ``shade_points`` routine lights vertices (flat and Gouraud shading) and fragments
+(per-pixel Phong shading, from the eye-space position and normal interpolated across the
 triangle), so the two cannot drift apart.
 
 State is packed into arrays by ``pack_lights``/``pack_materials``/``pack_model``:
@@ -10,7 +11,7 @@ State is packed into arrays by ``pack_lights``/``pack_materials``/``pack_model``
 * a light row: ambient, diffuse, specular (4 each), position (4, eye space), spot direction
   (3, eye space, normalized here), spot exponent, cos(cutoff) (or -1 for cutoff 180),
   constant, linear and quadratic attenuation; then what is the same at every point,
-  computed here as ``shade`` would: for a positional light its position divided by w, for
+  computed here as ``shade_points`` would: for a positional light its position divided by w, for
   a directional one (w = 0) the unit direction, its attenuation (the spot factor) and, for
   a viewer at infinity, the half vector and the inverse of its length;
 * a material row per face: ambient, diffuse, specular, emission (4 each), shininess;
@@ -28,6 +29,7 @@ import numba as nb
 import numpy as np
 
 from . import enums as E
+from .intrinsics import bits_of, float_of, fma64
 
 # Columns of a packed light.
 L_AMBIENT, L_DIFFUSE, L_SPECULAR, L_POSITION = 0, 4, 8, 12
@@ -116,8 +118,9 @@ def pack_light(
 
 
 def _directional_constants(row: np.ndarray) -> None:
-    """A directional light's per-point values, with ``shade``'s operations in its order
-    (Python's float arithmetic, sqrt and pow are the same IEEE double operations)."""
+    """A directional light's per-point values, with ``shade_points``' operations in its
+    order (Python's float arithmetic and sqrt are the same IEEE double operations; its pow
+    is libm's, within 2e-13 of the kernel's ``_power``)."""
     lx, ly, lz = (float(v) for v in row[L_POSITION : L_POSITION + 3])
     length = math.sqrt(lx * lx + ly * ly + lz * lz)
     inv = 1.0 / length if length > 0.0 else 0.0
@@ -187,19 +190,71 @@ def apply_material_change(lighting: Any, change: tuple) -> None:
         lighting.materials[f] = replace(material, **fields)
 
 
-@nb.njit(cache=True, inline="always")
+_TWO_52 = 4503599627370496.0
+_TWO_52_BITS = 0x4330000000000000
+_ROUNDER = 6755399441055744.0  # 1.5 * 2^52: adding and subtracting it rounds to an integer
+_ROUNDER_BITS = 0x4338000000000000
+_LN2_HIGH = 0.6931471803691238  # ln 2 in two parts (fdlibm's): e * _LN2_HIGH is exact
+_LN2_LOW = 1.9082149292705877e-10
+_LOG2E = 1.4426950408889634
+
+
+@nb.njit(cache=True, inline="always", error_model="numpy")
 def _power(base: float, exponent: float) -> float:
-    """base ** exponent for the spot and specular factors (exponent in (0, 128])."""
-    # pow(0, y) is 0 for every y (Mesa's LIT), including y = 0 handled by the caller.
-    if base <= 0.0:
-        return 0.0
-    # base < 2^k, so the power is below 2^(k * exponent): below 2^-30 it is taken as 0
-    # instead of calling pow (most specular factors of a shiny surface). That moves a
-    # color by less than 1e-9, far less than llvmpipe's own pow (polynomial exp2 and log2)
-    # errs by.
-    if math.frexp(base)[1] * exponent < -30.0:
-        return 0.0
-    return base**exponent
+    """base ** exponent for the spot and specular factors (exponent in (0, 128]), 0 for a
+    base <= 0 as Mesa's LIT gives. exp(exponent * ln(base)) from series, without a call or
+    a branch, so that it vectorizes: within 2e-13 of libm's pow (tests/test_lighting.py),
+    far closer than llvmpipe's float32 exp2/log2 polynomials."""
+    # base = m 2^e, m in [sqrt(1/2), sqrt(2)); subnormals scaled by 2^54 first.
+    tiny = base < 2.2250738585072014e-308
+    x = base * 18014398509481984.0 if tiny else base
+    bits = bits_of(x)
+    e = float_of(((bits >> 52) & 0x7FF) | _TWO_52_BITS) - _TWO_52 - (1077.0 if tiny else 1023.0)
+    m = float_of((bits & 0xFFFFFFFFFFFFF) | 0x3FF0000000000000)
+    high = m > 1.4142135623730951
+    m = m * 0.5 if high else m
+    e = e + 1.0 if high else e
+    # ln m = 2 atanh(t) = 2 (t + t^3/3 + t^5/5 + ...), t = (m - 1) / (m + 1), |t| < 0.172
+    t = (m - 1.0) / (m + 1.0)
+    t2 = t * t
+    series = 1.0 / 25.0
+    series = fma64(series, t2, 1.0 / 23.0)
+    series = fma64(series, t2, 1.0 / 21.0)
+    series = fma64(series, t2, 1.0 / 19.0)
+    series = fma64(series, t2, 1.0 / 17.0)
+    series = fma64(series, t2, 1.0 / 15.0)
+    series = fma64(series, t2, 1.0 / 13.0)
+    series = fma64(series, t2, 1.0 / 11.0)
+    series = fma64(series, t2, 1.0 / 9.0)
+    series = fma64(series, t2, 1.0 / 7.0)
+    series = fma64(series, t2, 1.0 / 5.0)
+    series = fma64(series, t2, 1.0 / 3.0)
+    series = fma64(series, t2, 1.0)
+    z = exponent * (e * _LN2_HIGH) + exponent * (e * _LN2_LOW + 2.0 * t * series)
+    # exp z = 2^k exp r, k = round(z / ln 2), |r| <= ln(2) / 2: Taylor to r^14 / 14!
+    k = (z * _LOG2E + _ROUNDER) - _ROUNDER
+    r = (z - k * _LN2_HIGH) - k * _LN2_LOW
+    taylor = 1.0 / 87178291200.0  # 1 / 14!
+    taylor = fma64(taylor, r, 1.0 / 6227020800.0)
+    taylor = fma64(taylor, r, 1.0 / 479001600.0)
+    taylor = fma64(taylor, r, 1.0 / 39916800.0)
+    taylor = fma64(taylor, r, 1.0 / 3628800.0)
+    taylor = fma64(taylor, r, 1.0 / 362880.0)
+    taylor = fma64(taylor, r, 1.0 / 40320.0)
+    taylor = fma64(taylor, r, 1.0 / 5040.0)
+    taylor = fma64(taylor, r, 1.0 / 720.0)
+    taylor = fma64(taylor, r, 1.0 / 120.0)
+    taylor = fma64(taylor, r, 1.0 / 24.0)
+    taylor = fma64(taylor, r, 1.0 / 6.0)
+    taylor = fma64(taylor, r, 0.5)
+    taylor = fma64(taylor, r, 1.0)
+    taylor = fma64(taylor, r, 1.0)
+    clamped = min(max(k, -1021.0), 1023.0)  # no subnormal product below (slow)
+    scale = float_of((bits_of(clamped + _ROUNDER) - _ROUNDER_BITS + 1023) << 52)
+    result = taylor * scale
+    result = 0.0 if k < -1021.0 else (math.inf if k > 1023.0 else result)
+    result = 0.0 if base <= 0.0 else result
+    return base if base != base else result  # NaN stays NaN
 
 
 # Rows of the scratch array lighting works in: one column per point (structure of arrays,
@@ -211,8 +266,7 @@ S_POSITION, S_NORMAL, S_AMBIENT, S_DIFFUSE, S_SPECULAR, S_EMISSION, S_SHININESS 
 )  # fmt: skip
 S_EYE = 20  # the unit direction to a local viewer
 S_ATTENUATION, S_SPOT, S_N_DOT_L, S_N_DOT_H = 23, 24, 25, 26
-S_SPOT_FACTOR = 27  # 1 inside a spot's cone where its exponent is not 0: S_SPOT is raised
-SCRATCH_ROWS = 28
+SCRATCH_ROWS = 27
 
 
 @nb.njit(cache=True, inline="always")
@@ -265,7 +319,6 @@ def shade_points(
     ex, ey, ez = points[S_EYE], points[S_EYE + 1], points[S_EYE + 2]
     attenuation, spot_cosine = points[S_ATTENUATION], points[S_SPOT]
     n_dot_l, n_dot_h, shininess = points[S_N_DOT_L], points[S_N_DOT_H], points[S_SHININESS]
-    spot_factor = points[S_SPOT_FACTOR]
     for c in range(3):
         emission, ambient = points[S_EMISSION + c], points[S_AMBIENT + c]
         global_ambient = model[P_AMBIENT + c]
@@ -317,20 +370,19 @@ def shade_points(
                 spot_cosine[i] = -(lx * dx + ly * dy + lz * dz)
                 n_dot_l[i] = nx[i] * lx + ny[i] * ly + nz[i] * lz
                 n_dot_h[i] = _half_vector_term(nx[i], ny[i], nz[i], lx, ly, lz, ex[i], ey[i], ez[i])
-        # Pass 2: the spot's cosine and n.h raised to their exponents (pow does not
-        # vectorize; most points need neither).
+        # Pass 2: the spot's cosine and n.h raised to their exponents, computed for every
+        # point and then selected, so that the loops vectorize.
         if spot:
             cos_cutoff, exponent = light[L_SPOT_COS_CUTOFF], light[L_SPOT_EXPONENT]
+            raised = exponent != 0.0
             for i in range(count):
-                inside = spot_cosine[i] > cos_cutoff
-                spot_factor[i] = 1.0 if inside and exponent != 0.0 else 0.0
-                if not inside:
-                    attenuation[i] = 0.0
-                elif exponent != 0.0:
-                    spot_cosine[i] = _power(spot_cosine[i], exponent)
+                powered = _power(spot_cosine[i], exponent) if raised else 1.0
+                spotted = attenuation[i] * powered
+                attenuation[i] = spotted if spot_cosine[i] > cos_cutoff else 0.0
         for i in range(count):
-            if n_dot_l[i] > 0.0:
-                n_dot_h[i] = 1.0 if shininess[i] == 0.0 else _power(n_dot_h[i], shininess[i])
+            powered = _power(n_dot_h[i], shininess[i])
+            powered = 1.0 if shininess[i] == 0.0 else powered
+            n_dot_h[i] = powered if n_dot_l[i] > 0.0 else n_dot_h[i]
         # Pass 3: the sums; the specular term only where n.l > 0.
         for c in range(3):
             light_ambient, light_diffuse = light[L_AMBIENT + c], light[L_DIFFUSE + c]
@@ -339,8 +391,6 @@ def shade_points(
             specular = points[S_SPECULAR + c]
             for i in range(count):
                 a = attenuation[i]
-                spotted = a * spot_cosine[i]
-                a = spotted if spot and spot_factor[i] != 0.0 else a
                 diffuse_factor = n_dot_l[i] if n_dot_l[i] > 0.0 else 0.0
                 lit = light_ambient * ambient[i]
                 lit += diffuse_factor * light_diffuse * diffuse[i]

@@ -121,6 +121,7 @@ for _label, _att in (
     ("constant", (2.5, 0, 0)),
     ("linear", (0.2, 0.6, 0)),
     ("quadratic", (0.1, 0, 0.5)),
+    ("zero", (0, 0, 0)),  # GL allows it: an infinite attenuation (a crash in glemu once)
 ):
 
     def _point(gl, a=_att):

@@ -1,0 +1,50 @@
+"""LLVM operations that Numba does not offer, for the kernels: fused multiply-add in float32
+(llvmpipe evaluates its planes so) and float64 (series in few roundings), and the bits of a
+float64. Each is one instruction, inlined, and vectorizes where a libm call would not."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numba as nb
+from llvmlite import ir
+from numba.extending import intrinsic
+
+
+def _fma_of(numba_type: Any, llvm_type: ir.Type) -> Any:
+    def fma(typingctx: Any, a: Any, b: Any, c: Any) -> tuple:
+        def codegen(context: Any, builder: Any, sig: Any, args: Any) -> Any:
+            function = ir.FunctionType(llvm_type, [llvm_type] * 3)
+            return builder.call(
+                builder.module.declare_intrinsic("llvm.fma", [llvm_type], function), args
+            )
+
+        return numba_type(numba_type, numba_type, numba_type), codegen
+
+    return intrinsic(fma)
+
+
+fma32 = _fma_of(nb.float32, ir.FloatType())
+fma32.__doc__ = "fmaf(a, b, c): a x b + c rounded once to float32."
+fma64 = _fma_of(nb.float64, ir.DoubleType())
+fma64.__doc__ = "fma(a, b, c): a x b + c rounded once to float64."
+
+
+@intrinsic
+def bits_of(typingctx: Any, x: Any) -> tuple:
+    """A float64's IEEE bits as an int64."""
+
+    def codegen(context: Any, builder: Any, sig: Any, args: Any) -> Any:
+        return builder.bitcast(args[0], ir.IntType(64))
+
+    return nb.int64(nb.float64), codegen
+
+
+@intrinsic
+def float_of(typingctx: Any, bits: Any) -> tuple:
+    """The float64 whose IEEE bits are ``bits``."""
+
+    def codegen(context: Any, builder: Any, sig: Any, args: Any) -> Any:
+        return builder.bitcast(args[0], ir.DoubleType())
+
+    return nb.float64(nb.int64), codegen
