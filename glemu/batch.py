@@ -31,7 +31,8 @@ EVENT_CHANNELS = ATTRIBUTES + (MATERIAL_CHANNEL,)
 
 @dataclass(frozen=True)
 class Vertices:
-    """Resolved per-vertex data of one primitive batch, object space, float64."""
+    """Resolved per-vertex data of one primitive batch, object space, float64 (positions
+    given by glVertex: float32, as the vertex stage takes them)."""
 
     positions: np.ndarray  # (n, 4)
     color: np.ndarray  # (n, 4)
@@ -71,7 +72,8 @@ class Vertices:
             else:
                 # Into a C-ordered array: numpy orders the concatenation of constants by
                 # their strides (Fortran order), which the kernels would see as another type.
-                columns[f.name] = np.concatenate(arrays, out=np.empty((n, arrays[0].shape[1])))
+                out = np.empty((n, arrays[0].shape[1]), np.result_type(*arrays))
+                columns[f.name] = np.concatenate(arrays, out=out)
         return Vertices(**columns)
 
 
@@ -97,7 +99,7 @@ class Segment:
             n = len(self.positions)
             at, values = self.events[name]
             if len(at) == n - at[0] and (np.diff(at) == 1).all():
-                given = np.ascontiguousarray(values)  # one value given before each vertex
+                given = values[:]  # one value given before each vertex: the values
             else:
                 given = values[_rows(at, n)[at[0] :] - 1]
             self._cache[key] = _read_only(given)
@@ -266,7 +268,8 @@ class VertexBatch:
             self._open()
 
     def _freeze_open(self) -> Segment:
-        positions = _float64(self.positions).reshape(-1, 4)
+        # Positions as the vertex stage takes them (Mesa converts glVertex*d at the call).
+        positions = _float64(self.positions).reshape(-1, 4).astype(np.float32)
         events = {}
         for name, size in EVENT_CHANNELS:
             flat = getattr(self, name)

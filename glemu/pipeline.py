@@ -11,7 +11,7 @@ material, so the pixels are those of drawing the batches one by one.
 from __future__ import annotations
 
 import operator
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -88,39 +88,26 @@ def vertex_stage(
     the first ``count`` vertices take the first modelview, and so on; by default all take
     the current ones."""
     projection, modelviews = matrices or (ctx.projection, [(len(vertices), ctx.modelview)])
-    positions = vertices.positions.astype(np.float32)
-    parts = np.cumsum([0] + [count for count, _ in modelviews])
+    positions = np.asarray(vertices.positions, np.float32)
+    parts = np.cumsum([0] + [count for count, _ in modelviews]).tolist()
     ranges = [
         (slice(first, last), modelview)
         for first, last, (_, modelview) in zip(parts[:-1], parts[1:], modelviews, strict=True)
     ]
+    clip = np.empty((len(positions), 4), np.float32)
     with np.errstate(invalid="ignore", over="ignore"):
-        clip = np.concatenate(
-            [
-                M.transform_points(M.multiply(projection, modelview), positions[rows])
-                for rows, modelview in ranges
-            ]
-        )
+        for rows, modelview in ranges:
+            clip[rows] = M.transform_points(M.multiply(projection, modelview), positions[rows])
     shading = _shade_model(ctx)
     if not ctx.enabled[E.GL_LIGHTING]:
         return Shaded(clip, np.clip(vertices.color, 0.0, 1.0), shading)
 
     lighting = ctx.lighting
+    eye = np.empty((len(positions), 4))  # float64, as the lighting kernel takes them
     with np.errstate(invalid="ignore", over="ignore"):
-        eye = np.concatenate(
-            [M.transform_points(modelview, positions[rows]) for rows, modelview in ranges]
-        ).astype(np.float64)
-    normals = np.concatenate(
-        [
-            L.eye_normals(
-                vertices.normal[rows],
-                modelview.astype(np.float64),
-                ctx.enabled[E.GL_NORMALIZE],
-                ctx.enabled[E.GL_RESCALE_NORMAL],
-            )
-            for rows, modelview in ranges
-        ]
-    )
+        for rows, modelview in ranges:
+            eye[rows] = M.transform_points(modelview, positions[rows])
+    normals = _eye_normals(ctx, vertices.normal, ranges)
     lights = np.array(
         [
             L.pack_light(
@@ -169,12 +156,42 @@ def vertex_stage(
     return Shaded(clip, lit, shading, colors=2 if separate else 1, two_sided=lighting.two_side)
 
 
+# Normals transformed per call at most: numpy's BLAS multiplies longer arrays on threads
+# of its own, which next to Numba's on a busy machine made 115,200 rows take 68 ms, not 0.6.
+NORMAL_ROWS = 16384
+
+
+def _eye_normals(
+    ctx: Context, normals: np.ndarray, ranges: list[tuple[slice, np.ndarray]]
+) -> np.ndarray:
+    """Each range's normals in eye space under its modelview. Consecutive ranges whose
+    modelviews have the same upper 3x3 (so the same inverse: a translation apart) go
+    together, NORMAL_ROWS at a time (BLAS gives a row the same bits in any product)."""
+    groups: list[list] = []
+    for rows, modelview in ranges:
+        if groups and groups[-1][2][:3, :3].tobytes() == modelview[:3, :3].tobytes():
+            groups[-1][1] = rows.stop
+        else:
+            groups.append([rows.start, rows.stop, modelview])
+    out = np.empty((len(normals), 3))
+    for first, stop, modelview in groups:
+        modelview64 = modelview.astype(np.float64)
+        for start in range(first, stop, NORMAL_ROWS):
+            rows = slice(start, min(start + NORMAL_ROWS, stop))
+            out[rows] = L.eye_normals(
+                normals[rows],
+                modelview64,
+                ctx.enabled[E.GL_NORMALIZE],
+                ctx.enabled[E.GL_RESCALE_NORMAL],
+            )
+    return out
+
+
 def window_coordinates(ctx: Context, clip: np.ndarray) -> np.ndarray:
     """(n, 4): x, y counted down from the top row, z in the depth range, and 1/w, as
     llvmpipe computes them: 1/w, then fma(ndc, scale, translate) in float32."""
     vp = ctx.viewport
     fb_height = ctx.framebuffer.height
-    clip = clip.astype(np.float32)
     half_w, half_h = vp.width / 2.0, vp.height / 2.0
     # GL's y counts up from the bottom row; the framebuffer's rows count down, as llvmpipe
     # renders a window-system buffer with the viewport flipped.
@@ -182,7 +199,7 @@ def window_coordinates(ctx: Context, clip: np.ndarray) -> np.ndarray:
     translate = np.array(
         [vp.x + half_w, fb_height - (vp.y + half_h), (vp.near + vp.far) / 2.0], np.float32
     )
-    return raster.window_positions(np.ascontiguousarray(clip), scale, translate)
+    return raster.window_positions(np.ascontiguousarray(clip, np.float32), scale, translate)
 
 
 def _scissored(ctx: Context, rect: tuple[int, int, int, int]) -> tuple[int, int, int, int]:
@@ -272,7 +289,7 @@ def draw_batches(
 ) -> None:
     """Draw consecutive batches (``counts[k]`` vertices of ``modes[k]`` each) whose
     vertices follow each other in ``vertices``, as drawing them one by one would."""
-    if all(mode in TRIANGLE_MODES for mode in modes):
+    if TRIANGLE_MODES.issuperset(modes):
         _defer(ctx, modes, counts, vertices)
         return
     first = 0
@@ -481,6 +498,8 @@ def _joined(
             kept.insert(0, kept.pop(i))
             return vertices, materials
     vertices = Vertices.joined(parts)
+    # Kept in the form the lighting kernel takes (a constant color is a view of one row).
+    vertices = replace(vertices, color=np.ascontiguousarray(vertices.color))
     kept.insert(0, (parts, vertices))
     total = 0
     for i, (_, held) in enumerate(kept):

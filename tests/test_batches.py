@@ -11,7 +11,7 @@ from test_immediate_mode import INITIAL, _vertex
 
 import glemu
 import glemu.enums as E
-from glemu import pipeline
+from glemu import lighting, matrices, pipeline
 from glemu.batch import VertexBatch, Vertices
 from glemu.primitives import batch_triangles
 
@@ -247,3 +247,32 @@ def test_a_frame_drawn_again_draws_the_same():
     once = render_glemu("test_batches:list_under_changing_current_values_one_frame", 64, 64)
     again = render_glemu("test_batches:list_under_changing_current_values_three_frames", 64, 64)
     assert np.array_equal(once, again)
+
+
+# -- the vertex stage's normals ------------------------------------------------------------
+
+
+@pytest.mark.parametrize("constant", [False, True])
+def test_normals_of_several_batches_have_the_bits_of_each_batch_alone(context, constant):
+    """Batches a translation apart are transformed together, NORMAL_ROWS at a time; each
+    normal keeps the bits of its batch's own product, a constant's (zero strides) too."""
+    gl = glemu.GL
+    gl.glEnable(gl.GL_NORMALIZE)
+    rng = np.random.default_rng(7)
+    counts = [pipeline.NORMAL_ROWS + 5, 3, 1000]
+    if constant:
+        row = np.array([0.3, -0.7, 1.9])
+        normals = np.ndarray((sum(counts), 3), np.float64, row, 0, (0, 8))
+    else:
+        normals = rng.standard_normal((sum(counts), 3))
+    rotated = matrices.rotation(33.0, 0.2, 1.0, 0.5)
+    scaled = matrices.scale(rotated, 1.5, 0.5, 2.0)
+    modelviews = [scaled, matrices.translate(scaled, 1.0, 2.0, 3.0), rotated]
+    firsts = np.cumsum([0] + counts)
+    ranges = [(slice(a, b), m) for a, b, m in zip(firsts[:-1], firsts[1:], modelviews, strict=True)]
+    together = pipeline._eye_normals(context, normals, ranges)
+    for rows, modelview in ranges:
+        alone = lighting.eye_normals(
+            np.array(normals[rows]), modelview.astype(np.float64), True, False
+        )
+        assert np.array_equal(together[rows].view(np.int64), alone.view(np.int64))
