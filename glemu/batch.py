@@ -68,7 +68,7 @@ class Vertices:
             arrays = [getattr(v, f.name) for v in parts]
             row = _common_row(arrays)
             if row is not None:
-                columns[f.name] = _constant(row, n)
+                columns[f.name] = _repeated(row, n)
             else:
                 # Into a C-ordered array: numpy orders the concatenation of constants by
                 # their strides (Fortran order), which the kernels would see as another type.
@@ -185,12 +185,27 @@ class Segment:
         return changes
 
 
-def _constant(values: tuple | np.ndarray, n: int) -> np.ndarray:
+# The row of each recent constant by the tuple of current values it was made from (kept
+# with it, so its id is not reused): batches begun under the same current values share the
+# row, which lets joining them see at once that they are one constant.
+_ROWS: dict[int, tuple[tuple, np.ndarray]] = {}
+_MAX_ROWS = 64
+
+
+def _constant(values: tuple, n: int) -> np.ndarray:
     """(n, len(values)): ``values`` at every vertex, as a read-only view of one row."""
-    row = np.array(values, np.float64)
-    constant = np.ndarray((n, len(row)), np.float64, row, 0, (0, row.itemsize))
-    constant.flags.writeable = False
-    return constant
+    held = _ROWS.get(id(values))
+    if held is None or type(values) is not tuple:  # a list could change under its id
+        if len(_ROWS) >= _MAX_ROWS:
+            _ROWS.clear()
+        held = _ROWS[id(values)] = values, _read_only(np.array(values, np.float64))
+    return _repeated(held[1], n)
+
+
+def _repeated(row: np.ndarray, n: int) -> np.ndarray:
+    repeated = np.ndarray((n, len(row)), np.float64, row, 0, (0, row.itemsize))
+    repeated.flags.writeable = False
+    return repeated
 
 
 def _common_row(arrays: list[np.ndarray]) -> np.ndarray | None:
@@ -200,7 +215,9 @@ def _common_row(arrays: list[np.ndarray]) -> np.ndarray | None:
         return None
     row = first[0].tobytes()
     for array in arrays[1:]:
-        if array.strides[0] != 0 or not len(array) or array[0].tobytes() != row:
+        if array.base is not first.base and (
+            array.strides[0] != 0 or not len(array) or array[0].tobytes() != row
+        ):
             return None
     return first[0]
 

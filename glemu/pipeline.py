@@ -471,24 +471,25 @@ def _joined(
     vertex's row): one row per run of batches with the same material, or per vertex for
     batches that changed it."""
     parts = [entry[2] for entry in deferred]
-    tables, firsts = [], []
-    count = 0
+    counts = [len(vertices) for vertices in parts]
+    tables, firsts, per_vertex = [], [], []
+    count = offset = 0
     last = None
-    for entry in deferred:
+    for entry, n in zip(deferred, counts, strict=True):
         material = entry[3]
         if material.ndim == 2:  # glMaterial between this batch's vertices: a row per vertex
             tables.append(material)
-            count += len(material)
+            per_vertex.append((offset, n))
+            count += n
         elif material is not last:  # _defer shares equal materials
             tables.append(material[None, :])
             count += 1
         last = material
         firsts.append(count - len(tables[-1]))
-    counts = [len(v) for v in parts]
+        offset += n
     rows = np.repeat(np.array(firsts, np.int64), counts)
-    for entry, offset in zip(deferred, np.cumsum([0] + counts[:-1]), strict=True):
-        if entry[3].ndim == 2:  # row first + k for the batch's vertex k
-            rows[offset : offset + len(entry[3])] += np.arange(len(entry[3]))
+    for offset, n in per_vertex:  # row first + k for the batch's vertex k
+        rows[offset : offset + n] += np.arange(n)
     materials = (np.concatenate(tables), rows)
     if len(parts) == 1:
         return parts[0], materials
