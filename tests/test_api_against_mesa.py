@@ -66,6 +66,48 @@ def edge_flag_bytes_read_back(gl) -> list:
     return results
 
 
+# -- glArrayElement converts as the immediate-mode call it stands for ----------------------
+
+
+def array_element_conversions(gl) -> list:
+    """GL_CURRENT_COLOR and GL_CURRENT_NORMAL after glArrayElement of integer and float
+    arrays: read as integers, which show the float32 rounding of the normalization."""
+    kinds = {
+        gl.GL_BYTE: np.int8,
+        gl.GL_UNSIGNED_BYTE: np.uint8,
+        gl.GL_SHORT: np.int16,
+        gl.GL_UNSIGNED_SHORT: np.uint16,
+        gl.GL_INT: np.int32,
+        gl.GL_UNSIGNED_INT: np.uint32,
+        gl.GL_FLOAT: np.float32,
+        gl.GL_DOUBLE: np.float64,
+    }
+    results = []
+    for kind, dtype in kinds.items():
+        info = np.iinfo(dtype) if np.dtype(dtype).kind in "iu" else None
+        raw = [info.min, info.max, 2, 3, 5, 7] if info else [0.25, -0.5, 1.5, 0.1, 0.3, 0.7]
+        data = np.array(raw, dtype)
+        gl.glColorPointer(3, kind, 0, data)
+        gl.glEnableClientState(gl.GL_COLOR_ARRAY)
+        if kind not in (gl.GL_UNSIGNED_BYTE, gl.GL_UNSIGNED_SHORT, gl.GL_UNSIGNED_INT):
+            gl.glNormalPointer(kind, 0, data)
+            gl.glEnableClientState(gl.GL_NORMAL_ARRAY)
+        for element in (0, 1):
+            gl.glArrayElement(element)
+            results.append(
+                (
+                    int(kind),
+                    element,
+                    [int(v) for v in gl.glGetIntegerv(gl.GL_CURRENT_COLOR)],
+                    [int(v) for v in gl.glGetIntegerv(gl.GL_CURRENT_NORMAL)],
+                    [float(v) for v in gl.glGetFloatv(gl.GL_CURRENT_NORMAL)],
+                )
+            )
+        gl.glDisableClientState(gl.GL_COLOR_ARRAY)
+        gl.glDisableClientState(gl.GL_NORMAL_ARRAY)
+    return results
+
+
 # -- draw errors while compiling: recorded into the list ---------------------------------
 
 _BAD_DRAWS = [
@@ -236,6 +278,7 @@ def test_edge_flag_bytes_draw_as_mesa(mesa, scene):
 
 PROBES = [
     "edge_flag_bytes_read_back",
+    "array_element_conversions",
     "draw_errors_while_compiling",
     "matrix_products_with_infinities",
     "clip_planes_under_odd_modelviews",

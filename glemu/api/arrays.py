@@ -20,7 +20,7 @@ from ..context import Context, current_context
 from ..pipeline import draw
 from ..state import ClientArray
 from .command import Command, compile_error, gl_command, record, validate_state
-from .convert import GL_DTYPES
+from .convert import GL_DTYPES, floats
 from .vertex import PRIMITIVE_MODES, VARIANTS, glEdgeFlag
 
 _INTEGER_TYPES = (
@@ -145,6 +145,14 @@ _ARRAY_OF_ATTRIBUTE = {
     "edge_flag": E.GL_EDGE_FLAG_ARRAY,
 }
 _DEFAULTS = {"color": (0.0, 0.0, 0.0, 1.0), "texcoord": (0.0, 0.0, 0.0, 1.0)}
+_NORMALIZED = ("color", "normal")  # integer components map to [-1, 1] or [0, 1]
+
+
+def _padded(name: str, size: int, values: np.ndarray) -> np.ndarray:
+    """(n, k) components of an attribute of ``size`` to (n, size), as GL fills them."""
+    full = np.tile(np.array(_DEFAULTS.get(name, (0.0,) * size)), (len(values), 1))
+    full[:, : values.shape[1]] = values
+    return full
 
 
 def fetch_arrays(ctx: Context, indices: np.ndarray) -> dict[str, np.ndarray | None]:
@@ -165,9 +173,7 @@ def fetch_arrays(ctx: Context, indices: np.ndarray) -> dict[str, np.ndarray | No
         if name == "edge_flag":  # as edge_flag_value: only the byte 1 is an edge
             fetched[name] = (raw == 1).astype(np.float64)
             continue
-        values = np.tile(np.array(_DEFAULTS.get(name, (0.0,) * size)), (len(indices), 1))
-        values[:, : state.size] = _to_float(raw, state.type, name in ("color", "normal"))
-        fetched[name] = values
+        fetched[name] = _padded(name, size, _to_float(raw, state.type, name in _NORMALIZED))
     return fetched
 
 
@@ -268,22 +274,38 @@ def draw_elements(ctx: Context, mode: int, count: int, kind: int, indices: Any) 
     _draw_indices(ctx, mode, indices)
 
 
+# The type suffix of the immediate-mode command taking each array type.
+_SUFFIXES = {
+    E.GL_BYTE: "b",
+    E.GL_UNSIGNED_BYTE: "ub",
+    E.GL_SHORT: "s",
+    E.GL_UNSIGNED_SHORT: "us",
+    E.GL_INT: "i",
+    E.GL_UNSIGNED_INT: "ui",
+    E.GL_FLOAT: "f",
+    E.GL_DOUBLE: "d",
+}
+
+
 def glArrayElement(i: int) -> None:  # noqa: N802 - GL's name
     """One vertex from the enabled arrays, as the equivalent glColor/glNormal/.../glVertex
-    calls (so it works in immediate mode and is read at once inside a display list). With
-    the vertex array disabled the attributes are still set, as Mesa sets them."""
+    calls (so it works in immediate mode and is read at once inside a display list): each
+    attribute converted as that call converts it (Mesa's _mesa_array_element calls them).
+    With the vertex array disabled the attributes are still set, as Mesa sets them."""
     ctx = current_context()
-    fetched = fetch_arrays(ctx, np.array([int(i)], dtype=np.int64))
-    for name, _ in ATTRIBUTES:
-        values = fetched[name]
-        if values is None:
+    index = np.array([int(i)], dtype=np.int64)
+    for name, size in ATTRIBUTES:
+        state = ctx.arrays[_ARRAY_OF_ATTRIBUTE[name]]
+        if not state.enabled:
             continue
+        raw = _gather(state, index)[0].tolist()
         if name == "edge_flag":
-            glEdgeFlag(values[0, 0])
-        else:
-            ctx.set_current(name, tuple(values[0].tolist()))
+            glEdgeFlag(raw[0])
+            continue
+        values = floats(_SUFFIXES[state.type], tuple(raw), name in _NORMALIZED)
+        ctx.set_current(name, tuple(_padded(name, size, np.array([values]))[0].tolist()))
     if ctx.arrays[E.GL_VERTEX_ARRAY].enabled:
-        VARIANTS["glVertex4dv"](fetched["positions"][0])  # type: ignore[index]
+        VARIANTS["glVertex4dv"](fetch_arrays(ctx, index)["positions"][0])  # type: ignore[index]
 
 
 # glInterleavedArrays formats (GL 2.1 table 2.5): (texcoord size, color size, color type,
