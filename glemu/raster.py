@@ -24,6 +24,7 @@ points (none: their bounds are their squares) to the same ``Fragments.run``.
 from __future__ import annotations
 
 import math
+import sys
 from dataclasses import dataclass
 from typing import Any
 
@@ -40,9 +41,13 @@ DEPTH_MAX = float((1 << 24) - 1)
 # Face culling, as _setup takes it.
 CULL_NONE, CULL_FRONT, CULL_BACK, CULL_ALL = 0, 1, 2, 3
 
-# Depth functions, in the order of GL_NEVER .. GL_ALWAYS (0x0200 + i).
+# Depth functions, in the order of GL_NEVER .. GL_ALWAYS (0x0200 + i). Each is a set of
+# bits, passing where z < stored (bit 0), z == stored (bit 1), z > stored (bit 2).
 DEPTH_NEVER, DEPTH_LESS, DEPTH_EQUAL, DEPTH_LEQUAL = 0, 1, 2, 3
 DEPTH_GREATER, DEPTH_NOTEQUAL, DEPTH_GEQUAL, DEPTH_ALWAYS = 4, 5, 6, 7
+
+# Where each RGBA channel's byte sits in a pixel read as one native uint32.
+CHANNEL_SHIFTS = (0, 8, 16, 24) if sys.byteorder == "little" else (24, 16, 8, 0)
 
 # Columns of the per-vertex window array.
 WX, WY, WZ, WINV_W = 0, 1, 2, 3
@@ -64,23 +69,6 @@ def _in_range(vertex: np.ndarray) -> bool:
         and np.isfinite(vertex[WZ])
         and np.isfinite(vertex[WINV_W])
     )
-
-
-@nb.njit(cache=True, inline="always")
-def _depth_passes(func: int, z: int, stored: int) -> bool:
-    if func == DEPTH_LESS:
-        return z < stored
-    if func == DEPTH_LEQUAL:
-        return z <= stored
-    if func == DEPTH_GREATER:
-        return z > stored
-    if func == DEPTH_GEQUAL:
-        return z >= stored
-    if func == DEPTH_EQUAL:
-        return z == stored
-    if func == DEPTH_NOTEQUAL:
-        return z != stored
-    return func == DEPTH_ALWAYS
 
 
 @nb.njit(cache=True, inline="always")
@@ -287,12 +275,11 @@ def _evaluate(planes: np.ndarray, t: int, p: int, x: np.float32, y: np.float32) 
 
 
 @nb.njit(cache=True, inline="always")
-def _unorm8(c: np.float32) -> np.uint8:
-    if not c > 0.0:
-        return np.uint8(0)
-    if c >= 1.0:
-        return np.uint8(255)
-    return np.uint8(np.rint(np.float32(c * np.float32(255.0))))
+def _unorm8(c: np.float32) -> np.uint32:
+    # Clamped (NaN to 0) with selects rather than branches, so that a row's loop vectorizes.
+    c = c if c > np.float32(0.0) else np.float32(0.0)
+    c = c if c < np.float32(1.0) else np.float32(1.0)
+    return np.uint32(np.rint(np.float32(c * np.float32(255.0))))
 
 
 # How fragments get their color from the planes.
@@ -342,15 +329,19 @@ def _row_fragments(
         z = _fma32(dzdy, fy, _fma32(dzdx, np.float32(x_first + i), z0))
         z = min(max(z, np.float32(0.0)), np.float32(1.0))
         depths[i] = np.uint32(np.rint(np.float32(z * np.float32(DEPTH_MAX))))
-    pattern = stipple[(depth.shape[0] - 1 - y) & 31]  # rows are stored top-down
+    # The tests without branches: the stipple row's bit for x (all set when not stippled),
+    # the depth function's bit for how z compares (ALWAYS when the test is off); the depth
+    # stored back is the old one where the fragment fails or writes are off.
+    bits = stipple[(depth.shape[0] - 1 - y) & 31] if stippled[t] else np.uint32(0xFFFFFFFF)
+    func = depth_func if depth_test else DEPTH_ALWAYS
+    write = depth_test and depth_write
+    row = depth[y, x_first : x_first + span]  # indexed from 0, so no index wraps around
     count = 0
     for i in range(span):
-        x = x_first + i
-        keep = not stippled[t] or pattern[x & 31]
-        if keep and depth_test:
-            keep = _depth_passes(depth_func, depths[i], depth[y, x])
-            if keep and depth_write:
-                depth[y, x] = depths[i]
+        z, stored = depths[i], row[i]
+        order = np.uint32(z >= stored) + np.uint32(z > stored)  # 0 less, 1 equal, 2 greater
+        keep = (bits >> np.uint32((x_first + i) & 31)) & (np.uint32(func) >> order) & 1 != 0
+        row[i] = z if keep and write else stored
         passed[i] = keep
         count += keep
     return x_first, span, count
@@ -375,11 +366,24 @@ def _perspective_span(planes, t, p, x_first, span, fy, inverse_w, out, add=False
 
 @nb.njit(cache=True, inline="always")
 def _write_row(color, y, x_first, span, passed, values, color_mask) -> None:
+    """Row y's passed fragments, values (4, span) RGBA in [0, 1] (clamped here), into the
+    channels color_mask enables: each pixel as one uint32, selected without branches."""
+    # (span, 1): a pixel's four bytes as one word, indexed from 0 (no index wraps around)
+    row = color[y, x_first : x_first + span].view(np.uint32)
+    kept = np.uint32(0)
+    for c in range(4):
+        if color_mask[c]:
+            kept |= np.uint32(0xFF) << np.uint32(CHANNEL_SHIFTS[c])
     for i in range(span):
-        if passed[i]:
-            for c in range(4):
-                if color_mask[c]:
-                    color[y, x_first + i, c] = _unorm8(values[c, i])
+        word = (
+            (_unorm8(values[0, i]) << np.uint32(CHANNEL_SHIFTS[0]))
+            | (_unorm8(values[1, i]) << np.uint32(CHANNEL_SHIFTS[1]))
+            | (_unorm8(values[2, i]) << np.uint32(CHANNEL_SHIFTS[2]))
+            | (_unorm8(values[3, i]) << np.uint32(CHANNEL_SHIFTS[3]))
+        )
+        old = row[i, 0]
+        new = (old & ~kept) | (word & kept)
+        row[i, 0] = new if passed[i] else old
 
 
 @nb.njit(cache=True, parallel=True)
@@ -402,9 +406,10 @@ def _rasterize(
 ) -> None:
     """Fragments of the primitives set up in (edges, bounds, planes, live), per band of
     rows, colored by their planes (``flat``: by the planes' constants). A primitive marked
-    in ``stippled`` keeps only the fragments whose bit of the polygon stipple (32, 32),
-    indexed by GL's window y and x modulo 32, is set. ``colors`` is how many RGBA colors the
-    planes carry (2: primary and secondary, summed per fragment)."""
+    in ``stippled`` keeps only the fragments whose bit of the polygon stipple is set: bit
+    x modulo 32 of the word ``stipple`` (32) holds for GL's window y modulo 32. ``colors``
+    is how many RGBA colors the planes carry (2: primary and secondary, summed per
+    fragment)."""
     height, width = color.shape[0], color.shape[1]
     rows_per_band = (height + bands - 1) // bands
     for band in nb.prange(bands):
@@ -609,7 +614,11 @@ class Fragments:
         threads: int | None = None,
         stipple: np.ndarray | None = None,
     ) -> None:
-        self.stipple = np.ones((32, 32), np.bool_) if stipple is None else stipple
+        pattern = np.ones((32, 32), np.bool_) if stipple is None else stipple
+        # Each row of the pattern as one word, bit x for column x, which the kernels test.
+        self.stipple = (pattern.astype(np.uint64) @ (1 << np.arange(32, dtype=np.uint64))).astype(
+            np.uint32
+        )
         self.depth_test = depth_test
         self.depth_func = depth_func
         self.depth_write = depth_write
