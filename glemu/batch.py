@@ -98,7 +98,7 @@ class Segment:
         if given is None:
             n = len(self.positions)
             at, values = self.events[name]
-            if len(at) == n - at[0] and (np.diff(at) == 1).all():
+            if len(at) == n - at[0] and (at[1:] - at[:-1] == 1).all():
                 given = values[:]  # one value given before each vertex: the values
             else:
                 given = values[_rows(at, n)[at[0] :] - 1]
@@ -185,21 +185,29 @@ class Segment:
         return changes
 
 
-# The row of each recent constant by the tuple of current values it was made from (kept
-# with it, so its id is not reused): batches begun under the same current values share the
-# row, which lets joining them see at once that they are one constant.
-_ROWS: dict[int, tuple[tuple, np.ndarray]] = {}
-_MAX_ROWS = 64
+# Each recent constant by the tuple of current values it was made from (kept with it, so
+# its id is not reused) and its length: batches begun under the same current values share
+# the row, which lets joining them see at once that they are one constant.
+_CONSTANTS: dict[int, tuple[tuple, np.ndarray, dict[int, np.ndarray]]] = {}
+_MAX_CONSTANTS = 64
 
 
 def _constant(values: tuple, n: int) -> np.ndarray:
     """(n, len(values)): ``values`` at every vertex, as a read-only view of one row."""
-    held = _ROWS.get(id(values))
-    if held is None or type(values) is not tuple:  # a list could change under its id
-        if len(_ROWS) >= _MAX_ROWS:
-            _ROWS.clear()
-        held = _ROWS[id(values)] = values, _read_only(np.array(values, np.float64))
-    return _repeated(held[1], n)
+    if type(values) is not tuple:  # a list could change under its id
+        return _repeated(_read_only(np.array(values, np.float64)), n)
+    held = _CONSTANTS.get(id(values))
+    if held is None:
+        if len(_CONSTANTS) >= _MAX_CONSTANTS:
+            _CONSTANTS.clear()
+        held = _CONSTANTS[id(values)] = values, _read_only(np.array(values, np.float64)), {}
+    _, row, by_length = held
+    constant = by_length.get(n)
+    if constant is None:
+        if len(by_length) >= _MAX_CONSTANTS:
+            by_length.clear()
+        constant = by_length[n] = _repeated(row, n)
+    return constant
 
 
 def _repeated(row: np.ndarray, n: int) -> np.ndarray:
