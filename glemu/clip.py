@@ -122,8 +122,12 @@ def _clip_kernel(
         else:
             to_clip += 1
 
+    # Copies as loops: an array-to-array assignment compiles numpy's shape-mismatch error
+    # with its message formatting (seconds of a cold start).
     out_vertices = np.empty((n + to_clip * 2 * planes.shape[0], width))
-    out_vertices[:n] = vertices
+    for v in range(n):
+        for k in range(width):
+            out_vertices[v, k] = vertices[v, k]
     capacity = kept + to_clip * (_MAX_POLYGON - 2)
     out_triangles = np.empty((capacity, 4), np.int64)
     out_flags = np.empty(capacity, np.int64)
@@ -139,7 +143,8 @@ def _clip_kernel(
         if (a | b | c) & _NONFINITE or (a & b & c) != 0:
             continue
         if (a | b | c) == 0:
-            out_triangles[nt] = triangles[t]
+            for k in range(4):
+                out_triangles[nt, k] = triangles[t, k]
             out_flags[nt] = flags[t]
             nt += 1
             continue

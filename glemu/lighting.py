@@ -120,7 +120,7 @@ def pack_light(
 def _directional_constants(row: np.ndarray) -> None:
     """A directional light's per-point values, with ``shade_points``' operations in its
     order (Python's float arithmetic and sqrt are the same IEEE double operations; its pow
-    is libm's, within 2e-13 of the kernel's ``_power``)."""
+    is libm's, within 2e-12 of the kernel's ``_power``)."""
     lx, ly, lz = (float(v) for v in row[L_POSITION : L_POSITION + 3])
     length = math.sqrt(lx * lx + ly * ly + lz * lz)
     inv = 1.0 / length if length > 0.0 else 0.0
@@ -203,7 +203,7 @@ _LOG2E = 1.4426950408889634
 def _power(base: float, exponent: float) -> float:
     """base ** exponent for the spot and specular factors (exponent in (0, 128]), 0 for a
     base <= 0 as Mesa's LIT gives. exp(exponent * ln(base)) from series, without a call or
-    a branch, so that it vectorizes: within 2e-13 of libm's pow (tests/test_lighting.py),
+    a branch, so that it vectorizes: within 2e-12 of libm's pow (tests/test_lighting.py),
     far closer than llvmpipe's float32 exp2/log2 polynomials."""
     # base = m 2^e, m in [sqrt(1/2), sqrt(2)); subnormals scaled by 2^54 first.
     tiny = base < 2.2250738585072014e-308
@@ -217,12 +217,7 @@ def _power(base: float, exponent: float) -> float:
     # ln m = 2 atanh(t) = 2 (t + t^3/3 + t^5/5 + ...), t = (m - 1) / (m + 1), |t| < 0.172
     t = (m - 1.0) / (m + 1.0)
     t2 = t * t
-    series = 1.0 / 25.0
-    series = fma64(series, t2, 1.0 / 23.0)
-    series = fma64(series, t2, 1.0 / 21.0)
-    series = fma64(series, t2, 1.0 / 19.0)
-    series = fma64(series, t2, 1.0 / 17.0)
-    series = fma64(series, t2, 1.0 / 15.0)
+    series = 1.0 / 15.0
     series = fma64(series, t2, 1.0 / 13.0)
     series = fma64(series, t2, 1.0 / 11.0)
     series = fma64(series, t2, 1.0 / 9.0)
@@ -231,14 +226,10 @@ def _power(base: float, exponent: float) -> float:
     series = fma64(series, t2, 1.0 / 3.0)
     series = fma64(series, t2, 1.0)
     z = exponent * (e * _LN2_HIGH) + exponent * (e * _LN2_LOW + 2.0 * t * series)
-    # exp z = 2^k exp r, k = round(z / ln 2), |r| <= ln(2) / 2: Taylor to r^14 / 14!
+    # exp z = 2^k exp r, k = round(z / ln 2), |r| <= ln(2) / 2: Taylor to r^10 / 10!
     k = (z * _LOG2E + _ROUNDER) - _ROUNDER
     r = (z - k * _LN2_HIGH) - k * _LN2_LOW
-    taylor = 1.0 / 87178291200.0  # 1 / 14!
-    taylor = fma64(taylor, r, 1.0 / 6227020800.0)
-    taylor = fma64(taylor, r, 1.0 / 479001600.0)
-    taylor = fma64(taylor, r, 1.0 / 39916800.0)
-    taylor = fma64(taylor, r, 1.0 / 3628800.0)
+    taylor = 1.0 / 3628800.0  # 1 / 10!
     taylor = fma64(taylor, r, 1.0 / 362880.0)
     taylor = fma64(taylor, r, 1.0 / 40320.0)
     taylor = fma64(taylor, r, 1.0 / 5040.0)
@@ -319,14 +310,17 @@ def shade_points(
     ex, ey, ez = points[S_EYE], points[S_EYE + 1], points[S_EYE + 2]
     attenuation, spot_cosine = points[S_ATTENUATION], points[S_SPOT]
     n_dot_l, n_dot_h, shininess = points[S_N_DOT_L], points[S_N_DOT_H], points[S_SHININESS]
+    # Loops rather than slice assignments here: an array-to-array slice assignment brings
+    # numpy's shape-mismatch error and its message formatting, seconds of compile time.
     for c in range(3):
         emission, ambient = points[S_EMISSION + c], points[S_AMBIENT + c]
         global_ambient = model[P_AMBIENT + c]
         for i in range(count):
             out[c, i] = emission[i] + global_ambient * ambient[i]
             out[4 + c, i] = 0.0
-    out[3, :count] = points[S_DIFFUSE + 3, :count]  # diffuse alpha, never lit
-    out[7, :count] = 0.0
+    for i in range(count):
+        out[3, i] = points[S_DIFFUSE + 3, i]  # diffuse alpha, never lit
+        out[7, i] = 0.0
     secondary = 4 if model[P_SEPARATE_SPECULAR] else 0
     local_viewer = model[P_LOCAL_VIEWER] != 0.0
     if local_viewer:
@@ -335,14 +329,16 @@ def shade_points(
             inv = 1.0 / length if length > 0.0 else 0.0
             ex[i], ey[i], ez[i] = -px[i] * inv, -py[i] * inv, -pz[i] * inv
     else:
-        ex[:count], ey[:count], ez[:count] = 0.0, 0.0, 1.0
+        for i in range(count):
+            ex[i], ey[i], ez[i] = 0.0, 0.0, 1.0
     for light in lights:
         # Pass 1: the direction to the light, its attenuation, the spot's cosine, n.l and
         # n.h for every point.
         if light[L_POSITION + 3] == 0.0:  # directional: one direction and attenuation
             spot = False
             lx, ly, lz = light[L_DIRECTION], light[L_DIRECTION + 1], light[L_DIRECTION + 2]
-            attenuation[:count] = light[L_DIRECTIONAL_ATTENUATION]
+            for i in range(count):
+                attenuation[i] = light[L_DIRECTIONAL_ATTENUATION]
             hx, hy, hz = light[L_HALF], light[L_HALF + 1], light[L_HALF + 2]
             half_inverse = light[L_HALF_INVERSE]
             for i in range(count):

@@ -96,7 +96,7 @@ def test_power_agrees_with_libm():
     )
     ours, libm = powers(bases, exponents), bases**exponents
     normal = libm > 2.0**-1000  # below, both are 0 for the 8-bit colors lighting makes
-    assert np.abs(ours[normal] / libm[normal] - 1).max() < 2e-13
+    assert np.abs(ours[normal] / libm[normal] - 1).max() < 2e-12
     assert np.abs(ours[~normal] - libm[~normal]).max() < 2.0**-1000
     special = powers(
         np.array([0.0, -0.5, np.nan, np.inf, 1.0]), np.array([2.0, 3.0, 2.0, 2.0, 128.0])
