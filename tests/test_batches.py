@@ -116,6 +116,24 @@ def test_joined_constants_stay_constant_and_the_rest_is_c_ordered():
     assert mixed.texcoord.strides[0] == 0  # the same in all three
 
 
+def test_positions_from_glvertex_are_float32_and_join_with_float64_ones():
+    """Positions are rounded to float32 when frozen, as the vertex stage (and Mesa at the
+    call) rounds them; vertex arrays give float64, and joining keeps every value."""
+    batch = VertexBatch()
+    _vertex(batch, 0.1)
+    ours = batch.freeze().resolve(dict(INITIAL))
+    assert ours.positions.dtype == np.float32 and ours.positions[0, 0] == np.float32(0.1)
+    arrays = Vertices(
+        positions=np.array([[0.1, 0.0, 0.0, 1.0]]),
+        color=np.ones((1, 4)),
+        normal=np.zeros((1, 3)),
+        texcoord=np.zeros((1, 4)),
+        edge_flag=np.ones((1, 1)),
+    )
+    joined = Vertices.joined([ours, arrays])
+    assert joined.positions[:, 0].tolist() == [float(np.float32(0.1)), 0.1]
+
+
 def test_constants_equal_in_value_but_not_in_bits_are_not_joined_as_one():
     a = _plain_batch([0]).resolve({**INITIAL, "color": (0.0, 0.0, 0.0, 1.0)})
     b = _plain_batch([1]).resolve({**INITIAL, "color": (-0.0, 0.0, 0.0, 1.0)})
