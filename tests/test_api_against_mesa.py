@@ -108,6 +108,55 @@ def array_element_conversions(gl) -> list:
     return results
 
 
+def compiled_draws_set_current_values(gl) -> list:
+    """The current color, normal and edge flag after glDrawArrays/glDrawElements drawn at
+    once, compiled and called, and compiled and executed: executed as it is compiled, a
+    draw leaves the last element's values (Mesa runs it as glArrayElement calls); drawn at
+    once or called from the list, it leaves them as they were."""
+    vertices = np.array([[0, 0], [1, 0], [0, 1], [1, 1]], np.float32)
+    colors = np.array([[10, 20, 30, 40], [50, 60, 70, 80], [90, 128, 200, 255], [1, 2, 3, 4]])
+    normals = np.array([[0, 0, 1], [0.5, 0.25, 0.125], [0.1, 0.2, 0.3], [1, 0, 0]], np.float32)
+    gl.glVertexPointer(2, gl.GL_FLOAT, 0, vertices)
+    gl.glColorPointer(4, gl.GL_UNSIGNED_BYTE, 0, colors.astype(np.uint8))
+    gl.glNormalPointer(gl.GL_FLOAT, 0, normals)
+    gl.glEdgeFlagPointerb(np.array([1, 0, 1, 0], np.uint8))
+    for array in (gl.GL_VERTEX_ARRAY, gl.GL_COLOR_ARRAY, gl.GL_NORMAL_ARRAY):
+        gl.glEnableClientState(array)
+
+    def read() -> list:
+        return [
+            [int(v) for v in gl.glGetIntegerv(gl.GL_CURRENT_COLOR)],
+            [float(v) for v in gl.glGetFloatv(gl.GL_CURRENT_NORMAL)],
+            bool(gl.glGetBooleanv(gl.GL_EDGE_FLAG)),
+        ]
+
+    draws = [
+        lambda: gl.glDrawArrays(gl.GL_TRIANGLES, 0, 3),
+        lambda: gl.glDrawElements(gl.GL_POINTS, 2, gl.GL_UNSIGNED_INT, np.array([3, 1], np.uint32)),
+        lambda: gl.glDrawArrays(gl.GL_POINTS, 0, 0),
+    ]
+    results = []
+    for edge_array in (False, True):
+        if edge_array:
+            gl.glEnableClientState(gl.GL_EDGE_FLAG_ARRAY)
+        for draw in draws:
+            for mode in (None, gl.GL_COMPILE, gl.GL_COMPILE_AND_EXECUTE):
+                gl.glColor4f(0.5, 0.5, 0.5, 0.5)
+                gl.glNormal3f(0, 1, 0)
+                gl.glEdgeFlag(gl.GL_TRUE)
+                if mode is None:
+                    draw()
+                    results.append(read())
+                    continue
+                gl.glNewList(7, mode)
+                draw()
+                gl.glEndList()
+                results.append(read())
+                gl.glCallList(7)
+                results.append(read())
+    return results
+
+
 # -- draw errors while compiling: recorded into the list ---------------------------------
 
 _BAD_DRAWS = [
@@ -279,6 +328,7 @@ def test_edge_flag_bytes_draw_as_mesa(mesa, scene):
 PROBES = [
     "edge_flag_bytes_read_back",
     "array_element_conversions",
+    "compiled_draws_set_current_values",
     "draw_errors_while_compiling",
     "matrix_products_with_infinities",
     "clip_planes_under_odd_modelviews",

@@ -10,7 +10,7 @@ from __future__ import annotations
 import pytest
 from differential import generator, runner
 from differential.campaign import Differ, run_campaign
-from differential.deviations import PAGE, load, page
+from differential.deviations import PAGE, list_modes, load, page
 from differential.program import program
 from differential.shrink import shrink
 
@@ -98,3 +98,26 @@ def test_deviation_page_is_generated_from_the_list():
     deviations = load()
     assert len({d.id for d in deviations}) == len(deviations)
     assert PAGE.read_text() == page(deviations), "run python3 -m tests.differential --write-page"
+
+
+def test_conditions_see_the_mode_of_the_list_being_compiled():
+    """A glBegin is attributed to compile-and-execute-primitive only while a
+    GL_COMPILE_AND_EXECUTE list is being compiled."""
+    compile_and_execute, compile_only = 0x1301, 0x1300
+    calls = [
+        ("glBegin", (0,)),
+        ("glNewList", (1, compile_and_execute)),
+        ("glBegin", (0,)),
+        ("glNewList", (2, compile_only)),  # an error: a list is being compiled
+        ("glEndList", ()),
+        ("glNewList", (0, compile_and_execute)),  # an error: list name 0
+        ("glBegin", (0,)),
+        ("glNewList", (3, compile_only)),
+        ("glBegin", (0,)),
+    ]
+    modes = list_modes(calls)
+    ce = compile_and_execute
+    assert modes == [0, 0, ce, ce, ce, 0, 0, 0, compile_only]
+    (entry,) = [d for d in load() if d.id == "compile-and-execute-primitive"]
+    matched = [i for i, (c, m) in enumerate(zip(calls, modes, strict=True)) if entry.matches(c, m)]
+    assert matched == [2]

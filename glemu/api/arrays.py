@@ -21,7 +21,7 @@ from ..pipeline import draw
 from ..state import ClientArray
 from .command import Command, compile_error, gl_command, record, validate_state
 from .convert import GL_DTYPES, floats
-from .vertex import PRIMITIVE_MODES, VARIANTS, glEdgeFlag
+from .vertex import PRIMITIVE_MODES, VARIANTS, edge_flag_value
 
 _INTEGER_TYPES = (
     E.GL_BYTE,
@@ -229,11 +229,18 @@ def _draw_indices(ctx: Context, mode: int, indices: np.ndarray) -> None:
     if not ctx.arrays[E.GL_VERTEX_ARRAY].enabled:
         return  # nothing to draw without positions
     fetched = fetch_arrays(ctx, indices)
-    if ctx.compiling is not None:
-        record(ctx, DRAW_FETCHED, (mode, fetched))
-        if not ctx.compile_and_execute:
-            return
+    if ctx.compiling is None:
+        _draw_fetched(ctx, mode, fetched)
+        return
+    record(ctx, DRAW_FETCHED, (mode, fetched))
+    if not ctx.compile_and_execute:
+        return
     _draw_fetched(ctx, mode, fetched)
+    # Mesa's vbo_save compiles the draw as a glArrayElement per index and executes that,
+    # so the enabled arrays' last element becomes current (calling the list does not).
+    if len(indices):
+        for name, values in _element_attributes(ctx, int(indices[-1])).items():
+            ctx.set_current(name, values)
 
 
 @gl_command(
@@ -287,24 +294,34 @@ _SUFFIXES = {
 }
 
 
-def glArrayElement(i: int) -> None:  # noqa: N802 - GL's name
-    """One vertex from the enabled arrays, as the equivalent glColor/glNormal/.../glVertex
-    calls (so it works in immediate mode and is read at once inside a display list): each
-    attribute converted as that call converts it (Mesa's _mesa_array_element calls them).
-    With the vertex array disabled the attributes are still set, as Mesa sets them."""
-    ctx = current_context()
-    index = np.array([int(i)], dtype=np.int64)
+def _element_attributes(ctx: Context, i: int) -> dict[str, tuple]:
+    """The current values the enabled attribute arrays' element ``i`` gives, each
+    converted as the equivalent glColor/glNormal/... call converts it (Mesa's
+    _mesa_array_element calls them)."""
+    index = np.array([i], dtype=np.int64)
+    values: dict[str, tuple] = {}
     for name, size in ATTRIBUTES:
         state = ctx.arrays[_ARRAY_OF_ATTRIBUTE[name]]
         if not state.enabled:
             continue
         raw = _gather(state, index)[0].tolist()
         if name == "edge_flag":
-            glEdgeFlag(raw[0])
+            values[name] = (edge_flag_value(raw[0]),)
             continue
-        values = floats(_SUFFIXES[state.type], tuple(raw), name in _NORMALIZED)
-        ctx.set_current(name, tuple(_padded(name, size, np.array([values]))[0].tolist()))
+        converted = floats(_SUFFIXES[state.type], tuple(raw), name in _NORMALIZED)
+        values[name] = tuple(_padded(name, size, np.array([converted]))[0].tolist())
+    return values
+
+
+def glArrayElement(i: int) -> None:  # noqa: N802 - GL's name
+    """One vertex from the enabled arrays, as the equivalent glColor/glNormal/.../glVertex
+    calls (so it works in immediate mode and is read at once inside a display list). With
+    the vertex array disabled the attributes are still set, as Mesa sets them."""
+    ctx = current_context()
+    for name, values in _element_attributes(ctx, int(i)).items():
+        ctx.set_current(name, values)
     if ctx.arrays[E.GL_VERTEX_ARRAY].enabled:
+        index = np.array([int(i)], dtype=np.int64)
         VARIANTS["glVertex4dv"](fetch_arrays(ctx, index)["positions"][0])  # type: ignore[index]
 
 

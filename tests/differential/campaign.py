@@ -17,7 +17,7 @@ from typing import Any
 from glemu.mesa import MesaRenderer, MesaUnavailable
 
 from . import runner
-from .deviations import Deviation, load
+from .deviations import Deviation, list_modes, load
 from .generator import generate, is_safe
 from .program import program
 from .runner import EPILOGUE, PROLOGUE, Call, first_mismatch
@@ -132,7 +132,8 @@ class Differ:
     def triggered(self, calls: list[Call], index: int) -> list[Deviation]:
         """The listed deviations whose calls occur up to the call at ``index``."""
         upto = (PROLOGUE + calls)[: index + 1]
-        return [d for d in self.deviations if any(d.matches(c) for c in upto)]
+        modes = list_modes(upto)
+        return [d for d in self.deviations if any(map(d.matches, upto, modes))]
 
     def explain(
         self, differing: list[tuple[list[Call], int]]
@@ -153,7 +154,11 @@ class Differ:
                 if not triggers:
                     continue  # final: what is left differs with no listed deviation
                 explained = explained + [d.id for d in triggers if d.id not in explained]
-                calls = [c for c in calls if not any(d.matches(c) for d in triggers)]
+                calls = [
+                    c
+                    for c, mode in zip(calls, list_modes(calls), strict=True)
+                    if not any(d.matches(c, mode) for d in triggers)
+                ]
                 results[i] = (explained, calls, None)
                 if is_safe(calls):
                     rerun.append(i)

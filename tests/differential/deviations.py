@@ -5,8 +5,10 @@ does and what glemu does, and whom glemu follows: ``mesa`` (glemu does as Mesa d
 tester sees no difference), ``spec`` (Mesa departs from the specification, glemu does not),
 or ``glemu-bug`` (glemu is wrong and is to be fixed; listed so that the tester reports it
 rather than fails on it). An entry the tester can meet has ``calls`` and ``when``: the
-commands that trigger it and a Python expression over their ``args`` (GL enum names are in
-scope). ``conformance/MESA_DEVIATIONS.md`` is generated from the list (:func:`page`).
+commands that trigger it and a Python expression over their ``args`` and ``list_mode``,
+the mode of the display list being compiled when the call is made (0 when none; see
+:func:`list_modes`; GL enum names are in scope). ``conformance/MESA_DEVIATIONS.md`` is
+generated from the list (:func:`page`).
 """
 
 from __future__ import annotations
@@ -38,12 +40,27 @@ class Deviation:
     calls: tuple[str, ...] = ()
     when: str = "True"
 
-    def matches(self, call: Call) -> bool:
+    def matches(self, call: Call, list_mode: int = 0) -> bool:
         name, args = call
         if name not in self.calls:
             return False
-        scope = {**_NAMES, "args": args}
+        scope = {**_NAMES, "args": args, "list_mode": list_mode}
         return bool(eval(self.when, {"__builtins__": {"len": len, "all": all}}, scope))  # noqa: S307
+
+
+def list_modes(calls: list[Call]) -> list[int]:
+    """For each call, the mode of the display list being compiled when it is made (0:
+    none), as far as the sequence's own glNewList and glEndList calls tell: a glNewList of
+    a valid name and mode starts one unless one is compiling, glEndList ends it."""
+    modes, mode = [], 0
+    for name, args in calls:
+        modes.append(mode)
+        if name == "glNewList" and not mode and int(args[0]) > 0:
+            if int(args[1]) in (E.GL_COMPILE, E.GL_COMPILE_AND_EXECUTE):
+                mode = int(args[1])
+        elif name == "glEndList":
+            mode = 0
+    return modes
 
 
 def load(path: Path = LIST) -> list[Deviation]:
