@@ -249,40 +249,54 @@ def _power(base: float, exponent: float) -> float:
 
 
 # Rows of the scratch array lighting works in: one column per point (structure of arrays,
-# so that the loops over points vectorize). Filled by ``load_point``: the eye-space
-# position and normal (reversed for the back face), and the material's terms with the
-# point's color where GL_COLOR_MATERIAL tracks it; then ``shade_points``' values per light.
-S_POSITION, S_NORMAL, S_AMBIENT, S_DIFFUSE, S_SPECULAR, S_EMISSION, S_SHININESS = (
-    0, 3, 6, 9, 13, 16, 19,
-)  # fmt: skip
-S_EYE = 20  # the unit direction to a local viewer
-S_ATTENUATION, S_SPOT, S_N_DOT_L, S_N_DOT_H = 23, 24, 25, 26
-SCRATCH_ROWS = 27
+# so that the loops over points vectorize). ``load_point`` fills the eye-space position,
+# normal and the point's color, ``load_terms`` the material's terms for each point's face
+# (the normal reversed for the back face), the color where GL_COLOR_MATERIAL tracks it;
+# then ``shade_points`` keeps its values per light in the rest.
+S_POSITION, S_NORMAL, S_COLOR = 0, 3, 6
+S_AMBIENT, S_DIFFUSE, S_SPECULAR, S_EMISSION, S_SHININESS = 10, 13, 17, 20, 23
+S_EYE = 24  # the unit direction to a local viewer
+S_ATTENUATION, S_SPOT, S_N_DOT_L, S_N_DOT_H = 27, 28, 29, 30
+SCRATCH_ROWS = 31
 
 
 @nb.njit(cache=True, inline="always")
-def load_point(
-    points: np.ndarray,
-    i: int,
-    position: tuple,
-    normal: tuple,
-    color: np.ndarray,
-    material: np.ndarray,
-    model: np.ndarray,
-    face: int,
-) -> None:
-    """Column ``i`` of ``points``: a point to light for ``face`` (0 front, 1 back: the
-    normal reversed and the back material)."""
+def load_point(points: np.ndarray, i: int, position: tuple, normal: tuple, color: tuple) -> None:
+    """Column ``i`` of ``points``: a point's eye-space position, normal and RGBA color."""
     for k in range(3):
         points[S_POSITION + k, i] = position[k]
-        points[S_NORMAL + k, i] = -normal[k] if face == 1 else normal[k]
-    for term, row, channels in (
-        (0, S_AMBIENT, 3), (1, S_DIFFUSE, 4), (2, S_SPECULAR, 3), (3, S_EMISSION, 3),
-    ):  # fmt: skip
-        tracked = model[P_TRACK + 4 * face + term] != 0.0
-        for c in range(channels):
-            points[row + c, i] = color[c] if tracked else material[face, 4 * term + c]
-    points[S_SHININESS, i] = material[face, M_SHININESS]
+        points[S_NORMAL + k, i] = normal[k]
+    for c in range(4):
+        points[S_COLOR + c, i] = color[c]
+
+
+@nb.njit(cache=True, inline="always")
+def load_terms(
+    points: np.ndarray,
+    count: int,
+    materials: np.ndarray,
+    rows: np.ndarray,
+    faces: np.ndarray,
+    model: np.ndarray,
+) -> None:
+    """The material terms of the first ``count`` points: point i is lit for faces[i] (0
+    front, 1 back: its normal is reversed here) with materials[rows[i], faces[i]]."""
+    tracking = np.empty(8, np.bool_)
+    for k in range(8):
+        tracking[k] = model[P_TRACK + k] != 0.0
+    for i in range(count):
+        face = faces[i]
+        material = materials[rows[i], face]
+        for term, row, channels in (
+            (0, S_AMBIENT, 3), (1, S_DIFFUSE, 4), (2, S_SPECULAR, 3), (3, S_EMISSION, 3),
+        ):  # fmt: skip
+            tracked = tracking[4 * face + term]
+            for c in range(channels):
+                points[row + c, i] = points[S_COLOR + c, i] if tracked else material[4 * term + c]
+        points[S_SHININESS, i] = material[M_SHININESS]
+        if face == 1:
+            for k in range(3):
+                points[S_NORMAL + k, i] = -points[S_NORMAL + k, i]
 
 
 @nb.njit(cache=True, inline="always", error_model="numpy")
@@ -418,21 +432,21 @@ def light_vertices(
     for first in nb.prange((n + chunk - 1) // chunk):
         points = np.empty((SCRATCH_ROWS, chunk))
         lit = np.empty((8, chunk))
+        point_faces = np.empty(chunk, np.int64)
         start = first * chunk
         count = min(n, start + chunk) - start
-        for face in range(faces):
-            for i in range(count):
-                v = start + i
-                load_point(
-                    points,
-                    i,
-                    (eye[v, 0], eye[v, 1], eye[v, 2]),
-                    (normals[v, 0], normals[v, 1], normals[v, 2]),
-                    colors[v],
-                    materials[material_rows[v]],
-                    model,
-                    face,
-                )
+        for i in range(count):
+            v = start + i
+            load_point(
+                points,
+                i,
+                (eye[v, 0], eye[v, 1], eye[v, 2]),
+                (normals[v, 0], normals[v, 1], normals[v, 2]),
+                (colors[v, 0], colors[v, 1], colors[v, 2], colors[v, 3]),
+            )
+        for face in range(faces):  # the back's terms (and reversed normals) after the front's
+            point_faces[:] = face
+            load_terms(points, count, materials, material_rows[start:], point_faces, model)
             shade_points(points, count, lights, model, lit)
             for i in range(count):
                 for c in range(4 * parts):

@@ -33,7 +33,7 @@ import numpy as np
 from llvmlite import ir
 from numba.extending import intrinsic
 
-from .lighting import SCRATCH_ROWS, load_point, shade_points
+from .lighting import SCRATCH_ROWS, load_point, load_terms, shade_points
 
 FIXED_ONE = 256  # 1/256 pixel subpixel precision (8 bits)
 DEPTH_MAX = float((1 << 24) - 1)
@@ -489,11 +489,12 @@ def _rasterize_phong(
         points = np.empty((SCRATCH_ROWS, capacity))
         lit = np.empty((8, capacity))
         at = np.empty((capacity, 2), np.int64)  # each gathered fragment's (y, x)
+        rows = np.empty(capacity, np.int64)  # and its primitive's material row and face
+        sides = np.empty(capacity, np.int64)
         gathered = 0
         for t in range(edges.shape[0]):
             if not live[t]:
                 continue
-            material = materials[material_rows[t]]
             for y in range(max(bounds[t, 1], band_top), min(bounds[t, 3], band_bottom) + 1):
                 x_first, span, count = _row_fragments(
                     edges, bounds, planes, t, y, stippled, stipple,
@@ -502,24 +503,27 @@ def _rasterize_phong(
                 if count == 0:
                     continue
                 if gathered + count > capacity:
-                    _light_fragments(points, lit, at, gathered, lights, model, color, color_mask)
+                    _light_fragments(
+                        points, lit, at, rows, sides, gathered, lights, model, materials,
+                        color, color_mask,
+                    )  # fmt: skip
                     gathered = 0
                 fy = np.float32(y)
                 _inverse_w(planes, t, x_first, span, fy, inverse_w)
                 for i in range(span):
                     if passed[i]:
                         fx = np.float32(x_first + i)
-                        _load_fragment(
-                            points, gathered, planes, t, fx, fy, inverse_w[i], faces[t],
-                            material, model,
-                        )  # fmt: skip
+                        _load_fragment(points, gathered, planes, t, fx, fy, inverse_w[i])
                         at[gathered, 0], at[gathered, 1] = y, x_first + i
+                        rows[gathered], sides[gathered] = material_rows[t], faces[t]
                         gathered += 1
-        _light_fragments(points, lit, at, gathered, lights, model, color, color_mask)
+        _light_fragments(
+            points, lit, at, rows, sides, gathered, lights, model, materials, color, color_mask
+        )
 
 
 @nb.njit(cache=True, inline="always")
-def _load_fragment(points, k, planes, t, fx, fy, rw, face, material, model) -> None:
+def _load_fragment(points, k, planes, t, fx, fy, rw) -> None:
     """Per-pixel lighting's point k: the perspective-correct eye position and normal
     (renormalized), and the vertex color for color material."""
     px = _evaluate(planes, t, 2 + PHONG_EYE, fx, fy) * rw
@@ -536,16 +540,16 @@ def _load_fragment(points, k, planes, t, fx, fy, rw, face, material, model) -> N
         np.float64(_evaluate(planes, t, 4 + PHONG_COLOR, fx, fy) * rw),
         np.float64(_evaluate(planes, t, 5 + PHONG_COLOR, fx, fy) * rw),
     )
-    load_point(
-        points, k, (px, py, pz), (nx * inv, ny * inv, nz * inv), vertex_color, material, model,
-        face,
-    )  # fmt: skip
+    load_point(points, k, (px, py, pz), (nx * inv, ny * inv, nz * inv), vertex_color)
 
 
 @nb.njit(cache=True, inline="always")
-def _light_fragments(points, lit, at, count, lights, model, color, color_mask) -> None:
-    """Light the ``count`` gathered fragments and write them: primary plus secondary,
-    each clamped, in float32."""
+def _light_fragments(
+    points, lit, at, rows, sides, count, lights, model, materials, color, color_mask
+) -> None:
+    """Light the ``count`` gathered fragments, each with its primitive's material row and
+    face, and write them: primary plus secondary, each clamped, in float32."""
+    load_terms(points, count, materials, rows, sides, model)
     shade_points(points, count, lights, model, lit)
     for k in range(count):
         y, x = at[k, 0], at[k, 1]
