@@ -381,18 +381,26 @@ def shade_points(
                 n_dot_l[i] = nx[i] * lx + ny[i] * ly + nz[i] * lz
                 n_dot_h[i] = _half_vector_term(nx[i], ny[i], nz[i], lx, ly, lz, ex[i], ey[i], ez[i])
         # Pass 2: the spot's cosine and n.h raised to their exponents, computed for every
-        # point and then selected, so that the loops vectorize.
+        # point and then selected, so that the loops vectorize; skipped when no point is
+        # inside the spot's cone, or none faces the light (the values are then unused).
         if spot:
             cos_cutoff, exponent = light[L_SPOT_COS_CUTOFF], light[L_SPOT_EXPONENT]
-            raised = exponent != 0.0
+            inside = 0
+            for i in range(count):
+                inside += spot_cosine[i] > cos_cutoff
+            raised = exponent != 0.0 and inside > 0
             for i in range(count):
                 powered = _power(spot_cosine[i], exponent) if raised else 1.0
                 spotted = attenuation[i] * powered
                 attenuation[i] = spotted if spot_cosine[i] > cos_cutoff else 0.0
+        facing = 0
         for i in range(count):
-            powered = _power(n_dot_h[i], shininess[i])
-            powered = 1.0 if shininess[i] == 0.0 else powered
-            n_dot_h[i] = powered if n_dot_l[i] > 0.0 else n_dot_h[i]
+            facing += n_dot_l[i] > 0.0
+        if facing > 0:
+            for i in range(count):
+                powered = _power(n_dot_h[i], shininess[i])
+                powered = 1.0 if shininess[i] == 0.0 else powered
+                n_dot_h[i] = powered if n_dot_l[i] > 0.0 else n_dot_h[i]
         # Pass 3: the sums; the specular term only where n.l > 0.
         for c in range(3):
             light_ambient, light_diffuse = light[L_AMBIENT + c], light[L_DIFFUSE + c]
