@@ -222,10 +222,14 @@ def _common_row(arrays: list[np.ndarray]) -> np.ndarray | None:
     if first.strides[0] != 0 or not len(first):
         return None
     row = first[0].tobytes()
+    # Views of one whole row with first's strides (``_constant``'s) are equal to it.
+    base = first.base
+    if base is None or base.shape != first.shape[1:] or first.strides[1] != base.itemsize:
+        base = None
     for array in arrays[1:]:
-        if array.base is not first.base and (
-            array.strides[0] != 0 or not len(array) or array[0].tobytes() != row
-        ):
+        if base is not None and array.base is base and array.strides == first.strides:
+            continue
+        if array.strides[0] != 0 or not len(array) or array[0].tobytes() != row:
             return None
     return first[0]
 

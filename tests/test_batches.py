@@ -116,6 +116,21 @@ def test_joined_constants_stay_constant_and_the_rest_is_c_ordered():
     assert mixed.texcoord.strides[0] == 0  # the same in all three
 
 
+def test_constants_viewing_other_rows_of_one_array_are_not_joined_as_one():
+    table = np.array([[1.0, 1.0, 1.0, 1.0], [0.0, 0.0, 0.0, 1.0]])
+    parts = [
+        Vertices(
+            positions=np.zeros((2, 4), np.float32),
+            color=np.ndarray((2, 4), np.float64, table, 8 * 4 * row, (0, 8)),
+            normal=np.zeros((2, 3)),
+            texcoord=np.zeros((2, 4)),
+            edge_flag=np.ones((2, 1)),
+        )
+        for row in (0, 1)
+    ]
+    assert Vertices.joined(parts).color[:, 0].tolist() == [1, 1, 0, 0]
+
+
 def test_positions_from_glvertex_are_float32_and_join_with_float64_ones():
     """Positions are rounded to float32 when frozen, as the vertex stage (and Mesa at the
     call) rounds them; vertex arrays give float64, and joining keeps every value."""
