@@ -203,6 +203,68 @@ def draw_errors_while_compiling(gl) -> list:
     return results
 
 
+# -- primitives in a GL_COMPILE_AND_EXECUTE list: executed when vbo_save flushes them ------
+
+_COLOR, _WIDTH, _EDGE = 0x0B00, 0x0B21, 0x0B43  # GL_CURRENT_COLOR, GL_LINE_WIDTH, GL_EDGE_FLAG
+_RED = ("glColor3f", (1, 0, 0))
+_PRIMITIVE_CASES = {
+    "a query inside": [("glBegin", (0,)), ("glGetFloatv", (_WIDTH,)), ("glEnd", ())],
+    "a query after": [("glBegin", (0,)), _RED, ("glVertex2f", (0, 0)), ("glEnd", ())]
+    + [("glGetFloatv", (_COLOR,))],
+    "a command after": [("glBegin", (0,)), _RED, ("glVertex2f", (0, 0)), ("glEnd", ())]
+    + [("glLineWidth", (2,)), ("glGetFloatv", (_COLOR,))],
+    "no vertex": [("glBegin", (0,)), _RED, ("glEdgeFlag", (0,)), ("glEnd", ())],
+    "a command inside": [("glBegin", (0,)), ("glLineWidth", (3,)), ("glEnd", ())],
+    "glBegin inside": [("glBegin", (0,)), ("glBegin", (0,)), ("glEnd", ()), ("glEnd", ())],
+    "a bad glMaterial inside": [("glBegin", (9,)), ("glMaterialf", (0, 0x1600, 0.0))]
+    + [("glEnd", ())],
+    "a bad mode": [("glBegin", (0x20,)), ("glVertex2f", (0, 0)), ("glEnd", ())],
+    "glEnd alone": [("glEnd", ())],
+    "two primitives": [("glBegin", (1,)), ("glVertex2f", (0, 0)), ("glVertex2f", (1, 0))]
+    + [("glEnd", ()), _RED, ("glGetFloatv", (_COLOR,)), ("glBegin", (0,)), ("glEnd", ())],
+}
+
+
+def compile_and_execute_primitives(gl) -> list:
+    """Each case compiled into a GL_COMPILE_AND_EXECUTE list and then called: the error
+    after every call, queries, and the current color, edge flag and line width after
+    glEndList and after glCallList."""
+    results = []
+    for name, steps in _PRIMITIVE_CASES.items():
+        gl.glColor3f(1, 1, 1)
+        gl.glEdgeFlag(1)
+        gl.glLineWidth(1)
+        gl.glNewList(1, gl.GL_COMPILE_AND_EXECUTE)
+        for command, args in steps:
+            value = getattr(gl, command)(*args)
+            value = None if value is None else [float(v) for v in np.reshape(value, -1)]
+            results.append((name, command, value, int(gl.glGetError())))
+        gl.glEndList()
+        # Calling a list whose primitive has no vertex gives Mesa's garbage current values
+        # (list-primitive-without-vertex-current-color in mesa_deviations.toml).
+        for step in ("glEndList",) if name == "no vertex" else ("glEndList", "glCallList"):
+            if step == "glCallList":
+                gl.glCallList(1)
+            state = [float(v) for v in gl.glGetFloatv(gl.GL_CURRENT_COLOR)]
+            state += [float(gl.glGetFloatv(_EDGE)), float(gl.glGetFloatv(_WIDTH))]
+            results.append((name, step, int(gl.glGetError()), state))
+    return results
+
+
+def test_compile_and_execute_primitives_as_mesa(mesa_unchecked):
+    """With PyOpenGL's checking off on both sides: the probe reads the errors itself,
+    between glBegin and glEnd too."""
+    from glemu.api.command import Settings
+
+    checking, Settings.error_checking = Settings.error_checking, False
+    try:
+        ours = run_glemu("test_api_against_mesa:compile_and_execute_primitives")
+    finally:
+        Settings.error_checking = checking
+    theirs = mesa_unchecked.run("test_api_against_mesa:compile_and_execute_primitives")
+    assert_same_observations(ours, theirs)
+
+
 # -- matrices: Mesa's flags decide the product, its analysis the inverse -------------------
 
 _INF = float("inf")
@@ -317,6 +379,16 @@ def clip_planes_under_odd_modelviews(gl) -> list:
             gl.glClipPlane(gl.GL_CLIP_PLANE0, plane)
             results.append((name, plane, _named(gl.glGetClipPlane(gl.GL_CLIP_PLANE0))))
     return results
+
+
+@pytest.fixture(scope="module")
+def mesa_unchecked():
+    """Mesa with PyOpenGL's error checking off, for probes that read errors themselves."""
+    from glemu.mesa import MesaRenderer
+
+    renderer = MesaRenderer(error_checking=False)
+    yield renderer
+    renderer.close()
 
 
 @pytest.mark.parametrize("scene", ["edge_flag_bytes_immediate", "edge_flag_bytes_from_arrays"])

@@ -92,6 +92,11 @@ def test_generated_sequences_are_safe_for_mesa():
     inside = [("glNewList", (2, 0x1300)), ("glBegin", (0,)), ("glCallList", (3,))]
     assert not generator.is_safe(inside)
     assert generator.is_safe([("glNewList", (2, 0x1300)), ("glCallList", (3,))])
+    # An attribute first given after a vertex, in a list that has called a list (Mesa
+    # crashes at the attribute).
+    primitive = [("glBegin", (7,)), ("glVertex4s", (0, 0, 1, 1)), ("glNormal3i", (1, 0, 0))]
+    assert not generator.is_safe([("glNewList", (1, 0x1301)), ("glCallList", (6,)), *primitive])
+    assert generator.is_safe([("glNewList", (1, 0x1301)), *primitive])
 
 
 def test_deviation_page_is_generated_from_the_list():
@@ -101,7 +106,7 @@ def test_deviation_page_is_generated_from_the_list():
 
 
 def test_conditions_see_the_mode_of_the_list_being_compiled():
-    """A glBegin is attributed to compile-and-execute-primitive only while a
+    """A glBegin is attributed to compile-and-execute-primitive-format-grows only while a
     GL_COMPILE_AND_EXECUTE list is being compiled."""
     compile_and_execute, compile_only = 0x1301, 0x1300
     calls = [
@@ -118,6 +123,6 @@ def test_conditions_see_the_mode_of_the_list_being_compiled():
     modes = list_modes(calls)
     ce = compile_and_execute
     assert modes == [0, 0, ce, ce, ce, 0, 0, 0, compile_only]
-    (entry,) = [d for d in load() if d.id == "compile-and-execute-primitive"]
+    (entry,) = [d for d in load() if d.id == "compile-and-execute-primitive-format-grows"]
     matched = [i for i, (c, m) in enumerate(zip(calls, modes, strict=True)) if entry.matches(c, m)]
     assert matched == [2]

@@ -19,7 +19,14 @@ from ..batch import ATTRIBUTES, Vertices
 from ..context import Context, current_context
 from ..pipeline import draw
 from ..state import ClientArray
-from .command import Command, compile_error, gl_command, record, validate_state
+from .command import (
+    Command,
+    compile_error,
+    gl_command,
+    record,
+    run_compiled_primitives,
+    validate_state,
+)
 from .convert import GL_DTYPES, floats
 from .vertex import PRIMITIVE_MODES, VARIANTS, edge_flag_value
 
@@ -212,6 +219,9 @@ def _validated(ctx: Context, error: int) -> bool:
     """Whether a draw with this argument error goes on, the state validated where Mesa
     validates it: before checking the arguments, but while compiling (vbo_save) only
     after they passed."""
+    if ctx.compiling is not None and ctx.compiling.primitive_open:
+        compile_error(ctx, E.GL_INVALID_OPERATION)  # inside the list's glBegin (vbo_save)
+        return False
     if ctx.compiling is None:
         validate_state(ctx)
     if error:
@@ -232,6 +242,7 @@ def _draw_indices(ctx: Context, mode: int, indices: np.ndarray) -> None:
     if ctx.compiling is None:
         _draw_fetched(ctx, mode, fetched)
         return
+    run_compiled_primitives(ctx)  # drawn in order after the list's primitives
     record(ctx, DRAW_FETCHED, (mode, fetched))
     if not ctx.compile_and_execute:
         return

@@ -97,23 +97,87 @@ class Command:
         return self.impl(ctx, *args)
 
 
+class CompilingList(list):
+    """The ops of the display list being compiled, with what Mesa's vbo_save keeps of its
+    primitives: whether a glBegin compiled into the list is open (``primitive_open``: the
+    context is not inside glBegin/glEnd then, commands allowed there are compiled into the
+    primitive and any other compiled command is an error), and where the primitives
+    compiled but not yet executed start (``unexecuted``: GL_COMPILE_AND_EXECUTE runs them
+    when the next command is compiled, or at glEndList, as vbo_save flushes them then)."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.primitive_open = False
+        self.unexecuted: int | None = None
+
+
 def record(ctx: Context, command: Command, args: tuple) -> None:
     """Append an op to the list being compiled, after the vertices collected before it."""
     flush_list_vertices(ctx)
     ctx.compiling.append((command, args))  # type: ignore[union-attr]
 
 
+def compile_command(ctx: Context, command: Command, args: tuple) -> bool:
+    """Compile a command into the list; whether it is to be executed now."""
+    ops: CompilingList = ctx.compiling  # type: ignore[assignment]
+    if ops.primitive_open and not command.allowed_in_begin:
+        compile_error(ctx, E.GL_INVALID_OPERATION)  # not allowed in the list's glBegin
+        return False
+    if ops.primitive_open or _opens_primitive(command, args):
+        record(ctx, command, args)
+        if ops.unexecuted is None:
+            ops.unexecuted = len(ops) - 1
+        ops.primitive_open = command.name != "glEnd"
+        return False
+    run_compiled_primitives(ctx)
+    record(ctx, command, args)
+    return ctx.compile_and_execute
+
+
+def _opens_primitive(command: Command, args: tuple) -> bool:
+    from .vertex import PRIMITIVE_MODES
+
+    return command.name == "glBegin" and args[0] in PRIMITIVE_MODES
+
+
+def run_compiled_primitives(ctx: Context) -> None:
+    """GL_COMPILE_AND_EXECUTE: execute the primitives compiled since the last command,
+    as vbo_save does when it flushes them; one without vertices sets no current values,
+    as Mesa replays the values with the vertices."""
+    ops: CompilingList = ctx.compiling  # type: ignore[assignment]
+    start, ops.unexecuted = ops.unexecuted, None
+    if start is None or not ctx.compile_and_execute:
+        return
+    from .vertex import APPEND_SEGMENT
+
+    primitive: list = []
+    for command, args in ops[start:]:
+        if command is RECORDED_ERROR:
+            continue  # set when it was compiled
+        primitive.append((command, args))
+        if command.name == "glEnd":
+            if any(c is APPEND_SEGMENT and len(a[0].positions) for c, a in primitive):
+                for op, op_args in primitive:
+                    op.execute(ctx, op_args)
+            primitive = []
+
+
 def flush_list_vertices(ctx: Context) -> None:
-    """Record the vertex data collected while compiling as one op (see ``append_segment``)."""
+    """Record the vertex data collected while compiling as one op (see ``append_segment``);
+    outside the list's primitives, GL_COMPILE_AND_EXECUTE executes it at once."""
     pending = ctx.list_vertices
-    if pending is None or ctx.compiling is None:
+    ops: CompilingList | None = ctx.compiling  # type: ignore[assignment]
+    if pending is None or ops is None:
         return
     segment = pending.freeze()
     if len(segment.positions) or any(len(at) for at, _ in segment.events.values()):
         from .vertex import APPEND_SEGMENT
 
-        ctx.compiling.append((APPEND_SEGMENT, (segment,)))
-        if ctx.compile_and_execute:
+        inside = ops.primitive_open
+        if not inside:
+            run_compiled_primitives(ctx)
+        ops.append((APPEND_SEGMENT, (segment,)))
+        if ctx.compile_and_execute and not inside:
             APPEND_SEGMENT.execute(ctx, (segment,))
     ctx.list_vertices = type(pending)()
     ctx.vertex_sink = ctx.list_vertices
@@ -174,8 +238,7 @@ def gl_command(
                 Settings.between_begin_and_end_calls = opens
             if ctx.compiling is not None:
                 if compiled:
-                    record(ctx, command, args)
-                    if not ctx.compile_and_execute:
+                    if not compile_command(ctx, command, args):
                         return None
                 else:
                     flush_list_vertices(ctx)

@@ -13,7 +13,7 @@ from .. import matrices as M
 from .. import state as S
 from ..context import Context, _current, current_context
 from ..lighting import FACES, material_change
-from .command import gl_command
+from .command import compile_error, gl_command
 from .convert import components
 from .queries import round_half_away, scaled_to_int
 
@@ -225,9 +225,11 @@ def _material(name: str, vector: bool, integer: bool):
     return material
 
 
-@gl_command("glMaterial", allowed_in_begin=True)
+@gl_command("glMaterial", allowed_in_begin=True, compiled=False)
 def _material_error(ctx: Context, error: int) -> None:
-    ctx.set_error(error)
+    # While compiling, recorded into the list (and set now by GL_COMPILE_AND_EXECUTE, even
+    # inside the list's glBegin, as vbo_save's glMaterial does).
+    compile_error(ctx, error)
 
 
 MATERIAL_VARIANTS = {

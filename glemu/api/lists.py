@@ -10,7 +10,7 @@ from .. import enums as E
 from .. import state as S
 from ..batch import VertexBatch
 from ..context import Context
-from .command import flush_list_vertices, gl_command
+from .command import CompilingList, flush_list_vertices, gl_command, run_compiled_primitives
 from .list_batches import fuse_batches
 from .queries import refused_in_begin
 
@@ -68,7 +68,7 @@ def new_list(ctx: Context, name: int, mode: int) -> None:
     if mode not in (E.GL_COMPILE, E.GL_COMPILE_AND_EXECUTE):
         ctx.set_error(E.GL_INVALID_ENUM)
         return
-    ctx.compiling = []
+    ctx.compiling = CompilingList()
     ctx.compiling_name = name
     ctx.compile_and_execute = mode == E.GL_COMPILE_AND_EXECUTE
     ctx.list_vertices = VertexBatch()
@@ -87,6 +87,7 @@ def end_list(ctx: Context) -> None:
         ctx.set_error(E.GL_INVALID_OPERATION)
         return
     flush_list_vertices(ctx)
+    run_compiled_primitives(ctx)
     ctx.lists[ctx.compiling_name] = fuse_batches(ctx.compiling)
     ctx.highest_list_name = max(ctx.highest_list_name, ctx.compiling_name)
     ctx.compiling = None

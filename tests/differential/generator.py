@@ -157,9 +157,12 @@ class Safety:
         self.begin_in_list = False
         # Mesa 22.3 also crashes at a glCallList compiled after a glBegin/glEnd in the list
         # in which an attribute was first given after a vertex (the saved vertex format
-        # grows inside the primitive), until the list ends.
+        # grows inside the primitive), until the list ends; and, once a glCallList has been
+        # compiled into the list, at such an attribute itself (seed 1 of the long run: e.g.
+        # glNewList, glCallList(6), glBegin(GL_QUADS), glVertex4s, glNormal3i).
         self.vertex_in_list_begin = False
         self.format_grew_in_list = False
+        self.called_in_list = False  # a glCallList compiled since the last glEndList
 
     def allows(self, call: Call) -> bool:
         name, args = call
@@ -169,6 +172,8 @@ class Safety:
             return not self.compiling
         if name == "glEndList":
             return not self.begin_in_list
+        if self.called_in_list and self.vertex_in_list_begin and _is_attribute(name):
+            return False
         if name == "glCallList" and self.compiling:
             return (
                 self.calls_in_list == 0
@@ -189,12 +194,14 @@ class Safety:
             self.compiling.clear()
             self.begin_in_list = False
             self.format_grew_in_list = False
+            self.called_in_list = False
         elif self.begin_in_list and _is_vertex(name):
             self.vertex_in_list_begin = True
         elif self.begin_in_list and self.vertex_in_list_begin and _is_attribute(name):
             self.format_grew_in_list = True
         elif name == "glCallList":
             self.calls_in_list += 1 if self.compiling else 0
+            self.called_in_list = self.called_in_list or bool(self.compiling)
             self.maybe_inside = True
         elif name in ("glBegin", "glCallLists"):
             self.maybe_inside = True
