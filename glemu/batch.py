@@ -86,8 +86,9 @@ class Segment:
     events: dict[str, tuple[np.ndarray, np.ndarray]]
     # What depends on the segment alone, computed once (a display list's segment is
     # resolved at every call): "given:<name>" the per-vertex values of an attribute from
-    # its first event on; "resolved" the last (key, Vertices) of ``resolve``; "last" and
-    # "materials" the values of ``last_values`` and ``material_changes``.
+    # its first event on; "depends" the attributes whose current values it takes;
+    # "resolved" the last (key, Vertices) of ``resolve``; "last" and "materials" the
+    # values of ``last_values`` and ``material_changes``.
     _cache: dict = field(default_factory=dict, compare=False, repr=False)
 
     def _given(self, name: str) -> np.ndarray:
