@@ -49,6 +49,11 @@ DEPTH_GREATER, DEPTH_NOTEQUAL, DEPTH_GEQUAL, DEPTH_ALWAYS = 4, 5, 6, 7
 # Where each RGBA channel's byte sits in a pixel read as one native uint32.
 CHANNEL_SHIFTS = (0, 8, 16, 24) if sys.byteorder == "little" else (24, 16, 8, 0)
 
+# A row's passes over scratch arrays (depths, 1/w, colors) run on past its span to a
+# multiple of ROW_PAD fragments where the arrays have room, so that no scalar loop finishes
+# them (LLVM's vector loops leave up to 31 fragments to one, a cost per row).
+ROW_PAD = 32
+
 # Columns of the per-vertex window array.
 WX, WY, WZ, WINV_W = 0, 1, 2, 3
 
@@ -289,6 +294,12 @@ PHONG_EYE, PHONG_NORMAL, PHONG_COLOR, PHONG_WIDTH = 0, 3, 6, 10
 
 
 @nb.njit(cache=True, inline="always")
+def _padded(span: int, scratch: np.ndarray) -> int:
+    """``span`` rounded up to a multiple of ROW_PAD, within ``scratch``'s last axis."""
+    return min(-(-span // ROW_PAD) * ROW_PAD, scratch.shape[-1])
+
+
+@nb.njit(cache=True, inline="always")
 def _row_fragments(
     edges: np.ndarray,
     bounds: np.ndarray,
@@ -325,7 +336,7 @@ def _row_fragments(
     fy = np.float32(y)
     # The plane's terms as locals, so the loop keeps them in registers and vectorizes.
     z0, dzdx, dzdy = planes[t, 1, 0], planes[t, 1, 1], planes[t, 1, 2]
-    for i in range(span):
+    for i in range(_padded(span, depths)):
         z = _fma32(dzdy, fy, _fma32(dzdx, np.float32(x_first + i), z0))
         z = min(max(z, np.float32(0.0)), np.float32(1.0))
         depths[i] = np.uint32(np.rint(np.float32(z * np.float32(DEPTH_MAX))))
@@ -350,16 +361,23 @@ def _row_fragments(
 @nb.njit(cache=True, inline="always")
 def _inverse_w(planes: np.ndarray, t: int, x_first: int, span: int, fy: np.float32, out):
     w0, dwdx, dwdy = planes[t, 0, 0], planes[t, 0, 1], planes[t, 0, 2]
-    for i in range(span):
+    n = _padded(span, out)
+    if dwdx == 0 and dwdy == 0:
+        # Affine (an orthographic projection): a zero slope times x >= 0 adds the slope's
+        # zero whatever x is, so 1/w is the same at every pixel center of the row.
+        out[:n] = np.float32(1.0) / _fma32(dwdy, fy, _fma32(dwdx, np.float32(x_first), w0))
+        return
+    for i in range(n):
         out[i] = np.float32(1.0) / _fma32(dwdy, fy, _fma32(dwdx, np.float32(x_first + i), w0))
 
 
 @nb.njit(cache=True, inline="always")
 def _perspective_span(planes, t, p, x_first, span, fy, inverse_w, out, add=False) -> None:
-    """out[:span] = (or, with ``add``, +=) plane p at the row's pixel centers times 1/w; the
-    plane's terms are locals so that the loop keeps them in registers and vectorizes."""
+    """out[:span] = (or, with ``add``, +=) plane p at the row's pixel centers times 1/w, and
+    on to the padding; the plane's terms are locals so that the loop keeps them in
+    registers and vectorizes."""
     a0, dadx, dady = planes[t, p, 0], planes[t, p, 1], planes[t, p, 2]
-    for i in range(span):
+    for i in range(_padded(span, out)):
         a = _fma32(dady, fy, _fma32(dadx, np.float32(x_first + i), a0)) * inverse_w[i]
         out[i] = out[i] + a if add else a
 
@@ -415,10 +433,10 @@ def _rasterize(
     for band in nb.prange(bands):
         band_top = band * rows_per_band
         band_bottom = min(height, band_top + rows_per_band) - 1
-        depths = np.empty(width, np.uint32)
+        depths = np.empty(width + ROW_PAD, np.uint32)
         passed = np.empty(width, np.bool_)
-        inverse_w = np.empty(width, np.float32)
-        values = np.empty((4, width), np.float32)
+        inverse_w = np.empty(width + ROW_PAD, np.float32)
+        values = np.empty((4, width + ROW_PAD), np.float32)
         flat_rgba = np.empty(4, np.float32)
         for t in range(edges.shape[0]):
             if not live[t]:
