@@ -54,6 +54,10 @@ CHANNEL_SHIFTS = (0, 8, 16, 24) if sys.byteorder == "little" else (24, 16, 8, 0)
 # them (LLVM's vector loops leave up to 31 fragments to one, a cost per row).
 ROW_PAD = 32
 
+# Fewer triangles than this are set up by the calling thread alone: waking Numba's other
+# threads would cost more than their share (far more on a machine busy with other work).
+SERIAL_SETUP = 256
+
 # Columns of the per-vertex window array.
 WX, WY, WZ, WINV_W = 0, 1, 2, 3
 
@@ -726,25 +730,31 @@ def setup_triangles(
     prims.stippled[:] = stippled
     if m == 0:
         return prims
-    _setup(
-        np.ascontiguousarray(window, np.float64),
-        np.ascontiguousarray(attributes, np.float64),
-        np.ascontiguousarray(triangles, np.int64),
-        cull,
-        front_ccw,
-        shading == SHADE_FLAT,
-        two_sided,
-        two_sided and shading != SHADE_PHONG,
-        face_width,
-        np.asarray(clip_rect, np.int64),
-        np.float32(offset[0]),
-        np.float32(offset[1]),
-        prims.edges,
-        prims.bounds,
-        prims.planes,
-        prims.faces,
-        prims.live,
-    )
+    threads = nb.get_num_threads()
+    if m < SERIAL_SETUP:
+        nb.set_num_threads(1)
+    try:
+        _setup(
+            np.ascontiguousarray(window, np.float64),
+            np.ascontiguousarray(attributes, np.float64),
+            np.ascontiguousarray(triangles, np.int64),
+            cull,
+            front_ccw,
+            shading == SHADE_FLAT,
+            two_sided,
+            two_sided and shading != SHADE_PHONG,
+            face_width,
+            np.asarray(clip_rect, np.int64),
+            np.float32(offset[0]),
+            np.float32(offset[1]),
+            prims.edges,
+            prims.bounds,
+            prims.planes,
+            prims.faces,
+            prims.live,
+        )
+    finally:
+        nb.set_num_threads(threads)
     return prims
 
 
