@@ -484,6 +484,7 @@ def eye_normals(normals: np.ndarray, modelview: np.ndarray, normalize: bool, res
             # Mesa: 1 / length of the inverse's third row (entries 2, 6, 10 column-major).
             eye = eye / math.sqrt(float(inverse[2] @ inverse[2]))
         if normalize:
-            lengths = np.sqrt((eye * eye).sum(axis=1))
-            eye = np.where(lengths[:, None] > 0, eye / lengths[:, None], eye)
+            x, y, z = eye[:, 0], eye[:, 1], eye[:, 2]
+            lengths = np.sqrt(x * x + y * y + z * z)[:, None]  # the sum's order of .sum()
+            np.divide(eye, lengths, out=eye, where=lengths > 0)  # eye is the product's
     return eye
