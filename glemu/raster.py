@@ -299,7 +299,10 @@ PHONG_EYE, PHONG_NORMAL, PHONG_COLOR, PHONG_WIDTH = 0, 3, 6, 10
 
 @nb.njit(cache=True, inline="always")
 def _padded(span: int, scratch: np.ndarray) -> int:
-    """``span`` rounded up to a multiple of ROW_PAD, within ``scratch``'s last axis."""
+    """``span`` rounded up to a multiple of ROW_PAD, within ``scratch``'s last axis; a
+    span shorter than ROW_PAD is left as it is (a scalar loop is faster there)."""
+    if span < ROW_PAD:
+        return span
     return min(-(-span // ROW_PAD) * ROW_PAD, scratch.shape[-1])
 
 
