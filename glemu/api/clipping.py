@@ -27,14 +27,6 @@ def _plane_index(ctx: Context, plane: int) -> int | None:
     return index
 
 
-def _inverse(matrix: np.ndarray) -> np.ndarray:
-    # A singular matrix has no inverse; Mesa then keeps the identity as its inverse.
-    with np.errstate(all="ignore"):
-        if not np.isfinite(matrix).all() or np.linalg.det(matrix.astype(np.float64)) == 0.0:
-            return np.eye(4)
-        return np.linalg.inv(matrix.astype(np.float64))
-
-
 def row_times_matrix(plane: np.ndarray, matrix: np.ndarray) -> np.ndarray:
     """plane^T M in float32, summed left to right as Mesa's _mesa_transform_vector does."""
     p = plane.astype(np.float32)
@@ -65,10 +57,10 @@ def get_clip_plane(ctx: Context, plane: int) -> np.ndarray | None:
     return np.array(ctx.transform.clip_planes[index], np.float64)
 
 
-def clip_space_planes(ctx: Context, projection: np.ndarray) -> np.ndarray:
-    """(k, 4) the enabled planes, in index order, in clip space: the eye plane times the
-    inverse of the projection the primitives were given (Mesa's _ClipUserPlane)."""
-    inverse = _inverse(projection)
+def clip_space_planes(ctx: Context, projection: M.Matrix) -> np.ndarray:
+    """(k, 4) the enabled planes, in index order, in clip space: the eye plane times Mesa's
+    inverse of the projection the primitives were given (its _ClipUserPlane)."""
+    inverse = M.analysed_inverse(projection)
     planes = [
         row_times_matrix(np.array(plane), inverse)
         for i, plane in enumerate(ctx.transform.clip_planes)
