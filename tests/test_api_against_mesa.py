@@ -134,6 +134,7 @@ def compiled_draws_set_current_values(gl) -> list:
         lambda: gl.glDrawArrays(gl.GL_TRIANGLES, 0, 3),
         lambda: gl.glDrawElements(gl.GL_POINTS, 2, gl.GL_UNSIGNED_INT, np.array([3, 1], np.uint32)),
         lambda: gl.glDrawArrays(gl.GL_POINTS, 0, 0),
+        lambda: gl.glDrawArrays(gl.GL_LINE_LOOP, 0, 3),  # closed by its first vertex
     ]
     results = []
     for edge_array in (False, True):

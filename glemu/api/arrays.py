@@ -248,9 +248,11 @@ def _draw_indices(ctx: Context, mode: int, indices: np.ndarray) -> None:
         return
     _draw_fetched(ctx, mode, fetched)
     # Mesa's vbo_save compiles the draw as a glArrayElement per index and executes that,
-    # so the enabled arrays' last element becomes current (calling the list does not).
+    # so the enabled arrays' last element becomes current (calling the list does not); a
+    # line loop's last is its first, which vbo_save repeats to close it.
     if len(indices):
-        for name, values in _element_attributes(ctx, int(indices[-1])).items():
+        last = indices[0] if mode == E.GL_LINE_LOOP else indices[-1]
+        for name, values in _element_attributes(ctx, int(last)).items():
             ctx.set_current(name, values)
 
 
