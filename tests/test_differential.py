@@ -97,6 +97,10 @@ def test_generated_sequences_are_safe_for_mesa():
     primitive = [("glBegin", (7,)), ("glVertex4s", (0, 0, 1, 1)), ("glNormal3i", (1, 0, 0))]
     assert not generator.is_safe([("glNewList", (1, 0x1301)), ("glCallList", (6,)), *primitive])
     assert generator.is_safe([("glNewList", (1, 0x1301)), *primitive])
+    wider = [("glBegin", (4,)), ("glVertex2d", (1, 0)), ("glVertex4f", (1, 0, 0.5, 0))]
+    assert not generator.is_safe([("glNewList", (1, 0x1301)), ("glCallList", (3,)), *wider])
+    narrower = [wider[0], wider[2], wider[1]]
+    assert generator.is_safe([("glNewList", (1, 0x1301)), ("glCallList", (3,)), *narrower])
 
 
 def test_deviation_page_is_generated_from_the_list():

@@ -156,11 +156,12 @@ class Safety:
         # and when glEndList comes while a glBegin recorded in the list is open.
         self.begin_in_list = False
         # Mesa 22.3 also crashes at a glCallList compiled after a glBegin/glEnd in the list
-        # in which an attribute was first given after a vertex (the saved vertex format
-        # grows inside the primitive), until the list ends; and, once a glCallList has been
-        # compiled into the list, at such an attribute itself (seed 1 of the long run: e.g.
-        # glNewList, glCallList(6), glBegin(GL_QUADS), glVertex4s, glNormal3i).
-        self.vertex_in_list_begin = False
+        # in which the saved vertex format grew after a vertex (an attribute first given
+        # after a vertex, or a vertex of more coordinates), until the list ends; and, once
+        # a glCallList has been compiled into the list, at such a call itself (seeds 1 and 7
+        # of the long run: glNewList, glCallList(6), glBegin(GL_QUADS), glVertex4s,
+        # glNormal3i; or glVertex2d then glVertex4f in the primitive).
+        self.vertex_size = 0  # the most coordinates of a vertex in the list's open glBegin
         self.format_grew_in_list = False
         self.called_in_list = False  # a glCallList compiled since the last glEndList
 
@@ -172,7 +173,7 @@ class Safety:
             return not self.compiling
         if name == "glEndList":
             return not self.begin_in_list
-        if self.called_in_list and self.vertex_in_list_begin and _is_attribute(name):
+        if self.called_in_list and self._grows_format(name):
             return False
         if name == "glCallList" and self.compiling:
             return (
@@ -195,10 +196,10 @@ class Safety:
             self.begin_in_list = False
             self.format_grew_in_list = False
             self.called_in_list = False
-        elif self.begin_in_list and _is_vertex(name):
-            self.vertex_in_list_begin = True
-        elif self.begin_in_list and self.vertex_in_list_begin and _is_attribute(name):
-            self.format_grew_in_list = True
+        elif self.begin_in_list and (_is_vertex(name) or _is_attribute(name)):
+            self.format_grew_in_list = self.format_grew_in_list or self._grows_format(name)
+            if _is_vertex(name):
+                self.vertex_size = max(self.vertex_size, _coordinates(name))
         elif name == "glCallList":
             self.calls_in_list += 1 if self.compiling else 0
             self.called_in_list = self.called_in_list or bool(self.compiling)
@@ -209,7 +210,15 @@ class Safety:
         elif name == "glEnd":
             self.maybe_inside = False
             self.begin_in_list = False
-            self.vertex_in_list_begin = False
+            self.vertex_size = 0
+
+    def _grows_format(self, name: str) -> bool:
+        """Whether the call grows the list primitive's saved vertex format after a vertex:
+        an attribute, or a vertex of more coordinates (glArrayElement counts as more than
+        any glVertex: the arrays it reads are not followed here)."""
+        if not (self.begin_in_list and self.vertex_size):
+            return False
+        return _is_attribute(name) or (_is_vertex(name) and _coordinates(name) > self.vertex_size)
 
 
 _ATTRIBUTES = ("glColor", "glNormal", "glTexCoord", "glEdgeFlag", "glIndex", "glMaterial")
@@ -220,6 +229,11 @@ def _is_vertex(name: str) -> bool:
     return (name.startswith("glVertex") and not name.endswith("Pointer")) or (
         name == "glArrayElement"
     )
+
+
+def _coordinates(vertex: str) -> int:
+    """glVertex{2,3,4}*'s coordinates; 5 for glArrayElement, which may add attributes."""
+    return int(vertex[len("glVertex")]) if vertex.startswith("glVertex") else 5
 
 
 def _is_attribute(name: str) -> bool:
