@@ -90,6 +90,19 @@ EDGE_0, EDGE_1, EDGE_2, RESET_STIPPLE = 1, 2, 4, 8
 EDGES = EDGE_0 | EDGE_1 | EDGE_2
 
 
+@nb.njit(cache=True, inline="always")
+def _with_room(vertices: np.ndarray, extra: int) -> np.ndarray:
+    """A copy of ``vertices`` with ``extra`` rows after them for the clipped ones. Copied in
+    loops: an array-to-array assignment compiles numpy's shape-mismatch error with its
+    message formatting (seconds of a cold start)."""
+    n, width = vertices.shape
+    out = np.empty((n + extra, width))
+    for v in range(n):
+        for k in range(width):
+            out[v, k] = vertices[v, k]
+    return out
+
+
 @nb.njit(cache=True)
 def _clip_kernel(
     vertices: np.ndarray,
@@ -107,7 +120,7 @@ def _clip_kernel(
     p[0])), which decides the order and direction of unfilled polygons' edges; edges along
     a frustum plane are not boundary edges, edges along a user plane are (as NVIDIA draws
     them, and Mesa after it)."""
-    n, width = vertices.shape
+    n = vertices.shape[0]
     m = triangles.shape[0]
     codes = _outcodes(vertices, planes)
 
@@ -122,12 +135,7 @@ def _clip_kernel(
         else:
             to_clip += 1
 
-    # Copies as loops: an array-to-array assignment compiles numpy's shape-mismatch error
-    # with its message formatting (seconds of a cold start).
-    out_vertices = np.empty((n + to_clip * 2 * planes.shape[0], width))
-    for v in range(n):
-        for k in range(width):
-            out_vertices[v, k] = vertices[v, k]
+    out_vertices = _with_room(vertices, to_clip * 2 * planes.shape[0])
     capacity = kept + to_clip * (_MAX_POLYGON - 2)
     out_triangles = np.empty((capacity, 4), np.int64)
     out_flags = np.empty(capacity, np.int64)
@@ -251,8 +259,7 @@ def _clip_lines_kernel(
     n, width = vertices.shape
     m = lines.shape[0]
     codes = _outcodes(vertices, planes)
-    out_vertices = np.empty((n + 2 * m, width))
-    out_vertices[:n] = vertices
+    out_vertices = _with_room(vertices, 2 * m)
     out_lines = np.empty((m, 3), np.int64)
     kept = np.empty(m, np.int64)
     nv = n
@@ -263,7 +270,8 @@ def _clip_lines_kernel(
         if (a | b) & _NONFINITE or (a & b) != 0:
             continue
         if (a | b) == 0:
-            out_lines[nl] = lines[s]
+            for k in range(3):
+                out_lines[nl, k] = lines[s, k]
             kept[nl] = s
             nl += 1
             continue

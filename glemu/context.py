@@ -56,8 +56,8 @@ class Context:
         # that may change state, or a read of the framebuffer, comes.
         self.deferred_batches: list = []
         self.deferred_vertices = 0  # their vertices, bounded by pipeline.MAX_DEFERRED_VERTICES
-        # The pipeline's joined vertices of recent draws, newest first: (parts, joined).
-        self.joined_vertices: list = []
+        # The pipeline's joined vertices of recent draws (pipeline._joined), oldest first.
+        self.joined_vertices: dict = {}
         # Without a depth buffer (a GLUT window not asking for GLUT_DEPTH) the depth test
         # always passes and nothing is written (GL 2.1 section 4.1.5); GL_DEPTH_BITS is 0.
         self.has_depth_buffer = depth_buffer

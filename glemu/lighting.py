@@ -280,7 +280,8 @@ def load_terms(
     model: np.ndarray,
 ) -> None:
     """The material terms of the first ``count`` points: point i is lit for faces[i] (0
-    front, 1 back: its normal is reversed here) with materials[rows[i], faces[i]]."""
+    front, 1 back: its normal is reversed here, in place, so points are lit for the back
+    once per load) with materials[rows[i], faces[i]]."""
     tracking = np.empty(8, np.bool_)
     for k in range(8):
         tracking[k] = model[P_TRACK + k] != 0.0

@@ -10,7 +10,6 @@ material, so the pixels are those of drawing the batches one by one.
 
 from __future__ import annotations
 
-import operator
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -139,8 +138,12 @@ def vertex_stage(
         else:
             materials = L.packed_materials(lighting)[None, :], np.zeros(len(vertices), np.int64)
     table, rows = materials
-    table = np.ascontiguousarray(table[:, : 2 * L.MATERIAL_WIDTH]).reshape(-1, 2, L.MATERIAL_WIDTH)
-    colors = np.ascontiguousarray(vertices.color, np.float64)
+    # Contiguous and writable for the kernels: Numba compiles a kernel again (seconds, in
+    # parallel ones) for each read-only argument, and batches keep theirs read-only.
+    table = np.require(table[:, : 2 * L.MATERIAL_WIDTH], np.float64, "CW")
+    table = table.reshape(-1, 2, L.MATERIAL_WIDTH)
+    rows = np.require(rows, np.int64, "CW")
+    colors = np.require(vertices.color, np.float64, "CW")
     if shading == raster.SHADE_PHONG and per_pixel_allowed:
         attributes = np.concatenate([eye[:, :3], normals, colors], axis=1)
         return Shaded(
@@ -156,7 +159,7 @@ def vertex_stage(
     return Shaded(clip, lit, shading, colors=2 if separate else 1, two_sided=lighting.two_side)
 
 
-# Normals transformed per call at most: numpy's BLAS multiplies longer arrays on threads
+# At most this many normals per product: numpy's BLAS multiplies longer arrays on threads
 # of its own, which next to Numba's on a busy machine made 115,200 rows take 68 ms, not 0.6.
 NORMAL_ROWS = 16384
 
@@ -459,8 +462,10 @@ Deferred = tuple[tuple[int, ...], tuple[int, ...], Vertices, np.ndarray, np.ndar
 
 
 # Joined vertices of recent draws, kept for a draw of the same batches (a display list
-# called every frame replays the same resolved vertices, batch.Segment.resolve), up to this
-# many vertices in all.
+# called every frame replays the same resolved vertices, batch.Segment.resolve): at most
+# this many draws, and this many vertices in all. Immediate mode and vertex arrays make new
+# vertices at every draw, so the set stays small: a miss costs one lookup.
+MAX_JOINED_DRAWS = 8
 MAX_JOINED_VERTICES = MAX_DEFERRED_VERTICES
 
 
@@ -493,21 +498,19 @@ def _joined(
     materials = (np.concatenate(tables), rows)
     if len(parts) == 1:
         return parts[0], materials
-    kept = ctx.joined_vertices
-    for i, (kept_parts, vertices) in enumerate(kept):
-        if len(kept_parts) == len(parts) and all(map(operator.is_, kept_parts, parts)):
-            kept.insert(0, kept.pop(i))
-            return vertices, materials
+    kept = ctx.joined_vertices  # {ids of the parts: (parts, joined)}, oldest first
+    key = tuple(map(id, parts))  # the parts are held with the entry, so ids stay theirs
+    if key in kept:
+        kept[key] = kept.pop(key)  # now the newest
+        return kept[key][1], materials
     vertices = Vertices.joined(parts)
     # Kept in the form the lighting kernel takes (a constant color is a view of one row).
     vertices = replace(vertices, color=np.ascontiguousarray(vertices.color))
-    kept.insert(0, (parts, vertices))
-    total = 0
-    for i, (_, held) in enumerate(kept):
-        total += len(held)
-        if total > MAX_JOINED_VERTICES:
-            del kept[i:]
-            break
+    kept[key] = (parts, vertices)
+    total = sum(len(joined) for _, joined in kept.values())
+    while len(kept) > MAX_JOINED_DRAWS or total > MAX_JOINED_VERTICES:
+        oldest = next(iter(kept))
+        total -= len(kept.pop(oldest)[1])
     return vertices, materials
 
 

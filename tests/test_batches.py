@@ -185,14 +185,54 @@ def test_the_material_table_has_a_row_per_material_run_or_per_vertex(context):
 def test_joined_vertices_are_kept_for_the_same_batches_only(context):
     a = _plain_batch([0, 1]).resolve(dict(INITIAL))
     b = _plain_batch([2]).resolve(dict(INITIAL))
-    c = _plain_batch([2]).resolve(dict(INITIAL))
+    c = _plain_batch([5]).resolve(dict(INITIAL))
     material = np.zeros(34)
     first, _ = pipeline._joined(context, [_entry(a, material), _entry(b, material)])
     again, _ = pipeline._joined(context, [_entry(a, material), _entry(b, material)])
     assert again is first
     other, _ = pipeline._joined(context, [_entry(a, material), _entry(c, material)])
     assert other is not first
-    assert other.positions[:, 0].tolist() == [0, 1, 2]
+    assert other.positions[:, 0].tolist() == [0, 1, 5]
+    assert first.positions[:, 0].tolist() == [0, 1, 2]
+
+
+def test_joined_vertices_of_draws_that_never_repeat_stay_few(context):
+    """Immediate mode and vertex arrays make new vertices at every draw: the kept joins
+    stay bounded, so that a lookup stays cheap (once a growing list, 13 ms a draw)."""
+    material = np.zeros(34)
+    for k in range(3 * pipeline.MAX_JOINED_DRAWS):
+        a = _plain_batch([k]).resolve(dict(INITIAL))
+        b = _plain_batch([k + 1]).resolve(dict(INITIAL))
+        joined, _ = pipeline._joined(context, [_entry(a, material), _entry(b, material)])
+        assert joined.positions[:, 0].tolist() == [k, k + 1]
+    assert len(context.joined_vertices) == pipeline.MAX_JOINED_DRAWS
+
+
+def test_the_lighting_kernel_gets_writable_arrays():
+    """Numba compiles a kernel again for a read-only argument (seconds for a parallel one):
+    batches' read-only colors and materials are copied for it. The two cases found: a
+    glColor after the first vertex, and lit lines with glMaterial between their vertices."""
+    context = glemu.Context(16, 16)
+    context.make_current()
+    gl = glemu.GL
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    gl.glBegin(gl.GL_TRIANGLES)
+    gl.glVertex2f(-0.5, -0.5)
+    gl.glColor3f(1, 0, 0)
+    gl.glVertex2f(0.5, -0.5)
+    gl.glVertex2f(0.0, 0.5)
+    gl.glEnd()
+    gl.glBegin(gl.GL_LINES)
+    gl.glVertex2f(-0.5, 0.2)
+    gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, (0.2, 0.4, 0.6, 1.0))
+    gl.glVertex2f(0.5, 0.2)
+    gl.glEnd()
+    context.read_rgba()
+    signatures = [
+        str(argument) for signature in lighting.light_vertices.signatures for argument in signature
+    ]
+    assert signatures and not any("readonly" in argument for argument in signatures)
 
 
 def test_batch_triangles_follow_each_batch():
