@@ -307,10 +307,8 @@ MAX_DEFERRED_VERTICES = 1 << 18
 
 
 def _same(a: np.ndarray, b: np.ndarray) -> bool:
-    return a is b or np.array_equal(a, b)
-
-
-def _same_bits(a: np.ndarray, b: np.ndarray) -> bool:
+    """The same values to the bit (-0.0 is not 0.0: a matrix of either can transform a
+    vertex to a different zero)."""
     return a is b or (a.shape == b.shape and a.tobytes() == b.tobytes())
 
 
@@ -339,7 +337,7 @@ def _defer(
     if material is None:
         material = L.packed_materials(ctx.lighting)
         # The same material as the batch before: the same array, one row of the table.
-        if waiting and _same_bits(waiting[-1][3], material):
+        if waiting and _same(waiting[-1][3], material):
             material = waiting[-1][3]
     waiting.append((modes, counts, vertices, material, projection, modelview))
     ctx.deferred_vertices += len(vertices)
