@@ -466,12 +466,10 @@ def _rasterize(
                         values[c, :span] = flat_rgba[c]
                 else:
                     _inverse_w(planes, t, x_first, span, fy, inverse_w)
-                    for c in range(4):
-                        _perspective_span(planes, t, 2 + c, x_first, span, fy, inverse_w, values[c])
-                        if colors == 2:  # the secondary color, added
-                            _perspective_span(
-                                planes, t, 6 + c, x_first, span, fy, inverse_w, values[c], True
-                            )
+                    for p in range(4 * colors):  # the secondary color's planes added
+                        _perspective_span(
+                            planes, t, 2 + p, x_first, span, fy, inverse_w, values[p % 4], p >= 4
+                        )
                 _write_row(color, y, x_first, span, passed, values, color_mask)
 
 
