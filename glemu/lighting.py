@@ -466,20 +466,12 @@ def light_vertices(
     return out
 
 
-def eye_normals(normals: np.ndarray, modelview: np.ndarray, normalize: bool, rescale: bool):
-    """Normals to eye space by the inverse transpose of the modelview's upper 3x3 (GL 2.1
-    section 2.11.3), rescaled (GL_RESCALE_NORMAL) and normalized (GL_NORMALIZE) as enabled."""
+def eye_normals(normals: np.ndarray, inverse: np.ndarray, normalize: bool, rescale: bool):
+    """Normals to eye space by the transpose of ``inverse``, the modelview's inverse upper
+    3x3 as Mesa keeps it (GL 2.1 section 2.11.3; pipeline._eye_normals), rescaled
+    (GL_RESCALE_NORMAL) and normalized (GL_NORMALIZE) as enabled."""
     # Infinite or NaN normals or matrices are GL's "undefined results", never a warning.
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-        upper = modelview[:3, :3]
-        if not np.isfinite(upper).all():
-            # No inverse (LAPACK's SVD fails or never ends on infinities): Mesa then keeps
-            # the identity, as for clip planes (api/clipping.py).
-            inverse = np.eye(3)
-        elif np.linalg.det(upper):
-            inverse = np.linalg.inv(upper)
-        else:
-            inverse = np.linalg.pinv(upper)
         eye = normals @ inverse  # row vectors: n^T M^-1 = (M^-T n)^T
         if rescale and not normalize:
             # Mesa: 1 / length of the inverse's third row (entries 2, 6, 10 column-major).

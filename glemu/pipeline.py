@@ -167,23 +167,25 @@ NORMAL_ROWS = 16384
 def _eye_normals(
     ctx: Context, normals: np.ndarray, ranges: list[tuple[slice, np.ndarray]]
 ) -> np.ndarray:
-    """Each range's normals in eye space under its modelview. Consecutive ranges whose
-    modelviews have the same upper 3x3 (so the same inverse: a translation apart) go
-    together, NORMAL_ROWS at a time (BLAS gives a row the same bits in any product)."""
+    """Each range's normals in eye space under its modelview, by the inverse Mesa keeps
+    for it (its analysis: the identity for a matrix it finds singular, infinities and NaNs
+    through). Consecutive ranges whose inverses have the same upper 3x3 (a translation
+    apart) go together, NORMAL_ROWS at a time (BLAS gives a row the same bits in any
+    product)."""
     groups: list[list] = []
     for rows, modelview in ranges:
-        if groups and groups[-1][2][:3, :3].tobytes() == modelview[:3, :3].tobytes():
+        inverse = np.ascontiguousarray(M.analysed_inverse(modelview)[:3, :3], np.float64)
+        if groups and groups[-1][2].tobytes() == inverse.tobytes():
             groups[-1][1] = rows.stop
         else:
-            groups.append([rows.start, rows.stop, modelview])
+            groups.append([rows.start, rows.stop, inverse])
     out = np.empty((len(normals), 3))
-    for first, stop, modelview in groups:
-        modelview64 = modelview.astype(np.float64)
+    for first, stop, inverse in groups:
         for start in range(first, stop, NORMAL_ROWS):
             rows = slice(start, min(start + NORMAL_ROWS, stop))
             out[rows] = L.eye_normals(
                 normals[rows],
-                modelview64,
+                inverse,
                 ctx.enabled[E.GL_NORMALIZE],
                 ctx.enabled[E.GL_RESCALE_NORMAL],
             )

@@ -289,6 +289,22 @@ for _label, _args in (
 
 
 @scene()
+def normals_under_a_singular_modelview(gl):
+    """A quad lit under a modelview that has no inverse (z flattened): Mesa's analysis
+    keeps the identity as the inverse, and normals are transformed by that (a
+    pseudo-inverse once gave 61% of the pixels another color)."""
+    _setup(gl, perspective=False)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (1, 1, 1, 0))
+    _material(gl, specular=(0.5, 0.5, 0.5, 1), shininess=8)
+    gl.glScalef(1, 1, 0)
+    gl.glBegin(gl.GL_QUADS)
+    gl.glNormal3f(0.3, 0.2, 0.9)
+    for x, y in ((-1, -1), (1, -1), (1, 1), (-1, 1)):
+        gl.glVertex3f(x, y, 0.5)
+    gl.glEnd()
+
+
+@scene()
 def unnormalized_normals(gl):
     """Normals of length 0.5 and 2 lit as GL lights them when nothing normalizes."""
     _setup(gl, perspective=False)

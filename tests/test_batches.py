@@ -345,7 +345,6 @@ def test_normals_of_several_batches_have_the_bits_of_each_batch_alone(context, c
     ranges = [(slice(a, b), m) for a, b, m in zip(firsts[:-1], firsts[1:], modelviews, strict=True)]
     together = pipeline._eye_normals(context, normals, ranges)
     for rows, modelview in ranges:
-        alone = lighting.eye_normals(
-            np.array(normals[rows]), modelview.astype(np.float64), True, False
-        )
+        inverse = matrices.analysed_inverse(modelview)[:3, :3].astype(np.float64)
+        alone = lighting.eye_normals(np.array(normals[rows]), inverse, True, False)
         assert np.array_equal(together[rows].view(np.int64), alone.view(np.int64))
