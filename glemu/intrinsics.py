@@ -1,6 +1,7 @@
 """LLVM operations that Numba does not offer, for the kernels: fused multiply-add in float32
 (llvmpipe evaluates its planes so) and float64 (series in few roundings), and the bits of a
-float64. Each is one instruction, inlined, and vectorizes where a libm call would not."""
+float64. Each is one instruction where the CPU has it (LLVM's fma intrinsic falls back to
+libm's fma otherwise), inlined, and vectorizes where a libm call would not."""
 
 from __future__ import annotations
 
@@ -25,7 +26,7 @@ def _fma_of(numba_type: Any, llvm_type: ir.Type) -> Any:
 
 
 fma32 = _fma_of(nb.float32, ir.FloatType())
-fma32.__doc__ = "fmaf(a, b, c): a x b + c rounded once to float32."
+fma32.__doc__ = "fmaf(a, b, c): a x b + c rounded once to float32, as llvmpipe evaluates planes."
 fma64 = _fma_of(nb.float64, ir.DoubleType())
 fma64.__doc__ = "fma(a, b, c): a x b + c rounded once to float64."
 

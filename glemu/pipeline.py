@@ -42,6 +42,7 @@ from .primitives import (
     points,
     triangle_flags,
 )
+from .threads import serial_if_few
 
 _CULL = {
     E.GL_FRONT: raster.CULL_FRONT,
@@ -155,7 +156,8 @@ def vertex_stage(
         )
     if shading == raster.SHADE_PHONG:
         shading = raster.SHADE_INTERPOLATED  # lines and points are lit per vertex
-    lit = L.light_vertices(eye, normals, colors, table, rows, lights, model)
+    with serial_if_few(len(eye)):
+        lit = L.light_vertices(eye, normals, colors, table, rows, lights, model)
     return Shaded(clip, lit, shading, colors=2 if separate else 1, two_sided=lighting.two_side)
 
 

@@ -30,10 +30,10 @@ from typing import Any
 
 import numba as nb
 import numpy as np
-from llvmlite import ir
-from numba.extending import intrinsic
 
+from .intrinsics import fma32
 from .lighting import SCRATCH_ROWS, load_point, load_terms, shade_points
+from .threads import serial_if_few
 
 FIXED_ONE = 256  # 1/256 pixel subpixel precision (8 bits)
 DEPTH_MAX = float((1 << 24) - 1)
@@ -53,10 +53,6 @@ CHANNEL_SHIFTS = (0, 8, 16, 24) if sys.byteorder == "little" else (24, 16, 8, 0)
 # multiple of ROW_PAD fragments where the arrays have room, so that no scalar loop finishes
 # them (LLVM's vector loops leave up to 31 fragments to one, a cost per row).
 ROW_PAD = 32
-
-# Fewer triangles than this are set up by the calling thread alone: waking Numba's other
-# threads would cost more than their share (far more on a machine busy with other work).
-SERIAL_SETUP = 256
 
 # Columns of the per-vertex window array.
 WX, WY, WZ, WINV_W = 0, 1, 2, 3
@@ -83,20 +79,6 @@ def _in_range(vertex: np.ndarray) -> bool:
 @nb.njit(cache=True, inline="always")
 def _clamp01(v: np.float32) -> np.float32:
     return min(max(v, np.float32(0.0)), np.float32(1.0))
-
-
-@intrinsic
-def _fma32(typingctx: Any, a: Any, b: Any, c: Any) -> tuple:
-    """fmaf(a, b, c): a x b + c with one rounding to float32, as llvmpipe evaluates planes
-    (LLVM's fma intrinsic: one instruction where the CPU has FMA, else libm's fmaf)."""
-    signature = nb.float32(nb.float32, nb.float32, nb.float32)
-
-    def codegen(context: Any, builder: Any, sig: Any, args: Any) -> Any:
-        f32 = ir.FloatType()
-        fma = builder.module.declare_intrinsic("llvm.fma", [f32], ir.FunctionType(f32, [f32] * 3))
-        return builder.call(fma, args)
-
-    return signature, codegen
 
 
 @nb.njit(cache=True, inline="always")
@@ -132,7 +114,7 @@ def window_positions(clip: np.ndarray, scale: np.ndarray, translate: np.ndarray)
     for v in range(n):
         inv_w = np.float32(1.0) / clip[v, 3]
         for k in range(3):
-            window[v, k] = _fma32(clip[v, k] * inv_w, scale[k], translate[k])
+            window[v, k] = fma32(clip[v, k] * inv_w, scale[k], translate[k])
         window[v, 3] = inv_w
     return window
 
@@ -276,10 +258,10 @@ def _setup(
 @nb.njit(cache=True, inline="always")
 def _evaluate(planes: np.ndarray, t: int, p: int, x: np.float32, y: np.float32) -> np.float32:
     # llvmpipe: fma(dady, y, fma(dadx, x, a0)) at the pixel center.
-    return _fma32(
+    return fma32(
         np.float32(planes[t, p, 2]),
         y,
-        _fma32(np.float32(planes[t, p, 1]), x, np.float32(planes[t, p, 0])),
+        fma32(np.float32(planes[t, p, 1]), x, np.float32(planes[t, p, 0])),
     )
 
 
@@ -344,7 +326,7 @@ def _row_fragments(
     # The plane's terms as locals, so the loop keeps them in registers and vectorizes.
     z0, dzdx, dzdy = planes[t, 1, 0], planes[t, 1, 1], planes[t, 1, 2]
     for i in range(_padded(span, depths)):
-        z = _fma32(dzdy, fy, _fma32(dzdx, np.float32(x_first + i), z0))
+        z = fma32(dzdy, fy, fma32(dzdx, np.float32(x_first + i), z0))
         z = min(max(z, np.float32(0.0)), np.float32(1.0))
         depths[i] = np.uint32(np.rint(np.float32(z * np.float32(DEPTH_MAX))))
     # The tests without branches: the stipple row's bit for x (all set when not stippled),
@@ -372,10 +354,10 @@ def _inverse_w(planes: np.ndarray, t: int, x_first: int, span: int, fy: np.float
     if dwdx == 0 and dwdy == 0:
         # Affine (an orthographic projection): a zero slope times x >= 0 adds the slope's
         # zero whatever x is, so 1/w is the same at every pixel center of the row.
-        out[:n] = np.float32(1.0) / _fma32(dwdy, fy, _fma32(dwdx, np.float32(x_first), w0))
+        out[:n] = np.float32(1.0) / fma32(dwdy, fy, fma32(dwdx, np.float32(x_first), w0))
         return
     for i in range(n):
-        out[i] = np.float32(1.0) / _fma32(dwdy, fy, _fma32(dwdx, np.float32(x_first + i), w0))
+        out[i] = np.float32(1.0) / fma32(dwdy, fy, fma32(dwdx, np.float32(x_first + i), w0))
 
 
 @nb.njit(cache=True, inline="always")
@@ -385,7 +367,7 @@ def _perspective_span(planes, t, p, x_first, span, fy, inverse_w, out, add=False
     registers and vectorizes."""
     a0, dadx, dady = planes[t, p, 0], planes[t, p, 1], planes[t, p, 2]
     for i in range(_padded(span, out)):
-        a = _fma32(dady, fy, _fma32(dadx, np.float32(x_first + i), a0)) * inverse_w[i]
+        a = fma32(dady, fy, fma32(dadx, np.float32(x_first + i), a0)) * inverse_w[i]
         out[i] = out[i] + a if add else a
 
 
@@ -731,10 +713,7 @@ def setup_triangles(
     prims.stippled[:] = stippled
     if m == 0:
         return prims
-    threads = nb.get_num_threads()
-    if m < SERIAL_SETUP:
-        nb.set_num_threads(1)
-    try:
+    with serial_if_few(m):
         _setup(
             np.ascontiguousarray(window, np.float64),
             np.ascontiguousarray(attributes, np.float64),
@@ -754,8 +733,6 @@ def setup_triangles(
             prims.faces,
             prims.live,
         )
-    finally:
-        nb.set_num_threads(threads)
     return prims
 
 
