@@ -398,7 +398,22 @@ def test_edge_flag_bytes_draw_as_mesa(mesa, scene):
     assert image[:, :, :3].any()
 
 
+def clear_does_not_analyse_matrices(gl) -> list:
+    """glClear runs no matrix analysis in Mesa: a scale made singular before it keeps its
+    affine flags, so the rotation after it multiplies 3 x 4 and the bottom row stays
+    (0, 0, 0, 1) (found by the 20,000-sequence run, seed 11); after glReadPixels, which
+    analyses, it would be NaN."""
+    gl.glScaled(float("inf"), 0.0, 0.0)
+    gl.glClear(0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glRotated(1.0, 1.0, 1.0, 1.0)
+    return [
+        float(v) for v in np.asarray(gl.glGetFloatv(gl.GL_MODELVIEW_MATRIX)).reshape(4, 4)[:, 3]
+    ]
+
+
 PROBES = [
+    "clear_does_not_analyse_matrices",
     "edge_flag_bytes_read_back",
     "array_element_conversions",
     "compiled_draws_set_current_values",

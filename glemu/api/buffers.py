@@ -41,7 +41,8 @@ def clear(ctx: Context, mask: int) -> None:
     if mask & ~_CLEAR_BITS:
         ctx.set_error(E.GL_INVALID_VALUE)
         return
-    validate_state(ctx)  # after the mask is checked, as Mesa's glClear
+    # No state validation: Mesa's glClear does not analyse the matrices (measured: a matrix
+    # made singular before it still multiplies 3 x 4 after it, unlike after a glBegin).
     fb = ctx.framebuffer
     box = ctx.scissor.box if ctx.enabled[E.GL_SCISSOR_TEST] else None  # GL 2.1 section 4.2.3
     if mask & E.GL_COLOR_BUFFER_BIT:

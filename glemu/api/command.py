@@ -62,8 +62,8 @@ _KEEP_BATCHES_WAITING = frozenset(
 
 
 # The commands that begin with Mesa's state validation whatever their arguments (a glBegin,
-# and a list's primitives and arrays played back); glDrawArrays, glDrawElements, glClear
-# and glReadPixels call validate_state themselves, where Mesa does.
+# and a list's primitives and arrays played back); glDrawArrays, glDrawElements and
+# glReadPixels call validate_state themselves, where Mesa does (glClear does not).
 _VALIDATE_STATE = frozenset({"glBegin", "glRect", "vertex arrays", "batch run"})
 
 
