@@ -354,13 +354,18 @@ def shade_points(
             lx, ly, lz = light[L_DIRECTION], light[L_DIRECTION + 1], light[L_DIRECTION + 2]
             for i in range(count):
                 attenuation[i] = light[L_DIRECTIONAL_ATTENUATION]
-            hx, hy, hz = light[L_HALF], light[L_HALF + 1], light[L_HALF + 2]
-            half_inverse = light[L_HALF_INVERSE]
             for i in range(count):
                 n_dot_l[i] = nx[i] * lx + ny[i] * ly + nz[i] * lz
-                from_light = (nx[i] * hx + ny[i] * hy + nz[i] * hz) * half_inverse
-                local = _half_vector_term(nx[i], ny[i], nz[i], lx, ly, lz, ex[i], ey[i], ez[i])
-                n_dot_h[i] = local if local_viewer else from_light
+            if local_viewer:
+                for i in range(count):
+                    n_dot_h[i] = _half_vector_term(
+                        nx[i], ny[i], nz[i], lx, ly, lz, ex[i], ey[i], ez[i]
+                    )
+            else:  # the half vector is the light's, computed once (pack_light)
+                hx, hy, hz = light[L_HALF], light[L_HALF + 1], light[L_HALF + 2]
+                half_inverse = light[L_HALF_INVERSE]
+                for i in range(count):
+                    n_dot_h[i] = (nx[i] * hx + ny[i] * hy + nz[i] * hz) * half_inverse
         else:
             spot = light[L_SPOT_COS_CUTOFF] >= 0.0
             x0, y0, z0 = light[L_POINT], light[L_POINT + 1], light[L_POINT + 2]
