@@ -412,6 +412,38 @@ def clear_does_not_analyse_matrices(gl) -> list:
     ]
 
 
+def growing_format_in_compile_and_execute_list(gl) -> None:
+    """Two triangles compiled into a GL_COMPILE_AND_EXECUTE list whose vertex format grows
+    after the first vertex (glColor4f after glColor3f, glVertex3f after glVertex2f): Mesa
+    sets GL_INVALID_OPERATION at glEndList (compile-and-execute-primitive-format-grows),
+    and draws the primitive whole, as glemu draws it."""
+    gl.glClearColor(0, 0, 0, 1)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glNewList(1, gl.GL_COMPILE_AND_EXECUTE)
+    gl.glBegin(gl.GL_TRIANGLES)
+    gl.glColor3f(1, 0, 0)
+    gl.glVertex2f(-1, -1)
+    gl.glColor4f(0, 1, 0, 1)
+    gl.glVertex2f(0, -1)
+    gl.glVertex2f(-1, 0)
+    gl.glVertex3f(1, 1, 0)
+    gl.glColor3f(0, 0, 1)
+    gl.glVertex2f(0, 1)
+    gl.glVertex2f(1, 0)
+    gl.glEnd()
+    try:
+        gl.glEndList()
+    except gl.GLError as error:  # Mesa's error (PyOpenGL raises it)
+        assert error.err == gl.GL_INVALID_OPERATION
+
+
+def test_growing_format_in_compile_and_execute_list_draws_as_mesa(mesa):
+    image = assert_matches_mesa(
+        mesa, "test_api_against_mesa:growing_format_in_compile_and_execute_list", 16, 16
+    )
+    assert image[:, :, 0].any() and image[:, :, 2].any()
+
+
 PROBES = [
     "clear_does_not_analyse_matrices",
     "edge_flag_bytes_read_back",

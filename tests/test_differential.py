@@ -10,11 +10,14 @@ from __future__ import annotations
 import pytest
 from differential import generator, runner
 from differential.campaign import Differ, run_campaign
-from differential.deviations import PAGE, list_modes, load, page
+from differential.deviations import PAGE, load, page
 from differential.program import program
 from differential.shrink import shrink
+from differential.tracking import scopes
+from differential.values import Data
 
 import glemu.api.queries as queries
+from glemu import enums as E
 from glemu.mesa import MesaRenderer, MesaUnavailable
 
 CI_SEQUENCES, CI_CALLS, CI_SEED = 2000, 50, 20240
@@ -109,24 +112,190 @@ def test_deviation_page_is_generated_from_the_list():
     assert PAGE.read_text() == page(deviations), "run python3 -m tests.differential --write-page"
 
 
-def test_conditions_see_the_mode_of_the_list_being_compiled():
-    """A glBegin is attributed to compile-and-execute-primitive-format-grows only while a
-    GL_COMPILE_AND_EXECUTE list is being compiled."""
-    compile_and_execute, compile_only = 0x1301, 0x1300
+def test_scopes_follow_the_list_being_compiled():
+    """list_mode: a glNewList inside glBegin/glEnd, while a list is compiled, or with a bad
+    name or mode starts no list (the long run's seed 11 took the first for a
+    GL_COMPILE list, so that a GL_COMPILE_AND_EXECUTE list after it went unseen)."""
+    ce, compile_only = E.GL_COMPILE_AND_EXECUTE, E.GL_COMPILE
     calls = [
-        ("glBegin", (0,)),
-        ("glNewList", (1, compile_and_execute)),
-        ("glBegin", (0,)),
+        ("glBegin", (E.GL_LINE_STRIP,)),
+        ("glNewList", (1, compile_only)),  # an error: inside glBegin/glEnd
+        ("glEnd", ()),
+        ("glNewList", (1, ce)),
         ("glNewList", (2, compile_only)),  # an error: a list is being compiled
         ("glEndList", ()),
-        ("glNewList", (0, compile_and_execute)),  # an error: list name 0
-        ("glBegin", (0,)),
+        ("glNewList", (0, ce)),  # an error: list name 0
+        ("glNewList", (3, 0x1234)),  # an error: a bad mode
         ("glNewList", (3, compile_only)),
         ("glBegin", (0,)),
     ]
-    modes = list_modes(calls)
-    ce = compile_and_execute
-    assert modes == [0, 0, ce, ce, ce, 0, 0, 0, compile_only]
-    (entry,) = [d for d in load() if d.id == "compile-and-execute-primitive-format-grows"]
-    matched = [i for i, (c, m) in enumerate(zip(calls, modes, strict=True)) if entry.matches(c, m)]
-    assert matched == [2]
+    modes = [scope["list_mode"] for scope in scopes(calls)]
+    assert modes == [0, 0, 0, 0, ce, ce, 0, 0, 0, compile_only]
+
+
+def _grows(calls: list) -> list[int]:
+    return [i for i, scope in enumerate(scopes(calls)) if scope["grows_list_format"]]
+
+
+def test_scopes_see_the_saved_vertex_format_grow():
+    """grows_list_format, as vbo_save's upgrade_vertex wraps a primitive (each case
+    measured on Mesa 22.3: an error at glEndList or not)."""
+    new_list = ("glNewList", (1, E.GL_COMPILE_AND_EXECUTE))
+    begin, end = ("glBegin", (E.GL_LINES,)), ("glEnd", ())
+    v2, v3 = ("glVertex2f", (0, 0)), ("glVertex3f", (0, 0, 1))
+    c3, c4 = ("glColor3f", (1, 0, 0)), ("glColor4f", (0, 1, 0, 1))
+    assert _grows([new_list, begin, v2, v3, end]) == [3]
+    assert _grows([new_list, begin, v3, v2, end]) == []
+    assert _grows([new_list, begin, v2, c3, v2, end]) == [3]
+    assert _grows([new_list, begin, c3, v2, c3, v2, end]) == []
+    assert _grows([new_list, begin, c3, v2, c4, v2, end]) == [4]
+    # The vertices of an earlier primitive are still stored; a glLineWidth flushes them,
+    # and an attribute between primitives grows the format outside a primitive.
+    assert _grows([new_list, begin, v2, end, begin, v3, end]) == [5]
+    assert _grows([new_list, begin, v2, end, ("glLineWidth", (2,)), begin, v3, end]) == []
+    assert _grows([new_list, begin, v2, end, c3, begin, v2, c3, end]) == []
+    # glArrayElement gives the enabled arrays (the prologue's pointers have 4 components).
+    arrays = [("glEnableClientState", (E.GL_VERTEX_ARRAY,)), new_list, begin, v2]
+    assert _grows([*arrays, ("glArrayElement", (0,)), end]) == [4]
+
+
+def test_scopes_see_a_material_waiting_in_the_vbo_vertex():
+    """material_pending at glEnable(GL_COLOR_MATERIAL): a glMaterial of a tracked term since
+    the last command that flushes current values (each case measured on Mesa 22.3)."""
+    ambient = ("glMaterialfv", (E.GL_FRONT, E.GL_AMBIENT, (0.0, 0.0, 0.0, 0.0)))
+    enable = ("glEnable", (E.GL_COLOR_MATERIAL,))
+
+    def pending(*between) -> bool:
+        return scopes([ambient, *between, enable])[-1]["material_pending"]
+
+    assert pending() and pending(("glLineWidth", (2,))) and pending(("glColor3f", (1, 1, 1)))
+    assert pending(
+        ("glGetFloatv", (E.GL_LINE_WIDTH,)), ("glCallLists", (1, E.GL_BYTE, Data("int8", (9,))))
+    )
+    assert not pending(("glBegin", (0,)), ("glEnd", ()))
+    assert not pending(("glGetFloatv", (E.GL_CURRENT_COLOR,)))
+    assert not pending(("glPushAttrib", (E.GL_LIGHTING_BIT,)))
+    assert pending(("glPushAttrib", (E.GL_ENABLE_BIT,)))
+    assert not pending(("glColorMaterial", (E.GL_FRONT, E.GL_EMISSION)))
+    assert not pending(enable, ("glDisable", (E.GL_LIGHTING,)))  # already on: nothing changes
+    # A list's glMaterial waits when the list runs.
+    listed = [("glNewList", (2, E.GL_COMPILE)), ambient, ("glEndList", ())]
+    assert not scopes([*listed, enable])[-1]["material_pending"]
+    assert scopes([*listed, ("glCallList", (2,)), enable])[-1]["material_pending"]
+
+
+# Sequences measured on Mesa 22.3 for the entries settled in session 4: each listed one
+# differs from glemu and is explained by its entry alone; each near miss agrees.
+_CE = ("glNewList", (1, E.GL_COMPILE_AND_EXECUTE))
+_END_LIST, _BEGIN, _END = ("glEndList", ()), ("glBegin", (E.GL_LINES,)), ("glEnd", ())
+_V2, _V3 = ("glVertex2f", (0.5, 0.25)), ("glVertex3f", (0.5, 0.25, 0.125))
+_C3, _C4 = ("glColor3f", (0.5, 0, 0)), ("glColor4f", (0, 0.5, 0, 0.5))
+_NORMALS = ("glEnableClientState", (E.GL_NORMAL_ARRAY,))
+_NORMAL = ("glGetFloatv", (E.GL_CURRENT_NORMAL,))
+_AMBIENT = ("glMaterialfv", (E.GL_FRONT, E.GL_AMBIENT, (0.0, 0.0, 0.0, 0.0)))
+_TRACK = ("glEnable", (E.GL_COLOR_MATERIAL,))
+_READ_AMBIENT = ("glGetMaterialfv", (E.GL_FRONT, E.GL_AMBIENT))
+_LOOP = ("glDrawArrays", (E.GL_LINE_LOOP, 0, 1))
+_SEED_11 = [  # the long run's unexplained sequence
+    ("glBegin", (E.GL_LINE_STRIP,)),
+    ("glNewList", (1, E.GL_COMPILE)),
+    ("glEnd", ()),
+    _CE,
+    ("glBegin", (E.GL_POLYGON,)),
+    ("glVertex3f", (0, 0, 0)),
+    ("glVertex4f", (0, 0, 0, 0)),
+    ("glEnd", ()),
+    _END_LIST,
+]
+SETTLED = {
+    "compile-and-execute-primitive-format-grows": (
+        [
+            _SEED_11,
+            [_CE, _BEGIN, _V2, _V3, _END, _END_LIST],
+            [_CE, _BEGIN, _C3, _V2, _C4, _V2, _END, _END_LIST],
+            [_CE, _BEGIN, _V2, _V2, _END, _BEGIN, _C3, _V2, _V2, _END, _END_LIST],
+            [_CE, _BEGIN, _V2, _V3, _END, ("glLineWidth", (2,)), _END_LIST],
+        ],
+        [
+            [_CE, _BEGIN, _V3, _V2, _END, _END_LIST],
+            [_CE, _BEGIN, _C3, _V2, _C3, _V2, _END, _END_LIST],
+            [_CE, _BEGIN, _V2, _V2, _END, _C3, _BEGIN, _V2, _V2, _END, _END_LIST],
+            [_CE, _BEGIN, _V2, _END, ("glLineWidth", (2,)), _BEGIN, _V3, _END, _END_LIST],
+            [("glNewList", (1, E.GL_COMPILE)), _BEGIN, _V2, _V3, _END, _END_LIST],
+        ],
+    ),
+    "compile-and-execute-line-loop-without-vertex-array": (
+        [
+            [_NORMALS, _CE, _LOOP, _END_LIST, _NORMAL],
+            [_CE, _NORMALS, ("glDrawArrays", (E.GL_LINE_LOOP, 0, 3)), _END_LIST],
+            [
+                _NORMALS,
+                _CE,
+                ("glDrawElements", (2, 3, E.GL_UNSIGNED_BYTE, Data("uint8", (2, 1, 0)))),
+                _END_LIST,
+            ],
+        ],
+        [
+            [_NORMALS, ("glEnableClientState", (E.GL_VERTEX_ARRAY,)), _CE, _LOOP, _END_LIST],
+            [_NORMALS, _CE, ("glDrawArrays", (E.GL_LINE_STRIP, 0, 2)), _END_LIST],
+            [_NORMALS, _CE, ("glDrawArrays", (E.GL_POINTS, 2, 3)), _END_LIST],
+            [_NORMALS, _LOOP, _NORMAL],
+        ],
+    ),
+    "color-material-enable-after-material": (
+        [
+            [_AMBIENT, _TRACK, _READ_AMBIENT],
+            [_AMBIENT, _TRACK, ("glDisable", (E.GL_COLOR_MATERIAL,)), _READ_AMBIENT],
+            [_AMBIENT, _C3, ("glLineWidth", (2,)), _TRACK, _BEGIN, _END, _READ_AMBIENT],
+            [_CE, _AMBIENT, _TRACK, _END_LIST, _READ_AMBIENT],
+            [
+                ("glColorMaterial", (E.GL_FRONT, E.GL_SPECULAR)),
+                ("glMaterialfv", (E.GL_FRONT, E.GL_SPECULAR, (0, 0.5, 0, 0))),
+                _TRACK,
+                ("glGetMaterialfv", (E.GL_FRONT, E.GL_SPECULAR)),
+            ],
+        ],
+        [
+            [_AMBIENT, _BEGIN, _END, _TRACK, _READ_AMBIENT],
+            [_AMBIENT, _READ_AMBIENT, _TRACK, _READ_AMBIENT],
+            [_AMBIENT, ("glGetFloatv", (E.GL_CURRENT_COLOR,)), _TRACK, _READ_AMBIENT],
+            [_AMBIENT, ("glCallList", (0,)), _TRACK, _READ_AMBIENT],
+            [_AMBIENT, ("glColorMaterial", (E.GL_FRONT, E.GL_EMISSION)), _TRACK, _READ_AMBIENT],
+            [_BEGIN, _AMBIENT, _V2, _END, _TRACK, _READ_AMBIENT],
+            [_AMBIENT, _BEGIN, _TRACK, _END, _READ_AMBIENT],
+        ],
+    ),
+}
+
+
+@pytest.mark.parametrize("entry", sorted(SETTLED))
+def test_settled_entries_explain_what_they_list_and_no_more(mesa_unchecked, entry):
+    listed, near_misses = SETTLED[entry]
+    differ = Differ(mesa_unchecked)
+    indices = differ.mismatches(listed + near_misses)
+    assert None not in indices[: len(listed)], "a listed sequence agrees with Mesa"
+    assert indices[len(listed) :] == [None] * len(near_misses), "a near miss differs"
+    for ids, _, left in differ.explain(list(zip(listed, indices, strict=False))):
+        assert ids == [entry] and left is None
+    for calls in near_misses:
+        index = len(runner.PROLOGUE) + len(calls) - 1
+        assert entry not in [d.id for d in differ.triggered(calls, index)]
+
+
+def test_a_growing_format_only_adds_the_error(mesa_unchecked):
+    """compile-and-execute-primitive-format-grows: everything but the error at the flush
+    (the glEndList, or the command compiled after the primitive) is observed as glemu
+    observes it: the image drawn and every state value."""
+    listed, _ = SETTLED["compile-and-execute-primitive-format-grows"]
+    for calls, (ours, theirs) in zip(listed, Differ(mesa_unchecked).observe(listed), strict=True):
+        differing = [
+            i
+            for i, (a, b) in enumerate(zip(ours, theirs, strict=True))
+            if runner.first_mismatch([a], [b]) is not None
+        ]
+        assert len(differing) == 1
+        (flush,) = differing
+        # The first command compiled after the primitive, or glEndList.
+        first_after = next(i for i, c in enumerate(calls) if c[0] in ("glLineWidth", "glEndList"))
+        assert flush == len(runner.PROLOGUE) + first_after
+        assert ours[flush][0] == E.GL_NO_ERROR and theirs[flush][0] == E.GL_INVALID_OPERATION

@@ -17,11 +17,12 @@ from typing import Any
 from glemu.mesa import MesaRenderer, MesaUnavailable
 
 from . import runner
-from .deviations import Deviation, list_modes, load
+from .deviations import Deviation, load
 from .generator import generate, is_safe
 from .program import program
 from .runner import EPILOGUE, PROLOGUE, Call, first_mismatch
 from .shrink import shrink
+from .tracking import scopes
 
 BATCH = 100  # sequences per round trip to the Mesa worker
 _MESA_SIDE = f"{runner.__name__}:run_on_mesa"
@@ -132,8 +133,8 @@ class Differ:
     def triggered(self, calls: list[Call], index: int) -> list[Deviation]:
         """The listed deviations whose calls occur up to the call at ``index``."""
         upto = (PROLOGUE + calls)[: index + 1]
-        modes = list_modes(upto)
-        return [d for d in self.deviations if any(map(d.matches, upto, modes))]
+        seen = scopes(upto)
+        return [d for d in self.deviations if any(map(d.matches, upto, seen))]
 
     def explain(
         self, differing: list[tuple[list[Call], int]]
@@ -156,8 +157,10 @@ class Differ:
                 explained = explained + [d.id for d in triggers if d.id not in explained]
                 calls = [
                     c
-                    for c, mode in zip(calls, list_modes(calls), strict=True)
-                    if not any(d.matches(c, mode) for d in triggers)
+                    for c, scope in zip(
+                        calls, scopes(PROLOGUE + calls)[len(PROLOGUE) :], strict=True
+                    )
+                    if not any(d.matches(c, scope) for d in triggers)
                 ]
                 results[i] = (explained, calls, None)
                 if is_safe(calls):

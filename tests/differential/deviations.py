@@ -5,16 +5,18 @@ does and what glemu does, and whom glemu follows: ``mesa`` (glemu does as Mesa d
 tester sees no difference), ``spec`` (Mesa departs from the specification, glemu does not),
 or ``glemu-bug`` (glemu is wrong and is to be fixed; listed so that the tester reports it
 rather than fails on it). An entry the tester can meet has ``calls`` and ``when``: the
-commands that trigger it and a Python expression over their ``args`` and ``list_mode``,
-the mode of the display list being compiled when the call is made (0 when none; see
-:func:`list_modes`; GL enum names are in scope). ``conformance/MESA_DEVIATIONS.md`` is
-generated from the list (:func:`page`).
+commands that trigger it and a Python expression over their ``name``, ``args`` and what
+:func:`tracking.scopes` says of the state the sequence built up to the call (``list_mode``,
+``grows_list_format``, ``vertex_array``, ``material_pending``; GL enum names are in scope).
+``conformance/MESA_DEVIATIONS.md`` is generated from the list (:func:`page`).
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from fnmatch import fnmatchcase
 from pathlib import Path
+from typing import Any
 
 import tomllib
 
@@ -37,30 +39,17 @@ class Deviation:
     spec: str
     mesa: str
     glemu: str
-    calls: tuple[str, ...] = ()
+    calls: tuple[str, ...] = ()  # command names, or shell patterns of them ("glVertex*")
     when: str = "True"
 
-    def matches(self, call: Call, list_mode: int = 0) -> bool:
+    def matches(self, call: Call, scope: dict[str, Any] | None = None) -> bool:
+        """Whether ``call``, made where :func:`tracking.scopes` gives ``scope``, is one
+        this deviation is attributed to."""
         name, args = call
-        if name not in self.calls:
+        if not any(fnmatchcase(name, pattern) for pattern in self.calls):
             return False
-        scope = {**_NAMES, "args": args, "list_mode": list_mode}
-        return bool(eval(self.when, {"__builtins__": {"len": len, "all": all}}, scope))  # noqa: S307
-
-
-def list_modes(calls: list[Call]) -> list[int]:
-    """For each call, the mode of the display list being compiled when it is made (0:
-    none), as far as the sequence's own glNewList and glEndList calls tell: a glNewList of
-    a valid name and mode starts one unless one is compiling, glEndList ends it."""
-    modes, mode = [], 0
-    for name, args in calls:
-        modes.append(mode)
-        if name == "glNewList" and not mode and int(args[0]) > 0:
-            if int(args[1]) in (E.GL_COMPILE, E.GL_COMPILE_AND_EXECUTE):
-                mode = int(args[1])
-        elif name == "glEndList":
-            mode = 0
-    return modes
+        variables = {**_NAMES, **(scope or {}), "name": name, "args": args}
+        return bool(eval(self.when, {"__builtins__": {"len": len, "all": all}}, variables))  # noqa: S307
 
 
 def load(path: Path = LIST) -> list[Deviation]:

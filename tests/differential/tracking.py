@@ -1,0 +1,364 @@
+"""What a deviation's condition sees of a call besides its arguments (``Deviation.when``):
+the state a sequence's own calls have built up to the call, kept as Mesa 22.3 keeps what
+decides whether a listed deviation shows. :func:`scopes` gives, for each call:
+
+- ``list_mode``: the mode of the display list being compiled (0: none).
+- ``grows_list_format``: the call grows vbo_save's vertex format (an attribute not given
+  since the list last flushed its vertices, or one of more components: glVertex3 after
+  glVertex2, glColor4 after glColor3) inside a primitive compiled into the list, while
+  vertices are stored since that flush. vbo_save then wraps the primitive in two
+  (``upgrade_vertex``). A command compiled outside the list's primitives flushes them.
+- ``vertex_array``: GL_VERTEX_ARRAY is surely enabled.
+- ``material_pending``: a glEnable(GL_COLOR_MATERIAL) may find, in the vbo module's
+  vertex, a glMaterial value of a term it will track, given outside glBegin/glEnd (or in
+  one without a vertex after it) since the last command that flushes current values (the
+  commands in ``_FLUSHES_CURRENT``, measured one by one), and COLOR_MATERIAL may be off.
+
+Where the calls do not tell (a glPopAttrib restores what was pushed), the state is the one
+under which a deviation's condition holds more often, so that the tester never blames a
+difference on a bug it did not look for. Lists are followed: glCallList runs the calls
+compiled into the list.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from glemu import enums as E
+from glemu import state as S
+from glemu.api.arrays import _INTERLEAVED
+from glemu.api.lists import _LIST_NAME_TYPES, _list_names
+from glemu.api.modes import CLIENT_ARRAYS
+
+from .generator import _POINTER_NAMES
+from .runner import Call
+from .values import Data, Out, Pattern
+
+_LIST_MODES = (E.GL_COMPILE, E.GL_COMPILE_AND_EXECUTE)
+_PRIMITIVE_MODES = range(E.GL_POINTS, E.GL_POLYGON + 1)
+_FACES = {E.GL_FRONT: (0,), E.GL_BACK: (1,), E.GL_FRONT_AND_BACK: (0, 1)}
+_COLOR_TERMS = (E.GL_AMBIENT, E.GL_DIFFUSE, E.GL_SPECULAR, E.GL_EMISSION)
+_MATERIAL_PNAMES = (*_COLOR_TERMS, E.GL_AMBIENT_AND_DIFFUSE, E.GL_SHININESS, E.GL_COLOR_INDEXES)
+_EVERY_TERM = frozenset((face, term) for face in (0, 1) for term in _COLOR_TERMS)
+
+# Commands GL executes at once while a list is compiled (GL 2.1 section 5.4), as glemu's
+# gl_command(compiled=False) marks them; they do not flush vbo_save's vertices.
+_NOT_COMPILED = _POINTER_NAMES | {
+    "glGenLists",
+    "glDeleteLists",
+    "glFlush",
+    "glFinish",
+    "glEnableClientState",
+    "glDisableClientState",
+    "glPushClientAttrib",
+    "glPopClientAttrib",
+    "glPixelStoref",
+    "glPixelStorei",
+    "glReadPixels",
+}
+_CURRENT_VALUE_PNAMES = frozenset(
+    {
+        E.GL_CURRENT_COLOR,
+        E.GL_CURRENT_NORMAL,
+        E.GL_CURRENT_TEXTURE_COORDS,
+        E.GL_CURRENT_INDEX,
+        E.GL_EDGE_FLAG,
+    }
+)
+_STATE_GETTERS = frozenset({"glGetBooleanv", "glGetIntegerv", "glGetFloatv", "glGetDoublev"})
+_POINTER_ARRAYS = {
+    "glVertexPointer": E.GL_VERTEX_ARRAY,
+    "glColorPointer": E.GL_COLOR_ARRAY,
+    "glTexCoordPointer": E.GL_TEXTURE_COORD_ARRAY,
+}
+
+
+def _compiled(name: str) -> bool:
+    return not (name in _NOT_COMPILED or name.startswith(("glGet", "glIs")))
+
+
+def _is_vertex(name: str) -> bool:
+    return name.startswith("glVertex") and not name.endswith("Pointer")
+
+
+def _per_vertex(name: str) -> bool:
+    """glVertex, glArrayElement and the attribute calls vbo_save stores (not glMaterial,
+    which it stores only inside a primitive)."""
+    return _is_vertex(name) or name == "glArrayElement" or _attribute(name) is not None
+
+
+def _attribute(name: str) -> tuple[str, int] | None:
+    """The vbo attribute and component count a glColor/glNormal/glTexCoord/glEdgeFlag/
+    glIndex call gives (None for anything else)."""
+    for stem, attribute in (
+        ("glColor", "color"),
+        ("glNormal", "normal"),
+        ("glTexCoord", "texcoord"),
+    ):
+        rest = name[len(stem) :]
+        if name.startswith(stem) and rest[:1].isdigit():
+            return attribute, int(rest[0])
+    if name in ("glEdgeFlag", "glEdgeFlagv"):
+        return "edge flag", 1
+    if name.startswith("glIndex") and name[len("glIndex") :][:1] in ("s", "i", "f", "d", "u"):
+        return "index", 1
+    return None
+
+
+def _material_terms(args: tuple) -> frozenset:
+    """The (face, term) pairs of a glMaterial call's color terms (empty when its face or
+    parameter is not one: Mesa sets nothing)."""
+    face, pname = int(args[0]), int(args[1])
+    if face not in _FACES or pname not in _MATERIAL_PNAMES:
+        return frozenset()
+    terms = (E.GL_AMBIENT, E.GL_DIFFUSE) if pname == E.GL_AMBIENT_AND_DIFFUSE else (pname,)
+    return frozenset((f, t) for f in _FACES[face] for t in terms if t in _COLOR_TERMS)
+
+
+class Tracker:
+    """Follows a sequence call by call (:meth:`scope` before each, then :meth:`follow`)."""
+
+    def __init__(self) -> None:
+        self.list_mode = 0
+        self.compiled: list[Call] = []  # the calls of the list being compiled
+        self.lists: dict[int, list[Call]] = {}
+        self.list_base = 0
+        self.inside = False  # between an executed glBegin and its glEnd
+        # vbo_save: the list's open primitive, its vertex format since the last flush of
+        # its vertices, and whether vertices are stored since then.
+        self.list_primitive = False
+        self.format: dict[Any, int] = {}
+        self.stored = False
+        # Client arrays: surely enabled ones and their sizes (the prologue gives size 4).
+        self.enabled_arrays: set[int] = set()
+        self.array_sizes = {array: 4 for array in _POINTER_ARRAYS.values()}
+        # Color material: surely on, the (face, term) pairs it tracks, the glMaterial terms
+        # waiting in the vbo vertex.
+        self.color_material = False
+        self.tracked = _tracked(E.GL_FRONT_AND_BACK, E.GL_AMBIENT_AND_DIFFUSE)
+        self.pending: set = set()
+
+    def scope(self, call: Call) -> dict[str, Any]:
+        name, args = call
+        return {
+            "list_mode": self.list_mode,
+            "grows_list_format": bool(self.list_mode)
+            and self.list_primitive
+            and self.stored
+            and bool(self._grown_format(call)),
+            "vertex_array": E.GL_VERTEX_ARRAY in self.enabled_arrays,
+            "material_pending": name == "glEnable"
+            and int(args[0]) == E.GL_COLOR_MATERIAL
+            and not self.color_material
+            and bool(self.pending & self.tracked),
+        }
+
+    # -- compiling ---------------------------------------------------------------------
+
+    def follow(self, call: Call) -> None:
+        name, args = call
+        if not self.list_mode:
+            if name == "glNewList" and not self.inside and int(args[0]) > 0:
+                if int(args[1]) in _LIST_MODES:
+                    self._new_list(int(args[0]), int(args[1]))
+            self.execute(call)
+            return
+        if name == "glEndList":
+            self.list_mode, self.list_primitive = 0, False
+            self._flush_list_vertices()
+            return
+        if not _compiled(name) or name == "glNewList":  # a glNewList here: an error
+            self.execute(call)
+            return
+        self.compiled.append(call)
+        executes = self.list_mode == E.GL_COMPILE_AND_EXECUTE
+        if self.list_primitive:
+            if name == "glEnd":
+                self.list_primitive = False
+            elif _per_vertex(name) or name.startswith("glMaterial"):
+                self._store(call)
+            else:
+                return  # an error recorded into the list: not executed
+            if executes:
+                # The list's primitives run when vbo_save flushes them: the glMaterial and
+                # vertices in them as inside any glBegin.
+                self._execute_inside(call)
+            return
+        if name == "glBegin" and int(args[0]) in _PRIMITIVE_MODES:
+            self.list_primitive = True
+            if executes:
+                self.pending.clear()  # the primitive's glBegin, when it runs
+            return
+        if _per_vertex(name):
+            self._store(call)  # vertices and attributes outside a primitive: kept too
+        else:
+            self._flush_list_vertices()
+        if executes:
+            self.execute(call)
+
+    def _new_list(self, list_name: int, mode: int) -> None:
+        self.list_mode = mode
+        self.compiled = self.lists[list_name] = []
+        self.list_primitive = False
+        self._flush_list_vertices()
+
+    def _flush_list_vertices(self) -> None:
+        self.format, self.stored = {}, False
+
+    def _grown_format(self, call: Call) -> list:
+        """The attributes of vbo_save's vertex format the call makes larger."""
+        return [
+            (key, size) for key, size in self._format_of(call) if self.format.get(key, 0) < size
+        ]
+
+    def _format_of(self, call: Call) -> list[tuple[Any, int]]:
+        name, args = call
+        if _is_vertex(name):
+            return [("position", int(name[len("glVertex")]))]
+        attribute = _attribute(name)
+        if attribute is not None:
+            return [attribute]
+        if name.startswith("glMaterial"):
+            face, pname = int(args[0]), int(args[1])
+            faces = _FACES.get(face, ())
+            pnames = (E.GL_AMBIENT, E.GL_DIFFUSE) if pname == E.GL_AMBIENT_AND_DIFFUSE else (pname,)
+            return [(("material", f, p), 1) for f in faces for p in pnames]
+        if name == "glArrayElement":
+            return self._array_element_format()
+        return []
+
+    def _array_element_format(self) -> list[tuple[Any, int]]:
+        """The attributes glArrayElement gives: one per enabled array (a position last)."""
+        sizes = {
+            E.GL_COLOR_ARRAY: ("color", self.array_sizes[E.GL_COLOR_ARRAY]),
+            E.GL_NORMAL_ARRAY: ("normal", 3),
+            E.GL_TEXTURE_COORD_ARRAY: ("texcoord", self.array_sizes[E.GL_TEXTURE_COORD_ARRAY]),
+            E.GL_EDGE_FLAG_ARRAY: ("edge flag", 1),
+            E.GL_INDEX_ARRAY: ("index", 1),
+            E.GL_VERTEX_ARRAY: ("position", self.array_sizes[E.GL_VERTEX_ARRAY]),
+        }
+        return [sizes[a] for a in sizes if a in self.enabled_arrays]
+
+    def _store(self, call: Call) -> None:
+        for key, size in self._format_of(call):
+            self.format[key] = max(self.format.get(key, 0), size)
+        if _is_vertex(call[0]) or (
+            call[0] == "glArrayElement" and E.GL_VERTEX_ARRAY in self.enabled_arrays
+        ):
+            self.stored = True
+
+    # -- executing ---------------------------------------------------------------------
+
+    def execute(self, call: Call, depth: int = 0) -> None:
+        """A call GL executes now (outside a list, or executed as it is compiled)."""
+        name, args = call
+        if self.inside:
+            self._execute_inside(call, depth)
+            return
+        if name == "glBegin":
+            if int(args[0]) in _PRIMITIVE_MODES:
+                self.pending.clear()
+                self.inside = True
+        elif name in ("glDrawArrays", "glDrawElements", "glNewList") or name.startswith("glRect"):
+            self.pending.clear()
+        elif name.startswith("glGetMaterial") or (
+            name in _STATE_GETTERS and int(args[0]) in _CURRENT_VALUE_PNAMES
+        ):
+            self.pending.clear()
+        elif name == "glPushAttrib" and int(args[0]) & (E.GL_CURRENT_BIT | E.GL_LIGHTING_BIT):
+            self.pending.clear()
+        elif name == "glCallList":
+            self.pending.clear()  # Mesa's glCallList flushes first; glCallLists does not
+            self._call_list(int(args[0]), depth)
+        elif name == "glCallLists":
+            for list_name in self._list_names(args):
+                self._call_list(self.list_base + list_name, depth)
+        elif name == "glListBase":
+            self.list_base = int(args[0])
+        elif name.startswith("glMaterial"):
+            self.pending |= _material_terms(args)
+        elif name == "glColorMaterial":
+            if int(args[0]) in _FACES and int(args[1]) in (*_COLOR_TERMS, E.GL_AMBIENT_AND_DIFFUSE):
+                self.tracked = _tracked(int(args[0]), int(args[1]))
+        elif name in ("glEnable", "glDisable", "glEnableClientState", "glDisableClientState"):
+            self._set_capability(int(args[0]), name in ("glEnable", "glEnableClientState"))
+        elif name == "glPopAttrib":  # restores what was pushed: not followed
+            self.color_material = False
+            self.tracked = _EVERY_TERM
+        elif name == "glPopClientAttrib":
+            self.enabled_arrays.clear()
+        else:
+            self._client_arrays(call)
+
+    def _execute_inside(self, call: Call, depth: int = 0) -> None:
+        """A call executed between glBegin and glEnd: only vertices, attributes and lists
+        do anything there."""
+        name, args = call
+        if name == "glEnd":
+            self.inside = False
+        elif _is_vertex(name) or (
+            name == "glArrayElement" and E.GL_VERTEX_ARRAY in self.enabled_arrays
+        ):
+            self.pending.clear()  # the vertex takes the material; glEnd draws it
+        elif name.startswith("glMaterial"):
+            self.pending |= _material_terms(args)
+        elif name == "glCallList":
+            self._call_list(int(args[0]), depth)
+        elif name == "glCallLists":
+            for list_name in self._list_names(args):
+                self._call_list(self.list_base + list_name, depth)
+
+    def _call_list(self, list_name: int, depth: int) -> None:
+        if depth >= S.MAX_LIST_NESTING:
+            return
+        for call in list(self.lists.get(list_name, ())):
+            self.execute(call, depth + 1)
+
+    @staticmethod
+    def _list_names(args: tuple) -> list[int]:
+        count, kind, names = int(args[0]), int(args[1]), args[2]
+        if count < 0 or kind not in _LIST_NAME_TYPES:
+            return []
+        array = names.array() if isinstance(names, Data | Pattern | Out) else np.asarray(names)
+        return [int(n) for n in _list_names(count, kind, array)]
+
+    def _set_capability(self, cap: int, on: bool) -> None:
+        if cap == E.GL_COLOR_MATERIAL:
+            self.color_material = on
+        elif cap in CLIENT_ARRAYS:
+            (self.enabled_arrays.add if on else self.enabled_arrays.discard)(cap)
+
+    def _client_arrays(self, call: Call) -> None:
+        name, args = call
+        if name in _POINTER_ARRAYS and int(args[0]) in (1, 2, 3, 4) and int(args[-2]) >= 0:
+            self.array_sizes[_POINTER_ARRAYS[name]] = int(args[0])
+        elif name == "glInterleavedArrays" and int(args[0]) in _INTERLEAVED and int(args[1]) >= 0:
+            tex_size, color_size, _, has_normal, vertex_size = _INTERLEAVED[int(args[0])]
+            self.enabled_arrays = {E.GL_VERTEX_ARRAY}
+            self.array_sizes[E.GL_VERTEX_ARRAY] = vertex_size
+            for array, size in (
+                (E.GL_COLOR_ARRAY, color_size),
+                (E.GL_TEXTURE_COORD_ARRAY, tex_size),
+            ):
+                if size:
+                    self.enabled_arrays.add(array)
+                    self.array_sizes[array] = size
+            if has_normal:
+                self.enabled_arrays.add(E.GL_NORMAL_ARRAY)
+
+
+def _tracked(face: int, mode: int) -> frozenset:
+    terms = (E.GL_AMBIENT, E.GL_DIFFUSE) if mode == E.GL_AMBIENT_AND_DIFFUSE else (mode,)
+    return frozenset((f, t) for f in _FACES[face] for t in terms)
+
+
+def scopes(calls: list[Call]) -> list[dict[str, Any]]:
+    """For each call, what its deviation conditions see (the module doc)."""
+    tracker = Tracker()
+    result = []
+    for call in calls:
+        result.append(tracker.scope(call))
+        tracker.follow(call)
+    return result
