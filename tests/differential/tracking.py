@@ -12,7 +12,7 @@ decides whether a listed deviation shows. :func:`scopes` gives, for each call:
 - ``material_pending``: a glEnable(GL_COLOR_MATERIAL) may find, in the vbo module's
   vertex, a glMaterial value of a term it will track, given outside glBegin/glEnd (or in
   one without a vertex after it) since the last command that flushes current values (the
-  commands in ``_FLUSHES_CURRENT``, measured one by one), and COLOR_MATERIAL may be off.
+  ones :meth:`Tracker.execute` names, measured one by one), and COLOR_MATERIAL may be off.
 
 Where the calls do not tell (a glPopAttrib restores what was pushed), the state is the one
 under which a deviation's condition holds more often, so that the tester never blames a
@@ -172,7 +172,6 @@ class Tracker:
         if not _compiled(name) or name == "glNewList":  # a glNewList here: an error
             self.execute(call)
             return
-        self.compiled.append(call)
         executes = self.list_mode == E.GL_COMPILE_AND_EXECUTE
         if self.list_primitive:
             if name == "glEnd":
@@ -180,12 +179,14 @@ class Tracker:
             elif _per_vertex(name) or name.startswith("glMaterial"):
                 self._store(call)
             else:
-                return  # an error recorded into the list: not executed
+                return  # an error recorded into the list: the list only sets the error
+            self.compiled.append(call)
             if executes:
                 # The list's primitives run when vbo_save flushes them: the glMaterial and
                 # vertices in them as inside any glBegin.
                 self._execute_inside(call)
             return
+        self.compiled.append(call)
         if name == "glBegin" and int(args[0]) in _PRIMITIVE_MODES:
             self.list_primitive = True
             if executes:
