@@ -235,14 +235,14 @@ def _common_row(arrays: list[np.ndarray]) -> np.ndarray | None:
     return first[0]
 
 
-def _float64(values: list) -> np.ndarray:
-    """A flat list of numbers as a new float64 array: ``np.fromiter`` converts a list of
-    Python floats about 1.5 times as fast as ``np.array``, which decides what it refuses
-    (raising as it always did)."""
+def _float64(numbers: list) -> np.ndarray:
+    """Numbers as float64, each converted as float() converts it (raising as float()
+    does). ``struct`` is about twice as fast as ``np.fromiter``; its 'd' takes what float()
+    takes, but strings."""
     try:
-        return np.fromiter(values, np.float64, len(values))
-    except (TypeError, ValueError):
-        return np.array(values, dtype=np.float64)
+        return np.frombuffer(struct.pack(f"{len(numbers)}d", *numbers), np.float64)
+    except (struct.error, TypeError):
+        return np.array([float(number) for number in numbers], np.float64)
 
 
 def _rows(at: np.ndarray, n: int) -> np.ndarray:
@@ -263,25 +263,33 @@ _NO_EVENTS = {
 }
 
 
+# The flat lists of a VertexBatch: positions, then each event channel.
+_FLAT_LISTS = ("positions",) + tuple(name for name, _ in EVENT_CHANNELS)
+
+
 class VertexBatch:
     """Vertices and attribute events being collected, as flat Python lists until frozen.
 
     ``positions`` holds four numbers per vertex. Each channel of ``EVENT_CHANNELS`` is a flat
     list of events, each ``len(positions)`` when it happened (four times the index of the
     vertex it applies to) followed by the new value: one ``extend`` per call, which is what
-    the immediate-mode entry points (api/vertex.py) do inline.
+    the immediate-mode entry points (api/vertex.py) do inline. The numbers are kept as
+    given; ``convert`` turns what was added since it last ran into float64 as float() would
+    (glEnd calls it, so a value float() refuses raises there).
     """
 
-    __slots__ = ("positions", "_segments") + tuple(name for name, _ in EVENT_CHANNELS)
+    __slots__ = _FLAT_LISTS + ("_segments", "_converted", "_chunks")
 
     def __init__(self) -> None:
         self._segments: list[Segment] = []
         self._open()
 
     def _open(self) -> None:
-        self.positions: list = []
-        for name, _ in EVENT_CHANNELS:
+        for name in _FLAT_LISTS:
             setattr(self, name, [])
+        # Of each flat list: how many numbers are converted, and the converted chunks.
+        self._converted = dict.fromkeys(_FLAT_LISTS, 0)
+        self._chunks: dict[str, list[np.ndarray]] = {name: [] for name in _FLAT_LISTS}
 
     def add_event(self, name: str, values: tuple) -> None:
         events = getattr(self, name)
@@ -292,21 +300,55 @@ class VertexBatch:
         self._close()
         self._segments.append(segment)
 
+    def has_segments(self) -> bool:
+        return bool(self._segments)
+
+    def vertex_count(self) -> int:
+        return sum(len(s.positions) for s in self._segments) + len(self.positions) // 4
+
+    def convert(self) -> list[str]:
+        """Convert the numbers added since the last call (raising as float() does); the
+        names of the flat lists that had some."""
+        converted, changed = self._converted, []
+        for name in _FLAT_LISTS:
+            flat = getattr(self, name)
+            done = converted[name]
+            if len(flat) > done:
+                self._chunks[name].append(_float64(flat[done:] if done else flat))
+                converted[name] = len(flat)
+                changed.append(name)
+        return changed
+
+    def drop_unconverted(self) -> None:
+        """Forget the numbers added since ``convert`` last ran (after it raised)."""
+        for name in _FLAT_LISTS:
+            del getattr(self, name)[self._converted[name] :]
+
+    def last_converted(self, name: str, size: int) -> tuple:
+        """The last value of channel ``name`` that ``convert`` converted."""
+        return tuple(self._chunks[name][-1][-size:].tolist())
+
+    def _converted_list(self, name: str) -> np.ndarray:
+        chunks = self._chunks[name]
+        if len(chunks) == 1:
+            return chunks[0]
+        return np.concatenate(chunks) if chunks else np.empty(0)
+
     def _close(self) -> None:
-        if self.positions or any(getattr(self, name) for name, _ in EVENT_CHANNELS):
+        if any(getattr(self, name) for name in _FLAT_LISTS):
             self._segments.append(self._freeze_open())
             self._open()
 
     def _freeze_open(self) -> Segment:
+        self.convert()
         # Positions as the vertex stage takes them (Mesa converts glVertex*d at the call).
-        positions = _float64(self.positions).reshape(-1, 4).astype(np.float32)
+        positions = self._converted_list("positions").reshape(-1, 4).astype(np.float32)
         events = {}
         for name, size in EVENT_CHANNELS:
-            flat = getattr(self, name)
-            if not flat:  # most batches give only some attributes
+            if not getattr(self, name):  # most batches give only some attributes
                 events[name] = _NO_EVENTS[name]
                 continue
-            flat = _float64(flat).reshape(-1, 1 + size)
+            flat = self._converted_list(name).reshape(-1, 1 + size)
             events[name] = (flat[:, 0].astype(np.int64) >> 2, flat[:, 1:])
         return Segment(positions, events)
 

@@ -15,6 +15,7 @@ from .batch import VertexBatch
 from .framebuffer import Framebuffer
 from .lighting import apply_material_change
 from .matrices import identity
+from .memory import keep_freed_memory
 
 MAX_CONTEXT_SIZE = 16384
 
@@ -48,6 +49,7 @@ class Context:
         if self.shading not in (None, "phong", "gouraud"):
             raise ValueError(f"shading must be 'phong' or 'gouraud', not {self.shading!r}")
         self.threads = threads  # rasterizer bands; None: as many as Numba's threads
+        keep_freed_memory()  # for the frames' temporaries (glemu.memory)
         # Called by glFlush and glFinish: how a single-buffered GLUT window ends a frame.
         self.on_flush: Callable[[], None] | None = None
         self._framebuffer = Framebuffer(width, height)
@@ -100,9 +102,8 @@ class Context:
         self.list_depth = 0  # nesting of glCallList being executed
 
         self.primitive_mode: int | None = None  # set between glBegin and glEnd
-        self.batch: VertexBatch | None = None
-        self.batch_initial: dict[str, tuple] = {}
-        self.batch_material = None  # both faces' packed materials when glBegin was called
+        self.batch: VertexBatch | None = None  # the open primitive's (its run's batch)
+        self.open_run = None  # the pipeline.ImmediateRun the open primitive collects into
         # Where glVertex & co. put their data: the batch between glBegin and glEnd, the
         # list's vertex batch while compiling, None otherwise.
         self.vertex_sink: VertexBatch | None = None

@@ -19,7 +19,7 @@ from . import lighting as L
 from . import matrices as M
 from . import raster, raster_lines
 from .api.clipping import clip_space_planes
-from .batch import Vertices
+from .batch import ATTRIBUTES, VertexBatch, Vertices
 from .clip import (
     EDGE_0,
     EDGE_1,
@@ -317,8 +317,14 @@ def _same(a: np.ndarray, b: np.ndarray) -> bool:
 
 
 def _defer(
-    ctx: Context, modes: tuple[int, ...], counts: tuple[int, ...], vertices: Vertices
+    ctx: Context,
+    modes: tuple[int, ...],
+    counts: tuple[int, ...],
+    vertices: Vertices,
+    given: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None,
 ) -> None:
+    """Let triangle batches wait (``given``: the projection, modelview and material they
+    were drawn under; by default the current ones, or the batch's per-vertex material)."""
     if not len(vertices):
         return
     # Matrix commands and glMaterial let batches wait, so each batch keeps the matrices and
@@ -326,25 +332,172 @@ def _defer(
     # The matrices themselves are kept: matrix commands replace a stack's matrix, never
     # change it in place (api/transform.py). A batch under the same modelview as the one
     # before shares it, so the vertex stage transforms such batches together.
-    projection, modelview = ctx.projection, ctx.modelview
-    if ctx.deferred_batches and (
-        not _same(ctx.deferred_batches[-1][4], projection)
-        or ctx.deferred_vertices + len(vertices) > MAX_DEFERRED_VERTICES
-    ):
-        ctx.finish_drawing()
+    _settle_tail(ctx)
+    if given is None:
+        material = vertices.material
+        if material is None:
+            material = L.packed_materials(ctx.lighting)
+        given = ctx.projection, ctx.modelview, material
+    projection, modelview, material = given
+    _make_room(ctx, projection, len(vertices))
     waiting = ctx.deferred_batches
     if waiting:
         projection = waiting[-1][4]
         if _same(waiting[-1][5], modelview):
             modelview = waiting[-1][5]
-    material = vertices.material
-    if material is None:
-        material = L.packed_materials(ctx.lighting)
         # The same material as the batch before: the same array, one row of the table.
-        if waiting and _same(waiting[-1][3], material):
+        if material.ndim == 1 and _same(waiting[-1][3], material):
             material = waiting[-1][3]
     waiting.append((modes, counts, vertices, material, projection, modelview))
     ctx.deferred_vertices += len(vertices)
+
+
+def _make_room(ctx: Context, projection: np.ndarray, count: int) -> None:
+    """Draw the waiting batches if ``count`` vertices under ``projection`` cannot join them."""
+    waiting = ctx.deferred_batches
+    if waiting and (
+        not _same(waiting[-1][4], projection)
+        or ctx.deferred_vertices + count > MAX_DEFERRED_VERTICES
+    ):
+        ctx.finish_drawing()
+
+
+# -- immediate mode ----------------------------------------------------------------------
+
+
+_ATTRIBUTE_SIZES = dict(ATTRIBUTES)
+
+
+class ImmediateRun:
+    """glBegin/glEnd primitives that wait to be drawn, their vertices collected in one
+    batch: converted at each glEnd, resolved once when the run is drawn (per primitive,
+    that work cost more than drawing). The program's own glBegin continues the run at the
+    tail of ``Context.deferred_batches`` when nothing the run is drawn with has changed:
+    the same projection, modelview and materials (each replaced when changed, never
+    changed in place, so identity tells); a current value changed between its primitives
+    becomes an event of the batch. Only the tail of the waiting batches is ever a run."""
+
+    __slots__ = (
+        "batch",
+        "initial",
+        "material",
+        "materials",
+        "projection",
+        "modelview",
+        "continuable",
+        "modes",
+        "counts",
+        "vertices",
+        "current",
+    )
+
+    def __init__(self, ctx: Context, continuable: bool) -> None:
+        self.batch = VertexBatch()
+        self.initial = ctx.current_values()
+        self.material = L.packed_materials(ctx.lighting)
+        self.materials = tuple(ctx.lighting.materials)
+        self.projection, self.modelview = ctx.projection, ctx.modelview
+        self.continuable = continuable
+        self.modes: list[int] = []
+        self.counts: list[int] = []
+        self.vertices = 0  # in the primitives ended
+        # The current values as the batch leaves them (the same tuples as the context's).
+        self.current = dict(self.initial)
+
+    def continues(self, ctx: Context, mode: int) -> bool:
+        """Whether a glBegin(mode) of the program continues this run."""
+        materials = ctx.lighting.materials
+        return (
+            self.continuable
+            and mode in TRIANGLE_MODES
+            and self.projection is ctx.projection
+            and self.modelview is ctx.modelview
+            and self.materials[0] is materials[0]
+            and self.materials[1] is materials[1]
+        )
+
+    def catch_up(self, ctx: Context) -> None:
+        """Events for the current values set since the run's last glEnd."""
+        current = ctx.current
+        for name, value in self.current.items():
+            now = getattr(current, name)
+            if now is not value:
+                self.batch.add_event(name, now)
+                self.current[name] = now
+
+    def end(self, ctx: Context) -> int:
+        """glEnd: convert the primitive's numbers (raising as float() does; the primitive
+        is then dropped and the run ends), make the last values given current; returns the
+        primitive's vertex count."""
+        batch = self.batch
+        try:
+            changed = batch.convert()
+        except (TypeError, ValueError, OverflowError):
+            batch.drop_unconverted()
+            self.continuable = False
+            raise
+        if batch.has_segments():
+            # A list called inside the primitive: its values and the calls' in order (rare,
+            # so such a run is not continued: each glEnd would join it again).
+            self.continuable = False
+            last = batch.freeze().last_values()
+        else:
+            last = {
+                name: batch.last_converted(name, _ATTRIBUTE_SIZES[name])
+                for name in changed
+                if name in _ATTRIBUTE_SIZES
+            }
+        for name, value in last.items():
+            setattr(ctx.current, name, value)
+            self.current[name] = value
+        return batch.vertex_count() - self.vertices
+
+
+def begin_primitive(ctx: Context, mode: int, continuable: bool) -> ImmediateRun:
+    """The run a glBegin(mode) collects into: the waiting one it continues, or a new one
+    (``continuable``: whether later glBegins may continue it)."""
+    waiting = ctx.deferred_batches
+    run = waiting[-1] if waiting else None
+    if type(run) is ImmediateRun and continuable and run.continues(ctx, mode):
+        run.catch_up(ctx)
+        return run
+    return ImmediateRun(ctx, continuable)
+
+
+def end_primitive(ctx: Context, run: ImmediateRun, mode: int) -> None:
+    """glEnd of a primitive begun with ``begin_primitive``: triangles wait (in the run),
+    lines and points are drawn now."""
+    count = run.end(ctx)
+    if not count:
+        return
+    run.modes.append(mode)
+    run.counts.append(count)
+    run.vertices += count
+    waiting = ctx.deferred_batches
+    if waiting and waiting[-1] is run:
+        ctx.deferred_vertices += count
+        if ctx.deferred_vertices > MAX_DEFERRED_VERTICES:
+            ctx.finish_drawing()
+    elif mode in TRIANGLE_MODES:
+        _settle_tail(ctx)
+        _make_room(ctx, run.projection, count)
+        ctx.deferred_batches.append(run)
+        ctx.deferred_vertices += count
+    else:
+        draw(ctx, mode, run.batch.resolve(run.initial, run.material))
+
+
+def _settle_tail(ctx: Context) -> None:
+    """A run at the tail of the waiting batches becomes a waiting entry like the others."""
+    waiting = ctx.deferred_batches
+    if not waiting or type(waiting[-1]) is not ImmediateRun:
+        return
+    run = waiting.pop()
+    ctx.deferred_vertices -= run.vertices
+    vertices = run.batch.resolve(run.initial, run.material)
+    material = run.material if vertices.material is None else vertices.material
+    given = run.projection, run.modelview, material
+    _defer(ctx, tuple(run.modes), tuple(run.counts), vertices, given)
 
 
 def _draw_points(ctx: Context, vertices: Vertices) -> None:
@@ -449,10 +602,16 @@ def _offset(ctx: Context) -> tuple[float, float]:
 
 
 def draw_deferred(ctx: Context) -> None:
-    """Draw the triangle batches waiting in ``ctx.deferred_batches``, as one."""
-    deferred, ctx.deferred_batches = ctx.deferred_batches, []
-    ctx.deferred_vertices = 0
-    if ctx.viewport.width == 0 or ctx.viewport.height == 0:
+    """Draw the triangle batches waiting in ``ctx.deferred_batches``, as one (inside
+    glBegin/glEnd, the run collecting the open primitive goes on waiting)."""
+    kept = []
+    if ctx.deferred_batches[-1] is ctx.open_run:
+        kept.append(ctx.deferred_batches.pop())
+    else:
+        _settle_tail(ctx)
+    deferred, ctx.deferred_batches = ctx.deferred_batches, kept
+    ctx.deferred_vertices = sum(run.vertices for run in kept)
+    if not deferred or ctx.viewport.width == 0 or ctx.viewport.height == 0:
         return
     _draw_triangles(ctx, deferred)
 

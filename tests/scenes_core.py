@@ -522,3 +522,63 @@ def display_list_runs_of_batches(gl):
     gl.glTranslatef(0, 0.55, 0)
     gl.glColor3f(0, 1, 0)
     gl.glCallList(name)
+
+
+@scene(96, 64)
+def immediate_runs_under_changing_state(gl):
+    """Consecutive glBegin/glEnd primitives of the program (collected as one run by glemu)
+    with what may change between them: current color and normal set outside glBegin, an
+    empty primitive whose color colors the next one, a translation, a glMaterial, a line
+    strip among the triangles, a command refused inside glBegin, a primitive with no
+    vertex, and lighting that takes the normals."""
+    _clear(gl)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    gl.glShadeModel(gl.GL_SMOOTH)
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    gl.glEnable(gl.GL_COLOR_MATERIAL)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (0.3, 0.4, 1.0, 0.0))
+
+    def triangle(x, y, normal=None):
+        gl.glBegin(gl.GL_TRIANGLES)
+        if normal is not None:
+            gl.glNormal3f(*normal)
+        gl.glVertex2f(x, y)
+        gl.glVertex2f(x + 0.3, y)
+        gl.glVertex2f(x + 0.15, y + 0.3)
+        gl.glEnd()
+
+    gl.glColor3f(1, 0, 0)
+    triangle(-0.95, -0.9)
+    gl.glColor3f(0, 1, 0)  # between primitives
+    gl.glNormal3f(0.6, 0, 0.8)
+    triangle(-0.6, -0.9)
+    gl.glBegin(gl.GL_QUADS)  # no vertex: its color and normal are the next ones'
+    gl.glColor3f(0.2, 0.4, 1)
+    gl.glNormal3f(0, 0.6, 0.8)
+    gl.glEnd()
+    triangle(-0.25, -0.9)
+    gl.glTranslatef(0.05, 0.35, 0)
+    triangle(-0.95, -0.9, normal=(0, 0, 1))
+    gl.glMaterialfv(gl.GL_FRONT_AND_BACK, gl.GL_EMISSION, (0.3, 0.0, 0.3, 1))
+    triangle(-0.6, -0.9)
+    gl.glBegin(gl.GL_LINE_STRIP)
+    gl.glColor3f(1, 1, 0)
+    gl.glVertex2f(0.1, -0.9)
+    gl.glVertex2f(0.4, -0.6)
+    gl.glVertex2f(0.7, -0.9)
+    gl.glEnd()
+    gl.glColor3f(0, 1, 1)
+    gl.glBegin(gl.GL_TRIANGLE_STRIP)
+    gl.glVertex2f(0.1, 0.0)
+    gl.glVertex2f(0.5, 0.0)
+    gl.glEnable(gl.GL_CULL_FACE)  # not allowed here: an error, nothing changes
+    gl.glColor3f(1, 0.5, 0)
+    gl.glVertex2f(0.1, 0.4)
+    gl.glVertex2f(0.5, 0.4)
+    try:
+        gl.glEnd()
+    except gl.GLError:  # PyOpenGL's check after glEnd reports the glEnable
+        pass
+    triangle(0.55, 0.0, normal=(-0.6, 0, 0.8))

@@ -190,6 +190,49 @@ def test_wrong_arguments_raise_type_error_and_change_nothing(context, call):
     gl.glEnd()
 
 
+def _three_triangles(bad_middle=False, read_between=False):
+    """Three triangles of the program's own glBegin/glEnd, a color set between them; the
+    middle one's vertex given None when ``bad_middle``; the image (RGB)."""
+    context = glemu.Context(16, 16)
+    context.make_current()
+    raised = []
+    for k, color in enumerate(((1, 0, 0), (0, 1, 0), (0, 0, 1))):
+        gl.glColor3f(*color)
+        gl.glBegin(gl.GL_TRIANGLES)
+        x = -1 + 0.6 * k
+        gl.glVertex2f(x, -1)
+        gl.glVertex2f(x + 0.6, -1)
+        gl.glVertex2f(None if bad_middle and k == 1 else x, 1)
+        try:
+            gl.glEnd()
+        except TypeError:
+            raised.append(k)
+        if read_between:
+            context.read_rgb()
+    waiting = len(context.deferred_batches)
+    return context.read_rgb(), waiting, raised
+
+
+def test_the_programs_primitives_wait_together_and_draw_as_one_by_one():
+    image, waiting, _ = _three_triangles()
+    assert waiting == 1  # one run (pipeline.ImmediateRun), drawn once
+    one_by_one, _, _ = _three_triangles(read_between=True)
+    assert np.array_equal(image, one_by_one)
+    assert {tuple(image[8, x]) for x in (1, 6, 11)} == {(255, 0, 0), (0, 255, 0), (0, 0, 255)}
+
+
+def test_a_value_float_refuses_raises_at_glend_and_drops_that_primitive_only():
+    """glVertex keeps its numbers as given until glEnd converts them: the bad one raises
+    there, the context is outside glBegin/glEnd, and the primitives before and after are
+    drawn as without it."""
+    image, _, raised = _three_triangles(bad_middle=True)
+    assert raised == [1]
+    assert gl.glGetError() == gl.GL_NO_ERROR
+    assert tuple(image[8, 6]) == (0, 0, 0)  # the middle triangle's pixels: not drawn
+    assert tuple(image[8, 1]) == (255, 0, 0) and tuple(image[8, 11]) == (0, 0, 255)
+    assert gl.glGetFloatv(gl.GL_CURRENT_COLOR).tolist() == [0, 0, 1, 1]
+
+
 def test_too_few_components_raise_value_error(context):
     with pytest.raises(ValueError):
         gl.glColor3fv([1.0, 0.5])

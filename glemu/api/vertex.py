@@ -15,8 +15,8 @@ import numpy as np
 from .. import enums as E
 from ..batch import Segment, VertexBatch
 from ..context import Context, _current, current_context
-from ..lighting import apply_material_change, packed_materials
-from ..pipeline import draw
+from ..lighting import apply_material_change
+from ..pipeline import begin_primitive, draw, end_primitive
 from .command import Command, gl_command
 from .convert import TYPE_SUFFIXES, components, floats, to_float
 
@@ -42,29 +42,29 @@ def begin(ctx: Context, mode: int) -> None:
         ctx.set_error(E.GL_INVALID_ENUM)
         return
     ctx.primitive_mode = mode
-    ctx.batch = VertexBatch()
-    ctx.batch_initial = ctx.current_values()
-    ctx.batch_material = packed_materials(ctx.lighting)
+    # Only the program's own primitives continue a run: a list's are resolved once and
+    # replayed (batch.Segment.resolve), which a run of them would undo.
+    run = begin_primitive(ctx, mode, continuable=ctx.compiling is None and ctx.list_depth == 0)
+    ctx.open_run = run
+    ctx.batch = run.batch
     if ctx.compiling is None:
-        ctx.vertex_sink = ctx.batch
+        ctx.vertex_sink = run.batch
 
 
 @gl_command("glEnd", allowed_in_begin=True, brackets="end")
 def end(ctx: Context) -> None:
-    mode, batch = ctx.primitive_mode, ctx.batch
-    if mode is None or batch is None:
+    mode, run = ctx.primitive_mode, ctx.open_run
+    if mode is None or run is None:
         ctx.set_error(E.GL_INVALID_OPERATION)
         return
     ctx.primitive_mode = None
     ctx.batch = None
+    ctx.open_run = None
     if ctx.compiling is None:
         ctx.vertex_sink = None
     # The attribute calls between glBegin and glEnd only record events (nothing can read
     # the current values before glEnd): the current values become the last ones given.
-    _set_current_values(ctx, batch.freeze())
-    vertices = batch.resolve(ctx.batch_initial, ctx.batch_material)
-    if len(vertices):
-        draw(ctx, mode, vertices)
+    end_primitive(ctx, run, mode)
 
 
 def _set_current_values(ctx: Context, segment: Segment) -> None:
@@ -95,7 +95,9 @@ APPEND_SEGMENT = Command("vertices", _append_segment, allowed_in_begin=True)
 # set by glEnd; while compiling it is set when the list's vertices run.
 #
 # The coordinates of glVertex{2,3,4}f are kept as given (numpy scalars, ints, bools) and
-# converted to float64 with the batch; attribute values are converted with float() at once.
+# converted to float64 as float() converts them at glEnd, or when a list being compiled
+# records them (batch.VertexBatch.convert); attribute values are converted with float() at
+# once, so that a wrong one raises at the call.
 
 
 def glVertex2f(x: float, y: float) -> None:  # noqa: N802 - GL's names
