@@ -581,10 +581,13 @@ class SetUp:
 
     @classmethod
     def empty(cls, m: int, edge_count: int, plane_count: int) -> SetUp:
+        """Nothing live yet; edges, bounds and planes left unwritten (tens of megabytes a
+        frame): a setup writes them for the primitives it makes live, and only those are
+        read."""
         return cls(
-            np.zeros((m, edge_count, 3), np.int64),
-            np.zeros((m, 4), np.int64),
-            np.zeros((m, plane_count, 3), np.float32),
+            np.empty((m, edge_count, 3), np.int64),
+            np.empty((m, 4), np.int64),
+            np.empty((m, plane_count, 3), np.float32),
             np.zeros(m, np.bool_),
             np.zeros(m, np.int64),
             np.zeros(m, np.bool_),
@@ -596,7 +599,7 @@ def interleave(parts: list[tuple[SetUp, np.ndarray]], m: int) -> SetUp:
     Missing edges are padded with an edge every pixel is inside (0 X + 0 Y + 1 > 0)."""
     edge_count = max(part.edges.shape[1] for part, _ in parts)
     out = SetUp.empty(m, edge_count, parts[0][0].planes.shape[1])
-    out.edges[:, :, 2] = 1
+    out.edges[:] = (0, 0, 1)
     for part, rows in parts:
         out.edges[rows, : part.edges.shape[1]] = part.edges
         out.bounds[rows] = part.bounds
