@@ -149,11 +149,14 @@ def test_scopes_see_the_saved_vertex_format_grow():
     assert _grows([new_list, begin, v2, c3, v2, end]) == [3]
     assert _grows([new_list, begin, c3, v2, c3, v2, end]) == []
     assert _grows([new_list, begin, c3, v2, c4, v2, end]) == [4]
-    # The vertices of an earlier primitive are still stored; a glLineWidth flushes them,
-    # and an attribute between primitives grows the format outside a primitive.
+    # The vertices of an earlier primitive are still stored; any other command compiled
+    # outside a primitive flushes them and empties the format, a glColor too.
     assert _grows([new_list, begin, v2, end, begin, v3, end]) == [5]
     assert _grows([new_list, begin, v2, end, ("glLineWidth", (2,)), begin, v3, end]) == []
-    assert _grows([new_list, begin, v2, end, c3, begin, v2, c3, end]) == []
+    assert _grows([new_list, begin, v2, end, c3, begin, v2, v2, end]) == []
+    assert _grows([new_list, begin, v2, end, c3, begin, v2, c3, end]) == [7]
+    assert _grows([new_list, c3, begin, v2, c3, end]) == [4]
+    assert _grows([new_list, c3, begin, c3, v2, c3, end]) == []
     # glArrayElement gives the enabled arrays (the prologue's pointers have 4 components).
     arrays = [("glEnableClientState", (E.GL_VERTEX_ARRAY,)), new_list, begin, v2]
     assert _grows([*arrays, ("glArrayElement", (0,)), end]) == [4]
@@ -196,6 +199,8 @@ _AMBIENT = ("glMaterialfv", (E.GL_FRONT, E.GL_AMBIENT, (0.0, 0.0, 0.0, 0.0)))
 _TRACK = ("glEnable", (E.GL_COLOR_MATERIAL,))
 _READ_AMBIENT = ("glGetMaterialfv", (E.GL_FRONT, E.GL_AMBIENT))
 _LOOP = ("glDrawArrays", (E.GL_LINE_LOOP, 0, 1))
+_POINTS = ("glDrawArrays", (E.GL_POINTS, 0, 3))
+_COMPILE = ("glNewList", (1, E.GL_COMPILE))
 _SEED_11 = [  # the long run's unexplained sequence
     ("glBegin", (E.GL_LINE_STRIP,)),
     ("glNewList", (1, E.GL_COMPILE)),
@@ -215,6 +220,8 @@ SETTLED = {
             [_CE, _BEGIN, _C3, _V2, _C4, _V2, _END, _END_LIST],
             [_CE, _BEGIN, _V2, _V2, _END, _BEGIN, _C3, _V2, _V2, _END, _END_LIST],
             [_CE, _BEGIN, _V2, _V3, _END, ("glLineWidth", (2,)), _END_LIST],
+            [_CE, _C3, _BEGIN, _V2, _C3, _V2, _END, _END_LIST],
+            [_CE, _BEGIN, _V2, _END, _C3, _BEGIN, _V2, _C3, _END, _END_LIST],
         ],
         [
             [_CE, _BEGIN, _V3, _V2, _END, _END_LIST],
@@ -222,10 +229,13 @@ SETTLED = {
             [_CE, _BEGIN, _V2, _V2, _END, _C3, _BEGIN, _V2, _V2, _END, _END_LIST],
             [_CE, _BEGIN, _V2, _END, ("glLineWidth", (2,)), _BEGIN, _V3, _END, _END_LIST],
             [("glNewList", (1, E.GL_COMPILE)), _BEGIN, _V2, _V3, _END, _END_LIST],
+            [_CE, _C3, _BEGIN, _C3, _V2, _C3, _V2, _END, _END_LIST],
+            [_CE, _BEGIN, _V2, _V2, _END, _C3, _BEGIN, _V2, _V2, _END, _END_LIST],
         ],
     ),
-    "compile-and-execute-line-loop-without-vertex-array": (
+    "compile-and-execute-line-loop-without-vertex": (
         [
+            [_CE, ("glBegin", (E.GL_LINE_LOOP,)), _C4, _END, _END_LIST],
             [_NORMALS, _CE, _LOOP, _END_LIST, _NORMAL],
             [_CE, _NORMALS, ("glDrawArrays", (E.GL_LINE_LOOP, 0, 3)), _END_LIST],
             [
@@ -240,6 +250,25 @@ SETTLED = {
             [_NORMALS, _CE, ("glDrawArrays", (E.GL_LINE_STRIP, 0, 2)), _END_LIST],
             [_NORMALS, _CE, ("glDrawArrays", (E.GL_POINTS, 2, 3)), _END_LIST],
             [_NORMALS, _LOOP, _NORMAL],
+            [_CE, ("glBegin", (E.GL_LINE_STRIP,)), _C4, _END, _END_LIST],
+            [_CE, ("glBegin", (E.GL_LINE_LOOP,)), _C4, _V2, _END, _END_LIST],
+        ],
+    ),
+    "draw-inside-list-primitive": (
+        [
+            [_CE, ("glBegin", (E.GL_QUADS,)), _POINTS, ("glLineWidth", (2,)), _END, _END_LIST],
+            [_COMPILE, ("glBegin", (E.GL_QUADS,)), _POINTS, ("glLineWidth", (2,)), _END]
+            + [_END_LIST, ("glCallList", (1,))],
+            [
+                _CE,
+                _BEGIN,
+                ("glDrawElements", (E.GL_LINES, 0, E.GL_UNSIGNED_BYTE, Data("uint8", (0,)))),
+            ]
+            + [("glDepthMask", (0,)), _END, _END_LIST],
+        ],
+        [
+            [_CE, ("glBegin", (E.GL_QUADS,)), ("glLineWidth", (2,)), _END, _END_LIST],
+            [_CE, ("glBegin", (E.GL_QUADS,)), _END, _POINTS, ("glLineWidth", (2,)), _END_LIST],
         ],
     ),
     "color-material-enable-after-material": (
@@ -275,8 +304,12 @@ def test_settled_entries_explain_what_they_list_and_no_more(mesa_unchecked, entr
     indices = differ.mismatches(listed + near_misses)
     assert None not in indices[: len(listed)], "a listed sequence agrees with Mesa"
     assert indices[len(listed) :] == [None] * len(near_misses), "a near miss differs"
-    for ids, _, left in differ.explain(list(zip(listed, indices, strict=False))):
-        assert ids == [entry] and left is None
+    for calls, (ids, _, left) in zip(
+        listed, differ.explain(list(zip(listed, indices, strict=False))), strict=True
+    ):
+        # A glCallList also meets list-primitive-without-vertex-current-color.
+        calls_a_list = any(name == "glCallList" for name, _ in calls)
+        assert entry in ids and left is None and (calls_a_list or ids == [entry])
     for calls in near_misses:
         index = len(runner.PROLOGUE) + len(calls) - 1
         assert entry not in [d.id for d in differ.triggered(calls, index)]

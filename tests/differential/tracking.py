@@ -7,7 +7,13 @@ decides whether a listed deviation shows. :func:`scopes` gives, for each call:
   since the list last flushed its vertices, or one of more components: glVertex3 after
   glVertex2, glColor4 after glColor3) inside a primitive compiled into the list, while
   vertices are stored since that flush. vbo_save then wraps the primitive in two
-  (``upgrade_vertex``). A command compiled outside the list's primitives flushes them.
+  (``upgrade_vertex``). Every command compiled outside the list's primitives flushes them
+  and empties the format: there even glColor and glVertex are compiled as display-list
+  opcodes, not into vbo_save's vertices (measured).
+- ``in_list_primitive``: a glBegin compiled into the list is open (a glDrawArrays or
+  glDrawElements compiled there ends it, as vbo_save's draws open and close their own).
+- ``empty_line_loop``: at a glBegin(GL_LINE_LOOP) compiled into the list, that the
+  primitive gets no vertex before its glEnd.
 - ``vertex_array``: GL_VERTEX_ARRAY is surely enabled.
 - ``material_pending``: a glEnable(GL_COLOR_MATERIAL) may find, in the vbo module's
   vertex, a glMaterial value of a term it will track, given outside glBegin/glEnd (or in
@@ -84,9 +90,13 @@ def _is_vertex(name: str) -> bool:
 
 
 def _per_vertex(name: str) -> bool:
-    """glVertex, glArrayElement and the attribute calls vbo_save stores (not glMaterial,
-    which it stores only inside a primitive)."""
-    return _is_vertex(name) or name == "glArrayElement" or _attribute(name) is not None
+    """glVertex, glArrayElement, glMaterial and the attribute calls: what vbo_save stores
+    in a primitive's vertices."""
+    return (
+        _is_vertex(name)
+        or name in ("glArrayElement", "glMaterialf", "glMaterialfv", "glMateriali", "glMaterialiv")
+        or _attribute(name) is not None
+    )
 
 
 def _attribute(name: str) -> tuple[str, int] | None:
@@ -131,6 +141,8 @@ class Tracker:
         self.list_primitive = False
         self.format: dict[Any, int] = {}
         self.stored = False
+        self.line_loop_begin: int | None = None  # its glBegin, while it has no vertex
+        self.seen: list[dict[str, Any]] = []  # the scopes given so far
         # Client arrays: surely enabled ones and their sizes (the prologue gives size 4).
         self.enabled_arrays: set[int] = set()
         self.array_sizes = {array: 4 for array in _POINTER_ARRAYS.values()}
@@ -141,19 +153,26 @@ class Tracker:
         self.pending: set = set()
 
     def scope(self, call: Call) -> dict[str, Any]:
+        """What the conditions see of ``call``, made now (kept in :attr:`seen`: a line
+        loop's glBegin learns at its glEnd whether it got a vertex)."""
         name, args = call
-        return {
-            "list_mode": self.list_mode,
-            "grows_list_format": bool(self.list_mode)
-            and self.list_primitive
-            and self.stored
-            and bool(self._grown_format(call)),
-            "vertex_array": E.GL_VERTEX_ARRAY in self.enabled_arrays,
-            "material_pending": name == "glEnable"
-            and int(args[0]) == E.GL_COLOR_MATERIAL
-            and not self.color_material
-            and bool(self.pending & self.tracked),
-        }
+        self.seen.append(
+            {
+                "list_mode": self.list_mode,
+                "in_list_primitive": self.list_primitive,
+                "grows_list_format": bool(self.list_mode)
+                and self.list_primitive
+                and self.stored
+                and bool(self._grown_format(call)),
+                "empty_line_loop": False,  # set at the primitive's glEnd
+                "vertex_array": E.GL_VERTEX_ARRAY in self.enabled_arrays,
+                "material_pending": name == "glEnable"
+                and int(args[0]) == E.GL_COLOR_MATERIAL
+                and not self.color_material
+                and bool(self.pending & self.tracked),
+            }
+        )
+        return self.seen[-1]
 
     # -- compiling ---------------------------------------------------------------------
 
@@ -166,7 +185,7 @@ class Tracker:
             self.execute(call)
             return
         if name == "glEndList":
-            self.list_mode, self.list_primitive = 0, False
+            self.list_mode, self.list_primitive, self.line_loop_begin = 0, False, None
             self._flush_list_vertices()
             return
         if not _compiled(name) or name == "glNewList":  # a glNewList here: an error
@@ -175,9 +194,12 @@ class Tracker:
         executes = self.list_mode == E.GL_COMPILE_AND_EXECUTE
         if self.list_primitive:
             if name == "glEnd":
-                self.list_primitive = False
-            elif _per_vertex(name) or name.startswith("glMaterial"):
+                self._end_list_primitive()
+            elif _per_vertex(name):
                 self._store(call)
+            elif name in ("glDrawArrays", "glDrawElements"):
+                self._end_list_primitive()  # an error; vbo_save's own glEnd ends the primitive
+                return
             else:
                 return  # an error recorded into the list: the list only sets the error
             self.compiled.append(call)
@@ -188,16 +210,21 @@ class Tracker:
             return
         self.compiled.append(call)
         if name == "glBegin" and int(args[0]) in _PRIMITIVE_MODES:
-            self.list_primitive = True
+            self.list_primitive = True  # vbo_save's glBegin keeps the stored vertices
+            if int(args[0]) == E.GL_LINE_LOOP:
+                self.line_loop_begin = len(self.seen) - 1
             if executes:
                 self.pending.clear()  # the primitive's glBegin, when it runs
             return
-        if _per_vertex(name):
-            self._store(call)  # vertices and attributes outside a primitive: kept too
-        else:
-            self._flush_list_vertices()
+        self._flush_list_vertices()
         if executes:
             self.execute(call)
+
+    def _end_list_primitive(self) -> None:
+        self.list_primitive = False
+        if self.line_loop_begin is not None:
+            self.seen[self.line_loop_begin]["empty_line_loop"] = True
+            self.line_loop_begin = None
 
     def _new_list(self, list_name: int, mode: int) -> None:
         self.list_mode = mode
@@ -249,6 +276,7 @@ class Tracker:
             call[0] == "glArrayElement" and E.GL_VERTEX_ARRAY in self.enabled_arrays
         ):
             self.stored = True
+            self.line_loop_begin = None
 
     # -- executing ---------------------------------------------------------------------
 
@@ -358,8 +386,7 @@ def _tracked(face: int, mode: int) -> frozenset:
 def scopes(calls: list[Call]) -> list[dict[str, Any]]:
     """For each call, what its deviation conditions see (the module doc)."""
     tracker = Tracker()
-    result = []
     for call in calls:
-        result.append(tracker.scope(call))
+        tracker.scope(call)
         tracker.follow(call)
-    return result
+    return tracker.seen
