@@ -146,7 +146,7 @@ def _directional_constants(row: np.ndarray) -> None:
 def material_change(face: int, pname: int, values: tuple) -> tuple:
     """A glMaterial call as a masked change of both faces' packed materials: 2 x 17 values,
     then 2 x 17 flags saying which were given (the batch's event for a material)."""
-    change = np.zeros(4 * MATERIAL_WIDTH)
+    change = [0.0] * (4 * MATERIAL_WIDTH)
     columns = (
         [MATERIAL_TERMS[E.GL_AMBIENT], MATERIAL_TERMS[E.GL_DIFFUSE]]
         if pname == E.GL_AMBIENT_AND_DIFFUSE
@@ -158,9 +158,9 @@ def material_change(face: int, pname: int, values: tuple) -> tuple:
         for column in columns:
             start = f * MATERIAL_WIDTH + column
             width = 1 if column == M_SHININESS else 4
-            change[start : start + width] = values[:width]
-            change[2 * MATERIAL_WIDTH + start : 2 * MATERIAL_WIDTH + start + width] = 1.0
-    return tuple(change.tolist())
+            change[start : start + width] = map(float, values[:width])
+            change[2 * MATERIAL_WIDTH + start : 2 * MATERIAL_WIDTH + start + width] = [1.0] * width
+    return tuple(change)
 
 
 def packed_materials(lighting: Any) -> np.ndarray:
@@ -178,16 +178,19 @@ def packed_materials(lighting: Any) -> np.ndarray:
 
 
 def apply_material_change(lighting: Any, change: tuple) -> None:
-    values = np.asarray(change[: 2 * MATERIAL_WIDTH]).reshape(2, MATERIAL_WIDTH)
-    given = np.asarray(change[2 * MATERIAL_WIDTH :]).reshape(2, MATERIAL_WIDTH) > 0
+    """Apply a ``material_change`` to the lighting state's materials (a face none of whose
+    terms is given keeps its Material object: runs of primitives compare them by identity)."""
+    flags = 2 * MATERIAL_WIDTH
     for f, material in enumerate(lighting.materials):
+        base = f * MATERIAL_WIDTH
         fields = {}
         for name, column in (("ambient", 0), ("diffuse", 4), ("specular", 8), ("emission", 12)):
-            if given[f, column]:
-                fields[name] = tuple(values[f, column : column + 4].tolist())
-        if given[f, M_SHININESS]:
-            fields["shininess"] = float(values[f, M_SHININESS])
-        lighting.materials[f] = replace(material, **fields)
+            if change[flags + base + column] > 0:
+                fields[name] = tuple(change[base + column : base + column + 4])
+        if change[flags + base + M_SHININESS] > 0:
+            fields["shininess"] = change[base + M_SHININESS]
+        if fields:
+            lighting.materials[f] = replace(material, **fields)
 
 
 _TWO_52 = 4503599627370496.0
