@@ -221,6 +221,13 @@ _PRIMITIVE_CASES = {
     + [("glEnd", ())],
     "a bad mode": [("glBegin", (0x20,)), ("glVertex2f", (0, 0)), ("glEnd", ())],
     "glEnd alone": [("glEnd", ())],
+    # vbo_save replays the values with the vertices: a color after the last vertex is not
+    # current after the primitive, but reaches the next primitive's vertex.
+    "a color after the last vertex": [("glBegin", (0,)), ("glColor3f", (0, 0, 1))]
+    + [("glVertex2f", (0, 0)), _RED, ("glEnd", ())],
+    "a color after the last vertex, then a primitive": [("glBegin", (0,)), ("glColor3f", (0, 0, 1))]
+    + [("glVertex2f", (0, 0)), _RED, ("glEnd", ()), ("glBegin", (0,)), ("glVertex2f", (1, 0))]
+    + [("glEnd", ())],
     "two primitives": [("glBegin", (1,)), ("glVertex2f", (0, 0)), ("glVertex2f", (1, 0))]
     + [("glEnd", ()), _RED, ("glGetFloatv", (_COLOR,)), ("glBegin", (0,)), ("glEnd", ())],
 }

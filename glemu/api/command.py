@@ -16,6 +16,7 @@ from typing import Any
 
 from .. import enums as E
 from .. import matrices as M
+from ..batch import Segment
 from ..context import Context, _current, current_context
 from ..errors import GLError
 
@@ -140,13 +141,41 @@ def _opens_primitive(command: Command, args: tuple) -> bool:
     return command.name == "glBegin" and args[0] in PRIMITIVE_MODES
 
 
+def _keep_values_up_to_the_last_vertex(ops: CompilingList, start: int) -> None:
+    """The attribute and glMaterial values given after the last vertex of the primitives
+    from ``start`` on (compiled one after the other, nothing flushing vbo_save's vertices
+    between them) are dropped: vbo_save replays the values with the vertices, so executed
+    as compiled or called, the primitives leave their last vertex's values current, and
+    primitives without vertices none (Mesa 22.3, measured). A value given after a vertex
+    still reaches the vertices of the next primitive."""
+    from .vertex import APPEND_SEGMENT
+
+    segments = [i for i in range(start, len(ops)) if ops[i][0] is APPEND_SEGMENT]
+    with_vertices = [i for i in segments if len(ops[i][1][0].positions)]
+    last = with_vertices[-1] if with_vertices else -1
+    for i in segments:
+        if i < last:
+            continue
+        segment = ops[i][1][0]
+        vertices = len(segment.positions)
+        events = {
+            name: (at[at < vertices], values[at < vertices])
+            for name, (at, values) in segment.events.items()
+        }
+        if any(len(at) < len(segment.events[name][0]) for name, (at, _) in events.items()):
+            ops[i] = (APPEND_SEGMENT, (Segment(segment.positions, events),))
+
+
 def run_compiled_primitives(ctx: Context) -> None:
-    """GL_COMPILE_AND_EXECUTE: execute the primitives compiled since the last command,
-    as vbo_save does when it flushes them; one without vertices sets no current values,
-    as Mesa replays the values with the vertices."""
+    """The primitives compiled since the last command are complete (vbo_save flushes
+    them): their values after the last vertex are dropped, and GL_COMPILE_AND_EXECUTE
+    executes them (one without vertices not at all)."""
     ops: CompilingList = ctx.compiling  # type: ignore[assignment]
     start, ops.unexecuted = ops.unexecuted, None
-    if start is None or not ctx.compile_and_execute:
+    if start is None:
+        return
+    _keep_values_up_to_the_last_vertex(ops, start)
+    if not ctx.compile_and_execute:
         return
     from .vertex import APPEND_SEGMENT
 

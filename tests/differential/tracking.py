@@ -7,9 +7,9 @@ decides whether a listed deviation shows. :func:`scopes` gives, for each call:
   since the list last flushed its vertices, or one of more components: glVertex3 after
   glVertex2, glColor4 after glColor3) inside a primitive compiled into the list, while
   vertices are stored since that flush. vbo_save then wraps the primitive in two
-  (``upgrade_vertex``). Every command compiled outside the list's primitives flushes them
-  and empties the format: there even glColor and glVertex are compiled as display-list
-  opcodes, not into vbo_save's vertices (measured).
+  (``upgrade_vertex``). Every command compiled outside the list's primitives but the
+  draws flushes them and empties the format: there even glColor and glVertex are compiled
+  as display-list opcodes, not into vbo_save's vertices (measured).
 - ``in_list_primitive``: a glBegin compiled into the list is open (a glDrawArrays or
   glDrawElements compiled there ends it, as vbo_save's draws open and close their own).
 - ``empty_line_loop``: at a glBegin(GL_LINE_LOOP) compiled into the list, that the
@@ -101,7 +101,8 @@ def _per_vertex(name: str) -> bool:
 
 def _attribute(name: str) -> tuple[str, int] | None:
     """The vbo attribute and component count a glColor/glNormal/glTexCoord/glEdgeFlag/
-    glIndex call gives (None for anything else)."""
+    glIndex call gives (None for anything else). Mesa gives glColor3 of any type but
+    float as four components (measured: glColor3us after glColor3f grows the format)."""
     for stem, attribute in (
         ("glColor", "color"),
         ("glNormal", "normal"),
@@ -109,6 +110,8 @@ def _attribute(name: str) -> tuple[str, int] | None:
     ):
         rest = name[len(stem) :]
         if name.startswith(stem) and rest[:1].isdigit():
+            if attribute == "color" and rest[1:] not in ("f", "fv"):
+                return attribute, 4
             return attribute, int(rest[0])
     if name in ("glEdgeFlag", "glEdgeFlagv"):
         return "edge flag", 1
@@ -209,6 +212,15 @@ class Tracker:
                 self._execute_inside(call)
             return
         self.compiled.append(call)
+        if name in ("glDrawArrays", "glDrawElements"):
+            # vbo_save compiles a draw as a primitive of glArrayElement calls: nothing is
+            # flushed, its elements are stored.
+            count = int(args[2] if name == "glDrawArrays" else args[1])
+            if int(args[0]) in _PRIMITIVE_MODES and count > 0:
+                self._store(("glArrayElement", (0,)))
+            if executes:
+                self.execute(call)
+            return
         if name == "glBegin" and int(args[0]) in _PRIMITIVE_MODES:
             self.list_primitive = True  # vbo_save's glBegin keeps the stored vertices
             if int(args[0]) == E.GL_LINE_LOOP:
