@@ -398,11 +398,14 @@ def _mask_word(color_mask: np.ndarray) -> np.uint32:
 
 
 @nb.njit(cache=True, inline="always")
-def _write_row(color, y, x_first, span, passed, values, kept) -> None:
-    """Row y's passed fragments, values (4, span) RGBA in [0, 1], into the bytes ``kept``
-    (``_mask_word``) lets through: each pixel as one uint32, selected without branches."""
+def _write_row(color, y, x_first, span, passed, values, color_mask) -> None:
+    """Row y's passed fragments, values (4, span) RGBA in [0, 1], into the channels
+    color_mask enables: each pixel as one uint32, selected without branches."""
     # (span, 1): a pixel's four bytes as one word, indexed from 0 (no index wraps around)
     row = color[y, x_first : x_first + span].view(np.uint32)
+    # The mask's word made here, for each row: made once outside the row loops, the loops
+    # were 15% slower (it was read from memory at every use).
+    kept = _mask_word(color_mask)
     for i in range(span):
         word = _pixel_word(values[0, i], values[1, i], values[2, i], values[3, i])
         old = row[i, 0]
@@ -428,13 +431,15 @@ def _fragment_passes(planes, t, y, x, bits, func, write, depth) -> bool:
 
 @nb.njit(cache=True, inline="always")
 def _short_row(
-    color32, depth, planes, t, y, x_first, span, bits, func, write, flat, flat_rgba, colors, kept
-) -> None:
+    color32, depth, planes, t, y, x_first, span, bits, func, write, flat, flat_rgba, colors,
+    color_mask,
+) -> None:  # fmt: skip
     """A row shorter than ROW_PAD (most rows of small triangles), each fragment through
     every step at once: at that length the passes do not vectorize and their loops cost
     more than the work. The passes' arithmetic (``_inverse_w``, ``_perspective_span``,
     ``_write_row``), so the same bits."""
     fy = np.float32(y)
+    kept = _mask_word(color_mask)  # as in _write_row
     for i in range(span):
         x = x_first + i
         if not _fragment_passes(planes, t, y, x, bits, func, write, depth):
@@ -484,11 +489,10 @@ def _rasterize(
     fragment)."""
     height, width = color.shape[0], color.shape[1]
     rows_per_band = (height + bands - 1) // bands
-    func = depth_func if depth_test else DEPTH_ALWAYS
-    write = depth_test and depth_write
-    kept = _mask_word(color_mask)
-    color32 = color.view(np.uint32)  # (height, width, 1): a pixel's bytes as one word
     for band in nb.prange(bands):
+        func = depth_func if depth_test else DEPTH_ALWAYS
+        write = depth_test and depth_write
+        color32 = color.view(np.uint32)  # (height, width, 1): a pixel's bytes as one word
         band_top = band * rows_per_band
         band_bottom = min(height, band_top + rows_per_band) - 1
         depths = np.empty(width + ROW_PAD, np.uint32)
@@ -512,7 +516,7 @@ def _rasterize(
                 if span < ROW_PAD:
                     _short_row(
                         color32, depth, planes, t, y, x_first, span, bits, func, write,
-                        flat, flat_rgba, colors, kept,
+                        flat, flat_rgba, colors, color_mask,
                     )  # fmt: skip
                     continue
                 count = _row_tests(
@@ -530,7 +534,7 @@ def _rasterize(
                         _perspective_span(
                             planes, t, 2 + p, x_first, span, fy, inverse_w, values[p % 4], p >= 4
                         )
-                _write_row(color, y, x_first, span, passed, values, kept)
+                _write_row(color, y, x_first, span, passed, values, color_mask)
 
 
 @nb.njit(cache=True, parallel=True)
@@ -563,9 +567,9 @@ def _rasterize_phong(
     height, width = color.shape[0], color.shape[1]
     rows_per_band = (height + bands - 1) // bands
     capacity = PHONG_BATCH
-    func = depth_func if depth_test else DEPTH_ALWAYS
-    write = depth_test and depth_write
     for band in nb.prange(bands):
+        func = depth_func if depth_test else DEPTH_ALWAYS  # band locals, as in _rasterize
+        write = depth_test and depth_write
         band_top = band * rows_per_band
         band_bottom = min(height, band_top + rows_per_band) - 1
         depths = np.empty(width, np.uint32)
