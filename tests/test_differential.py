@@ -160,6 +160,11 @@ def test_scopes_see_the_saved_vertex_format_grow():
     # glArrayElement gives the enabled arrays (the prologue's pointers have 4 components).
     arrays = [("glEnableClientState", (E.GL_VERTEX_ARRAY,)), new_list, begin, v2]
     assert _grows([*arrays, ("glArrayElement", (0,)), end]) == [4]
+    # A draw is a primitive of glArrayElement calls.
+    draw, no_draw = ("glDrawArrays", (E.GL_POINTS, 0, 1)), ("glDrawArrays", (E.GL_POINTS, 0, 0))
+    assert _grows([*arrays, end, draw, draw]) == [5]
+    assert _grows([*arrays, end, no_draw]) == []
+    assert _grows([arrays[0], new_list, draw, draw]) == []
 
 
 def test_scopes_see_a_material_waiting_in_the_vbo_vertex():
@@ -194,6 +199,7 @@ _END_LIST, _BEGIN, _END = ("glEndList", ()), ("glBegin", (E.GL_LINES,)), ("glEnd
 _V2, _V3 = ("glVertex2f", (0.5, 0.25)), ("glVertex3f", (0.5, 0.25, 0.125))
 _C3, _C4 = ("glColor3f", (0.5, 0, 0)), ("glColor4f", (0, 0.5, 0, 0.5))
 _NORMALS = ("glEnableClientState", (E.GL_NORMAL_ARRAY,))
+_VERTICES = ("glEnableClientState", (E.GL_VERTEX_ARRAY,))
 _NORMAL = ("glGetFloatv", (E.GL_CURRENT_NORMAL,))
 _AMBIENT = ("glMaterialfv", (E.GL_FRONT, E.GL_AMBIENT, (0.0, 0.0, 0.0, 0.0)))
 _TRACK = ("glEnable", (E.GL_COLOR_MATERIAL,))
@@ -222,6 +228,7 @@ SETTLED = {
             [_CE, _BEGIN, _V2, _V3, _END, ("glLineWidth", (2,)), _END_LIST],
             [_CE, _C3, _BEGIN, _V2, _C3, _V2, _END, _END_LIST],
             [_CE, _BEGIN, _V2, _END, _C3, _BEGIN, _V2, _C3, _END, _END_LIST],
+            [_VERTICES, _CE, _BEGIN, _V2, _END, _POINTS, ("glLineWidth", (2,)), _END_LIST],
         ],
         [
             [_CE, _BEGIN, _V3, _V2, _END, _END_LIST],
@@ -231,6 +238,8 @@ SETTLED = {
             [("glNewList", (1, E.GL_COMPILE)), _BEGIN, _V2, _V3, _END, _END_LIST],
             [_CE, _C3, _BEGIN, _C3, _V2, _C3, _V2, _END, _END_LIST],
             [_CE, _BEGIN, _V2, _V2, _END, _C3, _BEGIN, _V2, _V2, _END, _END_LIST],
+            [_VERTICES, _CE, _POINTS, _POINTS, ("glLineWidth", (2,)), _END_LIST],
+            [_VERTICES, _CE, _BEGIN, _V2, _END, ("glLineWidth", (2,)), _POINTS, _END_LIST],
         ],
     ),
     "compile-and-execute-line-loop-without-vertex": (
@@ -246,7 +255,7 @@ SETTLED = {
             ],
         ],
         [
-            [_NORMALS, ("glEnableClientState", (E.GL_VERTEX_ARRAY,)), _CE, _LOOP, _END_LIST],
+            [_NORMALS, _VERTICES, _CE, _LOOP, _END_LIST],
             [_NORMALS, _CE, ("glDrawArrays", (E.GL_LINE_STRIP, 0, 2)), _END_LIST],
             [_NORMALS, _CE, ("glDrawArrays", (E.GL_POINTS, 2, 3)), _END_LIST],
             [_NORMALS, _LOOP, _NORMAL],

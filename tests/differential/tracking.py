@@ -7,9 +7,10 @@ decides whether a listed deviation shows. :func:`scopes` gives, for each call:
   since the list last flushed its vertices, or one of more components: glVertex3 after
   glVertex2, glColor4 after glColor3) inside a primitive compiled into the list, while
   vertices are stored since that flush. vbo_save then wraps the primitive in two
-  (``upgrade_vertex``). Every command compiled outside the list's primitives but the
-  draws flushes them and empties the format: there even glColor and glVertex are compiled
-  as display-list opcodes, not into vbo_save's vertices (measured).
+  (``upgrade_vertex``); a draw is such a primitive, of glArrayElement calls. Every command
+  compiled outside the list's primitives but the draws flushes the vertices and empties
+  the format: there even glColor and glVertex are compiled as display-list opcodes, not
+  into vbo_save's vertices (measured).
 - ``in_list_primitive``: a glBegin compiled into the list is open (a glDrawArrays or
   glDrawElements compiled there ends it, as vbo_save's draws open and close their own).
 - ``empty_line_loop``: at a glBegin(GL_LINE_LOOP) compiled into the list, that the
@@ -120,6 +121,17 @@ def _attribute(name: str) -> tuple[str, int] | None:
     return None
 
 
+def _elements(call: Call) -> Call:
+    """What a primitive compiled from ``call`` stores, as a call: for a draw of a valid
+    mode and some elements, a glArrayElement (vbo_save compiles the draw so); nothing for
+    anything else outside a primitive."""
+    name, args = call
+    if name in ("glDrawArrays", "glDrawElements") and int(args[0]) in _PRIMITIVE_MODES:
+        if int(args[2] if name == "glDrawArrays" else args[1]) > 0:
+            return ("glArrayElement", (0,))
+    return ("nothing", ())
+
+
 def _material_terms(args: tuple) -> frozenset:
     """The (face, term) pairs of a glMaterial call's color terms (empty when its face or
     parameter is not one: Mesa sets nothing)."""
@@ -164,9 +176,8 @@ class Tracker:
                 "list_mode": self.list_mode,
                 "in_list_primitive": self.list_primitive,
                 "grows_list_format": bool(self.list_mode)
-                and self.list_primitive
                 and self.stored
-                and bool(self._grown_format(call)),
+                and bool(self._grown_format(call if self.list_primitive else _elements(call))),
                 "empty_line_loop": False,  # set at the primitive's glEnd
                 "vertex_array": E.GL_VERTEX_ARRAY in self.enabled_arrays,
                 "material_pending": name == "glEnable"
@@ -215,9 +226,7 @@ class Tracker:
         if name in ("glDrawArrays", "glDrawElements"):
             # vbo_save compiles a draw as a primitive of glArrayElement calls: nothing is
             # flushed, its elements are stored.
-            count = int(args[2] if name == "glDrawArrays" else args[1])
-            if int(args[0]) in _PRIMITIVE_MODES and count > 0:
-                self._store(("glArrayElement", (0,)))
+            self._store(_elements(call))
             if executes:
                 self.execute(call)
             return
