@@ -6,6 +6,7 @@ import os
 from collections.abc import Callable
 from dataclasses import fields
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -104,9 +105,7 @@ class Context:
         self.primitive_mode: int | None = None  # set between glBegin and glEnd
         self.batch: VertexBatch | None = None  # the open primitive's (its run's batch)
         self.open_run = None  # the pipeline.ImmediateRun the open primitive collects into
-        # Where glVertex & co. put their data: the batch between glBegin and glEnd, the
-        # list's vertex batch while compiling, None otherwise.
-        self.vertex_sink: VertexBatch | None = None
+        self._vertex_sink: VertexBatch | None = None
 
         if _current.context is None:
             self.make_current()
@@ -132,6 +131,20 @@ class Context:
     def make_current(self) -> None:
         """Make this the context that GL commands act on."""
         _current.context = self
+        _current.sink = self._vertex_sink
+
+    @property
+    def vertex_sink(self) -> VertexBatch | None:
+        """Where glVertex & co. put their data: the batch between glBegin and glEnd, the
+        list's vertex batch while compiling, None otherwise (kept in ``_current`` too for
+        the current context, which the hot path reads: api/vertex.py)."""
+        return self._vertex_sink
+
+    @vertex_sink.setter
+    def vertex_sink(self, sink: VertexBatch | None) -> None:
+        self._vertex_sink = sink
+        if _current.context is self:
+            _current.sink = sink
 
     # -- errors --------------------------------------------------------------------------
 
@@ -193,12 +206,29 @@ class Context:
 class _CurrentHolder:
     """The one mutable cell naming the current context."""
 
-    __slots__ = ("context",)
+    __slots__ = ("context", "sink")
 
     def __init__(self) -> None:
         self.context: Context | None = None
+        self.sink: Any = _NO_CONTEXT  # the current context's vertex_sink
+
+    def release(self) -> None:
+        """No context is current any more."""
+        self.context = None
+        self.sink = _NO_CONTEXT
 
 
+class _NoContextSink:
+    """The vertex sink while no context is current: using it raises current_context's
+    error, as a GL call without a context does."""
+
+    __slots__ = ()
+
+    def __getattr__(self, name: str) -> Any:
+        current_context()
+
+
+_NO_CONTEXT = _NoContextSink()
 _current = _CurrentHolder()
 
 

@@ -233,6 +233,26 @@ def test_a_value_float_refuses_raises_at_glend_and_drops_that_primitive_only():
     assert gl.glGetFloatv(gl.GL_CURRENT_COLOR).tolist() == [0, 0, 1, 1]
 
 
+def test_the_hot_path_without_a_current_context_raises():
+    """glVertex & co. read the current context's sink from ``context._current``: with no
+    context current (as after GLUT destroys the current window) they raise as every
+    other call does, and a context made current again takes vertices."""
+    from glemu.context import _current
+
+    _current.release()
+    for call in (lambda: gl.glVertex3f(1, 2, 3), lambda: gl.glNormal3f(0, 0, 1)):
+        with pytest.raises(RuntimeError, match="no current glemu context"):
+            call()
+    context = glemu.Context(4, 4)
+    context.make_current()
+    gl.glBegin(gl.GL_TRIANGLES)  # the whole window
+    gl.glVertex2f(-1, -1)
+    gl.glVertex2f(3, -1)
+    gl.glVertex2f(-1, 3)
+    gl.glEnd()
+    assert context.read_rgb().min() == 255
+
+
 def test_too_few_components_raise_value_error(context):
     with pytest.raises(ValueError):
         gl.glColor3fv([1.0, 0.5])

@@ -200,7 +200,7 @@ class Session:
         self.windows.pop(window.id, None)
         if self.current is window:
             self.current = None
-            _current.context = None
+            _current.release()
         if self.focus is window:
             self.focus = next(iter(self.windows.values()), None)
 

@@ -14,7 +14,7 @@ import numpy as np
 
 from .. import enums as E
 from ..batch import Segment, VertexBatch
-from ..context import Context, _current, current_context
+from ..context import Context, _current
 from ..lighting import apply_material_change
 from ..pipeline import begin_primitive, draw, end_primitive
 from .command import Command, gl_command
@@ -86,9 +86,10 @@ APPEND_SEGMENT = Command("vertices", _append_segment, allowed_in_begin=True)
 
 # -- the hot path ------------------------------------------------------------------------
 #
-# Each call looks the current context up afresh (``make_current`` may switch it at any
-# time, and ``vertex_sink`` changes at glBegin, glEnd and glNewList), then appends to its
-# sink with one ``extend``: a vertex's four coordinates, or an event (the sink's
+# Each call reads the current context's vertex sink afresh from ``_current.sink``
+# (``make_current`` may switch contexts at any time, and ``Context.vertex_sink`` changes at
+# glBegin, glEnd and glNewList; both keep it up to date, and with no context it raises),
+# then appends to it with one ``extend``: a vertex's four coordinates, or an event (the sink's
 # ``len(positions)`` and the new value, see batch.VertexBatch). With no sink (outside
 # glBegin/glEnd and not compiling) an attribute call sets the current value at once. This
 # is ``Context.set_current`` inlined, except that inside glBegin/glEnd the current value is
@@ -101,46 +102,43 @@ APPEND_SEGMENT = Command("vertices", _append_segment, allowed_in_begin=True)
 
 
 def glVertex2f(x: float, y: float) -> None:  # noqa: N802 - GL's names
-    sink = (_current.context or current_context()).vertex_sink
+    sink = _current.sink
     if sink is not None:
         sink.positions.extend((x, y, 0.0, 1.0))
 
 
 def glVertex3f(x: float, y: float, z: float) -> None:  # noqa: N802
-    sink = (_current.context or current_context()).vertex_sink
+    sink = _current.sink
     if sink is not None:
         sink.positions.extend((x, y, z, 1.0))
 
 
 def glVertex4f(x: float, y: float, z: float, w: float) -> None:  # noqa: N802
-    sink = (_current.context or current_context()).vertex_sink
+    sink = _current.sink
     if sink is not None:
         sink.positions.extend((x, y, z, w))
 
 
 def glNormal3f(x: float, y: float, z: float) -> None:  # noqa: N802
-    ctx = _current.context or current_context()
-    sink = ctx.vertex_sink
+    sink = _current.sink
     if sink is None:
-        ctx.current.normal = (float(x), float(y), float(z))
+        _current.context.current.normal = (float(x), float(y), float(z))
     else:
         sink.normal.extend((len(sink.positions), float(x), float(y), float(z)))
 
 
 def glColor3f(r: float, g: float, b: float) -> None:  # noqa: N802
-    ctx = _current.context or current_context()
-    sink = ctx.vertex_sink
+    sink = _current.sink
     if sink is None:
-        ctx.current.color = (float(r), float(g), float(b), 1.0)
+        _current.context.current.color = (float(r), float(g), float(b), 1.0)
     else:
         sink.color.extend((len(sink.positions), float(r), float(g), float(b), 1.0))
 
 
 def glColor4f(r: float, g: float, b: float, a: float) -> None:  # noqa: N802
-    ctx = _current.context or current_context()
-    sink = ctx.vertex_sink
+    sink = _current.sink
     if sink is None:
-        ctx.current.color = (float(r), float(g), float(b), float(a))
+        _current.context.current.color = (float(r), float(g), float(b), float(a))
     else:
         sink.color.extend((len(sink.positions), float(r), float(g), float(b), float(a)))
 
@@ -153,19 +151,17 @@ def glColor3ub(r: int, g: int, b: int) -> None:  # noqa: N802
     # Wrapped to a byte as ctypes wraps it, then looked up.
     table = _UBYTE_TO_FLOAT
     red, green, blue = table[int(r) & 0xFF], table[int(g) & 0xFF], table[int(b) & 0xFF]
-    ctx = _current.context or current_context()
-    sink = ctx.vertex_sink
+    sink = _current.sink
     if sink is None:
-        ctx.current.color = (red, green, blue, 1.0)
+        _current.context.current.color = (red, green, blue, 1.0)
     else:
         sink.color.extend((len(sink.positions), red, green, blue, 1.0))
 
 
 def glTexCoord2f(s: float, t: float) -> None:  # noqa: N802
-    ctx = _current.context or current_context()
-    sink = ctx.vertex_sink
+    sink = _current.sink
     if sink is None:
-        ctx.current.texcoord = (float(s), float(t), 0.0, 1.0)
+        _current.context.current.texcoord = (float(s), float(t), 0.0, 1.0)
     else:
         sink.texcoord.extend((len(sink.positions), float(s), float(t), 0.0, 1.0))
 
@@ -180,10 +176,9 @@ def edge_flag_value(byte: int) -> float:
 
 def glEdgeFlag(flag: Any) -> None:  # noqa: N802
     value = edge_flag_value(flag)
-    ctx = _current.context or current_context()
-    sink = ctx.vertex_sink
+    sink = _current.sink
     if sink is None:
-        ctx.current.edge_flag = (value,)
+        _current.context.current.edge_flag = (value,)
     else:
         sink.edge_flag.extend((len(sink.positions), value))
 
@@ -247,7 +242,7 @@ def _vertex_variant(name: str, size: int, suffix: str, vector: bool) -> Callable
 
     def vertex(*args: Any) -> None:
         values = values_of(*args)
-        sink = (_current.context or current_context()).vertex_sink
+        sink = _current.sink
         if sink is not None:
             sink.positions.extend(values + padding)
 
@@ -264,10 +259,9 @@ def _attribute_variant(
 
     def set_attribute(*args: Any) -> None:
         values = values_of(*args)
-        ctx = _current.context or current_context()
-        sink = ctx.vertex_sink
+        sink = _current.sink
         if sink is None:
-            setattr(ctx.current, attribute, tuple(map(float, values)) + fill)
+            setattr(_current.context.current, attribute, tuple(map(float, values)) + fill)
         else:
             getattr(sink, attribute).extend((len(sink.positions),) + values + fill)
 
