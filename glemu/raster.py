@@ -415,11 +415,8 @@ def _write_row(color, y, x_first, span, passed, values, color_mask) -> None:
 
 @nb.njit(cache=True, inline="always")
 def _fragment_passes(planes, t, y, x, bits, func, write, depth) -> bool:
-    """One fragment of a short row through the stipple and depth tests, its depth written
-    when it passes and ``write``: the passes' arithmetic (``_row_tests``), so the same
-    bits. Short rows index the buffers directly: a slice a row (a view, whose reference
-    count is updated atomically, by both threads on the same buffers) cost more than the
-    row's work."""
+    """One fragment through the stipple and depth tests, its depth written when it passes
+    and ``write``: the passes' arithmetic (``_row_tests``), so the same bits."""
     z = _depth_at(planes[t, 1, 0], planes[t, 1, 1], planes[t, 1, 2], x, np.float32(y))
     stored = depth[y, x]
     if not _passes(z, stored, bits, x, func):
@@ -429,38 +426,36 @@ def _fragment_passes(planes, t, y, x, bits, func, write, depth) -> bool:
     return True
 
 
-@nb.njit(cache=True, inline="always")
-def _short_row(
-    color32, depth, planes, t, y, x_first, span, bits, func, write, flat, flat_rgba, colors,
-    color_mask,
+@nb.njit(cache=True)
+def _narrow_primitive(
+    color32, depth, edges, bounds, planes, stipple, t, top, bottom, func, write, stippled, kept
 ) -> None:  # fmt: skip
-    """A row shorter than ROW_PAD (most rows of small triangles), each fragment through
-    every step at once: at that length the passes do not vectorize and their loops cost
-    more than the work. The passes' arithmetic (``_inverse_w``, ``_perspective_span``,
-    ``_write_row``), so the same bits."""
-    fy = np.float32(y)
-    kept = _mask_word(color_mask)  # as in _write_row
-    for i in range(span):
-        x = x_first + i
-        if not _fragment_passes(planes, t, y, x, bits, func, write, depth):
-            continue
-        if flat:
-            word = _pixel_word(flat_rgba[0], flat_rgba[1], flat_rgba[2], flat_rgba[3])
-        else:
+    """Rows top..bottom of a smooth-shaded primitive narrower than ROW_PAD (most small
+    triangles), each fragment through every step at once: rows that short do not
+    vectorize, and the passes' loops and per-row slices cost more than the work. The
+    passes' arithmetic (``_row_tests``, ``_inverse_w``, ``_perspective_span``,
+    ``_write_row``), so the same bits; ``stippled``: the primitive's flag, ``kept``: the
+    color mask's word (``_mask_word``). Compiled on its own, not inlined: inside
+    _rasterize's parallel loop it doubled that kernel's compile time (6.7 -> 13.6 s); a call
+    per primitive costs little."""
+    height = depth.shape[0]
+    for y in range(top, bottom + 1):
+        x_first, span = _row_span(edges, bounds, t, y)
+        bits = stipple[(height - 1 - y) & 31] if stippled else np.uint32(0xFFFFFFFF)
+        fy = np.float32(y)
+        for x in range(x_first, x_first + span):
+            if not _fragment_passes(planes, t, y, x, bits, func, write, depth):
+                continue
             fx = np.float32(x)
             inverse_w = np.float32(1.0) / _evaluate(planes, t, 0, fx, fy)
-            r = _evaluate(planes, t, 2, fx, fy) * inverse_w
-            g = _evaluate(planes, t, 3, fx, fy) * inverse_w
-            b = _evaluate(planes, t, 4, fx, fy) * inverse_w
-            a = _evaluate(planes, t, 5, fx, fy) * inverse_w
-            if colors == 2:  # the secondary color added
-                r = r + _evaluate(planes, t, 6, fx, fy) * inverse_w
-                g = g + _evaluate(planes, t, 7, fx, fy) * inverse_w
-                b = b + _evaluate(planes, t, 8, fx, fy) * inverse_w
-                a = a + _evaluate(planes, t, 9, fx, fy) * inverse_w
-            word = _pixel_word(r, g, b, a)
-        old = color32[y, x, 0]
-        color32[y, x, 0] = (old & ~kept) | (word & kept)
+            word = _pixel_word(
+                _evaluate(planes, t, 2, fx, fy) * inverse_w,
+                _evaluate(planes, t, 3, fx, fy) * inverse_w,
+                _evaluate(planes, t, 4, fx, fy) * inverse_w,
+                _evaluate(planes, t, 5, fx, fy) * inverse_w,
+            )
+            old = color32[y, x, 0]
+            color32[y, x, 0] = (old & ~kept) | (word & kept)
 
 
 @nb.njit(cache=True, parallel=True)
@@ -508,17 +503,19 @@ def _rasterize(
                     flat_rgba[c] = planes[t, 2 + c, 0]
                     if colors == 2:
                         flat_rgba[c] += planes[t, 6 + c, 0]
-            for y in range(max(bounds[t, 1], band_top), min(bounds[t, 3], band_bottom) + 1):
+            top = max(bounds[t, 1], band_top)
+            bottom = min(bounds[t, 3], band_bottom)
+            if not flat and colors == 1 and bounds[t, 2] - bounds[t, 0] < ROW_PAD:
+                _narrow_primitive(
+                    color32, depth, edges, bounds, planes, stipple, t, top, bottom, func,
+                    write, stippled[t], _mask_word(color_mask),
+                )  # fmt: skip
+                continue
+            for y in range(top, bottom + 1):
                 x_first, span = _row_span(edges, bounds, t, y)
                 if span <= 0:
                     continue
                 bits = _stipple_bits(stippled, stipple, t, y, height)
-                if span < ROW_PAD:
-                    _short_row(
-                        color32, depth, planes, t, y, x_first, span, bits, func, write,
-                        flat, flat_rgba, colors, color_mask,
-                    )  # fmt: skip
-                    continue
                 count = _row_tests(
                     planes, t, y, x_first, span, bits, func, write, depth, depths, passed
                 )
@@ -590,17 +587,6 @@ def _rasterize_phong(
                     continue
                 bits = _stipple_bits(stippled, stipple, t, y, height)
                 fy = np.float32(y)
-                if span < ROW_PAD:  # as _rasterize's short rows
-                    for x in range(x_first, x_first + span):
-                        if not _fragment_passes(planes, t, y, x, bits, func, write, depth):
-                            continue
-                        rw = np.float32(1.0) / _evaluate(planes, t, 0, np.float32(x), fy)
-                        gathered = _gather(
-                            points, lit, at, rows, sides, gathered, planes, t, x, y, rw,
-                            material_rows[t], faces[t], lights, model, materials, color,
-                            color_mask,
-                        )  # fmt: skip
-                    continue
                 count = _row_tests(
                     planes, t, y, x_first, span, bits, func, write, depth, depths, passed
                 )
