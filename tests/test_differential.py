@@ -263,6 +263,21 @@ SETTLED = {
             [_CE, ("glBegin", (E.GL_LINE_LOOP,)), _C4, _V2, _END, _END_LIST],
         ],
     ),
+    "compile-and-execute-draw-without-vertex-array": (
+        [[_CE, _NORMALS, ("glDrawArrays", (E.GL_TRIANGLES, 0, 1)), _BEGIN, _V2, _END, _END_LIST]],
+        [
+            [_CE, _NORMALS, ("glDrawArrays", (E.GL_TRIANGLES, 0, 1)), _END_LIST],
+            [_CE, _NORMALS, _VERTICES, ("glDrawArrays", (E.GL_TRIANGLES, 0, 1)), _END_LIST],
+        ],
+    ),
+    "color-material-change-with-pending-color": (
+        [[_TRACK, ("glColor4f", (0, 0, 0, 0)), ("glColorMaterial", (E.GL_BACK, E.GL_SPECULAR))]],
+        [
+            [_TRACK, ("glColor4f", (0, 0, 0, 0)), _BEGIN, _END]
+            + [("glColorMaterial", (E.GL_BACK, E.GL_SPECULAR))],
+            [("glColor4f", (0, 0, 0, 0)), ("glColorMaterial", (E.GL_BACK, E.GL_SPECULAR))],
+        ],
+    ),
     "draw-inside-list-primitive": (
         [
             [_CE, ("glBegin", (E.GL_QUADS,)), _POINTS, ("glLineWidth", (2,)), _END, _END_LIST],

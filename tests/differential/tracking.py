@@ -15,11 +15,15 @@ decides whether a listed deviation shows. :func:`scopes` gives, for each call:
   glDrawElements compiled there ends it, as vbo_save's draws open and close their own).
 - ``empty_line_loop``: at a glBegin(GL_LINE_LOOP) compiled into the list, that the
   primitive gets no vertex before its glEnd.
+- ``values_carried``: at a draw compiled into the list without the vertex array, that
+  vbo_save stores a vertex after it before flushing (the vertex takes the draw's values).
 - ``vertex_array``: GL_VERTEX_ARRAY is surely enabled.
 - ``material_pending``: a glEnable(GL_COLOR_MATERIAL) may find, in the vbo module's
   vertex, a glMaterial value of a term it will track, given outside glBegin/glEnd (or in
   one without a vertex after it) since the last command that flushes current values (the
   ones :meth:`Tracker.execute` names, measured one by one), and COLOR_MATERIAL may be off.
+- ``color_pending``: a glColorMaterial may find a glColor waiting there, COLOR_MATERIAL
+  maybe on.
 
 Where the calls do not tell (a glPopAttrib restores what was pushed), the state is the one
 under which a deviation's condition holds more often, so that the tester never blames a
@@ -157,13 +161,18 @@ class Tracker:
         self.format: dict[Any, int] = {}
         self.stored = False
         self.line_loop_begin: int | None = None  # its glBegin, while it has no vertex
+        self.draw_without_vertices: int | None = None  # such a draw, until a vertex
         self.seen: list[dict[str, Any]] = []  # the scopes given so far
-        # Client arrays: surely enabled ones and their sizes (the prologue gives size 4).
+        # Client arrays: surely enabled ones, ones that may be (after a glPopClientAttrib),
+        # and their sizes (the prologue gives size 4).
         self.enabled_arrays: set[int] = set()
+        self.maybe_enabled_arrays: set[int] = set()
         self.array_sizes = {array: 4 for array in _POINTER_ARRAYS.values()}
-        # Color material: surely on, the (face, term) pairs it tracks, the glMaterial terms
-        # waiting in the vbo vertex.
+        # Color material: surely on, maybe on, the (face, term) pairs it tracks; the
+        # glMaterial terms and whether a glColor wait in the vbo vertex.
         self.color_material = False
+        self.maybe_color_material = False
+        self.color_pending = False
         self.tracked = _tracked(E.GL_FRONT_AND_BACK, E.GL_AMBIENT_AND_DIFFUSE)
         self.pending: set = set()
 
@@ -179,11 +188,15 @@ class Tracker:
                 and self.stored
                 and bool(self._grown_format(call if self.list_primitive else _elements(call))),
                 "empty_line_loop": False,  # set at the primitive's glEnd
+                "values_carried": False,  # set at the next vertex stored
                 "vertex_array": E.GL_VERTEX_ARRAY in self.enabled_arrays,
                 "material_pending": name == "glEnable"
                 and int(args[0]) == E.GL_COLOR_MATERIAL
                 and not self.color_material
                 and bool(self.pending & self.tracked),
+                "color_pending": name == "glColorMaterial"
+                and self.maybe_color_material
+                and self.color_pending,
             }
         )
         return self.seen[-1]
@@ -226,7 +239,10 @@ class Tracker:
         if name in ("glDrawArrays", "glDrawElements"):
             # vbo_save compiles a draw as a primitive of glArrayElement calls: nothing is
             # flushed, its elements are stored.
-            self._store(_elements(call))
+            elements = _elements(call)
+            self._store(elements)
+            if elements[0] != "nothing" and E.GL_VERTEX_ARRAY not in self.enabled_arrays:
+                self.draw_without_vertices = len(self.seen) - 1
             if executes:
                 self.execute(call)
             return
@@ -254,7 +270,7 @@ class Tracker:
         self._flush_list_vertices()
 
     def _flush_list_vertices(self) -> None:
-        self.format, self.stored = {}, False
+        self.format, self.stored, self.draw_without_vertices = {}, False, None
 
     def _grown_format(self, call: Call) -> list:
         """The attributes of vbo_save's vertex format the call makes larger."""
@@ -288,16 +304,19 @@ class Tracker:
             E.GL_INDEX_ARRAY: ("index", 1),
             E.GL_VERTEX_ARRAY: ("position", self.array_sizes[E.GL_VERTEX_ARRAY]),
         }
-        return [sizes[a] for a in sizes if a in self.enabled_arrays]
+        return [sizes[a] for a in sizes if a in self.maybe_enabled_arrays]
 
     def _store(self, call: Call) -> None:
         for key, size in self._format_of(call):
             self.format[key] = max(self.format.get(key, 0), size)
         if _is_vertex(call[0]) or (
-            call[0] == "glArrayElement" and E.GL_VERTEX_ARRAY in self.enabled_arrays
+            call[0] == "glArrayElement" and E.GL_VERTEX_ARRAY in self.maybe_enabled_arrays
         ):
             self.stored = True
             self.line_loop_begin = None
+            if self.draw_without_vertices is not None:
+                self.seen[self.draw_without_vertices]["values_carried"] = True
+                self.draw_without_vertices = None
 
     # -- executing ---------------------------------------------------------------------
 
@@ -309,18 +328,18 @@ class Tracker:
             return
         if name == "glBegin":
             if int(args[0]) in _PRIMITIVE_MODES:
-                self.pending.clear()
+                self._flush_current()
                 self.inside = True
         elif name in ("glDrawArrays", "glDrawElements", "glNewList") or name.startswith("glRect"):
-            self.pending.clear()
+            self._flush_current()
         elif name.startswith("glGetMaterial") or (
             name in _STATE_GETTERS and int(args[0]) in _CURRENT_VALUE_PNAMES
         ):
-            self.pending.clear()
+            self._flush_current()
         elif name == "glPushAttrib" and int(args[0]) & (E.GL_CURRENT_BIT | E.GL_LIGHTING_BIT):
-            self.pending.clear()
+            self._flush_current()
         elif name == "glCallList":
-            self.pending.clear()  # Mesa's glCallList flushes first; glCallLists does not
+            self._flush_current()  # Mesa's glCallList flushes first; glCallLists does not
             self._call_list(int(args[0]), depth)
         elif name == "glCallLists":
             for list_name in self._list_names(args):
@@ -329,18 +348,27 @@ class Tracker:
             self.list_base = int(args[0])
         elif name.startswith("glMaterial"):
             self.pending |= _material_terms(args)
+        elif _attribute(name) is not None and name.startswith("glColor"):
+            self.color_pending = True
         elif name == "glColorMaterial":
             if int(args[0]) in _FACES and int(args[1]) in (*_COLOR_TERMS, E.GL_AMBIENT_AND_DIFFUSE):
                 self.tracked = _tracked(int(args[0]), int(args[1]))
+                if self.color_material:
+                    self._flush_current()  # Mesa applies the new tracking at once
         elif name in ("glEnable", "glDisable", "glEnableClientState", "glDisableClientState"):
             self._set_capability(int(args[0]), name in ("glEnable", "glEnableClientState"))
         elif name == "glPopAttrib":  # restores what was pushed: not followed
-            self.color_material = False
+            self.color_material, self.maybe_color_material = False, True
             self.tracked = _EVERY_TERM
         elif name == "glPopClientAttrib":
-            self.enabled_arrays.clear()
+            self.enabled_arrays, self.maybe_enabled_arrays = set(), set(CLIENT_ARRAYS)
         else:
             self._client_arrays(call)
+
+    def _flush_current(self) -> None:
+        """A command that flushes the vbo vertex's values into the current state."""
+        self.pending.clear()
+        self.color_pending = False
 
     def _execute_inside(self, call: Call, depth: int = 0) -> None:
         """A call executed between glBegin and glEnd: only vertices, attributes and lists
@@ -376,9 +404,10 @@ class Tracker:
 
     def _set_capability(self, cap: int, on: bool) -> None:
         if cap == E.GL_COLOR_MATERIAL:
-            self.color_material = on
+            self.color_material = self.maybe_color_material = on
         elif cap in CLIENT_ARRAYS:
-            (self.enabled_arrays.add if on else self.enabled_arrays.discard)(cap)
+            for arrays in (self.enabled_arrays, self.maybe_enabled_arrays):
+                (arrays.add if on else arrays.discard)(cap)
 
     def _client_arrays(self, call: Call) -> None:
         name, args = call
@@ -397,6 +426,7 @@ class Tracker:
                     self.array_sizes[array] = size
             if has_normal:
                 self.enabled_arrays.add(E.GL_NORMAL_ARRAY)
+            self.maybe_enabled_arrays = set(self.enabled_arrays)
 
 
 def _tracked(face: int, mode: int) -> frozenset:
