@@ -150,20 +150,22 @@ def _keep_values_up_to_the_last_vertex(ops: CompilingList, start: int) -> None:
     still reaches the vertices of the next primitive."""
     from .vertex import APPEND_SEGMENT
 
-    segments = [i for i in range(start, len(ops)) if ops[i][0] is APPEND_SEGMENT]
-    with_vertices = [i for i in segments if len(ops[i][1][0].positions)]
-    last = with_vertices[-1] if with_vertices else -1
-    for i in segments:
-        if i < last:
+    for i in range(len(ops) - 1, start - 1, -1):  # back to the segment of the last vertex
+        command, args = ops[i]
+        if command is not APPEND_SEGMENT:
             continue
-        segment = ops[i][1][0]
+        segment = args[0]
         vertices = len(segment.positions)
-        events = {
-            name: (at[at < vertices], values[at < vertices])
-            for name, (at, values) in segment.events.items()
-        }
-        if any(len(at) < len(segment.events[name][0]) for name, (at, _) in events.items()):
+        # Events are in order: only a channel whose last one follows the last vertex is cut.
+        late = [n for n, (at, _) in segment.events.items() if len(at) and at[-1] >= vertices]
+        if late:
+            events = dict(segment.events)
+            for name in late:
+                at, values = events[name]
+                events[name] = (at[at < vertices], values[at < vertices])
             ops[i] = (APPEND_SEGMENT, (Segment(segment.positions, events),))
+        if vertices:
+            return
 
 
 def run_compiled_primitives(ctx: Context) -> None:
