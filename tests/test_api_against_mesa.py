@@ -225,6 +225,8 @@ _PRIMITIVE_CASES = {
     # current after the primitive, but reaches the next primitive's vertex.
     "a color after the last vertex": [("glBegin", (0,)), ("glColor3f", (0, 0, 1))]
     + [("glVertex2f", (0, 0)), _RED, ("glEnd", ())],
+    "a color in a primitive without vertex, then a primitive": [("glBegin", (0,)), _RED]
+    + [("glEnd", ()), ("glBegin", (0,)), ("glVertex2f", (1, 0)), ("glEnd", ())],
     "a color after the last vertex, then a primitive": [("glBegin", (0,)), ("glColor3f", (0, 0, 1))]
     + [("glVertex2f", (0, 0)), _RED, ("glEnd", ()), ("glBegin", (0,)), ("glVertex2f", (1, 0))]
     + [("glEnd", ())],

@@ -160,6 +160,10 @@ def test_scopes_see_the_saved_vertex_format_grow():
     # glArrayElement gives the enabled arrays (the prologue's pointers have 4 components).
     arrays = [("glEnableClientState", (E.GL_VERTEX_ARRAY,)), new_list, begin, v2]
     assert _grows([*arrays, ("glArrayElement", (0,)), end]) == [4]
+    # An empty glPopClientAttrib changes nothing: glArrayElement gives no vertex here.
+    pop = ("glPopClientAttrib", ())
+    v4 = ("glVertex4i", (0, 0, 0, 1))
+    assert _grows([pop, new_list, begin, ("glArrayElement", (0,)), v2, v4, end]) == [5]
     # A draw is a primitive of glArrayElement calls.
     draw, no_draw = ("glDrawArrays", (E.GL_POINTS, 0, 1)), ("glDrawArrays", (E.GL_POINTS, 0, 0))
     assert _grows([*arrays, end, draw, draw]) == [5]

@@ -171,7 +171,7 @@ def _keep_values_up_to_the_last_vertex(ops: CompilingList, start: int) -> None:
 def run_compiled_primitives(ctx: Context) -> None:
     """The primitives compiled since the last command are complete (vbo_save flushes
     them): their values after the last vertex are dropped, and GL_COMPILE_AND_EXECUTE
-    executes them (one without vertices not at all)."""
+    executes them (one without vertices only for its values)."""
     ops: CompilingList = ctx.compiling  # type: ignore[assignment]
     start, ops.unexecuted = ops.unexecuted, None
     if start is None:
@@ -187,9 +187,12 @@ def run_compiled_primitives(ctx: Context) -> None:
             continue  # set when it was compiled
         primitive.append((command, args))
         if command.name == "glEnd":
-            if any(c is APPEND_SEGMENT and len(a[0].positions) for c, a in primitive):
-                for op, op_args in primitive:
-                    op.execute(ctx, op_args)
+            if not any(c is APPEND_SEGMENT and len(a[0].positions) for c, a in primitive):
+                # Not drawn (no glBegin, so no state validation); its values reach the
+                # next primitive's vertices unless none followed (then they were cut).
+                primitive = [(c, a) for c, a in primitive if c is APPEND_SEGMENT]
+            for op, op_args in primitive:
+                op.execute(ctx, op_args)
             primitive = []
 
 

@@ -25,10 +25,10 @@ decides whether a listed deviation shows. :func:`scopes` gives, for each call:
 - ``color_pending``: a glColorMaterial may find a glColor waiting there, COLOR_MATERIAL
   maybe on.
 
-Where the calls do not tell (a glPopAttrib restores what was pushed), the state is the one
-under which a deviation's condition holds more often, so that the tester never blames a
-difference on a bug it did not look for. Lists are followed: glCallList runs the calls
-compiled into the list.
+Where the calls do not tell (the server state glPopAttrib restores is not followed), the
+state is the one under which a deviation's condition holds more often, so that the tester
+never blames a difference on a bug it did not look for. Lists are followed: glCallList
+runs the calls compiled into the list; glPushClientAttrib's stack is followed too.
 """
 
 from __future__ import annotations
@@ -40,6 +40,7 @@ import numpy as np
 from glemu import enums as E
 from glemu import state as S
 from glemu.api.arrays import _INTERLEAVED
+from glemu.api.attrib import MAX_CLIENT_ATTRIB_STACK_DEPTH
 from glemu.api.lists import _LIST_NAME_TYPES, _list_names
 from glemu.api.modes import CLIENT_ARRAYS
 
@@ -163,10 +164,10 @@ class Tracker:
         self.line_loop_begin: int | None = None  # its glBegin, while it has no vertex
         self.draw_without_vertices: int | None = None  # such a draw, until a vertex
         self.seen: list[dict[str, Any]] = []  # the scopes given so far
-        # Client arrays: surely enabled ones, ones that may be (after a glPopClientAttrib),
-        # and their sizes (the prologue gives size 4).
+        # Client arrays: the enabled ones and their sizes (the prologue gives size 4), and
+        # glPushClientAttrib's stack of them (None: the mask had no vertex array bit).
         self.enabled_arrays: set[int] = set()
-        self.maybe_enabled_arrays: set[int] = set()
+        self.client_stack: list[tuple[set, dict] | None] = []
         self.array_sizes = {array: 4 for array in _POINTER_ARRAYS.values()}
         # Color material: surely on, maybe on, the (face, term) pairs it tracks; the
         # glMaterial terms and whether a glColor wait in the vbo vertex.
@@ -304,13 +305,13 @@ class Tracker:
             E.GL_INDEX_ARRAY: ("index", 1),
             E.GL_VERTEX_ARRAY: ("position", self.array_sizes[E.GL_VERTEX_ARRAY]),
         }
-        return [sizes[a] for a in sizes if a in self.maybe_enabled_arrays]
+        return [sizes[a] for a in sizes if a in self.enabled_arrays]
 
     def _store(self, call: Call) -> None:
         for key, size in self._format_of(call):
             self.format[key] = max(self.format.get(key, 0), size)
         if _is_vertex(call[0]) or (
-            call[0] == "glArrayElement" and E.GL_VERTEX_ARRAY in self.maybe_enabled_arrays
+            call[0] == "glArrayElement" and E.GL_VERTEX_ARRAY in self.enabled_arrays
         ):
             self.stored = True
             self.line_loop_begin = None
@@ -360,8 +361,15 @@ class Tracker:
         elif name == "glPopAttrib":  # restores what was pushed: not followed
             self.color_material, self.maybe_color_material = False, True
             self.tracked = _EVERY_TERM
-        elif name == "glPopClientAttrib":
-            self.enabled_arrays, self.maybe_enabled_arrays = set(), set(CLIENT_ARRAYS)
+        elif (
+            name == "glPushClientAttrib" and len(self.client_stack) < MAX_CLIENT_ATTRIB_STACK_DEPTH
+        ):
+            saved = (set(self.enabled_arrays), dict(self.array_sizes))
+            self.client_stack.append(saved if int(args[0]) & E.GL_CLIENT_VERTEX_ARRAY_BIT else None)
+        elif name == "glPopClientAttrib" and self.client_stack:
+            saved = self.client_stack.pop()
+            if saved is not None:
+                self.enabled_arrays, self.array_sizes = saved
         else:
             self._client_arrays(call)
 
@@ -406,8 +414,7 @@ class Tracker:
         if cap == E.GL_COLOR_MATERIAL:
             self.color_material = self.maybe_color_material = on
         elif cap in CLIENT_ARRAYS:
-            for arrays in (self.enabled_arrays, self.maybe_enabled_arrays):
-                (arrays.add if on else arrays.discard)(cap)
+            (self.enabled_arrays.add if on else self.enabled_arrays.discard)(cap)
 
     def _client_arrays(self, call: Call) -> None:
         name, args = call
@@ -426,7 +433,6 @@ class Tracker:
                     self.array_sizes[array] = size
             if has_normal:
                 self.enabled_arrays.add(E.GL_NORMAL_ARRAY)
-            self.maybe_enabled_arrays = set(self.enabled_arrays)
 
 
 def _tracked(face: int, mode: int) -> frozenset:
