@@ -132,8 +132,10 @@ class Differ:
 
     def triggered(self, calls: list[Call], index: int) -> list[Deviation]:
         """The listed deviations whose calls occur up to the call at ``index``."""
-        upto = (PROLOGUE + calls)[: index + 1]
-        seen = scopes(upto)
+        # The epilogue's calls are followed (a line loop's glBegin learns at the epilogue's
+        # glEnd that it got no vertex), but only the sequence's own can be attributed.
+        upto = (PROLOGUE + calls + EPILOGUE)[: index + 1]
+        seen = scopes(upto)[: len(PROLOGUE) + len(calls)]
         return [d for d in self.deviations if any(map(d.matches, upto, seen))]
 
     def explain(
@@ -158,7 +160,9 @@ class Differ:
                 calls = [
                     c
                     for c, scope in zip(
-                        calls, scopes(PROLOGUE + calls)[len(PROLOGUE) :], strict=True
+                        calls,
+                        scopes(PROLOGUE + calls + EPILOGUE)[len(PROLOGUE) :][: len(calls)],
+                        strict=True,
                     )
                     if not any(d.matches(c, scope) for d in triggers)
                 ]
