@@ -453,7 +453,30 @@ def test_growing_format_in_compile_and_execute_list_draws_as_mesa(mesa):
     assert image[:, :, 0].any() and image[:, :, 2].any()
 
 
+def materials_while_color_material_tracks_one_face(gl) -> list:
+    """glMaterial while GL_COLOR_MATERIAL tracks some terms of some faces: Mesa masks out
+    only those (found by the long run, seed 11: the back diffuse of a GL_FRONT_AND_BACK
+    glMaterial while the front diffuse is tracked)."""
+    results = []
+    for face, mode in ((gl.GL_FRONT, gl.GL_DIFFUSE), (gl.GL_BACK, gl.GL_AMBIENT_AND_DIFFUSE)):
+        for pname in (gl.GL_DIFFUSE, gl.GL_AMBIENT_AND_DIFFUSE, gl.GL_SPECULAR):
+            gl.glDisable(gl.GL_COLOR_MATERIAL)
+            for f in (gl.GL_FRONT, gl.GL_BACK):
+                for p in (gl.GL_AMBIENT, gl.GL_DIFFUSE, gl.GL_SPECULAR):
+                    gl.glMaterialfv(f, p, (0.5, 0.5, 0.5, 0.5))
+            gl.glBegin(gl.GL_POINTS)  # flushes them out of Mesa's vbo vertex first (see
+            gl.glEnd()  # color-material-enable-after-material)
+            gl.glColorMaterial(face, mode)
+            gl.glEnable(gl.GL_COLOR_MATERIAL)
+            gl.glMaterialfv(gl.GL_FRONT_AND_BACK, pname, (0.25, 0.0, 0.0, 0.0))
+            for f in (gl.GL_FRONT, gl.GL_BACK):
+                for p in (gl.GL_AMBIENT, gl.GL_DIFFUSE, gl.GL_SPECULAR):
+                    results.append([float(v) for v in gl.glGetMaterialfv(f, p)])
+    return results
+
+
 PROBES = [
+    "materials_while_color_material_tracks_one_face",
     "clear_does_not_analyse_matrices",
     "edge_flag_bytes_read_back",
     "array_element_conversions",

@@ -12,7 +12,7 @@ from .. import enums as E
 from .. import matrices as M
 from .. import state as S
 from ..context import Context, _current, current_context
-from ..lighting import FACES, material_change
+from ..lighting import FACES, MATERIAL_TERMS, MATERIAL_WIDTH, material_change
 from .command import compile_error, gl_command
 from .convert import components
 from .queries import round_half_away, scaled_to_int
@@ -205,13 +205,6 @@ def _material(name: str, vector: bool, integer: bool):
         if error is not None:
             _material_error(error)  # through an op, so lists record it and PyOpenGL raises
             return
-        if ctx.enabled[E.GL_COLOR_MATERIAL]:
-            # Mesa ignores glMaterial for the terms the current color is tracking.
-            tracked = _tracked_terms(ctx.lighting.color_material_mode)
-            if pname in tracked or (
-                pname == E.GL_AMBIENT_AND_DIFFUSE and tracked == (E.GL_AMBIENT, E.GL_DIFFUSE)
-            ):
-                return
         if pname == E.GL_COLOR_INDEXES:
             if ctx.compiling is not None and not ctx.compile_and_execute:
                 return  # GL_COMPILE: not executed (the list does not keep color indexes)
@@ -219,7 +212,12 @@ def _material(name: str, vector: bool, integer: bool):
                 lighting = ctx.lighting
                 lighting.materials[f] = replace(lighting.materials[f], color_indexes=values)
             return
-        ctx.change_material(material_change(face, pname, values))
+        change = material_change(face, pname, values)
+        if ctx.enabled[E.GL_COLOR_MATERIAL]:
+            change = _untracked(change, ctx.lighting)
+            if change is None:
+                return
+        ctx.change_material(change)
 
     material.__name__ = material.__qualname__ = name
     return material
@@ -241,6 +239,19 @@ MATERIAL_VARIANTS = {
         ("glMaterialiv", True, True),
     )
 }
+
+
+def _untracked(change: tuple, lighting: S.LightingState) -> tuple | None:
+    """A material change without the terms of the faces GL_COLOR_MATERIAL tracks, which
+    Mesa masks out of glMaterial (glMaterial(GL_FRONT_AND_BACK, GL_DIFFUSE) while the front
+    diffuse is tracked still sets the back one); None when nothing is left."""
+    kept = list(change)
+    for f in FACES[lighting.color_material_face]:
+        for term in _tracked_terms(lighting.color_material_mode):
+            start = f * MATERIAL_WIDTH + MATERIAL_TERMS[term]
+            for at in (start, 2 * MATERIAL_WIDTH + start):  # the values and their flags
+                kept[at : at + 4] = (0.0,) * 4
+    return tuple(kept) if any(kept[2 * MATERIAL_WIDTH :]) else None
 
 
 def _tracked_terms(mode: int) -> tuple:
