@@ -780,8 +780,7 @@ def _draw_triangles(ctx: Context, deferred: list[Deferred]) -> None:
         else:
             modelviews.append((len(entry[2]), entry[5]))
     shared = None
-    lit_per_vertex = _shade_model(ctx) != raster.SHADE_PHONG or through_draw
-    if memo is not None and ctx.enabled[E.GL_LIGHTING] and lit_per_vertex:
+    if memo is not None and ctx.enabled[E.GL_LIGHTING]:
         shared = _shared_lighting(memo, vertices, materials[1], modelviews)
     shaded = vertex_stage(
         ctx, vertices, not through_draw, materials, (projection, modelviews), shared
