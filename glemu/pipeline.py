@@ -79,7 +79,6 @@ def vertex_stage(
     per_pixel_allowed: bool,
     materials: tuple[np.ndarray, np.ndarray] | None = None,
     matrices: tuple[np.ndarray, list[tuple[int, np.ndarray]]] | None = None,
-    shared: tuple[np.ndarray, np.ndarray] | None = None,
 ) -> Shaded:
     """Transform (float32, in Mesa's order: the combined modelview-projection) and light.
 
@@ -87,8 +86,7 @@ def vertex_stage(
     row in the table; by default the batch's own per-vertex materials, or the lighting
     state's for all. ``matrices`` is (projection, [(count, modelview), ...]):
     the first ``count`` vertices take the first modelview, and so on; by default all take
-    the current ones. ``shared`` (``_shared_lighting``): light only the distinct vertices
-    when lit per vertex."""
+    the current ones."""
     projection, modelviews = matrices or (ctx.projection, [(len(vertices), ctx.modelview)])
     positions = np.asarray(vertices.positions, np.float32)
     parts = np.cumsum([0] + [count for count, _ in modelviews]).tolist()
@@ -158,16 +156,8 @@ def vertex_stage(
         )
     if shading == raster.SHADE_PHONG:
         shading = raster.SHADE_INTERPOLATED  # lines and points are lit per vertex
-    if shared is not None:
-        first, inverse = shared
-        with serial_if_few(len(first)):
-            distinct = L.light_vertices(
-                eye[first], normals[first], colors[first], table, rows[first], lights, model
-            )
-        lit = distinct[inverse]
-    else:
-        with serial_if_few(len(eye)):
-            lit = L.light_vertices(eye, normals, colors, table, rows, lights, model)
+    with serial_if_few(len(eye)):
+        lit = L.light_vertices(eye, normals, colors, table, rows, lights, model)
     return Shaded(clip, lit, shading, colors=2 if separate else 1, two_sided=lighting.two_side)
 
 
@@ -642,11 +632,10 @@ MAX_JOINED_VERTICES = MAX_DEFERRED_VERTICES
 
 def _joined(
     ctx: Context, deferred: list[Deferred]
-) -> tuple[Vertices, tuple[np.ndarray, np.ndarray], dict | None]:
+) -> tuple[Vertices, tuple[np.ndarray, np.ndarray]]:
     """One batch's worth of vertices from several, and their materials as (table, each
     vertex's row): one row per run of batches with the same material, or per vertex for
-    batches that changed it; and, when the same batches were joined before, a dict kept
-    with them for what else their draws may keep (``_shared_lighting``)."""
+    batches that changed it."""
     parts = [entry[2] for entry in deferred]
     counts = [len(vertices) for vertices in parts]
     tables, firsts, per_vertex = [], [], []
@@ -669,61 +658,21 @@ def _joined(
         rows[offset : offset + n] += np.arange(n)
     materials = (np.concatenate(tables), rows)
     if len(parts) == 1:
-        return parts[0], materials, None
-    kept = ctx.joined_vertices  # {ids of the parts: (parts, joined, memo)}, oldest first
+        return parts[0], materials
+    kept = ctx.joined_vertices  # {ids of the parts: (parts, joined)}, oldest first
     key = tuple(map(id, parts))  # the parts are held with the entry, so ids stay theirs
     if key in kept:
         kept[key] = kept.pop(key)  # now the newest
-        return kept[key][1], materials, kept[key][2]
+        return kept[key][1], materials
     vertices = Vertices.joined(parts)
     # Kept in the form the lighting kernel takes (a constant color is a view of one row).
     vertices = replace(vertices, color=np.ascontiguousarray(vertices.color))
-    kept[key] = (parts, vertices, {})
-    total = sum(len(joined) for _, joined, _ in kept.values())
+    kept[key] = (parts, vertices)
+    total = sum(len(joined) for _, joined in kept.values())
     while len(kept) > MAX_JOINED_DRAWS or total > MAX_JOINED_VERTICES:
         oldest = next(iter(kept))
         total -= len(kept.pop(oldest)[1])
-    return vertices, materials, None
-
-
-# Lighting each distinct vertex once pays when at most this share of the vertices is
-# distinct (a sphere's quad strips give each vertex twice: about half).
-SHARED_LIGHTING_SHARE = 0.75
-
-
-def _shared_lighting(
-    memo: dict, vertices: Vertices, rows: np.ndarray, modelviews: list[tuple[int, np.ndarray]]
-) -> tuple[np.ndarray, np.ndarray] | None:
-    """For joined vertices drawn again: (first, inverse) such that lighting the vertices
-    ``first`` and taking ``lit[inverse]`` lights every vertex, or None when too few repeat.
-    Vertices are the same when their position, normal, color, material row and modelview
-    range are the same bits: the lighting takes nothing else per vertex, so the result is
-    the same (what a GPU's vertex cache does for indexed draws). Found once (a sort) and
-    kept in ``memo`` while the rows and ranges stay those it was found for."""
-    structure = tuple(count for count, _ in modelviews)
-    held = memo.get("shared")
-    if held is not None and held[0] == structure and np.array_equal(held[1], rows):
-        return held[2]
-    n = len(vertices)
-    ranges = np.repeat(np.arange(len(structure), dtype=np.uint64), structure)
-    columns = np.concatenate(
-        [
-            np.ascontiguousarray(vertices.positions, np.float32).view(np.uint32),
-            np.ascontiguousarray(vertices.normal, np.float64).view(np.uint64),
-            np.ascontiguousarray(vertices.color, np.float64).view(np.uint64),
-            rows.astype(np.int64).view(np.uint64)[:, None],
-            ranges[:, None],
-        ],
-        axis=1,
-        dtype=np.uint64,
-    )
-    keys = np.ascontiguousarray(columns).view(np.dtype((np.void, 8 * columns.shape[1])))
-    _, first, inverse = np.unique(keys.ravel(), return_index=True, return_inverse=True)
-    shared = None
-    if len(first) <= SHARED_LIGHTING_SHARE * n:
-        shared = first.astype(np.int64), inverse.reshape(-1).astype(np.int64)
-    memo["shared"] = structure, rows.copy(), shared
-    return shared
+    return vertices, materials
 
 
 def _clipped(
@@ -762,7 +711,7 @@ def _triangle_flags(
 
 
 def _draw_triangles(ctx: Context, deferred: list[Deferred]) -> None:
-    vertices, materials, memo = _joined(ctx, deferred)
+    vertices, materials = _joined(ctx, deferred)
     modes = _polygon_modes(ctx)
     # The draw pipeline takes over two-sided colors and the offset when it runs at all.
     through_draw = modes is not None and (
@@ -779,12 +728,7 @@ def _draw_triangles(ctx: Context, deferred: list[Deferred]) -> None:
             modelviews[-1] = (modelviews[-1][0] + len(entry[2]), entry[5])
         else:
             modelviews.append((len(entry[2]), entry[5]))
-    shared = None
-    if memo is not None and ctx.enabled[E.GL_LIGHTING]:
-        shared = _shared_lighting(memo, vertices, materials[1], modelviews)
-    shaded = vertex_stage(
-        ctx, vertices, not through_draw, materials, (projection, modelviews), shared
-    )
+    shaded = vertex_stage(ctx, vertices, not through_draw, materials, (projection, modelviews))
     clip = shaded.clip
     planes = _clip_planes(ctx, projection)
     # Clipping and two-sided lighting send Mesa's batch through its draw pipeline, which

@@ -177,7 +177,7 @@ def test_the_material_table_has_a_row_per_material_run_or_per_vertex(context):
     red, blue = np.full(34, 1.0), np.full(34, 2.0)
     per_vertex = np.stack([np.full(34, 3.0), np.full(34, 4.0)])
     deferred = [_entry(a, red), _entry(b, red), _entry(a, per_vertex), _entry(b, blue)]
-    _, (table, rows), _ = pipeline._joined(context, deferred)
+    _, (table, rows) = pipeline._joined(context, deferred)
     assert table[:, 0].tolist() == [1.0, 3.0, 4.0, 2.0]
     assert rows.tolist() == [0, 0, 0, 1, 2, 3]
 
@@ -187,10 +187,10 @@ def test_joined_vertices_are_kept_for_the_same_batches_only(context):
     b = _plain_batch([2]).resolve(dict(INITIAL))
     c = _plain_batch([5]).resolve(dict(INITIAL))
     material = np.zeros(34)
-    first, _, _ = pipeline._joined(context, [_entry(a, material), _entry(b, material)])
-    again, _, _ = pipeline._joined(context, [_entry(a, material), _entry(b, material)])
+    first, _ = pipeline._joined(context, [_entry(a, material), _entry(b, material)])
+    again, _ = pipeline._joined(context, [_entry(a, material), _entry(b, material)])
     assert again is first
-    other, _, _ = pipeline._joined(context, [_entry(a, material), _entry(c, material)])
+    other, _ = pipeline._joined(context, [_entry(a, material), _entry(c, material)])
     assert other is not first
     assert other.positions[:, 0].tolist() == [0, 1, 5]
     assert first.positions[:, 0].tolist() == [0, 1, 2]
@@ -203,7 +203,7 @@ def test_joined_vertices_of_draws_that_never_repeat_stay_few(context):
     for k in range(3 * pipeline.MAX_JOINED_DRAWS):
         a = _plain_batch([k]).resolve(dict(INITIAL))
         b = _plain_batch([k + 1]).resolve(dict(INITIAL))
-        joined, _, _ = pipeline._joined(context, [_entry(a, material), _entry(b, material)])
+        joined, _ = pipeline._joined(context, [_entry(a, material), _entry(b, material)])
         assert joined.positions[:, 0].tolist() == [k, k + 1]
     assert len(context.joined_vertices) == pipeline.MAX_JOINED_DRAWS
 
@@ -348,74 +348,3 @@ def test_normals_of_several_batches_have_the_bits_of_each_batch_alone(context, c
         inverse = matrices.analysed_inverse(modelview)[:3, :3].astype(np.float64)
         alone = lighting.eye_normals(np.array(normals[rows]), inverse, True, False)
         assert np.array_equal(together[rows].view(np.int64), alone.view(np.int64))
-
-
-def _lit_spheres_list(gl, glu):
-    """A display list of lit spheres of one tessellation, two under one modelview with
-    different materials (the same positions and normals, other material rows), the second
-    over the first, and the second again under another modelview; then, translated, with
-    colors tracked by GL_COLOR_MATERIAL, a smaller sphere and two quads in one place and
-    one glBegin (only their colors differ)."""
-    gl.glEnable(gl.GL_LIGHTING)
-    gl.glEnable(gl.GL_LIGHT0)
-    gl.glEnable(gl.GL_DEPTH_TEST)
-    gl.glDepthFunc(gl.GL_LEQUAL)  # the second sphere over the first
-    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (1.0, 1.0, 2.0, 1.0))
-    gl.glLightfv(gl.GL_LIGHT0, gl.GL_SPECULAR, (1.0, 1.0, 1.0, 1.0))
-    gl.glMaterialfv(gl.GL_FRONT, gl.GL_SPECULAR, (0.8, 0.8, 0.8, 1.0))
-    gl.glMaterialf(gl.GL_FRONT, gl.GL_SHININESS, 30.0)
-    quadric = glu.gluNewQuadric()
-    name = gl.glGenLists(1)
-    gl.glNewList(name, gl.GL_COMPILE)
-    # Ambient too: color material changed it in the previous call.
-    gl.glMaterialfv(gl.GL_FRONT, gl.GL_AMBIENT_AND_DIFFUSE, (0.9, 0.2, 0.2, 1.0))
-    glu.gluSphere(quadric, 0.5, 16, 12)
-    gl.glMaterialfv(gl.GL_FRONT, gl.GL_AMBIENT_AND_DIFFUSE, (0.2, 0.9, 0.2, 1.0))
-    glu.gluSphere(quadric, 0.5, 16, 12)  # drawn over the first: the second's material shows
-    gl.glTranslatef(-0.6, -0.5, 0.0)  # the same sphere under another modelview
-    glu.gluSphere(quadric, 0.5, 16, 12)
-    gl.glTranslatef(1.1, 0.8, 0.2)
-    gl.glEnable(gl.GL_COLOR_MATERIAL)
-    gl.glColor3f(0.3, 0.3, 1.0)
-    glu.gluSphere(quadric, 0.3, 16, 12)
-    gl.glTranslatef(0.0, 0.0, 0.0)  # ends the list's run of batches: joined as two parts
-    gl.glBegin(gl.GL_QUADS)  # quads in one place: only the tracked color differs,
-    gl.glNormal3f(0.0, 0.0, 1.0)
-    for color in ((0.3, 1.0, 0.3), (1.0, 1.0, 0.3)):
-        gl.glColor3f(*color)
-        for x, y in ((0.05, -1.25), (0.45, -1.25), (0.45, -0.85), (0.05, -0.85)):
-            gl.glVertex3f(x, y, 0.0)  # the bottom right corner of the window
-    for normal in ((0.0, 0.0, 1.0), (0.6, 0.0, 0.8)):  # then only the normal
-        gl.glNormal3f(*normal)
-        for x, y in ((-1.5, 0.2), (-1.1, 0.2), (-1.1, 0.6), (-1.5, 0.6)):
-            gl.glVertex3f(x, y, 0.0)  # the top left corner
-    gl.glEnd()
-    gl.glDisable(gl.GL_COLOR_MATERIAL)
-    gl.glEndList()
-    return name
-
-
-def test_drawn_again_a_list_lights_each_distinct_vertex_once_with_the_same_pixels():
-    """pipeline._shared_lighting: from the second draw of the same joined vertices on,
-    vertices of the same position, normal, color, material row and modelview are lit
-    once. The frames after the first (lit vertex by vertex) are the first's, bit for bit."""
-    from glemu import GLU as glu
-
-    context = glemu.Context(64, 64)
-    context.make_current()
-    gl = glemu.GL
-    name = _lit_spheres_list(gl, glu)
-    frames = []
-    for _ in range(3):
-        gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
-        gl.glPushMatrix()
-        gl.glCallList(name)
-        gl.glPopMatrix()
-        frames.append(context.read_rgba())
-    memos = [memo for _, _, memo in context.joined_vertices.values() if "shared" in memo]
-    assert memos and memos[0]["shared"][2] is not None  # the distinct vertices were lit
-    first, inverse = memos[0]["shared"][2]
-    assert len(first) < len(inverse)
-    assert frames[0][:, :, :3].any()
-    for frame in frames[1:]:
-        assert np.array_equal(frame, frames[0])
