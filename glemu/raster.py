@@ -291,9 +291,25 @@ def _padded(span: int, scratch: np.ndarray) -> int:
 
 
 @nb.njit(cache=True, inline="always")
-def _row_span(edges: np.ndarray, bounds: np.ndarray, t: int, y: int) -> tuple[int, int]:
-    """Row ``y`` of primitive ``t``: its first column and its span of columns (inside
-    every edge, within the bounds)."""
+def _row_fragments(
+    edges: np.ndarray,
+    bounds: np.ndarray,
+    planes: np.ndarray,
+    t: int,
+    y: int,
+    stippled: np.ndarray,
+    stipple: np.ndarray,
+    depth_test: bool,
+    depth_func: int,
+    depth_write: bool,
+    depth: np.ndarray,
+    depths: np.ndarray,
+    passed: np.ndarray,
+) -> tuple[int, int, int]:
+    """Row ``y`` of primitive ``t``: its first column, its span of columns, and how many
+    of them pass the stipple and depth tests (``passed``; depths written as they pass).
+    A row's fragments go through in passes (depth, tests, then the caller's colors and
+    writes), so the passes without branches vectorize."""
     x_first = bounds[t, 0]
     x_last = bounds[t, 2]
     for e in range(edges.shape[1]):  # 3 for triangles; lines and points vary
@@ -305,51 +321,32 @@ def _row_span(edges: np.ndarray, bounds: np.ndarray, t: int, y: int) -> tuple[in
             x_last = min(x_last, -(rhs // -a) - 1)
         elif rhs >= 0:
             x_last = x_first - 1
-    return x_first, x_last - x_first + 1
-
-
-@nb.njit(cache=True, inline="always")
-def _depth_at(z0: np.float32, dzdx: np.float32, dzdy: np.float32, x: int, fy: np.float32):
-    """The fragment's depth as stored: the plane at the pixel center, clamped to [0, 1]."""
-    z = fma32(dzdy, fy, fma32(dzdx, np.float32(x), z0))
-    z = min(max(z, np.float32(0.0)), np.float32(1.0))
-    return np.uint32(np.rint(np.float32(z * np.float32(DEPTH_MAX))))
-
-
-@nb.njit(cache=True, inline="always")
-def _passes(z: np.uint32, stored: np.uint32, bits: np.uint32, x: int, func: int) -> bool:
-    """The stipple and depth tests without branches: the stipple row's bit for x (all set
-    when not stippled), the depth function's bit for how z compares with the stored depth
-    (DEPTH_ALWAYS when the test is off)."""
-    order = np.uint32(z >= stored) + np.uint32(z > stored)  # 0 less, 1 equal, 2 greater
-    return (bits >> np.uint32(x & 31)) & (np.uint32(func) >> order) & 1 != 0
-
-
-@nb.njit(cache=True, inline="always")
-def _stipple_bits(stippled: np.ndarray, stipple: np.ndarray, t: int, y: int, height: int):
-    """Row y's stipple word for primitive t (GL's window y counts up from the bottom)."""
-    return stipple[(height - 1 - y) & 31] if stippled[t] else np.uint32(0xFFFFFFFF)
-
-
-@nb.njit(cache=True, inline="always")
-def _row_tests(planes, t, y, x_first, span, bits, func, write, depth, depths, passed) -> int:
-    """How many of the row's fragments pass the stipple and depth tests (``passed``;
-    depths written as they pass, where ``write``), in passes without branches, which
-    vectorize: the depths (on to the padding), then the tests."""
+    span = x_last - x_first + 1
+    if span <= 0:
+        return x_first, 0, 0
     fy = np.float32(y)
     # The plane's terms as locals, so the loop keeps them in registers and vectorizes.
     z0, dzdx, dzdy = planes[t, 1, 0], planes[t, 1, 1], planes[t, 1, 2]
     for i in range(_padded(span, depths)):
-        depths[i] = _depth_at(z0, dzdx, dzdy, x_first + i, fy)
+        z = fma32(dzdy, fy, fma32(dzdx, np.float32(x_first + i), z0))
+        z = min(max(z, np.float32(0.0)), np.float32(1.0))
+        depths[i] = np.uint32(np.rint(np.float32(z * np.float32(DEPTH_MAX))))
+    # The tests without branches: the stipple row's bit for x (all set when not stippled),
+    # the depth function's bit for how z compares (ALWAYS when the test is off); the depth
+    # stored back is the old one where the fragment fails or writes are off.
+    bits = stipple[(depth.shape[0] - 1 - y) & 31] if stippled[t] else np.uint32(0xFFFFFFFF)
+    func = depth_func if depth_test else DEPTH_ALWAYS
+    write = depth_test and depth_write
     row = depth[y, x_first : x_first + span]  # indexed from 0, so no index wraps around
     count = 0
     for i in range(span):
         z, stored = depths[i], row[i]
-        keep = _passes(z, stored, bits, x_first + i, func)
+        order = np.uint32(z >= stored) + np.uint32(z > stored)  # 0 less, 1 equal, 2 greater
+        keep = (bits >> np.uint32((x_first + i) & 31)) & (np.uint32(func) >> order) & 1 != 0
         row[i] = z if keep and write else stored
         passed[i] = keep
         count += keep
-    return count
+    return x_first, span, count
 
 
 @nb.njit(cache=True, inline="always")
@@ -377,85 +374,25 @@ def _perspective_span(planes, t, p, x_first, span, fy, inverse_w, out, add=False
 
 
 @nb.njit(cache=True, inline="always")
-def _pixel_word(r: np.float32, g: np.float32, b: np.float32, a: np.float32) -> np.uint32:
-    """RGBA in [0, 1] (clamped here) as one pixel's four bytes read as a uint32."""
-    return (
-        (_unorm8(r) << np.uint32(CHANNEL_SHIFTS[0]))
-        | (_unorm8(g) << np.uint32(CHANNEL_SHIFTS[1]))
-        | (_unorm8(b) << np.uint32(CHANNEL_SHIFTS[2]))
-        | (_unorm8(a) << np.uint32(CHANNEL_SHIFTS[3]))
-    )
-
-
-@nb.njit(cache=True, inline="always")
-def _mask_word(color_mask: np.ndarray) -> np.uint32:
-    """The bytes of a pixel's uint32 that color_mask lets through."""
+def _write_row(color, y, x_first, span, passed, values, color_mask) -> None:
+    """Row y's passed fragments, values (4, span) RGBA in [0, 1] (clamped here), into the
+    channels color_mask enables: each pixel as one uint32, selected without branches."""
+    # (span, 1): a pixel's four bytes as one word, indexed from 0 (no index wraps around)
+    row = color[y, x_first : x_first + span].view(np.uint32)
     kept = np.uint32(0)
     for c in range(4):
         if color_mask[c]:
             kept |= np.uint32(0xFF) << np.uint32(CHANNEL_SHIFTS[c])
-    return kept
-
-
-@nb.njit(cache=True, inline="always")
-def _write_row(color, y, x_first, span, passed, values, color_mask) -> None:
-    """Row y's passed fragments, values (4, span) RGBA in [0, 1], into the channels
-    color_mask enables: each pixel as one uint32, selected without branches."""
-    # (span, 1): a pixel's four bytes as one word, indexed from 0 (no index wraps around)
-    row = color[y, x_first : x_first + span].view(np.uint32)
-    # The mask's word made here, for each row: made once outside the row loops, the loops
-    # were 15% slower (it was read from memory at every use).
-    kept = _mask_word(color_mask)
     for i in range(span):
-        word = _pixel_word(values[0, i], values[1, i], values[2, i], values[3, i])
+        word = (
+            (_unorm8(values[0, i]) << np.uint32(CHANNEL_SHIFTS[0]))
+            | (_unorm8(values[1, i]) << np.uint32(CHANNEL_SHIFTS[1]))
+            | (_unorm8(values[2, i]) << np.uint32(CHANNEL_SHIFTS[2]))
+            | (_unorm8(values[3, i]) << np.uint32(CHANNEL_SHIFTS[3]))
+        )
         old = row[i, 0]
         new = (old & ~kept) | (word & kept)
         row[i, 0] = new if passed[i] else old
-
-
-@nb.njit(cache=True, inline="always")
-def _fragment_passes(planes, t, y, x, bits, func, write, depth) -> bool:
-    """One fragment through the stipple and depth tests, its depth written when it passes
-    and ``write``: the passes' arithmetic (``_row_tests``), so the same bits."""
-    z = _depth_at(planes[t, 1, 0], planes[t, 1, 1], planes[t, 1, 2], x, np.float32(y))
-    stored = depth[y, x]
-    if not _passes(z, stored, bits, x, func):
-        return False
-    if write:
-        depth[y, x] = z
-    return True
-
-
-@nb.njit(cache=True)
-def _narrow_primitive(
-    color32, depth, edges, bounds, planes, stipple, t, top, bottom, func, write, stippled, kept
-) -> None:  # fmt: skip
-    """Rows top..bottom of a smooth-shaded primitive narrower than ROW_PAD (most small
-    triangles), each fragment through every step at once: rows that short do not
-    vectorize, and the passes' loops and per-row slices cost more than the work. The
-    passes' arithmetic (``_row_tests``, ``_inverse_w``, ``_perspective_span``,
-    ``_write_row``), so the same bits; ``stippled``: the primitive's flag, ``kept``: the
-    color mask's word (``_mask_word``). Compiled on its own, not inlined: inside
-    _rasterize's parallel loop it doubled that kernel's compile time (6.7 -> 13.6 s); a call
-    per primitive costs little."""
-    height = depth.shape[0]
-    for y in range(top, bottom + 1):
-        x_first, span = _row_span(edges, bounds, t, y)
-        bits = stipple[(height - 1 - y) & 31] if stippled else np.uint32(0xFFFFFFFF)
-        fy = np.float32(y)
-        for x in range(x_first, x_first + span):
-            if not _fragment_passes(planes, t, y, x, bits, func, write, depth):
-                continue
-            fx = np.float32(x)
-            inverse_w = np.float32(1.0) / _evaluate(planes, t, 0, fx, fy)
-            word = _pixel_word(
-                _evaluate(planes, t, 2, fx, fy) * inverse_w,
-                _evaluate(planes, t, 3, fx, fy) * inverse_w,
-                _evaluate(planes, t, 4, fx, fy) * inverse_w,
-                _evaluate(planes, t, 5, fx, fy) * inverse_w,
-            )
-            old = color32[y, x, 0]
-            color32[y, x, 0] = (old & ~kept) | (word & kept)
 
 
 @nb.njit(cache=True, parallel=True)
@@ -485,9 +422,6 @@ def _rasterize(
     height, width = color.shape[0], color.shape[1]
     rows_per_band = (height + bands - 1) // bands
     for band in nb.prange(bands):
-        func = depth_func if depth_test else DEPTH_ALWAYS
-        write = depth_test and depth_write
-        color32 = color.view(np.uint32)  # (height, width, 1): a pixel's bytes as one word
         band_top = band * rows_per_band
         band_bottom = min(height, band_top + rows_per_band) - 1
         depths = np.empty(width + ROW_PAD, np.uint32)
@@ -503,22 +437,11 @@ def _rasterize(
                     flat_rgba[c] = planes[t, 2 + c, 0]
                     if colors == 2:
                         flat_rgba[c] += planes[t, 6 + c, 0]
-            top = max(bounds[t, 1], band_top)
-            bottom = min(bounds[t, 3], band_bottom)
-            if not flat and colors == 1 and bounds[t, 2] - bounds[t, 0] < ROW_PAD:
-                _narrow_primitive(
-                    color32, depth, edges, bounds, planes, stipple, t, top, bottom, func,
-                    write, stippled[t], _mask_word(color_mask),
+            for y in range(max(bounds[t, 1], band_top), min(bounds[t, 3], band_bottom) + 1):
+                x_first, span, count = _row_fragments(
+                    edges, bounds, planes, t, y, stippled, stipple,
+                    depth_test, depth_func, depth_write, depth, depths, passed,
                 )  # fmt: skip
-                continue
-            for y in range(top, bottom + 1):
-                x_first, span = _row_span(edges, bounds, t, y)
-                if span <= 0:
-                    continue
-                bits = _stipple_bits(stippled, stipple, t, y, height)
-                count = _row_tests(
-                    planes, t, y, x_first, span, bits, func, write, depth, depths, passed
-                )
                 if count == 0:
                     continue
                 fy = np.float32(y)
@@ -565,8 +488,6 @@ def _rasterize_phong(
     rows_per_band = (height + bands - 1) // bands
     capacity = PHONG_BATCH
     for band in nb.prange(bands):
-        func = depth_func if depth_test else DEPTH_ALWAYS  # band locals, as in _rasterize
-        write = depth_test and depth_write
         band_top = band * rows_per_band
         band_bottom = min(height, band_top + rows_per_band) - 1
         depths = np.empty(width, np.uint32)
@@ -582,16 +503,13 @@ def _rasterize_phong(
             if not live[t]:
                 continue
             for y in range(max(bounds[t, 1], band_top), min(bounds[t, 3], band_bottom) + 1):
-                x_first, span = _row_span(edges, bounds, t, y)
-                if span <= 0:
-                    continue
-                bits = _stipple_bits(stippled, stipple, t, y, height)
-                fy = np.float32(y)
-                count = _row_tests(
-                    planes, t, y, x_first, span, bits, func, write, depth, depths, passed
-                )
+                x_first, span, count = _row_fragments(
+                    edges, bounds, planes, t, y, stippled, stipple,
+                    depth_test, depth_func, depth_write, depth, depths, passed,
+                )  # fmt: skip
                 if count == 0:
                     continue
+                fy = np.float32(y)
                 _inverse_w(planes, t, x_first, span, fy, inverse_w)
                 for i in range(span):
                     if passed[i]:
