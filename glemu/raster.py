@@ -303,6 +303,7 @@ def _row_fragments(
     depth_func: int,
     depth_write: bool,
     depth: np.ndarray,
+    depth_flat: np.ndarray,
     depths: np.ndarray,
     passed: np.ndarray,
 ) -> tuple[int, int, int]:
@@ -337,13 +338,14 @@ def _row_fragments(
     bits = stipple[(depth.shape[0] - 1 - y) & 31] if stippled[t] else np.uint32(0xFFFFFFFF)
     func = depth_func if depth_test else DEPTH_ALWAYS
     write = depth_test and depth_write
-    row = depth[y, x_first : x_first + span]  # indexed from 0, so no index wraps around
+    base = np.uint64(y * depth.shape[1] + x_first)  # unsigned: no index wraps around
     count = 0
     for i in range(span):
-        z, stored = depths[i], row[i]
+        at = base + np.uint64(i)
+        z, stored = depths[i], depth_flat[at]
         order = np.uint32(z >= stored) + np.uint32(z > stored)  # 0 less, 1 equal, 2 greater
         keep = (bits >> np.uint32((x_first + i) & 31)) & (np.uint32(func) >> order) & 1 != 0
-        row[i] = z if keep and write else stored
+        depth_flat[at] = z if keep and write else stored
         passed[i] = keep
         count += keep
     return x_first, span, count
@@ -363,22 +365,22 @@ def _inverse_w(planes: np.ndarray, t: int, x_first: int, span: int, fy: np.float
 
 
 @nb.njit(cache=True, inline="always")
-def _perspective_span(planes, t, p, x_first, span, fy, inverse_w, out, add=False) -> None:
+def _perspective_span(planes, t, p, x_first, span, fy, inverse_w, values, c, add) -> None:
     """out[:span] = (or, with ``add``, +=) plane p at the row's pixel centers times 1/w, and
     on to the padding; the plane's terms are locals so that the loop keeps them in
     registers and vectorizes."""
     a0, dadx, dady = planes[t, p, 0], planes[t, p, 1], planes[t, p, 2]
-    for i in range(_padded(span, out)):
+    for i in range(_padded(span, values)):
         a = fma32(dady, fy, fma32(dadx, np.float32(x_first + i), a0)) * inverse_w[i]
-        out[i] = out[i] + a if add else a
+        values[c, i] = values[c, i] + a if add else a
 
 
 @nb.njit(cache=True, inline="always")
-def _write_row(color, y, x_first, span, passed, values, color_mask) -> None:
+def _write_row(color32, width, y, x_first, span, passed, values, color_mask) -> None:
     """Row y's passed fragments, values (4, span) RGBA in [0, 1] (clamped here), into the
     channels color_mask enables: each pixel as one uint32, selected without branches."""
     # (span, 1): a pixel's four bytes as one word, indexed from 0 (no index wraps around)
-    row = color[y, x_first : x_first + span].view(np.uint32)
+    base = np.uint64(y * width + x_first)
     kept = np.uint32(0)
     for c in range(4):
         if color_mask[c]:
@@ -390,9 +392,10 @@ def _write_row(color, y, x_first, span, passed, values, color_mask) -> None:
             | (_unorm8(values[2, i]) << np.uint32(CHANNEL_SHIFTS[2]))
             | (_unorm8(values[3, i]) << np.uint32(CHANNEL_SHIFTS[3]))
         )
-        old = row[i, 0]
+        at = base + np.uint64(i)
+        old = color32[at]
         new = (old & ~kept) | (word & kept)
-        row[i, 0] = new if passed[i] else old
+        color32[at] = new if passed[i] else old
 
 
 @nb.njit(cache=True, parallel=True)
@@ -424,6 +427,8 @@ def _rasterize(
     for band in nb.prange(bands):
         band_top = band * rows_per_band
         band_bottom = min(height, band_top + rows_per_band) - 1
+        depth_flat = depth.reshape(-1)
+        color32 = color.view(np.uint32).reshape(-1)
         depths = np.empty(width + ROW_PAD, np.uint32)
         passed = np.empty(width, np.bool_)
         inverse_w = np.empty(width + ROW_PAD, np.float32)
@@ -440,7 +445,7 @@ def _rasterize(
             for y in range(max(bounds[t, 1], band_top), min(bounds[t, 3], band_bottom) + 1):
                 x_first, span, count = _row_fragments(
                     edges, bounds, planes, t, y, stippled, stipple,
-                    depth_test, depth_func, depth_write, depth, depths, passed,
+                    depth_test, depth_func, depth_write, depth, depth_flat, depths, passed,
                 )  # fmt: skip
                 if count == 0:
                     continue
@@ -452,9 +457,9 @@ def _rasterize(
                     _inverse_w(planes, t, x_first, span, fy, inverse_w)
                     for p in range(4 * colors):  # the secondary color's planes added
                         _perspective_span(
-                            planes, t, 2 + p, x_first, span, fy, inverse_w, values[p % 4], p >= 4
+                            planes, t, 2 + p, x_first, span, fy, inverse_w, values, p & 3, p >= 4
                         )
-                _write_row(color, y, x_first, span, passed, values, color_mask)
+                _write_row(color32, width, y, x_first, span, passed, values, color_mask)
 
 
 @nb.njit(cache=True, parallel=True)
@@ -490,6 +495,7 @@ def _rasterize_phong(
     for band in nb.prange(bands):
         band_top = band * rows_per_band
         band_bottom = min(height, band_top + rows_per_band) - 1
+        depth_flat = depth.reshape(-1)
         depths = np.empty(width, np.uint32)
         passed = np.empty(width, np.bool_)
         inverse_w = np.empty(width, np.float32)
@@ -505,7 +511,7 @@ def _rasterize_phong(
             for y in range(max(bounds[t, 1], band_top), min(bounds[t, 3], band_bottom) + 1):
                 x_first, span, count = _row_fragments(
                     edges, bounds, planes, t, y, stippled, stipple,
-                    depth_test, depth_func, depth_write, depth, depths, passed,
+                    depth_test, depth_func, depth_write, depth, depth_flat, depths, passed,
                 )  # fmt: skip
                 if count == 0:
                     continue
