@@ -610,7 +610,7 @@ def draw_deferred(ctx: Context) -> None:
     else:
         _settle_tail(ctx)
     deferred, ctx.deferred_batches = ctx.deferred_batches, kept
-    ctx.deferred_vertices = sum(run.vertices for run in kept)
+    ctx.deferred_vertices = kept[0].vertices if kept else 0
     if not deferred or ctx.viewport.width == 0 or ctx.viewport.height == 0:
         return
     _draw_triangles(ctx, deferred)

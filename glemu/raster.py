@@ -366,8 +366,8 @@ def _inverse_w(planes: np.ndarray, t: int, x_first: int, span: int, fy: np.float
 
 @nb.njit(cache=True, inline="always")
 def _perspective_span(planes, t, p, x_first, span, fy, inverse_w, values, c, add) -> None:
-    """out[:span] = (or, with ``add``, +=) plane p at the row's pixel centers times 1/w, and
-    on to the padding; the plane's terms are locals so that the loop keeps them in
+    """values[c, :span] = (or, with ``add``, +=) plane p at the row's pixel centers times
+    1/w, and on to the padding; the plane's terms are locals so that the loop keeps them in
     registers and vectorizes."""
     a0, dadx, dady = planes[t, p, 0], planes[t, p, 1], planes[t, p, 2]
     for i in range(_padded(span, values)):
@@ -378,9 +378,9 @@ def _perspective_span(planes, t, p, x_first, span, fy, inverse_w, values, c, add
 @nb.njit(cache=True, inline="always")
 def _write_row(color32, width, y, x_first, span, passed, values, color_mask) -> None:
     """Row y's passed fragments, values (4, span) RGBA in [0, 1] (clamped here), into the
-    channels color_mask enables: each pixel as one uint32, selected without branches."""
-    # (span, 1): a pixel's four bytes as one word, indexed from 0 (no index wraps around)
-    base = np.uint64(y * width + x_first)
+    channels color_mask enables: each pixel as one uint32 of ``color32`` (the color buffer
+    as one flat row of words), selected without branches."""
+    base = np.uint64(y * width + x_first)  # unsigned: no index wraps around
     kept = np.uint32(0)
     for c in range(4):
         if color_mask[c]:
@@ -486,12 +486,11 @@ def _rasterize_phong(
     """``_rasterize`` for per-pixel lighting: the planes carry PHONG_WIDTH values and each
     fragment is lit (``lighting.shade_points``) with its primitive's face and material row.
     The fragments that pass the tests in a band are gathered, from primitive to primitive,
-    and lit and written together, ``capacity`` at a time and in the order they passed: the
+    and lit and written together, PHONG_BATCH at a time and in the order they passed: the
     tests see every earlier depth at once, and a later fragment's color still overwrites
     an earlier one's. A kernel of its own, as the lighting makes it slow to compile."""
     height, width = color.shape[0], color.shape[1]
     rows_per_band = (height + bands - 1) // bands
-    capacity = PHONG_BATCH
     for band in nb.prange(bands):
         band_top = band * rows_per_band
         band_bottom = min(height, band_top + rows_per_band) - 1
@@ -499,11 +498,11 @@ def _rasterize_phong(
         depths = np.empty(width, np.uint32)
         passed = np.empty(width, np.bool_)
         inverse_w = np.empty(width, np.float32)
-        points = np.empty((SCRATCH_ROWS, capacity))
-        lit = np.empty((8, capacity))
-        at = np.empty((capacity, 2), np.int64)  # each gathered fragment's (y, x)
-        rows = np.empty(capacity, np.int64)  # and its primitive's material row and face
-        sides = np.empty(capacity, np.int64)
+        points = np.empty((SCRATCH_ROWS, PHONG_BATCH))
+        lit = np.empty((8, PHONG_BATCH))
+        at = np.empty((PHONG_BATCH, 2), np.int64)  # each gathered fragment's (y, x)
+        rows = np.empty(PHONG_BATCH, np.int64)  # and its primitive's material row and face
+        sides = np.empty(PHONG_BATCH, np.int64)
         gathered = 0
         for t in range(edges.shape[0]):
             if not live[t]:
