@@ -261,18 +261,26 @@ def compile_and_execute_primitives(gl) -> list:
     return results
 
 
-def test_compile_and_execute_primitives_as_mesa(mesa_unchecked):
-    """With PyOpenGL's checking off on both sides: the probe reads the errors itself,
-    between glBegin and glEnd too."""
+# Probes that read the errors themselves (between glBegin and glEnd too), run with
+# PyOpenGL's checking off on both sides.
+UNCHECKED_PROBES = [
+    "compile_and_execute_primitives",
+    "vertexless_primitive_values_reach_a_compiled_draw",
+    "called_store_ending_in_draw",
+]
+
+
+@pytest.mark.parametrize("probe", UNCHECKED_PROBES)
+def test_unchecked_probe_agrees_with_mesa(mesa_unchecked, probe):
     from glemu.api.command import Settings
 
+    name = f"test_api_against_mesa:{probe}"
     checking, Settings.error_checking = Settings.error_checking, False
     try:
-        ours = run_glemu("test_api_against_mesa:compile_and_execute_primitives")
+        ours = run_glemu(name)
     finally:
         Settings.error_checking = checking
-    theirs = mesa_unchecked.run("test_api_against_mesa:compile_and_execute_primitives")
-    assert_same_observations(ours, theirs)
+    assert_same_observations(ours, mesa_unchecked.run(name))
 
 
 # -- matrices: Mesa's flags decide the product, its analysis the inverse -------------------
@@ -473,6 +481,152 @@ def materials_while_color_material_tracks_one_face(gl) -> list:
                 for p in (gl.GL_AMBIENT, gl.GL_DIFFUSE, gl.GL_SPECULAR):
                     results.append([float(v) for v in gl.glGetMaterialfv(f, p)])
     return results
+
+
+# -- a draw compiled into a list joins vbo_save's store of the list's primitives ---------
+
+_FAN_VERTICES = np.array([[-1, -1, 0, 1], [1, -1, 0, 1], [0, 1, 0, 1], [1, 1, 0, 1]], np.float32)
+
+
+def _current_values(gl) -> list:
+    return [
+        [float(v) for v in gl.glGetFloatv(gl.GL_CURRENT_COLOR)],
+        [float(v) for v in gl.glGetFloatv(gl.GL_CURRENT_NORMAL)],
+        [float(v) for v in gl.glGetMaterialfv(gl.GL_FRONT, gl.GL_AMBIENT)],
+        gl.glGetError(),
+    ]
+
+
+def _reset_current_values(gl) -> None:
+    gl.glColor4f(1, 1, 1, 1)
+    gl.glNormal3f(0, 0, 1)
+    gl.glMaterialfv(gl.GL_FRONT, gl.GL_AMBIENT, (0.2, 0.2, 0.2, 1.0))
+    gl.glBegin(gl.GL_POINTS)  # flushes the material out of Mesa's vbo vertex (see
+    gl.glEnd()  # color-material-enable-after-material)
+
+
+def _values_without_vertex(gl, mode: int = 0) -> None:
+    gl.glBegin(mode or gl.GL_TRIANGLE_FAN)
+    gl.glColor4f(0.25, 0.5, 0.75, 1.0)
+    gl.glNormal3f(1, 0, 0)
+    gl.glMaterialfv(gl.GL_FRONT, gl.GL_AMBIENT, (0.125, 0.25, 0.5, 1.0))
+    gl.glEnd()
+
+
+def vertexless_primitive_values_reach_a_compiled_draw(gl) -> list:
+    """A primitive without vertices, then a glDrawArrays or glDrawElements, compiled into
+    a list: Mesa's vbo_save stores the draw with the primitive, so the draw's vertices take
+    the primitive's values, which executed as compiled become current (found by the long
+    run, seed 11). A glBegin, glMaterial or draw refused for a bad enum in between leaves
+    the store as it is; a glMaterial with a bad shininess flushes it first (measured), so
+    the values are dropped. Called, the list leaves the current values as they were."""
+    gl.glVertexPointer(4, gl.GL_FLOAT, 0, _FAN_VERTICES)
+    gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+    draws = (
+        lambda: gl.glDrawArrays(gl.GL_POINTS, 1, 2),
+        lambda: gl.glDrawElements(gl.GL_POINTS, 2, gl.GL_UNSIGNED_INT, np.array([2, 1], np.uint32)),
+    )
+    refused = {
+        "nothing": lambda: None,
+        "bad face": lambda: gl.glMaterialfv(0, gl.GL_AMBIENT, (1, 1, 1, 1)),
+        "bad parameter": lambda: gl.glMaterialfv(gl.GL_FRONT, 0x1234, (1, 1, 1, 1)),
+        "bad glBegin": lambda: gl.glBegin(0x77),
+        "bad draw": lambda: gl.glDrawArrays(0x77, 0, 1),
+        "bad shininess": lambda: gl.glMaterialf(gl.GL_FRONT, gl.GL_SHININESS, 500.0),
+    }
+    results = []
+    for list_mode in (gl.GL_COMPILE_AND_EXECUTE, gl.GL_COMPILE):
+        for draw in draws:
+            for name, between in refused.items():
+                _reset_current_values(gl)
+                gl.glNewList(1, list_mode)
+                _values_without_vertex(gl)
+                between()
+                draw()
+                results.append((name, _current_values(gl)))  # not yet executed
+                gl.glEndList()
+                results.append(_current_values(gl))
+                if name == "bad shininess":
+                    continue  # called, the primitive flushed alone reads garbage (see
+                    # list-primitive-without-vertex-current-color)
+                _reset_current_values(gl)
+                gl.glCallList(1)
+                results.append(_current_values(gl))
+    return results
+
+
+def called_store_ending_in_draw(gl) -> list:
+    """Primitives and draws compiled together, called: Mesa's vbo_save keeps no current
+    values for a store whose last primitive begun is a draw (``no_current_update``), so
+    the list leaves the current values and materials as they were; executed as compiled,
+    they are the last vertex's (measured)."""
+    gl.glVertexPointer(4, gl.GL_FLOAT, 0, _FAN_VERTICES)
+    gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+
+    def primitive() -> None:
+        gl.glBegin(gl.GL_POINTS)
+        gl.glColor4f(0.25, 0.5, 0.75, 1.0)
+        gl.glNormal3f(1, 0, 0)
+        gl.glMaterialfv(gl.GL_FRONT, gl.GL_AMBIENT, (0.125, 0.25, 0.5, 1.0))
+        gl.glVertex2f(0, 0)
+        gl.glEnd()
+
+    def draw() -> None:
+        gl.glDrawArrays(gl.GL_POINTS, 1, 2)
+
+    stores = (
+        (primitive, draw),
+        (draw, primitive),
+        (_values_without_vertex, draw),
+        (primitive, lambda: gl.glLineWidth(1.0), draw),
+        (draw,),
+        (primitive,),
+    )
+    results = []
+    for list_mode in (gl.GL_COMPILE, gl.GL_COMPILE_AND_EXECUTE):
+        for store in stores:
+            _reset_current_values(gl)
+            gl.glNewList(1, list_mode)
+            for part in store:
+                part(gl) if part is _values_without_vertex else part()
+            gl.glEndList()
+            results.append(_current_values(gl))
+            _reset_current_values(gl)
+            gl.glCallList(1)
+            results.append(_current_values(gl))
+    return results
+
+
+def vertexless_color_colors_a_compiled_draw(gl) -> None:
+    """The image: triangles drawn by glDrawArrays after a glBegin/glEnd that gives only a
+    color, in a GL_COMPILE_AND_EXECUTE list (left) and in a called GL_COMPILE list (right):
+    both take the color, as Mesa draws them."""
+    gl.glClearColor(0, 0, 0, 1)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glVertexPointer(4, gl.GL_FLOAT, 0, _FAN_VERTICES)
+    gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+    for side, list_mode, color in (
+        (-0.5, gl.GL_COMPILE_AND_EXECUTE, (1, 0, 0)),
+        (0.5, gl.GL_COMPILE, (0, 1, 0)),
+    ):
+        gl.glLoadIdentity()
+        gl.glTranslatef(side, 0, 0)
+        gl.glScalef(0.4, 0.8, 1)
+        gl.glNewList(1, list_mode)
+        gl.glBegin(gl.GL_POINTS)
+        gl.glColor3f(*color)
+        gl.glEnd()
+        gl.glDrawArrays(gl.GL_TRIANGLES, 0, 3)
+        gl.glEndList()
+        if list_mode == gl.GL_COMPILE:
+            gl.glCallList(1)
+
+
+def test_vertexless_color_colors_a_compiled_draw_as_mesa(mesa):
+    image = assert_matches_mesa(
+        mesa, "test_api_against_mesa:vertexless_color_colors_a_compiled_draw", 32, 16
+    )
+    assert image[:, :16, 0].any() and image[:, 16:, 1].any() and not image[:, :, 2].any()
 
 
 PROBES = [

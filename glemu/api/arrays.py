@@ -10,6 +10,7 @@ is compiled.
 from __future__ import annotations
 
 import ctypes
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -22,9 +23,8 @@ from ..state import ClientArray
 from .command import (
     Command,
     compile_error,
+    compile_into_primitives,
     gl_command,
-    record,
-    run_compiled_primitives,
     validate_state,
 )
 from .convert import GL_DTYPES, floats
@@ -195,8 +195,27 @@ def _draw_fetched(ctx: Context, mode: int, fetched: dict[str, np.ndarray | None]
         draw(ctx, mode, Vertices(positions=fetched["positions"], **per_vertex))
 
 
-# What a display list records for glDrawArrays / glDrawElements: the data, already read.
-DRAW_FETCHED = Command("vertex arrays", _draw_fetched, allowed_in_begin=False)
+@dataclass(frozen=True)
+class CompiledDraw:
+    """What a display list records for glDrawArrays / glDrawElements: the data, already
+    read, and the values the enabled arrays' last element gives, which become current
+    when the draw is executed as it is compiled (Mesa's vbo_save runs it as glArrayElement
+    calls; a line loop's last is its first, which vbo_save repeats to close it)."""
+
+    mode: int
+    fetched: dict[str, np.ndarray | None]
+    last_values: dict[str, tuple]
+
+    @property
+    def vertex_count(self) -> int:
+        return len(self.fetched["positions"])  # type: ignore[arg-type]
+
+
+def _draw_compiled(ctx: Context, draw: CompiledDraw) -> None:
+    _draw_fetched(ctx, draw.mode, draw.fetched)
+
+
+DRAW_COMPILED = Command("vertex arrays", _draw_compiled, allowed_in_begin=False)
 
 
 def _draw_error(ctx: Context, mode: int, count: int, kind: int = E.GL_UNSIGNED_INT) -> int:
@@ -242,18 +261,13 @@ def _draw_indices(ctx: Context, mode: int, indices: np.ndarray) -> None:
     if ctx.compiling is None:
         _draw_fetched(ctx, mode, fetched)
         return
-    run_compiled_primitives(ctx)  # drawn in order after the list's primitives
-    record(ctx, DRAW_FETCHED, (mode, fetched))
-    if not ctx.compile_and_execute:
-        return
-    _draw_fetched(ctx, mode, fetched)
-    # Mesa's vbo_save compiles the draw as a glArrayElement per index and executes that,
-    # so the enabled arrays' last element becomes current (calling the list does not); a
-    # line loop's last is its first, which vbo_save repeats to close it.
+    last_values = {}
     if len(indices):
         last = indices[0] if mode == E.GL_LINE_LOOP else indices[-1]
-        for name, values in _element_attributes(ctx, int(last)).items():
-            ctx.set_current(name, values)
+        last_values = _element_attributes(ctx, int(last))
+    # Into the list's primitives: vbo_save stores the draw with them, so the values given
+    # in a primitive without vertices before it reach its vertices (measured).
+    compile_into_primitives(ctx, DRAW_COMPILED, (CompiledDraw(mode, fetched, last_values),))
 
 
 @gl_command(

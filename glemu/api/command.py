@@ -42,6 +42,7 @@ _KEEP_BATCHES_WAITING = frozenset(
         "vertices",
         "vertex arrays",
         "batch run",
+        "store without current update",
         "glDrawArrays",
         "glDrawElements",
         "glCallList",
@@ -125,14 +126,26 @@ def compile_command(ctx: Context, command: Command, args: tuple) -> bool:
         compile_error(ctx, E.GL_INVALID_OPERATION)  # not allowed in the list's glBegin
         return False
     if ops.primitive_open or _opens_primitive(command, args):
-        record(ctx, command, args)
-        if ops.unexecuted is None:
-            ops.unexecuted = len(ops) - 1
+        compile_into_primitives(ctx, command, args)
         ops.primitive_open = command.name != "glEnd"
         return False
+    if command.name == "glBegin":
+        # A bad mode: Mesa's save_Begin records the error without flushing vbo_save's
+        # vertices (measured); executed as compiled, glBegin sets it (and validates) too.
+        record(ctx, RECORDED_ERROR, (E.GL_INVALID_ENUM,))
+        return ctx.compile_and_execute
     run_compiled_primitives(ctx)
     record(ctx, command, args)
     return ctx.compile_and_execute
+
+
+def compile_into_primitives(ctx: Context, command: Command, args: tuple) -> None:
+    """Record an op of the list's primitives (from a glBegin to its glEnd, or a draw):
+    vbo_save keeps them in one vertex store until the next command flushes it."""
+    ops: CompilingList = ctx.compiling  # type: ignore[assignment]
+    record(ctx, command, args)
+    if ops.unexecuted is None:
+        ops.unexecuted = len(ops) - 1
 
 
 def _opens_primitive(command: Command, args: tuple) -> bool:
@@ -148,10 +161,13 @@ def _keep_values_up_to_the_last_vertex(ops: CompilingList, start: int) -> None:
     as compiled or called, the primitives leave their last vertex's values current, and
     primitives without vertices none (Mesa 22.3, measured). A value given after a vertex
     still reaches the vertices of the next primitive."""
+    from .arrays import DRAW_COMPILED
     from .vertex import APPEND_SEGMENT
 
     for i in range(len(ops) - 1, start - 1, -1):  # back to the segment of the last vertex
         command, args = ops[i]
+        if command is DRAW_COMPILED and args[0].vertex_count:
+            return  # the draw's vertices are the last (their values are its own)
         if command is not APPEND_SEGMENT:
             continue
         segment = args[0]
@@ -170,21 +186,38 @@ def _keep_values_up_to_the_last_vertex(ops: CompilingList, start: int) -> None:
 
 def run_compiled_primitives(ctx: Context) -> None:
     """The primitives compiled since the last command are complete (vbo_save flushes
-    them): their values after the last vertex are dropped, and GL_COMPILE_AND_EXECUTE
-    executes them (one without vertices only for its values)."""
+    them): their values after the last vertex are dropped, GL_COMPILE_AND_EXECUTE
+    executes them (one without vertices only for its values), and when the last one
+    begun is a draw they become one op that leaves the current values as they were."""
+    from .arrays import DRAW_COMPILED
+
     ops: CompilingList = ctx.compiling  # type: ignore[assignment]
     start, ops.unexecuted = ops.unexecuted, None
     if start is None:
         return
     _keep_values_up_to_the_last_vertex(ops, start)
-    if not ctx.compile_and_execute:
-        return
+    if ctx.compile_and_execute:
+        _execute_primitives(ctx, ops[start:])
+    begun = [c for c, _ in ops[start:] if c is DRAW_COMPILED or c.name == "glBegin"]
+    if begun and begun[-1] is DRAW_COMPILED:
+        ops[start:] = [(STORE_WITHOUT_CURRENT_UPDATE, (tuple(ops[start:]),))]
+
+
+def _execute_primitives(ctx: Context, run: list) -> None:
+    """GL_COMPILE_AND_EXECUTE's part of a flush: vbo_save executes its store by calling
+    glBegin, the attributes and glVertex of each primitive, and glEnd (a draw's too)."""
+    from .arrays import DRAW_COMPILED
     from .vertex import APPEND_SEGMENT
 
     primitive: list = []
-    for command, args in ops[start:]:
+    for command, args in run:
         if command is RECORDED_ERROR:
             continue  # set when it was compiled
+        if command is DRAW_COMPILED:
+            command.execute(ctx, args)
+            for name, values in args[0].last_values.items():
+                setattr(ctx.current, name, values)
+            continue
         primitive.append((command, args))
         if command.name == "glEnd":
             if not any(c is APPEND_SEGMENT and len(a[0].positions) for c, a in primitive):
@@ -194,6 +227,24 @@ def run_compiled_primitives(ctx: Context) -> None:
             for op, op_args in primitive:
                 op.execute(ctx, op_args)
             primitive = []
+
+
+def _replay_store(ctx: Context, run: tuple) -> None:
+    """A list's primitives stored together whose last begun is a draw, called: Mesa's
+    vbo_save keeps no current values for such a store (``no_current_update``), so the
+    current values and materials stay as they were (measured)."""
+    current = ctx.current_values()
+    materials = list(ctx.lighting.materials)
+    for command, args in run:
+        command.execute(ctx, args)
+    for name, values in current.items():
+        setattr(ctx.current, name, values)
+    ctx.lighting.materials[:] = materials
+
+
+STORE_WITHOUT_CURRENT_UPDATE = Command(
+    "store without current update", _replay_store, allowed_in_begin=True
+)
 
 
 def flush_list_vertices(ctx: Context) -> None:

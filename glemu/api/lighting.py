@@ -13,7 +13,7 @@ from .. import matrices as M
 from .. import state as S
 from ..context import Context, _current, current_context
 from ..lighting import FACES, MATERIAL_TERMS, MATERIAL_WIDTH, material_change
-from .command import compile_error, gl_command
+from .command import compile_error, flush_list_vertices, gl_command, run_compiled_primitives
 from .convert import components
 from .queries import round_half_away, scaled_to_int
 
@@ -203,6 +203,16 @@ def _material(name: str, vector: bool, integer: bool):
             if pname == E.GL_SHININESS and not 0.0 <= values[0] <= 128.0:
                 error = E.GL_INVALID_VALUE
         if error is not None:
+            compiling = ctx.compiling
+            if (
+                error == E.GL_INVALID_VALUE
+                and compiling is not None
+                and not compiling.primitive_open
+            ):
+                # Mesa's save_Materialfv flushes vbo_save's vertices before the shininess
+                # is checked (only a bad face or parameter is refused first; measured).
+                flush_list_vertices(ctx)
+                run_compiled_primitives(ctx)
             _material_error(error)  # through an op, so lists record it and PyOpenGL raises
             return
         if pname == E.GL_COLOR_INDEXES:
