@@ -211,6 +211,13 @@ _READ_AMBIENT = ("glGetMaterialfv", (E.GL_FRONT, E.GL_AMBIENT))
 _LOOP = ("glDrawArrays", (E.GL_LINE_LOOP, 0, 1))
 _POINTS = ("glDrawArrays", (E.GL_POINTS, 0, 3))
 _COMPILE = ("glNewList", (1, E.GL_COMPILE))
+# Refused before vbo_save flushes its vertices, or after (the shininess).
+_BAD_FACE = ("glMaterialfv", (0, E.GL_AMBIENT, (1.0, 1.0, 1.0, 1.0)))
+_BAD_PNAME = ("glMaterialfv", (E.GL_FRONT, 0x1234, (1.0, 1.0, 1.0, 1.0)))
+_BAD_BEGIN = ("glBegin", (0x77,))
+_BAD_DRAW = ("glDrawArrays", (0x77, 0, 1))
+_BAD_SHININESS = ("glMaterialf", (E.GL_FRONT, E.GL_SHININESS, 500.0))
+_REFUSED = (_BAD_FACE, _BAD_PNAME, _BAD_BEGIN, _BAD_DRAW)
 _SEED_11 = [  # the long run's unexplained sequence
     ("glBegin", (E.GL_LINE_STRIP,)),
     ("glNewList", (1, E.GL_COMPILE)),
@@ -233,6 +240,8 @@ SETTLED = {
             [_CE, _C3, _BEGIN, _V2, _C3, _V2, _END, _END_LIST],
             [_CE, _BEGIN, _V2, _END, _C3, _BEGIN, _V2, _C3, _END, _END_LIST],
             [_VERTICES, _CE, _BEGIN, _V2, _END, _POINTS, ("glLineWidth", (2,)), _END_LIST],
+            # The long run's (seed 11): a bad glMaterial (or glBegin, or draw) between.
+            *([_CE, _BEGIN, _V2, _END, bad, _BEGIN, _V3, _END, _END_LIST] for bad in _REFUSED),
         ],
         [
             [_CE, _BEGIN, _V3, _V2, _END, _END_LIST],
@@ -244,6 +253,7 @@ SETTLED = {
             [_CE, _BEGIN, _V2, _V2, _END, _C3, _BEGIN, _V2, _V2, _END, _END_LIST],
             [_VERTICES, _CE, _POINTS, _POINTS, ("glLineWidth", (2,)), _END_LIST],
             [_VERTICES, _CE, _BEGIN, _V2, _END, ("glLineWidth", (2,)), _POINTS, _END_LIST],
+            [_CE, _BEGIN, _V2, _END, _BAD_SHININESS, _BEGIN, _V3, _END, _END_LIST],
         ],
     ),
     "compile-and-execute-line-loop-without-vertex": (
@@ -348,6 +358,9 @@ def test_a_growing_format_only_adds_the_error(mesa_unchecked):
     (the glEndList, or the command compiled after the primitive) is observed as glemu
     observes it: the image drawn and every state value."""
     listed, _ = SETTLED["compile-and-execute-primitive-format-grows"]
+    # A bad glBegin's error is read at the next glEnd, which Mesa executes inside the
+    # wrapped primitive (glGetError returns 0 there): that sequence differs there too.
+    listed = [calls for calls in listed if _BAD_BEGIN not in calls]
     for calls, (ours, theirs) in zip(listed, Differ(mesa_unchecked).observe(listed), strict=True):
         differing = [
             i

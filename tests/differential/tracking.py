@@ -8,9 +8,10 @@ decides whether a listed deviation shows. :func:`scopes` gives, for each call:
   glVertex2, glColor4 after glColor3) inside a primitive compiled into the list, while
   vertices are stored since that flush. vbo_save then wraps the primitive in two
   (``upgrade_vertex``); a draw is such a primitive, of glArrayElement calls. Every command
-  compiled outside the list's primitives but the draws flushes the vertices and empties
-  the format: there even glColor and glVertex are compiled as display-list opcodes, not
-  into vbo_save's vertices (measured).
+  compiled outside the list's primitives flushes the vertices and empties the format but
+  the draws, a glBegin of a bad mode and a glMaterial of a bad face or parameter: there
+  even glColor and glVertex are compiled as display-list opcodes, not into vbo_save's
+  vertices (measured).
 - ``in_list_primitive``: a glBegin compiled into the list is open (a glDrawArrays or
   glDrawElements compiled there ends it, as vbo_save's draws open and close their own).
 - ``empty_line_loop``: at a glBegin(GL_LINE_LOOP) compiled into the list, that the
@@ -137,6 +138,18 @@ def _elements(call: Call) -> Call:
     return ("nothing", ())
 
 
+def _refused_before_flush(call: Call) -> bool:
+    """A glBegin of a bad mode, or a glMaterial of a bad face or parameter: Mesa's
+    save_Begin and save_Materialfv record the error before they flush vbo_save's vertices,
+    so the vertices stay stored (measured; a bad shininess is checked after the flush)."""
+    name, args = call
+    if name == "glBegin":
+        return True  # one of a primitive mode opens a primitive instead
+    if name.startswith("glMaterial"):
+        return int(args[0]) not in _FACES or int(args[1]) not in _MATERIAL_PNAMES
+    return False
+
+
 def _material_terms(args: tuple) -> frozenset:
     """The (face, term) pairs of a glMaterial call's color terms (empty when its face or
     parameter is not one: Mesa sets nothing)."""
@@ -254,7 +267,8 @@ class Tracker:
             if executes:
                 self.pending.clear()  # the primitive's glBegin, when it runs
             return
-        self._flush_list_vertices()
+        if not _refused_before_flush(call):
+            self._flush_list_vertices()
         if executes:
             self.execute(call)
 
