@@ -235,14 +235,15 @@ def _common_row(arrays: list[np.ndarray]) -> np.ndarray | None:
     return first[0]
 
 
-def _float64(numbers: list) -> np.ndarray:
-    """Numbers as float64, each converted as float() converts it (raising as float()
+def _packed(numbers: list) -> bytes:
+    """Numbers as float64 bytes, each converted as float() converts it (raising as float()
     does). ``struct`` is about twice as fast as ``np.fromiter``; its 'd' takes what float()
-    takes, but strings."""
+    takes, but strings. Bytes, not an array: numpy's wrapping costs as much per chunk as
+    packing a primitive's numbers, so chunks become arrays when the batch is frozen."""
     try:
-        return np.frombuffer(struct.pack(f"{len(numbers)}d", *numbers), np.float64)
+        return struct.pack(f"{len(numbers)}d", *numbers)
     except (struct.error, TypeError):
-        return np.array([float(number) for number in numbers], np.float64)
+        return np.array([float(number) for number in numbers], np.float64).tobytes()
 
 
 def _rows(at: np.ndarray, n: int) -> np.ndarray:
@@ -268,17 +269,18 @@ _FLAT_LISTS = ("positions",) + tuple(name for name, _ in EVENT_CHANNELS)
 
 
 class VertexBatch:
-    """Vertices and attribute events being collected, as flat Python lists until frozen.
+    """Vertices and attribute events being collected, as flat Python lists until converted.
 
     ``positions`` holds four numbers per vertex. Each channel of ``EVENT_CHANNELS`` is a flat
     list of events, each ``len(positions)`` when it happened (four times the index of the
-    vertex it applies to) followed by the new value: one ``extend`` per call, which is what
-    the immediate-mode entry points (api/vertex.py) do inline. The numbers are kept as
-    given; ``convert`` turns what was added since it last ran into float64 as float() would
-    (glEnd calls it, so a value float() refuses raises there).
+    vertex it applies to, counted from the first vertex not yet converted) followed by the
+    new value: one ``extend`` per call, which is what the immediate-mode entry points
+    (api/vertex.py) do inline. The numbers are kept as given; ``convert`` turns them into
+    float64 as float() would and empties the lists (glEnd calls it, so a value float()
+    refuses raises there; and a primitive's indices stay small, which Python's ints cache).
     """
 
-    __slots__ = _FLAT_LISTS + ("_segments", "_converted", "_chunks")
+    __slots__ = _FLAT_LISTS + ("_segments", "_converted", "_chunks", "_bases")
 
     def __init__(self) -> None:
         self._segments: list[Segment] = []
@@ -287,9 +289,11 @@ class VertexBatch:
     def _open(self) -> None:
         for name in _FLAT_LISTS:
             setattr(self, name, [])
-        # Of each flat list: how many numbers are converted, and the converted chunks.
-        self._converted = dict.fromkeys(_FLAT_LISTS, 0)
-        self._chunks: dict[str, list[np.ndarray]] = {name: [] for name in _FLAT_LISTS}
+        self._converted = 0  # numbers of positions converted
+        # Of each flat list: the converted chunks, and the number of positions converted
+        # before each (its events' indices count from there).
+        self._chunks: dict[str, list[bytes]] = {name: [] for name in _FLAT_LISTS}
+        self._bases: dict[str, list[int]] = {name: [] for name in _FLAT_LISTS}
 
     def add_event(self, name: str, values: tuple) -> None:
         events = getattr(self, name)
@@ -303,39 +307,56 @@ class VertexBatch:
     def has_segments(self) -> bool:
         return bool(self._segments)
 
+    def has_events(self, name: str) -> bool:
+        """Whether channel ``name`` had an event since the batch began."""
+        return bool(getattr(self, name) or self._chunks[name]) or any(
+            len(s.events[name][0]) for s in self._segments
+        )
+
     def vertex_count(self) -> int:
-        return sum(len(s.positions) for s in self._segments) + len(self.positions) // 4
+        converted = self._converted + len(self.positions)
+        return sum(len(s.positions) for s in self._segments) + converted // 4
 
     def convert(self) -> list[str]:
-        """Convert the numbers added since the last call (raising as float() does); the
-        names of the flat lists that had some."""
-        converted, changed = self._converted, []
-        for name in _FLAT_LISTS:
-            flat = getattr(self, name)
-            done = converted[name]
-            if len(flat) > done:
-                self._chunks[name].append(_float64(flat[done:] if done else flat))
-                converted[name] = len(flat)
-                changed.append(name)
-        return changed
+        """Convert the numbers added since the last call (raising as float() does, and then
+        converting none); the names of the flat lists that had some."""
+        added = [
+            (name, flat, _packed(flat)) for name in _FLAT_LISTS if (flat := getattr(self, name))
+        ]
+        for name, flat, chunk in added:
+            self._chunks[name].append(chunk)
+            # The first vertex the chunk's event indices count from, in numbers.
+            self._bases[name].append(self._converted)
+            flat.clear()
+        if added and added[0][0] == "positions":
+            self._converted += len(added[0][2]) // 8
+        return [name for name, _, _ in added]
 
     def drop_unconverted(self) -> None:
         """Forget the numbers added since ``convert`` last ran (after it raised)."""
         for name in _FLAT_LISTS:
-            del getattr(self, name)[self._converted[name] :]
+            getattr(self, name).clear()
 
     def last_converted(self, name: str, size: int) -> tuple:
         """The last value of channel ``name`` that ``convert`` converted."""
-        return tuple(self._chunks[name][-1][-size:].tolist())
+        chunk = self._chunks[name][-1]
+        return struct.unpack_from(f"{size}d", chunk, len(chunk) - 8 * size)
 
     def _converted_list(self, name: str) -> np.ndarray:
-        chunks = self._chunks[name]
-        if len(chunks) == 1:
-            return chunks[0]
-        return np.concatenate(chunks) if chunks else np.empty(0)
+        return np.frombuffer(b"".join(self._chunks[name]), np.float64)
+
+    def _converted_events(self, name: str, size: int) -> tuple[np.ndarray, np.ndarray]:
+        """Channel ``name``'s events: the index of the vertex each applies to, the values."""
+        events = self._converted_list(name).reshape(-1, 1 + size)
+        at = events[:, 0].astype(np.int64)
+        bases = self._bases[name]
+        if any(bases):
+            chunk_events = [len(chunk) // (8 + 8 * size) for chunk in self._chunks[name]]
+            at += np.repeat(bases, chunk_events)
+        return at >> 2, events[:, 1:]
 
     def _close(self) -> None:
-        if any(getattr(self, name) for name in _FLAT_LISTS):
+        if any(getattr(self, name) or self._chunks[name] for name in _FLAT_LISTS):
             self._segments.append(self._freeze_open())
             self._open()
 
@@ -345,11 +366,10 @@ class VertexBatch:
         positions = self._converted_list("positions").reshape(-1, 4).astype(np.float32)
         events = {}
         for name, size in EVENT_CHANNELS:
-            if not getattr(self, name):  # most batches give only some attributes
+            if not self._chunks[name]:  # most batches give only some attributes
                 events[name] = _NO_EVENTS[name]
                 continue
-            flat = self._converted_list(name).reshape(-1, 1 + size)
-            events[name] = (flat[:, 0].astype(np.int64) >> 2, flat[:, 1:])
+            events[name] = self._converted_events(name, size)
         return Segment(positions, events)
 
     def freeze(self) -> Segment:

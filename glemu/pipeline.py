@@ -305,6 +305,29 @@ def draw_batches(
         first += count
 
 
+# What waits in Context.deferred_batches: batches' modes and vertex counts, their
+# vertices one after the other, their material spans, their projection and their modelview
+# spans. A span is (count, value): the next ``count`` vertices are drawn under ``value``, a
+# modelview or both faces' packed materials ((34,), or (count, 34) one row per vertex).
+Spans = list[tuple[int, np.ndarray]]
+Deferred = tuple[tuple[int, ...], tuple[int, ...], Vertices, Spans, np.ndarray, Spans]
+
+
+def _start_span(starts: list[tuple[int, np.ndarray]], first: int, value: np.ndarray) -> None:
+    """``value`` holds from vertex ``first`` on (instead of the last value, if that held
+    from there: a primitive without vertices came between)."""
+    if starts[-1][0] == first:
+        starts[-1] = first, value
+    else:
+        starts.append((first, value))
+
+
+def _counted(starts: list[tuple[int, np.ndarray]], total: int) -> Spans:
+    """Spans from (first vertex, value) pairs of ``total`` vertices."""
+    ends = [first for first, _ in starts[1:]] + [total]
+    return [(end - first, value) for (first, value), end in zip(starts, ends, strict=True)]
+
+
 # Waiting batches are drawn once they hold this many vertices: enough to amortize a
 # pipeline run, few enough to bound the memory a program that never reads back ties up.
 MAX_DEFERRED_VERTICES = 1 << 18
@@ -321,11 +344,13 @@ def _defer(
     modes: tuple[int, ...],
     counts: tuple[int, ...],
     vertices: Vertices,
-    given: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None,
+    given: tuple[np.ndarray, Spans, Spans] | None = None,
 ) -> None:
-    """Let triangle batches wait (``given``: the projection, modelview and material they
-    were drawn under; by default the current ones, or the batch's per-vertex material)."""
-    if not len(vertices):
+    """Let triangle batches wait (``given``: the projection, and the modelview and
+    material spans they were drawn under; by default the current ones, or the batch's
+    per-vertex material)."""
+    n = len(vertices)
+    if not n:
         return
     # Matrix commands and glMaterial let batches wait, so each batch keeps the matrices and
     # the material it was given; batches are drawn together only under one projection.
@@ -337,19 +362,22 @@ def _defer(
         material = vertices.material
         if material is None:
             material = L.packed_materials(ctx.lighting)
-        given = ctx.projection, ctx.modelview, material
-    projection, modelview, material = given
-    _make_room(ctx, projection, len(vertices))
+        given = ctx.projection, [(n, ctx.modelview)], [(n, material)]
+    projection, modelviews, materials = given
+    _make_room(ctx, projection, n)
     waiting = ctx.deferred_batches
     if waiting:
-        projection = waiting[-1][4]
-        if _same(waiting[-1][5], modelview):
-            modelview = waiting[-1][5]
+        before = waiting[-1]
+        projection = before[4]
+        count, modelview = modelviews[0]
+        if _same(before[5][-1][1], modelview):
+            modelviews = [(count, before[5][-1][1]), *modelviews[1:]]
         # The same material as the batch before: the same array, one row of the table.
-        if material.ndim == 1 and _same(waiting[-1][3], material):
-            material = waiting[-1][3]
-    waiting.append((modes, counts, vertices, material, projection, modelview))
-    ctx.deferred_vertices += len(vertices)
+        count, material = materials[0]
+        if material.ndim == 1 and _same(before[3][-1][1], material):
+            materials = [(count, before[3][-1][1]), *materials[1:]]
+    waiting.append((modes, counts, vertices, materials, projection, modelviews))
+    ctx.deferred_vertices += n
 
 
 def _make_room(ctx: Context, projection: np.ndarray, count: int) -> None:
@@ -372,18 +400,20 @@ class ImmediateRun:
     """glBegin/glEnd primitives that wait to be drawn, their vertices collected in one
     batch: converted at each glEnd, resolved once when the run is drawn (per primitive,
     that work cost more than drawing). The program's own glBegin continues the run at the
-    tail of ``Context.deferred_batches`` when nothing the run is drawn with has changed:
-    the same projection, modelview and materials (each replaced when changed, never
-    changed in place, so identity tells); a current value changed between its primitives
-    becomes an event of the batch. Only the tail of the waiting batches is ever a run."""
+    tail of ``Context.deferred_batches`` under the same projection: a current value changed
+    between its primitives becomes an event of the batch, a modelview or material changed
+    between them starts a span of the run's vertices drawn under it (matrices and materials
+    are replaced when changed, never changed in place, so identity tells). Only the tail of
+    the waiting batches is ever a run."""
 
     __slots__ = (
         "batch",
         "initial",
-        "material",
         "materials",
+        "material_spans",
         "projection",
         "modelview",
+        "modelview_spans",
         "continuable",
         "modes",
         "counts",
@@ -394,9 +424,11 @@ class ImmediateRun:
     def __init__(self, ctx: Context, continuable: bool) -> None:
         self.batch = VertexBatch()
         self.initial = ctx.current_values()
-        self.material = L.packed_materials(ctx.lighting)
         self.materials = tuple(ctx.lighting.materials)
         self.projection, self.modelview = ctx.projection, ctx.modelview
+        # (first vertex, packed materials / modelview) from which on each holds.
+        self.material_spans = [(0, L.packed_materials(ctx.lighting))]
+        self.modelview_spans = [(0, self.modelview)]
         self.continuable = continuable
         self.modes: list[int] = []
         self.counts: list[int] = []
@@ -404,26 +436,51 @@ class ImmediateRun:
         # The current values as the batch leaves them (the same tuples as the context's).
         self.current = dict(self.initial)
 
+    @property
+    def material(self) -> np.ndarray:
+        """The packed materials the batch's glMaterial events change (they all come after
+        the last material span began: see ``continues``)."""
+        return self.material_spans[-1][1]
+
     def continues(self, ctx: Context, mode: int) -> bool:
-        """Whether a glBegin(mode) of the program continues this run."""
+        """Whether a glBegin(mode) of the program continues this run. Not across a
+        material change once a primitive of the run called glMaterial: its events change
+        the material they began under."""
         materials = ctx.lighting.materials
         return (
             self.continuable
             and mode in TRIANGLE_MODES
             and self.projection is ctx.projection
-            and self.modelview is ctx.modelview
-            and self.materials[0] is materials[0]
-            and self.materials[1] is materials[1]
+            and (
+                (self.materials[0] is materials[0] and self.materials[1] is materials[1])
+                or not self.batch.has_events("material")
+            )
         )
 
     def catch_up(self, ctx: Context) -> None:
-        """Events for the current values set since the run's last glEnd."""
+        """Events for the current values set since the run's last glEnd, spans for a new
+        modelview or material."""
         current = ctx.current
         for name, value in self.current.items():
             now = getattr(current, name)
             if now is not value:
                 self.batch.add_event(name, now)
                 self.current[name] = now
+        if ctx.modelview is not self.modelview:
+            self.modelview = ctx.modelview
+            _start_span(self.modelview_spans, self.vertices, self.modelview)
+        materials = ctx.lighting.materials
+        if self.materials[0] is not materials[0] or self.materials[1] is not materials[1]:
+            self.materials = tuple(materials)
+            _start_span(self.material_spans, self.vertices, L.packed_materials(ctx.lighting))
+
+    def given(self, vertices: Vertices) -> tuple[np.ndarray, Spans, Spans]:
+        """The projection, modelview spans and material spans of the resolved run."""
+        materials = _counted(self.material_spans, self.vertices)
+        if vertices.material is not None:  # per vertex from the last span's start on
+            first = self.material_spans[-1][0]
+            materials[-1] = (materials[-1][0], vertices.material[first:])
+        return self.projection, _counted(self.modelview_spans, self.vertices), materials
 
     def end(self, ctx: Context) -> int:
         """glEnd: convert the primitive's numbers (raising as float() does; the primitive
@@ -495,9 +552,7 @@ def _settle_tail(ctx: Context) -> None:
     run = waiting.pop()
     ctx.deferred_vertices -= run.vertices
     vertices = run.batch.resolve(run.initial, run.material)
-    material = run.material if vertices.material is None else vertices.material
-    given = run.projection, run.modelview, material
-    _defer(ctx, tuple(run.modes), tuple(run.counts), vertices, given)
+    _defer(ctx, tuple(run.modes), tuple(run.counts), vertices, run.given(vertices))
 
 
 def _draw_points(ctx: Context, vertices: Vertices) -> None:
@@ -616,12 +671,6 @@ def draw_deferred(ctx: Context) -> None:
     _draw_triangles(ctx, deferred)
 
 
-# What waits in Context.deferred_batches: batches' modes and vertex counts, their
-# vertices one after the other, their material ((n, 34) per vertex or (34,) for all), and
-# the projection and modelview they were given.
-Deferred = tuple[tuple[int, ...], tuple[int, ...], Vertices, np.ndarray, np.ndarray, np.ndarray]
-
-
 # Joined vertices of recent draws, kept for a draw of the same batches (a display list
 # called every frame replays the same resolved vertices, batch.Segment.resolve): at most
 # this many draws, and this many vertices in all. Immediate mode and vertex arrays make new
@@ -637,24 +686,24 @@ def _joined(
     vertex's row): one row per run of batches with the same material, or per vertex for
     batches that changed it."""
     parts = [entry[2] for entry in deferred]
-    counts = [len(vertices) for vertices in parts]
-    tables, firsts, per_vertex = [], [], []
-    count = offset = 0
+    tables, firsts, counts, per_vertex = [], [], [], []
+    rows_in_tables = offset = 0
     last = None
-    for entry, n in zip(deferred, counts, strict=True):
-        material = entry[3]
-        if material.ndim == 2:  # glMaterial between this batch's vertices: a row per vertex
-            tables.append(material)
-            per_vertex.append((offset, n))
-            count += n
-        elif material is not last:  # _defer shares equal materials
-            tables.append(material[None, :])
-            count += 1
-        last = material
-        firsts.append(count - len(tables[-1]))
-        offset += n
+    for entry in deferred:
+        for n, material in entry[3]:
+            if material.ndim == 2:  # glMaterial between the batch's vertices: a row per vertex
+                tables.append(material)
+                per_vertex.append((offset, n))
+                rows_in_tables += n
+            elif material is not last:  # _defer shares equal materials
+                tables.append(material[None, :])
+                rows_in_tables += 1
+            last = material
+            firsts.append(rows_in_tables - len(tables[-1]))
+            counts.append(n)
+            offset += n
     rows = np.repeat(np.array(firsts, np.int64), counts)
-    for offset, n in per_vertex:  # row first + k for the batch's vertex k
+    for offset, n in per_vertex:  # row first + k for the span's vertex k
         rows[offset : offset + n] += np.arange(n)
     materials = (np.concatenate(tables), rows)
     if len(parts) == 1:
@@ -722,12 +771,13 @@ def _draw_triangles(ctx: Context, deferred: list[Deferred]) -> None:
         or (ctx.lighting.two_side and ctx.enabled[E.GL_LIGHTING])
     )
     projection = deferred[0][4]
-    modelviews: list[tuple[int, np.ndarray]] = []
-    for entry in deferred:  # consecutive batches under one (shared) modelview, as one
-        if modelviews and modelviews[-1][1] is entry[5]:
-            modelviews[-1] = (modelviews[-1][0] + len(entry[2]), entry[5])
-        else:
-            modelviews.append((len(entry[2]), entry[5]))
+    modelviews: Spans = []
+    for entry in deferred:  # consecutive spans under one (shared) modelview, as one
+        for n, modelview in entry[5]:
+            if modelviews and modelviews[-1][1] is modelview:
+                modelviews[-1] = (modelviews[-1][0] + n, modelview)
+            else:
+                modelviews.append((n, modelview))
     shaded = vertex_stage(ctx, vertices, not through_draw, materials, (projection, modelviews))
     clip = shaded.clip
     planes = _clip_planes(ctx, projection)

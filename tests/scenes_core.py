@@ -582,3 +582,42 @@ def immediate_runs_under_changing_state(gl):
     except gl.GLError:  # PyOpenGL's check after glEnd reports the glEnable
         pass
     triangle(0.55, 0.0, normal=(-0.6, 0, 0.8))
+
+
+@scene(96, 64)
+def immediate_runs_with_glmaterial_between_and_inside(gl):
+    """Material changes between the program's primitives (glemu: spans of one run), then
+    a primitive that calls glMaterial between its vertices: its change applies to the
+    material it began under, and what follows takes the material it left."""
+    _clear(gl)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (0.3, 0.4, 1.0, 0.0))
+    gl.glNormal3f(0, 0, 1)
+
+    def triangle(x, y, inside=None):
+        gl.glBegin(gl.GL_TRIANGLES)
+        gl.glVertex2f(x, y)
+        if inside is not None:
+            gl.glMaterialfv(gl.GL_FRONT, *inside)
+        gl.glVertex2f(x + 0.3, y)
+        gl.glVertex2f(x + 0.15, y + 0.3)
+        gl.glEnd()
+
+    for k, diffuse in enumerate(((1, 0, 0, 1), (0, 1, 0, 1), (0.2, 0.3, 1, 1))):
+        gl.glMaterialfv(gl.GL_FRONT_AND_BACK, gl.GL_DIFFUSE, diffuse)
+        triangle(-0.95 + 0.35 * k, -0.9)
+    gl.glPushMatrix()
+    gl.glTranslatef(0.1, 0.4, 0)
+    gl.glMaterialf(gl.GL_FRONT_AND_BACK, gl.GL_SHININESS, 5.0)
+    gl.glMaterialfv(gl.GL_FRONT_AND_BACK, gl.GL_SPECULAR, (0.8, 0.8, 0.2, 1))
+    triangle(-0.95, -0.9, inside=(gl.GL_EMISSION, (0.4, 0.0, 0.4, 1)))
+    triangle(-0.6, -0.9)  # the emission stays
+    gl.glPopMatrix()
+    gl.glMaterialfv(gl.GL_FRONT_AND_BACK, gl.GL_EMISSION, (0, 0, 0, 1))
+    triangle(0.1, -0.9, inside=(gl.GL_AMBIENT_AND_DIFFUSE, (1, 1, 0, 1)))
+    gl.glMaterialfv(gl.GL_BACK, gl.GL_DIFFUSE, (0, 0, 1, 1))  # not the front's
+    triangle(0.45, -0.9)
+    triangle(0.45, -0.4)

@@ -166,9 +166,11 @@ def context():
     return ctx
 
 
-def _entry(vertices, material):
+def _entry(vertices, *materials):
+    """A waiting batch: its vertices, under one modelview, split evenly among ``materials``."""
     n = len(vertices)
-    return ((E.GL_TRIANGLES,), (n,), vertices, material, np.eye(4), np.eye(4))
+    spans = [(n // len(materials), material) for material in materials]
+    return ((E.GL_TRIANGLES,), (n,), vertices, spans, np.eye(4), [(n, np.eye(4))])
 
 
 def test_the_material_table_has_a_row_per_material_run_or_per_vertex(context):
@@ -180,6 +182,11 @@ def test_the_material_table_has_a_row_per_material_run_or_per_vertex(context):
     _, (table, rows) = pipeline._joined(context, deferred)
     assert table[:, 0].tolist() == [1.0, 3.0, 4.0, 2.0]
     assert rows.tolist() == [0, 0, 0, 1, 2, 3]
+    # A run whose material changed between its primitives: a row per span.
+    deferred = [_entry(b, blue), _entry(a, red, blue), _entry(a, per_vertex)]
+    _, (table, rows) = pipeline._joined(context, deferred)
+    assert table[:, 0].tolist() == [2.0, 1.0, 2.0, 3.0, 4.0]
+    assert rows.tolist() == [0, 1, 2, 3, 4]
 
 
 def test_joined_vertices_are_kept_for_the_same_batches_only(context):
