@@ -622,6 +622,28 @@ def vertexless_color_colors_a_compiled_draw(gl) -> None:
             gl.glCallList(1)
 
 
+def color_indexes_material_ends_the_list_primitives(gl) -> list:
+    """A glMaterial of the color indexes compiled outside the list's primitives flushes
+    vbo_save's store as any other glMaterial does: the front emission given in a primitive
+    without vertices before it is dropped, not given to the next primitive's vertex (found
+    by the long run, seed 11)."""
+    results = []
+    for indexes in (False, True):
+        gl.glMaterialfv(gl.GL_FRONT, gl.GL_EMISSION, (0.0, 0.0, 0.0, 1.0))
+        gl.glNewList(1, gl.GL_COMPILE_AND_EXECUTE)
+        gl.glBegin(gl.GL_TRIANGLES)
+        gl.glMaterialfv(gl.GL_FRONT, gl.GL_EMISSION, (0.0, 0.0, 0.0, 0.0))
+        gl.glEnd()
+        if indexes:
+            gl.glMaterialiv(gl.GL_FRONT_AND_BACK, gl.GL_COLOR_INDEXES, (0, 129, 129))
+        gl.glBegin(gl.GL_TRIANGLE_STRIP)
+        gl.glVertex3f(0.0, 1.0, 1.0)
+        gl.glEnd()
+        gl.glEndList()
+        results.append([float(v) for v in gl.glGetMaterialfv(gl.GL_FRONT, gl.GL_EMISSION)])
+    return results
+
+
 def test_vertexless_color_colors_a_compiled_draw_as_mesa(mesa):
     image = assert_matches_mesa(
         mesa, "test_api_against_mesa:vertexless_color_colors_a_compiled_draw", 32, 16
@@ -630,6 +652,7 @@ def test_vertexless_color_colors_a_compiled_draw_as_mesa(mesa):
 
 
 PROBES = [
+    "color_indexes_material_ends_the_list_primitives",
     "materials_while_color_material_tracks_one_face",
     "clear_does_not_analyse_matrices",
     "edge_flag_bytes_read_back",

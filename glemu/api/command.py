@@ -160,7 +160,8 @@ def _keep_values_up_to_the_last_vertex(ops: CompilingList, start: int) -> None:
     between them) are dropped: vbo_save replays the values with the vertices, so executed
     as compiled or called, the primitives leave their last vertex's values current, and
     primitives without vertices none (Mesa 22.3, measured). A value given after a vertex
-    still reaches the vertices of the next primitive."""
+    still reaches the vertices of the next primitive, or of a draw (whose own vertices
+    carry the values they had when it was compiled)."""
     from .arrays import DRAW_COMPILED
     from .vertex import APPEND_SEGMENT
 

@@ -203,19 +203,12 @@ def _material(name: str, vector: bool, integer: bool):
             if pname == E.GL_SHININESS and not 0.0 <= values[0] <= 128.0:
                 error = E.GL_INVALID_VALUE
         if error is not None:
-            compiling = ctx.compiling
-            if (
-                error == E.GL_INVALID_VALUE
-                and compiling is not None
-                and not compiling.primitive_open
-            ):
-                # Mesa's save_Materialfv flushes vbo_save's vertices before the shininess
-                # is checked (only a bad face or parameter is refused first; measured).
-                flush_list_vertices(ctx)
-                run_compiled_primitives(ctx)
+            if error == E.GL_INVALID_VALUE:
+                _end_list_primitives(ctx)  # the shininess is checked after Mesa's flush
             _material_error(error)  # through an op, so lists record it and PyOpenGL raises
             return
         if pname == E.GL_COLOR_INDEXES:
+            _end_list_primitives(ctx)  # (other terms end them as vertex data)
             if ctx.compiling is not None and not ctx.compile_and_execute:
                 return  # GL_COMPILE: not executed (the list does not keep color indexes)
             for f in FACES[face]:
@@ -231,6 +224,15 @@ def _material(name: str, vector: bool, integer: bool):
 
     material.__name__ = material.__qualname__ = name
     return material
+
+
+def _end_list_primitives(ctx: Context) -> None:
+    """A glMaterial compiled outside the list's primitives: Mesa's save_Materialfv flushes
+    vbo_save's store of them once the face and parameter are known good (measured)."""
+    compiling = ctx.compiling
+    if compiling is not None and not compiling.primitive_open:
+        flush_list_vertices(ctx)
+        run_compiled_primitives(ctx)
 
 
 @gl_command("glMaterial", allowed_in_begin=True, compiled=False)
