@@ -208,6 +208,8 @@ _NORMAL = ("glGetFloatv", (E.GL_CURRENT_NORMAL,))
 _AMBIENT = ("glMaterialfv", (E.GL_FRONT, E.GL_AMBIENT, (0.0, 0.0, 0.0, 0.0)))
 _TRACK = ("glEnable", (E.GL_COLOR_MATERIAL,))
 _READ_AMBIENT = ("glGetMaterialfv", (E.GL_FRONT, E.GL_AMBIENT))
+_LATER_AMBIENT = ("glMaterialfv", (E.GL_FRONT, E.GL_AMBIENT, (0.75, 0.5, 0.25, 1.0)))
+_AMBIENT_AND_DIFFUSE = ("glMaterialiv", (E.GL_FRONT, E.GL_AMBIENT_AND_DIFFUSE, (64, 128, 1, 129)))
 _LOOP = ("glDrawArrays", (E.GL_LINE_LOOP, 0, 1))
 _POINTS = ("glDrawArrays", (E.GL_POINTS, 0, 3))
 _COMPILE = ("glNewList", (1, E.GL_COMPILE))
@@ -307,6 +309,25 @@ SETTLED = {
         [
             [_CE, ("glBegin", (E.GL_QUADS,)), ("glLineWidth", (2,)), _END, _END_LIST],
             [_CE, ("glBegin", (E.GL_QUADS,)), _END, _POINTS, ("glLineWidth", (2,)), _END_LIST],
+        ],
+    ),
+    "compile-and-execute-material-before-its-primitives": (
+        [
+            [_CE, ("glBegin", (E.GL_POINTS,)), _AMBIENT, _V2, _END, _LATER_AMBIENT]
+            + [_END_LIST, _READ_AMBIENT],
+            # The long run's (seed 11): a term of both faces, read as the front diffuse.
+            [_CE, ("glBegin", (E.GL_TRIANGLE_FAN,)), _AMBIENT_AND_DIFFUSE, _V2, _END]
+            + [("glMaterialfv", (E.GL_FRONT_AND_BACK, E.GL_DIFFUSE, (0.0, 0.0, 0.0, 0.0)))]
+            + [_END_LIST, ("glGetMaterialfv", (E.GL_FRONT, E.GL_DIFFUSE))],
+        ],
+        [
+            [_CE, ("glBegin", (E.GL_POINTS,)), _AMBIENT, _V2, _END, ("glLineWidth", (2,))]
+            + [_LATER_AMBIENT, _END_LIST, _READ_AMBIENT],
+            [_CE, ("glBegin", (E.GL_POINTS,)), _AMBIENT, _V2, _END]
+            + [("glMaterialfv", (E.GL_BACK, E.GL_AMBIENT, (0.75, 0.5, 0.25, 1.0)))]
+            + [_END_LIST, _READ_AMBIENT, ("glGetMaterialfv", (E.GL_BACK, E.GL_AMBIENT))],
+            [_COMPILE, ("glBegin", (E.GL_POINTS,)), _AMBIENT, _V2, _END, _LATER_AMBIENT]
+            + [_END_LIST, ("glCallList", (1,)), _READ_AMBIENT],
         ],
     ),
     "color-material-enable-after-material": (

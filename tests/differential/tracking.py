@@ -19,6 +19,10 @@ decides whether a listed deviation shows. :func:`scopes` gives, for each call:
 - ``values_carried``: at a draw compiled into the list without the vertex array, that
   vbo_save stores a vertex after it before flushing (the vertex takes the draw's values).
 - ``vertex_array``: GL_VERTEX_ARRAY is surely enabled.
+- ``material_before_flush``: at a glMaterial compiled outside the list's primitives, that
+  it sets a material term a glMaterial in them set before a vertex since vbo_save last
+  flushed them: GL_COMPILE_AND_EXECUTE's save_Materialfv executes the glMaterial before it
+  flushes (and so executes) them, so the primitives' value wins (measured).
 - ``material_pending``: a glEnable(GL_COLOR_MATERIAL) may find, in the vbo module's
   vertex, a glMaterial value of a term it will track, given outside glBegin/glEnd (or in
   one without a vertex after it) since the last command that flushes current values (the
@@ -54,6 +58,7 @@ _PRIMITIVE_MODES = range(E.GL_POINTS, E.GL_POLYGON + 1)
 _FACES = {E.GL_FRONT: (0,), E.GL_BACK: (1,), E.GL_FRONT_AND_BACK: (0, 1)}
 _COLOR_TERMS = (E.GL_AMBIENT, E.GL_DIFFUSE, E.GL_SPECULAR, E.GL_EMISSION)
 _MATERIAL_PNAMES = (*_COLOR_TERMS, E.GL_AMBIENT_AND_DIFFUSE, E.GL_SHININESS, E.GL_COLOR_INDEXES)
+_SET_TERMS = (*_COLOR_TERMS, E.GL_SHININESS)  # those vbo_save keeps with the vertices
 _EVERY_TERM = frozenset((face, term) for face in (0, 1) for term in _COLOR_TERMS)
 
 # Commands GL executes at once while a list is compiled (GL 2.1 section 5.4), as glemu's
@@ -150,14 +155,14 @@ def _refused_before_flush(call: Call) -> bool:
     return False
 
 
-def _material_terms(args: tuple) -> frozenset:
-    """The (face, term) pairs of a glMaterial call's color terms (empty when its face or
-    parameter is not one: Mesa sets nothing)."""
+def _material_terms(args: tuple, kinds: tuple = _COLOR_TERMS) -> frozenset:
+    """The (face, term) pairs of a glMaterial call's terms of ``kinds`` (empty when its face
+    or parameter is not one: Mesa sets nothing)."""
     face, pname = int(args[0]), int(args[1])
     if face not in _FACES or pname not in _MATERIAL_PNAMES:
         return frozenset()
     terms = (E.GL_AMBIENT, E.GL_DIFFUSE) if pname == E.GL_AMBIENT_AND_DIFFUSE else (pname,)
-    return frozenset((f, t) for f in _FACES[face] for t in terms if t in _COLOR_TERMS)
+    return frozenset((f, t) for f in _FACES[face] for t in terms if t in kinds)
 
 
 class Tracker:
@@ -174,6 +179,9 @@ class Tracker:
         self.list_primitive = False
         self.format: dict[Any, int] = {}
         self.stored = False
+        # The (face, term) pairs glMaterial set in them since the last vertex, and before one.
+        self.waiting_materials: set = set()
+        self.stored_materials: set = set()
         self.line_loop_begin: int | None = None  # its glBegin, while it has no vertex
         self.draw_without_vertices: int | None = None  # such a draw, until a vertex
         self.seen: list[dict[str, Any]] = []  # the scopes given so far
@@ -204,6 +212,9 @@ class Tracker:
                 "empty_line_loop": False,  # set at the primitive's glEnd
                 "values_carried": False,  # set at the next vertex stored
                 "vertex_array": E.GL_VERTEX_ARRAY in self.enabled_arrays,
+                "material_before_flush": name.startswith("glMaterial")
+                and not self.list_primitive
+                and bool(_material_terms(args, _SET_TERMS) & self.stored_materials),
                 "material_pending": name == "glEnable"
                 and int(args[0]) == E.GL_COLOR_MATERIAL
                 and not self.color_material
@@ -286,6 +297,7 @@ class Tracker:
 
     def _flush_list_vertices(self) -> None:
         self.format, self.stored, self.draw_without_vertices = {}, False, None
+        self.waiting_materials, self.stored_materials = set(), set()
 
     def _grown_format(self, call: Call) -> list:
         """The attributes of vbo_save's vertex format the call makes larger."""
@@ -324,10 +336,14 @@ class Tracker:
     def _store(self, call: Call) -> None:
         for key, size in self._format_of(call):
             self.format[key] = max(self.format.get(key, 0), size)
+        if call[0].startswith("glMaterial"):
+            self.waiting_materials |= _material_terms(call[1], _SET_TERMS)
         if _is_vertex(call[0]) or (
             call[0] == "glArrayElement" and E.GL_VERTEX_ARRAY in self.enabled_arrays
         ):
             self.stored = True
+            self.stored_materials |= self.waiting_materials
+            self.waiting_materials = set()
             self.line_loop_begin = None
             if self.draw_without_vertices is not None:
                 self.seen[self.draw_without_vertices]["values_carried"] = True
