@@ -281,44 +281,24 @@ def load_terms(
     rows: np.ndarray,
     faces: np.ndarray,
     model: np.ndarray,
-    loaded: np.ndarray,
 ) -> None:
     """The material terms of the first ``count`` points: point i is lit for faces[i] (0
     front, 1 back: its normal is reversed here, in place, so points are lit for the back
-    once per load) with materials[rows[i], faces[i]]. ``loaded`` (3 int64) says what the
-    scratch holds: the row and face whose untracked terms its first loaded[2] points all
-    have (row -1: none); such a load again (Phong's batches of one primitive's fragments)
-    only reverses the normals."""
-    if count == 0:
-        return
+    once per load) with materials[rows[i], faces[i]]."""
     tracking = np.empty(8, np.bool_)
     for k in range(8):
         tracking[k] = model[P_TRACK + k] != 0.0
-    row, face = rows[0], faces[0]
-    same = 0
     for i in range(count):
-        same += (rows[i] == row) & (faces[i] == face)
-    uniform = same == count and not (
-        tracking[4 * face]
-        or tracking[4 * face + 1]
-        or tracking[4 * face + 2]
-        or tracking[4 * face + 3]
-    )
-    if not (uniform and loaded[0] == row and loaded[1] == face and count <= loaded[2]):
-        for i in range(count):
-            face_i = faces[i]
-            material = materials[rows[i], face_i]
-            for term, term_row, channels in (
-                (0, S_AMBIENT, 3), (1, S_DIFFUSE, 4), (2, S_SPECULAR, 3), (3, S_EMISSION, 3),
-            ):  # fmt: skip
-                tracked = tracking[4 * face_i + term]
-                for c in range(channels):
-                    value = points[S_COLOR + c, i] if tracked else material[4 * term + c]
-                    points[term_row + c, i] = value
-            points[S_SHININESS, i] = material[M_SHININESS]
-        loaded[0], loaded[1], loaded[2] = (row, face, count) if uniform else (-1, -1, 0)
-    for i in range(count):
-        if faces[i] == 1:
+        face = faces[i]
+        material = materials[rows[i], face]
+        for term, row, channels in (
+            (0, S_AMBIENT, 3), (1, S_DIFFUSE, 4), (2, S_SPECULAR, 3), (3, S_EMISSION, 3),
+        ):  # fmt: skip
+            tracked = tracking[4 * face + term]
+            for c in range(channels):
+                points[row + c, i] = points[S_COLOR + c, i] if tracked else material[4 * term + c]
+        points[S_SHININESS, i] = material[M_SHININESS]
+        if face == 1:
             for k in range(3):
                 points[S_NORMAL + k, i] = -points[S_NORMAL + k, i]
 
@@ -430,32 +410,27 @@ def shade_points(
                 powered = _power(n_dot_h[i], shininess[i])
                 powered = 1.0 if shininess[i] == 0.0 else powered
                 n_dot_h[i] = powered if n_dot_l[i] > 0.0 else n_dot_h[i]
-        # Pass 3: the sums; the specular term only where n.l > 0. Each loop stores into one
-        # row: LLVM vectorizes a loop only when few pairs of its arrays may overlap (with
-        # the secondary row chosen at run time, one loop storing both did not, at a third
-        # of Phong's frame).
-        for c in range(3):
+        # Pass 3: the sums; the specular term only where n.l > 0, into the secondary color's
+        # row or, with none, the primary's. Each loop stores into one row: LLVM vectorizes
+        # a loop only when few pairs of its arrays may overlap (one loop storing into both
+        # rows, the second chosen at run time, did not: a third of Phong's frame). The
+        # channels, 3, come from out's shape (4 + 4 rows), not a constant: LLVM then keeps
+        # one copy of the vectorized loops, not three (0.6 s of compile in each kernel).
+        for c in range(out.shape[0] // 2 - 1):
             light_ambient, light_diffuse = light[L_AMBIENT + c], light[L_DIFFUSE + c]
             light_specular = light[L_SPECULAR + c]
             ambient, diffuse = points[S_AMBIENT + c], points[S_DIFFUSE + c]
             specular = points[S_SPECULAR + c]
-            primary = out[c]
+            primary, sums = out[c], out[secondary + c]
             for i in range(count):
                 diffuse_factor = n_dot_l[i] if n_dot_l[i] > 0.0 else 0.0
                 lit = light_ambient * ambient[i]
                 lit += diffuse_factor * light_diffuse * diffuse[i]
-                value = primary[i] + attenuation[i] * lit
-                if secondary:
-                    primary[i] = value
-                else:
-                    term = attenuation[i] * n_dot_h[i] * light_specular * specular[i]
-                    primary[i] = value + term if n_dot_l[i] > 0.0 else value
-            if secondary:
-                specular_sum = out[secondary + c]
-                for i in range(count):
-                    term = attenuation[i] * n_dot_h[i] * light_specular * specular[i]
-                    value = specular_sum[i]
-                    specular_sum[i] = value + term if n_dot_l[i] > 0.0 else value
+                primary[i] += attenuation[i] * lit
+            for i in range(count):
+                term = attenuation[i] * n_dot_h[i] * light_specular * specular[i]
+                value = sums[i]
+                sums[i] = value + term if n_dot_l[i] > 0.0 else value
 
 
 @nb.njit(cache=True, parallel=True, error_model="numpy")
@@ -492,11 +467,9 @@ def light_vertices(
                 (normals[v, 0], normals[v, 1], normals[v, 2]),
                 (colors[v, 0], colors[v, 1], colors[v, 2], colors[v, 3]),
             )
-        loaded = np.full(3, -1, np.int64)  # nothing loaded in this scratch yet
         for face in range(faces):  # the back's terms (and reversed normals) after the front's
             point_faces[:] = face
-            rows = material_rows[start:]
-            load_terms(points, count, materials, rows, point_faces, model, loaded)
+            load_terms(points, count, materials, material_rows[start:], point_faces, model)
             shade_points(points, count, lights, model, lit)
             for i in range(count):
                 for c in range(4 * parts):

@@ -503,7 +503,6 @@ def _rasterize_phong(
         at = np.empty((PHONG_BATCH, 2), np.int64)  # each gathered fragment's (y, x)
         rows = np.empty(PHONG_BATCH, np.int64)  # and its primitive's material row and face
         sides = np.empty(PHONG_BATCH, np.int64)
-        loaded = np.full(3, -1, np.int64)  # the material terms in the scratch (load_terms)
         gathered = 0
         for t in range(edges.shape[0]):
             if not live[t]:
@@ -520,28 +519,26 @@ def _rasterize_phong(
                 for i in range(span):
                     if passed[i]:
                         gathered = _gather(
-                            points, lit, at, rows, sides, loaded, gathered, planes, t,
-                            x_first + i, y, inverse_w[i], material_rows[t], faces[t], lights,
-                            model, materials, color, color_mask,
+                            points, lit, at, rows, sides, gathered, planes, t, x_first + i, y,
+                            inverse_w[i], material_rows[t], faces[t], lights, model, materials,
+                            color, color_mask,
                         )  # fmt: skip
         _light_fragments(
-            points, lit, at, rows, sides, loaded, gathered, lights, model, materials, color,
-            color_mask,
-        )  # fmt: skip
+            points, lit, at, rows, sides, gathered, lights, model, materials, color, color_mask
+        )
 
 
 @nb.njit(cache=True, inline="always")
 def _gather(
-    points, lit, at, rows, sides, loaded, gathered, planes, t, x, y, rw, material_row, face,
+    points, lit, at, rows, sides, gathered, planes, t, x, y, rw, material_row, face,
     lights, model, materials, color, color_mask,
 ) -> int:  # fmt: skip
     """Gather fragment (x, y) of primitive t (1/w there: ``rw``), lighting and writing
     the gathered ones first when the scratch is full; how many are gathered now."""
     if gathered == points.shape[1]:
         _light_fragments(
-            points, lit, at, rows, sides, loaded, gathered, lights, model, materials, color,
-            color_mask,
-        )  # fmt: skip
+            points, lit, at, rows, sides, gathered, lights, model, materials, color, color_mask
+        )
         gathered = 0
     _load_fragment(points, gathered, planes, t, np.float32(x), np.float32(y), rw)
     at[gathered, 0], at[gathered, 1] = y, x
@@ -572,11 +569,11 @@ def _load_fragment(points, k, planes, t, fx, fy, rw) -> None:
 
 @nb.njit(cache=True, inline="always")
 def _light_fragments(
-    points, lit, at, rows, sides, loaded, count, lights, model, materials, color, color_mask
+    points, lit, at, rows, sides, count, lights, model, materials, color, color_mask
 ) -> None:
     """Light the ``count`` gathered fragments, each with its primitive's material row and
     face, and write them: primary plus secondary, each clamped, in float32."""
-    load_terms(points, count, materials, rows, sides, model, loaded)
+    load_terms(points, count, materials, rows, sides, model)
     shade_points(points, count, lights, model, lit)
     for k in range(count):
         y, x = at[k, 0], at[k, 1]
