@@ -622,6 +622,39 @@ def vertexless_color_colors_a_compiled_draw(gl) -> None:
             gl.glCallList(1)
 
 
+def compiled_line_loops_leave_their_elements_values(gl) -> list:
+    """A glDrawElements(GL_LINE_LOOP) compiled into a list, colors from an array: vbo_save
+    closes a line loop last in its store with a copy of its first vertex, so executed as
+    compiled it leaves the first element's color; with a primitive after it in the store
+    (no command between) the last element's, which that primitive's vertex takes too, and
+    which calling the list then leaves (found by the long run, seed 11)."""
+    data = np.zeros((3, 16), np.uint8)
+    data[:, :4] = ((255, 0, 0, 255), (0, 255, 0, 255), (0, 0, 255, 255))
+    data[:, 4:] = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0]], np.float32).view(np.uint8)
+    gl.glInterleavedArrays(gl.GL_C4UB_V3F, 0, data)
+    results = []
+    for list_mode in (gl.GL_COMPILE_AND_EXECUTE, gl.GL_COMPILE):
+        for after in ("nothing", "an empty primitive", "a vertex", "glLineWidth"):
+            gl.glColor4f(0.5, 0.5, 0.5, 0.5)
+            gl.glNewList(1, list_mode)
+            gl.glDrawElements(gl.GL_LINE_LOOP, 3, gl.GL_UNSIGNED_BYTE, np.arange(3, dtype=np.uint8))
+            if after in ("an empty primitive", "a vertex"):
+                gl.glBegin(gl.GL_POINTS)
+                if after == "a vertex":
+                    gl.glVertex2f(0, 0)
+                gl.glEnd()
+            if after == "glLineWidth":
+                gl.glLineWidth(1.0)
+            gl.glEndList()
+            executed = [float(v) for v in gl.glGetFloatv(gl.GL_CURRENT_COLOR)]
+            gl.glColor4f(0.5, 0.5, 0.5, 0.5)
+            gl.glCallList(1)
+            results.append(
+                (after, executed, [float(v) for v in gl.glGetFloatv(gl.GL_CURRENT_COLOR)])
+            )
+    return results
+
+
 def color_indexes_material_ends_the_list_primitives(gl) -> list:
     """A glMaterial of the color indexes compiled outside the list's primitives flushes
     vbo_save's store as any other glMaterial does: the front emission given in a primitive
@@ -652,6 +685,7 @@ def test_vertexless_color_colors_a_compiled_draw_as_mesa(mesa):
 
 
 PROBES = [
+    "compiled_line_loops_leave_their_elements_values",
     "color_indexes_material_ends_the_list_primitives",
     "materials_while_color_material_tracks_one_face",
     "clear_does_not_analyse_matrices",

@@ -198,13 +198,16 @@ def _draw_fetched(ctx: Context, mode: int, fetched: dict[str, np.ndarray | None]
 @dataclass(frozen=True)
 class CompiledDraw:
     """What a display list records for glDrawArrays / glDrawElements: the data, already
-    read, and the values the enabled arrays' last element gives, which become current
-    when the draw is executed as it is compiled (Mesa's vbo_save runs it as glArrayElement
-    calls; a line loop's last is its first, which vbo_save repeats to close it)."""
+    read, and the values the enabled arrays' last and first elements give. vbo_save stores
+    the draw as glArrayElement calls, so the last element's values are current after it
+    (and the next primitive's vertices take them); a line loop last in vbo_save's store is
+    closed by a copy of its first vertex (``convert_line_loop_to_strip``), whose values
+    are then current (measured)."""
 
     mode: int
     fetched: dict[str, np.ndarray | None]
     last_values: dict[str, tuple]
+    first_values: dict[str, tuple]
 
     @property
     def vertex_count(self) -> int:
@@ -213,6 +216,8 @@ class CompiledDraw:
 
 def _draw_compiled(ctx: Context, draw: CompiledDraw) -> None:
     _draw_fetched(ctx, draw.mode, draw.fetched)
+    for name, values in draw.last_values.items():
+        setattr(ctx.current, name, values)
 
 
 DRAW_COMPILED = Command("vertex arrays", _draw_compiled, allowed_in_begin=False)
@@ -261,13 +266,14 @@ def _draw_indices(ctx: Context, mode: int, indices: np.ndarray) -> None:
     if ctx.compiling is None:
         _draw_fetched(ctx, mode, fetched)
         return
-    last_values = {}
+    last_values, first_values = {}, {}
     if len(indices):
-        last = indices[0] if mode == E.GL_LINE_LOOP else indices[-1]
-        last_values = _element_attributes(ctx, int(last))
+        last_values = _element_attributes(ctx, int(indices[-1]))
+        first_values = _element_attributes(ctx, int(indices[0]))
     # Into the list's primitives: vbo_save stores the draw with them, so the values given
     # in a primitive without vertices before it reach its vertices (measured).
-    compile_into_primitives(ctx, DRAW_COMPILED, (CompiledDraw(mode, fetched, last_values),))
+    draw = CompiledDraw(mode, fetched, last_values, first_values)
+    compile_into_primitives(ctx, DRAW_COMPILED, (draw,))
 
 
 @gl_command(

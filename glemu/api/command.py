@@ -197,11 +197,21 @@ def run_compiled_primitives(ctx: Context) -> None:
     if start is None:
         return
     _keep_values_up_to_the_last_vertex(ops, start)
+    run = ops[start:]
     if ctx.compile_and_execute:
-        _execute_primitives(ctx, ops[start:])
-    begun = [c for c, _ in ops[start:] if c is DRAW_COMPILED or c.name == "glBegin"]
-    if begun and begun[-1] is DRAW_COMPILED:
-        ops[start:] = [(STORE_WITHOUT_CURRENT_UPDATE, (tuple(ops[start:]),))]
+        _execute_primitives(ctx, run)
+    last = _last_begun(run)
+    if last is not None and run[last][0] is DRAW_COMPILED:
+        ops[start:] = [(STORE_WITHOUT_CURRENT_UPDATE, (tuple(run),))]
+
+
+def _last_begun(run: list) -> int | None:
+    """The index of the last primitive begun in a run of the list's primitives (its
+    glBegin, or a draw), which decides what vbo_save makes of the run's end."""
+    from .arrays import DRAW_COMPILED
+
+    begun = [i for i, (c, _) in enumerate(run) if c is DRAW_COMPILED or c.name == "glBegin"]
+    return begun[-1] if begun else None
 
 
 def _execute_primitives(ctx: Context, run: list) -> None:
@@ -210,14 +220,16 @@ def _execute_primitives(ctx: Context, run: list) -> None:
     from .arrays import DRAW_COMPILED
     from .vertex import APPEND_SEGMENT
 
+    last = _last_begun(run)
     primitive: list = []
-    for command, args in run:
+    for i, (command, args) in enumerate(run):
         if command is RECORDED_ERROR:
             continue  # set when it was compiled
         if command is DRAW_COMPILED:
             command.execute(ctx, args)
-            for name, values in args[0].last_values.items():
-                setattr(ctx.current, name, values)
+            if i == last and args[0].mode == E.GL_LINE_LOOP:  # closed by its first vertex
+                for name, values in args[0].first_values.items():
+                    setattr(ctx.current, name, values)
             continue
         primitive.append((command, args))
         if command.name == "glEnd":
