@@ -208,6 +208,8 @@ _NORMAL = ("glGetFloatv", (E.GL_CURRENT_NORMAL,))
 _AMBIENT = ("glMaterialfv", (E.GL_FRONT, E.GL_AMBIENT, (0.0, 0.0, 0.0, 0.0)))
 _TRACK = ("glEnable", (E.GL_COLOR_MATERIAL,))
 _READ_AMBIENT = ("glGetMaterialfv", (E.GL_FRONT, E.GL_AMBIENT))
+_BACK_AMBIENT_AND_DIFFUSE = ("glMaterialfv", (E.GL_BACK, E.GL_AMBIENT_AND_DIFFUSE, (0, 0, 0, 0)))
+_READ_BACK_AMBIENT = ("glGetMaterialfv", (E.GL_BACK, E.GL_AMBIENT))
 _LATER_AMBIENT = ("glMaterialfv", (E.GL_FRONT, E.GL_AMBIENT, (0.75, 0.5, 0.25, 1.0)))
 _AMBIENT_AND_DIFFUSE = ("glMaterialiv", (E.GL_FRONT, E.GL_AMBIENT_AND_DIFFUSE, (64, 128, 1, 129)))
 _LOOP = ("glDrawArrays", (E.GL_LINE_LOOP, 0, 1))
@@ -328,6 +330,21 @@ SETTLED = {
             + [_END_LIST, _READ_AMBIENT, ("glGetMaterialfv", (E.GL_BACK, E.GL_AMBIENT))],
             [_COMPILE, ("glBegin", (E.GL_POINTS,)), _AMBIENT, _V2, _END, _LATER_AMBIENT]
             + [_END_LIST, ("glCallList", (1,)), _READ_AMBIENT],
+        ],
+    ),
+    "list-primitive-material-of-a-tracked-term": (
+        [
+            [_TRACK, _CE, ("glBegin", (E.GL_QUADS,)), _BACK_AMBIENT_AND_DIFFUSE, _V2, _END]
+            + [_END_LIST, _READ_BACK_AMBIENT],
+            [_TRACK, _COMPILE, ("glBegin", (E.GL_QUADS,)), _BACK_AMBIENT_AND_DIFFUSE, _V2]
+            + [_END, _END_LIST, ("glCallList", (1,)), _READ_BACK_AMBIENT],
+        ],
+        [
+            [_TRACK, _CE, _BACK_AMBIENT_AND_DIFFUSE, ("glBegin", (E.GL_QUADS,)), _V2, _END]
+            + [_END_LIST, _READ_BACK_AMBIENT],
+            [_TRACK, _CE, ("glBegin", (E.GL_QUADS,))]
+            + [("glMaterialfv", (E.GL_BACK, E.GL_SPECULAR, (0.5, 0.0, 0.0, 0.0))), _V2, _END]
+            + [_END_LIST, ("glGetMaterialfv", (E.GL_BACK, E.GL_SPECULAR))],
         ],
     ),
     "color-material-enable-after-material": (

@@ -23,6 +23,8 @@ decides whether a listed deviation shows. :func:`scopes` gives, for each call:
   it sets a material term a glMaterial in them set before a vertex since vbo_save last
   flushed them: GL_COMPILE_AND_EXECUTE's save_Materialfv executes the glMaterial before it
   flushes (and so executes) them, so the primitives' value wins (measured).
+- ``material_tracked``: at a glMaterial compiled into a list's primitive, that it sets a
+  term GL_COLOR_MATERIAL tracks, COLOR_MATERIAL maybe on.
 - ``material_pending``: a glEnable(GL_COLOR_MATERIAL) may find, in the vbo module's
   vertex, a glMaterial value of a term it will track, given outside glBegin/glEnd (or in
   one without a vertex after it) since the last command that flushes current values (the
@@ -179,7 +181,8 @@ class Tracker:
         self.list_primitive = False
         self.format: dict[Any, int] = {}
         self.stored = False
-        # The (face, term) pairs glMaterial set in them since the last vertex, and before one.
+        # The (face, term) pairs of the glMaterial calls stored in them: since their last
+        # vertex, and before one of their vertices.
         self.waiting_materials: set = set()
         self.stored_materials: set = set()
         self.line_loop_begin: int | None = None  # its glBegin, while it has no vertex
@@ -215,6 +218,10 @@ class Tracker:
                 "material_before_flush": name.startswith("glMaterial")
                 and not self.list_primitive
                 and bool(_material_terms(args, _SET_TERMS) & self.stored_materials),
+                "material_tracked": name.startswith("glMaterial")
+                and self.list_primitive
+                and self.maybe_color_material
+                and bool(_material_terms(args) & self.tracked),
                 "material_pending": name == "glEnable"
                 and int(args[0]) == E.GL_COLOR_MATERIAL
                 and not self.color_material
