@@ -655,6 +655,56 @@ def compiled_line_loops_leave_their_elements_values(gl) -> list:
     return results
 
 
+def compiled_line_loop_primitives_close_with_their_first_vertex(gl) -> list:
+    """A glBegin(GL_LINE_LOOP) compiled into a list: executed as compiled, one last in
+    vbo_save's store leaves its first vertex's values current (the copy that closes it);
+    one with a primitive after it in the store, or called, its last vertex's (found by the
+    long run, seed 11: glNormal3s(0, 0, 0) at the first vertex, glNormal3d(0, 0, 0) at the
+    last)."""
+    results = []
+    for list_mode in (gl.GL_COMPILE_AND_EXECUTE, gl.GL_COMPILE):
+        for after in ("nothing", "an empty primitive", "a vertex", "glLineWidth"):
+            gl.glColor4f(0.5, 0.5, 0.5, 0.5)
+            gl.glNormal3f(0, 0, 1)
+            gl.glNewList(1, list_mode)
+            gl.glBegin(gl.GL_LINE_LOOP)
+            gl.glColor3f(0, 1, 0)  # each attribute before the first vertex (else Mesa's
+            gl.glNormal3f(0, 1, 0)  # vertex format grows: see
+            gl.glEdgeFlag(gl.GL_TRUE)  # compile-and-execute-primitive-format-grows)
+            gl.glVertex2f(0, 0)
+            gl.glColor3f(1, 0, 0)
+            gl.glNormal3s(0, 0, 0)
+            gl.glVertex2f(1, 0)
+            gl.glColor3f(0, 0, 1)
+            gl.glNormal3d(0, 0, 0)
+            gl.glEdgeFlag(gl.GL_FALSE)
+            gl.glVertex2f(0, 1)
+            gl.glEnd()
+            if after in ("an empty primitive", "a vertex"):
+                gl.glBegin(gl.GL_POINTS)
+                if after == "a vertex":
+                    gl.glVertex2f(0, 0)
+                gl.glEnd()
+            if after == "glLineWidth":
+                gl.glLineWidth(1.0)
+            gl.glEndList()
+            executed = _line_loop_values(gl)
+            gl.glColor4f(0.5, 0.5, 0.5, 0.5)
+            gl.glNormal3f(0, 0, 1)
+            gl.glEdgeFlag(gl.GL_TRUE)
+            gl.glCallList(1)
+            results.append((after, executed, _line_loop_values(gl)))
+    return results
+
+
+def _line_loop_values(gl) -> list:
+    return [
+        [float(v) for v in gl.glGetFloatv(gl.GL_CURRENT_COLOR)],
+        [int(v) for v in gl.glGetIntegerv(gl.GL_CURRENT_NORMAL)],
+        bool(gl.glGetBooleanv(gl.GL_EDGE_FLAG)),
+    ]
+
+
 def color_indexes_material_ends_the_list_primitives(gl) -> list:
     """A glMaterial of the color indexes compiled outside the list's primitives flushes
     vbo_save's store as any other glMaterial does: the front emission given in a primitive
@@ -685,6 +735,7 @@ def test_vertexless_color_colors_a_compiled_draw_as_mesa(mesa):
 
 
 PROBES = [
+    "compiled_line_loop_primitives_close_with_their_first_vertex",
     "compiled_line_loops_leave_their_elements_values",
     "color_indexes_material_ends_the_list_primitives",
     "materials_while_color_material_tracks_one_face",

@@ -237,9 +237,38 @@ def _execute_primitives(ctx: Context, run: list) -> None:
                 # Not drawn (no glBegin, so no state validation); its values reach the
                 # next primitive's vertices unless none followed (then they were cut).
                 primitive = [(c, a) for c, a in primitive if c is APPEND_SEGMENT]
+            closing = None
+            opened = primitive[0] if primitive else (None, None)
+            if opened[0] is not None and opened[0].name == "glBegin" and last < i:
+                # The last primitive begun: a line loop is closed by its first vertex.
+                if opened[1] == (E.GL_LINE_LOOP,):
+                    closing = _first_vertex_values(ctx, primitive)
             for op, op_args in primitive:
                 op.execute(ctx, op_args)
+            if closing is not None:
+                for name, values in closing.items():
+                    setattr(ctx.current, name, values)
             primitive = []
+
+
+def _first_vertex_values(ctx: Context, primitive: list) -> dict[str, tuple]:
+    """The attribute values the first vertex of a list primitive takes (the current ones
+    for those not given before it), as the primitive's ops are about to run."""
+    from .vertex import APPEND_SEGMENT
+
+    values = ctx.current_values()
+    for command, args in primitive:
+        if command is not APPEND_SEGMENT:
+            continue
+        segment = args[0]
+        for name in values:
+            at, given = segment.events[name]
+            before = int((at == 0).sum()) if len(segment.positions) else len(at)
+            if before:
+                values[name] = tuple(given[before - 1].tolist())
+        if len(segment.positions):
+            break
+    return values
 
 
 def _replay_store(ctx: Context, run: tuple) -> None:
