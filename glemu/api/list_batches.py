@@ -3,6 +3,7 @@
 A list compiled from a gluSphere holds one glBegin, one frozen vertex segment and one glEnd
 per stack. Replaying those three ops per stack costs a Python round of batch building and
 resolving each; ``fuse_batches`` (called by glEndList) replaces every run of such triples
+(also inside the op of primitives that end with a draw, command.STORE_WITHOUT_CURRENT_UPDATE)
 with one op that resolves the run's vertices as one stream and hands the pipeline all its
 batches at once. The stream gives each batch what replaying it alone would: a vertex takes
 the last value given before it in the run, or the current value when the list is called.
@@ -23,7 +24,7 @@ from dataclasses import dataclass
 from ..batch import Segment, VertexBatch
 from ..context import Context
 from ..pipeline import draw_batches
-from .command import Command
+from .command import STORE_WITHOUT_CURRENT_UPDATE, Command
 from .vertex import APPEND_SEGMENT, PRIMITIVE_MODES, begin, end
 
 _BEGIN, _END = begin.command, end.command
@@ -96,7 +97,10 @@ def fuse_batches(ops: list) -> list:
             j += item[2]
         modes = tuple(mode for mode, _, _ in items if mode is not None)
         if len(modes) < 2:
-            fused.append(ops[i])
+            command, args = ops[i]
+            if command is STORE_WITHOUT_CURRENT_UPDATE:  # primitives ending with a draw
+                args = (tuple(fuse_batches(list(args[0]))),)
+            fused.append((command, args))
             i += 1
             continue
         stream = VertexBatch()
