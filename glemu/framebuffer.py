@@ -12,10 +12,12 @@ import numpy as np
 DEPTH_MAX = (1 << 24) - 1  # 24-bit depth buffer
 
 
-def float_to_unorm8(values: np.ndarray | tuple) -> np.ndarray:
-    """Color channels in [0, 1] to 8-bit: clamped, then rounded to nearest."""
-    v = np.clip(np.nan_to_num(np.asarray(values, dtype=np.float64), nan=0.0), 0.0, 1.0)
-    return np.rint(v * 255.0).astype(np.uint8)
+def float_to_unorm8(values: tuple) -> np.ndarray:
+    """Color channels in [0, 1] to 8-bit: clamped (NaN to 0), then rounded to nearest even
+    (Python's round, as np.rint; numpy's own calls cost ten times more for four values)."""
+    return np.array(
+        [round(min(max(v, 0.0), 1.0) * 255.0) if v == v else 0 for v in values], np.uint8
+    )
 
 
 def depth_to_unorm24(z: float) -> int:

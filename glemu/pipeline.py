@@ -10,6 +10,7 @@ material, so the pixels are those of drawing the batches one by one.
 
 from __future__ import annotations
 
+import struct
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -42,6 +43,7 @@ from .primitives import (
     points,
     triangle_flags,
 )
+from .state import Light
 from .threads import serial_if_few
 
 _CULL = {
@@ -97,7 +99,7 @@ def vertex_stage(
     clip = np.empty((len(positions), 4), np.float32)
     with np.errstate(invalid="ignore", over="ignore"):
         for rows, modelview in ranges:
-            clip[rows] = M.transform_points(M.multiply(projection, modelview), positions[rows])
+            clip[rows] = M.transform_points(_combined(projection, modelview), positions[rows])
     shading = _shade_model(ctx)
     if not ctx.enabled[E.GL_LIGHTING]:
         return Shaded(clip, np.clip(vertices.color, 0.0, 1.0), shading)
@@ -110,16 +112,7 @@ def vertex_stage(
     normals = _eye_normals(ctx, vertices.normal, ranges)
     lights = np.array(
         [
-            L.pack_light(
-                light.ambient,
-                light.diffuse,
-                light.specular,
-                light.position,
-                light.spot_direction,
-                light.spot_exponent,
-                light.spot_cutoff,
-                light.attenuation,
-            )
+            _packed_light(light)
             for i, light in enumerate(lighting.lights)
             if ctx.enabled[E.GL_LIGHT0 + i]
         ]
@@ -159,6 +152,52 @@ def vertex_stage(
     with serial_if_few(len(eye)):
         lit = L.light_vertices(eye, normals, colors, table, rows, lights, model)
     return Shaded(clip, lit, shading, colors=2 if separate else 1, two_sided=lighting.two_side)
+
+
+# What a draw computes again from the same state, kept for the next draws (a program that
+# flushes its batches often, say by a glEnable between objects, pays it at every draw):
+# at most this many of each.
+MAX_KEPT = 64
+_COMBINED: dict[tuple[int, int], tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
+_PACKED_LIGHTS: dict[bytes, np.ndarray] = {}
+
+
+def _combined(projection: np.ndarray, modelview: np.ndarray) -> np.ndarray:
+    """projection x modelview in float32 (Mesa's order); by identity, as matrix commands
+    replace a stack's matrix, never change it in place (the pair is kept with the product,
+    so the ids stay theirs)."""
+    key = id(projection), id(modelview)
+    held = _COMBINED.get(key)
+    if held is None:
+        if len(_COMBINED) >= MAX_KEPT:
+            _COMBINED.clear()
+        held = _COMBINED[key] = projection, modelview, M.multiply(projection, modelview)
+    return held[2]
+
+
+def _packed_light(light: Light) -> np.ndarray:
+    """``lighting.pack_light`` of a light's state, by the bits of its values (lights are
+    changed in place, and -0.0 is not 0.0)."""
+    values = (
+        *light.ambient, *light.diffuse, *light.specular, *light.position,
+        *light.spot_direction, light.spot_exponent, light.spot_cutoff, *light.attenuation,
+    )  # fmt: skip
+    key = struct.pack(f"{len(values)}d", *values)
+    row = _PACKED_LIGHTS.get(key)
+    if row is None:
+        if len(_PACKED_LIGHTS) >= MAX_KEPT:
+            _PACKED_LIGHTS.clear()
+        row = _PACKED_LIGHTS[key] = L.pack_light(
+            light.ambient,
+            light.diffuse,
+            light.specular,
+            light.position,
+            light.spot_direction,
+            light.spot_exponent,
+            light.spot_cutoff,
+            light.attenuation,
+        )
+    return row
 
 
 # At most this many normals per product: numpy's BLAS multiplies longer arrays on threads
