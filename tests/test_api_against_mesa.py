@@ -261,28 +261,6 @@ def compile_and_execute_primitives(gl) -> list:
     return results
 
 
-# Probes that read the errors themselves (between glBegin and glEnd too), run with
-# PyOpenGL's checking off on both sides.
-UNCHECKED_PROBES = [
-    "compile_and_execute_primitives",
-    "vertexless_primitive_values_reach_a_compiled_draw",
-    "called_store_ending_in_draw",
-]
-
-
-@pytest.mark.parametrize("probe", UNCHECKED_PROBES)
-def test_unchecked_probe_agrees_with_mesa(mesa_unchecked, probe):
-    from glemu.api.command import Settings
-
-    name = f"test_api_against_mesa:{probe}"
-    checking, Settings.error_checking = Settings.error_checking, False
-    try:
-        ours = run_glemu(name)
-    finally:
-        Settings.error_checking = checking
-    assert_same_observations(ours, mesa_unchecked.run(name))
-
-
 # -- matrices: Mesa's flags decide the product, its analysis the inverse -------------------
 
 _INF = float("inf")
@@ -622,6 +600,21 @@ def vertexless_color_colors_a_compiled_draw(gl) -> None:
             gl.glCallList(1)
 
 
+_AFTER_THE_LOOP = ("nothing", "an empty primitive", "a vertex", "glLineWidth")
+
+
+def _compile_after_the_loop(gl, after: str) -> None:
+    """What follows a line loop compiled into a list: more primitives in vbo_save's store
+    (one without vertices, or with one), a command that flushes the store, or nothing."""
+    if after in ("an empty primitive", "a vertex"):
+        gl.glBegin(gl.GL_POINTS)
+        if after == "a vertex":
+            gl.glVertex2f(0, 0)
+        gl.glEnd()
+    if after == "glLineWidth":
+        gl.glLineWidth(1.0)
+
+
 def compiled_line_loops_leave_their_elements_values(gl) -> list:
     """A glDrawElements(GL_LINE_LOOP) compiled into a list, colors from an array: vbo_save
     closes a line loop last in its store with a copy of its first vertex, so executed as
@@ -634,17 +627,11 @@ def compiled_line_loops_leave_their_elements_values(gl) -> list:
     gl.glInterleavedArrays(gl.GL_C4UB_V3F, 0, data)
     results = []
     for list_mode in (gl.GL_COMPILE_AND_EXECUTE, gl.GL_COMPILE):
-        for after in ("nothing", "an empty primitive", "a vertex", "glLineWidth"):
+        for after in _AFTER_THE_LOOP:
             gl.glColor4f(0.5, 0.5, 0.5, 0.5)
             gl.glNewList(1, list_mode)
             gl.glDrawElements(gl.GL_LINE_LOOP, 3, gl.GL_UNSIGNED_BYTE, np.arange(3, dtype=np.uint8))
-            if after in ("an empty primitive", "a vertex"):
-                gl.glBegin(gl.GL_POINTS)
-                if after == "a vertex":
-                    gl.glVertex2f(0, 0)
-                gl.glEnd()
-            if after == "glLineWidth":
-                gl.glLineWidth(1.0)
+            _compile_after_the_loop(gl, after)
             gl.glEndList()
             executed = [float(v) for v in gl.glGetFloatv(gl.GL_CURRENT_COLOR)]
             gl.glColor4f(0.5, 0.5, 0.5, 0.5)
@@ -663,7 +650,7 @@ def compiled_line_loop_primitives_close_with_their_first_vertex(gl) -> list:
     last)."""
     results = []
     for list_mode in (gl.GL_COMPILE_AND_EXECUTE, gl.GL_COMPILE):
-        for after in ("nothing", "an empty primitive", "a vertex", "glLineWidth"):
+        for after in _AFTER_THE_LOOP:
             gl.glColor4f(0.5, 0.5, 0.5, 0.5)
             gl.glNormal3f(0, 0, 1)
             gl.glNewList(1, list_mode)
@@ -680,13 +667,7 @@ def compiled_line_loop_primitives_close_with_their_first_vertex(gl) -> list:
             gl.glEdgeFlag(gl.GL_FALSE)
             gl.glVertex2f(0, 1)
             gl.glEnd()
-            if after in ("an empty primitive", "a vertex"):
-                gl.glBegin(gl.GL_POINTS)
-                if after == "a vertex":
-                    gl.glVertex2f(0, 0)
-                gl.glEnd()
-            if after == "glLineWidth":
-                gl.glLineWidth(1.0)
+            _compile_after_the_loop(gl, after)
             gl.glEndList()
             executed = _line_loop_values(gl)
             gl.glColor4f(0.5, 0.5, 0.5, 0.5)
@@ -749,7 +730,26 @@ PROBES = [
 ]
 
 
-@pytest.mark.parametrize("probe", PROBES)
-def test_probe_agrees_with_mesa(mesa, probe):
+# Probes that read the errors themselves (between glBegin and glEnd too), run with
+# PyOpenGL's checking off on both sides.
+UNCHECKED_PROBES = [
+    "compile_and_execute_primitives",
+    "vertexless_primitive_values_reach_a_compiled_draw",
+    "called_store_ending_in_draw",
+]
+
+
+@pytest.mark.parametrize("probe", PROBES + UNCHECKED_PROBES)
+def test_probe_agrees_with_mesa(request, probe):
+    from glemu.api.command import Settings
+
+    unchecked = probe in UNCHECKED_PROBES
+    mesa = request.getfixturevalue("mesa_unchecked" if unchecked else "mesa")
     name = f"test_api_against_mesa:{probe}"
-    assert_same_observations(run_glemu(name), mesa.run(name))
+    checking = Settings.error_checking
+    Settings.error_checking = checking and not unchecked
+    try:
+        ours = run_glemu(name)
+    finally:
+        Settings.error_checking = checking
+    assert_same_observations(ours, mesa.run(name))
