@@ -208,6 +208,7 @@ _NORMAL = ("glGetFloatv", (E.GL_CURRENT_NORMAL,))
 _AMBIENT = ("glMaterialfv", (E.GL_FRONT, E.GL_AMBIENT, (0.0, 0.0, 0.0, 0.0)))
 _TRACK = ("glEnable", (E.GL_COLOR_MATERIAL,))
 _READ_AMBIENT = ("glGetMaterialfv", (E.GL_FRONT, E.GL_AMBIENT))
+_READ_COLOR = ("glGetFloatv", (E.GL_CURRENT_COLOR,))
 _BACK_AMBIENT_AND_DIFFUSE = ("glMaterialfv", (E.GL_BACK, E.GL_AMBIENT_AND_DIFFUSE, (0, 0, 0, 0)))
 _READ_BACK_AMBIENT = ("glGetMaterialfv", (E.GL_BACK, E.GL_AMBIENT))
 _LATER_AMBIENT = ("glMaterialfv", (E.GL_FRONT, E.GL_AMBIENT, (0.75, 0.5, 0.25, 1.0)))
@@ -345,6 +346,17 @@ SETTLED = {
             [_TRACK, _CE, ("glBegin", (E.GL_QUADS,))]
             + [("glMaterialfv", (E.GL_BACK, E.GL_SPECULAR, (0.5, 0.0, 0.0, 0.0))), _V2, _END]
             + [_END_LIST, ("glGetMaterialfv", (E.GL_BACK, E.GL_SPECULAR))],
+        ],
+    ),
+    "color3-after-color4-twice-keeps-alpha": (
+        [
+            [_C4, _C3, ("glColor4f", (0, 0, 0, 0.5)), _C3, _READ_COLOR],
+            [_C4, _C3, _C4, _READ_COLOR, _C3, _READ_COLOR],
+        ],
+        [
+            [_C4, _C3, _READ_COLOR],
+            [_C3, _C4, _C3, _READ_COLOR],
+            [_C4, _C3, _C4, _BEGIN, _END, _C3, _READ_COLOR],
         ],
     ),
     "color-material-enable-after-material": (

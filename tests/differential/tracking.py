@@ -31,6 +31,9 @@ decides whether a listed deviation shows. :func:`scopes` gives, for each call:
   ones :meth:`Tracker.execute` names, measured one by one), and COLOR_MATERIAL may be off.
 - ``color_pending``: a glColorMaterial may find a glColor waiting there, COLOR_MATERIAL
   maybe on.
+- ``color_alpha_kept``: at a glColor of three components given as floats, that the glColor
+  calls since the last glBegin changed vbo's color size from four to three and back to
+  four (Mesa then keeps the alpha; measured: a glGet between does not reset it).
 
 Where the calls do not tell (the server state glPopAttrib restores is not followed), the
 state is the one under which a deviation's condition holds more often, so that the tester
@@ -198,6 +201,7 @@ class Tracker:
         self.color_material = False
         self.maybe_color_material = False
         self.color_pending = False
+        self.color_sizes: list[int] = []  # of the glColor calls since a glBegin, each change
         self.tracked = _tracked(E.GL_FRONT_AND_BACK, E.GL_AMBIENT_AND_DIFFUSE)
         self.pending: set = set()
 
@@ -229,6 +233,9 @@ class Tracker:
                 "color_pending": name == "glColorMaterial"
                 and self.maybe_color_material
                 and self.color_pending,
+                "color_alpha_kept": _attribute(name) == ("color", 3)
+                and not self.inside
+                and self.color_sizes[-3:] == [4, 3, 4],
             }
         )
         return self.seen[-1]
@@ -368,6 +375,7 @@ class Tracker:
             if int(args[0]) in _PRIMITIVE_MODES:
                 self._flush_current()
                 self.inside = True
+                self.color_sizes = []
         elif name in ("glDrawArrays", "glDrawElements", "glNewList") or name.startswith("glRect"):
             self._flush_current()
         elif name.startswith("glGetMaterial") or (
@@ -388,6 +396,9 @@ class Tracker:
             self.pending |= _material_terms(args)
         elif _attribute(name) is not None and name.startswith("glColor"):
             self.color_pending = True
+            size = _attribute(name)[1]  # type: ignore[index]
+            if self.color_sizes[-1:] != [size]:
+                self.color_sizes.append(size)
         elif name == "glColorMaterial":
             if int(args[0]) in _FACES and int(args[1]) in (*_COLOR_TERMS, E.GL_AMBIENT_AND_DIFFUSE):
                 self.tracked = _tracked(int(args[0]), int(args[1]))
