@@ -198,9 +198,9 @@ def run_compiled_primitives(ctx: Context) -> None:
         return
     _keep_values_up_to_the_last_vertex(ops, start)
     run = ops[start:]
-    if ctx.compile_and_execute:
-        _execute_primitives(ctx, run)
     last = _last_begun(run)
+    if ctx.compile_and_execute:
+        _execute_primitives(ctx, run, last)
     if last is not None and run[last][0] is DRAW_COMPILED:
         ops[start:] = [(STORE_WITHOUT_CURRENT_UPDATE, (tuple(run),))]
 
@@ -214,13 +214,13 @@ def _last_begun(run: list) -> int | None:
     return begun[-1] if begun else None
 
 
-def _execute_primitives(ctx: Context, run: list) -> None:
+def _execute_primitives(ctx: Context, run: list, last: int | None) -> None:
     """GL_COMPILE_AND_EXECUTE's part of a flush: vbo_save executes its store by calling
-    glBegin, the attributes and glVertex of each primitive, and glEnd (a draw's too)."""
+    glBegin, the attributes and glVertex of each primitive, and glEnd (a draw's too);
+    ``last`` is the run's ``_last_begun``."""
     from .arrays import DRAW_COMPILED
     from .vertex import APPEND_SEGMENT
 
-    last = _last_begun(run)
     primitive: list = []
     for i, (command, args) in enumerate(run):
         if command is RECORDED_ERROR:
