@@ -9,6 +9,7 @@ keeps the same data frozen as a :class:`Segment`, which replays by being appende
 
 from __future__ import annotations
 
+import functools
 import struct
 from dataclasses import dataclass, field, fields
 
@@ -235,13 +236,20 @@ def _common_row(arrays: list[np.ndarray]) -> np.ndarray | None:
     return first[0]
 
 
+@functools.lru_cache(maxsize=256)
+def float64s(count: int) -> struct.Struct:
+    """The packing of ``count`` float64 numbers (made once: ``struct.pack`` reads its format
+    again at each call, a quarter of the time of packing a primitive's numbers)."""
+    return struct.Struct(f"{count}d")
+
+
 def _packed(numbers: list) -> bytes:
     """Numbers as float64 bytes, each converted as float() converts it (raising as float()
     does). ``struct`` is about twice as fast as ``np.fromiter``; its 'd' takes what float()
     takes, but strings. Bytes, not an array: numpy's wrapping costs as much per chunk as
-    packing a primitive's numbers, so chunks become arrays when the batch is frozen."""
+    packing a primitive's numbers, so the batch's bytes become arrays when it is frozen."""
     try:
-        return struct.pack(f"{len(numbers)}d", *numbers)
+        return float64s(len(numbers)).pack(*numbers)
     except (struct.error, TypeError):
         return np.array([float(number) for number in numbers], np.float64).tobytes()
 
@@ -280,7 +288,7 @@ class VertexBatch:
     refuses raises there; and a primitive's indices stay small, which Python's ints cache).
     """
 
-    __slots__ = _FLAT_LISTS + ("_segments", "_converted", "_chunks", "_bases")
+    __slots__ = _FLAT_LISTS + ("_segments", "_converted", "_bytes", "_bases", "_sizes")
 
     def __init__(self) -> None:
         self._segments: list[Segment] = []
@@ -290,10 +298,13 @@ class VertexBatch:
         for name in _FLAT_LISTS:
             setattr(self, name, [])
         self._converted = 0  # numbers of positions converted
-        # Of each flat list: the converted chunks, and the number of positions converted
-        # before each (its events' indices count from there).
-        self._chunks: dict[str, list[bytes]] = {name: [] for name in _FLAT_LISTS}
+        # Of each flat list: its numbers converted so far, as float64 bytes (one buffer, so
+        # that freezing does not join them); and for each conversion, the numbers of
+        # positions converted before it (its events' indices count from there) and the
+        # numbers it added.
+        self._bytes: dict[str, bytearray] = {name: bytearray() for name in _FLAT_LISTS}
         self._bases: dict[str, list[int]] = {name: [] for name in _FLAT_LISTS}
+        self._sizes: dict[str, list[int]] = {name: [] for name in _FLAT_LISTS}
 
     def add_event(self, name: str, values: tuple) -> None:
         events = getattr(self, name)
@@ -309,7 +320,7 @@ class VertexBatch:
 
     def has_events(self, name: str) -> bool:
         """Whether channel ``name`` had an event since the batch began."""
-        return bool(getattr(self, name) or self._chunks[name]) or any(
+        return bool(getattr(self, name) or self._bytes[name]) or any(
             len(s.events[name][0]) for s in self._segments
         )
 
@@ -324,9 +335,10 @@ class VertexBatch:
             (name, flat, _packed(flat)) for name in _FLAT_LISTS if (flat := getattr(self, name))
         ]
         for name, flat, chunk in added:
-            self._chunks[name].append(chunk)
-            # The first vertex the chunk's event indices count from, in numbers.
+            self._bytes[name] += chunk
+            # The first vertex the event indices count from, in numbers.
             self._bases[name].append(self._converted)
+            self._sizes[name].append(len(flat))
             flat.clear()
         if added and added[0][0] == "positions":
             self._converted += len(added[0][2]) // 8
@@ -339,24 +351,24 @@ class VertexBatch:
 
     def last_converted(self, name: str, size: int) -> tuple:
         """The last value of channel ``name`` that ``convert`` converted."""
-        chunk = self._chunks[name][-1]
-        return struct.unpack_from(f"{size}d", chunk, len(chunk) - 8 * size)
+        converted = self._bytes[name]
+        return float64s(size).unpack_from(converted, len(converted) - 8 * size)
 
     def _converted_list(self, name: str) -> np.ndarray:
-        return np.frombuffer(b"".join(self._chunks[name]), np.float64)
+        """The numbers converted (a read-only view: the batch converts no more after)."""
+        return _read_only(np.frombuffer(self._bytes[name], np.float64))
 
     def _converted_events(self, name: str, size: int) -> tuple[np.ndarray, np.ndarray]:
         """Channel ``name``'s events: the index of the vertex each applies to, the values."""
         events = self._converted_list(name).reshape(-1, 1 + size)
         at = events[:, 0].astype(np.int64)
         bases = self._bases[name]
-        if any(bases):
-            chunk_events = [len(chunk) // (8 + 8 * size) for chunk in self._chunks[name]]
-            at += np.repeat(bases, chunk_events)
+        if bases[-1]:  # they only grow
+            at += np.repeat(bases, np.array(self._sizes[name]) // (1 + size))
         return at >> 2, events[:, 1:]
 
     def _close(self) -> None:
-        if any(getattr(self, name) or self._chunks[name] for name in _FLAT_LISTS):
+        if any(getattr(self, name) or self._bytes[name] for name in _FLAT_LISTS):
             self._segments.append(self._freeze_open())
             self._open()
 
@@ -366,7 +378,7 @@ class VertexBatch:
         positions = self._converted_list("positions").reshape(-1, 4).astype(np.float32)
         events = {}
         for name, size in EVENT_CHANNELS:
-            if not self._chunks[name]:  # most batches give only some attributes
+            if not self._bytes[name]:  # most batches give only some attributes
                 events[name] = _NO_EVENTS[name]
                 continue
             events[name] = self._converted_events(name, size)
