@@ -139,7 +139,7 @@ def vertex_stage(
     rows = np.require(rows, np.int64, "CW")
     colors = np.require(vertices.color, np.float64, "CW")
     if shading == raster.SHADE_PHONG and per_pixel_allowed:
-        attributes = np.concatenate([eye[:, :3], normals, colors], axis=1)
+        attributes = raster.phong_attributes(eye, normals, colors)
         return Shaded(
             clip,
             attributes,
