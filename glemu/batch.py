@@ -47,6 +47,15 @@ class Vertices:
     def __len__(self) -> int:
         return len(self.positions)
 
+    def take(self, elements: np.ndarray) -> Vertices:
+        """The vertices at ``elements`` (indices), in that order."""
+        return Vertices(
+            **{
+                f.name: None if getattr(self, f.name) is None else getattr(self, f.name)[elements]
+                for f in fields(self)
+            }
+        )
+
     def rows(self, start: int, stop: int) -> Vertices:
         """Vertices start..stop-1."""
         return Vertices(

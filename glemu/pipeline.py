@@ -330,6 +330,17 @@ def draw(ctx: Context, mode: int, vertices: Vertices) -> None:
         raise ValueError(f"not a primitive mode: {mode:#x}")
 
 
+def draw_indexed(ctx: Context, mode: int, vertices: Vertices, elements: np.ndarray) -> None:
+    """Draw ``mode`` primitives of the vertices at ``elements`` (an indexed draw's indices
+    into ``vertices``): triangles transform and light each vertex once, however many
+    elements name it, as Mesa's indexed draws do; lines and points take the vertices in
+    element order."""
+    if mode in TRIANGLE_MODES:
+        _defer(ctx, (mode,), (len(elements),), vertices, elements=elements)
+        return
+    draw(ctx, mode, vertices.take(elements))
+
+
 def draw_batches(
     ctx: Context, modes: tuple[int, ...], counts: tuple[int, ...], vertices: Vertices
 ) -> None:
@@ -345,11 +356,15 @@ def draw_batches(
 
 
 # What waits in Context.deferred_batches: batches' modes and vertex counts, their
-# vertices one after the other, their material spans, their projection and their modelview
-# spans. A span is (count, value): the next ``count`` vertices are drawn under ``value``, a
-# modelview or both faces' packed materials ((34,), or (count, 34) one row per vertex).
+# vertices one after the other, their material spans, their projection, their modelview
+# spans and their elements. A span is (count, value): the next ``count`` vertices are drawn
+# under ``value``, a modelview or both faces' packed materials ((34,), or (count, 34) one
+# row per vertex). Elements are None, or for an indexed draw the index of the vertex each
+# of the counted ones is (``draw_indexed``).
 Spans = list[tuple[int, np.ndarray]]
-Deferred = tuple[tuple[int, ...], tuple[int, ...], Vertices, Spans, np.ndarray, Spans]
+Deferred = tuple[
+    tuple[int, ...], tuple[int, ...], Vertices, Spans, np.ndarray, Spans, np.ndarray | None
+]
 
 
 def _start_span(starts: list[tuple[int, np.ndarray]], first: int, value: np.ndarray) -> None:
@@ -384,10 +399,11 @@ def _defer(
     counts: tuple[int, ...],
     vertices: Vertices,
     given: tuple[np.ndarray, Spans, Spans] | None = None,
+    elements: np.ndarray | None = None,
 ) -> None:
     """Let triangle batches wait (``given``: the projection, and the modelview and
     material spans they were drawn under; by default the current ones, or the batch's
-    per-vertex material)."""
+    per-vertex material; ``elements``: see Deferred)."""
     n = len(vertices)
     if not n:
         return
@@ -415,7 +431,7 @@ def _defer(
         count, material = materials[0]
         if material.ndim == 1 and _same(before[3][-1][1], material):
             materials = [(count, before[3][-1][1]), *materials[1:]]
-    waiting.append((modes, counts, vertices, materials, projection, modelviews))
+    waiting.append((modes, counts, vertices, materials, projection, modelviews, elements))
     ctx.deferred_vertices += n
 
 
@@ -763,6 +779,19 @@ def _joined(
     return vertices, materials
 
 
+def _element_vertices(deferred: list[Deferred]) -> np.ndarray | None:
+    """The vertex (in the joined vertices) of each counted element of the batches; None when
+    no batch is indexed (each one's vertices are its elements, in order)."""
+    if all(entry[6] is None for entry in deferred):
+        return None
+    parts, offset = [], 0
+    for entry in deferred:
+        n, elements = len(entry[2]), entry[6]
+        parts.append(np.arange(offset, offset + n) if elements is None else elements + offset)
+        offset += n
+    return np.concatenate(parts)
+
+
 def _clipped(
     clip: np.ndarray,
     attributes: np.ndarray,
@@ -828,15 +857,19 @@ def _draw_triangles(ctx: Context, deferred: list[Deferred]) -> None:
         beyond |= outside(clip, planes[len(FRUSTUM_PLANES) :])
     batch_modes = tuple(mode for entry in deferred for mode in entry[0])
     counts = tuple(count for entry in deferred for count in entry[1])
+    element_vertices = _element_vertices(deferred)
     if shaded.two_sided or through_draw:
         split = np.ones(len(counts), np.bool_)
     else:
         # Whether some vertex of each batch needs clipping (batches without vertices: no).
         firsts = np.cumsum((0,) + counts[:-1])
-        split = np.logical_or.reduceat(np.append(beyond, False), firsts) & (np.array(counts) > 0)
-    # A copy: the assembly is shared, and kernels given a read-only array would compile
-    # for another type.
-    tris = batch_triangles(batch_modes, counts, split.tobytes()).copy()
+        beyond_elements = beyond if element_vertices is None else beyond[element_vertices]
+        split = np.logical_or.reduceat(np.append(beyond_elements, False), firsts)
+        split &= np.array(counts) > 0
+    tris = batch_triangles(batch_modes, counts, split.tobytes())
+    # A copy (the assembly is shared, and kernels given a read-only array would compile
+    # for another type), of vertex indices.
+    tris = tris.copy() if element_vertices is None else element_vertices[tris]
     if len(tris) == 0:
         return
     if through_draw:

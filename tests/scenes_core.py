@@ -423,6 +423,104 @@ def grid_elements_in_display_list(gl):
     _grid_of_quads(gl, draw)
 
 
+def _wavy_mesh(n):
+    """An n x n grid of vertices on a wavy sheet in [-1, 1]^2 with their normals and
+    colors, and the indices of its cells: two triangles (which share vertices) each."""
+    import numpy as np
+
+    u = np.linspace(-1.0, 1.0, n)
+    x, y = np.meshgrid(u, u)
+    z = 0.25 * np.sin(3.0 * x) * np.cos(2.0 * y)
+    dzdx = 0.75 * np.cos(3.0 * x) * np.cos(2.0 * y)
+    dzdy = -0.5 * np.sin(3.0 * x) * np.sin(2.0 * y)
+    normals = np.stack([-dzdx, -dzdy, np.ones_like(z)], -1).reshape(-1, 3)
+    normals /= np.linalg.norm(normals, axis=1)[:, None]
+    positions = np.stack([x, y, z], -1).reshape(-1, 3)
+    colors = np.stack([(x + 1) / 2, (y + 1) / 2, 0.5 + 0 * x], -1).reshape(-1, 3)
+    a = np.arange(n * n).reshape(n, n)[:-1, :-1].reshape(-1)
+    triangles = np.stack([a, a + 1, a + n, a + 1, a + n + 1, a + n], -1).reshape(-1)
+    return (
+        positions.astype(np.float32),
+        normals.astype(np.float32),
+        colors.astype(np.float32),
+        triangles.astype(np.uint32),
+    )
+
+
+@scene(128, 128)
+def elements_sharing_vertices(gl):
+    """glDrawElements of meshes whose primitives share vertices (glemu transforms and
+    lights each vertex once): lit triangles, smooth and flat, strips, quads of color
+    material, partly beyond the near plane and the window, in and out of a display list,
+    and two-sided in line mode with an edge-flag array."""
+    import numpy as np
+
+    _clear(gl)
+    _perspective(gl, 60, 1.0, 1.0, 20.0)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (1.0, 2.0, 3.0, 0.0))
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_SPECULAR, (1.0, 1.0, 1.0, 1.0))
+    gl.glMaterialfv(gl.GL_FRONT_AND_BACK, gl.GL_SPECULAR, (0.8, 0.8, 0.8, 1.0))
+    gl.glMaterialf(gl.GL_FRONT_AND_BACK, gl.GL_SHININESS, 24.0)
+    n = 9
+    positions, normals, colors, triangles = _wavy_mesh(n)
+    gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+    gl.glEnableClientState(gl.GL_NORMAL_ARRAY)
+    gl.glVertexPointer(3, gl.GL_FLOAT, 0, positions)
+    gl.glNormalPointer(gl.GL_FLOAT, 0, normals)
+
+    def placed(x, y, z, angle):
+        gl.glLoadIdentity()
+        gl.glTranslatef(x, y, z)
+        gl.glRotatef(angle, 1.0, 0.3, 0.0)
+
+    # Lit triangles, smooth, out of a list.
+    placed(-1.1, 1.1, -3.5, -30.0)
+    gl.glDrawElements(gl.GL_TRIANGLES, len(triangles), gl.GL_UNSIGNED_INT, triangles)
+    # Flat shaded (each triangle takes its provoking vertex's color): the triangles of the
+    # lower rows, then strips along the upper rows (in which no vertex repeats).
+    rows = np.arange(n * n).reshape(n, n)
+    gl.glShadeModel(gl.GL_FLAT)
+    placed(1.1, 1.1, -3.5, 40.0)
+    lower = triangles[: len(triangles) // 2]
+    gl.glDrawElements(gl.GL_TRIANGLES, len(lower), gl.GL_UNSIGNED_INT, lower)
+    strip = np.stack([rows[5], rows[6]], -1).reshape(-1).astype(np.uint16)
+    gl.glDrawElements(gl.GL_TRIANGLE_STRIP, len(strip), gl.GL_UNSIGNED_SHORT, strip)
+    for row in (6, 7):
+        strip = np.stack([rows[row], rows[row + 1]], -1).reshape(-1).astype(np.uint16)
+        gl.glDrawElements(gl.GL_QUAD_STRIP, len(strip), gl.GL_UNSIGNED_SHORT, strip)
+    gl.glShadeModel(gl.GL_SMOOTH)
+    # Quads of color material in a list, the near corner beyond the near plane and the
+    # left side beyond the window's.
+    a = rows[:-1, :-1].reshape(-1)
+    quads = np.stack([a, a + 1, a + n + 1, a + n], -1).reshape(-1).astype(np.uint32)
+    gl.glEnableClientState(gl.GL_COLOR_ARRAY)
+    gl.glColorPointer(3, gl.GL_FLOAT, 0, colors)
+    gl.glEnable(gl.GL_COLOR_MATERIAL)
+    name = gl.glGenLists(1)
+    gl.glNewList(name, gl.GL_COMPILE)
+    gl.glDrawElements(gl.GL_QUADS, len(quads), gl.GL_UNSIGNED_INT, quads)
+    gl.glEndList()
+    placed(-1.6, -0.9, -2.2, -65.0)
+    gl.glCallList(name)
+    gl.glDisable(gl.GL_COLOR_MATERIAL)
+    gl.glDisableClientState(gl.GL_COLOR_ARRAY)
+    # Two-sided, front faces as lines drawn where the edge flags allow, back faces filled.
+    gl.glLightModeli(gl.GL_LIGHT_MODEL_TWO_SIDE, gl.GL_TRUE)
+    gl.glMaterialfv(gl.GL_BACK, gl.GL_DIFFUSE, (0.9, 0.3, 0.2, 1.0))
+    gl.glPolygonMode(gl.GL_FRONT, gl.GL_LINE)
+    flags = (np.arange(n * n) % 3 != 0).astype(np.uint8)
+    gl.glEnableClientState(gl.GL_EDGE_FLAG_ARRAY)
+    gl.glEdgeFlagPointerb(flags)  # bytes (see scenes_polygon_modes.edge_flags_from_arrays)
+    placed(1.2, -1.1, -3.8, 60.0)
+    gl.glDrawElements(gl.GL_TRIANGLES, len(triangles), gl.GL_UNSIGNED_INT, triangles)
+    gl.glDisableClientState(gl.GL_EDGE_FLAG_ARRAY)
+    gl.glDisableClientState(gl.GL_NORMAL_ARRAY)
+    gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
+
+
 @scene(64, 64)
 def interleaved_and_array_element(gl):
     """glInterleavedArrays(GL_C3F_V3F) drawn with glArrayElement inside glBegin/glEnd."""

@@ -355,3 +355,42 @@ def test_normals_of_several_batches_have_the_bits_of_each_batch_alone(context, c
         inverse = matrices.analysed_inverse(modelview)[:3, :3].astype(np.float64)
         alone = lighting.eye_normals(np.array(normals[rows]), inverse, True, False)
         assert np.array_equal(together[rows].view(np.int64), alone.view(np.int64))
+
+
+def test_draw_elements_lights_each_shared_vertex_once(monkeypatch):
+    """A glDrawElements whose triangles share vertices lights each vertex once (as Mesa
+    does), in a display list or not; glDrawArrays, whose vertices never repeat, lights
+    them all."""
+    import glemu
+    import glemu.lighting as L
+    from glemu import GL as gl
+
+    lit = []
+    light_vertices = L.light_vertices
+
+    def counting(eye, *args):
+        lit.append(len(eye))
+        return light_vertices(eye, *args)
+
+    monkeypatch.setattr(L, "light_vertices", counting)
+    context = glemu.Context(16, 16)
+    context.make_current()
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+    gl.glVertexPointer(2, gl.GL_FLOAT, 0, np.array([[-1, -1], [1, -1], [1, 1], [-1, 1]], "f4"))
+    quad = np.array([0, 1, 2, 0, 2, 3], np.uint8)
+    gl.glDrawElements(gl.GL_TRIANGLES, 6, gl.GL_UNSIGNED_BYTE, quad)
+    gl.glFinish()
+    name = gl.glGenLists(1)
+    gl.glNewList(name, gl.GL_COMPILE)
+    gl.glDrawElements(gl.GL_TRIANGLES, 6, gl.GL_UNSIGNED_BYTE, quad)
+    gl.glEndList()
+    gl.glCallList(name)
+    gl.glFinish()
+    gl.glDrawArrays(gl.GL_TRIANGLE_FAN, 0, 4)
+    gl.glFinish()
+    assert lit == [4, 4, 4]
+    assert context.read_rgb().min() > 0  # every pixel drawn (lit gray)
+    gl.glDrawArrays(gl.GL_TRIANGLES, 0, 3)
+    gl.glFinish()
+    assert lit[-1] == 3

@@ -18,7 +18,8 @@ import numpy as np
 from .. import enums as E
 from ..batch import ATTRIBUTES, Vertices
 from ..context import Context, current_context
-from ..pipeline import draw
+from ..pipeline import draw, draw_indexed
+from ..primitives import TRIANGLE_MODES
 from ..state import ClientArray
 from .command import (
     Command,
@@ -184,15 +185,35 @@ def fetch_arrays(ctx: Context, indices: np.ndarray) -> dict[str, np.ndarray | No
     return fetched
 
 
-def _draw_fetched(ctx: Context, mode: int, fetched: dict[str, np.ndarray | None]) -> None:
+def _draw_fetched(
+    ctx: Context, mode: int, fetched: dict[str, np.ndarray | None], elements: np.ndarray | None
+) -> None:
+    """Draw the fetched vertices, or with ``elements`` the ones at those indices."""
     n = len(fetched["positions"])  # type: ignore[arg-type]
     current = ctx.current_values()
     per_vertex = {
         name: fetched[name] if fetched[name] is not None else np.tile(current[name], (n, 1))
         for name, _ in ATTRIBUTES
     }
-    if n:
-        draw(ctx, mode, Vertices(positions=fetched["positions"], **per_vertex))
+    if not n:
+        return
+    vertices = Vertices(positions=fetched["positions"], **per_vertex)
+    if elements is None:
+        draw(ctx, mode, vertices)
+    else:
+        draw_indexed(ctx, mode, vertices, elements)
+
+
+def _distinct(mode: int, indices: np.ndarray) -> tuple[np.ndarray, np.ndarray | None]:
+    """The array elements a draw reads, and the index of each of ``indices`` among them
+    (None: they are ``indices`` themselves). Triangles that share elements (glDrawElements'
+    usual meshes) read and light each once; lines and points are drawn vertex by vertex."""
+    if mode not in TRIANGLE_MODES or len(indices) < 2:
+        return indices, None
+    distinct, elements = np.unique(indices, return_inverse=True)
+    if len(distinct) == len(indices):
+        return indices, None
+    return distinct, elements.reshape(-1)
 
 
 @dataclass(frozen=True)
@@ -206,16 +227,20 @@ class CompiledDraw:
 
     mode: int
     fetched: dict[str, np.ndarray | None]
+    elements: np.ndarray | None  # see _distinct
     last_values: dict[str, tuple]
     first_values: dict[str, tuple]
 
     @property
     def vertex_count(self) -> int:
+        """The vertices the draw gives (its elements)."""
+        if self.elements is not None:
+            return len(self.elements)
         return len(self.fetched["positions"])  # type: ignore[arg-type]
 
 
 def _draw_compiled(ctx: Context, draw: CompiledDraw) -> None:
-    _draw_fetched(ctx, draw.mode, draw.fetched)
+    _draw_fetched(ctx, draw.mode, draw.fetched, draw.elements)
     for name, values in draw.last_values.items():
         setattr(ctx.current, name, values)
 
@@ -256,15 +281,18 @@ def _validated(ctx: Context, error: int) -> bool:
     return True
 
 
-def _draw_indices(ctx: Context, mode: int, indices: np.ndarray) -> None:
+def _draw_indices(ctx: Context, mode: int, indices: np.ndarray, indexed: bool) -> None:
+    """Draw the array elements at ``indices`` (``indexed``: glDrawElements', which may
+    repeat)."""
     if ctx.primitive_mode is not None:
         ctx.set_error(E.GL_INVALID_OPERATION)
         return
     if not ctx.arrays[E.GL_VERTEX_ARRAY].enabled:
         return  # nothing to draw without positions
-    fetched = fetch_arrays(ctx, indices)
+    distinct, elements = _distinct(mode, indices) if indexed else (indices, None)
+    fetched = fetch_arrays(ctx, distinct)
     if ctx.compiling is None:
-        _draw_fetched(ctx, mode, fetched)
+        _draw_fetched(ctx, mode, fetched, elements)
         return
     last_values, first_values = {}, {}
     if len(indices):
@@ -272,7 +300,7 @@ def _draw_indices(ctx: Context, mode: int, indices: np.ndarray) -> None:
         first_values = _element_attributes(ctx, int(indices[0]))
     # Into the list's primitives: vbo_save stores the draw with them, so the values given
     # in a primitive without vertices before it reach its vertices (measured).
-    draw = CompiledDraw(mode, fetched, last_values, first_values)
+    draw = CompiledDraw(mode, fetched, elements, last_values, first_values)
     compile_into_primitives(ctx, DRAW_COMPILED, (draw,))
 
 
@@ -284,7 +312,7 @@ def _draw_indices(ctx: Context, mode: int, indices: np.ndarray) -> None:
 def draw_arrays(ctx: Context, mode: int, first: int, count: int) -> None:
     if not _validated(ctx, _draw_error(ctx, mode, count)):
         return
-    _draw_indices(ctx, mode, np.arange(first, first + count, dtype=np.int64))
+    _draw_indices(ctx, mode, np.arange(first, first + count, dtype=np.int64), indexed=False)
 
 
 _ELEMENT_TYPES = {
@@ -311,7 +339,7 @@ def _convert_draw_elements(mode: Any, count: Any, kind: Any, indices: Any) -> tu
 def draw_elements(ctx: Context, mode: int, count: int, kind: int, indices: Any) -> None:
     if not _validated(ctx, _draw_error(ctx, mode, count, kind)):
         return
-    _draw_indices(ctx, mode, indices)
+    _draw_indices(ctx, mode, indices, indexed=True)
 
 
 # The type suffix of the immediate-mode command taking each array type.
