@@ -69,7 +69,7 @@ class Vertices:
     def joined(parts: list[Vertices]) -> Vertices:
         """The vertices of ``parts`` one after the other (their per-vertex materials are
         left out: see pipeline's material table). An attribute every part has as the same
-        constant (see ``_constant``) stays one."""
+        constant (see ``constant``) stays one."""
         n = sum(len(v) for v in parts)
         columns = {}
         for f in fields(Vertices):
@@ -123,7 +123,7 @@ class Segment:
         n = len(self.positions)
         at = self.events[name][0]
         if not len(at) or at[0] >= n:
-            return _constant(initial, n)
+            return constant(initial, n)
         given = self._given(name)
         if at[0] == 0:
             return given
@@ -150,10 +150,7 @@ class Segment:
         (``material``: both faces' packed materials when the batch began). Called again
         with the same values that matter, the same (read-only) Vertices."""
         at, changes = self.events["material"]
-        # Bits, not values: -0.0 == 0.0 and NaN != NaN.
-        key = b"".join(
-            struct.pack(f"{len(initial[name])}d", *initial[name]) for name in self._depends_on()
-        )
+        key = values_key(initial, self._depends_on())
         if len(at):
             assert material is not None, "a batch with glMaterial calls needs the material"
             key += np.asarray(material, np.float64).tobytes()
@@ -203,7 +200,13 @@ _CONSTANTS: dict[int, tuple[tuple, np.ndarray, dict[int, np.ndarray]]] = {}
 _MAX_CONSTANTS = 64
 
 
-def _constant(values: tuple, n: int) -> np.ndarray:
+def values_key(values: dict[str, tuple], names: tuple[str, ...]) -> bytes:
+    """The bits of ``values[name]`` for each of ``names``, for keeping what was made from
+    them: bits, not values, as -0.0 == 0.0 and NaN != NaN."""
+    return b"".join(float64s(len(values[name])).pack(*values[name]) for name in names)
+
+
+def constant(values: tuple, n: int) -> np.ndarray:
     """(n, len(values)): ``values`` at every vertex, as a read-only view of one row."""
     if type(values) is not tuple:  # a list could change under its id
         return _repeated(_read_only(np.array(values, np.float64)), n)
@@ -233,7 +236,7 @@ def _common_row(arrays: list[np.ndarray]) -> np.ndarray | None:
     if first.strides[0] != 0 or not len(first):
         return None
     row = first[0].tobytes()
-    # Views of one whole row with first's strides (``_constant``'s) are equal to it.
+    # Views of one whole row with first's strides (``constant``'s) are equal to it.
     base = first.base
     if base is None or base.shape != first.shape[1:] or first.strides[1] != base.itemsize:
         base = None

@@ -394,3 +394,38 @@ def test_draw_elements_lights_each_shared_vertex_once(monkeypatch):
     gl.glDrawArrays(gl.GL_TRIANGLES, 0, 3)
     gl.glFinish()
     assert lit[-1] == 3
+
+
+def test_a_listed_draw_takes_the_current_values_of_its_disabled_arrays_at_each_call(
+    monkeypatch,
+):
+    """A glDrawArrays compiled into a list draws with the color current when the list is
+    called; called again under the same color it draws the same Vertices (so the pipeline
+    keeps their joined vertices), under another color new ones."""
+    import glemu
+    import glemu.pipeline as P
+    from glemu import GL as gl
+
+    drawn = []
+    defer = P._defer
+
+    def recording(ctx, modes, counts, vertices, *args, **kwargs):
+        drawn.append(vertices)
+        return defer(ctx, modes, counts, vertices, *args, **kwargs)
+
+    context = glemu.Context(8, 8)
+    context.make_current()
+    gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+    gl.glVertexPointer(2, gl.GL_FLOAT, 0, np.array([[-1, -1], [1, -1], [1, 1], [-1, 1]], "f4"))
+    name = gl.glGenLists(1)
+    gl.glNewList(name, gl.GL_COMPILE)
+    gl.glDrawArrays(gl.GL_QUADS, 0, 4)
+    gl.glEndList()
+    monkeypatch.setattr(P, "_defer", recording)
+    images = []
+    for color in ((1.0, 0.0, 0.0), (1.0, 0.0, 0.0), (0.0, 1.0, 0.0)):
+        gl.glColor3f(*color)
+        gl.glCallList(name)
+        images.append(context.read_rgb())
+    assert [tuple(image[4, 4]) for image in images] == [(255, 0, 0), (255, 0, 0), (0, 255, 0)]
+    assert drawn[0] is drawn[1] and drawn[2] is not drawn[1]

@@ -10,13 +10,13 @@ is compiled.
 from __future__ import annotations
 
 import ctypes
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
 
 from .. import enums as E
-from ..batch import ATTRIBUTES, Vertices
+from ..batch import ATTRIBUTES, Vertices, constant, values_key
 from ..context import Context, current_context
 from ..pipeline import draw, draw_indexed
 from ..primitives import TRIANGLE_MODES
@@ -185,19 +185,23 @@ def fetch_arrays(ctx: Context, indices: np.ndarray) -> dict[str, np.ndarray | No
     return fetched
 
 
-def _draw_fetched(
-    ctx: Context, mode: int, fetched: dict[str, np.ndarray | None], elements: np.ndarray | None
-) -> None:
-    """Draw the fetched vertices, or with ``elements`` the ones at those indices."""
+def _vertices(fetched: dict[str, np.ndarray | None], current: dict[str, tuple]) -> Vertices:
+    """The fetched vertices, with the current value (a read-only constant) of each
+    attribute whose array is disabled."""
     n = len(fetched["positions"])  # type: ignore[arg-type]
-    current = ctx.current_values()
     per_vertex = {
-        name: fetched[name] if fetched[name] is not None else np.tile(current[name], (n, 1))
+        name: fetched[name] if fetched[name] is not None else constant(current[name], n)
         for name, _ in ATTRIBUTES
     }
-    if not n:
+    return Vertices(positions=fetched["positions"], **per_vertex)
+
+
+def _draw_vertices(
+    ctx: Context, mode: int, vertices: Vertices, elements: np.ndarray | None
+) -> None:
+    """Draw ``vertices``, or with ``elements`` the ones at those indices."""
+    if not len(vertices):
         return
-    vertices = Vertices(positions=fetched["positions"], **per_vertex)
     if elements is None:
         draw(ctx, mode, vertices)
     else:
@@ -230,6 +234,19 @@ class CompiledDraw:
     elements: np.ndarray | None  # see _distinct
     last_values: dict[str, tuple]
     first_values: dict[str, tuple]
+    # The last (key, Vertices) of ``vertices``.
+    _cache: dict = field(default_factory=dict, compare=False, repr=False)
+
+    def vertices(self, current: dict[str, tuple]) -> Vertices:
+        """The draw's vertices under the ``current`` values; the same Vertices again for
+        the same values of the attributes its arrays do not give (a list called every frame
+        then draws the same batches, whose joined vertices the pipeline keeps)."""
+        taken = tuple(name for name, _ in ATTRIBUTES if self.fetched[name] is None)
+        key = values_key(current, taken)
+        cached = self._cache.get("vertices")
+        if cached is None or cached[0] != key:
+            cached = self._cache["vertices"] = key, _vertices(self.fetched, current)
+        return cached[1]
 
     @property
     def vertex_count(self) -> int:
@@ -240,7 +257,7 @@ class CompiledDraw:
 
 
 def _draw_compiled(ctx: Context, draw: CompiledDraw) -> None:
-    _draw_fetched(ctx, draw.mode, draw.fetched, draw.elements)
+    _draw_vertices(ctx, draw.mode, draw.vertices(ctx.current_values()), draw.elements)
     for name, values in draw.last_values.items():
         setattr(ctx.current, name, values)
 
@@ -292,7 +309,7 @@ def _draw_indices(ctx: Context, mode: int, indices: np.ndarray, indexed: bool) -
     distinct, elements = _distinct(mode, indices) if indexed else (indices, None)
     fetched = fetch_arrays(ctx, distinct)
     if ctx.compiling is None:
-        _draw_fetched(ctx, mode, fetched, elements)
+        _draw_vertices(ctx, mode, _vertices(fetched, ctx.current_values()), elements)
         return
     last_values, first_values = {}, {}
     if len(indices):
