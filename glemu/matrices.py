@@ -147,19 +147,34 @@ def _multiply_affine(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 
 def transform_points(m: np.ndarray, points: np.ndarray) -> np.ndarray:
     """m x p for rows p (n, 4): ((x m0 + y m1) + z m2) + w m3 per row of m, in float32."""
-    return _transform_points(
-        np.ascontiguousarray(m, np.float32), np.ascontiguousarray(points, np.float32)
+    return transform_spans([m], [len(points)], points)
+
+
+def transform_spans(
+    matrices: list[np.ndarray], counts: list[int], points: np.ndarray
+) -> np.ndarray:
+    """Rows of ``points`` by a matrix each, as ``transform_points``: the first ``counts[0]``
+    by ``matrices[0]``, and so on (one call for a batch's modelviews: a call per span cost
+    more than its arithmetic)."""
+    return _transform_spans(
+        np.ascontiguousarray(np.stack(matrices), np.float32),
+        np.cumsum(np.asarray(counts, np.int64)),
+        np.ascontiguousarray(points, np.float32),
     )
 
 
 @nb.njit(cache=True)
-def _transform_points(m: np.ndarray, p: np.ndarray) -> np.ndarray:
+def _transform_spans(ms: np.ndarray, ends: np.ndarray, p: np.ndarray) -> np.ndarray:
     # float32 operations, each rounded (no fused multiply-add: Mesa's C code has none).
     out = np.empty((p.shape[0], 4), np.float32)
-    for i in range(p.shape[0]):
-        x, y, z, w = p[i, 0], p[i, 1], p[i, 2], p[i, 3]
-        for r in range(4):
-            out[i, r] = x * m[r, 0] + y * m[r, 1] + z * m[r, 2] + w * m[r, 3]
+    start = 0
+    for s in range(ms.shape[0]):
+        m = ms[s]
+        for i in range(start, ends[s]):
+            x, y, z, w = p[i, 0], p[i, 1], p[i, 2], p[i, 3]
+            for r in range(4):
+                out[i, r] = x * m[r, 0] + y * m[r, 1] + z * m[r, 2] + w * m[r, 3]
+        start = ends[s]
     return out
 
 

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import struct
 from dataclasses import dataclass, replace
+from itertools import chain
 
 import numpy as np
 
@@ -96,19 +97,16 @@ def vertex_stage(
         (slice(first, last), modelview)
         for first, last, (_, modelview) in zip(parts[:-1], parts[1:], modelviews, strict=True)
     ]
-    clip = np.empty((len(positions), 4), np.float32)
-    with np.errstate(invalid="ignore", over="ignore"):
-        for rows, modelview in ranges:
-            clip[rows] = M.transform_points(_combined(projection, modelview), positions[rows])
+    counts = [count for count, _ in modelviews]
+    combined = [_combined(projection, modelview) for _, modelview in modelviews]
+    clip = M.transform_spans(combined, counts, positions)
     shading = _shade_model(ctx)
     if not ctx.enabled[E.GL_LIGHTING]:
         return Shaded(clip, np.clip(vertices.color, 0.0, 1.0), shading)
 
     lighting = ctx.lighting
-    eye = np.empty((len(positions), 4))  # float64, as the lighting kernel takes them
-    with np.errstate(invalid="ignore", over="ignore"):
-        for rows, modelview in ranges:
-            eye[rows] = M.transform_points(modelview, positions[rows])
+    # float64, as the lighting kernel takes them
+    eye = M.transform_spans([m for _, m in modelviews], counts, positions).astype(np.float64)
     normals = _eye_normals(ctx, vertices.normal, ranges)
     lights = np.array(
         [
@@ -855,8 +853,8 @@ def _draw_triangles(ctx: Context, deferred: list[Deferred]) -> None:
     beyond = (np.abs(clip[:, 0]) > w) | (np.abs(clip[:, 1]) > w) | (np.abs(clip[:, 2]) > w)
     if len(planes) > len(FRUSTUM_PLANES):
         beyond |= outside(clip, planes[len(FRUSTUM_PLANES) :])
-    batch_modes = tuple(mode for entry in deferred for mode in entry[0])
-    counts = tuple(count for entry in deferred for count in entry[1])
+    batch_modes = tuple(chain.from_iterable(entry[0] for entry in deferred))
+    counts = tuple(chain.from_iterable(entry[1] for entry in deferred))
     element_vertices = _element_vertices(deferred)
     if shaded.two_sided or through_draw:
         split = np.ones(len(counts), np.bool_)
