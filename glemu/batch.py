@@ -340,9 +340,10 @@ class VertexBatch:
         converted = self._converted + len(self.positions)
         return sum(len(s.positions) for s in self._segments) + converted // 4
 
-    def convert(self) -> list[str]:
+    def convert(self) -> tuple[list[str], int]:
         """Convert the numbers added since the last call (raising as float() does, and then
-        converting none); the names of the flat lists that had some."""
+        converting none); the names of the flat lists that had some, and the vertices
+        converted."""
         added = [
             (name, flat, _packed(flat)) for name in _FLAT_LISTS if (flat := getattr(self, name))
         ]
@@ -352,9 +353,11 @@ class VertexBatch:
             self._bases[name].append(self._converted)
             self._sizes[name].append(len(flat))
             flat.clear()
+        vertices = 0
         if added and added[0][0] == "positions":
-            self._converted += len(added[0][2]) // 8
-        return [name for name, _, _ in added]
+            vertices = len(added[0][2]) // 32
+            self._converted += 4 * vertices
+        return [name for name, _, _ in added], vertices
 
     def drop_unconverted(self) -> None:
         """Forget the numbers added since ``convert`` last ran (after it raised)."""

@@ -541,7 +541,7 @@ class ImmediateRun:
         primitive's vertex count."""
         batch = self.batch
         try:
-            changed = batch.convert()
+            changed, count = batch.convert()
         except (TypeError, ValueError, OverflowError):
             batch.drop_unconverted()
             self.continuable = False
@@ -551,6 +551,7 @@ class ImmediateRun:
             # so such a run is not continued: each glEnd would join it again).
             self.continuable = False
             last = batch.freeze().last_values()
+            count = batch.vertex_count() - self.vertices
         else:
             last = {
                 name: batch.last_converted(name, _ATTRIBUTE_SIZES[name])
@@ -560,7 +561,7 @@ class ImmediateRun:
         for name, value in last.items():
             setattr(ctx.current, name, value)
             self.current[name] = value
-        return batch.vertex_count() - self.vertices
+        return count
 
 
 def begin_primitive(ctx: Context, mode: int, continuable: bool) -> ImmediateRun:
