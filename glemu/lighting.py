@@ -446,8 +446,9 @@ def light_vertices(
     """Each vertex's colors, clamped to [0, 1]: front primary RGBA, then with a separate
     specular color the front secondary, then for two-sided lighting the back's the same
     way: (n, 4), (n, 8) or (n, 16). ``materials`` is (k, 2, 17); vertex v takes
-    materials[material_rows[v]]."""
+    materials[material_rows[v]]; ``colors`` is (n, 4), or (1, 4) for every vertex."""
     n = eye.shape[0]
+    color_step = 1 if colors.shape[0] == n else 0
     faces = 2 if model[P_TWO_SIDE] else 1
     parts = 2 if model[P_SEPARATE_SPECULAR] else 1
     out = np.empty((n, 4 * parts * faces))
@@ -460,12 +461,13 @@ def light_vertices(
         count = min(n, start + chunk) - start
         for i in range(count):
             v = start + i
+            c = v * color_step
             load_point(
                 points,
                 i,
                 (eye[v, 0], eye[v, 1], eye[v, 2]),
                 (normals[v, 0], normals[v, 1], normals[v, 2]),
-                (colors[v, 0], colors[v, 1], colors[v, 2], colors[v, 3]),
+                (colors[c, 0], colors[c, 1], colors[c, 2], colors[c, 3]),
             )
         for face in range(faces):  # the back's terms (and reversed normals) after the front's
             point_faces[:] = face

@@ -11,7 +11,7 @@ material, so the pixels are those of drawing the batches one by one.
 from __future__ import annotations
 
 import struct
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from itertools import chain
 
 import numpy as np
@@ -135,7 +135,10 @@ def vertex_stage(
     table = np.require(table[:, : 2 * L.MATERIAL_WIDTH], np.float64, "CW")
     table = table.reshape(-1, 2, L.MATERIAL_WIDTH)
     rows = np.require(rows, np.int64, "CW")
-    colors = np.require(vertices.color, np.float64, "CW")
+    # A constant color (a read-only view of one row, see batch.constant) goes to the kernels
+    # as that row, not copied to every vertex.
+    color = vertices.color
+    colors = np.require(color[:1] if color.strides[0] == 0 else color, np.float64, "CW")
     if shading == raster.SHADE_PHONG and per_pixel_allowed:
         attributes = raster.phong_attributes(eye, normals, colors)
         return Shaded(
@@ -768,8 +771,6 @@ def _joined(
         kept[key] = kept.pop(key)  # now the newest
         return kept[key][1], materials
     vertices = Vertices.joined(parts)
-    # Kept in the form the lighting kernel takes (a constant color is a view of one row).
-    vertices = replace(vertices, color=np.ascontiguousarray(vertices.color))
     kept[key] = (parts, vertices)
     total = sum(len(joined) for _, joined in kept.values())
     while len(kept) > MAX_JOINED_DRAWS or total > MAX_JOINED_VERTICES:

@@ -284,15 +284,18 @@ PHONG_BATCH = 128
 @nb.njit(cache=True)
 def phong_attributes(eye: np.ndarray, normals: np.ndarray, colors: np.ndarray) -> np.ndarray:
     """Per-pixel lighting's values of each vertex, (n, PHONG_WIDTH): the eye-space position
-    (eye's first three columns), the eye-space normal and the RGBA color. One pass (numpy's
-    concatenate of the three took 2.6 ms of a 1024 x 1024 Phong frame, 0.7 here)."""
-    out = np.empty((eye.shape[0], PHONG_WIDTH))
-    for i in range(eye.shape[0]):
+    (eye's first three columns), the eye-space normal and the RGBA color (``colors`` (n, 4),
+    or (1, 4) for every vertex). One pass (numpy's concatenate of the three took 2.6 ms of
+    a 1024 x 1024 Phong frame, 0.7 here)."""
+    n = eye.shape[0]
+    color_step = 1 if colors.shape[0] == n else 0
+    out = np.empty((n, PHONG_WIDTH))
+    for i in range(n):
         for k in range(3):
             out[i, PHONG_EYE + k] = eye[i, k]
             out[i, PHONG_NORMAL + k] = normals[i, k]
         for c in range(4):
-            out[i, PHONG_COLOR + c] = colors[i, c]
+            out[i, PHONG_COLOR + c] = colors[i * color_step, c]
     return out
 
 
