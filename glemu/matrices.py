@@ -49,7 +49,7 @@ DIRTY_TYPE, DIRTY_FLAGS, DIRTY_INVERSE = 0x100, 0x200, 0x400
 _GEOMETRY = 0xFF  # every flag above the dirty ones, SINGULAR included
 _AFFINE = ROTATION | TRANSLATION | UNIFORM_SCALE | GENERAL_SCALE | GENERAL_3D  # MAT_FLAGS_3D
 _ANGLE_PRESERVING = ROTATION | TRANSLATION | UNIFORM_SCALE
-_DIRTY = DIRTY_TYPE | DIRTY_FLAGS | DIRTY_INVERSE
+DIRTY = DIRTY_TYPE | DIRTY_FLAGS | DIRTY_INVERSE
 
 # GLmatrix::type (enum GLmatrixtype), which picks the inversion.
 (
@@ -100,18 +100,18 @@ def load_identity(m: Matrix) -> Matrix:
     """glLoadIdentity (_math_matrix_set_identity): the identity, its type and inverse, the
     dirty flags cleared, but the geometry flags kept as they were."""
     eye = np.eye(4, dtype=np.float32)
-    return _matrix(eye, m.mesa_flags & ~_DIRTY, TYPE_IDENTITY, eye)
+    return _matrix(eye, m.mesa_flags & ~DIRTY, TYPE_IDENTITY, eye)
 
 
 def loaded(m: Matrix, values: np.ndarray) -> Matrix:
     """glLoadMatrix over ``m`` (_math_matrix_loadf): general, everything to be analysed
     afresh (the type and the inverse are m's until then)."""
-    return _matrix(values, GENERAL | _DIRTY, m.mesa_type, m.inverse)
+    return _matrix(values, GENERAL | DIRTY, m.mesa_type, m.inverse)
 
 
 def multiplied(m: Matrix, values: np.ndarray) -> Matrix:
     """glMultMatrix (_math_matrix_mul_floats): the 4 x 4 product, flagged general."""
-    return _matrix(multiply(m, values), m.mesa_flags | GENERAL | _DIRTY, m.mesa_type, m.inverse)
+    return _matrix(multiply(m, values), m.mesa_flags | GENERAL | DIRTY, m.mesa_type, m.inverse)
 
 
 def multiplied_by(m: Matrix, factor: np.ndarray, flags: int) -> Matrix:
@@ -282,7 +282,7 @@ def analyse(m: Matrix) -> None:
     values (after glLoadMatrix/glMultMatrix) or from the flags, a dirty inverse is
     computed for the type (the identity, and SINGULAR, when that fails)."""
     flags = m.mesa_flags
-    if not flags & _DIRTY:
+    if not flags & DIRTY:
         return
     kind = m.mesa_type
     with np.errstate(**_QUIET):
@@ -302,7 +302,7 @@ def analyse(m: Matrix) -> None:
             else:
                 flags |= SINGULAR
                 inverse = np.eye(4, dtype=np.float32)
-    m.mesa_flags, m.mesa_type, m.inverse = flags & ~_DIRTY, kind, inverse
+    m.mesa_flags, m.mesa_type, m.inverse = flags & ~DIRTY, kind, inverse
 
 
 def analysed_inverse(m: Matrix) -> np.ndarray:

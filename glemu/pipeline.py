@@ -556,11 +556,11 @@ class ImmediateRun:
             last = batch.freeze().last_values()
             count = batch.vertex_count() - self.vertices
         else:
-            last = {
-                name: batch.last_converted(name, _ATTRIBUTE_SIZES[name])
-                for name in changed
-                if name in _ATTRIBUTE_SIZES
-            }
+            last = {}
+            for name in changed:
+                size = _ATTRIBUTE_SIZES.get(name)
+                if size is not None:
+                    last[name] = batch.last_converted(name, size)
         for name, value in last.items():
             setattr(ctx.current, name, value)
             self.current[name] = value

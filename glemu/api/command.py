@@ -73,7 +73,9 @@ def validate_state(ctx: Context) -> None:
     """What Mesa's state validation (``_mesa_update_state``) does that can be seen: it
     analyses the matrix on top of each stack (matrices.analyse)."""
     for stack in ctx.stacks.values():
-        M.analyse(stack[-1])
+        top = stack[-1]
+        if top.mesa_flags & M.DIRTY:  # (analyse does nothing to a clean matrix)
+            M.analyse(top)
 
 
 class Command:
