@@ -309,31 +309,12 @@ def _padded(span: int, scratch: np.ndarray) -> int:
 
 
 @nb.njit(cache=True, inline="always")
-def _start_edges(edges: np.ndarray, t: int, y: int, steps: np.ndarray) -> None:
-    """Primitive ``t``'s edges at row ``y``, for ``_row_fragments`` to step from row to
-    row without dividing: an edge A x > rhs, rhs = -(B y + C), is kept as rhs = q |A| + r
-    with 0 <= r < |A| and the next row's rhs as (q, r) plus the step's pair, in steps[e] =
-    (q, r, q step, r step) (for A = 0, (rhs, 0, -B, 0))."""
-    for e in range(edges.shape[1]):
-        d = abs(edges[t, e, 0])
-        rhs = -(edges[t, e, 1] * y + edges[t, e, 2])
-        step = -edges[t, e, 1]
-        if d == 0:
-            steps[e, 0], steps[e, 1], steps[e, 2], steps[e, 3] = rhs, 0, step, 0
-            continue
-        q, q_step = rhs // d, step // d
-        steps[e, 0], steps[e, 1] = q, rhs - q * d
-        steps[e, 2], steps[e, 3] = q_step, step - q_step * d
-
-
-@nb.njit(cache=True, inline="always")
 def _row_fragments(
     edges: np.ndarray,
     bounds: np.ndarray,
     planes: np.ndarray,
     t: int,
     y: int,
-    steps: np.ndarray,
     stippled: np.ndarray,
     stipple: np.ndarray,
     depth_test: bool,
@@ -345,27 +326,20 @@ def _row_fragments(
     passed: np.ndarray,
 ) -> tuple[int, int, int]:
     """Row ``y`` of primitive ``t``: its first column, its span of columns, and how many
-    of them pass the stipple and depth tests (``passed``; depths written as they pass);
-    ``steps`` holds its edges at row y (``_start_edges``) and is stepped on to row y + 1.
+    of them pass the stipple and depth tests (``passed``; depths written as they pass).
     A row's fragments go through in passes (depth, tests, then the caller's colors and
     writes), so the passes without branches vectorize."""
     x_first = bounds[t, 0]
     x_last = bounds[t, 2]
     for e in range(edges.shape[1]):  # 3 for triangles; lines and points vary
         a = edges[t, e, 0]
-        q = steps[e, 0]  # floor(rhs / |a|), inside where a x > rhs (for a = 0: rhs)
+        rhs = -(edges[t, e, 1] * y + edges[t, e, 2])  # inside where a x > rhs
         if a > 0:
-            x_first = max(x_first, q + 1)
+            x_first = max(x_first, rhs // a + 1)
         elif a < 0:
-            x_last = min(x_last, -q - 1)
-        elif q >= 0:
+            x_last = min(x_last, -(rhs // -a) - 1)
+        elif rhs >= 0:
             x_last = x_first - 1
-        # On to row y + 1 (the remainder carries into the quotient).
-        d = abs(a)
-        r = steps[e, 1] + steps[e, 3]
-        carry = 1 if r >= d and d != 0 else 0
-        steps[e, 0] = q + steps[e, 2] + carry
-        steps[e, 1] = r - carry * d
     span = x_last - x_first + 1
     if span <= 0:
         return x_first, 0, 0
@@ -475,7 +449,6 @@ def _rasterize(
         color32 = color.view(np.uint32).reshape(-1)
         depths = np.empty(width + ROW_PAD, np.uint32)
         passed = np.empty(width, np.bool_)
-        steps = np.empty((edges.shape[1], 4), np.int64)  # _start_edges
         inverse_w = np.empty(width + ROW_PAD, np.float32)
         values = np.empty((4, width + ROW_PAD), np.float32)
         flat_rgba = np.empty(4, np.float32)
@@ -487,11 +460,9 @@ def _rasterize(
                     flat_rgba[c] = planes[t, 2 + c, 0]
                     if colors == 2:
                         flat_rgba[c] += planes[t, 6 + c, 0]
-            y_first = max(bounds[t, 1], band_top)
-            _start_edges(edges, t, y_first, steps)
-            for y in range(y_first, min(bounds[t, 3], band_bottom) + 1):
+            for y in range(max(bounds[t, 1], band_top), min(bounds[t, 3], band_bottom) + 1):
                 x_first, span, count = _row_fragments(
-                    edges, bounds, planes, t, y, steps, stippled, stipple,
+                    edges, bounds, planes, t, y, stippled, stipple,
                     depth_test, depth_func, depth_write, depth, depth_flat, depths, passed,
                 )  # fmt: skip
                 if count == 0:
@@ -544,7 +515,6 @@ def _rasterize_phong(
         depth_flat = depth.reshape(-1)
         depths = np.empty(width, np.uint32)
         passed = np.empty(width, np.bool_)
-        steps = np.empty((edges.shape[1], 4), np.int64)  # _start_edges
         inverse_w = np.empty(width, np.float32)
         points = np.empty((SCRATCH_ROWS, PHONG_BATCH))
         lit = np.empty((8, PHONG_BATCH))
@@ -555,11 +525,9 @@ def _rasterize_phong(
         for t in range(edges.shape[0]):
             if not live[t]:
                 continue
-            y_first = max(bounds[t, 1], band_top)
-            _start_edges(edges, t, y_first, steps)
-            for y in range(y_first, min(bounds[t, 3], band_bottom) + 1):
+            for y in range(max(bounds[t, 1], band_top), min(bounds[t, 3], band_bottom) + 1):
                 x_first, span, count = _row_fragments(
-                    edges, bounds, planes, t, y, steps, stippled, stipple,
+                    edges, bounds, planes, t, y, stippled, stipple,
                     depth_test, depth_func, depth_write, depth, depth_flat, depths, passed,
                 )  # fmt: skip
                 if count == 0:
