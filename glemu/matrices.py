@@ -85,9 +85,13 @@ def _matrix(values: np.ndarray, flags: int, kind: int, inverse: np.ndarray) -> M
     return out
 
 
+_EYE = np.eye(4, dtype=np.float32)
+_EYE.flags.writeable = False
+
+
 def identity() -> Matrix:
     """A stack's initial matrix (_math_matrix_ctr)."""
-    return _matrix(np.eye(4), 0, TYPE_IDENTITY, np.eye(4, dtype=np.float32))
+    return _matrix(_EYE, 0, TYPE_IDENTITY, _EYE.copy())
 
 
 def copied(m: Matrix) -> Matrix:
@@ -99,7 +103,7 @@ def copied(m: Matrix) -> Matrix:
 def load_identity(m: Matrix) -> Matrix:
     """glLoadIdentity (_math_matrix_set_identity): the identity, its type and inverse, the
     dirty flags cleared, but the geometry flags kept as they were."""
-    eye = np.eye(4, dtype=np.float32)
+    eye = _EYE.copy()
     return _matrix(eye, m.mesa_flags & ~DIRTY, TYPE_IDENTITY, eye)
 
 
@@ -118,31 +122,45 @@ def multiplied_by(m: Matrix, factor: np.ndarray, flags: int) -> Matrix:
     """m x factor, where ``flags`` say what the factor is (matrix_multf): the 3 x 4 product
     when both are affine by their flags, else the 4 x 4 one (glRotate, glOrtho, glFrustum)."""
     flags = m.mesa_flags | flags | DIRTY_TYPE | DIRTY_INVERSE
-    product = _multiply_affine(m, factor) if _only(flags, _AFFINE) else multiply(m, factor)
+    product = np.empty((4, 4), np.float32)
+    _product(_float32(m), _float32(factor), _only(flags, _AFFINE), product)
     return _matrix(product, flags, m.mesa_type, m.inverse)
+
+
+# The matrix commands' arithmetic is in Numba: numpy's dozen calls on 4 x 4 arrays made
+# glRotate take 26 us, glTranslate 13. Each operation is rounded to float32 as in Mesa's C
+# (Numba fuses no multiply-add), and gives infinities and NaNs without warnings. The
+# kernels write into arrays made here: an array made inside one is seconds more of
+# compiling at a first start.
+
+
+def _float32(m: np.ndarray) -> np.ndarray:
+    return np.ascontiguousarray(m, np.float32)
 
 
 def multiply(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """a x b, each element summed left to right in float32 (Mesa's matmul4)."""
-    a, b = np.asarray(a, np.float32), np.asarray(b, np.float32)
-    with np.errstate(**_QUIET):
-        product = a[:, 0:1] * b[0:1, :]
-        for k in range(1, 4):
-            product = product + a[:, k : k + 1] * b[k : k + 1, :]
+    product = np.empty((4, 4), np.float32)
+    _product(_float32(a), _float32(b), False, product)
     return product
 
 
-def _multiply_affine(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Mesa's matmul34: the top three rows only, b's bottom row taken as (0, 0, 0, 1)."""
-    a, b = np.asarray(a, np.float32), np.asarray(b, np.float32)
-    product = np.zeros((4, 4), np.float32)
-    with np.errstate(**_QUIET):
-        product[:3, :3] = (a[:3, 0:1] * b[0:1, :3] + a[:3, 1:2] * b[1:2, :3]) + a[:3, 2:3] * b[
-            2:3, :3
-        ]
-        product[:3, 3] = ((a[:3, 0] * b[0, 3] + a[:3, 1] * b[1, 3]) + a[:3, 2] * b[2, 3]) + a[:3, 3]
-    product[3, 3] = 1.0
-    return product
+@nb.njit(cache=True)
+def _product(a: np.ndarray, b: np.ndarray, affine: bool, out: np.ndarray) -> None:
+    """out = a x b: Mesa's matmul4, or with ``affine`` its matmul34 (the top three rows
+    only, b's bottom row taken as (0, 0, 0, 1))."""
+    for r in range(4):
+        for c in range(4):
+            if not affine:
+                out[r, c] = (
+                    a[r, 0] * b[0, c] + a[r, 1] * b[1, c] + a[r, 2] * b[2, c] + a[r, 3] * b[3, c]
+                )
+            elif r == 3:
+                out[r, c] = 1.0 if c == 3 else 0.0
+            elif c == 3:
+                out[r, c] = a[r, 0] * b[0, 3] + a[r, 1] * b[1, 3] + a[r, 2] * b[2, 3] + a[r, 3]
+            else:
+                out[r, c] = a[r, 0] * b[0, c] + a[r, 1] * b[1, c] + a[r, 2] * b[2, c]
 
 
 def transform_points(m: np.ndarray, points: np.ndarray) -> np.ndarray:
@@ -181,23 +199,34 @@ def _transform_spans(ms: np.ndarray, ends: np.ndarray, p: np.ndarray) -> np.ndar
 def translate(m: Matrix, x: float, y: float, z: float) -> Matrix:
     """glTranslate (_math_matrix_translate): the last column, in place in Mesa."""
     out = np.array(m, np.float32)
-    with np.errstate(**_QUIET):
-        out[:, 3] = m[:, 0] * f32(x) + m[:, 1] * f32(y) + m[:, 2] * f32(z) + m[:, 3]
+    _translate(out, f32(x), f32(y), f32(z))
     flags = m.mesa_flags | TRANSLATION | DIRTY_TYPE | DIRTY_INVERSE
     return _matrix(out, flags, m.mesa_type, m.inverse)
+
+
+@nb.njit(cache=True)
+def _translate(m: np.ndarray, x: np.float32, y: np.float32, z: np.float32) -> None:
+    for r in range(4):
+        m[r, 3] = m[r, 0] * x + m[r, 1] * y + m[r, 2] * z + m[r, 3]
 
 
 def scale(m: Matrix, x: float, y: float, z: float) -> Matrix:
     """glScale (_math_matrix_scale): uniform when the factors agree within 1e-8."""
     out = np.array(m, np.float32)
-    x, y, z = f32(x), f32(y), f32(z)
-    with np.errstate(**_QUIET):
-        out[:, 0] *= x
-        out[:, 1] *= y
-        out[:, 2] *= z
-        uniform = abs(x - y) < f32(1e-8) and abs(x - z) < f32(1e-8)
+    uniform = _scale(out, f32(x), f32(y), f32(z))
     flags = m.mesa_flags | (UNIFORM_SCALE if uniform else GENERAL_SCALE)
     return _matrix(out, flags | DIRTY_TYPE | DIRTY_INVERSE, m.mesa_type, m.inverse)
+
+
+@nb.njit(cache=True)
+def _scale(m: np.ndarray, x: np.float32, y: np.float32, z: np.float32) -> bool:
+    """Scale m's columns in place; whether the factors agree within 1e-8."""
+    for r in range(4):
+        m[r, 0] = m[r, 0] * x
+        m[r, 1] = m[r, 1] * y
+        m[r, 2] = m[r, 2] * z
+    tolerance = np.float32(1e-8)
+    return abs(x - y) < tolerance and abs(x - z) < tolerance
 
 
 @_quietly
@@ -214,33 +243,38 @@ def rotation(angle: float, x: float, y: float, z: float) -> np.ndarray | None:
         s = c = f32(math.nan)
     else:
         s, c = f32(math.sin(radians)), f32(math.cos(radians))
-    x, y, z = f32(x), f32(y), f32(z)
-    m = identity()
+    m = _EYE.copy()
+    return m if _rotation(s, c, f32(x), f32(y), f32(z), m) else None
+
+
+@nb.njit(cache=True)
+def _rotation(
+    s: np.float32, c: np.float32, x: np.float32, y: np.float32, z: np.float32, m: np.ndarray
+) -> bool:
+    """``rotation``'s matrix into the identity ``m`` from the angle's sine and cosine, in
+    float32; whether it rotates (not about a near-zero axis)."""
     if x == 0 and y == 0 and z != 0:
-        sign = -1 if z < 0 else 1
         m[0, 0] = m[1, 1] = c
-        m[0, 1], m[1, 0] = -sign * s, sign * s
-        return m
+        m[0, 1], m[1, 0] = (s, -s) if z < 0 else (-s, s)
+        return True
     if x == 0 and z == 0 and y != 0:
-        sign = -1 if y < 0 else 1
         m[0, 0] = m[2, 2] = c
-        m[0, 2], m[2, 0] = sign * s, -sign * s
-        return m
+        m[0, 2], m[2, 0] = (-s, s) if y < 0 else (s, -s)
+        return True
     if y == 0 and z == 0 and x != 0:
-        sign = -1 if x < 0 else 1
         m[1, 1] = m[2, 2] = c
-        m[1, 2], m[2, 1] = -sign * s, sign * s
-        return m
-    magnitude = f32(math.sqrt(f32(f32(x * x) + f32(y * y)) + f32(z * z)))
-    if magnitude <= f32(1.0e-4):
-        return None
+        m[1, 2], m[2, 1] = (s, -s) if x < 0 else (-s, s)
+        return True
+    magnitude = np.sqrt(x * x + y * y + z * z)
+    if magnitude <= np.float32(1.0e-4):
+        return False
     x, y, z = x / magnitude, y / magnitude, z / magnitude
-    one_c = f32(1.0) - c
+    one_c = np.float32(1.0) - c
     xs, ys, zs = x * s, y * s, z * s
     m[0, 0], m[0, 1], m[0, 2] = one_c * (x * x) + c, one_c * (x * y) - zs, one_c * (z * x) + ys
     m[1, 0], m[1, 1], m[1, 2] = one_c * (x * y) + zs, one_c * (y * y) + c, one_c * (y * z) - xs
     m[2, 0], m[2, 1], m[2, 2] = one_c * (z * x) - ys, one_c * (y * z) + xs, one_c * (z * z) + c
-    return m
+    return True
 
 
 @_quietly
