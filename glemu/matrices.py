@@ -174,11 +174,13 @@ def transform_spans(
     """Rows of ``points`` by a matrix each, as ``transform_points``: the first ``counts[0]``
     by ``matrices[0]``, and so on (one call for a batch's modelviews: a call per span cost
     more than its arithmetic)."""
-    return _transform_spans(
-        np.ascontiguousarray(np.stack(matrices), np.float32),
-        np.cumsum(np.asarray(counts, np.int64)),
-        np.ascontiguousarray(points, np.float32),
-    )
+    if len(matrices) == 1:  # (np.stack and np.cumsum are most of a small draw's transform)
+        stacked = _float32(matrices[0]).reshape(1, 4, 4)
+        ends = np.array(counts, np.int64)
+    else:
+        stacked = _float32(np.stack(matrices))
+        ends = np.cumsum(np.asarray(counts, np.int64))
+    return _transform_spans(stacked, ends, _float32(points))
 
 
 @nb.njit(cache=True)

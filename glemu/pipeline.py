@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import struct
 from dataclasses import dataclass
-from itertools import chain
+from itertools import accumulate, chain
 
 import numpy as np
 
@@ -92,7 +92,7 @@ def vertex_stage(
     the current ones."""
     projection, modelviews = matrices or (ctx.projection, [(len(vertices), ctx.modelview)])
     positions = np.asarray(vertices.positions, np.float32)
-    parts = np.cumsum([0] + [count for count, _ in modelviews]).tolist()
+    parts = list(accumulate((count for count, _ in modelviews), initial=0))
     ranges = [
         (slice(first, last), modelview)
         for first, last, (_, modelview) in zip(parts[:-1], parts[1:], modelviews, strict=True)

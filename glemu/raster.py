@@ -23,6 +23,7 @@ points (none: their bounds are their squares) to the same ``Fragments.run``.
 
 from __future__ import annotations
 
+import functools
 import math
 import sys
 from dataclasses import dataclass
@@ -647,6 +648,17 @@ def interleave(parts: list[tuple[SetUp, np.ndarray]], m: int) -> SetUp:
     return out
 
 
+_NO_STIPPLE = np.ones((32, 32), np.bool_)
+
+
+@functools.lru_cache(maxsize=16)
+def _stipple_words(pattern: bytes) -> np.ndarray:
+    """Each row of a (32, 32) bool stipple pattern as one word, bit x for column x, which
+    the kernels test (kept: a draw would compute them again from the same pattern)."""
+    rows = np.frombuffer(pattern, np.bool_).reshape(32, 32).astype(np.uint64)
+    return (rows @ (1 << np.arange(32, dtype=np.uint64))).astype(np.uint32)
+
+
 class Fragments:
     """The per-fragment state and buffers a draw writes with, and how fragments are
     colored; built once per draw by the pipeline and shared by triangles, lines, points."""
@@ -663,11 +675,9 @@ class Fragments:
         threads: int | None = None,
         stipple: np.ndarray | None = None,
     ) -> None:
-        pattern = np.ones((32, 32), np.bool_) if stipple is None else stipple
-        # Each row of the pattern as one word, bit x for column x, which the kernels test.
-        self.stipple = (pattern.astype(np.uint64) @ (1 << np.arange(32, dtype=np.uint64))).astype(
-            np.uint32
-        )
+        pattern = _NO_STIPPLE if stipple is None else stipple
+        # A copy: the kernels take writable arrays (a read-only one is another compile).
+        self.stipple = _stipple_words(np.asarray(pattern, np.bool_).tobytes()).copy()
         self.depth_test = depth_test
         self.depth_func = depth_func
         self.depth_write = depth_write
