@@ -57,6 +57,10 @@ def get_clip_plane(ctx: Context, plane: int) -> np.ndarray | None:
     return np.array(ctx.transform.clip_planes[index], np.float64)
 
 
+_NO_PLANES = np.empty((0, 4))
+_NO_PLANES.flags.writeable = False
+
+
 def clip_space_planes(ctx: Context, projection: M.Matrix) -> np.ndarray:
     """(k, 4) the enabled planes, in index order, in clip space: the eye plane times Mesa's
     inverse of the projection the primitives were given (its _ClipUserPlane)."""
@@ -66,4 +70,4 @@ def clip_space_planes(ctx: Context, projection: M.Matrix) -> np.ndarray:
         for i, plane in enumerate(ctx.transform.clip_planes)
         if ctx.enabled[E.GL_CLIP_PLANE0 + i]
     ]
-    return np.array(planes, np.float64).reshape(-1, 4)
+    return np.array(planes, np.float64).reshape(-1, 4) if planes else _NO_PLANES
