@@ -345,7 +345,8 @@ def test_normals_of_several_batches_have_the_bits_of_each_batch_alone(context, c
         normals = np.ndarray((sum(counts), 3), np.float64, row, 0, (0, 8))
     else:
         normals = rng.standard_normal((sum(counts), 3))
-    rotated = matrices.rotation(33.0, 0.2, 1.0, 0.5)
+    rotation = matrices.rotation(33.0, 0.2, 1.0, 0.5)  # glRotate's factor
+    rotated = matrices.multiplied_by(matrices.identity(), rotation, matrices.ROTATION)
     scaled = matrices.scale(rotated, 1.5, 0.5, 2.0)
     modelviews = [scaled, matrices.translate(scaled, 1.0, 2.0, 3.0), rotated]
     firsts = np.cumsum([0] + counts)
