@@ -22,7 +22,6 @@ State is packed into arrays by ``pack_lights``/``pack_materials``/``pack_model``
 from __future__ import annotations
 
 import math
-from dataclasses import replace
 from typing import Any
 
 import numba as nb
@@ -189,8 +188,8 @@ def apply_material_change(lighting: Any, change: tuple) -> None:
                 fields[name] = tuple(change[base + column : base + column + 4])
         if change[flags + base + M_SHININESS] > 0:
             fields["shininess"] = change[base + M_SHININESS]
-        if fields:
-            lighting.materials[f] = replace(material, **fields)
+        if fields:  # (the constructor: dataclasses.replace costs twice as much)
+            lighting.materials[f] = type(material)(**{**vars(material), **fields})
 
 
 _TWO_52 = 4503599627370496.0
