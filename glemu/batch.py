@@ -47,15 +47,6 @@ class Vertices:
     def __len__(self) -> int:
         return len(self.positions)
 
-    def take(self, elements: np.ndarray) -> Vertices:
-        """The vertices at ``elements`` (indices), in that order."""
-        return Vertices(
-            **{
-                f.name: None if getattr(self, f.name) is None else getattr(self, f.name)[elements]
-                for f in fields(self)
-            }
-        )
-
     def rows(self, start: int, stop: int) -> Vertices:
         """Vertices start..stop-1."""
         return Vertices(
@@ -388,6 +379,9 @@ class VertexBatch:
             self._open()
 
     def _freeze_open(self) -> Segment:
+        """The numbers collected since the last segment, as one. Its events are views of the
+        converted bytes, which cannot grow while viewed: the caller opens new ones next
+        (``_open``), or converts no more."""
         self.convert()
         # Positions as the vertex stage takes them (Mesa converts glVertex*d at the call).
         positions = self._converted_list("positions").reshape(-1, 4).astype(np.float32)

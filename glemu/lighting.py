@@ -460,13 +460,13 @@ def light_vertices(
         count = min(n, start + chunk) - start
         for i in range(count):
             v = start + i
-            c = v * color_step
+            row = v * color_step
             load_point(
                 points,
                 i,
                 (eye[v, 0], eye[v, 1], eye[v, 2]),
                 (normals[v, 0], normals[v, 1], normals[v, 2]),
-                (colors[c, 0], colors[c, 1], colors[c, 2], colors[c, 3]),
+                (colors[row, 0], colors[row, 1], colors[row, 2], colors[row, 3]),
             )
         for face in range(faces):  # the back's terms (and reversed normals) after the front's
             point_faces[:] = face
@@ -481,7 +481,9 @@ def light_vertices(
     return out
 
 
-def eye_normals(normals: np.ndarray, inverse: np.ndarray, normalize: bool, rescale: bool):
+def eye_normals(
+    normals: np.ndarray, inverse: np.ndarray, normalize: bool, rescale: bool
+) -> np.ndarray:
     """Normals to eye space by the transpose of ``inverse``, the modelview's inverse upper
     3x3 as Mesa keeps it (GL 2.1 section 2.11.3; pipeline._eye_normals), rescaled
     (GL_RESCALE_NORMAL) and normalized (GL_NORMALIZE) as enabled."""

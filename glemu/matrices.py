@@ -129,9 +129,9 @@ def multiplied_by(m: Matrix, factor: np.ndarray, flags: int) -> Matrix:
 
 # The matrix commands' arithmetic is in Numba: numpy's dozen calls on 4 x 4 arrays made
 # glRotate take 26 us, glTranslate 13. Each operation is rounded to float32 as in Mesa's C
-# (Numba fuses no multiply-add), and gives infinities and NaNs without warnings. The
-# kernels write into arrays made here: an array made inside one is seconds more of
-# compiling at a first start.
+# (Numba fuses no multiply-add), and gives infinities and NaNs without warnings. These
+# kernels write into arrays made here: making one inside a kernel added tenths of a second
+# of compiling each to a first start.
 
 
 def _float32(m: np.ndarray) -> np.ndarray:
@@ -180,6 +180,8 @@ def transform_spans(
     else:
         stacked = _float32(np.stack(matrices))
         ends = np.cumsum(np.asarray(counts, np.int64))
+    if ends[-1] != len(points):  # the kernel writes row by row, unchecked
+        raise ValueError(f"spans of {ends[-1]} points for {len(points)}")
     return _transform_spans(stacked, ends, _float32(points))
 
 

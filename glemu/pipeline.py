@@ -10,7 +10,6 @@ material, so the pixels are those of drawing the batches one by one.
 
 from __future__ import annotations
 
-import struct
 from dataclasses import dataclass
 from itertools import accumulate, chain
 
@@ -21,7 +20,7 @@ from . import lighting as L
 from . import matrices as M
 from . import raster, raster_lines
 from .api.clipping import clip_space_planes
-from .batch import ATTRIBUTES, VertexBatch, Vertices
+from .batch import ATTRIBUTES, VertexBatch, Vertices, float64s
 from .clip import (
     EDGE_0,
     EDGE_1,
@@ -92,12 +91,12 @@ def vertex_stage(
     the current ones."""
     projection, modelviews = matrices or (ctx.projection, [(len(vertices), ctx.modelview)])
     positions = np.asarray(vertices.positions, np.float32)
-    parts = list(accumulate((count for count, _ in modelviews), initial=0))
+    counts = [count for count, _ in modelviews]
+    parts = list(accumulate(counts, initial=0))
     ranges = [
         (slice(first, last), modelview)
         for first, last, (_, modelview) in zip(parts[:-1], parts[1:], modelviews, strict=True)
     ]
-    counts = [count for count, _ in modelviews]
     combined = [_combined(projection, modelview) for _, modelview in modelviews]
     clip = M.transform_spans(combined, counts, positions)
     shading = _shade_model(ctx)
@@ -136,9 +135,10 @@ def vertex_stage(
     table = table.reshape(-1, 2, L.MATERIAL_WIDTH)
     rows = np.require(rows, np.int64, "CW")
     # A constant color (a read-only view of one row, see batch.constant) goes to the kernels
-    # as that row, not copied to every vertex.
+    # as that row, not copied to every vertex: (n, 4) or (1, 4), as they take it.
     color = vertices.color
     colors = np.require(color[:1] if color.strides[0] == 0 else color, np.float64, "CW")
+    assert len(colors) in (1, len(positions)), "a color per vertex, or one for all"
     if shading == raster.SHADE_PHONG and per_pixel_allowed:
         attributes = raster.phong_attributes(eye, normals, colors)
         return Shaded(
@@ -183,7 +183,7 @@ def _packed_light(light: Light) -> np.ndarray:
         *light.ambient, *light.diffuse, *light.specular, *light.position,
         *light.spot_direction, light.spot_exponent, light.spot_cutoff, *light.attenuation,
     )  # fmt: skip
-    key = struct.pack(f"{len(values)}d", *values)
+    key = float64s(len(values)).pack(*values)
     row = _PACKED_LIGHTS.get(key)
     if row is None:
         if len(_PACKED_LIGHTS) >= MAX_KEPT:
@@ -332,14 +332,13 @@ def draw(ctx: Context, mode: int, vertices: Vertices) -> None:
 
 
 def draw_indexed(ctx: Context, mode: int, vertices: Vertices, elements: np.ndarray) -> None:
-    """Draw ``mode`` primitives of the vertices at ``elements`` (an indexed draw's indices
-    into ``vertices``): triangles transform and light each vertex once, however many
-    elements name it, as Mesa's indexed draws do; lines and points take the vertices in
-    element order."""
-    if mode in TRIANGLE_MODES:
-        _defer(ctx, (mode,), (len(elements),), vertices, elements=elements)
-        return
-    draw(ctx, mode, vertices.take(elements))
+    """Draw ``mode`` (a triangle mode: lines and points are drawn vertex by vertex, see
+    arrays._distinct) primitives of the vertices at ``elements``, an indexed draw's indices
+    into ``vertices``: each vertex is transformed and lit once, however many elements name
+    it, as Mesa's indexed draws are."""
+    if mode not in TRIANGLE_MODES:
+        raise ValueError(f"an indexed draw of triangles, not of {mode:#x}")
+    _defer(ctx, (mode,), (len(elements),), vertices, elements=elements)
 
 
 def draw_batches(
@@ -360,8 +359,9 @@ def draw_batches(
 # vertices one after the other, their material spans, their projection, their modelview
 # spans and their elements. A span is (count, value): the next ``count`` vertices are drawn
 # under ``value``, a modelview or both faces' packed materials ((34,), or (count, 34) one
-# row per vertex). Elements are None, or for an indexed draw the index of the vertex each
-# of the counted ones is (``draw_indexed``).
+# row per vertex). Elements are None (the batch's counted vertices are its vertices, one
+# each, in order), or for an indexed draw the index of the vertex each counted one is
+# (``draw_indexed``).
 Spans = list[tuple[int, np.ndarray]]
 Deferred = tuple[
     tuple[int, ...], tuple[int, ...], Vertices, Spans, np.ndarray, Spans, np.ndarray | None
@@ -729,9 +729,10 @@ def draw_deferred(ctx: Context) -> None:
 
 
 # Joined vertices of recent draws, kept for a draw of the same batches (a display list
-# called every frame replays the same resolved vertices, batch.Segment.resolve): at most
-# this many draws, and this many vertices in all. Immediate mode and vertex arrays make new
-# vertices at every draw, so the set stays small: a miss costs one lookup.
+# called every frame replays the same resolved vertices, batch.Segment.resolve, and its
+# draws' Vertices, arrays.CompiledDraw.vertices): at most this many draws, and this many
+# vertices in all. Immediate mode and vertex arrays outside lists make new vertices at
+# every draw, so the set stays small: a miss costs one lookup.
 MAX_JOINED_DRAWS = 8
 MAX_JOINED_VERTICES = MAX_DEFERRED_VERTICES
 
@@ -867,8 +868,8 @@ def _draw_triangles(ctx: Context, deferred: list[Deferred]) -> None:
         split = np.logical_or.reduceat(np.append(beyond_elements, False), firsts)
         split &= np.array(counts) > 0
     tris = batch_triangles(batch_modes, counts, split.tobytes())
-    # A copy (the assembly is shared, and kernels given a read-only array would compile
-    # for another type), of vertex indices.
+    # A writable copy of the shared (read-only) assembly, which the kernels would compile
+    # for again; for indexed batches, its rows mapped to vertex indices (a new array).
     tris = tris.copy() if element_vertices is None else element_vertices[tris]
     if len(tris) == 0:
         return

@@ -676,7 +676,8 @@ class Fragments:
         stipple: np.ndarray | None = None,
     ) -> None:
         pattern = _NO_STIPPLE if stipple is None else stipple
-        # A copy: the kernels take writable arrays (a read-only one is another compile).
+        # A copy of the kept words (which must stay as they are), writable: a read-only
+        # array would be another compile of the kernels.
         self.stipple = _stipple_words(np.asarray(pattern, np.bool_).tobytes()).copy()
         self.depth_test = depth_test
         self.depth_func = depth_func

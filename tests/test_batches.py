@@ -170,7 +170,7 @@ def _entry(vertices, *materials):
     """A waiting batch: its vertices, under one modelview, split evenly among ``materials``."""
     n = len(vertices)
     spans = [(n // len(materials), material) for material in materials]
-    return ((E.GL_TRIANGLES,), (n,), vertices, spans, np.eye(4), [(n, np.eye(4))])
+    return ((E.GL_TRIANGLES,), (n,), vertices, spans, np.eye(4), [(n, np.eye(4))], None)
 
 
 def test_the_material_table_has_a_row_per_material_run_or_per_vertex(context):
