@@ -351,6 +351,7 @@ class _OSMesaSurface:
             self._context, self._buffer, self._GL.GL_UNSIGNED_BYTE, *self._size
         ):
             raise RuntimeError("OSMesaMakeCurrent failed")
+        _tell_pyopengl("make_current", self._context)
 
     def read_rgba(self) -> np.ndarray:
         """The image, top row first (OSMesa's buffer holds the bottom row first, as GL
@@ -358,7 +359,28 @@ class _OSMesaSurface:
         return np.ascontiguousarray(np.asarray(self._buffer, dtype=np.uint8)[::-1])
 
     def close(self) -> None:
+        _tell_pyopengl("forget_context", self._context)
         self._osmesa.OSMesaDestroyContext(self._context)
+
+
+def _tell_pyopengl(event: str, context: Any) -> None:
+    """Tell PyOpenGL 4.0 of a context made current or about to be destroyed
+    (``OpenGL.dispatch``): it checks errors through each context's GL_KHR_debug callback
+    and learns of a switch only when told, so a fresh context left untold would report
+    its errors late or never. PyOpenGL 3.1 has one ``glGetError`` checker and no
+    ``OpenGL.dispatch``."""
+    try:
+        from OpenGL import dispatch
+    except ImportError:
+        return
+    getattr(dispatch, event)(context)
+
+
+def _glut_context() -> Any:
+    """The current GLUT window's GLX context, as PyOpenGL's platform reports it."""
+    from OpenGL import platform
+
+    return platform.PLATFORM.GetCurrentContext()
 
 
 def _mesa_info(GL: Any, arrays: Any, osmesa: Any) -> tuple[str, str, str]:
@@ -409,6 +431,7 @@ def _open_glut_window(GLUT: Any, width: int, height: int, display: Callable[[], 
     GLUT.glutInitWindowPosition(0, 0)
     GLUT.glutInitWindowSize(width, height)
     window = GLUT.glutCreateWindow(b"glemu conform reference")
+    _tell_pyopengl("make_current", _glut_context())
     called = []
     GLUT.glutDisplayFunc(lambda: called.append(display()))
     try:
@@ -424,6 +447,8 @@ def _open_glut_window(GLUT: Any, width: int, height: int, display: Callable[[], 
 
 
 def _close_glut_window(GLUT: Any, window: int) -> None:
+    GLUT.glutSetWindow(window)
+    _tell_pyopengl("forget_context", _glut_context())
     GLUT.glutDestroyWindow(window)
     GLUT.glutMainLoopEvent()  # let freeglut finish with the window
 
@@ -464,6 +489,7 @@ class _GlutSurface:
 
     def make_current(self) -> None:
         self._GLUT.glutSetWindow(self._window)
+        _tell_pyopengl("make_current", _glut_context())
 
     def read_rgba(self) -> np.ndarray:
         self.make_current()
