@@ -67,6 +67,7 @@ class Context:
         self.error_flag = E.GL_NO_ERROR
 
         self.current = S.CurrentState()
+        self.waiting = S.WaitingValues()
         self.transform = S.TransformState()
         self.viewport = S.ViewportState(width=width, height=height)
         self.polygon = S.PolygonState()

@@ -11,7 +11,7 @@ material, so the pixels are those of drawing the batches one by one.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from itertools import accumulate, chain
+from itertools import accumulate, chain, groupby
 
 import numpy as np
 
@@ -81,6 +81,7 @@ def vertex_stage(
     per_pixel_allowed: bool,
     materials: tuple[np.ndarray, np.ndarray] | None = None,
     matrices: tuple[np.ndarray, list[tuple[int, np.ndarray]]] | None = None,
+    color_varies: bool | None = None,
 ) -> Shaded:
     """Transform (float32, in Mesa's order: the combined modelview-projection) and light.
 
@@ -88,7 +89,9 @@ def vertex_stage(
     row in the table; by default the batch's own per-vertex materials, or the lighting
     state's for all. ``matrices`` is (projection, [(count, modelview), ...]):
     the first ``count`` vertices take the first modelview, and so on; by default all take
-    the current ones."""
+    the current ones. ``color_varies``: whether the primitives' vertices were given colors
+    (GL_COLOR_MATERIAL then tracks them, else the material holds the color); by default,
+    whether the vertices' colors are more than one constant row."""
     projection, modelviews = matrices or (ctx.projection, [(len(vertices), ctx.modelview)])
     positions = np.asarray(vertices.positions, np.float32)
     counts = [count for count, _ in modelviews]
@@ -115,9 +118,18 @@ def vertex_stage(
         ]
     ).reshape(-1, L.LIGHT_WIDTH)
     separate = lighting.color_control == E.GL_SEPARATE_SPECULAR_COLOR
+    # A constant color (a read-only view of one row, see batch.constant) goes to the kernels
+    # as that row, not copied to every vertex: (n, 4) or (1, 4), as they take it.
+    color = vertices.color
+    constant_color = color.strides[0] == 0
+    if color_varies is None:
+        color_varies = not constant_color
+    # GL_COLOR_MATERIAL takes the tracked terms from the vertices' colors where they were
+    # given; otherwise Mesa lights with the material, into which the color was copied when it
+    # changed (api/flush.py: a glMaterial given before glEnable(GL_COLOR_MATERIAL) stays).
     tracking = (
         (lighting.color_material_face, lighting.color_material_mode)
-        if ctx.enabled[E.GL_COLOR_MATERIAL]
+        if ctx.enabled[E.GL_COLOR_MATERIAL] and color_varies
         else None
     )
     model = L.pack_model(
@@ -134,10 +146,7 @@ def vertex_stage(
     table = np.require(table[:, : 2 * L.MATERIAL_WIDTH], np.float64, "CW")
     table = table.reshape(-1, 2, L.MATERIAL_WIDTH)
     rows = np.require(rows, np.int64, "CW")
-    # A constant color (a read-only view of one row, see batch.constant) goes to the kernels
-    # as that row, not copied to every vertex: (n, 4) or (1, 4), as they take it.
-    color = vertices.color
-    colors = np.require(color[:1] if color.strides[0] == 0 else color, np.float64, "CW")
+    colors = np.require(color[:1] if constant_color else color, np.float64, "CW")
     assert len(colors) in (1, len(positions)), "a color per vertex, or one for all"
     if shading == raster.SHADE_PHONG and per_pixel_allowed:
         attributes = raster.phong_attributes(eye, normals, colors)
@@ -567,12 +576,14 @@ class ImmediateRun:
         return count
 
 
-def begin_primitive(ctx: Context, mode: int, continuable: bool) -> ImmediateRun:
+def begin_primitive(
+    ctx: Context, mode: int, continuable: bool, new_run: bool = False
+) -> ImmediateRun:
     """The run a glBegin(mode) collects into: the waiting one it continues, or a new one
-    (``continuable``: whether later glBegins may continue it)."""
+    (``continuable``: whether later glBegins may continue it; ``new_run``: not this one)."""
     waiting = ctx.deferred_batches
     run = waiting[-1] if waiting else None
-    if type(run) is ImmediateRun and continuable and run.continues(ctx, mode):
+    if type(run) is ImmediateRun and continuable and not new_run and run.continues(ctx, mode):
         run.catch_up(ctx)
         return run
     return ImmediateRun(ctx, continuable)
@@ -828,7 +839,22 @@ def _triangle_flags(
     return np.where(flagged, flags & edges, flags)
 
 
+def _colored(entry: Deferred) -> bool:
+    """Whether a batch's vertices were given colors (more than one constant row)."""
+    return entry[2].color.strides[0] != 0
+
+
 def _draw_triangles(ctx: Context, deferred: list[Deferred]) -> None:
+    color_varies = None
+    if ctx.enabled[E.GL_COLOR_MATERIAL] and ctx.enabled[E.GL_LIGHTING]:
+        # Batches whose vertices were given colors and batches lit with the material (see
+        # vertex_stage), each drawn as one; a color between primitives starts a new batch.
+        groups = [list(g) for _, g in groupby(deferred, key=_colored)]
+        if len(groups) > 1:
+            for group in groups:
+                _draw_triangles(ctx, group)
+            return
+        color_varies = _colored(deferred[0])
     vertices, materials = _joined(ctx, deferred)
     modes = _polygon_modes(ctx)
     # The draw pipeline takes over two-sided colors and the offset when it runs at all.
@@ -847,7 +873,9 @@ def _draw_triangles(ctx: Context, deferred: list[Deferred]) -> None:
                 modelviews[-1] = (modelviews[-1][0] + n, modelview)
             else:
                 modelviews.append((n, modelview))
-    shaded = vertex_stage(ctx, vertices, not through_draw, materials, (projection, modelviews))
+    shaded = vertex_stage(
+        ctx, vertices, not through_draw, materials, (projection, modelviews), color_varies
+    )
     clip = shaded.clip
     planes = _clip_planes(ctx, projection)
     # Clipping and two-sided lighting send Mesa's batch through its draw pipeline, which

@@ -35,6 +35,17 @@ class CurrentState:
 
 
 @dataclass
+class WaitingValues:
+    """What Mesa's vbo module keeps in its vertex until a command flushes it into the current
+    state (``FLUSH_CURRENT``; ``api/flush.py``): the current color as last flushed (Mesa's
+    ``ctx->Current`` color, which GL_COLOR_MATERIAL copies) and the glMaterial changes
+    given since, which the flush writes again over whatever replaced them."""
+
+    flushed_color: tuple = (1.0, 1.0, 1.0, 1.0)
+    materials: list = field(default_factory=list)
+
+
+@dataclass
 class TransformState:
     """GL_TRANSFORM_BIT (the matrix stacks themselves are not pushed by glPushAttrib).
     ``clip_planes`` are in eye space: transformed by the inverse of the modelview current

@@ -250,3 +250,80 @@ def push_and_pop_attributes(gl):
     out.append((gl.glIsEnabled(gl.GL_VERTEX_ARRAY), gl.glGetIntegerv(gl.GL_PACK_ALIGNMENT)))
     out.append(_attempt(gl, gl.glPopClientAttrib))
     return out
+
+
+def _lit_triangle_pixel(gl, color=None, list_name=0):
+    """A lit triangle over the whole 16 x 16 window (its color given inside glBegin/glEnd,
+    or not), drawn at once or from list ``list_name``; the pixel at its middle."""
+    if list_name:
+        gl.glNewList(list_name, gl.GL_COMPILE)
+    gl.glBegin(gl.GL_TRIANGLES)
+    if color is not None:
+        gl.glColor3f(*color)
+    gl.glNormal3f(0, 0, 1)
+    for x, y in ((-1, -1), (3, -1), (-1, 3)):
+        gl.glVertex2f(x, y)
+    gl.glEnd()
+    if list_name:
+        gl.glEndList()
+        gl.glCallList(list_name)
+    data = gl.glReadPixels(8, 8, 1, 1, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
+    return list(bytes(data))
+
+
+def color_material_waits_for_a_flush(gl):
+    """GL_COLOR_MATERIAL enabled after a glMaterial of the term it tracks (the Red Book's
+    colormat.c): Mesa's vbo vertex keeps the glMaterial until a command flushes it, after the
+    enable copied the color, and copies the color again only when it changed (api/flush.py).
+    Each case: the pixels of the lit triangles drawn after it."""
+    red = (0.5, 0.0, 0.0, 1.0)
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    gl.glLightModelfv(gl.GL_LIGHT_MODEL_AMBIENT, (0, 0, 0, 1))
+    out = []
+    setups = {
+        "material, tracking, enable": lambda: None,
+        "then an unchanged color": lambda: gl.glColor3f(1, 1, 1),
+        "then a new color": lambda: gl.glColor3f(0, 1, 0),
+        "then a query": lambda: gl.glGetFloatv(gl.GL_CURRENT_COLOR),
+        "then disabled and enabled": lambda: (
+            gl.glDisable(gl.GL_COLOR_MATERIAL),
+            gl.glEnable(gl.GL_COLOR_MATERIAL),
+        ),
+        "then tracking the ambient": lambda: gl.glColorMaterial(gl.GL_FRONT, gl.GL_AMBIENT),
+        "then disabled": lambda: gl.glDisable(gl.GL_COLOR_MATERIAL),
+        "then a new color, disabled": lambda: (
+            gl.glColor3f(0, 1, 0),
+            gl.glDisable(gl.GL_COLOR_MATERIAL),
+        ),
+        "then pushed, disabled, a material, popped": lambda: (
+            gl.glPushAttrib(gl.GL_LIGHTING_BIT),
+            gl.glDisable(gl.GL_COLOR_MATERIAL),
+            gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, (0, 0, 0.5, 1)),
+            gl.glPopAttrib(),
+        ),
+    }
+    for name, then in setups.items():
+        gl.glColor4f(1, 1, 1, 1)
+        gl.glDisable(gl.GL_COLOR_MATERIAL)
+        gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, (0.8, 0.8, 0.8, 1))
+        gl.glMaterialfv(gl.GL_FRONT, gl.GL_AMBIENT, (0.2, 0.2, 0.2, 1))
+        gl.glBegin(gl.GL_POINTS)  # flushes what the previous case left waiting
+        gl.glEnd()
+        gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, red)
+        gl.glColorMaterial(gl.GL_FRONT, gl.GL_DIFFUSE)
+        gl.glEnable(gl.GL_COLOR_MATERIAL)
+        then()
+        out.append(
+            (
+                name,
+                _lit_triangle_pixel(gl),
+                _lit_triangle_pixel(gl, color=(1, 1, 1)),
+                _lit_triangle_pixel(gl),
+                _lit_triangle_pixel(gl, color=(0, 0, 1)),
+                _lit_triangle_pixel(gl),
+                _lit_triangle_pixel(gl, list_name=3),
+                list(gl.glGetMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE)),
+            )
+        )
+    return out

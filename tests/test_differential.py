@@ -171,31 +171,6 @@ def test_scopes_see_the_saved_vertex_format_grow():
     assert _grows([arrays[0], new_list, draw, draw]) == []
 
 
-def test_scopes_see_a_material_waiting_in_the_vbo_vertex():
-    """material_pending at glEnable(GL_COLOR_MATERIAL): a glMaterial of a tracked term since
-    the last command that flushes current values (each case measured on Mesa 22.3)."""
-    ambient = ("glMaterialfv", (E.GL_FRONT, E.GL_AMBIENT, (0.0, 0.0, 0.0, 0.0)))
-    enable = ("glEnable", (E.GL_COLOR_MATERIAL,))
-
-    def pending(*between) -> bool:
-        return scopes([ambient, *between, enable])[-1]["material_pending"]
-
-    assert pending() and pending(("glLineWidth", (2,))) and pending(("glColor3f", (1, 1, 1)))
-    assert pending(
-        ("glGetFloatv", (E.GL_LINE_WIDTH,)), ("glCallLists", (1, E.GL_BYTE, Data("int8", (9,))))
-    )
-    assert not pending(("glBegin", (0,)), ("glEnd", ()))
-    assert not pending(("glGetFloatv", (E.GL_CURRENT_COLOR,)))
-    assert not pending(("glPushAttrib", (E.GL_LIGHTING_BIT,)))
-    assert pending(("glPushAttrib", (E.GL_ENABLE_BIT,)))
-    assert not pending(("glColorMaterial", (E.GL_FRONT, E.GL_EMISSION)))
-    assert not pending(enable, ("glDisable", (E.GL_LIGHTING,)))  # already on: nothing changes
-    # A list's glMaterial waits when the list runs.
-    listed = [("glNewList", (2, E.GL_COMPILE)), ambient, ("glEndList", ())]
-    assert not scopes([*listed, enable])[-1]["material_pending"]
-    assert scopes([*listed, ("glCallList", (2,)), enable])[-1]["material_pending"]
-
-
 # Sequences measured on Mesa 22.3 for the entries settled in session 4: each listed one
 # differs from glemu and is explained by its entry alone; each near miss agrees.
 _CE = ("glNewList", (1, E.GL_COMPILE_AND_EXECUTE))
@@ -289,14 +264,6 @@ SETTLED = {
             [_CE, _NORMALS, _VERTICES, ("glDrawArrays", (E.GL_TRIANGLES, 0, 1)), _END_LIST],
         ],
     ),
-    "color-material-change-with-pending-color": (
-        [[_TRACK, ("glColor4f", (0, 0, 0, 0)), ("glColorMaterial", (E.GL_BACK, E.GL_SPECULAR))]],
-        [
-            [_TRACK, ("glColor4f", (0, 0, 0, 0)), _BEGIN, _END]
-            + [("glColorMaterial", (E.GL_BACK, E.GL_SPECULAR))],
-            [("glColor4f", (0, 0, 0, 0)), ("glColorMaterial", (E.GL_BACK, E.GL_SPECULAR))],
-        ],
-    ),
     "draw-inside-list-primitive": (
         [
             [_CE, ("glBegin", (E.GL_QUADS,)), _POINTS, ("glLineWidth", (2,)), _END, _END_LIST],
@@ -333,21 +300,6 @@ SETTLED = {
             + [_END_LIST, ("glCallList", (1,)), _READ_AMBIENT],
         ],
     ),
-    "list-primitive-material-of-a-tracked-term": (
-        [
-            [_TRACK, _CE, ("glBegin", (E.GL_QUADS,)), _BACK_AMBIENT_AND_DIFFUSE, _V2, _END]
-            + [_END_LIST, _READ_BACK_AMBIENT],
-            [_TRACK, _COMPILE, ("glBegin", (E.GL_QUADS,)), _BACK_AMBIENT_AND_DIFFUSE, _V2]
-            + [_END, _END_LIST, ("glCallList", (1,)), _READ_BACK_AMBIENT],
-        ],
-        [
-            [_TRACK, _CE, _BACK_AMBIENT_AND_DIFFUSE, ("glBegin", (E.GL_QUADS,)), _V2, _END]
-            + [_END_LIST, _READ_BACK_AMBIENT],
-            [_TRACK, _CE, ("glBegin", (E.GL_QUADS,))]
-            + [("glMaterialfv", (E.GL_BACK, E.GL_SPECULAR, (0.5, 0.0, 0.0, 0.0))), _V2, _END]
-            + [_END_LIST, ("glGetMaterialfv", (E.GL_BACK, E.GL_SPECULAR))],
-        ],
-    ),
     "color3-after-color4-twice-keeps-alpha": (
         [
             [_C4, _C3, ("glColor4f", (0, 0, 0, 0.5)), _C3, _READ_COLOR],
@@ -357,6 +309,20 @@ SETTLED = {
             [_C4, _C3, _READ_COLOR],
             [_C3, _C4, _C3, _READ_COLOR],
             [_C4, _C3, _C4, _BEGIN, _END, _C3, _READ_COLOR],
+        ],
+    ),
+}
+
+# Sequences of entries glemu now follows Mesa in (they differed while glemu kept the
+# specification's values): listed ones and near misses, all agree with Mesa.
+_BACK_DIFFUSE = ("glMaterialfv", (E.GL_BACK, E.GL_DIFFUSE, (0.5, 0.5, 0.5, 0.5)))
+FOLLOWED = {
+    "color-material-change-with-pending-color": (
+        [[_TRACK, ("glColor4f", (0, 0, 0, 0)), ("glColorMaterial", (E.GL_BACK, E.GL_SPECULAR))]],
+        [
+            [_TRACK, ("glColor4f", (0, 0, 0, 0)), _BEGIN, _END]
+            + [("glColorMaterial", (E.GL_BACK, E.GL_SPECULAR))],
+            [("glColor4f", (0, 0, 0, 0)), ("glColorMaterial", (E.GL_BACK, E.GL_SPECULAR))],
         ],
     ),
     "color-material-enable-after-material": (
@@ -382,7 +348,37 @@ SETTLED = {
             [_AMBIENT, _BEGIN, _TRACK, _END, _READ_AMBIENT],
         ],
     ),
+    "list-primitive-material-of-a-tracked-term": (
+        [
+            [_TRACK, _CE, ("glBegin", (E.GL_QUADS,)), _BACK_AMBIENT_AND_DIFFUSE, _V2, _END]
+            + [_END_LIST, _READ_BACK_AMBIENT],
+            [_TRACK, _COMPILE, ("glBegin", (E.GL_QUADS,)), _BACK_AMBIENT_AND_DIFFUSE, _V2]
+            + [_END, _END_LIST, ("glCallList", (1,)), _READ_BACK_AMBIENT],
+        ],
+        [
+            [_TRACK, _CE, _BACK_AMBIENT_AND_DIFFUSE, ("glBegin", (E.GL_QUADS,)), _V2, _END]
+            + [_END_LIST, _READ_BACK_AMBIENT],
+            [_TRACK, _CE, ("glBegin", (E.GL_QUADS,))]
+            + [("glMaterialfv", (E.GL_BACK, E.GL_SPECULAR, (0.5, 0.0, 0.0, 0.0))), _V2, _END]
+            + [_END_LIST, ("glGetMaterialfv", (E.GL_BACK, E.GL_SPECULAR))],
+        ],
+    ),
+    "pop-lighting-keeps-later-materials": (
+        [
+            [("glPushAttrib", (E.GL_LIGHTING_BIT,)), _BACK_DIFFUSE, ("glPopAttrib", ())]
+            + [("glGetMaterialfv", (E.GL_BACK, E.GL_DIFFUSE))],
+        ],
+        [],
+    ),
 }
+
+
+@pytest.mark.parametrize("entry", sorted(FOLLOWED))
+def test_entries_glemu_follows_now_agree_with_mesa(mesa_unchecked, entry):
+    listed, near_misses = FOLLOWED[entry]
+    sequences = listed + near_misses
+    assert Differ(mesa_unchecked).mismatches(sequences) == [None] * len(sequences)
+    assert next(d for d in load() if d.id == entry).follows == "mesa"
 
 
 @pytest.mark.parametrize("entry", sorted(SETTLED))

@@ -12,6 +12,7 @@ LIGHTING_PROBES = [
     "lighting_errors",
     "materials_and_color_material",
     "push_and_pop_attributes",
+    "color_material_waits_for_a_flush",
 ]
 
 

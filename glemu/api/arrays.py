@@ -29,6 +29,7 @@ from .command import (
     validate_state,
 )
 from .convert import GL_DTYPES, floats
+from .flush import flush_current
 from .vertex import PRIMITIVE_MODES, VARIANTS, edge_flag_value
 
 _INTEGER_TYPES = (
@@ -327,6 +328,8 @@ def _draw_indices(ctx: Context, mode: int, indices: np.ndarray, indexed: bool) -
     compiled=False,
 )
 def draw_arrays(ctx: Context, mode: int, first: int, count: int) -> None:
+    if ctx.compiling is None:
+        flush_current(ctx)
     if not _validated(ctx, _draw_error(ctx, mode, count)):
         return
     _draw_indices(ctx, mode, np.arange(first, first + count, dtype=np.int64), indexed=False)
@@ -354,6 +357,8 @@ def _convert_draw_elements(mode: Any, count: Any, kind: Any, indices: Any) -> tu
 
 @gl_command("glDrawElements", convert=_convert_draw_elements, compiled=False)
 def draw_elements(ctx: Context, mode: int, count: int, kind: int, indices: Any) -> None:
+    if ctx.compiling is None:
+        flush_current(ctx)
     if not _validated(ctx, _draw_error(ctx, mode, count, kind)):
         return
     _draw_indices(ctx, mode, indices, indexed=True)

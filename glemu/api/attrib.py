@@ -14,7 +14,7 @@ from .. import enums as E
 from .. import state as S
 from ..context import Context
 from .command import gl_command
-from .lighting import sync_color_material
+from .flush import flush_current
 
 MAX_ATTRIB_STACK_DEPTH = 16
 MAX_CLIENT_ATTRIB_STACK_DEPTH = 16
@@ -108,8 +108,8 @@ def push_attrib(ctx: Context, mask: int) -> None:
     if len(ctx.attrib_stack) >= MAX_ATTRIB_STACK_DEPTH:
         ctx.set_error(E.GL_STACK_OVERFLOW)
         return
-    if mask & E.GL_LIGHTING_BIT:
-        sync_color_material(ctx)
+    if mask & (E.GL_CURRENT_BIT | E.GL_LIGHTING_BIT):
+        flush_current(ctx)
     ctx.attrib_stack.append(_snapshot(ctx, mask))
 
 
@@ -122,6 +122,8 @@ def pop_attrib(ctx: Context) -> None:
         for name, value in groups.items():
             setattr(ctx, name, value)
         ctx.enabled.update(caps)
+        if "current" in groups:  # Mesa's current values, restored (api/flush.py)
+            ctx.waiting.flushed_color = ctx.current.color
 
 
 @gl_command("glPushClientAttrib", convert=lambda mask: (int(mask) & 0xFFFFFFFF,), compiled=False)

@@ -279,11 +279,13 @@ def _replay_store(ctx: Context, run: tuple) -> None:
     current values and materials stay as they were (measured)."""
     current = ctx.current_values()
     materials = list(ctx.lighting.materials)
+    waiting = list(ctx.waiting.materials)
     for command, args in run:
         command.execute(ctx, args)
     for name, values in current.items():
         setattr(ctx.current, name, values)
     ctx.lighting.materials[:] = materials
+    ctx.waiting.materials[:] = waiting  # nor does it leave any in vbo's vertex (api/flush.py)
 
 
 STORE_WITHOUT_CURRENT_UPDATE = Command(

@@ -15,6 +15,7 @@ from ..context import Context, _current, current_context
 from ..lighting import FACES, MATERIAL_TERMS, MATERIAL_WIDTH, material_change
 from .command import compile_error, flush_list_vertices, gl_command, run_compiled_primitives
 from .convert import components
+from .flush import copy_color_to_material, flush_current, tracked_terms
 from .queries import round_half_away, scaled_to_int
 
 _INT_TO_FLOAT = 1.0 / 4294967295.0
@@ -216,11 +217,17 @@ def _material(name: str, vector: bool, integer: bool):
                 lighting.materials[f] = replace(lighting.materials[f], color_indexes=values)
             return
         change = material_change(face, pname, values)
-        if ctx.enabled[E.GL_COLOR_MATERIAL]:
+        compiling = ctx.compiling
+        # vbo_save keeps a list primitive's glMaterial with its vertices, unmasked: playing
+        # the list sets the tracked terms too (measured).
+        in_list_primitive = compiling is not None and compiling.primitive_open
+        if ctx.enabled[E.GL_COLOR_MATERIAL] and not in_list_primitive:
             change = _untracked(change, ctx.lighting)
             if change is None:
                 return
         ctx.change_material(change)
+        if ctx.vertex_sink is None and ctx.compiling is None:
+            ctx.waiting.materials.append(change)  # until a flush writes it again (api/flush.py)
 
     material.__name__ = material.__qualname__ = name
     return material
@@ -259,33 +266,11 @@ def _untracked(change: tuple, lighting: S.LightingState) -> tuple | None:
     diffuse is tracked still sets the back one); None when nothing is left."""
     kept = list(change)
     for f in FACES[lighting.color_material_face]:
-        for term in _tracked_terms(lighting.color_material_mode):
+        for term in tracked_terms(lighting.color_material_mode):
             start = f * MATERIAL_WIDTH + MATERIAL_TERMS[term]
             for at in (start, 2 * MATERIAL_WIDTH + start):  # the values and their flags
                 kept[at : at + 4] = (0.0,) * 4
     return tuple(kept) if any(kept[2 * MATERIAL_WIDTH :]) else None
-
-
-def _tracked_terms(mode: int) -> tuple:
-    return (E.GL_AMBIENT, E.GL_DIFFUSE) if mode == E.GL_AMBIENT_AND_DIFFUSE else (mode,)
-
-
-def sync_color_material(ctx: Context) -> None:
-    """While GL_COLOR_MATERIAL is on, the tracked terms follow the current color; they are
-    copied into the material state whenever that state is read or the tracking changes."""
-    if not ctx.enabled[E.GL_COLOR_MATERIAL]:
-        return
-    lighting = ctx.lighting
-    names = {
-        E.GL_AMBIENT: "ambient",
-        E.GL_DIFFUSE: "diffuse",
-        E.GL_SPECULAR: "specular",
-        E.GL_EMISSION: "emission",
-    }
-    terms = [names[t] for t in _tracked_terms(lighting.color_material_mode)]
-    color = tuple(ctx.current.color)
-    for f in FACES[lighting.color_material_face]:
-        lighting.materials[f] = replace(lighting.materials[f], **dict.fromkeys(terms, color))
 
 
 def _material_value(ctx: Context, face: int, pname: int) -> tuple | None:
@@ -296,7 +281,7 @@ def _material_value(ctx: Context, face: int, pname: int) -> tuple | None:
     ):
         ctx.set_error(E.GL_INVALID_ENUM)
         return None
-    sync_color_material(ctx)
+    flush_current(ctx)
     material = ctx.lighting.materials[0 if face == E.GL_FRONT else 1]
     return {
         E.GL_AMBIENT: material.ambient,
@@ -371,6 +356,12 @@ def color_material(ctx: Context, face: int, mode: int) -> None:
     if face not in FACES or mode not in _COLOR_MATERIAL_MODES:
         ctx.set_error(E.GL_INVALID_ENUM)
         return
-    sync_color_material(ctx)
-    ctx.lighting.color_material_face = face
-    ctx.lighting.color_material_mode = mode
+    lighting = ctx.lighting
+    if (face, mode) == (lighting.color_material_face, lighting.color_material_mode):
+        return
+    lighting.color_material_face = face
+    lighting.color_material_mode = mode
+    if ctx.enabled[E.GL_COLOR_MATERIAL]:
+        # Mesa flushes under the new tracking, then copies the color into it.
+        flush_current(ctx)
+        copy_color_to_material(ctx, ctx.waiting.flushed_color)

@@ -11,6 +11,7 @@ from .. import state as S
 from ..batch import VertexBatch
 from ..context import Context
 from .command import CompilingList, flush_list_vertices, gl_command, run_compiled_primitives
+from .flush import flush_current
 from .list_batches import fuse_batches
 from .queries import refused_in_begin
 
@@ -62,6 +63,7 @@ def new_list(ctx: Context, name: int, mode: int) -> None:
     if ctx.compiling is not None:  # checked first, as Mesa's save_NewList does
         ctx.set_error(E.GL_INVALID_OPERATION)
         return
+    flush_current(ctx)
     if name <= 0:
         ctx.set_error(E.GL_INVALID_VALUE)
         return
@@ -111,6 +113,8 @@ def execute_list(ctx: Context, name: int) -> None:
 
 @gl_command("glCallList", convert=lambda name: (int(name),), allowed_in_begin=True)
 def call_list(ctx: Context, name: int) -> None:
+    if ctx.list_depth == 0:  # a list's own glCallList does not flush (Mesa's execute_list)
+        flush_current(ctx)
     if name == 0:  # Mesa: "glCallList(list==0)"
         ctx.set_error(E.GL_INVALID_VALUE)
         return

@@ -5,7 +5,7 @@ from __future__ import annotations
 from .. import enums as E
 from ..context import Context
 from .command import gl_command
-from .lighting import sync_color_material
+from .flush import copy_color_to_material, flush_current
 from .queries import refused_in_begin
 
 CLIENT_ARRAYS = (
@@ -29,9 +29,23 @@ def _set_capability(ctx: Context, cap: int, value: bool) -> None:
     if cap not in ctx.enabled:
         ctx.set_error(E.GL_INVALID_ENUM)
         return
-    if cap == E.GL_COLOR_MATERIAL and not value:
-        sync_color_material(ctx)  # the material keeps the color it tracked last
+    if cap == E.GL_COLOR_MATERIAL and value != ctx.enabled[cap]:
+        _switch_color_material(ctx, value)
+        return
     ctx.enabled[cap] = value
+
+
+def _switch_color_material(ctx: Context, on: bool) -> None:
+    """As measured on Mesa 22.3 (api/flush.py): enabled, the color as last flushed is copied
+    into the tracked terms, then the vbo vertex is flushed (so a glMaterial waiting there
+    wins); disabled, the flush comes first, while the color is still tracked."""
+    if on:
+        copy_color_to_material(ctx, ctx.waiting.flushed_color)
+        ctx.enabled[E.GL_COLOR_MATERIAL] = True
+        flush_current(ctx)
+    else:
+        flush_current(ctx)
+        ctx.enabled[E.GL_COLOR_MATERIAL] = False
 
 
 @gl_command("glEnable", convert=_enum)

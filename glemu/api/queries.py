@@ -17,6 +17,7 @@ from .. import enums as E
 from .. import state as S
 from ..context import Context
 from .command import gl_command
+from .flush import flush_current
 
 INT, ENUM, BOOL, FLOAT, NORMALIZED, MATRIX = "int", "enum", "bool", "float", "normalized", "matrix"
 
@@ -215,6 +216,18 @@ def _boolean_byte(value: Any) -> int:
     return int(value) & 0xFF
 
 
+# The current values: a glGet of one flushes Mesa's vbo vertex (api/flush.py).
+_CURRENT_VALUES = frozenset(
+    {
+        E.GL_CURRENT_COLOR,
+        E.GL_CURRENT_NORMAL,
+        E.GL_CURRENT_TEXTURE_COORDS,
+        E.GL_CURRENT_INDEX,
+        E.GL_EDGE_FLAG,
+    }
+)
+
+
 def get_values(ctx: Context, pname: int, as_type: str) -> np.ndarray | None:
     """The state value ``pname`` converted for glGet{as_type}v, flat; None (and
     GL_INVALID_ENUM) for an unknown name."""
@@ -223,6 +236,8 @@ def get_values(ctx: Context, pname: int, as_type: str) -> np.ndarray | None:
         ctx.set_error(E.GL_INVALID_ENUM)
         return None
     getter, kind = entry
+    if pname in _CURRENT_VALUES:
+        flush_current(ctx)
     values = getter(ctx)
     if kind in (FLOAT, NORMALIZED, MATRIX) and pname not in _KEPT_IN_DOUBLE:
         values = np.asarray(values, np.float64).astype(np.float32).tolist()  # Mesa's GLfloat

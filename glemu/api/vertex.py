@@ -19,6 +19,7 @@ from ..lighting import apply_material_change
 from ..pipeline import begin_primitive, draw, end_primitive
 from .command import Command, gl_command
 from .convert import TYPE_SUFFIXES, components, floats, to_float
+from .flush import flush_current
 
 PRIMITIVE_MODES = frozenset(
     {
@@ -41,10 +42,21 @@ def begin(ctx: Context, mode: int) -> None:
     if mode not in PRIMITIVE_MODES:
         ctx.set_error(E.GL_INVALID_ENUM)
         return
+    # GL_COLOR_MATERIAL lights a primitive whose vertices take no glColor with the material
+    # (api/flush.py), so a glColor given between primitives starts a new run, whose color
+    # the draw tells from a color given in the primitive (pipeline._draw_triangles).
+    new_run = (
+        ctx.current.color is not ctx.waiting.flushed_color
+        and ctx.enabled[E.GL_COLOR_MATERIAL]
+        and ctx.enabled[E.GL_LIGHTING]
+    )
+    if ctx.compiling is None:
+        flush_current(ctx)
     ctx.primitive_mode = mode
     # Only the program's own primitives continue a run: a list's are resolved once and
     # replayed (batch.Segment.resolve), which a run of them would undo.
-    run = begin_primitive(ctx, mode, continuable=ctx.compiling is None and ctx.list_depth == 0)
+    continuable = ctx.compiling is None and ctx.list_depth == 0
+    run = begin_primitive(ctx, mode, continuable, new_run)
     ctx.open_run = run
     ctx.batch = run.batch
     if ctx.compiling is None:
@@ -79,6 +91,7 @@ def _append_segment(ctx: Context, segment: Segment) -> None:
     _set_current_values(ctx, segment)
     for change in segment.material_changes():
         apply_material_change(ctx.lighting, change)
+        ctx.waiting.materials.append(change)  # as Mesa's vbo vertex keeps it (api/flush.py)
 
 
 APPEND_SEGMENT = Command("vertices", _append_segment, allowed_in_begin=True)
@@ -334,6 +347,7 @@ def _rect_variant(name: str, suffix: str, vector: bool) -> Callable[..., None]:
 
 @gl_command("glRect", convert=lambda *corners: tuple(float(c) for c in corners))
 def _draw_rect(ctx: Context, x1: float, y1: float, x2: float, y2: float) -> None:
+    flush_current(ctx)
     batch = VertexBatch()
     batch.positions.extend((x1, y1, 0.0, 1.0, x2, y1, 0.0, 1.0, x2, y2, 0.0, 1.0, x1, y2, 0.0, 1.0))
     draw(ctx, E.GL_POLYGON, batch.resolve(ctx.current_values()))

@@ -7,7 +7,7 @@ or ``glemu-bug`` (glemu is wrong and is to be fixed; listed so that the tester r
 rather than fails on it). An entry the tester can meet has ``calls`` and ``when``: the
 commands that trigger it and a Python expression over their ``name``, ``args`` and what
 :func:`tracking.scopes` says of the state the sequence built up to the call (``list_mode``,
-``grows_list_format``, ``vertex_array``, ``material_pending``; GL enum names are in scope).
+``grows_list_format``, ``vertex_array``; GL enum names are in scope).
 ``conformance/MESA_DEVIATIONS.md`` is generated from the list (:func:`page`).
 """
 

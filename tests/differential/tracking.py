@@ -23,14 +23,6 @@ decides whether a listed deviation shows. :func:`scopes` gives, for each call:
   it sets a material term a glMaterial in them set before a vertex since vbo_save last
   flushed them: GL_COMPILE_AND_EXECUTE's save_Materialfv executes the glMaterial before it
   flushes (and so executes) them, so the primitives' value wins (measured).
-- ``material_tracked``: at a glMaterial compiled into a list's primitive, that it sets a
-  term GL_COLOR_MATERIAL tracks, COLOR_MATERIAL maybe on.
-- ``material_pending``: a glEnable(GL_COLOR_MATERIAL) may find, in the vbo module's
-  vertex, a glMaterial value of a term it will track, given outside glBegin/glEnd (or in
-  one without a vertex after it) since the last command that flushes current values (the
-  ones :meth:`Tracker.execute` names, measured one by one), and COLOR_MATERIAL may be off.
-- ``color_pending``: a glColorMaterial may find a glColor waiting there, COLOR_MATERIAL
-  maybe on.
 - ``color_alpha_kept``: at a glColor of three components given as floats, that the glColor
   calls since the last glBegin changed vbo's color size from four to three and back to
   four (Mesa then keeps the alpha; measured: a glGet between does not reset it).
@@ -64,7 +56,6 @@ _FACES = {E.GL_FRONT: (0,), E.GL_BACK: (1,), E.GL_FRONT_AND_BACK: (0, 1)}
 _COLOR_TERMS = (E.GL_AMBIENT, E.GL_DIFFUSE, E.GL_SPECULAR, E.GL_EMISSION)
 _MATERIAL_PNAMES = (*_COLOR_TERMS, E.GL_AMBIENT_AND_DIFFUSE, E.GL_SHININESS, E.GL_COLOR_INDEXES)
 _SET_TERMS = (*_COLOR_TERMS, E.GL_SHININESS)  # those vbo_save keeps with the vertices
-_EVERY_TERM = frozenset((face, term) for face in (0, 1) for term in _COLOR_TERMS)
 
 # Commands GL executes at once while a list is compiled (GL 2.1 section 5.4), as glemu's
 # gl_command(compiled=False) marks them; they do not flush vbo_save's vertices.
@@ -81,16 +72,6 @@ _NOT_COMPILED = _POINTER_NAMES | {
     "glPixelStorei",
     "glReadPixels",
 }
-_CURRENT_VALUE_PNAMES = frozenset(
-    {
-        E.GL_CURRENT_COLOR,
-        E.GL_CURRENT_NORMAL,
-        E.GL_CURRENT_TEXTURE_COORDS,
-        E.GL_CURRENT_INDEX,
-        E.GL_EDGE_FLAG,
-    }
-)
-_STATE_GETTERS = frozenset({"glGetBooleanv", "glGetIntegerv", "glGetFloatv", "glGetDoublev"})
 _POINTER_ARRAYS = {
     "glVertexPointer": E.GL_VERTEX_ARRAY,
     "glColorPointer": E.GL_COLOR_ARRAY,
@@ -196,14 +177,7 @@ class Tracker:
         self.enabled_arrays: set[int] = set()
         self.client_stack: list[tuple[set, dict] | None] = []
         self.array_sizes = {array: 4 for array in _POINTER_ARRAYS.values()}
-        # Color material: surely on, maybe on, the (face, term) pairs it tracks; the
-        # glMaterial terms and whether a glColor wait in the vbo vertex.
-        self.color_material = False
-        self.maybe_color_material = False
-        self.color_pending = False
         self.color_sizes: list[int] = []  # of the glColor calls since a glBegin, each change
-        self.tracked = _tracked(E.GL_FRONT_AND_BACK, E.GL_AMBIENT_AND_DIFFUSE)
-        self.pending: set = set()
 
     def scope(self, call: Call) -> dict[str, Any]:
         """What the conditions see of ``call``, made now (kept in :attr:`seen`: a line
@@ -222,17 +196,6 @@ class Tracker:
                 "material_before_flush": name.startswith("glMaterial")
                 and not self.list_primitive
                 and bool(_material_terms(args, _SET_TERMS) & self.stored_materials),
-                "material_tracked": name.startswith("glMaterial")
-                and self.list_primitive
-                and self.maybe_color_material
-                and bool(_material_terms(args) & self.tracked),
-                "material_pending": name == "glEnable"
-                and int(args[0]) == E.GL_COLOR_MATERIAL
-                and not self.color_material
-                and bool(self.pending & self.tracked),
-                "color_pending": name == "glColorMaterial"
-                and self.maybe_color_material
-                and self.color_pending,
                 "color_alpha_kept": _attribute(name) == ("color", 3)
                 and not self.inside
                 and self.color_sizes[-3:] == [4, 3, 4],
@@ -289,8 +252,6 @@ class Tracker:
             self.list_primitive = True  # vbo_save's glBegin keeps the stored vertices
             if int(args[0]) == E.GL_LINE_LOOP:
                 self.line_loop_begin = len(self.seen) - 1
-            if executes:
-                self.pending.clear()  # the primitive's glBegin, when it runs
             return
         if not _refused_before_flush(call):
             self._flush_list_vertices()
@@ -373,42 +334,24 @@ class Tracker:
             return
         if name == "glBegin":
             if int(args[0]) in _PRIMITIVE_MODES:
-                self._flush_current()
                 self.inside = True
                 self.color_sizes = []
-        elif name in ("glDrawArrays", "glDrawElements", "glNewList") or name.startswith("glRect"):
-            self._flush_current()
-        elif name.startswith("glGetMaterial") or (
-            name in _STATE_GETTERS and int(args[0]) in _CURRENT_VALUE_PNAMES
-        ):
-            self._flush_current()
-        elif name == "glPushAttrib" and int(args[0]) & (E.GL_CURRENT_BIT | E.GL_LIGHTING_BIT):
-            self._flush_current()
         elif name == "glCallList":
-            self._flush_current()  # Mesa's glCallList flushes first; glCallLists does not
             self._call_list(int(args[0]), depth)
         elif name == "glCallLists":
             for list_name in self._list_names(args):
                 self._call_list(self.list_base + list_name, depth)
         elif name == "glListBase":
             self.list_base = int(args[0])
-        elif name.startswith("glMaterial"):
-            self.pending |= _material_terms(args)
         elif _attribute(name) is not None and name.startswith("glColor"):
-            self.color_pending = True
             size = _attribute(name)[1]  # type: ignore[index]
             if self.color_sizes[-1:] != [size]:
                 self.color_sizes.append(size)
-        elif name == "glColorMaterial":
-            if int(args[0]) in _FACES and int(args[1]) in (*_COLOR_TERMS, E.GL_AMBIENT_AND_DIFFUSE):
-                self.tracked = _tracked(int(args[0]), int(args[1]))
-                if self.color_material:
-                    self._flush_current()  # Mesa applies the new tracking at once
-        elif name in ("glEnable", "glDisable", "glEnableClientState", "glDisableClientState"):
-            self._set_capability(int(args[0]), name in ("glEnable", "glEnableClientState"))
-        elif name == "glPopAttrib":  # restores what was pushed: not followed
-            self.color_material, self.maybe_color_material = False, True
-            self.tracked = _EVERY_TERM
+        elif name in ("glEnableClientState", "glDisableClientState") or (
+            name in ("glEnable", "glDisable") and int(args[0]) in CLIENT_ARRAYS
+        ):
+            on = name in ("glEnable", "glEnableClientState")
+            (self.enabled_arrays.add if on else self.enabled_arrays.discard)(int(args[0]))
         elif (
             name == "glPushClientAttrib" and len(self.client_stack) < MAX_CLIENT_ATTRIB_STACK_DEPTH
         ):
@@ -421,23 +364,12 @@ class Tracker:
         else:
             self._client_arrays(call)
 
-    def _flush_current(self) -> None:
-        """A command that flushes the vbo vertex's values into the current state."""
-        self.pending.clear()
-        self.color_pending = False
-
     def _execute_inside(self, call: Call, depth: int = 0) -> None:
         """A call executed between glBegin and glEnd: only vertices, attributes and lists
         do anything there."""
         name, args = call
         if name == "glEnd":
             self.inside = False
-        elif _is_vertex(name) or (
-            name == "glArrayElement" and E.GL_VERTEX_ARRAY in self.enabled_arrays
-        ):
-            self.pending.clear()  # the vertex takes the material; glEnd draws it
-        elif name.startswith("glMaterial"):
-            self.pending |= _material_terms(args)
         elif name == "glCallList":
             self._call_list(int(args[0]), depth)
         elif name == "glCallLists":
@@ -458,12 +390,6 @@ class Tracker:
         array = names.array() if isinstance(names, Data | Pattern | Out) else np.asarray(names)
         return [int(n) for n in _list_names(count, kind, array)]
 
-    def _set_capability(self, cap: int, on: bool) -> None:
-        if cap == E.GL_COLOR_MATERIAL:
-            self.color_material = self.maybe_color_material = on
-        elif cap in CLIENT_ARRAYS:
-            (self.enabled_arrays.add if on else self.enabled_arrays.discard)(cap)
-
     def _client_arrays(self, call: Call) -> None:
         name, args = call
         if name in _POINTER_ARRAYS and int(args[0]) in (1, 2, 3, 4) and int(args[-2]) >= 0:
@@ -481,11 +407,6 @@ class Tracker:
                     self.array_sizes[array] = size
             if has_normal:
                 self.enabled_arrays.add(E.GL_NORMAL_ARRAY)
-
-
-def _tracked(face: int, mode: int) -> frozenset:
-    terms = (E.GL_AMBIENT, E.GL_DIFFUSE) if mode == E.GL_AMBIENT_AND_DIFFUSE else (mode,)
-    return frozenset((f, t) for f in _FACES[face] for t in terms)
 
 
 def scopes(calls: list[Call]) -> list[dict[str, Any]]:
