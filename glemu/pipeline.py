@@ -678,7 +678,25 @@ _FILL_MODES = {E.GL_FILL: FILL, E.GL_LINE: LINE, E.GL_POINT: POINT}
 # GL 2.1 section 2.6.2: edge flags mark the edges of polygons, separate triangles and separate
 # quads; every edge of a strip or fan is a boundary edge (Mesa applies the flags to those
 # too: conformance/MESA_DEVIATIONS.md).
-_FLAGGED_MODES = frozenset({E.GL_TRIANGLES, E.GL_QUADS, E.GL_POLYGON})
+# The modes whose vertices' edge flags hide edges: GL 2.1 section 2.6.2 names polygons,
+# separate triangles and quads, and llvmpipe's unfilled stage applies them to strips and fans
+# too (measured: conformance/MESA_DEVIATIONS.md, edge-flags-in-strips).
+_FLAGGED_MODES = frozenset(
+    {
+        E.GL_TRIANGLES,
+        E.GL_QUADS,
+        E.GL_POLYGON,
+        E.GL_TRIANGLE_STRIP,
+        E.GL_TRIANGLE_FAN,
+        E.GL_QUAD_STRIP,
+    }
+)
+# Any of them offsets filled polygons in llvmpipe (polygon_modes.py).
+_OFFSET_ENABLES = (
+    E.GL_POLYGON_OFFSET_FILL,
+    E.GL_POLYGON_OFFSET_LINE,
+    E.GL_POLYGON_OFFSET_POINT,
+)
 
 
 def _polygon_modes(ctx: Context) -> PolygonModes | None:
@@ -939,6 +957,6 @@ def _draw_triangles(ctx: Context, deferred: list[Deferred]) -> None:
         two_sided=shaded.two_sided,
         colors=shaded.colors,
         phong=phong,
-        offset=_offset(ctx) if ctx.enabled[E.GL_POLYGON_OFFSET_FILL] else (0.0, 0.0),
+        offset=_offset(ctx) if any(ctx.enabled[cap] for cap in _OFFSET_ENABLES) else (0.0, 0.0),
         stippled=modes is not None and modes.polygon_stipple,
     )

@@ -111,7 +111,9 @@ def draw_polygons(
         values = np.where(back, values[:, :, width : 2 * width], values[:, :, :width])
     values = values[:, :, :width].reshape(3 * m, width)
 
-    offset_on = np.array(modes.offset_modes)[mode]
+    # llvmpipe offsets a filled polygon when any of the three enables is on (measured:
+    # conformance/MESA_DEVIATIONS.md, offset-without-fill-enable); lines and points by theirs.
+    offset_on = np.array([any(modes.offset_modes), *modes.offset_modes[1:]])[mode]
     if offset_on.any():
         z = _offsets(corners, det, *modes.offset)
         with np.errstate(invalid="ignore"):

@@ -191,8 +191,7 @@ def push_and_pop_attributes(gl):
         gl.glLightModelfv(gl.GL_LIGHT_MODEL_AMBIENT, (0.5, 0.5, 0.5, 1))
         gl.glShadeModel(gl.GL_FLAT)
         gl.glEnable(gl.GL_LIGHTING)
-        # (GL_LIGHT3's enable is left alone: Mesa 22.3 does not restore light enables from
-        # GL_ENABLE_BIT; see test_lighting.py and conformance/MESA_DEVIATIONS.md.)
+        gl.glEnable(gl.GL_LIGHT3)  # GL_ENABLE_BIT alone does not restore it in Mesa 22.3
         gl.glLightfv(gl.GL_LIGHT3, gl.GL_POSITION, (1, 2, 3, 1))
         gl.glMaterialfv(gl.GL_BACK, gl.GL_EMISSION, (0.3, 0.2, 0.1, 1))
         gl.glColorMaterial(gl.GL_FRONT, gl.GL_SPECULAR)

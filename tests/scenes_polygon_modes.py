@@ -856,3 +856,52 @@ def stipple_unpacked_when_compiled(gl):
     before = _stipple(gl)
     gl.glCallList(name)
     return [before, _stipple(gl)]
+
+
+def coplanar_triangles_offset(gl):
+    """A red triangle, then a green one in the same plane offset towards the eye (GL_LESS:
+    green wins only if it was offset), with each offset enable on alone, then with none:
+    the pixel at the middle of each (a 32 x 32 window)."""
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glPolygonOffset(-2, -4)
+    enables = (gl.GL_POLYGON_OFFSET_FILL, gl.GL_POLYGON_OFFSET_LINE, gl.GL_POLYGON_OFFSET_POINT)
+    pixels = []
+    for enable in (*enables, None):
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+        for color, offset in (((1, 0, 0), None), ((0, 1, 0), enable)):
+            if offset is not None:
+                gl.glEnable(offset)
+            gl.glBegin(gl.GL_TRIANGLES)
+            gl.glColor3f(*color)
+            gl.glVertex3f(-0.9, -0.9, 0.0)
+            gl.glVertex3f(0.9, -0.9, 0.5)
+            gl.glVertex3f(0.0, 0.9, -0.5)
+            gl.glEnd()
+        if enable is not None:
+            gl.glDisable(enable)
+        pixels.append(list(bytes(gl.glReadPixels(16, 16, 1, 1, gl.GL_RGB, gl.GL_UNSIGNED_BYTE))))
+    return pixels
+
+
+def _edge_flagged_strips_and_fans(gl, flags):
+    """Strips and fans in GL_LINE mode with the edge flags ``flags`` cycled over their
+    vertices (llvmpipe hides the edges from flagged-off vertices in them too)."""
+    gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_LINE)
+    _pixels(gl, 48, 32)
+    for mode, points in (
+        (gl.GL_TRIANGLE_STRIP, [(2, 2), (3, 29), (12, 3), (14, 28), (22, 2)]),
+        (gl.GL_TRIANGLE_FAN, [(36, 16), (46, 3), (46, 29), (30, 30), (26, 4)]),
+        (gl.GL_QUAD_STRIP, [(24, 10), (24, 20), (30, 11), (29, 21)]),
+    ):
+        _shape(gl, mode, points, edges=flags)
+    gl.glEdgeFlag(gl.GL_TRUE)
+
+
+@scene(48, 32)
+def edge_flags_alternating_in_strips_and_fans(gl):
+    _edge_flagged_strips_and_fans(gl, [False, True, False])
+
+
+@scene(48, 32)
+def edge_flags_one_in_three_in_strips_and_fans(gl):
+    _edge_flagged_strips_and_fans(gl, [False, False, True])

@@ -28,19 +28,6 @@ def test_lighting_scene_matches_mesa(mesa, name):
     assert_matches_mesa(mesa, f"scenes_lighting:{name}", width, height)
 
 
-def test_enable_bit_restores_light_enables():
-    """GL 2.1 table 6.8: GL_ENABLE_BIT saves every enable, LIGHTi included (Mesa 22.3 does
-    not restore those: conformance/MESA_DEVIATIONS.md)."""
-    import glemu
-    import glemu.GL as gl
-
-    glemu.Context(4, 4).make_current()
-    gl.glPushAttrib(gl.GL_ENABLE_BIT)
-    gl.glEnable(gl.GL_LIGHT3)
-    gl.glPopAttrib()
-    assert gl.glIsEnabled(gl.GL_LIGHT3) == 0
-
-
 def test_infinite_normals_light_without_warnings():
     """GL leaves the result of an infinite normal undefined; glemu must not raise (a
     program run with warnings as errors would stop). Found by tests/fuzz_raster.py."""

@@ -99,7 +99,10 @@ def _snapshot(ctx: Context, mask: int) -> list[tuple[int, dict[str, Any], dict[i
                 )
             )
     if mask & E.GL_ENABLE_BIT:
-        saved.append((E.GL_ENABLE_BIT, {}, dict(ctx.enabled)))
+        # Mesa 22.3 restores the lights' enables with GL_LIGHTING_BIT only (measured;
+        # conformance/MESA_DEVIATIONS.md: enable-bit-light-enables).
+        enables = {cap: on for cap, on in ctx.enabled.items() if cap not in _LIGHTS}
+        saved.append((E.GL_ENABLE_BIT, {}, enables))
     return saved
 
 

@@ -1,4 +1,4 @@
-"""The Red Book's colormat.c: glMaterial diffuse, then glColorMaterial and glEnable(GL_COLOR_MATERIAL); the material's diffuse until a new color."""
+"""Red Book colormat.c: glMaterial, then GL_COLOR_MATERIAL on; the material until a new color."""
 
 from OpenGL.GL import *
 
