@@ -1,16 +1,22 @@
 """Serve glemu under PyOpenGL's module names, so that unchanged programs draw with glemu.
 
-After :func:`install`, ``import OpenGL.GL``, ``from OpenGL.GLUT import *`` and the like give
-glemu's modules. A finder on ``sys.meta_path`` answers for ``OpenGL.*``: the modules in
-``ALIASES`` resolve to glemu's own module objects (so ``OpenGL.GL is glemu.GL``), imported
-when the program first imports them; GL extension modules (``OpenGL.GL.ARB.multitexture``,
-``OpenGL.GL.EXT.framebuffer_object``, ...) resolve to stand-ins that report the extension
-missing, so programs probing for one take their fallback branch. Any other ``OpenGL.*``
-import fails with ``ModuleNotFoundError`` naming what glemu lacks.
+After :func:`install`, ``import OpenGL.GL``, ``from OpenGL.GLUT import *`` and the other
+modules of PyOpenGL's tree that programs import give glemu's. A finder on
+``sys.meta_path`` answers for ``OpenGL.*``: the modules in ``ALIASES`` resolve to glemu's
+own module objects (``OpenGL.GL is glemu.GL``; the rest of the tree is
+:mod:`glemu.pyopengl`), imported when the program first imports them; ``PACKAGES`` are
+packages with nothing of their own; the version and extension modules
+(``OpenGL.GL.VERSION.GL_1_5``, ``OpenGL.GL.ARB.multitexture``, their raw forms) are made
+from the GL registry (:mod:`glemu.pyopengl.features`). Any other ``OpenGL.*`` import fails
+with ``ModuleNotFoundError`` naming it.
 
-The ``OpenGL`` package carries PyOpenGL's switches. ``OpenGL.ERROR_CHECKING`` is read when
-``OpenGL.GL`` is first imported, as PyOpenGL reads it: ``False`` then stops glemu raising
-``GLError`` after each call (``glGetError`` still reports).
+The ``OpenGL`` package carries PyOpenGL's configuration flags, read from the
+``PYOPENGL_<NAME>`` environment variables as PyOpenGL 4.0 reads them. They are read once,
+when the first module that uses them is imported (``OpenGL.GL`` or any other but
+``OpenGL._bytes``, ``version``, ``dispatch`` and ``extensions``), as PyOpenGL does; a flag
+changed later has no effect and warns, as in PyOpenGL 4.0. glemu acts on
+``ERROR_CHECKING``: ``False`` stops it raising ``GLError`` after each call
+(``glGetError`` still reports). The others are carried for programs that set or read them.
 """
 
 from __future__ import annotations
@@ -19,12 +25,15 @@ import importlib
 import importlib.abc
 import importlib.machinery
 import importlib.util
+import os
 import re
 import sys
 import types
+import warnings
 from typing import Any
 
 from .api.command import Settings
+from .pyopengl.version import __version__ as PYOPENGL_VERSION
 
 # PyOpenGL's module -> the glemu module that stands in for it.
 ALIASES: dict[str, str] = {
@@ -34,13 +43,37 @@ ALIASES: dict[str, str] = {
     "OpenGL.GLUT.freeglut": "glemu.GLUT",
     "OpenGL.GLUT.special": "glemu.GLUT",
     "OpenGL.GLUT.fonts": "glemu.GLUT",
-    "OpenGL.error": "glemu.errors",
-    "OpenGL.arrays": "glemu._pyopengl_arrays",
-    "OpenGL.arrays.vbo": "glemu._pyopengl_arrays",
+    "OpenGL.GL.shaders": "glemu.pyopengl.shaders",
+    "OpenGL.GLE": "glemu.pyopengl.gle",
+    "OpenGL.error": "glemu.pyopengl.error",
+    "OpenGL.constants": "glemu.pyopengl.constants",
+    "OpenGL._bytes": "glemu.pyopengl._bytes",
+    "OpenGL.arrays": "glemu.pyopengl.arrays",
+    "OpenGL.arrays.vbo": "glemu.pyopengl.arrays",
+    "OpenGL.arrays.arraydatatype": "glemu.pyopengl.arrays",
+    "OpenGL.arrays.numpymodule": "glemu.pyopengl.arrays",
+    "OpenGL.extensions": "glemu.pyopengl.extensions",
+    "OpenGL.platform": "glemu.pyopengl.platform",
+    "OpenGL.dispatch": "glemu.pyopengl.dispatch",
+    "OpenGL.version": "glemu.pyopengl.version",
+    "OpenGL.raw.GL._types": "glemu.pyopengl.constants",
+    "OpenGL.raw.GLU": "glemu.GLU",
+    "OpenGL.raw.GLUT": "glemu.GLUT",
+    "OpenGL.raw.GLUT.constants": "glemu.GLUT.constants",
+    "OpenGL.raw.GLE": "glemu.pyopengl.gle",
 }
+# Packages that hold nothing themselves, as PyOpenGL's hold nothing a program uses.
+PACKAGES = ("OpenGL.raw", "OpenGL.raw.GL", "OpenGL.GL.VERSION", "OpenGL.raw.GL.VERSION")
+# OpenGL[.raw].GL.<VENDOR>[.<module>]: a vendor's extensions, or a version or extension.
+_FEATURE = re.compile(r"OpenGL\.(?:raw\.)?GL\.([A-Z0-9]+)(?:\.(\w+))?$")
+# Imports that read no flag in PyOpenGL 4.0 (the rest read them all, once).
+_BEFORE_FLAGS = ("OpenGL._bytes", "OpenGL.version", "OpenGL.dispatch", "OpenGL.extensions")
+# What a bare ``import OpenGL`` of PyOpenGL loads (3.1 and 4.0), and its pure-Python text
+# helpers: with only these loaded, install() takes the package over.
+_BARE_IMPORT = ("OpenGL.plugins", "OpenGL.version", "OpenGL._rawfinder", "OpenGL._bytes")
 
-# PyOpenGL's module-level switches and their defaults (PyOpenGL 3.1).
-SWITCHES: dict[str, Any] = {
+# PyOpenGL 4.0's configuration flags and their defaults.
+FLAGS: dict[str, bool] = {
     "ERROR_CHECKING": True,
     "ERROR_LOGGING": False,
     "ERROR_ON_COPY": False,
@@ -51,78 +84,60 @@ SWITCHES: dict[str, Any] = {
     "SIZE_1_ARRAY_UNPACK": True,
     "USE_ACCELERATE": True,
     "CONTEXT_CHECKING": False,
+    "ERROR_DEBUG_OUTPUT": True,
     "FULL_LOGGING": False,
     "ALLOW_NUMPY_SCALARS": False,
     "UNSIGNED_BYTE_IMAGES_AS_STRING": True,
     "MODULE_ANNOTATIONS": False,
+    "TYPE_ANNOTATIONS": False,
 }
 
-# OpenGL.GL.<VENDOR>.<extension>, as PyOpenGL names its extension modules.
-_EXTENSION = re.compile(r"OpenGL\.GL\.([A-Z0-9]+)(?:\.(\w+))?$")
-PYOPENGL_VERSION = "3.1.10"  # the PyOpenGL whose conventions glemu follows
+
+def environ_flag(name: str, default: bool) -> bool:
+    """A flag from ``PYOPENGL_<NAME>`` as PyOpenGL 4.0 reads it: set, it is true only for
+    ``1`` or ``true`` (any case); unset, the default."""
+    value = os.environ.get(f"PYOPENGL_{name.upper()}")
+    return default if value is None else value.lower() in ("1", "true")
 
 
-def _unavailable(name: str, extension: str) -> Any:
-    """A command of an extension glemu lacks: false, and an error naming both when called
-    (glemu.GL's stand-in for unimplemented commands, with the extension in its message)."""
-    from .errors import NullFunctionError
-    from .GL import _Unimplemented
-
-    class Unavailable(_Unimplemented):
-        def __call__(self, *args: Any, **kwargs: Any) -> Any:
-            raise NullFunctionError(
-                f"{name} is not implemented by glemu ({extension} is not available)"
-            )
-
-    return Unavailable(name)
-
-
-def _camel(name: str) -> str:
-    return "".join(part[:1].upper() + part[1:] for part in name.split("_"))
-
-
-class _ExtensionModule(types.ModuleType):
-    """``OpenGL.GL.ARB.multitexture`` and the like: ``glInitMultitextureARB()`` is False,
-    and every ``gl*`` name asked for is an unavailable command. Its ``GL_*`` constants are
-    taken from glemu's enums when glemu knows them."""
-
-    def __init__(self, name: str, vendor: str, extension: str) -> None:
-        super().__init__(name, f"glemu: the GL extension GL_{vendor}_{extension} is not available")
-        self._label = f"GL_{vendor}_{extension}"
-        init_name = f"glInit{_camel(extension)}{vendor}"
-        setattr(self, init_name, lambda: False)
-        self.__all__ = [init_name]
-
-    def __getattr__(self, name: str) -> Any:
-        if name.startswith("gl"):
-            return _unavailable(name, self._label)
-        if name.startswith("GL_"):
-            from . import enums
-
-            if hasattr(enums, name):
-                return getattr(enums, name)
-        raise AttributeError(f"{self._label} has no {name} in glemu (module {self.__name__})")
-
-
-class _VendorPackage(types.ModuleType):
-    """``OpenGL.GL.ARB``: a package whose submodules are extension stand-ins."""
-
-    def __init__(self, name: str) -> None:
-        super().__init__(name, "glemu: GL extensions of one vendor, none available")
-        self.__path__: list[str] = []
+class ConfigurationHasBeenReadWarning(RuntimeWarning):
+    """A configuration flag was set after it was read (PyOpenGL 4.0's warning)."""
 
 
 class _OpenGLPackage(types.ModuleType):
-    """The ``OpenGL`` package: PyOpenGL's switches live here, and its submodules are
-    imported when named (``OpenGL.error`` works after ``import OpenGL``, as in PyOpenGL,
-    whose ``OpenGL.GL`` imports it)."""
+    """The ``OpenGL`` package: PyOpenGL's flags live here, and its served submodules are
+    imported when named (``OpenGL.error`` works after ``import OpenGL``)."""
 
     __glemu__ = True
+    _flags_read: dict[str, Any] | None = None  # the flags as read, once they are
 
     def __getattr__(self, name: str) -> Any:
         if f"OpenGL.{name}" in ALIASES:
             return importlib.import_module(f"OpenGL.{name}")
         raise AttributeError(f"module 'OpenGL' has no attribute {name!r} in glemu")
+
+    def __setattr__(self, name: str, value: Any) -> None:
+        read = self._flags_read
+        if read is not None and name in read and read[name] != value:
+            warnings.warn(
+                f"OpenGL.{name} was set after PyOpenGL had already read its configuration, "
+                f"so it has no effect: glemu read {name}={read[name]!r} and keeps it. Set it "
+                f"before the first `import OpenGL.GL`, or set PYOPENGL_{name} in the "
+                "environment.",
+                ConfigurationHasBeenReadWarning,
+                stacklevel=2,
+            )
+        super().__setattr__(name, value)
+
+    def setPlatform(self, key: str) -> None:  # noqa: N802 - PyOpenGL's name
+        """PyOpenGL's platform choice; glemu is its own platform, so only recorded."""
+        os.environ["PYOPENGL_PLATFORM"] = key
+
+
+def _read_flags(package: _OpenGLPackage) -> None:
+    if package._flags_read is None:
+        vars(package)["_flags_read"] = {flag: getattr(package, flag) for flag in FLAGS}
+        Settings.error_checking = bool(package.ERROR_CHECKING)
 
 
 class _Loader(importlib.abc.Loader):
@@ -130,20 +145,36 @@ class _Loader(importlib.abc.Loader):
         self._make = make
 
     def create_module(self, spec: importlib.machinery.ModuleSpec) -> types.ModuleType:
+        if spec.name not in _BEFORE_FLAGS:
+            _read_flags(sys.modules["OpenGL"])
         return self._make()
 
     def exec_module(self, module: types.ModuleType) -> None:
-        """The module is glemu's, already executed (or a stand-in that needs nothing)."""
+        """The module is glemu's, already executed (or one made whole)."""
 
 
 def _glemu_module(alias: str, target: str) -> types.ModuleType:
-    if alias == "OpenGL.GL":
-        Settings.error_checking = bool(getattr(sys.modules["OpenGL"], "ERROR_CHECKING", True))
     if importlib.util.find_spec(target) is None:
         raise ModuleNotFoundError(
             f"{alias} is not available: glemu has no {target} yet", name=alias
         )
     return importlib.import_module(target)
+
+
+def _package(name: str, about: str) -> types.ModuleType:
+    package = types.ModuleType(name, f"glemu: PyOpenGL's {name}, {about}")
+    package.__path__ = []
+    return package
+
+
+def _not_served(fullname: str) -> ModuleNotFoundError:
+    return ModuleNotFoundError(
+        f"{fullname} is not served by glemu: it serves PyOpenGL's OpenGL.GL, GLU, GLUT and "
+        "GLE, the modules programs import with them (glemu.pyopengl_hook.ALIASES), and the "
+        "GL registry's version and extension modules, OpenGL[.raw].GL.VERSION.GL_<m>_<n> "
+        "and OpenGL[.raw].GL.<VENDOR>.<extension>",
+        name=fullname,
+    )
 
 
 class _Finder(importlib.abc.MetaPathFinder):
@@ -160,39 +191,79 @@ class _Finder(importlib.abc.MetaPathFinder):
             def make() -> types.ModuleType:
                 return _glemu_module(fullname, destination)
 
-        elif match := _EXTENSION.match(fullname):
-            vendor, extension = match.groups()
+        elif fullname in PACKAGES:
 
             def make() -> types.ModuleType:
-                if extension is None:
-                    return _VendorPackage(fullname)
-                return _ExtensionModule(fullname, vendor, extension)
+                return _package(fullname, "a package of the modules below it")
+
+        elif match := _FEATURE.match(fullname):
+            from .pyopengl import features
+
+            vendor, module = match.groups()
+            if vendor not in features.vendors():
+                raise _not_served(fullname)
+            if module is None:
+
+                def make() -> types.ModuleType:
+                    return _package(fullname, f"the {vendor} extensions")
+
+            else:
+                made = features.feature_module(fullname)
+                if made is None:
+                    raise _not_served(fullname)
+
+                def make() -> types.ModuleType:
+                    return made
 
         else:
-            raise ModuleNotFoundError(
-                f"{fullname} is not served by glemu (it serves {', '.join(sorted(ALIASES))} "
-                "and stand-ins for OpenGL.GL.<VENDOR>.<extension>)",
-                name=fullname,
-            )
+            raise _not_served(fullname)
         return importlib.machinery.ModuleSpec(fullname, _Loader(make), is_package=True)
+
+
+def _take_over(package: types.ModuleType) -> None:
+    """Make PyOpenGL's own ``OpenGL`` package, imported bare, glemu's: the same object, so
+    the flags the program set on it stay set, with PyOpenGL's submodules and finder gone."""
+    for name in _BARE_IMPORT:
+        sys.modules.pop(name, None)
+    for name, value in list(vars(package).items()):
+        if isinstance(value, types.ModuleType) and value.__name__.startswith("OpenGL."):
+            delattr(package, name)
+    sys.meta_path[:] = [f for f in sys.meta_path if type(f).__module__ != "OpenGL._rawfinder"]
 
 
 def install() -> None:
     """Make ``OpenGL`` and its submodules resolve to glemu in this process.
 
-    Call it before anything imports PyOpenGL; it refuses (``RuntimeError``) if the real
-    PyOpenGL is already loaded, since modules holding it would keep drawing elsewhere.
-    Calling it again does nothing.
+    Call it before the program imports ``OpenGL.GL`` (or any other module of PyOpenGL
+    but the package itself): after a bare ``import OpenGL``, the package is taken over
+    with the flags already set on it. It refuses (``RuntimeError``) if more of PyOpenGL
+    is loaded, since modules holding it would keep drawing elsewhere. Calling it again
+    does nothing.
     """
     existing = sys.modules.get("OpenGL")
+    if existing is not None and getattr(existing, "__glemu__", False):
+        return
     if existing is not None:
-        if getattr(existing, "__glemu__", False):
-            return
-        raise RuntimeError("PyOpenGL is already imported; install glemu's hook before it")
-    package = _OpenGLPackage("OpenGL", "glemu, standing in for PyOpenGL (glemu.pyopengl_hook)")
+        loaded = sorted(
+            name for name in sys.modules if name.startswith("OpenGL.") and name not in _BARE_IMPORT
+        )
+        if loaded:
+            first = "OpenGL.GL" if "OpenGL.GL" in loaded else loaded[0]
+            raise RuntimeError(
+                f"PyOpenGL's {first} is already imported, and what the program took from it "
+                f"would keep drawing with PyOpenGL: call glemu.install() before importing "
+                f"{first} (after a bare `import OpenGL` is fine)"
+            )
+        _take_over(existing)
+        package = existing
+    else:
+        package = types.ModuleType("OpenGL")
+    for name, default in FLAGS.items():
+        if not hasattr(package, name):  # PyOpenGL 3.1 lacks some
+            setattr(package, name, environ_flag(name, default))
+    package.__class__ = _OpenGLPackage
+    package.__doc__ = "glemu, standing in for PyOpenGL (glemu.pyopengl_hook)"
     package.__path__ = []  # a package: its submodules come from the finder
     package.__version__ = PYOPENGL_VERSION  # type: ignore[attr-defined]
-    for name, value in SWITCHES.items():
-        setattr(package, name, value)
     sys.meta_path.insert(0, _Finder())
     sys.modules["OpenGL"] = package

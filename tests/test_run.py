@@ -44,7 +44,7 @@ def test_a_program_runs_as_python_runs_it(tmp_path):
     assert done.returncode == 0, done.stderr
     # its arguments (glemu's options taken out), __main__, its folder on sys.path (the
     # sibling module imported), and PyOpenGL's version attribute
-    assert "argv ['--x', '1'] name __main__ pyopengl 3.1.10" in done.stdout
+    assert "argv ['--x', '1'] name __main__ pyopengl 4.0.0" in done.stdout
     assert "reshape 64x48" in done.stdout and "wrote out.png (frame 1, 64x48)" in done.stdout
     image = read(tmp_path / "out.png")
     assert image.shape == (48, 64, 3) and tuple(image[0, 0]) == (51, 0, 0)

@@ -12,7 +12,6 @@ false and raises ``NullFunctionError`` naming it.
 
 from __future__ import annotations
 
-import ctypes
 from collections.abc import Callable
 from typing import Any
 
@@ -32,7 +31,8 @@ from ..api import transform as _transform
 from ..api import vertex as _vertex
 from ..api.command import gl_command as _gl_command
 from ..enums import *
-from ..errors import GLError, NullFunctionError  # noqa: F401 - GLError is exported, as PyOpenGL does
+from ..errors import Error, GLError, NullFunctionError  # noqa: F401 - exported, as PyOpenGL does
+from ..pyopengl import constants as _constants
 
 # -- the entry points --------------------------------------------------------------------
 
@@ -279,36 +279,10 @@ glDrawElementsus = _typed_elements(GL_UNSIGNED_SHORT)
 glDrawElementsui = _typed_elements(GL_UNSIGNED_INT)
 
 
-# -- ctypes type names, as PyOpenGL exports them -----------------------------------------
+# -- ctypes type names and helpers, as PyOpenGL's OpenGL.raw.GL._types gives them -------
+# (GLfloat, GLfloat_4, GLsizei, ..., sizeof, c_int; glemu's enums keep their plain ints)
 
-GLboolean = ctypes.c_ubyte
-GLbyte = ctypes.c_byte
-GLubyte = ctypes.c_ubyte
-GLshort = ctypes.c_short
-GLushort = ctypes.c_ushort
-GLint = ctypes.c_int
-GLuint = ctypes.c_uint
-GLsizei = ctypes.c_int
-GLenum = ctypes.c_uint
-GLbitfield = ctypes.c_uint
-GLfloat = ctypes.c_float
-GLclampf = ctypes.c_float
-GLdouble = ctypes.c_double
-GLclampd = ctypes.c_double
-GLvoid = None
-for _type_name in (
-    "GLboolean",
-    "GLbyte",
-    "GLubyte",
-    "GLshort",
-    "GLushort",
-    "GLint",
-    "GLuint",
-    "GLfloat",
-    "GLdouble",
-):
-    for _n in (2, 3, 4, 16):
-        globals()[f"{_type_name}_{_n}"] = globals()[_type_name] * _n
+globals().update({n: getattr(_constants, n) for n in _constants.TYPES if n not in globals()})
 
 
 # -- everything else of GL 1.x: present by name, false, and an error when called --------
@@ -335,4 +309,33 @@ for _name in _enums.COMMANDS:
     if _name not in globals():
         globals()[_name] = _Unimplemented(_name)
 
-__all__ = [n for n in globals() if n.startswith(("gl", "GL"))]
+# -- what else PyOpenGL's namespace binds --------------------------------------------------
+# PyOpenGL's OpenGL.GL has no __all__, so a star import of it also binds what it imported,
+# and programs use some of that (ctypes, sizeof, ArrayDatatype, error.GLError): these are
+# the names glemu has of it (tests/test_pyopengl_modules.py compares them with PyOpenGL's).
+from ctypes import ArgumentError, c_char_p  # noqa: E402, F401
+
+from ..pyopengl import arrays, constants, error, extensions, platform  # noqa: E402, F401
+from ..pyopengl._bytes import integer_types  # noqa: E402, F401
+from ..pyopengl.arrays import ArrayDatatype  # noqa: E402, F401
+
+
+def __getattr__(name: str) -> Any:
+    """``from OpenGL.GL import shaders`` (or ``VERSION``, ``ARB``, ...): PyOpenGL's
+    submodules of OpenGL.GL, served once glemu.install() has run. (The import system looks
+    a submodule up under this module's own name, glemu.GL, which has none.)"""
+    if name == "shaders" or name.isalnum() and name.isupper():
+        import importlib
+        import sys
+
+        if getattr(sys.modules.get("OpenGL"), "__glemu__", False):
+            return importlib.import_module(f"OpenGL.GL.{name}")
+    raise AttributeError(f"module 'OpenGL.GL' has no attribute {name!r} in glemu")
+
+
+LEAKED = [
+    *(name for name in _constants.TYPES if not name.startswith("GL")),
+    *("arrays", "constants", "error", "extensions", "platform"),
+    *("ArgumentError", "ArrayDatatype", "Error", "c_char_p", "integer_types"),
+]
+__all__ = [n for n in globals() if n.startswith(("gl", "GL"))] + LEAKED

@@ -283,10 +283,18 @@ for _name in (
 ):
     globals()[_name] = _Unimplemented(_name)
 
-# What ``from OpenGL.GLU import *`` gives, for what glemu has: the GLU names, and the GL
-# types and errors PyOpenGL's GLU module re-exports.
+# What ``from OpenGL.GLU import *`` gives, for what glemu has: the GLU names, the GL types
+# and errors PyOpenGL's GLU module re-exports, and of the modules and helpers its namespace
+# (which has no __all__) also binds, those glemu has (tests/test_pyopengl_modules.py).
+import ctypes  # noqa: E402, F401
+from ctypes import ArgumentError  # noqa: E402, F401
+
+from ..pyopengl import platform  # noqa: E402, F401
+
+LEAKED = ["ArgumentError", "ctypes", "platform"]
 __all__ = [
     *(name for name in globals() if name.startswith(("glu", "GLU"))),
     *("Error", "GLError", "NullFunctionError"),
     *("GLboolean", "GLdouble", "GLenum", "GLfloat", "GLint", "GLsizei", "GLubyte", "GLvoid"),
+    *LEAKED,
 ]

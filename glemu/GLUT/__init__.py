@@ -220,11 +220,36 @@ UNIMPLEMENTED = (
 for _name in UNIMPLEMENTED:
     globals()[_name] = _Unimplemented(_name)
 
-__all__ = [n for n in globals() if n.startswith(("glut", "GLUT_"))] + [
-    "GLUTError",
-    "KeyEvent",
-    "Policy",
-    "ProgramStopped",
-    "SESSION",
-    "Window",
+# -- what else PyOpenGL's namespace binds --------------------------------------------------
+# PyOpenGL's OpenGL.GLUT has no __all__, so a star import of it also binds what it imported:
+# the GL types (OpenGL.raw.GL._types), modules, and programs rely on some of them
+# (glutInit(sys.argv) without an import of sys). These are the names glemu has of it
+# (tests/test_pyopengl_modules.py compares them with PyOpenGL's).
+import ctypes  # noqa: E402, F401
+import logging  # noqa: E402, F401
+import os  # noqa: E402, F401
+import sys  # noqa: E402
+import traceback  # noqa: E402, F401
+
+from ..pyopengl import arrays, constants, error, platform  # noqa: E402, F401
+
+globals().update({name: getattr(constants, name) for name in constants.TYPES})
+freeglut = special = fonts = sys.modules[__name__]  # OpenGL.GLUT's submodules: glemu.GLUT
+LEAKED = [
+    *constants.TYPES,
+    *("ctypes", "logging", "os", "sys", "traceback"),
+    *("arrays", "error", "platform", "freeglut", "special", "fonts"),
 ]
+
+__all__ = (
+    [n for n in globals() if n.startswith(("glut", "GLUT_"))]
+    + LEAKED
+    + [
+        "GLUTError",
+        "KeyEvent",
+        "Policy",
+        "ProgramStopped",
+        "SESSION",
+        "Window",
+    ]
+)

@@ -1,0 +1,141 @@
+"""``OpenGL.arrays`` (with ``arraydatatype``, ``numpymodule`` and ``vbo``) as glemu has it.
+
+PyOpenGL's typed array helpers make and measure arrays of one GL type:
+``GLfloatArray.zeros((4,))``, ``GLubyteArray.asArray(data)``,
+``ArrayDatatype.arrayByteCount(a)``. glemu's entry points take numpy arrays directly, so
+here they are numpy arrays of the type's dtype. ``vbo.VBO`` exists so that importing it
+works; buffer objects are not implemented, and using one raises ``NullFunctionError``
+naming the command.
+"""
+
+# ruff: noqa: N802, N803 - PyOpenGL's names
+
+from __future__ import annotations
+
+import sys
+from typing import Any
+
+import numpy as np
+
+from ..errors import NullFunctionError
+from . import constants as C
+
+# GL type -> numpy dtype, as PyOpenGL's numpy handler maps them
+GL_CONSTANT_TO_ARRAY_TYPE: dict[Any, Any] = {}
+
+
+class ArrayDatatype:
+    """PyOpenGL's array type: class methods that make and measure arrays. This base class
+    takes the type from ``typeCode`` (a GL type constant) or from the value itself."""
+
+    typeConstant: Any = None
+
+    @classmethod
+    def _dtype(cls, typeCode: Any) -> np.dtype | None:
+        kind = typeCode if typeCode is not None else cls.typeConstant
+        return None if kind is None else GL_CONSTANT_TO_ARRAY_TYPE[kind]
+
+    @classmethod
+    def zeros(cls, dims: Any, typeCode: Any = None) -> np.ndarray:
+        return np.zeros(dims, cls._dtype(typeCode) or np.float64)
+
+    @classmethod
+    def asArray(cls, value: Any, typeCode: Any = None) -> np.ndarray:
+        if isinstance(value, bytes | bytearray | memoryview):
+            value = np.frombuffer(value, np.uint8)
+        return np.ascontiguousarray(np.asarray(value, cls._dtype(typeCode)))
+
+    @classmethod
+    def arraySize(cls, value: Any, typeCode: Any = None) -> int:
+        return int(cls.asArray(value, typeCode).size)
+
+    @classmethod
+    def arrayByteCount(cls, value: Any, typeCode: Any = None) -> int:
+        return int(cls.asArray(value, typeCode).nbytes)
+
+    @classmethod
+    def dimensions(cls, value: Any, typeCode: Any = None) -> tuple[int, ...]:
+        return tuple(np.shape(value))
+
+    @classmethod
+    def unitSize(cls, value: Any, typeCode: Any = None) -> int:
+        """The number of values in the last dimension."""
+        shape = np.shape(value)
+        return int(shape[-1]) if shape else 1
+
+    @classmethod
+    def dataPointer(cls, value: Any) -> int:
+        """The address of the array's data (of a numpy array: no copy is made)."""
+        return int(np.asarray(value).ctypes.data)
+
+    voidDataPointer = dataPointer
+
+
+def _array_type(name: str, constant: Any, dtype: Any) -> type[ArrayDatatype]:
+    GL_CONSTANT_TO_ARRAY_TYPE.setdefault(constant, np.dtype(dtype))
+    return type(name, (ArrayDatatype,), {"typeConstant": constant})
+
+
+# The first type of each GL constant gives the constant's dtype.
+GLfloatArray = _array_type("GLfloatArray", C.GL_FLOAT, np.float32)
+GLdoubleArray = _array_type("GLdoubleArray", C.GL_DOUBLE, np.float64)
+GLbyteArray = _array_type("GLbyteArray", C.GL_BYTE, np.int8)
+GLcharArray = _array_type("GLcharArray", C.GL_BYTE, np.int8)
+GLcharARBArray = _array_type("GLcharARBArray", C.GL_BYTE, np.int8)
+GLshortArray = _array_type("GLshortArray", C.GL_SHORT, np.int16)
+GLintArray = _array_type("GLintArray", C.GL_INT, np.int32)
+GLsizeiArray = _array_type("GLsizeiArray", C.GL_INT, np.int32)
+GLubyteArray = _array_type("GLubyteArray", C.GL_UNSIGNED_BYTE, np.uint8)
+GLbooleanArray = _array_type("GLbooleanArray", C.GL_UNSIGNED_BYTE, np.uint8)
+GLushortArray = _array_type("GLushortArray", C.GL_UNSIGNED_SHORT, np.uint16)
+GLuintArray = _array_type("GLuintArray", C.GL_UNSIGNED_INT, np.uint32)
+GLenumArray = _array_type("GLenumArray", C.GL_UNSIGNED_INT, np.uint32)
+GLclampfArray = _array_type("GLclampfArray", C.GL_FLOAT, np.float32)
+GLclampdArray = _array_type("GLclampdArray", C.GL_DOUBLE, np.float64)
+GLfloat16Array = _array_type("GLfloat16Array", C.GL_HALF_FLOAT, np.float16)
+GLfixedArray = _array_type("GLfixedArray", C.GL_FIXED, np.int32)
+GLint64Array = _array_type("GLint64Array", C.GL_INT64, np.int64)
+GLuint64Array = _array_type("GLuint64Array", C.GL_UNSIGNED_INT64, np.uint64)
+GLintptrArray = _array_type("GLintptrArray", C.GL_INTPTR, np.int64)
+GLsizeiptrArray = _array_type("GLsizeiptrArray", C.GL_SIZEIPTR, np.uint64)
+GLvoidpArray = _array_type("GLvoidpArray", C.GL_VOID_P, np.uint64)
+ADT = ArrayDatatype
+
+
+class NumpyHandler:
+    """``OpenGL.arrays.numpymodule.NumpyHandler``: programs set its ``ERROR_ON_COPY``;
+    glemu copies what it is given, so the setting changes nothing."""
+
+    ERROR_ON_COPY = False
+
+
+class VBO:
+    """``OpenGL.arrays.vbo.VBO``: buffer objects are not implemented by glemu."""
+
+    def __init__(self, data: Any, usage: Any = None, target: Any = None, size: Any = None):
+        self.data = data
+
+    def _unavailable(self, *args: Any, **kwargs: Any) -> Any:
+        raise NullFunctionError(
+            "glGenBuffers is not implemented by glemu yet (OpenGL.arrays.vbo.VBO needs it)"
+        )
+
+    bind = create_buffers = copy_data = __enter__ = _unavailable
+
+    def unbind(self) -> None:
+        """Nothing is bound, since binding fails."""
+
+    def __exit__(self, *exc: object) -> None:
+        self.unbind()
+
+
+# ``from OpenGL.arrays import vbo`` and the other submodules: this module again
+vbo = arraydatatype = numpymodule = sys.modules[__name__]
+
+__all__ = [name for name in globals() if name.endswith("Array")] + [
+    "ADT",
+    "ArrayDatatype",
+    "GL_CONSTANT_TO_ARRAY_TYPE",
+    "NumpyHandler",
+    "VBO",
+]
