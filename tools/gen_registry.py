@@ -40,11 +40,14 @@ def features(root: ET.Element) -> list[tuple[str, ET.Element]]:
 
 
 def required(elem: ET.Element, kind: str) -> list[str]:
-    """The names of one kind (``command`` or ``enum``) the element requires for GL."""
+    """The names of one kind (``command`` or ``enum``) the element requires: for a version,
+    those of desktop GL; for an extension, those of every API, as PyOpenGL's modules have
+    them (GL_KHR_debug's ES-only ``..._KHR`` names)."""
+    extension = elem.tag == "extension"
     names = [
         item.get("name", "")
         for req in elem.iterfind("./require")
-        if for_api(req)
+        if extension or for_api(req)
         for item in req.iterfind(f"./{kind}")
     ]
     return list(dict.fromkeys(names))

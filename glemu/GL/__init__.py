@@ -317,7 +317,14 @@ from ctypes import ArgumentError, c_char_p  # noqa: E402, F401
 
 from ..pyopengl import arrays, constants, error, extensions, platform  # noqa: E402, F401
 from ..pyopengl._bytes import integer_types  # noqa: E402, F401
-from ..pyopengl.arrays import ArrayDatatype  # noqa: E402, F401
+from ..pyopengl.arrays import (  # noqa: E402, F401
+    ArrayDatatype,
+    GLenumArray,
+    GLintArray,
+    as_int,
+    buffer_offset,
+)
+from ..pyopengl.error import GLerror  # noqa: E402, F401
 
 
 def __getattr__(name: str) -> Any:
@@ -337,5 +344,6 @@ LEAKED = [
     *(name for name in _constants.TYPES if not name.startswith("GL")),
     *("arrays", "constants", "error", "extensions", "platform"),
     *("ArgumentError", "ArrayDatatype", "Error", "c_char_p", "integer_types"),
+    *("as_int", "buffer_offset"),
 ]
 __all__ = [n for n in globals() if n.startswith(("gl", "GL"))] + LEAKED

@@ -290,8 +290,9 @@ import ctypes  # noqa: E402, F401
 from ctypes import ArgumentError  # noqa: E402, F401
 
 from ..pyopengl import platform  # noqa: E402, F401
+from ..pyopengl.error import GLerror, GLUError, GLUerror  # noqa: E402, F401
 
-LEAKED = ["ArgumentError", "ctypes", "platform"]
+LEAKED = ["ArgumentError", "ctypes", "platform", "GLerror", "GLUError", "GLUerror"]
 __all__ = [
     *(name for name in globals() if name.startswith(("glu", "GLU"))),
     *("Error", "GLError", "NullFunctionError"),

@@ -230,8 +230,11 @@ import logging  # noqa: E402, F401
 import os  # noqa: E402, F401
 import sys  # noqa: E402
 import traceback  # noqa: E402, F401
+from ctypes import c_char_p, c_ubyte, c_void_p  # noqa: E402, F401
 
 from ..pyopengl import arrays, constants, error, platform  # noqa: E402, F401
+from ..pyopengl._bytes import integer_types  # noqa: E402, F401
+from ..pyopengl.platform import PLATFORM, CurrentContextIsValid  # noqa: E402, F401
 
 globals().update({name: getattr(constants, name) for name in constants.TYPES})
 freeglut = special = fonts = sys.modules[__name__]  # OpenGL.GLUT's submodules: glemu.GLUT
@@ -239,6 +242,7 @@ LEAKED = [
     *constants.TYPES,
     *("ctypes", "logging", "os", "sys", "traceback"),
     *("arrays", "error", "platform", "freeglut", "special", "fonts"),
+    *("c_char_p", "c_ubyte", "c_void_p", "integer_types", "PLATFORM", "CurrentContextIsValid"),
 ]
 
 __all__ = (

@@ -43,7 +43,27 @@ def as_unicode(x: Any, encoding: str = "utf-8") -> str:
     return x if isinstance(x, str) else str(x)
 
 
+ARGUMENT_REPR_LIMIT = 100  # how much of one argument an error message shows (PyOpenGL 4.0)
+
+
+def short_repr(value: Any, limit: int = ARGUMENT_REPR_LIMIT) -> str:
+    """``repr(value)``, cut to ``limit`` characters with a note of what was cut."""
+    try:
+        text = repr(value)
+    except Exception:  # noqa: BLE001 - a repr may raise anything
+        return f"<{type(value).__name__}, whose repr raised>"
+    if len(text) <= limit:
+        return text
+    return f"{text[:limit]}... ({type(value).__name__} of {len(text)} characters)"
+
+
+def short_repr_tuple(values: Any, limit: int = ARGUMENT_REPR_LIMIT) -> str:
+    """Arguments as ``(a, b, c)``, each one cut as :func:`short_repr` cuts it."""
+    return "(" + ", ".join(short_repr(value, limit) for value in values) + ")"
+
+
 __all__ = [
+    "ARGUMENT_REPR_LIMIT",
     "STR_IS_BYTES",
     "STR_IS_UNICODE",
     "as_8_bit",
@@ -53,5 +73,7 @@ __all__ = [
     "integer_types",
     "long",
     "maxsize",
+    "short_repr",
+    "short_repr_tuple",
     "unicode",
 ]

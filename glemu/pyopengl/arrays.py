@@ -12,6 +12,7 @@ naming the command.
 
 from __future__ import annotations
 
+import ctypes
 import sys
 from typing import Any
 
@@ -99,7 +100,19 @@ GLuint64Array = _array_type("GLuint64Array", C.GL_UNSIGNED_INT64, np.uint64)
 GLintptrArray = _array_type("GLintptrArray", C.GL_INTPTR, np.int64)
 GLsizeiptrArray = _array_type("GLsizeiptrArray", C.GL_SIZEIPTR, np.uint64)
 GLvoidpArray = _array_type("GLvoidpArray", C.GL_VOID_P, np.uint64)
-ADT = ArrayDatatype
+
+
+def buffer_offset(value: Any) -> ctypes.c_void_p | None:
+    """A plain int as a byte offset into a bound buffer (PyOpenGL 4.0's helper); None for
+    anything else."""
+    return ctypes.c_void_p(value) if type(value) is int else None
+
+
+def as_int(value: Any) -> int:
+    """A size-1 query result as an int, unpacked or not (``OpenGL._scalar.as_int``)."""
+    if hasattr(value, "__len__"):
+        value = value[0]
+    return int(getattr(value, "value", value))
 
 
 class NumpyHandler:
@@ -133,8 +146,9 @@ class VBO:
 vbo = arraydatatype = numpymodule = sys.modules[__name__]
 
 __all__ = [name for name in globals() if name.endswith("Array")] + [
-    "ADT",
     "ArrayDatatype",
+    "as_int",
+    "buffer_offset",
     "GL_CONSTANT_TO_ARRAY_TYPE",
     "NumpyHandler",
     "VBO",

@@ -12,7 +12,7 @@ from __future__ import annotations
 from typing import Any
 
 from .. import GL
-from . import constants, features, registry
+from . import features, registry
 from .extensions import alternate
 
 # The ARB extensions whose names PyOpenGL offers under their core names here.
@@ -36,13 +36,14 @@ __all__ = [
 ]
 
 
-def _core() -> dict[str, str]:
-    """Every name of a GL version (what PyOpenGL's ``OpenGL.GL`` has) -> that version."""
-    found: dict[str, str] = {}
-    for feature, (commands, enums) in registry.FEATURES.items():
+def _core() -> dict[str, Any]:
+    """What PyOpenGL's ``OpenGL.GL`` has of the GL versions, as glemu has it."""
+    found: dict[str, Any] = {}
+    for feature in registry.FEATURES:
         if feature.startswith("GL_VERSION_"):
-            for name in (*commands.split(), *enums.split()):
-                found.setdefault(name, f"OpenGL {feature[11:].replace('_', '.')}")
+            module = features.feature_module(f"OpenGL.GL.VERSION.GL_{feature[11:]}")
+            for name, value in vars(module).items():
+                found.setdefault(name, value)
     return found
 
 
@@ -51,12 +52,7 @@ _MODULES = {name: features.feature_module(f"OpenGL.GL.ARB.{name}") for name in _
 
 
 def _core_value(name: str) -> Any:
-    """What PyOpenGL's ``OpenGL.GL`` has under the name, as glemu has it."""
-    if hasattr(GL, name):
-        return getattr(GL, name)
-    if name in registry.ENUMS:
-        return registry.ENUMS[name]
-    return features.Unavailable(name, _CORE[name])
+    return getattr(GL, name) if hasattr(GL, name) else _CORE[name]
 
 
 for _module in _MODULES.values():
@@ -65,9 +61,9 @@ for _module in _MODULES.values():
             _base = _name[: -len(_suffix)]
             if not _name.endswith(_suffix) or _base in _EXCLUDED:
                 continue
-            if _base in _CORE or _base in constants.TYPES:
+            if _base in _CORE or hasattr(GL, _base):
                 _value = _core_value(_base)
-                if _name.startswith("gl"):
+                if callable(_value):  # as PyOpenGL: commands (and types) become alternates
                     _value = alternate(_value, getattr(_module, _name))
                 globals()[_base] = _value
                 __all__.append(_base)
