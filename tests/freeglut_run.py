@@ -6,20 +6,50 @@
 The frame is read from the buffer being finished when the FRAME-th frame ends, exactly as
 ``glemu run`` counts frames: the back buffer at ``glutSwapBuffers`` in a double-buffered
 window, the front one at ``glFlush``/``glFinish`` in a single-buffered one. The process then
-exits at once (status 0); the renderer it drew with goes to stderr.
+exits at once (status 0); the renderer it drew with goes to stderr. PyOpenGL's modules are
+wrapped as the program imports them, so that what it sets before (``OpenGL.ERROR_CHECKING``)
+is read as it would be without this script.
 """
 
 from __future__ import annotations
 
+import importlib.abc
+import importlib.util
 import os
 import runpy
 import sys
+from collections.abc import Callable
 from pathlib import Path
+from types import ModuleType
 
 import numpy as np
-import OpenGL.GL as gl
-import OpenGL.GLUT as glut
 from PIL import Image
+
+
+class AfterImport(importlib.abc.MetaPathFinder):
+    """Calls ``patch(module)`` when the named module has been imported, before the
+    importer binds anything from it."""
+
+    def __init__(self, patches: dict[str, Callable[[ModuleType], None]]) -> None:
+        self.patches = patches
+
+    def find_spec(self, name, path=None, target=None):
+        if name not in self.patches:
+            return None
+        sys.meta_path.remove(self)  # the real module's spec
+        try:
+            spec = importlib.util.find_spec(name)
+        finally:
+            sys.meta_path.insert(0, self)
+        run = spec.loader.exec_module
+        patch = self.patches.pop(name)
+
+        def exec_module(module: ModuleType) -> None:
+            run(module)
+            patch(module)
+
+        spec.loader.exec_module = exec_module
+        return spec
 
 
 def main() -> None:
@@ -28,6 +58,9 @@ def main() -> None:
     count = 0
 
     def capture(buffer: int) -> None:
+        import OpenGL.GL as gl  # imported by the program by now
+        import OpenGL.GLUT as glut
+
         width = glut.glutGet(glut.GLUT_WINDOW_WIDTH)
         height = glut.glutGet(glut.GLUT_WINDOW_HEIGHT)
         gl.glReadBuffer(buffer)
@@ -46,23 +79,30 @@ def main() -> None:
         if count == wanted:
             capture(buffer)
 
-    swap = glut.glutSwapBuffers
+    def patch_glut(glut: ModuleType) -> None:
+        swap = glut.glutSwapBuffers
 
-    def glutSwapBuffers() -> None:  # noqa: N802
-        if glut.glutGet(glut.GLUT_WINDOW_DOUBLEBUFFER):
-            frame_ended(gl.GL_BACK)
-        swap()
+        def glutSwapBuffers() -> None:  # noqa: N802
+            if glut.glutGet(glut.GLUT_WINDOW_DOUBLEBUFFER):
+                frame_ended(0x0405)  # GL_BACK
+            swap()
 
-    def at_flush(command):
-        def flushed() -> None:
-            command()
-            if not glut.glutGet(glut.GLUT_WINDOW_DOUBLEBUFFER):
-                frame_ended(gl.GL_FRONT)
+        glut.glutSwapBuffers = glutSwapBuffers
 
-        return flushed
+    def patch_gl(gl: ModuleType) -> None:
+        def at_flush(command):
+            def flushed() -> None:
+                import OpenGL.GLUT as glut
 
-    glut.glutSwapBuffers = glutSwapBuffers
-    gl.glFlush, gl.glFinish = at_flush(gl.glFlush), at_flush(gl.glFinish)
+                command()
+                if not glut.glutGet(glut.GLUT_WINDOW_DOUBLEBUFFER):
+                    frame_ended(gl.GL_FRONT)
+
+            return flushed
+
+        gl.glFlush, gl.glFinish = at_flush(gl.glFlush), at_flush(gl.glFinish)
+
+    sys.meta_path.insert(0, AfterImport({"OpenGL.GLUT": patch_glut, "OpenGL.GL": patch_gl}))
     sys.argv = [program, *args]
     sys.path.insert(0, str(Path(program).resolve().parent))
     runpy.run_path(program, run_name="__main__")

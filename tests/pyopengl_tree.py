@@ -6,9 +6,10 @@ so that tests/test_pyopengl_modules.py can compare the two:
 The request is a list of ``[kind, module]``: ``star`` describes what ``from MODULE import
 *`` binds, ``module`` the module's public attributes, ``features`` (real only, no module)
 lists PyOpenGL's version and extension modules; a module that is not found is
-``{"!missing": message}``. Values are described by kind and value:
-numbers by value, ctypes types by code and size, modules as ``stdlib:<name>`` or ``OpenGL``
-(one of PyOpenGL's, or glemu's standing in for one), entry points only as callable.
+``{"!missing": message}``, one that fails to import ``{"!broken": error}``. Values are
+described by kind and value: numbers by value, ctypes types by code and size, modules as
+``stdlib:<name>`` or ``OpenGL`` (one of PyOpenGL's, or glemu's standing in for one), entry
+points only as callable.
 """
 
 from __future__ import annotations
@@ -49,7 +50,11 @@ def describe(value: Any) -> Any:
             return ["carray", value._length_, describe(value._type_)]
         if issubclass(value, ctypes._Pointer):
             return ["cpointer"]
-    if isinstance(value, type) and issubclass(value, ctypes._CFuncPtr) and value is not ctypes._CFuncPtr:
+    if (
+        isinstance(value, type)
+        and issubclass(value, ctypes._CFuncPtr)
+        and value is not ctypes._CFuncPtr
+    ):
         return ["cfunction", [describe(t) for t in value._argtypes_]]
     if isinstance(value, type):
         return ["class", value.__name__]
@@ -92,9 +97,16 @@ def main() -> None:
             answers.append(public(names))
         else:
             try:
-                answers.append(public(vars(importlib.import_module(module))))
+                found = importlib.import_module(module)
             except ModuleNotFoundError as exc:
                 answers.append({"!missing": str(exc)})
+                continue
+            except Exception as exc:  # noqa: BLE001 - a PyOpenGL module that fails to import
+                answers.append({"!broken": repr(exc)})
+                continue
+            names = dict(vars(found))  # and what __all__ names, found by __getattr__
+            names.update({n: getattr(found, n) for n in getattr(found, "__all__", ())})
+            answers.append(public(names))
     json.dump(answers, sys.stdout)
 
 

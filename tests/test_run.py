@@ -192,23 +192,30 @@ def test_every_example_is_checked():
 @pytest.mark.parametrize("name", sorted(EXAMPLE_FRAMES))
 def test_example_matches_freeglut_on_mesa(display, tmp_path, name):
     """The program under glemu and under PyOpenGL + freeglut + llvmpipe, frame for frame."""
-    program, args = str(EXAMPLES / f"{name}.py"), EXAMPLE_ARGS.get(name, ())
+    program, args = EXAMPLES / f"{name}.py", EXAMPLE_ARGS.get(name, ())
+    compare_with_freeglut(display, tmp_path, program, EXAMPLE_FRAMES[name], args)
+
+
+def compare_with_freeglut(
+    display: Xvfb, tmp_path: Path, program: Path, frames: tuple[int, ...], args: tuple = ()
+) -> None:
+    """Run the program under glemu and under real PyOpenGL + freeglut on Mesa (on the Xvfb
+    display), and assert that the given frames match."""
 
     def reference(frame: int) -> subprocess.CompletedProcess:
         out = str(tmp_path / f"mesa{frame}.png")
         return subprocess.run(
-            [sys.executable, str(HERE / "freeglut_run.py"), out, str(frame), program, *args],
+            [sys.executable, str(HERE / "freeglut_run.py"), out, str(frame), str(program), *args],
             env=display.env(),
             capture_output=True,
             text=True,
             timeout=TIMEOUT,
         )
 
-    frames = EXAMPLE_FRAMES[name]
     with ThreadPoolExecutor(len(frames)) as pool:  # Mesa draws while glemu does
         pending = [pool.submit(reference, frame) for frame in frames]
         ours = glemu_run(
-            "--frames", str(frames[-1]), "-o", "glemu{}.png", program, *args, cwd=tmp_path
+            "--frames", str(frames[-1]), "-o", "glemu{}.png", str(program), *args, cwd=tmp_path
         )
         references = [future.result() for future in pending]
     assert ours.returncode == 0, ours.stderr
@@ -216,5 +223,5 @@ def test_example_matches_freeglut_on_mesa(display, tmp_path, name):
         assert done.returncode == 0, done.stderr
         ours_image, mesa_image = (read(tmp_path / f"{who}{frame}.png") for who in ("glemu", "mesa"))
         result = compare_images(ours_image, mesa_image)
-        print(f"{name} frame {frame}: {result} ({done.stderr.strip()})")
-        assert result.passed, f"{name} frame {frame}: {result} (rule: {RULE})"
+        print(f"{program.stem} frame {frame}: {result} ({done.stderr.strip()})")
+        assert result.passed, f"{program.stem} frame {frame}: {result} (rule: {RULE})"

@@ -21,8 +21,9 @@ import numpy as np
 from ..errors import NullFunctionError
 from . import constants as C
 
-# GL type -> numpy dtype, as PyOpenGL's numpy handler maps them
-GL_CONSTANT_TO_ARRAY_TYPE: dict[Any, Any] = {}
+# GL type -> its array type (PyOpenGL's table), and the numpy dtype of its arrays
+GL_CONSTANT_TO_ARRAY_TYPE: dict[Any, type[ArrayDatatype]] = {}
+_DTYPES: dict[Any, np.dtype] = {}
 
 
 class ArrayDatatype:
@@ -34,7 +35,7 @@ class ArrayDatatype:
     @classmethod
     def _dtype(cls, typeCode: Any) -> np.dtype | None:
         kind = typeCode if typeCode is not None else cls.typeConstant
-        return None if kind is None else GL_CONSTANT_TO_ARRAY_TYPE[kind]
+        return None if kind is None else _DTYPES[kind]
 
     @classmethod
     def zeros(cls, dims: Any, typeCode: Any = None) -> np.ndarray:
@@ -73,8 +74,11 @@ class ArrayDatatype:
 
 
 def _array_type(name: str, constant: Any, dtype: Any) -> type[ArrayDatatype]:
-    GL_CONSTANT_TO_ARRAY_TYPE.setdefault(constant, np.dtype(dtype))
-    return type(name, (ArrayDatatype,), {"typeConstant": constant})
+    made = type(name, (ArrayDatatype,), {"typeConstant": constant})
+    if constant is not C.GL_VOID_P:  # not in PyOpenGL's table
+        GL_CONSTANT_TO_ARRAY_TYPE.setdefault(constant, made)
+    _DTYPES.setdefault(constant, np.dtype(dtype))
+    return made
 
 
 # The first type of each GL constant gives the constant's dtype.

@@ -16,7 +16,7 @@ from __future__ import annotations
 from typing import Any, ClassVar
 
 from ..errors import NullFunctionError
-from ._bytes import as_8_bit
+from ._bytes import as_8_bit, bytes, unicode  # noqa: F401 - bound by PyOpenGL's module
 
 VERSION_PREFIX = b"GL_VERSION_GL_"
 CURRENT_GL_VERSION = None

@@ -13,6 +13,8 @@ from typing import Any
 
 from .. import GL
 from . import features, registry
+from ._bytes import as_8_bit, bytes, unicode  # noqa: F401 - bound by PyOpenGL's module
+from .arrays import as_int  # noqa: F401 - bound by PyOpenGL's module
 from .extensions import alternate
 
 # The ARB extensions whose names PyOpenGL offers under their core names here.
