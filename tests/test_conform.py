@@ -271,11 +271,11 @@ assert OpenGL.error.GLError is glemu.GLError
 import OpenGL.GLUT, glemu.GLUT
 assert OpenGL.GLUT is glemu.GLUT
 try:
-    import OpenGL.raw.GL
+    import OpenGL.GL.exceptional  # PyOpenGL's machinery: not served
 except ModuleNotFoundError:
     pass
 else:
-    raise AssertionError("OpenGL.raw.GL imported")
+    raise AssertionError("OpenGL.GL.exceptional imported")
 print("ok")
 """
 
@@ -293,4 +293,4 @@ def test_the_import_hook_serves_glemu_as_pyopengl():
     run = [sys.executable, "-c"]
     assert subprocess.run([*run, HOOK_CHECK], capture_output=True, text=True).stdout == "ok\n"
     refused = subprocess.run([*run, HOOK_REFUSES], capture_output=True, text=True).stdout
-    assert refused.startswith("refused: PyOpenGL is already imported")
+    assert refused.startswith("refused: PyOpenGL's OpenGL.GL is already imported")

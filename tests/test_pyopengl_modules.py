@@ -211,9 +211,10 @@ def test_from_package_import_submodule():
         "from OpenGL.raw import GL, GLU, GLUT\n"
         "from OpenGL.raw.GL import _types\n"
         "import OpenGL\n"
-        "result = [shaders.__name__, multitexture.__name__, OpenGL.error is error]"
+        "result = [shaders.__name__, multitexture.__name__, OpenGL.error is error,\n"
+        "          hasattr(OpenGL.GL, 'NOPE'), hasattr(OpenGL.GL, 'glNope')]"
     )
-    assert result == ["glemu.pyopengl.shaders", "OpenGL.GL.ARB.multitexture", True]
+    assert result == ["glemu.pyopengl.shaders", "OpenGL.GL.ARB.multitexture", True, False, False]
 
 
 # -- what the modules answer -------------------------------------------------------------

@@ -336,7 +336,10 @@ def __getattr__(name: str) -> Any:
         import sys
 
         if getattr(sys.modules.get("OpenGL"), "__glemu__", False):
-            return importlib.import_module(f"OpenGL.GL.{name}")
+            try:
+                return importlib.import_module(f"OpenGL.GL.{name}")
+            except ModuleNotFoundError:
+                pass
     raise AttributeError(f"module 'OpenGL.GL' has no attribute {name!r} in glemu")
 
 
