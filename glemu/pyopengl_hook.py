@@ -11,7 +11,8 @@ from the GL registry (:mod:`glemu.pyopengl.features`). Any other ``OpenGL.*`` im
 with ``ModuleNotFoundError`` naming it.
 
 The ``OpenGL`` package carries PyOpenGL's configuration flags, read from the
-``PYOPENGL_<NAME>`` environment variables as PyOpenGL 4.0 reads them. They are read once,
+``PYOPENGL_<NAME>`` environment variables as PyOpenGL 4.0 reads them (all sixteen; 3.1 read
+ten, and only 4.0 warns of a late change). They are read once,
 when the first module that uses them is imported (``OpenGL.GL`` or any other but
 ``OpenGL._bytes``, ``version``, ``dispatch`` and ``extensions``), as PyOpenGL does; a flag
 changed later has no effect and warns, as in PyOpenGL 4.0. glemu acts on
