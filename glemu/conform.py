@@ -39,6 +39,7 @@ from PIL import Image
 
 from .compare import RULE, Comparison, compare_images
 from .context import Context
+from .files import save_image, write_text
 from .mesa import OSMESA, MesaInfo, MesaRenderer, MesaUnavailable
 from .pyopengl_hook import install
 from .scenes import load_scene, uses_glut
@@ -431,9 +432,9 @@ def update_references(root: Path, scenes: Sequence[Scene], command: str) -> int:
                 unchanged += 1
                 continue
             png.parent.mkdir(parents=True, exist_ok=True)
-            Image.fromarray(image, "RGBA").save(png)
+            save_image(Image.fromarray(image, "RGBA"), png)
             record = reference_record(scene, image, info, command)
-            png.with_suffix(".json").write_text(json.dumps(record, indent=2) + "\n", "utf-8")
+            write_text(png.with_suffix(".json"), json.dumps(record, indent=2) + "\n")
             print(f"wrote {png}")
             written += 1
     print(f"{written} written, {unchanged} unchanged, {failed} failed under Mesa")

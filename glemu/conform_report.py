@@ -18,6 +18,7 @@ from PIL import Image
 
 from .compare import BAD_PIXEL_THRESHOLD, RULE
 from .conform import ERROR, EXPECTED_FAILURES, Outcome, reference_line, summary_line
+from .files import save_image, write_text
 
 LEGEND = (
     "Images are shown without their alpha channel, which the comparison and the heat map "
@@ -71,7 +72,7 @@ def _image(directory: Path, name: str, kind: str, pixels: np.ndarray | None, cap
     relative = Path(name).with_suffix("").as_posix() + f".{kind}.png"
     path = directory / relative
     path.parent.mkdir(parents=True, exist_ok=True)
-    Image.fromarray(np.ascontiguousarray(pixels[..., :3])).save(path)
+    save_image(Image.fromarray(np.ascontiguousarray(pixels[..., :3])), path)
     height, width = pixels.shape[:2]
     scale = max(1, DISPLAY_WIDTH // width)
     return (
@@ -154,6 +155,4 @@ def write_report(directory: Path, outcomes: Sequence[Outcome], *, live: bool) ->
         f'<table class="overview"><tr><th>scene</th><th>result</th><th>bad</th></tr>'
         f"{overview}</table>{body}</body></html>\n"
     )
-    index = directory / "index.html"
-    index.write_text(page, encoding="utf-8")
-    return index
+    return write_text(directory / "index.html", page)

@@ -195,12 +195,13 @@ class Context:
         return self.framebuffer.color[:, :, :3].copy()
 
     def save_png(self, path: str | os.PathLike) -> Path:
-        """Write the color buffer as an RGB PNG; returns the path written."""
+        """Write the color buffer as an RGB PNG (another extension: that format), whole or
+        not at all (:mod:`glemu.files`); returns the path written."""
         from PIL import Image
 
-        path = Path(path)
-        Image.fromarray(self.read_rgb(), "RGB").save(path)
-        return path
+        from .files import save_image
+
+        return save_image(Image.fromarray(self.read_rgb(), "RGB"), path)
 
 
 class _CurrentHolder:

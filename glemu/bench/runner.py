@@ -26,6 +26,7 @@ from typing import Any
 import numpy as np
 
 from ..compare import compare_images
+from ..files import save_image
 from ..mesa import MesaRenderer, MesaUnavailable, _Worker
 from ..run import _positive
 from .scenes import SCENES, BenchScene
@@ -156,7 +157,7 @@ def _save_images(folder: Path, name: str, size: int, images: dict[str, np.ndarra
 
     folder.mkdir(parents=True, exist_ok=True)
     for label, image in images.items():
-        Image.fromarray(image, "RGBA").save(folder / f"{name}-{size}-{label}.png")
+        save_image(Image.fromarray(image, "RGBA"), folder / f"{name}-{size}-{label}.png")
 
 
 def run_bench(options: Options, progress: Callable[[str], None] | None = None) -> dict[str, Any]:
