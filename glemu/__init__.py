@@ -15,6 +15,11 @@ __version__ = "0.1.0"
 # when Numba first starts its threads.
 os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")
 
+# Where the kernels defined by the imports below are cached, also in a read-only install.
+from . import kernel_cache  # noqa: E402
+
+kernel_cache.install()
+
 from .context import Context, current_context  # noqa: E402
 from .errors import GLError, NullFunctionError  # noqa: E402
 from .pyopengl_hook import install  # noqa: E402

@@ -7,7 +7,7 @@ import sys
 import time
 from collections.abc import Sequence
 
-from . import GL, __version__, conform
+from . import GL, __version__, conform, kernel_cache
 from . import run as run_command
 from .bench import runner as bench_command
 from .context import Context
@@ -74,6 +74,15 @@ def main(argv: Sequence[str] | None = None) -> int:
     )
     run_command.add_arguments(runner)
     runner.set_defaults(run=run_command.run)
+
+    compile_ = commands.add_parser(
+        "compile",
+        help="compile glemu's kernels into the install's cache, for every user of it",
+        description="Compile every kernel glemu draws with into Numba's cache: run it once "
+        "after installing, as the installing user, and no later run of any user compiles.",
+    )
+    kernel_cache.add_arguments(compile_)
+    compile_.set_defaults(run=kernel_cache.run)
 
     bench = commands.add_parser(
         "bench",
