@@ -3,39 +3,82 @@
 from __future__ import annotations
 
 import argparse
+import importlib
 import sys
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
+from pathlib import Path
+from typing import Any
 
-from . import GL, __version__, conform, kernel_cache
+from . import GL, __version__, conform, kernel_cache, options
 from . import run as run_command
 from .bench import runner as bench_command
 from .context import Context
 
 
-def _size(text: str) -> tuple[int, int]:
+def _scene(name: str) -> Callable[[Any], None]:
+    """The function ``--scene package.module:function`` names; UsageError when there is
+    none (an error raised by the module itself as it is imported is the scene's own)."""
+    module_name, _, function_name = name.partition(":")
+    example = "such as glemu.demo:draw_demo"
+    if not (module_name and function_name.isidentifier()):
+        raise options.UsageError(f"--scene {name}: give package.module:function, {example}")
     try:
-        width, height = (int(part) for part in text.lower().split("x"))
-    except ValueError as exc:
-        raise argparse.ArgumentTypeError(f"expected WIDTHxHEIGHT, got {text!r}") from exc
-    return width, height
+        module = importlib.import_module(module_name)
+    except ModuleNotFoundError as exc:
+        if exc.name is None or not f"{module_name}.".startswith(f"{exc.name}."):
+            raise
+        raise options.UsageError(
+            f"--scene {name}: no module {exc.name} where Python looks (sys.path); give "
+            f"package.module:function, {example}"
+        ) from None
+    function = getattr(module, function_name, None)
+    if not callable(function):
+        raise options.UsageError(
+            f"--scene {name}: {module_name} has no function {function_name}; give "
+            f"package.module:function, {example}"
+        )
+    return function
 
 
 def _render(args: argparse.Namespace) -> int:
     width, height = args.size
-    context = Context(width, height)
+    output = args.output_option or args.output or "glemu-demo.png"
+    options.image_output(output, "-o" if args.output_option else "OUTPUT")
+    scene = None
+    if args.scene:
+        try:
+            scene = _scene(args.scene)
+        except options.UsageError:
+            raise
+        except Exception as exc:  # the scene module's own error, as it is imported
+            run_command.print_program_traceback(exc)
+            return 1
+    try:
+        context = Context(width, height)
+    except MemoryError:
+        raise options.UsageError(
+            f"--size {width}x{height}: not enough memory for its buffers; give a smaller --size"
+        ) from None
     context.make_current()
     start = time.perf_counter()
-    if args.scene:
-        from .mesa import resolve_scene
-
-        resolve_scene(args.scene)(GL)
+    if scene is not None:
+        try:
+            scene(GL)
+        except Exception as exc:  # the scene's own error: its traceback, as Python's
+            run_command.print_program_traceback(exc)
+            return 1
     else:
         from .demo import draw_demo
 
         draw_demo(GL, width, height)
     elapsed = time.perf_counter() - start
-    path = context.save_png(args.output)
+    try:
+        Path(output).parent.mkdir(parents=True, exist_ok=True)
+        path = context.save_png(output)
+    except OSError as exc:
+        print(f"glemu render: cannot write {output}: {exc.strerror or exc}", file=sys.stderr)
+        return 1
     print(f"wrote {path} ({width}x{height}, drawn in {elapsed:.2f} s)")
     return 0
 
@@ -50,8 +93,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     render = commands.add_parser(
         "render", help="draw a scene (the built-in demo by default) into a PNG file"
     )
-    render.add_argument("output", nargs="?", default="glemu-demo.png", help="the PNG to write")
-    render.add_argument("--size", type=_size, default=(512, 384), help="WIDTHxHEIGHT")
+    render.add_argument("output", nargs="?", help="the PNG to write (glemu-demo.png)")
+    render.add_argument(
+        "-o", "--output", dest="output_option", metavar="OUTPUT", help="the same, as an option"
+    )
+    render.add_argument("--size", type=options.size, default=(512, 384), help="WIDTHxHEIGHT")
     render.add_argument(
         "--scene", help="a scene function 'package.module:function' taking the GL namespace"
     )
@@ -99,7 +145,11 @@ def main(argv: Sequence[str] | None = None) -> int:
         argv = ["run", *run_command.reorder(argv[1:])]
     args = parser.parse_args(argv)
     args.argv = argv  # recorded with each reference: the command that made it
-    return args.run(args)
+    try:
+        return args.run(args)
+    except options.UsageError as exc:
+        print(f"glemu {args.command}: {exc}", file=sys.stderr)
+        return 2
 
 
 if __name__ == "__main__":

@@ -39,8 +39,9 @@ from PIL import Image
 
 from .compare import RULE, Comparison, compare_images
 from .context import Context
-from .files import save_image, write_text
+from .files import save_image, unwritable, write_text
 from .mesa import OSMESA, MesaInfo, MesaRenderer, MesaUnavailable
+from .options import UsageError, positive
 from .pyopengl_hook import install
 from .scenes import load_scene, uses_glut
 
@@ -462,7 +463,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         help="draw the references with Mesa (never with glemu) and store them",
     )
     parser.add_argument(
-        "-j", "--jobs", type=int, default=1, metavar="N", help="draw in N processes"
+        "-j", "--jobs", type=positive, default=1, metavar="N", help="draw in N processes"
     )
     parser.add_argument(
         "--report", type=Path, metavar="DIR", help="write DIR/index.html with the images"
@@ -479,6 +480,9 @@ def run(args: argparse.Namespace) -> int:
     """``glemu conform``: exit status 0 when every scene passes or fails as expected, 1
     when one fails, 2 when the suite cannot run."""
     root = args.root or default_root()
+    problem = args.report and unwritable(args.report / "index.html")
+    if problem:
+        raise UsageError(f"--report {args.report}: {problem}; give a folder you can write to")
     every_scene = find_scenes(root)
     scenes = find_scenes(root, args.patterns)
     if not scenes:

@@ -168,6 +168,40 @@ def test_glemu_compile_fills_the_cache_every_user_reads(install, tmp_path):
     assert links and all(link.is_symlink() for link in links)
 
 
+# -- programs that never end their frames ------------------------------------------------
+
+
+@pytest.mark.parametrize("how", ["idle", "display", "sleep", "input"])
+def test_the_timeout_stops_a_program_stuck_anywhere(tmp_path, how):
+    stdin, keep_open = os.pipe()  # input() waits: nothing comes, and no end of file
+    try:
+        done = glemu(
+            "run", "--frames", "2", "-o", "f{}.png", "--timeout", "2", "--max-frame-time",
+            "3600", str(PROGRAMS / "stuck.py"), how, cwd=tmp_path, stdin=stdin,
+        )  # fmt: skip
+    finally:
+        os.close(stdin)
+        os.close(keep_open)
+    assert done.returncode == 124, done.stderr
+    assert done.stderr.strip().splitlines()[-1] == (
+        "glemu run: stopped after --timeout 2 s of wall time, in frame 2 (1 frame(s) "
+        "written); give a longer --timeout if it needs more"
+    )
+    assert "Traceback" not in done.stderr
+    assert tuple(read(tmp_path / "f1.png")[5, 5]) == (51, 102, 153)  # the frame saved stays
+    assert not (tmp_path / "f2.png").exists()
+
+
+def test_a_program_that_catches_the_stop_is_ended(tmp_path):
+    done = glemu(
+        "run", "--frames", "2", "-o", "f{}.png", "--timeout", "1", str(PROGRAMS / "stuck.py"),
+        "swallow", cwd=tmp_path,
+    )  # fmt: skip
+    assert done.returncode == 124
+    assert "glemu run: the program did not stop at its --timeout of 1 s; ended" in done.stderr
+    assert tuple(read(tmp_path / "f1.png")[5, 5]) == (51, 102, 153)
+
+
 # -- output killed while it is written ---------------------------------------------------
 
 SLOW_SAVE = """
@@ -213,3 +247,98 @@ def test_a_png_killed_while_saved_leaves_the_old_file_or_none(tmp_path, old):
         assert pngs == ["frame.png"] and target.read_bytes() == before
     else:
         assert pngs == []
+
+
+# -- bad values at the command line ------------------------------------------------------
+
+PROGRAM = str(PROGRAMS / "animate.py")
+BAD_COMMANDS = {
+    "-o not writable": (
+        ["render", "-o", "/proc/demo.png"],
+        "glemu render: -o /proc/demo.png: cannot write in /proc",
+    ),
+    "-o without an extension": (
+        ["render", "demo"],
+        "glemu render: OUTPUT demo: the name has no extension to give the format; give a "
+        "file name such as demo.png",
+    ),
+    "-o an unknown extension": (["render", "-o", "demo.xyz"], "such as demo.png"),
+    "-o a folder": (["render", "-o", "."], ". is a folder; give a file name such as"),
+    "--size too large": (
+        ["render", "--size", "100000x100000"],
+        "argument --size: 100000x100000: the width and the height are each 1 to 16384",
+    ),
+    "--size of nothing": (["render", "--size", "0x10"], "are each 1 to 16384"),
+    "--scene without a function": (
+        ["render", "--scene", "glemu.demo"],
+        "glemu render: --scene glemu.demo: give package.module:function, such as "
+        "glemu.demo:draw_demo",
+    ),
+    "--scene of no function": (
+        ["render", "--scene", "glemu.demo:nothing"],
+        "glemu.demo has no function nothing; give package.module:function",
+    ),
+    "--scene of no module": (
+        ["render", "--scene", "no_such_scenes:draw"],
+        "no module no_such_scenes where Python looks",
+    ),
+    "run: no program": (["run", "nowhere.py"], "the program nowhere.py does not exist"),
+    "run: a folder as the program": (["run", "."], "the program . is not a file"),
+    "run: -o not writable": (["run", "-o", "/proc/x.png", PROGRAM], "cannot write in /proc"),
+    "run: -o without an extension": (["run", "-o", "frame", PROGRAM], "such as frame.png"),
+    "run: -o a folder": (["run", "-o", ".", PROGRAM], ". is a folder"),
+    "run: --size too large": (["run", "--size", "99999x9", PROGRAM], "are each 1 to 16384"),
+    "run: bad --keys": (["run", "--keys", "<NOPE>", PROGRAM], "unknown key <NOPE>; known:"),
+    "run: bad --frames": (
+        ["run", "--frames", "many", PROGRAM],
+        "argument --frames: expected a whole number, got 'many'",
+    ),
+    "run: bad --timeout": (["run", "--timeout", "-1", PROGRAM], "expected seconds above 0"),
+    "run: a frame not run": (["run", "--frame", "3", "--frames", "2", PROGRAM], "--frame 3"),
+    "conform: --report not writable": (
+        ["conform", "--report", "/proc/report", "triangles"],
+        "glemu conform: --report /proc/report: cannot write in /proc",
+    ),
+    "bench: --save-images not writable": (
+        ["bench", "--save-images", "/proc/images", "fill"],
+        "glemu bench: --save-images /proc/images: cannot write in /proc",
+    ),
+}
+
+
+@pytest.mark.parametrize("case", BAD_COMMANDS)
+def test_bad_command_lines_end_with_one_clear_line(tmp_path, case):
+    args, expected = BAD_COMMANDS[case]
+    done = glemu(*args, cwd=tmp_path)
+    assert done.returncode == 2, done.stderr
+    assert "Traceback" not in done.stderr
+    last = done.stderr.strip().splitlines()[-1]
+    assert last.startswith("glemu ") and expected in last
+    assert not list(tmp_path.iterdir())  # nothing written, nothing drawn
+
+
+def test_a_programs_traceback_has_its_frames_not_glemus(tmp_path):
+    program = PROGRAMS / "bad_argument.py"
+    done = glemu("run", str(program), cwd=tmp_path)
+    assert done.returncode == 1
+    assert done.stderr.splitlines() == [
+        "Traceback (most recent call last):",
+        f'  File "{program}", line 6, in <module>',
+        '    glutInitWindowSize("wide", 100)',
+        "TypeError: glutInitWindowSize: the width must be an integer, not str 'wide'",
+    ]
+    debug = glemu("run", str(program), cwd=tmp_path, env=dict(os.environ, GLEMU_DEBUG="1"))
+    assert f"glemu{os.sep}GLUT{os.sep}_api.py" in debug.stderr  # with glemu's own frames
+
+
+def test_a_scenes_traceback_has_its_frames_not_glemus(tmp_path):
+    (tmp_path / "my_scenes.py").write_text(
+        "def bad_width(gl):\n    gl.glLineWidth(-1.0)\n", encoding="utf-8"
+    )
+    done = glemu("render", "--scene", "my_scenes:bad_width", cwd=tmp_path)
+    assert done.returncode == 1
+    lines = done.stderr.splitlines()
+    assert lines[0] == "Traceback (most recent call last):"
+    assert lines[1].endswith('my_scenes.py", line 2, in bad_width')
+    assert lines[-1].startswith("glemu.errors.GLError: GLError(err=1281")
+    assert f"glemu{os.sep}" not in done.stderr

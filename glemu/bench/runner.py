@@ -26,9 +26,9 @@ from typing import Any
 import numpy as np
 
 from ..compare import compare_images
-from ..files import save_image
+from ..files import save_image, unwritable
 from ..mesa import MesaRenderer, MesaUnavailable, _Worker
-from ..run import _positive
+from ..options import UsageError, positive
 from .scenes import SCENES, BenchScene
 
 GLEMU = "glemu"
@@ -270,16 +270,16 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument(
         "--size",
-        type=_positive,
+        type=positive,
         nargs="+",
         default=[512],
         help="window widths, each a run of every scene (512; square, teapots.c's 5:6)",
     )
     parser.add_argument(
-        "--threads", type=_positive, default=2, help="glemu's threads and row bands (2)"
+        "--threads", type=positive, default=2, help="glemu's threads and row bands (2)"
     )
-    parser.add_argument("--frames", type=_positive, help="timed frames per repetition")
-    parser.add_argument("--repeat", type=_positive, default=3, help="repetitions (3)")
+    parser.add_argument("--frames", type=positive, help="timed frames per repetition")
+    parser.add_argument("--repeat", type=positive, default=3, help="repetitions (3)")
     parser.add_argument("--warmup", type=int, default=1, help="untimed frames first (1)")
     parser.add_argument("--json", action="store_true", help="print JSON instead of the table")
     parser.add_argument("--save-images", type=Path, help="write each side's last frame here")
@@ -315,6 +315,11 @@ def run(args: argparse.Namespace) -> int:
     except ValueError as exc:
         print(f"glemu bench: {exc}", file=sys.stderr)
         return 2
+    problem = options.save_images and unwritable(options.save_images / "image.png")
+    if problem:
+        raise UsageError(
+            f"--save-images {options.save_images}: {problem}; give a folder you can write to"
+        )
     try:
         report = run_bench(options, lambda text: print(text, file=sys.stderr, flush=True))
     except MesaUnavailable as exc:  # what glemu's own worker raises when it cannot start
