@@ -39,6 +39,8 @@ from typing import Any
 from numba.core import caching, config, event
 
 PACKAGE = Path(__file__).resolve().parent
+# Numba's own __pycache__ locator (_InTreeCacheLocator in older Numba, such as 0.59)
+IN_TREE = getattr(caching, "InTreeCacheLocator", None) or caching._InTreeCacheLocator
 
 WARNING = (
     "glemu: no writable folder for Numba's cache of glemu's kernels (the install is "
@@ -123,7 +125,8 @@ def _warn_at_first_compilation() -> None:
         warned = False
 
         def on_start(self, ev: event.Event) -> None:
-            path = ev.data["dispatcher"].stats.cache_path or ""
+            cache = getattr(ev.data.get("dispatcher"), "_cache", None)
+            path = getattr(cache, "cache_path", None) or ""
             if not self.warned and path.startswith(str(_Place.root)):
                 self.warned = True
                 print(WARNING, file=sys.stderr, flush=True)
@@ -150,14 +153,16 @@ class GlemuLocator(caching._SourceFileBackedLocatorMixin, caching._CacheLocator)
     def from_function(cls, py_func: Any, py_file: str) -> GlemuLocator | None:
         if config.CACHE_DIR or not Path(py_file).resolve().is_relative_to(PACKAGE):
             return None
-        if caching.InTreeCacheLocator.from_function(py_func, py_file) is not None:
+        if IN_TREE.from_function(py_func, py_file) is not None:
             return None  # __pycache__ is writable: Numba's own place, as before
         root = _root()
         if root is None:
             return None
         self = cls(py_func, py_file, root)
         own = Path(self._cache_path)
-        if own not in _Place.linked and _usable(own):
+        if own not in _Place.linked:
+            if not _usable(own):
+                return None
             _Place.linked.add(own)
             _link_shared(Path(py_file).parent / "__pycache__", own)
         return self

@@ -128,8 +128,6 @@ class _Timeout:
     def __enter__(self) -> _Timeout:
         if self.seconds is None:
             return self
-        if threading.current_thread() is not threading.main_thread():
-            raise ValueError("run_program takes a timeout in the main thread only")
         self.previous = signal.signal(signal.SIGALRM, self._stop)
         threading.Thread(target=self._watch, name="glemu-run-timeout", daemon=True).start()
         return self
@@ -179,6 +177,8 @@ def run_program(
     from . import pyopengl_hook
     from .GLUT import SESSION, Policy, ProgramStopped
 
+    if timeout is not None and threading.current_thread() is not threading.main_thread():
+        raise ValueError("run_program takes a timeout in the main thread only (a signal stops it)")
     program = Path(program)
     if not program.is_file():
         problem = "is not a file" if program.exists() else "does not exist"

@@ -192,6 +192,33 @@ def test_the_timeout_stops_a_program_stuck_anywhere(tmp_path, how):
     assert not (tmp_path / "f2.png").exists()
 
 
+API_TIMEOUT = """
+import signal, sys
+import glemu
+
+before = signal.getsignal(signal.SIGALRM)
+result = glemu.run_program(sys.argv[1], ["sleep"], output="f{}.png", frames=2, timeout=1)
+print(result.status, [str(path) for path in result.written])
+print(result.message)
+print(signal.getsignal(signal.SIGALRM) is before)
+"""
+
+
+def test_run_program_takes_a_timeout_too(tmp_path):
+    # in a process of its own: run_program serves glemu as OpenGL there
+    done = subprocess.run(
+        [sys.executable, "-c", API_TIMEOUT, str(PROGRAMS / "stuck.py")],
+        cwd=tmp_path,
+        capture_output=True,
+        text=True,
+        timeout=TIMEOUT,
+    )
+    assert done.returncode == 0, done.stderr
+    status, message, restored = done.stdout.splitlines()[-3:]
+    assert status == "124 ['f1.png']" and restored == "True"
+    assert message.startswith("stopped after --timeout 1 s of wall time, in frame 2")
+
+
 def test_a_program_that_catches_the_stop_is_ended(tmp_path):
     done = glemu(
         "run", "--frames", "2", "-o", "f{}.png", "--timeout", "1", str(PROGRAMS / "stuck.py"),
