@@ -102,7 +102,10 @@ def main() -> None:
 
         gl.glFlush, gl.glFinish = at_flush(gl.glFlush), at_flush(gl.glFinish)
 
-    sys.meta_path.insert(0, AfterImport({"OpenGL.GLUT": patch_glut, "OpenGL.GL": patch_gl}))
+    patches = {"OpenGL.GLUT": patch_glut, "OpenGL.GL": patch_gl}
+    for name in [name for name in patches if name in sys.modules]:  # imported by a prelude
+        patches.pop(name)(sys.modules[name])
+    sys.meta_path.insert(0, AfterImport(patches))
     sys.argv = [program, *args]
     sys.path.insert(0, str(Path(program).resolve().parent))
     runpy.run_path(program, run_name="__main__")

@@ -64,9 +64,9 @@ sys.exit(main(sys.argv[1:]))
 FREEGLUT = f"""{SETUP}
 sys.path.insert(0, sys.argv.pop(1))
 import freeglut_run
-import OpenGL.GLUT as glut
 size = sys.argv.pop(1)
-if size:
+if size:  # (PyOpenGL imported first only then: freeglut_run wraps it as the program imports it)
+    import OpenGL.GLUT as glut
     width, height = map(int, size.split("x"))
     init, init_size = glut.glutInit, glut.glutInitWindowSize
 
