@@ -4,6 +4,8 @@ forms; several contexts; resolving events into per-vertex values."""
 
 from __future__ import annotations
 
+import ctypes
+
 import numpy as np
 import pytest
 from conftest import assert_same_observations, run_glemu
@@ -169,21 +171,23 @@ def test_switching_contexts_inside_begin_end(context):
     "call",
     [
         lambda: gl.glVertex3f(1, 2),
-        lambda: gl.glNormal3f(1, 2, 3, 4),
+        lambda: gl.glNormal3f(1, 2, 3, 4.0),  # (an int more is passed on and ignored)
         lambda: gl.glColor3f(),
         lambda: gl.glColor3ub(1, 2),
         lambda: gl.glTexCoord2f(1),
         lambda: gl.glVertex3d(1, 2),
         lambda: gl.glColor4s(1, 2, 3),
-        lambda: gl.glVertex3fv((1, 2, 3), (4, 5, 6)),
+        lambda: gl.glVertex3fv((1, 2)),
         lambda: gl.glNormal3d(None, 0, 0),
         lambda: gl.glColor3f(None, 0, 0),
         lambda: gl.glColor3fv([1, [2, 3], 4]),
     ],
 )
-def test_wrong_arguments_raise_type_error_and_change_nothing(context, call):
+def test_wrong_arguments_raise_and_change_nothing(context, call):
+    """As PyOpenGL raises for them: TypeError for too few arguments, ctypes' ArgumentError
+    for a value its C type takes not, ValueError for an array of the wrong size."""
     gl.glBegin(gl.GL_TRIANGLES)
-    with pytest.raises(TypeError):
+    with pytest.raises((TypeError, ctypes.ArgumentError, ValueError)):
         call()
     batch = context.batch
     assert batch.positions == [] and batch.color == [] and batch.normal == []
@@ -260,8 +264,12 @@ def test_too_few_components_raise_value_error(context):
         gl.glVertex3fv(np.zeros(2))
 
 
-def test_vector_forms_take_strings_as_numpy_does(context):
-    gl.glColor3fv(["0.5", "1", "0.25"])
+def test_vector_forms_take_strings_as_pyopengl_does(context):
+    """PyOpenGL converts a list item by item as ctypes does (no strings), a numpy array as
+    numpy converts it (strings too)."""
+    with pytest.raises(TypeError):
+        gl.glColor3fv(["0.5", "1", "0.25"])
+    gl.glColor3fv(np.array(["0.5", "1", "0.25"]))
     assert gl.glGetFloatv(gl.GL_CURRENT_COLOR).tolist() == [0.5, 1.0, 0.25, 1.0]
 
 

@@ -72,6 +72,8 @@ def test_glerror_carries_code_and_operation(context):
     assert caught.value.err == gl.GL_INVALID_ENUM
     assert caught.value.baseOperation.__name__ == "glMatrixMode"
     assert caught.value.cArguments == (gl.GL_LIGHTING,)
+    assert caught.value.description is None  # until formatted, as PyOpenGL's
+    assert "description = b'invalid enumerant'" in str(caught.value)
     assert caught.value.description == b"invalid enumerant"
     assert gl.glGetError() == gl.GL_NO_ERROR  # the raise consumed the error
     assert gl.GLError is GLError

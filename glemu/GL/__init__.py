@@ -13,6 +13,8 @@ false and raises ``NullFunctionError`` naming it.
 from __future__ import annotations
 
 import ctypes
+import math
+import operator
 from collections.abc import Callable
 from typing import Any
 
@@ -31,6 +33,9 @@ from ..api import rasterization as _rasterization
 from ..api import transform as _transform
 from ..api import vertex as _vertex
 from ..api.command import gl_command as _gl_command
+from ..api.convert import Signature as _Signature
+from ..api.convert import array_shape as _array_shape
+from ..api.convert import c_array as _c_array
 from ..enums import *
 from ..errors import GLError, NullFunctionError  # noqa: F401 - GLError is exported, as PyOpenGL does
 
@@ -60,53 +65,77 @@ _ENTRIES["glArrayElement"] = _arrays.glArrayElement
 globals().update(_ENTRIES)
 
 
-# -- PyOpenGL's return types for queries --------------------------------------------------
+# -- PyOpenGL's queries: output arrays, return types and shapes --------------------------
 
 
-def _shaped(values: np.ndarray | None, pname: int) -> Any:
+def _into(values: np.ndarray, output: Any) -> Any:
+    """A query's values written into the output array a program passed, which PyOpenGL then
+    returns (its one value, for a query of one): a contiguous numpy array of the query's type
+    is filled in place, anything else converted into a new array first (convert.c_array,
+    whose one value PyOpenGL returns as a Python number). Where it is shorter than the values
+    only its length is written (the GL would write past it)."""
+    if isinstance(output, np.ndarray) and output.dtype == values.dtype:
+        target = output if output.flags.c_contiguous else np.ascontiguousarray(output)
+    else:
+        target = _c_array(output, values.dtype)
+    flat = target.reshape(-1)
+    count = min(flat.size, values.size)
+    flat[:count] = values.reshape(-1)[:count]
+    if values.size == 1:
+        return flat[0] if target is output else flat[0].item()
+    return target
+
+
+def _shaped(values: np.ndarray, pname: Any) -> Any:
     """PyOpenGL's shape: a numpy scalar for one value, 4 x 4 for a matrix, else 1-D."""
-    if values is None:
-        return None
-    if _queries.STATE[pname][1] == _queries.MATRIX:
+    if _queries.STATE[operator.index(pname)][1] == _queries.MATRIX:
         return values.reshape(4, 4)
     return values[0] if values.size == 1 else values
 
 
-def _pyopengl_getter(raw: Callable[[int], Any]) -> Callable[[int], Any]:
-    def get(pname: int) -> Any:
-        return _shaped(raw(pname), int(pname))
+def _pyopengl_query(raw: Callable[..., Any], output: int, shape: Callable[..., Any]) -> Callable:
+    """A query as PyOpenGL wraps it: the values shaped by ``shape(values, *args)``, or
+    written into the output array given as argument ``output``."""
 
-    get.__name__ = get.__qualname__ = raw.__name__
-    return get
-
-
-glGetBooleanv = _pyopengl_getter(_queries.glGetBooleanv)
-glGetIntegerv = _pyopengl_getter(_queries.glGetIntegerv)
-glGetFloatv = _pyopengl_getter(_queries.glGetFloatv)
-glGetDoublev = _pyopengl_getter(_queries.glGetDoublev)
-
-
-def _scalar_when_single(raw: Callable[..., Any]) -> Callable[..., Any]:
-    """glGetLightfv & co. as PyOpenGL returns them: a numpy scalar for a single value."""
-
-    def get(*args: Any) -> Any:
+    def query(*args: Any) -> Any:
         values = raw(*args)
-        return values[0] if values is not None and values.size == 1 else values
+        if values is None:
+            return None
+        if len(args) > output and args[output] is not None:
+            return _into(values, args[output])
+        return shape(values, *args[:output])
 
-    get.__name__ = get.__qualname__ = raw.__name__
-    return get
+    query.__name__ = query.__qualname__ = raw.__name__
+    query.signature = raw.signature  # type: ignore[attr-defined]
+    return query
 
 
-glGetLightfv = _scalar_when_single(_lighting.get_lightfv)
-glGetLightiv = _scalar_when_single(_lighting.get_lightiv)
-glGetMaterialfv = _scalar_when_single(_lighting.get_materialfv)
-glGetMaterialiv = _scalar_when_single(_lighting.get_materialiv)
-glGetBoolean, glGetInteger, glGetFloat, glGetDouble = (
-    glGetBooleanv,
-    glGetIntegerv,
-    glGetFloatv,
-    glGetDoublev,
+glGetBooleanv, glGetIntegerv, glGetFloatv, glGetDoublev = (
+    _pyopengl_query(raw, 1, _shaped)
+    for raw in (
+        _queries.glGetBooleanv,
+        _queries.glGetIntegerv,
+        _queries.glGetFloatv,
+        _queries.glGetDoublev,
+    )
 )
+
+
+def _scalar_when_single(values: np.ndarray, *_args: Any) -> Any:
+    """glGetLightfv & co. as PyOpenGL returns them: a numpy scalar for a single value."""
+    return values[0] if values.size == 1 else values
+
+
+glGetLightfv, glGetLightiv, glGetMaterialfv, glGetMaterialiv = (
+    _pyopengl_query(raw, 2, _scalar_when_single)
+    for raw in (
+        _lighting.get_lightfv,
+        _lighting.get_lightiv,
+        _lighting.get_materialfv,
+        _lighting.get_materialiv,
+    )
+)
+glGetClipPlane = _pyopengl_query(_clipping.get_clip_plane, 1, lambda values, *_: values)
 
 
 # What PyOpenGL's glReadPixels sets before reading into an array of its own
@@ -118,21 +147,36 @@ _PYOPENGL_READ_PACKING = {
     GL_PACK_IMAGE_HEIGHT: 0,
     GL_PACK_ALIGNMENT: 1,
 }
+# The components of a pixel of each format, for the array PyOpenGL makes (its
+# images.COMPONENT_COUNTS, for GL 1.x's formats).
+_FORMAT_COMPONENTS = {
+    **dict.fromkeys((GL_RED, GL_GREEN, GL_BLUE, GL_ALPHA, GL_LUMINANCE, GL_BITMAP), 1),
+    **dict.fromkeys((GL_COLOR_INDEX, GL_STENCIL_INDEX, GL_DEPTH_COMPONENT), 1),
+    GL_LUMINANCE_ALPHA: 2,
+    GL_RGB: 3,
+    GL_BGR: 3,
+    GL_RGBA: 4,
+    GL_BGRA: 4,
+}
 
 
-@_gl_command("glReadPixels", compiled=False)
-def _read_pixels_owned(ctx: Any, x: int, y: int, width: int, height: int, fmt: int, kind: int):
-    """PyOpenGL's glReadPixels with no array given: it sets the pack state above, then reads
-    into an array it sizes from the rectangle alone, (height, width, components) here; the
-    skips and row length still place the pixels in it, and what would fall beyond its end
-    is not written (Mesa would write past PyOpenGL's array)."""
-    ctx.pixel_store.values.update(_PYOPENGL_READ_PACKING)
+@_gl_command("glReadPixels", "int int sizei sizei enum enum void*", compiled=False)
+def _read_pixels_owned(
+    ctx: Any, x: int, y: int, width: int, height: int, fmt: int, kind: int, target: np.ndarray
+) -> np.ndarray | None:
+    """glReadPixels into the array PyOpenGL made: the skips and row length still place the
+    pixels in it, and what would fall beyond its end is not written (Mesa would write past
+    PyOpenGL's array)."""
     pixels = _buffers.read_pixel_values(ctx, x, y, width, height, fmt, kind)
     if pixels is None:
         return None
-    target = np.zeros(pixels.nbytes, np.uint8)  # PyOpenGL's array starts as zeros
-    _buffers.pack_into(ctx, x, y, pixels, target)
-    return target.view(pixels.dtype).reshape(pixels.shape)
+    _buffers.pack_into(ctx, x, y, pixels, target.reshape(-1).view(np.uint8))
+    return target
+
+
+def _as_int(value: Any) -> Any:
+    """PyOpenGL's glReadPixels rounds a float position or size (images.asInt)."""
+    return int(round(value, 0)) if isinstance(value, float) else value
 
 
 def glReadPixels(
@@ -145,19 +189,65 @@ def glReadPixels(
     array: Any = None,
     outputType: Any = bytes,  # noqa: N803 - PyOpenGL's keyword
 ) -> Any:
-    """Pixels as PyOpenGL returns them: bytes for GL_UNSIGNED_BYTE, otherwise a numpy array
-    shaped (width, height[, components]) over GL's bottom-up rows, as PyOpenGL shapes it."""
+    """Pixels as PyOpenGL returns them: into ``array`` when given; else into an array it
+    makes, shaped (width, height[, components]) over GL's bottom-up rows, as bytes for
+    GL_UNSIGNED_BYTE."""
+    x, y, width, height = (_as_int(v) for v in (x, y, width, height))
     if array is not None:
         _buffers.read_pixels(x, y, width, height, format, type, array)
         return array
-    pixels = _read_pixels_owned(int(x), int(y), int(width), int(height), int(format), int(type))
+    dtype = _c_array_dtype(type)
+    # PyOpenGL's SetupPixelRead: the pack state above, then the array.
+    for pname, value in _PYOPENGL_READ_PACKING.items():
+        glPixelStorei(pname, value)
+    components = _FORMAT_COMPONENTS.get(format)
+    if components is None:
+        raise ValueError(f"Unrecognised image format: {format!r}")
+    shape = (width, height) if components == 1 else (width, height, components)
+    target = np.zeros(shape, dtype)
+    pixels = _read_pixels_owned(x, y, width, height, format, type, target)
     if pixels is None:
         return None
     if type == GL_UNSIGNED_BYTE and outputType is bytes:
         return pixels.tobytes()
-    height_, width_, channels = pixels.shape
-    shape = (width_, height_) if channels == 1 else (width_, height_, channels)
-    return pixels.reshape(shape)
+    return pixels
+
+
+def _c_array_dtype(kind: int) -> np.dtype:
+    """The type of the array PyOpenGL reads pixels of type ``kind`` into (a packed type's
+    is its unit's)."""
+    dtype = _arrays.GL_DTYPES.get(kind)
+    if dtype is None:
+        bits = _PACKED_BITS.get(kind)
+        if bits is None:
+            raise KeyError(kind)
+        return np.dtype({8: np.uint8, 16: np.uint16, 32: np.uint32}[bits])
+    return dtype
+
+
+_PACKED_BITS = {
+    **dict.fromkeys((GL_UNSIGNED_BYTE_3_3_2, GL_UNSIGNED_BYTE_2_3_3_REV, GL_BITMAP), 8),
+    **dict.fromkeys(
+        (
+            GL_UNSIGNED_SHORT_5_6_5,
+            GL_UNSIGNED_SHORT_5_6_5_REV,
+            GL_UNSIGNED_SHORT_4_4_4_4,
+            GL_UNSIGNED_SHORT_4_4_4_4_REV,
+            GL_UNSIGNED_SHORT_5_5_5_1,
+            GL_UNSIGNED_SHORT_1_5_5_5_REV,
+        ),
+        16,
+    ),
+    **dict.fromkeys(
+        (
+            GL_UNSIGNED_INT_8_8_8_8,
+            GL_UNSIGNED_INT_8_8_8_8_REV,
+            GL_UNSIGNED_INT_10_10_10_2,
+            GL_UNSIGNED_INT_2_10_10_10_REV,
+        ),
+        32,
+    ),
+}
 
 
 def _typed_read_pixels(kind: int) -> Callable[..., Any]:
@@ -190,33 +280,55 @@ for _suffix, _kind in (
     globals()[f"glReadPixels{_suffix}"] = _typed_read_pixels(_kind)
 
 
-# -- PyOpenGL's suffix-less aliases -------------------------------------------------------
+# -- PyOpenGL's suffix-less aliases (OpenGL/GL/__init__.py and exceptional.py) ------------
+#
+# PyOpenGL 3.1 and 4.0 define the same ones, with the same dispatch: glVertex and glColor
+# on the number of arguments, glMaterial on one value or more; the others are plain names
+# of one typed form. (There is no glLightModel, glFog, glIndex, glLoadMatrix, ... alias.)
 
 
-def _by_count(name: str, table: dict[int, Callable[..., Any]]) -> Callable[..., Any]:
-    """glVertex(x, y[, z[, w]]) or glVertex(sequence): the form for that many values."""
-
-    def call(*args: Any) -> Any:
-        if len(args) == 1:
-            args = tuple(np.asarray(args[0]).reshape(-1).tolist())
-        if len(args) not in table:
-            raise TypeError(f"{name} takes {sorted(table)} values, got {len(args)}")
-        return table[len(args)](*args)
-
-    call.__name__ = call.__qualname__ = name
-    return call
+def glVertex(*args: Any) -> Any:
+    """glVertex{2,3,4}d for that many numbers, or the numbers of one sequence."""
+    if len(args) == 1:
+        args = args[0]
+    return {2: glVertex2d, 3: glVertex3d, 4: glVertex4d}[len(args)](*args)
 
 
-glVertex = _by_count("glVertex", {2: glVertex2d, 3: glVertex3d, 4: glVertex4d})
-glColor = _by_count("glColor", {3: glColor3d, 4: glColor4d})
-glTexCoord = _by_count(
-    "glTexCoord", {1: glTexCoord1d, 2: glTexCoord2d, 3: glTexCoord3d, 4: glTexCoord4d}
-)
-glNormal = _by_count("glNormal", {3: glNormal3d})
+def glColor(*args: Any) -> Any:
+    """glColor3d or glColor4d for three or four numbers; for one array, glColor3fv or
+    glColor4fv of its values, converted to GLfloat."""
+    if len(args) == 1:
+        values = _c_array(args[0], np.dtype(np.float32))
+        return {3: glColor3fv, 4: glColor4fv}[values.size](values)
+    if len(args) == 2:
+        # PyOpenGL calls a glColor2d that GL does not have.
+        raise AttributeError("module 'OpenGL.GL.VERSION.GL_1_1' has no attribute 'glColor2d'")
+    if len(args) in (3, 4):
+        return (glColor3d if len(args) == 3 else glColor4d)(*args)
+    raise ValueError(f"Don't know how to handle arguments: {args}")
+
+
+def glMaterial(faces: Any, constant: Any, *args: Any) -> Any:
+    """glMaterialfv of one value or array (converted to GLfloat), else glMaterialf with
+    the arguments given."""
+    if len(args) == 1:
+        return glMaterialfv(faces, constant, _c_array(args[0], np.dtype(np.float32)))
+    return glMaterialf(faces, constant, *args)
+
+
+glLight = glLightfv
+glNormal = glNormal3d
+glTexCoord = glTexCoord2d
 glRotate = glRotated
 glTranslate = glTranslated
 glScale = glScaled
-glRect = glRectd
+glGetBoolean, glGetInteger, glGetFloat, glGetDouble = (
+    glGetBooleanv,
+    glGetIntegerv,
+    glGetFloatv,
+    glGetDoublev,
+)
+glGetPolygonStippleub = glGetPolygonStipple
 
 
 # -- PyOpenGL's typed pointer and element helpers ----------------------------------------
@@ -233,50 +345,79 @@ _POINTER_TYPES = {
 }
 
 
-def _typed_pointer(name: str, suffix: str, sized: bool) -> Callable[[Any], None]:
-    """glVertexPointerf(array): the type from the suffix, the size from the array's last
-    dimension, stride 0."""
-    kind = _POINTER_TYPES[suffix]
-    dtype = np.dtype(_arrays.GL_DTYPES[kind])
-    base = globals()[name]
+# PyOpenGL 4.0's glVertexPointerb, glTexCoordPointerb and glIndexPointerb pass the bytes
+# widened to GL_INT, as those arrays take no GL_BYTE (3.1 passed GL_BYTE: GL_INVALID_ENUM);
+# each typed form's default size, for an array without dimensions.
+_WIDENED = {"glVertexPointer", "glTexCoordPointer", "glIndexPointer"}
+_DEFAULT_SIZES = {"glVertexPointer": 3, "glColorPointer": 3, "glTexCoordPointer": 2}
 
-    def set_pointer(array: Any) -> None:
-        data = np.ascontiguousarray(np.asarray(array, dtype=dtype))
-        if sized:
-            size = data.shape[-1] if data.ndim > 1 else 1
-            base(size, kind, 0, data)
-        elif name == "glEdgeFlagPointer":
-            base(0, data)
-        else:
-            base(kind, 0, data)
+
+def _typed_pointer(name: str, suffix: str) -> Callable[..., Any]:
+    """glVertexPointerf(array): the type from the suffix, the size from the array's last
+    dimension, stride 0; returns the array as the C array made of it."""
+    kind = GL_INT if suffix == "b" and name in _WIDENED else _POINTER_TYPES[suffix]
+    dtype = _arrays.GL_DTYPES[kind]
+    base = globals()[name]
+    signature = _Signature(f"{name}{suffix}", "pointer")
+
+    def set_pointer(*args: Any) -> Any:
+        (pointer,) = signature(args)
+        data = pointer if isinstance(pointer, ctypes.Array) else _c_array(pointer, dtype)
+        if name == "glEdgeFlagPointer":  # GLbyte values as the GLboolean memory
+            base(0, data if isinstance(data, ctypes.Array) else data.view(np.uint8))
+            return data
+        if name in _DEFAULT_SIZES:
+            shape = _array_shape(data)
+            return base(shape[-1] if shape else _DEFAULT_SIZES[name], kind, 0, data)
+        return base(kind, 0, data)
 
     set_pointer.__name__ = set_pointer.__qualname__ = f"{name}{suffix}"
     return set_pointer
 
 
-for _name, _sized, _suffixes in (
-    ("glVertexPointer", True, ("b", "s", "i", "f", "d")),
-    ("glColorPointer", True, ("b", "ub", "s", "us", "i", "ui", "f", "d")),
-    ("glTexCoordPointer", True, ("b", "s", "i", "f", "d")),
-    ("glNormalPointer", False, ("b", "s", "i", "f", "d")),
-    ("glIndexPointer", False, ("b", "ub", "s", "i", "f", "d")),
+for _name, _suffixes in (
+    ("glVertexPointer", ("b", "s", "i", "f", "d")),
+    ("glColorPointer", ("b", "ub", "s", "us", "i", "ui", "f", "d")),
+    ("glTexCoordPointer", ("b", "s", "i", "f", "d")),
+    ("glNormalPointer", ("b", "s", "i", "f", "d")),
+    ("glIndexPointer", ("b", "ub", "s", "i", "f", "d")),
 ):
     for _suffix in _suffixes:
-        globals()[f"{_name}{_suffix}"] = _typed_pointer(_name, _suffix, _sized)
-glEdgeFlagPointerb = _typed_pointer("glEdgeFlagPointer", "b", False)
+        globals()[f"{_name}{_suffix}"] = _typed_pointer(_name, _suffix)
+glEdgeFlagPointerb = _typed_pointer("glEdgeFlagPointer", "b")
 
 
-def _typed_elements(kind: int) -> Callable[[int, Any], None]:
-    def draw(mode: int, indices: Any) -> None:
-        data = np.asarray(indices).reshape(-1)
-        glDrawElements(mode, data.size, kind, data)
+def _typed_elements(kind: int, suffix: str) -> Callable[..., Any]:
+    """glDrawElementsui(mode, indices): the count from the indices, the type from the
+    suffix; returns the indices as the C array made of them."""
+    dtype = _arrays.GL_DTYPES[kind]
+    signature = _Signature(f"glDrawElements{suffix}", "enum pointer")
 
+    def draw(*args: Any) -> Any:
+        mode, indices = signature(args)
+        data = indices if isinstance(indices, ctypes.Array) else _c_array(indices, dtype)
+        return glDrawElements(mode, math.prod(_array_shape(data)), kind, data)
+
+    draw.__name__ = draw.__qualname__ = f"glDrawElements{suffix}"
     return draw
 
 
-glDrawElementsub = _typed_elements(GL_UNSIGNED_BYTE)
-glDrawElementsus = _typed_elements(GL_UNSIGNED_SHORT)
-glDrawElementsui = _typed_elements(GL_UNSIGNED_INT)
+glDrawElementsub = _typed_elements(GL_UNSIGNED_BYTE, "ub")
+glDrawElementsus = _typed_elements(GL_UNSIGNED_SHORT, "us")
+glDrawElementsui = _typed_elements(GL_UNSIGNED_INT, "ui")
+
+
+def glCallLists(lists: Any, *args: Any) -> Any:
+    """PyOpenGL's forms: glCallLists(n, type, lists), and glCallLists(lists) of bytes (or a
+    str), GL_UNSIGNED_BYTE names, or of anything else taken as GLuint names."""
+    if args:
+        return _lists.call_lists(lists, *args)
+    if isinstance(lists, str):
+        lists = lists.encode("latin-1")
+    if isinstance(lists, bytes):
+        return _lists.call_lists(len(lists), GL_UNSIGNED_BYTE, lists)
+    names = _c_array(lists, np.dtype(np.uint32))
+    return _lists.call_lists(names.size, GL_UNSIGNED_INT, names)
 
 
 # -- ctypes type names, as PyOpenGL exports them -----------------------------------------
@@ -331,7 +472,20 @@ class _Unimplemented:
         return f"<unimplemented GL command {self.__name__}>"
 
 
-for _name in _enums.COMMANDS:
+# PyOpenGL's own names over commands glemu does not implement: its aliases and typed forms.
+_PYOPENGL_HELPERS = (
+    "glRasterPos",
+    "glTexParameter",
+    *(f"glDrawPixels{s}" for s in ("b", "f", "i", "s", "ub", "ui", "us")),
+    *(f"glGetTexImage{s}" for s in ("b", "d", "f", "i", "s", "ub", "ui", "us")),
+    *(
+        f"gl{stem}{n}D{s}"
+        for stem in ("TexImage", "TexSubImage")
+        for n in (1, 2, 3)
+        for s in ("b", "f", "i", "s", "ub", "ui", "us")
+    ),
+)
+for _name in (*_enums.COMMANDS, *_PYOPENGL_HELPERS):
     if _name not in globals():
         globals()[_name] = _Unimplemented(_name)
 

@@ -9,7 +9,6 @@ is compiled.
 
 from __future__ import annotations
 
-import ctypes
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -28,7 +27,7 @@ from .command import (
     gl_command,
     validate_state,
 )
-from .convert import GL_DTYPES, floats
+from .convert import GL_DTYPES, Signature, c_array, floats
 from .vertex import PRIMITIVE_MODES, VARIANTS, edge_flag_value
 
 _INTEGER_TYPES = (
@@ -48,16 +47,10 @@ _INDEX_TYPES = (E.GL_UNSIGNED_BYTE, E.GL_SHORT, E.GL_INT, E.GL_FLOAT, E.GL_DOUBL
 
 
 def client_memory(pointer: Any, kind: int) -> np.ndarray:
-    """The bytes a gl*Pointer argument points at, shared with a numpy array of the right
-    type, copied from anything else (lists, tuples, arrays of another type, ctypes)."""
-    dtype = GL_DTYPES[kind]
-    if isinstance(pointer, np.ndarray) and pointer.dtype == dtype and pointer.flags.c_contiguous:
-        return pointer.reshape(-1).view(np.uint8)
-    if isinstance(pointer, bytes | bytearray | memoryview):
-        return np.frombuffer(bytes(pointer), np.uint8)
-    if isinstance(pointer, ctypes.Array):
-        return np.frombuffer(bytes(pointer), np.uint8)
-    return np.ascontiguousarray(np.asarray(pointer, dtype=dtype)).reshape(-1).view(np.uint8)
+    """The bytes of the C array of type ``kind`` PyOpenGL makes of a pointer argument
+    (convert.c_array): shared with a contiguous numpy array of that type and with a ctypes
+    array, a copy of anything else (lists, tuples, arrays of another type)."""
+    return c_array(pointer, GL_DTYPES[kind]).reshape(-1).view(np.uint8)
 
 
 def _set_pointer(
@@ -67,46 +60,60 @@ def _set_pointer(
     state.size, state.type, state.stride, state.data = size, kind, stride, memory
 
 
-def _pointer_command(name: str, array: int, sizes: tuple, types: tuple, implied: tuple = ()):
+def _pointer_command(
+    name: str, params: str, array: int, sizes: tuple, types: tuple, implied: tuple = ()
+):
     """gl{Vertex,Color,TexCoord}Pointer(size, type, stride, pointer). The commands with fewer
     arguments have the leading ones ``implied``: glNormalPointer's size 3, glIndexPointer's
-    size 1, glEdgeFlagPointer's size 1 and type GLboolean."""
+    size 1, glEdgeFlagPointer's size 1 and type GLboolean. As PyOpenGL's, each returns the
+    array it was given, as the C array it made of it."""
 
     def convert(*args: Any) -> tuple:
         size, kind, stride, pointer = (*implied, *args)
-        size, kind, stride = int(size), int(kind), int(stride)
         valid = kind in types and size in sizes and stride >= 0
-        return size, kind, stride, client_memory(pointer, kind) if valid else None
+        return size, kind, stride, pointer, client_memory(pointer, kind) if valid else None
 
-    def set_pointer(ctx: Context, size: int, kind: int, stride: int, memory: Any) -> None:
+    def set_pointer(
+        ctx: Context, size: int, kind: int, stride: int, pointer: Any, memory: Any
+    ) -> Any:
         if kind not in types:  # the type first, as Mesa's validate_array_format
             ctx.set_error(E.GL_INVALID_ENUM)
-            return
+            return None
         if size not in sizes or stride < 0:
             ctx.set_error(E.GL_INVALID_VALUE)
-            return
+            return None
         _set_pointer(ctx, array, size, kind, stride, memory)
+        return pointer
 
-    return gl_command(name, convert=convert, compiled=False)(set_pointer)
+    return gl_command(name, params, convert=convert, compiled=False)(set_pointer)
 
 
-glVertexPointer = _pointer_command("glVertexPointer", E.GL_VERTEX_ARRAY, (2, 3, 4), _VERTEX_TYPES)
-glColorPointer = _pointer_command("glColorPointer", E.GL_COLOR_ARRAY, (3, 4), _COLOR_TYPES)
+glVertexPointer = _pointer_command(
+    "glVertexPointer", "int enum sizei data@1", E.GL_VERTEX_ARRAY, (2, 3, 4), _VERTEX_TYPES
+)
+glColorPointer = _pointer_command(
+    "glColorPointer", "int enum sizei data@1", E.GL_COLOR_ARRAY, (3, 4), _COLOR_TYPES
+)
 glTexCoordPointer = _pointer_command(
-    "glTexCoordPointer", E.GL_TEXTURE_COORD_ARRAY, (1, 2, 3, 4), _VERTEX_TYPES
+    "glTexCoordPointer",
+    "int enum sizei data@1",
+    E.GL_TEXTURE_COORD_ARRAY,
+    (1, 2, 3, 4),
+    _VERTEX_TYPES,
 )
 glNormalPointer = _pointer_command(
-    "glNormalPointer", E.GL_NORMAL_ARRAY, (3,), _NORMAL_TYPES, implied=(3,)
+    "glNormalPointer", "enum sizei data@0", E.GL_NORMAL_ARRAY, (3,), _NORMAL_TYPES, implied=(3,)
 )
 glEdgeFlagPointer = _pointer_command(
     "glEdgeFlagPointer",
+    "sizei data:boolean",
     E.GL_EDGE_FLAG_ARRAY,
     (1,),
     (E.GL_UNSIGNED_BYTE,),
     implied=(1, E.GL_UNSIGNED_BYTE),
 )
 glIndexPointer = _pointer_command(
-    "glIndexPointer", E.GL_INDEX_ARRAY, (1,), _INDEX_TYPES, implied=(1,)
+    "glIndexPointer", "enum sizei data@0", E.GL_INDEX_ARRAY, (1,), _INDEX_TYPES, implied=(1,)
 )
 
 
@@ -321,11 +328,7 @@ def _draw_indices(ctx: Context, mode: int, indices: np.ndarray, indexed: bool) -
     compile_into_primitives(ctx, DRAW_COMPILED, (draw,))
 
 
-@gl_command(
-    "glDrawArrays",
-    convert=lambda mode, first, count: (int(mode), int(first), int(count)),
-    compiled=False,
-)
+@gl_command("glDrawArrays", "enum int sizei", compiled=False)
 def draw_arrays(ctx: Context, mode: int, first: int, count: int) -> None:
     if not _validated(ctx, _draw_error(ctx, mode, count)):
         return
@@ -339,24 +342,25 @@ _ELEMENT_TYPES = {
 }
 
 
-def _convert_draw_elements(mode: Any, count: Any, kind: Any, indices: Any) -> tuple:
-    mode, count, kind = int(mode), int(count), int(kind)
+def _convert_draw_elements(mode: int, count: int, kind: int, indices: Any) -> tuple:
     if kind not in _ELEMENT_TYPES or count < 0:
-        return mode, count, kind, None
-    if isinstance(indices, bytes | bytearray | memoryview | ctypes.Array):
-        array = np.frombuffer(bytes(indices), _ELEMENT_TYPES[kind])
-    else:
-        array = np.asarray(indices, dtype=_ELEMENT_TYPES[kind]).reshape(-1)
+        return mode, count, kind, None, indices
+    array = client_memory(indices, kind).view(_ELEMENT_TYPES[kind])
     if array.size < count:
+        # Mesa would read indices past the array, and vertices wherever they point.
         raise ValueError(f"glDrawElements: {count} indices requested, {array.size} given")
-    return mode, count, kind, array[:count].astype(np.int64)
+    return mode, count, kind, array[:count].astype(np.int64), indices
 
 
-@gl_command("glDrawElements", convert=_convert_draw_elements, compiled=False)
-def draw_elements(ctx: Context, mode: int, count: int, kind: int, indices: Any) -> None:
+@gl_command(
+    "glDrawElements", "enum sizei enum data@2", convert=_convert_draw_elements, compiled=False
+)
+def draw_elements(ctx: Context, mode: int, count: int, kind: int, indices: Any, given: Any) -> Any:
+    """As PyOpenGL's, returns the indices given, as the C array it made of them."""
     if not _validated(ctx, _draw_error(ctx, mode, count, kind)):
-        return
+        return None
     _draw_indices(ctx, mode, indices, indexed=True)
+    return given
 
 
 # The type suffix of the immediate-mode command taking each array type.
@@ -391,15 +395,20 @@ def _element_attributes(ctx: Context, i: int) -> dict[str, tuple]:
     return values
 
 
-def glArrayElement(i: int) -> None:  # noqa: N802 - GL's name
-    """One vertex from the enabled arrays, as the equivalent glColor/glNormal/.../glVertex
-    calls (so it works in immediate mode and is read at once inside a display list). With
-    the vertex array disabled the attributes are still set, as Mesa sets them."""
+_ARRAY_ELEMENT = Signature("glArrayElement", "int")
+
+
+def glArrayElement(*args: Any) -> None:  # noqa: N802 - GL's name
+    """glArrayElement(i): one vertex from the enabled arrays, as the equivalent
+    glColor/glNormal/.../glVertex calls (so it works in immediate mode and is read at once
+    inside a display list). With the vertex array disabled the attributes are still set, as
+    Mesa sets them."""
+    (i,) = _ARRAY_ELEMENT(args)
     ctx = current_context()
-    for name, values in _element_attributes(ctx, int(i)).items():
+    for name, values in _element_attributes(ctx, i).items():
         ctx.set_current(name, values)
     if ctx.arrays[E.GL_VERTEX_ARRAY].enabled:
-        index = np.array([int(i)], dtype=np.int64)
+        index = np.array([i], dtype=np.int64)
         VARIANTS["glVertex4dv"](fetch_arrays(ctx, index)["positions"][0])  # type: ignore[index]
 
 
@@ -423,26 +432,26 @@ _INTERLEAVED = {
 }
 
 
-def _convert_interleaved(fmt: Any, stride: Any, pointer: Any) -> tuple:
-    fmt, stride = int(fmt), int(stride)
+def _convert_interleaved(fmt: int, stride: int, pointer: Any) -> tuple:
     if fmt not in _INTERLEAVED or stride < 0:
-        return fmt, stride, None
+        return fmt, stride, None, pointer
     # A numpy array is client memory as it is, whatever its dtype (structured records of
     # C4UB colors and float coordinates included), as PyOpenGL passes its buffer; a
     # sequence of numbers is taken as floats.
     if isinstance(pointer, np.ndarray):
-        return fmt, stride, np.ascontiguousarray(pointer).reshape(-1).view(np.uint8)
-    return fmt, stride, client_memory(pointer, E.GL_FLOAT)
+        return fmt, stride, np.ascontiguousarray(pointer).reshape(-1).view(np.uint8), pointer
+    return fmt, stride, client_memory(pointer, E.GL_FLOAT), pointer
 
 
-@gl_command("glInterleavedArrays", convert=_convert_interleaved, compiled=False)
-def interleaved_arrays(ctx: Context, fmt: int, stride: int, memory: Any) -> None:
+@gl_command("glInterleavedArrays", "enum sizei void*", convert=_convert_interleaved, compiled=False)
+def interleaved_arrays(ctx: Context, fmt: int, stride: int, memory: Any, given: Any) -> Any:
+    """As PyOpenGL's, returns the array it was given."""
     if stride < 0:  # checked before the format, as Mesa does
         ctx.set_error(E.GL_INVALID_VALUE)
-        return
+        return None
     if fmt not in _INTERLEAVED:
         ctx.set_error(E.GL_INVALID_ENUM)
-        return
+        return None
     tex_size, color_size, color_type, has_normal, vertex_size = _INTERLEAVED[fmt]
     float_size = 4
     color_bytes = 4 if color_type == E.GL_UNSIGNED_BYTE else color_size * float_size
@@ -469,3 +478,4 @@ def interleaved_arrays(ctx: Context, fmt: int, stride: int, memory: Any) -> None
             _set_pointer(ctx, array, size, kind, stride, memory[offsets[name] :])
     arrays[E.GL_EDGE_FLAG_ARRAY].enabled = False
     arrays[E.GL_INDEX_ARRAY].enabled = False
+    return given

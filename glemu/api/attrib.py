@@ -10,6 +10,8 @@ from __future__ import annotations
 import copy
 from typing import Any
 
+import numpy as np
+
 from .. import enums as E
 from .. import state as S
 from ..context import Context
@@ -87,6 +89,27 @@ _GROUPS: dict[int, tuple[tuple[str, ...], tuple[int, ...]]] = {
 }
 
 
+_VALUES = frozenset({int, float, bool, tuple, str, type(None)})
+
+
+def _copied(value: Any) -> Any:
+    """A state group's deep copy, made for what the groups hold: objects, lists and dicts
+    (copied, recursively), numpy arrays (copied) and values (numbers, tuples of numbers:
+    shared). copy.deepcopy made a glPushAttrib(GL_ALL_ATTRIB_BITS) cost a millisecond."""
+    kind = type(value)
+    if kind in _VALUES:
+        return value
+    if kind is list:
+        return [_copied(item) for item in value]
+    if kind is dict:
+        return {key: _copied(item) for key, item in value.items()}
+    if kind is np.ndarray:
+        return value.copy()
+    copied = object.__new__(kind)
+    copied.__dict__ = {key: _copied(item) for key, item in value.__dict__.items()}
+    return copied
+
+
 def _snapshot(ctx: Context, mask: int) -> list[tuple[int, dict[str, Any], dict[int, bool]]]:
     saved = []
     for bit, (groups, caps) in _GROUPS.items():
@@ -94,7 +117,7 @@ def _snapshot(ctx: Context, mask: int) -> list[tuple[int, dict[str, Any], dict[i
             saved.append(
                 (
                     bit,
-                    {name: copy.deepcopy(getattr(ctx, name)) for name in groups},
+                    {name: _copied(getattr(ctx, name)) for name in groups},
                     {cap: ctx.enabled[cap] for cap in caps},
                 )
             )
@@ -103,7 +126,7 @@ def _snapshot(ctx: Context, mask: int) -> list[tuple[int, dict[str, Any], dict[i
     return saved
 
 
-@gl_command("glPushAttrib", convert=lambda mask: (int(mask) & 0xFFFFFFFF,))
+@gl_command("glPushAttrib", "bitfield")
 def push_attrib(ctx: Context, mask: int) -> None:
     if len(ctx.attrib_stack) >= MAX_ATTRIB_STACK_DEPTH:
         ctx.set_error(E.GL_STACK_OVERFLOW)
@@ -124,14 +147,14 @@ def pop_attrib(ctx: Context) -> None:
         ctx.enabled.update(caps)
 
 
-@gl_command("glPushClientAttrib", convert=lambda mask: (int(mask) & 0xFFFFFFFF,), compiled=False)
+@gl_command("glPushClientAttrib", "bitfield", compiled=False)
 def push_client_attrib(ctx: Context, mask: int) -> None:
     if len(ctx.client_attrib_stack) >= MAX_CLIENT_ATTRIB_STACK_DEPTH:
         ctx.set_error(E.GL_STACK_OVERFLOW)
         return
     saved = {}
     if mask & E.GL_CLIENT_PIXEL_STORE_BIT:
-        saved["pixel_store"] = copy.deepcopy(ctx.pixel_store)
+        saved["pixel_store"] = _copied(ctx.pixel_store)
     if mask & E.GL_CLIENT_VERTEX_ARRAY_BIT:
         # The arrays' data are client memory: the pointers are saved, not the data.
         saved["arrays"] = {key: copy.copy(array) for key, array in ctx.arrays.items()}

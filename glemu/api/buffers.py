@@ -18,25 +18,29 @@ _CLEAR_BITS = (
 
 
 def _clamp01(value: float) -> float:
-    return min(max(float(value), 0.0), 1.0)
+    return min(max(value, 0.0), 1.0)
 
 
-@gl_command("glClearColor", convert=lambda r, g, b, a: tuple(_clamp01(c) for c in (r, g, b, a)))
+@gl_command(
+    "glClearColor",
+    "clampf clampf clampf clampf",
+    convert=lambda r, g, b, a: tuple(_clamp01(c) for c in (r, g, b, a)),
+)
 def clear_color(ctx: Context, r: float, g: float, b: float, a: float) -> None:
     ctx.color_buffer.clear_color = (r, g, b, a)
 
 
-@gl_command("glClearDepth", convert=lambda depth: (_clamp01(depth),))
+@gl_command("glClearDepth", "clampd", convert=lambda depth: (_clamp01(depth),))
 def clear_depth(ctx: Context, depth: float) -> None:
     ctx.depth.clear_value = depth
 
 
-@gl_command("glClearStencil", convert=lambda s: (int(s),))
+@gl_command("glClearStencil", "int")
 def clear_stencil(ctx: Context, s: int) -> None:
     ctx.stencil.clear_value = s
 
 
-@gl_command("glClear", convert=lambda mask: (int(mask),))
+@gl_command("glClear", "bitfield")
 def clear(ctx: Context, mask: int) -> None:
     if mask & ~_CLEAR_BITS:
         ctx.set_error(E.GL_INVALID_VALUE)
@@ -93,11 +97,9 @@ def _pixel_store(ctx: Context, pname: int, value: Any) -> None:
     values[pname] = value
 
 
-glPixelStorei = gl_command("glPixelStorei", convert=lambda p, v: (int(p), int(v)), compiled=False)(
-    _pixel_store
-)
+glPixelStorei = gl_command("glPixelStorei", "enum int", compiled=False)(_pixel_store)
 glPixelStoref = gl_command(
-    "glPixelStoref", convert=lambda p, v: (int(p), round(float(v))), compiled=False
+    "glPixelStoref", "enum float", convert=lambda p, v: (p, round(v)), compiled=False
 )(_pixel_store)
 
 
@@ -290,10 +292,8 @@ def client_bytes(array: Any) -> np.ndarray:
 
 @gl_command(
     "glReadPixels",
-    convert=lambda x, y, w, h, fmt, kind, array: (
-        *(int(v) for v in (x, y, w, h, fmt, kind)),
-        client_bytes(array),
-    ),
+    "int int sizei sizei enum enum pointer",
+    convert=lambda x, y, w, h, fmt, kind, array: (x, y, w, h, fmt, kind, client_bytes(array)),
     compiled=False,
 )
 def read_pixels(

@@ -16,7 +16,6 @@ from .. import matrices as M
 from .. import state as S
 from ..context import Context
 from .command import gl_command
-from .convert import components
 
 
 def _plane_index(ctx: Context, plane: int) -> int | None:
@@ -35,21 +34,18 @@ def row_times_matrix(plane: np.ndarray, matrix: np.ndarray) -> np.ndarray:
         return ((p[0] * m[0] + p[1] * m[1]) + p[2] * m[2]) + p[3] * m[3]
 
 
-@gl_command(
-    "glClipPlane",
-    convert=lambda plane, equation: (int(plane), tuple(components(equation, 4, "glClipPlane"))),
-)
-def clip_plane(ctx: Context, plane: int, equation: tuple) -> None:
+@gl_command("glClipPlane", "enum double[4]")
+def clip_plane(ctx: Context, plane: int, equation: np.ndarray) -> None:
     index = _plane_index(ctx, plane)
     if index is None:
         return
     with np.errstate(over="ignore"):
-        given = np.array(equation, np.float64).astype(np.float32)
+        given = equation.astype(np.float32)
     eye = row_times_matrix(given, M.analysed_inverse(ctx.modelview))
     ctx.transform.clip_planes[index] = tuple(float(v) for v in eye)
 
 
-@gl_command("glGetClipPlane", convert=lambda plane, *_: (int(plane),), compiled=False)
+@gl_command("glGetClipPlane", "enum out", convert=lambda plane, *_: (plane,), compiled=False)
 def get_clip_plane(ctx: Context, plane: int) -> np.ndarray | None:
     index = _plane_index(ctx, plane)
     if index is None:

@@ -19,6 +19,7 @@ from .. import matrices as M
 from ..batch import Segment
 from ..context import Context, _current, current_context
 from ..errors import GLError
+from .convert import Signature
 
 
 class Settings:
@@ -331,54 +332,79 @@ def compile_error(ctx: Context, code: int) -> None:
     ctx.set_error(code)
 
 
-def raise_pending_error(ctx: Context, entry: Callable, args: tuple) -> None:
-    """PyOpenGL's check after a call: read the error flag and raise what it held."""
+def raise_pending_error(
+    ctx: Context,
+    entry: Callable,
+    signature: Signature,
+    args: tuple,
+    c_args: tuple,
+    result: Any = None,
+) -> None:
+    """PyOpenGL's check after a call: read the error flag and raise what it held, with
+    what PyOpenGL's GLError carries for the call ``entry(*args)``: a command ctypes calls
+    has its arguments as given in ``cArguments`` and its result; a Wrapper's has the
+    converted arguments in all three tuples (``c_args``, its arrays as C arrays) and the C
+    function's result, None."""
     if ctx.error_flag and Settings.error_checking and not Settings.between_begin_and_end_calls:
         code, ctx.error_flag = ctx.error_flag, E.GL_NO_ERROR
-        raise GLError(code, cArguments=args, baseOperation=entry)
+        if signature.wrapped:
+            raise GLError(code, None, c_args, entry, c_args, c_args)
+        raise GLError(code, result, args, entry)
+
+
+def run_command(ctx: Context, command: Command, args: tuple, compiled: bool = True) -> Any:
+    """Execute ``command`` with its converted arguments, or record it into the display list
+    being compiled (``compiled=False``: executed at once even then)."""
+    if ctx.compiling is not None:
+        if compiled:
+            if not compile_command(ctx, command, args):
+                return None
+        else:
+            flush_list_vertices(ctx)
+    return command.execute(ctx, args)
 
 
 def gl_command(
     name: str,
+    params: str = "",
     *,
     convert: Callable[..., tuple] | None = None,
     allowed_in_begin: bool = False,
     compiled: bool = True,
     brackets: str | None = None,
+    exact: bool = False,
 ) -> Callable[[Callable[..., Any]], Callable[..., Any]]:
     """Make ``impl(ctx, *args)`` the GL command ``name``.
 
-    ``convert(*args)`` gives the tuple of plain arguments ``impl`` takes (the default passes
-    them through). ``compiled=False`` marks the commands GL executes at once even while a
-    list is compiled (GL 2.1 section 5.4: queries, client state, glGenLists, ...).
-    ``brackets`` is "begin" for glBegin and "end" for glEnd, which PyOpenGL's checking
-    follows.
+    ``params`` is its C signature (``convert.Signature``): how PyOpenGL converts a call's
+    arguments. ``convert(*c_args)`` then gives the tuple of plain arguments ``impl`` takes
+    (the default passes them through). ``compiled=False`` marks the commands GL executes at
+    once even while a list is compiled (GL 2.1 section 5.4: queries, client state,
+    glGenLists, ...). ``brackets`` is "begin" for glBegin and "end" for glEnd, which
+    PyOpenGL's checking follows; ``exact`` marks the commands PyOpenGL defines as Python
+    functions of their C parameters (see ``convert.Signature``).
     """
     opens, closes = brackets == "begin", brackets == "end"
+    signature = Signature(name, params, exact)
 
     def define(impl: Callable[..., Any]) -> Callable[..., Any]:
         command = Command(name, impl, allowed_in_begin)
 
         def entry(*args: Any) -> Any:
             ctx = _current.context or current_context()
-            if convert is not None:
-                args = convert(*args)
+            c_args = signature(args)
+            values = c_args if convert is None else convert(*c_args)
             if opens or closes:
                 Settings.between_begin_and_end_calls = opens
-            if ctx.compiling is not None:
-                if compiled:
-                    if not compile_command(ctx, command, args):
-                        return None
-                else:
-                    flush_list_vertices(ctx)
-            result = command.execute(ctx, args)
+            result = run_command(ctx, command, values, compiled)
             if ctx.error_flag:
-                raise_pending_error(ctx, entry, args)
+                raise_pending_error(ctx, entry, signature, args, c_args, result)
             return result
 
         entry.__name__ = entry.__qualname__ = name
         entry.__doc__ = impl.__doc__
         entry.command = command  # type: ignore[attr-defined]
+        entry.signature = signature  # type: ignore[attr-defined]
         return entry
 
     return define

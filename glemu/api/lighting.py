@@ -3,6 +3,7 @@ glColorMaterial and their queries, with the spec's errors and Mesa's conversions
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import replace
 from typing import Any
 
@@ -13,8 +14,16 @@ from .. import matrices as M
 from .. import state as S
 from ..context import Context, _current, current_context
 from ..lighting import FACES, MATERIAL_TERMS, MATERIAL_WIDTH, material_change
-from .command import compile_error, flush_list_vertices, gl_command, run_compiled_primitives
-from .convert import components
+from .command import (
+    Command,
+    compile_error,
+    flush_list_vertices,
+    gl_command,
+    raise_pending_error,
+    run_command,
+    run_compiled_primitives,
+)
+from .convert import Signature, read_values
 from .queries import round_half_away, scaled_to_int
 
 _INT_TO_FLOAT = 1.0 / 4294967295.0
@@ -67,12 +76,11 @@ def _as_floats(values: tuple, integer: bool, color: bool) -> tuple:
 
 
 def _light_convert(vector: bool, integer: bool):
-    def convert(light: Any, pname: Any, params: Any) -> tuple:
-        light, pname = int(light), int(pname)
+    def convert(light: int, pname: int, params: Any) -> tuple:
         count, color = _LIGHT_PARAMETERS.get(pname, (1, False))
         if not vector and count != 1:
             return light, pname, None  # a vector parameter through glLightf: an error
-        values = components(params, count, "glLight") if vector else (params,)
+        values = read_values(params, count) if vector else (params,)
         return light, pname, _as_floats(values, integer, color)
 
     return convert
@@ -122,10 +130,16 @@ def _set_light(ctx: Context, light: int, pname: int, values: tuple | None) -> No
         state.attenuation = tuple(attenuation)
 
 
-glLightf = gl_command("glLightf", convert=_light_convert(False, False))(_set_light)
-glLighti = gl_command("glLighti", convert=_light_convert(False, True))(_set_light)
-glLightfv = gl_command("glLightfv", convert=_light_convert(True, False))(_set_light)
-glLightiv = gl_command("glLightiv", convert=_light_convert(True, True))(_set_light)
+glLightf = gl_command("glLightf", "enum enum float", convert=_light_convert(False, False))(
+    _set_light
+)
+glLighti = gl_command("glLighti", "enum enum int", convert=_light_convert(False, True))(_set_light)
+glLightfv = gl_command("glLightfv", "enum enum float[]", convert=_light_convert(True, False))(
+    _set_light
+)
+glLightiv = gl_command("glLightiv", "enum enum int[]", convert=_light_convert(True, True))(
+    _set_light
+)
 
 
 def _light_value(ctx: Context, light: int, pname: int) -> tuple | None:
@@ -163,7 +177,9 @@ def _int_query(values: tuple | None, color: bool, rounded: bool = False) -> np.n
     return np.array(converted, np.int64).astype(np.int32)
 
 
-_pair = lambda light, pname: (int(light), int(pname))  # noqa: E731
+def _pair(light: int, pname: int, _output: Any = None) -> tuple:
+    """A query's arguments without its output array (which glemu.GL fills)."""
+    return light, pname
 
 
 def _truncated(value: float) -> int:
@@ -171,12 +187,12 @@ def _truncated(value: float) -> int:
     return int(value) if -2147483648.0 <= value < 2147483648.0 else -2147483648
 
 
-@gl_command("glGetLightfv", convert=_pair, compiled=False)
+@gl_command("glGetLightfv", "enum enum out", convert=_pair, compiled=False)
 def get_lightfv(ctx: Context, light: int, pname: int) -> np.ndarray | None:
     return _float_query(_light_value(ctx, light, pname))
 
 
-@gl_command("glGetLightiv", convert=_pair, compiled=False)
+@gl_command("glGetLightiv", "enum enum out", convert=_pair, compiled=False)
 def get_lightiv(ctx: Context, light: int, pname: int) -> np.ndarray | None:
     color = _LIGHT_PARAMETERS.get(pname, (0, False))[1]
     return _int_query(_light_value(ctx, light, pname), color)
@@ -185,19 +201,23 @@ def get_lightiv(ctx: Context, light: int, pname: int) -> np.ndarray | None:
 # -- glMaterial --------------------------------------------------------------------------
 
 
-def _material(name: str, vector: bool, integer: bool):
+def _material(name: str, vector: bool, integer: bool) -> Callable[..., None]:
     """glMaterial{f,i}[v]: allowed between glBegin and glEnd, where it changes the material
     from the next vertex on, so it goes into the vertex sink like glColor."""
+    signature = Signature(
+        name, f"enum enum {'int' if integer else 'float'}{'[]' if vector else ''}"
+    )
 
-    def material(face: Any, pname: Any, params: Any) -> None:
+    def material(*args: Any) -> None:
         ctx = _current.context or current_context()
-        face, pname = int(face), int(pname)
+        c_args = signature(args)
+        face, pname, params = c_args
         count = _MATERIAL_PARAMETERS.get(pname)
         error = None
         if face not in FACES or count is None or (not vector and count != 1):
             error = E.GL_INVALID_ENUM
         else:
-            values = components(params, count, name) if vector else (params,)
+            values = read_values(params, count) if vector else (params,)
             color = pname not in (E.GL_SHININESS, E.GL_COLOR_INDEXES)
             values = _as_floats(values, integer, color)
             if pname == E.GL_SHININESS and not 0.0 <= values[0] <= 128.0:
@@ -205,7 +225,9 @@ def _material(name: str, vector: bool, integer: bool):
         if error is not None:
             if error == E.GL_INVALID_VALUE:
                 _end_list_primitives(ctx)  # the shininess is checked after Mesa's flush
-            _material_error(error)  # through an op, so lists record it and PyOpenGL raises
+            # Through an op, so that lists record it; then raised as PyOpenGL raises it.
+            run_command(ctx, _MATERIAL_ERROR, (error,), compiled=False)
+            raise_pending_error(ctx, material, signature, args, c_args)
             return
         if pname == E.GL_COLOR_INDEXES:
             _end_list_primitives(ctx)  # (other terms end them as vertex data)
@@ -223,6 +245,7 @@ def _material(name: str, vector: bool, integer: bool):
         ctx.change_material(change)
 
     material.__name__ = material.__qualname__ = name
+    material.signature = signature  # type: ignore[attr-defined]
     return material
 
 
@@ -235,11 +258,13 @@ def _end_list_primitives(ctx: Context) -> None:
         run_compiled_primitives(ctx)
 
 
-@gl_command("glMaterial", allowed_in_begin=True, compiled=False)
 def _material_error(ctx: Context, error: int) -> None:
     # While compiling, recorded into the list (and set now by GL_COMPILE_AND_EXECUTE, even
     # inside the list's glBegin, as vbo_save's glMaterial does).
     compile_error(ctx, error)
+
+
+_MATERIAL_ERROR = Command("glMaterial", _material_error, allowed_in_begin=True)
 
 
 MATERIAL_VARIANTS = {
@@ -308,12 +333,12 @@ def _material_value(ctx: Context, face: int, pname: int) -> tuple | None:
     }[pname]
 
 
-@gl_command("glGetMaterialfv", convert=_pair, compiled=False)
+@gl_command("glGetMaterialfv", "enum enum out", convert=_pair, compiled=False)
 def get_materialfv(ctx: Context, face: int, pname: int) -> np.ndarray | None:
     return _float_query(_material_value(ctx, face, pname))
 
 
-@gl_command("glGetMaterialiv", convert=_pair, compiled=False)
+@gl_command("glGetMaterialiv", "enum enum out", convert=_pair, compiled=False)
 def get_materialiv(ctx: Context, face: int, pname: int) -> np.ndarray | None:
     color = pname not in (E.GL_SHININESS, E.GL_COLOR_INDEXES)
     return _int_query(_material_value(ctx, face, pname), color, rounded=not color)
@@ -323,13 +348,12 @@ def get_materialiv(ctx: Context, face: int, pname: int) -> np.ndarray | None:
 
 
 def _light_model_convert(vector: bool, integer: bool):
-    def convert(pname: Any, params: Any) -> tuple:
-        pname = int(pname)
+    def convert(pname: int, params: Any) -> tuple:
         if pname == E.GL_LIGHT_MODEL_AMBIENT:
             if not vector:
                 return pname, None
-            return pname, _as_floats(components(params, 4, "glLightModel"), integer, True)
-        value = components(params, 1, "glLightModel")[0] if vector else params
+            return pname, _as_floats(read_values(params, 4), integer, True)
+        value = read_values(params, 1)[0] if vector else params
         return pname, (float(value),)
 
     return convert
@@ -354,19 +378,21 @@ def _light_model(ctx: Context, pname: int, values: tuple | None) -> None:
         ctx.set_error(E.GL_INVALID_ENUM)
 
 
-glLightModelf = gl_command("glLightModelf", convert=_light_model_convert(False, False))(
+glLightModelf = gl_command(
+    "glLightModelf", "enum float", convert=_light_model_convert(False, False)
+)(_light_model)
+glLightModeli = gl_command("glLightModeli", "enum int", convert=_light_model_convert(False, True))(
     _light_model
 )
-glLightModeli = gl_command("glLightModeli", convert=_light_model_convert(False, True))(_light_model)
-glLightModelfv = gl_command("glLightModelfv", convert=_light_model_convert(True, False))(
-    _light_model
-)
-glLightModeliv = gl_command("glLightModeliv", convert=_light_model_convert(True, True))(
-    _light_model
-)
+glLightModelfv = gl_command(
+    "glLightModelfv", "enum float[]", convert=_light_model_convert(True, False)
+)(_light_model)
+glLightModeliv = gl_command(
+    "glLightModeliv", "enum int[]", convert=_light_model_convert(True, True)
+)(_light_model)
 
 
-@gl_command("glColorMaterial", convert=_pair)
+@gl_command("glColorMaterial", "enum enum")
 def color_material(ctx: Context, face: int, mode: int) -> None:
     if face not in FACES or mode not in _COLOR_MATERIAL_MODES:
         ctx.set_error(E.GL_INVALID_ENUM)

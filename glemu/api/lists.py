@@ -11,6 +11,7 @@ from .. import state as S
 from ..batch import VertexBatch
 from ..context import Context
 from .command import CompilingList, flush_list_vertices, gl_command, run_compiled_primitives
+from .convert import c_array
 from .list_batches import fuse_batches
 from .queries import refused_in_begin
 
@@ -35,9 +36,7 @@ _LIST_NAME_TYPES: dict[int, Any] = {
 MAX_GEN_LISTS = 1 << 20
 
 
-@gl_command(
-    "glGenLists", convert=lambda count: (int(count),), compiled=False, allowed_in_begin=True
-)
+@gl_command("glGenLists", "sizei", compiled=False, allowed_in_begin=True)
 def gen_lists(ctx: Context, count: int) -> int:
     if refused_in_begin(ctx):
         return 0
@@ -57,7 +56,7 @@ def gen_lists(ctx: Context, count: int) -> int:
     return first
 
 
-@gl_command("glNewList", convert=lambda name, mode: (int(name), int(mode)), compiled=False)
+@gl_command("glNewList", "uint enum", compiled=False)
 def new_list(ctx: Context, name: int, mode: int) -> None:
     if ctx.compiling is not None:  # checked first, as Mesa's save_NewList does
         ctx.set_error(E.GL_INVALID_OPERATION)
@@ -109,7 +108,7 @@ def execute_list(ctx: Context, name: int) -> None:
         ctx.list_depth -= 1
 
 
-@gl_command("glCallList", convert=lambda name: (int(name),), allowed_in_begin=True)
+@gl_command("glCallList", "uint", allowed_in_begin=True)
 def call_list(ctx: Context, name: int) -> None:
     if name == 0:  # Mesa: "glCallList(list==0)"
         ctx.set_error(E.GL_INVALID_VALUE)
@@ -126,32 +125,16 @@ def _list_names(count: int, kind: int, names: Any) -> np.ndarray:
         raw = np.frombuffer(bytes(names), np.uint8)[: count * layout].reshape(-1, layout)
         weights = 256 ** np.arange(layout - 1, -1, -1)
         return (raw.astype(np.int64) * weights).sum(axis=1)
-    if isinstance(names, bytes | bytearray | memoryview):
-        array = np.frombuffer(bytes(names), layout)
-    else:
-        array = np.asarray(names, dtype=layout).reshape(-1)
-    return array[:count].astype(np.int64)
+    return c_array(names, np.dtype(layout)).reshape(-1)[:count].astype(np.int64)
 
 
-def _convert_call_lists(*args: Any) -> tuple:
-    # PyOpenGL's forms: glCallLists(names) and glCallLists(n, type, names).
-    if len(args) == 1:
-        names = args[0]
-        if isinstance(names, bytes | bytearray | str):
-            kind = E.GL_UNSIGNED_BYTE
-            count = len(names)
-        else:
-            names = np.asarray(names).reshape(-1)
-            kind = E.GL_UNSIGNED_INT
-            count = names.size
-        args = (count, kind, names)
-    count, kind, names = int(args[0]), int(args[1]), args[2]
+def _convert_call_lists(count: int, kind: int, names: Any) -> tuple:
     if count < 0 or kind not in _LIST_NAME_TYPES:
         return count, kind, None
     return count, kind, _list_names(count, kind, names)
 
 
-@gl_command("glCallLists", convert=_convert_call_lists, allowed_in_begin=True)
+@gl_command("glCallLists", "sizei enum pointer", convert=_convert_call_lists, allowed_in_begin=True)
 def call_lists(ctx: Context, count: int, kind: int, names: np.ndarray | None) -> None:
     if kind not in _LIST_NAME_TYPES:  # checked before the count, as Mesa does
         ctx.set_error(E.GL_INVALID_ENUM)
@@ -160,15 +143,15 @@ def call_lists(ctx: Context, count: int, kind: int, names: np.ndarray | None) ->
         ctx.set_error(E.GL_INVALID_VALUE)
         return
     for name in names.tolist():  # type: ignore[union-attr]
-        execute_list(ctx, ctx.list_state.base + int(name))
+        execute_list(ctx, (ctx.list_state.base + int(name)) & 0xFFFFFFFF)  # in GLuint
 
 
-@gl_command("glListBase", convert=lambda base: (int(base),))
+@gl_command("glListBase", "uint")
 def list_base(ctx: Context, base: int) -> None:
     ctx.list_state.base = base
 
 
-@gl_command("glDeleteLists", convert=lambda first, count: (int(first), int(count)), compiled=False)
+@gl_command("glDeleteLists", "uint sizei", compiled=False)
 def delete_lists(ctx: Context, first: int, count: int) -> None:
     if count < 0:
         ctx.set_error(E.GL_INVALID_VALUE)
@@ -177,7 +160,7 @@ def delete_lists(ctx: Context, first: int, count: int) -> None:
         del ctx.lists[name]
 
 
-@gl_command("glIsList", convert=lambda name: (int(name),), compiled=False, allowed_in_begin=True)
+@gl_command("glIsList", "uint", compiled=False, allowed_in_begin=True)
 def is_list(ctx: Context, name: int) -> int:
     if refused_in_begin(ctx):
         return 0

@@ -18,10 +18,6 @@ CLIENT_ARRAYS = (
 )
 
 
-def _enum(value: int) -> tuple:
-    return (int(value),)
-
-
 def _set_capability(ctx: Context, cap: int, value: bool) -> None:
     if cap in ctx.arrays:  # Mesa's compatibility profile takes client arrays here too
         ctx.arrays[cap].enabled = value
@@ -34,17 +30,17 @@ def _set_capability(ctx: Context, cap: int, value: bool) -> None:
     ctx.enabled[cap] = value
 
 
-@gl_command("glEnable", convert=_enum)
+@gl_command("glEnable", "enum")
 def enable(ctx: Context, cap: int) -> None:
     _set_capability(ctx, cap, True)
 
 
-@gl_command("glDisable", convert=_enum)
+@gl_command("glDisable", "enum")
 def disable(ctx: Context, cap: int) -> None:
     _set_capability(ctx, cap, False)
 
 
-@gl_command("glIsEnabled", convert=_enum, compiled=False, allowed_in_begin=True)
+@gl_command("glIsEnabled", "enum", compiled=False, allowed_in_begin=True)
 def is_enabled(ctx: Context, cap: int) -> int:
     if refused_in_begin(ctx):
         return 0
@@ -63,17 +59,17 @@ def _set_client_state(ctx: Context, array: int, value: bool) -> None:
     ctx.arrays[array].enabled = value
 
 
-@gl_command("glEnableClientState", convert=_enum, compiled=False)
+@gl_command("glEnableClientState", "enum", compiled=False)
 def enable_client_state(ctx: Context, array: int) -> None:
     _set_client_state(ctx, array, True)
 
 
-@gl_command("glDisableClientState", convert=_enum, compiled=False)
+@gl_command("glDisableClientState", "enum", compiled=False)
 def disable_client_state(ctx: Context, array: int) -> None:
     _set_client_state(ctx, array, False)
 
 
-@gl_command("glCullFace", convert=_enum)
+@gl_command("glCullFace", "enum")
 def cull_face(ctx: Context, mode: int) -> None:
     if mode not in (E.GL_FRONT, E.GL_BACK, E.GL_FRONT_AND_BACK):
         ctx.set_error(E.GL_INVALID_ENUM)
@@ -81,7 +77,7 @@ def cull_face(ctx: Context, mode: int) -> None:
     ctx.polygon.cull_face_mode = mode
 
 
-@gl_command("glFrontFace", convert=_enum)
+@gl_command("glFrontFace", "enum")
 def front_face(ctx: Context, mode: int) -> None:
     if mode not in (E.GL_CW, E.GL_CCW):
         ctx.set_error(E.GL_INVALID_ENUM)
@@ -89,7 +85,7 @@ def front_face(ctx: Context, mode: int) -> None:
     ctx.polygon.front_face = mode
 
 
-@gl_command("glShadeModel", convert=_enum)
+@gl_command("glShadeModel", "enum")
 def shade_model(ctx: Context, mode: int) -> None:
     if mode not in (E.GL_FLAT, E.GL_SMOOTH, E.GL_PHONG_WIN):
         ctx.set_error(E.GL_INVALID_ENUM)
@@ -97,7 +93,7 @@ def shade_model(ctx: Context, mode: int) -> None:
     ctx.lighting.shade_model = mode
 
 
-@gl_command("glDepthFunc", convert=_enum)
+@gl_command("glDepthFunc", "enum")
 def depth_func(ctx: Context, func: int) -> None:
     if not E.GL_NEVER <= func <= E.GL_ALWAYS:
         ctx.set_error(E.GL_INVALID_ENUM)
@@ -105,17 +101,21 @@ def depth_func(ctx: Context, func: int) -> None:
     ctx.depth.func = func
 
 
-@gl_command("glDepthMask", convert=lambda flag: (int(flag) & 0xFF,))
+@gl_command("glDepthMask", "boolean")
 def depth_mask(ctx: Context, flag: int) -> None:
     ctx.depth.mask = flag  # the GLboolean byte as given: Mesa reads it back unchanged
 
 
-@gl_command("glColorMask", convert=lambda r, g, b, a: (bool(r), bool(g), bool(b), bool(a)))
+@gl_command(
+    "glColorMask",
+    "boolean boolean boolean boolean",
+    convert=lambda r, g, b, a: (bool(r), bool(g), bool(b), bool(a)),
+)
 def color_mask(ctx: Context, r: bool, g: bool, b: bool, a: bool) -> None:
     ctx.color_buffer.color_mask = (r, g, b, a)
 
 
-@gl_command("glHint", convert=lambda target, mode: (int(target), int(mode)))
+@gl_command("glHint", "enum enum")
 def hint(ctx: Context, target: int, mode: int) -> None:
     if target not in ctx.hints.hints or mode not in (E.GL_FASTEST, E.GL_NICEST, E.GL_DONT_CARE):
         ctx.set_error(E.GL_INVALID_ENUM)

@@ -17,6 +17,9 @@ from .. import enums as E
 from .. import state as S
 from ..context import Context
 from .command import gl_command
+from .convert import c_integer
+
+_INT32 = np.dtype(np.int32)
 
 INT, ENUM, BOOL, FLOAT, NORMALIZED, MATRIX = "int", "enum", "bool", "float", "normalized", "matrix"
 
@@ -100,7 +103,8 @@ STATE: dict[int, tuple[Getter, str]] = {
     E.GL_LINE_WIDTH: (lambda ctx: (ctx.line.width,), FLOAT),
     E.GL_POINT_SIZE: (lambda ctx: (ctx.point.size,), FLOAT),
     # display lists
-    E.GL_LIST_BASE: (lambda ctx: (ctx.list_state.base,), INT),
+    # A GLuint, which Mesa reads back as a GLint (glListBase(-1) gives -1).
+    E.GL_LIST_BASE: (lambda ctx: (c_integer(ctx.list_state.base, _INT32),), INT),
     E.GL_LIST_INDEX: (lambda ctx: (ctx.compiling_name,), INT),
     E.GL_LIST_MODE: (
         lambda ctx: (
@@ -240,7 +244,7 @@ def get_values(ctx: Context, pname: int, as_type: str) -> np.ndarray | None:
 
 
 def _getter(name: str, as_type: str) -> Callable[..., Any]:
-    @gl_command(name, convert=lambda pname: (int(pname),), compiled=False)
+    @gl_command(name, "enum out", convert=lambda pname, _output=None: (pname,), compiled=False)
     def get(ctx: Context, pname: int) -> np.ndarray | None:
         return get_values(ctx, pname, as_type)
 
@@ -279,7 +283,7 @@ STRINGS: dict[int, bytes] = {
 }
 
 
-@gl_command("glGetString", convert=lambda name: (int(name),), compiled=False)
+@gl_command("glGetString", "enum", compiled=False)
 def get_string(ctx: Context, name: int) -> bytes | None:
     if name not in STRINGS:
         ctx.set_error(E.GL_INVALID_ENUM)

@@ -8,7 +8,6 @@ it to the supported range when it draws (see ``glemu.raster_lines``).
 
 from __future__ import annotations
 
-import ctypes
 import math
 from typing import Any
 
@@ -17,15 +16,16 @@ import numpy as np
 from .. import enums as E
 from ..context import Context, _current, current_context
 from .command import gl_command
+from .convert import c_array
 
 
-def _glfloat(value: Any) -> tuple:
-    # The GLfloat the C call receives: too large a double becomes infinity.
+def _glfloat(*values: float) -> tuple:
+    # The GLfloats the C call receives: too large a double becomes infinity.
     with np.errstate(over="ignore"):
-        return (float(np.float32(float(value))),)
+        return tuple(float(np.float32(value)) for value in values)
 
 
-@gl_command("glLineWidth", convert=_glfloat)
+@gl_command("glLineWidth", "float", convert=_glfloat)
 def line_width(ctx: Context, width: float) -> None:
     if width <= 0.0:  # false for NaN, which Mesa keeps
         ctx.set_error(E.GL_INVALID_VALUE)
@@ -33,7 +33,7 @@ def line_width(ctx: Context, width: float) -> None:
     ctx.line.width = width
 
 
-@gl_command("glPointSize", convert=_glfloat)
+@gl_command("glPointSize", "float", convert=_glfloat)
 def point_size(ctx: Context, size: float) -> None:
     if size <= 0.0:
         ctx.set_error(E.GL_INVALID_VALUE)
@@ -41,14 +41,7 @@ def point_size(ctx: Context, size: float) -> None:
     ctx.point.size = size
 
 
-def _glint(value: Any) -> int:
-    # The GLint (or GLsizei) the C call receives: wrapped to 32 bits.
-    return ctypes.c_int32(int(value)).value
-
-
-@gl_command(
-    "glLineStipple", convert=lambda factor, pattern: (_glint(factor), int(pattern) & 0xFFFF)
-)
+@gl_command("glLineStipple", "int ushort")
 def line_stipple(ctx: Context, factor: int, pattern: int) -> None:
     ctx.line.stipple_factor = min(max(factor, 1), 256)  # GL 2.1 section 3.4.2: clamped
     ctx.line.stipple_pattern = pattern
@@ -57,7 +50,7 @@ def line_stipple(ctx: Context, factor: int, pattern: int) -> None:
 _FACES = (E.GL_FRONT, E.GL_BACK, E.GL_FRONT_AND_BACK)
 
 
-@gl_command("glPolygonMode", convert=lambda face, mode: (int(face), int(mode)))
+@gl_command("glPolygonMode", "enum enum")
 def polygon_mode(ctx: Context, face: int, mode: int) -> None:
     if face not in _FACES or mode not in (E.GL_POINT, E.GL_LINE, E.GL_FILL):
         ctx.set_error(E.GL_INVALID_ENUM)
@@ -68,13 +61,13 @@ def polygon_mode(ctx: Context, face: int, mode: int) -> None:
         ctx.polygon.back_mode = mode
 
 
-@gl_command("glPolygonOffset", convert=lambda factor, units: _glfloat(factor) + _glfloat(units))
+@gl_command("glPolygonOffset", "float float", convert=_glfloat)
 def polygon_offset(ctx: Context, factor: float, units: float) -> None:
     ctx.polygon.offset_factor = factor
     ctx.polygon.offset_units = units
 
 
-@gl_command("glScissor", convert=lambda *box: tuple(_glint(v) for v in box))
+@gl_command("glScissor", "int int sizei sizei")
 def scissor(ctx: Context, x: int, y: int, width: int, height: int) -> None:
     if width < 0 or height < 0:
         ctx.set_error(E.GL_INVALID_VALUE)
@@ -106,13 +99,10 @@ def _bit_positions(layout: tuple[int, int, int, bool]) -> tuple[np.ndarray, np.n
     return offsets, np.broadcast_to(1 << shifts, (32, 32)).astype(np.uint8)
 
 
-def _unpacked_stipple(mask: Any) -> tuple:
+def _unpacked_stipple(mask: np.ndarray) -> tuple:
     """The pattern as (32, 32) bools, unpacked under the current GL_UNPACK_* state when the
     command is called (as GL unpacks client data even into a display list)."""
-    if isinstance(mask, bytes | bytearray | memoryview):
-        data = np.frombuffer(bytes(mask), np.uint8)
-    else:
-        data = np.asarray(mask).reshape(-1).astype(np.uint8)  # PyOpenGL's GLubyte array
+    data = mask.reshape(-1)
     ctx = _current.context or current_context()
     offsets, bits = _bit_positions(_bitmap_layout(ctx.pixel_store.values, "UNPACK"))
     if offsets.max() >= len(data):
@@ -120,12 +110,12 @@ def _unpacked_stipple(mask: Any) -> tuple:
     return ((data[offsets] & bits) != 0,)
 
 
-@gl_command("glPolygonStipple", convert=_unpacked_stipple)
+@gl_command("glPolygonStipple", "ubyte[]", convert=_unpacked_stipple)
 def polygon_stipple(ctx: Context, pattern: np.ndarray) -> None:
     ctx.polygon_stipple.pattern = pattern
 
 
-@gl_command("glGetPolygonStipple", convert=lambda target: (target,), compiled=False)
+@gl_command("glGetPolygonStipple", "out", convert=lambda target=None: (target,), compiled=False)
 def _get_polygon_stipple(ctx: Context, target: np.ndarray | None) -> np.ndarray:
     """Pack the pattern under GL_PACK_* into ``target`` (a new zeroed array if None) as
     Mesa's _mesa_pack_bitmap does: row by row, each row's bytes cleared and then written, so
@@ -143,13 +133,17 @@ def _get_polygon_stipple(ctx: Context, target: np.ndarray | None) -> np.ndarray:
     return target
 
 
-def glGetPolygonStipple(mask: Any = None) -> np.ndarray:  # noqa: N802 - GL's name
-    """The pattern as GLubytes packed under GL_PACK_*; into ``mask`` when given. (PyOpenGL
-    3.1's own wrapper of this command fails without an array passed in.)"""
+def glGetPolygonStipple(*args: Any) -> np.ndarray:  # noqa: N802 - GL's name
+    """glGetPolygonStipple([mask]): the pattern as GLubytes packed under GL_PACK_*; into
+    ``mask`` when given. (PyOpenGL 3.1's own wrapper of this command fails without an array
+    passed in.)"""
+    (mask,) = _get_polygon_stipple.signature(args) or (None,)
     if mask is None:
         return _get_polygon_stipple(None)
-    _get_polygon_stipple(np.asarray(mask).reshape(-1).view(np.uint8))
-    return mask
+    # A numpy array is written as the memory it is; anything else becomes PyOpenGL's array.
+    target = mask if isinstance(mask, np.ndarray) else c_array(mask, np.dtype(np.uint8))
+    _get_polygon_stipple(target.reshape(-1).view(np.uint8))
+    return target
 
 
 glGetPolygonStipple.command = _get_polygon_stipple.command  # type: ignore[attr-defined]

@@ -9,7 +9,6 @@ from .. import matrices as M
 from .. import state as S
 from ..context import Context
 from .command import gl_command
-from .convert import matrix_from_gl
 
 _STACK_LIMITS = {
     E.GL_MODELVIEW: S.MAX_MODELVIEW_STACK_DEPTH,
@@ -27,11 +26,7 @@ def _multiply_by(ctx: Context, factor: np.ndarray, flags: int) -> None:
     stack[-1] = M.multiplied_by(stack[-1], factor, flags)
 
 
-def _three_floats(x: float, y: float, z: float) -> tuple:
-    return float(x), float(y), float(z)
-
-
-@gl_command("glMatrixMode")
+@gl_command("glMatrixMode", "enum")
 def matrix_mode(ctx: Context, mode: int) -> None:
     if mode not in ctx.stacks:
         ctx.set_error(E.GL_INVALID_ENUM)
@@ -67,16 +62,25 @@ def _mult_matrix(ctx: Context, matrix: np.ndarray) -> None:
     stack[-1] = M.multiplied(stack[-1], matrix)
 
 
-def _both_precisions(stem: str, impl, convert) -> tuple:
-    """The ``f`` and ``d`` forms of a command: the same op, only the C type differs."""
-    return tuple(gl_command(f"{stem}{suffix}", convert=convert)(impl) for suffix in "fd")
+def _both_precisions(stem: str, impl, params: str, convert=None) -> tuple:
+    """The ``f`` and ``d`` forms of a command: the same op, only the C type differs
+    (``params`` with ``real`` for it)."""
+    return tuple(
+        gl_command(f"{stem}{s}", params.replace("real", c), convert=convert)(impl)
+        for s, c in (("f", "float"), ("d", "double"))
+    )
+
+
+def _matrix_from_gl(values: np.ndarray) -> tuple:
+    """The 4x4 matrix of GL's column-major 16 values."""
+    return (values.astype(np.float64).reshape(4, 4).T.copy(),)
 
 
 glLoadMatrixf, glLoadMatrixd = _both_precisions(
-    "glLoadMatrix", _load_matrix, lambda m: (matrix_from_gl(m, "glLoadMatrix"),)
+    "glLoadMatrix", _load_matrix, "real[16]", _matrix_from_gl
 )
 glMultMatrixf, glMultMatrixd = _both_precisions(
-    "glMultMatrix", _mult_matrix, lambda m: (matrix_from_gl(m, "glMultMatrix"),)
+    "glMultMatrix", _mult_matrix, "real[16]", _matrix_from_gl
 )
 
 
@@ -96,20 +100,12 @@ def _rotate(ctx: Context, angle: float, x: float, y: float, z: float) -> None:
         _multiply_by(ctx, rotation, M.ROTATION)
 
 
-def _four_floats(a: float, x: float, y: float, z: float) -> tuple:
-    return float(a), float(x), float(y), float(z)
+glTranslatef, glTranslated = _both_precisions("glTranslate", _translate, "real real real")
+glScalef, glScaled = _both_precisions("glScale", _scale, "real real real")
+glRotatef, glRotated = _both_precisions("glRotate", _rotate, "real real real real")
 
 
-glTranslatef, glTranslated = _both_precisions("glTranslate", _translate, _three_floats)
-glScalef, glScaled = _both_precisions("glScale", _scale, _three_floats)
-glRotatef, glRotated = _both_precisions("glRotate", _rotate, _four_floats)
-
-
-def _six_floats(*values: float) -> tuple:
-    return tuple(float(v) for v in values)
-
-
-@gl_command("glFrustum", convert=_six_floats)
+@gl_command("glFrustum", "double double double double double double")
 def gl_frustum(ctx: Context, l: float, r: float, b: float, t: float, n: float, f: float) -> None:  # noqa: E741
     if n <= 0.0 or f <= 0.0 or l == r or b == t or n == f:
         ctx.set_error(E.GL_INVALID_VALUE)
@@ -117,7 +113,7 @@ def gl_frustum(ctx: Context, l: float, r: float, b: float, t: float, n: float, f
     _multiply_by(ctx, M.frustum(l, r, b, t, n, f), M.PERSPECTIVE)
 
 
-@gl_command("glOrtho", convert=_six_floats)
+@gl_command("glOrtho", "double double double double double double")
 def gl_ortho(ctx: Context, l: float, r: float, b: float, t: float, n: float, f: float) -> None:  # noqa: E741
     if l == r or b == t or n == f:
         ctx.set_error(E.GL_INVALID_VALUE)
@@ -143,7 +139,7 @@ def pop_matrix(ctx: Context) -> None:
     stack.pop()
 
 
-@gl_command("glViewport", convert=lambda x, y, w, h: (int(x), int(y), int(w), int(h)))
+@gl_command("glViewport", "int int sizei sizei")
 def viewport(ctx: Context, x: int, y: int, width: int, height: int) -> None:
     if width < 0 or height < 0:
         ctx.set_error(E.GL_INVALID_VALUE)
@@ -154,7 +150,7 @@ def viewport(ctx: Context, x: int, y: int, width: int, height: int) -> None:
     vp.width, vp.height = min(width, S.MAX_VIEWPORT_DIMS), min(height, S.MAX_VIEWPORT_DIMS)
 
 
-@gl_command("glDepthRange", convert=lambda n, f: (float(n), float(f)))
+@gl_command("glDepthRange", "clampd clampd")
 def depth_range(ctx: Context, near: float, far: float) -> None:
     ctx.viewport.near = min(max(near, 0.0), 1.0)
     ctx.viewport.far = min(max(far, 0.0), 1.0)

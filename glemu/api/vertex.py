@@ -7,6 +7,7 @@ and glEnd, or the list's vertex batch while compiling, which records them as one
 
 from __future__ import annotations
 
+import operator
 from collections.abc import Callable
 from typing import Any
 
@@ -18,7 +19,16 @@ from ..context import Context, _current
 from ..lighting import apply_material_change
 from ..pipeline import begin_primitive, draw, end_primitive
 from .command import Command, gl_command
-from .convert import TYPE_SUFFIXES, components, floats, to_float
+from .convert import (
+    SUFFIX_C_TYPES,
+    TYPE_SUFFIXES,
+    Signature,
+    c_dtype,
+    check_variadic,
+    floats,
+    sized_array,
+    to_float,
+)
 
 PRIMITIVE_MODES = frozenset(
     {
@@ -36,7 +46,7 @@ PRIMITIVE_MODES = frozenset(
 )
 
 
-@gl_command("glBegin", convert=lambda mode: (int(mode),), brackets="begin")
+@gl_command("glBegin", "enum", brackets="begin", exact=True)
 def begin(ctx: Context, mode: int) -> None:
     if mode not in PRIMITIVE_MODES:
         ctx.set_error(E.GL_INVALID_ENUM)
@@ -51,7 +61,7 @@ def begin(ctx: Context, mode: int) -> None:
         ctx.vertex_sink = run.batch
 
 
-@gl_command("glEnd", allowed_in_begin=True, brackets="end")
+@gl_command("glEnd", allowed_in_begin=True, brackets="end", exact=True)
 def end(ctx: Context) -> None:
     mode, run = ctx.primitive_mode, ctx.open_run
     if mode is None or run is None:
@@ -99,27 +109,40 @@ APPEND_SEGMENT = Command("vertices", _append_segment, allowed_in_begin=True)
 # converted to float64 as float() converts them at glEnd, or when a list being compiled
 # records them (batch.VertexBatch.convert); attribute values are converted with float() at
 # once, so that a wrong one raises at the call.
+#
+# PyOpenGL calls these through ctypes, which passes an argument past the C ones on as a C
+# variadic call's (convert.check_variadic) and the command ignores it: glColor3f(r, g, b, 1)
+# works. The fast forms take one such argument, as a default that costs nothing when it is
+# not given (a ``*args`` tail would: CPython does not specialize calls of such functions).
 
 
-def glVertex2f(x: float, y: float) -> None:  # noqa: N802 - GL's names
+def glVertex2f(x: float, y: float, extra: Any = None) -> None:  # noqa: N802 - GL's names
+    if extra is not None:
+        check_variadic((extra,), 2)
     sink = _current.sink
     if sink is not None:
         sink.positions.extend((x, y, 0.0, 1.0))
 
 
-def glVertex3f(x: float, y: float, z: float) -> None:  # noqa: N802
+def glVertex3f(x: float, y: float, z: float, extra: Any = None) -> None:  # noqa: N802
+    if extra is not None:
+        check_variadic((extra,), 3)
     sink = _current.sink
     if sink is not None:
         sink.positions.extend((x, y, z, 1.0))
 
 
-def glVertex4f(x: float, y: float, z: float, w: float) -> None:  # noqa: N802
+def glVertex4f(x: float, y: float, z: float, w: float, extra: Any = None) -> None:  # noqa: N802
+    if extra is not None:
+        check_variadic((extra,), 4)
     sink = _current.sink
     if sink is not None:
         sink.positions.extend((x, y, z, w))
 
 
-def glNormal3f(x: float, y: float, z: float) -> None:  # noqa: N802
+def glNormal3f(x: float, y: float, z: float, extra: Any = None) -> None:  # noqa: N802
+    if extra is not None:
+        check_variadic((extra,), 3)
     sink = _current.sink
     if sink is None:
         _current.context.current.normal = (float(x), float(y), float(z))
@@ -127,7 +150,9 @@ def glNormal3f(x: float, y: float, z: float) -> None:  # noqa: N802
         sink.normal.extend((len(sink.positions), float(x), float(y), float(z)))
 
 
-def glColor3f(r: float, g: float, b: float) -> None:  # noqa: N802
+def glColor3f(r: float, g: float, b: float, extra: Any = None) -> None:  # noqa: N802
+    if extra is not None:
+        check_variadic((extra,), 3)
     sink = _current.sink
     if sink is None:
         _current.context.current.color = (float(r), float(g), float(b), 1.0)
@@ -135,7 +160,9 @@ def glColor3f(r: float, g: float, b: float) -> None:  # noqa: N802
         sink.color.extend((len(sink.positions), float(r), float(g), float(b), 1.0))
 
 
-def glColor4f(r: float, g: float, b: float, a: float) -> None:  # noqa: N802
+def glColor4f(r: float, g: float, b: float, a: float, extra: Any = None) -> None:  # noqa: N802
+    if extra is not None:
+        check_variadic((extra,), 4)
     sink = _current.sink
     if sink is None:
         _current.context.current.color = (float(r), float(g), float(b), float(a))
@@ -145,12 +172,22 @@ def glColor4f(r: float, g: float, b: float, a: float) -> None:  # noqa: N802
 
 # convert.to_float's "ub" conversion (Mesa's UBYTE_TO_FLOAT) of every byte.
 _UBYTE_TO_FLOAT = tuple(to_float("ub", c, True) for c in range(256))
+_UBYTE = np.dtype(np.uint8)
 
 
-def glColor3ub(r: int, g: int, b: int) -> None:  # noqa: N802
-    # Wrapped to a byte as ctypes wraps it, then looked up.
+def glColor3ub(r: int, g: int, b: int, extra: Any = None) -> None:  # noqa: N802
+    if extra is not None:
+        check_variadic((extra,), 3)
+    # Wrapped to a byte as ctypes wraps it (which takes no float), then looked up.
     table = _UBYTE_TO_FLOAT
-    red, green, blue = table[int(r) & 0xFF], table[int(g) & 0xFF], table[int(b) & 0xFF]
+    try:
+        red, green, blue = (
+            table[operator.index(r) & 0xFF],
+            table[operator.index(g) & 0xFF],
+            table[operator.index(b) & 0xFF],
+        )
+    except TypeError:
+        red, green, blue = (table[c] for c in _C_UBYTES((r, g, b)))
     sink = _current.sink
     if sink is None:
         _current.context.current.color = (red, green, blue, 1.0)
@@ -158,7 +195,12 @@ def glColor3ub(r: int, g: int, b: int) -> None:  # noqa: N802
         sink.color.extend((len(sink.positions), red, green, blue, 1.0))
 
 
-def glTexCoord2f(s: float, t: float) -> None:  # noqa: N802
+_C_UBYTES = Signature("glColor3ub", "ubyte ubyte ubyte")  # raises ctypes' ArgumentError
+
+
+def glTexCoord2f(s: float, t: float, extra: Any = None) -> None:  # noqa: N802
+    if extra is not None:
+        check_variadic((extra,), 2)
     sink = _current.sink
     if sink is None:
         _current.context.current.texcoord = (float(s), float(t), 0.0, 1.0)
@@ -167,15 +209,17 @@ def glTexCoord2f(s: float, t: float) -> None:  # noqa: N802
 
 
 def edge_flag_value(byte: int) -> float:
-    """The edge flag a GLboolean byte (wrapped as ctypes wraps it) sets: Mesa keeps the
-    float of the byte and takes it as "edge" only when it is 1.0 (for GL_EDGE_FLAG and when
-    drawing), so any byte other than 1 is false. Kept as 1.0 or 0.0, which nothing tells
-    apart from Mesa's float."""
-    return 1.0 if int(byte) & 0xFF == 1 else 0.0
+    """The edge flag a GLboolean byte sets: Mesa keeps the float of the byte and takes it as
+    "edge" only when it is 1.0 (for GL_EDGE_FLAG and when drawing), so any byte other than 1
+    is false. Kept as 1.0 or 0.0, which nothing tells apart from Mesa's float."""
+    return 1.0 if byte == 1 else 0.0
 
 
-def glEdgeFlag(flag: Any) -> None:  # noqa: N802
-    value = edge_flag_value(flag)
+_EDGE_FLAG = Signature("glEdgeFlag", "boolean")
+_EDGE_FLAGV = Signature("glEdgeFlagv", "boolean[1]")
+
+
+def _set_edge_flag(value: float) -> None:
     sink = _current.sink
     if sink is None:
         _current.context.current.edge_flag = (value,)
@@ -183,8 +227,14 @@ def glEdgeFlag(flag: Any) -> None:  # noqa: N802
         sink.edge_flag.extend((len(sink.positions), value))
 
 
-def glEdgeFlagv(flag: Any) -> None:  # noqa: N802
-    glEdgeFlag(components(flag, 1, "glEdgeFlagv")[0])
+def glEdgeFlag(*args: Any) -> None:  # noqa: N802
+    (flag,) = _EDGE_FLAG(args)
+    _set_edge_flag(edge_flag_value(flag))
+
+
+def glEdgeFlagv(*args: Any) -> None:  # noqa: N802
+    (flag,) = _EDGE_FLAGV(args)
+    _set_edge_flag(edge_flag_value(int(flag[0])))
 
 
 # -- every other form --------------------------------------------------------------------
@@ -196,44 +246,48 @@ def glEdgeFlagv(flag: Any) -> None:  # noqa: N802
 _PLAIN_NUMBERS = frozenset((float, bool))
 
 
-def _float_components(values: Any, size: int, name: str) -> tuple:
-    """A float v-form's components: convert.components(values, size, name) with float()
-    applied, without numpy's round trip for a 1-D numeric array or a tuple or list of
-    floats (numpy would also flatten nested sequences and stringify mixtures)."""
+def _float_components(values: Any, size: int, dtype: np.dtype) -> tuple:
+    """A float v-form's components as PyOpenGL's size-checked array of ``size`` values of
+    ``dtype`` gives them (convert.sized_array), without numpy's round trip for a tuple or
+    list of floats or a 1-D numeric array of that size."""
     kind = type(values)
-    if (kind is tuple or kind is list) and len(values) >= size:
-        if _PLAIN_NUMBERS.issuperset(map(type, values)):
-            return tuple(values[:size])
-    elif kind is np.ndarray and values.ndim == 1 and len(values) >= size:
+    if kind is tuple or kind is list:
+        if len(values) == size and _PLAIN_NUMBERS.issuperset(map(type, values)):
+            return tuple(values)
+    elif kind is np.ndarray and values.ndim == 1 and len(values) == size:
         if values.dtype.kind in "fiub":
-            return tuple(values[:size].tolist())
-    return tuple(map(float, components(values, size, name)))
-
-
-def _float_arguments(args: tuple, size: int, name: str) -> tuple:
-    _counted(args, size, name)
-    if _PLAIN_NUMBERS.issuperset(map(type, args)):
-        return args
-    return tuple(map(float, args))
+            return tuple(values.tolist())
+    return tuple(sized_array(values, dtype, size).tolist())
 
 
 def _values_of(name: str, size: int, suffix: str, normalized: bool, vector: bool):
-    """The function giving a form's values from its arguments: numbers float64 converts
-    as convert.floats(suffix, values, normalized) would."""
-    if suffix in ("f", "d"):
-        if vector:
-            return lambda values: _float_components(values, size, name)
-        return lambda *args: _float_arguments(args, size, name)
-
+    """The function giving a form's values from its arguments (as PyOpenGL converts them:
+    a vector form is a Wrapper's, a scalar one ctypes'): numbers float64 converts as
+    convert.floats(suffix, values, normalized) would."""
+    c_type = SUFFIX_C_TYPES[suffix]
     if vector:
-        return lambda values: floats(suffix, components(values, size, name), normalized)
-    return lambda *args: floats(suffix, _counted(args, size, name), normalized)
+        signature = Signature(name, f"{c_type}[{size}]")
+        if suffix in ("f", "d"):
+            dtype = c_dtype(c_type)
 
+            def components(*args: Any) -> tuple:
+                if len(args) == 1:
+                    return _float_components(args[0], size, dtype)
+                return tuple(signature(args)[0].tolist())  # extras dropped, too few refused
 
-def _counted(args: tuple, size: int, name: str) -> tuple:
-    if len(args) != size:
-        raise TypeError(f"{name} takes {size} values, got {len(args)}")
-    return args
+            return components
+        return lambda *args: floats(suffix, tuple(signature(args)[0].tolist()), normalized)
+
+    signature = Signature(name, " ".join([c_type] * size))
+    if suffix in ("f", "d"):
+
+        def arguments(*args: Any) -> tuple:
+            if len(args) == size and _PLAIN_NUMBERS.issuperset(map(type, args)):
+                return args
+            return signature(args)
+
+        return arguments
+    return lambda *args: floats(suffix, signature(args), normalized)
 
 
 def _vertex_variant(name: str, size: int, suffix: str, vector: bool) -> Callable[..., None]:
@@ -316,35 +370,23 @@ VARIANTS = _variants()
 # -- glRect ------------------------------------------------------------------------------
 
 
-def _rect_variant(name: str, suffix: str, vector: bool) -> Callable[..., None]:
-    """glRect: a GL_POLYGON of four vertices, counter-clockwise from (x1, y1) (GL 2.1 2.10)."""
-
-    def rect(*args: Any) -> None:
-        if vector:
-            x1, y1 = components(args[0], 2, name)
-            x2, y2 = components(args[1], 2, name)
-        else:
-            x1, y1, x2, y2 = args
-        x1, y1, x2, y2 = floats(suffix, (x1, y1, x2, y2))
-        _draw_rect(x1, y1, x2, y2)
-
-    rect.__name__ = rect.__qualname__ = name
-    return rect
+def _rect_corners(*corners: Any) -> tuple:
+    if len(corners) == 2:  # the v form's two arrays
+        corners = (*corners[0].tolist(), *corners[1].tolist())
+    return tuple(float(c) for c in corners)
 
 
-@gl_command("glRect", convert=lambda *corners: tuple(float(c) for c in corners))
 def _draw_rect(ctx: Context, x1: float, y1: float, x2: float, y2: float) -> None:
+    """glRect: a GL_POLYGON of four vertices, counter-clockwise from (x1, y1) (GL 2.1 2.10)."""
     batch = VertexBatch()
     batch.positions.extend((x1, y1, 0.0, 1.0, x2, y1, 0.0, 1.0, x2, y2, 0.0, 1.0, x1, y2, 0.0, 1.0))
     draw(ctx, E.GL_POLYGON, batch.resolve(ctx.current_values()))
 
 
-VARIANTS.update(
-    {
-        f"glRect{suffix}{'v' if vector else ''}": _rect_variant(
-            f"glRect{suffix}{'v' if vector else ''}", suffix, vector
-        )
-        for suffix in ("s", "i", "f", "d")
-        for vector in (False, True)
-    }
-)
+for _suffix in ("s", "i", "f", "d"):
+    _c_type = SUFFIX_C_TYPES[_suffix]
+    for _params, _name in (
+        (" ".join([_c_type] * 4), f"glRect{_suffix}"),
+        (f"{_c_type}[2] {_c_type}[2]", f"glRect{_suffix}v"),
+    ):
+        VARIANTS[_name] = gl_command(_name, _params, convert=_rect_corners)(_draw_rect)

@@ -139,6 +139,8 @@ def run(gl: Any, calls: list[Call]) -> list[Observation]:
             result = ("raised", type(exc).__name__)
         if any(isinstance(a, Out) for a in args):
             result = next(c for a, c in zip(args, converted, strict=True) if isinstance(a, Out))
+        elif name in _RAW_COMMANDS:
+            result = None  # void in C; PyOpenGL's gl*Pointer return the array given
         if name == "glBegin":
             between = True
         elif name == "glEnd":
