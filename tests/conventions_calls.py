@@ -345,11 +345,18 @@ _OPTIONAL_TRAILING = frozenset(
 )
 
 
-# Forms that make Mesa read memory PyOpenGL never wrote: glDrawElements' indices short of its
-# count (an index read past them takes a vertex from anywhere; Mesa crashes).
+# Forms that make the GL read memory PyOpenGL never wrote: glDrawElements' indices short of
+# its count (an index read past them takes a vertex from anywhere; Mesa crashes), and a
+# numpy array short of what glLightfv & co. read (the values past it are the allocator's:
+# zeros mostly, not always). Past a short list or tuple the GL reads the zeros of the
+# ctypes array's inline buffer, which the table compares.
 _READS_PAST = frozenset(
     ("glDrawElements", 3, form)
     for form in ("scalar", "short tuple", "short array", "ctypes array", "ctypes double array")
+) | frozenset(
+    (f"gl{stem}{kind}v", 1 if stem == "LightModel" else 2, "short array")
+    for stem in ("Light", "Material", "LightModel")
+    for kind in "if"
 )
 
 
@@ -411,6 +418,10 @@ def _values(arguments: Any) -> Any:
         return None
     out = []
     for value in arguments:
+        if type(value).__name__ == "CArgObject":  # ctypes' byref(), PyOpenGL's for a number
+            value = value._obj
+        if isinstance(value, ctypes._SimpleCData):  # PyOpenGL's C array of one number
+            value = np.array([value.value])
         if isinstance(value, np.ndarray | ctypes.Array):
             out.append(np.ctypeslib.as_array(value).reshape(-1).tolist())
         elif isinstance(value, np.generic):

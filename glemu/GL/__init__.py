@@ -363,13 +363,17 @@ def _typed_pointer(name: str, suffix: str) -> Callable[..., Any]:
     def set_pointer(*args: Any) -> Any:
         (pointer,) = signature(args)
         data = pointer if isinstance(pointer, ctypes.Array) else _c_array(pointer, dtype)
-        if name == "glEdgeFlagPointer":  # GLbyte values as the GLboolean memory
-            base(0, data if isinstance(data, ctypes.Array) else data.view(np.uint8))
-            return data
-        if name in _DEFAULT_SIZES:
-            shape = _array_shape(data)
-            return base(shape[-1] if shape else _DEFAULT_SIZES[name], kind, 0, data)
-        return base(kind, 0, data)
+        try:
+            if name == "glEdgeFlagPointer":  # GLbyte values as the GLboolean memory
+                base(0, data if isinstance(data, ctypes.Array) else data.view(np.uint8))
+                return data
+            if name in _DEFAULT_SIZES:
+                shape = _array_shape(data)
+                return base(shape[-1] if shape else _DEFAULT_SIZES[name], kind, 0, data)
+            return base(kind, 0, data)
+        except GLError as error:
+            error.pyArgs = (data,)  # this Wrapper's own, as PyOpenGL's
+            raise
 
     set_pointer.__name__ = set_pointer.__qualname__ = f"{name}{suffix}"
     return set_pointer
@@ -396,7 +400,11 @@ def _typed_elements(kind: int, suffix: str) -> Callable[..., Any]:
     def draw(*args: Any) -> Any:
         mode, indices = signature(args)
         data = indices if isinstance(indices, ctypes.Array) else _c_array(indices, dtype)
-        return glDrawElements(mode, math.prod(_array_shape(data)), kind, data)
+        try:
+            return glDrawElements(mode, math.prod(_array_shape(data)), kind, data)
+        except GLError as error:
+            error.pyArgs = (mode, data)  # this Wrapper's own, as PyOpenGL's
+            raise
 
     draw.__name__ = draw.__qualname__ = f"glDrawElements{suffix}"
     return draw

@@ -443,7 +443,13 @@ def _convert_interleaved(fmt: int, stride: int, pointer: Any) -> tuple:
     return fmt, stride, client_memory(pointer, E.GL_FLOAT), pointer
 
 
-@gl_command("glInterleavedArrays", "enum sizei void*", convert=_convert_interleaved, compiled=False)
+@gl_command(
+    "glInterleavedArrays",
+    "enum sizei void*",
+    convert=_convert_interleaved,
+    compiled=False,
+    bare=True,  # PyOpenGL's Wrapper for it converts nothing: ctypes checks the arguments
+)
 def interleaved_arrays(ctx: Context, fmt: int, stride: int, memory: Any, given: Any) -> Any:
     """As PyOpenGL's, returns the array it was given."""
     if stride < 0:  # checked before the format, as Mesa does

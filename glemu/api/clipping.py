@@ -45,7 +45,13 @@ def clip_plane(ctx: Context, plane: int, equation: np.ndarray) -> None:
     ctx.transform.clip_planes[index] = tuple(float(v) for v in eye)
 
 
-@gl_command("glGetClipPlane", "enum out", convert=lambda plane, *_: (plane,), compiled=False)
+@gl_command(
+    "glGetClipPlane",
+    "enum out",
+    convert=lambda plane, *_: (plane,),
+    compiled=False,
+    output=lambda *_: np.zeros(4),
+)
 def get_clip_plane(ctx: Context, plane: int) -> np.ndarray | None:
     index = _plane_index(ctx, plane)
     if index is None:

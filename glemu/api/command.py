@@ -332,6 +332,11 @@ def compile_error(ctx: Context, code: int) -> None:
     ctx.set_error(code)
 
 
+# What a Wrapper's GLError holds for an output argument the call did not give (PyOpenGL's
+# placeholder for "allocate one"; the C arguments have the array it allocated).
+_NOT_GIVEN = object()
+
+
 def raise_pending_error(
     ctx: Context,
     entry: Callable,
@@ -339,17 +344,22 @@ def raise_pending_error(
     args: tuple,
     c_args: tuple,
     result: Any = None,
+    output: Callable[..., Any] | None = None,
 ) -> None:
     """PyOpenGL's check after a call: read the error flag and raise what it held, with
     what PyOpenGL's GLError carries for the call ``entry(*args)``: a command ctypes calls
     has its arguments as given in ``cArguments`` and its result; a Wrapper's has the
-    converted arguments in all three tuples (``c_args``, its arrays as C arrays) and the C
-    function's result, None."""
+    converted arguments in all three tuples (``c_args``, its arrays as C arrays; an output
+    array not given is ``output(*c_args)``, the one PyOpenGL makes) and the C function's
+    result, None."""
     if ctx.error_flag and Settings.error_checking and not Settings.between_begin_and_end_calls:
         code, ctx.error_flag = ctx.error_flag, E.GL_NO_ERROR
-        if signature.wrapped:
-            raise GLError(code, None, c_args, entry, c_args, c_args)
-        raise GLError(code, result, args, entry)
+        if not signature.wrapped:
+            raise GLError(code, result, args, entry)
+        py_args = c_args
+        if output is not None and len(c_args) < signature.count:
+            py_args, c_args = c_args + (_NOT_GIVEN,), c_args + (output(*c_args),)
+        raise GLError(code, None, c_args, entry, py_args, c_args)
 
 
 def run_command(ctx: Context, command: Command, args: tuple, compiled: bool = True) -> Any:
@@ -373,6 +383,8 @@ def gl_command(
     compiled: bool = True,
     brackets: str | None = None,
     exact: bool = False,
+    bare: bool = False,
+    output: Callable[..., Any] | None = None,
 ) -> Callable[[Callable[..., Any]], Callable[..., Any]]:
     """Make ``impl(ctx, *args)`` the GL command ``name``.
 
@@ -381,11 +393,13 @@ def gl_command(
     (the default passes them through). ``compiled=False`` marks the commands GL executes at
     once even while a list is compiled (GL 2.1 section 5.4: queries, client state,
     glGenLists, ...). ``brackets`` is "begin" for glBegin and "end" for glEnd, which
-    PyOpenGL's checking follows; ``exact`` marks the commands PyOpenGL defines as Python
-    functions of their C parameters (see ``convert.Signature``).
+    PyOpenGL's checking follows; ``exact`` and ``bare`` mark the commands PyOpenGL defines
+    as Python functions of their C parameters and wraps without converters (see
+    ``convert.Signature``). A query's ``output(*c_args)`` is the array PyOpenGL makes for
+    its values, which a GLError shows.
     """
     opens, closes = brackets == "begin", brackets == "end"
-    signature = Signature(name, params, exact)
+    signature = Signature(name, params, exact, bare)
 
     def define(impl: Callable[..., Any]) -> Callable[..., Any]:
         command = Command(name, impl, allowed_in_begin)
@@ -398,7 +412,7 @@ def gl_command(
                 Settings.between_begin_and_end_calls = opens
             result = run_command(ctx, command, values, compiled)
             if ctx.error_flag:
-                raise_pending_error(ctx, entry, signature, args, c_args, result)
+                raise_pending_error(ctx, entry, signature, args, c_args, result, output)
             return result
 
         entry.__name__ = entry.__qualname__ = name

@@ -269,18 +269,23 @@ class Signature:
     and a trailing ``out`` (an optional output array). A command with an array, ``data``,
     ``pointer`` or ``out`` parameter is a Wrapper's; the others PyOpenGL calls straight
     through ctypes, but those it defines as Python functions of exactly these parameters
-    (``exact``: glBegin, glEnd), which refuse any other number of arguments."""
+    (``exact``: glBegin, glEnd), which refuse any other number of arguments, and one it
+    wraps in a Wrapper that converts nothing (``bare``: glInterleavedArrays), whose arguments
+    ctypes checks but whose GLError carries them as a Wrapper's."""
 
-    def __init__(self, name: str, spec: str, exact: bool = False) -> None:
+    def __init__(self, name: str, spec: str, exact: bool = False, bare: bool = False) -> None:
         self.name = name
         self.exact = exact
         tokens = spec.split()
         self.converters = [self._converter(token) for token in tokens]
         self.count = len(tokens)
         self.required = self.count - tokens.count("out")
-        self.wrapped = any(
+        # Whether PyOpenGL converts the arguments (a Wrapper's converters), and whether its
+        # GLError carries them as a Wrapper's.
+        self.converted = any(
             t.endswith("]") or t.startswith(("data", "pointer", "out")) for t in tokens
         )
+        self.wrapped = self.converted or bare
 
     @staticmethod
     def _converter(token: str) -> Converter:
@@ -319,7 +324,7 @@ class Signature:
         if self.exact:
             raise TypeError(f"{self.name}() takes {self.count} arguments ({given} given)")
         if given < self.required:
-            if self.wrapped:
+            if self.converted:
                 raise ValueError(
                     f"{self.name} requires {self.required} arguments, received {given}: {args!r}"
                 )
@@ -328,24 +333,13 @@ class Signature:
                 f"{'s' if self.count != 1 else ''} ({given} given)"
             )
         if given > self.count:
-            if not self.wrapped:
+            if not self.converted:
                 check_variadic(args[self.count :], self.count)
             args = args[: self.count]
         return args
 
 
 # -- GL's conversions of the values a command receives ------------------------------------
-
-# The C types of the integer suffixes (b, s, i, ub, us, ui): Python ints are wrapped to
-# them as a C compiler and ctypes would.
-_C_INTEGER_TYPES = {
-    "b": ctypes.c_int8,
-    "s": ctypes.c_int16,
-    "i": ctypes.c_int32,
-    "ub": ctypes.c_uint8,
-    "us": ctypes.c_uint16,
-    "ui": ctypes.c_uint32,
-}
 
 # Integer components as normalized colors and normals (GL 2.1 table 2.9), computed as
 # Mesa's macros compute them (so they round as Mesa's do): BYTE_TO_FLOAT and SHORT_TO_FLOAT
@@ -368,7 +362,7 @@ def to_float(suffix: str, value: Any, normalized: bool) -> float:
     """One component given with a type suffix, as a float (normalized for colors/normals)."""
     if suffix in ("f", "d"):
         return float(value)
-    wrapped = _C_INTEGER_TYPES[suffix](int(value)).value
+    wrapped = c_integer(value, _C_TYPES[SUFFIX_C_TYPES[suffix]])  # as ctypes wraps it
     return _NORMALIZE[suffix](wrapped) if normalized else float(wrapped)
 
 

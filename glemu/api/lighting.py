@@ -182,17 +182,37 @@ def _pair(light: int, pname: int, _output: Any = None) -> tuple:
     return light, pname
 
 
+def _light_count(pname: int) -> int:
+    return _LIGHT_PARAMETERS.get(pname, (1,))[0]
+
+
+def _material_count(pname: int) -> int:
+    return _MATERIAL_PARAMETERS.get(pname, 1)
+
+
 def _truncated(value: float) -> int:
     """C's (GLint) cast as x86 performs it: out of range (and NaN) gives INT_MIN."""
     return int(value) if -2147483648.0 <= value < 2147483648.0 else -2147483648
 
 
-@gl_command("glGetLightfv", "enum enum out", convert=_pair, compiled=False)
+@gl_command(
+    "glGetLightfv",
+    "enum enum out",
+    convert=_pair,
+    compiled=False,
+    output=lambda _, pname, *__: np.zeros(_light_count(pname), np.float32),
+)
 def get_lightfv(ctx: Context, light: int, pname: int) -> np.ndarray | None:
     return _float_query(_light_value(ctx, light, pname))
 
 
-@gl_command("glGetLightiv", "enum enum out", convert=_pair, compiled=False)
+@gl_command(
+    "glGetLightiv",
+    "enum enum out",
+    convert=_pair,
+    compiled=False,
+    output=lambda _, pname, *__: np.zeros(_light_count(pname), np.int32),
+)
 def get_lightiv(ctx: Context, light: int, pname: int) -> np.ndarray | None:
     color = _LIGHT_PARAMETERS.get(pname, (0, False))[1]
     return _int_query(_light_value(ctx, light, pname), color)
@@ -333,12 +353,24 @@ def _material_value(ctx: Context, face: int, pname: int) -> tuple | None:
     }[pname]
 
 
-@gl_command("glGetMaterialfv", "enum enum out", convert=_pair, compiled=False)
+@gl_command(
+    "glGetMaterialfv",
+    "enum enum out",
+    convert=_pair,
+    compiled=False,
+    output=lambda _, pname, *__: np.zeros(_material_count(pname), np.float32),
+)
 def get_materialfv(ctx: Context, face: int, pname: int) -> np.ndarray | None:
     return _float_query(_material_value(ctx, face, pname))
 
 
-@gl_command("glGetMaterialiv", "enum enum out", convert=_pair, compiled=False)
+@gl_command(
+    "glGetMaterialiv",
+    "enum enum out",
+    convert=_pair,
+    compiled=False,
+    output=lambda _, pname, *__: np.zeros(_material_count(pname), np.int32),
+)
 def get_materialiv(ctx: Context, face: int, pname: int) -> np.ndarray | None:
     color = pname not in (E.GL_SHININESS, E.GL_COLOR_INDEXES)
     return _int_query(_material_value(ctx, face, pname), color, rounded=not color)

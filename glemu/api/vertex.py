@@ -227,9 +227,10 @@ def _set_edge_flag(value: float) -> None:
         sink.edge_flag.extend((len(sink.positions), value))
 
 
-def glEdgeFlag(*args: Any) -> None:  # noqa: N802
-    (flag,) = _EDGE_FLAG(args)
-    _set_edge_flag(edge_flag_value(flag))
+def glEdgeFlag(flag: Any, extra: Any = None) -> None:  # noqa: N802
+    if type(flag) is not int or extra is not None:
+        (flag,) = _EDGE_FLAG((flag,) if extra is None else (flag, extra))
+    _set_edge_flag(1.0 if flag & 0xFF == 1 else 0.0)  # the GLboolean byte: see edge_flag_value
 
 
 def glEdgeFlagv(*args: Any) -> None:  # noqa: N802
@@ -287,7 +288,21 @@ def _values_of(name: str, size: int, suffix: str, normalized: bool, vector: bool
             return signature(args)
 
         return arguments
-    return lambda *args: floats(suffix, signature(args), normalized)
+
+    info = np.iinfo(c_dtype(c_type))
+    low, high = int(info.min), int(info.max)
+
+    def integers(*args: Any) -> tuple:
+        if len(args) == size and _INTS.issuperset(map(type, args)):
+            if not normalized and low <= min(args) and max(args) <= high:
+                return tuple(map(float, args))  # ints the type holds, as they are
+            return floats(suffix, args, normalized)  # (which wraps them as ctypes does)
+        return floats(suffix, signature(args), normalized)
+
+    return integers
+
+
+_INTS = frozenset((int, bool))
 
 
 def _vertex_variant(name: str, size: int, suffix: str, vector: bool) -> Callable[..., None]:

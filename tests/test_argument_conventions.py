@@ -1,0 +1,214 @@
+"""PyOpenGL's argument conventions in every entry point glemu implements, against PyOpenGL on
+Mesa: each call of tests/conventions_calls.py (an argument more, one fewer, numpy scalars in
+every position, each array as a list, tuple, short or long one, numpy array of another type,
+ctypes array, ...) is made on both, and what it returned or raised, the GL error and the
+state it changes must be the same. PyOpenGL is the one installed (4.0 on CI; the suite runs
+under 3.1.10 too), and where 3.1 differs glemu does as 4.0 does (below)."""
+
+from __future__ import annotations
+
+import ctypes
+
+import numpy as np
+import pytest
+from conftest import assert_matches_mesa, assert_same_observations
+from conventions_calls import SAMPLES, run_cases, variants
+
+import glemu
+import glemu.GL as gl
+from glemu.enums import COMMANDS
+from glemu.errors import NullFunctionError
+
+# Where glemu does not do what PyOpenGL does, and why.
+KNOWN_DIFFERENCES = {
+    # A number where client memory is expected: PyOpenGL makes a ctypes number of it, which
+    # its pointer conversion refuses for the 8- and 16-bit types only (ArgumentError or
+    # TypeError); glemu takes it as one element, as PyOpenGL does for the others.
+    ("glEdgeFlagPointer", "argument 1 as scalar"): "a number as a byte pointer",
+    ("glEdgeFlagPointerb", "argument 0 as scalar"): "a number as a byte pointer",
+    ("glIndexPointers", "argument 0 as scalar"): "a number as a short pointer",
+    ("glIndexPointerub", "argument 0 as scalar"): "a number as a byte pointer",
+    ("glDrawElementsub", "argument 1 as scalar"): "a number as a byte pointer",
+    ("glDrawElementsus", "argument 1 as scalar"): "a number as a short pointer",
+}
+
+# What PyOpenGL 4.0 changed from 3.1.10, where glemu does as 4.0 does (each checked on glemu
+# alone below): under 3.1 these entry points are not compared.
+PYOPENGL_31_CHANGES = {
+    # 3.1 passes GL_BYTE, which these arrays do not take (GL_INVALID_ENUM); 4.0 widens the
+    # bytes to GL_INT.
+    "glIndexPointerb": "GL_INT, not GL_BYTE",
+    "glTexCoordPointerb": "GL_INT, not GL_BYTE",
+    # 3.1 converts the flags to GLushort (two bytes each, read by the GL as two flags).
+    "glEdgeFlagPointer": "GLboolean bytes, not GLushort",
+    # 3.1's wrapper fails without an array to read into.
+    "glGetPolygonStipple": "an array of its own",
+    "glGetPolygonStippleub": "an array of its own",
+}
+
+
+def _pyopengl_3(mesa) -> bool:
+    return mesa.run("test_argument_conventions:pyopengl_version").startswith("3.")
+
+
+def pyopengl_version(gl) -> str:
+    import OpenGL
+
+    return OpenGL.__version__
+
+
+@pytest.fixture(scope="module")
+def observations(mesa):
+    """Each sampled entry point's calls on Mesa and on glemu (Mesa's worker works while
+    glemu does)."""
+    names = sorted(SAMPLES)
+    mesa.submit_run_each("conventions_calls:run_cases", [(name,) for name in names])
+    ours = {}
+    for name in names:
+        glemu.Context(16, 16).make_current()
+        ours[name] = run_cases(gl, name)
+    theirs = dict(zip(names, mesa.collect(), strict=True))
+    return ours, theirs, _pyopengl_3(mesa)
+
+
+def test_every_entry_point_glemu_implements_is_sampled():
+    implemented = {n for n in dir(gl) if n.startswith("gl") and callable(getattr(gl, n))}
+    implemented = {n for n in implemented if getattr(gl, n)}
+    assert implemented == set(SAMPLES)
+
+
+@pytest.mark.parametrize("name", sorted(SAMPLES))
+def test_entry_point_takes_what_pyopengl_takes(observations, name):
+    ours, theirs, version_3 = observations
+    if version_3 and name in PYOPENGL_31_CHANGES:
+        pytest.skip(
+            f"PyOpenGL 3.1 differs from 4.0, which glemu follows: {name} takes "
+            f"{PYOPENGL_31_CHANGES[name]}"
+        )
+    for (variant, _), a, b in zip(variants(name), ours[name], theirs[name], strict=True):
+        if (name, variant) in KNOWN_DIFFERENCES:
+            assert a != b, f"{name} {variant}: now as PyOpenGL; drop it from KNOWN_DIFFERENCES"
+            continue
+        assert_same_observations(a, b, f"{name}({variant})")
+
+
+# -- short arrays: drawn as Mesa draws them ----------------------------------------------
+
+
+def short_light_and_material_arrays(gl) -> None:
+    """A lit quad whose light position, material and light model ambient are given one value
+    short: the GL reads a zero for each (a directional light, an alpha of zero)."""
+    gl.glClearColor(0, 0, 0, 1)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (0.3, 0.4, 1.0))  # w read as 0
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_SPOT_DIRECTION, [0.0, 0.0])
+    gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, (0.9, 0.5, 0.2))
+    gl.glMaterialfv(gl.GL_FRONT, gl.GL_SPECULAR, [1.0, 1.0])
+    gl.glMaterial(gl.GL_FRONT, gl.GL_SHININESS, 20)
+    gl.glLightModelfv(gl.GL_LIGHT_MODEL_AMBIENT, (0.3, 0.1))
+    gl.glBegin(gl.GL_QUADS)
+    for x, y in ((-0.8, -0.8), (0.8, -0.8), (0.8, 0.8), (-0.8, 0.8)):
+        gl.glNormal3f(x, y, 1.0)
+        gl.glVertex2f(x, y)
+    gl.glEnd()
+
+
+def test_short_arrays_draw_as_on_mesa(mesa):
+    assert_matches_mesa(mesa, "test_argument_conventions:short_light_and_material_arrays", 32, 32)
+
+
+# -- PyOpenGL's own names ----------------------------------------------------------------
+
+
+def pyopengl_names(gl) -> list:
+    """The names PyOpenGL's OpenGL.GL defines beyond the commands it declares: its
+    suffix-less aliases and typed forms, with the name of what each calls."""
+    import importlib
+    import pkgutil
+    import re
+
+    import OpenGL.raw.GL.VERSION as versions
+
+    declared = set()
+    for module in [
+        f"OpenGL.raw.GL.VERSION.{m.name}" for m in pkgutil.iter_modules(versions.__path__)
+    ]:
+        declared |= set(vars(importlib.import_module(module)))
+    declared |= set(vars(importlib.import_module("OpenGL.raw.GL.ARB.imaging")))
+    return sorted(
+        (name, getattr(getattr(gl, name), "__name__", name))
+        for name in vars(gl)
+        if name.startswith("gl")
+        and name not in declared
+        and not name.startswith("glInit")
+        and not re.search("[A-Z]{2,}$", name)  # extensions' commands (KHR debug output)
+        and callable(getattr(gl, name))
+    )
+
+
+def test_pyopengl_names_are_glemu_names(mesa):
+    """Each of PyOpenGL's names is glemu's: working where glemu implements what it calls (and
+    then in the table above), else false and raising NullFunctionError; and glemu has no name
+    of its own that PyOpenGL lacks."""
+    theirs = mesa.run("test_argument_conventions:pyopengl_names")
+    assert {"glMaterial", "glLight", "glColor", "glVertex", "glRasterPos"} <= {n for n, _ in theirs}
+    for name, target in theirs:
+        ours = getattr(gl, name)
+        if name in SAMPLES:
+            assert ours, name
+            continue
+        assert not ours and not getattr(gl, target), (name, target)
+        with pytest.raises(NullFunctionError, match=name):
+            ours()
+    own = {n for n in dir(gl) if n.startswith("gl") and n not in COMMANDS}
+    assert own <= {n for n, _ in theirs}
+
+
+def test_material_and_light_aliases_dispatch_as_pyopengl(context):
+    gl.glMaterial(gl.GL_FRONT, gl.GL_DIFFUSE, (0.25, 0.5, 0.75, 1.0))  # one array: glMaterialfv
+    gl.glMaterial(gl.GL_FRONT, gl.GL_SHININESS, 20)  # one value: glMaterialfv of it
+    gl.glMaterial(gl.GL_BACK, gl.GL_SHININESS, 30, 7)  # more: glMaterialf, the 7 passed on
+    gl.glLight(gl.GL_LIGHT0, gl.GL_SPOT_CUTOFF, 45)  # glLightfv
+    assert gl.glGetMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE).tolist() == [0.25, 0.5, 0.75, 1.0]
+    assert gl.glGetMaterialfv(gl.GL_FRONT, gl.GL_SHININESS) == 20
+    assert gl.glGetMaterialfv(gl.GL_BACK, gl.GL_SHININESS) == 30
+    assert gl.glGetLightfv(gl.GL_LIGHT0, gl.GL_SPOT_CUTOFF) == 45
+    with pytest.raises(ctypes.ArgumentError):
+        gl.glMaterial(
+            gl.GL_FRONT, gl.GL_DIFFUSE, 1.0, 0.0, 0.0, 1.0
+        )  # glMaterialf(..., 1.0, 0.0, ...)
+
+
+@pytest.fixture
+def context():
+    ctx = glemu.Context(8, 8)
+    ctx.make_current()
+    return ctx
+
+
+# -- where PyOpenGL 3.1 differs: glemu does as 4.0 ----------------------------------------
+
+
+def test_byte_pointers_widen_to_int_as_pyopengl_4(context):
+    """glVertexPointerb, glTexCoordPointerb and glIndexPointerb pass GL_INT (3.1: GL_BYTE,
+    an error for these arrays)."""
+    for name, kind in (
+        ("glVertexPointerb", gl.GL_VERTEX_ARRAY_TYPE),
+        ("glTexCoordPointerb", gl.GL_TEXTURE_COORD_ARRAY_TYPE),
+        ("glIndexPointerb", gl.GL_INDEX_ARRAY_TYPE),
+    ):
+        returned = getattr(gl, name)([[1, 2], [3, 4]])
+        assert returned.dtype == np.int32 and gl.glGetIntegerv(kind) == gl.GL_INT, name
+
+
+def test_edge_flag_pointer_keeps_bytes_as_pyopengl_4(context):
+    """glEdgeFlagPointer's array is GLboolean (3.1 made GLushorts of it)."""
+    assert gl.glEdgeFlagPointer(0, [0, 1, 1]).dtype == np.uint8
+    assert gl.glEdgeFlagPointerb([0, 1, 1]).dtype == np.int8
+
+
+def test_polygon_stipple_query_makes_its_array_as_pyopengl_4(context):
+    pattern = gl.glGetPolygonStipple()
+    assert pattern.dtype == np.uint8 and pattern.size == 128 and (pattern == 255).all()
