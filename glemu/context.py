@@ -1,10 +1,14 @@
-"""The GL context: all state of one offscreen GL, and which context is current."""
+"""The GL context: all state of one offscreen GL, and which context is current in each
+thread (as in GL: glXMakeCurrent, OSMesaMakeCurrent)."""
 
 from __future__ import annotations
 
 import os
+import threading
+import weakref
 from collections.abc import Callable
 from dataclasses import fields
+from operator import attrgetter
 from pathlib import Path
 from typing import Any
 
@@ -24,8 +28,11 @@ MAX_CONTEXT_SIZE = 16384
 class Context:
     """An offscreen GL 1.x context: RGBA8 color, 24-bit depth and 8-bit stencil buffers.
 
-    Commands act on the current context: call :meth:`make_current` first (a new context is
-    made current if none is). ``shading="phong"`` (or ``GLEMU_SHADING=phong``) lights
+    Commands act on the context current in the calling thread: a new context is made
+    current in the thread that creates it, :meth:`make_current` makes it current again,
+    ``with context:`` for a block (the one current before is restored after), and
+    :meth:`release` makes none current. A context is current in one thread at a time.
+    ``shading="phong"`` (or ``GLEMU_SHADING=phong``) lights
     smooth-shaded lit triangles per pixel, as ``glShadeModel(GL_PHONG_WIN)`` does, so an
     unchanged program can be switched to it. ``threads`` sets the number of row bands the
     rasterizer splits the window into (the image does not depend on it).
@@ -106,9 +113,11 @@ class Context:
         self.batch: VertexBatch | None = None  # the open primitive's (its run's batch)
         self.open_run = None  # the pipeline.ImmediateRun the open primitive collects into
         self._vertex_sink: VertexBatch | None = None
+        # The state of the thread this context is current in (weakly: a thread that ends
+        # releases it), or None.
+        self._bound: weakref.ref[_ThreadState] | None = None
 
-        if _current.context is None:
-            self.make_current()
+        self.make_current()
 
     # -- drawing -------------------------------------------------------------------------
 
@@ -129,22 +138,53 @@ class Context:
     # -- current context ---------------------------------------------------------------
 
     def make_current(self) -> None:
-        """Make this the context that GL commands act on."""
-        _current.context = self
-        _current.sink = self._vertex_sink
+        """Make this the context GL commands act on in the calling thread (the one current
+        there before is no longer current). Refused with RuntimeError while this context is
+        current in another thread, as GLX refuses it (BadAccess)."""
+        _make_current(self)
+
+    def release(self) -> None:
+        """Make no context current in the calling thread, if this one is current in it
+        (RuntimeError if it is current in another: a thread releases its own)."""
+        state = _threads.state
+        if state.context is self:
+            _make_current(None)
+        elif _thread_of(self) is not None:
+            raise RuntimeError(
+                f"this glemu.Context is current in thread {_thread_of(self).name!r}: "
+                "release it in that thread"
+            )
+
+    def __enter__(self) -> Context:
+        """``with context:`` makes it current in this thread for the block."""
+        state = _threads.state
+        previous = state.context
+        self.make_current()
+        state.restore.append(previous)
+        return self
+
+    def __exit__(self, *exc_info: object) -> None:
+        previous = _threads.state.restore.pop()
+        if previous is None:
+            _make_current(None)
+        else:
+            previous.make_current()
 
     @property
     def vertex_sink(self) -> VertexBatch | None:
         """Where glVertex & co. put their data: the batch between glBegin and glEnd, the
-        list's vertex batch while compiling, None otherwise (kept in ``_current`` too for
-        the current context, which the hot path reads: api/vertex.py)."""
+        list's vertex batch while compiling, None otherwise (kept with the state of the
+        thread this context is current in too, which the hot path reads: api/vertex.py)."""
         return self._vertex_sink
 
     @vertex_sink.setter
     def vertex_sink(self, sink: VertexBatch | None) -> None:
         self._vertex_sink = sink
-        if _current.context is self:
-            _current.sink = sink
+        state = self._bound() if self._bound is not None else None
+        if state is not None:
+            state.sink = sink
+            if _current.owner == state.ident:
+                _current.sink = sink
 
     # -- errors --------------------------------------------------------------------------
 
@@ -203,19 +243,55 @@ class Context:
         return path
 
 
-class _CurrentHolder:
-    """The one mutable cell naming the current context."""
+class _ThreadState:
+    """What is current in one thread: its context and that context's vertex sink."""
 
-    __slots__ = ("context", "sink")
+    __slots__ = ("context", "sink", "restore", "ident", "thread", "ref", "__weakref__")
 
     def __init__(self) -> None:
         self.context: Context | None = None
-        self.sink: Any = _NO_CONTEXT  # the current context's vertex_sink
+        self.sink: Any = _NO_CONTEXT
+        self.restore: list[Context | None] = []  # what ``with context:`` blocks restore
+        self.ident = threading.get_ident()
+        self.thread = threading.current_thread()
+        self.ref = weakref.ref(self)  # what a context current in this thread keeps
 
-    def release(self) -> None:
-        """No context is current any more."""
-        self.context = None
-        self.sink = _NO_CONTEXT
+
+class _PerThread(threading.local):
+    """Each thread's _ThreadState, made when the thread first asks; it goes when the
+    thread ends, and with it the thread's hold on its current context."""
+
+    def __init__(self) -> None:
+        self.state = _ThreadState()
+
+
+class _CurrentHolder:
+    """What the hot path reads (``_current.context``, ``_current.sink``): the current
+    context and its vertex sink of the calling thread.
+
+    While only one thread (``owner``) has made contexts current, these are plain slots
+    holding that thread's values, read at the cost of a slot. When a second thread makes
+    one current, the object becomes a _PerThreadCurrent, whose attributes look the calling
+    thread's values up (a thread-local read, about 50 ns more per call), for good."""
+
+    __slots__ = ("context", "sink", "owner", "threads")
+
+    def __init__(self) -> None:
+        self.context: Context | None = None
+        self.sink: Any = _NO_CONTEXT
+        self.owner: int | None = None  # the thread ident whose values the slots hold
+        self.threads = _threads
+
+
+def _set_sink(holder: _CurrentHolder, sink: Any) -> None:
+    holder.threads.state.sink = sink  # (the calling thread's context is the one changed)
+
+
+class _PerThreadCurrent(_CurrentHolder):
+    __slots__ = ()
+    # C-level getters: attrgetter through the thread-local to the thread's state.
+    context = property(attrgetter("threads.state.context"))  # type: ignore[assignment]
+    sink = property(attrgetter("threads.state.sink"), _set_sink)  # type: ignore[assignment]
 
 
 class _NoContextSink:
@@ -228,13 +304,95 @@ class _NoContextSink:
         current_context()
 
 
+_CONTEXT_SLOT, _SINK_SLOT = _CurrentHolder.context, _CurrentHolder.sink
 _NO_CONTEXT = _NoContextSink()
+_threads = _PerThread()
 _current = _CurrentHolder()
+_lock = threading.Lock()  # making current: the check and the change together
+_owner_alive: weakref.ref | None = None  # the owner's _ThreadState, to forget it when it ends
+
+
+def _thread_of(context: Context) -> threading.Thread | None:
+    """The thread ``context`` is current in, or None."""
+    state = context._bound() if context._bound is not None else None
+    return None if state is None else state.thread
+
+
+def _make_current(context: Context | None) -> None:
+    """Make ``context`` (None: no context) current in the calling thread."""
+    state = _threads.state
+    with _lock:
+        if context is not None and context is not state.context:
+            holder = context._bound() if context._bound is not None else None
+            if holder is not None:
+                raise RuntimeError(
+                    f"this glemu.Context is current in thread {holder.thread.name!r}; a "
+                    "context is current in one thread at a time (GLX refuses it: BadAccess): "
+                    "release it there first (context.release(), or make another one current)"
+                )
+        previous = state.context
+        if previous is not None and previous is not context:
+            previous._bound = None
+        state.context = context
+        state.sink = _NO_CONTEXT if context is None else context._vertex_sink
+        if context is not None:
+            context._bound = state.ref
+        _publish(state)
+
+
+def _publish(state: _ThreadState) -> None:
+    """The hot path's view of the change ``state``'s thread made (under _lock)."""
+    global _owner_alive
+    if type(_current) is not _CurrentHolder:
+        return  # every thread's values are read from its own state
+    if _current.owner is None and state.context is not None:
+        _current.owner = state.ident
+        _owner_alive = weakref.ref(state, _owner_ended)
+    if _current.owner == state.ident:
+        _current.context, _current.sink = state.context, state.sink
+        if state.context is None:
+            _current.owner = None  # another thread may be the only one next
+    elif state.context is not None:
+        _per_thread()
+
+
+def _per_thread() -> None:
+    """From now on the hot path looks each thread's values up (under _lock)."""
+    _current.__class__ = _PerThreadCurrent  # first: the owner may be reading the slots
+    _current.owner = None
+    _CONTEXT_SLOT.__set__(_current, None)  # the slots, now hidden, let go of the owner's
+    _SINK_SLOT.__set__(_current, _NO_CONTEXT)
+
+
+def _owner_ended(_: weakref.ref) -> None:
+    """The owner thread ended (its state went): the slots no longer hold anyone's values
+    (another thread could be given its ident)."""
+    with _lock:
+        if type(_current) is _CurrentHolder and _owner_alive is _:
+            _current.owner = None
+            _current.context, _current.sink = None, _NO_CONTEXT
 
 
 def current_context() -> Context:
-    """The context GL commands act on; an error if there is none."""
-    context = _current.context
+    """The context GL commands act on in the calling thread; an error if there is none."""
+    if _current.owner == threading.get_ident():
+        context = _current.context
+    else:
+        context = _threads.state.context
     if context is None:
-        raise RuntimeError("no current glemu context: create a glemu.Context first")
+        if type(_current) is _CurrentHolder and _current.owner is not None:
+            # A thread without a context uses GL while another one has a context current:
+            # from now on its glVertex & co. raise too, rather than reach the other's.
+            with _lock:
+                if type(_current) is _CurrentHolder:
+                    _per_thread()
+        raise RuntimeError(
+            "no current glemu context in this thread: create a glemu.Context first "
+            "(or make one current here: context.make_current(), with context: ...)"
+        )
     return context
+
+
+def release_current() -> None:
+    """No context is current in the calling thread any more."""
+    _make_current(None)

@@ -141,7 +141,8 @@ def _pixel_center(index: int) -> float:
 def test_switching_contexts_inside_begin_end(context):
     """make_current between glBegin and glEnd: the calls act on the context made current,
     and the first context's batch continues where it stopped."""
-    other = glemu.Context(8, 8)
+    other = glemu.Context(8, 8)  # (made current in this thread)
+    context.make_current()
     gl.glPointSize(1)
     gl.glBegin(gl.GL_POINTS)
     gl.glColor3f(1, 0, 0)
@@ -237,9 +238,9 @@ def test_the_hot_path_without_a_current_context_raises():
     """glVertex & co. read the current context's sink from ``context._current``: with no
     context current (as after GLUT destroys the current window) they raise as every
     other call does, and a context made current again takes vertices."""
-    from glemu.context import _current
+    from glemu.context import release_current
 
-    _current.release()
+    release_current()
     for call in (lambda: gl.glVertex3f(1, 2, 3), lambda: gl.glNormal3f(0, 0, 1)):
         with pytest.raises(RuntimeError, match="no current glemu context"):
             call()

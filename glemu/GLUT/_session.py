@@ -25,7 +25,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
-from ..context import Context, _current
+from ..context import Context, release_current
 from . import constants as C
 
 SCREEN_SIZE = (1280, 1024)  # what glutGet(GLUT_SCREEN_WIDTH/HEIGHT) reports
@@ -200,7 +200,7 @@ class Session:
         self.windows.pop(window.id, None)
         if self.current is window:
             self.current = None
-            _current.release()
+            release_current()
         if self.focus is window:
             self.focus = next(iter(self.windows.values()), None)
 

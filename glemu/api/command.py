@@ -11,7 +11,9 @@ of the API (TinyGL's op table is the model).
 
 from __future__ import annotations
 
+import threading
 from collections.abc import Callable
+from threading import get_ident
 from typing import Any
 
 from .. import enums as E
@@ -22,12 +24,21 @@ from ..errors import GLError
 
 
 class Settings:
-    """PyOpenGL's error checking: its switch (``OpenGL.ERROR_CHECKING``) and its own idea
-    of being inside glBegin/glEnd, which follows the *calls* (from a glBegin call to the
-    next glEnd call, whether or not glBegin succeeded), not GL's state."""
+    """PyOpenGL's error checking: its switch (``OpenGL.ERROR_CHECKING``)."""
 
     error_checking = True
-    between_begin_and_end_calls = False
+
+
+class _Calls(threading.local):
+    """PyOpenGL's idea of being inside glBegin/glEnd, which follows the *calls* (from a
+    glBegin call to the next glEnd call, whether or not glBegin succeeded), not GL's
+    state; per thread, so that a thread's errors are raised as they would be with no
+    other thread drawing (PyOpenGL's one flag serves all threads)."""
+
+    between_begin_and_end = False
+
+
+_calls = _Calls()
 
 
 # The commands that leave triangle batches waiting to be drawn together (Context.
@@ -333,7 +344,7 @@ def compile_error(ctx: Context, code: int) -> None:
 
 def raise_pending_error(ctx: Context, entry: Callable, args: tuple) -> None:
     """PyOpenGL's check after a call: read the error flag and raise what it held."""
-    if ctx.error_flag and Settings.error_checking and not Settings.between_begin_and_end_calls:
+    if ctx.error_flag and Settings.error_checking and not _calls.between_begin_and_end:
         code, ctx.error_flag = ctx.error_flag, E.GL_NO_ERROR
         raise GLError(code, cArguments=args, baseOperation=entry)
 
@@ -360,11 +371,13 @@ def gl_command(
         command = Command(name, impl, allowed_in_begin)
 
         def entry(*args: Any) -> Any:
-            ctx = _current.context or current_context()
+            ctx = _current.context
+            if ctx is None or _current.owner != get_ident():  # not the one thread's
+                ctx = current_context()
             if convert is not None:
                 args = convert(*args)
             if opens or closes:
-                Settings.between_begin_and_end_calls = opens
+                _calls.between_begin_and_end = opens
             if ctx.compiling is not None:
                 if compiled:
                     if not compile_command(ctx, command, args):

@@ -11,7 +11,7 @@ import numpy as np
 from .. import enums as E
 from .. import matrices as M
 from .. import state as S
-from ..context import Context, _current, current_context
+from ..context import Context, current_context
 from ..lighting import FACES, MATERIAL_TERMS, MATERIAL_WIDTH, material_change
 from .command import compile_error, flush_list_vertices, gl_command, run_compiled_primitives
 from .convert import components
@@ -190,7 +190,7 @@ def _material(name: str, vector: bool, integer: bool):
     from the next vertex on, so it goes into the vertex sink like glColor."""
 
     def material(face: Any, pname: Any, params: Any) -> None:
-        ctx = _current.context or current_context()
+        ctx = current_context()
         face, pname = int(face), int(pname)
         count = _MATERIAL_PARAMETERS.get(pname)
         error = None

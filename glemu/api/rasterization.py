@@ -15,7 +15,7 @@ from typing import Any
 import numpy as np
 
 from .. import enums as E
-from ..context import Context, _current, current_context
+from ..context import Context, current_context
 from .command import gl_command
 
 
@@ -113,7 +113,7 @@ def _unpacked_stipple(mask: Any) -> tuple:
         data = np.frombuffer(bytes(mask), np.uint8)
     else:
         data = np.asarray(mask).reshape(-1).astype(np.uint8)  # PyOpenGL's GLubyte array
-    ctx = _current.context or current_context()
+    ctx = current_context()
     offsets, bits = _bit_positions(_bitmap_layout(ctx.pixel_store.values, "UNPACK"))
     if offsets.max() >= len(data):
         raise ValueError(f"glPolygonStipple needs {offsets.max() + 1} bytes, got {len(data)}")

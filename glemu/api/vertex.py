@@ -86,9 +86,11 @@ APPEND_SEGMENT = Command("vertices", _append_segment, allowed_in_begin=True)
 
 # -- the hot path ------------------------------------------------------------------------
 #
-# Each call reads the current context's vertex sink afresh from ``_current.sink``
-# (``make_current`` may switch contexts at any time, and ``Context.vertex_sink`` changes at
-# glBegin, glEnd and glNewList; both keep it up to date, and with no context it raises),
+# Each call reads the calling thread's current context's vertex sink afresh from
+# ``_current.sink`` (a slot while one thread has made contexts current, a thread-local read
+# once several have: context._CurrentHolder; ``make_current`` may switch contexts at any
+# time, and ``Context.vertex_sink`` changes at glBegin, glEnd and glNewList; both keep it
+# up to date, and with no context it raises),
 # then appends to it with one ``extend``: a vertex's four coordinates, or an event (the sink's
 # ``len(positions)`` and the new value, see batch.VertexBatch). With no sink (outside
 # glBegin/glEnd and not compiling) an attribute call sets the current value at once. This
