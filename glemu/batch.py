@@ -279,6 +279,34 @@ _NO_EVENTS = {
 _FLAT_LISTS = ("positions",) + tuple(name for name, _ in EVENT_CHANNELS)
 
 
+class _Converted:
+    """What a batch converted since its last segment. Of each flat list: its numbers as
+    float64 bytes (one buffer, so that freezing does not join them); and for each
+    conversion, the numbers of positions converted before it (its events' indices count
+    from there) and the numbers it added. ``positions``: the numbers of positions in all.
+
+    Freezing views the buffers, which cannot grow while viewed: a frozen part is replaced
+    by a new one (``VertexBatch._close``), and converts no more."""
+
+    __slots__ = ("numbers", "bases", "sizes", "positions")
+
+    def __init__(self) -> None:
+        self.numbers: dict[str, bytearray] = {name: bytearray() for name in _FLAT_LISTS}
+        self.bases: dict[str, list[int]] = {name: [] for name in _FLAT_LISTS}
+        self.sizes: dict[str, list[int]] = {name: [] for name in _FLAT_LISTS}
+        self.positions = 0
+
+    def copy(self) -> _Converted:
+        """The same numbers in buffers of their own (nothing views them)."""
+        part = _Converted()
+        for name in _FLAT_LISTS:
+            part.numbers[name] += self.numbers[name]
+            part.bases[name] += self.bases[name]
+            part.sizes[name] += self.sizes[name]
+        part.positions = self.positions
+        return part
+
+
 class VertexBatch:
     """Vertices and attribute events being collected, as flat Python lists until converted.
 
@@ -289,105 +317,150 @@ class VertexBatch:
     (api/vertex.py) do inline. The numbers are kept as given; ``convert`` turns them into
     float64 as float() would and empties the lists (glEnd calls it, so a value float()
     refuses raises there; and a primitive's indices stay small, which Python's ints cache).
+
+    An exception (an interrupt) inside a method leaves the batch as it was before the call,
+    or as after it: each change is made by one assignment, or undone when it fails halfway.
     """
 
-    __slots__ = _FLAT_LISTS + ("_segments", "_converted", "_bytes", "_bases", "_sizes")
+    __slots__ = _FLAT_LISTS + ("_segments", "_part", "_undo")
 
     def __init__(self) -> None:
-        self._segments: list[Segment] = []
-        self._open()
-
-    def _open(self) -> None:
         for name in _FLAT_LISTS:
             setattr(self, name, [])
-        self._converted = 0  # numbers of positions converted
-        # Of each flat list: its numbers converted so far, as float64 bytes (one buffer, so
-        # that freezing does not join them); and for each conversion, the numbers of
-        # positions converted before it (its events' indices count from there) and the
-        # numbers it added.
-        self._bytes: dict[str, bytearray] = {name: bytearray() for name in _FLAT_LISTS}
-        self._bases: dict[str, list[int]] = {name: [] for name in _FLAT_LISTS}
-        self._sizes: dict[str, list[int]] = {name: [] for name in _FLAT_LISTS}
+        self._segments: tuple[Segment, ...] = ()
+        self._part = _Converted()
+        self._undo: tuple | None = None  # what undoes the last convert (undo_convert)
 
     def add_event(self, name: str, values: tuple) -> None:
-        events = getattr(self, name)
-        events.append(len(self.positions))
-        events.extend(values)
+        getattr(self, name).extend((len(self.positions), *values))  # one change
 
     def add_segment(self, segment: Segment) -> None:
         self._close()
-        self._segments.append(segment)
+        self._segments = (*self._segments, segment)
 
     def has_segments(self) -> bool:
         return bool(self._segments)
 
     def has_events(self, name: str) -> bool:
         """Whether channel ``name`` had an event since the batch began."""
-        return bool(getattr(self, name) or self._bytes[name]) or any(
+        return bool(getattr(self, name) or self._part.numbers[name]) or any(
             len(s.events[name][0]) for s in self._segments
         )
 
     def vertex_count(self) -> int:
-        converted = self._converted + len(self.positions)
+        converted = self._part.positions + len(self.positions)
         return sum(len(s.positions) for s in self._segments) + converted // 4
 
     def convert(self) -> tuple[list[str], int]:
         """Convert the numbers added since the last call (raising as float() does, and then
         converting none); the names of the flat lists that had some, and the vertices
         converted."""
+        self._undo = None
         added = [
             (name, flat, _packed(flat)) for name in _FLAT_LISTS if (flat := getattr(self, name))
         ]
-        for name, flat, chunk in added:
-            self._bytes[name] += chunk
-            # The first vertex the event indices count from, in numbers.
-            self._bases[name].append(self._converted)
-            self._sizes[name].append(len(flat))
-            flat.clear()
-        vertices = 0
-        if added and added[0][0] == "positions":
-            vertices = len(added[0][2]) // 32
-            self._converted += 4 * vertices
+        part = self._part
+        before = part.positions
+        lengths = [(n, flat, len(part.numbers[n]), len(part.bases[n])) for n, flat, _ in added]
+        self._undo = (part, before, lengths)
+        try:
+            for name, flat, chunk in added:
+                part.numbers[name] += chunk
+                part.bases[name].append(before)
+                part.sizes[name].append(len(flat))
+                setattr(self, name, [])
+            vertices = 0
+            if added and added[0][0] == "positions":
+                vertices = len(added[0][2]) // 32
+            part.positions = before + 4 * vertices
+        except BaseException:
+            self.undo_convert()  # interrupted halfway
+            raise
         return [name for name, _, _ in added], vertices
 
-    def drop_unconverted(self) -> None:
-        """Forget the numbers added since ``convert`` last ran (after it raised)."""
+    def undo_convert(self) -> None:
+        """Undo the last ``convert`` (if nothing was frozen since): its numbers are
+        unconverted again, as they were given."""
+        undo, self._undo = self._undo, None
+        if undo is None or undo[0] is not self._part:
+            return
+        part, before, lists = undo
+        for name, flat, numbers, conversions in lists:
+            del part.numbers[name][numbers:]
+            del part.bases[name][conversions:]
+            del part.sizes[name][conversions:]
+            setattr(self, name, flat)
+        part.positions = before
+
+    def forget_undo(self) -> None:
+        """``undo_convert`` does nothing until the next ``convert``."""
+        self._undo = None
+
+    def drop_unconverted(self) -> bool:
+        """Forget the numbers added since ``convert`` last ran; whether there were any."""
+        dropped = False
         for name in _FLAT_LISTS:
-            getattr(self, name).clear()
+            if getattr(self, name):
+                setattr(self, name, [])
+                dropped = True
+        return dropped
 
     def last_converted(self, name: str, size: int) -> tuple:
-        """The last value of channel ``name`` that ``convert`` converted."""
-        converted = self._bytes[name]
+        """The last value of channel ``name`` that ``convert`` converted (since the last
+        segment)."""
+        converted = self._part.numbers[name]
         return float64s(size).unpack_from(converted, len(converted) - 8 * size)
 
+    def last_values(self) -> dict[str, tuple]:
+        """The value each attribute that changed in the batch was left at (of the numbers
+        converted): ``freeze().last_values()``, without freezing."""
+        last = {}
+        for name, size in ATTRIBUTES:
+            if self._part.numbers[name]:
+                last[name] = self.last_converted(name, size)
+                continue
+            for segment in reversed(self._segments):
+                at, values = segment.events[name]
+                if len(at):
+                    last[name] = tuple(values[-1].tolist())
+                    break
+        return last
+
     def _converted_list(self, name: str) -> np.ndarray:
-        """The numbers converted (a read-only view: the batch converts no more after)."""
-        return _read_only(np.frombuffer(self._bytes[name], np.float64))
+        """The numbers converted (a read-only view: the part converts no more after)."""
+        return _read_only(np.frombuffer(self._part.numbers[name], np.float64))
 
     def _converted_events(self, name: str, size: int) -> tuple[np.ndarray, np.ndarray]:
         """Channel ``name``'s events: the index of the vertex each applies to, the values."""
         events = self._converted_list(name).reshape(-1, 1 + size)
         at = events[:, 0].astype(np.int64)
-        bases = self._bases[name]
+        bases = self._part.bases[name]
         if bases[-1]:  # they only grow
-            at += np.repeat(bases, np.array(self._sizes[name]) // (1 + size))
+            at += np.repeat(bases, np.array(self._part.sizes[name]) // (1 + size))
         return at >> 2, events[:, 1:]
 
     def _close(self) -> None:
-        if any(getattr(self, name) or self._bytes[name] for name in _FLAT_LISTS):
-            self._segments.append(self._freeze_open())
-            self._open()
+        """The numbers collected since the last segment become one."""
+        part = self._part
+        if any(getattr(self, name) or part.numbers[name] for name in _FLAT_LISTS):
+            try:
+                segment = self._freeze_open()
+            except BaseException:
+                # Views of the part may live on (in the traceback), and a viewed buffer
+                # cannot grow: go on with a copy.
+                self._part = part.copy()
+                raise
+            self._segments, self._part, self._undo = (*self._segments, segment), _Converted(), None
 
     def _freeze_open(self) -> Segment:
         """The numbers collected since the last segment, as one. Its events are views of the
-        converted bytes, which cannot grow while viewed: the caller opens new ones next
-        (``_open``), or converts no more."""
+        converted bytes: the caller opens a new part next (``_close``), or converts no more."""
         self.convert()
         # Positions as the vertex stage takes them (Mesa converts glVertex*d at the call).
         positions = self._converted_list("positions").reshape(-1, 4).astype(np.float32)
         events = {}
         for name, size in EVENT_CHANNELS:
-            if not self._bytes[name]:  # most batches give only some attributes
+            if not self._part.numbers[name]:  # most batches give only some attributes
                 events[name] = _NO_EVENTS[name]
                 continue
             events[name] = self._converted_events(name, size)
@@ -399,8 +472,8 @@ class VertexBatch:
         segments = self._segments
         if len(segments) == 1:
             return segments[0]
-        if not segments:
-            return self._freeze_open()
+        if not segments:  # nothing collected (and no view of the part made)
+            return Segment(_read_only(np.empty((0, 4), np.float32)), dict(_NO_EVENTS))
         offsets = np.cumsum([0] + [len(s.positions) for s in segments])
         positions = np.concatenate([s.positions for s in segments], axis=0)
         events = {}

@@ -419,11 +419,25 @@ def _defer(
         if material is None:
             material = L.packed_materials(ctx.lighting)
         given = ctx.projection, [(n, ctx.modelview)], [(n, material)]
-    projection, modelviews, materials = given
-    _make_room(ctx, projection, n)
+    _make_room(ctx, given[0], n)
     waiting = ctx.deferred_batches
-    if waiting:
-        before = waiting[-1]
+    entry = _entry(modes, counts, vertices, given, elements, waiting[-1] if waiting else None)
+    waiting.append(entry)
+    ctx.deferred_vertices += n
+
+
+def _entry(
+    modes: tuple[int, ...],
+    counts: tuple[int, ...],
+    vertices: Vertices,
+    given: tuple[np.ndarray, Spans, Spans],
+    elements: np.ndarray | None,
+    before: Deferred | None,
+) -> Deferred:
+    """The waiting entry of batches drawn under ``given`` (see ``_defer``) after the entry
+    ``before``, with which they share equal matrices and materials."""
+    projection, modelviews, materials = given
+    if before is not None:
         projection = before[4]
         count, modelview = modelviews[0]
         if _same(before[5][-1][1], modelview):
@@ -432,8 +446,7 @@ def _defer(
         count, material = materials[0]
         if material.ndim == 1 and _same(before[3][-1][1], material):
             materials = [(count, before[3][-1][1]), *materials[1:]]
-    waiting.append((modes, counts, vertices, materials, projection, modelviews, elements))
-    ctx.deferred_vertices += n
+    return modes, counts, vertices, materials, projection, modelviews, elements
 
 
 def _make_room(ctx: Context, projection: np.ndarray, count: int) -> None:
@@ -539,21 +552,15 @@ class ImmediateRun:
         return self.projection, _counted(self.modelview_spans, self.vertices), materials
 
     def end(self, ctx: Context) -> int:
-        """glEnd: convert the primitive's numbers (raising as float() does; the primitive
-        is then dropped and the run ends), make the last values given current; returns the
-        primitive's vertex count."""
+        """glEnd: convert the primitive's numbers (raising as float() does, converting
+        none), make the last values given current; returns the primitive's vertex count."""
         batch = self.batch
-        try:
-            changed, count = batch.convert()
-        except (TypeError, ValueError, OverflowError):
-            batch.drop_unconverted()
-            self.continuable = False
-            raise
+        changed, count = batch.convert()
         if batch.has_segments():
             # A list called inside the primitive: its values and the calls' in order (rare,
-            # so such a run is not continued: each glEnd would join it again).
+            # so such a run is not continued).
             self.continuable = False
-            last = batch.freeze().last_values()
+            last = batch.last_values()
             count = batch.vertex_count() - self.vertices
         else:
             last = {}
@@ -580,16 +587,27 @@ def begin_primitive(ctx: Context, mode: int, continuable: bool) -> ImmediateRun:
 
 def end_primitive(ctx: Context, run: ImmediateRun, mode: int) -> None:
     """glEnd of a primitive begun with ``begin_primitive``: triangles wait (in the run),
-    lines and points are drawn now."""
-    count = run.end(ctx)
-    if not count:
-        return
-    run.modes.append(mode)
-    run.counts.append(count)
-    run.vertices += count
+    lines and points are drawn now. Failing (a number float() refuses, an interrupt),
+    the primitive is dropped: the run is left as it was before it, and ends."""
+    primitives, vertices, waiting_vertices = len(run.modes), run.vertices, ctx.deferred_vertices
     waiting = ctx.deferred_batches
+    run.batch.forget_undo()  # (an earlier primitive's conversion is not this one's to undo)
+    try:
+        count = run.end(ctx)
+        if not count:
+            return
+        run.modes.append(mode)
+        run.counts.append(count)
+        run.vertices += count
+        if waiting and waiting[-1] is run:
+            ctx.deferred_vertices += count
+    except BaseException:
+        run.batch.undo_convert()
+        run.batch.drop_unconverted()
+        del run.modes[primitives:], run.counts[primitives:]
+        run.vertices, ctx.deferred_vertices, run.continuable = vertices, waiting_vertices, False
+        raise
     if waiting and waiting[-1] is run:
-        ctx.deferred_vertices += count
         if ctx.deferred_vertices > MAX_DEFERRED_VERTICES:
             ctx.finish_drawing()
     elif mode in TRIANGLE_MODES:
@@ -602,14 +620,17 @@ def end_primitive(ctx: Context, run: ImmediateRun, mode: int) -> None:
 
 
 def _settle_tail(ctx: Context) -> None:
-    """A run at the tail of the waiting batches becomes a waiting entry like the others."""
+    """A run at the tail of the waiting batches becomes a waiting entry like the others (in
+    its place: it was let wait under the rules of ``_defer``)."""
     waiting = ctx.deferred_batches
     if not waiting or type(waiting[-1]) is not ImmediateRun:
         return
-    run = waiting.pop()
-    ctx.deferred_vertices -= run.vertices
+    run = waiting[-1]
     vertices = run.batch.resolve(run.initial, run.material)
-    _defer(ctx, tuple(run.modes), tuple(run.counts), vertices, run.given(vertices))
+    before = waiting[-2] if len(waiting) > 1 else None
+    waiting[-1] = _entry(
+        tuple(run.modes), tuple(run.counts), vertices, run.given(vertices), None, before
+    )
 
 
 def _draw_points(ctx: Context, vertices: Vertices) -> None:
@@ -715,17 +736,43 @@ def _offset(ctx: Context) -> tuple[float, float]:
 
 def draw_deferred(ctx: Context) -> None:
     """Draw the triangle batches waiting in ``ctx.deferred_batches``, as one (inside
-    glBegin/glEnd, the run collecting the open primitive goes on waiting)."""
-    kept = []
-    if ctx.deferred_batches[-1] is ctx.open_run:
-        kept.append(ctx.deferred_batches.pop())
-    else:
-        _settle_tail(ctx)
-    deferred, ctx.deferred_batches = ctx.deferred_batches, kept
-    ctx.deferred_vertices = kept[0].vertices if kept else 0
-    if not deferred or ctx.viewport.width == 0 or ctx.viewport.height == 0:
-        return
-    _draw_triangles(ctx, deferred)
+    glBegin/glEnd, the run collecting the open primitive goes on waiting). Failing (an
+    interrupt), the batches are dropped: a kernel's writes are whole, so each primitive is
+    drawn or not."""
+    waiting = ctx.deferred_batches
+    kept = [waiting[-1]] if waiting[-1] is ctx.open_run else []
+    try:
+        if not kept:
+            _settle_tail(ctx)
+        deferred = waiting[: len(waiting) - len(kept)]
+        ctx.deferred_batches, ctx.deferred_vertices = kept, kept[0].vertices if kept else 0
+        if deferred and ctx.viewport.width != 0 and ctx.viewport.height != 0:
+            _draw_triangles(ctx, deferred)
+    except BaseException:
+        ctx.deferred_batches, ctx.deferred_vertices = kept, kept[0].vertices if kept else 0
+        raise
+
+
+def after_exception(ctx: Context, inside: bool, ending: bool) -> None:
+    """A command raised (its arguments, an interrupt, glemu's own error): leave ``ctx`` as
+    GL would be. Unless the program's primitive is still open (``inside``: it was before
+    the command, which was not glEnd: ``ending``), no primitive is open: one the command
+    ended, began or was ending is dropped, with the numbers not yet converted (the run at
+    the tail is not continued). No list is being executed, and the count of the waiting
+    vertices is made again."""
+    if ctx.primitive_mode is None or ending or not inside:
+        waiting = ctx.deferred_batches
+        for run in (ctx.open_run, waiting[-1] if waiting else None):
+            if type(run) is ImmediateRun and run.batch.drop_unconverted():
+                run.continuable = False  # (its current values may be ahead of its events)
+        ctx.primitive_mode, ctx.batch, ctx.open_run = None, None, None
+        if ctx.compiling is None:
+            ctx.vertex_sink = None
+    ctx.list_depth = 0  # (commands are called outside lists)
+    ctx.deferred_vertices = sum(
+        entry.vertices if type(entry) is ImmediateRun else len(entry[2])
+        for entry in ctx.deferred_batches
+    )
 
 
 # Joined vertices of recent draws, kept for a draw of the same batches (a display list

@@ -349,6 +349,20 @@ def raise_pending_error(ctx: Context, entry: Callable, args: tuple) -> None:
         raise GLError(code, cArguments=args, baseOperation=entry)
 
 
+def _after_exception(inside: bool, ending: bool, brackets: bool) -> None:
+    """A command raised: pipeline.after_exception, and PyOpenGL's idea of being inside
+    glBegin/glEnd follows the context's when glBegin or glEnd raised."""
+    try:
+        ctx = current_context()
+    except RuntimeError:
+        return  # no context: nothing was done
+    from ..pipeline import after_exception
+
+    after_exception(ctx, inside, ending)
+    if brackets:
+        _calls.between_begin_and_end = ctx.primitive_mode is not None
+
+
 def gl_command(
     name: str,
     *,
@@ -371,23 +385,31 @@ def gl_command(
         command = Command(name, impl, allowed_in_begin)
 
         def entry(*args: Any) -> Any:
-            ctx = _current.context
-            if ctx is None or _current.owner != get_ident():  # not the one thread's
-                ctx = current_context()
-            if convert is not None:
-                args = convert(*args)
-            if opens or closes:
-                _calls.between_begin_and_end = opens
-            if ctx.compiling is not None:
-                if compiled:
-                    if not compile_command(ctx, command, args):
-                        return None
-                else:
-                    flush_list_vertices(ctx)
-            result = command.execute(ctx, args)
-            if ctx.error_flag:
-                raise_pending_error(ctx, entry, args)
-            return result
+            try:  # first: an exception before it is one before the call
+                ctx = _current.context
+                if ctx is None or _current.owner != get_ident():  # not the one thread's
+                    ctx = current_context()
+                inside = ctx.primitive_mode is not None
+                if convert is not None:
+                    args = convert(*args)
+                if opens or closes:
+                    _calls.between_begin_and_end = opens
+                if ctx.compiling is not None:
+                    if compiled:
+                        if not compile_command(ctx, command, args):
+                            return None
+                    else:
+                        flush_list_vertices(ctx)
+                result = command.execute(ctx, args)
+                if ctx.error_flag:
+                    raise_pending_error(ctx, entry, args)
+                return result
+            except BaseException:
+                # Whatever raised (bad arguments, an interrupt, glemu itself, the GLError),
+                # wherever: the context is left consistent (before ``inside`` is known,
+                # nothing was done).
+                _after_exception(locals().get("inside", True), closes, opens or closes)
+                raise
 
         entry.__name__ = entry.__qualname__ = name
         entry.__doc__ = impl.__doc__
