@@ -264,3 +264,62 @@ def test_ctrl_c_during_long_draws_leaves_the_context_usable():
             check_after_interruption(context, data, index + 1, inside=True, draw=long_frame)
         except AssertionError as exc:
             raise AssertionError(f"run {run}, after {delay:.4f} s: {exc}") from exc
+
+
+def setup_list_scene() -> dict:
+    """The benchmark geometry scene's shape: one display list of spheres, each in a
+    glPushMatrix/glPopMatrix with its translation, material and a state change (so that
+    each is drawn inside the list)."""
+    data = setup()
+    quadric = glu.gluNewQuadric()
+    data["scene"] = gl.glGenLists(1)
+    gl.glNewList(data["scene"], gl.GL_COMPILE)
+    for item in range(12):
+        gl.glPushMatrix()
+        gl.glTranslatef(0.4 * (item % 4) - 0.6, 0.4 * (item // 4) - 0.4, 0.0)
+        gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, (0.2 + 0.05 * item, 0.5, 0.6, 1.0))
+        (gl.glEnable if item % 2 else gl.glDisable)(gl.GL_LIGHT1)
+        glu.gluSphere(quadric, 0.18, 24, 16)
+        gl.glPopMatrix()
+    gl.glEndList()
+    glu.gluDeleteQuadric(quadric)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glOrtho(-1, 1, -1, 1, -2, 2)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    return data
+
+
+def list_frame(index: int, data: dict) -> None:
+    """The list called under the state the setup left (as the benchmark's frame is)."""
+    if "scene" not in data:
+        data.update(setup_list_scene())
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glCallList(data["scene"])
+    gl.glFinish()
+
+
+@pytest.mark.skipif(sys.platform == "win32", reason="SIGINT as on POSIX")
+def test_ctrl_c_waits_for_the_end_of_a_display_list():
+    """A display list runs as one GL call, which Ctrl-C cannot cut in two (in C, Python
+    delivers the signal when the call returns): a SIGINT during glCallList is delivered
+    when the list is done, so its glPushMatrix is never left without its glPopMatrix."""
+    rng = np.random.default_rng(5)
+    context = glemu.Context(SIZE, SIZE)
+    context.make_current()
+    data = setup_list_scene()
+    start = time.perf_counter()
+    list_frame(0, data)
+    frame_time = time.perf_counter() - start
+    for run in range(int(os.environ.get("GLEMU_INTERRUPT_SIGNALS", "40"))):
+        timer = threading.Timer(float(rng.uniform(0.001, 2 * frame_time)), _thread.interrupt_main)
+        try:
+            timer.start()
+            while True:
+                list_frame(0, data)
+        except KeyboardInterrupt:
+            pass
+        timer.join()
+        try:
+            check_after_interruption(context, data, 0, draw=list_frame)
+        except AssertionError as exc:
+            raise AssertionError(f"run {run}: {exc}") from exc

@@ -10,6 +10,7 @@ from .. import enums as E
 from .. import state as S
 from ..batch import VertexBatch
 from ..context import Context
+from ..interrupts import held_back
 from .command import CompilingList, flush_list_vertices, gl_command, run_compiled_primitives
 from .list_batches import fuse_batches
 from .queries import refused_in_begin
@@ -109,12 +110,21 @@ def execute_list(ctx: Context, name: int) -> None:
         ctx.list_depth -= 1
 
 
+def _as_one_call(ctx: Context, run: Any, *args: Any) -> None:
+    """Lists called by the program run as one GL call, which Ctrl-C does not cut in two
+    (glemu.interrupts); inside a list, the outermost one holds it back."""
+    if ctx.list_depth:
+        run(*args)
+    else:
+        held_back(run, *args)
+
+
 @gl_command("glCallList", convert=lambda name: (int(name),), allowed_in_begin=True)
 def call_list(ctx: Context, name: int) -> None:
     if name == 0:  # Mesa: "glCallList(list==0)"
         ctx.set_error(E.GL_INVALID_VALUE)
         return
-    execute_list(ctx, name)
+    _as_one_call(ctx, execute_list, ctx, name)
 
 
 def _list_names(count: int, kind: int, names: Any) -> np.ndarray:
@@ -159,7 +169,11 @@ def call_lists(ctx: Context, count: int, kind: int, names: np.ndarray | None) ->
     if count < 0:
         ctx.set_error(E.GL_INVALID_VALUE)
         return
-    for name in names.tolist():  # type: ignore[union-attr]
+    _as_one_call(ctx, _execute_lists, ctx, names.tolist())  # type: ignore[union-attr]
+
+
+def _execute_lists(ctx: Context, names: list[int]) -> None:
+    for name in names:
         execute_list(ctx, ctx.list_state.base + int(name))
 
 
