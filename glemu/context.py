@@ -123,8 +123,15 @@ class Context:
 
     @property
     def framebuffer(self) -> Framebuffer:
-        """The buffers, with every batch drawn so far in them."""
+        """The buffers, with every batch drawn so far in them (drawn by the thread this
+        context is current in, if it is current in one: RuntimeError in another)."""
         if self.deferred_batches:
+            thread = _thread_of(self)
+            if thread is not None and thread.ident != threading.get_ident():
+                raise RuntimeError(
+                    f"this glemu.Context is current in thread {thread.name!r}, which is "
+                    "drawing into it: read it there, or once it is released"
+                )
             self.finish_drawing()
         return self._framebuffer
 
@@ -146,8 +153,7 @@ class Context:
     def release(self) -> None:
         """Make no context current in the calling thread, if this one is current in it
         (RuntimeError if it is current in another: a thread releases its own)."""
-        state = _threads.state
-        if state.context is self:
+        if _threads.context is self:
             _make_current(None)
         elif _thread_of(self) is not None:
             raise RuntimeError(
@@ -157,14 +163,13 @@ class Context:
 
     def __enter__(self) -> Context:
         """``with context:`` makes it current in this thread for the block."""
-        state = _threads.state
-        previous = state.context
+        previous = _threads.context
         self.make_current()
-        state.restore.append(previous)
+        _threads.restore.append(previous)
         return self
 
     def __exit__(self, *exc_info: object) -> None:
-        previous = _threads.state.restore.pop()
+        previous = _threads.restore.pop()
         if previous is None:
             _make_current(None)
         else:
@@ -180,10 +185,10 @@ class Context:
     @vertex_sink.setter
     def vertex_sink(self, sink: VertexBatch | None) -> None:
         self._vertex_sink = sink
-        state = self._bound() if self._bound is not None else None
-        if state is not None:
-            state.sink = sink
-            if _current.owner == state.ident:
+        if self._bound is not None and self._bound() is not None:
+            # Current in a thread: the calling one (commands act on its current context).
+            _threads.sink = sink
+            if _current.owner == threading.get_ident():
                 _current.sink = sink
 
     # -- errors --------------------------------------------------------------------------
@@ -244,24 +249,25 @@ class Context:
 
 
 class _ThreadState:
-    """What is current in one thread: its context and that context's vertex sink."""
+    """A thread, for as long as it runs (it goes with the thread's _PerThread values): a
+    context current in it keeps a weak reference to it."""
 
-    __slots__ = ("context", "sink", "restore", "ident", "thread", "ref", "__weakref__")
+    __slots__ = ("ident", "thread", "ref", "__weakref__")
+
+    def __init__(self) -> None:
+        self.ident = threading.get_ident()
+        self.thread = threading.current_thread()
+        self.ref = weakref.ref(self)
+
+
+class _PerThread(threading.local):
+    """Each thread's current context, its vertex sink, what its ``with context:`` blocks
+    restore, and its _ThreadState: made when the thread first asks, gone when it ends."""
 
     def __init__(self) -> None:
         self.context: Context | None = None
         self.sink: Any = _NO_CONTEXT
-        self.restore: list[Context | None] = []  # what ``with context:`` blocks restore
-        self.ident = threading.get_ident()
-        self.thread = threading.current_thread()
-        self.ref = weakref.ref(self)  # what a context current in this thread keeps
-
-
-class _PerThread(threading.local):
-    """Each thread's _ThreadState, made when the thread first asks; it goes when the
-    thread ends, and with it the thread's hold on its current context."""
-
-    def __init__(self) -> None:
+        self.restore: list[Context | None] = []
         self.state = _ThreadState()
 
 
@@ -272,7 +278,7 @@ class _CurrentHolder:
     While only one thread (``owner``) has made contexts current, these are plain slots
     holding that thread's values, read at the cost of a slot. When a second thread makes
     one current, the object becomes a _PerThreadCurrent, whose attributes look the calling
-    thread's values up (a thread-local read, about 50 ns more per call), for good."""
+    thread's values up (through the thread-local: about 100 ns more a call), for good."""
 
     __slots__ = ("context", "sink", "owner", "threads")
 
@@ -284,14 +290,14 @@ class _CurrentHolder:
 
 
 def _set_sink(holder: _CurrentHolder, sink: Any) -> None:
-    holder.threads.state.sink = sink  # (the calling thread's context is the one changed)
+    holder.threads.sink = sink  # (the calling thread's context is the one changed)
 
 
 class _PerThreadCurrent(_CurrentHolder):
     __slots__ = ()
-    # C-level getters: attrgetter through the thread-local to the thread's state.
-    context = property(attrgetter("threads.state.context"))  # type: ignore[assignment]
-    sink = property(attrgetter("threads.state.sink"), _set_sink)  # type: ignore[assignment]
+    # C-level getters, through the thread-local.
+    context = property(attrgetter("threads.context"))  # type: ignore[assignment]
+    sink = property(attrgetter("threads.sink"), _set_sink)  # type: ignore[assignment]
 
 
 class _NoContextSink:
@@ -320,9 +326,8 @@ def _thread_of(context: Context) -> threading.Thread | None:
 
 def _make_current(context: Context | None) -> None:
     """Make ``context`` (None: no context) current in the calling thread."""
-    state = _threads.state
     with _lock:
-        if context is not None and context is not state.context:
+        if context is not None and context is not _threads.context:
             holder = context._bound() if context._bound is not None else None
             if holder is not None:
                 raise RuntimeError(
@@ -330,29 +335,40 @@ def _make_current(context: Context | None) -> None:
                     "context is current in one thread at a time (GLX refuses it: BadAccess): "
                     "release it there first (context.release(), or make another one current)"
                 )
-        previous = state.context
-        if previous is not None and previous is not context:
-            previous._bound = None
-        state.context = context
-        state.sink = _NO_CONTEXT if context is None else context._vertex_sink
-        if context is not None:
-            context._bound = state.ref
-        _publish(state)
+        previous = _threads.context
+        try:
+            _bind(previous, context)
+        except BaseException:
+            _bind(previous, context)  # an interrupt halfway: finish the change
+            raise
 
 
-def _publish(state: _ThreadState) -> None:
-    """The hot path's view of the change ``state``'s thread made (under _lock)."""
+def _bind(previous: Context | None, context: Context | None) -> None:
+    """``context`` current in the calling thread instead of ``previous`` (any number of
+    times: the same change)."""
+    if previous is not None and previous is not context:
+        previous._bound = None
+    _threads.context = context
+    _threads.sink = _NO_CONTEXT if context is None else context._vertex_sink
+    if context is not None:
+        context._bound = _threads.state.ref
+    _publish()
+
+
+def _publish() -> None:
+    """The hot path's view of the change the calling thread made (under _lock)."""
     global _owner_alive
     if type(_current) is not _CurrentHolder:
-        return  # every thread's values are read from its own state
-    if _current.owner is None and state.context is not None:
+        return  # every thread's values are read from its own
+    state, context = _threads.state, _threads.context
+    if _current.owner is None and context is not None:
         _current.owner = state.ident
         _owner_alive = weakref.ref(state, _owner_ended)
     if _current.owner == state.ident:
-        _current.context, _current.sink = state.context, state.sink
-        if state.context is None:
+        _current.context, _current.sink = context, _threads.sink
+        if context is None:
             _current.owner = None  # another thread may be the only one next
-    elif state.context is not None:
+    elif context is not None:
         _per_thread()
 
 
@@ -378,7 +394,7 @@ def current_context() -> Context:
     if _current.owner == threading.get_ident():
         context = _current.context
     else:
-        context = _threads.state.context
+        context = _threads.context
     if context is None:
         if type(_current) is _CurrentHolder and _current.owner is not None:
             # A thread without a context uses GL while another one has a context current:

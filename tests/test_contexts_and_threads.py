@@ -217,12 +217,18 @@ def test_with_makes_a_context_current_for_the_block_and_restores_the_one_before(
 def test_a_context_current_in_another_thread_is_refused():
     context = glemu.Context(4, 4)
     context.release()
-    made, done = threading.Event(), threading.Event()
+    made, draw, drawn, finish = (threading.Event() for _ in range(4))
 
     def hold() -> None:
         context.make_current()
         made.set()
-        done.wait()
+        draw.wait()
+        gl.glBegin(gl.GL_TRIANGLES)  # a batch waits to be drawn (by this thread)
+        for x, y in ((-1, -1), (3, -1), (-1, 3)):
+            gl.glVertex2f(x, y)
+        gl.glEnd()
+        drawn.set()
+        finish.wait()
 
     holder = threading.Thread(target=hold, name="holder")
     holder.start()
@@ -233,10 +239,17 @@ def test_a_context_current_in_another_thread_is_refused():
                 attempt()
         with pytest.raises(RuntimeError, match="no current glemu context"):
             gl.glClear(gl.GL_COLOR_BUFFER_BIT)  # this thread has none
+        assert context.read_rgba().shape == (4, 4, 4)  # nothing waits: it may be read
+        draw.set()
+        drawn.wait()
+        with pytest.raises(RuntimeError, match="current in thread 'holder', which is drawing"):
+            context.read_rgba()
     finally:
-        done.set()
+        draw.set()
+        finish.set()
         holder.join()
-    context.make_current()  # the thread ended: its context is free
+    assert context.read_rgb().min() == 255  # the thread ended: it lets go of its context
+    context.make_current()
     assert glemu.current_context() is context
 
 
