@@ -356,18 +356,21 @@ class VertexBatch:
         converting none); the names of the flat lists that had some, and the vertices
         converted."""
         self._undo = None
-        added = [
-            (name, flat, _packed(flat)) for name in _FLAT_LISTS if (flat := getattr(self, name))
-        ]
         part = self._part
+        numbers, bases, sizes = part.numbers, part.bases, part.sizes
+        # Each list's numbers, converted, and the lengths to undo them to.
+        added = [
+            (name, flat, _packed(flat), len(numbers[name]), len(bases[name]))
+            for name in _FLAT_LISTS
+            if (flat := getattr(self, name))
+        ]
         before = part.positions
-        lengths = [(n, flat, len(part.numbers[n]), len(part.bases[n])) for n, flat, _ in added]
-        self._undo = (part, before, lengths)
+        self._undo = (part, before, added)
         try:
-            for name, flat, chunk in added:
-                part.numbers[name] += chunk
-                part.bases[name].append(before)
-                part.sizes[name].append(len(flat))
+            for name, flat, chunk, _, _ in added:
+                numbers[name] += chunk
+                bases[name].append(before)
+                sizes[name].append(len(flat))
                 setattr(self, name, [])
             vertices = 0
             if added and added[0][0] == "positions":
@@ -376,7 +379,7 @@ class VertexBatch:
         except BaseException:
             self.undo_convert()  # interrupted halfway
             raise
-        return [name for name, _, _ in added], vertices
+        return [entry[0] for entry in added], vertices
 
     def undo_convert(self) -> None:
         """Undo the last ``convert`` (if nothing was frozen since): its numbers are
@@ -384,8 +387,8 @@ class VertexBatch:
         undo, self._undo = self._undo, None
         if undo is None or undo[0] is not self._part:
             return
-        part, before, lists = undo
-        for name, flat, numbers, conversions in lists:
+        part, before, added = undo
+        for name, flat, _, numbers, conversions in added:
             del part.numbers[name][numbers:]
             del part.bases[name][conversions:]
             del part.sizes[name][conversions:]

@@ -10,6 +10,7 @@ from collections.abc import Callable
 from dataclasses import fields
 from operator import attrgetter
 from pathlib import Path
+from threading import get_ident
 from typing import Any
 
 import numpy as np
@@ -127,7 +128,7 @@ class Context:
         context is current in, if it is current in one: RuntimeError in another)."""
         if self.deferred_batches:
             thread = _thread_of(self)
-            if thread is not None and thread.ident != threading.get_ident():
+            if thread is not None and thread.ident != get_ident():
                 raise RuntimeError(
                     f"this glemu.Context is current in thread {thread.name!r}, which is "
                     "drawing into it: read it there, or once it is released"
@@ -153,7 +154,7 @@ class Context:
     def release(self) -> None:
         """Make no context current in the calling thread, if this one is current in it
         (RuntimeError if it is current in another: a thread releases its own)."""
-        if _threads.context is self:
+        if _threads.state.context is self:
             _make_current(None)
         elif _thread_of(self) is not None:
             raise RuntimeError(
@@ -163,7 +164,7 @@ class Context:
 
     def __enter__(self) -> Context:
         """``with context:`` makes it current in this thread for the block."""
-        previous = _threads.context
+        previous = _threads.state.context
         self.make_current()
         _threads.restore.append(previous)
         return self
@@ -184,12 +185,12 @@ class Context:
 
     @vertex_sink.setter
     def vertex_sink(self, sink: VertexBatch | None) -> None:
+        # (Commands change their thread's current context: this one is current here.)
         self._vertex_sink = sink
-        if self._bound is not None and self._bound() is not None:
-            # Current in a thread: the calling one (commands act on its current context).
-            _threads.sink = sink
-            if _current.owner == threading.get_ident():
-                _current.sink = sink
+        if _current.owner == get_ident():
+            _current.sink = sink  # the one thread's slot (its own value, once per thread)
+        else:
+            _threads.state.sink = sink
 
     # -- errors --------------------------------------------------------------------------
 
@@ -249,26 +250,27 @@ class Context:
 
 
 class _ThreadState:
-    """A thread, for as long as it runs (it goes with the thread's _PerThread values): a
-    context current in it keeps a weak reference to it."""
+    """What is current in one thread: its context and that context's vertex sink (while
+    the thread is _current's owner, the sink is kept in _current's slot only). A context
+    current in the thread keeps a weak reference to it, which ends with the thread."""
 
-    __slots__ = ("ident", "thread", "ref", "__weakref__")
+    __slots__ = ("context", "sink", "ident", "thread", "ref", "__weakref__")
 
     def __init__(self) -> None:
-        self.ident = threading.get_ident()
+        self.context: Context | None = None
+        self.sink: Any = _NO_CONTEXT
+        self.ident = get_ident()
         self.thread = threading.current_thread()
         self.ref = weakref.ref(self)
 
 
 class _PerThread(threading.local):
-    """Each thread's current context, its vertex sink, what its ``with context:`` blocks
-    restore, and its _ThreadState: made when the thread first asks, gone when it ends."""
+    """Each thread's _ThreadState and what its ``with context:`` blocks restore: made when
+    the thread first asks, gone when it ends."""
 
     def __init__(self) -> None:
-        self.context: Context | None = None
-        self.sink: Any = _NO_CONTEXT
-        self.restore: list[Context | None] = []
         self.state = _ThreadState()
+        self.restore: list[Context | None] = []
 
 
 class _CurrentHolder:
@@ -278,7 +280,7 @@ class _CurrentHolder:
     While only one thread (``owner``) has made contexts current, these are plain slots
     holding that thread's values, read at the cost of a slot. When a second thread makes
     one current, the object becomes a _PerThreadCurrent, whose attributes look the calling
-    thread's values up (through the thread-local: about 100 ns more a call), for good."""
+    thread's values up (through the thread-local: about 110 ns more a call), for good."""
 
     __slots__ = ("context", "sink", "owner", "threads")
 
@@ -290,14 +292,14 @@ class _CurrentHolder:
 
 
 def _set_sink(holder: _CurrentHolder, sink: Any) -> None:
-    holder.threads.sink = sink  # (the calling thread's context is the one changed)
+    holder.threads.state.sink = sink  # (the calling thread's context is the one changed)
 
 
 class _PerThreadCurrent(_CurrentHolder):
     __slots__ = ()
-    # C-level getters, through the thread-local.
-    context = property(attrgetter("threads.context"))  # type: ignore[assignment]
-    sink = property(attrgetter("threads.sink"), _set_sink)  # type: ignore[assignment]
+    # C-level getters, through the thread-local to the thread's state.
+    context = property(attrgetter("threads.state.context"))  # type: ignore[assignment]
+    sink = property(attrgetter("threads.state.sink"), _set_sink)  # type: ignore[assignment]
 
 
 class _NoContextSink:
@@ -327,7 +329,7 @@ def _thread_of(context: Context) -> threading.Thread | None:
 def _make_current(context: Context | None) -> None:
     """Make ``context`` (None: no context) current in the calling thread."""
     with _lock:
-        if context is not None and context is not _threads.context:
+        if context is not None and context is not _threads.state.context:
             holder = context._bound() if context._bound is not None else None
             if holder is not None:
                 raise RuntimeError(
@@ -335,7 +337,7 @@ def _make_current(context: Context | None) -> None:
                     "context is current in one thread at a time (GLX refuses it: BadAccess): "
                     "release it there first (context.release(), or make another one current)"
                 )
-        previous = _threads.context
+        previous = _threads.state.context
         try:
             _bind(previous, context)
         except BaseException:
@@ -346,12 +348,13 @@ def _make_current(context: Context | None) -> None:
 def _bind(previous: Context | None, context: Context | None) -> None:
     """``context`` current in the calling thread instead of ``previous`` (any number of
     times: the same change)."""
+    state = _threads.state
     if previous is not None and previous is not context:
         previous._bound = None
-    _threads.context = context
-    _threads.sink = _NO_CONTEXT if context is None else context._vertex_sink
+    state.context = context
+    state.sink = _NO_CONTEXT if context is None else context._vertex_sink
     if context is not None:
-        context._bound = _threads.state.ref
+        context._bound = state.ref
     _publish()
 
 
@@ -360,12 +363,13 @@ def _publish() -> None:
     global _owner_alive
     if type(_current) is not _CurrentHolder:
         return  # every thread's values are read from its own
-    state, context = _threads.state, _threads.context
+    state = _threads.state
+    context = state.context
     if _current.owner is None and context is not None:
         _current.owner = state.ident
         _owner_alive = weakref.ref(state, _owner_ended)
     if _current.owner == state.ident:
-        _current.context, _current.sink = context, _threads.sink
+        _current.context, _current.sink = context, state.sink
         if context is None:
             _current.owner = None  # another thread may be the only one next
     elif context is not None:
@@ -374,7 +378,15 @@ def _publish() -> None:
 
 def _per_thread() -> None:
     """From now on the hot path looks each thread's values up (under _lock)."""
-    _current.__class__ = _PerThreadCurrent  # first: the owner may be reading the slots
+    owner = _owner_alive() if _owner_alive is not None and _current.owner is not None else None
+    # The owner's sink, kept in the slot only so far, goes to its state as the class
+    # changes, in one statement: no other thread runs between its stores (CPython lets
+    # another run only at calls and backward jumps), so the owner's next change of its sink
+    # goes to the one it then reads.
+    if owner is not None:
+        owner.sink, _current.__class__ = _current.sink, _PerThreadCurrent
+    else:
+        _current.__class__ = _PerThreadCurrent
     _current.owner = None
     _CONTEXT_SLOT.__set__(_current, None)  # the slots, now hidden, let go of the owner's
     _SINK_SLOT.__set__(_current, _NO_CONTEXT)
@@ -391,10 +403,10 @@ def _owner_ended(_: weakref.ref) -> None:
 
 def current_context() -> Context:
     """The context GL commands act on in the calling thread; an error if there is none."""
-    if _current.owner == threading.get_ident():
+    if _current.owner == get_ident():
         context = _current.context
     else:
-        context = _threads.context
+        context = _threads.state.context
     if context is None:
         if type(_current) is _CurrentHolder and _current.owner is not None:
             # A thread without a context uses GL while another one has a context current:

@@ -7,6 +7,8 @@ And a load test (threads x contexts, switched between and inside frames) and a m
 from __future__ import annotations
 
 import math
+import subprocess
+import sys
 import threading
 from collections.abc import Callable, Iterator
 
@@ -251,6 +253,37 @@ def test_a_context_current_in_another_thread_is_refused():
     assert context.read_rgb().min() == 255  # the thread ended: it lets go of its context
     context.make_current()
     assert glemu.current_context() is context
+
+
+def test_a_second_thread_making_a_context_current_inside_glbegin():
+    """The one-thread fast path gives way to per-thread values while this thread is inside
+    glBegin/glEnd: its vertices still go to its primitive (a subprocess, so that the
+    switch, which is for good, happens here)."""
+    code = """
+import threading, numpy as np, glemu, glemu.GL as gl
+from glemu.context import _current
+
+def draw(switch):
+    context = glemu.Context(8, 8)
+    gl.glBegin(gl.GL_TRIANGLES)
+    gl.glColor3f(1, 0, 0)
+    gl.glVertex2f(-1, -1)
+    if switch:
+        assert type(_current).__name__ == "_CurrentHolder"
+        other = threading.Thread(target=lambda: glemu.Context(2, 2))
+        other.start()
+        other.join()
+        assert type(_current).__name__ == "_PerThreadCurrent"
+    gl.glVertex2f(3, -1)
+    gl.glColor3f(0, 1, 0)
+    gl.glVertex2f(-1, 3)
+    gl.glEnd()
+    return context.read_rgba()
+
+assert np.array_equal(draw(True), draw(False))
+"""
+    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert result.returncode == 0, result.stderr[-3000:]
 
 
 def test_a_thread_without_a_context_gets_the_error_not_another_threads_context():
