@@ -397,7 +397,8 @@ def _resident_bytes() -> int:
 def test_resident_memory_stays_flat_over_frames_of_the_geometry_scene():
     """The benchmark's geometry scene (25 lit spheres in a display list) frame after frame:
     after warm-up, resident memory stops growing (no cache or pool grows per frame).
-    1,000 frames at 512 x 512 measured +0 MB (the note of issue 17); here fewer, smaller."""
+    1,000 frames at 512 x 512 (46 s) measured 234.2 MB after 50 frames, 234.3 MB after
+    1,000 (the note of issue 17); here fewer, smaller ones."""
     from glemu.bench.scenes import geometry
 
     glemu.Context(96, 96).make_current()
