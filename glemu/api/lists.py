@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import Any
 
 import numpy as np
@@ -110,7 +111,7 @@ def execute_list(ctx: Context, name: int) -> None:
         ctx.list_depth -= 1
 
 
-def _as_one_call(ctx: Context, run: Any, *args: Any) -> None:
+def _as_one_call(ctx: Context, run: Callable[..., None], *args: Any) -> None:
     """Lists called by the program run as one GL call, which Ctrl-C does not cut in two
     (glemu.interrupts); inside a list, the outermost one holds it back."""
     if ctx.list_depth:

@@ -41,10 +41,12 @@ def begin(ctx: Context, mode: int) -> None:
     if mode not in PRIMITIVE_MODES:
         ctx.set_error(E.GL_INVALID_ENUM)
         return
+    ctx.primitive_mode = mode
     # Only the program's own primitives continue a run: a list's are resolved once and
     # replayed (batch.Segment.resolve), which a run of them would undo.
     run = begin_primitive(ctx, mode, continuable=ctx.compiling is None and ctx.list_depth == 0)
-    ctx.primitive_mode, ctx.open_run, ctx.batch = mode, run, run.batch
+    ctx.open_run = run
+    ctx.batch = run.batch
     if ctx.compiling is None:
         ctx.vertex_sink = run.batch
 
@@ -55,7 +57,9 @@ def end(ctx: Context) -> None:
     if mode is None or run is None:
         ctx.set_error(E.GL_INVALID_OPERATION)
         return
-    ctx.primitive_mode, ctx.batch, ctx.open_run = None, None, None
+    ctx.primitive_mode = None
+    ctx.batch = None
+    ctx.open_run = None
     if ctx.compiling is None:
         ctx.vertex_sink = None
     # The attribute calls between glBegin and glEnd only record events (nothing can read
