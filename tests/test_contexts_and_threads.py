@@ -339,9 +339,9 @@ def test_load_threads_by_contexts_switched_between_and_inside_frames():
     """4 threads, each drawing into 2 contexts of its own at once, switching between them
     after every object of a frame; after each round the threads hand their contexts on
     to the next thread (released there, made current here). Every frame must be the one
-    drawn alone, bit for bit: 384 frames drawn so and 384 alone, about 5 s on a busy
+    drawn alone, bit for bit: 576 frames drawn so and 576 alone, about 4 s on an idle
     2-core machine (kept short for the suite; raise ``rounds`` for a longer run)."""
-    threads, per_thread, rounds, frames_per_round = 4, 2, 8, 6
+    threads, per_thread, rounds, frames_per_round = 4, 2, 12, 6
     contexts = threads * per_thread
     size = 64
     variant_of = [VARIANTS[c % len(VARIANTS)] for c in range(contexts)]

@@ -21,6 +21,7 @@ from test_contexts_and_threads import STRIPS
 import glemu
 import glemu.GL as gl
 import glemu.GLU as glu
+from glemu.errors import GLError
 from glemu.pipeline import ImmediateRun
 
 SIZE = 40
@@ -128,7 +129,6 @@ def fresh_frame(index: int, draw=draw_frame) -> np.ndarray:  # noqa: ANN001
 def assert_consistent(context: glemu.Context, inside: bool = False) -> None:
     """glemu's own bookkeeping agrees with itself (what an exception must not tear), and
     the context is inside glBegin only if ``inside``."""
-    from glemu.api.command import _calls
     from glemu.context import _current
 
     if inside and context.primitive_mode is not None:
@@ -137,7 +137,8 @@ def assert_consistent(context: glemu.Context, inside: bool = False) -> None:
         assert context.vertex_sink is run.batch and _current.sink is run.batch
         gl.glEnd()  # the program's, as GL needs it
     assert context.primitive_mode is None, "inside glBegin after the program's glEnd"
-    assert not _calls.between_begin_and_end  # PyOpenGL's idea of it: errors raised again
+    with pytest.raises(GLError):  # PyOpenGL's idea of being inside glBegin agrees: raised
+        gl.glEnable(0x1234)
     assert context.open_run is None and context.batch is None
     assert context.vertex_sink is None and _current.sink is None
     assert context.list_depth == 0
