@@ -11,7 +11,9 @@ of the API (TinyGL's op table is the model).
 
 from __future__ import annotations
 
+import threading
 from collections.abc import Callable
+from threading import get_ident
 from typing import Any
 
 from .. import enums as E
@@ -23,12 +25,21 @@ from .convert import Signature
 
 
 class Settings:
-    """PyOpenGL's error checking: its switch (``OpenGL.ERROR_CHECKING``) and its own idea
-    of being inside glBegin/glEnd, which follows the *calls* (from a glBegin call to the
-    next glEnd call, whether or not glBegin succeeded), not GL's state."""
+    """PyOpenGL's error checking: its switch (``OpenGL.ERROR_CHECKING``)."""
 
     error_checking = True
-    between_begin_and_end_calls = False
+
+
+class _Calls(threading.local):
+    """PyOpenGL's idea of being inside glBegin/glEnd, which follows the *calls* (from a
+    glBegin call to the next glEnd call, whether or not glBegin succeeded), not GL's
+    state; per thread, so that a thread's errors are raised as they would be with no
+    other thread drawing (PyOpenGL's one flag serves all threads)."""
+
+    between_begin_and_end = False
+
+
+_calls = _Calls()
 
 
 # The commands that leave triangle batches waiting to be drawn together (Context.
@@ -354,7 +365,7 @@ def raise_pending_error(
     converted arguments in all three tuples (``c_args``, its arrays as C arrays; an output
     array not given is ``output(*c_args)``, the one PyOpenGL makes) and the C function's
     result, None."""
-    if ctx.error_flag and Settings.error_checking and not Settings.between_begin_and_end_calls:
+    if ctx.error_flag and Settings.error_checking and not _calls.between_begin_and_end:
         code, ctx.error_flag = ctx.error_flag, E.GL_NO_ERROR
         if not signature.wrapped:
             raise GLError(code, result, args, entry)
@@ -374,6 +385,20 @@ def run_command(ctx: Context, command: Command, args: tuple, compiled: bool = Tr
         else:
             flush_list_vertices(ctx)
     return command.execute(ctx, args)
+
+
+def _after_exception(inside: bool, ending: bool, brackets: bool) -> None:
+    """A command raised: pipeline.after_exception, and PyOpenGL's idea of being inside
+    glBegin/glEnd follows the context's when glBegin or glEnd raised."""
+    try:
+        ctx = current_context()
+    except RuntimeError:
+        return  # no context: nothing was done
+    from ..pipeline import after_exception
+
+    after_exception(ctx, inside, ending)
+    if brackets:
+        _calls.between_begin_and_end = ctx.primitive_mode is not None
 
 
 def gl_command(
@@ -407,15 +432,25 @@ def gl_command(
         command = Command(name, impl, allowed_in_begin)
 
         def entry(*args: Any) -> Any:
-            ctx = _current.context or current_context()
-            c_args = signature(args)
-            values = c_args if convert is None else convert(*c_args)
-            if opens or closes:
-                Settings.between_begin_and_end_calls = opens
-            result = run_command(ctx, command, values, compiled)
-            if ctx.error_flag:
-                raise_pending_error(ctx, entry, signature, args, c_args, result, output)
-            return result
+            try:  # first: an exception before it is one before the call
+                ctx = _current.context
+                if ctx is None or _current.owner != get_ident():  # not the one thread's
+                    ctx = current_context()
+                inside = ctx.primitive_mode is not None
+                c_args = signature(args)
+                values = c_args if convert is None else convert(*c_args)
+                if opens or closes:
+                    _calls.between_begin_and_end = opens
+                result = run_command(ctx, command, values, compiled)
+                if ctx.error_flag:
+                    raise_pending_error(ctx, entry, signature, args, c_args, result, output)
+                return result
+            except BaseException:
+                # Whatever raised (bad arguments, an interrupt, glemu itself, the GLError),
+                # wherever: the context is left consistent (before ``inside`` is known,
+                # nothing was done).
+                _after_exception(locals().get("inside", True), closes, opens or closes)
+                raise
 
         entry.__name__ = entry.__qualname__ = name
         entry.__doc__ = impl.__doc__

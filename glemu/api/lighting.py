@@ -12,7 +12,7 @@ import numpy as np
 from .. import enums as E
 from .. import matrices as M
 from .. import state as S
-from ..context import Context, _current, current_context
+from ..context import Context, current_context
 from ..lighting import FACES, MATERIAL_TERMS, MATERIAL_WIDTH, material_change
 from .command import (
     Command,
@@ -230,7 +230,7 @@ def _material(name: str, vector: bool, integer: bool) -> Callable[..., None]:
     )
 
     def material(*args: Any) -> None:
-        ctx = _current.context or current_context()
+        ctx = current_context()
         c_args = signature(args)
         face, pname, params = c_args
         count = _MATERIAL_PARAMETERS.get(pname)

@@ -14,7 +14,7 @@ from typing import Any
 import numpy as np
 
 from .. import enums as E
-from ..context import Context, _current, current_context
+from ..context import Context, current_context
 from .command import gl_command
 from .convert import c_array
 
@@ -103,7 +103,7 @@ def _unpacked_stipple(mask: np.ndarray) -> tuple:
     """The pattern as (32, 32) bools, unpacked under the current GL_UNPACK_* state when the
     command is called (as GL unpacks client data even into a display list)."""
     data = mask.reshape(-1)
-    ctx = _current.context or current_context()
+    ctx = current_context()
     offsets, bits = _bit_positions(_bitmap_layout(ctx.pixel_store.values, "UNPACK"))
     if offsets.max() >= len(data):
         raise ValueError(f"glPolygonStipple needs {offsets.max() + 1} bytes, got {len(data)}")
