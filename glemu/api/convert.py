@@ -147,13 +147,13 @@ def _ctypes_shape(kind: type) -> tuple:
 def c_array(value: Any, dtype: np.dtype) -> np.ndarray:
     """The C array of ``dtype`` PyOpenGL makes of an array argument (its ``asArray``), with
     its shape: a numpy array converted to the type (a copy only when it is not already a
-    contiguous one); a ctypes array or bytes as their memory, whatever their type; a list or
-    tuple element by element as ctypes converts (TypeError for a float in an integer array);
-    a number as one element."""
+    contiguous one); a ctypes array or number (``GLfloat(50.0)``) or bytes as their memory,
+    whatever their type; a list or tuple element by element as ctypes converts (TypeError
+    for a float in an integer array); a number as one element."""
     if isinstance(value, np.ndarray):
         with np.errstate(invalid="ignore", over="ignore"):  # C's casts, as numpy's astype
             return np.asarray(value, dtype, order="C")
-    if isinstance(value, ctypes.Array | bytes | bytearray | memoryview):
+    if isinstance(value, ctypes.Array | ctypes._SimpleCData | bytes | bytearray | memoryview):
         raw = np.frombuffer(value, np.uint8)
         array = raw[: raw.size - raw.size % dtype.itemsize].view(dtype)
         outer = _ctypes_shape(type(value))[:-1] if isinstance(value, ctypes.Array) else ()
