@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from .. import enums as E
+from ..errors import GLError
 from .constants import (
     GLU_EXTENSIONS,
     GLU_INCOMPATIBLE_GL_VERSION,
@@ -17,7 +18,6 @@ from .constants import (
 
 # Codes of the imaging subset and of GL 3.0 (EXT_framebuffer_object) that libGLU names too.
 _GL_TABLE_TOO_LARGE = 0x8031
-_GL_INVALID_FRAMEBUFFER_OPERATION = 0x0506
 
 _NURBS_ERRORS = (
     "spline order un-supported",
@@ -70,14 +70,8 @@ _TESS_ERRORS = (
 
 ERRORS: dict[int, bytes] = {
     E.GL_NO_ERROR: b"no error",
-    E.GL_INVALID_ENUM: b"invalid enumerant",
-    E.GL_INVALID_VALUE: b"invalid value",
-    E.GL_INVALID_OPERATION: b"invalid operation",
-    E.GL_STACK_OVERFLOW: b"stack overflow",
-    E.GL_STACK_UNDERFLOW: b"stack underflow",
-    E.GL_OUT_OF_MEMORY: b"out of memory",
+    **GLError.ERROR_NAMES,  # GL's codes, named as PyOpenGL 4.0 and libGLU name them
     _GL_TABLE_TOO_LARGE: b"table too large",
-    _GL_INVALID_FRAMEBUFFER_OPERATION: b"invalid framebuffer operation",
     GLU_INVALID_ENUM: b"invalid enumerant",
     GLU_INVALID_VALUE: b"invalid value",
     GLU_OUT_OF_MEMORY: b"out of memory",
