@@ -367,5 +367,7 @@ def test_a_scenes_traceback_has_its_frames_not_glemus(tmp_path):
     lines = done.stderr.splitlines()
     assert lines[0] == "Traceback (most recent call last):"
     assert lines[1].endswith('my_scenes.py", line 2, in bad_width')
-    assert lines[-1].startswith("glemu.errors.GLError: GLError(err=1281")
+    # PyOpenGL 4.0's multi-line form of the GLError, its last lines
+    error = lines.index("glemu.errors.GLError: GLError(")
+    assert lines[error + 1] == "\terr = 1281," and lines[-1] == ")"
     assert f"glemu{os.sep}" not in done.stderr
