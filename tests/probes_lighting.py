@@ -326,3 +326,28 @@ def color_material_waits_for_a_flush(gl):
             )
         )
     return out
+
+
+def scalar_forms_of_vector_parameters(gl):
+    """glLightf, glLighti, glLightModelf and glLightModeli of a vector parameter: Mesa takes
+    the value as (param, 0, 0, 0) (scalar-light-vector-parameter). Each: the error and the
+    vector read back, and the pixel of a lit triangle under the light it made."""
+    out = []
+    for setter, pname in (
+        (gl.glLightf, gl.GL_POSITION),
+        (gl.glLighti, gl.GL_POSITION),
+        (gl.glLightf, gl.GL_SPOT_DIRECTION),
+        (gl.glLightf, gl.GL_DIFFUSE),
+        (gl.glLighti, gl.GL_AMBIENT),
+    ):
+        setter(gl.GL_LIGHT1, pname, 3)
+        out.append((gl.glGetError(), list(gl.glGetLightfv(gl.GL_LIGHT1, pname))))
+    for setter in (gl.glLightModelf, gl.glLightModeli):
+        setter(gl.GL_LIGHT_MODEL_AMBIENT, 1)
+        out.append((gl.glGetError(), list(gl.glGetFloatv(gl.GL_LIGHT_MODEL_AMBIENT))))
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT1)
+    gl.glLightfv(gl.GL_LIGHT1, gl.GL_DIFFUSE, (1, 1, 1, 1))
+    gl.glLightf(gl.GL_LIGHT1, gl.GL_POSITION, 1)  # a directional light along +x
+    out.append(_lit_triangle_pixel(gl))
+    return out

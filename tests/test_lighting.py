@@ -13,6 +13,7 @@ LIGHTING_PROBES = [
     "materials_and_color_material",
     "push_and_pop_attributes",
     "color_material_waits_for_a_flush",
+    "scalar_forms_of_vector_parameters",
 ]
 
 

@@ -79,17 +79,17 @@ def _as_floats(values: tuple, integer: bool, color: bool) -> tuple:
 def _light_convert(vector: bool, integer: bool):
     def convert(light: int, pname: int, params: Any) -> tuple:
         count, color = _LIGHT_PARAMETERS.get(pname, (1, False))
-        if not vector and count != 1:
-            return light, pname, None  # a vector parameter through glLightf: an error
-        values = read_values(params, count) if vector else (params,)
+        # A vector parameter through glLightf or glLighti: Mesa passes (param, 0, 0, 0) on to
+        # glLightfv or glLightiv (MESA_DEVIATIONS.md: scalar-light-vector-parameter).
+        values = read_values(params, count) if vector else (params,) + (0,) * (count - 1)
         return light, pname, _as_floats(values, integer, color)
 
     return convert
 
 
-def _set_light(ctx: Context, light: int, pname: int, values: tuple | None) -> None:
+def _set_light(ctx: Context, light: int, pname: int, values: tuple) -> None:
     index = light - E.GL_LIGHT0
-    if not 0 <= index < S.MAX_LIGHTS or pname not in _LIGHT_PARAMETERS or values is None:
+    if not 0 <= index < S.MAX_LIGHTS or pname not in _LIGHT_PARAMETERS:
         ctx.set_error(E.GL_INVALID_ENUM)
         return
     state = ctx.lighting.lights[index]
@@ -366,21 +366,18 @@ def get_materialiv(ctx: Context, face: int, pname: int) -> np.ndarray | None:
 
 def _light_model_convert(vector: bool, integer: bool):
     def convert(pname: int, params: Any) -> tuple:
-        if pname == E.GL_LIGHT_MODEL_AMBIENT:
-            if not vector:
-                return pname, None
-            return pname, _as_floats(read_values(params, 4), integer, True)
+        if pname == E.GL_LIGHT_MODEL_AMBIENT:  # glLightModelf too, as (param, 0, 0, 0)
+            values = read_values(params, 4) if vector else (params, 0, 0, 0)
+            return pname, _as_floats(values, integer, True)
         value = read_values(params, 1)[0] if vector else params
         return pname, (float(value),)
 
     return convert
 
 
-def _light_model(ctx: Context, pname: int, values: tuple | None) -> None:
+def _light_model(ctx: Context, pname: int, values: tuple) -> None:
     lighting = ctx.lighting
-    if values is None:
-        ctx.set_error(E.GL_INVALID_ENUM)
-    elif pname == E.GL_LIGHT_MODEL_AMBIENT:
+    if pname == E.GL_LIGHT_MODEL_AMBIENT:
         lighting.model_ambient = values
     elif pname == E.GL_LIGHT_MODEL_LOCAL_VIEWER:
         lighting.local_viewer = values[0] != 0.0
