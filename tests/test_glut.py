@@ -132,6 +132,13 @@ def test_shape_arrays_equal_freeglut_bit_for_bit(freeglut, monkeypatch, label):
     """The arrays freeglut keeps (polyhedra, teapot) are ours float for float: same float32
     arithmetic in the same order, and the teapot's normals kept from the first size."""
     glut.SESSION.initialized = True
+    # The teapots' kept normals start empty, as in the probe's fresh freeglut process (a
+    # teapot drawn earlier by another test would have fixed them at its own size).
+    for name, n in (
+        ("_SOLID_TEAPOT", _shapes.SOLID_SUBDIVISIONS),
+        ("_WIRE_TEAPOT", _shapes.WIRE_SUBDIVISIONS),
+    ):
+        monkeypatch.setattr(_shapes, name, _shapes.TeapotCache(n))
     for prior_label, function, args in SHAPES:  # the sizes drawn before, as the probe drew
         meshes = drawn_meshes(monkeypatch, function, args)
         if prior_label == label:
