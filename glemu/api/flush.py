@@ -22,9 +22,11 @@ from __future__ import annotations
 
 from dataclasses import replace
 
+import numpy as np
+
 from .. import enums as E
 from ..context import Context
-from ..lighting import FACES, MATERIAL_WIDTH, apply_material_change
+from ..lighting import FACES, MATERIAL_WIDTH, apply_material_change, packed_materials
 
 _TERM_NAMES = {
     E.GL_AMBIENT: "ambient",
@@ -71,11 +73,5 @@ def _differs(ctx: Context, change: tuple) -> bool:
     """Whether a material change gives a value the material does not hold (Mesa writes an
     attribute only then, and glemu keeps Material objects that do not change)."""
     flags = 2 * MATERIAL_WIDTH
-    for f, material in enumerate(ctx.lighting.materials):
-        base = f * MATERIAL_WIDTH
-        held = (*material.ambient, *material.diffuse, *material.specular, *material.emission)
-        held = (*held, material.shininess)
-        for column in range(MATERIAL_WIDTH):
-            if change[flags + base + column] > 0 and change[base + column] != held[column]:
-                return True
-    return False
+    given = np.asarray(change[flags:]) > 0
+    return bool((np.asarray(change[:flags])[given] != packed_materials(ctx.lighting)[given]).any())
