@@ -6,8 +6,6 @@ PyOpenGL-compatible namespace of GL commands that act on the current context.
 
 import os
 
-__version__ = "0.1.0"
-
 # Numba's OpenMP threads spin at every parallel region's barrier by default; on a machine
 # busy with other work they take the core the waiting thread needs (glemu's 2-thread frames
 # ran up to 4x slower; llvmpipe's barely moved). Sleeping waiters cost next to nothing here,
@@ -16,14 +14,15 @@ __version__ = "0.1.0"
 os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")
 
 # Where the kernels defined by the imports below are cached, also in a read-only install.
-from . import kernel_cache  # noqa: E402
+from .jit import kernel_cache  # noqa: E402
 
 kernel_cache.install()
 
-from .context import Context, current_context  # noqa: E402
-from .errors import GLError, NullFunctionError  # noqa: E402
+from .cli.run import run_program  # noqa: E402
+from .core.context import Context, current_context  # noqa: E402
+from .core.errors import GLError, NullFunctionError  # noqa: E402
+from .core.version import __version__  # noqa: E402
 from .pyopengl_hook import install  # noqa: E402
-from .run import run_program  # noqa: E402
 
 __all__ = [
     "Context",

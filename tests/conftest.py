@@ -7,8 +7,9 @@ import pytest
 
 import glemu
 import glemu.GL
-from glemu.compare import RULE, compare_images
-from glemu.mesa import MesaRenderer, MesaUnavailable, resolve_scene
+from glemu.reference.compare import RULE, compare_images
+from glemu.reference.mesa import MesaRenderer, MesaUnavailable
+from glemu.reference.scenes import resolve_scene
 
 
 @pytest.fixture(scope="session")

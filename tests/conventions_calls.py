@@ -11,7 +11,7 @@ from typing import Any
 
 import numpy as np
 
-from glemu import enums as E
+from glemu.core import enums as E
 
 # -- a valid call of each entry point -----------------------------------------------------
 

@@ -53,7 +53,7 @@ from hypothesis.database import DirectoryBasedExampleDatabase
 
 import glemu
 import glemu.GL as gl
-from glemu.primitives import TRIANGLE_MODES
+from glemu.primitive.assembly import TRIANGLE_MODES
 
 DEFAULT_EXAMPLES = 200
 COMPILE_TIMEOUT = 1200.0  # seconds for the bounds-checked compile on a busy machine

@@ -547,8 +547,8 @@ def push_pop_lighting_state(gl):
 
 @scene(96, 64)
 def consecutive_batches_keep_their_own_state(gl):
-    """Batches with no command between them are drawn together (glemu.pipeline); each
-    keeps what it would have had alone: the quads of the first batch split along the
+    """Batches with no command between them are drawn together (glemu.primitive.deferred);
+    each keeps what it would have had alone: the quads of the first batch split along the
     1st-3rd diagonal, the third's, partly outside the view volume, along the 2nd-4th; the
     second, triangles, changes the material between its vertices after the first batch
     ended, and the fourth, a fan, is lit with the material the second left."""

@@ -1,7 +1,8 @@
 """API behaviour the differential tester found glemu getting wrong (the glemu-bug entries of
-conformance/mesa_deviations.toml, fixed), compared with Mesa: images by glemu.compare's rule,
-errors and queries value by value. The scene and probe functions are in this module, so
-that the Mesa worker runs the same code (``mesa.render("test_api_against_mesa:...")``)."""
+conformance/mesa_deviations.toml, fixed), compared with Mesa: images by
+glemu.reference.compare's rule, errors and queries value by value. The scene and probe
+functions are in this module, so that the Mesa worker runs the same code
+(``mesa.render("test_api_against_mesa:...")``)."""
 
 from __future__ import annotations
 
@@ -380,7 +381,7 @@ def clip_planes_under_odd_modelviews(gl) -> list:
 @pytest.fixture(scope="module")
 def mesa_unchecked():
     """Mesa with PyOpenGL's error checking off, for probes that read errors themselves."""
-    from glemu.mesa import MesaRenderer
+    from glemu.reference.mesa import MesaRenderer
 
     renderer = MesaRenderer(error_checking=False)
     yield renderer

@@ -16,8 +16,8 @@ from conventions_calls import SAMPLES, run_cases, variants
 
 import glemu
 import glemu.GL as gl
-from glemu.enums import COMMANDS
-from glemu.errors import NullFunctionError
+from glemu.core.enums import COMMANDS
+from glemu.core.errors import NullFunctionError
 
 # Where glemu does not do what PyOpenGL does, and why.
 KNOWN_DIFFERENCES = {

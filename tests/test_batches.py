@@ -1,5 +1,5 @@
 """What a display list's replay and the waiting batches keep from one draw to the next
-(batch.Segment.resolve, batch.Vertices.joined, pipeline._joined, primitives.batch_triangles):
+(batch.Segment.resolve, batch.Vertices.joined, triangles._joined, assembly.batch_triangles):
 kept values are the values recomputing them would give, and never stand in for others."""
 
 from __future__ import annotations
@@ -10,10 +10,11 @@ from conftest import assert_matches_mesa, render_glemu
 from test_immediate_mode import INITIAL, _vertex
 
 import glemu
-import glemu.enums as E
-from glemu import lighting, matrices, pipeline
-from glemu.batch import VertexBatch, Vertices
-from glemu.primitives import batch_triangles
+import glemu.core.enums as E
+from glemu.primitive import triangles
+from glemu.primitive.assembly import batch_triangles
+from glemu.vertex import lighting, matrices, stage
+from glemu.vertex.batch import VertexBatch, Vertices
 
 
 def _segment_normal_after_the_first_vertex():
@@ -170,7 +171,9 @@ def _entry(vertices, *materials):
     """A waiting batch: its vertices, under one modelview, split evenly among ``materials``."""
     n = len(vertices)
     spans = [(n // len(materials), material) for material in materials]
-    return ((E.GL_TRIANGLES,), (n,), vertices, spans, np.eye(4), [(n, np.eye(4))], None)
+    return triangles.TriangleBatches(
+        (E.GL_TRIANGLES,), (n,), vertices, spans, np.eye(4), [(n, np.eye(4))], None
+    )
 
 
 def test_the_material_table_has_a_row_per_material_run_or_per_vertex(context):
@@ -179,12 +182,12 @@ def test_the_material_table_has_a_row_per_material_run_or_per_vertex(context):
     red, blue = np.full(34, 1.0), np.full(34, 2.0)
     per_vertex = np.stack([np.full(34, 3.0), np.full(34, 4.0)])
     deferred = [_entry(a, red), _entry(b, red), _entry(a, per_vertex), _entry(b, blue)]
-    _, (table, rows) = pipeline._joined(context, deferred)
+    _, (table, rows) = triangles._joined(context, deferred)
     assert table[:, 0].tolist() == [1.0, 3.0, 4.0, 2.0]
     assert rows.tolist() == [0, 0, 0, 1, 2, 3]
     # A run whose material changed between its primitives: a row per span.
     deferred = [_entry(b, blue), _entry(a, red, blue), _entry(a, per_vertex)]
-    _, (table, rows) = pipeline._joined(context, deferred)
+    _, (table, rows) = triangles._joined(context, deferred)
     assert table[:, 0].tolist() == [2.0, 1.0, 2.0, 3.0, 4.0]
     assert rows.tolist() == [0, 1, 2, 3, 4]
 
@@ -194,10 +197,10 @@ def test_joined_vertices_are_kept_for_the_same_batches_only(context):
     b = _plain_batch([2]).resolve(dict(INITIAL))
     c = _plain_batch([5]).resolve(dict(INITIAL))
     material = np.zeros(34)
-    first, _ = pipeline._joined(context, [_entry(a, material), _entry(b, material)])
-    again, _ = pipeline._joined(context, [_entry(a, material), _entry(b, material)])
+    first, _ = triangles._joined(context, [_entry(a, material), _entry(b, material)])
+    again, _ = triangles._joined(context, [_entry(a, material), _entry(b, material)])
     assert again is first
-    other, _ = pipeline._joined(context, [_entry(a, material), _entry(c, material)])
+    other, _ = triangles._joined(context, [_entry(a, material), _entry(c, material)])
     assert other is not first
     assert other.positions[:, 0].tolist() == [0, 1, 5]
     assert first.positions[:, 0].tolist() == [0, 1, 2]
@@ -207,12 +210,12 @@ def test_joined_vertices_of_draws_that_never_repeat_stay_few(context):
     """Immediate mode and vertex arrays make new vertices at every draw: the kept joins
     stay bounded, so that a lookup stays cheap (once a growing list, 13 ms a draw)."""
     material = np.zeros(34)
-    for k in range(3 * pipeline.MAX_JOINED_DRAWS):
+    for k in range(3 * triangles.MAX_JOINED_DRAWS):
         a = _plain_batch([k]).resolve(dict(INITIAL))
         b = _plain_batch([k + 1]).resolve(dict(INITIAL))
-        joined, _ = pipeline._joined(context, [_entry(a, material), _entry(b, material)])
+        joined, _ = triangles._joined(context, [_entry(a, material), _entry(b, material)])
         assert joined.positions[:, 0].tolist() == [k, k + 1]
-    assert len(context.joined_vertices) == pipeline.MAX_JOINED_DRAWS
+    assert len(context.joined_vertices) == triangles.MAX_JOINED_DRAWS
 
 
 def test_the_lighting_kernel_gets_writable_arrays():
@@ -339,7 +342,7 @@ def test_normals_of_several_batches_have_the_bits_of_each_batch_alone(context, c
     gl = glemu.GL
     gl.glEnable(gl.GL_NORMALIZE)
     rng = np.random.default_rng(7)
-    counts = [pipeline.NORMAL_ROWS + 5, 3, 1000]
+    counts = [stage.NORMAL_ROWS + 5, 3, 1000]
     if constant:
         row = np.array([0.3, -0.7, 1.9])
         normals = np.ndarray((sum(counts), 3), np.float64, row, 0, (0, 8))
@@ -351,7 +354,7 @@ def test_normals_of_several_batches_have_the_bits_of_each_batch_alone(context, c
     modelviews = [scaled, matrices.translate(scaled, 1.0, 2.0, 3.0), rotated]
     firsts = np.cumsum([0] + counts)
     ranges = [(slice(a, b), m) for a, b, m in zip(firsts[:-1], firsts[1:], modelviews, strict=True)]
-    together = pipeline._eye_normals(context, normals, ranges)
+    together = stage._eye_normals(context, normals, ranges)
     for rows, modelview in ranges:
         inverse = matrices.analysed_inverse(modelview)[:3, :3].astype(np.float64)
         alone = lighting.eye_normals(np.array(normals[rows]), inverse, True, False)
@@ -363,7 +366,7 @@ def test_draw_elements_lights_each_shared_vertex_once(monkeypatch):
     does), in a display list or not; glDrawArrays, whose vertices never repeat, lights
     them all."""
     import glemu
-    import glemu.lighting as L
+    import glemu.vertex.lighting as L
     from glemu import GL as gl
 
     lit = []
@@ -404,11 +407,11 @@ def test_a_listed_draw_takes_the_current_values_of_its_disabled_arrays_at_each_c
     called; called again under the same color it draws the same Vertices (so the pipeline
     keeps their joined vertices), under another color new ones."""
     import glemu
-    import glemu.pipeline as P
+    import glemu.primitive.draw as P
     from glemu import GL as gl
 
     drawn = []
-    defer = P._defer
+    defer = P.defer
 
     def recording(ctx, modes, counts, vertices, *args, **kwargs):
         drawn.append(vertices)
@@ -422,7 +425,7 @@ def test_a_listed_draw_takes_the_current_values_of_its_disabled_arrays_at_each_c
     gl.glNewList(name, gl.GL_COMPILE)
     gl.glDrawArrays(gl.GL_QUADS, 0, 4)
     gl.glEndList()
-    monkeypatch.setattr(P, "_defer", recording)
+    monkeypatch.setattr(P, "defer", recording)
     images = []
     for color in ((1.0, 0.0, 0.0), (1.0, 0.0, 0.0), (0.0, 1.0, 0.0)):
         gl.glColor3f(*color)

@@ -1,7 +1,7 @@
 """``glemu bench``: every scene gives a complete row, and draws in glemu what Mesa draws.
 
 The command runs as users run it, on a tiny window with one frame per scene; the images it
-saves are judged here by glemu.compare's rule, so the benchmark is known to time the right
+saves are judged here by glemu.reference.compare's rule, so the benchmark is known to time the right
 pictures. Timings are never asserted (the machine is shared).
 """
 
@@ -16,9 +16,9 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from glemu.bench.runner import GLEMU, GLEMU_GOURAUD, MESA, format_report
-from glemu.bench.scenes import SCENES
-from glemu.compare import RULE, compare_images
+from glemu.reference.bench.runner import GLEMU, GLEMU_GOURAUD, MESA, format_report
+from glemu.reference.bench.scenes import SCENES
+from glemu.reference.compare import RULE, compare_images
 
 SIZE = 48
 

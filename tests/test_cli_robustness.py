@@ -104,7 +104,7 @@ def _as_user(install: Path, args: list[str], cwd: Path, home: Path, **extra: str
 
 
 def _check_read_only(install: Path, cwd: Path) -> None:
-    probe = "import glemu.files, sys; print(glemu.files.unwritable(sys.argv[1]))"
+    probe = "import glemu.core.files, sys; print(glemu.core.files.unwritable(sys.argv[1]))"
     seen = _as_user(install, ["-c", probe, str(install / "glemu" / "x")], cwd, install)
     assert seen.returncode == 0, seen.stderr  # imports without compiling anything
     if seen.stdout.strip() == "None":
@@ -145,7 +145,7 @@ def test_glemu_compile_fills_the_cache_every_user_reads(install, tmp_path):
     finally:
         _writable(install, False)
     assert filled.returncode == 0, filled.stderr
-    assert str(install / "glemu" / "__pycache__") in filled.stdout
+    assert f"kernels in {install / 'glemu'} (" in filled.stdout
 
     # A user without a home and one with a home of their own draw without compiling:
     # Numba's log has kernels loaded and none saved.
@@ -297,13 +297,13 @@ BAD_COMMANDS = {
     ),
     "--size of nothing": (["render", "--size", "0x10"], "are each 1 to 16384"),
     "--scene without a function": (
-        ["render", "--scene", "glemu.demo"],
-        "glemu render: --scene glemu.demo: give package.module:function, such as "
-        "glemu.demo:draw_demo",
+        ["render", "--scene", "glemu.cli.demo"],
+        "glemu render: --scene glemu.cli.demo: give package.module:function, such as "
+        "glemu.cli.demo:draw_demo",
     ),
     "--scene of no function": (
-        ["render", "--scene", "glemu.demo:nothing"],
-        "glemu.demo has no function nothing; give package.module:function",
+        ["render", "--scene", "glemu.cli.demo:nothing"],
+        "glemu.cli.demo has no function nothing; give package.module:function",
     ),
     "--scene of no module": (
         ["render", "--scene", "no_such_scenes:draw"],
@@ -368,6 +368,6 @@ def test_a_scenes_traceback_has_its_frames_not_glemus(tmp_path):
     assert lines[0] == "Traceback (most recent call last):"
     assert lines[1].endswith('my_scenes.py", line 2, in bad_width')
     # PyOpenGL 4.0's multi-line form of the GLError, its last lines
-    error = lines.index("glemu.errors.GLError: GLError(")
+    error = lines.index("glemu.core.errors.GLError: GLError(")
     assert lines[error + 1] == "\terr = 1281," and lines[-1] == ")"
     assert f"glemu{os.sep}" not in done.stderr

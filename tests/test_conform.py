@@ -15,10 +15,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-import glemu.conform
-from glemu.cli import main
-from glemu.compare import RULE
-from glemu.conform import find_scenes, read_expected_failures, read_png
+import glemu.reference.conform
+from glemu.cli.main import main
+from glemu.reference.compare import RULE
+from glemu.reference.conform import find_scenes, read_expected_failures, read_png
 
 ROOT = Path(__file__).resolve().parent.parent / "conformance"
 SCENES = find_scenes(ROOT)
@@ -82,7 +82,7 @@ def test_references_are_mesa_images_of_the_current_scenes():
         assert "llvmpipe" in record["renderer"] and "Mesa" in record["gl_version"]
         assert record["command"].startswith("glemu conform --update-references")
         assert record["date"]
-        assert record["scene_sha256"] == glemu.conform._sha256(scene.path), (
+        assert record["scene_sha256"] == glemu.reference.conform._sha256(scene.path), (
             f"{scene.name} changed after its reference: glemu conform --update-references"
         )
         assert read_png(png).shape == (record["height"], record["width"], 4)
@@ -236,8 +236,8 @@ def test_references_are_drawn_by_mesa_only(tmp_path, monkeypatch):
     def glemu_must_not_draw(*args, **kwargs):
         raise AssertionError("glemu drew while updating references")
 
-    monkeypatch.setattr(glemu.conform, "ProcessPoolExecutor", glemu_must_not_draw)
-    monkeypatch.setattr(glemu.conform, "render_with_glemu", glemu_must_not_draw)
+    monkeypatch.setattr(glemu.reference.conform, "ProcessPoolExecutor", glemu_must_not_draw)
+    monkeypatch.setattr(glemu.reference.conform, "render_with_glemu", glemu_must_not_draw)
 
     monkeypatch.setenv("GLEMU_NO_MESA", "1")
     status, output, errors = conform("--root", str(tmp_path), "--update-references")

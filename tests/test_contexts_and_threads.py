@@ -18,7 +18,7 @@ import pytest
 import glemu
 import glemu.GL as gl
 import glemu.GLU as glu
-from glemu.errors import GLError
+from glemu.core.errors import GLError
 
 # -- lit scenes drawn in steps -------------------------------------------------------------
 #
@@ -261,7 +261,7 @@ def test_a_second_thread_making_a_context_current_inside_glbegin():
     switch, which is for good, happens here)."""
     code = """
 import threading, numpy as np, glemu, glemu.GL as gl
-from glemu.context import _current
+from glemu.core.context import CURRENT
 
 def draw(switch):
     context = glemu.Context(8, 8)
@@ -269,11 +269,11 @@ def draw(switch):
     gl.glColor3f(1, 0, 0)
     gl.glVertex2f(-1, -1)
     if switch:
-        assert type(_current).__name__ == "_CurrentHolder"
+        assert type(CURRENT).__name__ == "_CurrentHolder"
         other = threading.Thread(target=lambda: glemu.Context(2, 2))
         other.start()
         other.join()
-        assert type(_current).__name__ == "_PerThreadCurrent"
+        assert type(CURRENT).__name__ == "_PerThreadCurrent"
     gl.glVertex2f(3, -1)
     gl.glColor3f(0, 1, 0)
     gl.glVertex2f(-1, 3)
@@ -353,7 +353,7 @@ def test_load_threads_by_contexts_switched_between_and_inside_frames():
     for c, context in enumerate(made):
         with context:
             datas.append(setup(variant_of[c], size))
-    glemu.context.release_current()
+    glemu.core.context.release_current()
     drawn: list[list] = [[] for _ in range(contexts)]
     handed_on = threading.Barrier(threads)
 
@@ -375,7 +375,7 @@ def test_load_threads_by_contexts_switched_between_and_inside_frames():
                         if next(steps_c, StopIteration) is StopIteration:
                             busy.remove((c, steps_c))
                             drawn[c].append(made[c].read_rgba())
-            glemu.context.release_current()
+            glemu.core.context.release_current()
             handed_on.wait()
 
     run_threads(work, threads)
@@ -399,7 +399,7 @@ def test_resident_memory_stays_flat_over_frames_of_the_geometry_scene():
     after warm-up, resident memory stops growing (no cache or pool grows per frame).
     1,000 frames at 512 x 512 (46 s) measured 234.2 MB after 50 frames, 234.3 MB after
     1,000 (the note of issue 17); here fewer, smaller ones."""
-    from glemu.bench.scenes import geometry
+    from glemu.reference.bench.scenes import geometry
 
     glemu.Context(96, 96).make_current()
     draw = geometry(gl, glu, None, 96, 96)

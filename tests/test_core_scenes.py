@@ -1,4 +1,4 @@
-"""Core pipeline scenes against Mesa, by the one rule of glemu.compare."""
+"""Core pipeline scenes against Mesa, by the one rule of glemu.reference.compare."""
 
 from __future__ import annotations
 

@@ -1,7 +1,7 @@
 """The corpus: real legacy PyOpenGL programs, kept unchanged in tests/programs/corpus/ with
 their licences and listed in its corpus.toml (with glemu's own ``convention_*`` programs),
 each run under ``glemu run`` and under real PyOpenGL + freeglut on Mesa (llvmpipe on a
-virtual X display) and compared frame for frame by glemu.compare's rule.
+virtual X display) and compared frame for frame by glemu.reference.compare's rule.
 
 A program that stops on something glemu lacks, or on a PyOpenGL convention glemu does not
 follow yet, is an expected failure (strict): the manifest names where it stops (``fails``:
@@ -26,7 +26,7 @@ import pytest
 from PIL import Image
 from xvfb import Xvfb
 
-from glemu.compare import RULE, compare_images
+from glemu.reference.compare import RULE, compare_images
 
 tomllib = pytest.importorskip("tomllib")  # Python 3.11+
 
@@ -55,7 +55,7 @@ if clock:
 
 # ``glemu run`` with its arguments
 GLEMU = f"""{SETUP}
-from glemu.cli import main
+from glemu.cli.main import main
 sys.exit(main(sys.argv[1:]))
 """
 

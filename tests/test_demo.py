@@ -11,7 +11,7 @@ from PIL import Image
 
 
 def test_demo_scene_matches_mesa(mesa):
-    assert_matches_mesa(mesa, "glemu.demo:draw_demo", 512, 384)
+    assert_matches_mesa(mesa, "glemu.cli.demo:draw_demo", 512, 384)
 
 
 def test_glemu_render_writes_the_demo_png(tmp_path):

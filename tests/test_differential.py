@@ -17,8 +17,8 @@ from differential.tracking import scopes
 from differential.values import Data
 
 import glemu.api.queries as queries
-from glemu import enums as E
-from glemu.mesa import MesaRenderer, MesaUnavailable
+from glemu.core import enums as E
+from glemu.reference.mesa import MesaRenderer, MesaUnavailable
 
 CI_SEQUENCES, CI_CALLS, CI_SEED = 2000, 50, 20240
 

@@ -23,8 +23,8 @@ from conventions_calls import observe_error
 
 import glemu
 import glemu.GL as gl
-from glemu import enums as E
-from glemu.errors import GLError
+from glemu.core import enums as E
+from glemu.core.errors import GLError
 
 _PLANE = (1.0, 2.0, 3.0, 4.0)
 

@@ -28,7 +28,7 @@ from scenes_glu import (
 
 import glemu
 import glemu.GLU as glu
-from glemu import enums as E
+from glemu.core import enums as E
 from glemu.GLU import quadrics
 
 _SHAPE_FUNCTIONS = {

@@ -16,7 +16,7 @@ from xvfb import Xvfb
 
 import glemu.GL as gl
 import glemu.GLUT as glut
-from glemu.errors import NullFunctionError
+from glemu.core.errors import NullFunctionError
 from glemu.GLUT import _shapes
 
 HERE = Path(__file__).resolve().parent

@@ -135,11 +135,11 @@ def test_non_finite_matrices_raise_no_warnings():
 
 
 def test_waiting_batches_are_bounded():
-    """Triangle batches wait to be drawn together (glemu.pipeline), but a program that never
-    reads back does not make them pile up: past MAX_DEFERRED_VERTICES they are drawn."""
+    """Triangle batches wait to be drawn together (glemu.primitive.deferred), but a program
+    that never reads back does not make them pile up: past MAX_DEFERRED_VERTICES they are drawn."""
     import glemu
     from glemu import GL as gl
-    from glemu.pipeline import MAX_DEFERRED_VERTICES
+    from glemu.primitive.deferred import MAX_DEFERRED_VERTICES
 
     context = glemu.Context(8, 8)
     context.make_current()

@@ -12,7 +12,7 @@ from conftest import assert_same_observations, run_glemu
 
 import glemu
 import glemu.GL as gl
-from glemu.batch import VertexBatch
+from glemu.vertex.batch import VertexBatch
 
 # -- probes, run by glemu and by Mesa -----------------------------------------------------
 
@@ -220,7 +220,7 @@ def _three_triangles(bad_middle=False, read_between=False):
 
 def test_the_programs_primitives_wait_together_and_draw_as_one_by_one():
     image, waiting, _ = _three_triangles()
-    assert waiting == 1  # one run (pipeline.ImmediateRun), drawn once
+    assert waiting == 1  # one run (primitive.runs.ImmediateRun), drawn once
     one_by_one, _, _ = _three_triangles(read_between=True)
     assert np.array_equal(image, one_by_one)
     assert {tuple(image[8, x]) for x in (1, 6, 11)} == {(255, 0, 0), (0, 255, 0), (0, 0, 255)}
@@ -242,7 +242,7 @@ def test_the_hot_path_without_a_current_context_raises():
     """glVertex & co. read the current context's sink from ``context._current``: with no
     context current (as after GLUT destroys the current window) they raise as every
     other call does, and a context made current again takes vertices."""
-    from glemu.context import release_current
+    from glemu.core.context import release_current
 
     release_current()
     for call in (lambda: gl.glVertex3f(1, 2, 3), lambda: gl.glNormal3f(0, 0, 1)):

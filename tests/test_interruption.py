@@ -21,8 +21,8 @@ from test_contexts_and_threads import STRIPS
 import glemu
 import glemu.GL as gl
 import glemu.GLU as glu
-from glemu.errors import GLError
-from glemu.pipeline import ImmediateRun
+from glemu.core.errors import GLError
+from glemu.primitive.runs import ImmediateRun
 
 SIZE = 40
 GLEMU = str(Path(glemu.__file__).parent)
@@ -129,18 +129,18 @@ def fresh_frame(index: int, draw=draw_frame) -> np.ndarray:  # noqa: ANN001
 def assert_consistent(context: glemu.Context, inside: bool = False) -> None:
     """glemu's own bookkeeping agrees with itself (what an exception must not tear), and
     the context is inside glBegin only if ``inside``."""
-    from glemu.context import _current
+    from glemu.core.context import CURRENT
 
     if inside and context.primitive_mode is not None:
         run = context.open_run
         assert run is not None and context.batch is run.batch
-        assert context.vertex_sink is run.batch and _current.sink is run.batch
+        assert context.vertex_sink is run.batch and CURRENT.sink is run.batch
         gl.glEnd()  # the program's, as GL needs it
     assert context.primitive_mode is None, "inside glBegin after the program's glEnd"
     with pytest.raises(GLError):  # PyOpenGL's idea of being inside glBegin agrees: raised
         gl.glEnable(0x1234)
     assert context.open_run is None and context.batch is None
-    assert context.vertex_sink is None and _current.sink is None
+    assert context.vertex_sink is None and CURRENT.sink is None
     assert context.list_depth == 0
     waiting = 0
     for entry in context.deferred_batches:
@@ -151,12 +151,12 @@ def assert_consistent(context: glemu.Context, inside: bool = False) -> None:
             assert not batch.positions, "vertices not converted outside glBegin/glEnd"
             waiting += entry.vertices
         else:
-            modes, counts, vertices, materials, _, modelviews, elements = entry
-            assert len(modes) == len(counts)
-            drawn = sum(counts) if elements is None else len(vertices)
-            assert drawn == len(vertices) == sum(n for n, _ in materials)
-            assert sum(n for n, _ in modelviews) == len(vertices)
-            waiting += len(vertices)
+            assert len(entry.modes) == len(entry.counts)
+            vertices = len(entry.vertices)
+            drawn = sum(entry.counts) if entry.elements is None else vertices
+            assert drawn == vertices == sum(n for n, _ in entry.materials)
+            assert sum(n for n, _ in entry.modelviews) == vertices
+            waiting += vertices
     assert context.deferred_vertices == waiting
 
 

@@ -61,7 +61,7 @@ def test_power_agrees_with_libm():
     import numba
     import numpy as np
 
-    from glemu.lighting import _power
+    from glemu.vertex.lighting import _power
 
     @numba.njit(error_model="numpy")
     def powers(bases, exponents):

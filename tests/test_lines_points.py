@@ -1,4 +1,4 @@
-"""Points and lines against Mesa, by the one rule of glemu.compare; glLineWidth and
+"""Points and lines against Mesa, by the one rule of glemu.reference.compare; glLineWidth and
 glPointSize errors and read-back against Mesa; images independent of the band count."""
 
 from __future__ import annotations
@@ -8,7 +8,7 @@ import pytest
 from conftest import assert_matches_mesa, assert_same_observations, render_with_bands, run_glemu
 from scenes_lines import SCENES
 
-from glemu import raster_lines
+from glemu.raster import lines as raster_lines
 
 
 @pytest.mark.parametrize("name", sorted(SCENES))

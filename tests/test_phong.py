@@ -12,8 +12,8 @@ from conftest import render_glemu
 
 import glemu
 import glemu.GL as gl
-from glemu.compare import compare_images
-from glemu.mesa import resolve_scene
+from glemu.reference.compare import compare_images
+from glemu.reference.scenes import resolve_scene
 
 
 def _render(scene: str, shading: str | None, size: int = 96) -> np.ndarray:

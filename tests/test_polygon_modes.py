@@ -1,5 +1,5 @@
 """Stipples, polygon modes with edge flags, polygon offset, user clip planes and the scissor
-test against Mesa, by the one rule of glemu.compare; their state (initial values, errors,
+test against Mesa, by the one rule of glemu.reference.compare; their state (initial values, errors,
 glGet, glPushAttrib) against Mesa; where glemu follows the specification instead; images
 independent of the band count."""
 

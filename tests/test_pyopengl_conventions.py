@@ -9,7 +9,7 @@ import pytest
 
 import glemu
 import glemu.GL as gl
-from glemu.errors import GLError, NullFunctionError
+from glemu.core.errors import GLError, NullFunctionError
 
 
 @pytest.fixture
@@ -102,7 +102,7 @@ def test_unimplemented_commands_are_false_and_name_themselves(context):
 
 
 def test_every_gl1_command_is_present_by_name():
-    from glemu.enums import COMMANDS
+    from glemu.core.enums import COMMANDS
 
     missing = [name for name in COMMANDS if not hasattr(gl, name)]
     assert missing == []
@@ -158,7 +158,7 @@ def test_save_png_and_read_rgb(context, tmp_path):
 @pytest.mark.parametrize("size", [2, 3, 4])
 def test_every_glvertex_form_gives_the_same_vertex(context, size, suffix):
     """glVertex{2,3,4}{s,i,f,d}[v] all fill (x, y, z, w) with z = 0, w = 1 as needed."""
-    from glemu.batch import VertexBatch
+    from glemu.vertex.batch import VertexBatch
 
     values = (3, -2, 5, 2)[:size]
     expected = list(values) + [0.0, 1.0][size - 2 :] if size < 4 else list(values)

@@ -14,7 +14,7 @@ import pytest
 from PIL import Image
 from xvfb import Xvfb
 
-from glemu.compare import RULE, compare_images
+from glemu.reference.compare import RULE, compare_images
 
 HERE = Path(__file__).resolve().parent
 PROGRAMS = HERE / "programs"

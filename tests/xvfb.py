@@ -1,5 +1,5 @@
-"""The tests' virtual X display: :mod:`glemu.xvfb`, which ``glemu conform`` uses too."""
+"""The tests' virtual X display: :mod:`glemu.reference.xvfb`, which ``glemu conform`` uses too."""
 
-from glemu.xvfb import SCREEN, Xvfb
+from glemu.reference.xvfb import SCREEN, Xvfb
 
 __all__ = ["SCREEN", "Xvfb"]

@@ -6,7 +6,7 @@ For each fast form (glVertex3f, glNormal3f, glColor3ub, glVertex3fv with a tuple
 times N calls between glBegin and glEnd (and the attribute forms also outside them, where
 PyOpenGL's ERROR_CHECKING calls glGetError after each) and prints ns per call: the loop's
 time minus the same loop without the call, the median of R repetitions. The same function
-runs in glemu (this process) and in PyOpenGL on OSMesa (glemu.mesa's worker process, with
+runs in glemu (this process) and in PyOpenGL on OSMesa (glemu.reference.mesa's worker process, with
 PyOpenGL's default ERROR_CHECKING). Then a whole immediate-mode frame (T lit triangles, a
 glNormal3f and a glVertex3f per vertex) in both, and VertexBatch.resolve for 100k vertices
 with a normal each. A measurement, not a test: the machine is shared and noisy.
@@ -151,8 +151,8 @@ def frame(gl) -> dict:
 
 def resolve_times(vertices: int = 100_000) -> dict:
     """VertexBatch.resolve and freeze for ``vertices`` vertices with a normal each."""
-    from glemu.batch import VertexBatch
-    from glemu.state import CurrentState
+    from glemu.core.state import CurrentState
+    from glemu.vertex.batch import VertexBatch
 
     rng = np.random.default_rng(3)
     positions = rng.random((vertices, 3)).tolist()
@@ -195,7 +195,7 @@ def main() -> None:
     sys.path.insert(0, str(Path(__file__).parent))
     import glemu
     import glemu.GL
-    from glemu.mesa import MesaRenderer
+    from glemu.reference.mesa import MesaRenderer
 
     glemu.Context(16, 16).make_current()
     ours = calls(glemu.GL)

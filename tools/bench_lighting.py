@@ -2,7 +2,7 @@
 
     python3 tools/bench_lighting.py [--vertices N] [--frames F]
 
-The same scene function runs in glemu (this process) and in Mesa (glemu.mesa's worker
+The same scene function runs in glemu (this process) and in Mesa (glemu.reference.mesa's worker
 process): a sphere of N vertices as a vertex array (positions and normals), lit by 1 and
 by 8 lights (directional, point with attenuation, spots, all specular), drawn into a
 small window so that the time is the vertex stage's. Each prints the median time per frame
@@ -99,7 +99,7 @@ def main() -> None:
     sys.path.insert(0, str(Path(__file__).parent))
     import glemu
     import glemu.GL
-    from glemu.mesa import MesaRenderer
+    from glemu.reference.mesa import MesaRenderer
 
     print(f"{'scene':<14} {'vertices':>9} {'glemu Mvert/s':>14} {'Mesa Mvert/s':>13} {'ratio':>7}")
     with MesaRenderer() as mesa:

@@ -1,4 +1,4 @@
-"""Generate ``glemu/enums.py`` from the Khronos OpenGL registry (``gl.xml``).
+"""Generate ``glemu/core/enums.py`` from the Khronos OpenGL registry (``gl.xml``).
 
 Collects every enum named in a ``<require>`` of the ``<feature api="gl">`` blocks for
 GL 1.0 through 1.5, plus those of the extensions in ``EXTENSIONS``.  ``<remove>``
@@ -24,7 +24,7 @@ EXTENSIONS = ["GL_WIN_phong_shading"]
 VERSIONS = ["1.0", "1.1", "1.2", "1.3", "1.4", "1.5"]
 API = "gl"
 REPO_ROOT = Path(__file__).resolve().parent.parent
-DEFAULT_OUT = REPO_ROOT / "glemu" / "enums.py"
+DEFAULT_OUT = REPO_ROOT / "glemu" / "core" / "enums.py"
 
 
 def default_xml() -> tuple[Path, str]:
@@ -134,7 +134,7 @@ def render(xml_path: Path, origin: str, command: str) -> str:
         *(f'    "{name}",' for name in commands),
         ")",
         "",
-        "# The GL_ constants only: what `from glemu.enums import *` gives.",
+        "# The GL_ constants only: what `from glemu.core.enums import *` gives.",
         "__all__ = [",
         *(f'    "{name}",' for name in exported),
         "]",

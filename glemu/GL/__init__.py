@@ -20,7 +20,6 @@ from typing import Any
 
 import numpy as np
 
-from .. import enums as _enums
 from ..api import arrays as _arrays
 from ..api import attrib as _attrib
 from ..api import buffers as _buffers
@@ -36,8 +35,10 @@ from ..api.command import gl_command as _gl_command
 from ..api.convert import Signature as _Signature
 from ..api.convert import array_shape as _array_shape
 from ..api.convert import c_array as _c_array
-from ..enums import *
-from ..errors import Error, GLError, NullFunctionError  # noqa: F401 - exported, as PyOpenGL does
+from ..core import enums as _enums
+from ..core.enums import *
+from ..core.errors import Error, GLError, NullFunctionError  # noqa: F401 - exported, as PyOpenGL does
+from ..core.errors import Unimplemented as _Unimplemented
 from ..pyopengl import constants as _constants
 
 # -- the entry points --------------------------------------------------------------------
@@ -436,23 +437,6 @@ globals().update({n: getattr(_constants, n) for n in _constants.TYPES if n not i
 
 
 # -- everything else of GL 1.x: present by name, false, and an error when called --------
-
-
-class _Unimplemented:
-    """A GL command glemu does not implement: false (so probing programs take the other
-    branch), and a NullFunctionError that names it when called."""
-
-    def __init__(self, name: str) -> None:
-        self.__name__ = name
-
-    def __bool__(self) -> bool:
-        return False
-
-    def __call__(self, *args: Any, **kwargs: Any) -> Any:
-        raise NullFunctionError(f"{self.__name__} is not implemented by glemu yet")
-
-    def __repr__(self) -> str:
-        return f"<unimplemented GL command {self.__name__}>"
 
 
 # PyOpenGL's own names over commands glemu does not implement: its aliases and typed forms.

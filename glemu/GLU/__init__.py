@@ -17,7 +17,7 @@ from collections.abc import Callable
 from typing import Any
 
 from .. import GL as _GL
-from ..errors import Error, GLError, NullFunctionError  # noqa: F401 - re-exported, as PyOpenGL's
+from ..core.errors import Error, GLError, NullFunctionError, Unimplemented  # noqa: F401 - re-exported, as PyOpenGL's
 from ..GL import GLboolean, GLdouble, GLenum, GLfloat, GLint, GLsizei, GLubyte, GLvoid  # noqa: F401
 from . import projection as _projection
 from . import quadrics as _quadrics
@@ -224,20 +224,10 @@ def gluPartialDisk(
 # -- the rest of GLU 1.3: present by name, false, and an error when called --------------
 
 
-class _Unimplemented:
+class _Unimplemented(Unimplemented):
     """A GLU function glemu does not implement: false, and NullFunctionError when called."""
 
-    def __init__(self, name: str) -> None:
-        self.__name__ = name
-
-    def __bool__(self) -> bool:
-        return False
-
-    def __call__(self, *args: Any, **kwargs: Any) -> Any:
-        raise NullFunctionError(f"{self.__name__} is not implemented by glemu yet")
-
-    def __repr__(self) -> str:
-        return f"<unimplemented GLU function {self.__name__}>"
+    kind = "GLU function"
 
 
 for _name in (

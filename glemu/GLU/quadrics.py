@@ -23,7 +23,7 @@ from typing import Any
 
 import numpy as np
 
-from .. import enums as E
+from ..core import enums as E
 from .constants import (
     GLU_ERROR,
     GLU_FILL,

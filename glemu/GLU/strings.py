@@ -2,8 +2,8 @@
 
 from __future__ import annotations
 
-from .. import enums as E
-from ..errors import GLError
+from ..core import enums as E
+from ..core.errors import GLError
 from .constants import (
     GLU_EXTENSIONS,
     GLU_INCOMPATIBLE_GL_VERSION,

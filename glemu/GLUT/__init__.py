@@ -15,13 +15,12 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import Any
 
-from ..GL import _Unimplemented as _GLUnimplemented
+from ..core.errors import GLUTError, Unimplemented
 from . import _shapes
 from ._api import *
 from ._api import CALLBACK_SETTERS
 from ._session import (
     SESSION,
-    GLUTError,
     KeyEvent,
     Policy,
     ProgramStopped,
@@ -173,11 +172,10 @@ for _font in (
     globals()[f"GLUT_{_font}"] = Font(f"GLUT_{_font}")
 
 
-class _Unimplemented(_GLUnimplemented):
+class _Unimplemented(Unimplemented):
     """A GLUT command glemu does not implement: false, and an error naming it when called."""
 
-    def __repr__(self) -> str:
-        return f"<unimplemented GLUT command {self.__name__}>"
+    kind = "GLUT command"
 
 
 # PyOpenGL's OpenGL.GLUT names that glemu has no implementation of.

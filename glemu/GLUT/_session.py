@@ -25,17 +25,14 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
-from ..context import Context, release_current
+from ..core.context import Context, release_current
+from ..core.errors import GLUTError
 from . import constants as C
 
 SCREEN_SIZE = (1280, 1024)  # what glutGet(GLUT_SCREEN_WIDTH/HEIGHT) reports
 SCREEN_MM = (339, 271)  # the same at 96 dpi
 FREEGLUT_VERSION = 30400  # glutGet(GLUT_VERSION): freeglut 3.4.0
 GLUT_VERSION = 0x01FC  # freeglut_ext.h; PyOpenGL does not export it
-
-
-class GLUTError(RuntimeError):
-    """A GLUT call that freeglut rejects with a fatal error (freeglut exits there)."""
 
 
 class ProgramStopped(BaseException):  # noqa: N818 - a stop, not an error of the program

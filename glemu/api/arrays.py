@@ -9,27 +9,21 @@ is compiled.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
 
-from .. import enums as E
-from ..batch import ATTRIBUTES, Vertices, constant, values_key
-from ..context import Context, current_context
-from ..pipeline import draw, draw_indexed
-from ..primitives import TRIANGLE_MODES
-from ..state import ClientArray
-from .command import (
-    Command,
-    compile_error,
-    compile_into_primitives,
-    gl_command,
-    validate_state,
-)
+from ..core import enums as E
+from ..core.context import Context, current_context
+from ..core.state import ClientArray
+from ..primitive.assembly import TRIANGLE_MODES
+from ..vertex.batch import ATTRIBUTES
+from .command import compile_error, compile_into_primitives, gl_command
 from .convert import GL_DTYPES, Signature, c_array, floats
 from .flush import flush_current
-from .vertex import PRIMITIVE_MODES, VARIANTS, edge_flag_value
+from .list_ops import DRAW_COMPILED, PRIMITIVE_MODES, CompiledDraw, draw_vertices, vertices_of
+from .ops import validate_state
+from .vertex import VARIANTS, edge_flag_value
 
 _INTEGER_TYPES = (
     E.GL_BYTE,
@@ -193,29 +187,6 @@ def fetch_arrays(ctx: Context, indices: np.ndarray) -> dict[str, np.ndarray | No
     return fetched
 
 
-def _vertices(fetched: dict[str, np.ndarray | None], current: dict[str, tuple]) -> Vertices:
-    """The fetched vertices, with the current value (a read-only constant) of each
-    attribute whose array is disabled."""
-    n = len(fetched["positions"])  # type: ignore[arg-type]
-    per_vertex = {
-        name: fetched[name] if fetched[name] is not None else constant(current[name], n)
-        for name, _ in ATTRIBUTES
-    }
-    return Vertices(positions=fetched["positions"], **per_vertex)
-
-
-def _draw_vertices(
-    ctx: Context, mode: int, vertices: Vertices, elements: np.ndarray | None
-) -> None:
-    """Draw ``vertices``, or with ``elements`` the ones at those indices."""
-    if not len(vertices):
-        return
-    if elements is None:
-        draw(ctx, mode, vertices)
-    else:
-        draw_indexed(ctx, mode, vertices, elements)
-
-
 def _distinct(mode: int, indices: np.ndarray) -> tuple[np.ndarray, np.ndarray | None]:
     """The array elements a draw reads, and the index of each of ``indices`` among them
     (None: they are ``indices`` themselves). Triangles that share elements (glDrawElements'
@@ -226,51 +197,6 @@ def _distinct(mode: int, indices: np.ndarray) -> tuple[np.ndarray, np.ndarray | 
     if len(distinct) == len(indices):
         return indices, None
     return distinct, elements.reshape(-1)
-
-
-@dataclass(frozen=True)
-class CompiledDraw:
-    """What a display list records for glDrawArrays / glDrawElements: the data, already
-    read, and the values the enabled arrays' last and first elements give. vbo_save stores
-    the draw as glArrayElement calls, so the last element's values are current after it
-    (and the next primitive's vertices take them); a line loop last in vbo_save's store is
-    closed by a copy of its first vertex (``convert_line_loop_to_strip``), whose values
-    are then current (measured)."""
-
-    mode: int
-    fetched: dict[str, np.ndarray | None]
-    elements: np.ndarray | None  # see _distinct
-    last_values: dict[str, tuple]
-    first_values: dict[str, tuple]
-    # The last (key, Vertices) of ``vertices``.
-    _cache: dict = field(default_factory=dict, compare=False, repr=False)
-
-    def vertices(self, current: dict[str, tuple]) -> Vertices:
-        """The draw's vertices under the ``current`` values; the same Vertices again for
-        the same values of the attributes its arrays do not give (a list called every frame
-        then draws the same batches, whose joined vertices the pipeline keeps)."""
-        taken = tuple(name for name, _ in ATTRIBUTES if self.fetched[name] is None)
-        key = values_key(current, taken)
-        cached = self._cache.get("vertices")
-        if cached is None or cached[0] != key:
-            cached = self._cache["vertices"] = key, _vertices(self.fetched, current)
-        return cached[1]
-
-    @property
-    def vertex_count(self) -> int:
-        """The vertices the draw gives (its elements)."""
-        if self.elements is not None:
-            return len(self.elements)
-        return len(self.fetched["positions"])  # type: ignore[arg-type]
-
-
-def _draw_compiled(ctx: Context, draw: CompiledDraw) -> None:
-    _draw_vertices(ctx, draw.mode, draw.vertices(ctx.current_values()), draw.elements)
-    for name, values in draw.last_values.items():
-        setattr(ctx.current, name, values)
-
-
-DRAW_COMPILED = Command("vertex arrays", _draw_compiled, allowed_in_begin=False)
 
 
 def _draw_error(ctx: Context, mode: int, count: int, kind: int = E.GL_UNSIGNED_INT) -> int:
@@ -317,7 +243,7 @@ def _draw_indices(ctx: Context, mode: int, indices: np.ndarray, indexed: bool) -
     distinct, elements = _distinct(mode, indices) if indexed else (indices, None)
     fetched = fetch_arrays(ctx, distinct)
     if ctx.compiling is None:
-        _draw_vertices(ctx, mode, _vertices(fetched, ctx.current_values()), elements)
+        draw_vertices(ctx, mode, vertices_of(fetched, ctx.current_values()), elements)
         return
     last_values, first_values = {}, {}
     if len(indices):

@@ -12,9 +12,9 @@ from typing import Any
 
 import numpy as np
 
-from .. import enums as E
-from .. import state as S
-from ..context import Context
+from ..core import enums as E
+from ..core import state as S
+from ..core.context import Context
 from .command import gl_command
 from .flush import flush_current
 

@@ -6,11 +6,12 @@ from typing import Any
 
 import numpy as np
 
-from .. import enums as E
-from ..context import Context
-from ..framebuffer import DEPTH_MAX, depth_to_unorm24, float_to_unorm8
-from .command import gl_command, validate_state
+from ..core import enums as E
+from ..core.context import Context
+from ..framebuffer.buffers import DEPTH_MAX, depth_to_unorm24, float_to_unorm8
+from .command import gl_command
 from .convert import GL_DTYPES
+from .ops import validate_state
 
 _CLEAR_BITS = (
     E.GL_COLOR_BUFFER_BIT | E.GL_DEPTH_BUFFER_BIT | E.GL_STENCIL_BUFFER_BIT | E.GL_ACCUM_BUFFER_BIT

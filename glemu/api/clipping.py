@@ -4,17 +4,18 @@ A plane is stored in eye space, multiplied by the inverse of the modelview curre
 call as Mesa does it (``_mesa_transform_vector`` in GLfloat, by the inverse Mesa's matrix
 analysis keeps: ``matrices.analysed_inverse``, the identity for a matrix it finds
 singular); the pipeline takes it to clip space with the projection's inverse when it draws
-(``clip_space_planes``).
+(``primitive.clip.clip_space_planes``).
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from .. import enums as E
-from .. import matrices as M
-from .. import state as S
-from ..context import Context
+from ..core import enums as E
+from ..core import state as S
+from ..core.context import Context
+from ..primitive.clip import row_times_matrix
+from ..vertex import matrices as M
 from .command import gl_command
 
 
@@ -24,14 +25,6 @@ def _plane_index(ctx: Context, plane: int) -> int | None:
         ctx.set_error(E.GL_INVALID_ENUM)
         return None
     return index
-
-
-def row_times_matrix(plane: np.ndarray, matrix: np.ndarray) -> np.ndarray:
-    """plane^T M in float32, summed left to right as Mesa's _mesa_transform_vector does."""
-    p = plane.astype(np.float32)
-    m = matrix.astype(np.float32)
-    with np.errstate(all="ignore"):
-        return ((p[0] * m[0] + p[1] * m[1]) + p[2] * m[2]) + p[3] * m[3]
 
 
 @gl_command("glClipPlane", "enum double[4]")
@@ -57,19 +50,3 @@ def get_clip_plane(ctx: Context, plane: int) -> np.ndarray | None:
     if index is None:
         return None
     return np.array(ctx.transform.clip_planes[index], np.float64)
-
-
-_NO_PLANES = np.empty((0, 4))
-_NO_PLANES.flags.writeable = False
-
-
-def clip_space_planes(ctx: Context, projection: M.Matrix) -> np.ndarray:
-    """(k, 4) the enabled planes, in index order, in clip space: the eye plane times Mesa's
-    inverse of the projection the primitives were given (its _ClipUserPlane)."""
-    inverse = M.analysed_inverse(projection)
-    planes = [
-        row_times_matrix(np.array(plane), inverse)
-        for i, plane in enumerate(ctx.transform.clip_planes)
-        if ctx.enabled[E.GL_CLIP_PLANE0 + i]
-    ]
-    return np.array(planes, np.float64).reshape(-1, 4) if planes else _NO_PLANES

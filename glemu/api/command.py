@@ -3,7 +3,7 @@
 ``gl_command`` turns an implementation ``impl(ctx, *args)`` into a public entry point. The
 entry converts its arguments to plain values (copies, so a display list keeps what it was
 given), then records them into the display list being compiled or executes them, and
-afterwards raises :class:`~glemu.errors.GLError` as PyOpenGL does when the error flag is set
+afterwards raises :class:`~glemu.core.errors.GLError` as PyOpenGL does when the error flag is set
 (never between glBegin and glEnd, where PyOpenGL does not call glGetError either).
 Display lists replay the same ``Command`` objects, so they are not a second implementation
 of the API (TinyGL's op table is the model).
@@ -16,12 +16,13 @@ from collections.abc import Callable
 from threading import get_ident
 from typing import Any
 
-from .. import enums as E
-from .. import matrices as M
-from ..batch import Segment
-from ..context import Context, _current, current_context
-from ..errors import GLError
+from ..core import enums as E
+from ..core.context import CURRENT, Context, current_context
+from ..core.errors import GLError
+from ..vertex.batch import Segment
 from .convert import Signature
+from .list_ops import APPEND_SEGMENT, DRAW_COMPILED, PRIMITIVE_MODES
+from .ops import Command
 
 
 class Settings:
@@ -40,77 +41,6 @@ class _Calls(threading.local):
 
 
 _calls = _Calls()
-
-
-# The commands that leave triangle batches waiting to be drawn together (Context.
-# deferred_batches): they change no state a waiting batch is drawn with. Matrices and
-# materials are kept with each batch (pipeline.draw), so matrix commands and glMaterial
-# wait too; a list's own commands finish the drawing themselves when they must. Every other
-# command may change state, so the waiting batches are drawn first.
-_KEEP_BATCHES_WAITING = frozenset(
-    {
-        "glBegin",
-        "glEnd",
-        "vertices",
-        "vertex arrays",
-        "batch run",
-        "store without current update",
-        "glDrawArrays",
-        "glDrawElements",
-        "glCallList",
-        "glCallLists",
-        "glMaterial",
-        "glMatrixMode",
-        "glLoadIdentity",
-        "glPushMatrix",
-        "glPopMatrix",
-        "glFrustum",
-        "glOrtho",
-        *(
-            f"gl{stem}{suffix}"
-            for stem in ("LoadMatrix", "MultMatrix", "Translate", "Scale", "Rotate")
-            for suffix in "fd"
-        ),
-    }
-)
-
-
-# The commands that begin with Mesa's state validation whatever their arguments (a glBegin,
-# and a list's primitives and arrays played back); glDrawArrays, glDrawElements and
-# glReadPixels call validate_state themselves, where Mesa does (glClear does not).
-_VALIDATE_STATE = frozenset({"glBegin", "glRect", "vertex arrays", "batch run"})
-
-
-def validate_state(ctx: Context) -> None:
-    """What Mesa's state validation (``_mesa_update_state``) does that can be seen: it
-    analyses the matrix on top of each stack (matrices.analyse)."""
-    for stack in ctx.stacks.values():
-        top = stack[-1]
-        if top.mesa_flags & M.DIRTY:  # (analyse does nothing to a clean matrix)
-            M.analyse(top)
-
-
-class Command:
-    """One GL command: its name, implementation and where it may be called."""
-
-    __slots__ = ("name", "impl", "allowed_in_begin", "keeps_batches_waiting", "validates")
-
-    def __init__(self, name: str, impl: Callable[..., Any], allowed_in_begin: bool) -> None:
-        self.name = name
-        self.impl = impl
-        self.allowed_in_begin = allowed_in_begin
-        self.keeps_batches_waiting = name in _KEEP_BATCHES_WAITING
-        self.validates = name in _VALIDATE_STATE
-
-    def execute(self, ctx: Context, args: tuple) -> Any:
-        if ctx.deferred_batches and not self.keeps_batches_waiting:
-            ctx.finish_drawing()
-        if ctx.primitive_mode is not None and not self.allowed_in_begin:
-            ctx.set_error(E.GL_INVALID_OPERATION)
-            return None
-        if self.validates:
-            validate_state(ctx)
-        return self.impl(ctx, *args)
 
 
 class CompilingList(list):
@@ -163,8 +93,6 @@ def compile_into_primitives(ctx: Context, command: Command, args: tuple) -> None
 
 
 def _opens_primitive(command: Command, args: tuple) -> bool:
-    from .vertex import PRIMITIVE_MODES
-
     return command.name == "glBegin" and args[0] in PRIMITIVE_MODES
 
 
@@ -176,9 +104,6 @@ def _keep_values_up_to_the_last_vertex(ops: CompilingList, start: int) -> None:
     primitives without vertices none (Mesa 22.3, measured). A value given after a vertex
     still reaches the vertices of the next primitive, or of a draw (whose own vertices
     carry the values they had when it was compiled)."""
-    from .arrays import DRAW_COMPILED
-    from .vertex import APPEND_SEGMENT
-
     for i in range(len(ops) - 1, start - 1, -1):  # back to the segment of the last vertex
         command, args = ops[i]
         if command is DRAW_COMPILED and args[0].vertex_count:
@@ -204,8 +129,6 @@ def run_compiled_primitives(ctx: Context) -> None:
     them): their values after the last vertex are dropped, GL_COMPILE_AND_EXECUTE
     executes them (one without vertices only for its values), and when the last one
     begun is a draw they become one op that leaves the current values as they were."""
-    from .arrays import DRAW_COMPILED
-
     ops: CompilingList = ctx.compiling  # type: ignore[assignment]
     start, ops.unexecuted = ops.unexecuted, None
     if start is None:
@@ -222,8 +145,6 @@ def run_compiled_primitives(ctx: Context) -> None:
 def _last_begun(run: list) -> int | None:
     """The index of the last primitive begun in a run of the list's primitives (its
     glBegin, or a draw), which decides what vbo_save makes of the run's end."""
-    from .arrays import DRAW_COMPILED
-
     begun = [i for i, (c, _) in enumerate(run) if c is DRAW_COMPILED or c.name == "glBegin"]
     return begun[-1] if begun else None
 
@@ -232,9 +153,6 @@ def _execute_primitives(ctx: Context, run: list, last: int | None) -> None:
     """GL_COMPILE_AND_EXECUTE's part of a flush: vbo_save executes its store by calling
     glBegin, the attributes and glVertex of each primitive, and glEnd (a draw's too);
     ``last`` is the run's ``_last_begun``."""
-    from .arrays import DRAW_COMPILED
-    from .vertex import APPEND_SEGMENT
-
     primitive: list = []
     for i, (command, args) in enumerate(run):
         if command is RECORDED_ERROR:
@@ -268,8 +186,6 @@ def _execute_primitives(ctx: Context, run: list, last: int | None) -> None:
 def _first_vertex_values(ctx: Context, primitive: list) -> dict[str, tuple]:
     """The attribute values the first vertex of a list primitive takes (the current ones
     for those not given before it), as the primitive's ops are about to run."""
-    from .vertex import APPEND_SEGMENT
-
     values = ctx.current_values()
     for command, args in primitive:
         if command is not APPEND_SEGMENT:
@@ -314,8 +230,6 @@ def flush_list_vertices(ctx: Context) -> None:
         return
     segment = pending.freeze()
     if len(segment.positions) or any(len(at) for at, _ in segment.events.values()):
-        from .vertex import APPEND_SEGMENT
-
         inside = ops.primitive_open
         if not inside:
             run_compiled_primitives(ctx)
@@ -388,13 +302,13 @@ def run_command(ctx: Context, command: Command, args: tuple, compiled: bool = Tr
 
 
 def _after_exception(inside: bool, ending: bool, brackets: bool) -> None:
-    """A command raised: pipeline.after_exception, and PyOpenGL's idea of being inside
+    """A command raised: deferred.after_exception, and PyOpenGL's idea of being inside
     glBegin/glEnd follows the context's when glBegin or glEnd raised."""
     try:
         ctx = current_context()
     except RuntimeError:
         return  # no context: nothing was done
-    from ..pipeline import after_exception
+    from ..primitive.deferred import after_exception
 
     after_exception(ctx, inside, ending)
     if brackets:
@@ -433,8 +347,8 @@ def gl_command(
 
         def entry(*args: Any) -> Any:
             try:  # first: an exception before it is one before the call
-                ctx = _current.context
-                if ctx is None or _current.owner != get_ident():  # not the one thread's
+                ctx = CURRENT.context
+                if ctx is None or CURRENT.owner != get_ident():  # not the one thread's
                     ctx = current_context()
                 inside = ctx.primitive_mode is not None
                 c_args = signature(args)

@@ -16,7 +16,7 @@ from typing import Any
 
 import numpy as np
 
-from .. import enums as E
+from ..core import enums as E
 
 # GL type enum -> numpy dtype, for arrays and pixel data.
 GL_DTYPES: dict[int, np.dtype] = {

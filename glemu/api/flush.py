@@ -9,7 +9,7 @@ at a flush only when the flushed color changed; the flush writes the waiting glM
 values again first, over a copy made since. So the Red Book's glMaterial, glColorMaterial,
 glEnable(GL_COLOR_MATERIAL) draws with the material's value until the color changes
 (``conformance/MESA_DEVIATIONS.md``: color-material-enable-after-material), and a draw under
-one color lights with the material (``pipeline.vertex_stage``). The commands that flush are
+one color lights with the material (``vertex.stage.vertex_stage``). The commands that flush are
 those measured on Mesa 22.3 (``tests/differential/tracking.py``, ``tests/probes_lighting.py:
 color_material_waits_for_a_flush``): glBegin, glDrawArrays, glDrawElements, glRect,
 glNewList, glCallList, glGetMaterial, a glGet of a current value, glPushAttrib of
@@ -24,9 +24,9 @@ from dataclasses import replace
 
 import numpy as np
 
-from .. import enums as E
-from ..context import Context
-from ..lighting import FACES, MATERIAL_WIDTH, apply_material_change, packed_materials
+from ..core import enums as E
+from ..core.context import Context
+from ..vertex.lighting import FACES, MATERIAL_WIDTH, apply_material_change, packed_materials
 
 _TERM_NAMES = {
     E.GL_AMBIENT: "ambient",

@@ -9,13 +9,18 @@ from typing import Any
 
 import numpy as np
 
-from .. import enums as E
-from .. import matrices as M
-from .. import state as S
-from ..context import Context, current_context
-from ..lighting import FACES, MATERIAL_TERMS, MATERIAL_WIDTH, material_change
+from ..core import enums as E
+from ..core import state as S
+from ..core.context import Context, current_context
+from ..vertex import matrices as M
+from ..vertex.lighting import (
+    FACES,
+    MATERIAL_TERMS,
+    MATERIAL_WIDTH,
+    apply_material_change,
+    material_change,
+)
 from .command import (
-    Command,
     compile_error,
     flush_list_vertices,
     gl_command,
@@ -25,6 +30,7 @@ from .command import (
 )
 from .convert import Signature, read_values
 from .flush import copy_color_to_material, flush_current, tracked_terms
+from .ops import Command
 from .queries import round_half_away, scaled_to_int
 
 _INT_TO_FLOAT = 1.0 / 4294967295.0
@@ -267,8 +273,12 @@ def _material(name: str, vector: bool, integer: bool) -> Callable[..., None]:
             change = _untracked(change, ctx.lighting)
             if change is None:
                 return
-        ctx.change_material(change)
-        if ctx.vertex_sink is None and ctx.compiling is None:
+        sink = ctx.vertex_sink
+        if sink is not None:
+            sink.add_event("material", change)
+        if ctx.compiling is None:
+            apply_material_change(ctx.lighting, change)
+        if sink is None and ctx.compiling is None:
             ctx.waiting.materials.append(change)  # until a flush writes it again (api/flush.py)
 
     material.__name__ = material.__qualname__ = name

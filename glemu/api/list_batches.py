@@ -21,11 +21,13 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from ..batch import Segment, VertexBatch
-from ..context import Context
-from ..pipeline import draw_batches
-from .command import STORE_WITHOUT_CURRENT_UPDATE, Command
-from .vertex import APPEND_SEGMENT, PRIMITIVE_MODES, begin, end
+from ..core.context import Context
+from ..primitive.draw import draw_batches
+from ..vertex.batch import Segment, VertexBatch
+from .command import STORE_WITHOUT_CURRENT_UPDATE
+from .list_ops import APPEND_SEGMENT, PRIMITIVE_MODES
+from .ops import Command
+from .vertex import begin, end
 
 _BEGIN, _END = begin.command, end.command
 

@@ -7,11 +7,11 @@ from typing import Any
 
 import numpy as np
 
-from .. import enums as E
-from .. import state as S
-from ..batch import VertexBatch
-from ..context import Context
-from ..interrupts import held_back
+from ..core import enums as E
+from ..core import state as S
+from ..core.context import Context
+from ..core.interrupts import held_back
+from ..vertex.batch import VertexBatch
 from .command import CompilingList, flush_list_vertices, gl_command, run_compiled_primitives
 from .convert import c_array
 from .flush import flush_current

@@ -2,8 +2,8 @@
 
 from __future__ import annotations
 
-from .. import enums as E
-from ..context import Context
+from ..core import enums as E
+from ..core.context import Context
 from .command import gl_command
 from .flush import copy_color_to_material, flush_current
 from .queries import refused_in_begin

@@ -12,10 +12,10 @@ from typing import Any
 
 import numpy as np
 
-from .. import __version__
-from .. import enums as E
-from .. import state as S
-from ..context import Context
+from ..core import enums as E
+from ..core import state as S
+from ..core.context import Context
+from ..core.version import __version__
 from .command import gl_command
 from .convert import c_integer
 from .flush import flush_current
@@ -172,7 +172,7 @@ STATE: dict[int, tuple[Getter, str]] = {
 # Every capability reads back as a boolean, and so does every client array's enable.
 for _cap in S.INITIAL_CAPABILITIES:
     STATE[_cap] = ((lambda cap: lambda ctx: (ctx.enabled[cap],))(_cap), BOOL)
-for _array in S._client_arrays():
+for _array in S.client_arrays():
     STATE[_array] = ((lambda a: lambda ctx: (ctx.arrays[a].enabled,))(_array), BOOL)
 for _pname in S.PixelStoreState().values:
     STATE[_pname] = ((lambda p: lambda ctx: (ctx.pixel_store.values[p],))(_pname), INT)

@@ -13,8 +13,8 @@ from typing import Any
 
 import numpy as np
 
-from .. import enums as E
-from ..context import Context, current_context
+from ..core import enums as E
+from ..core.context import Context, current_context
 from .command import gl_command
 from .convert import c_array
 

@@ -4,10 +4,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from .. import enums as E
-from .. import matrices as M
-from .. import state as S
-from ..context import Context
+from ..core import enums as E
+from ..core import state as S
+from ..core.context import Context
+from ..vertex import matrices as M
 from .command import gl_command
 
 _STACK_LIMITS = {

@@ -13,12 +13,11 @@ from typing import Any
 
 import numpy as np
 
-from .. import enums as E
-from ..batch import Segment, VertexBatch
-from ..context import Context, _current
-from ..lighting import apply_material_change
-from ..pipeline import begin_primitive, draw, end_primitive
-from .command import Command, gl_command
+from ..core import enums as E
+from ..core.context import CURRENT, Context
+from ..primitive.draw import begin_primitive, draw, end_primitive
+from ..vertex.batch import VertexBatch
+from .command import gl_command
 from .convert import (
     SUFFIX_C_TYPES,
     TYPE_SUFFIXES,
@@ -30,21 +29,7 @@ from .convert import (
     to_float,
 )
 from .flush import flush_current
-
-PRIMITIVE_MODES = frozenset(
-    {
-        E.GL_POINTS,
-        E.GL_LINES,
-        E.GL_LINE_LOOP,
-        E.GL_LINE_STRIP,
-        E.GL_TRIANGLES,
-        E.GL_TRIANGLE_STRIP,
-        E.GL_TRIANGLE_FAN,
-        E.GL_QUADS,
-        E.GL_QUAD_STRIP,
-        E.GL_POLYGON,
-    }
-)
+from .list_ops import PRIMITIVE_MODES
 
 
 @gl_command("glBegin", "enum", brackets="begin", exact=True)
@@ -54,7 +39,7 @@ def begin(ctx: Context, mode: int) -> None:
         return
     # GL_COLOR_MATERIAL lights a primitive whose vertices take no glColor with the material
     # (api/flush.py), so a glColor given between primitives starts a new run, whose color
-    # the draw tells from a color given in the primitive (pipeline._draw_triangles).
+    # the draw tells from a color given in the primitive (primitive/triangles.py).
     new_run = (
         ctx.current.color is not ctx.waiting.flushed_color
         and ctx.enabled[E.GL_COLOR_MATERIAL]
@@ -89,28 +74,10 @@ def end(ctx: Context) -> None:
     end_primitive(ctx, run, mode)
 
 
-def _set_current_values(ctx: Context, segment: Segment) -> None:
-    for name, values in segment.last_values().items():
-        setattr(ctx.current, name, values)
-
-
-def _append_segment(ctx: Context, segment: Segment) -> None:
-    """Replay vertices and attribute changes recorded in a display list."""
-    if ctx.batch is not None:
-        ctx.batch.add_segment(segment)
-    _set_current_values(ctx, segment)
-    for change in segment.material_changes():
-        apply_material_change(ctx.lighting, change)
-        ctx.waiting.materials.append(change)  # as Mesa's vbo vertex keeps it (api/flush.py)
-
-
-APPEND_SEGMENT = Command("vertices", _append_segment, allowed_in_begin=True)
-
-
 # -- the hot path ------------------------------------------------------------------------
 #
 # Each call reads the calling thread's current context's vertex sink afresh from
-# ``_current.sink`` (a slot while one thread has made contexts current, a thread-local read
+# ``CURRENT.sink`` (a slot while one thread has made contexts current, a thread-local read
 # once several have: context._CurrentHolder; ``make_current`` may switch contexts at any
 # time, and ``Context.vertex_sink`` changes at glBegin, glEnd and glNewList; both keep it
 # up to date, and with no context it raises),
@@ -134,7 +101,7 @@ APPEND_SEGMENT = Command("vertices", _append_segment, allowed_in_begin=True)
 def glVertex2f(x: float, y: float, extra: Any = None) -> None:  # noqa: N802 - GL's names
     if extra is not None:
         check_variadic((extra,), 2)
-    sink = _current.sink
+    sink = CURRENT.sink
     if sink is not None:
         sink.positions.extend((x, y, 0.0, 1.0))
 
@@ -142,7 +109,7 @@ def glVertex2f(x: float, y: float, extra: Any = None) -> None:  # noqa: N802 - G
 def glVertex3f(x: float, y: float, z: float, extra: Any = None) -> None:  # noqa: N802
     if extra is not None:
         check_variadic((extra,), 3)
-    sink = _current.sink
+    sink = CURRENT.sink
     if sink is not None:
         sink.positions.extend((x, y, z, 1.0))
 
@@ -150,7 +117,7 @@ def glVertex3f(x: float, y: float, z: float, extra: Any = None) -> None:  # noqa
 def glVertex4f(x: float, y: float, z: float, w: float, extra: Any = None) -> None:  # noqa: N802
     if extra is not None:
         check_variadic((extra,), 4)
-    sink = _current.sink
+    sink = CURRENT.sink
     if sink is not None:
         sink.positions.extend((x, y, z, w))
 
@@ -158,9 +125,9 @@ def glVertex4f(x: float, y: float, z: float, w: float, extra: Any = None) -> Non
 def glNormal3f(x: float, y: float, z: float, extra: Any = None) -> None:  # noqa: N802
     if extra is not None:
         check_variadic((extra,), 3)
-    sink = _current.sink
+    sink = CURRENT.sink
     if sink is None:
-        _current.context.current.normal = (float(x), float(y), float(z))
+        CURRENT.context.current.normal = (float(x), float(y), float(z))
     else:
         sink.normal.extend((len(sink.positions), float(x), float(y), float(z)))
 
@@ -168,9 +135,9 @@ def glNormal3f(x: float, y: float, z: float, extra: Any = None) -> None:  # noqa
 def glColor3f(r: float, g: float, b: float, extra: Any = None) -> None:  # noqa: N802
     if extra is not None:
         check_variadic((extra,), 3)
-    sink = _current.sink
+    sink = CURRENT.sink
     if sink is None:
-        _current.context.current.color = (float(r), float(g), float(b), 1.0)
+        CURRENT.context.current.color = (float(r), float(g), float(b), 1.0)
     else:
         sink.color.extend((len(sink.positions), float(r), float(g), float(b), 1.0))
 
@@ -178,9 +145,9 @@ def glColor3f(r: float, g: float, b: float, extra: Any = None) -> None:  # noqa:
 def glColor4f(r: float, g: float, b: float, a: float, extra: Any = None) -> None:  # noqa: N802
     if extra is not None:
         check_variadic((extra,), 4)
-    sink = _current.sink
+    sink = CURRENT.sink
     if sink is None:
-        _current.context.current.color = (float(r), float(g), float(b), float(a))
+        CURRENT.context.current.color = (float(r), float(g), float(b), float(a))
     else:
         sink.color.extend((len(sink.positions), float(r), float(g), float(b), float(a)))
 
@@ -203,9 +170,9 @@ def glColor3ub(r: int, g: int, b: int, extra: Any = None) -> None:  # noqa: N802
         )
     except TypeError:
         red, green, blue = (table[c] for c in _C_UBYTES((r, g, b)))
-    sink = _current.sink
+    sink = CURRENT.sink
     if sink is None:
-        _current.context.current.color = (red, green, blue, 1.0)
+        CURRENT.context.current.color = (red, green, blue, 1.0)
     else:
         sink.color.extend((len(sink.positions), red, green, blue, 1.0))
 
@@ -216,9 +183,9 @@ _C_UBYTES = Signature("glColor3ub", "ubyte ubyte ubyte")  # raises ctypes' Argum
 def glTexCoord2f(s: float, t: float, extra: Any = None) -> None:  # noqa: N802
     if extra is not None:
         check_variadic((extra,), 2)
-    sink = _current.sink
+    sink = CURRENT.sink
     if sink is None:
-        _current.context.current.texcoord = (float(s), float(t), 0.0, 1.0)
+        CURRENT.context.current.texcoord = (float(s), float(t), 0.0, 1.0)
     else:
         sink.texcoord.extend((len(sink.positions), float(s), float(t), 0.0, 1.0))
 
@@ -235,9 +202,9 @@ _EDGE_FLAGV = Signature("glEdgeFlagv", "boolean[1]")
 
 
 def _set_edge_flag(value: float) -> None:
-    sink = _current.sink
+    sink = CURRENT.sink
     if sink is None:
-        _current.context.current.edge_flag = (value,)
+        CURRENT.context.current.edge_flag = (value,)
     else:
         sink.edge_flag.extend((len(sink.positions), value))
 
@@ -326,7 +293,7 @@ def _vertex_variant(name: str, size: int, suffix: str, vector: bool) -> Callable
 
     def vertex(*args: Any) -> None:
         values = values_of(*args)
-        sink = _current.sink
+        sink = CURRENT.sink
         if sink is not None:
             sink.positions.extend(values + padding)
 
@@ -343,9 +310,9 @@ def _attribute_variant(
 
     def set_attribute(*args: Any) -> None:
         values = values_of(*args)
-        sink = _current.sink
+        sink = CURRENT.sink
         if sink is None:
-            setattr(_current.context.current, attribute, tuple(map(float, values)) + fill)
+            setattr(CURRENT.context.current, attribute, tuple(map(float, values)) + fill)
         else:
             getattr(sink, attribute).extend((len(sink.positions),) + values + fill)
 

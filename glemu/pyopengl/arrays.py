@@ -18,7 +18,7 @@ from typing import Any
 
 import numpy as np
 
-from ..errors import NullFunctionError
+from ..core.errors import NullFunctionError
 from . import constants as C
 
 # GL type -> its array type (PyOpenGL's table), and the numpy dtype of its arrays

@@ -124,7 +124,7 @@ _identities: weakref.WeakKeyDictionary[Any, ContextIdentity] = weakref.WeakKeyDi
 def context_identity() -> ContextIdentity | None:
     """An object standing for the current context, the same while it lives; None when
     no context is current."""
-    from ..context import current_context
+    from ..core.context import current_context
 
     try:
         context = current_context()

@@ -1,7 +1,7 @@
 """``OpenGL.error``: the exceptions PyOpenGL raises and programs catch.
 
-``GLError``, ``NullFunctionError`` and ``Error`` are glemu's own (:mod:`glemu.errors`),
-``GLUTError`` is what glemu's GLUT raises; the others are PyOpenGL's names for errors glemu
+``GLError``, ``NullFunctionError``, ``Error`` and ``GLUTError`` (what glemu's GLUT raises)
+are glemu's own (:mod:`glemu.core.errors`); the others are PyOpenGL's names for errors glemu
 never raises (it copies every array it is given, and has no GLU or EGL errors of its own),
 there so that ``except OpenGL.error.CopyError`` still reads.
 """
@@ -9,9 +9,9 @@ there so that ``except OpenGL.error.CopyError`` still reads.
 from __future__ import annotations
 
 from ctypes import ArgumentError  # noqa: F401 - PyOpenGL's module binds it
-from typing import Any
+from typing import Any  # noqa: F401 - PyOpenGL's module binds it
 
-from ..errors import Error, GLError, NullFunctionError
+from ..core.errors import Error, GLError, GLUTError, NullFunctionError
 
 
 class NoContext(Error):
@@ -30,17 +30,7 @@ class EGLError(GLError):
     """An error reported by EGL."""
 
 
-GLerror, GLUerror = GLError, GLUError
-
-
-def __getattr__(name: str) -> Any:
-    """GLUT's error, from glemu's GLUT when first asked for (GLUT imports this module's
-    neighbours, so it is not imported here)."""
-    if name in ("GLUTError", "GLUTerror"):
-        from ..GLUT._session import GLUTError
-
-        return GLUTError
-    raise AttributeError(f"module 'OpenGL.error' has no attribute {name!r}")
+GLerror, GLUerror, GLUTerror = GLError, GLUError, GLUTError
 
 
 __all__ = [
@@ -50,8 +40,8 @@ __all__ = [
     "Error",
     "GLError",
     "GLUError",
-    "GLUTError",  # noqa: F822 - from __getattr__
-    "GLUTerror",  # noqa: F822
+    "GLUTError",
+    "GLUTerror",
     "GLUerror",
     "GLerror",
     "NoContext",

@@ -15,7 +15,7 @@ from __future__ import annotations
 
 from typing import Any, ClassVar
 
-from ..errors import NullFunctionError
+from ..core.errors import NullFunctionError
 from ._bytes import as_8_bit, bytes, unicode  # noqa: F401 - bound by PyOpenGL's module
 
 VERSION_PREFIX = b"GL_VERSION_GL_"
@@ -25,7 +25,7 @@ AVAILABLE_GLU_EXTENSIONS: list[bytes] = []
 
 
 def _has_context() -> bool:
-    from ..context import current_context
+    from ..core.context import current_context
 
     try:
         current_context()
@@ -89,9 +89,10 @@ class _GLQuerier(ExtensionQuerier):
     def _string(self, which: str) -> bytes | None:
         if not _has_context():
             return None
-        from .. import GL
+        from ..api.queries import get_string  # glGetString (GL's namespace imports this one)
+        from ..core import enums as E
 
-        return GL.glGetString(GL.GL_VERSION if which == "version" else GL.GL_EXTENSIONS)
+        return get_string(E.GL_VERSION if which == "version" else E.GL_EXTENSIONS)
 
 
 class _GLUQuerier(ExtensionQuerier):
@@ -99,9 +100,10 @@ class _GLUQuerier(ExtensionQuerier):
     version_prefix = b"GLU_VERSION_GL_"
 
     def _string(self, which: str) -> bytes | None:
-        from .. import GLU
+        from ..GLU.constants import GLU_EXTENSIONS, GLU_VERSION
+        from ..GLU.strings import STRINGS  # gluGetString's (GLU imports GL, which imports this)
 
-        return GLU.gluGetString(GLU.GLU_VERSION if which == "version" else GLU.GLU_EXTENSIONS)
+        return STRINGS[GLU_VERSION if which == "version" else GLU_EXTENSIONS]
 
 
 GLQuerier = _GLQuerier()

@@ -25,10 +25,11 @@ from typing import Any
 import numpy as np
 
 from .. import GL
+from ..core.errors import Unimplemented
 from . import constants, extensions, registry
 
 
-class Unavailable(GL._Unimplemented):
+class Unavailable(Unimplemented):
     """A command of a GL version or extension glemu does not implement: false, and an
     error naming it and the feature when called."""
 

@@ -14,7 +14,7 @@ class GlemuPlatform:
     """The platform glemu is: its contexts are :class:`glemu.Context` objects."""
 
     def GetCurrentContext(self) -> int | None:
-        from ..context import current_context
+        from ..core.context import current_context
 
         try:
             return id(current_context())

@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 import sys
 
-from glemu.mesa import MesaRenderer
+from glemu.reference.mesa import MesaRenderer
 
 from .campaign import run_campaign
 from .deviations import PAGE, load, page

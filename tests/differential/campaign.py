@@ -14,7 +14,7 @@ from collections import Counter
 from dataclasses import dataclass, field
 from typing import Any
 
-from glemu.mesa import MesaRenderer, MesaUnavailable
+from glemu.reference.mesa import MesaRenderer, MesaUnavailable
 
 from . import runner
 from .deviations import Deviation, load

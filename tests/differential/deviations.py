@@ -20,7 +20,7 @@ from typing import Any
 
 import tomllib
 
-from glemu import enums as E
+from glemu.core import enums as E
 
 from .runner import Call
 

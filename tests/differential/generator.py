@@ -16,9 +16,9 @@ from __future__ import annotations
 import random
 from collections.abc import Callable
 
-from glemu import enums as E
-from glemu import state as S
 from glemu.api.arrays import _INTERLEAVED
+from glemu.core import enums as E
+from glemu.core import state as S
 
 from .runner import (
     ARRAY_BYTES,
@@ -38,7 +38,7 @@ def _enums(*names: str) -> list[Enum]:
 
 
 def _by_value(values: list[int]) -> list[int]:
-    """The values as named enums where glemu.enums has a name (GL_CLIP_PLANE6 has none)."""
+    """The values as named enums where glemu.core.enums has a name (GL_CLIP_PLANE6 has none)."""
     names: dict[int, str] = {}
     for name in sorted(dir(E)):
         if name.startswith("GL_") and isinstance(getattr(E, name), int):

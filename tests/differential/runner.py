@@ -18,10 +18,10 @@ from typing import Any
 
 import numpy as np
 
-from glemu import enums as E
-from glemu import state as S
 from glemu.api.lighting import _LIGHT_PARAMETERS, _MATERIAL_PARAMETERS
 from glemu.api.queries import STATE
+from glemu.core import enums as E
+from glemu.core import state as S
 
 from .values import Data, Enum, Out, Pattern
 

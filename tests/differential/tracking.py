@@ -39,12 +39,12 @@ from typing import Any
 
 import numpy as np
 
-from glemu import enums as E
-from glemu import state as S
 from glemu.api.arrays import _INTERLEAVED
 from glemu.api.attrib import MAX_CLIENT_ATTRIB_STACK_DEPTH
 from glemu.api.lists import _LIST_NAME_TYPES, _list_names
 from glemu.api.modes import CLIENT_ARRAYS
+from glemu.core import enums as E
+from glemu.core import state as S
 
 from .generator import _POINTER_NAMES
 from .runner import Call

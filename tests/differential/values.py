@@ -11,7 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from glemu import enums as E
+from glemu.core import enums as E
 
 
 class Enum(int):

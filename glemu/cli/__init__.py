@@ -1,0 +1,1 @@
+"""The ``glemu`` command (``python -m glemu.cli``): render, run, compile, conform, bench."""

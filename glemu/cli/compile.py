@@ -1,0 +1,194 @@
+"""``glemu compile``: every kernel glemu draws with compiled into Numba's cache, by drawing
+small scenes that need each of them for every signature glemu calls it with."""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from numba.core.dispatcher import Dispatcher
+
+from .. import GL, GLU
+from ..core.context import Context
+from ..jit.kernel_cache import PACKAGE, WARNING, uses_temporary_folder
+from .demo import draw_demo
+
+
+def warm_up() -> None:
+    """Draw, in small contexts, what makes every kernel compile for every signature
+    glemu calls it with: triangles, lines and points in every state that picks another
+    kernel or other argument types (lighting per vertex and per pixel, polygon modes,
+    stipples, clipping, user planes, the scissor test, arrays and lists)."""
+
+    def scene(draw: Any, size: tuple[int, int] = (64, 48)) -> None:
+        context = Context(*size)
+        context.make_current()
+        draw(GL)
+        GL.glFinish()
+        context.read_rgba()
+
+    scene(lambda gl: draw_demo(gl, 64, 48))
+    for shading in (GL.GL_FLAT, GL.GL_SMOOTH, GL.GL_PHONG_WIN):
+        scene(lambda gl, shading=shading: _lit_spheres(gl, GLU, shading))
+    scene(_lines_and_points)
+    scene(_polygon_modes)
+    scene(_clipped_arrays_and_lists)
+
+
+def _lit_spheres(gl: Any, glu: Any, shading: int) -> None:
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.glFrustum(-1, 1, -0.75, 0.75, 1, 10)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    gl.glTranslatef(0, 0, -4)
+    gl.glScalef(1.0, 0.9, 1.0)
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glShadeModel(shading)
+    lights = [  # directional; point with attenuation; spot
+        ((1, 1, 1, 0), {}),
+        ((-1, 0, 2, 1), {gl.GL_LINEAR_ATTENUATION: 0.3}),
+        ((0, 2, 1, 1), {gl.GL_SPOT_CUTOFF: 30.0, gl.GL_SPOT_EXPONENT: 4.0}),
+    ]
+    for number, (position, parameters) in enumerate(lights):
+        light = gl.GL_LIGHT0 + number
+        gl.glEnable(light)
+        gl.glLightfv(light, gl.GL_POSITION, position)
+        gl.glLightfv(light, gl.GL_SPECULAR, (1, 1, 1, 1))
+        for name, value in parameters.items():
+            gl.glLightf(light, name, value)
+    gl.glLightfv(gl.GL_LIGHT2, gl.GL_SPOT_DIRECTION, (0, -1, -0.5))
+    gl.glMaterialfv(gl.GL_FRONT_AND_BACK, gl.GL_SPECULAR, (1, 1, 1, 1))
+    gl.glMaterialf(gl.GL_FRONT_AND_BACK, gl.GL_SHININESS, 30)
+    quadric = glu.gluNewQuadric()
+    for two_sided, local_viewer, separate in ((0, 0, 0), (1, 1, 1)):
+        gl.glLightModeli(gl.GL_LIGHT_MODEL_TWO_SIDE, two_sided)
+        gl.glLightModeli(gl.GL_LIGHT_MODEL_LOCAL_VIEWER, local_viewer)
+        control = gl.GL_SEPARATE_SPECULAR_COLOR if separate else gl.GL_SINGLE_COLOR
+        gl.glLightModeli(gl.GL_LIGHT_MODEL_COLOR_CONTROL, control)
+        (gl.glEnable if separate else gl.glDisable)(gl.GL_NORMALIZE)
+        glu.gluSphere(quadric, 1.0, 12, 8)
+        gl.glEnable(gl.GL_COLOR_MATERIAL)
+        gl.glBegin(gl.GL_TRIANGLES)  # a color and a material per vertex
+        for x, y in ((-1, -1), (1, -1), (0, 1)):
+            gl.glColor3f(x * 0.5 + 0.5, y * 0.5 + 0.5, 0.5)
+            gl.glMaterialf(gl.GL_FRONT, gl.GL_SHININESS, 10 + 20 * (x + 1))
+            gl.glNormal3f(x, y, 1)
+            gl.glVertex3f(x, y, 0.5)
+        gl.glEnd()
+        gl.glDisable(gl.GL_COLOR_MATERIAL)
+    glu.gluDeleteQuadric(quadric)
+
+
+def _lines_and_points(gl: Any) -> None:
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    for width, stipple in ((1.0, False), (3.0, True)):
+        gl.glLineWidth(width)
+        gl.glPointSize(width)
+        (gl.glEnable if stipple else gl.glDisable)(gl.GL_LINE_STIPPLE)
+        gl.glLineStipple(2, 0x0F0F)
+        for mode in (gl.GL_LINES, gl.GL_LINE_STRIP, gl.GL_LINE_LOOP, gl.GL_POINTS):
+            for shade in (gl.GL_FLAT, gl.GL_SMOOTH):
+                gl.glShadeModel(shade)
+                gl.glBegin(mode)
+                for x, y in ((-0.9, -0.8), (0.7, -0.2), (-0.3, 0.9), (2.0, 0.1)):
+                    gl.glColor3f(abs(x), abs(y), 0.5)
+                    gl.glVertex3f(x, y, x * 0.5)
+                gl.glEnd()
+
+
+def _polygon_modes(gl: Any) -> None:
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    quad = ((-0.8, -0.8), (0.8, -0.7), (0.7, 0.8), (-0.7, 0.6))
+    for front, back in ((gl.GL_LINE, gl.GL_POINT), (gl.GL_FILL, gl.GL_LINE)):
+        gl.glPolygonMode(gl.GL_FRONT, front)
+        gl.glPolygonMode(gl.GL_BACK, back)
+        for offset in (gl.GL_POLYGON_OFFSET_FILL, gl.GL_POLYGON_OFFSET_LINE):
+            gl.glEnable(offset)
+            gl.glPolygonOffset(1.0, 1.0)
+            for order in (quad, quad[::-1]):
+                gl.glBegin(gl.GL_POLYGON)
+                for x, y in order:
+                    gl.glEdgeFlag(x > 0)
+                    gl.glColor3f(abs(x), abs(y), 0.5)
+                    gl.glVertex2f(x, y)
+                gl.glEnd()
+            gl.glDisable(offset)
+    gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_FILL)
+    gl.glEnable(gl.GL_POLYGON_STIPPLE)
+    gl.glPolygonStipple(bytes(range(128)))
+    gl.glRectf(-0.5, -0.5, 0.5, 0.5)
+    gl.glDisable(gl.GL_POLYGON_STIPPLE)
+    gl.glEnable(gl.GL_POLYGON_OFFSET_FILL)
+    gl.glRectf(-0.4, -0.4, 0.4, 0.4)  # the offset in llvmpipe's own path
+
+
+def _clipped_arrays_and_lists(gl: Any) -> None:
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.glFrustum(-1, 1, -1, 1, 1, 5)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glEnable(gl.GL_CLIP_PLANE0)
+    gl.glClipPlane(gl.GL_CLIP_PLANE0, (1.0, 0.2, 0.0, 0.3))
+    gl.glEnable(gl.GL_SCISSOR_TEST)
+    gl.glScissor(4, 4, 50, 36)
+    vertices = np.array(
+        [(-2, -1, -0.5), (1, -1, -3), (0, 2, -6), (1, 1, -2), (-1, 1, -2), (0, -1, -1)], "f"
+    )
+    colors = np.linspace(0, 1, vertices.size, dtype="f").reshape(vertices.shape)
+    gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+    gl.glEnableClientState(gl.GL_COLOR_ARRAY)
+    gl.glVertexPointer(3, gl.GL_FLOAT, 0, vertices)
+    gl.glColorPointer(3, gl.GL_FLOAT, 0, colors)
+    lines = gl.glGenLists(1)
+    gl.glNewList(lines, gl.GL_COMPILE)
+    for mode in (gl.GL_TRIANGLES, gl.GL_LINES, gl.GL_POINTS):
+        gl.glDrawArrays(mode, 0, 6)
+        gl.glDrawElements(mode, 6, gl.GL_UNSIGNED_INT, np.arange(6, dtype=np.uint32))
+    gl.glEndList()
+    gl.glCallList(lines)
+    for mode in (gl.GL_TRIANGLE_STRIP, gl.GL_LINE_LOOP):
+        gl.glDrawArrays(mode, 0, 6)
+        gl.glDrawElements(mode, 6, gl.GL_UNSIGNED_BYTE, np.arange(6, dtype=np.uint8))
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    del parser  # no options
+
+
+def _cache_folders() -> list[Path]:
+    """The folders the kernels of glemu's modules imported so far are cached in."""
+    folders = {
+        Path(value.stats.cache_path)
+        for name, module in list(sys.modules.items())
+        if name == "glemu" or name.startswith("glemu.")
+        for value in vars(module).values()
+        if isinstance(value, Dispatcher) and value.stats.cache_path
+    }
+    return sorted(folders)
+
+
+def run(args: argparse.Namespace) -> int:
+    """``glemu compile``: compile every kernel into the cache this process uses, and say
+    which that is (the install's own, that every user reads, when it can be written)."""
+    start = time.perf_counter()
+    warm_up()
+    folders = _cache_folders()
+    kernels = sum(1 for folder in folders for _ in folder.glob("*.nbi"))
+    where = Path(os.path.commonpath(folders))
+    print(f"glemu compile: {kernels} kernels in {where} ({time.perf_counter() - start:.1f} s)")
+    if uses_temporary_folder():
+        print(f"glemu compile: {WARNING.removeprefix('glemu: ')}", file=sys.stderr)
+        return 1
+    if not where.is_relative_to(PACKAGE) and not os.environ.get("NUMBA_CACHE_DIR"):
+        print(
+            f"glemu compile: that is this user's cache: {PACKAGE} is not writable; to fill "
+            "the cache every user reads, run glemu compile as the user who installed glemu"
+        )
+    return 0

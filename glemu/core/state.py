@@ -1,0 +1,311 @@
+"""GL state, grouped as the GL 2.1 specification's state tables group it (section 6.2).
+
+Each group is plain data so that ``glPushAttrib`` can copy a whole group and ``glGet*``
+can read it back. The initial values are the specification's.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from . import enums as E
+
+# Implementation limits, the values Mesa 22 reports.
+MAX_MODELVIEW_STACK_DEPTH = 32
+MAX_PROJECTION_STACK_DEPTH = 32
+MAX_TEXTURE_STACK_DEPTH = 10
+MAX_LIST_NESTING = 64
+MAX_VIEWPORT_DIMS = 16384
+VIEWPORT_BOUNDS = (-32768, 32767)  # where glViewport clamps x and y
+SUBPIXEL_BITS = 8
+MAX_CLIP_PLANES = 8  # llvmpipe's, so GL_CLIP_PLANE0 + 6 and + 7 exist too
+
+
+@dataclass
+class CurrentState:
+    """GL_CURRENT_BIT: the values the next vertex takes, as tuples of floats named as
+    :data:`glemu.vertex.batch.ATTRIBUTES` names them (the edge flag is (1.0,) or (0.0,))."""
+
+    color: tuple = (1.0, 1.0, 1.0, 1.0)
+    normal: tuple = (0.0, 0.0, 1.0)
+    texcoord: tuple = (0.0, 0.0, 0.0, 1.0)
+    edge_flag: tuple = (1.0,)
+
+
+@dataclass
+class WaitingValues:
+    """What Mesa's vbo module keeps in its vertex until a command flushes it into the current
+    state (``FLUSH_CURRENT``; ``api/flush.py``): the current color as last flushed (Mesa's
+    ``ctx->Current`` color, which GL_COLOR_MATERIAL copies) and the glMaterial changes
+    given since, which the flush writes again over whatever replaced them."""
+
+    flushed_color: tuple = (1.0, 1.0, 1.0, 1.0)
+    materials: list = field(default_factory=list)
+
+
+@dataclass
+class TransformState:
+    """GL_TRANSFORM_BIT (the matrix stacks themselves are not pushed by glPushAttrib).
+    ``clip_planes`` are in eye space: transformed by the inverse of the modelview current
+    when glClipPlane was called (GL 2.1 section 2.12)."""
+
+    matrix_mode: int = E.GL_MODELVIEW
+    clip_planes: list = field(default_factory=lambda: [(0.0, 0.0, 0.0, 0.0)] * MAX_CLIP_PLANES)
+
+
+@dataclass
+class ViewportState:
+    """GL_VIEWPORT_BIT."""
+
+    x: int = 0
+    y: int = 0
+    width: int = 0
+    height: int = 0
+    near: float = 0.0
+    far: float = 1.0
+
+
+@dataclass
+class PolygonState:
+    """GL_POLYGON_BIT (its enables live in Context.enabled)."""
+
+    cull_face_mode: int = E.GL_BACK
+    front_face: int = E.GL_CCW
+    front_mode: int = E.GL_FILL
+    back_mode: int = E.GL_FILL
+    offset_factor: float = 0.0
+    offset_units: float = 0.0
+
+
+@dataclass
+class PolygonStippleState:
+    """GL_POLYGON_STIPPLE_BIT: the 32 x 32 pattern, rows from the bottom, as (32, 32) bools
+    indexed [y % 32, x % 32] in window coordinates."""
+
+    pattern: np.ndarray = field(default_factory=lambda: np.ones((32, 32), np.bool_))
+
+
+@dataclass
+class ScissorState:
+    """GL_SCISSOR_BIT (the enable lives in Context.enabled): x, y, width, height."""
+
+    box: tuple = (0, 0, 0, 0)
+
+
+MAX_LIGHTS = 8
+
+
+@dataclass
+class Light:
+    """One light source; position and spot direction are in eye space, transformed by the
+    modelview current when they were set (GL 2.1 section 2.14.1)."""
+
+    ambient: tuple = (0.0, 0.0, 0.0, 1.0)
+    diffuse: tuple = (0.0, 0.0, 0.0, 1.0)
+    specular: tuple = (0.0, 0.0, 0.0, 1.0)
+    position: tuple = (0.0, 0.0, 1.0, 0.0)
+    spot_direction: tuple = (0.0, 0.0, -1.0)
+    spot_exponent: float = 0.0
+    spot_cutoff: float = 180.0
+    attenuation: tuple = (1.0, 0.0, 0.0)  # constant, linear, quadratic
+
+
+def _initial_lights() -> list[Light]:
+    # Light 0 alone is white (GL 2.1 table 2.10).
+    first = Light(diffuse=(1.0, 1.0, 1.0, 1.0), specular=(1.0, 1.0, 1.0, 1.0))
+    return [first] + [Light() for _ in range(MAX_LIGHTS - 1)]
+
+
+@dataclass
+class Material:
+    ambient: tuple = (0.2, 0.2, 0.2, 1.0)
+    diffuse: tuple = (0.8, 0.8, 0.8, 1.0)
+    specular: tuple = (0.0, 0.0, 0.0, 1.0)
+    emission: tuple = (0.0, 0.0, 0.0, 1.0)
+    shininess: float = 0.0
+    color_indexes: tuple = (0.0, 1.0, 1.0)
+
+
+@dataclass
+class LightingState:
+    """GL_LIGHTING_BIT: the shade model, lights, materials (front, back), the light model
+    and color material (their enables live in Context.enabled)."""
+
+    shade_model: int = E.GL_SMOOTH
+    lights: list = field(default_factory=_initial_lights)
+    materials: list = field(default_factory=lambda: [Material(), Material()])
+    model_ambient: tuple = (0.2, 0.2, 0.2, 1.0)
+    local_viewer: bool = False
+    two_side: bool = False
+    color_control: int = E.GL_SINGLE_COLOR
+    color_material_face: int = E.GL_FRONT_AND_BACK
+    color_material_mode: int = E.GL_AMBIENT_AND_DIFFUSE
+
+
+@dataclass
+class DepthBufferState:
+    """GL_DEPTH_BUFFER_BIT."""
+
+    func: int = E.GL_LESS
+    mask: bool = True
+    clear_value: float = 1.0
+
+
+@dataclass
+class ColorBufferState:
+    """GL_COLOR_BUFFER_BIT (the parts that exist so far)."""
+
+    clear_color: tuple = (0.0, 0.0, 0.0, 0.0)
+    color_mask: tuple = (True, True, True, True)
+
+
+@dataclass
+class StencilState:
+    """GL_STENCIL_BUFFER_BIT (the clear value; stencil testing is not built yet)."""
+
+    clear_value: int = 0
+
+
+@dataclass
+class HintState:
+    """GL_HINT_BIT."""
+
+    hints: dict = field(
+        default_factory=lambda: {
+            E.GL_PERSPECTIVE_CORRECTION_HINT: E.GL_DONT_CARE,
+            E.GL_POINT_SMOOTH_HINT: E.GL_DONT_CARE,
+            E.GL_LINE_SMOOTH_HINT: E.GL_DONT_CARE,
+            E.GL_POLYGON_SMOOTH_HINT: E.GL_DONT_CARE,
+            E.GL_FOG_HINT: E.GL_DONT_CARE,
+            E.GL_GENERATE_MIPMAP_HINT: E.GL_DONT_CARE,
+            E.GL_TEXTURE_COMPRESSION_HINT: E.GL_DONT_CARE,
+        }
+    )
+
+
+@dataclass
+class ListState:
+    """GL_LIST_BIT."""
+
+    base: int = 0
+
+
+@dataclass
+class ClientArray:
+    """One vertex array: ``gl*Pointer`` state plus its enable (client state, not pushed by
+    glPushAttrib). ``data`` keeps the caller's data as a flat numpy array of its type."""
+
+    size: int
+    type: int = E.GL_FLOAT
+    stride: int = 0
+    data: np.ndarray | None = None
+    enabled: bool = False
+
+
+def client_arrays() -> dict[int, ClientArray]:
+    return {
+        E.GL_VERTEX_ARRAY: ClientArray(size=4),
+        E.GL_NORMAL_ARRAY: ClientArray(size=3),
+        E.GL_COLOR_ARRAY: ClientArray(size=4),
+        E.GL_TEXTURE_COORD_ARRAY: ClientArray(size=4),
+        E.GL_EDGE_FLAG_ARRAY: ClientArray(size=1, type=E.GL_UNSIGNED_BYTE),  # GLboolean
+        E.GL_INDEX_ARRAY: ClientArray(size=1),
+    }
+
+
+@dataclass
+class PixelStoreState:
+    """GL_CLIENT_PIXEL_STORE_BIT. glReadPixels and the polygon stipple honour the skips,
+    row lengths and alignments, glReadPixels GL_PACK_SWAP_BYTES, the stipple
+    GL_*_LSB_FIRST; GL_UNPACK_SWAP_BYTES is only stored (no command unpacks components)."""
+
+    values: dict = field(
+        default_factory=lambda: {
+            E.GL_PACK_ALIGNMENT: 4,
+            E.GL_UNPACK_ALIGNMENT: 4,
+            E.GL_PACK_ROW_LENGTH: 0,
+            E.GL_UNPACK_ROW_LENGTH: 0,
+            E.GL_PACK_SKIP_ROWS: 0,
+            E.GL_UNPACK_SKIP_ROWS: 0,
+            E.GL_PACK_SKIP_PIXELS: 0,
+            E.GL_UNPACK_SKIP_PIXELS: 0,
+            E.GL_PACK_SWAP_BYTES: 0,
+            E.GL_UNPACK_SWAP_BYTES: 0,
+            E.GL_PACK_LSB_FIRST: 0,
+            E.GL_UNPACK_LSB_FIRST: 0,
+            # 3D images only (none in glemu): kept to be read back
+            E.GL_PACK_IMAGE_HEIGHT: 0,
+            E.GL_UNPACK_IMAGE_HEIGHT: 0,
+            E.GL_PACK_SKIP_IMAGES: 0,
+            E.GL_UNPACK_SKIP_IMAGES: 0,
+        }
+    )
+
+
+# Capabilities glEnable/glDisable accept, with their initial values. Only GL_DITHER and
+# GL_MULTISAMPLE start enabled. Capabilities whose effect is not built yet are still
+# recorded, so programs can set and query them.
+INITIAL_CAPABILITIES: dict[int, bool] = {
+    E.GL_ALPHA_TEST: False,
+    E.GL_AUTO_NORMAL: False,
+    E.GL_BLEND: False,
+    E.GL_COLOR_LOGIC_OP: False,
+    E.GL_COLOR_MATERIAL: False,
+    E.GL_CULL_FACE: False,
+    E.GL_DEPTH_TEST: False,
+    E.GL_DITHER: True,
+    E.GL_FOG: False,
+    E.GL_INDEX_LOGIC_OP: False,
+    E.GL_LIGHTING: False,
+    E.GL_LINE_SMOOTH: False,
+    E.GL_LINE_STIPPLE: False,
+    E.GL_MULTISAMPLE: True,
+    E.GL_NORMALIZE: False,
+    E.GL_POINT_SMOOTH: False,
+    E.GL_POLYGON_OFFSET_FILL: False,
+    E.GL_POLYGON_OFFSET_LINE: False,
+    E.GL_POLYGON_OFFSET_POINT: False,
+    E.GL_POLYGON_SMOOTH: False,
+    E.GL_POLYGON_STIPPLE: False,
+    E.GL_RESCALE_NORMAL: False,
+    E.GL_SAMPLE_ALPHA_TO_COVERAGE: False,
+    E.GL_SAMPLE_ALPHA_TO_ONE: False,
+    E.GL_SAMPLE_COVERAGE: False,
+    E.GL_SCISSOR_TEST: False,
+    E.GL_STENCIL_TEST: False,
+    E.GL_TEXTURE_1D: False,
+    E.GL_TEXTURE_2D: False,
+    E.GL_TEXTURE_3D: False,
+    E.GL_TEXTURE_GEN_Q: False,
+    E.GL_TEXTURE_GEN_R: False,
+    E.GL_TEXTURE_GEN_S: False,
+    E.GL_TEXTURE_GEN_T: False,
+    **{E.GL_LIGHT0 + i: False for i in range(8)},
+    **{E.GL_CLIP_PLANE0 + i: False for i in range(MAX_CLIP_PLANES)},
+    **{E.GL_MAP1_COLOR_4 + i: False for i in range(9)},
+    **{E.GL_MAP2_COLOR_4 + i: False for i in range(9)},
+}
+
+
+# Line and point limits, the values Mesa 22.3's llvmpipe reports (aliased and smooth alike).
+LINE_WIDTH_RANGE = (1.0, 255.0)
+POINT_SIZE_RANGE = (1.0, 255.0)
+WIDTH_GRANULARITY = float(np.float32(0.1))  # GL_LINE_WIDTH_ and GL_POINT_SIZE_GRANULARITY
+
+
+@dataclass
+class LineState:
+    """GL_LINE_BIT (smooth lines are not built yet)."""
+
+    width: float = 1.0
+    stipple_factor: int = 1
+    stipple_pattern: int = 0xFFFF
+
+
+@dataclass
+class PointState:
+    """GL_POINT_BIT (the size; smooth points are not built yet)."""
+
+    size: float = 1.0

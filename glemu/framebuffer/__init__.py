@@ -1,0 +1,1 @@
+"""The color, depth and stencil buffers."""

@@ -1,0 +1,177 @@
+"""Where Numba keeps glemu's compiled kernels (``glemu compile``, glemu/cli/compile.py, fills it).
+
+Numba looks for a cache of each ``cache=True`` function, at import, in this order:
+``NUMBA_CACHE_DIR``, the ``__pycache__`` folder beside the source, ``~/.cache/numba``. It
+takes the ``__pycache__`` folder only if it can write there (it creates a file to see), even
+to read; so a kernel cache filled when glemu was installed is ignored by every user who
+cannot write to the install, who then compiles again into ``~/.cache/numba`` (24-70 s), and
+without a writable home no place is left at all: ``import glemu`` failed with "cannot cache
+function ...: no locator available".
+
+:func:`install`, called by ``import glemu`` before any kernel is defined, puts a locator of
+its own first, for glemu's source files only. ``NUMBA_CACHE_DIR``, when set, and a writable
+``__pycache__`` (a development checkout, a user's own install) stay Numba's business, as
+before. Otherwise the kernels are cached in ``$XDG_CACHE_HOME/glemu`` (``~/.cache/glemu``),
+or failing that in a temporary folder that lives as long as the process; in both, each
+kernel found in the install's own ``__pycache__`` and not yet in the user's folder is
+linked to from there (:func:`_link_shared`), so a cache filled at install time by
+``glemu compile`` is read by every user and nothing is compiled. A kernel compiled anyway
+(another CPU, a new signature) is saved into the user's folder: Numba writes a file under a
+temporary name and renames it over the link, so the shared file is never written. With
+only the temporary folder, the first compilation prints one warning saying where to point
+``NUMBA_CACHE_DIR``.
+"""
+
+from __future__ import annotations
+
+import atexit
+import contextlib
+import os
+import shutil
+import sys
+import tempfile
+from collections import defaultdict
+from pathlib import Path
+from typing import Any
+
+from numba.core import caching, config, event
+
+PACKAGE = Path(__file__).resolve().parents[1]  # glemu: the sources whose kernels are cached here
+# Numba's own __pycache__ locator (_InTreeCacheLocator in older Numba, such as 0.59)
+IN_TREE = getattr(caching, "InTreeCacheLocator", None) or caching._InTreeCacheLocator
+
+WARNING = (
+    "glemu: no writable folder for Numba's cache of glemu's kernels (the install is "
+    "read-only and so is the home folder), so they are compiled again in every process; "
+    "set NUMBA_CACHE_DIR to a writable folder, or run `glemu compile` as the installer to "
+    "fill the install's own cache"
+)
+
+
+class _Place:
+    """The folder the locator caches into, chosen once per process."""
+
+    root: Path | None = None
+    temporary = False
+    linked: set[Path] = set()  # the cache folders already linked to the shared ones
+
+
+def _usable(folder: Path) -> bool:
+    """Whether ``folder`` exists or can be made, and a file can be written in it."""
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+        tempfile.TemporaryFile(dir=folder).close()
+    except OSError:
+        return False
+    return True
+
+
+def _user_folder() -> Path | None:
+    """``$XDG_CACHE_HOME/glemu``, else ``~/.cache/glemu``; None without an absolute home."""
+    base = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
+    return Path(base, "glemu") if os.path.isabs(base) else None
+
+
+def _root() -> Path | None:
+    if _Place.root is None:
+        user = _user_folder()
+        if user is not None and _usable(user):
+            _Place.root = user
+        else:
+            try:
+                _Place.root = Path(tempfile.mkdtemp(prefix="glemu-kernels-"))
+            except OSError:
+                print(WARNING, file=sys.stderr)  # Numba's own error follows
+                return None
+            _Place.temporary = True
+            atexit.register(shutil.rmtree, _Place.root, ignore_errors=True)
+            _warn_at_first_compilation()
+    return _Place.root
+
+
+def _link_shared(shared: Path, own: Path) -> None:
+    """Link the files of each kernel cached in ``shared`` into ``own`` where ``own`` has no
+    index of its own for that kernel (an index, ``NAME.nbi``, names its overloads' data
+    files, ``NAME.N.nbc``: the group is linked together, replacing any stray data file, so
+    that an index never names another's data)."""
+    try:
+        names = os.listdir(shared)
+    except OSError:
+        return
+    data: dict[str, list[str]] = defaultdict(list)
+    for name in names:
+        if name.endswith(".nbc"):
+            data[name.rsplit(".", 2)[0]].append(name)
+    for index in (name for name in names if name.endswith(".nbi")):
+        mine = own / index
+        if os.path.lexists(mine) and not mine.is_symlink():
+            continue  # compiled by this user: theirs stands
+        relink = not os.path.lexists(mine)
+        for name in [*data[index[: -len(".nbi")]], index]:  # the index last
+            if not relink and os.path.lexists(own / name):
+                continue
+            temporary = own / f".{name}.{os.getpid()}.link"
+            with contextlib.suppress(OSError):  # another process links the same
+                os.symlink(shared / name, temporary)
+                os.replace(temporary, own / name)
+
+
+def _warn_at_first_compilation() -> None:
+    """Print WARNING when a glemu kernel is first compiled into the temporary folder."""
+
+    class Warn(event.Listener):
+        warned = False
+
+        def on_start(self, ev: event.Event) -> None:
+            cache = getattr(ev.data.get("dispatcher"), "_cache", None)
+            path = getattr(cache, "cache_path", None) or ""
+            if not self.warned and path.startswith(str(_Place.root)):
+                self.warned = True
+                print(WARNING, file=sys.stderr, flush=True)
+
+        def on_end(self, ev: event.Event) -> None:
+            pass
+
+    event.register("numba:compile", Warn())
+
+
+class GlemuLocator(caching._SourceFileBackedLocatorMixin, caching._CacheLocator):
+    """glemu's kernels, where Numba would cache them in a read-only ``__pycache__`` or
+    nowhere: the user's (or a temporary) folder, linked to the shared cache."""
+
+    def __init__(self, py_func: Any, py_file: str, root: Path) -> None:
+        self._py_file = py_file
+        self._lineno = py_func.__code__.co_firstlineno
+        self._cache_path = str(root / self.get_suitable_cache_subpath(py_file))
+
+    def get_cache_path(self) -> str:
+        return self._cache_path
+
+    @classmethod
+    def from_function(cls, py_func: Any, py_file: str) -> GlemuLocator | None:
+        if config.CACHE_DIR or not Path(py_file).resolve().is_relative_to(PACKAGE):
+            return None
+        if IN_TREE.from_function(py_func, py_file) is not None:
+            return None  # __pycache__ is writable: Numba's own place, as before
+        root = _root()
+        if root is None:
+            return None
+        self = cls(py_func, py_file, root)
+        own = Path(self._cache_path)
+        if own not in _Place.linked:
+            if not _usable(own):
+                return None
+            _Place.linked.add(own)
+            _link_shared(Path(py_file).parent / "__pycache__", own)
+        return self
+
+
+def uses_temporary_folder() -> bool:
+    """Whether this process caches the kernels in a temporary folder (nowhere lasting)."""
+    return _Place.temporary
+
+
+def install() -> None:
+    """Put glemu's locator first in Numba's list (once)."""
+    if GlemuLocator not in caching.CacheImpl._locator_classes:
+        caching.CacheImpl._locator_classes.insert(0, GlemuLocator)

@@ -1,0 +1,67 @@
+"""Drawing points and lines: the vertex stage (lit per vertex), assembly, clipping, the
+window transform, the line stipple, and llvmpipe's line and point setup (raster/lines.py)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..core import enums as E
+from ..core.context import Context
+from ..raster import lines as raster_lines
+from ..raster import triangles as raster
+from ..vertex.batch import Vertices
+from ..vertex.stage import vertex_stage
+from .assembly import lines, points
+from .clip import clip_lines, clip_points
+from .window import clip_planes, fragments, framebuffer_rect, line_stipple, window_coordinates
+
+
+def draw_points(ctx: Context, vertices: Vertices) -> None:
+    # Even an empty viewport draws points (all at its corner), as Mesa does.
+    shaded = vertex_stage(ctx, vertices, per_pixel_allowed=False)
+    kept = clip_points(shaded.clip, points(len(vertices)), clip_planes(ctx))
+    if len(kept) == 0:
+        return
+    raster_lines.rasterize_points(
+        window_coordinates(ctx, shaded.clip),
+        shaded.attributes[:, : 4 * shaded.colors],
+        kept,
+        fragments(ctx),
+        size=ctx.point.size,
+        clip_rect=framebuffer_rect(ctx),
+        colors=shaded.colors,
+    )
+
+
+def draw_lines(ctx: Context, mode: int, vertices: Vertices) -> None:
+    shaded = vertex_stage(ctx, vertices, per_pixel_allowed=False)
+    segments = lines(mode, len(vertices))
+    if len(segments) == 0:
+        return
+    width = 4 * shaded.colors  # lines always show their front colors
+    clipped, segments, source = clip_lines(
+        np.concatenate([shaded.clip, shaded.attributes[:, :width]], axis=1),
+        segments,
+        clip_planes(ctx),
+    )
+    if len(segments) == 0:
+        return
+    window, attributes = window_coordinates(ctx, clipped[:, :4]), clipped[:, 4:]
+    stipple = line_stipple(ctx)
+    if stipple is not None:
+        # GL_LINES restart the pattern at every segment, strips and loops only at their
+        # first (draw_decompose's RESET_STIPPLE).
+        reset = source == 0 if mode != E.GL_LINES else np.ones(len(source), np.bool_)
+        window, attributes, segments, _ = raster_lines.stipple_lines(
+            window, attributes, segments, reset, *stipple
+        )
+    raster_lines.rasterize_lines(
+        window,
+        attributes,
+        segments,
+        fragments(ctx),
+        width=ctx.line.width,
+        flat=shaded.shading == raster.SHADE_FLAT,
+        clip_rect=framebuffer_rect(ctx),
+        colors=shaded.colors,
+    )

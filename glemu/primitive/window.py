@@ -1,0 +1,91 @@
+"""The window transform, and the bounds and per-fragment state a draw hands the rasterizer:
+what triangles, lines and points share once they are assembled and clipped."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..core import enums as E
+from ..core.context import Context
+from ..raster import triangles as raster
+from .clip import clip_space_planes, planes_with
+
+
+def window_coordinates(ctx: Context, clip: np.ndarray) -> np.ndarray:
+    """(n, 4): x, y counted down from the top row, z in the depth range, and 1/w, as
+    llvmpipe computes them: 1/w, then fma(ndc, scale, translate) in float32."""
+    vp = ctx.viewport
+    fb_height = ctx.framebuffer.height
+    half_w, half_h = vp.width / 2.0, vp.height / 2.0
+    # GL's y counts up from the bottom row; the framebuffer's rows count down, as llvmpipe
+    # renders a window-system buffer with the viewport flipped.
+    scale = np.array([half_w, -half_h, (vp.far - vp.near) / 2.0], np.float32)
+    translate = np.array(
+        [vp.x + half_w, fb_height - (vp.y + half_h), (vp.near + vp.far) / 2.0], np.float32
+    )
+    return raster.window_positions(np.ascontiguousarray(clip, np.float32), scale, translate)
+
+
+def _scissored(ctx: Context, rect: tuple[int, int, int, int]) -> tuple[int, int, int, int]:
+    """``rect`` (inclusive x0, y0, x1, y1, rows counted down) within the scissor box when
+    the scissor test is on (an empty box gives an empty rectangle)."""
+    if not ctx.enabled[E.GL_SCISSOR_TEST]:
+        return rect
+    x, y, width, height = ctx.scissor.box
+    top = ctx.framebuffer.height - (y + height)
+    return (
+        max(rect[0], x),
+        max(rect[1], top),
+        min(rect[2], x + width - 1),
+        min(rect[3], top + height - 1),
+    )
+
+
+def triangle_rect(ctx: Context) -> tuple[int, int, int, int]:
+    """Inclusive pixel bounds (x0, y0, x1, y1), rows counted down, that triangles may touch:
+    the viewport within the window, and the scissor box."""
+    vp, fb = ctx.viewport, ctx.framebuffer
+    x0 = max(vp.x, 0)
+    x1 = min(vp.x + vp.width, fb.width) - 1
+    y_top = fb.height - (vp.y + vp.height)
+    y0 = max(y_top, 0)
+    y1 = min(fb.height - vp.y, fb.height) - 1
+    return _scissored(ctx, (x0, y0, x1, y1))
+
+
+def fragments(ctx: Context) -> raster.Fragments:
+    """The per-fragment operations and buffers of the draw."""
+    fb = ctx.framebuffer
+    depth_test = ctx.enabled[E.GL_DEPTH_TEST] and ctx.has_depth_buffer
+    return raster.Fragments(
+        depth_test=depth_test,
+        depth_func=ctx.depth.func - E.GL_NEVER,
+        depth_write=depth_test and bool(ctx.depth.mask),
+        color_mask=ctx.color_buffer.color_mask,
+        color=fb.color,
+        depth=fb.depth,
+        threads=ctx.threads,
+        stipple=ctx.polygon_stipple.pattern,
+    )
+
+
+def framebuffer_rect(ctx: Context) -> tuple[int, int, int, int]:
+    # Wide lines and points are not cut to the viewport: llvmpipe clips them to its draw
+    # region, the framebuffer (and the scissor box).
+    fb = ctx.framebuffer
+    return _scissored(ctx, (0, 0, fb.width - 1, fb.height - 1))
+
+
+def clip_planes(ctx: Context, projection: np.ndarray | None = None) -> np.ndarray:
+    """The clip volume's planes in clip space, under ``projection`` (default: the current
+    one)."""
+    return planes_with(clip_space_planes(ctx, ctx.projection if projection is None else projection))
+
+
+def line_stipple(ctx: Context) -> tuple[int, int] | None:
+    """(factor, pattern) when lines are stippled; Mesa's state tracker treats an all-ones
+    pattern as no stipple."""
+    line = ctx.line
+    if ctx.enabled[E.GL_LINE_STIPPLE] and line.stipple_pattern != 0xFFFF:
+        return line.stipple_factor, line.stipple_pattern
+    return None

@@ -1,0 +1,209 @@
+"""Stage 4, the vertex stage: positions to clip space (float32, in Mesa's order: the
+combined modelview-projection) and lighting, per vertex or carried forward to be lit per
+pixel."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from itertools import accumulate
+
+import numpy as np
+
+from ..core import enums as E
+from ..core.context import Context
+from ..core.state import Light
+from ..jit.threads import serial_if_few
+from ..raster import triangles as raster
+from . import lighting as L
+from . import matrices as M
+from .batch import Vertices, float64s
+
+
+@dataclass(frozen=True)
+class Shaded:
+    """The vertex stage's output: clip positions and the values the rasterizer takes."""
+
+    clip: np.ndarray  # (n, 4), float32 values
+    attributes: np.ndarray  # (n, 4 * colors per face [* 2 faces]), or (n, PHONG_WIDTH)
+    shading: int  # raster.SHADE_*
+    colors: int = 1  # RGBA colors per face: 2 with a separate specular color
+    two_sided: bool = False
+    phong: tuple | None = None  # (lights, model, materials (k, 2, 17), each vertex's row)
+
+
+def _shade_model(ctx: Context) -> int:
+    model = ctx.lighting.shade_model
+    if model == E.GL_FLAT:
+        return raster.SHADE_FLAT
+    lit = ctx.enabled[E.GL_LIGHTING]
+    if lit and (model == E.GL_PHONG_WIN or ctx.shading == "phong"):
+        return raster.SHADE_PHONG
+    return raster.SHADE_INTERPOLATED
+
+
+def vertex_stage(
+    ctx: Context,
+    vertices: Vertices,
+    per_pixel_allowed: bool,
+    materials: tuple[np.ndarray, np.ndarray] | None = None,
+    matrices: tuple[np.ndarray, list[tuple[int, np.ndarray]]] | None = None,
+    color_varies: bool | None = None,
+) -> Shaded:
+    """Transform (float32, in Mesa's order: the combined modelview-projection) and light.
+
+    ``materials`` is (table, rows): both faces' packed materials (k, 34) and each vertex's
+    row in the table; by default the batch's own per-vertex materials, or the lighting
+    state's for all. ``matrices`` is (projection, [(count, modelview), ...]):
+    the first ``count`` vertices take the first modelview, and so on; by default all take
+    the current ones. ``color_varies``: whether the primitives' vertices were given colors
+    (GL_COLOR_MATERIAL then tracks them, else the material holds the color); by default,
+    whether the vertices' colors are more than one constant row."""
+    projection, modelviews = matrices or (ctx.projection, [(len(vertices), ctx.modelview)])
+    positions = np.asarray(vertices.positions, np.float32)
+    counts = [count for count, _ in modelviews]
+    parts = list(accumulate(counts, initial=0))
+    ranges = [
+        (slice(first, last), modelview)
+        for first, last, (_, modelview) in zip(parts[:-1], parts[1:], modelviews, strict=True)
+    ]
+    combined = [_combined(projection, modelview) for _, modelview in modelviews]
+    clip = M.transform_spans(combined, counts, positions)
+    shading = _shade_model(ctx)
+    if not ctx.enabled[E.GL_LIGHTING]:
+        return Shaded(clip, np.clip(vertices.color, 0.0, 1.0), shading)
+
+    lighting = ctx.lighting
+    # float64, as the lighting kernel takes them
+    eye = M.transform_spans([m for _, m in modelviews], counts, positions).astype(np.float64)
+    normals = _eye_normals(ctx, vertices.normal, ranges)
+    lights = np.array(
+        [
+            _packed_light(light)
+            for i, light in enumerate(lighting.lights)
+            if ctx.enabled[E.GL_LIGHT0 + i]
+        ]
+    ).reshape(-1, L.LIGHT_WIDTH)
+    separate = lighting.color_control == E.GL_SEPARATE_SPECULAR_COLOR
+    # A constant color (a read-only view of one row, see batch.constant) goes to the kernels
+    # as that row, not copied to every vertex: (n, 4) or (1, 4), as they take it.
+    color = vertices.color
+    constant_color = color.strides[0] == 0
+    if color_varies is None:
+        color_varies = not constant_color
+    # GL_COLOR_MATERIAL takes the tracked terms from the vertices' colors where they were
+    # given; otherwise Mesa lights with the material, into which the color was copied when it
+    # changed (api/flush.py: a glMaterial given before glEnable(GL_COLOR_MATERIAL) stays).
+    tracking = (
+        (lighting.color_material_face, lighting.color_material_mode)
+        if ctx.enabled[E.GL_COLOR_MATERIAL] and color_varies
+        else None
+    )
+    model = L.pack_model(
+        lighting.model_ambient, lighting.local_viewer, lighting.two_side, separate, tracking
+    )
+    if materials is None:
+        if vertices.material is not None:
+            materials = vertices.material, np.arange(len(vertices))
+        else:
+            materials = L.packed_materials(lighting)[None, :], np.zeros(len(vertices), np.int64)
+    table, rows = materials
+    # Contiguous and writable for the kernels: Numba compiles a kernel again (seconds, in
+    # parallel ones) for each read-only argument, and batches keep theirs read-only.
+    table = np.require(table[:, : 2 * L.MATERIAL_WIDTH], np.float64, "CW")
+    table = table.reshape(-1, 2, L.MATERIAL_WIDTH)
+    rows = np.require(rows, np.int64, "CW")
+    colors = np.require(color[:1] if constant_color else color, np.float64, "CW")
+    assert len(colors) in (1, len(positions)), "a color per vertex, or one for all"
+    if shading == raster.SHADE_PHONG and per_pixel_allowed:
+        attributes = raster.phong_attributes(eye, normals, colors)
+        return Shaded(
+            clip,
+            attributes,
+            shading,
+            two_sided=lighting.two_side,
+            phong=(lights, model, table, rows),
+        )
+    if shading == raster.SHADE_PHONG:
+        shading = raster.SHADE_INTERPOLATED  # lines and points are lit per vertex
+    with serial_if_few(len(eye)):
+        lit = L.light_vertices(eye, normals, colors, table, rows, lights, model)
+    return Shaded(clip, lit, shading, colors=2 if separate else 1, two_sided=lighting.two_side)
+
+
+# What a draw computes again from the same state, kept for the next draws (a program that
+# flushes its batches often, say by a glEnable between objects, pays it at every draw):
+# at most this many of each.
+MAX_KEPT = 64
+_COMBINED: dict[tuple[int, int], tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
+_PACKED_LIGHTS: dict[bytes, np.ndarray] = {}
+
+
+def _combined(projection: np.ndarray, modelview: np.ndarray) -> np.ndarray:
+    """projection x modelview in float32 (Mesa's order); by identity, as matrix commands
+    replace a stack's matrix, never change it in place (the pair is kept with the product,
+    so the ids stay theirs)."""
+    key = id(projection), id(modelview)
+    held = _COMBINED.get(key)
+    if held is None:
+        if len(_COMBINED) >= MAX_KEPT:
+            _COMBINED.clear()
+        held = _COMBINED[key] = projection, modelview, M.multiply(projection, modelview)
+    return held[2]
+
+
+def _packed_light(light: Light) -> np.ndarray:
+    """``lighting.pack_light`` of a light's state, by the bits of its values (lights are
+    changed in place, and -0.0 is not 0.0)."""
+    values = (
+        *light.ambient, *light.diffuse, *light.specular, *light.position,
+        *light.spot_direction, light.spot_exponent, light.spot_cutoff, *light.attenuation,
+    )  # fmt: skip
+    key = float64s(len(values)).pack(*values)
+    row = _PACKED_LIGHTS.get(key)
+    if row is None:
+        if len(_PACKED_LIGHTS) >= MAX_KEPT:
+            _PACKED_LIGHTS.clear()
+        row = _PACKED_LIGHTS[key] = L.pack_light(
+            light.ambient,
+            light.diffuse,
+            light.specular,
+            light.position,
+            light.spot_direction,
+            light.spot_exponent,
+            light.spot_cutoff,
+            light.attenuation,
+        )
+    return row
+
+
+# At most this many normals per product: numpy's BLAS multiplies longer arrays on threads
+# of its own, which next to Numba's on a busy machine made 115,200 rows take 68 ms, not 0.6.
+NORMAL_ROWS = 16384
+
+
+def _eye_normals(
+    ctx: Context, normals: np.ndarray, ranges: list[tuple[slice, np.ndarray]]
+) -> np.ndarray:
+    """Each range's normals in eye space under its modelview, by the inverse Mesa keeps
+    for it (its analysis: the identity for a matrix it finds singular, infinities and NaNs
+    through). Consecutive ranges whose inverses have the same upper 3x3 (a translation
+    apart) go together, NORMAL_ROWS at a time (BLAS gives a row the same bits in any
+    product)."""
+    groups: list[list] = []
+    for rows, modelview in ranges:
+        inverse = np.ascontiguousarray(M.analysed_inverse(modelview)[:3, :3], np.float64)
+        if groups and groups[-1][2].tobytes() == inverse.tobytes():
+            groups[-1][1] = rows.stop
+        else:
+            groups.append([rows.start, rows.stop, inverse])
+    out = np.empty((len(normals), 3))
+    for first, stop, inverse in groups:
+        for start in range(first, stop, NORMAL_ROWS):
+            rows = slice(start, min(start + NORMAL_ROWS, stop))
+            out[rows] = L.eye_normals(
+                normals[rows],
+                inverse,
+                ctx.enabled[E.GL_NORMALIZE],
+                ctx.enabled[E.GL_RESCALE_NORMAL],
+            )
+    return out
