@@ -239,7 +239,7 @@ def test_a_value_float_refuses_raises_at_glend_and_drops_that_primitive_only():
 
 
 def test_the_hot_path_without_a_current_context_raises():
-    """glVertex & co. read the current context's sink from ``context._current``: with no
+    """glVertex & co. read the current context's sink from ``context.CURRENT``: with no
     context current (as after GLUT destroys the current window) they raise as every
     other call does, and a context made current again takes vertices."""
     from glemu.core.context import release_current
