@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import os
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -9,6 +12,11 @@ import glemu
 import glemu.GL
 from glemu.compare import RULE, compare_images
 from glemu.mesa import MesaRenderer, MesaUnavailable, resolve_scene
+
+# The processes the tests start (glemu's command line, Mesa's worker, whole programs) import
+# the glemu of this checkout, whichever glemu is installed (none, or another checkout's).
+ROOT = Path(__file__).resolve().parents[1]
+os.environ["PYTHONPATH"] = os.pathsep.join(filter(None, [str(ROOT), os.environ.get("PYTHONPATH")]))
 
 
 @pytest.fixture(scope="session")

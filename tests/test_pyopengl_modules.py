@@ -20,12 +20,10 @@ import pytest
 from test_run import PROGRAMS, TIMEOUT, compare_with_freeglut, display  # noqa: F401 - a fixture
 
 HERE = Path(__file__).resolve().parent
-ROOT = HERE.parent
 
 
 def _env(**extra: str) -> dict[str, str]:
     env = {k: v for k, v in os.environ.items() if not k.startswith("PYOPENGL_")}
-    env["PYTHONPATH"] = os.pathsep.join(filter(None, [str(ROOT), env.get("PYTHONPATH")]))
     return {**env, **extra}
 
 
