@@ -4,16 +4,7 @@
 PyOpenGL-compatible namespace of GL commands that act on the current context.
 """
 
-import os
-
 __version__ = "0.1.0"
-
-# Numba's OpenMP threads spin at every parallel region's barrier by default; on a machine
-# busy with other work they take the core the waiting thread needs (glemu's 2-thread frames
-# ran up to 4x slower; llvmpipe's barely moved). Sleeping waiters cost next to nothing here,
-# where a frame has few parallel regions. The user's own setting wins; libgomp reads it
-# when Numba first starts its threads.
-os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")
 
 # Where the kernels defined by the imports below are cached, also in a read-only install.
 from . import kernel_cache  # noqa: E402

@@ -33,7 +33,6 @@ from datetime import datetime, timezone
 from pathlib import Path
 from typing import TextIO
 
-import numba
 import numpy as np
 from PIL import Image
 
@@ -44,6 +43,7 @@ from .mesa import OSMESA, MesaInfo, MesaRenderer, MesaUnavailable
 from .options import UsageError, positive
 from .pyopengl_hook import install
 from .scenes import load_scene, uses_glut
+from .threads import set_thread_count, thread_count
 
 PASS, FAIL, XFAIL, XPASS, ERROR = "PASS", "FAIL", "XFAIL", "XPASS", "ERROR"
 EXPECTED_FAILURES = "expected_failures.txt"
@@ -153,7 +153,7 @@ def render_with_glemu(path: str) -> tuple[np.ndarray | None, Failure | None]:
 
 def _start_worker(threads: int) -> None:
     sys.stdout = sys.stderr  # a scene's prints must not end up in the table
-    numba.set_num_threads(threads)  # share the cores between workers (images do not change)
+    set_thread_count(threads)  # share the cores between workers (images do not change)
 
 
 def read_png(path: Path) -> np.ndarray:
@@ -310,7 +310,7 @@ def conform(
         jobs,
         mp_context=multiprocessing.get_context("spawn"),  # nothing inherited: no PyOpenGL
         initializer=_start_worker,
-        initargs=(max(1, numba.config.NUMBA_NUM_THREADS // jobs),),
+        initargs=(max(1, thread_count() // jobs),),
     ) as pool:
         futures = {pool.submit(render_with_glemu, str(s.path)): s.name for s in scenes}
         # Meanwhile Mesa draws (in its own worker process) or the references are read.

@@ -332,7 +332,7 @@ def run(args: argparse.Namespace) -> int:
 
     start = time.perf_counter()
     warm_up()
-    folder = Path(raster._rasterize.stats.cache_path)
+    folder = Path(raster._setup.stats.cache_path)
     kernels = sum(1 for _ in folder.glob("*.nbi"))
     print(f"glemu compile: {kernels} kernels in {folder} ({time.perf_counter() - start:.1f} s)")
     if _Place.temporary:

@@ -29,6 +29,7 @@ import numpy as np
 
 from . import enums as E
 from .intrinsics import bits_of, float_of, fma64
+from .threads import SERIAL_BELOW, run_parts
 
 # Columns of a packed light.
 L_AMBIENT, L_DIFFUSE, L_SPECULAR, L_POSITION = 0, 4, 8, 12
@@ -432,7 +433,10 @@ def shade_points(
                 sums[i] = value + term if n_dot_l[i] > 0.0 else value
 
 
-@nb.njit(cache=True, parallel=True, error_model="numpy")
+# Vertices lit together: their scratch rows stay in the cache.
+LIGHT_CHUNK = 256
+
+
 def light_vertices(
     eye: np.ndarray,
     normals: np.ndarray,
@@ -447,19 +451,32 @@ def light_vertices(
     way: (n, 4), (n, 8) or (n, 16). ``materials`` is (k, 2, 17); vertex v takes
     materials[material_rows[v]]; ``colors`` is (n, 4), or (1, 4) for every vertex."""
     n = eye.shape[0]
-    color_step = 1 if colors.shape[0] == n else 0
     faces = 2 if model[P_TWO_SIDE] else 1
     parts = 2 if model[P_SEPARATE_SPECULAR] else 1
     out = np.empty((n, 4 * parts * faces))
-    chunk = 256  # vertices lit together: the scratch rows stay in the cache
-    for first in nb.prange((n + chunk - 1) // chunk):
-        points = np.empty((SCRATCH_ROWS, chunk))
-        lit = np.empty((8, chunk))
-        point_faces = np.empty(chunk, np.int64)
-        start = first * chunk
-        count = min(n, start + chunk) - start
+    chunks = -(-n // LIGHT_CHUNK)
+    args = (eye, normals, colors, materials, material_rows, lights, model, out)
+    run_parts(_light_chunks, chunks, *args, serial_below=SERIAL_BELOW // LIGHT_CHUNK)
+    return out
+
+
+@nb.njit(cache=True, nogil=True, error_model="numpy")
+def _light_chunks(
+    eye, normals, colors, materials, material_rows, lights, model, out, start, stop
+) -> None:
+    """``light_vertices`` for the vertices of chunks [start, stop) of LIGHT_CHUNK."""
+    n = eye.shape[0]
+    color_step = 1 if colors.shape[0] == n else 0
+    faces = 2 if model[P_TWO_SIDE] else 1
+    parts = 2 if model[P_SEPARATE_SPECULAR] else 1
+    points = np.empty((SCRATCH_ROWS, LIGHT_CHUNK))
+    lit = np.empty((8, LIGHT_CHUNK))
+    point_faces = np.empty(LIGHT_CHUNK, np.int64)
+    for chunk in range(start, stop):
+        first = chunk * LIGHT_CHUNK
+        count = min(n, first + LIGHT_CHUNK) - first
         for i in range(count):
-            v = start + i
+            v = first + i
             row = v * color_step
             load_point(
                 points,
@@ -470,15 +487,14 @@ def light_vertices(
             )
         for face in range(faces):  # the back's terms (and reversed normals) after the front's
             point_faces[:] = face
-            load_terms(points, count, materials, material_rows[start:], point_faces, model)
+            load_terms(points, count, materials, material_rows[first:], point_faces, model)
             shade_points(points, count, lights, model, lit)
             for i in range(count):
                 for c in range(4 * parts):
                     value = lit[c, i]
-                    out[start + i, 4 * parts * face + c] = (
+                    out[first + i, 4 * parts * face + c] = (
                         0.0 if not value > 0.0 else (1.0 if value > 1.0 else value)
                     )
-    return out
 
 
 def eye_normals(

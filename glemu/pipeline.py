@@ -34,6 +34,9 @@ from .clip import (
     planes_with,
 )
 from .context import Context
+from .fragment.kernels import Fragments
+from .fragment.key import SHADE_FLAT, SHADE_INTERPOLATED, SHADE_PHONG
+from .fragment.stages import DEPTH_MAX
 from .polygon_modes import FILL, LINE, POINT, PolygonModes, draw_polygons
 from .primitives import (
     LINE_MODES,
@@ -44,7 +47,6 @@ from .primitives import (
     triangle_flags,
 )
 from .state import Light
-from .threads import serial_if_few
 
 _CULL = {
     E.GL_FRONT: raster.CULL_FRONT,
@@ -59,7 +61,7 @@ class Shaded:
 
     clip: np.ndarray  # (n, 4), float32 values
     attributes: np.ndarray  # (n, 4 * colors per face [* 2 faces]), or (n, PHONG_WIDTH)
-    shading: int  # raster.SHADE_*
+    shading: int  # fragment.key.SHADE_*
     colors: int = 1  # RGBA colors per face: 2 with a separate specular color
     two_sided: bool = False
     phong: tuple | None = None  # (lights, model, materials (k, 2, 17), each vertex's row)
@@ -68,11 +70,11 @@ class Shaded:
 def _shade_model(ctx: Context) -> int:
     model = ctx.lighting.shade_model
     if model == E.GL_FLAT:
-        return raster.SHADE_FLAT
+        return SHADE_FLAT
     lit = ctx.enabled[E.GL_LIGHTING]
     if lit and (model == E.GL_PHONG_WIN or ctx.shading == "phong"):
-        return raster.SHADE_PHONG
-    return raster.SHADE_INTERPOLATED
+        return SHADE_PHONG
+    return SHADE_INTERPOLATED
 
 
 def vertex_stage(
@@ -148,7 +150,7 @@ def vertex_stage(
     rows = np.require(rows, np.int64, "CW")
     colors = np.require(color[:1] if constant_color else color, np.float64, "CW")
     assert len(colors) in (1, len(positions)), "a color per vertex, or one for all"
-    if shading == raster.SHADE_PHONG and per_pixel_allowed:
+    if shading == SHADE_PHONG and per_pixel_allowed:
         attributes = raster.phong_attributes(eye, normals, colors)
         return Shaded(
             clip,
@@ -157,10 +159,9 @@ def vertex_stage(
             two_sided=lighting.two_side,
             phong=(lights, model, table, rows),
         )
-    if shading == raster.SHADE_PHONG:
-        shading = raster.SHADE_INTERPOLATED  # lines and points are lit per vertex
-    with serial_if_few(len(eye)):
-        lit = L.light_vertices(eye, normals, colors, table, rows, lights, model)
+    if shading == SHADE_PHONG:
+        shading = SHADE_INTERPOLATED  # lines and points are lit per vertex
+    lit = L.light_vertices(eye, normals, colors, table, rows, lights, model)
     return Shaded(clip, lit, shading, colors=2 if separate else 1, two_sided=lighting.two_side)
 
 
@@ -285,11 +286,11 @@ def _clip_rect(ctx: Context) -> tuple[int, int, int, int]:
     return _scissored(ctx, (x0, y0, x1, y1))
 
 
-def _fragments(ctx: Context) -> raster.Fragments:
+def _fragments(ctx: Context) -> Fragments:
     """The per-fragment operations and buffers of the draw."""
     fb = ctx.framebuffer
     depth_test = ctx.enabled[E.GL_DEPTH_TEST] and ctx.has_depth_buffer
-    return raster.Fragments(
+    return Fragments(
         depth_test=depth_test,
         depth_func=ctx.depth.func - E.GL_NEVER,
         depth_write=depth_test and bool(ctx.depth.mask),
@@ -689,7 +690,7 @@ def _draw_lines(ctx: Context, mode: int, vertices: Vertices) -> None:
         segments,
         _fragments(ctx),
         width=ctx.line.width,
-        flat=shaded.shading == raster.SHADE_FLAT,
+        flat=shaded.shading == SHADE_FLAT,
         clip_rect=_framebuffer_rect(ctx),
         colors=shaded.colors,
     )
@@ -759,7 +760,7 @@ def _polygon_modes(ctx: Context) -> PolygonModes | None:
 def _offset(ctx: Context) -> tuple[float, float]:
     """(units, factor) of the polygon offset, units scaled to depth: units * 2 / (2^24 - 1)
     in float32 (llvmpipe's and draw's ``offset_units * mrd * 2``)."""
-    units = float(np.float32(ctx.polygon.offset_units * (1.0 / raster.DEPTH_MAX) * 2.0))
+    units = float(np.float32(ctx.polygon.offset_units * (1.0 / DEPTH_MAX) * 2.0))
     return units, ctx.polygon.offset_factor
 
 
@@ -979,7 +980,7 @@ def _draw_triangles(ctx: Context, deferred: list[Deferred]) -> None:
             flags,
             modes,
             _fragments(ctx),
-            flat=shaded.shading == raster.SHADE_FLAT,
+            flat=shaded.shading == SHADE_FLAT,
             colors=shaded.colors,
             two_sided=shaded.two_sided,
             triangle_rect=_clip_rect(ctx),

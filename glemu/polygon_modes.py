@@ -25,6 +25,8 @@ import numpy as np
 
 from . import raster, raster_lines
 from .clip import EDGE_0, EDGE_1, EDGE_2, RESET_STIPPLE
+from .fragment.kernels import Fragments
+from .fragment.key import SHADE_FLAT, SHADE_INTERPOLATED
 
 FILL, LINE, POINT = 0, 1, 2
 
@@ -81,7 +83,7 @@ def draw_polygons(
     tris: np.ndarray,
     flags: np.ndarray,
     modes: PolygonModes,
-    fragments: raster.Fragments,
+    fragments: Fragments,
     *,
     flat: bool,
     colors: int,
@@ -166,7 +168,7 @@ def draw_polygons(
             rows,
             cull=modes.cull,
             front_ccw=modes.front_ccw,
-            shading=raster.SHADE_FLAT if flat else raster.SHADE_INTERPOLATED,
+            shading=SHADE_FLAT if flat else SHADE_INTERPOLATED,
             clip_rect=triangle_rect,
             colors=colors,
             stippled=modes.polygon_stipple,
@@ -201,6 +203,4 @@ def draw_polygons(
         [(setup, rank[offsets[i] : offsets[i + 1]]) for i, (setup, _) in enumerate(parts)],
         len(order),
     )
-    fragments.run(
-        merged, shading=raster.SHADE_FLAT if flat else raster.SHADE_INTERPOLATED, colors=colors
-    )
+    fragments.run(merged, shading=SHADE_FLAT if flat else SHADE_INTERPOLATED, colors=colors)

@@ -21,8 +21,8 @@ arithmetic and ``util_iround`` (``f + 0.5`` in float32, then truncation, on x86-
 
 Neither is cut to the viewport: a wide line or point drawn near the viewport's edge reaches
 past it, clipped only by the framebuffer (the draw region without a scissor), as Mesa draws.
-Both become (edges, bounds, planes, live) for :func:`glemu.raster._rasterize`, so pixels see
-primitives in submission order whatever the number of bands.
+Both become (edges, bounds, planes, live) for the fragment stage (``glemu.fragment``), so
+pixels see primitives in submission order whatever the number of bands.
 """
 
 from __future__ import annotations
@@ -32,19 +32,11 @@ from typing import Any
 import numba as nb
 import numpy as np
 
-from .raster import (
-    FIXED_ONE,
-    SHADE_FLAT,
-    SHADE_INTERPOLATED,
-    WINV_W,
-    WX,
-    WY,
-    WZ,
-    Fragments,
-    SetUp,
-    _in_range,
-)
+from .fragment.kernels import Fragments
+from .fragment.key import SHADE_FLAT, SHADE_INTERPOLATED
+from .raster import FIXED_ONE, WINV_W, WX, WY, WZ, SetUp, _in_range
 from .state import LINE_WIDTH_RANGE, POINT_SIZE_RANGE
+from .threads import run_parts
 
 # GL_POINT_SIZE_MIN's default: the state tracker clamps a point's size to [it, maximum].
 _POINT_SIZE_MIN = 0.0
@@ -70,7 +62,7 @@ def _frac(v: np.float32) -> np.float32:
     return v - np.float32(np.floor(v))
 
 
-@nb.njit(cache=True, parallel=True)
+@nb.njit(cache=True, nogil=True)
 def _setup_lines(
     window: np.ndarray,
     attributes: np.ndarray,
@@ -82,16 +74,17 @@ def _setup_lines(
     bounds: np.ndarray,
     planes: np.ndarray,
     live: np.ndarray,
+    start: int,
+    stop: int,
 ) -> None:
-    """Per line (v1, v2, provoking): edges (m, 4, 3), bounds (m, 4), planes (m, 2 + k, 3)
-    and live (m), as ``raster._setup`` makes them for triangles."""
-    m = lines.shape[0]
+    """Lines [start, stop), each (v1, v2, provoking): edges (m, 4, 3), bounds (m, 4),
+    planes (m, 2 + k, 3) and live (m), as ``raster._setup`` makes them for triangles."""
     k = attributes.shape[1]
     half = _HALF
     zero = np.float32(0.0)
     one = np.float32(1.0)
     half_width = fixed_width // 2
-    for t in nb.prange(m):
+    for t in range(start, stop):
         live[t] = False
         i1, i2 = lines[t, 0], lines[t, 1]
         if not (_in_range(window[i1]) and _in_range(window[i2])):
@@ -258,7 +251,7 @@ def _setup_lines(
         live[t] = True
 
 
-@nb.njit(cache=True, parallel=True)
+@nb.njit(cache=True, nogil=True)
 def _setup_points(
     window: np.ndarray,
     attributes: np.ndarray,
@@ -268,11 +261,13 @@ def _setup_points(
     bounds: np.ndarray,
     planes: np.ndarray,
     live: np.ndarray,
+    start: int,
+    stop: int,
 ) -> None:
-    """Per point (a vertex index): its square as bounds (m, 4) and constant planes."""
-    m = points.shape[0]
+    """Points [start, stop), each a vertex index: its square as bounds (m, 4) and constant
+    planes."""
     k = attributes.shape[1]
-    for t in nb.prange(m):
+    for t in range(start, stop):
         live[t] = False
         i = points[t]
         if not _in_range(window[i]):
@@ -346,7 +341,9 @@ def setup_lines(
     prims = SetUp.empty(m, 4, 2 + attributes.shape[1])
     if m == 0:
         return prims
-    _setup_lines(
+    run_parts(
+        _setup_lines,
+        m,
         np.ascontiguousarray(window, np.float64),
         np.ascontiguousarray(attributes, np.float64),
         np.ascontiguousarray(lines, np.int64),
@@ -375,7 +372,9 @@ def setup_points(
     prims = SetUp.empty(m, 0, 2 + attributes.shape[1])
     if m == 0:
         return prims
-    _setup_points(
+    run_parts(
+        _setup_points,
+        m,
         np.ascontiguousarray(window, np.float64),
         np.ascontiguousarray(attributes, np.float64),
         np.ascontiguousarray(points, np.int64),

@@ -1,28 +1,109 @@
-"""When a parallel kernel runs on the calling thread alone."""
+"""The kernels' threads: a kernel's items split in contiguous parts, run at once.
+
+The kernels are serial Numba functions compiled with ``nogil``, each taking the range of
+items (triangles, vertices, rows) it works on; ``run_parts`` runs one part on the calling
+thread and the others on a pool of worker threads, and returns when all are done. Numba's
+own ``parallel=True`` loops would do the same, at twice each kernel's compile time (its
+parfor passes and a second compiled body).
+"""
 
 from __future__ import annotations
 
-from collections.abc import Iterator
-from contextlib import contextmanager
-
-import numba as nb
+import os
+import threading
+from collections.abc import Callable
+from concurrent.futures import Future, ThreadPoolExecutor, wait
 
 # Fewer items than this (triangles to set up, vertices to light) are worked by the calling
-# thread alone: waking Numba's other threads costs more than their share (far more, up to
-# milliseconds, on a machine busy with other work).
+# thread alone: handing them to another thread costs more than their share.
 SERIAL_BELOW = 256
 
 
-@contextmanager
-def serial_if_few(items: int) -> Iterator[None]:
-    """Numba's parallel kernels called inside run on one thread when ``items`` is below
-    SERIAL_BELOW (the thread count is per calling thread, and restored after)."""
-    if items >= SERIAL_BELOW:
-        yield
+def _default_threads() -> int:
+    """NUMBA_NUM_THREADS when set (the setting users of Numba know), else the cores this
+    process may run on."""
+    configured = os.environ.get("NUMBA_NUM_THREADS", "")
+    if configured.isdigit() and int(configured) > 0:
+        return int(configured)
+    return max(1, len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else 1)
+
+
+class _Pool:
+    """Worker threads, started on first use (a program drawing small frames never needs
+    them)."""
+
+    def __init__(self) -> None:
+        self.threads = _default_threads()
+        self._executor: ThreadPoolExecutor | None = None
+        self._lock = threading.Lock()
+
+    def executor(self) -> ThreadPoolExecutor:
+        with self._lock:
+            if self._executor is None:
+                self._executor = ThreadPoolExecutor(
+                    max_workers=max(1, self.threads - 1), thread_name_prefix="glemu-kernel"
+                )
+            return self._executor
+
+
+_POOL = _Pool()
+
+
+def set_thread_count(threads: int) -> None:
+    """Run kernels on ``threads`` threads from now on."""
+    with _POOL._lock:
+        if _POOL._executor is not None:
+            _POOL._executor.shutdown(wait=True)
+            _POOL._executor = None
+        _POOL.threads = max(1, threads)
+
+
+def thread_count() -> int:
+    """How many threads a kernel's parts run on (the caller's included)."""
+    return _POOL.threads
+
+
+def run_parts(
+    kernel: Callable[..., None],
+    items: int,
+    *args: object,
+    parts: int | None = None,
+    serial_below: int = SERIAL_BELOW,
+) -> None:
+    """``kernel(*args, start, stop)`` over ``range(items)`` cut in ``parts`` contiguous
+    ranges (as many as the threads by default; one when there are fewer than
+    ``serial_below`` items). The first range runs on the calling thread. Whatever happens
+    (an exception, Ctrl-C), it returns only when every range has run, so nothing writes
+    into the kernel's arrays afterwards."""
+    count = parts if parts is not None else thread_count()
+    if items < serial_below:
+        count = 1
+    count = max(1, min(count, items))
+    if count == 1:
+        kernel(*args, 0, items)
         return
-    threads = nb.get_num_threads()
-    nb.set_num_threads(1)
+    bounds = [items * k // count for k in range(count + 1)]
+    executor = _POOL.executor()
+    futures: list[Future] = []
     try:
-        yield
+        for k in range(1, count):
+            futures.append(executor.submit(kernel, *args, bounds[k], bounds[k + 1]))
+        kernel(*args, bounds[0], bounds[1])
     finally:
-        nb.set_num_threads(threads)
+        _wait_for_all(futures)
+    for future in futures:
+        future.result()  # an exception inside a part, raised here
+
+
+def _wait_for_all(futures: list[Future]) -> None:
+    """Wait for every future, through interruptions (a Ctrl-C while waiting is raised once
+    all are done)."""
+    interrupted: BaseException | None = None
+    while True:
+        try:
+            wait(futures)
+            break
+        except BaseException as exc:  # noqa: BLE001 - kept and raised after the wait
+            interrupted = interrupted or exc
+    if interrupted is not None:
+        raise interrupted

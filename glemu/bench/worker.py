@@ -17,11 +17,10 @@ from ..mesa import serve
 
 class _GlemuSurface:
     def __init__(self, width: int, height: int, shading: str | None) -> None:
-        import numba
-
         from ..context import Context
+        from ..threads import thread_count
 
-        self._context = Context(width, height, shading=shading, threads=numba.get_num_threads())
+        self._context = Context(width, height, shading=shading, threads=thread_count())
         self._context.make_current()
 
     def make_current(self) -> None:
@@ -35,9 +34,8 @@ class _GlemuSurface:
 
 
 def _handlers() -> dict[str, Any]:
-    import numba
-
     from .. import GL, GLU, GLUT, __version__
+    from ..threads import thread_count
     from .session import BenchSessions
 
     GLUT.SESSION.reset()
@@ -45,7 +43,7 @@ def _handlers() -> dict[str, Any]:
     bench = BenchSessions(
         GL, lambda: (GLU, GLUT), _GlemuSurface, shadings=(None, "gouraud", "phong")
     )
-    info = ("glemu", __version__, "glemu", f"{numba.get_num_threads()} threads")
+    info = ("glemu", __version__, "glemu", f"{thread_count()} threads")
     return {"info": lambda: info, **bench.handlers()}
 
 

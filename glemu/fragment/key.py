@@ -1,0 +1,22 @@
+"""The fragment key: what decides a fragment kernel's code, and nothing else.
+
+Two draws whose states differ only in values (a depth function, a color mask, colors,
+a stipple pattern, lights) have the same key and share one compiled kernel; values are
+the kernel's uniforms (``kernels.Fragments``).
+"""
+
+from __future__ import annotations
+
+from typing import NamedTuple
+
+# How fragments get their color.
+SHADE_INTERPOLATED, SHADE_FLAT, SHADE_PHONG = 0, 1, 2
+
+
+class FragmentKey(NamedTuple):
+    """The choices a fragment kernel is compiled for."""
+
+    shading: int  # SHADE_INTERPOLATED, SHADE_FLAT (the planes' constants) or SHADE_PHONG
+    color_sum: bool  # a secondary color (separate specular) is added to the primary
+    polygon_stipple: bool  # some primitive keeps only its stipple pattern's fragments
+    depth_test: bool  # GL_DEPTH_TEST on, with a depth buffer

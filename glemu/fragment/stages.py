@@ -1,0 +1,251 @@
+"""The per-fragment stages, each a small function over one row's span of fragments.
+
+A primitive's row reaches the fragment stage as a span of columns; each stage reads and
+writes scratch arrays indexed by the fragment's place in the span (``passed``: whether it
+is still alive; ``values``: its RGBA color, 4 rows), in passes without branches that LLVM
+vectorizes. ``kernels`` calls the stages its key turns on, in the specification's order
+(GL 2.1 chapter 3 and section 4.1): the polygon stipple, the depth test (before the colors
+are computed, as llvmpipe tests depth early when nothing after the colors can kill a
+fragment), the colors (flat, interpolated, or lit per fragment), the color sum, and the
+masked write. Buffers are indexed through flat views at unsigned offsets (Numba adds no
+negative-index wrap-around for unsigned indices, so the loops still vectorize).
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+
+import numba as nb
+import numpy as np
+
+from ..intrinsics import fma32
+from ..lighting import load_point, load_terms, shade_points
+
+DEPTH_MAX = float((1 << 24) - 1)
+
+# Depth functions, in the order of GL_NEVER .. GL_ALWAYS (0x0200 + i). Each is a set of
+# bits, passing where z < stored (bit 0), z == stored (bit 1), z > stored (bit 2).
+DEPTH_NEVER, DEPTH_LESS, DEPTH_EQUAL, DEPTH_LEQUAL = 0, 1, 2, 3
+DEPTH_GREATER, DEPTH_NOTEQUAL, DEPTH_GEQUAL, DEPTH_ALWAYS = 4, 5, 6, 7
+
+# Where each RGBA channel's byte sits in a pixel read as one native uint32.
+CHANNEL_SHIFTS = (0, 8, 16, 24) if sys.byteorder == "little" else (24, 16, 8, 0)
+
+# A row's passes over scratch arrays (depths, 1/w, colors) run on past its span to a
+# multiple of ROW_PAD fragments where the arrays have room, so that no scalar loop finishes
+# them (LLVM's vector loops leave up to 31 fragments to one, a cost per row).
+ROW_PAD = 32
+
+# The planes of a primitive (raster's setup): 1/w, z, then its attributes.
+PLANE_INVERSE_W, PLANE_Z, PLANE_ATTRIBUTES = 0, 1, 2
+# Per-pixel lighting's attribute planes: eye position, normal, vertex color.
+PHONG_EYE, PHONG_NORMAL, PHONG_COLOR, PHONG_WIDTH = 0, 3, 6, 10
+
+
+@nb.njit(cache=True, inline="always")
+def padded(span: int, scratch: np.ndarray) -> int:
+    """``span`` rounded up to a multiple of ROW_PAD, within ``scratch``'s last axis; a
+    span shorter than ROW_PAD is left as it is (a scalar loop is faster there)."""
+    if span < ROW_PAD:
+        return span
+    return min(-(-span // ROW_PAD) * ROW_PAD, scratch.shape[-1])
+
+
+@nb.njit(cache=True, inline="always")
+def evaluate(planes: np.ndarray, t: int, p: int, x: np.float32, y: np.float32) -> np.float32:
+    """Plane p of primitive t at a pixel center, as llvmpipe evaluates it:
+    fma(dady, y, fma(dadx, x, a0))."""
+    return fma32(
+        np.float32(planes[t, p, 2]),
+        y,
+        fma32(np.float32(planes[t, p, 1]), x, np.float32(planes[t, p, 0])),
+    )
+
+
+@nb.njit(cache=True, inline="always")
+def unorm8(c: np.float32) -> np.uint32:
+    # Clamped (NaN to 0) with selects rather than branches, so that a row's loop vectorizes.
+    c = c if c > np.float32(0.0) else np.float32(0.0)
+    c = c if c < np.float32(1.0) else np.float32(1.0)
+    return np.uint32(np.rint(np.float32(c * np.float32(255.0))))
+
+
+@nb.njit(cache=True, inline="always")
+def all_alive(passed: np.ndarray, span: int) -> None:
+    for i in range(span):
+        passed[i] = True
+
+
+@nb.njit(cache=True, inline="always")
+def stipple_test(passed: np.ndarray, span: int, x_first: int, bits: np.uint32) -> None:
+    """The polygon stipple: the fragment at column x lives where bit x mod 32 of its
+    row's pattern word is set."""
+    for i in range(span):
+        passed[i] = passed[i] & ((bits >> np.uint32((x_first + i) & 31)) & 1 != 0)
+
+
+@nb.njit(cache=True, inline="always")
+def depth_test(
+    planes: np.ndarray,
+    t: int,
+    y: int,
+    x_first: int,
+    span: int,
+    depth_func: int,
+    depth_write: bool,
+    depth_flat: np.ndarray,
+    base: np.uint64,
+    depths: np.ndarray,
+    passed: np.ndarray,
+) -> int:
+    """The depth test of a row's fragments: z linear in window space, clamped to [0, 1]
+    and taken to 24 bits, against the stored depth by the function's bits; the depth
+    stored back is the old one where the fragment fails or writes are off. How many pass."""
+    fy = np.float32(y)
+    # The plane's terms as locals, so the loop keeps them in registers and vectorizes.
+    z0, dzdx, dzdy = planes[t, PLANE_Z, 0], planes[t, PLANE_Z, 1], planes[t, PLANE_Z, 2]
+    for i in range(padded(span, depths)):
+        z = fma32(dzdy, fy, fma32(dzdx, np.float32(x_first + i), z0))
+        z = min(max(z, np.float32(0.0)), np.float32(1.0))
+        depths[i] = np.uint32(np.rint(np.float32(z * np.float32(DEPTH_MAX))))
+    func = np.uint32(depth_func)
+    count = 0
+    for i in range(span):
+        at = base + np.uint64(i)
+        z, stored = depths[i], depth_flat[at]
+        order = np.uint32(z >= stored) + np.uint32(z > stored)  # 0 less, 1 equal, 2 greater
+        keep = passed[i] & ((func >> order) & 1 != 0)
+        depth_flat[at] = z if keep and depth_write else stored
+        passed[i] = keep
+        count += keep
+    return count
+
+
+@nb.njit(cache=True, inline="always")
+def alive(passed: np.ndarray, span: int) -> int:
+    count = 0
+    for i in range(span):
+        count += passed[i]
+    return count
+
+
+@nb.njit(cache=True, inline="always")
+def inverse_w(
+    planes: np.ndarray, t: int, x_first: int, span: int, fy: np.float32, out: np.ndarray
+) -> None:
+    """1/w at the row's pixel centers (and on to the padding)."""
+    w0 = planes[t, PLANE_INVERSE_W, 0]
+    dwdx, dwdy = planes[t, PLANE_INVERSE_W, 1], planes[t, PLANE_INVERSE_W, 2]
+    n = padded(span, out)
+    if dwdx == 0 and dwdy == 0:
+        # Affine (an orthographic projection): a zero slope times x >= 0 adds the slope's
+        # zero whatever x is, so 1/w is the same at every pixel center of the row.
+        out[:n] = np.float32(1.0) / fma32(dwdy, fy, fma32(dwdx, np.float32(x_first), w0))
+        return
+    for i in range(n):
+        out[i] = np.float32(1.0) / fma32(dwdy, fy, fma32(dwdx, np.float32(x_first + i), w0))
+
+
+@nb.njit(cache=True, inline="always")
+def perspective_span(planes, t, p, x_first, span, fy, inverse_w, values, c, add) -> None:
+    """values[c, :span] = (or, with ``add``, +=) plane p at the row's pixel centers times
+    1/w, and on to the padding; the plane's terms are locals so that the loop keeps them in
+    registers and vectorizes."""
+    a0, dadx, dady = planes[t, p, 0], planes[t, p, 1], planes[t, p, 2]
+    for i in range(padded(span, values)):
+        a = fma32(dady, fy, fma32(dadx, np.float32(x_first + i), a0)) * inverse_w[i]
+        values[c, i] = values[c, i] + a if add else a
+
+
+@nb.njit(cache=True, inline="always")
+def store_color(
+    color32: np.ndarray,
+    at: np.uint64,
+    alive: bool,
+    r: np.float32,
+    g: np.float32,
+    b: np.float32,
+    a: np.float32,
+    kept: np.uint32,
+) -> None:
+    """The color write: RGBA clamped to [0, 1] and taken to 8 bits, stored into pixel
+    ``at`` of the color buffer (one uint32 a pixel) in the channels ``kept`` (the color
+    mask's bytes), selected without branches; a dead fragment leaves the pixel."""
+    word = (
+        (unorm8(r) << np.uint32(CHANNEL_SHIFTS[0]))
+        | (unorm8(g) << np.uint32(CHANNEL_SHIFTS[1]))
+        | (unorm8(b) << np.uint32(CHANNEL_SHIFTS[2]))
+        | (unorm8(a) << np.uint32(CHANNEL_SHIFTS[3]))
+    )
+    old = color32[at]
+    new = (old & ~kept) | (word & kept)
+    color32[at] = new if alive else old
+
+
+@nb.njit(cache=True, inline="always")
+def store_row(
+    color32: np.ndarray, base: np.uint64, span: int, passed: np.ndarray, values, kept
+) -> None:
+    """A row's colors, values (4, span), written where its fragments are alive."""
+    for i in range(span):
+        store_color(
+            color32, base + np.uint64(i), passed[i],
+            values[0, i], values[1, i], values[2, i], values[3, i], kept,
+        )  # fmt: skip
+
+
+def color_mask_bits(color_mask: tuple) -> int:
+    """The bytes of a pixel word the color mask lets a write change."""
+    kept = 0
+    for c, enabled in enumerate(color_mask):
+        if enabled:
+            kept |= 0xFF << CHANNEL_SHIFTS[c]
+    return kept
+
+
+# Per-pixel lighting: the fragments that pass the tests are gathered, PHONG_BATCH at a
+# time (their scratch stays in the cache), lit together by lighting.shade_points, and
+# written in the order they passed.
+PHONG_BATCH = 128
+
+
+@nb.njit(cache=True, inline="always")
+def load_fragment(points, k, planes, t, fx, fy, rw) -> None:
+    """Per-pixel lighting's point k: the perspective-correct eye position and normal
+    (renormalized), and the vertex color for color material (``rw``: 1/w there)."""
+    at = PLANE_ATTRIBUTES
+    px = evaluate(planes, t, at + PHONG_EYE, fx, fy) * rw
+    py = evaluate(planes, t, at + PHONG_EYE + 1, fx, fy) * rw
+    pz = evaluate(planes, t, at + PHONG_EYE + 2, fx, fy) * rw
+    nx = evaluate(planes, t, at + PHONG_NORMAL, fx, fy) * rw
+    ny = evaluate(planes, t, at + PHONG_NORMAL + 1, fx, fy) * rw
+    nz = evaluate(planes, t, at + PHONG_NORMAL + 2, fx, fy) * rw
+    length = math.sqrt(nx * nx + ny * ny + nz * nz)
+    inv = 1.0 / length if length > 0.0 else 0.0
+    vertex_color = (
+        np.float64(evaluate(planes, t, at + PHONG_COLOR, fx, fy) * rw),
+        np.float64(evaluate(planes, t, at + PHONG_COLOR + 1, fx, fy) * rw),
+        np.float64(evaluate(planes, t, at + PHONG_COLOR + 2, fx, fy) * rw),
+        np.float64(evaluate(planes, t, at + PHONG_COLOR + 3, fx, fy) * rw),
+    )
+    load_point(points, k, (px, py, pz), (nx * inv, ny * inv, nz * inv), vertex_color)
+
+
+@nb.njit(cache=True, inline="always")
+def light_fragments(
+    points, lit, at, rows, sides, count, lights, model, materials, color32, kept
+) -> None:
+    """Light the ``count`` gathered fragments, each with its primitive's material row and
+    face, and write them: primary plus secondary, each clamped, in float32."""
+    load_terms(points, count, materials, rows, sides, model)
+    shade_points(points, count, lights, model, lit)
+    zero, one = 0.0, 1.0
+    for k in range(count):
+        rgba = (
+            np.float32(min(max(lit[0, k], zero), one)) + np.float32(min(max(lit[4, k], zero), one)),
+            np.float32(min(max(lit[1, k], zero), one)) + np.float32(min(max(lit[5, k], zero), one)),
+            np.float32(min(max(lit[2, k], zero), one)) + np.float32(min(max(lit[6, k], zero), one)),
+            np.float32(min(max(lit[3, k], zero), one)) + np.float32(min(max(lit[7, k], zero), one)),
+        )
+        store_color(color32, np.uint64(at[k]), True, rgba[0], rgba[1], rgba[2], rgba[3], kept)
