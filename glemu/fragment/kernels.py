@@ -4,7 +4,7 @@
 closure's variables as constants and prunes the branches they decide before it types the
 function, so a variant contains only its key's stages, and each program compiles only the
 variants its state draws with. Numba's cache keeps each variant on disk under the
-closure's values (one index for all, ``kernels.band_kernel.locals.draw_rows``), so a
+closure's values (one index for all variants), so a
 variant is compiled once per machine; in memory at most KERNEL_VARIANTS are kept.
 
 A kernel draws the primitives set up by ``raster`` (edges, bounds, planes, live) in the rows
@@ -17,6 +17,8 @@ number of bands.
 from __future__ import annotations
 
 import functools
+import threading
+from collections import OrderedDict
 from collections.abc import Callable
 
 import numba as nb
@@ -41,8 +43,11 @@ from .stages import (
     store_row,
 )
 
-# Variants kept compiled in memory (each also stays in Numba's disk cache).
+# Variants kept compiled in memory, the least recently used dropped first (each also
+# stays in Numba's disk cache).
 KERNEL_VARIANTS = 32
+_variants: OrderedDict[FragmentKey, Callable[..., None]] = OrderedDict()
+_variants_lock = threading.Lock()
 
 
 @nb.njit(cache=True, inline="always")
@@ -63,9 +68,26 @@ def row_span(edges: np.ndarray, bounds: np.ndarray, t: int, y: int) -> tuple[int
     return x_first, x_last - x_first + 1
 
 
-@functools.lru_cache(maxsize=KERNEL_VARIANTS)
 def band_kernel(key: FragmentKey) -> Callable[..., None]:
-    """The fragment kernel for ``key``, compiled on its first call."""
+    """The fragment kernel for ``key`` (compiled on its first call)."""
+    with _variants_lock:
+        kernel = _variants.get(key)
+        if kernel is None:
+            kernel = _variants[key] = _make_band_kernel(key)
+            if len(_variants) > KERNEL_VARIANTS:
+                _variants.popitem(last=False)
+        else:
+            _variants.move_to_end(key)
+        return kernel
+
+
+def kept_variants() -> list[FragmentKey]:
+    """The keys of the variants in memory, the least recently used first."""
+    with _variants_lock:
+        return list(_variants)
+
+
+def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
     flat = key.shading == SHADE_FLAT
     phong = key.shading == SHADE_PHONG
     color_planes = 8 if key.color_sum else 4  # the secondary color's planes are added

@@ -1,0 +1,125 @@
+"""The fragment stage's variants: one per key, the key made of choices, never of values."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+import textwrap
+
+import glemu
+import glemu.GL as gl
+from glemu.fragment.kernels import kept_variants
+from glemu.fragment.key import SHADE_FLAT, SHADE_INTERPOLATED, FragmentKey
+
+
+def _keys_of(draw) -> list[FragmentKey]:
+    """The keys of the variants a frame drawn by ``draw`` used, in the order last used."""
+    context = glemu.Context(32, 32)
+    context.make_current()
+    before = set(kept_variants())
+    draw()
+    context.read_rgba()  # draws what waits
+    used = kept_variants()
+    assert used, "the frame drew with some variant"
+    return [key for key in used if key not in before] or used[-1:]
+
+
+def _triangle(color=(1.0, 0.5, 0.25), depth_func=None, mask=None, shade=None) -> None:
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    if depth_func is not None:
+        gl.glEnable(gl.GL_DEPTH_TEST)
+        gl.glDepthFunc(depth_func)
+    if mask is not None:
+        gl.glColorMask(*mask)
+    if shade is not None:
+        gl.glShadeModel(shade)
+    gl.glBegin(gl.GL_TRIANGLES)
+    gl.glColor3f(*color)
+    gl.glVertex2f(-1, -1)
+    gl.glColor3f(*color[::-1])
+    gl.glVertex2f(1, -1)
+    gl.glVertex2f(0, 1)
+    gl.glEnd()
+
+
+def test_states_differing_only_in_values_share_one_key():
+    keys = {
+        key
+        for draw in (
+            lambda: _triangle(depth_func=gl.GL_LESS),
+            lambda: _triangle(color=(0.0, 1.0, 0.0), depth_func=gl.GL_GREATER),
+            lambda: _triangle(depth_func=gl.GL_ALWAYS, mask=(True, False, True, False)),
+        )
+        for key in _keys_of(draw)
+    }
+    assert keys == {
+        FragmentKey(
+            shading=SHADE_INTERPOLATED, color_sum=False, polygon_stipple=False, depth_test=True
+        )
+    }
+
+
+def test_choices_make_keys_of_their_own():
+    smooth = _keys_of(lambda: _triangle())
+    flat = _keys_of(lambda: _triangle(shade=gl.GL_FLAT))
+    tested = _keys_of(lambda: _triangle(depth_func=gl.GL_LESS))
+    assert smooth[-1] == FragmentKey(SHADE_INTERPOLATED, False, False, False)
+    assert flat[-1] == FragmentKey(SHADE_FLAT, False, False, False)
+    assert tested[-1] == FragmentKey(SHADE_INTERPOLATED, False, False, True)
+
+
+def test_a_variant_is_compiled_once_for_all_values():
+    """Different values reach the same variant with arguments of the same types: one
+    compiled signature, however the values change."""
+    from glemu.fragment.kernels import band_kernel
+
+    key = FragmentKey(SHADE_INTERPOLATED, False, False, True)
+    for func in (gl.GL_LESS, gl.GL_GEQUAL, gl.GL_NEVER):
+        _keys_of(lambda func=func: _triangle(depth_func=func, mask=(True, True, False, True)))
+    assert len(band_kernel(key).signatures) == 1
+
+
+UNLIT_PROGRAM = textwrap.dedent(
+    """
+    import glemu, glemu.GL as gl
+    from glemu import lighting
+    from glemu.fragment.kernels import kept_variants
+    context = glemu.Context(24, 24)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glClear(gl.GL_DEPTH_BUFFER_BIT)
+    gl.glBegin(gl.GL_TRIANGLES)
+    gl.glColor3f(1, 0, 0); gl.glVertex2f(-1, -1)
+    gl.glColor3f(0, 1, 0); gl.glVertex2f(1, -1)
+    gl.glColor3f(0, 0, 1); gl.glVertex2f(0, 1)
+    gl.glEnd()
+    assert context.read_rgba()[12, 12, 3] == 255
+    lighting_kernels = [
+        name for name in ("_light_chunks", "shade_points")
+        if getattr(lighting, name).signatures
+    ]
+    print(lighting_kernels, kept_variants())
+    """
+)
+
+
+def test_a_program_without_lighting_compiles_no_lighting_kernel():
+    done = subprocess.run(
+        [sys.executable, "-c", UNLIT_PROGRAM], capture_output=True, text=True, timeout=900
+    )
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.strip() == (
+        "[] [FragmentKey(shading=0, color_sum=False, polygon_stipple=False, depth_test=True)]"
+    )
+
+
+def test_the_kept_variants_are_bounded(monkeypatch):
+    from glemu.fragment import kernels
+
+    monkeypatch.setattr(kernels, "KERNEL_VARIANTS", 2)
+    for shade in (gl.GL_FLAT, gl.GL_SMOOTH):
+        _keys_of(lambda shade=shade: _triangle(shade=shade))
+    _keys_of(lambda: _triangle(depth_func=gl.GL_LESS))
+    assert kernels.kept_variants() == [
+        FragmentKey(SHADE_INTERPOLATED, False, False, False),
+        FragmentKey(SHADE_INTERPOLATED, False, False, True),
+    ]
