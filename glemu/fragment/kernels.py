@@ -74,10 +74,9 @@ def band_kernel(key: FragmentKey) -> Callable[..., None]:
         kernel = _variants.get(key)
         if kernel is None:
             kernel = _variants[key] = _make_band_kernel(key)
-            if len(_variants) > KERNEL_VARIANTS:
-                _variants.popitem(last=False)
-        else:
-            _variants.move_to_end(key)
+        _variants.move_to_end(key)
+        while len(_variants) > KERNEL_VARIANTS:
+            _variants.popitem(last=False)
         return kernel
 
 
