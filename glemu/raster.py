@@ -102,7 +102,8 @@ def window_positions(clip: np.ndarray, scale: np.ndarray, translate: np.ndarray)
     return window
 
 
-@nb.njit(cache=True, nogil=True)
+# The numpy error model: a division by zero gives inf (the checks below rely on it).
+@nb.njit(cache=True, nogil=True, error_model="numpy")
 def _setup(
     window: np.ndarray,
     attributes: np.ndarray,

@@ -62,7 +62,7 @@ def _frac(v: np.float32) -> np.float32:
     return v - np.float32(np.floor(v))
 
 
-@nb.njit(cache=True, nogil=True)
+@nb.njit(cache=True, nogil=True, error_model="numpy")
 def _setup_lines(
     window: np.ndarray,
     attributes: np.ndarray,
@@ -251,7 +251,7 @@ def _setup_lines(
         live[t] = True
 
 
-@nb.njit(cache=True, nogil=True)
+@nb.njit(cache=True, nogil=True, error_model="numpy")
 def _setup_points(
     window: np.ndarray,
     attributes: np.ndarray,
