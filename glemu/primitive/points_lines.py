@@ -7,8 +7,8 @@ import numpy as np
 
 from ..core import enums as E
 from ..core.context import Context
+from ..fragment.key import SHADE_FLAT
 from ..raster import lines as raster_lines
-from ..raster import triangles as raster
 from ..vertex.batch import Vertices
 from ..vertex.stage import vertex_stage
 from .assembly import lines, points
@@ -61,7 +61,7 @@ def draw_lines(ctx: Context, mode: int, vertices: Vertices) -> None:
         segments,
         fragments(ctx),
         width=ctx.line.width,
-        flat=shaded.shading == raster.SHADE_FLAT,
+        flat=shaded.shading == SHADE_FLAT,
         clip_rect=framebuffer_rect(ctx),
         colors=shaded.colors,
     )

@@ -23,6 +23,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..fragment.kernels import Fragments
+from ..fragment.key import SHADE_FLAT, SHADE_INTERPOLATED
 from ..raster import lines as raster_lines
 from ..raster import triangles as raster
 from .clip import EDGE_0, EDGE_1, EDGE_2, RESET_STIPPLE
@@ -82,7 +84,7 @@ def draw_polygons(
     tris: np.ndarray,
     flags: np.ndarray,
     modes: PolygonModes,
-    fragments: raster.Fragments,
+    fragments: Fragments,
     *,
     flat: bool,
     colors: int,
@@ -167,7 +169,7 @@ def draw_polygons(
             rows,
             cull=modes.cull,
             front_ccw=modes.front_ccw,
-            shading=raster.SHADE_FLAT if flat else raster.SHADE_INTERPOLATED,
+            shading=SHADE_FLAT if flat else SHADE_INTERPOLATED,
             clip_rect=triangle_rect,
             colors=colors,
             stippled=modes.polygon_stipple,
@@ -202,6 +204,4 @@ def draw_polygons(
         [(setup, rank[offsets[i] : offsets[i + 1]]) for i, (setup, _) in enumerate(parts)],
         len(order),
     )
-    fragments.run(
-        merged, shading=raster.SHADE_FLAT if flat else raster.SHADE_INTERPOLATED, colors=colors
-    )
+    fragments.run(merged, shading=SHADE_FLAT if flat else SHADE_INTERPOLATED, colors=colors)

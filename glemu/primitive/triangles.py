@@ -13,6 +13,8 @@ import numpy as np
 
 from ..core import enums as E
 from ..core.context import Context
+from ..fragment.key import SHADE_FLAT
+from ..framebuffer.buffers import DEPTH_MAX
 from ..raster import triangles as raster
 from ..vertex.batch import Vertices
 from ..vertex.stage import vertex_stage
@@ -116,7 +118,7 @@ def _polygon_modes(ctx: Context) -> PolygonModes | None:
 def _offset(ctx: Context) -> tuple[float, float]:
     """(units, factor) of the polygon offset, units scaled to depth: units * 2 / (2^24 - 1)
     in float32 (llvmpipe's and draw's ``offset_units * mrd * 2``)."""
-    units = float(np.float32(ctx.polygon.offset_units * (1.0 / raster.DEPTH_MAX) * 2.0))
+    units = float(np.float32(ctx.polygon.offset_units * (1.0 / DEPTH_MAX) * 2.0))
     return units, ctx.polygon.offset_factor
 
 
@@ -295,7 +297,7 @@ def draw_triangles(ctx: Context, deferred: list[TriangleBatches]) -> None:
             flags,
             modes,
             fragments(ctx),
-            flat=shaded.shading == raster.SHADE_FLAT,
+            flat=shaded.shading == SHADE_FLAT,
             colors=shaded.colors,
             two_sided=shaded.two_sided,
             triangle_rect=triangle_rect(ctx),

@@ -7,6 +7,7 @@ import numpy as np
 
 from ..core import enums as E
 from ..core.context import Context
+from ..fragment.kernels import Fragments
 from ..raster import triangles as raster
 from .clip import clip_space_planes, planes_with
 
@@ -53,11 +54,11 @@ def triangle_rect(ctx: Context) -> tuple[int, int, int, int]:
     return _scissored(ctx, (x0, y0, x1, y1))
 
 
-def fragments(ctx: Context) -> raster.Fragments:
+def fragments(ctx: Context) -> Fragments:
     """The per-fragment operations and buffers of the draw."""
     fb = ctx.framebuffer
     depth_test = ctx.enabled[E.GL_DEPTH_TEST] and ctx.has_depth_buffer
-    return raster.Fragments(
+    return Fragments(
         depth_test=depth_test,
         depth_func=ctx.depth.func - E.GL_NEVER,
         depth_write=depth_test and bool(ctx.depth.mask),

@@ -12,7 +12,7 @@ import numpy as np
 from ..core import enums as E
 from ..core.context import Context
 from ..core.state import Light
-from ..jit.threads import serial_if_few
+from ..fragment.key import SHADE_FLAT, SHADE_INTERPOLATED, SHADE_PHONG
 from ..raster import triangles as raster
 from . import lighting as L
 from . import matrices as M
@@ -25,7 +25,7 @@ class Shaded:
 
     clip: np.ndarray  # (n, 4), float32 values
     attributes: np.ndarray  # (n, 4 * colors per face [* 2 faces]), or (n, PHONG_WIDTH)
-    shading: int  # raster.SHADE_*
+    shading: int  # fragment.key.SHADE_*
     colors: int = 1  # RGBA colors per face: 2 with a separate specular color
     two_sided: bool = False
     phong: tuple | None = None  # (lights, model, materials (k, 2, 17), each vertex's row)
@@ -34,11 +34,11 @@ class Shaded:
 def _shade_model(ctx: Context) -> int:
     model = ctx.lighting.shade_model
     if model == E.GL_FLAT:
-        return raster.SHADE_FLAT
+        return SHADE_FLAT
     lit = ctx.enabled[E.GL_LIGHTING]
     if lit and (model == E.GL_PHONG_WIN or ctx.shading == "phong"):
-        return raster.SHADE_PHONG
-    return raster.SHADE_INTERPOLATED
+        return SHADE_PHONG
+    return SHADE_INTERPOLATED
 
 
 def vertex_stage(
@@ -114,7 +114,7 @@ def vertex_stage(
     rows = np.require(rows, np.int64, "CW")
     colors = np.require(color[:1] if constant_color else color, np.float64, "CW")
     assert len(colors) in (1, len(positions)), "a color per vertex, or one for all"
-    if shading == raster.SHADE_PHONG and per_pixel_allowed:
+    if shading == SHADE_PHONG and per_pixel_allowed:
         attributes = raster.phong_attributes(eye, normals, colors)
         return Shaded(
             clip,
@@ -123,10 +123,9 @@ def vertex_stage(
             two_sided=lighting.two_side,
             phong=(lights, model, table, rows),
         )
-    if shading == raster.SHADE_PHONG:
-        shading = raster.SHADE_INTERPOLATED  # lines and points are lit per vertex
-    with serial_if_few(len(eye)):
-        lit = L.light_vertices(eye, normals, colors, table, rows, lights, model)
+    if shading == SHADE_PHONG:
+        shading = SHADE_INTERPOLATED  # lines and points are lit per vertex
+    lit = L.light_vertices(eye, normals, colors, table, rows, lights, model)
     return Shaded(clip, lit, shading, colors=2 if separate else 1, two_sided=lighting.two_side)
 
 
