@@ -557,7 +557,7 @@ def draw_program(task: Task, store: Store) -> None:
         pattern = str(scratch / "frame{:03d}.png")
         size = tuple(run["size"]) if run.get("size") else None
         errors = _Tee(sys.stderr)
-        with captured_frames() as frames, _redirected_stderr(errors):
+        with captured_frames() as frames, _redirected_output(errors):
             result = glemu.run_program(
                 program,
                 run["args"],
@@ -588,7 +588,7 @@ def draw_program(task: Task, store: Store) -> None:
 
 
 class _Tee:
-    """A text stream that passes everything on and keeps the last line written."""
+    """A text stream that passes everything on and keeps the end of what was written."""
 
     def __init__(self, stream: Any) -> None:
         self.stream, self.text = stream, ""
@@ -601,18 +601,20 @@ class _Tee:
         self.stream.flush()
 
     def last_line(self) -> str:
-        lines = [line.strip() for line in self.text.splitlines() if line.strip()]
+        lines = [line.strip() for line in self.text.splitlines()]
+        lines = [line for line in lines if sum(map(str.isalnum, line)) > 2]
+        lines = [line for line in lines if not line.startswith("wrote ")]  # run_program's
         return lines[-1] if lines else ""
 
 
 @contextmanager
-def _redirected_stderr(stream: Any) -> Iterator[None]:
-    saved = sys.stderr
-    sys.stderr = stream
+def _redirected_output(stream: Any) -> Iterator[None]:
+    saved = sys.stdout, sys.stderr
+    sys.stdout = sys.stderr = stream
     try:
         yield
     finally:
-        sys.stderr = saved
+        sys.stdout, sys.stderr = saved
 
 
 DRAW: dict[str, Callable[[Task, Store], None]] = {
