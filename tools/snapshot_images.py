@@ -77,6 +77,16 @@ BENCH_FRAMES = 2  # the warm-up frame and the first timed one (caches kept from 
 CONFORM_PHONG_GROUPS = ("lighting", "shading")
 # tests/scenes_*.py modules whose scenes are drawn a second time per pixel.
 SCENES_PHONG_MODULES = ("scenes_lighting",)
+# Scenes the tests draw that their module does not register: name -> window, each drawn
+# per vertex and per pixel (tests/test_phong.py draws these at 96 x 96).
+UNREGISTERED_SCENES = {
+    "scenes_lighting": {
+        "sphere_coarse": (96, 96),
+        "sphere_fine": (96, 96),
+        "flat_plane_one_normal": (96, 96),
+        "phong_shade_model": (96, 96),
+    },
+}
 
 # examples: frames run (and saved) for each, default EXAMPLE_FRAMES; the README's images
 # are frame 4 of movelight and frame 10 of gears. Argument variants: tests/test_run.py
@@ -435,7 +445,13 @@ def draw_scenes(task: Task, store: Store) -> None:
     shading = task.options.get("shading")
     module = importlib.import_module(module_name)
     prefix = f"scenes/{module_name}" + ("-phong" if shading else "")
-    for function_name, (width, height) in sorted(module.SCENES.items()):
+    scenes = dict(module.SCENES)
+    extra = UNREGISTERED_SCENES.get(module_name, {})
+    if set(scenes) & set(extra):
+        raise ValueError(f"{sorted(set(scenes) & set(extra))} are registered now: "
+                         "drop them from UNREGISTERED_SCENES")  # fmt: skip
+    scenes.update(extra)
+    for function_name, (width, height) in sorted(scenes.items()):
         name = f"{prefix}/{function_name}"
         meta: dict[str, Any] = {}
         context = glemu.Context(width, height, shading=shading)
@@ -475,10 +491,15 @@ def draw_differential(task: Task, store: Store) -> None:
     import glemu
 
     sys.path.insert(0, str(REPO / "tests"))
-    from differential import generator, runner
+    from differential import campaign, generator, runner
 
+    # The sequences run_campaign generates for this seed, count and length.
     options = task.options
-    sequences = generator.generate(options["seed"], options["sequences"], options["calls"])
+    seed, count, length = options["seed"], options["sequences"], options["calls"]
+    sequences: list[Any] = []
+    for first in range(0, count, campaign.BATCH):
+        batch = min(campaign.BATCH, count - first)
+        sequences += generator.generate(seed * 1_000_003 + first, batch, length)
     for index in range(options["first"], options["last"]):
         calls = sequences[index]
         name = f"differential/seed{options['seed']}-{index:04d}"
@@ -715,6 +736,9 @@ def take(args: argparse.Namespace) -> int:
         return 2
     global REPO
     REPO = args.repo.resolve()
+    environment = {  # as given (importing glemu sets OMP_WAIT_POLICY when it is unset)
+        k: v for k, v in sorted(os.environ.items()) if k.startswith(("NUMBA_", "GLEMU_", "OMP_"))
+    }
     (out / "logs").mkdir(parents=True, exist_ok=True)
     tasks = collect_tasks(REPO, args)
     tasks.sort(key=lambda t: -t.cost)  # the long ones first; results do not depend on it
@@ -763,11 +787,7 @@ def take(args: argparse.Namespace) -> int:
         "numba": _version("numba"),
         "hypothesis": _version("hypothesis"),
         "numba_threads": sorted(threads),
-        "environment": {
-            k: v
-            for k, v in sorted(os.environ.items())
-            if k.startswith(("NUMBA_", "GLEMU_", "OMP_"))
-        },
+        "environment": environment,
         "options": {
             "kinds": args.kinds or list(KINDS),
             "bench_sizes": args.bench_size,
