@@ -26,11 +26,20 @@ name that differs or is missing, with its count of differing pixels, and exits 1
     python3 tools/snapshot_images.py take /work/snapshots/before [--jobs 2]
     python3 tools/snapshot_images.py compare /work/snapshots/before /work/snapshots/after
 
+``--repo CHECKOUT`` draws with another checkout's glemu, tests and scenes (this file's by
+default), so that a branch without this tool can be snapshotted too.
+
 Items run in worker processes (``--jobs`` at a time), each group in a fresh process and
 in a fixed order, so that nothing depends on the scheduling; Numba's thread count is left
 at its default. The only code that reaches into glemu's modules beyond its public API
 (``glemu.Context``, ``glemu.GL``/``GLU``/``GLUT``, ``glemu.install``, ``glemu.run_program``)
-is in the section "glemu internals" below: update it there when modules move.
+is in the section "glemu internals" below: update it there when modules move. Besides, it
+uses the tests' own modules, which move with glemu: the ``SCENES`` registries of
+``tests/scenes_*.py``, ``differential.generator.generate``, ``differential.campaign.BATCH``
+and ``differential.runner.run_glemu`` (which leaves its context current), and
+``fuzz_raster.cases()`` with its ``Case`` (``width``, ``height``, ``phong``, ``setup``,
+``steps``, ``program()``). A case's or sequence's input is hashed into its entry, so that
+compare tells a changed generator from changed pixels.
 """
 
 from __future__ import annotations
