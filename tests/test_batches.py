@@ -240,7 +240,7 @@ def test_the_lighting_kernel_gets_writable_arrays():
     gl.glEnd()
     context.read_rgba()
     signatures = [
-        str(argument) for signature in lighting.light_vertices.signatures for argument in signature
+        str(argument) for signature in lighting._light_chunks.signatures for argument in signature
     ]
     assert signatures and not any("readonly" in argument for argument in signatures)
 

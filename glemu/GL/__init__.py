@@ -36,6 +36,7 @@ from ..api.convert import Signature as _Signature
 from ..api.convert import array_shape as _array_shape
 from ..api.convert import c_array as _c_array
 from ..core import enums as _enums
+from ..core.dirty import Dirty as _Dirty
 from ..core.enums import *
 from ..core.errors import Error, GLError, NullFunctionError  # noqa: F401 - exported, as PyOpenGL does
 from ..core.errors import Unimplemented as _Unimplemented
@@ -162,7 +163,9 @@ _FORMAT_COMPONENTS = {
 }
 
 
-@_gl_command("glReadPixels", "int int sizei sizei enum enum void*", compiled=False)
+@_gl_command(
+    "glReadPixels", "int int sizei sizei enum enum void*", compiled=False, dirties=_Dirty.NONE
+)
 def _read_pixels_owned(
     ctx: Any, x: int, y: int, width: int, height: int, fmt: int, kind: int, target: np.ndarray
 ) -> np.ndarray | None:

@@ -15,6 +15,7 @@ import numpy as np
 
 from ..core import enums as E
 from ..core.context import Context, current_context
+from ..core.dirty import Dirty
 from ..core.state import ClientArray
 from ..primitive.assembly import TRIANGLE_MODES
 from ..vertex.batch import ATTRIBUTES
@@ -80,7 +81,9 @@ def _pointer_command(
         _set_pointer(ctx, array, size, kind, stride, memory)
         return pointer
 
-    return gl_command(name, params, convert=convert, compiled=False)(set_pointer)
+    return gl_command(name, params, convert=convert, compiled=False, dirties=Dirty.NONE)(
+        set_pointer
+    )
 
 
 glVertexPointer = _pointer_command(
@@ -255,7 +258,7 @@ def _draw_indices(ctx: Context, mode: int, indices: np.ndarray, indexed: bool) -
     compile_into_primitives(ctx, DRAW_COMPILED, (draw,))
 
 
-@gl_command("glDrawArrays", "enum int sizei", compiled=False)
+@gl_command("glDrawArrays", "enum int sizei", compiled=False, dirties=Dirty.NONE)
 def draw_arrays(ctx: Context, mode: int, first: int, count: int) -> None:
     if ctx.compiling is None:
         flush_current(ctx)
@@ -282,7 +285,11 @@ def _convert_draw_elements(mode: int, count: int, kind: int, indices: Any) -> tu
 
 
 @gl_command(
-    "glDrawElements", "enum sizei enum data@2", convert=_convert_draw_elements, compiled=False
+    "glDrawElements",
+    "enum sizei enum data@2",
+    convert=_convert_draw_elements,
+    compiled=False,
+    dirties=Dirty.NONE,
 )
 def draw_elements(ctx: Context, mode: int, count: int, kind: int, indices: Any, given: Any) -> Any:
     """As PyOpenGL's, returns the indices given, as the C array it made of them."""
@@ -379,6 +386,7 @@ def _convert_interleaved(fmt: int, stride: int, pointer: Any) -> tuple:
     "enum sizei void*",
     convert=_convert_interleaved,
     compiled=False,
+    dirties=Dirty.NONE,
     bare=True,  # PyOpenGL's Wrapper for it converts nothing: ctypes checks the arguments
 )
 def interleaved_arrays(ctx: Context, fmt: int, stride: int, memory: Any, given: Any) -> Any:

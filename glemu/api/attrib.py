@@ -15,6 +15,7 @@ import numpy as np
 from ..core import enums as E
 from ..core import state as S
 from ..core.context import Context
+from ..core.dirty import Dirty
 from .command import gl_command
 from .flush import flush_current
 
@@ -129,7 +130,7 @@ def _snapshot(ctx: Context, mask: int) -> list[tuple[int, dict[str, Any], dict[i
     return saved
 
 
-@gl_command("glPushAttrib", "bitfield")
+@gl_command("glPushAttrib", "bitfield", dirties=Dirty.NONE)
 def push_attrib(ctx: Context, mask: int) -> None:
     if len(ctx.attrib_stack) >= MAX_ATTRIB_STACK_DEPTH:
         ctx.set_error(E.GL_STACK_OVERFLOW)
@@ -139,7 +140,7 @@ def push_attrib(ctx: Context, mask: int) -> None:
     ctx.attrib_stack.append(_snapshot(ctx, mask))
 
 
-@gl_command("glPopAttrib")
+@gl_command("glPopAttrib", dirties=Dirty.ALL)
 def pop_attrib(ctx: Context) -> None:
     if not ctx.attrib_stack:
         ctx.set_error(E.GL_STACK_UNDERFLOW)
@@ -152,7 +153,7 @@ def pop_attrib(ctx: Context) -> None:
             ctx.waiting.flushed_color = ctx.current.color
 
 
-@gl_command("glPushClientAttrib", "bitfield", compiled=False)
+@gl_command("glPushClientAttrib", "bitfield", compiled=False, dirties=Dirty.NONE)
 def push_client_attrib(ctx: Context, mask: int) -> None:
     if len(ctx.client_attrib_stack) >= MAX_CLIENT_ATTRIB_STACK_DEPTH:
         ctx.set_error(E.GL_STACK_OVERFLOW)
@@ -166,7 +167,7 @@ def push_client_attrib(ctx: Context, mask: int) -> None:
     ctx.client_attrib_stack.append(saved)
 
 
-@gl_command("glPopClientAttrib", compiled=False)
+@gl_command("glPopClientAttrib", compiled=False, dirties=Dirty.NONE)
 def pop_client_attrib(ctx: Context) -> None:
     if not ctx.client_attrib_stack:
         ctx.set_error(E.GL_STACK_UNDERFLOW)

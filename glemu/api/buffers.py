@@ -8,6 +8,7 @@ import numpy as np
 
 from ..core import enums as E
 from ..core.context import Context
+from ..core.dirty import Dirty
 from ..framebuffer.buffers import DEPTH_MAX, depth_to_unorm24, float_to_unorm8
 from .command import gl_command
 from .convert import GL_DTYPES
@@ -26,22 +27,23 @@ def _clamp01(value: float) -> float:
     "glClearColor",
     "clampf clampf clampf clampf",
     convert=lambda r, g, b, a: tuple(_clamp01(c) for c in (r, g, b, a)),
+    dirties=Dirty.COLOR,
 )
 def clear_color(ctx: Context, r: float, g: float, b: float, a: float) -> None:
     ctx.color_buffer.clear_color = (r, g, b, a)
 
 
-@gl_command("glClearDepth", "clampd", convert=lambda depth: (_clamp01(depth),))
+@gl_command("glClearDepth", "clampd", convert=lambda depth: (_clamp01(depth),), dirties=Dirty.DEPTH)
 def clear_depth(ctx: Context, depth: float) -> None:
     ctx.depth.clear_value = depth
 
 
-@gl_command("glClearStencil", "int")
+@gl_command("glClearStencil", "int", dirties=Dirty.STENCIL)
 def clear_stencil(ctx: Context, s: int) -> None:
     ctx.stencil.clear_value = s
 
 
-@gl_command("glClear", "bitfield")
+@gl_command("glClear", "bitfield", dirties=Dirty.FRAMEBUFFER)
 def clear(ctx: Context, mask: int) -> None:
     if mask & ~_CLEAR_BITS:
         ctx.set_error(E.GL_INVALID_VALUE)
@@ -60,7 +62,7 @@ def clear(ctx: Context, mask: int) -> None:
     # There is no accumulation buffer (GL_ACCUM_RED_BITS is 0): clearing it does nothing.
 
 
-@gl_command("glFlush", compiled=False)
+@gl_command("glFlush", compiled=False, dirties=Dirty.FRAMEBUFFER)
 def flush(ctx: Context) -> None:
     """Rendering is synchronous: nothing waits. A window system listening for the end of
     a frame (GLUT's single-buffered windows) hears of it."""
@@ -68,7 +70,7 @@ def flush(ctx: Context) -> None:
         ctx.on_flush()
 
 
-@gl_command("glFinish", compiled=False)
+@gl_command("glFinish", compiled=False, dirties=Dirty.FRAMEBUFFER)
 def finish(ctx: Context) -> None:
     """As glFlush: rendering is finished already."""
     if ctx.on_flush is not None:
@@ -98,9 +100,15 @@ def _pixel_store(ctx: Context, pname: int, value: Any) -> None:
     values[pname] = value
 
 
-glPixelStorei = gl_command("glPixelStorei", "enum int", compiled=False)(_pixel_store)
+glPixelStorei = gl_command("glPixelStorei", "enum int", compiled=False, dirties=Dirty.NONE)(
+    _pixel_store
+)
 glPixelStoref = gl_command(
-    "glPixelStoref", "enum float", convert=lambda p, v: (p, round(v)), compiled=False
+    "glPixelStoref",
+    "enum float",
+    convert=lambda p, v: (p, round(v)),
+    compiled=False,
+    dirties=Dirty.NONE,
 )(_pixel_store)
 
 
@@ -296,6 +304,7 @@ def client_bytes(array: Any) -> np.ndarray:
     "int int sizei sizei enum enum pointer",
     convert=lambda x, y, w, h, fmt, kind, array: (x, y, w, h, fmt, kind, client_bytes(array)),
     compiled=False,
+    dirties=Dirty.NONE,
 )
 def read_pixels(
     ctx: Context, x: int, y: int, width: int, height: int, fmt: int, kind: int, target: np.ndarray

@@ -14,6 +14,7 @@ import numpy as np
 from ..core import enums as E
 from ..core import state as S
 from ..core.context import Context
+from ..core.dirty import Dirty
 from ..primitive.clip import row_times_matrix
 from ..vertex import matrices as M
 from .command import gl_command
@@ -27,7 +28,7 @@ def _plane_index(ctx: Context, plane: int) -> int | None:
     return index
 
 
-@gl_command("glClipPlane", "enum double[4]")
+@gl_command("glClipPlane", "enum double[4]", dirties=Dirty.TRANSFORM)
 def clip_plane(ctx: Context, plane: int, equation: np.ndarray) -> None:
     index = _plane_index(ctx, plane)
     if index is None:
@@ -43,6 +44,7 @@ def clip_plane(ctx: Context, plane: int, equation: np.ndarray) -> None:
     "enum out",
     convert=lambda plane, *_: (plane,),
     compiled=False,
+    dirties=Dirty.NONE,
     output=lambda *_: np.zeros(4),
 )
 def get_clip_plane(ctx: Context, plane: int) -> np.ndarray | None:

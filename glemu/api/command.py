@@ -18,6 +18,7 @@ from typing import Any
 
 from ..core import enums as E
 from ..core.context import CURRENT, Context, current_context
+from ..core.dirty import Dirty
 from ..core.errors import GLError
 from ..vertex.batch import Segment
 from .convert import Signature
@@ -217,7 +218,7 @@ def _replay_store(ctx: Context, run: tuple) -> None:
 
 
 STORE_WITHOUT_CURRENT_UPDATE = Command(
-    "store without current update", _replay_store, allowed_in_begin=True
+    "store without current update", _replay_store, allowed_in_begin=True, dirties=Dirty.NONE
 )
 
 
@@ -245,7 +246,7 @@ def _set_error(ctx: Context, code: int) -> None:
 
 
 # A recorded error (Mesa's OPCODE_ERROR): set when the list runs, inside glBegin/glEnd too.
-RECORDED_ERROR = Command("error", _set_error, allowed_in_begin=True)
+RECORDED_ERROR = Command("error", _set_error, allowed_in_begin=True, dirties=Dirty.NONE)
 
 
 def compile_error(ctx: Context, code: int) -> None:
@@ -326,8 +327,11 @@ def gl_command(
     exact: bool = False,
     bare: bool = False,
     output: Callable[..., Any] | None = None,
+    dirties: Dirty,
+    validates: bool = False,
 ) -> Callable[[Callable[..., Any]], Callable[..., Any]]:
-    """Make ``impl(ctx, *args)`` the GL command ``name``.
+    """Make ``impl(ctx, *args)`` the GL command ``name``, which changes the state of
+    ``dirties`` (``core.dirty.Dirty``; ``validates``: see ``ops.Command``).
 
     ``params`` is its C signature (``convert.Signature``): how PyOpenGL converts a call's
     arguments. ``convert(*c_args)`` then gives the tuple of plain arguments ``impl`` takes
@@ -343,7 +347,7 @@ def gl_command(
     signature = Signature(name, params, exact, bare)
 
     def define(impl: Callable[..., Any]) -> Callable[..., Any]:
-        command = Command(name, impl, allowed_in_begin)
+        command = Command(name, impl, allowed_in_begin, dirties=dirties, validates=validates)
 
         def entry(*args: Any) -> Any:
             try:  # first: an exception before it is one before the call

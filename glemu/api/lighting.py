@@ -12,6 +12,7 @@ import numpy as np
 from ..core import enums as E
 from ..core import state as S
 from ..core.context import Context, current_context
+from ..core.dirty import Dirty
 from ..vertex import matrices as M
 from ..vertex.lighting import (
     FACES,
@@ -137,16 +138,18 @@ def _set_light(ctx: Context, light: int, pname: int, values: tuple) -> None:
         state.attenuation = tuple(attenuation)
 
 
-glLightf = gl_command("glLightf", "enum enum float", convert=_light_convert(False, False))(
-    _set_light
-)
-glLighti = gl_command("glLighti", "enum enum int", convert=_light_convert(False, True))(_set_light)
-glLightfv = gl_command("glLightfv", "enum enum float[]", convert=_light_convert(True, False))(
-    _set_light
-)
-glLightiv = gl_command("glLightiv", "enum enum int[]", convert=_light_convert(True, True))(
-    _set_light
-)
+glLightf = gl_command(
+    "glLightf", "enum enum float", convert=_light_convert(False, False), dirties=Dirty.LIGHTING
+)(_set_light)
+glLighti = gl_command(
+    "glLighti", "enum enum int", convert=_light_convert(False, True), dirties=Dirty.LIGHTING
+)(_set_light)
+glLightfv = gl_command(
+    "glLightfv", "enum enum float[]", convert=_light_convert(True, False), dirties=Dirty.LIGHTING
+)(_set_light)
+glLightiv = gl_command(
+    "glLightiv", "enum enum int[]", convert=_light_convert(True, True), dirties=Dirty.LIGHTING
+)(_set_light)
 
 
 def _light_value(ctx: Context, light: int, pname: int) -> tuple | None:
@@ -208,6 +211,7 @@ def _truncated(value: float) -> int:
     convert=_pair,
     compiled=False,
     output=lambda _, pname, *__: np.zeros(_light_count(pname), np.float32),
+    dirties=Dirty.NONE,
 )
 def get_lightfv(ctx: Context, light: int, pname: int) -> np.ndarray | None:
     return _float_query(_light_value(ctx, light, pname))
@@ -219,6 +223,7 @@ def get_lightfv(ctx: Context, light: int, pname: int) -> np.ndarray | None:
     convert=_pair,
     compiled=False,
     output=lambda _, pname, *__: np.zeros(_light_count(pname), np.int32),
+    dirties=Dirty.NONE,
 )
 def get_lightiv(ctx: Context, light: int, pname: int) -> np.ndarray | None:
     color = _LIGHT_PARAMETERS.get(pname, (0, False))[1]
@@ -301,7 +306,7 @@ def _material_error(ctx: Context, error: int) -> None:
     compile_error(ctx, error)
 
 
-_MATERIAL_ERROR = Command("glMaterial", _material_error, allowed_in_begin=True)
+_MATERIAL_ERROR = Command("glMaterial", _material_error, allowed_in_begin=True, dirties=Dirty.NONE)
 
 
 MATERIAL_VARIANTS = {
@@ -354,6 +359,7 @@ def _material_value(ctx: Context, face: int, pname: int) -> tuple | None:
     convert=_pair,
     compiled=False,
     output=lambda _, pname, *__: np.zeros(_material_count(pname), np.float32),
+    dirties=Dirty.NONE,
 )
 def get_materialfv(ctx: Context, face: int, pname: int) -> np.ndarray | None:
     return _float_query(_material_value(ctx, face, pname))
@@ -365,6 +371,7 @@ def get_materialfv(ctx: Context, face: int, pname: int) -> np.ndarray | None:
     convert=_pair,
     compiled=False,
     output=lambda _, pname, *__: np.zeros(_material_count(pname), np.int32),
+    dirties=Dirty.NONE,
 )
 def get_materialiv(ctx: Context, face: int, pname: int) -> np.ndarray | None:
     color = pname not in (E.GL_SHININESS, E.GL_COLOR_INDEXES)
@@ -403,20 +410,26 @@ def _light_model(ctx: Context, pname: int, values: tuple) -> None:
 
 
 glLightModelf = gl_command(
-    "glLightModelf", "enum float", convert=_light_model_convert(False, False)
+    "glLightModelf",
+    "enum float",
+    convert=_light_model_convert(False, False),
+    dirties=Dirty.LIGHTING,
 )(_light_model)
-glLightModeli = gl_command("glLightModeli", "enum int", convert=_light_model_convert(False, True))(
-    _light_model
-)
+glLightModeli = gl_command(
+    "glLightModeli", "enum int", convert=_light_model_convert(False, True), dirties=Dirty.LIGHTING
+)(_light_model)
 glLightModelfv = gl_command(
-    "glLightModelfv", "enum float[]", convert=_light_model_convert(True, False)
+    "glLightModelfv",
+    "enum float[]",
+    convert=_light_model_convert(True, False),
+    dirties=Dirty.LIGHTING,
 )(_light_model)
 glLightModeliv = gl_command(
-    "glLightModeliv", "enum int[]", convert=_light_model_convert(True, True)
+    "glLightModeliv", "enum int[]", convert=_light_model_convert(True, True), dirties=Dirty.LIGHTING
 )(_light_model)
 
 
-@gl_command("glColorMaterial", "enum enum")
+@gl_command("glColorMaterial", "enum enum", dirties=Dirty.LIGHTING)
 def color_material(ctx: Context, face: int, mode: int) -> None:
     if face not in FACES or mode not in _COLOR_MATERIAL_MODES:
         ctx.set_error(E.GL_INVALID_ENUM)

@@ -22,6 +22,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from ..core.context import Context
+from ..core.dirty import Dirty
 from ..primitive.draw import draw_batches
 from ..vertex.batch import Segment, VertexBatch
 from .command import STORE_WITHOUT_CURRENT_UPDATE
@@ -54,7 +55,9 @@ def _replay_run(ctx: Context, run: BatchRun) -> None:
     draw_batches(ctx, run.modes, run.counts, vertices)
 
 
-REPLAY_RUN = Command("batch run", _replay_run, allowed_in_begin=True)
+REPLAY_RUN = Command(
+    "batch run", _replay_run, allowed_in_begin=True, dirties=Dirty.NONE, validates=True
+)
 
 
 def _plain(segment: Segment) -> bool:

@@ -11,6 +11,7 @@ import numpy as np
 
 from ..core import enums as E
 from ..core.context import Context
+from ..core.dirty import Dirty
 from ..primitive.draw import draw, draw_indexed
 from ..vertex.batch import ATTRIBUTES, Segment, Vertices, constant, values_key
 from ..vertex.lighting import apply_material_change
@@ -47,7 +48,7 @@ def _append_segment(ctx: Context, segment: Segment) -> None:
         ctx.waiting.materials.append(change)  # as Mesa's vbo vertex keeps it (api/flush.py)
 
 
-APPEND_SEGMENT = Command("vertices", _append_segment, allowed_in_begin=True)
+APPEND_SEGMENT = Command("vertices", _append_segment, allowed_in_begin=True, dirties=Dirty.NONE)
 
 
 def vertices_of(fetched: dict[str, np.ndarray | None], current: dict[str, tuple]) -> Vertices:
@@ -113,4 +114,6 @@ def _draw_compiled(ctx: Context, draw: CompiledDraw) -> None:
         setattr(ctx.current, name, values)
 
 
-DRAW_COMPILED = Command("vertex arrays", _draw_compiled, allowed_in_begin=False)
+DRAW_COMPILED = Command(
+    "vertex arrays", _draw_compiled, allowed_in_begin=False, dirties=Dirty.NONE, validates=True
+)

@@ -10,6 +10,7 @@ import numpy as np
 from ..core import enums as E
 from ..core import state as S
 from ..core.context import Context
+from ..core.dirty import Dirty
 from ..core.interrupts import held_back
 from ..vertex.batch import VertexBatch
 from .command import CompilingList, flush_list_vertices, gl_command, run_compiled_primitives
@@ -39,7 +40,7 @@ _LIST_NAME_TYPES: dict[int, Any] = {
 MAX_GEN_LISTS = 1 << 20
 
 
-@gl_command("glGenLists", "sizei", compiled=False, allowed_in_begin=True)
+@gl_command("glGenLists", "sizei", compiled=False, allowed_in_begin=True, dirties=Dirty.LIST)
 def gen_lists(ctx: Context, count: int) -> int:
     if refused_in_begin(ctx):
         return 0
@@ -59,7 +60,7 @@ def gen_lists(ctx: Context, count: int) -> int:
     return first
 
 
-@gl_command("glNewList", "uint enum", compiled=False)
+@gl_command("glNewList", "uint enum", compiled=False, dirties=Dirty.LIST)
 def new_list(ctx: Context, name: int, mode: int) -> None:
     if ctx.compiling is not None:  # checked first, as Mesa's save_NewList does
         ctx.set_error(E.GL_INVALID_OPERATION)
@@ -78,7 +79,7 @@ def new_list(ctx: Context, name: int, mode: int) -> None:
     ctx.vertex_sink = ctx.list_vertices
 
 
-@gl_command("glEndList", compiled=False, allowed_in_begin=True)
+@gl_command("glEndList", compiled=False, allowed_in_begin=True, dirties=Dirty.LIST)
 def end_list(ctx: Context) -> None:
     if ctx.primitive_mode is not None:
         # Inside a glBegin that GL_COMPILE_AND_EXECUTE executed, Mesa's _mesa_EndList sets
@@ -121,7 +122,7 @@ def _as_one_call(ctx: Context, run: Callable[..., None], *args: Any) -> None:
         held_back(run, *args)
 
 
-@gl_command("glCallList", "uint", allowed_in_begin=True)
+@gl_command("glCallList", "uint", allowed_in_begin=True, dirties=Dirty.NONE)
 def call_list(ctx: Context, name: int) -> None:
     if ctx.list_depth == 0:  # a list's own glCallList does not flush (Mesa's execute_list)
         flush_current(ctx)
@@ -149,7 +150,13 @@ def _convert_call_lists(count: int, kind: int, names: Any) -> tuple:
     return count, kind, _list_names(count, kind, names)
 
 
-@gl_command("glCallLists", "sizei enum pointer", convert=_convert_call_lists, allowed_in_begin=True)
+@gl_command(
+    "glCallLists",
+    "sizei enum pointer",
+    convert=_convert_call_lists,
+    allowed_in_begin=True,
+    dirties=Dirty.NONE,
+)
 def call_lists(ctx: Context, count: int, kind: int, names: np.ndarray | None) -> None:
     if kind not in _LIST_NAME_TYPES:  # checked before the count, as Mesa does
         ctx.set_error(E.GL_INVALID_ENUM)
@@ -165,12 +172,12 @@ def _execute_lists(ctx: Context, names: list[int]) -> None:
         execute_list(ctx, (ctx.list_state.base + int(name)) & 0xFFFFFFFF)  # in GLuint
 
 
-@gl_command("glListBase", "uint")
+@gl_command("glListBase", "uint", dirties=Dirty.LIST)
 def list_base(ctx: Context, base: int) -> None:
     ctx.list_state.base = base
 
 
-@gl_command("glDeleteLists", "uint sizei", compiled=False)
+@gl_command("glDeleteLists", "uint sizei", compiled=False, dirties=Dirty.LIST)
 def delete_lists(ctx: Context, first: int, count: int) -> None:
     if count < 0:
         ctx.set_error(E.GL_INVALID_VALUE)
@@ -179,7 +186,7 @@ def delete_lists(ctx: Context, first: int, count: int) -> None:
         del ctx.lists[name]
 
 
-@gl_command("glIsList", "uint", compiled=False, allowed_in_begin=True)
+@gl_command("glIsList", "uint", compiled=False, allowed_in_begin=True, dirties=Dirty.NONE)
 def is_list(ctx: Context, name: int) -> int:
     if refused_in_begin(ctx):
         return 0

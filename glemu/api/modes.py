@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from ..core import enums as E
 from ..core.context import Context
+from ..core.dirty import Dirty
 from .command import gl_command
 from .flush import copy_color_to_material, flush_current
 from .queries import refused_in_begin
@@ -44,17 +45,17 @@ def _switch_color_material(ctx: Context, on: bool) -> None:
         ctx.enabled[E.GL_COLOR_MATERIAL] = False
 
 
-@gl_command("glEnable", "enum")
+@gl_command("glEnable", "enum", dirties=Dirty.ENABLE)
 def enable(ctx: Context, cap: int) -> None:
     _set_capability(ctx, cap, True)
 
 
-@gl_command("glDisable", "enum")
+@gl_command("glDisable", "enum", dirties=Dirty.ENABLE)
 def disable(ctx: Context, cap: int) -> None:
     _set_capability(ctx, cap, False)
 
 
-@gl_command("glIsEnabled", "enum", compiled=False, allowed_in_begin=True)
+@gl_command("glIsEnabled", "enum", compiled=False, allowed_in_begin=True, dirties=Dirty.NONE)
 def is_enabled(ctx: Context, cap: int) -> int:
     if refused_in_begin(ctx):
         return 0
@@ -73,17 +74,17 @@ def _set_client_state(ctx: Context, array: int, value: bool) -> None:
     ctx.arrays[array].enabled = value
 
 
-@gl_command("glEnableClientState", "enum", compiled=False)
+@gl_command("glEnableClientState", "enum", compiled=False, dirties=Dirty.NONE)
 def enable_client_state(ctx: Context, array: int) -> None:
     _set_client_state(ctx, array, True)
 
 
-@gl_command("glDisableClientState", "enum", compiled=False)
+@gl_command("glDisableClientState", "enum", compiled=False, dirties=Dirty.NONE)
 def disable_client_state(ctx: Context, array: int) -> None:
     _set_client_state(ctx, array, False)
 
 
-@gl_command("glCullFace", "enum")
+@gl_command("glCullFace", "enum", dirties=Dirty.POLYGON)
 def cull_face(ctx: Context, mode: int) -> None:
     if mode not in (E.GL_FRONT, E.GL_BACK, E.GL_FRONT_AND_BACK):
         ctx.set_error(E.GL_INVALID_ENUM)
@@ -91,7 +92,7 @@ def cull_face(ctx: Context, mode: int) -> None:
     ctx.polygon.cull_face_mode = mode
 
 
-@gl_command("glFrontFace", "enum")
+@gl_command("glFrontFace", "enum", dirties=Dirty.POLYGON)
 def front_face(ctx: Context, mode: int) -> None:
     if mode not in (E.GL_CW, E.GL_CCW):
         ctx.set_error(E.GL_INVALID_ENUM)
@@ -99,7 +100,7 @@ def front_face(ctx: Context, mode: int) -> None:
     ctx.polygon.front_face = mode
 
 
-@gl_command("glShadeModel", "enum")
+@gl_command("glShadeModel", "enum", dirties=Dirty.LIGHTING)
 def shade_model(ctx: Context, mode: int) -> None:
     if mode not in (E.GL_FLAT, E.GL_SMOOTH, E.GL_PHONG_WIN):
         ctx.set_error(E.GL_INVALID_ENUM)
@@ -107,7 +108,7 @@ def shade_model(ctx: Context, mode: int) -> None:
     ctx.lighting.shade_model = mode
 
 
-@gl_command("glDepthFunc", "enum")
+@gl_command("glDepthFunc", "enum", dirties=Dirty.DEPTH)
 def depth_func(ctx: Context, func: int) -> None:
     if not E.GL_NEVER <= func <= E.GL_ALWAYS:
         ctx.set_error(E.GL_INVALID_ENUM)
@@ -115,7 +116,7 @@ def depth_func(ctx: Context, func: int) -> None:
     ctx.depth.func = func
 
 
-@gl_command("glDepthMask", "boolean")
+@gl_command("glDepthMask", "boolean", dirties=Dirty.DEPTH)
 def depth_mask(ctx: Context, flag: int) -> None:
     ctx.depth.mask = flag  # the GLboolean byte as given: Mesa reads it back unchanged
 
@@ -124,12 +125,13 @@ def depth_mask(ctx: Context, flag: int) -> None:
     "glColorMask",
     "boolean boolean boolean boolean",
     convert=lambda r, g, b, a: (bool(r), bool(g), bool(b), bool(a)),
+    dirties=Dirty.COLOR,
 )
 def color_mask(ctx: Context, r: bool, g: bool, b: bool, a: bool) -> None:
     ctx.color_buffer.color_mask = (r, g, b, a)
 
 
-@gl_command("glHint", "enum enum")
+@gl_command("glHint", "enum enum", dirties=Dirty.HINT)
 def hint(ctx: Context, target: int, mode: int) -> None:
     if target not in ctx.hints.hints or mode not in (E.GL_FASTEST, E.GL_NICEST, E.GL_DONT_CARE):
         ctx.set_error(E.GL_INVALID_ENUM)

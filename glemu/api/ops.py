@@ -8,50 +8,18 @@ from typing import Any
 
 from ..core import enums as E
 from ..core.context import Context
+from ..core.dirty import KEPT_WITH_BATCHES, MATRICES, Dirty
 from ..vertex import matrices as M
-
-# The commands that leave triangle batches waiting to be drawn together (Context.
-# deferred_batches): they change no state a waiting batch is drawn with. Matrices and
-# materials are kept with each batch (primitive/deferred.py), so matrix commands and glMaterial
-# wait too; a list's own commands finish the drawing themselves when they must. Every other
-# command may change state, so the waiting batches are drawn first.
-_KEEP_BATCHES_WAITING = frozenset(
-    {
-        "glBegin",
-        "glEnd",
-        "vertices",
-        "vertex arrays",
-        "batch run",
-        "store without current update",
-        "glDrawArrays",
-        "glDrawElements",
-        "glCallList",
-        "glCallLists",
-        "glMaterial",
-        "glMatrixMode",
-        "glLoadIdentity",
-        "glPushMatrix",
-        "glPopMatrix",
-        "glFrustum",
-        "glOrtho",
-        *(
-            f"gl{stem}{suffix}"
-            for stem in ("LoadMatrix", "MultMatrix", "Translate", "Scale", "Rotate")
-            for suffix in "fd"
-        ),
-    }
-)
-
-
-# The commands that begin with Mesa's state validation whatever their arguments (a glBegin,
-# and a list's primitives and arrays played back); glDrawArrays, glDrawElements and
-# glReadPixels call validate_state themselves, where Mesa does (glClear does not).
-_VALIDATE_STATE = frozenset({"glBegin", "glRect", "vertex arrays", "batch run"})
 
 
 def validate_state(ctx: Context) -> None:
-    """What Mesa's state validation (``_mesa_update_state``) does that can be seen: it
-    analyses the matrix on top of each stack (matrices.analyse)."""
+    """What Mesa's state validation (``_mesa_update_state``) does that can be seen, when a
+    matrix command ran since the last: it analyses the matrix on top of each stack
+    (matrices.analyse)."""
+    ctx.derived.get("matrices analysed", MATRICES, lambda: _analyse_tops(ctx))
+
+
+def _analyse_tops(ctx: Context) -> None:
     for stack in ctx.stacks.values():
         top = stack[-1]
         if top.mesa_flags & M.DIRTY:  # (analyse does nothing to a clean matrix)
@@ -59,23 +27,42 @@ def validate_state(ctx: Context) -> None:
 
 
 class Command:
-    """One GL command: its name, implementation and where it may be called."""
+    """One GL command: its name, implementation, where it may be called, the state it
+    changes (``dirties``: waiting triangle batches are drawn first when that is state they
+    are drawn with, and what is derived from it is computed again), and whether it begins
+    with Mesa's state validation whatever its arguments (a glBegin, a glRect, a list's
+    primitives and arrays played back; glDrawArrays, glDrawElements and glReadPixels call
+    validate_state themselves, where Mesa does, and glClear does not)."""
 
-    __slots__ = ("name", "impl", "allowed_in_begin", "keeps_batches_waiting", "validates")
+    __slots__ = ("name", "impl", "allowed_in_begin", "dirties", "validates", "draws_waiting")
 
-    def __init__(self, name: str, impl: Callable[..., Any], allowed_in_begin: bool) -> None:
+    def __init__(
+        self,
+        name: str,
+        impl: Callable[..., Any],
+        allowed_in_begin: bool,
+        *,
+        dirties: Dirty,
+        validates: bool = False,
+    ) -> None:
         self.name = name
         self.impl = impl
         self.allowed_in_begin = allowed_in_begin
-        self.keeps_batches_waiting = name in _KEEP_BATCHES_WAITING
-        self.validates = name in _VALIDATE_STATE
+        self.dirties = dirties
+        self.validates = validates
+        self.draws_waiting = bool(dirties & ~KEPT_WITH_BATCHES)
 
     def execute(self, ctx: Context, args: tuple) -> Any:
-        if ctx.deferred_batches and not self.keeps_batches_waiting:
+        if ctx.deferred_batches and self.draws_waiting:
             ctx.finish_drawing()
         if ctx.primitive_mode is not None and not self.allowed_in_begin:
             ctx.set_error(E.GL_INVALID_OPERATION)
             return None
         if self.validates:
             validate_state(ctx)
-        return self.impl(ctx, *args)
+        if not self.dirties:
+            return self.impl(ctx, *args)
+        try:
+            return self.impl(ctx, *args)
+        finally:
+            ctx.derived.mark(self.dirties)

@@ -15,6 +15,7 @@ import numpy as np
 from ..core import enums as E
 from ..core import state as S
 from ..core.context import Context
+from ..core.dirty import Dirty
 from ..core.version import __version__
 from .command import gl_command
 from .convert import c_integer
@@ -259,7 +260,13 @@ def get_values(ctx: Context, pname: int, as_type: str) -> np.ndarray | None:
 
 
 def _getter(name: str, as_type: str) -> Callable[..., Any]:
-    @gl_command(name, "enum out", convert=lambda pname, _output=None: (pname,), compiled=False)
+    @gl_command(
+        name,
+        "enum out",
+        convert=lambda pname, _output=None: (pname,),
+        compiled=False,
+        dirties=Dirty.NONE,
+    )
     def get(ctx: Context, pname: int) -> np.ndarray | None:
         return get_values(ctx, pname, as_type)
 
@@ -272,7 +279,7 @@ glGetFloatv = _getter("glGetFloatv", "float")
 glGetDoublev = _getter("glGetDoublev", "double")
 
 
-@gl_command("glGetError", allowed_in_begin=True, compiled=False)
+@gl_command("glGetError", allowed_in_begin=True, compiled=False, dirties=Dirty.NONE)
 def get_error(ctx: Context) -> int:
     if refused_in_begin(ctx):
         return 0
@@ -298,7 +305,7 @@ STRINGS: dict[int, bytes] = {
 }
 
 
-@gl_command("glGetString", "enum", compiled=False)
+@gl_command("glGetString", "enum", compiled=False, dirties=Dirty.NONE)
 def get_string(ctx: Context, name: int) -> bytes | None:
     if name not in STRINGS:
         ctx.set_error(E.GL_INVALID_ENUM)

@@ -15,6 +15,7 @@ import numpy as np
 
 from ..core import enums as E
 from ..core.context import Context, current_context
+from ..core.dirty import Dirty
 from .command import gl_command
 from .convert import c_array
 
@@ -25,7 +26,7 @@ def _glfloat(*values: float) -> tuple:
         return tuple(float(np.float32(value)) for value in values)
 
 
-@gl_command("glLineWidth", "float", convert=_glfloat)
+@gl_command("glLineWidth", "float", convert=_glfloat, dirties=Dirty.LINE)
 def line_width(ctx: Context, width: float) -> None:
     if width <= 0.0:  # false for NaN, which Mesa keeps
         ctx.set_error(E.GL_INVALID_VALUE)
@@ -33,7 +34,7 @@ def line_width(ctx: Context, width: float) -> None:
     ctx.line.width = width
 
 
-@gl_command("glPointSize", "float", convert=_glfloat)
+@gl_command("glPointSize", "float", convert=_glfloat, dirties=Dirty.POINT)
 def point_size(ctx: Context, size: float) -> None:
     if size <= 0.0:
         ctx.set_error(E.GL_INVALID_VALUE)
@@ -41,7 +42,7 @@ def point_size(ctx: Context, size: float) -> None:
     ctx.point.size = size
 
 
-@gl_command("glLineStipple", "int ushort")
+@gl_command("glLineStipple", "int ushort", dirties=Dirty.LINE)
 def line_stipple(ctx: Context, factor: int, pattern: int) -> None:
     ctx.line.stipple_factor = min(max(factor, 1), 256)  # GL 2.1 section 3.4.2: clamped
     ctx.line.stipple_pattern = pattern
@@ -50,7 +51,7 @@ def line_stipple(ctx: Context, factor: int, pattern: int) -> None:
 _FACES = (E.GL_FRONT, E.GL_BACK, E.GL_FRONT_AND_BACK)
 
 
-@gl_command("glPolygonMode", "enum enum")
+@gl_command("glPolygonMode", "enum enum", dirties=Dirty.POLYGON)
 def polygon_mode(ctx: Context, face: int, mode: int) -> None:
     if face not in _FACES or mode not in (E.GL_POINT, E.GL_LINE, E.GL_FILL):
         ctx.set_error(E.GL_INVALID_ENUM)
@@ -61,13 +62,13 @@ def polygon_mode(ctx: Context, face: int, mode: int) -> None:
         ctx.polygon.back_mode = mode
 
 
-@gl_command("glPolygonOffset", "float float", convert=_glfloat)
+@gl_command("glPolygonOffset", "float float", convert=_glfloat, dirties=Dirty.POLYGON)
 def polygon_offset(ctx: Context, factor: float, units: float) -> None:
     ctx.polygon.offset_factor = factor
     ctx.polygon.offset_units = units
 
 
-@gl_command("glScissor", "int int sizei sizei")
+@gl_command("glScissor", "int int sizei sizei", dirties=Dirty.SCISSOR)
 def scissor(ctx: Context, x: int, y: int, width: int, height: int) -> None:
     if width < 0 or height < 0:
         ctx.set_error(E.GL_INVALID_VALUE)
@@ -110,12 +111,18 @@ def _unpacked_stipple(mask: np.ndarray) -> tuple:
     return ((data[offsets] & bits) != 0,)
 
 
-@gl_command("glPolygonStipple", "ubyte[]", convert=_unpacked_stipple)
+@gl_command("glPolygonStipple", "ubyte[]", convert=_unpacked_stipple, dirties=Dirty.POLYGON)
 def polygon_stipple(ctx: Context, pattern: np.ndarray) -> None:
     ctx.polygon_stipple.pattern = pattern
 
 
-@gl_command("glGetPolygonStipple", "out", convert=lambda target=None: (target,), compiled=False)
+@gl_command(
+    "glGetPolygonStipple",
+    "out",
+    convert=lambda target=None: (target,),
+    compiled=False,
+    dirties=Dirty.NONE,
+)
 def _get_polygon_stipple(ctx: Context, target: np.ndarray | None) -> np.ndarray:
     """Pack the pattern under GL_PACK_* into ``target`` (a new zeroed array if None) as
     Mesa's _mesa_pack_bitmap does: row by row, each row's bytes cleared and then written, so

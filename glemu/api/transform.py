@@ -7,6 +7,7 @@ import numpy as np
 from ..core import enums as E
 from ..core import state as S
 from ..core.context import Context
+from ..core.dirty import MATRICES, Dirty
 from ..vertex import matrices as M
 from .command import gl_command
 
@@ -26,7 +27,7 @@ def _multiply_by(ctx: Context, factor: np.ndarray, flags: int) -> None:
     stack[-1] = M.multiplied_by(stack[-1], factor, flags)
 
 
-@gl_command("glMatrixMode", "enum")
+@gl_command("glMatrixMode", "enum", dirties=Dirty.NONE)  # no state a batch is drawn with
 def matrix_mode(ctx: Context, mode: int) -> None:
     if mode not in ctx.stacks:
         ctx.set_error(E.GL_INVALID_ENUM)
@@ -34,7 +35,7 @@ def matrix_mode(ctx: Context, mode: int) -> None:
     ctx.transform.matrix_mode = mode
 
 
-@gl_command("glLoadIdentity")
+@gl_command("glLoadIdentity", dirties=MATRICES)
 def load_identity(ctx: Context) -> None:
     stack = _stack(ctx)
     stack[-1] = M.load_identity(stack[-1])
@@ -66,7 +67,7 @@ def _both_precisions(stem: str, impl, params: str, convert=None) -> tuple:
     """The ``f`` and ``d`` forms of a command: the same op, only the C type differs
     (``params`` with ``real`` for it)."""
     return tuple(
-        gl_command(f"{stem}{s}", params.replace("real", c), convert=convert)(impl)
+        gl_command(f"{stem}{s}", params.replace("real", c), convert=convert, dirties=MATRICES)(impl)
         for s, c in (("f", "float"), ("d", "double"))
     )
 
@@ -105,7 +106,7 @@ glScalef, glScaled = _both_precisions("glScale", _scale, "real real real")
 glRotatef, glRotated = _both_precisions("glRotate", _rotate, "real real real real")
 
 
-@gl_command("glFrustum", "double double double double double double")
+@gl_command("glFrustum", "double double double double double double", dirties=MATRICES)
 def gl_frustum(ctx: Context, l: float, r: float, b: float, t: float, n: float, f: float) -> None:  # noqa: E741
     if n <= 0.0 or f <= 0.0 or l == r or b == t or n == f:
         ctx.set_error(E.GL_INVALID_VALUE)
@@ -113,7 +114,7 @@ def gl_frustum(ctx: Context, l: float, r: float, b: float, t: float, n: float, f
     _multiply_by(ctx, M.frustum(l, r, b, t, n, f), M.PERSPECTIVE)
 
 
-@gl_command("glOrtho", "double double double double double double")
+@gl_command("glOrtho", "double double double double double double", dirties=MATRICES)
 def gl_ortho(ctx: Context, l: float, r: float, b: float, t: float, n: float, f: float) -> None:  # noqa: E741
     if l == r or b == t or n == f:
         ctx.set_error(E.GL_INVALID_VALUE)
@@ -121,7 +122,7 @@ def gl_ortho(ctx: Context, l: float, r: float, b: float, t: float, n: float, f: 
     _multiply_by(ctx, M.ortho(l, r, b, t, n, f), M.GENERAL_SCALE | M.TRANSLATION)
 
 
-@gl_command("glPushMatrix")
+@gl_command("glPushMatrix", dirties=MATRICES)
 def push_matrix(ctx: Context) -> None:
     stack = _stack(ctx)
     if len(stack) >= _STACK_LIMITS[ctx.transform.matrix_mode]:
@@ -130,7 +131,7 @@ def push_matrix(ctx: Context) -> None:
     stack.append(M.copied(stack[-1]))
 
 
-@gl_command("glPopMatrix")
+@gl_command("glPopMatrix", dirties=MATRICES)
 def pop_matrix(ctx: Context) -> None:
     stack = _stack(ctx)
     if len(stack) <= 1:
@@ -139,7 +140,7 @@ def pop_matrix(ctx: Context) -> None:
     stack.pop()
 
 
-@gl_command("glViewport", "int int sizei sizei")
+@gl_command("glViewport", "int int sizei sizei", dirties=Dirty.VIEWPORT)
 def viewport(ctx: Context, x: int, y: int, width: int, height: int) -> None:
     if width < 0 or height < 0:
         ctx.set_error(E.GL_INVALID_VALUE)
@@ -150,7 +151,7 @@ def viewport(ctx: Context, x: int, y: int, width: int, height: int) -> None:
     vp.width, vp.height = min(width, S.MAX_VIEWPORT_DIMS), min(height, S.MAX_VIEWPORT_DIMS)
 
 
-@gl_command("glDepthRange", "clampd clampd")
+@gl_command("glDepthRange", "clampd clampd", dirties=Dirty.VIEWPORT)
 def depth_range(ctx: Context, near: float, far: float) -> None:
     ctx.viewport.near = min(max(near, 0.0), 1.0)
     ctx.viewport.far = min(max(far, 0.0), 1.0)

@@ -15,6 +15,7 @@ import numpy as np
 
 from ..core import enums as E
 from ..core.context import CURRENT, Context
+from ..core.dirty import Dirty
 from ..primitive.draw import begin_primitive, draw, end_primitive
 from ..vertex.batch import VertexBatch
 from .command import gl_command
@@ -32,7 +33,7 @@ from .flush import flush_current
 from .list_ops import PRIMITIVE_MODES
 
 
-@gl_command("glBegin", "enum", brackets="begin", exact=True)
+@gl_command("glBegin", "enum", brackets="begin", exact=True, dirties=Dirty.NONE, validates=True)
 def begin(ctx: Context, mode: int) -> None:
     if mode not in PRIMITIVE_MODES:
         ctx.set_error(E.GL_INVALID_ENUM)
@@ -58,7 +59,7 @@ def begin(ctx: Context, mode: int) -> None:
         ctx.vertex_sink = run.batch
 
 
-@gl_command("glEnd", allowed_in_begin=True, brackets="end", exact=True)
+@gl_command("glEnd", allowed_in_begin=True, brackets="end", exact=True, dirties=Dirty.NONE)
 def end(ctx: Context) -> None:
     mode, run = ctx.primitive_mode, ctx.open_run
     if mode is None or run is None:
@@ -387,4 +388,6 @@ for _suffix in ("s", "i", "f", "d"):
         (" ".join([_c_type] * 4), f"glRect{_suffix}"),
         (f"{_c_type}[2] {_c_type}[2]", f"glRect{_suffix}v"),
     ):
-        VARIANTS[_name] = gl_command(_name, _params, convert=_rect_corners)(_draw_rect)
+        VARIANTS[_name] = gl_command(
+            _name, _params, convert=_rect_corners, dirties=Dirty.NONE, validates=True
+        )(_draw_rect)

@@ -21,6 +21,7 @@ from ..vertex.batch import VertexBatch
 from ..vertex.matrices import identity
 from . import enums as E
 from . import state as S
+from .dirty import Derived
 
 MAX_CONTEXT_SIZE = 16384
 
@@ -75,6 +76,8 @@ class Context:
         # always passes and nothing is written (GL 2.1 section 4.1.5); GL_DEPTH_BITS is 0.
         self.has_depth_buffer = depth_buffer
         self.error_flag = E.GL_NO_ERROR
+        # What the pipeline derives from the state, kept by dirty bits (core/dirty.py).
+        self.derived = Derived()
 
         self.current = S.CurrentState()
         self.waiting = S.WaitingValues()

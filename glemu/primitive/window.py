@@ -7,6 +7,7 @@ import numpy as np
 
 from ..core import enums as E
 from ..core.context import Context
+from ..core.dirty import FRAGMENT_STATE
 from ..fragment.kernels import Fragments
 from ..raster import triangles as raster
 from .clip import clip_space_planes, planes_with
@@ -55,7 +56,12 @@ def triangle_rect(ctx: Context) -> tuple[int, int, int, int]:
 
 
 def fragments(ctx: Context) -> Fragments:
-    """The per-fragment operations and buffers of the draw."""
+    """The per-fragment operations and buffers of the draw (kept until their state
+    changes)."""
+    return ctx.derived.get("fragments", FRAGMENT_STATE, lambda: _fragments(ctx))
+
+
+def _fragments(ctx: Context) -> Fragments:
     fb = ctx.framebuffer
     depth_test = ctx.enabled[E.GL_DEPTH_TEST] and ctx.has_depth_buffer
     return Fragments(

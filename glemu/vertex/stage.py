@@ -11,12 +11,12 @@ import numpy as np
 
 from ..core import enums as E
 from ..core.context import Context
-from ..core.state import Light
+from ..core.dirty import LIGHTS_STATE
 from ..fragment.key import SHADE_FLAT, SHADE_INTERPOLATED, SHADE_PHONG
 from ..raster import triangles as raster
 from . import lighting as L
 from . import matrices as M
-from .batch import Vertices, float64s
+from .batch import Vertices
 
 
 @dataclass(frozen=True)
@@ -76,13 +76,7 @@ def vertex_stage(
     # float64, as the lighting kernel takes them
     eye = M.transform_spans([m for _, m in modelviews], counts, positions).astype(np.float64)
     normals = _eye_normals(ctx, vertices.normal, ranges)
-    lights = np.array(
-        [
-            _packed_light(light)
-            for i, light in enumerate(lighting.lights)
-            if ctx.enabled[E.GL_LIGHT0 + i]
-        ]
-    ).reshape(-1, L.LIGHT_WIDTH)
+    lights = ctx.derived.get("packed lights", LIGHTS_STATE, lambda: _packed_lights(ctx))
     separate = lighting.color_control == E.GL_SEPARATE_SPECULAR_COLOR
     # A constant color (a read-only view of one row, see batch.constant) goes to the kernels
     # as that row, not copied to every vertex: (n, 4) or (1, 4), as they take it.
@@ -131,10 +125,9 @@ def vertex_stage(
 
 # What a draw computes again from the same state, kept for the next draws (a program that
 # flushes its batches often, say by a glEnable between objects, pays it at every draw):
-# at most this many of each.
+# at most this many.
 MAX_KEPT = 64
 _COMBINED: dict[tuple[int, int], tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
-_PACKED_LIGHTS: dict[bytes, np.ndarray] = {}
 
 
 def _combined(projection: np.ndarray, modelview: np.ndarray) -> np.ndarray:
@@ -150,19 +143,10 @@ def _combined(projection: np.ndarray, modelview: np.ndarray) -> np.ndarray:
     return held[2]
 
 
-def _packed_light(light: Light) -> np.ndarray:
-    """``lighting.pack_light`` of a light's state, by the bits of its values (lights are
-    changed in place, and -0.0 is not 0.0)."""
-    values = (
-        *light.ambient, *light.diffuse, *light.specular, *light.position,
-        *light.spot_direction, light.spot_exponent, light.spot_cutoff, *light.attenuation,
-    )  # fmt: skip
-    key = float64s(len(values)).pack(*values)
-    row = _PACKED_LIGHTS.get(key)
-    if row is None:
-        if len(_PACKED_LIGHTS) >= MAX_KEPT:
-            _PACKED_LIGHTS.clear()
-        row = _PACKED_LIGHTS[key] = L.pack_light(
+def _packed_lights(ctx: Context) -> np.ndarray:
+    """The enabled lights, each packed for the lighting kernels (``lighting.pack_light``)."""
+    rows = [
+        L.pack_light(
             light.ambient,
             light.diffuse,
             light.specular,
@@ -172,7 +156,10 @@ def _packed_light(light: Light) -> np.ndarray:
             light.spot_cutoff,
             light.attenuation,
         )
-    return row
+        for i, light in enumerate(ctx.lighting.lights)
+        if ctx.enabled[E.GL_LIGHT0 + i]
+    ]
+    return np.array(rows).reshape(-1, L.LIGHT_WIDTH)
 
 
 # At most this many normals per product: numpy's BLAS multiplies longer arrays on threads
