@@ -279,7 +279,7 @@ class _CurrentHolder:
     While only one thread (``owner``) has made contexts current, these are plain slots
     holding that thread's values, read at the cost of a slot. When a second thread makes
     one current, the object becomes a _PerThreadCurrent, whose attributes look the calling
-    thread's values up (through the thread-local: about 130 ns more a call), for good."""
+    thread's values up (through the thread-local, a little more a call), for good."""
 
     __slots__ = ("context", "sink", "owner", "threads")
 

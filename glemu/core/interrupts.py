@@ -15,7 +15,7 @@ from collections.abc import Callable
 from typing import Any, TypeVar
 
 try:
-    import _signal as _raw  # signal's own functions, without its enum wrapping (8 us a call)
+    import _signal as _raw  # signal's own functions, without its enum wrapping (cheaper a call)
 except ImportError:  # pragma: no cover - a Python without CPython's module
     import signal as _raw  # type: ignore[no-redef]
 

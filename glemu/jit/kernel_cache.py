@@ -40,6 +40,9 @@ PACKAGE = Path(__file__).resolve().parents[1]  # glemu: the sources whose kernel
 # Numba's own __pycache__ locator (_InTreeCacheLocator in older Numba, such as 0.59)
 IN_TREE = getattr(caching, "InTreeCacheLocator", None) or caching._InTreeCacheLocator
 
+COMPILING = (
+    "glemu: compiling its kernels for this machine, once: later runs load them from {folder}"
+)
 WARNING = (
     "glemu: no writable folder for Numba's cache of glemu's kernels (the install is "
     "read-only and so is the home folder), so they are compiled again in every process; "
@@ -85,7 +88,6 @@ def _root() -> Path | None:
                 return None
             _Place.temporary = True
             atexit.register(shutil.rmtree, _Place.root, ignore_errors=True)
-            _warn_at_first_compilation()
     return _Place.root
 
 
@@ -116,23 +118,34 @@ def _link_shared(shared: Path, own: Path) -> None:
                 os.replace(temporary, own / name)
 
 
-def _warn_at_first_compilation() -> None:
-    """Print WARNING when a glemu kernel is first compiled into the temporary folder."""
+def _say_at_first_compilation() -> None:
+    """One line on stderr when a process first compiles one of glemu's kernels: that it
+    compiles for this machine, once, and where the kernels are kept (WARNING instead when
+    that is a temporary folder). A process that loads every kernel from the cache says
+    nothing."""
 
-    class Warn(event.Listener):
-        warned = False
+    class Say(event.Listener):
+        said = False
 
         def on_start(self, ev: event.Event) -> None:
-            cache = getattr(ev.data.get("dispatcher"), "_cache", None)
-            path = getattr(cache, "cache_path", None) or ""
-            if not self.warned and path.startswith(str(_Place.root)):
-                self.warned = True
+            dispatcher = ev.data.get("dispatcher")
+            module = getattr(getattr(dispatcher, "py_func", None), "__module__", "") or ""
+            if self.said or not module.startswith("glemu."):
+                return
+            self.said = True
+            if _Place.temporary:
                 print(WARNING, file=sys.stderr, flush=True)
+                return
+            folder = getattr(getattr(dispatcher, "_cache", None), "cache_path", "") or ""
+            for root in (_Place.root, os.environ.get("NUMBA_CACHE_DIR")):
+                if root and folder.startswith(str(root)):
+                    folder = str(root)  # the cache, not the module's folder in it
+            print(COMPILING.format(folder=folder), file=sys.stderr, flush=True)
 
         def on_end(self, ev: event.Event) -> None:
             pass
 
-    event.register("numba:compile", Warn())
+    event.register("numba:compile", Say())
 
 
 class GlemuLocator(caching._SourceFileBackedLocatorMixin, caching._CacheLocator):
@@ -172,6 +185,7 @@ def uses_temporary_folder() -> bool:
 
 
 def install() -> None:
-    """Put glemu's locator first in Numba's list (once)."""
+    """Put glemu's locator first in Numba's list, and listen for compilations (once)."""
     if GlemuLocator not in caching.CacheImpl._locator_classes:
         caching.CacheImpl._locator_classes.insert(0, GlemuLocator)
+        _say_at_first_compilation()

@@ -4,7 +4,7 @@ A frame allocates tens of megabytes of temporaries (the vertex stage's arrays, t
 triangles' setup, clipping's output) and frees them before the next. glibc returns large
 freed blocks to the system (``munmap`` above its mmap threshold, heap trimming above its trim
 threshold), so the next frame's arrays arrive as fresh pages, each faulted in and zeroed
-inside the kernels that first write them: 6-8 ms of a 35 ms geometry frame. Raising both
+inside the kernels that first write them, a large part of a frame. Raising both
 thresholds keeps the blocks for reuse. glibc only; elsewhere nothing changes, and a program
 that sets ``MALLOC_MMAP_THRESHOLD_`` or ``MALLOC_TRIM_THRESHOLD_`` keeps its own.
 """

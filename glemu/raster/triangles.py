@@ -244,8 +244,7 @@ def _setup(
 def phong_attributes(eye: np.ndarray, normals: np.ndarray, colors: np.ndarray) -> np.ndarray:
     """Per-pixel lighting's values of each vertex, (n, PHONG_WIDTH): the eye-space position
     (eye's first three columns), the eye-space normal and the RGBA color (``colors`` (n, 4),
-    or (1, 4) for every vertex). One pass (numpy's concatenate of the three took 2.6 ms of
-    a 1024 x 1024 Phong frame, 0.7 here)."""
+    or (1, 4) for every vertex), in one pass rather than numpy's concatenate of the three."""
     n = eye.shape[0]
     color_step = 1 if colors.shape[0] == n else 0
     out = np.empty((n, PHONG_WIDTH))

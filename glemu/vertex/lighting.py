@@ -329,7 +329,7 @@ def shade_points(
     attenuation, spot_cosine = points[S_ATTENUATION], points[S_SPOT]
     n_dot_l, n_dot_h, shininess = points[S_N_DOT_L], points[S_N_DOT_H], points[S_SHININESS]
     # Loops rather than slice assignments here: an array-to-array slice assignment brings
-    # numpy's shape-mismatch error and its message formatting, seconds of compile time.
+    # numpy's shape-mismatch error and its message formatting into the compile.
     for c in range(3):
         emission, ambient = points[S_EMISSION + c], points[S_AMBIENT + c]
         global_ambient = model[P_AMBIENT + c]
@@ -413,9 +413,9 @@ def shade_points(
         # Pass 3: the sums; the specular term only where n.l > 0, into the secondary color's
         # row or, with none, the primary's. Each loop stores into one row: LLVM vectorizes
         # a loop only when few pairs of its arrays may overlap (one loop storing into both
-        # rows, the second chosen at run time, did not: a third of Phong's frame). The
-        # channels, 3, come from out's shape (4 + 4 rows), not a constant: LLVM then keeps
-        # one copy of the vectorized loops, not three (0.6 s of compile in each kernel).
+        # rows, the second chosen at run time, did not). The channels, 3, come from out's
+        # shape (4 + 4 rows), not a constant: LLVM then keeps one copy of the vectorized
+        # loops, not three, each compiled.
         for c in range(out.shape[0] // 2 - 1):
             light_ambient, light_diffuse = light[L_AMBIENT + c], light[L_DIFFUSE + c]
             light_specular = light[L_SPECULAR + c]

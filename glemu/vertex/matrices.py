@@ -127,11 +127,10 @@ def multiplied_by(m: Matrix, factor: np.ndarray, flags: int) -> Matrix:
     return _matrix(product, flags, m.mesa_type, m.inverse)
 
 
-# The matrix commands' arithmetic is in Numba: numpy's dozen calls on 4 x 4 arrays made
-# glRotate take 26 us, glTranslate 13. Each operation is rounded to float32 as in Mesa's C
-# (Numba fuses no multiply-add), and gives infinities and NaNs without warnings. These
-# kernels write into arrays made here: making one inside a kernel added tenths of a second
-# of compiling each to a first start.
+# The matrix commands' arithmetic is in Numba: numpy's dozen calls on 4 x 4 arrays cost more
+# than the arithmetic. Each operation is rounded to float32 as in Mesa's C (Numba fuses no
+# multiply-add), and gives infinities and NaNs without warnings. These kernels write into
+# arrays made here: making one inside a kernel adds to each kernel's compile.
 
 
 def _float32(m: np.ndarray) -> np.ndarray:

@@ -163,7 +163,8 @@ def _packed_lights(ctx: Context) -> np.ndarray:
 
 
 # At most this many normals per product: numpy's BLAS multiplies longer arrays on threads
-# of its own, which next to Numba's on a busy machine made 115,200 rows take 68 ms, not 0.6.
+# of its own, which next to the kernels' threads on a busy machine wait for cores far longer
+# than the product takes.
 NORMAL_ROWS = 16384
 
 
