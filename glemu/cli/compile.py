@@ -23,7 +23,8 @@ def warm_up() -> None:
     """Draw, in small contexts, what makes every kernel compile for every signature
     glemu calls it with: triangles, lines and points in every state that picks another
     kernel or other argument types (lighting per vertex and per pixel, polygon modes,
-    stipples, clipping, user planes, the scissor test, arrays and lists)."""
+    stipples, clipping, user planes, the scissor test, arrays and lists), and a triangle
+    in each combination of the fragment stage's choices (its variants, fragment.key)."""
 
     def scene(draw: Any, size: tuple[int, int] = (64, 48)) -> None:
         context = Context(*size)
@@ -38,6 +39,7 @@ def warm_up() -> None:
     scene(_lines_and_points)
     scene(_polygon_modes)
     scene(_clipped_arrays_and_lists)
+    scene(_every_fragment_variant)
 
 
 def _lit_spheres(gl: Any, glu: Any, shading: int) -> None:
@@ -84,6 +86,34 @@ def _lit_spheres(gl: Any, glu: Any, shading: int) -> None:
         gl.glEnd()
         gl.glDisable(gl.GL_COLOR_MATERIAL)
     glu.gluDeleteQuadric(quadric)
+
+
+def _every_fragment_variant(gl: Any) -> None:
+    """A triangle under every combination of the state the fragment key is made of."""
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_SPECULAR, (1, 1, 1, 1))
+    gl.glMaterialfv(gl.GL_FRONT, gl.GL_SPECULAR, (1, 1, 1, 1))
+    for shade in (gl.GL_FLAT, gl.GL_SMOOTH, gl.GL_PHONG_WIN):
+        for color_sum in (False, True):
+            for stipple in (False, True):
+                for depth in (False, True):
+                    gl.glShadeModel(shade)
+                    lit = color_sum or shade == gl.GL_PHONG_WIN
+                    for capability, on in (
+                        (gl.GL_LIGHTING, lit),
+                        (gl.GL_LIGHT0, lit),
+                        (gl.GL_POLYGON_STIPPLE, stipple),
+                        (gl.GL_DEPTH_TEST, depth),
+                    ):
+                        (gl.glEnable if on else gl.glDisable)(capability)
+                    control = gl.GL_SEPARATE_SPECULAR_COLOR if color_sum else gl.GL_SINGLE_COLOR
+                    gl.glLightModeli(gl.GL_LIGHT_MODEL_COLOR_CONTROL, control)
+                    gl.glBegin(gl.GL_TRIANGLES)
+                    for x, y in ((-1, -1), (1, -1), (0, 1)):
+                        gl.glColor3f(x * 0.5 + 0.5, y * 0.5 + 0.5, 0.5)
+                        gl.glNormal3f(x, y, 1)
+                        gl.glVertex2f(x, y)
+                    gl.glEnd()
+                    gl.glFinish()
 
 
 def _lines_and_points(gl: Any) -> None:
