@@ -15,7 +15,6 @@ edge (every module would otherwise be in a cycle with a package ``__init__`` tha
   *module* (``GLUT/_api.py``) may be imported by the modules of its own package only;
   ``pyopengl/_bytes.py`` is PyOpenGL's ``OpenGL._bytes``, which PyOpenGL's own GL and GLUT
   packages import, so the PyOpenGL-facing packages may import it (``MIRRORED``).
-  ``EXEMPT`` lists the one private import left, with why.
 - ``glemu.cli`` and ``glemu render`` do not import the Mesa reference harness.
 """
 
@@ -36,11 +35,6 @@ UPPER = ("api", "GL", "GLU", "GLUT", "pyopengl", "pyopengl_hook", "cli", "refere
 # Private modules named after PyOpenGL's, and the packages that may import them.
 MIRRORED = {"glemu.pyopengl._bytes": ("glemu.GL", "glemu.GLU", "glemu.GLUT", "glemu.pyopengl")}
 # (importer, private name): why it stays for now.
-EXEMPT = {
-    ("glemu.raster.lines", "glemu.raster.triangles._in_range"): "raster/triangles.py and "
-    "raster/lines.py moved unchanged but for their imports: their fragment part is being "
-    "rewritten on another branch, where the name becomes public",
-}
 
 
 def module_names() -> dict[str, Path]:
@@ -232,8 +226,7 @@ def test_no_private_name_is_imported_across_modules():
             if found.target == module:
                 continue
             if found.name and found.name.startswith("_") and not found.name.startswith("__"):
-                if (module, f"{found.target}.{found.name}") not in EXEMPT:
-                    bad.append(str(found))
+                bad.append(str(found))
             owner = _private_module(found.target)
             allowed = (owner, *MIRRORED.get(found.target, ()))
             if owner is not None and not any(_inside(module, p) for p in allowed):

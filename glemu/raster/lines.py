@@ -36,7 +36,7 @@ from ..core.state import LINE_WIDTH_RANGE, POINT_SIZE_RANGE
 from ..fragment.kernels import Fragments
 from ..fragment.key import SHADE_FLAT, SHADE_INTERPOLATED
 from ..jit.threads import run_parts
-from .triangles import FIXED_ONE, WINV_W, WX, WY, WZ, SetUp, _in_range
+from .triangles import FIXED_ONE, WINV_W, WX, WY, WZ, SetUp, in_range
 
 # GL_POINT_SIZE_MIN's default: the state tracker clamps a point's size to [it, maximum].
 _POINT_SIZE_MIN = 0.0
@@ -87,7 +87,7 @@ def _setup_lines(
     for t in range(start, stop):
         live[t] = False
         i1, i2 = lines[t, 0], lines[t, 1]
-        if not (_in_range(window[i1]) and _in_range(window[i2])):
+        if not (in_range(window[i1]) and in_range(window[i2])):
             continue
         x1, y1 = np.float32(window[i1, WX]), np.float32(window[i1, WY])
         x2, y2 = np.float32(window[i2, WX]), np.float32(window[i2, WY])
@@ -270,7 +270,7 @@ def _setup_points(
     for t in range(start, stop):
         live[t] = False
         i = points[t]
-        if not _in_range(window[i]):
+        if not in_range(window[i]):
             continue
         # The center at 1/256 pixel, without the half-pixel offset; y moves up by one unit
         # for the bottom-left fill convention ("adj" in try_setup_point).

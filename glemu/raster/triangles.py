@@ -48,7 +48,7 @@ def _snap(v: float) -> int:
 
 
 @nb.njit(cache=True, inline="always")
-def _in_range(vertex: np.ndarray) -> bool:
+def in_range(vertex: np.ndarray) -> bool:
     # Far beyond any viewport (|x|, |y| < 2^16 after clipping), small enough for int64 edges.
     limit = 1 << 20
     return (
@@ -136,7 +136,7 @@ def _setup(
     for t in range(start, stop):
         live[t] = False
         i0, i1, i2 = triangles[t, 0], triangles[t, 1], triangles[t, 2]
-        if not (_in_range(window[i0]) and _in_range(window[i1]) and _in_range(window[i2])):
+        if not (in_range(window[i0]) and in_range(window[i1]) and in_range(window[i2])):
             continue  # only a vertex at w = 0 gets here; it has no window position
         x0, y0 = _snap(window[i0, WX]), _snap(window[i0, WY])
         x1, y1 = _snap(window[i1, WX]), _snap(window[i1, WY])
