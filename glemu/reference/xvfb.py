@@ -9,10 +9,10 @@ GLX platform. Debian's ``xvfb`` is needed only for those.
 from __future__ import annotations
 
 import os
+import select
 import shutil
 import subprocess
 import time
-from pathlib import Path
 
 SCREEN = "1280x1024x24"  # glemu.GLUT reports this screen size too
 
@@ -23,22 +23,44 @@ class Xvfb:
     def __init__(self) -> None:
         if shutil.which("Xvfb") is None:
             raise RuntimeError("Xvfb is missing: apt-get install -y xvfb (.ci/run does)")
-        for number in range(90, 200):
-            if not Path(f"/tmp/.X{number}-lock").exists():
-                break
+        # The server picks the number (-displayfd), taking the first whose lock it can
+        # create: several processes starting one at once (pytest-xdist's workers, the
+        # corpus's programs, other users' tests) each get their own. Choosing by the lock
+        # files here and starting the server afterwards let two take the same number; the
+        # one whose server failed then waited for the other's socket and used its display.
+        ready, writer = os.pipe()
+        try:
+            self._process = subprocess.Popen(
+                ["Xvfb", "-displayfd", str(writer), "-screen", "0", SCREEN, "-nolisten", "tcp"],
+                stdout=subprocess.DEVNULL,
+                stderr=subprocess.DEVNULL,
+                pass_fds=(writer,),
+            )
+        finally:
+            os.close(writer)
+        try:
+            number = self._display_number(ready)
+        finally:
+            os.close(ready)
+        if number is None:
+            self.close()
+            raise RuntimeError("Xvfb did not start")
         self.display = f":{number}"
-        self._process = subprocess.Popen(
-            ["Xvfb", self.display, "-screen", "0", SCREEN, "-nolisten", "tcp"],
-            stdout=subprocess.DEVNULL,
-            stderr=subprocess.DEVNULL,
-        )
-        socket = Path(f"/tmp/.X11-unix/X{number}")
+
+    def _display_number(self, ready: int) -> str | None:
+        """The number the server writes once it accepts connections (None: it ended, or
+        took more than 10 s)."""
+        text = b""
         deadline = time.monotonic() + 10
-        while not socket.exists():
-            if self._process.poll() is not None or time.monotonic() > deadline:
-                self.close()
-                raise RuntimeError(f"Xvfb did not start on {self.display}")
-            time.sleep(0.05)
+        while not text.endswith(b"\n"):
+            wait = deadline - time.monotonic()
+            if wait <= 0 or not select.select([ready], [], [], wait)[0]:
+                return None
+            chunk = os.read(ready, 16)
+            if not chunk:  # the server ended without a number
+                return None
+            text += chunk
+        return text.decode().strip() or None
 
     def env(self) -> dict[str, str]:
         """The environment of a process that draws with real freeglut on this display."""
