@@ -1,15 +1,25 @@
-"""Shared fixtures: Mesa (OSMesa llvmpipe through PyOpenGL) as the reference renderer."""
+"""Shared fixtures: Mesa (OSMesa llvmpipe through PyOpenGL) as the reference renderer, and
+the check that every test leaves the process as it found it (:func:`isolated`)."""
 
 from __future__ import annotations
 
 import os
+import signal
+import sys
+import threading
+import time
 from pathlib import Path
 
+import numba
 import numpy as np
 import pytest
 
 import glemu
 import glemu.GL
+import glemu.GLUT
+from glemu.api.command import Settings, _calls
+from glemu.core.context import _threads, release_current
+from glemu.GLUT import _session, _shapes
 from glemu.reference.compare import RULE, compare_images
 from glemu.reference.mesa import MesaRenderer, MesaUnavailable
 from glemu.reference.scenes import resolve_scene
@@ -18,6 +28,141 @@ from glemu.reference.scenes import resolve_scene
 # the glemu of this checkout, whichever glemu is installed (none, or another checkout's).
 ROOT = Path(__file__).resolve().parents[1]
 os.environ["PYTHONPATH"] = os.pathsep.join(filter(None, [str(ROOT), os.environ.get("PYTHONPATH")]))
+
+
+# -- every test starts from the same state and leaves it ---------------------------------
+#
+# The suite runs in a random order and in two processes (README), so a test must not depend
+# on what ran before it in the same process. Two kinds of process-wide state:
+#
+# - What a GL program leaves behind as a matter of course: a context current (every helper
+#   that draws leaves its context current, as a program does at exit) and the teapot's kept
+#   normals (freeglut keeps the first size's normals for the life of the process; a program
+#   starts with none). These are reset before and after every test, silently: every test
+#   starts with no context current in the main thread and no teapot drawn, as a fresh
+#   program does, and a test that relied on an earlier test's context fails at once.
+# - Switches and registries that change what *later* tests see and that no test has a
+#   reason to leave changed: PyOpenGL's error checking (glemu's Settings.error_checking),
+#   PyOpenGL's inside-glBegin flag (errors are not raised while it is set), glemu's GLUT
+#   session (an initialized session hides glutInit's errors; windows hold contexts), glemu
+#   installed as `OpenGL` in this process (sys.modules, sys.meta_path), the environment,
+#   signal handlers, Numba's thread count, with-blocks left open, and threads left running.
+#   A test that leaves one of these changed fails (its own result is kept as it is; the
+#   failure is reported at its teardown, naming what leaked), and the state is put back so
+#   that the tests after it do not fail for it.
+
+_FRESH_SESSION = _session.Session()
+_SESSION_FIELDS = [k for k in vars(_FRESH_SESSION) if not k.endswith("_ids") and k != "timer_order"]
+_VARYING_ENVIRONMENT = {"PYTEST_CURRENT_TEST"}  # pytest's own, set for each test
+_SIGNALS = [signal.SIGINT, signal.SIGALRM, signal.SIGTERM]
+
+
+def _fresh_teapots() -> None:
+    _shapes._SOLID_TEAPOT = _shapes.TeapotCache(_shapes.SOLID_SUBDIVISIONS)
+    _shapes._WIRE_TEAPOT = _shapes.TeapotCache(_shapes.WIRE_SUBDIVISIONS)
+
+
+def _session_state(session: _session.Session) -> dict:
+    return {k: getattr(session, k) for k in _SESSION_FIELDS}
+
+
+def _glemu_as_opengl() -> list[str]:
+    """The OpenGL modules glemu serves in this process (glemu.install() was called here)."""
+    return sorted(
+        name
+        for name, module in list(sys.modules.items())
+        if (name == "OpenGL" or name.startswith("OpenGL."))
+        and (getattr(module, "__glemu__", False) or module.__name__.startswith("glemu"))
+    )
+
+
+class _Snapshot:
+    """The process-wide state a test must leave as it found it."""
+
+    def __init__(self) -> None:
+        self.error_checking = Settings.error_checking
+        self.environment = {k: v for k, v in os.environ.items() if k not in _VARYING_ENVIRONMENT}
+        self.meta_path = list(sys.meta_path)
+        self.opengl = sys.modules.get("OpenGL")
+        self.signals = {number: signal.getsignal(number) for number in _SIGNALS}
+        self.numba_threads = numba.get_num_threads()
+        self.threads = set(threading.enumerate())
+
+    def leaks(self) -> list[str]:
+        """What differs now, each put back as it was."""
+        found = []
+        if Settings.error_checking != self.error_checking:
+            found.append(f"Settings.error_checking (OpenGL.ERROR_CHECKING) left "
+                         f"{Settings.error_checking}")  # fmt: skip
+            Settings.error_checking = self.error_checking
+        if _calls.between_begin_and_end:
+            found.append("PyOpenGL's inside-glBegin flag left set (a glBegin without glEnd)")
+            _calls.between_begin_and_end = False
+        if _threads.restore:
+            found.append(f"{len(_threads.restore)} `with context:` block(s) left open")
+            _threads.restore.clear()
+        session = glemu.GLUT.SESSION
+        changed = [k for k, v in _session_state(session).items() if v != getattr(_FRESH_SESSION, k)]
+        if changed:
+            found.append(f"glemu.GLUT.SESSION left changed: {', '.join(changed)}")
+            session.reset()
+            session.policy, session.size_override = _session.Policy(), None
+        environment = {k: v for k, v in os.environ.items() if k not in _VARYING_ENVIRONMENT}
+        if environment != self.environment:
+            names = sorted(
+                k for k in set(environment) | set(self.environment)
+                if environment.get(k) != self.environment.get(k)
+            )  # fmt: skip
+            found.append(f"environment variables changed: {', '.join(names)} (monkeypatch.setenv)")
+            os.environ.clear()
+            os.environ.update(self.environment)
+        served = _glemu_as_opengl()
+        if served or sys.modules.get("OpenGL") is not self.opengl:
+            found.append(f"glemu.install() in the test process: {served[:3]} (use a subprocess)")
+            for name in served:
+                del sys.modules[name]
+            if self.opengl is not None:
+                sys.modules["OpenGL"] = self.opengl
+        if sys.meta_path != self.meta_path:
+            found.append(f"sys.meta_path changed: {sys.meta_path}")
+            sys.meta_path[:] = self.meta_path
+        for number, handler in self.signals.items():
+            if signal.getsignal(number) != handler:
+                found.append(f"the handler of {signal.Signals(number).name} changed")
+                signal.signal(number, handler)
+        if numba.get_num_threads() != self.numba_threads:
+            found.append(f"Numba's thread count left {numba.get_num_threads()}")
+            numba.set_num_threads(self.numba_threads)
+        running = self._new_threads()
+        if running:
+            found.append(f"threads left running: {', '.join(t.name for t in running)}")
+        return found
+
+    def _new_threads(self) -> list[threading.Thread]:
+        deadline = time.monotonic() + 2  # a thread told to stop may take a moment to end
+        while True:
+            running = [t for t in threading.enumerate() if t not in self.threads and t.is_alive()]
+            if not running or time.monotonic() > deadline:
+                return running
+            time.sleep(0.01)
+
+
+@pytest.fixture(autouse=True)
+def isolated(request):
+    """Each test from a known state (no context current, no teapot drawn), held to leave
+    the process-wide switches as it found them (see above)."""
+    release_current()
+    _fresh_teapots()
+    snapshot = _Snapshot()
+    yield
+    release_current()
+    _fresh_teapots()
+    leaks = snapshot.leaks()
+    if leaks:
+        pytest.fail(
+            f"{request.node.nodeid} leaked state to the tests after it: " + "; ".join(leaks),
+            pytrace=False,
+        )
 
 
 @pytest.fixture(scope="session")

@@ -103,7 +103,7 @@ def matched(ours: np.ndarray, theirs: np.ndarray) -> np.ndarray:
 def test_shape_primitives_match_freeglut(freeglut, monkeypatch, label, function, args):
     """Every triangle and line of the shape, in freeglut's order and winding, at the same
     object-space positions with the same normals (to float32 rounding through Mesa)."""
-    glut.SESSION.initialized = True
+    monkeypatch.setattr(glut.SESSION, "initialized", True)  # as after glutInit
     meshes = drawn_meshes(monkeypatch, function, args)
     assert len(meshes) == 1
     ours = primitives(meshes[0])
@@ -131,7 +131,7 @@ def test_shape_primitives_match_freeglut(freeglut, monkeypatch, label, function,
 def test_shape_arrays_equal_freeglut_bit_for_bit(freeglut, monkeypatch, label):
     """The arrays freeglut keeps (polyhedra, teapot) are ours float for float: same float32
     arithmetic in the same order, and the teapot's normals kept from the first size."""
-    glut.SESSION.initialized = True
+    monkeypatch.setattr(glut.SESSION, "initialized", True)  # as after glutInit
     # The teapots' kept normals start empty, as in the probe's fresh freeglut process (a
     # teapot drawn earlier by another test would have fixed them at its own size).
     for name, n in (
