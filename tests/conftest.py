@@ -165,6 +165,42 @@ def isolated(request):
         )
 
 
+# -- the closing report ----------------------------------------------------------------
+
+_summaries: list[tuple[str, list[str]]] = []
+
+
+def add_summary(config: pytest.Config, title: str, lines: list[str]) -> None:
+    """A section of lines that closes pytest's report (test_corpus's summary). A
+    pytest-xdist worker's report is not printed: it goes to the controller, which prints it."""
+    if hasattr(config, "workeroutput"):
+        config.workeroutput.setdefault("glemu_summaries", []).append((title, lines))
+    else:
+        _summaries.append((title, lines))
+
+
+@pytest.hookimpl(optionalhook=True)  # pytest-xdist's hook: a worker has ended
+def pytest_testnodedown(node, error) -> None:
+    _summaries.extend(getattr(node, "workeroutput", {}).get("glemu_summaries", []))
+
+
+def pytest_terminal_summary(terminalreporter, config) -> None:
+    for title, lines in _summaries:
+        terminalreporter.section(title)
+        for line in lines:
+            terminalreporter.write_line(line)
+    # The order, to run it again: pytest-random-order says it in the header, which -q hides.
+    if config.pluginmanager.hasplugin("random_order"):
+        from random_order.config import Config
+
+        order = Config(config)
+        if order.is_enabled:
+            terminalreporter.write_line(
+                f"random order: --random-order-bucket={order.bucket_type} "
+                f"--random-order-seed={order.seed}"
+            )
+
+
 @pytest.fixture(scope="session")
 def mesa():
     """The reference renderer. Its absence is a broken test setup, not a reason to skip:

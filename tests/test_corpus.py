@@ -23,6 +23,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import add_summary
 from PIL import Image
 from xvfb import Xvfb
 
@@ -204,18 +205,6 @@ class ExpectedFailure(Exception):
     """The program failed where its manifest entry says (the xfail's one accepted raise)."""
 
 
-class Summary:
-    """A pytest plugin that closes the report with the corpus run's summary."""
-
-    def __init__(self, lines: list[str]) -> None:
-        self.lines = lines
-
-    def pytest_terminal_summary(self, terminalreporter) -> None:
-        terminalreporter.section("glemu corpus")
-        for line in self.lines:
-            terminalreporter.write_line(line)
-
-
 def summarize(outcomes: dict[str, Outcome], seconds: float) -> list[str]:
     matched = [name for name, outcome in outcomes.items() if outcome.error is None]
     groups: dict[str, list[str]] = defaultdict(list)
@@ -258,7 +247,7 @@ def outcomes(request, tmp_path_factory) -> dict[str, Outcome]:
             for index, name in enumerate(selected)
         }
         results = {name: future.result() for name, future in futures.items()}
-    request.config.pluginmanager.register(Summary(summarize(results, time.monotonic() - start)))
+    add_summary(request.config, "glemu corpus", summarize(results, time.monotonic() - start))
     return results
 
 
