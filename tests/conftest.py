@@ -30,6 +30,11 @@ ROOT = Path(__file__).resolve().parents[1]
 os.environ["PYTHONPATH"] = os.pathsep.join(filter(None, [str(ROOT), os.environ.get("PYTHONPATH")]))
 
 
+def pytest_configure(config: pytest.Config) -> None:
+    # pytest-xdist's mark (tests that go to one worker), known without pytest-xdist too
+    config.addinivalue_line("markers", "xdist_group(name): run in the same pytest-xdist worker")
+
+
 # -- every test starts from the same state and leaves it ---------------------------------
 #
 # The suite runs in a random order and in two processes (README), so a test must not depend

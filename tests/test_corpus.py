@@ -258,6 +258,10 @@ def marks(program: Program) -> list:
     return [pytest.mark.xfail(strict=True, raises=ExpectedFailure, reason=causes)]
 
 
+# Under pytest-xdist (README: --dist loadgroup) every program's test goes to one worker: the
+# first of them runs all the programs the session selected (the fixture above), which each
+# worker would otherwise do for the share it was sent.
+@pytest.mark.xdist_group("corpus")
 @pytest.mark.parametrize(
     "name", [pytest.param(name, marks=marks(p)) for name, p in PROGRAMS_LISTED.items()]
 )
