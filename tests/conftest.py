@@ -55,6 +55,12 @@ def pytest_configure(config: pytest.Config) -> None:
 #   A test that leaves one of these changed fails (its own result is kept as it is; the
 #   failure is reported at its teardown, naming what leaked), and the state is put back so
 #   that the tests after it do not fail for it.
+#
+# The costly fixtures of the test modules (a run of every corpus program or conformance
+# scene, a pip install, an Xvfb, a Mesa worker) are session-scoped though one module uses
+# each: a module's fixture is set up again whenever its module's tests resume after another
+# module's, as they do in a global random order (--random-order-bucket=global) and may in a
+# pytest-xdist worker.
 
 _FRESH_SESSION = _session.Session()
 _SESSION_FIELDS = [k for k in vars(_FRESH_SESSION) if not k.endswith("_ids") and k != "timer_order"]

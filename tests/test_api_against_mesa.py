@@ -378,7 +378,7 @@ def clip_planes_under_odd_modelviews(gl) -> list:
     return results
 
 
-@pytest.fixture(scope="module")
+@pytest.fixture(scope="session")  # once, whatever the order (conftest.py)
 def mesa_unchecked():
     """Mesa with PyOpenGL's error checking off, for probes that read errors themselves."""
     from glemu.reference.mesa import MesaRenderer

@@ -57,7 +57,7 @@ def pyopengl_version(gl) -> str:
     return OpenGL.__version__
 
 
-@pytest.fixture(scope="module")
+@pytest.fixture(scope="session")  # once, whatever the order (conftest.py)
 def observations(mesa):
     """Each sampled entry point's calls on Mesa and on glemu (Mesa's worker works while
     glemu does)."""

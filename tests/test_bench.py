@@ -30,7 +30,7 @@ def _bench(*args: str, env: dict[str, str] | None = None) -> subprocess.Complete
     )
 
 
-@pytest.fixture(scope="module")
+@pytest.fixture(scope="session")  # once, whatever the order (conftest.py)
 def bench_run(tmp_path_factory):
     folder = tmp_path_factory.mktemp("bench")
     run = _bench("--size", str(SIZE), "--warmup", "0", "--json", "--save-images", str(folder))

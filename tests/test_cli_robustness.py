@@ -64,7 +64,7 @@ def _writable(tree: Path, writable: bool) -> None:
             path.chmod(mode | 0o200 if writable else mode & ~0o222)
 
 
-@pytest.fixture(scope="module")
+@pytest.fixture(scope="session")  # once, whatever the order (conftest.py)
 def install(tmp_path_factory):
     """glemu installed by pip (not editable) into a folder of its own, then made
     read-only (chmod -R a-w): where glemu's package and its __pycache__ are."""

@@ -43,7 +43,7 @@ def table(output: str) -> dict[str, list[str]]:
     return rows
 
 
-@pytest.fixture(scope="module")
+@pytest.fixture(scope="session")  # once, whatever the order (conftest.py)
 def full_run(tmp_path_factory):
     """Every scene, against the stored references, in two processes, with a report."""
     report = tmp_path_factory.mktemp("report")

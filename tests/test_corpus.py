@@ -230,7 +230,7 @@ def summarize(outcomes: dict[str, Outcome], seconds: float) -> list[str]:
     return lines + [f"  note: {note}" for note in notes]
 
 
-@pytest.fixture(scope="module")
+@pytest.fixture(scope="session")  # once, whatever the order (conftest.py)
 def outcomes(request, tmp_path_factory) -> dict[str, Outcome]:
     """Every selected program run once, WORKERS at a time, before the first check."""
     selected = [

@@ -169,7 +169,7 @@ def failing_call(gl, label: str) -> list:
     return ["no GLError"]
 
 
-@pytest.fixture(scope="module")
+@pytest.fixture(scope="session")  # once, whatever the order (conftest.py)
 def raised_on_mesa(mesa):
     labels = sorted(FAILING)
     raised = mesa.run_each("test_glerror:failing_call", [(label,) for label in labels])

@@ -177,7 +177,7 @@ def _compare_feedback(ours: list, theirs: list, color_tolerance: float | None, l
     return worst
 
 
-@pytest.fixture(scope="module")
+@pytest.fixture(scope="session")  # once, whatever the order (conftest.py)
 def libglu_feedback(mesa):
     return mesa.run("scenes_glu:libglu_feedback")
 

@@ -25,7 +25,7 @@ HERE = Path(__file__).resolve().parent
 # -- the shapes against freeglut -----------------------------------------------------------
 
 
-@pytest.fixture(scope="module")
+@pytest.fixture(scope="session")  # once, whatever the order (conftest.py)
 def freeglut(tmp_path_factory):
     """Real freeglut's shapes as Mesa's feedback mode saw them (tests/freeglut_shapes.py)."""
     out = tmp_path_factory.mktemp("freeglut") / "shapes.npz"

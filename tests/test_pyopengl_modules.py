@@ -61,7 +61,7 @@ def result_of(code: str, installed: bool = True, **env: str):
     return json.loads(done.stdout.splitlines()[-1])
 
 
-@pytest.fixture(scope="module")
+@pytest.fixture(scope="session")  # once, whatever the order (conftest.py)
 def real_version() -> str:
     return result_of("import OpenGL\nresult = OpenGL.__version__", installed=False)
 

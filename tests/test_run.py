@@ -179,7 +179,7 @@ EXAMPLE_FRAMES = {
 EXAMPLE_ARGS = {"shading": ("--portable",)}
 
 
-@pytest.fixture(scope="module")
+@pytest.fixture(scope="session")  # once, whatever the order (conftest.py)
 def display():
     with Xvfb() as server:
         yield server
