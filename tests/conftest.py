@@ -35,6 +35,23 @@ def pytest_configure(config: pytest.Config) -> None:
     config.addinivalue_line("markers", "xdist_group(name): run in the same pytest-xdist worker")
 
 
+@pytest.hookimpl(tryfirst=True)  # before pytest-xdist starts its workers
+def pytest_sessionstart(session: pytest.Session) -> None:
+    """Under pytest-xdist, the controller compiles every kernel into Numba's cache (or
+    loads them: a few seconds) before the workers start, so that they only read it. Numba
+    writes a function's cache index and its data files without a lock: two processes
+    compiling two signatures of one kernel at once (vertex.lighting.shade_points has two) can
+    each take the same data file, and the index then names the other's code. A fresh
+    checkout, as CI's, starts with an empty cache."""
+    config = session.config
+    if hasattr(config, "workerinput") or getattr(config.option, "dist", "no") == "no":
+        return
+    from glemu.cli.compile import warm_up  # what glemu compile draws
+
+    warm_up()
+    release_current()
+
+
 # -- every test starts from the same state and leaves it ---------------------------------
 #
 # The suite runs in a random order and in two processes (README), so a test must not depend
