@@ -230,6 +230,16 @@ def pytest_terminal_summary(terminalreporter, config) -> None:
 
 
 @pytest.fixture(scope="session")
+def boundscheck_cache(tmp_path_factory) -> Path:
+    """The Numba cache of the kernels compiled with NUMBA_BOUNDSCHECK=1, which only they go
+    into: the pipeline tests run again with the checks, and the fuzzer, compile them once
+    between them (a few minutes). Under pytest-xdist both tests go to one worker, one after
+    the other (their xdist_group): two processes filling one cache at once could spoil it
+    (pytest_sessionstart)."""
+    return tmp_path_factory.mktemp("numba-boundscheck")
+
+
+@pytest.fixture(scope="session")
 def mesa():
     """The reference renderer. Its absence is a broken test setup, not a reason to skip:
     `.ci/run` installs PyOpenGL and Debian's libosmesa6."""

@@ -531,13 +531,17 @@ def fuzz(examples: int, rng_seed: int | None, timeout: float, hang_file: Path | 
     return ran
 
 
-def run_bounds_checked(arguments: list[str], timeout: float | None = None) -> int:
+def run_bounds_checked(
+    arguments: list[str], timeout: float | None = None, numba_cache: Path | None = None
+) -> int:
     """Run this module with ``arguments`` in a process with NUMBA_BOUNDSCHECK=1 and a fresh
-    Numba cache (so no kernel compiled without the checks is reused); its output goes to
-    ours. Returns its exit status."""
+    Numba cache (so no kernel compiled without the checks is reused), or ``numba_cache``, one
+    that only bounds-checked kernels went into; its output goes to ours. Returns its exit
+    status."""
     scratch = Path(tempfile.mkdtemp(prefix="glemu-fuzz-"))
     hang_file = scratch / "current_example.py"
-    env = dict(os.environ, NUMBA_BOUNDSCHECK="1", NUMBA_CACHE_DIR=str(scratch / "numba"))
+    cache = numba_cache or scratch / "numba"
+    env = dict(os.environ, NUMBA_BOUNDSCHECK="1", NUMBA_CACHE_DIR=str(cache))
     command = [sys.executable, str(Path(__file__).resolve()), *arguments]
     try:
         status = subprocess.run(command + ["--hang-file", str(hang_file)], env=env, timeout=timeout)

@@ -1,20 +1,22 @@
 """The rasterizer fuzzer (tests/fuzz_raster.py) at its CI budget: DEFAULT_EXAMPLES fixed
 (derandomized) examples, in a process whose kernels are compiled with NUMBA_BOUNDSCHECK=1
-into a fresh Numba cache. The failing example, shrunk, is printed as a program."""
+into a Numba cache of their own. The failing example, shrunk, is printed as a program."""
 
 from __future__ import annotations
 
 import warnings
 
 import fuzz_raster
+import pytest
 
 import glemu
 import glemu.GL as gl
 
 
-def test_rasterizer_survives_random_hostile_primitives():
+@pytest.mark.xdist_group("boundscheck")  # after or before the other run with the checks
+def test_rasterizer_survives_random_hostile_primitives(boundscheck_cache):
     arguments = ["--examples", str(fuzz_raster.DEFAULT_EXAMPLES), "--derandomize"]
-    assert fuzz_raster.main(arguments) == 0
+    assert fuzz_raster.run_bounds_checked(arguments, numba_cache=boundscheck_cache) == 0
 
 
 def test_unfilled_triangle_with_infinite_window_positions_warns_nothing():

@@ -50,11 +50,12 @@ def test_same_image_for_any_bands_with_per_pixel_lighting():
 @pytest.mark.skipif(
     os.environ.get("NUMBA_BOUNDSCHECK") == "1", reason="this is the bounds-checked run itself"
 )
-def test_pipeline_tests_pass_with_numba_boundscheck(tmp_path):
+@pytest.mark.xdist_group("boundscheck")  # after or before the fuzzer, which shares the cache
+def test_pipeline_tests_pass_with_numba_boundscheck(boundscheck_cache):
     """Kernels compiled with bounds checks (into a cache of their own, so nothing compiled
     without checks is reused) run the scene and hostile-input tests."""
     tests = Path(__file__).parent
-    env = dict(os.environ, NUMBA_BOUNDSCHECK="1", NUMBA_CACHE_DIR=str(tmp_path / "cache"))
+    env = dict(os.environ, NUMBA_BOUNDSCHECK="1", NUMBA_CACHE_DIR=str(boundscheck_cache))
     result = subprocess.run(
         [
             sys.executable,
