@@ -65,7 +65,7 @@ def _writable(tree: Path, writable: bool) -> None:
 
 
 @pytest.fixture(scope="session")  # once, whatever the order (conftest.py)
-def install(tmp_path_factory):
+def pip_install(tmp_path_factory):
     """glemu installed by pip (not editable) into a folder of its own, then made
     read-only (chmod -R a-w): where glemu's package and its __pycache__ are."""
     base = tmp_path_factory.mktemp("read-only-install")
@@ -83,6 +83,18 @@ def install(tmp_path_factory):
     _writable(target, False)
     yield target
     _writable(target, True)
+
+
+@pytest.fixture
+def install(pip_install, tmp_path_factory):
+    """A read-only copy of the pip install, for one test: no kernel compiled into it yet.
+    (glemu compile fills its install's cache, which a later test of the cache-less install
+    would find: in a random order the read-only test drew from it without a warning.)"""
+    copy = tmp_path_factory.mktemp("install") / "site-packages"
+    shutil.copytree(pip_install, copy, symlinks=True)
+    _writable(copy, False)
+    yield copy
+    _writable(copy, True)
 
 
 def _user_env(install: Path, home: Path, **extra: str) -> dict[str, str]:
