@@ -45,7 +45,6 @@ compare tells a changed generator from changed pixels.
 from __future__ import annotations
 
 import argparse
-import ast
 import hashlib
 import importlib
 import importlib.util
@@ -223,20 +222,6 @@ def load_module_from(path: Path) -> ModuleType:
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     return module
-
-
-def uses_glut(path: Path) -> bool:
-    """Whether the file imports OpenGL.GLUT (read, not run)."""
-    for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
-        if isinstance(node, ast.ImportFrom) and node.module:
-            modules = [node.module]
-        elif isinstance(node, ast.Import):
-            modules = [alias.name for alias in node.names]
-        else:
-            continue
-        if any(m == "OpenGL.GLUT" or m.startswith("OpenGL.GLUT.") for m in modules):
-            return True
-    return False
 
 
 def conform_tasks(root: Path) -> list[Task]:
@@ -424,6 +409,7 @@ def _exception_line(exc: BaseException) -> str:
 
 def draw_conform(task: Task, store: Store) -> None:
     import glemu
+    from glemu.reference.scenes import uses_glut
 
     glemu.install()  # the scenes import OpenGL.GL
     for item in task.items:
