@@ -10,7 +10,6 @@ import threading
 import time
 from pathlib import Path
 
-import numba
 import numpy as np
 import pytest
 
@@ -20,6 +19,7 @@ import glemu.GLUT
 from glemu.api.command import Settings, _calls
 from glemu.core.context import _threads, release_current
 from glemu.GLUT import _session, _shapes
+from glemu.jit.threads import is_kernel_thread, set_thread_count, thread_count
 from glemu.reference.compare import RULE, compare_images
 from glemu.reference.mesa import MesaRenderer, MesaUnavailable
 from glemu.reference.scenes import resolve_scene
@@ -68,7 +68,7 @@ def pytest_sessionstart(session: pytest.Session) -> None:
 #   PyOpenGL's inside-glBegin flag (errors are not raised while it is set), glemu's GLUT
 #   session (an initialized session hides glutInit's errors; windows hold contexts), glemu
 #   installed as `OpenGL` in this process (sys.modules, sys.meta_path), the environment,
-#   signal handlers, Numba's thread count, with-blocks left open, and threads left running.
+#   signal handlers, the kernels' thread count, with-blocks left open, and threads left running.
 #   A test that leaves one of these changed fails (its own result is kept as it is; the
 #   failure is reported at its teardown, naming what leaked), and the state is put back so
 #   that the tests after it do not fail for it.
@@ -113,7 +113,7 @@ class _Snapshot:
         self.meta_path = list(sys.meta_path)
         self.opengl = sys.modules.get("OpenGL")
         self.signals = {number: signal.getsignal(number) for number in _SIGNALS}
-        self.numba_threads = numba.get_num_threads()
+        self.kernel_threads = thread_count()
         self.threads = set(threading.enumerate())
 
     def leaks(self) -> list[str]:
@@ -158,9 +158,9 @@ class _Snapshot:
             if signal.getsignal(number) != handler:
                 found.append(f"the handler of {signal.Signals(number).name} changed")
                 signal.signal(number, handler)
-        if numba.get_num_threads() != self.numba_threads:
-            found.append(f"Numba's thread count left {numba.get_num_threads()}")
-            numba.set_num_threads(self.numba_threads)
+        if thread_count() != self.kernel_threads:
+            found.append(f"the kernels' thread count left {thread_count()}")
+            set_thread_count(self.kernel_threads)
         running = self._new_threads()
         if running:
             found.append(f"threads left running: {', '.join(t.name for t in running)}")
@@ -169,7 +169,11 @@ class _Snapshot:
     def _new_threads(self) -> list[threading.Thread]:
         deadline = time.monotonic() + 2  # a thread told to stop may take a moment to end
         while True:
-            running = [t for t in threading.enumerate() if t not in self.threads and t.is_alive()]
+            running = [
+                t
+                for t in threading.enumerate()
+                if t not in self.threads and t.is_alive() and not is_kernel_thread(t)
+            ]
             if not running or time.monotonic() > deadline:
                 return running
             time.sleep(0.01)

@@ -28,6 +28,10 @@ def _default_threads() -> int:
     return max(1, len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else 1)
 
 
+# The names of the pool's threads begin with this.
+_THREAD_PREFIX = "glemu-kernel"
+
+
 class _Pool:
     """Worker threads, started on first use (a program drawing small frames never needs
     them)."""
@@ -41,12 +45,17 @@ class _Pool:
         with self._lock:
             if self._executor is None:
                 self._executor = ThreadPoolExecutor(
-                    max_workers=max(1, self.threads - 1), thread_name_prefix="glemu-kernel"
+                    max_workers=max(1, self.threads - 1), thread_name_prefix=_THREAD_PREFIX
                 )
             return self._executor
 
 
 _POOL = _Pool()
+
+
+def is_kernel_thread(thread: threading.Thread) -> bool:
+    """Whether ``thread`` is one of the pool's (they live as long as the process)."""
+    return thread.name.startswith(_THREAD_PREFIX)
 
 
 def set_thread_count(threads: int) -> None:
