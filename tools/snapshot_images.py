@@ -211,19 +211,6 @@ class Task:
     options: dict[str, Any] = field(default_factory=dict)
 
 
-def load_module_from(path: Path) -> ModuleType:
-    """A file run as a fresh module, kept out of sys.modules (as glemu.scenes.load_scene)."""
-    helpers = str(path.parent.parent)  # conformance/scenes/: the scenes' shared helpers
-    if helpers not in sys.path:
-        sys.path.insert(0, helpers)
-    spec = importlib.util.spec_from_file_location(f"_snapshot_{path.stem}", path)
-    if spec is None or spec.loader is None:
-        raise ImportError(f"cannot load {path}")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
 def conform_tasks(root: Path) -> list[Task]:
     scenes = sorted(
         p for p in (root / "conformance" / "scenes").glob("*/*.py") if not p.name.startswith("_")
@@ -409,7 +396,7 @@ def _exception_line(exc: BaseException) -> str:
 
 def draw_conform(task: Task, store: Store) -> None:
     import glemu
-    from glemu.reference.scenes import uses_glut
+    from glemu.reference.scenes import load_scene, uses_glut
 
     glemu.install()  # the scenes import OpenGL.GL
     for item in task.items:
@@ -418,7 +405,7 @@ def draw_conform(task: Task, store: Store) -> None:
         try:
             if uses_glut(path):
                 fresh_glut("glemu-conform")
-            module = load_module_from(path)
+            module = load_scene(path)
             context = glemu.Context(module.WIDTH, module.HEIGHT, shading=item["shading"])
         except Exception as exc:  # noqa: BLE001 - a scene that cannot load has no image
             store.fail(item["name"], _exception_line(exc))

@@ -12,25 +12,13 @@ import numpy as np
 from ..core import enums as E
 from ..core.context import Context
 from ..core.dirty import Dirty
+from ..primitive.assembly import LINE_MODES, TRIANGLE_MODES
 from ..primitive.draw import draw, draw_indexed
 from ..vertex.batch import ATTRIBUTES, Segment, Vertices, constant, values_key
 from ..vertex.lighting import apply_material_change
 from .ops import Command
 
-PRIMITIVE_MODES = frozenset(
-    {
-        E.GL_POINTS,
-        E.GL_LINES,
-        E.GL_LINE_LOOP,
-        E.GL_LINE_STRIP,
-        E.GL_TRIANGLES,
-        E.GL_TRIANGLE_STRIP,
-        E.GL_TRIANGLE_FAN,
-        E.GL_QUADS,
-        E.GL_QUAD_STRIP,
-        E.GL_POLYGON,
-    }
-)
+PRIMITIVE_MODES = TRIANGLE_MODES | LINE_MODES | {E.GL_POINTS}
 
 
 def _set_current_values(ctx: Context, segment: Segment) -> None:
