@@ -9,10 +9,10 @@ GLX platform. Debian's ``xvfb`` is needed only for those.
 from __future__ import annotations
 
 import os
-import select
 import shutil
 import subprocess
 import time
+from pathlib import Path
 
 SCREEN = "1280x1024x24"  # glemu.GLUT reports this screen size too
 
@@ -23,44 +23,42 @@ class Xvfb:
     def __init__(self) -> None:
         if shutil.which("Xvfb") is None:
             raise RuntimeError("Xvfb is missing: apt-get install -y xvfb (.ci/run does)")
-        # The server picks the number (-displayfd), taking the first whose lock it can
-        # create: several processes starting one at once (pytest-xdist's workers, the
-        # corpus's programs, other users' tests) each get their own. Choosing by the lock
-        # files here and starting the server afterwards let two take the same number; the
-        # one whose server failed then waited for the other's socket and used its display.
-        ready, writer = os.pipe()
-        try:
+        # Several processes may start one at once (pytest-xdist's workers, other users'
+        # tests): two can find the same number free. The server that comes second exits
+        # (the lock is taken); it must not take the first one's socket for its own, so a
+        # server is ours once its socket is there *and* the lock file holds its pid.
+        for number in range(90, 200):
+            if Path(f"/tmp/.X{number}-lock").exists():
+                continue
             self._process = subprocess.Popen(
-                ["Xvfb", "-displayfd", str(writer), "-screen", "0", SCREEN, "-nolisten", "tcp"],
+                ["Xvfb", f":{number}", "-screen", "0", SCREEN, "-nolisten", "tcp"],
                 stdout=subprocess.DEVNULL,
                 stderr=subprocess.DEVNULL,
-                pass_fds=(writer,),
             )
-        finally:
-            os.close(writer)
-        try:
-            number = self._display_number(ready)
-        finally:
-            os.close(ready)
-        if number is None:
+            started = self._started(number)
+            if started:
+                self.display = f":{number}"
+                return
             self.close()
-            raise RuntimeError("Xvfb did not start")
-        self.display = f":{number}"
+            if started is None:
+                raise RuntimeError(f"Xvfb did not start on :{number} within 10 s")
+            # another server has this number: the next one
+        raise RuntimeError("Xvfb did not start on any display from :90 to :199")
 
-    def _display_number(self, ready: int) -> str | None:
-        """The number the server writes once it accepts connections (None: it ended, or
-        took more than 10 s)."""
-        text = b""
+    def _started(self, number: int) -> bool | None:
+        """True once this server accepts connections on ``number``; False when it ended
+        (the number is another server's); None after 10 s of neither."""
+        socket, lock = Path(f"/tmp/.X11-unix/X{number}"), Path(f"/tmp/.X{number}-lock")
         deadline = time.monotonic() + 10
-        while not text.endswith(b"\n"):
-            wait = deadline - time.monotonic()
-            if wait <= 0 or not select.select([ready], [], [], wait)[0]:
-                return None
-            chunk = os.read(ready, 16)
-            if not chunk:  # the server ended without a number
-                return None
-            text += chunk
-        return text.decode().strip() or None
+        while self._process.poll() is None and time.monotonic() < deadline:
+            if socket.exists():
+                try:
+                    if int(lock.read_text().strip()) == self._process.pid:
+                        return True
+                except (OSError, ValueError):  # not written yet
+                    pass
+            time.sleep(0.05)
+        return False if self._process.poll() is not None else None
 
     def env(self) -> dict[str, str]:
         """The environment of a process that draws with real freeglut on this display."""
