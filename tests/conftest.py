@@ -40,8 +40,9 @@ def pytest_sessionstart(session: pytest.Session) -> None:
     """Under pytest-xdist, the controller compiles every kernel into Numba's cache (or
     loads them: a few seconds) before the workers start, so that they only read it. Numba
     writes a function's cache index and its data files without a lock: two processes
-    compiling two signatures of one kernel at once (vertex.lighting.shade_points has two) can
-    each take the same data file, and the index then names the other's code. A fresh
+    compiling two signatures of one kernel at once (a kernel called with arrays of other
+    types) can each take the same data file, and the index then names the other's code
+    (fragment variants each have an index of their own: jit.kernel_cache.name_variant). A fresh
     checkout, as CI's, starts with an empty cache."""
     config = session.config
     if hasattr(config, "workerinput") or getattr(config.option, "dist", "no") == "no":

@@ -123,3 +123,17 @@ def test_the_kept_variants_are_bounded(monkeypatch):
         FragmentKey(SHADE_INTERPOLATED, False, False, False),
         FragmentKey(SHADE_INTERPOLATED, False, False, True),
     ]
+
+
+def test_each_variant_has_a_cache_index_of_its_own():
+    """Variants sharing one index file, two processes compiling two at once could leave
+    the index naming the other's code (jit.kernel_cache.name_variant)."""
+    from glemu.fragment import kernels
+
+    keys = [
+        FragmentKey(SHADE_INTERPOLATED, False, False, True),
+        FragmentKey(SHADE_INTERPOLATED, False, False, False),
+        FragmentKey(SHADE_FLAT, True, True, True),
+    ]
+    indexes = {kernels._make_band_kernel(key)._cache._cache_file._index_path for key in keys}
+    assert len(indexes) == len(keys)

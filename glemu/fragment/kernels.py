@@ -24,6 +24,7 @@ from collections.abc import Callable
 import numba as nb
 import numpy as np
 
+from ..jit.kernel_cache import name_variant
 from ..jit.threads import run_parts, thread_count
 from ..vertex import lighting as L
 from .key import SHADE_FLAT, SHADE_PHONG, FragmentKey
@@ -93,7 +94,6 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
     stippled_any = key.polygon_stipple
     depth_on = key.depth_test
 
-    @nb.njit(cache=True, nogil=True, error_model="numpy")
     def draw_rows(
         edges, bounds, planes, live, faces, stippled, material_rows,
         stipple, depth_func, depth_write, kept, lights, model, materials,
@@ -113,7 +113,7 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
             at = np.empty(PHONG_BATCH, np.uint64)  # each gathered fragment's pixel
             rows = np.empty(PHONG_BATCH, np.int64)  # and its primitive's material row, face
             sides = np.empty(PHONG_BATCH, np.int64)
-            gathered = 0
+            gathered = np.int64(0)  # not Literal[int](0): light_fragments is typed for int64
         for t in range(edges.shape[0]):
             if not live[t]:
                 continue
@@ -146,7 +146,7 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
                                 points, lit, at, rows, sides, gathered,
                                 lights, model, materials, color32, kept32,
                             )  # fmt: skip
-                            gathered = 0
+                            gathered = np.int64(0)
                         load_fragment(
                             points, gathered, planes, t, np.float32(x_first + i), fy, rw[i]
                         )
@@ -174,7 +174,7 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
                 lights, model, materials, color32, kept32,
             )  # fmt: skip
 
-    return draw_rows
+    return nb.njit(cache=True, nogil=True, error_model="numpy")(name_variant(draw_rows, key))
 
 
 _NO_STIPPLE = np.ones((32, 32), np.bool_)

@@ -32,7 +32,7 @@ import sys
 import tempfile
 from collections import defaultdict
 from pathlib import Path
-from typing import Any
+from typing import Any, NamedTuple
 
 from numba.core import caching, config, event
 
@@ -189,3 +189,13 @@ def install() -> None:
     if GlemuLocator not in caching.CacheImpl._locator_classes:
         caching.CacheImpl._locator_classes.insert(0, GlemuLocator)
         _say_at_first_compilation()
+
+
+def name_variant(function: Any, key: NamedTuple) -> Any:
+    """``function``, a kernel variant about to be compiled for ``key``, named after the
+    key, so that Numba caches each variant under an index file of its own. Variants sharing
+    one index (Numba writes it without a lock), two processes each compiling another at
+    once could each take the same data file, and the index then names the other's code."""
+    choices = "_".join(f"{field}{int(value)}" for field, value in key._asdict().items())
+    function.__qualname__ = f"{function.__qualname__}__{choices}"
+    return function
