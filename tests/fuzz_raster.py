@@ -53,6 +53,7 @@ from hypothesis.database import DirectoryBasedExampleDatabase
 
 import glemu
 import glemu.GL as gl
+from glemu.api.fragment_ops import BLEND_EQUATIONS, BLEND_FACTORS
 from glemu.primitive.assembly import TRIANGLE_MODES
 
 DEFAULT_EXAMPLES = 200
@@ -234,6 +235,7 @@ def state_change(draw, case: Case) -> list[Call]:
                 "clip_plane",
                 "depth",
                 "color_mask",
+                "fragment_ops",
                 "lighting",
                 "matrix",
             ]
@@ -289,6 +291,19 @@ def state_change(draw, case: Case) -> list[Call]:
         ]
     if part == "color_mask":
         return [("glColorMask", tuple(draw(st.booleans()) for _ in range(4)))]
+    if part == "fragment_ops":
+        fraction = st.sampled_from([0.0, 0.25, 0.5, 100.5 / 255, 1.0])
+        factors = st.sampled_from(sorted(BLEND_FACTORS))
+        calls = draw(_capability(E.GL_ALPHA_TEST)) + [
+            ("glAlphaFunc", (draw(st.sampled_from(DEPTH_FUNCS)), draw(fraction))),
+        ]
+        calls += draw(_capability(E.GL_BLEND)) + [
+            ("glBlendFuncSeparate", tuple(draw(factors) for _ in range(4))),
+            ("glBlendEquation", (draw(st.sampled_from(sorted(BLEND_EQUATIONS))),)),
+            ("glBlendColor", tuple(draw(fraction) for _ in range(4))),
+        ]
+        logic_op = draw(st.integers(E.GL_CLEAR, E.GL_SET))
+        return calls + draw(_capability(E.GL_COLOR_LOGIC_OP)) + [("glLogicOp", (logic_op,))]
     if part == "lighting":
         calls = draw(_capability(E.GL_LIGHTING)) + draw(_capability(E.GL_LIGHT0))
         calls += [
@@ -422,7 +437,10 @@ def _witness(case: Case) -> tuple[int, int]:
     """Reset the state that could hide a point, draw one at a pixel center and return the
     pixel (GL window x, y)."""
     x, y = case.width // 2, case.height // 2
-    for cap in [gl.GL_SCISSOR_TEST, gl.GL_DEPTH_TEST, gl.GL_LIGHTING, gl.GL_COLOR_MATERIAL]:
+    for cap in [
+        gl.GL_SCISSOR_TEST, gl.GL_DEPTH_TEST, gl.GL_LIGHTING, gl.GL_COLOR_MATERIAL,
+        gl.GL_ALPHA_TEST, gl.GL_BLEND, gl.GL_COLOR_LOGIC_OP,
+    ]:  # fmt: skip
         gl.glDisable(cap)
     for plane in range(8):
         gl.glDisable(gl.GL_CLIP_PLANE0 + plane)

@@ -538,3 +538,89 @@ def image_pixel_store_and_hints(gl):
     gl.glPopAttrib()
     out.append(_get_all(gl, gl.GL_TEXTURE_COMPRESSION_HINT))
     return out
+
+
+FRAGMENT_OP_PNAMES = [
+    "GL_ALPHA_TEST",
+    "GL_ALPHA_TEST_FUNC",
+    "GL_ALPHA_TEST_REF",
+    "GL_BLEND",
+    "GL_BLEND_SRC",
+    "GL_BLEND_DST",
+    "GL_BLEND_SRC_RGB",
+    "GL_BLEND_DST_RGB",
+    "GL_BLEND_SRC_ALPHA",
+    "GL_BLEND_DST_ALPHA",
+    "GL_BLEND_EQUATION",
+    "GL_BLEND_COLOR",
+    "GL_COLOR_LOGIC_OP",
+    "GL_LOGIC_OP_MODE",
+]
+
+
+def fragment_op_state(gl):
+    """The alpha test's, blending's and the logic op's state: initial values, every query
+    form, bad arguments (the error, the state unchanged), glPushAttrib groups and display
+    lists."""
+
+    def state():
+        return [(name, _get_all(gl, getattr(gl, name))) for name in FRAGMENT_OP_PNAMES]
+
+    out = [state()]
+    gl.glEnable(gl.GL_ALPHA_TEST)
+    gl.glAlphaFunc(gl.GL_GEQUAL, 0.3)
+    gl.glEnable(gl.GL_BLEND)
+    gl.glBlendFuncSeparate(
+        gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA, gl.GL_ONE, gl.GL_SRC_ALPHA_SATURATE
+    )
+    gl.glBlendEquation(gl.GL_FUNC_REVERSE_SUBTRACT)
+    gl.glBlendColor(0.25, -0.5, 1.5, 0.75)  # clamped as set
+    gl.glEnable(gl.GL_COLOR_LOGIC_OP)
+    gl.glLogicOp(gl.GL_XOR)
+    out.append(state())
+    cases = [
+        (gl.glAlphaFunc, gl.GL_ADD, 0.5),
+        (gl.glAlphaFunc, gl.GL_LESS, 2.0),  # clamped to 1
+        (gl.glAlphaFunc, gl.GL_LESS, -1.0),  # clamped to 0
+        (gl.glBlendFunc, gl.GL_SRC_ALPHA, gl.GL_TRIANGLES),
+        (gl.glBlendFunc, gl.GL_FUNC_ADD, gl.GL_ONE),
+        (gl.glBlendFunc, gl.GL_SRC_COLOR, gl.GL_DST_COLOR),
+        (gl.glBlendFunc, gl.GL_ONE, gl.GL_SRC_ALPHA_SATURATE),
+        (gl.glBlendFuncSeparate, gl.GL_ONE, gl.GL_ONE, gl.GL_ONE, 0x1234),
+        (gl.glBlendEquation, gl.GL_ONE),
+        (gl.glBlendEquation, gl.GL_MAX),
+        (gl.glLogicOp, gl.GL_SET + 1),
+        (gl.glLogicOp, gl.GL_CLEAR - 1),
+        (gl.glLogicOp, gl.GL_NAND),
+    ]
+    for function, *args in cases:
+        out.append((function.__name__, _attempt(gl, function, *args), state()))
+    gl.glPushAttrib(gl.GL_COLOR_BUFFER_BIT)
+    gl.glDisable(gl.GL_BLEND)
+    gl.glDisable(gl.GL_ALPHA_TEST)
+    gl.glBlendFunc(gl.GL_ONE, gl.GL_ONE)
+    gl.glBlendColor(0.1, 0.2, 0.3, 0.4)
+    gl.glAlphaFunc(gl.GL_NEVER, 0.9)
+    gl.glLogicOp(gl.GL_COPY)
+    out.append(state())
+    gl.glPopAttrib()
+    out.append(state())
+    gl.glPushAttrib(gl.GL_ENABLE_BIT)
+    gl.glDisable(gl.GL_BLEND)
+    gl.glDisable(gl.GL_COLOR_LOGIC_OP)
+    gl.glBlendEquation(gl.GL_MIN)
+    gl.glPopAttrib()  # the enables back, the equation kept
+    out.append(state())
+    first = gl.glGenLists(1)
+    gl.glNewList(first, gl.GL_COMPILE)
+    gl.glBlendFunc(gl.GL_DST_COLOR, gl.GL_ZERO)
+    gl.glAlphaFunc(gl.GL_NOTEQUAL, 0.5)
+    gl.glLogicOp(gl.GL_OR)
+    gl.glBlendColor(0.5, 0.5, 0.5, 0.5)
+    gl.glBlendEquation(gl.GL_FUNC_SUBTRACT)
+    gl.glEndList()
+    out.append(state())  # compiled, not executed
+    gl.glCallList(first)
+    out.append(state())
+    out.append(gl.glGetError())
+    return out

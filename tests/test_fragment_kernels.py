@@ -108,7 +108,8 @@ def test_a_program_without_lighting_compiles_no_lighting_kernel():
     )
     assert done.returncode == 0, done.stderr
     assert done.stdout.strip() == (
-        "[] [FragmentKey(shading=0, color_sum=False, polygon_stipple=False, depth_test=True)]"
+        "[] [FragmentKey(shading=0, color_sum=False, polygon_stipple=False, depth_test=True,"
+        " alpha_test=False, blend=False, logic_op=False)]"
     )
 
 
@@ -137,3 +138,45 @@ def test_each_variant_has_a_cache_index_of_its_own():
     ]
     indexes = {kernels._make_band_kernel(key)._cache._cache_file._index_path for key in keys}
     assert len(indexes) == len(keys)
+
+
+def _drawn_with(*setup) -> FragmentKey:
+    """The key of a triangle drawn after the (function, *args) calls of ``setup``."""
+
+    def draw():
+        for function, *args in setup:
+            function(*args)
+        _triangle()
+
+    return _keys_of(draw)[-1]
+
+
+def test_fragment_operations_are_choices_and_their_modes_values():
+    blends = {
+        _drawn_with(
+            (gl.glEnable, gl.GL_BLEND), (gl.glBlendFunc, *factors), (gl.glBlendEquation, eq)
+        )
+        for factors, eq in (
+            ((gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA), gl.GL_FUNC_ADD),
+            ((gl.GL_ONE, gl.GL_ONE), gl.GL_MAX),
+            ((gl.GL_DST_COLOR, gl.GL_CONSTANT_ALPHA), gl.GL_FUNC_REVERSE_SUBTRACT),
+        )
+    }
+    alphas = {
+        _drawn_with((gl.glEnable, gl.GL_ALPHA_TEST), (gl.glAlphaFunc, func, ref))
+        for func, ref in ((gl.GL_LESS, 0.5), (gl.GL_NEVER, 0.0), (gl.GL_GEQUAL, 0.9))
+    }
+    logic_ops = {
+        _drawn_with((gl.glEnable, gl.GL_COLOR_LOGIC_OP), (gl.glLogicOp, op))
+        for op in (gl.GL_XOR, gl.GL_CLEAR, gl.GL_SET)
+    }
+    plain = FragmentKey(SHADE_INTERPOLATED, False, False, False)
+    assert blends == {plain._replace(blend=True)}
+    assert alphas == {plain._replace(alpha_test=True)}
+    assert logic_ops == {plain._replace(logic_op=True)}
+    # The logic op replaces blending: its variant has no blending.
+    both = _drawn_with((gl.glEnable, gl.GL_BLEND), (gl.glEnable, gl.GL_COLOR_LOGIC_OP))
+    assert both == plain._replace(logic_op=True)
+    # Functions that are the defaults still make the stage's variant (GL_ALWAYS, ONE/ZERO):
+    # the key follows the enables.
+    assert _drawn_with((gl.glEnable, gl.GL_BLEND)) == plain._replace(blend=True)

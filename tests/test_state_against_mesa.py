@@ -21,6 +21,7 @@ PROBES = [
     "read_pixels_pack_layout_owned",
     "image_pixel_store_and_hints",
     "math_check",
+    "fragment_op_state",
 ]
 
 

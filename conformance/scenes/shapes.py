@@ -40,3 +40,13 @@ def grid(size, divisions):
             glVertex3f(x0, y, 0)
             glVertex3f(x0 + step, y, 0)
         glEnd()
+
+
+def colored_square(colors):
+    """The square [-1, 1]^2 at z = 0, counter-clockwise from (-1, -1), each corner in the
+    RGBA color of ``colors`` (four)."""
+    glBegin(GL_QUADS)
+    for (x, y), color in zip(((-1, -1), (1, -1), (1, 1), (-1, 1)), colors, strict=True):
+        glColor4f(*color)
+        glVertex2f(x, y)
+    glEnd()

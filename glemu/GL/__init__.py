@@ -24,6 +24,7 @@ from ..api import arrays as _arrays
 from ..api import attrib as _attrib
 from ..api import buffers as _buffers
 from ..api import clipping as _clipping
+from ..api import fragment_ops as _fragment_ops
 from ..api import lighting as _lighting
 from ..api import lists as _lists
 from ..api import modes as _modes
@@ -57,6 +58,7 @@ for _module in (
     _rasterization,
     _lighting,
     _clipping,
+    _fragment_ops,
 ):
     for _value in vars(_module).values():
         _name = getattr(_value, "__name__", "")

@@ -11,7 +11,7 @@ from ..core.context import Context
 from ..core.dirty import Dirty
 from ..framebuffer.buffers import DEPTH_MAX, depth_to_unorm24, float_to_unorm8
 from .command import gl_command
-from .convert import GL_DTYPES
+from .convert import GL_DTYPES, clamped01_each
 from .ops import validate_state
 
 _CLEAR_BITS = (
@@ -19,21 +19,17 @@ _CLEAR_BITS = (
 )
 
 
-def _clamp01(value: float) -> float:
-    return min(max(value, 0.0), 1.0)
-
-
 @gl_command(
     "glClearColor",
     "clampf clampf clampf clampf",
-    convert=lambda r, g, b, a: tuple(_clamp01(c) for c in (r, g, b, a)),
+    convert=clamped01_each,
     dirties=Dirty.COLOR,
 )
 def clear_color(ctx: Context, r: float, g: float, b: float, a: float) -> None:
     ctx.color_buffer.clear_color = (r, g, b, a)
 
 
-@gl_command("glClearDepth", "clampd", convert=lambda depth: (_clamp01(depth),), dirties=Dirty.DEPTH)
+@gl_command("glClearDepth", "clampd", convert=clamped01_each, dirties=Dirty.DEPTH)
 def clear_depth(ctx: Context, depth: float) -> None:
     ctx.depth.clear_value = depth
 

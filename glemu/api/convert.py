@@ -74,6 +74,17 @@ def c_real(value: Any) -> float:
     return float(value)
 
 
+def clamped01(value: float) -> float:
+    """A GLclampf or GLclampd argument as Mesa keeps it: clamped to [0, 1] (NaN stays NaN,
+    as Mesa's CLAMP keeps it)."""
+    return min(max(value, 0.0), 1.0)
+
+
+def clamped01_each(*values: float) -> tuple:
+    """``clamped01`` of each argument: a ``convert`` for commands of clamped colors."""
+    return tuple(clamped01(value) for value in values)
+
+
 def _wrong_type(position: int) -> ctypes.ArgumentError:
     return ctypes.ArgumentError(f"argument {position + 1}: TypeError: wrong type")
 

@@ -23,8 +23,10 @@ def warm_up() -> None:
     """Draw, in small contexts, what makes every kernel compile for every signature
     glemu calls it with: triangles, lines and points in every state that picks another
     kernel or other argument types (lighting per vertex and per pixel, polygon modes,
-    stipples, clipping, user planes, the scissor test, arrays and lists), and a triangle
-    in each combination of the fragment stage's choices (its variants, fragment.key)."""
+    stipples, clipping, user planes, the scissor test, arrays and lists), a triangle in
+    each combination of the shading, color sum, stipple and depth test choices of the
+    fragment stage (its variants, fragment.key), and in the variants of blending and the
+    alpha test most programs draw with. Other variants compile when first drawn."""
 
     def scene(draw: Any, size: tuple[int, int] = (64, 48)) -> None:
         context = Context(*size)
@@ -40,6 +42,7 @@ def warm_up() -> None:
     scene(_polygon_modes)
     scene(_clipped_arrays_and_lists)
     scene(_every_fragment_variant)
+    scene(_common_blended_variants)
 
 
 def _lit_spheres(gl: Any, glu: Any, shading: int) -> None:
@@ -114,6 +117,32 @@ def _every_fragment_variant(gl: Any) -> None:
                         gl.glVertex2f(x, y)
                     gl.glEnd()
                     gl.glFinish()
+
+
+def _common_blended_variants(gl: Any) -> None:
+    """Translucent smooth triangles with the depth test on and off, flat ones without it
+    (overlays), and alpha-tested smooth ones with it."""
+    gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
+    gl.glAlphaFunc(gl.GL_GREATER, 0.5)
+    for shade, depth, blend, alpha in (
+        (gl.GL_SMOOTH, True, True, False),
+        (gl.GL_SMOOTH, False, True, False),
+        (gl.GL_FLAT, False, True, False),
+        (gl.GL_SMOOTH, True, False, True),
+    ):
+        gl.glShadeModel(shade)
+        for capability, on in (
+            (gl.GL_DEPTH_TEST, depth),
+            (gl.GL_BLEND, blend),
+            (gl.GL_ALPHA_TEST, alpha),
+        ):
+            (gl.glEnable if on else gl.glDisable)(capability)
+        gl.glBegin(gl.GL_TRIANGLES)
+        for x, y in ((-1, -1), (1, -1), (0, 1)):
+            gl.glColor4f(x * 0.5 + 0.5, y * 0.5 + 0.5, 0.5, 0.75)
+            gl.glVertex2f(x, y)
+        gl.glEnd()
+        gl.glFinish()
 
 
 def _lines_and_points(gl: Any) -> None:

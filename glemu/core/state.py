@@ -155,10 +155,17 @@ class DepthBufferState:
 
 @dataclass
 class ColorBufferState:
-    """GL_COLOR_BUFFER_BIT (the parts that exist so far)."""
+    """GL_COLOR_BUFFER_BIT (its enables live in Context.enabled). ``blend_func`` is
+    (source RGB, destination RGB, source alpha, destination alpha)."""
 
     clear_color: tuple = (0.0, 0.0, 0.0, 0.0)
     color_mask: tuple = (True, True, True, True)
+    alpha_func: int = E.GL_ALWAYS
+    alpha_ref: float = 0.0
+    blend_func: tuple = (E.GL_ONE, E.GL_ZERO, E.GL_ONE, E.GL_ZERO)
+    blend_equation: int = E.GL_FUNC_ADD
+    blend_color: tuple = (0.0, 0.0, 0.0, 0.0)
+    logic_op: int = E.GL_COPY
 
 
 @dataclass

@@ -20,26 +20,46 @@ import functools
 import threading
 from collections import OrderedDict
 from collections.abc import Callable
+from typing import NamedTuple
 
 import numba as nb
 import numpy as np
 
+from ..core import enums as E
 from ..jit.kernel_cache import name_variant
 from ..jit.threads import run_parts, thread_count
 from ..vertex import lighting as L
 from .key import SHADE_FLAT, SHADE_PHONG, FragmentKey
 from .stages import (
+    EQ_ADD,
+    EQ_MAX,
+    EQ_MIN,
+    EQ_REVERSE_SUBTRACT,
+    EQ_SUBTRACT,
+    F_SATURATE,
+    F_SECOND_SOURCE,
+    OP_ALPHA_FUNC,
+    OP_ALPHA_REF,
+    OP_BLEND_COLOR,
+    OP_DST_ALPHA,
+    OP_DST_RGB,
+    OP_EQUATION,
+    OP_LOGIC,
+    OP_SRC_ALPHA,
+    OP_SRC_RGB,
+    OPS_WIDTH,
     PHONG_BATCH,
-    PLANE_ATTRIBUTES,
     ROW_PAD,
     alive,
     all_alive,
+    alpha_test,
     color_mask_bits,
     depth_test,
     inverse_w,
     light_fragments,
+    lit_alpha,
     load_fragment,
-    perspective_span,
+    row_colors,
     stipple_test,
     store_row,
 )
@@ -92,11 +112,14 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
     phong = key.shading == SHADE_PHONG
     color_planes = 8 if key.color_sum else 4  # the secondary color's planes are added
     stippled_any = key.polygon_stipple
+    alpha_on = key.alpha_test
     depth_on = key.depth_test
+    blend_on = key.blend
+    logic_on = key.logic_op
 
     def draw_rows(
         edges, bounds, planes, live, faces, stippled, material_rows,
-        stipple, depth_func, depth_write, kept, lights, model, materials,
+        stipple, depth_func, depth_write, kept, ops, lights, model, materials,
         color, depth, row_start, row_stop,
     ):  # fmt: skip
         width = color.shape[1]
@@ -122,10 +145,21 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
                 if span <= 0:
                     continue
                 base = np.uint64(y * width + x_first)  # unsigned: no index wraps around
+                fy = np.float32(y)
                 all_alive(passed, span)
                 if stippled_any:
                     if stippled[t]:
                         stipple_test(passed, span, x_first, stipple[(depth.shape[0] - 1 - y) & 31])
+                if alpha_on:  # the colors first: the depth test writes only what passes
+                    if phong:
+                        inverse_w(planes, t, x_first, span, fy, rw)
+                        material = materials[material_rows[t], faces[t]]
+                        lit_alpha(
+                            planes, t, x_first, span, fy, rw, faces[t], material, model, values
+                        )
+                    else:
+                        row_colors(planes, t, x_first, span, fy, rw, values, flat, color_planes)
+                    alpha_test(values, passed, span, ops)
                 if depth_on:
                     count = depth_test(
                         planes, t, y, x_first, span, depth_func, depth_write,
@@ -135,7 +169,6 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
                     count = alive(passed, span)
                 if count == 0:
                     continue
-                fy = np.float32(y)
                 if phong:
                     inverse_w(planes, t, x_first, span, fy, rw)
                     for i in range(span):
@@ -144,7 +177,8 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
                         if gathered == PHONG_BATCH:
                             light_fragments(
                                 points, lit, at, rows, sides, gathered,
-                                lights, model, materials, color32, kept32,
+                                lights, model, materials, color32, kept32, ops,
+                                blend_on, logic_on,
                             )  # fmt: skip
                             gathered = np.int64(0)
                         load_fragment(
@@ -154,24 +188,13 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
                         rows[gathered], sides[gathered] = material_rows[t], faces[t]
                         gathered += 1
                     continue
-                if flat:
-                    for c in range(4):
-                        value = planes[t, PLANE_ATTRIBUTES + c, 0]
-                        if color_planes == 8:
-                            value += planes[t, PLANE_ATTRIBUTES + 4 + c, 0]
-                        values[c, :span] = value
-                else:
-                    inverse_w(planes, t, x_first, span, fy, rw)
-                    for p in range(color_planes):
-                        perspective_span(
-                            planes, t, PLANE_ATTRIBUTES + p, x_first, span, fy, rw, values,
-                            p & 3, p >= 4,
-                        )  # fmt: skip
-                store_row(color32, base, span, passed, values, kept32)
+                if not alpha_on:
+                    row_colors(planes, t, x_first, span, fy, rw, values, flat, color_planes)
+                store_row(color32, base, span, passed, values, kept32, ops, blend_on, logic_on)
         if phong:
             light_fragments(
                 points, lit, at, rows, sides, gathered,
-                lights, model, materials, color32, kept32,
+                lights, model, materials, color32, kept32, ops, blend_on, logic_on,
             )  # fmt: skip
 
     return nb.njit(cache=True, nogil=True, error_model="numpy")(name_variant(draw_rows, key))
@@ -196,6 +219,78 @@ _NO_MATERIALS = np.zeros((1, 2, L.MATERIAL_WIDTH))
 _NO_ROWS = np.zeros(0, np.int64)
 
 
+class FragmentOps(NamedTuple):
+    """A draw's alpha test, blending and logic op, each None where it is off."""
+
+    alpha: tuple[int, float] | None = None  # the GL function and the reference
+    blend: tuple[tuple, int, tuple] | None = None  # the four factors, equation, color
+    logic_op: int | None = None  # GL_CLEAR .. GL_SET
+
+
+NO_OPS = FragmentOps()
+
+# ARB_blend_func_extended's (GL 3.3), not in glemu's GL 1.x enums
+GL_SRC1_COLOR, GL_ONE_MINUS_SRC1_COLOR, GL_ONE_MINUS_SRC1_ALPHA = 0x88F9, 0x88FA, 0x88FB
+
+# The blend factors and equations glBlendFunc and glBlendEquation accept (Mesa's for a
+# desktop context), with stages._factor's and blend_word's codes.
+BLEND_FACTOR_CODES = {
+    E.GL_ZERO: 0,
+    E.GL_ONE: 1,
+    E.GL_SRC_COLOR: 2,
+    E.GL_ONE_MINUS_SRC_COLOR: 3,
+    E.GL_DST_COLOR: 4,
+    E.GL_ONE_MINUS_DST_COLOR: 5,
+    E.GL_SRC_ALPHA: 6,
+    E.GL_ONE_MINUS_SRC_ALPHA: 7,
+    E.GL_DST_ALPHA: 8,
+    E.GL_ONE_MINUS_DST_ALPHA: 9,
+    E.GL_CONSTANT_COLOR: 10,
+    E.GL_ONE_MINUS_CONSTANT_COLOR: 11,
+    E.GL_CONSTANT_ALPHA: 12,
+    E.GL_ONE_MINUS_CONSTANT_ALPHA: 13,
+    E.GL_SRC_ALPHA_SATURATE: F_SATURATE,
+    # the second source's (ARB_blend_func_extended): its color is 0 (api.fragment_ops)
+    GL_SRC1_COLOR: F_SECOND_SOURCE,
+    GL_ONE_MINUS_SRC1_COLOR: F_SECOND_SOURCE + 1,
+    E.GL_SRC1_ALPHA: F_SECOND_SOURCE,  # GL 1.5's GL_SOURCE1_ALPHA
+    GL_ONE_MINUS_SRC1_ALPHA: F_SECOND_SOURCE + 1,
+}
+BLEND_EQUATION_CODES = {
+    E.GL_FUNC_ADD: EQ_ADD,
+    E.GL_FUNC_SUBTRACT: EQ_SUBTRACT,
+    E.GL_FUNC_REVERSE_SUBTRACT: EQ_REVERSE_SUBTRACT,
+    E.GL_MIN: EQ_MIN,
+    E.GL_MAX: EQ_MAX,
+}
+
+
+def unorm8_of(value: float) -> int:
+    """A [0, 1] float in 8 bits as llvmpipe converts its constants: rne(float32(c * 255)),
+    saturated, NaN 0."""
+    scaled = np.float32(np.float32(value) * np.float32(255.0))
+    return int(np.rint(scaled)) if scaled > 0 else 0
+
+
+def pack_ops(ops: FragmentOps) -> np.ndarray:
+    """The uniforms of ``ops`` (stages.OP_*), zeros for what is off."""
+    packed = np.zeros(OPS_WIDTH, np.int64)
+    if ops.alpha is not None:
+        func, ref = ops.alpha
+        packed[OP_ALPHA_FUNC], packed[OP_ALPHA_REF] = func - E.GL_NEVER, unorm8_of(ref)
+    if ops.blend is not None:
+        factors, equation, color = ops.blend
+        for slot, factor in zip(
+            (OP_SRC_RGB, OP_DST_RGB, OP_SRC_ALPHA, OP_DST_ALPHA), factors, strict=True
+        ):
+            packed[slot] = BLEND_FACTOR_CODES[factor]
+        packed[OP_EQUATION] = BLEND_EQUATION_CODES[equation]
+        packed[OP_BLEND_COLOR : OP_BLEND_COLOR + 4] = [unorm8_of(c) for c in color]
+    if ops.logic_op is not None:
+        packed[OP_LOGIC] = ops.logic_op - E.GL_CLEAR
+    return packed
+
+
 class Fragments:
     """One draw's per-fragment state (the uniforms of its kernels) and buffers, shared by
     the triangles, lines and points it draws."""
@@ -211,6 +306,7 @@ class Fragments:
         depth: np.ndarray,
         threads: int | None = None,
         stipple: np.ndarray | None = None,
+        ops: FragmentOps = NO_OPS,
     ) -> None:
         pattern = _NO_STIPPLE if stipple is None else stipple
         # A copy of the kept words (which must stay as they are), writable: a read-only
@@ -223,6 +319,10 @@ class Fragments:
         self.color = color
         self.depth = depth
         self.bands = max(1, threads or thread_count())
+        self.alpha_test = ops.alpha is not None
+        self.blend = ops.blend is not None and ops.logic_op is None  # the logic op wins
+        self.logic_op = ops.logic_op is not None
+        self.ops = pack_ops(ops)
 
     def run(self, prims, *, shading: int, colors: int = 1, phong: tuple | None = None) -> None:
         """Draw set-up primitives (``raster.SetUp``); ``phong`` is (lights, model,
@@ -232,6 +332,9 @@ class Fragments:
             color_sum=colors == 2,
             polygon_stipple=bool(prims.stippled.any()),
             depth_test=self.depth_test,
+            alpha_test=self.alpha_test,
+            blend=self.blend,
+            logic_op=self.logic_op,
         )
         if shading == SHADE_PHONG:
             assert phong is not None, "per-pixel lighting needs its lights and materials"
@@ -252,6 +355,7 @@ class Fragments:
             self.depth_func,
             self.depth_write,
             self.kept,
+            self.ops,
             lights,
             model,
             materials,

@@ -20,3 +20,6 @@ class FragmentKey(NamedTuple):
     color_sum: bool  # a secondary color (separate specular) is added to the primary
     polygon_stipple: bool  # some primitive keeps only its stipple pattern's fragments
     depth_test: bool  # GL_DEPTH_TEST on, with a depth buffer
+    alpha_test: bool = False  # GL_ALPHA_TEST on
+    blend: bool = False  # GL_BLEND on (and not the logic op)
+    logic_op: bool = False  # GL_COLOR_LOGIC_OP on

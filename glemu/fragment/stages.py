@@ -4,11 +4,13 @@ A primitive's row reaches the fragment stage as a span of columns; each stage re
 writes scratch arrays indexed by the fragment's place in the span (``passed``: whether it
 is still alive; ``values``: its RGBA color, 4 rows), in passes without branches that LLVM
 vectorizes. ``kernels`` calls the stages its key turns on, in the specification's order
-(GL 2.1 chapter 3 and section 4.1): the polygon stipple, the depth test (before the colors
-are computed, as llvmpipe tests depth early when nothing after the colors can kill a
-fragment), the colors (flat, interpolated, or lit per fragment), the color sum, and the
-masked write. Buffers are indexed through flat views at unsigned offsets (Numba adds no
-negative-index wrap-around for unsigned indices, so the loops still vectorize).
+(GL 2.1 chapter 3 and section 4.1): the polygon stipple, the alpha test (the colors
+computed first), the depth test (before the colors are computed when no alpha test needs
+them, as llvmpipe tests depth early when nothing after the colors can kill a fragment), the
+colors (flat, interpolated, or lit per fragment), the color sum, and the masked write,
+blended or combined by the logic op. Buffers are indexed through flat views at unsigned
+offsets (Numba adds no negative-index wrap-around for unsigned indices, so the loops still
+vectorize).
 """
 
 from __future__ import annotations
@@ -21,7 +23,7 @@ import numpy as np
 
 from ..framebuffer.buffers import DEPTH_MAX
 from ..jit.intrinsics import fma32
-from ..vertex.lighting import load_point, load_terms, shade_points
+from ..vertex.lighting import M_DIFFUSE, P_TRACK, load_point, load_terms, shade_points
 
 # Depth functions, in the order of GL_NEVER .. GL_ALWAYS (0x0200 + i). Each is a set of
 # bits, passing where z < stored (bit 0), z == stored (bit 1), z > stored (bit 2).
@@ -158,6 +160,24 @@ def perspective_span(planes, t, p, x_first, span, fy, inverse_w, values, c, add)
 
 
 @nb.njit(cache=True, inline="always")
+def row_colors(planes, t, x_first, span, fy, rw, values, flat, color_planes) -> None:
+    """values[:, :span]: the row's colors, the planes' constants (``flat``) or interpolated
+    with perspective, the secondary color's ``color_planes`` 4-7 added; ``rw`` takes 1/w."""
+    if flat:
+        for c in range(4):
+            value = planes[t, PLANE_ATTRIBUTES + c, 0]
+            if color_planes == 8:
+                value += planes[t, PLANE_ATTRIBUTES + 4 + c, 0]
+            values[c, :span] = value
+    else:
+        inverse_w(planes, t, x_first, span, fy, rw)
+        for p in range(color_planes):
+            perspective_span(
+                planes, t, PLANE_ATTRIBUTES + p, x_first, span, fy, rw, values, p & 3, p >= 4
+            )
+
+
+@nb.njit(cache=True, inline="always")
 def store_color(
     color32: np.ndarray,
     at: np.uint64,
@@ -167,10 +187,15 @@ def store_color(
     b: np.float32,
     a: np.float32,
     kept: np.uint32,
+    ops: np.ndarray,
+    blend_on: bool,
+    logic_on: bool,
 ) -> None:
-    """The color write: RGBA clamped to [0, 1] and taken to 8 bits, stored into pixel
-    ``at`` of the color buffer (one uint32 a pixel) in the channels ``kept`` (the color
-    mask's bytes), selected without branches; a dead fragment leaves the pixel."""
+    """The color write: RGBA clamped to [0, 1] and taken to 8 bits, blended with the
+    pixel (``blend_on``) or combined with it by the logic op (``logic_on``: the variant's
+    constants; ``ops``: their uniforms, OP_*), stored into pixel ``at`` of the color
+    buffer (one uint32 a pixel) in the channels ``kept`` (the color mask's bytes),
+    selected without branches; a dead fragment leaves the pixel."""
     word = (
         (unorm8(r) << np.uint32(CHANNEL_SHIFTS[0]))
         | (unorm8(g) << np.uint32(CHANNEL_SHIFTS[1]))
@@ -178,20 +203,134 @@ def store_color(
         | (unorm8(a) << np.uint32(CHANNEL_SHIFTS[3]))
     )
     old = color32[at]
+    if blend_on:
+        word = blend_word(word, old, ops)
+    if logic_on:
+        word = logic_word(word, old, ops[OP_LOGIC])
     new = (old & ~kept) | (word & kept)
     color32[at] = new if alive else old
 
 
 @nb.njit(cache=True, inline="always")
 def store_row(
-    color32: np.ndarray, base: np.uint64, span: int, passed: np.ndarray, values, kept
+    color32: np.ndarray,
+    base: np.uint64,
+    span: int,
+    passed: np.ndarray,
+    values: np.ndarray,
+    kept: np.uint32,
+    ops: np.ndarray,
+    blend_on: bool,
+    logic_on: bool,
 ) -> None:
     """A row's colors, values (4, span), written where its fragments are alive."""
     for i in range(span):
         store_color(
             color32, base + np.uint64(i), passed[i],
-            values[0, i], values[1, i], values[2, i], values[3, i], kept,
+            values[0, i], values[1, i], values[2, i], values[3, i], kept, ops,
+            blend_on, logic_on,
         )  # fmt: skip
+
+
+# The uniforms of the alpha test, blending and the logic op, in one int64 array (Fragments):
+# the alpha function's bits (as the depth function's) and its reference in 8 bits; the
+# four blend factors (BLEND_FACTOR_CODES), the equation (BLEND_EQUATION_CODES); the blend
+# color in 8 bits; the logic op (its enum - GL_CLEAR: the op's truth table).
+OP_ALPHA_FUNC, OP_ALPHA_REF = 0, 1
+OP_SRC_RGB, OP_DST_RGB, OP_SRC_ALPHA, OP_DST_ALPHA, OP_EQUATION = 2, 3, 4, 5, 6
+OP_BLEND_COLOR, OP_LOGIC = 7, 11
+OPS_WIDTH = 12
+
+# Factor codes: pairs of a value (even) and 255 minus it (odd), the value by code >> 1:
+# 0, the source's channel, the destination's, the source alpha, the destination alpha,
+# the constant's channel, the constant alpha; then GL_SRC_ALPHA_SATURATE, and the second
+# source's pair (its color 0, as no fixed-function fragment writes one).
+F_SATURATE, F_SECOND_SOURCE = 14, 16
+EQ_ADD, EQ_SUBTRACT, EQ_REVERSE_SUBTRACT, EQ_MIN, EQ_MAX = 0, 1, 2, 3, 4
+
+
+@nb.njit(cache=True, inline="always")
+def alpha_test(values: np.ndarray, passed: np.ndarray, span: int, ops: np.ndarray) -> None:
+    """The alpha test as llvmpipe makes it for an 8-bit buffer: the fragment's alpha taken
+    to 8 bits against the reference in 8 bits, by the function's bits."""
+    func, ref = np.uint32(ops[OP_ALPHA_FUNC]), np.uint32(ops[OP_ALPHA_REF])
+    for i in range(span):
+        alpha = unorm8(values[3, i])
+        order = np.uint32(alpha >= ref) + np.uint32(alpha > ref)  # 0 less, 1 equal, 2 greater
+        passed[i] = passed[i] & ((func >> order) & 1 != 0)
+
+
+@nb.njit(cache=True, inline="always")
+def _times(x: np.int32, factor: np.int32) -> np.int32:
+    """x * factor / 255 rounded, in llvmpipe's integer form (lp_build_mul_norm)."""
+    t = x * factor
+    return (t + (t >> 8) + 128) >> 8
+
+
+@nb.njit(cache=True, inline="always")
+def _factor(code, source, destination, source_alpha, destination_alpha, constant,
+            constant_alpha, is_alpha):  # fmt: skip
+    """A blend factor's 8-bit value for one channel."""
+    group = code >> 1
+    value = np.int32(0)
+    value = source if group == 1 else value
+    value = destination if group == 2 else value
+    value = source_alpha if group == 3 else value
+    value = destination_alpha if group == 4 else value
+    value = constant if group == 5 else value
+    value = constant_alpha if group == 6 else value
+    value = np.int32(255) - value if code & 1 else value
+    saturate = np.int32(255) if is_alpha else min(source_alpha, np.int32(255) - destination_alpha)
+    return saturate if code == F_SATURATE else value
+
+
+@nb.njit(cache=True, inline="always")
+def blend_word(source: np.uint32, destination: np.uint32, ops: np.ndarray) -> np.uint32:
+    """Blending as llvmpipe blends an RGBA8 buffer: source, destination, factors and the
+    blend color in 8 bits, each product rounded (``_times``), sums saturated."""
+    shift_a = np.uint32(CHANNEL_SHIFTS[3])
+    source_alpha = np.int32((source >> shift_a) & 0xFF)
+    destination_alpha = np.int32((destination >> shift_a) & 0xFF)
+    constant_alpha = np.int32(ops[OP_BLEND_COLOR + 3])
+    equation = ops[OP_EQUATION]
+    out = np.uint32(0)
+    for c in range(4):
+        shift = np.uint32(CHANNEL_SHIFTS[c])
+        s = np.int32((source >> shift) & 0xFF)
+        d = np.int32((destination >> shift) & 0xFF)
+        constant = np.int32(ops[OP_BLEND_COLOR + c])
+        is_alpha = c == 3
+        source_code = ops[OP_SRC_ALPHA] if is_alpha else ops[OP_SRC_RGB]
+        destination_code = ops[OP_DST_ALPHA] if is_alpha else ops[OP_DST_RGB]
+        fs = _factor(
+            source_code, s, d, source_alpha, destination_alpha, constant, constant_alpha,
+            is_alpha,
+        )  # fmt: skip
+        fd = _factor(
+            destination_code, s, d, source_alpha, destination_alpha, constant,
+            constant_alpha, is_alpha,
+        )  # fmt: skip
+        s_term, d_term = _times(s, fs), _times(d, fd)
+        value = min(s_term + d_term, np.int32(255))
+        value = max(s_term - d_term, np.int32(0)) if equation == EQ_SUBTRACT else value
+        value = max(d_term - s_term, np.int32(0)) if equation == EQ_REVERSE_SUBTRACT else value
+        value = min(s, d) if equation == EQ_MIN else value
+        value = max(s, d) if equation == EQ_MAX else value
+        out |= np.uint32(value) << shift
+    return out
+
+
+@nb.njit(cache=True, inline="always")
+def logic_word(source: np.uint32, destination: np.uint32, op: np.int64) -> np.uint32:
+    """The logic op on whole pixel words: op (GL_CLEAR .. GL_SET, less GL_CLEAR) is the
+    truth table, bit 0 the result for source 1 and destination 1, bit 1 for 1 and 0, bit 2
+    for 0 and 1, bit 3 for 0 and 0."""
+    full = np.uint32(0xFFFFFFFF)
+    out = source & destination if op & 1 else np.uint32(0)
+    out |= source & ~destination if op & 2 else np.uint32(0)
+    out |= ~source & destination if op & 4 else np.uint32(0)
+    out |= ~source & ~destination & full if op & 8 else np.uint32(0)
+    return out
 
 
 def color_mask_bits(color_mask: tuple) -> int:
@@ -232,11 +371,26 @@ def load_fragment(points, k, planes, t, fx, fy, rw) -> None:
 
 
 @nb.njit(cache=True, inline="always")
+def lit_alpha(planes, t, x_first, span, fy, rw, face, material, model, values) -> None:
+    """values[3, :span]: the alpha per-pixel lighting gives the row's fragments (lighting
+    leaves it the diffuse alpha: the material's, or the vertex color's where color
+    material tracks the diffuse term), clamped, for the alpha test before lighting."""
+    tracked = model[P_TRACK + 4 * face + 1] != 0.0
+    for i in range(span):
+        fx = np.float32(x_first + i)
+        vertex = np.float64(evaluate(planes, t, PLANE_ATTRIBUTES + PHONG_COLOR + 3, fx, fy) * rw[i])
+        alpha = vertex if tracked else material[M_DIFFUSE + 3]
+        values[3, i] = np.float32(min(max(alpha, 0.0), 1.0))
+
+
+@nb.njit(cache=True, inline="always")
 def light_fragments(
-    points, lit, at, rows, sides, count, lights, model, materials, color32, kept
-) -> None:
+    points, lit, at, rows, sides, count, lights, model, materials, color32, kept, ops,
+    blend_on, logic_on,
+) -> None:  # fmt: skip
     """Light the ``count`` gathered fragments, each with its primitive's material row and
-    face, and write them: primary plus secondary, each clamped, in float32."""
+    face, and write them (``store_color``): primary plus secondary, each clamped, in
+    float32."""
     load_terms(points, count, materials, rows, sides, model)
     shade_points(points, count, lights, model, lit)
     zero, one = 0.0, 1.0
@@ -247,4 +401,7 @@ def light_fragments(
             np.float32(min(max(lit[2, k], zero), one)) + np.float32(min(max(lit[6, k], zero), one)),
             np.float32(min(max(lit[3, k], zero), one)) + np.float32(min(max(lit[7, k], zero), one)),
         )
-        store_color(color32, np.uint64(at[k]), True, rgba[0], rgba[1], rgba[2], rgba[3], kept)
+        store_color(
+            color32, np.uint64(at[k]), True, rgba[0], rgba[1], rgba[2], rgba[3], kept, ops,
+            blend_on, logic_on,
+        )  # fmt: skip

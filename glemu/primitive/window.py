@@ -8,7 +8,7 @@ import numpy as np
 from ..core import enums as E
 from ..core.context import Context
 from ..core.dirty import FRAGMENT_STATE
-from ..fragment.kernels import Fragments
+from ..fragment.kernels import FragmentOps, Fragments
 from ..raster import triangles as raster
 from .clip import clip_space_planes, planes_with
 
@@ -73,6 +73,18 @@ def _fragments(ctx: Context) -> Fragments:
         depth=fb.depth,
         threads=ctx.threads,
         stipple=ctx.polygon_stipple.pattern,
+        ops=_fragment_ops(ctx),
+    )
+
+
+def _fragment_ops(ctx: Context) -> FragmentOps:
+    state, on = ctx.color_buffer, ctx.enabled
+    return FragmentOps(
+        alpha=(state.alpha_func, state.alpha_ref) if on[E.GL_ALPHA_TEST] else None,
+        blend=(
+            (state.blend_func, state.blend_equation, state.blend_color) if on[E.GL_BLEND] else None
+        ),
+        logic_op=state.logic_op if on[E.GL_COLOR_LOGIC_OP] else None,
     )
 
 

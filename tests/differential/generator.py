@@ -16,6 +16,7 @@ from __future__ import annotations
 import random
 from collections.abc import Callable
 
+from glemu.api import fragment_ops
 from glemu.api.arrays import _INTERLEAVED
 from glemu.core import enums as E
 from glemu.core import state as S
@@ -116,6 +117,14 @@ ATTRIB_BITS = _enums(
     "GL_MULTISAMPLE_BIT",
 )
 HINT_TARGETS = _by_value(sorted(S.HintState().hints))
+COMPARISONS = _enums(
+    "GL_NEVER", "GL_LESS", "GL_EQUAL", "GL_LEQUAL", "GL_GREATER", "GL_NOTEQUAL", "GL_GEQUAL",
+    "GL_ALWAYS", "GL_ADD",
+)  # fmt: skip
+FRACTIONS = (0.0, 0.25, 0.5, 100.5 / 255, 1.0, -1.0, 2.0)
+BLEND_FACTORS = _by_value(sorted(fragment_ops.BLEND_FACTORS)) + _enums("GL_SRC1_ALPHA", "GL_ADD")
+BLEND_EQUATIONS = _by_value(sorted(fragment_ops.BLEND_EQUATIONS)) + _enums("GL_ONE")
+LOGIC_OPS = _by_value(list(range(E.GL_CLEAR, E.GL_SET + 1))) + _enums("GL_ZERO")
 PIXEL_STORE = _by_value(sorted(S.PixelStoreState().values))
 READ_FORMATS = _enums(
     "GL_RED", "GL_GREEN", "GL_BLUE", "GL_ALPHA", "GL_RGB", "GL_RGBA", "GL_BGR", "GL_BGRA"
@@ -647,7 +656,7 @@ class Generator:
 
     def framebuffer(self) -> list[Call]:
         rng = self.rng
-        kind = rng.randrange(7)
+        kind = rng.randrange(11)
         if kind == 0:
             return [
                 ("glClearColor", tuple(rng.choice((0.0, 0.5, 1.0, -1.0, 2.0)) for _ in range(4)))
@@ -673,6 +682,19 @@ class Generator:
             return [("glDepthMask", (rng.choice((0, 1, 2, 255)),))]
         if kind == 5:
             return [("glColorMask", tuple(rng.choice((0, 1, 2)) for _ in range(4)))]
+        if kind == 6:
+            return [("glAlphaFunc", (self.pick(COMPARISONS), rng.choice(FRACTIONS)))]
+        if kind == 7:
+            factors = tuple(self.pick(BLEND_FACTORS) for _ in range(4))
+            if rng.random() < 0.5:
+                return [("glBlendFunc", factors[:2])]
+            return [("glBlendFuncSeparate", factors)]
+        if kind == 8:
+            if rng.random() < 0.5:
+                return [("glBlendEquation", (self.pick(BLEND_EQUATIONS),))]
+            return [("glBlendColor", tuple(rng.choice(FRACTIONS) for _ in range(4)))]
+        if kind == 9:
+            return [("glLogicOp", (self.pick(LOGIC_OPS),))]
         return [(rng.choice(("glFlush", "glFinish")), ())]
 
     def pixels(self) -> list[Call]:
