@@ -54,6 +54,7 @@ from hypothesis.database import DirectoryBasedExampleDatabase
 import glemu
 import glemu.GL as gl
 from glemu.api.fragment_ops import BLEND_EQUATIONS, BLEND_FACTORS
+from glemu.fragment.kernels import STENCIL_OP_CODES
 from glemu.primitive.assembly import TRIANGLE_MODES
 
 DEFAULT_EXAMPLES = 200
@@ -302,6 +303,21 @@ def state_change(draw, case: Case) -> list[Call]:
             ("glBlendEquation", (draw(st.sampled_from(sorted(BLEND_EQUATIONS))),)),
             ("glBlendColor", tuple(draw(fraction) for _ in range(4))),
         ]
+        stencil_values = st.sampled_from([0, 1, 0x0F, 0x80, 0xFF, 0x1FF])
+        calls += draw(_capability(E.GL_STENCIL_TEST)) + [
+            ("glStencilFunc", (draw(st.sampled_from(DEPTH_FUNCS)), draw(stencil_values), 0xFF)),
+            (
+                "glStencilOp",
+                tuple(draw(st.sampled_from(sorted(STENCIL_OP_CODES))) for _ in range(3)),
+            ),
+            ("glStencilMask", (draw(stencil_values),)),
+        ]
+        calls += draw(_capability(E.GL_FOG)) + [
+            ("glFogi", (E.GL_FOG_MODE, draw(st.sampled_from([E.GL_LINEAR, E.GL_EXP, E.GL_EXP2])))),
+            ("glFogf", (E.GL_FOG_DENSITY, draw(st.sampled_from([0.0, 0.5, 1e30])))),
+            ("glFogf", (E.GL_FOG_START, draw(scalars))),
+            ("glFogf", (E.GL_FOG_END, draw(scalars))),
+        ]
         logic_op = draw(st.integers(E.GL_CLEAR, E.GL_SET))
         return calls + draw(_capability(E.GL_COLOR_LOGIC_OP)) + [("glLogicOp", (logic_op,))]
     if part == "lighting":
@@ -439,7 +455,7 @@ def _witness(case: Case) -> tuple[int, int]:
     x, y = case.width // 2, case.height // 2
     for cap in [
         gl.GL_SCISSOR_TEST, gl.GL_DEPTH_TEST, gl.GL_LIGHTING, gl.GL_COLOR_MATERIAL,
-        gl.GL_ALPHA_TEST, gl.GL_BLEND, gl.GL_COLOR_LOGIC_OP,
+        gl.GL_ALPHA_TEST, gl.GL_BLEND, gl.GL_COLOR_LOGIC_OP, gl.GL_STENCIL_TEST, gl.GL_FOG,
     ]:  # fmt: skip
         gl.glDisable(cap)
     for plane in range(8):

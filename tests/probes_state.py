@@ -540,6 +540,26 @@ def image_pixel_store_and_hints(gl):
     return out
 
 
+def _each_attempt(gl, calls, state):
+    """Each (function, *args) of ``calls`` attempted in turn, with the state after it."""
+    return [
+        (function.__name__, _attempt(gl, function, *args), state()) for function, *args in calls
+    ]
+
+
+def _compiled_then_called(gl, calls, state):
+    """The state after ``calls`` are compiled into a list (none executed), then after the
+    list is called."""
+    first = gl.glGenLists(1)
+    gl.glNewList(first, gl.GL_COMPILE)
+    for function, *args in calls:
+        function(*args)
+    gl.glEndList()
+    compiled = state()
+    gl.glCallList(first)
+    return [compiled, state()]
+
+
 FRAGMENT_OP_PNAMES = [
     "GL_ALPHA_TEST",
     "GL_ALPHA_TEST_FUNC",
@@ -593,8 +613,7 @@ def fragment_op_state(gl):
         (gl.glLogicOp, gl.GL_CLEAR - 1),
         (gl.glLogicOp, gl.GL_NAND),
     ]
-    for function, *args in cases:
-        out.append((function.__name__, _attempt(gl, function, *args), state()))
+    out += _each_attempt(gl, cases, state)
     gl.glPushAttrib(gl.GL_COLOR_BUFFER_BIT)
     gl.glDisable(gl.GL_BLEND)
     gl.glDisable(gl.GL_ALPHA_TEST)
@@ -611,16 +630,161 @@ def fragment_op_state(gl):
     gl.glBlendEquation(gl.GL_MIN)
     gl.glPopAttrib()  # the enables back, the equation kept
     out.append(state())
-    first = gl.glGenLists(1)
-    gl.glNewList(first, gl.GL_COMPILE)
-    gl.glBlendFunc(gl.GL_DST_COLOR, gl.GL_ZERO)
-    gl.glAlphaFunc(gl.GL_NOTEQUAL, 0.5)
-    gl.glLogicOp(gl.GL_OR)
-    gl.glBlendColor(0.5, 0.5, 0.5, 0.5)
-    gl.glBlendEquation(gl.GL_FUNC_SUBTRACT)
-    gl.glEndList()
-    out.append(state())  # compiled, not executed
-    gl.glCallList(first)
+    listed = [
+        (gl.glBlendFunc, gl.GL_DST_COLOR, gl.GL_ZERO),
+        (gl.glAlphaFunc, gl.GL_NOTEQUAL, 0.5),
+        (gl.glLogicOp, gl.GL_OR),
+        (gl.glBlendColor, 0.5, 0.5, 0.5, 0.5),
+        (gl.glBlendEquation, gl.GL_FUNC_SUBTRACT),
+    ]
+    out += _compiled_then_called(gl, listed, state)
+    out.append(gl.glGetError())
+    return out
+
+
+STENCIL_PNAMES = [
+    "GL_STENCIL_TEST",
+    "GL_STENCIL_FUNC",
+    "GL_STENCIL_REF",
+    "GL_STENCIL_VALUE_MASK",
+    "GL_STENCIL_FAIL",
+    "GL_STENCIL_PASS_DEPTH_FAIL",
+    "GL_STENCIL_PASS_DEPTH_PASS",
+    "GL_STENCIL_WRITEMASK",
+    "GL_STENCIL_CLEAR_VALUE",
+    "GL_STENCIL_BITS",
+]
+
+
+def stencil_state(gl):
+    """The stencil test's state: initial values, every query form, references and masks
+    beyond the buffer's 8 bits, bad arguments, glPushAttrib and display lists, and what
+    glClear writes under the write mask."""
+
+    def state():
+        return [(name, _get_all(gl, getattr(gl, name))) for name in STENCIL_PNAMES]
+
+    def stencil_pixels():
+        return gl.glReadPixels(0, 0, 4, 1, gl.GL_STENCIL_INDEX, gl.GL_UNSIGNED_BYTE)
+
+    out = [state()]
+    gl.glEnable(gl.GL_STENCIL_TEST)
+    gl.glStencilFunc(gl.GL_GEQUAL, 300, 0x1F3)  # ref beyond 255, mask beyond 8 bits
+    gl.glStencilOp(gl.GL_INCR_WRAP, gl.GL_DECR_WRAP, gl.GL_INVERT)
+    gl.glStencilMask(0x3C5)
     out.append(state())
+    gl.glStencilFunc(gl.GL_LESS, -5, 0xFFFFFFFF)
+    out.append(state())
+    cases = [
+        (gl.glStencilFunc, gl.GL_ADD, 1, 1),
+        (gl.glStencilFunc, gl.GL_NEVER, 7, 0x0F),
+        (gl.glStencilOp, gl.GL_KEEP, gl.GL_ZERO, gl.GL_ADD),
+        (gl.glStencilOp, gl.GL_INCR, gl.GL_TRIANGLES, gl.GL_KEEP),
+        (gl.glStencilOp, gl.GL_REPLACE, gl.GL_DECR, gl.GL_INCR),
+        (gl.glStencilMask, 0),
+        (gl.glStencilMask, 0xA5),
+    ]
+    out += _each_attempt(gl, cases, state)
+    gl.glClearStencil(0x1FF)
+    out.append(state())
+    gl.glClear(gl.GL_STENCIL_BUFFER_BIT)  # through the write mask 0xA5 over 0
+    out.append(stencil_pixels())
+    gl.glStencilMask(0xFF)
+    gl.glClearStencil(0x5A)
+    gl.glClear(gl.GL_STENCIL_BUFFER_BIT)
+    out.append(stencil_pixels())
+    gl.glClearStencil(200)  # beyond a signed byte
+    gl.glClear(gl.GL_STENCIL_BUFFER_BIT)
+    for kind in (
+        "UNSIGNED_BYTE",
+        "BYTE",
+        "UNSIGNED_SHORT",
+        "SHORT",
+        "UNSIGNED_INT",
+        "INT",
+        "FLOAT",
+    ):
+        pixels = gl.glReadPixels(0, 0, 2, 1, gl.GL_STENCIL_INDEX, getattr(gl, f"GL_{kind}"))
+        out.append(
+            (kind, _type_name(pixels), pixels.tolist() if hasattr(pixels, "tolist") else pixels)
+        )
+    gl.glPushAttrib(gl.GL_STENCIL_BUFFER_BIT)
+    gl.glDisable(gl.GL_STENCIL_TEST)
+    gl.glStencilFunc(gl.GL_EQUAL, 3, 0x0F)
+    gl.glStencilOp(gl.GL_ZERO, gl.GL_ZERO, gl.GL_ZERO)
+    gl.glStencilMask(0x11)
+    gl.glClearStencil(9)
+    out.append(state())
+    gl.glPopAttrib()
+    out.append(state())
+    listed = [
+        (gl.glStencilFunc, gl.GL_NOTEQUAL, 2, 0x33),
+        (gl.glStencilOp, gl.GL_DECR, gl.GL_INCR, gl.GL_REPLACE),
+        (gl.glStencilMask, 0x0F),
+        (gl.glClearStencil, 4),
+    ]
+    out += _compiled_then_called(gl, listed, state)
+    out.append(gl.glGetError())
+    return out
+
+
+FOG_PNAMES = [
+    "GL_FOG",
+    "GL_FOG_MODE",
+    "GL_FOG_DENSITY",
+    "GL_FOG_START",
+    "GL_FOG_END",
+    "GL_FOG_INDEX",
+    "GL_FOG_COLOR",
+    "GL_FOG_COORD_SRC",
+    "GL_FOG_HINT",
+]
+
+
+def fog_state(gl):
+    """Fog's state through every form of glFog, bad arguments (the error, the state
+    unchanged), glPushAttrib(GL_FOG_BIT) and display lists."""
+
+    def state():
+        return [(name, _get_all(gl, getattr(gl, name))) for name in FOG_PNAMES]
+
+    out = [state()]
+    calls = [
+        (gl.glFogi, gl.GL_FOG_MODE, gl.GL_LINEAR),
+        (gl.glFogf, gl.GL_FOG_MODE, float(gl.GL_EXP2)),
+        (gl.glFogfv, gl.GL_FOG_MODE, [float(gl.GL_EXP)]),
+        (gl.glFogiv, gl.GL_FOG_MODE, [gl.GL_EXP2]),
+        (gl.glFogi, gl.GL_FOG_MODE, gl.GL_ADD),
+        (gl.glFogf, gl.GL_FOG_DENSITY, 0.35),
+        (gl.glFogf, gl.GL_FOG_DENSITY, -0.5),
+        (gl.glFogi, gl.GL_FOG_DENSITY, 3),
+        (gl.glFogf, gl.GL_FOG_START, -2.5),
+        (gl.glFogi, gl.GL_FOG_END, 7),
+        (gl.glFogfv, gl.GL_FOG_END, [12.5]),
+        (gl.glFogf, gl.GL_FOG_INDEX, 4.5),
+        (gl.glFogfv, gl.GL_FOG_COLOR, [0.25, 1.5, -0.5, 0.75]),
+        (gl.glFogiv, gl.GL_FOG_COLOR, [2**30, -(2**31), 2**31 - 1, 0]),
+        (gl.glFogf, gl.GL_FOG_COLOR, 0.5),
+        (gl.glFogi, gl.GL_FOG_COORD_SRC, gl.GL_FOG_COORD),
+        (gl.glFogi, gl.GL_FOG_COORD_SRC, gl.GL_LINEAR),
+        (gl.glFogf, gl.GL_LINEAR, 1.0),
+        (gl.glHint, gl.GL_FOG_HINT, gl.GL_NICEST),
+    ]
+    out += _each_attempt(gl, calls, state)
+    gl.glEnable(gl.GL_FOG)
+    gl.glPushAttrib(gl.GL_FOG_BIT)
+    gl.glDisable(gl.GL_FOG)
+    gl.glFogi(gl.GL_FOG_MODE, gl.GL_LINEAR)
+    gl.glFogfv(gl.GL_FOG_COLOR, [0.1, 0.2, 0.3, 0.4])
+    gl.glFogf(gl.GL_FOG_START, 1.0)
+    out.append(state())
+    gl.glPopAttrib()
+    out.append(state())
+    listed = [
+        (gl.glFogi, gl.GL_FOG_MODE, gl.GL_LINEAR),
+        (gl.glFogf, gl.GL_FOG_END, 3.0),
+        (gl.glFogfv, gl.GL_FOG_COLOR, [0.5, 0.5, 0.5, 0.5]),
+    ]
+    out += _compiled_then_called(gl, listed, state)
     out.append(gl.glGetError())
     return out

@@ -10,6 +10,7 @@ import glemu
 import glemu.GL as gl
 from glemu.fragment.kernels import kept_variants
 from glemu.fragment.key import SHADE_FLAT, SHADE_INTERPOLATED, FragmentKey
+from glemu.fragment.stages import FOG_EXP
 
 
 def _keys_of(draw) -> list[FragmentKey]:
@@ -109,7 +110,7 @@ def test_a_program_without_lighting_compiles_no_lighting_kernel():
     assert done.returncode == 0, done.stderr
     assert done.stdout.strip() == (
         "[] [FragmentKey(shading=0, color_sum=False, polygon_stipple=False, depth_test=True,"
-        " alpha_test=False, blend=False, logic_op=False)]"
+        " alpha_test=False, stencil_test=False, blend=False, logic_op=False, fog=0)]"
     )
 
 
@@ -170,7 +171,12 @@ def test_fragment_operations_are_choices_and_their_modes_values():
         _drawn_with((gl.glEnable, gl.GL_COLOR_LOGIC_OP), (gl.glLogicOp, op))
         for op in (gl.GL_XOR, gl.GL_CLEAR, gl.GL_SET)
     }
+    fogs = {
+        _drawn_with((gl.glEnable, gl.GL_FOG), (gl.glFogf, gl.GL_FOG_DENSITY, density))
+        for density in (0.0, 0.5, 2.0)
+    }
     plain = FragmentKey(SHADE_INTERPOLATED, False, False, False)
+    assert fogs == {plain._replace(fog=FOG_EXP)}  # the mode is a choice, the density a value
     assert blends == {plain._replace(blend=True)}
     assert alphas == {plain._replace(alpha_test=True)}
     assert logic_ops == {plain._replace(logic_op=True)}

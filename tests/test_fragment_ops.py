@@ -79,3 +79,30 @@ def test_per_pixel_lighting_alpha_tests_the_alpha_lighting_gives():
         setup=[(gl.glEnable, gl.GL_ALPHA_TEST), (gl.glAlphaFunc, gl.GL_EQUAL, 102 / 255)],
     )
     assert np.array_equal(equal, opaque)
+
+
+def test_per_pixel_lighting_is_fogged_by_each_fragments_depth():
+    clear = np.array([51, 102, 153, 204])
+    plain = _lit_sphere()
+    drawn = np.any(plain != clear, axis=2)
+
+    def fogged(mode, density, color=(0.9, 0.1, 0.5, 1.0)):
+        setup = [
+            (gl.glEnable, gl.GL_FOG),
+            (gl.glFogi, gl.GL_FOG_MODE, mode),
+            (gl.glFogf, gl.GL_FOG_DENSITY, density),
+            (gl.glFogfv, gl.GL_FOG_COLOR, color),
+        ]
+        return _lit_sphere(setup=setup)
+
+    # No density leaves every color as it is; an enormous one gives the fog's color.
+    assert np.array_equal(fogged(gl.GL_EXP, 0.0), plain)
+    thick = fogged(gl.GL_EXP2, 1e6)
+    assert np.array_equal(thick[drawn][:, :3], np.tile([230, 26, 128], (drawn.sum(), 1)))
+    assert np.array_equal(thick[drawn][:, 3], plain[drawn][:, 3])  # fog leaves alpha
+    # Between, each channel lies between the lit color and the fog's.
+    thin = fogged(gl.GL_EXP, 0.3)
+    low = np.minimum(plain[drawn][:, :3], [230, 26, 128])
+    high = np.maximum(plain[drawn][:, :3], [230, 26, 128])
+    assert np.all((low <= thin[drawn][:, :3]) & (thin[drawn][:, :3] <= high))
+    assert np.any(thin[drawn] != plain[drawn])

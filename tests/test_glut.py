@@ -390,3 +390,24 @@ def test_every_pyopengl_glut_name_is_offered():
     assert not missing
     wrong = {n: v for n, v in theirs.items() if v is not None and getattr(glut, n) != v}
     assert not wrong
+
+
+def test_windows_have_a_stencil_buffer_when_they_ask_for_one(session):
+    """As freeglut on Mesa (measured under Xvfb): GLUT_STENCIL gives 8 bits, none without
+    it, and with none the stencil test passes and writes nothing."""
+    for mode, bits in ((glut.GLUT_RGBA | glut.GLUT_DEPTH, 0), (glut.GLUT_STENCIL, 8)):
+        glut.glutInitDisplayMode(mode)
+        glut.glutCreateWindow(b"stencil")
+        assert gl.glGetIntegerv(gl.GL_STENCIL_BITS) == bits
+        assert glut.glutGet(glut.GLUT_WINDOW_STENCIL_SIZE) == bits
+        gl.glClearStencil(5)
+        gl.glClear(gl.GL_STENCIL_BUFFER_BIT | gl.GL_COLOR_BUFFER_BIT)
+        gl.glEnable(gl.GL_STENCIL_TEST)
+        gl.glStencilFunc(gl.GL_NEVER, 0, 0xFF)
+        gl.glRectf(-1, -1, 1, 1)  # white where a stencil test can fail it
+        drawn = gl.glReadPixels(0, 0, 1, 1, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
+        assert drawn == (bytes([255] * 4) if bits == 0 else bytes(4))
+        if bits == 0:
+            with pytest.raises(gl.GLError) as error:
+                gl.glReadPixels(0, 0, 1, 1, gl.GL_STENCIL_INDEX, gl.GL_UNSIGNED_BYTE)
+            assert error.value.err == gl.GL_INVALID_OPERATION

@@ -22,6 +22,8 @@ PROBES = [
     "image_pixel_store_and_hints",
     "math_check",
     "fragment_op_state",
+    "stencil_state",
+    "fog_state",
 ]
 
 

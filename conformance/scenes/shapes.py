@@ -50,3 +50,36 @@ def colored_square(colors):
         glColor4f(*color)
         glVertex2f(x, y)
     glEnd()
+
+
+def show_stencil():
+    """The stencil buffer into the color buffer's red channel, exactly: one additive
+    full-window pass per bit, drawn where that bit is set (green and blue kept)."""
+    glPushAttrib(GL_ALL_ATTRIB_BITS)
+    glDisable(GL_DEPTH_TEST)
+    glDisable(GL_LIGHTING)
+    glEnable(GL_STENCIL_TEST)
+    glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP)
+    glEnable(GL_BLEND)
+    glBlendFunc(GL_ONE, GL_ONE)
+    glColorMask(GL_TRUE, GL_FALSE, GL_FALSE, GL_FALSE)
+    glViewport(0, 0, 4096, 4096)  # beyond any scene's window
+    glMatrixMode(GL_PROJECTION)
+    glPushMatrix()
+    glLoadIdentity()
+    glMatrixMode(GL_MODELVIEW)
+    glPushMatrix()
+    glLoadIdentity()
+    glColor4f(0, 0, 0, 1)
+    glDisable(GL_BLEND)
+    glStencilFunc(GL_ALWAYS, 0, 0)
+    glRectf(-1, -1, 1, 1)  # red to 0
+    glEnable(GL_BLEND)
+    for bit in range(8):
+        glStencilFunc(GL_EQUAL, 1 << bit, 1 << bit)
+        glColor4f((1 << bit) / 255, 0, 0, 1)
+        glRectf(-1, -1, 1, 1)
+    glPopMatrix()
+    glMatrixMode(GL_PROJECTION)
+    glPopMatrix()
+    glPopAttrib()

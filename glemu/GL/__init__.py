@@ -24,12 +24,14 @@ from ..api import arrays as _arrays
 from ..api import attrib as _attrib
 from ..api import buffers as _buffers
 from ..api import clipping as _clipping
+from ..api import fog as _fog
 from ..api import fragment_ops as _fragment_ops
 from ..api import lighting as _lighting
 from ..api import lists as _lists
 from ..api import modes as _modes
 from ..api import queries as _queries
 from ..api import rasterization as _rasterization
+from ..api import stencil as _stencil
 from ..api import transform as _transform
 from ..api import vertex as _vertex
 from ..api.command import gl_command as _gl_command
@@ -59,6 +61,8 @@ for _module in (
     _lighting,
     _clipping,
     _fragment_ops,
+    _stencil,
+    _fog,
 ):
     for _value in vars(_module).values():
         _name = getattr(_value, "__name__", "")

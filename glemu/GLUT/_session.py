@@ -171,7 +171,10 @@ class Session:
             id=next(self.window_ids),
             title=title,
             context=Context(
-                max(1, width), max(1, height), depth_buffer=bool(self.init_mode & C.GLUT_DEPTH)
+                max(1, width),
+                max(1, height),
+                depth_buffer=bool(self.init_mode & C.GLUT_DEPTH),
+                stencil_bits=8 if self.init_mode & C.GLUT_STENCIL else 0,
             ),
             x=max(x, 0),
             y=max(y, 0),

@@ -43,7 +43,7 @@ _GROUPS: dict[int, tuple[tuple[str, ...], tuple[int, ...]]] = {
     ),
     E.GL_POLYGON_STIPPLE_BIT: (("polygon_stipple",), ()),
     E.GL_LIGHTING_BIT: (("lighting",), (E.GL_LIGHTING, E.GL_COLOR_MATERIAL, *_LIGHTS)),
-    E.GL_FOG_BIT: ((), (E.GL_FOG,)),
+    E.GL_FOG_BIT: (("fog",), (E.GL_FOG,)),
     E.GL_DEPTH_BUFFER_BIT: (("depth",), (E.GL_DEPTH_TEST,)),
     E.GL_STENCIL_BUFFER_BIT: (("stencil",), (E.GL_STENCIL_TEST,)),
     E.GL_VIEWPORT_BIT: (("viewport",), ()),

@@ -53,8 +53,8 @@ def clear(ctx: Context, mask: int) -> None:
         fb.clear_color(rgba, ctx.color_buffer.color_mask, box)
     if mask & E.GL_DEPTH_BUFFER_BIT and ctx.depth.mask and ctx.has_depth_buffer:
         fb.clear_depth(depth_to_unorm24(ctx.depth.clear_value), box)
-    if mask & E.GL_STENCIL_BUFFER_BIT:
-        fb.clear_stencil(ctx.stencil.clear_value, box)
+    if mask & E.GL_STENCIL_BUFFER_BIT and ctx.stencil_bits:
+        fb.clear_stencil(ctx.stencil.clear_value, ctx.stencil.write_mask, box)
     # There is no accumulation buffer (GL_ACCUM_RED_BITS is 0): clearing it does nothing.
 
 
@@ -215,15 +215,21 @@ def read_pixel_values(
     if fmt not in _PIXEL_FORMATS or kind not in _COMPONENT_TYPES + tuple(_PACKED_TYPES):
         ctx.set_error(E.GL_INVALID_ENUM)
         return None
-    if fmt == E.GL_DEPTH_COMPONENT and not ctx.has_depth_buffer:
-        ctx.set_error(E.GL_INVALID_OPERATION)  # GL 2.1 section 4.3.2: no depth buffer
+    if (fmt == E.GL_DEPTH_COMPONENT and not ctx.has_depth_buffer) or (
+        fmt == E.GL_STENCIL_INDEX and not ctx.stencil_bits
+    ):
+        ctx.set_error(E.GL_INVALID_OPERATION)  # GL 2.1 section 4.3.2: no such buffer
         return None
-    if kind in _PACKED_TYPES or fmt not in (*_COLOR_FORMATS, E.GL_DEPTH_COMPONENT):
+    if kind in _PACKED_TYPES or fmt not in (
+        *_COLOR_FORMATS,
+        E.GL_DEPTH_COMPONENT,
+        E.GL_STENCIL_INDEX,
+    ):
         raise NotImplementedError(
             f"glemu's glReadPixels does not convert to format {fmt:#x} / type {kind:#x} yet"
         )
     fb = ctx.framebuffer
-    channels = 1 if fmt == E.GL_DEPTH_COMPONENT else len(_COLOR_FORMATS[fmt])
+    channels = len(_COLOR_FORMATS[fmt]) if fmt in _COLOR_FORMATS else 1
     out = np.zeros((height, width, channels), GL_DTYPES[kind])
     # The part of the rectangle inside the window, in GL's bottom-up rows.
     x0, x1 = max(x, 0), min(x + width, fb.width)
@@ -231,7 +237,12 @@ def read_pixel_values(
     if x0 >= x1 or y0 >= y1:
         return out
     rows = slice(fb.height - y1, fb.height - y0)  # the same rows, top-down in storage
-    if fmt == E.GL_DEPTH_COMPONENT:
+    if fmt == E.GL_STENCIL_INDEX:
+        # Stencil indices as Mesa packs them (measured): cast to the type, for GL_BYTE the
+        # low 7 bits.
+        stencil = fb.stencil[rows, x0:x1][::-1, :, None]
+        values = (stencil & 0x7F if kind == E.GL_BYTE else stencil).astype(GL_DTYPES[kind])
+    elif fmt == E.GL_DEPTH_COMPONENT:
         values = _depth_to_type(fb.depth[rows, x0:x1][::-1, :, None], kind)
     else:
         values = _color_to_type(fb.color[rows, x0:x1][::-1][:, :, list(_COLOR_FORMATS[fmt])], kind)

@@ -11,6 +11,7 @@ of the API (TinyGL's op table is the model).
 
 from __future__ import annotations
 
+import ctypes
 import threading
 from collections.abc import Callable
 from threading import get_ident
@@ -277,13 +278,21 @@ def raise_pending_error(
     """PyOpenGL's check after a call: read the error flag and raise what it held, with
     what PyOpenGL's GLError carries for the call ``entry(*args)``: a command ctypes calls
     has its arguments as given in ``cArguments`` and its result; a Wrapper's has the
-    converted arguments in all three tuples (``c_args``, its arrays as C arrays; an output
+    converted arguments in all three tuples (``c_args``, its arrays as C arrays, but a
+    ctypes array as it was given: PyOpenGL's handler passes one on unconverted; an output
     array not given is ``output(*c_args)``, the one PyOpenGL makes) and the C function's
     result, None."""
     if ctx.error_flag and Settings.error_checking and not _calls.between_begin_and_end:
         code, ctx.error_flag = ctx.error_flag, E.GL_NO_ERROR
         if not signature.wrapped:
             raise GLError(code, result, args, entry)
+        c_args = (
+            tuple(
+                given if isinstance(given, ctypes.Array) else converted
+                for given, converted in zip(args, c_args, strict=False)
+            )
+            + c_args[len(args) :]
+        )
         py_args = c_args
         if output is not None and len(c_args) < signature.count:
             py_args, c_args = c_args + (_NOT_GIVEN,), c_args + (output(*c_args),)

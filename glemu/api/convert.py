@@ -74,6 +74,18 @@ def c_real(value: Any) -> float:
     return float(value)
 
 
+_INT_TO_FLOAT = 1.0 / 4294967295.0
+
+
+def parameter_floats(values: tuple, integer: bool, color: bool) -> tuple:
+    """The float values of a parameter given by glLightiv, glFogiv & co.: integer colors
+    map [-2^31, 2^31 - 1] onto [-1, 1] (Mesa's INT_TO_FLOAT), other integers convert as
+    they are."""
+    if integer and color:
+        return tuple((2.0 * int(v) + 1.0) * _INT_TO_FLOAT for v in values)
+    return tuple(float(int(v)) if integer else float(v) for v in values)
+
+
 def clamped01(value: float) -> float:
     """A GLclampf or GLclampd argument as Mesa keeps it: clamped to [0, 1] (NaN stays NaN,
     as Mesa's CLAMP keeps it)."""

@@ -29,12 +29,10 @@ from .command import (
     run_command,
     run_compiled_primitives,
 )
-from .convert import Signature, read_values
+from .convert import Signature, parameter_floats, read_values
 from .flush import copy_color_to_material, flush_current, tracked_terms
 from .ops import Command
 from .queries import round_half_away, scaled_to_int
-
-_INT_TO_FLOAT = 1.0 / 4294967295.0
 
 # glLight parameters: name -> (count, is a color)
 _LIGHT_PARAMETERS = {
@@ -72,14 +70,6 @@ _COLOR_MATERIAL_MODES = (
 )
 
 
-def _as_floats(values: tuple, integer: bool, color: bool) -> tuple:
-    """glLightiv & co.: integer colors map [-2^31, 2^31 - 1] onto [-1, 1] (Mesa's
-    INT_TO_FLOAT), other integers convert as they are."""
-    if integer and color:
-        return tuple((2.0 * int(v) + 1.0) * _INT_TO_FLOAT for v in values)
-    return tuple(float(int(v)) if integer else float(v) for v in values)
-
-
 # -- glLight -----------------------------------------------------------------------------
 
 
@@ -89,7 +79,7 @@ def _light_convert(vector: bool, integer: bool):
         # A vector parameter through glLightf or glLighti: Mesa passes (param, 0, 0, 0) on to
         # glLightfv or glLightiv (MESA_DEVIATIONS.md: scalar-light-vector-parameter).
         values = read_values(params, count) if vector else (params,) + (0,) * (count - 1)
-        return light, pname, _as_floats(values, integer, color)
+        return light, pname, parameter_floats(values, integer, color)
 
     return convert
 
@@ -251,7 +241,7 @@ def _material(name: str, vector: bool, integer: bool) -> Callable[..., None]:
         else:
             values = read_values(params, count) if vector else (params,)
             color = pname not in (E.GL_SHININESS, E.GL_COLOR_INDEXES)
-            values = _as_floats(values, integer, color)
+            values = parameter_floats(values, integer, color)
             if pname == E.GL_SHININESS and not 0.0 <= values[0] <= 128.0:
                 error = E.GL_INVALID_VALUE
         if error is not None:
@@ -385,7 +375,7 @@ def _light_model_convert(vector: bool, integer: bool):
     def convert(pname: int, params: Any) -> tuple:
         if pname == E.GL_LIGHT_MODEL_AMBIENT:  # glLightModelf too, as (param, 0, 0, 0)
             values = read_values(params, 4) if vector else (params, 0, 0, 0)
-            return pname, _as_floats(values, integer, True)
+            return pname, parameter_floats(values, integer, True)
         value = read_values(params, 1)[0] if vector else params
         return pname, (float(value),)
 

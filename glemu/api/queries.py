@@ -23,7 +23,8 @@ from .flush import flush_current
 
 _INT32 = np.dtype(np.int32)
 
-INT, ENUM, BOOL, FLOAT, NORMALIZED, MATRIX = "int", "enum", "bool", "float", "normalized", "matrix"
+INT, UINT, ENUM, BOOL = "int", "uint", "enum", "bool"
+FLOAT, NORMALIZED, MATRIX = "float", "normalized", "matrix"
 
 Getter = Callable[[Context], Any]
 
@@ -109,10 +110,24 @@ STATE: dict[int, tuple[Getter, str]] = {
     E.GL_BLEND_EQUATION: (lambda ctx: (ctx.color_buffer.blend_equation,), ENUM),
     E.GL_BLEND_COLOR: (lambda ctx: ctx.color_buffer.blend_color, NORMALIZED),
     E.GL_LOGIC_OP_MODE: (lambda ctx: (ctx.color_buffer.logic_op,), ENUM),
+    E.GL_FOG_MODE: (lambda ctx: (ctx.fog.mode,), ENUM),
+    E.GL_FOG_DENSITY: (lambda ctx: (ctx.fog.density,), FLOAT),
+    E.GL_FOG_START: (lambda ctx: (ctx.fog.start,), FLOAT),
+    E.GL_FOG_END: (lambda ctx: (ctx.fog.end,), FLOAT),
+    E.GL_FOG_INDEX: (lambda ctx: (ctx.fog.index,), FLOAT),
+    E.GL_FOG_COLOR: (lambda ctx: ctx.fog.color, NORMALIZED),
+    E.GL_FOG_COORD_SRC: (lambda ctx: (ctx.fog.coord_src,), ENUM),
     E.GL_STENCIL_CLEAR_VALUE: (lambda ctx: (ctx.stencil.clear_value,), INT),
-    # glIndexMask and glStencilMask are not built: the masks keep Mesa's initial values.
+    E.GL_STENCIL_FUNC: (lambda ctx: (ctx.stencil.func,), ENUM),
+    # Mesa reads the reference back clamped to the buffer's range, the masks as given.
+    E.GL_STENCIL_REF: (lambda ctx: (min(max(ctx.stencil.ref, 0), ctx.stencil_max),), INT),
+    E.GL_STENCIL_VALUE_MASK: (lambda ctx: (ctx.stencil.value_mask,), UINT),
+    E.GL_STENCIL_WRITEMASK: (lambda ctx: (ctx.stencil.write_mask,), UINT),
+    E.GL_STENCIL_FAIL: (lambda ctx: (ctx.stencil.fail,), ENUM),
+    E.GL_STENCIL_PASS_DEPTH_FAIL: (lambda ctx: (ctx.stencil.depth_fail,), ENUM),
+    E.GL_STENCIL_PASS_DEPTH_PASS: (lambda ctx: (ctx.stencil.depth_pass,), ENUM),
+    # glIndexMask is not built: the mask keeps Mesa's initial value.
     E.GL_INDEX_WRITEMASK: (_const(-1), INT),
-    E.GL_STENCIL_WRITEMASK: (_const(0xFF), INT),
     E.GL_LINE_WIDTH: (lambda ctx: (ctx.line.width,), FLOAT),
     E.GL_POINT_SIZE: (lambda ctx: (ctx.point.size,), FLOAT),
     # display lists
@@ -135,7 +150,7 @@ STATE: dict[int, tuple[Getter, str]] = {
     E.GL_BLUE_BITS: (_const(8), INT),
     E.GL_ALPHA_BITS: (_const(8), INT),
     E.GL_DEPTH_BITS: (lambda ctx: (24 if ctx.has_depth_buffer else 0,), INT),
-    E.GL_STENCIL_BITS: (_const(8), INT),
+    E.GL_STENCIL_BITS: (lambda ctx: (ctx.stencil_bits,), INT),
     E.GL_ACCUM_RED_BITS: (_const(0), INT),
     E.GL_ACCUM_GREEN_BITS: (_const(0), INT),
     E.GL_ACCUM_BLUE_BITS: (_const(0), INT),
@@ -221,6 +236,8 @@ def _as_integers(values: Any, kind: str) -> np.ndarray:
         converted = [round_half_away(float(v)) for v in values]
     elif kind == BOOL:
         converted = [_boolean_byte(v) for v in values]
+    elif kind == UINT:  # a GLuint beyond GLint's range reads as INT_MAX (Mesa's get.c)
+        converted = [min(int(v), 2147483647) for v in values]
     else:
         converted = [int(v) for v in values]
     return np.array(converted, np.int64).astype(np.int32)

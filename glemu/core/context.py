@@ -37,7 +37,8 @@ class Context:
     smooth-shaded lit triangles per pixel, as ``glShadeModel(GL_PHONG_WIN)`` does, so an
     unchanged program can be switched to it. ``threads`` sets the number of row bands the
     rasterizer splits the window into (the image does not depend on it).
-    ``depth_buffer=False`` makes a context without a depth buffer.
+    ``depth_buffer=False`` makes a context without a depth buffer, ``stencil_bits=0`` one
+    without a stencil buffer.
     """
 
     def __init__(
@@ -48,8 +49,11 @@ class Context:
         shading: str | None = None,
         threads: int | None = None,
         depth_buffer: bool = True,
+        stencil_bits: int = 8,
     ) -> None:
         width, height = int(width), int(height)
+        if stencil_bits not in (0, 8):
+            raise ValueError(f"stencil_bits is 0 or 8 (llvmpipe's S8), not {stencil_bits!r}")
         if not (1 <= width <= MAX_CONTEXT_SIZE and 1 <= height <= MAX_CONTEXT_SIZE):
             raise ValueError(
                 f"context size {width}x{height} is outside 1..{MAX_CONTEXT_SIZE} in each direction"
@@ -75,6 +79,10 @@ class Context:
         # Without a depth buffer (a GLUT window not asking for GLUT_DEPTH) the depth test
         # always passes and nothing is written (GL 2.1 section 4.1.5); GL_DEPTH_BITS is 0.
         self.has_depth_buffer = depth_buffer
+        # Likewise without a stencil buffer (GLUT_STENCIL not asked for): the stencil test
+        # passes and changes nothing (section 4.1.5); GL_STENCIL_BITS is 0.
+        self.stencil_bits = stencil_bits
+        self.stencil_max = (1 << stencil_bits) - 1
         self.error_flag = E.GL_NO_ERROR
         # What the pipeline derives from the state, kept by dirty bits (core/dirty.py).
         self.derived = Derived()
@@ -90,6 +98,7 @@ class Context:
         self.depth = S.DepthBufferState()
         self.color_buffer = S.ColorBufferState()
         self.stencil = S.StencilState()
+        self.fog = S.FogState()
         self.hints = S.HintState()
         self.list_state = S.ListState()
         self.pixel_store = S.PixelStoreState()

@@ -25,7 +25,7 @@ class Dirty(IntFlag):
     ENABLE = 1 << 4  # a capability (glEnable, glDisable): any group may read it
     DEPTH = 1 << 5  # the depth function, write mask and clear value
     COLOR = 1 << 6  # the color write mask and clear color
-    STENCIL = 1 << 7  # the stencil clear value
+    STENCIL = 1 << 7  # the stencil test, its ops and masks, the clear value
     POLYGON = 1 << 8  # culling, front face, polygon modes and offset, the polygon stipple
     LINE = 1 << 9  # line width and stipple
     POINT = 1 << 10  # point size
@@ -36,7 +36,8 @@ class Dirty(IntFlag):
     LIST = 1 << 15  # display lists: made, deleted, the list base
     CURRENT = 1 << 16  # current values set outside glBegin/glEnd by a command op
     FRAMEBUFFER = 1 << 17  # the buffers' contents (glClear; glFlush and glFinish draw)
-    ALL = (1 << 18) - 1
+    FOG = 1 << 18  # the fog's mode, parameters, color and coordinate source
+    ALL = (1 << 19) - 1
 
 
 MATRICES = Dirty.MODELVIEW | Dirty.PROJECTION
@@ -47,7 +48,9 @@ KEPT_WITH_BATCHES = MATRICES | Dirty.MATERIAL
 
 # The bits each derived value is computed from.
 LIGHTS_STATE = Dirty.LIGHTING | Dirty.ENABLE
-FRAGMENT_STATE = Dirty.DEPTH | Dirty.COLOR | Dirty.POLYGON | Dirty.ENABLE
+FRAGMENT_STATE = (
+    Dirty.DEPTH | Dirty.STENCIL | Dirty.COLOR | Dirty.POLYGON | Dirty.FOG | Dirty.ENABLE
+)
 
 
 class Derived:

@@ -170,9 +170,32 @@ class ColorBufferState:
 
 @dataclass
 class StencilState:
-    """GL_STENCIL_BUFFER_BIT (the clear value; stencil testing is not built yet)."""
+    """GL_STENCIL_BUFFER_BIT (the enable lives in Context.enabled). The reference, masks
+    and clear value are kept as given, as Mesa keeps them (GLint and GLuint); the test
+    and the writes use their low bits."""
 
+    func: int = E.GL_ALWAYS
+    ref: int = 0
+    value_mask: int = 0xFF  # Mesa's initial masks: the buffer's 8 bits
+    fail: int = E.GL_KEEP
+    depth_fail: int = E.GL_KEEP
+    depth_pass: int = E.GL_KEEP
+    write_mask: int = 0xFF
     clear_value: int = 0
+
+
+@dataclass
+class FogState:
+    """GL_FOG_BIT (the enable lives in Context.enabled). ``color`` is clamped to [0, 1]
+    as Mesa reads it back for an RGBA8 buffer."""
+
+    mode: int = E.GL_EXP
+    density: float = 1.0
+    start: float = 0.0
+    end: float = 1.0
+    index: float = 0.0
+    color: tuple = (0.0, 0.0, 0.0, 0.0)
+    coord_src: int = E.GL_FRAGMENT_DEPTH
 
 
 @dataclass

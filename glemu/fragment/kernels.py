@@ -38,6 +38,16 @@ from .stages import (
     EQ_SUBTRACT,
     F_SATURATE,
     F_SECOND_SOURCE,
+    FOG_COLOR,
+    FOG_EXP,
+    FOG_EXP2,
+    FOG_EXP2_DENSITY,
+    FOG_EXP_DENSITY,
+    FOG_LINEAR,
+    FOG_OFF,
+    FOG_OFFSET,
+    FOG_SCALE,
+    FOG_WIDTH,
     OP_ALPHA_FUNC,
     OP_ALPHA_REF,
     OP_BLEND_COLOR,
@@ -47,19 +57,38 @@ from .stages import (
     OP_LOGIC,
     OP_SRC_ALPHA,
     OP_SRC_RGB,
+    OP_STENCIL_DEPTH_FAIL,
+    OP_STENCIL_DEPTH_PASS,
+    OP_STENCIL_FAIL,
+    OP_STENCIL_FUNC,
+    OP_STENCIL_REF,
+    OP_STENCIL_VALUE_MASK,
+    OP_STENCIL_WRITE_MASK,
     OPS_WIDTH,
     PHONG_BATCH,
     ROW_PAD,
+    SOP_DECR,
+    SOP_DECR_WRAP,
+    SOP_INCR,
+    SOP_INCR_WRAP,
+    SOP_INVERT,
+    SOP_KEEP,
+    SOP_REPLACE,
+    SOP_ZERO,
     alive,
     all_alive,
     alpha_test,
     color_mask_bits,
     depth_test,
+    evaluate,
+    fog_factor,
+    fog_row,
     inverse_w,
     light_fragments,
     lit_alpha,
     load_fragment,
     row_colors,
+    stencil_depth_test,
     stipple_test,
     store_row,
 )
@@ -113,17 +142,21 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
     color_planes = 8 if key.color_sum else 4  # the secondary color's planes are added
     stippled_any = key.polygon_stipple
     alpha_on = key.alpha_test
+    stencil_on = key.stencil_test
     depth_on = key.depth_test
     blend_on = key.blend
     logic_on = key.logic_op
+    fog_mode = key.fog
+    fog_on = fog_mode != FOG_OFF
 
     def draw_rows(
         edges, bounds, planes, live, faces, stippled, material_rows,
-        stipple, depth_func, depth_write, kept, ops, lights, model, materials,
-        color, depth, row_start, row_stop,
+        stipple, depth_func, depth_write, kept, ops, fog, lights, model, materials,
+        color, depth, stencil, row_start, row_stop,
     ):  # fmt: skip
         width = color.shape[1]
         depth_flat = depth.reshape(-1)
+        stencil_flat = stencil.reshape(-1)
         color32 = color.view(np.uint32).reshape(-1)
         depths = np.empty(width + ROW_PAD, np.uint32)
         passed = np.empty(width + ROW_PAD, np.bool_)
@@ -136,6 +169,7 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
             at = np.empty(PHONG_BATCH, np.uint64)  # each gathered fragment's pixel
             rows = np.empty(PHONG_BATCH, np.int64)  # and its primitive's material row, face
             sides = np.empty(PHONG_BATCH, np.int64)
+            factors = np.empty(PHONG_BATCH, np.float32)  # and its fog factor
             gathered = np.int64(0)  # not Literal[int](0): light_fragments is typed for int64
         for t in range(edges.shape[0]):
             if not live[t]:
@@ -160,7 +194,12 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
                     else:
                         row_colors(planes, t, x_first, span, fy, rw, values, flat, color_planes)
                     alpha_test(values, passed, span, ops)
-                if depth_on:
+                if stencil_on:
+                    count = stencil_depth_test(
+                        planes, t, y, x_first, span, depth_on, depth_func, depth_write,
+                        depth_flat, stencil_flat, base, depths, passed, ops,
+                    )  # fmt: skip
+                elif depth_on:
                     count = depth_test(
                         planes, t, y, x_first, span, depth_func, depth_write,
                         depth_flat, base, depths, passed,
@@ -178,7 +217,7 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
                             light_fragments(
                                 points, lit, at, rows, sides, gathered,
                                 lights, model, materials, color32, kept32, ops,
-                                blend_on, logic_on,
+                                blend_on, logic_on, factors, fog_on, fog,
                             )  # fmt: skip
                             gathered = np.int64(0)
                         load_fragment(
@@ -186,15 +225,25 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
                         )
                         at[gathered] = base + np.uint64(i)
                         rows[gathered], sides[gathered] = material_rows[t], faces[t]
+                        if fog_on:
+                            p = planes.shape[1] - 1
+                            fx = np.float32(x_first + i)
+                            coordinate = evaluate(planes, t, p, fx, fy) * rw[i]
+                            factors[gathered] = fog_factor(coordinate, fog_mode, fog)
                         gathered += 1
                     continue
                 if not alpha_on:
                     row_colors(planes, t, x_first, span, fy, rw, values, flat, color_planes)
+                if fog_on:  # after the tests: it changes no alpha, which they read
+                    if flat:
+                        inverse_w(planes, t, x_first, span, fy, rw)
+                    fog_row(planes, t, x_first, span, fy, rw, values, fog_mode, fog)
                 store_row(color32, base, span, passed, values, kept32, ops, blend_on, logic_on)
         if phong:
             light_fragments(
                 points, lit, at, rows, sides, gathered,
                 lights, model, materials, color32, kept32, ops, blend_on, logic_on,
+                factors, fog_on, fog,
             )  # fmt: skip
 
     return nb.njit(cache=True, nogil=True, error_model="numpy")(name_variant(draw_rows, key))
@@ -223,8 +272,12 @@ class FragmentOps(NamedTuple):
     """A draw's alpha test, blending and logic op, each None where it is off."""
 
     alpha: tuple[int, float] | None = None  # the GL function and the reference
+    # the GL function, reference, value mask, the three ops and the write mask
+    stencil: tuple[int, int, int, int, int, int, int] | None = None
     blend: tuple[tuple, int, tuple] | None = None  # the four factors, equation, color
     logic_op: int | None = None  # GL_CLEAR .. GL_SET
+    # the mode, density, start, end and RGBA color (state.FogState's)
+    fog: tuple[int, float, float, float, tuple] | None = None
 
 
 NO_OPS = FragmentOps()
@@ -265,11 +318,48 @@ BLEND_EQUATION_CODES = {
 }
 
 
+STENCIL_OP_CODES = {  # the ops glStencilOp accepts, with stages._stencil_op's codes
+    E.GL_KEEP: SOP_KEEP,
+    E.GL_ZERO: SOP_ZERO,
+    E.GL_REPLACE: SOP_REPLACE,
+    E.GL_INCR: SOP_INCR,
+    E.GL_DECR: SOP_DECR,
+    E.GL_INVERT: SOP_INVERT,
+    E.GL_INCR_WRAP: SOP_INCR_WRAP,
+    E.GL_DECR_WRAP: SOP_DECR_WRAP,
+}
+
+
 def unorm8_of(value: float) -> int:
     """A [0, 1] float in 8 bits as llvmpipe converts its constants: rne(float32(c * 255)),
     saturated, NaN 0."""
     scaled = np.float32(np.float32(value) * np.float32(255.0))
     return int(np.rint(scaled)) if scaled > 0 else 0
+
+
+FOG_MODES = {E.GL_LINEAR: FOG_LINEAR, E.GL_EXP: FOG_EXP, E.GL_EXP2: FOG_EXP2}
+_LOG2_E = 1.4426950408889634  # 1 / ln 2 (M_LOG2E)
+_ONE_OVER_SQRT_LN2 = 1.2011224087864498
+
+
+def pack_fog(fog: tuple[int, float, float, float, tuple] | None) -> np.ndarray:
+    """The fog's uniforms (stages.FOG_*): Mesa's STATE_FOG_PARAMS_OPTIMIZED, in float32 as
+    its C computes them (LINEAR's -1 / (end - start), 1 when end equals start, and end times
+    minus that; the densities over ln 2 and over its square root), then the color."""
+    packed = np.zeros(FOG_WIDTH, np.float32)
+    if fog is None:
+        return packed
+    _, density, start, end, color = fog
+    start32, end32 = np.float32(start), np.float32(end)
+    with np.errstate(all="ignore"):  # infinite and NaN parameters give what C gives
+        scale = np.float32(1.0) if end32 == start32 else np.float32(-1.0) / (end32 - start32)
+        packed[FOG_SCALE] = scale
+        packed[FOG_OFFSET] = end32 * -scale
+        density32 = float(np.float32(density))  # a GLfloat times a double constant
+        packed[FOG_EXP_DENSITY] = density32 * _LOG2_E
+        packed[FOG_EXP2_DENSITY] = density32 * _ONE_OVER_SQRT_LN2
+    packed[FOG_COLOR : FOG_COLOR + 3] = np.asarray(color[:3], np.float32)
+    return packed
 
 
 def pack_ops(ops: FragmentOps) -> np.ndarray:
@@ -288,6 +378,15 @@ def pack_ops(ops: FragmentOps) -> np.ndarray:
         packed[OP_BLEND_COLOR : OP_BLEND_COLOR + 4] = [unorm8_of(c) for c in color]
     if ops.logic_op is not None:
         packed[OP_LOGIC] = ops.logic_op - E.GL_CLEAR
+    if ops.stencil is not None:
+        func, ref, value_mask, fail, depth_fail, depth_pass, write_mask = ops.stencil
+        packed[OP_STENCIL_FUNC] = func - E.GL_NEVER
+        packed[OP_STENCIL_REF] = min(max(ref, 0), 0xFF)  # the 8-bit buffer's range
+        packed[OP_STENCIL_VALUE_MASK] = value_mask & 0xFF
+        packed[OP_STENCIL_WRITE_MASK] = write_mask & 0xFF
+        packed[OP_STENCIL_FAIL] = STENCIL_OP_CODES[fail]
+        packed[OP_STENCIL_DEPTH_FAIL] = STENCIL_OP_CODES[depth_fail]
+        packed[OP_STENCIL_DEPTH_PASS] = STENCIL_OP_CODES[depth_pass]
     return packed
 
 
@@ -304,6 +403,7 @@ class Fragments:
         color_mask: tuple,
         color: np.ndarray,
         depth: np.ndarray,
+        stencil: np.ndarray,
         threads: int | None = None,
         stipple: np.ndarray | None = None,
         ops: FragmentOps = NO_OPS,
@@ -318,11 +418,15 @@ class Fragments:
         self.kept = color_mask_bits(color_mask)
         self.color = color
         self.depth = depth
+        self.stencil = stencil
         self.bands = max(1, threads or thread_count())
         self.alpha_test = ops.alpha is not None
+        self.stencil_test = ops.stencil is not None
         self.blend = ops.blend is not None and ops.logic_op is None  # the logic op wins
         self.logic_op = ops.logic_op is not None
         self.ops = pack_ops(ops)
+        self.fog_mode = FOG_OFF if ops.fog is None else FOG_MODES[ops.fog[0]]
+        self.fog = pack_fog(ops.fog)
 
     def run(self, prims, *, shading: int, colors: int = 1, phong: tuple | None = None) -> None:
         """Draw set-up primitives (``raster.SetUp``); ``phong`` is (lights, model,
@@ -333,8 +437,10 @@ class Fragments:
             polygon_stipple=bool(prims.stippled.any()),
             depth_test=self.depth_test,
             alpha_test=self.alpha_test,
+            stencil_test=self.stencil_test,
             blend=self.blend,
             logic_op=self.logic_op,
+            fog=self.fog_mode,
         )
         if shading == SHADE_PHONG:
             assert phong is not None, "per-pixel lighting needs its lights and materials"
@@ -356,11 +462,13 @@ class Fragments:
             self.depth_write,
             self.kept,
             self.ops,
+            self.fog,
             lights,
             model,
             materials,
             self.color,
             self.depth,
+            self.stencil,
             parts=self.bands,
             serial_below=0,
         )

@@ -21,5 +21,7 @@ class FragmentKey(NamedTuple):
     polygon_stipple: bool  # some primitive keeps only its stipple pattern's fragments
     depth_test: bool  # GL_DEPTH_TEST on, with a depth buffer
     alpha_test: bool = False  # GL_ALPHA_TEST on
+    stencil_test: bool = False  # GL_STENCIL_TEST on, with a stencil buffer
     blend: bool = False  # GL_BLEND on (and not the logic op)
     logic_op: bool = False  # GL_COLOR_LOGIC_OP on
+    fog: int = 0  # GL_FOG's mode when on (stages.FOG_*), FOG_OFF when off

@@ -87,6 +87,19 @@ def stipple_test(passed: np.ndarray, span: int, x_first: int, bits: np.uint32) -
 
 
 @nb.njit(cache=True, inline="always")
+def row_depths(planes, t, y, x_first, span, depths) -> None:
+    """depths[:span]: the row's fragments' z, linear in window space, clamped to [0, 1] and
+    taken to 24 bits (and on to the padding)."""
+    fy = np.float32(y)
+    # The plane's terms as locals, so the loop keeps them in registers and vectorizes.
+    z0, dzdx, dzdy = planes[t, PLANE_Z, 0], planes[t, PLANE_Z, 1], planes[t, PLANE_Z, 2]
+    for i in range(padded(span, depths)):
+        z = fma32(dzdy, fy, fma32(dzdx, np.float32(x_first + i), z0))
+        z = min(max(z, np.float32(0.0)), np.float32(1.0))
+        depths[i] = np.uint32(np.rint(np.float32(z * np.float32(DEPTH_MAX))))
+
+
+@nb.njit(cache=True, inline="always")
 def depth_test(
     planes: np.ndarray,
     t: int,
@@ -100,16 +113,10 @@ def depth_test(
     depths: np.ndarray,
     passed: np.ndarray,
 ) -> int:
-    """The depth test of a row's fragments: z linear in window space, clamped to [0, 1]
-    and taken to 24 bits, against the stored depth by the function's bits; the depth
-    stored back is the old one where the fragment fails or writes are off. How many pass."""
-    fy = np.float32(y)
-    # The plane's terms as locals, so the loop keeps them in registers and vectorizes.
-    z0, dzdx, dzdy = planes[t, PLANE_Z, 0], planes[t, PLANE_Z, 1], planes[t, PLANE_Z, 2]
-    for i in range(padded(span, depths)):
-        z = fma32(dzdy, fy, fma32(dzdx, np.float32(x_first + i), z0))
-        z = min(max(z, np.float32(0.0)), np.float32(1.0))
-        depths[i] = np.uint32(np.rint(np.float32(z * np.float32(DEPTH_MAX))))
+    """The depth test of a row's fragments: their z (``row_depths``) against the stored
+    depth by the function's bits; the depth stored back is the old one where the fragment
+    fails or writes are off. How many pass."""
+    row_depths(planes, t, y, x_first, span, depths)
     func = np.uint32(depth_func)
     count = 0
     for i in range(span):
@@ -118,6 +125,67 @@ def depth_test(
         order = np.uint32(z >= stored) + np.uint32(z > stored)  # 0 less, 1 equal, 2 greater
         keep = passed[i] & ((func >> order) & 1 != 0)
         depth_flat[at] = z if keep and depth_write else stored
+        passed[i] = keep
+        count += keep
+    return count
+
+
+@nb.njit(cache=True, inline="always")
+def _stencil_op(op: np.int64, value: np.int64, ref: np.int64) -> np.int64:
+    """A stencil op (STENCIL_OP_CODES) on an 8-bit stored value: INCR and DECR saturate,
+    the _WRAP forms wrap."""
+    result = value  # GL_KEEP
+    result = 0 if op == SOP_ZERO else result
+    result = ref if op == SOP_REPLACE else result
+    result = min(value + 1, 255) if op == SOP_INCR else result
+    result = max(value - 1, 0) if op == SOP_DECR else result
+    result = ~value & 0xFF if op == SOP_INVERT else result
+    result = (value + 1) & 0xFF if op == SOP_INCR_WRAP else result
+    result = (value - 1) & 0xFF if op == SOP_DECR_WRAP else result
+    return result
+
+
+@nb.njit(cache=True, inline="always")
+def stencil_depth_test(
+    planes, t, y, x_first, span, depth_on, depth_func, depth_write, depth_flat,
+    stencil_flat, base, depths, passed, ops,
+) -> int:  # fmt: skip
+    """The stencil test and, after it, the depth test (``depth_on``) of a row's fragments,
+    together because the stencil op a fragment applies depends on both: the reference
+    against the stored value, each masked, by the function's bits; then the op for a
+    stencil failure, a depth failure or a pass, written through the write mask. Dead
+    fragments change nothing. How many pass both."""
+    if depth_on:
+        row_depths(planes, t, y, x_first, span, depths)
+    func, mask = np.uint32(ops[OP_STENCIL_FUNC]), ops[OP_STENCIL_VALUE_MASK]
+    ref, write = ops[OP_STENCIL_REF], ops[OP_STENCIL_WRITE_MASK]
+    fail, depth_fail, depth_pass = (
+        ops[OP_STENCIL_FAIL],
+        ops[OP_STENCIL_DEPTH_FAIL],
+        ops[OP_STENCIL_DEPTH_PASS],
+    )
+    masked_ref = ref & mask
+    zfunc = np.uint32(depth_func)
+    count = 0
+    for i in range(span):
+        at = base + np.uint64(i)
+        value = np.int64(stencil_flat[at])
+        masked = value & mask
+        order = np.uint32(masked_ref >= masked) + np.uint32(masked_ref > masked)
+        stencil_passes = (func >> order) & 1 != 0
+        depth_passes = True
+        if depth_on:
+            z, stored = depths[i], depth_flat[at]
+            z_order = np.uint32(z >= stored) + np.uint32(z > stored)
+            depth_passes = (zfunc >> z_order) & 1 != 0
+        op = depth_pass if depth_passes else depth_fail
+        op = op if stencil_passes else fail
+        new = (value & ~write) | (_stencil_op(op, value, ref) & write)
+        alive = passed[i]
+        stencil_flat[at] = np.uint8(new if alive else value)
+        keep = alive & stencil_passes & depth_passes
+        if depth_on:
+            depth_flat[at] = z if keep and depth_write else stored
         passed[i] = keep
         count += keep
     return count
@@ -177,6 +245,46 @@ def row_colors(planes, t, x_first, span, fy, rw, values, flat, color_planes) -> 
             )
 
 
+# Fog (GL 2.1 section 3.10), as Mesa's fixed-function shader computes it: the factor per
+# fragment from the perspective-correct fog coordinate, by the mode's formula with
+# ``prog_statevars.c: STATE_FOG_PARAMS_OPTIMIZED``'s constants (Fragments), saturated; then
+# the color's RGB moved toward the fog color, alpha untouched.
+FOG_OFF, FOG_LINEAR, FOG_EXP, FOG_EXP2 = 0, 1, 2, 3
+FOG_SCALE, FOG_OFFSET, FOG_EXP_DENSITY, FOG_EXP2_DENSITY, FOG_COLOR = 0, 1, 2, 3, 4
+FOG_WIDTH = 7
+
+
+@nb.njit(cache=True, inline="always")
+def fog_factor(coordinate: np.float32, mode: int, fog: np.ndarray) -> np.float32:
+    """The fraction of the fragment's own color left: 1 near, toward 0 far."""
+    if mode == FOG_LINEAR:
+        f = coordinate * fog[FOG_SCALE] + fog[FOG_OFFSET]
+    elif mode == FOG_EXP:
+        f = np.exp2(-(fog[FOG_EXP_DENSITY] * coordinate))
+    else:
+        scaled = fog[FOG_EXP2_DENSITY] * coordinate
+        f = np.exp2(-(scaled * scaled))
+    return min(max(f, np.float32(0.0)), np.float32(1.0))
+
+
+@nb.njit(cache=True, inline="always")
+def fogged(c: np.float32, f: np.float32, fog_color: np.float32) -> np.float32:
+    """One channel moved toward the fog's: fog_color (1 - f) + c f."""
+    return fog_color * (np.float32(1.0) - f) + c * f
+
+
+@nb.njit(cache=True, inline="always")
+def fog_row(planes, t, x_first, span, fy, rw, values, mode, fog) -> None:
+    """Fog the row's colors, values[0:3, :span], by the last plane, the fog coordinate."""
+    p = planes.shape[1] - 1
+    a0, dadx, dady = planes[t, p, 0], planes[t, p, 1], planes[t, p, 2]
+    for i in range(span):
+        coordinate = fma32(dady, fy, fma32(dadx, np.float32(x_first + i), a0)) * rw[i]
+        f = fog_factor(coordinate, mode, fog)
+        for c in range(3):
+            values[c, i] = fogged(values[c, i], f, fog[FOG_COLOR + c])
+
+
 @nb.njit(cache=True, inline="always")
 def store_color(
     color32: np.ndarray,
@@ -232,14 +340,21 @@ def store_row(
         )  # fmt: skip
 
 
-# The uniforms of the alpha test, blending and the logic op, in one int64 array (Fragments):
-# the alpha function's bits (as the depth function's) and its reference in 8 bits; the
-# four blend factors (BLEND_FACTOR_CODES), the equation (BLEND_EQUATION_CODES); the blend
-# color in 8 bits; the logic op (its enum - GL_CLEAR: the op's truth table).
+# The uniforms of the alpha test, the stencil test, blending and the logic op, in one
+# int64 array (Fragments): the alpha function's bits (as the depth function's) and its
+# reference in 8 bits; the four blend factors (BLEND_FACTOR_CODES), the equation
+# (BLEND_EQUATION_CODES); the blend color in 8 bits; the logic op (its enum - GL_CLEAR:
+# the op's truth table).
 OP_ALPHA_FUNC, OP_ALPHA_REF = 0, 1
 OP_SRC_RGB, OP_DST_RGB, OP_SRC_ALPHA, OP_DST_ALPHA, OP_EQUATION = 2, 3, 4, 5, 6
 OP_BLEND_COLOR, OP_LOGIC = 7, 11
-OPS_WIDTH = 12
+# The stencil test's: its function's bits, the reference clamped to the buffer's range,
+# the value and write masks' low 8 bits, the three ops (STENCIL_OP_CODES).
+OP_STENCIL_FUNC, OP_STENCIL_REF, OP_STENCIL_VALUE_MASK, OP_STENCIL_WRITE_MASK = 12, 13, 14, 15
+OP_STENCIL_FAIL, OP_STENCIL_DEPTH_FAIL, OP_STENCIL_DEPTH_PASS = 16, 17, 18
+OPS_WIDTH = 19
+SOP_KEEP, SOP_ZERO, SOP_REPLACE, SOP_INCR, SOP_DECR = 0, 1, 2, 3, 4
+SOP_INVERT, SOP_INCR_WRAP, SOP_DECR_WRAP = 5, 6, 7
 
 # Factor codes: pairs of a value (even) and 255 minus it (odd), the value by code >> 1:
 # 0, the source's channel, the destination's, the source alpha, the destination alpha,
@@ -386,11 +501,11 @@ def lit_alpha(planes, t, x_first, span, fy, rw, face, material, model, values) -
 @nb.njit(cache=True, inline="always")
 def light_fragments(
     points, lit, at, rows, sides, count, lights, model, materials, color32, kept, ops,
-    blend_on, logic_on,
+    blend_on, logic_on, factors, fog_on, fog,
 ) -> None:  # fmt: skip
     """Light the ``count`` gathered fragments, each with its primitive's material row and
     face, and write them (``store_color``): primary plus secondary, each clamped, in
-    float32."""
+    float32, fogged by their ``factors`` (``fog_on``)."""
     load_terms(points, count, materials, rows, sides, model)
     shade_points(points, count, lights, model, lit)
     zero, one = 0.0, 1.0
@@ -401,6 +516,14 @@ def light_fragments(
             np.float32(min(max(lit[2, k], zero), one)) + np.float32(min(max(lit[6, k], zero), one)),
             np.float32(min(max(lit[3, k], zero), one)) + np.float32(min(max(lit[7, k], zero), one)),
         )
+        if fog_on:
+            f = factors[k]
+            rgba = (
+                fogged(rgba[0], f, fog[FOG_COLOR]),
+                fogged(rgba[1], f, fog[FOG_COLOR + 1]),
+                fogged(rgba[2], f, fog[FOG_COLOR + 2]),
+                rgba[3],
+            )
         store_color(
             color32, np.uint64(at[k]), True, rgba[0], rgba[1], rgba[2], rgba[3], kept, ops,
             blend_on, logic_on,

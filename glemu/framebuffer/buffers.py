@@ -63,5 +63,10 @@ class Framebuffer:
     def clear_depth(self, value: int, box: tuple | None = None) -> None:
         self.depth[self.region(box)] = value
 
-    def clear_stencil(self, value: int, box: tuple | None = None) -> None:
-        self.stencil[self.region(box)] = value & 0xFF
+    def clear_stencil(self, value: int, write_mask: int, box: tuple | None = None) -> None:
+        """Fill the stencil buffer (within ``box``) with ``value``'s low 8 bits in the
+        bits ``write_mask`` lets a write change."""
+        kept = write_mask & 0xFF
+        region = self.stencil[self.region(box)]
+        region &= np.uint8(~kept & 0xFF)
+        region |= np.uint8(value & kept)

@@ -24,12 +24,13 @@ def draw_points(ctx: Context, vertices: Vertices) -> None:
         return
     raster_lines.rasterize_points(
         window_coordinates(ctx, shaded.clip),
-        shaded.attributes[:, : 4 * shaded.colors],
+        shaded.front_values(),
         kept,
         fragments(ctx),
         size=ctx.point.size,
         clip_rect=framebuffer_rect(ctx),
         colors=shaded.colors,
+        fog=shaded.fog,
     )
 
 
@@ -38,9 +39,8 @@ def draw_lines(ctx: Context, mode: int, vertices: Vertices) -> None:
     segments = lines(mode, len(vertices))
     if len(segments) == 0:
         return
-    width = 4 * shaded.colors  # lines always show their front colors
-    clipped, segments, source = clip_lines(
-        np.concatenate([shaded.clip, shaded.attributes[:, :width]], axis=1),
+    clipped, segments, source = clip_lines(  # lines always show their front colors
+        np.concatenate([shaded.clip, shaded.front_values()], axis=1),
         segments,
         clip_planes(ctx),
     )
@@ -64,4 +64,5 @@ def draw_lines(ctx: Context, mode: int, vertices: Vertices) -> None:
         flat=shaded.shading == SHADE_FLAT,
         clip_rect=framebuffer_rect(ctx),
         colors=shaded.colors,
+        fog=shaded.fog,
     )

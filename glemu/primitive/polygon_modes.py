@@ -91,10 +91,12 @@ def draw_polygons(
     two_sided: bool,
     triangle_rect: tuple[int, int, int, int],
     line_rect: tuple[int, int, int, int],
+    fog: bool = False,
 ) -> None:
     """Draw clipped triangles (rows v0, v1, v2, provoking; ``flags`` from the clipper) by
     the stages above. ``window`` (n, 4) is x, y (down), z, 1/w; ``attributes`` the colors
-    (``colors`` RGBA per face, the back face's after the front's when ``two_sided``)."""
+    (``colors`` RGBA per face, the back face's after the front's when ``two_sided``), then
+    with ``fog`` the fog coordinate (each vertex its own, flat or not)."""
     det, corners = _facing(window, tris)
     front = (det < 0.0) == modes.front_ccw  # counter-clockwise in GL's frame
     keep = (det != 0.0) & ~np.where(front, modes.cull_front, modes.cull_back)
@@ -112,7 +114,10 @@ def draw_polygons(
     if two_sided:
         back = ~front[:, None, None]
         values = np.where(back, values[:, :, width : 2 * width], values[:, :, :width])
-    values = values[:, :, :width].reshape(3 * m, width)
+    values = values[:, :, :width]
+    if fog:
+        values = np.concatenate([values, attributes[tris[:, :3]][:, :, -1:]], axis=2)
+    values = values.reshape(3 * m, values.shape[2])
 
     # llvmpipe offsets a filled polygon when any of the three enables is on (measured:
     # conformance/MESA_DEVIATIONS.md, offset-without-fill-enable); lines and points by theirs.
@@ -173,6 +178,7 @@ def draw_polygons(
             clip_rect=triangle_rect,
             colors=colors,
             stippled=modes.polygon_stipple,
+            fog=fog,
         )
         parts.append((tri_setup, keys["tri"]))
     if len(line_rows):
@@ -183,6 +189,7 @@ def draw_polygons(
             width=modes.line_width,
             flat=flat,
             clip_rect=line_rect,
+            fog=fog,
         )
         parts.append((line_setup, keys["line"]))
     if len(t_point):
@@ -192,6 +199,7 @@ def draw_polygons(
             base[t_point] + i_point,
             size=modes.point_size,
             clip_rect=line_rect,
+            fog=fog,
         )
         parts.append((point_setup, keys["point"]))
     if not parts:

@@ -71,6 +71,7 @@ def _fragments(ctx: Context) -> Fragments:
         color_mask=ctx.color_buffer.color_mask,
         color=fb.color,
         depth=fb.depth,
+        stencil=fb.stencil,
         threads=ctx.threads,
         stipple=ctx.polygon_stipple.pattern,
         ops=_fragment_ops(ctx),
@@ -78,13 +79,23 @@ def _fragments(ctx: Context) -> Fragments:
 
 
 def _fragment_ops(ctx: Context) -> FragmentOps:
-    state, on = ctx.color_buffer, ctx.enabled
+    state, st, on = ctx.color_buffer, ctx.stencil, ctx.enabled
     return FragmentOps(
         alpha=(state.alpha_func, state.alpha_ref) if on[E.GL_ALPHA_TEST] else None,
+        stencil=(
+            (st.func, st.ref, st.value_mask, st.fail, st.depth_fail, st.depth_pass, st.write_mask)
+            if on[E.GL_STENCIL_TEST] and ctx.stencil_bits
+            else None
+        ),
         blend=(
             (state.blend_func, state.blend_equation, state.blend_color) if on[E.GL_BLEND] else None
         ),
         logic_op=state.logic_op if on[E.GL_COLOR_LOGIC_OP] else None,
+        fog=(
+            (ctx.fog.mode, ctx.fog.density, ctx.fog.start, ctx.fog.end, ctx.fog.color)
+            if on[E.GL_FOG]
+            else None
+        ),
     )
 
 

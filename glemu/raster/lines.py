@@ -69,6 +69,7 @@ def _setup_lines(
     lines: np.ndarray,
     fixed_width: int,
     flat: bool,
+    smooth_from: int,
     clip_rect: np.ndarray,
     edges: np.ndarray,
     bounds: np.ndarray,
@@ -78,7 +79,9 @@ def _setup_lines(
     stop: int,
 ) -> None:
     """Lines [start, stop), each (v1, v2, provoking): edges (m, 4, 3), bounds (m, 4),
-    planes (m, 2 + k, 3) and live (m), as ``raster._setup`` makes them for triangles."""
+    planes (m, 2 + k, 3) and live (m), as ``raster._setup`` makes them for triangles;
+    ``flat`` makes the attributes before column ``smooth_from`` (the colors, not the fog
+    coordinate) the provoking vertex's."""
     k = attributes.shape[1]
     half = _HALF
     zero = np.float32(0.0)
@@ -238,7 +241,7 @@ def _setup_lines(
                 v1, v2 = window[i1, WINV_W], window[i2, WINV_W]
             elif p == 1:
                 v1, v2 = window[i1, WZ], window[i2, WZ]
-            elif flat:
+            elif flat and p - 2 < smooth_from:
                 v1 = v2 = attributes[provoking, p - 2]
             else:
                 v1 = attributes[i1, p - 2] * window[i1, WINV_W]
@@ -330,12 +333,14 @@ def setup_lines(
     width: float,
     flat: bool,
     clip_rect: tuple[int, int, int, int],
+    fog: bool = False,
 ) -> SetUp:
     """Set up ``lines`` (m, 3: v1, v2, provoking).
 
     ``window`` (n, 4) holds x, y (down), z in [0, 1] and 1/w per vertex; ``attributes``
-    (n, k) the RGBA colors (primary, then secondary); ``width`` is GL_LINE_WIDTH as set;
-    ``clip_rect`` the inclusive pixel columns and rows (x0, y0, x1, y1) that may be written.
+    (n, k) the RGBA colors (primary, then secondary), then with ``fog`` the fog coordinate;
+    ``width`` is GL_LINE_WIDTH as set; ``clip_rect`` the inclusive pixel columns and rows
+    (x0, y0, x1, y1) that may be written.
     """
     m = len(lines)
     prims = SetUp.empty(m, 4, 2 + attributes.shape[1])
@@ -349,6 +354,7 @@ def setup_lines(
         np.ascontiguousarray(lines, np.int64),
         line_fixed_width(width),
         flat,
+        attributes.shape[1] - 1 if fog else attributes.shape[1],
         np.asarray(clip_rect, np.int64),
         prims.edges,
         prims.bounds,
@@ -365,9 +371,11 @@ def setup_points(
     *,
     size: float,
     clip_rect: tuple[int, int, int, int],
+    fog: bool = False,
 ) -> SetUp:
-    """Set up ``points`` (m vertex indices) as squares, with no edges and constant values;
-    ``size`` is GL_POINT_SIZE as set, the other arguments are those of ``setup_lines``."""
+    """Set up ``points`` (m vertex indices) as squares, with no edges and constant values
+    (the fog coordinate too: a point has one); ``size`` is GL_POINT_SIZE as set, the other
+    arguments are those of ``setup_lines``."""
     m = len(points)
     prims = SetUp.empty(m, 0, 2 + attributes.shape[1])
     if m == 0:

@@ -114,6 +114,7 @@ def _setup(
     two_sided: bool,
     per_face: bool,
     face_width: int,
+    fog: bool,
     clip_rect: np.ndarray,
     offset_units: float,
     offset_scale: float,
@@ -130,7 +131,8 @@ def _setup(
     (m, 2 + face_width, 3) for 1/w, z and each attribute (times 1/w unless flat); faces (m)
     0 front, 1 back (always 0 unless ``two_sided``); live (m) whether to draw.
     ``attributes`` holds ``face_width`` columns, or with ``per_face`` that many for each
-    face, the back face's after the front's. A polygon offset (``offset_units`` already in
+    face, the back face's after the front's, then with ``fog`` the fog coordinate, always
+    interpolated (plane 2 + face_width). A polygon offset (``offset_units`` already in
     depth units) moves the vertices' depths as llvmpipe's setup does."""
     half = np.float32(0.5)
     for t in range(start, stop):
@@ -218,9 +220,9 @@ def _setup(
         _plane(z0, z1, z2, x0c, y0c, dx01o, dy01o, dx20o, dy20o, planes[t, 1])
         offset = face_width * faces[t] if per_face else 0
         provoking = triangles[t, 3]
-        for a in range(face_width):
-            column = offset + a
-            if flat:
+        for a in range(face_width + fog):
+            column = offset + a if a < face_width else attributes.shape[1] - 1
+            if flat and a < face_width:
                 planes[t, 2 + a, 0] = np.float32(attributes[provoking, column])
                 planes[t, 2 + a, 1] = 0.0
                 planes[t, 2 + a, 2] = 0.0
@@ -314,6 +316,7 @@ def setup_triangles(
     colors: int = 1,
     offset: tuple[float, float] = (0.0, 0.0),
     stippled: bool = False,
+    fog: bool = False,
 ) -> SetUp:
     """Set up ``triangles`` (m, 4: v0, v1, v2, provoking).
 
@@ -322,11 +325,12 @@ def setup_triangles(
     ``two_sided``), or with SHADE_PHONG the PHONG_WIDTH values. ``clip_rect`` is the
     inclusive pixel columns and rows (x0, y0, x1, y1) that may be written; ``offset`` the
     polygon offset (units in depth units, factor) llvmpipe's setup applies; ``stippled``
-    whether the polygon stipple applies.
+    whether the polygon stipple applies; ``fog`` whether the fog coordinate follows the
+    attributes.
     """
     m = len(triangles)
     face_width = PHONG_WIDTH if shading == SHADE_PHONG else 4 * colors
-    prims = SetUp.empty(m, 3, 2 + face_width)
+    prims = SetUp.empty(m, 3, 2 + face_width + fog)
     prims.stippled[:] = stippled
     if m == 0:
         return prims
@@ -342,6 +346,7 @@ def setup_triangles(
         two_sided,
         two_sided and shading != SHADE_PHONG,
         face_width,
+        fog,
         np.asarray(clip_rect, np.int64),
         np.float32(offset[0]),
         np.float32(offset[1]),

@@ -4,6 +4,7 @@ pixel."""
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 from itertools import accumulate
 
@@ -24,11 +25,19 @@ class Shaded:
     """The vertex stage's output: clip positions and the values the rasterizer takes."""
 
     clip: np.ndarray  # (n, 4), float32 values
-    attributes: np.ndarray  # (n, 4 * colors per face [* 2 faces]), or (n, PHONG_WIDTH)
+    # (n, 4 * colors per face [* 2 faces]), or (n, PHONG_WIDTH); then with ``fog`` the fog
+    # coordinate, which is never flat-shaded and the same for both faces
+    attributes: np.ndarray
     shading: int  # fragment.key.SHADE_*
     colors: int = 1  # RGBA colors per face: 2 with a separate specular color
     two_sided: bool = False
     phong: tuple | None = None  # (lights, model, materials (k, 2, 17), each vertex's row)
+    fog: bool = False
+
+    def front_values(self) -> np.ndarray:
+        """What lines and points take: the front colors, then the fog coordinate."""
+        front = self.attributes[:, : 4 * self.colors]
+        return np.concatenate([front, self.attributes[:, -1:]], axis=1) if self.fog else front
 
 
 def _shade_model(ctx: Context) -> int:
@@ -69,12 +78,16 @@ def vertex_stage(
     combined = [_combined(projection, modelview) for _, modelview in modelviews]
     clip = M.transform_spans(combined, counts, positions)
     shading = _shade_model(ctx)
-    if not ctx.enabled[E.GL_LIGHTING]:
-        return Shaded(clip, np.clip(vertices.color, 0.0, 1.0), shading)
+    lit = ctx.enabled[E.GL_LIGHTING]
+    fogged = ctx.enabled[E.GL_FOG]
+    if lit or fogged:
+        eye32 = M.transform_spans([m for _, m in modelviews], counts, positions)
+    fog = _fog_coordinates(ctx, eye32) if fogged else None
+    if not lit:
+        return _with_fog(Shaded(clip, np.clip(vertices.color, 0.0, 1.0), shading), fog)
 
     lighting = ctx.lighting
-    # float64, as the lighting kernel takes them
-    eye = M.transform_spans([m for _, m in modelviews], counts, positions).astype(np.float64)
+    eye = eye32.astype(np.float64)  # as the lighting kernel takes them
     normals = _eye_normals(ctx, vertices.normal, ranges)
     lights = ctx.derived.get("packed lights", LIGHTS_STATE, lambda: _packed_lights(ctx))
     separate = lighting.color_control == E.GL_SEPARATE_SPECULAR_COLOR
@@ -110,17 +123,36 @@ def vertex_stage(
     assert len(colors) in (1, len(positions)), "a color per vertex, or one for all"
     if shading == SHADE_PHONG and per_pixel_allowed:
         attributes = raster.phong_attributes(eye, normals, colors)
-        return Shaded(
+        shaded = Shaded(
             clip,
             attributes,
             shading,
             two_sided=lighting.two_side,
             phong=(lights, model, table, rows),
         )
+        return _with_fog(shaded, fog)
     if shading == SHADE_PHONG:
         shading = SHADE_INTERPOLATED  # lines and points are lit per vertex
-    lit = L.light_vertices(eye, normals, colors, table, rows, lights, model)
-    return Shaded(clip, lit, shading, colors=2 if separate else 1, two_sided=lighting.two_side)
+    lit_colors = L.light_vertices(eye, normals, colors, table, rows, lights, model)
+    shaded = Shaded(
+        clip, lit_colors, shading, colors=2 if separate else 1, two_sided=lighting.two_side
+    )
+    return _with_fog(shaded, fog)
+
+
+def _fog_coordinates(ctx: Context, eye: np.ndarray) -> np.ndarray:
+    """(n, 1): each vertex's fog coordinate, as Mesa's fixed-function vertex program makes
+    it for GL_FRAGMENT_DEPTH: the eye-space distance to the plane z = 0, |z_eye|
+    (``ffvertex_prog.c: build_fog``, the default GL_EYE_PLANE_ABSOLUTE_NV)."""
+    return np.abs(eye[:, 2:3]).astype(np.float64)
+
+
+def _with_fog(shaded: Shaded, fog: np.ndarray | None) -> Shaded:
+    """``shaded`` with the fog coordinate after its attributes (unchanged without fog)."""
+    if fog is None:
+        return shaded
+    attributes = np.concatenate([shaded.attributes, fog], axis=1)
+    return dataclasses.replace(shaded, attributes=attributes, fog=True)
 
 
 # What a draw computes again from the same state, kept for the next draws (a program that

@@ -13,6 +13,7 @@ cycle with more than one way round (a list calling itself twice runs 2^64 times)
 
 from __future__ import annotations
 
+import itertools
 import random
 from collections.abc import Callable
 
@@ -20,6 +21,7 @@ from glemu.api import fragment_ops
 from glemu.api.arrays import _INTERLEAVED
 from glemu.core import enums as E
 from glemu.core import state as S
+from glemu.fragment.kernels import STENCIL_OP_CODES
 
 from .runner import (
     ARRAY_BYTES,
@@ -56,6 +58,7 @@ BAD_ENUMS: list[int] = [
     *_enums("GL_FLOAT", "GL_RGBA", "GL_COMPILE", "GL_MODELVIEW", "GL_LINE", "GL_SMOOTH"),
 ]
 PNAMES = _by_value(QUERIED_PNAMES)
+GETTERS = ("glGetBooleanv", "glGetIntegerv", "glGetFloatv", "glGetDoublev")
 CAPS = _by_value(CAPABILITIES)
 CLIENT_ARRAYS = _enums(
     "GL_VERTEX_ARRAY",
@@ -124,6 +127,13 @@ COMPARISONS = _enums(
 FRACTIONS = (0.0, 0.25, 0.5, 100.5 / 255, 1.0, -1.0, 2.0)
 BLEND_FACTORS = _by_value(sorted(fragment_ops.BLEND_FACTORS)) + _enums("GL_SRC1_ALPHA", "GL_ADD")
 BLEND_EQUATIONS = _by_value(sorted(fragment_ops.BLEND_EQUATIONS)) + _enums("GL_ONE")
+FOG_PNAMES = _enums(
+    "GL_FOG_MODE", "GL_FOG_DENSITY", "GL_FOG_START", "GL_FOG_END", "GL_FOG_INDEX",
+    "GL_FOG_COLOR", "GL_FOG_COORD_SRC", "GL_FOG",
+)  # fmt: skip
+FOG_ENUMS = _enums("GL_LINEAR", "GL_EXP", "GL_EXP2", "GL_FOG_COORD", "GL_FRAGMENT_DEPTH", "GL_ADD")
+STENCIL_OPS = _by_value(sorted(STENCIL_OP_CODES)) + _enums("GL_ADD")
+STENCIL_VALUES = (0, 1, 0x0F, 0x5A, 0xFF, 0x1FF, 300, 0xFFFFFFFF)
 LOGIC_OPS = _by_value(list(range(E.GL_CLEAR, E.GL_SET + 1))) + _enums("GL_ZERO")
 PIXEL_STORE = _by_value(sorted(S.PixelStoreState().values))
 READ_FORMATS = _enums(
@@ -285,6 +295,11 @@ class Generator:
 
     def __init__(self, rng: random.Random) -> None:
         self.rng = rng
+        # The state queries walk every (getter, pname) pair in a shuffled order, over and
+        # over, so that a campaign reads each state value through each getter.
+        pairs = [(getter, pname) for getter in GETTERS for pname in PNAMES]
+        rng.shuffle(pairs)
+        self._state_queries = itertools.cycle(pairs)
         self._makers: list[tuple[float, Callable[[], list[Call]]]] = [
             (10, self.query),
             (6, self.capability),
@@ -334,10 +349,10 @@ class Generator:
     def query(self) -> list[Call]:
         r = self.rng.random()
         if r < 0.6:
-            getter = self.rng.choice(
-                ("glGetBooleanv", "glGetIntegerv", "glGetFloatv", "glGetDoublev")
-            )
-            return [(getter, (self.pick(PNAMES, p_bad=0.08),))]
+            getter, pname = next(self._state_queries)
+            if self.rng.random() < 0.08:
+                pname = self.rng.choice(BAD_ENUMS)
+            return [(getter, (pname,))]
         if r < 0.7:
             return [("glIsEnabled", (self.pick(CAPS),))]
         if r < 0.82:
@@ -584,7 +599,7 @@ class Generator:
 
     def raster_state(self) -> list[Call]:
         rng = self.rng
-        kind = rng.randrange(11)
+        kind = rng.randrange(15)
         if kind == 0:
             return [
                 (
@@ -656,7 +671,7 @@ class Generator:
 
     def framebuffer(self) -> list[Call]:
         rng = self.rng
-        kind = rng.randrange(11)
+        kind = rng.randrange(15)
         if kind == 0:
             return [
                 ("glClearColor", tuple(rng.choice((0.0, 0.5, 1.0, -1.0, 2.0)) for _ in range(4)))
@@ -695,7 +710,42 @@ class Generator:
             return [("glBlendColor", tuple(rng.choice(FRACTIONS) for _ in range(4)))]
         if kind == 9:
             return [("glLogicOp", (self.pick(LOGIC_OPS),))]
+        if kind == 10:
+            return [
+                (
+                    "glStencilFunc",
+                    (
+                        self.pick(COMPARISONS),
+                        rng.choice(STENCIL_VALUES),
+                        rng.choice(STENCIL_VALUES),
+                    ),
+                )
+            ]
+        if kind == 11:
+            return [("glStencilOp", tuple(self.pick(STENCIL_OPS) for _ in range(3)))]
+        if kind == 12:
+            return [("glStencilMask", (rng.choice(STENCIL_VALUES),))]
+        if kind == 13:
+            return [self.fog()]
         return [(rng.choice(("glFlush", "glFinish")), ())]
+
+    def fog(self) -> Call:
+        rng = self.rng
+        pname = self.pick(FOG_PNAMES)
+        if pname == E.GL_FOG_COLOR:
+            values = tuple(rng.choice(FRACTIONS) for _ in range(4))
+            if rng.random() < 0.5:
+                return ("glFogfv", (pname, values))
+            return (
+                "glFogiv",
+                (pname, tuple(rng.choice((0, 1, 2**30, -(2**31))) for _ in range(4))),
+            )
+        if pname in (E.GL_FOG_MODE, E.GL_FOG_COORD_SRC):
+            value = self.pick(FOG_ENUMS)
+            return (rng.choice(("glFogi", "glFogf")), (pname, value))
+        if rng.random() < 0.5:
+            return ("glFogi", (pname, rng.choice((0, 1, 3, -1))))
+        return ("glFogf", (pname, rng.choice((0.0, 0.5, 1.0, 3.0, -1.0, 1e30))))
 
     def pixels(self) -> list[Call]:
         rng = self.rng

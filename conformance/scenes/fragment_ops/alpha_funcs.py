@@ -1,5 +1,4 @@
-"""All eight glAlphaFunc functions (columns) at four references (rows), on a quad whose
-alpha ramps across every 8-bit value; a failing fragment writes neither color nor depth."""
+"""Every glAlphaFunc function at four references on an alpha ramp; failures write no depth."""
 
 from OpenGL.GL import *
 

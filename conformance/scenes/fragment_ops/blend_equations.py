@@ -1,5 +1,4 @@
-"""glBlendEquation's five equations (columns) under glBlendFuncSeparate factor sets (rows),
-over a smooth background, so that sums saturate and differences clamp at zero."""
+"""glBlendEquation's five equations under four glBlendFuncSeparate factor sets."""
 
 from OpenGL.GL import *
 

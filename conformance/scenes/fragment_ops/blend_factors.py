@@ -1,5 +1,4 @@
-"""Every glBlendFunc source factor (columns) against every destination factor (rows), a
-smooth translucent quad over a smooth background whose alpha varies, with a blend color."""
+"""Every glBlendFunc source factor against every destination factor, with a blend color."""
 
 from OpenGL.GL import *
 
@@ -12,7 +11,8 @@ FACTORS = [
     GL_CONSTANT_ALPHA, GL_ONE_MINUS_CONSTANT_ALPHA, GL_SRC_ALPHA_SATURATE,
 ]  # fmt: skip
 CELL = 8
-WIDTH = HEIGHT = CELL * len(FACTORS)
+WIDTH = CELL * len(FACTORS)
+HEIGHT = WIDTH
 
 BACKGROUND = [
     (0.9, 0.2, 0.5, 0.1),

@@ -1,5 +1,4 @@
-"""All sixteen glLogicOp operations, one per cell, of a smooth quad over a smooth
-background; GL_COLOR_LOGIC_OP replaces blending, which is left enabled."""
+"""All sixteen glLogicOp operations; the logic op replaces blending, left enabled."""
 
 from OpenGL.GL import *
 

@@ -1,5 +1,4 @@
-"""Lit spheres, depth-tested, then translucent lit spheres blended over them with the
-depth mask off, a color-masked blended line grid and points, and an alpha-tested fringe."""
+"""Translucent lit spheres, masked blended lines and points, an alpha-tested fringe."""
 
 from OpenGL.GL import *
 from OpenGL.GLU import *
