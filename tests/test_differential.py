@@ -71,14 +71,36 @@ def test_the_tester_finds_and_shrinks_a_planted_bug(mesa_unchecked, monkeypatch)
     wrong = lambda ctx: (ctx.line.width * (1 if ctx.line.width == 1.0 else 2),)  # noqa: E731
     monkeypatch.setitem(queries.STATE, queries.E.GL_LINE_WIDTH, (wrong, kind))
     differ = Differ(mesa_unchecked, deviations=[])
-    calls = [c for c in generator.generate(5, 1, 40)[0] if c[0] != "glLineWidth"]
-    calls.insert(len(calls) // 2, ("glLineWidth", (3.0,)))
+    # Without the known deviations the sequence must agree but for the planted bug: the
+    # scalar glMaterial calls (scalar-material-vector-parameter) go too.
+    dropped = ("glLineWidth", "glMaterialf", "glMateriali")
+    calls = [c for c in generator.generate(5, 1, 40)[0] if c[0] not in dropped]
+    calls.insert(_outside_begin_and_lists(calls), ("glLineWidth", (3.0,)))
     assert differ.mismatches([calls]) != [None]
     mismatch = differ.minimal(calls)
     assert mismatch.calls == [("glLineWidth", (3.0,))]
     name, args = (runner.PROLOGUE + mismatch.calls + runner.EPILOGUE)[mismatch.index]
     assert args == (queries.E.GL_LINE_WIDTH,) and name != "glGetBooleanv"
     assert "GL.glLineWidth(3.0)" in mismatch.program()
+
+
+def _outside_begin_and_lists(calls: list) -> int:
+    """The place nearest the middle of ``calls`` where no glBegin is open and no list is
+    being compiled (where a command takes effect), counting as Mesa does: a glBegin
+    refused inside another opens none."""
+    places, inside, compiling = [], False, False
+    for index, (name, _) in enumerate(calls):
+        if not inside and not compiling:
+            places.append(index)
+        if name == "glBegin":
+            inside = True
+        elif name == "glEnd":
+            inside = False
+        elif name == "glNewList" and not inside:
+            compiling = True
+        elif name == "glEndList" and not inside:
+            compiling = False
+    return min(places, key=lambda index: abs(index - len(calls) // 2))
 
 
 def test_shrink_finds_a_minimal_subsequence():

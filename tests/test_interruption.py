@@ -171,9 +171,16 @@ def check_after_interruption(
     context.make_current()
 
 
+# The module that holds SIGINT back (core/interrupts.py) is not interrupted: its lines run
+# with the program's handler swapped for one that notes the signal, so a Ctrl-C there is
+# delivered after them, and an exception injected into its ``finally`` would skip the very
+# restore that makes the rest interruptible.
+HOLDS_SIGINT = str(Path(glemu.__file__).parent / "core" / "interrupts.py")
+
+
 class Injector:
     """Raises KeyboardInterrupt at the ``at``-th line glemu's own code runs (sys.settrace,
-    this thread only), or counts the lines when ``at`` is None.
+    this thread only; not in HOLDS_SIGINT), or counts the lines when ``at`` is None.
 
     ``before_glend``: it was raised at the first line of glEnd's entry point, before glEnd
     did anything: as an exception in the program just before the call, which leaves GL
@@ -184,7 +191,8 @@ class Injector:
         self.before_glend = False
 
     def trace(self, frame, event, arg):  # noqa: ANN001, ANN201 - sys.settrace's protocol
-        if event == "call" and frame.f_code.co_filename.startswith(GLEMU):
+        filename = frame.f_code.co_filename
+        if event == "call" and filename.startswith(GLEMU) and filename != HOLDS_SIGINT:
             return self.line
         return None
 

@@ -40,6 +40,7 @@ _VERTEX_TYPES = (E.GL_SHORT, E.GL_INT, E.GL_FLOAT, E.GL_DOUBLE)
 _COLOR_TYPES = _INTEGER_TYPES + (E.GL_FLOAT, E.GL_DOUBLE)
 _NORMAL_TYPES = (E.GL_BYTE, E.GL_SHORT, E.GL_INT, E.GL_FLOAT, E.GL_DOUBLE)
 _INDEX_TYPES = (E.GL_UNSIGNED_BYTE, E.GL_SHORT, E.GL_INT, E.GL_FLOAT, E.GL_DOUBLE)
+_FOG_TYPES = (E.GL_FLOAT, E.GL_DOUBLE)
 
 
 def client_memory(pointer: Any, kind: int) -> np.ndarray:
@@ -56,18 +57,41 @@ def _set_pointer(
     state.size, state.type, state.stride, state.data = size, kind, stride, memory
 
 
+def raw_memory(pointer: Any) -> np.ndarray | None:
+    """The bytes behind a pointer whose array PyOpenGL makes without a type (its array
+    handlers' asArray with none): a numpy array's, a ctypes array's or bytes, whatever
+    their type; a list or tuple cannot be made one."""
+    if pointer is None:
+        return None
+    if isinstance(pointer, list | tuple):
+        raise NotImplementedError("Haven't implemented type-inference for lists yet")
+    if isinstance(pointer, np.ndarray):
+        return np.ascontiguousarray(pointer).reshape(-1).view(np.uint8)
+    return np.frombuffer(pointer, np.uint8)
+
+
 def _pointer_command(
-    name: str, params: str, array: int, sizes: tuple, types: tuple, implied: tuple = ()
+    name: str,
+    params: str,
+    array: int,
+    sizes: tuple,
+    types: tuple,
+    implied: tuple = (),
+    raw: bool = False,
 ):
     """gl{Vertex,Color,TexCoord}Pointer(size, type, stride, pointer). The commands with fewer
     arguments have the leading ones ``implied``: glNormalPointer's size 3, glIndexPointer's
     size 1, glEdgeFlagPointer's size 1 and type GLboolean. As PyOpenGL's, each returns the
-    array it was given, as the C array it made of it."""
+    array it was given, as the C array it made of it; ``raw``: one PyOpenGL does not wrap
+    (glFogCoordPointer), whose pointer is the memory as it is, and which returns None."""
 
     def convert(*args: Any) -> tuple:
         size, kind, stride, pointer = (*implied, *args)
         valid = kind in types and size in sizes and stride >= 0
-        return size, kind, stride, pointer, client_memory(pointer, kind) if valid else None
+        if not valid:
+            return size, kind, stride, pointer, None
+        memory = raw_memory(pointer) if raw else client_memory(pointer, kind)
+        return size, kind, stride, pointer, memory
 
     def set_pointer(
         ctx: Context, size: int, kind: int, stride: int, pointer: Any, memory: Any
@@ -79,7 +103,7 @@ def _pointer_command(
             ctx.set_error(E.GL_INVALID_VALUE)
             return None
         _set_pointer(ctx, array, size, kind, stride, memory)
-        return pointer
+        return None if raw else pointer
 
     return gl_command(name, params, convert=convert, compiled=False, dirties=Dirty.NONE)(
         set_pointer
@@ -112,6 +136,15 @@ glEdgeFlagPointer = _pointer_command(
 )
 glIndexPointer = _pointer_command(
     "glIndexPointer", "enum sizei data@0", E.GL_INDEX_ARRAY, (1,), _INDEX_TYPES, implied=(1,)
+)
+glFogCoordPointer = _pointer_command(
+    "glFogCoordPointer",
+    "enum sizei pointer",
+    E.GL_FOG_COORD_ARRAY,
+    (1,),
+    _FOG_TYPES,
+    implied=(1,),
+    raw=True,
 )
 
 
@@ -156,6 +189,7 @@ _ARRAY_OF_ATTRIBUTE = {
     "normal": E.GL_NORMAL_ARRAY,
     "texcoord": E.GL_TEXTURE_COORD_ARRAY,
     "edge_flag": E.GL_EDGE_FLAG_ARRAY,
+    "fog_coord": E.GL_FOG_COORD_ARRAY,
 }
 _DEFAULTS = {"color": (0.0, 0.0, 0.0, 1.0), "texcoord": (0.0, 0.0, 0.0, 1.0)}
 _NORMALIZED = ("color", "normal")  # integer components map to [-1, 1] or [0, 1]

@@ -322,7 +322,7 @@ def _attribute_variant(
 
 
 def _variants() -> dict[str, Callable[..., None]]:
-    """Every typed form of glVertex, glColor, glNormal and glTexCoord."""
+    """Every typed form of glVertex, glColor, glNormal, glTexCoord and glFogCoord."""
     table: dict[str, Callable[..., None]] = {}
     numeric = ("s", "i", "f", "d")
     for size in (2, 3, 4):
@@ -346,6 +346,10 @@ def _variants() -> dict[str, Callable[..., None]]:
         for vector in (False, True):
             name = f"glNormal3{suffix}{'v' if vector else ''}"
             table[name] = _attribute_variant(name, "normal", 3, suffix, vector, ())
+    for suffix in ("f", "d"):
+        for vector in (False, True):
+            name = f"glFogCoord{suffix}{'v' if vector else ''}"
+            table[name] = _attribute_variant(name, "fog_coord", 1, suffix, vector, ())
     # The hand-written fast paths replace their generic twins.
     table.update(
         glVertex2f=glVertex2f,

@@ -35,8 +35,8 @@ def held_back(function: Callable[..., T], *args: Any) -> T:
     if not callable(handler):
         return function(*args)
     noted: list = []
-    _raw.signal(_SIGINT, lambda signum, frame: noted.append(frame))
-    try:
+    try:  # the swap inside: an exception before it leaves the handler as it was
+        _raw.signal(_SIGINT, lambda signum, frame: noted.append(frame))
         return function(*args)
     finally:
         _raw.signal(_SIGINT, handler)

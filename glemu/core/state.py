@@ -32,6 +32,7 @@ class CurrentState:
     normal: tuple = (0.0, 0.0, 1.0)
     texcoord: tuple = (0.0, 0.0, 0.0, 1.0)
     edge_flag: tuple = (1.0,)
+    fog_coord: tuple = (0.0,)
 
 
 @dataclass
@@ -242,6 +243,7 @@ def client_arrays() -> dict[int, ClientArray]:
         E.GL_TEXTURE_COORD_ARRAY: ClientArray(size=4),
         E.GL_EDGE_FLAG_ARRAY: ClientArray(size=1, type=E.GL_UNSIGNED_BYTE),  # GLboolean
         E.GL_INDEX_ARRAY: ClientArray(size=1),
+        E.GL_FOG_COORD_ARRAY: ClientArray(size=1),
     }
 
 

@@ -33,21 +33,18 @@ _THREAD_PREFIX = "glemu-kernel"
 
 
 class _Pool:
-    """Worker threads, started on first use (a program drawing small frames never needs
-    them)."""
+    """Worker threads (a ThreadPoolExecutor starts them on first use: a program drawing
+    small frames never needs them). Drawing takes the executor without a lock: a
+    KeyboardInterrupt at the end of a ``with lock:`` (before its exit runs) would leave
+    the lock held and every later draw waiting for it."""
 
     def __init__(self) -> None:
         self.threads = _default_threads()
-        self._executor: ThreadPoolExecutor | None = None
-        self._lock = threading.Lock()
+        self.executor = self._new_executor()
 
-    def executor(self) -> ThreadPoolExecutor:
-        with self._lock:
-            if self._executor is None:
-                self._executor = ThreadPoolExecutor(
-                    max_workers=max(1, self.threads - 1), thread_name_prefix=_THREAD_PREFIX
-                )
-            return self._executor
+    def _new_executor(self) -> ThreadPoolExecutor:
+        workers = max(1, self.threads - 1)
+        return ThreadPoolExecutor(max_workers=workers, thread_name_prefix=_THREAD_PREFIX)
 
 
 _POOL = _Pool()
@@ -59,12 +56,12 @@ def is_kernel_thread(thread: threading.Thread) -> bool:
 
 
 def set_thread_count(threads: int) -> None:
-    """Run kernels on ``threads`` threads from now on."""
-    with _POOL._lock:
-        if _POOL._executor is not None:
-            _POOL._executor.shutdown(wait=True)
-            _POOL._executor = None
-        _POOL.threads = max(1, threads)
+    """Run kernels on ``threads`` threads from now on (not while another thread draws:
+    its parts may still be going to the old pool, which is shut down)."""
+    old = _POOL.executor
+    _POOL.threads = max(1, threads)
+    _POOL.executor = _POOL._new_executor()
+    old.shutdown(wait=True)
 
 
 def thread_count() -> int:
@@ -92,7 +89,7 @@ def run_parts(
         kernel(*args, 0, items)
         return
     bounds = [items * k // count for k in range(count + 1)]
-    executor = _POOL.executor()
+    executor = _POOL.executor
     futures: list[Future] = []
     try:
         for k in range(1, count):

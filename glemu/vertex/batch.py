@@ -21,6 +21,7 @@ ATTRIBUTES: tuple[tuple[str, int], ...] = (
     ("normal", 3),
     ("texcoord", 4),
     ("edge_flag", 1),
+    ("fog_coord", 1),
 )
 
 
@@ -40,6 +41,7 @@ class Vertices:
     normal: np.ndarray  # (n, 3)
     texcoord: np.ndarray  # (n, 4)
     edge_flag: np.ndarray  # (n, 1), 1.0 where the edge that starts at the vertex is a boundary
+    fog_coord: np.ndarray  # (n, 1), glFogCoord's (GL 1.4)
     # (n, 34) both faces' materials per vertex when glMaterial changed them in the batch,
     # else None: the lighting state's material holds for every vertex.
     material: np.ndarray | None = None

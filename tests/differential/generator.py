@@ -496,7 +496,7 @@ class Generator:
 
     def current(self) -> list[Call]:
         rng = self.rng
-        kind = rng.randrange(5)
+        kind = rng.randrange(6)
         suffix = rng.choice(("b", "s", "i", "f", "d", "ub", "us", "ui"))
         vector = rng.random() < 0.3
         integer_values = (0, 1, -1, 127, 255, 32767, -32768, 65535, 2147483647, -2147483648)
@@ -516,6 +516,8 @@ class Generator:
         elif kind == 3:
             size, suffix = rng.randint(1, 4), rng.choice("sifd")
             name, args = f"glTexCoord{size}{suffix}", values(size, suffix)
+        elif kind == 4:
+            name, args = f"glFogCoord{rng.choice('fd')}", values(1, "f")
         else:
             return [("glEdgeFlag", (rng.choice((0, 1, 2, 255)),))]
         return [(name + "v", (args,))] if vector else [(name, args)]

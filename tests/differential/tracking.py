@@ -99,7 +99,7 @@ def _per_vertex(name: str) -> bool:
 
 def _attribute(name: str) -> tuple[str, int] | None:
     """The vbo attribute and component count a glColor/glNormal/glTexCoord/glEdgeFlag/
-    glIndex call gives (None for anything else). Mesa gives glColor3 of any type but
+    glIndex/glFogCoord call gives (None for anything else). Mesa gives glColor3 of any type but
     float as four components (measured: glColor3us after glColor3f grows the format)."""
     for stem, attribute in (
         ("glColor", "color"),
@@ -113,6 +113,8 @@ def _attribute(name: str) -> tuple[str, int] | None:
             return attribute, int(rest[0])
     if name in ("glEdgeFlag", "glEdgeFlagv"):
         return "edge flag", 1
+    if name in ("glFogCoordf", "glFogCoordfv", "glFogCoordd", "glFogCoorddv"):
+        return "fog coordinate", 1
     if name.startswith("glIndex") and name[len("glIndex") :][:1] in ("s", "i", "f", "d", "u"):
         return "index", 1
     return None
@@ -304,6 +306,7 @@ class Tracker:
             E.GL_TEXTURE_COORD_ARRAY: ("texcoord", self.array_sizes[E.GL_TEXTURE_COORD_ARRAY]),
             E.GL_EDGE_FLAG_ARRAY: ("edge flag", 1),
             E.GL_INDEX_ARRAY: ("index", 1),
+            E.GL_FOG_COORD_ARRAY: ("fog coordinate", 1),
             E.GL_VERTEX_ARRAY: ("position", self.array_sizes[E.GL_VERTEX_ARRAY]),
         }
         return [sizes[a] for a in sizes if a in self.enabled_arrays]
