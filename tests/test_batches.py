@@ -126,6 +126,7 @@ def test_constants_viewing_other_rows_of_one_array_are_not_joined_as_one():
             normal=np.zeros((2, 3)),
             texcoord=np.zeros((2, 4)),
             edge_flag=np.ones((2, 1)),
+            fog_coord=np.zeros((2, 1)),
         )
         for row in (0, 1)
     ]
@@ -145,6 +146,7 @@ def test_positions_from_glvertex_are_float32_and_join_with_float64_ones():
         normal=np.zeros((1, 3)),
         texcoord=np.zeros((1, 4)),
         edge_flag=np.ones((1, 1)),
+        fog_coord=np.zeros((1, 1)),
     )
     joined = Vertices.joined([ours, arrays])
     assert joined.positions[:, 0].tolist() == [float(np.float32(0.1)), 0.1]

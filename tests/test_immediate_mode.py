@@ -5,6 +5,7 @@ forms; several contexts; resolving events into per-vertex values."""
 from __future__ import annotations
 
 import ctypes
+import dataclasses
 
 import numpy as np
 import pytest
@@ -12,6 +13,7 @@ from conftest import assert_same_observations, run_glemu
 
 import glemu
 import glemu.GL as gl
+from glemu.core.state import CurrentState
 from glemu.vertex.batch import VertexBatch
 
 # -- probes, run by glemu and by Mesa -----------------------------------------------------
@@ -276,12 +278,7 @@ def test_vector_forms_take_strings_as_pyopengl_does(context):
 
 # -- the vertex batch ------------------------------------------------------------------------
 
-INITIAL = {
-    "color": (1.0, 1.0, 1.0, 1.0),
-    "normal": (0.0, 0.0, 1.0),
-    "texcoord": (0.0, 0.0, 0.0, 1.0),
-    "edge_flag": (1.0,),
-}
+INITIAL = dataclasses.asdict(CurrentState())  # each attribute's initial current value
 
 
 def _vertex(batch, x):
