@@ -91,6 +91,7 @@ from .stages import (
     stencil_depth_test,
     stipple_test,
     store_row,
+    store_row_combined,
 )
 
 # Variants kept compiled in memory, the least recently used dropped first (each also
@@ -238,7 +239,12 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
                     if flat:
                         inverse_w(planes, t, x_first, span, fy, rw)
                     fog_row(planes, t, x_first, span, fy, rw, values, fog_mode, fog)
-                store_row(color32, base, span, passed, values, kept32, ops, blend_on, logic_on)
+                if blend_on or logic_on:  # pruned here: its code is in these variants only
+                    store_row_combined(
+                        color32, base, span, passed, values, kept32, ops, blend_on, logic_on
+                    )
+                else:
+                    store_row(color32, base, span, passed, values, kept32)
         if phong:
             light_fragments(
                 points, lit, at, rows, sides, gathered,

@@ -286,58 +286,54 @@ def fog_row(planes, t, x_first, span, fy, rw, values, mode, fog) -> None:
 
 
 @nb.njit(cache=True, inline="always")
-def store_color(
-    color32: np.ndarray,
-    at: np.uint64,
-    alive: bool,
-    r: np.float32,
-    g: np.float32,
-    b: np.float32,
-    a: np.float32,
-    kept: np.uint32,
-    ops: np.ndarray,
-    blend_on: bool,
-    logic_on: bool,
-) -> None:
-    """The color write: RGBA clamped to [0, 1] and taken to 8 bits, blended with the
-    pixel (``blend_on``) or combined with it by the logic op (``logic_on``: the variant's
-    constants; ``ops``: their uniforms, OP_*), stored into pixel ``at`` of the color
-    buffer (one uint32 a pixel) in the channels ``kept`` (the color mask's bytes),
-    selected without branches; a dead fragment leaves the pixel."""
-    word = (
+def color_word(r: np.float32, g: np.float32, b: np.float32, a: np.float32) -> np.uint32:
+    """RGBA clamped to [0, 1] and taken to 8 bits, as one pixel word."""
+    return (
         (unorm8(r) << np.uint32(CHANNEL_SHIFTS[0]))
         | (unorm8(g) << np.uint32(CHANNEL_SHIFTS[1]))
         | (unorm8(b) << np.uint32(CHANNEL_SHIFTS[2]))
         | (unorm8(a) << np.uint32(CHANNEL_SHIFTS[3]))
     )
+
+
+@nb.njit(cache=True, inline="always")
+def store_word(color32: np.ndarray, at: np.uint64, alive: bool, word, kept: np.uint32) -> None:
+    """The color write: ``word`` stored into pixel ``at`` of the color buffer (one uint32
+    a pixel) in the channels ``kept`` (the color mask's bytes), selected without
+    branches; a dead fragment leaves the pixel."""
     old = color32[at]
-    if blend_on:
-        word = blend_word(word, old, ops)
-    if logic_on:
-        word = logic_word(word, old, ops[OP_LOGIC])
     new = (old & ~kept) | (word & kept)
     color32[at] = new if alive else old
 
 
 @nb.njit(cache=True, inline="always")
-def store_row(
-    color32: np.ndarray,
-    base: np.uint64,
-    span: int,
-    passed: np.ndarray,
-    values: np.ndarray,
-    kept: np.uint32,
-    ops: np.ndarray,
-    blend_on: bool,
-    logic_on: bool,
-) -> None:
+def combined_word(word, old, ops: np.ndarray, blend_on: bool, logic_on: bool):
+    """``word`` blended with the pixel ``old`` (``blend_on``) or combined with it by the
+    logic op (``logic_on``), the variant's constants; ``ops``: their uniforms, OP_*."""
+    if blend_on:
+        word = blend_word(word, old, ops)
+    if logic_on:
+        word = logic_word(word, old, ops[OP_LOGIC])
+    return word
+
+
+@nb.njit(cache=True, inline="always")
+def store_row(color32, base, span, passed, values, kept) -> None:
     """A row's colors, values (4, span), written where its fragments are alive."""
     for i in range(span):
-        store_color(
-            color32, base + np.uint64(i), passed[i],
-            values[0, i], values[1, i], values[2, i], values[3, i], kept, ops,
-            blend_on, logic_on,
-        )  # fmt: skip
+        word = color_word(values[0, i], values[1, i], values[2, i], values[3, i])
+        store_word(color32, base + np.uint64(i), passed[i], word, kept)
+
+
+@nb.njit(cache=True, inline="always")
+def store_row_combined(color32, base, span, passed, values, kept, ops, blend_on, logic_on):
+    """``store_row`` blending or applying the logic op (kernels call it only in the
+    variants that do: its code is then compiled in no other)."""
+    for i in range(span):
+        at = base + np.uint64(i)
+        word = color_word(values[0, i], values[1, i], values[2, i], values[3, i])
+        word = combined_word(word, color32[at], ops, blend_on, logic_on)
+        store_word(color32, at, passed[i], word, kept)
 
 
 # The uniforms of the alpha test, the stencil test, blending and the logic op, in one
@@ -504,7 +500,7 @@ def light_fragments(
     blend_on, logic_on, factors, fog_on, fog,
 ) -> None:  # fmt: skip
     """Light the ``count`` gathered fragments, each with its primitive's material row and
-    face, and write them (``store_color``): primary plus secondary, each clamped, in
+    face, and write them (``store_word``): primary plus secondary, each clamped, in
     float32, fogged by their ``factors`` (``fog_on``)."""
     load_terms(points, count, materials, rows, sides, model)
     shade_points(points, count, lights, model, lit)
@@ -524,7 +520,8 @@ def light_fragments(
                 fogged(rgba[2], f, fog[FOG_COLOR + 2]),
                 rgba[3],
             )
-        store_color(
-            color32, np.uint64(at[k]), True, rgba[0], rgba[1], rgba[2], rgba[3], kept, ops,
-            blend_on, logic_on,
-        )  # fmt: skip
+        pixel = np.uint64(at[k])
+        word = color_word(rgba[0], rgba[1], rgba[2], rgba[3])
+        if blend_on or logic_on:
+            word = combined_word(word, color32[pixel], ops, blend_on, logic_on)
+        store_word(color32, pixel, True, word, kept)
