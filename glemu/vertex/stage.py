@@ -80,9 +80,11 @@ def vertex_stage(
     shading = _shade_model(ctx)
     lit = ctx.enabled[E.GL_LIGHTING]
     fogged = ctx.enabled[E.GL_FOG]
-    if lit or fogged:
+    fog_by_depth = fogged and ctx.fog.coord_src == E.GL_FRAGMENT_DEPTH
+    eye32 = None  # eye space: for lighting, and for fog by depth
+    if lit or fog_by_depth:
         eye32 = M.transform_spans([m for _, m in modelviews], counts, positions)
-    fog = _fog_coordinates(ctx, vertices, eye32) if fogged else None
+    fog = _fog_coordinates(vertices, eye32 if fog_by_depth else None) if fogged else None
     if not lit:
         return _with_fog(Shaded(clip, np.clip(vertices.color, 0.0, 1.0), shading), fog)
 
@@ -140,12 +142,12 @@ def vertex_stage(
     return _with_fog(shaded, fog)
 
 
-def _fog_coordinates(ctx: Context, vertices: Vertices, eye: np.ndarray) -> np.ndarray:
+def _fog_coordinates(vertices: Vertices, eye: np.ndarray | None) -> np.ndarray:
     """(n, 1): each vertex's fog coordinate, as Mesa's fixed-function vertex program makes
     it (``ffvertex_prog.c: build_fog``): for GL_FRAGMENT_DEPTH the eye-space distance to the
     plane z = 0, |z_eye| (the default GL_EYE_PLANE_ABSOLUTE_NV); for GL_FOG_COORD the
-    magnitude of the vertex's glFogCoord, in float32."""
-    if ctx.fog.coord_src == E.GL_FOG_COORD:
+    magnitude of the vertex's glFogCoord, in float32. ``eye`` is None for GL_FOG_COORD."""
+    if eye is None:
         return np.abs(np.asarray(vertices.fog_coord, np.float32)).astype(np.float64)
     return np.abs(eye[:, 2:3]).astype(np.float64)
 
