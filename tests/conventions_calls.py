@@ -46,6 +46,10 @@ def _immediate_samples() -> dict[str, tuple]:
             values = _components(suffix, size)
             samples[f"glColor{size}{suffix}"] = values
             samples[f"glColor{size}{suffix}v"] = (values,)
+    for suffix in ("b", "s", "i", "f", "d", "ub", "us", "ui"):
+        values = _components(suffix, 3)
+        samples[f"glSecondaryColor3{suffix}"] = values
+        samples[f"glSecondaryColor3{suffix}v"] = (values,)
     for suffix in "bsifd":
         values = _components(suffix, 3, (0.0, 0.6, 0.8))
         samples[f"glNormal3{suffix}"] = values
@@ -154,6 +158,7 @@ SAMPLES: dict[str, tuple] = {
     "glFogCoordfv": ((1.5,),),
     "glFogCoorddv": ((4.0,),),
     "glFogCoordPointer": (E.GL_FLOAT, 0, np.array([1.0, 2.0, 3.0], np.float32)),
+    "glSecondaryColorPointer": (3, E.GL_UNSIGNED_BYTE, 0, np.array([9, 8, 7], np.uint8)),
     "glDepthMask": (0,),
     "glColorMask": (1, 0, 1, 0),
     "glHint": (E.GL_FOG_HINT, E.GL_NICEST),

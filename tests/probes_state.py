@@ -788,3 +788,55 @@ def fog_state(gl):
     out += _compiled_then_called(gl, listed, state)
     out.append(gl.glGetError())
     return out
+
+
+COLOR_SUM_PNAMES = [
+    "GL_COLOR_SUM",
+    "GL_CURRENT_SECONDARY_COLOR",
+    "GL_SECONDARY_COLOR_ARRAY",
+    "GL_SECONDARY_COLOR_ARRAY_SIZE",
+    "GL_SECONDARY_COLOR_ARRAY_TYPE",
+    "GL_SECONDARY_COLOR_ARRAY_STRIDE",
+]
+
+
+def color_sum_state(gl):
+    """The secondary color through typed forms of glSecondaryColor3 (normalized, beyond
+    [0, 1]), glSecondaryColorPointer's good and bad arguments, the push/pop groups (Mesa
+    restores GL_COLOR_SUM with none) and display lists."""
+
+    def state():
+        return [(name, _get_all(gl, getattr(gl, name))) for name in COLOR_SUM_PNAMES]
+
+    out = [state()]
+    calls = [
+        (gl.glSecondaryColor3f, 0.25, 1.5, -0.5),
+        (gl.glSecondaryColor3ub, 255, 128, 0),
+        (gl.glSecondaryColor3b, -128, 127, 0),
+        (gl.glSecondaryColor3us, 65535, 0, 32768),
+        (gl.glSecondaryColor3iv, [2**31 - 1, -(2**31), 0]),
+        (gl.glSecondaryColor3dv, [0.5, 0.25, 2.0]),
+        (gl.glSecondaryColorPointer, 4, gl.GL_SHORT, 8, None),
+        (gl.glSecondaryColorPointer, 3, gl.GL_UNSIGNED_INT, 0, None),
+        (gl.glSecondaryColorPointer, 2, gl.GL_FLOAT, 0, None),
+        (gl.glSecondaryColorPointer, 3, gl.GL_FLOAT, -4, None),
+        (gl.glSecondaryColorPointer, 3, gl.GL_2_BYTES, 0, None),
+    ]
+    out += _each_attempt(gl, calls, state)
+    for bit in ("GL_FOG_BIT", "GL_ENABLE_BIT", "GL_CURRENT_BIT", "GL_ALL_ATTRIB_BITS"):
+        gl.glDisable(gl.GL_COLOR_SUM)
+        gl.glPushAttrib(getattr(gl, bit))
+        gl.glEnable(gl.GL_COLOR_SUM)
+        gl.glSecondaryColor3f(0.75, 0.5, 0.25)
+        gl.glPopAttrib()
+        out.append((bit, state()))
+    gl.glPushClientAttrib(gl.GL_CLIENT_VERTEX_ARRAY_BIT)
+    gl.glEnableClientState(gl.GL_SECONDARY_COLOR_ARRAY)
+    gl.glSecondaryColorPointer(3, gl.GL_BYTE, 12, None)
+    out.append(state())
+    gl.glPopClientAttrib()
+    out.append(state())
+    listed = [(gl.glSecondaryColor3f, 0.1, 0.2, 0.3), (gl.glDisable, gl.GL_COLOR_SUM)]
+    out += _compiled_then_called(gl, listed, state)
+    out.append(gl.glGetError())
+    return out

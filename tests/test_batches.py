@@ -14,7 +14,7 @@ import glemu.core.enums as E
 from glemu.primitive import triangles
 from glemu.primitive.assembly import batch_triangles
 from glemu.vertex import lighting, matrices, stage
-from glemu.vertex.batch import VertexBatch, Vertices
+from glemu.vertex.batch import ATTRIBUTES, VertexBatch, Vertices
 
 
 def _segment_normal_after_the_first_vertex():
@@ -117,16 +117,19 @@ def test_joined_constants_stay_constant_and_the_rest_is_c_ordered():
     assert mixed.texcoord.strides[0] == 0  # the same in all three
 
 
+def _zero_vertices(positions: np.ndarray, **given: np.ndarray) -> Vertices:
+    """Vertices at ``positions`` whose attributes are zeros but those ``given``."""
+    n = len(positions)
+    zeros = {name: np.zeros((n, size)) for name, size in ATTRIBUTES}
+    return Vertices(positions=positions, **{**zeros, **given})
+
+
 def test_constants_viewing_other_rows_of_one_array_are_not_joined_as_one():
     table = np.array([[1.0, 1.0, 1.0, 1.0], [0.0, 0.0, 0.0, 1.0]])
     parts = [
-        Vertices(
-            positions=np.zeros((2, 4), np.float32),
+        _zero_vertices(
+            np.zeros((2, 4), np.float32),
             color=np.ndarray((2, 4), np.float64, table, 8 * 4 * row, (0, 8)),
-            normal=np.zeros((2, 3)),
-            texcoord=np.zeros((2, 4)),
-            edge_flag=np.ones((2, 1)),
-            fog_coord=np.zeros((2, 1)),
         )
         for row in (0, 1)
     ]
@@ -140,14 +143,7 @@ def test_positions_from_glvertex_are_float32_and_join_with_float64_ones():
     _vertex(batch, 0.1)
     ours = batch.freeze().resolve(dict(INITIAL))
     assert ours.positions.dtype == np.float32 and ours.positions[0, 0] == np.float32(0.1)
-    arrays = Vertices(
-        positions=np.array([[0.1, 0.0, 0.0, 1.0]]),
-        color=np.ones((1, 4)),
-        normal=np.zeros((1, 3)),
-        texcoord=np.zeros((1, 4)),
-        edge_flag=np.ones((1, 1)),
-        fog_coord=np.zeros((1, 1)),
-    )
+    arrays = _zero_vertices(np.array([[0.1, 0.0, 0.0, 1.0]]), color=np.ones((1, 4)))
     joined = Vertices.joined([ours, arrays])
     assert joined.positions[:, 0].tolist() == [float(np.float32(0.1)), 0.1]
 

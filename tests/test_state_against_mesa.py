@@ -24,6 +24,7 @@ PROBES = [
     "fragment_op_state",
     "stencil_state",
     "fog_state",
+    "color_sum_state",
 ]
 
 

@@ -83,12 +83,16 @@ def _pointer_command(
     arguments have the leading ones ``implied``: glNormalPointer's size 3, glIndexPointer's
     size 1, glEdgeFlagPointer's size 1 and type GLboolean. As PyOpenGL's, each returns the
     array it was given, as the C array it made of it; ``raw``: one PyOpenGL does not wrap
-    (glFogCoordPointer), whose pointer is the memory as it is, and which returns None."""
+    (glFogCoordPointer, glSecondaryColorPointer), whose pointer is the memory as it is, and
+    which returns None.
+
+    A negative stride is an error, GL_INVALID_VALUE, but Mesa's ``validate_array`` does not
+    stop there: with a valid size and type the pointer is set (conformance/
+    MESA_DEVIATIONS.md: negative-stride-pointer-set)."""
 
     def convert(*args: Any) -> tuple:
         size, kind, stride, pointer = (*implied, *args)
-        valid = kind in types and size in sizes and stride >= 0
-        if not valid:
+        if kind not in types or size not in sizes:
             return size, kind, stride, pointer, None
         memory = raw_memory(pointer) if raw else client_memory(pointer, kind)
         return size, kind, stride, pointer, memory
@@ -96,10 +100,12 @@ def _pointer_command(
     def set_pointer(
         ctx: Context, size: int, kind: int, stride: int, pointer: Any, memory: Any
     ) -> Any:
-        if kind not in types:  # the type first, as Mesa's validate_array_format
+        if stride < 0:  # validate_array's error, before validate_array_format's
+            ctx.set_error(E.GL_INVALID_VALUE)
+        if kind not in types:  # the type, then the size
             ctx.set_error(E.GL_INVALID_ENUM)
             return None
-        if size not in sizes or stride < 0:
+        if size not in sizes:
             ctx.set_error(E.GL_INVALID_VALUE)
             return None
         _set_pointer(ctx, array, size, kind, stride, memory)
@@ -146,6 +152,14 @@ glFogCoordPointer = _pointer_command(
     implied=(1,),
     raw=True,
 )
+glSecondaryColorPointer = _pointer_command(
+    "glSecondaryColorPointer",
+    "int enum sizei pointer",
+    E.GL_SECONDARY_COLOR_ARRAY,
+    (3, 4),  # Mesa's: 4 too, its fourth component unused
+    _COLOR_TYPES,
+    raw=True,
+)
 
 
 def _gather(state: ClientArray, indices: np.ndarray) -> np.ndarray:
@@ -159,6 +173,8 @@ def _gather(state: ClientArray, indices: np.ndarray) -> np.ndarray:
     if len(indices) == 0:
         return np.zeros((0, state.size), dtype)
     last = int(indices.max())
+    if stride < 0 and last > 0:  # set as Mesa sets it (see _pointer_command)
+        raise IndexError(f"vertex array read out of bounds: element {last}, stride {stride}")
     if int(indices.min()) < 0 or last * stride + element > memory.size:
         raise IndexError(
             f"vertex array read out of bounds: element {last} of an array of "
@@ -190,9 +206,14 @@ _ARRAY_OF_ATTRIBUTE = {
     "texcoord": E.GL_TEXTURE_COORD_ARRAY,
     "edge_flag": E.GL_EDGE_FLAG_ARRAY,
     "fog_coord": E.GL_FOG_COORD_ARRAY,
+    "secondary_color": E.GL_SECONDARY_COLOR_ARRAY,
 }
-_DEFAULTS = {"color": (0.0, 0.0, 0.0, 1.0), "texcoord": (0.0, 0.0, 0.0, 1.0)}
-_NORMALIZED = ("color", "normal")  # integer components map to [-1, 1] or [0, 1]
+_DEFAULTS = {
+    "color": (0.0, 0.0, 0.0, 1.0),
+    "texcoord": (0.0, 0.0, 0.0, 1.0),
+    "secondary_color": (0.0, 0.0, 0.0, 1.0),
+}
+_NORMALIZED = ("color", "normal", "secondary_color")  # integer components map to [-1, 1] or [0, 1]
 
 
 def _padded(name: str, size: int, values: np.ndarray) -> np.ndarray:

@@ -24,6 +24,7 @@ MAX_CLIENT_ATTRIB_STACK_DEPTH = 16
 
 _LIGHTS = tuple(E.GL_LIGHT0 + i for i in range(8))
 _CLIP_PLANES = tuple(E.GL_CLIP_PLANE0 + i for i in range(S.MAX_CLIP_PLANES))
+_NOT_RESTORED = frozenset((*_LIGHTS, E.GL_COLOR_SUM))  # by GL_ENABLE_BIT
 
 # bit -> (Context attributes holding its groups, capabilities it saves)
 _GROUPS: dict[int, tuple[tuple[str, ...], tuple[int, ...]]] = {
@@ -123,9 +124,10 @@ def _snapshot(ctx: Context, mask: int) -> list[tuple[int, dict[str, Any], dict[i
                 )
             )
     if mask & E.GL_ENABLE_BIT:
-        # Mesa 22.3 restores the lights' enables with GL_LIGHTING_BIT only (measured;
-        # conformance/MESA_DEVIATIONS.md: enable-bit-light-enables).
-        enables = {cap: on for cap, on in ctx.enabled.items() if cap not in _LIGHTS}
+        # Mesa 22.3 restores the lights' enables with GL_LIGHTING_BIT only, and GL_COLOR_SUM
+        # with no bit (measured; conformance/MESA_DEVIATIONS.md: enable-bit-light-enables,
+        # color-sum-not-restored).
+        enables = {cap: on for cap, on in ctx.enabled.items() if cap not in _NOT_RESTORED}
         saved.append((E.GL_ENABLE_BIT, {}, enables))
     return saved
 

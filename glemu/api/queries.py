@@ -55,6 +55,7 @@ STATE: dict[int, tuple[Getter, str]] = {
     E.GL_CURRENT_NORMAL: (lambda ctx: ctx.current.normal, NORMALIZED),
     E.GL_CURRENT_TEXTURE_COORDS: (lambda ctx: ctx.current.texcoord, FLOAT),
     E.GL_CURRENT_FOG_COORD: (lambda ctx: ctx.current.fog_coord, FLOAT),
+    E.GL_CURRENT_SECONDARY_COLOR: (lambda ctx: ctx.current.secondary_color, NORMALIZED),
     E.GL_EDGE_FLAG: (lambda ctx: (ctx.current.edge_flag[0] == 1.0,), BOOL),
     # transform
     E.GL_MATRIX_MODE: (lambda ctx: (ctx.transform.matrix_mode,), ENUM),
@@ -198,6 +199,9 @@ STATE: dict[int, tuple[Getter, str]] = {
     E.GL_INDEX_ARRAY_STRIDE: (_array_state(E.GL_INDEX_ARRAY, "stride"), INT),
     E.GL_FOG_COORD_ARRAY_TYPE: (_array_state(E.GL_FOG_COORD_ARRAY, "type"), ENUM),
     E.GL_FOG_COORD_ARRAY_STRIDE: (_array_state(E.GL_FOG_COORD_ARRAY, "stride"), INT),
+    E.GL_SECONDARY_COLOR_ARRAY_SIZE: (_array_state(E.GL_SECONDARY_COLOR_ARRAY, "size"), INT),
+    E.GL_SECONDARY_COLOR_ARRAY_TYPE: (_array_state(E.GL_SECONDARY_COLOR_ARRAY, "type"), ENUM),
+    E.GL_SECONDARY_COLOR_ARRAY_STRIDE: (_array_state(E.GL_SECONDARY_COLOR_ARRAY, "stride"), INT),
 }
 # Every capability reads back as a boolean, and so does every client array's enable.
 for _cap in S.INITIAL_CAPABILITIES:
@@ -261,6 +265,7 @@ _CURRENT_VALUES = frozenset(
         E.GL_CURRENT_INDEX,
         E.GL_EDGE_FLAG,
         E.GL_CURRENT_FOG_COORD,
+        E.GL_CURRENT_SECONDARY_COLOR,
     }
 )
 

@@ -307,7 +307,8 @@ def _attribute_variant(
 ) -> Callable[..., None]:
     """glColor3ub & co.: convert, pad to the attribute's full size, set as current (as
     glColor3f does; the current value's numbers are floats)."""
-    values_of = _values_of(name, size, suffix, attribute in ("color", "normal"), vector)
+    normalized = attribute in ("color", "normal", "secondary_color")
+    values_of = _values_of(name, size, suffix, normalized, vector)
 
     def set_attribute(*args: Any) -> None:
         values = values_of(*args)
@@ -322,7 +323,8 @@ def _attribute_variant(
 
 
 def _variants() -> dict[str, Callable[..., None]]:
-    """Every typed form of glVertex, glColor, glNormal, glTexCoord and glFogCoord."""
+    """Every typed form of glVertex, glColor, glNormal, glTexCoord, glFogCoord and
+    glSecondaryColor."""
     table: dict[str, Callable[..., None]] = {}
     numeric = ("s", "i", "f", "d")
     for size in (2, 3, 4):
@@ -350,6 +352,10 @@ def _variants() -> dict[str, Callable[..., None]]:
         for vector in (False, True):
             name = f"glFogCoord{suffix}{'v' if vector else ''}"
             table[name] = _attribute_variant(name, "fog_coord", 1, suffix, vector, ())
+    for suffix in TYPE_SUFFIXES:
+        for vector in (False, True):
+            name = f"glSecondaryColor3{suffix}{'v' if vector else ''}"
+            table[name] = _attribute_variant(name, "secondary_color", 3, suffix, vector, (1.0,))
     # The hand-written fast paths replace their generic twins.
     table.update(
         glVertex2f=glVertex2f,

@@ -33,6 +33,7 @@ class CurrentState:
     texcoord: tuple = (0.0, 0.0, 0.0, 1.0)
     edge_flag: tuple = (1.0,)
     fog_coord: tuple = (0.0,)
+    secondary_color: tuple = (0.0, 0.0, 0.0, 1.0)  # glSecondaryColor3's, alpha 1 as Mesa's
 
 
 @dataclass
@@ -244,6 +245,7 @@ def client_arrays() -> dict[int, ClientArray]:
         E.GL_EDGE_FLAG_ARRAY: ClientArray(size=1, type=E.GL_UNSIGNED_BYTE),  # GLboolean
         E.GL_INDEX_ARRAY: ClientArray(size=1),
         E.GL_FOG_COORD_ARRAY: ClientArray(size=1),
+        E.GL_SECONDARY_COLOR_ARRAY: ClientArray(size=3),
     }
 
 
@@ -285,6 +287,7 @@ INITIAL_CAPABILITIES: dict[int, bool] = {
     E.GL_BLEND: False,
     E.GL_COLOR_LOGIC_OP: False,
     E.GL_COLOR_MATERIAL: False,
+    E.GL_COLOR_SUM: False,
     E.GL_CULL_FACE: False,
     E.GL_DEPTH_TEST: False,
     E.GL_DITHER: True,

@@ -22,6 +22,7 @@ ATTRIBUTES: tuple[tuple[str, int], ...] = (
     ("texcoord", 4),
     ("edge_flag", 1),
     ("fog_coord", 1),
+    ("secondary_color", 4),
 )
 
 
@@ -42,6 +43,7 @@ class Vertices:
     texcoord: np.ndarray  # (n, 4)
     edge_flag: np.ndarray  # (n, 1), 1.0 where the edge that starts at the vertex is a boundary
     fog_coord: np.ndarray  # (n, 1), glFogCoord's (GL 1.4)
+    secondary_color: np.ndarray  # (n, 4), glSecondaryColor's (GL 1.4)
     # (n, 34) both faces' materials per vertex when glMaterial changed them in the batch,
     # else None: the lighting state's material holds for every vertex.
     material: np.ndarray | None = None

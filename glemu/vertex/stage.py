@@ -86,7 +86,7 @@ def vertex_stage(
         eye32 = M.transform_spans([m for _, m in modelviews], counts, positions)
     fog = _fog_coordinates(vertices, eye32 if fog_by_depth else None) if fogged else None
     if not lit:
-        return _with_fog(Shaded(clip, np.clip(vertices.color, 0.0, 1.0), shading), fog)
+        return _with_fog(_unlit(ctx, vertices, clip, shading), fog)
 
     lighting = ctx.lighting
     eye = eye32.astype(np.float64)  # as the lighting kernel takes them
@@ -140,6 +140,19 @@ def vertex_stage(
         clip, lit_colors, shading, colors=2 if separate else 1, two_sided=lighting.two_side
     )
     return _with_fog(shaded, fog)
+
+
+def _unlit(ctx: Context, vertices: Vertices, clip: np.ndarray, shading: int) -> Shaded:
+    """The vertices' colors, clamped; with GL_COLOR_SUM their secondary colors after them,
+    clamped too, without alpha: the sum keeps the primary's (GL 2.1 section 3.9; lit, the
+    secondary color is the separate specular, and GL_COLOR_SUM changes nothing, as Mesa
+    draws it)."""
+    primary = np.clip(vertices.color, 0.0, 1.0)
+    if not ctx.enabled[E.GL_COLOR_SUM]:
+        return Shaded(clip, primary, shading)
+    secondary = np.clip(vertices.secondary_color, 0.0, 1.0)
+    secondary[:, 3] = 0.0
+    return Shaded(clip, np.concatenate([primary, secondary], axis=1), shading, colors=2)
 
 
 def _fog_coordinates(vertices: Vertices, eye: np.ndarray | None) -> np.ndarray:

@@ -496,7 +496,7 @@ class Generator:
 
     def current(self) -> list[Call]:
         rng = self.rng
-        kind = rng.randrange(6)
+        kind = rng.randrange(7)
         suffix = rng.choice(("b", "s", "i", "f", "d", "ub", "us", "ui"))
         vector = rng.random() < 0.3
         integer_values = (0, 1, -1, 127, 255, 32767, -32768, 65535, 2147483647, -2147483648)
@@ -518,6 +518,8 @@ class Generator:
             name, args = f"glTexCoord{size}{suffix}", values(size, suffix)
         elif kind == 4:
             name, args = f"glFogCoord{rng.choice('fd')}", values(1, "f")
+        elif kind == 5:
+            name, args = f"glSecondaryColor3{suffix}", values(3, suffix)
         else:
             return [("glEdgeFlag", (rng.choice((0, 1, 2, 255)),))]
         return [(name + "v", (args,))] if vector else [(name, args)]

@@ -99,8 +99,9 @@ def _per_vertex(name: str) -> bool:
 
 def _attribute(name: str) -> tuple[str, int] | None:
     """The vbo attribute and component count a glColor/glNormal/glTexCoord/glEdgeFlag/
-    glIndex/glFogCoord call gives (None for anything else). Mesa gives glColor3 of any type but
-    float as four components (measured: glColor3us after glColor3f grows the format)."""
+    glIndex/glFogCoord/glSecondaryColor call gives (None for anything else). Mesa gives
+    glColor3 of any type but float as four components (measured: glColor3us after glColor3f
+    grows the format)."""
     for stem, attribute in (
         ("glColor", "color"),
         ("glNormal", "normal"),
@@ -115,6 +116,8 @@ def _attribute(name: str) -> tuple[str, int] | None:
         return "edge flag", 1
     if name in ("glFogCoordf", "glFogCoordfv", "glFogCoordd", "glFogCoorddv"):
         return "fog coordinate", 1
+    if name.startswith("glSecondaryColor3"):  # three components, whatever the type
+        return "secondary color", 3
     if name.startswith("glIndex") and name[len("glIndex") :][:1] in ("s", "i", "f", "d", "u"):
         return "index", 1
     return None
