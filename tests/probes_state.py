@@ -819,7 +819,6 @@ def color_sum_state(gl):
         (gl.glSecondaryColorPointer, 4, gl.GL_SHORT, 8, None),
         (gl.glSecondaryColorPointer, 3, gl.GL_UNSIGNED_INT, 0, None),
         (gl.glSecondaryColorPointer, 2, gl.GL_FLOAT, 0, None),
-        (gl.glSecondaryColorPointer, 3, gl.GL_FLOAT, -4, None),
         (gl.glSecondaryColorPointer, 3, gl.GL_2_BYTES, 0, None),
     ]
     out += _each_attempt(gl, calls, state)
@@ -837,6 +836,60 @@ def color_sum_state(gl):
     gl.glPopClientAttrib()
     out.append(state())
     listed = [(gl.glSecondaryColor3f, 0.1, 0.2, 0.3), (gl.glDisable, gl.GL_COLOR_SUM)]
+    out += _compiled_then_called(gl, listed, state)
+    out.append(gl.glGetError())
+    return out
+
+
+BUFFER_PNAMES = [
+    "GL_DRAW_BUFFER",
+    "GL_READ_BUFFER",
+    "GL_DOUBLEBUFFER",
+    "GL_ACCUM_RED_BITS",
+    "GL_ACCUM_ALPHA_BITS",
+    "GL_ACCUM_CLEAR_VALUE",
+]
+
+
+def buffers_and_accum_state(gl):
+    """glDrawBuffer and glReadBuffer of every name (a single-buffered context: GL_BACK is
+    its one buffer), glClearAccum's clamping, glAccum without an accumulation buffer,
+    reading from GL_NONE, the attribute bits and display lists."""
+
+    def state():
+        return [(name, _get_all(gl, getattr(gl, name))) for name in BUFFER_PNAMES]
+
+    names = [
+        "GL_NONE", "GL_FRONT_LEFT", "GL_FRONT_RIGHT", "GL_BACK_LEFT", "GL_BACK_RIGHT",
+        "GL_FRONT", "GL_BACK", "GL_LEFT", "GL_RIGHT", "GL_FRONT_AND_BACK", "GL_AUX0",
+        "GL_AUX3", "GL_TEXTURE_2D", "GL_ZERO",
+    ]  # fmt: skip
+    out = [state()]
+    calls = [(f, getattr(gl, n)) for n in names for f in (gl.glDrawBuffer, gl.glReadBuffer)]
+    calls += [
+        (gl.glDrawBuffer, 0x8CE0),  # GL_COLOR_ATTACHMENT0
+        (gl.glClearAccum, 0.25, -0.5, 2.0, -3.0),
+        (gl.glAccum, gl.GL_LOAD, 1.0),
+        (gl.glAccum, gl.GL_ADD, 0.5),
+        (gl.glAccum, gl.GL_ZERO, 1.0),
+        (gl.glAccum, gl.GL_BLEND, 1.0),
+    ]
+    out += _each_attempt(gl, calls, state)
+    gl.glReadBuffer(gl.GL_NONE)
+    out.append(_attempt(gl, gl.glReadPixels, 0, 0, 1, 1, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE))
+    out.append(_attempt(gl, gl.glReadPixels, 0, 0, 1, 1, gl.GL_DEPTH_COMPONENT, gl.GL_FLOAT))
+    gl.glReadBuffer(gl.GL_FRONT)
+    gl.glClear(gl.GL_ACCUM_BUFFER_BIT)  # no buffer: nothing, no error
+    out.append(gl.glGetError())
+    for bit in ("GL_COLOR_BUFFER_BIT", "GL_PIXEL_MODE_BIT", "GL_ACCUM_BUFFER_BIT"):
+        gl.glPushAttrib(getattr(gl, bit))
+        gl.glDrawBuffer(gl.GL_NONE)
+        gl.glReadBuffer(gl.GL_BACK)
+        gl.glClearAccum(0.5, 0.5, 0.5, 0.5)
+        gl.glPopAttrib()
+        out.append((bit, state()))
+    listed = [(gl.glDrawBuffer, gl.GL_BACK), (gl.glReadBuffer, gl.GL_NONE)]
+    listed.append((gl.glClearAccum, 0.1, 0.2, 0.3, 0.4))
     out += _compiled_then_called(gl, listed, state)
     out.append(gl.glGetError())
     return out

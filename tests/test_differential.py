@@ -72,9 +72,14 @@ def test_the_tester_finds_and_shrinks_a_planted_bug(mesa_unchecked, monkeypatch)
     monkeypatch.setitem(queries.STATE, queries.E.GL_LINE_WIDTH, (wrong, kind))
     differ = Differ(mesa_unchecked, deviations=[])
     # Without the known deviations the sequence must agree but for the planted bug: the
-    # scalar glMaterial calls (scalar-material-vector-parameter) go too.
+    # scalar glMaterial calls (scalar-material-vector-parameter) and the pointers of
+    # negative stride (negative-stride-stored) go too.
     dropped = ("glLineWidth", "glMaterialf", "glMateriali")
-    calls = [c for c in generator.generate(5, 1, 40)[0] if c[0] not in dropped]
+    calls = [
+        (name, args)
+        for name, args in generator.generate(5, 1, 40)[0]
+        if name not in dropped and not (name.endswith("Pointer") and args[-2] < 0)
+    ]
     calls.insert(_outside_begin_and_lists(calls), ("glLineWidth", (3.0,)))
     assert differ.mismatches([calls]) != [None]
     mismatch = differ.minimal(calls)

@@ -25,6 +25,7 @@ PROBES = [
     "stencil_state",
     "fog_state",
     "color_sum_state",
+    "buffers_and_accum_state",
 ]
 
 

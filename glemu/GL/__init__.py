@@ -20,6 +20,7 @@ from typing import Any
 
 import numpy as np
 
+from ..api import accum as _accum
 from ..api import arrays as _arrays
 from ..api import attrib as _attrib
 from ..api import buffers as _buffers
@@ -63,6 +64,7 @@ for _module in (
     _fragment_ops,
     _stencil,
     _fog,
+    _accum,
 ):
     for _value in vars(_module).values():
         _name = getattr(_value, "__name__", "")

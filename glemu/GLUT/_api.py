@@ -380,6 +380,15 @@ def glutGet(what: Any) -> int:
             C.GLUT_WINDOW_BLUE_SIZE: 8,
             C.GLUT_WINDOW_ALPHA_SIZE: 8 if mode & C.GLUT_ALPHA else 0,
             C.GLUT_WINDOW_DOUBLEBUFFER: int(window.double_buffered),
+            **dict.fromkeys(
+                (
+                    C.GLUT_WINDOW_ACCUM_RED_SIZE,
+                    C.GLUT_WINDOW_ACCUM_GREEN_SIZE,
+                    C.GLUT_WINDOW_ACCUM_BLUE_SIZE,
+                    C.GLUT_WINDOW_ACCUM_ALPHA_SIZE,
+                ),
+                window.context.accum_bits,
+            ),
             C.GLUT_WINDOW_RGBA: 1,
             C.GLUT_WINDOW_PARENT: window.parent,
             C.GLUT_WINDOW_NUM_CHILDREN: sum(

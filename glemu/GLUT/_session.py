@@ -175,6 +175,10 @@ class Session:
                 max(1, height),
                 depth_buffer=bool(self.init_mode & C.GLUT_DEPTH),
                 stencil_bits=8 if self.init_mode & C.GLUT_STENCIL else 0,
+                double_buffer=bool(self.init_mode & C.GLUT_DOUBLE),
+                # freeglut on Xvfb's llvmpipe finds no visual with one and exits; a
+                # program asking for it wants one
+                accum_bits=16 if self.init_mode & C.GLUT_ACCUM else 0,
             ),
             x=max(x, 0),
             y=max(y, 0),

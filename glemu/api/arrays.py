@@ -84,15 +84,12 @@ def _pointer_command(
     size 1, glEdgeFlagPointer's size 1 and type GLboolean. As PyOpenGL's, each returns the
     array it was given, as the C array it made of it; ``raw``: one PyOpenGL does not wrap
     (glFogCoordPointer, glSecondaryColorPointer), whose pointer is the memory as it is, and
-    which returns None.
-
-    A negative stride is an error, GL_INVALID_VALUE, but Mesa's ``validate_array`` does not
-    stop there: with a valid size and type the pointer is set (conformance/
-    MESA_DEVIATIONS.md: negative-stride-pointer-set)."""
+    which returns None."""
 
     def convert(*args: Any) -> tuple:
         size, kind, stride, pointer = (*implied, *args)
-        if kind not in types or size not in sizes:
+        valid = kind in types and size in sizes and stride >= 0
+        if not valid:
             return size, kind, stride, pointer, None
         memory = raw_memory(pointer) if raw else client_memory(pointer, kind)
         return size, kind, stride, pointer, memory
@@ -100,12 +97,10 @@ def _pointer_command(
     def set_pointer(
         ctx: Context, size: int, kind: int, stride: int, pointer: Any, memory: Any
     ) -> Any:
-        if stride < 0:  # validate_array's error, before validate_array_format's
-            ctx.set_error(E.GL_INVALID_VALUE)
-        if kind not in types:  # the type, then the size
+        if kind not in types:  # the type first, as Mesa's validate_array_format
             ctx.set_error(E.GL_INVALID_ENUM)
             return None
-        if size not in sizes:
+        if size not in sizes or stride < 0:  # (Mesa: MESA_DEVIATIONS.md, negative-stride-stored)
             ctx.set_error(E.GL_INVALID_VALUE)
             return None
         _set_pointer(ctx, array, size, kind, stride, memory)
@@ -173,8 +168,6 @@ def _gather(state: ClientArray, indices: np.ndarray) -> np.ndarray:
     if len(indices) == 0:
         return np.zeros((0, state.size), dtype)
     last = int(indices.max())
-    if stride < 0 and last > 0:  # set as Mesa sets it (see _pointer_command)
-        raise IndexError(f"vertex array read out of bounds: element {last}, stride {stride}")
     if int(indices.min()) < 0 or last * stride + element > memory.size:
         raise IndexError(
             f"vertex array read out of bounds: element {last} of an array of "

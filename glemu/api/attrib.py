@@ -57,6 +57,8 @@ _GROUPS: dict[int, tuple[tuple[str, ...], tuple[int, ...]]] = {
         (E.GL_ALPHA_TEST, E.GL_BLEND, E.GL_DITHER, E.GL_COLOR_LOGIC_OP, E.GL_INDEX_LOGIC_OP),
     ),
     E.GL_HINT_BIT: (("hints",), ()),
+    E.GL_PIXEL_MODE_BIT: (("pixel_mode",), ()),
+    E.GL_ACCUM_BUFFER_BIT: (("accum",), ()),
     E.GL_LIST_BIT: (("list_state",), ()),
     E.GL_SCISSOR_BIT: (("scissor",), (E.GL_SCISSOR_TEST,)),
     E.GL_MULTISAMPLE_BIT: (

@@ -9,6 +9,7 @@ import numpy as np
 from ..core import enums as E
 from ..core.context import Context
 from ..core.dirty import Dirty
+from ..framebuffer.accum import clear_value as accum_clear_value
 from ..framebuffer.buffers import DEPTH_MAX, depth_to_unorm24, float_to_unorm8
 from .command import gl_command
 from .convert import GL_DTYPES, clamped01_each
@@ -50,12 +51,51 @@ def clear(ctx: Context, mask: int) -> None:
     box = ctx.scissor.box if ctx.enabled[E.GL_SCISSOR_TEST] else None  # GL 2.1 section 4.2.3
     if mask & E.GL_COLOR_BUFFER_BIT:
         rgba = float_to_unorm8(ctx.color_buffer.clear_color)
-        fb.clear_color(rgba, ctx.color_buffer.color_mask, box)
+        for color in ctx.draw_colors():
+            fb.clear_color(color, rgba, ctx.color_buffer.color_mask, box)
     if mask & E.GL_DEPTH_BUFFER_BIT and ctx.depth.mask and ctx.has_depth_buffer:
         fb.clear_depth(depth_to_unorm24(ctx.depth.clear_value), box)
     if mask & E.GL_STENCIL_BUFFER_BIT and ctx.stencil_bits:
         fb.clear_stencil(ctx.stencil.clear_value, ctx.stencil.write_mask, box)
-    # There is no accumulation buffer (GL_ACCUM_RED_BITS is 0): clearing it does nothing.
+    if mask & E.GL_ACCUM_BUFFER_BIT and fb.accum is not None:  # no mask applies
+        fb.accum[fb.region(box)] = [accum_clear_value(c) for c in ctx.accum.clear_value]
+
+
+# glDrawBuffer and glReadBuffer's names: those a window without stereo or aux buffers has,
+# and those it has not (GL_INVALID_OPERATION; Mesa 22.3, measured).
+_BUFFER_NAMES = frozenset(
+    (E.GL_NONE, E.GL_FRONT_LEFT, E.GL_BACK_LEFT, E.GL_FRONT, E.GL_BACK, E.GL_LEFT)
+) | {E.GL_FRONT_AND_BACK}
+_COLOR_ATTACHMENT0 = 0x8CE0  # GL 3.0's, which Mesa knows here
+_MISSING_BUFFERS = frozenset(
+    (E.GL_FRONT_RIGHT, E.GL_BACK_RIGHT, E.GL_RIGHT, *(E.GL_AUX0 + i for i in range(4)))
+) | {_COLOR_ATTACHMENT0 + i for i in range(16)}
+
+
+def _buffer_error(buffer: int) -> int:
+    if buffer in _BUFFER_NAMES:
+        return E.GL_NO_ERROR
+    return E.GL_INVALID_OPERATION if buffer in _MISSING_BUFFERS else E.GL_INVALID_ENUM
+
+
+@gl_command("glDrawBuffer", "enum", dirties=Dirty.COLOR)
+def draw_buffer(ctx: Context, buffer: int) -> None:
+    """The color buffers drawn into (``Context.color_buffers``)."""
+    error = _buffer_error(buffer)
+    if error:
+        ctx.set_error(error)
+        return
+    ctx.color_buffer.draw_buffer = buffer
+
+
+@gl_command("glReadBuffer", "enum", dirties=Dirty.NONE)
+def read_buffer(ctx: Context, buffer: int) -> None:
+    """The color buffer glReadPixels and glAccum read."""
+    error = _buffer_error(buffer)
+    if error:
+        ctx.set_error(error)
+        return
+    ctx.pixel_mode.read_buffer = buffer
 
 
 @gl_command("glFlush", compiled=False, dirties=Dirty.FRAMEBUFFER)
@@ -215,8 +255,11 @@ def read_pixel_values(
     if fmt not in _PIXEL_FORMATS or kind not in _COMPONENT_TYPES + tuple(_PACKED_TYPES):
         ctx.set_error(E.GL_INVALID_ENUM)
         return None
-    if (fmt == E.GL_DEPTH_COMPONENT and not ctx.has_depth_buffer) or (
-        fmt == E.GL_STENCIL_INDEX and not ctx.stencil_bits
+    color = fmt in _COLOR_FORMATS
+    if (
+        (fmt == E.GL_DEPTH_COMPONENT and not ctx.has_depth_buffer)
+        or (fmt == E.GL_STENCIL_INDEX and not ctx.stencil_bits)
+        or (color and ctx.pixel_mode.read_buffer == E.GL_NONE)
     ):
         ctx.set_error(E.GL_INVALID_OPERATION)  # GL 2.1 section 4.3.2: no such buffer
         return None
@@ -229,7 +272,7 @@ def read_pixel_values(
             f"glemu's glReadPixels does not convert to format {fmt:#x} / type {kind:#x} yet"
         )
     fb = ctx.framebuffer
-    channels = len(_COLOR_FORMATS[fmt]) if fmt in _COLOR_FORMATS else 1
+    channels = len(_COLOR_FORMATS[fmt]) if color else 1
     out = np.zeros((height, width, channels), GL_DTYPES[kind])
     # The part of the rectangle inside the window, in GL's bottom-up rows.
     x0, x1 = max(x, 0), min(x + width, fb.width)
@@ -245,7 +288,8 @@ def read_pixel_values(
     elif fmt == E.GL_DEPTH_COMPONENT:
         values = _depth_to_type(fb.depth[rows, x0:x1][::-1, :, None], kind)
     else:
-        values = _color_to_type(fb.color[rows, x0:x1][::-1][:, :, list(_COLOR_FORMATS[fmt])], kind)
+        source = ctx.read_color()[rows, x0:x1][::-1]  # type: ignore[index]
+        values = _color_to_type(source[:, :, list(_COLOR_FORMATS[fmt])], kind)
     out[y0 - y : y1 - y, x0 - x : x1 - x] = values
     return out
 

@@ -27,7 +27,8 @@ MAX_CONTEXT_SIZE = 16384
 
 
 class Context:
-    """An offscreen GL 1.x context: RGBA8 color, 24-bit depth and 8-bit stencil buffers.
+    """An offscreen GL 1.x context: RGBA8 color, 24-bit depth and 8-bit stencil buffers,
+    single-buffered with no accumulation buffer, as an OSMesa context is by default.
 
     Commands act on the context current in the calling thread: a new context is made
     current in the thread that creates it, :meth:`make_current` makes it current again,
@@ -38,7 +39,9 @@ class Context:
     unchanged program can be switched to it. ``threads`` sets the number of row bands the
     rasterizer splits the window into (the image does not depend on it).
     ``depth_buffer=False`` makes a context without a depth buffer, ``stencil_bits=0`` one
-    without a stencil buffer.
+    without a stencil buffer; ``double_buffer=True`` one with a back buffer (drawn into and
+    read by default, as a GLUT_DOUBLE window's), ``accum_bits=16`` one with an accumulation
+    buffer (signed 16-bit RGBA, as Mesa's).
     """
 
     def __init__(
@@ -50,10 +53,14 @@ class Context:
         threads: int | None = None,
         depth_buffer: bool = True,
         stencil_bits: int = 8,
+        double_buffer: bool = False,
+        accum_bits: int = 0,
     ) -> None:
         width, height = int(width), int(height)
         if stencil_bits not in (0, 8):
             raise ValueError(f"stencil_bits is 0 or 8 (llvmpipe's S8), not {stencil_bits!r}")
+        if accum_bits not in (0, 16):
+            raise ValueError(f"accum_bits is 0 or 16 (Mesa's RGBA16 SNORM), not {accum_bits!r}")
         if not (1 <= width <= MAX_CONTEXT_SIZE and 1 <= height <= MAX_CONTEXT_SIZE):
             raise ValueError(
                 f"context size {width}x{height} is outside 1..{MAX_CONTEXT_SIZE} in each direction"
@@ -65,7 +72,11 @@ class Context:
         keep_freed_memory()  # for the frames' temporaries (glemu.jit.memory)
         # Called by glFlush and glFinish: how a single-buffered GLUT window ends a frame.
         self.on_flush: Callable[[], None] | None = None
-        self._framebuffer = Framebuffer(width, height)
+        self._framebuffer = Framebuffer(
+            width, height, double_buffer=double_buffer, accum=accum_bits > 0
+        )
+        self.double_buffer = double_buffer
+        self.accum_bits = accum_bits
         # Triangle batches waiting to be drawn together (primitive/deferred.py): consecutive
         # glBegin/glEnd batches share all state, so they are drawn as one when a command
         # that may change state, or a read of the framebuffer, comes.
@@ -96,7 +107,10 @@ class Context:
         self.scissor = S.ScissorState(box=(0, 0, width, height))
         self.lighting = S.LightingState()
         self.depth = S.DepthBufferState()
-        self.color_buffer = S.ColorBufferState()
+        initial_buffer = E.GL_BACK if double_buffer else E.GL_FRONT
+        self.color_buffer = S.ColorBufferState(draw_buffer=initial_buffer)
+        self.pixel_mode = S.PixelModeState(read_buffer=initial_buffer)
+        self.accum = S.AccumState()
         self.stencil = S.StencilState()
         self.fog = S.FogState()
         self.hints = S.HintState()
@@ -237,15 +251,46 @@ class Context:
     def projection(self) -> np.ndarray:
         return self.stacks[E.GL_PROJECTION][-1]
 
+    # -- color buffers -------------------------------------------------------------------
+
+    def color_buffers(self, buffer: int) -> list[np.ndarray]:
+        """The color buffers a glDrawBuffer/glReadBuffer enum names (one for each of a
+        single-buffered context's names, as in Mesa; none for GL_NONE)."""
+        fb = self._framebuffer
+        if buffer == E.GL_NONE:
+            return []
+        if buffer in (E.GL_FRONT, E.GL_FRONT_LEFT):
+            return [fb.color]
+        if buffer in (E.GL_BACK, E.GL_BACK_LEFT) or fb.back is fb.color:
+            return [fb.back]
+        return [fb.color, fb.back]  # GL_LEFT, GL_FRONT_AND_BACK
+
+    def draw_colors(self) -> list[np.ndarray]:
+        """The color buffers drawn into (glDrawBuffer)."""
+        return self.color_buffers(self.color_buffer.draw_buffer)
+
+    def read_color(self) -> np.ndarray | None:
+        """The color buffer read from (glReadBuffer; GL_FRONT_AND_BACK and GL_LEFT read the
+        front), None for GL_NONE."""
+        buffers = self.color_buffers(self.pixel_mode.read_buffer)
+        return buffers[0] if buffers else None
+
     # -- read-back -----------------------------------------------------------------------
 
+    def shown(self) -> np.ndarray:
+        """The buffer a frame shows: the back buffer of a double-buffered context (what
+        glutSwapBuffers presents), else the only one."""
+        fb = self.framebuffer
+        return fb.back
+
     def read_rgba(self) -> np.ndarray:
-        """The color buffer as uint8 (height, width, 4), top row first (a copy)."""
-        return self.framebuffer.color.copy()
+        """The color buffer shown (``shown``) as uint8 (height, width, 4), top row first
+        (a copy)."""
+        return self.shown().copy()
 
     def read_rgb(self) -> np.ndarray:
-        """The color buffer as uint8 (height, width, 3), top row first (a copy)."""
-        return self.framebuffer.color[:, :, :3].copy()
+        """The color buffer shown as uint8 (height, width, 3), top row first (a copy)."""
+        return self.shown()[:, :, :3].copy()
 
     def save_png(self, path: str | os.PathLike) -> Path:
         """Write the color buffer as an RGB PNG (another extension: that format), whole or

@@ -168,6 +168,21 @@ class ColorBufferState:
     blend_equation: int = E.GL_FUNC_ADD
     blend_color: tuple = (0.0, 0.0, 0.0, 0.0)
     logic_op: int = E.GL_COPY
+    draw_buffer: int = E.GL_FRONT  # GL_BACK in a double-buffered context (Context sets it)
+
+
+@dataclass
+class PixelModeState:
+    """GL_PIXEL_MODE_BIT: so far the read buffer (GL_BACK in a double-buffered context)."""
+
+    read_buffer: int = E.GL_FRONT
+
+
+@dataclass
+class AccumState:
+    """GL_ACCUM_BUFFER_BIT: the clear value, clamped to [-1, 1] as given."""
+
+    clear_value: tuple = (0.0, 0.0, 0.0, 0.0)
 
 
 @dataclass

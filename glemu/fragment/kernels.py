@@ -398,7 +398,9 @@ def pack_ops(ops: FragmentOps) -> np.ndarray:
 
 class Fragments:
     """One draw's per-fragment state (the uniforms of its kernels) and buffers, shared by
-    the triangles, lines and points it draws."""
+    the triangles, lines and points it draws. ``colors`` are the color buffers drawn into
+    (glDrawBuffer): none still runs the tests and their depth and stencil writes, two
+    (GL_FRONT_AND_BACK) draw each with the depth and stencil buffers as they were before."""
 
     def __init__(
         self,
@@ -407,7 +409,7 @@ class Fragments:
         depth_func: int,
         depth_write: bool,
         color_mask: tuple,
-        color: np.ndarray,
+        colors: list[np.ndarray],
         depth: np.ndarray,
         stencil: np.ndarray,
         threads: int | None = None,
@@ -421,8 +423,10 @@ class Fragments:
         self.depth_test = depth_test
         self.depth_func = depth_func
         self.depth_write = depth_write
-        self.kept = color_mask_bits(color_mask)
-        self.color = color
+        # Without a color buffer (GL_NONE) the kernel draws, every channel masked, into a
+        # buffer no one reads.
+        self.kept = color_mask_bits(color_mask) if colors else 0
+        self.colors = colors or [np.zeros((depth.shape[0], depth.shape[1], 4), np.uint8)]
         self.depth = depth
         self.stencil = stencil
         self.bands = max(1, threads or thread_count())
@@ -453,9 +457,18 @@ class Fragments:
             lights, model, materials, rows = phong
         else:
             lights, model, materials, rows = _NO_LIGHTS, _NO_MODEL, _NO_MATERIALS, _NO_ROWS
+        before = None
+        if len(self.colors) > 1:
+            before = self.depth.copy(), self.stencil.copy()
+        for i, color in enumerate(self.colors):
+            if i:
+                self.depth[...], self.stencil[...] = before  # type: ignore[misc]
+            self._run_into(color, key, prims, lights, model, materials, rows)
+
+    def _run_into(self, color, key, prims, lights, model, materials, rows) -> None:
         run_parts(
             band_kernel(key),
-            self.color.shape[0],
+            color.shape[0],
             prims.edges,
             prims.bounds,
             prims.planes,
@@ -472,7 +485,7 @@ class Fragments:
             lights,
             model,
             materials,
-            self.color,
+            color,
             self.depth,
             self.stencil,
             parts=self.bands,

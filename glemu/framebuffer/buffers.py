@@ -1,4 +1,5 @@
-"""Stage 7's storage: the color, depth and stencil buffers, and their conversions.
+"""Stage 7's storage: the color (front, and back), depth, stencil and accumulation buffers,
+and their conversions.
 
 Rows are stored top row first (the order llvmpipe renders a window-system buffer in, and
 the order images are written); GL's window y counts from the bottom, so ``glReadPixels``
@@ -27,14 +28,21 @@ def depth_to_unorm24(z: float) -> int:
 
 
 class Framebuffer:
-    """RGBA8 color, 24-bit depth (in uint32) and 8-bit stencil, ``height`` x ``width``."""
+    """RGBA8 color, 24-bit depth (in uint32) and 8-bit stencil, ``height`` x ``width``;
+    ``color`` is the front buffer, ``back`` the back buffer of a double-buffered one, else
+    ``color`` itself (a single-buffered window's GL_BACK is its one buffer, as in Mesa);
+    ``accum`` the accumulation buffer, signed 16-bit RGBA as Mesa's, or None."""
 
-    def __init__(self, width: int, height: int) -> None:
+    def __init__(
+        self, width: int, height: int, *, double_buffer: bool = False, accum: bool = False
+    ) -> None:
         self.width = width
         self.height = height
         self.color = np.zeros((height, width, 4), dtype=np.uint8)
+        self.back = np.zeros_like(self.color) if double_buffer else self.color
         self.depth = np.zeros((height, width), dtype=np.uint32)
         self.stencil = np.zeros((height, width), dtype=np.uint8)
+        self.accum = np.zeros((height, width, 4), dtype=np.int16) if accum else None
 
     def region(self, box: tuple[int, int, int, int] | None) -> tuple[slice, slice]:
         """The rows and columns of the window rectangle ``box`` (x, y, width, height in
@@ -46,12 +54,14 @@ class Framebuffer:
         y0, y1 = min(max(y, 0), self.height), min(max(y + height, 0), self.height)
         return slice(self.height - y1, self.height - y0), slice(x0, x1)
 
-    def clear_color(self, rgba: np.ndarray, mask: tuple, box: tuple | None = None) -> None:
-        """Fill the color buffer (within ``box``, see ``region``) with ``rgba`` (uint8) in
-        the channels ``mask`` enables."""
+    def clear_color(
+        self, color: np.ndarray, rgba: np.ndarray, mask: tuple, box: tuple | None = None
+    ) -> None:
+        """Fill the color buffer ``color`` (within ``box``, see ``region``) with ``rgba``
+        (uint8) in the channels ``mask`` enables."""
         # Each pixel's four bytes as one word: a fill of words is ten times faster than
         # assigning channels (numpy copies those a byte at a time).
-        pixels = self.color.view(np.uint32)[self.region(box)]
+        pixels = color.view(np.uint32)[self.region(box)]
         word = np.ascontiguousarray(rgba, np.uint8).view(np.uint32)[0]
         kept = np.array([0xFF if enabled else 0 for enabled in mask], np.uint8).view(np.uint32)[0]
         if kept == 0xFFFFFFFF:

@@ -69,7 +69,7 @@ def _fragments(ctx: Context) -> Fragments:
         depth_func=ctx.depth.func - E.GL_NEVER,
         depth_write=depth_test and bool(ctx.depth.mask),
         color_mask=ctx.color_buffer.color_mask,
-        color=fb.color,
+        colors=ctx.draw_colors(),
         depth=fb.depth,
         stencil=fb.stencil,
         threads=ctx.threads,

@@ -40,7 +40,7 @@ from ..jit.threads import set_thread_count, thread_count
 from ..pyopengl_hook import install
 from .compare import RULE, Comparison, compare_images
 from .mesa import OSMESA, MesaInfo, MesaRenderer, MesaUnavailable
-from .scenes import load_scene, uses_glut
+from .scenes import accum_bits, load_scene, uses_glut
 
 PASS, FAIL, XFAIL, XPASS, ERROR = "PASS", "FAIL", "XFAIL", "XPASS", "ERROR"
 EXPECTED_FAILURES = "expected_failures.txt"
@@ -137,7 +137,9 @@ def render_with_glemu(path: str) -> tuple[np.ndarray | None, Failure | None]:
             GLUT.SESSION.reset()
             GLUT.glutInit(["glemu-conform"])
         program = load_scene(path)
-        context = Context(program.WIDTH, program.HEIGHT)
+        # A GLUT scene's window is double-buffered, as Mesa's worker makes it
+        size, glut = (program.WIDTH, program.HEIGHT), uses_glut(path)
+        context = Context(*size, double_buffer=glut, accum_bits=accum_bits(program))
     except Exception as exc:
         return None, Failure.from_exception(exc)
     context.make_current()

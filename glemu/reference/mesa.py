@@ -44,7 +44,7 @@ from typing import Any, BinaryIO
 
 import numpy as np
 
-from .scenes import load_scene, resolve_scene, uses_glut
+from .scenes import accum_bits, load_scene, resolve_scene, uses_glut
 from .xvfb import Xvfb
 
 OSMESA = "OSMesa"  # the platform of the main worker, and of references that name none
@@ -325,11 +325,14 @@ def serve(make_handlers: Callable[[], dict[str, Callable[..., Any]]], unavailabl
 
 
 class _OSMesaSurface:
-    """A fresh OSMesa context (RGBA, 24 depth and 8 stencil bits) and its buffer, current."""
+    """A fresh OSMesa context (RGBA, 24 depth and 8 stencil bits, ``accum_bits`` of
+    accumulation buffer) and its buffer, current."""
 
-    def __init__(self, GL: Any, arrays: Any, osmesa: Any, width: int, height: int) -> None:
+    def __init__(
+        self, GL: Any, arrays: Any, osmesa: Any, width: int, height: int, accum_bits: int = 0
+    ) -> None:
         self._GL, self._osmesa, self._size = GL, osmesa, (width, height)
-        self._context = osmesa.OSMesaCreateContextExt(osmesa.OSMESA_RGBA, 24, 8, 0, None)
+        self._context = osmesa.OSMesaCreateContextExt(osmesa.OSMESA_RGBA, 24, 8, accum_bits, None)
         if not self._context:
             raise RuntimeError("OSMesaCreateContextExt failed")
         self._buffer = arrays.GLubyteArray.zeros((height, width, 4))
@@ -387,10 +390,10 @@ def _mesa_info(GL: Any, arrays: Any, osmesa: Any) -> tuple[str, str, str]:
 
 
 def _run(
-    GL: Any, arrays: Any, osmesa: Any, scene: Any, width: int, height: int
+    GL: Any, arrays: Any, osmesa: Any, scene: Any, width: int, height: int, accum_bits: int = 0
 ) -> tuple[Any, np.ndarray]:
     """Run ``scene`` on a fresh context: what it returned, and the image it left."""
-    surface = _OSMesaSurface(GL, arrays, osmesa, width, height)
+    surface = _OSMesaSurface(GL, arrays, osmesa, width, height, accum_bits)
     try:
         result = scene(GL)
         GL.glFinish()
@@ -402,7 +405,8 @@ def _run(
 def _render_file(GL: Any, arrays: Any, osmesa: Any, path: str) -> np.ndarray:
     """A conformance scene file (see glemu.scenes) drawn at its own size."""
     program = load_scene(path)
-    _, image = _run(GL, arrays, osmesa, lambda _: program.draw(), program.WIDTH, program.HEIGHT)
+    size = program.WIDTH, program.HEIGHT
+    _, image = _run(GL, arrays, osmesa, lambda _: program.draw(), *size, accum_bits(program))
     return image
 
 

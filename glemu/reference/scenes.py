@@ -2,15 +2,17 @@
 
 A scene file lives in a group folder, ``scenes/<group>/<name>.py``. It does
 ``from OpenGL.GL import *``, defines ``WIDTH`` and ``HEIGHT`` (the window) and ``draw()``,
-which issues GL calls into the current context, whose viewport is the whole window. The same
+which issues GL calls into the current context, whose viewport is the whole window. The
+context is single-buffered, with 24 depth and 8 stencil bits, and an accumulation buffer
+when the scene sets ``ACCUM_BITS = 16`` (:func:`accum_bits`). The same
 file runs on Mesa (real PyOpenGL on OSMesa, in :mod:`glemu.reference.mesa`'s worker) and on
 glemu (with :mod:`glemu.pyopengl_hook` installed, in :mod:`glemu.reference.conform`'s
 workers).
 
 A scene may also do ``from OpenGL.GLUT import *`` to draw GLUT's shapes (and call nothing
 else of GLUT): :func:`uses_glut` tells such a file, which both sides draw after ``glutInit``,
-Mesa with real freeglut in a window of the scene's size, glemu into its context as for any
-scene.
+Mesa with real freeglut in a double-buffered window of the scene's size, glemu into a
+double-buffered context, each read from the back buffer.
 
 Scenes may share helpers kept in the ``scenes/`` folder itself (not in a group): that folder
 is on ``sys.path`` while scenes load.
@@ -47,6 +49,11 @@ def load_scene(path: str | Path) -> ModuleType:
     if missing:
         raise AttributeError(f"the scene {path} does not define {', '.join(missing)}")
     return module
+
+
+def accum_bits(program: ModuleType) -> int:
+    """The accumulation buffer's bits the scene asks for: its ``ACCUM_BITS``, else 0."""
+    return int(getattr(program, "ACCUM_BITS", 0))
 
 
 def uses_glut(path: str | os.PathLike[str]) -> bool:

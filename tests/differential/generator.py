@@ -136,6 +136,11 @@ STENCIL_OPS = _by_value(sorted(STENCIL_OP_CODES)) + _enums("GL_ADD")
 STENCIL_VALUES = (0, 1, 0x0F, 0x5A, 0xFF, 0x1FF, 300, 0xFFFFFFFF)
 LOGIC_OPS = _by_value(list(range(E.GL_CLEAR, E.GL_SET + 1))) + _enums("GL_ZERO")
 PIXEL_STORE = _by_value(sorted(S.PixelStoreState().values))
+COLOR_BUFFERS = _enums(
+    "GL_FRONT", "GL_BACK", "GL_FRONT_AND_BACK", "GL_LEFT", "GL_BACK_LEFT", "GL_NONE",
+    "GL_FRONT_RIGHT", "GL_AUX1", "GL_BLEND",
+)  # fmt: skip
+ACCUM_OPS = _enums("GL_ACCUM", "GL_LOAD", "GL_RETURN", "GL_MULT", "GL_ADD", "GL_ZERO")
 READ_FORMATS = _enums(
     "GL_RED", "GL_GREEN", "GL_BLUE", "GL_ALPHA", "GL_RGB", "GL_RGBA", "GL_BGR", "GL_BGRA"
 ) + _enums("GL_DEPTH_COMPONENT")
@@ -753,7 +758,15 @@ class Generator:
 
     def pixels(self) -> list[Call]:
         rng = self.rng
-        if rng.random() < 0.6:
+        r = rng.random()
+        if r < 0.15:
+            name = rng.choice(("glDrawBuffer", "glReadBuffer"))
+            return [(name, (self.pick(COLOR_BUFFERS),))]
+        if r < 0.2:
+            return [("glClearAccum", tuple(rng.choice(FRACTIONS) for _ in range(4)))]
+        if r < 0.25:
+            return [("glAccum", (self.pick(ACCUM_OPS), rng.choice(FRACTIONS)))]
+        if r < 0.6:
             name = rng.choice(("glPixelStorei", "glPixelStoref"))
             pname = self.pick(PIXEL_STORE)
             value = rng.choice((0, 1, 2, 3, 4, 8, -1, 5))

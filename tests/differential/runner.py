@@ -37,6 +37,8 @@ _POINTER_ARRAYS = (
     ("glTexCoordPointer", (4, Enum("GL_FLOAT"), 0)),
     ("glEdgeFlagPointer", (0,)),
     ("glIndexPointer", (Enum("GL_FLOAT"), 0)),
+    ("glFogCoordPointer", (Enum("GL_FLOAT"), 0)),
+    ("glSecondaryColorPointer", (3, Enum("GL_FLOAT"), 0)),
 )
 # Every array gets memory before anything can enable it: Mesa would read address 0.
 PROLOGUE: list[Call] = [

@@ -1,4 +1,4 @@
-"""A GLUT program calling a GL command glemu does not implement (glAccum)."""
+"""A GLUT program calling a GL command glemu does not implement (glEvalCoord1f)."""
 
 from OpenGL.GL import *
 from OpenGL.GLUT import *
@@ -6,12 +6,12 @@ from OpenGL.GLUT import *
 
 def display():
     glClear(GL_COLOR_BUFFER_BIT)
-    glAccum(GL_LOAD, 1.0)
+    glEvalCoord1f(0.5)
     glutSwapBuffers()
 
 
 glutInit()
-glutInitDisplayMode(GLUT_DOUBLE | GLUT_RGB | GLUT_ACCUM)
+glutInitDisplayMode(GLUT_DOUBLE | GLUT_RGB)
 glutCreateWindow(b"unimplemented")
 glutDisplayFunc(display)
 glutMainLoop()
