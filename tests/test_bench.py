@@ -85,6 +85,17 @@ def test_the_phong_row_is_shaded_per_pixel(bench_run):
     assert compare_images(phong, gouraud).bad_pixels > 0
 
 
+def test_the_blend_row_shows_the_fogged_floor_through_its_layers(bench_run):
+    # The floor (the lower part) shows through the translucent layers, changing with the
+    # distance (the light's falloff, the fog); above it, the clear color under the layers.
+    _, folder = bench_run
+    for side in (GLEMU, MESA):
+        image = _image(folder, "blend", side).astype(int)
+        sky, far, near = image[2, SIZE // 2], image[SIZE // 2 + 4, SIZE // 2], image[-2, SIZE // 2]
+        assert np.abs(sky - near).max() >= 4, (side, sky, near)
+        assert np.abs(far - near).max() >= 2, (side, far, near)
+
+
 def test_startup_figures_time_a_cold_and_a_warm_glemu_run(tmp_path):
     program = tmp_path / "clear.py"
     program.write_text(CLEARING_PROGRAM)

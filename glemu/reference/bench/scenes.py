@@ -16,6 +16,21 @@ from typing import Any
 
 DrawFrame = Callable[[], None]
 
+# The blending scene's translucent layers, back to front, each covering the window (alpha
+# 0.2 to 0.4), and the floor's quads along each side.
+_LAYERS = (
+    (0.9, 0.2, 0.2, 0.25),
+    (0.2, 0.8, 0.3, 0.2),
+    (0.2, 0.3, 0.9, 0.3),
+    (0.9, 0.8, 0.2, 0.2),
+    (0.7, 0.2, 0.8, 0.25),
+    (0.2, 0.8, 0.8, 0.2),
+    (1.0, 0.5, 0.1, 0.3),
+    (0.6, 0.6, 0.6, 0.2),
+)
+BLEND_LAYERS = len(_LAYERS)
+FLOOR_CELLS = 24
+
 # The sphere grid of the geometry- and immediate-mode-bound scenes.
 GRID = 5  # 5 x 5 spheres
 SLICES = STACKS = 48
@@ -50,6 +65,13 @@ SCENES: tuple[BenchScene, ...] = (
         "fill",
         "glemu.reference.bench.scenes:fill",
         "4 layers of 2 lit triangles, each layer the whole window, depth test on",
+        frames=10,
+    ),
+    BenchScene(
+        "blend",
+        "glemu.reference.bench.scenes:blend",
+        f"{BLEND_LAYERS} window-sized translucent layers blended over a fogged lit floor"
+        f" ({FLOOR_CELLS}x{FLOOR_CELLS} quads in a display list)",
         frames=10,
     ),
     BenchScene(
@@ -122,6 +144,86 @@ def fill(gl: Any, glu: Any, glut: Any, width: int, height: int) -> DrawFrame:
                 gl.glNormal3f(*normals[corner])
                 gl.glVertex3f(*corners[corner], z)
             gl.glEnd()
+
+    return draw
+
+
+# -- blending over a fogged floor: fill-bound, read-modify-write --------------------------
+
+
+def _floor_list(gl: Any) -> int:
+    """The ground (y = -1.5, x in [-30, 30], z from -2 to -50) as FLOOR_CELLS^2 quads with
+    normals up, compiled into a display list; returns its name."""
+    floor_list = gl.glGenLists(1)
+    gl.glNewList(floor_list, gl.GL_COMPILE)
+    gl.glNormal3f(0.0, 1.0, 0.0)
+    gl.glBegin(gl.GL_QUADS)
+    xs = [-30.0 + 60.0 * i / FLOOR_CELLS for i in range(FLOOR_CELLS + 1)]
+    zs = [-2.0 - 48.0 * i / FLOOR_CELLS for i in range(FLOOR_CELLS + 1)]
+    for near, far in zip(zs[:-1], zs[1:], strict=True):
+        for left, right in zip(xs[:-1], xs[1:], strict=True):
+            for x, z in ((left, near), (right, near), (right, far), (left, far)):
+                gl.glVertex3f(x, -1.5, z)
+    gl.glEnd()
+    gl.glEndList()
+    return floor_list
+
+
+def blend(gl: Any, glu: Any, glut: Any, width: int, height: int) -> DrawFrame:
+    """A lit floor fading into linear fog (depth test on, one display list), then eight
+    window-sized quads blended with GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, unlit, unfogged
+    and without the depth test: every pixel is read and written eight times."""
+    gl.glViewport(0, 0, width, height)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    half = 0.5
+    aspect = width / height
+    gl.glFrustum(-half * aspect, half * aspect, -half, half, 1.0, 60.0)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    gl.glRotatef(8.0, 1.0, 0.0, 0.0)  # looking a little down: the horizon above the middle
+    fog_color = (0.55, 0.6, 0.7, 1.0)
+    gl.glClearColor(*fog_color)
+    gl.glFogi(gl.GL_FOG_MODE, gl.GL_LINEAR)
+    gl.glFogfv(gl.GL_FOG_COLOR, fog_color)
+    gl.glFogf(gl.GL_FOG_START, 4.0)
+    gl.glFogf(gl.GL_FOG_END, 45.0)
+    gl.glEnable(gl.GL_LIGHT0)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (2.0, 3.0, -8.0, 1.0))  # above the floor
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_DIFFUSE, (1.0, 0.95, 0.85, 1.0))
+    gl.glLightf(gl.GL_LIGHT0, gl.GL_LINEAR_ATTENUATION, 0.08)
+    gl.glMaterialfv(gl.GL_FRONT_AND_BACK, gl.GL_AMBIENT_AND_DIFFUSE, (0.4, 0.7, 0.35, 1.0))
+    gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
+    floor_list = _floor_list(gl)
+    corners = ((-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0))
+
+    def draw() -> None:
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+        gl.glEnable(gl.GL_DEPTH_TEST)
+        gl.glEnable(gl.GL_LIGHTING)
+        gl.glEnable(gl.GL_FOG)
+        gl.glCallList(floor_list)
+        gl.glDisable(gl.GL_DEPTH_TEST)
+        gl.glDisable(gl.GL_LIGHTING)
+        gl.glDisable(gl.GL_FOG)
+        gl.glEnable(gl.GL_BLEND)
+        gl.glMatrixMode(gl.GL_PROJECTION)  # the layers in normalized device coordinates
+        gl.glPushMatrix()
+        gl.glLoadIdentity()
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        gl.glPushMatrix()
+        gl.glLoadIdentity()
+        for color in _LAYERS:
+            gl.glColor4f(*color)
+            gl.glBegin(gl.GL_QUADS)
+            for x, y in corners:
+                gl.glVertex2f(x, y)
+            gl.glEnd()
+        gl.glPopMatrix()
+        gl.glMatrixMode(gl.GL_PROJECTION)
+        gl.glPopMatrix()
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        gl.glDisable(gl.GL_BLEND)
 
     return draw
 
