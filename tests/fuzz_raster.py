@@ -237,6 +237,7 @@ def state_change(draw, case: Case) -> list[Call]:
                 "depth",
                 "color_mask",
                 "fragment_ops",
+                "smooth",
                 "lighting",
                 "matrix",
             ]
@@ -320,6 +321,9 @@ def state_change(draw, case: Case) -> list[Call]:
         ]
         logic_op = draw(st.integers(E.GL_CLEAR, E.GL_SET))
         return calls + draw(_capability(E.GL_COLOR_LOGIC_OP)) + [("glLogicOp", (logic_op,))]
+    if part == "smooth":  # quads reaching past the viewport, within the window
+        case.beyond_viewport = True
+        return draw(_capability(E.GL_POINT_SMOOTH)) + draw(_capability(E.GL_LINE_SMOOTH))
     if part == "lighting":
         calls = draw(_capability(E.GL_LIGHTING)) + draw(_capability(E.GL_LIGHT0))
         calls += [
@@ -456,6 +460,7 @@ def _witness(case: Case) -> tuple[int, int]:
     for cap in [
         gl.GL_SCISSOR_TEST, gl.GL_DEPTH_TEST, gl.GL_LIGHTING, gl.GL_COLOR_MATERIAL,
         gl.GL_ALPHA_TEST, gl.GL_BLEND, gl.GL_COLOR_LOGIC_OP, gl.GL_STENCIL_TEST, gl.GL_FOG,
+        gl.GL_POINT_SMOOTH, gl.GL_LINE_SMOOTH,
     ]:  # fmt: skip
         gl.glDisable(cap)
     for plane in range(8):

@@ -110,7 +110,8 @@ def test_a_program_without_lighting_compiles_no_lighting_kernel():
     assert done.returncode == 0, done.stderr
     assert done.stdout.strip() == (
         "[] [FragmentKey(shading=0, color_sum=False, polygon_stipple=False, depth_test=True,"
-        " alpha_test=False, stencil_test=False, blend=False, logic_op=False, fog=0)]"
+        " alpha_test=False, stencil_test=False, blend=False, logic_op=False, fog=0,"
+        " antialias=0)]"
     )
 
 

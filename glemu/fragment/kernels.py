@@ -29,7 +29,7 @@ from ..core import enums as E
 from ..jit.kernel_cache import name_variant
 from ..jit.threads import run_parts, thread_count
 from ..vertex import lighting as L
-from .key import SHADE_FLAT, SHADE_PHONG, FragmentKey
+from .key import AA_LINE, AA_OFF, SHADE_FLAT, SHADE_PHONG, FragmentKey
 from .stages import (
     EQ_ADD,
     EQ_MAX,
@@ -66,6 +66,7 @@ from .stages import (
     OP_STENCIL_WRITE_MASK,
     OPS_WIDTH,
     PHONG_BATCH,
+    PLANE_ATTRIBUTES,
     ROW_PAD,
     SOP_DECR,
     SOP_DECR_WRAP,
@@ -79,6 +80,7 @@ from .stages import (
     all_alive,
     alpha_test,
     color_mask_bits,
+    coverage_row,
     depth_test,
     evaluate,
     fog_factor,
@@ -149,6 +151,10 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
     logic_on = key.logic_op
     fog_mode = key.fog
     fog_on = fog_mode != FOG_OFF
+    antialiased = key.antialias != AA_OFF
+    aa_line = key.antialias == AA_LINE
+    coverage_plane = PLANE_ATTRIBUTES + color_planes  # smooth primitives': after the colors
+    colors_first = alpha_on or antialiased  # what kills or tests after the colors comes first
 
     def draw_rows(
         edges, bounds, planes, live, faces, stippled, material_rows,
@@ -163,6 +169,7 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
         passed = np.empty(width + ROW_PAD, np.bool_)
         rw = np.empty(width + ROW_PAD, np.float32)
         values = np.empty((4, width + ROW_PAD), np.float32)
+        cover = np.empty((4 if antialiased else 0, width + ROW_PAD), np.float32)
         kept32 = np.uint32(kept)
         if phong:
             points = np.empty((L.SCRATCH_ROWS, PHONG_BATCH))
@@ -185,7 +192,7 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
                 if stippled_any:
                     if stippled[t]:
                         stipple_test(passed, span, x_first, stipple[(depth.shape[0] - 1 - y) & 31])
-                if alpha_on:  # the colors first: the depth test writes only what passes
+                if colors_first:  # the depth test writes only what passes these
                     if phong:
                         inverse_w(planes, t, x_first, span, fy, rw)
                         material = materials[material_rows[t], faces[t]]
@@ -194,7 +201,13 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
                         )
                     else:
                         row_colors(planes, t, x_first, span, fy, rw, values, flat, color_planes)
-                    alpha_test(values, passed, span, ops)
+                    if antialiased:
+                        coverage_row(
+                            planes, t, coverage_plane, x_first, span, fy, rw, values, cover,
+                            passed, aa_line,
+                        )  # fmt: skip
+                    if alpha_on:
+                        alpha_test(values, passed, span, ops)
                 if stencil_on:
                     count = stencil_depth_test(
                         planes, t, y, x_first, span, depth_on, depth_func, depth_write,
@@ -233,7 +246,7 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
                             factors[gathered] = fog_factor(coordinate, fog_mode, fog)
                         gathered += 1
                     continue
-                if not alpha_on:
+                if not colors_first:
                     row_colors(planes, t, x_first, span, fy, rw, values, flat, color_planes)
                 if fog_on:  # after the tests: it changes no alpha, which they read
                     if flat:
@@ -438,9 +451,18 @@ class Fragments:
         self.fog_mode = FOG_OFF if ops.fog is None else FOG_MODES[ops.fog[0]]
         self.fog = pack_fog(ops.fog)
 
-    def run(self, prims, *, shading: int, colors: int = 1, phong: tuple | None = None) -> None:
+    def run(
+        self,
+        prims,
+        *,
+        shading: int,
+        colors: int = 1,
+        phong: tuple | None = None,
+        antialias: int = AA_OFF,
+    ) -> None:
         """Draw set-up primitives (``raster.SetUp``); ``phong`` is (lights, model,
-        materials, material_rows) for SHADE_PHONG."""
+        materials, material_rows) for SHADE_PHONG; ``antialias`` says whose coverage
+        planes follow the colors (``key.AA_*``)."""
         key = FragmentKey(
             shading=shading,
             color_sum=colors == 2,
@@ -451,6 +473,7 @@ class Fragments:
             blend=self.blend,
             logic_op=self.logic_op,
             fog=self.fog_mode,
+            antialias=antialias,
         )
         if shading == SHADE_PHONG:
             assert phong is not None, "per-pixel lighting needs its lights and materials"

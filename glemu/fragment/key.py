@@ -11,6 +11,8 @@ from typing import NamedTuple
 
 # How fragments get their color.
 SHADE_INTERPOLATED, SHADE_FLAT, SHADE_PHONG = 0, 1, 2
+# Which antialiased primitive's coverage scales the alpha (raster/smooth.py).
+AA_OFF, AA_LINE, AA_POINT = 0, 1, 2
 
 
 class FragmentKey(NamedTuple):
@@ -25,3 +27,4 @@ class FragmentKey(NamedTuple):
     blend: bool = False  # GL_BLEND on (and not the logic op)
     logic_op: bool = False  # GL_COLOR_LOGIC_OP on
     fog: int = 0  # GL_FOG's mode when on (stages.FOG_*), FOG_OFF when off
+    antialias: int = AA_OFF  # smooth lines (AA_LINE) or points (AA_POINT)

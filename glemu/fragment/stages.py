@@ -245,6 +245,39 @@ def row_colors(planes, t, x_first, span, fy, rw, values, flat, color_planes) -> 
             )
 
 
+# Smooth lines and points as llvmpipe draws them (MESA_NOTES_TIER2 section 12): gallium
+# draw's aaline and aapoint stages make each a quad of two triangles carrying coverage
+# coordinates after its colors, and the fragment shader they add (nir_draw_helpers.c)
+# scales the alpha by the coverage, before the alpha test.
+
+
+@nb.njit(cache=True, inline="always")
+def coverage_row(planes, t, first, x_first, span, fy, rw, values, cover, passed, line) -> None:
+    """Alpha, values[3, :span], times the coverage from the planes ``first`` on, taken
+    perspective-correct into ``cover``. A ``line``'s (p, hw, a, hl): the distances across
+    and along from its middle and their half extents, sat(hw - |p|) sat(hl - |a|). A
+    point's (u, v, k): d = u^2 + v^2 kills beyond the unit circle (1 < d), and the alpha
+    becomes sat(alpha (1 - d) / (1 - k)) where d <= k, else stays: the shader's selection,
+    inverted from the ramp it meant (a hard disc, brighter toward the center)."""
+    inverse_w(planes, t, x_first, span, fy, rw)
+    for c in range(4 if line else 3):
+        perspective_span(planes, t, first + c, x_first, span, fy, rw, cover, c, False)
+    zero, one = np.float32(0.0), np.float32(1.0)
+    if line:
+        for i in range(span):
+            across = min(max(cover[1, i] - abs(cover[0, i]), zero), one)
+            along = min(max(cover[3, i] - abs(cover[2, i]), zero), one)
+            values[3, i] = values[3, i] * (across * along)
+        return
+    for i in range(span):
+        d = cover[0, i] * cover[0, i] + cover[1, i] * cover[1, i]
+        k = cover[2, i]
+        passed[i] = passed[i] & (d <= one)
+        ramp = (one - d) * (one / (one - k))
+        scaled = values[3, i] * (ramp if k >= d else one)
+        values[3, i] = min(max(scaled, zero), one)
+
+
 # Fog (GL 2.1 section 3.10), as Mesa's fixed-function shader computes it: the factor per
 # fragment from the perspective-correct fog coordinate, by the mode's formula with
 # ``prog_statevars.c: STATE_FOG_PARAMS_OPTIMIZED``'s constants (Fragments), saturated; then

@@ -1,5 +1,6 @@
 """Drawing points and lines: the vertex stage (lit per vertex), assembly, clipping, the
-window transform, the line stipple, and llvmpipe's line and point setup (raster/lines.py)."""
+window transform, the line stipple, and llvmpipe's line and point setup (raster/lines.py),
+or with GL_POINT_SMOOTH and GL_LINE_SMOOTH the draw module's quads (raster/smooth.py)."""
 
 from __future__ import annotations
 
@@ -9,6 +10,7 @@ from ..core import enums as E
 from ..core.context import Context
 from ..fragment.key import SHADE_FLAT
 from ..raster import lines as raster_lines
+from ..raster import smooth
 from ..vertex.batch import Vertices
 from ..vertex.stage import vertex_stage
 from .assembly import lines, points
@@ -22,7 +24,12 @@ def draw_points(ctx: Context, vertices: Vertices) -> None:
     kept = clip_points(shaded.clip, points(len(vertices)), clip_planes(ctx))
     if len(kept) == 0:
         return
-    raster_lines.rasterize_points(
+    rasterize = (
+        smooth.rasterize_smooth_points
+        if ctx.enabled[E.GL_POINT_SMOOTH]
+        else raster_lines.rasterize_points
+    )
+    rasterize(
         window_coordinates(ctx, shaded.clip),
         shaded.front_values(),
         kept,
@@ -48,14 +55,16 @@ def draw_lines(ctx: Context, mode: int, vertices: Vertices) -> None:
         return
     window, attributes = window_coordinates(ctx, clipped[:, :4]), clipped[:, 4:]
     stipple = line_stipple(ctx)
+    smooth_lines = ctx.enabled[E.GL_LINE_SMOOTH]
     if stipple is not None:
         # GL_LINES restart the pattern at every segment, strips and loops only at their
         # first (draw_decompose's RESET_STIPPLE).
         reset = source == 0 if mode != E.GL_LINES else np.ones(len(source), np.bool_)
         window, attributes, segments, _ = raster_lines.stipple_lines(
-            window, attributes, segments, reset, *stipple
+            window, attributes, segments, reset, *stipple, smooth=smooth_lines
         )
-    raster_lines.rasterize_lines(
+    rasterize = smooth.rasterize_smooth_lines if smooth_lines else raster_lines.rasterize_lines
+    rasterize(
         window,
         attributes,
         segments,

@@ -24,8 +24,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..fragment.kernels import Fragments
-from ..fragment.key import SHADE_FLAT, SHADE_INTERPOLATED
+from ..fragment.key import AA_LINE, AA_POINT, SHADE_FLAT, SHADE_INTERPOLATED
 from ..raster import lines as raster_lines
+from ..raster import smooth
 from ..raster import triangles as raster
 from .clip import EDGE_0, EDGE_1, EDGE_2, RESET_STIPPLE
 
@@ -48,6 +49,8 @@ class PolygonModes:
     point_size: float
     line_stipple: tuple[int, int] | None  # (factor, pattern)
     polygon_stipple: bool
+    line_smooth: bool = False
+    point_smooth: bool = False
 
 
 def _facing(window: np.ndarray, tris: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -161,7 +164,7 @@ def draw_polygons(
         before = np.where(previous >= 0, restarts[np.maximum(previous, 0)], 0)
         reset = (t_line != previous) & (restarts[t_line] > before)
         line_window, line_values, line_rows, source = raster_lines.stipple_lines(
-            corner_window, values, line_rows, reset, *modes.line_stipple
+            corner_window, values, line_rows, reset, *modes.line_stipple, smooth=modes.line_smooth
         )
         keys["line"] = keys["line"][source]  # a line's dashes are drawn in its place
 
@@ -181,29 +184,36 @@ def draw_polygons(
             fog=fog,
         )
         parts.append((tri_setup, keys["tri"]))
+    # Smooth outlines and points are triangles with coverage planes, drawn by a kernel of
+    # their own after the rest (their order among the others is lost where they overlap).
+    smooth_parts = []
     if len(line_rows):
-        line_setup = raster_lines.setup_lines(
-            line_window,
-            line_values,
-            line_rows,
-            width=modes.line_width,
-            flat=flat,
-            clip_rect=line_rect,
-            fog=fog,
-        )
-        parts.append((line_setup, keys["line"]))
+        line_args = (line_window, line_values, line_rows)
+        line_setup = dict(width=modes.line_width, flat=flat, clip_rect=line_rect, fog=fog)
+        if modes.line_smooth:
+            setup = smooth.setup_smooth_lines(*line_args, colors=colors, **line_setup)
+            smooth_parts.append((setup, AA_LINE))
+        else:
+            parts.append((raster_lines.setup_lines(*line_args, **line_setup), keys["line"]))
     if len(t_point):
-        point_setup = raster_lines.setup_points(
-            corner_window,
-            values,
-            base[t_point] + i_point,
-            size=modes.point_size,
-            clip_rect=line_rect,
-            fog=fog,
-        )
-        parts.append((point_setup, keys["point"]))
-    if not parts:
-        return
+        point_args = (corner_window, values, base[t_point] + i_point)
+        point_setup = dict(size=modes.point_size, clip_rect=line_rect, fog=fog)
+        if modes.point_smooth:
+            setup = smooth.setup_smooth_points(*point_args, colors=colors, **point_setup)
+            smooth_parts.append((setup, AA_POINT))
+        else:
+            parts.append((raster_lines.setup_points(*point_args, **point_setup), keys["point"]))
+    shading = SHADE_FLAT if flat else SHADE_INTERPOLATED
+    if parts:
+        _draw_merged(parts, fragments, shading, colors)
+    for setup, antialias in smooth_parts:
+        aa_shading = SHADE_FLAT if antialias == AA_POINT else shading
+        fragments.run(setup, shading=aa_shading, colors=colors, antialias=antialias)
+
+
+def _draw_merged(parts: list, fragments: Fragments, shading: int, colors: int) -> None:
+    """Draw the set-up primitives of ``parts`` ((SetUp, drawing-order keys)) as one, in
+    the order of their keys."""
     order = np.concatenate([k for _, k in parts])
     rank = np.empty(len(order), np.int64)
     rank[np.argsort(order, kind="stable")] = np.arange(len(order))
@@ -212,4 +222,4 @@ def draw_polygons(
         [(setup, rank[offsets[i] : offsets[i + 1]]) for i, (setup, _) in enumerate(parts)],
         len(order),
     )
-    fragments.run(merged, shading=SHADE_FLAT if flat else SHADE_INTERPOLATED, colors=colors)
+    fragments.run(merged, shading=shading, colors=colors)

@@ -112,6 +112,8 @@ def _polygon_modes(ctx: Context) -> PolygonModes | None:
         point_size=ctx.point.size,
         line_stipple=line_stipple(ctx),
         polygon_stipple=stipple,
+        line_smooth=ctx.enabled[E.GL_LINE_SMOOTH],
+        point_smooth=ctx.enabled[E.GL_POINT_SMOOTH],
     )
 
 

@@ -436,12 +436,14 @@ def _stipple_segments(
     reset: np.ndarray,
     factor: int,
     pattern: int,
+    smooth: bool,
     out: np.ndarray,
 ) -> int:
     """draw_pipe_stipple.c's stipple_line over the lines in order: the runs of set pattern
     bits as (line, t0, t1) rows of ``out`` (written while there is room); returns the number
-    of runs. One pattern bit covers ``factor`` pixels along the major axis; the counter
-    starts again at lines marked in ``reset`` and continues over the others."""
+    of runs. One pattern bit covers ``factor`` pixels along the major axis (a ``smooth``
+    line's: along the line itself); the counter starts again at lines marked in ``reset``
+    and continues over the others."""
     count = 0
     counter = 0
     for s in range(lines.shape[0]):
@@ -450,7 +452,7 @@ def _stipple_segments(
         i0, i1 = lines[s, 0], lines[s, 1]
         dx = abs(np.float32(window[i0, WX]) - np.float32(window[i1, WX]))
         dy = abs(np.float32(window[i0, WY]) - np.float32(window[i1, WY]))
-        length = max(dx, dy)
+        length = np.float32(np.sqrt(dx * dx + dy * dy)) if smooth else max(dx, dy)
         steps = int(np.ceil(length)) if np.isfinite(length) else 0
         on = False
         start = np.float32(0.0)
@@ -484,16 +486,18 @@ def stipple_lines(
     reset: np.ndarray,
     factor: int,
     pattern: int,
+    smooth: bool = False,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """The line stipple: each line (v1, v2, provoking) of ``window`` (after the window
-    transform) becomes its dashes. Ends that move are interpolated linearly in window space,
-    every value alike, in float32 (draw's screen_interp); returns (window, attributes,
-    dashes, the line of each dash) with the new ends appended."""
+    transform) becomes its dashes, measured along the line when it is ``smooth``. Ends
+    that move are interpolated linearly in window space, every value alike, in float32
+    (draw's screen_interp); returns (window, attributes, dashes, the line of each dash)
+    with the new ends appended."""
     runs = np.zeros((max(16, 2 * len(lines)), 3), np.float32)
-    count = _stipple_segments(window, lines, reset, factor, pattern, runs)
+    count = _stipple_segments(window, lines, reset, factor, pattern, smooth, runs)
     if count > len(runs):
         runs = np.zeros((count, 3), np.float32)
-        _stipple_segments(window, lines, reset, factor, pattern, runs)
+        _stipple_segments(window, lines, reset, factor, pattern, smooth, runs)
     runs = runs[:count]
     segment = lines[runs[:, 0].astype(np.int64)]
     values = np.concatenate([window, attributes], axis=1).astype(np.float32)

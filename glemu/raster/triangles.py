@@ -114,7 +114,7 @@ def _setup(
     two_sided: bool,
     per_face: bool,
     face_width: int,
-    fog: bool,
+    trailing: int,
     clip_rect: np.ndarray,
     offset_units: float,
     offset_scale: float,
@@ -131,8 +131,9 @@ def _setup(
     (m, 2 + face_width, 3) for 1/w, z and each attribute (times 1/w unless flat); faces (m)
     0 front, 1 back (always 0 unless ``two_sided``); live (m) whether to draw.
     ``attributes`` holds ``face_width`` columns, or with ``per_face`` that many for each
-    face, the back face's after the front's, then with ``fog`` the fog coordinate, always
-    interpolated (plane 2 + face_width). A polygon offset (``offset_units`` already in
+    face, the back face's after the front's, then ``trailing`` columns always interpolated
+    (smooth points' and lines' coverage coordinates, the fog coordinate), planes
+    2 + face_width on. A polygon offset (``offset_units`` already in
     depth units) moves the vertices' depths as llvmpipe's setup does."""
     half = np.float32(0.5)
     for t in range(start, stop):
@@ -220,8 +221,10 @@ def _setup(
         _plane(z0, z1, z2, x0c, y0c, dx01o, dy01o, dx20o, dy20o, planes[t, 1])
         offset = face_width * faces[t] if per_face else 0
         provoking = triangles[t, 3]
-        for a in range(face_width + fog):
-            column = offset + a if a < face_width else attributes.shape[1] - 1
+        for a in range(face_width + trailing):
+            column = offset + a  # a color of the face, else a trailing column
+            if a >= face_width:
+                column = attributes.shape[1] - trailing + (a - face_width)
             if flat and a < face_width:
                 planes[t, 2 + a, 0] = np.float32(attributes[provoking, column])
                 planes[t, 2 + a, 1] = 0.0
@@ -317,6 +320,7 @@ def setup_triangles(
     offset: tuple[float, float] = (0.0, 0.0),
     stippled: bool = False,
     fog: bool = False,
+    coverage: int = 0,
 ) -> SetUp:
     """Set up ``triangles`` (m, 4: v0, v1, v2, provoking).
 
@@ -326,11 +330,12 @@ def setup_triangles(
     inclusive pixel columns and rows (x0, y0, x1, y1) that may be written; ``offset`` the
     polygon offset (units in depth units, factor) llvmpipe's setup applies; ``stippled``
     whether the polygon stipple applies; ``fog`` whether the fog coordinate follows the
-    attributes.
+    attributes, ``coverage`` how many coverage coordinates of a smooth point or line
+    (``raster.smooth``) come between them.
     """
     m = len(triangles)
     face_width = PHONG_WIDTH if shading == SHADE_PHONG else 4 * colors
-    prims = SetUp.empty(m, 3, 2 + face_width + fog)
+    prims = SetUp.empty(m, 3, 2 + face_width + coverage + fog)
     prims.stippled[:] = stippled
     if m == 0:
         return prims
@@ -346,7 +351,7 @@ def setup_triangles(
         two_sided,
         two_sided and shading != SHADE_PHONG,
         face_width,
-        fog,
+        coverage + fog,
         np.asarray(clip_rect, np.int64),
         np.float32(offset[0]),
         np.float32(offset[1]),
