@@ -893,3 +893,79 @@ def buffers_and_accum_state(gl):
     out += _compiled_then_called(gl, listed, state)
     out.append(gl.glGetError())
     return out
+
+
+POINT_PNAMES = [
+    "GL_POINT_SIZE",
+    "GL_POINT_SIZE_MIN",
+    "GL_POINT_SIZE_MAX",
+    "GL_POINT_FADE_THRESHOLD_SIZE",
+    "GL_POINT_DISTANCE_ATTENUATION",
+    "GL_POINT_SMOOTH",
+    "GL_POINT_SMOOTH_HINT",
+    "GL_LINE_SMOOTH",
+    "GL_LINE_SMOOTH_HINT",
+    "GL_POLYGON_SMOOTH",
+    "GL_MULTISAMPLE",
+    "GL_DITHER",
+    "GL_SAMPLE_BUFFERS",
+    "GL_SAMPLES",
+    "GL_SAMPLE_COVERAGE_VALUE",
+    "GL_SAMPLE_COVERAGE_INVERT",
+]
+
+
+def point_parameter_state(gl):
+    """glPointParameter's four forms (the scalar ones on the attenuation), bad values and
+    names, the smooth capabilities and hints, glSampleCoverage and the multisample state,
+    the attribute bits and display lists."""
+
+    def state():
+        return [(name, _get_all(gl, getattr(gl, name))) for name in POINT_PNAMES]
+
+    out = [state()]
+    calls = [
+        (gl.glPointParameterf, gl.GL_POINT_SIZE_MIN, 2.0),
+        (gl.glPointParameterf, gl.GL_POINT_SIZE_MIN, -1.0),
+        (gl.glPointParameterf, gl.GL_POINT_SIZE_MAX, 300.0),
+        (gl.glPointParameteri, gl.GL_POINT_SIZE_MAX, -2),
+        (gl.glPointParameterf, gl.GL_POINT_FADE_THRESHOLD_SIZE, 3.5),
+        (gl.glPointParameteri, gl.GL_POINT_FADE_THRESHOLD_SIZE, -3),
+        (gl.glPointParameterf, gl.GL_POINT_DISTANCE_ATTENUATION, 0.5),
+        (gl.glPointParameterfv, gl.GL_POINT_DISTANCE_ATTENUATION, (0.5, 0.25, 0.125)),
+        (gl.glPointParameteriv, gl.GL_POINT_DISTANCE_ATTENUATION, (-1, 2, 3)),
+        (gl.glPointParameteri, gl.GL_POINT_DISTANCE_ATTENUATION, 4),
+        (gl.glPointParameterfv, gl.GL_POINT_SIZE_MIN, (1.5,)),
+        (gl.glPointParameteriv, gl.GL_POINT_SIZE_MAX, (7,)),
+        (gl.glPointParameterf, gl.GL_POINT_SIZE, 2.0),
+        (gl.glEnable, gl.GL_POINT_SMOOTH),
+        (gl.glEnable, gl.GL_LINE_SMOOTH),
+        (gl.glEnable, gl.GL_POLYGON_SMOOTH),
+        (gl.glHint, gl.GL_POINT_SMOOTH_HINT, gl.GL_NICEST),
+        (gl.glHint, gl.GL_LINE_SMOOTH_HINT, gl.GL_FASTEST),
+        (gl.glDisable, gl.GL_MULTISAMPLE),
+        (gl.glDisable, gl.GL_DITHER),
+        (gl.glSampleCoverage, 1.5, gl.GL_TRUE),
+        (gl.glSampleCoverage, -0.5, 5),
+        (gl.glSampleCoverage, 0.25, 0),
+    ]
+    out += _each_attempt(gl, calls, state)
+    gl.glPushAttrib(gl.GL_MULTISAMPLE_BIT)
+    gl.glSampleCoverage(0.75, 1)
+    gl.glEnable(gl.GL_MULTISAMPLE)
+    gl.glPopAttrib()
+    out.append(state())
+    gl.glPushAttrib(gl.GL_POINT_BIT)
+    gl.glPointParameterf(gl.GL_POINT_SIZE_MIN, 5.0)
+    gl.glPointParameterfv(gl.GL_POINT_DISTANCE_ATTENUATION, (2.0, 0.0, 0.0))
+    gl.glDisable(gl.GL_POINT_SMOOTH)
+    gl.glPopAttrib()
+    out.append(state())
+    listed = [
+        (gl.glPointParameterf, gl.GL_POINT_SIZE_MAX, 11.0),
+        (gl.glPointParameterfv, gl.GL_POINT_DISTANCE_ATTENUATION, (1.0, 0.5, 0.0)),
+        (gl.glSampleCoverage, 0.5, 1),
+    ]
+    out += _compiled_then_called(gl, listed, state)
+    out.append(gl.glGetError())
+    return out

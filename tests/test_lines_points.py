@@ -62,4 +62,5 @@ def test_line_width_rounds_half_up_within_range(width, fixed):
     ("size", "pixels"), [(1.0, 1), (0.01, 1), (2.5, 2), (2.51, 3), (float("nan"), 1), (1e9, 255)]
 )
 def test_point_size_rounds_half_down_within_range(size, pixels):
-    assert raster_lines.point_pixel_size(size) == pixels
+    clamped = raster_lines.clamped_point_size(size, 0.0, 255.0)  # Mesa's initial range
+    assert raster_lines.point_pixel_sizes(np.array([clamped]))[0] == pixels

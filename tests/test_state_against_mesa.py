@@ -26,6 +26,7 @@ PROBES = [
     "fog_state",
     "color_sum_state",
     "buffers_and_accum_state",
+    "point_parameter_state",
 ]
 
 

@@ -62,7 +62,7 @@ _GROUPS: dict[int, tuple[tuple[str, ...], tuple[int, ...]]] = {
     E.GL_LIST_BIT: (("list_state",), ()),
     E.GL_SCISSOR_BIT: (("scissor",), (E.GL_SCISSOR_TEST,)),
     E.GL_MULTISAMPLE_BIT: (
-        (),
+        ("multisample",),
         (
             E.GL_MULTISAMPLE,
             E.GL_SAMPLE_ALPHA_TO_COVERAGE,

@@ -6,6 +6,7 @@ from ..core import enums as E
 from ..core.context import Context
 from ..core.dirty import Dirty
 from .command import gl_command
+from .convert import clamped01
 from .flush import copy_color_to_material, flush_current
 from .queries import refused_in_begin
 
@@ -121,6 +122,13 @@ def depth_func(ctx: Context, func: int) -> None:
 @gl_command("glDepthMask", "boolean", dirties=Dirty.DEPTH)
 def depth_mask(ctx: Context, flag: int) -> None:
     ctx.depth.mask = flag  # the GLboolean byte as given: Mesa reads it back unchanged
+
+
+@gl_command("glSampleCoverage", "clampf boolean", dirties=Dirty.NONE)
+def sample_coverage(ctx: Context, value: float, invert: int) -> None:
+    """Stored only: without a multisample buffer the coverage changes nothing."""
+    ctx.multisample.coverage_value = clamped01(value)
+    ctx.multisample.coverage_invert = invert
 
 
 @gl_command(

@@ -98,6 +98,8 @@ STATE: dict[int, tuple[Getter, str]] = {
     E.GL_MAX_CLIENT_ATTRIB_STACK_DEPTH: (_const(16), INT),
     E.GL_DEPTH_FUNC: (lambda ctx: (ctx.depth.func,), ENUM),
     E.GL_DEPTH_WRITEMASK: (lambda ctx: (ctx.depth.mask,), BOOL),
+    E.GL_SAMPLE_COVERAGE_VALUE: (lambda ctx: (ctx.multisample.coverage_value,), FLOAT),
+    E.GL_SAMPLE_COVERAGE_INVERT: (lambda ctx: (ctx.multisample.coverage_invert,), BOOL),
     E.GL_DEPTH_CLEAR_VALUE: (lambda ctx: (ctx.depth.clear_value,), NORMALIZED),
     E.GL_COLOR_CLEAR_VALUE: (lambda ctx: ctx.color_buffer.clear_color, NORMALIZED),
     E.GL_COLOR_WRITEMASK: (lambda ctx: ctx.color_buffer.color_mask, BOOL),
@@ -132,6 +134,10 @@ STATE: dict[int, tuple[Getter, str]] = {
     E.GL_INDEX_WRITEMASK: (_const(-1), INT),
     E.GL_LINE_WIDTH: (lambda ctx: (ctx.line.width,), FLOAT),
     E.GL_POINT_SIZE: (lambda ctx: (ctx.point.size,), FLOAT),
+    E.GL_POINT_SIZE_MIN: (lambda ctx: (ctx.point.size_min,), FLOAT),
+    E.GL_POINT_SIZE_MAX: (lambda ctx: (ctx.point.size_max,), FLOAT),
+    E.GL_POINT_FADE_THRESHOLD_SIZE: (lambda ctx: (ctx.point.fade_threshold,), FLOAT),
+    E.GL_POINT_DISTANCE_ATTENUATION: (lambda ctx: ctx.point.distance_attenuation, FLOAT),
     # display lists
     # A GLuint, which Mesa reads back as a GLint (glListBase(-1) gives -1).
     E.GL_LIST_BASE: (lambda ctx: (c_integer(ctx.list_state.base, _INT32),), INT),

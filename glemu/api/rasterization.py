@@ -17,7 +17,7 @@ from ..core import enums as E
 from ..core.context import Context, current_context
 from ..core.dirty import Dirty
 from .command import gl_command
-from .convert import c_array
+from .convert import c_array, read_values
 
 
 def _glfloat(*values: float) -> tuple:
@@ -40,6 +40,51 @@ def point_size(ctx: Context, size: float) -> None:
         ctx.set_error(E.GL_INVALID_VALUE)
         return
     ctx.point.size = size
+
+
+# glPointParameter (GL 1.4 section 3.3), as Mesa's point.c: the scalar forms pass
+# (param, 0, 0) on to the vector one; the sizes and the threshold refuse a negative value.
+_POINT_PARAMETERS = {
+    E.GL_POINT_SIZE_MIN: "size_min",
+    E.GL_POINT_SIZE_MAX: "size_max",
+    E.GL_POINT_FADE_THRESHOLD_SIZE: "fade_threshold",
+}
+
+
+def _point_parameter_convert(vector: bool, integer: bool):
+    def convert(pname: int, params: Any) -> tuple:
+        count = 3 if pname == E.GL_POINT_DISTANCE_ATTENUATION else 1
+        if vector and integer and current_context().compiling is not None:
+            count = 1  # Mesa's save_PointParameterivNV (MESA_DEVIATIONS.md)
+        values = read_values(params, count) if vector else (params,)
+        values = tuple(float(np.float32(int(v) if integer else v)) for v in values)
+        return pname, values + (0.0,) * (3 - len(values))
+
+    return convert
+
+
+def _point_parameter(ctx: Context, pname: int, values: tuple) -> None:
+    point = ctx.point
+    if pname == E.GL_POINT_DISTANCE_ATTENUATION:
+        point.distance_attenuation = values
+    elif pname in _POINT_PARAMETERS:
+        if values[0] < 0.0:
+            ctx.set_error(E.GL_INVALID_VALUE)
+            return
+        setattr(point, _POINT_PARAMETERS[pname], values[0])
+    else:
+        ctx.set_error(E.GL_INVALID_ENUM)
+
+
+def _point_parameter_command(name: str, params: str, vector: bool, integer: bool):
+    convert = _point_parameter_convert(vector, integer)
+    return gl_command(name, params, convert=convert, dirties=Dirty.POINT)(_point_parameter)
+
+
+glPointParameterf = _point_parameter_command("glPointParameterf", "enum float", False, False)
+glPointParameteri = _point_parameter_command("glPointParameteri", "enum int", False, True)
+glPointParameterfv = _point_parameter_command("glPointParameterfv", "enum float[]", True, False)
+glPointParameteriv = _point_parameter_command("glPointParameteriv", "enum int[]", True, True)
 
 
 @gl_command("glLineStipple", "int ushort", dirties=Dirty.LINE)

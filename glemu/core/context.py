@@ -111,6 +111,7 @@ class Context:
         self.color_buffer = S.ColorBufferState(draw_buffer=initial_buffer)
         self.pixel_mode = S.PixelModeState(read_buffer=initial_buffer)
         self.accum = S.AccumState()
+        self.multisample = S.MultisampleState()
         self.stencil = S.StencilState()
         self.fog = S.FogState()
         self.hints = S.HintState()

@@ -179,6 +179,15 @@ class PixelModeState:
 
 
 @dataclass
+class MultisampleState:
+    """GL_MULTISAMPLE_BIT's values (its enables live in Context.enabled): glSampleCoverage's,
+    kept though there is no multisample buffer (GL_SAMPLE_BUFFERS is 0, as llvmpipe's)."""
+
+    coverage_value: float = 1.0  # clamped to [0, 1]
+    coverage_invert: int = 0  # the GLboolean byte as given: Mesa reads it back unchanged
+
+
+@dataclass
 class AccumState:
     """GL_ACCUM_BUFFER_BIT: the clear value, clamped to [-1, 1] as given."""
 
@@ -356,6 +365,15 @@ class LineState:
 
 @dataclass
 class PointState:
-    """GL_POINT_BIT (the size; smooth points are not built yet)."""
+    """GL_POINT_BIT (GL_POINT_SMOOTH lives in Context.enabled): the size and the point
+    parameters (GL 1.4), Mesa's initial values."""
 
     size: float = 1.0
+    size_min: float = 0.0
+    size_max: float = 255.0
+    fade_threshold: float = 1.0  # stored: it fades only multisampled points
+    distance_attenuation: tuple = (1.0, 0.0, 0.0)  # constant, linear, quadratic
+
+    @property
+    def attenuated(self) -> bool:
+        return self.distance_attenuation != (1.0, 0.0, 0.0)

@@ -8,14 +8,37 @@ import numpy as np
 
 from ..core import enums as E
 from ..core.context import Context
+from ..core.state import POINT_SIZE_RANGE
 from ..fragment.key import SHADE_FLAT
 from ..raster import lines as raster_lines
 from ..raster import smooth
+from ..vertex import matrices as M
 from ..vertex.batch import Vertices
 from ..vertex.stage import vertex_stage
 from .assembly import lines, points
 from .clip import clip_lines, clip_points
 from .window import clip_planes, fragments, framebuffer_rect, line_stipple, window_coordinates
+
+
+def point_sizes(ctx: Context, vertices: Vertices) -> np.ndarray:
+    """(n) float32: each vertex's point size. GL_POINT_SIZE clamped to the point parameters'
+    minimum and maximum; with their distance attenuation, as Mesa's fixed-function vertex
+    program computes it (``ffvertex_prog.c: build_atten_pointsize``): GL_POINT_SIZE
+    (within the size range, not the parameters': measured) times 1/sqrt(|a + d (b + d c)|)
+    for d = |z_eye|, then clamped to the minimum and maximum."""
+    point = ctx.point
+    if not point.attenuated:
+        size = raster_lines.clamped_point_size(point.size, point.size_min, point.size_max)
+        return np.full(len(vertices), size, np.float32)
+    size = np.float32(raster_lines.clamped_point_size(point.size, *POINT_SIZE_RANGE))
+    positions = np.asarray(vertices.positions, np.float32)
+    distance = np.abs(M.transform_spans([ctx.modelview], [len(positions)], positions)[:, 2])
+    a, b, c = (np.float32(v) for v in point.distance_attenuation)
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        factor = distance * (distance * c + b) + a
+        attenuated = size * (np.float32(1.0) / np.sqrt(np.abs(factor)))
+        low, high = np.float32(point.size_min), np.float32(point.size_max)
+        return np.minimum(np.maximum(attenuated, low), high).astype(np.float32)
 
 
 def draw_points(ctx: Context, vertices: Vertices) -> None:
@@ -24,21 +47,14 @@ def draw_points(ctx: Context, vertices: Vertices) -> None:
     kept = clip_points(shaded.clip, points(len(vertices)), clip_planes(ctx))
     if len(kept) == 0:
         return
-    rasterize = (
-        smooth.rasterize_smooth_points
-        if ctx.enabled[E.GL_POINT_SMOOTH]
-        else raster_lines.rasterize_points
-    )
-    rasterize(
-        window_coordinates(ctx, shaded.clip),
-        shaded.front_values(),
-        kept,
-        fragments(ctx),
-        size=ctx.point.size,
-        clip_rect=framebuffer_rect(ctx),
-        colors=shaded.colors,
-        fog=shaded.fog,
-    )
+    sizes = point_sizes(ctx, vertices)
+    arguments = (window_coordinates(ctx, shaded.clip), shaded.front_values(), kept, fragments(ctx))
+    setup = dict(clip_rect=framebuffer_rect(ctx), colors=shaded.colors, fog=shaded.fog)
+    if ctx.enabled[E.GL_POINT_SMOOTH]:
+        radii = smooth.point_radii(sizes, ctx.point.attenuated)
+        smooth.rasterize_smooth_points(*arguments, radii=radii, **setup)
+    else:
+        raster_lines.rasterize_points(*arguments, sizes=sizes, **setup)
 
 
 def draw_lines(ctx: Context, mode: int, vertices: Vertices) -> None:

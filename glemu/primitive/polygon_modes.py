@@ -46,7 +46,7 @@ class PolygonModes:
     offset: tuple[float, float]  # (units in depth units, factor)
     offset_modes: tuple[bool, bool, bool]  # enabled for FILL, LINE, POINT
     line_width: float
-    point_size: float
+    point_size: float  # clamped to the point parameters' minimum and maximum
     line_stipple: tuple[int, int] | None  # (factor, pattern)
     polygon_stipple: bool
     line_smooth: bool = False
@@ -197,12 +197,17 @@ def draw_polygons(
             parts.append((raster_lines.setup_lines(*line_args, **line_setup), keys["line"]))
     if len(t_point):
         point_args = (corner_window, values, base[t_point] + i_point)
-        point_setup = dict(size=modes.point_size, clip_rect=line_rect, fog=fog)
+        sizes = np.full(len(corner_window), modes.point_size, np.float32)
+        point_setup = dict(clip_rect=line_rect, fog=fog)
         if modes.point_smooth:
-            setup = smooth.setup_smooth_points(*point_args, colors=colors, **point_setup)
+            radii = smooth.point_radii(sizes, per_vertex=False)
+            setup = smooth.setup_smooth_points(
+                *point_args, radii=radii, colors=colors, **point_setup
+            )
             smooth_parts.append((setup, AA_POINT))
         else:
-            parts.append((raster_lines.setup_points(*point_args, **point_setup), keys["point"]))
+            setup = raster_lines.setup_points(*point_args, sizes=sizes, **point_setup)
+            parts.append((setup, keys["point"]))
     shading = SHADE_FLAT if flat else SHADE_INTERPOLATED
     if parts:
         _draw_merged(parts, fragments, shading, colors)

@@ -15,6 +15,7 @@ from ..core import enums as E
 from ..core.context import Context
 from ..fragment.key import SHADE_FLAT
 from ..framebuffer.buffers import DEPTH_MAX
+from ..raster import lines as raster_lines
 from ..raster import triangles as raster
 from ..vertex.batch import Vertices
 from ..vertex.stage import vertex_stage
@@ -109,7 +110,10 @@ def _polygon_modes(ctx: Context) -> PolygonModes | None:
             ctx.enabled[E.GL_POLYGON_OFFSET_POINT],
         ),
         line_width=ctx.line.width,
-        point_size=ctx.point.size,
+        # (the point parameters' distance attenuation is not applied to these points)
+        point_size=raster_lines.clamped_point_size(
+            ctx.point.size, ctx.point.size_min, ctx.point.size_max
+        ),
         line_stipple=line_stipple(ctx),
         polygon_stipple=stipple,
         line_smooth=ctx.enabled[E.GL_LINE_SMOOTH],

@@ -32,14 +32,11 @@ from typing import Any
 import numba as nb
 import numpy as np
 
-from ..core.state import LINE_WIDTH_RANGE, POINT_SIZE_RANGE
+from ..core.state import LINE_WIDTH_RANGE
 from ..fragment.kernels import Fragments
 from ..fragment.key import SHADE_FLAT, SHADE_INTERPOLATED
 from ..jit.threads import run_parts
 from .triangles import FIXED_ONE, WINV_W, WX, WY, WZ, SetUp, in_range
-
-# GL_POINT_SIZE_MIN's default: the state tracker clamps a point's size to [it, maximum].
-_POINT_SIZE_MIN = 0.0
 
 _HALF = np.float32(0.5)
 
@@ -259,7 +256,7 @@ def _setup_points(
     window: np.ndarray,
     attributes: np.ndarray,
     points: np.ndarray,
-    size: int,
+    sizes: np.ndarray,
     clip_rect: np.ndarray,
     bounds: np.ndarray,
     planes: np.ndarray,
@@ -267,12 +264,13 @@ def _setup_points(
     start: int,
     stop: int,
 ) -> None:
-    """Points [start, stop), each a vertex index: its square as bounds (m, 4) and constant
-    planes."""
+    """Points [start, stop), each a vertex index: its square (of the vertex's side in
+    ``sizes``) as bounds (m, 4) and constant planes."""
     k = attributes.shape[1]
     for t in range(start, stop):
         live[t] = False
         i = points[t]
+        size = sizes[i]
         if not in_range(window[i]):
             continue
         # The center at 1/256 pixel, without the half-pixel offset; y moves up by one unit
@@ -303,7 +301,7 @@ def _setup_points(
         live[t] = True
 
 
-def _mesa_clamp(value: float, low: float, high: float) -> float:
+def mesa_clamp(value: float, low: float, high: float) -> float:
     # Mesa's CLAMP macro: NaN fails "value > low" and becomes the lower bound.
     if value > low:
         return high if value > high else value
@@ -313,16 +311,24 @@ def _mesa_clamp(value: float, low: float, high: float) -> float:
 def line_fixed_width(width: float) -> int:
     """The width a line is drawn with, in 1/256 pixels: GL_LINE_WIDTH clamped to the
     range (state tracker), then rounded to a whole number of pixels (llvmpipe)."""
-    width = _mesa_clamp(width, *LINE_WIDTH_RANGE)
+    width = mesa_clamp(width, *LINE_WIDTH_RANGE)
     return _iround(np.float32(width)) * FIXED_ONE
 
 
-def point_pixel_size(size: float) -> int:
-    """The side of a point's square in pixels: GL_POINT_SIZE clamped to [0, 255], then
-    rounded in 1/256 pixels to a whole pixel with halves going down, at least 1."""
-    size = _mesa_clamp(size, _POINT_SIZE_MIN, POINT_SIZE_RANGE[1])
-    fixed = (_snap(np.float32(size)) + FIXED_ONE // 2 - 1) & ~(FIXED_ONE - 1)
-    return max(FIXED_ONE, fixed) // FIXED_ONE
+def clamped_point_size(size: float, low: float, high: float) -> float:
+    """GL_POINT_SIZE as the state tracker gives it to llvmpipe: clamped to GL_POINT_SIZE_MIN
+    and GL_POINT_SIZE_MAX (a NaN to the minimum)."""
+    return mesa_clamp(size, low, high)
+
+
+def point_pixel_sizes(sizes: np.ndarray) -> np.ndarray:
+    """The side of each point's square in pixels, as lp_setup_point takes a size: rounded
+    in 1/256 pixels to a whole pixel with halves going down, at least 1."""
+    with np.errstate(invalid="ignore", over="ignore"):
+        scaled = np.float32(FIXED_ONE) * np.minimum(np.asarray(sizes, np.float32), 2**20)
+        snapped = np.trunc(scaled + np.float32(0.5)).astype(np.int64)  # util_iround, f >= 0
+    fixed = (snapped + FIXED_ONE // 2 - 1) & ~(FIXED_ONE - 1)
+    return np.maximum(FIXED_ONE, fixed) // FIXED_ONE
 
 
 def setup_lines(
@@ -369,13 +375,14 @@ def setup_points(
     attributes: np.ndarray,
     points: np.ndarray,
     *,
-    size: float,
+    sizes: np.ndarray,
     clip_rect: tuple[int, int, int, int],
     fog: bool = False,
 ) -> SetUp:
     """Set up ``points`` (m vertex indices) as squares, with no edges and constant values
-    (the fog coordinate too: a point has one); ``size`` is GL_POINT_SIZE as set, the other
-    arguments are those of ``setup_lines``."""
+    (the fog coordinate too: a point has one); ``sizes`` (n) each vertex's point size
+    (``primitive.points_lines.point_sizes``), the other arguments are those of
+    ``setup_lines``."""
     m = len(points)
     prims = SetUp.empty(m, 0, 2 + attributes.shape[1])
     if m == 0:
@@ -386,7 +393,7 @@ def setup_points(
         np.ascontiguousarray(window, np.float64),
         np.ascontiguousarray(attributes, np.float64),
         np.ascontiguousarray(points, np.int64),
-        point_pixel_size(size),
+        point_pixel_sizes(sizes),
         np.asarray(clip_rect, np.int64),
         prims.bounds,
         prims.planes,

@@ -9,8 +9,8 @@ fragment stage turns them into alpha (``fragment/stages.py: coverage_row``). See
   width/2 + 1/2) reaching 1/2 pixel past each end; its coordinates (p, hw, a, hl) are the
   distance across from the line, hw, the distance along from the middle (scaled so that
   it is hl at the rectangle's ends) and hl = L/2 + 1/2 (L < 1: hl = L).
-* A point becomes the square of half-side r (1 for sizes up to 2, else size/2) around it;
-  its coordinates (u, v, k) are (-1..1, -1..1) across the square and k = (1 - 1/r)^2.
+* A point becomes the square of half-side r around it (``point_radii``); its coordinates
+  (u, v, k) are (-1..1, -1..1) across the square and k = (1 - 1/r)^2.
 """
 
 from __future__ import annotations
@@ -21,9 +21,10 @@ from typing import Any
 import numba as nb
 import numpy as np
 
-from ..core.state import LINE_WIDTH_RANGE, POINT_SIZE_RANGE
+from ..core.state import LINE_WIDTH_RANGE
 from ..fragment.kernels import Fragments
 from ..fragment.key import AA_LINE, AA_POINT, SHADE_FLAT, SHADE_INTERPOLATED
+from .lines import mesa_clamp
 from .triangles import CULL_NONE, WX, WY, SetUp, setup_triangles
 
 LINE_COVERAGE, POINT_COVERAGE = 4, 3  # coordinates per corner
@@ -65,15 +66,15 @@ def _line_quads(window, attributes, lines, colors, flat, half_width, out_window,
 
 
 @nb.njit(cache=True)
-def _point_quads(window, attributes, points, colors, radius, out_window, out_attributes):
+def _point_quads(window, attributes, points, colors, radii, out_window, out_attributes):
     """Each point s as corners 4s..4s+3 (aapoint_point's v[0..3], counter-clockwise from
-    (-r, -r))."""
+    (-r, -r)), r its vertex's in ``radii``."""
     one = np.float32(1.0)
-    r = np.float32(radius)
-    k = one / r
-    k = one - np.float32(2.0) * k + k * k
     for s in range(points.shape[0]):
         i = points[s]
+        r = np.float32(radii[i])
+        k = one / r
+        k = one - np.float32(2.0) * k + k * k
         for corner in range(4):
             u = -one if corner == 0 or corner == 3 else one
             v = -one if corner < 2 else one
@@ -97,10 +98,6 @@ def _quad_triangles(count: int, order: tuple) -> np.ndarray:
     return triangles.reshape(-1, 4)
 
 
-def _clamp(value: float, low: float, high: float) -> float:
-    return min(max(value, low), high) if value == value else low
-
-
 def setup_smooth_lines(
     window: np.ndarray,
     attributes: np.ndarray,
@@ -114,7 +111,7 @@ def setup_smooth_lines(
 ) -> SetUp:
     """Set up ``lines`` (m, 3: v0, v1, provoking) smooth, as triangles; the arguments are
     ``raster.lines.setup_lines``'. Drawn with ``antialias=AA_LINE``."""
-    width = _clamp(width, *LINE_WIDTH_RANGE)
+    width = mesa_clamp(width, *LINE_WIDTH_RANGE)
     half_width = 1.0 if width <= 1.0 else 0.5 * np.float32(width) + 0.5
     m, color_width = len(lines), 4 * colors
     quad_window = np.empty((4 * m, 4))
@@ -135,20 +132,29 @@ def setup_smooth_lines(
                   LINE_COVERAGE)  # fmt: skip
 
 
+def point_radii(sizes: np.ndarray, per_vertex: bool) -> np.ndarray:
+    """aapoint's radius of each vertex's point: half its size when the vertex program gives
+    each its own (the point parameters' attenuation), else 1 for sizes up to 2 and half
+    the size above."""
+    sizes = np.asarray(sizes, np.float32)
+    if per_vertex:
+        return np.float32(0.5) * sizes
+    return np.where(sizes <= 2.0, np.float32(1.0), np.float32(0.5) * sizes)
+
+
 def setup_smooth_points(
     window: np.ndarray,
     attributes: np.ndarray,
     points: np.ndarray,
     *,
-    size: float,
+    radii: np.ndarray,
     clip_rect: tuple[int, int, int, int],
     colors: int = 1,
     fog: bool = False,
 ) -> SetUp:
-    """Set up ``points`` (m vertex indices) smooth, as triangles; the arguments are
-    ``raster.lines.setup_points``'. Drawn with ``antialias=AA_POINT``, flat."""
-    size = _clamp(size, 0.0, POINT_SIZE_RANGE[1])
-    radius = 1.0 if size <= 2.0 else 0.5 * np.float32(size)
+    """Set up ``points`` (m vertex indices) smooth, as triangles, ``radii`` (n) each
+    vertex's (``point_radii``); the other arguments are ``raster.lines.setup_points``'.
+    Drawn with ``antialias=AA_POINT``, flat."""
     m = len(points)
     quad_window = np.empty((4 * m, 4))
     quad_attributes = np.empty((4 * m, attributes.shape[1] + POINT_COVERAGE))
@@ -157,7 +163,7 @@ def setup_smooth_points(
         np.ascontiguousarray(attributes, np.float64),
         np.ascontiguousarray(points, np.int64),
         4 * colors,
-        np.float32(radius),
+        np.ascontiguousarray(radii, np.float32),
         quad_window,
         quad_attributes,
     )

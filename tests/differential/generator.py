@@ -140,6 +140,10 @@ COLOR_BUFFERS = _enums(
     "GL_FRONT", "GL_BACK", "GL_FRONT_AND_BACK", "GL_LEFT", "GL_BACK_LEFT", "GL_NONE",
     "GL_FRONT_RIGHT", "GL_AUX1", "GL_BLEND",
 )  # fmt: skip
+POINT_PARAMETERS = _enums(
+    "GL_POINT_SIZE_MIN", "GL_POINT_SIZE_MAX", "GL_POINT_FADE_THRESHOLD_SIZE",
+    "GL_POINT_DISTANCE_ATTENUATION",
+)  # fmt: skip
 ACCUM_OPS = _enums("GL_ACCUM", "GL_LOAD", "GL_RETURN", "GL_MULT", "GL_ADD", "GL_ZERO")
 READ_FORMATS = _enums(
     "GL_RED", "GL_GREEN", "GL_BLUE", "GL_ALPHA", "GL_RGB", "GL_RGBA", "GL_BGR", "GL_BGRA"
@@ -610,6 +614,19 @@ class Generator:
         rng = self.rng
         kind = rng.randrange(15)
         if kind == 0:
+            r = rng.random()
+            if r < 0.3:
+                pname = self.pick(POINT_PARAMETERS)
+                if rng.random() < 0.5:
+                    name, count = rng.choice((("glPointParameterf", 1), ("glPointParameteri", 1)))
+                    value = rng.choice(FRACTIONS + (3.0, 300.0))
+                    return [(name, (pname, int(value) if name[-1] == "i" else value))]
+                vector = tuple(rng.choice(FRACTIONS) for _ in range(3))
+                if rng.random() < 0.5:
+                    return [("glPointParameterfv", (pname, vector))]
+                return [("glPointParameteriv", (pname, tuple(int(v) for v in vector)))]
+            if r < 0.4:
+                return [("glSampleCoverage", (rng.choice(FRACTIONS), rng.choice((0, 1, 5))))]
             return [
                 (
                     rng.choice(("glLineWidth", "glPointSize")),
