@@ -10,7 +10,7 @@ import glemu
 import glemu.GL as gl
 from glemu.fragment.kernels import kept_variants
 from glemu.fragment.key import SHADE_FLAT, SHADE_INTERPOLATED, FragmentKey
-from glemu.fragment.stages import FOG_EXP
+from glemu.fragment.stages import BLEND_UNIFORM, EQ_MAX, FOG_EXP
 
 
 def _keys_of(draw) -> list[FragmentKey]:
@@ -110,7 +110,8 @@ def test_a_program_without_lighting_compiles_no_lighting_kernel():
     assert done.returncode == 0, done.stderr
     assert done.stdout.strip() == (
         "[] [FragmentKey(shading=0, color_sum=False, polygon_stipple=False, depth_test=True,"
-        " alpha_test=False, stencil_test=False, blend=False, logic_op=False, fog=0)]"
+        " alpha_test=False, stencil_test=False, blend=False, blend_src_rgb=1, blend_dst_rgb=0,"
+        " blend_src_alpha=1, blend_dst_alpha=0, blend_equation=0, logic_op=False, fog=0)]"
     )
 
 
@@ -153,15 +154,13 @@ def _drawn_with(*setup) -> FragmentKey:
 
 
 def test_fragment_operations_are_choices_and_their_modes_values():
-    blends = {
+    blend_colors = {
         _drawn_with(
-            (gl.glEnable, gl.GL_BLEND), (gl.glBlendFunc, *factors), (gl.glBlendEquation, eq)
+            (gl.glEnable, gl.GL_BLEND),
+            (gl.glBlendFunc, gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA),
+            (gl.glBlendColor, *color),
         )
-        for factors, eq in (
-            ((gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA), gl.GL_FUNC_ADD),
-            ((gl.GL_ONE, gl.GL_ONE), gl.GL_MAX),
-            ((gl.GL_DST_COLOR, gl.GL_CONSTANT_ALPHA), gl.GL_FUNC_REVERSE_SUBTRACT),
-        )
+        for color in ((0.0, 0.0, 0.0, 0.0), (0.2, 0.4, 0.6, 0.8), (1.0, 1.0, 1.0, 1.0))
     }
     alphas = {
         _drawn_with((gl.glEnable, gl.GL_ALPHA_TEST), (gl.glAlphaFunc, func, ref))
@@ -177,7 +176,11 @@ def test_fragment_operations_are_choices_and_their_modes_values():
     }
     plain = FragmentKey(SHADE_INTERPOLATED, False, False, False)
     assert fogs == {plain._replace(fog=FOG_EXP)}  # the mode is a choice, the density a value
-    assert blends == {plain._replace(blend=True)}
+    blended = plain._replace(blend=True)
+    # the factors and the equation are choices (llvmpipe's key), the blend color a value
+    assert blend_colors == {
+        blended._replace(blend_src_rgb=6, blend_dst_rgb=7, blend_src_alpha=6, blend_dst_alpha=7)
+    }
     assert alphas == {plain._replace(alpha_test=True)}
     assert logic_ops == {plain._replace(logic_op=True)}
     # The logic op replaces blending: its variant has no blending.
@@ -185,4 +188,53 @@ def test_fragment_operations_are_choices_and_their_modes_values():
     assert both == plain._replace(logic_op=True)
     # Functions that are the defaults still make the stage's variant (GL_ALWAYS, ONE/ZERO):
     # the key follows the enables.
-    assert _drawn_with((gl.glEnable, gl.GL_BLEND)) == plain._replace(blend=True)
+    assert _drawn_with((gl.glEnable, gl.GL_BLEND)) == blended
+
+
+def test_common_blend_states_make_keys_of_their_own():
+    def blended(*factors, equation=gl.GL_FUNC_ADD):
+        separate = factors if len(factors) == 4 else factors * 2
+        return _drawn_with(
+            (gl.glEnable, gl.GL_BLEND),
+            (gl.glBlendFuncSeparate, *separate),
+            (gl.glBlendEquation, equation),
+        )
+
+    plain = FragmentKey(SHADE_INTERPOLATED, False, False, False, blend=True)
+    over = blended(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
+    assert over == plain._replace(
+        blend_src_rgb=6, blend_dst_rgb=7, blend_src_alpha=6, blend_dst_alpha=7
+    )
+    assert blended(gl.GL_ONE, gl.GL_ONE) == plain._replace(blend_src_rgb=1, blend_src_alpha=1)
+    # MIN and MAX ignore the factors: one variant whatever they are
+    maxima = {
+        blended(*factors, equation=gl.GL_MAX)
+        for factors in ((gl.GL_ONE, gl.GL_ONE), (gl.GL_DST_COLOR, gl.GL_SRC_ALPHA_SATURATE))
+    }
+    ones = dict.fromkeys(
+        ("blend_src_rgb", "blend_dst_rgb", "blend_src_alpha", "blend_dst_alpha"), 1
+    )
+    assert maxima == {plain._replace(**ones, blend_equation=EQ_MAX)}
+    # Any other state (another pair, separate factors, another equation) draws with one
+    # variant reading them from the uniforms: a program drawing in many compiles one.
+    uncommon = {
+        blended(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA, gl.GL_ONE, gl.GL_ZERO),
+        blended(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA, equation=gl.GL_FUNC_SUBTRACT),
+        blended(gl.GL_CONSTANT_COLOR, gl.GL_ONE_MINUS_DST_ALPHA),
+    }
+    uniform = dict.fromkeys(ones, BLEND_UNIFORM)
+    assert uncommon == {plain._replace(**uniform, blend_equation=BLEND_UNIFORM)}
+    # Without blending, or with the logic op (which replaces it), the factors make no key.
+    for enable in (gl.glDisable, gl.glEnable):
+        keys = {
+            _drawn_with(
+                (enable, gl.GL_BLEND),
+                (enable, gl.GL_COLOR_LOGIC_OP),
+                (gl.glBlendFunc, *factors),
+                (gl.glBlendEquation, gl.GL_FUNC_REVERSE_SUBTRACT),
+            )
+            for factors in ((gl.GL_SRC_ALPHA, gl.GL_ONE), (gl.GL_ONE, gl.GL_ONE))
+        }
+        assert keys == {
+            FragmentKey(SHADE_INTERPOLATED, False, False, False, logic_op=enable is gl.glEnable)
+        }

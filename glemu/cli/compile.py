@@ -25,9 +25,9 @@ def warm_up() -> None:
     kernel or other argument types (lighting per vertex and per pixel, polygon modes,
     stipples, clipping, user planes, the scissor test, arrays and lists), a triangle in
     each combination of the shading, color sum, stipple and depth test choices of the
-    fragment stage (its variants, fragment.key), and in the variants of blending, the
-    alpha test, the stencil test and fog most programs draw with. Other variants compile when
-    first drawn."""
+    fragment stage (its variants, fragment.key), and in the variants of blending (with the
+    common factors), the alpha test, the stencil test and fog most programs draw with. Other
+    variants compile when first drawn."""
 
     def scene(draw: Any, size: tuple[int, int] = (64, 48)) -> None:
         context = Context(*size)
@@ -123,28 +123,33 @@ def _every_fragment_variant(gl: Any) -> None:
 def _common_blended_variants(gl: Any) -> None:
     """Translucent smooth triangles with the depth test on and off, flat ones without it
     (overlays), and alpha-tested, stencil-tested (reflections) and fogged smooth ones with
-    it."""
-    gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
+    it. The blend factors are the key's: the smooth ones are blended by the common pairs,
+    GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA (translucency), GL_ONE, GL_ONE and GL_SRC_ALPHA,
+    GL_ONE (additive glows and particles), the flat ones by the first."""
+    over = (gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
+    pairs = (over, (gl.GL_ONE, gl.GL_ONE), (gl.GL_SRC_ALPHA, gl.GL_ONE))
     gl.glAlphaFunc(gl.GL_GREATER, 0.5)
     gl.glStencilFunc(gl.GL_EQUAL, 1, 0xFF)
     for shade, depth, blend, alpha, stencil, fog in (
-        (gl.GL_SMOOTH, True, True, False, False, None),
-        (gl.GL_SMOOTH, False, True, False, False, None),
-        (gl.GL_FLAT, False, True, False, False, None),
-        (gl.GL_SMOOTH, True, False, True, False, None),
-        (gl.GL_SMOOTH, True, False, False, True, None),
-        (gl.GL_SMOOTH, True, False, False, False, gl.GL_LINEAR),
-        (gl.GL_SMOOTH, True, False, False, False, gl.GL_EXP),
+        *((gl.GL_SMOOTH, True, pair, False, False, None) for pair in pairs),
+        *((gl.GL_SMOOTH, False, pair, False, False, None) for pair in pairs),
+        (gl.GL_FLAT, False, over, False, False, None),
+        (gl.GL_SMOOTH, True, None, True, False, None),
+        (gl.GL_SMOOTH, True, None, False, True, None),
+        (gl.GL_SMOOTH, True, None, False, False, gl.GL_LINEAR),
+        (gl.GL_SMOOTH, True, None, False, False, gl.GL_EXP),
     ):
         gl.glShadeModel(shade)
         for capability, on in (
             (gl.GL_DEPTH_TEST, depth),
-            (gl.GL_BLEND, blend),
+            (gl.GL_BLEND, blend is not None),
             (gl.GL_ALPHA_TEST, alpha),
             (gl.GL_STENCIL_TEST, stencil),
             (gl.GL_FOG, fog is not None),
         ):
             (gl.glEnable if on else gl.glDisable)(capability)
+        if blend is not None:
+            gl.glBlendFunc(*blend)
         if fog is not None:
             gl.glFogi(gl.GL_FOG_MODE, fog)
         gl.glBegin(gl.GL_TRIANGLES)

@@ -31,11 +31,13 @@ from ..jit.threads import run_parts, thread_count
 from ..vertex import lighting as L
 from .key import SHADE_FLAT, SHADE_PHONG, FragmentKey
 from .stages import (
+    BLEND_UNIFORM,
     EQ_ADD,
     EQ_MAX,
     EQ_MIN,
     EQ_REVERSE_SUBTRACT,
     EQ_SUBTRACT,
+    F_ONE,
     F_SATURATE,
     F_SECOND_SOURCE,
     FOG_COLOR,
@@ -146,6 +148,13 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
     stencil_on = key.stencil_test
     depth_on = key.depth_test
     blend_on = key.blend
+    blend = (  # the factors and the equation: constants, as the choices are
+        key.blend_src_rgb,
+        key.blend_dst_rgb,
+        key.blend_src_alpha,
+        key.blend_dst_alpha,
+        key.blend_equation,
+    )
     logic_on = key.logic_op
     fog_mode = key.fog
     fog_on = fog_mode != FOG_OFF
@@ -218,7 +227,7 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
                             light_fragments(
                                 points, lit, at, rows, sides, gathered,
                                 lights, model, materials, color32, kept32, ops,
-                                blend_on, logic_on, factors, fog_on, fog,
+                                blend_on, blend, logic_on, factors, fog_on, fog,
                             )  # fmt: skip
                             gathered = np.int64(0)
                         load_fragment(
@@ -241,14 +250,15 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
                     fog_row(planes, t, x_first, span, fy, rw, values, fog_mode, fog)
                 if blend_on or logic_on:  # pruned here: its code is in these variants only
                     store_row_combined(
-                        color32, base, span, passed, values, kept32, ops, blend_on, logic_on
-                    )
+                        color32, base, span, passed, values, kept32, ops,
+                        blend_on, blend, logic_on,
+                    )  # fmt: skip
                 else:
                     store_row(color32, base, span, passed, values, kept32)
         if phong:
             light_fragments(
                 points, lit, at, rows, sides, gathered,
-                lights, model, materials, color32, kept32, ops, blend_on, logic_on,
+                lights, model, materials, color32, kept32, ops, blend_on, blend, logic_on,
                 factors, fog_on, fog,
             )  # fmt: skip
 
@@ -292,7 +302,7 @@ NO_OPS = FragmentOps()
 GL_SRC1_COLOR, GL_ONE_MINUS_SRC1_COLOR, GL_ONE_MINUS_SRC1_ALPHA = 0x88F9, 0x88FA, 0x88FB
 
 # The blend factors and equations glBlendFunc and glBlendEquation accept (Mesa's for a
-# desktop context), with stages._factor's and blend_word's codes.
+# desktop context), with stages._factor's and blend_word's codes (FragmentKey's).
 BLEND_FACTOR_CODES = {
     E.GL_ZERO: 0,
     E.GL_ONE: 1,
@@ -368,6 +378,40 @@ def pack_fog(fog: tuple[int, float, float, float, tuple] | None) -> np.ndarray:
     return packed
 
 
+# The blend states with variants of their own (FragmentKey.blend_*, as llvmpipe keys its
+# variants by the blend state): glBlendFunc's common pairs, added. Any other state draws
+# with one variant that reads its factors and equation from the uniforms (BLEND_UNIFORM):
+# a variant costs seconds to compile, and a program may blend in many states (the
+# conformance scene blend_factors.py draws 225).
+COMMON_BLENDS = {
+    (E.GL_SRC_ALPHA, E.GL_ONE_MINUS_SRC_ALPHA),  # translucency
+    (E.GL_ONE, E.GL_ONE_MINUS_SRC_ALPHA),  # premultiplied translucency
+    (E.GL_ONE, E.GL_ONE),  # additive: glows, particles
+    (E.GL_SRC_ALPHA, E.GL_ONE),
+    (E.GL_DST_COLOR, E.GL_ZERO),  # modulation: light maps
+    (E.GL_ZERO, E.GL_SRC_COLOR),
+}
+
+
+def blend_choices(ops: FragmentOps) -> dict[str, int]:
+    """The key's blending fields (FragmentKey.blend_*): GL's defaults (the key's) when
+    blending is off or the logic op replaces it; the codes of a common state's factors
+    and equation (MIN and MAX ignore the factors: they get ONE, so one variant serves
+    each); BLEND_UNIFORM for any other."""
+    if ops.blend is None or ops.logic_op is not None:
+        return {}
+    factors, equation, _ = ops.blend
+    equation_code = BLEND_EQUATION_CODES[equation]
+    if equation_code in (EQ_MIN, EQ_MAX):
+        codes = [F_ONE] * 4
+    elif equation_code == EQ_ADD and factors[:2] == factors[2:] and factors[:2] in COMMON_BLENDS:
+        codes = [BLEND_FACTOR_CODES[factor] for factor in factors]
+    else:
+        codes, equation_code = [BLEND_UNIFORM] * 4, BLEND_UNIFORM
+    names = ("blend_src_rgb", "blend_dst_rgb", "blend_src_alpha", "blend_dst_alpha")
+    return {**dict(zip(names, codes, strict=True)), "blend_equation": equation_code}
+
+
 def pack_ops(ops: FragmentOps) -> np.ndarray:
     """The uniforms of ``ops`` (stages.OP_*), zeros for what is off."""
     packed = np.zeros(OPS_WIDTH, np.int64)
@@ -433,6 +477,7 @@ class Fragments:
         self.alpha_test = ops.alpha is not None
         self.stencil_test = ops.stencil is not None
         self.blend = ops.blend is not None and ops.logic_op is None  # the logic op wins
+        self.blend_choices = blend_choices(ops)
         self.logic_op = ops.logic_op is not None
         self.ops = pack_ops(ops)
         self.fog_mode = FOG_OFF if ops.fog is None else FOG_MODES[ops.fog[0]]
@@ -451,6 +496,7 @@ class Fragments:
             blend=self.blend,
             logic_op=self.logic_op,
             fog=self.fog_mode,
+            **self.blend_choices,
         )
         if shading == SHADE_PHONG:
             assert phong is not None, "per-pixel lighting needs its lights and materials"

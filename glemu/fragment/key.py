@@ -23,5 +23,15 @@ class FragmentKey(NamedTuple):
     alpha_test: bool = False  # GL_ALPHA_TEST on
     stencil_test: bool = False  # GL_STENCIL_TEST on, with a stencil buffer
     blend: bool = False  # GL_BLEND on (and not the logic op)
+    # Blending's factors (kernels.BLEND_FACTOR_CODES) and equation (stages.EQ_*), as
+    # llvmpipe's variant key holds its blend state: a variant's code has only its own
+    # factors' arithmetic (the blend color is a uniform). Without blending they are GL's
+    # defaults, ONE, ZERO and ADD (codes 1, 0, 0), whatever glBlendFunc set, so that a
+    # program that does not blend compiles no more variants.
+    blend_src_rgb: int = 1
+    blend_dst_rgb: int = 0
+    blend_src_alpha: int = 1
+    blend_dst_alpha: int = 0
+    blend_equation: int = 0
     logic_op: bool = False  # GL_COLOR_LOGIC_OP on
     fog: int = 0  # GL_FOG's mode when on (stages.FOG_*), FOG_OFF when off

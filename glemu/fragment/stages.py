@@ -307,11 +307,13 @@ def store_word(color32: np.ndarray, at: np.uint64, alive: bool, word, kept: np.u
 
 
 @nb.njit(cache=True, inline="always")
-def combined_word(word, old, ops: np.ndarray, blend_on: bool, logic_on: bool):
-    """``word`` blended with the pixel ``old`` (``blend_on``) or combined with it by the
-    logic op (``logic_on``), the variant's constants; ``ops``: their uniforms, OP_*."""
+def combined_word(word, old, ops: np.ndarray, constant, blend_on: bool, blend, logic_on: bool):
+    """``word`` blended with the pixel ``old`` (``blend_on``, by the factors and equation
+    ``blend``, the blend color ``constant``: ``blend_color``) or combined with it by the
+    logic op (``logic_on``, its op from ``ops``); ``blend_on``, ``blend`` and ``logic_on``
+    are the variant's constants."""
     if blend_on:
-        word = blend_word(word, old, ops)
+        word = blend_word(word, old, constant, blend)
     if logic_on:
         word = logic_word(word, old, ops[OP_LOGIC])
     return word
@@ -326,21 +328,25 @@ def store_row(color32, base, span, passed, values, kept) -> None:
 
 
 @nb.njit(cache=True, inline="always")
-def store_row_combined(color32, base, span, passed, values, kept, ops, blend_on, logic_on):
+def store_row_combined(
+    color32, base, span, passed, values, kept, ops, blend_on, blend, logic_on
+) -> None:
     """``store_row`` blending or applying the logic op (kernels call it only in the
     variants that do: its code is then compiled in no other)."""
+    state, constant = blend_state(ops, blend), blend_color(ops)
     for i in range(span):
         at = base + np.uint64(i)
         word = color_word(values[0, i], values[1, i], values[2, i], values[3, i])
-        word = combined_word(word, color32[at], ops, blend_on, logic_on)
+        word = combined_word(word, color32[at], ops, constant, blend_on, state, logic_on)
         store_word(color32, at, passed[i], word, kept)
 
 
 # The uniforms of the alpha test, the stencil test, blending and the logic op, in one
 # int64 array (Fragments): the alpha function's bits (as the depth function's) and its
 # reference in 8 bits; the four blend factors (BLEND_FACTOR_CODES), the equation
-# (BLEND_EQUATION_CODES); the blend color in 8 bits; the logic op (its enum - GL_CLEAR:
-# the op's truth table).
+# (BLEND_EQUATION_CODES), read only by the variant of the uncommon blend states (the
+# others have theirs in the key); the blend color in 8 bits; the logic op (its enum -
+# GL_CLEAR: the op's truth table).
 OP_ALPHA_FUNC, OP_ALPHA_REF = 0, 1
 OP_SRC_RGB, OP_DST_RGB, OP_SRC_ALPHA, OP_DST_ALPHA, OP_EQUATION = 2, 3, 4, 5, 6
 OP_BLEND_COLOR, OP_LOGIC = 7, 11
@@ -356,8 +362,10 @@ SOP_INVERT, SOP_INCR_WRAP, SOP_DECR_WRAP = 5, 6, 7
 # 0, the source's channel, the destination's, the source alpha, the destination alpha,
 # the constant's channel, the constant alpha; then GL_SRC_ALPHA_SATURATE, and the second
 # source's pair (its color 0, as no fixed-function fragment writes one).
-F_SATURATE, F_SECOND_SOURCE = 14, 16
+F_ZERO, F_ONE, F_SATURATE, F_SECOND_SOURCE = 0, 1, 14, 16
 EQ_ADD, EQ_SUBTRACT, EQ_REVERSE_SUBTRACT, EQ_MIN, EQ_MAX = 0, 1, 2, 3, 4
+# A key's factors and equation for the variant that reads them from the uniforms.
+BLEND_UNIFORM = -1
 
 
 @nb.njit(cache=True, inline="always")
@@ -381,7 +389,8 @@ def _times(x: np.int32, factor: np.int32) -> np.int32:
 @nb.njit(cache=True, inline="always")
 def _factor(code, source, destination, source_alpha, destination_alpha, constant,
             constant_alpha, is_alpha):  # fmt: skip
-    """A blend factor's 8-bit value for one channel."""
+    """A blend factor's 8-bit value for one channel (``code`` and ``is_alpha`` are
+    constants of the variant: LLVM folds the selects to the one factor)."""
     group = code >> 1
     value = np.int32(0)
     value = source if group == 1 else value
@@ -396,38 +405,76 @@ def _factor(code, source, destination, source_alpha, destination_alpha, constant
 
 
 @nb.njit(cache=True, inline="always")
-def blend_word(source: np.uint32, destination: np.uint32, ops: np.ndarray) -> np.uint32:
+def _blended(s: np.int32, d: np.int32, fs: np.int32, fd: np.int32, equation) -> np.int32:
+    """One channel by the equation, each product rounded, sums saturated."""
+    s_term, d_term = _times(s, fs), _times(d, fd)
+    value = min(s_term + d_term, np.int32(255))
+    value = max(s_term - d_term, np.int32(0)) if equation == EQ_SUBTRACT else value
+    value = max(d_term - s_term, np.int32(0)) if equation == EQ_REVERSE_SUBTRACT else value
+    value = min(s, d) if equation == EQ_MIN else value
+    return max(s, d) if equation == EQ_MAX else value
+
+
+@nb.njit(cache=True, inline="always")
+def blend_state(ops: np.ndarray, blend) -> tuple:
+    """The factors and the equation to blend by: the variant's ``blend`` (the key's,
+    constants: this folds to them), or for the variant of the uncommon states
+    (BLEND_UNIFORM) the uniforms', read once per row (the stores to the color buffer could
+    alias ``ops``: read in the loop, they would be read per pixel)."""
+    if blend[4] == BLEND_UNIFORM:
+        return (
+            ops[OP_SRC_RGB], ops[OP_DST_RGB], ops[OP_SRC_ALPHA], ops[OP_DST_ALPHA],
+            ops[OP_EQUATION],
+        )  # fmt: skip
+    return (
+        np.int64(blend[0]), np.int64(blend[1]), np.int64(blend[2]), np.int64(blend[3]),
+        np.int64(blend[4]),
+    )  # fmt: skip
+
+
+@nb.njit(cache=True, inline="always")
+def blend_color(ops: np.ndarray) -> tuple:
+    """The blend color's 8-bit channels, read from the uniforms once per row."""
+    return (
+        np.int32(ops[OP_BLEND_COLOR]),
+        np.int32(ops[OP_BLEND_COLOR + 1]),
+        np.int32(ops[OP_BLEND_COLOR + 2]),
+        np.int32(ops[OP_BLEND_COLOR + 3]),
+    )
+
+
+@nb.njit(cache=True, inline="always")
+def blend_word(source: np.uint32, destination: np.uint32, constant, blend) -> np.uint32:
     """Blending as llvmpipe blends an RGBA8 buffer: source, destination, factors and the
-    blend color in 8 bits, each product rounded (``_times``), sums saturated."""
+    blend color (``constant``) in 8 bits, each product rounded (``_times``), sums
+    saturated. ``blend``: the source and destination factors for RGB and for alpha and the
+    equation (``blend_state``), constants in most variants, which then compile only their
+    arithmetic."""
+    src_rgb, dst_rgb, src_alpha, dst_alpha, equation = blend
     shift_a = np.uint32(CHANNEL_SHIFTS[3])
     source_alpha = np.int32((source >> shift_a) & 0xFF)
     destination_alpha = np.int32((destination >> shift_a) & 0xFF)
-    constant_alpha = np.int32(ops[OP_BLEND_COLOR + 3])
-    equation = ops[OP_EQUATION]
-    out = np.uint32(0)
-    for c in range(4):
+    constant_alpha = constant[3]
+    fs = _factor(
+        src_alpha, source_alpha, destination_alpha, source_alpha, destination_alpha,
+        constant_alpha, constant_alpha, True,
+    )  # fmt: skip
+    fd = _factor(
+        dst_alpha, source_alpha, destination_alpha, source_alpha, destination_alpha,
+        constant_alpha, constant_alpha, True,
+    )  # fmt: skip
+    out = np.uint32(_blended(source_alpha, destination_alpha, fs, fd, equation)) << shift_a
+    for c in range(3):
         shift = np.uint32(CHANNEL_SHIFTS[c])
         s = np.int32((source >> shift) & 0xFF)
         d = np.int32((destination >> shift) & 0xFF)
-        constant = np.int32(ops[OP_BLEND_COLOR + c])
-        is_alpha = c == 3
-        source_code = ops[OP_SRC_ALPHA] if is_alpha else ops[OP_SRC_RGB]
-        destination_code = ops[OP_DST_ALPHA] if is_alpha else ops[OP_DST_RGB]
         fs = _factor(
-            source_code, s, d, source_alpha, destination_alpha, constant, constant_alpha,
-            is_alpha,
-        )  # fmt: skip
+            src_rgb, s, d, source_alpha, destination_alpha, constant[c], constant_alpha, False
+        )
         fd = _factor(
-            destination_code, s, d, source_alpha, destination_alpha, constant,
-            constant_alpha, is_alpha,
-        )  # fmt: skip
-        s_term, d_term = _times(s, fs), _times(d, fd)
-        value = min(s_term + d_term, np.int32(255))
-        value = max(s_term - d_term, np.int32(0)) if equation == EQ_SUBTRACT else value
-        value = max(d_term - s_term, np.int32(0)) if equation == EQ_REVERSE_SUBTRACT else value
-        value = min(s, d) if equation == EQ_MIN else value
-        value = max(s, d) if equation == EQ_MAX else value
-        out |= np.uint32(value) << shift
+            dst_rgb, s, d, source_alpha, destination_alpha, constant[c], constant_alpha, False
+        )
+        out |= np.uint32(_blended(s, d, fs, fd, equation)) << shift
     return out
 
 
@@ -497,13 +544,14 @@ def lit_alpha(planes, t, x_first, span, fy, rw, face, material, model, values) -
 @nb.njit(cache=True, inline="always")
 def light_fragments(
     points, lit, at, rows, sides, count, lights, model, materials, color32, kept, ops,
-    blend_on, logic_on, factors, fog_on, fog,
+    blend_on, blend, logic_on, factors, fog_on, fog,
 ) -> None:  # fmt: skip
     """Light the ``count`` gathered fragments, each with its primitive's material row and
     face, and write them (``store_word``): primary plus secondary, each clamped, in
     float32, fogged by their ``factors`` (``fog_on``)."""
     load_terms(points, count, materials, rows, sides, model)
     shade_points(points, count, lights, model, lit)
+    state, constant = blend_state(ops, blend), blend_color(ops)
     zero, one = 0.0, 1.0
     for k in range(count):
         rgba = (
@@ -523,5 +571,5 @@ def light_fragments(
         pixel = np.uint64(at[k])
         word = color_word(rgba[0], rgba[1], rgba[2], rgba[3])
         if blend_on or logic_on:
-            word = combined_word(word, color32[pixel], ops, blend_on, logic_on)
+            word = combined_word(word, color32[pixel], ops, constant, blend_on, state, logic_on)
         store_word(color32, pixel, True, word, kept)

@@ -195,7 +195,14 @@ def name_variant(function: Any, key: NamedTuple) -> Any:
     """``function``, a kernel variant about to be compiled for ``key``, named after the
     key, so that Numba caches each variant under an index file of its own. Variants sharing
     one index (Numba writes it without a lock), two processes each compiling another at
-    once could each take the same data file, and the index then names the other's code."""
-    choices = "_".join(f"{field}{int(value)}" for field, value in key._asdict().items())
+    once could each take the same data file, and the index then names the other's code.
+    Each field is named by its words' initials (``blend_src_rgb=6``: ``bsr6``): with whole
+    names the files' names passed the file system's 255 bytes."""
+    fields = key._asdict()
+    initials = ["".join(word[0] for word in field.split("_")) for field in fields]
+    assert len(set(initials)) == len(initials), f"fields of {type(key).__name__} share initials"
+    choices = "_".join(
+        f"{short}{int(value)}" for short, value in zip(initials, fields.values(), strict=True)
+    )
     function.__qualname__ = f"{function.__qualname__}__{choices}"
     return function
