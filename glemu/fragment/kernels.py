@@ -90,6 +90,7 @@ from .stages import (
     lit_alpha,
     load_fragment,
     row_colors,
+    same_along_rows,
     stencil_depth_test,
     stipple_test,
     store_row,
@@ -184,6 +185,8 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
         for t in range(edges.shape[0]):
             if not live[t]:
                 continue
+            if blend_on or logic_on:
+                same = same_along_rows(planes, t, flat, color_planes, fog_on)
             for y in range(max(bounds[t, 1], row_start), min(bounds[t, 3] + 1, row_stop)):
                 x_first, span = row_span(edges, bounds, t, y)
                 if span <= 0:
@@ -251,7 +254,7 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
                 if blend_on or logic_on:  # pruned here: its code is in these variants only
                     store_row_combined(
                         color32, base, span, passed, values, kept32, ops,
-                        blend_on, blend, logic_on,
+                        blend_on, blend, logic_on, same,
                     )  # fmt: skip
                 else:
                     store_row(color32, base, span, passed, values, kept32)

@@ -328,12 +328,40 @@ def store_row(color32, base, span, passed, values, kept) -> None:
 
 
 @nb.njit(cache=True, inline="always")
+def same_along_rows(planes, t, flat, color_planes, fog_on) -> bool:
+    """Whether primitive t's fragments have one color along each of its rows: the planes
+    of its colors (unless flat), of 1/w (which divides them and the fog coordinate) and of
+    the fog coordinate have no slope in x. A zero slope times x >= 0 adds the slope's zero
+    whatever x is (as in inverse_w), so every fragment's color is then the first's, bit for
+    bit. Checked once per primitive: translucent layers and overlays are mostly so."""
+    same = True
+    if not flat or fog_on:
+        same &= planes[t, PLANE_INVERSE_W, 1] == 0
+    if not flat:
+        for p in range(color_planes):
+            same &= planes[t, PLANE_ATTRIBUTES + p, 1] == 0
+    if fog_on:
+        same &= planes[t, planes.shape[1] - 1, 1] == 0
+    return same
+
+
+@nb.njit(cache=True, inline="always")
 def store_row_combined(
-    color32, base, span, passed, values, kept, ops, blend_on, blend, logic_on
+    color32, base, span, passed, values, kept, ops, blend_on, blend, logic_on, same
 ) -> None:
     """``store_row`` blending or applying the logic op (kernels call it only in the
-    variants that do: its code is then compiled in no other)."""
+    variants that do: its code is then compiled in no other). With ``same`` (one color
+    along the row: ``same_along_rows``) the source word is made once, and LLVM takes what
+    depends on it alone (its channels, their products by source factors) out of the loop:
+    each pixel then only scales the destination."""
     state, constant = blend_state(ops, blend), blend_color(ops)
+    if same:
+        word = color_word(values[0, 0], values[1, 0], values[2, 0], values[3, 0])
+        for i in range(span):
+            at = base + np.uint64(i)
+            combined = combined_word(word, color32[at], ops, constant, blend_on, state, logic_on)
+            store_word(color32, at, passed[i], combined, kept)
+        return
     for i in range(span):
         at = base + np.uint64(i)
         word = color_word(values[0, i], values[1, i], values[2, i], values[3, i])
