@@ -54,6 +54,14 @@ def padded(span: int, scratch: np.ndarray) -> int:
 
 
 @nb.njit(cache=True, inline="always")
+def column(x_first: int, i: int) -> np.float32:
+    """Column x_first + i as a float32, through int32 (columns fit): AVX2 converts int32 to
+    float 8 at a time but has no packed conversion from int64, and a pass converting
+    int64 does not vectorize (4-6 times slower)."""
+    return np.float32(np.int32(x_first + i))
+
+
+@nb.njit(cache=True, inline="always")
 def evaluate(planes: np.ndarray, t: int, p: int, x: np.float32, y: np.float32) -> np.float32:
     """Plane p of primitive t at a pixel center, as llvmpipe evaluates it:
     fma(dady, y, fma(dadx, x, a0))."""
@@ -94,7 +102,7 @@ def row_depths(planes, t, y, x_first, span, depths) -> None:
     # The plane's terms as locals, so the loop keeps them in registers and vectorizes.
     z0, dzdx, dzdy = planes[t, PLANE_Z, 0], planes[t, PLANE_Z, 1], planes[t, PLANE_Z, 2]
     for i in range(padded(span, depths)):
-        z = fma32(dzdy, fy, fma32(dzdx, np.float32(x_first + i), z0))
+        z = fma32(dzdy, fy, fma32(dzdx, column(x_first, i), z0))
         z = min(max(z, np.float32(0.0)), np.float32(1.0))
         depths[i] = np.uint32(np.rint(np.float32(z * np.float32(DEPTH_MAX))))
 
@@ -213,7 +221,7 @@ def inverse_w(
         out[:n] = np.float32(1.0) / fma32(dwdy, fy, fma32(dwdx, np.float32(x_first), w0))
         return
     for i in range(n):
-        out[i] = np.float32(1.0) / fma32(dwdy, fy, fma32(dwdx, np.float32(x_first + i), w0))
+        out[i] = np.float32(1.0) / fma32(dwdy, fy, fma32(dwdx, column(x_first, i), w0))
 
 
 @nb.njit(cache=True, inline="always")
@@ -223,7 +231,7 @@ def perspective_span(planes, t, p, x_first, span, fy, inverse_w, values, c, add)
     registers and vectorizes."""
     a0, dadx, dady = planes[t, p, 0], planes[t, p, 1], planes[t, p, 2]
     for i in range(padded(span, values)):
-        a = fma32(dady, fy, fma32(dadx, np.float32(x_first + i), a0)) * inverse_w[i]
+        a = fma32(dady, fy, fma32(dadx, column(x_first, i), a0)) * inverse_w[i]
         values[c, i] = values[c, i] + a if add else a
 
 
@@ -279,7 +287,7 @@ def fog_row(planes, t, x_first, span, fy, rw, values, mode, fog) -> None:
     p = planes.shape[1] - 1
     a0, dadx, dady = planes[t, p, 0], planes[t, p, 1], planes[t, p, 2]
     for i in range(span):
-        coordinate = fma32(dady, fy, fma32(dadx, np.float32(x_first + i), a0)) * rw[i]
+        coordinate = fma32(dady, fy, fma32(dadx, column(x_first, i), a0)) * rw[i]
         f = fog_factor(coordinate, mode, fog)
         for c in range(3):
             values[c, i] = fogged(values[c, i], f, fog[FOG_COLOR + c])
