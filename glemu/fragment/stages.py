@@ -363,16 +363,10 @@ def store_row_combined(
     depends on it alone (its channels, their products by source factors) out of the loop:
     each pixel then only scales the destination."""
     state, constant = blend_state(ops, blend), blend_color(ops)
-    if same:
-        word = color_word(values[0, 0], values[1, 0], values[2, 0], values[3, 0])
-        for i in range(span):
-            at = base + np.uint64(i)
-            combined = combined_word(word, color32[at], ops, constant, blend_on, state, logic_on)
-            store_word(color32, at, passed[i], combined, kept)
-        return
-    for i in range(span):
+    first = color_word(values[0, 0], values[1, 0], values[2, 0], values[3, 0])
+    for i in range(span):  # LLVM makes two loops of it, one for each value of ``same``
         at = base + np.uint64(i)
-        word = color_word(values[0, i], values[1, i], values[2, i], values[3, i])
+        word = first if same else color_word(values[0, i], values[1, i], values[2, i], values[3, i])
         word = combined_word(word, color32[at], ops, constant, blend_on, state, logic_on)
         store_word(color32, at, passed[i], word, kept)
 
@@ -490,26 +484,22 @@ def blend_word(source: np.uint32, destination: np.uint32, constant, blend) -> np
     shift_a = np.uint32(CHANNEL_SHIFTS[3])
     source_alpha = np.int32((source >> shift_a) & 0xFF)
     destination_alpha = np.int32((destination >> shift_a) & 0xFF)
-    constant_alpha = constant[3]
-    fs = _factor(
-        src_alpha, source_alpha, destination_alpha, source_alpha, destination_alpha,
-        constant_alpha, constant_alpha, True,
-    )  # fmt: skip
-    fd = _factor(
-        dst_alpha, source_alpha, destination_alpha, source_alpha, destination_alpha,
-        constant_alpha, constant_alpha, True,
-    )  # fmt: skip
-    out = np.uint32(_blended(source_alpha, destination_alpha, fs, fd, equation)) << shift_a
-    for c in range(3):
+    out = np.uint32(0)
+    # One call of each stage in a loop LLVM unrolls (then is_alpha is a constant too):
+    # Numba inlines a stage anew at every call, its compile time growing with each.
+    for c in range(4):
         shift = np.uint32(CHANNEL_SHIFTS[c])
         s = np.int32((source >> shift) & 0xFF)
         d = np.int32((destination >> shift) & 0xFF)
+        is_alpha = c == 3
         fs = _factor(
-            src_rgb, s, d, source_alpha, destination_alpha, constant[c], constant_alpha, False
-        )
+            src_alpha if is_alpha else src_rgb, s, d, source_alpha, destination_alpha,
+            constant[c], constant[3], is_alpha,
+        )  # fmt: skip
         fd = _factor(
-            dst_rgb, s, d, source_alpha, destination_alpha, constant[c], constant_alpha, False
-        )
+            dst_alpha if is_alpha else dst_rgb, s, d, source_alpha, destination_alpha,
+            constant[c], constant[3], is_alpha,
+        )  # fmt: skip
         out |= np.uint32(_blended(s, d, fs, fd, equation)) << shift
     return out
 
