@@ -187,8 +187,13 @@ def test_fragment_operations_are_choices_and_their_modes_values():
     both = _drawn_with((gl.glEnable, gl.GL_BLEND), (gl.glEnable, gl.GL_COLOR_LOGIC_OP))
     assert both == plain._replace(logic_op=True)
     # Functions that are the defaults still make the stage's variant (GL_ALWAYS, ONE/ZERO):
-    # the key follows the enables.
-    assert _drawn_with((gl.glEnable, gl.GL_BLEND)) == blended
+    # the key follows the enables (ONE/ZERO is no common blend state: the uniforms' variant).
+    uniform = dict.fromkeys(
+        ("blend_src_rgb", "blend_dst_rgb", "blend_src_alpha", "blend_dst_alpha"), BLEND_UNIFORM
+    )
+    assert _drawn_with((gl.glEnable, gl.GL_BLEND)) == blended._replace(
+        **uniform, blend_equation=BLEND_UNIFORM
+    )
 
 
 def test_common_blend_states_make_keys_of_their_own():
@@ -205,15 +210,15 @@ def test_common_blend_states_make_keys_of_their_own():
     assert over == plain._replace(
         blend_src_rgb=6, blend_dst_rgb=7, blend_src_alpha=6, blend_dst_alpha=7
     )
-    assert blended(gl.GL_ONE, gl.GL_ONE) == plain._replace(blend_src_rgb=1, blend_src_alpha=1)
+    ones = dict.fromkeys(
+        ("blend_src_rgb", "blend_dst_rgb", "blend_src_alpha", "blend_dst_alpha"), 1
+    )
+    assert blended(gl.GL_ONE, gl.GL_ONE) == plain._replace(**ones)
     # MIN and MAX ignore the factors: one variant whatever they are
     maxima = {
         blended(*factors, equation=gl.GL_MAX)
         for factors in ((gl.GL_ONE, gl.GL_ONE), (gl.GL_DST_COLOR, gl.GL_SRC_ALPHA_SATURATE))
     }
-    ones = dict.fromkeys(
-        ("blend_src_rgb", "blend_dst_rgb", "blend_src_alpha", "blend_dst_alpha"), 1
-    )
     assert maxima == {plain._replace(**ones, blend_equation=EQ_MAX)}
     # Any other state (another pair, separate factors, another equation) draws with one
     # variant reading them from the uniforms: a program drawing in many compiles one.
