@@ -54,6 +54,14 @@ def padded(span: int, scratch: np.ndarray) -> int:
 
 
 @nb.njit(cache=True, inline="always")
+def column(x_first: int, i: int) -> np.float32:
+    """Column x_first + i as a float32, through int32 (columns fit): AVX2 converts int32 to
+    float 8 at a time but has no packed conversion from int64, and a pass converting
+    int64 does not vectorize (4-6 times slower)."""
+    return np.float32(np.int32(x_first + i))
+
+
+@nb.njit(cache=True, inline="always")
 def evaluate(planes: np.ndarray, t: int, p: int, x: np.float32, y: np.float32) -> np.float32:
     """Plane p of primitive t at a pixel center, as llvmpipe evaluates it:
     fma(dady, y, fma(dadx, x, a0))."""
@@ -94,7 +102,7 @@ def row_depths(planes, t, y, x_first, span, depths) -> None:
     # The plane's terms as locals, so the loop keeps them in registers and vectorizes.
     z0, dzdx, dzdy = planes[t, PLANE_Z, 0], planes[t, PLANE_Z, 1], planes[t, PLANE_Z, 2]
     for i in range(padded(span, depths)):
-        z = fma32(dzdy, fy, fma32(dzdx, np.float32(x_first + i), z0))
+        z = fma32(dzdy, fy, fma32(dzdx, column(x_first, i), z0))
         z = min(max(z, np.float32(0.0)), np.float32(1.0))
         depths[i] = np.uint32(np.rint(np.float32(z * np.float32(DEPTH_MAX))))
 
@@ -213,7 +221,7 @@ def inverse_w(
         out[:n] = np.float32(1.0) / fma32(dwdy, fy, fma32(dwdx, np.float32(x_first), w0))
         return
     for i in range(n):
-        out[i] = np.float32(1.0) / fma32(dwdy, fy, fma32(dwdx, np.float32(x_first + i), w0))
+        out[i] = np.float32(1.0) / fma32(dwdy, fy, fma32(dwdx, column(x_first, i), w0))
 
 
 @nb.njit(cache=True, inline="always")
@@ -223,7 +231,7 @@ def perspective_span(planes, t, p, x_first, span, fy, inverse_w, values, c, add)
     registers and vectorizes."""
     a0, dadx, dady = planes[t, p, 0], planes[t, p, 1], planes[t, p, 2]
     for i in range(padded(span, values)):
-        a = fma32(dady, fy, fma32(dadx, np.float32(x_first + i), a0)) * inverse_w[i]
+        a = fma32(dady, fy, fma32(dadx, column(x_first, i), a0)) * inverse_w[i]
         values[c, i] = values[c, i] + a if add else a
 
 
@@ -312,7 +320,7 @@ def fog_row(planes, t, x_first, span, fy, rw, values, mode, fog) -> None:
     p = planes.shape[1] - 1
     a0, dadx, dady = planes[t, p, 0], planes[t, p, 1], planes[t, p, 2]
     for i in range(span):
-        coordinate = fma32(dady, fy, fma32(dadx, np.float32(x_first + i), a0)) * rw[i]
+        coordinate = fma32(dady, fy, fma32(dadx, column(x_first, i), a0)) * rw[i]
         f = fog_factor(coordinate, mode, fog)
         for c in range(3):
             values[c, i] = fogged(values[c, i], f, fog[FOG_COLOR + c])
@@ -340,11 +348,13 @@ def store_word(color32: np.ndarray, at: np.uint64, alive: bool, word, kept: np.u
 
 
 @nb.njit(cache=True, inline="always")
-def combined_word(word, old, ops: np.ndarray, blend_on: bool, logic_on: bool):
-    """``word`` blended with the pixel ``old`` (``blend_on``) or combined with it by the
-    logic op (``logic_on``), the variant's constants; ``ops``: their uniforms, OP_*."""
+def combined_word(word, old, ops: np.ndarray, constant, blend_on: bool, blend, logic_on: bool):
+    """``word`` blended with the pixel ``old`` (``blend_on``, by the factors and equation
+    ``blend``, the blend color ``constant``: ``blend_color``) or combined with it by the
+    logic op (``logic_on``, its op from ``ops``); ``blend_on``, ``blend`` and ``logic_on``
+    are the variant's constants."""
     if blend_on:
-        word = blend_word(word, old, ops)
+        word = blend_word(word, old, constant, blend)
     if logic_on:
         word = logic_word(word, old, ops[OP_LOGIC])
     return word
@@ -359,21 +369,47 @@ def store_row(color32, base, span, passed, values, kept) -> None:
 
 
 @nb.njit(cache=True, inline="always")
-def store_row_combined(color32, base, span, passed, values, kept, ops, blend_on, logic_on):
+def same_along_rows(planes, t, flat, color_planes, fog_on) -> bool:
+    """Whether primitive t's fragments have one color along each of its rows: the planes
+    of its colors (unless flat), of 1/w (which divides them and the fog coordinate) and of
+    the fog coordinate have no slope in x. A zero slope times x >= 0 adds the slope's zero
+    whatever x is (as in inverse_w), so every fragment's color is then the first's, bit for
+    bit. Checked once per primitive: translucent layers and overlays are mostly so."""
+    same = True
+    if not flat or fog_on:
+        same &= planes[t, PLANE_INVERSE_W, 1] == 0
+    if not flat:
+        for p in range(color_planes):
+            same &= planes[t, PLANE_ATTRIBUTES + p, 1] == 0
+    if fog_on:
+        same &= planes[t, planes.shape[1] - 1, 1] == 0
+    return same
+
+
+@nb.njit(cache=True, inline="always")
+def store_row_combined(
+    color32, base, span, passed, values, kept, ops, blend_on, blend, logic_on, same
+) -> None:
     """``store_row`` blending or applying the logic op (kernels call it only in the
-    variants that do: its code is then compiled in no other)."""
-    for i in range(span):
+    variants that do: its code is then compiled in no other). With ``same`` (one color
+    along the row: ``same_along_rows``) the source word is made once, and LLVM takes what
+    depends on it alone (its channels, their products by source factors) out of the loop:
+    each pixel then only scales the destination."""
+    state, constant = blend_state(ops, blend), blend_color(ops)
+    first = color_word(values[0, 0], values[1, 0], values[2, 0], values[3, 0])
+    for i in range(span):  # LLVM makes two loops of it, one for each value of ``same``
         at = base + np.uint64(i)
-        word = color_word(values[0, i], values[1, i], values[2, i], values[3, i])
-        word = combined_word(word, color32[at], ops, blend_on, logic_on)
+        word = first if same else color_word(values[0, i], values[1, i], values[2, i], values[3, i])
+        word = combined_word(word, color32[at], ops, constant, blend_on, state, logic_on)
         store_word(color32, at, passed[i], word, kept)
 
 
 # The uniforms of the alpha test, the stencil test, blending and the logic op, in one
 # int64 array (Fragments): the alpha function's bits (as the depth function's) and its
 # reference in 8 bits; the four blend factors (BLEND_FACTOR_CODES), the equation
-# (BLEND_EQUATION_CODES); the blend color in 8 bits; the logic op (its enum - GL_CLEAR:
-# the op's truth table).
+# (BLEND_EQUATION_CODES), read only by the variant of the uncommon blend states (the
+# others have theirs in the key); the blend color in 8 bits; the logic op (its enum -
+# GL_CLEAR: the op's truth table).
 OP_ALPHA_FUNC, OP_ALPHA_REF = 0, 1
 OP_SRC_RGB, OP_DST_RGB, OP_SRC_ALPHA, OP_DST_ALPHA, OP_EQUATION = 2, 3, 4, 5, 6
 OP_BLEND_COLOR, OP_LOGIC = 7, 11
@@ -389,8 +425,10 @@ SOP_INVERT, SOP_INCR_WRAP, SOP_DECR_WRAP = 5, 6, 7
 # 0, the source's channel, the destination's, the source alpha, the destination alpha,
 # the constant's channel, the constant alpha; then GL_SRC_ALPHA_SATURATE, and the second
 # source's pair (its color 0, as no fixed-function fragment writes one).
-F_SATURATE, F_SECOND_SOURCE = 14, 16
+F_ZERO, F_ONE, F_SATURATE, F_SECOND_SOURCE = 0, 1, 14, 16
 EQ_ADD, EQ_SUBTRACT, EQ_REVERSE_SUBTRACT, EQ_MIN, EQ_MAX = 0, 1, 2, 3, 4
+# A key's factors and equation for the variant that reads them from the uniforms.
+BLEND_UNIFORM = -1
 
 
 @nb.njit(cache=True, inline="always")
@@ -414,7 +452,8 @@ def _times(x: np.int32, factor: np.int32) -> np.int32:
 @nb.njit(cache=True, inline="always")
 def _factor(code, source, destination, source_alpha, destination_alpha, constant,
             constant_alpha, is_alpha):  # fmt: skip
-    """A blend factor's 8-bit value for one channel."""
+    """A blend factor's 8-bit value for one channel (``code`` and ``is_alpha`` are
+    constants of the variant: LLVM folds the selects to the one factor)."""
     group = code >> 1
     value = np.int32(0)
     value = source if group == 1 else value
@@ -429,38 +468,72 @@ def _factor(code, source, destination, source_alpha, destination_alpha, constant
 
 
 @nb.njit(cache=True, inline="always")
-def blend_word(source: np.uint32, destination: np.uint32, ops: np.ndarray) -> np.uint32:
+def _blended(s: np.int32, d: np.int32, fs: np.int32, fd: np.int32, equation) -> np.int32:
+    """One channel by the equation, each product rounded, sums saturated."""
+    s_term, d_term = _times(s, fs), _times(d, fd)
+    value = min(s_term + d_term, np.int32(255))
+    value = max(s_term - d_term, np.int32(0)) if equation == EQ_SUBTRACT else value
+    value = max(d_term - s_term, np.int32(0)) if equation == EQ_REVERSE_SUBTRACT else value
+    value = min(s, d) if equation == EQ_MIN else value
+    return max(s, d) if equation == EQ_MAX else value
+
+
+@nb.njit(cache=True, inline="always")
+def blend_state(ops: np.ndarray, blend) -> tuple:
+    """The factors and the equation to blend by: the variant's ``blend`` (the key's,
+    constants: this folds to them), or for the variant of the uncommon states
+    (BLEND_UNIFORM) the uniforms', read once per row (the stores to the color buffer could
+    alias ``ops``: read in the loop, they would be read per pixel)."""
+    if blend[4] == BLEND_UNIFORM:
+        return (
+            ops[OP_SRC_RGB], ops[OP_DST_RGB], ops[OP_SRC_ALPHA], ops[OP_DST_ALPHA],
+            ops[OP_EQUATION],
+        )  # fmt: skip
+    return (
+        np.int64(blend[0]), np.int64(blend[1]), np.int64(blend[2]), np.int64(blend[3]),
+        np.int64(blend[4]),
+    )  # fmt: skip
+
+
+@nb.njit(cache=True, inline="always")
+def blend_color(ops: np.ndarray) -> tuple:
+    """The blend color's 8-bit channels, read from the uniforms once per row."""
+    return (
+        np.int32(ops[OP_BLEND_COLOR]),
+        np.int32(ops[OP_BLEND_COLOR + 1]),
+        np.int32(ops[OP_BLEND_COLOR + 2]),
+        np.int32(ops[OP_BLEND_COLOR + 3]),
+    )
+
+
+@nb.njit(cache=True, inline="always")
+def blend_word(source: np.uint32, destination: np.uint32, constant, blend) -> np.uint32:
     """Blending as llvmpipe blends an RGBA8 buffer: source, destination, factors and the
-    blend color in 8 bits, each product rounded (``_times``), sums saturated."""
+    blend color (``constant``) in 8 bits, each product rounded (``_times``), sums
+    saturated. ``blend``: the source and destination factors for RGB and for alpha and the
+    equation (``blend_state``), constants in most variants, which then compile only their
+    arithmetic."""
+    src_rgb, dst_rgb, src_alpha, dst_alpha, equation = blend
     shift_a = np.uint32(CHANNEL_SHIFTS[3])
     source_alpha = np.int32((source >> shift_a) & 0xFF)
     destination_alpha = np.int32((destination >> shift_a) & 0xFF)
-    constant_alpha = np.int32(ops[OP_BLEND_COLOR + 3])
-    equation = ops[OP_EQUATION]
     out = np.uint32(0)
+    # One call of each stage in a loop LLVM unrolls (then is_alpha is a constant too):
+    # Numba inlines a stage anew at every call, its compile time growing with each.
     for c in range(4):
         shift = np.uint32(CHANNEL_SHIFTS[c])
         s = np.int32((source >> shift) & 0xFF)
         d = np.int32((destination >> shift) & 0xFF)
-        constant = np.int32(ops[OP_BLEND_COLOR + c])
         is_alpha = c == 3
-        source_code = ops[OP_SRC_ALPHA] if is_alpha else ops[OP_SRC_RGB]
-        destination_code = ops[OP_DST_ALPHA] if is_alpha else ops[OP_DST_RGB]
         fs = _factor(
-            source_code, s, d, source_alpha, destination_alpha, constant, constant_alpha,
-            is_alpha,
+            src_alpha if is_alpha else src_rgb, s, d, source_alpha, destination_alpha,
+            constant[c], constant[3], is_alpha,
         )  # fmt: skip
         fd = _factor(
-            destination_code, s, d, source_alpha, destination_alpha, constant,
-            constant_alpha, is_alpha,
+            dst_alpha if is_alpha else dst_rgb, s, d, source_alpha, destination_alpha,
+            constant[c], constant[3], is_alpha,
         )  # fmt: skip
-        s_term, d_term = _times(s, fs), _times(d, fd)
-        value = min(s_term + d_term, np.int32(255))
-        value = max(s_term - d_term, np.int32(0)) if equation == EQ_SUBTRACT else value
-        value = max(d_term - s_term, np.int32(0)) if equation == EQ_REVERSE_SUBTRACT else value
-        value = min(s, d) if equation == EQ_MIN else value
-        value = max(s, d) if equation == EQ_MAX else value
-        out |= np.uint32(value) << shift
+        out |= np.uint32(_blended(s, d, fs, fd, equation)) << shift
     return out
 
 
@@ -530,13 +603,14 @@ def lit_alpha(planes, t, x_first, span, fy, rw, face, material, model, values) -
 @nb.njit(cache=True, inline="always")
 def light_fragments(
     points, lit, at, rows, sides, count, lights, model, materials, color32, kept, ops,
-    blend_on, logic_on, factors, fog_on, fog,
+    blend_on, blend, logic_on, factors, fog_on, fog,
 ) -> None:  # fmt: skip
     """Light the ``count`` gathered fragments, each with its primitive's material row and
     face, and write them (``store_word``): primary plus secondary, each clamped, in
     float32, fogged by their ``factors`` (``fog_on``)."""
     load_terms(points, count, materials, rows, sides, model)
     shade_points(points, count, lights, model, lit)
+    state, constant = blend_state(ops, blend), blend_color(ops)
     zero, one = 0.0, 1.0
     for k in range(count):
         rgba = (
@@ -556,5 +630,5 @@ def light_fragments(
         pixel = np.uint64(at[k])
         word = color_word(rgba[0], rgba[1], rgba[2], rgba[3])
         if blend_on or logic_on:
-            word = combined_word(word, color32[pixel], ops, blend_on, logic_on)
+            word = combined_word(word, color32[pixel], ops, constant, blend_on, state, logic_on)
         store_word(color32, pixel, True, word, kept)
