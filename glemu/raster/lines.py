@@ -13,7 +13,8 @@ arithmetic and ``util_iround`` (``f + 0.5`` in float32, then truncation, on x86-
   so and the last only when both do. The guesses are Mesa 22.3's: later Mesa changed them
   for ends exactly on a pixel center's row or column. The four edges are 1/256-pixel
   integer planes with the triangles' tie rules. Attributes vary along the major axis only,
-  perspective-correct, flat from the provoking vertex.
+  perspective-correct, flat from the provoking vertex; their planes are float32 in
+  ``linear_coef``'s order (an alpha landing on an 8-bit tie rounds as Mesa's does).
 * A point (``try_setup_point``, legacy branch) is a square of ``size`` rounded to an
   integer (halves down, at least 1) placed from the center's 1/256 position: odd sizes
   around ``floor(x)``, even sizes from ``floor(x + 1/2) - size/2``. Its colors and depth
@@ -153,8 +154,8 @@ def _setup_lines(
             xs = (xa, xb, xb, xa)
             ys = (ya - half_width, yb - half_width, yb + half_width, ya + half_width)
             # Attributes vary along x only (lp_setup_line's "wide-lines formula").
-            grad_x = np.float64(dx) * (1.0 + np.float64(dydx) * np.float64(dydx))
-            grad_y = 0.0
+            grad_x = dx * (one + dydx * dydx)
+            grad_y = zero
         else:
             dxdy = dx / dy
             if x2diff == -half and dx < zero:
@@ -200,8 +201,8 @@ def _setup_lines(
             yb = _snap(by + y_off_end - half)
             xs = (xa - half_width, xb - half_width, xb + half_width, xa + half_width)
             ys = (ya, yb, yb, ya)
-            grad_x = 0.0
-            grad_y = np.float64(dy) * (1.0 + np.float64(dxdy) * np.float64(dxdy))
+            grad_x = zero
+            grad_y = dy * (one + dxdy * dxdy)
 
         xmin = min(min(xs[0], xs[1]), min(xs[2], xs[3]))
         xmax = max(max(xs[0], xs[1]), max(xs[2], xs[3]))
@@ -228,23 +229,32 @@ def _setup_lines(
             edges[t, e, 1] = dcdy * FIXED_ONE
             edges[t, e, 2] = c
 
-        # Planes through the first vertex, relative to pixel (0, 0)'s center.
-        scale = 1.0 / np.float64(area)
-        fx1 = np.float64(x1) - 0.5
-        fy1 = np.float64(y1) - 0.5
+        # Planes through the first vertex, relative to pixel (0, 0)'s center, in float32 in
+        # llvmpipe's order (linear_coef, perspective_coef): a product rounded at each step,
+        # no fused multiply-add. The ends' offsets above move the edges only.
+        scale = one / area
+        fx1 = x1 - half
+        fy1 = y1 - half
         provoking = lines[t, 2]
         for p in range(2 + k):
             if p == 0:
-                v1, v2 = window[i1, WINV_W], window[i2, WINV_W]
+                v1 = np.float32(window[i1, WINV_W])
+                v2 = np.float32(window[i2, WINV_W])
             elif p == 1:
-                v1, v2 = window[i1, WZ], window[i2, WZ]
+                v1 = np.float32(window[i1, WZ])
+                v2 = np.float32(window[i2, WZ])
             elif flat and p - 2 < smooth_from:
-                v1 = v2 = attributes[provoking, p - 2]
+                # constant_coef: the provoking vertex's value, whatever it is (inf too).
+                planes[t, p, 0] = np.float32(attributes[provoking, p - 2])
+                planes[t, p, 1] = zero
+                planes[t, p, 2] = zero
+                continue
             else:
-                v1 = attributes[i1, p - 2] * window[i1, WINV_W]
-                v2 = attributes[i2, p - 2] * window[i2, WINV_W]
-            slope_x = (v1 - v2) * grad_x * scale
-            slope_y = (v1 - v2) * grad_y * scale
+                v1 = np.float32(attributes[i1, p - 2]) * np.float32(window[i1, WINV_W])
+                v2 = np.float32(attributes[i2, p - 2]) * np.float32(window[i2, WINV_W])
+            da = v1 - v2
+            slope_x = da * grad_x * scale
+            slope_y = da * grad_y * scale
             planes[t, p, 0] = v1 - (slope_x * fx1 + slope_y * fy1)
             planes[t, p, 1] = slope_x
             planes[t, p, 2] = slope_y
