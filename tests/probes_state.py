@@ -3,6 +3,7 @@ queried, types returned) must agree. Each probe takes the GL namespace and retur
 
 from __future__ import annotations
 
+import importlib.metadata
 import math
 
 
@@ -798,6 +799,10 @@ COLOR_SUM_PNAMES = [
     "GL_SECONDARY_COLOR_ARRAY_TYPE",
     "GL_SECONDARY_COLOR_ARRAY_STRIDE",
 ]
+if importlib.metadata.version("PyOpenGL").startswith("3."):
+    # PyOpenGL 3.1 sizes its glGet output 1, and Mesa writes 4 values past it (the heap
+    # corrupted, the process aborted at exit); 4.0 sizes it 4.
+    COLOR_SUM_PNAMES.remove("GL_CURRENT_SECONDARY_COLOR")
 
 
 def color_sum_state(gl):
