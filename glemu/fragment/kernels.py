@@ -26,9 +26,11 @@ import numba as nb
 import numpy as np
 
 from ..core import enums as E
-from ..jit.kernel_cache import name_variant
+from ..jit import intrinsics
+from ..jit.kernel_cache import name_variant, sources_stamp
 from ..jit.threads import run_parts, thread_count
 from ..vertex import lighting as L
+from . import stages
 from .key import AA_LINE, AA_OFF, SHADE_FLAT, SHADE_PHONG, FragmentKey
 from .stages import (
     BLEND_UNIFORM,
@@ -278,8 +280,12 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
                 factors, fog_on, fog,
             )  # fmt: skip
 
-    return nb.njit(cache=True, nogil=True, error_model="numpy")(name_variant(draw_rows, key))
+    named = name_variant(draw_rows, key, _STAGES_STAMP)
+    return nb.njit(cache=True, nogil=True, error_model="numpy")(named)
 
+
+# The code a variant takes from other modules (its own, kernels.py, Numba checks itself).
+_STAGES_STAMP = sources_stamp(stages, L, intrinsics)
 
 _NO_STIPPLE = np.ones((32, 32), np.bool_)
 

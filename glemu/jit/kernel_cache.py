@@ -26,12 +26,14 @@ from __future__ import annotations
 
 import atexit
 import contextlib
+import hashlib
 import os
 import shutil
 import sys
 import tempfile
 from collections import defaultdict
 from pathlib import Path
+from types import ModuleType
 from typing import Any, NamedTuple
 
 from numba.core import caching, config, event
@@ -191,18 +193,30 @@ def install() -> None:
         _say_at_first_compilation()
 
 
-def name_variant(function: Any, key: NamedTuple) -> Any:
+def sources_stamp(*modules: ModuleType) -> str:
+    """A short hash of the modules' source files. Numba checks a cached function against
+    its own source file only: a kernel whose code comes from other modules' functions
+    (inlined or called) would otherwise keep running their old code after they change."""
+    digest = hashlib.sha256()
+    for module in modules:
+        digest.update(Path(module.__file__).read_bytes())  # type: ignore[arg-type]
+    return digest.hexdigest()[:10]
+
+
+def name_variant(function: Any, key: NamedTuple, stamp: str = "") -> Any:
     """``function``, a kernel variant about to be compiled for ``key``, named after the
     key, so that Numba caches each variant under an index file of its own. Variants sharing
     one index (Numba writes it without a lock), two processes each compiling another at
     once could each take the same data file, and the index then names the other's code.
     Each field is named by its words' initials (``blend_src_rgb=6``: ``bsr6``): with whole
-    names the files' names passed the file system's 255 bytes."""
+    names the files' names passed the file system's 255 bytes. ``stamp``
+    (``sources_stamp``) names the code the variant is compiled from."""
     fields = key._asdict()
     initials = ["".join(word[0] for word in field.split("_")) for field in fields]
     assert len(set(initials)) == len(initials), f"fields of {type(key).__name__} share initials"
     choices = "_".join(
         f"{short}{int(value)}" for short, value in zip(initials, fields.values(), strict=True)
     )
-    function.__qualname__ = f"{function.__qualname__}__{choices}"
+    suffix = f"__{stamp}" if stamp else ""
+    function.__qualname__ = f"{function.__qualname__}__{choices}{suffix}"
     return function
