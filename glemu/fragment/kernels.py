@@ -160,6 +160,7 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
         key.blend_dst_alpha,
         key.blend_equation,
     )
+    blend += (stages.paired_factors(blend),)
     logic_on = key.logic_op
     fog_mode = key.fog
     fog_on = fog_mode != FOG_OFF
@@ -194,8 +195,11 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
         for t in range(edges.shape[0]):
             if not live[t]:
                 continue
-            if blend_on or logic_on:  # (a smooth primitive's coverage varies its alpha)
-                same = not antialiased and same_along_rows(planes, t, flat, color_planes, fog_on)
+            # One color along each row: computed and converted once a row (a smooth
+            # primitive's coverage varies its alpha; the alpha test reads every fragment's).
+            same = not (phong or colors_first) and same_along_rows(
+                planes, t, flat, color_planes, fog_on
+            )
             for y in range(max(bounds[t, 1], row_start), min(bounds[t, 3] + 1, row_stop)):
                 x_first, span = row_span(edges, bounds, t, y)
                 if span <= 0:
@@ -260,19 +264,20 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
                             factors[gathered] = fog_factor(coordinate, fog_mode, fog)
                         gathered += 1
                     continue
+                colored = 1 if same else span  # the fragments whose colors are computed
                 if not colors_first:
-                    row_colors(planes, t, x_first, span, fy, rw, values, flat, color_planes)
+                    row_colors(planes, t, x_first, colored, fy, rw, values, flat, color_planes)
                 if fog_on:  # after the tests: it changes no alpha, which they read
                     if flat:
-                        inverse_w(planes, t, x_first, span, fy, rw)
-                    fog_row(planes, t, x_first, span, fy, rw, values, fog_mode, fog)
+                        inverse_w(planes, t, x_first, colored, fy, rw)
+                    fog_row(planes, t, x_first, colored, fy, rw, values, fog_mode, fog)
                 if blend_on or logic_on:  # pruned here: its code is in these variants only
                     store_row_combined(
                         color32, base, span, passed, values, kept32, ops,
                         blend_on, blend, logic_on, same,
                     )  # fmt: skip
                 else:
-                    store_row(color32, base, span, passed, values, kept32)
+                    store_row(color32, base, span, passed, values, kept32, same)
         if phong:
             light_fragments(
                 points, lit, at, rows, sides, gathered,

@@ -77,7 +77,9 @@ def unorm8(c: np.float32) -> np.uint32:
     # Clamped (NaN to 0) with selects rather than branches, so that a row's loop vectorizes.
     c = c if c > np.float32(0.0) else np.float32(0.0)
     c = c if c < np.float32(1.0) else np.float32(1.0)
-    return np.uint32(np.rint(np.float32(c * np.float32(255.0))))
+    # Through int32: AVX2 converts floats to signed integers only, to unsigned in a longer
+    # sequence.
+    return np.uint32(np.int32(np.rint(np.float32(c * np.float32(255.0)))))
 
 
 @nb.njit(cache=True, inline="always")
@@ -340,11 +342,12 @@ def color_word(r: np.float32, g: np.float32, b: np.float32, a: np.float32) -> np
 @nb.njit(cache=True, inline="always")
 def store_word(color32: np.ndarray, at: np.uint64, alive: bool, word, kept: np.uint32) -> None:
     """The color write: ``word`` stored into pixel ``at`` of the color buffer (one uint32
-    a pixel) in the channels ``kept`` (the color mask's bytes), selected without
-    branches; a dead fragment leaves the pixel."""
+    a pixel) in the channels ``kept`` (the color mask's bytes), none where the fragment is
+    dead: the pixel is always stored, as a select of the old and new would let LLVM make a
+    masked store of it, slow on AMD's processors (a third of a blended row's time)."""
     old = color32[at]
-    new = (old & ~kept) | (word & kept)
-    color32[at] = new if alive else old
+    kept = np.uint32(kept & np.uint32(np.uint32(0) - np.uint32(alive)))  # in 32-bit lanes
+    color32[at] = np.uint32(np.uint32(old & ~kept) | np.uint32(word & kept))
 
 
 @nb.njit(cache=True, inline="always")
@@ -361,8 +364,14 @@ def combined_word(word, old, ops: np.ndarray, constant, blend_on: bool, blend, l
 
 
 @nb.njit(cache=True, inline="always")
-def store_row(color32, base, span, passed, values, kept) -> None:
-    """A row's colors, values (4, span), written where its fragments are alive."""
+def store_row(color32, base, span, passed, values, kept, same) -> None:
+    """A row's colors, values (4, span), written where its fragments are alive; with
+    ``same`` (``same_along_rows``), the first's everywhere."""
+    if same:
+        word = color_word(values[0, 0], values[1, 0], values[2, 0], values[3, 0])
+        for i in range(span):
+            store_word(color32, base + np.uint64(i), passed[i], word, kept)
+        return
     for i in range(span):
         word = color_word(values[0, i], values[1, i], values[2, i], values[3, i])
         store_word(color32, base + np.uint64(i), passed[i], word, kept)
@@ -396,10 +405,16 @@ def store_row_combined(
     depends on it alone (its channels, their products by source factors) out of the loop:
     each pixel then only scales the destination."""
     state, constant = blend_state(ops, blend), blend_color(ops)
-    first = color_word(values[0, 0], values[1, 0], values[2, 0], values[3, 0])
-    for i in range(span):  # LLVM makes two loops of it, one for each value of ``same``
+    if same:  # two loops: LLVM does not take the choice out of one
+        first = color_word(values[0, 0], values[1, 0], values[2, 0], values[3, 0])
+        for i in range(span):
+            at = base + np.uint64(i)
+            word = combined_word(first, color32[at], ops, constant, blend_on, state, logic_on)
+            store_word(color32, at, passed[i], word, kept)
+        return
+    for i in range(span):
         at = base + np.uint64(i)
-        word = first if same else color_word(values[0, i], values[1, i], values[2, i], values[3, i])
+        word = color_word(values[0, i], values[1, i], values[2, i], values[3, i])
         word = combined_word(word, color32[at], ops, constant, blend_on, state, logic_on)
         store_word(color32, at, passed[i], word, kept)
 
@@ -444,9 +459,53 @@ def alpha_test(values: np.ndarray, passed: np.ndarray, span: int, ops: np.ndarra
 
 @nb.njit(cache=True, inline="always")
 def _times(x: np.int32, factor: np.int32) -> np.int32:
-    """x * factor / 255 rounded, in llvmpipe's integer form (lp_build_mul_norm)."""
-    t = x * factor
-    return (t + (t >> 8) + 128) >> 8
+    """x * factor / 255 rounded, in llvmpipe's integer form (lp_build_mul_norm). Each step
+    is taken back to 32 bits: Numba widens integer arithmetic to 64 bits, which LLVM would
+    vectorize in 64-bit lanes, half as many a vector."""
+    t = np.int32(x * factor)
+    return np.int32(np.int32(t + np.int32(t >> 8) + 128) >> 8)
+
+
+# Blending two channels of a pixel word at once, for the states whose factor is one value
+# for every channel (``paired_factors``): the word masked by PAIR_FIELDS holds channels 0
+# and 2, shifted right by 8 channels 1 and 3, each in a 16-bit field, where a product by
+# an 8-bit factor and the rounding's sums stay (at most 255 * 255 + 254 + 128).
+PAIR_FIELDS = np.uint32(0x00FF00FF)
+
+
+@nb.njit(cache=True, inline="always")
+def _times_pair(pair: np.uint32, factor: np.uint32) -> np.uint32:
+    """``_times`` on both fields of a pair."""
+    t = np.uint32(pair * factor)
+    t = np.uint32(t + np.uint32(np.uint32(t >> np.uint32(8)) & PAIR_FIELDS) + np.uint32(0x00800080))
+    return np.uint32(np.uint32(t >> np.uint32(8)) & PAIR_FIELDS)
+
+
+@nb.njit(cache=True, inline="always")
+def _saturated_pair(pair: np.uint32) -> np.uint32:
+    """Both fields of a pair of sums (each at most 510) saturated at 255: a field's bit 8
+    set makes its low byte all ones."""
+    over = np.uint32(np.uint32(pair >> np.uint32(8)) & np.uint32(0x00010001))
+    return np.uint32(np.uint32(pair | np.uint32(over * np.uint32(255))) & PAIR_FIELDS)
+
+
+def _one_factor_for_all(code: int) -> bool:
+    """Whether a factor code has one value for all four channels: zero, one, an alpha
+    (the source's, the destination's, the constant's) or its complement."""
+    return code >= 0 and code >> 1 in (0, 3, 4, 6)
+
+
+def paired_factors(blend: tuple) -> bool:
+    """Whether a key's blend state (its four factor codes and equation) adds the source
+    and the destination each scaled by one factor for all channels, which ``blend_word``
+    then computes two channels at a time (the common states are all so)."""
+    src_rgb, dst_rgb, src_alpha, dst_alpha, equation = blend
+    return (
+        equation == EQ_ADD
+        and (src_rgb, dst_rgb) == (src_alpha, dst_alpha)
+        and _one_factor_for_all(src_rgb)
+        and _one_factor_for_all(dst_rgb)
+    )
 
 
 @nb.njit(cache=True, inline="always")
@@ -471,27 +530,30 @@ def _factor(code, source, destination, source_alpha, destination_alpha, constant
 def _blended(s: np.int32, d: np.int32, fs: np.int32, fd: np.int32, equation) -> np.int32:
     """One channel by the equation, each product rounded, sums saturated."""
     s_term, d_term = _times(s, fs), _times(d, fd)
-    value = min(s_term + d_term, np.int32(255))
-    value = max(s_term - d_term, np.int32(0)) if equation == EQ_SUBTRACT else value
-    value = max(d_term - s_term, np.int32(0)) if equation == EQ_REVERSE_SUBTRACT else value
+    value = min(np.int32(s_term + d_term), np.int32(255))
+    value = max(np.int32(s_term - d_term), np.int32(0)) if equation == EQ_SUBTRACT else value
+    value = (
+        max(np.int32(d_term - s_term), np.int32(0)) if equation == EQ_REVERSE_SUBTRACT else value
+    )
     value = min(s, d) if equation == EQ_MIN else value
     return max(s, d) if equation == EQ_MAX else value
 
 
 @nb.njit(cache=True, inline="always")
 def blend_state(ops: np.ndarray, blend) -> tuple:
-    """The factors and the equation to blend by: the variant's ``blend`` (the key's,
-    constants: this folds to them), or for the variant of the uncommon states
-    (BLEND_UNIFORM) the uniforms', read once per row (the stores to the color buffer could
-    alias ``ops``: read in the loop, they would be read per pixel)."""
+    """The factors and the equation to blend by, and whether they are ``paired_factors``:
+    the variant's ``blend`` (the key's, constants: this folds to them), or for the variant
+    of the uncommon states (BLEND_UNIFORM) the uniforms', read once per row (the stores to
+    the color buffer could alias ``ops``: read in the loop, they would be read per pixel),
+    blended channel by channel."""
     if blend[4] == BLEND_UNIFORM:
         return (
             ops[OP_SRC_RGB], ops[OP_DST_RGB], ops[OP_SRC_ALPHA], ops[OP_DST_ALPHA],
-            ops[OP_EQUATION],
+            ops[OP_EQUATION], False,
         )  # fmt: skip
     return (
         np.int64(blend[0]), np.int64(blend[1]), np.int64(blend[2]), np.int64(blend[3]),
-        np.int64(blend[4]),
+        np.int64(blend[4]), blend[5],
     )  # fmt: skip
 
 
@@ -512,11 +574,25 @@ def blend_word(source: np.uint32, destination: np.uint32, constant, blend) -> np
     blend color (``constant``) in 8 bits, each product rounded (``_times``), sums
     saturated. ``blend``: the source and destination factors for RGB and for alpha and the
     equation (``blend_state``), constants in most variants, which then compile only their
-    arithmetic."""
-    src_rgb, dst_rgb, src_alpha, dst_alpha, equation = blend
+    arithmetic; with ``paired_factors``, two channels a multiply."""
+    src_rgb, dst_rgb, src_alpha, dst_alpha, equation, paired = blend
     shift_a = np.uint32(CHANNEL_SHIFTS[3])
     source_alpha = np.int32((source >> shift_a) & 0xFF)
     destination_alpha = np.int32((destination >> shift_a) & 0xFF)
+    if paired:  # (the zeros: no such factor reads a channel of its own)
+        zero = np.int32(0)
+        fs = np.uint32(
+            _factor(src_rgb, zero, zero, source_alpha, destination_alpha, zero, constant[3], False)
+        )
+        fd = np.uint32(
+            _factor(dst_rgb, zero, zero, source_alpha, destination_alpha, zero, constant[3], False)
+        )
+        eight = np.uint32(8)
+        even = _times_pair(source & PAIR_FIELDS, fs) + _times_pair(destination & PAIR_FIELDS, fd)
+        odd = _times_pair(np.uint32(source >> eight) & PAIR_FIELDS, fs) + _times_pair(
+            np.uint32(destination >> eight) & PAIR_FIELDS, fd
+        )
+        return _saturated_pair(np.uint32(even)) | (_saturated_pair(np.uint32(odd)) << eight)
     out = np.uint32(0)
     # One call of each stage in a loop LLVM unrolls (then is_alpha is a constant too):
     # Numba inlines a stage anew at every call, its compile time growing with each.
