@@ -478,6 +478,123 @@ def color_material_with_color_array(gl):
     gl.glDisableClientState(gl.GL_COLOR_ARRAY)
 
 
+def _list_colors_setup(gl):
+    """Light 0 on, lighting and GL_COLOR_MATERIAL off: the lists below turn both on, as
+    NeHe lesson 44's does (its glEnable(GL_COLOR_MATERIAL) copies the current white into
+    the tracked terms)."""
+    _setup(gl, perspective=False)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (0.3, 0.5, 1, 0))
+    gl.glDisable(gl.GL_LIGHTING)
+
+
+@scene(96, 64)
+def list_color_before_its_primitives(gl):
+    """NeHe lesson 44's cylinder: a list enables GL_COLOR_MATERIAL and gives a glColor
+    outside its primitives, a command or two before them. When the list runs, its
+    primitives (several: one op, api/list_batches.py) flush the color into the tracked
+    terms first, as Mesa's vbo_save does at the playback of its vertices, so they are lit
+    with it. Left, in one list; right, the primitives in a list called by the one giving
+    the color, under GL_DIFFUSE."""
+    _list_colors_setup(gl)
+    lists = gl.glGenLists(3)
+    gl.glNewList(lists, gl.GL_COMPILE)
+    sphere(gl, radius=0.45, slices=12, stacks=8)
+    gl.glEndList()
+    gl.glNewList(lists + 1, gl.GL_COMPILE)
+    gl.glEnable(gl.GL_COLOR_MATERIAL)
+    gl.glColor3f(0.1, 0.3, 1.0)
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glPushMatrix()
+    gl.glTranslatef(-0.6, 0, 0)
+    sphere(gl, radius=0.45, slices=12, stacks=8)
+    gl.glPopMatrix()
+    gl.glDisable(gl.GL_LIGHTING)
+    gl.glDisable(gl.GL_COLOR_MATERIAL)
+    gl.glEndList()
+    gl.glNewList(lists + 2, gl.GL_COMPILE)
+    gl.glColorMaterial(gl.GL_FRONT_AND_BACK, gl.GL_DIFFUSE)
+    gl.glEnable(gl.GL_COLOR_MATERIAL)
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glColor3f(1.0, 0.5, 0.1)
+    gl.glTranslatef(0.6, 0, 0)
+    gl.glCallList(lists)
+    gl.glDisable(gl.GL_COLOR_MATERIAL)
+    gl.glEndList()
+    gl.glCallList(lists + 1)
+    gl.glCallList(lists + 2)
+
+
+@scene()
+def compile_and_execute_list_color_before_its_primitives(gl):
+    """The same list executed as it is compiled: GL_COMPILE_AND_EXECUTE runs its
+    primitives through glBegin, which flushes the color into the tracked terms as the
+    program's own glBegin does."""
+    _list_colors_setup(gl)
+    gl.glNewList(gl.glGenLists(1), gl.GL_COMPILE_AND_EXECUTE)
+    gl.glEnable(gl.GL_COLOR_MATERIAL)
+    gl.glColor3f(0.1, 0.3, 1.0)
+    gl.glEnable(gl.GL_LIGHTING)
+    sphere(gl, radius=0.8, slices=12, stacks=8)
+    gl.glDisable(gl.GL_COLOR_MATERIAL)
+    gl.glEndList()
+
+
+def _sphere_arrays(radius, slices, stacks):
+    """``sphere``'s quad strips as vertex and normal arrays, a strip of 2 * (slices + 1)
+    vertices per stack."""
+    import numpy as np
+
+    phi = np.pi * np.arange(stacks + 1) / stacks - np.pi / 2
+    theta = 2 * np.pi * np.arange(slices + 1) / slices
+    rows = []
+    for j in range(stacks):
+        for i in range(slices + 1):
+            for p in (phi[j + 1], phi[j]):
+                rows.append(
+                    (np.cos(p) * np.cos(theta[i]), np.sin(p), -np.cos(p) * np.sin(theta[i]))
+                )
+    normals = np.array(rows, np.float32)
+    return normals * radius, normals
+
+
+@scene(96, 64)
+def list_color_before_its_draws(gl):
+    """glDrawArrays compiled into a list after a glColor: the playback of the draws
+    flushes the color into the tracked terms as glDrawArrays does. Left, a list whose
+    primitives end with a draw (kept as one store that leaves the current values as they
+    were: api/command.py); right, draws followed by a glBegin/glEnd quad."""
+    _list_colors_setup(gl)
+    slices, stacks = 12, 8
+    vertices, normals = _sphere_arrays(0.45, slices, stacks)
+    strip = 2 * (slices + 1)
+    gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+    gl.glEnableClientState(gl.GL_NORMAL_ARRAY)
+    gl.glVertexPointer(3, gl.GL_FLOAT, 0, vertices)
+    gl.glNormalPointer(gl.GL_FLOAT, 0, normals)
+    lists = gl.glGenLists(2)
+    for k, (x, color) in enumerate(((-0.6, (0.1, 0.3, 1.0)), (0.6, (1.0, 0.5, 0.1)))):
+        gl.glNewList(lists + k, gl.GL_COMPILE)
+        gl.glEnable(gl.GL_COLOR_MATERIAL)
+        gl.glColor3f(*color)
+        gl.glEnable(gl.GL_LIGHTING)
+        gl.glLoadIdentity()
+        gl.glTranslatef(x, 0, 0)
+        for j in range(stacks):
+            gl.glDrawArrays(gl.GL_QUAD_STRIP, j * strip, strip)
+        if k:
+            gl.glBegin(gl.GL_QUADS)
+            gl.glNormal3f(0, 0, 1)
+            for dx, dy in ((-0.1, -0.1), (0.1, -0.1), (0.1, 0.1), (-0.1, 0.1)):
+                gl.glVertex3f(dx, dy - 0.75, 0.5)
+            gl.glEnd()
+        gl.glDisable(gl.GL_COLOR_MATERIAL)
+        gl.glEndList()
+    gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
+    gl.glDisableClientState(gl.GL_NORMAL_ARRAY)
+    gl.glCallList(lists)
+    gl.glCallList(lists + 1)
+
+
 @scene()
 def rescale_normal_piglit(gl):
     """piglit's gl-1.2-rescale-normal: a uniformly scaled quad with unit normals lights

@@ -23,6 +23,7 @@ from ..core.dirty import Dirty
 from ..core.errors import GLError
 from ..vertex.batch import Segment
 from .convert import Signature
+from .flush import flush_current
 from .list_ops import APPEND_SEGMENT, DRAW_COMPILED, PRIMITIVE_MODES
 from .ops import Command
 
@@ -206,16 +207,21 @@ def _first_vertex_values(ctx: Context, primitive: list) -> dict[str, tuple]:
 def _replay_store(ctx: Context, run: tuple) -> None:
     """A list's primitives stored together whose last begun is a draw, called: Mesa's
     vbo_save keeps no current values for such a store (``no_current_update``), so the
-    current values and materials stay as they were (measured)."""
+    current values and materials stay as they were (measured) once its playback has
+    flushed the values waiting from before it (FLUSH_FOR_DRAW)."""
+    flush_current(ctx)
     current = ctx.current_values()
     materials = list(ctx.lighting.materials)
-    waiting = list(ctx.waiting.materials)
+    flushed_color = ctx.waiting.flushed_color
     for command, args in run:
         command.execute(ctx, args)
     for name, values in current.items():
         setattr(ctx.current, name, values)
     ctx.lighting.materials[:] = materials
-    ctx.waiting.materials[:] = waiting  # nor does it leave any in vbo's vertex (api/flush.py)
+    # Nor does it leave a value waiting in vbo's vertex (api/flush.py), or flushed by its
+    # own primitives: the color they flushed is undone with the materials.
+    ctx.waiting.flushed_color = flushed_color
+    ctx.waiting.materials.clear()
 
 
 STORE_WITHOUT_CURRENT_UPDATE = Command(

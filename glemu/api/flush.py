@@ -15,7 +15,10 @@ color_material_waits_for_a_flush``): glBegin, glDrawArrays, glDrawElements, glRe
 glNewList, glCallList, glGetMaterial, a glGet of a current value, glPushAttrib of
 GL_CURRENT_BIT or GL_LIGHTING_BIT, glColorMaterial while GL_COLOR_MATERIAL is on, and
 glEnable and glDisable of GL_COLOR_MATERIAL that change it (``api/modes.py``); not
-glPopAttrib.
+glPopAttrib. A display list's primitives and draws flush when they run, as vbo_save's
+playback does first (``FLUSH_FOR_DRAW``): their glBegin, also the one GL_COMPILE_AND_EXECUTE
+runs, the op of a run of them (``api/list_batches.py``), and a compiled draw
+(``api/list_ops.py``, ``api/command.py: STORE_WITHOUT_CURRENT_UPDATE``).
 """
 
 from __future__ import annotations

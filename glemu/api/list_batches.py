@@ -26,6 +26,7 @@ from ..core.dirty import Dirty
 from ..primitive.draw import draw_batches
 from ..vertex.batch import Segment, VertexBatch
 from .command import STORE_WITHOUT_CURRENT_UPDATE
+from .flush import flush_current
 from .list_ops import APPEND_SEGMENT, PRIMITIVE_MODES
 from .ops import Command
 from .vertex import begin, end
@@ -49,6 +50,9 @@ def _replay_run(ctx: Context, run: BatchRun) -> None:
         for command, args in run.ops:
             command.execute(ctx, args)
         return
+    # As vbo_save's playback of a vertex list begins (FLUSH_FOR_DRAW), and as the run's first
+    # glBegin would: a color given before the run reaches GL_COLOR_MATERIAL's terms.
+    flush_current(ctx)
     vertices = run.segment.resolve(ctx.current_values())
     for name, values in run.segment.last_values().items():
         setattr(ctx.current, name, values)

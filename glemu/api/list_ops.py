@@ -16,6 +16,7 @@ from ..primitive.assembly import LINE_MODES, TRIANGLE_MODES
 from ..primitive.draw import draw, draw_indexed
 from ..vertex.batch import ATTRIBUTES, Segment, Vertices, constant, values_key
 from ..vertex.lighting import apply_material_change
+from .flush import flush_current
 from .ops import Command
 
 PRIMITIVE_MODES = TRIANGLE_MODES | LINE_MODES | {E.GL_POINTS}
@@ -97,6 +98,7 @@ class CompiledDraw:
 
 
 def _draw_compiled(ctx: Context, draw: CompiledDraw) -> None:
+    flush_current(ctx)  # as vbo_save's playback of its store begins (FLUSH_FOR_DRAW)
     draw_vertices(ctx, draw.mode, draw.vertices(ctx.current_values()), draw.elements)
     for name, values in draw.last_values.items():
         setattr(ctx.current, name, values)

@@ -46,8 +46,9 @@ def begin(ctx: Context, mode: int) -> None:
         and ctx.enabled[E.GL_COLOR_MATERIAL]
         and ctx.enabled[E.GL_LIGHTING]
     )
-    if ctx.compiling is None:
-        flush_current(ctx)
+    # Executed, glBegin flushes: the program's, a list's, and the one GL_COMPILE_AND_EXECUTE
+    # runs while compiling (vbo_save replays its primitives through vbo_exec's glBegin).
+    flush_current(ctx)
     ctx.primitive_mode = mode
     # Only the program's own primitives continue a run: a list's are resolved once and
     # replayed (batch.Segment.resolve), which a run of them would undo.
