@@ -487,6 +487,16 @@ def _list_colors_setup(gl):
     gl.glDisable(gl.GL_LIGHTING)
 
 
+def _sphere_lit_with(gl, color, x=0.0, radius=0.45):
+    """A glColor outside any primitive, lighting turned on after it, then a sphere at x."""
+    gl.glColor3f(*color)
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glPushMatrix()
+    gl.glTranslatef(x, 0, 0)
+    sphere(gl, radius=radius, slices=12, stacks=8)
+    gl.glPopMatrix()
+
+
 @scene(96, 64)
 def list_color_before_its_primitives(gl):
     """NeHe lesson 44's cylinder: a list enables GL_COLOR_MATERIAL and gives a glColor
@@ -502,12 +512,7 @@ def list_color_before_its_primitives(gl):
     gl.glEndList()
     gl.glNewList(lists + 1, gl.GL_COMPILE)
     gl.glEnable(gl.GL_COLOR_MATERIAL)
-    gl.glColor3f(0.1, 0.3, 1.0)
-    gl.glEnable(gl.GL_LIGHTING)
-    gl.glPushMatrix()
-    gl.glTranslatef(-0.6, 0, 0)
-    sphere(gl, radius=0.45, slices=12, stacks=8)
-    gl.glPopMatrix()
+    _sphere_lit_with(gl, (0.1, 0.3, 1.0), x=-0.6)
     gl.glDisable(gl.GL_LIGHTING)
     gl.glDisable(gl.GL_COLOR_MATERIAL)
     gl.glEndList()
@@ -532,11 +537,37 @@ def compile_and_execute_list_color_before_its_primitives(gl):
     _list_colors_setup(gl)
     gl.glNewList(gl.glGenLists(1), gl.GL_COMPILE_AND_EXECUTE)
     gl.glEnable(gl.GL_COLOR_MATERIAL)
-    gl.glColor3f(0.1, 0.3, 1.0)
-    gl.glEnable(gl.GL_LIGHTING)
-    sphere(gl, radius=0.8, slices=12, stacks=8)
+    _sphere_lit_with(gl, (0.1, 0.3, 1.0), radius=0.8)
     gl.glDisable(gl.GL_COLOR_MATERIAL)
     gl.glEndList()
+
+
+@scene(96, 64)
+def list_material_masked_when_called(gl):
+    """A glMaterial compiled into a list outside its primitives runs as glMaterial when
+    the list does (Mesa's OPCODE_MATERIAL), so GL_COLOR_MATERIAL masks out the terms it
+    tracks as it is then, not as it was while compiling. Left, the Red Book's glMaterial
+    after glEnable(GL_COLOR_MATERIAL), both in the list: its ambient and diffuse are
+    masked, its emission is not; right, a list compiled while GL_COLOR_MATERIAL was on
+    and called with it off sets the diffuse it gives."""
+    _list_colors_setup(gl)
+    lists = gl.glGenLists(2)
+    gl.glNewList(lists, gl.GL_COMPILE)
+    gl.glEnable(gl.GL_COLOR_MATERIAL)
+    gl.glMaterialfv(gl.GL_FRONT_AND_BACK, gl.GL_AMBIENT_AND_DIFFUSE, (0.9, 0.9, 0.1, 1))
+    gl.glMaterialfv(gl.GL_FRONT_AND_BACK, gl.GL_EMISSION, (0.3, 0, 0, 1))
+    _sphere_lit_with(gl, (0.1, 0.3, 1.0), x=-0.6)
+    gl.glDisable(gl.GL_COLOR_MATERIAL)
+    gl.glEndList()
+    gl.glEnable(gl.GL_COLOR_MATERIAL)
+    gl.glNewList(lists + 1, gl.GL_COMPILE)
+    gl.glMaterialfv(gl.GL_FRONT_AND_BACK, gl.GL_DIFFUSE, (0.2, 0.9, 0.3, 1))
+    gl.glTranslatef(0.6, 0, 0)
+    sphere(gl, radius=0.45, slices=12, stacks=8)
+    gl.glEndList()
+    gl.glDisable(gl.GL_COLOR_MATERIAL)
+    gl.glCallList(lists)
+    gl.glCallList(lists + 1)
 
 
 def _sphere_arrays(radius, slices, stacks):

@@ -252,7 +252,7 @@ def _material(name: str, vector: bool, integer: bool) -> Callable[..., None]:
             raise_pending_error(ctx, material, signature, args, c_args)
             return
         if pname == E.GL_COLOR_INDEXES:
-            _end_list_primitives(ctx)  # (other terms end them as vertex data)
+            _end_list_primitives(ctx)  # (other terms end them as ops of the list)
             if ctx.compiling is not None and not ctx.compile_and_execute:
                 return  # GL_COMPILE: not executed (the list does not keep color indexes)
             for f in FACES[face]:
@@ -261,24 +261,39 @@ def _material(name: str, vector: bool, integer: bool) -> Callable[..., None]:
             return
         change = material_change(face, pname, values)
         compiling = ctx.compiling
-        # vbo_save keeps a list primitive's glMaterial with its vertices, unmasked: playing
-        # the list sets the tracked terms too (measured).
-        in_list_primitive = compiling is not None and compiling.primitive_open
-        if ctx.enabled[E.GL_COLOR_MATERIAL] and not in_list_primitive:
-            change = _untracked(change, ctx.lighting)
-            if change is None:
-                return
-        sink = ctx.vertex_sink
-        if sink is not None:
-            sink.add_event("material", change)
-        if ctx.compiling is None:
-            apply_material_change(ctx.lighting, change)
-        if sink is None and ctx.compiling is None:
-            ctx.waiting.materials.append(change)  # until a flush writes it again (api/flush.py)
+        if compiling is None:
+            _set_material(ctx, change)
+        elif compiling.primitive_open:
+            # vbo_save keeps a list primitive's glMaterial with its vertices, unmasked:
+            # playing the list sets the tracked terms too (measured).
+            ctx.vertex_sink.add_event("material", change)  # type: ignore[union-attr]
+        else:
+            # Outside the list's primitives, an op of the list (Mesa's OPCODE_MATERIAL)
+            # that runs glMaterial when the list does: the terms GL_COLOR_MATERIAL tracks
+            # are masked out as it is then, not as it is while compiling.
+            run_command(ctx, _MATERIAL, (change,))
 
     material.__name__ = material.__qualname__ = name
     material.signature = signature  # type: ignore[attr-defined]
     return material
+
+
+def _set_material(ctx: Context, change: tuple) -> None:
+    """glMaterial executed: without the terms GL_COLOR_MATERIAL tracks; between glBegin
+    and glEnd also an event of the primitive (from its next vertex on), outside them
+    waiting until a flush writes it again (api/flush.py)."""
+    if ctx.enabled[E.GL_COLOR_MATERIAL]:
+        change = _untracked(change, ctx.lighting)
+        if change is None:
+            return
+    apply_material_change(ctx.lighting, change)
+    if ctx.batch is not None:
+        ctx.batch.add_event("material", change)
+    else:
+        ctx.waiting.materials.append(change)
+
+
+_MATERIAL = Command("glMaterial", _set_material, allowed_in_begin=True, dirties=Dirty.NONE)
 
 
 def _end_list_primitives(ctx: Context) -> None:
