@@ -4,8 +4,11 @@ behaves, with windows that are glemu contexts and a main loop that runs on progr
 Served as ``OpenGL.GLUT`` by :mod:`glemu.pyopengl_hook`. ``glemu run`` sets the
 :class:`Policy` that decides which frames are kept and when the program stops; from Python,
 ``glemu.GLUT.SESSION.policy`` is the same object. The shapes (``glutSolidTeapot``, ...)
-have freeglut's geometry exactly (:mod:`._shapes`). Fonts and the other commands glemu does
-not implement are present by name, false, and raise ``NullFunctionError`` naming them.
+have freeglut's geometry exactly (:mod:`._shapes`), the stroke fonts and every font's
+metrics freeglut's data and arithmetic (:mod:`._fonts`). The bitmap fonts' drawing
+(``glutBitmapCharacter``, ``glutBitmapString``: glBitmap is not built yet) and the other
+commands glemu does not implement are present by name, false, and raise
+``NullFunctionError`` naming them.
 """
 
 # ruff: noqa: F403, F405, N802 - a GLUT namespace: star exports and GLUT's names
@@ -16,9 +19,10 @@ from collections.abc import Callable
 from typing import Any
 
 from ..core.errors import GLUTError, Unimplemented
-from . import _shapes
+from . import _fonts, _shapes
 from ._api import *
 from ._api import CALLBACK_SETTERS
+from ._fonts import *
 from ._session import (
     SESSION,
     KeyEvent,
@@ -145,31 +149,10 @@ def _sponge(wire: bool) -> Callable[..., None]:
 glutSolidSierpinskiSponge, glutWireSierpinskiSponge = _sponge(False), _sponge(True)
 
 
-# -- fonts: named, not drawn -------------------------------------------------------------
+# -- fonts ------------------------------------------------------------------------------
 
-
-class Font:
-    """A GLUT font handle (PyOpenGL's are pointers; glemu's only name the font)."""
-
-    def __init__(self, name: str) -> None:
-        self.name = name
-
-    def __repr__(self) -> str:
-        return f"<GLUT font {self.name}>"
-
-
-for _font in (
-    "BITMAP_8_BY_13",
-    "BITMAP_9_BY_15",
-    "BITMAP_HELVETICA_10",
-    "BITMAP_HELVETICA_12",
-    "BITMAP_HELVETICA_18",
-    "BITMAP_TIMES_ROMAN_10",
-    "BITMAP_TIMES_ROMAN_24",
-    "STROKE_ROMAN",
-    "STROKE_MONO_ROMAN",
-):
-    globals()[f"GLUT_{_font}"] = Font(f"GLUT_{_font}")
+for _name, _font in _fonts.FONTS.items():
+    globals()[_name] = _font
 
 
 class _Unimplemented(Unimplemented):
@@ -181,15 +164,7 @@ class _Unimplemented(Unimplemented):
 # PyOpenGL's OpenGL.GLUT names that glemu has no implementation of.
 UNIMPLEMENTED = (
     "glutBitmapCharacter",
-    "glutBitmapHeight",
-    "glutBitmapLength",
     "glutBitmapString",
-    "glutBitmapWidth",
-    "glutStrokeCharacter",
-    "glutStrokeHeight",
-    "glutStrokeLength",
-    "glutStrokeString",
-    "glutStrokeWidth",
     "glutCheckLoop",
     "glutCopyColormap",
     "glutEnterGameMode",

@@ -74,6 +74,7 @@ def glutInit(*args: Any) -> list[str]:
         elif arg not in ("-direct", "-indirect", "-iconic", "-gldebug", "-sync"):
             left.append(arg)
     SESSION.initialized = True
+    SESSION.program_name = argv[0] if argv else "foo"  # PyOpenGL's when given none
     SESSION.start = time.monotonic()
     return left
 

@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import heapq
 import itertools
+import sys
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -119,6 +120,7 @@ class Session:
 
     def reset(self) -> None:
         self.initialized = False
+        self.program_name = ""  # glutInit's argv[0], which freeglut's warnings name
         self.start = 0.0
         self.skipped_ms = 0.0
         self.init_size = (300, 300)
@@ -154,6 +156,12 @@ class Session:
     def require_init(self, name: str) -> None:
         if not self.initialized:
             raise GLUTError(f"Function <{name}> called without first calling 'glutInit'.")
+
+    def warning(self, message: str) -> None:
+        """freeglut's fgWarning, as Debian's freeglut prints it (on stderr; the program goes
+        on): ``freeglut (PROGRAM): MESSAGE``, then the blank line its messages end with."""
+        name = f"({self.program_name}): " if self.program_name else ""
+        print(f"freeglut {name}{message}\n", file=sys.stderr)
 
     def require_window(self, name: str) -> Window:
         self.require_init(name)
