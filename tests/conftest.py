@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import os
 import signal
+import subprocess
 import sys
 import threading
 import time
@@ -23,6 +24,7 @@ from glemu.jit.threads import is_kernel_thread, set_thread_count, thread_count
 from glemu.reference.compare import RULE, compare_images
 from glemu.reference.mesa import MesaRenderer, MesaUnavailable
 from glemu.reference.scenes import resolve_scene
+from glemu.reference.xvfb import Xvfb
 
 # The processes the tests start (glemu's command line, Mesa's worker, whole programs) import
 # the glemu of this checkout, whichever glemu is installed (none, or another checkout's).
@@ -255,6 +257,25 @@ def mesa():
     print(f"\nreference: {renderer.info.renderer}, {renderer.info.version}")
     yield renderer
     renderer.close()
+
+
+@pytest.fixture(scope="session")  # once, whatever the order
+def freeglut(tmp_path_factory):
+    """Real freeglut's shapes and fonts as Mesa's feedback mode saw them, and its fonts'
+    metrics (tests/freeglut_shapes.py; test_glut.py and test_glut_fonts.py compare them)."""
+    out = tmp_path_factory.mktemp("freeglut") / "shapes.npz"
+    with Xvfb() as display:
+        done = subprocess.run(
+            [sys.executable, str(ROOT / "tests" / "freeglut_shapes.py"), str(out)],
+            env=display.env(),
+            capture_output=True,
+            text=True,
+            timeout=120,
+        )
+    assert done.returncode == 0, done.stderr
+    data = dict(np.load(out))
+    print(f"\nfreeglut reference: {data['renderer']}")
+    return data
 
 
 def render_glemu(scene: str, width: int, height: int) -> np.ndarray:

@@ -13,6 +13,14 @@ color minus the second. Triangles are stored as ``NAME/tri_pos`` and ``NAME/tri_
 freeglut keeps the arrays of the polyhedra and the teapot in static memory and leaves
 glVertexPointer and glNormalPointer at them, so for the shapes in ``STATIC`` the arrays
 themselves are read back too, float for float: ``NAME/vertices`` and ``NAME/normals``.
+
+The fonts go the same way (``fonts``): every character 0-127 of both stroke fonts, and the
+strings of ``STROKE_STRINGS``, drawn in ``GL_3D`` feedback under ``glScalef`` by a power of
+two, as line segments and points in font units (``stroke/FONT/C/segments`` and
+``stroke_string/FONT/I/...``; points only with GLUT_STROKE_FONT_DRAW_JOIN_DOTS, in
+``join_dots/...``) with the modelview matrix after the call (``.../matrix``), and the
+return values of every metric (``metrics/FONT/...``): widths of the ``CHARACTERS`` (the
+float variants through ctypes: PyOpenGL has none), heights, lengths of the ``STRINGS``.
 """
 
 from __future__ import annotations
@@ -64,6 +72,34 @@ STATIC = {
     "solid_teapot_0.6": 2048,
     "wire_teapot": 3200,
 }
+
+STROKE_FONTS = ("GLUT_STROKE_ROMAN", "GLUT_STROKE_MONO_ROMAN")
+BITMAP_FONTS = (
+    "GLUT_BITMAP_8_BY_13",
+    "GLUT_BITMAP_9_BY_15",
+    "GLUT_BITMAP_HELVETICA_10",
+    "GLUT_BITMAP_HELVETICA_12",
+    "GLUT_BITMAP_HELVETICA_18",
+    "GLUT_BITMAP_TIMES_ROMAN_10",
+    "GLUT_BITMAP_TIMES_ROMAN_24",
+)
+# characters whose metrics are compared: beyond both ends, and one that wraps as a C int
+CHARACTERS = [*range(-3, 300), 2**31 - 1, -(2**31), 2**32 + 65]
+STRINGS = [
+    b"",
+    b"A",
+    b"Hello, World!",
+    b"two\nlines",
+    b"\nleading",
+    b"trailing\n",
+    b"a\n\nlonger line\nb",
+    bytes(range(1, 256)),
+    b"\x7f\x80\xff ~",
+    b"tab\tbell\x07",
+]
+STROKE_STRINGS = [b"Hi!", b"two\nlines", b"\nab", b"a\n\nbc\n", b"\x01\x7f\x80\xff~q", b"t\tx\x07"]
+GLYPH_SCALE = 32.0  # glyphs drawn at 1/32 fit the probe's volume; strings at 1/256
+STRING_SCALE = 256.0
 
 VIEWPORT = 1000  # pixels, square
 EXTENT = 4.0  # glOrtho(-EXTENT, EXTENT) on every axis
@@ -125,6 +161,80 @@ def _static_arrays(gl, count: int) -> tuple[np.ndarray, np.ndarray]:
     return arrays[0], arrays[1]
 
 
+def _strokes(gl, draw, scale: float) -> dict[str, np.ndarray]:
+    """What ``draw()`` sends to GL in font units: its line segments (S x 2 x 2) and points
+    (P x 2) in order, and the modelview matrix after it."""
+    gl.glLoadIdentity()
+    gl.glScalef(1 / scale, 1 / scale, 1 / scale)
+    gl.glFeedbackBuffer(1_000_000, gl.GL_3D)
+    gl.glRenderMode(gl.GL_FEEDBACK)
+    draw()
+    records = gl.glRenderMode(gl.GL_RENDER)
+    matrix = np.array(gl.glGetFloatv(gl.GL_MODELVIEW_MATRIX), np.float32).reshape(16)
+    gl.glLoadIdentity()
+    found: dict[str, list] = {"segments": [], "points": []}
+    for record in records:
+        token, *vertices = record
+        kind = "points" if int(token) == int(gl.GL_POINT_TOKEN) else "segments"
+        found[kind].append([to_object(np.array(v.vertex))[:2] * scale for v in vertices])
+    return {
+        "segments": np.array(found["segments"], np.float64).reshape(-1, 2, 2),
+        "points": np.array(found["points"], np.float64).reshape(-1, 2),
+        "matrix": matrix,
+    }
+
+
+def fonts(gl, glut) -> dict[str, np.ndarray]:
+    """Every stroke glyph and string as freeglut draws it, and every metric it returns."""
+    import ctypes
+
+    from OpenGL import platform
+
+    out: dict[str, np.ndarray] = {}
+    library = platform.PLATFORM.GLUT
+    floats = {}
+    for name, text in (("glutStrokeWidthf", ctypes.c_int), ("glutStrokeLengthf", None)):
+        function = getattr(library, name)
+        function.restype = ctypes.c_float
+        function.argtypes = [ctypes.c_void_p, text or ctypes.POINTER(ctypes.c_ubyte)]
+        floats[name] = function
+    strings = [(ctypes.c_ubyte * (len(s) + 1)).from_buffer_copy(s + b"\0") for s in STRINGS]
+    for name in STROKE_FONTS:
+        font = getattr(glut, name)
+        for c in range(128):
+            drawn = _strokes(
+                gl, lambda font=font, c=c: glut.glutStrokeCharacter(font, c), GLYPH_SCALE
+            )
+            out.update({f"stroke/{name}/{c}/{k}": v for k, v in drawn.items()})
+        for i, text in enumerate(STROKE_STRINGS):
+            drawn = _strokes(
+                gl, lambda font=font, text=text: glut.glutStrokeString(font, text), STRING_SCALE
+            )
+            out.update({f"stroke_string/{name}/{i}/{k}": v for k, v in drawn.items()})
+        out[f"metrics/{name}/width"] = np.array([glut.glutStrokeWidth(font, c) for c in CHARACTERS])
+        out[f"metrics/{name}/widthf"] = np.array(
+            [floats["glutStrokeWidthf"](font, c) for c in CHARACTERS], np.float32
+        )
+        out[f"metrics/{name}/length"] = np.array([glut.glutStrokeLength(font, s) for s in strings])
+        out[f"metrics/{name}/lengthf"] = np.array(
+            [floats["glutStrokeLengthf"](font, s) for s in strings], np.float32
+        )
+        out[f"metrics/{name}/height"] = np.array(glut.glutStrokeHeight(font), np.float32)
+    for name in BITMAP_FONTS:
+        font = getattr(glut, name)
+        out[f"metrics/{name}/width"] = np.array([glut.glutBitmapWidth(font, c) for c in CHARACTERS])
+        out[f"metrics/{name}/length"] = np.array([glut.glutBitmapLength(font, s) for s in strings])
+        out[f"metrics/{name}/height"] = np.array(glut.glutBitmapHeight(font))
+    glut.glutSetOption(0x0206, 1)  # GLUT_STROKE_FONT_DRAW_JOIN_DOTS
+    font = glut.GLUT_STROKE_ROMAN
+    drawn = _strokes(gl, lambda: glut.glutStrokeCharacter(font, ord("R")), GLYPH_SCALE)
+    out.update({f"join_dots/R/{k}": v for k, v in drawn.items()})
+    drawn = _strokes(gl, lambda: glut.glutStrokeString(font, b"R"), GLYPH_SCALE)
+    out.update({f"join_dots/string/{k}": v for k, v in drawn.items()})
+    glut.glutSetOption(0x0206, 0)
+    return out
+
+
 def main() -> None:
     import OpenGL.GL as gl
     import OpenGL.GLUT as glut
@@ -153,6 +263,8 @@ def main() -> None:
             out[f"{label}/{kind}_normal"] = up - down
         if label in STATIC:
             out[f"{label}/vertices"], out[f"{label}/normals"] = _static_arrays(gl, STATIC[label])
+    gl.glDisable(gl.GL_LIGHTING)
+    out.update(fonts(gl, glut))
     out["renderer"] = np.array(gl.glGetString(gl.GL_RENDERER).decode())
     np.savez(sys.argv[1], **out)
 

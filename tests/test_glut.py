@@ -7,40 +7,17 @@ import json
 import subprocess
 import sys
 import time
-from pathlib import Path
 
 import numpy as np
 import pytest
 from freeglut_shapes import SHAPES, STATIC
-from xvfb import Xvfb
 
 import glemu.GL as gl
 import glemu.GLUT as glut
 from glemu.core.errors import NullFunctionError
 from glemu.GLUT import _shapes
 
-HERE = Path(__file__).resolve().parent
-
-
 # -- the shapes against freeglut -----------------------------------------------------------
-
-
-@pytest.fixture(scope="session")  # once, whatever the order (conftest.py)
-def freeglut(tmp_path_factory):
-    """Real freeglut's shapes as Mesa's feedback mode saw them (tests/freeglut_shapes.py)."""
-    out = tmp_path_factory.mktemp("freeglut") / "shapes.npz"
-    with Xvfb() as display:
-        done = subprocess.run(
-            [sys.executable, str(HERE / "freeglut_shapes.py"), str(out)],
-            env=display.env(),
-            capture_output=True,
-            text=True,
-            timeout=120,
-        )
-    assert done.returncode == 0, done.stderr
-    data = dict(np.load(out))
-    print(f"\nfreeglut reference: {data['renderer']}")
-    return data
 
 
 @pytest.fixture
