@@ -33,6 +33,7 @@ from ..api import modes as _modes
 from ..api import queries as _queries
 from ..api import rasterization as _rasterization
 from ..api import stencil as _stencil
+from ..api import textures as _textures
 from ..api import transform as _transform
 from ..api import vertex as _vertex
 from ..api.command import gl_command as _gl_command
@@ -65,6 +66,7 @@ for _module in (
     _stencil,
     _fog,
     _accum,
+    _textures,
 ):
     for _value in vars(_module).values():
         _name = getattr(_value, "__name__", "")
@@ -147,6 +149,79 @@ glGetLightfv, glGetLightiv, glGetMaterialfv, glGetMaterialiv = (
     )
 )
 glGetClipPlane = _pyopengl_query(_clipping.get_clip_plane, 1, lambda values, *_: values)
+(
+    glGetTexParameterfv,
+    glGetTexParameteriv,
+    glGetTexEnvfv,
+    glGetTexEnviv,
+    glGetTexGenfv,
+    glGetTexGendv,
+    glGetTexGeniv,
+) = (
+    _pyopengl_query(raw, 2, _scalar_when_single)
+    for raw in (
+        _textures.get_tex_parameterfv,
+        _textures.get_tex_parameteriv,
+        _textures.get_tex_envfv,
+        _textures.get_tex_enviv,
+        _textures.get_tex_genfv,
+        _textures.get_tex_gendv,
+        _textures.get_tex_geniv,
+    )
+)
+
+
+def glGenTextures(count: Any, textures: Any = None) -> Any:
+    """PyOpenGL's: one name as a numpy uint32 scalar, more as an array (an empty one for
+    0), or written into ``textures`` when given; a negative count is its ValueError."""
+    if operator.index(count) < 0:
+        raise ValueError("negative dimensions are not allowed")
+    names = _textures.gen_textures(count)
+    if names is None:
+        return None
+    if textures is not None:
+        return _into(names, textures)
+    return names[0] if names.size == 1 else names
+
+
+def glDeleteTextures(count: Any, textures: Any = None) -> None:
+    """glDeleteTextures(textures) or glDeleteTextures(n, textures), as PyOpenGL's."""
+    if textures is None:
+        names = _c_array(count, np.dtype(np.uint32)).reshape(-1)
+        return _textures.delete_textures(names.size, names)
+    return _textures.delete_textures(count, textures)
+
+
+def glAreTexturesResident(*args: Any) -> Any:
+    """PyOpenGL's forms (textures), (n, textures), (textures, residences) and (n, textures,
+    residences): the residences as a uint8 array, all 1 (every texture is resident)."""
+    if not 1 <= len(args) <= 3:
+        raise TypeError("Expected 1 to 3 arguments to glAreTexturesResident")
+    output = None
+    if len(args) == 1 or (len(args) == 2 and not isinstance(args[0], int | np.integer)):
+        names = _c_array(args[0], np.dtype(np.uint32)).reshape(-1)
+        count = names.size
+        output = args[1] if len(args) == 2 else None
+    else:
+        count, names = int(args[0]), _c_array(args[1], np.dtype(np.uint32)).reshape(-1)
+        output = args[2] if len(args) == 3 else None
+    resident = _textures.are_textures_resident(count, names)
+    residences = (
+        np.zeros(count, np.uint8) if output is None else _c_array(output, np.dtype(np.uint8))
+    )
+    if resident:
+        residences[...] = 1
+    return residences
+
+
+def glTexParameter(target: Any, pname: Any, parameter: Any) -> Any:
+    """PyOpenGL's dispatch: a float to glTexParameterf, an int to glTexParameteri, anything
+    else to glTexParameterfv."""
+    if isinstance(parameter, float):
+        return glTexParameterf(target, pname, parameter)
+    if isinstance(parameter, int):
+        return glTexParameteri(target, pname, parameter)
+    return glTexParameterfv(target, pname, parameter)
 
 
 # What PyOpenGL's glReadPixels sets before reading into an array of its own

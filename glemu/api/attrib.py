@@ -18,6 +18,7 @@ from ..core.context import Context
 from ..core.dirty import Dirty
 from .command import gl_command
 from .flush import flush_current
+from .textures import bound_texture
 
 MAX_ATTRIB_STACK_DEPTH = 16
 MAX_CLIENT_ATTRIB_STACK_DEPTH = 16
@@ -70,8 +71,8 @@ _GROUPS: dict[int, tuple[tuple[str, ...], tuple[int, ...]]] = {
             E.GL_SAMPLE_COVERAGE,
         ),
     ),
-    E.GL_TEXTURE_BIT: (
-        (),
+    E.GL_TEXTURE_BIT: (  # and the bound objects' parameters (_bound_parameters)
+        ("texture",),
         (
             E.GL_TEXTURE_1D,
             E.GL_TEXTURE_2D,
@@ -125,6 +126,8 @@ def _snapshot(ctx: Context, mask: int) -> list[tuple[int, dict[str, Any], dict[i
                     {cap: ctx.enabled[cap] for cap in caps},
                 )
             )
+    if mask & E.GL_TEXTURE_BIT:
+        saved.append((_BOUND_PARAMETERS, _bound_parameters(ctx), {}))
     if mask & E.GL_ENABLE_BIT:
         # Mesa 22.3 restores the lights' enables with GL_LIGHTING_BIT only, and GL_COLOR_SUM
         # with no bit (measured; conformance/MESA_DEVIATIONS.md: enable-bit-light-enables,
@@ -132,6 +135,26 @@ def _snapshot(ctx: Context, mask: int) -> list[tuple[int, dict[str, Any], dict[i
         enables = {cap: on for cap, on in ctx.enabled.items() if cap not in _NOT_RESTORED}
         saved.append((E.GL_ENABLE_BIT, {}, enables))
     return saved
+
+
+# The texture objects bound when GL_TEXTURE_BIT is pushed keep their parameters in the
+# stack too (GL 2.1 table 6.20), restored into the same objects (when they still exist)
+# after the bindings are.
+_BOUND_PARAMETERS = -1
+
+
+def _bound_parameters(ctx: Context) -> dict[int, tuple[int, dict]]:
+    return {
+        target: (name, bound_texture(ctx, target).parameters())
+        for target, name in ctx.texture.bound.items()
+    }
+
+
+def _restore_bound_parameters(ctx: Context, saved: dict[int, tuple[int, dict]]) -> None:
+    for target, (name, parameters) in saved.items():
+        texture = ctx.textures.get(name) if name else ctx.default_textures[target]
+        if texture is not None:
+            texture.restore(parameters)
 
 
 @gl_command("glPushAttrib", "bitfield", dirties=Dirty.NONE)
@@ -149,7 +172,10 @@ def pop_attrib(ctx: Context) -> None:
     if not ctx.attrib_stack:
         ctx.set_error(E.GL_STACK_UNDERFLOW)
         return
-    for _, groups, caps in ctx.attrib_stack.pop():
+    for bit, groups, caps in ctx.attrib_stack.pop():
+        if bit == _BOUND_PARAMETERS:
+            _restore_bound_parameters(ctx, groups)
+            continue
         for name, value in groups.items():
             setattr(ctx, name, value)
         ctx.enabled.update(caps)

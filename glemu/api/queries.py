@@ -179,6 +179,10 @@ STATE: dict[int, tuple[Getter, str]] = {
     E.GL_MAX_PROJECTION_STACK_DEPTH: (_const(S.MAX_PROJECTION_STACK_DEPTH), INT),
     E.GL_MAX_TEXTURE_STACK_DEPTH: (_const(S.MAX_TEXTURE_STACK_DEPTH), INT),
     E.GL_MAX_LIST_NESTING: (_const(S.MAX_LIST_NESTING), INT),
+    E.GL_MAX_TEXTURE_SIZE: (_const(S.MAX_TEXTURE_SIZE), INT),
+    E.GL_MAX_TEXTURE_LOD_BIAS: (_const(S.MAX_TEXTURE_LOD_BIAS), FLOAT),
+    E.GL_TEXTURE_BINDING_1D: (lambda ctx: (ctx.texture.bound[E.GL_TEXTURE_1D],), INT),
+    E.GL_TEXTURE_BINDING_2D: (lambda ctx: (ctx.texture.bound[E.GL_TEXTURE_2D],), INT),
     E.GL_MAX_VIEWPORT_DIMS: (_const(S.MAX_VIEWPORT_DIMS, S.MAX_VIEWPORT_DIMS), INT),
     # glDrawRangeElements' recommended limits: Mesa's Const.MaxArrayLockSize
     E.GL_MAX_ELEMENTS_VERTICES: (_const(3000), INT),

@@ -22,6 +22,7 @@ from ..vertex.matrices import identity
 from . import enums as E
 from . import state as S
 from .dirty import Derived
+from .textures import TextureObject
 
 MAX_CONTEXT_SIZE = 16384
 
@@ -114,6 +115,10 @@ class Context:
         self.multisample = S.MultisampleState()
         self.stencil = S.StencilState()
         self.fog = S.FogState()
+        self.texture = S.TextureState()
+        # Texture objects by name; name 0 is each target's default texture (GL 2.1 3.8.12).
+        self.textures: dict[int, TextureObject] = {}
+        self.default_textures = {target: TextureObject(0, target) for target in S.TEXTURE_TARGETS}
         self.hints = S.HintState()
         self.list_state = S.ListState()
         self.pixel_store = S.PixelStoreState()

@@ -37,7 +37,8 @@ class Dirty(IntFlag):
     CURRENT = 1 << 16  # current values set outside glBegin/glEnd by a command op
     FRAMEBUFFER = 1 << 17  # the buffers' contents (glClear; glFlush and glFinish draw)
     FOG = 1 << 18  # the fog's mode, parameters, color and coordinate source
-    ALL = (1 << 19) - 1
+    TEXTURE = 1 << 19  # texture objects, images, parameters, environment, texgen, matrix
+    ALL = (1 << 20) - 1
 
 
 MATRICES = Dirty.MODELVIEW | Dirty.PROJECTION
@@ -49,7 +50,13 @@ KEPT_WITH_BATCHES = MATRICES | Dirty.MATERIAL
 # The bits each derived value is computed from.
 LIGHTS_STATE = Dirty.LIGHTING | Dirty.ENABLE
 FRAGMENT_STATE = (
-    Dirty.DEPTH | Dirty.STENCIL | Dirty.COLOR | Dirty.POLYGON | Dirty.FOG | Dirty.ENABLE
+    Dirty.DEPTH
+    | Dirty.STENCIL
+    | Dirty.COLOR
+    | Dirty.POLYGON
+    | Dirty.FOG
+    | Dirty.TEXTURE
+    | Dirty.ENABLE
 )
 
 

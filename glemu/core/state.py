@@ -302,6 +302,36 @@ class PixelStoreState:
     )
 
 
+# Texturing's limits, Mesa 22.3 llvmpipe's: 2D textures up to 16384 texels a side (15
+# levels), one fixed-function texture unit in GL 1.1 terms (multitexture is not built yet).
+MAX_TEXTURE_LEVELS = 15
+MAX_TEXTURE_SIZE = 1 << (MAX_TEXTURE_LEVELS - 1)
+MAX_TEXTURE_LOD_BIAS = 16.0
+TEXTURE_TARGETS = (E.GL_TEXTURE_1D, E.GL_TEXTURE_2D)
+TEXTURE_COORDINATES = (E.GL_S, E.GL_T, E.GL_R, E.GL_Q)
+
+
+def _initial_planes() -> list:
+    """Texgen's initial object and eye planes: s = x, t = y, r = q = 0 (GL 2.1 table 6.22)."""
+    return [(1.0, 0.0, 0.0, 0.0), (0.0, 1.0, 0.0, 0.0), (0.0, 0.0, 0.0, 0.0), (0.0, 0.0, 0.0, 0.0)]
+
+
+@dataclass
+class TextureState:
+    """GL_TEXTURE_BIT's unit state (the enables are capabilities; the bound objects'
+    parameters are saved with it by glPushAttrib): the names bound to each target, the
+    environment, and texgen for s, t, r, q. The texture objects themselves are the
+    context's (``Context.textures``)."""
+
+    bound: dict = field(default_factory=lambda: dict.fromkeys(TEXTURE_TARGETS, 0))
+    env_mode: int = E.GL_MODULATE
+    env_color: tuple = (0.0, 0.0, 0.0, 0.0)
+    lod_bias: float = 0.0  # the environment's (GL_TEXTURE_FILTER_CONTROL)
+    gen_modes: list = field(default_factory=lambda: [E.GL_EYE_LINEAR] * 4)
+    object_planes: list = field(default_factory=_initial_planes)
+    eye_planes: list = field(default_factory=_initial_planes)  # in eye coordinates
+
+
 # Capabilities glEnable/glDisable accept, with their initial values. Only GL_DITHER and
 # GL_MULTISAMPLE start enabled. Capabilities whose effect is not built yet are still
 # recorded, so programs can set and query them.
