@@ -34,7 +34,10 @@ class Command:
     primitives and arrays played back; glDrawArrays, glDrawElements and glReadPixels call
     validate_state themselves, where Mesa does, and glClear does not)."""
 
-    __slots__ = ("name", "impl", "allowed_in_begin", "dirties", "validates", "draws_waiting")
+    __slots__ = (
+        "name", "impl", "allowed_in_begin", "dirties", "validates", "draws_waiting",
+        "matrix_command",
+    )  # fmt: skip
 
     def __init__(
         self,
@@ -51,9 +54,14 @@ class Command:
         self.dirties = dirties
         self.validates = validates
         self.draws_waiting = bool(dirties & ~KEPT_WITH_BATCHES)
+        # Waiting batches keep their modelview and projection, not the texture matrix.
+        self.matrix_command = bool(dirties & MATRICES)
 
     def execute(self, ctx: Context, args: tuple) -> Any:
-        if ctx.deferred_batches and self.draws_waiting:
+        if ctx.deferred_batches and (
+            self.draws_waiting
+            or (self.matrix_command and ctx.transform.matrix_mode == E.GL_TEXTURE)
+        ):
             ctx.finish_drawing()
         if ctx.primitive_mode is not None and not self.allowed_in_begin:
             ctx.set_error(E.GL_INVALID_OPERATION)

@@ -254,6 +254,22 @@ class Context:
         return self.stacks[E.GL_MODELVIEW][-1]
 
     @property
+    def texture_matrix(self) -> np.ndarray:
+        return self.stacks[E.GL_TEXTURE][-1]
+
+    def applied_texture(self) -> TextureObject | None:
+        """The texture the unit applies (GL 2.1 section 3.8.16), as Mesa's texture state
+        finds it: the first complete one bound to an enabled target, 2D before 1D; None
+        when there is none (the fragment's color is then left as it is)."""
+        for target in (E.GL_TEXTURE_2D, E.GL_TEXTURE_1D):
+            if self.enabled[target]:
+                name = self.texture.bound[target]
+                texture = self.textures[name] if name else self.default_textures[target]
+                if texture.complete():
+                    return texture
+        return None
+
+    @property
     def projection(self) -> np.ndarray:
         return self.stacks[E.GL_PROJECTION][-1]
 

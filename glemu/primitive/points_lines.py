@@ -49,7 +49,7 @@ def draw_points(ctx: Context, vertices: Vertices) -> None:
         return
     sizes = point_sizes(ctx, vertices)
     arguments = (window_coordinates(ctx, shaded.clip), shaded.front_values(), kept, fragments(ctx))
-    setup = dict(clip_rect=framebuffer_rect(ctx), colors=shaded.colors, fog=shaded.fog)
+    setup = dict(clip_rect=framebuffer_rect(ctx), colors=shaded.colors, trailing=shaded.trailing)
     if ctx.enabled[E.GL_POINT_SMOOTH]:
         radii = smooth.point_radii(sizes, ctx.point.attenuated)
         smooth.rasterize_smooth_points(*arguments, radii=radii, **setup)
@@ -89,5 +89,5 @@ def draw_lines(ctx: Context, mode: int, vertices: Vertices) -> None:
         flat=shaded.shading == SHADE_FLAT,
         clip_rect=framebuffer_rect(ctx),
         colors=shaded.colors,
-        fog=shaded.fog,
+        trailing=shaded.trailing,
     )

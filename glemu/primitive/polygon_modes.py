@@ -94,12 +94,13 @@ def draw_polygons(
     two_sided: bool,
     triangle_rect: tuple[int, int, int, int],
     line_rect: tuple[int, int, int, int],
-    fog: bool = False,
+    trailing: int = 0,
 ) -> None:
     """Draw clipped triangles (rows v0, v1, v2, provoking; ``flags`` from the clipper) by
     the stages above. ``window`` (n, 4) is x, y (down), z, 1/w; ``attributes`` the colors
     (``colors`` RGBA per face, the back face's after the front's when ``two_sided``), then
-    with ``fog`` the fog coordinate (each vertex its own, flat or not)."""
+    then ``trailing`` values (the texture and fog coordinates: each vertex its own, flat or
+    not)."""
     det, corners = _facing(window, tris)
     front = (det < 0.0) == modes.front_ccw  # counter-clockwise in GL's frame
     keep = (det != 0.0) & ~np.where(front, modes.cull_front, modes.cull_back)
@@ -118,8 +119,9 @@ def draw_polygons(
         back = ~front[:, None, None]
         values = np.where(back, values[:, :, width : 2 * width], values[:, :, :width])
     values = values[:, :, :width]
-    if fog:
-        values = np.concatenate([values, attributes[tris[:, :3]][:, :, -1:]], axis=2)
+    if trailing:
+        trailing_values = attributes[tris[:, :3]][:, :, -trailing:]
+        values = np.concatenate([values, trailing_values], axis=2)
     values = values.reshape(3 * m, values.shape[2])
 
     # llvmpipe offsets a filled polygon when any of the three enables is on (measured:
@@ -181,7 +183,7 @@ def draw_polygons(
             clip_rect=triangle_rect,
             colors=colors,
             stippled=modes.polygon_stipple,
-            fog=fog,
+            trailing=trailing,
         )
         parts.append((tri_setup, keys["tri"]))
     # Smooth outlines and points are triangles with coverage planes, drawn by a kernel of
@@ -189,7 +191,7 @@ def draw_polygons(
     smooth_parts = []
     if len(line_rows):
         line_args = (line_window, line_values, line_rows)
-        line_setup = dict(width=modes.line_width, flat=flat, clip_rect=line_rect, fog=fog)
+        line_setup = dict(width=modes.line_width, flat=flat, clip_rect=line_rect, trailing=trailing)
         if modes.line_smooth:
             setup = smooth.setup_smooth_lines(*line_args, colors=colors, **line_setup)
             smooth_parts.append((setup, AA_LINE))
@@ -198,7 +200,7 @@ def draw_polygons(
     if len(t_point):
         point_args = (corner_window, values, base[t_point] + i_point)
         sizes = np.full(len(corner_window), modes.point_size, np.float32)
-        point_setup = dict(clip_rect=line_rect, fog=fog)
+        point_setup = dict(clip_rect=line_rect, trailing=trailing)
         if modes.point_smooth:
             radii = smooth.point_radii(sizes, per_vertex=False)
             setup = smooth.setup_smooth_points(

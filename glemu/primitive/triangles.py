@@ -306,7 +306,7 @@ def draw_triangles(ctx: Context, deferred: list[TriangleBatches]) -> None:
             flat=shaded.shading == SHADE_FLAT,
             colors=shaded.colors,
             two_sided=shaded.two_sided,
-            fog=shaded.fog,
+            trailing=shaded.trailing,
             triangle_rect=triangle_rect(ctx),
             line_rect=framebuffer_rect(ctx),
         )
@@ -331,5 +331,5 @@ def draw_triangles(ctx: Context, deferred: list[TriangleBatches]) -> None:
         phong=phong,
         offset=_offset(ctx) if any(ctx.enabled[cap] for cap in _OFFSET_ENABLES) else (0.0, 0.0),
         stippled=modes is not None and modes.polygon_stipple,
-        fog=shaded.fog,
+        trailing=shaded.trailing,
     )

@@ -78,8 +78,8 @@ def _setup_lines(
 ) -> None:
     """Lines [start, stop), each (v1, v2, provoking): edges (m, 4, 3), bounds (m, 4),
     planes (m, 2 + k, 3) and live (m), as ``raster._setup`` makes them for triangles;
-    ``flat`` makes the attributes before column ``smooth_from`` (the colors, not the fog
-    coordinate) the provoking vertex's."""
+    ``flat`` makes the attributes before column ``smooth_from`` (the colors, not the
+    texture and fog coordinates) the provoking vertex's."""
     k = attributes.shape[1]
     half = _HALF
     zero = np.float32(0.0)
@@ -349,12 +349,13 @@ def setup_lines(
     width: float,
     flat: bool,
     clip_rect: tuple[int, int, int, int],
-    fog: bool = False,
+    trailing: int = 0,
 ) -> SetUp:
     """Set up ``lines`` (m, 3: v1, v2, provoking).
 
     ``window`` (n, 4) holds x, y (down), z in [0, 1] and 1/w per vertex; ``attributes``
-    (n, k) the RGBA colors (primary, then secondary), then with ``fog`` the fog coordinate;
+    (n, k) the RGBA colors (primary, then secondary), then ``trailing`` values never flat
+    (the texture coordinates, the fog coordinate);
     ``width`` is GL_LINE_WIDTH as set; ``clip_rect`` the inclusive pixel columns and rows
     (x0, y0, x1, y1) that may be written.
     """
@@ -370,7 +371,7 @@ def setup_lines(
         np.ascontiguousarray(lines, np.int64),
         line_fixed_width(width),
         flat,
-        attributes.shape[1] - 1 if fog else attributes.shape[1],
+        attributes.shape[1] - trailing,
         np.asarray(clip_rect, np.int64),
         prims.edges,
         prims.bounds,
@@ -387,10 +388,10 @@ def setup_points(
     *,
     sizes: np.ndarray,
     clip_rect: tuple[int, int, int, int],
-    fog: bool = False,
+    trailing: int = 0,
 ) -> SetUp:
     """Set up ``points`` (m vertex indices) as squares, with no edges and constant values
-    (the fog coordinate too: a point has one); ``sizes`` (n) each vertex's point size
+    (the trailing ones too: a point has one of each); ``sizes`` (n) each vertex's point size
     (``primitive.points_lines.point_sizes``), the other arguments are those of
     ``setup_lines``."""
     m = len(points)

@@ -1,8 +1,9 @@
 """Stage 6 for smooth (antialiased) points and lines, as llvmpipe draws them: gallium
 draw's aapoint and aaline stages (``draw_pipe_aapoint.c``, ``draw_pipe_aaline.c``) turn
 each into a quad of two triangles, rasterized with the triangles' fill rule, whose
-corners carry coverage coordinates after the colors (before the fog coordinate); the
-fragment stage turns them into alpha (``fragment/stages.py: coverage_row``). See
+corners carry coverage coordinates after the colors (before the texture and fog
+coordinates); the fragment stage turns them into alpha (``fragment/stages.py:
+coverage_row``). See
 ``../shared/MESA_NOTES_TIER2.md`` section 12. Everything is float32 as in draw's C.
 
 * A line of length L becomes a rectangle 2 hw wide (hw = 1 for widths up to 1, else
@@ -107,7 +108,7 @@ def setup_smooth_lines(
     flat: bool,
     clip_rect: tuple[int, int, int, int],
     colors: int = 1,
-    fog: bool = False,
+    trailing: int = 0,
 ) -> SetUp:
     """Set up ``lines`` (m, 3: v0, v1, provoking) smooth, as triangles; the arguments are
     ``raster.lines.setup_lines``'. Drawn with ``antialias=AA_LINE``."""
@@ -128,7 +129,7 @@ def setup_smooth_lines(
     )
     # aaline_line's triangles (v2, v1, v0) and (v3, v1, v2)
     triangles = _quad_triangles(m, ((2, 1, 0), (3, 1, 2)))
-    return _setup(quad_window, quad_attributes, triangles, flat, colors, fog, clip_rect,
+    return _setup(quad_window, quad_attributes, triangles, flat, colors, trailing, clip_rect,
                   LINE_COVERAGE)  # fmt: skip
 
 
@@ -150,7 +151,7 @@ def setup_smooth_points(
     radii: np.ndarray,
     clip_rect: tuple[int, int, int, int],
     colors: int = 1,
-    fog: bool = False,
+    trailing: int = 0,
 ) -> SetUp:
     """Set up ``points`` (m vertex indices) smooth, as triangles, ``radii`` (n) each
     vertex's (``point_radii``); the other arguments are ``raster.lines.setup_points``'.
@@ -168,11 +169,11 @@ def setup_smooth_points(
         quad_attributes,
     )
     triangles = _quad_triangles(m, ((0, 1, 2), (0, 2, 3)))  # aapoint_point's
-    return _setup(quad_window, quad_attributes, triangles, True, colors, fog, clip_rect,
+    return _setup(quad_window, quad_attributes, triangles, True, colors, trailing, clip_rect,
                   POINT_COVERAGE)  # fmt: skip
 
 
-def _setup(window, attributes, triangles, flat, colors, fog, clip_rect, coverage) -> SetUp:
+def _setup(window, attributes, triangles, flat, colors, trailing, clip_rect, coverage) -> SetUp:
     return setup_triangles(
         window,
         attributes,
@@ -182,7 +183,7 @@ def _setup(window, attributes, triangles, flat, colors, fog, clip_rect, coverage
         shading=SHADE_FLAT if flat else SHADE_INTERPOLATED,
         clip_rect=clip_rect,
         colors=colors,
-        fog=fog,
+        trailing=trailing,
         coverage=coverage,
     )
 

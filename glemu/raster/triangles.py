@@ -132,7 +132,7 @@ def _setup(
     0 front, 1 back (always 0 unless ``two_sided``); live (m) whether to draw.
     ``attributes`` holds ``face_width`` columns, or with ``per_face`` that many for each
     face, the back face's after the front's, then ``trailing`` columns always interpolated
-    (smooth points' and lines' coverage coordinates, the fog coordinate), planes
+    (smooth points' and lines' coverage coordinates, the texture and fog coordinates), planes
     2 + face_width on. A polygon offset (``offset_units`` already in
     depth units) moves the vertices' depths as llvmpipe's setup does."""
     half = np.float32(0.5)
@@ -319,7 +319,7 @@ def setup_triangles(
     colors: int = 1,
     offset: tuple[float, float] = (0.0, 0.0),
     stippled: bool = False,
-    fog: bool = False,
+    trailing: int = 0,
     coverage: int = 0,
 ) -> SetUp:
     """Set up ``triangles`` (m, 4: v0, v1, v2, provoking).
@@ -329,13 +329,13 @@ def setup_triangles(
     ``two_sided``), or with SHADE_PHONG the PHONG_WIDTH values. ``clip_rect`` is the
     inclusive pixel columns and rows (x0, y0, x1, y1) that may be written; ``offset`` the
     polygon offset (units in depth units, factor) llvmpipe's setup applies; ``stippled``
-    whether the polygon stipple applies; ``fog`` whether the fog coordinate follows the
-    attributes, ``coverage`` how many coverage coordinates of a smooth point or line
-    (``raster.smooth``) come between them.
+    whether the polygon stipple applies; ``trailing`` how many values never flat follow
+    the attributes (the texture coordinates, the fog coordinate), ``coverage`` how many
+    coverage coordinates of a smooth point or line (``raster.smooth``) come between them.
     """
     m = len(triangles)
     face_width = PHONG_WIDTH if shading == SHADE_PHONG else 4 * colors
-    prims = SetUp.empty(m, 3, 2 + face_width + coverage + fog)
+    prims = SetUp.empty(m, 3, 2 + face_width + coverage + trailing)
     prims.stippled[:] = stippled
     if m == 0:
         return prims
@@ -351,7 +351,7 @@ def setup_triangles(
         two_sided,
         two_sided and shading != SHADE_PHONG,
         face_width,
-        coverage + fog,
+        coverage + trailing,
         np.asarray(clip_rect, np.int64),
         np.float32(offset[0]),
         np.float32(offset[1]),

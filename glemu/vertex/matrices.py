@@ -89,6 +89,12 @@ _EYE = np.eye(4, dtype=np.float32)
 _EYE.flags.writeable = False
 
 
+def is_identity(m: np.ndarray) -> bool:
+    """Whether the matrix's values are the identity's (multiplying by it changes nothing:
+    x * 1 + y * 0 ... is x in float32, but for -0.0 and NaN, which it would not keep)."""
+    return bool(np.array_equal(m, _EYE))
+
+
 def identity() -> Matrix:
     """A stack's initial matrix (_math_matrix_ctr)."""
     return _matrix(_EYE, 0, TYPE_IDENTITY, _EYE.copy())

@@ -17,6 +17,7 @@ from ..fragment.key import SHADE_FLAT, SHADE_INTERPOLATED, SHADE_PHONG
 from ..raster import triangles as raster
 from . import lighting as L
 from . import matrices as M
+from . import texcoords as T
 from .batch import Vertices
 
 
@@ -25,19 +26,28 @@ class Shaded:
     """The vertex stage's output: clip positions and the values the rasterizer takes."""
 
     clip: np.ndarray  # (n, 4), float32 values
-    # (n, 4 * colors per face [* 2 faces]), or (n, PHONG_WIDTH); then with ``fog`` the fog
-    # coordinate, which is never flat-shaded and the same for both faces
+    # (n, 4 * colors per face [* 2 faces]), or (n, PHONG_WIDTH); then the ``trailing``
+    # values: with ``texture`` the texture coordinates, with ``fog`` the fog coordinate
     attributes: np.ndarray
     shading: int  # fragment.key.SHADE_*
     colors: int = 1  # RGBA colors per face: 2 with a separate specular color
     two_sided: bool = False
     phong: tuple | None = None  # (lights, model, materials (k, 2, 17), each vertex's row)
+    texture: bool = False  # whether the texture coordinates (s, t, r, q) follow
     fog: bool = False
 
+    @property
+    def trailing(self) -> int:
+        """The values after the colors: the texture coordinates, then the fog coordinate
+        (never flat, the same for both faces)."""
+        return 4 * self.texture + self.fog
+
     def front_values(self) -> np.ndarray:
-        """What lines and points take: the front colors, then the fog coordinate."""
+        """What lines and points take: the front colors, then the trailing values."""
         front = self.attributes[:, : 4 * self.colors]
-        return np.concatenate([front, self.attributes[:, -1:]], axis=1) if self.fog else front
+        if not self.trailing:
+            return front
+        return np.concatenate([front, self.attributes[:, -self.trailing :]], axis=1)
 
 
 def _shade_model(ctx: Context) -> int:
@@ -81,16 +91,27 @@ def vertex_stage(
     lit = ctx.enabled[E.GL_LIGHTING]
     fogged = ctx.enabled[E.GL_FOG]
     fog_by_depth = fogged and ctx.fog.coord_src == E.GL_FRAGMENT_DEPTH
-    eye32 = None  # eye space: for lighting, and for fog by depth
-    if lit or fog_by_depth:
+    textured = ctx.applied_texture() is not None
+    gen_modes = T.generated_modes(ctx.enabled, ctx.texture) if textured else []
+    eye_texgen = any(mode not in (None, E.GL_OBJECT_LINEAR) for mode in gen_modes)
+    eye32 = None  # eye space: for lighting, fog by depth, texgen from eye space
+    if lit or fog_by_depth or eye_texgen:
         eye32 = M.transform_spans([m for _, m in modelviews], counts, positions)
     fog = _fog_coordinates(vertices, eye32 if fog_by_depth else None) if fogged else None
+    normals = None
+    if lit or T.needs_normals(gen_modes):
+        normals = _eye_normals(ctx, vertices.normal, ranges)
+    texcoords = None
+    if textured:
+        texcoords = T.texture_coordinates(
+            vertices.texcoord, gen_modes, ctx.texture, ctx.texture_matrix, positions, eye32,
+            normals,
+        )  # fmt: skip
     if not lit:
-        return _with_fog(_unlit(ctx, vertices, clip, shading), fog)
+        return _with_trailing(_unlit(ctx, vertices, clip, shading), texcoords, fog)
 
     lighting = ctx.lighting
     eye = eye32.astype(np.float64)  # as the lighting kernel takes them
-    normals = _eye_normals(ctx, vertices.normal, ranges)
     lights = ctx.derived.get("packed lights", LIGHTS_STATE, lambda: _packed_lights(ctx))
     separate = lighting.color_control == E.GL_SEPARATE_SPECULAR_COLOR
     # A constant color (a read-only view of one row, see batch.constant) goes to the kernels
@@ -132,14 +153,14 @@ def vertex_stage(
             two_sided=lighting.two_side,
             phong=(lights, model, table, rows),
         )
-        return _with_fog(shaded, fog)
+        return _with_trailing(shaded, texcoords, fog)
     if shading == SHADE_PHONG:
         shading = SHADE_INTERPOLATED  # lines and points are lit per vertex
     lit_colors = L.light_vertices(eye, normals, colors, table, rows, lights, model)
     shaded = Shaded(
         clip, lit_colors, shading, colors=2 if separate else 1, two_sided=lighting.two_side
     )
-    return _with_fog(shaded, fog)
+    return _with_trailing(shaded, texcoords, fog)
 
 
 def _unlit(ctx: Context, vertices: Vertices, clip: np.ndarray, shading: int) -> Shaded:
@@ -165,12 +186,16 @@ def _fog_coordinates(vertices: Vertices, eye: np.ndarray | None) -> np.ndarray:
     return np.abs(eye[:, 2:3]).astype(np.float64)
 
 
-def _with_fog(shaded: Shaded, fog: np.ndarray | None) -> Shaded:
-    """``shaded`` with the fog coordinate after its attributes (unchanged without fog)."""
-    if fog is None:
+def _with_trailing(shaded: Shaded, texcoords: np.ndarray | None, fog: np.ndarray | None) -> Shaded:
+    """``shaded`` with the texture coordinates and the fog coordinate after its attributes
+    (each only when there is one)."""
+    parts = [part for part in (texcoords, fog) if part is not None]
+    if not parts:
         return shaded
-    attributes = np.concatenate([shaded.attributes, fog], axis=1)
-    return dataclasses.replace(shaded, attributes=attributes, fog=True)
+    attributes = np.concatenate([shaded.attributes, *parts], axis=1)
+    return dataclasses.replace(
+        shaded, attributes=attributes, texture=texcoords is not None, fog=fog is not None
+    )
 
 
 # What a draw computes again from the same state, kept for the next draws (a program that
