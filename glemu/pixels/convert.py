@@ -1,0 +1,125 @@
+"""Mesa's conversions between component kinds (``src/util/format/format_utils.h``) and the
+route ``_mesa_format_convert`` (``src/mesa/main/format_utils.c``) takes through them.
+
+Values travel as numpy arrays: int64 for the integer kinds (unorm codes included), float32
+for ``"f32"``. A conversion between two array kinds is direct (``_mesa_swizzle_and_convert``);
+one from or to a packed kind goes through an 8-bit or a float intermediate (``route``), so
+that, for example, a GL_SHORT value stored into 4 bits is rounded twice.
+"""
+
+from __future__ import annotations
+
+from itertools import pairwise
+
+import numpy as np
+
+Kind = str | tuple
+
+
+def _max(bits: int) -> int:
+    return (1 << bits) - 1
+
+
+def kind_bits(kind: Kind) -> int:
+    """The bits of a kind's values."""
+    return kind[1] if isinstance(kind, tuple) else int(kind[1:])
+
+
+def _unsigned(kind: Kind) -> bool:
+    return isinstance(kind, tuple) or kind[0] == "u"
+
+
+def _extend(x: np.ndarray, src: int, dst: int) -> np.ndarray:
+    """EXTEND_NORMALIZED_INT: a code widened by bit replication."""
+    out = x * (_max(dst) // _max(src))
+    if dst % src:
+        out = out + (x >> (src - dst % src))
+    return out
+
+
+def unorm_to_unorm(x: np.ndarray, src: int, dst: int) -> np.ndarray:
+    """_mesa_unorm_to_unorm: widened by replication, narrowed with rounding."""
+    if src < dst:
+        return _extend(x, src, dst)
+    if src > dst:
+        return (x * _max(dst) + ((1 << (src - 1)) - 1)) // _max(src)
+    return x
+
+
+def _float_to_norm(x: np.ndarray, bits: int, signed: bool) -> np.ndarray:
+    """_mesa_float_to_unorm / _mesa_float_to_snorm: clamped, x * max in float32 rounded half
+    to even (NaN read as 0)."""
+    x = np.asarray(x, np.float32)
+    top = _max(bits - 1 if signed else bits)
+    with np.errstate(invalid="ignore"):
+        scaled = np.nan_to_num(np.rint(x * np.float32(top)), nan=0.0)
+    return np.where(x > 1, top, np.where(x < (-1 if signed else 0), -top if signed else 0, scaled))
+
+
+def to_float(x: np.ndarray, kind: Kind) -> np.ndarray:
+    """_mesa_unorm_to_float / _mesa_snorm_to_float: x * (1 / max) in float32."""
+    if kind == "f32":
+        return np.asarray(x, np.float32)
+    if _unsigned(kind):
+        return x.astype(np.float32) * (np.float32(1) / np.float32(_max(kind_bits(kind))))
+    top = _max(kind_bits(kind) - 1)
+    scaled = x.astype(np.float32) * (np.float32(1) / np.float32(top))
+    return np.where(x <= -top, np.float32(-1), scaled).astype(np.float32)
+
+
+def direct(x: np.ndarray, src: Kind, dst: Kind) -> np.ndarray:
+    """Values converted from ``src`` to ``dst`` as ``_mesa_swizzle_and_convert`` (or a packed
+    format's pack and unpack functions) converts them. From signed to signed is not needed
+    (textures are unsigned) and not done."""
+    if src == dst:
+        return x
+    if dst == "f32":
+        return to_float(x, src)
+    bits = kind_bits(dst) if _unsigned(dst) else kind_bits(dst) - 1
+    if src == "f32":
+        return _float_to_norm(x, kind_bits(dst), not _unsigned(dst)).astype(np.int64)
+    if _unsigned(src):
+        return unorm_to_unorm(x, kind_bits(src), bits)
+    assert _unsigned(dst), (src, dst)
+    positive = unorm_to_unorm(np.maximum(x, 0), kind_bits(src) - 1, bits)
+    return np.where(x < 0, 0, positive)  # _mesa_snorm_to_unorm
+
+
+def route(src: Kind, dst: Kind, dst_bits: int, rgba_source: bool = False) -> tuple:
+    """The kinds a value passes through from ``src`` to ``dst`` in ``_mesa_format_convert``,
+    ``dst_bits`` being the destination's widest channel: directly between array kinds, and
+    into a packed format from RGBA float or 8-bit data (``rgba_source``: its
+    ``_mesa_pack_float_rgba_row`` and ``_mesa_pack_ubyte_rgba_row`` shortcuts, so 8 bits
+    go into 10 by replication); otherwise through float for a signed or float destination
+    or one wider than 8 bits, else through 8 bits."""
+    if (isinstance(src, str) and isinstance(dst, str)) or rgba_source:
+        return (src, dst)
+    middle = "f32" if not _unsigned(dst) or dst_bits > 8 else "u8"
+    return (src, middle, dst)
+
+
+def run(x: np.ndarray, kinds: tuple) -> np.ndarray:
+    """``x`` converted along ``kinds`` (a ``route``)."""
+    for a, b in pairwise(kinds):
+        x = direct(x, a, b)
+    return x
+
+
+def one(kind: Kind) -> np.ndarray:
+    """The value 1.0 of a kind (Mesa's swizzle ONE)."""
+    if kind == "f32":
+        return np.float32(1)
+    return np.int64(_max(kind_bits(kind) if _unsigned(kind) else kind_bits(kind) - 1))
+
+
+def numpy_type(kind: str) -> np.dtype:
+    """The numpy type of an array kind."""
+    if kind == "f32":
+        return np.dtype(np.float32)
+    return np.dtype(f"{'u' if kind[0] == 'u' else ''}int{kind[1:]}")
+
+
+def unorm8_to_type(u8: np.ndarray, kind: str) -> np.ndarray:
+    """8-bit color channels in the numpy type of an array kind, as Mesa's packing writes them:
+    wider unsigned types repeat the byte, signed ones halve it, floats are u * (1/255)."""
+    return direct(u8.astype(np.int64), "u8", kind).astype(numpy_type(kind))
