@@ -7,9 +7,10 @@ level or inside a function, relative imports resolved, ``from package import nam
 edge (every module would otherwise be in a cycle with a package ``__init__`` that imports it).
 
 - No cycle in that graph.
-- The pipeline packages (``core``, ``vertex``, ``primitive``, ``raster``, ``framebuffer``,
-  ``jit``) import none of the layers above them: ``glemu`` itself, ``api``, ``GL``, ``GLU``,
-  ``GLUT``, ``pyopengl``, ``pyopengl_hook``, ``cli``, ``reference``.
+- The pipeline packages (``core``, ``vertex``, ``primitive``, ``raster``, ``fragment``,
+  ``framebuffer``, ``jit``, ``pixels``) import none of the layers above them: ``glemu``
+  itself, ``api``, ``GL``, ``GLU``, ``GLUT``, ``pyopengl``, ``pyopengl_hook``, ``cli``,
+  ``reference``.
 - No module takes another module's private name (one starting with ``_``): not by
   ``from module import _name``, nor as ``module._name`` of a module it imported. A private
   *module* (``GLUT/_api.py``) may be imported by the modules of its own package only;
@@ -29,7 +30,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 PACKAGE = ROOT / "glemu"
 
-PIPELINE = ("core", "vertex", "primitive", "raster", "framebuffer", "jit")
+PIPELINE = ("core", "vertex", "primitive", "raster", "fragment", "framebuffer", "jit", "pixels")
 UPPER = ("api", "GL", "GLU", "GLUT", "pyopengl", "pyopengl_hook", "cli", "reference")
 
 # Private modules named after PyOpenGL's, and the packages that may import them.

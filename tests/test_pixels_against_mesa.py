@@ -8,8 +8,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from glemu.api import image_data as client
 from glemu.core import enums as E
-from glemu.pixels import client, formats, teximage
+from glemu.pixels import formats, teximage
 
 FLOAT, UBYTE = E.GL_FLOAT, E.GL_UNSIGNED_BYTE
 SENTINEL = 0xA5

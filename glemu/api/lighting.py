@@ -165,7 +165,7 @@ def _float_query(values: tuple | None) -> np.ndarray | None:
     return None if values is None else np.array(values, np.float32)
 
 
-def _int_query(values: tuple | None, color: bool, rounded: bool = False) -> np.ndarray | None:
+def int_query(values: tuple | None, color: bool, rounded: bool = False) -> np.ndarray | None:
     """Mesa's glGet*iv: colors by FLOAT_TO_INT, the material's shininess and color indexes
     rounded (lroundf), everything else truncated toward zero."""
     if values is None:
@@ -217,7 +217,7 @@ def get_lightfv(ctx: Context, light: int, pname: int) -> np.ndarray | None:
 )
 def get_lightiv(ctx: Context, light: int, pname: int) -> np.ndarray | None:
     color = _LIGHT_PARAMETERS.get(pname, (0, False))[1]
-    return _int_query(_light_value(ctx, light, pname), color)
+    return int_query(_light_value(ctx, light, pname), color)
 
 
 # -- glMaterial --------------------------------------------------------------------------
@@ -365,7 +365,7 @@ def get_materialfv(ctx: Context, face: int, pname: int) -> np.ndarray | None:
 )
 def get_materialiv(ctx: Context, face: int, pname: int) -> np.ndarray | None:
     color = pname not in (E.GL_SHININESS, E.GL_COLOR_INDEXES)
-    return _int_query(_material_value(ctx, face, pname), color, rounded=not color)
+    return int_query(_material_value(ctx, face, pname), color, rounded=not color)
 
 
 # -- glLightModel and glColorMaterial ---------------------------------------------------

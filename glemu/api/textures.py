@@ -22,7 +22,7 @@ from ..primitive.clip import row_times_matrix
 from ..vertex import matrices as M
 from .command import gl_command
 from .convert import clamped01_each, parameter_floats, read_values
-from .lighting import _int_query
+from .lighting import int_query
 from .queries import round_half_away
 
 # -- objects ------------------------------------------------------------------------------
@@ -280,7 +280,7 @@ def get_tex_parameterfv(ctx: Context, target: int, pname: int) -> np.ndarray | N
 )  # fmt: skip
 def get_tex_parameteriv(ctx: Context, target: int, pname: int) -> np.ndarray | None:
     color = pname in (E.GL_TEXTURE_BORDER_COLOR, E.GL_TEXTURE_PRIORITY)
-    return _int_query(_tex_parameter_values(ctx, target, pname), color, rounded=not color)
+    return int_query(_tex_parameter_values(ctx, target, pname), color, rounded=not color)
 
 
 # -- the environment ----------------------------------------------------------------------
@@ -359,7 +359,7 @@ def get_tex_envfv(ctx: Context, target: int, pname: int) -> np.ndarray | None:
     dirties=Dirty.NONE,
 )  # fmt: skip
 def get_tex_enviv(ctx: Context, target: int, pname: int) -> np.ndarray | None:
-    return _int_query(_tex_env_values(ctx, target, pname), pname == E.GL_TEXTURE_ENV_COLOR)
+    return int_query(_tex_env_values(ctx, target, pname), pname == E.GL_TEXTURE_ENV_COLOR)
 
 
 # -- texgen -------------------------------------------------------------------------------
@@ -477,4 +477,4 @@ def get_tex_gendv(ctx: Context, coord: int, pname: int) -> np.ndarray | None:
     output=_gen_output(np.int32), dirties=Dirty.NONE,
 )  # fmt: skip
 def get_tex_geniv(ctx: Context, coord: int, pname: int) -> np.ndarray | None:
-    return _int_query(_tex_gen_values(ctx, coord, pname), False)
+    return int_query(_tex_gen_values(ctx, coord, pname), False)

@@ -1,7 +1,5 @@
 """Pixel data between client memory and textures, as Mesa 22.3 (llvmpipe) moves it.
 
-- ``client``: the flat bytes a PyOpenGL image command hands the GL (its array conversions,
-  its typed ``glTexImage2Dub`` & co., the pack state it sets before an image upload).
 - ``formats``: GL's pixel formats and types, their errors for glTexImage, the internal
   formats and the storage format llvmpipe picks for each (``choose_storage``).
 - ``convert``: Mesa's normalized conversions (``_mesa_unorm_to_unorm`` & co.) and the paths
@@ -11,5 +9,6 @@
 - ``teximage``: a stored texture level (``StoredLevel``) made by glTexImage, changed by
   glTexSubImage and glCopyTexImage, read by glGetTexImage and by the sampler.
 
-Nothing here reads a context: the commands pass the pixel store values they hold.
+Nothing here reads a context: the commands pass the pixel store values they hold. The
+client data PyOpenGL hands the GL is ``api/image_data.py``'s.
 """

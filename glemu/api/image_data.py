@@ -33,10 +33,10 @@ from typing import Any
 
 import numpy as np
 
-from ..api.convert import array_shape, c_array
 from ..core import enums as E
-from .convert import numpy_type
-from .formats import ARRAY_TYPES, PACKED_TYPES
+from ..pixels.convert import numpy_type
+from ..pixels.formats import ARRAY_TYPES, PACKED_TYPES
+from .convert import array_shape, c_array
 
 GL_HALF_FLOAT = 0x140B  # GL 3.0's, which PyOpenGL's table has
 _PACKED_UNITS = {8: E.GL_UNSIGNED_BYTE, 16: E.GL_UNSIGNED_SHORT, 32: E.GL_UNSIGNED_INT}
