@@ -27,12 +27,14 @@ from ..api import buffers as _buffers
 from ..api import clipping as _clipping
 from ..api import fog as _fog
 from ..api import fragment_ops as _fragment_ops
+from ..api import image_data as _image_data
 from ..api import lighting as _lighting
 from ..api import lists as _lists
 from ..api import modes as _modes
 from ..api import queries as _queries
 from ..api import rasterization as _rasterization
 from ..api import stencil as _stencil
+from ..api import teximage as _teximage
 from ..api import textures as _textures
 from ..api import transform as _transform
 from ..api import vertex as _vertex
@@ -67,6 +69,7 @@ for _module in (
     _fog,
     _accum,
     _textures,
+    _teximage,
 ):
     for _value in vars(_module).values():
         _name = getattr(_value, "__name__", "")
@@ -169,6 +172,63 @@ glGetClipPlane = _pyopengl_query(_clipping.get_clip_plane, 1, lambda values, *_:
         _textures.get_tex_geniv,
     )
 )
+
+
+glGetTexLevelParameteriv, glGetTexLevelParameterfv = (
+    _pyopengl_query(raw, 3, _scalar_when_single)
+    for raw in (_teximage.get_tex_level_parameteriv, _teximage.get_tex_level_parameterfv)
+)
+
+
+def _image_upload(raw: Callable[..., Any], rank: int) -> Callable[..., Any]:
+    """An image upload as PyOpenGL makes it: the pack state of the image's rank set first
+    (``image_data.PACKING``; the values stay), then the call."""
+
+    def upload(*args: Any) -> Any:
+        for pname, value in {**_image_data.TRANSFER_MODE, **_image_data.PACKING[rank]}.items():
+            glPixelStorei(pname, value)
+        return raw(*args)
+
+    upload.__name__ = upload.__qualname__ = raw.__name__
+    upload.signature = raw.signature  # type: ignore[attr-defined]
+    return upload
+
+
+glTexImage1D = _image_upload(_teximage.glTexImage1D, 2)
+glTexImage2D = _image_upload(_teximage.glTexImage2D, 3)
+glTexSubImage1D = _image_upload(_teximage.glTexSubImage1D, 2)
+glTexSubImage2D = _image_upload(_teximage.glTexSubImage2D, 3)
+
+
+def glGetTexImage(
+    target: Any,
+    level: Any,
+    format: Any,
+    type: Any,
+    array: Any = None,
+    outputType: Any = bytes,  # noqa: N803
+) -> Any:
+    """A texture level as PyOpenGL returns it: into ``array`` when given; else into an
+    array it makes of the level's size (its glGetTexLevelParameteriv queries), shaped
+    (width, height[, components]) after the pack state of its rank, as bytes for
+    GL_UNSIGNED_BYTE."""
+    if array is not None:
+        _teximage.get_tex_image(target, level, format, type, array)
+        return array
+    dims = [int(glGetTexLevelParameteriv(target, level, GL_TEXTURE_WIDTH))]
+    if target != GL_TEXTURE_1D:
+        dims.append(int(glGetTexLevelParameteriv(target, level, GL_TEXTURE_HEIGHT)))
+    for pname, value in {**_image_data.TRANSFER_MODE, **_image_data.PACKING[len(dims) + 1]}.items():
+        glPixelStorei(pname, value)
+    components = _FORMAT_COMPONENTS.get(format)
+    if components is None:
+        raise ValueError(f"Unrecognised image format: {format!r}")
+    shape = tuple(dims) if components == 1 else (*dims, components)
+    out = np.zeros(shape, _c_array_dtype(type))
+    _teximage.get_tex_image(target, level, format, type, out)
+    if type == GL_UNSIGNED_BYTE and outputType is bytes:
+        return out.tobytes()
+    return out
 
 
 def glGenTextures(count: Any, textures: Any = None) -> Any:

@@ -119,6 +119,10 @@ class Context:
         # Texture objects by name; name 0 is each target's default texture (GL 2.1 3.8.12).
         self.textures: dict[int, TextureObject] = {}
         self.default_textures = {target: TextureObject(0, target) for target in S.TEXTURE_TARGETS}
+        self.proxy_textures = {
+            proxy: TextureObject(0, proxy)
+            for proxy in (E.GL_PROXY_TEXTURE_1D, E.GL_PROXY_TEXTURE_2D)
+        }
         self.hints = S.HintState()
         self.list_state = S.ListState()
         self.pixel_store = S.PixelStoreState()

@@ -189,6 +189,17 @@ def store_image(
     return level
 
 
+def proxy_level(
+    internal: int, base: int, width: int, height: int, fmt: int, kind: int,
+    store: Mapping[int, int],
+) -> StoredLevel:  # fmt: skip
+    """What a proxy glTexImage records: the level's sizes and storage, its codes a
+    read-only view of one zero (no memory for the texels a proxy never has)."""
+    storage = choose_storage(internal, fmt, kind, bool(store[E.GL_UNPACK_SWAP_BYTES]))
+    codes = np.broadcast_to(np.zeros(1, np.int64), (height, width, len(storage.kinds)))
+    return StoredLevel(internal, base, storage, codes)
+
+
 def store_subimage(
     level: StoredLevel,
     x: int,

@@ -1,0 +1,356 @@
+"""Texture images (GL 2.1 sections 3.8.1-3.8.3, 6.1.4): glTexImage1D/2D and their proxies,
+glTexSubImage1D/2D, glCopyTexImage1D/2D, glCopyTexSubImage1D/2D, glGetTexImage and
+glGetTexLevelParameter, with Mesa 22.3's checks in its order (``teximage.c``:
+``texture_error_check``, then the size). The texels are stored as llvmpipe stores them
+(``pixels.teximage``); a border is stripped, as Mesa's state tracker does.
+
+Measured on OSMesa: a size beyond the level's limit is GL_INVALID_VALUE, or for a proxy an
+empty proxy level; an unknown internal format GL_INVALID_VALUE for glTexImage, but
+GL_INVALID_ENUM for glCopyTexImage; a sub-image of a level never specified
+GL_INVALID_OPERATION. An empty level reads back width 0 and internal format GL_RGBA.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from ..core import enums as E
+from ..core import state as S
+from ..core.context import Context
+from ..core.dirty import Dirty
+from ..core.textures import TextureObject
+from ..pixels import formats, teximage
+from ..pixels.formats import SIZE_QUERIES
+from .buffers import client_bytes as output_bytes
+from .command import gl_command
+from .image_data import client_bytes
+from .lighting import int_query
+from .textures import bound_texture
+
+PROXIES = {E.GL_PROXY_TEXTURE_1D: E.GL_TEXTURE_1D, E.GL_PROXY_TEXTURE_2D: E.GL_TEXTURE_2D}
+_DIMENSIONS = {E.GL_TEXTURE_1D: 1, E.GL_TEXTURE_2D: 2}
+# glCopyTexImage takes the named internal formats only, not GL 1.0's component counts
+# (GL 2.1 section 3.8.2; Mesa: GL_INVALID_ENUM).
+_COPY_REFUSED = frozenset({1, 2, 3, 4})
+
+
+def _image_target(ctx: Context, target: int, dims: int, proxies: bool) -> TextureObject | None:
+    """The object a command of ``dims`` dimensions names by ``target`` (its proxy object
+    for a proxy target, when ``proxies``), or None with GL_INVALID_ENUM."""
+    if proxies and target in PROXIES and _DIMENSIONS[PROXIES[target]] == dims:
+        return ctx.proxy_textures[target]
+    if _DIMENSIONS.get(target) != dims:
+        ctx.set_error(E.GL_INVALID_ENUM)
+        return None
+    return bound_texture(ctx, target)
+
+
+def _level_in_range(ctx: Context, level: int) -> bool:
+    if not 0 <= level < S.MAX_TEXTURE_LEVELS:
+        ctx.set_error(E.GL_INVALID_VALUE)
+        return False
+    return True
+
+
+def _size_legal(level: int, width: int, height: int, border: int, dims: int) -> bool:
+    """Mesa's _mesa_legal_texture_dimensions: each side within 2 border and the level's
+    largest size plus 2 border (non-power-of-two sizes allowed)."""
+    largest = S.MAX_TEXTURE_SIZE >> level
+    sides = (width, height) if dims == 2 else (width,)
+    return all(2 * border <= side <= largest + 2 * border for side in sides)
+
+
+def _set_level(texture: TextureObject, level: int, image: teximage.StoredLevel | None) -> None:
+    texture.levels[level] = image
+    texture.changed()
+
+
+def _tex_image(
+    ctx: Context, dims: int, target: int, level: int, internal: int, width: int, height: int,
+    border: int, fmt: int, kind: int, data: np.ndarray | None,
+) -> None:  # fmt: skip
+    texture = _image_target(ctx, target, dims, proxies=True)
+    if texture is None or not _level_in_range(ctx, level):
+        return
+    if border not in (0, 1) or width < 0 or height < 0:
+        ctx.set_error(E.GL_INVALID_VALUE)
+        return
+    base = formats.internal_base(internal)
+    error = formats.teximage_format_error(base, fmt, kind)
+    if error == E.GL_NO_ERROR and base is None:
+        error = E.GL_INVALID_VALUE
+    if error != E.GL_NO_ERROR:
+        ctx.set_error(error)
+        return
+    proxy = target in PROXIES
+    if not _size_legal(level, width, height, border, dims):
+        if proxy:
+            _set_level(texture, level, None)
+        else:
+            ctx.set_error(E.GL_INVALID_VALUE)
+        return
+    store = ctx.pixel_store.values
+    width, height, store = teximage.strip_border(width, height, border, store, dims)
+    if proxy:  # sizes and formats only: no texels
+        image = teximage.proxy_level(internal, base, width, height, fmt, kind, store)
+    else:
+        image = teximage.store_image(internal, base, width, height, fmt, kind, data, store, dims)
+    _set_level(texture, level, image)
+
+
+def _image_convert(dims: int):
+    def convert(*args: Any) -> tuple:
+        *head, fmt, kind, pixels = args
+        return (dims, *head, fmt, kind, client_bytes(pixels, kind))
+
+    return convert
+
+
+glTexImage1D = gl_command(
+    "glTexImage1D", "enum int int sizei int enum enum pointer", convert=_image_convert(1),
+    dirties=Dirty.TEXTURE,
+)(lambda ctx, dims, target, level, internal, width, border, fmt, kind, data: _tex_image(
+    ctx, dims, target, level, internal, width, 1, border, fmt, kind, data
+))  # fmt: skip
+glTexImage2D = gl_command(
+    "glTexImage2D", "enum int int sizei sizei int enum enum pointer", convert=_image_convert(2),
+    dirties=Dirty.TEXTURE,
+)(_tex_image)  # fmt: skip
+
+
+def _existing_level(
+    ctx: Context, target: int, level: int, dims: int
+) -> tuple[TextureObject, teximage.StoredLevel] | None:
+    """The defined image a sub-image command names, or None with its error."""
+    texture = _image_target(ctx, target, dims, proxies=False)
+    if texture is None or not _level_in_range(ctx, level):
+        return None
+    image = texture.levels[level]
+    if image is None:
+        ctx.set_error(E.GL_INVALID_OPERATION)
+        return None
+    return texture, image
+
+
+def _inside(image: teximage.StoredLevel, x: int, y: int, width: int, height: int) -> bool:
+    return (
+        width >= 0
+        and height >= 0
+        and x >= 0
+        and y >= 0
+        and x + width <= image.width
+        and y + height <= image.height
+    )
+
+
+def _tex_sub_image(
+    ctx: Context, dims: int, target: int, level: int, x: int, y: int, width: int, height: int,
+    fmt: int, kind: int, data: np.ndarray | None,
+) -> None:  # fmt: skip
+    found = _existing_level(ctx, target, level, dims)
+    if found is None:
+        return
+    texture, image = found
+    if width < 0 or height < 0:
+        ctx.set_error(E.GL_INVALID_VALUE)
+        return
+    error = formats.teximage_format_error(image.base, fmt, kind)
+    if error != E.GL_NO_ERROR:
+        ctx.set_error(error)
+        return
+    if not _inside(image, x, y, width, height):
+        ctx.set_error(E.GL_INVALID_VALUE)
+        return
+    teximage.store_subimage(
+        image, x, y, width, height, fmt, kind, data, ctx.pixel_store.values, dims
+    )
+    texture.changed()
+
+
+glTexSubImage1D = gl_command(
+    "glTexSubImage1D", "enum int int sizei enum enum pointer", convert=_image_convert(1),
+    dirties=Dirty.TEXTURE,
+)(lambda ctx, dims, target, level, x, width, fmt, kind, data: _tex_sub_image(
+    ctx, dims, target, level, x, 0, width, 1, fmt, kind, data
+))  # fmt: skip
+glTexSubImage2D = gl_command(
+    "glTexSubImage2D", "enum int int int sizei sizei enum enum pointer",
+    convert=_image_convert(2), dirties=Dirty.TEXTURE,
+)(_tex_sub_image)  # fmt: skip
+
+
+def _framebuffer_rgba(ctx: Context, x: int, y: int, width: int, height: int) -> np.ndarray:
+    """The read buffer's pixels of a window rectangle, (height, width, 4) uint8, the
+    bottom row first; outside the window zeros (undefined in GL)."""
+    out = np.zeros((height, width, 4), np.uint8)
+    source = ctx.read_color()
+    if source is None:
+        return out
+    fb = ctx.framebuffer
+    x0, x1 = max(x, 0), min(x + width, fb.width)
+    y0, y1 = max(y, 0), min(y + height, fb.height)
+    if x0 < x1 and y0 < y1:
+        rows = source[fb.height - y1 : fb.height - y0, x0:x1][::-1]
+        out[y0 - y : y1 - y, x0 - x : x1 - x] = rows
+    return out
+
+
+def _copy_tex_image(
+    ctx: Context, dims: int, target: int, level: int, internal: int, x: int, y: int,
+    width: int, height: int, border: int,
+) -> None:  # fmt: skip
+    texture = _image_target(ctx, target, dims, proxies=False)
+    if texture is None or not _level_in_range(ctx, level):
+        return
+    base = formats.internal_base(internal)
+    if base is None or internal in _COPY_REFUSED:
+        ctx.set_error(E.GL_INVALID_ENUM)
+        return
+    if border not in (0, 1) or width < 0 or height < 0:
+        ctx.set_error(E.GL_INVALID_VALUE)
+        return
+    if not _size_legal(level, width, height, border, dims):
+        ctx.set_error(E.GL_INVALID_VALUE)
+        return
+    inner = (width - 2 * border, height - 2 * border if dims == 2 else 1)
+    pixels = _framebuffer_rgba(ctx, x + border, y + border if dims == 2 else y, *inner)
+    image = teximage.store_image(
+        internal, base, pixels.shape[1], pixels.shape[0], E.GL_RGBA, E.GL_UNSIGNED_BYTE,
+        None, ctx.pixel_store.values, dims,
+    )  # fmt: skip
+    teximage.copy_image(image, 0, 0, pixels)
+    _set_level(texture, level, image)
+
+
+glCopyTexImage1D = gl_command(
+    "glCopyTexImage1D", "enum int enum int int sizei int", dirties=Dirty.TEXTURE
+)(lambda ctx, target, level, internal, x, y, width, border: _copy_tex_image(
+    ctx, 1, target, level, internal, x, y, width, 1, border
+))  # fmt: skip
+glCopyTexImage2D = gl_command(
+    "glCopyTexImage2D", "enum int enum int int sizei sizei int", dirties=Dirty.TEXTURE
+)(lambda ctx, *args: _copy_tex_image(ctx, 2, *args))  # fmt: skip
+
+
+def _copy_tex_sub_image(
+    ctx: Context, dims: int, target: int, level: int, xoffset: int, yoffset: int, x: int,
+    y: int, width: int, height: int,
+) -> None:  # fmt: skip
+    found = _existing_level(ctx, target, level, dims)
+    if found is None:
+        return
+    texture, image = found
+    if not _inside(image, xoffset, yoffset, width, height):
+        ctx.set_error(E.GL_INVALID_VALUE)
+        return
+    teximage.copy_image(image, xoffset, yoffset, _framebuffer_rgba(ctx, x, y, width, height))
+    texture.changed()
+
+
+glCopyTexSubImage1D = gl_command(
+    "glCopyTexSubImage1D", "enum int int int int sizei", dirties=Dirty.TEXTURE
+)(lambda ctx, target, level, xoffset, x, y, width: _copy_tex_sub_image(
+    ctx, 1, target, level, xoffset, 0, x, y, width, 1
+))  # fmt: skip
+glCopyTexSubImage2D = gl_command(
+    "glCopyTexSubImage2D", "enum int int int int int sizei sizei", dirties=Dirty.TEXTURE
+)(lambda ctx, *args: _copy_tex_sub_image(ctx, 2, *args))  # fmt: skip
+
+
+# -- queries ------------------------------------------------------------------------------
+
+_LEVEL_PARAMETERS = frozenset(
+    {
+        E.GL_TEXTURE_WIDTH,
+        E.GL_TEXTURE_HEIGHT,
+        E.GL_TEXTURE_DEPTH,
+        E.GL_TEXTURE_BORDER,
+        E.GL_TEXTURE_INTERNAL_FORMAT,
+        E.GL_TEXTURE_DEPTH_SIZE,
+        E.GL_TEXTURE_COMPRESSED,
+        *SIZE_QUERIES,
+    }
+)
+
+
+def level_parameter(ctx: Context, target: int, level: int, pname: int) -> tuple | None:
+    """glGetTexLevelParameter's value, or None with its error."""
+    texture = None
+    if target in PROXIES:
+        texture = ctx.proxy_textures[target]
+    elif target in _DIMENSIONS:
+        texture = bound_texture(ctx, target)
+    else:
+        ctx.set_error(E.GL_INVALID_ENUM)
+        return None
+    if not _level_in_range(ctx, level):
+        return None
+    if pname not in _LEVEL_PARAMETERS:
+        ctx.set_error(E.GL_INVALID_ENUM)
+        return None
+    image = texture.levels[level]
+    if pname == E.GL_TEXTURE_INTERNAL_FORMAT:
+        return (E.GL_RGBA if image is None else image.internal,)
+    if image is None:
+        return (0,)
+    if pname in SIZE_QUERIES:
+        return (image.sizes()[SIZE_QUERIES.index(pname)],)
+    return (
+        {
+            E.GL_TEXTURE_WIDTH: image.width,
+            E.GL_TEXTURE_HEIGHT: image.height,
+            E.GL_TEXTURE_DEPTH: 1,
+        }.get(pname, 0),
+    )
+
+
+def _level_query(target: int, level: int, pname: int, _output: Any = None) -> tuple:
+    return target, level, pname
+
+
+@gl_command(
+    "glGetTexLevelParameteriv", "enum int enum out", convert=_level_query, compiled=False,
+    output=lambda *_: np.zeros(1, np.int32), dirties=Dirty.NONE,
+)  # fmt: skip
+def get_tex_level_parameteriv(
+    ctx: Context, target: int, level: int, pname: int
+) -> np.ndarray | None:
+    return int_query(level_parameter(ctx, target, level, pname), False)
+
+
+@gl_command(
+    "glGetTexLevelParameterfv", "enum int enum out", convert=_level_query, compiled=False,
+    output=lambda *_: np.zeros(1, np.float32), dirties=Dirty.NONE,
+)  # fmt: skip
+def get_tex_level_parameterfv(
+    ctx: Context, target: int, level: int, pname: int
+) -> np.ndarray | None:
+    values = level_parameter(ctx, target, level, pname)
+    return None if values is None else np.array(values, np.float32)
+
+
+@gl_command(
+    "glGetTexImage", "enum int enum enum pointer",
+    convert=lambda target, level, fmt, kind, array: (target, level, fmt, kind, output_bytes(array)),
+    compiled=False, dirties=Dirty.NONE,
+)  # fmt: skip
+def get_tex_image(
+    ctx: Context, target: int, level: int, fmt: int, kind: int, target_bytes: np.ndarray
+) -> None:
+    """The level's texels into the client memory ``target_bytes`` under GL_PACK_*."""
+    dims = _DIMENSIONS.get(target)
+    if dims is None:
+        ctx.set_error(E.GL_INVALID_ENUM)
+        return
+    if not _level_in_range(ctx, level):
+        return
+    image = bound_texture(ctx, target).levels[level]
+    if image is None:
+        return
+    error = formats.teximage_format_error(image.base, fmt, kind)
+    if error != E.GL_NO_ERROR:
+        ctx.set_error(error)
+        return
+    teximage.get_image(image, fmt, kind, target_bytes, ctx.pixel_store.values, dims)
