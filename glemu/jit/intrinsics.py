@@ -49,3 +49,23 @@ def float_of(typingctx: Any, bits: Any) -> tuple:
         return builder.bitcast(args[0], ir.DoubleType())
 
     return nb.float64(nb.int64), codegen
+
+
+@intrinsic
+def bits32_of(typingctx: Any, x: Any) -> tuple:
+    """A float32's IEEE bits as an int32 (the sampler reads exponents and mantissas so)."""
+
+    def codegen(context: Any, builder: Any, sig: Any, args: Any) -> Any:
+        return builder.bitcast(args[0], ir.IntType(32))
+
+    return nb.int32(nb.float32), codegen
+
+
+@intrinsic
+def float32_of(typingctx: Any, bits: Any) -> tuple:
+    """The float32 whose IEEE bits are ``bits``."""
+
+    def codegen(context: Any, builder: Any, sig: Any, args: Any) -> Any:
+        return builder.bitcast(args[0], ir.FloatType())
+
+    return nb.float32(nb.int32), codegen

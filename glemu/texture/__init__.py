@@ -1,0 +1,1 @@
+"""Texturing: the sampler the fragment kernels call (``sampling``)."""

@@ -1,0 +1,529 @@
+"""The texture sampler, as Mesa 22.3's llvmpipe samples (gallivm's ``lp_bld_sample*.c``).
+
+Inputs, packed in Python by ``pack_levels`` and ``pack_sampler``:
+
+* ``texels``: np.uint32, every level one after another, row-major, row 0 the image's first
+  row (t = 0), each word RGBA8 at ``stages.CHANNEL_SHIFTS``, expanded by base format.
+* ``levels``: np.int64 (MAX_LEVELS, 3): each level's offset into ``texels``, width and
+  height (1 for 1D); width 0 where a level is absent.
+* ``sampler``: np.float32 (SAMPLER_WIDTH,), the slots S_* below.
+
+The model (MESA_NOTES_TIER2 sections 1-4, and what the tests measured):
+
+* Coordinates: perspective-correct s, t, q at the pixel center, projected as s * (1 / q).
+* One LOD per 2x2 quad of the buffer as stored (columns 2i, 2i+1, rows 2k, 2k+1 counted
+  down), from its pixel (2i, 2k) and the differences to its right and lower neighbours,
+  in texels of the base level: rho^2 = max(dsx^2 + dtx^2, dsy^2 + dty^2) (1D: rho =
+  max(|dsx|, |dsy|) w). Without bias or LOD clamps, nearest levels come from the float
+  exponent of rho^2 (round half up of log2 rho), and a quad is minified where rho^2 > 1;
+  otherwise lod = 0.5 fast_log2(rho^2) + bias, clamped to the LOD range, minified where
+  lod > 0, its level rounded to even (nearest) or floored with the fraction (linear).
+* Filtering: REPEAT and CLAMP_TO_EDGE (on every axis used) take llvmpipe's AoS path, 8-bit
+  fixed point with weights in 1/256; GL_CLAMP, CLAMP_TO_BORDER and MIRRORED_REPEAT its SoA
+  path, in float32 with the border color where a texel falls outside the image.
+* A magnified quad samples the base level with the magnification filter.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numba as nb
+import numpy as np
+
+from ..core import enums as E
+from ..fragment.stages import CHANNEL_SHIFTS, PLANE_INVERSE_W, evaluate
+from ..jit.intrinsics import bits32_of, float32_of
+
+# llvmpipe's GL_MAX_TEXTURE_SIZE is 16384: levels 0 .. 14.
+MAX_LEVELS = 15
+
+# Wrap modes.
+WRAP_REPEAT, WRAP_CLAMP, WRAP_CLAMP_TO_EDGE, WRAP_CLAMP_TO_BORDER, WRAP_MIRRORED_REPEAT = 0, 1, 2, 3, 4
+# Image filters, and the mipmap filter of a minification filter.
+FILTER_NEAREST, FILTER_LINEAR = 0, 1
+MIP_NONE, MIP_NEAREST, MIP_LINEAR = 0, 1, 2
+# How a quad's LOD is found (lp_build_lod_selector's paths).
+LOD_NONE = 0  # one filter and no mipmaps: no LOD at all
+LOD_FAST = 1  # no bias and no LOD clamp: nearest levels straight from rho's exponent
+LOD_GENERAL = 2  # 0.5 fast_log2(rho^2) + bias, clamped
+LOD_FIXED = 3  # MIN_LOD == MAX_LOD: that LOD everywhere
+
+# The sampler's slots.
+S_DIMS, S_WRAP_S, S_WRAP_T, S_MAG_FILTER, S_MIN_FILTER, S_MIP_FILTER = 0, 1, 2, 3, 4, 5
+S_BORDER = 6  # 4 slots, RGBA in [0, 1]
+S_MIN_LOD, S_MAX_LOD, S_LOD_BIAS = 10, 11, 12
+S_BASE_LEVEL, S_LAST_LEVEL = 13, 14  # the base level and the effective max level
+S_LOD_MODE, S_APPLY_MIN_LOD, S_APPLY_MAX_LOD, S_FLOAT_PATH = 15, 16, 17, 18
+SAMPLER_WIDTH = 19
+
+_WRAP_CODES = {
+    E.GL_REPEAT: WRAP_REPEAT,
+    E.GL_CLAMP: WRAP_CLAMP,
+    E.GL_CLAMP_TO_EDGE: WRAP_CLAMP_TO_EDGE,
+    E.GL_CLAMP_TO_BORDER: WRAP_CLAMP_TO_BORDER,
+    E.GL_MIRRORED_REPEAT: WRAP_MIRRORED_REPEAT,
+}
+# A minification filter: its image filter and its mipmap filter.
+_MIN_FILTERS = {
+    E.GL_NEAREST: (FILTER_NEAREST, MIP_NONE),
+    E.GL_LINEAR: (FILTER_LINEAR, MIP_NONE),
+    E.GL_NEAREST_MIPMAP_NEAREST: (FILTER_NEAREST, MIP_NEAREST),
+    E.GL_LINEAR_MIPMAP_NEAREST: (FILTER_LINEAR, MIP_NEAREST),
+    E.GL_NEAREST_MIPMAP_LINEAR: (FILTER_NEAREST, MIP_LINEAR),
+    E.GL_LINEAR_MIPMAP_LINEAR: (FILTER_LINEAR, MIP_LINEAR),
+}
+_MAG_FILTERS = {E.GL_NEAREST: FILTER_NEAREST, E.GL_LINEAR: FILTER_LINEAR}
+# gallium's PIPE_MAX_TEXTURE_LEVELS: a MAX_LOD below 15 - 1 clamps the LOD.
+_PIPE_MAX_TEXTURE_LEVELS = 16
+
+
+def quantized_bias(texture_bias: float, env_bias: float) -> float:
+    """The LOD bias Mesa's state tracker gives llvmpipe (st_convert_sampler): the texture's
+    and the environment's summed, clamped to [-16, 16], rounded to 1/256 (half away from 0)."""
+    bias = min(max(float(np.float32(texture_bias) + np.float32(env_bias)), -16.0), 16.0)
+    scaled = float(np.float32(bias * 256.0))
+    return math.copysign(math.floor(abs(scaled) + 0.5), scaled) / 256.0
+
+
+def pack_sampler(
+    dims: int,
+    wrap_s: int,
+    wrap_t: int,
+    min_filter: int,
+    mag_filter: int,
+    border_color: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0),
+    min_lod: float = -1000.0,
+    max_lod: float = 1000.0,
+    texture_lod_bias: float = 0.0,
+    env_lod_bias: float = 0.0,
+    base_level: int = 0,
+    last_level: int = 0,
+) -> np.ndarray:
+    """The sampler array from GL's values: ``dims`` 1 or 2, the wrap and filter enums, the
+    border color as glTexParameter gave it, GL_TEXTURE_MIN_LOD / MAX_LOD, the texture's
+    and the environment's GL_TEXTURE_LOD_BIAS, GL_TEXTURE_BASE_LEVEL and the effective max
+    level (``effective_max_level``)."""
+    image, mip = _MIN_FILTERS[min_filter]
+    mag = _MAG_FILTERS[mag_filter]
+    wraps = (_WRAP_CODES[wrap_s], _WRAP_CODES[wrap_t] if dims == 2 else WRAP_REPEAT)
+    if last_level <= 0:
+        mip = MIP_NONE  # llvmpipe's level_zero_only: a view of level 0 alone has no mipmaps
+    bias = quantized_bias(texture_lod_bias, env_lod_bias)
+    # st_convert_sampler: MIN_LOD at least 0, and the two swapped when MAX_LOD is below.
+    low, high = max(float(np.float32(min_lod)), 0.0), float(np.float32(max_lod))
+    if high < low:
+        low, high = high, low
+    # lp_sampler_static_sampler_state and lp_build_lod_selector choose the LOD's path.
+    apply_min = apply_max = False
+    if mip == MIP_NONE and image == mag:
+        mode = LOD_NONE
+    elif low == high:
+        mode = LOD_FIXED
+    else:
+        apply_min = low > 0.0
+        apply_max = high < _PIPE_MAX_TEXTURE_LEVELS - 1
+        general = bias != 0.0 or apply_min or apply_max or mip == MIP_LINEAR
+        mode = LOD_GENERAL if general else LOD_FAST
+    out = np.zeros(SAMPLER_WIDTH, np.float32)
+    out[S_DIMS] = dims
+    out[S_WRAP_S], out[S_WRAP_T] = wraps
+    out[S_MAG_FILTER], out[S_MIN_FILTER], out[S_MIP_FILTER] = mag, image, mip
+    out[S_BORDER : S_BORDER + 4] = np.clip(np.asarray(border_color, np.float32), 0.0, 1.0)
+    out[S_MIN_LOD], out[S_MAX_LOD], out[S_LOD_BIAS] = low, high, bias
+    out[S_BASE_LEVEL], out[S_LAST_LEVEL] = base_level, last_level
+    out[S_LOD_MODE], out[S_APPLY_MIN_LOD], out[S_APPLY_MAX_LOD] = mode, apply_min, apply_max
+    # lp_is_simple_wrap_mode: the AoS path takes REPEAT and CLAMP_TO_EDGE only.
+    simple = (WRAP_REPEAT, WRAP_CLAMP_TO_EDGE)
+    out[S_FLOAT_PATH] = not (wraps[0] in simple and wraps[1] in simple)
+    return out
+
+
+def effective_max_level(base_level: int, max_level: int, width: int, height: int) -> int:
+    """The last level a complete texture samples: GL_TEXTURE_MAX_LEVEL, or the base level
+    plus log2 of the base image's larger side, whichever is lower."""
+    return min(max_level, base_level + int(max(width, height, 1)).bit_length() - 1)
+
+
+def pack_levels(images: list[np.ndarray | None]) -> tuple[np.ndarray, np.ndarray]:
+    """``texels`` and ``levels`` from each level's image (None where absent): (h, w, 4) or
+    (w, 4) uint8 RGBA, row 0 first."""
+    levels = np.zeros((MAX_LEVELS, 3), np.int64)
+    parts, offset = [], 0
+    for level, image in enumerate(images):
+        if image is None:
+            continue
+        rgba = np.ascontiguousarray(image, np.uint8)
+        if rgba.ndim == 2:
+            rgba = rgba[None]
+        height, width = rgba.shape[:2]
+        words = np.zeros((height, width), np.uint32)
+        for c in range(4):
+            words |= rgba[:, :, c].astype(np.uint32) << np.uint32(CHANNEL_SHIFTS[c])
+        parts.append(words.ravel())
+        levels[level] = (offset, width, height)
+        offset += width * height
+    texels = np.concatenate(parts) if parts else np.zeros(0, np.uint32)
+    return texels, levels
+
+
+# -- coordinates and LOD ------------------------------------------------------------------
+
+
+@nb.njit(cache=True, inline="always")
+def coordinates(planes: np.ndarray, t: int, first: int, fx: np.float32, fy: np.float32) -> tuple:
+    """(s / q, t / q) at a pixel center: each perspective-correct (the plane times 1 / (1/w)),
+    then projected as the fixed-function shader does, by the reciprocal of q."""
+    w = np.float32(1.0) / evaluate(planes, t, PLANE_INVERSE_W, fx, fy)
+    s = evaluate(planes, t, first, fx, fy) * w
+    tc = evaluate(planes, t, first + 1, fx, fy) * w
+    q = evaluate(planes, t, first + 3, fx, fy) * w
+    rq = np.float32(1.0) / q
+    return s * rq, tc * rq
+
+
+@nb.njit(cache=True, inline="always")
+def _exponent(x: np.float32, bias: int) -> np.int32:
+    """lp_build_extract_exponent: the float's biased exponent field less 127, plus ``bias``."""
+    return np.int32(((bits32_of(x) >> 23) & 0xFF) - 127 + bias)
+
+
+@nb.njit(cache=True, inline="always")
+def fast_log2(x: np.float32) -> np.float32:
+    """lp_build_fast_log2: exponent + mantissa - 1, linear between powers of two."""
+    mantissa = float32_of(np.int32((bits32_of(x) & 0x007FFFFF) | 0x3F800000))
+    return np.float32(mantissa - np.float32(1.0)) + np.float32(_exponent(x, 0))
+
+
+@nb.njit(cache=True, inline="always")
+def quad_lod(s0, t0, s1, t1, s2, t2, levels, sampler) -> tuple:
+    """The quad's (level0, level1, fraction, minified) from its reference pixel's
+    coordinates (s0, t0), its right neighbour's and its lower neighbour's."""
+    base = np.int64(sampler[S_BASE_LEVEL])
+    last = np.int64(sampler[S_LAST_LEVEL])
+    mode = np.int64(sampler[S_LOD_MODE])
+    mip = np.int64(sampler[S_MIP_FILTER])
+    if mode == LOD_NONE:
+        return base, base, np.float32(0.0), True
+    two_d = sampler[S_DIMS] == 2
+    width = np.float32(levels[base, 1])
+    height = np.float32(levels[base, 2])
+    if two_d:  # rho squared, without the max-abs approximation
+        dsx, dsy = (s1 - s0) * width, (s2 - s0) * width
+        dtx, dty = (t1 - t0) * height, (t2 - t0) * height
+        rho = max(dsx * dsx + dtx * dtx, dsy * dsy + dty * dty)
+    else:
+        rho = max(abs(s1 - s0), abs(s2 - s0)) * width
+    if mode == LOD_FAST:
+        if two_d:  # round(log2 sqrt(x)) = (exponent(x) + 1) >> 1
+            ipart = np.int64(_exponent(rho, 1) >> 1)
+        else:  # round(log2 x) = exponent(x sqrt 2)
+            ipart = np.int64(_exponent(rho * np.float32(math.sqrt(2.0)), 0))
+        minified = rho > np.float32(1.0)
+        level = base if mip == MIP_NONE else min(max(ipart + base, base), last)
+        return level, level, np.float32(0.0), minified
+    if mode == LOD_FIXED:
+        lod = sampler[S_MIN_LOD]
+    else:
+        if not two_d:
+            rho = rho * rho
+        lod = fast_log2(rho) * np.float32(0.5)
+        lod = lod + sampler[S_LOD_BIAS]
+        if sampler[S_APPLY_MAX_LOD] != 0:
+            lod = min(lod, sampler[S_MAX_LOD])
+        if sampler[S_APPLY_MIN_LOD] != 0:
+            lod = max(lod, sampler[S_MIN_LOD])
+    minified = lod > np.float32(0.0)
+    if mip == MIP_LINEAR:
+        floor = np.floor(lod)
+        fraction = lod - floor
+        level0 = np.int64(floor) + base
+        if level0 < base:
+            return base, base, np.float32(0.0), minified
+        if level0 >= last:
+            return last, last, np.float32(0.0), minified
+        return level0, level0 + 1, fraction, minified
+    level = base
+    if mip != MIP_NONE:
+        level = min(max(np.int64(np.rint(lod)) + base, base), last)
+    return level, level, np.float32(0.0), minified
+
+
+# -- the AoS path: 8-bit fixed point ------------------------------------------------------
+
+
+@nb.njit(cache=True, inline="always")
+def _fract(x: np.float32) -> np.float32:
+    return x - np.floor(x)
+
+
+@nb.njit(cache=True, inline="always")
+def _to_int(x: np.float32) -> np.int64:
+    """A float taken to an integer after rounding, kept in range (x86 gives INT_MIN for
+    what does not fit; coordinates that large sample nothing meaningful either way)."""
+    return np.int64(min(max(x, np.float32(-1e9)), np.float32(1e9)))
+
+
+@nb.njit(cache=True, inline="always")
+def _aos_nearest(s: np.float32, n: np.int64, pot: bool, wrap: np.int64) -> np.int64:
+    """The texel index along one axis, NEAREST, REPEAT or CLAMP_TO_EDGE."""
+    if wrap == WRAP_REPEAT and not pot:
+        f = min(_fract(s), np.float32(0.99999994))  # lp_build_fract_safe
+        return _to_int(f * np.float32(n))
+    i = _to_int(np.floor(s * np.float32(n)))
+    if wrap == WRAP_REPEAT:
+        return i & (n - 1)
+    return min(max(i, 0), n - 1)
+
+
+@nb.njit(cache=True, inline="always")
+def _aos_linear(s: np.float32, n: np.int64, pot: bool, wrap: np.int64) -> tuple:
+    """(i0, i1, weight in 1/256) along one axis, LINEAR: u = rne(s n 256) - 128."""
+    if wrap == WRAP_REPEAT and not pot:
+        scaled = np.float32(_fract(s) * np.float32(n)) * np.float32(256.0)
+    else:
+        scaled = s * np.float32(n * 256)
+    u = _to_int(np.rint(scaled)) - 128
+    i0, weight = u >> 8, u & 255
+    if wrap == WRAP_REPEAT:
+        if pot:
+            return i0 & (n - 1), (i0 + 1) & (n - 1), weight
+        i0 = n - 1 if i0 < 0 else i0
+        return i0, 0 if i0 == n - 1 else i0 + 1, weight
+    return min(max(i0, 0), n - 1), min(max(i0 + 1, 0), n - 1), weight
+
+
+@nb.njit(cache=True, inline="always")
+def _channel(word: np.uint32, c: int) -> np.int64:
+    return np.int64((word >> np.uint32(CHANNEL_SHIFTS[c])) & np.uint32(0xFF))
+
+
+@nb.njit(cache=True, inline="always")
+def _lerp8(weight: np.int64, a: np.int64, b: np.int64) -> np.int64:
+    """llvmpipe's 8-bit lerp (pmulhrsw rounding): a + ((w (b - a) + 128) >> 8)."""
+    return a + ((weight * (b - a) + 128) >> 8)
+
+
+@nb.njit(cache=True, inline="always")
+def _aos_bilinear(w00, w01, w10, w11, ws, wt, two_d, c) -> np.int64:
+    """Channel c filtered along s in the first row, then (2D) along t with the second's."""
+    top = _lerp8(ws, _channel(w00, c), _channel(w01, c))
+    if not two_d:
+        return top
+    return _lerp8(wt, top, _lerp8(ws, _channel(w10, c), _channel(w11, c)))
+
+
+@nb.njit(cache=True, inline="always")
+def _aos_level(texels, levels, level, s, t, linear, sampler, pot_s, pot_t) -> tuple:
+    """One level sampled on the AoS path: the four 8-bit channels."""
+    offset, width, height = levels[level, 0], levels[level, 1], levels[level, 2]
+    wrap_s, wrap_t = np.int64(sampler[S_WRAP_S]), np.int64(sampler[S_WRAP_T])
+    two_d = sampler[S_DIMS] == 2
+    if not linear:
+        i = _aos_nearest(s, width, pot_s, wrap_s)
+        j = _aos_nearest(t, height, pot_t, wrap_t) if two_d else np.int64(0)
+        word = texels[offset + j * width + i]
+        return _channel(word, 0), _channel(word, 1), _channel(word, 2), _channel(word, 3)
+    i0, i1, ws = _aos_linear(s, width, pot_s, wrap_s)
+    j0, j1, wt = np.int64(0), np.int64(0), np.int64(0)
+    if two_d:
+        j0, j1, wt = _aos_linear(t, height, pot_t, wrap_t)
+    w00 = texels[offset + j0 * width + i0]
+    w01 = texels[offset + j0 * width + i1]
+    w10 = texels[offset + j1 * width + i0]
+    w11 = texels[offset + j1 * width + i1]
+    return (
+        _aos_bilinear(w00, w01, w10, w11, ws, wt, two_d, 0),
+        _aos_bilinear(w00, w01, w10, w11, ws, wt, two_d, 1),
+        _aos_bilinear(w00, w01, w10, w11, ws, wt, two_d, 2),
+        _aos_bilinear(w00, w01, w10, w11, ws, wt, two_d, 3),
+    )
+
+
+# -- the SoA path: float32 ----------------------------------------------------------------
+
+_INV_255 = np.float32(1.0 / 255.0)
+
+
+@nb.njit(cache=True, inline="always")
+def _mirror(s: np.float32) -> np.float32:
+    """lp_build_coord_mirror: |2 (s/2 - round(s/2))|, in [0, 1]."""
+    half = s * np.float32(0.5)
+    return abs(np.float32(half - np.rint(half)) * np.float32(2.0))
+
+
+@nb.njit(cache=True, inline="always")
+def _soa_nearest(s: np.float32, n: np.int64, pot: bool, wrap: np.int64) -> np.int64:
+    """The texel index along one axis, NEAREST (outside [0, n) reads the border)."""
+    fn = np.float32(n)
+    if wrap == WRAP_REPEAT:
+        if pot:
+            return _to_int(np.floor(s * fn)) & (n - 1)
+        return _to_int(min(_fract(s), np.float32(0.99999994)) * fn)
+    if wrap == WRAP_CLAMP or wrap == WRAP_CLAMP_TO_EDGE:
+        return min(max(_to_int(s * fn), 0), n - 1)  # truncation: clamped to 0 anyway
+    if wrap == WRAP_CLAMP_TO_BORDER:
+        return _to_int(np.floor(s * fn))
+    return min(_to_int(_mirror(s) * fn), n - 1)  # WRAP_MIRRORED_REPEAT
+
+
+@nb.njit(cache=True, inline="always")
+def _soa_linear(s: np.float32, n: np.int64, pot: bool, wrap: np.int64) -> tuple:
+    """(i0, i1, weight) along one axis, LINEAR, in float32 (lp_build_sample_wrap_linear)."""
+    fn, half = np.float32(n), np.float32(0.5)
+    if wrap == WRAP_REPEAT:
+        u = (s if pot else _fract(s)) * fn - half
+    elif wrap == WRAP_CLAMP:
+        u = min(max(s * fn, np.float32(0.0)), fn) - half
+    elif wrap == WRAP_CLAMP_TO_EDGE:
+        u = max(min(s * fn, fn) - half, np.float32(0.0))
+    elif wrap == WRAP_CLAMP_TO_BORDER:
+        u = s * fn - half
+    else:
+        u = _mirror(s) * fn - half
+    floor = np.floor(u)
+    weight = u - floor
+    i0 = _to_int(floor)
+    i1 = i0 + 1
+    if wrap == WRAP_REPEAT:
+        if pot:
+            return i0 & (n - 1), i1 & (n - 1), weight
+        i0 = n - 1 if i0 < 0 else i0
+        return i0, 0 if i0 == n - 1 else i1, weight
+    if wrap == WRAP_CLAMP_TO_EDGE:
+        return i0, min(i1, n - 1), weight
+    if wrap == WRAP_MIRRORED_REPEAT:
+        return max(i0, 0), min(i1, n - 1), weight
+    return i0, i1, weight
+
+
+@nb.njit(cache=True, inline="always")
+def _soa_texel(texels, offset, width, height, i, j, border, sampler, c) -> np.float32:
+    """Channel c of texel (i, j), or of the border color where the wrap mode can read it
+    and (i, j) is outside the image."""
+    outside = (i < 0) | (i >= width) | (j < 0) | (j >= height)
+    inside_i = min(max(i, 0), width - 1)
+    inside_j = min(max(j, 0), height - 1)
+    value = np.float32(_channel(texels[offset + inside_j * width + inside_i], c)) * _INV_255
+    return sampler[S_BORDER + c] if outside and border else value
+
+
+@nb.njit(cache=True, inline="always")
+def _lerp(weight: np.float32, a: np.float32, b: np.float32) -> np.float32:
+    return a + weight * (b - a)
+
+
+@nb.njit(cache=True, inline="always")
+def _uses_border(wrap: np.int64, linear_anywhere: bool) -> bool:
+    """lp_sampler_wrap_mode_uses_border_color."""
+    return wrap == WRAP_CLAMP_TO_BORDER or (wrap == WRAP_CLAMP and linear_anywhere)
+
+
+@nb.njit(cache=True, inline="always")
+def _soa_level(texels, levels, level, s, t, linear, sampler, pot_s, pot_t, out, i) -> None:
+    """One level sampled on the SoA path into out[0:4, i]."""
+    offset, width, height = levels[level, 0], levels[level, 1], levels[level, 2]
+    wrap_s, wrap_t = np.int64(sampler[S_WRAP_S]), np.int64(sampler[S_WRAP_T])
+    two_d = sampler[S_DIMS] == 2
+    linear_anywhere = sampler[S_MIN_FILTER] == FILTER_LINEAR or sampler[S_MAG_FILTER] == (
+        FILTER_LINEAR
+    )
+    border = _uses_border(wrap_s, linear_anywhere) or (
+        two_d and _uses_border(wrap_t, linear_anywhere)
+    )
+    if not linear:
+        x = _soa_nearest(s, width, pot_s, wrap_s)
+        y = _soa_nearest(t, height, pot_t, wrap_t) if two_d else np.int64(0)
+        for c in range(4):
+            out[c, i] = _soa_texel(texels, offset, width, height, x, y, border, sampler, c)
+        return
+    x0, x1, ws = _soa_linear(s, width, pot_s, wrap_s)
+    y0, y1, wt = np.int64(0), np.int64(0), np.float32(0.0)
+    if two_d:
+        y0, y1, wt = _soa_linear(t, height, pot_t, wrap_t)
+    for c in range(4):
+        top = _lerp(
+            ws,
+            _soa_texel(texels, offset, width, height, x0, y0, border, sampler, c),
+            _soa_texel(texels, offset, width, height, x1, y0, border, sampler, c),
+        )
+        value = top
+        if two_d:
+            bottom = _lerp(
+                ws,
+                _soa_texel(texels, offset, width, height, x0, y1, border, sampler, c),
+                _soa_texel(texels, offset, width, height, x1, y1, border, sampler, c),
+            )
+            value = _lerp(wt, top, bottom)
+        out[c, i] = value
+
+
+# -- sampling a fragment, and a row -------------------------------------------------------
+
+
+@nb.njit(cache=True, inline="always")
+def _power_of_two(n: np.int64) -> bool:
+    return n > 0 and (n & (n - 1)) == 0
+
+
+@nb.njit(cache=True, inline="always")
+def sample(texels, levels, sampler, s, t, level0, level1, fraction, minified, out, i) -> None:
+    """The filtered texel at (s, t) into out[0:4, i] as float32 in [0, 1], with its quad's
+    ``quad_lod``: the minification filter across its levels where minified, else the
+    magnification filter on the base level."""
+    base = np.int64(sampler[S_BASE_LEVEL])
+    # The repeat wrap's power-of-two form follows the base image's size (gallium's width0).
+    pot_s = _power_of_two(levels[base, 1])
+    pot_t = _power_of_two(levels[base, 2])
+    same = sampler[S_MIN_FILTER] == sampler[S_MAG_FILTER]
+    use_min = minified or same
+    linear = (sampler[S_MIN_FILTER] if use_min else sampler[S_MAG_FILTER]) == FILTER_LINEAR
+    mip_linear = use_min and sampler[S_MIP_FILTER] == MIP_LINEAR
+    if not use_min:
+        level0 = level1 = base
+    if sampler[S_FLOAT_PATH] != 0:
+        _soa_level(texels, levels, level0, s, t, linear, sampler, pot_s, pot_t, out, i)
+        if mip_linear and fraction > np.float32(0.0):
+            c0 = (out[0, i], out[1, i], out[2, i], out[3, i])
+            _soa_level(texels, levels, level1, s, t, linear, sampler, pot_s, pot_t, out, i)
+            for c in range(4):
+                out[c, i] = _lerp(fraction, c0[c], out[c, i])
+        return
+    r, g, b, a = _aos_level(texels, levels, level0, s, t, linear, sampler, pot_s, pot_t)
+    weight = np.int64(fraction * np.float32(256.0))  # truncated to 1/256
+    if mip_linear and weight > 0:
+        r1, g1, b1, a1 = _aos_level(texels, levels, level1, s, t, linear, sampler, pot_s, pot_t)
+        r, g, b, a = (
+            _lerp8(weight, r, r1),
+            _lerp8(weight, g, g1),
+            _lerp8(weight, b, b1),
+            _lerp8(weight, a, a1),
+        )
+    out[0, i] = np.float32(r) * _INV_255
+    out[1, i] = np.float32(g) * _INV_255
+    out[2, i] = np.float32(b) * _INV_255
+    out[3, i] = np.float32(a) * _INV_255
+
+
+@nb.njit(cache=True, inline="always")
+def texture_row(planes, t, first, x_first, span, y, texels, levels, sampler, out) -> None:
+    """out[0:4, :span]: the filtered texels of row ``y``'s fragments at columns x_first ..
+    x_first + span - 1 of primitive t, whose s, t, r, q are planes first .. first + 3.
+    Each 2x2 quad's LOD comes from its own pixels, evaluated from the planes whether or
+    not they are inside the primitive or the span."""
+    top = y - (y & 1)
+    fy, f_top, f_below = np.float32(y), np.float32(top), np.float32(top + 1)
+    quad = np.int64(-1)
+    level0, level1, fraction, minified = np.int64(0), np.int64(0), np.float32(0.0), True
+    for i in range(span):
+        x = x_first + i
+        left = x - (x & 1)
+        if left != quad:
+            quad = left
+            fl, fr = np.float32(left), np.float32(left + 1)
+            s0, t0 = coordinates(planes, t, first, fl, f_top)
+            s1, t1 = coordinates(planes, t, first, fr, f_top)
+            s2, t2 = coordinates(planes, t, first, fl, f_below)
+            level0, level1, fraction, minified = quad_lod(s0, t0, s1, t1, s2, t2, levels, sampler)
+        s, tc = coordinates(planes, t, first, np.float32(x), fy)
+        sample(texels, levels, sampler, s, tc, level0, level1, fraction, minified, out, i)

@@ -1,0 +1,49 @@
+"""Textured scenes for the sampler tests (test_texture_sampling.py), drawn by Mesa.
+
+A scene is a dict: ``levels``, a list of (level, width, height, RGBA bytes) given with
+glTexImage1D/2D; ``dims`` 1 or 2; ``params``, glTexParameter (pname, value) pairs (a value
+of four numbers is a glTexParameterfv); ``env_bias``, the environment's GL_TEXTURE_LOD_BIAS;
+``triangles``, vertices of (clip x, y, z, w, s, t, r, q), three a triangle. The matrices are
+the identity, so the vertices are clip coordinates; the texture environment is REPLACE.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+def draw_textured(gl, scene: dict) -> np.ndarray:
+    """The scene drawn into the current context: its RGBA image, top row first."""
+    width, height = gl.glGetIntegerv(gl.GL_VIEWPORT)[2:4]
+    target = gl.GL_TEXTURE_2D if scene["dims"] == 2 else gl.GL_TEXTURE_1D
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    for level, w, h, data in scene["levels"]:
+        if scene["dims"] == 2:
+            gl.glTexImage2D(target, level, gl.GL_RGBA, w, h, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, data)
+        else:
+            gl.glTexImage1D(target, level, gl.GL_RGBA, w, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, data)
+    for pname, value in scene["params"]:
+        if isinstance(value, tuple | list):
+            gl.glTexParameterfv(target, pname, value)
+        elif isinstance(value, float):
+            gl.glTexParameterf(target, pname, value)
+        else:
+            gl.glTexParameteri(target, pname, value)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
+    gl.glTexEnvf(gl.GL_TEXTURE_FILTER_CONTROL, gl.GL_TEXTURE_LOD_BIAS, scene.get("env_bias", 0.0))
+    gl.glEnable(target)
+    gl.glClearColor(0.0, 0.0, 0.0, 0.0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glBegin(gl.GL_TRIANGLES)
+    for x, y, z, w, s, t, r, q in scene["triangles"]:
+        gl.glTexCoord4f(s, t, r, q)
+        gl.glVertex4f(x, y, z, w)
+    gl.glEnd()
+    gl.glFinish()
+    data = gl.glReadPixels(0, 0, width, height, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
+    image = np.frombuffer(bytes(data), np.uint8).reshape(height, width, 4)
+    return np.ascontiguousarray(image[::-1])
+
+
+def max_texture_size(gl) -> int:
+    return int(gl.glGetIntegerv(gl.GL_MAX_TEXTURE_SIZE))
