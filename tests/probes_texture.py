@@ -17,11 +17,12 @@ def draw_textured(gl, scene: dict) -> np.ndarray:
     width, height = gl.glGetIntegerv(gl.GL_VIEWPORT)[2:4]
     target = gl.GL_TEXTURE_2D if scene["dims"] == 2 else gl.GL_TEXTURE_1D
     gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    rgba, ubyte = gl.GL_RGBA, gl.GL_UNSIGNED_BYTE
     for level, w, h, data in scene["levels"]:
         if scene["dims"] == 2:
-            gl.glTexImage2D(target, level, gl.GL_RGBA, w, h, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, data)
+            gl.glTexImage2D(target, level, rgba, w, h, 0, rgba, ubyte, data)
         else:
-            gl.glTexImage1D(target, level, gl.GL_RGBA, w, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, data)
+            gl.glTexImage1D(target, level, rgba, w, 0, rgba, ubyte, data)
     for pname, value in scene["params"]:
         if isinstance(value, tuple | list):
             gl.glTexParameterfv(target, pname, value)

@@ -8,10 +8,14 @@ import numba as nb
 import numpy as np
 
 from glemu.core import enums as E
-from glemu.fragment.key import SHADE_INTERPOLATED
+from glemu.fragment import kernels, stages
 from glemu.fragment.kernels import row_span
+from glemu.fragment.key import SHADE_INTERPOLATED
 from glemu.fragment.stages import PLANE_ATTRIBUTES
+from glemu.jit import intrinsics
+from glemu.jit.kernel_cache import sources_stamp
 from glemu.raster.triangles import CULL_NONE, setup_triangles, window_positions
+from glemu.texture import sampling
 from glemu.texture.sampling import effective_max_level, pack_levels, pack_sampler, texture_row
 
 DEFAULTS = {
@@ -55,7 +59,6 @@ def scene_sampler(scene: dict) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     return texels, levels, sampler
 
 
-@nb.njit(cache=True)
 def _draw(planes, edges, bounds, live, texels, levels, sampler, image) -> None:
     out = np.empty((4, image.shape[1]), np.float32)
     for t in range(live.shape[0]):
@@ -70,6 +73,12 @@ def _draw(planes, edges, bounds, live, texels, levels, sampler, image) -> None:
                 for c in range(4):
                     v = min(max(out[c, i], np.float32(0.0)), np.float32(1.0))
                     image[y, x_first + i, c] = np.uint8(np.rint(np.float32(v * np.float32(255.0))))
+
+
+# Numba checks a cached function against its own file only: named after the sources it
+# inlines, the driver compiles again when the sampler changes.
+_draw.__qualname__ += "__" + sources_stamp(sampling, stages, kernels, intrinsics)
+_draw = nb.njit(cache=True)(_draw)
 
 
 def replay(scene: dict, width: int, height: int) -> np.ndarray:

@@ -39,7 +39,8 @@ from ..jit.intrinsics import bits32_of, float32_of
 MAX_LEVELS = 15
 
 # Wrap modes.
-WRAP_REPEAT, WRAP_CLAMP, WRAP_CLAMP_TO_EDGE, WRAP_CLAMP_TO_BORDER, WRAP_MIRRORED_REPEAT = 0, 1, 2, 3, 4
+WRAP_REPEAT, WRAP_CLAMP, WRAP_CLAMP_TO_EDGE = 0, 1, 2
+WRAP_CLAMP_TO_BORDER, WRAP_MIRRORED_REPEAT = 3, 4
 # Image filters, and the mipmap filter of a minification filter.
 FILTER_NEAREST, FILTER_LINEAR = 0, 1
 MIP_NONE, MIP_NEAREST, MIP_LINEAR = 0, 1, 2
@@ -170,7 +171,7 @@ def pack_levels(images: list[np.ndarray | None]) -> tuple[np.ndarray, np.ndarray
 # -- coordinates and LOD ------------------------------------------------------------------
 
 
-@nb.njit(cache=True, inline="always")
+@nb.njit(cache=True)
 def coordinates(planes: np.ndarray, t: int, first: int, fx: np.float32, fy: np.float32) -> tuple:
     """(s / q, t / q) at a pixel center: each perspective-correct (the plane times 1 / (1/w)),
     then projected as the fixed-function shader does, by the reciprocal of q."""
@@ -195,7 +196,7 @@ def fast_log2(x: np.float32) -> np.float32:
     return np.float32(mantissa - np.float32(1.0)) + np.float32(_exponent(x, 0))
 
 
-@nb.njit(cache=True, inline="always")
+@nb.njit(cache=True)
 def quad_lod(s0, t0, s1, t1, s2, t2, levels, sampler) -> tuple:
     """The quad's (level0, level1, fraction, minified) from its reference pixel's
     coordinates (s0, t0), its right neighbour's and its lower neighbour's."""
@@ -313,7 +314,7 @@ def _aos_bilinear(w00, w01, w10, w11, ws, wt, two_d, c) -> np.int64:
     return _lerp8(wt, top, _lerp8(ws, _channel(w10, c), _channel(w11, c)))
 
 
-@nb.njit(cache=True, inline="always")
+@nb.njit(cache=True)
 def _aos_level(texels, levels, level, s, t, linear, sampler, pot_s, pot_t) -> tuple:
     """One level sampled on the AoS path: the four 8-bit channels."""
     offset, width, height = levels[level, 0], levels[level, 1], levels[level, 2]
@@ -343,6 +344,8 @@ def _aos_level(texels, levels, level, s, t, linear, sampler, pot_s, pot_t) -> tu
 # -- the SoA path: float32 ----------------------------------------------------------------
 
 _INV_255 = np.float32(1.0 / 255.0)
+# NEAREST as the SoA path filters it in a vector that also filters linearly.
+FAKE_NEAREST = 2
 
 
 @nb.njit(cache=True, inline="always")
@@ -368,8 +371,10 @@ def _soa_nearest(s: np.float32, n: np.int64, pot: bool, wrap: np.int64) -> np.in
 
 
 @nb.njit(cache=True, inline="always")
-def _soa_linear(s: np.float32, n: np.int64, pot: bool, wrap: np.int64) -> tuple:
-    """(i0, i1, weight) along one axis, LINEAR, in float32 (lp_build_sample_wrap_linear)."""
+def _soa_linear(s: np.float32, n: np.int64, pot: bool, wrap: np.int64, nearest: bool) -> tuple:
+    """(i0, i1, weight) along one axis, LINEAR, in float32 (lp_build_sample_wrap_linear).
+    ``nearest``: a fragment that wants NEAREST filtered by the linear code (a vector whose
+    other quad filters linearly), whose weight is 1 past the middle, else 0."""
     fn, half = np.float32(n), np.float32(0.5)
     if wrap == WRAP_REPEAT:
         u = (s if pot else _fract(s)) * fn - half
@@ -383,6 +388,8 @@ def _soa_linear(s: np.float32, n: np.int64, pot: bool, wrap: np.int64) -> tuple:
         u = _mirror(s) * fn - half
     floor = np.floor(u)
     weight = u - floor
+    if nearest:
+        weight = np.float32(1.0) if weight > np.float32(0.5) else np.float32(0.0)
     i0 = _to_int(floor)
     i1 = i0 + 1
     if wrap == WRAP_REPEAT:
@@ -397,7 +404,7 @@ def _soa_linear(s: np.float32, n: np.int64, pot: bool, wrap: np.int64) -> tuple:
     return i0, i1, weight
 
 
-@nb.njit(cache=True, inline="always")
+@nb.njit(cache=True)
 def _soa_texel(texels, offset, width, height, i, j, border, sampler, c) -> np.float32:
     """Channel c of texel (i, j), or of the border color where the wrap mode can read it
     and (i, j) is outside the image."""
@@ -419,9 +426,10 @@ def _uses_border(wrap: np.int64, linear_anywhere: bool) -> bool:
     return wrap == WRAP_CLAMP_TO_BORDER or (wrap == WRAP_CLAMP and linear_anywhere)
 
 
-@nb.njit(cache=True, inline="always")
-def _soa_level(texels, levels, level, s, t, linear, sampler, pot_s, pot_t, out, i) -> None:
-    """One level sampled on the SoA path into out[0:4, i]."""
+@nb.njit(cache=True)
+def _soa_level(texels, levels, level, s, t, filters, sampler, pot_s, pot_t, out, i) -> None:
+    """One level sampled on the SoA path into out[0:4, i]; ``filters`` FILTER_NEAREST,
+    FILTER_LINEAR, or FAKE_NEAREST (NEAREST through the linear code's weights)."""
     offset, width, height = levels[level, 0], levels[level, 1], levels[level, 2]
     wrap_s, wrap_t = np.int64(sampler[S_WRAP_S]), np.int64(sampler[S_WRAP_T])
     two_d = sampler[S_DIMS] == 2
@@ -431,16 +439,17 @@ def _soa_level(texels, levels, level, s, t, linear, sampler, pot_s, pot_t, out, 
     border = _uses_border(wrap_s, linear_anywhere) or (
         two_d and _uses_border(wrap_t, linear_anywhere)
     )
-    if not linear:
+    if filters == FILTER_NEAREST:
         x = _soa_nearest(s, width, pot_s, wrap_s)
         y = _soa_nearest(t, height, pot_t, wrap_t) if two_d else np.int64(0)
         for c in range(4):
             out[c, i] = _soa_texel(texels, offset, width, height, x, y, border, sampler, c)
         return
-    x0, x1, ws = _soa_linear(s, width, pot_s, wrap_s)
+    fake = filters == FAKE_NEAREST
+    x0, x1, ws = _soa_linear(s, width, pot_s, wrap_s, fake)
     y0, y1, wt = np.int64(0), np.int64(0), np.float32(0.0)
     if two_d:
-        y0, y1, wt = _soa_linear(t, height, pot_t, wrap_t)
+        y0, y1, wt = _soa_linear(t, height, pot_t, wrap_t, fake)
     for c in range(4):
         top = _lerp(
             ws,
@@ -466,11 +475,13 @@ def _power_of_two(n: np.int64) -> bool:
     return n > 0 and (n & (n - 1)) == 0
 
 
-@nb.njit(cache=True, inline="always")
-def sample(texels, levels, sampler, s, t, level0, level1, fraction, minified, out, i) -> None:
+@nb.njit(cache=True)
+def sample(texels, levels, sampler, s, t, lod, out, i) -> None:
     """The filtered texel at (s, t) into out[0:4, i] as float32 in [0, 1], with its quad's
-    ``quad_lod``: the minification filter across its levels where minified, else the
-    magnification filter on the base level."""
+    ``lod`` (``quad_lod``, and whether its vector ``mixes_filters``): the minification
+    filter across its levels where minified, else the magnification filter on the base
+    level."""
+    level0, level1, fraction, minified, mixed = lod
     base = np.int64(sampler[S_BASE_LEVEL])
     # The repeat wrap's power-of-two form follows the base image's size (gallium's width0).
     pot_s = _power_of_two(levels[base, 1])
@@ -478,14 +489,17 @@ def sample(texels, levels, sampler, s, t, level0, level1, fraction, minified, ou
     same = sampler[S_MIN_FILTER] == sampler[S_MAG_FILTER]
     use_min = minified or same
     linear = (sampler[S_MIN_FILTER] if use_min else sampler[S_MAG_FILTER]) == FILTER_LINEAR
-    mip_linear = use_min and sampler[S_MIP_FILTER] == MIP_LINEAR
-    if not use_min:
+    # Mixed, every fragment takes the minification's mipmap filter (a magnified quad's
+    # levels are the base level anyway, its fraction 0).
+    mip_linear = (use_min or mixed) and sampler[S_MIP_FILTER] == MIP_LINEAR
+    if not (use_min or mixed):
         level0 = level1 = base
     if sampler[S_FLOAT_PATH] != 0:
-        _soa_level(texels, levels, level0, s, t, linear, sampler, pot_s, pot_t, out, i)
+        filters = FILTER_LINEAR if linear else (FAKE_NEAREST if mixed else FILTER_NEAREST)
+        _soa_level(texels, levels, level0, s, t, filters, sampler, pot_s, pot_t, out, i)
         if mip_linear and fraction > np.float32(0.0):
             c0 = (out[0, i], out[1, i], out[2, i], out[3, i])
-            _soa_level(texels, levels, level1, s, t, linear, sampler, pot_s, pot_t, out, i)
+            _soa_level(texels, levels, level1, s, t, filters, sampler, pot_s, pot_t, out, i)
             for c in range(4):
                 out[c, i] = _lerp(fraction, c0[c], out[c, i])
         return
@@ -505,25 +519,47 @@ def sample(texels, levels, sampler, s, t, level0, level1, fraction, minified, ou
     out[3, i] = np.float32(a) * _INV_255
 
 
+@nb.njit(cache=True)
+def _quad_lod_at(planes, t, first, left, f_top, f_below, levels, sampler) -> tuple:
+    """``quad_lod`` of the quad whose reference pixel is (left, row f_top)."""
+    fl, fr = np.float32(left), np.float32(left + 1)
+    s0, t0 = coordinates(planes, t, first, fl, f_top)
+    s1, t1 = coordinates(planes, t, first, fr, f_top)
+    s2, t2 = coordinates(planes, t, first, fl, f_below)
+    return quad_lod(s0, t0, s1, t1, s2, t2, levels, sampler)
+
+
 @nb.njit(cache=True, inline="always")
+def mixes_filters(sampler: np.ndarray, minified0: bool, minified1: bool) -> bool:
+    """Whether the two quads of an 8-wide vector (4 x 2 pixels) filter through the SoA
+    path's combined code: different minification and magnification filters, and at least
+    one quad filtering linearly (lp_build_sample_general's lp_build_sample_mipmap_both)."""
+    if sampler[S_FLOAT_PATH] == 0 or sampler[S_MIN_FILTER] == sampler[S_MAG_FILTER]:
+        return False
+    min_linear = sampler[S_MIN_FILTER] == FILTER_LINEAR
+    return minified0 == min_linear or minified1 == min_linear
+
+
+@nb.njit(cache=True)
 def texture_row(planes, t, first, x_first, span, y, texels, levels, sampler, out) -> None:
     """out[0:4, :span]: the filtered texels of row ``y``'s fragments at columns x_first ..
     x_first + span - 1 of primitive t, whose s, t, r, q are planes first .. first + 3.
     Each 2x2 quad's LOD comes from its own pixels, evaluated from the planes whether or
-    not they are inside the primitive or the span."""
+    not they are inside the primitive or the span; llvmpipe's 8-wide vectors pair the
+    quads of each 4-column block."""
     top = y - (y & 1)
     fy, f_top, f_below = np.float32(y), np.float32(top), np.float32(top + 1)
-    quad = np.int64(-1)
-    level0, level1, fraction, minified = np.int64(0), np.int64(0), np.float32(0.0), True
+    block = np.int64(-1)
+    lod0 = lod1 = (np.int64(0), np.int64(0), np.float32(0.0), True, False)
     for i in range(span):
         x = x_first + i
-        left = x - (x & 1)
-        if left != quad:
-            quad = left
-            fl, fr = np.float32(left), np.float32(left + 1)
-            s0, t0 = coordinates(planes, t, first, fl, f_top)
-            s1, t1 = coordinates(planes, t, first, fr, f_top)
-            s2, t2 = coordinates(planes, t, first, fl, f_below)
-            level0, level1, fraction, minified = quad_lod(s0, t0, s1, t1, s2, t2, levels, sampler)
+        left = x - (x & 3)
+        if left != block:
+            block = left
+            a = _quad_lod_at(planes, t, first, left, f_top, f_below, levels, sampler)
+            b = _quad_lod_at(planes, t, first, left + 2, f_top, f_below, levels, sampler)
+            mixed = mixes_filters(sampler, a[3], b[3])
+            lod0 = (a[0], a[1], a[2], a[3], mixed)
+            lod1 = (b[0], b[1], b[2], b[3], mixed)
         s, tc = coordinates(planes, t, first, np.float32(x), fy)
-        sample(texels, levels, sampler, s, tc, level0, level1, fraction, minified, out, i)
+        sample(texels, levels, sampler, s, tc, lod1 if x & 2 else lod0, out, i)
