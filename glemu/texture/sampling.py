@@ -33,7 +33,7 @@ import numpy as np
 
 from ..core import enums as E
 from ..fragment.stages import CHANNEL_SHIFTS, PLANE_INVERSE_W, evaluate
-from ..jit.intrinsics import bits32_of, float32_of
+from ..jit.intrinsics import bits32_of, float32_of, fma32
 
 # llvmpipe's GL_MAX_TEXTURE_SIZE is 16384: levels 0 .. 14.
 MAX_LEVELS = 15
@@ -111,10 +111,9 @@ def pack_sampler(
     if last_level <= 0:
         mip = MIP_NONE  # llvmpipe's level_zero_only: a view of level 0 alone has no mipmaps
     bias = quantized_bias(texture_lod_bias, env_lod_bias)
-    # st_convert_sampler: MIN_LOD at least 0, and the two swapped when MAX_LOD is below.
+    # st_convert_sampler: MIN_LOD at least 0. A MAX_LOD below it is not swapped: the clamp
+    # to MAX_LOD comes first, so MIN_LOD wins (measured).
     low, high = max(float(np.float32(min_lod)), 0.0), float(np.float32(max_lod))
-    if high < low:
-        low, high = high, low
     # lp_sampler_static_sampler_state and lp_build_lod_selector choose the LOD's path.
     apply_min = apply_max = False
     if mip == MIP_NONE and image == mag:
@@ -417,7 +416,8 @@ def _soa_texel(texels, offset, width, height, i, j, border, sampler, c) -> np.fl
 
 @nb.njit(cache=True, inline="always")
 def _lerp(weight: np.float32, a: np.float32, b: np.float32) -> np.float32:
-    return a + weight * (b - a)
+    """lp_build_lerp in float: fmuladd(w, b - a, a), one rounding."""
+    return fma32(weight, b - a, a)
 
 
 @nb.njit(cache=True, inline="always")
