@@ -131,7 +131,11 @@ def pack_sampler(
     out[S_MAG_FILTER], out[S_MIN_FILTER], out[S_MIP_FILTER] = mag, image, mip
     out[S_BORDER : S_BORDER + 4] = np.clip(np.asarray(border_color, np.float32), 0.0, 1.0)
     out[S_MIN_LOD], out[S_MAX_LOD], out[S_LOD_BIAS] = low, high, bias
-    out[S_BASE_LEVEL], out[S_LAST_LEVEL] = base_level, last_level
+    base_level = min(max(base_level, 0), MAX_LEVELS - 1)
+    out[S_BASE_LEVEL], out[S_LAST_LEVEL] = (
+        base_level,
+        min(max(last_level, base_level), MAX_LEVELS - 1),
+    )
     out[S_LOD_MODE], out[S_APPLY_MIN_LOD], out[S_APPLY_MAX_LOD] = mode, apply_min, apply_max
     # lp_is_simple_wrap_mode: the AoS path takes REPEAT and CLAMP_TO_EDGE only.
     simple = (WRAP_REPEAT, WRAP_CLAMP_TO_EDGE)
@@ -233,6 +237,8 @@ def quad_lod(s0, t0, s1, t1, s2, t2, levels, sampler) -> tuple:
             lod = min(lod, sampler[S_MAX_LOD])
         if sampler[S_APPLY_MIN_LOD] != 0:
             lod = max(lod, sampler[S_MIN_LOD])
+    if lod != lod:  # NaN: llvmpipe's integer level is INT_MIN, clamped to the base
+        return base, base, np.float32(0.0), False
     minified = lod > np.float32(0.0)
     if mip == MIP_LINEAR:
         floor = np.floor(lod)
@@ -259,9 +265,15 @@ def _fract(x: np.float32) -> np.float32:
 
 @nb.njit(cache=True, inline="always")
 def _to_int(x: np.float32) -> np.int64:
-    """A float taken to an integer after rounding, kept in range (x86 gives INT_MIN for
-    what does not fit; coordinates that large sample nothing meaningful either way)."""
+    """A float already rounded, as an integer kept in range: x86 gives INT_MIN for NaN
+    and for what does not fit, and coordinates that large sample nothing meaningful."""
+    x = x if x == x else np.float32(-1e9)
     return np.int64(min(max(x, np.float32(-1e9)), np.float32(1e9)))
+
+
+@nb.njit(cache=True, inline="always")
+def _inside(i: np.int64, n: np.int64) -> np.int64:
+    return min(max(i, 0), n - 1)
 
 
 @nb.njit(cache=True, inline="always")
@@ -322,12 +334,19 @@ def _aos_level(texels, levels, level, s, t, linear, sampler, pot_s, pot_t) -> tu
     if not linear:
         i = _aos_nearest(s, width, pot_s, wrap_s)
         j = _aos_nearest(t, height, pot_t, wrap_t) if two_d else np.int64(0)
-        word = texels[offset + j * width + i]
+        word = texels[offset + _inside(j, height) * width + _inside(i, width)]
         return _channel(word, 0), _channel(word, 1), _channel(word, 2), _channel(word, 3)
     i0, i1, ws = _aos_linear(s, width, pot_s, wrap_s)
     j0, j1, wt = np.int64(0), np.int64(0), np.int64(0)
     if two_d:
         j0, j1, wt = _aos_linear(t, height, pot_t, wrap_t)
+    # (the wraps keep indices inside; clamped again so that no input reads outside)
+    i0, i1, j0, j1 = (
+        _inside(i0, width),
+        _inside(i1, width),
+        _inside(j0, height),
+        _inside(j1, height),
+    )
     w00 = texels[offset + j0 * width + i0]
     w01 = texels[offset + j0 * width + i1]
     w10 = texels[offset + j1 * width + i0]
@@ -408,9 +427,8 @@ def _soa_texel(texels, offset, width, height, i, j, border, sampler, c) -> np.fl
     """Channel c of texel (i, j), or of the border color where the wrap mode can read it
     and (i, j) is outside the image."""
     outside = (i < 0) | (i >= width) | (j < 0) | (j >= height)
-    inside_i = min(max(i, 0), width - 1)
-    inside_j = min(max(j, 0), height - 1)
-    value = np.float32(_channel(texels[offset + inside_j * width + inside_i], c)) * _INV_255
+    word = texels[offset + _inside(j, height) * width + _inside(i, width)]
+    value = np.float32(_channel(word, c)) * _INV_255
     return sampler[S_BORDER + c] if outside and border else value
 
 
