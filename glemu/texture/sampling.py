@@ -32,8 +32,11 @@ import numba as nb
 import numpy as np
 
 from ..core import enums as E
+from ..fragment import stages
 from ..fragment.stages import CHANNEL_SHIFTS, PLANE_INVERSE_W, evaluate
+from ..jit import intrinsics
 from ..jit.intrinsics import bits32_of, float32_of, fma32
+from ..jit.kernel_cache import sources_stamp
 
 # llvmpipe's GL_MAX_TEXTURE_SIZE is 16384: levels 0 .. 14.
 MAX_LEVELS = 15
@@ -174,7 +177,7 @@ def pack_levels(images: list[np.ndarray | None]) -> tuple[np.ndarray, np.ndarray
 # -- coordinates and LOD ------------------------------------------------------------------
 
 
-@nb.njit(cache=True)
+@nb.njit
 def coordinates(planes: np.ndarray, t: int, first: int, fx: np.float32, fy: np.float32) -> tuple:
     """(s / q, t / q) at a pixel center: each perspective-correct (the plane times 1 / (1/w)),
     then projected as the fixed-function shader does, by the reciprocal of q."""
@@ -199,7 +202,7 @@ def fast_log2(x: np.float32) -> np.float32:
     return np.float32(mantissa - np.float32(1.0)) + np.float32(_exponent(x, 0))
 
 
-@nb.njit(cache=True)
+@nb.njit
 def quad_lod(s0, t0, s1, t1, s2, t2, levels, sampler) -> tuple:
     """The quad's (level0, level1, fraction, minified) from its reference pixel's
     coordinates (s0, t0), its right neighbour's and its lower neighbour's."""
@@ -325,7 +328,7 @@ def _aos_bilinear(w00, w01, w10, w11, ws, wt, two_d, c) -> np.int64:
     return _lerp8(wt, top, _lerp8(ws, _channel(w10, c), _channel(w11, c)))
 
 
-@nb.njit(cache=True)
+@nb.njit
 def _aos_level(texels, levels, level, s, t, linear, sampler, pot_s, pot_t) -> tuple:
     """One level sampled on the AoS path: the four 8-bit channels."""
     offset, width, height = levels[level, 0], levels[level, 1], levels[level, 2]
@@ -422,7 +425,7 @@ def _soa_linear(s: np.float32, n: np.int64, pot: bool, wrap: np.int64, nearest: 
     return i0, i1, weight
 
 
-@nb.njit(cache=True)
+@nb.njit
 def _soa_texel(texels, offset, width, height, i, j, border, sampler, c) -> np.float32:
     """Channel c of texel (i, j), or of the border color where the wrap mode can read it
     and (i, j) is outside the image."""
@@ -444,7 +447,7 @@ def _uses_border(wrap: np.int64, linear_anywhere: bool) -> bool:
     return wrap == WRAP_CLAMP_TO_BORDER or (wrap == WRAP_CLAMP and linear_anywhere)
 
 
-@nb.njit(cache=True)
+@nb.njit
 def _soa_level(texels, levels, level, s, t, filters, sampler, pot_s, pot_t, out, i) -> None:
     """One level sampled on the SoA path into out[0:4, i]; ``filters`` FILTER_NEAREST,
     FILTER_LINEAR, or FAKE_NEAREST (NEAREST through the linear code's weights)."""
@@ -493,7 +496,7 @@ def _power_of_two(n: np.int64) -> bool:
     return n > 0 and (n & (n - 1)) == 0
 
 
-@nb.njit(cache=True)
+@nb.njit
 def sample(texels, levels, sampler, s, t, lod, out, i) -> None:
     """The filtered texel at (s, t) into out[0:4, i] as float32 in [0, 1], with its quad's
     ``lod`` (``quad_lod``, and whether its vector ``mixes_filters``): the minification
@@ -537,7 +540,7 @@ def sample(texels, levels, sampler, s, t, lod, out, i) -> None:
     out[3, i] = np.float32(a) * _INV_255
 
 
-@nb.njit(cache=True)
+@nb.njit
 def _quad_lod_at(planes, t, first, left, f_top, f_below, levels, sampler) -> tuple:
     """``quad_lod`` of the quad whose reference pixel is (left, row f_top)."""
     fl, fr = np.float32(left), np.float32(left + 1)
@@ -558,7 +561,6 @@ def mixes_filters(sampler: np.ndarray, minified0: bool, minified1: bool) -> bool
     return minified0 == min_linear or minified1 == min_linear
 
 
-@nb.njit(cache=True)
 def texture_row(planes, t, first, x_first, span, y, texels, levels, sampler, out) -> None:
     """out[0:4, :span]: the filtered texels of row ``y``'s fragments at columns x_first ..
     x_first + span - 1 of primitive t, whose s, t, r, q are planes first .. first + 3.
@@ -581,3 +583,10 @@ def texture_row(planes, t, first, x_first, span, y, texels, levels, sampler, out
             lod1 = (b[0], b[1], b[2], b[3], mixed)
         s, tc = coordinates(planes, t, first, np.float32(x), fy)
         sample(texels, levels, sampler, s, tc, lod1 if x & 2 else lod0, out, i)
+
+
+# Compiled once into Numba's cache with the helpers above (which are not cached on their
+# own): named after the sources it takes code from besides this file, which Numba does not
+# check (jit.kernel_cache.sources_stamp), so that a change there compiles it again.
+texture_row.__qualname__ += "__" + sources_stamp(stages, intrinsics)
+texture_row = nb.njit(cache=True)(texture_row)

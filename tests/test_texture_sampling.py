@@ -1,0 +1,320 @@
+"""The texture sampler (glemu.texture.sampling) against Mesa's llvmpipe, pixel by pixel.
+
+Each scene is drawn by Mesa (OSMesa, probes_texture.draw_textured: glTexImage with RGBA
+bytes, glTexParameter, REPLACE, triangles given in clip space) and replayed by
+texture_replay.replay: glemu's triangle setup makes the planes, row_span the rows, and
+texture_row the texels, each written as the 8-bit color REPLACE gives. Every pixel must be
+equal. Scenes are grouped so that each test takes one round trip to the Mesa worker.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from texture_replay import floor, quad, replay, texture_image
+
+from glemu.core import enums as E
+from glemu.texture import sampling as S
+
+WRAPS = {
+    "repeat": E.GL_REPEAT,
+    "edge": E.GL_CLAMP_TO_EDGE,
+    "clamp": E.GL_CLAMP,
+    "border": E.GL_CLAMP_TO_BORDER,
+    "mirror": E.GL_MIRRORED_REPEAT,
+}
+MIN_FILTERS = {
+    "nearest": E.GL_NEAREST,
+    "linear": E.GL_LINEAR,
+    "nmn": E.GL_NEAREST_MIPMAP_NEAREST,
+    "lmn": E.GL_LINEAR_MIPMAP_NEAREST,
+    "nml": E.GL_NEAREST_MIPMAP_LINEAR,
+    "lml": E.GL_LINEAR_MIPMAP_LINEAR,
+}
+MIPMAPPED = ("nmn", "lmn", "nml", "lml")
+BORDER = (0.2, 0.4, 0.6, 0.8)
+
+
+def params(wrap="repeat", min_filter="lml", mag_filter=E.GL_LINEAR, **extra) -> list:
+    """glTexParameter pairs: both wraps, the filters, a border color, then ``extra``."""
+    out = [
+        (E.GL_TEXTURE_WRAP_S, WRAPS[wrap]),
+        (E.GL_TEXTURE_WRAP_T, WRAPS[wrap]),
+        (E.GL_TEXTURE_MIN_FILTER, MIN_FILTERS[min_filter]),
+        (E.GL_TEXTURE_MAG_FILTER, mag_filter),
+        (E.GL_TEXTURE_BORDER_COLOR, BORDER),
+    ]
+    return out + [(getattr(E, f"GL_TEXTURE_{name.upper()}"), v) for name, v in extra.items()]
+
+
+def chain(width: int, height: int, seed: int, dims: int = 2) -> list:
+    """Random images for every level from width x height down to 1 x 1."""
+    levels, level = [], 0
+    while True:
+        levels.append((level, width, height, texture_image(width, height, seed + level)))
+        if width == 1 and height == 1:
+            return levels
+        width, height, level = max(width // 2, 1), max(height // 2, 1), level + 1
+
+
+def turned(vertices: list, angle: float, q: float = 1.0, shift=(0.0, 0.0)) -> list:
+    """The vertices' texture coordinates turned by ``angle``, moved by ``shift``, and
+    given in projective form with q (s q, t q, 0, q)."""
+    c, s = math.cos(angle), math.sin(angle)
+    out = []
+    for x, y, z, w, u, v, _, _ in vertices:
+        u, v = c * u - s * v + shift[0], s * u + c * v + shift[1]
+        out.append((x, y, z, w, u * q, v * q, 0.0, q))
+    return out
+
+
+def scene(levels, parameters, triangles, dims=2, env_bias=0.0) -> dict:
+    return dict(dims=dims, levels=levels, params=parameters, triangles=triangles, env_bias=env_bias)
+
+
+def assert_all_match(mesa, scenes: dict, size: int) -> None:
+    """Every scene drawn by Mesa and by glemu's sampler, equal in every pixel."""
+    names = list(scenes)
+    references = mesa.run_each(
+        "probes_texture:draw_textured", [(scenes[n],) for n in names], size, size
+    )
+    failures = []
+    for name, reference in zip(names, references, strict=True):
+        assert reference[..., :3].any(), f"{name}: Mesa drew nothing (an incomplete texture?)"
+        difference = np.abs(replay(scenes[name], size, size).astype(int) - reference.astype(int))
+        if difference.max() > 0:
+            off = int((difference.max(axis=2) > 0).sum())
+            failures.append(f"{name}: max difference {difference.max()}, {off} pixels")
+    assert not failures, "\n".join(failures)
+
+
+# A ground plane seen in perspective, its texture turned so that s and t both change
+# along rows and columns: LOD varies from quad to quad, the near part magnified.
+FLOOR = turned(floor(1.0, 12.0, 1.0, 5.0), 0.4)
+DEEP_FLOOR = turned(floor(1.0, 16.0, 2.0, 6.0), 0.6)
+LEVELS_16 = chain(16, 16, 7)
+
+
+def test_magnified_every_wrap_and_filter(mesa):
+    """A quad over coordinates beyond [0, 1] on both sides, magnified: power-of-two and
+    NPOT images, each wrap mode (AoS path: repeat and edge; SoA: the others) and filter."""
+    scenes = {}
+    for size in ((4, 4), (3, 5), (17, 9)):
+        image = [(0, *size, texture_image(*size, 1))]
+        for wrap in WRAPS:
+            for name in ("nearest", "linear"):
+                filters = params(wrap, name, MIN_FILTERS[name])
+                triangles = quad(-0.9, -0.8, 0.95, 0.9, -0.3, -0.2, 1.4, 1.3)
+                scenes[f"{size} {wrap} {name}"] = scene(image, filters, triangles)
+    assert_all_match(mesa, scenes, 64)
+
+
+def test_mipmapped_floor_every_wrap_and_filter(mesa):
+    """The perspective floor (one LOD per 2x2 quad, magnified near, minified far) in every
+    wrap mode, each minification filter with each magnification filter."""
+    scenes = {}
+    for wrap in WRAPS:
+        for name in MIN_FILTERS:
+            for mag in (E.GL_NEAREST, E.GL_LINEAR):
+                scenes[f"{wrap} {name} mag {mag:#x}"] = scene(
+                    LEVELS_16, params(wrap, name, mag), DEEP_FLOOR
+                )
+    assert_all_match(mesa, scenes, 64)
+
+
+def test_npot_mipmaps(mesa):
+    """NPOT base images and their halved chains (17x9 to 8x4 ... 1x1, 3x5, 5x3), and
+    images one texel high or wide."""
+    scenes = {}
+    for size in ((17, 9), (3, 5), (5, 3), (16, 1), (1, 16), (7, 1)):
+        for wrap in ("repeat", "edge", "mirror", "clamp"):
+            for name in ("nmn", "lml"):
+                scenes[f"{size} {wrap} {name}"] = scene(
+                    chain(*size, 20), params(wrap, name), turned(floor(1.0, 10.0, 3.0, 9.0), 0.3)
+                )
+    assert_all_match(mesa, scenes, 64)
+
+
+def test_one_dimensional_textures(mesa):
+    """1D textures (t ignored, rho from s alone), mipmapped and not, on the floor and on a
+    quad, NPOT and power-of-two."""
+    scenes = {}
+    for width in (7, 32):
+        levels = [(k, w, 1, data) for k, w, _, data in chain(width, 1, 90)]
+        for wrap in WRAPS:
+            for name, mag in (
+                ("linear", E.GL_NEAREST),
+                ("nml", E.GL_LINEAR),
+                ("lmn", E.GL_NEAREST),
+            ):
+                parameters = params(wrap, name, mag)
+                scenes[f"{width} {wrap} {name} floor"] = scene(levels, parameters, FLOOR, dims=1)
+                flat = quad(-1, -1, 1, 1, -0.3, 0.0, 1.3, 1.0)
+                scenes[f"{width} {wrap} {name} quad"] = scene(levels, parameters, flat, dims=1)
+        bias = params("repeat", "lml", lod_bias=0.4)
+        scenes[f"{width} bias"] = scene(levels, bias, FLOOR, dims=1)
+    assert_all_match(mesa, scenes, 64)
+
+
+def test_border_color(mesa):
+    """The border color, given in and out of [0, 1], where GL_CLAMP and CLAMP_TO_BORDER
+    read it (GL_CLAMP with NEAREST never does)."""
+    image = [(0, 4, 4, texture_image(4, 4, 2))]
+    scenes = {}
+    for border in ((0.3, 0.5, 1 / 3, 0.7), (1.5, -0.2, 0.999, 0.001)):
+        for wrap in ("clamp", "border"):
+            for name in ("nearest", "linear"):
+                parameters = params(wrap, name, MIN_FILTERS[name], border_color=border)
+                triangles = quad(-1, -1, 1, 1, -0.6, -0.4, 1.5, 1.7)
+                scenes[f"{border} {wrap} {name}"] = scene(image, parameters, triangles)
+    for name in MIPMAPPED:
+        scenes[f"floor {name}"] = scene(LEVELS_16, params("border", name), FLOOR)
+    assert_all_match(mesa, scenes, 64)
+
+
+def test_lod_bias(mesa):
+    """The texture's and the environment's LOD bias, summed and quantized to 1/256 (0.001
+    is no bias, 1/512 rounds up to 1/256), and one past the clamp at 16."""
+    scenes = {}
+    for wrap in ("repeat", "border"):
+        for name in MIPMAPPED:
+            for bias in (0.3, -0.7, 0.001, 1 / 512, 3 / 512, 20.0):
+                parameters = params(wrap, name, lod_bias=float(bias))
+                scenes[f"{wrap} {name} {bias}"] = scene(LEVELS_16, parameters, FLOOR)
+            for env in (0.5, -0.25):
+                parameters = params(wrap, name, lod_bias=0.25)
+                scenes[f"{wrap} {name} env {env}"] = scene(LEVELS_16, parameters, FLOOR, 2, env)
+    assert_all_match(mesa, scenes, 64)
+
+
+def test_base_and_max_level_and_lod_range(mesa):
+    """GL_TEXTURE_BASE_LEVEL / MAX_LEVEL, and MIN_LOD / MAX_LOD: a range, one LOD
+    (MIN_LOD == MAX_LOD), all negative, and MIN_LOD above MAX_LOD."""
+    cases = {
+        "base 1 max 3": dict(base_level=1, max_level=3),
+        "max 1": dict(max_level=1),
+        "base 4": dict(base_level=4),
+        "lod 1.2..2.5": dict(min_lod=1.2, max_lod=2.5),
+        "lod 1.5 only": dict(min_lod=1.5, max_lod=1.5),
+        "max lod 0.6": dict(max_lod=0.6),
+        "lod -2..-1": dict(min_lod=-2.0, max_lod=-1.0),
+        "lod 3 over 1": dict(min_lod=3.0, max_lod=1.0),
+    }
+    scenes = {}
+    for wrap in ("repeat", "border"):
+        for name in MIPMAPPED:
+            for case, extra in cases.items():
+                parameters = params(wrap, name, E.GL_NEAREST, **extra)
+                scenes[f"{wrap} {name} {case}"] = scene(LEVELS_16, parameters, FLOOR)
+    assert_all_match(mesa, scenes, 64)
+
+
+def test_projective_coordinates(mesa):
+    """glTexCoord4f with q != 1: the same q at every vertex, q varying across the
+    triangles, on the floor (each coordinate projected by the reciprocal of q)."""
+    scenes = {}
+    for wrap in ("repeat", "border"):
+        for name in MIPMAPPED:
+            parameters = params(wrap, name)
+            scenes[f"{wrap} {name} q 3"] = scene(LEVELS_16, parameters, turned(FLOOR, 0.0, 3.0))
+            varying = [(*v[:4], *(c * (1 + 0.3 * i) for c in v[4:8])) for i, v in enumerate(FLOOR)]
+            scenes[f"{wrap} {name} q varying"] = scene(LEVELS_16, parameters, varying)
+    assert_all_match(mesa, scenes, 64)
+
+
+def test_sensitive_coordinates(mesa):
+    """A 512 x 512 image magnified with LINEAR, where one ulp of a coordinate moves the
+    8-bit weights: s * (1/q), not s / q (which is 1 off on 7-38 of these pixels at 1024),
+    and the wraps' arithmetic on coordinates from -2.7 to 3.1 (mirror: |2 (s/2 -
+    round(s/2))|, not 1 - fract on odd repeats)."""
+    rng = np.random.default_rng(5)
+    image = [(0, 512, 512, texture_image(512, 512, 9))]
+    npot = [(0, 500, 300, texture_image(500, 300, 11))]
+    ground = turned(floor(1.0, 3.0, 1.5, 1.5), 0.7, shift=(-1.5, -1.2))
+    scenes = {}
+    for wrap in WRAPS:
+        for data, label in ((image, "512"), (npot, "500x300")):
+            parameters = params(wrap, "linear", E.GL_LINEAR)
+            scenes[f"{label} {wrap} quad"] = scene(
+                data, parameters, quad(-1, -1, 1, 1, -2.7, -1.9, 2.3, 3.1)
+            )
+            scenes[f"{label} {wrap} floor"] = scene(data, parameters, ground)
+    qs = rng.uniform(0.3, 3.0, len(ground))
+    projective = [(*v[:4], v[4] * q, v[5] * q, 0.0, q) for v, q in zip(ground, qs, strict=True)]
+    scenes["512 q random"] = scene(image, params("repeat", "linear"), projective)
+    assert_all_match(mesa, scenes, 128)
+
+
+def test_lod_at_the_switch_points(mesa):
+    """Screen-aligned quads whose LOD is exactly 0 (n = 64 texels on 64 pixels: magnified),
+    exactly 1 (128), either side of log2(rho) = 0.5 (90, 91; 181, 182), and with biases
+    that put it on a half (LINEAR_MIPMAP_NEAREST rounds half to even) or MAX_LOD 0."""
+    scenes = {}
+    cases = (
+        ("linear", E.GL_NEAREST, "repeat"),
+        ("nmn", E.GL_LINEAR, "repeat"),
+        ("lmn", E.GL_NEAREST, "repeat"),
+        ("lmn", E.GL_LINEAR, "clamp"),
+        ("nml", E.GL_LINEAR, "clamp"),
+    )
+    full = quad(-1, -1, 1, 1, 0, 0, 1, 1)
+    for n in (64, 128, 90, 91, 181, 182):
+        levels = chain(n, n, 60)
+        for name, mag, wrap in cases:
+            tag = f"{n} {name} {mag:#x} {wrap}"
+            scenes[tag] = scene(levels, params(wrap, name, mag), full)
+            for bias in (0.5, 1.5, -0.5):
+                parameters = params(wrap, name, mag, lod_bias=bias)
+                scenes[f"{tag} bias {bias}"] = scene(levels, parameters, full)
+            scenes[f"{tag} max lod 0"] = scene(levels, params(wrap, name, mag, max_lod=0.0), full)
+    assert_all_match(mesa, scenes, 64)
+
+
+# -- without Mesa ---------------------------------------------------------------------
+
+
+def test_fast_log2_is_linear_between_powers_of_two():
+    for x, expected in ((1.0, 0.0), (2.0, 1.0), (0.25, -2.0), (1.5, 0.5), (3.0, 1.5), (0.0, -127)):
+        assert S.fast_log2(np.float32(x)) == np.float32(expected)
+
+
+def test_bias_is_quantized_as_the_state_tracker_does():
+    assert S.quantized_bias(0.001, 0.0) == 0.0
+    assert S.quantized_bias(1 / 512, 0.0) == 1 / 256  # roundf: half away from zero
+    assert S.quantized_bias(-1 / 512, 0.0) == -1 / 256
+    assert S.quantized_bias(10.0, 10.0) == 16.0
+    assert S.quantized_bias(0.3, 0.5) == round(0.8 * 256) / 256
+
+
+@pytest.mark.parametrize(
+    ("wraps", "float_path"),
+    [
+        ((E.GL_REPEAT, E.GL_CLAMP_TO_EDGE), False),
+        ((E.GL_REPEAT, E.GL_CLAMP), True),
+        ((E.GL_CLAMP_TO_BORDER, E.GL_REPEAT), True),
+        ((E.GL_MIRRORED_REPEAT, E.GL_MIRRORED_REPEAT), True),
+    ],
+)
+def test_the_path_follows_the_wrap_modes(wraps, float_path):
+    sampler = S.pack_sampler(2, *wraps, E.GL_LINEAR, E.GL_LINEAR)
+    assert bool(sampler[S.S_FLOAT_PATH]) is float_path
+
+
+def test_lod_paths():
+    """Which of lp_build_lod_selector's paths the sampler state takes."""
+
+    def mode(min_filter=E.GL_NEAREST_MIPMAP_NEAREST, mag=E.GL_LINEAR, **kw) -> int:
+        sampler = S.pack_sampler(2, E.GL_REPEAT, E.GL_REPEAT, min_filter, mag, last_level=4, **kw)
+        return int(sampler[S.S_LOD_MODE])
+
+    assert mode(E.GL_LINEAR, E.GL_LINEAR) == S.LOD_NONE
+    assert mode(E.GL_NEAREST, E.GL_LINEAR) == S.LOD_FAST
+    assert mode() == S.LOD_FAST
+    assert mode(E.GL_LINEAR_MIPMAP_LINEAR) == S.LOD_GENERAL
+    assert mode(texture_lod_bias=0.001) == S.LOD_FAST  # quantized to no bias
+    assert mode(texture_lod_bias=0.25) == S.LOD_GENERAL
+    assert mode(min_lod=0.5) == S.LOD_GENERAL
+    assert mode(max_lod=7.0) == S.LOD_GENERAL
+    assert mode(min_lod=2.0, max_lod=2.0) == S.LOD_FIXED
