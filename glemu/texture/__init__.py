@@ -1,0 +1,1 @@
+"""Texturing: the texture environment that combines a unit's texel with the fragment's color."""
