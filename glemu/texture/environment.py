@@ -263,17 +263,6 @@ def units_read(combine: Combine, unit: int) -> set[int]:
 _TEXEL_SOURCES = (SRC_TEXTURE, *range(SRC_UNIT0, SRC_UNIT0 + MAX_UNITS))
 
 
-def without_disabled_units(combine: Combine, enabled: set[int]) -> Combine:
-    """``combine`` with its GL_TEXTUREn sources of units not in ``enabled`` (disabled, or
-    without a complete texture) made zeros: Mesa's shader reads (0, 0, 0, 0) for them
-    (ff_fragment_shader.cpp: load_texture)."""
-    fields = list(combine)
-    for at in (*range(RGB_SOURCES, RGB_SOURCES + 4), *range(ALPHA_SOURCES, ALPHA_SOURCES + 4)):
-        if fields[at] >= SRC_UNIT0 and fields[at] - SRC_UNIT0 not in enabled:
-            fields[at] = SRC_ZERO
-    return Combine(*fields)
-
-
 def reads_primary(combine: Combine) -> bool:
     """Whether the combiner reads GL_PRIMARY_COLOR: a unit after the first that does needs
     the fragments' incoming colors kept apart from the previous unit's results."""
