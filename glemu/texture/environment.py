@@ -12,8 +12,9 @@ or where a scale is set, the product by the scale clamped (MESA_NOTES_TIER2 sect
 fragment kernel's key holds one per enabled unit, so that its code has only that
 combiner's arithmetic. ``combine_row`` and ``combine_fragment`` evaluate it (Numba,
 float32); with the ``Combine`` a constant of the kernel's closure, LLVM folds every choice.
-The ``set_*`` and ``combine_parameter`` helpers are glTexEnv's validation of the combiner's
-parameters (``texenv.c``), ``combine_value`` its query.
+Only those two are inlined by Numba: its inlining of the small helpers at every call made
+one variant's compile take minutes; LLVM inlines them. ``env_mode`` and
+``combine_parameter`` are glTexEnv's validation (``texenv.c``), ``combine_value`` its query.
 """
 
 from __future__ import annotations
