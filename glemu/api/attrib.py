@@ -102,7 +102,7 @@ def _copied(value: Any) -> Any:
     (copied, recursively), numpy arrays (copied) and values (numbers, tuples of numbers:
     shared). copy.deepcopy made a glPushAttrib(GL_ALL_ATTRIB_BITS) cost a millisecond."""
     kind = type(value)
-    if kind in _VALUES:
+    if kind in _VALUES or issubclass(kind, tuple):  # tuples (named ones too) are values
         return value
     if kind is list:
         return [_copied(item) for item in value]
@@ -143,6 +143,16 @@ def _snapshot(ctx: Context, mask: int) -> list[tuple[int, dict[str, Any], dict[i
 _BOUND_PARAMETERS = -1
 
 
+def _restore_texture_unit(ctx: Context, groups: dict[str, Any]) -> None:
+    """Mesa 22.3 restores the texture group only when a command changed it since the push
+    (PopAttribState), and then sets the environment's LOD bias to 0, whatever it was
+    (measured: conformance/MESA_DEVIATIONS.md, texture-bit-lod-bias)."""
+    saved = groups["texture"]
+    if saved.changes != ctx.texture.changes:
+        saved.lod_bias = 0.0
+        ctx.texture = saved
+
+
 def _bound_parameters(ctx: Context) -> dict[int, tuple[int, dict]]:
     return {
         target: (name, bound_texture(ctx, target).parameters())
@@ -175,6 +185,10 @@ def pop_attrib(ctx: Context) -> None:
     for bit, groups, caps in ctx.attrib_stack.pop():
         if bit == _BOUND_PARAMETERS:
             _restore_bound_parameters(ctx, groups)
+            continue
+        if bit == E.GL_TEXTURE_BIT:
+            _restore_texture_unit(ctx, groups)
+            ctx.enabled.update(caps)
             continue
         for name, value in groups.items():
             setattr(ctx, name, value)

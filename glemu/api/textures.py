@@ -19,6 +19,7 @@ from ..core.context import Context
 from ..core.dirty import Dirty
 from ..core.textures import TextureObject
 from ..primitive.clip import row_times_matrix
+from ..texture.environment import COMBINE_PNAMES, combine_parameter, combine_value, env_mode
 from ..vertex import matrices as M
 from .command import gl_command
 from .convert import clamped01_each, parameter_floats, read_values
@@ -78,6 +79,7 @@ def bind_texture(ctx: Context, target: int, name: int) -> None:
             ctx.set_error(E.GL_INVALID_OPERATION)
             return
     ctx.texture.bound[target] = name
+    ctx.texture.changes += 1
 
 
 @gl_command("glDeleteTextures", "sizei uint[]", compiled=False, dirties=Dirty.TEXTURE)
@@ -218,6 +220,7 @@ def _tex_parameter(ctx: Context, target: int, pname: int, values: tuple) -> None
         ctx.set_error(E.GL_INVALID_ENUM)
         return
     texture.changed()
+    ctx.texture.changes += 1
 
 
 glTexParameterf = gl_command(
@@ -285,8 +288,6 @@ def get_tex_parameteriv(ctx: Context, target: int, pname: int) -> np.ndarray | N
 
 # -- the environment ----------------------------------------------------------------------
 
-ENV_MODES = (E.GL_MODULATE, E.GL_DECAL, E.GL_BLEND, E.GL_REPLACE, E.GL_ADD)
-
 
 def _env_count(pname: int) -> int:
     return 4 if pname == E.GL_TEXTURE_ENV_COLOR else 1
@@ -304,17 +305,25 @@ def _env_convert(vector: bool, integer: bool):
 def _tex_env(ctx: Context, target: int, pname: int, values: tuple) -> None:
     texture = ctx.texture
     if target == E.GL_TEXTURE_ENV and pname == E.GL_TEXTURE_ENV_MODE:
-        mode = int(values[0]) if np.isfinite(values[0]) else -1
-        if mode not in ENV_MODES:
+        mode = env_mode(values[0])
+        if mode is None:
             ctx.set_error(E.GL_INVALID_ENUM)
             return
         texture.env_mode = mode
+    elif target == E.GL_TEXTURE_ENV and pname in COMBINE_PNAMES:
+        state, error = combine_parameter(texture.combine, pname, values[0])
+        if error != E.GL_NO_ERROR:
+            ctx.set_error(error)
+            return
+        texture.combine = state
     elif target == E.GL_TEXTURE_ENV and pname == E.GL_TEXTURE_ENV_COLOR:
         texture.env_color = clamped01_each(*values)
     elif target == E.GL_TEXTURE_FILTER_CONTROL and pname == E.GL_TEXTURE_LOD_BIAS:
         texture.lod_bias = values[0]
     else:
         ctx.set_error(E.GL_INVALID_ENUM)
+        return
+    texture.changes += 1
 
 
 glTexEnvf = gl_command(
@@ -337,6 +346,8 @@ def _tex_env_values(ctx: Context, target: int, pname: int) -> tuple | None:
         return (texture.env_mode,)
     if target == E.GL_TEXTURE_ENV and pname == E.GL_TEXTURE_ENV_COLOR:
         return texture.env_color
+    if target == E.GL_TEXTURE_ENV and pname in COMBINE_PNAMES:
+        return (combine_value(texture.combine, pname),)
     if target == E.GL_TEXTURE_FILTER_CONTROL and pname == E.GL_TEXTURE_LOD_BIAS:
         return (texture.lod_bias,)
     ctx.set_error(E.GL_INVALID_ENUM)
@@ -414,6 +425,8 @@ def _tex_gen(ctx: Context, coord: int, pname: int, values: tuple) -> None:
         texture.eye_planes[index] = tuple(float(v) for v in eye)
     else:
         ctx.set_error(E.GL_INVALID_ENUM)
+        return
+    texture.changes += 1
 
 
 glTexGenf = gl_command(

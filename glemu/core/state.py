@@ -10,6 +10,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ..texture.environment import COMBINE_DEFAULTS, CombineState
 from . import enums as E
 
 # Implementation limits, the values Mesa 22 reports.
@@ -327,6 +328,10 @@ class TextureState:
     env_mode: int = E.GL_MODULATE
     env_color: tuple = (0.0, 0.0, 0.0, 0.0)
     lod_bias: float = 0.0  # the environment's (GL_TEXTURE_FILTER_CONTROL)
+    combine: CombineState = COMBINE_DEFAULTS  # GL_COMBINE's functions, sources, operands
+    # Calls that changed the group (Mesa's PopAttribState: glPopAttrib restores the group
+    # only when it changed since the push; api/attrib.py)
+    changes: int = 0
     gen_modes: list = field(default_factory=lambda: [E.GL_EYE_LINEAR] * 4)
     object_planes: list = field(default_factory=_initial_planes)
     eye_planes: list = field(default_factory=_initial_planes)  # in eye coordinates

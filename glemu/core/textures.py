@@ -20,7 +20,7 @@ MIPMAP_FILTERS = frozenset(
 )
 
 
-_NOT_PARAMETERS = frozenset({"name", "target", "levels", "version"})
+_NOT_PARAMETERS = frozenset({"name", "target", "levels", "version", "packed"})
 
 
 @dataclass
@@ -51,6 +51,8 @@ class TextureObject:
     compare_mode: int = E.GL_NONE
     compare_func: int = E.GL_LEQUAL
     version: int = 0
+    # What the fragment stage made of the images, with the version it was made at.
+    packed: Any = field(default=None, repr=False, compare=False)
 
     def changed(self) -> None:
         self.version += 1
@@ -94,7 +96,7 @@ class TextureObject:
                 level is None
                 or level.width != max(base.width >> k, 1)
                 or level.height != max(base.height >> k, 1)
-                or level.internal_format != base.internal_format
+                or level.internal != base.internal
             ):
                 return False
         return True

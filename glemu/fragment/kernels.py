@@ -29,6 +29,9 @@ from ..core import enums as E
 from ..jit import intrinsics
 from ..jit.kernel_cache import name_variant, sources_stamp
 from ..jit.threads import run_parts, thread_count
+from ..texture import environment as environment_module
+from ..texture.environment import Combine, combine_row
+from ..texture.sampling import MAX_LEVELS, SAMPLER_WIDTH, texture_row
 from ..vertex import lighting as L
 from . import stages
 from .key import AA_LINE, AA_OFF, SHADE_FLAT, SHADE_PHONG, FragmentKey
@@ -80,6 +83,7 @@ from .stages import (
     SOP_KEEP,
     SOP_REPLACE,
     SOP_ZERO,
+    add_secondary,
     alive,
     all_alive,
     alpha_test,
@@ -126,6 +130,23 @@ def row_span(edges: np.ndarray, bounds: np.ndarray, t: int, y: int) -> tuple[int
     return x_first, x_last - x_first + 1
 
 
+def texture_colors(
+    planes, t, first, x_first, span, y, texels, levels, sampler, texel, combine, env_colors,
+    values,
+):  # fmt: skip
+    """Texture the row's colors, values[:, :span]: the unit's filtered texels (planes
+    ``first`` on are s, t, r, q) combined with them by ``combine``. A function of its own,
+    compiled once for every combiner (its choices read at run time): inlined into the
+    kernels with the combiner a constant, one variant's compile took gigabytes."""
+    texture_row(planes, t, first, x_first, span, y, texels, levels, sampler, texel[0])
+    combine_row(combine, 0, values, values, texel, env_colors, span)
+
+
+# Named after the environment's source, which it inlines and Numba does not check.
+texture_colors.__qualname__ += "__" + sources_stamp(environment_module)
+texture_colors = nb.njit(cache=True, nogil=True)(texture_colors)
+
+
 def band_kernel(key: FragmentKey) -> Callable[..., None]:
     """The fragment kernel for ``key`` (compiled on its first call)."""
     with _variants_lock:
@@ -168,13 +189,19 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
     aa_line = key.antialias == AA_LINE
     coverage_plane = PLANE_ATTRIBUTES + color_planes  # smooth primitives': after the colors
     colors_first = alpha_on or antialiased  # what kills or tests after the colors comes first
+    textured = key.texture
+    combine = combine_of(key.combine)
+    # Textured, the primary color is combined with the texel before the secondary is added.
+    primary_planes = 4 if textured else color_planes
 
     def draw_rows(
         edges, bounds, planes, live, faces, stippled, material_rows,
         stipple, depth_func, depth_write, kept, ops, fog, lights, model, materials,
-        color, depth, stencil, row_start, row_stop,
+        texels, levels, sampler, env_colors, color, depth, stencil, row_start, row_stop,
     ):  # fmt: skip
         width = color.shape[1]
+        texel = np.empty((1, 4, width + ROW_PAD), np.float32)  # the unit's filtered texels
+        texture_first = planes.shape[1] - 4 - fog_on  # s, t, r, q: before the fog coordinate
         depth_flat = depth.reshape(-1)
         stencil_flat = stencil.reshape(-1)
         color32 = color.view(np.uint32).reshape(-1)
@@ -197,7 +224,7 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
                 continue
             # One color along each row: computed and converted once a row (a smooth
             # primitive's coverage varies its alpha; the alpha test reads every fragment's).
-            same = not (phong or colors_first) and same_along_rows(
+            same = not (phong or colors_first or textured) and same_along_rows(
                 planes, t, flat, color_planes, fog_on
             )
             for y in range(max(bounds[t, 1], row_start), min(bounds[t, 3] + 1, row_stop)):
@@ -218,7 +245,14 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
                             planes, t, x_first, span, fy, rw, faces[t], material, model, values
                         )
                     else:
-                        row_colors(planes, t, x_first, span, fy, rw, values, flat, color_planes)
+                        row_colors(planes, t, x_first, span, fy, rw, values, flat, primary_planes)
+                        if textured:
+                            texture_colors(
+                                planes, t, texture_first, x_first, span, y, texels, levels,
+                                sampler, texel, combine, env_colors, values,
+                            )  # fmt: skip
+                            if color_planes == 8:
+                                add_secondary(planes, t, x_first, span, fy, rw, values, flat)
                     if antialiased:
                         coverage_row(
                             planes, t, coverage_plane, x_first, span, fy, rw, values, cover,
@@ -266,7 +300,14 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
                     continue
                 colored = 1 if same else span  # the fragments whose colors are computed
                 if not colors_first:
-                    row_colors(planes, t, x_first, colored, fy, rw, values, flat, color_planes)
+                    row_colors(planes, t, x_first, colored, fy, rw, values, flat, primary_planes)
+                    if textured:
+                        texture_colors(
+                            planes, t, texture_first, x_first, span, y, texels, levels,
+                            sampler, texel, combine, env_colors, values,
+                        )  # fmt: skip
+                        if color_planes == 8:
+                            add_secondary(planes, t, x_first, span, fy, rw, values, flat)
                 if fog_on:  # after the tests: it changes no alpha, which they read
                     if flat:
                         inverse_w(planes, t, x_first, colored, fy, rw)
@@ -292,6 +333,21 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
 # The code a variant takes from other modules (its own, kernels.py, Numba checks itself).
 _STAGES_STAMP = sources_stamp(stages, L, intrinsics)
 
+
+# A unit's combiner in the key: its fields, small ints (at most 15), four bits each.
+_COMBINE_BITS = 4
+
+
+def combine_code(combine: Combine) -> int:
+    """``combine`` as one int, FragmentKey.combine (the key's fields are ints)."""
+    return sum(value << (_COMBINE_BITS * i) for i, value in enumerate(combine))
+
+
+def combine_of(code: int) -> Combine:
+    mask = (1 << _COMBINE_BITS) - 1
+    return Combine(*((code >> (_COMBINE_BITS * i)) & mask for i in range(len(Combine._fields))))
+
+
 _NO_STIPPLE = np.ones((32, 32), np.bool_)
 
 
@@ -309,6 +365,26 @@ _NO_LIGHTS = np.zeros((0, L.LIGHT_WIDTH))
 _NO_MODEL = np.zeros(L.MODEL_WIDTH)
 _NO_MATERIALS = np.zeros((1, 2, L.MATERIAL_WIDTH))
 _NO_ROWS = np.zeros(0, np.int64)
+
+
+class TextureDraw(NamedTuple):
+    """A draw's texture unit: the texture's levels and sampler (``texture.sampling``), its
+    combiner (``texture.environment``) and environment color."""
+
+    texels: np.ndarray  # uint32 RGBA8 words of every level
+    levels: np.ndarray  # (MAX_LEVELS, 3) int64
+    sampler: np.ndarray  # (SAMPLER_WIDTH,) float32
+    combine: Combine
+    env_colors: np.ndarray  # (1, 4) float32
+
+
+_NO_TEXTURE = TextureDraw(
+    np.zeros(1, np.uint32),
+    np.zeros((MAX_LEVELS, 3), np.int64),
+    np.zeros(SAMPLER_WIDTH, np.float32),
+    Combine(*[0] * len(Combine._fields)),
+    np.zeros((1, 4), np.float32),
+)
 
 
 class FragmentOps(NamedTuple):
@@ -486,6 +562,7 @@ class Fragments:
         threads: int | None = None,
         stipple: np.ndarray | None = None,
         ops: FragmentOps = NO_OPS,
+        texture: TextureDraw | None = None,
     ) -> None:
         pattern = _NO_STIPPLE if stipple is None else stipple
         # A copy of the kept words (which must stay as they are), writable: a read-only
@@ -509,6 +586,7 @@ class Fragments:
         self.ops = pack_ops(ops)
         self.fog_mode = FOG_OFF if ops.fog is None else FOG_MODES[ops.fog[0]]
         self.fog = pack_fog(ops.fog)
+        self.texture = texture
 
     def run(
         self,
@@ -533,6 +611,8 @@ class Fragments:
             logic_op=self.logic_op,
             fog=self.fog_mode,
             antialias=antialias,
+            texture=self.texture is not None,
+            combine=0 if self.texture is None else combine_code(self.texture.combine),
             **self.blend_choices,
         )
         if shading == SHADE_PHONG:
@@ -549,6 +629,7 @@ class Fragments:
             self._run_into(color, key, prims, lights, model, materials, rows)
 
     def _run_into(self, color, key, prims, lights, model, materials, rows) -> None:
+        texture = self.texture or _NO_TEXTURE
         run_parts(
             band_kernel(key),
             color.shape[0],
@@ -568,6 +649,10 @@ class Fragments:
             lights,
             model,
             materials,
+            texture.texels,
+            texture.levels,
+            texture.sampler,
+            texture.env_colors,
             color,
             self.depth,
             self.stencil,

@@ -255,6 +255,20 @@ def row_colors(planes, t, x_first, span, fy, rw, values, flat, color_planes) -> 
             )
 
 
+@nb.njit(cache=True, inline="always")
+def add_secondary(planes, t, x_first, span, fy, rw, values, flat) -> None:
+    """values[0:4, :span] += the secondary color (planes 4-7 of the colors), after
+    texturing: the color sum (GL 2.1 section 3.9); ``rw`` holds 1/w (``row_colors``)."""
+    for c in range(4):
+        p = PLANE_ATTRIBUTES + 4 + c
+        if flat:
+            value = planes[t, p, 0]
+            for i in range(span):
+                values[c, i] = values[c, i] + value
+        else:
+            perspective_span(planes, t, p, x_first, span, fy, rw, values, c, True)
+
+
 # Smooth lines and points as llvmpipe draws them (MESA_NOTES_TIER2 section 12): gallium
 # draw's aaline and aapoint stages make each a quad of two triangles carrying coverage
 # coordinates after its colors, and the fragment shader they add (nir_draw_helpers.c)

@@ -8,8 +8,11 @@ import numpy as np
 from ..core import enums as E
 from ..core.context import Context
 from ..core.dirty import FRAGMENT_STATE
-from ..fragment.kernels import FragmentOps, Fragments
+from ..core.textures import TextureObject
+from ..fragment.kernels import FragmentOps, Fragments, TextureDraw
 from ..raster import triangles as raster
+from ..texture.environment import derived_combine
+from ..texture.sampling import pack_levels, pack_sampler
 from .clip import clip_space_planes, planes_with
 
 
@@ -75,7 +78,61 @@ def _fragments(ctx: Context) -> Fragments:
         threads=ctx.threads,
         stipple=ctx.polygon_stipple.pattern,
         ops=_fragment_ops(ctx),
+        texture=_texture_draw(ctx),
     )
+
+
+def _texture_draw(ctx: Context) -> TextureDraw | None:
+    """The unit's texture as the fragment kernels take it, None when it applies none."""
+    texture = ctx.applied_texture()
+    if texture is None:
+        return None
+    if texture.packed is None or texture.packed[0] != texture.version:
+        texture.packed = (texture.version, _packed_levels(texture))
+    texels, levels = texture.packed[1]
+    base = texture.levels[texture.base_level]
+    last = texture.base_level + texture.level_count() - 1
+    unit = ctx.texture
+    sampler = pack_sampler(
+        1 if texture.target == E.GL_TEXTURE_1D else 2,
+        texture.wrap_s,
+        texture.wrap_t,
+        texture.min_filter,
+        texture.mag_filter,
+        _border_color(texture.border_color, base.base),
+        texture.min_lod,
+        texture.max_lod,
+        texture.lod_bias,
+        unit.lod_bias,
+        texture.base_level,
+        last,
+    )
+    combine = derived_combine(unit.env_mode, base.base, unit.combine)
+    env_colors = np.array([unit.env_color], np.float32)
+    return TextureDraw(texels, levels, sampler, combine, env_colors)
+
+
+def _border_color(color: tuple, base: int) -> tuple:
+    """The border color as the sampler reads it for a texture of base format ``base``:
+    spread as its texels are (L: L, L, L, 1; A: 0, 0, 0, A; I: I, I, I, I; LA: L, L, L, A;
+    RGB: R, G, B, 1), from the color's red and alpha."""
+    r, g, b, a = color
+    return {
+        E.GL_LUMINANCE: (r, r, r, 1.0),
+        E.GL_ALPHA: (0.0, 0.0, 0.0, a),
+        E.GL_INTENSITY: (r, r, r, r),
+        E.GL_LUMINANCE_ALPHA: (r, r, r, a),
+        E.GL_RGB: (r, g, b, 1.0),
+    }.get(base, color)
+
+
+def _packed_levels(texture: TextureObject) -> tuple[np.ndarray, np.ndarray]:
+    """The complete texture's levels from its base level on, as RGBA8 words."""
+    images: list = [None] * len(texture.levels)
+    for level in range(texture.base_level, texture.base_level + texture.level_count()):
+        image = texture.levels[level]
+        images[level] = image.rgba8().view(np.uint8).reshape(image.height, image.width, 4)
+    return pack_levels(images)
 
 
 def _fragment_ops(ctx: Context) -> FragmentOps:

@@ -1,0 +1,316 @@
+"""Probes of texture state, run on glemu and on Mesa (tests/test_textures_against_mesa.py):
+objects, parameters, the environment, texgen, images and their errors, queries and
+GL_TEXTURE_BIT. Each takes the GL namespace and returns its observations."""
+
+from __future__ import annotations
+
+import hashlib
+
+import numpy as np
+from probes_state import _attempt, _each_attempt, _type_name
+
+
+def _shown(gl, function, *args):
+    """A call's outcome with its value's type and shape (PyOpenGL's return conventions)."""
+    status, value = _attempt(gl, function, *args)
+    if isinstance(value, bytes):
+        value = hashlib.sha1(value).hexdigest()
+    return status, value, _type_name(value), getattr(value, "shape", None)
+
+
+def texture_objects(gl):
+    """Names, binding, deletion, residency and priorities, in PyOpenGL's forms."""
+    t2 = gl.GL_TEXTURE_2D
+    calls = [
+        (gl.glGenTextures, 1),
+        (gl.glGenTextures, 3),
+        (gl.glGenTextures, 0),
+        (gl.glIsTexture, 1),
+        (gl.glBindTexture, t2, 1),
+        (gl.glIsTexture, 1),
+        (gl.glBindTexture, gl.GL_TEXTURE_1D, 1),
+        (gl.glBindTexture, gl.GL_TEXTURE_CUBE_MAP_POSITIVE_X, 1),
+        (gl.glBindTexture, t2, 99),
+        (gl.glGenTextures, 1),
+        (gl.glAreTexturesResident, [1, 99]),
+        (gl.glAreTexturesResident, [1, 50]),
+        (gl.glAreTexturesResident, 2, [1, 99]),
+        (gl.glDeleteTextures, [99]),
+        (gl.glDeleteTextures, 1, [1]),
+        (gl.glGetIntegerv, gl.GL_TEXTURE_BINDING_2D),
+        (gl.glGenTextures, 2),
+        (gl.glPrioritizeTextures, 2, [2, 3], [0.5, 2.0]),
+        (gl.glBindTexture, t2, 3),
+        (gl.glGetTexParameterfv, t2, gl.GL_TEXTURE_PRIORITY),
+        (gl.glGetTexParameteriv, t2, gl.GL_TEXTURE_PRIORITY),
+        (gl.glGetIntegerv, gl.GL_TEXTURE_BINDING_1D),
+        (gl.glGetIntegerv, gl.GL_MAX_TEXTURE_SIZE),
+        (gl.glGetFloatv, gl.GL_MAX_TEXTURE_LOD_BIAS),
+    ]
+    return [(function.__name__, _shown(gl, function, *args)) for function, *args in calls]
+
+
+_PARAMETERS = [
+    "GL_TEXTURE_MIN_FILTER",
+    "GL_TEXTURE_MAG_FILTER",
+    "GL_TEXTURE_WRAP_S",
+    "GL_TEXTURE_WRAP_T",
+    "GL_TEXTURE_WRAP_R",
+    "GL_TEXTURE_BORDER_COLOR",
+    "GL_TEXTURE_MIN_LOD",
+    "GL_TEXTURE_MAX_LOD",
+    "GL_TEXTURE_BASE_LEVEL",
+    "GL_TEXTURE_MAX_LEVEL",
+    "GL_TEXTURE_PRIORITY",
+    "GL_TEXTURE_LOD_BIAS",
+    "GL_GENERATE_MIPMAP",
+    "GL_TEXTURE_RESIDENT",
+    "GL_DEPTH_TEXTURE_MODE",
+    "GL_TEXTURE_COMPARE_MODE",
+    "GL_TEXTURE_COMPARE_FUNC",
+]
+
+
+def texture_parameters(gl):
+    """glTexParameter in every form, bad values (the error, the state unchanged), the
+    float and integer queries, and GL_TEXTURE_BIT's restoring of the bound object's."""
+    t2 = gl.GL_TEXTURE_2D
+
+    def state():
+        return [
+            (
+                name,
+                _shown(gl, gl.glGetTexParameterfv, t2, getattr(gl, name)),
+                _shown(gl, gl.glGetTexParameteriv, t2, getattr(gl, name)),
+            )
+            for name in _PARAMETERS
+        ]
+
+    gl.glBindTexture(t2, 5)
+    out = [state()]
+    calls = [
+        (gl.glTexParameteri, t2, gl.GL_TEXTURE_MIN_FILTER, gl.GL_LINEAR),
+        (gl.glTexParameterf, t2, gl.GL_TEXTURE_MIN_FILTER, 9728.7),
+        (gl.glTexParameteri, t2, gl.GL_TEXTURE_MAG_FILTER, gl.GL_LINEAR_MIPMAP_LINEAR),
+        (gl.glTexParameteri, t2, gl.GL_TEXTURE_WRAP_S, gl.GL_CLAMP_TO_BORDER),
+        (gl.glTexParameteri, t2, gl.GL_TEXTURE_WRAP_T, gl.GL_MIRRORED_REPEAT),
+        (gl.glTexParameteri, t2, gl.GL_TEXTURE_WRAP_S, gl.GL_LINEAR),
+        (gl.glTexParameterfv, t2, gl.GL_TEXTURE_BORDER_COLOR, (2.0, -1.0, 0.5, 0.25)),
+        (gl.glTexParameteriv, t2, gl.GL_TEXTURE_BORDER_COLOR, (2**30, -5, 2**31 - 1, 0)),
+        (gl.glTexParameterf, t2, gl.GL_TEXTURE_MIN_LOD, -2.7),
+        (gl.glTexParameterf, t2, gl.GL_TEXTURE_MAX_LOD, 3.5),
+        (gl.glTexParameteri, t2, gl.GL_TEXTURE_BASE_LEVEL, 2),
+        (gl.glTexParameteri, t2, gl.GL_TEXTURE_BASE_LEVEL, -1),
+        (gl.glTexParameterf, t2, gl.GL_TEXTURE_MAX_LEVEL, 5.5),
+        (gl.glTexParameterf, t2, gl.GL_TEXTURE_PRIORITY, 1.5),
+        (gl.glTexParameterf, t2, gl.GL_TEXTURE_LOD_BIAS, 2.5),
+        (gl.glTexParameteri, t2, gl.GL_GENERATE_MIPMAP, 3),
+        (gl.glTexParameteri, t2, gl.GL_TEXTURE_COMPARE_MODE, gl.GL_COMPARE_R_TO_TEXTURE),
+        (gl.glTexParameteri, t2, gl.GL_TEXTURE_COMPARE_FUNC, gl.GL_GREATER),
+        (gl.glTexParameteri, t2, gl.GL_DEPTH_TEXTURE_MODE, gl.GL_ALPHA),
+        (gl.glTexParameteri, t2, gl.GL_TEXTURE_ENV_MODE, gl.GL_ADD),
+        (gl.glTexParameteri, gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_MIN_FILTER, gl.GL_LINEAR),
+        (gl.glTexParameter, t2, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST),
+        (gl.glTexParameter, t2, gl.GL_TEXTURE_MIN_LOD, 1.25),
+    ]
+    out += _each_attempt(gl, calls, state)
+    gl.glPushAttrib(gl.GL_TEXTURE_BIT)
+    gl.glTexParameteri(t2, gl.GL_TEXTURE_MAG_FILTER, gl.GL_LINEAR)
+    gl.glTexParameteri(t2, gl.GL_TEXTURE_WRAP_S, gl.GL_REPEAT)
+    gl.glBindTexture(t2, 6)
+    gl.glTexParameteri(t2, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
+    out.append(state())
+    gl.glPopAttrib()
+    out.append((_shown(gl, gl.glGetIntegerv, gl.GL_TEXTURE_BINDING_2D), state()))
+    return out
+
+
+_ENV = [
+    ("GL_TEXTURE_ENV", "GL_TEXTURE_ENV_MODE"),
+    ("GL_TEXTURE_ENV", "GL_TEXTURE_ENV_COLOR"),
+    ("GL_TEXTURE_ENV", "GL_COMBINE_RGB"),
+    ("GL_TEXTURE_ENV", "GL_COMBINE_ALPHA"),
+    ("GL_TEXTURE_ENV", "GL_SOURCE1_RGB"),
+    ("GL_TEXTURE_ENV", "GL_OPERAND2_ALPHA"),
+    ("GL_TEXTURE_ENV", "GL_RGB_SCALE"),
+    ("GL_TEXTURE_FILTER_CONTROL", "GL_TEXTURE_LOD_BIAS"),
+]
+
+
+def texture_environment(gl):
+    """glTexEnv in every form, its errors and queries, and GL_TEXTURE_BIT."""
+
+    def state():
+        return [
+            (
+                pname,
+                _shown(gl, gl.glGetTexEnvfv, getattr(gl, target), getattr(gl, pname)),
+                _shown(gl, gl.glGetTexEnviv, getattr(gl, target), getattr(gl, pname)),
+            )
+            for target, pname in _ENV
+        ]
+
+    env, mode = gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE
+    out = [state()]
+    calls = [
+        (gl.glTexEnvi, env, mode, gl.GL_REPLACE),
+        (gl.glTexEnvf, env, mode, 7681.6),
+        (gl.glTexEnvi, env, mode, gl.GL_COMBINE),
+        (gl.glTexEnvi, env, mode, gl.GL_LINEAR),
+        (gl.glTexEnvfv, env, gl.GL_TEXTURE_ENV_COLOR, (2.0, -1.0, 0.5, 0.3)),
+        (gl.glTexEnviv, env, gl.GL_TEXTURE_ENV_COLOR, (2**30, -5, 2**31 - 1, 0)),
+        (gl.glTexEnvi, env, gl.GL_COMBINE_RGB, gl.GL_DOT3_RGB),
+        (gl.glTexEnvi, env, gl.GL_COMBINE_ALPHA, gl.GL_DOT3_RGB),
+        (gl.glTexEnvi, env, gl.GL_SOURCE1_RGB, gl.GL_CONSTANT),
+        (gl.glTexEnvi, env, gl.GL_OPERAND2_ALPHA, gl.GL_SRC_COLOR),
+        (gl.glTexEnvf, env, gl.GL_RGB_SCALE, 2.0),
+        (gl.glTexEnvf, env, gl.GL_RGB_SCALE, 2.5),
+        (gl.glTexEnvf, gl.GL_TEXTURE_FILTER_CONTROL, gl.GL_TEXTURE_LOD_BIAS, 1.25),
+        (gl.glTexEnvi, env, gl.GL_TEXTURE_LOD_BIAS, 1),
+        (gl.glTexEnvi, gl.GL_TEXTURE_2D, mode, gl.GL_ADD),
+    ]
+    out += _each_attempt(gl, calls, state)
+    gl.glPushAttrib(gl.GL_TEXTURE_BIT)
+    gl.glTexEnvi(env, mode, gl.GL_DECAL)
+    gl.glTexEnvi(env, gl.GL_COMBINE_RGB, gl.GL_ADD)
+    gl.glPopAttrib()
+    out.append(state())
+    return out
+
+
+def texgen(gl):
+    """glTexGen in every form, its errors, the eye plane taken through the inverse
+    modelview, the queries in every type, and GL_TEXTURE_BIT."""
+    coords = ("GL_S", "GL_T", "GL_R", "GL_Q")
+    pnames = ("GL_TEXTURE_GEN_MODE", "GL_OBJECT_PLANE", "GL_EYE_PLANE")
+
+    def state():
+        return [
+            (
+                c,
+                p,
+                _shown(gl, gl.glGetTexGenfv, getattr(gl, c), getattr(gl, p)),
+                _shown(gl, gl.glGetTexGeniv, getattr(gl, c), getattr(gl, p)),
+                _shown(gl, gl.glGetTexGendv, getattr(gl, c), getattr(gl, p)),
+            )
+            for c in coords
+            for p in pnames
+        ]
+
+    out = [state()]
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glTranslatef(1.0, 2.0, 3.0)
+    gl.glRotatef(30.0, 0.0, 1.0, 0.0)
+    calls = [
+        (gl.glTexGeni, gl.GL_S, gl.GL_TEXTURE_GEN_MODE, gl.GL_OBJECT_LINEAR),
+        (gl.glTexGenf, gl.GL_T, gl.GL_TEXTURE_GEN_MODE, 9217.6),
+        (gl.glTexGeni, gl.GL_Q, gl.GL_TEXTURE_GEN_MODE, gl.GL_SPHERE_MAP),
+        (gl.glTexGeni, gl.GL_R, gl.GL_TEXTURE_GEN_MODE, gl.GL_SPHERE_MAP),
+        (gl.glTexGeni, gl.GL_R, gl.GL_TEXTURE_GEN_MODE, gl.GL_REFLECTION_MAP),
+        (gl.glTexGeni, gl.GL_S, gl.GL_TEXTURE_GEN_MODE, gl.GL_NORMAL_MAP),
+        (gl.glTexGenf, gl.GL_S, gl.GL_OBJECT_PLANE, 3.0),
+        (gl.glTexGenfv, gl.GL_T, gl.GL_EYE_PLANE, (1.0, 2.0, 3.0, 4.0)),
+        (gl.glTexGendv, gl.GL_Q, gl.GL_OBJECT_PLANE, (0.5, 0.25, 0.0, 1.0)),
+        (gl.glTexGeniv, gl.GL_R, gl.GL_EYE_PLANE, (1, 0, 2, 0)),
+        (gl.glTexGeni, gl.GL_TEXTURE_2D, gl.GL_TEXTURE_GEN_MODE, gl.GL_OBJECT_LINEAR),
+        (gl.glTexGeni, gl.GL_S, gl.GL_TEXTURE_ENV_MODE, gl.GL_OBJECT_LINEAR),
+    ]
+    out += _each_attempt(gl, calls, state)
+    gl.glEnable(gl.GL_TEXTURE_GEN_S)
+    gl.glPushAttrib(gl.GL_TEXTURE_BIT)
+    gl.glDisable(gl.GL_TEXTURE_GEN_S)
+    gl.glTexGeni(gl.GL_S, gl.GL_TEXTURE_GEN_MODE, gl.GL_EYE_LINEAR)
+    gl.glPopAttrib()
+    out.append((bool(gl.glIsEnabled(gl.GL_TEXTURE_GEN_S)), state()))
+    return out
+
+
+def _image(seed, height, width, components):
+    return np.random.default_rng(seed).integers(0, 256, (height, width, components), np.uint8)
+
+
+def teximage_errors(gl):
+    """glTexImage, glTexSubImage and glCopyTexImage's errors, in Mesa's order, and what
+    proxies and the level queries then say."""
+    t2, rgba, ubyte = gl.GL_TEXTURE_2D, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE
+    data = _image(1, 4, 4, 4)
+    proxy = gl.GL_PROXY_TEXTURE_2D
+
+    def levels(target, level):
+        return [
+            _shown(gl, gl.glGetTexLevelParameteriv, target, level, getattr(gl, p))
+            for p in (
+                "GL_TEXTURE_WIDTH",
+                "GL_TEXTURE_HEIGHT",
+                "GL_TEXTURE_INTERNAL_FORMAT",
+                "GL_TEXTURE_BORDER",
+                "GL_TEXTURE_RED_SIZE",
+                "GL_TEXTURE_ALPHA_SIZE",
+                "GL_TEXTURE_LUMINANCE_SIZE",
+            )
+        ]
+
+    calls = [
+        (gl.glTexImage2D, t2, 0, rgba, 4, 4, 0, rgba, ubyte, data),
+        (gl.glTexImage2D, gl.GL_TEXTURE_1D, 0, rgba, 4, 4, 0, rgba, ubyte, data),
+        (gl.glTexImage2D, t2, -1, rgba, 4, 4, 0, rgba, ubyte, data),
+        (gl.glTexImage2D, t2, 15, rgba, 4, 4, 0, rgba, ubyte, data),
+        (gl.glTexImage2D, t2, 14, rgba, 1, 1, 0, rgba, ubyte, data),
+        (gl.glTexImage2D, t2, 14, rgba, 2, 1, 0, rgba, ubyte, data),
+        (gl.glTexImage2D, t2, 0, rgba, 4, 4, 2, rgba, ubyte, data),
+        (gl.glTexImage2D, t2, 0, rgba, 1, 4, 1, rgba, ubyte, data),
+        (gl.glTexImage2D, t2, 0, rgba, -1, 4, 0, rgba, ubyte, data),
+        (gl.glTexImage2D, t2, 0, 0x1234, 4, 4, 0, rgba, ubyte, data),
+        (gl.glTexImage2D, t2, 0, 5, 4, 4, 0, rgba, ubyte, data),
+        (gl.glTexImage2D, t2, 0, rgba, 4, 4, 0, 0x1234, ubyte, data),
+        (gl.glTexImage2D, t2, 0, 0x1234, 4, 4, 0, 0x1234, ubyte, data),
+        (gl.glTexImage2D, t2, -1, 0x1234, 4, 4, 0, rgba, ubyte, data),
+        (gl.glTexImage2D, t2, 0, rgba, -1, 4, 3, rgba, ubyte, data),
+        (gl.glTexImage2D, t2, 0, rgba, 16385, 1, 0, rgba, ubyte, None),
+        (gl.glTexImage2D, t2, 1, rgba, 8193, 1, 0, rgba, ubyte, None),
+        (gl.glTexImage2D, t2, 0, rgba, 4, 4, 0, rgba, gl.GL_UNSIGNED_SHORT_5_6_5, data),
+        (gl.glTexImage2D, t2, 0, rgba, 3, 5, 0, rgba, ubyte, data),
+        (gl.glTexImage2D, proxy, 0, rgba, 16385, 1, 0, rgba, ubyte, None),
+        (gl.glTexImage2D, proxy, 0, gl.GL_RGB5, 16384, 16, 0, rgba, ubyte, None),
+        (gl.glTexImage2D, proxy, 0, rgba, 4, 4, 2, rgba, ubyte, None),
+        (gl.glTexImage2D, t2, 0, rgba, 6, 6, 1, rgba, ubyte, _image(2, 6, 6, 4)),
+        (gl.glTexImage1D, gl.GL_TEXTURE_1D, 0, rgba, 4, 0, rgba, ubyte, data),
+        (gl.glTexSubImage2D, t2, 0, 3, 3, 4, 4, rgba, ubyte, data),
+        (gl.glTexSubImage2D, t2, 0, -2, 0, 2, 2, rgba, ubyte, data),
+        (gl.glTexSubImage2D, t2, 2, 0, 0, 1, 1, rgba, ubyte, data),
+        (gl.glCopyTexImage2D, t2, 0, gl.GL_RGB, 0, 0, 8, 8, 0),
+        (gl.glCopyTexSubImage2D, t2, 0, 1, 1, 0, 0, 4, 4),
+        (gl.glCopyTexImage2D, t2, 0, 5, 0, 0, 8, 8, 0),
+        (gl.glCopyTexImage2D, t2, 0, gl.GL_RGB, 0, 0, 8, 8, 2),
+        (gl.glGetTexLevelParameteriv, t2, 15, gl.GL_TEXTURE_WIDTH),
+        (gl.glGetTexLevelParameteriv, t2, 0, gl.GL_TEXTURE_MIN_FILTER),
+    ]
+    return [
+        (function.__name__, _attempt(gl, function, *args)[0], _attempt(gl, gl.glGetError)[1])
+        + (tuple(levels(proxy, 0)) + tuple(levels(t2, 0)) + tuple(levels(t2, 3)),)
+        for function, *args in calls
+    ]
+
+
+def teximage_contents(gl):
+    """What glGetTexImage reads back after glTexImage, glTexSubImage from floats,
+    glCopyTexImage of a rectangle partly outside the window and glCopyTexSubImage."""
+    t2 = gl.GL_TEXTURE_2D
+    gl.glBindTexture(t2, 7)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    gl.glTexImage2D(t2, 0, gl.GL_RGB, 3, 5, 0, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, _image(3, 5, 3, 3))
+    out = [
+        _shown(gl, gl.glGetTexImage, t2, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE),
+        _shown(gl, gl.glGetTexImage, t2, 0, gl.GL_LUMINANCE, gl.GL_FLOAT),
+    ]
+    half = np.full((2, 2, 4), 0.5, np.float32)
+    gl.glTexSubImage2D(t2, 0, 1, 1, 2, 2, gl.GL_RGBA, gl.GL_FLOAT, half)
+    out.append(_shown(gl, gl.glGetTexImage, t2, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE))
+    gl.glClearColor(0.2, 0.4, 0.6, 0.8)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glCopyTexImage2D(t2, 1, gl.GL_LUMINANCE_ALPHA, 14, 14, 4, 4, 0)
+    out.append(_shown(gl, gl.glGetTexImage, t2, 1, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE))
+    gl.glCopyTexSubImage2D(t2, 0, 0, 0, 0, 0, 2, 2)
+    out.append(_shown(gl, gl.glGetTexImage, t2, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE))
+    out.append(_shown(gl, gl.glGetTexLevelParameterfv, t2, 0, gl.GL_TEXTURE_WIDTH))
+    return out
