@@ -127,11 +127,17 @@ def _border_color(color: tuple, base: int) -> tuple:
 
 
 def _packed_levels(texture: TextureObject) -> tuple[np.ndarray, np.ndarray]:
-    """The complete texture's levels from its base level on, as RGBA8 words."""
+    """The complete texture's levels from its base level on, as RGBA8 words. A storage of
+    more than 8 bits a channel (llvmpipe samples it in float, from its own values) is
+    taken to 8 bits first: not yet exact for those."""
     images: list = [None] * len(texture.levels)
     for level in range(texture.base_level, texture.base_level + texture.level_count()):
         image = texture.levels[level]
-        images[level] = image.rgba8().view(np.uint8).reshape(image.height, image.width, 4)
+        if image.storage.bits <= 8:
+            rgba = image.rgba8().view(np.uint8).reshape(image.height, image.width, 4)
+        else:
+            rgba = np.rint(image.rgba_float() * np.float32(255.0)).astype(np.uint8)
+        images[level] = rgba
     return pack_levels(images)
 
 
