@@ -27,13 +27,15 @@ The model (MESA_NOTES_TIER2 sections 1-4, and what the tests measured):
 from __future__ import annotations
 
 import math
+from collections import namedtuple
+from typing import Any
 
 import numba as nb
 import numpy as np
 
 from ..core import enums as E
 from ..fragment import stages
-from ..fragment.stages import CHANNEL_SHIFTS, PLANE_INVERSE_W, evaluate
+from ..fragment.stages import CHANNEL_SHIFTS, PLANE_INVERSE_W
 from ..jit import intrinsics
 from ..jit.intrinsics import bits32_of, float32_of, fma32
 from ..jit.kernel_cache import sources_stamp
@@ -174,17 +176,102 @@ def pack_levels(images: list[np.ndarray | None]) -> tuple[np.ndarray, np.ndarray
     return texels, levels
 
 
+# -- the state read once per row --------------------------------------------------------
+
+# The sampler's slots and the base level's size as a row reads them once, in locals: a
+# store to the output (float32, as the sampler array) could otherwise alias every slot,
+# and the compiled code would read them again after each.
+State = namedtuple(
+    "State",
+    "two_d wrap_s wrap_t mag_filter min_filter mip_filter border min_lod max_lod lod_bias "
+    "base last lod_mode apply_min_lod apply_max_lod float_path pot_s pot_t width height "
+    "border_read",
+)
+
+
+@nb.njit(cache=True, inline="always")
+def _power_of_two(n: np.int64) -> bool:
+    return n > 0 and (n & (n - 1)) == 0
+
+
+@nb.njit(cache=True, inline="always")
+def _uses_border(wrap: np.int64, linear_anywhere: bool) -> bool:
+    """lp_sampler_wrap_mode_uses_border_color."""
+    return wrap == WRAP_CLAMP_TO_BORDER or (wrap == WRAP_CLAMP and linear_anywhere)
+
+
+@nb.njit(error_model="numpy")
+def read_state(sampler: np.ndarray, levels: np.ndarray) -> State:
+    """The sampler's slots, typed, and what follows from them and the base level."""
+    two_d = sampler[S_DIMS] == 2
+    wrap_s, wrap_t = np.int64(sampler[S_WRAP_S]), np.int64(sampler[S_WRAP_T])
+    mag, image = np.int64(sampler[S_MAG_FILTER]), np.int64(sampler[S_MIN_FILTER])
+    base = np.int64(sampler[S_BASE_LEVEL])
+    linear_anywhere = mag == FILTER_LINEAR or image == FILTER_LINEAR
+    border = (
+        sampler[S_BORDER],
+        sampler[S_BORDER + 1],
+        sampler[S_BORDER + 2],
+        sampler[S_BORDER + 3],
+    )
+    return State(
+        two_d,
+        wrap_s,
+        wrap_t,
+        mag,
+        image,
+        np.int64(sampler[S_MIP_FILTER]),
+        border,
+        sampler[S_MIN_LOD],
+        sampler[S_MAX_LOD],
+        sampler[S_LOD_BIAS],
+        base,
+        np.int64(sampler[S_LAST_LEVEL]),
+        np.int64(sampler[S_LOD_MODE]),
+        sampler[S_APPLY_MIN_LOD] != 0,
+        sampler[S_APPLY_MAX_LOD] != 0,
+        sampler[S_FLOAT_PATH] != 0,
+        # The repeat wrap's power-of-two form follows the base image's size (gallium's
+        # width0), whatever the level sampled.
+        _power_of_two(levels[base, 1]),
+        _power_of_two(levels[base, 2]),
+        np.float32(levels[base, 1]),
+        np.float32(levels[base, 2]),
+        _uses_border(wrap_s, linear_anywhere) or (two_d and _uses_border(wrap_t, linear_anywhere)),
+    )
+
+
+@nb.njit(cache=True, inline="always")
+def read_planes(planes: np.ndarray, t: int, first: int) -> tuple:
+    """The terms (a0, dadx, dady) of primitive t's 1/w, s, t and q planes."""
+    at = (PLANE_INVERSE_W, first, first + 1, first + 3)
+    return (
+        (planes[t, at[0], 0], planes[t, at[0], 1], planes[t, at[0], 2]),
+        (planes[t, at[1], 0], planes[t, at[1], 1], planes[t, at[1], 2]),
+        (planes[t, at[2], 0], planes[t, at[2], 1], planes[t, at[2], 2]),
+        (planes[t, at[3], 0], planes[t, at[3], 1], planes[t, at[3], 2]),
+    )
+
+
 # -- coordinates and LOD ------------------------------------------------------------------
 
 
-@nb.njit
-def coordinates(planes: np.ndarray, t: int, first: int, fx: np.float32, fy: np.float32) -> tuple:
-    """(s / q, t / q) at a pixel center: each perspective-correct (the plane times 1 / (1/w)),
-    then projected as the fixed-function shader does, by the reciprocal of q."""
-    w = np.float32(1.0) / evaluate(planes, t, PLANE_INVERSE_W, fx, fy)
-    s = evaluate(planes, t, first, fx, fy) * w
-    tc = evaluate(planes, t, first + 1, fx, fy) * w
-    q = evaluate(planes, t, first + 3, fx, fy) * w
+@nb.njit(cache=True, inline="always")
+def _plane_at(terms: tuple, fx: np.float32, fy: np.float32) -> np.float32:
+    """A plane at a pixel center as stages.evaluate computes it: fma(dady, y, fma(dadx,
+    x, a0))."""
+    return fma32(terms[2], fy, fma32(terms[1], fx, terms[0]))
+
+
+@nb.njit(cache=True, inline="always")
+def coordinates(terms: tuple, fx: np.float32, fy: np.float32) -> tuple:
+    """(s / q, t / q) at a pixel center (``terms``: ``read_planes``): each perspective-
+    correct (the plane times 1 / (1/w)), then projected as the fixed-function shader does,
+    by the reciprocal of q."""
+    w = np.float32(1.0) / _plane_at(terms[0], fx, fy)
+    s = _plane_at(terms[1], fx, fy) * w
+    tc = _plane_at(terms[2], fx, fy) * w
+    q = _plane_at(terms[3], fx, fy) * w
     rq = np.float32(1.0) / q
     return s * rq, tc * rq
 
@@ -202,27 +289,21 @@ def fast_log2(x: np.float32) -> np.float32:
     return np.float32(mantissa - np.float32(1.0)) + np.float32(_exponent(x, 0))
 
 
-@nb.njit
-def quad_lod(s0, t0, s1, t1, s2, t2, levels, sampler) -> tuple:
+@nb.njit(cache=True, inline="always")
+def quad_lod(s0, t0, s1, t1, s2, t2, st: State) -> tuple:
     """The quad's (level0, level1, fraction, minified) from its reference pixel's
     coordinates (s0, t0), its right neighbour's and its lower neighbour's."""
-    base = np.int64(sampler[S_BASE_LEVEL])
-    last = np.int64(sampler[S_LAST_LEVEL])
-    mode = np.int64(sampler[S_LOD_MODE])
-    mip = np.int64(sampler[S_MIP_FILTER])
+    base, last, mode, mip = st.base, st.last, st.lod_mode, st.mip_filter
     if mode == LOD_NONE:
         return base, base, np.float32(0.0), True
-    two_d = sampler[S_DIMS] == 2
-    width = np.float32(levels[base, 1])
-    height = np.float32(levels[base, 2])
-    if two_d:  # rho squared, without the max-abs approximation
-        dsx, dsy = (s1 - s0) * width, (s2 - s0) * width
-        dtx, dty = (t1 - t0) * height, (t2 - t0) * height
+    if st.two_d:  # rho squared, without the max-abs approximation
+        dsx, dsy = (s1 - s0) * st.width, (s2 - s0) * st.width
+        dtx, dty = (t1 - t0) * st.height, (t2 - t0) * st.height
         rho = max(dsx * dsx + dtx * dtx, dsy * dsy + dty * dty)
     else:
-        rho = max(abs(s1 - s0), abs(s2 - s0)) * width
+        rho = max(abs(s1 - s0), abs(s2 - s0)) * st.width
     if mode == LOD_FAST:
-        if two_d:  # round(log2 sqrt(x)) = (exponent(x) + 1) >> 1
+        if st.two_d:  # round(log2 sqrt(x)) = (exponent(x) + 1) >> 1
             ipart = np.int64(_exponent(rho, 1) >> 1)
         else:  # round(log2 x) = exponent(x sqrt 2)
             ipart = np.int64(_exponent(rho * np.float32(math.sqrt(2.0)), 0))
@@ -230,16 +311,16 @@ def quad_lod(s0, t0, s1, t1, s2, t2, levels, sampler) -> tuple:
         level = base if mip == MIP_NONE else min(max(ipart + base, base), last)
         return level, level, np.float32(0.0), minified
     if mode == LOD_FIXED:
-        lod = sampler[S_MIN_LOD]
+        lod = st.min_lod
     else:
-        if not two_d:
+        if not st.two_d:
             rho = rho * rho
         lod = fast_log2(rho) * np.float32(0.5)
-        lod = lod + sampler[S_LOD_BIAS]
-        if sampler[S_APPLY_MAX_LOD] != 0:
-            lod = min(lod, sampler[S_MAX_LOD])
-        if sampler[S_APPLY_MIN_LOD] != 0:
-            lod = max(lod, sampler[S_MIN_LOD])
+        lod = lod + st.lod_bias
+        if st.apply_max_lod:
+            lod = min(lod, st.max_lod)
+        if st.apply_min_lod:
+            lod = max(lod, st.min_lod)
     if lod != lod:  # NaN: llvmpipe's integer level is INT_MIN, clamped to the base
         return base, base, np.float32(0.0), False
     minified = lod > np.float32(0.0)
@@ -280,6 +361,15 @@ def _inside(i: np.int64, n: np.int64) -> np.int64:
 
 
 @nb.njit(cache=True, inline="always")
+def _fetch(texels, offset, width, height, x0, x1, y0, y1) -> tuple:
+    """The words of texels (x0, y0), (x1, y0), (x0, y1), (x1, y1) of the level at
+    ``offset``, each index clamped into the image."""
+    x0, x1 = _inside(x0, width), _inside(x1, width)
+    row0, row1 = offset + _inside(y0, height) * width, offset + _inside(y1, height) * width
+    return texels[row0 + x0], texels[row0 + x1], texels[row1 + x0], texels[row1 + x1]
+
+
+@nb.njit(cache=True, inline="always")
 def _aos_nearest(s: np.float32, n: np.int64, pot: bool, wrap: np.int64) -> np.int64:
     """The texel index along one axis, NEAREST, REPEAT or CLAMP_TO_EDGE."""
     if wrap == WRAP_REPEAT and not pot:
@@ -310,7 +400,10 @@ def _aos_linear(s: np.float32, n: np.int64, pot: bool, wrap: np.int64) -> tuple:
 
 @nb.njit(cache=True, inline="always")
 def _channel(word: np.uint32, c: int) -> np.int64:
-    return np.int64((word >> np.uint32(CHANNEL_SHIFTS[c])) & np.uint32(0xFF))
+    """Channel c (0 R .. 3 A) of a texel word; c may vary (the shifts step evenly)."""
+    step = CHANNEL_SHIFTS[1] - CHANNEL_SHIFTS[0]
+    shift = np.uint32(CHANNEL_SHIFTS[0] + step * c)
+    return np.int64((word >> shift) & np.uint32(0xFF))
 
 
 @nb.njit(cache=True, inline="always")
@@ -320,46 +413,31 @@ def _lerp8(weight: np.int64, a: np.int64, b: np.int64) -> np.int64:
 
 
 @nb.njit(cache=True, inline="always")
-def _aos_bilinear(w00, w01, w10, w11, ws, wt, two_d, c) -> np.int64:
+def _aos_taps(texels, levels, level, s, t, linear, st: State) -> tuple:
+    """The texel words a level's filter reads, (row 0: left, right; row 1: left, right),
+    and the weights along s and t in 1/256. NEAREST reads one texel four times with
+    weights 0, which the lerps return unchanged."""
+    offset, width, height = levels[level, 0], levels[level, 1], levels[level, 2]
+    zero = np.int64(0)
+    if linear:
+        i0, i1, ws = _aos_linear(s, width, st.pot_s, st.wrap_s)
+        j0, j1, wt = _aos_linear(t, height, st.pot_t, st.wrap_t) if st.two_d else (zero, zero, zero)
+    else:
+        i0 = i1 = _aos_nearest(s, width, st.pot_s, st.wrap_s)
+        j0 = j1 = _aos_nearest(t, height, st.pot_t, st.wrap_t) if st.two_d else zero
+        ws = wt = zero
+    # (the wraps keep indices inside; _fetch clamps them again so that no input reads outside)
+    return _fetch(texels, offset, width, height, i0, i1, j0, j1), ws, wt
+
+
+@nb.njit(cache=True, inline="always")
+def _aos_filtered(taps: tuple, two_d: bool, c: int) -> np.int64:
     """Channel c filtered along s in the first row, then (2D) along t with the second's."""
-    top = _lerp8(ws, _channel(w00, c), _channel(w01, c))
+    words, ws, wt = taps
+    top = _lerp8(ws, _channel(words[0], c), _channel(words[1], c))
     if not two_d:
         return top
-    return _lerp8(wt, top, _lerp8(ws, _channel(w10, c), _channel(w11, c)))
-
-
-@nb.njit
-def _aos_level(texels, levels, level, s, t, linear, sampler, pot_s, pot_t) -> tuple:
-    """One level sampled on the AoS path: the four 8-bit channels."""
-    offset, width, height = levels[level, 0], levels[level, 1], levels[level, 2]
-    wrap_s, wrap_t = np.int64(sampler[S_WRAP_S]), np.int64(sampler[S_WRAP_T])
-    two_d = sampler[S_DIMS] == 2
-    if not linear:
-        i = _aos_nearest(s, width, pot_s, wrap_s)
-        j = _aos_nearest(t, height, pot_t, wrap_t) if two_d else np.int64(0)
-        word = texels[offset + _inside(j, height) * width + _inside(i, width)]
-        return _channel(word, 0), _channel(word, 1), _channel(word, 2), _channel(word, 3)
-    i0, i1, ws = _aos_linear(s, width, pot_s, wrap_s)
-    j0, j1, wt = np.int64(0), np.int64(0), np.int64(0)
-    if two_d:
-        j0, j1, wt = _aos_linear(t, height, pot_t, wrap_t)
-    # (the wraps keep indices inside; clamped again so that no input reads outside)
-    i0, i1, j0, j1 = (
-        _inside(i0, width),
-        _inside(i1, width),
-        _inside(j0, height),
-        _inside(j1, height),
-    )
-    w00 = texels[offset + j0 * width + i0]
-    w01 = texels[offset + j0 * width + i1]
-    w10 = texels[offset + j1 * width + i0]
-    w11 = texels[offset + j1 * width + i1]
-    return (
-        _aos_bilinear(w00, w01, w10, w11, ws, wt, two_d, 0),
-        _aos_bilinear(w00, w01, w10, w11, ws, wt, two_d, 1),
-        _aos_bilinear(w00, w01, w10, w11, ws, wt, two_d, 2),
-        _aos_bilinear(w00, w01, w10, w11, ws, wt, two_d, 3),
-    )
+    return _lerp8(wt, top, _lerp8(ws, _channel(words[2], c), _channel(words[3], c)))
 
 
 # -- the SoA path: float32 ----------------------------------------------------------------
@@ -425,16 +503,6 @@ def _soa_linear(s: np.float32, n: np.int64, pot: bool, wrap: np.int64, nearest: 
     return i0, i1, weight
 
 
-@nb.njit
-def _soa_texel(texels, offset, width, height, i, j, border, sampler, c) -> np.float32:
-    """Channel c of texel (i, j), or of the border color where the wrap mode can read it
-    and (i, j) is outside the image."""
-    outside = (i < 0) | (i >= width) | (j < 0) | (j >= height)
-    word = texels[offset + _inside(j, height) * width + _inside(i, width)]
-    value = np.float32(_channel(word, c)) * _INV_255
-    return sampler[S_BORDER + c] if outside and border else value
-
-
 @nb.njit(cache=True, inline="always")
 def _lerp(weight: np.float32, a: np.float32, b: np.float32) -> np.float32:
     """lp_build_lerp in float: fmuladd(w, b - a, a), one rounding."""
@@ -442,151 +510,188 @@ def _lerp(weight: np.float32, a: np.float32, b: np.float32) -> np.float32:
 
 
 @nb.njit(cache=True, inline="always")
-def _uses_border(wrap: np.int64, linear_anywhere: bool) -> bool:
-    """lp_sampler_wrap_mode_uses_border_color."""
-    return wrap == WRAP_CLAMP_TO_BORDER or (wrap == WRAP_CLAMP and linear_anywhere)
-
-
-@nb.njit
-def _soa_level(texels, levels, level, s, t, filters, sampler, pot_s, pot_t, out, i) -> None:
-    """One level sampled on the SoA path into out[0:4, i]; ``filters`` FILTER_NEAREST,
-    FILTER_LINEAR, or FAKE_NEAREST (NEAREST through the linear code's weights)."""
+def _soa_taps(texels, levels, level, s, t, filters, st: State) -> tuple:
+    """The texels a level's filter reads, each its word and whether it lies outside the
+    image, and the float weights along s and t; ``filters`` FILTER_NEAREST (one texel
+    four times, weights 0), FILTER_LINEAR, or FAKE_NEAREST (NEAREST through the linear
+    code's weights)."""
     offset, width, height = levels[level, 0], levels[level, 1], levels[level, 2]
-    wrap_s, wrap_t = np.int64(sampler[S_WRAP_S]), np.int64(sampler[S_WRAP_T])
-    two_d = sampler[S_DIMS] == 2
-    linear_anywhere = sampler[S_MIN_FILTER] == FILTER_LINEAR or sampler[S_MAG_FILTER] == (
-        FILTER_LINEAR
-    )
-    border = _uses_border(wrap_s, linear_anywhere) or (
-        two_d and _uses_border(wrap_t, linear_anywhere)
-    )
+    zero, none = np.float32(0.0), np.int64(0)
     if filters == FILTER_NEAREST:
-        x = _soa_nearest(s, width, pot_s, wrap_s)
-        y = _soa_nearest(t, height, pot_t, wrap_t) if two_d else np.int64(0)
-        for c in range(4):
-            out[c, i] = _soa_texel(texels, offset, width, height, x, y, border, sampler, c)
-        return
-    fake = filters == FAKE_NEAREST
-    x0, x1, ws = _soa_linear(s, width, pot_s, wrap_s, fake)
-    y0, y1, wt = np.int64(0), np.int64(0), np.float32(0.0)
-    if two_d:
-        y0, y1, wt = _soa_linear(t, height, pot_t, wrap_t, fake)
-    for c in range(4):
-        top = _lerp(
-            ws,
-            _soa_texel(texels, offset, width, height, x0, y0, border, sampler, c),
-            _soa_texel(texels, offset, width, height, x1, y0, border, sampler, c),
+        x0 = x1 = _soa_nearest(s, width, st.pot_s, st.wrap_s)
+        y0 = y1 = _soa_nearest(t, height, st.pot_t, st.wrap_t) if st.two_d else none
+        ws = wt = zero
+    else:
+        fake = filters == FAKE_NEAREST
+        x0, x1, ws = _soa_linear(s, width, st.pot_s, st.wrap_s, fake)
+        y0, y1, wt = (
+            _soa_linear(t, height, st.pot_t, st.wrap_t, fake) if st.two_d else (none, none, zero)
         )
-        value = top
-        if two_d:
-            bottom = _lerp(
-                ws,
-                _soa_texel(texels, offset, width, height, x0, y1, border, sampler, c),
-                _soa_texel(texels, offset, width, height, x1, y1, border, sampler, c),
-            )
-            value = _lerp(wt, top, bottom)
-        out[c, i] = value
+    out_x0, out_x1 = (x0 < 0) | (x0 >= width), (x1 < 0) | (x1 >= width)
+    out_y0, out_y1 = (y0 < 0) | (y0 >= height), (y1 < 0) | (y1 >= height)
+    words = _fetch(texels, offset, width, height, x0, x1, y0, y1)
+    outside = (out_x0 | out_y0, out_x1 | out_y0, out_x0 | out_y1, out_x1 | out_y1)
+    return words, outside, ws, wt
+
+
+@nb.njit(cache=True, inline="always")
+def _soa_value(word: np.uint32, outside: bool, st: State, c: int) -> np.float32:
+    """Channel c of a texel in [0, 1], or the border color's where the wrap mode can read
+    it and the texel is outside the image."""
+    value = np.float32(_channel(word, c)) * _INV_255
+    border = st.border[0]
+    border = st.border[1] if c == 1 else border
+    border = st.border[2] if c == 2 else border
+    border = st.border[3] if c == 3 else border
+    return border if outside and st.border_read else value
+
+
+@nb.njit(cache=True, inline="always")
+def _soa_filtered(taps: tuple, st: State, c: int) -> np.float32:
+    """Channel c filtered along s in the first row, then (2D) along t with the second's."""
+    words, outside, ws, wt = taps
+    top = _lerp(
+        ws, _soa_value(words[0], outside[0], st, c), _soa_value(words[1], outside[1], st, c)
+    )
+    if not st.two_d:
+        return top
+    bottom = _lerp(
+        ws, _soa_value(words[2], outside[2], st, c), _soa_value(words[3], outside[3], st, c)
+    )
+    return _lerp(wt, top, bottom)
 
 
 # -- sampling a fragment, and a row -------------------------------------------------------
 
 
 @nb.njit(cache=True, inline="always")
-def _power_of_two(n: np.int64) -> bool:
-    return n > 0 and (n & (n - 1)) == 0
-
-
-@nb.njit
-def sample(texels, levels, sampler, s, t, lod, out, i) -> None:
-    """The filtered texel at (s, t) into out[0:4, i] as float32 in [0, 1], with its quad's
-    ``lod`` (``quad_lod``, and whether its vector ``mixes_filters``): the minification
-    filter across its levels where minified, else the magnification filter on the base
-    level."""
-    level0, level1, fraction, minified, mixed = lod
-    base = np.int64(sampler[S_BASE_LEVEL])
-    # The repeat wrap's power-of-two form follows the base image's size (gallium's width0).
-    pot_s = _power_of_two(levels[base, 1])
-    pot_t = _power_of_two(levels[base, 2])
-    same = sampler[S_MIN_FILTER] == sampler[S_MAG_FILTER]
-    use_min = minified or same
-    linear = (sampler[S_MIN_FILTER] if use_min else sampler[S_MAG_FILTER]) == FILTER_LINEAR
-    # Mixed, every fragment takes the minification's mipmap filter (a magnified quad's
-    # levels are the base level anyway, its fraction 0).
-    mip_linear = (use_min or mixed) and sampler[S_MIP_FILTER] == MIP_LINEAR
+def _filters(st: State, lod: tuple) -> tuple:
+    """From a quad's ``lod`` (``quad_lod``, and whether its vector ``mixes_filters``):
+    the levels to sample, whether linearly, and how many levels (2 to blend). The
+    minification filter where minified, else the magnification filter on the base level;
+    mixed, every fragment takes the minification's mipmap filter (a magnified quad's
+    levels are the base level anyway, its fraction 0)."""
+    level0, level1, _, minified, mixed = lod
+    use_min = minified or st.min_filter == st.mag_filter
+    linear = (st.min_filter if use_min else st.mag_filter) == FILTER_LINEAR
+    mip_linear = (use_min or mixed) and st.mip_filter == MIP_LINEAR
     if not (use_min or mixed):
-        level0 = level1 = base
-    if sampler[S_FLOAT_PATH] != 0:
-        filters = FILTER_LINEAR if linear else (FAKE_NEAREST if mixed else FILTER_NEAREST)
-        _soa_level(texels, levels, level0, s, t, filters, sampler, pot_s, pot_t, out, i)
-        if mip_linear and fraction > np.float32(0.0):
-            c0 = (out[0, i], out[1, i], out[2, i], out[3, i])
-            _soa_level(texels, levels, level1, s, t, filters, sampler, pot_s, pot_t, out, i)
-            for c in range(4):
-                out[c, i] = _lerp(fraction, c0[c], out[c, i])
-        return
-    r, g, b, a = _aos_level(texels, levels, level0, s, t, linear, sampler, pot_s, pot_t)
-    weight = np.int64(fraction * np.float32(256.0))  # truncated to 1/256
-    if mip_linear and weight > 0:
-        r1, g1, b1, a1 = _aos_level(texels, levels, level1, s, t, linear, sampler, pot_s, pot_t)
-        r, g, b, a = (
-            _lerp8(weight, r, r1),
-            _lerp8(weight, g, g1),
-            _lerp8(weight, b, b1),
-            _lerp8(weight, a, a1),
-        )
-    out[0, i] = np.float32(r) * _INV_255
-    out[1, i] = np.float32(g) * _INV_255
-    out[2, i] = np.float32(b) * _INV_255
-    out[3, i] = np.float32(a) * _INV_255
-
-
-@nb.njit
-def _quad_lod_at(planes, t, first, left, f_top, f_below, levels, sampler) -> tuple:
-    """``quad_lod`` of the quad whose reference pixel is (left, row f_top)."""
-    fl, fr = np.float32(left), np.float32(left + 1)
-    s0, t0 = coordinates(planes, t, first, fl, f_top)
-    s1, t1 = coordinates(planes, t, first, fr, f_top)
-    s2, t2 = coordinates(planes, t, first, fl, f_below)
-    return quad_lod(s0, t0, s1, t1, s2, t2, levels, sampler)
+        level0 = level1 = st.base
+    return level0, level1, linear, mip_linear
 
 
 @nb.njit(cache=True, inline="always")
-def mixes_filters(sampler: np.ndarray, minified0: bool, minified1: bool) -> bool:
+def sample_aos(texels, levels, st: State, s, t, lod, out, i) -> None:
+    """The filtered texel at (s, t) on the AoS path into out[0:4, i], in [0, 1]: each
+    level filtered in 8 bits, the second blended in by the mipmap weight truncated to
+    1/256 (not read where that is 0)."""
+    level0, level1, linear, mip_linear = _filters(st, lod)
+    weight = np.int64(lod[2] * np.float32(256.0))
+    count = 2 if mip_linear and weight > 0 else 1
+    for k in range(count):  # (one copy of the filter's code for both levels)
+        taps = _aos_taps(texels, levels, level0 if k == 0 else level1, s, t, linear, st)
+        for c in range(4):
+            value = _aos_filtered(taps, st.two_d, c)
+            # the first level's 8-bit value kept in out meanwhile (exact in float32)
+            out[c, i] = value if k == 0 else _lerp8(weight, np.int64(out[c, i]), value)
+    for c in range(4):
+        out[c, i] = out[c, i] * _INV_255
+
+
+@nb.njit(cache=True, inline="always")
+def sample_soa(texels, levels, st: State, s, t, lod, out, i) -> None:
+    """The filtered texel at (s, t) on the SoA path into out[0:4, i], in [0, 1]: each
+    level filtered in float, the second blended in by the mipmap fraction."""
+    level0, level1, linear, mip_linear = _filters(st, lod)
+    filters = FILTER_LINEAR if linear else (FAKE_NEAREST if lod[4] else FILTER_NEAREST)
+    fraction = lod[2]
+    count = 2 if mip_linear and fraction > np.float32(0.0) else 1
+    for k in range(count):
+        taps = _soa_taps(texels, levels, level0 if k == 0 else level1, s, t, filters, st)
+        for c in range(4):
+            value = _soa_filtered(taps, st, c)
+            out[c, i] = value if k == 0 else _lerp(fraction, out[c, i], value)
+
+
+@nb.njit(cache=True, inline="always")
+def _quad_lod_at(terms, left, f_top, f_below, st: State) -> tuple:
+    """``quad_lod`` of the quad whose reference pixel is (left, row f_top)."""
+    if st.lod_mode == LOD_NONE:  # (no coordinates needed)
+        return st.base, st.base, np.float32(0.0), True
+    fl, fr = np.float32(left), np.float32(left + 1)
+    s0, t0 = coordinates(terms, fl, f_top)
+    s1, t1 = coordinates(terms, fr, f_top)
+    s2, t2 = coordinates(terms, fl, f_below)
+    return quad_lod(s0, t0, s1, t1, s2, t2, st)
+
+
+@nb.njit(cache=True, inline="always")
+def mixes_filters(st: State, minified0: bool, minified1: bool) -> bool:
     """Whether the two quads of an 8-wide vector (4 x 2 pixels) filter through the SoA
     path's combined code: different minification and magnification filters, and at least
     one quad filtering linearly (lp_build_sample_general's lp_build_sample_mipmap_both)."""
-    if sampler[S_FLOAT_PATH] == 0 or sampler[S_MIN_FILTER] == sampler[S_MAG_FILTER]:
+    if not st.float_path or st.min_filter == st.mag_filter:
         return False
-    min_linear = sampler[S_MIN_FILTER] == FILTER_LINEAR
+    min_linear = st.min_filter == FILTER_LINEAR
     return minified0 == min_linear or minified1 == min_linear
 
 
+@nb.njit(cache=True, inline="always")
+def block_lods(terms, x: int, y: int, st: State) -> tuple:
+    """The LODs (``sample``'s ``lod``) of the two quads of the 4 x 2 block holding pixel
+    (x, y): its first two columns' quad, then the last two's."""
+    left, top = x - (x & 3), y - (y & 1)
+    f_top, f_below = np.float32(top), np.float32(top + 1)
+    a = _quad_lod_at(terms, left, f_top, f_below, st)
+    b = _quad_lod_at(terms, left + 2, f_top, f_below, st)
+    mixed = mixes_filters(st, a[3], b[3])
+    return (a[0], a[1], a[2], a[3], mixed), (b[0], b[1], b[2], b[3], mixed)
+
+
+def _make_row(sample: Any, path: str) -> Any:
+    """A row's loop for one path's ``sample``, compiled once into Numba's cache with the
+    helpers above (which are not cached on their own): named after the sources they take
+    code from besides this file, which Numba does not check (jit.kernel_cache.sources_stamp),
+    so that a change there compiles it again."""
+
+    def row(terms, st, x_first, span, y, texels, levels, out) -> None:
+        fy = np.float32(y)
+        block = np.int64(-1)
+        unset = (st.base, st.base, np.float32(0.0), False, False)
+        lods = (unset, unset)  # (each block's first fragment computes them)
+        for i in range(span):
+            x = x_first + i
+            if x - (x & 3) != block:
+                block = x - (x & 3)
+                lods = block_lods(terms, x, y, st)
+            s, tc = coordinates(terms, np.float32(x), fy)
+            sample(texels, levels, st, s, tc, lods[1] if x & 2 else lods[0], out, i)
+
+    row.__qualname__ = f"row_{path}__{sources_stamp(stages, intrinsics)}"
+    return nb.njit(cache=True, error_model="numpy")(row)
+
+
+_ROW_AOS = _make_row(sample_aos, "aos")
+_ROW_SOA = _make_row(sample_soa, "soa")
+
+
+@nb.njit(cache=True)
 def texture_row(planes, t, first, x_first, span, y, texels, levels, sampler, out) -> None:
     """out[0:4, :span]: the filtered texels of row ``y``'s fragments at columns x_first ..
     x_first + span - 1 of primitive t, whose s, t, r, q are planes first .. first + 3.
     Each 2x2 quad's LOD comes from its own pixels, evaluated from the planes whether or
     not they are inside the primitive or the span; llvmpipe's 8-wide vectors pair the
     quads of each 4-column block."""
-    top = y - (y & 1)
-    fy, f_top, f_below = np.float32(y), np.float32(top), np.float32(top + 1)
-    block = np.int64(-1)
-    lod0 = lod1 = (np.int64(0), np.int64(0), np.float32(0.0), True, False)
-    for i in range(span):
-        x = x_first + i
-        left = x - (x & 3)
-        if left != block:
-            block = left
-            a = _quad_lod_at(planes, t, first, left, f_top, f_below, levels, sampler)
-            b = _quad_lod_at(planes, t, first, left + 2, f_top, f_below, levels, sampler)
-            mixed = mixes_filters(sampler, a[3], b[3])
-            lod0 = (a[0], a[1], a[2], a[3], mixed)
-            lod1 = (b[0], b[1], b[2], b[3], mixed)
-        s, tc = coordinates(planes, t, first, np.float32(x), fy)
-        sample(texels, levels, sampler, s, tc, lod1 if x & 2 else lod0, out, i)
+    st = read_state(sampler, levels)
+    terms = read_planes(planes, t, first)
+    if st.float_path:
+        _ROW_SOA(terms, st, x_first, span, y, texels, levels, out)
+    else:
+        _ROW_AOS(terms, st, x_first, span, y, texels, levels, out)
 
 
-# Compiled once into Numba's cache with the helpers above (which are not cached on their
-# own): named after the sources it takes code from besides this file, which Numba does not
-# check (jit.kernel_cache.sources_stamp), so that a change there compiles it again.
-texture_row.__qualname__ += "__" + sources_stamp(stages, intrinsics)
-texture_row = nb.njit(cache=True)(texture_row)
+@nb.njit(cache=True)
+def texel_at(planes, t, first, x, y, texels, levels, sampler, out, i) -> None:
+    """The filtered texel of the fragment at pixel (x, y) of primitive t into
+    out[0:4, i], alone (as ``texture_row`` gives it in its row)."""
+    texture_row(planes, t, first, x, 1, y, texels, levels, sampler, out[:, i : i + 1])
