@@ -318,3 +318,47 @@ def test_lod_paths():
     assert mode(min_lod=0.5) == S.LOD_GENERAL
     assert mode(max_lod=7.0) == S.LOD_GENERAL
     assert mode(min_lod=2.0, max_lod=2.0) == S.LOD_FIXED
+
+
+def _floor_setup(name: str, wrap: str = "repeat"):
+    """The floor scene's planes, spans, texels, levels and sampler, and its replay."""
+    from texture_replay import scene_sampler, setup
+
+    floor_scene = scene(LEVELS_16, params(wrap, name, E.GL_NEAREST), FLOOR)
+    return setup(floor_scene, 64, 64), scene_sampler(floor_scene), replay(floor_scene, 64, 64)
+
+
+@pytest.mark.parametrize(("name", "wrap"), [("lml", "repeat"), ("nml", "clamp")])
+def test_one_fragment_alone_is_sampled_as_in_its_row(name, wrap):
+    """texel_at gives each fragment what texture_row gives it among its row's (the quad
+    LOD and the 4 x 2 block's filter choice from the planes, whatever the span)."""
+    from glemu.fragment.kernels import row_span
+    from glemu.fragment.stages import PLANE_ATTRIBUTES
+
+    prims, (texels, levels, sampler), image = _floor_setup(name, wrap)
+    out = np.zeros((4, 1), np.float32)
+    checked = 0
+    for t in np.flatnonzero(prims.live):
+        for y in range(prims.bounds[t, 1], prims.bounds[t, 3] + 1, 3):
+            x_first, span = row_span(prims.edges, prims.bounds, t, y)
+            for x in range(x_first, x_first + span, 5):
+                S.texel_at(prims.planes, t, PLANE_ATTRIBUTES, x, y, texels, levels, sampler, out, 0)
+                ours = np.rint(np.clip(out[:, 0], 0, 1) * np.float32(255)).astype(np.uint8)
+                assert (ours == image[y, x]).all(), (x, y)
+                checked += 1
+    assert checked > 100
+
+
+def test_nan_and_huge_coordinates_read_inside_the_texels():
+    """Planes of NaN, infinity and 1e30 sample without reading outside the arrays (the
+    values are whatever they are) on both paths, every filter."""
+    from glemu.fragment.stages import PLANE_ATTRIBUTES
+
+    texels, levels = S.pack_levels([np.zeros((4, 4, 4), np.uint8), np.zeros((2, 2, 4), np.uint8)])
+    out = np.zeros((4, 8), np.float32)
+    for value in (np.nan, np.inf, -np.inf, 1e30, -1e30):
+        planes = np.full((1, PLANE_ATTRIBUTES + 4, 3), value, np.float32)
+        for wrap in WRAPS.values():
+            for name in MIN_FILTERS.values():
+                sampler = S.pack_sampler(2, wrap, wrap, name, E.GL_LINEAR, last_level=1)
+                S.texture_row(planes, 0, PLANE_ATTRIBUTES, 0, 8, 0, texels, levels, sampler, out)

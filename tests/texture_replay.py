@@ -81,8 +81,8 @@ _draw.__qualname__ += "__" + sources_stamp(sampling, stages, kernels, intrinsics
 _draw = nb.njit(cache=True)(_draw)
 
 
-def replay(scene: dict, width: int, height: int) -> np.ndarray:
-    """The scene as glemu's sampler draws it: RGBA (height, width, 4), top row first."""
+def setup(scene: dict, width: int, height: int):
+    """The scene's triangles set up by glemu's rasterizer (raster.triangles.SetUp)."""
     vertices = np.asarray(scene["triangles"], np.float64)
     clip = np.ascontiguousarray(vertices[:, :4], np.float32)
     scale = np.array([width / 2, -height / 2, 0.5], np.float32)
@@ -90,7 +90,7 @@ def replay(scene: dict, width: int, height: int) -> np.ndarray:
     window = window_positions(clip, scale, translate)
     n = len(vertices) // 3
     triangles = np.array([[3 * k, 3 * k + 1, 3 * k + 2, 3 * k + 2] for k in range(n)], np.int64)
-    prims = setup_triangles(
+    return setup_triangles(
         window,
         vertices[:, 4:8],
         triangles,
@@ -99,6 +99,11 @@ def replay(scene: dict, width: int, height: int) -> np.ndarray:
         shading=SHADE_INTERPOLATED,
         clip_rect=(0, 0, width - 1, height - 1),
     )
+
+
+def replay(scene: dict, width: int, height: int) -> np.ndarray:
+    """The scene as glemu's sampler draws it: RGBA (height, width, 4), top row first."""
+    prims = setup(scene, width, height)
     texels, levels, sampler = scene_sampler(scene)
     image = np.zeros((height, width, 4), np.uint8)
     _draw(prims.planes, prims.edges, prims.bounds, prims.live, texels, levels, sampler, image)

@@ -694,4 +694,8 @@ def texture_row(planes, t, first, x_first, span, y, texels, levels, sampler, out
 def texel_at(planes, t, first, x, y, texels, levels, sampler, out, i) -> None:
     """The filtered texel of the fragment at pixel (x, y) of primitive t into
     out[0:4, i], alone (as ``texture_row`` gives it in its row)."""
-    texture_row(planes, t, first, x, 1, y, texels, levels, sampler, out[:, i : i + 1])
+    # (through a contiguous array of its own: a view of out would compile texture_row
+    # again for another layout)
+    one = np.empty((4, 1), np.float32)
+    texture_row(planes, t, first, x, 1, y, texels, levels, sampler, one)
+    out[:, i] = one[:, 0]
