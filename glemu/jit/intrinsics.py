@@ -1,7 +1,7 @@
 """LLVM operations that Numba does not offer, for the kernels: fused multiply-add in float32
 (llvmpipe evaluates its planes so) and float64 (series in few roundings), and the bits of a
-float64 or a float32. Each is one instruction where the CPU has it (LLVM's fma intrinsic falls back to
-libm's fma otherwise), inlined, and vectorizes where a libm call would not."""
+float64 or a float32. Each is one instruction where the CPU has it (LLVM's fma intrinsic
+falls back to libm's fma otherwise), inlined, and vectorizes where a libm call would not."""
 
 from __future__ import annotations
 
