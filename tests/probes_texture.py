@@ -3,7 +3,8 @@
 A scene is a dict: ``levels``, a list of (level, width, height, RGBA bytes) given with
 glTexImage1D/2D; ``dims`` 1 or 2; ``params``, glTexParameter (pname, value) pairs (a value
 of four numbers is a glTexParameterfv); ``env_bias``, the environment's GL_TEXTURE_LOD_BIAS;
-``triangles``, vertices of (clip x, y, z, w, s, t, r, q), three a triangle. The matrices are
+``triangles``, vertices of (clip x, y, z, w, s, t, r, q), three a triangle; optionally
+``internal``, the internal format (GL_RGBA by default), and ``color``, the current color. The matrices are
 the identity, so the vertices are clip coordinates; the texture environment is REPLACE.
 """
 
@@ -18,11 +19,12 @@ def draw_textured(gl, scene: dict) -> np.ndarray:
     target = gl.GL_TEXTURE_2D if scene["dims"] == 2 else gl.GL_TEXTURE_1D
     gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
     rgba, ubyte = gl.GL_RGBA, gl.GL_UNSIGNED_BYTE
+    internal = scene.get("internal", rgba)
     for level, w, h, data in scene["levels"]:
         if scene["dims"] == 2:
-            gl.glTexImage2D(target, level, rgba, w, h, 0, rgba, ubyte, data)
+            gl.glTexImage2D(target, level, internal, w, h, 0, rgba, ubyte, data)
         else:
-            gl.glTexImage1D(target, level, rgba, w, 0, rgba, ubyte, data)
+            gl.glTexImage1D(target, level, internal, w, 0, rgba, ubyte, data)
     for pname, value in scene["params"]:
         if isinstance(value, tuple | list):
             gl.glTexParameterfv(target, pname, value)
@@ -35,6 +37,7 @@ def draw_textured(gl, scene: dict) -> np.ndarray:
     gl.glEnable(target)
     gl.glClearColor(0.0, 0.0, 0.0, 0.0)
     gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glColor4f(*scene.get("color", (1.0, 1.0, 1.0, 1.0)))
     gl.glBegin(gl.GL_TRIANGLES)
     for x, y, z, w, s, t, r, q in scene["triangles"]:
         gl.glTexCoord4f(s, t, r, q)

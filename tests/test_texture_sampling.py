@@ -83,7 +83,10 @@ def assert_all_match(mesa, scenes: dict, size: int) -> None:
     failures = []
     for name, reference in zip(names, references, strict=True):
         assert reference[..., :3].any(), f"{name}: Mesa drew nothing (an incomplete texture?)"
-        difference = np.abs(replay(scenes[name], size, size).astype(int) - reference.astype(int))
+        # (the channels REPLACE takes from the texture; the others are the current color's)
+        channels = list(scenes[name].get("channels", range(4)))
+        ours = replay(scenes[name], size, size)[..., channels]
+        difference = np.abs(ours.astype(int) - reference[..., channels].astype(int))
         if difference.max() > 0:
             off = int((difference.max(axis=2) > 0).sum())
             failures.append(f"{name}: max difference {difference.max()}, {off} pixels")
@@ -171,6 +174,34 @@ def test_border_color(mesa):
                 scenes[f"{border} {wrap} {name}"] = scene(image, parameters, triangles)
     for name in MIPMAPPED:
         scenes[f"floor {name}"] = scene(LEVELS_16, params("border", name), FLOOR)
+    assert_all_match(mesa, scenes, 64)
+
+
+def test_base_formats(mesa):
+    """L, A, I, LA and RGB textures (from RGBA data: L and I take R): their texels, and the
+    border color expanded as the texels are (GL_LUMINANCE's border is (R, R, R, 1), ...),
+    blended with it on the SoA path."""
+    formats = {  # the channels REPLACE takes from the texture
+        E.GL_LUMINANCE: (0, 1, 2),
+        E.GL_ALPHA: (3,),
+        E.GL_INTENSITY: (0, 1, 2, 3),
+        E.GL_LUMINANCE_ALPHA: (0, 1, 2, 3),
+        E.GL_RGB: (0, 1, 2),
+    }
+    scenes = {}
+    for base_format, channels in formats.items():
+        for wrap in ("clamp", "border", "repeat"):
+            for name in ("linear", "lml"):
+                parameters = params(wrap, name, E.GL_LINEAR)
+                tag = f"{base_format:#x} {wrap} {name}"
+                for label, triangles in (("quad", quad(-1, -1, 1, 1, -0.6, -0.4, 1.5, 1.7)),
+                                         ("floor", FLOOR)):  # fmt: skip
+                    scenes[f"{tag} {label}"] = dict(
+                        scene(chain(8, 8, 30), parameters, triangles),
+                        internal=base_format,
+                        color=(0.1, 0.3, 0.5, 0.7),
+                        channels=channels,
+                    )
     assert_all_match(mesa, scenes, 64)
 
 

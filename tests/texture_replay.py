@@ -16,7 +16,13 @@ from glemu.jit import intrinsics
 from glemu.jit.kernel_cache import sources_stamp
 from glemu.raster.triangles import CULL_NONE, setup_triangles, window_positions
 from glemu.texture import sampling
-from glemu.texture.sampling import effective_max_level, pack_levels, pack_sampler, texture_row
+from glemu.texture.sampling import (
+    effective_max_level,
+    expand_base_format,
+    pack_levels,
+    pack_sampler,
+    texture_row,
+)
 
 DEFAULTS = {
     E.GL_TEXTURE_WRAP_S: E.GL_REPEAT,
@@ -35,8 +41,10 @@ DEFAULTS = {
 def scene_sampler(scene: dict) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """texels, levels and sampler for the scene's texture and parameters."""
     images: list = [None] * 15
+    base_format = scene.get("internal", E.GL_RGBA)
     for level, w, h, data in scene["levels"]:
-        images[level] = np.frombuffer(data, np.uint8).reshape(h, w, 4)
+        rgba = np.frombuffer(data, np.uint8).reshape(h, w, 4)
+        images[level] = expand_base_format(rgba, base_format)
     texels, levels = pack_levels(images)
     p = dict(DEFAULTS)
     p.update(scene["params"])
@@ -55,6 +63,7 @@ def scene_sampler(scene: dict) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         scene.get("env_bias", 0.0),
         base,
         last,
+        base_format,
     )
     return texels, levels, sampler
 

@@ -105,11 +105,13 @@ def pack_sampler(
     env_lod_bias: float = 0.0,
     base_level: int = 0,
     last_level: int = 0,
+    base_format: int = E.GL_RGBA,
 ) -> np.ndarray:
     """The sampler array from GL's values: ``dims`` 1 or 2, the wrap and filter enums, the
     border color as glTexParameter gave it, GL_TEXTURE_MIN_LOD / MAX_LOD, the texture's
-    and the environment's GL_TEXTURE_LOD_BIAS, GL_TEXTURE_BASE_LEVEL and the effective max
-    level (``effective_max_level``)."""
+    and the environment's GL_TEXTURE_LOD_BIAS, GL_TEXTURE_BASE_LEVEL, the effective max
+    level (``effective_max_level``) and the texture's base format, by which the border
+    color is expanded as the texels are (``expand_base_format``; measured)."""
     image, mip = _MIN_FILTERS[min_filter]
     mag = _MAG_FILTERS[mag_filter]
     wraps = (_WRAP_CODES[wrap_s], _WRAP_CODES[wrap_t] if dims == 2 else WRAP_REPEAT)
@@ -134,7 +136,8 @@ def pack_sampler(
     out[S_DIMS] = dims
     out[S_WRAP_S], out[S_WRAP_T] = wraps
     out[S_MAG_FILTER], out[S_MIN_FILTER], out[S_MIP_FILTER] = mag, image, mip
-    out[S_BORDER : S_BORDER + 4] = np.clip(np.asarray(border_color, np.float32), 0.0, 1.0)
+    border = np.clip(np.asarray(border_color, np.float32), 0.0, 1.0)
+    out[S_BORDER : S_BORDER + 4] = expand_base_format(border, base_format)
     out[S_MIN_LOD], out[S_MAX_LOD], out[S_LOD_BIAS] = low, high, bias
     base_level = min(max(base_level, 0), MAX_LEVELS - 1)
     out[S_BASE_LEVEL], out[S_LAST_LEVEL] = (
@@ -146,6 +149,26 @@ def pack_sampler(
     simple = (WRAP_REPEAT, WRAP_CLAMP_TO_EDGE)
     out[S_FLOAT_PATH] = not (wraps[0] in simple and wraps[1] in simple)
     return out
+
+
+def expand_base_format(rgba: np.ndarray, base_format: int) -> np.ndarray:
+    """RGBA values (last axis 4: uint8, or float in [0, 1]) as a texture of ``base_format``
+    keeps them, the texels' layout: GL_LUMINANCE (R, R, R, 1), GL_ALPHA (0, 0, 0, A),
+    GL_INTENSITY (R, R, R, R), GL_LUMINANCE_ALPHA (R, R, R, A), GL_RGB (R, G, B, 1),
+    GL_RGBA unchanged (L and I take R, as Mesa stores them from RGBA data)."""
+    rgba = np.asarray(rgba)
+    one = 255 if rgba.dtype == np.uint8 else 1.0
+    r, g, b, a = (rgba[..., c] for c in range(4))
+    full, none = np.full_like(r, one), np.zeros_like(r)
+    channels = {
+        E.GL_LUMINANCE: (r, r, r, full),
+        E.GL_ALPHA: (none, none, none, a),
+        E.GL_INTENSITY: (r, r, r, r),
+        E.GL_LUMINANCE_ALPHA: (r, r, r, a),
+        E.GL_RGB: (r, g, b, full),
+        E.GL_RGBA: (r, g, b, a),
+    }[base_format]
+    return np.stack(channels, axis=-1)
 
 
 def effective_max_level(base_level: int, max_level: int, width: int, height: int) -> int:
