@@ -393,3 +393,8 @@ def test_nan_and_huge_coordinates_read_inside_the_texels():
             for name in MIN_FILTERS.values():
                 sampler = S.pack_sampler(2, wrap, wrap, name, E.GL_LINEAR, last_level=1)
                 S.texture_row(planes, 0, PLANE_ATTRIBUTES, 0, 8, 0, texels, levels, sampler, out)
+
+
+def test_levels_are_llvmpipes(mesa):
+    """MAX_LEVELS holds every level of llvmpipe's largest texture."""
+    assert mesa.run("probes_texture:max_texture_size") == 2 ** (S.MAX_LEVELS - 1)
