@@ -313,7 +313,15 @@ def fast_log2(x: np.float32) -> np.float32:
 
 
 @nb.njit(cache=True, inline="always")
-def quad_lod(s0, t0, s1, t1, s2, t2, st: State) -> tuple:
+def quad_lod(
+    s0: np.float32,
+    t0: np.float32,
+    s1: np.float32,
+    t1: np.float32,
+    s2: np.float32,
+    t2: np.float32,
+    st: State,
+) -> tuple:
     """The quad's (level0, level1, fraction, minified) from its reference pixel's
     coordinates (s0, t0), its right neighbour's and its lower neighbour's."""
     base, last, mode, mip = st.base, st.last, st.lod_mode, st.mip_filter
@@ -604,7 +612,16 @@ def _filters(st: State, lod: tuple) -> tuple:
 
 
 @nb.njit(cache=True, inline="always")
-def sample_aos(texels, levels, st: State, s, t, lod, out, i) -> None:
+def sample_aos(
+    texels: np.ndarray,
+    levels: np.ndarray,
+    st: State,
+    s: np.float32,
+    t: np.float32,
+    lod: tuple,
+    out: np.ndarray,
+    i: int,
+) -> None:
     """The filtered texel at (s, t) on the AoS path into out[0:4, i], in [0, 1]: each
     level filtered in 8 bits, the second blended in by the mipmap weight truncated to
     1/256 (not read where that is 0)."""
@@ -622,7 +639,16 @@ def sample_aos(texels, levels, st: State, s, t, lod, out, i) -> None:
 
 
 @nb.njit(cache=True, inline="always")
-def sample_soa(texels, levels, st: State, s, t, lod, out, i) -> None:
+def sample_soa(
+    texels: np.ndarray,
+    levels: np.ndarray,
+    st: State,
+    s: np.float32,
+    t: np.float32,
+    lod: tuple,
+    out: np.ndarray,
+    i: int,
+) -> None:
     """The filtered texel at (s, t) on the SoA path into out[0:4, i], in [0, 1]: each
     level filtered in float, the second blended in by the mipmap fraction."""
     level0, level1, linear, mip_linear = _filters(st, lod)
@@ -660,9 +686,9 @@ def mixes_filters(st: State, minified0: bool, minified1: bool) -> bool:
 
 
 @nb.njit(cache=True, inline="always")
-def block_lods(terms, x: int, y: int, st: State) -> tuple:
-    """The LODs (``sample``'s ``lod``) of the two quads of the 4 x 2 block holding pixel
-    (x, y): its first two columns' quad, then the last two's."""
+def block_lods(terms: tuple, x: int, y: int, st: State) -> tuple:
+    """The LODs (``sample_aos``'s and ``sample_soa``'s ``lod``) of the two quads of the
+    4 x 2 block holding pixel (x, y): its first two columns' quad, then the last two's."""
     left, top = x - (x & 3), y - (y & 1)
     f_top, f_below = np.float32(top), np.float32(top + 1)
     a = _quad_lod_at(terms, left, f_top, f_below, st)
@@ -671,11 +697,17 @@ def block_lods(terms, x: int, y: int, st: State) -> tuple:
     return (a[0], a[1], a[2], a[3], mixed), (b[0], b[1], b[2], b[3], mixed)
 
 
+def _cached(function: Any, name: str) -> Any:
+    """``function`` compiled once into Numba's cache with the helpers it calls (which are
+    not cached on their own), named after the sources they take code from besides this
+    file, which Numba does not check (jit.kernel_cache.sources_stamp): a change there
+    compiles it again."""
+    function.__qualname__ = f"{name}__{sources_stamp(stages, intrinsics)}"
+    return nb.njit(cache=True, error_model="numpy")(function)
+
+
 def _make_row(sample: Any, path: str) -> Any:
-    """A row's loop for one path's ``sample``, compiled once into Numba's cache with the
-    helpers above (which are not cached on their own): named after the sources they take
-    code from besides this file, which Numba does not check (jit.kernel_cache.sources_stamp),
-    so that a change there compiles it again."""
+    """A row's loop for one path's ``sample`` (``sample_aos``, ``sample_soa``)."""
 
     def row(terms, st, x_first, span, y, texels, levels, out) -> None:
         fy = np.float32(y)
@@ -690,16 +722,25 @@ def _make_row(sample: Any, path: str) -> Any:
             s, tc = coordinates(terms, np.float32(x), fy)
             sample(texels, levels, st, s, tc, lods[1] if x & 2 else lods[0], out, i)
 
-    row.__qualname__ = f"row_{path}__{sources_stamp(stages, intrinsics)}"
-    return nb.njit(cache=True, error_model="numpy")(row)
+    return _cached(row, f"row_{path}")
 
 
 _ROW_AOS = _make_row(sample_aos, "aos")
 _ROW_SOA = _make_row(sample_soa, "soa")
 
 
-@nb.njit(cache=True)
-def texture_row(planes, t, first, x_first, span, y, texels, levels, sampler, out) -> None:
+def texture_row(
+    planes: np.ndarray,
+    t: int,
+    first: int,
+    x_first: int,
+    span: int,
+    y: int,
+    texels: np.ndarray,
+    levels: np.ndarray,
+    sampler: np.ndarray,
+    out: np.ndarray,
+) -> None:
     """out[0:4, :span]: the filtered texels of row ``y``'s fragments at columns x_first ..
     x_first + span - 1 of primitive t, whose s, t, r, q are planes first .. first + 3.
     Each 2x2 quad's LOD comes from its own pixels, evaluated from the planes whether or
@@ -713,8 +754,21 @@ def texture_row(planes, t, first, x_first, span, y, texels, levels, sampler, out
         _ROW_AOS(terms, st, x_first, span, y, texels, levels, out)
 
 
-@nb.njit(cache=True)
-def texel_at(planes, t, first, x, y, texels, levels, sampler, out, i) -> None:
+texture_row = _cached(texture_row, "texture_row")
+
+
+def texel_at(
+    planes: np.ndarray,
+    t: int,
+    first: int,
+    x: int,
+    y: int,
+    texels: np.ndarray,
+    levels: np.ndarray,
+    sampler: np.ndarray,
+    out: np.ndarray,
+    i: int,
+) -> None:
     """The filtered texel of the fragment at pixel (x, y) of primitive t into
     out[0:4, i], alone (as ``texture_row`` gives it in its row)."""
     # (through a contiguous array of its own: a view of out would compile texture_row
@@ -722,3 +776,6 @@ def texel_at(planes, t, first, x, y, texels, levels, sampler, out, i) -> None:
     one = np.empty((4, 1), np.float32)
     texture_row(planes, t, first, x, 1, y, texels, levels, sampler, one)
     out[:, i] = one[:, 0]
+
+
+texel_at = _cached(texel_at, "texel_at")
