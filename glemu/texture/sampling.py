@@ -612,16 +612,7 @@ def _filters(st: State, lod: tuple) -> tuple:
 
 
 @nb.njit(cache=True, inline="always")
-def sample_aos(
-    texels: np.ndarray,
-    levels: np.ndarray,
-    st: State,
-    s: np.float32,
-    t: np.float32,
-    lod: tuple,
-    out: np.ndarray,
-    i: int,
-) -> None:
+def _sample_aos(texels, levels, st: State, s, t, lod, out, i) -> None:
     """The filtered texel at (s, t) on the AoS path into out[0:4, i], in [0, 1]: each
     level filtered in 8 bits, the second blended in by the mipmap weight truncated to
     1/256 (not read where that is 0)."""
@@ -639,16 +630,7 @@ def sample_aos(
 
 
 @nb.njit(cache=True, inline="always")
-def sample_soa(
-    texels: np.ndarray,
-    levels: np.ndarray,
-    st: State,
-    s: np.float32,
-    t: np.float32,
-    lod: tuple,
-    out: np.ndarray,
-    i: int,
-) -> None:
+def _sample_soa(texels, levels, st: State, s, t, lod, out, i) -> None:
     """The filtered texel at (s, t) on the SoA path into out[0:4, i], in [0, 1]: each
     level filtered in float, the second blended in by the mipmap fraction."""
     level0, level1, linear, mip_linear = _filters(st, lod)
@@ -687,7 +669,7 @@ def mixes_filters(st: State, minified0: bool, minified1: bool) -> bool:
 
 @nb.njit(cache=True, inline="always")
 def block_lods(terms: tuple, x: int, y: int, st: State) -> tuple:
-    """The LODs (``sample_aos``'s and ``sample_soa``'s ``lod``) of the two quads of the
+    """The LODs (``_sample_aos``'s and ``_sample_soa``'s ``lod``) of the two quads of the
     4 x 2 block holding pixel (x, y): its first two columns' quad, then the last two's."""
     left, top = x - (x & 3), y - (y & 1)
     f_top, f_below = np.float32(top), np.float32(top + 1)
@@ -707,7 +689,7 @@ def _cached(function: Any, name: str) -> Any:
 
 
 def _make_row(sample: Any, path: str) -> Any:
-    """A row's loop for one path's ``sample`` (``sample_aos``, ``sample_soa``)."""
+    """A row's loop for one path's ``sample`` (``_sample_aos``, ``_sample_soa``)."""
 
     def row(terms, st, x_first, span, y, texels, levels, out) -> None:
         fy = np.float32(y)
@@ -725,8 +707,8 @@ def _make_row(sample: Any, path: str) -> Any:
     return _cached(row, f"row_{path}")
 
 
-_ROW_AOS = _make_row(sample_aos, "aos")
-_ROW_SOA = _make_row(sample_soa, "soa")
+_ROW_AOS = _make_row(_sample_aos, "aos")
+_ROW_SOA = _make_row(_sample_soa, "soa")
 
 
 def texture_row(
