@@ -74,18 +74,20 @@ def scene(levels, parameters, triangles, dims=2, env_bias=0.0) -> dict:
     return dict(dims=dims, levels=levels, params=parameters, triangles=triangles, env_bias=env_bias)
 
 
-def assert_all_match(mesa, scenes: dict, size: int) -> None:
-    """Every scene drawn by Mesa and by glemu's sampler, equal in every pixel."""
+def assert_all_match(mesa, scenes: dict, size: int, height: int | None = None) -> None:
+    """Every scene drawn by Mesa and by glemu's sampler into a window ``size`` wide and
+    ``height`` (else ``size``) high, equal in every pixel."""
     names = list(scenes)
+    width, height = size, height or size
     references = mesa.run_each(
-        "probes_texture:draw_textured", [(scenes[n],) for n in names], size, size
+        "probes_texture:draw_textured", [(scenes[n],) for n in names], width, height
     )
     failures = []
     for name, reference in zip(names, references, strict=True):
         assert reference[..., :3].any(), f"{name}: Mesa drew nothing (an incomplete texture?)"
         # (the channels REPLACE takes from the texture; the others are the current color's)
         channels = list(scenes[name].get("channels", range(4)))
-        ours = replay(scenes[name], size, size)[..., channels]
+        ours = replay(scenes[name], width, height)[..., channels]
         difference = np.abs(ours.astype(int) - reference[..., channels].astype(int))
         if difference.max() > 0:
             off = int((difference.max(axis=2) > 0).sum())
@@ -125,6 +127,19 @@ def test_mipmapped_floor_every_wrap_and_filter(mesa):
                     LEVELS_16, params(wrap, name, mag), DEEP_FLOOR
                 )
     assert_all_match(mesa, scenes, 64)
+
+
+def test_quads_follow_the_stored_rows(mesa):
+    """Windows of odd heights and widths: the quads pair rows 2k, 2k + 1 counted from the
+    top of the buffer as stored (GL's rows from the bottom pair the other way there)."""
+    scenes = {}
+    for wrap in ("repeat", "clamp"):
+        for name in ("nmn", "lml", "linear"):
+            for mag in (E.GL_NEAREST, E.GL_LINEAR):
+                parameters = params(wrap, name, mag)
+                scenes[f"{wrap} {name} {mag:#x}"] = scene(LEVELS_16, parameters, DEEP_FLOOR)
+    assert_all_match(mesa, scenes, 61, 63)
+    assert_all_match(mesa, scenes, 64, 63)
 
 
 def test_npot_mipmaps(mesa):
