@@ -74,16 +74,21 @@ def scene(levels, parameters, triangles, dims=2, env_bias=0.0) -> dict:
     return dict(dims=dims, levels=levels, params=parameters, triangles=triangles, env_bias=env_bias)
 
 
-def assert_all_match(mesa, scenes: dict, size: int) -> None:
-    """Every scene drawn by Mesa and by glemu's sampler, equal in every pixel."""
+def assert_all_match(mesa, scenes: dict, size: int, height: int | None = None) -> None:
+    """Every scene drawn by Mesa and by glemu's sampler into a window ``size`` wide and
+    ``height`` (else ``size``) high, equal in every pixel."""
     names = list(scenes)
+    width, height = size, height or size
     references = mesa.run_each(
-        "probes_texture:draw_textured", [(scenes[n],) for n in names], size, size
+        "probes_texture:draw_textured", [(scenes[n],) for n in names], width, height
     )
     failures = []
     for name, reference in zip(names, references, strict=True):
         assert reference[..., :3].any(), f"{name}: Mesa drew nothing (an incomplete texture?)"
-        difference = np.abs(replay(scenes[name], size, size).astype(int) - reference.astype(int))
+        # (the channels REPLACE takes from the texture; the others are the current color's)
+        channels = list(scenes[name].get("channels", range(4)))
+        ours = replay(scenes[name], width, height)[..., channels]
+        difference = np.abs(ours.astype(int) - reference[..., channels].astype(int))
         if difference.max() > 0:
             off = int((difference.max(axis=2) > 0).sum())
             failures.append(f"{name}: max difference {difference.max()}, {off} pixels")
@@ -122,6 +127,19 @@ def test_mipmapped_floor_every_wrap_and_filter(mesa):
                     LEVELS_16, params(wrap, name, mag), DEEP_FLOOR
                 )
     assert_all_match(mesa, scenes, 64)
+
+
+def test_quads_follow_the_stored_rows(mesa):
+    """Windows of odd heights and widths: the quads pair rows 2k, 2k + 1 counted from the
+    top of the buffer as stored (GL's rows from the bottom pair the other way there)."""
+    scenes = {}
+    for wrap in ("repeat", "clamp"):
+        for name in ("nmn", "lml", "linear"):
+            for mag in (E.GL_NEAREST, E.GL_LINEAR):
+                parameters = params(wrap, name, mag)
+                scenes[f"{wrap} {name} {mag:#x}"] = scene(LEVELS_16, parameters, DEEP_FLOOR)
+    assert_all_match(mesa, scenes, 61, 63)
+    assert_all_match(mesa, scenes, 64, 63)
 
 
 def test_npot_mipmaps(mesa):
@@ -171,6 +189,34 @@ def test_border_color(mesa):
                 scenes[f"{border} {wrap} {name}"] = scene(image, parameters, triangles)
     for name in MIPMAPPED:
         scenes[f"floor {name}"] = scene(LEVELS_16, params("border", name), FLOOR)
+    assert_all_match(mesa, scenes, 64)
+
+
+def test_base_formats(mesa):
+    """L, A, I, LA and RGB textures (from RGBA data: L and I take R): their texels, and the
+    border color expanded as the texels are (GL_LUMINANCE's border is (R, R, R, 1), ...),
+    blended with it on the SoA path."""
+    formats = {  # the channels REPLACE takes from the texture
+        E.GL_LUMINANCE: (0, 1, 2),
+        E.GL_ALPHA: (3,),
+        E.GL_INTENSITY: (0, 1, 2, 3),
+        E.GL_LUMINANCE_ALPHA: (0, 1, 2, 3),
+        E.GL_RGB: (0, 1, 2),
+    }
+    scenes = {}
+    for base_format, channels in formats.items():
+        for wrap in ("clamp", "border", "repeat"):
+            for name in ("linear", "lml"):
+                parameters = params(wrap, name, E.GL_LINEAR)
+                tag = f"{base_format:#x} {wrap} {name}"
+                for label, triangles in (("quad", quad(-1, -1, 1, 1, -0.6, -0.4, 1.5, 1.7)),
+                                         ("floor", FLOOR)):  # fmt: skip
+                    scenes[f"{tag} {label}"] = dict(
+                        scene(chain(8, 8, 30), parameters, triangles),
+                        internal=base_format,
+                        color=(0.1, 0.3, 0.5, 0.7),
+                        channels=channels,
+                    )
     assert_all_match(mesa, scenes, 64)
 
 
@@ -318,3 +364,52 @@ def test_lod_paths():
     assert mode(min_lod=0.5) == S.LOD_GENERAL
     assert mode(max_lod=7.0) == S.LOD_GENERAL
     assert mode(min_lod=2.0, max_lod=2.0) == S.LOD_FIXED
+
+
+def _floor_setup(name: str, wrap: str = "repeat"):
+    """The floor scene's planes, spans, texels, levels and sampler, and its replay."""
+    from texture_replay import scene_sampler, setup
+
+    floor_scene = scene(LEVELS_16, params(wrap, name, E.GL_NEAREST), FLOOR)
+    return setup(floor_scene, 64, 64), scene_sampler(floor_scene), replay(floor_scene, 64, 64)
+
+
+@pytest.mark.parametrize(("name", "wrap"), [("lml", "repeat"), ("nml", "clamp")])
+def test_one_fragment_alone_is_sampled_as_in_its_row(name, wrap):
+    """texel_at gives each fragment what texture_row gives it among its row's (the quad
+    LOD and the 4 x 2 block's filter choice from the planes, whatever the span)."""
+    from glemu.fragment.kernels import row_span
+    from glemu.fragment.stages import PLANE_ATTRIBUTES
+
+    prims, (texels, levels, sampler), image = _floor_setup(name, wrap)
+    out = np.zeros((4, 1), np.float32)
+    checked = 0
+    for t in np.flatnonzero(prims.live):
+        for y in range(prims.bounds[t, 1], prims.bounds[t, 3] + 1, 3):
+            x_first, span = row_span(prims.edges, prims.bounds, t, y)
+            for x in range(x_first, x_first + span, 5):
+                S.texel_at(prims.planes, t, PLANE_ATTRIBUTES, x, y, texels, levels, sampler, out, 0)
+                ours = np.rint(np.clip(out[:, 0], 0, 1) * np.float32(255)).astype(np.uint8)
+                assert (ours == image[y, x]).all(), (x, y)
+                checked += 1
+    assert checked > 100
+
+
+def test_nan_and_huge_coordinates_read_inside_the_texels():
+    """Planes of NaN, infinity and 1e30 sample without reading outside the arrays (the
+    values are whatever they are) on both paths, every filter."""
+    from glemu.fragment.stages import PLANE_ATTRIBUTES
+
+    texels, levels = S.pack_levels([np.zeros((4, 4, 4), np.uint8), np.zeros((2, 2, 4), np.uint8)])
+    out = np.zeros((4, 8), np.float32)
+    for value in (np.nan, np.inf, -np.inf, 1e30, -1e30):
+        planes = np.full((1, PLANE_ATTRIBUTES + 4, 3), value, np.float32)
+        for wrap in WRAPS.values():
+            for name in MIN_FILTERS.values():
+                sampler = S.pack_sampler(2, wrap, wrap, name, E.GL_LINEAR, last_level=1)
+                S.texture_row(planes, 0, PLANE_ATTRIBUTES, 0, 8, 0, texels, levels, sampler, out)
+
+
+def test_levels_are_llvmpipes(mesa):
+    """MAX_LEVELS holds every level of llvmpipe's largest texture."""
+    assert mesa.run("probes_texture:max_texture_size") == 2 ** (S.MAX_LEVELS - 1)

@@ -16,7 +16,13 @@ from glemu.jit import intrinsics
 from glemu.jit.kernel_cache import sources_stamp
 from glemu.raster.triangles import CULL_NONE, setup_triangles, window_positions
 from glemu.texture import sampling
-from glemu.texture.sampling import effective_max_level, pack_levels, pack_sampler, texture_row
+from glemu.texture.sampling import (
+    effective_max_level,
+    expand_base_format,
+    pack_levels,
+    pack_sampler,
+    texture_row,
+)
 
 DEFAULTS = {
     E.GL_TEXTURE_WRAP_S: E.GL_REPEAT,
@@ -35,8 +41,10 @@ DEFAULTS = {
 def scene_sampler(scene: dict) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """texels, levels and sampler for the scene's texture and parameters."""
     images: list = [None] * 15
+    base_format = scene.get("internal", E.GL_RGBA)
     for level, w, h, data in scene["levels"]:
-        images[level] = np.frombuffer(data, np.uint8).reshape(h, w, 4)
+        rgba = np.frombuffer(data, np.uint8).reshape(h, w, 4)
+        images[level] = expand_base_format(rgba, base_format)
     texels, levels = pack_levels(images)
     p = dict(DEFAULTS)
     p.update(scene["params"])
@@ -55,6 +63,7 @@ def scene_sampler(scene: dict) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         scene.get("env_bias", 0.0),
         base,
         last,
+        base_format,
     )
     return texels, levels, sampler
 
@@ -81,8 +90,8 @@ _draw.__qualname__ += "__" + sources_stamp(sampling, stages, kernels, intrinsics
 _draw = nb.njit(cache=True)(_draw)
 
 
-def replay(scene: dict, width: int, height: int) -> np.ndarray:
-    """The scene as glemu's sampler draws it: RGBA (height, width, 4), top row first."""
+def setup(scene: dict, width: int, height: int):
+    """The scene's triangles set up by glemu's rasterizer (raster.triangles.SetUp)."""
     vertices = np.asarray(scene["triangles"], np.float64)
     clip = np.ascontiguousarray(vertices[:, :4], np.float32)
     scale = np.array([width / 2, -height / 2, 0.5], np.float32)
@@ -90,7 +99,7 @@ def replay(scene: dict, width: int, height: int) -> np.ndarray:
     window = window_positions(clip, scale, translate)
     n = len(vertices) // 3
     triangles = np.array([[3 * k, 3 * k + 1, 3 * k + 2, 3 * k + 2] for k in range(n)], np.int64)
-    prims = setup_triangles(
+    return setup_triangles(
         window,
         vertices[:, 4:8],
         triangles,
@@ -99,6 +108,11 @@ def replay(scene: dict, width: int, height: int) -> np.ndarray:
         shading=SHADE_INTERPOLATED,
         clip_rect=(0, 0, width - 1, height - 1),
     )
+
+
+def replay(scene: dict, width: int, height: int) -> np.ndarray:
+    """The scene as glemu's sampler draws it: RGBA (height, width, 4), top row first."""
+    prims = setup(scene, width, height)
     texels, levels, sampler = scene_sampler(scene)
     image = np.zeros((height, width, 4), np.uint8)
     _draw(prims.planes, prims.edges, prims.bounds, prims.live, texels, levels, sampler, image)
