@@ -236,6 +236,64 @@ SAMPLES: dict[str, tuple] = {
     "glListBase": (3,),
     "glDeleteLists": (1, 1),
     "glIsList": (1,),
+    "glGenTextures": (2,),
+    "glBindTexture": (E.GL_TEXTURE_2D, 3),
+    "glDeleteTextures": ((3,),),
+    "glIsTexture": (3,),
+    "glPrioritizeTextures": (1, (3,), (0.5,)),
+    "glAreTexturesResident": ((3,),),
+    "glTexParameterf": (E.GL_TEXTURE_2D, E.GL_TEXTURE_MIN_LOD, 1.5),
+    "glTexParameteri": (E.GL_TEXTURE_2D, E.GL_TEXTURE_MIN_FILTER, E.GL_LINEAR),
+    "glTexParameterfv": (E.GL_TEXTURE_2D, E.GL_TEXTURE_BORDER_COLOR, _FLOATS),
+    "glTexParameteriv": (E.GL_TEXTURE_2D, E.GL_TEXTURE_BORDER_COLOR, _INTEGERS["i"]),
+    "glTexParameter": (E.GL_TEXTURE_2D, E.GL_TEXTURE_MAG_FILTER, E.GL_NEAREST),
+    "glGetTexParameterfv": (E.GL_TEXTURE_2D, E.GL_TEXTURE_BORDER_COLOR),
+    "glGetTexParameteriv": (E.GL_TEXTURE_2D, E.GL_TEXTURE_MIN_FILTER),
+    "glTexEnvf": (E.GL_TEXTURE_ENV, E.GL_TEXTURE_ENV_MODE, float(E.GL_DECAL)),
+    "glTexEnvi": (E.GL_TEXTURE_ENV, E.GL_TEXTURE_ENV_MODE, E.GL_ADD),
+    "glTexEnvfv": (E.GL_TEXTURE_ENV, E.GL_TEXTURE_ENV_COLOR, _FLOATS),
+    "glTexEnviv": (E.GL_TEXTURE_ENV, E.GL_TEXTURE_ENV_COLOR, _INTEGERS["i"]),
+    "glGetTexEnvfv": (E.GL_TEXTURE_ENV, E.GL_TEXTURE_ENV_COLOR),
+    "glGetTexEnviv": (E.GL_TEXTURE_ENV, E.GL_TEXTURE_ENV_MODE),
+    "glTexGenf": (E.GL_S, E.GL_TEXTURE_GEN_MODE, float(E.GL_OBJECT_LINEAR)),
+    "glTexGeni": (E.GL_T, E.GL_TEXTURE_GEN_MODE, E.GL_SPHERE_MAP),
+    "glTexGend": (E.GL_S, E.GL_TEXTURE_GEN_MODE, float(E.GL_EYE_LINEAR)),
+    "glTexGenfv": (E.GL_S, E.GL_OBJECT_PLANE, _FLOATS),
+    "glTexGeniv": (E.GL_S, E.GL_OBJECT_PLANE, (1, 2, 3, 4)),
+    "glTexGendv": (E.GL_T, E.GL_EYE_PLANE, _FLOATS),
+    "glGetTexGenfv": (E.GL_S, E.GL_OBJECT_PLANE),
+    "glGetTexGeniv": (E.GL_S, E.GL_TEXTURE_GEN_MODE),
+    "glGetTexGendv": (E.GL_T, E.GL_EYE_PLANE),
+    "glTexImage1D": (
+        E.GL_TEXTURE_1D,
+        0,
+        E.GL_RGBA,
+        2,
+        0,
+        E.GL_RGBA,
+        E.GL_UNSIGNED_BYTE,
+        bytes(range(8)),
+    ),
+    "glTexImage2D": (
+        E.GL_TEXTURE_2D,
+        0,
+        E.GL_RGB,
+        2,
+        2,
+        0,
+        E.GL_RGB,
+        E.GL_UNSIGNED_BYTE,
+        bytes(range(16)),
+    ),
+    "glTexSubImage1D": (E.GL_TEXTURE_1D, 0, 1, 1, E.GL_RGBA, E.GL_UNSIGNED_BYTE, bytes(4)),
+    "glTexSubImage2D": (E.GL_TEXTURE_2D, 0, 1, 0, 1, 2, E.GL_RGB, E.GL_FLOAT, _FLOATS[:3] * 2),
+    "glCopyTexImage1D": (E.GL_TEXTURE_1D, 0, E.GL_RGB, 1, 2, 4, 0),
+    "glCopyTexImage2D": (E.GL_TEXTURE_2D, 0, E.GL_LUMINANCE, 1, 2, 4, 2, 0),
+    "glCopyTexSubImage1D": (E.GL_TEXTURE_1D, 0, 1, 0, 0, 1),
+    "glCopyTexSubImage2D": (E.GL_TEXTURE_2D, 0, 0, 1, 2, 3, 1, 1),
+    "glGetTexImage": (E.GL_TEXTURE_2D, 0, E.GL_RGBA, E.GL_UNSIGNED_BYTE),
+    "glGetTexLevelParameteriv": (E.GL_TEXTURE_2D, 0, E.GL_TEXTURE_WIDTH),
+    "glGetTexLevelParameterfv": (E.GL_TEXTURE_2D, 0, E.GL_TEXTURE_HEIGHT),
 }
 
 
@@ -254,6 +312,21 @@ def _setup(gl: Any, name: str) -> None:
         gl.glNewList(1, gl.GL_COMPILE)
         gl.glColor3f(0.25, 0.5, 0.75)
         gl.glEndList()
+    elif name.startswith(("glTexSubImage", "glCopyTexSubImage", "glGetTex", "glTexParameter")):
+        data = bytes(range(16))
+        gl.glTexImage1D(
+            gl.GL_TEXTURE_1D, 0, gl.GL_RGBA, 4, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, data
+        )
+        gl.glTexImage2D(
+            gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 2, 2, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, data
+        )
+    elif name in (
+        "glDeleteTextures",
+        "glIsTexture",
+        "glPrioritizeTextures",
+        "glAreTexturesResident",
+    ):
+        gl.glBindTexture(gl.GL_TEXTURE_2D, 3)
     elif name.startswith(("glArrayElement", "glDrawArrays", "glDrawElements")):
         gl.glVertexPointer(2, gl.GL_FLOAT, 0, np.array([[3, 5], [6, 7]], np.float32))
         gl.glColorPointer(3, gl.GL_FLOAT, 0, np.array([[0.25, 0.5, 0.75]] * 2, np.float32))
@@ -373,6 +446,15 @@ _OPTIONAL_TRAILING = frozenset(
         "glGetPolygonStipple",
         "glGetPolygonStippleub",
         "glCallLists",
+        "glGetTexParameterfv",
+        "glGetTexParameteriv",
+        "glGetTexEnvfv",
+        "glGetTexEnviv",
+        "glGetTexGenfv",
+        "glGetTexGeniv",
+        "glGetTexGendv",
+        "glGetTexLevelParameteriv",
+        "glGetTexLevelParameterfv",
     }
 )
 
@@ -382,13 +464,21 @@ _OPTIONAL_TRAILING = frozenset(
 # numpy array short of what glLightfv & co. read (the values past it are the allocator's:
 # zeros mostly, not always). Past a short list or tuple the GL reads the zeros of the
 # ctypes array's inline buffer, which the table compares.
-_READS_PAST = frozenset(
-    ("glDrawElements", 3, form)
-    for form in ("scalar", "short tuple", "short array", "ctypes array", "ctypes double array")
-) | frozenset(
-    (f"gl{stem}{kind}v", 1 if stem == "LightModel" else 2, "short array")
-    for stem in ("Light", "Material", "LightModel")
-    for kind in "if"
+_READS_PAST = (
+    frozenset(
+        ("glDrawElements", 3, form)
+        for form in ("scalar", "short tuple", "short array", "ctypes array", "ctypes double array")
+    )
+    | frozenset(
+        (f"gl{stem}{kind}v", 1 if stem == "LightModel" else 2, "short array")
+        for stem in ("Light", "Material", "LightModel")
+        for kind in "if"
+    )
+    | frozenset(
+        (f"gl{stem}{kind}v", 2, "short array")
+        for stem in ("TexParameter", "TexEnv", "TexGen")
+        for kind in "ifd"
+    )
 )
 
 
@@ -397,7 +487,8 @@ def variants(name: str) -> list[tuple[str, tuple]]:
     argument in the other forms PyOpenGL takes."""
     args = SAMPLES[name]
     calls = [("as sampled", args)]
-    if not name.startswith("glReadPixels") and name not in _OPTIONAL_TRAILING:
+    # (an extra int after glReadPixels' or glGetTexImage's arguments is an address to write)
+    if not name.startswith(("glReadPixels", "glGetTexImage")) and name not in _OPTIONAL_TRAILING:
         calls += [("extra int", (*args, 7)), ("extra float", (*args, 0.5))]
         calls += [("extra None", (*args, None)), ("extra tuple", (*args, (1, 2)))]
     if name in _OUTPUTS:

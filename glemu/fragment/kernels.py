@@ -30,6 +30,7 @@ from ..jit import intrinsics
 from ..jit.kernel_cache import name_variant, sources_stamp
 from ..jit.threads import run_parts, thread_count
 from ..texture import environment as environment_module
+from ..texture import sampling as sampling_module
 from ..texture.environment import Combine, combine_row
 from ..texture.sampling import MAX_LEVELS, SAMPLER_WIDTH, texture_row
 from ..vertex import lighting as L
@@ -142,8 +143,9 @@ def texture_colors(
     combine_row(combine, 0, values, values, texel, env_colors, span)
 
 
-# Named after the environment's source, which it inlines and Numba does not check.
-texture_colors.__qualname__ += "__" + sources_stamp(environment_module)
+# Named after the sources it takes code from, which Numba does not check: the environment,
+# which it inlines, and the sampler, whose compiled code is linked into it.
+texture_colors.__qualname__ += "__" + sources_stamp(environment_module, sampling_module)
 texture_colors = nb.njit(cache=True, nogil=True)(texture_colors)
 
 
@@ -331,7 +333,8 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
 
 
 # The code a variant takes from other modules (its own, kernels.py, Numba checks itself).
-_STAGES_STAMP = sources_stamp(stages, L, intrinsics)
+# texture_colors' code is linked into the variants that call it, the sampler's with it.
+_STAGES_STAMP = sources_stamp(stages, L, intrinsics, environment_module, sampling_module)
 
 
 # A unit's combiner in the key: its fields, small ints (at most 15), four bits each.

@@ -99,31 +99,18 @@ def _texture_draw(ctx: Context) -> TextureDraw | None:
         texture.wrap_t,
         texture.min_filter,
         texture.mag_filter,
-        _border_color(texture.border_color, base.base),
+        texture.border_color,
         texture.min_lod,
         texture.max_lod,
         texture.lod_bias,
         unit.lod_bias,
         texture.base_level,
         last,
+        base.base,
     )
     combine = derived_combine(unit.env_mode, base.base, unit.combine)
     env_colors = np.array([unit.env_color], np.float32)
     return TextureDraw(texels, levels, sampler, combine, env_colors)
-
-
-def _border_color(color: tuple, base: int) -> tuple:
-    """The border color as the sampler reads it for a texture of base format ``base``:
-    spread as its texels are (L: L, L, L, 1; A: 0, 0, 0, A; I: I, I, I, I; LA: L, L, L, A;
-    RGB: R, G, B, 1), from the color's red and alpha."""
-    r, g, b, a = color
-    return {
-        E.GL_LUMINANCE: (r, r, r, 1.0),
-        E.GL_ALPHA: (0.0, 0.0, 0.0, a),
-        E.GL_INTENSITY: (r, r, r, r),
-        E.GL_LUMINANCE_ALPHA: (r, r, r, a),
-        E.GL_RGB: (r, g, b, 1.0),
-    }.get(base, color)
 
 
 def _packed_levels(texture: TextureObject) -> tuple[np.ndarray, np.ndarray]:
