@@ -180,13 +180,22 @@ glGetTexLevelParameteriv, glGetTexLevelParameterfv = (
 )
 
 
-def _image_upload(raw: Callable[..., Any], rank: int) -> Callable[..., Any]:
-    """An image upload as PyOpenGL makes it: the pack state of the image's rank set first
-    (``image_data.PACKING``; the values stay), then the call."""
+def _image_upload(
+    raw: Callable[..., Any], count: int, rank: int, dimensions: range
+) -> Callable[..., Any]:
+    """An image upload of ``count`` arguments as PyOpenGL makes it: its sizes and offsets
+    (the arguments at ``dimensions``) taken as ints where they are floats, rounded
+    (``images.asIntConverter``, Python's round: halves to even), the pack state of the
+    image's rank set (the values stay), then the call."""
 
     def upload(*args: Any) -> Any:
-        for pname, value in {**_image_data.TRANSFER_MODE, **_image_data.PACKING[rank]}.items():
-            glPixelStorei(pname, value)
+        args = tuple(
+            int(round(value)) if i in dimensions and isinstance(value, float) else value
+            for i, value in enumerate(args)
+        )
+        if len(args) >= count:  # (with an argument missing PyOpenGL raises before it converts)
+            for pname, value in {**_image_data.TRANSFER_MODE, **_image_data.PACKING[rank]}.items():
+                glPixelStorei(pname, value)
         return raw(*args)
 
     upload.__name__ = upload.__qualname__ = raw.__name__
@@ -194,10 +203,10 @@ def _image_upload(raw: Callable[..., Any], rank: int) -> Callable[..., Any]:
     return upload
 
 
-glTexImage1D = _image_upload(_teximage.glTexImage1D, 2)
-glTexImage2D = _image_upload(_teximage.glTexImage2D, 3)
-glTexSubImage1D = _image_upload(_teximage.glTexSubImage1D, 2)
-glTexSubImage2D = _image_upload(_teximage.glTexSubImage2D, 3)
+glTexImage1D = _image_upload(_teximage.glTexImage1D, 8, 2, range(3, 4))  # width
+glTexImage2D = _image_upload(_teximage.glTexImage2D, 9, 3, range(3, 5))  # width, height
+glTexSubImage1D = _image_upload(_teximage.glTexSubImage1D, 7, 2, range(2, 4))  # x, width
+glTexSubImage2D = _image_upload(_teximage.glTexSubImage2D, 9, 3, range(2, 6))  # x, y, w, h
 
 
 def glGetTexImage(
@@ -231,24 +240,35 @@ def glGetTexImage(
     return out
 
 
-def glGenTextures(count: Any, textures: Any = None) -> Any:
+_NO_ARRAY = object()  # an argument not given (None is a value PyOpenGL takes)
+
+
+def glGenTextures(count: Any = _NO_ARRAY, textures: Any = None) -> Any:
     """PyOpenGL's: one name as a numpy uint32 scalar, more as an array (an empty one for
     0), or written into ``textures`` when given; a negative count is its ValueError."""
-    if operator.index(count) < 0:
+    if count is _NO_ARRAY:
+        raise ValueError("glGenTextures requires 1 arguments (n, textures), received 0: ()")
+    if not isinstance(count, int | np.integer):
+        raise ctypes.ArgumentError(f"argument 1: TypeError: wrong type {type(count).__name__}")
+    if count < 0:
         raise ValueError("negative dimensions are not allowed")
+    output = None if textures is None else _c_array(textures, np.dtype(np.uint32))  # first
     names = _textures.gen_textures(count)
     if names is None:
         return None
-    if textures is not None:
-        return _into(names, textures)
+    if output is not None:
+        return _into(names, output)
     return names[0] if names.size == 1 else names
 
 
-def glDeleteTextures(count: Any, textures: Any = None) -> None:
-    """glDeleteTextures(textures) or glDeleteTextures(n, textures), as PyOpenGL's."""
-    if textures is None:
+def glDeleteTextures(count: Any, textures: Any = _NO_ARRAY) -> None:
+    """glDeleteTextures(textures) or glDeleteTextures(n, textures), as PyOpenGL's: with two
+    arguments the first is the count (a sequence there is its TypeError)."""
+    if textures is _NO_ARRAY:
         names = _c_array(count, np.dtype(np.uint32)).reshape(-1)
         return _textures.delete_textures(names.size, names)
+    if not isinstance(count, int | np.integer):
+        raise TypeError(f"an integer is required, not {type(count).__name__}")
     return _textures.delete_textures(count, textures)
 
 
