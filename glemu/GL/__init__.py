@@ -274,21 +274,29 @@ def glDeleteTextures(count: Any, textures: Any = _NO_ARRAY) -> None:
 
 def glAreTexturesResident(*args: Any) -> Any:
     """PyOpenGL's forms (textures), (n, textures), (textures, residences) and (n, textures,
-    residences): the residences as a uint8 array, all 1 (every texture is resident)."""
+    residences): the residences as a uint8 array, all 1 when every texture is resident
+    (always, but for an error). PyOpenGL 4.0 takes the result of a call for one texture
+    from its one output value instead, which the GL leaves as it is: its 0 then."""
     if not 1 <= len(args) <= 3:
         raise TypeError("Expected 1 to 3 arguments to glAreTexturesResident")
     output = None
     if len(args) == 1 or (len(args) == 2 and not isinstance(args[0], int | np.integer)):
         names = _c_array(args[0], np.dtype(np.uint32)).reshape(-1)
         count = names.size
-        output = args[1] if len(args) == 2 else None
+        if len(args) == 2:
+            output = args[1]
+            if output is None:
+                raise ValueError("glAreTexturesResident: no array for the residences")
+            if isinstance(output, int | float):
+                raise TypeError("glAreTexturesResident: a number is not an array")
     else:
         count, names = int(args[0]), _c_array(args[1], np.dtype(np.uint32)).reshape(-1)
         output = args[2] if len(args) == 3 else None
     resident = _textures.are_textures_resident(count, names)
-    residences = (
-        np.zeros(count, np.uint8) if output is None else _c_array(output, np.dtype(np.uint8))
-    )
+    dtype = np.dtype(np.uint8)
+    residences = np.zeros(count, dtype) if output is None else _c_array(output, dtype)
+    if count == 1:
+        resident = bool(residences.reshape(-1)[0])
     if resident:
         residences[...] = 1
     return residences
