@@ -30,6 +30,17 @@ _MATRIX = tuple(float(v) for v in (2, 0, 0, 0, 0, 3, 0, 0, 0, 0, 4, 0, 1, 2, 3, 
 _STIPPLE = bytes(range(128))
 
 
+_IMAGE_SUFFIXES = ("b", "ub", "s", "us", "i", "ui", "f")
+_IMAGE_DTYPES = dict(zip(_IMAGE_SUFFIXES, ("i1", "u1", "i2", "u2", "i4", "u4", "f4"), strict=True))
+
+
+def _typed_image(suffix: str, rank: int) -> np.ndarray:
+    """An RGBA image for a typed upload: 1 pixel (1D) or 1 x 1 (2D) of the suffix's type."""
+    shape = (1, 4) if rank == 1 else (1, 1, 4)
+    values = np.array(_components(suffix, 4), np.float64)
+    return values.reshape(shape).astype(_IMAGE_DTYPES[suffix])
+
+
 def _components(suffix: str, count: int, floats: tuple = _FLOATS) -> tuple:
     return floats[:count] if suffix in ("f", "d") else _INTEGERS[suffix][:count]
 
@@ -292,6 +303,40 @@ SAMPLES: dict[str, tuple] = {
     "glCopyTexSubImage1D": (E.GL_TEXTURE_1D, 0, 1, 0, 0, 1),
     "glCopyTexSubImage2D": (E.GL_TEXTURE_2D, 0, 0, 1, 2, 3, 1, 1),
     "glGetTexImage": (E.GL_TEXTURE_2D, 0, E.GL_RGBA, E.GL_UNSIGNED_BYTE),
+    **{
+        f"glGetTexImage{suffix}": (E.GL_TEXTURE_2D, 0, E.GL_RGBA)
+        for suffix in ("b", "ub", "s", "us", "i", "ui", "f", "d")
+    },
+    **{
+        f"glTexImage1D{suffix}": (
+            E.GL_TEXTURE_1D,
+            0,
+            E.GL_RGBA,
+            0,
+            E.GL_RGBA,
+            _typed_image(suffix, 1),
+        )
+        for suffix in _IMAGE_SUFFIXES
+    },
+    **{
+        f"glTexImage2D{suffix}": (
+            E.GL_TEXTURE_2D,
+            0,
+            E.GL_RGBA,
+            0,
+            E.GL_RGBA,
+            _typed_image(suffix, 2),
+        )
+        for suffix in _IMAGE_SUFFIXES
+    },
+    **{
+        f"glTexSubImage1D{suffix}": (E.GL_TEXTURE_1D, 0, 1, E.GL_RGBA, _typed_image(suffix, 1))
+        for suffix in _IMAGE_SUFFIXES
+    },
+    **{
+        f"glTexSubImage2D{suffix}": (E.GL_TEXTURE_2D, 0, 0, 1, E.GL_RGBA, _typed_image(suffix, 2))
+        for suffix in _IMAGE_SUFFIXES
+    },
     "glGetTexLevelParameteriv": (E.GL_TEXTURE_2D, 0, E.GL_TEXTURE_WIDTH),
     "glGetTexLevelParameterfv": (E.GL_TEXTURE_2D, 0, E.GL_TEXTURE_HEIGHT),
 }

@@ -4,8 +4,9 @@ A scene is a dict: ``levels``, a list of (level, width, height, RGBA bytes) give
 glTexImage1D/2D; ``dims`` 1 or 2; ``params``, glTexParameter (pname, value) pairs (a value
 of four numbers is a glTexParameterfv); ``env_bias``, the environment's GL_TEXTURE_LOD_BIAS;
 ``triangles``, vertices of (clip x, y, z, w, s, t, r, q), three a triangle; optionally
-``internal``, the internal format (GL_RGBA by default), and ``color``, the current color. The matrices are
-the identity, so the vertices are clip coordinates; the texture environment is REPLACE.
+``internal``, the internal format (GL_RGBA by default), and ``color``, the current color.
+The matrices are the identity, so the vertices are clip coordinates; the texture
+environment is REPLACE.
 """
 
 from __future__ import annotations

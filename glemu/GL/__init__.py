@@ -209,6 +209,45 @@ glTexSubImage1D = _image_upload(_teximage.glTexSubImage1D, 7, 2, range(2, 4))  #
 glTexSubImage2D = _image_upload(_teximage.glTexSubImage2D, 9, 3, range(2, 6))  # x, y, w, h
 
 
+_IMAGE_SUFFIXES = {
+    "b": GL_BYTE,
+    "f": GL_FLOAT,
+    "i": GL_INT,
+    "s": GL_SHORT,
+    "ub": GL_UNSIGNED_BYTE,
+    "ui": GL_UNSIGNED_INT,
+    "us": GL_UNSIGNED_SHORT,
+}
+
+
+def _typed_upload(
+    upload: Callable[..., Any], kind: int, rank: int, sizes_at: int, count: int
+) -> Callable:
+    """PyOpenGL's typed form of an image upload (``glTexImage2Dub`` & co.) of ``count``
+    arguments (fewer: its ValueError; more are dropped): the type the suffix's, the width
+    (and height) the array's shape[0] (and shape[1]: a (rows, columns) numpy image is read
+    transposed), put in at ``sizes_at`` (``image_data.typed_image_size``)."""
+
+    def typed(*args: Any) -> Any:
+        if len(args) < count:
+            raise ValueError(f"{upload.__name__} requires {count} arguments, received {len(args)}")
+        *head, fmt, pixels = args[:count]
+        sizes = _image_data.typed_image_size(pixels, kind, rank)
+        full = (*head[:sizes_at], *sizes, *head[sizes_at:], fmt, kind, pixels)
+        return upload(*full)
+
+    typed.__name__ = typed.__qualname__ = upload.__name__
+    typed.signature = upload.signature  # type: ignore[attr-defined]
+    return typed
+
+
+for _suffix, _kind in _IMAGE_SUFFIXES.items():
+    globals()[f"glTexImage1D{_suffix}"] = _typed_upload(glTexImage1D, _kind, 1, 3, 6)
+    globals()[f"glTexImage2D{_suffix}"] = _typed_upload(glTexImage2D, _kind, 2, 3, 6)
+    globals()[f"glTexSubImage1D{_suffix}"] = _typed_upload(glTexSubImage1D, _kind, 1, 3, 5)
+    globals()[f"glTexSubImage2D{_suffix}"] = _typed_upload(glTexSubImage2D, _kind, 2, 4, 6)
+
+
 def glGetTexImage(
     target: Any,
     level: Any,
@@ -238,6 +277,27 @@ def glGetTexImage(
     if type == GL_UNSIGNED_BYTE and outputType is bytes:
         return out.tobytes()
     return out
+
+
+def _typed_get_tex_image(kind: int) -> Callable[..., Any]:
+    """PyOpenGL's glGetTexImageub & co.: glGetTexImage with the suffix's type as default."""
+
+    def typed(
+        target: Any,
+        level: Any,
+        format: Any,
+        type: Any = kind,
+        array: Any = None,
+        outputType: Any = bytes,  # noqa: N803
+    ) -> Any:
+        return glGetTexImage(target, level, format, type, array, outputType)
+
+    typed.__name__ = typed.__qualname__ = "glGetTexImage"
+    return typed
+
+
+for _suffix, _kind in {**_IMAGE_SUFFIXES, "d": GL_DOUBLE}.items():
+    globals()[f"glGetTexImage{_suffix}"] = _typed_get_tex_image(_kind)
 
 
 _NO_ARRAY = object()  # an argument not given (None is a value PyOpenGL takes)
