@@ -332,7 +332,7 @@ def get_tex_level_parameterfv(
 
 
 @gl_command(
-    "glGetTexImage", "enum int enum enum pointer",
+    "glGetTexImage", "enum int enum enum void*",  # PyOpenGL's wrapper calls it through ctypes
     convert=lambda target, level, fmt, kind, array: (target, level, fmt, kind, output_bytes(array)),
     compiled=False, dirties=Dirty.NONE,
 )  # fmt: skip
