@@ -343,6 +343,9 @@ def glAreTexturesResident(*args: Any) -> Any:
     if len(args) == 1 or (len(args) == 2 and not isinstance(args[0], int | np.integer)):
         names = _c_array(args[0], np.dtype(np.uint32)).reshape(-1)
         count = names.size
+        if isinstance(args[0], ctypes.Array):  # its length, whatever its element type
+            count = len(args[0])
+            names = names[:count]
         if len(args) == 2:
             output = args[1]
             if output is None:
@@ -352,9 +355,19 @@ def glAreTexturesResident(*args: Any) -> Any:
     else:
         count, names = int(args[0]), _c_array(args[1], np.dtype(np.uint32)).reshape(-1)
         output = args[2] if len(args) == 3 else None
-    resident = _textures.are_textures_resident(count, names)
     dtype = np.dtype(np.uint8)
     residences = np.zeros(count, dtype) if output is None else _c_array(output, dtype)
+    try:
+        resident = _textures.are_textures_resident(count, names)
+    except GLError as refused:  # its wrapper passes typed pointers, and the GL returned 0
+        pointers = (
+            count,
+            names.ctypes.data_as(ctypes.POINTER(ctypes.c_uint)),
+            residences.ctypes.data_as(ctypes.POINTER(ctypes.c_ubyte)),
+        )
+        refused.pyArgs = refused.cArgs = refused.cArguments = pointers
+        refused.result = 0
+        raise
     if count == 1:
         resident = bool(residences.reshape(-1)[0])
     if resident:
