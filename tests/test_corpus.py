@@ -41,9 +41,10 @@ MAX_FRAME_TIME = "5"  # seconds of program time a frame may take under glemu run
 
 # What both runs do first, with ``seed`` and ``clock`` taken from their arguments: seed
 # Python's and numpy's global generators (glemu draws no numbers from them, so the program
-# sees under glemu the sequence it sees under freeglut), and stop the wall clock
-# (time.time) for programs that animate by it (program time, which glemu's GLUT and
-# glutGet(GLUT_ELAPSED_TIME) count, is time.monotonic's).
+# sees under glemu the sequence it sees under freeglut), and stop the wall clock and the
+# performance counter (time.time, time.perf_counter) for programs that animate by them
+# (program time, which glemu's GLUT and glutGet(GLUT_ELAPSED_TIME) count, is
+# time.monotonic's).
 SETUP = """
 import random, sys, time, numpy
 seed, clock = sys.argv.pop(1), sys.argv.pop(1)
@@ -51,7 +52,7 @@ if seed:
     random.seed(int(seed))
     numpy.random.seed(int(seed))
 if clock:
-    time.time = lambda: float(clock)
+    time.time = time.perf_counter = lambda: float(clock)
 """
 
 # ``glemu run`` with its arguments

@@ -93,12 +93,10 @@ def test_error_checking_off_leaves_errors_in_the_flag(context):
 
 
 def test_unimplemented_commands_are_false_and_name_themselves(context):
-    assert not gl.glTexImage2D
+    assert not gl.glEvalCoord1f
     assert bool(gl.glVertex3f) and bool(gl.glDrawElements)
-    with pytest.raises(NullFunctionError, match="glTexImage2D"):
-        gl.glTexImage2D(
-            gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 1, 1, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, b"\0\0\0\0"
-        )
+    with pytest.raises(NullFunctionError, match="glEvalCoord1f"):
+        gl.glEvalCoord1f(0.5)
 
 
 def test_every_gl1_command_is_present_by_name():

@@ -326,6 +326,13 @@ def glDeleteTextures(count: Any, textures: Any = _NO_ARRAY) -> None:
     arguments the first is the count (a sequence there is its TypeError)."""
     if textures is _NO_ARRAY:
         names = _c_array(count, np.dtype(np.uint32)).reshape(-1)
+        if isinstance(count, ctypes.Array):  # its length, and its memory read as GLuints
+            if names.size < len(count):
+                raise ValueError(
+                    f"Expected at least {4 * len(count)} byte array, "
+                    f"got {ctypes.sizeof(count)} byte array"
+                )
+            names = names[: len(count)]
         return _textures.delete_textures(names.size, names)
     if not isinstance(count, int | np.integer):
         raise TypeError(f"an integer is required, not {type(count).__name__}")
