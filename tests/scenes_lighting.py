@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
 from scenekit import scene_registry
 
 SCENES, scene = scene_registry(64, 64)
@@ -517,6 +518,48 @@ def flat_plane_one_normal(gl):
     gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (0.3, 0.4, 1, 0))
     _material(gl, diffuse=(0.7, 0.5, 0.2, 1), specular=(0.8, 0.8, 0.8, 1), shininess=12)
     plane(gl, size=2.2, cells=3)
+
+
+def _checker_texture(gl):
+    """A 16x16 two-color checkerboard, modulated, mapped by object-linear texgen (so that
+    any geometry is textured): four squares across a unit of x and y."""
+    cells = (np.indices((16, 16)) // 4).sum(axis=0) % 2
+    image = np.where(cells[..., None], (255, 230, 120, 255), (90, 160, 255, 255)).astype(np.uint8)
+    gl.glBindTexture(gl.GL_TEXTURE_2D, 1)
+    gl.glTexImage2D(
+        gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 16, 16, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, image
+    )
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_LINEAR)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_MODULATE)
+    for coordinate, gen, plane_ in (
+        (gl.GL_S, gl.GL_TEXTURE_GEN_S, (1, 0, 0, 0)),
+        (gl.GL_T, gl.GL_TEXTURE_GEN_T, (0, 1, 0, 0)),
+    ):
+        gl.glTexGeni(coordinate, gl.GL_TEXTURE_GEN_MODE, gl.GL_OBJECT_LINEAR)
+        gl.glTexGenfv(coordinate, gl.GL_OBJECT_PLANE, plane_)
+        gl.glEnable(gen)
+    gl.glEnable(gl.GL_TEXTURE_2D)
+    # The highlight added after texturing, so that it stays white.
+    gl.glLightModeli(gl.GL_LIGHT_MODEL_COLOR_CONTROL, gl.GL_SEPARATE_SPECULAR_COLOR)
+
+
+def sphere_coarse_textured(gl):
+    """The coarse sphere, checkered by a modulated texture, its highlight added after."""
+    _checker_texture(gl)
+    _highlighted_sphere(gl, 10, 7)
+
+
+def sphere_fine_textured(gl):
+    """The same textured sphere finely tessellated."""
+    _checker_texture(gl)
+    _highlighted_sphere(gl, 160, 100)
+
+
+def flat_plane_textured(gl):
+    """The plane with one normal, checkered by a modulated texture: per-pixel and per-vertex
+    lighting agree on it, textured too."""
+    _checker_texture(gl)
+    flat_plane_one_normal(gl)
 
 
 def phong_shade_model(gl):

@@ -50,6 +50,28 @@ def test_per_pixel_is_closer_to_a_finely_tessellated_sphere(mesa):
     assert phong_error < 0.6 * gouraud_error
 
 
+def test_per_pixel_textured_equals_per_vertex_on_a_flat_surface():
+    gouraud = _render("flat_plane_textured", None)
+    phong = _render("flat_plane_textured", "phong")
+    result = compare_images(phong, gouraud)
+    print(f"textured flat plane, Phong against Gouraud: {result}")
+    assert result.passed and result.max_difference <= 1
+    assert len(np.unique(gouraud.reshape(-1, 4), axis=0)) > 2  # lit and textured, not flat
+
+
+def test_per_pixel_textured_is_closer_to_a_finely_tessellated_sphere(mesa):
+    """The textured spheres: the texture is sampled alike per pixel and per vertex, and
+    per-pixel lighting under it is still closer to Mesa's fine sphere."""
+    reference = mesa.render("scenes_lighting:sphere_fine_textured", 96, 96)
+    gouraud_error = _mean_error(_render("sphere_coarse_textured", None), reference)
+    phong_error = _mean_error(_render("sphere_coarse_textured", "phong"), reference)
+    print(
+        f"mean error against Mesa's fine textured sphere: Gouraud {gouraud_error:.3f}, "
+        f"Phong {phong_error:.3f}"
+    )
+    assert phong_error < 0.6 * gouraud_error
+
+
 def test_phong_shade_model_matches_the_context_switch():
     """glShadeModel(GL_PHONG_WIN) draws what Context(shading="phong") draws for GL_SMOOTH,
     and GL_SHADE_MODEL reads back the program's own choice."""

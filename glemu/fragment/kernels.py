@@ -221,6 +221,7 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
             sides = np.empty(PHONG_BATCH, np.int64)
             factors = np.empty(PHONG_BATCH, np.float32)  # and its fog factor
             gathered = np.int64(0)  # not Literal[int](0): light_fragments is typed for int64
+            gathered_texels = np.empty((1, 4, PHONG_BATCH), np.float32)  # their texels
         for t in range(edges.shape[0]):
             if not live[t]:
                 continue
@@ -246,6 +247,11 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
                         lit_alpha(
                             planes, t, x_first, span, fy, rw, faces[t], material, model, values
                         )
+                        if textured:  # the alpha only: the combiner's reads only alphas
+                            texture_colors(
+                                planes, t, texture_first, x_first, span, y, texels, levels,
+                                sampler, texel, combine, env_colors, values,
+                            )  # fmt: skip
                     else:
                         row_colors(planes, t, x_first, span, fy, rw, values, flat, primary_planes)
                         if textured:
@@ -278,6 +284,11 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
                     continue
                 if phong:
                     inverse_w(planes, t, x_first, span, fy, rw)
+                    if textured and not colors_first:  # (else texture_colors filtered them)
+                        texture_row(
+                            planes, t, texture_first, x_first, span, y, texels, levels, sampler,
+                            texel[0],
+                        )  # fmt: skip
                     for i in range(span):
                         if not passed[i]:
                             continue
@@ -286,11 +297,15 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
                                 points, lit, at, rows, sides, gathered,
                                 lights, model, materials, color32, kept32, ops,
                                 blend_on, blend, logic_on, factors, fog_on, fog,
+                                textured, combine, gathered_texels, env_colors,
                             )  # fmt: skip
                             gathered = np.int64(0)
                         load_fragment(
                             points, gathered, planes, t, np.float32(x_first + i), fy, rw[i]
                         )
+                        if textured:
+                            for c in range(4):
+                                gathered_texels[0, c, gathered] = texel[0, c, i]
                         at[gathered] = base + np.uint64(i)
                         rows[gathered], sides[gathered] = material_rows[t], faces[t]
                         if fog_on:
@@ -325,7 +340,7 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
             light_fragments(
                 points, lit, at, rows, sides, gathered,
                 lights, model, materials, color32, kept32, ops, blend_on, blend, logic_on,
-                factors, fog_on, fog,
+                factors, fog_on, fog, textured, combine, gathered_texels, env_colors,
             )  # fmt: skip
 
     named = name_variant(draw_rows, key, _STAGES_STAMP)

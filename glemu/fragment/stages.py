@@ -23,6 +23,7 @@ import numpy as np
 
 from ..framebuffer.buffers import DEPTH_MAX
 from ..jit.intrinsics import fma32
+from ..texture.environment import combine_lit
 from ..vertex.lighting import M_DIFFUSE, P_TRACK, load_point, load_terms, shade_points
 
 # Depth functions, in the order of GL_NEVER .. GL_ALWAYS (0x0200 + i). Each is a set of
@@ -693,13 +694,16 @@ def lit_alpha(planes, t, x_first, span, fy, rw, face, material, model, values) -
 @nb.njit(cache=True, inline="always")
 def light_fragments(
     points, lit, at, rows, sides, count, lights, model, materials, color32, kept, ops,
-    blend_on, blend, logic_on, factors, fog_on, fog,
+    blend_on, blend, logic_on, factors, fog_on, fog, textured, combine, texels, env_colors,
 ) -> None:  # fmt: skip
     """Light the ``count`` gathered fragments, each with its primitive's material row and
-    face, and write them (``store_word``): primary plus secondary, each clamped, in
-    float32, fogged by their ``factors`` (``fog_on``)."""
+    face, and write them (``store_word``): primary (``textured``: combined with the
+    fragment's texel, texels[0, :, k]) plus secondary, each clamped, in float32, fogged by
+    their ``factors`` (``fog_on``)."""
     load_terms(points, count, materials, rows, sides, model)
     shade_points(points, count, lights, model, lit)
+    if textured:
+        combine_lit(combine, lit, texels, count, env_colors)
     state, constant = blend_state(ops, blend), blend_color(ops)
     zero, one = 0.0, 1.0
     for k in range(count):

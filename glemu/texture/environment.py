@@ -11,7 +11,8 @@ or where a scale is set, the product by the scale clamped (MESA_NOTES_TIER2 sect
 ``derived_combine`` gives a unit's combiner as a ``Combine`` of small ints, hashable: a
 fragment kernel's key holds one per enabled unit, so that its code has only that
 combiner's arithmetic. ``combine_row`` and ``combine_fragment`` evaluate it (Numba,
-float32); with the ``Combine`` a constant of the kernel's closure, LLVM folds every choice.
+float32), ``combine_lit`` on fragments lit per pixel; with the ``Combine`` a constant of
+the kernel's closure, LLVM folds every choice.
 Only those two are inlined by Numba: its inlining of the small helpers at every call made
 one variant's compile take minutes; LLVM inlines them. ``env_mode`` and
 ``combine_parameter`` are glTexEnv's validation (``texenv.c``), ``combine_value`` its query.
@@ -511,6 +512,25 @@ def combine_row(combine, unit, values, primary, texels, env_colors, span) -> Non
         values[1, k] = out[1]
         values[2, k] = out[2]
         values[3, k] = out[3]
+
+
+@nb.njit(cache=True)
+def combine_lit(combine, lit, texels, count, env_colors) -> None:
+    """Unit 0's combiner on ``count`` fragments lit per pixel: lit[0:4, :count] (float64,
+    the lit primary colors) clamped to float32 and replaced by the results; ``texels``
+    (1, 4, >= count) the fragments' filtered texels. A function of its own, as kernels'
+    texture_colors is: compiled once, not into every per-pixel lighting variant."""
+    env = (env_colors[0, 0], env_colors[0, 1], env_colors[0, 2], env_colors[0, 3])
+    for k in range(count):
+        primary = (
+            np.float32(min(max(lit[0, k], 0.0), 1.0)),
+            np.float32(min(max(lit[1, k], 0.0), 1.0)),
+            np.float32(min(max(lit[2, k], 0.0), 1.0)),
+            np.float32(min(max(lit[3, k], 0.0), 1.0)),
+        )
+        out = combine_fragment(combine, 0, primary, primary, texels, k, env)
+        for c in range(4):
+            lit[c, k] = out[c]
 
 
 # -- glTexEnv's combiner parameters (texenv.c) ------------------------------------------------
