@@ -314,3 +314,30 @@ def teximage_contents(gl):
     out.append(_shown(gl, gl.glGetTexImage, t2, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE))
     out.append(_shown(gl, gl.glGetTexLevelParameterfv, t2, 0, gl.GL_TEXTURE_WIDTH))
     return out
+
+
+def teximage_in_lists(gl):
+    """glTexImage and glTexSubImage compiled into a list unpack their data as they are
+    compiled (the unpack state then, the client's bytes then); a proxy glTexImage is
+    executed at once instead."""
+    t2 = gl.GL_TEXTURE_2D
+    data = _image(4, 3, 3, 4)
+    gl.glBindTexture(t2, 5)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    gl.glPixelStorei(gl.GL_UNPACK_SKIP_PIXELS, 1)
+    gl.glNewList(1, gl.GL_COMPILE)
+    gl.glTexImage2D(gl.GL_PROXY_TEXTURE_2D, 0, gl.GL_RGBA, 8, 4, 0, gl.GL_RGBA,
+                    gl.GL_UNSIGNED_BYTE, None)  # fmt: skip
+    gl.glTexImage2D(t2, 0, gl.GL_RGBA, 2, 3, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, data)
+    gl.glTexSubImage2D(t2, 0, 1, 1, 1, 2, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, data)
+    gl.glEndList()
+    out = [
+        _shown(gl, gl.glGetTexLevelParameteriv, gl.GL_PROXY_TEXTURE_2D, 0, gl.GL_TEXTURE_WIDTH),
+        _shown(gl, gl.glGetTexLevelParameteriv, t2, 0, gl.GL_TEXTURE_WIDTH),
+    ]
+    data[:] = 1
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 4)
+    gl.glPixelStorei(gl.GL_UNPACK_SKIP_PIXELS, 0)
+    gl.glCallList(1)
+    out.append(_shown(gl, gl.glGetTexImage, t2, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE))
+    return out

@@ -331,7 +331,7 @@ def gl_command(
     *,
     convert: Callable[..., tuple] | None = None,
     allowed_in_begin: bool = False,
-    compiled: bool = True,
+    compiled: bool | Callable[[tuple], bool] = True,
     brackets: str | None = None,
     exact: bool = False,
     bare: bool = False,
@@ -346,9 +346,11 @@ def gl_command(
     arguments. ``convert(*c_args)`` then gives the tuple of plain arguments ``impl`` takes
     (the default passes them through). ``compiled=False`` marks the commands GL executes at
     once even while a list is compiled (GL 2.1 section 5.4: queries, client state,
-    glGenLists, ...). ``brackets`` is "begin" for glBegin and "end" for glEnd, which
-    PyOpenGL's checking follows; ``exact`` and ``bare`` mark the commands PyOpenGL defines
-    as Python functions of their C parameters and wraps without converters (see
+    glGenLists, ...); a function of the converted arguments decides it call by call
+    (a proxy glTexImage is executed, another compiled). ``brackets`` is "begin" for
+    glBegin and "end" for glEnd, which PyOpenGL's checking follows; ``exact`` and ``bare``
+    mark the commands PyOpenGL defines as Python functions of their C parameters and wraps
+    without converters (see
     ``convert.Signature``). A query's ``output(*c_args)`` is the array PyOpenGL makes for
     its values, which a GLError shows.
     """
@@ -368,7 +370,8 @@ def gl_command(
                 values = c_args if convert is None else convert(*c_args)
                 if opens or closes:
                     _calls.between_begin_and_end = opens
-                result = run_command(ctx, command, values, compiled)
+                kept = compiled if isinstance(compiled, bool) else compiled(values)
+                result = run_command(ctx, command, values, kept)
                 if ctx.error_flag:
                     raise_pending_error(ctx, entry, signature, args, c_args, result, output)
                 return result

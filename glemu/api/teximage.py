@@ -18,7 +18,7 @@ import numpy as np
 
 from ..core import enums as E
 from ..core import state as S
-from ..core.context import Context
+from ..core.context import Context, current_context
 from ..core.dirty import Dirty
 from ..core.textures import TextureObject
 from ..pixels import formats, teximage
@@ -69,7 +69,7 @@ def _set_level(texture: TextureObject, level: int, image: teximage.StoredLevel |
 
 def _tex_image(
     ctx: Context, dims: int, target: int, level: int, internal: int, width: int, height: int,
-    border: int, fmt: int, kind: int, data: np.ndarray | None,
+    border: int, fmt: int, kind: int, data: np.ndarray | None, store: dict,
 ) -> None:  # fmt: skip
     texture = _image_target(ctx, target, dims, proxies=True)
     if texture is None or not _level_in_range(ctx, level):
@@ -91,7 +91,6 @@ def _tex_image(
         else:
             ctx.set_error(E.GL_INVALID_VALUE)
         return
-    store = ctx.pixel_store.values
     width, height, store = teximage.strip_border(width, height, border, store, dims)
     if proxy:  # sizes and formats only: no texels
         image = teximage.proxy_level(internal, base, width, height, fmt, kind, store)
@@ -101,22 +100,36 @@ def _tex_image(
 
 
 def _image_convert(dims: int):
+    """The arguments of an image command as it is called: the client's bytes, copied when
+    a list keeps them, and the GL_UNPACK_* state then (GL unpacks the image when the
+    command is compiled, not when the list is executed)."""
+
     def convert(*args: Any) -> tuple:
         *head, fmt, kind, pixels = args
-        return (dims, *head, fmt, kind, client_bytes(pixels, kind))
+        data = client_bytes(pixels, kind)
+        ctx = current_context()
+        if ctx.compiling is not None and data is not None:
+            data = data.copy()
+        return (dims, *head, fmt, kind, data, dict(ctx.pixel_store.values))
 
     return convert
 
 
+def _not_proxy(values: tuple) -> bool:
+    """Whether a glTexImage is compiled into a list: a proxy's is executed at once (as
+    Mesa's save_TexImage executes it)."""
+    return values[1] not in PROXIES
+
+
 glTexImage1D = gl_command(
     "glTexImage1D", "enum int int sizei int enum enum pointer", convert=_image_convert(1),
-    dirties=Dirty.TEXTURE,
-)(lambda ctx, dims, target, level, internal, width, border, fmt, kind, data: _tex_image(
-    ctx, dims, target, level, internal, width, 1, border, fmt, kind, data
+    compiled=_not_proxy, dirties=Dirty.TEXTURE,
+)(lambda ctx, dims, target, level, internal, width, border, fmt, kind, data, store: _tex_image(
+    ctx, dims, target, level, internal, width, 1, border, fmt, kind, data, store
 ))  # fmt: skip
 glTexImage2D = gl_command(
     "glTexImage2D", "enum int int sizei sizei int enum enum pointer", convert=_image_convert(2),
-    dirties=Dirty.TEXTURE,
+    compiled=_not_proxy, dirties=Dirty.TEXTURE,
 )(_tex_image)  # fmt: skip
 
 
@@ -147,7 +160,7 @@ def _inside(image: teximage.StoredLevel, x: int, y: int, width: int, height: int
 
 def _tex_sub_image(
     ctx: Context, dims: int, target: int, level: int, x: int, y: int, width: int, height: int,
-    fmt: int, kind: int, data: np.ndarray | None,
+    fmt: int, kind: int, data: np.ndarray | None, store: dict,
 ) -> None:  # fmt: skip
     found = _existing_level(ctx, target, level, dims)
     if found is None:
@@ -163,17 +176,15 @@ def _tex_sub_image(
     if not _inside(image, x, y, width, height):
         ctx.set_error(E.GL_INVALID_VALUE)
         return
-    teximage.store_subimage(
-        image, x, y, width, height, fmt, kind, data, ctx.pixel_store.values, dims
-    )
+    teximage.store_subimage(image, x, y, width, height, fmt, kind, data, store, dims)
     texture.changed()
 
 
 glTexSubImage1D = gl_command(
     "glTexSubImage1D", "enum int int sizei enum enum pointer", convert=_image_convert(1),
     dirties=Dirty.TEXTURE,
-)(lambda ctx, dims, target, level, x, width, fmt, kind, data: _tex_sub_image(
-    ctx, dims, target, level, x, 0, width, 1, fmt, kind, data
+)(lambda ctx, dims, target, level, x, width, fmt, kind, data, store: _tex_sub_image(
+    ctx, dims, target, level, x, 0, width, 1, fmt, kind, data, store
 ))  # fmt: skip
 glTexSubImage2D = gl_command(
     "glTexSubImage2D", "enum int int int sizei sizei enum enum pointer",

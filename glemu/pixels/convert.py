@@ -51,7 +51,7 @@ def _float_to_norm(x: np.ndarray, bits: int, signed: bool) -> np.ndarray:
     to even (NaN read as 0)."""
     x = np.asarray(x, np.float32)
     top = _max(bits - 1 if signed else bits)
-    with np.errstate(invalid="ignore"):
+    with np.errstate(invalid="ignore", over="ignore"):  # huge values: clamped just below
         scaled = np.nan_to_num(np.rint(x * np.float32(top)), nan=0.0)
     return np.where(x > 1, top, np.where(x < (-1 if signed else 0), -top if signed else 0, scaled))
 
