@@ -341,3 +341,48 @@ def teximage_in_lists(gl):
     gl.glCallList(1)
     out.append(_shown(gl, gl.glGetTexImage, t2, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE))
     return out
+
+
+def generated_mipmaps(gl):
+    """GL_GENERATE_MIPMAP: the levels made from a base level given by glTexImage2D, by
+    glTexSubImage2D and by glCopyTexImage2D, of square, NPOT and thin sizes and of the
+    storages glemu makes exactly as llvmpipe (8 bits, 4-4-4-4, 4-4, 5-5-5-1, 16 bits); a
+    base level at GL_TEXTURE_MAX_LEVEL makes none, a level above the base changes only
+    itself."""
+    t2 = gl.GL_TEXTURE_2D
+    rng = np.random.default_rng(11)
+    cases = [
+        (8, 8, gl.GL_RGBA), (5, 3, gl.GL_RGB), (13, 6, gl.GL_LUMINANCE), (7, 5, gl.GL_ALPHA),
+        (6, 9, gl.GL_LUMINANCE_ALPHA), (9, 4, gl.GL_INTENSITY), (16, 1, gl.GL_RGBA),
+        (8, 8, gl.GL_RGB5), (8, 6, gl.GL_RGBA4), (8, 8, gl.GL_RGB5_A1),
+        (6, 6, gl.GL_LUMINANCE4_ALPHA4), (8, 8, gl.GL_RGBA16), (5, 5, gl.GL_LUMINANCE16),
+    ]  # fmt: skip
+    out = []
+
+    def levels():
+        for level in range(6):
+            out.append(_shown(gl, gl.glGetTexLevelParameteriv, t2, level, gl.GL_TEXTURE_WIDTH))
+            out.append(_shown(gl, gl.glGetTexImage, t2, level, gl.GL_RGBA, gl.GL_UNSIGNED_SHORT))
+
+    for name, (width, height, internal) in enumerate(cases, start=1):
+        image = rng.integers(0, 256, (height, width, 4), dtype=np.uint8)
+        gl.glBindTexture(t2, name)
+        gl.glTexParameteri(t2, gl.GL_GENERATE_MIPMAP, gl.GL_TRUE)
+        gl.glTexImage2D(t2, 0, internal, width, height, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, image)
+        levels()
+    gl.glBindTexture(t2, 1)  # a sub-image of the base level makes the levels again
+    patch = rng.integers(0, 256, (3, 2, 4), dtype=np.uint8)
+    gl.glTexSubImage2D(t2, 0, 1, 2, 2, 3, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, patch)
+    levels()
+    gl.glTexSubImage2D(t2, 1, 0, 0, 2, 3, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, patch)  # not the base
+    levels()
+    gl.glClearColor(0.3, 0.6, 0.1, 0.9)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glCopyTexImage2D(t2, 0, gl.GL_RGBA, 2, 3, 8, 4, 0)
+    levels()
+    gl.glBindTexture(t2, 40)
+    gl.glTexParameteri(t2, gl.GL_GENERATE_MIPMAP, gl.GL_TRUE)
+    gl.glTexParameteri(t2, gl.GL_TEXTURE_MAX_LEVEL, 0)
+    gl.glTexImage2D(t2, 0, gl.GL_RGBA, 4, 4, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, image[:4, :4])
+    levels()
+    return out

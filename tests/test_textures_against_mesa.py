@@ -13,6 +13,7 @@ PROBES = [
     "teximage_errors",
     "teximage_contents",
     "teximage_in_lists",
+    "generated_mipmaps",
 ]
 
 

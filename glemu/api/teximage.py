@@ -21,7 +21,7 @@ from ..core import state as S
 from ..core.context import Context, current_context
 from ..core.dirty import Dirty
 from ..core.textures import TextureObject
-from ..pixels import formats, teximage
+from ..pixels import formats, mipmap, teximage
 from ..pixels.formats import SIZE_QUERIES
 from .buffers import client_bytes as output_bytes
 from .command import gl_command
@@ -64,6 +64,20 @@ def _size_legal(level: int, width: int, height: int, border: int, dims: int) -> 
 
 def _set_level(texture: TextureObject, level: int, image: teximage.StoredLevel | None) -> None:
     texture.levels[level] = image
+    _level_changed(texture, level)
+
+
+def _level_changed(texture: TextureObject, level: int) -> None:
+    """Level ``level``'s texels were given: with GL_GENERATE_MIPMAP, a base level below
+    GL_TEXTURE_MAX_LEVEL makes the levels after it, each of the one before, down to 1 x 1
+    or the maximum level (Mesa's check_gen_mipmap, st_generate_mipmap)."""
+    image = texture.levels[level]
+    generate = texture.generate_mipmap and level == texture.base_level
+    if generate and level < texture.max_level and image is not None and image.width > 0:
+        last = level + max(image.width, image.height).bit_length() - 1
+        for k in range(level + 1, min(last, texture.max_level, S.MAX_TEXTURE_LEVELS - 1) + 1):
+            image = mipmap.next_level(image)
+            texture.levels[k] = image
     texture.changed()
 
 
@@ -177,7 +191,7 @@ def _tex_sub_image(
         ctx.set_error(E.GL_INVALID_VALUE)
         return
     teximage.store_subimage(image, x, y, width, height, fmt, kind, data, store, dims)
-    texture.changed()
+    _level_changed(texture, level)
 
 
 glTexSubImage1D = gl_command(
@@ -257,7 +271,7 @@ def _copy_tex_sub_image(
         ctx.set_error(E.GL_INVALID_VALUE)
         return
     teximage.copy_image(image, xoffset, yoffset, _framebuffer_rgba(ctx, x, y, width, height))
-    texture.changed()
+    _level_changed(texture, level)
 
 
 glCopyTexSubImage1D = gl_command(

@@ -8,6 +8,7 @@
   and components back into client memory under GL_PACK_* (section 4.3.2).
 - ``teximage``: a stored texture level (``StoredLevel``) made by glTexImage, changed by
   glTexSubImage and glCopyTexImage, read by glGetTexImage and by the sampler.
+- ``mipmap``: the levels GL_GENERATE_MIPMAP makes of a base level.
 
 Nothing here reads a context: the commands pass the pixel store values they hold. The
 client data PyOpenGL hands the GL is ``api/image_data.py``'s.
