@@ -131,22 +131,26 @@ def row_span(edges: np.ndarray, bounds: np.ndarray, t: int, y: int) -> tuple[int
     return x_first, x_last - x_first + 1
 
 
-def texture_colors(
-    planes, t, first, x_first, span, y, texels, levels, sampler, texel, combine, env_colors,
-    values,
-):  # fmt: skip
-    """Texture the row's colors, values[:, :span]: the unit's filtered texels (planes
-    ``first`` on are s, t, r, q) combined with them by ``combine``. A function of its own,
-    compiled once for every combiner (its choices read at run time): inlined into the
-    kernels with the combiner a constant, one variant's compile took gigabytes."""
-    texture_row(planes, t, first, x_first, span, y, texels, levels, sampler, texel[0])
-    combine_row(combine, 0, values, values, texel, env_colors, span)
+@functools.cache
+def texture_colors_for(code: int) -> Callable[..., None]:
+    """The function that textures a row's colors with combiner ``code`` (FragmentKey.combine):
+    values[:, :span] combined with the unit's filtered texels (planes ``first`` on are s, t,
+    r, q). The combiner is a constant of its code, so that LLVM folds its choices; a
+    function of its own, compiled once for each combiner a program uses: inlined into the
+    fragment kernels, one variant's compile took gigabytes."""
+    combine = combine_of(code)
 
+    def texture_colors(
+        planes, t, first, x_first, span, y, texels, levels, sampler, texel, env_colors, values
+    ):  # fmt: skip
+        texture_row(planes, t, first, x_first, span, y, texels, levels, sampler, texel[0])
+        combine_row(combine, 0, values, values, texel, env_colors, span)
 
-# Named after the sources it takes code from, which Numba does not check: the environment,
-# which it inlines, and the sampler, whose compiled code is linked into it.
-texture_colors.__qualname__ += "__" + sources_stamp(environment_module, sampling_module)
-texture_colors = nb.njit(cache=True, nogil=True)(texture_colors)
+    # Named after its combiner and the sources it takes code from, which Numba does not
+    # check: the environment, which it inlines, and the sampler, linked into it.
+    stamp = sources_stamp(environment_module, sampling_module)
+    texture_colors.__qualname__ = f"texture_colors__c{code}__{stamp}"
+    return nb.njit(cache=True, nogil=True)(texture_colors)
 
 
 def band_kernel(key: FragmentKey) -> Callable[..., None]:
@@ -193,6 +197,7 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
     colors_first = alpha_on or antialiased  # what kills or tests after the colors comes first
     textured = key.texture
     combine = combine_of(key.combine)
+    texture_colors = texture_colors_for(key.combine)
     # Textured, the primary color is combined with the texel before the secondary is added.
     primary_planes = 4 if textured else color_planes
 
@@ -250,14 +255,14 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
                         if textured:  # the alpha only: the combiner's reads only alphas
                             texture_colors(
                                 planes, t, texture_first, x_first, span, y, texels, levels,
-                                sampler, texel, combine, env_colors, values,
+                                sampler, texel, env_colors, values,
                             )  # fmt: skip
                     else:
                         row_colors(planes, t, x_first, span, fy, rw, values, flat, primary_planes)
                         if textured:
                             texture_colors(
                                 planes, t, texture_first, x_first, span, y, texels, levels,
-                                sampler, texel, combine, env_colors, values,
+                                sampler, texel, env_colors, values,
                             )  # fmt: skip
                             if color_planes == 8:
                                 add_secondary(planes, t, x_first, span, fy, rw, values, flat)
@@ -321,7 +326,7 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
                     if textured:
                         texture_colors(
                             planes, t, texture_first, x_first, span, y, texels, levels,
-                            sampler, texel, combine, env_colors, values,
+                            sampler, texel, env_colors, values,
                         )  # fmt: skip
                         if color_planes == 8:
                             add_secondary(planes, t, x_first, span, fy, rw, values, flat)

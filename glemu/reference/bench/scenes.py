@@ -95,6 +95,13 @@ SCENES: tuple[BenchScene, ...] = (
         phong=True,
     ),
     BenchScene(
+        "textured",
+        "glemu.reference.bench.scenes:textured",
+        "the geometry scene with a mipmapped modulated texture, over a window-sized"
+        " trilinear-filtered quad",
+        frames=5,
+    ),
+    BenchScene(
         "teapots",
         "glemu.reference.bench.scenes:teapots",
         "the Red Book's teapots.c: 24 glutSolidTeapots, one material each, in a display list",
@@ -322,6 +329,75 @@ def geometry(gl: Any, glu: Any, glut: Any, width: int, height: int) -> DrawFrame
     quadric = glu.gluNewQuadric()
     scene_list = gl.glGenLists(1)
     gl.glNewList(scene_list, gl.GL_COMPILE)
+    for x, y, diffuse, shininess in spheres:
+        gl.glPushMatrix()
+        gl.glTranslatef(x, y, 0.0)
+        _sphere_material(gl, diffuse, shininess)
+        glu.gluSphere(quadric, SPHERE_RADIUS, SLICES, STACKS)
+        gl.glPopMatrix()
+    gl.glEndList()
+    glu.gluDeleteQuadric(quadric)
+
+    def draw() -> None:
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+        gl.glCallList(scene_list)
+
+    return draw
+
+
+TEXTURE_SIZE = 256
+BACKDROP_REPEATS = 8  # the backdrop's texture repeats across the window: minified about 4x
+
+
+def _bench_texture(gl: Any) -> None:
+    """A 256 x 256 RGB texture (a checkerboard of 32-texel squares with finer stripes) with
+    its mipmaps generated (GL_GENERATE_MIPMAP), repeated, trilinear, modulated."""
+    texture = gl.glGenTextures(1)
+    gl.glBindTexture(gl.GL_TEXTURE_2D, texture)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_GENERATE_MIPMAP, gl.GL_TRUE)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_LINEAR_MIPMAP_LINEAR)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_LINEAR)
+    texels = bytearray()
+    for y in range(TEXTURE_SIZE):
+        for x in range(TEXTURE_SIZE):
+            square = ((x >> 5) + (y >> 5)) & 1
+            stripe = 40 if (x + 2 * y) & 8 else 0
+            texels += bytes((200 - stripe, 120 + 100 * square, 60 + 150 * (1 - square)))
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    gl.glTexImage2D(
+        gl.GL_TEXTURE_2D, 0, gl.GL_RGB, TEXTURE_SIZE, TEXTURE_SIZE, 0, gl.GL_RGB,
+        gl.GL_UNSIGNED_BYTE, bytes(texels),
+    )  # fmt: skip
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_MODULATE)
+    gl.glEnable(gl.GL_TEXTURE_2D)
+
+
+def textured(gl: Any, glu: Any, glut: Any, width: int, height: int) -> DrawFrame:
+    """The sphere grid textured (gluQuadricTexture), in one display list with a backdrop:
+    a window-sized quad at the back, its texture minified and filtered trilinearly."""
+    spheres = _lit_sphere_grid_state(gl, width, height)
+    _bench_texture(gl)
+    quadric = glu.gluNewQuadric()
+    glu.gluQuadricTexture(quadric, gl.GL_TRUE)
+    scene_list = gl.glGenLists(1)
+    gl.glNewList(scene_list, gl.GL_COMPILE)
+    gl.glPushMatrix()  # the backdrop: unlit, filling the window just inside the far plane
+    gl.glLoadIdentity()
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glPushMatrix()
+    gl.glLoadIdentity()
+    gl.glDisable(gl.GL_LIGHTING)
+    gl.glColor3f(1.0, 1.0, 1.0)
+    repeats = BACKDROP_REPEATS * width / TEXTURE_SIZE * 0.5
+    gl.glBegin(gl.GL_QUADS)
+    for x, y in ((-1, -1), (1, -1), (1, 1), (-1, 1)):
+        gl.glTexCoord2f((x + 1) * repeats, (y + 1) * repeats * height / width)
+        gl.glVertex3f(x, y, 0.999)
+    gl.glEnd()
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glPopMatrix()
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glPopMatrix()
     for x, y, diffuse, shininess in spheres:
         gl.glPushMatrix()
         gl.glTranslatef(x, y, 0.0)
