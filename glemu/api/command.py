@@ -13,7 +13,8 @@ from __future__ import annotations
 
 import ctypes
 import threading
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from threading import get_ident
 from typing import Any
 
@@ -40,9 +41,24 @@ class _Calls(threading.local):
     other thread drawing (PyOpenGL's one flag serves all threads)."""
 
     between_begin_and_end = False
+    # How many library calls (``library_calls``) the thread is inside.
+    library_depth = 0
 
 
 _calls = _Calls()
+
+
+@contextmanager
+def library_calls() -> Iterator[None]:
+    """GL calls made by a library glemu implements (GLU's mipmaps), as that library's C
+    calls are made: PyOpenGL checks no error inside them (it sees only the library's own
+    entry point, and checks none for GLU's), so no GLError is raised there and the error
+    flag keeps its error for the program's next glGetError."""
+    _calls.library_depth += 1
+    try:
+        yield
+    finally:
+        _calls.library_depth -= 1
 
 
 class CompilingList(list):
@@ -282,7 +298,12 @@ def raise_pending_error(
     ctypes array as it was given: PyOpenGL's handler passes one on unconverted; an output
     array not given is ``output(*c_args)``, the one PyOpenGL makes) and the C function's
     result, None."""
-    if ctx.error_flag and Settings.error_checking and not _calls.between_begin_and_end:
+    if (
+        ctx.error_flag
+        and Settings.error_checking
+        and not _calls.between_begin_and_end
+        and not _calls.library_depth
+    ):
         code, ctx.error_flag = ctx.error_flag, E.GL_NO_ERROR
         if not signature.wrapped:
             raise GLError(code, result, args, entry)
