@@ -5,20 +5,30 @@ GLU is a client of the GL API, as libGLU is: every function here calls ``glemu.G
 points (so it works inside display lists) and nothing inside the pipeline. The geometry and
 matrices are SGI libGLU 9.0's, value for value (see :mod:`.quadrics` and :mod:`.projection`);
 the calling conventions are PyOpenGL's (gluProject returns a tuple and takes the current
-matrices by default; gluErrorString returns bytes). The other GLU 1.3 functions
-(tessellators, NURBS, mipmaps) are present by name, false, and raise ``NullFunctionError``.
+matrices by default; gluErrorString returns bytes). gluScaleImage and the 1D and 2D mipmap
+builds are libGLU's computation byte for byte (see :mod:`.images` and :mod:`.mipmaps`),
+called as PyOpenGL 4.0 calls libGLU's: straight through ctypes. The other GLU 1.3 functions
+(tessellators, NURBS, 3D mipmaps) are present by name, false, and raise
+``NullFunctionError``.
 """
 
 # ruff: noqa: F403, N802, N803 - a GLU namespace: star exports and GLU's names
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Callable
+from types import SimpleNamespace
 from typing import Any
 
 from .. import GL as _GL
+from ..api import teximage as _teximage
+from ..api.arrays import raw_memory as _raw_memory
+from ..api.command import library_calls as _library_calls
+from ..api.convert import Signature as _Signature
 from ..core.errors import Error, GLError, NullFunctionError, Unimplemented  # noqa: F401 - re-exported, as PyOpenGL's
 from ..GL import GLboolean, GLdouble, GLenum, GLfloat, GLint, GLsizei, GLubyte, GLvoid  # noqa: F401
+from . import mipmaps as _mipmaps
 from . import projection as _projection
 from . import quadrics as _quadrics
 from .constants import *
@@ -221,6 +231,129 @@ def gluPartialDisk(
     )
 
 
+# -- image scaling and mipmaps -------------------------------------------------------------
+
+# The GL entry points libGLU's mipmap code calls, as C calls: the image uploads without the
+# pack state glemu.GL's (and PyOpenGL's) wrappers set before them.
+_C_GL = SimpleNamespace(
+    glGetIntegerv=_GL.glGetIntegerv,
+    glGetString=_GL.glGetString,
+    glGetTexLevelParameteriv=_GL.glGetTexLevelParameteriv,
+    glPixelStorei=_GL.glPixelStorei,
+    glTexImage1D=_teximage.glTexImage1D,
+    glTexImage2D=_teximage.glTexImage2D,
+)
+
+
+def _through_ctypes(params: str) -> Callable[[Callable[..., int]], Callable[..., int]]:
+    """A GLU function called as PyOpenGL 4.0 calls libGLU's, a ctypes function of the C
+    parameters ``params`` (``api.convert.Signature``'s spec): each argument converted by
+    its C type (``void*``: client memory, whatever its type, as its bytes; a list is
+    refused), extra ones checked and dropped, too few a TypeError; the GL calls it makes
+    are C calls (``library_calls``), and its result is libGLU's GLint."""
+
+    def define(function: Callable[..., int]) -> Callable[..., int]:
+        signature = _Signature(function.__name__, params)
+
+        @functools.wraps(function)
+        def entry(*args: Any) -> int:
+            c_args = signature(args)
+            with _library_calls():
+                return function(*c_args)
+
+        return entry
+
+    return define
+
+
+@_through_ctypes("enum sizei sizei enum void* sizei sizei enum void*")
+def gluScaleImage(
+    format: int,
+    widthin: int,
+    heightin: int,
+    typein: int,
+    datain: Any,
+    widthout: int,
+    heightout: int,
+    typeout: int,
+    dataout: Any,
+) -> int:
+    """``datain`` (read under GL_UNPACK_*) scaled into the memory ``dataout`` (a numpy or
+    ctypes array, a bytearray: written under GL_PACK_*); 0 or a GLU error code (PyOpenGL
+    4.0 returns nothing else: the output is the memory given)."""
+    return _mipmaps.scale_image(
+        _C_GL,
+        format,
+        widthin,
+        heightin,
+        typein,
+        _raw_memory(datain),
+        widthout,
+        heightout,
+        typeout,
+        _raw_memory(dataout),
+    )
+
+
+@_through_ctypes("enum int sizei enum enum void*")
+def gluBuild1DMipmaps(
+    target: int, internalFormat: int, width: int, format: int, type: int, data: Any
+) -> int:
+    """Every level of a 1D texture from an image of any width; 0 or a GLU error code."""
+    memory = _raw_memory(data)
+    return _mipmaps.build(_C_GL, target, internalFormat, (width,), format, type, memory)
+
+
+@_through_ctypes("enum int sizei enum enum int int int void*")
+def gluBuild1DMipmapLevels(
+    target: int,
+    internalFormat: int,
+    width: int,
+    format: int,
+    type: int,
+    level: int,
+    base: int,
+    max: int,
+    data: Any,
+) -> int:
+    """Levels ``base`` to ``max`` of a 1D texture whose image (a power of two wide) is
+    level ``level``; 0 or a GLU error code."""
+    memory = _raw_memory(data)
+    levels = (level, base, max)
+    return _mipmaps.build(_C_GL, target, internalFormat, (width,), format, type, memory, levels)
+
+
+@_through_ctypes("enum int sizei sizei enum enum void*")
+def gluBuild2DMipmaps(
+    target: int, internalFormat: int, width: int, height: int, format: int, type: int, data: Any
+) -> int:
+    """Every level of a 2D texture from an image of any size; 0 or a GLU error code."""
+    memory = _raw_memory(data)
+    size = (width, height)
+    return _mipmaps.build(_C_GL, target, internalFormat, size, format, type, memory)
+
+
+@_through_ctypes("enum int sizei sizei enum enum int int int void*")
+def gluBuild2DMipmapLevels(
+    target: int,
+    internalFormat: int,
+    width: int,
+    height: int,
+    format: int,
+    type: int,
+    level: int,
+    base: int,
+    max: int,
+    data: Any,
+) -> int:
+    """Levels ``base`` to ``max`` of a 2D texture whose image (a power of two on its
+    larger side) is level ``level``; 0 or a GLU error code."""
+    memory = _raw_memory(data)
+    levels = (level, base, max)
+    size = (width, height)
+    return _mipmaps.build(_C_GL, target, internalFormat, size, format, type, memory, levels)
+
+
 # -- the rest of GLU 1.3: present by name, false, and an error when called --------------
 
 
@@ -235,10 +368,6 @@ for _name in (
     "gluBeginPolygon",
     "gluBeginSurface",
     "gluBeginTrim",
-    "gluBuild1DMipmapLevels",
-    "gluBuild1DMipmaps",
-    "gluBuild2DMipmapLevels",
-    "gluBuild2DMipmaps",
     "gluBuild3DMipmapLevels",
     "gluBuild3DMipmaps",
     "gluCheckExtension",
@@ -261,7 +390,6 @@ for _name in (
     "gluNurbsProperty",
     "gluNurbsSurface",
     "gluPwlCurve",
-    "gluScaleImage",
     "gluTessBeginContour",
     "gluTessBeginPolygon",
     "gluTessCallback",
