@@ -25,6 +25,7 @@ from probes_mipmaps import DTYPES, build, scale
 
 import glemu
 import glemu.GL as gl
+from glemu.GLU import GLU_INVALID_ENUM, GLU_INVALID_OPERATION, GLU_INVALID_VALUE
 from glemu.pixels.formats import FORMAT_COMPONENTS, PACKED_TYPES
 
 ARRAY_TYPES = [f"GL_{t}" for t in ("UNSIGNED_BYTE", "BYTE", "UNSIGNED_SHORT", "SHORT")]
@@ -349,6 +350,7 @@ _BUILD_STORES = [
     {"GL_UNPACK_ALIGNMENT": 2},
     {"GL_UNPACK_ALIGNMENT": 8},
     {"GL_UNPACK_ROW_LENGTH": 13, "GL_UNPACK_SKIP_ROWS": 2, "GL_UNPACK_SKIP_PIXELS": 3},
+    {"GL_UNPACK_ROW_LENGTH": 2, "GL_UNPACK_ALIGNMENT": 1},  # rows shorter than the image
     {"GL_UNPACK_SWAP_BYTES": 1},
     {"GL_UNPACK_SWAP_BYTES": 1, "GL_UNPACK_ALIGNMENT": 1, "GL_UNPACK_SKIP_PIXELS": 1},
     {"GL_UNPACK_LSB_FIRST": 1, "GL_UNPACK_SKIP_PIXELS": 5},
@@ -496,13 +498,15 @@ BUILD_ERRORS = [
 def test_scale_errors_are_libglus(mesa):
     ours, theirs = run_cases(mesa, scale, SCALE_ERRORS)
     assert_all_same(SCALE_ERRORS, ours, theirs)
-    assert {result for result, *_ in theirs} == {0, 100900, 100901, 100904}
+    codes = {0, GLU_INVALID_ENUM, GLU_INVALID_VALUE, GLU_INVALID_OPERATION}
+    assert {result for result, *_ in theirs} == codes
 
 
 def test_build_errors_are_libglus(mesa):
     ours, theirs = run_cases(mesa, build, BUILD_ERRORS)
     assert_all_same(BUILD_ERRORS, ours, theirs, _same_build)
-    assert {(result, error) for result, error, *_ in theirs} >= {(100900, 0), (0, 1280), (0, 1281)}
+    seen = {(result, error) for result, error, *_ in theirs}
+    assert seen >= {(GLU_INVALID_ENUM, 0), (0, gl.GL_INVALID_ENUM), (0, gl.GL_INVALID_VALUE)}
 
 
 def test_glu_functions_take_their_arguments_as_pyopengl_does(mesa):
