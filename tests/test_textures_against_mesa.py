@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+import numpy as np
 import pytest
-from conftest import assert_same_observations, run_glemu
+from conftest import assert_matches_mesa, assert_same_observations, run_glemu
+from scenes_texture_matrix import AFTER_POP, CELL, SCENES
 
 PROBES = [
     "texture_objects",
@@ -19,3 +21,19 @@ PROBES = [
 def test_probe_agrees_with_mesa(mesa, probe):
     name = f"probes_textures:{probe}"
     assert_same_observations(run_glemu(name), mesa.run(name))
+
+
+def _checks_across(image, cells, size):
+    """How many times the color changes along the middle row of each cell."""
+    row = image[size // 2, :, :3].astype(int)
+    return [
+        int((np.abs(np.diff(row[size * k : size * (k + 1)], axis=0)).sum(axis=1) > 0).sum())
+        for k in range(cells)
+    ]
+
+
+def test_texture_matrix_applies_when_mesa_validation_says(mesa):
+    width, height = SCENES["after_pop"]
+    image = assert_matches_mesa(mesa, "scenes_texture_matrix:after_pop", width, height)
+    # Scaled by 3: 11 changes across a cell; unapplied: 3 (the cells of the module's doc).
+    assert _checks_across(image, AFTER_POP + 2, CELL) == [11] + [3] * 5 + [11] * 4 + [11, 3]

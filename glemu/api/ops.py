@@ -13,10 +13,12 @@ from ..vertex import matrices as M
 
 
 def validate_state(ctx: Context) -> None:
-    """What Mesa's state validation (``_mesa_update_state``) does that can be seen, when a
-    matrix command ran since the last: it analyses the matrix on top of each stack
-    (matrices.analyse)."""
+    """What Mesa's state validation (``_mesa_update_state``) does that can be seen: when a
+    matrix command ran since the last, it analyses the matrix on top of each stack
+    (matrices.analyse); then it decides whether the texture matrix applies."""
+    texture_top_dirty = bool(ctx.texture_matrix.mesa_flags & M.DIRTY)
     ctx.derived.get("matrices analysed", MATRICES, lambda: _analyse_tops(ctx))
+    _decide_texture_matrix(ctx, texture_top_dirty)
 
 
 def _analyse_tops(ctx: Context) -> None:
@@ -24,6 +26,55 @@ def _analyse_tops(ctx: Context) -> None:
         top = stack[-1]
         if top.mesa_flags & M.DIRTY:  # (analyse does nothing to a clean matrix)
             M.analyse(top)
+
+
+def _decide_texture_matrix(ctx: Context, top_was_dirty: bool) -> None:
+    """Mesa 22.3's _TexMatEnabled. After a texture matrix command
+    (_mesa_update_texture_matrices) the matrix applies only if it was dirty, and is not the
+    identity; after a change of the texture state (_mesa_update_texture_state, run next)
+    whenever it is not the identity. Both only while a texture applies. So a glPopMatrix
+    back to a matrix already analysed (by a draw, or by the glPushMatrix) leaves it unapplied
+    until the next change of either (measured; conformance/MESA_DEVIATIONS.md)."""
+    state = ctx.derived.get("texture state seen", _TEXTURE_STATE, lambda: _texture_state(ctx))
+    if not ctx.texture_matrix_flagged and state is ctx.texture_state_seen:
+        return
+    applies = ctx.applied_texture() is not None and (
+        ctx.texture_matrix.mesa_type != M.TYPE_IDENTITY
+    )
+    if ctx.texture_matrix_flagged:
+        ctx.texture_matrix_applied = applies and top_was_dirty
+        ctx.texture_matrix_flagged = False
+    if state != ctx.texture_state_seen:
+        ctx.texture_matrix_applied = applies
+    ctx.texture_state_seen = state
+
+
+# What Mesa's _NEW_TEXTURE_OBJECT and _NEW_TEXTURE_STATE follow, and its capabilities.
+_TEXTURE_STATE = Dirty.TEXTURE | Dirty.ENABLE
+_TEXTURE_CAPABILITIES = (
+    E.GL_TEXTURE_1D, E.GL_TEXTURE_2D,
+    E.GL_TEXTURE_GEN_S, E.GL_TEXTURE_GEN_T, E.GL_TEXTURE_GEN_R, E.GL_TEXTURE_GEN_Q,
+)  # fmt: skip
+
+
+def _texture_state(ctx: Context) -> tuple:
+    """The texture state as Mesa's validation sees it change (_NEW_TEXTURE_OBJECT,
+    _NEW_TEXTURE_STATE): the enables, the bindings, the environment, texgen, and the bound
+    objects' versions, which count each change of their images and parameters. Mesa flags
+    each change as it is made, so it also sees one undone before the draw, which this sees
+    only in the objects' parameters and images."""
+    texture = ctx.texture
+    objects = tuple(
+        (ctx.textures.get(name) if name else ctx.default_textures[target])
+        for target, name in texture.bound.items()
+    )
+    return (
+        tuple(ctx.enabled[cap] for cap in _TEXTURE_CAPABILITIES),
+        tuple(texture.bound.values()),
+        tuple(None if t is None else t.version for t in objects),
+        texture.env_mode, texture.env_color, texture.lod_bias, texture.combine,
+        tuple(texture.gen_modes), tuple(texture.object_planes), tuple(texture.eye_planes),
+    )  # fmt: skip
 
 
 class Command:

@@ -194,6 +194,7 @@ def _tex_parameter(ctx: Context, target: int, pname: int, values: tuple) -> None
     texture = target_texture(ctx, target)
     if texture is None:
         return
+    before = texture.parameters()
     value = values[0]
     if pname in _ENUM_PARAMETERS:
         attribute, accepted = _ENUM_PARAMETERS[pname]
@@ -219,7 +220,8 @@ def _tex_parameter(ctx: Context, target: int, pname: int, values: tuple) -> None
     else:
         ctx.set_error(E.GL_INVALID_ENUM)
         return
-    texture.changed()
+    if texture.parameters() != before:  # as Mesa, which sees no change in the same value
+        texture.changed()
     ctx.texture.changes += 1
 
 

@@ -25,6 +25,15 @@ def _stack(ctx: Context) -> list[np.ndarray]:
 def _multiply_by(ctx: Context, factor: np.ndarray, flags: int) -> None:
     stack = _stack(ctx)
     stack[-1] = M.multiplied_by(stack[-1], factor, flags)
+    _flag(ctx)
+
+
+def _flag(ctx: Context) -> None:
+    """The command sets Mesa's _NEW_TEXTURE_MATRIX when it works on the texture stack, so
+    the next validation decides again whether the texture matrix applies
+    (``ops.validate_state``)."""
+    if ctx.transform.matrix_mode == E.GL_TEXTURE:
+        ctx.texture_matrix_flagged = True
 
 
 @gl_command("glMatrixMode", "enum", dirties=Dirty.NONE)  # no state a batch is drawn with
@@ -39,6 +48,7 @@ def matrix_mode(ctx: Context, mode: int) -> None:
 def load_identity(ctx: Context) -> None:
     stack = _stack(ctx)
     stack[-1] = M.load_identity(stack[-1])
+    _flag(ctx)
 
 
 def _same_bits(a: np.ndarray, b: np.ndarray) -> bool:
@@ -52,6 +62,7 @@ def _load_matrix(ctx: Context, matrix: np.ndarray) -> None:
         matrix = matrix.astype(np.float32)
     if not _same_bits(matrix, stack[-1]):  # Mesa ignores a load of the same bits
         stack[-1] = M.loaded(stack[-1], matrix)
+        _flag(ctx)
 
 
 def _mult_matrix(ctx: Context, matrix: np.ndarray) -> None:
@@ -61,6 +72,7 @@ def _mult_matrix(ctx: Context, matrix: np.ndarray) -> None:
         return
     stack = _stack(ctx)
     stack[-1] = M.multiplied(stack[-1], matrix)
+    _flag(ctx)
 
 
 def _both_precisions(stem: str, impl, params: str, convert=None) -> tuple:
@@ -88,17 +100,21 @@ glMultMatrixf, glMultMatrixd = _both_precisions(
 def _translate(ctx: Context, x: float, y: float, z: float) -> None:
     stack = _stack(ctx)
     stack[-1] = M.translate(stack[-1], x, y, z)
+    _flag(ctx)
 
 
 def _scale(ctx: Context, x: float, y: float, z: float) -> None:
     stack = _stack(ctx)
     stack[-1] = M.scale(stack[-1], x, y, z)
+    _flag(ctx)
 
 
 def _rotate(ctx: Context, angle: float, x: float, y: float, z: float) -> None:
     rotation = M.rotation(angle, x, y, z)
     if rotation is not None:
         _multiply_by(ctx, rotation, M.ROTATION)
+    elif np.float32(angle) != 0:  # Mesa flags the state before it finds a null axis
+        _flag(ctx)
 
 
 glTranslatef, glTranslated = _both_precisions("glTranslate", _translate, "real real real")
@@ -137,7 +153,9 @@ def pop_matrix(ctx: Context) -> None:
     if len(stack) <= 1:
         ctx.set_error(E.GL_STACK_UNDERFLOW)
         return
-    stack.pop()
+    popped = stack.pop()
+    if not M.same_glmatrix(popped, stack[-1]):  # Mesa's pop_matrix: else no state change
+        _flag(ctx)
 
 
 @gl_command("glViewport", "int int sizei sizei", dirties=Dirty.VIEWPORT)

@@ -138,6 +138,12 @@ class Context:
             E.GL_PROJECTION: [identity()],
             E.GL_TEXTURE: [identity()],
         }
+        # Whether the texture matrix applies (Mesa's _TexMatEnabled), and what the state
+        # validation decides it from (api/ops.py: validate_state): a texture matrix command
+        # since the last (_NEW_TEXTURE_MATRIX), the texture state it last saw.
+        self.texture_matrix_applied = False
+        self.texture_matrix_flagged = False
+        self.texture_state_seen: tuple | None = None
 
         # Display lists: name -> list of (command, args); glGenLists reserves names as
         # empty lists.

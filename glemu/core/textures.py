@@ -27,8 +27,9 @@ _NOT_PARAMETERS = frozenset({"name", "target", "levels", "version", "packed"})
 class TextureObject:
     """A texture object (GL 2.1 table 6.20, 6.21). ``target`` is 0 until the name is first
     bound; ``levels`` holds each level's image (``pixels.StoredImage``) or None.
-    ``version`` counts the changes of its images and parameters: what the fragment stage
-    derives from the object is kept by it."""
+    ``version`` counts the changes of its images and parameters (a parameter set to the
+    value it has is none): what the fragment stage derives from the object is kept by it,
+    and Mesa's state validation sees them (``api.ops.validate_state``)."""
 
     name: int
     target: int = 0
@@ -63,8 +64,9 @@ class TextureObject:
         return {key: value for key, value in vars(self).items() if key not in _NOT_PARAMETERS}
 
     def restore(self, parameters: dict) -> None:
-        vars(self).update(parameters)
-        self.changed()
+        if parameters != self.parameters():
+            vars(self).update(parameters)
+            self.changed()
 
     def level_count(self) -> int:
         """The levels a complete texture samples, from the base level on: the base

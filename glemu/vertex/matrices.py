@@ -89,12 +89,6 @@ _EYE = np.eye(4, dtype=np.float32)
 _EYE.flags.writeable = False
 
 
-def is_identity(m: np.ndarray) -> bool:
-    """Whether the matrix's values are the identity's (multiplying by it changes nothing:
-    x * 1 + y * 0 ... is x in float32, but for -0.0 and NaN, which it would not keep)."""
-    return bool(np.array_equal(m, _EYE))
-
-
 def identity() -> Matrix:
     """A stack's initial matrix (_math_matrix_ctr)."""
     return _matrix(_EYE, 0, TYPE_IDENTITY, _EYE.copy())
@@ -104,6 +98,16 @@ def copied(m: Matrix) -> Matrix:
     """glPushMatrix's copy: Mesa analyses a dirty matrix first (_math_matrix_push_copy)."""
     analyse(m)
     return _matrix(m, m.mesa_flags, m.mesa_type, m.inverse)
+
+
+def same_glmatrix(a: Matrix, b: Matrix) -> bool:
+    """Mesa's memcmp of two GLmatrix: the same float bits, inverse, flags and type."""
+    return (
+        a.mesa_flags == b.mesa_flags
+        and a.mesa_type == b.mesa_type
+        and np.asarray(a, np.float32).tobytes() == np.asarray(b, np.float32).tobytes()
+        and a.inverse.tobytes() == b.inverse.tobytes()
+    )
 
 
 def load_identity(m: Matrix) -> Matrix:

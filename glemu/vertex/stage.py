@@ -104,7 +104,8 @@ def vertex_stage(
     texcoords = None
     if textured:
         texcoords = T.texture_coordinates(
-            vertices.texcoord, gen_modes, ctx.texture, ctx.texture_matrix, positions, eye32,
+            vertices.texcoord, gen_modes, ctx.texture,
+            ctx.texture_matrix if ctx.texture_matrix_applied else None, positions, eye32,
             normals,
         )  # fmt: skip
     if not lit:

@@ -32,7 +32,7 @@ def texture_coordinates(
     given: np.ndarray,
     modes: list[int | None],
     texture: S.TextureState,
-    texture_matrix: np.ndarray,
+    texture_matrix: np.ndarray | None,
     objects: np.ndarray,
     eye: np.ndarray | None,
     normals: np.ndarray | None,
@@ -40,7 +40,9 @@ def texture_coordinates(
     """(n, 4) float32 texture coordinates. ``given`` (n, 4) are the vertices' own,
     ``modes`` each coordinate's texgen (``generated_modes``); ``objects`` (n, 4) the
     object-space positions, ``eye`` (n, 4) the eye-space ones (for EYE_LINEAR and the
-    maps), ``normals`` (n, 3) the eye-space normals (for the maps)."""
+    maps), ``normals`` (n, 3) the eye-space normals (for the maps). ``texture_matrix`` is
+    None where it does not apply (the identity, or as Mesa's state validation decides:
+    ``api.ops.validate_state``)."""
     n = len(given)
     out = np.array(np.broadcast_to(given, (n, 4)), np.float32)
     if any(mode == E.GL_OBJECT_LINEAR for mode in modes):
@@ -59,7 +61,7 @@ def texture_coordinates(
         reflected = _reflections(np.asarray(eye, np.float32), n32)
         _take(out, _padded(reflected), modes, E.GL_REFLECTION_MAP)
         _take(out, _sphere_map(reflected), modes, E.GL_SPHERE_MAP)
-    if not M.is_identity(texture_matrix):
+    if texture_matrix is not None:
         out = M.transform_spans([texture_matrix], [n], out)
     return out
 
