@@ -314,3 +314,44 @@ def teximage_contents(gl):
     out.append(_shown(gl, gl.glGetTexImage, t2, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE))
     out.append(_shown(gl, gl.glGetTexLevelParameterfv, t2, 0, gl.GL_TEXTURE_WIDTH))
     return out
+
+
+def teximage_in_lists(gl):
+    """glTexImage and glTexSubImage compiled into a list keep the pixels of the call as the
+    unpack state of the compile reads them: the array changed after glEndList, or the
+    unpack state, changes nothing that the list gives."""
+    t2 = gl.GL_TEXTURE_2D
+    gl.glBindTexture(t2, 3)
+    pixels = _image(5, 4, 4, 4)
+    gl.glNewList(1, gl.GL_COMPILE)
+    gl.glTexImage2D(t2, 0, gl.GL_RGBA, 4, 4, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, pixels)
+    gl.glEndList()
+    patch = _image(6, 2, 2, 4)
+    gl.glNewList(2, gl.GL_COMPILE)
+    gl.glTexSubImage2D(t2, 0, 1, 1, 2, 2, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, patch)
+    gl.glEndList()
+    pixels[:] = 0
+    patch[:] = 255
+    gl.glCallList(1)
+    out = [_shown(gl, gl.glGetTexImage, t2, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)]
+    gl.glCallList(2)
+    out.append(_shown(gl, gl.glGetTexImage, t2, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE))
+    # Unpacked as at compile time: an odd-width RGB image, its rows a byte apart, called
+    # under other unpack state; a 1D subimage likewise.
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    gl.glNewList(3, gl.GL_COMPILE)
+    gl.glTexImage2D(t2, 0, gl.GL_RGB, 3, 3, 0, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, _image(7, 3, 3, 3))
+    gl.glTexImage1D(
+        gl.GL_TEXTURE_1D, 0, gl.GL_RGB, 5, 0, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, _image(8, 1, 5, 3)
+    )
+    gl.glTexSubImage1D(
+        gl.GL_TEXTURE_1D, 0, 1, 3, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, _image(9, 1, 4, 3)
+    )
+    gl.glEndList()
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 4)
+    gl.glPixelStorei(gl.GL_UNPACK_SKIP_PIXELS, 1)
+    gl.glCallList(3)
+    gl.glPixelStorei(gl.GL_UNPACK_SKIP_PIXELS, 0)
+    out.append(_shown(gl, gl.glGetTexImage, t2, 0, gl.GL_RGB, gl.GL_UNSIGNED_BYTE))
+    out.append(_shown(gl, gl.glGetTexImage, gl.GL_TEXTURE_1D, 0, gl.GL_RGB, gl.GL_UNSIGNED_BYTE))
+    return out

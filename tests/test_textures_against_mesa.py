@@ -14,6 +14,7 @@ PROBES = [
     "texgen",
     "teximage_errors",
     "teximage_contents",
+    "teximage_in_lists",
 ]
 
 

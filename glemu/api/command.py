@@ -62,6 +62,8 @@ class CompilingList(list):
 def record(ctx: Context, command: Command, args: tuple) -> None:
     """Append an op to the list being compiled, after the vertices collected before it."""
     flush_list_vertices(ctx)
+    if command.recorded is not None:
+        args = command.recorded(ctx, args)
     ctx.compiling.append((command, args))  # type: ignore[union-attr]
 
 
@@ -338,6 +340,7 @@ def gl_command(
     output: Callable[..., Any] | None = None,
     dirties: Dirty,
     validates: bool = False,
+    recorded: Callable[[Context, tuple], tuple] | None = None,
 ) -> Callable[[Callable[..., Any]], Callable[..., Any]]:
     """Make ``impl(ctx, *args)`` the GL command ``name``, which changes the state of
     ``dirties`` (``core.dirty.Dirty``; ``validates``: see ``ops.Command``).
@@ -350,13 +353,16 @@ def gl_command(
     PyOpenGL's checking follows; ``exact`` and ``bare`` mark the commands PyOpenGL defines
     as Python functions of their C parameters and wraps without converters (see
     ``convert.Signature``). A query's ``output(*c_args)`` is the array PyOpenGL makes for
-    its values, which a GLError shows.
+    its values, which a GLError shows. ``recorded(ctx, args)`` gives the arguments a display
+    list records, where they are not the call's (an image command keeps the unpack state).
     """
     opens, closes = brackets == "begin", brackets == "end"
     signature = Signature(name, params, exact, bare)
 
     def define(impl: Callable[..., Any]) -> Callable[..., Any]:
-        command = Command(name, impl, allowed_in_begin, dirties=dirties, validates=validates)
+        command = Command(
+            name, impl, allowed_in_begin, dirties=dirties, validates=validates, recorded=recorded
+        )
 
         def entry(*args: Any) -> Any:
             try:  # first: an exception before it is one before the call

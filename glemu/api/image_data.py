@@ -77,7 +77,11 @@ def client_bytes(pixels: Any, kind: int) -> np.ndarray | None:
         return np.frombuffer(pixels, np.uint8).copy()
     if isinstance(pixels, int):
         raise ctypes.ArgumentError("argument 9: TypeError: No array-type handler for int")
-    return np.ascontiguousarray(c_array(pixels, _dtype(array_kind))).reshape(-1).view(np.uint8)
+    array = np.ascontiguousarray(c_array(pixels, _dtype(array_kind))).reshape(-1)
+    if isinstance(pixels, np.ndarray) and np.may_share_memory(array, pixels):
+        # The GL reads the pixels during the call: a display list keeps them as they were.
+        array = array.copy()
+    return array.view(np.uint8)
 
 
 def typed_image_size(pixels: Any, kind: int, rank: int) -> tuple[int, ...]:

@@ -87,7 +87,7 @@ class Command:
 
     __slots__ = (
         "name", "impl", "allowed_in_begin", "dirties", "validates", "draws_waiting",
-        "matrix_command",
+        "matrix_command", "recorded",
     )  # fmt: skip
 
     def __init__(
@@ -98,8 +98,11 @@ class Command:
         *,
         dirties: Dirty,
         validates: bool = False,
+        recorded: Callable[[Context, tuple], tuple] | None = None,
     ) -> None:
         self.name = name
+        # How a display list records the op's arguments (None: as they are given).
+        self.recorded = recorded
         self.impl = impl
         self.allowed_in_begin = allowed_in_begin
         self.dirties = dirties

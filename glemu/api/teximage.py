@@ -69,7 +69,7 @@ def _set_level(texture: TextureObject, level: int, image: teximage.StoredLevel |
 
 def _tex_image(
     ctx: Context, dims: int, target: int, level: int, internal: int, width: int, height: int,
-    border: int, fmt: int, kind: int, data: np.ndarray | None,
+    border: int, fmt: int, kind: int, data: np.ndarray | None, unpack: dict | None = None,
 ) -> None:  # fmt: skip
     texture = _image_target(ctx, target, dims, proxies=True)
     if texture is None or not _level_in_range(ctx, level):
@@ -91,7 +91,7 @@ def _tex_image(
         else:
             ctx.set_error(E.GL_INVALID_VALUE)
         return
-    store = ctx.pixel_store.values
+    store = ctx.pixel_store.values if unpack is None else unpack
     width, height, store = teximage.strip_border(width, height, border, store, dims)
     if proxy:  # sizes and formats only: no texels
         image = teximage.proxy_level(internal, base, width, height, fmt, kind, store)
@@ -108,15 +108,22 @@ def _image_convert(dims: int):
     return convert
 
 
+def _with_unpack_state(ctx: Context, args: tuple) -> tuple:
+    """A display list keeps an image command's pixels as they were unpacked when it was
+    compiled (Mesa's dlist.c unpacks them then, and replays with the default unpacking):
+    here the pixels (a copy: client_bytes) go with the unpack state of the compile."""
+    return (*args, dict(ctx.pixel_store.values))
+
+
 glTexImage1D = gl_command(
     "glTexImage1D", "enum int int sizei int enum enum pointer", convert=_image_convert(1),
-    dirties=Dirty.TEXTURE,
-)(lambda ctx, dims, target, level, internal, width, border, fmt, kind, data: _tex_image(
-    ctx, dims, target, level, internal, width, 1, border, fmt, kind, data
+    dirties=Dirty.TEXTURE, recorded=_with_unpack_state,
+)(lambda ctx, dims, target, level, internal, width, border, fmt, kind, data, unpack=None: (
+    _tex_image(ctx, dims, target, level, internal, width, 1, border, fmt, kind, data, unpack)
 ))  # fmt: skip
 glTexImage2D = gl_command(
     "glTexImage2D", "enum int int sizei sizei int enum enum pointer", convert=_image_convert(2),
-    dirties=Dirty.TEXTURE,
+    dirties=Dirty.TEXTURE, recorded=_with_unpack_state,
 )(_tex_image)  # fmt: skip
 
 
@@ -147,7 +154,7 @@ def _inside(image: teximage.StoredLevel, x: int, y: int, width: int, height: int
 
 def _tex_sub_image(
     ctx: Context, dims: int, target: int, level: int, x: int, y: int, width: int, height: int,
-    fmt: int, kind: int, data: np.ndarray | None,
+    fmt: int, kind: int, data: np.ndarray | None, unpack: dict | None = None,
 ) -> None:  # fmt: skip
     found = _existing_level(ctx, target, level, dims)
     if found is None:
@@ -163,21 +170,20 @@ def _tex_sub_image(
     if not _inside(image, x, y, width, height):
         ctx.set_error(E.GL_INVALID_VALUE)
         return
-    teximage.store_subimage(
-        image, x, y, width, height, fmt, kind, data, ctx.pixel_store.values, dims
-    )
+    store = ctx.pixel_store.values if unpack is None else unpack
+    teximage.store_subimage(image, x, y, width, height, fmt, kind, data, store, dims)
     texture.changed()
 
 
 glTexSubImage1D = gl_command(
     "glTexSubImage1D", "enum int int sizei enum enum pointer", convert=_image_convert(1),
-    dirties=Dirty.TEXTURE,
-)(lambda ctx, dims, target, level, x, width, fmt, kind, data: _tex_sub_image(
-    ctx, dims, target, level, x, 0, width, 1, fmt, kind, data
+    dirties=Dirty.TEXTURE, recorded=_with_unpack_state,
+)(lambda ctx, dims, target, level, x, width, fmt, kind, data, unpack=None: _tex_sub_image(
+    ctx, dims, target, level, x, 0, width, 1, fmt, kind, data, unpack
 ))  # fmt: skip
 glTexSubImage2D = gl_command(
     "glTexSubImage2D", "enum int int int sizei sizei enum enum pointer",
-    convert=_image_convert(2), dirties=Dirty.TEXTURE,
+    convert=_image_convert(2), dirties=Dirty.TEXTURE, recorded=_with_unpack_state,
 )(_tex_sub_image)  # fmt: skip
 
 
