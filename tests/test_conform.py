@@ -54,7 +54,9 @@ def full_run(tmp_path_factory):
 
 def test_scene_files_are_legacy_pyopengl_programs():
     lighting = [s for s in SCENES if s.name.startswith("lighting/")]
-    assert len(SCENES) - len(lighting) >= 30 and len(lighting) >= 12
+    texturing = [s for s in SCENES if s.name.startswith("texturing/")]
+    assert len(SCENES) - len(lighting) - len(texturing) >= 30 and len(lighting) >= 12
+    assert len(texturing) >= 32
     for scene in SCENES:
         tree = ast.parse(scene.path.read_text())
         docstring = ast.get_docstring(tree)
@@ -110,7 +112,7 @@ def test_live_mesa_agrees_with_the_stored_references(full_run):
     assert status == 0, output + errors
     assert "reference: Mesa drawing now" in output
     stored, live = table(full_run[1]), table(output)
-    assert set(live) == set(stored) and len(live) >= 57
+    assert set(live) == set(stored) and len(live) >= 129
     for name in stored:
         assert live[name] == stored[name], name
 
