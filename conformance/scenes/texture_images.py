@@ -84,6 +84,23 @@ def colored_mipmaps(size, checks=True):
         level += 1
 
 
+def box_filtered_mipmaps(image):
+    """Upload every level of a mipmap by hand into the bound 2D texture: level 0 the square
+    RGBA ``image``, each next level the rounded mean of 2x2 texels of the one before."""
+    image = image.astype(np.float32)
+    level = 0
+    while True:
+        size = image.shape[0]
+        pixels = image.round().astype(np.uint8)
+        glTexImage2D(
+            GL_TEXTURE_2D, level, GL_RGBA, size, size, 0, GL_RGBA, GL_UNSIGNED_BYTE, pixels
+        )
+        if size == 1:
+            break
+        image = (image[0::2, 0::2] + image[1::2, 0::2] + image[0::2, 1::2] + image[1::2, 1::2]) / 4
+        level += 1
+
+
 def textured_square(s0=0.0, t0=0.0, s1=1.0, t1=1.0, z=0.0, colors=None):
     """The square [-1, 1]^2 at depth z, counter-clockwise from (-1, -1), s from s0 to s1 left
     to right, t from t0 to t1 bottom to top; each corner in its RGBA color of ``colors``

@@ -1,10 +1,9 @@
 """The six minification filters on a perspective checkerboard floor with a box-filtered mipmap."""
 
-import numpy as np
 from OpenGL.GL import *
 from OpenGL.GLU import *
 
-from texture_images import begin_frame, cell_viewport, checkerboard, floor
+from texture_images import begin_frame, box_filtered_mipmaps, cell_viewport, checkerboard, floor
 
 FILTERS = [
     GL_NEAREST,
@@ -20,18 +19,7 @@ WIDTH, HEIGHT = CELL * COLUMNS, CELL * 2
 
 def draw():
     begin_frame((0.4, 0.6, 0.9, 1), GL_REPLACE)
-    image = checkerboard(32, 32, 8, (255, 255, 255, 255), (200, 30, 30, 255)).astype(np.float32)
-    level = 0
-    while True:  # each level the 2x2 average of the one before
-        size = image.shape[0]
-        pixels = image.round().astype(np.uint8)
-        glTexImage2D(
-            GL_TEXTURE_2D, level, GL_RGBA, size, size, 0, GL_RGBA, GL_UNSIGNED_BYTE, pixels
-        )
-        if size == 1:
-            break
-        image = (image[0::2, 0::2] + image[1::2, 0::2] + image[0::2, 1::2] + image[1::2, 1::2]) / 4
-        level += 1
+    box_filtered_mipmaps(checkerboard(32, 32, 8, (255, 255, 255, 255), (200, 30, 30, 255)))
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR)
     glMatrixMode(GL_PROJECTION)
     gluPerspective(60, 1, 0.5, 60)
