@@ -456,6 +456,45 @@ def shade_model_in_display_list(gl):
     gl.glEnd()
 
 
+@scene(96, 32)
+def color_material_in_fused_lists(gl):
+    """NeHe lesson 44's occluder: a list enables GL_COLOR_MATERIAL, sets a color and draws
+    lit primitives, which glemu replays as one run (api/list_batches.py); the color
+    reaches the material at the run's first glBegin. Then a list whose color changes
+    between its primitives, and one with a color inside each."""
+    _setup(gl, perspective=False)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (0, 0, 1, 0))
+    gl.glDisable(gl.GL_LIGHTING)
+
+    def triangle(x, color=None):
+        gl.glBegin(gl.GL_TRIANGLES)
+        if color:
+            gl.glColor3f(*color)
+        gl.glNormal3f(0, 0, 1)
+        gl.glVertex2f(x - 0.4, -0.8)
+        gl.glVertex2f(x + 0.4, -0.8)
+        gl.glVertex2f(x, 0.8)
+        gl.glEnd()
+
+    base = gl.glGenLists(3)
+    for k in range(3):
+        gl.glNewList(base + k, gl.GL_COMPILE)
+        gl.glEnable(gl.GL_COLOR_MATERIAL)
+        gl.glColor3f(0.0, 0.0, 1.0)
+        gl.glEnable(gl.GL_LIGHTING)
+        for i, x in enumerate((-0.5, 0.5)):
+            if k == 1:
+                gl.glColor3f(1.0, 0.5 * i, 0.0)
+            triangle(x, (0.0, 1.0, 0.5 * i) if k == 2 else None)
+        gl.glDisable(gl.GL_LIGHTING)
+        gl.glDisable(gl.GL_COLOR_MATERIAL)
+        gl.glEndList()
+    for k in range(3):
+        gl.glViewport(32 * k, 0, 32, 32)
+        gl.glColor3f(1, 1, 1)
+        gl.glCallList(base + k)
+
+
 @scene()
 def color_material_with_color_array(gl):
     """piglit's gl-1.1-color-material-array: per-vertex colors from an array tracked by

@@ -13,8 +13,9 @@ as segments without vertices; they join the run, as their values are the next ba
 current values. The op keeps the ops it replaces and replays them instead wherever the fast
 path would not be exact: between glBegin and glEnd (the list's glBegin is then an error and
 its vertices join the open batch) and while a list is being compiled (COMPILE_AND_EXECUTE
-of a glCallList). Runs with glMaterial between their vertices, or a glBegin with a bad
-mode, are not fused.
+of a glCallList). Like the run's first glBegin, the op flushes the current values first
+(api/flush.py: a color given before it reaches GL_COLOR_MATERIAL's terms). Runs with
+glMaterial between their vertices, or a glBegin with a bad mode, are not fused.
 """
 
 from __future__ import annotations
@@ -26,6 +27,7 @@ from ..core.dirty import Dirty
 from ..primitive.draw import draw_batches
 from ..vertex.batch import Segment, VertexBatch
 from .command import STORE_WITHOUT_CURRENT_UPDATE
+from .flush import flush_current
 from .list_ops import APPEND_SEGMENT, PRIMITIVE_MODES
 from .ops import Command
 from .vertex import begin, end
@@ -49,6 +51,7 @@ def _replay_run(ctx: Context, run: BatchRun) -> None:
         for command, args in run.ops:
             command.execute(ctx, args)
         return
+    flush_current(ctx)  # as the run's first glBegin flushes
     vertices = run.segment.resolve(ctx.current_values())
     for name, values in run.segment.last_values().items():
         setattr(ctx.current, name, values)
