@@ -1,6 +1,8 @@
 """When the texture matrix applies, as Mesa 22.3's state validation decides it
-(api/ops.py: validate_state): a glPushMatrix / glPopMatrix back to a matrix already
-analysed leaves it unapplied until the texture state changes, which same values do not.
+(api/ops.py: validate_state): a texture matrix already analysed (by glPushMatrix, or by a
+draw) when a matrix command is next validated is not applied, until the texture state
+changes (same values are no change) or the matrix does: after glPushMatrix, or a
+glPopMatrix back to such a matrix.
 
 Each 16-pixel cell of ``after_pop`` draws a 4 x 4 checkerboard over a square after
 glLoadIdentity, glScalef(3, 3, 1), glPushMatrix, glPopMatrix on the texture stack and
@@ -58,7 +60,7 @@ def _after_pop(gl, name, image):
 AFTER_POP = 10
 
 
-@scene(CELL * (AFTER_POP + 2), CELL)
+@scene(CELL * (AFTER_POP + 4), CELL)
 def after_pop(gl):
     gl.glClearColor(0, 0, 0, 1)
     gl.glClear(gl.GL_COLOR_BUFFER_BIT)
@@ -96,6 +98,20 @@ def after_pop(gl):
     gl.glPopMatrix()
     gl.glMatrixMode(gl.GL_MODELVIEW)
     gl.glViewport(CELL * (AFTER_POP + 1), 0, CELL, CELL)
+    _square(gl)
+    # A push after a change, then a draw: the push analysed the matrix, so the draw finds
+    # the copy on top clean and does not apply it; nor after the pop of that copy.
+    gl.glMatrixMode(gl.GL_TEXTURE)
+    gl.glLoadIdentity()
+    gl.glScalef(3, 3, 1)
+    gl.glPushMatrix()
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glViewport(CELL * (AFTER_POP + 2), 0, CELL, CELL)
+    _square(gl)
+    gl.glMatrixMode(gl.GL_TEXTURE)
+    gl.glPopMatrix()
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glViewport(CELL * (AFTER_POP + 3), 0, CELL, CELL)
     _square(gl)
     gl.glMatrixMode(gl.GL_TEXTURE)
     gl.glLoadIdentity()

@@ -37,4 +37,5 @@ def test_texture_matrix_applies_when_mesa_validation_says(mesa):
     width, height = SCENES["after_pop"]
     image = assert_matches_mesa(mesa, "scenes_texture_matrix:after_pop", width, height)
     # Scaled by 3: 11 changes across a cell; unapplied: 3 (the cells of the module's doc).
-    assert _checks_across(image, AFTER_POP + 2, CELL) == [11] + [3] * 5 + [11] * 4 + [11, 3]
+    expected = [11] + [3] * 5 + [11] * 4 + [11, 3, 3, 3]
+    assert _checks_across(image, AFTER_POP + 4, CELL) == expected
