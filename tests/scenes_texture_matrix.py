@@ -74,45 +74,28 @@ def after_pop(gl):
     )
     gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
     gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
-    for k, action in enumerate(_after_pop(gl, name, image)):
+
+    def cell(k, *texture_calls):
+        """The calls on the texture stack, then the square drawn in cell k."""
         gl.glMatrixMode(gl.GL_TEXTURE)
-        gl.glLoadIdentity()
-        gl.glScalef(3, 3, 1)
-        gl.glPushMatrix()
-        gl.glPopMatrix()
-        action()
+        for call, *args in texture_calls:
+            call(*args)
         gl.glMatrixMode(gl.GL_MODELVIEW)
         gl.glViewport(CELL * k, 0, CELL, CELL)
         _square(gl)
+
+    scaled = ((gl.glLoadIdentity,), (gl.glScalef, 3, 3, 1))
+    push, pop = (gl.glPushMatrix,), (gl.glPopMatrix,)
+    for k, action in enumerate(_after_pop(gl, name, image)):
+        cell(k, *scaled, push, pop, (action,))
     # A draw, then a push and pop alone: Mesa's pop of an unchanged matrix changes no state,
-    # so the matrix, applied at that draw, still is.
-    gl.glMatrixMode(gl.GL_TEXTURE)
-    gl.glLoadIdentity()
-    gl.glScalef(3, 3, 1)
-    gl.glMatrixMode(gl.GL_MODELVIEW)
-    gl.glViewport(CELL * AFTER_POP, 0, CELL, CELL)
-    _square(gl)
-    gl.glMatrixMode(gl.GL_TEXTURE)
-    gl.glPushMatrix()
-    gl.glRotatef(45, 0, 0, 1)  # the popped matrix differs: now the pop is a change
-    gl.glPopMatrix()
-    gl.glMatrixMode(gl.GL_MODELVIEW)
-    gl.glViewport(CELL * (AFTER_POP + 1), 0, CELL, CELL)
-    _square(gl)
+    # so the matrix, applied at that draw, still is; a pop of a changed copy is a change.
+    cell(AFTER_POP, *scaled)
+    cell(AFTER_POP + 1, push, (gl.glRotatef, 45, 0, 0, 1), pop)
     # A push after a change, then a draw: the push analysed the matrix, so the draw finds
     # the copy on top clean and does not apply it; nor after the pop of that copy.
-    gl.glMatrixMode(gl.GL_TEXTURE)
-    gl.glLoadIdentity()
-    gl.glScalef(3, 3, 1)
-    gl.glPushMatrix()
-    gl.glMatrixMode(gl.GL_MODELVIEW)
-    gl.glViewport(CELL * (AFTER_POP + 2), 0, CELL, CELL)
-    _square(gl)
-    gl.glMatrixMode(gl.GL_TEXTURE)
-    gl.glPopMatrix()
-    gl.glMatrixMode(gl.GL_MODELVIEW)
-    gl.glViewport(CELL * (AFTER_POP + 3), 0, CELL, CELL)
-    _square(gl)
+    cell(AFTER_POP + 2, *scaled, push)
+    cell(AFTER_POP + 3, pop)
     gl.glMatrixMode(gl.GL_TEXTURE)
     gl.glLoadIdentity()
     gl.glMatrixMode(gl.GL_MODELVIEW)
