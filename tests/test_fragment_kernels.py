@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import subprocess
 import sys
 import textwrap
@@ -141,6 +142,46 @@ def test_each_variant_has_a_cache_index_of_its_own():
     ]
     indexes = {kernels._make_band_kernel(key)._cache._cache_file._index_path for key in keys}
     assert len(indexes) == len(keys)
+
+
+TEXTURED_PROGRAM = textwrap.dedent(
+    """
+    import numpy as np
+    import glemu, glemu.GL as gl
+    context = glemu.Context(16, 16)
+    gl.glEnable(gl.GL_TEXTURE_2D)
+    image = np.arange(12, dtype=np.uint8) * 20
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGB, 2, 2, 0, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, image)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
+    gl.glBegin(gl.GL_TRIANGLES)
+    gl.glTexCoord2f(0, 0); gl.glVertex2f(-1, -1)
+    gl.glTexCoord2f(1, 0); gl.glVertex2f(1, -1)
+    gl.glTexCoord2f(0, 1); gl.glVertex2f(0, 1)
+    gl.glEnd()
+    print("drew", context.read_rgba()[4, 8].tolist())
+    """
+)
+
+
+def test_a_process_loads_the_variants_another_compiled():
+    """A variant and the compiled functions its closure holds (texture_colors, the
+    sampler's rows) are found in the cache by the next process, not compiled again:
+    Numba's own index key hashed the closure, which pickles with an id of its process."""
+    runs = [
+        subprocess.run(
+            [sys.executable, "-c", TEXTURED_PROGRAM],
+            capture_output=True,
+            text=True,
+            timeout=900,
+            env={**os.environ, "NUMBA_DEBUG_CACHE": "1"},
+        )
+        for _ in range(2)
+    ]
+    for done in runs:
+        assert done.returncode == 0, done.stderr
+    drawn = [line for line in runs[0].stdout.splitlines() if line.startswith("drew")]
+    assert drawn and drawn[-1] in runs[1].stdout
+    assert "data loaded" in runs[1].stdout and "data saved" not in runs[1].stdout
 
 
 def _drawn_with(*setup) -> FragmentKey:

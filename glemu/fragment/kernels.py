@@ -3,9 +3,9 @@
 ``band_kernel(key)`` builds the kernel as a closure over the key's choices: Numba takes a
 closure's variables as constants and prunes the branches they decide before it types the
 function, so a variant contains only its key's stages, and each program compiles only the
-variants its state draws with. Numba's cache keeps each variant on disk under the
-closure's values (one index for all variants), so a
-variant is compiled once per machine; in memory at most KERNEL_VARIANTS are kept.
+variants its state draws with. Numba's cache keeps each variant on disk under its name,
+which spells its key (``jit.kernel_cache.compile_variant``), so a variant is compiled once
+per machine; in memory at most KERNEL_VARIANTS are kept.
 
 A kernel draws the primitives set up by ``raster`` (edges, bounds, planes, live) in the rows
 [row_start, row_stop) of the buffers; ``Fragments.run`` cuts the buffer into bands and runs
@@ -27,7 +27,7 @@ import numpy as np
 
 from ..core import enums as E
 from ..jit import intrinsics
-from ..jit.kernel_cache import name_variant, sources_stamp
+from ..jit.kernel_cache import compile_variant, name_variant, sources_stamp
 from ..jit.threads import run_parts, thread_count
 from ..texture import environment as environment_module
 from ..texture import sampling as sampling_module
@@ -150,7 +150,7 @@ def texture_colors_for(code: int) -> Callable[..., None]:
     # check: the environment, which it inlines, and the sampler, linked into it.
     stamp = sources_stamp(environment_module, sampling_module)
     texture_colors.__qualname__ = f"texture_colors__c{code}__{stamp}"
-    return nb.njit(cache=True, nogil=True)(texture_colors)
+    return compile_variant(texture_colors, nogil=True)
 
 
 def band_kernel(key: FragmentKey) -> Callable[..., None]:
@@ -349,7 +349,7 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
             )  # fmt: skip
 
     named = name_variant(draw_rows, key, _STAGES_STAMP)
-    return nb.njit(cache=True, nogil=True, error_model="numpy")(named)
+    return compile_variant(named, nogil=True, error_model="numpy")
 
 
 # The code a variant takes from other modules (its own, kernels.py, Numba checks itself).

@@ -26,6 +26,7 @@ from __future__ import annotations
 
 import atexit
 import contextlib
+import functools
 import hashlib
 import os
 import shutil
@@ -36,6 +37,7 @@ from pathlib import Path
 from types import ModuleType
 from typing import Any, NamedTuple
 
+import numba as nb
 from numba.core import caching, config, event
 
 PACKAGE = Path(__file__).resolve().parents[1]  # glemu: the sources whose kernels are cached here
@@ -201,6 +203,24 @@ def sources_stamp(*modules: ModuleType) -> str:
     for module in modules:
         digest.update(Path(module.__file__).read_bytes())  # type: ignore[arg-type]
     return digest.hexdigest()[:10]
+
+
+def compile_variant(function: Any, **options: Any) -> Any:
+    """``function``, a closure named after all its closure holds (``name_variant``),
+    compiled by Numba into its cache (``options`` are ``numba.njit``'s), indexed by its
+    name and code and not by its closure. Numba's own index key hashes the pickled closure,
+    and a compiled function in it (a variant's texture_colors, a row's sampler) pickles
+    with an id of its process: every process missed the cache and compiled every variant
+    again."""
+    dispatcher = nb.njit(cache=True, **options)(function)
+    dispatcher._cache._index_key = functools.partial(_named_index_key, function)
+    return dispatcher
+
+
+def _named_index_key(function: Any, signature: Any, codegen: Any) -> tuple:
+    """What ``Cache._index_key`` gives, the closure's hash replaced by the name."""
+    code = hashlib.sha256(function.__code__.co_code).hexdigest()
+    return signature, codegen.magic_tuple(), (code, function.__qualname__)
 
 
 def name_variant(function: Any, key: NamedTuple, stamp: str = "") -> Any:

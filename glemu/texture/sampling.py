@@ -38,7 +38,7 @@ from ..fragment import stages
 from ..fragment.stages import CHANNEL_SHIFTS, PLANE_INVERSE_W
 from ..jit import intrinsics
 from ..jit.intrinsics import bits32_of, float32_of, fma32
-from ..jit.kernel_cache import sources_stamp
+from ..jit.kernel_cache import compile_variant, sources_stamp
 
 # llvmpipe's GL_MAX_TEXTURE_SIZE is 16384: levels 0 .. 14.
 MAX_LEVELS = 15
@@ -685,7 +685,7 @@ def _cached(function: Any, name: str) -> Any:
     file, which Numba does not check (jit.kernel_cache.sources_stamp): a change there
     compiles it again."""
     function.__qualname__ = f"{name}__{sources_stamp(stages, intrinsics)}"
-    return nb.njit(cache=True, error_model="numpy")(function)
+    return compile_variant(function, error_model="numpy")
 
 
 def _make_row(sample: Any, path: str) -> Any:
