@@ -31,7 +31,7 @@ from ..jit.kernel_cache import compile_variant, name_variant, sources_stamp
 from ..jit.threads import run_parts, thread_count
 from ..texture import environment as environment_module
 from ..texture import sampling as sampling_module
-from ..texture.environment import Combine, combine_row
+from ..texture.environment import Combine, combine_row, derived_combine
 from ..texture.sampling import MAX_LEVELS, SAMPLER_WIDTH, texture_row
 from ..vertex import lighting as L
 from . import stages
@@ -131,26 +131,48 @@ def row_span(edges: np.ndarray, bounds: np.ndarray, t: int, y: int) -> tuple[int
     return x_first, x_last - x_first + 1
 
 
-@functools.cache
-def texture_colors_for(code: int) -> Callable[..., None]:
-    """The function that textures a row's colors with combiner ``code`` (FragmentKey.combine):
-    values[:, :span] combined with the unit's filtered texels (planes ``first`` on are s, t,
-    r, q). The combiner is a constant of its code, so that LLVM folds its choices; a
-    function of its own, compiled once for each combiner a program uses: inlined into the
-    fragment kernels, one variant's compile took gigabytes."""
-    combine = combine_of(code)
+# The combiners of the commonest environments (GL_MODULATE, GL_REPLACE and GL_DECAL of RGB
+# and RGBA textures), for which texture_colors has code of its own: their choices folded
+# where every other combiner's are made per fragment.
+_FOLDED = tuple(
+    dict.fromkeys(
+        derived_combine(mode, base)
+        for mode in (E.GL_MODULATE, E.GL_REPLACE, E.GL_DECAL)
+        for base in (E.GL_RGBA, E.GL_RGB)
+    )
+)
+_FOLDED_0, _FOLDED_1, _FOLDED_2, _FOLDED_3, _FOLDED_4 = _FOLDED
 
-    def texture_colors(
-        planes, t, first, x_first, span, y, texels, levels, sampler, texel, env_colors, values
-    ):  # fmt: skip
-        texture_row(planes, t, first, x_first, span, y, texels, levels, sampler, texel[0])
+
+def texture_colors(
+    planes, t, first, x_first, span, y, texels, levels, sampler, texel, env_colors, combine,
+    values,
+):  # fmt: skip
+    """values[:, :span] textured: combined by ``combine`` with the unit's filtered texels
+    (planes ``first`` on are s, t, r, q). A function of its own, compiled once, called by
+    the textured variants: with the combiner a key field (folded into each variant), the
+    conformance scenes compiled 97 textured variants for 72 combiners."""
+    texture_row(planes, t, first, x_first, span, y, texels, levels, sampler, texel[0])
+    if combine == _FOLDED_0:
+        combine_row(_FOLDED_0, 0, values, values, texel, env_colors, span)
+    elif combine == _FOLDED_1:
+        combine_row(_FOLDED_1, 0, values, values, texel, env_colors, span)
+    elif combine == _FOLDED_2:
+        combine_row(_FOLDED_2, 0, values, values, texel, env_colors, span)
+    elif combine == _FOLDED_3:
+        combine_row(_FOLDED_3, 0, values, values, texel, env_colors, span)
+    elif combine == _FOLDED_4:
+        combine_row(_FOLDED_4, 0, values, values, texel, env_colors, span)
+    else:
         combine_row(combine, 0, values, values, texel, env_colors, span)
 
-    # Named after its combiner and the sources it takes code from, which Numba does not
-    # check: the environment, which it inlines, and the sampler, linked into it.
-    stamp = sources_stamp(environment_module, sampling_module)
-    texture_colors.__qualname__ = f"texture_colors__c{code}__{stamp}"
-    return compile_variant(texture_colors, nogil=True)
+
+# Named after the sources it takes code from, which Numba does not check: the environment,
+# which it inlines, and the sampler, linked into it.
+texture_colors.__qualname__ = (
+    f"texture_colors__{sources_stamp(environment_module, sampling_module)}"
+)
+texture_colors = compile_variant(texture_colors, nogil=True)
 
 
 def band_kernel(key: FragmentKey) -> Callable[..., None]:
@@ -196,15 +218,14 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
     coverage_plane = PLANE_ATTRIBUTES + color_planes  # smooth primitives': after the colors
     colors_first = alpha_on or antialiased  # what kills or tests after the colors comes first
     textured = key.texture
-    combine = combine_of(key.combine)
-    texture_colors = texture_colors_for(key.combine)
     # Textured, the primary color is combined with the texel before the secondary is added.
     primary_planes = 4 if textured else color_planes
 
     def draw_rows(
         edges, bounds, planes, live, faces, stippled, material_rows,
         stipple, depth_func, depth_write, kept, ops, fog, lights, model, materials,
-        texels, levels, sampler, env_colors, color, depth, stencil, row_start, row_stop,
+        texels, levels, sampler, env_colors, combine, color, depth, stencil, row_start,
+        row_stop,
     ):  # fmt: skip
         width = color.shape[1]
         texel = np.empty((1, 4, width + ROW_PAD), np.float32)  # the unit's filtered texels
@@ -255,14 +276,14 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
                         if textured:  # the alpha only: the combiner's reads only alphas
                             texture_colors(
                                 planes, t, texture_first, x_first, span, y, texels, levels,
-                                sampler, texel, env_colors, values,
+                                sampler, texel, env_colors, combine, values,
                             )  # fmt: skip
                     else:
                         row_colors(planes, t, x_first, span, fy, rw, values, flat, primary_planes)
                         if textured:
                             texture_colors(
                                 planes, t, texture_first, x_first, span, y, texels, levels,
-                                sampler, texel, env_colors, values,
+                                sampler, texel, env_colors, combine, values,
                             )  # fmt: skip
                             if color_planes == 8:
                                 add_secondary(planes, t, x_first, span, fy, rw, values, flat)
@@ -326,7 +347,7 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
                     if textured:
                         texture_colors(
                             planes, t, texture_first, x_first, span, y, texels, levels,
-                            sampler, texel, env_colors, values,
+                            sampler, texel, env_colors, combine, values,
                         )  # fmt: skip
                         if color_planes == 8:
                             add_secondary(planes, t, x_first, span, fy, rw, values, flat)
@@ -355,20 +376,6 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
 # The code a variant takes from other modules (its own, kernels.py, Numba checks itself).
 # texture_colors' code is linked into the variants that call it, the sampler's with it.
 _STAGES_STAMP = sources_stamp(stages, L, intrinsics, environment_module, sampling_module)
-
-
-# A unit's combiner in the key: its fields, small ints (at most 15), four bits each.
-_COMBINE_BITS = 4
-
-
-def combine_code(combine: Combine) -> int:
-    """``combine`` as one int, FragmentKey.combine (the key's fields are ints)."""
-    return sum(value << (_COMBINE_BITS * i) for i, value in enumerate(combine))
-
-
-def combine_of(code: int) -> Combine:
-    mask = (1 << _COMBINE_BITS) - 1
-    return Combine(*((code >> (_COMBINE_BITS * i)) & mask for i in range(len(Combine._fields))))
 
 
 _NO_STIPPLE = np.ones((32, 32), np.bool_)
@@ -635,7 +642,6 @@ class Fragments:
             fog=self.fog_mode,
             antialias=antialias,
             texture=self.texture is not None,
-            combine=0 if self.texture is None else combine_code(self.texture.combine),
             **self.blend_choices,
         )
         if shading == SHADE_PHONG:
@@ -676,6 +682,7 @@ class Fragments:
             texture.levels,
             texture.sampler,
             texture.env_colors,
+            texture.combine,
             color,
             self.depth,
             self.stencil,

@@ -38,5 +38,4 @@ class FragmentKey(NamedTuple):
     logic_op: bool = False  # GL_COLOR_LOGIC_OP on
     fog: int = 0  # GL_FOG's mode when on (stages.FOG_*), FOG_OFF when off
     antialias: int = AA_OFF  # smooth lines (AA_LINE) or points (AA_POINT)
-    texture: bool = False  # the texture unit applies a texture
-    combine: int = 0  # then its combiner (kernels.combine_code of texture.environment's)
+    texture: bool = False  # the texture unit applies a texture (its combiner is a value)
