@@ -43,6 +43,12 @@ def table(output: str) -> dict[str, list[str]]:
     return rows
 
 
+# The runs of every scene go to one worker (--dist loadgroup), where the first run's
+# processes compile the scenes' kernels and the others load them: with the fixture in both
+# workers, four processes compiled the same variants at once.
+RUNS_EVERY_SCENE = pytest.mark.xdist_group("conform")
+
+
 @pytest.fixture(scope="session")  # once, whatever the order (conftest.py)
 def full_run(tmp_path_factory):
     """Every scene, against the stored references, in two processes, with a report."""
@@ -90,6 +96,7 @@ def test_references_are_mesa_images_of_the_current_scenes():
         assert read_png(png).shape == (record["height"], record["width"], 4)
 
 
+@RUNS_EVERY_SCENE
 def test_every_scene_passes_but_the_expected_failures(full_run):
     status, output, _ = full_run
     rows = table(output)
@@ -105,6 +112,7 @@ def test_every_scene_passes_but_the_expected_failures(full_run):
     assert "conformance passed" in output
 
 
+@RUNS_EVERY_SCENE
 def test_live_mesa_agrees_with_the_stored_references(full_run):
     """Every scene against Mesa drawing it now: the same figures as against the stored
     references, so no reference is stale."""
@@ -202,6 +210,7 @@ class _ReportParser(HTMLParser):
             self.in_summary = False
 
 
+@RUNS_EVERY_SCENE
 def test_the_report_shows_every_scene_worst_first(full_run):
     _, output, report = full_run
     parser = _ReportParser()
@@ -225,6 +234,7 @@ def test_the_report_shows_every_scene_worst_first(full_run):
     assert fractions == sorted(fractions, reverse=True)
 
 
+@RUNS_EVERY_SCENE
 def test_one_process_gives_the_same_table_as_two(full_run):
     status, output, _ = conform("-j", "1")
     two_processes = [line for line in full_run[1].splitlines() if not line.startswith("report:")]
