@@ -27,12 +27,15 @@ from ..api import buffers as _buffers
 from ..api import clipping as _clipping
 from ..api import fog as _fog
 from ..api import fragment_ops as _fragment_ops
+from ..api import image_data as _image_data
 from ..api import lighting as _lighting
 from ..api import lists as _lists
 from ..api import modes as _modes
 from ..api import queries as _queries
 from ..api import rasterization as _rasterization
 from ..api import stencil as _stencil
+from ..api import teximage as _teximage
+from ..api import textures as _textures
 from ..api import transform as _transform
 from ..api import vertex as _vertex
 from ..api.command import gl_command as _gl_command
@@ -65,6 +68,8 @@ for _module in (
     _stencil,
     _fog,
     _accum,
+    _textures,
+    _teximage,
 ):
     for _value in vars(_module).values():
         _name = getattr(_value, "__name__", "")
@@ -147,6 +152,244 @@ glGetLightfv, glGetLightiv, glGetMaterialfv, glGetMaterialiv = (
     )
 )
 glGetClipPlane = _pyopengl_query(_clipping.get_clip_plane, 1, lambda values, *_: values)
+(
+    glGetTexParameterfv,
+    glGetTexParameteriv,
+    glGetTexEnvfv,
+    glGetTexEnviv,
+    glGetTexGenfv,
+    glGetTexGendv,
+    glGetTexGeniv,
+) = (
+    _pyopengl_query(raw, 2, _scalar_when_single)
+    for raw in (
+        _textures.get_tex_parameterfv,
+        _textures.get_tex_parameteriv,
+        _textures.get_tex_envfv,
+        _textures.get_tex_enviv,
+        _textures.get_tex_genfv,
+        _textures.get_tex_gendv,
+        _textures.get_tex_geniv,
+    )
+)
+
+
+glGetTexLevelParameteriv, glGetTexLevelParameterfv = (
+    _pyopengl_query(raw, 3, _scalar_when_single)
+    for raw in (_teximage.get_tex_level_parameteriv, _teximage.get_tex_level_parameterfv)
+)
+
+
+def _image_upload(
+    raw: Callable[..., Any], count: int, rank: int, dimensions: range
+) -> Callable[..., Any]:
+    """An image upload of ``count`` arguments as PyOpenGL makes it: its sizes and offsets
+    (the arguments at ``dimensions``) taken as ints where they are floats, rounded
+    (``images.asIntConverter``, Python's round: halves to even), the pack state of the
+    image's rank set (the values stay), then the call."""
+
+    def upload(*args: Any) -> Any:
+        args = tuple(
+            int(round(value)) if i in dimensions and isinstance(value, float) else value
+            for i, value in enumerate(args)
+        )
+        if len(args) >= count:  # (with an argument missing PyOpenGL raises before it converts)
+            for pname, value in {**_image_data.TRANSFER_MODE, **_image_data.PACKING[rank]}.items():
+                glPixelStorei(pname, value)
+        return raw(*args)
+
+    upload.__name__ = upload.__qualname__ = raw.__name__
+    upload.signature = raw.signature  # type: ignore[attr-defined]
+    return upload
+
+
+glTexImage1D = _image_upload(_teximage.glTexImage1D, 8, 2, range(3, 4))  # width
+glTexImage2D = _image_upload(_teximage.glTexImage2D, 9, 3, range(3, 5))  # width, height
+glTexSubImage1D = _image_upload(_teximage.glTexSubImage1D, 7, 2, range(2, 4))  # x, width
+glTexSubImage2D = _image_upload(_teximage.glTexSubImage2D, 9, 3, range(2, 6))  # x, y, w, h
+
+
+_IMAGE_SUFFIXES = {
+    "b": GL_BYTE,
+    "f": GL_FLOAT,
+    "i": GL_INT,
+    "s": GL_SHORT,
+    "ub": GL_UNSIGNED_BYTE,
+    "ui": GL_UNSIGNED_INT,
+    "us": GL_UNSIGNED_SHORT,
+}
+
+
+def _typed_upload(
+    upload: Callable[..., Any], kind: int, rank: int, sizes_at: int, count: int
+) -> Callable:
+    """PyOpenGL's typed form of an image upload (``glTexImage2Dub`` & co.) of ``count``
+    arguments (fewer: its ValueError; more are dropped): the type the suffix's, the width
+    (and height) the array's shape[0] (and shape[1]: a (rows, columns) numpy image is read
+    transposed), put in at ``sizes_at`` (``image_data.typed_image_size``)."""
+
+    def typed(*args: Any) -> Any:
+        if len(args) < count:
+            raise ValueError(f"{upload.__name__} requires {count} arguments, received {len(args)}")
+        *head, fmt, pixels = args[:count]
+        sizes = _image_data.typed_image_size(pixels, kind, rank)
+        full = (*head[:sizes_at], *sizes, *head[sizes_at:], fmt, kind, pixels)
+        return upload(*full)
+
+    typed.__name__ = typed.__qualname__ = upload.__name__
+    typed.signature = upload.signature  # type: ignore[attr-defined]
+    return typed
+
+
+for _suffix, _kind in _IMAGE_SUFFIXES.items():
+    globals()[f"glTexImage1D{_suffix}"] = _typed_upload(glTexImage1D, _kind, 1, 3, 6)
+    globals()[f"glTexImage2D{_suffix}"] = _typed_upload(glTexImage2D, _kind, 2, 3, 6)
+    globals()[f"glTexSubImage1D{_suffix}"] = _typed_upload(glTexSubImage1D, _kind, 1, 3, 5)
+    globals()[f"glTexSubImage2D{_suffix}"] = _typed_upload(glTexSubImage2D, _kind, 2, 4, 6)
+
+
+def glGetTexImage(
+    target: Any,
+    level: Any,
+    format: Any,
+    type: Any,
+    array: Any = None,
+    outputType: Any = bytes,  # noqa: N803
+) -> Any:
+    """A texture level as PyOpenGL returns it: into ``array`` when given; else into an
+    array it makes of the level's size (its glGetTexLevelParameteriv queries), shaped
+    (width, height[, components]) after the pack state of its rank, as bytes for
+    GL_UNSIGNED_BYTE."""
+    if array is not None:
+        _teximage.get_tex_image(target, level, format, type, array)
+        return array
+    dims = [int(glGetTexLevelParameteriv(target, level, GL_TEXTURE_WIDTH))]
+    if target != GL_TEXTURE_1D:
+        dims.append(int(glGetTexLevelParameteriv(target, level, GL_TEXTURE_HEIGHT)))
+    for pname, value in {**_image_data.TRANSFER_MODE, **_image_data.PACKING[len(dims) + 1]}.items():
+        glPixelStorei(pname, value)
+    components = _FORMAT_COMPONENTS.get(format)
+    if components is None:
+        raise ValueError(f"Unrecognised image format: {format!r}")
+    shape = tuple(dims) if components == 1 else (*dims, components)
+    out = np.zeros(shape, _c_array_dtype(type))
+    _teximage.get_tex_image(target, level, format, type, out)
+    if type == GL_UNSIGNED_BYTE and outputType is bytes:
+        return out.tobytes()
+    return out
+
+
+def _typed_get_tex_image(kind: int) -> Callable[..., Any]:
+    """PyOpenGL's glGetTexImageub & co.: glGetTexImage with the suffix's type as default."""
+
+    def typed(
+        target: Any,
+        level: Any,
+        format: Any,
+        type: Any = kind,
+        array: Any = None,
+        outputType: Any = bytes,  # noqa: N803
+    ) -> Any:
+        return glGetTexImage(target, level, format, type, array, outputType)
+
+    typed.__name__ = typed.__qualname__ = "glGetTexImage"
+    return typed
+
+
+for _suffix, _kind in {**_IMAGE_SUFFIXES, "d": GL_DOUBLE}.items():
+    globals()[f"glGetTexImage{_suffix}"] = _typed_get_tex_image(_kind)
+
+
+_NO_ARRAY = object()  # an argument not given (None is a value PyOpenGL takes)
+
+
+def glGenTextures(count: Any = _NO_ARRAY, textures: Any = None) -> Any:
+    """PyOpenGL's: one name as a numpy uint32 scalar, more as an array (an empty one for
+    0), or written into ``textures`` when given; a negative count is its ValueError."""
+    if count is _NO_ARRAY:
+        raise ValueError("glGenTextures requires 1 arguments (n, textures), received 0: ()")
+    if not isinstance(count, int | np.integer):
+        raise ctypes.ArgumentError(f"argument 1: TypeError: wrong type {type(count).__name__}")
+    if count < 0:
+        raise ValueError("negative dimensions are not allowed")
+    output = None if textures is None else _c_array(textures, np.dtype(np.uint32))  # first
+    names = _textures.gen_textures(count)
+    if names is None:
+        return None
+    if output is not None:
+        return _into(names, output)
+    return names[0] if names.size == 1 else names
+
+
+def glDeleteTextures(count: Any, textures: Any = _NO_ARRAY) -> None:
+    """glDeleteTextures(textures) or glDeleteTextures(n, textures), as PyOpenGL's: with two
+    arguments the first is the count (a sequence there is its TypeError)."""
+    if textures is _NO_ARRAY:
+        names = _c_array(count, np.dtype(np.uint32)).reshape(-1)
+        if isinstance(count, ctypes.Array):  # its length, and its memory read as GLuints
+            if names.size < len(count):
+                raise ValueError(
+                    f"Expected at least {4 * len(count)} byte array, "
+                    f"got {ctypes.sizeof(count)} byte array"
+                )
+            names = names[: len(count)]
+        return _textures.delete_textures(names.size, names)
+    if not isinstance(count, int | np.integer):
+        raise TypeError(f"an integer is required, not {type(count).__name__}")
+    return _textures.delete_textures(count, textures)
+
+
+def glAreTexturesResident(*args: Any) -> Any:
+    """PyOpenGL's forms (textures), (n, textures), (textures, residences) and (n, textures,
+    residences): the residences as a uint8 array, all 1 when every texture is resident
+    (always, but for an error). PyOpenGL 4.0 takes the result of a call for one texture
+    from its one output value instead, which the GL leaves as it is: its 0 then."""
+    if not 1 <= len(args) <= 3:
+        raise TypeError("Expected 1 to 3 arguments to glAreTexturesResident")
+    output = None
+    if len(args) == 1 or (len(args) == 2 and not isinstance(args[0], int | np.integer)):
+        names = _c_array(args[0], np.dtype(np.uint32)).reshape(-1)
+        count = names.size
+        if isinstance(args[0], ctypes.Array):  # its length, whatever its element type
+            count = len(args[0])
+            names = names[:count]
+        if len(args) == 2:
+            output = args[1]
+            if output is None:
+                raise ValueError("glAreTexturesResident: no array for the residences")
+            if isinstance(output, int | float):
+                raise TypeError("glAreTexturesResident: a number is not an array")
+    else:
+        count, names = int(args[0]), _c_array(args[1], np.dtype(np.uint32)).reshape(-1)
+        output = args[2] if len(args) == 3 else None
+    dtype = np.dtype(np.uint8)
+    residences = np.zeros(count, dtype) if output is None else _c_array(output, dtype)
+    try:
+        resident = _textures.are_textures_resident(count, names)
+    except GLError as refused:  # its wrapper passes typed pointers, and the GL returned 0
+        pointers = (
+            count,
+            names.ctypes.data_as(ctypes.POINTER(ctypes.c_uint)),
+            residences.ctypes.data_as(ctypes.POINTER(ctypes.c_ubyte)),
+        )
+        refused.pyArgs = refused.cArgs = refused.cArguments = pointers
+        refused.result = 0
+        raise
+    if count == 1:
+        resident = bool(residences.reshape(-1)[0])
+    if resident:
+        residences[...] = 1
+    return residences
+
+
+def glTexParameter(target: Any, pname: Any, parameter: Any) -> Any:
+    """PyOpenGL's dispatch: a float to glTexParameterf, an int to glTexParameteri, anything
+    else to glTexParameterfv."""
+    if isinstance(parameter, float):
+        return glTexParameterf(target, pname, parameter)
+    if isinstance(parameter, int):
+        return glTexParameteri(target, pname, parameter)
+    return glTexParameterfv(target, pname, parameter)
 
 
 # What PyOpenGL's glReadPixels sets before reading into an array of its own

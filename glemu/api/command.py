@@ -13,7 +13,8 @@ from __future__ import annotations
 
 import ctypes
 import threading
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from threading import get_ident
 from typing import Any
 
@@ -41,9 +42,24 @@ class _Calls(threading.local):
     other thread drawing (PyOpenGL's one flag serves all threads)."""
 
     between_begin_and_end = False
+    # How many library calls (``library_calls``) the thread is inside.
+    library_depth = 0
 
 
 _calls = _Calls()
+
+
+@contextmanager
+def library_calls() -> Iterator[None]:
+    """GL calls made by a library glemu implements (GLU's mipmaps), as that library's C
+    calls are made: PyOpenGL checks no error inside them (it sees only the library's own
+    entry point, and checks none for GLU's), so no GLError is raised there and the error
+    flag keeps its error for the program's next glGetError."""
+    _calls.library_depth += 1
+    try:
+        yield
+    finally:
+        _calls.library_depth -= 1
 
 
 class CompilingList(list):
@@ -288,7 +304,12 @@ def raise_pending_error(
     ctypes array as it was given: PyOpenGL's handler passes one on unconverted; an output
     array not given is ``output(*c_args)``, the one PyOpenGL makes) and the C function's
     result, None."""
-    if ctx.error_flag and Settings.error_checking and not _calls.between_begin_and_end:
+    if (
+        ctx.error_flag
+        and Settings.error_checking
+        and not _calls.between_begin_and_end
+        and not _calls.library_depth
+    ):
         code, ctx.error_flag = ctx.error_flag, E.GL_NO_ERROR
         if not signature.wrapped:
             raise GLError(code, result, args, entry)
@@ -337,7 +358,7 @@ def gl_command(
     *,
     convert: Callable[..., tuple] | None = None,
     allowed_in_begin: bool = False,
-    compiled: bool = True,
+    compiled: bool | Callable[[tuple], bool] = True,
     brackets: str | None = None,
     exact: bool = False,
     bare: bool = False,
@@ -352,9 +373,11 @@ def gl_command(
     arguments. ``convert(*c_args)`` then gives the tuple of plain arguments ``impl`` takes
     (the default passes them through). ``compiled=False`` marks the commands GL executes at
     once even while a list is compiled (GL 2.1 section 5.4: queries, client state,
-    glGenLists, ...). ``brackets`` is "begin" for glBegin and "end" for glEnd, which
-    PyOpenGL's checking follows; ``exact`` and ``bare`` mark the commands PyOpenGL defines
-    as Python functions of their C parameters and wraps without converters (see
+    glGenLists, ...); a function of the converted arguments decides it call by call
+    (a proxy glTexImage is executed, another compiled). ``brackets`` is "begin" for
+    glBegin and "end" for glEnd, which PyOpenGL's checking follows; ``exact`` and ``bare``
+    mark the commands PyOpenGL defines as Python functions of their C parameters and wraps
+    without converters (see
     ``convert.Signature``). A query's ``output(*c_args)`` is the array PyOpenGL makes for
     its values, which a GLError shows.
     """
@@ -374,7 +397,8 @@ def gl_command(
                 values = c_args if convert is None else convert(*c_args)
                 if opens or closes:
                     _calls.between_begin_and_end = opens
-                result = run_command(ctx, command, values, compiled)
+                kept = compiled if isinstance(compiled, bool) else compiled(values)
+                result = run_command(ctx, command, values, kept)
                 if ctx.error_flag:
                     raise_pending_error(ctx, entry, signature, args, c_args, result, output)
                 return result

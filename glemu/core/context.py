@@ -22,6 +22,7 @@ from ..vertex.matrices import identity
 from . import enums as E
 from . import state as S
 from .dirty import Derived
+from .textures import TextureObject
 
 MAX_CONTEXT_SIZE = 16384
 
@@ -114,6 +115,14 @@ class Context:
         self.multisample = S.MultisampleState()
         self.stencil = S.StencilState()
         self.fog = S.FogState()
+        self.texture = S.TextureState()
+        # Texture objects by name; name 0 is each target's default texture (GL 2.1 3.8.12).
+        self.textures: dict[int, TextureObject] = {}
+        self.default_textures = {target: TextureObject(0, target) for target in S.TEXTURE_TARGETS}
+        self.proxy_textures = {
+            proxy: TextureObject(0, proxy)
+            for proxy in (E.GL_PROXY_TEXTURE_1D, E.GL_PROXY_TEXTURE_2D)
+        }
         self.hints = S.HintState()
         self.list_state = S.ListState()
         self.pixel_store = S.PixelStoreState()
@@ -129,6 +138,12 @@ class Context:
             E.GL_PROJECTION: [identity()],
             E.GL_TEXTURE: [identity()],
         }
+        # Whether the texture matrix applies (Mesa's _TexMatEnabled), and what the state
+        # validation decides it from (api/ops.py: validate_state): a texture matrix command
+        # since the last (_NEW_TEXTURE_MATRIX), the texture state it last saw.
+        self.texture_matrix_applied = False
+        self.texture_matrix_flagged = False
+        self.texture_state_seen: tuple | None = None
 
         # Display lists: name -> list of (command, args); glGenLists reserves names as
         # empty lists.
@@ -247,6 +262,22 @@ class Context:
     @property
     def modelview(self) -> np.ndarray:
         return self.stacks[E.GL_MODELVIEW][-1]
+
+    @property
+    def texture_matrix(self) -> np.ndarray:
+        return self.stacks[E.GL_TEXTURE][-1]
+
+    def applied_texture(self) -> TextureObject | None:
+        """The texture the unit applies (GL 2.1 section 3.8.16), as Mesa's texture state
+        finds it: the first complete one bound to an enabled target, 2D before 1D; None
+        when there is none (the fragment's color is then left as it is)."""
+        for target in (E.GL_TEXTURE_2D, E.GL_TEXTURE_1D):
+            if self.enabled[target]:
+                name = self.texture.bound[target]
+                texture = self.textures[name] if name else self.default_textures[target]
+                if texture.complete():
+                    return texture
+        return None
 
     @property
     def projection(self) -> np.ndarray:

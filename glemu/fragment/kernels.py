@@ -3,9 +3,9 @@
 ``band_kernel(key)`` builds the kernel as a closure over the key's choices: Numba takes a
 closure's variables as constants and prunes the branches they decide before it types the
 function, so a variant contains only its key's stages, and each program compiles only the
-variants its state draws with. Numba's cache keeps each variant on disk under the
-closure's values (one index for all variants), so a
-variant is compiled once per machine; in memory at most KERNEL_VARIANTS are kept.
+variants its state draws with. Numba's cache keeps each variant on disk under its name,
+which spells its key (``jit.kernel_cache.compile_variant``), so a variant is compiled once
+per machine; in memory at most KERNEL_VARIANTS are kept.
 
 A kernel draws the primitives set up by ``raster`` (edges, bounds, planes, live) in the rows
 [row_start, row_stop) of the buffers; ``Fragments.run`` cuts the buffer into bands and runs
@@ -27,8 +27,12 @@ import numpy as np
 
 from ..core import enums as E
 from ..jit import intrinsics
-from ..jit.kernel_cache import name_variant, sources_stamp
+from ..jit.kernel_cache import compile_variant, name_variant, sources_stamp
 from ..jit.threads import run_parts, thread_count
+from ..texture import environment as environment_module
+from ..texture import sampling as sampling_module
+from ..texture.environment import Combine, combine_row, derived_combine
+from ..texture.sampling import MAX_LEVELS, SAMPLER_WIDTH, texture_row
 from ..vertex import lighting as L
 from . import stages
 from .key import AA_LINE, AA_OFF, SHADE_FLAT, SHADE_PHONG, FragmentKey
@@ -80,6 +84,7 @@ from .stages import (
     SOP_KEEP,
     SOP_REPLACE,
     SOP_ZERO,
+    add_secondary,
     alive,
     all_alive,
     alpha_test,
@@ -126,6 +131,50 @@ def row_span(edges: np.ndarray, bounds: np.ndarray, t: int, y: int) -> tuple[int
     return x_first, x_last - x_first + 1
 
 
+# The combiners of the commonest environments (GL_MODULATE, GL_REPLACE and GL_DECAL of RGB
+# and RGBA textures), for which texture_colors has code of its own: their choices folded
+# where every other combiner's are made per fragment.
+_FOLDED = tuple(
+    dict.fromkeys(
+        derived_combine(mode, base)
+        for mode in (E.GL_MODULATE, E.GL_REPLACE, E.GL_DECAL)
+        for base in (E.GL_RGBA, E.GL_RGB)
+    )
+)
+_FOLDED_0, _FOLDED_1, _FOLDED_2, _FOLDED_3, _FOLDED_4 = _FOLDED
+
+
+def texture_colors(
+    planes, t, first, x_first, span, y, texels, levels, sampler, texel, env_colors, combine,
+    values,
+):  # fmt: skip
+    """values[:, :span] textured: combined by ``combine`` with the unit's filtered texels
+    (planes ``first`` on are s, t, r, q). A function of its own, compiled once, called by
+    the textured variants: with the combiner a key field (folded into each variant), the
+    conformance scenes compiled 97 textured variants for 72 combiners."""
+    texture_row(planes, t, first, x_first, span, y, texels, levels, sampler, texel[0])
+    if combine == _FOLDED_0:
+        combine_row(_FOLDED_0, 0, values, values, texel, env_colors, span)
+    elif combine == _FOLDED_1:
+        combine_row(_FOLDED_1, 0, values, values, texel, env_colors, span)
+    elif combine == _FOLDED_2:
+        combine_row(_FOLDED_2, 0, values, values, texel, env_colors, span)
+    elif combine == _FOLDED_3:
+        combine_row(_FOLDED_3, 0, values, values, texel, env_colors, span)
+    elif combine == _FOLDED_4:
+        combine_row(_FOLDED_4, 0, values, values, texel, env_colors, span)
+    else:
+        combine_row(combine, 0, values, values, texel, env_colors, span)
+
+
+# Named after the sources it takes code from, which Numba does not check: the environment,
+# which it inlines, and the sampler, linked into it.
+texture_colors.__qualname__ = (
+    f"texture_colors__{sources_stamp(environment_module, sampling_module)}"
+)
+texture_colors = compile_variant(texture_colors, nogil=True)
+
+
 def band_kernel(key: FragmentKey) -> Callable[..., None]:
     """The fragment kernel for ``key`` (compiled on its first call)."""
     with _variants_lock:
@@ -168,13 +217,19 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
     aa_line = key.antialias == AA_LINE
     coverage_plane = PLANE_ATTRIBUTES + color_planes  # smooth primitives': after the colors
     colors_first = alpha_on or antialiased  # what kills or tests after the colors comes first
+    textured = key.texture
+    # Textured, the primary color is combined with the texel before the secondary is added.
+    primary_planes = 4 if textured else color_planes
 
     def draw_rows(
         edges, bounds, planes, live, faces, stippled, material_rows,
         stipple, depth_func, depth_write, kept, ops, fog, lights, model, materials,
-        color, depth, stencil, row_start, row_stop,
+        texels, levels, sampler, env_colors, combine, color, depth, stencil, row_start,
+        row_stop,
     ):  # fmt: skip
         width = color.shape[1]
+        texel = np.empty((1, 4, width + ROW_PAD), np.float32)  # the unit's filtered texels
+        texture_first = planes.shape[1] - 4 - fog_on  # s, t, r, q: before the fog coordinate
         depth_flat = depth.reshape(-1)
         stencil_flat = stencil.reshape(-1)
         color32 = color.view(np.uint32).reshape(-1)
@@ -192,12 +247,13 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
             sides = np.empty(PHONG_BATCH, np.int64)
             factors = np.empty(PHONG_BATCH, np.float32)  # and its fog factor
             gathered = np.int64(0)  # not Literal[int](0): light_fragments is typed for int64
+            gathered_texels = np.empty((1, 4, PHONG_BATCH), np.float32)  # their texels
         for t in range(edges.shape[0]):
             if not live[t]:
                 continue
             # One color along each row: computed and converted once a row (a smooth
             # primitive's coverage varies its alpha; the alpha test reads every fragment's).
-            same = not (phong or colors_first) and same_along_rows(
+            same = not (phong or colors_first or textured) and same_along_rows(
                 planes, t, flat, color_planes, fog_on
             )
             for y in range(max(bounds[t, 1], row_start), min(bounds[t, 3] + 1, row_stop)):
@@ -217,8 +273,20 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
                         lit_alpha(
                             planes, t, x_first, span, fy, rw, faces[t], material, model, values
                         )
+                        if textured:  # the alpha only: the combiner's reads only alphas
+                            texture_colors(
+                                planes, t, texture_first, x_first, span, y, texels, levels,
+                                sampler, texel, env_colors, combine, values,
+                            )  # fmt: skip
                     else:
-                        row_colors(planes, t, x_first, span, fy, rw, values, flat, color_planes)
+                        row_colors(planes, t, x_first, span, fy, rw, values, flat, primary_planes)
+                        if textured:
+                            texture_colors(
+                                planes, t, texture_first, x_first, span, y, texels, levels,
+                                sampler, texel, env_colors, combine, values,
+                            )  # fmt: skip
+                            if color_planes == 8:
+                                add_secondary(planes, t, x_first, span, fy, rw, values, flat)
                     if antialiased:
                         coverage_row(
                             planes, t, coverage_plane, x_first, span, fy, rw, values, cover,
@@ -242,6 +310,11 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
                     continue
                 if phong:
                     inverse_w(planes, t, x_first, span, fy, rw)
+                    if textured and not colors_first:  # (else texture_colors filtered them)
+                        texture_row(
+                            planes, t, texture_first, x_first, span, y, texels, levels, sampler,
+                            texel[0],
+                        )  # fmt: skip
                     for i in range(span):
                         if not passed[i]:
                             continue
@@ -250,11 +323,15 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
                                 points, lit, at, rows, sides, gathered,
                                 lights, model, materials, color32, kept32, ops,
                                 blend_on, blend, logic_on, factors, fog_on, fog,
+                                textured, combine, gathered_texels, env_colors,
                             )  # fmt: skip
                             gathered = np.int64(0)
                         load_fragment(
                             points, gathered, planes, t, np.float32(x_first + i), fy, rw[i]
                         )
+                        if textured:
+                            for c in range(4):
+                                gathered_texels[0, c, gathered] = texel[0, c, i]
                         at[gathered] = base + np.uint64(i)
                         rows[gathered], sides[gathered] = material_rows[t], faces[t]
                         if fog_on:
@@ -266,7 +343,14 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
                     continue
                 colored = 1 if same else span  # the fragments whose colors are computed
                 if not colors_first:
-                    row_colors(planes, t, x_first, colored, fy, rw, values, flat, color_planes)
+                    row_colors(planes, t, x_first, colored, fy, rw, values, flat, primary_planes)
+                    if textured:
+                        texture_colors(
+                            planes, t, texture_first, x_first, span, y, texels, levels,
+                            sampler, texel, env_colors, combine, values,
+                        )  # fmt: skip
+                        if color_planes == 8:
+                            add_secondary(planes, t, x_first, span, fy, rw, values, flat)
                 if fog_on:  # after the tests: it changes no alpha, which they read
                     if flat:
                         inverse_w(planes, t, x_first, colored, fy, rw)
@@ -282,15 +366,17 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
             light_fragments(
                 points, lit, at, rows, sides, gathered,
                 lights, model, materials, color32, kept32, ops, blend_on, blend, logic_on,
-                factors, fog_on, fog,
+                factors, fog_on, fog, textured, combine, gathered_texels, env_colors,
             )  # fmt: skip
 
     named = name_variant(draw_rows, key, _STAGES_STAMP)
-    return nb.njit(cache=True, nogil=True, error_model="numpy")(named)
+    return compile_variant(named, nogil=True, error_model="numpy")
 
 
 # The code a variant takes from other modules (its own, kernels.py, Numba checks itself).
-_STAGES_STAMP = sources_stamp(stages, L, intrinsics)
+# texture_colors' code is linked into the variants that call it, the sampler's with it.
+_STAGES_STAMP = sources_stamp(stages, L, intrinsics, environment_module, sampling_module)
+
 
 _NO_STIPPLE = np.ones((32, 32), np.bool_)
 
@@ -309,6 +395,26 @@ _NO_LIGHTS = np.zeros((0, L.LIGHT_WIDTH))
 _NO_MODEL = np.zeros(L.MODEL_WIDTH)
 _NO_MATERIALS = np.zeros((1, 2, L.MATERIAL_WIDTH))
 _NO_ROWS = np.zeros(0, np.int64)
+
+
+class TextureDraw(NamedTuple):
+    """A draw's texture unit: the texture's levels and sampler (``texture.sampling``), its
+    combiner (``texture.environment``) and environment color."""
+
+    texels: np.ndarray  # uint32 RGBA8 words of every level
+    levels: np.ndarray  # (MAX_LEVELS, 3) int64
+    sampler: np.ndarray  # (SAMPLER_WIDTH,) float32
+    combine: Combine
+    env_colors: np.ndarray  # (1, 4) float32
+
+
+_NO_TEXTURE = TextureDraw(
+    np.zeros(1, np.uint32),
+    np.zeros((MAX_LEVELS, 3), np.int64),
+    np.zeros(SAMPLER_WIDTH, np.float32),
+    Combine(*[0] * len(Combine._fields)),
+    np.zeros((1, 4), np.float32),
+)
 
 
 class FragmentOps(NamedTuple):
@@ -486,6 +592,7 @@ class Fragments:
         threads: int | None = None,
         stipple: np.ndarray | None = None,
         ops: FragmentOps = NO_OPS,
+        texture: TextureDraw | None = None,
     ) -> None:
         pattern = _NO_STIPPLE if stipple is None else stipple
         # A copy of the kept words (which must stay as they are), writable: a read-only
@@ -509,6 +616,7 @@ class Fragments:
         self.ops = pack_ops(ops)
         self.fog_mode = FOG_OFF if ops.fog is None else FOG_MODES[ops.fog[0]]
         self.fog = pack_fog(ops.fog)
+        self.texture = texture
 
     def run(
         self,
@@ -533,6 +641,7 @@ class Fragments:
             logic_op=self.logic_op,
             fog=self.fog_mode,
             antialias=antialias,
+            texture=self.texture is not None,
             **self.blend_choices,
         )
         if shading == SHADE_PHONG:
@@ -549,6 +658,7 @@ class Fragments:
             self._run_into(color, key, prims, lights, model, materials, rows)
 
     def _run_into(self, color, key, prims, lights, model, materials, rows) -> None:
+        texture = self.texture or _NO_TEXTURE
         run_parts(
             band_kernel(key),
             color.shape[0],
@@ -568,6 +678,11 @@ class Fragments:
             lights,
             model,
             materials,
+            texture.texels,
+            texture.levels,
+            texture.sampler,
+            texture.env_colors,
+            texture.combine,
             color,
             self.depth,
             self.stencil,

@@ -23,6 +23,7 @@ import numpy as np
 
 from ..framebuffer.buffers import DEPTH_MAX
 from ..jit.intrinsics import fma32
+from ..texture.environment import combine_lit
 from ..vertex.lighting import M_DIFFUSE, P_TRACK, load_point, load_terms, shade_points
 
 # Depth functions, in the order of GL_NEVER .. GL_ALWAYS (0x0200 + i). Each is a set of
@@ -253,6 +254,20 @@ def row_colors(planes, t, x_first, span, fy, rw, values, flat, color_planes) -> 
             perspective_span(
                 planes, t, PLANE_ATTRIBUTES + p, x_first, span, fy, rw, values, p & 3, p >= 4
             )
+
+
+@nb.njit(cache=True, inline="always")
+def add_secondary(planes, t, x_first, span, fy, rw, values, flat) -> None:
+    """values[0:4, :span] += the secondary color (planes 4-7 of the colors), after
+    texturing: the color sum (GL 2.1 section 3.9); ``rw`` holds 1/w (``row_colors``)."""
+    for c in range(4):
+        p = PLANE_ATTRIBUTES + 4 + c
+        if flat:
+            value = planes[t, p, 0]
+            for i in range(span):
+                values[c, i] = values[c, i] + value
+        else:
+            perspective_span(planes, t, p, x_first, span, fy, rw, values, c, True)
 
 
 # Smooth lines and points as llvmpipe draws them (MESA_NOTES_TIER2 section 12): gallium
@@ -679,13 +694,16 @@ def lit_alpha(planes, t, x_first, span, fy, rw, face, material, model, values) -
 @nb.njit(cache=True, inline="always")
 def light_fragments(
     points, lit, at, rows, sides, count, lights, model, materials, color32, kept, ops,
-    blend_on, blend, logic_on, factors, fog_on, fog,
+    blend_on, blend, logic_on, factors, fog_on, fog, textured, combine, texels, env_colors,
 ) -> None:  # fmt: skip
     """Light the ``count`` gathered fragments, each with its primitive's material row and
-    face, and write them (``store_word``): primary plus secondary, each clamped, in
-    float32, fogged by their ``factors`` (``fog_on``)."""
+    face, and write them (``store_word``): primary (``textured``: combined with the
+    fragment's texel, texels[0, :, k]) plus secondary, each clamped, in float32, fogged by
+    their ``factors`` (``fog_on``)."""
     load_terms(points, count, materials, rows, sides, model)
     shade_points(points, count, lights, model, lit)
+    if textured:
+        combine_lit(combine, lit, texels, count, env_colors)
     state, constant = blend_state(ops, blend), blend_color(ops)
     zero, one = 0.0, 1.0
     for k in range(count):

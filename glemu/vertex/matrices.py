@@ -100,6 +100,16 @@ def copied(m: Matrix) -> Matrix:
     return _matrix(m, m.mesa_flags, m.mesa_type, m.inverse)
 
 
+def same_glmatrix(a: Matrix, b: Matrix) -> bool:
+    """Mesa's memcmp of two GLmatrix: the same float bits, inverse, flags and type."""
+    return (
+        a.mesa_flags == b.mesa_flags
+        and a.mesa_type == b.mesa_type
+        and np.asarray(a, np.float32).tobytes() == np.asarray(b, np.float32).tobytes()
+        and a.inverse.tobytes() == b.inverse.tobytes()
+    )
+
+
 def load_identity(m: Matrix) -> Matrix:
     """glLoadIdentity (_math_matrix_set_identity): the identity, its type and inverse, the
     dirty flags cleared, but the geometry flags kept as they were."""

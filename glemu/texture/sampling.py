@@ -1,0 +1,763 @@
+"""The texture sampler, as Mesa 22.3's llvmpipe samples (gallivm's ``lp_bld_sample*.c``).
+
+Inputs, packed in Python by ``pack_levels`` and ``pack_sampler``:
+
+* ``texels``: np.uint32, every level one after another, row-major, row 0 the image's first
+  row (t = 0), each word RGBA8 at ``stages.CHANNEL_SHIFTS``, expanded by base format.
+* ``levels``: np.int64 (MAX_LEVELS, 3): each level's offset into ``texels``, width and
+  height (1 for 1D); width 0 where a level is absent.
+* ``sampler``: np.float32 (SAMPLER_WIDTH,), the slots S_* below.
+
+The model (MESA_NOTES_TIER2 sections 1-4, and what the tests measured):
+
+* Coordinates: perspective-correct s, t, q at the pixel center, projected as s * (1 / q).
+* One LOD per 2x2 quad of the buffer as stored (columns 2i, 2i+1, rows 2k, 2k+1 counted
+  down), from its pixel (2i, 2k) and the differences to its right and lower neighbours,
+  in texels of the base level: rho^2 = max(dsx^2 + dtx^2, dsy^2 + dty^2) (1D: rho =
+  max(|dsx|, |dsy|) w). Without bias or LOD clamps, nearest levels come from the float
+  exponent of rho^2 (round half up of log2 rho), and a quad is minified where rho^2 > 1;
+  otherwise lod = 0.5 fast_log2(rho^2) + bias, clamped to the LOD range, minified where
+  lod > 0, its level rounded to even (nearest) or floored with the fraction (linear).
+* Filtering: REPEAT and CLAMP_TO_EDGE (on every axis used) take llvmpipe's AoS path, 8-bit
+  fixed point with weights in 1/256; GL_CLAMP, CLAMP_TO_BORDER and MIRRORED_REPEAT its SoA
+  path, in float32 with the border color where a texel falls outside the image.
+* A magnified quad samples the base level with the magnification filter.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import namedtuple
+from typing import Any
+
+import numba as nb
+import numpy as np
+
+from ..core import enums as E
+from ..fragment import stages
+from ..fragment.stages import CHANNEL_SHIFTS, PLANE_INVERSE_W
+from ..jit import intrinsics
+from ..jit.intrinsics import bits32_of, float32_of, fma32
+from ..jit.kernel_cache import compile_variant, sources_stamp
+
+# llvmpipe's GL_MAX_TEXTURE_SIZE is 16384: levels 0 .. 14.
+MAX_LEVELS = 15
+
+# Wrap modes.
+WRAP_REPEAT, WRAP_CLAMP, WRAP_CLAMP_TO_EDGE = 0, 1, 2
+WRAP_CLAMP_TO_BORDER, WRAP_MIRRORED_REPEAT = 3, 4
+# Image filters, and the mipmap filter of a minification filter.
+FILTER_NEAREST, FILTER_LINEAR = 0, 1
+MIP_NONE, MIP_NEAREST, MIP_LINEAR = 0, 1, 2
+# How a quad's LOD is found (lp_build_lod_selector's paths).
+LOD_NONE = 0  # one filter and no mipmaps: no LOD at all
+LOD_FAST = 1  # no bias and no LOD clamp: nearest levels straight from rho's exponent
+LOD_GENERAL = 2  # 0.5 fast_log2(rho^2) + bias, clamped
+LOD_FIXED = 3  # MIN_LOD == MAX_LOD: that LOD everywhere
+
+# The sampler's slots.
+S_DIMS, S_WRAP_S, S_WRAP_T, S_MAG_FILTER, S_MIN_FILTER, S_MIP_FILTER = 0, 1, 2, 3, 4, 5
+S_BORDER = 6  # 4 slots, RGBA in [0, 1]
+S_MIN_LOD, S_MAX_LOD, S_LOD_BIAS = 10, 11, 12
+S_BASE_LEVEL, S_LAST_LEVEL = 13, 14  # the base level and the effective max level
+S_LOD_MODE, S_APPLY_MIN_LOD, S_APPLY_MAX_LOD, S_FLOAT_PATH = 15, 16, 17, 18
+SAMPLER_WIDTH = 19
+
+_WRAP_CODES = {
+    E.GL_REPEAT: WRAP_REPEAT,
+    E.GL_CLAMP: WRAP_CLAMP,
+    E.GL_CLAMP_TO_EDGE: WRAP_CLAMP_TO_EDGE,
+    E.GL_CLAMP_TO_BORDER: WRAP_CLAMP_TO_BORDER,
+    E.GL_MIRRORED_REPEAT: WRAP_MIRRORED_REPEAT,
+}
+# A minification filter: its image filter and its mipmap filter.
+_MIN_FILTERS = {
+    E.GL_NEAREST: (FILTER_NEAREST, MIP_NONE),
+    E.GL_LINEAR: (FILTER_LINEAR, MIP_NONE),
+    E.GL_NEAREST_MIPMAP_NEAREST: (FILTER_NEAREST, MIP_NEAREST),
+    E.GL_LINEAR_MIPMAP_NEAREST: (FILTER_LINEAR, MIP_NEAREST),
+    E.GL_NEAREST_MIPMAP_LINEAR: (FILTER_NEAREST, MIP_LINEAR),
+    E.GL_LINEAR_MIPMAP_LINEAR: (FILTER_LINEAR, MIP_LINEAR),
+}
+_MAG_FILTERS = {E.GL_NEAREST: FILTER_NEAREST, E.GL_LINEAR: FILTER_LINEAR}
+# gallium's PIPE_MAX_TEXTURE_LEVELS: a MAX_LOD below 15 - 1 clamps the LOD.
+_PIPE_MAX_TEXTURE_LEVELS = 16
+
+
+def quantized_bias(texture_bias: float, env_bias: float) -> float:
+    """The LOD bias Mesa's state tracker gives llvmpipe (st_convert_sampler): the texture's
+    and the environment's summed, clamped to [-16, 16], rounded to 1/256 (half away from 0)."""
+    bias = min(max(float(np.float32(texture_bias) + np.float32(env_bias)), -16.0), 16.0)
+    scaled = float(np.float32(bias * 256.0))
+    return math.copysign(math.floor(abs(scaled) + 0.5), scaled) / 256.0
+
+
+def pack_sampler(
+    dims: int,
+    wrap_s: int,
+    wrap_t: int,
+    min_filter: int,
+    mag_filter: int,
+    border_color: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0),
+    min_lod: float = -1000.0,
+    max_lod: float = 1000.0,
+    texture_lod_bias: float = 0.0,
+    env_lod_bias: float = 0.0,
+    base_level: int = 0,
+    last_level: int = 0,
+    base_format: int = E.GL_RGBA,
+) -> np.ndarray:
+    """The sampler array from GL's values: ``dims`` 1 or 2, the wrap and filter enums, the
+    border color as glTexParameter gave it, GL_TEXTURE_MIN_LOD / MAX_LOD, the texture's
+    and the environment's GL_TEXTURE_LOD_BIAS, GL_TEXTURE_BASE_LEVEL, the effective max
+    level (``effective_max_level``) and the texture's base format, by which the border
+    color is expanded as the texels are (``expand_base_format``; measured)."""
+    image, mip = _MIN_FILTERS[min_filter]
+    mag = _MAG_FILTERS[mag_filter]
+    wraps = (_WRAP_CODES[wrap_s], _WRAP_CODES[wrap_t] if dims == 2 else WRAP_REPEAT)
+    if last_level <= 0:
+        mip = MIP_NONE  # llvmpipe's level_zero_only: a view of level 0 alone has no mipmaps
+    bias = quantized_bias(texture_lod_bias, env_lod_bias)
+    # st_convert_sampler: MIN_LOD at least 0. A MAX_LOD below it is not swapped: the clamp
+    # to MAX_LOD comes first, so MIN_LOD wins (measured).
+    low, high = max(float(np.float32(min_lod)), 0.0), float(np.float32(max_lod))
+    # lp_sampler_static_sampler_state and lp_build_lod_selector choose the LOD's path.
+    apply_min = apply_max = False
+    if mip == MIP_NONE and image == mag:
+        mode = LOD_NONE
+    elif low == high:
+        mode = LOD_FIXED
+    else:
+        apply_min = low > 0.0
+        apply_max = high < _PIPE_MAX_TEXTURE_LEVELS - 1
+        general = bias != 0.0 or apply_min or apply_max or mip == MIP_LINEAR
+        mode = LOD_GENERAL if general else LOD_FAST
+    out = np.zeros(SAMPLER_WIDTH, np.float32)
+    out[S_DIMS] = dims
+    out[S_WRAP_S], out[S_WRAP_T] = wraps
+    out[S_MAG_FILTER], out[S_MIN_FILTER], out[S_MIP_FILTER] = mag, image, mip
+    border = np.clip(np.asarray(border_color, np.float32), 0.0, 1.0)
+    out[S_BORDER : S_BORDER + 4] = expand_base_format(border, base_format)
+    out[S_MIN_LOD], out[S_MAX_LOD], out[S_LOD_BIAS] = low, high, bias
+    base_level = min(max(base_level, 0), MAX_LEVELS - 1)
+    out[S_BASE_LEVEL], out[S_LAST_LEVEL] = (
+        base_level,
+        min(max(last_level, base_level), MAX_LEVELS - 1),
+    )
+    out[S_LOD_MODE], out[S_APPLY_MIN_LOD], out[S_APPLY_MAX_LOD] = mode, apply_min, apply_max
+    # lp_is_simple_wrap_mode: the AoS path takes REPEAT and CLAMP_TO_EDGE only.
+    simple = (WRAP_REPEAT, WRAP_CLAMP_TO_EDGE)
+    out[S_FLOAT_PATH] = not (wraps[0] in simple and wraps[1] in simple)
+    return out
+
+
+def expand_base_format(rgba: np.ndarray, base_format: int) -> np.ndarray:
+    """RGBA values (last axis 4: uint8, or float in [0, 1]) as a texture of ``base_format``
+    keeps them, the texels' layout: GL_LUMINANCE (R, R, R, 1), GL_ALPHA (0, 0, 0, A),
+    GL_INTENSITY (R, R, R, R), GL_LUMINANCE_ALPHA (R, R, R, A), GL_RGB (R, G, B, 1),
+    GL_RGBA unchanged (L and I take R, as Mesa stores them from RGBA data)."""
+    rgba = np.asarray(rgba)
+    one = 255 if rgba.dtype == np.uint8 else 1.0
+    r, g, b, a = (rgba[..., c] for c in range(4))
+    full, none = np.full_like(r, one), np.zeros_like(r)
+    channels = {
+        E.GL_LUMINANCE: (r, r, r, full),
+        E.GL_ALPHA: (none, none, none, a),
+        E.GL_INTENSITY: (r, r, r, r),
+        E.GL_LUMINANCE_ALPHA: (r, r, r, a),
+        E.GL_RGB: (r, g, b, full),
+        E.GL_RGBA: (r, g, b, a),
+    }[base_format]
+    return np.stack(channels, axis=-1)
+
+
+def effective_max_level(base_level: int, max_level: int, width: int, height: int) -> int:
+    """The last level a complete texture samples: GL_TEXTURE_MAX_LEVEL, or the base level
+    plus log2 of the base image's larger side, whichever is lower."""
+    return min(max_level, base_level + int(max(width, height, 1)).bit_length() - 1)
+
+
+def pack_levels(images: list[np.ndarray | None]) -> tuple[np.ndarray, np.ndarray]:
+    """``texels`` and ``levels`` from each level's image (None where absent): (h, w, 4) or
+    (w, 4) uint8 RGBA, row 0 first."""
+    levels = np.zeros((MAX_LEVELS, 3), np.int64)
+    parts, offset = [], 0
+    for level, image in enumerate(images):
+        if image is None:
+            continue
+        rgba = np.ascontiguousarray(image, np.uint8)
+        if rgba.ndim == 2:
+            rgba = rgba[None]
+        height, width = rgba.shape[:2]
+        words = np.zeros((height, width), np.uint32)
+        for c in range(4):
+            words |= rgba[:, :, c].astype(np.uint32) << np.uint32(CHANNEL_SHIFTS[c])
+        parts.append(words.ravel())
+        levels[level] = (offset, width, height)
+        offset += width * height
+    texels = np.concatenate(parts) if parts else np.zeros(0, np.uint32)
+    return texels, levels
+
+
+# -- the state read once per row --------------------------------------------------------
+
+# The sampler's slots and the base level's size as a row reads them once, in locals: a
+# store to the output (float32, as the sampler array) could otherwise alias every slot,
+# and the compiled code would read them again after each.
+State = namedtuple(
+    "State",
+    "two_d wrap_s wrap_t mag_filter min_filter mip_filter border min_lod max_lod lod_bias "
+    "base last lod_mode apply_min_lod apply_max_lod float_path pot_s pot_t width height "
+    "border_read",
+)
+
+
+@nb.njit(cache=True, inline="always")
+def _power_of_two(n: np.int64) -> bool:
+    return n > 0 and (n & (n - 1)) == 0
+
+
+@nb.njit(cache=True, inline="always")
+def _uses_border(wrap: np.int64, linear_anywhere: bool) -> bool:
+    """lp_sampler_wrap_mode_uses_border_color."""
+    return wrap == WRAP_CLAMP_TO_BORDER or (wrap == WRAP_CLAMP and linear_anywhere)
+
+
+@nb.njit(error_model="numpy")
+def read_state(sampler: np.ndarray, levels: np.ndarray) -> State:
+    """The sampler's slots, typed, and what follows from them and the base level."""
+    two_d = sampler[S_DIMS] == 2
+    wrap_s, wrap_t = np.int64(sampler[S_WRAP_S]), np.int64(sampler[S_WRAP_T])
+    mag, image = np.int64(sampler[S_MAG_FILTER]), np.int64(sampler[S_MIN_FILTER])
+    base = np.int64(sampler[S_BASE_LEVEL])
+    linear_anywhere = mag == FILTER_LINEAR or image == FILTER_LINEAR
+    border = (
+        sampler[S_BORDER],
+        sampler[S_BORDER + 1],
+        sampler[S_BORDER + 2],
+        sampler[S_BORDER + 3],
+    )
+    return State(
+        two_d,
+        wrap_s,
+        wrap_t,
+        mag,
+        image,
+        np.int64(sampler[S_MIP_FILTER]),
+        border,
+        sampler[S_MIN_LOD],
+        sampler[S_MAX_LOD],
+        sampler[S_LOD_BIAS],
+        base,
+        np.int64(sampler[S_LAST_LEVEL]),
+        np.int64(sampler[S_LOD_MODE]),
+        sampler[S_APPLY_MIN_LOD] != 0,
+        sampler[S_APPLY_MAX_LOD] != 0,
+        sampler[S_FLOAT_PATH] != 0,
+        # The repeat wrap's power-of-two form follows the base image's size (gallium's
+        # width0), whatever the level sampled.
+        _power_of_two(levels[base, 1]),
+        _power_of_two(levels[base, 2]),
+        np.float32(levels[base, 1]),
+        np.float32(levels[base, 2]),
+        _uses_border(wrap_s, linear_anywhere) or (two_d and _uses_border(wrap_t, linear_anywhere)),
+    )
+
+
+@nb.njit(cache=True, inline="always")
+def read_planes(planes: np.ndarray, t: int, first: int) -> tuple:
+    """The terms (a0, dadx, dady) of primitive t's 1/w, s, t and q planes."""
+    at = (PLANE_INVERSE_W, first, first + 1, first + 3)
+    return (
+        (planes[t, at[0], 0], planes[t, at[0], 1], planes[t, at[0], 2]),
+        (planes[t, at[1], 0], planes[t, at[1], 1], planes[t, at[1], 2]),
+        (planes[t, at[2], 0], planes[t, at[2], 1], planes[t, at[2], 2]),
+        (planes[t, at[3], 0], planes[t, at[3], 1], planes[t, at[3], 2]),
+    )
+
+
+# -- coordinates and LOD ------------------------------------------------------------------
+
+
+@nb.njit(cache=True, inline="always")
+def _plane_at(terms: tuple, fx: np.float32, fy: np.float32) -> np.float32:
+    """A plane at a pixel center as stages.evaluate computes it: fma(dady, y, fma(dadx,
+    x, a0))."""
+    return fma32(terms[2], fy, fma32(terms[1], fx, terms[0]))
+
+
+@nb.njit(cache=True, inline="always")
+def coordinates(terms: tuple, fx: np.float32, fy: np.float32) -> tuple:
+    """(s / q, t / q) at a pixel center (``terms``: ``read_planes``): each perspective-
+    correct (the plane times 1 / (1/w)), then projected as the fixed-function shader does,
+    by the reciprocal of q."""
+    w = np.float32(1.0) / _plane_at(terms[0], fx, fy)
+    s = _plane_at(terms[1], fx, fy) * w
+    tc = _plane_at(terms[2], fx, fy) * w
+    q = _plane_at(terms[3], fx, fy) * w
+    rq = np.float32(1.0) / q
+    return s * rq, tc * rq
+
+
+@nb.njit(cache=True, inline="always")
+def _exponent(x: np.float32, bias: int) -> np.int32:
+    """lp_build_extract_exponent: the float's biased exponent field less 127, plus ``bias``."""
+    return np.int32(((bits32_of(x) >> 23) & 0xFF) - 127 + bias)
+
+
+@nb.njit(cache=True, inline="always")
+def fast_log2(x: np.float32) -> np.float32:
+    """lp_build_fast_log2: exponent + mantissa - 1, linear between powers of two."""
+    mantissa = float32_of(np.int32((bits32_of(x) & 0x007FFFFF) | 0x3F800000))
+    return np.float32(mantissa - np.float32(1.0)) + np.float32(_exponent(x, 0))
+
+
+@nb.njit(cache=True, inline="always")
+def quad_lod(
+    s0: np.float32,
+    t0: np.float32,
+    s1: np.float32,
+    t1: np.float32,
+    s2: np.float32,
+    t2: np.float32,
+    st: State,
+) -> tuple:
+    """The quad's (level0, level1, fraction, minified) from its reference pixel's
+    coordinates (s0, t0), its right neighbour's and its lower neighbour's."""
+    base, last, mode, mip = st.base, st.last, st.lod_mode, st.mip_filter
+    if mode == LOD_NONE:
+        return base, base, np.float32(0.0), True
+    if st.two_d:  # rho squared, without the max-abs approximation
+        dsx, dsy = (s1 - s0) * st.width, (s2 - s0) * st.width
+        dtx, dty = (t1 - t0) * st.height, (t2 - t0) * st.height
+        rho = max(dsx * dsx + dtx * dtx, dsy * dsy + dty * dty)
+    else:
+        rho = max(abs(s1 - s0), abs(s2 - s0)) * st.width
+    if mode == LOD_FAST:
+        if st.two_d:  # round(log2 sqrt(x)) = (exponent(x) + 1) >> 1
+            ipart = np.int64(_exponent(rho, 1) >> 1)
+        else:  # round(log2 x) = exponent(x sqrt 2)
+            ipart = np.int64(_exponent(rho * np.float32(math.sqrt(2.0)), 0))
+        minified = rho > np.float32(1.0)
+        level = base if mip == MIP_NONE else min(max(ipart + base, base), last)
+        return level, level, np.float32(0.0), minified
+    if mode == LOD_FIXED:
+        lod = st.min_lod
+    else:
+        if not st.two_d:
+            rho = rho * rho
+        lod = fast_log2(rho) * np.float32(0.5)
+        lod = lod + st.lod_bias
+        if st.apply_max_lod:
+            lod = min(lod, st.max_lod)
+        if st.apply_min_lod:
+            lod = max(lod, st.min_lod)
+    if lod != lod:  # NaN: llvmpipe's integer level is INT_MIN, clamped to the base
+        return base, base, np.float32(0.0), False
+    minified = lod > np.float32(0.0)
+    if mip == MIP_LINEAR:
+        floor = np.floor(lod)
+        fraction = lod - floor
+        level0 = np.int64(floor) + base
+        if level0 < base:
+            return base, base, np.float32(0.0), minified
+        if level0 >= last:
+            return last, last, np.float32(0.0), minified
+        return level0, level0 + 1, fraction, minified
+    level = base
+    if mip != MIP_NONE:
+        level = min(max(np.int64(np.rint(lod)) + base, base), last)
+    return level, level, np.float32(0.0), minified
+
+
+# -- the AoS path: 8-bit fixed point ------------------------------------------------------
+
+
+@nb.njit(cache=True, inline="always")
+def _fract(x: np.float32) -> np.float32:
+    return x - np.floor(x)
+
+
+@nb.njit(cache=True, inline="always")
+def _to_int(x: np.float32) -> np.int64:
+    """A float already rounded, as an integer kept in range: x86 gives INT_MIN for NaN
+    and for what does not fit, and coordinates that large sample nothing meaningful."""
+    x = x if x == x else np.float32(-1e9)
+    return np.int64(min(max(x, np.float32(-1e9)), np.float32(1e9)))
+
+
+@nb.njit(cache=True, inline="always")
+def _inside(i: np.int64, n: np.int64) -> np.int64:
+    return min(max(i, 0), n - 1)
+
+
+@nb.njit(cache=True, inline="always")
+def _fetch(texels, offset, width, height, x0, x1, y0, y1) -> tuple:
+    """The words of texels (x0, y0), (x1, y0), (x0, y1), (x1, y1) of the level at
+    ``offset``, each index clamped into the image."""
+    x0, x1 = _inside(x0, width), _inside(x1, width)
+    row0, row1 = offset + _inside(y0, height) * width, offset + _inside(y1, height) * width
+    return texels[row0 + x0], texels[row0 + x1], texels[row1 + x0], texels[row1 + x1]
+
+
+@nb.njit(cache=True, inline="always")
+def _aos_nearest(s: np.float32, n: np.int64, pot: bool, wrap: np.int64) -> np.int64:
+    """The texel index along one axis, NEAREST, REPEAT or CLAMP_TO_EDGE."""
+    if wrap == WRAP_REPEAT and not pot:
+        f = min(_fract(s), np.float32(0.99999994))  # lp_build_fract_safe
+        return _to_int(f * np.float32(n))
+    i = _to_int(np.floor(s * np.float32(n)))
+    if wrap == WRAP_REPEAT:
+        return i & (n - 1)
+    return min(max(i, 0), n - 1)
+
+
+@nb.njit(cache=True, inline="always")
+def _aos_linear(s: np.float32, n: np.int64, pot: bool, wrap: np.int64) -> tuple:
+    """(i0, i1, weight in 1/256) along one axis, LINEAR: u = rne(s n 256) - 128."""
+    if wrap == WRAP_REPEAT and not pot:
+        scaled = np.float32(_fract(s) * np.float32(n)) * np.float32(256.0)
+    else:
+        scaled = s * np.float32(n * 256)
+    u = _to_int(np.rint(scaled)) - 128
+    i0, weight = u >> 8, u & 255
+    if wrap == WRAP_REPEAT:
+        if pot:
+            return i0 & (n - 1), (i0 + 1) & (n - 1), weight
+        i0 = n - 1 if i0 < 0 else i0
+        return i0, 0 if i0 == n - 1 else i0 + 1, weight
+    return min(max(i0, 0), n - 1), min(max(i0 + 1, 0), n - 1), weight
+
+
+@nb.njit(cache=True, inline="always")
+def _channel(word: np.uint32, c: int) -> np.int64:
+    """Channel c (0 R .. 3 A) of a texel word; c may vary (the shifts step evenly)."""
+    step = CHANNEL_SHIFTS[1] - CHANNEL_SHIFTS[0]
+    shift = np.uint32(CHANNEL_SHIFTS[0] + step * c)
+    return np.int64((word >> shift) & np.uint32(0xFF))
+
+
+@nb.njit(cache=True, inline="always")
+def _lerp8(weight: np.int64, a: np.int64, b: np.int64) -> np.int64:
+    """llvmpipe's 8-bit lerp (pmulhrsw rounding): a + ((w (b - a) + 128) >> 8)."""
+    return a + ((weight * (b - a) + 128) >> 8)
+
+
+@nb.njit(cache=True, inline="always")
+def _aos_taps(texels, levels, level, s, t, linear, st: State) -> tuple:
+    """The texel words a level's filter reads, (row 0: left, right; row 1: left, right),
+    and the weights along s and t in 1/256. NEAREST reads one texel four times with
+    weights 0, which the lerps return unchanged."""
+    offset, width, height = levels[level, 0], levels[level, 1], levels[level, 2]
+    zero = np.int64(0)
+    if linear:
+        i0, i1, ws = _aos_linear(s, width, st.pot_s, st.wrap_s)
+        j0, j1, wt = _aos_linear(t, height, st.pot_t, st.wrap_t) if st.two_d else (zero, zero, zero)
+    else:
+        i0 = i1 = _aos_nearest(s, width, st.pot_s, st.wrap_s)
+        j0 = j1 = _aos_nearest(t, height, st.pot_t, st.wrap_t) if st.two_d else zero
+        ws = wt = zero
+    # (the wraps keep indices inside; _fetch clamps them again so that no input reads outside)
+    return _fetch(texels, offset, width, height, i0, i1, j0, j1), ws, wt
+
+
+@nb.njit(cache=True, inline="always")
+def _aos_filtered(taps: tuple, two_d: bool, c: int) -> np.int64:
+    """Channel c filtered along s in the first row, then (2D) along t with the second's."""
+    words, ws, wt = taps
+    top = _lerp8(ws, _channel(words[0], c), _channel(words[1], c))
+    if not two_d:
+        return top
+    return _lerp8(wt, top, _lerp8(ws, _channel(words[2], c), _channel(words[3], c)))
+
+
+# -- the SoA path: float32 ----------------------------------------------------------------
+
+_INV_255 = np.float32(1.0 / 255.0)
+# NEAREST as the SoA path filters it in a vector that also filters linearly.
+FAKE_NEAREST = 2
+
+
+@nb.njit(cache=True, inline="always")
+def _mirror(s: np.float32) -> np.float32:
+    """lp_build_coord_mirror: |2 (s/2 - round(s/2))|, in [0, 1]."""
+    half = s * np.float32(0.5)
+    return abs(np.float32(half - np.rint(half)) * np.float32(2.0))
+
+
+@nb.njit(cache=True, inline="always")
+def _soa_nearest(s: np.float32, n: np.int64, pot: bool, wrap: np.int64) -> np.int64:
+    """The texel index along one axis, NEAREST (outside [0, n) reads the border)."""
+    fn = np.float32(n)
+    if wrap == WRAP_REPEAT:
+        if pot:
+            return _to_int(np.floor(s * fn)) & (n - 1)
+        return _to_int(min(_fract(s), np.float32(0.99999994)) * fn)
+    if wrap == WRAP_CLAMP or wrap == WRAP_CLAMP_TO_EDGE:
+        return min(max(_to_int(s * fn), 0), n - 1)  # truncation: clamped to 0 anyway
+    if wrap == WRAP_CLAMP_TO_BORDER:
+        return _to_int(np.floor(s * fn))
+    return min(_to_int(_mirror(s) * fn), n - 1)  # WRAP_MIRRORED_REPEAT
+
+
+@nb.njit(cache=True, inline="always")
+def _soa_linear(s: np.float32, n: np.int64, pot: bool, wrap: np.int64, nearest: bool) -> tuple:
+    """(i0, i1, weight) along one axis, LINEAR, in float32 (lp_build_sample_wrap_linear).
+    ``nearest``: a fragment that wants NEAREST filtered by the linear code (a vector whose
+    other quad filters linearly), whose weight is 1 past the middle, else 0."""
+    fn, half = np.float32(n), np.float32(0.5)
+    if wrap == WRAP_REPEAT:
+        u = (s if pot else _fract(s)) * fn - half
+    elif wrap == WRAP_CLAMP:
+        u = min(max(s * fn, np.float32(0.0)), fn) - half
+    elif wrap == WRAP_CLAMP_TO_EDGE:
+        u = max(min(s * fn, fn) - half, np.float32(0.0))
+    elif wrap == WRAP_CLAMP_TO_BORDER:
+        u = s * fn - half
+    else:
+        u = _mirror(s) * fn - half
+    floor = np.floor(u)
+    weight = u - floor
+    if nearest:
+        weight = np.float32(1.0) if weight > np.float32(0.5) else np.float32(0.0)
+    i0 = _to_int(floor)
+    i1 = i0 + 1
+    if wrap == WRAP_REPEAT:
+        if pot:
+            return i0 & (n - 1), i1 & (n - 1), weight
+        i0 = n - 1 if i0 < 0 else i0
+        return i0, 0 if i0 == n - 1 else i1, weight
+    if wrap == WRAP_CLAMP_TO_EDGE:
+        return i0, min(i1, n - 1), weight
+    if wrap == WRAP_MIRRORED_REPEAT:
+        return max(i0, 0), min(i1, n - 1), weight
+    return i0, i1, weight
+
+
+@nb.njit(cache=True, inline="always")
+def _lerp(weight: np.float32, a: np.float32, b: np.float32) -> np.float32:
+    """lp_build_lerp in float: fmuladd(w, b - a, a), one rounding."""
+    return fma32(weight, b - a, a)
+
+
+@nb.njit(cache=True, inline="always")
+def _soa_taps(texels, levels, level, s, t, filters, st: State) -> tuple:
+    """The texels a level's filter reads, each its word and whether it lies outside the
+    image, and the float weights along s and t; ``filters`` FILTER_NEAREST (one texel
+    four times, weights 0), FILTER_LINEAR, or FAKE_NEAREST (NEAREST through the linear
+    code's weights)."""
+    offset, width, height = levels[level, 0], levels[level, 1], levels[level, 2]
+    zero, none = np.float32(0.0), np.int64(0)
+    if filters == FILTER_NEAREST:
+        x0 = x1 = _soa_nearest(s, width, st.pot_s, st.wrap_s)
+        y0 = y1 = _soa_nearest(t, height, st.pot_t, st.wrap_t) if st.two_d else none
+        ws = wt = zero
+    else:
+        fake = filters == FAKE_NEAREST
+        x0, x1, ws = _soa_linear(s, width, st.pot_s, st.wrap_s, fake)
+        y0, y1, wt = (
+            _soa_linear(t, height, st.pot_t, st.wrap_t, fake) if st.two_d else (none, none, zero)
+        )
+    out_x0, out_x1 = (x0 < 0) | (x0 >= width), (x1 < 0) | (x1 >= width)
+    out_y0, out_y1 = (y0 < 0) | (y0 >= height), (y1 < 0) | (y1 >= height)
+    words = _fetch(texels, offset, width, height, x0, x1, y0, y1)
+    outside = (out_x0 | out_y0, out_x1 | out_y0, out_x0 | out_y1, out_x1 | out_y1)
+    return words, outside, ws, wt
+
+
+@nb.njit(cache=True, inline="always")
+def _soa_value(word: np.uint32, outside: bool, st: State, c: int) -> np.float32:
+    """Channel c of a texel in [0, 1], or the border color's where the wrap mode can read
+    it and the texel is outside the image."""
+    value = np.float32(_channel(word, c)) * _INV_255
+    border = st.border[0]
+    border = st.border[1] if c == 1 else border
+    border = st.border[2] if c == 2 else border
+    border = st.border[3] if c == 3 else border
+    return border if outside and st.border_read else value
+
+
+@nb.njit(cache=True, inline="always")
+def _soa_filtered(taps: tuple, st: State, c: int) -> np.float32:
+    """Channel c filtered along s in the first row, then (2D) along t with the second's."""
+    words, outside, ws, wt = taps
+    top = _lerp(
+        ws, _soa_value(words[0], outside[0], st, c), _soa_value(words[1], outside[1], st, c)
+    )
+    if not st.two_d:
+        return top
+    bottom = _lerp(
+        ws, _soa_value(words[2], outside[2], st, c), _soa_value(words[3], outside[3], st, c)
+    )
+    return _lerp(wt, top, bottom)
+
+
+# -- sampling a fragment, and a row -------------------------------------------------------
+
+
+@nb.njit(cache=True, inline="always")
+def _filters(st: State, lod: tuple) -> tuple:
+    """From a quad's ``lod`` (``quad_lod``, and whether its vector ``mixes_filters``):
+    the levels to sample, whether linearly, and how many levels (2 to blend). The
+    minification filter where minified, else the magnification filter on the base level;
+    mixed, every fragment takes the minification's mipmap filter (a magnified quad's
+    levels are the base level anyway, its fraction 0)."""
+    level0, level1, _, minified, mixed = lod
+    use_min = minified or st.min_filter == st.mag_filter
+    linear = (st.min_filter if use_min else st.mag_filter) == FILTER_LINEAR
+    mip_linear = (use_min or mixed) and st.mip_filter == MIP_LINEAR
+    if not (use_min or mixed):
+        level0 = level1 = st.base
+    return level0, level1, linear, mip_linear
+
+
+@nb.njit(cache=True, inline="always")
+def _sample_aos(texels, levels, st: State, s, t, lod, out, i) -> None:
+    """The filtered texel at (s, t) on the AoS path into out[0:4, i], in [0, 1]: each
+    level filtered in 8 bits, the second blended in by the mipmap weight truncated to
+    1/256 (not read where that is 0)."""
+    level0, level1, linear, mip_linear = _filters(st, lod)
+    weight = np.int64(lod[2] * np.float32(256.0))
+    count = 2 if mip_linear and weight > 0 else 1
+    for k in range(count):  # (one copy of the filter's code for both levels)
+        taps = _aos_taps(texels, levels, level0 if k == 0 else level1, s, t, linear, st)
+        for c in range(4):
+            value = _aos_filtered(taps, st.two_d, c)
+            # the first level's 8-bit value kept in out meanwhile (exact in float32)
+            out[c, i] = value if k == 0 else _lerp8(weight, np.int64(out[c, i]), value)
+    for c in range(4):
+        out[c, i] = out[c, i] * _INV_255
+
+
+@nb.njit(cache=True, inline="always")
+def _sample_soa(texels, levels, st: State, s, t, lod, out, i) -> None:
+    """The filtered texel at (s, t) on the SoA path into out[0:4, i], in [0, 1]: each
+    level filtered in float, the second blended in by the mipmap fraction."""
+    level0, level1, linear, mip_linear = _filters(st, lod)
+    filters = FILTER_LINEAR if linear else (FAKE_NEAREST if lod[4] else FILTER_NEAREST)
+    fraction = lod[2]
+    count = 2 if mip_linear and fraction > np.float32(0.0) else 1
+    for k in range(count):
+        taps = _soa_taps(texels, levels, level0 if k == 0 else level1, s, t, filters, st)
+        for c in range(4):
+            value = _soa_filtered(taps, st, c)
+            out[c, i] = value if k == 0 else _lerp(fraction, out[c, i], value)
+
+
+@nb.njit(cache=True, inline="always")
+def _quad_lod_at(terms, left, f_top, f_below, st: State) -> tuple:
+    """``quad_lod`` of the quad whose reference pixel is (left, row f_top)."""
+    if st.lod_mode == LOD_NONE:  # (no coordinates needed)
+        return st.base, st.base, np.float32(0.0), True
+    fl, fr = np.float32(left), np.float32(left + 1)
+    s0, t0 = coordinates(terms, fl, f_top)
+    s1, t1 = coordinates(terms, fr, f_top)
+    s2, t2 = coordinates(terms, fl, f_below)
+    return quad_lod(s0, t0, s1, t1, s2, t2, st)
+
+
+@nb.njit(cache=True, inline="always")
+def mixes_filters(st: State, minified0: bool, minified1: bool) -> bool:
+    """Whether the two quads of an 8-wide vector (4 x 2 pixels) filter through the SoA
+    path's combined code: different minification and magnification filters, and at least
+    one quad filtering linearly (lp_build_sample_general's lp_build_sample_mipmap_both)."""
+    if not st.float_path or st.min_filter == st.mag_filter:
+        return False
+    min_linear = st.min_filter == FILTER_LINEAR
+    return minified0 == min_linear or minified1 == min_linear
+
+
+@nb.njit(cache=True, inline="always")
+def block_lods(terms: tuple, x: int, y: int, st: State) -> tuple:
+    """The LODs (``_sample_aos``'s and ``_sample_soa``'s ``lod``) of the two quads of the
+    4 x 2 block holding pixel (x, y): its first two columns' quad, then the last two's."""
+    left, top = x - (x & 3), y - (y & 1)
+    f_top, f_below = np.float32(top), np.float32(top + 1)
+    a = _quad_lod_at(terms, left, f_top, f_below, st)
+    b = _quad_lod_at(terms, left + 2, f_top, f_below, st)
+    mixed = mixes_filters(st, a[3], b[3])
+    return (a[0], a[1], a[2], a[3], mixed), (b[0], b[1], b[2], b[3], mixed)
+
+
+def _cached(function: Any, name: str) -> Any:
+    """``function`` compiled once into Numba's cache with the helpers it calls (which are
+    not cached on their own), named after the sources they take code from besides this
+    file, which Numba does not check (jit.kernel_cache.sources_stamp): a change there
+    compiles it again."""
+    function.__qualname__ = f"{name}__{sources_stamp(stages, intrinsics)}"
+    return compile_variant(function, error_model="numpy")
+
+
+def _make_row(sample: Any, path: str) -> Any:
+    """A row's loop for one path's ``sample`` (``_sample_aos``, ``_sample_soa``)."""
+
+    def row(terms, st, x_first, span, y, texels, levels, out) -> None:
+        fy = np.float32(y)
+        block = np.int64(-1)
+        unset = (st.base, st.base, np.float32(0.0), False, False)
+        lods = (unset, unset)  # (each block's first fragment computes them)
+        for i in range(span):
+            x = x_first + i
+            if x - (x & 3) != block:
+                block = x - (x & 3)
+                lods = block_lods(terms, x, y, st)
+            s, tc = coordinates(terms, np.float32(x), fy)
+            sample(texels, levels, st, s, tc, lods[1] if x & 2 else lods[0], out, i)
+
+    return _cached(row, f"row_{path}")
+
+
+_ROW_AOS = _make_row(_sample_aos, "aos")
+_ROW_SOA = _make_row(_sample_soa, "soa")
+
+
+def texture_row(
+    planes: np.ndarray,
+    t: int,
+    first: int,
+    x_first: int,
+    span: int,
+    y: int,
+    texels: np.ndarray,
+    levels: np.ndarray,
+    sampler: np.ndarray,
+    out: np.ndarray,
+) -> None:
+    """out[0:4, :span]: the filtered texels of row ``y``'s fragments at columns x_first ..
+    x_first + span - 1 of primitive t, whose s, t, r, q are planes first .. first + 3.
+    Each 2x2 quad's LOD comes from its own pixels, evaluated from the planes whether or
+    not they are inside the primitive or the span; llvmpipe's 8-wide vectors pair the
+    quads of each 4-column block."""
+    st = read_state(sampler, levels)
+    terms = read_planes(planes, t, first)
+    if st.float_path:
+        _ROW_SOA(terms, st, x_first, span, y, texels, levels, out)
+    else:
+        _ROW_AOS(terms, st, x_first, span, y, texels, levels, out)
+
+
+texture_row = _cached(texture_row, "texture_row")
+
+
+def texel_at(
+    planes: np.ndarray,
+    t: int,
+    first: int,
+    x: int,
+    y: int,
+    texels: np.ndarray,
+    levels: np.ndarray,
+    sampler: np.ndarray,
+    out: np.ndarray,
+    i: int,
+) -> None:
+    """The filtered texel of the fragment at pixel (x, y) of primitive t into
+    out[0:4, i], alone (as ``texture_row`` gives it in its row)."""
+    # (through a contiguous array of its own: a view of out would compile texture_row
+    # again for another layout)
+    one = np.empty((4, 1), np.float32)
+    texture_row(planes, t, first, x, 1, y, texels, levels, sampler, one)
+    out[:, i] = one[:, 0]
+
+
+texel_at = _cached(texel_at, "texel_at")
