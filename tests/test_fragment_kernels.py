@@ -181,7 +181,15 @@ def test_a_process_loads_the_variants_another_compiled():
         assert done.returncode == 0, done.stderr
     drawn = [line for line in runs[0].stdout.splitlines() if line.startswith("drew")]
     assert drawn and drawn[-1] in runs[1].stdout
-    assert "data loaded" in runs[1].stdout and "data saved" not in runs[1].stdout
+    # Only the variants and texture_colors, one signature each: a kernel of several signatures
+    # can be saved again by right, when another test's process rewrote its index between
+    # the two runs without the first run's signature (Numba writes indexes without a lock).
+    saved = [
+        line
+        for line in runs[1].stdout.splitlines()
+        if "data saved" in line and any(name in line for name in ("draw_rows", "texture_colors"))
+    ]
+    assert "data loaded" in runs[1].stdout and saved == []
 
 
 def _drawn_with(*setup) -> FragmentKey:
