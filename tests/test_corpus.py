@@ -36,7 +36,10 @@ PROGRAMS = HERE / "programs"
 CORPUS = PROGRAMS / "corpus"
 MANIFEST = CORPUS / "corpus.toml"
 WORKERS = 2  # the machines have 2 cores
-TIMEOUT = 120  # seconds for one run: no program may hang the suite
+# seconds for one run: no program may hang the suite. A textured program compiles its
+# fragment variants on a cold cache (30-40 s of CPU each) while the other worker and the
+# corpus's other programs share the two cores: lesson 26 took more than 120 s so.
+TIMEOUT = 300
 MAX_FRAME_TIME = "5"  # seconds of program time a frame may take under glemu run
 
 # What both runs do first, with ``seed`` and ``clock`` taken from their arguments: seed
