@@ -164,9 +164,9 @@ TEXTURED_PROGRAM = textwrap.dedent(
 
 
 def test_a_process_loads_the_variants_another_compiled():
-    """A variant and the compiled functions its closure holds (texture_colors, the
-    sampler's rows) are found in the cache by the next process, not compiled again:
-    Numba's own index key hashed the closure, which pickles with an id of its process."""
+    """The variants, texture_colors and the sampler's rows (whose closures hold compiled
+    functions) are found in the cache by the next process, not compiled again: Numba's own
+    index key hashed the closure, which pickles with an id of its process."""
     runs = [
         subprocess.run(
             [sys.executable, "-c", TEXTURED_PROGRAM],

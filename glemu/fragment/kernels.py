@@ -149,9 +149,8 @@ def texture_colors(
     values,
 ):  # fmt: skip
     """values[:, :span] textured: combined by ``combine`` with the unit's filtered texels
-    (planes ``first`` on are s, t, r, q). A function of its own, compiled once, called by
-    the textured variants: with the combiner a key field (folded into each variant), the
-    conformance scenes compiled 97 textured variants for 72 combiners."""
+    (planes ``first`` on are s, t, r, q). A function of its own, compiled once and called
+    by every textured variant, whatever its combiner."""
     texture_row(planes, t, first, x_first, span, y, texels, levels, sampler, texel[0])
     if combine == _FOLDED_0:
         combine_row(_FOLDED_0, 0, values, values, texel, env_colors, span)

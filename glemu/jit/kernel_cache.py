@@ -206,12 +206,11 @@ def sources_stamp(*modules: ModuleType) -> str:
 
 
 def compile_variant(function: Any, **options: Any) -> Any:
-    """``function``, a closure named after all its closure holds (``name_variant``),
+    """``function`` (a closure named after all its closure holds: ``name_variant``)
     compiled by Numba into its cache (``options`` are ``numba.njit``'s), indexed by its
     name and code and not by its closure. Numba's own index key hashes the pickled closure,
-    and a compiled function in it (a variant's texture_colors, a row's sampler) pickles
-    with an id of its process: every process missed the cache and compiled every variant
-    again."""
+    and a compiled function in it (a sampler row's ``sample``) pickles with an id of its
+    process: every process would miss the cache and compile it again."""
     dispatcher = nb.njit(cache=True, **options)(function)
     dispatcher._cache._index_key = functools.partial(_named_index_key, function)
     return dispatcher
