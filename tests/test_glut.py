@@ -348,9 +348,9 @@ def test_menus_and_window_calls_are_accepted(session):
 
 
 def test_unimplemented_glut_commands_are_false_and_named():
-    assert not glut.glutBitmapCharacter and glut.glutSolidTeapot
-    with pytest.raises(NullFunctionError, match="glutBitmapCharacter is not implemented"):
-        glut.glutBitmapCharacter(glut.GLUT_BITMAP_HELVETICA_12, ord("a"))
+    assert not glut.glutGameModeString and glut.glutSolidTeapot and glut.glutBitmapCharacter
+    with pytest.raises(NullFunctionError, match="glutGameModeString is not implemented"):
+        glut.glutGameModeString(b"640x480")
 
 
 def test_every_pyopengl_glut_name_is_offered():

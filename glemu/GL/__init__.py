@@ -31,7 +31,9 @@ from ..api import image_data as _image_data
 from ..api import lighting as _lighting
 from ..api import lists as _lists
 from ..api import modes as _modes
+from ..api import pixel_rects as _pixel_rects
 from ..api import queries as _queries
+from ..api import raster_pos as _raster_pos
 from ..api import rasterization as _rasterization
 from ..api import stencil as _stencil
 from ..api import teximage as _teximage
@@ -70,6 +72,7 @@ for _module in (
     _accum,
     _textures,
     _teximage,
+    _pixel_rects,
 ):
     for _value in vars(_module).values():
         _name = getattr(_value, "__name__", "")
@@ -77,6 +80,7 @@ for _module in (
             _ENTRIES[_name] = _value
 _ENTRIES.update(_vertex.VARIANTS)
 _ENTRIES.update(_lighting.MATERIAL_VARIANTS)
+_ENTRIES.update(_raster_pos.VARIANTS)
 _ENTRIES["glArrayElement"] = _arrays.glArrayElement
 globals().update(_ENTRIES)
 
@@ -538,9 +542,10 @@ for _suffix, _kind in (
 
 # -- PyOpenGL's suffix-less aliases (OpenGL/GL/__init__.py and exceptional.py) ------------
 #
-# PyOpenGL 3.1 and 4.0 define the same ones, with the same dispatch: glVertex and glColor
-# on the number of arguments, glMaterial on one value or more; the others are plain names
-# of one typed form. (There is no glLightModel, glFog, glIndex, glLoadMatrix, ... alias.)
+# PyOpenGL 3.1 and 4.0 define the same ones, with the same dispatch: glVertex, glRasterPos
+# and glColor on the number of arguments, glMaterial on one value or more; the others are
+# plain names of one typed form. (There is no glLightModel, glFog, glIndex, glLoadMatrix,
+# ... alias.)
 
 
 def glVertex(*args: Any) -> Any:
@@ -548,6 +553,13 @@ def glVertex(*args: Any) -> Any:
     if len(args) == 1:
         args = args[0]
     return {2: glVertex2d, 3: glVertex3d, 4: glVertex4d}[len(args)](*args)
+
+
+def glRasterPos(*args: Any) -> Any:
+    """glRasterPos{2,3,4}d for that many numbers, or the numbers of one sequence."""
+    if len(args) == 1:
+        args = args[0]
+    return {2: glRasterPos2d, 3: glRasterPos3d, 4: glRasterPos4d}[len(args)](*args)
 
 
 def glColor(*args: Any) -> Any:
@@ -695,7 +707,6 @@ globals().update({n: getattr(_constants, n) for n in _constants.TYPES if n not i
 
 # PyOpenGL's own names over commands glemu does not implement: its aliases and typed forms.
 _PYOPENGL_HELPERS = (
-    "glRasterPos",
     "glTexParameter",
     *(f"glDrawPixels{s}" for s in ("b", "f", "i", "s", "ub", "ui", "us")),
     *(f"glGetTexImage{s}" for s in ("b", "d", "f", "i", "s", "ub", "ui", "us")),

@@ -5,10 +5,8 @@ Served as ``OpenGL.GLUT`` by :mod:`glemu.pyopengl_hook`. ``glemu run`` sets the
 :class:`Policy` that decides which frames are kept and when the program stops; from Python,
 ``glemu.GLUT.SESSION.policy`` is the same object. The shapes (``glutSolidTeapot``, ...)
 have freeglut's geometry exactly (:mod:`._shapes`), the stroke fonts and every font's
-metrics freeglut's data and arithmetic (:mod:`._fonts`). The bitmap fonts' drawing
-(``glutBitmapCharacter``, ``glutBitmapString``: glBitmap is not built yet) and the other
-commands glemu does not implement are present by name, false, and raise
-``NullFunctionError`` naming them.
+metrics freeglut's data and arithmetic (:mod:`._fonts`). The commands glemu does not
+implement are present by name, false, and raise ``NullFunctionError`` naming them.
 """
 
 # ruff: noqa: F403, F405, N802 - a GLUT namespace: star exports and GLUT's names
@@ -163,8 +161,6 @@ class _Unimplemented(Unimplemented):
 
 # PyOpenGL's OpenGL.GLUT names that glemu has no implementation of.
 UNIMPLEMENTED = (
-    "glutBitmapCharacter",
-    "glutBitmapString",
     "glutCheckLoop",
     "glutCopyColormap",
     "glutEnterGameMode",

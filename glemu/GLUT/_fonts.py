@@ -4,7 +4,7 @@
 Arguments are taken as PyOpenGL passes them to freeglut: a font is a pointer (anything
 PyOpenGL can make one of that is not one of glemu's fonts, ``None`` included, is a font
 freeglut does not find: a warning on stderr, and nothing done), a character a C int
-(wrapped), the string of glutStrokeString a ``c_char_p`` (bytes), that of
+(wrapped), the string of glutStrokeString and glutBitmapString a ``c_char_p`` (bytes), that of
 glutStrokeLength and glutBitmapLength a ``POINTER(c_ubyte)`` (a ctypes array or pointer:
 PyOpenGL refuses bytes there). freeglut's stroke arithmetic is float32, and so is this.
 """
@@ -153,7 +153,62 @@ def _ubyte_string(value: Any) -> bytes:
     return ctypes.string_at(address) if address else b""
 
 
-# -- bitmap fonts: the metrics (drawing needs glBitmap) --------------------------------
+# -- bitmap fonts -----------------------------------------------------------------------
+
+# freeglut's unpack state for its glyphs, set under a glPushClientAttrib.
+_GLYPH_UNPACKING = (
+    ("GL_UNPACK_SWAP_BYTES", 0),
+    ("GL_UNPACK_LSB_FIRST", 0),
+    ("GL_UNPACK_ROW_LENGTH", 0),
+    ("GL_UNPACK_SKIP_ROWS", 0),
+    ("GL_UNPACK_SKIP_PIXELS", 0),
+    ("GL_UNPACK_ALIGNMENT", 1),
+)
+
+
+def _draw_glyphs(table: BitmapFont, string: bytes, newlines: bool) -> None:
+    """Each character's glyph by glBitmap at the raster position, advancing it by the
+    glyph's width, under freeglut's unpack state; with ``newlines`` (glutBitmapString) a
+    newline moves it back by the line's advances and down by the font's height (an empty
+    glBitmap) instead."""
+    from .. import GL
+
+    GL.glPushClientAttrib(GL.GL_CLIENT_PIXEL_STORE_BIT)
+    try:
+        for name, value in _GLYPH_UNPACKING:
+            GL.glPixelStorei(getattr(GL, name), value)
+        x = np.float32(0.0)
+        for c in string:
+            if newlines and c == ord("\n"):
+                GL.glBitmap(0, 0, 0.0, 0.0, -float(x), -float(table.height), None)
+                x = np.float32(0.0)
+                continue
+            glyph = table.glyphs[c]
+            width = glyph[0]
+            GL.glBitmap(width, table.height, table.xorig, table.yorig, float(width), 0.0, glyph[1:])
+            x = np.float32(x + np.float32(width))
+    finally:
+        GL.glPopClientAttrib()
+
+
+def glutBitmapCharacter(font: Any, character: Any) -> None:
+    """The character's glyph at the raster position, which then advances by its width;
+    nothing for a character outside 1-255 (checked after the font, as freeglut does)."""
+    font, character = _pointer(font), _character(character)
+    table = _font("glutBitmapCharacter", font, BitmapFont)
+    if table is None or not 0 < character < 256:
+        return
+    _draw_glyphs(table, bytes((character,)), newlines=False)
+
+
+def glutBitmapString(font: Any, string: Any) -> None:
+    """Each character of the string (up to a NUL) as glutBitmapCharacter draws it, a
+    newline starting the next line under the string's first character."""
+    font, string = _pointer(font), _c_string(string)
+    table = _font("glutBitmapString", font, BitmapFont)
+    if table is None or not string:
+        return
+    _draw_glyphs(table, string, newlines=True)
 
 
 def glutBitmapWidth(font: Any, character: Any) -> int:
@@ -278,8 +333,10 @@ def glutStrokeHeight(font: Any) -> float:
 
 
 __all__ = [
+    "glutBitmapCharacter",
     "glutBitmapHeight",
     "glutBitmapLength",
+    "glutBitmapString",
     "glutBitmapWidth",
     "glutStrokeCharacter",
     "glutStrokeHeight",

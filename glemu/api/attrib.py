@@ -29,7 +29,7 @@ _NOT_RESTORED = frozenset((*_LIGHTS, E.GL_COLOR_SUM))  # by GL_ENABLE_BIT
 
 # bit -> (Context attributes holding its groups, capabilities it saves)
 _GROUPS: dict[int, tuple[tuple[str, ...], tuple[int, ...]]] = {
-    E.GL_CURRENT_BIT: (("current",), ()),
+    E.GL_CURRENT_BIT: (("current", "raster"), ()),
     E.GL_POINT_BIT: (("point",), (E.GL_POINT_SMOOTH,)),
     E.GL_LINE_BIT: (("line",), (E.GL_LINE_SMOOTH, E.GL_LINE_STIPPLE)),
     E.GL_POLYGON_BIT: (

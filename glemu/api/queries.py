@@ -57,6 +57,12 @@ STATE: dict[int, tuple[Getter, str]] = {
     E.GL_CURRENT_FOG_COORD: (lambda ctx: ctx.current.fog_coord, FLOAT),
     E.GL_CURRENT_SECONDARY_COLOR: (lambda ctx: ctx.current.secondary_color, NORMALIZED),
     E.GL_EDGE_FLAG: (lambda ctx: (ctx.current.edge_flag[0] == 1.0,), BOOL),
+    E.GL_CURRENT_RASTER_POSITION: (lambda ctx: ctx.raster.position, FLOAT),
+    E.GL_CURRENT_RASTER_DISTANCE: (lambda ctx: (ctx.raster.distance,), FLOAT),
+    E.GL_CURRENT_RASTER_COLOR: (lambda ctx: ctx.raster.color, NORMALIZED),
+    E.GL_CURRENT_RASTER_TEXTURE_COORDS: (lambda ctx: ctx.raster.texcoord, FLOAT),
+    E.GL_CURRENT_RASTER_POSITION_VALID: (lambda ctx: (ctx.raster.valid,), BOOL),
+    E.GL_CURRENT_RASTER_INDEX: (_const(1.0), FLOAT),  # Mesa's constant in an RGBA context
     # transform
     E.GL_MATRIX_MODE: (lambda ctx: (ctx.transform.matrix_mode,), ENUM),
     E.GL_MODELVIEW_MATRIX: (_matrix(E.GL_MODELVIEW), MATRIX),

@@ -100,6 +100,7 @@ class Context:
         self.derived = Derived()
 
         self.current = S.CurrentState()
+        self.raster = S.RasterState()
         self.waiting = S.WaitingValues()
         self.transform = S.TransformState()
         self.viewport = S.ViewportState(width=width, height=height)

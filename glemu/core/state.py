@@ -38,6 +38,21 @@ class CurrentState:
 
 
 @dataclass
+class RasterState:
+    """The raster position (GL_CURRENT_BIT saves it with the current values): in window
+    coordinates (y up) with the clip w, its distance from the eye, colors and texture
+    coordinates, and whether it is valid. An invalid position keeps the values it had, as
+    Mesa keeps them (GL leaves them undefined)."""
+
+    position: tuple = (0.0, 0.0, 0.0, 1.0)
+    distance: float = 0.0
+    color: tuple = (1.0, 1.0, 1.0, 1.0)
+    secondary_color: tuple = (0.0, 0.0, 0.0, 1.0)
+    texcoord: tuple = (0.0, 0.0, 0.0, 1.0)
+    valid: bool = True
+
+
+@dataclass
 class WaitingValues:
     """What Mesa's vbo module keeps in its vertex until a command flushes it into the current
     state (``FLUSH_CURRENT``; ``api/flush.py``): the current color as last flushed (Mesa's

@@ -35,7 +35,7 @@ from ..texture.environment import Combine, combine_row, derived_combine
 from ..texture.sampling import MAX_LEVELS, SAMPLER_WIDTH, texture_row
 from ..vertex import lighting as L
 from . import stages
-from .key import AA_LINE, AA_OFF, SHADE_FLAT, SHADE_PHONG, FragmentKey
+from .key import AA_LINE, AA_OFF, SHADE_FLAT, SHADE_IMAGE, SHADE_PHONG, FragmentKey
 from .stages import (
     BLEND_UNIFORM,
     EQ_ADD,
@@ -94,6 +94,7 @@ from .stages import (
     evaluate,
     fog_factor,
     fog_row,
+    image_colors,
     inverse_w,
     light_fragments,
     lit_alpha,
@@ -215,7 +216,9 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
     antialiased = key.antialias != AA_OFF
     aa_line = key.antialias == AA_LINE
     coverage_plane = PLANE_ATTRIBUTES + color_planes  # smooth primitives': after the colors
-    colors_first = alpha_on or antialiased  # what kills or tests after the colors comes first
+    image = key.shading == SHADE_IMAGE
+    # What kills or tests after the colors comes first.
+    colors_first = alpha_on or antialiased or image
     textured = key.texture
     # Textured, the primary color is combined with the texel before the secondary is added.
     primary_planes = 4 if textured else color_planes
@@ -223,8 +226,8 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
     def draw_rows(
         edges, bounds, planes, live, faces, stippled, material_rows,
         stipple, depth_func, depth_write, kept, ops, fog, lights, model, materials,
-        texels, levels, sampler, env_colors, combine, color, depth, stencil, row_start,
-        row_stop,
+        texels, levels, sampler, env_colors, combine, pixels, color, depth, stencil,
+        row_start, row_stop,
     ):  # fmt: skip
         width = color.shape[1]
         texel = np.empty((1, 4, width + ROW_PAD), np.float32)  # the unit's filtered texels
@@ -278,7 +281,13 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
                                 sampler, texel, env_colors, combine, values,
                             )  # fmt: skip
                     else:
-                        row_colors(planes, t, x_first, span, fy, rw, values, flat, primary_planes)
+                        if image:  # (1/w, which the fog reads, is 1)
+                            inverse_w(planes, t, x_first, span, fy, rw)
+                            image_colors(planes, t, x_first, span, fy, pixels, values, passed)
+                        else:
+                            row_colors(
+                                planes, t, x_first, span, fy, rw, values, flat, primary_planes
+                            )
                         if textured:
                             texture_colors(
                                 planes, t, texture_first, x_first, span, y, texels, levels,
@@ -394,6 +403,7 @@ _NO_LIGHTS = np.zeros((0, L.LIGHT_WIDTH))
 _NO_MODEL = np.zeros(L.MODEL_WIDTH)
 _NO_MATERIALS = np.zeros((1, 2, L.MATERIAL_WIDTH))
 _NO_ROWS = np.zeros(0, np.int64)
+_NO_PIXELS = np.zeros((1, 1, 5), np.float32)  # what a draw of primitives gets for an image
 
 
 class TextureDraw(NamedTuple):
@@ -625,10 +635,12 @@ class Fragments:
         colors: int = 1,
         phong: tuple | None = None,
         antialias: int = AA_OFF,
+        pixels: np.ndarray | None = None,
     ) -> None:
         """Draw set-up primitives (``raster.SetUp``); ``phong`` is (lights, model,
         materials, material_rows) for SHADE_PHONG; ``antialias`` says whose coverage
-        planes follow the colors (``key.AA_*``)."""
+        planes follow the colors (``key.AA_*``); ``pixels`` is SHADE_IMAGE's image
+        (``stages.image_colors``), float32 (rows, columns, 5)."""
         key = FragmentKey(
             shading=shading,
             color_sum=colors == 2,
@@ -654,9 +666,9 @@ class Fragments:
         for i, color in enumerate(self.colors):
             if i:
                 self.depth[...], self.stencil[...] = before  # type: ignore[misc]
-            self._run_into(color, key, prims, lights, model, materials, rows)
+            self._run_into(color, key, prims, lights, model, materials, rows, pixels)
 
-    def _run_into(self, color, key, prims, lights, model, materials, rows) -> None:
+    def _run_into(self, color, key, prims, lights, model, materials, rows, pixels) -> None:
         texture = self.texture or _NO_TEXTURE
         run_parts(
             band_kernel(key),
@@ -682,6 +694,7 @@ class Fragments:
             texture.sampler,
             texture.env_colors,
             texture.combine,
+            _NO_PIXELS if pixels is None else pixels,
             color,
             self.depth,
             self.stencil,

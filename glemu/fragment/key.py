@@ -9,8 +9,9 @@ from __future__ import annotations
 
 from typing import NamedTuple
 
-# How fragments get their color.
-SHADE_INTERPOLATED, SHADE_FLAT, SHADE_PHONG = 0, 1, 2
+# How fragments get their color: interpolated, the provoking vertex's, lit per pixel, or
+# the texel of a pixel rectangle's image (glBitmap, glDrawPixels, glCopyPixels).
+SHADE_INTERPOLATED, SHADE_FLAT, SHADE_PHONG, SHADE_IMAGE = 0, 1, 2, 3
 # Which antialiased primitive's coverage scales the alpha (raster/smooth.py).
 AA_OFF, AA_LINE, AA_POINT = 0, 1, 2
 
@@ -18,7 +19,7 @@ AA_OFF, AA_LINE, AA_POINT = 0, 1, 2
 class FragmentKey(NamedTuple):
     """The choices a fragment kernel is compiled for."""
 
-    shading: int  # SHADE_INTERPOLATED, SHADE_FLAT (the planes' constants) or SHADE_PHONG
+    shading: int  # SHADE_INTERPOLATED, SHADE_FLAT (the planes' constants), _PHONG or _IMAGE
     color_sum: bool  # a secondary color (separate specular) is added to the primary
     polygon_stipple: bool  # some primitive keeps only its stipple pattern's fragments
     depth_test: bool  # GL_DEPTH_TEST on, with a depth buffer

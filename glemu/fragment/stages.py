@@ -257,6 +257,25 @@ def row_colors(planes, t, x_first, span, fy, rw, values, flat, color_planes) -> 
 
 
 @nb.njit(cache=True, inline="always")
+def image_colors(planes, t, x_first, span, fy, pixels, values, passed) -> None:
+    """values[:, :span]: a pixel rectangle's colors, the texels of its image ``pixels``
+    (rows, columns, RGBA and whether the pixel is drawn) at the planes' s and t (0 to 1
+    across the quad), NEAREST and CLAMP_TO_EDGE as llvmpipe samples the image; a fragment
+    whose texel is not drawn (a bitmap's clear bit) is killed."""
+    rows, columns = pixels.shape[0], pixels.shape[1]
+    for i in range(span):
+        fx = np.float32(x_first + i)
+        s = evaluate(planes, t, PLANE_ATTRIBUTES, fx, fy) * np.float32(columns)
+        r = evaluate(planes, t, PLANE_ATTRIBUTES + 1, fx, fy) * np.float32(rows)
+        column = min(max(np.int64(np.floor(s)), 0), columns - 1)
+        row = min(max(np.int64(np.floor(r)), 0), rows - 1)
+        for c in range(4):
+            values[c, i] = pixels[row, column, c]
+        if pixels[row, column, 4] == np.float32(0.0):
+            passed[i] = False
+
+
+@nb.njit(cache=True, inline="always")
 def add_secondary(planes, t, x_first, span, fy, rw, values, flat) -> None:
     """values[0:4, :span] += the secondary color (planes 4-7 of the colors), after
     texturing: the color sum (GL 2.1 section 3.9); ``rw`` holds 1/w (``row_colors``)."""

@@ -68,6 +68,11 @@ def _only(flags: int, allowed: int) -> bool:
     return flags & _GEOMETRY & ~allowed == 0
 
 
+def length_preserving(m: Matrix) -> bool:
+    """Mesa's _math_matrix_is_length_preserving: only rotations and translations."""
+    return _only(m.mesa_flags, ROTATION | TRANSLATION)
+
+
 class Matrix(np.ndarray):
     """A stack's 4 x 4 float32 matrix with Mesa's bookkeeping: ``mesa_flags``,
     ``mesa_type`` and ``inverse`` (valid once :func:`analyse` has cleared the dirty flags).
