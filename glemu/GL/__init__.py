@@ -31,6 +31,7 @@ from ..api import image_data as _image_data
 from ..api import lighting as _lighting
 from ..api import lists as _lists
 from ..api import modes as _modes
+from ..api import pixel_transfer as _pixel_transfer
 from ..api import queries as _queries
 from ..api import rasterization as _rasterization
 from ..api import stencil as _stencil
@@ -43,6 +44,7 @@ from ..api.convert import Signature as _Signature
 from ..api.convert import array_shape as _array_shape
 from ..api.convert import c_array as _c_array
 from ..core import enums as _enums
+from ..core import state as _state
 from ..core.dirty import Dirty as _Dirty
 from ..core.enums import *
 from ..core.errors import Error, GLError, NullFunctionError  # noqa: F401 - exported, as PyOpenGL does
@@ -70,6 +72,7 @@ for _module in (
     _accum,
     _textures,
     _teximage,
+    _pixel_transfer,
 ):
     for _value in vars(_module).values():
         _name = getattr(_value, "__name__", "")
@@ -170,6 +173,33 @@ glGetClipPlane = _pyopengl_query(_clipping.get_clip_plane, 1, lambda values, *_:
         _textures.get_tex_genfv,
         _textures.get_tex_gendv,
         _textures.get_tex_geniv,
+    )
+)
+
+
+def _pixel_map_query(raw: Callable[..., Any]) -> Callable[..., Any]:
+    """glGetPixelMap{fv,uiv,usv}(map[, values]) as PyOpenGL's: the map's size entries (a
+    numpy scalar for one), into ``values`` when given. Without ``values`` PyOpenGL sizes its
+    array by the map's GL_PIXEL_MAP_*_SIZE, and for another enum raises KeyError before
+    any GL call."""
+    query = _pyopengl_query(raw, 1, _scalar_when_single)
+
+    def get(pixel_map: Any, values: Any = None) -> Any:
+        if values is None and pixel_map not in _state.PIXEL_MAPS:
+            raise KeyError(f"Unknown specifier {pixel_map}")
+        return query(pixel_map, values)
+
+    get.__name__ = get.__qualname__ = raw.__name__
+    get.signature = raw.signature  # type: ignore[attr-defined]
+    return get
+
+
+glGetPixelMapfv, glGetPixelMapuiv, glGetPixelMapusv = (
+    _pixel_map_query(raw)
+    for raw in (
+        _pixel_transfer.get_pixel_mapfv,
+        _pixel_transfer.get_pixel_mapuiv,
+        _pixel_transfer.get_pixel_mapusv,
     )
 )
 

@@ -200,6 +200,7 @@ _ARRAY_OF_ATTRIBUTE = {
     "edge_flag": E.GL_EDGE_FLAG_ARRAY,
     "fog_coord": E.GL_FOG_COORD_ARRAY,
     "secondary_color": E.GL_SECONDARY_COLOR_ARRAY,
+    "index": E.GL_INDEX_ARRAY,
 }
 _DEFAULTS = {
     "color": (0.0, 0.0, 0.0, 1.0),

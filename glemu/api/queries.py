@@ -49,6 +49,13 @@ def _array_state(array: int, attribute: str) -> Getter:
     return lambda ctx: (getattr(ctx.arrays[array], attribute),)
 
 
+def _pixel_mode(attribute: str, index: int | None = None) -> Getter:
+    """A glPixelTransfer or glPixelZoom value (``index``: of a tuple of them)."""
+    if index is None:
+        return lambda ctx: (getattr(ctx.pixel_mode, attribute),)
+    return lambda ctx: (getattr(ctx.pixel_mode, attribute)[index],)
+
+
 STATE: dict[int, tuple[Getter, str]] = {
     # current values
     E.GL_CURRENT_COLOR: (lambda ctx: ctx.current.color, NORMALIZED),
@@ -56,6 +63,7 @@ STATE: dict[int, tuple[Getter, str]] = {
     E.GL_CURRENT_TEXTURE_COORDS: (lambda ctx: ctx.current.texcoord, FLOAT),
     E.GL_CURRENT_FOG_COORD: (lambda ctx: ctx.current.fog_coord, FLOAT),
     E.GL_CURRENT_SECONDARY_COLOR: (lambda ctx: ctx.current.secondary_color, NORMALIZED),
+    E.GL_CURRENT_INDEX: (lambda ctx: ctx.current.index, FLOAT),
     E.GL_EDGE_FLAG: (lambda ctx: (ctx.current.edge_flag[0] == 1.0,), BOOL),
     # transform
     E.GL_MATRIX_MODE: (lambda ctx: (ctx.transform.matrix_mode,), ENUM),
@@ -130,8 +138,9 @@ STATE: dict[int, tuple[Getter, str]] = {
     E.GL_STENCIL_FAIL: (lambda ctx: (ctx.stencil.fail,), ENUM),
     E.GL_STENCIL_PASS_DEPTH_FAIL: (lambda ctx: (ctx.stencil.depth_fail,), ENUM),
     E.GL_STENCIL_PASS_DEPTH_PASS: (lambda ctx: (ctx.stencil.depth_pass,), ENUM),
-    # glIndexMask is not built: the mask keeps Mesa's initial value.
-    E.GL_INDEX_WRITEMASK: (_const(-1), INT),
+    # GLuints Mesa reads back as GLints (the initial mask ~0 as -1).
+    E.GL_INDEX_WRITEMASK: (lambda ctx: (c_integer(ctx.color_buffer.index_mask, _INT32),), INT),
+    E.GL_INDEX_CLEAR_VALUE: (lambda ctx: (c_integer(ctx.color_buffer.clear_index, _INT32),), INT),
     E.GL_LINE_WIDTH: (lambda ctx: (ctx.line.width,), FLOAT),
     E.GL_POINT_SIZE: (lambda ctx: (ctx.point.size,), FLOAT),
     E.GL_POINT_SIZE_MIN: (lambda ctx: (ctx.point.size_min,), FLOAT),
@@ -174,6 +183,23 @@ STATE: dict[int, tuple[Getter, str]] = {
     E.GL_SAMPLES: (_const(0), INT),
     E.GL_DRAW_BUFFER: (lambda ctx: (ctx.color_buffer.draw_buffer,), ENUM),
     E.GL_READ_BUFFER: (lambda ctx: (ctx.pixel_mode.read_buffer,), ENUM),
+    # pixel transfer and zoom (the pixel maps' sizes follow the table)
+    **{
+        pname: (_pixel_mode(name, i), FLOAT)
+        for name, pnames in (
+            ("scale", (E.GL_RED_SCALE, E.GL_GREEN_SCALE, E.GL_BLUE_SCALE, E.GL_ALPHA_SCALE)),
+            ("bias", (E.GL_RED_BIAS, E.GL_GREEN_BIAS, E.GL_BLUE_BIAS, E.GL_ALPHA_BIAS)),
+            ("zoom", (E.GL_ZOOM_X, E.GL_ZOOM_Y)),
+        )
+        for i, pname in enumerate(pnames)
+    },
+    E.GL_DEPTH_SCALE: (_pixel_mode("depth_scale"), FLOAT),
+    E.GL_DEPTH_BIAS: (_pixel_mode("depth_bias"), FLOAT),
+    E.GL_INDEX_SHIFT: (_pixel_mode("index_shift"), INT),
+    E.GL_INDEX_OFFSET: (_pixel_mode("index_offset"), INT),
+    E.GL_MAP_COLOR: (_pixel_mode("map_color"), BOOL),
+    E.GL_MAP_STENCIL: (_pixel_mode("map_stencil"), BOOL),
+    E.GL_MAX_PIXEL_MAP_TABLE: (_const(S.MAX_PIXEL_MAP_TABLE), INT),
     E.GL_SUBPIXEL_BITS: (_const(S.SUBPIXEL_BITS), INT),
     E.GL_MAX_MODELVIEW_STACK_DEPTH: (_const(S.MAX_MODELVIEW_STACK_DEPTH), INT),
     E.GL_MAX_PROJECTION_STACK_DEPTH: (_const(S.MAX_PROJECTION_STACK_DEPTH), INT),
@@ -223,6 +249,8 @@ for _pname in S.PixelStoreState().values:
     STATE[_pname] = ((lambda p: lambda ctx: (ctx.pixel_store.values[p],))(_pname), INT)
 for _target in S.HintState().hints:
     STATE[_target] = ((lambda t: lambda ctx: (ctx.hints.hints[t],))(_target), ENUM)
+for _map in S.PIXEL_MAPS:  # GL_PIXEL_MAP_I_TO_I_SIZE is GL_PIXEL_MAP_I_TO_I + 0x40, ...
+    STATE[_map + 0x40] = ((lambda m: lambda ctx: (len(ctx.pixel_maps.maps[m]),))(_map), INT)
 
 
 # State Mesa keeps in double precision; the rest of the float state is GLfloat.

@@ -324,8 +324,8 @@ def _attribute_variant(
 
 
 def _variants() -> dict[str, Callable[..., None]]:
-    """Every typed form of glVertex, glColor, glNormal, glTexCoord, glFogCoord and
-    glSecondaryColor."""
+    """Every typed form of glVertex, glColor, glNormal, glTexCoord, glFogCoord,
+    glSecondaryColor and glIndex."""
     table: dict[str, Callable[..., None]] = {}
     numeric = ("s", "i", "f", "d")
     for size in (2, 3, 4):
@@ -357,6 +357,10 @@ def _variants() -> dict[str, Callable[..., None]]:
         for vector in (False, True):
             name = f"glSecondaryColor3{suffix}{'v' if vector else ''}"
             table[name] = _attribute_variant(name, "secondary_color", 3, suffix, vector, (1.0,))
+    for suffix in ("s", "i", "f", "d", "ub"):  # the value as it is (ub 255 is 255.0)
+        for vector in (False, True):
+            name = f"glIndex{suffix}{'v' if vector else ''}"
+            table[name] = _attribute_variant(name, "index", 1, suffix, vector, ())
     # The hand-written fast paths replace their generic twins.
     table.update(
         glVertex2f=glVertex2f,

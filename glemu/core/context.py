@@ -111,6 +111,7 @@ class Context:
         initial_buffer = E.GL_BACK if double_buffer else E.GL_FRONT
         self.color_buffer = S.ColorBufferState(draw_buffer=initial_buffer)
         self.pixel_mode = S.PixelModeState(read_buffer=initial_buffer)
+        self.pixel_maps = S.PixelMaps()
         self.accum = S.AccumState()
         self.multisample = S.MultisampleState()
         self.stencil = S.StencilState()

@@ -35,6 +35,7 @@ class CurrentState:
     edge_flag: tuple = (1.0,)
     fog_coord: tuple = (0.0,)
     secondary_color: tuple = (0.0, 0.0, 0.0, 1.0)  # glSecondaryColor3's, alpha 1 as Mesa's
+    index: tuple = (1.0,)  # glIndex's color index: stored, drawn with no effect (RGBA)
 
 
 @dataclass
@@ -170,13 +171,66 @@ class ColorBufferState:
     blend_color: tuple = (0.0, 0.0, 0.0, 0.0)
     logic_op: int = E.GL_COPY
     draw_buffer: int = E.GL_FRONT  # GL_BACK in a double-buffered context (Context sets it)
+    # Color index mode's values, kept as Mesa keeps them (GLuint) with no effect in RGBA.
+    index_mask: int = 0xFFFFFFFF
+    clear_index: int = 0
 
 
 @dataclass
 class PixelModeState:
-    """GL_PIXEL_MODE_BIT: so far the read buffer (GL_BACK in a double-buffered context)."""
+    """GL_PIXEL_MODE_BIT: the read buffer (GL_BACK in a double-buffered context), and
+    glPixelTransfer's and glPixelZoom's values, as Mesa keeps them (GLfloat values, here
+    floats rounded to float32; the index shift and offset as GLint, the flags as booleans).
+    ``scale`` and ``bias`` are the RGBA ones."""
 
     read_buffer: int = E.GL_FRONT
+    scale: tuple = (1.0, 1.0, 1.0, 1.0)
+    bias: tuple = (0.0, 0.0, 0.0, 0.0)
+    depth_scale: float = 1.0
+    depth_bias: float = 0.0
+    index_shift: int = 0
+    index_offset: int = 0
+    map_color: bool = False
+    map_stencil: bool = False
+    zoom: tuple = (1.0, 1.0)
+
+    @property
+    def rgba_scale_bias(self) -> bool:
+        """Whether the RGBA scale and bias are not the identity (Mesa's IMAGE_SCALE_BIAS_BIT)."""
+        return self.scale != (1.0, 1.0, 1.0, 1.0) or self.bias != (0.0, 0.0, 0.0, 0.0)
+
+    @property
+    def rgba_transfer(self) -> bool:
+        """Whether a color transfer operation applies (Mesa's ``_ImageTransferState`` with
+        its RGBA bits: scale and bias, or MAP_COLOR)."""
+        return self.map_color or self.rgba_scale_bias
+
+
+# glPixelMap's tables (GL 2.1 table 6.34), in Mesa's order of their enums.
+PIXEL_MAPS = (
+    E.GL_PIXEL_MAP_I_TO_I,
+    E.GL_PIXEL_MAP_S_TO_S,
+    E.GL_PIXEL_MAP_I_TO_R,
+    E.GL_PIXEL_MAP_I_TO_G,
+    E.GL_PIXEL_MAP_I_TO_B,
+    E.GL_PIXEL_MAP_I_TO_A,
+    E.GL_PIXEL_MAP_R_TO_R,
+    E.GL_PIXEL_MAP_G_TO_G,
+    E.GL_PIXEL_MAP_B_TO_B,
+    E.GL_PIXEL_MAP_A_TO_A,
+)
+MAX_PIXEL_MAP_TABLE = 256
+
+
+@dataclass
+class PixelMaps:
+    """The pixel maps, each a float32 array of its entries as Mesa stores them (S_TO_S
+    rounded, the color maps clamped to [0, 1]); initially one entry, 0.0. Not pushed by
+    glPushAttrib (Mesa keeps them outside ``gl_pixel_attrib``)."""
+
+    maps: dict = field(
+        default_factory=lambda: {name: np.zeros(1, np.float32) for name in PIXEL_MAPS}
+    )
 
 
 @dataclass

@@ -23,6 +23,7 @@ ATTRIBUTES: tuple[tuple[str, int], ...] = (
     ("edge_flag", 1),
     ("fog_coord", 1),
     ("secondary_color", 4),
+    ("index", 1),  # glIndex's (kept with the vertices as Mesa's vbo keeps it; never drawn)
 )
 
 
@@ -44,6 +45,7 @@ class Vertices:
     edge_flag: np.ndarray  # (n, 1), 1.0 where the edge that starts at the vertex is a boundary
     fog_coord: np.ndarray  # (n, 1), glFogCoord's (GL 1.4)
     secondary_color: np.ndarray  # (n, 4), glSecondaryColor's (GL 1.4)
+    index: np.ndarray  # (n, 1), glIndex's color index (no effect in RGBA)
     # (n, 34) both faces' materials per vertex when glMaterial changed them in the batch,
     # else None: the lighting state's material holds for every vertex.
     material: np.ndarray | None = None
