@@ -241,6 +241,7 @@ glTexImage1D = _image_upload(_teximage.glTexImage1D, 8, 2, range(3, 4))  # width
 glTexImage2D = _image_upload(_teximage.glTexImage2D, 9, 3, range(3, 5))  # width, height
 glTexSubImage1D = _image_upload(_teximage.glTexSubImage1D, 7, 2, range(2, 4))  # x, width
 glTexSubImage2D = _image_upload(_teximage.glTexSubImage2D, 9, 3, range(2, 6))  # x, y, w, h
+glDrawPixels = _image_upload(_pixel_rects.draw_pixels, 5, 3, range(0, 2))  # width, height
 
 
 _IMAGE_SUFFIXES = {
@@ -280,6 +281,7 @@ for _suffix, _kind in _IMAGE_SUFFIXES.items():
     globals()[f"glTexImage2D{_suffix}"] = _typed_upload(glTexImage2D, _kind, 2, 3, 6)
     globals()[f"glTexSubImage1D{_suffix}"] = _typed_upload(glTexSubImage1D, _kind, 1, 3, 5)
     globals()[f"glTexSubImage2D{_suffix}"] = _typed_upload(glTexSubImage2D, _kind, 2, 4, 6)
+    globals()[f"glDrawPixels{_suffix}"] = _typed_upload(glDrawPixels, _kind, 2, 0, 2)
 
 
 def glGetTexImage(
@@ -738,7 +740,6 @@ globals().update({n: getattr(_constants, n) for n in _constants.TYPES if n not i
 # PyOpenGL's own names over commands glemu does not implement: its aliases and typed forms.
 _PYOPENGL_HELPERS = (
     "glTexParameter",
-    *(f"glDrawPixels{s}" for s in ("b", "f", "i", "s", "ub", "ui", "us")),
     *(f"glGetTexImage{s}" for s in ("b", "d", "f", "i", "s", "ub", "ui", "us")),
     *(
         f"gl{stem}{n}D{s}"

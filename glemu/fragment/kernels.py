@@ -56,6 +56,7 @@ from .stages import (
     FOG_OFFSET,
     FOG_SCALE,
     FOG_WIDTH,
+    IMAGE_WIDTH,
     OP_ALPHA_FUNC,
     OP_ALPHA_REF,
     OP_BLEND_COLOR,
@@ -217,6 +218,7 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
     aa_line = key.antialias == AA_LINE
     coverage_plane = PLANE_ATTRIBUTES + color_planes  # smooth primitives': after the colors
     image = key.shading == SHADE_IMAGE
+    image_depth = key.image_depth  # the image's depths are the fragments'
     # What kills or tests after the colors comes first.
     colors_first = alpha_on or antialiased or image
     textured = key.texture
@@ -283,7 +285,10 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
                     else:
                         if image:  # (1/w, which the fog reads, is 1)
                             inverse_w(planes, t, x_first, span, fy, rw)
-                            image_colors(planes, t, x_first, span, fy, pixels, values, passed)
+                            image_colors(
+                                planes, t, x_first, span, fy, pixels, image_depth, values,
+                                depths, passed,
+                            )  # fmt: skip
                         else:
                             row_colors(
                                 planes, t, x_first, span, fy, rw, values, flat, primary_planes
@@ -305,12 +310,12 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
                 if stencil_on:
                     count = stencil_depth_test(
                         planes, t, y, x_first, span, depth_on, depth_func, depth_write,
-                        depth_flat, stencil_flat, base, depths, passed, ops,
+                        depth_flat, stencil_flat, base, depths, passed, ops, image_depth,
                     )  # fmt: skip
                 elif depth_on:
                     count = depth_test(
                         planes, t, y, x_first, span, depth_func, depth_write,
-                        depth_flat, base, depths, passed,
+                        depth_flat, base, depths, passed, image_depth,
                     )  # fmt: skip
                 else:
                     count = alive(passed, span)
@@ -403,7 +408,8 @@ _NO_LIGHTS = np.zeros((0, L.LIGHT_WIDTH))
 _NO_MODEL = np.zeros(L.MODEL_WIDTH)
 _NO_MATERIALS = np.zeros((1, 2, L.MATERIAL_WIDTH))
 _NO_ROWS = np.zeros(0, np.int64)
-_NO_PIXELS = np.zeros((1, 1, 5), np.float32)  # what a draw of primitives gets for an image
+# What a draw of primitives gets for an image.
+_NO_PIXELS = np.zeros((1, 1, IMAGE_WIDTH), np.float32)
 
 
 class TextureDraw(NamedTuple):
@@ -636,11 +642,13 @@ class Fragments:
         phong: tuple | None = None,
         antialias: int = AA_OFF,
         pixels: np.ndarray | None = None,
+        image_depth: bool = False,
     ) -> None:
         """Draw set-up primitives (``raster.SetUp``); ``phong`` is (lights, model,
         materials, material_rows) for SHADE_PHONG; ``antialias`` says whose coverage
         planes follow the colors (``key.AA_*``); ``pixels`` is SHADE_IMAGE's image
-        (``stages.image_colors``), float32 (rows, columns, 5)."""
+        (``stages.image_colors``), float32 (rows, columns, IMAGE_WIDTH), whose depths the
+        fragments take with ``image_depth``."""
         key = FragmentKey(
             shading=shading,
             color_sum=colors == 2,
@@ -653,6 +661,7 @@ class Fragments:
             fog=self.fog_mode,
             antialias=antialias,
             texture=self.texture is not None,
+            image_depth=image_depth,
             **self.blend_choices,
         )
         if shading == SHADE_PHONG:

@@ -40,3 +40,4 @@ class FragmentKey(NamedTuple):
     fog: int = 0  # GL_FOG's mode when on (stages.FOG_*), FOG_OFF when off
     antialias: int = AA_OFF  # smooth lines (AA_LINE) or points (AA_POINT)
     texture: bool = False  # the texture unit applies a texture (its combiner is a value)
+    image_depth: bool = False  # SHADE_IMAGE: the image's depths are the fragments' z

@@ -123,11 +123,13 @@ def depth_test(
     base: np.uint64,
     depths: np.ndarray,
     passed: np.ndarray,
+    given: bool,
 ) -> int:
-    """The depth test of a row's fragments: their z (``row_depths``) against the stored
-    depth by the function's bits; the depth stored back is the old one where the fragment
-    fails or writes are off. How many pass."""
-    row_depths(planes, t, y, x_first, span, depths)
+    """The depth test of a row's fragments: their z (``row_depths``, or ``given`` in
+    ``depths``) against the stored depth by the function's bits; the depth stored back is
+    the old one where the fragment fails or writes are off. How many pass."""
+    if not given:
+        row_depths(planes, t, y, x_first, span, depths)
     func = np.uint32(depth_func)
     count = 0
     for i in range(span):
@@ -159,14 +161,14 @@ def _stencil_op(op: np.int64, value: np.int64, ref: np.int64) -> np.int64:
 @nb.njit(cache=True, inline="always")
 def stencil_depth_test(
     planes, t, y, x_first, span, depth_on, depth_func, depth_write, depth_flat,
-    stencil_flat, base, depths, passed, ops,
+    stencil_flat, base, depths, passed, ops, given,
 ) -> int:  # fmt: skip
     """The stencil test and, after it, the depth test (``depth_on``) of a row's fragments,
     together because the stencil op a fragment applies depends on both: the reference
     against the stored value, each masked, by the function's bits; then the op for a
     stencil failure, a depth failure or a pass, written through the write mask. Dead
     fragments change nothing. How many pass both."""
-    if depth_on:
+    if depth_on and not given:  # (else ``depths`` holds the fragments' z)
         row_depths(planes, t, y, x_first, span, depths)
     func, mask = np.uint32(ops[OP_STENCIL_FUNC]), ops[OP_STENCIL_VALUE_MASK]
     ref, write = ops[OP_STENCIL_REF], ops[OP_STENCIL_WRITE_MASK]
@@ -256,12 +258,18 @@ def row_colors(planes, t, x_first, span, fy, rw, values, flat, color_planes) -> 
             )
 
 
+# A pixel rectangle's image (``image_colors``): each texel's RGBA, whether it is drawn, and
+# its depth (a depth image's).
+IMAGE_DRAWN, IMAGE_DEPTH, IMAGE_WIDTH = 4, 5, 6
+
+
 @nb.njit(cache=True, inline="always")
-def image_colors(planes, t, x_first, span, fy, pixels, values, passed) -> None:
+def image_colors(planes, t, x_first, span, fy, pixels, with_depth, values, depths, passed) -> None:
     """values[:, :span]: a pixel rectangle's colors, the texels of its image ``pixels``
-    (rows, columns, RGBA and whether the pixel is drawn) at the planes' s and t (0 to 1
-    across the quad), NEAREST and CLAMP_TO_EDGE as llvmpipe samples the image; a fragment
-    whose texel is not drawn (a bitmap's clear bit) is killed."""
+    (rows, columns, IMAGE_WIDTH) at the planes' s and t (0 to 1 across the quad), NEAREST
+    and CLAMP_TO_EDGE as llvmpipe samples the image; a fragment whose texel is not drawn (a
+    bitmap's clear bit) is killed; ``with_depth``, depths[:span] the texels' depths (a
+    depth image's, which the fragment shader writes), clamped and taken to 24 bits."""
     rows, columns = pixels.shape[0], pixels.shape[1]
     for i in range(span):
         fx = np.float32(x_first + i)
@@ -271,8 +279,11 @@ def image_colors(planes, t, x_first, span, fy, pixels, values, passed) -> None:
         row = min(max(np.int64(np.floor(r)), 0), rows - 1)
         for c in range(4):
             values[c, i] = pixels[row, column, c]
-        if pixels[row, column, 4] == np.float32(0.0):
+        if pixels[row, column, IMAGE_DRAWN] == np.float32(0.0):
             passed[i] = False
+        if with_depth:
+            z = min(max(pixels[row, column, IMAGE_DEPTH], np.float32(0.0)), np.float32(1.0))
+            depths[i] = np.uint32(np.rint(np.float32(z * np.float32(DEPTH_MAX))))
 
 
 @nb.njit(cache=True, inline="always")

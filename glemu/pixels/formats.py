@@ -97,13 +97,11 @@ def bytes_per_pixel(fmt: int, kind: int) -> int:
     return FORMAT_COMPONENTS[fmt] * int(ARRAY_TYPES[kind][1:]) // 8
 
 
-def teximage_format_error(internal_base: int, fmt: int, kind: int) -> int:
-    """The error Mesa's glTexImage/glTexSubImage gives a client format and type for a
-    texture of base format ``internal_base`` (measured, Mesa 22.3), or GL_NO_ERROR: a packed
-    type with a format it does not take is GL_INVALID_OPERATION before any other check;
-    an unknown format or type, or GL_BITMAP with a non-index format, GL_INVALID_ENUM; data
-    whose kind (color, color index, depth, stencil) the texture cannot take
-    GL_INVALID_OPERATION."""
+def format_type_error(fmt: int, kind: int) -> int:
+    """Mesa's ``_mesa_error_check_format_and_type`` for GL 1.x's formats and types (what
+    glTexImage, glDrawPixels and glReadPixels check first), or GL_NO_ERROR: a packed type
+    with a format it does not take is GL_INVALID_OPERATION (an unknown format included);
+    an unknown format or type, or GL_BITMAP with a non-index format, GL_INVALID_ENUM."""
     packed = PACKED_TYPES.get(kind)
     if packed is not None and fmt not in packed.formats:
         return E.GL_INVALID_OPERATION
@@ -111,6 +109,17 @@ def teximage_format_error(internal_base: int, fmt: int, kind: int) -> int:
         return E.GL_INVALID_ENUM
     if kind == E.GL_BITMAP and fmt not in _INDEX_FORMATS:
         return E.GL_INVALID_ENUM
+    return E.GL_NO_ERROR
+
+
+def teximage_format_error(internal_base: int, fmt: int, kind: int) -> int:
+    """The error Mesa's glTexImage/glTexSubImage gives a client format and type for a
+    texture of base format ``internal_base`` (measured, Mesa 22.3), or GL_NO_ERROR:
+    ``format_type_error``'s, then GL_INVALID_OPERATION for data whose kind (color, color
+    index, depth, stencil) the texture cannot take."""
+    error = format_type_error(fmt, kind)
+    if error != E.GL_NO_ERROR:
+        return error
     depth_texture = internal_base == E.GL_DEPTH_COMPONENT
     if fmt == E.GL_STENCIL_INDEX or (fmt == E.GL_DEPTH_COMPONENT) != depth_texture:
         return E.GL_INVALID_OPERATION

@@ -103,21 +103,31 @@ def color_map_codes(maps: PixelMaps) -> np.ndarray:
 
 
 def rgba_transfer_shader(mode: PixelModeState, maps: PixelMaps, rgba: np.ndarray) -> np.ndarray:
-    """The transfer operations of glDrawPixels' and glCopyPixels' fragment shader on float32
-    (..., 4) texels: when any RGBA scale or bias is not the identity, fma(texel, scale, bias)
-    for every component (no clamp); with MAP_COLOR each component then looked up in the
-    pixel-map texture (NEAREST, CLAMP_TO_EDGE: texel ``floor(c * 256)`` clamped to [0, 255])
-    and given as its 8-bit value k / 255 in float32."""
-    out = np.array(rgba, F32)
+    """The transfer operations of glDrawPixels' and glCopyPixels' fragment shader on the
+    float32 (rows, columns, 4) texels of the image: when any RGBA scale or bias is not the
+    identity, fma(texel, scale, bias) for every component (no clamp); with MAP_COLOR, red
+    and green looked up in the pixel-map texture (NEAREST, CLAMP_TO_EDGE: texel
+    ``floor(c * 256)`` clamped to [0, 255]) as its 8-bit value k / 255 in float32. Blue and
+    alpha are Mesa 22.3's: ``nir_lower_drawpixels``' second lookup, meant for the B and A
+    maps at (b, a), names no texture, so it samples unit 0, the image itself (NEAREST,
+    CLAMP_TO_EDGE), and takes that texel's red and green (measured; an enabled texture,
+    which would take unit 0, is not modeled)."""
+    image = np.asarray(rgba, F32)
+    out = image.copy()
     if mode.rgba_scale_bias:
         out = fma32(out, np.array(mode.scale, F32), np.array(mode.bias, F32))
     if mode.map_color:
         codes = color_map_codes(maps)
+        rows, columns = image.shape[:2]
         with np.errstate(invalid="ignore"):
             texel = np.clip(np.nan_to_num(np.floor(out * F32(256)), nan=0.0), 0, 255)
+            column = np.clip(np.nan_to_num(np.floor(out[..., 2] * F32(columns))), 0, columns - 1)
+            row = np.clip(np.nan_to_num(np.floor(out[..., 3] * F32(rows))), 0, rows - 1)
         texel = texel.astype(np.int64)
-        for c in range(4):
+        unit_zero = image[row.astype(np.int64), column.astype(np.int64)]
+        for c in range(2):
             out[..., c] = codes[c][texel[..., c]].astype(F32) / F32(255)
+        out[..., 2], out[..., 3] = unit_zero[..., 0], unit_zero[..., 1]
     return out
 
 

@@ -58,13 +58,16 @@ def triangle_rect(ctx: Context) -> tuple[int, int, int, int]:
     return _scissored(ctx, (x0, y0, x1, y1))
 
 
-def fragments(ctx: Context) -> Fragments:
+def fragments(ctx: Context, color_stages: bool = True) -> Fragments:
     """The per-fragment operations and buffers of the draw (kept until their state
-    changes)."""
-    return ctx.derived.get("fragments", FRAGMENT_STATE, lambda: _fragments(ctx))
+    changes); without ``color_stages``, without texturing and fog (a depth image's
+    fragments: Mesa's depth program has neither)."""
+    return ctx.derived.get(
+        f"fragments {color_stages}", FRAGMENT_STATE, lambda: _fragments(ctx, color_stages)
+    )
 
 
-def _fragments(ctx: Context) -> Fragments:
+def _fragments(ctx: Context, color_stages: bool) -> Fragments:
     fb = ctx.framebuffer
     depth_test = ctx.enabled[E.GL_DEPTH_TEST] and ctx.has_depth_buffer
     return Fragments(
@@ -77,8 +80,8 @@ def _fragments(ctx: Context) -> Fragments:
         stencil=fb.stencil,
         threads=ctx.threads,
         stipple=ctx.polygon_stipple.pattern,
-        ops=_fragment_ops(ctx),
-        texture=_texture_draw(ctx),
+        ops=_fragment_ops(ctx, color_stages),
+        texture=_texture_draw(ctx) if color_stages else None,
     )
 
 
@@ -128,7 +131,7 @@ def _packed_levels(texture: TextureObject) -> tuple[np.ndarray, np.ndarray]:
     return pack_levels(images)
 
 
-def _fragment_ops(ctx: Context) -> FragmentOps:
+def _fragment_ops(ctx: Context, fog: bool) -> FragmentOps:
     state, st, on = ctx.color_buffer, ctx.stencil, ctx.enabled
     return FragmentOps(
         alpha=(state.alpha_func, state.alpha_ref) if on[E.GL_ALPHA_TEST] else None,
@@ -143,7 +146,7 @@ def _fragment_ops(ctx: Context) -> FragmentOps:
         logic_op=state.logic_op if on[E.GL_COLOR_LOGIC_OP] else None,
         fog=(
             (ctx.fog.mode, ctx.fog.density, ctx.fog.start, ctx.fog.end, ctx.fog.color)
-            if on[E.GL_FOG]
+            if on[E.GL_FOG] and fog
             else None
         ),
     )

@@ -1,13 +1,17 @@
 """glDrawPixels and glBitmap with GL_TEXTURE_2D on: a 4x4 NEAREST texture of colored
 squares, GL_MODULATE, no texture coordinate array. The fragments take the texel at the
-current texture coordinate (Mesa uses the current one, not the raster position's: the
-glTexCoord given after the glRasterPos decides), so each gray image is tinted by one
-texel: texcoords (0.1, 0.1), (0.6, 0.1), (0.1, 0.6), (0.85, 0.85); then GL_REPLACE (the
-image becomes the texel's color) and GL_DECAL with a translucent texel; and bitmaps, a
-white raster color times the texel at (0.1, 0.1), (0.35, 0.1), (0.6, 0.35), (0.85, 0.1),
-(0.35, 0.85), (0.6, 0.85), each glTexCoord given before the glRasterPos and a glFlush after
-each bitmap (Mesa's bitmap cache reads the texture coordinate when it draws, and a
-glTexCoord between glRasterPos and glBitmap can reach it late)."""
+current texture coordinate, not the raster position's: a texture matrix translating s by
+0.25 moves the raster coordinates (GL_CURRENT_RASTER_TEXTURE_COORDS) but not the texel
+the images take. Each gray image is tinted by one texel: texcoords (0.1, 0.1), (0.6, 0.1),
+(0.1, 0.6), (0.85, 0.85); then GL_REPLACE (the image becomes the texel's color) and
+GL_DECAL with a translucent texel; and bitmaps, a white raster color times the texel at
+(0.1, 0.1), (0.35, 0.1), (0.6, 0.35), (0.85, 0.1), (0.35, 0.85), (0.6, 0.85), with a
+glFlush after each bitmap (Mesa's bitmap cache reads the texture coordinate when it draws).
+
+Each glTexCoord is given before the glRasterPos: Mesa reads the coordinate its vbo module
+last flushed into the current values, and one given between glRasterPos and the image
+reaches it only in some sequences (conformance/MESA_DEVIATIONS.md:
+late-texcoord-for-pixel-rectangles)."""
 
 import numpy as np
 from OpenGL.GL import *
@@ -40,11 +44,16 @@ def draw():
     gray[..., :3] = gray[..., :3].mean(-1, keepdims=True).astype(np.uint8)
     glEnable(GL_TEXTURE_2D)
     glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE)
+    glMatrixMode(GL_TEXTURE)
+    glTranslatef(0.25, 0, 0)  # moves the raster position's coordinates only
+    glMatrixMode(GL_MODELVIEW)
     for k, st in enumerate([(0.1, 0.1), (0.6, 0.1), (0.1, 0.6), (0.85, 0.85)]):
-        glTexCoord2f(0.35, 0.35)  # the raster position's coordinate: not used
-        glRasterPos2i(4 + 30 * k, 70)
         glTexCoord2f(*st)
+        glRasterPos2i(4 + 30 * k, 70)
         glDrawPixels(24, 20, GL_RGBA, GL_UNSIGNED_BYTE, gray)
+    glMatrixMode(GL_TEXTURE)
+    glLoadIdentity()
+    glMatrixMode(GL_MODELVIEW)
     glColor3f(0.4, 0.4, 0.45)
     glDisable(GL_TEXTURE_2D)
     glRecti(0, 40, WIDTH, 66)
@@ -52,18 +61,18 @@ def draw():
     glEnable(GL_BLEND)
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA)
     glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE)
-    glRasterPos2i(4, 44)
     glTexCoord2f(0.6, 0.6)
+    glRasterPos2i(4, 44)
     glDrawPixels(24, 20, GL_RGBA, GL_UNSIGNED_BYTE, gray)
     glTexCoord2f(0.85, 0.85)
     glRasterPos2i(34, 44)
     glDrawPixels(24, 20, GL_RGBA, GL_UNSIGNED_BYTE, gray)
     glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_DECAL)
-    glRasterPos2i(64, 44)
     glTexCoord2f(0.6, 0.6)
+    glRasterPos2i(64, 44)
     glDrawPixels(24, 20, GL_RGBA, GL_UNSIGNED_BYTE, gray)
-    glRasterPos2i(94, 44)
     glTexCoord2f(0.85, 0.85)
+    glRasterPos2i(94, 44)
     glDrawPixels(24, 20, GL_RGBA, GL_UNSIGNED_BYTE, gray)
     glDisable(GL_BLEND)
     glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE)
