@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import _thread
 import functools
+import gc
 import math
 import os
 import sys
@@ -210,7 +211,12 @@ class Injector:
         return self.line
 
     def run(self, draw) -> bool:  # noqa: ANN001
-        """``draw()`` traced; whether it was interrupted."""
+        """``draw()`` traced; whether it was interrupted. The garbage of earlier runs is
+        collected first and the collector kept off meanwhile: a context collected inside
+        the trace would run glemu's finalizers there, and the counted lines would differ
+        from run to run."""
+        gc.collect()
+        gc.disable()
         sys.settrace(self.trace)
         try:
             draw()
@@ -218,6 +224,7 @@ class Injector:
             return True
         finally:
             sys.settrace(None)
+            gc.enable()
         return False
 
 
