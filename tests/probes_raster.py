@@ -188,6 +188,13 @@ def bitmap_moves_and_errors(gl):
     gl.glCallList(2)
     gl.glCallList(2)
     out.append(("called twice", _raster(gl)))
+    for mode in (gl.GL_COMPILE, gl.GL_COMPILE_AND_EXECUTE):  # a NULL image: not recorded
+        gl.glNewList(3, mode)
+        out.append(("NULL", _attempt(gl, gl.glBitmap, 0, 0, 0, 0, 5, 6, None)))
+        gl.glEndList()
+        out.append(("NULL compiled", _raster(gl)))
+        gl.glCallList(3)
+        out.append(("NULL called", _raster(gl)))
     return out
 
 

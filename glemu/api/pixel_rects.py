@@ -7,7 +7,9 @@ position's move included, while the raster position is invalid (Mesa returns bef
 move: GL 2.1 says the same). Otherwise it draws the set bits in the raster color with
 their lower left corner at floor(raster position + 1e-4 - origin), in float32, and then
 moves the raster position, also for an empty bitmap. The bits are unpacked under the
-GL_UNPACK_* state when the command is called or compiled (a list keeps its image).
+GL_UNPACK_* state when the command is called or compiled (a list keeps its image); Mesa
+compiles no glBitmap of a NULL image (GL_OUT_OF_MEMORY, even for the usual empty bitmap
+that only moves), so a list drops such moves.
 
 glDrawPixels checks the size, then the format and type (``formats.format_type_error``),
 then that a depth or stencil image has its buffer, and draws nothing for an invalid raster
@@ -80,17 +82,24 @@ def unpack_bitmap(
 
 def _bitmap_convert(*args: Any) -> tuple:
     width, height, xorig, yorig, xmove, ymove, bitmap = args
-    ctx = current_context()
-    bits = unpack_bitmap(
-        client_bytes(bitmap, E.GL_UNSIGNED_BYTE), width, height, ctx.pixel_store.values
-    )
+    data = client_bytes(bitmap, E.GL_UNSIGNED_BYTE)
+    bits = None
+    if data is not None:
+        bits = unpack_bitmap(data, width, height, current_context().pixel_store.values)
     return width, height, xorig, yorig, xmove, ymove, bits
+
+
+def _bitmap_compiled(values: tuple) -> bool:
+    """Whether a glBitmap is compiled: not with a NULL image, which Mesa's save_Bitmap
+    cannot make its texture of (``_bitmap`` sets the error)."""
+    return values[-1] is not None
 
 
 @gl_command(
     "glBitmap",
     "sizei sizei float float float float pointer",
     convert=_bitmap_convert,
+    compiled=_bitmap_compiled,
     dirties=Dirty.FRAMEBUFFER,
     validates=True,
 )
@@ -102,8 +111,13 @@ def bitmap(
     yorig: float,
     xmove: float,
     ymove: float,
-    bits: np.ndarray,
+    bits: np.ndarray | None,
 ) -> None:
+    if ctx.compiling is not None and bits is None:
+        # Mesa records nothing for a NULL image, whatever the size, nor executes it under
+        # GL_COMPILE_AND_EXECUTE (measured): the move is lost.
+        ctx.set_error(E.GL_OUT_OF_MEMORY)
+        return
     if width < 0 or height < 0:
         ctx.set_error(E.GL_INVALID_VALUE)
         return
@@ -111,7 +125,7 @@ def bitmap(
     if not raster.valid:
         return
     rx, ry, rz, _ = raster.position
-    if width and height and bits.any():
+    if width and height and bits is not None and bits.any():
         x = int(np.floor(F32(F32(rx) + F32(1e-4)) - F32(xorig)))
         y = int(np.floor(F32(F32(ry) + F32(1e-4)) - F32(yorig)))
         pixels = _image(height, width, raster.color)
