@@ -74,6 +74,15 @@ def _immediate_samples() -> dict[str, tuple]:
         corners = (2, 3, 9, 12) if suffix in "si" else (2.0, 3.0, 9.0, 12.0)
         samples[f"glRect{suffix}"] = corners
         samples[f"glRect{suffix}v"] = (corners[:2], corners[2:])
+    for suffix in "sifd":
+        position = (0.25, 0.5, 0.75, 1.0) if suffix in "fd" else (0, 1, 0, 1)
+        window = (3.0, 5.0, 0.25) if suffix in "fd" else (3, 5, 1)
+        for size in (2, 3, 4):
+            samples[f"glRasterPos{size}{suffix}"] = position[:size]
+            samples[f"glRasterPos{size}{suffix}v"] = (position[:size],)
+        for size in (2, 3):
+            samples[f"glWindowPos{size}{suffix}"] = window[:size]
+            samples[f"glWindowPos{size}{suffix}v"] = (window[:size],)
     return samples
 
 
@@ -109,6 +118,11 @@ SAMPLES: dict[str, tuple] = {
     **_pointer_samples(),
     "glColor": (0.25, 0.5, 0.75),
     "glVertex": (3.0, 5.0),
+    "glRasterPos": (0.25, 0.5),
+    "glBitmap": (8, 2, 0.0, 0.0, 3.0, 1.0, bytes([0xF0, 0x0F])),
+    "glDrawPixels": (2, 2, E.GL_RGBA, E.GL_UNSIGNED_BYTE, bytes(range(16))),
+    **{f"glDrawPixels{suffix}": (E.GL_RGBA, _typed_image(suffix, 2)) for suffix in _IMAGE_SUFFIXES},
+    "glCopyPixels": (0, 0, 4, 4, E.GL_COLOR),
     "glNormal": (0.0, 0.6, 0.8),
     "glTexCoord": (0.25, 0.5),
     "glRotate": (30.0, 0.0, 0.0, 1.0),
@@ -690,6 +704,15 @@ _SETTINGS = (
 )
 
 
+_RASTER = (
+    E.GL_CURRENT_RASTER_POSITION,
+    E.GL_CURRENT_RASTER_POSITION_VALID,
+    E.GL_CURRENT_RASTER_COLOR,
+    E.GL_CURRENT_RASTER_TEXTURE_COORDS,
+    E.GL_CURRENT_RASTER_DISTANCE,
+)
+
+
 def _pixels(gl: Any) -> list:
     """The pixels drawn, as (row, column) pairs."""
     data = np.frombuffer(gl.glReadPixels(0, 0, 16, 16, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE), np.uint8)
@@ -723,6 +746,10 @@ def _watched(name: str) -> Callable[[Any], list]:
         ],
         "glClipPlane": lambda gl: gl.glGetClipPlane(gl.GL_CLIP_PLANE0).tolist(),
         "glCallList": lambda gl: [values(E.GL_CURRENT_COLOR, E.GL_LIST_BASE)(gl)],
+        "glRasterPos": values(*_RASTER),
+        "glWindowPos": values(*_RASTER),
+        "glBitmap": lambda gl: [_pixels(gl), values(*_RASTER)(gl)],
+        "glCopyPixels": lambda gl: [_pixels(gl), values(*_RASTER)(gl)],
     }
     for prefix, read in prefixes.items():
         if name.startswith(prefix) and "Pointer" not in name:

@@ -432,6 +432,21 @@ _NO_TEXTURE = TextureDraw(
 )
 
 
+# Primitives spread over fewer pixels than this (a glyph, a small quad) are drawn on the
+# calling thread: handing bands to the other threads costs more than they would save.
+SERIAL_PIXELS = 8192
+
+
+def _spread(prims) -> int:
+    """The pixels of the box around the live primitives' bounds."""
+    live = prims.bounds[prims.live]
+    if not len(live):
+        return 0
+    width = live[:, 2].max() - live[:, 0].min() + 1
+    height = live[:, 3].max() - live[:, 1].min() + 1
+    return int(max(width, 0) * max(height, 0))
+
+
 class FragmentOps(NamedTuple):
     """A draw's alpha test, blending and logic op, each None where it is off."""
 
@@ -707,6 +722,6 @@ class Fragments:
             color,
             self.depth,
             self.stencil,
-            parts=self.bands,
+            parts=self.bands if _spread(prims) >= SERIAL_PIXELS else 1,
             serial_below=0,
         )
