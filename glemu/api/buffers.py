@@ -11,6 +11,8 @@ from ..core.context import Context
 from ..core.dirty import Dirty
 from ..framebuffer.accum import clear_value as accum_clear_value
 from ..framebuffer.buffers import DEPTH_MAX, depth_to_unorm24, float_to_unorm8
+from ..pixels import convert, transfer
+from ..pixels.formats import ARRAY_TYPES
 from .command import gl_command
 from .convert import GL_DTYPES, clamped01_each
 from .ops import validate_state
@@ -220,26 +222,57 @@ def _color_to_type(u8: np.ndarray, kind: int) -> np.ndarray:
     return wide.astype(GL_DTYPES[kind])
 
 
-def _depth_to_type(z24: np.ndarray, kind: int) -> np.ndarray:
-    """24-bit depth as Mesa's depth packing converts it (measured against Mesa 22.3): the
-    32-bit form repeats the high bits; the others go through the float depth, some
-    truncated, some rounded, the signed ones by Mesa's old (2c + 1) / (2^b - 1) inverse."""
-    if kind == E.GL_UNSIGNED_INT:
+def _depth_to_type(ctx: Context, z24: np.ndarray, kind: int) -> np.ndarray:
+    """24-bit depth as Mesa's glReadPixels converts it (measured against Mesa 22.3): the
+    32-bit form repeats the high bits (its fast path: no depth scale or bias, no byte swap);
+    the others go through the float depth, scaled, biased and clamped
+    (``_mesa_pack_depth_span``), then truncated or rounded, the signed ones by Mesa's old
+    (2c + 1) / (2^b - 1) inverse."""
+    mode = ctx.pixel_mode
+    scaled = mode.depth_scale != 1.0 or mode.depth_bias != 0.0
+    if (
+        kind == E.GL_UNSIGNED_INT
+        and not scaled
+        and not ctx.pixel_store.values[E.GL_PACK_SWAP_BYTES]
+    ):
         z = z24.astype(np.uint64)
         return ((z << 8) | (z >> 16)).astype(np.uint32)
-    if kind == E.GL_UNSIGNED_BYTE:
-        return (z24.astype(np.int64) * 255 // DEPTH_MAX).astype(np.uint8)
-    zf = (z24 / DEPTH_MAX).astype(np.float32)
+    zf = transfer.depth_scale_bias(mode, (z24 / DEPTH_MAX).astype(np.float32))
     if kind == E.GL_FLOAT:
         return zf
     z = zf.astype(np.float64)
     converted = {
+        E.GL_UNSIGNED_INT: lambda: _trunc_int(z * 4294967295.0) & 0xFFFFFFFF,
+        E.GL_UNSIGNED_BYTE: lambda: _trunc_int(zf * np.float32(255.0)),
         E.GL_INT: lambda: _trunc_int(z * 2147483647.0),
         E.GL_UNSIGNED_SHORT: lambda: np.rint(z * 65535.0).astype(np.int64),
         E.GL_SHORT: lambda: (_trunc_int(z * 65535.0) - 1) // 2,
         E.GL_BYTE: lambda: (_trunc_int(z * 255.0) - 1) // 2,
     }[kind]()
     return np.maximum(converted, 0).astype(GL_DTYPES[kind])  # C's division: (0 - 1) / 2 = 0
+
+
+def _color_values(ctx: Context, u8: np.ndarray, fmt: int, kind: int) -> np.ndarray:
+    """RGBA8 pixels in a color or luminance format and a component type, as Mesa's
+    ``read_rgba_pixels`` converts them. Straight from the 8-bit channels when no transfer
+    operation applies and the format has no luminance; else through RGBA float: the
+    transfer operations (clamping only for luminance: Mesa drops IMAGE_CLAMP_BIT for an
+    unsigned normalized buffer, so GL_FLOAT reads give scaled values beyond [0, 1]), then
+    L = R + G + B clamped, then each component to the type (clamped to its range)."""
+    mode = ctx.pixel_mode
+    luminance = fmt in (E.GL_LUMINANCE, E.GL_LUMINANCE_ALPHA)
+    if not luminance and not mode.rgba_transfer:
+        return _color_to_type(u8[..., list(_COLOR_FORMATS[fmt])], kind)
+    rgba = transfer.rgba_transfer_cpu(
+        mode, ctx.pixel_maps, convert.to_float(u8.astype(np.int64), "u8"), clamp=luminance
+    )
+    if luminance:
+        total = np.clip(rgba[..., 0] + rgba[..., 1] + rgba[..., 2], 0, 1).astype(np.float32)
+        rgba = np.stack([total, rgba[..., 3]] if fmt == E.GL_LUMINANCE_ALPHA else [total], -1)
+    else:
+        rgba = rgba[..., list(_COLOR_FORMATS[fmt])]
+    dst = ARRAY_TYPES[kind]
+    return convert.direct(rgba, "f32", dst).astype(convert.numpy_type(dst))
 
 
 def read_pixel_values(
@@ -255,24 +288,23 @@ def read_pixel_values(
     if fmt not in _PIXEL_FORMATS or kind not in _COMPONENT_TYPES + tuple(_PACKED_TYPES):
         ctx.set_error(E.GL_INVALID_ENUM)
         return None
-    color = fmt in _COLOR_FORMATS
+    color = fmt in _COLOR_FORMATS or fmt in (E.GL_LUMINANCE, E.GL_LUMINANCE_ALPHA)
     if (
         (fmt == E.GL_DEPTH_COMPONENT and not ctx.has_depth_buffer)
         or (fmt == E.GL_STENCIL_INDEX and not ctx.stencil_bits)
         or (color and ctx.pixel_mode.read_buffer == E.GL_NONE)
+        or fmt == E.GL_COLOR_INDEX  # (no index buffer in an RGBA context)
     ):
         ctx.set_error(E.GL_INVALID_OPERATION)  # GL 2.1 section 4.3.2: no such buffer
         return None
-    if kind in _PACKED_TYPES or fmt not in (
-        *_COLOR_FORMATS,
-        E.GL_DEPTH_COMPONENT,
-        E.GL_STENCIL_INDEX,
-    ):
+    if kind in _PACKED_TYPES:
         raise NotImplementedError(
             f"glemu's glReadPixels does not convert to format {fmt:#x} / type {kind:#x} yet"
         )
     fb = ctx.framebuffer
-    channels = len(_COLOR_FORMATS[fmt]) if color else 1
+    channels = (
+        len(_COLOR_FORMATS[fmt]) if fmt in _COLOR_FORMATS else 1 + (fmt == E.GL_LUMINANCE_ALPHA)
+    )
     out = np.zeros((height, width, channels), GL_DTYPES[kind])
     # The part of the rectangle inside the window, in GL's bottom-up rows.
     x0, x1 = max(x, 0), min(x + width, fb.width)
@@ -281,15 +313,16 @@ def read_pixel_values(
         return out
     rows = slice(fb.height - y1, fb.height - y0)  # the same rows, top-down in storage
     if fmt == E.GL_STENCIL_INDEX:
-        # Stencil indices as Mesa packs them (measured): cast to the type, for GL_BYTE the
-        # low 7 bits.
+        # Stencil indices as Mesa packs them (measured): through the index shift, offset
+        # and S_TO_S map, then cast to the type, for GL_BYTE the low 7 bits.
         stencil = fb.stencil[rows, x0:x1][::-1, :, None]
+        stencil = transfer.stencil_transfer(ctx.pixel_mode, ctx.pixel_maps, stencil)
         values = (stencil & 0x7F if kind == E.GL_BYTE else stencil).astype(GL_DTYPES[kind])
     elif fmt == E.GL_DEPTH_COMPONENT:
-        values = _depth_to_type(fb.depth[rows, x0:x1][::-1, :, None], kind)
+        values = _depth_to_type(ctx, fb.depth[rows, x0:x1][::-1, :, None], kind)
     else:
         source = ctx.read_color()[rows, x0:x1][::-1]  # type: ignore[index]
-        values = _color_to_type(source[:, :, list(_COLOR_FORMATS[fmt])], kind)
+        values = _color_values(ctx, source, fmt, kind)
     out[y0 - y : y1 - y, x0 - x : x1 - x] = values
     return out
 

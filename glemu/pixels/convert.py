@@ -50,10 +50,12 @@ def _float_to_norm(x: np.ndarray, bits: int, signed: bool) -> np.ndarray:
     """_mesa_float_to_unorm / _mesa_float_to_snorm: clamped, x * max in float32 rounded half
     to even (NaN read as 0)."""
     x = np.asarray(x, np.float32)
-    top = _max(bits - 1 if signed else bits)
+    top = np.int64(_max(bits - 1 if signed else bits))
     with np.errstate(invalid="ignore", over="ignore"):  # huge values: clamped just below
-        scaled = np.nan_to_num(np.rint(x * np.float32(top)), nan=0.0)
-    return np.where(x > 1, top, np.where(x < (-1 if signed else 0), -top if signed else 0, scaled))
+        scaled = np.nan_to_num(np.rint(x * np.float32(top)), nan=0.0, posinf=0.0, neginf=0.0)
+    # In integers: the limits of 32 bits are not float32 numbers (x > 1 gives 2^32 - 1).
+    low = -top if signed else np.int64(0)
+    return np.where(x > 1, top, np.where(x < (-1 if signed else 0), low, scaled.astype(np.int64)))
 
 
 def to_float(x: np.ndarray, kind: Kind) -> np.ndarray:
