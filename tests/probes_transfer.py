@@ -284,6 +284,10 @@ def read_pixels_transfer(gl):
     gl.glPixelTransferf(gl.GL_ALPHA_SCALE, 1.0)
     gl.glPixelTransferf(gl.GL_ALPHA_BIAS, 0.0)
     out.append(reads())  # the map alone
+    gl.glPixelTransferi(gl.GL_MAP_COLOR, 0)
+    gl.glPixelTransferi(gl.GL_INDEX_SHIFT, 1)
+    out.append(reads())  # the index shift alone: through float all the same
+    gl.glPixelTransferi(gl.GL_INDEX_SHIFT, 0)
     out.append(_attempt(gl, gl.glReadPixels, 0, 0, 2, 2, gl.GL_COLOR_INDEX, gl.GL_UNSIGNED_BYTE))
     out.append(_attempt(gl, gl.glReadPixels, 0, 0, 2, 2, gl.GL_COLOR_INDEX, gl.GL_FLOAT))
     depth_kinds = kinds
@@ -371,4 +375,7 @@ def tex_image_transfer(gl):
     gl.glPixelTransferf(gl.GL_GREEN_BIAS, 0.0)
     gl.glPixelTransferf(gl.GL_ALPHA_SCALE, 1.0)
     out.append(uploads())
+    gl.glPixelTransferi(gl.GL_MAP_COLOR, 0)
+    gl.glPixelTransferi(gl.GL_INDEX_OFFSET, 3)
+    out.append(uploads())  # the index offset alone: through float all the same
     return out

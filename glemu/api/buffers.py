@@ -255,13 +255,14 @@ def _depth_to_type(ctx: Context, z24: np.ndarray, kind: int) -> np.ndarray:
 def _color_values(ctx: Context, u8: np.ndarray, fmt: int, kind: int) -> np.ndarray:
     """RGBA8 pixels in a color or luminance format and a component type, as Mesa's
     ``read_rgba_pixels`` converts them. Straight from the 8-bit channels when no transfer
-    operation applies and the format has no luminance; else through RGBA float: the
-    transfer operations (clamping only for luminance: Mesa drops IMAGE_CLAMP_BIT for an
-    unsigned normalized buffer, so GL_FLOAT reads give scaled values beyond [0, 1]), then
-    L = R + G + B clamped, then each component to the type (clamped to its range)."""
+    operation is on (``PixelModeState.transfer_ops``) and the format has no luminance;
+    else through RGBA float: the transfer operations (clamping only for luminance: Mesa
+    drops IMAGE_CLAMP_BIT for an unsigned normalized buffer, so GL_FLOAT reads give scaled
+    values beyond [0, 1]), then L = R + G + B clamped, then each component to the type
+    (clamped to its range)."""
     mode = ctx.pixel_mode
     luminance = fmt in (E.GL_LUMINANCE, E.GL_LUMINANCE_ALPHA)
-    if not luminance and not mode.rgba_transfer:
+    if not luminance and not mode.transfer_ops:
         return _color_to_type(u8[..., list(_COLOR_FORMATS[fmt])], kind)
     rgba = transfer.rgba_transfer_cpu(
         mode, ctx.pixel_maps, convert.to_float(u8.astype(np.int64), "u8"), clamp=luminance

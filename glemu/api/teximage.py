@@ -12,6 +12,7 @@ GL_INVALID_OPERATION. An empty level reads back width 0 and internal format GL_R
 
 from __future__ import annotations
 
+import functools
 from typing import Any
 
 import numpy as np
@@ -21,7 +22,7 @@ from ..core import state as S
 from ..core.context import Context, current_context
 from ..core.dirty import Dirty
 from ..core.textures import TextureObject
-from ..pixels import formats, mipmap, teximage
+from ..pixels import formats, mipmap, teximage, transfer
 from ..pixels.formats import SIZE_QUERIES
 from .buffers import client_bytes as output_bytes
 from .command import gl_command
@@ -109,8 +110,19 @@ def _tex_image(
     if proxy:  # sizes and formats only: no texels
         image = teximage.proxy_level(internal, base, width, height, fmt, kind, store)
     else:
-        image = teximage.store_image(internal, base, width, height, fmt, kind, data, store, dims)
+        image = teximage.store_image(
+            internal, base, width, height, fmt, kind, data, store, dims, _transfer(ctx)
+        )
     _set_level(texture, level, image)
+
+
+def _transfer(ctx: Context) -> teximage.RgbaOps | None:
+    """The pixel transfer operations an upload goes through, when any is on (Mesa's
+    ``_mesa_texstore_needs_transfer_ops`` for color textures: the only ones glemu has)."""
+    mode = ctx.pixel_mode
+    if not mode.transfer_ops:
+        return None
+    return functools.partial(transfer.rgba_transfer_cpu, mode, ctx.pixel_maps)
 
 
 def _image_convert(dims: int):
@@ -190,7 +202,9 @@ def _tex_sub_image(
     if not _inside(image, x, y, width, height):
         ctx.set_error(E.GL_INVALID_VALUE)
         return
-    teximage.store_subimage(image, x, y, width, height, fmt, kind, data, store, dims)
+    teximage.store_subimage(
+        image, x, y, width, height, fmt, kind, data, store, dims, _transfer(ctx)
+    )
     _level_changed(texture, level)
 
 
@@ -245,7 +259,7 @@ def _copy_tex_image(
         internal, base, pixels.shape[1], pixels.shape[0], E.GL_RGBA, E.GL_UNSIGNED_BYTE,
         None, ctx.pixel_store.values, dims,
     )  # fmt: skip
-    teximage.copy_image(image, 0, 0, pixels)
+    teximage.copy_image(image, 0, 0, pixels, _transfer(ctx))
     _set_level(texture, level, image)
 
 
@@ -270,7 +284,8 @@ def _copy_tex_sub_image(
     if not _inside(image, xoffset, yoffset, width, height):
         ctx.set_error(E.GL_INVALID_VALUE)
         return
-    teximage.copy_image(image, xoffset, yoffset, _framebuffer_rgba(ctx, x, y, width, height))
+    pixels = _framebuffer_rgba(ctx, x, y, width, height)
+    teximage.copy_image(image, xoffset, yoffset, pixels, _transfer(ctx))
     _level_changed(texture, level)
 
 

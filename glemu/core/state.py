@@ -200,10 +200,17 @@ class PixelModeState:
         return self.scale != (1.0, 1.0, 1.0, 1.0) or self.bias != (0.0, 0.0, 0.0, 0.0)
 
     @property
-    def rgba_transfer(self) -> bool:
-        """Whether a color transfer operation applies (Mesa's ``_ImageTransferState`` with
-        its RGBA bits: scale and bias, or MAP_COLOR)."""
-        return self.map_color or self.rgba_scale_bias
+    def transfer_ops(self) -> bool:
+        """Whether Mesa's ``_ImageTransferState`` is not 0: scale and bias, index shift or
+        offset, or MAP_COLOR. Any of them, even the index ones alone, sends a glReadPixels or
+        glTexImage of colors through RGBA float, which rounds otherwise than the direct
+        conversion."""
+        return (
+            self.map_color
+            or self.rgba_scale_bias
+            or self.index_shift != 0
+            or self.index_offset != 0
+        )
 
 
 # glPixelMap's tables (GL 2.1 table 6.34), in Mesa's order of their enums.

@@ -58,6 +58,27 @@ def _float_to_norm(x: np.ndarray, bits: int, signed: bool) -> np.ndarray:
     return np.where(x > 1, top, np.where(x < (-1 if signed else 0), low, scaled.astype(np.int64)))
 
 
+def float_to_ubyte(x: np.ndarray) -> np.ndarray:
+    """util's float_to_ubyte (``u_math.h``): 0 below 0 (and NaN), 255 from 1, else the low
+    byte of the bits of x * (255 / 256) + 32768 in float32."""
+    x = np.asarray(x, np.float32)
+    with np.errstate(invalid="ignore"):
+        trick = (x * np.float32(255.0 / 256.0) + np.float32(32768.0)).view(np.uint32) & 0xFF
+        return np.where(~(x > 0), 0, np.where(x >= 1, 255, trick)).astype(np.int64)
+
+
+def _float_to_field(x: np.ndarray, bits: int) -> np.ndarray:
+    """A unorm channel from float as util_format's generated pack functions compute it (a
+    packed format's field, or any channel packed from RGBA float): 8 bits by
+    ``float_to_ubyte``, others util_iround(clamp(x) * max), which on x86-64 is
+    (int)(f + 0.5f), so halves round up (NaN gives 0)."""
+    if bits == 8:
+        return float_to_ubyte(x)
+    x = np.nan_to_num(np.asarray(x, np.float32), nan=0.0)
+    clamped = np.clip(x, np.float32(0), np.float32(1))
+    return np.trunc(clamped * np.float32(_max(bits)) + np.float32(0.5)).astype(np.int64)
+
+
 def to_float(x: np.ndarray, kind: Kind) -> np.ndarray:
     """_mesa_unorm_to_float / _mesa_snorm_to_float: x * (1 / max) in float32."""
     if kind == "f32":
@@ -79,6 +100,8 @@ def direct(x: np.ndarray, src: Kind, dst: Kind) -> np.ndarray:
         return to_float(x, src)
     bits = kind_bits(dst) if _unsigned(dst) else kind_bits(dst) - 1
     if src == "f32":
+        if isinstance(dst, tuple):
+            return _float_to_field(x, kind_bits(dst))
         return _float_to_norm(x, kind_bits(dst), not _unsigned(dst)).astype(np.int64)
     if _unsigned(src):
         return unorm_to_unorm(x, kind_bits(src), bits)
@@ -90,10 +113,14 @@ def direct(x: np.ndarray, src: Kind, dst: Kind) -> np.ndarray:
 def route(src: Kind, dst: Kind, dst_bits: int, rgba_source: bool = False) -> tuple:
     """The kinds a value passes through from ``src`` to ``dst`` in ``_mesa_format_convert``,
     ``dst_bits`` being the destination's widest channel: directly between array kinds, and
-    into a packed format from RGBA float or 8-bit data (``rgba_source``: its
+    into any storage from RGBA float or 8-bit data (``rgba_source``: its
     ``_mesa_pack_float_rgba_row`` and ``_mesa_pack_ubyte_rgba_row`` shortcuts, so 8 bits
-    go into 10 by replication); otherwise through float for a signed or float destination
-    or one wider than 8 bits, else through 8 bits."""
+    go into 10 by replication, and float is rounded as util_format packs it); otherwise
+    through float for a signed or float destination or one wider than 8 bits, else through
+    8 bits."""
+    if rgba_source and src == "f32" and isinstance(dst, str) and _unsigned(dst):
+        if kind_bits(dst) <= 16:  # _mesa_pack_float_rgba_row's rounding (_float_to_field)
+            return (src, ("unorm", kind_bits(dst)))
     if (isinstance(src, str) and isinstance(dst, str)) or rgba_source:
         return (src, dst)
     middle = "f32" if not _unsigned(dst) or dst_bits > 8 else "u8"

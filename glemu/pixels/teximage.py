@@ -9,7 +9,7 @@ converts client data into them as ``texstore_rgba`` does (``_mesa_format_convert
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from typing import NamedTuple
 
 import numpy as np
@@ -150,6 +150,41 @@ def _store_codes(
     return out
 
 
+# The pixel transfer operations on float32 (..., 4) RGBA (``transfer.rgba_transfer_cpu`` under
+# the context's state), given when Mesa's texstore takes its transfer path.
+RgbaOps = Callable[[np.ndarray], np.ndarray]
+
+
+def _rgba_float(values: np.ndarray, kinds: tuple, fmt: int) -> np.ndarray:
+    """Client components as the RGBA float ``_mesa_format_convert`` makes of them (missing
+    channels 0, alpha 1)."""
+    channels = []
+    for source in FORMAT_SWIZZLES[fmt]:
+        if source >= ZERO:
+            channels.append(np.full(values.shape[:2], np.float32(source == ONE)))
+        else:
+            path = convert.route(kinds[source], "f32", 32)
+            channels.append(convert.run(values[..., source], path).astype(np.float32))
+    return np.stack(channels, axis=-1)
+
+
+def _stored(
+    level: StoredLevel,
+    values: np.ndarray,
+    kinds: tuple,
+    fmt: int,
+    rgba_source: bool,
+    transfer: RgbaOps | None,
+) -> np.ndarray:
+    """Components converted into the level's storage; with ``transfer`` as Mesa's
+    ``texstore_rgba`` does when transfer operations are on: to RGBA float, through them,
+    and stored from that float data (no memcpy or direct path)."""
+    if transfer is not None:
+        values = transfer(_rgba_float(values, kinds, fmt))
+        kinds, fmt, rgba_source = ("f32",) * 4, E.GL_RGBA, True
+    return _store_codes(values, kinds, fmt, level.storage, rgba_source)
+
+
 def _client_components(
     data: np.ndarray | None,
     width: int,
@@ -176,16 +211,18 @@ def store_image(
     data: np.ndarray | None,
     store: Mapping[int, int],
     dims: int = 2,
+    transfer: RgbaOps | None = None,
 ) -> StoredLevel:
     """The level a glTexImage1D/2D of an error-free ``internal`` (base ``base``),
-    ``fmt``/``kind`` data stores, under the GL_UNPACK_* values ``store``. ``data`` None
-    leaves the texels zero (Mesa leaves them undefined: whatever its allocator gives)."""
+    ``fmt``/``kind`` data stores, under the GL_UNPACK_* values ``store`` (and the pixel
+    ``transfer``, see ``_stored``). ``data`` None leaves the texels zero (Mesa leaves them
+    undefined: whatever its allocator gives)."""
     storage = choose_storage(internal, fmt, kind, bool(store[E.GL_UNPACK_SWAP_BYTES]))
     level = StoredLevel(
         internal, base, storage, np.zeros((height, width, len(storage.kinds)), np.int64)
     )
     if data is not None:
-        store_subimage(level, 0, 0, width, height, fmt, kind, data, store, dims)
+        store_subimage(level, 0, 0, width, height, fmt, kind, data, store, dims, transfer)
     return level
 
 
@@ -211,14 +248,15 @@ def store_subimage(
     data: np.ndarray | None,
     store: Mapping[int, int],
     dims: int = 2,
+    transfer: RgbaOps | None = None,
 ) -> None:
     """glTexSubImage's texels written into ``level`` at (x, y) (row y = the client's first
     row), converted into its storage as glTexImage converts."""
     if data is None:
         return  # a NULL pointer: nothing read, nothing changed
     values, kinds, rgba_source = _client_components(data, width, height, fmt, kind, store, dims)
-    level.codes[y : y + height, x : x + width] = _store_codes(
-        values, kinds, fmt, level.storage, rgba_source
+    level.codes[y : y + height, x : x + width] = _stored(
+        level, values, kinds, fmt, rgba_source, transfer
     )
 
 
@@ -300,10 +338,14 @@ def get_image(
     write_rows(target, starts, rows, values.dtype.itemsize, bool(store[E.GL_PACK_SWAP_BYTES]))
 
 
-def copy_image(level: StoredLevel, x: int, y: int, rgba8: np.ndarray) -> None:
+def copy_image(
+    level: StoredLevel, x: int, y: int, rgba8: np.ndarray, transfer: RgbaOps | None = None
+) -> None:
     """glCopyTex(Sub)Image: framebuffer pixels, (height, width, 4) uint8 with the level's
-    row order (the bottom framebuffer row first), stored at (x, y) as 8-bit GL_RGBA data."""
+    row order (the bottom framebuffer row first), stored at (x, y) as 8-bit GL_RGBA data;
+    with ``transfer``, as Mesa's fallback copy stores them: read as RGBA float, then as a
+    glTexSubImage of it."""
     height, width = rgba8.shape[:2]
     values = rgba8.astype(np.int64)
-    codes = _store_codes(values, ("u8",) * 4, E.GL_RGBA, level.storage, False)
+    codes = _stored(level, values, ("u8",) * 4, E.GL_RGBA, False, transfer)
     level.codes[y : y + height, x : x + width] = codes

@@ -16,6 +16,7 @@ import numpy as np
 
 from ..core import enums as E
 from ..core.state import PixelMaps, PixelModeState
+from . import convert
 
 F32 = np.float32
 RGBA_MAPS = (
@@ -83,23 +84,13 @@ def fma32(x: np.ndarray, y: np.ndarray, z: np.ndarray) -> np.ndarray:
     return np.where(halfway & (error != 0) & np.isfinite(error), decided, rounded).astype(F32)
 
 
-def _float_to_ubyte(x: np.ndarray) -> np.ndarray:
-    """util_pack_color's float_to_ubyte (``u_math.h``): 0 below 0 (and NaN), 255 from 1, else
-    the low byte of the bits of x * (255 / 256) + 32768 in float32."""
-    x = np.asarray(x, F32)
-    with np.errstate(invalid="ignore"):
-        trick = (x * F32(255.0 / 256.0) + F32(32768.0)).view(np.uint32) & 0xFF
-        return np.where(~(x > 0), 0, np.where(x >= 1, 255, trick)).astype(np.uint8)
-
-
 def color_map_codes(maps: PixelMaps) -> np.ndarray:
     """The pixel-map texture's four 256-texel maps as (4, 256) uint8: map c's texel k holds
     ``map[k * N // 256]`` packed to 8 bits (``load_color_map_texture``: R and B along s, G
     and A along t of one 256 x 256 RGBA8 texture, so each lookup reads one of these)."""
     k = np.arange(256)
-    return np.stack(
-        [_float_to_ubyte(maps.maps[n][k * len(maps.maps[n]) // 256]) for n in RGBA_MAPS]
-    )
+    codes = [convert.float_to_ubyte(maps.maps[n][k * len(maps.maps[n]) // 256]) for n in RGBA_MAPS]
+    return np.stack(codes).astype(np.uint8)
 
 
 def rgba_transfer_shader(mode: PixelModeState, maps: PixelMaps, rgba: np.ndarray) -> np.ndarray:
