@@ -118,6 +118,7 @@ ATTRIB_BITS = _enums(
     "GL_TEXTURE_BIT",
     "GL_SCISSOR_BIT",
     "GL_MULTISAMPLE_BIT",
+    "GL_PIXEL_MODE_BIT",
 )
 HINT_TARGETS = _by_value(sorted(S.HintState().hints))
 COMPARISONS = _enums(
@@ -145,12 +146,25 @@ POINT_PARAMETERS = _enums(
     "GL_POINT_DISTANCE_ATTENUATION",
 )  # fmt: skip
 ACCUM_OPS = _enums("GL_ACCUM", "GL_LOAD", "GL_RETURN", "GL_MULT", "GL_ADD", "GL_ZERO")
+# (Not GL_COLOR_INDEX: Mesa prints an "implementation error" for each; probes_transfer.py
+# compares its GL_INVALID_OPERATION.)
 READ_FORMATS = _enums(
     "GL_RED", "GL_GREEN", "GL_BLUE", "GL_ALPHA", "GL_RGB", "GL_RGBA", "GL_BGR", "GL_BGRA"
-) + _enums("GL_DEPTH_COMPONENT")
+) + _enums("GL_DEPTH_COMPONENT", "GL_STENCIL_INDEX", "GL_LUMINANCE", "GL_LUMINANCE_ALPHA")
 READ_TYPES = _enums(
     "GL_UNSIGNED_BYTE", "GL_BYTE", "GL_UNSIGNED_SHORT", "GL_SHORT", "GL_UNSIGNED_INT", "GL_INT"
 ) + _enums("GL_FLOAT")
+TRANSFER_PNAMES = _enums(
+    *(f"GL_{c}_{v}" for c in ("RED", "GREEN", "BLUE", "ALPHA", "DEPTH") for v in ("SCALE", "BIAS")),
+    "GL_INDEX_SHIFT", "GL_INDEX_OFFSET", "GL_MAP_COLOR", "GL_MAP_STENCIL",
+)  # fmt: skip
+TRANSFER_VALUES = (0.0, 1.0, -1.0, 0.5, 2.0, 0.25, -0.3, 3.0, 1.5, 7.0, -2.0, 1e30)
+PIXEL_MAPS = _by_value(list(S.PIXEL_MAPS))
+# The maps' sizes (257 for glPixelMapfv only: compiled, the integer forms convert the values
+# into a 256-entry array on Mesa's stack first) and values (none reads back as the 0xA5A5
+# sentinel of the ushort queries).
+MAP_SIZES = (1, 1, 2, 4, 8, 256, 3, 0, -1)
+MAP_VALUES = (0.0, 0.25, 0.5, 1.0, -0.5, 1.5, 0.3, 2.5, 3.0, 7.0, 100.0, 255.0, -3.5)
 LIST_TYPES = TYPES[:-1] + _enums("GL_2_BYTES", "GL_3_BYTES", "GL_4_BYTES")
 INTERLEAVED = _by_value(sorted(_INTERLEAVED))
 FLOATS = [0.0, 1.0, -1.0, 0.5, 2.0, -2.5, 0.25, 3.0, 10.0, 100.0, 1e-3, 1e30, float("inf")]
@@ -321,6 +335,7 @@ class Generator:
             (4, self.raster_state),
             (3, self.framebuffer),
             (3, self.pixels),
+            (3, self.transfer),
             (5, self.lists),
             (4, self.begin_block),
             (3, self.arrays),
@@ -505,7 +520,7 @@ class Generator:
 
     def current(self) -> list[Call]:
         rng = self.rng
-        kind = rng.randrange(7)
+        kind = rng.randrange(8)
         suffix = rng.choice(("b", "s", "i", "f", "d", "ub", "us", "ui"))
         vector = rng.random() < 0.3
         integer_values = (0, 1, -1, 127, 255, 32767, -32768, 65535, 2147483647, -2147483648)
@@ -529,6 +544,9 @@ class Generator:
             name, args = f"glFogCoord{rng.choice('fd')}", values(1, "f")
         elif kind == 5:
             name, args = f"glSecondaryColor3{suffix}", values(3, suffix)
+        elif kind == 6:
+            suffix = rng.choice(("s", "i", "f", "d", "ub"))
+            name, args = f"glIndex{suffix}", values(1, suffix)
         else:
             return [("glEdgeFlag", (rng.choice((0, 1, 2, 255)),))]
         return [(name + "v", (args,))] if vector else [(name, args)]
@@ -753,6 +771,10 @@ class Generator:
             return [("glStencilMask", (rng.choice(STENCIL_VALUES),))]
         if kind == 13:
             return [self.fog()]
+        if kind == 14 and rng.random() < 0.6:
+            if rng.random() < 0.5:
+                return [("glIndexMask", (rng.choice(STENCIL_VALUES),))]
+            return [("glClearIndex", (rng.choice((0.0, 2.7, 5.0, -1.0, 1e10, 65536.5)),))]
         return [(rng.choice(("glFlush", "glFinish")), ())]
 
     def fog(self) -> Call:
@@ -797,6 +819,34 @@ class Generator:
         return [
             ("glReadPixels", (*rect, self.pick(READ_FORMATS), self.pick(READ_TYPES), Out(READBACK)))
         ]
+
+    def transfer(self) -> list[Call]:
+        """glPixelTransfer, glPixelZoom, glPixelMap and glGetPixelMap (of known maps only:
+        PyOpenGL's glGetPixelMap raises KeyError for another before calling GL, which
+        tests/probes_transfer.py compares)."""
+        rng = self.rng
+        r = rng.random()
+        if r < 0.4:
+            name = rng.choice(("glPixelTransferf", "glPixelTransferi"))
+            value = rng.choice(TRANSFER_VALUES)
+            if name == "glPixelTransferi":
+                value = int(value) if abs(value) < 2**31 else -1
+            return [(name, (self.pick(TRANSFER_PNAMES, p_bad=0.08), value))]
+        if r < 0.5:
+            return [("glPixelZoom", (rng.choice(TRANSFER_VALUES), rng.choice(TRANSFER_VALUES)))]
+        if r < 0.8:
+            name = rng.choice(("glPixelMapfv", "glPixelMapuiv", "glPixelMapusv"))
+            size = rng.choice(MAP_SIZES + ((257,) if name == "glPixelMapfv" else ()))
+            count = max(size, 1)
+            if name == "glPixelMapfv":
+                values = Data("float32", tuple(rng.choice(MAP_VALUES) for _ in range(count)))
+            else:
+                dtype, top = ("uint32", 2**32 - 1) if name == "glPixelMapuiv" else ("uint16", 65535)
+                choices = (0, 1, 3, 255, top // 2, top)
+                values = Data(dtype, tuple(rng.choice(choices) for _ in range(count)))
+            return [(name, (self.pick(PIXEL_MAPS, p_bad=0.08), size, values))]
+        name = rng.choice(("glGetPixelMapfv", "glGetPixelMapuiv", "glGetPixelMapusv"))
+        return [(name, (rng.choice(PIXEL_MAPS),))]
 
     def list_name(self) -> int:
         return self.rng.choice((*range(1, MAX_LIST_NAME + 1), 0))
@@ -858,10 +908,8 @@ class Generator:
             elif r < 0.76:
                 calls.append(("glCallList", (rng.randrange(1, MAX_LIST_NAME + 1),)))
             else:  # anything else, which is mostly not allowed here
-                (maker,) = rng.choices(
-                    [m for _, m in self._makers if m != self.begin_block],
-                    self._weights[:12] + self._weights[13:],
-                )
+                others = [(w, m) for w, m in self._makers if m != self.begin_block]
+                (maker,) = rng.choices([m for _, m in others], [w for w, _ in others])
                 calls += maker()[:1]
         if rng.random() < 0.9:
             calls.append(("glEnd", ()))

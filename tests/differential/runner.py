@@ -76,10 +76,13 @@ def snapshot_calls() -> list[Call]:
                 calls.append((getter, (face, pname)))
     calls += [("glGetClipPlane", (E.GL_CLIP_PLANE0 + i,)) for i in range(S.MAX_CLIP_PLANES)]
     calls += [("glIsList", (name,)) for name in range(MAX_LIST_NAME + 2)]
+    for getter in PIXEL_MAP_GETTERS:
+        calls += [(getter, (pixel_map,)) for pixel_map in S.PIXEL_MAPS]
     calls.append(("glGetPolygonStipple", (Out(STIPPLE_BYTES),)))
     return calls
 
 
+PIXEL_MAP_GETTERS = ("glGetPixelMapfv", "glGetPixelMapuiv", "glGetPixelMapusv")
 STIPPLE_BYTES = 4096  # room for the 32 x 32 pattern under any pixel store the generator sets
 # glEnd first: Mesa crashes in a glEndList that comes inside a glBegin recorded in the list.
 EPILOGUE: list[Call] = [("glEnd", ()), ("glEndList", ()), ("glEnd", ())] + snapshot_calls()
@@ -107,6 +110,7 @@ _QUERIES = frozenset(
         "glGetMaterialfv",
         "glGetMaterialiv",
         "glGetClipPlane",
+        *PIXEL_MAP_GETTERS,
     }
 )
 
@@ -187,6 +191,8 @@ def run_on_mesa(GL: Any, calls: list[Call]) -> list[Observation]:  # noqa: N803 
 _SENTINELS = {  # what an output element holds until GL writes it (a NaN nobody writes)
     np.uint8: 0xA5,
     np.int32: -0x5A5A5A5B,
+    np.uint32: 0xA5A5A5A5,
+    np.uint16: 0xA5A5,
 }
 _FLOAT_SENTINEL_BITS = {
     np.float32: (np.uint32, 0x7FA5A5A5),
@@ -232,14 +238,18 @@ class RawQueries:
             ("glGetMaterialfv", np.float32),
             ("glGetMaterialiv", np.int32),
             ("glGetClipPlane", np.float64),
+            ("glGetPixelMapfv", np.float32),
+            ("glGetPixelMapuiv", np.uint32),
+            ("glGetPixelMapusv", np.uint16),
         ):
             setattr(self, name, self._querier(name, dtype))
 
     def _querier(self, name: str, dtype: Any) -> Any:
         raw = self._raw[name]
+        size = S.MAX_PIXEL_MAP_TABLE + 1 if name in PIXEL_MAP_GETTERS else 32
 
         def query(*args: Any) -> np.ndarray:
-            buffer = _sentinel_buffer(dtype)
+            buffer = _sentinel_buffer(dtype, size)
             raw(*args, buffer.ctypes.data_as(ctypes.c_void_p))
             return _written(buffer)
 
