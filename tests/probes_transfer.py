@@ -379,3 +379,18 @@ def tex_image_transfer(gl):
     gl.glPixelTransferi(gl.GL_INDEX_OFFSET, 3)
     out.append(uploads())  # the index offset alone: through float all the same
     return out
+
+
+def draw_pixels(gl, fmt, settings, data):
+    """Mesa alone (glemu's glDrawPixels is built elsewhere): ``settings`` (command name and
+    arguments: glPixelTransfer, glPixelMap) applied, then a 16 x 16 glDrawPixels of
+    ``data`` (of format ``fmt``, GL_UNSIGNED_BYTE) at window (0, 0), read back as
+    RGBA bytes. Each case's bytes differ: Mesa caches DrawPixels textures by their bytes,
+    not by the transfer state."""
+    for name, *args in settings:
+        getattr(gl, name)(*(getattr(gl, a) if isinstance(a, str) else a for a in args))
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    gl.glWindowPos2i(0, 0)
+    pixels = np.frombuffer(data, np.uint8)
+    gl.glDrawPixels(16, 16, getattr(gl, fmt), gl.GL_UNSIGNED_BYTE, pixels)
+    return [gl.glGetError(), gl.glReadPixels(0, 0, 16, 16, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)]

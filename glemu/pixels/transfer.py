@@ -98,7 +98,11 @@ def rgba_transfer_shader(mode: PixelModeState, maps: PixelMaps, rgba: np.ndarray
     (..., 4) texels: when any RGBA scale or bias is not the identity, fma(texel, scale, bias)
     for every component (no clamp); with MAP_COLOR each component then looked up in the
     pixel-map texture (NEAREST, CLAMP_TO_EDGE: texel ``floor(c * 256)`` clamped to [0, 255])
-    and given as its 8-bit value k / 255 in float32."""
+    and given as its 8-bit value k / 255 in float32. This is the source read, NOT confirmed:
+    measured (GL_RGBA / GL_UNSIGNED_BYTE, MAP_COLOR on), Mesa 22.3.6's green and alpha are
+    the CPU operations (``rgba_transfer_cpu``, stored as 8 bits) followed by this lookup,
+    red agrees so on 82% of the pixels and blue not at all (its second lookup names no
+    texture in ``nir_lower_drawpixels.c``, so it may read the image itself)."""
     out = np.array(rgba, F32)
     if mode.rgba_scale_bias:
         out = fma32(out, np.array(mode.scale, F32), np.array(mode.bias, F32))
@@ -114,7 +118,9 @@ def rgba_transfer_shader(mode: PixelModeState, maps: PixelMaps, rgba: np.ndarray
 
 def index_to_rgba(maps: PixelMaps, indices: np.ndarray) -> np.ndarray:
     """Color indices (unsigned ints, any shape) as glDrawPixels(GL_COLOR_INDEX) makes RGBA
-    of them (``_mesa_unpack_color_index_to_rgba_ubyte`` with no shift or offset): each
+    of them (``_mesa_unpack_color_index_to_rgba_ubyte`` with no shift or offset; measured:
+    with any transfer operation on, Mesa 22.3.6 then applies ``rgba_transfer_cpu`` to these
+    values / 255 and stores the result by ``convert.float_to_ubyte``): each
     I_TO_R/G/B/A map at ``index & (N - 1)``, clamped (the maps are already), converted by
     the release build's CLAMPED_FLOAT_TO_UBYTE (the low byte of the bits of
     f * (255 / 256) + 32768 in float32). (..., 4) uint8."""
