@@ -19,7 +19,8 @@ position. A color image's texels are the client's components as floats (as Mesa'
 texture of the image samples them: out of [0, 1] kept, 32-bit integers through 16 bits),
 then the fragment shader's transfer operations (``transfer.rgba_transfer_shader``); a
 color index image is its I_TO_* maps' colors (no index shift or offset: Mesa ignores
-them); a depth image's fragments take its depths (DEPTH_SCALE and DEPTH_BIAS applied,
+them), then the RGBA transfer on the CPU (``transfer.rgba_transfer_cpu``, measured); a
+depth image's fragments take its depths (DEPTH_SCALE and DEPTH_BIAS applied,
 clamped) and the raster color, untextured and unfogged; a stencil image is written
 through the stencil write mask with the tests off (MAP_STENCIL applied except to
 GL_UNSIGNED_BYTE data, which Mesa copies; shift and offset never).
@@ -251,11 +252,14 @@ def draw_pixels(
         draw_rectangle(ctx, corners, z, pixels, image_depth=True)
     elif fmt == E.GL_COLOR_INDEX:
         rgba = transfer.index_to_rgba(maps, _indices(data, width, height, fmt, kind, store))
+        if mode.transfer_ops:  # on the CPU, into Mesa's 8-bit texture (measured)
+            converted = transfer.rgba_transfer_cpu(mode, maps, rgba / F32(255), clamp=True)
+            rgba = convert.float_to_ubyte(converted)
         draw_rectangle(ctx, corners, z, _image(height, width, rgba.astype(np.float32) / F32(255)))
     else:
         values, kinds = read_components(data, width, height, fmt, kind, store)
         rgba = _color_texels(values, kinds, fmt)
-        if mode.rgba_transfer:
+        if mode.rgba_scale_bias or mode.map_color:  # the fragment shader's
             rgba = transfer.rgba_transfer_shader(mode, maps, rgba)
         draw_rectangle(ctx, corners, z, _image(height, width, rgba))
 
@@ -278,9 +282,7 @@ def _color_blit(ctx: Context) -> bool:
     logic = on[E.GL_COLOR_LOGIC_OP] and ctx.color_buffer.logic_op != E.GL_COPY
     return not (
         mode.zoom != (1.0, 1.0)
-        or mode.rgba_transfer
-        or mode.index_shift
-        or mode.index_offset
+        or mode.transfer_ops
         or on[E.GL_BLEND]
         or on[E.GL_ALPHA_TEST]
         or logic
@@ -371,6 +373,6 @@ def copy_pixels(ctx: Context, x: int, y: int, width: int, height: int, kind: int
         draw_rectangle(ctx, corners, z, pixels, image_depth=True)
     else:
         rgba = source.astype(np.float32) / F32(255)
-        if ctx.pixel_mode.rgba_transfer:
+        if ctx.pixel_mode.rgba_scale_bias or ctx.pixel_mode.map_color:
             rgba = transfer.rgba_transfer_shader(ctx.pixel_mode, ctx.pixel_maps, rgba)
         draw_rectangle(ctx, corners, z, _image(height, width, rgba))

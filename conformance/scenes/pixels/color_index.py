@@ -7,8 +7,10 @@ and the 16-entry palette with GL_INDEX_OFFSET 2 and GL_INDEX_SHIFT 1 (Mesa 22.3 
 apply them to a color index image). Each image is its own array, kept alive: Mesa keeps
 the textures of recent glDrawPixels calls keyed on the client pointer, the size, format,
 type and the bytes (for GL_BITMAP none), not the maps or GL_UNPACK_LSB_FIRST, so drawing
-one array again would show the first call's colors. The alpha map is translucent for some entries,
-blended over a stripe. GL_RED_SCALE 0 is set all along: it does not apply to indexes."""
+one array again would show the first call's colors. The alpha map is translucent for some
+entries, blended over a stripe. No RGBA scale, bias or color map is set: Mesa applies to
+a color index image the ones in effect later, not at the call
+(conformance/MESA_DEVIATIONS.md: index-image-transfer-later)."""
 
 import numpy as np
 from OpenGL.GL import *
@@ -37,7 +39,6 @@ def draw():
     glEnable(GL_BLEND)
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA)
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1)
-    glPixelTransferf(GL_RED_SCALE, 0)
     keep = []  # every image drawn, alive until the end (distinct client pointers)
 
     def image(data):
