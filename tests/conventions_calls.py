@@ -31,6 +31,7 @@ _STIPPLE = bytes(range(128))
 
 
 _IMAGE_SUFFIXES = ("b", "ub", "s", "us", "i", "ui", "f")
+_INDEX = ("s", "i", "f", "d", "ub")
 _IMAGE_DTYPES = dict(zip(_IMAGE_SUFFIXES, ("i1", "u1", "i2", "u2", "i4", "u4", "f4"), strict=True))
 
 
@@ -123,6 +124,19 @@ SAMPLES: dict[str, tuple] = {
     "glDrawPixels": (2, 2, E.GL_RGBA, E.GL_UNSIGNED_BYTE, bytes(range(16))),
     **{f"glDrawPixels{suffix}": (E.GL_RGBA, _typed_image(suffix, 2)) for suffix in _IMAGE_SUFFIXES},
     "glCopyPixels": (0, 0, 4, 4, E.GL_COLOR),
+    **{f"glIndex{suffix}": (3,) if suffix in ("s", "i", "ub") else (3.5,) for suffix in _INDEX},
+    **{f"glIndex{suffix}v": ((3,) if suffix in ("s", "i", "ub") else (3.5,),) for suffix in _INDEX},
+    "glIndexMask": (0x35,),
+    "glClearIndex": (2.5,),
+    "glPixelTransferf": (E.GL_RED_SCALE, 0.5),
+    "glPixelTransferi": (E.GL_INDEX_SHIFT, 2),
+    "glPixelZoom": (2.0, -1.5),
+    "glPixelMapfv": (E.GL_PIXEL_MAP_I_TO_R, 2, (0.25, 0.75)),
+    "glPixelMapuiv": (E.GL_PIXEL_MAP_I_TO_G, 2, (2**31, 2**32 - 1)),
+    "glPixelMapusv": (E.GL_PIXEL_MAP_S_TO_S, 2, (3, 9)),
+    "glGetPixelMapfv": (E.GL_PIXEL_MAP_I_TO_R,),
+    "glGetPixelMapuiv": (E.GL_PIXEL_MAP_I_TO_R,),
+    "glGetPixelMapusv": (E.GL_PIXEL_MAP_I_TO_R,),
     "glNormal": (0.0, 0.6, 0.8),
     "glTexCoord": (0.25, 0.5),
     "glRotate": (30.0, 0.0, 0.0, 1.0),
@@ -704,6 +718,15 @@ _SETTINGS = (
 )
 
 
+_PIXEL_MODE = (
+    E.GL_RED_SCALE,
+    E.GL_INDEX_SHIFT,
+    E.GL_ZOOM_X,
+    E.GL_ZOOM_Y,
+    E.GL_PIXEL_MAP_I_TO_R_SIZE,
+    E.GL_PIXEL_MAP_I_TO_G_SIZE,
+    E.GL_PIXEL_MAP_S_TO_S_SIZE,
+)
 _RASTER = (
     E.GL_CURRENT_RASTER_POSITION,
     E.GL_CURRENT_RASTER_POSITION_VALID,
@@ -747,6 +770,10 @@ def _watched(name: str) -> Callable[[Any], list]:
         "glClipPlane": lambda gl: gl.glGetClipPlane(gl.GL_CLIP_PLANE0).tolist(),
         "glCallList": lambda gl: [values(E.GL_CURRENT_COLOR, E.GL_LIST_BASE)(gl)],
         "glRasterPos": values(*_RASTER),
+        "glIndexMask": values(E.GL_INDEX_WRITEMASK),
+        "glIndex": values(E.GL_CURRENT_INDEX),
+        "glClearIndex": values(E.GL_INDEX_CLEAR_VALUE),
+        "glPixel": values(*_PIXEL_MODE),
         "glWindowPos": values(*_RASTER),
         "glBitmap": lambda gl: [_pixels(gl), values(*_RASTER)(gl)],
         "glCopyPixels": lambda gl: [_pixels(gl), values(*_RASTER)(gl)],

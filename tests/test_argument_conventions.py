@@ -30,6 +30,8 @@ KNOWN_DIFFERENCES = {
     ("glIndexPointerub", "argument 0 as scalar"): "a number as a byte pointer",
     ("glDrawElementsub", "argument 1 as scalar"): "a number as a byte pointer",
     ("glDrawElementsus", "argument 1 as scalar"): "a number as a short pointer",
+    ("glPixelMapusv", "argument 2 as scalar"): "a number as a short pointer",
+    ("glGetPixelMapusv", "extra int"): "a number as a short pointer",
 }
 
 # What PyOpenGL 4.0 changed from 3.1.10, where glemu does as 4.0 does (each checked on glemu

@@ -181,17 +181,29 @@ glGetClipPlane = _pyopengl_query(_clipping.get_clip_plane, 1, lambda values, *_:
 )
 
 
+_PIXEL_MAP_TYPES = {"fv": np.float32, "uiv": np.uint32, "usv": np.uint16}
+
+
 def _pixel_map_query(raw: Callable[..., Any]) -> Callable[..., Any]:
     """glGetPixelMap{fv,uiv,usv}(map[, values]) as PyOpenGL's: the map's size entries (a
-    numpy scalar for one), into ``values`` when given. Without ``values`` PyOpenGL sizes its
-    array by the map's GL_PIXEL_MAP_*_SIZE, and for another enum raises KeyError before
-    any GL call."""
+    numpy scalar for one), into ``values`` when given; a number given for ``values`` is
+    made a 0-d array of the type, which is returned (as PyOpenGL returns it). Without
+    ``values`` PyOpenGL sizes its array by the map's GL_PIXEL_MAP_*_SIZE, and for another
+    enum raises KeyError before any GL call."""
     query = _pyopengl_query(raw, 1, _scalar_when_single)
+    dtype = np.dtype(_PIXEL_MAP_TYPES[raw.__name__.removeprefix("glGetPixelMap")])
 
-    def get(pixel_map: Any, values: Any = None) -> Any:
+    def get(*args: Any) -> Any:
+        if not args:  # (PyOpenGL's wrapper counts its arguments)
+            raise ValueError(f"{raw.__name__} requires 1 argument, received 0")
+        pixel_map, values = args[0], args[1] if len(args) > 1 else None
         if values is None and pixel_map not in _state.PIXEL_MAPS:
             raise KeyError(f"Unknown specifier {pixel_map}")
-        return query(pixel_map, values)
+        if isinstance(values, int | float):
+            values = _c_array(values, dtype)  # a 0-d array (a float refused for integers)
+            query(pixel_map, values)
+            return values
+        return query(*args)
 
     get.__name__ = get.__qualname__ = raw.__name__
     get.signature = raw.signature  # type: ignore[attr-defined]
