@@ -215,6 +215,10 @@ class Safety:
             return not self.compiling
         if name == "glEndList":
             return not self.begin_in_list
+        if name == "glBitmap" and self.compiling:
+            # Mesa 22.3 crashes compiling a glBitmap of a negative size with an image
+            # (save_Bitmap makes a texture of (GLuint) -1 rows: measured, session 14).
+            return args[0] >= 0 and args[1] >= 0
         if self.called_in_list and self._grows_format(name):
             return False
         if name == "glCallList" and self.compiling:
@@ -336,6 +340,7 @@ class Generator:
             (3, self.framebuffer),
             (3, self.pixels),
             (3, self.transfer),
+            (3, self.raster),
             (5, self.lists),
             (4, self.begin_block),
             (3, self.arrays),
@@ -847,6 +852,46 @@ class Generator:
             return [(name, (self.pick(PIXEL_MAPS, p_bad=0.08), size, values))]
         name = rng.choice(("glGetPixelMapfv", "glGetPixelMapuiv", "glGetPixelMapusv"))
         return [(name, (rng.choice(PIXEL_MAPS),))]
+
+    def raster(self) -> list[Call]:
+        """glRasterPos and glWindowPos of every form, glBitmap (moves, empty and NULL
+        images, negative sizes), and glDrawPixels and glCopyPixels of a few pixels: their
+        errors and the raster state they leave (the snapshot reads it)."""
+        rng = self.rng
+        r = rng.random()
+        if r < 0.6:
+            stem, size = (
+                ("glRasterPos", rng.choice((2, 3, 4)))
+                if r < 0.4
+                else ("glWindowPos", rng.choice((2, 3)))
+            )
+            suffix = rng.choice("sifd")
+            if suffix in "fd":
+                args = tuple(
+                    rng.choice((0.0, 0.5, -0.25, 1.0, -1.0, 2.0, 0.999, 5.5)) for _ in range(size)
+                )
+            else:
+                args = tuple(rng.choice((0, 1, -1, 3, 100, -7)) for _ in range(size))
+            name = f"{stem}{size}{suffix}"
+            return [(name + "v", (args,))] if rng.random() < 0.3 else [(name, args)]
+        if r < 0.85:
+            width, height = rng.choice((0, 1, 8, 9, -1)), rng.choice((0, 1, 2, -1))
+            image = None
+            if rng.random() < 0.7:
+                image = Data(
+                    "uint8", tuple(rng.randrange(256) for _ in range(rng.choice((1, 4, 8))))
+                )
+            moves = tuple(rng.choice((0.0, 1.0, -2.5, 8.0, 0.25)) for _ in range(4))
+            return [("glBitmap", (width, height, *moves, image))]
+        if r < 0.95:
+            width, height = rng.choice((0, 1, 2, -1)), rng.choice((0, 1, 2))
+            fmt = self.pick(READ_FORMATS, p_bad=0.1)
+            kind = self.pick(READ_TYPES, p_bad=0.1)
+            image = Data("uint8", tuple(rng.randrange(256) for _ in range(64)))
+            return [("glDrawPixels", (width, height, fmt, kind, image))]
+        kind = self.pick(_enums("GL_COLOR", "GL_DEPTH", "GL_STENCIL"), p_bad=0.2)
+        rect = (rng.choice((0, 1, -2)), rng.choice((0, 2)), rng.choice((0, 1, 3, -1)), 2)
+        return [("glCopyPixels", (*rect, kind))]
 
     def list_name(self) -> int:
         return self.rng.choice((*range(1, MAX_LIST_NAME + 1), 0))

@@ -26,6 +26,10 @@ decides whether a listed deviation shows. :func:`scopes` gives, for each call:
 - ``color_alpha_kept``: at a glColor of three components given as floats, that the glColor
   calls since the last glBegin changed vbo's color size from four to three and back to
   four (Mesa then keeps the alpha; measured: a glGet between does not reset it).
+- ``texcoord_components_kept``: at a glTexCoord, that it shrinks vbo's texture coordinate
+  a second time since the last glBegin (it shrank, grew, and now has fewer components
+  than the last: 3, 1, 2, then 1): Mesa then keeps the components past it, as for the
+  color (found by the differential tester, session 14).
 
 Where the calls do not tell (the server state glPopAttrib restores is not followed), the
 state is the one under which a deviation's condition holds more often, so that the tester
@@ -95,6 +99,12 @@ def _per_vertex(name: str) -> bool:
         or name in ("glArrayElement", "glMaterialf", "glMaterialfv", "glMateriali", "glMaterialiv")
         or _attribute(name) is not None
     )
+
+
+def _shrinks_again(sizes: list[int], size: int) -> bool:
+    """Whether a call of ``size`` components shrinks vbo's attribute a second time: its
+    sizes since the last glBegin shrank and grew again, and this is fewer than the last."""
+    return len(sizes) >= 3 and sizes[-3] > sizes[-2] < sizes[-1] > size
 
 
 def _attribute(name: str) -> tuple[str, int] | None:
@@ -182,7 +192,9 @@ class Tracker:
         self.enabled_arrays: set[int] = set()
         self.client_stack: list[tuple[set, dict] | None] = []
         self.array_sizes = {array: 4 for array in _POINTER_ARRAYS.values()}
-        self.color_sizes: list[int] = []  # of the glColor calls since a glBegin, each change
+        # The component counts of the glColor and glTexCoord calls since a glBegin, each
+        # change.
+        self.sizes: dict[str, list[int]] = {"color": [], "texcoord": []}
 
     def scope(self, call: Call) -> dict[str, Any]:
         """What the conditions see of ``call``, made now (kept in :attr:`seen`: a line
@@ -203,7 +215,10 @@ class Tracker:
                 and bool(_material_terms(args, _SET_TERMS) & self.stored_materials),
                 "color_alpha_kept": _attribute(name) == ("color", 3)
                 and not self.inside
-                and self.color_sizes[-3:] == [4, 3, 4],
+                and self.sizes["color"][-3:] == [4, 3, 4],
+                "texcoord_components_kept": (_attribute(name) or ("",))[0] == "texcoord"
+                and not self.inside
+                and _shrinks_again(self.sizes["texcoord"], _attribute(name)[1]),
             }
         )
         return self.seen[-1]
@@ -310,6 +325,7 @@ class Tracker:
             E.GL_EDGE_FLAG_ARRAY: ("edge flag", 1),
             E.GL_INDEX_ARRAY: ("index", 1),
             E.GL_FOG_COORD_ARRAY: ("fog coordinate", 1),
+            E.GL_SECONDARY_COLOR_ARRAY: ("secondary color", 3),
             E.GL_VERTEX_ARRAY: ("position", self.array_sizes[E.GL_VERTEX_ARRAY]),
         }
         return [sizes[a] for a in sizes if a in self.enabled_arrays]
@@ -341,7 +357,7 @@ class Tracker:
         if name == "glBegin":
             if int(args[0]) in _PRIMITIVE_MODES:
                 self.inside = True
-                self.color_sizes = []
+                self.sizes = {"color": [], "texcoord": []}
         elif name == "glCallList":
             self._call_list(int(args[0]), depth)
         elif name == "glCallLists":
@@ -349,10 +365,10 @@ class Tracker:
                 self._call_list(self.list_base + list_name, depth)
         elif name == "glListBase":
             self.list_base = int(args[0])
-        elif _attribute(name) is not None and name.startswith("glColor"):
-            size = _attribute(name)[1]  # type: ignore[index]
-            if self.color_sizes[-1:] != [size]:
-                self.color_sizes.append(size)
+        elif (attribute := _attribute(name)) is not None and attribute[0] in self.sizes:
+            sizes = self.sizes[attribute[0]]
+            if sizes[-1:] != [attribute[1]]:
+                sizes.append(attribute[1])
         elif name in ("glEnableClientState", "glDisableClientState") or (
             name in ("glEnable", "glDisable") and int(args[0]) in CLIENT_ARRAYS
         ):
