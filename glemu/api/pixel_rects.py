@@ -51,6 +51,7 @@ from ..pixels.unpack import read_components
 from ..primitive.rectangles import draw_rectangle, write_stencil_rectangle
 from .command import gl_command
 from .image_data import client_bytes
+from .ops import validate_state
 
 F32 = np.float32
 
@@ -102,7 +103,6 @@ def _bitmap_compiled(values: tuple) -> bool:
     convert=_bitmap_convert,
     compiled=_bitmap_compiled,
     dirties=Dirty.FRAMEBUFFER,
-    validates=True,
 )
 def bitmap(
     ctx: Context,
@@ -125,6 +125,7 @@ def bitmap(
     raster = ctx.raster
     if not raster.valid:
         return
+    validate_state(ctx)  # only now, as Mesa's _mesa_bitmap
     rx, ry, rz, _ = raster.position
     if width and height and bits is not None and bits.any():
         x = int(np.floor(F32(F32(rx) + F32(1e-4)) - F32(xorig)))
@@ -215,7 +216,6 @@ def _draw_pixels_convert(*args: Any) -> tuple:
     "sizei sizei enum enum pointer",
     convert=_draw_pixels_convert,
     dirties=Dirty.FRAMEBUFFER,
-    validates=True,
 )
 def draw_pixels(
     ctx: Context,
@@ -229,6 +229,7 @@ def draw_pixels(
     if width < 0 or height < 0:
         ctx.set_error(E.GL_INVALID_VALUE)
         return
+    validate_state(ctx)  # after the size check, as Mesa's _mesa_DrawPixels
     error = format_type_error(fmt, kind)
     if error == E.GL_NO_ERROR and not _buffer_exists(ctx, fmt):
         error = E.GL_INVALID_OPERATION
@@ -351,6 +352,7 @@ def copy_pixels(ctx: Context, x: int, y: int, width: int, height: int, kind: int
     if kind not in _COPY_TYPES:
         ctx.set_error(E.GL_INVALID_ENUM)
         return
+    validate_state(ctx)  # after the size and type checks, as Mesa's _mesa_CopyPixels
     if (kind == E.GL_DEPTH and not ctx.has_depth_buffer) or (
         kind == E.GL_STENCIL and not ctx.stencil_bits
     ):

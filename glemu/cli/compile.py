@@ -44,6 +44,7 @@ def warm_up() -> None:
     scene(_clipped_arrays_and_lists)
     scene(_every_fragment_variant)
     scene(_common_blended_variants)
+    scene(_text_and_images)
 
 
 def _lit_spheres(gl: Any, glu: Any, shading: int) -> None:
@@ -118,6 +119,17 @@ def _every_fragment_variant(gl: Any) -> None:
                         gl.glVertex2f(x, y)
                     gl.glEnd()
                     gl.glFinish()
+
+
+def _text_and_images(gl: Any) -> None:
+    """A bitmap (GLUT's text) and an image by glDrawPixels, with the depth test off and on:
+    the pixel rectangles' variants (fragment.key.SHADE_IMAGE)."""
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    for depth in (False, True):
+        (gl.glEnable if depth else gl.glDisable)(gl.GL_DEPTH_TEST)
+        gl.glWindowPos2i(2, 2)
+        gl.glBitmap(8, 2, 0.0, 0.0, 9.0, 0.0, bytes((0x3C, 0xFF)))
+        gl.glDrawPixels(2, 2, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, bytes(range(16)))
 
 
 def _common_blended_variants(gl: Any) -> None:

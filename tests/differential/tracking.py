@@ -26,6 +26,9 @@ decides whether a listed deviation shows. :func:`scopes` gives, for each call:
 - ``color_alpha_kept``: at a glColor of three components given as floats, that the glColor
   calls since the last glBegin changed vbo's color size from four to three and back to
   four (Mesa then keeps the alpha; measured: a glGet between does not reset it).
+- ``stored_flush_armed``: an executed glBegin/glEnd came since the last command that
+  flushes vbo's stored vertices (any but the attribute calls and queries): glColorMaterial
+  then flushes the current color under its old tracking first.
 - ``texcoord_components_kept``: at a glTexCoord, that it shrinks vbo's texture coordinate
   a second time since the last glBegin (it shrank, grew, and now has fewer components
   than the last: 3, 1, 2, then 1): Mesa then keeps the components past it, as for the
@@ -195,6 +198,9 @@ class Tracker:
         # The component counts of the glColor and glTexCoord calls since a glBegin, each
         # change.
         self.sizes: dict[str, list[int]] = {"color": [], "texcoord": []}
+        # An executed glBegin/glEnd with only attribute calls and queries after it: vbo's
+        # flush of stored vertices is still armed.
+        self.stored_flush_armed = False
 
     def scope(self, call: Call) -> dict[str, Any]:
         """What the conditions see of ``call``, made now (kept in :attr:`seen`: a line
@@ -216,6 +222,7 @@ class Tracker:
                 "color_alpha_kept": _attribute(name) == ("color", 3)
                 and not self.inside
                 and self.sizes["color"][-3:] == [4, 3, 4],
+                "stored_flush_armed": self.stored_flush_armed and not self.inside,
                 "texcoord_components_kept": (_attribute(name) or ("",))[0] == "texcoord"
                 and not self.inside
                 and _shrinks_again(self.sizes["texcoord"], _attribute(name)[1]),
@@ -354,6 +361,8 @@ class Tracker:
         if self.inside:
             self._execute_inside(call, depth)
             return
+        if _attribute(name) is None and not name.startswith(("glGet", "glIs")):
+            self.stored_flush_armed = False
         if name == "glBegin":
             if int(args[0]) in _PRIMITIVE_MODES:
                 self.inside = True
@@ -392,6 +401,7 @@ class Tracker:
         name, args = call
         if name == "glEnd":
             self.inside = False
+            self.stored_flush_armed = True
         elif name == "glCallList":
             self._call_list(int(args[0]), depth)
         elif name == "glCallLists":
