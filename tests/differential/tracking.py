@@ -26,8 +26,8 @@ decides whether a listed deviation shows. :func:`scopes` gives, for each call:
 - ``color_alpha_kept``: at a glColor of three components given as floats, that the glColor
   calls since the last glBegin changed vbo's color size from four to three and back to
   four (Mesa then keeps the alpha; measured: a glGet between does not reset it).
-- ``stored_flush_armed``: an executed glBegin/glEnd came since the last command that
-  flushes vbo's stored vertices (any but the attribute calls and queries): glColorMaterial
+- ``stored_flush_armed``: an executed glBegin/glEnd came, so vbo's flush of stored
+  vertices may be armed (the commands that disarm it are not followed): glColorMaterial
   then flushes the current color under its old tracking first.
 - ``texcoord_components_kept``: at a glTexCoord, that it shrinks vbo's texture coordinate
   a second time since the last glBegin (it shrank, grew, and now has fewer components
@@ -198,8 +198,8 @@ class Tracker:
         # The component counts of the glColor and glTexCoord calls since a glBegin, each
         # change.
         self.sizes: dict[str, list[int]] = {"color": [], "texcoord": []}
-        # An executed glBegin/glEnd with only attribute calls and queries after it: vbo's
-        # flush of stored vertices is still armed.
+        # An executed glBegin/glEnd came: vbo's flush of stored vertices may still be armed
+        # (which commands disarm it is not followed: it is taken as armed).
         self.stored_flush_armed = False
 
     def scope(self, call: Call) -> dict[str, Any]:
@@ -361,8 +361,6 @@ class Tracker:
         if self.inside:
             self._execute_inside(call, depth)
             return
-        if _attribute(name) is None and not name.startswith(("glGet", "glIs")):
-            self.stored_flush_armed = False
         if name == "glBegin":
             if int(args[0]) in _PRIMITIVE_MODES:
                 self.inside = True
