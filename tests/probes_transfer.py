@@ -254,12 +254,32 @@ def read_pixels_transfer(gl):
     kinds = ("GL_UNSIGNED_BYTE", "GL_FLOAT", "GL_BYTE", "GL_UNSIGNED_SHORT", "GL_INT")
     kinds += ("GL_UNSIGNED_INT", "GL_SHORT")
 
+    packed = [
+        ("GL_RGB", "GL_UNSIGNED_BYTE_3_3_2"),
+        ("GL_RGB", "GL_UNSIGNED_BYTE_2_3_3_REV"),
+        ("GL_RGB", "GL_UNSIGNED_SHORT_5_6_5"),
+        ("GL_RGB", "GL_UNSIGNED_SHORT_5_6_5_REV"),
+        ("GL_RGBA", "GL_UNSIGNED_SHORT_4_4_4_4"),
+        ("GL_BGRA", "GL_UNSIGNED_SHORT_4_4_4_4_REV"),
+        ("GL_RGBA", "GL_UNSIGNED_SHORT_5_5_5_1"),
+        ("GL_BGRA", "GL_UNSIGNED_SHORT_1_5_5_5_REV"),
+        ("GL_RGBA", "GL_UNSIGNED_INT_8_8_8_8"),
+        ("GL_BGRA", "GL_UNSIGNED_INT_8_8_8_8_REV"),
+        ("GL_RGBA", "GL_UNSIGNED_INT_10_10_10_2"),
+        ("GL_BGRA", "GL_UNSIGNED_INT_2_10_10_10_REV"),
+    ]
+
     def reads():
-        return [
+        plain = [
             gl.glReadPixels(0, 0, 16, 4, getattr(gl, fmt), getattr(gl, kind))
             for fmt in colors
             for kind in kinds
         ]
+        tight = [
+            gl.glReadPixels(0, 0, 16, 4, getattr(gl, fmt), getattr(gl, kind))
+            for fmt, kind in packed
+        ]
+        return plain + tight
 
     out.append(reads())  # no transfer (luminance is read through float)
     for pname, value in (
@@ -290,6 +310,12 @@ def read_pixels_transfer(gl):
     gl.glPixelTransferi(gl.GL_INDEX_SHIFT, 0)
     out.append(_attempt(gl, gl.glReadPixels, 0, 0, 2, 2, gl.GL_COLOR_INDEX, gl.GL_UNSIGNED_BYTE))
     out.append(_attempt(gl, gl.glReadPixels, 0, 0, 2, 2, gl.GL_COLOR_INDEX, gl.GL_FLOAT))
+    # A packed type of another format: GL's error, or PyOpenGL's own for too few components.
+    out.append(_attempt(gl, gl.glReadPixels, 0, 0, 2, 2, gl.GL_RGB, gl.GL_UNSIGNED_SHORT_4_4_4_4))
+    try:
+        gl.glReadPixels(0, 0, 2, 2, gl.GL_RGBA, gl.GL_UNSIGNED_SHORT_5_6_5)
+    except ValueError:
+        out.append("ValueError")
     depth_kinds = kinds
 
     def depths():

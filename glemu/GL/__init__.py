@@ -51,6 +51,7 @@ from ..core.dirty import Dirty as _Dirty
 from ..core.enums import *
 from ..core.errors import Error, GLError, NullFunctionError  # noqa: F401 - exported, as PyOpenGL does
 from ..core.errors import Unimplemented as _Unimplemented
+from ..pixels import formats as _formats
 from ..pyopengl import constants as _constants
 
 # -- the entry points --------------------------------------------------------------------
@@ -461,6 +462,13 @@ _FORMAT_COMPONENTS = {
     GL_BGRA: 4,
 }
 
+# The types PyOpenGL reads one element a pixel of (its images.TIGHT_PACK_FORMATS), with the
+# components each holds.
+_TIGHT_PACK = {
+    **{kind: len(packed.widths) for kind, packed in _formats.PACKED_TYPES.items()},
+    GL_BITMAP: 8,
+}
+
 
 @_gl_command(
     "glReadPixels", "int int sizei sizei enum enum void*", compiled=False, dirties=_Dirty.NONE
@@ -507,7 +515,14 @@ def glReadPixels(
     components = _FORMAT_COMPONENTS.get(format)
     if components is None:
         raise ValueError(f"Unrecognised image format: {format!r}")
-    shape = (width, height) if components == 1 else (width, height, components)
+    tight = _TIGHT_PACK.get(type)
+    if components > 1 and tight is not None and tight < components:
+        raise ValueError(
+            f"Image type: {type} supports {tight} components, but format {format} requires"
+            f" {components} components"
+        )
+    tightly_packed = components == 1 or tight is not None
+    shape = (width, height) if tightly_packed else (width, height, components)
     target = np.zeros(shape, dtype)
     pixels = _read_pixels_owned(x, y, width, height, format, type, target)
     if pixels is None:

@@ -11,8 +11,8 @@ from ..core.context import Context
 from ..core.dirty import Dirty
 from ..framebuffer.accum import clear_value as accum_clear_value
 from ..framebuffer.buffers import DEPTH_MAX, depth_to_unorm24, float_to_unorm8
-from ..pixels import convert, transfer
-from ..pixels.formats import ARRAY_TYPES
+from ..pixels import convert, teximage, transfer
+from ..pixels.formats import ARRAY_TYPES, PACKED_TYPES, STORAGE
 from .command import gl_command
 from .convert import GL_DTYPES, clamped01_each
 from .ops import validate_state
@@ -276,6 +276,28 @@ def _color_values(ctx: Context, u8: np.ndarray, fmt: int, kind: int) -> np.ndarr
     return convert.direct(rgba, "f32", dst).astype(convert.numpy_type(dst))
 
 
+def _packed_values(ctx: Context, u8: np.ndarray, fmt: int, kind: int) -> np.ndarray:
+    """RGBA8 pixels as words of a packed type, the format's components in its order, as
+    Mesa's ``_mesa_format_convert`` packs them: from the 8-bit channels by its RGBA8
+    shortcut (as glGetTexImage packs an RGBA8 level: ``teximage.get_values``), or, with a
+    transfer operation on, from RGBA float after it (``transfer.rgba_transfer_cpu``)."""
+    mode = ctx.pixel_mode
+    if not mode.transfer_ops:
+        level = teximage.StoredLevel(
+            E.GL_RGBA8, E.GL_RGBA, STORAGE["R8G8B8A8_UNORM"], u8.astype(np.int64)
+        )
+        return teximage.get_values(level, fmt, kind)
+    packed = PACKED_TYPES[kind]
+    rgba = transfer.rgba_transfer_cpu(
+        mode, ctx.pixel_maps, convert.to_float(u8.astype(np.int64), "u8")
+    )
+    word = np.zeros(u8.shape[:2], np.int64)
+    components = [rgba[..., c] for c in _COLOR_FORMATS[fmt]]
+    for value, bits, shift in zip(components, packed.widths, packed.shifts(), strict=True):
+        word |= convert.direct(value, "f32", ("unorm", bits)).astype(np.int64) << shift
+    return word.astype(f"u{packed.word_bits // 8}")
+
+
 def read_pixel_values(
     ctx: Context, x: int, y: int, width: int, height: int, fmt: int, kind: int
 ) -> np.ndarray | None:
@@ -298,15 +320,16 @@ def read_pixel_values(
     ):
         ctx.set_error(E.GL_INVALID_OPERATION)  # GL 2.1 section 4.3.2: no such buffer
         return None
-    if kind in _PACKED_TYPES:
-        raise NotImplementedError(
-            f"glemu's glReadPixels does not convert to format {fmt:#x} / type {kind:#x} yet"
-        )
+    packed = PACKED_TYPES.get(kind)
+    if packed is not None and fmt not in packed.formats:
+        ctx.set_error(E.GL_INVALID_OPERATION)  # (Mesa: a packed type of another format)
+        return None
     fb = ctx.framebuffer
     channels = (
         len(_COLOR_FORMATS[fmt]) if fmt in _COLOR_FORMATS else 1 + (fmt == E.GL_LUMINANCE_ALPHA)
     )
-    out = np.zeros((height, width, channels), GL_DTYPES[kind])
+    dtype = np.dtype(f"u{packed.word_bits // 8}") if packed else GL_DTYPES[kind]
+    out = np.zeros((height, width, 1 if packed else channels), dtype)
     # The part of the rectangle inside the window, in GL's bottom-up rows.
     x0, x1 = max(x, 0), min(x + width, fb.width)
     y0, y1 = max(y, 0), min(y + height, fb.height)
@@ -323,7 +346,10 @@ def read_pixel_values(
         values = _depth_to_type(ctx, fb.depth[rows, x0:x1][::-1, :, None], kind)
     else:
         source = ctx.read_color()[rows, x0:x1][::-1]  # type: ignore[index]
-        values = _color_values(ctx, source, fmt, kind)
+        if packed is not None:
+            values = _packed_values(ctx, source, fmt, kind)[..., None]
+        else:
+            values = _color_values(ctx, source, fmt, kind)
     out[y0 - y : y1 - y, x0 - x : x1 - x] = values
     return out
 
