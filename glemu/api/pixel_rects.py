@@ -36,6 +36,7 @@ depth and stencil transfer operations; a depth copy writes the current color.
 
 from __future__ import annotations
 
+import functools
 from typing import Any
 
 import numpy as np
@@ -82,12 +83,33 @@ def unpack_bitmap(
     return (values >> shifts[None, :].astype(np.uint8)) & 1 != 0
 
 
+_UNPACKING = (
+    E.GL_UNPACK_ROW_LENGTH,
+    E.GL_UNPACK_ALIGNMENT,
+    E.GL_UNPACK_SKIP_PIXELS,
+    E.GL_UNPACK_SKIP_ROWS,
+    E.GL_UNPACK_LSB_FIRST,
+)
+
+
+@functools.lru_cache(maxsize=2048)
+def _unpacked(data: bytes, width: int, height: int, unpacking: tuple) -> np.ndarray:
+    """``unpack_bitmap`` of the bytes, kept: text draws the same glyphs over and over."""
+    bits = unpack_bitmap(
+        np.frombuffer(data, np.uint8), width, height, dict(zip(_UNPACKING, unpacking, strict=True))
+    )
+    bits.flags.writeable = False
+    return bits
+
+
 def _bitmap_convert(*args: Any) -> tuple:
     width, height, xorig, yorig, xmove, ymove, bitmap = args
     data = client_bytes(bitmap, E.GL_UNSIGNED_BYTE)
     bits = None
     if data is not None:
-        bits = unpack_bitmap(data, width, height, current_context().pixel_store.values)
+        store = current_context().pixel_store.values
+        unpacking = tuple(store[name] for name in _UNPACKING)
+        bits = _unpacked(data.tobytes(), width, height, unpacking)
     return width, height, xorig, yorig, xmove, ymove, bits
 
 

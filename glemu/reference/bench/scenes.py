@@ -31,6 +31,10 @@ _LAYERS = (
 BLEND_LAYERS = len(_LAYERS)
 FLOOR_CELLS = 24
 
+# The pixel scene's text: lines of one string.
+TEXT = b"The quick brown fox jumps over the lazy dog 0123456789"
+TEXT_LINES = 16
+
 # The sphere grid of the geometry- and immediate-mode-bound scenes.
 GRID = 5  # 5 x 5 spheres
 SLICES = STACKS = 48
@@ -100,6 +104,14 @@ SCENES: tuple[BenchScene, ...] = (
         "the geometry scene with a mipmapped modulated texture, over a window-sized"
         " trilinear-filtered quad",
         frames=5,
+    ),
+    BenchScene(
+        "pixels",
+        "glemu.reference.bench.scenes:pixels",
+        f"{TEXT_LINES} lines of GLUT bitmap text ({TEXT_LINES * len(TEXT)} glyphs,"
+        " glutBitmapString) over a 128x128 glDrawPixels image zoomed to the window",
+        frames=5,
+        glut=True,
     ),
     BenchScene(
         "teapots",
@@ -538,3 +550,37 @@ def teapots(gl: Any, glu: Any, glut: Any, width: int, height: int) -> DrawFrame:
             gl.glPopMatrix()
 
     return draw
+
+
+# -- pixel rectangles --------------------------------------------------------------------
+
+
+def pixels(gl: Any, glu: Any, glut: Any, width: int, height: int) -> DrawFrame:
+    """A HUD over an image: a 128x128 RGB image zoomed to cover the window, then lines of
+    text by glutBitmapString, each line its color (glBitmap a glyph)."""
+    import numpy as np
+
+    gl.glViewport(0, 0, width, height)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.glOrtho(0, width, 0, height, -1, 1)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    gl.glClearColor(0.1, 0.1, 0.15, 1)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    y, x = np.mgrid[0:128, 0:128]
+    image = np.stack([x * 2, y * 2, (x + y) % 256], axis=-1).astype(np.uint8)
+    line_height = max(1, height // (TEXT_LINES + 1))
+
+    def frame() -> None:
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        gl.glRasterPos2i(0, 0)
+        gl.glPixelZoom(width / 128, height / 128)
+        gl.glDrawPixels(128, 128, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, image)
+        gl.glPixelZoom(1, 1)
+        for line in range(TEXT_LINES):
+            gl.glColor3f(1.0, 1.0 - line / TEXT_LINES, 0.3 + line / (2 * TEXT_LINES))
+            gl.glRasterPos2i(4, height - (line + 1) * line_height)
+            glut.glutBitmapString(glut.GLUT_BITMAP_HELVETICA_12, TEXT)
+
+    return frame
