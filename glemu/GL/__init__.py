@@ -545,27 +545,8 @@ def _c_array_dtype(kind: int) -> np.dtype:
 
 
 _PACKED_BITS = {
-    **dict.fromkeys((GL_UNSIGNED_BYTE_3_3_2, GL_UNSIGNED_BYTE_2_3_3_REV, GL_BITMAP), 8),
-    **dict.fromkeys(
-        (
-            GL_UNSIGNED_SHORT_5_6_5,
-            GL_UNSIGNED_SHORT_5_6_5_REV,
-            GL_UNSIGNED_SHORT_4_4_4_4,
-            GL_UNSIGNED_SHORT_4_4_4_4_REV,
-            GL_UNSIGNED_SHORT_5_5_5_1,
-            GL_UNSIGNED_SHORT_1_5_5_5_REV,
-        ),
-        16,
-    ),
-    **dict.fromkeys(
-        (
-            GL_UNSIGNED_INT_8_8_8_8,
-            GL_UNSIGNED_INT_8_8_8_8_REV,
-            GL_UNSIGNED_INT_10_10_10_2,
-            GL_UNSIGNED_INT_2_10_10_10_REV,
-        ),
-        32,
-    ),
+    **{kind: packed.word_bits for kind, packed in _formats.PACKED_TYPES.items()},
+    GL_BITMAP: 8,
 }
 
 
