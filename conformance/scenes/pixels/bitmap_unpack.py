@@ -49,7 +49,8 @@ def draw():
     cells.append(
         dict(alignment=1, row_length=40, skip_pixels=11, skip_rows=3, data=pack_bitmap(wide, 1))
     )
-    cells.append(dict(alignment=4, data=pack_bitmap(GLYPH, 1) + bytes(8)))
+    # (padded to the 36 bytes the wrong stride reads: Mesa would read past the array)
+    cells.append(dict(alignment=4, data=pack_bitmap(GLYPH, 1) + bytes(20)))
     colors = [
         (1, 1, 1),
         (1, 0.6, 0.3),
