@@ -1,9 +1,11 @@
-"""Bitmaps (a filled 24x14 block with a hole) through the fragment operations, a glFlush
-after each group so that Mesa's bitmap cache draws it under that group's state: the depth
-test against two quads (the raster z decides: in front of one, behind the other), the
-alpha test on the raster alpha (0.3 discarded, 0.8 kept), blending with the raster alpha
-over a quad, the stencil test against a stencilled diagonal band, GL_XOR logic op over a
-quad, the scissor test cutting one in half, and the color mask keeping green only."""
+"""Bitmaps through the depth, alpha, stencil and scissor tests, blending, XOR and the color mask."""
+
+# Bitmaps (a filled 24x14 block with a hole) through the fragment operations, a glFlush after
+# each group so that Mesa's bitmap cache draws it under that group's state: the depth test
+# against two quads (the raster z decides: in front of one, behind the other), the alpha test
+# on the raster alpha (0.3 discarded, 0.8 kept), blending with the raster alpha over a quad,
+# the stencil test against a stencilled diagonal band, GL_XOR logic op over a quad, the
+# scissor test cutting one in half, and the color mask keeping green only.
 
 from OpenGL.GL import *
 

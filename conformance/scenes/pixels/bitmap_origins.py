@@ -1,10 +1,12 @@
-"""glBitmap directly, with hand-made bitmaps: the same 10x12 glyph at one raster position
-with xorig/yorig (0, 0), (5, 0), (-3, 0), (0, 6) and (4.5, -2.5) (gray points mark the
-raster positions); at fractional positions from glWindowPos2f (x 20, 40.4999, 60.5,
-80.99995, 100.9998: Mesa draws at floor(x + 1e-4 - xorig), so 80.99995 draws at 81 and
-100.9998 at 100); a chain of dots each moving (7.5, 1.25) from the last, the fractions
-adding up; and glyphs separated by glBitmap(0, 0, ..., None) moves (10.5, -3) and by a
-zero-width bitmap that still moves."""
+"""glBitmap origins, fractional raster positions, move chains and empty moving bitmaps."""
+
+# glBitmap directly, with hand-made bitmaps: the same 10x12 glyph at one raster position with
+# xorig/yorig (0, 0), (5, 0), (-3, 0), (0, 6) and (4.5, -2.5) (gray points mark the raster
+# positions); at fractional positions from glWindowPos2f (x 20, 40.4999, 60.5, 80.99995,
+# 100.9998: Mesa draws at floor(x + 1e-4 - xorig), so 80.99995 draws at 81 and 100.9998 at
+# 100); a chain of dots each moving (7.5, 1.25) from the last, the fractions adding up; and
+# glyphs separated by glBitmap(0, 0, ..., None) moves (10.5, -3) and by a zero-width bitmap
+# that still moves.
 
 from OpenGL.GL import *
 

@@ -1,9 +1,11 @@
-"""One 13x9 glyph given to glBitmap in different client layouts, each drawn in a color of
-its own: MSB first with GL_UNPACK_ALIGNMENT 1 (the reference), 2, 4 and 8 with rows padded
-to match; GL_UNPACK_LSB_FIRST with the bytes bit-reversed (the same glyph) and on the MSB
-data (each byte mirrored); GL_UNPACK_ROW_LENGTH 40 with GL_UNPACK_SKIP_PIXELS 11 (not a
-byte boundary) and GL_UNPACK_SKIP_ROWS 3 picking it out of a wider image; and ALIGNMENT 4
-on rows packed to 1 byte's alignment (read at the wrong stride: sheared)."""
+"""One glyph given to glBitmap in every unpack layout: alignments, LSB first, row length, skips."""
+
+# One 13x9 glyph given to glBitmap in different client layouts, each drawn in a color of its
+# own: MSB first with GL_UNPACK_ALIGNMENT 1 (the reference), 2, 4 and 8 with rows padded to
+# match; GL_UNPACK_LSB_FIRST with the bytes bit-reversed (the same glyph) and on the MSB data
+# (each byte mirrored); GL_UNPACK_ROW_LENGTH 40 with GL_UNPACK_SKIP_PIXELS 11 (not a byte
+# boundary) and GL_UNPACK_SKIP_ROWS 3 picking it out of a wider image; and ALIGNMENT 4 on rows
+# packed to 1 byte's alignment (read at the wrong stride: sheared).
 
 import numpy as np
 from OpenGL.GL import *

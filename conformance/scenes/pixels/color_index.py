@@ -1,16 +1,18 @@
-"""glDrawPixels of GL_COLOR_INDEX images in an RGBA context, colored by the
-GL_PIXEL_MAP_I_TO_R/G/B/A maps: a 4-entry palette on GL_UNSIGNED_BYTE indices 0 to 15
-(Mesa takes index & (size - 1), so the palette repeats), a 16-entry palette on the same,
-a 256-entry ramp on GL_UNSIGNED_SHORT indices (taken & 255), a GL_BITMAP image (one bit an
-index, 0 or 1, MSB first) through the 4-entry palette, the same with GL_UNPACK_LSB_FIRST,
-and the 16-entry palette with GL_INDEX_OFFSET 2 and GL_INDEX_SHIFT 1 (Mesa 22.3 does not
-apply them to a color index image). Each image is its own array, kept alive: Mesa keeps
-the textures of recent glDrawPixels calls keyed on the client pointer, the size, format,
-type and the bytes (for GL_BITMAP none), not the maps or GL_UNPACK_LSB_FIRST, so drawing
-one array again would show the first call's colors. The alpha map is translucent for some
-entries, blended over a stripe. No RGBA scale, bias or color map is set: Mesa applies to
-a color index image the ones in effect later, not at the call
-(conformance/MESA_DEVIATIONS.md: index-image-transfer-later)."""
+"""glDrawPixels of GL_COLOR_INDEX images through the I_TO_R/G/B/A maps."""
+
+# glDrawPixels of GL_COLOR_INDEX images in an RGBA context, colored by the
+# GL_PIXEL_MAP_I_TO_R/G/B/A maps: a 4-entry palette on GL_UNSIGNED_BYTE indices 0 to 15 (Mesa
+# takes index & (size - 1), so the palette repeats), a 16-entry palette on the same, a
+# 256-entry ramp on GL_UNSIGNED_SHORT indices (taken & 255), a GL_BITMAP image (one bit an
+# index, 0 or 1, MSB first) through the 4-entry palette, the same with GL_UNPACK_LSB_FIRST,
+# and the 16-entry palette with GL_INDEX_OFFSET 2 and GL_INDEX_SHIFT 1 (Mesa 22.3 does not
+# apply them to a color index image). Each image is its own array, kept alive: Mesa keeps the
+# textures of recent glDrawPixels calls keyed on the client pointer, the size, format, type
+# and the bytes (for GL_BITMAP none), not the maps or GL_UNPACK_LSB_FIRST, so drawing one
+# array again would show the first call's colors. The alpha map is translucent for some
+# entries, blended over a stripe. No RGBA scale, bias or color map is set: Mesa applies to a
+# color index image the ones in effect later, not at the call (conformance/MESA_DEVIATIONS.md:
+# index-image-transfer-later).
 
 import numpy as np
 from OpenGL.GL import *

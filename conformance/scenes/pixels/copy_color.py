@@ -1,11 +1,13 @@
-"""glCopyPixels of color, every source inside the window: a lit sphere and an image are
-drawn, then copied: onto itself shifted (6, 4) (source and destination overlap: the copy
-reads the source first), zoomed 2 and -1 x 1, blended at alpha 0.5 (the current color has
-no part: the copied alpha is 1, so GL_CONSTANT_ALPHA 0.5 blends it), with GL_RED_SCALE 0.3
-and GL_BLUE_BIAS 0.4, and with glColorMask(1, 0, 0, 1) over a gray quad: at zoom 1 with no
-fragment operation on, Mesa copies with a blit that ignores the color mask (the image
-comes out in full color), while the second copy, flipped (zoom 1 x -1), takes Mesa's
-textured path and writes red only."""
+"""glCopyPixels of color: overlapping, zoomed, mirrored, blended and scaled copies."""
+
+# glCopyPixels of color, every source inside the window: a lit sphere and an image are drawn,
+# then copied: onto itself shifted (6, 4) (source and destination overlap: the copy reads the
+# source first), zoomed 2 and -1 x 1, blended at alpha 0.5 (the current color has no part: the
+# copied alpha is 1, so GL_CONSTANT_ALPHA 0.5 blends it), with GL_RED_SCALE 0.3 and
+# GL_BLUE_BIAS 0.4, and with glColorMask(1, 0, 0, 1) over a gray quad: at zoom 1 with no
+# fragment operation on, Mesa copies with a blit that ignores the color mask (the image comes
+# out in full color), while the second copy, flipped (zoom 1 x -1), takes Mesa's textured path
+# and writes red only.
 
 from OpenGL.GL import *
 from OpenGL.GLU import *

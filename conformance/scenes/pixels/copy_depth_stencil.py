@@ -1,11 +1,13 @@
-"""glCopyPixels of GL_DEPTH and GL_STENCIL, made visible by geometry tested afterwards.
-Depth: a depth-tested pyramid of quads (nearer toward the middle), its depth copied to the
-right at zoom 1 and at zoom 1.5 x 1 (both on Mesa's textured path, llvmpipe having no blit
-into a depth buffer: it also writes the current color, dark gray, where the depth test
-passes), then a flat quad at one depth over all three: the inner rings show through where
-they are nearer, the pyramid's own colors at the left, the gray in the copies. Stencil:
-rings of values 1 to 3 drawn with GL_REPLACE, copied at zoom 1 and at zoom 1.75 x 1.25,
-then a quad of each value's color with GL_EQUAL."""
+"""glCopyPixels of depth and stencil, shown by geometry tested against them afterwards."""
+
+# glCopyPixels of GL_DEPTH and GL_STENCIL, made visible by geometry tested afterwards. Depth:
+# a depth-tested pyramid of quads (nearer toward the middle), its depth copied to the right at
+# zoom 1 and at zoom 1.5 x 1 (both on Mesa's textured path, llvmpipe having no blit into a
+# depth buffer: it also writes the current color, dark gray, where the depth test passes),
+# then a flat quad at one depth over all three: the inner rings show through where they are
+# nearer, the pyramid's own colors at the left, the gray in the copies. Stencil: rings of
+# values 1 to 3 drawn with GL_REPLACE, copied at zoom 1 and at zoom 1.75 x 1.25, then a quad
+# of each value's color with GL_EQUAL.
 
 from OpenGL.GL import *
 

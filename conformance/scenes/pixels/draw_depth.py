@@ -1,10 +1,12 @@
-"""glDrawPixels of GL_DEPTH_COMPONENT with the depth test on (GL_LESS): the fragments take
-the raster color and the image's depth. Left: a float depth ramp (0 at the left to 1 at
-the right) drawn in blue, then a red quad at depth 0.5 across it, which shows only where
-the ramp is deeper. Right: the same ramp as GL_UNSIGNED_SHORT with GL_DEPTH_SCALE 0.5 and
-GL_DEPTH_BIAS 0.25 (depths 0.25 to 0.75), zoomed 1 x 2, and the quad. Bottom: a
-GL_UNSIGNED_INT ramp with glDepthMask off (color only, the quad covers all of it), and a
-ramp tested GL_GREATER against a quad drawn first."""
+"""glDrawPixels of depth images under the depth test, then geometry tested against them."""
+
+# glDrawPixels of GL_DEPTH_COMPONENT with the depth test on (GL_LESS): the fragments take the
+# raster color and the image's depth. Left: a float depth ramp (0 at the left to 1 at the
+# right) drawn in blue, then a red quad at depth 0.5 across it, which shows only where the
+# ramp is deeper. Right: the same ramp as GL_UNSIGNED_SHORT with GL_DEPTH_SCALE 0.5 and
+# GL_DEPTH_BIAS 0.25 (depths 0.25 to 0.75), zoomed 1 x 2, and the quad. Bottom: a
+# GL_UNSIGNED_INT ramp with glDepthMask off (color only, the quad covers all of it), and a
+# ramp tested GL_GREATER against a quad drawn first.
 
 import numpy as np
 from OpenGL.GL import *

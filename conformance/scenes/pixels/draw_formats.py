@@ -1,9 +1,11 @@
-"""glDrawPixels of 16x16 images in the client formats and component types, blended with
-GL_SRC_ALPHA over a checker so that alpha shows, a cell each (bottom row first, left to
-right): RGBA, RGB, BGRA, BGR, LUMINANCE, LUMINANCE_ALPHA of GL_UNSIGNED_BYTE; ALPHA
-(black, translucent), RED, GREEN, BLUE, RGBA of GL_FLOAT with values beyond [0, 1]
-(clamped), LUMINANCE of GL_FLOAT; RGBA of GL_UNSIGNED_SHORT, GL_UNSIGNED_INT, GL_BYTE and
-GL_SHORT (negative values, clamped to 0), GL_INT, and RGB of GL_FLOAT."""
+"""glDrawPixels of every client format with the array types, blended over a checker."""
+
+# glDrawPixels of 16x16 images in the client formats and component types, blended with
+# GL_SRC_ALPHA over a checker so that alpha shows, a cell each (bottom row first, left to
+# right): RGBA, RGB, BGRA, BGR, LUMINANCE, LUMINANCE_ALPHA of GL_UNSIGNED_BYTE; ALPHA (black,
+# translucent), RED, GREEN, BLUE, RGBA of GL_FLOAT with values beyond [0, 1] (clamped),
+# LUMINANCE of GL_FLOAT; RGBA of GL_UNSIGNED_SHORT, GL_UNSIGNED_INT, GL_BYTE and GL_SHORT
+# (negative values, clamped to 0), GL_INT, and RGB of GL_FLOAT.
 
 import numpy as np
 from OpenGL.GL import *

@@ -1,8 +1,10 @@
-"""Images and bitmaps whose raster position is valid but which run past the window's edges:
-a 40x30 image near the top right corner (cut at both edges), zoom 3 running off the top,
-zoom -2 x 1 running off the left edge, and glWindowPos at negative coordinates (always
-valid, outside the window: only the part inside shows), for glDrawPixels and for a
-glBitmap block; a glRasterPos just outside the window (invalid) draws nothing."""
+"""Images and bitmaps at valid raster positions running past every edge of the window."""
+
+# Images and bitmaps whose raster position is valid but which run past the window's edges: a
+# 40x30 image near the top right corner (cut at both edges), zoom 3 running off the top, zoom
+# -2 x 1 running off the left edge, and glWindowPos at negative coordinates (always valid,
+# outside the window: only the part inside shows), for glDrawPixels and for a glBitmap block;
+# a glRasterPos just outside the window (invalid) draws nothing.
 
 import numpy as np
 from OpenGL.GL import *

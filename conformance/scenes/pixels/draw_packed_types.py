@@ -1,9 +1,10 @@
-"""glDrawPixels of one 24x24 image packed in each packed type, blended with GL_SRC_ALPHA
-over a checker (alpha falls to the right), a cell each, bottom row first: RGB
-UNSIGNED_BYTE_3_3_2 and 2_3_3_REV, UNSIGNED_SHORT_5_6_5 and 5_6_5_REV, RGBA
-UNSIGNED_SHORT_4_4_4_4, BGRA 4_4_4_4_REV, RGBA 5_5_5_1, BGRA 1_5_5_5_REV, RGBA
-UNSIGNED_INT_8_8_8_8, BGRA 8_8_8_8_REV, RGBA 10_10_10_2 and 2_10_10_10_REV (the 1- and
-2-bit alphas cut the ramp into steps)."""
+"""glDrawPixels of one image in each of the twelve packed types, blended over a checker."""
+
+# glDrawPixels of one 24x24 image packed in each packed type, blended with GL_SRC_ALPHA over a
+# checker (alpha falls to the right), a cell each, bottom row first: RGB UNSIGNED_BYTE_3_3_2
+# and 2_3_3_REV, UNSIGNED_SHORT_5_6_5 and 5_6_5_REV, RGBA UNSIGNED_SHORT_4_4_4_4, BGRA
+# 4_4_4_4_REV, RGBA 5_5_5_1, BGRA 1_5_5_5_REV, RGBA UNSIGNED_INT_8_8_8_8, BGRA 8_8_8_8_REV,
+# RGBA 10_10_10_2 and 2_10_10_10_REV (the 1- and 2-bit alphas cut the ramp into steps).
 
 import numpy as np
 from OpenGL.GL import *

@@ -1,10 +1,12 @@
-"""glDrawPixels of GL_STENCIL_INDEX, then geometry tested against the stencil: an 8x8-pixel
-pattern of values 0 to 3 drawn (GL_UNSIGNED_BYTE) with the stencil test on and set to
-GL_NEVER (in Mesa the user's stencil and depth tests do not apply to a stencil image, which
-writes no color), a second copy zoomed 2 x 1, a third with glStencilMask(0x1) (only the
-low bit written, over a cleared 2), and a fourth of GL_UNSIGNED_SHORT values 4 to 7
-masked to 0 to 3 by the stencil test's mask. Then one full-window quad for each value
-0 to 3, in its own color, with glStencilFunc(GL_EQUAL, value, 0x3)."""
+"""glDrawPixels of stencil images, then stencil-tested geometry."""
+
+# glDrawPixels of GL_STENCIL_INDEX, then geometry tested against the stencil: an 8x8-pixel
+# pattern of values 0 to 3 drawn (GL_UNSIGNED_BYTE) with the stencil test on and set to
+# GL_NEVER (in Mesa the user's stencil and depth tests do not apply to a stencil image, which
+# writes no color), a second copy zoomed 2 x 1, a third with glStencilMask(0x1) (only the low
+# bit written, over a cleared 2), and a fourth of GL_UNSIGNED_SHORT values 4 to 7 masked to 0
+# to 3 by the stencil test's mask. Then one full-window quad for each value 0 to 3, in its own
+# color, with glStencilFunc(GL_EQUAL, value, 0x3).
 
 import numpy as np
 from OpenGL.GL import *

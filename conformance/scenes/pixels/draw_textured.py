@@ -1,17 +1,17 @@
-"""glDrawPixels and glBitmap with GL_TEXTURE_2D on: a 4x4 NEAREST texture of colored
-squares, GL_MODULATE, no texture coordinate array. The fragments take the texel at the
-current texture coordinate, not the raster position's: a texture matrix translating s by
-0.25 moves the raster coordinates (GL_CURRENT_RASTER_TEXTURE_COORDS) but not the texel
-the images take. Each gray image is tinted by one texel: texcoords (0.1, 0.1), (0.6, 0.1),
-(0.1, 0.6), (0.85, 0.85); then GL_REPLACE (the image becomes the texel's color) and
-GL_DECAL with a translucent texel; and bitmaps, a white raster color times the texel at
-(0.1, 0.1), (0.35, 0.1), (0.6, 0.35), (0.85, 0.1), (0.35, 0.85), (0.6, 0.85), with a
-glFlush after each bitmap (Mesa's bitmap cache reads the texture coordinate when it draws).
+"""glDrawPixels and glBitmap textured at the current texture coordinates, not the raster's."""
 
-Each glTexCoord is given before the glRasterPos: Mesa reads the coordinate its vbo module
-last flushed into the current values, and one given between glRasterPos and the image
-reaches it only in some sequences (conformance/MESA_DEVIATIONS.md:
-late-texcoord-for-pixel-rectangles)."""
+# glDrawPixels and glBitmap with GL_TEXTURE_2D on: a 4x4 NEAREST texture of colored squares,
+# GL_MODULATE, no texture coordinate array. The fragments take the texel at the current
+# texture coordinate, not the raster position's: a texture matrix translating s by 0.25 moves
+# the raster coordinates (GL_CURRENT_RASTER_TEXTURE_COORDS) but not the texel the images take.
+# Each gray image is tinted by one texel: texcoords (0.1, 0.1), (0.6, 0.1), (0.1, 0.6), (0.85,
+# 0.85); then GL_REPLACE (the image becomes the texel's color) and GL_DECAL with a translucent
+# texel; and bitmaps, a white raster color times the texel at (0.1, 0.1), (0.35, 0.1), (0.6,
+# 0.35), (0.85, 0.1), (0.35, 0.85), (0.6, 0.85), with a glFlush after each bitmap (Mesa's
+# bitmap cache reads the texture coordinate when it draws). Each glTexCoord is given before
+# the glRasterPos: Mesa reads the coordinate its vbo module last flushed into the current
+# values, and one given between glRasterPos and the image reaches it only in some sequences
+# (conformance/MESA_DEVIATIONS.md: late-texcoord-for-pixel-rectangles).
 
 import numpy as np
 from OpenGL.GL import *

@@ -1,9 +1,11 @@
-"""glPixelZoom on a 16x12 image (white bottom row and left column, so flips show): zoom
-1, 2, 0.5, 2.5 x 1.5, 0.3 x 0.7, then negative zooms, which draw left of and below the
-raster position (gray points mark it): -1 x 1, 1 x -1, -2 x -0.5; and zoom 1 and 1.5 at
-raster positions from glWindowPos2f on .5 (Mesa rounds the raster position half away from
-zero: 60.5 draws from 61) and at .4999, one of them with zoom -1 x -1 running off the
-window's bottom edge."""
+"""glPixelZoom: integer, fractional and negative zooms, raster positions on .5 and .4999."""
+
+# glPixelZoom on a 16x12 image (white bottom row and left column, so flips show): zoom 1, 2,
+# 0.5, 2.5 x 1.5, 0.3 x 0.7, then negative zooms, which draw left of and below the raster
+# position (gray points mark it): -1 x 1, 1 x -1, -2 x -0.5; and zoom 1 and 1.5 at raster
+# positions from glWindowPos2f on .5 (Mesa rounds the raster position half away from zero:
+# 60.5 draws from 61) and at .4999, one of them with zoom -1 x -1 running off the window's
+# bottom edge.
 
 from OpenGL.GL import *
 

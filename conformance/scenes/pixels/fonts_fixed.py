@@ -1,7 +1,9 @@
-"""GLUT's fixed-width bitmap fonts, GLUT_BITMAP_8_BY_13 and GLUT_BITMAP_9_BY_15, over a lit
-sphere and floor: glutBitmapString at integer raster positions and at x.25, x.5, x.75 and
-fractional y (Mesa places a bitmap at floor(x + 1e-4 - xorig), so x 4.9999 draws as 5), one
-color a line, and a glutBitmapCharacter chain (each glyph's move carries to the next)."""
+"""GLUT_BITMAP_8_BY_13 and 9_BY_15 text over a lit scene at integer and fractional positions."""
+
+# GLUT's fixed-width bitmap fonts, GLUT_BITMAP_8_BY_13 and GLUT_BITMAP_9_BY_15, over a lit
+# sphere and floor: glutBitmapString at integer raster positions and at x.25, x.5, x.75 and
+# fractional y (Mesa places a bitmap at floor(x + 1e-4 - xorig), so x 4.9999 draws as 5), one
+# color a line, and a glutBitmapCharacter chain (each glyph's move carries to the next).
 
 from OpenGL.GL import *
 from OpenGL.GLUT import *

@@ -1,9 +1,11 @@
-"""glutBitmapString with newlines (freeglut's zero-size glBitmap moves back to the line's
-start and down one font height, from integer and fractional starts, blank lines too),
-GLUT_BITMAP_8_BY_13's glyphs for the control characters 1 to 31, Latin-1 letters in
-HELVETICA_18 (the line runs past the window's right edge), and characters outside the
-font: glutBitmapCharacter of 0, 256, 300 and -5 draws nothing and does not move, so the
-letters around them touch."""
+"""glutBitmapString with newlines, control characters and characters outside the font."""
+
+# glutBitmapString with newlines (freeglut's zero-size glBitmap moves back to the line's start
+# and down one font height, from integer and fractional starts, blank lines too),
+# GLUT_BITMAP_8_BY_13's glyphs for the control characters 1 to 31, Latin-1 letters in
+# HELVETICA_18 (the line runs past the window's right edge), and characters outside the font:
+# glutBitmapCharacter of 0, 256, 300 and -5 draws nothing and does not move, so the letters
+# around them touch.
 
 from OpenGL.GL import *
 from OpenGL.GLUT import *

@@ -1,8 +1,10 @@
-"""GLUT's proportional bitmap fonts over a lit sphere and floor: GLUT_BITMAP_TIMES_ROMAN_24,
-HELVETICA_18, HELVETICA_12, HELVETICA_10 and TIMES_ROMAN_10, with glutBitmapString at
-integer and fractional raster positions (one color a line), and glutBitmapCharacter
-glyph by glyph, each in a color of its own (a new raster color starts a new batch in
-Mesa's bitmap cache)."""
+"""GLUT's Times Roman and Helvetica bitmap fonts over a lit scene, one color a glyph."""
+
+# GLUT's proportional bitmap fonts over a lit sphere and floor: GLUT_BITMAP_TIMES_ROMAN_24,
+# HELVETICA_18, HELVETICA_12, HELVETICA_10 and TIMES_ROMAN_10, with glutBitmapString at
+# integer and fractional raster positions (one color a line), and glutBitmapCharacter glyph by
+# glyph, each in a color of its own (a new raster color starts a new batch in Mesa's bitmap
+# cache).
 
 from OpenGL.GL import *
 from OpenGL.GLUT import *

@@ -1,9 +1,11 @@
-"""GLUT's stroke fonts, GLUT_STROKE_ROMAN and GLUT_STROKE_MONO_ROMAN (line strips in
-font units, about 120 to a line), scaled, rotated and drawn with wide lines over a lit
-sphere: glutStrokeString with a newline (back to the line's start, down one font height),
-glutStrokeCharacter chains (each glyph translates the modelview by its width) and a
-character outside the font (skipped), and a string in the perspective scene itself,
-depth-tested against the sphere."""
+"""GLUT's stroke fonts scaled, rotated, with newlines and wide lines, one depth-tested."""
+
+# GLUT's stroke fonts, GLUT_STROKE_ROMAN and GLUT_STROKE_MONO_ROMAN (line strips in font
+# units, about 120 to a line), scaled, rotated and drawn with wide lines over a lit sphere:
+# glutStrokeString with a newline (back to the line's start, down one font height),
+# glutStrokeCharacter chains (each glyph translates the modelview by its width) and a
+# character outside the font (skipped), and a string in the perspective scene itself, depth-
+# tested against the sphere.
 
 from OpenGL.GL import *
 from OpenGL.GLUT import *

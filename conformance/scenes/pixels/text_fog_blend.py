@@ -1,10 +1,12 @@
-"""Text and images over fog and blending: a lit sphere and floor under GL_EXP fog (density
-0.25, bluish gray), then GLUT bitmap text and glDrawPixels images drawn over it with the
-fog still on. Mesa gives bitmap and image fragments a fog coordinate of 0, so GL_EXP
-leaves them unfogged and GL_LINEAR from -10 to 10 fogs them halfway, wherever they are.
-Text translucent at raster alpha 0.5 (GL_SRC_ALPHA), additive text (GL_ONE, GL_ONE), and
-an image blended with its own alpha, each group followed by a glFlush so that Mesa's bitmap
-cache draws it before the state changes."""
+"""Text and images over fog and blending: fog coordinate 0, translucent and additive text."""
+
+# Text and images over fog and blending: a lit sphere and floor under GL_EXP fog (density
+# 0.25, bluish gray), then GLUT bitmap text and glDrawPixels images drawn over it with the fog
+# still on. Mesa gives bitmap and image fragments a fog coordinate of 0, so GL_EXP leaves them
+# unfogged and GL_LINEAR from -10 to 10 fogs them halfway, wherever they are. Text translucent
+# at raster alpha 0.5 (GL_SRC_ALPHA), additive text (GL_ONE, GL_ONE), and an image blended
+# with its own alpha, each group followed by a glFlush so that Mesa's bitmap cache draws it
+# before the state changes.
 
 import numpy as np
 from OpenGL.GL import *

@@ -1,14 +1,15 @@
-"""An invalid raster position draws nothing and Mesa does not move it. Top: a string, a
-zero-size glBitmap that moves 24 pixels, another string (with a gap). Middle: a string,
-then a glRasterPos clipped away (left of the window), a string that does not draw, the
-same moving glBitmap (not made: the position is invalid), then glWindowPos at the position
-glGet reads back, which is still where the first string ended, so "kept" touches it.
-Below it the same with the glRasterPos valid, for comparison (an 8-pixel move).
-Bottom rows: a square a glRasterPos, green where GL_CURRENT_RASTER_POSITION_VALID is then
-true, red where not: the window's two corners (on the clip bounds, which are inclusive),
-just right of the window, on the far plane, beyond it, before the near plane, (0, 0, 0, 0)
-(every test passes), w = -1; then x = 40, 64 and 90 with a user clip plane keeping
-x >= 64 (on the plane is kept)."""
+"""An invalid raster position draws nothing and does not move; the clip bounds' validity."""
+
+# An invalid raster position draws nothing and Mesa does not move it. Top: a string, a zero-
+# size glBitmap that moves 24 pixels, another string (with a gap). Middle: a string, then a
+# glRasterPos clipped away (left of the window), a string that does not draw, the same moving
+# glBitmap (not made: the position is invalid), then glWindowPos at the position glGet reads
+# back, which is still where the first string ended, so "kept" touches it. Below it the same
+# with the glRasterPos valid, for comparison (an 8-pixel move). Bottom rows: a square a
+# glRasterPos, green where GL_CURRENT_RASTER_POSITION_VALID is then true, red where not: the
+# window's two corners (on the clip bounds, which are inclusive), just right of the window, on
+# the far plane, beyond it, before the near plane, (0, 0, 0, 0) (every test passes), w = -1;
+# then x = 40, 64 and 90 with a user clip plane keeping x >= 64 (on the plane is kept).
 
 from OpenGL.GL import *
 from OpenGL.GLUT import *

@@ -1,11 +1,12 @@
-"""Text colored by the lit raster position (glRasterPos with GL_LIGHTING on, GLUT bitmap
-fonts): one directional light and the current normal give each line its color; the
-glColor after a glRasterPos does not change the text drawn after it; GL_COLOR_MATERIAL
-takes the color given before the glRasterPos; GL_NORMALIZE is ignored for the raster
-position (a normal of length 3 saturates the color); a normal facing away leaves the
-ambient term; and a positional light over the first of two lines, the second drawn after
-a glTranslatef: Mesa lights the raster position at its object coordinates, so both lines
-come out the same."""
+"""Text colored by the lit raster position, as Mesa lights it."""
+
+# Text colored by the lit raster position (glRasterPos with GL_LIGHTING on, GLUT bitmap
+# fonts): one directional light and the current normal give each line its color; the glColor
+# after a glRasterPos does not change the text drawn after it; GL_COLOR_MATERIAL takes the
+# color given before the glRasterPos; GL_NORMALIZE is ignored for the raster position (a
+# normal of length 3 saturates the color); a normal facing away leaves the ambient term; and a
+# positional light over the first of two lines, the second drawn after a glTranslatef: Mesa
+# lights the raster position at its object coordinates, so both lines come out the same.
 
 from OpenGL.GL import *
 from OpenGL.GLUT import *

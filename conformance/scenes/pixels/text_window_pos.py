@@ -1,9 +1,10 @@
-"""Text at glWindowPos2i, glWindowPos2f (fractional) and glWindowPos3f over a lit sphere:
-glWindowPos ignores lighting (on here) and the matrices, and clamps the current color
-(glColor3f(1.5, 0.6, -0.5) draws as (1, 0.6, 0)); glWindowPos3f's z is the text's depth,
-tested against a depth-tested quad at window z 0.5 (z 0.25 in front, 0.75 behind), and a
-glWindowPos outside the window is still valid: a string starting left of it shows its
-tail."""
+"""Text at glWindowPos2i, 2f and 3f: no lighting or matrices, clamped color, tested depth."""
+
+# Text at glWindowPos2i, glWindowPos2f (fractional) and glWindowPos3f over a lit sphere:
+# glWindowPos ignores lighting (on here) and the matrices, and clamps the current color
+# (glColor3f(1.5, 0.6, -0.5) draws as (1, 0.6, 0)); glWindowPos3f's z is the text's depth,
+# tested against a depth-tested quad at window z 0.5 (z 0.25 in front, 0.75 behind), and a
+# glWindowPos outside the window is still valid: a string starting left of it shows its tail.
 
 from OpenGL.GL import *
 from OpenGL.GLUT import *

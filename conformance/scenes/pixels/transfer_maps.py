@@ -1,10 +1,11 @@
-"""GL_MAP_COLOR with glPixelMapfv maps of several sizes on glDrawPixels of one 32x24
-image (top left, as is). Mesa looks the maps up in an 8-bit 256x256 texture, index
-floor(min(floor(c * 256), 255) * size / 256), not the spec's round(c * (size - 1)).
-Cells: every map of size 2 (a threshold: 0.2 and 0.9); R_TO_R of 3, G_TO_G of 5,
-B_TO_B of 17 and A_TO_A of 1 (constant 1); 256-entry inverting maps; a 7-entry
-staircase in every channel; and GL_RED_SCALE 2 with GL_GREEN_BIAS -0.25 before
-16-entry gamma maps (scale and bias come first)."""
+"""GL_MAP_COLOR with maps of several sizes on glDrawPixels, after scale and bias."""
+
+# GL_MAP_COLOR with glPixelMapfv maps of several sizes on glDrawPixels of one 32x24 image (top
+# left, as is). Mesa looks the maps up in an 8-bit 256x256 texture, index floor(min(floor(c *
+# 256), 255) * size / 256), not the spec's round(c * (size - 1)). Cells: every map of size 2
+# (a threshold: 0.2 and 0.9); R_TO_R of 3, G_TO_G of 5, B_TO_B of 17 and A_TO_A of 1 (constant
+# 1); 256-entry inverting maps; a 7-entry staircase in every channel; and GL_RED_SCALE 2 with
+# GL_GREEN_BIAS -0.25 before 16-entry gamma maps (scale and bias come first).
 
 import numpy as np
 from OpenGL.GL import *

@@ -1,9 +1,11 @@
-"""glPixelTransfer scale and bias on glDrawPixels of one 24x20 image (top left, as is):
-GL_RED_SCALE 0.4; GL_GREEN_BIAS 0.5; GL_BLUE_SCALE -1 with GL_BLUE_BIAS 1 (blue
-inverted); GL_RED_SCALE 3 and GL_GREEN_SCALE 2 (clamped after); GL_ALPHA_SCALE 0.4,
-blended over a stripe; all four biased -0.3; a GL_FLOAT image with values beyond [0, 1]
-scaled by 0.5 (kept unclamped until the scale brings them in); and a GL_LUMINANCE image
-with GL_RED_SCALE 0.2 (luminance becomes red, green and blue first)."""
+"""glPixelTransfer RGBA scale and bias on glDrawPixels, float and luminance images too."""
+
+# glPixelTransfer scale and bias on glDrawPixels of one 24x20 image (top left, as is):
+# GL_RED_SCALE 0.4; GL_GREEN_BIAS 0.5; GL_BLUE_SCALE -1 with GL_BLUE_BIAS 1 (blue inverted);
+# GL_RED_SCALE 3 and GL_GREEN_SCALE 2 (clamped after); GL_ALPHA_SCALE 0.4, blended over a
+# stripe; all four biased -0.3; a GL_FLOAT image with values beyond [0, 1] scaled by 0.5 (kept
+# unclamped until the scale brings them in); and a GL_LUMINANCE image with GL_RED_SCALE 0.2
+# (luminance becomes red, green and blue first).
 
 import numpy as np
 from OpenGL.GL import *
