@@ -228,15 +228,20 @@ class Injector:
 
 
 def test_an_exception_at_any_line_of_glemu_leaves_the_context_consistent():
-    """A frame is traced once to count the lines of glemu's code it runs; then for many
+    """A frame is traced to count the lines of glemu's code it runs; then for many
     seeds KeyboardInterrupt is raised at a random one of them (each run a fresh context
     drawing that frame), and the context is checked, used for the next frame and that
     frame compared with a fresh context's."""
-    for _ in range(2):  # (the second time with glemu's caches as the runs find them)
+    # Counted until two frames agree: the first frames after other tests run once-only
+    # work (their counts were 13,863 then 13,491, and once 13,804 then 13,774).
+    counts: list[int] = []
+    while len(counts) < 2 or counts[-1] != counts[-2]:
+        assert len(counts) < 6, f"the frame's line counts do not settle: {counts}"
         context = glemu.Context(SIZE, SIZE)
         data = setup()
         counter = Injector(None)
         assert not counter.run(functools.partial(draw_frame, 0, data))
+        counts.append(counter.lines)
     rng = np.random.default_rng(int(os.environ.get("GLEMU_INTERRUPT_SEED", "17")))
     seeds = int(os.environ.get("GLEMU_INTERRUPT_RUNS", "150"))
     for at in sorted(rng.integers(1, counter.lines + 1, seeds)):
@@ -244,16 +249,7 @@ def test_an_exception_at_any_line_of_glemu_leaves_the_context_consistent():
         context.make_current()
         data = setup()
         injector = Injector(int(at))
-        if not injector.run(functools.partial(draw_frame, 0, data)):
-            # The frame ran fewer lines than counted (30 of 13,800 were seen, only after some
-            # other test modules; which process-wide cache makes the difference was not
-            # found): the same frame again, interrupted at a line it does run.
-            lines = injector.lines
-            context = glemu.Context(SIZE, SIZE)
-            context.make_current()
-            data = setup()
-            injector = Injector(int(at) % lines + 1)
-            assert injector.run(functools.partial(draw_frame, 0, data)), f"line {at}/{lines}"
+        assert injector.run(functools.partial(draw_frame, 0, data)), f"line {at}/{counter.lines}"
         try:
             check_after_interruption(context, data, 1, injector.before_glend)
         except AssertionError as exc:
