@@ -46,6 +46,9 @@ PYOPENGL_31_CHANGES = {
     # 3.1's wrapper fails without an array to read into.
     "glGetPolygonStipple": "an array of its own",
     "glGetPolygonStippleub": "an array of its own",
+    # glDeleteTextures(textures, n): 4.0 takes the second argument as the count and refuses
+    # a tuple before it (TypeError); 3.1 passes it to ctypes as the array (ArgumentError).
+    "glDeleteTextures": "an extra argument as the count, not the array",
 }
 
 
@@ -209,6 +212,13 @@ def test_edge_flag_pointer_keeps_bytes_as_pyopengl_4(context):
     """glEdgeFlagPointer's array is GLboolean (3.1 made GLushorts of it)."""
     assert gl.glEdgeFlagPointer(0, [0, 1, 1]).dtype == np.uint8
     assert gl.glEdgeFlagPointerb([0, 1, 1]).dtype == np.int8
+
+
+def test_delete_textures_takes_a_second_argument_as_the_count_as_pyopengl_4(context):
+    """glDeleteTextures((3,), 7): PyOpenGL 4.0 compares the count with the array it was given
+    first (a TypeError), where 3.1 handed the 7 to ctypes as the array (ArgumentError)."""
+    with pytest.raises(TypeError):  # (ctypes.ArgumentError is not a TypeError)
+        gl.glDeleteTextures((3,), 7)
 
 
 def test_polygon_stipple_query_makes_its_array_as_pyopengl_4(context):
