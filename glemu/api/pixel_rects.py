@@ -45,7 +45,7 @@ from ..core import enums as E
 from ..core.context import Context, current_context
 from ..core.dirty import Dirty
 from ..fragment.stages import IMAGE_DEPTH, IMAGE_DRAWN, IMAGE_WIDTH
-from ..framebuffer.buffers import DEPTH_MAX
+from ..framebuffer.buffers import DEPTH_MAX, read_rectangle
 from ..pixels import convert, transfer
 from ..pixels.formats import FORMAT_SWIZZLES, ONE, ZERO, format_type_error
 from ..pixels.unpack import read_components
@@ -347,20 +347,10 @@ def _read_rectangle(ctx: Context, x: int, y: int, width: int, height: int, kind:
     """The window's color, depth or stencil values in the rectangle, bottom row first
     (rows, columns[, 4]); outside the window zero (Mesa draws what its allocator gives)."""
     fb = ctx.framebuffer
-    buffer = {
-        E.GL_COLOR: ctx.read_color(),
-        E.GL_DEPTH: fb.depth,
-        E.GL_STENCIL: fb.stencil,
-    }[kind]
-    shape = (height, width, 4) if kind == E.GL_COLOR else (height, width)
-    out = np.zeros(shape, np.uint8 if kind != E.GL_DEPTH else np.uint32)
-    if buffer is None:
-        return out
-    x0, x1 = max(x, 0), min(x + width, fb.width)
-    y0, y1 = max(y, 0), min(y + height, fb.height)
-    if x0 < x1 and y0 < y1:
-        out[y0 - y : y1 - y, x0 - x : x1 - x] = buffer[fb.height - y1 : fb.height - y0, x0:x1][::-1]
-    return out
+    buffer = {E.GL_COLOR: ctx.read_color(), E.GL_DEPTH: fb.depth, E.GL_STENCIL: fb.stencil}[kind]
+    if buffer is None:  # (no read buffer: GL_NONE)
+        return np.zeros((height, width, 4), np.uint8)
+    return read_rectangle(buffer, x, y, width, height)
 
 
 _COPY_TYPES = (E.GL_COLOR, E.GL_DEPTH, E.GL_STENCIL)

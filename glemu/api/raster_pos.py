@@ -31,6 +31,7 @@ from .flush import flush_current
 
 F32 = np.float32
 _ZERO, _ONE = F32(0.0), F32(1.0)
+_GEN = (E.GL_TEXTURE_GEN_S, E.GL_TEXTURE_GEN_T, E.GL_TEXTURE_GEN_R, E.GL_TEXTURE_GEN_Q)
 
 
 def _point(m: np.ndarray, p: tuple) -> tuple:
@@ -82,9 +83,7 @@ def need_eye_coordinates(ctx: Context) -> bool:
         if not M.length_preserving(ctx.modelview):
             return True
     if on[E.GL_TEXTURE_1D] or on[E.GL_TEXTURE_2D] or on[E.GL_TEXTURE_3D]:
-        for i, coordinate in enumerate(
-            (E.GL_TEXTURE_GEN_S, E.GL_TEXTURE_GEN_T, E.GL_TEXTURE_GEN_R, E.GL_TEXTURE_GEN_Q)
-        ):
+        for i, coordinate in enumerate(_GEN):
             if on[coordinate] and ctx.texture.gen_modes[i] != E.GL_OBJECT_LINEAR:
                 return True
     return ctx.point.attenuated
@@ -198,9 +197,6 @@ def _shade(ctx: Context, vertex: tuple, normal: tuple, eye_space: bool) -> tuple
         diffuse = [d + attenuation * c for d, c in zip(diffuse, contribution, strict=True)]
         specular = [s + attenuation * h for s, h in zip(specular, highlight, strict=True)]
     return _clamped((*diffuse, diffuse_alpha)), _clamped((*specular, _ONE))
-
-
-_GEN = (E.GL_TEXTURE_GEN_S, E.GL_TEXTURE_GEN_T, E.GL_TEXTURE_GEN_R, E.GL_TEXTURE_GEN_Q)
 
 
 def _texgen(ctx: Context, obj: tuple, eye: tuple, normal: tuple, texcoord: list) -> None:

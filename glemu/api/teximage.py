@@ -22,6 +22,7 @@ from ..core import state as S
 from ..core.context import Context, current_context
 from ..core.dirty import Dirty
 from ..core.textures import TextureObject
+from ..framebuffer.buffers import read_rectangle
 from ..pixels import formats, mipmap, teximage, transfer
 from ..pixels.formats import SIZE_QUERIES
 from .buffers import client_bytes as output_bytes
@@ -223,17 +224,10 @@ glTexSubImage2D = gl_command(
 def _framebuffer_rgba(ctx: Context, x: int, y: int, width: int, height: int) -> np.ndarray:
     """The read buffer's pixels of a window rectangle, (height, width, 4) uint8, the
     bottom row first; outside the window zeros (undefined in GL)."""
-    out = np.zeros((height, width, 4), np.uint8)
     source = ctx.read_color()
     if source is None:
-        return out
-    fb = ctx.framebuffer
-    x0, x1 = max(x, 0), min(x + width, fb.width)
-    y0, y1 = max(y, 0), min(y + height, fb.height)
-    if x0 < x1 and y0 < y1:
-        rows = source[fb.height - y1 : fb.height - y0, x0:x1][::-1]
-        out[y0 - y : y1 - y, x0 - x : x1 - x] = rows
-    return out
+        return np.zeros((height, width, 4), np.uint8)
+    return read_rectangle(source, x, y, width, height)
 
 
 def _copy_tex_image(

@@ -264,19 +264,26 @@ IMAGE_DRAWN, IMAGE_DEPTH, IMAGE_WIDTH = 4, 5, 6
 
 
 @nb.njit(cache=True, inline="always")
+def image_texel(planes, t, fx, fy, rows, columns) -> tuple:
+    """The (row, column) of a pixel rectangle's texel the pixel center (fx, fy) samples: the
+    planes' s and t (0 to 1 across the quad) NEAREST and CLAMP_TO_EDGE, as llvmpipe samples
+    the image."""
+    s = evaluate(planes, t, PLANE_ATTRIBUTES, fx, fy) * np.float32(columns)
+    r = evaluate(planes, t, PLANE_ATTRIBUTES + 1, fx, fy) * np.float32(rows)
+    column = min(max(np.int64(np.floor(s)), 0), columns - 1)
+    return min(max(np.int64(np.floor(r)), 0), rows - 1), column
+
+
+@nb.njit(cache=True, inline="always")
 def image_colors(planes, t, x_first, span, fy, pixels, with_depth, values, depths, passed) -> None:
     """values[:, :span]: a pixel rectangle's colors, the texels of its image ``pixels``
-    (rows, columns, IMAGE_WIDTH) at the planes' s and t (0 to 1 across the quad), NEAREST
-    and CLAMP_TO_EDGE as llvmpipe samples the image; a fragment whose texel is not drawn (a
-    bitmap's clear bit) is killed; ``with_depth``, depths[:span] the texels' depths (a
-    depth image's, which the fragment shader writes), clamped and taken to 24 bits."""
+    (rows, columns, IMAGE_WIDTH) the fragments sample (``image_texel``); a fragment whose
+    texel is not drawn (a bitmap's clear bit) is killed; ``with_depth``, depths[:span] the
+    texels' depths (a depth image's, which the fragment shader writes), clamped and taken
+    to 24 bits."""
     rows, columns = pixels.shape[0], pixels.shape[1]
     for i in range(span):
-        fx = np.float32(x_first + i)
-        s = evaluate(planes, t, PLANE_ATTRIBUTES, fx, fy) * np.float32(columns)
-        r = evaluate(planes, t, PLANE_ATTRIBUTES + 1, fx, fy) * np.float32(rows)
-        column = min(max(np.int64(np.floor(s)), 0), columns - 1)
-        row = min(max(np.int64(np.floor(r)), 0), rows - 1)
+        row, column = image_texel(planes, t, np.float32(x_first + i), fy, rows, columns)
         for c in range(4):
             values[c, i] = pixels[row, column, c]
         if pixels[row, column, IMAGE_DRAWN] == np.float32(0.0):

@@ -13,6 +13,18 @@ import numpy as np
 DEPTH_MAX = (1 << 24) - 1  # 24-bit depth buffer
 
 
+def read_rectangle(buffer: np.ndarray, x: int, y: int, width: int, height: int) -> np.ndarray:
+    """A window rectangle of ``buffer`` (rows stored top-down, GL's x, y from the bottom
+    left), the bottom row first; the part outside the window zeros."""
+    out = np.zeros((height, width, *buffer.shape[2:]), buffer.dtype)
+    rows, columns = buffer.shape[:2]
+    x0, x1 = max(x, 0), min(x + width, columns)
+    y0, y1 = max(y, 0), min(y + height, rows)
+    if x0 < x1 and y0 < y1:
+        out[y0 - y : y1 - y, x0 - x : x1 - x] = buffer[rows - y1 : rows - y0, x0:x1][::-1]
+    return out
+
+
 def float_to_unorm8(values: tuple) -> np.ndarray:
     """Color channels in [0, 1] to 8-bit: clamped (NaN to 0), then rounded to nearest even
     (Python's round, as np.rint; numpy's own calls cost ten times more for four values)."""

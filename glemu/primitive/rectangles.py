@@ -17,7 +17,7 @@ import numpy as np
 from ..core.context import Context
 from ..fragment.kernels import row_span
 from ..fragment.key import SHADE_IMAGE, SHADE_INTERPOLATED
-from ..fragment.stages import FOG_OFF, PLANE_ATTRIBUTES, evaluate
+from ..fragment.stages import FOG_OFF, image_texel
 from ..raster.triangles import CULL_NONE, SetUp, setup_triangles, window_positions
 from .window import fragments, framebuffer_rect
 
@@ -95,7 +95,7 @@ def draw_rectangle(
 @nb.njit(cache=True)
 def _footprint(edges, bounds, planes, live, rows, columns, stencil, values, write_mask) -> None:
     """The stencil image ``values`` (rows, columns) written where the quad covers the
-    buffer, each pixel the texel its center samples (as ``stages.image_colors`` finds it),
+    buffer, each pixel the texel its center samples (``stages.image_texel``),
     through ``write_mask``."""
     keep = np.uint8(~write_mask & 0xFF)
     put = np.uint8(write_mask & 0xFF)
@@ -106,12 +106,8 @@ def _footprint(edges, bounds, planes, live, rows, columns, stencil, values, writ
             x_first, span = row_span(edges, bounds, t, y)
             fy = np.float32(y)
             for i in range(max(span, 0)):
-                fx = np.float32(x_first + i)
-                s = evaluate(planes, t, PLANE_ATTRIBUTES, fx, fy) * np.float32(columns)
-                r = evaluate(planes, t, PLANE_ATTRIBUTES + 1, fx, fy) * np.float32(rows)
-                column = min(max(np.int64(np.floor(s)), 0), columns - 1)
-                row = min(max(np.int64(np.floor(r)), 0), rows - 1)
                 x = x_first + i
+                row, column = image_texel(planes, t, np.float32(x), fy, rows, columns)
                 stencil[y, x] = (stencil[y, x] & keep) | (values[row, column] & put)
 
 
