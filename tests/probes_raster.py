@@ -227,3 +227,32 @@ def pixel_rectangle_errors(gl):
     out.append(("in begin", _attempt(gl, gl.glCopyPixels, 0, 0, 1, 1, gl.GL_COLOR)))
     out.append(("end", _attempt(gl, gl.glEnd)))
     return out
+
+
+def _lit(gl):
+    """The pixels of the 16 x 16 window that are not black, as (x, y) pairs."""
+    data = gl.glReadPixels(0, 0, 16, 16, gl.GL_RGB, gl.GL_UNSIGNED_BYTE)
+    rows = [data[y * 48 : (y + 1) * 48] for y in range(16)]
+    return [(x, y) for y, row in enumerate(rows) for x in range(16) if any(row[3 * x : 3 * x + 3])]
+
+
+def nan_raster_position(gl):
+    """A position of NaNs (under a matrix of infinities) stays valid; what each pixel
+    rectangle draws there (the copy blitted and drawn) and glBitmap's move."""
+    out = []
+    image = bytes([200] * 16)
+    for zoom in (1.0, 2.0):  # a zoomed copy is drawn, not blitted
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        gl.glWindowPos2i(8, 8)
+        gl.glDrawPixels(2, 2, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, image)
+        gl.glLoadIdentity()
+        gl.glScaled(1.0, 1.0, float("inf"))
+        gl.glRasterPos3d(0.0, 0.0, 0.0)
+        out.append(("NaN position", _raster(gl)))
+        gl.glPixelZoom(1.0, zoom)
+        gl.glCopyPixels(8, 8, 2, 2, gl.GL_COLOR)
+        gl.glDrawPixels(2, 2, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, image)
+        gl.glBitmap(8, 2, 0, 0, 3, 1, bytes([0xFF, 0xFF]))
+        gl.glPixelZoom(1.0, 1.0)
+        out.append(("drawn", _lit(gl), _raster(gl)))
+    return out

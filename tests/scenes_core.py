@@ -719,3 +719,25 @@ def immediate_runs_with_glmaterial_between_and_inside(gl):
     gl.glMaterialfv(gl.GL_BACK, gl.GL_DIFFUSE, (0, 0, 1, 1))  # not the front's
     triangle(0.45, -0.9)
     triangle(0.45, -0.4)
+
+
+@scene(32, 32)
+def draw_without_vertex_array(gl):
+    """glDrawArrays and glDrawElements with the vertex array disabled: Mesa draws every
+    vertex at the origin (points show, each with its own color; lines and triangles are
+    degenerate), compiled into a list nothing (MESA_DEVIATIONS.md)."""
+    _clear(gl)
+    colors = [c + (1.0,) for c in _COLORS[:3]]
+    gl.glColorPointer(4, gl.GL_FLOAT, 0, [v for c in colors for v in c])
+    gl.glEnableClientState(gl.GL_COLOR_ARRAY)
+    gl.glPointSize(5)
+    gl.glDrawArrays(gl.GL_POINTS, 0, 3)
+    gl.glTranslatef(-0.5, 0.0, 0.0)
+    gl.glDrawElements(gl.GL_POINTS, 2, gl.GL_UNSIGNED_BYTE, bytes([2, 0]))
+    gl.glTranslatef(1.0, 0.0, 0.0)
+    gl.glDrawArrays(gl.GL_TRIANGLES, 0, 3)
+    gl.glDrawArrays(gl.GL_LINE_LOOP, 0, 3)
+    gl.glNewList(1, gl.GL_COMPILE)
+    gl.glDrawArrays(gl.GL_POINTS, 0, 3)
+    gl.glEndList()
+    gl.glCallList(1)

@@ -12,6 +12,7 @@ PROBES = [
     "raster_positions",
     "bitmap_moves_and_errors",
     "pixel_rectangle_errors",
+    "nan_raster_position",
 ]
 
 

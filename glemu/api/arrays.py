@@ -290,8 +290,10 @@ def _draw_indices(ctx: Context, mode: int, indices: np.ndarray, indexed: bool) -
     if ctx.primitive_mode is not None:
         ctx.set_error(E.GL_INVALID_OPERATION)
         return
-    if not ctx.arrays[E.GL_VERTEX_ARRAY].enabled:
-        return  # nothing to draw without positions
+    if not ctx.arrays[E.GL_VERTEX_ARRAY].enabled and ctx.compiling is not None:
+        return  # vbo_save stores glArrayElement calls: no vertex without positions
+    # Drawn at once without the vertex array, every vertex is at the origin (0, 0, 0, 1),
+    # as Mesa draws it (the spec draws nothing; MESA_DEVIATIONS.md).
     distinct, elements = _distinct(mode, indices) if indexed else (indices, None)
     fetched = fetch_arrays(ctx, distinct)
     if ctx.compiling is None:

@@ -50,7 +50,7 @@ from ..pixels import convert, transfer
 from ..pixels.formats import FORMAT_SWIZZLES, ONE, ZERO, format_type_error
 from ..pixels.unpack import read_components
 from ..primitive.rectangles import draw_rectangle, write_stencil_rectangle
-from .command import gl_command
+from .command import compile_error, gl_command
 from .image_data import client_bytes
 from .ops import validate_state
 
@@ -137,6 +137,9 @@ def bitmap(
     bits: np.ndarray | None,
 ) -> None:
     if ctx.compiling is not None and bits is None:
+        if ctx.compiling.primitive_open:  # save_Bitmap's begin/end check comes first
+            compile_error(ctx, E.GL_INVALID_OPERATION)
+            return
         # Mesa records nothing for a NULL image, whatever the size, nor executes it under
         # GL_COMPILE_AND_EXECUTE (measured): the move is lost.
         ctx.set_error(E.GL_OUT_OF_MEMORY)
@@ -149,7 +152,7 @@ def bitmap(
         return
     validate_state(ctx)  # only now, as Mesa's _mesa_bitmap
     rx, ry, rz, _ = raster.position
-    if width and height and bits is not None and bits.any():
+    if width and height and bits is not None and bits.any() and _placed(ctx):
         x = int(np.floor(F32(F32(rx) + F32(1e-4)) - F32(xorig)))
         y = int(np.floor(F32(F32(ry) + F32(1e-4)) - F32(yorig)))
         pixels = _image(height, width, raster.color)
@@ -171,9 +174,20 @@ def _image(rows: int, columns: int, rgba: Any) -> np.ndarray:
     return pixels
 
 
+def _placed(ctx: Context) -> bool:
+    """Whether a pixel rectangle is drawn at the raster position: it is valid, and a number.
+    A position of NaNs (a matrix of infinities) passes Mesa's clip tests, so it stays valid,
+    but the quad drawn there has a NaN depth and draws nothing (measured: glBitmap,
+    glDrawPixels, glCopyPixels); glCopyPixels' blit copies to (0, 0) (``_lround``)."""
+    return ctx.raster.valid and all(np.isfinite(ctx.raster.position[:3]))
+
+
 def _lround(v: float) -> int:
-    """C's lroundf: to the nearest integer, halves away from zero."""
+    """C's lroundf: to the nearest integer, halves away from zero; NaN gives LONG_MIN on
+    x86-64, which Mesa's GLint keeps as 0."""
     v32 = F32(v)
+    if np.isnan(v32):
+        return 0
     return int(np.sign(v32) * np.floor(np.abs(v32) + F32(0.5)))
 
 
@@ -258,7 +272,7 @@ def draw_pixels(
     if error != E.GL_NO_ERROR:
         ctx.set_error(error)
         return
-    if not ctx.raster.valid or width == 0 or height == 0:
+    if not _placed(ctx) or width == 0 or height == 0:
         return
     corners = _corners(ctx, width, height)
     mode, maps, raster = ctx.pixel_mode, ctx.pixel_maps, ctx.raster
@@ -370,15 +384,16 @@ def copy_pixels(ctx: Context, x: int, y: int, width: int, height: int, kind: int
     ):
         ctx.set_error(E.GL_INVALID_OPERATION)
         return
-    raster = ctx.raster
-    if not raster.valid or width == 0 or height == 0:
+    if not ctx.raster.valid or width == 0 or height == 0:
         return
     corners = _corners(ctx, width, height)
     if kind == E.GL_COLOR and _color_blit(ctx):
         if _blit(ctx, (x, y, width, height), (int(corners[0]), int(corners[1]))):
             return
+    if not _placed(ctx):
+        return
     source = _read_rectangle(ctx, x, y, width, height, kind)
-    z = raster.position[2]
+    z = ctx.raster.position[2]
     if kind == E.GL_STENCIL:
         write_stencil_rectangle(ctx, corners, source)
     elif kind == E.GL_DEPTH:

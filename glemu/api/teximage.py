@@ -93,10 +93,13 @@ def _tex_image(
     if border not in (0, 1) or width < 0 or height < 0:
         ctx.set_error(E.GL_INVALID_VALUE)
         return
+    # Mesa's order: the format and type, then the internal format, then their agreement.
     base = formats.internal_base(internal)
-    error = formats.teximage_format_error(base, fmt, kind)
+    error = formats.format_type_error(fmt, kind)
     if error == E.GL_NO_ERROR and base is None:
         error = E.GL_INVALID_VALUE
+    if error == E.GL_NO_ERROR:
+        error = formats.teximage_format_error(base, fmt, kind)
     if error != E.GL_NO_ERROR:
         ctx.set_error(error)
         return
@@ -161,11 +164,15 @@ glTexImage2D = gl_command(
 
 
 def _existing_level(
-    ctx: Context, target: int, level: int, dims: int
+    ctx: Context, target: int, level: int, dims: int, sizes: tuple[int, ...] = ()
 ) -> tuple[TextureObject, teximage.StoredLevel] | None:
-    """The defined image a sub-image command names, or None with its error."""
+    """The defined image a sub-image command names, or None with its error; ``sizes``
+    negative is GL_INVALID_VALUE before a missing level (glTexSubImage's order in Mesa)."""
     texture = _image_target(ctx, target, dims, proxies=False)
     if texture is None or not _level_in_range(ctx, level):
+        return None
+    if min(sizes, default=0) < 0:
+        ctx.set_error(E.GL_INVALID_VALUE)
         return None
     image = texture.levels[level]
     if image is None:
@@ -189,13 +196,10 @@ def _tex_sub_image(
     ctx: Context, dims: int, target: int, level: int, x: int, y: int, width: int, height: int,
     fmt: int, kind: int, data: np.ndarray | None, store: dict,
 ) -> None:  # fmt: skip
-    found = _existing_level(ctx, target, level, dims)
+    found = _existing_level(ctx, target, level, dims, (width, height))
     if found is None:
         return
     texture, image = found
-    if width < 0 or height < 0:
-        ctx.set_error(E.GL_INVALID_VALUE)
-        return
     error = formats.teximage_format_error(image.base, fmt, kind)
     if error != E.GL_NO_ERROR:
         ctx.set_error(error)
@@ -237,12 +241,16 @@ def _copy_tex_image(
     texture = _image_target(ctx, target, dims, proxies=False)
     if texture is None or not _level_in_range(ctx, level):
         return
+    # Mesa's order: the border, the internal format, then the sizes.
+    if border not in (0, 1):
+        ctx.set_error(E.GL_INVALID_VALUE)
+        return
     base = formats.internal_base(internal)
     if base is None or internal in _COPY_REFUSED:
         ctx.set_error(E.GL_INVALID_ENUM)
         return
-    if border not in (0, 1) or width < 0 or height < 0:
-        ctx.set_error(E.GL_INVALID_VALUE)
+    if ctx.pixel_mode.read_buffer == E.GL_NONE:  # no source (Mesa 22.3 crashes here)
+        ctx.set_error(E.GL_INVALID_OPERATION)
         return
     if not _size_legal(level, width, height, border, dims):
         ctx.set_error(E.GL_INVALID_VALUE)
@@ -277,6 +285,9 @@ def _copy_tex_sub_image(
     texture, image = found
     if not _inside(image, xoffset, yoffset, width, height):
         ctx.set_error(E.GL_INVALID_VALUE)
+        return
+    if ctx.pixel_mode.read_buffer == E.GL_NONE:
+        ctx.set_error(E.GL_INVALID_OPERATION)
         return
     pixels = _framebuffer_rgba(ctx, x, y, width, height)
     teximage.copy_image(image, xoffset, yoffset, pixels, _transfer(ctx))
@@ -379,6 +390,11 @@ def get_tex_image(
         ctx.set_error(E.GL_INVALID_ENUM)
         return
     if not _level_in_range(ctx, level):
+        return
+    # Mesa checks the format and type before it looks for the level (texgetimage.c).
+    error = formats.format_type_error(fmt, kind)
+    if error != E.GL_NO_ERROR:
+        ctx.set_error(error)
         return
     image = bound_texture(ctx, target).levels[level]
     if image is None:

@@ -24,7 +24,7 @@ from ..vertex import matrices as M
 from .command import gl_command
 from .convert import clamped01_each, parameter_floats, read_values
 from .lighting import int_query
-from .queries import round_half_away
+from .queries import refused_in_begin, round_half_away
 
 # -- objects ------------------------------------------------------------------------------
 
@@ -49,12 +49,15 @@ def _names(count: int, names: Any) -> list[int]:
 
 @gl_command(
     "glGenTextures", "sizei", convert=lambda count, _output=None: (count,), compiled=False,
-    dirties=Dirty.NONE,
+    allowed_in_begin=True, dirties=Dirty.NONE,
 )  # fmt: skip
 def gen_textures(ctx: Context, count: int) -> np.ndarray | None:
     """``count`` unused names, each a new object with no target yet (Mesa makes the objects
     here: glIsTexture is false for them until they are bound); as Mesa's hash table finds
-    them, the names above the highest in use."""
+    them, the names above the highest in use. Between glBegin and glEnd, the zeros of
+    PyOpenGL's output array (Mesa writes nothing)."""
+    if refused_in_begin(ctx):
+        return np.zeros(max(count, 0), np.uint32)
     if count < 0:
         ctx.set_error(E.GL_INVALID_VALUE)
         return None
@@ -96,8 +99,10 @@ def delete_textures(ctx: Context, count: int, names: Any) -> None:
                     ctx.texture.bound[target] = 0
 
 
-@gl_command("glIsTexture", "uint", compiled=False, dirties=Dirty.NONE)
+@gl_command("glIsTexture", "uint", compiled=False, allowed_in_begin=True, dirties=Dirty.NONE)
 def is_texture(ctx: Context, name: int) -> int:
+    if refused_in_begin(ctx):
+        return 0
     texture = ctx.textures.get(name) if name else None
     return int(texture is not None and texture.target != 0)  # PyOpenGL's GLboolean: an int
 
@@ -116,11 +121,13 @@ def prioritize_textures(ctx: Context, count: int, names: Any, priorities: Any) -
 @gl_command(
     "glAreTexturesResident", "sizei uint[]", convert=lambda count, names, _output=None: (
         count, names,
-    ), compiled=False, dirties=Dirty.NONE,
+    ), compiled=False, allowed_in_begin=True, dirties=Dirty.NONE,
 )  # fmt: skip
 def are_textures_resident(ctx: Context, count: int, names: Any) -> bool:
     """Every texture is resident (llvmpipe's memory is the machine's): true, the output
     array left as it is; a name of no object (or 0) is GL_INVALID_VALUE, false."""
+    if refused_in_begin(ctx):
+        return False
     if count < 0:
         ctx.set_error(E.GL_INVALID_VALUE)
         return False

@@ -8,7 +8,9 @@ display lists used and misused, vertex arrays and draws.
 Some sequences would make Mesa read memory it does not own or run for ever, and are never
 generated (:class:`Safety` says which; the shrinker asks it too): a draw after a vertex-array
 command with bad arguments (Mesa keeps a negative stride), and list calls that could form a
-cycle with more than one way round (a list calling itself twice runs 2^64 times).
+cycle with more than one way round (a list calling itself twice runs 2^64 times), a copy
+into a texture once the read buffer may be GL_NONE, and a texture base level past the last
+level (both crash Mesa 22.3).
 """
 
 from __future__ import annotations
@@ -19,9 +21,12 @@ from collections.abc import Callable
 
 from glemu.api import fragment_ops
 from glemu.api.arrays import _INTERLEAVED
+from glemu.api.textures import MIN_FILTERS, WRAP_MODES
 from glemu.core import enums as E
 from glemu.core import state as S
 from glemu.fragment.kernels import STENCIL_OP_CODES
+from glemu.pixels.formats import FORMAT_SWIZZLES, INTERNAL_FORMATS, PACKED_TYPES
+from glemu.texture import environment as env
 
 from .runner import (
     ARRAY_BYTES,
@@ -31,9 +36,12 @@ from .runner import (
     MAX_LIST_NAME,
     QUERIED_PNAMES,
     STIPPLE_BYTES,
+    TEXELS_BYTES,
+    TEXTURE_LEVEL_PNAMES,
+    TEXTURE_READBACK,
     Call,
 )
-from .values import Data, Enum, Out, Pattern
+from .values import Data, Enum, Out, Pattern, Ramp
 
 
 def _enums(*names: str) -> list[Enum]:
@@ -168,7 +176,84 @@ MAP_VALUES = (0.0, 0.25, 0.5, 1.0, -0.5, 1.5, 0.3, 2.5, 3.0, 7.0, 100.0, 255.0, 
 LIST_TYPES = TYPES[:-1] + _enums("GL_2_BYTES", "GL_3_BYTES", "GL_4_BYTES")
 INTERLEAVED = _by_value(sorted(_INTERLEAVED))
 FLOATS = [0.0, 1.0, -1.0, 0.5, 2.0, -2.5, 0.25, 3.0, 10.0, 100.0, 1e-3, 1e30, float("inf")]
+BITMAP_BYTES = 128  # a 9 x 2 bitmap's memory under any unpack state the generator sets
 READBACK = 8192  # bytes of the buffer glReadPixels writes: 4 x 4 floats under any pack state
+
+# Textures: the targets (bad ones too), the names sequences bind, and image arguments.
+TEXTURE_TARGETS = _enums("GL_TEXTURE_1D", "GL_TEXTURE_2D")
+# (Not GL_TEXTURE_3D or the cube map: Mesa has them, glemu will with issue 21.)
+BAD_TEXTURE_TARGETS = [*_enums("GL_TEXTURE", "GL_TEXTURE_ENV", "GL_PROXY_TEXTURE_1D"), *BAD_ENUMS]
+TEXTURE_NAMES = (0, 1, 2, 3, 4, 5)
+PROXY_TARGETS = {1: Enum("GL_PROXY_TEXTURE_1D"), 2: Enum("GL_PROXY_TEXTURE_2D")}
+INTERNAL_FORMAT_CHOICES = _by_value(sorted(INTERNAL_FORMATS))
+# (Not GL_DEPTH_COMPONENT nor the float formats: Mesa has them, glemu has not yet; depth
+# textures are issue 21's.)
+BAD_INTERNAL_FORMATS = [0, 5, *_enums("GL_COLOR_INDEX", "GL_BGRA"), 0x1234, 0x7FFFFFFF]
+# (Not GL_COLOR_INDEX data: glemu does not upload it yet; issue 20's notes.)
+IMAGE_FORMATS = _by_value(sorted(FORMAT_SWIZZLES))
+BAD_IMAGE_FORMATS = [*_enums("GL_DEPTH_COMPONENT", "GL_STENCIL_INDEX", "GL_INTENSITY"), 0x1234]
+IMAGE_TYPES = _by_value(sorted(E_TYPE for E_TYPE in _DTYPES if E_TYPE != E.GL_DOUBLE))
+IMAGE_TYPES += _by_value(sorted(PACKED_TYPES))
+BAD_IMAGE_TYPES = [*_enums("GL_BITMAP", "GL_DOUBLE"), 0x1234]
+_WORD_DTYPES = {8: "uint8", 16: "uint16", 32: "uint32"}
+# Sizes an image with data may have (the memory given holds the largest under any unpack
+# state), sizes only a NULL image or a proxy may have, and levels.
+IMAGE_SIZES = (0, 1, 2, 3, 4, 5, 8, 16, -1)
+LARGE_SIZES = (64, 2048, 16384, 16385, 1 << 20)
+LEVELS = (0, 0, 0, 1, 2, 3, 4, -1, 14, 15, 16)
+BORDERS = (0, 0, 0, 0, 1, 2, -1)
+TEX_PARAMETERS = {
+    Enum("GL_TEXTURE_MIN_FILTER"): _by_value(list(MIN_FILTERS)),
+    Enum("GL_TEXTURE_MAG_FILTER"): _enums("GL_NEAREST", "GL_LINEAR"),
+    **dict.fromkeys(
+        _enums("GL_TEXTURE_WRAP_S", "GL_TEXTURE_WRAP_T", "GL_TEXTURE_WRAP_R"),
+        _by_value(list(WRAP_MODES)),
+    ),
+    **dict.fromkeys(
+        _enums("GL_TEXTURE_BORDER_COLOR", "GL_TEXTURE_PRIORITY", "GL_TEXTURE_MIN_LOD"),
+        [0.0, 0.5, 1.0, -0.25, 2.0, 1000.0],
+    ),
+    **dict.fromkeys(
+        _enums("GL_TEXTURE_MAX_LOD", "GL_TEXTURE_LOD_BIAS"), [0.0, 0.5, 1.0, -2.0, 3.0, 1000.0]
+    ),
+    # (No base level past the last level: Mesa 22.3 then reads past its array of levels
+    # when it draws, and crashes from about 200 on; measured.)
+    Enum("GL_TEXTURE_BASE_LEVEL"): [0, 1, 2, 3, 14, -1],
+    Enum("GL_TEXTURE_MAX_LEVEL"): [0, 1, 2, 3, 1000, -1],
+    Enum("GL_GENERATE_MIPMAP"): [0, 1, 2],
+    Enum("GL_DEPTH_TEXTURE_MODE"): _enums("GL_LUMINANCE", "GL_INTENSITY", "GL_ALPHA"),
+    Enum("GL_TEXTURE_COMPARE_MODE"): _enums("GL_NONE", "GL_COMPARE_R_TO_TEXTURE"),
+    Enum("GL_TEXTURE_COMPARE_FUNC"): COMPARISONS,
+}
+ENV_PARAMETERS = {
+    Enum("GL_TEXTURE_ENV_MODE"): _by_value(list(env.ENV_MODES)),
+    Enum("GL_TEXTURE_ENV_COLOR"): [0.0, 0.25, 0.5, 1.0, -0.5, 2.0],
+    **dict.fromkeys(
+        _enums("GL_COMBINE_RGB", "GL_COMBINE_ALPHA"),
+        _enums("GL_REPLACE", "GL_MODULATE", "GL_ADD", "GL_ADD_SIGNED", "GL_INTERPOLATE")
+        + _enums("GL_SUBTRACT", "GL_DOT3_RGB", "GL_DOT3_RGBA"),
+    ),
+    **dict.fromkeys(
+        _enums(*(f"GL_SOURCE{i}_{c}" for i in range(3) for c in ("RGB", "ALPHA"))),
+        _enums("GL_TEXTURE", "GL_CONSTANT", "GL_PRIMARY_COLOR", "GL_PREVIOUS", "GL_TEXTURE0"),
+    ),
+    **dict.fromkeys(
+        _enums(*(f"GL_OPERAND{i}_{c}" for i in range(3) for c in ("RGB", "ALPHA"))),
+        _enums("GL_SRC_COLOR", "GL_ONE_MINUS_SRC_COLOR", "GL_SRC_ALPHA")
+        + _enums("GL_ONE_MINUS_SRC_ALPHA"),
+    ),
+    **dict.fromkeys(_enums("GL_RGB_SCALE", "GL_ALPHA_SCALE"), [1.0, 2.0, 4.0, 3.0, 0.5]),
+}
+ENV_TARGETS = _enums("GL_TEXTURE_ENV", "GL_TEXTURE_FILTER_CONTROL")
+GEN_COORDS = _enums("GL_S", "GL_T", "GL_R", "GL_Q")
+GEN_MODES = _enums(
+    "GL_OBJECT_LINEAR", "GL_EYE_LINEAR", "GL_SPHERE_MAP", "GL_NORMAL_MAP", "GL_REFLECTION_MAP"
+)
+GEN_PNAMES = _enums("GL_TEXTURE_GEN_MODE", "GL_OBJECT_PLANE", "GL_EYE_PLANE")
+LEVEL_PNAMES = _by_value(TEXTURE_LEVEL_PNAMES)
+_VECTOR_PNAMES = frozenset(
+    {E.GL_TEXTURE_BORDER_COLOR, E.GL_TEXTURE_ENV_COLOR, E.GL_OBJECT_PLANE, E.GL_EYE_PLANE}
+)
 
 # Every pointer command: (name, sizes, types, leading arguments it has).
 POINTERS = (
@@ -206,6 +291,9 @@ class Safety:
         self.vertex_size = 0  # the most coordinates of a vertex in the list's open glBegin
         self.format_grew_in_list = False
         self.called_in_list = False  # a glCallList compiled since the last glEndList
+        # Mesa 22.3 crashes copying into a texture with no read buffer (glReadBuffer(GL_NONE)
+        # then glCopyTexImage1D: measured, session 15); glPopAttrib may bring it back.
+        self.read_buffer_none = False
 
     def allows(self, call: Call) -> bool:
         name, args = call
@@ -219,6 +307,8 @@ class Safety:
             # Mesa 22.3 crashes compiling a glBitmap of a negative size with an image
             # (save_Bitmap makes a texture of (GLuint) -1 rows: measured, session 14).
             return args[0] >= 0 and args[1] >= 0
+        if name.startswith("glCopyTex") and self.read_buffer_none:
+            return False
         if self.called_in_list and self._grows_format(name):
             return False
         if name == "glCallList" and self.compiling:
@@ -232,6 +322,8 @@ class Safety:
 
     def follow(self, call: Call) -> None:
         name, args = call
+        if name == "glReadBuffer" and args[0] == E.GL_NONE:
+            self.read_buffer_none = True
         if name in _POINTER_NAMES and not _valid_pointer(call):
             self.poisoned = True
         elif name == "glNewList":
@@ -345,6 +437,7 @@ class Generator:
             (4, self.begin_block),
             (3, self.arrays),
             (2, self.clip_plane),
+            (6, self.textures),
         ]
         self._weights = [w for w, _ in self._makers]
 
@@ -876,19 +969,18 @@ class Generator:
             return [(name + "v", (args,))] if rng.random() < 0.3 else [(name, args)]
         if r < 0.85:
             width, height = rng.choice((0, 1, 8, 9, -1)), rng.choice((0, 1, 2, -1))
-            image = None
-            if rng.random() < 0.7:
-                image = Data(
-                    "uint8", tuple(rng.randrange(256) for _ in range(rng.choice((1, 4, 8))))
-                )
+            image = None  # or memory for the largest bitmap under any unpack state
+            if rng.random() < 0.6:
+                image = Ramp("uint8", BITMAP_BYTES, rng.randrange(256))
+            elif rng.random() < 0.5:
+                image = Data("uint8", (0,) * BITMAP_BYTES)
             moves = tuple(rng.choice((0.0, 1.0, -2.5, 8.0, 0.25)) for _ in range(4))
             return [("glBitmap", (width, height, *moves, image))]
         if r < 0.95:
             width, height = rng.choice((0, 1, 2, -1)), rng.choice((0, 1, 2))
             fmt = self.pick(READ_FORMATS, p_bad=0.1)
             kind = self.pick(READ_TYPES, p_bad=0.1)
-            image = Data("uint8", tuple(rng.randrange(256) for _ in range(64)))
-            return [("glDrawPixels", (width, height, fmt, kind, image))]
+            return [("glDrawPixels", (width, height, fmt, kind, self.texels(kind)))]
         kind = self.pick(_enums("GL_COLOR", "GL_DEPTH", "GL_STENCIL"), p_bad=0.2)
         rect = (rng.choice((0, 1, -2)), rng.choice((0, 2)), rng.choice((0, 1, 3, -1)), 2)
         return [("glCopyPixels", (*rect, kind))]
@@ -1003,6 +1095,172 @@ class Generator:
             indices = Data(dtype, tuple(rng.randrange(8) for _ in range(max(count, 1))))
             return [("glDrawElements", (self.pick(MODES, p_bad=0.08), count, index_type, indices))]
         return [("glArrayElement", (rng.randrange(8),))]
+
+    # -- textures ------------------------------------------------------------------------
+
+    def texture_target(self, proxy_dims: int = 0) -> int:
+        """GL_TEXTURE_1D or 2D (the proxy of ``proxy_dims`` dimensions sometimes), or a bad
+        target."""
+        valid = list(TEXTURE_TARGETS)
+        if proxy_dims:
+            valid.append(PROXY_TARGETS[proxy_dims])
+        return self.pick(valid, BAD_TEXTURE_TARGETS, 0.08)
+
+    def texels(self, kind: int) -> Ramp:
+        """Image memory holding the largest image of IMAGE_SIZES (and glDrawPixels') under
+        any unpack state the generator sets, in the dtype PyOpenGL converts ``kind``'s data
+        to (so that it is passed as it is)."""
+        packed = PACKED_TYPES.get(kind)
+        dtype = _WORD_DTYPES[packed.word_bits] if packed else _DTYPES.get(kind, "uint8")
+        return Ramp(dtype, TEXELS_BYTES // _itemsize(dtype), self.rng.randrange(256))
+
+    def image_arguments(self, dims: int, target: int) -> tuple[tuple, Ramp | None]:
+        """Sizes and data of a glTexImage: small images with data, and now and then a large
+        one with a NULL image or a proxy target (Mesa would read past the memory given)."""
+        rng = self.rng
+        proxy = target == PROXY_TARGETS[dims]
+        large = rng.random() < 0.1
+        sizes = tuple(
+            rng.choice(LARGE_SIZES if large and rng.random() < 0.7 else IMAGE_SIZES)
+            for _ in range(dims)
+        )
+        kind = self.pick(IMAGE_TYPES, BAD_IMAGE_TYPES, 0.06)
+        data = None if (large and not proxy) or rng.random() < 0.1 else self.texels(kind)
+        if not proxy:  # a legal size past 64 only for proxies (glGetTexImage's memory)
+            sizes = tuple(min(size, 64) if size <= S.MAX_TEXTURE_SIZE else size for size in sizes)
+        fmt = self.pick(IMAGE_FORMATS, BAD_IMAGE_FORMATS, 0.06)
+        return (*sizes, rng.choice(BORDERS), fmt, kind), data
+
+    def textures(self) -> list[Call]:
+        """Texture objects, images (glTexImage, glTexSubImage and the copies), parameters,
+        the environment and texgen, their queries, and textured quads read back."""
+        rng = self.rng
+        r = rng.random()
+        dims = rng.choice((1, 2, 2))
+        stem = f"{dims}D"
+        if r < 0.08:
+            return [("glBindTexture", (self.texture_target(), rng.choice((*TEXTURE_NAMES, 99))))]
+        if r < 0.11:
+            names = Data("uint32", tuple(rng.choice(TEXTURE_NAMES) for _ in range(3)))
+            return [("glDeleteTextures", (rng.choice((1, 2, 3, 0, -1)), names))]
+        if r < 0.13:
+            return [(rng.choice(("glGenTextures", "glIsTexture")), (rng.choice((0, 1, 2, 3, -1)),))]
+        if r < 0.15:
+            names = Data("uint32", tuple(rng.choice(TEXTURE_NAMES) for _ in range(2)))
+            priorities = Data("float32", (rng.choice((0.0, 0.5, 1.0, -1.0, 2.0)), 0.25))
+            return [("glPrioritizeTextures", (rng.choice((1, 2, 0, -1)), names, priorities))]
+        if r < 0.33:
+            target = self.texture_target(dims)
+            (*sizes, border, fmt, kind), data = self.image_arguments(dims, target)
+            internal = self.pick(INTERNAL_FORMAT_CHOICES, BAD_INTERNAL_FORMATS, 0.06)
+            level = rng.choice(LEVELS)
+            args = (target, level, internal, *sizes, border, fmt, kind, data)
+            return [(f"glTexImage{stem}", args)]
+        if r < 0.41:
+            target = self.texture_target()
+            offsets = tuple(rng.choice((0, 0, 1, 2, 3, -1, -2, 8)) for _ in range(dims))
+            sizes = tuple(rng.choice(IMAGE_SIZES) for _ in range(dims))
+            kind = self.pick(IMAGE_TYPES, BAD_IMAGE_TYPES, 0.06)
+            fmt = self.pick(IMAGE_FORMATS, BAD_IMAGE_FORMATS, 0.06)
+            args = (target, rng.choice(LEVELS), *offsets, *sizes, fmt, kind, self.texels(kind))
+            return [(f"glTexSubImage{stem}", args)]
+        if r < 0.47:
+            target = self.texture_target()
+            internal = self.pick(INTERNAL_FORMAT_CHOICES, BAD_INTERNAL_FORMATS, 0.06)
+            corner = tuple(rng.choice((0, 0, 2, -3, 12)) for _ in range(2))
+            sizes = tuple(rng.choice(IMAGE_SIZES) for _ in range(dims))
+            args = (target, rng.choice(LEVELS), internal, *corner, *sizes, rng.choice(BORDERS))
+            return [(f"glCopyTexImage{stem}", args)]
+        if r < 0.51:
+            target = self.texture_target()
+            offsets = tuple(rng.choice((0, 0, 1, 3, -1, 8)) for _ in range(dims))
+            corner = tuple(rng.choice((0, 0, 2, -3, 12)) for _ in range(2))
+            sizes = tuple(rng.choice(IMAGE_SIZES) for _ in range(dims))
+            args = (target, rng.choice(LEVELS), *offsets, *corner, *sizes)
+            return [(f"glCopyTexSubImage{stem}", args)]
+        if r < 0.64:
+            pname = self.pick(list(TEX_PARAMETERS), p_bad=0.06)
+            return [
+                self.parameter_call(
+                    "glTexParameter", self.texture_target(), pname, TEX_PARAMETERS.get(pname, [0])
+                )
+            ]
+        if r < 0.74:
+            pname = self.pick(list(ENV_PARAMETERS) + [Enum("GL_TEXTURE_LOD_BIAS")], p_bad=0.06)
+            target = ENV_TARGETS[pname == E.GL_TEXTURE_LOD_BIAS]
+            target = self.pick([target], [ENV_TARGETS[pname != E.GL_TEXTURE_LOD_BIAS], *BAD_ENUMS])
+            values = ENV_PARAMETERS.get(pname, [0.0, 0.5, -1.0, 2.0])
+            return [self.parameter_call("glTexEnv", target, pname, values)]
+        if r < 0.82:
+            coord = self.pick(GEN_COORDS, p_bad=0.06)
+            pname = self.pick(GEN_PNAMES, p_bad=0.06)
+            values = GEN_MODES if pname == E.GL_TEXTURE_GEN_MODE else [0.0, 1.0, -0.5, 2.0]
+            return [self.parameter_call("glTexGen", coord, pname, values, "ifd")]
+        if r < 0.9:
+            return [self.texture_query()]
+        return self.textured_quad()
+
+    def parameter_call(
+        self, stem: str, target: int, pname: int, values: list, suffixes: str = "if"
+    ) -> Call:
+        """glTexParameter/glTexEnv/glTexGen in a scalar or vector form: one value, or four
+        (color and plane pnames) from ``values``."""
+        rng = self.rng
+        suffix = rng.choice(suffixes)
+        vector = rng.random() < 0.4
+        count = 4 if pname in _VECTOR_PNAMES else 1
+        chosen = [rng.choice(values) for _ in range(count)]
+        if suffix == "i":
+            chosen = [int(v) if abs(v) < 2**31 else 2**31 - 1 for v in chosen]
+        else:
+            chosen = [float(v) for v in chosen]
+        if vector or count > 1:
+            dtype = {"i": "int32", "f": "float32", "d": "float64"}[suffix]
+            return (f"{stem}{suffix}v", (target, pname, Data(dtype, tuple(chosen))))
+        return (f"{stem}{suffix}", (target, pname, chosen[0]))
+
+    def texture_query(self) -> Call:
+        rng = self.rng
+        r = rng.random()
+        suffix = rng.choice("if")
+        if r < 0.3:
+            pname = self.pick(list(TEX_PARAMETERS) + _enums("GL_TEXTURE_RESIDENT"), p_bad=0.06)
+            return (f"glGetTexParameter{suffix}v", (self.texture_target(), pname))
+        if r < 0.55:
+            pname = self.pick(LEVEL_PNAMES, p_bad=0.06)
+            target = self.texture_target(rng.choice((1, 2)))
+            return (f"glGetTexLevelParameter{suffix}v", (target, rng.choice(LEVELS), pname))
+        if r < 0.7:
+            pname = self.pick(list(ENV_PARAMETERS), p_bad=0.06)
+            return (f"glGetTexEnv{suffix}v", (self.pick(ENV_TARGETS), pname))
+        if r < 0.8:
+            suffix = rng.choice("ifd")
+            return (f"glGetTexGen{suffix}v", (self.pick(GEN_COORDS), self.pick(GEN_PNAMES)))
+        fmt = self.pick(IMAGE_FORMATS, BAD_IMAGE_FORMATS, 0.06)
+        kind = self.pick(IMAGE_TYPES, BAD_IMAGE_TYPES, 0.06)
+        args = (self.texture_target(), rng.choice(LEVELS), fmt, kind, Out(TEXTURE_READBACK))
+        return ("glGetTexImage", args)
+
+    def textured_quad(self) -> list[Call]:
+        """A quad over most of the window with texture coordinates past [0, 1], under
+        whatever texture state the sequence built, read back."""
+        rng = self.rng
+        target = rng.choice(TEXTURE_TARGETS)
+        low, high = rng.choice(((0.0, 1.0), (-0.5, 1.5), (0.25, 0.75), (-2.0, 3.0)))
+        corners = ((-0.9, -0.8), (0.9, -0.8), (0.8, 0.9), (-0.8, 0.9))
+        coords = ((low, low), (high, low), (high, high), (low, high))
+        calls: list[Call] = [("glEnable", (target,)), ("glBegin", (Enum("GL_QUADS"),))]
+        for (x, y), (s, t) in zip(corners, coords, strict=True):
+            q = rng.choice((1.0, 1.0, 2.0, 0.5))
+            calls += [("glTexCoord4f", (s * q, t * q, 0.0, q)), ("glVertex2f", (x, y))]
+        calls += [
+            ("glEnd", ()),
+            (
+                "glReadPixels",
+                (0, 0, 16, 16, Enum("GL_RGBA"), Enum("GL_UNSIGNED_BYTE"), Out(READBACK)),
+            ),
+        ]
+        return calls
 
     def clip_plane(self) -> list[Call]:
         plane = self.pick(

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from .runner import EPILOGUE, HEIGHT, PROLOGUE, WIDTH, Call
-from .values import PATTERN_SOURCE, Data, Out, Pattern
+from .values import MEMORY, PATTERN_SOURCE, RAMP_SOURCE, Out
 
 _HEADER = f'''"""A sequence where glemu and Mesa differ. Run it as is for Mesa 22.3 through PyOpenGL
 (OSMesa), or with GLEMU=1 for glemu; each line prints the error after its call."""
@@ -30,11 +30,13 @@ from OpenGL.GL import *  # noqa: F403 - the enums (the same in glemu.GL)
 
 
 {PATTERN_SOURCE}
+
+{RAMP_SOURCE}
 '''
 
 
 def _source(value: object) -> str:
-    if isinstance(value, Data | Pattern | Out):
+    if isinstance(value, MEMORY):
         return value.source()
     if isinstance(value, float) and value != value:
         return 'float("nan")'
@@ -60,7 +62,7 @@ def program(calls: list[Call], mismatch: int | None = None, note: str = "") -> s
         name, args = everything[index]
         rendered = []
         for arg in args:
-            if isinstance(arg, Data | Pattern | Out):
+            if isinstance(arg, MEMORY):
                 lines.append(f"memory{memory} = {_source(arg)}")
                 rendered.append(f"memory{memory}")
                 memory += 1

@@ -22,8 +22,9 @@ from glemu.api.lighting import _LIGHT_PARAMETERS, _MATERIAL_PARAMETERS
 from glemu.api.queries import STATE
 from glemu.core import enums as E
 from glemu.core import state as S
+from glemu.texture.environment import COMBINE_PNAMES
 
-from .values import Data, Enum, Out, Pattern
+from .values import MEMORY, Enum, Out, Pattern
 
 Call = tuple[str, tuple]
 Observation = tuple[Any, Any]  # (error or None when not read, result)
@@ -79,10 +80,61 @@ def snapshot_calls() -> list[Call]:
     for getter in PIXEL_MAP_GETTERS:
         calls += [(getter, (pixel_map,)) for pixel_map in S.PIXEL_MAPS]
     calls.append(("glGetPolygonStipple", (Out(STIPPLE_BYTES),)))
+    return calls + _texture_snapshot()
+
+
+def _texture_snapshot() -> list[Call]:
+    """The bound 1D and 2D textures' parameters, their first levels' parameters and images,
+    the environment and texgen."""
+    calls: list[Call] = []
+    for target in (E.GL_TEXTURE_1D, E.GL_TEXTURE_2D):
+        calls += [("glGetTexParameterfv", (target, pname)) for pname in TEXTURE_PNAMES]
+        for level in (0, 1):
+            calls += [
+                ("glGetTexLevelParameteriv", (target, level, pname))
+                for pname in TEXTURE_LEVEL_PNAMES
+            ]
+        image = (target, 0, E.GL_RGBA, E.GL_FLOAT, Out(TEXTURE_READBACK))
+        calls.append(("glGetTexImage", image))
+    calls += [("glGetTexEnvfv", (E.GL_TEXTURE_ENV, pname)) for pname in ENV_PNAMES]
+    calls.append(("glGetTexEnvfv", (E.GL_TEXTURE_FILTER_CONTROL, E.GL_TEXTURE_LOD_BIAS)))
+    for coord in (E.GL_S, E.GL_T, E.GL_R, E.GL_Q):
+        calls += [("glGetTexGendv", (coord, pname)) for pname in GEN_PNAMES]
     return calls
 
 
 PIXEL_MAP_GETTERS = ("glGetPixelMapfv", "glGetPixelMapuiv", "glGetPixelMapusv")
+TEXTURE_GETTERS = (
+    "glGetTexParameterfv",
+    "glGetTexParameteriv",
+    "glGetTexLevelParameterfv",
+    "glGetTexLevelParameteriv",
+    "glGetTexEnvfv",
+    "glGetTexEnviv",
+    "glGetTexGenfv",
+    "glGetTexGeniv",
+    "glGetTexGendv",
+)
+TEXTURE_PNAMES = [
+    getattr(E, f"GL_{name}")
+    for name in (
+        "TEXTURE_MIN_FILTER TEXTURE_MAG_FILTER TEXTURE_WRAP_S TEXTURE_WRAP_T TEXTURE_WRAP_R "
+        "TEXTURE_BORDER_COLOR TEXTURE_PRIORITY TEXTURE_RESIDENT TEXTURE_MIN_LOD TEXTURE_MAX_LOD "
+        "TEXTURE_BASE_LEVEL TEXTURE_MAX_LEVEL TEXTURE_LOD_BIAS GENERATE_MIPMAP "
+        "DEPTH_TEXTURE_MODE TEXTURE_COMPARE_MODE TEXTURE_COMPARE_FUNC"
+    ).split()
+]
+TEXTURE_LEVEL_PNAMES = [
+    getattr(E, f"GL_TEXTURE_{name}")
+    for name in (
+        "WIDTH HEIGHT DEPTH BORDER INTERNAL_FORMAT RED_SIZE GREEN_SIZE BLUE_SIZE ALPHA_SIZE "
+        "LUMINANCE_SIZE INTENSITY_SIZE DEPTH_SIZE COMPRESSED"
+    ).split()
+]
+ENV_PNAMES = [E.GL_TEXTURE_ENV_MODE, E.GL_TEXTURE_ENV_COLOR, *sorted(COMBINE_PNAMES)]
+GEN_PNAMES = [E.GL_TEXTURE_GEN_MODE, E.GL_OBJECT_PLANE, E.GL_EYE_PLANE]
+TEXELS_BYTES = 16384  # an image's memory: the largest IMAGE_SIZES image under any unpack state
+TEXTURE_READBACK = 98304  # glGetTexImage's: a 64 x 64 level of floats under any pack state
 STIPPLE_BYTES = 4096  # room for the 32 x 32 pattern under any pixel store the generator sets
 # glEnd first: Mesa crashes in a glEndList that comes inside a glBegin recorded in the list.
 EPILOGUE: list[Call] = [("glEnd", ()), ("glEndList", ()), ("glEnd", ())] + snapshot_calls()
@@ -92,7 +144,7 @@ _UNCOMPARED = frozenset({"glGetString"})
 
 
 def _argument(value: Any, alive: list) -> Any:
-    if isinstance(value, Data | Pattern | Out):
+    if isinstance(value, MEMORY):
         array = value.array()
         alive.append(array)  # client memory must outlive the pointers GL keeps to it
         return array
@@ -111,6 +163,7 @@ _QUERIES = frozenset(
         "glGetMaterialiv",
         "glGetClipPlane",
         *PIXEL_MAP_GETTERS,
+        *TEXTURE_GETTERS,
     }
 )
 
@@ -241,6 +294,7 @@ class RawQueries:
             ("glGetPixelMapfv", np.float32),
             ("glGetPixelMapuiv", np.uint32),
             ("glGetPixelMapusv", np.uint16),
+            *((name, _TEXTURE_GETTER_TYPES[name[-2]]) for name in TEXTURE_GETTERS),
         ):
             setattr(self, name, self._querier(name, dtype))
 
@@ -262,6 +316,8 @@ class RawQueries:
         return getattr(self._gl, name)
 
 
+_TEXTURE_GETTER_TYPES = {"f": np.float32, "i": np.int32, "d": np.float64}
+
 # Commands taking client memory: called raw with the numpy array's address.
 _RAW_COMMANDS = frozenset(
     {
@@ -277,6 +333,7 @@ _RAW_COMMANDS = frozenset(
         "glPolygonStipple",
         "glGetPolygonStipple",
         "glReadPixels",
+        "glGetTexImage",
     }
 )
 

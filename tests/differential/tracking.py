@@ -55,7 +55,7 @@ from glemu.core import state as S
 
 from .generator import _POINTER_NAMES
 from .runner import Call
-from .values import Data, Out, Pattern
+from .values import MEMORY
 
 _LIST_MODES = (E.GL_COMPILE, E.GL_COMPILE_AND_EXECUTE)
 _PRIMITIVE_MODES = range(E.GL_POINTS, E.GL_POLYGON + 1)
@@ -417,7 +417,7 @@ class Tracker:
         count, kind, names = int(args[0]), int(args[1]), args[2]
         if count < 0 or kind not in _LIST_NAME_TYPES:
             return []
-        array = names.array() if isinstance(names, Data | Pattern | Out) else np.asarray(names)
+        array = names.array() if isinstance(names, MEMORY) else np.asarray(names)
         return [int(n) for n in _list_names(count, kind, array)]
 
     def _client_arrays(self, call: Call) -> None:

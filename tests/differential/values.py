@@ -7,6 +7,7 @@ print as Python source (a shrunk mismatch is printed as a program).
 
 from __future__ import annotations
 
+import inspect
 from dataclasses import dataclass
 
 import numpy as np
@@ -72,15 +73,35 @@ def pattern(dtype: str, count: int, seed: int) -> np.ndarray:
     return values.astype(dtype)
 
 
-PATTERN_SOURCE = """def pattern(dtype, count, seed):
-    values = (np.arange(count) * 7 + seed) % 11 - 3
-    kind = np.dtype(dtype).kind
-    if kind == "f":
-        return (values / 2.0).astype(dtype)
-    if kind == "u":
-        return (values + 3).astype(dtype)
-    return values.astype(dtype)
-"""
+PATTERN_SOURCE = inspect.getsource(pattern)  # the function as printed programs define it
+
+
+@dataclass(frozen=True)
+class Ramp(Pattern):
+    """Image data (texels): ``count`` elements of ``dtype`` spread over its whole range in a
+    fixed order (floats from -0.1 to 1.175, so that some clamp), where a :class:`Pattern`'s
+    small values would make every texel nearly black."""
+
+    def array(self) -> np.ndarray:
+        return ramp(self.dtype, self.count, self.seed)
+
+    def source(self) -> str:
+        return f"ramp({self.dtype!r}, {self.count}, {self.seed})"
+
+
+def ramp(dtype: str, count: int, seed: int) -> np.ndarray:
+    """Bytes 0 .. 255 in a fixed order, scaled to ``dtype``'s range."""
+    steps = (np.arange(count, dtype=np.int64) * 37 + seed * 11) % 256
+    kind = np.dtype(dtype)
+    if kind.kind == "f":
+        return (steps / 200.0 - 0.1).astype(dtype)
+    top = np.iinfo(kind).max
+    if kind.kind == "u":
+        return (steps * (top // 255)).astype(dtype)
+    return ((steps - 128) * ((top + 1) // 128)).astype(dtype)
+
+
+RAMP_SOURCE = inspect.getsource(ramp)  # the function as printed programs define it
 
 
 @dataclass(frozen=True)
@@ -98,3 +119,7 @@ class Out:
 
 
 SENTINEL_BYTE = 0xA5
+
+
+# Every kind of client memory a call can be given.
+MEMORY = (Data, Pattern, Out)  # Ramp is a Pattern
