@@ -50,7 +50,7 @@ ALIASES: dict[str, str] = {
     "OpenGL.constants": "glemu.pyopengl.constants",
     "OpenGL._bytes": "glemu.pyopengl._bytes",
     "OpenGL.arrays": "glemu.pyopengl.arrays",
-    "OpenGL.arrays.vbo": "glemu.pyopengl.arrays",
+    "OpenGL.arrays.vbo": "glemu.pyopengl.vbo",
     "OpenGL.arrays.arraydatatype": "glemu.pyopengl.arrays",
     "OpenGL.arrays.numpymodule": "glemu.pyopengl.arrays",
     "OpenGL.extensions": "glemu.pyopengl.extensions",

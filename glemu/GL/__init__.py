@@ -23,6 +23,7 @@ import numpy as np
 from ..api import accum as _accum
 from ..api import arrays as _arrays
 from ..api import attrib as _attrib
+from ..api import buffer_objects as _buffer_objects
 from ..api import buffers as _buffers
 from ..api import clipping as _clipping
 from ..api import fog as _fog
@@ -31,6 +32,7 @@ from ..api import image_data as _image_data
 from ..api import lighting as _lighting
 from ..api import lists as _lists
 from ..api import modes as _modes
+from ..api import occlusion as _occlusion
 from ..api import pixel_rects as _pixel_rects
 from ..api import pixel_transfer as _pixel_transfer
 from ..api import queries as _queries
@@ -65,6 +67,8 @@ for _module in (
     _arrays,
     _modes,
     _buffers,
+    _buffer_objects,
+    _occlusion,
     _queries,
     _rasterization,
     _lighting,
@@ -160,6 +164,26 @@ glGetLightfv, glGetLightiv, glGetMaterialfv, glGetMaterialiv = (
     )
 )
 glGetClipPlane = _pyopengl_query(_clipping.get_clip_plane, 1, lambda values, *_: values)
+glGetQueryiv, glGetQueryObjectiv, glGetQueryObjectuiv = (
+    _pyopengl_query(raw, 2, _scalar_when_single)
+    for raw in (
+        _occlusion.get_queryiv,
+        _occlusion.glGetQueryObjectiv,
+        _occlusion.glGetQueryObjectuiv,
+    )
+)
+_buffer_parameteriv = _pyopengl_query(
+    _buffer_objects.get_buffer_parameteriv, 2, _scalar_when_single
+)
+
+
+def glGetBufferParameteriv(target: Any, pname: Any, params: Any = None) -> Any:
+    """PyOpenGL's: a numpy int32 scalar; a pname it has no size for is its KeyError."""
+    if pname not in _buffer_objects.PARAMETERS:
+        raise KeyError(f"Unknown specifier {pname}")
+    return _buffer_parameteriv(target, pname, params)
+
+
 (
     glGetTexParameterfv,
     glGetTexParameteriv,
@@ -352,22 +376,110 @@ for _suffix, _kind in {**_IMAGE_SUFFIXES, "d": GL_DOUBLE}.items():
 _NO_ARRAY = object()  # an argument not given (None is a value PyOpenGL takes)
 
 
-def glGenTextures(count: Any = _NO_ARRAY, textures: Any = None) -> Any:
-    """PyOpenGL's: one name as a numpy uint32 scalar, more as an array (an empty one for
-    0), or written into ``textures`` when given; a negative count is its ValueError."""
-    if count is _NO_ARRAY:
-        raise ValueError("glGenTextures requires 1 arguments (n, textures), received 0: ()")
-    if not isinstance(count, int | np.integer):
-        raise ctypes.ArgumentError(f"argument 1: TypeError: wrong type {type(count).__name__}")
-    if count < 0:
-        raise ValueError("negative dimensions are not allowed")
-    output = None if textures is None else _c_array(textures, np.dtype(np.uint32))  # first
-    names = _textures.gen_textures(count)
-    if names is None:
-        return None
-    if output is not None:
-        return _into(names, output)
-    return names[0] if names.size == 1 else names
+def _gen_names(raw: Callable[..., Any], argument: str) -> Callable[..., Any]:
+    """glGenTextures and glGenBuffers as PyOpenGL's: one name as a numpy uint32 scalar, more
+    as an array (an empty one for 0), or written into the array given; a negative count is
+    its ValueError."""
+
+    def gen(count: Any = _NO_ARRAY, names: Any = None) -> Any:
+        if count is _NO_ARRAY:
+            raise ValueError(f"{raw.__name__} requires 1 arguments (n, {argument}), received 0: ()")
+        if not isinstance(count, int | np.integer):
+            raise ctypes.ArgumentError(f"argument 1: TypeError: wrong type {type(count).__name__}")
+        if count < 0:
+            raise ValueError("negative dimensions are not allowed")
+        output = None if names is None else _c_array(names, np.dtype(np.uint32))  # first
+        made = raw(count)
+        if made is None:
+            return None
+        if output is not None:
+            return _into(made, output)
+        return made[0] if made.size == 1 else made
+
+    gen.__name__ = gen.__qualname__ = raw.__name__
+    return gen
+
+
+glGenTextures = _gen_names(_textures.gen_textures, "textures")
+glGenBuffers = _gen_names(_buffer_objects.gen_buffers, "buffers")
+
+
+def glGenQueries(count: Any, ids: Any = None) -> Any:
+    """PyOpenGL 4.0's: the names as an array, even one (into ``ids`` when given)."""
+    output = np.zeros((count,), np.uint32) if ids is None else _c_array(ids, np.dtype(np.uint32))
+    made = _occlusion.gen_queries(count)
+    if made is not None:
+        output.reshape(-1)[: made.size] = made[: output.size]
+    return output
+
+
+def glDeleteQueries(count: Any, ids: Any = None) -> Any:
+    """glDeleteQueries(ids) or glDeleteQueries(n, ids), as PyOpenGL 4.0's."""
+    if ids is None:
+        ids = _c_array(count, np.dtype(np.uint32)).reshape(-1)
+        count = ids.size
+    return _occlusion.delete_queries(count, ids)
+
+
+def glBufferData(target: Any, size: Any, data: Any = None, usage: Any = None) -> Any:
+    """glBufferData(target, size, data, usage) or glBufferData(target, data, usage), as
+    PyOpenGL's: the size the data's bytes when not given."""
+    if usage is None:
+        size, data, usage = None, size, data
+    memory = _arrays.raw_memory(data)
+    if size is None:
+        size = 0 if memory is None else memory.size
+    return _buffer_objects.buffer_data(target, size, data, usage)
+
+
+def glBufferSubData(target: Any, offset: Any, size: Any = None, data: Any = None) -> Any:
+    """glBufferSubData(target, offset, size, data) or (target, offset, data), as PyOpenGL's:
+    a size that is not an int is the data."""
+    if size is None and data is None:
+        raise TypeError("Need data or size")
+    if size is not None and not isinstance(size, int) and data is None:
+        size, data = None, size
+    memory = _arrays.raw_memory(data)
+    if size is None:
+        size = 0 if memory is None else memory.size
+    return _buffer_objects.buffer_sub_data(target, offset, int(size), data)
+
+
+def glGetBufferSubData(target: Any, offset: Any, size: Any = _NO_ARRAY, data: Any = None) -> Any:
+    """The bytes as a uint8 array of ``size`` (PyOpenGL 4.0's), or written into ``data``,
+    which must hold them."""
+    if size is _NO_ARRAY:
+        raise ValueError(
+            "glGetBufferSubData requires 3 arguments (target, offset, size, data), received 2: "
+            f"({target!r}, {offset!r})"
+        )
+    if data is None:
+        data = np.zeros(max(int(size), 0), np.uint8)
+    elif _c_array(data, np.dtype(np.uint8)).nbytes < size:
+        raise TypeError(
+            f"data: pass-in output array was coerced to a smaller buffer "
+            f"({_c_array(data, np.dtype(np.uint8)).nbytes} < {size} bytes), so the GL result "
+            "cannot be written back into your array."
+        )
+    return _buffer_objects.get_buffer_sub_data(target, offset, size, data)
+
+
+def glGetBufferPointerv(target: Any, pname: Any, params: Any = None) -> Any:
+    """PyOpenGL 4.0's: with ``params`` the pointer is written there; without, it asks the
+    buffer's size and then fails passing its numpy array to ctypes.byref."""
+    if params is None:
+        glGetBufferParameteriv(target, GL_BUFFER_SIZE)
+        raise TypeError("byref() argument must be a ctypes instance, not 'numpy.ndarray'")
+    value = _buffer_objects.get_buffer_pointerv(target, pname, params)
+    if value is not None:
+        _c_array(params, np.dtype(np.uint64)).reshape(-1)[:1] = value
+    return None
+
+
+def glGetPointerv(pname: Any) -> Any:
+    """The pointer as PyOpenGL 4.0 returns it: a numpy uint64 scalar."""
+    value = _arrays.get_pointerv(pname)
+    return None if value is None else np.uint64(value)
 
 
 def glDeleteTextures(count: Any, textures: Any = _NO_ARRAY) -> None:

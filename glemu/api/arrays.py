@@ -9,6 +9,7 @@ is compiled.
 
 from __future__ import annotations
 
+import ctypes
 from typing import Any
 
 import numpy as np
@@ -20,7 +21,7 @@ from ..core.state import ClientArray
 from ..primitive.assembly import TRIANGLE_MODES
 from ..vertex.batch import ATTRIBUTES
 from .command import compile_error, compile_into_primitives, gl_command
-from .convert import GL_DTYPES, Signature, c_array, floats
+from .convert import GL_DTYPES, Signature, c_array, floats, offset_of, read_values
 from .flush import flush_current
 from .list_ops import DRAW_COMPILED, PRIMITIVE_MODES, CompiledDraw, draw_vertices, vertices_of
 from .ops import validate_state
@@ -51,10 +52,22 @@ def client_memory(pointer: Any, kind: int) -> np.ndarray:
 
 
 def _set_pointer(
-    ctx: Context, array: int, size: int, kind: int, stride: int, memory: np.ndarray | None
+    ctx: Context,
+    array: int,
+    size: int,
+    kind: int,
+    stride: int,
+    memory: np.ndarray | None,
+    address: int,
 ) -> None:
+    """An array's pointer state: ``memory`` the client's (None for an address glemu cannot
+    read, or a buffer's offset), ``address`` the pointer's value; with a buffer bound to
+    GL_ARRAY_BUFFER the array reads that buffer from ``address`` on."""
     state = ctx.arrays[array]
-    state.size, state.type, state.stride, state.data = size, kind, stride, memory
+    state.size, state.type, state.stride = size, kind, stride
+    state.buffer = ctx.array_buffer
+    state.data = None if state.buffer is not None else memory
+    state.pointer = address
 
 
 def raw_memory(pointer: Any) -> np.ndarray | None:
@@ -91,6 +104,10 @@ def _pointer_command(
         valid = kind in types and size in sizes and stride >= 0
         if not valid:
             return size, kind, stride, pointer, None
+        address = offset_of(pointer)
+        if address is not None:  # an offset or address (PyOpenGL returns an int as c_void_p)
+            given = ctypes.c_void_p(pointer) if isinstance(pointer, int) else pointer
+            return size, kind, stride, given, address
         memory = raw_memory(pointer) if raw else client_memory(pointer, kind)
         return size, kind, stride, pointer, memory
 
@@ -103,7 +120,10 @@ def _pointer_command(
         if size not in sizes or stride < 0:  # (Mesa: MESA_DEVIATIONS.md, negative-stride-stored)
             ctx.set_error(E.GL_INVALID_VALUE)
             return None
-        _set_pointer(ctx, array, size, kind, stride, memory)
+        if isinstance(memory, int):
+            _set_pointer(ctx, array, size, kind, stride, None, memory)
+        else:
+            _set_pointer(ctx, array, size, kind, stride, memory, memory.ctypes.data)
         return None if raw else pointer
 
     return gl_command(name, params, convert=convert, compiled=False, dirties=Dirty.NONE)(
@@ -158,26 +178,41 @@ glSecondaryColorPointer = _pointer_command(
 
 
 def _gather(state: ClientArray, indices: np.ndarray) -> np.ndarray:
-    """The array's elements at ``indices`` as (len, size) of its type."""
+    """The array's elements at ``indices`` as (len, size) of its type; from a buffer, an
+    element past the buffer's end reads zeros (llvmpipe's vertex fetch is bounded)."""
     dtype = GL_DTYPES[state.type]
     element = dtype.itemsize * state.size
     stride = state.stride or element
-    memory = state.data
-    if memory is None:
-        raise ValueError("a vertex array is enabled but has no pointer")
     if len(indices) == 0:
         return np.zeros((0, state.size), dtype)
+    if state.buffer is None:
+        memory = state.data
+        if memory is None:  # an address: the client memory there, as C reads it
+            if not state.pointer or int(indices.min()) < 0:
+                raise ValueError("a vertex array is enabled with a NULL pointer")
+            extent = int(indices.max()) * stride + element
+            memory = np.frombuffer((ctypes.c_ubyte * extent).from_address(state.pointer), np.uint8)
+        return _strided(memory, indices, stride, element).view(dtype)
+    memory = state.buffer.data[min(state.pointer, state.buffer.size) :]
+    inside = indices * stride + element <= memory.size
+    out = np.zeros((len(indices), element), np.uint8)
+    if inside.any():
+        out[inside] = _strided(memory, indices[inside], stride, element)
+    return out.view(dtype)
+
+
+def _strided(memory: np.ndarray, indices: np.ndarray, stride: int, element: int) -> np.ndarray:
+    """The bytes of the elements at ``indices`` of ``element`` bytes every ``stride``."""
     last = int(indices.max())
     if int(indices.min()) < 0 or last * stride + element > memory.size:
         raise IndexError(
             f"vertex array read out of bounds: element {last} of an array of "
             f"{(memory.size - element) // stride + 1 if memory.size >= element else 0}"
         )
-    count = last + 1
     view = np.lib.stride_tricks.as_strided(
-        memory[: (count - 1) * stride + element], shape=(count, element), strides=(stride, 1)
+        memory[: last * stride + element], shape=(last + 1, element), strides=(stride, 1)
     )
-    return view[indices].copy().view(dtype).reshape(len(indices), state.size)
+    return view[indices]
 
 
 def _to_float(values: np.ndarray, kind: int, normalized: bool) -> np.ndarray:
@@ -324,13 +359,43 @@ _ELEMENT_TYPES = {
 
 
 def _convert_draw_elements(mode: int, count: int, kind: int, indices: Any) -> tuple:
+    """The indices as client memory, or an offset (int) into the element array buffer."""
     if kind not in _ELEMENT_TYPES or count < 0:
         return mode, count, kind, None, indices
+    offset = offset_of(indices)
+    if offset is not None:
+        return mode, count, kind, offset, indices
     array = client_memory(indices, kind).view(_ELEMENT_TYPES[kind])
     if array.size < count:
         # Mesa would read indices past the array, and vertices wherever they point.
         raise ValueError(f"glDrawElements: {count} indices requested, {array.size} given")
     return mode, count, kind, array[:count].astype(np.int64), indices
+
+
+def _element_indices(ctx: Context, count: int, kind: int, indices: Any) -> np.ndarray | None:
+    """A draw's indices: the client's (converted), or ``count`` read from the element array
+    buffer at the offset ``indices``; None where Mesa draws nothing (an offset not aligned
+    to the index size, Mesa's ``indices_aligned``)."""
+    if not isinstance(indices, int):
+        return indices
+    buffer = ctx.element_buffer
+    dtype = np.dtype(_ELEMENT_TYPES[kind])
+    if buffer is None:  # client memory at that address, as C reads it (NULL: refused)
+        if count == 0:
+            return np.zeros(0, np.int64)
+        if indices == 0:
+            raise ValueError("glDrawElements: NULL indices with no element array buffer bound")
+        memory = ctypes.string_at(indices, count * dtype.itemsize)
+        return np.frombuffer(memory, dtype).astype(np.int64)
+    if indices % dtype.itemsize:
+        return None
+    end = indices + count * dtype.itemsize
+    if indices < 0 or end > buffer.size:
+        raise ValueError(
+            f"glDrawElements: {count} indices at offset {indices} of an element array buffer "
+            f"of {buffer.size} bytes"
+        )
+    return buffer.data[indices:end].view(dtype).astype(np.int64)
 
 
 @gl_command(
@@ -346,8 +411,157 @@ def draw_elements(ctx: Context, mode: int, count: int, kind: int, indices: Any, 
         flush_current(ctx)
     if not _validated(ctx, _draw_error(ctx, mode, count, kind)):
         return None
-    _draw_indices(ctx, mode, indices, indexed=True)
+    elements = _element_indices(ctx, count, kind, indices)
+    if elements is not None:
+        _draw_indices(ctx, mode, elements, indexed=True)
     return given
+
+
+def _range_error(ctx: Context, mode: int, start: int, end: int, count: int, kind: int) -> int:
+    """glDrawRangeElements' argument error: its range first, then glDrawElements' (Mesa's
+    draw validation); while compiling vbo_save's order, the mode, the count, the type (here
+    GL_INVALID_ENUM), then the range."""
+    if ctx.compiling is None:
+        return E.GL_INVALID_VALUE if end < start else _draw_error(ctx, mode, count, kind)
+    mode_error = E.GL_NO_ERROR if mode in PRIMITIVE_MODES else E.GL_INVALID_ENUM
+    count_error = E.GL_INVALID_VALUE if count < 0 else E.GL_NO_ERROR
+    type_error = E.GL_NO_ERROR if kind in _ELEMENT_TYPES else E.GL_INVALID_ENUM
+    range_error = E.GL_INVALID_VALUE if end < start else E.GL_NO_ERROR
+    return mode_error or count_error or type_error or range_error
+
+
+def _convert_range_elements(
+    mode: int, start: int, end: int, count: int, kind: int, indices: Any
+) -> tuple:
+    return (mode, start, end, *_convert_draw_elements(mode, count, kind, indices)[1:])
+
+
+@gl_command(
+    "glDrawRangeElements",
+    "enum uint uint sizei enum data@4",
+    convert=_convert_range_elements,
+    compiled=False,
+    dirties=Dirty.NONE,
+)
+def draw_range_elements(
+    ctx: Context, mode: int, start: int, end: int, count: int, kind: int, indices: Any, given: Any
+) -> Any:
+    """glDrawElements of indices within [start, end] (Mesa draws them all whatever the
+    range; outside it the GL's result is undefined). Returns the indices given."""
+    if ctx.compiling is None:
+        flush_current(ctx)
+    if not _validated(ctx, _range_error(ctx, mode, start, end, count, kind)):
+        return None
+    elements = _element_indices(ctx, count, kind, indices)
+    if elements is not None:
+        _draw_indices(ctx, mode, elements, indexed=True)
+    return given
+
+
+def _multi_draw_error(ctx: Context, mode: int, counts: tuple, primcount: int) -> int:
+    """glMultiDrawArrays' argument error: Mesa's validation (the primitive count, the mode,
+    the counts), while compiling vbo_save's (the mode first)."""
+    mode_error = E.GL_NO_ERROR if mode in PRIMITIVE_MODES else E.GL_INVALID_ENUM
+    count_error = E.GL_INVALID_VALUE if primcount < 0 else E.GL_NO_ERROR
+    counts_error = E.GL_INVALID_VALUE if any(c < 0 for c in counts) else E.GL_NO_ERROR
+    if ctx.compiling is not None:
+        return mode_error or count_error or counts_error
+    return count_error or mode_error or counts_error
+
+
+@gl_command("glMultiDrawArrays", "enum int[] sizei[] sizei", compiled=False, dirties=Dirty.NONE)
+def multi_draw_arrays(ctx: Context, mode: int, firsts: Any, counts: Any, primcount: int) -> None:
+    """One glDrawArrays primitive for each (first, count); compiled, those of a count above 0."""
+    starts = tuple(int(v) for v in read_values(firsts, max(primcount, 0)))
+    sizes = tuple(int(v) for v in read_values(counts, max(primcount, 0)))
+    if ctx.compiling is None:
+        flush_current(ctx)
+    if not _validated(ctx, _multi_draw_error(ctx, mode, sizes, primcount)):
+        return
+    for first, count in zip(starts, sizes, strict=True):
+        if count > 0 or ctx.compiling is None:
+            _draw_indices(ctx, mode, np.arange(first, first + count, dtype=np.int64), False)
+
+
+def _convert_multi_elements(mode: int, counts: Any, kind: int, indices: Any, primcount: int):
+    """Each primitive's indices pointer: offsets into the element array buffer, or addresses,
+    given as PyOpenGL 4.0 takes them, an array of pointers (numpy's or ctypes'; a list is
+    its converter's KeyError)."""
+    if isinstance(indices, list | tuple):
+        raise KeyError("glMultiDrawElements: PyOpenGL 4.0 converts no list of index pointers")
+    sizes = tuple(int(v) for v in read_values(counts, max(primcount, 0)))
+    if isinstance(indices, ctypes.Array):
+        pointers = [int(p or 0) for p in indices]
+    else:
+        pointers = [int(p) for p in np.asarray(indices, np.uint64).reshape(-1)]
+    pointers += [0] * (len(sizes) - len(pointers))  # (the GL would read past the array)
+    return mode, sizes, kind, pointers[: len(sizes)], primcount
+
+
+@gl_command(
+    "glMultiDrawElements",
+    "enum sizei[] enum pointer sizei",
+    convert=_convert_multi_elements,
+    compiled=False,
+    dirties=Dirty.NONE,
+)
+def multi_draw_elements(
+    ctx: Context, mode: int, sizes: tuple, kind: int, indices: list, primcount: int
+) -> None:
+    """One glDrawElements primitive for each count and indices. Mesa validates all first
+    (the primitive count, the mode, the type, the counts) and draws nothing when an index
+    pointer is NULL with no element array buffer; compiled, vbo_save compiles a
+    glDrawElements for each count above 0, with that command's errors."""
+    if ctx.compiling is not None:
+        for count, entry in zip(sizes, indices, strict=True):
+            if count > 0 and _validated(ctx, _draw_error(ctx, mode, count, kind)):
+                elements = _element_indices(ctx, count, kind, entry)
+                if elements is not None:
+                    _draw_indices(ctx, mode, elements, indexed=True)
+        return
+    flush_current(ctx)
+    error = _draw_error(ctx, mode, 0, kind) if primcount >= 0 else E.GL_INVALID_VALUE
+    if not error and any(count < 0 for count in sizes):
+        error = E.GL_INVALID_VALUE
+    if not _validated(ctx, error):
+        return
+    if ctx.element_buffer is None and 0 in indices:
+        return
+    for count, entry in zip(sizes, indices, strict=True):
+        elements = _element_indices(ctx, count, kind, entry)
+        if elements is not None:
+            _draw_indices(ctx, mode, elements, indexed=True)
+
+
+# glGetPointerv's pnames: each array's pointer; the selection and feedback buffers' are
+# api/select_feedback.py's once those are built (until then NULL).
+_POINTER_ARRAYS = {
+    E.GL_VERTEX_ARRAY_POINTER: E.GL_VERTEX_ARRAY,
+    E.GL_NORMAL_ARRAY_POINTER: E.GL_NORMAL_ARRAY,
+    E.GL_COLOR_ARRAY_POINTER: E.GL_COLOR_ARRAY,
+    E.GL_INDEX_ARRAY_POINTER: E.GL_INDEX_ARRAY,
+    E.GL_TEXTURE_COORD_ARRAY_POINTER: E.GL_TEXTURE_COORD_ARRAY,
+    E.GL_EDGE_FLAG_ARRAY_POINTER: E.GL_EDGE_FLAG_ARRAY,
+    E.GL_FOG_COORD_ARRAY_POINTER: E.GL_FOG_COORD_ARRAY,
+    E.GL_SECONDARY_COLOR_ARRAY_POINTER: E.GL_SECONDARY_COLOR_ARRAY,
+}
+_NULL_POINTERS = (E.GL_FEEDBACK_BUFFER_POINTER, E.GL_SELECTION_BUFFER_POINTER)
+
+
+@gl_command(
+    "glGetPointerv", "enum out", compiled=False, dirties=Dirty.NONE,
+    convert=lambda pname, out=None: (pname,),
+)  # fmt: skip
+def get_pointerv(ctx: Context, pname: int) -> int | None:
+    """The pointer's value: an array's offset into its buffer, or its client memory's
+    address (glemu's copy of a list's values: PyOpenGL's is its own), or 0."""
+    array = _POINTER_ARRAYS.get(pname)
+    if array is not None:
+        return ctx.arrays[array].pointer
+    if pname in _NULL_POINTERS:
+        return 0
+    ctx.set_error(E.GL_INVALID_ENUM)
+    return None
 
 
 # The type suffix of the immediate-mode command taking each array type.
@@ -422,6 +636,9 @@ _INTERLEAVED = {
 def _convert_interleaved(fmt: int, stride: int, pointer: Any) -> tuple:
     if fmt not in _INTERLEAVED or stride < 0:
         return fmt, stride, None, pointer
+    address = offset_of(pointer)
+    if address is not None:  # an offset into the array buffer (or an address)
+        return fmt, stride, address, pointer
     # A numpy array is client memory as it is, whatever its dtype (structured records of
     # C4UB colors and float coordinates included), as PyOpenGL passes its buffer; a
     # sequence of numbers is taken as floats.
@@ -468,8 +685,11 @@ def interleaved_arrays(ctx: Context, fmt: int, stride: int, memory: Any, given: 
         (E.GL_VERTEX_ARRAY, True, vertex_size, E.GL_FLOAT, "vertex"),
     ):
         arrays[array].enabled = enabled
-        if enabled:
-            _set_pointer(ctx, array, size, kind, stride, memory[offsets[name] :])
+        if enabled and isinstance(memory, int):
+            _set_pointer(ctx, array, size, kind, stride, None, memory + offsets[name])
+        elif enabled:
+            part = memory[offsets[name] :]
+            _set_pointer(ctx, array, size, kind, stride, part, part.ctypes.data)
     arrays[E.GL_EDGE_FLAG_ARRAY].enabled = False
     arrays[E.GL_INDEX_ARRAY].enabled = False
     return given

@@ -16,6 +16,7 @@ from ..core import enums as E
 from ..core import state as S
 from ..core.context import Context
 from ..core.dirty import Dirty
+from .buffer_objects import bind as bind_buffer_name
 from .command import gl_command
 from .flush import flush_current
 from .textures import bound_texture
@@ -206,8 +207,13 @@ def push_client_attrib(ctx: Context, mask: int) -> None:
     if mask & E.GL_CLIENT_PIXEL_STORE_BIT:
         saved["pixel_store"] = _copied(ctx.pixel_store)
     if mask & E.GL_CLIENT_VERTEX_ARRAY_BIT:
-        # The arrays' data are client memory: the pointers are saved, not the data.
+        # The arrays' data are client memory: the pointers are saved, not the data; and
+        # the buffer objects the arrays and the two targets are bound to.
         saved["arrays"] = {key: copy.copy(array) for key, array in ctx.arrays.items()}
+        saved["buffer_names"] = tuple(
+            0 if buffer is None else buffer.name
+            for buffer in (ctx.array_buffer, ctx.element_buffer)
+        )
     ctx.client_attrib_stack.append(saved)
 
 
@@ -216,5 +222,12 @@ def pop_client_attrib(ctx: Context) -> None:
     if not ctx.client_attrib_stack:
         ctx.set_error(E.GL_STACK_UNDERFLOW)
         return
-    for name, value in ctx.client_attrib_stack.pop().items():
+    saved = ctx.client_attrib_stack.pop()
+    names = saved.pop("buffer_names", None)
+    for name, value in saved.items():
         setattr(ctx, name, value)
+    if names is not None:
+        # Mesa binds the targets' buffers again by name (``restore_array_attrib``): one
+        # deleted since is made again, empty, while the arrays keep the deleted object.
+        for target, name in zip((E.GL_ARRAY_BUFFER, E.GL_ELEMENT_ARRAY_BUFFER), names, strict=True):
+            bind_buffer_name(ctx, target, name)

@@ -53,6 +53,7 @@ _INTEGER_WIDTHS = {
     np.dtype(np.uint16): (16, False),
     np.dtype(np.int32): (32, True),
     np.dtype(np.uint32): (32, False),
+    np.dtype(np.int64): (64, True),
 }
 
 
@@ -227,6 +228,7 @@ _C_TYPES: dict[str, np.dtype] = {
     for names, dtype in (
         (("enum", "uint", "bitfield"), np.uint32),
         (("int", "sizei"), np.int32),
+        (("intptr", "sizeiptr"), np.int64),  # GLintptr, GLsizeiptr: ptrdiff_t
         (("boolean", "ubyte"), np.uint8),
         (("byte",), np.int8),
         (("short",), np.int16),
@@ -248,11 +250,28 @@ def c_dtype(c_type: str) -> np.dtype:
     return _C_TYPES[c_type]
 
 
+def offset_of(pointer: Any) -> int | None:
+    """The address (with a buffer bound to GL_ARRAY_BUFFER or GL_ELEMENT_ARRAY_BUFFER, the
+    offset into it) that a pointer argument is as PyOpenGL passes it: an int or
+    ``ctypes.c_void_p`` as it is, None as NULL, a ``vbo.VBO`` as 0 and a ``VBOOffset`` as
+    its offset (their ``offset_in_buffer``); None for client memory (an array)."""
+    if pointer is None:
+        return 0
+    if isinstance(pointer, int) and not isinstance(pointer, bool):
+        return pointer
+    if isinstance(pointer, ctypes.c_void_p):
+        return pointer.value or 0
+    offset = getattr(type(pointer), "offset_in_buffer", None)
+    return None if offset is None else int(pointer.offset_in_buffer)
+
+
 def typed_data(value: Any, kind: Any) -> Any:
     """Client memory whose element type another argument names (gl*Pointer's, glDrawElements'
     data): the C array of that type (PyOpenGL's AsArrayOfType), a ctypes array as it is (its
     memory is read whatever its type); as given when the type is not one (the command then
-    sets its error)."""
+    sets its error), or when it is an address or offset (``offset_of``)."""
+    if offset_of(value) is not None:
+        return value
     try:
         dtype = GL_DTYPES.get(operator.index(kind))
     except TypeError:

@@ -298,7 +298,8 @@ def _buffer_exists(ctx: Context, fmt: int) -> bool:
 
 def _color_blit(ctx: Context) -> bool:
     """Whether Mesa copies color by a blit (``blit_copy_pixels``): zoom 1, no transfer
-    operation, and no fragment operation that reads or may drop a fragment."""
+    operation, no fragment operation that reads or may drop a fragment, and no occlusion
+    query counting (a blit has no fragments to count)."""
     on, st, mode = ctx.enabled, ctx.stencil, ctx.pixel_mode
     depth_may_fail = ctx.depth.func != E.GL_ALWAYS or bool(ctx.depth.mask)
     stencil_ops = (st.fail, st.depth_fail, st.depth_pass) != (E.GL_KEEP,) * 3
@@ -312,6 +313,7 @@ def _color_blit(ctx: Context) -> bool:
         or (on[E.GL_DEPTH_TEST] and depth_may_fail)
         or on[E.GL_FOG]
         or (on[E.GL_STENCIL_TEST] and stencil_ops)
+        or ctx.active_query is not None
     )
 
 

@@ -49,6 +49,10 @@ def _array_state(array: int, attribute: str) -> Getter:
     return lambda ctx: (getattr(ctx.arrays[array], attribute),)
 
 
+def _name_of(buffer: Any) -> int:
+    return 0 if buffer is None else buffer.name
+
+
 def _pixel_mode(attribute: str, index: int | None = None) -> Getter:
     """A glPixelTransfer or glPixelZoom value (``index``: of a tuple of them)."""
     if index is None:
@@ -245,6 +249,23 @@ STATE: dict[int, tuple[Getter, str]] = {
     E.GL_SECONDARY_COLOR_ARRAY_SIZE: (_array_state(E.GL_SECONDARY_COLOR_ARRAY, "size"), INT),
     E.GL_SECONDARY_COLOR_ARRAY_TYPE: (_array_state(E.GL_SECONDARY_COLOR_ARRAY, "type"), ENUM),
     E.GL_SECONDARY_COLOR_ARRAY_STRIDE: (_array_state(E.GL_SECONDARY_COLOR_ARRAY, "stride"), INT),
+    # buffer objects: the bindings' names (an array keeps the object its pointer was given
+    # in, deleted or not)
+    E.GL_ARRAY_BUFFER_BINDING: (lambda ctx: (_name_of(ctx.array_buffer),), INT),
+    E.GL_ELEMENT_ARRAY_BUFFER_BINDING: (lambda ctx: (_name_of(ctx.element_buffer),), INT),
+    **{
+        binding: ((lambda a: lambda ctx: (_name_of(ctx.arrays[a].buffer),))(array), INT)
+        for binding, array in (
+            (E.GL_VERTEX_ARRAY_BUFFER_BINDING, E.GL_VERTEX_ARRAY),
+            (E.GL_NORMAL_ARRAY_BUFFER_BINDING, E.GL_NORMAL_ARRAY),
+            (E.GL_COLOR_ARRAY_BUFFER_BINDING, E.GL_COLOR_ARRAY),
+            (E.GL_INDEX_ARRAY_BUFFER_BINDING, E.GL_INDEX_ARRAY),
+            (E.GL_TEXTURE_COORD_ARRAY_BUFFER_BINDING, E.GL_TEXTURE_COORD_ARRAY),
+            (E.GL_EDGE_FLAG_ARRAY_BUFFER_BINDING, E.GL_EDGE_FLAG_ARRAY),
+            (E.GL_SECONDARY_COLOR_ARRAY_BUFFER_BINDING, E.GL_SECONDARY_COLOR_ARRAY),
+            (E.GL_FOG_COORD_ARRAY_BUFFER_BINDING, E.GL_FOG_COORD_ARRAY),
+        )
+    },
 }
 # Every capability reads back as a boolean, and so does every client array's enable.
 for _cap in S.INITIAL_CAPABILITIES:
@@ -379,11 +400,43 @@ def refused_in_begin(ctx: Context) -> bool:
     return True
 
 
+# The extensions glemu has, every command and enum of each: the GL 1.x features that began
+# as them (whose commands are the core ones under another name, pyopengl/features.py), and
+# its own per-pixel lighting.
+EXTENSIONS = (
+    "GL_ARB_occlusion_query",
+    "GL_ARB_point_parameters",
+    "GL_ARB_texture_env_add",
+    "GL_ARB_texture_env_combine",
+    "GL_ARB_texture_env_dot3",
+    "GL_ARB_transpose_matrix",
+    "GL_ARB_vertex_buffer_object",
+    "GL_ARB_window_pos",
+    "GL_EXT_bgra",
+    "GL_EXT_blend_color",
+    "GL_EXT_blend_func_separate",
+    "GL_EXT_blend_minmax",
+    "GL_EXT_blend_subtract",
+    "GL_EXT_draw_range_elements",
+    "GL_EXT_fog_coord",
+    "GL_EXT_multi_draw_arrays",
+    "GL_EXT_packed_pixels",
+    "GL_EXT_rescale_normal",
+    "GL_EXT_secondary_color",
+    "GL_EXT_separate_specular_color",
+    "GL_EXT_stencil_wrap",
+    "GL_EXT_texture_env_add",
+    "GL_EXT_texture_lod_bias",
+    "GL_SGIS_generate_mipmap",
+    "GL_SGIS_texture_edge_clamp",
+    "GL_WIN_phong_shading",
+)
+
 STRINGS: dict[int, bytes] = {
     E.GL_VENDOR: b"glemu",
     E.GL_RENDERER: b"glemu (Numba scanline rasterizer)",
     E.GL_VERSION: f"1.5 glemu {__version__}".encode(),
-    E.GL_EXTENSIONS: b"GL_WIN_phong_shading",
+    E.GL_EXTENSIONS: " ".join(EXTENSIONS).encode(),
 }
 
 

@@ -97,6 +97,20 @@ glMultMatrixf, glMultMatrixd = _both_precisions(
 )
 
 
+def _matrix_from_rows(values: np.ndarray) -> tuple:
+    """The 4x4 matrix of 16 values in row-major order (GL 1.3's transpose commands, which
+    Mesa runs as glLoadMatrixf and glMultMatrixf of the transpose)."""
+    return (values.astype(np.float64).reshape(4, 4).copy(),)
+
+
+glLoadTransposeMatrixf, glLoadTransposeMatrixd = _both_precisions(
+    "glLoadTransposeMatrix", _load_matrix, "real[16]", _matrix_from_rows
+)
+glMultTransposeMatrixf, glMultTransposeMatrixd = _both_precisions(
+    "glMultTransposeMatrix", _mult_matrix, "real[16]", _matrix_from_rows
+)
+
+
 def _translate(ctx: Context, x: float, y: float, z: float) -> None:
     stack = _stack(ctx)
     stack[-1] = M.translate(stack[-1], x, y, z)

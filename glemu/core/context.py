@@ -21,6 +21,7 @@ from ..vertex.batch import VertexBatch
 from ..vertex.matrices import identity
 from . import enums as E
 from . import state as S
+from .buffer_objects import BufferObject, NameTable, QueryObject
 from .dirty import Derived
 from .textures import TextureObject
 
@@ -132,6 +133,13 @@ class Context:
         self.point = S.PointState()
         self.enabled: dict[int, bool] = dict(S.INITIAL_CAPABILITIES)
         self.arrays: dict[int, S.ClientArray] = S.client_arrays()
+        # Buffer objects (client state: glPushClientAttrib's vertex array bit saves the
+        # bindings) and occlusion queries, with the query counting now and its samples.
+        self.buffers: NameTable[BufferObject] = NameTable()
+        self.array_buffer: BufferObject | None = None
+        self.element_buffer: BufferObject | None = None
+        self.queries: NameTable[QueryObject] = NameTable()
+        self.active_query: QueryObject | None = None
 
         self.attrib_stack: list = []  # glPushAttrib's saved groups
         self.client_attrib_stack: list = []

@@ -38,7 +38,8 @@ class Dirty(IntFlag):
     FRAMEBUFFER = 1 << 17  # the buffers' contents (glClear; glFlush and glFinish draw)
     FOG = 1 << 18  # the fog's mode, parameters, color and coordinate source
     TEXTURE = 1 << 19  # texture objects, images, parameters, environment, texgen, matrix
-    ALL = (1 << 20) - 1
+    QUERY = 1 << 20  # an occlusion query begun or ended: the draws before count apart
+    ALL = (1 << 21) - 1
 
 
 MATRICES = Dirty.MODELVIEW | Dirty.PROJECTION

@@ -7,6 +7,7 @@ can read it back. The initial values are the specification's.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 
@@ -328,13 +329,18 @@ class ListState:
 @dataclass
 class ClientArray:
     """One vertex array: ``gl*Pointer`` state plus its enable (client state, not pushed by
-    glPushAttrib). ``data`` keeps the caller's data as a flat numpy array of its type."""
+    glPushAttrib). ``data`` keeps the caller's data as a flat numpy array of its type; with
+    a buffer object bound to GL_ARRAY_BUFFER at the call the array is ``buffer``'s bytes
+    from ``pointer`` on, read when drawing. ``pointer`` is what glGetPointerv gives: the
+    offset, or the client memory's address."""
 
     size: int
     type: int = E.GL_FLOAT
     stride: int = 0
     data: np.ndarray | None = None
     enabled: bool = False
+    buffer: Any = None  # a core.buffer_objects.BufferObject
+    pointer: int = 0
 
 
 def client_arrays() -> dict[int, ClientArray]:

@@ -229,7 +229,7 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
         edges, bounds, planes, live, faces, stippled, material_rows,
         stipple, depth_func, depth_write, kept, ops, fog, lights, model, materials,
         texels, levels, sampler, env_colors, combine, pixels, color, depth, stencil,
-        row_start, row_stop,
+        samples, row_start, row_stop,
     ):  # fmt: skip
         width = color.shape[1]
         texel = np.empty((1, 4, width + ROW_PAD), np.float32)  # the unit's filtered texels
@@ -321,6 +321,7 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
                     count = alive(passed, span)
                 if count == 0:
                     continue
+                samples[y] += count  # the occlusion counter (the row's own: bands share none)
                 if phong:
                     inverse_w(planes, t, x_first, span, fy, rw)
                     if textured and not colors_first:  # (else texture_colors filtered them)
@@ -623,6 +624,7 @@ class Fragments:
         stipple: np.ndarray | None = None,
         ops: FragmentOps = NO_OPS,
         texture: TextureDraw | None = None,
+        samples: np.ndarray | None = None,
     ) -> None:
         pattern = _NO_STIPPLE if stipple is None else stipple
         # A copy of the kept words (which must stay as they are), writable: a read-only
@@ -647,6 +649,8 @@ class Fragments:
         self.fog_mode = FOG_OFF if ops.fog is None else FOG_MODES[ops.fog[0]]
         self.fog = pack_fog(ops.fog)
         self.texture = texture
+        # Each row's count of fragments passing the tests (occlusion queries'), int64.
+        self.samples = np.zeros(depth.shape[0], np.int64) if samples is None else samples
 
     def run(
         self,
@@ -688,11 +692,13 @@ class Fragments:
         if len(self.colors) > 1:
             before = self.depth.copy(), self.stencil.copy()
         for i, color in enumerate(self.colors):
-            if i:
+            samples = self.samples
+            if i:  # the fragments of both buffers count once
                 self.depth[...], self.stencil[...] = before  # type: ignore[misc]
-            self._run_into(color, key, prims, lights, model, materials, rows, pixels)
+                samples = np.zeros_like(samples)
+            self._run_into(color, key, prims, lights, model, materials, rows, pixels, samples)
 
-    def _run_into(self, color, key, prims, lights, model, materials, rows, pixels) -> None:
+    def _run_into(self, color, key, prims, lights, model, materials, rows, pixels, samples) -> None:
         texture = self.texture or _NO_TEXTURE
         run_parts(
             band_kernel(key),
@@ -722,6 +728,7 @@ class Fragments:
             color,
             self.depth,
             self.stencil,
+            samples,
             parts=self.bands if _spread(prims) >= SERIAL_PIXELS else 1,
             serial_below=0,
         )

@@ -55,6 +55,9 @@ class Framebuffer:
         self.depth = np.zeros((height, width), dtype=np.uint32)
         self.stencil = np.zeros((height, width), dtype=np.uint8)
         self.accum = np.zeros((height, width, 4), dtype=np.int16) if accum else None
+        # The fragments that passed the depth and stencil tests in each row, ever (occlusion
+        # queries read how much they grow): the fragment kernels add to their rows' counts.
+        self.samples = np.zeros(height, dtype=np.int64)
 
     def region(self, box: tuple[int, int, int, int] | None) -> tuple[slice, slice]:
         """The rows and columns of the window rectangle ``box`` (x, y, width, height in

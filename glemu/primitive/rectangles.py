@@ -93,12 +93,13 @@ def draw_rectangle(
 
 
 @nb.njit(cache=True)
-def _footprint(edges, bounds, planes, live, rows, columns, stencil, values, write_mask) -> None:
+def _footprint(edges, bounds, planes, live, rows, columns, stencil, values, write_mask) -> int:
     """The stencil image ``values`` (rows, columns) written where the quad covers the
     buffer, each pixel the texel its center samples (``stages.image_texel``),
-    through ``write_mask``."""
+    through ``write_mask``; the pixels written (an occlusion query counts them)."""
     keep = np.uint8(~write_mask & 0xFF)
     put = np.uint8(write_mask & 0xFF)
+    written = 0
     for t in range(edges.shape[0]):
         if not live[t]:
             continue
@@ -109,6 +110,8 @@ def _footprint(edges, bounds, planes, live, rows, columns, stencil, values, writ
                 x = x_first + i
                 row, column = image_texel(planes, t, np.float32(x), fy, rows, columns)
                 stencil[y, x] = (stencil[y, x] & keep) | (values[row, column] & put)
+            written += max(span, 0)
+    return written
 
 
 def write_stencil_rectangle(
@@ -120,7 +123,7 @@ def write_stencil_rectangle(
     the scissor box applying."""
     prims = _quad(ctx, corners, 0.0, [])
     rows, columns = values.shape
-    _footprint(
+    ctx.framebuffer.samples[0] += _footprint(
         prims.edges,
         prims.bounds,
         prims.planes,

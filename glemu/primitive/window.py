@@ -82,6 +82,7 @@ def _fragments(ctx: Context, color_stages: bool) -> Fragments:
         stipple=ctx.polygon_stipple.pattern,
         ops=_fragment_ops(ctx, color_stages),
         texture=_texture_draw(ctx) if color_stages else None,
+        samples=fb.samples,
     )
 
 

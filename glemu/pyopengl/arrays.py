@@ -3,9 +3,7 @@
 PyOpenGL's typed array helpers make and measure arrays of one GL type:
 ``GLfloatArray.zeros((4,))``, ``GLubyteArray.asArray(data)``,
 ``ArrayDatatype.arrayByteCount(a)``. glemu's entry points take numpy arrays directly, so
-here they are numpy arrays of the type's dtype. ``vbo.VBO`` exists so that importing it
-works; buffer objects are not implemented, and using one raises ``NullFunctionError``
-naming the command.
+here they are numpy arrays of the type's dtype. ``vbo`` is :mod:`glemu.pyopengl.vbo`.
 """
 
 # ruff: noqa: N802, N803 - PyOpenGL's names
@@ -18,7 +16,6 @@ from typing import Any
 
 import numpy as np
 
-from ..core.errors import NullFunctionError
 from . import constants as C
 
 # GL type -> its array type (PyOpenGL's table), and the numpy dtype of its arrays
@@ -126,28 +123,18 @@ class NumpyHandler:
     ERROR_ON_COPY = False
 
 
-class VBO:
-    """``OpenGL.arrays.vbo.VBO``: buffer objects are not implemented by glemu."""
+def __getattr__(name: str) -> Any:
+    """``from OpenGL.arrays import vbo``: the VBO module (imported when first asked: it uses
+    glemu's GL, which imports this module)."""
+    if name == "vbo":
+        from . import vbo
 
-    def __init__(self, data: Any, usage: Any = None, target: Any = None, size: Any = None):
-        self.data = data
-
-    def _unavailable(self, *args: Any, **kwargs: Any) -> Any:
-        raise NullFunctionError(
-            "glGenBuffers is not implemented by glemu yet (OpenGL.arrays.vbo.VBO needs it)"
-        )
-
-    bind = create_buffers = copy_data = __enter__ = _unavailable
-
-    def unbind(self) -> None:
-        """Nothing is bound, since binding fails."""
-
-    def __exit__(self, *exc: object) -> None:
-        self.unbind()
+        return vbo
+    raise AttributeError(f"module 'OpenGL.arrays' has no attribute {name!r} in glemu")
 
 
-# ``from OpenGL.arrays import vbo`` and the other submodules: this module again
-vbo = arraydatatype = numpymodule = sys.modules[__name__]
+# ``from OpenGL.arrays import arraydatatype`` and ``numpymodule``: this module again
+arraydatatype = numpymodule = sys.modules[__name__]
 
 __all__ = [name for name in globals() if name.endswith("Array")] + [
     "ArrayDatatype",
@@ -155,5 +142,4 @@ __all__ = [name for name in globals() if name.endswith("Array")] + [
     "buffer_offset",
     "GL_CONSTANT_TO_ARRAY_TYPE",
     "NumpyHandler",
-    "VBO",
 ]

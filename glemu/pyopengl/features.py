@@ -25,6 +25,7 @@ from typing import Any
 import numpy as np
 
 from .. import GL
+from ..api.queries import EXTENSIONS
 from ..core.errors import Unimplemented
 from . import constants, extensions, registry
 
@@ -208,7 +209,7 @@ def feature_module(fullname: str) -> types.ModuleType | None:
     parts = [registry.FEATURES[part] for part in _INCLUDED.get(feature, (feature,))]
     names.update({name: _value(name) for _, enums in parts for name in enums.split()})
     for name in (name for commands, _ in parts for name in commands.split()):
-        command = _command_or_value(name, label)
+        command = _command_or_value(_core_name(name, feature), label)
         names[name] = _filled(name, command) if raw and name in _RAW_QUERIES else command
     if not raw:
         for other in _ALSO.get(feature, ()):
@@ -222,6 +223,17 @@ def feature_module(fullname: str) -> types.ModuleType | None:
         names["_EXTENSION_NAME"] = asked
         names[init_name(vendor, module)] = _init(init_name(vendor, module), asked)
     return made
+
+
+def _core_name(name: str, feature: str) -> str:
+    """The GL 1.x command an extension glemu has (``queries.EXTENSIONS``) names ``name``:
+    the same without the vendor's suffix (``glBindBufferARB`` is glBindBuffer)."""
+    vendor = feature.split("_")[1]
+    if feature in EXTENSIONS and name.endswith(vendor):
+        core = name[: -len(vendor)]
+        if not isinstance(getattr(GL, core, None), Unimplemented):
+            return core
+    return name
 
 
 def _command_or_value(name: str, label: str) -> Any:
