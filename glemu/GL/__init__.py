@@ -472,7 +472,11 @@ def glGetBufferPointerv(target: Any, pname: Any, params: Any = None) -> Any:
         raise TypeError("byref() argument must be a ctypes instance, not 'numpy.ndarray'")
     value = _buffer_objects.get_buffer_pointerv(target, pname, params)
     if value is not None:
-        _c_array(params, np.dtype(np.uint64)).reshape(-1)[:1] = value
+        target_object = getattr(params, "_obj", params)  # ctypes.byref(pointer)'s pointer
+        if isinstance(target_object, ctypes.c_void_p):
+            target_object.value = value
+        else:
+            _c_array(target_object, np.dtype(np.uint64)).reshape(-1)[:1] = value
     return None
 
 

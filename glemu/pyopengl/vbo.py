@@ -20,14 +20,34 @@ from typing import Any, ClassVar
 
 import numpy as np
 
-from .arrays import ArrayDatatype
+from ..api import buffer_objects as _api
+from . import registry
+
+# The C-level commands a VBO calls (it passes them all their arguments).
+_COMMANDS = {
+    "glGenBuffers": _api.gen_buffers,
+    "glBindBuffer": _api.bind_buffer,
+    "glBufferData": _api.buffer_data,
+    "glBufferSubData": _api.buffer_sub_data,
+    "glDeleteBuffers": _api.delete_buffers,
+    "glMapBuffer": _api.map_buffer,
+    "glUnmapBuffer": _api.unmap_buffer,
+}
+
+
+def _byte_count(data: Any) -> int:
+    """The bytes of an array (numpy's, ctypes', bytes), as ArrayDatatype.arrayByteCount."""
+    if isinstance(data, ctypes.Array):
+        return ctypes.sizeof(data)
+    return int(np.asarray(data).nbytes)
 
 __all__ = ("VBO", "VBOHandler", "mapVBO")
 
 
 class Implementation:
-    """The GL functions a VBO calls, as PyOpenGL's ``vbo.Implementation``: glemu's core GL
-    1.5 entry points and constants (``EXPORTED_NAMES``), available in every context."""
+    """The GL functions a VBO calls, as PyOpenGL's ``vbo.Implementation``: glemu's GL 1.5
+    entry points (their C forms) and constants (``EXPORTED_NAMES``), available in every
+    context."""
 
     EXPORTED_NAMES = (
         "glGenBuffers glBindBuffer glBufferData glBufferSubData glDeleteBuffers glMapBuffer "
@@ -41,12 +61,8 @@ class Implementation:
     _DELETERS_: ClassVar[dict] = {}
 
     def __init__(self) -> None:
-        from .. import GL
-        from . import registry
-
         for name in self.EXPORTED_NAMES:
-            value = getattr(GL, name, None)
-            setattr(self, name, registry.ENUMS[name] if value is None else value)
+            setattr(self, name, _COMMANDS.get(name) or registry.ENUMS[name])
 
     def __bool__(self) -> bool:
         return self.available
@@ -135,13 +151,13 @@ class VBO:
         if size is not None:
             self.size = size
         elif data is not None:
-            self.size = ArrayDatatype.arrayByteCount(data)
+            self.size = _byte_count(data)
 
     def __setitem__(self, index: slice, array: Any) -> None:
         """Change a slice of the array (step 1), and of the buffer at the next bind."""
         if index.step and index.step != 1:
             raise NotImplementedError("""Don't know how to map stepped arrays yet""")
-        data = ArrayDatatype.asArray(array)
+        data = np.asarray(array)
         length = len(self.data)
         start = index.start or 0
         stop = index.stop or length
@@ -151,7 +167,7 @@ class VBO:
             stop = max(stop + length, 0)
         self.data[index] = data
         if self.copied and self.buffers and len(data):
-            row = ArrayDatatype.arrayByteCount(self.data[0])
+            row = _byte_count(self.data[0])
             self._copy_segments.append((start * row, (stop - start) * row, data))
 
     def __len__(self) -> int:
@@ -186,7 +202,7 @@ class VBO:
                 implementation.glBufferSubData(self.target, start, size, data)
             return
         if self.data is not None and self.size is None:
-            self.size = ArrayDatatype.arrayByteCount(self.data)
+            self.size = _byte_count(self.data)
         implementation.glBufferData(self.target, self.size, self.data, self.usage)
         self.copied = True
 
