@@ -8,7 +8,6 @@ from __future__ import annotations
 import ctypes
 
 import numpy as np
-
 from probes_state import _attempt, _type_name
 
 
@@ -102,7 +101,8 @@ def buffer_mapping(gl):
     out.append(_error(gl, gl.glBufferSubData, gl.GL_ARRAY_BUFFER, 0, 4, np.zeros(4, np.uint8)))
     out.append(_error(gl, gl.glBufferSubData, gl.GL_ARRAY_BUFFER, 0, 0, np.zeros(4, np.uint8)))
     out.append(_error(gl, gl.glGetBufferSubData, gl.GL_ARRAY_BUFFER, 0, 4))
-    out.append([gl.glUnmapBuffer(gl.GL_ARRAY_BUFFER), _error(gl, gl.glUnmapBuffer, gl.GL_ARRAY_BUFFER)])
+    unmapped = gl.glUnmapBuffer(gl.GL_ARRAY_BUFFER)
+    out.append([unmapped, _error(gl, gl.glUnmapBuffer, gl.GL_ARRAY_BUFFER)])
     out.append(_error(gl, gl.glUnmapBuffer, gl.GL_TEXTURE_2D))
     out.append(gl.glGetBufferSubData(gl.GL_ARRAY_BUFFER, 0, 8))
     gl.glMapBuffer(gl.GL_ARRAY_BUFFER, gl.GL_READ_ONLY)

@@ -41,6 +41,7 @@ def _byte_count(data: Any) -> int:
         return ctypes.sizeof(data)
     return int(np.asarray(data).nbytes)
 
+
 __all__ = ("VBO", "VBOHandler", "mapVBO")
 
 
