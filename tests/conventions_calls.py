@@ -27,6 +27,9 @@ _INTEGERS = {
     "ui": (2**30, 2**31, 3 * 2**30, 2**32 - 1),
 }
 _MATRIX = tuple(float(v) for v in (2, 0, 0, 0, 0, 3, 0, 0, 0, 0, 4, 0, 1, 2, 3, 1))
+# glMultiDrawElements' index pointers: the addresses of two one-index arrays (kept alive).
+_INDEX_ARRAYS = (np.array([0], np.uint32), np.array([1], np.uint32))
+_INDEX_POINTERS = np.array([a.ctypes.data for a in _INDEX_ARRAYS], np.uint64)
 _STIPPLE = bytes(range(128))
 
 
@@ -275,6 +278,35 @@ SAMPLES: dict[str, tuple] = {
     "glListBase": (3,),
     "glDeleteLists": (1, 1),
     "glIsList": (1,),
+    # GL 1.5's buffer objects and occlusion queries (a buffer 1 of 16 bytes is bound to
+    # GL_ARRAY_BUFFER first, and query 1 has a result: _setup)
+    "glGenBuffers": (2,),
+    "glBindBuffer": (E.GL_ARRAY_BUFFER, 1),
+    "glDeleteBuffers": (1, (1,)),
+    "glIsBuffer": (1,),
+    "glBufferData": (E.GL_ARRAY_BUFFER, 8, bytes(range(8)), E.GL_STATIC_DRAW),
+    "glBufferSubData": (E.GL_ARRAY_BUFFER, 4, 4, bytes(range(4))),
+    "glGetBufferSubData": (E.GL_ARRAY_BUFFER, 4, 8),
+    "glMapBuffer": (E.GL_ARRAY_BUFFER, E.GL_READ_ONLY),
+    "glUnmapBuffer": (E.GL_ARRAY_BUFFER,),
+    "glGetBufferParameteriv": (E.GL_ARRAY_BUFFER, E.GL_BUFFER_SIZE),
+    "glGetBufferPointerv": (E.GL_ARRAY_BUFFER, E.GL_BUFFER_MAP_POINTER),
+    "glGenQueries": (2,),
+    "glDeleteQueries": (1, (1,)),
+    "glIsQuery": (1,),
+    "glBeginQuery": (E.GL_SAMPLES_PASSED, 2),
+    "glEndQuery": (E.GL_SAMPLES_PASSED,),
+    "glGetQueryiv": (E.GL_SAMPLES_PASSED, E.GL_QUERY_COUNTER_BITS),
+    "glGetQueryObjectiv": (1, E.GL_QUERY_RESULT),
+    "glGetQueryObjectuiv": (1, E.GL_QUERY_RESULT_AVAILABLE),
+    "glDrawRangeElements": (E.GL_POINTS, 0, 1, 2, E.GL_UNSIGNED_INT, (0, 1)),
+    "glMultiDrawArrays": (E.GL_POINTS, (0, 1), (1, 1), 2),
+    "glMultiDrawElements": (E.GL_POINTS, (1, 1), E.GL_UNSIGNED_INT, _INDEX_POINTERS, 2),
+    "glLoadTransposeMatrixf": (_MATRIX,),
+    "glLoadTransposeMatrixd": (_MATRIX,),
+    "glMultTransposeMatrixf": (_MATRIX,),
+    "glMultTransposeMatrixd": (_MATRIX,),
+    "glGetPointerv": (E.GL_VERTEX_ARRAY_POINTER,),
     "glGenTextures": (2,),
     "glBindTexture": (E.GL_TEXTURE_2D, 3),
     "glDeleteTextures": ((3,),),
@@ -400,7 +432,18 @@ def _setup(gl: Any, name: str) -> None:
         "glAreTexturesResident",
     ):
         gl.glBindTexture(gl.GL_TEXTURE_2D, 3)
-    elif name.startswith(("glArrayElement", "glDrawArrays", "glDrawElements")):
+    elif name in _BUFFER_COMMANDS:
+        gl.glBindBuffer(gl.GL_ARRAY_BUFFER, 1)
+        gl.glBufferData(gl.GL_ARRAY_BUFFER, 16, bytes(range(16)), gl.GL_STATIC_DRAW)
+        if name in ("glUnmapBuffer", "glGetBufferPointerv"):
+            gl.glMapBuffer(gl.GL_ARRAY_BUFFER, gl.GL_READ_WRITE)
+    elif name in ("glEndQuery", "glGetQueryObjectiv", "glGetQueryObjectuiv", "glIsQuery"):
+        gl.glBeginQuery(gl.GL_SAMPLES_PASSED, 1)
+        if name != "glEndQuery":
+            gl.glEndQuery(gl.GL_SAMPLES_PASSED)
+    elif name.startswith(("glArrayElement", "glDrawArrays", "glDrawElements", "glDrawRange")) or (
+        name.startswith("glMultiDraw")
+    ):
         gl.glVertexPointer(2, gl.GL_FLOAT, 0, np.array([[3, 5], [6, 7]], np.float32))
         gl.glColorPointer(3, gl.GL_FLOAT, 0, np.array([[0.25, 0.5, 0.75]] * 2, np.float32))
         gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
@@ -413,6 +456,24 @@ def _teardown(gl: Any, name: str) -> None:
         gl.glEnd()  # (after glEnd: for a glEnd that raised before ending the primitive)
     elif name == "glNewList":
         gl.glEndList()
+    elif name in ("glBeginQuery", "glEndQuery") and gl.glGetQueryiv(
+        gl.GL_SAMPLES_PASSED, gl.GL_CURRENT_QUERY
+    ):
+        gl.glEndQuery(gl.GL_SAMPLES_PASSED)
+    elif name in _BUFFER_COMMANDS:
+        gl.glBindBuffer(gl.GL_ARRAY_BUFFER, 1)
+        if gl.glGetBufferParameteriv(gl.GL_ARRAY_BUFFER, gl.GL_BUFFER_MAPPED):
+            gl.glUnmapBuffer(gl.GL_ARRAY_BUFFER)
+
+
+# The buffer commands, which _setup gives a bound buffer.
+_BUFFER_COMMANDS = frozenset(
+    {
+        "glBindBuffer", "glDeleteBuffers", "glIsBuffer", "glBufferData", "glBufferSubData",
+        "glGetBufferSubData", "glMapBuffer", "glUnmapBuffer", "glGetBufferParameteriv",
+        "glGetBufferPointerv",
+    }
+)  # fmt: skip
 
 
 # -- the argument forms -------------------------------------------------------------------
@@ -497,6 +558,12 @@ _OUTPUTS = {
 for _alias in ("glGetBoolean", "glGetInteger", "glGetFloat", "glGetDouble"):
     _OUTPUTS[_alias] = _OUTPUTS[_alias + "v"]
 _OUTPUTS["glGetPolygonStippleub"] = _OUTPUTS["glGetPolygonStipple"]
+_OUTPUTS.update(
+    glGetBufferParameteriv=(np.int32, 1),
+    glGetQueryiv=(np.int32, 1),
+    glGetQueryObjectiv=(np.int32, 1),
+    glGetQueryObjectuiv=(np.uint32, 1),
+)
 
 
 # Commands whose added argument is one they take: glGet*v's output array, glCallLists' type,
@@ -528,6 +595,13 @@ _OPTIONAL_TRAILING = frozenset(
         "glGetTexGendv",
         "glGetTexLevelParameteriv",
         "glGetTexLevelParameterfv",
+        "glGetBufferParameteriv",
+        "glGetBufferSubData",
+        "glGetBufferPointerv",
+        "glGetQueryiv",
+        "glGetQueryObjectiv",
+        "glGetQueryObjectuiv",
+        "glDeleteQueries",
     }
 )
 
@@ -539,7 +613,17 @@ _OPTIONAL_TRAILING = frozenset(
 # ctypes array's inline buffer, which the table compares.
 _READS_PAST = (
     frozenset(
-        ("glDrawElements", 3, form)
+        (name, index, form)
+        for name, index in (("glDrawElements", 3), ("glDrawRangeElements", 5))
+        for form in ("scalar", "short tuple", "short array", "ctypes array", "ctypes double array")
+    )
+    | frozenset(  # the multi-draws' counts (and firsts) short of their primitive count
+        (name, index, form)
+        for name, index in (
+            ("glMultiDrawArrays", 1),
+            ("glMultiDrawArrays", 2),
+            ("glMultiDrawElements", 1),
+        )
         for form in ("scalar", "short tuple", "short array", "ctypes array", "ctypes double array")
     )
     | frozenset(
@@ -778,6 +862,10 @@ def _watched(name: str) -> Callable[[Any], list]:
         "glBitmap": lambda gl: [_pixels(gl), values(*_RASTER)(gl)],
         "glCopyPixels": lambda gl: [_pixels(gl), values(*_RASTER)(gl)],
     }
+    if name in _BUFFER_COMMANDS or name == "glGenBuffers":
+        return _buffer_state
+    if "Quer" in name:
+        return lambda gl: [int(gl.glGetQueryiv(gl.GL_SAMPLES_PASSED, gl.GL_CURRENT_QUERY))]
     for prefix, read in prefixes.items():
         if name.startswith(prefix) and "Pointer" not in name:
             return read
@@ -790,6 +878,18 @@ def _watched(name: str) -> Callable[[Any], list]:
     if name in ("glNewList", "glEndList", "glGenLists", "glDeleteLists", "glIsList"):
         return lambda gl: [bool(gl.glIsList(n)) for n in (1, 2)]
     return values(*_SETTINGS)
+
+
+def _buffer_state(gl: Any) -> list:
+    """The array buffer binding, and the bound buffer's size, whether it is mapped, and its
+    bytes when it is not."""
+    name = int(gl.glGetIntegerv(gl.GL_ARRAY_BUFFER_BINDING))
+    if not name:
+        return [name]
+    size = int(gl.glGetBufferParameteriv(gl.GL_ARRAY_BUFFER, gl.GL_BUFFER_SIZE))
+    mapped = int(gl.glGetBufferParameteriv(gl.GL_ARRAY_BUFFER, gl.GL_BUFFER_MAPPED))
+    data = [] if mapped else gl.glGetBufferSubData(gl.GL_ARRAY_BUFFER, 0, size).tolist()
+    return [name, size, mapped, data]
 
 
 def _restore(gl: Any) -> None:
@@ -827,6 +927,8 @@ def run_cases(gl: Any, name: str) -> list:
         gl.glClear(gl.GL_COLOR_BUFFER_BIT)
         _setup(gl, name)
         outcome = _outcome(lambda a=args: getattr(gl, name)(*a))
+        if name == "glMapBuffer" and outcome[0] == "returned" and outcome[1][1]:
+            outcome[1][1] = "an address"  # (each process maps elsewhere)
         if name == "glGetString" and outcome[0] == "returned":
             outcome[1] = outcome[1][0]  # the vendor's name: bytes on both sides
         try:

@@ -32,6 +32,10 @@ KNOWN_DIFFERENCES = {
     ("glDrawElementsus", "argument 1 as scalar"): "a number as a short pointer",
     ("glPixelMapusv", "argument 2 as scalar"): "a number as a short pointer",
     ("glGetPixelMapusv", "extra int"): "a number as a short pointer",
+    # PyOpenGL 4.0 refuses the ctypes array numpy makes (np.ctypeslib.as_ctypes) of floats
+    # for the names (ValueError) where it takes one made by ctypes; glemu reads its memory.
+    ("glDeleteBuffers", "argument 1 as ctypes array"): "a numpy-made ctypes float array",
+    ("glDeleteQueries", "argument 1 as ctypes array"): "a numpy-made ctypes float array",
 }
 
 # What PyOpenGL 4.0 changed from 3.1.10, where glemu does as 4.0 does (each checked on glemu

@@ -250,7 +250,7 @@ def test_extension_queries_answer_for_glemu():
         [True, True, False, True, False, False, True, True, False, True, False],
         True,
         True,  # what glemu implements is glemu's entry point
-        False,  # glBindBuffer: GL 1.5, not implemented by glemu yet
+        True,  # glBindBuffer: GL 1.5's, glemu's
         0x80EA,
         True,
         False,

@@ -95,6 +95,8 @@ globals().update(_ENTRIES)
 
 # -- PyOpenGL's queries: output arrays, return types and shapes --------------------------
 
+_NO_ARRAY = object()  # an argument not given (None is a value PyOpenGL takes)
+
 
 def _into(values: np.ndarray, output: Any) -> Any:
     """A query's values written into the output array a program passed, which PyOpenGL then
@@ -177,8 +179,12 @@ _buffer_parameteriv = _pyopengl_query(
 )
 
 
-def glGetBufferParameteriv(target: Any, pname: Any, params: Any = None) -> Any:
+def glGetBufferParameteriv(
+    target: Any = _NO_ARRAY, pname: Any = _NO_ARRAY, params: Any = None, *_extra: Any
+) -> Any:
     """PyOpenGL's: a numpy int32 scalar; a pname it has no size for is its KeyError."""
+    if pname is _NO_ARRAY:
+        raise ValueError("glGetBufferParameteriv requires 2 arguments (target, pname, params)")
     if pname not in _buffer_objects.PARAMETERS:
         raise KeyError(f"Unknown specifier {pname}")
     return _buffer_parameteriv(target, pname, params)
@@ -373,9 +379,6 @@ for _suffix, _kind in {**_IMAGE_SUFFIXES, "d": GL_DOUBLE}.items():
     globals()[f"glGetTexImage{_suffix}"] = _typed_get_tex_image(_kind)
 
 
-_NO_ARRAY = object()  # an argument not given (None is a value PyOpenGL takes)
-
-
 def _gen_names(raw: Callable[..., Any], argument: str) -> Callable[..., Any]:
     """glGenTextures and glGenBuffers as PyOpenGL's: one name as a numpy uint32 scalar, more
     as an array (an empty one for 0), or written into the array given; a negative count is
@@ -406,6 +409,8 @@ glGenBuffers = _gen_names(_buffer_objects.gen_buffers, "buffers")
 
 def glGenQueries(count: Any, ids: Any = None) -> Any:
     """PyOpenGL 4.0's: the names as an array, even one (into ``ids`` when given)."""
+    if isinstance(count, float):
+        raise ctypes.ArgumentError("argument 1: TypeError: wrong type")
     output = np.zeros((count,), np.uint32) if ids is None else _c_array(ids, np.dtype(np.uint32))
     made = _occlusion.gen_queries(count)
     if made is not None:
@@ -480,8 +485,15 @@ def glGetBufferPointerv(target: Any, pname: Any, params: Any = None) -> Any:
     return None
 
 
-def glGetPointerv(pname: Any) -> Any:
-    """The pointer as PyOpenGL 4.0 returns it: a numpy uint64 scalar."""
+def glGetPointerv(pname: Any = _NO_ARRAY, params: Any = None, *_extra: Any) -> Any:
+    """The pointer as PyOpenGL 4.0 returns it: a numpy uint64 scalar, whatever array is
+    given for its output (a number is its TypeError, a sequence its KeyError)."""
+    if pname is _NO_ARRAY:
+        raise ValueError("glGetPointerv requires 1 argument (pname, params), received 0")
+    if isinstance(params, int | float):
+        raise TypeError(f"Don't know how to convert {params!r} to an array type")
+    if isinstance(params, list | tuple):
+        raise KeyError(f"glGetPointerv: no output array of a {type(params).__name__}")
     value = _arrays.get_pointerv(pname)
     return None if value is None else np.uint64(value)
 

@@ -176,7 +176,8 @@ def buffer_sub_data(ctx: Context, target: int, offset: int, size: int, memory: A
     if error:
         ctx.set_error(error)
         return
-    buffer.data[offset : offset + size] = _bytes_of(memory, size)
+    if memory is not None:  # no data: Mesa leaves the range as it was
+        buffer.data[offset : offset + size] = _bytes_of(memory, size)
 
 
 @gl_command("glGetBufferSubData", "enum intptr sizeiptr out", compiled=False, dirties=Dirty.NONE)

@@ -15,6 +15,7 @@ from ..pixels import convert, teximage, transfer
 from ..pixels.formats import ARRAY_TYPES, PACKED_TYPES, STORAGE
 from .command import gl_command
 from .convert import GL_DTYPES, clamped01_each
+from .occlusion import flush_queries
 from .ops import validate_state
 
 _CLEAR_BITS = (
@@ -104,6 +105,7 @@ def read_buffer(ctx: Context, buffer: int) -> None:
 def flush(ctx: Context) -> None:
     """Rendering is synchronous: nothing waits. A window system listening for the end of
     a frame (GLUT's single-buffered windows) hears of it."""
+    flush_queries(ctx)
     if ctx.on_flush is not None:
         ctx.on_flush()
 
@@ -111,6 +113,7 @@ def flush(ctx: Context) -> None:
 @gl_command("glFinish", compiled=False, dirties=Dirty.FRAMEBUFFER)
 def finish(ctx: Context) -> None:
     """As glFlush: rendering is finished already."""
+    flush_queries(ctx)
     if ctx.on_flush is not None:
         ctx.on_flush()
 
@@ -324,6 +327,7 @@ def read_pixel_values(
     if packed is not None and fmt not in packed.formats:
         ctx.set_error(E.GL_INVALID_OPERATION)  # (Mesa: a packed type of another format)
         return None
+    flush_queries(ctx)  # (llvmpipe flushes its scene to read it)
     fb = ctx.framebuffer
     channels = (
         len(_COLOR_FORMATS[fmt]) if fmt in _COLOR_FORMATS else 1 + (fmt == E.GL_LUMINANCE_ALPHA)

@@ -89,7 +89,16 @@ def end_query(ctx: Context, target: int) -> None:
         ctx.set_error(E.GL_INVALID_OPERATION)
         return
     query.result += samples_so_far(ctx)
+    query.ready = False
     ctx.active_query = None
+
+
+def flush_queries(ctx: Context) -> None:
+    """The draws are flushed (llvmpipe's scene: glFlush, glFinish, glReadPixels, or a query
+    of a result): every query's result is available from now on."""
+    for query in ctx.queries.objects.values():
+        if query is not None:
+            query.ready = True
 
 
 @gl_command(
@@ -112,18 +121,23 @@ def get_queryiv(ctx: Context, target: int, pname: int, out: Any) -> np.ndarray |
 def query_object(ctx: Context, name: int, pname: int, limit: int) -> int | None:
     """glGetQueryObject{i,ui}v's value, clamped to ``limit`` as Mesa stores it into a GLint
     or GLuint; None with GL_INVALID_OPERATION for a name of no query or the active one, or
-    GL_INVALID_ENUM for another pname. Results are always available: the draws waiting are
-    drawn first."""
+    GL_INVALID_ENUM for another pname. The result is always known (the draws waiting are
+    drawn first), but it is available, as llvmpipe says, only once the draws were flushed:
+    the first GL_QUERY_RESULT_AVAILABLE after glEndQuery with no flush between is 0 (and
+    flushes them). Measured on small scenes; llvmpipe's answer after a flush depends on its
+    threads having finished, which they always had there."""
     query = ctx.queries.get(name) if name else None
     if query is None or query is ctx.active_query:
         ctx.set_error(E.GL_INVALID_OPERATION)
         return None
+    if pname not in (E.GL_QUERY_RESULT, E.GL_QUERY_RESULT_AVAILABLE):
+        ctx.set_error(E.GL_INVALID_ENUM)
+        return None
+    ready = query.ready
+    flush_queries(ctx)  # the query flushes the draws (Mesa's check asks llvmpipe, which does)
     if pname == E.GL_QUERY_RESULT:
         return min(query.result, limit)
-    if pname == E.GL_QUERY_RESULT_AVAILABLE:
-        return 1
-    ctx.set_error(E.GL_INVALID_ENUM)
-    return None
+    return int(ready)
 
 
 def _query_object_command(name: str, dtype: type, limit: int) -> Any:

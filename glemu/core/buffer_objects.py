@@ -32,11 +32,13 @@ class BufferObject:
 @dataclass(eq=False)
 class QueryObject:
     """An occlusion query's result (GL_SAMPLES_PASSED): the samples counted between its
-    glBeginQuery and glEndQuery."""
+    glBeginQuery and glEndQuery; ``ready`` once llvmpipe would have flushed the draws it
+    counts (``api/occlusion.py``)."""
 
     name: int
     target: int
     result: int = 0
+    ready: bool = True
 
 
 T = TypeVar("T")

@@ -29,6 +29,7 @@ from .runner import (
     LIGHT_PNAMES,
     MATERIAL_PNAMES,
     MAX_LIST_NAME,
+    PROLOGUE,
     QUERIED_PNAMES,
     STIPPLE_BYTES,
     Call,
@@ -179,8 +180,34 @@ POINTERS = (
     ("glIndexPointer", None, _enums("GL_UNSIGNED_BYTE", "GL_SHORT", "GL_INT", "GL_FLOAT")),
     ("glEdgeFlagPointer", None, None),
 )
-_ARRAY_DRAWS = frozenset({"glDrawArrays", "glDrawElements", "glArrayElement"})
+BUFFER_TARGETS = _enums("GL_ARRAY_BUFFER", "GL_ELEMENT_ARRAY_BUFFER")
+BUFFER_PNAMES = _enums("GL_BUFFER_SIZE", "GL_BUFFER_USAGE", "GL_BUFFER_ACCESS", "GL_BUFFER_MAPPED")
+ELEMENT_TYPES = _enums("GL_UNSIGNED_BYTE", "GL_UNSIGNED_SHORT", "GL_UNSIGNED_INT")
+POINTER_PNAMES = _enums(
+    *(f"GL_{a}_ARRAY_POINTER" for a in ("VERTEX", "NORMAL", "COLOR", "INDEX", "TEXTURE_COORD")),
+    "GL_EDGE_FLAG_ARRAY_POINTER", "GL_FOG_COORD_ARRAY_POINTER",
+    "GL_SECONDARY_COLOR_ARRAY_POINTER",
+)  # fmt: skip
+_ARRAY_DRAWS = frozenset(
+    {
+        "glDrawArrays", "glDrawElements", "glArrayElement", "glDrawRangeElements",
+        "glMultiDrawArrays", "glMultiDrawElements",
+    }
+)  # fmt: skip
+_ELEMENT_DRAWS = frozenset({"glDrawElements", "glDrawRangeElements", "glMultiDrawElements"})
 _POINTER_NAMES = frozenset(p[0] for p in POINTERS) | {"glInterleavedArrays"}
+# Buffer objects: a block binds a buffer of BUFFER_BYTES, points arrays at offsets into it,
+# draws (indices within ELEMENT_BYTES of an element array buffer), and points every array
+# back at client memory with both targets unbound (Generator.buffer_block).
+BUFFER_BYTES = 512
+ELEMENT_BYTES = 64
+_ARRAY_BUFFER = E.GL_ARRAY_BUFFER
+_ELEMENT_BUFFER = E.GL_ELEMENT_ARRAY_BUFFER
+# Every array's pointer command (the runner's prologue gives each client memory).
+_ALL_POINTERS = frozenset(name for name, _ in PROLOGUE)
+USAGES = _enums(
+    *(f"GL_{f}_{u}" for f in ("STREAM", "STATIC", "DYNAMIC") for u in ("DRAW", "READ", "COPY"))
+)
 
 
 class Safety:
@@ -206,11 +233,21 @@ class Safety:
         self.vertex_size = 0  # the most coordinates of a vertex in the list's open glBegin
         self.format_grew_in_list = False
         self.called_in_list = False  # a glCallList compiled since the last glEndList
+        # Buffer objects: Mesa reads wherever a pointer given while a buffer was bound, or
+        # an index pointer taken as an offset, points. A draw is safe while no array may
+        # read a buffer (or right after a buffer block's data, ``fresh``), and an elements
+        # draw of client indices while no element array buffer may be bound.
+        self.array_bound = False  # a buffer may be bound to GL_ARRAY_BUFFER
+        self.element_bound = False
+        self.arrays_in_buffers = False  # some array may point into a buffer
+        self.fresh = False  # the array buffer has BUFFER_BYTES, and no array points elsewhere
+        self.element_fresh = False  # the element array buffer has ELEMENT_BYTES
+        self.client_pointed = set(_ALL_POINTERS)  # the arrays pointed at client memory
 
     def allows(self, call: Call) -> bool:
         name, args = call
         if name in _ARRAY_DRAWS:
-            return not self.poisoned
+            return self._draw_allowed(name, args)
         if name == "glCallLists":
             return not self.compiling
         if name == "glEndList":
@@ -232,6 +269,7 @@ class Safety:
 
     def follow(self, call: Call) -> None:
         name, args = call
+        self._follow_buffers(name, args)
         if name in _POINTER_NAMES and not _valid_pointer(call):
             self.poisoned = True
         elif name == "glNewList":
@@ -257,6 +295,42 @@ class Safety:
             self.maybe_inside = False
             self.begin_in_list = False
             self.vertex_size = 0
+
+    def _follow_buffers(self, name: str, args: tuple) -> None:
+        if name == "glBindBuffer" and args[0] == _ARRAY_BUFFER:
+            self.array_bound, self.fresh = int(args[1]) != 0, False
+        elif name == "glBindBuffer" and args[0] == _ELEMENT_BUFFER:
+            self.element_bound, self.element_fresh = int(args[1]) != 0, False
+        elif name == "glBufferData" and args[0] == _ARRAY_BUFFER and self.array_bound:
+            self.fresh = args[1] == BUFFER_BYTES and args[3] in USAGES
+            self.fresh = self.fresh and not self.arrays_in_buffers
+        elif name == "glBufferData" and args[0] == _ELEMENT_BUFFER and self.element_bound:
+            self.element_fresh = args[1] == ELEMENT_BYTES and args[3] in USAGES
+        elif name in _ALL_POINTERS or name == "glInterleavedArrays":
+            if isinstance(args[-1], int) and not (self.array_bound and self.fresh):
+                self.poisoned = True  # an address, or an offset into a buffer of any size
+            if self.array_bound:
+                self.arrays_in_buffers = True
+                self.client_pointed.discard(name)
+            elif name != "glInterleavedArrays":
+                self.client_pointed.add(name)
+                self.arrays_in_buffers = self.arrays_in_buffers and (
+                    len(self.client_pointed) < len(_ALL_POINTERS)
+                )
+        elif name in ("glPopClientAttrib", "glDeleteBuffers"):  # bindings maybe changed
+            self.array_bound = self.element_bound = self.arrays_in_buffers = True
+            self.fresh = self.element_fresh = False
+            self.client_pointed.clear()
+
+    def _draw_allowed(self, name: str, args: tuple) -> bool:
+        if self.poisoned or (self.arrays_in_buffers and not self.fresh):
+            return False
+        if name in _ELEMENT_DRAWS:
+            offsets = name == "glMultiDrawElements" or isinstance(args[-1], int)
+            if offsets:
+                return self.element_bound and self.element_fresh
+            return not self.element_bound
+        return True
 
     def _grows_format(self, name: str) -> bool:
         """Whether the call grows the list primitive's saved vertex format after a vertex:
@@ -345,6 +419,9 @@ class Generator:
             (4, self.begin_block),
             (3, self.arrays),
             (2, self.clip_plane),
+            (3, self.buffers),
+            (2, self.buffer_block),
+            (2, self.occlusion),
         ]
         self._weights = [w for w, _ in self._makers]
 
@@ -400,6 +477,8 @@ class Generator:
                     (self.pick(_enums("GL_VENDOR", "GL_RENDERER", "GL_VERSION", "GL_EXTENSIONS")),),
                 )
             ]
+        if r < 0.98:
+            return [("glGetPointerv", (self.pick(POINTER_PNAMES),))]
         return [("glGetPolygonStipple", (Out(STIPPLE_BYTES),))]
 
     def capability(self) -> list[Call]:
@@ -422,7 +501,9 @@ class Generator:
         if kind == 1:
             return [("glLoadIdentity", ())]
         if kind == 2:
-            name = rng.choice(("glLoadMatrix", "glMultMatrix"))
+            name = rng.choice(
+                ("glLoadMatrix", "glMultMatrix", "glLoadTransposeMatrix", "glMultTransposeMatrix")
+            )
             return [
                 (
                     f"{name}{precision}",
@@ -1014,6 +1095,133 @@ class Generator:
         if self.rng.random() < 0.6:
             return [("glClipPlane", (plane, self.numbers(4)))]
         return [("glGetClipPlane", (plane,))]
+
+    # -- buffer objects and occlusion queries -------------------------------------------------
+
+    def _target(self) -> int:
+        return self.pick(BUFFER_TARGETS, p_bad=0.1)
+
+    def buffers(self) -> list[Call]:
+        """One buffer object command, valid or not (no draw: see buffer_block)."""
+        rng = self.rng
+        kind = rng.randrange(10)
+        name = rng.choice((0, 1, 2, 3, 4, 9))
+        if kind == 0:
+            return [("glGenBuffers", (rng.choice((1, 2, 0, -1)),))]
+        if kind == 1:
+            return [("glBindBuffer", (self._target(), name))]
+        if kind == 2:
+            names = Data("uint32", (name, rng.choice((1, 2, 3, 4))))
+            return [("glDeleteBuffers", (rng.choice((1, 2, 0, -1)), names))]
+        if kind == 3:
+            return [("glIsBuffer", (name,))]
+        if kind == 4:
+            size = rng.choice((0, 16, 64, 256, -1))
+            data = Pattern("uint8", 256, rng.randrange(11)) if rng.random() < 0.7 else None
+            return [("glBufferData", (self._target(), size, data, self.pick(USAGES)))]
+        if kind == 5:
+            offset, size = rng.choice((-1, 0, 4, 60, 250)), rng.choice((0, 4, 16, -1))
+            data = Pattern("uint8", 64, rng.randrange(11))
+            return [("glBufferSubData", (self._target(), offset, size, data))]
+        if kind == 6:
+            offset, size = rng.choice((-1, 0, 4, 60, 250)), rng.choice((0, 4, 16, -1))
+            return [("glGetBufferSubData", (self._target(), offset, size, Out(256)))]
+        if kind == 7:
+            access = self.pick(_enums("GL_READ_ONLY", "GL_WRITE_ONLY", "GL_READ_WRITE"))
+            return [("glMapBuffer", (self._target(), access))]
+        if kind == 8:
+            return [("glUnmapBuffer", (self._target(),))]
+        return [("glGetBufferParameteriv", (self._target(), rng.choice(BUFFER_PNAMES)))]
+
+    def buffer_block(self) -> list[Call]:
+        """Arrays and indices in buffers, drawn: a buffer of BUFFER_BYTES bound, arrays at
+        offsets into it, maybe an element array buffer of ELEMENT_BYTES, draws of every kind
+        reading within them, then every array back in client memory with nothing bound."""
+        rng = self.rng
+        data = Pattern("float32", BUFFER_BYTES // 4, rng.randrange(11))
+        calls: list[Call] = [
+            ("glBindBuffer", (_ARRAY_BUFFER, rng.choice((1, 2)))),
+            ("glBufferData", (_ARRAY_BUFFER, BUFFER_BYTES, data, rng.choice(USAGES))),
+        ]
+        for name, sizes, types in rng.sample(POINTERS, rng.randrange(1, 4)):
+            kind_enum = rng.choice(types) if types else None
+            stride, offset = rng.choice((0, 8, 16, 32)), rng.choice((0, 4, 8, 64))
+            if name == "glEdgeFlagPointer":
+                calls.append((name, (stride, offset)))
+            elif sizes is None:
+                calls.append((name, (kind_enum, stride, offset)))
+            else:
+                calls.append((name, (rng.choice(sizes), kind_enum, stride, offset)))
+            calls.append(("glEnableClientState", (rng.choice(CLIENT_ARRAYS),)))
+        element_type = rng.choice(ELEMENT_TYPES)
+        if rng.random() < 0.7:
+            dtype = _DTYPES[element_type]
+            indices = Pattern(dtype, ELEMENT_BYTES // _itemsize(dtype), rng.randrange(11))
+            calls.append(("glBindBuffer", (_ELEMENT_BUFFER, rng.choice((3, 4)))))
+            calls.append(
+                ("glBufferData", (_ELEMENT_BUFFER, ELEMENT_BYTES, indices, rng.choice(USAGES)))
+            )
+        for _ in range(rng.randrange(1, 4)):
+            mode, count = self.pick(MODES, p_bad=0.05), rng.choice((0, 1, 3, 4, 6, -1))
+            offset = rng.choice((0, 1, 2, 4, 16))
+            draw = rng.randrange(6)
+            if draw == 0:
+                calls.append(("glDrawArrays", (mode, rng.randrange(4), count)))
+            elif draw == 1:
+                calls.append(("glDrawElements", (mode, count, self.pick(ELEMENT_TYPES), offset)))
+            elif draw == 2:
+                start, end = rng.choice(((0, 10), (2, 7), (5, 3)))
+                calls.append(
+                    ("glDrawRangeElements", (mode, start, end, count, element_type, offset))
+                )
+            elif draw == 3:
+                firsts = Data("int32", (0, rng.randrange(4)))
+                counts = Data("int32", (rng.choice((3, 4, 0)), rng.choice((2, 4, -1))))
+                calls.append(
+                    ("glMultiDrawArrays", (mode, firsts, counts, rng.choice((2, 1, 0, -1))))
+                )
+            elif draw == 4:
+                counts = Data("int32", (rng.choice((3, 4, 0)), rng.choice((2, 4, -1))))
+                pointers = Data("uint64", (offset, rng.choice((0, 4, 8))))
+                primcount = rng.choice((2, 1, 0, -1))
+                calls.append(
+                    ("glMultiDrawElements", (mode, counts, element_type, pointers, primcount))
+                )
+            else:
+                calls.append(("glArrayElement", (rng.randrange(8),)))
+        calls += [("glBindBuffer", (_ARRAY_BUFFER, 0)), ("glBindBuffer", (_ELEMENT_BUFFER, 0))]
+        return calls + list(PROLOGUE)
+
+    def occlusion(self) -> list[Call]:
+        """Occlusion queries: names, queries and results, and a draw counted."""
+        rng = self.rng
+        kind = rng.randrange(8)
+        name = rng.choice((1, 2, 3, 0, 7))
+        target = self.pick(_enums("GL_SAMPLES_PASSED"), p_bad=0.1)
+        if kind == 0:
+            return [("glGenQueries", (rng.choice((1, 2, 0)),))]
+        if kind == 1:
+            return [("glDeleteQueries", (rng.choice((1, 2, 0, -1)), Data("uint32", (name, 2))))]
+        if kind == 2:
+            return [("glIsQuery", (name,))]
+        if kind == 3:
+            return [("glBeginQuery", (target, name))]
+        if kind == 4:
+            return [("glEndQuery", (target,))]
+        if kind == 5:
+            pname = self.pick(_enums("GL_QUERY_COUNTER_BITS", "GL_CURRENT_QUERY"), p_bad=0.1)
+            return [("glGetQueryiv", (target, pname))]
+        getter = rng.choice(("glGetQueryObjectiv", "glGetQueryObjectuiv"))
+        pname = self.pick(_enums("GL_QUERY_RESULT", "GL_QUERY_RESULT_AVAILABLE"), p_bad=0.1)
+        if kind == 6:
+            return [(getter, (name, pname))]
+        return [
+            ("glBeginQuery", (Enum("GL_SAMPLES_PASSED"), name)),
+            *self.begin_block()[:8],
+            ("glEnd", ()),
+            ("glEndQuery", (Enum("GL_SAMPLES_PASSED"),)),
+            (getter, (name, pname)),
+        ]
 
 
 def _itemsize(dtype: str) -> int:

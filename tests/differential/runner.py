@@ -89,6 +89,16 @@ EPILOGUE: list[Call] = [("glEnd", ()), ("glEndList", ()), ("glEnd", ())] + snaps
 
 # The results that are not compared: strings name the implementation.
 _UNCOMPARED = frozenset({"glGetString"})
+# Results that are addresses: compared as NULL or not, and as offsets below 64 KiB (a
+# buffer's; client memory's addresses differ from process to process).
+_ADDRESSES = frozenset({"glMapBuffer", "glGetPointerv"})
+
+
+def _address(value: Any) -> Any:
+    if value is None:
+        return None
+    value = int(value)
+    return value if value < 1 << 16 else "an address"
 
 
 def _argument(value: Any, alive: list) -> Any:
@@ -99,6 +109,13 @@ def _argument(value: Any, alive: list) -> Any:
     return value
 
 
+# The buffer object and occlusion query getters, with the type of their values.
+BUFFER_QUERIES = {
+    "glGetBufferParameteriv": np.int32,
+    "glGetQueryiv": np.int32,
+    "glGetQueryObjectiv": np.int32,
+    "glGetQueryObjectuiv": np.uint32,
+}
 _QUERIES = frozenset(
     {
         "glGetBooleanv",
@@ -111,6 +128,7 @@ _QUERIES = frozenset(
         "glGetMaterialiv",
         "glGetClipPlane",
         *PIXEL_MAP_GETTERS,
+        *BUFFER_QUERIES,
     }
 )
 
@@ -147,6 +165,8 @@ def run(gl: Any, calls: list[Call]) -> list[Observation]:
             result = next(c for a, c in zip(args, converted, strict=True) if isinstance(a, Out))
         elif name in _RAW_COMMANDS:
             result = None  # void in C; PyOpenGL's gl*Pointer return the array given
+        elif name in _ADDRESSES:
+            result = _address(result)
         if name == "glBegin":
             between = True
         elif name == "glEnd":
@@ -224,10 +244,11 @@ class RawQueries:
     sentinel-filled buffer, so their number is compared too."""
 
     def __init__(self, GL: Any) -> None:  # noqa: N803
-        from OpenGL.raw.GL.VERSION import GL_1_0, GL_1_1
+        from OpenGL.raw.GL.VERSION import GL_1_0, GL_1_1, GL_1_2, GL_1_4, GL_1_5
 
         self._gl = GL
-        self._raw = {**vars(GL_1_0), **vars(GL_1_1)}
+        self._raw = {**vars(GL_1_0), **vars(GL_1_1), **vars(GL_1_2), **vars(GL_1_4)}
+        self._raw.update(vars(GL_1_5))
         for name, dtype in (
             ("glGetBooleanv", np.uint8),
             ("glGetIntegerv", np.int32),
@@ -241,6 +262,7 @@ class RawQueries:
             ("glGetPixelMapfv", np.float32),
             ("glGetPixelMapuiv", np.uint32),
             ("glGetPixelMapusv", np.uint16),
+            *BUFFER_QUERIES.items(),
         ):
             setattr(self, name, self._querier(name, dtype))
 
@@ -277,6 +299,14 @@ _RAW_COMMANDS = frozenset(
         "glPolygonStipple",
         "glGetPolygonStipple",
         "glReadPixels",
+        "glFogCoordPointer",
+        "glSecondaryColorPointer",
+        "glDrawRangeElements",
+        "glMultiDrawArrays",
+        "glMultiDrawElements",
+        "glBufferData",
+        "glBufferSubData",
+        "glGetBufferSubData",
     }
 )
 

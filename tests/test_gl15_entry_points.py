@@ -1,0 +1,37 @@
+"""Every GL 1.0-1.5 entry point of glemu.GL is implemented, but those of the features other
+issues build (each listed with what it waits for)."""
+
+from __future__ import annotations
+
+import glemu.GL as gl
+from glemu.core.enums import COMMANDS
+from glemu.core.errors import Unimplemented
+
+_MULTITEXCOORDS = {f"glMultiTexCoord{n}{t}{v}" for n in "1234" for t in "dfis" for v in ("", "v")}
+# The stand-ins still there, by the work they wait for.
+WAITING = {
+    # selection and feedback (issue 23, the select-feedback branch: the lead drops these)
+    "selection and feedback": {
+        "glFeedbackBuffer", "glSelectBuffer", "glRenderMode", "glInitNames", "glLoadName",
+        "glPassThrough", "glPopName", "glPushName",
+    },
+    "evaluators": {
+        *(f"glMap{n}{t}" for n in "12" for t in "df"),
+        *(f"glMapGrid{n}{t}" for n in "12" for t in "df"),
+        *(f"glEvalCoord{n}{t}{v}" for n in "12" for t in "df" for v in ("", "v")),
+        "glEvalMesh1", "glEvalMesh2", "glEvalPoint1", "glEvalPoint2",
+        "glGetMapdv", "glGetMapfv", "glGetMapiv",
+    },
+    "multitexture": {"glActiveTexture", "glClientActiveTexture", *_MULTITEXCOORDS},
+    "3D textures": {"glTexImage3D", "glTexSubImage3D", "glCopyTexSubImage3D"},
+    "compressed textures": {
+        *(f"glCompressedTex{kind}Image{n}D" for kind in ("", "Sub") for n in "123"),
+        "glGetCompressedTexImage",
+    },
+}  # fmt: skip
+
+
+def test_only_the_entry_points_of_other_issues_are_stand_ins():
+    stand_ins = {name for name in COMMANDS if isinstance(getattr(gl, name), Unimplemented)}
+    waiting = set().union(*WAITING.values())
+    assert stand_ins == waiting, (sorted(stand_ins - waiting), sorted(waiting - stand_ins))
