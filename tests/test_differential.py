@@ -133,6 +133,31 @@ def test_generated_sequences_are_safe_for_mesa():
     assert generator.is_safe([("glNewList", (1, 0x1301)), ("glCallList", (3,)), *narrower])
 
 
+def test_draws_from_buffers_are_safe_only_within_what_the_tester_knows():
+    """A draw reads a buffer only right after a buffer block's data (all within it); a
+    pointer given while a buffer is bound, a deleted buffer or client indices while an
+    element array buffer is bound keep draws out until every array is client memory again."""
+    array, element = 0x8892, 0x8893
+    block = [
+        ("glBindBuffer", (array, 1)),
+        ("glBufferData", (array, generator.BUFFER_BYTES, None, 0x88E4)),
+        ("glVertexPointer", (3, 0x1406, 16, generator.Offset(8))),
+        ("glDrawArrays", (4, 0, 3)),
+    ]
+    assert generator.is_safe(block)
+    assert not generator.is_safe([block[0], block[2], block[3]])  # a buffer of any size
+    assert not generator.is_safe([*block[:3], ("glDeleteBuffers", (1, (1,))), block[3]])
+    client = ("glVertexPointer", (3, 0x1406, 0, generator.Pattern("float32", 64, 0)))
+    assert not generator.is_safe([block[0], client, block[3]])  # its address as an offset
+    elements = [("glBindBuffer", (element, 3)), ("glDrawElements", (4, 3, 0x1405, (0, 1, 2)))]
+    assert not generator.is_safe(elements)
+    restored = [*block, ("glBindBuffer", (array, 0)), ("glBindBuffer", (element, 0))]
+    assert generator.is_safe([*restored, *generator.PROLOGUE, ("glDrawArrays", (4, 0, 3))])
+    assert not generator.is_safe([*restored, ("glDrawArrays", (4, 0, 3))])
+    for calls in generator.generate(5, 200, CI_CALLS):
+        assert generator.is_safe(calls)
+
+
 def test_deviation_page_is_generated_from_the_list():
     deviations = load()
     assert len({d.id for d in deviations}) == len(deviations)

@@ -393,8 +393,8 @@ def _gen_names(raw: Callable[..., Any], argument: str) -> Callable[..., Any]:
             raise ValueError("negative dimensions are not allowed")
         output = None if names is None else _c_array(names, np.dtype(np.uint32))  # first
         made = raw(count)
-        if made is None:
-            return None
+        if made is None:  # refused (inside glBegin): the zeros of PyOpenGL's array
+            made = np.zeros(count, np.uint32)
         if output is not None:
             return _into(made, output)
         return made[0] if made.size == 1 else made
@@ -495,7 +495,7 @@ def glGetPointerv(pname: Any = _NO_ARRAY, params: Any = None, *_extra: Any) -> A
     if isinstance(params, list | tuple):
         raise KeyError(f"glGetPointerv: no output array of a {type(params).__name__}")
     value = _arrays.get_pointerv(pname)
-    return None if value is None else np.uint64(value)
+    return np.uint64(value or 0)  # (refused: the 0 PyOpenGL's output array holds)
 
 
 def glDeleteTextures(count: Any, textures: Any = _NO_ARRAY) -> None:

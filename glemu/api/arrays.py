@@ -179,7 +179,7 @@ glSecondaryColorPointer = _pointer_command(
 
 def _gather(state: ClientArray, indices: np.ndarray) -> np.ndarray:
     """The array's elements at ``indices`` as (len, size) of its type; from a buffer, an
-    element past the buffer's end reads zeros (llvmpipe's vertex fetch is bounded)."""
+    element past the buffer's end reads zeros (llvmpipe reads on past the store there)."""
     dtype = GL_DTYPES[state.type]
     element = dtype.itemsize * state.size
     stride = state.stride or element

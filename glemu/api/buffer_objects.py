@@ -212,9 +212,11 @@ def map_buffer(ctx: Context, target: int, access: int) -> int | None:
     return int(buffer.data.ctypes.data)
 
 
-@gl_command("glUnmapBuffer", "enum", compiled=False, dirties=Dirty.NONE)
+@gl_command("glUnmapBuffer", "enum", compiled=False, allowed_in_begin=True, dirties=Dirty.NONE)
 def unmap_buffer(ctx: Context, target: int) -> int:
     """GL_TRUE once unmapped (the store is never lost), GL_FALSE when refused."""
+    if refused_in_begin(ctx):
+        return 0
     buffer = bound_buffer(ctx, target)
     if buffer is None:
         return 0

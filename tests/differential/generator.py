@@ -34,7 +34,7 @@ from .runner import (
     STIPPLE_BYTES,
     Call,
 )
-from .values import Data, Enum, Out, Pattern
+from .values import Data, Enum, Offset, Out, Pattern
 
 
 def _enums(*names: str) -> list[Enum]:
@@ -307,7 +307,7 @@ class Safety:
         elif name == "glBufferData" and args[0] == _ELEMENT_BUFFER and self.element_bound:
             self.element_fresh = args[1] == ELEMENT_BYTES and args[3] in USAGES
         elif name in _ALL_POINTERS or name == "glInterleavedArrays":
-            if isinstance(args[-1], int) and not (self.array_bound and self.fresh):
+            if isinstance(args[-1], Offset) and not (self.array_bound and self.fresh):
                 self.poisoned = True  # an address, or an offset into a buffer of any size
             if self.array_bound:
                 self.arrays_in_buffers = True
@@ -326,7 +326,7 @@ class Safety:
         if self.poisoned or (self.arrays_in_buffers and not self.fresh):
             return False
         if name in _ELEMENT_DRAWS:
-            offsets = name == "glMultiDrawElements" or isinstance(args[-1], int)
+            offsets = name == "glMultiDrawElements" or isinstance(args[-1], Offset)
             if offsets:
                 return self.element_bound and self.element_fresh
             return not self.element_bound
@@ -1145,7 +1145,7 @@ class Generator:
         ]
         for name, sizes, types in rng.sample(POINTERS, rng.randrange(1, 4)):
             kind_enum = rng.choice(types) if types else None
-            stride, offset = rng.choice((0, 8, 16, 32)), rng.choice((0, 4, 8, 64))
+            stride, offset = rng.choice((0, 8, 16, 32)), Offset(rng.choice((0, 4, 8, 64)))
             if name == "glEdgeFlagPointer":
                 calls.append((name, (stride, offset)))
             elif sizes is None:
@@ -1165,14 +1165,16 @@ class Generator:
             mode, count = self.pick(MODES, p_bad=0.05), rng.choice((0, 1, 3, 4, 6, -1))
             offset = rng.choice((0, 1, 2, 4, 16))
             draw = rng.randrange(6)
+            pointer = Offset(offset)
             if draw == 0:
                 calls.append(("glDrawArrays", (mode, rng.randrange(4), count)))
             elif draw == 1:
-                calls.append(("glDrawElements", (mode, count, self.pick(ELEMENT_TYPES), offset)))
+                kind = self.pick([element_type], p_bad=0.08)  # the buffer's indices' type
+                calls.append(("glDrawElements", (mode, count, kind, pointer)))
             elif draw == 2:
                 start, end = rng.choice(((0, 10), (2, 7), (5, 3)))
                 calls.append(
-                    ("glDrawRangeElements", (mode, start, end, count, element_type, offset))
+                    ("glDrawRangeElements", (mode, start, end, count, element_type, pointer))
                 )
             elif draw == 3:
                 firsts = Data("int32", (0, rng.randrange(4)))

@@ -3,10 +3,11 @@
 from __future__ import annotations
 
 from .runner import EPILOGUE, HEIGHT, PROLOGUE, WIDTH, Call
-from .values import PATTERN_SOURCE, Data, Out, Pattern
+from .values import PATTERN_SOURCE, Data, Offset, Out, Pattern
 
 _HEADER = f'''"""A sequence where glemu and Mesa differ. Run it as is for Mesa 22.3 through PyOpenGL
 (OSMesa), or with GLEMU=1 for glemu; each line prints the error after its call."""
+import ctypes
 import os
 
 import numpy as np
@@ -34,7 +35,7 @@ from OpenGL.GL import *  # noqa: F403 - the enums (the same in glemu.GL)
 
 
 def _source(value: object) -> str:
-    if isinstance(value, Data | Pattern | Out):
+    if isinstance(value, Data | Pattern | Out | Offset):
         return value.source()
     if isinstance(value, float) and value != value:
         return 'float("nan")'

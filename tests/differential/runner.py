@@ -23,7 +23,7 @@ from glemu.api.queries import STATE
 from glemu.core import enums as E
 from glemu.core import state as S
 
-from .values import Data, Enum, Out, Pattern
+from .values import Data, Enum, Offset, Out, Pattern
 
 Call = tuple[str, tuple]
 Observation = tuple[Any, Any]  # (error or None when not read, result)
@@ -102,7 +102,7 @@ def _address(value: Any) -> Any:
 
 
 def _argument(value: Any, alive: list) -> Any:
-    if isinstance(value, Data | Pattern | Out):
+    if isinstance(value, Data | Pattern | Out | Offset):
         array = value.array()
         alive.append(array)  # client memory must outlive the pointers GL keeps to it
         return array

@@ -7,6 +7,7 @@ print as Python source (a shrunk mismatch is printed as a program).
 
 from __future__ import annotations
 
+import ctypes
 from dataclasses import dataclass
 
 import numpy as np
@@ -98,3 +99,17 @@ class Out:
 
 
 SENTINEL_BYTE = 0xA5
+
+
+@dataclass(frozen=True)
+class Offset:
+    """A byte offset into the buffer bound to the target a pointer argument reads (a vertex
+    array's, glDrawElements' indices), passed as C passes it: ``ctypes.c_void_p(value)``."""
+
+    value: int
+
+    def array(self) -> ctypes.c_void_p:
+        return ctypes.c_void_p(self.value)
+
+    def source(self) -> str:
+        return f"ctypes.c_void_p({self.value})"
