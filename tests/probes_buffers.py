@@ -236,6 +236,14 @@ def draws_from_buffers(gl):
     out.append(gl.glGetError())
     gl.glBufferData(gl.GL_ELEMENT_ARRAY_BUFFER, 4, None, gl.GL_STATIC_DRAW)
     drawn(gl.glCallList, 2)
+    # Indices at an odd offset: not drawn, but compiled into a list read where they are.
+    odd = np.array([9, 4, 0, 5, 0, 6, 0, 7, 0, 0], np.uint8)
+    gl.glBufferData(gl.GL_ELEMENT_ARRAY_BUFFER, odd, gl.GL_STATIC_DRAW)
+    drawn(gl.glDrawElements, gl.GL_QUADS, 4, gl.GL_UNSIGNED_SHORT, ctypes.c_void_p(1))
+    gl.glNewList(3, gl.GL_COMPILE)
+    gl.glDrawElements(gl.GL_QUADS, 4, gl.GL_UNSIGNED_SHORT, ctypes.c_void_p(1))
+    gl.glEndList()
+    drawn(gl.glCallList, 3)
     return out
 
 

@@ -375,7 +375,7 @@ def _convert_draw_elements(mode: int, count: int, kind: int, indices: Any) -> tu
 def _element_indices(ctx: Context, count: int, kind: int, indices: Any) -> np.ndarray | None:
     """A draw's indices: the client's (converted), or ``count`` read from the element array
     buffer at the offset ``indices``; None where Mesa draws nothing (an offset not aligned
-    to the index size, Mesa's ``indices_aligned``)."""
+    to the index size, Mesa's ``indices_aligned``, but in a list being compiled)."""
     if not isinstance(indices, int):
         return indices
     buffer = ctx.element_buffer
@@ -387,15 +387,15 @@ def _element_indices(ctx: Context, count: int, kind: int, indices: Any) -> np.nd
             raise ValueError("glDrawElements: NULL indices with no element array buffer bound")
         memory = ctypes.string_at(indices, count * dtype.itemsize)
         return np.frombuffer(memory, dtype).astype(np.int64)
-    if indices % dtype.itemsize:
-        return None
+    if indices % dtype.itemsize and ctx.compiling is None:
+        return None  # (compiled, vbo_save reads them where they are, as below)
     end = indices + count * dtype.itemsize
     if indices < 0 or end > buffer.size:
         raise ValueError(
             f"glDrawElements: {count} indices at offset {indices} of an element array buffer "
             f"of {buffer.size} bytes"
         )
-    return buffer.data[indices:end].view(dtype).astype(np.int64)
+    return np.frombuffer(buffer.data[indices:end].tobytes(), dtype).astype(np.int64)
 
 
 @gl_command(

@@ -61,16 +61,31 @@ def bind(ctx: Context, target: int, name: int) -> None:
     setattr(ctx, _BINDINGS[target], buffer)
 
 
-@gl_command(
-    "glGenBuffers", "sizei", convert=lambda count, _output=None: (count,), compiled=False,
-    dirties=Dirty.NONE,
-)  # fmt: skip
-def gen_buffers(ctx: Context, count: int) -> np.ndarray | None:
-    """``count`` names above the highest ever used; their objects are made when bound."""
-    if count < 0:
-        ctx.set_error(E.GL_INVALID_VALUE)
-        return None
-    return ctx.buffers.reserve(count)
+def object_names(gen: str, is_name: str, table: str) -> tuple:
+    """glGen* and glIs* of objects in the context's ``NameTable`` ``table`` (buffers,
+    queries): names above the highest ever used, reserved without objects (made when bound
+    or begun), and whether a name has its object."""
+
+    @gl_command(
+        gen, "sizei", convert=lambda count, _output=None: (count,), compiled=False,
+        dirties=Dirty.NONE,
+    )  # fmt: skip
+    def generate(ctx: Context, count: int) -> np.ndarray | None:
+        if count < 0:
+            ctx.set_error(E.GL_INVALID_VALUE)
+            return None
+        return getattr(ctx, table).reserve(count)
+
+    @gl_command(is_name, "uint", compiled=False, allowed_in_begin=True, dirties=Dirty.NONE)
+    def named(ctx: Context, name: int) -> int:
+        if refused_in_begin(ctx):
+            return 0
+        return int(bool(name) and getattr(ctx, table).get(name) is not None)
+
+    return generate, named
+
+
+gen_buffers, is_buffer = object_names("glGenBuffers", "glIsBuffer", "buffers")
 
 
 @gl_command("glBindBuffer", "enum uint", compiled=False, dirties=Dirty.NONE)
@@ -102,14 +117,6 @@ def delete_buffers(ctx: Context, count: int, names: Any) -> None:
         if ctx.element_buffer is buffer:
             ctx.element_buffer = None
         ctx.buffers.remove(name)
-
-
-@gl_command("glIsBuffer", "uint", compiled=False, allowed_in_begin=True, dirties=Dirty.NONE)
-def is_buffer(ctx: Context, name: int) -> int:
-    """Whether ``name`` has an object (a reserved name has none until bound)."""
-    if refused_in_begin(ctx):
-        return 0
-    return int(bool(name) and ctx.buffers.get(name) is not None)
 
 
 def _memory(data: Any, size: int) -> np.ndarray | None:

@@ -18,9 +18,9 @@ from ..core import enums as E
 from ..core.buffer_objects import QueryObject
 from ..core.context import Context
 from ..core.dirty import Dirty
+from .buffer_objects import object_names
 from .command import gl_command
 from .convert import read_values
-from .queries import refused_in_begin
 
 # llvmpipe's occlusion counter is 64 bits wide (Mesa's Const.QueryCounterBits.SamplesPassed).
 COUNTER_BITS = 64
@@ -31,15 +31,7 @@ def samples_so_far(ctx: Context) -> int:
     return int(ctx.framebuffer.samples.sum())
 
 
-@gl_command(
-    "glGenQueries", "sizei", convert=lambda count, _output=None: (count,), compiled=False,
-    dirties=Dirty.NONE,
-)  # fmt: skip
-def gen_queries(ctx: Context, count: int) -> np.ndarray | None:
-    if count < 0:
-        ctx.set_error(E.GL_INVALID_VALUE)
-        return None
-    return ctx.queries.reserve(count)
+gen_queries, is_query = object_names("glGenQueries", "glIsQuery", "queries")
 
 
 @gl_command("glDeleteQueries", "sizei uint[]", compiled=False, dirties=Dirty.QUERY)
@@ -54,14 +46,6 @@ def delete_queries(ctx: Context, count: int, names: Any) -> None:
         if ctx.active_query is not None and ctx.active_query is ctx.queries.get(name):
             ctx.active_query = None
         ctx.queries.remove(name)
-
-
-@gl_command("glIsQuery", "uint", compiled=False, allowed_in_begin=True, dirties=Dirty.NONE)
-def is_query(ctx: Context, name: int) -> int:
-    """Whether ``name`` names a query that has begun once (a reserved name has none)."""
-    if refused_in_begin(ctx):
-        return 0
-    return int(bool(name) and ctx.queries.get(name) is not None)
 
 
 @gl_command("glBeginQuery", "enum uint", dirties=Dirty.QUERY)

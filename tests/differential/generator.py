@@ -327,9 +327,14 @@ class Safety:
             return False
         if name in _ELEMENT_DRAWS:
             offsets = name == "glMultiDrawElements" or isinstance(args[-1], Offset)
-            if offsets:
-                return self.element_bound and self.element_fresh
-            return not self.element_bound
+            if not offsets:
+                return not self.element_bound
+            # Compiled, vbo_save reads indices at an unaligned offset too, as large numbers.
+            return (
+                self.element_bound
+                and self.element_fresh
+                and not (self.compiling and _unaligned(name, args))
+            )
         return True
 
     def _grows_format(self, name: str) -> bool:
@@ -362,6 +367,14 @@ def _is_attribute(name: str) -> bool:
         and not name.endswith("Pointer")
         and not name.startswith(_NOT_ATTRIBUTES)
     )
+
+
+def _unaligned(name: str, args: tuple) -> bool:
+    """Whether an elements draw's offsets are not multiples of its index size."""
+    kind = args[4] if name == "glDrawRangeElements" else args[2]
+    size = {E.GL_UNSIGNED_SHORT: 2, E.GL_UNSIGNED_INT: 4}.get(kind, 1)
+    offsets = args[3].values if name == "glMultiDrawElements" else (args[-1].value,)
+    return any(offset % size for offset in offsets)
 
 
 def _valid_pointer(call: Call) -> bool:
