@@ -1,6 +1,7 @@
 """``OpenGL.extensions``: is a GL version or extension available? Answered, as PyOpenGL
 answers it, from the current context's ``glGetString(GL_VERSION)`` and
-``glGetString(GL_EXTENSIONS)``, which for glemu say OpenGL 1.5 and GL_WIN_phong_shading.
+``glGetString(GL_EXTENSIONS)``, which for glemu say OpenGL 1.5 and the extensions of
+``api.queries.EXTENSIONS`` (GL 1.x's features that began as extensions, GL_WIN_phong_shading).
 
 ``hasGLExtension("GL_VERSION_GL_1_2")`` compares with the version (1.0 and 1.1 are
 assumed, with or without a context); any other ``GL_`` name is looked up in the extension
