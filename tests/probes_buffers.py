@@ -424,3 +424,71 @@ def samples_counted(gl):
     gl.glCallList(1)
     out.append(["listed", int(gl.glGetQueryObjectiv(query, gl.GL_QUERY_RESULT))])
     return out
+
+
+def vbo_helper(gl):
+    """OpenGL.arrays.vbo.VBO as programs use it (PyOpenGL's own under Mesa, glemu's under
+    glemu): made at the first bind or int(), the data copied whole, then by the slices
+    changed, offsets as pointers, mapVBO, delete() and the deletion of a collected VBO."""
+    import gc
+    import importlib
+
+    glemu_side = gl.__name__.startswith("glemu")
+    vbo = importlib.import_module("glemu.pyopengl.vbo" if glemu_side else "OpenGL.arrays.vbo")
+    out = []
+
+    def state(buffer):
+        gl.glBindBuffer(gl.GL_ARRAY_BUFFER, int(buffer))
+        size = int(gl.glGetBufferParameteriv(gl.GL_ARRAY_BUFFER, gl.GL_BUFFER_SIZE))
+        usage = int(gl.glGetBufferParameteriv(gl.GL_ARRAY_BUFFER, gl.GL_BUFFER_USAGE))
+        data = gl.glGetBufferSubData(gl.GL_ARRAY_BUFFER, 0, size).view(np.float32).tolist()
+        return [int(buffer), size, usage, data]
+
+    data = np.arange(12, dtype=np.float32).reshape(4, 3)
+    buffer = vbo.VBO(data)
+    out.append([len(buffer), buffer.shape, bool(vbo.get_implementation())])
+    buffer.bind()
+    out.append([int(gl.glGetIntegerv(gl.GL_ARRAY_BUFFER_BINDING)), state(buffer)])
+    buffer[1:3] = np.array([[20, 21, 22], [30, 31, 32]], np.float32)
+    out.append(state(buffer))  # not yet copied: at the next bind
+    buffer.bind()
+    out.append(state(buffer))
+    buffer.set_array(np.ones((2, 3), np.float32))
+    buffer.bind()
+    out.append(state(buffer))
+    with buffer:
+        gl.glVertexPointer(3, gl.GL_FLOAT, 0, buffer + 12)
+        gl.glNormalPointer(gl.GL_FLOAT, 0, (buffer + 4) + 8)
+        out.append([int(gl.glGetPointerv(gl.GL_VERTEX_ARRAY_POINTER)),
+                    int(gl.glGetPointerv(gl.GL_NORMAL_ARRAY_POINTER)),
+                    int(gl.glGetIntegerv(gl.GL_VERTEX_ARRAY_BUFFER_BINDING))])  # fmt: skip
+    out.append(int(gl.glGetIntegerv(gl.GL_ARRAY_BUFFER_BINDING)))
+    buffer.bind()
+    mapped = vbo.mapVBO(buffer)  # (PyOpenGL 4.0's array holds the pointer, not the data)
+    mapped[:4] = np.frombuffer(np.float32(7).tobytes(), np.uint8)
+    out.append(
+        [mapped.size, int(gl.glGetBufferParameteriv(gl.GL_ARRAY_BUFFER, gl.GL_BUFFER_MAPPED))]
+    )
+    del mapped
+    gc.collect()
+    out.append(state(buffer))
+    name = int(buffer)
+    buffer.delete()
+    out.append([gl.glIsBuffer(name), buffer.buffers])
+    dropped = vbo.VBO(np.zeros(3, np.float32), usage="GL_STATIC_DRAW")
+    dropped.bind()
+    name = int(dropped)
+    out.append(
+        [
+            gl.glIsBuffer(name),
+            int(gl.glGetBufferParameteriv(gl.GL_ARRAY_BUFFER, gl.GL_BUFFER_USAGE)),
+        ]
+    )
+    del dropped
+    gc.collect()
+    out.append(gl.glIsBuffer(name))
+    elements = vbo.VBO(np.array([0, 1, 2], np.uint16), target="GL_ELEMENT_ARRAY_BUFFER")
+    elements.bind()
+    out.append([int(gl.glGetIntegerv(gl.GL_ELEMENT_ARRAY_BUFFER_BINDING)), int(elements)])
+    elements.unbind()
+    return out

@@ -15,6 +15,7 @@ PROBES = [
     "transpose_matrices",
     "occlusion_query_errors",
     "samples_counted",
+    "vbo_helper",
 ]
 
 

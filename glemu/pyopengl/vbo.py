@@ -6,8 +6,9 @@ A ``VBO`` holds an array and the buffer object it is copied into: ``bind()`` mak
 pointer (``glVertexPointer(3, GL_FLOAT, 0, vbo)``, ``vbo + 12``) it is the offset 0 or the one
 added, which glemu's pointer commands read as ``offset_in_buffer``. ``delete()`` deletes the
 buffer, and so does the collection of a VBO, while the context that made it is current
-(PyOpenGL 4.0's deleter). ``mapVBO`` maps the buffer into a numpy array, unmapped when the
-array is collected. The interface is PyOpenGL 4.0's; the code is glemu's.
+(PyOpenGL 4.0's deleter). ``mapVBO`` maps the buffer, unmapped when the array it returns is
+collected (an array of the pointer's bytes, as PyOpenGL 4.0's). The interface is PyOpenGL
+4.0's (``tests/probes_buffers.py: vbo_helper`` compares the two); the code is glemu's.
 """
 
 # ruff: noqa: N802 - PyOpenGL's names
@@ -286,11 +287,13 @@ _cleaners: dict = {}
 
 
 def mapVBO(vbo: VBO, access: int = 0x88BA) -> np.ndarray:
-    """The VBO's buffer mapped (``access``, GL_READ_WRITE by default) as a uint8 array of its
-    size; the buffer is unmapped when the array is collected. The buffer must be bound."""
+    """The VBO's buffer mapped (``access``, GL_READ_WRITE by default), unmapped when the
+    array returned is collected; the buffer must be bound. As PyOpenGL 4.0's, the array is
+    made from a ctypes *pointer* to the mapping, so it holds the pointer's own 8 bytes, not
+    the buffer's (measured: writing into it changes nothing in the buffer)."""
     address = vbo.implementation.glMapBuffer(vbo.target, access)
-    memory = (ctypes.c_ubyte * vbo.size).from_address(address)
-    array = np.frombuffer(memory, np.uint8)
+    pointer = ctypes.cast(address, ctypes.POINTER(ctypes.c_byte * vbo.size))
+    array = np.frombuffer(pointer, "B")
 
     def unmap(_: Any) -> None:
         if _cleaners.pop(vbo, None) is not None:
