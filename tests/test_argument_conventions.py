@@ -53,6 +53,9 @@ PYOPENGL_31_CHANGES = {
     # glDeleteTextures(textures, n): 4.0 takes the second argument as the count and refuses
     # a tuple before it (TypeError); 3.1 passes it to ctypes as the array (ArgumentError).
     "glDeleteTextures": "an extra argument as the count, not the array",
+    # 3.1's (OpenGL/GL/pointers.py) returns the array last given for the pointer, or a
+    # c_void_p; 4.0's returns the pointer as a numpy uint64 (not measured under 3.1).
+    "glGetPointerv": "a numpy uint64, not the array given or a c_void_p",
 }
 
 
@@ -223,6 +226,15 @@ def test_delete_textures_takes_a_second_argument_as_the_count_as_pyopengl_4(cont
     first (a TypeError), where 3.1 handed the 7 to ctypes as the array (ArgumentError)."""
     with pytest.raises(TypeError):  # (ctypes.ArgumentError is not a TypeError)
         gl.glDeleteTextures((3,), 7)
+
+
+def test_pointer_query_returns_a_number_as_pyopengl_4(context):
+    """glGetPointerv gives the pointer as a numpy uint64 (3.1: the array given, or a
+    c_void_p): an offset into the buffer bound when it was given, here."""
+    gl.glBindBuffer(gl.GL_ARRAY_BUFFER, 1)
+    gl.glVertexPointer(3, gl.GL_FLOAT, 0, 12)
+    pointer = gl.glGetPointerv(gl.GL_VERTEX_ARRAY_POINTER)
+    assert type(pointer) is np.uint64 and pointer == 12
 
 
 def test_polygon_stipple_query_makes_its_array_as_pyopengl_4(context):
