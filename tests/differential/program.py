@@ -7,6 +7,7 @@ from .values import MEMORY, PATTERN_SOURCE, RAMP_SOURCE, Out
 
 _HEADER = f'''"""A sequence where glemu and Mesa differ. Run it as is for Mesa 22.3 through PyOpenGL
 (OSMesa), or with GLEMU=1 for glemu; each line prints the error after its call."""
+import ctypes
 import os
 
 import numpy as np

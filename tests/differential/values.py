@@ -7,6 +7,7 @@ print as Python source (a shrunk mismatch is printed as a program).
 
 from __future__ import annotations
 
+import ctypes
 import inspect
 from dataclasses import dataclass
 
@@ -121,5 +122,19 @@ class Out:
 SENTINEL_BYTE = 0xA5
 
 
+@dataclass(frozen=True)
+class Offset:
+    """A byte offset into the buffer bound to the target a pointer argument reads (a vertex
+    array's, glDrawElements' indices), passed as C passes it: ``ctypes.c_void_p(value)``."""
+
+    value: int
+
+    def array(self) -> ctypes.c_void_p:
+        return ctypes.c_void_p(self.value)
+
+    def source(self) -> str:
+        return f"ctypes.c_void_p({self.value})"
+
+
 # Every kind of client memory a call can be given.
-MEMORY = (Data, Pattern, Out)  # Ramp is a Pattern
+MEMORY = (Data, Pattern, Out, Offset)  # Ramp is a Pattern
