@@ -36,6 +36,7 @@ from ..api import pixel_transfer as _pixel_transfer
 from ..api import queries as _queries
 from ..api import raster_pos as _raster_pos
 from ..api import rasterization as _rasterization
+from ..api import selection as _selection
 from ..api import stencil as _stencil
 from ..api import teximage as _teximage
 from ..api import textures as _textures
@@ -53,6 +54,7 @@ from ..core.errors import Error, GLError, NullFunctionError  # noqa: F401 - expo
 from ..core.errors import Unimplemented as _Unimplemented
 from ..pixels import formats as _formats
 from ..pyopengl import constants as _constants
+from ..pyopengl import selection as _records
 
 # -- the entry points --------------------------------------------------------------------
 
@@ -77,6 +79,7 @@ for _module in (
     _teximage,
     _pixel_rects,
     _pixel_transfer,
+    _selection,
 ):
     for _value in vars(_module).values():
         _name = getattr(_value, "__name__", "")
@@ -386,6 +389,86 @@ def glDeleteTextures(count: Any, textures: Any = _NO_ARRAY) -> None:
     if not isinstance(count, int | np.integer):
         raise TypeError(f"an integer is required, not {type(count).__name__}")
     return _textures.delete_textures(count, textures)
+
+
+# -- selection and feedback: PyOpenGL's buffers and glRenderMode's results ----------------
+
+_BUFFER_TYPES = {
+    np.dtype(np.uint32): ("I", "GL_UNSIGNED_INT"),
+    np.dtype(np.float32): ("f", "GL_FLOAT"),
+}
+
+
+def _written_buffer(buffer: Any, dtype: np.dtype, position: int) -> np.ndarray:
+    """The array GL writes for the program's ``buffer``: a contiguous numpy array of the
+    type itself, another numpy array refused as PyOpenGL refuses it, anything else converted
+    (a copy, as PyOpenGL's conversion: the program's object is not written)."""
+    if isinstance(buffer, np.ndarray):
+        if buffer.dtype != dtype:
+            code, name = (
+                _BUFFER_TYPES.get(buffer.dtype, (buffer.dtype.char, None))[0],
+                _BUFFER_TYPES[dtype][1],
+            )
+            raise ctypes.ArgumentError(
+                f"argument {position}: CopyError: ('Array of type %r passed, required array "
+                f"of type %r', {code!r}, {name})"
+            )
+        if buffer.flags.c_contiguous:
+            return buffer.reshape(-1)
+    return _c_array(buffer, dtype).reshape(-1)
+
+
+def glSelectBuffer(size: Any, buffer: Any = None) -> Any:
+    """PyOpenGL's: a new uint32 array of ``size`` values unless ``buffer`` is given, which
+    GL then writes the hit records into and which is returned."""
+    if buffer is None:
+        buffer = np.zeros((size,), np.uint32)
+    _selection.select_buffer(size, _written_buffer(buffer, np.dtype(np.uint32), 2))
+    _current().selection.given = buffer
+    return buffer
+
+
+def glFeedbackBuffer(size: Any, type: Any, buffer: Any = None) -> Any:  # noqa: A002
+    """PyOpenGL's: a new float32 array unless ``buffer`` is given, returned; its type is
+    what glRenderMode reads the buffer back as."""
+    if buffer is None:
+        buffer = np.zeros((size,), np.float32)
+    _selection.feedback_buffer(size, type, _written_buffer(buffer, np.dtype(np.float32), 3))
+    feedback = _current().feedback
+    feedback.given, feedback.given_type = buffer, type
+    return buffer
+
+
+def _current() -> Any:
+    """The current context, which keeps what PyOpenGL's context data keeps of the buffers."""
+    from ..core.context import current_context
+
+    return current_context()
+
+
+def glRenderMode(newMode: Any) -> Any:  # noqa: N803 - PyOpenGL's name
+    """PyOpenGL's: from GL_RENDER, the count (0); leaving GL_SELECT, the hit records as
+    ``GLSelectRecord`` objects read from the program's buffer; leaving GL_FEEDBACK, the
+    parsed tokens; an overflow is PyOpenGL's GLError(GL_STACK_OVERFLOW)."""
+    ctx = _current()
+    # PyOpenGL asks glGetIntegerv for the mode, which inside glBegin/glEnd leaves its 0.
+    mode = ctx.render_mode if ctx.primitive_mode is None else GL_RENDER
+    result = _selection.render_mode(newMode)
+    result = 0 if result is None else int(result)  # (None: refused inside glBegin/glEnd)
+    if mode == GL_RENDER:
+        return result
+    if result < 0:
+        buffer = "glSelectBuffer" if mode == GL_SELECT else "glFeedbackBuffer"
+        raise GLError(GL_STACK_OVERFLOW, f"{buffer} too small to hold selection results")
+    if mode == GL_SELECT:
+        given = ctx.selection.given
+        if given is None:
+            raise TypeError("object of type 'c_void_p' has no len()")
+        return _records.GLSelectRecord.fromArray(given, result)
+    given = ctx.feedback.given
+    if given is None:
+        raise TypeError("'c_void_p' object is not subscriptable")
+    return _records.parseFeedback(given, result, ctx.feedback.given_type)
 
 
 def glAreTexturesResident(*args: Any) -> Any:

@@ -27,6 +27,8 @@ def accum(ctx: Context, op: int, value: float) -> None:
     if not ctx.accum_bits:
         ctx.set_error(E.GL_INVALID_OPERATION)
         return
+    if ctx.render_mode != E.GL_RENDER:  # Mesa accumulates in GL_RENDER only
+        return
     fb = ctx.framebuffer
     region = fb.region(ctx.scissor.box if ctx.enabled[E.GL_SCISSOR_TEST] else None)
     buffer = fb.accum[region]

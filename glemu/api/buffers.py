@@ -47,6 +47,8 @@ def clear(ctx: Context, mask: int) -> None:
     if mask & ~_CLEAR_BITS:
         ctx.set_error(E.GL_INVALID_VALUE)
         return
+    if ctx.render_mode != E.GL_RENDER:  # Mesa clears in GL_RENDER only
+        return
     # No state validation: Mesa's glClear does not analyse the matrices (measured: a matrix
     # made singular before it still multiplies 3 x 4 after it, unlike after a glBegin).
     fb = ctx.framebuffer

@@ -49,6 +49,7 @@ from ..framebuffer.buffers import DEPTH_MAX, read_rectangle
 from ..pixels import convert, transfer
 from ..pixels.formats import FORMAT_SWIZZLES, ONE, ZERO, format_type_error
 from ..pixels.unpack import read_components
+from ..primitive import feedback
 from ..primitive.rectangles import draw_rectangle, write_stencil_rectangle
 from .command import gl_command
 from .image_data import client_bytes
@@ -149,7 +150,9 @@ def bitmap(
         return
     validate_state(ctx)  # only now, as Mesa's _mesa_bitmap
     rx, ry, rz, _ = raster.position
-    if width and height and bits is not None and bits.any():
+    if ctx.render_mode == E.GL_FEEDBACK:
+        feedback.raster_token(ctx, E.GL_BITMAP_TOKEN)
+    elif ctx.render_mode == E.GL_RENDER and width and height and bits is not None and bits.any():
         x = int(np.floor(F32(F32(rx) + F32(1e-4)) - F32(xorig)))
         y = int(np.floor(F32(F32(ry) + F32(1e-4)) - F32(yorig)))
         pixels = _image(height, width, raster.color)
@@ -258,7 +261,9 @@ def draw_pixels(
     if error != E.GL_NO_ERROR:
         ctx.set_error(error)
         return
-    if not ctx.raster.valid or width == 0 or height == 0:
+    if not ctx.raster.valid or _outside_render(ctx, E.GL_DRAW_PIXEL_TOKEN):
+        return
+    if width == 0 or height == 0:
         return
     corners = _corners(ctx, width, height)
     mode, maps, raster = ctx.pixel_mode, ctx.pixel_maps, ctx.raster
@@ -285,6 +290,15 @@ def draw_pixels(
         if mode.rgba_scale_bias or mode.map_color:  # the fragment shader's
             rgba = transfer.rgba_transfer_shader(mode, maps, rgba)
         draw_rectangle(ctx, corners, z, _image(height, width, rgba))
+
+
+def _outside_render(ctx: Context, token: int) -> bool:
+    """Whether the render mode is not GL_RENDER, where a valid raster position's pixel
+    rectangle is a feedback token (of any size, for glDrawPixels) or, selecting, nothing
+    (Mesa's ``drawpix.c``)."""
+    if ctx.render_mode == E.GL_FEEDBACK:
+        feedback.raster_token(ctx, token)
+    return ctx.render_mode != E.GL_RENDER
 
 
 def _buffer_exists(ctx: Context, fmt: int) -> bool:
@@ -372,6 +386,8 @@ def copy_pixels(ctx: Context, x: int, y: int, width: int, height: int, kind: int
         return
     raster = ctx.raster
     if not raster.valid or width == 0 or height == 0:
+        return
+    if _outside_render(ctx, E.GL_COPY_PIXEL_TOKEN):
         return
     corners = _corners(ctx, width, height)
     if kind == E.GL_COLOR and _color_blit(ctx):

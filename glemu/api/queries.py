@@ -167,6 +167,13 @@ STATE: dict[int, tuple[Getter, str]] = {
         ),
         ENUM,
     ),
+    # selection and feedback
+    E.GL_RENDER_MODE: (lambda ctx: (ctx.render_mode,), ENUM),
+    E.GL_SELECTION_BUFFER_SIZE: (lambda ctx: (ctx.selection.size,), INT),
+    E.GL_NAME_STACK_DEPTH: (lambda ctx: (len(ctx.selection.names),), INT),
+    E.GL_MAX_NAME_STACK_DEPTH: (_const(S.MAX_NAME_STACK_DEPTH), INT),
+    E.GL_FEEDBACK_BUFFER_SIZE: (lambda ctx: (ctx.feedback.size,), INT),
+    E.GL_FEEDBACK_BUFFER_TYPE: (lambda ctx: (ctx.feedback.type,), ENUM),
     # framebuffer and implementation limits, as Mesa's llvmpipe reports them
     E.GL_RED_BITS: (_const(8), INT),
     E.GL_GREEN_BITS: (_const(8), INT),

@@ -278,6 +278,13 @@ def _raster_pos(ctx: Context, x: float, y: float, z: float, w: float) -> None:
             _texgen(ctx, obj, eye, normal, texcoord)
         raster.texcoord = tuple(float(c) for c in _point(ctx.texture_matrix, tuple(texcoord)))
     raster.valid = True
+    _select(ctx)
+
+
+def _select(ctx: Context) -> None:
+    """A valid raster position is a hit at its depth while selecting (Mesa's rastpos.c)."""
+    if ctx.render_mode == E.GL_SELECT:
+        ctx.selection.update_hit(np.float32([ctx.raster.position[2]]))
 
 
 def _window_pos(ctx: Context, x: float, y: float, z: float, w: float = 1.0) -> None:
@@ -292,6 +299,7 @@ def _window_pos(ctx: Context, x: float, y: float, z: float, w: float = 1.0) -> N
     raster.color = _clamped(current.color)
     raster.secondary_color = _clamped(current.secondary_color)
     raster.texcoord = tuple(current.texcoord)
+    _select(ctx)
 
 
 def _padded(defaults: tuple):

@@ -130,6 +130,10 @@ class Context:
         self.pixel_store = S.PixelStoreState()
         self.line = S.LineState()
         self.point = S.PointState()
+        # glRenderMode's mode, and where primitives go outside GL_RENDER (primitive/feedback.py)
+        self.render_mode = E.GL_RENDER
+        self.selection = S.SelectionState()
+        self.feedback = S.FeedbackState()
         self.enabled: dict[int, bool] = dict(S.INITIAL_CAPABILITIES)
         self.arrays: dict[int, S.ClientArray] = S.client_arrays()
 

@@ -488,3 +488,92 @@ class PointState:
     @property
     def attenuated(self) -> bool:
         return self.distance_attenuation != (1.0, 0.0, 0.0)
+
+
+MAX_NAME_STACK_DEPTH = 64
+# Mesa's depths in a hit record: the float32 depth times (float)0xffffffff = 2^32, made an
+# unsigned int as x86-64 converts it (through 64 bits: a depth of 1 wraps to 0).
+_HIT_SCALE = np.float32(4294967295.0)
+
+
+@dataclass
+class SelectionState:
+    """Selection (GL 2.1 section 5.2), as Mesa's ``feedback.c`` keeps it: the buffer
+    glSelectBuffer named (``buffer``: the uint32 array GL writes, ``given``: the object the
+    program gave, which PyOpenGL's glRenderMode reads back), its size, the values written
+    (``count``: past the size on overflow), the hits, the name stack and the pending hit's
+    depths (float32). No attribute group holds it."""
+
+    buffer: np.ndarray | None = None
+    given: object = None
+    size: int = 0
+    count: int = 0
+    hits: int = 0
+    names: list = field(default_factory=list)
+    hit: bool = False
+    min_z: float = 1.0
+    max_z: float = 0.0
+
+    def update_hit(self, z: np.ndarray) -> None:
+        """Mesa's ``_mesa_update_hitflag`` for each of the float32 depths ``z``."""
+        if len(z):
+            low, high = np.float32(np.min(z)), np.float32(np.max(z))
+            self.hit = True
+            self.min_z = min(self.min_z, float(low))
+            self.max_z = max(self.max_z, float(high))
+
+    def write_hit_record(self) -> None:
+        """Mesa's ``update_hit_record``: the pending hit, if any, as a record (the names'
+        count, the depths scaled to 32 bits, the names), as much of it as fits."""
+        if not self.hit:
+            return
+        depths = [int(np.float32(z) * _HIT_SCALE) & 0xFFFFFFFF for z in (self.min_z, self.max_z)]
+        record = [len(self.names), *depths, *self.names]
+        buffer = self.buffer
+        if buffer is not None and self.count < min(self.size, len(buffer)):
+            kept = record[: min(self.size, len(buffer)) - self.count]
+            buffer[self.count : self.count + len(kept)] = kept
+        self.count += len(record)
+        self.hit, self.min_z, self.max_z = False, 1.0, -1.0
+        self.hits += 1
+
+    def reset_names(self) -> None:
+        """The name stack emptied, no hit pending (Mesa's ``reset_name_stack_to_empty``)."""
+        self.names, self.hit, self.min_z, self.max_z = [], False, 1.0, 0.0
+
+
+# glFeedbackBuffer's types: what each vertex holds after x and y (z, w, color, texture).
+FEEDBACK_TYPES = {
+    E.GL_2D: (False, False, False, False),
+    E.GL_3D: (True, False, False, False),
+    E.GL_3D_COLOR: (True, False, True, False),
+    E.GL_3D_COLOR_TEXTURE: (True, False, True, True),
+    E.GL_4D_COLOR_TEXTURE: (True, True, True, True),
+}
+
+
+@dataclass
+class FeedbackState:
+    """Feedback (GL 2.1 section 5.3), as Mesa keeps it: the type, the buffer (float32;
+    ``given`` and ``given_type`` as for selection: what PyOpenGL's glRenderMode parses),
+    its size and the values written (past the size on overflow). ``line_reset`` is Mesa's
+    feedback stage's flag: the next line is a GL_LINE_RESET_TOKEN (set by polygons drawn
+    as lines where a primitive starts; the stage lives as long as the context)."""
+
+    type: int = E.GL_2D
+    buffer: np.ndarray | None = None
+    given: object = None
+    given_type: int | None = None
+    size: int = 0
+    count: int = 0
+    line_reset: bool = False
+
+    def write(self, values: np.ndarray) -> None:
+        """``values`` (float32) after those written, as much as fits (Mesa's
+        ``_mesa_feedback_token`` for each)."""
+        buffer = self.buffer
+        room = 0 if buffer is None else min(self.size, len(buffer)) - self.count
+        if room > 0:
+            kept = values[:room]
+            buffer[self.count : self.count + len(kept)] = kept
+        self.count += len(values)

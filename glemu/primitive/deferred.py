@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..core import enums as E
 from ..core.context import Context
 from ..vertex import lighting as L
 from ..vertex.batch import Vertices
@@ -129,7 +130,9 @@ def draw_deferred(ctx: Context) -> None:
             settle_tail(ctx)
         deferred = waiting[: len(waiting) - len(kept)]
         ctx.deferred_batches, ctx.deferred_vertices = kept, kept[0].vertices if kept else 0
-        if deferred and ctx.viewport.width != 0 and ctx.viewport.height != 0:
+        # (an empty viewport draws nothing, but its primitives reach selection and feedback)
+        drawn = ctx.render_mode != E.GL_RENDER or (ctx.viewport.width and ctx.viewport.height)
+        if deferred and drawn:
             draw_triangles(ctx, deferred)
     except BaseException:
         ctx.deferred_batches, ctx.deferred_vertices = kept, kept[0].vertices if kept else 0

@@ -14,10 +14,18 @@ from ..raster import lines as raster_lines
 from ..raster import smooth
 from ..vertex import matrices as M
 from ..vertex.batch import Vertices
-from ..vertex.stage import vertex_stage
+from ..vertex.stage import Shaded, vertex_stage
+from . import feedback
 from .assembly import lines, points
 from .clip import clip_lines, clip_points
-from .window import clip_planes, fragments, framebuffer_rect, line_stipple, window_coordinates
+from .window import (
+    clip_planes,
+    clipped_window_coordinates,
+    fragments,
+    framebuffer_rect,
+    line_stipple,
+    window_coordinates,
+)
 
 
 def point_sizes(ctx: Context, vertices: Vertices) -> np.ndarray:
@@ -47,6 +55,10 @@ def draw_points(ctx: Context, vertices: Vertices) -> None:
     kept = clip_points(shaded.clip, points(len(vertices)), clip_planes(ctx))
     if len(kept) == 0:
         return
+    if ctx.render_mode != E.GL_RENDER:
+        window = window_coordinates(ctx, shaded.clip)
+        feedback.points(ctx, window, shaded.front_values(), _texcoords(shaded), kept)
+        return
     sizes = point_sizes(ctx, vertices)
     arguments = (window_coordinates(ctx, shaded.clip), shaded.front_values(), kept, fragments(ctx))
     setup = dict(clip_rect=framebuffer_rect(ctx), colors=shaded.colors, trailing=shaded.trailing)
@@ -70,6 +82,17 @@ def draw_lines(ctx: Context, mode: int, vertices: Vertices) -> None:
     if len(segments) == 0:
         return
     window, attributes = window_coordinates(ctx, clipped[:, :4]), clipped[:, 4:]
+    if ctx.render_mode != E.GL_RENDER:
+        window = clipped_window_coordinates(ctx, clipped[:, :4], len(vertices))
+        # Flat colors only where the feedback module's unfilled stage, and so its flat
+        # shading, runs (a polygon mode other than GL_FILL), whatever the primitive.
+        polygon = ctx.polygon
+        flat = shaded.shading == SHADE_FLAT and (polygon.front_mode, polygon.back_mode) != (
+            E.GL_FILL,
+            E.GL_FILL,
+        )
+        feedback.lines(ctx, window, attributes, _texcoords(shaded), segments, flat, shaded.colors)
+        return
     stipple = line_stipple(ctx)
     smooth_lines = ctx.enabled[E.GL_LINE_SMOOTH]
     if stipple is not None:
@@ -91,3 +114,8 @@ def draw_lines(ctx: Context, mode: int, vertices: Vertices) -> None:
         colors=shaded.colors,
         trailing=shaded.trailing,
     )
+
+
+def _texcoords(shaded: Shaded) -> int | None:
+    """Where the texture coordinates are among the front values, None without them."""
+    return 4 * shaded.colors if shaded.texture else None

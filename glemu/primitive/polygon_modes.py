@@ -53,7 +53,7 @@ class PolygonModes:
     point_smooth: bool = False
 
 
-def _facing(window: np.ndarray, tris: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def facing(window: np.ndarray, tris: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """draw_pipe_cull.c: the determinant of (v0 - v2, v1 - v2) in float32, and the vertices."""
     w = window.astype(np.float32)
     v0, v1, v2 = w[tris[:, 0]], w[tris[:, 1]], w[tris[:, 2]]
@@ -66,7 +66,7 @@ def _facing(window: np.ndarray, tris: np.ndarray) -> tuple[np.ndarray, np.ndarra
     return det, np.stack([v0, v1, v2], axis=1)
 
 
-def _offsets(corners: np.ndarray, det: np.ndarray, units: float, factor: float) -> np.ndarray:
+def offsets(corners: np.ndarray, det: np.ndarray, units: float, factor: float) -> np.ndarray:
     """draw_pipe_offset.c's depth offset of each triangle, in float32."""
     v0, v1, v2 = corners[:, 0], corners[:, 1], corners[:, 2]
     e = v0[:, :3] - v2[:, :3]
@@ -79,6 +79,51 @@ def _offsets(corners: np.ndarray, det: np.ndarray, units: float, factor: float) 
         dzdy = np.abs(b * inv_det)
         steepest = np.where(dzdx > dzdy, dzdx, dzdy)  # MAX2
         return np.float32(units) + steepest * np.float32(factor)
+
+
+def corner_values(
+    attributes: np.ndarray,
+    tris: np.ndarray,
+    back: np.ndarray | None,
+    flat: bool,
+    colors: int,
+    trailing: int,
+) -> np.ndarray:
+    """(3 m, columns): each triangle's own copies of its vertices' values, as the stages
+    leave them: the colors of its face (``back``: which triangles take the back colors,
+    None without two-sided colors), flat shaded from the provoking vertex when ``flat``,
+    then the ``trailing`` values of each vertex."""
+    width = 4 * colors
+    values = attributes[tris[:, :3]]  # (m, 3, columns): every triangle's own vertices
+    if flat:
+        values = np.repeat(attributes[tris[:, 3]][:, None, :], 3, axis=1)
+    if back is not None:
+        values = np.where(
+            back[:, None, None], values[:, :, width : 2 * width], values[:, :, :width]
+        )
+    values = values[:, :, :width]
+    if trailing:
+        trailing_values = attributes[tris[:, :3]][:, :, -trailing:]
+        values = np.concatenate([values, trailing_values], axis=2)
+    return values.reshape(3 * len(tris), values.shape[2])
+
+
+def outlines(
+    mode: np.ndarray, flags: np.ndarray
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """draw_pipe_unfilled's lines and points of the triangles drawn as LINE or POINT
+    (``mode``, their ``flags``), in drawing order, as (triangle of each line, the line's two
+    corners (3 t + k), triangle of each point, the point's corner k): lines v2-v0, v0-v1,
+    v1-v2 where their edge is a boundary edge, points at the vertices starting one."""
+    base = 3 * np.arange(len(mode))
+    line_bits = np.array([EDGE_2, EDGE_0, EDGE_1])
+    line_ends = np.array([[2, 0], [0, 1], [1, 2]])
+    drawn = (mode == LINE)[:, None] & ((flags[:, None] & line_bits) != 0)
+    t_line, i_line = np.nonzero(drawn)
+    lines = base[t_line, None] + line_ends[i_line]
+    point_bits = np.array([EDGE_0, EDGE_1, EDGE_2])
+    t_point, i_point = np.nonzero((mode == POINT)[:, None] & ((flags[:, None] & point_bits) != 0))
+    return t_line, lines, t_point, i_point
 
 
 def draw_polygons(
@@ -101,7 +146,7 @@ def draw_polygons(
     (``colors`` RGBA per face, the back face's after the front's when ``two_sided``), then
     then ``trailing`` values (the texture and fog coordinates: each vertex its own, flat or
     not)."""
-    det, corners = _facing(window, tris)
+    det, corners = facing(window, tris)
     front = (det < 0.0) == modes.front_ccw  # counter-clockwise in GL's frame
     keep = (det != 0.0) & ~np.where(front, modes.cull_front, modes.cull_back)
     tris, flags, det, corners = tris[keep], flags[keep], det[keep], corners[keep]
@@ -111,24 +156,13 @@ def draw_polygons(
         return
     mode = np.where(front, modes.front_mode, modes.back_mode)
 
-    width = 4 * colors
-    values = attributes[tris[:, :3]]  # (m, 3, columns): every triangle's own vertices
-    if flat:
-        values = np.repeat(attributes[tris[:, 3]][:, None, :], 3, axis=1)
-    if two_sided:
-        back = ~front[:, None, None]
-        values = np.where(back, values[:, :, width : 2 * width], values[:, :, :width])
-    values = values[:, :, :width]
-    if trailing:
-        trailing_values = attributes[tris[:, :3]][:, :, -trailing:]
-        values = np.concatenate([values, trailing_values], axis=2)
-    values = values.reshape(3 * m, values.shape[2])
+    values = corner_values(attributes, tris, ~front if two_sided else None, flat, colors, trailing)
 
     # llvmpipe offsets a filled polygon when any of the three enables is on (measured:
     # conformance/MESA_DEVIATIONS.md, offset-without-fill-enable); lines and points by theirs.
     offset_on = np.array([any(modes.offset_modes), *modes.offset_modes[1:]])[mode]
     if offset_on.any():
-        z = _offsets(corners, det, *modes.offset)
+        z = offsets(corners, det, *modes.offset)
         with np.errstate(invalid="ignore"):
             shifted = np.clip(corners[:, :, 2] + z[:, None], np.float32(0), np.float32(1))
         corners[:, :, 2] = np.where(offset_on[:, None], shifted, corners[:, :, 2])
@@ -137,15 +171,7 @@ def draw_polygons(
     # The primitives in drawing order: key 3 t + i for the i-th of triangle t's.
     base = 3 * np.arange(m)
     filled = np.flatnonzero(mode == FILL)
-    # Lines: v2-v0, v0-v1, v1-v2 where their edge is a boundary edge.
-    line_bits = np.array([EDGE_2, EDGE_0, EDGE_1])
-    line_ends = np.array([[2, 0], [0, 1], [1, 2]])
-    drawn = (mode == LINE)[:, None] & ((flags[:, None] & line_bits) != 0)
-    t_line, i_line = np.nonzero(drawn)
-    lines = base[t_line, None] + line_ends[i_line]
-    # Points: the vertices that start a boundary edge.
-    point_bits = np.array([EDGE_0, EDGE_1, EDGE_2])
-    t_point, i_point = np.nonzero((mode == POINT)[:, None] & ((flags[:, None] & point_bits) != 0))
+    t_line, lines, t_point, i_point = outlines(mode, flags)
 
     keys = {
         "tri": 3 * filled,

@@ -19,12 +19,14 @@ from ..raster import lines as raster_lines
 from ..raster import triangles as raster
 from ..vertex.batch import Vertices
 from ..vertex.stage import vertex_stage
+from . import feedback
 from .assembly import batch_triangles, triangle_flags
 from .clip import EDGE_0, EDGE_1, EDGE_2, FRUSTUM_PLANES, RESET_STIPPLE, clip_triangles, outside
 from .polygon_modes import FILL, LINE, POINT, PolygonModes, draw_polygons
 from .runs import Spans
 from .window import (
     clip_planes,
+    clipped_window_coordinates,
     fragments,
     framebuffer_rect,
     line_stipple,
@@ -80,9 +82,10 @@ _OFFSET_ENABLES = (
 )
 
 
-def _polygon_modes(ctx: Context) -> PolygonModes | None:
+def _polygon_modes(ctx: Context, always: bool = False) -> PolygonModes | None:
     """The draw pipeline's view of the polygon state, or None when llvmpipe draws the
-    triangles itself (every mode GL_FILL, no stipple: llvmpipe's need_pipeline)."""
+    triangles itself (every mode GL_FILL, no stipple: llvmpipe's need_pipeline), unless
+    ``always``."""
     polygon = ctx.polygon
     culling = ctx.enabled[E.GL_CULL_FACE]
     cull_front = culling and polygon.cull_face_mode in (E.GL_FRONT, E.GL_FRONT_AND_BACK)
@@ -94,7 +97,7 @@ def _polygon_modes(ctx: Context) -> PolygonModes | None:
     if cull_back:
         back = front
     stipple = ctx.enabled[E.GL_POLYGON_STIPPLE]
-    if front == back == FILL and line_stipple(ctx) is None and not stipple:
+    if front == back == FILL and line_stipple(ctx) is None and not stipple and not always:
         return None
     return PolygonModes(
         front_mode=front,
@@ -245,10 +248,13 @@ def draw_triangles(ctx: Context, deferred: list[TriangleBatches]) -> None:
             return
         color_varies = _colored(deferred[0])
     vertices, materials = _joined(ctx, deferred)
-    modes = _polygon_modes(ctx)
+    # Outside GL_RENDER, triangles go through the draw module's stages to a sink.
+    sunk = ctx.render_mode != E.GL_RENDER
+    modes = _polygon_modes(ctx, always=sunk)
     # The draw pipeline takes over two-sided colors and the offset when it runs at all.
     through_draw = modes is not None and (
-        modes.front_mode != FILL
+        sunk
+        or modes.front_mode != FILL
         or modes.back_mode != FILL
         or modes.polygon_stipple
         or any(modes.offset_modes)
@@ -296,6 +302,21 @@ def draw_triangles(ctx: Context, deferred: list[TriangleBatches]) -> None:
         positions, attributes, tris, flags = _clipped(
             clip, shaded.attributes, tris, planes, beyond, flags
         )
+        if sunk:
+            feedback.triangles(
+                ctx,
+                clipped_window_coordinates(ctx, positions, len(clip)),
+                attributes,
+                tris,
+                flags,
+                modes,
+                flat=shaded.shading == SHADE_FLAT,
+                colors=shaded.colors,
+                two_sided=shaded.two_sided,
+                trailing=shaded.trailing,
+                texture=shaded.texture,
+            )
+            return
         draw_polygons(
             window_coordinates(ctx, positions),
             attributes,

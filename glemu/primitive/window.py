@@ -19,6 +19,27 @@ from .clip import clip_space_planes, planes_with
 def window_coordinates(ctx: Context, clip: np.ndarray) -> np.ndarray:
     """(n, 4): x, y counted down from the top row, z in the depth range, and 1/w, as
     llvmpipe computes them: 1/w, then fma(ndc, scale, translate) in float32."""
+    scale, translate = _viewport_transform(ctx)
+    return raster.window_positions(np.ascontiguousarray(clip, np.float32), scale, translate)
+
+
+def clipped_window_coordinates(ctx: Context, clip: np.ndarray, first_new: int) -> np.ndarray:
+    """``window_coordinates``, but for the vertices from ``first_new`` on, made by the
+    clipper, as gallium draw's clipper computes them (``draw_pipe_clip.c: interp``, C
+    without fused multiply-adds): ((x * (1/w)) * scale) + translate, each step in float32."""
+    window = window_coordinates(ctx, clip)
+    if first_new < len(clip):
+        scale, translate = _viewport_transform(ctx)
+        new = np.asarray(clip[first_new:], np.float32)
+        with np.errstate(all="ignore"):
+            inv_w = np.float32(1.0) / new[:, 3:4]
+            window[first_new:, :3] = (new[:, :3] * inv_w) * scale + translate
+            window[first_new:, 3] = inv_w[:, 0]
+    return window
+
+
+def _viewport_transform(ctx: Context) -> tuple[np.ndarray, np.ndarray]:
+    """The viewport's float32 scale and translate, y flipped (see window_coordinates)."""
     vp = ctx.viewport
     fb_height = ctx.framebuffer.height
     half_w, half_h = vp.width / 2.0, vp.height / 2.0
@@ -28,7 +49,7 @@ def window_coordinates(ctx: Context, clip: np.ndarray) -> np.ndarray:
     translate = np.array(
         [vp.x + half_w, fb_height - (vp.y + half_h), (vp.near + vp.far) / 2.0], np.float32
     )
-    return raster.window_positions(np.ascontiguousarray(clip, np.float32), scale, translate)
+    return scale, translate
 
 
 def _scissored(ctx: Context, rect: tuple[int, int, int, int]) -> tuple[int, int, int, int]:

@@ -108,6 +108,10 @@ def vertex_stage(
             ctx.texture_matrix if ctx.texture_matrix_applied else None, positions, eye32,
             normals,
         )  # fmt: skip
+    elif ctx.render_mode == E.GL_FEEDBACK:
+        # Feedback reports the vertices' own coordinates when no texture applies (Mesa's
+        # program then writes them unchanged: no texgen, no texture matrix).
+        texcoords = np.array(np.broadcast_to(vertices.texcoord, (len(positions), 4)), np.float32)
     if not lit:
         return _with_trailing(_unlit(ctx, vertices, clip, shading), texcoords, fog)
 
