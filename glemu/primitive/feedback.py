@@ -135,14 +135,22 @@ def lines(
     segments: np.ndarray,
     flat: bool,
     colors: int,
+    first_new: int,
 ) -> None:
-    """The clipped lines ``segments`` (rows v0, v1, provoking); ``flat``: each takes its
-    provoking vertex's colors (``colors`` RGBA of them), as draw_pipe_flatshade gives them."""
+    """The clipped lines ``segments`` (rows v0, v1, provoking; vertices from ``first_new``
+    on made by the clipper). With ``flat`` shading a line's colors (``colors`` RGBA of them)
+    are its provoking vertex's where the clipper made the end (draw_pipe_clip's copy_flat),
+    and at both ends where the unfilled stage, and so the flat-shading stage, runs (a
+    polygon mode other than GL_FILL, whatever the primitive)."""
     if flat:
+        polygon = ctx.polygon
+        unfilled = (polygon.front_mode, polygon.back_mode) != (E.GL_FILL, E.GL_FILL)
         ends = segments[:, :2].reshape(-1)
-        window, own = window[ends], values[ends]
-        provoking = np.repeat(values[segments[:, 2], : 4 * colors], 2, axis=0)
-        values = np.concatenate([provoking, own[:, 4 * colors :]], axis=1)
+        provoking = np.repeat(segments[:, 2], 2)
+        copied = np.ones(len(ends), np.bool_) if unfilled else ends >= first_new
+        own = values[ends]
+        own[copied, : 4 * colors] = values[provoking[copied], : 4 * colors]
+        window, values = window[ends], own
         segments = np.arange(len(ends)).reshape(-1, 2)
     corners = np.full((len(segments), 3), -1, np.int64)
     corners[:, :2] = segments[:, :2]
@@ -162,11 +170,13 @@ def triangles(
     two_sided: bool,
     trailing: int,
     texture: bool,
+    batch_ends: np.ndarray,
 ) -> None:
     """Clipped triangles (rows v0, v1, v2, provoking; ``flags`` from the clipper) through
     the draw module's triangle stages (the module docstring), to the sink. ``attributes``
     as ``polygon_modes.draw_polygons`` takes them; ``texture``: whether the trailing values
-    start with the texture coordinates."""
+    start with the texture coordinates; ``batch_ends``: where each batch's vertices end
+    (the offset stage decides once per draw, by the mode of its first triangle)."""
     unfilled = modes.front_mode != FILL or modes.back_mode != FILL
     offset_on = any(modes.offset_modes)
     culling = modes.cull_front or modes.cull_back
@@ -186,12 +196,22 @@ def triangles(
     front_ccw = modes.front_ccw
     back = (det * (-1.0 if front_ccw else 1.0)) < 0.0 if two_sided else None  # draw_pipe_twoside
     values = corner_values(attributes, tris, back, flat and unfilled, colors, trailing)
+    if flat and not unfilled:
+        # The clipper gives the clipped polygon's first vertex, the provoking vertex of each
+        # of its triangles, the provoking vertex's colors. (Its other new vertices keep what
+        # the clipper's scratch vertices held: stale memory in Mesa, not reproduced.)
+        provoking = corner_values(attributes, tris, back, True, colors, trailing)
+        values[2::3, : 4 * colors] = provoking[2::3, : 4 * colors]
     cw = det >= 0.0  # draw_pipe_unfilled: its mode by the sign of det
     mode = np.where(cw == front_ccw, modes.back_mode, modes.front_mode)
     if offset_on:
         # draw_pipe_offset: the factor by the triangle's mode's enable; units times a
         # minimum resolvable depth of 0.
         enabled = np.array(modes.offset_modes)[np.select([mode == FILL, mode == LINE], [0, 1], 2)]
+        # draw_pipe_offset's offset_first_tri: each draw's first triangle decides for all.
+        batch = np.searchsorted(batch_ends, tris[:, 3], side="right")
+        starts = np.flatnonzero(np.r_[True, batch[1:] != batch[:-1]])
+        enabled = np.repeat(enabled[starts], np.diff(np.r_[starts, m]))
         factor = np.where(enabled, np.float32(modes.offset[1]), np.float32(0.0))
         z = offsets(corners, det, 0.0, 1.0) * factor.astype(np.float32)
         with np.errstate(invalid="ignore"):

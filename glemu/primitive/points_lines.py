@@ -84,14 +84,11 @@ def draw_lines(ctx: Context, mode: int, vertices: Vertices) -> None:
     window, attributes = window_coordinates(ctx, clipped[:, :4]), clipped[:, 4:]
     if ctx.render_mode != E.GL_RENDER:
         window = clipped_window_coordinates(ctx, clipped[:, :4], len(vertices))
-        # Flat colors only where the feedback module's unfilled stage, and so its flat
-        # shading, runs (a polygon mode other than GL_FILL), whatever the primitive.
-        polygon = ctx.polygon
-        flat = shaded.shading == SHADE_FLAT and (polygon.front_mode, polygon.back_mode) != (
-            E.GL_FILL,
-            E.GL_FILL,
+        flat = shaded.shading == SHADE_FLAT
+        texcoords = _texcoords(shaded)
+        feedback.lines(
+            ctx, window, attributes, texcoords, segments, flat, shaded.colors, len(vertices)
         )
-        feedback.lines(ctx, window, attributes, _texcoords(shaded), segments, flat, shaded.colors)
         return
     stipple = line_stipple(ctx)
     smooth_lines = ctx.enabled[E.GL_LINE_SMOOTH]

@@ -231,6 +231,17 @@ def _triangle_flags(
     return np.where(flagged, flags & edges, flags)
 
 
+def _batch_ends(deferred: list[TriangleBatches]) -> np.ndarray:
+    """Where each batch's vertices end in the joined vertices (an indexed batch: its
+    entry's), for telling a triangle's batch from its provoking vertex."""
+    ends, offset = [], 0
+    for entry in deferred:
+        counts = entry.counts if entry.elements is None else (len(entry.vertices),)
+        ends.extend(offset + np.cumsum(counts))
+        offset += len(entry.vertices)
+    return np.array(ends, np.int64)
+
+
 def _colored(entry: TriangleBatches) -> bool:
     """Whether a batch's vertices were given colors (more than one constant row)."""
     return entry.vertices.color.strides[0] != 0
@@ -310,6 +321,7 @@ def draw_triangles(ctx: Context, deferred: list[TriangleBatches]) -> None:
                 tris,
                 flags,
                 modes,
+                batch_ends=_batch_ends(deferred),
                 flat=shaded.shading == SHADE_FLAT,
                 colors=shaded.colors,
                 two_sided=shaded.two_sided,
