@@ -460,14 +460,11 @@ def glRenderMode(newMode: Any) -> Any:  # noqa: N803 - PyOpenGL's name
     if result < 0:
         buffer = "glSelectBuffer" if mode == GL_SELECT else "glFeedbackBuffer"
         raise GLError(GL_STACK_OVERFLOW, f"{buffer} too small to hold selection results")
+    given = (ctx.selection if mode == GL_SELECT else ctx.feedback).given
+    if given is None:  # PyOpenGL 4.0 then asks its glGetPointerv, which fails so
+        raise AttributeError("module 'ctypes' has no attribute 'voidp'")
     if mode == GL_SELECT:
-        given = ctx.selection.given
-        if given is None:
-            raise TypeError("object of type 'c_void_p' has no len()")
         return _records.GLSelectRecord.fromArray(given, result)
-    given = ctx.feedback.given
-    if given is None:
-        raise TypeError("'c_void_p' object is not subscriptable")
     return _records.parseFeedback(given, result, ctx.feedback.given_type)
 
 

@@ -165,6 +165,7 @@ PIXEL_MAPS = _by_value(list(S.PIXEL_MAPS))
 # sentinel of the ushort queries).
 MAP_SIZES = (1, 1, 2, 4, 8, 256, 3, 0, -1)
 MAP_VALUES = (0.0, 0.25, 0.5, 1.0, -0.5, 1.5, 0.3, 2.5, 3.0, 7.0, 100.0, 255.0, -3.5)
+FEEDBACK_TYPES = _by_value(sorted(S.FEEDBACK_TYPES))
 LIST_TYPES = TYPES[:-1] + _enums("GL_2_BYTES", "GL_3_BYTES", "GL_4_BYTES")
 INTERLEAVED = _by_value(sorted(_INTERLEAVED))
 FLOATS = [0.0, 1.0, -1.0, 0.5, 2.0, -2.5, 0.25, 3.0, 10.0, 100.0, 1e-3, 1e30, float("inf")]
@@ -345,6 +346,7 @@ class Generator:
             (4, self.begin_block),
             (3, self.arrays),
             (2, self.clip_plane),
+            (3, self.selection),
         ]
         self._weights = [w for w, _ in self._makers]
 
@@ -892,6 +894,44 @@ class Generator:
         kind = self.pick(_enums("GL_COLOR", "GL_DEPTH", "GL_STENCIL"), p_bad=0.2)
         rect = (rng.choice((0, 1, -2)), rng.choice((0, 2)), rng.choice((0, 1, 3, -1)), 2)
         return [("glCopyPixels", (*rect, kind))]
+
+    def selection(self) -> list[Call]:
+        """Selection and feedback: the buffers (sizes up to their arrays', negative, 0; bad
+        feedback types), glRenderMode of every mode and bad ones, the name stack's commands
+        past both ends, glPassThrough; sometimes a whole pass around a few primitives. The
+        draws of the other makers land in whatever mode is set, and glRenderMode's results
+        (PyOpenGL's hit records and parsed feedback) are compared."""
+        rng = self.rng
+        modes = _enums("GL_RENDER", "GL_SELECT", "GL_FEEDBACK")
+        select = ("glSelectBuffer", (rng.choice((0, 1, 5, 16, 64, -1)), Out(256, "uint32")))
+        kind = self.pick(FEEDBACK_TYPES, _enums("GL_RGBA", "GL_COLOR_INDEX"), p_bad=0.1)
+        feedback = (
+            "glFeedbackBuffer",
+            (rng.choice((0, 1, 7, 64, 512, -1)), kind, Out(2048, "float32")),
+        )
+        names = [
+            ("glInitNames", ()),
+            ("glPushName", (rng.choice((0, 1, 7, 0xFFFFFFFF)),)),
+            ("glPopName", ()),
+            ("glLoadName", (rng.choice((0, 2, 0x80000000)),)),
+            ("glPassThrough", (rng.choice(FLOATS),)),
+        ]
+        r = rng.random()
+        if r < 0.3:
+            mode = rng.choice(("GL_SELECT", "GL_FEEDBACK"))
+            calls = [select if mode == "GL_SELECT" else feedback, ("glRenderMode", (Enum(mode),))]
+            calls += rng.sample(names, 2) + self.begin_block() + rng.sample(names, 1)
+            return calls + [("glRenderMode", (self.pick(modes, _enums("GL_RGBA")),))]
+        if r < 0.5:
+            return [("glRenderMode", (self.pick(modes, _enums("GL_RGBA", "GL_POINT")),))]
+        if r < 0.65:
+            return [select]
+        if r < 0.8:
+            return [feedback]
+        burst = (
+            [names[0]] + [names[1]] * rng.choice((1, 3, 65)) + [names[2]] * rng.choice((1, 2, 66))
+        )
+        return rng.sample(names, rng.randint(1, 3)) if rng.random() < 0.6 else burst
 
     def list_name(self) -> int:
         return self.rng.choice((*range(1, MAX_LIST_NAME + 1), 0))

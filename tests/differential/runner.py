@@ -147,6 +147,8 @@ def run(gl: Any, calls: list[Call]) -> list[Observation]:
             result = next(c for a, c in zip(args, converted, strict=True) if isinstance(a, Out))
         elif name in _RAW_COMMANDS:
             result = None  # void in C; PyOpenGL's gl*Pointer return the array given
+        elif name == "glRenderMode":
+            result = _render_mode_result(result)
         if name == "glBegin":
             between = True
         elif name == "glEnd":
@@ -156,6 +158,23 @@ def run(gl: Any, calls: list[Call]) -> list[Observation]:
             result = None  # a failed query's output is not defined
         observations.append((error, _plain(result, name in _QUERIES)))
     return observations
+
+
+def _render_mode_result(result: Any) -> Any:
+    """What PyOpenGL's glRenderMode returned as plain values: the count, or each hit
+    record's depths and names, or each feedback record's token and vertices' values."""
+    if not isinstance(result, list):
+        return result
+    values: list = []
+    for record in result:
+        if hasattr(record, "names"):  # a GLSelectRecord
+            values += [float(record.near), float(record.far), *map(int, record.names)]
+            continue
+        values.append(int(record[0]))
+        for item in record[1:]:
+            parts = (item.vertex, item.color, item.texture) if hasattr(item, "vertex") else [item]
+            values += [float(v) for part in parts if part is not None for v in np.ravel(part)]
+    return tuple(values)
 
 
 def run_batch(gl: Any, sequences: list[list[Call]]) -> list[list[Observation]]:
@@ -182,7 +201,12 @@ def run_glemu(sequences: list[list[Call]]) -> list[list[Observation]]:
 
 
 def run_on_mesa(GL: Any, calls: list[Call]) -> list[Observation]:  # noqa: N803 - GL's name
-    """The Mesa worker's side (``MesaRenderer.run_each``): one sequence on a fresh context."""
+    """The Mesa worker's side (``MesaRenderer.run_each``): one sequence on a fresh context.
+    PyOpenGL's data of the context goes first: a new context can reuse an old one's
+    address, and its selection and feedback buffers would be taken for the new one's."""
+    from OpenGL import contextdata
+
+    contextdata.cleanupContext()
     return run(RawQueries(GL), calls)
 
 

@@ -86,15 +86,19 @@ PATTERN_SOURCE = """def pattern(dtype, count, seed):
 @dataclass(frozen=True)
 class Out:
     """An output buffer of ``size`` bytes the command writes into (glReadPixels,
-    glGetPolygonStipple), filled with 0xA5 first; what it holds afterwards is compared."""
+    glGetPolygonStipple; of ``dtype`` elements for glSelectBuffer and glFeedbackBuffer,
+    which PyOpenGL takes only of their type), filled with 0xA5 first; what it holds
+    afterwards is compared."""
 
     size: int
+    dtype: str = "uint8"
 
     def array(self) -> np.ndarray:
-        return np.full(self.size, SENTINEL_BYTE, np.uint8)
+        return np.full(self.size, SENTINEL_BYTE, np.uint8).view(self.dtype)
 
     def source(self) -> str:
-        return f"np.full({self.size}, {SENTINEL_BYTE:#x}, np.uint8)"
+        view = "" if self.dtype == "uint8" else f".view(np.{self.dtype})"
+        return f"np.full({self.size}, {SENTINEL_BYTE:#x}, np.uint8){view}"
 
 
 SENTINEL_BYTE = 0xA5
