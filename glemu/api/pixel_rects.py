@@ -153,8 +153,10 @@ def bitmap(
     if ctx.render_mode == E.GL_FEEDBACK:
         feedback.raster_token(ctx, E.GL_BITMAP_TOKEN)
     elif ctx.render_mode == E.GL_RENDER and width and height and bits is not None and bits.any():
-        x = int(np.floor(F32(F32(rx) + F32(1e-4)) - F32(xorig)))
-        y = int(np.floor(F32(F32(ry) + F32(1e-4)) - F32(yorig)))
+        corner = np.floor(F32([rx, ry]) + F32(1e-4) - F32([xorig, yorig]))
+        if not np.isfinite(corner).all():  # (Mesa's ifloor of a NaN lands far off the window)
+            corner[:] = -(1 << 30)
+        x, y = (int(c) for c in corner)
         pixels = _image(height, width, raster.color)
         pixels[..., IMAGE_DRAWN] = bits
         draw_rectangle(ctx, (x, y, x + width, y + height), rz, pixels)
