@@ -8,6 +8,7 @@ from __future__ import annotations
 import random
 
 import numpy as np
+from probes_raster import _frame
 
 _MODES = ("GL_RENDER_MODE", "GL_SELECTION_BUFFER_SIZE", "GL_NAME_STACK_DEPTH")
 _FEEDBACK = ("GL_FEEDBACK_BUFFER_SIZE", "GL_FEEDBACK_BUFFER_TYPE", "GL_MAX_NAME_STACK_DEPTH")
@@ -53,14 +54,6 @@ def _parsed(records):
     return out
 
 
-def _frustum(gl):
-    gl.glMatrixMode(gl.GL_PROJECTION)
-    gl.glLoadIdentity()
-    gl.glFrustum(-1, 1, -1, 1, 1, 10)
-    gl.glMatrixMode(gl.GL_MODELVIEW)
-    gl.glLoadIdentity()
-
-
 def _quad(gl):
     gl.glBegin(gl.GL_QUADS)
     for i, (x, y) in enumerate(((-0.5, -0.5), (0.5, -0.5), (0.5, 0.5), (-0.5, 0.5))):
@@ -83,7 +76,7 @@ def _feedback(gl, draw, kind, size=3000):
 def feedback_primitives(gl):
     """Every primitive mode, clipped and not, in every feedback type, under a perspective
     projection: the tokens, the order of the vertices and their values."""
-    _frustum(gl)
+    _frame(gl)
 
     def draw(gl):
         gl.glColor4f(2.0, 0.5, -0.5, 0.25)  # clamped
@@ -118,7 +111,7 @@ def feedback_stages(gl):
     polygon modes), culling, polygon modes and their line resets, offset, two-sided lighting
     with a separate specular color, texgen and the texture matrix with and without a
     texture, wide and stippled lines."""
-    _frustum(gl)
+    _frame(gl)
     kind = gl.GL_3D_COLOR_TEXTURE
     out = []
     gl.glShadeModel(gl.GL_FLAT)
