@@ -1,14 +1,17 @@
 """Run a program under real PyOpenGL + freeglut (on Mesa) and save one frame: the reference
 ``glemu run`` is compared with.
 
-    DISPLAY=... python3 tests/freeglut_run.py OUT.png FRAME PROGRAM.py [ARGS...]
+    DISPLAY=... python3 tests/freeglut_run.py [--keys EVENTS] OUT.png FRAME PROGRAM.py [ARGS...]
 
 The frame is read from the buffer being finished when the FRAME-th frame ends, exactly as
 ``glemu run`` counts frames: the back buffer at ``glutSwapBuffers`` in a double-buffered
 window, the front one at ``glFlush``/``glFinish`` in a single-buffered one. The process then
 exits at once (status 0); the renderer it drew with goes to stderr. PyOpenGL's modules are
 wrapped as the program imports them, so that what it sets before (``OpenGL.ERROR_CHECKING``)
-is read as it would be without this script.
+is read as it would be without this script. ``--keys`` takes ``glemu run``'s events (keys and
+mouse events) and delivers them as ``glemu run`` does: one after each frame, the next one at
+the next pass of the main loop (a zero timer) when the one before posted no redisplay; each
+calls the program's own callbacks, which are recorded as it registers them.
 """
 
 from __future__ import annotations
@@ -52,8 +55,78 @@ class AfterImport(importlib.abc.MetaPathFinder):
         return spec
 
 
+class Events:
+    """Scripted events delivered to the program's GLUT callbacks between frames."""
+
+    REGISTRARS = {
+        "glutKeyboardFunc": "keyboard",
+        "glutKeyboardUpFunc": "keyboard_up",
+        "glutSpecialFunc": "special",
+        "glutSpecialUpFunc": "special_up",
+        "glutMouseFunc": "mouse",
+        "glutMotionFunc": "motion",
+        "glutPassiveMotionFunc": "passive_motion",
+        "glutPostRedisplay": None,
+    }
+
+    def __init__(self, events: list) -> None:
+        self.events = events
+        self.callbacks: dict[str, Callable] = {}
+        self.buttons: set[int] = set()
+        self.posted = False
+        self.glut: ModuleType | None = None
+
+    def patch(self, glut: ModuleType) -> None:
+        self.glut = glut
+        for registrar, name in self.REGISTRARS.items():
+            setattr(glut, registrar, self._recording(getattr(glut, registrar), name))
+
+    def _recording(self, register: Callable, name: str | None) -> Callable:
+        def recorded(*args):
+            if name is None:
+                self.posted = True
+            else:
+                self.callbacks[name] = args[0]
+            return register(*args)
+
+        return recorded
+
+    def frame_ended(self) -> None:
+        self.posted = False
+        if self.events:
+            self.glut.glutTimerFunc(0, self.deliver, 0)
+
+    def _call(self, name: str, *args) -> None:
+        if self.callbacks.get(name) is not None:
+            self.callbacks[name](*args)
+
+    def deliver(self, _value: int) -> None:
+        event = self.events.pop(0)
+        if event is not None and hasattr(event, "states"):  # a glemu.GLUT.MouseEvent
+            if event.button is None:
+                self._call("motion" if self.buttons else "passive_motion", event.x, event.y)
+            for state in event.states:
+                (self.buttons.add if state == 0 else self.buttons.discard)(event.button)
+                self._call("mouse", event.button, state, event.x, event.y)
+        elif event is not None and event.key is not None:
+            self._call("keyboard", event.key, 0, 0)
+            self._call("keyboard_up", event.key, 0, 0)
+        elif event is not None:
+            self._call("special", event.special, 0, 0)
+            self._call("special_up", event.special, 0, 0)
+        if self.events and not self.posted:
+            self.glut.glutTimerFunc(0, self.deliver, 0)
+
+
 def main() -> None:
-    out, wanted, program, *args = sys.argv[1:]
+    arguments = sys.argv[1:]
+    events = Events([])
+    if arguments[0] == "--keys":
+        from glemu.cli.run import parse_keys
+
+        events = Events(parse_keys(arguments[1]))
+        arguments = arguments[2:]
+    out, wanted, program, *args = arguments
     wanted = int(wanted)
     count = 0
 
@@ -78,6 +151,7 @@ def main() -> None:
         count += 1
         if count == wanted:
             capture(buffer)
+        events.frame_ended()
 
     def patch_glut(glut: ModuleType) -> None:
         swap = glut.glutSwapBuffers
@@ -88,6 +162,7 @@ def main() -> None:
             swap()
 
         glut.glutSwapBuffers = glutSwapBuffers
+        events.patch(glut)
 
     def patch_gl(gl: ModuleType) -> None:
         def at_flush(command):

@@ -146,6 +146,9 @@ def test_missing_program_and_bad_options(tmp_path):
     assert glemu_run("nowhere.py", cwd=tmp_path).returncode == 2
     done = glemu_run("--keys", "<NOPE>", str(PROGRAMS / "keys.py"), cwd=tmp_path)
     assert done.returncode == 2 and "unknown key <NOPE>" in done.stderr
+    for events in ("<CLICK:LEFT:a:1>", "<CLICK:SIDE:1:1>", "<MOVE:1>"):
+        done = glemu_run("--keys", events, str(PROGRAMS / "keys.py"), cwd=tmp_path)
+        assert done.returncode == 2 and events in done.stderr, done.stderr
     done = glemu_run("--frame", "3", "--frames", "2", str(PROGRAMS / "keys.py"), cwd=tmp_path)
     assert done.returncode == 2
 
@@ -225,3 +228,44 @@ def compare_with_freeglut(
         result = compare_images(ours_image, mesa_image)
         print(f"{program.stem} frame {frame}: {result} ({done.stderr.strip()})")
         assert result.passed, f"{program.stem} frame {frame}: {result} (rule: {RULE})"
+
+
+PICKS = (
+    "<CLICK:LEFT:20:24>,<CLICK:LEFT:38:20>,<MOVE:5:5>,<DOWN:RIGHT:10:40>,<MOVE:12:41>,"
+    "<UP:RIGHT:12:41>,<CLICK:LEFT:12:38>,<CLICK:LEFT:54:38>,<CLICK:LEFT:2:2>"
+)
+
+
+def test_picking_matches_freeglut_on_mesa(display, tmp_path):
+    """A picking program (gluPickMatrix, GL_SELECT, PyOpenGL's hit records) under scripted
+    clicks, drags and moves: what it prints and its last frame, under glemu and under
+    PyOpenGL + freeglut on Mesa (the same events delivered to its callbacks,
+    tests/freeglut_run.py). The objects picked and the events agree exactly; the depths
+    within four float32 roundings (glemu clips in float64, Mesa in float32)."""
+    program = PROGRAMS / "picking.py"
+    reference = subprocess.run(
+        [sys.executable, str(HERE / "freeglut_run.py"), "--keys", PICKS,
+         str(tmp_path / "mesa.png"), "6", str(program)],
+        env=display.env(), capture_output=True, text=True, timeout=TIMEOUT,
+    )  # fmt: skip
+    ours = glemu_run("--keys", PICKS, "--frame", "6", "-o", "glemu.png", str(program), cwd=tmp_path)
+    assert reference.returncode == 0, reference.stderr
+    assert ours.returncode == 0, ours.stderr
+    printed = [line for line in ours.stdout.splitlines() if not line.startswith("wrote")]
+    expected = reference.stdout.splitlines()
+    assert [_words(line) for line in printed] == [_words(line) for line in expected]
+    for line, theirs in zip(printed, expected, strict=True):
+        ours_numbers, their_numbers = _depths(line), _depths(theirs)
+        assert ours_numbers == pytest.approx(their_numbers, abs=4 * 2**-24), line
+    assert sum(line.startswith("click") for line in expected) == 5
+    result = compare_images(read(tmp_path / "glemu.png"), read(tmp_path / "mesa.png"))
+    assert result.passed, f"picking frame 6: {result} (rule: {RULE})"
+
+
+def _words(line: str) -> list[str]:
+    """A printed line without its depths."""
+    return [word for word in line.split() if "." not in word]
+
+
+def _depths(line: str) -> list[float]:
+    return [float(word) for word in line.split() if "." in word]

@@ -24,6 +24,7 @@ from ._fonts import *
 from ._session import (
     SESSION,
     KeyEvent,
+    MouseEvent,
     Policy,
     ProgramStopped,
     Window,
@@ -220,6 +221,7 @@ __all__ = (
     + [
         "GLUTError",
         "KeyEvent",
+        "MouseEvent",
         "Policy",
         "ProgramStopped",
         "SESSION",

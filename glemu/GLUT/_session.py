@@ -56,13 +56,27 @@ class KeyEvent:
     special: int | None = None
 
 
+@dataclass(frozen=True)
+class MouseEvent:
+    """A scripted mouse event at window coordinates (x right and y down from the top left
+    corner, as GLUT gives them): ``button`` (GLUT_LEFT_BUTTON, ...) going through ``states``
+    (GLUT_DOWN, GLUT_UP, or both for a click), or with ``button`` None a motion (the motion
+    callback while a button is down, else the passive one)."""
+
+    x: int
+    y: int
+    button: int | None = None
+    states: tuple[int, ...] = ()
+
+
 @dataclass
 class Policy:
     """What a headless run does with frames.
 
     ``frames``: stop (status 0) once this many frames have ended; None runs on.
     ``on_frame(window, number)`` is called at the end of each frame (numbered from 1),
-    with the window's context current. ``keys``: one event delivered after each frame.
+    with the window's context current. ``keys``: one event (key or mouse) delivered after
+    each frame.
     ``max_frame_time``: seconds of program time a frame may take before the program is
     stopped as looping without ending frames (each pass of the main loop counts at least
     a millisecond, so a busy idle callback is caught as well).
@@ -70,7 +84,7 @@ class Policy:
 
     frames: int | None = None
     on_frame: Callable[[Window, int], None] | None = None
-    keys: list[KeyEvent | None] = field(default_factory=list)
+    keys: list[KeyEvent | MouseEvent | None] = field(default_factory=list)
     max_frame_time: float = 30.0
 
 
@@ -142,7 +156,8 @@ class Session:
         self.frame_started_ms = 0.0
         self.passes_since_frame = 0
         self.key_due = False
-        self.keys: list[KeyEvent | None] = []
+        self.keys: list[KeyEvent | MouseEvent | None] = []
+        self.buttons_down: set[int] = set()  # the scripted mouse buttons held
         self.focus: Window | None = None
 
     # -- time ---------------------------------------------------------------------------
@@ -329,7 +344,17 @@ class Session:
         window = self.focus if self.focus is not None and self.focus.id in self.windows else None
         if event is None or window is None:
             return
-        if event.key is not None:
+        if isinstance(event, MouseEvent):
+            if event.button is None:
+                motion = "motion" if self.buttons_down else "passive_motion"
+                self.call(window, motion, event.x, event.y)
+            for state in event.states:
+                if state == C.GLUT_DOWN:
+                    self.buttons_down.add(event.button)
+                else:
+                    self.buttons_down.discard(event.button)
+                self.call(window, "mouse", event.button, state, event.x, event.y)
+        elif event.key is not None:
             self.call(window, "keyboard", event.key, 0, 0)
             self.call(window, "keyboard_up", event.key, 0, 0)
         else:

@@ -154,9 +154,7 @@ def bitmap(
         feedback.raster_token(ctx, E.GL_BITMAP_TOKEN)
     elif ctx.render_mode == E.GL_RENDER and width and height and bits is not None and bits.any():
         corner = np.floor(F32([rx, ry]) + F32(1e-4) - F32([xorig, yorig]))
-        if not np.isfinite(corner).all():  # (Mesa's ifloor of a NaN lands far off the window)
-            corner[:] = -(1 << 30)
-        x, y = (int(c) for c in corner)
+        x, y = (int(c) if np.isfinite(c) else _OFF_WINDOW for c in corner)
         pixels = _image(height, width, raster.color)
         pixels[..., IMAGE_DRAWN] = bits
         draw_rectangle(ctx, (x, y, x + width, y + height), rz, pixels)
@@ -176,9 +174,16 @@ def _image(rows: int, columns: int, rgba: Any) -> np.ndarray:
     return pixels
 
 
+# Where C's conversions put a NaN or infinite raster position: LONG_MIN (lroundf) or INT_MIN
+# (ifloor), far off the window; as far as glemu's rectangles need.
+_OFF_WINDOW = -(1 << 30)
+
+
 def _lround(v: float) -> int:
     """C's lroundf: to the nearest integer, halves away from zero."""
     v32 = F32(v)
+    if not np.isfinite(v32):
+        return _OFF_WINDOW
     return int(np.sign(v32) * np.floor(np.abs(v32) + F32(0.5)))
 
 

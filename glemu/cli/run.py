@@ -57,20 +57,53 @@ SPECIAL_KEYS = {
     "INSERT": 108,
 }
 
+# --keys items for the mouse: <DOWN:LEFT:x:y>, <UP:...>, <CLICK:...> (down, then up) and
+# <MOVE:x:y>, at window coordinates (y down from the top), as GLUT's callbacks take them.
+MOUSE_BUTTONS = {"LEFT": 0, "MIDDLE": 1, "RIGHT": 2}  # GLUT_LEFT_BUTTON, ...
+MOUSE_STATES = {"DOWN": (0,), "UP": (1,), "CLICK": (0, 1)}  # GLUT_DOWN, GLUT_UP
+
 TIMEOUT = 300.0  # glemu run's default --timeout: seconds of wall time
 TIMEOUT_STATUS = 124  # as coreutils' timeout gives
 GRACE = 5.0  # seconds a program has to stop after its timeout before glemu run ends it
 
 
+def _mouse_event(item: str) -> Any:
+    """``<CLICK:LEFT:12:30>`` or ``<MOVE:12:30>`` as a GLUT MouseEvent, None when the item
+    names no mouse event."""
+    from ..GLUT import MouseEvent
+
+    parts = item[1:-1].upper().split(":")
+    if parts[0] == "MOVE" and len(parts) == 3:
+        button, coordinates = None, parts[1:]
+    elif parts[0] in MOUSE_STATES and len(parts) == 4 and parts[1] in MOUSE_BUTTONS:
+        button, coordinates = MOUSE_BUTTONS[parts[1]], parts[2:]
+    else:
+        return None
+    try:
+        x, y = (int(c) for c in coordinates)
+    except ValueError:
+        raise ValueError(f"a mouse event's coordinates are integers: {item}") from None
+    states = MOUSE_STATES[parts[0]] if button is not None else ()
+    return MouseEvent(x, y, button, states)
+
+
 def parse_keys(text: str) -> list:
-    """``"a,<F1>,q"``: one key event per item, delivered after successive frames (an empty
-    item delivers nothing after its frame)."""
+    """``"a,<F1>,<CLICK:LEFT:12:30>,q"``: one key or mouse event per item, delivered after
+    successive frames (an empty item delivers nothing after its frame)."""
     from ..GLUT import KeyEvent
 
-    events: list[KeyEvent | None] = []
+    events: list = []
     for item in text.split(","):
         if not item:
             events.append(None)
+        elif len(item) > 2 and item.startswith("<") and item.endswith(">") and ":" in item:
+            event = _mouse_event(item)
+            if event is None:
+                raise ValueError(
+                    f"unknown mouse event {item}; known: <DOWN|UP|CLICK:LEFT|MIDDLE|RIGHT:x:y>, "
+                    "<MOVE:x:y>"
+                )
+            events.append(event)
         elif len(item) > 2 and item.startswith("<") and item.endswith(">"):
             name = item[1:-1].upper()
             if name in ASCII_KEYS:
@@ -325,7 +358,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--keys",
         default="",
-        help='key events, one after each frame: "a,<F1>,<ESC>,q" (<LEFT>, <SPACE>, ...)',
+        help='key and mouse events, one after each frame: "a,<F1>,<ESC>,q" (<LEFT>, <SPACE>, '
+        "...), <CLICK:LEFT:x:y>, <DOWN:RIGHT:x:y>, <UP:RIGHT:x:y>, <MOVE:x:y> at window "
+        "coordinates (y down from the top)",
     )
     parser.add_argument(
         "--max-frame-time",
