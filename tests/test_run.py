@@ -240,8 +240,7 @@ def test_picking_matches_freeglut_on_mesa(display, tmp_path):
     """A picking program (gluPickMatrix, GL_SELECT, PyOpenGL's hit records) under scripted
     clicks, drags and moves: what it prints and its last frame, under glemu and under
     PyOpenGL + freeglut on Mesa (the same events delivered to its callbacks,
-    tests/freeglut_run.py). The objects picked and the events agree exactly; the depths
-    within four float32 roundings (glemu clips in float64, Mesa in float32)."""
+    tests/freeglut_run.py): every line printed, the hit records' depths included."""
     program = PROGRAMS / "picking.py"
     reference = subprocess.run(
         [sys.executable, str(HERE / "freeglut_run.py"), "--keys", PICKS,
@@ -253,19 +252,7 @@ def test_picking_matches_freeglut_on_mesa(display, tmp_path):
     assert ours.returncode == 0, ours.stderr
     printed = [line for line in ours.stdout.splitlines() if not line.startswith("wrote")]
     expected = reference.stdout.splitlines()
-    assert [_words(line) for line in printed] == [_words(line) for line in expected]
-    for line, theirs in zip(printed, expected, strict=True):
-        ours_numbers, their_numbers = _depths(line), _depths(theirs)
-        assert ours_numbers == pytest.approx(their_numbers, abs=4 * 2**-24), line
+    assert printed == expected
     assert sum(line.startswith("click") for line in expected) == 5
     result = compare_images(read(tmp_path / "glemu.png"), read(tmp_path / "mesa.png"))
     assert result.passed, f"picking frame 6: {result} (rule: {RULE})"
-
-
-def _words(line: str) -> list[str]:
-    """A printed line without its depths."""
-    return [word for word in line.split() if "." not in word]
-
-
-def _depths(line: str) -> list[float]:
-    return [float(word) for word in line.split() if "." in word]

@@ -402,7 +402,10 @@ _BUFFER_TYPES = {
 def _written_buffer(buffer: Any, dtype: np.dtype, position: int) -> np.ndarray:
     """The array GL writes for the program's ``buffer``: a contiguous numpy array of the
     type itself, another numpy array refused as PyOpenGL refuses it, anything else converted
-    (a copy, as PyOpenGL's conversion: the program's object is not written)."""
+    (a copy, as PyOpenGL's conversion: the program's object is not written); a number is
+    refused as ctypes refuses it."""
+    if isinstance(buffer, int | float | np.generic):
+        raise ctypes.ArgumentError(f"argument {position}: TypeError: wrong type")
     if isinstance(buffer, np.ndarray):
         if buffer.dtype != dtype:
             code, name = (
@@ -418,11 +421,17 @@ def _written_buffer(buffer: Any, dtype: np.dtype, position: int) -> np.ndarray:
     return _c_array(buffer, dtype).reshape(-1)
 
 
+def _as_dimension(size: Any) -> Any:
+    """The size as PyOpenGL's array zeros take it: a float's whole part (the command then
+    refuses the float itself), anything else as given."""
+    return int(size) if isinstance(size, float) else size
+
+
 def glSelectBuffer(size: Any, buffer: Any = None) -> Any:
     """PyOpenGL's: a new uint32 array of ``size`` values unless ``buffer`` is given, which
     GL then writes the hit records into and which is returned."""
     if buffer is None:
-        buffer = np.zeros((size,), np.uint32)
+        buffer = np.zeros((_as_dimension(size),), np.uint32)
     _selection.select_buffer(size, _written_buffer(buffer, np.dtype(np.uint32), 2))
     _current().selection.given = buffer
     return buffer
@@ -432,7 +441,7 @@ def glFeedbackBuffer(size: Any, type: Any, buffer: Any = None) -> Any:  # noqa: 
     """PyOpenGL's: a new float32 array unless ``buffer`` is given, returned; its type is
     what glRenderMode reads the buffer back as."""
     if buffer is None:
-        buffer = np.zeros((size,), np.float32)
+        buffer = np.zeros((_as_dimension(size),), np.float32)
     _selection.feedback_buffer(size, type, _written_buffer(buffer, np.dtype(np.float32), 3))
     feedback = _current().feedback
     feedback.given, feedback.given_type = buffer, type

@@ -95,6 +95,26 @@ EDGES = EDGE_0 | EDGE_1 | EDGE_2
 
 
 @nb.njit(cache=True, inline="always")
+def _distance32(plane: np.ndarray, vertices: np.ndarray, v: int) -> float:
+    """draw_pipe_clip's dot4 of a plane and a clip position: float32, summed left to right."""
+    f32 = np.float32
+    d = f32(f32(plane[0]) * f32(vertices[v, 0]))
+    for k in range(1, 4):
+        d = f32(d + f32(f32(plane[k]) * f32(vertices[v, k])))
+    return d
+
+
+@nb.njit(cache=True, inline="always")
+def _interpolate32(vertices: np.ndarray, new: int, base: int, other: int, t: float) -> None:
+    """draw_pipe_clip's interp: every value from ``base`` toward ``other`` by ``t``, in
+    float32."""
+    f32 = np.float32
+    for k in range(vertices.shape[1]):
+        difference = f32(f32(vertices[other, k]) - f32(vertices[base, k]))
+        vertices[new, k] = f32(f32(vertices[base, k]) + f32(f32(t) * difference))
+
+
+@nb.njit(cache=True, inline="always")
 def _with_room(vertices: np.ndarray, extra: int) -> np.ndarray:
     """A copy of ``vertices`` with ``extra`` rows after them for the clipped ones. Copied in
     loops: an array-to-array assignment compiles numpy's shape-mismatch error with its
@@ -114,10 +134,12 @@ def _clip_kernel(
     flags: np.ndarray,
     planes: np.ndarray,
     mesa_order: bool,
+    float32: bool,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """vertices (n, 4 + k): clip position then attributes; triangles (m, 4); flags (m) the
     EDGE_* bits already masked by the vertices' edge flags, and RESET_STIPPLE. Planes past
-    the six of FRUSTUM_PLANES are user planes.
+    the six of FRUSTUM_PLANES are user planes. With ``float32`` the new vertices are
+    draw_pipe_clip's, float for float (see ``clip_triangles``).
 
     A clipped triangle becomes a fan over its polygon. With ``mesa_order`` the polygon and
     the fan follow draw_pipe_clip.c (polygon from the first vertex, triangles (p[i-1], p[i],
@@ -176,9 +198,13 @@ def _clip_kernel(
                 current = polygon[(i + shift) % count]
                 d_cur = 0.0
                 d_prev = 0.0
-                for k in range(4):
-                    d_cur += planes[p, k] * out_vertices[current, k]
-                    d_prev += planes[p, k] * out_vertices[previous, k]
+                if float32:
+                    d_cur = _distance32(planes[p], out_vertices, current)
+                    d_prev = _distance32(planes[p], out_vertices, previous)
+                else:
+                    for k in range(4):
+                        d_cur += planes[p, k] * out_vertices[current, k]
+                        d_prev += planes[p, k] * out_vertices[previous, k]
                 if d_prev >= 0.0:
                     clipped[new_count] = previous
                     clipped_edges[new_count] = edges[j]
@@ -191,7 +217,18 @@ def _clip_kernel(
                     else:
                         outside, inside, d_out, d_in = previous, current, d_prev, d_cur
                         clipped_edges[new_count] = edges[j]  # entering: on the old edge
-                    _cut_edge(out_vertices, nv, inside, outside, d_in, d_out, planes[p], not user)
+                    if float32:
+                        # From the vertex nearer the plane (the inside one on a tie), by
+                        # its distance over the difference, as draw_pipe_clip does.
+                        near, far, d_near, d_far = inside, outside, d_in, d_out
+                        if -d_out < d_in:
+                            near, far, d_near, d_far = outside, inside, d_out, d_in
+                        fraction = np.float32(d_near / np.float32(d_near - d_far))
+                        _interpolate32(out_vertices, nv, near, far, fraction)
+                    else:
+                        _cut_edge(
+                            out_vertices, nv, inside, outside, d_in, d_out, planes[p], not user
+                        )
                     clipped[new_count] = nv
                     new_count += 1
                     nv += 1
@@ -239,11 +276,16 @@ def clip_triangles(
     planes: np.ndarray = FRUSTUM_PLANES,
     flags: np.ndarray | None = None,
     mesa_order: bool = False,
+    float32: bool = False,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Clip ``triangles`` (rows v0, v1, v2, provoking) over ``vertices`` (clip xyzw, then
     attributes) against ``planes`` (see ``planes_with``); returns the vertices, with the
     new ones appended, the triangles left and their flags (EDGE_*, RESET_STIPPLE; all
-    edges when ``flags`` is None)."""
+    edges when ``flags`` is None). ``float32`` makes the new vertices as gallium draw's
+    clipper does, float32 throughout (distances, fraction, interpolation from the vertex
+    nearer the plane, nothing put on the plane): exact for what selection and feedback
+    report, where glemu's own (double precision, from the inside vertex, on the plane) keeps
+    huge coordinates' pieces in shape for drawing."""
     if flags is None:
         flags = np.full(len(triangles), EDGES | RESET_STIPPLE, np.int64)
     return _clip_kernel(
@@ -252,14 +294,16 @@ def clip_triangles(
         np.ascontiguousarray(flags, dtype=np.int64),
         planes,
         mesa_order,
+        float32,
     )
 
 
 @nb.njit(cache=True)
 def _clip_lines_kernel(
-    vertices: np.ndarray, lines: np.ndarray, planes: np.ndarray
+    vertices: np.ndarray, lines: np.ndarray, planes: np.ndarray, float32: bool
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """vertices (n, 4 + k): clip position then attributes; lines (m, 3)."""
+    """vertices (n, 4 + k): clip position then attributes; lines (m, 3); ``float32``: as
+    draw_pipe_clip computes, float32 throughout."""
     n, width = vertices.shape
     m = lines.shape[0]
     codes = _outcodes(vertices, planes)
@@ -289,19 +333,27 @@ def _clip_lines_kernel(
                 continue
             d0 = 0.0
             d1 = 0.0
-            for k in range(4):
-                d0 += planes[p, k] * vertices[i0, k]
-                d1 += planes[p, k] * vertices[i1, k]
+            if float32:
+                d0 = _distance32(planes[p], vertices, i0)
+                d1 = _distance32(planes[p], vertices, i1)
+            else:
+                for k in range(4):
+                    d0 += planes[p, k] * vertices[i0, k]
+                    d1 += planes[p, k] * vertices[i1, k]
             if not (np.isfinite(d0) and np.isfinite(d1)):
                 finite = False
                 break
             if d1 < 0.0:
-                t1 = max(t1, d1 / (d1 - d0))
+                t = d1 / (d1 - d0)
+                t1 = max(t1, np.float32(t) if float32 else t)
             if d0 < 0.0:
-                t0 = max(t0, d0 / (d0 - d1))
-            if t0 + t1 >= 1.0:
+                t = d0 / (d0 - d1)
+                t0 = max(t0, np.float32(t) if float32 else t)
+            total = t0 + t1
+            if (np.float32(total) if float32 else total) >= 1.0:
                 break
-        if not finite or t0 + t1 >= 1.0:
+        total = t0 + t1
+        if not finite or (np.float32(total) if float32 else total) >= 1.0:
             continue
         ends = [i0, i1]
         for e in range(2):
@@ -309,10 +361,13 @@ def _clip_lines_kernel(
                 continue
             outside, inside = (i0, i1) if e == 0 else (i1, i0)
             t = t0 if e == 0 else t1
-            for k in range(width):
-                out_vertices[nv, k] = vertices[outside, k] + t * (
-                    vertices[inside, k] - vertices[outside, k]
-                )
+            if float32:
+                _interpolate32(out_vertices, nv, outside, inside, t)
+            else:
+                for k in range(width):
+                    out_vertices[nv, k] = vertices[outside, k] + t * (
+                        vertices[inside, k] - vertices[outside, k]
+                    )
             ends[e] = nv
             nv += 1
         out_lines[nl, 0] = ends[0]
@@ -324,7 +379,10 @@ def _clip_lines_kernel(
 
 
 def clip_lines(
-    vertices: np.ndarray, lines: np.ndarray, planes: np.ndarray = FRUSTUM_PLANES
+    vertices: np.ndarray,
+    lines: np.ndarray,
+    planes: np.ndarray = FRUSTUM_PLANES,
+    float32: bool = False,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Clip ``lines`` (rows v0, v1, provoking) over ``vertices`` (clip xyzw, then
     attributes) against ``planes``; returns the vertices, with the new ends appended, the
@@ -333,6 +391,7 @@ def clip_lines(
         np.ascontiguousarray(vertices, dtype=np.float64),
         np.ascontiguousarray(lines, dtype=np.int64),
         planes,
+        float32,
     )
 
 

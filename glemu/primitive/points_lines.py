@@ -78,6 +78,7 @@ def draw_lines(ctx: Context, mode: int, vertices: Vertices) -> None:
         np.concatenate([shaded.clip, shaded.front_values()], axis=1),
         segments,
         clip_planes(ctx),
+        float32=ctx.render_mode != E.GL_RENDER,  # reported as Mesa computes them
     )
     if len(segments) == 0:
         return

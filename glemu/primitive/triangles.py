@@ -203,14 +203,16 @@ def _clipped(
     planes: np.ndarray,
     beyond: np.ndarray,
     flags: np.ndarray | None = None,
+    float32: bool = False,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray | None]:
     """Clip positions, attributes, triangles and flags after clipping (``flags``: the
-    draw pipeline's edge flags, clipped in Mesa's order); no work when every vertex is
-    finite and inside every plane (``beyond``)."""
+    draw pipeline's edge flags, clipped in Mesa's order; ``float32``: by Mesa's own
+    arithmetic, see clip_triangles); no work when every vertex is finite and inside every
+    plane (``beyond``)."""
     if not beyond.any() and np.isfinite(clip).all():
         return clip, attributes, tris, flags
     clipped, tris, clipped_flags = clip_triangles(
-        np.concatenate([clip, attributes], axis=1), tris, planes, flags, flags is not None
+        np.concatenate([clip, attributes], axis=1), tris, planes, flags, flags is not None, float32
     )
     return clipped[:, :4], clipped[:, 4:], tris, clipped_flags
 
@@ -311,7 +313,7 @@ def draw_triangles(ctx: Context, deferred: list[TriangleBatches]) -> None:
         assert modes is not None
         flags = _triangle_flags(batch_modes, counts, tris, vertices.edge_flag)
         positions, attributes, tris, flags = _clipped(
-            clip, shaded.attributes, tris, planes, beyond, flags
+            clip, shaded.attributes, tris, planes, beyond, flags, float32=sunk
         )
         if sunk:
             feedback.triangles(
