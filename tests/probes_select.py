@@ -486,8 +486,8 @@ def random_scene(gl, seed):
     gl.glRenderMode(gl.GL_SELECT)
     gl.glPushName(0)
     draw(gl, True)
-    # (the records' depths as floats: glemu clips in float64, Mesa in float32, so a
-    # clipped vertex's depth may differ by a rounding, 128 in the record)
+    # (the records' depths as floats, compared within roundings: a vertex's depth may
+    # differ by one, 128 in the record)
     out.append(_records(gl.glRenderMode(gl.GL_RENDER)))
     size = 4000
     buffer = gl.glFeedbackBuffer(size, getattr(gl, kind))

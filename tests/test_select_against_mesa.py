@@ -27,8 +27,8 @@ def test_probe_agrees_with_mesa(mesa, probe):
 
 def test_random_scenes_agree_with_mesa(mesa):
     """The hit records and the feedback values agree, floats within four float32 roundings
-    of the largest value of their buffer (the differential tester's rule): glemu clips in
-    float64 and lights in float64 where Mesa computes in float32."""
+    of the largest value of their buffer (the differential tester's rule): glemu lights in
+    float64 where Mesa computes in float32, and some positions differ by a rounding."""
     import glemu
     from glemu.reference.scenes import resolve_scene
 
