@@ -45,9 +45,11 @@ def _viewport_transform(ctx: Context) -> tuple[np.ndarray, np.ndarray]:
     half_w, half_h = vp.width / 2.0, vp.height / 2.0
     # GL's y counts up from the bottom row; the framebuffer's rows count down, as llvmpipe
     # renders a window-system buffer with the viewport flipped.
-    scale = np.array([half_w, -half_h, (vp.far - vp.near) / 2.0], np.float32)
+    # Mesa keeps the depth range as floats, and makes its scale and translate in double.
+    near, far = float(np.float32(vp.near)), float(np.float32(vp.far))
+    scale = np.array([half_w, -half_h, 0.5 * (far - near)], np.float32)
     translate = np.array(
-        [vp.x + half_w, fb_height - (vp.y + half_h), (vp.near + vp.far) / 2.0], np.float32
+        [vp.x + half_w, fb_height - (vp.y + half_h), 0.5 * (near + far)], np.float32
     )
     return scale, translate
 

@@ -16,6 +16,8 @@ singular. Every command returns a new Matrix (the pipeline keeps the ones it was
 
 from __future__ import annotations
 
+import ctypes
+import ctypes.util
 import functools
 import math
 from collections.abc import Callable
@@ -248,6 +250,19 @@ def _scale(m: np.ndarray, x: np.float32, y: np.float32, z: np.float32) -> bool:
 
 
 @_quietly
+def _libm_float(name: str, fallback: Callable[[float], float]) -> Callable[[float], float]:
+    """The C library's float function ``name`` (sinf, cosf), or ``fallback`` without one."""
+    path = ctypes.util.find_library("m")
+    function = getattr(ctypes.CDLL(path), name, None) if path else None
+    if function is None:
+        return fallback
+    function.argtypes, function.restype = [ctypes.c_float], ctypes.c_float
+    return function
+
+
+_sinf, _cosf = _libm_float("sinf", math.sin), _libm_float("cosf", math.cos)
+
+
 def rotation(angle: float, x: float, y: float, z: float) -> np.ndarray | None:
     """The rotation of ``angle`` degrees about (x, y, z) (GL 2.1 equation 2.8), or None for
     an angle that is 0 as a float or a near-zero axis, which leave the matrix unchanged as in
@@ -256,11 +271,14 @@ def rotation(angle: float, x: float, y: float, z: float) -> np.ndarray | None:
     axis' sign matters)."""
     if f32(angle) == 0:
         return None
-    radians = f32(angle) * f32(math.pi / 180.0)
+    # Mesa's sinf(angle * M_PI / 180.0): the product and quotient in double, their float
+    # the argument, and the C library's sinf and cosf (measured: a float32 product, or the
+    # double sine rounded, differ by a rounding for some angles).
+    radians = f32(float(f32(angle)) * math.pi / 180.0)
     if not math.isfinite(radians):  # C's sinf and cosf: NaN, where math.sin raises
         s = c = f32(math.nan)
     else:
-        s, c = f32(math.sin(radians)), f32(math.cos(radians))
+        s, c = f32(_sinf(radians)), f32(_cosf(radians))
     m = _EYE.copy()
     return m if _rotation(s, c, f32(x), f32(y), f32(z), m) else None
 
