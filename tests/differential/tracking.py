@@ -29,6 +29,8 @@ decides whether a listed deviation shows. :func:`scopes` gives, for each call:
 - ``stored_flush_armed``: an executed glBegin/glEnd came, so vbo's flush of stored
   vertices may be armed (the commands that disarm it are not followed): glColorMaterial
   then flushes the current color under its old tracking first.
+- ``not_rendering``: a glRenderMode(GL_SELECT) or (GL_FEEDBACK) came since the last
+  glRenderMode(GL_RENDER): draws go to selection or feedback, where what they draw shows.
 - ``texcoord_components_kept``: at a glTexCoord, that it shrinks vbo's texture coordinate
   a second time since the last glBegin (it shrank, grew, and now has fewer components
   than the last: 3, 1, 2, then 1): Mesa then keeps the components past it, as for the
@@ -84,6 +86,9 @@ _POINTER_ARRAYS = {
     "glColorPointer": E.GL_COLOR_ARRAY,
     "glTexCoordPointer": E.GL_TEXTURE_COORD_ARRAY,
 }
+
+
+_RENDER_MODES = frozenset((E.GL_RENDER, E.GL_SELECT, E.GL_FEEDBACK))
 
 
 def _compiled(name: str) -> bool:
@@ -201,6 +206,7 @@ class Tracker:
         # An executed glBegin/glEnd came: vbo's flush of stored vertices may still be armed
         # (which commands disarm it is not followed: it is taken as armed).
         self.stored_flush_armed = False
+        self.not_rendering = False
 
     def scope(self, call: Call) -> dict[str, Any]:
         """What the conditions see of ``call``, made now (kept in :attr:`seen`: a line
@@ -223,6 +229,7 @@ class Tracker:
                 and not self.inside
                 and self.sizes["color"][-3:] == [4, 3, 4],
                 "stored_flush_armed": self.stored_flush_armed and not self.inside,
+                "not_rendering": self.not_rendering,
                 "texcoord_components_kept": (_attribute(name) or ("",))[0] == "texcoord"
                 and not self.inside
                 and _shrinks_again(self.sizes["texcoord"], _attribute(name)[1]),
@@ -234,6 +241,8 @@ class Tracker:
 
     def follow(self, call: Call) -> None:
         name, args = call
+        if name == "glRenderMode" and not self.inside and int(args[0]) in _RENDER_MODES:
+            self.not_rendering = int(args[0]) != E.GL_RENDER  # (executed even when compiling)
         if not self.list_mode:
             if name == "glNewList" and not self.inside and int(args[0]) > 0:
                 if int(args[1]) in _LIST_MODES:
