@@ -58,16 +58,10 @@ class AfterImport(importlib.abc.MetaPathFinder):
 class Events:
     """Scripted events delivered to the program's GLUT callbacks between frames."""
 
-    REGISTRARS = {
-        "glutKeyboardFunc": "keyboard",
-        "glutKeyboardUpFunc": "keyboard_up",
-        "glutSpecialFunc": "special",
-        "glutSpecialUpFunc": "special_up",
-        "glutMouseFunc": "mouse",
-        "glutMotionFunc": "motion",
-        "glutPassiveMotionFunc": "passive_motion",
-        "glutPostRedisplay": None,
-    }
+    # The callbacks the events call, named as glemu's GLUT names them; glutPostRedisplay
+    # is watched too.
+    DELIVERED = ("keyboard", "keyboard_up", "special", "special_up", "mouse", "motion")
+    DELIVERED += ("passive_motion",)
 
     def __init__(self, events: list) -> None:
         self.events = events
@@ -77,8 +71,11 @@ class Events:
         self.glut: ModuleType | None = None
 
     def patch(self, glut: ModuleType) -> None:
+        from glemu.GLUT._api import WINDOW_CALLBACKS
+
         self.glut = glut
-        for registrar, name in self.REGISTRARS.items():
+        registrars = {f: n for f, n in WINDOW_CALLBACKS.items() if n in self.DELIVERED}
+        for registrar, name in {**registrars, "glutPostRedisplay": None}.items():
             setattr(glut, registrar, self._recording(getattr(glut, registrar), name))
 
     def _recording(self, register: Callable, name: str | None) -> Callable:

@@ -105,6 +105,18 @@ def _distance32(plane: np.ndarray, vertices: np.ndarray, v: int) -> float:
 
 
 @nb.njit(cache=True, inline="always")
+def _distance(plane: np.ndarray, vertices: np.ndarray, v: int, float32: bool) -> float:
+    """The signed distance of vertex ``v`` to ``plane``: draw_pipe_clip's with ``float32``,
+    else in double."""
+    if float32:
+        return _distance32(plane, vertices, v)
+    d = 0.0
+    for k in range(4):
+        d += plane[k] * vertices[v, k]
+    return d
+
+
+@nb.njit(cache=True, inline="always")
 def _interpolate32(vertices: np.ndarray, new: int, base: int, other: int, t: float) -> None:
     """draw_pipe_clip's interp: every value from ``base`` toward ``other`` by ``t``, in
     float32."""
@@ -196,15 +208,8 @@ def _clip_kernel(
                 j = (i - 1 + shift) % count
                 previous = polygon[j]
                 current = polygon[(i + shift) % count]
-                d_cur = 0.0
-                d_prev = 0.0
-                if float32:
-                    d_cur = _distance32(planes[p], out_vertices, current)
-                    d_prev = _distance32(planes[p], out_vertices, previous)
-                else:
-                    for k in range(4):
-                        d_cur += planes[p, k] * out_vertices[current, k]
-                        d_prev += planes[p, k] * out_vertices[previous, k]
+                d_cur = _distance(planes[p], out_vertices, current, float32)
+                d_prev = _distance(planes[p], out_vertices, previous, float32)
                 if d_prev >= 0.0:
                     clipped[new_count] = previous
                     clipped_edges[new_count] = edges[j]
@@ -331,15 +336,8 @@ def _clip_lines_kernel(
         for p in range(planes.shape[0]):
             if not ((a | b) >> p) & 1:
                 continue
-            d0 = 0.0
-            d1 = 0.0
-            if float32:
-                d0 = _distance32(planes[p], vertices, i0)
-                d1 = _distance32(planes[p], vertices, i1)
-            else:
-                for k in range(4):
-                    d0 += planes[p, k] * vertices[i0, k]
-                    d1 += planes[p, k] * vertices[i1, k]
+            d0 = _distance(planes[p], vertices, i0, float32)
+            d1 = _distance(planes[p], vertices, i1, float32)
             if not (np.isfinite(d0) and np.isfinite(d1)):
                 finite = False
                 break
