@@ -10,12 +10,7 @@ from glemu.core.errors import Unimplemented
 _MULTITEXCOORDS = {f"glMultiTexCoord{n}{t}{v}" for n in "1234" for t in "dfis" for v in ("", "v")}
 # The stand-ins still there, by the work they wait for.
 WAITING = {
-    # selection and feedback (issue 23, the select-feedback branch: the lead drops these)
-    "selection and feedback": {
-        "glFeedbackBuffer", "glSelectBuffer", "glRenderMode", "glInitNames", "glLoadName",
-        "glPassThrough", "glPopName", "glPushName",
-    },
-    "evaluators": {
+    "evaluators": {  # issue 24
         *(f"glMap{n}{t}" for n in "12" for t in "df"),
         *(f"glMapGrid{n}{t}" for n in "12" for t in "df"),
         *(f"glEvalCoord{n}{t}{v}" for n in "12" for t in "df" for v in ("", "v")),

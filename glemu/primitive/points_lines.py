@@ -14,10 +14,18 @@ from ..raster import lines as raster_lines
 from ..raster import smooth
 from ..vertex import matrices as M
 from ..vertex.batch import Vertices
-from ..vertex.stage import vertex_stage
+from ..vertex.stage import Shaded, vertex_stage
+from . import feedback
 from .assembly import lines, points
 from .clip import clip_lines, clip_points
-from .window import clip_planes, fragments, framebuffer_rect, line_stipple, window_coordinates
+from .window import (
+    clip_planes,
+    clipped_window_coordinates,
+    fragments,
+    framebuffer_rect,
+    line_stipple,
+    window_coordinates,
+)
 
 
 def point_sizes(ctx: Context, vertices: Vertices) -> np.ndarray:
@@ -47,6 +55,10 @@ def draw_points(ctx: Context, vertices: Vertices) -> None:
     kept = clip_points(shaded.clip, points(len(vertices)), clip_planes(ctx))
     if len(kept) == 0:
         return
+    if ctx.render_mode != E.GL_RENDER:
+        window = window_coordinates(ctx, shaded.clip)
+        feedback.points(ctx, window, shaded.front_values(), _texcoords(shaded), kept)
+        return
     sizes = point_sizes(ctx, vertices)
     arguments = (window_coordinates(ctx, shaded.clip), shaded.front_values(), kept, fragments(ctx))
     setup = dict(clip_rect=framebuffer_rect(ctx), colors=shaded.colors, trailing=shaded.trailing)
@@ -66,10 +78,19 @@ def draw_lines(ctx: Context, mode: int, vertices: Vertices) -> None:
         np.concatenate([shaded.clip, shaded.front_values()], axis=1),
         segments,
         clip_planes(ctx),
+        float32=ctx.render_mode != E.GL_RENDER,  # reported as Mesa computes them
     )
     if len(segments) == 0:
         return
     window, attributes = window_coordinates(ctx, clipped[:, :4]), clipped[:, 4:]
+    if ctx.render_mode != E.GL_RENDER:
+        window = clipped_window_coordinates(ctx, clipped[:, :4], len(vertices))
+        flat = shaded.shading == SHADE_FLAT
+        texcoords = _texcoords(shaded)
+        feedback.lines(
+            ctx, window, attributes, texcoords, segments, flat, shaded.colors, len(vertices)
+        )
+        return
     stipple = line_stipple(ctx)
     smooth_lines = ctx.enabled[E.GL_LINE_SMOOTH]
     if stipple is not None:
@@ -91,3 +112,8 @@ def draw_lines(ctx: Context, mode: int, vertices: Vertices) -> None:
         colors=shaded.colors,
         trailing=shaded.trailing,
     )
+
+
+def _texcoords(shaded: Shaded) -> int | None:
+    """Where the texture coordinates are among the front values, None without them."""
+    return 4 * shaded.colors if shaded.texture else None

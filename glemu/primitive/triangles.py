@@ -19,12 +19,14 @@ from ..raster import lines as raster_lines
 from ..raster import triangles as raster
 from ..vertex.batch import Vertices
 from ..vertex.stage import vertex_stage
+from . import feedback
 from .assembly import batch_triangles, triangle_flags
 from .clip import EDGE_0, EDGE_1, EDGE_2, FRUSTUM_PLANES, RESET_STIPPLE, clip_triangles, outside
 from .polygon_modes import FILL, LINE, POINT, PolygonModes, draw_polygons
 from .runs import Spans
 from .window import (
     clip_planes,
+    clipped_window_coordinates,
     fragments,
     framebuffer_rect,
     line_stipple,
@@ -80,9 +82,10 @@ _OFFSET_ENABLES = (
 )
 
 
-def _polygon_modes(ctx: Context) -> PolygonModes | None:
+def _polygon_modes(ctx: Context, always: bool = False) -> PolygonModes | None:
     """The draw pipeline's view of the polygon state, or None when llvmpipe draws the
-    triangles itself (every mode GL_FILL, no stipple: llvmpipe's need_pipeline)."""
+    triangles itself (every mode GL_FILL, no stipple: llvmpipe's need_pipeline), unless
+    ``always``."""
     polygon = ctx.polygon
     culling = ctx.enabled[E.GL_CULL_FACE]
     cull_front = culling and polygon.cull_face_mode in (E.GL_FRONT, E.GL_FRONT_AND_BACK)
@@ -94,7 +97,7 @@ def _polygon_modes(ctx: Context) -> PolygonModes | None:
     if cull_back:
         back = front
     stipple = ctx.enabled[E.GL_POLYGON_STIPPLE]
-    if front == back == FILL and line_stipple(ctx) is None and not stipple:
+    if front == back == FILL and line_stipple(ctx) is None and not stipple and not always:
         return None
     return PolygonModes(
         front_mode=front,
@@ -200,14 +203,16 @@ def _clipped(
     planes: np.ndarray,
     beyond: np.ndarray,
     flags: np.ndarray | None = None,
+    float32: bool = False,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray | None]:
     """Clip positions, attributes, triangles and flags after clipping (``flags``: the
-    draw pipeline's edge flags, clipped in Mesa's order); no work when every vertex is
-    finite and inside every plane (``beyond``)."""
+    draw pipeline's edge flags, clipped in Mesa's order; ``float32``: by Mesa's own
+    arithmetic, see clip_triangles); no work when every vertex is finite and inside every
+    plane (``beyond``)."""
     if not beyond.any() and np.isfinite(clip).all():
         return clip, attributes, tris, flags
     clipped, tris, clipped_flags = clip_triangles(
-        np.concatenate([clip, attributes], axis=1), tris, planes, flags, flags is not None
+        np.concatenate([clip, attributes], axis=1), tris, planes, flags, flags is not None, float32
     )
     return clipped[:, :4], clipped[:, 4:], tris, clipped_flags
 
@@ -228,6 +233,17 @@ def _triangle_flags(
     return np.where(flagged, flags & edges, flags)
 
 
+def _batch_ends(deferred: list[TriangleBatches]) -> np.ndarray:
+    """Where each batch's vertices end in the joined vertices (an indexed batch: its
+    entry's), for telling a triangle's batch from its provoking vertex."""
+    ends, offset = [], 0
+    for entry in deferred:
+        counts = entry.counts if entry.elements is None else (len(entry.vertices),)
+        ends.extend(offset + np.cumsum(counts))
+        offset += len(entry.vertices)
+    return np.array(ends, np.int64)
+
+
 def _colored(entry: TriangleBatches) -> bool:
     """Whether a batch's vertices were given colors (more than one constant row)."""
     return entry.vertices.color.strides[0] != 0
@@ -245,10 +261,13 @@ def draw_triangles(ctx: Context, deferred: list[TriangleBatches]) -> None:
             return
         color_varies = _colored(deferred[0])
     vertices, materials = _joined(ctx, deferred)
-    modes = _polygon_modes(ctx)
+    # Outside GL_RENDER, triangles go through the draw module's stages to a sink.
+    sunk = ctx.render_mode != E.GL_RENDER
+    modes = _polygon_modes(ctx, always=sunk)
     # The draw pipeline takes over two-sided colors and the offset when it runs at all.
     through_draw = modes is not None and (
-        modes.front_mode != FILL
+        sunk
+        or modes.front_mode != FILL
         or modes.back_mode != FILL
         or modes.polygon_stipple
         or any(modes.offset_modes)
@@ -294,8 +313,24 @@ def draw_triangles(ctx: Context, deferred: list[TriangleBatches]) -> None:
         assert modes is not None
         flags = _triangle_flags(batch_modes, counts, tris, vertices.edge_flag)
         positions, attributes, tris, flags = _clipped(
-            clip, shaded.attributes, tris, planes, beyond, flags
+            clip, shaded.attributes, tris, planes, beyond, flags, float32=sunk
         )
+        if sunk:
+            feedback.triangles(
+                ctx,
+                clipped_window_coordinates(ctx, positions, len(clip)),
+                attributes,
+                tris,
+                flags,
+                modes,
+                batch_ends=_batch_ends(deferred),
+                flat=shaded.shading == SHADE_FLAT,
+                colors=shaded.colors,
+                two_sided=shaded.two_sided,
+                trailing=shaded.trailing,
+                texture=shaded.texture,
+            )
+            return
         draw_polygons(
             window_coordinates(ctx, positions),
             attributes,
