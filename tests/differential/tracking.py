@@ -48,6 +48,7 @@ import numpy as np
 
 from glemu.api.arrays import _INTERLEAVED
 from glemu.api.attrib import MAX_CLIENT_ATTRIB_STACK_DEPTH
+from glemu.api.image_data import ARRAY_TYPE_OF
 from glemu.api.lists import _LIST_NAME_TYPES, _list_names
 from glemu.api.modes import CLIENT_ARRAYS
 from glemu.core import enums as E
@@ -78,7 +79,25 @@ _NOT_COMPILED = _POINTER_NAMES | {
     "glPixelStoref",
     "glPixelStorei",
     "glReadPixels",
+    "glRenderMode",
+    "glSelectBuffer",
+    "glFeedbackBuffer",
+    "glGenTextures",
+    "glDeleteTextures",
+    "glAreTexturesResident",
+    "glGenBuffers",
+    "glDeleteBuffers",
+    "glBindBuffer",
+    "glBufferData",
+    "glBufferSubData",
+    "glMapBuffer",
+    "glUnmapBuffer",
+    "glGenQueries",
+    "glDeleteQueries",
 }
+# Image commands whose pixel type PyOpenGL has no array type for: it raises KeyError before
+# the call reaches the GL.
+_IMAGE_COMMANDS = ("glTexImage", "glTexSubImage", "glDrawPixels")
 _POINTER_ARRAYS = {
     "glVertexPointer": E.GL_VERTEX_ARRAY,
     "glColorPointer": E.GL_COLOR_ARRAY,
@@ -90,6 +109,11 @@ _POINTER_ARRAYS = {
 
 def _compiled(name: str) -> bool:
     return not (name in _NOT_COMPILED or name.startswith(("glGet", "glIs")))
+
+
+def _reaches_gl(call: Call) -> bool:
+    name, args = call
+    return not name.startswith(_IMAGE_COMMANDS) or int(args[-2]) in ARRAY_TYPE_OF
 
 
 def _is_vertex(name: str) -> bool:
@@ -236,6 +260,8 @@ class Tracker:
 
     def follow(self, call: Call) -> None:
         name, args = call
+        if not _reaches_gl(call):
+            return
         if not self.list_mode:
             if name == "glNewList" and not self.inside and int(args[0]) > 0:
                 if int(args[1]) in _LIST_MODES:
