@@ -78,7 +78,22 @@ _NOT_COMPILED = _POINTER_NAMES | {
     "glPixelStoref",
     "glPixelStorei",
     "glReadPixels",
+    # buffer objects and query names: executed at once, never compiled (Mesa's dlist.c)
+    "glGenBuffers",
+    "glBindBuffer",
+    "glDeleteBuffers",
+    "glBufferData",
+    "glBufferSubData",
+    "glMapBuffer",
+    "glUnmapBuffer",
+    "glGenQueries",
+    "glDeleteQueries",
 }
+# The draws, which vbo_save compiles as primitives of glArrayElement calls.
+_DRAWS = (
+    "glDrawArrays", "glDrawElements", "glDrawRangeElements", "glMultiDrawArrays",
+    "glMultiDrawElements",
+)  # fmt: skip
 _POINTER_ARRAYS = {
     "glVertexPointer": E.GL_VERTEX_ARRAY,
     "glColorPointer": E.GL_COLOR_ARRAY,
@@ -141,10 +156,19 @@ def _elements(call: Call) -> Call:
     mode and some elements, a glArrayElement (vbo_save compiles the draw so); nothing for
     anything else outside a primitive."""
     name, args = call
-    if name in ("glDrawArrays", "glDrawElements") and int(args[0]) in _PRIMITIVE_MODES:
-        if int(args[2] if name == "glDrawArrays" else args[1]) > 0:
-            return ("glArrayElement", (0,))
+    if name in _DRAWS and int(args[0]) in _PRIMITIVE_MODES and _draws_elements(name, args):
+        return ("glArrayElement", (0,))
     return ("nothing", ())
+
+
+def _draws_elements(name: str, args: tuple) -> bool:
+    """Whether a draw's counts give it some elements."""
+    if name in ("glMultiDrawArrays", "glMultiDrawElements"):
+        counts = getattr(args[2] if name == "glMultiDrawArrays" else args[1], "values", ())
+        return int(args[-1]) > 0 and any(int(c) > 0 for c in counts[: int(args[-1])])
+    if name == "glDrawArrays":
+        return int(args[2]) > 0
+    return int(args[1] if name == "glDrawElements" else args[3]) > 0
 
 
 def _refused_before_flush(call: Call) -> bool:
@@ -253,7 +277,7 @@ class Tracker:
                 self._end_list_primitive()
             elif _per_vertex(name):
                 self._store(call)
-            elif name in ("glDrawArrays", "glDrawElements"):
+            elif name in _DRAWS:
                 self._end_list_primitive()  # an error; vbo_save's own glEnd ends the primitive
                 return
             else:
@@ -265,7 +289,7 @@ class Tracker:
                 self._execute_inside(call)
             return
         self.compiled.append(call)
-        if name in ("glDrawArrays", "glDrawElements"):
+        if name in _DRAWS:
             # vbo_save compiles a draw as a primitive of glArrayElement calls: nothing is
             # flushed, its elements are stored.
             elements = _elements(call)
@@ -280,7 +304,8 @@ class Tracker:
             if int(args[0]) == E.GL_LINE_LOOP:
                 self.line_loop_begin = len(self.seen) - 1
             return
-        if not _refused_before_flush(call):
+        # (a glArrayElement outside the list's primitives flushes nothing: measured)
+        if not _refused_before_flush(call) and name != "glArrayElement":
             self._flush_list_vertices()
         if executes:
             self.execute(call)
