@@ -535,8 +535,7 @@ def multi_draw_elements(
             _draw_indices(ctx, mode, elements, indexed=True)
 
 
-# glGetPointerv's pnames: each array's pointer; the selection and feedback buffers' are
-# api/select_feedback.py's once those are built (until then NULL).
+# glGetPointerv's pnames: each array's pointer, and the selection and feedback buffers'.
 _POINTER_ARRAYS = {
     E.GL_VERTEX_ARRAY_POINTER: E.GL_VERTEX_ARRAY,
     E.GL_NORMAL_ARRAY_POINTER: E.GL_NORMAL_ARRAY,
@@ -547,7 +546,10 @@ _POINTER_ARRAYS = {
     E.GL_FOG_COORD_ARRAY_POINTER: E.GL_FOG_COORD_ARRAY,
     E.GL_SECONDARY_COLOR_ARRAY_POINTER: E.GL_SECONDARY_COLOR_ARRAY,
 }
-_NULL_POINTERS = (E.GL_FEEDBACK_BUFFER_POINTER, E.GL_SELECTION_BUFFER_POINTER)
+_RESULT_BUFFERS = {
+    E.GL_SELECTION_BUFFER_POINTER: lambda ctx: ctx.selection.buffer,
+    E.GL_FEEDBACK_BUFFER_POINTER: lambda ctx: ctx.feedback.buffer,
+}
 
 
 @gl_command(
@@ -556,12 +558,14 @@ _NULL_POINTERS = (E.GL_FEEDBACK_BUFFER_POINTER, E.GL_SELECTION_BUFFER_POINTER)
 )  # fmt: skip
 def get_pointerv(ctx: Context, pname: int) -> int | None:
     """The pointer's value: an array's offset into its buffer, or its client memory's
-    address (glemu's copy of a list's values: PyOpenGL's is its own), or 0."""
+    address (glemu's copy of a list's values: PyOpenGL's is its own), a selection or
+    feedback buffer's address, or 0."""
     array = _POINTER_ARRAYS.get(pname)
     if array is not None:
         return ctx.arrays[array].pointer
-    if pname in _NULL_POINTERS:
-        return 0
+    if pname in _RESULT_BUFFERS:
+        buffer = _RESULT_BUFFERS[pname](ctx)
+        return 0 if buffer is None else buffer.ctypes.data
     ctx.set_error(E.GL_INVALID_ENUM)
     return None
 
