@@ -98,8 +98,8 @@ def test_entry_point_takes_what_pyopengl_takes(observations, name):
             f"{PYOPENGL_31_CHANGES[name]}"
         )
     for (variant, _), a, b in zip(variants(name), ours[name], theirs[name], strict=True):
-        if (name, variant) in KNOWN_DIFFERENCES:
-            assert a != b, f"{name} {variant}: now as PyOpenGL; drop it from KNOWN_DIFFERENCES"
+        if (name, variant) in KNOWN_DIFFERENCES:  # PyOpenGL 4.0's; under 3.1 not compared
+            assert version_3 or a != b, f"{name} {variant}: now as PyOpenGL; drop it"
             continue
         assert_same_observations(a, b, f"{name}({variant})")
 
