@@ -8,6 +8,13 @@ from __future__ import annotations
 import numpy as np
 import pytest
 from conftest import assert_same_observations, run_glemu
+from differential.generator import SELECTS
+
+# Under PyOpenGL 3.1 Mesa's side cannot run these: its glRenderMode fails on leaving
+# GL_SELECT or GL_FEEDBACK (tests/differential/generator.py: SELECTS).
+pytestmark = pytest.mark.skipif(
+    not SELECTS, reason="PyOpenGL 3.1's glRenderMode raises AttributeError (ctypes.voidp)"
+)
 
 PROBES = [
     "feedback_primitives",

@@ -18,6 +18,7 @@ from __future__ import annotations
 import itertools
 import random
 from collections.abc import Callable
+from importlib.metadata import version
 
 from glemu.api import fragment_ops
 from glemu.api.arrays import _INTERLEAVED
@@ -296,6 +297,14 @@ USAGES = _enums(
 )
 
 
+# PyOpenGL 3.1's glRenderMode raises AttributeError whenever it leaves GL_SELECT or
+# GL_FEEDBACK (it asks ctypes for a ``voidp`` it does not have; measured with 3.1.10 on
+# Mesa), and its glGetPointerv returns the array last given: there is nothing to compare
+# them with, so under 3.1 sequences call neither.
+SELECTS = not version("PyOpenGL").startswith("3.")
+_PYOPENGL_31_UNCOMPARABLE = frozenset() if SELECTS else frozenset({"glRenderMode", "glGetPointerv"})
+
+
 class Safety:
     """What a sequence may do next without making Mesa misbehave (see the module doc),
     followed call by call. The list rule: while any list may be compiling, glCallList names
@@ -335,6 +344,8 @@ class Safety:
 
     def allows(self, call: Call) -> bool:
         name, args = call
+        if name in _PYOPENGL_31_UNCOMPARABLE:
+            return False
         if name in _ARRAY_DRAWS:
             return self._draw_allowed(name, args)
         if name == "glCallLists":

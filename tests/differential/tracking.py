@@ -111,8 +111,6 @@ _POINTER_ARRAYS = {
 }
 
 
-
-
 def _compiled(name: str) -> bool:
     return not (name in _NOT_COMPILED or name.startswith(("glGet", "glIs")))
 
