@@ -427,3 +427,28 @@ def teximage_in_lists_unpacked(gl):
     out.append(_shown(gl, gl.glGetTexImage, t2, 0, gl.GL_RGB, gl.GL_UNSIGNED_BYTE))
     out.append(_shown(gl, gl.glGetTexImage, gl.GL_TEXTURE_1D, 0, gl.GL_RGB, gl.GL_UNSIGNED_BYTE))
     return out
+
+
+def border_color_in_lists(gl):
+    """glTexParameteriv's border color compiled into a list: Mesa keeps the first value only,
+    as a float by value (then clamped); called at once, each value is scaled as an integer
+    color."""
+    import numpy as np
+
+    out = []
+    for mode in (gl.GL_COMPILE_AND_EXECUTE, gl.GL_COMPILE):
+        for values in ([0, 1, 0, 0], [2147483647, 1073741824, -5, 7], [3, 0, 0, 0]):
+            gl.glTexParameterfv(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_BORDER_COLOR, (0.5,) * 4)
+            gl.glNewList(1, mode)
+            gl.glTexParameteriv(
+                gl.GL_TEXTURE_2D, gl.GL_TEXTURE_BORDER_COLOR, np.array(values, np.int32)
+            )
+            gl.glEndList()
+            compiled = gl.glGetTexParameterfv(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_BORDER_COLOR)
+            gl.glCallList(1)
+            called = gl.glGetTexParameterfv(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_BORDER_COLOR)
+            out.append([values, [repr(float(v)) for v in (*compiled, *called)]])
+    gl.glTexParameteriv(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_BORDER_COLOR, np.array([0, 1, 0, 0]))
+    at_once = gl.glGetTexParameterfv(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_BORDER_COLOR)
+    out.append([repr(float(v)) for v in at_once])
+    return out

@@ -17,6 +17,7 @@ PROBES = [
     "teximage_in_lists",
     "teximage_in_lists_unpacked",
     "generated_mipmaps",
+    "border_color_in_lists",
 ]
 
 

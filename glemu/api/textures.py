@@ -15,7 +15,7 @@ import numpy as np
 
 from ..core import enums as E
 from ..core import state as S
-from ..core.context import Context
+from ..core.context import Context, current_context
 from ..core.dirty import Dirty
 from ..core.textures import TextureObject
 from ..primitive.clip import row_times_matrix
@@ -184,6 +184,10 @@ def _parameter_convert(vector: bool, integer: bool):
     def convert(target: int, pname: int, params: Any) -> tuple:
         color = pname == E.GL_TEXTURE_BORDER_COLOR
         values = read_values(params, _parameter_count(pname)) if vector else (params, 0, 0, 0)
+        if integer and vector and color and current_context().compiling is not None:
+            # Mesa's save_TexParameteriv keeps the first value only, as a float by value
+            # (measured: (0, 1, 0, 0) compiled sets (0, 0, 0, 0); MESA_DEVIATIONS.md).
+            return target, pname, (float(tuple(values)[0]), 0.0, 0.0, 0.0)
         return target, pname, parameter_floats(tuple(values)[: 4 if color else 1], integer, color)
 
     return convert
