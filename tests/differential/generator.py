@@ -299,8 +299,8 @@ USAGES = _enums(
 
 # PyOpenGL 3.1's glRenderMode raises AttributeError whenever it leaves GL_SELECT or
 # GL_FEEDBACK (it asks ctypes for a ``voidp`` it does not have; measured with 3.1.10 on
-# Mesa), and its glGetPointerv returns the array last given: there is nothing to compare
-# them with, so under 3.1 sequences call neither.
+# Mesa), and its glGetPointerv does not return the pointer (a tuple came back): there is
+# nothing to compare them with, so under 3.1 sequences call neither.
 SELECTS = not version("PyOpenGL").startswith("3.")
 _PYOPENGL_31_UNCOMPARABLE = frozenset() if SELECTS else frozenset({"glRenderMode", "glGetPointerv"})
 
