@@ -153,15 +153,8 @@ def bitmap(
         return
     validate_state(ctx)  # only now, as Mesa's _mesa_bitmap
     rx, ry, rz, _ = raster.position
-    if ctx.render_mode == E.GL_FEEDBACK:
-        feedback.raster_token(ctx, E.GL_BITMAP_TOKEN)
-    elif (
-        ctx.render_mode == E.GL_RENDER
-        and width
-        and height
-        and _placed(ctx)
-        and (bits is not None and bits.any())
-    ):
+    drawn = not _outside_render(ctx, E.GL_BITMAP_TOKEN) and width and height and _placed(ctx)
+    if drawn and bits is not None and bits.any():
         x = int(np.floor(F32(F32(rx) + F32(1e-4)) - F32(xorig)))
         y = int(np.floor(F32(F32(ry) + F32(1e-4)) - F32(yorig)))
         pixels = _image(height, width, raster.color)

@@ -26,7 +26,7 @@ from glemu.api.textures import MIN_FILTERS, WRAP_MODES
 from glemu.core import enums as E
 from glemu.core import state as S
 from glemu.fragment.kernels import STENCIL_OP_CODES
-from glemu.pixels.formats import FORMAT_SWIZZLES, INTERNAL_FORMATS, PACKED_TYPES
+from glemu.pixels.formats import ARRAY_TYPES, FORMAT_SWIZZLES, INTERNAL_FORMATS, PACKED_TYPES
 from glemu.texture import environment as env
 
 from .runner import (
@@ -195,7 +195,7 @@ BAD_INTERNAL_FORMATS = [0, 5, *_enums("GL_COLOR_INDEX", "GL_BGRA"), 0x1234, 0x7F
 # (Not GL_COLOR_INDEX data: glemu does not upload it yet; issue 20's notes.)
 IMAGE_FORMATS = _by_value(sorted(FORMAT_SWIZZLES))
 BAD_IMAGE_FORMATS = [*_enums("GL_DEPTH_COMPONENT", "GL_STENCIL_INDEX", "GL_INTENSITY"), 0x1234]
-IMAGE_TYPES = _by_value(sorted(E_TYPE for E_TYPE in _DTYPES if E_TYPE != E.GL_DOUBLE))
+IMAGE_TYPES = _by_value(sorted(ARRAY_TYPES))
 IMAGE_TYPES += _by_value(sorted(PACKED_TYPES))
 BAD_IMAGE_TYPES = [*_enums("GL_BITMAP", "GL_DOUBLE"), 0x1234]
 _WORD_DTYPES = {8: "uint8", 16: "uint16", 32: "uint32"}
