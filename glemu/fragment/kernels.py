@@ -212,6 +212,7 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
     )
     blend += (stages.paired_factors(blend),)
     logic_on = key.logic_op
+    combine_pixel = stages.pixel_combiner(blend_on, blend, logic_on)
     fog_mode = key.fog
     fog_on = fog_mode != FOG_OFF
     antialiased = key.antialias != AA_OFF
@@ -336,7 +337,7 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
                             light_fragments(
                                 points, lit, at, rows, sides, gathered,
                                 lights, model, materials, color32, kept32, ops,
-                                blend_on, blend, logic_on, factors, fog_on, fog,
+                                blend_on, blend, logic_on, combine_pixel, factors, fog_on, fog,
                                 textured, combine, gathered_texels, env_colors,
                             )  # fmt: skip
                             gathered = np.int64(0)
@@ -371,8 +372,8 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
                     fog_row(planes, t, x_first, colored, fy, rw, values, fog_mode, fog)
                 if blend_on or logic_on:  # pruned here: its code is in these variants only
                     store_row_combined(
-                        color32, base, span, passed, values, kept32, ops,
-                        blend_on, blend, logic_on, same,
+                        color32, base, span, passed, values, kept32, ops, blend,
+                        combine_pixel, same,
                     )  # fmt: skip
                 else:
                     store_row(color32, base, span, passed, values, kept32, same)
@@ -380,7 +381,7 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
             light_fragments(
                 points, lit, at, rows, sides, gathered,
                 lights, model, materials, color32, kept32, ops, blend_on, blend, logic_on,
-                factors, fog_on, fog, textured, combine, gathered_texels, env_colors,
+                combine_pixel, factors, fog_on, fog, textured, combine, gathered_texels, env_colors,
             )  # fmt: skip
 
     named = name_variant(draw_rows, key, _STAGES_STAMP)

@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import math
 import sys
+from typing import Any
 
 import numba as nb
 import numpy as np
@@ -403,19 +404,6 @@ def store_word(color32: np.ndarray, at: np.uint64, alive: bool, word, kept: np.u
 
 
 @nb.njit(cache=True, inline="always")
-def combined_word(word, old, ops: np.ndarray, constant, blend_on: bool, blend, logic_on: bool):
-    """``word`` blended with the pixel ``old`` (``blend_on``, by the factors and equation
-    ``blend``, the blend color ``constant``: ``blend_color``) or combined with it by the
-    logic op (``logic_on``, its op from ``ops``); ``blend_on``, ``blend`` and ``logic_on``
-    are the variant's constants."""
-    if blend_on:
-        word = blend_word(word, old, constant, blend)
-    if logic_on:
-        word = logic_word(word, old, ops[OP_LOGIC])
-    return word
-
-
-@nb.njit(cache=True, inline="always")
 def store_row(color32, base, span, passed, values, kept, same) -> None:
     """A row's colors, values (4, span), written where its fragments are alive; with
     ``same`` (``same_along_rows``), the first's everywhere."""
@@ -449,25 +437,26 @@ def same_along_rows(planes, t, flat, color_planes, fog_on) -> bool:
 
 @nb.njit(cache=True, inline="always")
 def store_row_combined(
-    color32, base, span, passed, values, kept, ops, blend_on, blend, logic_on, same
+    color32, base, span, passed, values, kept, ops, blend, combine, same
 ) -> None:
-    """``store_row`` blending or applying the logic op (kernels call it only in the
-    variants that do: its code is then compiled in no other). With ``same`` (one color
-    along the row: ``same_along_rows``) the source word is made once, and LLVM takes what
-    depends on it alone (its channels, their products by source factors) out of the loop:
-    each pixel then only scales the destination."""
+    """``store_row`` blending or applying the logic op by ``combine`` (``pixel_combiner``'s,
+    the variant's ``blend`` state: kernels call it only in the variants that do, its code
+    then compiled in no other). With ``same`` (one color along the row: ``same_along_rows``)
+    the source word is made once, and LLVM takes what depends on it alone (its channels,
+    their products by source factors) out of the loop: each pixel then only scales the
+    destination."""
     state, constant = blend_state(ops, blend), blend_color(ops)
     if same:  # two loops: LLVM does not take the choice out of one
         first = color_word(values[0, 0], values[1, 0], values[2, 0], values[3, 0])
         for i in range(span):
             at = base + np.uint64(i)
-            word = combined_word(first, color32[at], ops, constant, blend_on, state, logic_on)
+            word = combine(first, color32[at], ops, constant, state)
             store_word(color32, at, passed[i], word, kept)
         return
     for i in range(span):
         at = base + np.uint64(i)
         word = color_word(values[0, i], values[1, i], values[2, i], values[3, i])
-        word = combined_word(word, color32[at], ops, constant, blend_on, state, logic_on)
+        word = combine(word, color32[at], ops, constant, state)
         store_word(color32, at, passed[i], word, kept)
 
 
@@ -560,11 +549,170 @@ def paired_factors(blend: tuple) -> bool:
     )
 
 
+# -- blending, its code made for each variant's state ------------------------------------
+# A keyed variant's blend state is known when it is built: ``pixel_combiner`` picks its
+# factors' and equation's functions in Python, so that Numba copies only their code into
+# the kernel (inlining one function choosing among them all cost 12 s of compile a variant).
+
+
+@nb.njit(cache=True, inline="always")
+def _pick_zero(s, d, sa, da, cc, ca) -> np.int32:
+    return np.int32(0)
+
+
+@nb.njit(cache=True, inline="always")
+def _pick_source(s, d, sa, da, cc, ca) -> np.int32:
+    return s
+
+
+@nb.njit(cache=True, inline="always")
+def _pick_destination(s, d, sa, da, cc, ca) -> np.int32:
+    return d
+
+
+@nb.njit(cache=True, inline="always")
+def _pick_source_alpha(s, d, sa, da, cc, ca) -> np.int32:
+    return sa
+
+
+@nb.njit(cache=True, inline="always")
+def _pick_destination_alpha(s, d, sa, da, cc, ca) -> np.int32:
+    return da
+
+
+@nb.njit(cache=True, inline="always")
+def _pick_constant(s, d, sa, da, cc, ca) -> np.int32:
+    return cc
+
+
+@nb.njit(cache=True, inline="always")
+def _pick_constant_alpha(s, d, sa, da, cc, ca) -> np.int32:
+    return ca
+
+
+@nb.njit(cache=True, inline="always")
+def _saturate(s, d, sa, da, cc, ca) -> np.int32:
+    """GL_SRC_ALPHA_SATURATE on a color channel: min(As, 1 - Ad)."""
+    return min(sa, np.int32(np.int32(255) - da))
+
+
+@nb.njit(cache=True, inline="always")
+def _pick_full(s, d, sa, da, cc, ca) -> np.int32:
+    """GL_SRC_ALPHA_SATURATE on alpha: 1."""
+    return np.int32(255)
+
+
+# A factor code's value (code >> 1) as a function of one channel's source and destination,
+# the alphas, the constant's channel and alpha (the second source's: 0).
+_FACTOR_PICKS = (
+    _pick_zero, _pick_source, _pick_destination, _pick_source_alpha,
+    _pick_destination_alpha, _pick_constant, _pick_constant_alpha,
+)  # fmt: skip
+
+
+def factor_function(code: int, is_alpha: bool) -> Any:
+    """The 8-bit blend factor of ``code`` for a color channel or alpha, as a function
+    f(s, d, sa, da, cc, ca) of the channel's source and destination, the source and
+    destination alphas and the blend color's channel and alpha (``_factor``'s value)."""
+    if code == F_SATURATE:
+        return _pick_full if is_alpha else _saturate
+    group = code >> 1
+    pick = _FACTOR_PICKS[group] if group < len(_FACTOR_PICKS) else _pick_zero
+    if not code & 1:
+        return pick
+
+    @nb.njit(inline="always")
+    def complement(s, d, sa, da, cc, ca) -> np.int32:
+        return np.int32(np.int32(255) - pick(s, d, sa, da, cc, ca))
+
+    return complement
+
+
+@nb.njit(cache=True, inline="always")
+def _add(s, d, fs, fd) -> np.int32:
+    return min(np.int32(_times(s, fs) + _times(d, fd)), np.int32(255))
+
+
+@nb.njit(cache=True, inline="always")
+def _subtract(s, d, fs, fd) -> np.int32:
+    return max(np.int32(_times(s, fs) - _times(d, fd)), np.int32(0))
+
+
+@nb.njit(cache=True, inline="always")
+def _reverse_subtract(s, d, fs, fd) -> np.int32:
+    return max(np.int32(_times(d, fd) - _times(s, fs)), np.int32(0))
+
+
+@nb.njit(cache=True, inline="always")
+def _minimum(s, d, fs, fd) -> np.int32:
+    return min(s, d)
+
+
+@nb.njit(cache=True, inline="always")
+def _maximum(s, d, fs, fd) -> np.int32:
+    return max(s, d)
+
+
+# The equations by their codes (EQ_*): one channel's source and destination by their
+# factors, each product rounded, sums saturated.
+_EQUATIONS = (_add, _subtract, _reverse_subtract, _minimum, _maximum)
+
+
+def _channel_blender(blend: tuple) -> Any:
+    """A keyed state's ``blend_word``, channel by channel."""
+    src_rgb, dst_rgb, src_alpha, dst_alpha, equation, _ = blend
+    fs_rgb, fd_rgb = factor_function(src_rgb, False), factor_function(dst_rgb, False)
+    fs_alpha, fd_alpha = factor_function(src_alpha, True), factor_function(dst_alpha, True)
+    blended = _EQUATIONS[equation]
+
+    @nb.njit(inline="always")
+    def blend_channels(source, destination, constant, state) -> np.uint32:
+        shift_a = np.uint32(CHANNEL_SHIFTS[3])
+        sa = np.int32((source >> shift_a) & 0xFF)
+        da = np.int32((destination >> shift_a) & 0xFF)
+        out = np.uint32(0)
+        for c in range(3):  # (one call of each function: LLVM unrolls the loop)
+            shift = np.uint32(CHANNEL_SHIFTS[c])
+            s = np.int32((source >> shift) & 0xFF)
+            d = np.int32((destination >> shift) & 0xFF)
+            fs = fs_rgb(s, d, sa, da, constant[c], constant[3])
+            fd = fd_rgb(s, d, sa, da, constant[c], constant[3])
+            out |= np.uint32(blended(s, d, fs, fd)) << shift
+        fs = fs_alpha(sa, da, sa, da, constant[3], constant[3])
+        fd = fd_alpha(sa, da, sa, da, constant[3], constant[3])
+        out |= np.uint32(blended(sa, da, fs, fd)) << shift_a
+        return np.uint32(out)
+
+    return blend_channels
+
+
+def _paired_blender(blend: tuple) -> Any:
+    """A keyed ``paired_factors`` state's ``blend_word``: two channels a multiply."""
+    fs_all, fd_all = factor_function(blend[0], False), factor_function(blend[1], False)
+
+    @nb.njit(inline="always")
+    def blend_pairs(source, destination, constant, state) -> np.uint32:
+        shift_a = np.uint32(CHANNEL_SHIFTS[3])
+        sa = np.int32((source >> shift_a) & 0xFF)
+        da = np.int32((destination >> shift_a) & 0xFF)
+        zero = np.int32(0)  # (no such factor reads a channel of its own)
+        fs = np.uint32(fs_all(zero, zero, sa, da, zero, constant[3]))
+        fd = np.uint32(fd_all(zero, zero, sa, da, zero, constant[3]))
+        eight = np.uint32(8)
+        even = _times_pair(source & PAIR_FIELDS, fs) + _times_pair(destination & PAIR_FIELDS, fd)
+        odd = _times_pair(np.uint32(source >> eight) & PAIR_FIELDS, fs) + _times_pair(
+            np.uint32(destination >> eight) & PAIR_FIELDS, fd
+        )
+        return _saturated_pair(np.uint32(even)) | (_saturated_pair(np.uint32(odd)) << eight)
+
+    return blend_pairs
+
+
 @nb.njit(cache=True, inline="always")
 def _factor(code, source, destination, source_alpha, destination_alpha, constant,
             constant_alpha, is_alpha):  # fmt: skip
-    """A blend factor's 8-bit value for one channel (``code`` and ``is_alpha`` are
-    constants of the variant: LLVM folds the selects to the one factor)."""
+    """``factor_function(code, is_alpha)``'s value with ``code`` known only when drawing
+    (the variant of the uncommon states), chosen by selects."""
     group = code >> 1
     value = np.int32(0)
     value = source if group == 1 else value
@@ -580,71 +728,22 @@ def _factor(code, source, destination, source_alpha, destination_alpha, constant
 
 @nb.njit(cache=True, inline="always")
 def _blended(s: np.int32, d: np.int32, fs: np.int32, fd: np.int32, equation) -> np.int32:
-    """One channel by the equation, each product rounded, sums saturated."""
-    s_term, d_term = _times(s, fs), _times(d, fd)
-    value = min(np.int32(s_term + d_term), np.int32(255))
-    value = max(np.int32(s_term - d_term), np.int32(0)) if equation == EQ_SUBTRACT else value
-    value = (
-        max(np.int32(d_term - s_term), np.int32(0)) if equation == EQ_REVERSE_SUBTRACT else value
-    )
-    value = min(s, d) if equation == EQ_MIN else value
-    return max(s, d) if equation == EQ_MAX else value
+    """``_EQUATIONS[equation]``'s value with ``equation`` known only when drawing."""
+    value = _add(s, d, fs, fd)
+    value = _subtract(s, d, fs, fd) if equation == EQ_SUBTRACT else value
+    value = _reverse_subtract(s, d, fs, fd) if equation == EQ_REVERSE_SUBTRACT else value
+    value = _minimum(s, d, fs, fd) if equation == EQ_MIN else value
+    return _maximum(s, d, fs, fd) if equation == EQ_MAX else value
 
 
 @nb.njit(cache=True, inline="always")
-def blend_state(ops: np.ndarray, blend) -> tuple:
-    """The factors and the equation to blend by, and whether they are ``paired_factors``:
-    the variant's ``blend`` (the key's, constants: this folds to them), or for the variant
-    of the uncommon states (BLEND_UNIFORM) the uniforms', read once per row (the stores to
-    the color buffer could alias ``ops``: read in the loop, they would be read per pixel),
-    blended channel by channel."""
-    if blend[4] == BLEND_UNIFORM:
-        return (
-            ops[OP_SRC_RGB], ops[OP_DST_RGB], ops[OP_SRC_ALPHA], ops[OP_DST_ALPHA],
-            ops[OP_EQUATION], False,
-        )  # fmt: skip
-    return (
-        np.int64(blend[0]), np.int64(blend[1]), np.int64(blend[2]), np.int64(blend[3]),
-        np.int64(blend[4]), blend[5],
-    )  # fmt: skip
-
-
-@nb.njit(cache=True, inline="always")
-def blend_color(ops: np.ndarray) -> tuple:
-    """The blend color's 8-bit channels, read from the uniforms once per row."""
-    return (
-        np.int32(ops[OP_BLEND_COLOR]),
-        np.int32(ops[OP_BLEND_COLOR + 1]),
-        np.int32(ops[OP_BLEND_COLOR + 2]),
-        np.int32(ops[OP_BLEND_COLOR + 3]),
-    )
-
-
-@nb.njit(cache=True, inline="always")
-def blend_word(source: np.uint32, destination: np.uint32, constant, blend) -> np.uint32:
-    """Blending as llvmpipe blends an RGBA8 buffer: source, destination, factors and the
-    blend color (``constant``) in 8 bits, each product rounded (``_times``), sums
-    saturated. ``blend``: the source and destination factors for RGB and for alpha and the
-    equation (``blend_state``), constants in most variants, which then compile only their
-    arithmetic; with ``paired_factors``, two channels a multiply."""
-    src_rgb, dst_rgb, src_alpha, dst_alpha, equation, paired = blend
+def _blend_uniform(source: np.uint32, destination: np.uint32, constant, state) -> np.uint32:
+    """The uncommon states' ``blend_word``, channel by channel, the factors and equation
+    (``state``: ``blend_state``'s) read from the uniforms."""
+    src_rgb, dst_rgb, src_alpha, dst_alpha, equation = state
     shift_a = np.uint32(CHANNEL_SHIFTS[3])
     source_alpha = np.int32((source >> shift_a) & 0xFF)
     destination_alpha = np.int32((destination >> shift_a) & 0xFF)
-    if paired:  # (the zeros: no such factor reads a channel of its own)
-        zero = np.int32(0)
-        fs = np.uint32(
-            _factor(src_rgb, zero, zero, source_alpha, destination_alpha, zero, constant[3], False)
-        )
-        fd = np.uint32(
-            _factor(dst_rgb, zero, zero, source_alpha, destination_alpha, zero, constant[3], False)
-        )
-        eight = np.uint32(8)
-        even = _times_pair(source & PAIR_FIELDS, fs) + _times_pair(destination & PAIR_FIELDS, fd)
-        odd = _times_pair(np.uint32(source >> eight) & PAIR_FIELDS, fs) + _times_pair(
-            np.uint32(destination >> eight) & PAIR_FIELDS, fd
-        )
-        return _saturated_pair(np.uint32(even)) | (_saturated_pair(np.uint32(odd)) << eight)
     out = np.uint32(0)
     # One call of each stage in a loop LLVM unrolls (then is_alpha is a constant too):
     # Numba inlines a stage anew at every call, its compile time growing with each.
@@ -663,6 +762,60 @@ def blend_word(source: np.uint32, destination: np.uint32, constant, blend) -> np
         )  # fmt: skip
         out |= np.uint32(_blended(s, d, fs, fd, equation)) << shift
     return out
+
+
+def pixel_combiner(blend_on: bool, blend: tuple, logic_on: bool) -> Any:
+    """A variant's ``combine(word, old, ops, constant, state)``: the fragment's ``word``
+    blended with the pixel ``old`` as llvmpipe blends an RGBA8 buffer (``blend_on``, by the
+    key's ``blend``: its four factor codes, equation and ``paired_factors``; the blend
+    color ``constant``: ``blend_color``; ``state``: ``blend_state``'s) or combined with it
+    by the logic op (``logic_on``, its op from ``ops``). Blending takes source,
+    destination, factors and the blend color in 8 bits, each product rounded (``_times``),
+    sums saturated; with ``paired_factors``, two channels a multiply."""
+    if blend[4] == BLEND_UNIFORM:
+        blend_word = _blend_uniform
+    elif blend[5]:
+        blend_word = _paired_blender(blend)
+    else:
+        blend_word = _channel_blender(blend)
+
+    @nb.njit(inline="always")
+    def combine(word, old, ops, constant, state) -> np.uint32:
+        if blend_on:
+            word = blend_word(word, old, constant, state)
+        if logic_on:
+            word = logic_word(word, old, ops[OP_LOGIC])
+        return word
+
+    return combine
+
+
+@nb.njit(cache=True, inline="always")
+def blend_state(ops: np.ndarray, blend) -> tuple:
+    """The factors and the equation to blend by: the variant's ``blend`` (the key's,
+    constants, which its combiner has folded in), or for the variant of the uncommon states
+    (BLEND_UNIFORM) the uniforms', read once per row (the stores to the color buffer could
+    alias ``ops``: read in the loop, they would be read per pixel)."""
+    if blend[4] == BLEND_UNIFORM:
+        return (
+            ops[OP_SRC_RGB], ops[OP_DST_RGB], ops[OP_SRC_ALPHA], ops[OP_DST_ALPHA],
+            ops[OP_EQUATION],
+        )  # fmt: skip
+    return (
+        np.int64(blend[0]), np.int64(blend[1]), np.int64(blend[2]), np.int64(blend[3]),
+        np.int64(blend[4]),
+    )  # fmt: skip
+
+
+@nb.njit(cache=True, inline="always")
+def blend_color(ops: np.ndarray) -> tuple:
+    """The blend color's 8-bit channels, read from the uniforms once per row."""
+    return (
+        np.int32(ops[OP_BLEND_COLOR]),
+        np.int32(ops[OP_BLEND_COLOR + 1]),
+        np.int32(ops[OP_BLEND_COLOR + 2]),
+        np.int32(ops[OP_BLEND_COLOR + 3]),
+    )
 
 
 @nb.njit(cache=True, inline="always")
@@ -731,7 +884,8 @@ def lit_alpha(planes, t, x_first, span, fy, rw, face, material, model, values) -
 @nb.njit(cache=True, inline="always")
 def light_fragments(
     points, lit, at, rows, sides, count, lights, model, materials, color32, kept, ops,
-    blend_on, blend, logic_on, factors, fog_on, fog, textured, combine, texels, env_colors,
+    blend_on, blend, logic_on, combine_pixel, factors, fog_on, fog, textured, combine, texels,
+    env_colors,
 ) -> None:  # fmt: skip
     """Light the ``count`` gathered fragments, each with its primitive's material row and
     face, and write them (``store_word``): primary (``textured``: combined with the
@@ -761,5 +915,5 @@ def light_fragments(
         pixel = np.uint64(at[k])
         word = color_word(rgba[0], rgba[1], rgba[2], rgba[3])
         if blend_on or logic_on:
-            word = combined_word(word, color32[pixel], ops, constant, blend_on, state, logic_on)
+            word = combine_pixel(word, color32[pixel], ops, constant, state)
         store_word(color32, pixel, True, word, kept)
