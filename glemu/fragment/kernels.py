@@ -32,7 +32,14 @@ from ..jit.threads import run_parts, thread_count
 from ..texture import environment as environment_module
 from ..texture import sampling as sampling_module
 from ..texture.environment import Combine, combine_row, derived_combine
-from ..texture.sampling import MAX_LEVELS, SAMPLER_WIDTH, texture_row
+from ..texture.sampling import (
+    MAX_LEVELS,
+    SAMPLER_WIDTH,
+    SCRATCH_ROWS,
+    read_state,
+    sample_row,
+    scratch_width,
+)
 from ..vertex import lighting as L
 from . import stages
 from .key import AA_LINE, AA_OFF, SHADE_FLAT, SHADE_IMAGE, SHADE_PHONG, FragmentKey
@@ -147,13 +154,13 @@ _FOLDED_0, _FOLDED_1, _FOLDED_2, _FOLDED_3, _FOLDED_4 = _FOLDED
 
 
 def texture_colors(
-    planes, t, first, x_first, span, y, texels, levels, sampler, texel, env_colors, combine,
-    values,
+    planes, t, first, x_first, span, y, texels, levels, st, scratch, texel, env_colors,
+    combine, values,
 ):  # fmt: skip
     """values[:, :span] textured: combined by ``combine`` with the unit's filtered texels
-    (planes ``first`` on are s, t, r, q). A function of its own, compiled once and called
-    by every textured variant, whatever its combiner."""
-    texture_row(planes, t, first, x_first, span, y, texels, levels, sampler, texel[0])
+    (planes ``first`` on are s, t, r, q; ``st``, ``scratch``: ``sample_row``'s). A function
+    of its own, compiled once and called by every textured variant, whatever its combiner."""
+    sample_row(planes, t, first, x_first, span, y, texels, levels, st, scratch, texel[0])
     if combine == _FOLDED_0:
         combine_row(_FOLDED_0, 0, values, values, texel, env_colors, span)
     elif combine == _FOLDED_1:
@@ -234,6 +241,9 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
     ):  # fmt: skip
         width = color.shape[1]
         texel = np.empty((1, 4, width + ROW_PAD), np.float32)  # the unit's filtered texels
+        scratch = np.empty((SCRATCH_ROWS, scratch_width(width) if textured else 0), np.float32)
+        if textured:
+            st = read_state(sampler, levels)  # the sampler's state, read once a draw
         texture_first = planes.shape[1] - 4 - fog_on  # s, t, r, q: before the fog coordinate
         depth_flat = depth.reshape(-1)
         stencil_flat = stencil.reshape(-1)
@@ -281,7 +291,7 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
                         if textured:  # the alpha only: the combiner's reads only alphas
                             texture_colors(
                                 planes, t, texture_first, x_first, span, y, texels, levels,
-                                sampler, texel, env_colors, combine, values,
+                                st, scratch, texel, env_colors, combine, values,
                             )  # fmt: skip
                     else:
                         if image:  # (1/w, which the fog reads, is 1)
@@ -297,7 +307,7 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
                         if textured:
                             texture_colors(
                                 planes, t, texture_first, x_first, span, y, texels, levels,
-                                sampler, texel, env_colors, combine, values,
+                                st, scratch, texel, env_colors, combine, values,
                             )  # fmt: skip
                             if color_planes == 8:
                                 add_secondary(planes, t, x_first, span, fy, rw, values, flat)
@@ -326,9 +336,9 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
                 if phong:
                     inverse_w(planes, t, x_first, span, fy, rw)
                     if textured and not colors_first:  # (else texture_colors filtered them)
-                        texture_row(
-                            planes, t, texture_first, x_first, span, y, texels, levels, sampler,
-                            texel[0],
+                        sample_row(
+                            planes, t, texture_first, x_first, span, y, texels, levels, st,
+                            scratch, texel[0],
                         )  # fmt: skip
                     for i in range(span):
                         if not passed[i]:
@@ -362,7 +372,7 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
                     if textured:
                         texture_colors(
                             planes, t, texture_first, x_first, span, y, texels, levels,
-                            sampler, texel, env_colors, combine, values,
+                            st, scratch, texel, env_colors, combine, values,
                         )  # fmt: skip
                         if color_planes == 8:
                             add_secondary(planes, t, x_first, span, fy, rw, values, flat)

@@ -437,10 +437,28 @@ def _channel(word: np.uint32, c: int) -> np.int64:
     return np.int64((word >> shift) & np.uint32(0xFF))
 
 
+# The AoS path filters the four channels of a texel at once, each byte of its word spread
+# to a 16-bit field of a 64-bit integer (``_spread``), where a lerp's products and
+# rounding stay: at most 255 (256 - w) + 255 w + 128.
+_FIELDS = np.uint64(0x00FF00FF00FF00FF)
+_HALVES = np.uint64(0x80008000800080)
+
+
 @nb.njit(cache=True, inline="always")
-def _lerp8(weight: np.int64, a: np.int64, b: np.int64) -> np.int64:
-    """llvmpipe's 8-bit lerp (pmulhrsw rounding): a + ((w (b - a) + 128) >> 8)."""
-    return a + ((weight * (b - a) + 128) >> 8)
+def _spread(word: np.uint32) -> np.uint64:
+    """The word's bytes, byte k in bits 16k .. 16k + 7."""
+    x = np.uint64(word)
+    x = (x | (x << np.uint64(16))) & np.uint64(0x0000FFFF0000FFFF)
+    return (x | (x << np.uint64(8))) & _FIELDS
+
+
+@nb.njit(cache=True, inline="always")
+def _lerp8(weight: np.int64, a: np.uint64, b: np.uint64) -> np.uint64:
+    """llvmpipe's 8-bit lerp (pmulhrsw rounding), a + ((w (b - a) + 128) >> 8) in every
+    field: the same as (a (256 - w) + b w + 128) >> 8, whose terms are never negative."""
+    w = np.uint64(weight)
+    mixed = a * (np.uint64(256) - w) + b * w + _HALVES
+    return (mixed >> np.uint64(8)) & _FIELDS
 
 
 @nb.njit(cache=True, inline="always")
@@ -462,13 +480,14 @@ def _aos_taps(texels, levels, level, s, t, linear, st: State) -> tuple:
 
 
 @nb.njit(cache=True, inline="always")
-def _aos_filtered(taps: tuple, two_d: bool, c: int) -> np.int64:
-    """Channel c filtered along s in the first row, then (2D) along t with the second's."""
+def _aos_filtered(taps: tuple, two_d: bool) -> np.uint64:
+    """The channels (``_spread``) filtered along s in the first row, then (2D) along t
+    with the second's."""
     words, ws, wt = taps
-    top = _lerp8(ws, _channel(words[0], c), _channel(words[1], c))
+    top = _lerp8(ws, _spread(words[0]), _spread(words[1]))
     if not two_d:
         return top
-    return _lerp8(wt, top, _lerp8(ws, _channel(words[2], c), _channel(words[3], c)))
+    return _lerp8(wt, top, _lerp8(ws, _spread(words[2]), _spread(words[3])))
 
 
 # -- the SoA path: float32 ----------------------------------------------------------------
@@ -619,14 +638,14 @@ def _sample_aos(texels, levels, st: State, s, t, lod, out, i) -> None:
     level0, level1, linear, mip_linear = _filters(st, lod)
     weight = np.int64(lod[2] * np.float32(256.0))
     count = 2 if mip_linear and weight > 0 else 1
+    value = np.uint64(0)
     for k in range(count):  # (one copy of the filter's code for both levels)
         taps = _aos_taps(texels, levels, level0 if k == 0 else level1, s, t, linear, st)
-        for c in range(4):
-            value = _aos_filtered(taps, st.two_d, c)
-            # the first level's 8-bit value kept in out meanwhile (exact in float32)
-            out[c, i] = value if k == 0 else _lerp8(weight, np.int64(out[c, i]), value)
+        filtered = _aos_filtered(taps, st.two_d)
+        value = filtered if k == 0 else _lerp8(weight, value, filtered)
     for c in range(4):
-        out[c, i] = out[c, i] * _INV_255
+        field = np.uint64(2 * CHANNEL_SHIFTS[c])
+        out[c, i] = np.float32((value >> field) & np.uint64(0xFF)) * _INV_255
 
 
 @nb.njit(cache=True, inline="always")
@@ -645,18 +664,6 @@ def _sample_soa(texels, levels, st: State, s, t, lod, out, i) -> None:
 
 
 @nb.njit(cache=True, inline="always")
-def _quad_lod_at(terms, left, f_top, f_below, st: State) -> tuple:
-    """``quad_lod`` of the quad whose reference pixel is (left, row f_top)."""
-    if st.lod_mode == LOD_NONE:  # (no coordinates needed)
-        return st.base, st.base, np.float32(0.0), True
-    fl, fr = np.float32(left), np.float32(left + 1)
-    s0, t0 = coordinates(terms, fl, f_top)
-    s1, t1 = coordinates(terms, fr, f_top)
-    s2, t2 = coordinates(terms, fl, f_below)
-    return quad_lod(s0, t0, s1, t1, s2, t2, st)
-
-
-@nb.njit(cache=True, inline="always")
 def mixes_filters(st: State, minified0: bool, minified1: bool) -> bool:
     """Whether the two quads of an 8-wide vector (4 x 2 pixels) filter through the SoA
     path's combined code: different minification and magnification filters, and at least
@@ -667,16 +674,56 @@ def mixes_filters(st: State, minified0: bool, minified1: bool) -> bool:
     return minified0 == min_linear or minified1 == min_linear
 
 
+# A row's scratch (``SCRATCH_ROWS`` float32 rows of at least ``scratch_width(width)``): the
+# coordinates s and t of its pixels and of the other row of their quads, from the first
+# column of the first 4 x 2 block it touches on; each quad's LOD (``quad_lod``: the levels
+# and fraction, and whether it is minified, plus 2 where its block ``mixes_filters``).
+_S, _T, _OTHER_S, _OTHER_T, _LEVEL0, _LEVEL1, _FRACTION, _FLAGS = range(8)
+SCRATCH_ROWS = 8
+
+
 @nb.njit(cache=True, inline="always")
-def block_lods(terms: tuple, x: int, y: int, st: State) -> tuple:
-    """The LODs (``_sample_aos``'s and ``_sample_soa``'s ``lod``) of the two quads of the
-    4 x 2 block holding pixel (x, y): its first two columns' quad, then the last two's."""
-    left, top = x - (x & 3), y - (y & 1)
-    f_top, f_below = np.float32(top), np.float32(top + 1)
-    a = _quad_lod_at(terms, left, f_top, f_below, st)
-    b = _quad_lod_at(terms, left + 2, f_top, f_below, st)
-    mixed = mixes_filters(st, a[3], b[3])
-    return (a[0], a[1], a[2], a[3], mixed), (b[0], b[1], b[2], b[3], mixed)
+def scratch_width(width: int) -> int:
+    """The scratch columns a row of a buffer ``width`` wide may use: its blocks'."""
+    return width + 8
+
+
+@nb.njit(cache=True, inline="always")
+def _row_coordinates(terms: tuple, left: int, n: int, fy: np.float32, s_out, t_out) -> None:
+    """(s, t) at the n pixel centers of row fy from column ``left`` on (a loop LLVM
+    vectorizes)."""
+    for j in range(n):
+        s_out[j], t_out[j] = coordinates(terms, np.float32(left + j), fy)
+
+
+@nb.njit(cache=True, inline="always")
+def _row_lods(terms: tuple, left: int, n: int, y: int, st: State, scratch) -> None:
+    """Each quad's LOD for the row's blocks (n columns from ``left``, a multiple of 4),
+    from the quads' reference pixels (their top row), right and lower neighbours."""
+    other = y - 1 if y & 1 else y + 1
+    _row_coordinates(terms, left, n, np.float32(other), scratch[_OTHER_S], scratch[_OTHER_T])
+    top_s, top_t = (_OTHER_S, _OTHER_T) if y & 1 else (_S, _T)
+    low_s, low_t = (_S, _T) if y & 1 else (_OTHER_S, _OTHER_T)
+    for q in range(n >> 1):
+        j = 2 * q
+        level0, level1, fraction, minified = quad_lod(
+            scratch[top_s, j], scratch[top_t, j], scratch[top_s, j + 1], scratch[top_t, j + 1],
+            scratch[low_s, j], scratch[low_t, j], st,
+        )  # fmt: skip
+        scratch[_LEVEL0, q], scratch[_LEVEL1, q] = level0, level1
+        scratch[_FRACTION, q], scratch[_FLAGS, q] = fraction, minified
+    for q in range(0, n >> 1, 2):  # each block's two quads
+        if mixes_filters(st, scratch[_FLAGS, q] != 0, scratch[_FLAGS, q + 1] != 0):
+            scratch[_FLAGS, q] += 2
+            scratch[_FLAGS, q + 1] += 2
+
+
+@nb.njit(cache=True, inline="always")
+def _quad(scratch, q: int) -> tuple:
+    """Quad q's ``lod`` as ``_sample_aos`` and ``_sample_soa`` take it."""
+    flags = np.int64(scratch[_FLAGS, q])
+    level0, level1 = np.int64(scratch[_LEVEL0, q]), np.int64(scratch[_LEVEL1, q])
+    return level0, level1, scratch[_FRACTION, q], flags & 1 != 0, flags & 2 != 0
 
 
 def _cached(function: Any, name: str) -> Any:
@@ -691,24 +738,52 @@ def _cached(function: Any, name: str) -> Any:
 def _make_row(sample: Any, path: str) -> Any:
     """A row's loop for one path's ``sample`` (``_sample_aos``, ``_sample_soa``)."""
 
-    def row(terms, st, x_first, span, y, texels, levels, out) -> None:
-        fy = np.float32(y)
-        block = np.int64(-1)
-        unset = (st.base, st.base, np.float32(0.0), False, False)
-        lods = (unset, unset)  # (each block's first fragment computes them)
+    def row(terms, st, x_first, span, y, texels, levels, scratch, out) -> None:
+        left = x_first - (x_first & 3)
+        n = (x_first + span - left + 3) & ~3  # the columns of the blocks the span touches
+        _row_coordinates(terms, left, n, np.float32(y), scratch[_S], scratch[_T])
+        none = (st.base, st.base, np.float32(0.0), True, False)
+        if st.lod_mode != LOD_NONE:
+            _row_lods(terms, left, n, y, st, scratch)
         for i in range(span):
-            x = x_first + i
-            if x - (x & 3) != block:
-                block = x - (x & 3)
-                lods = block_lods(terms, x, y, st)
-            s, tc = coordinates(terms, np.float32(x), fy)
-            sample(texels, levels, st, s, tc, lods[1] if x & 2 else lods[0], out, i)
+            j = x_first - left + i
+            lod = none if st.lod_mode == LOD_NONE else _quad(scratch, j >> 1)
+            sample(texels, levels, st, scratch[_S, j], scratch[_T, j], lod, out, i)
 
     return _cached(row, f"row_{path}")
 
 
 _ROW_AOS = _make_row(_sample_aos, "aos")
 _ROW_SOA = _make_row(_sample_soa, "soa")
+
+
+def sample_row(
+    planes: np.ndarray,
+    t: int,
+    first: int,
+    x_first: int,
+    span: int,
+    y: int,
+    texels: np.ndarray,
+    levels: np.ndarray,
+    st: State,
+    scratch: np.ndarray,
+    out: np.ndarray,
+) -> None:
+    """out[0:4, :span]: the filtered texels of row ``y``'s fragments at columns x_first ..
+    x_first + span - 1 of primitive t, whose s, t, r, q are planes first .. first + 3;
+    ``st``: ``read_state``'s, read once a draw; ``scratch``: SCRATCH_ROWS rows of
+    ``scratch_width`` columns. Each 2x2 quad's LOD comes from its own pixels, evaluated
+    from the planes whether or not they are inside the primitive or the span; llvmpipe's
+    8-wide vectors pair the quads of each 4-column block."""
+    terms = read_planes(planes, t, first)
+    if st.float_path:
+        _ROW_SOA(terms, st, x_first, span, y, texels, levels, scratch, out)
+    else:
+        _ROW_AOS(terms, st, x_first, span, y, texels, levels, scratch, out)
+
+
+sample_row = _cached(sample_row, "sample_row")
 
 
 def texture_row(
@@ -723,17 +798,10 @@ def texture_row(
     sampler: np.ndarray,
     out: np.ndarray,
 ) -> None:
-    """out[0:4, :span]: the filtered texels of row ``y``'s fragments at columns x_first ..
-    x_first + span - 1 of primitive t, whose s, t, r, q are planes first .. first + 3.
-    Each 2x2 quad's LOD comes from its own pixels, evaluated from the planes whether or
-    not they are inside the primitive or the span; llvmpipe's 8-wide vectors pair the
-    quads of each 4-column block."""
+    """``sample_row`` from the sampler's slots, with scratch of its own (for tests)."""
+    scratch = np.empty((SCRATCH_ROWS, scratch_width(out.shape[1])), np.float32)
     st = read_state(sampler, levels)
-    terms = read_planes(planes, t, first)
-    if st.float_path:
-        _ROW_SOA(terms, st, x_first, span, y, texels, levels, out)
-    else:
-        _ROW_AOS(terms, st, x_first, span, y, texels, levels, out)
+    sample_row(planes, t, first, x_first, span, y, texels, levels, st, scratch, out)
 
 
 texture_row = _cached(texture_row, "texture_row")
