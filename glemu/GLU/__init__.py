@@ -7,8 +7,9 @@ matrices are SGI libGLU 9.0's, value for value (see :mod:`.quadrics` and :mod:`.
 the calling conventions are PyOpenGL's (gluProject returns a tuple and takes the current
 matrices by default; gluErrorString returns bytes). gluScaleImage and the 1D and 2D mipmap
 builds are libGLU's computation byte for byte (see :mod:`.images` and :mod:`.mipmaps`),
-called as PyOpenGL 4.0 calls libGLU's: straight through ctypes. The other GLU 1.3 functions
-(tessellators, NURBS, 3D mipmaps) are present by name, false, and raise
+called as PyOpenGL 4.0 calls libGLU's: straight through ctypes. The polygon tessellator is
+libGLU's ``libtess``, with PyOpenGL's callback conventions (see :mod:`.tessellator`). The
+other GLU 1.3 functions (NURBS, 3D mipmaps) are present by name, false, and raise
 ``NullFunctionError``.
 """
 
@@ -36,6 +37,7 @@ from .constants import GLU_ERROR
 from .quadrics import GLUQuadric
 from .strings import ERRORS as _ERRORS
 from .strings import STRINGS as _STRINGS
+from .tessellator import *
 
 GLUquadric = GLUquadricObj = GLUQuadric
 
@@ -365,24 +367,18 @@ class _Unimplemented(Unimplemented):
 
 for _name in (
     "gluBeginCurve",
-    "gluBeginPolygon",
     "gluBeginSurface",
     "gluBeginTrim",
     "gluBuild3DMipmapLevels",
     "gluBuild3DMipmaps",
     "gluCheckExtension",
     "gluDeleteNurbsRenderer",
-    "gluDeleteTess",
     "gluEndCurve",
-    "gluEndPolygon",
     "gluEndSurface",
     "gluEndTrim",
     "gluGetNurbsProperty",
-    "gluGetTessProperty",
     "gluLoadSamplingMatrices",
     "gluNewNurbsRenderer",
-    "gluNewTess",
-    "gluNextContour",
     "gluNurbsCallback",
     "gluNurbsCallbackData",
     "gluNurbsCallbackDataEXT",
@@ -390,14 +386,6 @@ for _name in (
     "gluNurbsProperty",
     "gluNurbsSurface",
     "gluPwlCurve",
-    "gluTessBeginContour",
-    "gluTessBeginPolygon",
-    "gluTessCallback",
-    "gluTessEndContour",
-    "gluTessEndPolygon",
-    "gluTessNormal",
-    "gluTessProperty",
-    "gluTessVertex",
 ):
     globals()[_name] = _Unimplemented(_name)
 
