@@ -148,3 +148,184 @@ def random_cases(count: int, seed: int) -> list[dict]:
             case["normal"] = (0, 0, rng.choice([1, -1]))
         cases.append(case)
     return cases
+
+
+def _circle(n: int, r: float, cx: float = 0.0, cy: float = 0.0, turns: int = 1) -> list:
+    step = 2 * np.pi * turns / n
+    return [
+        (cx + r * np.cos(i * step).item(), cy + r * np.sin(i * step).item(), 0.0) for i in range(n)
+    ]
+
+
+SQUARE = [(0, 0, 0), (4, 0, 0), (4, 4, 0), (0, 4, 0)]
+HOLE = [(1, 1, 0), (3, 1, 0), (3, 3, 0), (1, 3, 0)]  # CCW, as the square
+STAR = [(0, 3, 0), (2, -3, 0), (-3, 1, 0), (3, 1, 0), (-2, -3, 0)]  # a pentagram
+CONCAVE = [(0, 0, 0), (6, 0, 0), (6, 5, 0), (3, 2, 0), (0, 5, 0)]
+BOWTIE = [(0, 0, 0), (2, 2, 0), (2, 0, 0), (0, 2, 0)]
+SHAPES = {
+    "triangle": [[(0, 0, 0), (3, 0, 0), (1, 2, 0)]],
+    "convex": [[(0, 0, 0), (3, 0, 0), (4, 2, 0), (2, 4, 0), (0, 3, 0)]],
+    "convex_cw": [[(0, 3, 0), (2, 4, 0), (4, 2, 0), (3, 0, 0), (0, 0, 0)]],
+    "concave": [CONCAVE],
+    "star": [STAR],
+    "bowtie": [BOWTIE],
+    "hole_ccw": [SQUARE, HOLE],
+    "hole_cw": [SQUARE, HOLE[::-1]],
+    "overlapping": [SQUARE, [(2, 2, 0), (6, 2, 0), (6, 6, 0), (2, 6, 0)]],
+    "nested_three": [SQUARE, [(0.5, 0.5, 0), (3.5, 0.5, 0), (3.5, 3.5, 0), (0.5, 3.5, 0)], HOLE],
+    "star_and_hole": [STAR, [(-0.5, -0.5, 0), (0.5, -0.5, 0), (0.5, 0.5, 0), (-0.5, 0.5, 0)]],
+    "same_contour_twice": [SQUARE, SQUARE],
+    "collinear": [[(0, 0, 0), (1, 0, 0), (2, 0, 0), (3, 0, 0), (3, 2, 0), (0, 2, 0)]],
+    "all_on_a_line": [[(0, 0, 0), (1, 1, 0), (2, 2, 0), (3, 3, 0)]],
+    "duplicates": [[(0, 0, 0), (0, 0, 0), (3, 0, 0), (3, 0, 0), (3, 3, 0), (0, 3, 0), (0, 0, 0)]],
+    "one_point": [[(1, 1, 0), (1, 1, 0), (1, 1, 0)]],
+    "two_vertices": [[(0, 0, 0), (1, 0, 0)]],
+    "one_vertex": [[(0, 0, 0)]],
+    "empty_contour": [[], SQUARE, []],
+    "nothing": [],
+    "zero_area_spike": [
+        [(0, 0, 0), (4, 0, 0), (4, 4, 0), (2, 4, 0), (2, 7, 0), (2, 4, 0), (0, 4, 0)]
+    ],
+    "touching_vertex": [[(0, 0, 0), (2, 0, 0), (1, 1, 0)], [(1, 1, 0), (2, 2, 0), (0, 2, 0)]],
+    "edge_through_vertex": [[(0, 0, 0), (4, 0, 0), (2, 2, 0)], [(2, 2, 0), (0, 4, 0), (4, 4, 0)]],
+    "spiral": [_circle(24, 3.0, turns=3)],
+    "circle_of_120": [_circle(120, 5.0)],  # more than libGLU's cache of 100 vertices
+    "circle_and_hole_of_60": [_circle(60, 5.0), _circle(60, 2.0, 0.5, 0.25)[::-1]],
+    "fractional": [[(0.1, 0.2, 0), (3.3, 0.7, 0), (1.9, 2.9, 0), (2.2, -1.3, 0), (0.4, 2.5, 0)]],
+    "xz_plane": [[(0, 0, 0), (3, 0, 1), (1, 0, 4), (2, 0, -2)]],
+    "yz_plane": [[(0, 0, 0), (0, 3, 1), (0, 1, 4), (0, 2, -2), (0, -1, 1)]],
+    "tilted": [
+        [(0, 0, 0), (3, 0, 1), (3, 3, 2), (0, 3, 1)],
+        [(1, 1, 0.5), (2, 1, 0.8), (1.5, 2, 1)],
+    ],
+    "huge": [[(0, 0, 0), (2e151, 0, 0), (1, 1, 0), (0, -3e151, 0)]],
+}
+
+
+def hand_made_cases() -> list[dict]:
+    """Every shape under every winding rule with combine callbacks (boundary only too, and
+    with edge flags and the _DATA forms); normals given; the properties' bad values and the
+    state machine's missing calls."""
+    cases = []
+    for name, contours in SHAPES.items():
+        for rule in RULES:
+            for style, boundary in (("plain", False), ("plain", True), ("edge", False)):
+                case = {"contours": contours, "rule": "GLU_TESS_WINDING_" + rule}
+                cases.append(case | {"name": name, "style": style, "boundary": boundary})
+        cases.append({"name": name, "contours": contours, "style": "data"})
+        cases.append({"name": name, "contours": contours, "style": "glu10"})
+        cases.append({"name": name, "contours": contours, "style": "nocombine"})
+    for normal in [(0, 0, 1), (0, 0, -1), (1, 0, 0), (0, -1, 0), (1, 1, 1), (0, 0, 1e-300)]:
+        for name in ("convex", "concave", "star", "hole_cw", "xz_plane", "tilted"):
+            for rule in ("ODD", "POSITIVE", "NEGATIVE"):
+                case = {"name": name, "contours": SHAPES[name], "normal": normal}
+                cases.append(case | {"rule": "GLU_TESS_WINDING_" + rule})
+    for which, value in [
+        ("GLU_TESS_TOLERANCE", 0.5),
+        ("GLU_TESS_TOLERANCE", 1.0),
+        ("GLU_TESS_TOLERANCE", 2.0),
+        ("GLU_TESS_TOLERANCE", -0.1),
+        ("GLU_TESS_TOLERANCE", float("nan")),
+        ("GLU_TESS_WINDING_RULE", 100131.0),
+        ("GLU_TESS_WINDING_RULE", 100130.5),
+        ("GLU_TESS_WINDING_RULE", 100135),  # not a rule: libGLU sets BOUNDARY_ONLY
+        ("GLU_TESS_WINDING_RULE", 0),
+        ("GLU_TESS_WINDING_RULE", -1),
+        ("GLU_TESS_WINDING_RULE", 2.0**32 + 100130),
+        ("GLU_TESS_WINDING_RULE", float("nan")),
+        ("GLU_TESS_WINDING_RULE", float("inf")),
+        ("GLU_TESS_BOUNDARY_ONLY", 0.25),
+        ("GLU_TESS_BOUNDARY_ONLY", 0),
+        (100143, 1),
+        (5, 0),
+    ]:
+        for style in ("plain", "data"):
+            case = {"name": "property", "contours": SHAPES["hole_cw"], "style": style}
+            cases.append(case | {"properties": [(which, value)]})
+    for skip in ["begin_polygon", "begin_contour", "end_contour", "end_polygon"]:
+        for style in ("plain", "data"):
+            for shape in ("convex", "hole_cw"):
+                case = {"name": "missing " + skip, "contours": SHAPES[shape], "style": style}
+                cases.append(case | {"skip": [skip]})
+    return cases
+
+
+def conventions(gl) -> list:
+    """PyOpenGL's conventions around the callbacks: None for each callback, names it has
+    no callback type for, a vertex of the wrong size, combine callbacks that return None or
+    raise, the GL entry points as callbacks (glBegin, glVertex3dv, glEnd, glEdgeFlag, under
+    GL_FEEDBACK so that the vertices come back), gluGetTessProperty's defaults."""
+    glu = _glu(gl)
+    log: list = []
+
+    def attempt(function, *args):
+        try:
+            result = function(*args)
+        except Exception as exc:  # the kind of error, as PyOpenGL raises it
+            log.append(("raised", type(exc).__name__))
+            return None
+        return result
+
+    tess = glu.gluNewTess()
+    log.append([glu.gluGetTessProperty(tess, getattr(glu, "GLU_TESS_" + n)) for n in
+                ("WINDING_RULE", "BOUNDARY_ONLY", "TOLERANCE")])  # fmt: skip
+    for which in range(100100, 100112):
+        attempt(glu.gluTessCallback, tess, which, None)
+    for which in (100112, 100099, glu.GLU_CW):
+        attempt(glu.gluTessCallback, tess, which, print)
+    attempt(glu.gluTessCallback, tess, glu.GLU_TESS_VERTEX, 5)
+    attempt(glu.gluTessBeginPolygon, tess, None)
+    attempt(glu.gluTessBeginContour, tess)
+    attempt(glu.gluTessVertex, tess, (1, 2), 0)
+    attempt(glu.gluTessVertex, tess, (1, 2, 3, 4), 0)
+    attempt(glu.gluTessEndContour, tess)
+    attempt(glu.gluTessEndPolygon, tess)
+    glu.gluDeleteTess(tess)
+
+    def run(combine_result, data_form: bool, raises: bool = False) -> None:
+        tess = glu.gluNewTess()
+        glu.gluTessCallback(tess, glu.GLU_TESS_BEGIN, lambda mode: log.append(("begin", mode)))
+        glu.gluTessCallback(tess, glu.GLU_TESS_VERTEX, lambda v: log.append(("vertex", v)))
+        glu.gluTessCallback(tess, glu.GLU_TESS_ERROR, lambda code: log.append(("error", code)))
+
+        def combine(coords, data, weights, *polygon):
+            log.append(("combine", _plain(coords), data, _plain(weights), *polygon))
+            if raises:
+                raise RuntimeError("a failing combine callback")
+            return combine_result
+
+        which = glu.GLU_TESS_COMBINE_DATA if data_form else glu.GLU_TESS_COMBINE
+        glu.gluTessCallback(tess, which, combine)
+        glu.gluTessBeginPolygon(tess, {"polygon": 1})
+        glu.gluTessBeginContour(tess)
+        for i, point in enumerate(BOWTIE):
+            glu.gluTessVertex(tess, np.array(point, np.float32), ("v", i))
+        glu.gluTessEndContour(tess)
+        glu.gluTessEndPolygon(tess)
+
+    run(None, False)
+    run(7, True)
+    run("unused", False, raises=True)
+
+    buffer = gl.glFeedbackBuffer(4096, gl.GL_3D)
+    gl.glRenderMode(gl.GL_FEEDBACK)
+    tess = glu.gluNewTess()
+    glu.gluTessCallback(tess, glu.GLU_TESS_BEGIN, gl.glBegin)
+    glu.gluTessCallback(tess, glu.GLU_TESS_VERTEX, gl.glVertex3dv)
+    glu.gluTessCallback(tess, glu.GLU_TESS_END, gl.glEnd)
+    glu.gluTessCallback(tess, glu.GLU_TESS_COMBINE, lambda coords, data, weights: coords)
+    for edge_flags in (False, True):
+        if edge_flags:
+            glu.gluTessCallback(tess, glu.GLU_TESS_EDGE_FLAG, gl.glEdgeFlag)
+        glu.gluTessBeginPolygon(tess, None)
+        for contour in (STAR, [(x / 4, y / 4, 0) for x, y, _ in HOLE]):
+            glu.gluTessBeginContour(tess)
+            for point in contour:
+                scaled = [c / 4 for c in point]
+                glu.gluTessVertex(tess, scaled, scaled)
+            glu.gluTessEndContour(tess)
+        glu.gluTessEndPolygon(tess)
+    gl.glRenderMode(gl.GL_RENDER)
+    values = np.asarray(buffer)
+    log.append(("feedback", _plain(values[: np.flatnonzero(values).max() + 1])))
+    return log

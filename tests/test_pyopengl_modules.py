@@ -356,7 +356,7 @@ def test_dispatch_and_platform_answer_for_glemu():
 
 # The names PyOpenGL's namespaces bind that glemu's do not: its own machinery, and GLUT's
 # error in the GL and GLU namespaces (glemu's GLUT imports GL, so GL cannot import it),
-# and GLU's NURBS and tessellator types, which glemu's GLU has not.
+# and GLU's NURBS types, which glemu's GLU has not.
 NOT_LEAKED = {
     "OpenGL.GL": {
         *("ARB", "KHR", "OpenGL", "VERSION", "constant", "contextdata", "converters"),
@@ -365,7 +365,7 @@ NOT_LEAKED = {
     },
     "OpenGL.GLU": {"glunurbs", "glustruct", "projection", "quadrics", "tess"}
     | {"GLUTError", "GLUTerror"}
-    | {"GLUnurbs", "GLUnurbsObj", "GLUtesselator", "GLUtesselatorObj", "GLUtriangulatorObj"},
+    | {"GLUnurbs", "GLUnurbsObj"},
     "OpenGL.GLUT": {"constant", "contextdata", "logs", "osx", "lazy", "FUNCTION_TYPE"}
     | {"GLUT", "GLUTCallback", "GLUTMenuCallback", "GLUTTimerCallback", "HAVE_FREEGLUT"}
     | {"INITIALIZED", "cleanupWindowContext", "fgDeinitialize", "available"},
