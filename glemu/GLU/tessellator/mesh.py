@@ -321,10 +321,6 @@ def VertLeq(u: Any, v: Any) -> bool:
     return u.s < v.s or (u.s == v.s and u.t <= v.t)
 
 
-def TransLeq(u: Any, v: Any) -> bool:
-    return u.t < v.t or (u.t == v.t and u.s <= v.s)
-
-
 def EdgeEval(u: Any, v: Any, w: Any) -> float:
     """The signed distance from the edge uw to v, at v's s."""
     gap_l = v.s - u.s
@@ -342,24 +338,6 @@ def EdgeSign(u: Any, v: Any, w: Any) -> float:
     gap_r = w.s - v.s
     if gap_l + gap_r > 0:
         return (v.t - w.t) * gap_l + (v.t - u.t) * gap_r
-    return 0.0
-
-
-def TransEval(u: Any, v: Any, w: Any) -> float:
-    gap_l = v.t - u.t
-    gap_r = w.t - v.t
-    if gap_l + gap_r > 0:
-        if gap_l < gap_r:
-            return (v.s - u.s) + (u.s - w.s) * (gap_l / (gap_l + gap_r))
-        return (v.s - w.s) + (w.s - u.s) * (gap_r / (gap_l + gap_r))
-    return 0.0
-
-
-def TransSign(u: Any, v: Any, w: Any) -> float:
-    gap_l = v.t - u.t
-    gap_r = w.t - v.t
-    if gap_l + gap_r > 0:
-        return (v.s - w.s) * gap_l + (v.s - u.s) * gap_r
     return 0.0
 
 
@@ -386,10 +364,20 @@ def _interpolate(a: float, x: float, b: float, y: float) -> float:
     return y + (x - y) * (b / (a + b))
 
 
-def edge_intersect(o1: Any, d1: Any, o2: Any, d2: Any, v: Any) -> None:
-    """The intersection of the edges (o1, d1) and (o2, d2) into ``v.s`` and ``v.t``
-    (__gl_edgeIntersect): s from the middle two vertices in VertLeq order, then t in
-    TransLeq order."""
+class _Transposed:
+    """A vertex with s and t exchanged: libGLU's TransLeq, TransEval and TransSign are
+    VertLeq, EdgeEval and EdgeSign of these."""
+
+    __slots__ = ("s", "t")
+
+    def __init__(self, v: Any) -> None:
+        self.s, self.t = v.t, v.s
+
+
+def _intersect_s(o1: Any, d1: Any, o2: Any, d2: Any) -> tuple[float, list]:
+    """The s of the intersection of (o1, d1) and (o2, d2), interpolated between the middle
+    two of the four vertices in VertLeq order; and the four in the order this left them
+    (libGLU's t starts from that order)."""
     if not VertLeq(o1, d1):
         o1, d1 = d1, o1
     if not VertLeq(o2, d2):
@@ -397,39 +385,25 @@ def edge_intersect(o1: Any, d1: Any, o2: Any, d2: Any, v: Any) -> None:
     if not VertLeq(o1, o2):
         o1, o2 = o2, o1
         d1, d2 = d2, d1
+    order = [o1, d1, o2, d2]
     if not VertLeq(o2, d1):
-        v.s = (o2.s + d1.s) / 2
-    elif VertLeq(d1, d2):
+        return (o2.s + d1.s) / 2, order  # no intersection: do our best
+    if VertLeq(d1, d2):
         z1 = EdgeEval(o1, o2, d1)
         z2 = EdgeEval(o2, d1, d2)
         if z1 + z2 < 0:
             z1, z2 = -z1, -z2
-        v.s = _interpolate(z1, o2.s, z2, d1.s)
-    else:
-        z1 = EdgeSign(o1, o2, d1)
-        z2 = -EdgeSign(o1, d2, d1)
-        if z1 + z2 < 0:
-            z1, z2 = -z1, -z2
-        v.s = _interpolate(z1, o2.s, z2, d2.s)
+        return _interpolate(z1, o2.s, z2, d1.s), order
+    z1 = EdgeSign(o1, o2, d1)
+    z2 = -EdgeSign(o1, d2, d1)
+    if z1 + z2 < 0:
+        z1, z2 = -z1, -z2
+    return _interpolate(z1, o2.s, z2, d2.s), order
 
-    if not TransLeq(o1, d1):
-        o1, d1 = d1, o1
-    if not TransLeq(o2, d2):
-        o2, d2 = d2, o2
-    if not TransLeq(o1, o2):
-        o1, o2 = o2, o1
-        d1, d2 = d2, d1
-    if not TransLeq(o2, d1):
-        v.t = (o2.t + d1.t) / 2
-    elif TransLeq(d1, d2):
-        z1 = TransEval(o1, o2, d1)
-        z2 = TransEval(o2, d1, d2)
-        if z1 + z2 < 0:
-            z1, z2 = -z1, -z2
-        v.t = _interpolate(z1, o2.t, z2, d1.t)
-    else:
-        z1 = TransSign(o1, o2, d1)
-        z2 = -TransSign(o1, d2, d1)
-        if z1 + z2 < 0:
-            z1, z2 = -z1, -z2
-        v.t = _interpolate(z1, o2.t, z2, d2.t)
+
+def edge_intersect(o1: Any, d1: Any, o2: Any, d2: Any, v: Any) -> None:
+    """The intersection of the edges (o1, d1) and (o2, d2) into ``v.s`` and ``v.t``
+    (__gl_edgeIntersect): s from the middle two vertices in VertLeq order, then t alike in
+    TransLeq order."""
+    v.s, order = _intersect_s(o1, d1, o2, d2)
+    v.t, _ = _intersect_s(*(_Transposed(u) for u in order))

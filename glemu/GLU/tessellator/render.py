@@ -189,48 +189,33 @@ def _free_trail(trail: Face | None) -> None:
         trail = trail.trail
 
 
+def _walk(e: HalfEdge, side: str, steps: tuple[str, ...], trail: Face | None) -> tuple:
+    """From ``e``, each unmarked face on its ``side`` ("lface", "rface") marked and put on
+    the trail, stepping ``e`` along the links ``steps`` in turn until a face is marked:
+    (the faces counted, the last edge, the trail)."""
+    count = 0
+    while True:
+        face = getattr(e, side)
+        if _marked(face):
+            return count, e, trail
+        face.trail, trail, face.marked = trail, face, True
+        e = getattr(e, steps[count % len(steps)])
+        count += 1
+
+
 def _maximum_fan(e_orig: HalfEdge) -> tuple[int, HalfEdge, str]:
-    size = 0
-    trail = None
-    e = e_orig
-    while not _marked(e.lface):
-        e.lface.trail, trail, e.lface.marked = trail, e.lface, True
-        size += 1
-        e = e.onext
-    e = e_orig
-    while not _marked(e.rface):
-        e.rface.trail, trail, e.rface.marked = trail, e.rface, True
-        size += 1
-        e = e.oprev
+    """The fan around e_orig.org through e_orig's face, walked both ways."""
+    left, _, trail = _walk(e_orig, "lface", ("onext",), None)
+    right, e, trail = _walk(e_orig, "rface", ("oprev",), trail)
     _free_trail(trail)
-    return size, e, "fan"
+    return left + right, e, "fan"
 
 
 def _maximum_strip(e_orig: HalfEdge) -> tuple[int, HalfEdge, str]:
-    head_size = tail_size = 0
-    trail = None
-    e = e_orig
-    while not _marked(e.lface):
-        e.lface.trail, trail, e.lface.marked = trail, e.lface, True
-        tail_size += 1
-        e = e.dprev
-        if _marked(e.lface):
-            break
-        e.lface.trail, trail, e.lface.marked = trail, e.lface, True
-        tail_size += 1
-        e = e.onext
-    e_tail = e
-    e = e_orig
-    while not _marked(e.rface):
-        e.rface.trail, trail, e.rface.marked = trail, e.rface, True
-        head_size += 1
-        e = e.oprev
-        if _marked(e.rface):
-            break
-        e.rface.trail, trail, e.rface.marked = trail, e.rface, True
-        head_size += 1
-        e = e.dnext
-    e_head = e
+    """The strip through e_orig's face, walked both ways; an even count on one side keeps
+    the triangles CCW."""
+    tail_size, e_tail, trail = _walk(e_orig, "lface", ("dprev", "onext"), None)
+    head_size, e_head, trail = _walk(e_orig, "rface", ("oprev", "dnext"), trail)
     size = tail_size + head_size
     if tail_size & 1 == 0:
         start = e_tail.sym
