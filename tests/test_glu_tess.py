@@ -97,3 +97,18 @@ def test_a_tessellator_is_pyopengl_s():
     with pytest.raises(TypeError):
         glu.gluTessProperty(tess, glu.GLU_TESS_WINDING_RULE * 1.0, 1)  # a GLenum
     assert glu.gluDeleteTess(tess) is None
+
+
+def test_nan_coordinates_draw_nothing_through_the_sweep():
+    """libGLU's sweep crashes on some NaN vertices (a segfault, seen with a NaN in a
+    second contour): glemu draws nothing for a polygon that reaches the sweep with one,
+    whatever the rule, and tessellates the next polygon as usual."""
+    nan = float("nan")
+    square = [(0, 0, 0), (4, 0, 0), (4, 4, 0), (0, 4, 0)]
+    broken = {"contours": [square, [(nan, 1, 0), (2, 2, 0), (1, 3, nan)]]}
+    cases = [broken | {"rule": "GLU_TESS_WINDING_" + rule, "style": "edge"} for rule in RULES]
+    cases.append(broken | {"boundary": True})
+    cases.append({"contours": [square], "style": "edge"})
+    *nothing, square_drawn = record(gl, cases)
+    assert nothing == [[]] * 6
+    assert [e[0] for e in square_drawn].count("vertex") == 6

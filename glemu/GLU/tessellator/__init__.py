@@ -253,8 +253,13 @@ class GLUtesselator:
                 return
             self._empty_cache()
         render.project_polygon(self)
-        sweep.Sweep(self).run()
         mesh = self.mesh
+        if any(v.s != v.s or v.t != v.t for v in mesh.vertices()):
+            # A NaN coordinate breaks the sweep's invariants; libGLU's sweep then reads
+            # freed memory and may crash. glemu outputs nothing for such a polygon.
+            self.polygon_data, self.mesh = _NULL, None
+            return
+        sweep.Sweep(self).run()
         if not self.fatal_error:
             if self.boundary_only:
                 sweep.set_winding_number(mesh, 1, True)
