@@ -329,3 +329,16 @@ def conventions(gl) -> list:
     values = np.asarray(buffer)
     log.append(("feedback", _plain(values[: np.flatnonzero(values).max() + 1])))
     return log
+
+
+def property_memory(gl) -> list:
+    """gluGetTessProperty writing into the memory given: a GLdouble, a numpy array."""
+    import ctypes
+
+    glu = _glu(gl)
+    tess = glu.gluNewTess()
+    glu.gluTessProperty(tess, glu.GLU_TESS_WINDING_RULE, glu.GLU_TESS_WINDING_NEGATIVE)
+    scalar, array = ctypes.c_double(-1.0), np.full(2, -1.0)
+    returned = [glu.gluGetTessProperty(tess, glu.GLU_TESS_WINDING_RULE, scalar)]
+    returned.append(glu.gluGetTessProperty(tess, glu.GLU_TESS_BOUNDARY_ONLY, array))
+    return [returned, scalar.value, array.tolist()]

@@ -17,7 +17,15 @@ points as callbacks drawing into feedback).
 from __future__ import annotations
 
 import pytest
-from probes_tess import RULES, SHAPES, conventions, hand_made_cases, random_cases, record
+from probes_tess import (
+    RULES,
+    SHAPES,
+    conventions,
+    hand_made_cases,
+    property_memory,
+    random_cases,
+    record,
+)
 
 import glemu
 import glemu.GL as gl
@@ -62,6 +70,7 @@ def test_pyopengl_s_callback_conventions(mesa):
     ours = conventions(gl)
     theirs = mesa.run("probes_tess:conventions")
     assert repr(ours) == repr(theirs)
+    assert property_memory(gl) == mesa.run("probes_tess:property_memory")
 
 
 def test_the_records_see_what_they_should():

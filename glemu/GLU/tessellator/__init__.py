@@ -329,8 +329,8 @@ def gluTessProperty(tess: GLUtesselator, which: int, value: float) -> None:
 
 
 def gluGetTessProperty(tess: GLUtesselator, which: int, data: Any = None) -> float | None:
-    """The property's value (0.0 and GLU_INVALID_ENUM for another name); with ``data``,
-    stored in its first element instead, as PyOpenGL passes it to libGLU."""
+    """The property's value (0.0 and GLU_INVALID_ENUM for another name); with ``data`` (a
+    GLdouble or an array), stored there instead, as PyOpenGL passes it to libGLU."""
     tess = _tess(tess, "gluGetTessProperty")
     which = gl_enum(which)
     if which == GLU_TESS_TOLERANCE:
@@ -344,7 +344,10 @@ def gluGetTessProperty(tess: GLUtesselator, which: int, data: Any = None) -> flo
         tess.error(GLU_INVALID_ENUM)
     if data is None:
         return value
-    data[0] = value
+    if hasattr(data, "value"):  # a ctypes GLdouble, which ctypes passes by reference
+        data.value = value
+    else:
+        data[0] = value
     return None
 
 
