@@ -1,6 +1,8 @@
-"""GLU_TESS_BOUNDARY_ONLY: the outlines (line loops) of a self-intersecting pentagram
-around a square hole, of two overlapping squares and of a figure eight, under the odd,
-nonzero and abs >= 2 rules, each loop's vertices colored in libGLU's order."""
+"""GLU_TESS_BOUNDARY_ONLY outlines of self-intersecting contours under three rules."""
+
+# GLU_TESS_BOUNDARY_ONLY: the outlines (line loops) of a self-intersecting pentagram around a
+# square hole, of two overlapping squares and of a figure eight, under the odd, nonzero and abs >=
+# 2 rules, each loop's vertices colored in libGLU's order.
 
 from OpenGL.GL import *
 from OpenGL.GLU import *

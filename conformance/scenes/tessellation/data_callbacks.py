@@ -1,7 +1,9 @@
-"""The _DATA callbacks: vertices carrying colors, a combine callback that mixes the four
-colors by libGLU's weights, and polygon data (a brightness) passed to every callback;
-smooth-shaded self-intersecting polygons under the nonzero and odd rules, and a polygon in
-a tilted plane whose normal libGLU computes, seen through a rotation."""
+"""The _DATA callbacks: colored vertices mixed by combine weights, polygon data, a tilt."""
+
+# The _DATA callbacks: vertices carrying colors, a combine callback that mixes the four colors by
+# libGLU's weights, and polygon data (a brightness) passed to every callback; smooth-shaded self-
+# intersecting polygons under the nonzero and odd rules, and a polygon in a tilted plane whose
+# normal libGLU computes, seen through a rotation.
 
 from OpenGL.GL import *
 from OpenGL.GLU import *

@@ -1,7 +1,9 @@
-"""A concave polygon with two holes (one clockwise, one counter-clockwise) and a circle of
-120 vertices (more than libGLU caches) around a hole: filled, flat-shaded in libGLU's
-order (top), and with glEdgeFlag as the edge flag callback, outlined by GL_LINE so that
-only the polygon's boundary edges are drawn (bottom)."""
+"""Concave polygons with holes filled, and outlined by their glEdgeFlag boundary edges."""
+
+# A concave polygon with two holes (one clockwise, one counter-clockwise) and a circle of 120
+# vertices (more than libGLU caches) around a hole: filled, flat-shaded in libGLU's order (top),
+# and with glEdgeFlag as the edge flag callback, outlined by GL_LINE so that only the polygon's
+# boundary edges are drawn (bottom).
 
 from OpenGL.GL import *
 from OpenGL.GLU import *

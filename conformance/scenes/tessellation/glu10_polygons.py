@@ -1,8 +1,10 @@
-"""GLU 1.0's interface: gluBeginPolygon, gluNextContour and gluEndPolygon, with GLU_BEGIN,
-GLU_VERTEX, GLU_END and GLU_ERROR callbacks and the GL entry points themselves as the
-callbacks (glBegin, glVertex3dv, glEnd); a spiral that crosses itself (combine), a square
-with a hole and an island in it, and a polygon given a clockwise normal by gluTessNormal,
-drawn with flat colors per polygon and in a display list called twice."""
+"""GLU 1.0's gluBeginPolygon/gluNextContour with GL entry points as callbacks, in a list."""
+
+# GLU 1.0's interface: gluBeginPolygon, gluNextContour and gluEndPolygon, with GLU_BEGIN,
+# GLU_VERTEX, GLU_END and GLU_ERROR callbacks and the GL entry points themselves as the callbacks
+# (glBegin, glVertex3dv, glEnd); a spiral that crosses itself (combine), a square with a hole and
+# an island in it, and a polygon given a clockwise normal by gluTessNormal, drawn with flat colors
+# per polygon and in a display list called twice.
 
 from math import cos, pi, sin
 

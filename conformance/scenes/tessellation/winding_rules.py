@@ -1,7 +1,9 @@
-"""A pentagram overlapping a square with a square hole, tessellated under each winding rule
-(left to right: odd, nonzero, positive, negative, abs >= 2) with a combine callback for the
-crossings, flat-shaded with each vertex colored by the order libGLU emits it in; below, the
-same contours with the hole turned clockwise."""
+"""A pentagram over a square with a hole under each winding rule, flat in libGLU's order."""
+
+# A pentagram overlapping a square with a square hole, tessellated under each winding rule (left
+# to right: odd, nonzero, positive, negative, abs >= 2) with a combine callback for the crossings,
+# flat-shaded with each vertex colored by the order libGLU emits it in; below, the same contours
+# with the hole turned clockwise.
 
 from OpenGL.GL import *
 

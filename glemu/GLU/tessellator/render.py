@@ -1,16 +1,14 @@
 """libGLU's projection onto the sweep plane (``libtess/normal.c``) and its output of the
 tessellation as callbacks (``render.c``): the single-contour fan it tries first, then the
-greedy fans, strips and lonely triangles of the mesh, or its boundary loops."""
+greedy fans, strips and lonely triangles of the mesh, or its boundary loops. Each function
+takes the GLUtesselator (``tess``), whose begin, vertex, edge_flag and end it calls."""
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
+from ..constants import GLU_TESS_MAX_COORD
 from .mesh import Face, HalfEdge, Mesh
-from .sweep import GLU_TESS_MAX_COORD
-
-if TYPE_CHECKING:
-    from . import GLUtesselator
 
 GL_LINE_LOOP, GL_TRIANGLES, GL_TRIANGLE_STRIP, GL_TRIANGLE_FAN = 2, 4, 5, 6
 _SIGN_INCONSISTENT = 2
@@ -69,7 +67,7 @@ def _compute_normal(mesh: Mesh) -> list[float]:
     return norm
 
 
-def _check_orientation(tess: GLUtesselator) -> None:
+def _check_orientation(tess: Any) -> None:
     """Flip t when the contours' signed area is negative (a computed normal)."""
     mesh = tess.mesh
     area = 0.0
@@ -88,7 +86,7 @@ def _check_orientation(tess: GLUtesselator) -> None:
             v.t = -v.t
 
 
-def project_polygon(tess: GLUtesselator) -> None:
+def project_polygon(tess: Any) -> None:
     """Each vertex's (s, t): its coordinates on the two axes other than the normal's
     longest (__gl_projectPolygon, not TRUE_PROJECT)."""
     norm = list(tess.normal)
@@ -148,7 +146,7 @@ def _cache_normal(cache: list, norm: list[float], check: bool) -> int:
     return sign
 
 
-def render_cache(tess: GLUtesselator) -> bool:
+def render_cache(tess: Any) -> bool:
     """The cached contour as one fan when it is convex enough; False when it is not."""
     cache = tess.cache
     if len(cache) < 3:
@@ -228,7 +226,7 @@ def _maximum_strip(e_orig: HalfEdge) -> tuple[int, HalfEdge, str]:
     return size, start, "strip"
 
 
-def _render_fan(tess: GLUtesselator, e: HalfEdge) -> None:
+def _render_fan(tess: Any, e: HalfEdge) -> None:
     tess.begin(GL_TRIANGLE_FAN)
     tess.vertex(e.org.data)
     tess.vertex(e.dst.data)
@@ -239,7 +237,7 @@ def _render_fan(tess: GLUtesselator, e: HalfEdge) -> None:
     tess.end()
 
 
-def _render_strip(tess: GLUtesselator, e: HalfEdge) -> None:
+def _render_strip(tess: Any, e: HalfEdge) -> None:
     tess.begin(GL_TRIANGLE_STRIP)
     tess.vertex(e.org.data)
     tess.vertex(e.dst.data)
@@ -255,7 +253,7 @@ def _render_strip(tess: GLUtesselator, e: HalfEdge) -> None:
     tess.end()
 
 
-def _render_lonely_triangles(tess: GLUtesselator, f: Face | None) -> None:
+def _render_lonely_triangles(tess: Any, f: Face | None) -> None:
     edge_state = -1  # an edge flag before the first vertex
     tess.begin(GL_TRIANGLES)
     while f is not None:
@@ -274,7 +272,7 @@ def _render_lonely_triangles(tess: GLUtesselator, f: Face | None) -> None:
     tess.end()
 
 
-def render_mesh(tess: GLUtesselator, mesh: Mesh) -> None:
+def render_mesh(tess: Any, mesh: Mesh) -> None:
     """Each inside face in the largest fan or strip of unmarked faces through it (all
     separate triangles when edge flags are wanted), the lone triangles last."""
     f = mesh.f_head.next
@@ -310,7 +308,7 @@ def render_mesh(tess: GLUtesselator, mesh: Mesh) -> None:
         _render_lonely_triangles(tess, lonely)
 
 
-def render_boundary(tess: GLUtesselator, mesh: Mesh) -> None:
+def render_boundary(tess: Any, mesh: Mesh) -> None:
     """Each inside face's boundary as a line loop."""
     f = mesh.f_head.next
     while f is not mesh.f_head:

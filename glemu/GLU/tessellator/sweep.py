@@ -15,8 +15,9 @@ build reaches with its assertions compiled out.
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
+from ..constants import GLU_TESS_MAX_COORD
 from . import mesh as M
 from .mesh import (
     EdgeEval,
@@ -32,10 +33,6 @@ from .mesh import (
 )
 from .queue import Dictionary, PriorityQueue
 
-if TYPE_CHECKING:
-    from . import GLUtesselator
-
-GLU_TESS_MAX_COORD = 1.0e150
 _SENTINEL_COORD = 4 * GLU_TESS_MAX_COORD
 
 
@@ -79,9 +76,10 @@ def is_winding_inside(rule: int, n: int) -> bool:
 
 
 class Sweep:
-    """One run of __gl_computeInterior over ``tess.mesh``."""
+    """One run of __gl_computeInterior over ``tess.mesh`` (``tess`` a GLUtesselator, whose
+    combine and error callbacks it calls)."""
 
-    def __init__(self, tess: GLUtesselator) -> None:
+    def __init__(self, tess: Any) -> None:
         self.tess = tess
         self.mesh = tess.mesh
         self.rule = tess.winding_rule
