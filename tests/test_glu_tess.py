@@ -105,6 +105,15 @@ def test_a_tessellator_is_pyopengl_s():
         glu.gluTessVertex(None, (0, 0, 0))
     with pytest.raises(TypeError):
         glu.gluTessProperty(tess, glu.GLU_TESS_WINDING_RULE * 1.0, 1)  # a GLenum
+    seen = []
+    glu.gluTessCallback(tess, glu.GLU_TESS_VERTEX, seen.append)
+    tess.gluTessBeginPolygon(None)  # PyOpenGL's GLUtesselator has the two as methods
+    glu.gluTessBeginContour(tess)
+    for i, point in enumerate([(0, 0, 0), (1, 0, 0), (0, 1, 0)]):
+        tess.gluTessVertex(point, i)
+    glu.gluTessEndContour(tess)
+    glu.gluTessEndPolygon(tess)
+    assert seen == [0, 1, 2]
     assert glu.gluDeleteTess(tess) is None
 
 

@@ -103,6 +103,14 @@ class GLUtesselator:
         self.empty_cache = False
         self.fatal_error = False
 
+    def gluTessVertex(self, location: Any, data: Any = None) -> None:
+        """PyOpenGL's method form of gluTessVertex."""
+        gluTessVertex(self, location, data)
+
+    def gluTessBeginPolygon(self, data: Any) -> None:
+        """PyOpenGL's method form of gluTessBeginPolygon."""
+        gluTessBeginPolygon(self, data)
+
     # -- the callbacks, as libGLU's CALL_*_OR_*_DATA macros call them ----------------------
 
     def _call(self, which: int, *args: Any) -> Any:
