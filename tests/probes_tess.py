@@ -35,7 +35,8 @@ def _plain(value):
 def _callbacks(glu, tess, log: list, style: str) -> None:
     """The callbacks of ``style``: "plain" (GLU_TESS_BEGIN & co.), "data" (the _DATA
     forms, the polygon data logged too), "edge" (plain with an edge flag callback),
-    "nocombine" (no combine callback), "glu10" (GLU 1.0's names)."""
+    "nocombine" (no combine callback), "glu10" (GLU 1.0's names; "glu10data" the _DATA
+    forms, which GLU 1.0's gluBeginPolygon gives no polygon data)."""
     combined = []
 
     def combine(coords, data, weights, *polygon):
@@ -43,7 +44,7 @@ def _callbacks(glu, tess, log: list, style: str) -> None:
         log.append(("combine", _plain(coords), _plain(data), _plain(weights), *polygon))
         return ("new", combined[-1])
 
-    if style == "data":
+    if style in ("data", "glu10data"):
         calls = {
             glu.GLU_TESS_BEGIN_DATA: lambda mode, p: log.append(("begin", mode, p)),
             glu.GLU_TESS_VERTEX_DATA: lambda *a: log.append(("vertex", *_plain(a))),
@@ -94,7 +95,7 @@ def _tessellate(glu, case: dict) -> list:
         glu.gluTessNormal(tess, *case["normal"])
     contours = case["contours"]
     index = 0
-    if case.get("style") == "glu10":
+    if case.get("style", "").startswith("glu10"):
         glu.gluBeginPolygon(tess)
         for n, contour in enumerate(contours):
             if n:
@@ -214,6 +215,7 @@ def hand_made_cases() -> list[dict]:
                 cases.append(case | {"name": name, "style": style, "boundary": boundary})
         cases.append({"name": name, "contours": contours, "style": "data"})
         cases.append({"name": name, "contours": contours, "style": "glu10"})
+        cases.append({"name": name, "contours": contours, "style": "glu10data"})
         cases.append({"name": name, "contours": contours, "style": "nocombine"})
     for normal in [(0, 0, 1), (0, 0, -1), (1, 0, 0), (0, -1, 0), (1, 1, 1), (0, 0, 1e-300)]:
         for name in ("convex", "concave", "star", "hole_cw", "xz_plane", "tilted"):
