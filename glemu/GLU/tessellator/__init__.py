@@ -263,8 +263,8 @@ class GLUtesselator:
         render.project_polygon(self)
         mesh = self.mesh
         if any(v.s != v.s or v.t != v.t for v in mesh.vertices()):
-            # A NaN coordinate breaks the sweep's invariants; libGLU's sweep then reads
-            # freed memory and may crash. glemu outputs nothing for such a polygon.
+            # A NaN coordinate breaks the sweep's invariants (libGLU's sweep can crash on
+            # one, a segfault seen): glemu outputs nothing for such a polygon.
             self.polygon_data, self.mesh = _NULL, None
             return
         sweep.Sweep(self).run()
@@ -311,8 +311,9 @@ def gluDeleteTess(tess: GLUtesselator) -> None:
 
 
 def gluTessProperty(tess: GLUtesselator, which: int, value: float) -> None:
-    """GLU_TESS_TOLERANCE in [0, 1], GLU_TESS_WINDING_RULE, GLU_TESS_BOUNDARY_ONLY; a bad
-    value or name reported through the error callback."""
+    """GLU_TESS_TOLERANCE in [0, 1] (kept and read back; libGLU's sweep merges only
+    coincident vertices, whatever it is), GLU_TESS_WINDING_RULE, GLU_TESS_BOUNDARY_ONLY; a
+    bad value or name reported through the error callback."""
     tess = _tess(tess, "gluTessProperty")
     which, value = gl_enum(which), float(value)
     if which == GLU_TESS_TOLERANCE:
