@@ -7,10 +7,15 @@ from __future__ import annotations
 
 from typing import Any
 
-from ..constants import GLU_TESS_MAX_COORD
+from ...core.enums import GL_LINE_LOOP, GL_TRIANGLE_FAN, GL_TRIANGLE_STRIP, GL_TRIANGLES
+from ..constants import (
+    GLU_TESS_MAX_COORD,
+    GLU_TESS_WINDING_ABS_GEQ_TWO,
+    GLU_TESS_WINDING_NEGATIVE,
+    GLU_TESS_WINDING_POSITIVE,
+)
 from .mesh import Face, HalfEdge, Mesh
 
-GL_LINE_LOOP, GL_TRIANGLES, GL_TRIANGLE_STRIP, GL_TRIANGLE_FAN = 2, 4, 5, 6
 _SIGN_INCONSISTENT = 2
 
 
@@ -160,8 +165,12 @@ def render_cache(tess: Any) -> bool:
     if sign == 0:
         return True
     rule = tess.winding_rule
-    if rule == 100132 and sign < 0 or rule == 100133 and sign > 0 or rule == 100134:
-        return True  # POSITIVE, NEGATIVE, ABS_GEQ_TWO: nothing inside
+    if (
+        (rule == GLU_TESS_WINDING_POSITIVE and sign < 0)
+        or (rule == GLU_TESS_WINDING_NEGATIVE and sign > 0)
+        or rule == GLU_TESS_WINDING_ABS_GEQ_TWO
+    ):
+        return True  # nothing inside
     if tess.boundary_only:
         mode = GL_LINE_LOOP
     else:

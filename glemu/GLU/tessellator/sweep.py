@@ -17,7 +17,14 @@ from __future__ import annotations
 
 from typing import Any
 
-from ..constants import GLU_TESS_MAX_COORD
+from ..constants import (
+    GLU_TESS_MAX_COORD,
+    GLU_TESS_NEED_COMBINE_CALLBACK,
+    GLU_TESS_WINDING_NEGATIVE,
+    GLU_TESS_WINDING_NONZERO,
+    GLU_TESS_WINDING_ODD,
+    GLU_TESS_WINDING_POSITIVE,
+)
 from . import mesh as M
 from .mesh import (
     EdgeEval,
@@ -64,15 +71,15 @@ def _add_winding(e_dst: HalfEdge, e_src: HalfEdge) -> None:
 
 
 def is_winding_inside(rule: int, n: int) -> bool:
-    if rule == 100130:  # GLU_TESS_WINDING_ODD
+    if rule == GLU_TESS_WINDING_ODD:
         return n & 1 == 1
-    if rule == 100131:  # NONZERO
+    if rule == GLU_TESS_WINDING_NONZERO:
         return n != 0
-    if rule == 100132:  # POSITIVE
+    if rule == GLU_TESS_WINDING_POSITIVE:
         return n > 0
-    if rule == 100133:  # NEGATIVE
+    if rule == GLU_TESS_WINDING_NEGATIVE:
         return n < 0
-    return n >= 2 or n <= -2  # ABS_GEQ_TWO
+    return n >= 2 or n <= -2  # GLU_TESS_WINDING_ABS_GEQ_TWO
 
 
 class Sweep:
@@ -235,7 +242,7 @@ class Sweep:
             if not needed:
                 isect.data = data[0]
             elif not tess.fatal_error:
-                tess.error(100156)  # GLU_TESS_NEED_COMBINE_CALLBACK
+                tess.error(GLU_TESS_NEED_COMBINE_CALLBACK)
                 tess.fatal_error = True
 
     def splice_merge_vertices(self, e1: HalfEdge, e2: HalfEdge) -> None:
