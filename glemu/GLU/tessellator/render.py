@@ -235,30 +235,25 @@ def _maximum_strip(e_orig: HalfEdge) -> tuple[int, HalfEdge, str]:
     return size, start, "strip"
 
 
-def _render_fan(tess: Any, e: HalfEdge) -> None:
-    tess.begin(GL_TRIANGLE_FAN)
-    tess.vertex(e.org.data)
-    tess.vertex(e.dst.data)
-    while not _marked(e.lface):
-        e.lface.marked = True
-        e = e.onext
-        tess.vertex(e.dst.data)
-    tess.end()
+# How the fans and strips go from one triangle to the next: the link to the next edge, and
+# the end of it that is the next vertex.
+_FAN_STEPS = (("onext", "dst"),)
+_STRIP_STEPS = (("dprev", "org"), ("onext", "dst"))
 
 
-def _render_strip(tess: Any, e: HalfEdge) -> None:
-    tess.begin(GL_TRIANGLE_STRIP)
+def _render_group(tess: Any, mode: int, e: HalfEdge, steps: tuple) -> None:
+    """A fan or strip from edge ``e``, as far as its faces are unmarked (RenderFan,
+    RenderStrip)."""
+    tess.begin(mode)
     tess.vertex(e.org.data)
     tess.vertex(e.dst.data)
+    k = 0
     while not _marked(e.lface):
         e.lface.marked = True
-        e = e.dprev
-        tess.vertex(e.org.data)
-        if _marked(e.lface):
-            break
-        e.lface.marked = True
-        e = e.onext
-        tess.vertex(e.dst.data)
+        link, end = steps[k % len(steps)]
+        e = getattr(e, link)
+        tess.vertex(getattr(e, end).data)
+        k += 1
     tess.end()
 
 
@@ -307,9 +302,9 @@ def render_mesh(tess: Any, mesh: Mesh) -> None:
                         best = candidate
             _, start, kind = best
             if kind == "fan":
-                _render_fan(tess, start)
+                _render_group(tess, GL_TRIANGLE_FAN, start, _FAN_STEPS)
             elif kind == "strip":
-                _render_strip(tess, start)
+                _render_group(tess, GL_TRIANGLE_STRIP, start, _STRIP_STEPS)
             else:
                 start.lface.trail, lonely, start.lface.marked = lonely, start.lface, True
         f = f.next

@@ -273,6 +273,12 @@ class Sweep:
 
     # -- keeping the dictionary ordered --------------------------------------------------------
 
+    def dirty_with_above(self, reg_up: ActiveRegion) -> None:
+        reg_up.dirty = True
+        above = self.above(reg_up)
+        if above is not None:
+            above.dirty = True
+
     def check_for_right_splice(self, reg_up: ActiveRegion) -> bool:
         reg_lo = self.below(reg_up)
         e_up, e_lo = reg_up.e_up, reg_lo.e_up
@@ -289,10 +295,7 @@ class Sweep:
         else:
             if EdgeSign(e_up.dst, e_lo.org, e_up.org) < 0:
                 return False
-            reg_up.dirty = True
-            above = self.above(reg_up)
-            if above is not None:
-                above.dirty = True
+            self.dirty_with_above(reg_up)
             M.split_edge(e_up.sym)
             M.splice(e_lo.oprev, e_up)
         return True
@@ -303,10 +306,7 @@ class Sweep:
         if VertLeq(e_up.dst, e_lo.dst):
             if EdgeSign(e_up.dst, e_lo.dst, e_up.org) < 0:
                 return False
-            reg_up.dirty = True
-            above = self.above(reg_up)
-            if above is not None:
-                above.dirty = True
+            self.dirty_with_above(reg_up)
             e = M.split_edge(e_up)
             M.splice(e_lo.sym, e)
             e.lface.inside = reg_up.inside
