@@ -8,6 +8,7 @@ combine call's coordinates, vertices and weights (to the bit)."""
 from __future__ import annotations
 
 import random
+import sys
 
 import numpy as np
 
@@ -255,8 +256,9 @@ def hand_made_cases() -> list[dict]:
 def conventions(gl) -> list:
     """PyOpenGL's conventions around the callbacks: None for each callback, names it has
     no callback type for, a vertex of the wrong size, combine callbacks that return None or
-    raise, the GL entry points as callbacks (glBegin, glVertex3dv, glEnd, glEdgeFlag, under
-    GL_FEEDBACK so that the vertices come back), gluGetTessProperty's defaults."""
+    raise, an error callback that calls sys.exit, the GL entry points as callbacks
+    (glBegin, glVertex3dv, glEnd, glEdgeFlag, under GL_FEEDBACK so that the vertices come
+    back), gluGetTessProperty's defaults."""
     glu = _glu(gl)
     log: list = []
 
@@ -308,6 +310,16 @@ def conventions(gl) -> list:
     run(None, False)
     run(7, True)
     run("unused", False, raises=True)
+
+    def leave(code):
+        log.append(("error", code))
+        sys.exit(3)  # under ctypes, printed and ignored: the program goes on
+
+    tess = glu.gluNewTess()
+    glu.gluTessCallback(tess, glu.GLU_TESS_ERROR, leave)
+    glu.gluTessBeginContour(tess)
+    glu.gluTessEndPolygon(tess)
+    log.append("went on")
 
     buffer = gl.glFeedbackBuffer(4096, gl.GL_3D)
     gl.glRenderMode(gl.GL_FEEDBACK)

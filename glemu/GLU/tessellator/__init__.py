@@ -13,8 +13,9 @@ callback gets the new vertex's coordinates (a float64 array of 3), the four vert
 (a list, None where libGLU passes NULL) and their weights (a float32 array of 4), and what
 it returns becomes the new vertex's data (None too); the _DATA forms get the polygon data
 last (None when the polygon was begun by gluBeginPolygon, and then the vertex callback
-gets its vertex alone). As under ctypes, an exception raised in a callback is printed and
-ignored: libGLU goes on (a combine callback that raised gave no data). PyOpenGL wraps the
+gets its vertex alone). As under ctypes, an exception raised in a callback (sys.exit's
+SystemExit too, but not KeyboardInterrupt) is printed and ignored: libGLU goes on (a
+combine callback that raised gave no data). PyOpenGL wraps the
 data forms, GLU_TESS_VERTEX and GLU_TESS_COMBINE in Python functions, so passing None for
 one of those leaves a callback that fails each call (and still takes the place of the
 other form); None for GLU_TESS_BEGIN, EDGE_FLAG, END or ERROR is a TypeError.
@@ -117,7 +118,7 @@ class GLUtesselator:
         function = self.callbacks[which]
         try:
             return function(*args)  # type: ignore[misc]
-        except Exception:
+        except (Exception, SystemExit):  # ctypes ignores sys.exit() too; not Ctrl-C here
             print(f"Exception ignored on calling ctypes callback function: {function!r}",
                   file=sys.stderr)  # fmt: skip
             traceback.print_exc()
