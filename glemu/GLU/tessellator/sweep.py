@@ -1,6 +1,6 @@
 """libGLU's sweep (``libtess/sweep.c``) and monotone tessellation (``tessmono.c``).
 
-``compute_interior`` sweeps a line left to right (in s, then t) across the projected
+``Sweep(tess).run()`` (__gl_computeInterior) sweeps a line left to right (in s, then t) across the projected
 contours, splitting edges where they cross (asking the client's combine callback for each
 new vertex) and merging coincident vertices, until the mesh's faces are monotone regions,
 each marked inside or outside by the winding rule. ``tessellate_interior`` then cuts the
