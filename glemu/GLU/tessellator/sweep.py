@@ -1,10 +1,11 @@
 """libGLU's sweep (``libtess/sweep.c``) and monotone tessellation (``tessmono.c``).
 
-``Sweep(tess).run()`` (__gl_computeInterior) sweeps a line left to right (in s, then t) across the projected
-contours, splitting edges where they cross (asking the client's combine callback for each
-new vertex) and merging coincident vertices, until the mesh's faces are monotone regions,
-each marked inside or outside by the winding rule. ``tessellate_interior`` then cuts the
-inside regions into triangles, and ``set_winding_number`` keeps only the boundary.
+``Sweep(tess).run()`` (__gl_computeInterior) sweeps a line left to right (in s, then t)
+across the projected contours, splitting edges where they cross (asking the client's
+combine callback for each new vertex) and merging coincident vertices, until the mesh's
+faces are monotone regions, each marked inside or outside by the winding rule.
+``tessellate_interior`` then cuts the inside regions into triangles, and
+``set_winding_number`` keeps only the boundary.
 
 The steps are libGLU's, case for case, including the repairs it makes after rounding
 errors (CheckForRightSplice, CheckForLeftSplice) and the degenerate branches its release
