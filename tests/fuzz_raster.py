@@ -8,7 +8,10 @@ primitive mode. Vertices are clip coordinates (identity matrices, or random ones
 to 3e38, NaN and infinity, w near and below 0, aimed at pixels of the context or anywhere,
 with repeated, sliver and collinear vertices; the state covers polygon modes, culling,
 offset, wide lines and large points, both stipples, user clip planes, depth test, color
-mask, flat, smooth and per-pixel shading and two-sided lighting. Every example must
+mask, flat, smooth and per-pixel shading, two-sided lighting, and textures (1D and 2D
+images of any size with or without borders and mipmaps, every filter, wrap and
+environment, hostile LOD parameters, texture coordinates, texgen and texture matrices).
+Every example must
 
 * run without an exception (an index out of bounds is one under NUMBA_BOUNDSCHECK=1),
 * write nothing outside the region the state allows: the scissor box, and the viewport
@@ -239,6 +242,7 @@ def state_change(draw, case: Case) -> list[Call]:
                 "fragment_ops",
                 "smooth",
                 "lighting",
+                "texture",
                 "matrix",
             ]
         )
@@ -342,14 +346,109 @@ def state_change(draw, case: Case) -> list[Call]:
             calls.append(("glLightf", (E.GL_LIGHT0, E.GL_SPOT_CUTOFF, draw(st.floats(0, 90)))))
         calls += draw(_capability(E.GL_COLOR_MATERIAL))
         return calls
-    # A projection or modelview other than the identity: a scale (maybe singular or
-    # overflowing) or anything.
-    matrix_mode = draw(st.sampled_from([E.GL_PROJECTION, E.GL_MODELVIEW]))
+    if part == "texture":
+        return draw(texture_state())
+    # A projection, modelview or texture matrix other than the identity: a scale (maybe
+    # singular or overflowing) or anything.
+    matrix_mode = draw(st.sampled_from([E.GL_PROJECTION, E.GL_MODELVIEW, E.GL_TEXTURE]))
     if draw(st.booleans()):
         matrix = tuple(draw(scalars) if i % 5 == 0 else 0.0 for i in range(16))
     else:
         matrix = tuple(draw(scalars) for _ in range(16))
     return [("glMatrixMode", (matrix_mode,)), ("glLoadMatrixf", (matrix,))]
+
+
+TEXTURE_FORMATS = [E.GL_RGBA, E.GL_RGB, E.GL_LUMINANCE, E.GL_LUMINANCE_ALPHA, E.GL_ALPHA]
+TEXTURE_FORMATS += [E.GL_INTENSITY, E.GL_RGB5_A1, E.GL_R3_G3_B2]
+MIN_FILTERS = [E.GL_NEAREST, E.GL_LINEAR, E.GL_NEAREST_MIPMAP_NEAREST]
+MIN_FILTERS += [E.GL_LINEAR_MIPMAP_NEAREST, E.GL_NEAREST_MIPMAP_LINEAR, E.GL_LINEAR_MIPMAP_LINEAR]
+WRAPS = [E.GL_REPEAT, E.GL_CLAMP, E.GL_CLAMP_TO_EDGE, E.GL_CLAMP_TO_BORDER, E.GL_MIRRORED_REPEAT]
+ENV_MODES = [E.GL_MODULATE, E.GL_DECAL, E.GL_BLEND, E.GL_REPLACE, E.GL_ADD, E.GL_COMBINE]
+COMBINE_FUNCTIONS = [E.GL_REPLACE, E.GL_MODULATE, E.GL_ADD, E.GL_ADD_SIGNED, E.GL_INTERPOLATE]
+COMBINE_FUNCTIONS += [E.GL_SUBTRACT, E.GL_DOT3_RGB, E.GL_DOT3_RGBA]
+TEXGEN_MODES = [E.GL_OBJECT_LINEAR, E.GL_EYE_LINEAR, E.GL_SPHERE_MAP]
+TEXGEN_MODES += [E.GL_NORMAL_MAP, E.GL_REFLECTION_MAP]
+lod_values = st.one_of(st.sampled_from([-1000.0, 0.0, 0.5, 1.0, 3.0, 1000.0]), scalars)
+level_values = st.one_of(st.integers(0, 4), st.sampled_from([1000, 14, 15]))
+
+
+@st.composite
+def texture_state(draw) -> list[Call]:
+    """A 1D or 2D texture bound and enabled or not: its image (any size up to 32 with or
+    without a border, random texels, maybe mipmapped), parameters, environment and texgen."""
+    target = draw(st.sampled_from([E.GL_TEXTURE_2D, E.GL_TEXTURE_1D]))
+    border = draw(st.sampled_from([0, 0, 0, 1]))
+    sizes = st.sampled_from([1, 2, 3, 4, 7, 8, 16, 32])
+    width = draw(sizes) + 2 * border
+    height = draw(sizes) + 2 * border if target == E.GL_TEXTURE_2D else 1
+    rng = np.random.default_rng(draw(st.integers(0, 2**32 - 1)))
+    texels = rng.integers(0, 256, width * height * 4, dtype=np.uint8).tobytes()
+    internal = draw(st.sampled_from(TEXTURE_FORMATS))
+    enable = draw(st.sampled_from(["glEnable", "glEnable", "glDisable"]))
+    calls: list[Call] = [(enable, (target,))]
+    if draw(st.booleans()):
+        calls.append(("glTexParameteri", (target, E.GL_GENERATE_MIPMAP, draw(st.booleans()))))
+    if target == E.GL_TEXTURE_2D:
+        image = (target, 0, internal, width, height, border, E.GL_RGBA, E.GL_UNSIGNED_BYTE)
+        calls.append(("glTexImage2D", (*image, texels)))
+    else:
+        image = (target, 0, internal, width, border, E.GL_RGBA, E.GL_UNSIGNED_BYTE)
+        calls.append(("glTexImage1D", (*image, texels)))
+    calls += [
+        ("glTexParameteri", (target, E.GL_TEXTURE_MIN_FILTER, draw(st.sampled_from(MIN_FILTERS)))),
+        (
+            "glTexParameteri",
+            (target, E.GL_TEXTURE_MAG_FILTER, draw(st.sampled_from([E.GL_NEAREST, E.GL_LINEAR]))),
+        ),
+        ("glTexParameteri", (target, E.GL_TEXTURE_WRAP_S, draw(st.sampled_from(WRAPS)))),
+        ("glTexParameteri", (target, E.GL_TEXTURE_WRAP_T, draw(st.sampled_from(WRAPS)))),
+        (
+            "glTexParameterfv",
+            (target, E.GL_TEXTURE_BORDER_COLOR, tuple(draw(unit) for _ in "rgba")),
+        ),
+    ]
+    if draw(st.booleans()):
+        calls += [
+            ("glTexParameterf", (target, E.GL_TEXTURE_MIN_LOD, draw(lod_values))),
+            ("glTexParameterf", (target, E.GL_TEXTURE_MAX_LOD, draw(lod_values))),
+            ("glTexParameterf", (target, E.GL_TEXTURE_LOD_BIAS, draw(lod_values))),
+            ("glTexParameteri", (target, E.GL_TEXTURE_BASE_LEVEL, draw(level_values))),
+            ("glTexParameteri", (target, E.GL_TEXTURE_MAX_LEVEL, draw(level_values))),
+            ("glTexEnvf", (E.GL_TEXTURE_FILTER_CONTROL, E.GL_TEXTURE_LOD_BIAS, draw(lod_values))),
+        ]
+    mode = draw(st.sampled_from(ENV_MODES))
+    calls.append(("glTexEnvi", (E.GL_TEXTURE_ENV, E.GL_TEXTURE_ENV_MODE, mode)))
+    calls.append(("glTexEnvfv", (E.GL_TEXTURE_ENV, E.GL_TEXTURE_ENV_COLOR, (0.3, 0.6, 0.9, 0.5))))
+    if mode == E.GL_COMBINE:
+        for pname in (E.GL_COMBINE_RGB, E.GL_COMBINE_ALPHA):
+            function = draw(
+                st.sampled_from(
+                    COMBINE_FUNCTIONS[:6] if pname == E.GL_COMBINE_ALPHA else COMBINE_FUNCTIONS
+                )
+            )
+            calls.append(("glTexEnvi", (E.GL_TEXTURE_ENV, pname, function)))
+        calls.append(
+            (
+                "glTexEnvf",
+                (E.GL_TEXTURE_ENV, E.GL_RGB_SCALE, draw(st.sampled_from([1.0, 2.0, 4.0]))),
+            )
+        )
+    if draw(st.booleans()):
+        coordinate = draw(st.sampled_from([E.GL_S, E.GL_T]))
+        calls += draw(
+            _capability(E.GL_TEXTURE_GEN_S if coordinate == E.GL_S else E.GL_TEXTURE_GEN_T)
+        )
+        calls.append(
+            ("glTexGeni", (coordinate, E.GL_TEXTURE_GEN_MODE, draw(st.sampled_from(TEXGEN_MODES))))
+        )
+        plane = tuple(draw(scalars) for _ in range(4))
+        calls.append(
+            (
+                "glTexGenfv",
+                (coordinate, draw(st.sampled_from([E.GL_OBJECT_PLANE, E.GL_EYE_PLANE])), plane),
+            )
+        )
+    return calls
 
 
 @st.composite
@@ -366,6 +465,9 @@ def batch(draw, case: Case) -> list[Call]:
             calls.append(("glNormal3f", tuple(draw(scalars) for _ in range(3))))
         if draw(st.integers(0, 5)) == 0:
             calls.append(("glEdgeFlag", (draw(st.booleans()),)))
+        if draw(st.integers(0, 2)) == 0:
+            coordinates = (draw(scalars), draw(scalars), draw(scalars), draw(w_values))
+            calls.append(("glTexCoord4f", coordinates))
         calls.append(("glVertex4f", vertex))
     calls.append(("glEnd", ()))
     return calls
@@ -413,6 +515,8 @@ def cases(draw) -> Case:
     case = Case(width, height, draw(st.booleans()), viewport, scissor, setup)
     # The viewport as GL clamps it, for aiming vertices and for the region check.
     case.viewport = (viewport[0], viewport[1], min(viewport[2], 16384), min(viewport[3], 16384))
+    if draw(st.integers(0, 2)) == 0:  # (a third of the cases textured from the start)
+        case.steps += draw(texture_state())
     for _ in range(draw(st.integers(1, 6))):
         if draw(st.booleans()):
             case.steps += draw(state_change(case))
@@ -460,7 +564,7 @@ def _witness(case: Case) -> tuple[int, int]:
     for cap in [
         gl.GL_SCISSOR_TEST, gl.GL_DEPTH_TEST, gl.GL_LIGHTING, gl.GL_COLOR_MATERIAL,
         gl.GL_ALPHA_TEST, gl.GL_BLEND, gl.GL_COLOR_LOGIC_OP, gl.GL_STENCIL_TEST, gl.GL_FOG,
-        gl.GL_POINT_SMOOTH, gl.GL_LINE_SMOOTH,
+        gl.GL_POINT_SMOOTH, gl.GL_LINE_SMOOTH, gl.GL_TEXTURE_1D, gl.GL_TEXTURE_2D,
     ]:  # fmt: skip
         gl.glDisable(cap)
     for plane in range(8):
@@ -515,7 +619,13 @@ def _warm_up() -> None:
         stipples = [("glEnable", (gl.GL_LINE_STIPPLE,)), ("glLineStipple", (1, 0x0F0F))]
         stipples += [("glEnable", (gl.GL_POLYGON_STIPPLE,)), ("glPolygonStipple", (bytes(128),))]
         light = [("glEnable", (gl.GL_LIGHTING,)), ("glEnable", (gl.GL_LIGHT0,))]
-        for state in ([], light, outline, stipples, [("glShadeModel", (gl.GL_FLAT,))]):
+        texture = [("glEnable", (gl.GL_TEXTURE_2D,))]
+        texture += [("glTexImage2D", (gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 1, 1, 0, gl.GL_RGBA,
+                                      gl.GL_UNSIGNED_BYTE, bytes(4)))]  # fmt: skip
+        texture += [("glTexParameteri", (gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_LINEAR))]
+        texture += [("glTexParameteri", (gl.GL_TEXTURE_2D, gl.GL_TEXTURE_WRAP_S, gl.GL_CLAMP))]
+        flat = [("glShadeModel", (gl.GL_FLAT,))]
+        for state in ([], light, outline, stipples, flat, texture):
             case.steps += state + [("glEnable", (gl.GL_DEPTH_TEST,))]
             for mode in (gl.GL_QUADS, gl.GL_LINE_LOOP, gl.GL_POINTS):
                 case.steps += [("glBegin", (mode,))]
