@@ -180,7 +180,7 @@ def texture_colors(
 texture_colors.__qualname__ = (
     f"texture_colors__{sources_stamp(environment_module, sampling_module)}"
 )
-texture_colors = compile_variant(texture_colors, nogil=True)
+texture_colors = compile_variant(texture_colors, nogil=True, _nrt=False)  # (as the variants)
 
 
 def band_kernel(key: FragmentKey) -> Callable[..., None]:
@@ -237,32 +237,26 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
         edges, bounds, planes, live, faces, stippled, material_rows,
         stipple, depth_func, depth_write, kept, ops, fog, lights, model, materials,
         texels, levels, sampler, env_colors, combine, pixels, color, depth, stencil,
-        samples, row_start, row_stop,
+        samples, work, row_start, row_stop,
     ):  # fmt: skip
         width = color.shape[1]
-        texel = np.empty((1, 4, width + ROW_PAD), np.float32)  # the unit's filtered texels
-        scratch = np.empty((SCRATCH_ROWS, scratch_width(width) if textured else 0), np.float32)
+        texel, scratch = work.texel, work.texture  # the unit's filtered texels, its scratch
         if textured:
             st = read_state(sampler, levels)  # the sampler's state, read once a draw
         texture_first = planes.shape[1] - 4 - fog_on  # s, t, r, q: before the fog coordinate
         depth_flat = depth.reshape(-1)
         stencil_flat = stencil.reshape(-1)
         color32 = color.view(np.uint32).reshape(-1)
-        depths = np.empty(width + ROW_PAD, np.uint32)
-        passed = np.empty(width + ROW_PAD, np.bool_)
-        rw = np.empty(width + ROW_PAD, np.float32)
-        values = np.empty((4, width + ROW_PAD), np.float32)
-        cover = np.empty((4 if antialiased else 0, width + ROW_PAD), np.float32)
+        depths, passed, rw = work.depths, work.passed, work.rw
+        values, cover = work.values, work.cover
         kept32 = np.uint32(kept)
         if phong:
-            points = np.empty((L.SCRATCH_ROWS, PHONG_BATCH))
-            lit = np.empty((8, PHONG_BATCH))
-            at = np.empty(PHONG_BATCH, np.uint64)  # each gathered fragment's pixel
-            rows = np.empty(PHONG_BATCH, np.int64)  # and its primitive's material row, face
-            sides = np.empty(PHONG_BATCH, np.int64)
-            factors = np.empty(PHONG_BATCH, np.float32)  # and its fog factor
+            points, lit = work.points, work.lit
+            at = work.at  # each gathered fragment's pixel
+            rows, sides = work.rows, work.sides  # and its primitive's material row, face
+            factors = work.factors  # and its fog factor
             gathered = np.int64(0)  # not Literal[int](0): light_fragments is typed for int64
-            gathered_texels = np.empty((1, 4, PHONG_BATCH), np.float32)  # their texels
+            gathered_texels = work.gathered_texels  # their texels
         for t in range(edges.shape[0]):
             if not live[t]:
                 continue
@@ -395,7 +389,58 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
             )  # fmt: skip
 
     named = name_variant(draw_rows, key, _STAGES_STAMP)
-    return compile_variant(named, nogil=True, error_model="numpy")
+    # Without Numba's reference counting: a variant allocates nothing (its scratch is
+    # ``work``), and counting the arrays handed to each stage of each row, with atomic
+    # adds, took more than half of a lit mesh's frame.
+    return compile_variant(named, nogil=True, error_model="numpy", _nrt=False)
+
+
+class RowWork(NamedTuple):
+    """A kernel's scratch, one per thread (``row_work``): a row's values (``ROW_PAD`` past
+    the widest span), the texture's, and per-pixel lighting's batch."""
+
+    texel: np.ndarray  # (1, 4, width + ROW_PAD) the unit's filtered texels
+    texture: np.ndarray  # (SCRATCH_ROWS, scratch_width) the sampler's
+    depths: np.ndarray
+    passed: np.ndarray
+    rw: np.ndarray
+    values: np.ndarray
+    cover: np.ndarray  # (4, width + ROW_PAD) smooth primitives' coverage
+    points: np.ndarray  # per-pixel lighting's gathered fragments (PHONG_BATCH)
+    lit: np.ndarray
+    at: np.ndarray
+    rows: np.ndarray
+    sides: np.ndarray
+    factors: np.ndarray
+    gathered_texels: np.ndarray
+
+
+_work = threading.local()
+
+
+def row_work(width: int) -> RowWork:
+    """This thread's kernel scratch for a buffer ``width`` wide (kept for the next draw: a
+    thread runs one kernel at a time, and a kernel writes what it reads first)."""
+    work = getattr(_work, "arrays", None)
+    if work is None or work.values.shape[1] != width + ROW_PAD:
+        row = width + ROW_PAD
+        work = _work.arrays = RowWork(
+            np.empty((1, 4, row), np.float32),
+            np.empty((SCRATCH_ROWS, scratch_width(width)), np.float32),
+            np.empty(row, np.uint32),
+            np.empty(row, np.bool_),
+            np.empty(row, np.float32),
+            np.empty((4, row), np.float32),
+            np.empty((4, row), np.float32),
+            np.empty((L.SCRATCH_ROWS, PHONG_BATCH)),
+            np.empty((8, PHONG_BATCH)),
+            np.empty(PHONG_BATCH, np.uint64),
+            np.empty(PHONG_BATCH, np.int64),
+            np.empty(PHONG_BATCH, np.int64),
+            np.empty(PHONG_BATCH, np.float32),
+            np.empty((1, 4, PHONG_BATCH), np.float32),
+        )
+    return work
 
 
 # The code a variant takes from other modules (its own, kernels.py, Numba checks itself).
@@ -742,4 +787,5 @@ class Fragments:
             samples,
             parts=self.bands if _spread(prims) >= SERIAL_PIXELS else 1,
             serial_below=0,
+            per_part=functools.partial(row_work, color.shape[1]),
         )

@@ -75,26 +75,35 @@ def run_parts(
     *args: object,
     parts: int | None = None,
     serial_below: int = SERIAL_BELOW,
+    per_part: Callable[[], object] | None = None,
 ) -> None:
     """``kernel(*args, start, stop)`` over ``range(items)`` cut in ``parts`` contiguous
     ranges (as many as the threads by default; one when there are fewer than
-    ``serial_below`` items). The first range runs on the calling thread. Whatever happens
-    (an exception, Ctrl-C), it returns only when every range has run, so nothing writes
-    into the kernel's arrays afterwards."""
+    ``serial_below`` items); with ``per_part``, ``kernel(*args, per_part(), start, stop)``,
+    ``per_part`` called on the thread running the range (a scratch of its own). The first
+    range runs on the calling thread. Whatever happens (an exception, Ctrl-C), it returns
+    only when every range has run, so nothing writes into the kernel's arrays afterwards."""
     count = parts if parts is not None else thread_count()
     if items < serial_below:
         count = 1
     count = max(1, min(count, items))
+
+    def run(start: int, stop: int) -> None:
+        if per_part is None:
+            kernel(*args, start, stop)
+        else:
+            kernel(*args, per_part(), start, stop)
+
     if count == 1:
-        kernel(*args, 0, items)
+        run(0, items)
         return
     bounds = [items * k // count for k in range(count + 1)]
     executor = _POOL.executor
     futures: list[Future] = []
     try:
         for k in range(1, count):
-            futures.append(executor.submit(kernel, *args, bounds[k], bounds[k + 1]))
-        kernel(*args, bounds[0], bounds[1])
+            futures.append(executor.submit(run, bounds[k], bounds[k + 1]))
+        run(bounds[0], bounds[1])
     finally:
         _wait_for_all(futures)
     for future in futures:

@@ -726,17 +726,67 @@ def _quad(scratch, q: int) -> tuple:
     return level0, level1, scratch[_FRACTION, q], flags & 1 != 0, flags & 2 != 0
 
 
-def _cached(function: Any, name: str) -> Any:
+def _cached(function: Any, name: str, allocates: bool = False) -> Any:
     """``function`` compiled once into Numba's cache with the helpers it calls (which are
     not cached on their own), named after the sources they take code from besides this
     file, which Numba does not check (jit.kernel_cache.sources_stamp): a change there
-    compiles it again."""
+    compiles it again. Unless it ``allocates``, without Numba's reference counting, which
+    counts each array argument of each call (a row's) with atomic adds."""
     function.__qualname__ = f"{name}__{sources_stamp(stages, intrinsics)}"
-    return compile_variant(function, error_model="numpy")
+    return compile_variant(function, error_model="numpy", _nrt=allocates)
+
+
+@nb.njit(cache=True, inline="always")
+def repeats_linearly(st: State) -> bool:
+    """Whether the AoS path filters every fragment alike: a 2D texture of power-of-two
+    sides repeated on both axes, filtered linearly minified and magnified (each level
+    bilinear, the mipmap filter aside)."""
+    return (
+        st.two_d and st.wrap_s == WRAP_REPEAT and st.wrap_t == WRAP_REPEAT and st.pot_s
+        and st.pot_t and st.min_filter == FILTER_LINEAR and st.mag_filter == FILTER_LINEAR
+    )  # fmt: skip
+
+
+@nb.njit(cache=True, inline="always")
+def _bilinear_repeated(texels, levels, level, s, t) -> np.uint64:
+    """``_aos_filtered`` of a ``repeats_linearly`` level: the indices wrapped by masks."""
+    offset, width, height = levels[level, 0], levels[level, 1], levels[level, 2]
+    u = _to_int(np.rint(s * np.float32(width * 256))) - 128
+    v = _to_int(np.rint(t * np.float32(height * 256))) - 128
+    x0, x1 = (u >> 8) & (width - 1), ((u >> 8) + 1) & (width - 1)
+    row0 = offset + ((v >> 8) & (height - 1)) * width
+    row1 = offset + (((v >> 8) + 1) & (height - 1)) * width
+    ws, wt = u & 255, v & 255
+    # (unsigned indices: they are never negative, and Numba wraps signed ones around)
+    a, b = np.uint64(row0 + x0), np.uint64(row0 + x1)
+    c, d = np.uint64(row1 + x0), np.uint64(row1 + x1)
+    top = _lerp8(ws, _spread(texels[a]), _spread(texels[b]))
+    return _lerp8(wt, top, _lerp8(ws, _spread(texels[c]), _spread(texels[d])))
+
+
+@nb.njit(cache=True, inline="always")
+def _repeated_row(st: State, first: int, span: int, texels, levels, scratch, out) -> None:
+    """``_sample_aos`` of the span's fragments (from scratch column ``first``) of a
+    texture that ``repeats_linearly``: each level bilinear, the second blended in by the
+    mipmap weight truncated to 1/256 (not read where that is 0)."""
+    mip_linear = st.mip_filter == MIP_LINEAR
+    for i in range(span):
+        j = first + i
+        q = j >> 1
+        level0, level1 = np.int64(scratch[_LEVEL0, q]), np.int64(scratch[_LEVEL1, q])
+        weight = np.int64(scratch[_FRACTION, q] * np.float32(256.0)) if mip_linear else 0
+        s, t = scratch[_S, j], scratch[_T, j]
+        value = _bilinear_repeated(texels, levels, level0, s, t)
+        if weight > 0:
+            value = _lerp8(weight, value, _bilinear_repeated(texels, levels, level1, s, t))
+        for c in range(4):
+            field = np.uint64(2 * CHANNEL_SHIFTS[c])
+            out[c, i] = np.float32((value >> field) & np.uint64(0xFF)) * _INV_255
 
 
 def _make_row(sample: Any, path: str) -> Any:
     """A row's loop for one path's ``sample`` (``_sample_aos``, ``_sample_soa``)."""
+    aos = path == "aos"
 
     def row(terms, st, x_first, span, y, texels, levels, scratch, out) -> None:
         left = x_first - (x_first & 3)
@@ -745,6 +795,13 @@ def _make_row(sample: Any, path: str) -> Any:
         none = (st.base, st.base, np.float32(0.0), True, False)
         if st.lod_mode != LOD_NONE:
             _row_lods(terms, left, n, y, st, scratch)
+        if aos and repeats_linearly(st):
+            if st.lod_mode == LOD_NONE:
+                for q in range(n >> 1):
+                    scratch[_LEVEL0, q] = scratch[_LEVEL1, q] = st.base
+                    scratch[_FRACTION, q] = 0.0
+            _repeated_row(st, x_first - left, span, texels, levels, scratch, out)
+            return
         for i in range(span):
             j = x_first - left + i
             lod = none if st.lod_mode == LOD_NONE else _quad(scratch, j >> 1)
@@ -804,7 +861,7 @@ def texture_row(
     sample_row(planes, t, first, x_first, span, y, texels, levels, st, scratch, out)
 
 
-texture_row = _cached(texture_row, "texture_row")
+texture_row = _cached(texture_row, "texture_row", allocates=True)
 
 
 def texel_at(
@@ -828,4 +885,4 @@ def texel_at(
     out[:, i] = one[:, 0]
 
 
-texel_at = _cached(texel_at, "texel_at")
+texel_at = _cached(texel_at, "texel_at", allocates=True)

@@ -285,9 +285,11 @@ def load_terms(
     """The material terms of the first ``count`` points: point i is lit for faces[i] (0
     front, 1 back: its normal is reversed here, in place, so points are lit for the back
     once per load) with materials[rows[i], faces[i]]."""
-    tracking = np.empty(8, np.bool_)
-    for k in range(8):
-        tracking[k] = model[P_TRACK + k] != 0.0
+    tracking = (  # (a tuple: the fragment kernels, which call this, allocate nothing)
+        model[P_TRACK] != 0.0, model[P_TRACK + 1] != 0.0, model[P_TRACK + 2] != 0.0,
+        model[P_TRACK + 3] != 0.0, model[P_TRACK + 4] != 0.0, model[P_TRACK + 5] != 0.0,
+        model[P_TRACK + 6] != 0.0, model[P_TRACK + 7] != 0.0,
+    )  # fmt: skip
     for i in range(count):
         face = faces[i]
         material = materials[rows[i], face]
