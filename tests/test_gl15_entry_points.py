@@ -10,13 +10,6 @@ from glemu.core.errors import Unimplemented
 _MULTITEXCOORDS = {f"glMultiTexCoord{n}{t}{v}" for n in "1234" for t in "dfis" for v in ("", "v")}
 # The stand-ins still there, by the work they wait for.
 WAITING = {
-    "evaluators": {  # issue 24
-        *(f"glMap{n}{t}" for n in "12" for t in "df"),
-        *(f"glMapGrid{n}{t}" for n in "12" for t in "df"),
-        *(f"glEvalCoord{n}{t}{v}" for n in "12" for t in "df" for v in ("", "v")),
-        "glEvalMesh1", "glEvalMesh2", "glEvalPoint1", "glEvalPoint2",
-        "glGetMapdv", "glGetMapfv", "glGetMapiv",
-    },
     "multitexture": {"glActiveTexture", "glClientActiveTexture", *_MULTITEXCOORDS},
     "3D textures": {"glTexImage3D", "glTexSubImage3D", "glCopyTexSubImage3D"},
     "compressed textures": {

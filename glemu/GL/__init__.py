@@ -26,6 +26,7 @@ from ..api import attrib as _attrib
 from ..api import buffer_objects as _buffer_objects
 from ..api import buffers as _buffers
 from ..api import clipping as _clipping
+from ..api import evaluators as _evaluators
 from ..api import fog as _fog
 from ..api import fragment_ops as _fragment_ops
 from ..api import image_data as _image_data
@@ -75,6 +76,7 @@ for _module in (
     _rasterization,
     _lighting,
     _clipping,
+    _evaluators,
     _fragment_ops,
     _stencil,
     _fog,
@@ -517,6 +519,76 @@ def glDeleteTextures(count: Any, textures: Any = _NO_ARRAY) -> None:
     if not isinstance(count, int | np.integer):
         raise TypeError(f"an integer is required, not {type(count).__name__}")
     return _textures.delete_textures(count, textures)
+
+
+# -- evaluators: PyOpenGL's glMap forms and glGetMap -------------------------------------
+
+
+def _short_map1(full: Callable[..., Any], dtype: type) -> Callable[..., Any]:
+    """PyOpenGL's glMap1f/glMap1d(target, u1, u2, points): the order and the stride are
+    the points' first two dimensions (a flat array has no second: IndexError)."""
+
+    def glMap1(target: Any, u1: Any, u2: Any, points: Any) -> None:
+        array = _c_array(points, np.dtype(dtype))
+        dimensions = array.shape
+        return full(target, u1, u2, dimensions[1], dimensions[0], array)
+
+    glMap1.__name__ = glMap1.__qualname__ = full.__name__
+    glMap1.baseFunction = full  # type: ignore[attr-defined]
+    return glMap1
+
+
+def _short_map2(full: Callable[..., Any], dtype: type) -> Callable[..., Any]:
+    """PyOpenGL's glMap2f/glMap2d(target, u1, u2, v1, v2, points): uorder, vorder and the
+    v stride are the points' three dimensions (others: ValueError), the u stride the v
+    stride times vorder."""
+
+    def glMap2(target: Any, u1: Any, u2: Any, v1: Any, v2: Any, points: Any) -> None:
+        array = _c_array(points, np.dtype(dtype))
+        uorder, vorder, vstride = array.shape
+        return full(target, u1, u2, vstride * vorder, uorder, v1, v2, vstride, vorder, array)
+
+    glMap2.__name__ = glMap2.__qualname__ = full.__name__
+    glMap2.baseFunction = full  # type: ignore[attr-defined]
+    return glMap2
+
+
+glMap1f = _short_map1(_evaluators.glMap1f, np.float32)
+glMap1d = _short_map1(_evaluators.glMap1d, np.float64)
+glMap2f = _short_map2(_evaluators.glMap2f, np.float32)
+glMap2d = _short_map2(_evaluators.glMap2d, np.float64)
+
+
+def _map_query(raw: Callable[..., Any]) -> Callable[..., Any]:
+    """glGetMap{d,f,i}v(target, query, v), which PyOpenGL calls straight through ctypes:
+    the values go into ``v`` when its array type passes it on as it is (a contiguous numpy
+    array of the type, or a ctypes array of it; anything else is converted into a copy
+    that is lost), as many as it holds; it returns None."""
+
+    def get(*args: Any) -> None:
+        values = raw(*args)
+        if values is None:
+            return
+        output = args[2]
+        if isinstance(output, ctypes.Array):
+            output = np.ctypeslib.as_array(output)
+        if not isinstance(output, np.ndarray) or output.dtype != values.dtype:
+            return
+        if not (output.flags.c_contiguous and output.flags.writeable):
+            return
+        flat = output.reshape(-1)
+        count = min(flat.size, values.size)
+        flat[:count] = values[:count]
+
+    get.__name__ = get.__qualname__ = raw.__name__
+    get.signature = raw.signature  # type: ignore[attr-defined]
+    return get
+
+
+glGetMapdv, glGetMapfv, glGetMapiv = (
+    _map_query(raw)
+    for raw in (_evaluators.glGetMapdv, _evaluators.glGetMapfv, _evaluators.glGetMapiv)
+)
 
 
 # -- selection and feedback: PyOpenGL's buffers and glRenderMode's results ----------------

@@ -85,7 +85,7 @@ _GROUPS: dict[int, tuple[tuple[str, ...], tuple[int, ...]]] = {
         ),
     ),
     E.GL_EVAL_BIT: (
-        (),
+        ("evaluation",),
         (
             E.GL_AUTO_NORMAL,
             *(E.GL_MAP1_COLOR_4 + i for i in range(9)),

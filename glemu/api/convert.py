@@ -307,7 +307,9 @@ class Signature:
     scalars (``enum``, ``int``, ``float``, ...), arrays PyOpenGL sizes (``float[4]``: exactly
     four), arrays it does not (``float[]``: the GL reads what it needs), client memory whose
     type parameter ``k`` names (``data@k``) or of one type (``data:boolean``), other memory
-    the command converts itself (``pointer``; ``void*`` where PyOpenGL leaves it to ctypes)
+    the command converts itself (``pointer``; ``void*`` where PyOpenGL leaves it to ctypes;
+    ``ptr:double`` a typed pointer of a command PyOpenGL calls through ctypes, whose array
+    type converts what is not an array)
     and a trailing ``out`` (an optional output array). A command with an array, ``data``,
     ``pointer`` or ``out`` parameter is a Wrapper's; the others PyOpenGL calls straight
     through ctypes, but those it defines as Python functions of exactly these parameters
@@ -335,6 +337,11 @@ class Signature:
             return lambda value, position, args: value
         if token == "void*":
             return lambda value, position, args: raw_pointer(value, position)
+        if token.startswith("ptr:"):  # a raw function's typed pointer (glGetMapdv's)
+            fixed = _C_TYPES[token[4:]]
+            return lambda value, position, args: (
+                value if isinstance(value, np.ndarray | ctypes.Array) else c_array(value, fixed)
+            )
         if token.startswith("data@"):
             index = int(token[5:])
             return lambda value, position, args: typed_data(value, args[index])

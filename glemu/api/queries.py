@@ -283,6 +283,15 @@ for _pname in S.PixelStoreState().values:
     STATE[_pname] = ((lambda p: lambda ctx: (ctx.pixel_store.values[p],))(_pname), INT)
 for _target in S.HintState().hints:
     STATE[_target] = ((lambda t: lambda ctx: (ctx.hints.hints[t],))(_target), ENUM)
+# evaluators (their enables are capabilities)
+STATE[E.GL_MAP1_GRID_DOMAIN] = (lambda ctx: ctx.evaluation.grid1[1:], FLOAT)
+STATE[E.GL_MAP1_GRID_SEGMENTS] = (lambda ctx: ctx.evaluation.grid1[:1], INT)
+STATE[E.GL_MAP2_GRID_DOMAIN] = (
+    lambda ctx: ctx.evaluation.grid2[1:3] + ctx.evaluation.grid2[4:],
+    FLOAT,
+)
+STATE[E.GL_MAP2_GRID_SEGMENTS] = (lambda ctx: ctx.evaluation.grid2[::3], INT)
+STATE[E.GL_MAX_EVAL_ORDER] = (_const(S.MAX_EVAL_ORDER), INT)
 for _map in S.PIXEL_MAPS:  # GL_PIXEL_MAP_I_TO_I_SIZE is GL_PIXEL_MAP_I_TO_I + 0x40, ...
     STATE[_map + 0x40] = ((lambda m: lambda ctx: (len(ctx.pixel_maps.maps[m]),))(_map), INT)
 

@@ -118,6 +118,8 @@ class Context:
         self.multisample = S.MultisampleState()
         self.stencil = S.StencilState()
         self.fog = S.FogState()
+        self.evaluation = S.EvalState()
+        self.eval_maps = S.initial_eval_maps()  # by target (in no attribute group)
         self.texture = S.TextureState()
         # Texture objects by name; name 0 is each target's default texture (GL 2.1 3.8.12).
         self.textures: dict[int, TextureObject] = {}

@@ -256,6 +256,72 @@ class PixelMaps:
     )
 
 
+MAX_EVAL_ORDER = 30  # Mesa's (config.h), which GL_MAX_EVAL_ORDER reports
+
+# The evaluator targets with their components (Mesa's _mesa_evaluator_components), and each
+# map's initial control point (Mesa's _mesa_init_eval).
+MAP1_TARGETS: dict[int, int] = {
+    E.GL_MAP1_VERTEX_3: 3,
+    E.GL_MAP1_VERTEX_4: 4,
+    E.GL_MAP1_INDEX: 1,
+    E.GL_MAP1_COLOR_4: 4,
+    E.GL_MAP1_NORMAL: 3,
+    E.GL_MAP1_TEXTURE_COORD_1: 1,
+    E.GL_MAP1_TEXTURE_COORD_2: 2,
+    E.GL_MAP1_TEXTURE_COORD_3: 3,
+    E.GL_MAP1_TEXTURE_COORD_4: 4,
+}
+MAP2_TARGETS: dict[int, int] = {
+    target - E.GL_MAP1_COLOR_4 + E.GL_MAP2_COLOR_4: k for target, k in MAP1_TARGETS.items()
+}
+_INITIAL_POINTS = {
+    E.GL_MAP1_VERTEX_3: (0.0, 0.0, 0.0, 1.0),
+    E.GL_MAP1_VERTEX_4: (0.0, 0.0, 0.0, 1.0),
+    E.GL_MAP1_INDEX: (1.0,),
+    E.GL_MAP1_COLOR_4: (1.0, 1.0, 1.0, 1.0),
+    E.GL_MAP1_NORMAL: (0.0, 0.0, 1.0),
+    **dict.fromkeys(
+        range(E.GL_MAP1_TEXTURE_COORD_1, E.GL_MAP1_TEXTURE_COORD_4 + 1), (0.0,) * 3 + (1.0,)
+    ),
+}
+
+
+@dataclass
+class EvalMap:
+    """One evaluator map as Mesa keeps it: its orders (``orders[1]`` 1 for a 1D map), its
+    domain in float32 and the reciprocals Mesa computes, and its control points
+    (float32, (uorder, vorder, components)). Not pushed by glPushAttrib (GL 2.1 table 6.32
+    puts the maps in no group)."""
+
+    orders: tuple = (1, 1)
+    domain: tuple = (0.0, 1.0, 0.0, 1.0)  # u1, u2, v1, v2
+    reciprocals: tuple = (0.0, 0.0)  # 1 / (u2 - u1), 1 / (v2 - v1) once a glMap set them
+    points: np.ndarray = field(default_factory=lambda: np.zeros((1, 1, 1), np.float32))
+
+
+def initial_eval_maps() -> dict[int, EvalMap]:
+    """Every map as Mesa begins it: order 1, domain [0, 1], the initial control point; the
+    reciprocals 0, as Mesa's context is allocated zeroed and _mesa_init_eval sets none."""
+    maps = {}
+    for target, k in (*MAP1_TARGETS.items(), *MAP2_TARGETS.items()):
+        first = target if target in MAP1_TARGETS else target - E.GL_MAP2_COLOR_4 + E.GL_MAP1_COLOR_4
+        point = np.array(_INITIAL_POINTS[first][:k], np.float32).reshape(1, 1, k)
+        maps[target] = EvalMap(points=point)
+    return maps
+
+
+@dataclass
+class EvalState:
+    """GL_EVAL_BIT's values besides its enables (which live in Context.enabled): the grids
+    of glMapGrid1 and glMapGrid2, float32, with the steps Mesa keeps (0 until a glMapGrid
+    sets them: Mesa's _mesa_init_eval does not)."""
+
+    grid1: tuple = (1, 0.0, 1.0)  # un, u1, u2
+    grid1_step: float = 0.0
+    grid2: tuple = (1, 0.0, 1.0, 1, 0.0, 1.0)  # un, u1, u2, vn, v1, v2
+    grid2_steps: tuple = (0.0, 0.0)
+
+
 @dataclass
 class MultisampleState:
     """GL_MULTISAMPLE_BIT's values (its enables live in Context.enabled): glSampleCoverage's,

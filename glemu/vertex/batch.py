@@ -420,6 +420,20 @@ class VertexBatch:
         converted = self._part.numbers[name]
         return float64s(size).unpack_from(converted, len(converted) - 8 * size)
 
+    def last_value(self, name: str, size: int) -> tuple | None:
+        """The value of channel ``name``'s last event since the batch began (converted or
+        not), or None when it had none."""
+        flat = getattr(self, name)
+        if flat:
+            return tuple(float(number) for number in flat[-size:])
+        if self._part.numbers[name]:
+            return self.last_converted(name, size)
+        for segment in reversed(self._segments):
+            at, values = segment.events[name]
+            if len(at):
+                return tuple(values[-1].tolist())
+        return None
+
     def last_values(self) -> dict[str, tuple]:
         """The value each attribute that changed in the batch was left at (of the numbers
         converted): ``freeze().last_values()``, without freezing."""

@@ -29,6 +29,9 @@ decides whether a listed deviation shows. :func:`scopes` gives, for each call:
 - ``stored_flush_armed``: an executed glBegin/glEnd came, so vbo's flush of stored
   vertices may be armed (the commands that disarm it are not followed): glColorMaterial
   then flushes the current color under its old tracking first.
+- ``evaluated_attributes``: an evaluator map of a color, normal or texture coordinate, or
+  GL_AUTO_NORMAL, may be enabled (after a glPopAttrib, taken as enabled): an evaluation
+  then leaves stale current values in Mesa (evaluated-attribute-stale-current).
 - ``texcoord_components_kept``: at a glTexCoord, that it shrinks vbo's texture coordinate
   a second time since the last glBegin (it shrank, grew, and now has fewer components
   than the last: 3, 1, 2, then 1): Mesa then keeps the components past it, as for the
@@ -208,6 +211,17 @@ def _material_terms(args: tuple, kinds: tuple = _COLOR_TERMS) -> frozenset:
     return frozenset((f, t) for f in _FACES[face] for t in terms if t in kinds)
 
 
+# The evaluator maps of attributes (Mesa evaluates no index map) and GL_AUTO_NORMAL.
+_EVALUATED = frozenset(
+    {E.GL_AUTO_NORMAL}
+    | {
+        first + offset
+        for first in (E.GL_MAP1_COLOR_4, E.GL_MAP2_COLOR_4)
+        for offset in (0, 2, 3, 4, 5, 6)  # color, normal, texture coordinates 1-4
+    }
+)
+
+
 class Tracker:
     """Follows a sequence call by call (:meth:`scope` before each, then :meth:`follow`)."""
 
@@ -240,6 +254,8 @@ class Tracker:
         # An executed glBegin/glEnd came: vbo's flush of stored vertices may still be armed
         # (which commands disarm it is not followed: it is taken as armed).
         self.stored_flush_armed = False
+        # The evaluator attribute maps and GL_AUTO_NORMAL enabled; None: not known.
+        self.evaluated: set[int] | None = set()
 
     def scope(self, call: Call) -> dict[str, Any]:
         """What the conditions see of ``call``, made now (kept in :attr:`seen`: a line
@@ -262,6 +278,7 @@ class Tracker:
                 and not self.inside
                 and self.sizes["color"][-3:] == [4, 3, 4],
                 "stored_flush_armed": self.stored_flush_armed and not self.inside,
+                "evaluated_attributes": self.evaluated is None or bool(self.evaluated),
                 "texcoord_components_kept": (_attribute(name) or ("",))[0] == "texcoord"
                 and not self.inside
                 and _shrinks_again(self.sizes["texcoord"], _attribute(name)[1]),
@@ -418,6 +435,11 @@ class Tracker:
             sizes = self.sizes[attribute[0]]
             if sizes[-1:] != [attribute[1]]:
                 sizes.append(attribute[1])
+        elif name in ("glEnable", "glDisable") and int(args[0]) in _EVALUATED:
+            if self.evaluated is not None:
+                (self.evaluated.add if name == "glEnable" else self.evaluated.discard)(int(args[0]))
+        elif name == "glPopAttrib":
+            self.evaluated = None
         elif name in ("glEnableClientState", "glDisableClientState") or (
             name in ("glEnable", "glDisable") and int(args[0]) in CLIENT_ARRAYS
         ):
