@@ -67,7 +67,7 @@ def casteljau_patch(
 
     us, vs = F32(1.0) - u, F32(1.0) - v
     low = min(uorder, vorder)
-    d: dict[tuple[int, int], np.ndarray] = {}
+    d = _Scratch(zero)
     if low < 3 and uorder == vorder:
         du = vs * (cn(1, 0) - cn(0, 0)) + v * (cn(1, 1) - cn(0, 1))
         dv = us * (cn(0, 1) - cn(0, 0)) + u * (cn(1, 1) - cn(1, 0))
@@ -129,6 +129,19 @@ def casteljau_patch(
         d[i, 0] = us * d[i, 0] + u * d[i + 1, 0]
     _steps_in_u(d, (0, 2), low, uorder, u, us)
     return us * d[0, 0] + u * d[1, 0], d[1, 0] - d[0, 0], us * d[0, 2] + u * d[1, 2]
+
+
+class _Scratch(dict):
+    """Mesa's de Casteljau scratch (DCN): the last step of two orders of 3 or more reads a
+    row (or column) past the points the first step wrote, into values no later step reads;
+    such an entry reads as zeros here."""
+
+    def __init__(self, zero: np.ndarray) -> None:
+        super().__init__()
+        self.zero = zero
+
+    def __missing__(self, key: tuple[int, int]) -> np.ndarray:
+        return self.zero
 
 
 def _steps_in_v(d: dict, rows: tuple, low: int, vorder: int, v: np.ndarray, vs: np.ndarray) -> None:
