@@ -252,7 +252,7 @@ def evaluated_curves(gl):
     glEvalPoint1, glEvalMesh1 over grids (the initial grid's step is 0 in Mesa), color and
     texture coordinate maps with their precedence, rational vertices; the current values
     given back after an evaluation (where Mesa's vertex holds them: see
-    conformance/MESA_DEVIATIONS.md, evaluated-attribute-stale-current)."""
+    conformance/MESA_DEVIATIONS.md, evaluated-attribute-changes-current)."""
     gl.glColor4f(0.25, 0.5, 0.75, 1.0)
     gl.glTexCoord4f(0.1, 0.2, 0.3, 0.4)
     gl.glNormal3f(0, 0, 1)

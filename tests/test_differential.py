@@ -261,6 +261,13 @@ _SEED_11 = [  # the long run's unexplained sequence
     ("glEnd", ()),
     _END_LIST,
 ]
+_EVAL_COLOR = (
+    ("glMap1f", (E.GL_MAP1_COLOR_4, 0.0, 1.0, 4, 2, Data("float32", (0, 1, 0, 1, 0, 0, 1, 1)))),
+    ("glEnable", (E.GL_MAP1_COLOR_4,)),
+)
+_EVAL_VERTEX = ("glEnable", (E.GL_MAP1_VERTEX_3,))  # the initial map: the origin
+_EVAL, _FOG = ("glEvalCoord1f", (0.5,)), ("glFogf", (E.GL_FOG_DENSITY, 0.5))
+_POINT_BEGIN = ("glBegin", (E.GL_POINTS,))
 SETTLED = {
     "compile-and-execute-primitive-format-grows": (
         [
@@ -361,6 +368,15 @@ SETTLED = {
             [_C4, _C3, _READ_COLOR],
             [_C3, _C4, _C3, _READ_COLOR],
             [_C4, _C3, _C4, _BEGIN, _END, _C3, _READ_COLOR],
+        ],
+    ),
+    "evaluated-attribute-changes-current": (
+        [
+            [*_EVAL_COLOR, _EVAL_VERTEX, _POINT_BEGIN, _EVAL, _END, _FOG, _READ_COLOR],
+            [*_EVAL_COLOR, _EVAL_VERTEX, _C3, _POINT_BEGIN, _EVAL, _END, _FOG, _READ_COLOR],
+        ],
+        [
+            [_EVAL_VERTEX, _POINT_BEGIN, _EVAL, _END, _FOG, _READ_COLOR],
         ],
     ),
 }

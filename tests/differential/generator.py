@@ -33,6 +33,7 @@ from .runner import (
     ARRAY_BYTES,
     CAPABILITIES,
     LIGHT_PNAMES,
+    MAP_READBACK,
     MATERIAL_PNAMES,
     MAX_LIST_NAME,
     PROLOGUE,
@@ -170,6 +171,19 @@ TRANSFER_PNAMES = _enums(
 )  # fmt: skip
 TRANSFER_VALUES = (0.0, 1.0, -1.0, 0.5, 2.0, 0.25, -0.3, 3.0, 1.5, 7.0, -2.0, 1e30)
 PIXEL_MAPS = _by_value(list(S.PIXEL_MAPS))
+# Evaluators: the targets, orders (30 is the largest Mesa takes; with a glMap2's other order
+# at most 4, the largest map fills runner.MAP_READBACK), grids, parameters, mesh ranges,
+# glGetMap's forms, and the control points' memory (elements: more than a compiled glMap2
+# reads, (31 - 1) * 125 + (31 - 1) * 5 + 4).
+MAP1_TARGETS = _by_value(sorted(S.MAP1_TARGETS))
+MAP2_TARGETS = _by_value(sorted(S.MAP2_TARGETS))
+EVAL_ORDERS = (1, 2, 3, 4, 2, 3, 5, 30, 31, 0, -1)
+GRID_SEGMENTS = (1, 2, 3, 5, 8, 0, -1)
+EVAL_PARAMETERS = (0.0, 1.0, 0.5, -1.0, 2.0, 0.25, 1.5, -0.75, 3.0)
+MESH_RANGES = (0, 1, 2, 3, 5, -1, -2)
+MAP_GETTERS = (("glGetMapdv", "float64"), ("glGetMapfv", "float32"), ("glGetMapiv", "int32"))
+EVAL_POINTS = 4096
+
 # The maps' sizes (257 for glPixelMapfv only: compiled, the integer forms convert the values
 # into a 256-entry array on Mesa's stack first) and values (none reads back as the 0xA5A5
 # sentinel of the ushort queries).
@@ -358,6 +372,10 @@ class Safety:
             return args[0] >= 0 and args[1] >= 0
         if name.startswith("glCopyTex") and self.read_buffer_none:
             return False
+        if name == "glEnable" and args[0] == E.GL_AUTO_NORMAL:
+            # Mesa's de Casteljau reads past the control points of a vertex map of order 1
+            # (every map's initial order) for GL_AUTO_NORMAL: memory it never wrote.
+            return False
         if self.called_in_list and self._grows_format(name):
             return False
         if name == "glCallList" and self.compiling:
@@ -541,6 +559,7 @@ class Generator:
             (2, self.buffer_block),
             (2, self.occlusion),
             (3, self.selection),
+            (4, self.evaluators),
         ]
         self._weights = [w for w, _ in self._makers]
 
@@ -1189,6 +1208,8 @@ class Generator:
                 calls.append(("glArrayElement", (rng.randrange(8),)))
             elif r < 0.76:
                 calls.append(("glCallList", (rng.randrange(1, MAX_LIST_NAME + 1),)))
+            elif r < 0.82:
+                calls.append(self.evaluation())
             else:  # anything else, which is mostly not allowed here
                 others = [(w, m) for w, m in self._makers if m != self.begin_block]
                 (maker,) = rng.choices([m for _, m in others], [w for w, _ in others])
@@ -1196,6 +1217,91 @@ class Generator:
         if rng.random() < 0.9:
             calls.append(("glEnd", ()))
         return calls
+
+    def evaluators(self) -> list[Call]:
+        """glMap1 and glMap2 (PyOpenGL's C forms) of every target with orders, strides and
+        domains valid or not, glMapGrid, glGetMap into a buffer, the maps' enables,
+        glEvalMesh, and evaluations in and out of glBegin/glEnd. The control points are a
+        block of memory larger than any order and stride here reach (a compiled glMap
+        copies them before any check)."""
+        rng = self.rng
+        r = rng.random()
+        kind = rng.choice("fd")
+        dtype = "float32" if kind == "f" else "float64"
+        points = Pattern(dtype, EVAL_POINTS, rng.randrange(11))
+        if r < 0.2:
+            target = self.pick(MAP1_TARGETS, MAP2_TARGETS + BAD_ENUMS[:2])
+            k = S.MAP1_TARGETS.get(int(target), 4)
+            u1, u2 = self._domain()
+            args = (target, u1, u2, rng.choice((k, k, k + 1, 2 * k, k - 1, 0)))
+            return [(f"glMap1{kind}", (*args, rng.choice(EVAL_ORDERS), points))]
+        if r < 0.4:
+            target = self.pick(MAP2_TARGETS, MAP1_TARGETS + BAD_ENUMS[:2])
+            k = S.MAP2_TARGETS.get(int(target), 4)
+            uorder, vorder = rng.choice(EVAL_ORDERS), rng.choice(EVAL_ORDERS[:6])
+            if rng.random() < 0.5:
+                uorder, vorder = vorder, uorder
+            ustride = rng.choice((k * max(vorder, 1), k * max(vorder, 1) + 1, k, 1, 0))
+            vstride = rng.choice((k, k, k + 1, k - 1, 0))
+            u1, u2 = self._domain()
+            v1, v2 = self._domain()
+            args = (target, u1, u2, ustride, uorder, v1, v2, vstride, vorder, points)
+            return [(f"glMap2{kind}", args)]
+        if r < 0.5:
+            if rng.random() < 0.5:
+                return [(f"glMapGrid1{kind}", (rng.choice(GRID_SEGMENTS), *self._domain()))]
+            u, v = self._domain(), self._domain()
+            return [
+                (
+                    f"glMapGrid2{kind}",
+                    (rng.choice(GRID_SEGMENTS), *u, rng.choice(GRID_SEGMENTS), *v),
+                )
+            ]
+        if r < 0.65:
+            getter, dtype = rng.choice(MAP_GETTERS)
+            target = self.pick(MAP1_TARGETS + MAP2_TARGETS)
+            query = self.pick(_enums("GL_COEFF", "GL_ORDER", "GL_DOMAIN"))
+            return [(getter, (target, query, Out(MAP_READBACK, dtype)))]
+        if r < 0.8:
+            name = rng.choice(("glEnable", "glEnable", "glDisable"))
+            return [(name, (rng.choice(MAP1_TARGETS + MAP2_TARGETS),))]
+        if r < 0.9:
+            first, last = rng.choice(MESH_RANGES), rng.choice(MESH_RANGES)
+            if rng.random() < 0.4:
+                mode = self.pick(_enums("GL_POINT", "GL_LINE"), _enums("GL_FILL", "GL_POINTS"))
+                return [("glEvalMesh1", (mode, first, last))]
+            mode = self.pick(_enums("GL_POINT", "GL_LINE", "GL_FILL"), p_bad=0.08)
+            return [
+                (
+                    "glEvalMesh2",
+                    (mode, first, last, rng.choice(MESH_RANGES), rng.choice(MESH_RANGES)),
+                )
+            ]
+        if r < 0.95:
+            return [self.evaluation()]
+        mode = self.pick(MODES, p_bad=0.0)
+        return [
+            ("glBegin", (mode,)),
+            *(self.evaluation() for _ in range(rng.randrange(1, 6))),
+            ("glEnd", ()),
+        ]
+
+    def evaluation(self) -> Call:
+        """One glEvalCoord or glEvalPoint of any form."""
+        rng = self.rng
+        r = rng.random()
+        if r < 0.3:
+            return ("glEvalPoint1", (rng.choice(MESH_RANGES),))
+        if r < 0.5:
+            return ("glEvalPoint2", (rng.choice(MESH_RANGES), rng.choice(MESH_RANGES)))
+        dimension, kind, vector = rng.choice("12"), rng.choice("fd"), rng.random() < 0.4
+        values = tuple(rng.choice(EVAL_PARAMETERS) for _ in range(int(dimension)))
+        name = f"glEvalCoord{dimension}{kind}{'v' if vector else ''}"
+        return (name, (values,) if vector else values)
+
+    def _domain(self) -> tuple[float, float]:
+        low = self.rng.choice(EVAL_PARAMETERS)
+        return low, self.rng.choice((low,) + EVAL_PARAMETERS)
 
     def arrays(self) -> list[Call]:
         rng = self.rng

@@ -80,7 +80,13 @@ def snapshot_calls() -> list[Call]:
     for getter in PIXEL_MAP_GETTERS:
         calls += [(getter, (pixel_map,)) for pixel_map in S.PIXEL_MAPS]
     calls.append(("glGetPolygonStipple", (Out(STIPPLE_BYTES),)))
+    for target in (*S.MAP1_TARGETS, *S.MAP2_TARGETS):
+        for query in (E.GL_COEFF, E.GL_ORDER, E.GL_DOMAIN):
+            calls.append(("glGetMapfv", (target, query, Out(MAP_READBACK, "float32"))))
     return calls + _texture_snapshot()
+
+
+MAP_READBACK = 4096  # glGetMap's buffer, bytes: more than the largest map sequences make
 
 
 def _texture_snapshot() -> list[Call]:
@@ -210,8 +216,11 @@ def run(gl: Any, calls: list[Call]) -> list[Observation]:
     between = False  # PyOpenGL's rule: from a glBegin call to the next glEnd call
     for name, args in PROLOGUE + calls + EPILOGUE:
         converted = [_argument(a, alive) for a in args]
+        function = getattr(gl, name)
+        if name in MAP_COMMANDS:  # PyOpenGL's glMap forms of C arguments
+            function = getattr(function, "baseFunction", function)
         try:
-            result = getattr(gl, name)(*converted)
+            result = function(*converted)
         except Exception as exc:  # noqa: BLE001 - an exception is an observation too
             result = ("raised", type(exc).__name__)
         if any(isinstance(a, Out) for a in args):
@@ -229,6 +238,8 @@ def run(gl: Any, calls: list[Call]) -> list[Observation]:
         error = None if between else int(gl.glGetError())
         if error or name in _UNCOMPARED:
             result = None  # a failed query's output is not defined
+        elif name in MAP_GETTERS:
+            result = result.tobytes()
         observations.append((error, _plain(result, name in _QUERIES)))
     return observations
 
@@ -364,6 +375,11 @@ class RawQueries:
 
 _TEXTURE_GETTER_TYPES = {"f": np.float32, "i": np.int32, "d": np.float64}
 
+# The evaluator commands of client memory: glMap's C forms (PyOpenGL's ``baseFunction``) and
+# glGetMap, whose buffers are compared as bytes (the values exactly).
+MAP_GETTERS = ("glGetMapdv", "glGetMapfv", "glGetMapiv")
+MAP_COMMANDS = ("glMap1f", "glMap1d", "glMap2f", "glMap2d", *MAP_GETTERS)
+
 # Commands taking client memory: called raw with the numpy array's address.
 _RAW_COMMANDS = frozenset(
     {
@@ -388,6 +404,7 @@ _RAW_COMMANDS = frozenset(
         "glBufferData",
         "glBufferSubData",
         "glGetBufferSubData",
+        *MAP_COMMANDS,
     }
 )
 

@@ -31,7 +31,7 @@ decides whether a listed deviation shows. :func:`scopes` gives, for each call:
   then flushes the current color under its old tracking first.
 - ``evaluated_attributes``: an evaluator map of a color, normal or texture coordinate, or
   GL_AUTO_NORMAL, may be enabled (after a glPopAttrib, taken as enabled): an evaluation
-  then leaves stale current values in Mesa (evaluated-attribute-stale-current).
+  then leaves stale current values in Mesa (evaluated-attribute-changes-current).
 - ``texcoord_components_kept``: at a glTexCoord, that it shrinks vbo's texture coordinate
   a second time since the last glBegin (it shrank, grew, and now has fewer components
   than the last: 3, 1, 2, then 1): Mesa then keeps the components past it, as for the

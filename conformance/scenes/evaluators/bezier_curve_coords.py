@@ -34,7 +34,7 @@ def draw():
     glEnd()
     glDisable(GL_MAP1_COLOR_4)
     # Given again: Mesa leaves stale values current after an evaluated color
-    # (conformance/MESA_DEVIATIONS.md, evaluated-attribute-stale-current)
+    # (conformance/MESA_DEVIATIONS.md, evaluated-attribute-changes-current)
     glColor3f(1, 1, 1)
     glPointSize(3)
     glBegin(GL_POINTS)  # the curve continued past its domain, in the current color
