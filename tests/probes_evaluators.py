@@ -399,3 +399,28 @@ def evaluators_in_lists(gl):
 
     out.append(_feedback(gl, draw))
     return out
+
+
+def attributes_before_a_compiled_evaluation(gl):
+    """Attributes given before and after an evaluation in a compiled glBegin/glEnd: the
+    evaluated vertex takes those before it (no attribute map), the vertex after it those
+    after; the current values after the list."""
+    gl.glMap1f(gl.GL_MAP1_VERTEX_3, 0, 1, _patch(3, 1, 3, 30)[:, 0])
+    gl.glEnable(gl.GL_MAP1_VERTEX_3)
+    gl.glColor4f(0.25, 0.5, 0.75, 1.0)
+
+    def draw():
+        gl.glNewList(1, gl.GL_COMPILE)
+        gl.glBegin(gl.GL_POINTS)
+        gl.glColor3f(1, 0, 0)
+        gl.glEvalCoord1f(0.5)
+        gl.glColor3f(0, 1, 0)
+        gl.glVertex2f(0.25, 0.25)
+        gl.glColor3f(0, 0, 1)
+        gl.glEvalPoint1(0)
+        gl.glColor3f(1, 1, 0)
+        gl.glEnd()
+        gl.glEndList()
+        gl.glCallList(1)
+
+    return [_feedback(gl, draw), _current(gl)]

@@ -9,7 +9,12 @@ from conftest import assert_same_observations, run_glemu
 from differential.generator import SELECTS
 
 PROBES = ["initial_state", "map_errors", "map_values", "attributes_and_lists"]
-FEEDBACK_PROBES = ["evaluated_curves", "evaluated_patches", "evaluators_in_lists"]
+FEEDBACK_PROBES = [
+    "evaluated_curves",
+    "evaluated_patches",
+    "evaluators_in_lists",
+    "attributes_before_a_compiled_evaluation",
+]
 
 
 @pytest.mark.parametrize("probe", PROBES)

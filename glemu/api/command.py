@@ -74,6 +74,9 @@ class CompilingList(list):
         super().__init__()
         self.primitive_open = False
         self.unexecuted: int | None = None
+        # An evaluation came in the open primitive: vbo_save compiled what it had stored
+        # and keeps the rest of the primitive as plain commands (``dlist_fallback``).
+        self.fallen_back = False
 
 
 def record(ctx: Context, command: Command, args: tuple) -> None:
@@ -88,9 +91,12 @@ def compile_command(ctx: Context, command: Command, args: tuple) -> bool:
     if ops.primitive_open and not command.allowed_in_begin:
         compile_error(ctx, E.GL_INVALID_OPERATION)  # not allowed in the list's glBegin
         return False
+    if ops.primitive_open and command.name.startswith(_FALLING_BACK) and not ops.fallen_back:
+        _fall_back(ctx)
     if ops.primitive_open or _opens_primitive(command, args):
         compile_into_primitives(ctx, command, args)
         ops.primitive_open = command.name != "glEnd"
+        ops.fallen_back = ops.fallen_back and ops.primitive_open
         return False
     if command.name == "glBegin":
         # A bad mode: Mesa's save_Begin records the error without flushing vbo_save's
@@ -104,11 +110,30 @@ def compile_command(ctx: Context, command: Command, args: tuple) -> bool:
 
 def compile_into_primitives(ctx: Context, command: Command, args: tuple) -> None:
     """Record an op of the list's primitives (from a glBegin to its glEnd, or a draw):
-    vbo_save keeps them in one vertex store until the next command flushes it."""
+    vbo_save keeps them in one vertex store until the next command flushes it (the rest
+    of a primitive fallen back are plain commands: no store)."""
     ops: CompilingList = ctx.compiling  # type: ignore[assignment]
     record(ctx, command, args)
-    if ops.unexecuted is None:
+    if ops.unexecuted is None and not ops.fallen_back:
         ops.unexecuted = len(ops) - 1
+
+
+# The commands vbo_save does not store in a primitive: it compiles what it stored of the
+# primitives so far (their values after the last vertex dropped, as at any flush) and
+# records the rest of the primitive as display-list opcodes, replayed as called (measured:
+# tests/probes_evaluators.py, attributes_before_a_compiled_evaluation). Under
+# GL_COMPILE_AND_EXECUTE only the compiled store runs then (a known deviation:
+# conformance/MESA_DEVIATIONS.md, evaluation-compiled-and-executed).
+_FALLING_BACK = ("glEvalCoord", "glEvalPoint")
+
+
+def _fall_back(ctx: Context) -> None:
+    ops: CompilingList = ctx.compiling  # type: ignore[assignment]
+    flush_list_vertices(ctx)
+    if ops.unexecuted is not None:
+        _keep_values_up_to_the_last_vertex(ops, ops.unexecuted)
+    ops.unexecuted = None
+    ops.fallen_back = True
 
 
 def _opens_primitive(command: Command, args: tuple) -> bool:
