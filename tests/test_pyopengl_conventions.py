@@ -93,10 +93,10 @@ def test_error_checking_off_leaves_errors_in_the_flag(context):
 
 
 def test_unimplemented_commands_are_false_and_name_themselves(context):
-    assert not gl.glEvalCoord1f
-    assert bool(gl.glVertex3f) and bool(gl.glDrawElements)
-    with pytest.raises(NullFunctionError, match="glEvalCoord1f"):
-        gl.glEvalCoord1f(0.5)
+    assert not gl.glActiveTexture
+    assert bool(gl.glVertex3f) and bool(gl.glDrawElements) and bool(gl.glEvalCoord1f)
+    with pytest.raises(NullFunctionError, match="glActiveTexture"):
+        gl.glActiveTexture(gl.GL_TEXTURE0)
 
 
 def test_every_gl1_command_is_present_by_name():

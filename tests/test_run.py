@@ -120,7 +120,7 @@ def test_glemu_draws_no_numbers_from_the_global_generators(tmp_path):
     "program,expected",
     [
         ("raises.py", ["Traceback", 'raises.py", line 9, in display', "ValueError: boom"]),
-        ("unimplemented.py", ["NullFunctionError: glEvalCoord1f is not implemented by glemu"]),
+        ("unimplemented.py", ["NullFunctionError: glActiveTexture is not implemented by glemu"]),
         (
             "bad_argument.py",
             ["TypeError: glutInitWindowSize: the width must be an integer, not str 'wide'"],

@@ -1,4 +1,4 @@
-"""A GLUT program calling a GL command glemu does not implement (glEvalCoord1f)."""
+"""A GLUT program calling a GL command glemu does not implement (glActiveTexture)."""
 
 from OpenGL.GL import *
 from OpenGL.GLUT import *
@@ -6,7 +6,7 @@ from OpenGL.GLUT import *
 
 def display():
     glClear(GL_COLOR_BUFFER_BIT)
-    glEvalCoord1f(0.5)
+    glActiveTexture(GL_TEXTURE0)
     glutSwapBuffers()
 
 
