@@ -21,11 +21,12 @@ def layout(
     ROW_LENGTH pixels long (the width if 0), padded to ALIGNMENT, after SKIP_ROWS rows and
     SKIP_PIXELS pixels. Mesa pads rows whatever the component size (the spec only when a
     component is smaller than the alignment: the same, both being powers of two) and, for
-    a 1D image (``dims`` 1), ignores SKIP_ROWS."""
+    a 1D image (``dims`` 1) unpacked, ignores SKIP_ROWS; packed (glGetTexImage) it skips
+    them (``_mesa_image_offset``: "SKIP_ROWS _is_ used for 1D images")."""
     value = lambda name: store[getattr(E, f"GL_{prefix}_{name}")]  # noqa: E731
     row_bytes = (value("ROW_LENGTH") or width) * pixel_bytes
     row_bytes += -row_bytes % value("ALIGNMENT")
-    skip_rows = value("SKIP_ROWS") if dims > 1 else 0
+    skip_rows = value("SKIP_ROWS") if dims > 1 or prefix == "PACK" else 0
     return skip_rows * row_bytes + value("SKIP_PIXELS") * pixel_bytes, row_bytes
 
 
