@@ -478,14 +478,7 @@ def multi_draw_arrays(ctx: Context, mode: int, firsts: Any, counts: Any, primcou
     sizes = tuple(int(v) for v in read_values(counts, max(primcount, 0)))
     if ctx.compiling is None:
         flush_current(ctx)
-    error = _multi_draw_error(ctx, mode, sizes, primcount)
-    if ctx.compiling is not None and ctx.compiling.primitive_open:
-        # vbo_save's save_MultiDrawArrays checks its arguments, then compiles a glDrawArrays
-        # for each count above 0, an error inside the list's glBegin: with none, nothing.
-        if error or any(count > 0 for count in sizes):
-            compile_error(ctx, error or E.GL_INVALID_OPERATION)
-        return
-    if not _validated(ctx, error):
+    if not _validated(ctx, _multi_draw_error(ctx, mode, sizes, primcount)):
         return
     for first, count in zip(starts, sizes, strict=True):
         if count > 0 or ctx.compiling is None:

@@ -536,6 +536,7 @@ class Generator:
         pairs = [(getter, pname) for getter in GETTERS for pname in PNAMES]
         rng.shuffle(pairs)
         self._state_queries = itertools.cycle(pairs)
+        self._pending_query: tuple | None = None  # a pair a bad pname took the place of
         self._makers: list[tuple[float, Callable[[], list[Call]]]] = [
             (10, self.query),
             (6, self.capability),
@@ -593,8 +594,10 @@ class Generator:
     def query(self) -> list[Call]:
         r = self.rng.random()
         if r < 0.6:
-            getter, pname = next(self._state_queries)
+            pair, self._pending_query = self._pending_query, None
+            getter, pname = pair or next(self._state_queries)
             if self.rng.random() < 0.08:
+                self._pending_query = getter, pname  # queried next time: none is skipped
                 pname = self.rng.choice(BAD_ENUMS)
             return [(getter, (pname,))]
         if r < 0.7:
