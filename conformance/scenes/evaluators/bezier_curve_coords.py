@@ -1,5 +1,4 @@
-"""Bezier curves by glEvalCoord1 in a line strip: a cubic (GL_MAP1_VERTEX_3) with a color
-map, every form of glEvalCoord1, and parameters outside the domain [2, 5]."""
+"""Bezier curves by every form of glEvalCoord1: a cubic with a color map, then past its domain."""
 
 import numpy as np
 from OpenGL.GL import *

@@ -1,5 +1,4 @@
-"""Rational Bezier curves (GL_MAP1_VERTEX_4) by glEvalMesh1 GL_LINE and GL_POINT over
-parts of the grid, and glEvalPoint1: a quarter circle of weights (1, 1/sqrt2, 1)."""
+"""A rational quarter circle (GL_MAP1_VERTEX_4) by glEvalMesh1 lines and points, glEvalPoint1."""
 
 import math
 

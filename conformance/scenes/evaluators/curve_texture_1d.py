@@ -1,5 +1,4 @@
-"""A 1D texture along a curve by GL_MAP1_TEXTURE_COORD_1 (wider lines), and the
-coordinate maps' precedence: _COORD_3 over _COORD_1 when both are enabled."""
+"""A 1D texture along a curve by GL_MAP1_TEXTURE_COORD_1, then _COORD_3 winning over _COORD_1."""
 
 import numpy as np
 from OpenGL.GL import *

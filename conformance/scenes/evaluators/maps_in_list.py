@@ -1,7 +1,4 @@
-"""Evaluators in display lists: glMap2 compiled copies its control points (changed after,
-the list still draws the first ones), glMapGrid and glEvalMesh replayed; glPushAttrib
-(GL_EVAL_BIT) around a list that changes the grid and the enables; a glEvalCoord1 list
-called inside a glBegin/glEnd; the C form of glMap1d with a stride."""
+"""Maps in display lists: glMap2 copies its points, GL_EVAL_BIT pushed, glMap1d's C form."""
 
 import numpy as np
 from OpenGL.GL import *

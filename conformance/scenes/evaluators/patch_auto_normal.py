@@ -1,5 +1,4 @@
-"""A bicubic Bezier patch lit with GL_AUTO_NORMAL (its normals from the partial
-derivatives), glEvalMesh2 GL_FILL in perspective, two-sided."""
+"""A bicubic patch lit two-sided with GL_AUTO_NORMAL: glEvalMesh2 GL_FILL in perspective."""
 
 import numpy as np
 from OpenGL.GL import *

@@ -1,5 +1,4 @@
-"""A patch textured by a GL_MAP2_TEXTURE_COORD_2 map and colored by GL_MAP2_COLOR_4
-(GL_MODULATE), and one with GL_MAP2_TEXTURE_COORD_4 winning over _COORD_2 (q varies)."""
+"""Patches textured by GL_MAP2_TEXTURE_COORD_2 and _4 (it wins), colored by GL_MAP2_COLOR_4."""
 
 import numpy as np
 from OpenGL.GL import *

@@ -1,5 +1,4 @@
-"""glEvalMesh2 in GL_FILL, GL_LINE and GL_POINT, side by side, with a color map; parts of
-the grid, a grid wider than the domain, and glEvalPoint2 in a glBegin/glEnd."""
+"""glEvalMesh2 in GL_FILL, GL_LINE and GL_POINT with a color map, parts of grids, glEvalPoint2."""
 
 import numpy as np
 from OpenGL.GL import *

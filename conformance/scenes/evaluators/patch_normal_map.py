@@ -1,6 +1,4 @@
-"""A lit patch of orders 3 x 5 whose normals come from a GL_MAP2_NORMAL map (no auto
-normal), and the same drawn by glEvalCoord2 quads with GL_MAP2_NORMAL off: the current
-normal."""
+"""A lit 3 x 5 patch with GL_MAP2_NORMAL's normals, then glEvalCoord2 quads, the current normal."""
 
 import numpy as np
 from OpenGL.GL import *

@@ -1,6 +1,4 @@
-"""A rational patch (GL_MAP2_VERTEX_4): an eighth of a sphere of quadratic rational
-curves, lit with GL_AUTO_NORMAL (the normals of the projected surface), smooth and
-seen in perspective."""
+"""A rational patch (an eighth of a sphere, GL_MAP2_VERTEX_4) lit with GL_AUTO_NORMAL."""
 
 import math
 
