@@ -117,6 +117,34 @@ def _pointer_samples() -> dict[str, tuple]:
     return samples
 
 
+def _evaluator_samples() -> dict[str, tuple]:
+    curve = ((0.0, 0.0, 0.0), (0.5, 1.0, 0.0), (1.0, 0.0, 0.5))
+    patch = (((0.0, 0.0, 0.0), (1.0, 0.0, 0.0)), ((0.0, 1.0, 0.0), (1.0, 1.0, 1.0)))
+    samples: dict[str, tuple] = {}
+    for t in "fd":
+        samples[f"glMap1{t}"] = (E.GL_MAP1_VERTEX_3, 0.0, 1.0, curve)
+        samples[f"glMap2{t}"] = (E.GL_MAP2_VERTEX_3, 0.0, 1.0, -1.0, 1.0, patch)
+        samples[f"glMapGrid1{t}"] = (4, 0.0, 1.0)
+        samples[f"glMapGrid2{t}"] = (4, 0.0, 1.0, 3, -1.0, 1.0)
+        samples[f"glEvalCoord1{t}"] = (0.5,)
+        samples[f"glEvalCoord1{t}v"] = ((0.5,),)
+        samples[f"glEvalCoord2{t}"] = (0.5, 0.25)
+        samples[f"glEvalCoord2{t}v"] = ((0.5, 0.25),)
+    for t, dtype in (("d", np.float64), ("f", np.float32), ("i", np.int32)):
+        samples[f"glGetMap{t}v"] = (E.GL_MAP1_VERTEX_3, E.GL_COEFF, _MAP_OUTPUT[dtype])
+    return {
+        **samples,
+        "glEvalPoint1": (2,),
+        "glEvalPoint2": (2, 1),
+        "glEvalMesh1": (E.GL_LINE, 0, 4),
+        "glEvalMesh2": (E.GL_FILL, 0, 4, 0, 3),
+    }
+
+
+# glGetMap's output arrays (PyOpenGL calls it straight through ctypes: it writes into them).
+_MAP_OUTPUT = {dtype: np.zeros(16, dtype) for dtype in (np.float64, np.float32, np.int32)}
+
+
 SAMPLES: dict[str, tuple] = {
     **_immediate_samples(),
     **_pointer_samples(),
@@ -138,6 +166,7 @@ SAMPLES: dict[str, tuple] = {
     "glPixelMapuiv": (E.GL_PIXEL_MAP_I_TO_G, 2, (2**31, 2**32 - 1)),
     "glPixelMapusv": (E.GL_PIXEL_MAP_S_TO_S, 2, (3, 9)),
     "glGetPixelMapfv": (E.GL_PIXEL_MAP_I_TO_R,),
+    **_evaluator_samples(),
     "glGetPixelMapuiv": (E.GL_PIXEL_MAP_I_TO_R,),
     "glGetPixelMapusv": (E.GL_PIXEL_MAP_I_TO_R,),
     "glNormal": (0.0, 0.6, 0.8),
@@ -440,6 +469,16 @@ def _setup(gl: Any, name: str) -> None:
         "glAreTexturesResident",
     ):
         gl.glBindTexture(gl.GL_TEXTURE_2D, 3)
+    elif name.startswith(("glEvalCoord", "glEvalPoint", "glEvalMesh")):
+        gl.glMap1f(gl.GL_MAP1_VERTEX_3, 0, 1, np.array([[2, 2, 0], [14, 12, 0]], np.float32))
+        square = np.array([[[2, 2, 0], [2, 14, 0]], [[14, 2, 0], [14, 14, 0]]], np.float32)
+        gl.glMap2f(gl.GL_MAP2_VERTEX_3, 0, 1, 0, 1, square)
+        gl.glMapGrid1f(4, 0, 1)
+        gl.glMapGrid2f(4, 0, 1, 3, 0, 1)
+        gl.glEnable(gl.GL_MAP1_VERTEX_3)
+        gl.glEnable(gl.GL_MAP2_VERTEX_3)
+        if not name.startswith("glEvalMesh"):
+            gl.glBegin(gl.GL_POINTS)
     elif name in _BUFFER_COMMANDS:
         gl.glBindBuffer(gl.GL_ARRAY_BUFFER, 1)
         gl.glBufferData(gl.GL_ARRAY_BUFFER, 16, bytes(range(16)), gl.GL_STATIC_DRAW)
@@ -462,6 +501,8 @@ def _teardown(gl: Any, name: str) -> None:
     """Close what the call opened (after a glBegin, whether or not it succeeded)."""
     if name.startswith("glVertex") and "Pointer" not in name or name in ("glBegin", "glEnd"):
         gl.glEnd()  # (after glEnd: for a glEnd that raised before ending the primitive)
+    elif name.startswith(("glEvalCoord", "glEvalPoint")):
+        gl.glEnd()
     elif name == "glNewList":
         gl.glEndList()
     elif name in ("glBeginQuery", "glEndQuery") and gl.glGetQueryiv(
@@ -840,6 +881,12 @@ def _watched(name: str) -> Callable[[Any], list]:
     def values(*pnames: int) -> Callable[[Any], list]:
         return lambda gl: [gl.glGetDoublev(p).reshape(-1).tolist() for p in pnames]
 
+    if name.startswith(("glEvalCoord", "glEvalPoint", "glEvalMesh")):
+        return lambda gl: [_pixels(gl), values(E.GL_CURRENT_COLOR)(gl)]
+    if name.startswith(("glMap1", "glMap2")):
+        return _map_state
+    if name.startswith("glMapGrid"):
+        return values(*_GRIDS)
     if name.startswith(("glVertex", "glRect", "glDraw", "glArrayElement", "glBegin", "glEnd")):
         if "Pointer" not in name and name != "glEndList":
             return lambda gl: [_pixels(gl), values(E.GL_CURRENT_COLOR)(gl)]
@@ -886,6 +933,22 @@ def _watched(name: str) -> Callable[[Any], list]:
     if name in ("glNewList", "glEndList", "glGenLists", "glDeleteLists", "glIsList"):
         return lambda gl: [bool(gl.glIsList(n)) for n in (1, 2)]
     return values(*_SETTINGS)
+
+
+_GRIDS = (
+    E.GL_MAP1_GRID_DOMAIN, E.GL_MAP1_GRID_SEGMENTS, E.GL_MAP2_GRID_DOMAIN, E.GL_MAP2_GRID_SEGMENTS
+)  # fmt: skip
+
+
+def _map_state(gl: Any) -> list:
+    """The sampled maps' control points, orders and domains."""
+    out = []
+    for target in (E.GL_MAP1_VERTEX_3, E.GL_MAP2_VERTEX_3):
+        for query in (E.GL_COEFF, E.GL_ORDER, E.GL_DOMAIN):
+            values = np.full(32, -7.0, np.float32)
+            gl.glGetMapfv(target, query, values)
+            out.append(values.tolist())
+    return out
 
 
 def _buffer_state(gl: Any) -> list:
