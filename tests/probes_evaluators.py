@@ -74,6 +74,8 @@ def map_errors(gl):
         (map1, vertex3, 0.0, 1.0, 3, 30, points),
         (map1, bad, 0.0, 1.0, 3, 4, points),  # target
         (map1, bad, 0.0, 1.0, 1, 0, points),  # the order first
+        (map1, vertex3, 0.0, 1.0, 3, 4, None),  # NULL points (glMap2 would crash Mesa)
+        (map1, bad, 0.0, 1.0, 3, 4, None),  # the points before the target
         (map1, vertex3, 0.0, 1.0, 2, 4, points),  # stride < 3
         (map1, gl.GL_MAP2_VERTEX_3, 0.0, 1.0, 3, 4, points),  # a 2D target
         (map1, gl.GL_MAP2_VERTEX_3, 0.0, 1.0, 2, 4, points),  # the stride before it

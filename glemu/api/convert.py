@@ -305,7 +305,8 @@ class Signature:
 
     ``spec`` names the parameters' C types in order (GL's names without the GL prefix):
     scalars (``enum``, ``int``, ``float``, ...), arrays PyOpenGL sizes (``float[4]``: exactly
-    four), arrays it does not (``float[]``: the GL reads what it needs), client memory whose
+    four), arrays it does not (``float[]``: the GL reads what it needs; ``float[]?`` or
+    None, passed on as NULL), client memory whose
     type parameter ``k`` names (``data@k``) or of one type (``data:boolean``), other memory
     the command converts itself (``pointer``; ``void*`` where PyOpenGL leaves it to ctypes;
     ``ptr:double`` a typed pointer of a command PyOpenGL calls through ctypes, whose array
@@ -327,7 +328,7 @@ class Signature:
         # Whether PyOpenGL converts the arguments (a Wrapper's converters), and whether its
         # GLError carries them as a Wrapper's.
         self.converted = any(
-            t.endswith("]") or t.startswith(("data", "pointer", "out")) for t in tokens
+            t.endswith(("]", "]?")) or t.startswith(("data", "pointer", "out")) for t in tokens
         )
         self.wrapped = self.converted or bare
 
@@ -356,6 +357,8 @@ class Signature:
             return _c_scalar(None if dtype.kind == "f" else dtype)
         if size == "]":
             return lambda value, position, args: c_array(value, dtype)
+        if size == "]?":  # None passed on as NULL (glMap1's points: Mesa refuses NULL)
+            return lambda value, position, args: None if value is None else c_array(value, dtype)
         count = int(size[:-1])
         return lambda value, position, args: sized_array(value, dtype, count)
 

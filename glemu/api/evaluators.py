@@ -51,7 +51,9 @@ _TO_MAP2 = E.GL_MAP2_COLOR_4 - E.GL_MAP1_COLOR_4
 
 def _points(values: Any, dtype: str) -> tuple:
     """The control points as the C array PyOpenGL makes (a float32 copy: Mesa copies a
-    glMap1d's doubles into floats)."""
+    glMap1d's doubles into floats); None for NULL."""
+    if values is None:
+        return (None,)
     return (np.array(c_array(values, np.dtype(dtype)), np.float64).astype(F32).reshape(-1),)
 
 
@@ -77,7 +79,7 @@ def _map1(
         ctx.set_error(E.GL_INVALID_VALUE)
         return
     k = S.MAP1_TARGETS.get(target, S.MAP2_TARGETS.get(target, 0))
-    if replayed and k == 0:  # save_Map1 copied no points for it
+    if points is None or (replayed and k == 0):  # (save_Map1 copied no points for it)
         ctx.set_error(E.GL_INVALID_VALUE)
         return
     if k == 0:
@@ -119,6 +121,9 @@ def _map2(
     if not (1 <= uorder <= S.MAX_EVAL_ORDER and 1 <= vorder <= S.MAX_EVAL_ORDER):
         ctx.set_error(E.GL_INVALID_VALUE)
         return
+    if points is None:  # NULL: Mesa's map2 copies from it and crashes; refused as glMap1 does
+        ctx.set_error(E.GL_INVALID_VALUE)
+        return
     k = S.MAP1_TARGETS.get(target, S.MAP2_TARGETS.get(target, 0))
     if k == 0:
         ctx.set_error(E.GL_INVALID_ENUM)
@@ -149,7 +154,7 @@ def _float32s(*values: float) -> tuple:
 for _t, _c in _FLOAT_TYPES.items():
     globals()[f"glMap1{_t}"] = gl_command(
         f"glMap1{_t}",
-        f"enum {_c} {_c} int int {_c}[]",
+        f"enum {_c} {_c} int int {_c}[]?",
         convert=lambda target, u1, u2, stride, order, points, _c=_c: (
             target,
             *_float32s(u1, u2),
@@ -161,7 +166,7 @@ for _t, _c in _FLOAT_TYPES.items():
     )(_map1)
     globals()[f"glMap2{_t}"] = gl_command(
         f"glMap2{_t}",
-        f"enum {_c} {_c} int int {_c} {_c} int int {_c}[]",
+        f"enum {_c} {_c} int int {_c} {_c} int int {_c}[]?",
         convert=lambda target, u1, u2, us, uo, v1, v2, vs, vo, points, _c=_c: (
             target,
             *_float32s(u1, u2),
