@@ -330,6 +330,14 @@ class Safety:
         self.compiling: set[int] = set()  # names of glNewList calls that may be compiling
         self.calls_in_list = 0
         self.maybe_inside = False  # a glBegin may be open (or a list may have opened one)
+        # GL_AUTO_NORMAL: Mesa's de Casteljau reads past the control points of a vertex map
+        # of order 1 (every map's initial order), memory it never wrote. A 2D evaluation is
+        # made only while GL_AUTO_NORMAL is surely off, or both vertex maps surely have
+        # orders of 2 or more (a glMap2 executed that cannot fail; a list call may change
+        # them).
+        self.auto_normal = False  # may be enabled
+        self.auto_normal_ever = False  # was enabled (a glPopAttrib may enable it again)
+        self.patches_ordered = {E.GL_MAP2_VERTEX_3: False, E.GL_MAP2_VERTEX_4: False}
         # Mesa 22.3 crashes at glEndList when a list called a list between glBegin and glEnd,
         # and when glEndList comes while a glBegin recorded in the list is open.
         self.begin_in_list = False
@@ -372,10 +380,8 @@ class Safety:
             return args[0] >= 0 and args[1] >= 0
         if name.startswith("glCopyTex") and self.read_buffer_none:
             return False
-        if name == "glEnable" and args[0] == E.GL_AUTO_NORMAL:
-            # Mesa's de Casteljau reads past the control points of a vertex map of order 1
-            # (every map's initial order) for GL_AUTO_NORMAL: memory it never wrote.
-            return False
+        if name.startswith(_EVALUATIONS_2D) and self.auto_normal:
+            return all(self.patches_ordered.values())
         if self.called_in_list and self._grows_format(name):
             return False
         if name == "glCallList" and self.compiling:
@@ -391,6 +397,7 @@ class Safety:
         name, args = call
         if name == "glReadBuffer" and args[0] == E.GL_NONE:
             self.read_buffer_none = True
+        self._follow_patches(name, args)
         self._follow_buffers(name, args)
         if name in _POINTER_NAMES and not _valid_pointer(call):
             self.poisoned = True
@@ -417,6 +424,25 @@ class Safety:
             self.maybe_inside = False
             self.begin_in_list = False
             self.vertex_size = 0
+
+    def _follow_patches(self, name: str, args: tuple) -> None:
+        if name == "glEnable" and args[0] == E.GL_AUTO_NORMAL:
+            self.auto_normal = self.auto_normal_ever = True
+        elif name == "glPopAttrib":
+            self.auto_normal = self.auto_normal or self.auto_normal_ever
+        elif name == "glDisable" and args[0] == E.GL_AUTO_NORMAL and not self.maybe_inside:
+            self.auto_normal = self.auto_normal and bool(self.compiling)
+        elif name.startswith("glMap2") and args[0] in self.patches_ordered:
+            target, u1, u2, ustride, uorder, v1, v2, vstride, vorder = args[:9]
+            k = S.MAP2_TARGETS[int(target)]
+            executes = not self.compiling and not self.maybe_inside
+            if executes and u1 != u2 and v1 != v2 and min(ustride, vstride) >= k:
+                if 2 <= min(uorder, vorder) and max(uorder, vorder) <= S.MAX_EVAL_ORDER:
+                    self.patches_ordered[target] = True
+            if min(uorder, vorder) < 2:
+                self.patches_ordered[target] = False  # (it may succeed, or run later)
+        elif name in ("glCallList", "glCallLists"):
+            self.patches_ordered = dict.fromkeys(self.patches_ordered, False)
 
     def _follow_buffers(self, name: str, args: tuple) -> None:
         if name == "glBindBuffer" and args[0] == _ARRAY_BUFFER:
@@ -468,6 +494,7 @@ class Safety:
         return _is_attribute(name) or (_is_vertex(name) and _coordinates(name) > self.vertex_size)
 
 
+_EVALUATIONS_2D = ("glEvalCoord2", "glEvalPoint2", "glEvalMesh2")
 _ATTRIBUTES = ("glColor", "glNormal", "glTexCoord", "glEdgeFlag", "glIndex", "glMaterial")
 _NOT_ATTRIBUTES = ("glColorMaterial", "glColorMask", "glIndexMask")
 
@@ -1280,14 +1307,34 @@ class Generator:
                     (mode, first, last, rng.choice(MESH_RANGES), rng.choice(MESH_RANGES)),
                 )
             ]
-        if r < 0.95:
+        if r < 0.93:
             return [self.evaluation()]
+        if r < 0.96:
+            return self._patches_with_auto_normal(kind, points)
         mode = self.pick(MODES, p_bad=0.0)
         return [
             ("glBegin", (mode,)),
             *(self.evaluation() for _ in range(rng.randrange(1, 6))),
             ("glEnd", ()),
         ]
+
+    def _patches_with_auto_normal(self, kind: str, points: Pattern) -> list[Call]:
+        """Both vertex patches of orders 2 and more, GL_AUTO_NORMAL on, a mesh or
+        evaluations (lit or not), GL_AUTO_NORMAL off (most of the time)."""
+        rng = self.rng
+        calls: list[Call] = []
+        for target, k in ((E.GL_MAP2_VERTEX_3, 3), (E.GL_MAP2_VERTEX_4, 4)):
+            uorder, vorder = rng.choice((2, 3, 4, 5)), rng.choice((2, 3, 4, 5))
+            args = (0.0, 1.0, k * vorder, uorder, -1.0, 1.0, k, vorder, points)
+            calls.append((f"glMap2{kind}", (_by_value([target])[0], *args)))
+        calls.append(("glEnable", (Enum("GL_AUTO_NORMAL"),)))
+        calls.append(("glEnable", (rng.choice(MAP2_TARGETS),)))
+        mode = self.pick(_enums("GL_POINT", "GL_LINE", "GL_FILL"), p_bad=0.0)
+        calls.append(("glEvalMesh2", (mode, 0, rng.choice((1, 2, 3)), 0, rng.choice((1, 2)))))
+        calls.append(self.evaluation())
+        if rng.random() < 0.8:
+            calls.append(("glDisable", (Enum("GL_AUTO_NORMAL"),)))
+        return calls
 
     def evaluation(self) -> Call:
         """One glEvalCoord or glEvalPoint of any form."""
