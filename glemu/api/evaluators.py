@@ -54,7 +54,8 @@ def _points(values: Any, dtype: str) -> tuple:
     glMap1d's doubles into floats); None for NULL."""
     if values is None:
         return (None,)
-    return (np.array(c_array(values, np.dtype(dtype)), np.float64).astype(F32).reshape(-1),)
+    with np.errstate(all="ignore"):  # (a double beyond the float range is infinite)
+        return (np.array(c_array(values, np.dtype(dtype)), np.float64).astype(F32).reshape(-1),)
 
 
 def _read(points: np.ndarray, index: np.ndarray) -> np.ndarray:
@@ -66,7 +67,7 @@ def _read(points: np.ndarray, index: np.ndarray) -> np.ndarray:
 
 
 def _reciprocal(low: float, high: float) -> float:
-    with np.errstate(divide="ignore", invalid="ignore"):
+    with np.errstate(all="ignore"):
         return float(F32(1.0) / (F32(high) - F32(low)))
 
 
@@ -148,7 +149,8 @@ def _map2(
 
 
 def _float32s(*values: float) -> tuple:
-    return tuple(float(F32(value)) for value in values)
+    with np.errstate(all="ignore"):  # (a double beyond the float range is infinite)
+        return tuple(float(F32(value)) for value in values)
 
 
 for _t, _c in _FLOAT_TYPES.items():
@@ -199,7 +201,7 @@ def _grid2(ctx: Context, un: int, u1: float, u2: float, vn: int, v1: float, v2: 
 
 def _step(low: float, high: float, n: int) -> float:
     """(u2 - u1) / (GLfloat) un in float, as Mesa's glMapGrid and glEvalPoint compute it."""
-    with np.errstate(over="ignore", invalid="ignore"):
+    with np.errstate(all="ignore"):
         return float((F32(high) - F32(low)) / F32(n))
 
 
