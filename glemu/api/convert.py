@@ -305,9 +305,12 @@ class Signature:
 
     ``spec`` names the parameters' C types in order (GL's names without the GL prefix):
     scalars (``enum``, ``int``, ``float``, ...), arrays PyOpenGL sizes (``float[4]``: exactly
-    four), arrays it does not (``float[]``: the GL reads what it needs), client memory whose
+    four), arrays it does not (``float[]``: the GL reads what it needs; ``float[]?`` or
+    None, passed on as NULL), client memory whose
     type parameter ``k`` names (``data@k``) or of one type (``data:boolean``), other memory
-    the command converts itself (``pointer``; ``void*`` where PyOpenGL leaves it to ctypes)
+    the command converts itself (``pointer``; ``void*`` where PyOpenGL leaves it to ctypes;
+    ``ptr:double`` a typed pointer of a command PyOpenGL calls through ctypes, whose array
+    type converts what is not an array)
     and a trailing ``out`` (an optional output array). A command with an array, ``data``,
     ``pointer`` or ``out`` parameter is a Wrapper's; the others PyOpenGL calls straight
     through ctypes, but those it defines as Python functions of exactly these parameters
@@ -325,7 +328,7 @@ class Signature:
         # Whether PyOpenGL converts the arguments (a Wrapper's converters), and whether its
         # GLError carries them as a Wrapper's.
         self.converted = any(
-            t.endswith("]") or t.startswith(("data", "pointer", "out")) for t in tokens
+            t.endswith(("]", "]?")) or t.startswith(("data", "pointer", "out")) for t in tokens
         )
         self.wrapped = self.converted or bare
 
@@ -335,6 +338,11 @@ class Signature:
             return lambda value, position, args: value
         if token == "void*":
             return lambda value, position, args: raw_pointer(value, position)
+        if token.startswith("ptr:"):  # a raw function's typed pointer (glGetMapdv's)
+            fixed = _C_TYPES[token[4:]]
+            return lambda value, position, args: (
+                value if isinstance(value, np.ndarray | ctypes.Array) else c_array(value, fixed)
+            )
         if token.startswith("data@"):
             index = int(token[5:])
             return lambda value, position, args: typed_data(value, args[index])
@@ -349,6 +357,8 @@ class Signature:
             return _c_scalar(None if dtype.kind == "f" else dtype)
         if size == "]":
             return lambda value, position, args: c_array(value, dtype)
+        if size == "]?":  # None passed on as NULL (glMap1's points: Mesa refuses NULL)
+            return lambda value, position, args: None if value is None else c_array(value, dtype)
         count = int(size[:-1])
         return lambda value, position, args: sized_array(value, dtype, count)
 
