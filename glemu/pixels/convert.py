@@ -55,7 +55,10 @@ def _float_to_norm(x: np.ndarray, bits: int, signed: bool) -> np.ndarray:
         scaled = np.nan_to_num(np.rint(x * np.float32(top)), nan=0.0, posinf=0.0, neginf=0.0)
     # In integers: the limits of 32 bits are not float32 numbers (x > 1 gives 2^32 - 1).
     low = -top if signed else np.int64(0)
-    return np.where(x > 1, top, np.where(x < (-1 if signed else 0), low, scaled.astype(np.int64)))
+    # (clipped into int64 only: what lies outside [-1, 1] is replaced below; 1 itself may
+    # scale past top, as Mesa's does)
+    inside = np.clip(scaled, -(2.0**62), 2.0**62).astype(np.int64)
+    return np.where(x > 1, top, np.where(x < (-1 if signed else 0), low, inside))
 
 
 def float_to_ubyte(x: np.ndarray) -> np.ndarray:
