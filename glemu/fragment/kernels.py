@@ -522,7 +522,7 @@ NO_OPS = FragmentOps()
 GL_SRC1_COLOR, GL_ONE_MINUS_SRC1_COLOR, GL_ONE_MINUS_SRC1_ALPHA = 0x88F9, 0x88FA, 0x88FB
 
 # The blend factors and equations glBlendFunc and glBlendEquation accept (Mesa's for a
-# desktop context), with stages._factor's and blend_word's codes (FragmentKey's).
+# desktop context), with the codes of stages.factor_function and stages._EQUATIONS (FragmentKey's).
 BLEND_FACTOR_CODES = {
     E.GL_ZERO: 0,
     E.GL_ONE: 1,

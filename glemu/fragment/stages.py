@@ -538,8 +538,8 @@ def _one_factor_for_all(code: int) -> bool:
 
 def paired_factors(blend: tuple) -> bool:
     """Whether a key's blend state (its four factor codes and equation) adds the source
-    and the destination each scaled by one factor for all channels, which ``blend_word``
-    then computes two channels at a time (the common states are all so)."""
+    and the destination each scaled by one factor for all channels, which the variant's
+    ``pixel_combiner`` then computes two channels at a time (the common states are all so)."""
     src_rgb, dst_rgb, src_alpha, dst_alpha, equation = blend
     return (
         equation == EQ_ADD
@@ -888,7 +888,8 @@ def light_fragments(
     env_colors,
 ) -> None:  # fmt: skip
     """Light the ``count`` gathered fragments, each with its primitive's material row and
-    face, and write them (``store_word``): primary (``textured``: combined with the
+    face, and write them (``store_word``, blended or combined by the logic op through
+    ``combine_pixel``, ``pixel_combiner``'s): primary (``textured``: combined with the
     fragment's texel, texels[0, :, k]) plus secondary, each clamped, in float32, fogged by
     their ``factors`` (``fog_on``)."""
     load_terms(points, count, materials, rows, sides, model)
