@@ -355,8 +355,7 @@ def test_dispatch_and_platform_answer_for_glemu():
 # -- what the star imports bind ----------------------------------------------------------
 
 # The names PyOpenGL's namespaces bind that glemu's do not: its own machinery, and GLUT's
-# error in the GL and GLU namespaces (glemu's GLUT imports GL, so GL cannot import it),
-# and GLU's NURBS types, which glemu's GLU has not.
+# error in the GL and GLU namespaces (glemu's GLUT imports GL, so GL cannot import it).
 NOT_LEAKED = {
     "OpenGL.GL": {
         *("ARB", "KHR", "OpenGL", "VERSION", "constant", "contextdata", "converters"),
@@ -364,8 +363,7 @@ NOT_LEAKED = {
         *("GLUError", "GLUerror", "GLUTError", "GLUTerror"),
     },
     "OpenGL.GLU": {"glunurbs", "glustruct", "projection", "quadrics", "tess"}
-    | {"GLUTError", "GLUTerror"}
-    | {"GLUnurbs", "GLUnurbsObj"},
+    | {"GLUTError", "GLUTerror"},
     "OpenGL.GLUT": {"constant", "contextdata", "logs", "osx", "lazy", "FUNCTION_TYPE"}
     | {"GLUT", "GLUTCallback", "GLUTMenuCallback", "GLUTTimerCallback", "HAVE_FREEGLUT"}
     | {"INITIALIZED", "cleanupWindowContext", "fgDeinitialize", "available"},

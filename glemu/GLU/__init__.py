@@ -34,6 +34,7 @@ from . import projection as _projection
 from . import quadrics as _quadrics
 from .constants import *
 from .constants import GLU_ERROR
+from .nurbs import *
 from .quadrics import GLUQuadric
 from .strings import ERRORS as _ERRORS
 from .strings import STRINGS as _STRINGS
@@ -366,24 +367,13 @@ class _Unimplemented(Unimplemented):
 
 
 for _name in (
-    "gluBeginCurve",
     "gluBeginSurface",
     "gluBeginTrim",
     "gluBuild3DMipmapLevels",
     "gluBuild3DMipmaps",
     "gluCheckExtension",
-    "gluDeleteNurbsRenderer",
-    "gluEndCurve",
     "gluEndSurface",
     "gluEndTrim",
-    "gluGetNurbsProperty",
-    "gluLoadSamplingMatrices",
-    "gluNewNurbsRenderer",
-    "gluNurbsCallback",
-    "gluNurbsCallbackData",
-    "gluNurbsCallbackDataEXT",
-    "gluNurbsCurve",
-    "gluNurbsProperty",
     "gluNurbsSurface",
     "gluPwlCurve",
 ):

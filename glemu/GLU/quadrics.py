@@ -80,6 +80,15 @@ def gl_enum(value: Any) -> int:
     return ctypes.c_uint32(operator.index(value)).value
 
 
+def store(memory: Any, value: float) -> None:
+    """A GLU getter's value written where PyOpenGL passes the memory given to libGLU: a
+    ctypes scalar (passed by reference) or an array."""
+    if hasattr(memory, "value"):
+        memory.value = value
+    else:
+        memory[0] = value
+
+
 # -- state ---------------------------------------------------------------------------------
 
 

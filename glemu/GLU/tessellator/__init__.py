@@ -59,7 +59,7 @@ from ..constants import (
     GLU_TESS_WINDING_ODD,
     GLU_TESS_WINDING_RULE,
 )
-from ..quadrics import gl_enum
+from ..quadrics import gl_enum, store
 from . import mesh as M
 from . import render, sweep
 
@@ -354,10 +354,7 @@ def gluGetTessProperty(tess: GLUtesselator, which: int, data: Any = None) -> flo
         tess.error(GLU_INVALID_ENUM)
     if data is None:
         return value
-    if hasattr(data, "value"):  # a ctypes GLdouble, which ctypes passes by reference
-        data.value = value
-    else:
-        data[0] = value
+    store(data, value)
     return None
 
 
