@@ -8,9 +8,10 @@ the calling conventions are PyOpenGL's (gluProject returns a tuple and takes the
 matrices by default; gluErrorString returns bytes). gluScaleImage and the 1D and 2D mipmap
 builds are libGLU's computation byte for byte (see :mod:`.images` and :mod:`.mipmaps`),
 called as PyOpenGL 4.0 calls libGLU's: straight through ctypes. The polygon tessellator is
-libGLU's ``libtess``, with PyOpenGL's callback conventions (see :mod:`.tessellator`). The
-other GLU 1.3 functions (NURBS, 3D mipmaps) are present by name, false, and raise
-``NullFunctionError``.
+libGLU's ``libtess``, with PyOpenGL's callback conventions (see :mod:`.tessellator`);
+the NURBS renderer is libGLU's ``libnurbs`` for curves (see :mod:`.nurbs`). The other GLU
+1.3 functions (NURBS surfaces and trimming, 3D mipmaps) are present by name, false, and
+raise ``NullFunctionError``.
 """
 
 # ruff: noqa: F403, N802, N803 - a GLU namespace: star exports and GLU's names
