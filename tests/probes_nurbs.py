@@ -97,8 +97,11 @@ def _view(gl, view: str) -> None:
         gl.glTranslatef(0, 0, -12)
         gl.glRotatef(55, 1, 0.3, 0)
         return
-    scale = {"ortho": 7.0, "zoomed": 2.0, "far": 40.0}[view]
-    gl.glOrtho(-scale, scale, -scale, scale, -10, 10)
+    if view == "corner":
+        gl.glOrtho(0, 8, 0, 8, -10, 10)
+    else:
+        scale = {"ortho": 7.0, "zoomed": 2.0, "far": 40.0}[view]
+        gl.glOrtho(-scale, scale, -scale, scale, -10, 10)
     gl.glMatrixMode(gl.GL_MODELVIEW)
     gl.glLoadIdentity()
 
@@ -180,7 +183,8 @@ def curve_cases() -> list[dict]:
                 "matrices": loaded,
             })  # fmt: skip
     offscreen = [("GLU_CULLING", 1), ("GLU_SAMPLING_TOLERANCE", 0.5), ("GLU_U_STEP", 10)]
-    cases.append({"steps": ["begin", "circle", "end"], "properties": offscreen, "view": "zoomed"})
+    for view in ("zoomed", "corner"):  # all the circle's arcs culled, and some of them
+        cases.append({"steps": ["begin", "circle", "end"], "properties": offscreen, "view": view})
     sequences = [
         ["uniform"],  # outside gluBeginCurve: drawn at once
         ["begin", "bezier", "uniform", "end"],  # two vertex curves, no common range
@@ -219,6 +223,14 @@ def tessellate(gl, case: dict) -> list:
     def vector(kind):
         return lambda v, *data: log.append((kind, [float(x) for x in v], *data))
 
+    texture = case.get("texture", 0)
+    if texture:  # PyOpenGL hands the texture coordinate over as a raw float pointer
+        which = (
+            glu.GLU_NURBS_TEXTURE_COORD_DATA if case.get("data") else glu.GLU_NURBS_TEXTURE_COORD
+        )
+        glu.gluNurbsCallback(
+            nurb, which, lambda p, *data: log.append(("TEX", [p[i] for i in range(texture)], *data))
+        )
     if case.get("data"):
         glu.gluNurbsCallbackData(nurb, case["data"])
         glu.gluNurbsCallback(nurb, glu.GLU_NURBS_BEGIN_DATA, lambda t, d: log.append(("b", t, d)))
@@ -230,6 +242,8 @@ def tessellate(gl, case: dict) -> list:
         glu.gluNurbsCallback(nurb, glu.GLU_NURBS_END, lambda: log.append(("e",)))
         for kind in ("VERTEX", "NORMAL", "COLOR"):
             glu.gluNurbsCallback(nurb, getattr(glu, f"GLU_NURBS_{kind}"), vector(kind))
+    if case.get("raises"):  # printed and ignored, as ctypes does
+        glu.gluNurbsCallback(nurb, glu.GLU_NURBS_NORMAL, lambda v: log.append(1 / 0))
     glu.gluBeginCurve(nurb)
     for name, kind in case["curves"]:
         knots, control, _ = CURVES[name]
@@ -247,6 +261,13 @@ def tessellate_cases() -> list[dict]:
         {"curves": [("circle", "4")], "properties": [("GLU_SAMPLING_TOLERANCE", 5.0)]},
         {"curves": [("multiple", "3"), ("circle", "GL_MAP1_COLOR_4")], "data": "d"},
         {"curves": [("quadratic", "GL_MAP1_NORMAL"), ("multiple", "3")], "view": "perspective"},
+        {"curves": [("bezier", "GL_MAP1_TEXTURE_COORD_2"), ("bezier", "3")], "texture": 2},
+        {
+            "curves": [("bezier", "GL_MAP1_TEXTURE_COORD_3"), ("circle", "4")],
+            "texture": 3,
+            "data": ["user", 1],
+        },  # fmt: skip
+        {"curves": [("bezier", "GL_MAP1_NORMAL"), ("bezier", "3")], "raises": True},
         {
             "curves": [("quadratic", "3")],
             "properties": [("GLU_SAMPLING_TOLERANCE", 0.5), ("GLU_U_STEP", 10)],

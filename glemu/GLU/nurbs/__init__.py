@@ -131,7 +131,7 @@ class GLUnurbs:
     """A NURBS renderer, with gluNewNurbsRenderer's defaults."""
 
     def __init__(self) -> None:
-        self.maps = {t: C.Mapdesc(t, rational, n) for t, rational, n in _MAPS}
+        self.maps = {t: C.Mapdesc(rational, n) for t, rational, n in _MAPS}
         for mapdesc in self.vertex_maps():
             mapdesc.sampling_method = F32(C.N_PATHLENGTH)
             mapdesc.pixel_tolerance = F32(50.0)

@@ -33,8 +33,7 @@ _RANGE_SAMPLING = (
 class Mapdesc:
     """libGLU's map description of one map type, with Mapdesc's defaults."""
 
-    def __init__(self, type: int, rational: int, ncoords: int) -> None:
-        self.type = type
+    def __init__(self, rational: int, ncoords: int) -> None:
         self.rational = bool(rational)
         self.ncoords = ncoords
         self.hcoords = ncoords + (0 if rational else 1)
@@ -43,7 +42,6 @@ class Mapdesc:
         self.error_tolerance = F32(1.0)
         self.culling = F32(0.0)
         self.sampling_method = F32(N_NOSAMPLING)
-        self.clampfactor = F32(0.0)
         self.s_steps = self.t_steps = self.maxrate = F32(0.0)
         self.smat = np.eye(self.hcoords, dtype=F32)
         self.cmat = np.eye(self.hcoords, dtype=F32)
@@ -245,8 +243,10 @@ class Curve:
         return out
 
     def clamp(self) -> None:
+        """Curve::clamp with GLU's clamp factor, N_NOCLAMPING (0, which GLU never sets): a
+        step below the least allowed becomes 0, so the span is subdivided."""
         if self.stepsize < self.minstepsize:
-            self.stepsize = F32(self.mapdesc.clampfactor * self.minstepsize)
+            self.stepsize = F32(0.0 * self.minstepsize)
 
     def needs_subdivision(self) -> bool:
         return bool(self.stepsize < self.minstepsize)
