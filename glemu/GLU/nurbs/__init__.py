@@ -103,6 +103,7 @@ _VERTEX_MAPS = (GL.GL_MAP2_VERTEX_3, GL.GL_MAP2_VERTEX_4, GL.GL_MAP1_VERTEX_3, G
 # nurbsconsts.h's display modes and culling values
 _N_FILL, _N_OUTLINE_POLY, _N_OUTLINE_PATCH = 1.0, 2.0, 5.0
 _N_CULLINGON, _N_NOCULLING = 1.0, 0.0
+_MAX_SUBDIVISIONS = 6  # renderhints' N_SUBDIVISIONS, which GLU never sets
 _METHODS = {  # GLU's sampling method: libGLU's
     GLU_PATH_LENGTH: C.N_PATHLENGTH,
     GLU_PARAMETRIC_ERROR: C.N_PARAMETRICDISTANCE,
@@ -110,7 +111,6 @@ _METHODS = {  # GLU's sampling method: libGLU's
     GLU_OBJECT_PARAMETRIC_ERROR: C.N_OBJECTSPACE_PARA,
     GLU_OBJECT_PATH_LENGTH: C.N_OBJECTSPACE_PATH,
 }
-_CT_NONE, _CT_NURBS = 0, 1
 
 # PyOpenGL's callbacks for a nurb: each "which" and the values its wrapper hands the
 # Python function (None: the C arguments as they are).
@@ -139,13 +139,11 @@ class GLUnurbs:
             mapdesc.set_steps(True, F32(100.0))
             mapdesc.set_steps(False, F32(100.0))
         self.display = F32(_N_FILL)
-        self.subdivisions = 6
         self.autoload = True
         self.tessellating = False
         self.callbacks: dict[int, Callable[..., Any]] = {}
         self.user_data: Any = None
         self.in_curve = 0
-        self.curve_type = _CT_NONE
         self.quilts: list = []  # libGLU's order: the last given first
         self.data_valid = True
 
@@ -209,25 +207,20 @@ class GLUnurbs:
             self.nurbs_error(6)
             self.end_curve()
         self.in_curve = 1
-        self.curve_type = _CT_NONE
         self.quilts = []
         if self.autoload:  # bgnrender
             self.load_gl_matrices()
         self.data_valid = True
 
-    def nurbs_curve(self, knots: np.ndarray, stride: int, control: Any, order: int, type: int):
+    def nurbs_curve(
+        self, knots: np.ndarray, stride: int, control: Any, order: int, type: int
+    ) -> None:
+        """NurbsTessellator::nurbscurve (its NULL-points and negative-stride errors cannot
+        come through PyOpenGL's form)."""
         type = {GLU_MAP1_TRIM_2: _N_P2D, GLU_MAP1_TRIM_3: _N_P2DR}.get(type, type)
         mapdesc = self.maps.get(type)
         if mapdesc is None:
             self.nurbs_error(35)
-            self.data_valid = False
-            return
-        if control is None:
-            self.nurbs_error(36)
-            self.data_valid = False
-            return
-        if stride < 0:
-            self.nurbs_error(34)
             self.data_valid = False
             return
         status = K.validate(knots, order)
@@ -238,8 +231,6 @@ class GLUnurbs:
         if not self.in_curve:
             self.begin_curve()
             self.in_curve = 2
-        if self.curve_type == _CT_NONE:
-            self.curve_type = _CT_NURBS
         self.quilts.insert(0, (quilt, mapdesc))
         if self.in_curve == 2:
             self.end_curve()
@@ -252,12 +243,12 @@ class GLUnurbs:
         quilts, self.quilts = self.quilts, []
         if not self.data_valid:
             return
-        if self.curve_type != _CT_NURBS:
+        if not quilts:
             self.nurbs_error(9)  # (a curve of no gluNurbsCurve)
             return
         backend = _Tessellator(self) if self.tessellating else _Renderer()
         with library_calls():
-            C.draw_curves(backend, quilts, self.subdivisions)
+            C.draw_curves(backend, quilts, _MAX_SUBDIVISIONS)
 
 
 def _multiply(left: np.ndarray, right: np.ndarray) -> np.ndarray:
@@ -360,7 +351,7 @@ class _Values:
         self.array = (ctypes.c_float * 4)(*[float(v) for v in values])
 
 
-def _evaluate(low: np.float32, high: np.float32, points: np.ndarray, u: np.float32):
+def _evaluate(low: np.float32, high: np.float32, points: np.ndarray, u: np.float32) -> np.ndarray:
     """inDoDomain1: the Bezier segment at u by its Bernstein coefficients, in float."""
     v = F32(F32(u - low) / F32(high - low))
     coeff = _bernstein(len(points), v)
@@ -511,7 +502,9 @@ def _floats(values: Any, count: int) -> np.ndarray:
     return array[:count]
 
 
-def gluNurbsCallback(nurb: GLUnurbs, which: int, function: Callable[..., Any] | None):
+def gluNurbsCallback(
+    nurb: GLUnurbs, which: int, function: Callable[..., Any] | None
+) -> Callable[..., Any] | None:
     """Set the callback ``which``: PyOpenGL refuses a name it has no type for (ValueError)
     and None for an unwrapped one (TypeError); a wrapped None fails at each call."""
     nurb = _nurb(nurb, "gluNurbsCallback")

@@ -138,7 +138,9 @@ def _subdivide(src: np.ndarray, dst: np.ndarray, v: np.float32) -> None:
             src[i] = src[i] * mv + src[i + 1] * v
 
 
-def partial_velocity(mapdesc: Mapdesc, points: np.ndarray, partial: int, span: np.float32):
+def partial_velocity(
+    mapdesc: Mapdesc, points: np.ndarray, partial: int, span: np.float32
+) -> np.float32:
     """Mapdesc::calcPartialVelocity: the largest magnitude of the curve's ``partial``-th
     derivative over its control points (inhomogeneous)."""
     nc = mapdesc.inhcoords

@@ -62,7 +62,9 @@ class Quilt:
         return self.points[start : start + self.order]
 
 
-def _control_points(control: np.ndarray, stride: int, ncoords: int, first: int, count: int):
+def _control_points(
+    control: np.ndarray, stride: int, ncoords: int, first: int, count: int
+) -> np.ndarray:
     """``count`` points of ``ncoords`` floats from point ``first`` of ``control`` read with
     ``stride`` floats between points (zeros past the end: what C would read is not known)."""
     index = (first + np.arange(count))[:, None] * stride + np.arange(ncoords)
