@@ -1,5 +1,7 @@
-"""A cubic B-spline with a double inner knot under GLU_PATH_LENGTH at four sampling
-tolerances (the default 50 pixels to 0.5), and subdivided for a small GLU_U_STEP."""
+"""A cubic B-spline with a double inner knot at four sampling tolerances."""
+
+# Under GLU_PATH_LENGTH at four sampling tolerances (the default 50 pixels to 0.5), and
+# subdivided for a small GLU_U_STEP.
 
 from OpenGL.GL import *
 from OpenGL.GLU import *

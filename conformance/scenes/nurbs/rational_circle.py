@@ -1,5 +1,7 @@
-"""Rational curves (GL_MAP1_VERTEX_4): a circle of four quarter arcs at the default and a fine
-tolerance, an ellipse's arc under heavy weights, drawn inside a display list too."""
+"""Rational curves (GL_MAP1_VERTEX_4): circles and an arc, in a display list too."""
+
+# A circle of four quarter arcs at the default and a fine tolerance, an ellipse's arc under
+# heavy weights, drawn inside a display list too.
 
 from OpenGL.GL import *
 from OpenGL.GLU import *

@@ -1,5 +1,7 @@
-"""An unclamped cubic and a quadratic B-spline under GLU_PARAMETRIC_ERROR, GLU_DOMAIN_DISTANCE
-and GLU_OBJECT_PATH_LENGTH, in perspective, each curve's color map evaluated with it."""
+"""B-splines under the parametric, domain and object-space sampling methods."""
+
+# An unclamped cubic and a quadratic B-spline under GLU_PARAMETRIC_ERROR, GLU_DOMAIN_DISTANCE
+# and GLU_OBJECT_PATH_LENGTH, in perspective, each curve's color map evaluated with it.
 
 from OpenGL.GL import *
 from OpenGL.GLU import *

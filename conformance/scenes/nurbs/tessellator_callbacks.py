@@ -1,7 +1,9 @@
-"""GLU_NURBS_TESSELLATOR mode: the evaluated points handed to GL entry points given as the
-callbacks (glBegin, glVertex3fv, glColor4fv, glEnd), the _DATA forms with user data, and the
-maps libGLU leaves enabled, never loaded in this mode: the program's own GL_MAP1_VERTEX_3
-curve comes out white, GL's default GL_MAP1_COLOR_4."""
+"""GLU_NURBS_TESSELLATOR mode: the evaluated points through the callbacks."""
+
+# The evaluated points handed to GL entry points given as the callbacks (glBegin,
+# glVertex3fv, glColor4fv, glEnd), the _DATA forms with user data, and the maps libGLU
+# leaves enabled, never loaded in this mode: the program's own GL_MAP1_VERTEX_3 curve comes
+# out white, GL's default GL_MAP1_COLOR_4.
 
 from OpenGL.GL import *
 from OpenGL.GLU import *
