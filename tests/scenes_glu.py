@@ -608,13 +608,24 @@ ERROR_CODES = [
 ]
 
 
+# gluCheckExtension's (name, string) cases: words among spaces (repeated, leading), prefixes,
+# tabs (no separator), empty strings, a NUL inside the name, text, bytearrays and byte
+# lists, a NULL string (a NULL name crashes libGLU).
+EXTENSION_CHECKS = [
+    (b"GL_B", b"GL_A GL_B  GL_C"), (b"GL_", b"GL_A GL_B"), ("GL_A", "GL_A"), (b"", b"  "),
+    (b"GL_A", b""), (b"x", None), (b"GL_A", b"x\tGL_A"), (b"a\x00b", b"a"),
+    (bytearray(b"a"), b" a"), ("\u00e9", "x \u00e9"), ([97], b"a"), (b"GL_C", b"GL_A GL_C "),
+]  # fmt: skip
+
+
 def error_strings(gl):
-    """gluErrorString for GL, GLU, tessellator and NURBS codes (and others: None), and
-    gluGetString."""
+    """gluErrorString for GL, GLU, tessellator and NURBS codes (and others: None),
+    gluGetString and gluCheckExtension."""
     glu = _glu_for(gl)
     strings = [(code, glu.gluErrorString(code)) for code in ERROR_CODES]
     names = [glu.GLU_VERSION, glu.GLU_EXTENSIONS, 0, gl.GL_VERSION, glu.GLU_VERSION + 2]
-    return strings, [(int(name), glu.gluGetString(name)) for name in names]
+    checks = [glu.gluCheckExtension(name, string) for name, string in EXTENSION_CHECKS]
+    return strings, [(int(name), glu.gluGetString(name)) for name in names], checks
 
 
 def glu_namespace(gl):

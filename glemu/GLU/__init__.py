@@ -23,6 +23,8 @@ from collections.abc import Callable
 from types import SimpleNamespace
 from typing import Any
 
+import numpy as np
+
 from .. import GL as _GL
 from ..api import teximage as _teximage
 from ..api.arrays import raw_memory as _raw_memory
@@ -148,6 +150,28 @@ def gluErrorString(error: int) -> bytes | None:
 def gluGetString(name: int) -> bytes | None:
     """GLU_VERSION or GLU_EXTENSIONS; None (libGLU's NULL) for any other name."""
     return _STRINGS.get(_quadrics.gl_enum(name))
+
+
+def gluCheckExtension(extName: Any, extString: Any) -> int:
+    """1 when ``extName`` is one of the words of ``extString`` separated by spaces (libGLU's
+    strtok and strcmp, each string ending at its first NUL), else 0. The strings as
+    PyOpenGL passes them: bytes, text encoded as UTF-8, or a sequence of byte values; None
+    is libGLU's NULL (a NULL name, which crashes libGLU, matches nothing)."""
+    if extName is None or extString is None:
+        return 0
+    name, words = _c_string(extName), _c_string(extString).split(b" ")
+    return int(bool(name) and name in words)
+
+
+def _c_string(value: Any) -> bytes:
+    """``value``'s bytes as ctypes passes a GLubyte array under PyOpenGL, up to a NUL."""
+    if isinstance(value, str):
+        value = value.encode("utf-8")
+    elif not isinstance(value, bytes | bytearray | memoryview):
+        if isinstance(value, int | float):
+            raise TypeError(f"a string or bytes is needed, not {type(value).__name__}")
+        value = np.asarray(value, np.uint8).tobytes()
+    return bytes(value).split(b"\0", 1)[0]
 
 
 # -- quadrics ------------------------------------------------------------------------------
@@ -372,7 +396,6 @@ for _name in (
     "gluBeginTrim",
     "gluBuild3DMipmapLevels",
     "gluBuild3DMipmaps",
-    "gluCheckExtension",
     "gluEndSurface",
     "gluEndTrim",
     "gluNurbsSurface",
