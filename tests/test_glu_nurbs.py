@@ -14,6 +14,8 @@ and views, culling, sampling matrices loaded by hand, and the calls' order and e
 
 from __future__ import annotations
 
+import pytest
+from differential.generator import SELECTS
 from probes_nurbs import curve_cases, draw, properties, tessellate, tessellate_cases
 
 import glemu
@@ -34,14 +36,25 @@ def _compare(mesa, probe, cases: list) -> None:
     assert not differing, f"{len(differing)} of {len(cases)} differ:\n" + "\n".join(differing[:4])
 
 
+# Under PyOpenGL 3.1.10 the reference side cannot run these: its glRenderMode fails on
+# leaving GL_FEEDBACK (tests/differential/generator.py: SELECTS), and its gluGetNurbsProperty
+# and callback wrappers take other arguments than 4.0's, which glemu follows.
+_PYOPENGL_31 = pytest.mark.skipif(
+    not SELECTS, reason="PyOpenGL 3.1's feedback and NURBS wrappers differ from 4.0's"
+)
+
+
+@_PYOPENGL_31
 def test_curves_are_drawn_as_libglu_draws_them(mesa):
     _compare(mesa, draw, curve_cases())
 
 
+@_PYOPENGL_31
 def test_tessellator_mode_callbacks_are_libglu_s(mesa):
     _compare(mesa, tessellate, tessellate_cases())
 
 
+@_PYOPENGL_31
 def test_properties_and_errors_are_libglu_s(mesa):
     glemu.Context(16, 16).make_current()
     ours = properties(gl)

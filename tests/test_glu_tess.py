@@ -17,6 +17,7 @@ points as callbacks drawing into feedback).
 from __future__ import annotations
 
 import pytest
+from differential.generator import SELECTS
 from probes_tess import (
     RULES,
     SHAPES,
@@ -65,6 +66,9 @@ def test_random_polygons_are_tessellated_as_libglu_does(mesa, seed):
     assert_same_records(mesa, random_cases(300, seed))
 
 
+@pytest.mark.skipif(  # (3.1's callback wrappers differ from 4.0's, which glemu follows)
+    not SELECTS, reason="PyOpenGL 3.1's tessellator callback conventions differ from 4.0's"
+)
 def test_pyopengl_s_callback_conventions(mesa):
     glemu.Context(16, 16).make_current()
     ours = conventions(gl)
