@@ -23,13 +23,12 @@ from collections.abc import Callable
 from types import SimpleNamespace
 from typing import Any
 
-import numpy as np
-
 from .. import GL as _GL
 from ..api import teximage as _teximage
 from ..api.arrays import raw_memory as _raw_memory
 from ..api.command import library_calls as _library_calls
 from ..api.convert import Signature as _Signature
+from ..api.image_data import client_bytes as _client_bytes
 from ..core.errors import Error, GLError, NullFunctionError, Unimplemented  # noqa: F401 - re-exported, as PyOpenGL's
 from ..GL import GLboolean, GLdouble, GLenum, GLfloat, GLint, GLsizei, GLubyte, GLvoid  # noqa: F401
 from . import mipmaps as _mipmaps
@@ -154,24 +153,15 @@ def gluGetString(name: int) -> bytes | None:
 
 def gluCheckExtension(extName: Any, extString: Any) -> int:
     """1 when ``extName`` is one of the words of ``extString`` separated by spaces (libGLU's
-    strtok and strcmp, each string ending at its first NUL), else 0. The strings as
-    PyOpenGL passes them: bytes, text encoded as UTF-8, or a sequence of byte values; None
-    is libGLU's NULL (a NULL name, which crashes libGLU, matches nothing)."""
-    if extName is None or extString is None:
+    strtok and strcmp, each string ending at its first NUL), else 0. The strings are
+    GLubyte arrays as PyOpenGL makes them (``client_bytes``); None is libGLU's NULL (a NULL
+    name, which crashes libGLU, matches nothing)."""
+    name = _client_bytes(extName, _GL.GL_UNSIGNED_BYTE)
+    string = _client_bytes(extString, _GL.GL_UNSIGNED_BYTE)
+    if name is None or string is None:
         return 0
-    name, words = _c_string(extName), _c_string(extString).split(b" ")
-    return int(bool(name) and name in words)
-
-
-def _c_string(value: Any) -> bytes:
-    """``value``'s bytes as ctypes passes a GLubyte array under PyOpenGL, up to a NUL."""
-    if isinstance(value, str):
-        value = value.encode("utf-8")
-    elif not isinstance(value, bytes | bytearray | memoryview):
-        if isinstance(value, int | float):
-            raise TypeError(f"a string or bytes is needed, not {type(value).__name__}")
-        value = np.asarray(value, np.uint8).tobytes()
-    return bytes(value).split(b"\0", 1)[0]
+    name, string = (bytes(b).split(b"\0", 1)[0] for b in (name, string))
+    return int(bool(name) and name in string.split(b" "))
 
 
 # -- quadrics ------------------------------------------------------------------------------

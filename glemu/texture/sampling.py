@@ -749,19 +749,18 @@ def repeats_linearly(st: State) -> bool:
 
 @nb.njit(cache=True, inline="always")
 def _bilinear_repeated(texels, levels, level, s, t) -> np.uint64:
-    """``_aos_filtered`` of a ``repeats_linearly`` level: the indices wrapped by masks."""
+    """``_aos_filtered`` of a ``repeats_linearly`` level: the wraps' masks keep the indices
+    inside the image, so its texels are read without ``_fetch``'s clamps, by unsigned
+    indices (Numba wraps signed ones around)."""
     offset, width, height = levels[level, 0], levels[level, 1], levels[level, 2]
-    u = _to_int(np.rint(s * np.float32(width * 256))) - 128
-    v = _to_int(np.rint(t * np.float32(height * 256))) - 128
-    x0, x1 = (u >> 8) & (width - 1), ((u >> 8) + 1) & (width - 1)
-    row0 = offset + ((v >> 8) & (height - 1)) * width
-    row1 = offset + (((v >> 8) + 1) & (height - 1)) * width
-    ws, wt = u & 255, v & 255
-    # (unsigned indices: they are never negative, and Numba wraps signed ones around)
-    a, b = np.uint64(row0 + x0), np.uint64(row0 + x1)
-    c, d = np.uint64(row1 + x0), np.uint64(row1 + x1)
-    top = _lerp8(ws, _spread(texels[a]), _spread(texels[b]))
-    return _lerp8(wt, top, _lerp8(ws, _spread(texels[c]), _spread(texels[d])))
+    x0, x1, ws = _aos_linear(s, width, True, WRAP_REPEAT)
+    y0, y1, wt = _aos_linear(t, height, True, WRAP_REPEAT)
+    row0, row1 = offset + y0 * width, offset + y1 * width
+    words = (
+        texels[np.uint64(row0 + x0)], texels[np.uint64(row0 + x1)],
+        texels[np.uint64(row1 + x0)], texels[np.uint64(row1 + x1)],
+    )  # fmt: skip
+    return _aos_filtered((words, ws, wt), True)
 
 
 @nb.njit(cache=True, inline="always")
