@@ -156,8 +156,8 @@ def gluCheckExtension(extName: Any, extString: Any) -> int:
     strtok and strcmp, each string ending at its first NUL), else 0. The strings are
     GLubyte arrays as PyOpenGL makes them (``client_bytes``); None is libGLU's NULL (a NULL
     name, which crashes libGLU, matches nothing)."""
-    name = _client_bytes(extName, _GL.GL_UNSIGNED_BYTE)
-    string = _client_bytes(extString, _GL.GL_UNSIGNED_BYTE)
+    name = _client_bytes(extName, _GL.GL_UNSIGNED_BYTE, argument=1)
+    string = _client_bytes(extString, _GL.GL_UNSIGNED_BYTE, argument=2)
     if name is None or string is None:
         return 0
     name, string = (bytes(b).split(b"\0", 1)[0] for b in (name, string))

@@ -65,9 +65,10 @@ def _dtype(kind: int) -> np.dtype:
     return numpy_type(ARRAY_TYPES[kind])
 
 
-def client_bytes(pixels: Any, kind: int) -> np.ndarray | None:
+def client_bytes(pixels: Any, kind: int, argument: int = 9) -> np.ndarray | None:
     """The flat uint8 bytes a glTexImage-like command passes for ``pixels`` of GL type
-    ``kind`` (see the module notes), None for a NULL pointer."""
+    ``kind`` (see the module notes), None for a NULL pointer; ``argument``: its position,
+    which ctypes names in its error."""
     array_kind = ARRAY_TYPE_OF[kind]  # KeyError, as PyOpenGL's lookup raises
     if pixels is None or (isinstance(pixels, list | tuple) and not pixels):
         return None
@@ -76,7 +77,7 @@ def client_bytes(pixels: Any, kind: int) -> np.ndarray | None:
     if isinstance(pixels, bytes | bytearray | memoryview | ctypes.Array):
         return np.frombuffer(pixels, np.uint8).copy()
     if isinstance(pixels, int):
-        raise ctypes.ArgumentError("argument 9: TypeError: No array-type handler for int")
+        raise ctypes.ArgumentError(f"argument {argument}: TypeError: No array-type handler for int")
     return np.ascontiguousarray(c_array(pixels, _dtype(array_kind))).reshape(-1).view(np.uint8)
 
 
