@@ -16,7 +16,19 @@ from __future__ import annotations
 
 import pytest
 from differential.generator import SELECTS
-from probes_nurbs import curve_cases, draw, properties, tessellate, tessellate_cases
+from probes_nurbs import (
+    curve_cases,
+    draw,
+    draw_surface,
+    properties,
+    random_surface_cases,
+    random_trimmed_fill_cases,
+    surface_cases,
+    tessellate,
+    tessellate_cases,
+    trimmed_fill_cases,
+    trimmed_fill_tessellate_cases,
+)
 
 import glemu
 import glemu.GL as gl
@@ -50,8 +62,25 @@ def test_curves_are_drawn_as_libglu_draws_them(mesa):
 
 
 @_PYOPENGL_31
+def test_surfaces_are_drawn_as_libglu_draws_them(mesa):
+    _compare(mesa, draw_surface, surface_cases())
+
+
+@_PYOPENGL_31
+def test_random_surfaces_are_drawn_as_libglu_draws_them(mesa):
+    _compare(mesa, draw_surface, random_surface_cases(30))
+
+
+@_PYOPENGL_31
 def test_tessellator_mode_callbacks_are_libglu_s(mesa):
     _compare(mesa, tessellate, tessellate_cases())
+
+
+@_PYOPENGL_31
+def test_trimmed_regions_are_filled_as_libglu_fills_them(mesa):
+    _compare(mesa, draw_surface, trimmed_fill_cases())
+    _compare(mesa, draw_surface, random_trimmed_fill_cases(24))
+    _compare(mesa, tessellate, trimmed_fill_tessellate_cases())
 
 
 @_PYOPENGL_31

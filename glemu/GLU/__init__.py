@@ -9,8 +9,8 @@ matrices by default; gluErrorString returns bytes). gluScaleImage and the 1D and
 builds are libGLU's computation byte for byte (see :mod:`.images` and :mod:`.mipmaps`),
 called as PyOpenGL 4.0 calls libGLU's: straight through ctypes. The polygon tessellator is
 libGLU's ``libtess``, with PyOpenGL's callback conventions (see :mod:`.tessellator`);
-the NURBS renderer is libGLU's ``libnurbs`` for curves (see :mod:`.nurbs`). The other GLU
-1.3 functions (NURBS surfaces and trimming, 3D mipmaps) are present by name, false, and
+the NURBS renderer is libGLU's ``libnurbs`` for curves and surfaces, trimmed or not (see
+:mod:`.nurbs`). The other GLU 1.3 functions (3D mipmaps) are present by name, false, and
 raise ``NullFunctionError``.
 """
 
@@ -382,14 +382,8 @@ class _Unimplemented(Unimplemented):
 
 
 for _name in (
-    "gluBeginSurface",
-    "gluBeginTrim",
     "gluBuild3DMipmapLevels",
     "gluBuild3DMipmaps",
-    "gluEndSurface",
-    "gluEndTrim",
-    "gluNurbsSurface",
-    "gluPwlCurve",
 ):
     globals()[_name] = _Unimplemented(_name)
 

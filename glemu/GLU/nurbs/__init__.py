@@ -16,7 +16,11 @@ glEvalMesh1(GL_LINE) of each span, glPopAttrib), so the pixels are Mesa's of lib
 calls; in GL_NURBS_TESSELLATOR mode evaluated as libGLU's ``incurveeval.cc`` does, into the
 GLU_NURBS_BEGIN / VERTEX / NORMAL / COLOR / TEXTURE_COORD / END callbacks (or their _DATA
 forms). The GL calls are C calls (``library_calls``): no GLError is raised for them.
-Surfaces and trimming curves are not built (their entry points are stand-ins).
+A surface is drawn at gluEndSurface as ``surfaces.Surface`` draws it: through the GL
+evaluators as libGLU's OpenGLSurfaceEvaluator does, or in GLU_NURBS_TESSELLATOR mode into
+the callbacks as ``patchmesh`` evaluates it; its trim loops (gluBeginTrim, gluPwlCurve,
+gluNurbsCurve, gluEndTrim) make the region it covers (``trims``), whose pieces are
+triangulated as libGLU's ``slicer.cc`` and ``nurbtess`` do (``nurbtess``, ``samplemono``).
 """
 
 # ruff: noqa: N802, N803 - GLU's names
@@ -77,11 +81,16 @@ from ..constants import (
 from ..quadrics import gl_enum, store
 from . import curves as C
 from . import knots as K
+from . import patchmesh as P
+from . import surfaces as S
+from . import trims
 
 __all__ = ["GLUnurbs", "GLUnurbsObj", "gluBeginCurve", "gluDeleteNurbsRenderer", "gluEndCurve"]
 __all__ += ["gluGetNurbsProperty", "gluLoadSamplingMatrices", "gluNewNurbsRenderer"]
 __all__ += ["gluNurbsCallback", "gluNurbsCallbackData", "gluNurbsCallbackDataEXT"]
 __all__ += ["gluNurbsCurve", "gluNurbsProperty"]
+__all__ += ["gluBeginSurface", "gluEndSurface", "gluNurbsSurface"]
+__all__ += ["gluBeginTrim", "gluEndTrim", "gluPwlCurve"]
 
 F32 = np.float32
 
@@ -144,8 +153,16 @@ class GLUnurbs:
         self.callbacks: dict[int, Callable[..., Any]] = {}
         self.user_data: Any = None
         self.in_curve = 0
-        self.quilts: list = []  # libGLU's order: the last given first
+        self.curve: list = [None, []]
+        self.in_surface = 0
+        self.in_trim = False
+        self.trims: list = []  # each loop's curves
+        self.quilts: list = []  # the surface's, libGLU's order: the last given first
         self.data_valid = True
+        # The untrimmed case's domain-distance grids: on once GLU_DOMAIN_DISTANCE is set
+        # (never off again, as libGLU's flag), at GLU_U_STEP and GLU_V_STEP as given.
+        self.domain_distance = False
+        self.domain_rates = [F32(100.0), F32(100.0)]
 
     def vertex_maps(self) -> list[C.Mapdesc]:
         return [self.maps[t] for t in _VERTEX_MAPS]
@@ -155,6 +172,16 @@ class GLUnurbs:
     def post_error(self, code: int) -> None:
         if GLU_NURBS_ERROR in self.callbacks:
             self.call(GLU_NURBS_ERROR, code)
+
+    def emit_surface(self, kind: str, *values: Any) -> None:
+        """A surface evaluator's callback: begin, end, or a point's values."""
+        if kind == "begin":
+            self.emit(GLU_NURBS_BEGIN, GLU_NURBS_BEGIN_DATA, int(values[0]))
+        elif kind == "end":
+            self.emit(GLU_NURBS_END, GLU_NURBS_END_DATA)
+        else:
+            plain, data_form = _SURFACE_OUTPUTS[kind]
+            self.emit(plain, data_form, _Values(values[0]))
 
     def nurbs_error(self, number: int) -> None:
         """libGLU's errorHandler: NURBS error ``number`` as GLU_NURBS_ERROR<number>."""
@@ -200,17 +227,20 @@ class GLUnurbs:
             mapdesc.cmat = vmat.copy()
             mapdesc.smat = sampling.copy()
 
-    # -- curves (nurbsinterfac.cc, nurbstess.cc) ----------------------------------------------
+    # -- curves and trims (nurbsinterfac.cc, nurbstess.cc) ------------------------------------
 
     def begin_curve(self) -> None:
         if self.in_curve:
             self.nurbs_error(6)
             self.end_curve()
         self.in_curve = 1
-        self.quilts = []
-        if self.autoload:  # bgnrender
-            self.load_gl_matrices()
-        self.data_valid = True
+        self.curve = [None, []]  # its kind ("nurbs" or "pwl") and parts, in the order given
+        if self.in_trim:
+            self.trims[-1].append(self.curve)
+        else:
+            if self.autoload:  # bgnrender
+                self.load_gl_matrices()
+            self.data_valid = True
 
     def nurbs_curve(
         self, knots: np.ndarray, stride: int, control: Any, order: int, type: int
@@ -228,10 +258,35 @@ class GLUnurbs:
             self.nurbs_error(status)
             return
         quilt = K.to_bezier(type, knots, control, stride, order, mapdesc.ncoords)
+        self._curve_part("nurbs", (quilt, mapdesc), 24)
+
+    def pwl_curve(self, points: np.ndarray) -> None:
+        """NurbsTessellator::pwlcurve of GLU_MAP1_TRIM_2 points (the one type PyOpenGL's
+        gluPwlCurve passes), a point the same as the one before (to 1e-5) dropped."""
+        kept: list = []
+        for s_, t_ in points:
+            if kept and abs(float(F32(kept[-1][0] - s_))) <= 0.00001:
+                if abs(float(F32(kept[-1][1] - t_))) <= 0.00001:
+                    continue
+            kept.append((F32(s_), F32(t_)))
+        if not self.in_trim:
+            self.nurbs_error(19)
+            return
+        self._curve_part("pwl", kept, 21)
+
+    def _curve_part(self, kind: str, part: Any, mixed_error: int) -> None:
+        """do_nurbscurve / do_pwlcurve: the part added to the curve being given (begun and
+        ended around it when none is)."""
         if not self.in_curve:
             self.begin_curve()
             self.in_curve = 2
-        self.quilts.insert(0, (quilt, mapdesc))
+        if self.curve[0] is None:
+            self.curve[0] = kind
+        elif self.curve[0] != kind:
+            self.nurbs_error(mixed_error)
+            self.data_valid = False
+            return
+        self.curve[1].append(part)
         if self.in_curve == 2:
             self.end_curve()
 
@@ -240,15 +295,136 @@ class GLUnurbs:
             self.nurbs_error(7)
             return
         self.in_curve = 0
-        quilts, self.quilts = self.quilts, []
+        if self.in_trim:
+            return
+        kind, parts = self.curve
         if not self.data_valid:
             return
-        if not quilts:
+        if kind != "nurbs":
             self.nurbs_error(9)  # (a curve of no gluNurbsCurve)
             return
         backend = _Tessellator(self) if self.tessellating else _Renderer()
         with library_calls():
-            C.draw_curves(backend, quilts, _MAX_SUBDIVISIONS)
+            C.draw_curves(backend, parts[::-1], _MAX_SUBDIVISIONS)
+
+    def begin_trim(self) -> None:
+        if not self.in_surface:
+            self.nurbs_error(15)
+            self.begin_surface()
+            self.in_surface = 2
+        if self.in_trim:
+            self.nurbs_error(16)
+            self.end_trim()
+        self.in_trim = True
+        self.trims.append([])
+
+    def end_trim(self) -> None:
+        if not self.in_trim:
+            self.nurbs_error(17)
+            return
+        self.in_trim = False
+        if not self.trims[-1]:
+            self.nurbs_error(18)
+            self.data_valid = False
+
+    def trim_region(self) -> trims.Bin:
+        """Subdivider::addArc of each loop's curves: a pwl curve's points as one arc, a
+        NURBS curve's Bezier segments as an arc each (of each curve, its first part only, as
+        libGLU reads it)."""
+        region = trims.Bin()
+        for loop in self.trims:
+            previous = None
+            for kind, parts in loop:
+                if not parts:
+                    continue
+                if kind == "pwl":
+                    arcs = [trims.Arc(trims.ARC_NONE, list(parts[0]))]
+                else:
+                    quilt, mapdesc = parts[0]
+                    arcs = []
+                    for index in range(quilt.width):
+                        arc = trims.Arc(trims.ARC_NONE)
+                        arc.curve = (quilt.segment(index), mapdesc)
+                        arcs.append(arc)
+                for arc in arcs:
+                    region.add(arc)
+                    previous = arc.append(previous)
+        return region
+
+    # -- surfaces (nurbsinterfac.cc, nurbstess.cc) --------------------------------------------
+
+    def begin_surface(self) -> None:
+        if self.in_surface:
+            self.nurbs_error(27)
+            self.end_surface()
+        self.in_surface = 1
+        if self.autoload:  # bgnrender
+            self.load_gl_matrices()
+        self.data_valid = True
+        self.quilts = []
+        self.trims = []
+
+    def nurbs_surface(
+        self, knots: tuple, strides: tuple, control: np.ndarray, orders: tuple, type: int
+    ) -> None:
+        """NurbsTessellator::nurbssurface: the s knots checked, then the t knots."""
+        mapdesc = self.maps.get(type)
+        if mapdesc is None:
+            self.nurbs_error(35)
+            self.data_valid = False
+            return
+        for axis_knots, order in zip(knots, orders, strict=True):
+            status = K.validate(axis_knots, order)
+            if status:
+                self.nurbs_error(status)
+                return
+        quilt = K.to_bezier_2d(type, knots, control, strides, orders, mapdesc.ncoords)
+        if not self.in_surface:
+            self.begin_surface()
+            self.in_surface = 2
+        self.quilts.insert(0, (quilt, mapdesc))
+        if self.in_surface == 2:
+            self.end_surface()
+
+    def end_surface(self) -> None:
+        if self.in_trim:
+            self.nurbs_error(12)
+            self.end_trim()
+        if not self.in_surface:
+            self.nurbs_error(13)
+            return
+        self.in_surface = 0
+        quilts, self.quilts = self.quilts, []
+        if not self.data_valid or not quilts:
+            return
+        region = self.trim_region() if self.trims else None
+        if self.tessellating:
+            normals = {GLU_NURBS_NORMAL, GLU_NURBS_NORMAL_DATA} & set(self.callbacks)
+            backend = P.SurfaceTessellator(self.emit_surface, bool(normals))
+        else:
+            backend = _SurfaceRenderer()
+        domain = (self.domain_distance, *self.domain_rates)
+        surface = S.Surface(backend, quilts, float(self.display), domain)
+        with library_calls():
+            try:
+                surface.draw(region, self._trim_velocity)
+            except trims.TrimError:
+                # libGLU's longjmp to the setjmp of its mysetjmp, a function that has
+                # returned (GCC never inlines a function calling setjmp), lands after the
+                # drawSurfaces call that reused its stack slot: the drawing stops, what was
+                # drawn stays drawn, and the error is never reported (an unclosed trim loop
+                # draws nothing, silently).
+                pass
+
+    @staticmethod
+    def _trim_velocity(points: np.ndarray, mapdesc: C.Mapdesc) -> np.float32:
+        """Mapdesc::calcVelocityRational / Nonrational of a trim curve's segment: its
+        largest first derivative over [0, 1]."""
+        if mapdesc.rational:
+            nc = mapdesc.inhcoords
+            with np.errstate(all="ignore"):
+                points = points[:, :nc] / points[:, nc : nc + 1]
+        return C.partial_velocity(mapdesc, points, 1, F32(1.0))
 
 
 def _multiply(left: np.ndarray, right: np.ndarray) -> np.ndarray:
@@ -282,6 +458,53 @@ class _Renderer:
         GL.glPopAttrib()
 
 
+class _SurfaceRenderer:
+    """libGLU's Backend with its OpenGLSurfaceEvaluator drawing: the GL evaluators, the
+    polygon mode of the display mode for the surface, given back after it."""
+
+    def __init__(self) -> None:
+        self.wire = False
+        self.modes = (GL.GL_FILL, GL.GL_FILL)
+
+    def begin_surface(self, wire: bool) -> None:
+        GL.glPushAttrib(GL.GL_EVAL_BIT)
+        self.modes = tuple(int(m) for m in np.asarray(GL.glGetIntegerv(GL.GL_POLYGON_MODE))[:2])
+        self.wire = wire
+        GL.glPolygonMode(GL.GL_FRONT_AND_BACK, GL.GL_LINE if wire else GL.GL_FILL)
+
+    def map(self, quilt: K.Quilt2, i: int, j: int) -> None:
+        points = quilt.patch(i, j)
+        (so, to), k = quilt.orders, points.shape[2]
+        sb, tb = quilt.breakpoints
+        low, high = float(sb[i]), float(sb[i + 1])
+        _evaluators.glMap2f(
+            quilt.type, low, high, to * k, so, float(tb[j]), float(tb[j + 1]), k, to,
+            np.ascontiguousarray(points).reshape(-1),
+        )  # fmt: skip
+        GL.glEnable(quilt.type)
+
+    def grid(self, u0: Any, u1: Any, nu: int, v0: Any, v1: Any, nv: int) -> None:
+        GL.glMapGrid2d(nu, float(u0), float(u1), nv, float(v0), float(v1))
+
+    def mesh(self, u: int, v: int, n: int, m: int) -> None:
+        GL.glEvalMesh2(GL.GL_LINE if self.wire else GL.GL_FILL, u, u + n, v, v + m)
+
+    def begin(self, mode: str) -> None:
+        kinds = {"fan": GL.GL_TRIANGLE_FAN, "quad_strip": GL.GL_QUAD_STRIP}
+        GL.glBegin(kinds.get(mode, GL.GL_LINE_STRIP))
+
+    def coord(self, u: Any, v: Any) -> None:
+        GL.glEvalCoord2f(float(u), float(v))
+
+    def end(self) -> None:
+        GL.glEnd()
+
+    def end_surface(self) -> None:
+        GL.glPopAttrib()
+        GL.glPolygonMode(GL.GL_FRONT, self.modes[0])
+        GL.glPolygonMode(GL.GL_BACK, self.modes[1])
+
+
 # OpenGLCurveEvaluator's maps in callback mode: 0 vertex, 1 normal, 2 color, 3 texture
 _WHICH = {
     GL.GL_MAP1_VERTEX_3: (0, 3),
@@ -301,6 +524,14 @@ _OUTPUTS = (
     (1, GLU_NURBS_NORMAL, GLU_NURBS_NORMAL_DATA),
     (0, GLU_NURBS_VERTEX, GLU_NURBS_VERTEX_DATA),
 )
+
+
+_SURFACE_OUTPUTS = {
+    "texture": (GLU_NURBS_TEXTURE_COORD, GLU_NURBS_TEXTURE_COORD_DATA),
+    "color": (GLU_NURBS_COLOR, GLU_NURBS_COLOR_DATA),
+    "normal": (GLU_NURBS_NORMAL, GLU_NURBS_NORMAL_DATA),
+    "vertex": (GLU_NURBS_VERTEX, GLU_NURBS_VERTEX_DATA),
+}
 
 
 class _Tessellator:
@@ -348,7 +579,7 @@ class _Values:
     """An evaluated point as libGLU's callbacks get it: a float array in C memory."""
 
     def __init__(self, values: np.ndarray) -> None:
-        self.array = (ctypes.c_float * 4)(*[float(v) for v in values])
+        self.array = (ctypes.c_float * max(4, len(values)))(*[float(v) for v in values])
 
 
 def _evaluate(low: np.float32, high: np.float32, points: np.ndarray, u: np.float32) -> np.ndarray:
@@ -414,6 +645,8 @@ def gluNurbsProperty(nurb: GLUnurbs, property: int, value: float) -> None:
         if method is None:
             nurb.post_error(GLU_INVALID_VALUE)
             return
+        if method == C.N_DOMAINDISTANCE:
+            nurb.domain_distance = True
         if method in (C.N_OBJECTSPACE_PARA, C.N_OBJECTSPACE_PATH):
             nurb.autoload = False  # object space: the sampling matrix is the identity
             for mapdesc in maps:
@@ -436,6 +669,7 @@ def gluNurbsProperty(nurb: GLUnurbs, property: int, value: float) -> None:
     elif property in (GLU_U_STEP, GLU_V_STEP):
         for mapdesc in maps:
             mapdesc.set_steps(property == GLU_U_STEP, value)
+        nurb.domain_rates[property == GLU_V_STEP] = value
     elif property == GLU_NURBS_MODE:
         if value == GLU_NURBS_RENDERER:
             nurb.tessellating = False
@@ -572,3 +806,53 @@ def _check_order(order: int, count: int, name: str) -> None:
         raise GLUError(
             f"Knotcount must be at least 2x {name} is {count} should be at least {2 * order}"
         )
+
+
+def gluBeginSurface(nurb: GLUnurbs) -> None:
+    _nurb(nurb, "gluBeginSurface").begin_surface()
+
+
+def gluEndSurface(nurb: GLUnurbs) -> None:
+    _nurb(nurb, "gluEndSurface").end_surface()
+
+
+def gluNurbsSurface(nurb: GLUnurbs, sKnots: Any, tKnots: Any, control: Any, type: int) -> None:
+    """PyOpenGL's form: the orders (knots less control points in s and t) and strides from
+    the (s, t, coordinates) control array, checked as PyOpenGL checks them (GLUError)."""
+    nurb = _nurb(nurb, "gluNurbsSurface")
+    knots = tuple(np.asarray(k, np.float64).reshape(-1).astype(F32) for k in (sKnots, tKnots))
+    control = np.asarray(control, np.float64).astype(F32)
+    if control.ndim != 3:
+        raise GLUError("Need a 3-dimensional control array")
+    length, width, step = control.shape
+    orders = (len(knots[0]) - length, len(knots[1]) - width)
+    for axis, name in enumerate("st"):
+        _check_order(orders[axis], len(knots[axis]), f"{name}Order of NURBS surface")
+    for axis, name in enumerate("st"):
+        for knot in knots[axis][1:]:
+            if knot < knots[axis][0]:
+                raise GLUError(
+                    f"{name}Knots of NURBS surface has decreasing knot {knot} after "
+                    f"{knots[axis][0]}"
+                )
+    strides = (width * step, step)
+    nurb.nurbs_surface(knots, strides, control.reshape(-1), orders, gl_enum(type))
+
+
+def gluBeginTrim(nurb: GLUnurbs) -> None:
+    _nurb(nurb, "gluBeginTrim").begin_trim()
+
+
+def gluEndTrim(nurb: GLUnurbs) -> None:
+    _nurb(nurb, "gluEndTrim").end_trim()
+
+
+def gluPwlCurve(nurb: GLUnurbs, data: Any, type: int) -> None:
+    """PyOpenGL's form: the points from the array, two floats each. PyOpenGL 4.0 reads
+    any other type than GLU_MAP1_TRIM_2 through a misspelt name, GLU_MAP_TRIM_3, and fails
+    with its AttributeError."""
+    nurb = _nurb(nurb, "gluPwlCurve")
+    values = np.asarray(data, np.float64).reshape(-1).astype(F32)
+    if gl_enum(type) != GLU_MAP1_TRIM_2:
+        raise AttributeError("module 'OpenGL.raw.GLU' has no attribute 'GLU_MAP_TRIM_3'")
+    nurb.pwl_curve(values[: len(values) // 2 * 2].reshape(-1, 2))

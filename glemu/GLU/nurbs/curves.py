@@ -21,7 +21,7 @@ CULL_TRIVIAL_REJECT, CULL_TRIVIAL_ACCEPT, CULL_ACCEPT = 0, 1, 2
 N_NOSAMPLING, N_FIXEDRATE, N_DOMAINDISTANCE = 0.0, 3.0, 2.0
 N_PARAMETRICDISTANCE, N_PATHLENGTH, N_SURFACEAREA = 5.0, 6.0, 7.0
 N_OBJECTSPACE_PARA, N_OBJECTSPACE_PATH = 8.0, 9.0
-_RANGE_SAMPLING = (
+RANGE_SAMPLING = (
     N_PARAMETRICDISTANCE,
     N_PATHLENGTH,
     N_SURFACEAREA,
@@ -80,7 +80,7 @@ def c_int(value: int) -> int:
     return value - (1 << 32) if value >= 1 << 31 else value
 
 
-def _sign(x: np.float32) -> int:
+def sign(x: np.float32) -> int:
     return 1 if x > 0 else (-1 if x < 0 else 0)
 
 
@@ -169,7 +169,7 @@ class Curve:
 
     def __init__(self, quilt: Quilt, mapdesc: Mapdesc, index: int) -> None:
         self.mapdesc = mapdesc
-        self.needs_sampling = mapdesc.sampling_method in _RANGE_SAMPLING
+        self.needs_sampling = mapdesc.sampling_method in RANGE_SAMPLING
         self.cullval = CULL_ACCEPT if mapdesc.culling != 0.0 else CULL_TRIVIAL_ACCEPT
         self.order = quilt.order
         points = quilt.segment(index)
@@ -235,11 +235,11 @@ class Curve:
         """Mapdesc::project: the sampling-space points divided by w; None when the w are
         not all of one sign."""
         nc = self.mapdesc.inhcoords
-        s = _sign(self.spts[0, nc])
+        s = sign(self.spts[0, nc])
         out = np.zeros((self.order, MAXCOORDS), F32)
         with np.errstate(all="ignore"):
             for i, p in enumerate(self.spts):
-                if _sign(p[nc]) != s:
+                if sign(p[nc]) != s:
                     return None
                 out[i, :nc] = p[:nc] / p[nc]
         return out

@@ -1,6 +1,6 @@
 """A NURBS knot vector checked and its spline converted into Bezier segments by knot
 insertion, as libGLU 9.0's ``Knotvector::validate`` and ``Quilt::toBezier``
-(``internals/knotvector.cc``, ``tobezier.cc``) do it for a curve, in float arithmetic
+(``internals/knotvector.cc``, ``tobezier.cc``) do it for a curve or a surface, in float arithmetic
 operation for operation, so that the segments' control points are libGLU's to the bit."""
 
 from __future__ import annotations
@@ -74,12 +74,38 @@ def _control_points(
     return points
 
 
-def to_bezier(
-    type: int, knots: np.ndarray, control: np.ndarray, stride: int, order: int, ncoords: int
-) -> Quilt:
-    """The Bezier segments of the spline (a validated knot vector of float32 ``knots``,
-    float32 ``control`` points ``stride`` floats apart): libGLU's Knotspec ``preselect``,
-    ``select`` (``breakpoints``, ``knots``, ``factors``), ``copy`` and ``insert``."""
+@dataclass
+class _Knotspec:
+    """One dimension's knot insertion (libGLU's Knotspec after ``select``): the breakpoints
+    ([value, multiplicity, deficit]), the blending factors, and which control points are
+    read (``preoffset``, ``prewidth``) and where the Bezier points land (``postoffset``,
+    ``postwidth``)."""
+
+    breaks: list
+    factors: list
+    preoffset: int
+    prewidth: int
+    postoffset: int
+    postwidth: int
+
+    @property
+    def size(self) -> int:
+        return max(self.postwidth + self.postoffset, self.prewidth)
+
+    def insert(self, points: np.ndarray) -> None:
+        """The knots inserted along the first axis of ``points``, in place."""
+        _insert(
+            points,
+            self.factors,
+            self.breaks,
+            self.prewidth - 1,
+            self.postwidth + self.postoffset - 1,
+        )
+
+
+def _knotspec(knots: np.ndarray, order: int) -> _Knotspec:
+    """libGLU's Knotspec ``preselect``, ``select`` (``breakpoints``, ``knots``,
+    ``factors``) of a validated knot vector of float32 ``knots``."""
     n = len(knots)
     # preselect: klast after the knots of the last breakpoint, kfirst after the first's.
     klast, kval = n - order, knots[n - order]
@@ -121,15 +147,72 @@ def to_bezier(
                     factors.append(F32(F32(value - out[kh]) / F32(out[kt] - out[kh])))
                     kh -= 1
                 out[kl] = value
-    preoffset = kleft - order
-    postwidth = bend * order
-    prewidth = len(out) - order
     postoffset = breaks[0][2] - 1 if breaks[0][2] > 1 else 0
-    # copy the points the segments come from, then insert the knots in place
-    points = np.zeros((max(postwidth + postoffset, prewidth), ncoords), F32)
-    points[:prewidth] = _control_points(control, stride, ncoords, preoffset, prewidth)
-    _insert(points, factors, breaks, prewidth - 1, postwidth + postoffset - 1)
-    return Quilt(type, points, order, postoffset, [b[0] for b in breaks])
+    return _Knotspec(breaks, factors, kleft - order, len(out) - order, postoffset, bend * order)
+
+
+def to_bezier(
+    type: int, knots: np.ndarray, control: np.ndarray, stride: int, order: int, ncoords: int
+) -> Quilt:
+    """The Bezier segments of the spline (a validated knot vector of float32 ``knots``,
+    float32 ``control`` points ``stride`` floats apart): libGLU's Knotspec ``copy`` and
+    ``insert`` after its selection."""
+    spec = _knotspec(knots, order)
+    points = np.zeros((spec.size, ncoords), F32)
+    points[: spec.prewidth] = _control_points(
+        control, stride, ncoords, spec.preoffset, spec.prewidth
+    )
+    spec.insert(points)
+    return Quilt(type, points, order, spec.postoffset, [b[0] for b in spec.breaks])
+
+
+@dataclass
+class Quilt2:
+    """A surface spline as Bezier patches (libGLU's two-dimensional ``Quilt``): patch (i, j)
+    is the ``orders`` control points from ``offsets + (i, j) * orders`` of ``points`` (s,
+    t, coordinates) over ``breakpoints[0][i:i + 2]`` by ``breakpoints[1][j:j + 2]``."""
+
+    type: int
+    points: np.ndarray
+    orders: tuple
+    offsets: tuple
+    breakpoints: tuple
+
+    def widths(self, axis: int) -> int:
+        return len(self.breakpoints[axis]) - 1
+
+    def patch(self, i: int, j: int) -> np.ndarray:
+        (so, to), (s0, t0) = self.orders, self.offsets
+        return self.points[s0 + i * so : s0 + (i + 1) * so, t0 + j * to : t0 + (j + 1) * to]
+
+
+def to_bezier_2d(
+    type: int,
+    knots: tuple,
+    control: np.ndarray,
+    strides: tuple,
+    orders: tuple,
+    ncoords: int,
+) -> Quilt2:
+    """The Bezier patches of a surface spline (``knots``, ``strides`` and ``orders`` in s
+    and t): the knots inserted in s for every t, then in t (Splinespec::transform's order),
+    each a linear blend of whole points, as libGLU's Knotspec::insert makes them."""
+    specs = [_knotspec(k, o) for k, o in zip(knots, orders, strict=True)]
+    s, t = specs
+    index = (
+        (s.preoffset + np.arange(s.prewidth))[:, None, None] * strides[0]
+        + (t.preoffset + np.arange(t.prewidth))[None, :, None] * strides[1]
+        + np.arange(ncoords)
+    )
+    inside = (index >= 0) & (index < len(control))
+    points = np.zeros((s.size, t.size, ncoords), F32)
+    block = np.zeros(index.shape, F32)
+    block[inside] = control[index[inside]]
+    points[: s.prewidth, : t.prewidth] = block
+    s.insert(points)
+    t.insert(points.transpose(1, 0, 2))
+    breakpoints = tuple([b[0] for b in spec.breaks] for spec in specs)
+    return Quilt2(type, points, tuple(orders), (s.postoffset, t.postoffset), breakpoints)
 
 
 def _insert(points: np.ndarray, factors: list, breaks: list, src: int, dst: int) -> None:
