@@ -345,8 +345,8 @@ def teximage_in_lists(gl):
 
 def generated_mipmaps(gl):
     """GL_GENERATE_MIPMAP: the levels made from a base level given by glTexImage2D, by
-    glTexSubImage2D and by glCopyTexImage2D, of square, NPOT and thin sizes and of the
-    storages glemu makes exactly as llvmpipe (8 bits, 4-4-4-4, 4-4, 5-5-5-1, 16 bits); a
+    glTexSubImage2D and by glCopyTexImage2D, of square, NPOT and thin sizes and of every
+    kind of storage (8 bits, 4-4-4-4, 4-4, 5-5-5-1, 5-6-5, 3-3-2, 10-10-10-2, 16 bits); a
     base level at GL_TEXTURE_MAX_LEVEL makes none, a level above the base changes only
     itself."""
     t2 = gl.GL_TEXTURE_2D
@@ -356,6 +356,9 @@ def generated_mipmaps(gl):
         (6, 9, gl.GL_LUMINANCE_ALPHA), (9, 4, gl.GL_INTENSITY), (16, 1, gl.GL_RGBA),
         (8, 8, gl.GL_RGB5), (8, 6, gl.GL_RGBA4), (8, 8, gl.GL_RGB5_A1),
         (6, 6, gl.GL_LUMINANCE4_ALPHA4), (8, 8, gl.GL_RGBA16), (5, 5, gl.GL_LUMINANCE16),
+        (16, 16, gl.GL_R3_G3_B2), (7, 10, gl.GL_R3_G3_B2), (16, 16, gl.GL_RGB10_A2),
+        (9, 6, gl.GL_RGB10_A2), (12, 12, gl.GL_RGB10), (16, 8, gl.GL_RGBA2),
+        (10, 10, gl.GL_RGB4), (16, 4, gl.GL_RGB12),
     ]  # fmt: skip
     out = []
 
@@ -369,6 +372,18 @@ def generated_mipmaps(gl):
         gl.glBindTexture(t2, name)
         gl.glTexParameteri(t2, gl.GL_GENERATE_MIPMAP, gl.GL_TRUE)
         gl.glTexImage2D(t2, 0, internal, width, height, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, image)
+        levels()
+    packed = [
+        (gl.GL_RGB, gl.GL_UNSIGNED_SHORT_5_6_5, np.uint16),  # stored as 5-6-5
+        (gl.GL_RGB, gl.GL_UNSIGNED_BYTE_3_3_2, np.uint8),  # as 3-3-2
+    ]
+    for name, (fmt, kind, dtype) in enumerate(packed, start=len(cases) + 1):
+        words = rng.integers(0, np.iinfo(dtype).max + 1, (11, 14), dtype=dtype)
+        gl.glBindTexture(t2, name)
+        gl.glTexParameteri(t2, gl.GL_GENERATE_MIPMAP, gl.GL_TRUE)
+        gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+        gl.glTexImage2D(t2, 0, fmt, 14, 11, 0, fmt, kind, words)
+        gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 4)
         levels()
     gl.glBindTexture(t2, 1)  # a sub-image of the base level makes the levels again
     patch = rng.integers(0, 256, (3, 2, 4), dtype=np.uint8)
@@ -451,4 +466,218 @@ def border_color_in_lists(gl):
     gl.glTexParameteriv(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_BORDER_COLOR, np.array([0, 1, 0, 0]))
     at_once = gl.glGetTexParameterfv(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_BORDER_COLOR)
     out.append([repr(float(v)) for v in at_once])
+    return out
+
+
+def _index_data(seed, count, kind):
+    """``count`` color indices of a GL type as client bytes: small and large, negative for
+    the signed types, fractional and negative floats."""
+    rng = np.random.default_rng(seed)
+    if kind == "GL_FLOAT":
+        return rng.uniform(-3.0, 40.0, count).astype(np.float32).tobytes()
+    if kind == "GL_BITMAP":
+        return rng.integers(0, 256, -(-count // 8) + 4, dtype=np.uint8).tobytes()
+    dtype = {"GL_UNSIGNED_BYTE": np.uint8, "GL_BYTE": np.int8, "GL_UNSIGNED_SHORT": np.uint16,
+             "GL_SHORT": np.int16, "GL_UNSIGNED_INT": np.uint32,
+             "GL_INT": np.int32}[kind]  # fmt: skip
+    info = np.iinfo(dtype)
+    small = rng.integers(max(info.min, -20), 40, count)
+    large = rng.integers(info.min, info.max, count, dtype=np.int64, endpoint=True)
+    return np.where(rng.random(count) < 0.7, small, large).astype(dtype).tobytes()
+
+
+def color_index_images(gl, compiled=False):
+    """glTexImage2D of GL_COLOR_INDEX data of every type into several internal formats,
+    through the I_TO_R/G/B/A maps (of different sizes), under INDEX_SHIFT and INDEX_OFFSET,
+    with MAP_COLOR and a scale on (which index data skips), under unpack alignments, row
+    lengths, skips, LSB first and swap bytes, then glTexSubImage2D of it; the storage's red
+    size and what glGetTexImage reads back. ``compiled``: each image command compiled into
+    a list and called under another unpack state."""
+    t2, ci = gl.GL_TEXTURE_2D, gl.GL_COLOR_INDEX
+    maps = [("GL_PIXEL_MAP_I_TO_R", 8), ("GL_PIXEL_MAP_I_TO_G", 16), ("GL_PIXEL_MAP_I_TO_B", 4),
+            ("GL_PIXEL_MAP_I_TO_A", 2)]  # fmt: skip
+    rng = np.random.default_rng(21)
+    for name, size in maps:
+        gl.glPixelMapfv(getattr(gl, name), size, rng.uniform(-0.2, 1.2, size).astype(np.float32))
+    gl.glPixelMapfv(gl.GL_PIXEL_MAP_R_TO_R, 2, np.array([0.0, 0.0], np.float32))
+    types = ["GL_UNSIGNED_BYTE", "GL_BYTE", "GL_UNSIGNED_SHORT", "GL_SHORT", "GL_UNSIGNED_INT",
+             "GL_INT", "GL_FLOAT", "GL_BITMAP"]  # fmt: skip
+    internals = ["GL_RGBA", "GL_RGB5_A1", "GL_LUMINANCE_ALPHA", "GL_INTENSITY", "GL_RGBA16"]
+    transfers = [(0, 0, False), (2, 3, False), (-1, 5, True), (33, -2, False), (-40, 1, False)]
+    # alignment, row length, skip pixels, skip rows, LSB first, swap bytes: Mesa reads its
+    # RGBA image of the indices under them too, each within that image (past it lies
+    # uninitialized memory)
+    stores = [(4, 0, 0, 0, False, False), (1, 3, 1, 1, False, True), (8, 2, 1, 0, True, False)]
+    if compiled:  # (a list keeps a tight copy: nothing is read past it)
+        stores += [(2, 7, 3, 2, True, True), (4, 6, 9, 0, False, False)]
+    out = []
+    name = 1
+
+    def transfer(shift, offset, map_color):
+        gl.glPixelTransferi(gl.GL_INDEX_SHIFT, shift)
+        gl.glPixelTransferi(gl.GL_INDEX_OFFSET, offset)
+        gl.glPixelTransferi(gl.GL_MAP_COLOR, map_color)
+        gl.glPixelTransferf(gl.GL_RED_SCALE, 0.5 if map_color else 1.0)
+
+    def read():  # with no transfer operation (glGetTexImage has them too)
+        transfer(0, 0, False)
+        red_size = gl.glGetTexLevelParameteriv(t2, 0, gl.GL_TEXTURE_RED_SIZE)
+        return red_size, _shown(gl, gl.glGetTexImage, t2, 0, gl.GL_RGBA, gl.GL_UNSIGNED_SHORT)
+
+    def unpack(alignment, row_length, skip_pixels, skip_rows, lsb, swap):
+        gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, alignment)
+        gl.glPixelStorei(gl.GL_UNPACK_ROW_LENGTH, row_length)
+        gl.glPixelStorei(gl.GL_UNPACK_SKIP_PIXELS, skip_pixels)
+        gl.glPixelStorei(gl.GL_UNPACK_SKIP_ROWS, skip_rows)
+        gl.glPixelStorei(gl.GL_UNPACK_LSB_FIRST, lsb)
+        gl.glPixelStorei(gl.GL_UNPACK_SWAP_BYTES, swap)
+
+    def upload(ops, command, *args):
+        if compiled:
+            gl.glNewList(1, gl.GL_COMPILE)
+            command(*args)
+            gl.glEndList()
+            unpack(*stores[2])
+        transfer(*ops)
+        if compiled:
+            gl.glCallList(1)
+        else:
+            command(*args)
+        return gl.glGetError(), read()
+
+    for kind in types:
+        for internal in internals:
+            for ops in transfers:
+                for store in stores:
+                    unpack(*store)
+                    gl.glBindTexture(t2, name)
+                    first = upload(ops, gl.glTexImage2D, t2, 0, getattr(gl, internal), 5, 3, 0,
+                                   ci, getattr(gl, kind), _index_data(name, 200, kind))  # fmt: skip
+                    unpack(*stores[-1 if compiled else 2])
+                    sub = _index_data(name + 1000, 100, kind)
+                    second = upload(ops, gl.glTexSubImage2D, t2, 0, 1, 1, 3, 2, ci,
+                                    getattr(gl, kind), sub)  # fmt: skip
+                    out.append((kind, internal, *ops, *store, first, second))
+                    name += 1
+    return out
+
+
+def color_index_images_in_lists(gl):
+    """``color_index_images`` compiled into lists: Mesa keeps a tightly packed copy of each
+    image and executes it under the default unpack state."""
+    return color_index_images(gl, compiled=True)
+
+
+def swapped_images_in_lists(gl):
+    """Images of 2- and 4-byte components under GL_UNPACK_SWAP_BYTES with skips and a row
+    length, compiled into a list and called under the default unpack state: Mesa's list
+    keeps the rows swapped one by one (where glTexImage itself reads a swapped copy made
+    without the skips), and a 5-6-5 upload is then stored as 5-6-5 (called under swap
+    bytes, it would not be)."""
+    t2 = gl.GL_TEXTURE_2D
+    rng = np.random.default_rng(23)
+    data = rng.integers(0, 256, 400, dtype=np.uint8).tobytes()
+    cases = [
+        (gl.GL_RGBA, gl.GL_RGBA, gl.GL_UNSIGNED_SHORT),
+        (gl.GL_RGB16, gl.GL_RGB, gl.GL_UNSIGNED_INT),
+        (gl.GL_RGB, gl.GL_RGB, gl.GL_UNSIGNED_SHORT_5_6_5),
+        (gl.GL_RGBA, gl.GL_BGRA, gl.GL_UNSIGNED_INT_2_10_10_10_REV),
+        (gl.GL_LUMINANCE_ALPHA, gl.GL_LUMINANCE_ALPHA, gl.GL_FLOAT),
+    ]
+    out = []
+    for name, (internal, fmt, kind) in enumerate(cases, start=1):
+        gl.glBindTexture(t2, name)
+        gl.glPixelStorei(gl.GL_UNPACK_SWAP_BYTES, 1)
+        gl.glPixelStorei(gl.GL_UNPACK_ROW_LENGTH, 6)
+        gl.glPixelStorei(gl.GL_UNPACK_SKIP_PIXELS, 1)
+        gl.glPixelStorei(gl.GL_UNPACK_SKIP_ROWS, 2)
+        gl.glNewList(1, gl.GL_COMPILE)
+        gl.glTexImage2D(t2, 0, internal, 4, 3, 0, fmt, kind, data)
+        gl.glTexSubImage2D(t2, 0, 1, 1, 2, 2, fmt, kind, data[37:])
+        gl.glEndList()
+        for pname in ("SWAP_BYTES", "ROW_LENGTH", "SKIP_PIXELS", "SKIP_ROWS"):
+            gl.glPixelStorei(getattr(gl, f"GL_UNPACK_{pname}"), 0)
+        gl.glCallList(1)
+        red_size = gl.glGetTexLevelParameteriv(t2, 0, gl.GL_TEXTURE_RED_SIZE)
+        out.append((red_size, _shown(gl, gl.glGetTexImage, t2, 0, gl.GL_RGBA, gl.GL_FLOAT)))
+    return out
+
+
+def copied_images(gl):
+    """glCopyTexImage2D, glCopyTexSubImage2D and glCopyTexImage1D of random framebuffer
+    pixels into every internal format, read back as floats (exact codes); then, under a
+    red scale and blue bias (Mesa's fallback copy), one-row copies (a taller one reads
+    memory before its image in Mesa: copy-texture-with-transfer-rows)."""
+    from glemu.pixels import formats
+
+    rng = np.random.default_rng(4)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    gl.glDrawPixels(16, 16, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, _image(4, 16, 16, 4))
+    internals = [i for i in sorted(formats.INTERNAL_FORMATS) if i not in (1, 2, 3, 4)]
+    out = []
+
+    def read(target):
+        return np.asarray(gl.glGetTexImage(target, 0, gl.GL_RGBA, gl.GL_FLOAT)).tobytes()
+
+    for name, internal in enumerate(internals, start=1):
+        gl.glBindTexture(gl.GL_TEXTURE_2D, name)
+        gl.glCopyTexImage2D(gl.GL_TEXTURE_2D, 0, internal, 1, 2, 7, 5, 0)
+        gl.glCopyTexSubImage2D(gl.GL_TEXTURE_2D, 0, 2, 1, 9, 9, 3, 3)
+        out.append((internal, read(gl.GL_TEXTURE_2D)))
+        gl.glCopyTexImage1D(gl.GL_TEXTURE_1D, 0, internal, 3, 4, 9, 0)
+        out.append((internal, read(gl.GL_TEXTURE_1D)))
+    gl.glPixelTransferf(gl.GL_RED_SCALE, 0.6)
+    gl.glPixelTransferf(gl.GL_BLUE_BIAS, float(rng.uniform(0.1, 0.3)))
+    for name, internal in enumerate(internals, start=100):
+        gl.glBindTexture(gl.GL_TEXTURE_2D, name)
+        gl.glCopyTexImage2D(gl.GL_TEXTURE_2D, 0, internal, 5, 6, 9, 1, 0)
+        out.append((internal, read(gl.GL_TEXTURE_2D)))
+        gl.glCopyTexImage1D(gl.GL_TEXTURE_1D, 0, internal, 3, 4, 9, 0)
+        gl.glCopyTexSubImage1D(gl.GL_TEXTURE_1D, 0, 2, 11, 12, 5)
+        out.append((internal, read(gl.GL_TEXTURE_1D)))
+    return out
+
+
+def images_1d(gl):
+    """glTexImage1D and glTexSubImage1D from every format and type into several internal
+    formats under an alignment, skipped pixels and skipped rows (which Mesa skips for 1D
+    images too), read back as floats."""
+    from glemu.pixels import formats
+
+    rng = np.random.default_rng(3)
+    pairs = [(f, t) for f in formats.FORMAT_SWIZZLES for t in formats.ARRAY_TYPES]
+    pairs += [(f, t) for t, p in formats.PACKED_TYPES.items() for f in sorted(p.formats)]
+    internals = [gl.GL_RGBA, gl.GL_RGB5_A1, gl.GL_LUMINANCE_ALPHA, gl.GL_RGBA16, gl.GL_R3_G3_B2]
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 2)
+    gl.glPixelStorei(gl.GL_UNPACK_SKIP_ROWS, 3)
+    gl.glPixelStorei(gl.GL_UNPACK_SKIP_PIXELS, 1)
+    out = []
+    for internal in internals:
+        for fmt, kind in pairs:
+            data = rng.integers(0, 256, 64 * formats.bytes_per_pixel(fmt, kind), dtype=np.uint8)
+            gl.glTexImage1D(gl.GL_TEXTURE_1D, 0, internal, 9, 0, fmt, kind, data.tobytes())
+            gl.glTexSubImage1D(gl.GL_TEXTURE_1D, 0, 2, 3, fmt, kind, data[5:].tobytes())
+            texels = gl.glGetTexImage(gl.GL_TEXTURE_1D, 0, gl.GL_RGBA, gl.GL_FLOAT)
+            out.append((int(internal), fmt, kind, np.asarray(texels).tobytes()))
+    return out
+
+
+def generated_mipmaps_1d(gl):
+    """GL_GENERATE_MIPMAP of 1D textures, square and NPOT widths, 8-bit and packed storages
+    and 16 bits (whose NPOT levels are left out: one tie in them rounds the other way in
+    Mesa, glemu-bug generated-mipmap-16-bit-npot-tie)."""
+    rng = np.random.default_rng(8)
+    internals = [gl.GL_RGBA, gl.GL_R3_G3_B2, gl.GL_RGB5_A1, gl.GL_RGB10_A2, gl.GL_LUMINANCE4_ALPHA4]
+    cases = [(internal, width) for internal in internals for width in (16, 13, 2)]
+    cases += [(gl.GL_RGBA16, 16), (gl.GL_LUMINANCE16, 8)]
+    out = []
+    for name, (internal, width) in enumerate(cases, start=1):
+        gl.glBindTexture(gl.GL_TEXTURE_1D, name)
+        gl.glTexParameteri(gl.GL_TEXTURE_1D, gl.GL_GENERATE_MIPMAP, gl.GL_TRUE)
+        image = rng.integers(0, 256, width * 4, dtype=np.uint8)
+        gl.glTexImage1D(gl.GL_TEXTURE_1D, 0, internal, width, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE,
+                        image)  # fmt: skip
+        for level in range(width.bit_length()):
+            texels = gl.glGetTexImage(gl.GL_TEXTURE_1D, level, gl.GL_RGBA, gl.GL_FLOAT)
+            out.append((int(internal), width, level, np.asarray(texels).tobytes()))
     return out

@@ -85,9 +85,6 @@ PAIRS = [
     (E.GL_RGBA, E.GL_INT),
     *[(f, t) for t, p in formats.PACKED_TYPES.items() for f in sorted(p.formats)],
 ]
-# Open: a 10-bit packed component stored into 16 bits rounds a tie (820 -> 52530.5) up in
-# Mesa and to even here; random data hits it in a few of these, so they are left out.
-_OPEN = {E.GL_UNSIGNED_INT_10_10_10_2, E.GL_UNSIGNED_INT_2_10_10_10_REV}
 
 
 def test_every_internal_format_stores_as_mesa(mesa):
@@ -111,7 +108,31 @@ def test_every_internal_format_stores_as_mesa(mesa):
         )  # fmt: skip
         for internal in sorted(formats.INTERNAL_FORMATS)
         for fmt, kind in PAIRS
-        if not (kind in _OPEN and formats.choose_storage(internal, fmt, kind, False).bits == 16)
+    ]
+    theirs = mesa.run_each("probes_pixels:tex_images", [(cases,)])[0]
+    assert_same(cases, glemu_results(cases), theirs)
+
+
+def _every_10_bit_code(kind: int) -> bytes:
+    """1024 words of a 10-10-10-2 type whose first field takes every 10-bit code (the others
+    the same codes in other orders)."""
+    i = np.arange(1024)
+    fields = (i, (i * 7) % 1024, 1023 - i, i % 4)
+    shifts = formats.PACKED_TYPES[kind].shifts()
+    return sum(f << s for f, s in zip(fields, shifts, strict=True)).astype("<u4").tobytes()
+
+
+def test_10_bit_codes_into_16_bits_as_mesa(mesa):
+    """Every 10-bit code of the 10-10-10-2 types stored into each storage of 16 bits, read
+    back exactly: Mesa packs the float it unpacked them to by util_format's rounding (820
+    is 52530.5: 52531), not _mesa_float_to_unorm's ties to even."""
+    reads = [(E.GL_RGBA, E.GL_UNSIGNED_SHORT, TIGHT, 1024 * 8)]
+    cases = [
+        (internal, 32, 32, 0, fmt, kind, _every_10_bit_code(kind), TIGHT, [], reads)
+        for internal in sorted(formats.INTERNAL_FORMATS)
+        for kind in (E.GL_UNSIGNED_INT_10_10_10_2, E.GL_UNSIGNED_INT_2_10_10_10_REV)
+        for fmt in (E.GL_RGBA, E.GL_BGRA)
+        if formats.choose_storage(internal, fmt, kind, False).bits == 16
     ]
     theirs = mesa.run_each("probes_pixels:tex_images", [(cases,)])[0]
     assert_same(cases, glemu_results(cases), theirs)
@@ -169,14 +190,15 @@ def test_unpack_state_as_mesa(mesa):
     assert_same(cases, glemu_results(cases), theirs)
 
 
-READ_FORMATS = [*formats.FORMAT_SWIZZLES]
-READ_TYPES = [*formats.ARRAY_TYPES, *formats.PACKED_TYPES]
+READ_FORMATS = [*formats.FORMAT_SWIZZLES, E.GL_COLOR_INDEX]
+READ_TYPES = [*formats.ARRAY_TYPES, *formats.PACKED_TYPES, E.GL_BITMAP]
 PACK_STATES = [(1, 0, 0, 0, 0), (4, 0, 0, 0, 0), (8, 7, 1, 2, 0), (2, 0, 0, 1, 1)]
 
 
 def test_get_tex_image_packs_as_mesa(mesa):
     """glGetTexImage of several storages in every format and type (packed ones with the
-    formats they take) under several pack states, over a sentinel-filled buffer."""
+    formats they take, GL_COLOR_INDEX's zeros with GL_BITMAP too) under several pack
+    states, over a sentinel-filled buffer."""
     rng = np.random.default_rng(13)
     width, height = 3, 2
     reads = [

@@ -18,6 +18,12 @@ PROBES = [
     "teximage_in_lists_unpacked",
     "generated_mipmaps",
     "border_color_in_lists",
+    "color_index_images",
+    "color_index_images_in_lists",
+    "swapped_images_in_lists",
+    "copied_images",
+    "images_1d",
+    "generated_mipmaps_1d",
 ]
 
 

@@ -48,7 +48,7 @@ from ..fragment.stages import IMAGE_DEPTH, IMAGE_DRAWN, IMAGE_WIDTH
 from ..framebuffer.buffers import DEPTH_MAX, read_rectangle
 from ..pixels import convert, transfer
 from ..pixels.formats import FORMAT_SWIZZLES, ONE, ZERO, format_type_error
-from ..pixels.unpack import read_components
+from ..pixels.unpack import read_components, unpack_bitmap
 from ..primitive import feedback
 from ..primitive.rectangles import draw_rectangle, write_stencil_rectangle
 from .command import compile_error, gl_command
@@ -56,32 +56,6 @@ from .image_data import client_bytes
 from .ops import validate_state
 
 F32 = np.float32
-
-
-def unpack_bitmap(
-    data: np.ndarray | None, width: int, height: int, store: dict[int, int]
-) -> np.ndarray:
-    """(height, width) bool: a GL_BITMAP image's bits under the GL_UNPACK_* values, as
-    Mesa's ``_mesa_expand_bitmap`` reads them: rows of ROW_LENGTH (else width) bits padded
-    to ALIGNMENT bytes, after SKIP_ROWS rows and SKIP_PIXELS bits, each byte's bits from
-    the most significant on (GL_UNPACK_LSB_FIRST: the least). Bytes past the end of
-    ``data`` (or all of them, for no data) read as zero."""
-    if width <= 0 or height <= 0:
-        return np.zeros((max(height, 0), max(width, 0)), np.bool_)
-    row_bits = store[E.GL_UNPACK_ROW_LENGTH] or width
-    alignment = store[E.GL_UNPACK_ALIGNMENT]
-    row_bytes = alignment * -(-row_bits // (8 * alignment))
-    skip = store[E.GL_UNPACK_SKIP_PIXELS]
-    bits = skip + np.arange(width)
-    offsets = (store[E.GL_UNPACK_SKIP_ROWS] + np.arange(height))[:, None] * row_bytes + (bits // 8)[
-        None, :
-    ]
-    source = np.zeros(0, np.uint8) if data is None else data
-    values = np.zeros(offsets.shape, np.uint8)
-    inside = offsets < source.size
-    values[inside] = source[offsets[inside]]
-    shifts = bits % 8 if store[E.GL_UNPACK_LSB_FIRST] else 7 - bits % 8
-    return (values >> shifts[None, :].astype(np.uint8)) & 1 != 0
 
 
 _UNPACKING = (

@@ -8,7 +8,6 @@ it to the supported range when it draws (see ``glemu.raster_lines``).
 
 from __future__ import annotations
 
-import math
 from typing import Any
 
 import numpy as np
@@ -16,6 +15,7 @@ import numpy as np
 from ..core import enums as E
 from ..core.context import Context, current_context
 from ..core.dirty import Dirty
+from ..pixels.unpack import bitmap_layout
 from .command import gl_command
 from .convert import c_array, read_values
 
@@ -128,12 +128,8 @@ def _bitmap_layout(values: dict, prefix: str) -> tuple[int, int, int, bool]:
     """(bytes per row, first byte, first bit, lsb first) of a 32 x 32 bitmap under the
     GL_PACK_* or GL_UNPACK_* pixel store values."""
     get = lambda name: values[getattr(E, f"GL_{prefix}_{name}")]  # noqa: E731
-    row_pixels = get("ROW_LENGTH") or 32
-    alignment = get("ALIGNMENT")
-    row_bytes = math.ceil(math.ceil(row_pixels / 8) / alignment) * alignment
-    skip_pixels = get("SKIP_PIXELS")
-    first = get("SKIP_ROWS") * row_bytes + skip_pixels // 8
-    return row_bytes, first, skip_pixels % 8, bool(get("LSB_FIRST"))
+    first, row_bytes = bitmap_layout(values, prefix, 32)
+    return row_bytes, first, get("SKIP_PIXELS") % 8, bool(get("LSB_FIRST"))
 
 
 def _bit_positions(layout: tuple[int, int, int, bool]) -> tuple[np.ndarray, np.ndarray]:

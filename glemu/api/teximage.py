@@ -23,7 +23,7 @@ from ..core.context import Context, current_context
 from ..core.dirty import Dirty
 from ..core.textures import TextureObject
 from ..framebuffer.buffers import read_rectangle
-from ..pixels import formats, mipmap, teximage, transfer
+from ..pixels import formats, mipmap, teximage, transfer, unpack
 from ..pixels.formats import SIZE_QUERIES
 from .buffers import client_bytes as output_bytes
 from .command import gl_command
@@ -115,8 +115,9 @@ def _tex_image(
         image = teximage.proxy_level(internal, base, width, height, fmt, kind, store)
     else:
         image = teximage.store_image(
-            internal, base, width, height, fmt, kind, data, store, dims, _transfer(ctx)
-        )
+            internal, base, width, height, fmt, kind, data, store, _transfer(ctx),
+            _index_rgba(ctx),
+        )  # fmt: skip
     _set_level(texture, level, image)
 
 
@@ -129,18 +130,43 @@ def _transfer(ctx: Context) -> teximage.RgbaOps | None:
     return functools.partial(transfer.rgba_transfer_cpu, mode, ctx.pixel_maps)
 
 
-def _image_convert(dims: int):
-    """The arguments of an image command as it is called: the client's bytes, copied when
-    a list keeps them, and the GL_UNPACK_* state then (GL unpacks the image when the
-    command is compiled, not when the list is executed)."""
+def _index_rgba(ctx: Context) -> teximage.IndexOps:
+    """How color index data is made RGBA under the context's pixel transfer state and maps."""
+    return functools.partial(transfer.texture_index_rgba, ctx.pixel_mode, ctx.pixel_maps)
+
+
+# The unpack state a display list executes its images under (Mesa's ctx->DefaultPacking).
+_LIST_UNPACK = {
+    E.GL_UNPACK_ALIGNMENT: 1,
+    E.GL_UNPACK_ROW_LENGTH: 0,
+    E.GL_UNPACK_SKIP_ROWS: 0,
+    E.GL_UNPACK_SKIP_PIXELS: 0,
+    E.GL_UNPACK_SWAP_BYTES: 0,
+    E.GL_UNPACK_LSB_FIRST: 0,
+}
+
+
+def _image_convert(dims: int, width_at: int):
+    """The arguments of an image command as it is called (its width the ``width_at``-th):
+    the client's bytes and the GL_UNPACK_* state. Compiled into a list, as Mesa's
+    ``save_TexImage*`` keeps it, the image is a copy of its rows packed one after the other
+    (``unpack.list_copy``), executed under the default unpack state: GL unpacks the image
+    when the command is compiled (GL_COMPILE_AND_EXECUTE executes that copy too, where
+    Mesa executes the client's image: the same texels, but for GL_COLOR_INDEX data)."""
 
     def convert(*args: Any) -> tuple:
         *head, fmt, kind, pixels = args
         data = client_bytes(pixels, kind)
         ctx = current_context()
+        store = dict(ctx.pixel_store.values)
+        width, height = head[width_at], head[width_at + 1] if dims == 2 else 1
         if ctx.compiling is not None and data is not None:
-            data = data.copy()
-        return (dims, *head, fmt, kind, data, dict(ctx.pixel_store.values))
+            if formats.format_type_error(fmt, kind) == E.GL_NO_ERROR and min(width, height) > 0:
+                data = unpack.list_copy(data, width, height, fmt, kind, store)
+                store = {**store, **_LIST_UNPACK}
+            else:
+                data = None  # nothing kept (Mesa's unpack_image: the command's error stays)
+        return (dims, *head, fmt, kind, data, store)
 
     return convert
 
@@ -152,13 +178,13 @@ def _not_proxy(values: tuple) -> bool:
 
 
 glTexImage1D = gl_command(
-    "glTexImage1D", "enum int int sizei int enum enum pointer", convert=_image_convert(1),
+    "glTexImage1D", "enum int int sizei int enum enum pointer", convert=_image_convert(1, 3),
     compiled=_not_proxy, dirties=Dirty.TEXTURE,
 )(lambda ctx, dims, target, level, internal, width, border, fmt, kind, data, store: _tex_image(
     ctx, dims, target, level, internal, width, 1, border, fmt, kind, data, store
 ))  # fmt: skip
 glTexImage2D = gl_command(
-    "glTexImage2D", "enum int int sizei sizei int enum enum pointer", convert=_image_convert(2),
+    "glTexImage2D", "enum int int sizei sizei int enum enum pointer", convert=_image_convert(2, 3),
     compiled=_not_proxy, dirties=Dirty.TEXTURE,
 )(_tex_image)  # fmt: skip
 
@@ -208,20 +234,21 @@ def _tex_sub_image(
         ctx.set_error(E.GL_INVALID_VALUE)
         return
     teximage.store_subimage(
-        image, x, y, width, height, fmt, kind, data, store, dims, _transfer(ctx)
-    )
+        image, x, y, width, height, fmt, kind, data, store, _transfer(ctx),
+        _index_rgba(ctx),
+    )  # fmt: skip
     _level_changed(texture, level)
 
 
 glTexSubImage1D = gl_command(
-    "glTexSubImage1D", "enum int int sizei enum enum pointer", convert=_image_convert(1),
+    "glTexSubImage1D", "enum int int sizei enum enum pointer", convert=_image_convert(1, 3),
     dirties=Dirty.TEXTURE,
 )(lambda ctx, dims, target, level, x, width, fmt, kind, data, store: _tex_sub_image(
     ctx, dims, target, level, x, 0, width, 1, fmt, kind, data, store
 ))  # fmt: skip
 glTexSubImage2D = gl_command(
     "glTexSubImage2D", "enum int int int sizei sizei enum enum pointer",
-    convert=_image_convert(2), dirties=Dirty.TEXTURE,
+    convert=_image_convert(2, 4), dirties=Dirty.TEXTURE,
 )(_tex_sub_image)  # fmt: skip
 
 
@@ -259,7 +286,7 @@ def _copy_tex_image(
     pixels = _framebuffer_rgba(ctx, x + border, y + border if dims == 2 else y, *inner)
     image = teximage.store_image(
         internal, base, pixels.shape[1], pixels.shape[0], E.GL_RGBA, E.GL_UNSIGNED_BYTE,
-        None, ctx.pixel_store.values, dims,
+        None, ctx.pixel_store.values,
     )  # fmt: skip
     teximage.copy_image(image, 0, 0, pixels, _transfer(ctx))
     _set_level(texture, level, image)
@@ -385,8 +412,7 @@ def get_tex_image(
     ctx: Context, target: int, level: int, fmt: int, kind: int, target_bytes: np.ndarray
 ) -> None:
     """The level's texels into the client memory ``target_bytes`` under GL_PACK_*."""
-    dims = _DIMENSIONS.get(target)
-    if dims is None:
+    if target not in _DIMENSIONS:
         ctx.set_error(E.GL_INVALID_ENUM)
         return
     if not _level_in_range(ctx, level):
@@ -403,4 +429,4 @@ def get_tex_image(
     if error != E.GL_NO_ERROR:
         ctx.set_error(error)
         return
-    teximage.get_image(image, fmt, kind, target_bytes, ctx.pixel_store.values, dims)
+    teximage.get_image(image, fmt, kind, target_bytes, ctx.pixel_store.values)

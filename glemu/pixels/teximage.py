@@ -1,6 +1,6 @@
 """A texture level as llvmpipe stores it: made by glTexImage (``store_image``), changed by
 glTexSubImage (``store_subimage``) and glCopyTexImage (``copy_image``), read by
-glGetTexImage (``get_image``) and by the sampler (``StoredLevel.rgba8``, ``rgba_float``).
+glGetTexImage (``get_image``) and by the sampler (``StoredLevel.rgba8``, ``sampled_codes``).
 
 Texels are kept as the storage format's channel codes, row 0 the client's first row. Mesa
 converts client data into them as ``texstore_rgba`` does (``_mesa_format_convert``, see
@@ -15,7 +15,6 @@ from typing import NamedTuple
 import numpy as np
 
 from ..core import enums as E
-from ..fragment.stages import CHANNEL_SHIFTS
 from . import convert
 from .formats import (
     ARRAY_TYPES,
@@ -29,7 +28,7 @@ from .formats import (
     channel_sizes,
     choose_storage,
 )
-from .unpack import layout, read_components, write_rows
+from .unpack import bitmap_layout, layout, read_components, read_index_run, write_rows
 
 # The RGBA channel each storage channel of a base format holds (L and I take R).
 _STORED_CHANNELS = {
@@ -90,11 +89,11 @@ class StoredLevel(NamedTuple):
         ]
 
     def rgba8(self) -> np.ndarray:
-        """(height, width) uint32 RGBA8 words (bytes at CHANNEL_SHIFTS) as llvmpipe's 8-bit
-        sampler (``lp_bld_sample_aos``) reads a storage of 8 bits or fewer per channel:
-        narrower codes widened by bit replication (a 5-bit 3 reads as 24), channels spread
-        by base format (L: L,L,L,255; A: 0,0,0,A; I: I,I,I,I; LA: L,L,L,A; RGB: R,G,B,255).
-        Its float sampler (GL_CLAMP, wider storage) reads ``rgba_float`` instead."""
+        """(height, width, 4) uint8 RGBA as llvmpipe's 8-bit sampler (``lp_bld_sample_aos``)
+        reads a storage of 8 bits or fewer per channel: narrower codes widened by bit
+        replication (a 5-bit 3 reads as 24), channels spread by base format (L: L,L,L,255;
+        A: 0,0,0,A; I: I,I,I,I; LA: L,L,L,A; RGB: R,G,B,255). Its float sampler (GL_CLAMP,
+        wider storage) reads ``sampled_codes`` instead."""
         assert self.storage.bits <= 8, self.storage.name
         widened = np.stack(
             [
@@ -103,20 +102,24 @@ class StoredLevel(NamedTuple):
             ],
             axis=-1,
         )
-        channels = self._sampled(widened, 255)
-        words = np.zeros(self.codes.shape[:2], np.uint32)
-        for value, shift in zip(channels, CHANNEL_SHIFTS, strict=True):
-            words |= value.astype(np.uint32) << np.uint32(shift)
-        return words
+        return np.stack(self._sampled(widened, 255), axis=-1).astype(np.uint8)
 
-    def rgba_float(self) -> np.ndarray:
-        """(height, width, 4) float32 texels as llvmpipe's float sampler reads them: each
-        code / (2^bits - 1) in float32 (a 5-bit 3 is 3/31), spread by base format."""
-        floats = np.stack(
-            [convert.to_float(self.codes[..., j], k) for j, k in enumerate(self.storage.kinds)],
-            axis=-1,
+    def sampled_codes(self) -> np.ndarray:
+        """The codes llvmpipe's float sampler (``lp_bld_sample_soa``) reads, (height, width,
+        4) int64, spread by base format; times ``code_scales`` they are the channels'
+        floats. A constant channel (the alpha of RGB and L, the colors of A) is 1 (or 0)."""
+        return np.stack(self._sampled(self.codes, 1), axis=-1).astype(np.int64)
+
+    def code_scales(self) -> tuple:
+        """What the float sampler multiplies each channel of ``sampled_codes`` by:
+        ``convert.unorm_scale`` of its bits, 1 for a constant channel (so that it reads
+        exactly the 1.0 or 0.0 the format's swizzle gives)."""
+        return tuple(
+            convert.unorm_scale(convert.kind_bits(self.storage.kinds[i]))
+            if i < ZERO
+            else np.float32(1)
+            for i in _SAMPLED[self.base]
         )
-        return np.stack(self._sampled(floats, np.float32(1)), axis=-1).astype(np.float32)
 
 
 def _constant(one: bool, path: tuple, shape: tuple) -> np.ndarray:
@@ -142,7 +145,7 @@ def _store_codes(
             out[..., j] = convert.one(dst)  # an X channel: kept at one
             continue
         src = kinds[source] if source < ZERO else kinds[0]
-        path = convert.route(src, dst, dst_bits, rgba_source)
+        path = convert.route(src, dst, dst_bits, rgba_source, into_storage=True)
         if source >= ZERO:
             out[..., j] = _constant(source == ONE, path, values.shape[:2])
         else:
@@ -153,6 +156,9 @@ def _store_codes(
 # The pixel transfer operations on float32 (..., 4) RGBA (``transfer.rgba_transfer_cpu`` under
 # the context's state), given when Mesa's texstore takes its transfer path.
 RgbaOps = Callable[[np.ndarray], np.ndarray]
+# Color indices to (..., 4) uint8 RGBA (``transfer.texture_index_rgba`` under the context's
+# state): how GL_COLOR_INDEX data is stored.
+IndexOps = Callable[[np.ndarray], np.ndarray]
 
 
 def _rgba_float(values: np.ndarray, kinds: tuple, fmt: int) -> np.ndarray:
@@ -192,13 +198,22 @@ def _client_components(
     fmt: int,
     kind: int,
     store: Mapping[int, int],
-    dims: int,
-) -> tuple[np.ndarray, tuple, bool]:
-    if fmt not in FORMAT_SWIZZLES:
-        raise NotImplementedError(f"glemu does not unpack format {fmt:#x} into textures yet")
-    values, kinds = read_components(data, width, height, fmt, kind, store, dims)
-    # Data Mesa sees as RGBA32_FLOAT or RGBA8_UBYTE (R8G8B8A8 on a little-endian CPU).
-    return values, kinds, fmt == E.GL_RGBA and kind in _RGBA_SOURCES
+    index_rgba: IndexOps | None,
+) -> tuple[np.ndarray, tuple, int, bool]:
+    """The client's components, their kinds, their format and whether Mesa sees them as
+    RGBA32_FLOAT or RGBA8_UBYTE (R8G8B8A8 on a little-endian CPU) data. Color indices are
+    made RGBA8 by ``index_rgba`` first, as texstore makes them (its transfer operations
+    done), into a tightly packed image that Mesa then reads as GL_RGBA/GL_UNSIGNED_BYTE
+    data under the client's unpack state still: a row length, skips or an alignment past 4
+    move its rows, and what lies past its end (Mesa's uninitialized heap) reads as zero
+    (``color-index-texture-unpacked-twice``)."""
+    if fmt == E.GL_COLOR_INDEX:
+        assert index_rgba is not None, "color index data needs the pixel maps"
+        rgba = index_rgba(read_index_run(data, width, height, kind, store))
+        fmt, kind = E.GL_RGBA, E.GL_UNSIGNED_BYTE
+        data = rgba.astype(np.uint8).reshape(-1)
+    values, kinds = read_components(data, width, height, fmt, kind, store)
+    return values, kinds, fmt, fmt == E.GL_RGBA and kind in _RGBA_SOURCES
 
 
 def store_image(
@@ -210,19 +225,19 @@ def store_image(
     kind: int,
     data: np.ndarray | None,
     store: Mapping[int, int],
-    dims: int = 2,
     transfer: RgbaOps | None = None,
+    index_rgba: IndexOps | None = None,
 ) -> StoredLevel:
     """The level a glTexImage1D/2D of an error-free ``internal`` (base ``base``),
     ``fmt``/``kind`` data stores, under the GL_UNPACK_* values ``store`` (and the pixel
-    ``transfer``, see ``_stored``). ``data`` None leaves the texels zero (Mesa leaves them
-    undefined: whatever its allocator gives)."""
+    ``transfer``, see ``_stored``; color indices through ``index_rgba``). ``data`` None
+    leaves the texels zero (Mesa leaves them undefined: whatever its allocator gives)."""
     storage = choose_storage(internal, fmt, kind, bool(store[E.GL_UNPACK_SWAP_BYTES]))
     level = StoredLevel(
         internal, base, storage, np.zeros((height, width, len(storage.kinds)), np.int64)
     )
     if data is not None:
-        store_subimage(level, 0, 0, width, height, fmt, kind, data, store, dims, transfer)
+        store_subimage(level, 0, 0, width, height, fmt, kind, data, store, transfer, index_rgba)
     return level
 
 
@@ -247,16 +262,20 @@ def store_subimage(
     kind: int,
     data: np.ndarray | None,
     store: Mapping[int, int],
-    dims: int = 2,
     transfer: RgbaOps | None = None,
+    index_rgba: IndexOps | None = None,
 ) -> None:
     """glTexSubImage's texels written into ``level`` at (x, y) (row y = the client's first
     row), converted into its storage as glTexImage converts."""
     if data is None:
         return  # a NULL pointer: nothing read, nothing changed
-    values, kinds, rgba_source = _client_components(data, width, height, fmt, kind, store, dims)
+    values, kinds, fmt_read, rgba_source = _client_components(
+        data, width, height, fmt, kind, store, index_rgba
+    )
+    if fmt == E.GL_COLOR_INDEX:
+        transfer = None  # done on the indices
     level.codes[y : y + height, x : x + width] = _stored(
-        level, values, kinds, fmt, rgba_source, transfer
+        level, values, kinds, fmt_read, rgba_source, transfer
     )
 
 
@@ -326,26 +345,50 @@ def get_image(
     kind: int,
     target: np.ndarray,
     store: Mapping[int, int],
-    dims: int = 2,
 ) -> None:
     """glGetTexImage: the level packed into the flat uint8 client memory ``target`` under the
-    GL_PACK_* values ``store`` (rows as ``unpack.write_rows`` writes them)."""
-    values = get_values(level, fmt, kind)
+    GL_PACK_* values ``store`` (rows as ``unpack.write_rows`` writes them). GL_COLOR_INDEX,
+    for which Mesa's ``_mesa_format_convert`` has no format, packs one byte per texel at
+    each row's start, whatever the type: 1 where the texel's red (as glGetTexImage reads
+    it) is 1, else 0 (measured over every storage)."""
+    swap = bool(store[E.GL_PACK_SWAP_BYTES])
     pixel_bytes = bytes_per_pixel(fmt, kind)
-    first, row_bytes = layout(store, "PACK", level.width, pixel_bytes, dims)
+    if fmt == E.GL_COLOR_INDEX:
+        values = (get_values(level, E.GL_RED, E.GL_FLOAT)[..., 0] >= 1).astype(np.uint8)
+        item = 1 if kind == E.GL_BITMAP else convert.numpy_type(ARRAY_TYPES[kind]).itemsize
+    else:
+        values = get_values(level, fmt, kind)
+        item = values.dtype.itemsize
+    if kind == E.GL_BITMAP:
+        first, row_bytes = bitmap_layout(store, "PACK", level.width)
+    else:
+        first, row_bytes = layout(store, "PACK", level.width, pixel_bytes)
     rows = [values[r].reshape(-1).view(np.uint8) for r in range(level.height)]
     starts = [first + r * row_bytes for r in range(level.height)]
-    write_rows(target, starts, rows, values.dtype.itemsize, bool(store[E.GL_PACK_SWAP_BYTES]))
+    write_rows(target, starts, rows, item, swap, level.width * pixel_bytes)
 
 
 def copy_image(
     level: StoredLevel, x: int, y: int, rgba8: np.ndarray, transfer: RgbaOps | None = None
 ) -> None:
     """glCopyTex(Sub)Image: framebuffer pixels, (height, width, 4) uint8 with the level's
-    row order (the bottom framebuffer row first), stored at (x, y) as 8-bit GL_RGBA data;
-    with ``transfer``, as Mesa's fallback copy stores them: read as RGBA float, then as a
-    glTexSubImage of it."""
+    row order (the bottom framebuffer row first), stored at (x, y). Mesa's state tracker
+    blits them (``st_CopyTexSubImage``): each storage channel is the pixel's channel
+    written as a render target of the storage writes it (``convert.render_target_codes``:
+    a 5-bit field truncated, 3 bits by llvmpipe's shift-and-multiply). With ``transfer``,
+    as Mesa's fallback copy stores them: read as RGBA float, then as a glTexSubImage of it
+    (where a copy of more than one row reads memory before its image in Mesa,
+    ``copy-texture-with-transfer-rows``)."""
     height, width = rgba8.shape[:2]
     values = rgba8.astype(np.int64)
-    codes = _stored(level, values, ("u8",) * 4, E.GL_RGBA, False, transfer)
+    storage = level.storage
+    if transfer is not None:
+        codes = _stored(level, values, ("u8",) * 4, E.GL_RGBA, False, transfer)
+    else:
+        channels = values[..., list(_STORED_CHANNELS[storage.base][: len(storage.kinds)])]
+        if storage.bits > 8:  # the 16-bit blend takes the sampler's floats
+            channels = convert.to_float(channels, "u8")
+        codes = convert.render_target_codes(channels, storage.kinds)
+        if storage.padded:  # an X channel: kept at one
+            codes[..., 3] = convert.one(storage.kinds[3])
     level.codes[y : y + height, x : x + width] = codes

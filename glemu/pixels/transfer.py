@@ -139,6 +139,27 @@ def index_to_rgba(maps: PixelMaps, indices: np.ndarray) -> np.ndarray:
     return np.stack(channels, axis=-1).astype(np.uint8)
 
 
+def _shift_and_offset(mode: PixelModeState, indices: np.ndarray) -> np.ndarray:
+    """INDEX_SHIFT and INDEX_OFFSET on unsigned indices (``_mesa_shift_and_offset_ci``):
+    (i << shift) + offset, or (i >> -shift) + offset, int64 kept to 32 bits. A shift by 32
+    or more, undefined in C, is taken as x86's scalar shift, which masks the count (measured
+    for color indices into textures: a shift of 33 is one of 1, -40 one of -8)."""
+    wide = np.asarray(indices).astype(np.int64)
+    shift = mode.index_shift
+    wide = wide << (shift & 31) if shift > 0 else wide >> (-shift & 31)
+    return (wide + mode.index_offset) & 0xFFFFFFFF
+
+
+def texture_index_rgba(mode: PixelModeState, maps: PixelMaps, indices: np.ndarray) -> np.ndarray:
+    """Color indices (``unpack.read_index_run``) as the RGBA8 texstore makes of them
+    (``_mesa_unpack_color_index_to_rgba_ubyte``): INDEX_SHIFT and INDEX_OFFSET when either
+    is not 0, then ``index_to_rgba``; the RGBA scale, bias and MAP_COLOR are skipped for
+    index data. (..., 4) uint8."""
+    if mode.index_shift or mode.index_offset:
+        indices = _shift_and_offset(mode, indices)
+    return index_to_rgba(maps, indices)
+
+
 def _float_to_ubyte_cast(x: np.ndarray) -> np.ndarray:
     """C's (GLubyte) of a float on x86-64: truncated to int32 (cvttss2si: out of range or
     NaN gives INT_MIN), its low byte."""
@@ -153,13 +174,8 @@ def stencil_transfer(mode: PixelModeState, maps: PixelMaps, stencil: np.ndarray)
     GL_STENCIL_INDEX): INDEX_SHIFT and INDEX_OFFSET on the byte, wrapping, then with
     MAP_STENCIL the S_TO_S map at ``s & (N - 1)``, cast to a byte."""
     out = np.asarray(stencil, np.uint8)
-    shift, offset = mode.index_shift, mode.index_offset
-    if shift or offset:
-        wide = out.astype(np.int64)
-        # Shifting an int by 32 or more is undefined in C: taken as x86's scalar shift,
-        # which masks the count (not measured).
-        wide = wide << (shift & 31) if shift > 0 else wide >> (-shift & 31)
-        out = ((wide + offset) & 0xFF).astype(np.uint8)
+    if mode.index_shift or mode.index_offset:
+        out = (_shift_and_offset(mode, out) & 0xFF).astype(np.uint8)
     if mode.map_stencil:
         out = map_stencil(maps, out)
     return out

@@ -206,7 +206,9 @@ INTERNAL_FORMAT_CHOICES = _by_value(sorted(INTERNAL_FORMATS))
 # (Not GL_DEPTH_COMPONENT nor the float formats: Mesa has them, glemu has not yet; depth
 # textures are issue 21's.)
 BAD_INTERNAL_FORMATS = [0, 5, *_enums("GL_COLOR_INDEX", "GL_BGRA"), 0x1234, 0x7FFFFFFF]
-# (Not GL_COLOR_INDEX data: glemu does not upload it yet; issue 20's notes.)
+# (Not GL_COLOR_INDEX data: under most unpack states Mesa reads past the end of the RGBA image
+# it makes of the indices, uninitialized memory (color-index-texture-unpacked-twice);
+# probes_textures.py: color_index_images compares it under states that stay inside.)
 IMAGE_FORMATS = _by_value(sorted(FORMAT_SWIZZLES))
 BAD_IMAGE_FORMATS = [*_enums("GL_DEPTH_COMPONENT", "GL_STENCIL_INDEX", "GL_INTENSITY"), 0x1234]
 IMAGE_TYPES = _by_value(sorted(ARRAY_TYPES))
