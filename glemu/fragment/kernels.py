@@ -27,6 +27,7 @@ import numpy as np
 
 from ..core import enums as E
 from ..jit import intrinsics
+from ..jit.inlining import inlined_by_llvm
 from ..jit.kernel_cache import compile_variant, name_variant, sources_stamp
 from ..jit.threads import run_parts, thread_count
 from ..texture import environment as environment_module
@@ -36,6 +37,7 @@ from ..texture.sampling import (
     MAX_LEVELS,
     SAMPLER_WIDTH,
     SCRATCH_ROWS,
+    forget_lods,
     read_state,
     sample_row,
     scratch_width,
@@ -180,7 +182,9 @@ def texture_colors(
 texture_colors.__qualname__ = (
     f"texture_colors__{sources_stamp(environment_module, sampling_module)}"
 )
-texture_colors = compile_variant(texture_colors, nogil=True, _nrt=False)  # (as the variants)
+# (without reference counting, as the variants; inlined into each, as its call passed ~135
+# values a row)
+texture_colors = inlined_by_llvm(compile_variant(texture_colors, nogil=True, _nrt=False))
 
 
 def band_kernel(key: FragmentKey) -> Callable[..., None]:
@@ -243,6 +247,7 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
         texel, scratch = work.texel, work.texture  # the unit's filtered texels, its scratch
         if textured:
             st = read_state(sampler, levels)  # the sampler's state, read once a draw
+            forget_lods(scratch)  # (the last draw's, of primitives of the same indices)
         texture_first = planes.shape[1] - 4 - fog_on  # s, t, r, q: before the fog coordinate
         depth_flat = depth.reshape(-1)
         stencil_flat = stencil.reshape(-1)
@@ -473,7 +478,7 @@ class TextureDraw(NamedTuple):
     """A draw's texture unit: the texture's levels and sampler (``texture.sampling``), its
     combiner (``texture.environment``) and environment color."""
 
-    texels: np.ndarray  # uint32 RGBA8 words of every level
+    texels: np.ndarray  # uint64 words of every level (``sampling.pack_levels``)
     levels: np.ndarray  # (MAX_LEVELS, 3) int64
     sampler: np.ndarray  # (SAMPLER_WIDTH,) float32
     combine: Combine
@@ -481,7 +486,7 @@ class TextureDraw(NamedTuple):
 
 
 _NO_TEXTURE = TextureDraw(
-    np.zeros(1, np.uint32),
+    np.zeros(1, np.uint64),
     np.zeros((MAX_LEVELS, 3), np.int64),
     np.zeros(SAMPLER_WIDTH, np.float32),
     Combine(*[0] * len(Combine._fields)),
@@ -522,7 +527,8 @@ NO_OPS = FragmentOps()
 GL_SRC1_COLOR, GL_ONE_MINUS_SRC1_COLOR, GL_ONE_MINUS_SRC1_ALPHA = 0x88F9, 0x88FA, 0x88FB
 
 # The blend factors and equations glBlendFunc and glBlendEquation accept (Mesa's for a
-# desktop context), with the codes of stages.factor_function and stages._EQUATIONS (FragmentKey's).
+# desktop context), with the codes of stages.factor_function and stages._EQUATIONS
+# (FragmentKey's).
 BLEND_FACTOR_CODES = {
     E.GL_ZERO: 0,
     E.GL_ONE: 1,

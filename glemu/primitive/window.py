@@ -12,7 +12,7 @@ from ..core.textures import TextureObject
 from ..fragment.kernels import FragmentOps, Fragments, TextureDraw
 from ..raster import triangles as raster
 from ..texture.environment import derived_combine
-from ..texture.sampling import pack_levels, pack_sampler
+from ..texture.sampling import S_FLOAT_PATH, pack_levels, pack_sampler
 from .clip import clip_space_planes, planes_with
 
 
@@ -114,9 +114,6 @@ def _texture_draw(ctx: Context) -> TextureDraw | None:
     texture = ctx.applied_texture()
     if texture is None:
         return None
-    if texture.packed is None or texture.packed[0] != texture.version:
-        texture.packed = (texture.version, _packed_levels(texture))
-    texels, levels = texture.packed[1]
     base = texture.levels[texture.base_level]
     last = texture.base_level + texture.level_count() - 1
     unit = ctx.texture
@@ -134,24 +131,30 @@ def _texture_draw(ctx: Context) -> TextureDraw | None:
         texture.base_level,
         last,
         base.base,
+        base.storage.bits <= 8,
+        base.code_scales(),
     )
+    # The texels as the sampler's path reads them: packed once per object version and path.
+    version = (texture.version, bool(sampler[S_FLOAT_PATH]))
+    if texture.packed is None or texture.packed[0] != version:
+        texture.packed = (version, _packed_levels(texture, version[1]))
+    texels, levels = texture.packed[1]
     combine = derived_combine(unit.env_mode, base.base, unit.combine)
     env_colors = np.array([unit.env_color], np.float32)
     return TextureDraw(texels, levels, sampler, combine, env_colors)
 
 
-def _packed_levels(texture: TextureObject) -> tuple[np.ndarray, np.ndarray]:
-    """The complete texture's levels from its base level on, as RGBA8 words. A storage of
-    more than 8 bits a channel (llvmpipe samples it in float, from its own values) is
-    taken to 8 bits first: not yet exact for those."""
+def _packed_levels(texture: TextureObject, float_path: bool) -> tuple[np.ndarray, np.ndarray]:
+    """The complete texture's levels from its base level on, as the sampler's texels: for
+    its float path the storage's codes (``StoredLevel.sampled_codes``), else 8-bit values
+    (``rgba8``)."""
     images: list = [None] * len(texture.levels)
     for level in range(texture.base_level, texture.base_level + texture.level_count()):
         image = texture.levels[level]
-        if image.storage.bits <= 8:
-            rgba = image.rgba8().view(np.uint8).reshape(image.height, image.width, 4)
+        if float_path:
+            images[level] = image.sampled_codes()
         else:
-            rgba = np.rint(image.rgba_float() * np.float32(255.0)).astype(np.uint8)
-        images[level] = rgba
+            images[level] = image.rgba8()
     return pack_levels(images)
 
 

@@ -2,8 +2,11 @@
 
 Inputs, packed in Python by ``pack_levels`` and ``pack_sampler``:
 
-* ``texels``: np.uint32, every level one after another, row-major, row 0 the image's first
-  row (t = 0), each word RGBA8 at ``stages.CHANNEL_SHIFTS``, expanded by base format.
+* ``texels``: np.uint64, every level one after another, row-major, row 0 the image's first
+  row (t = 0), each word a texel's channels expanded by base format, channel c (R, G, B, A)
+  in bits 16c .. 16c + 15: for the AoS path 8-bit values (the fields its lerps compute in,
+  ``_lerp8``), for the SoA path the storage's codes, which it reads times the sampler's
+  channel scales (``S_SCALES``).
 * ``levels``: np.int64 (MAX_LEVELS, 3): each level's offset into ``texels``, width and
   height (1 for 1D); width 0 where a level is absent.
 * ``sampler``: np.float32 (SAMPLER_WIDTH,), the slots S_* below.
@@ -35,8 +38,9 @@ import numpy as np
 
 from ..core import enums as E
 from ..fragment import stages
-from ..fragment.stages import CHANNEL_SHIFTS, PLANE_INVERSE_W
+from ..fragment.stages import PLANE_INVERSE_W
 from ..jit import intrinsics
+from ..jit.inlining import inlined_by_llvm
 from ..jit.intrinsics import bits32_of, float32_of, fma32
 from ..jit.kernel_cache import compile_variant, sources_stamp
 
@@ -61,7 +65,11 @@ S_BORDER = 6  # 4 slots, RGBA in [0, 1]
 S_MIN_LOD, S_MAX_LOD, S_LOD_BIAS = 10, 11, 12
 S_BASE_LEVEL, S_LAST_LEVEL = 13, 14  # the base level and the effective max level
 S_LOD_MODE, S_APPLY_MIN_LOD, S_APPLY_MAX_LOD, S_FLOAT_PATH = 15, 16, 17, 18
-SAMPLER_WIDTH = 19
+S_SCALES = 19  # 4 slots: what the SoA path multiplies each channel's code by
+SAMPLER_WIDTH = 23
+_INV_255 = np.float32(1.0 / 255.0)
+# A channel of 8 bits as the SoA path reads it: code x (1 / 255) in float32.
+UNORM8_SCALES = (_INV_255,) * 4
 
 _WRAP_CODES = {
     E.GL_REPEAT: WRAP_REPEAT,
@@ -106,12 +114,15 @@ def pack_sampler(
     base_level: int = 0,
     last_level: int = 0,
     base_format: int = E.GL_RGBA,
+    fits_8_bits: bool = True,
+    scales: tuple = UNORM8_SCALES,
 ) -> np.ndarray:
     """The sampler array from GL's values: ``dims`` 1 or 2, the wrap and filter enums, the
     border color as glTexParameter gave it, GL_TEXTURE_MIN_LOD / MAX_LOD, the texture's
     and the environment's GL_TEXTURE_LOD_BIAS, GL_TEXTURE_BASE_LEVEL, the effective max
     level (``effective_max_level``) and the texture's base format, by which the border
-    color is expanded as the texels are (``expand_base_format``; measured)."""
+    color is expanded as the texels are (``expand_base_format``; measured); whether every
+    channel of the storage has 8 bits or fewer, and the SoA path's channel scales."""
     image, mip = _MIN_FILTERS[min_filter]
     mag = _MAG_FILTERS[mag_filter]
     wraps = (_WRAP_CODES[wrap_s], _WRAP_CODES[wrap_t] if dims == 2 else WRAP_REPEAT)
@@ -145,9 +156,11 @@ def pack_sampler(
         min(max(last_level, base_level), MAX_LEVELS - 1),
     )
     out[S_LOD_MODE], out[S_APPLY_MIN_LOD], out[S_APPLY_MAX_LOD] = mode, apply_min, apply_max
-    # lp_is_simple_wrap_mode: the AoS path takes REPEAT and CLAMP_TO_EDGE only.
+    # The AoS path takes REPEAT and CLAMP_TO_EDGE only (lp_is_simple_wrap_mode), of a
+    # storage whose channels fit 8-bit unorm ones (util_format_fits_8unorm).
     simple = (WRAP_REPEAT, WRAP_CLAMP_TO_EDGE)
-    out[S_FLOAT_PATH] = not (wraps[0] in simple and wraps[1] in simple)
+    out[S_FLOAT_PATH] = not (wraps[0] in simple and wraps[1] in simple and fits_8_bits)
+    out[S_SCALES : S_SCALES + 4] = scales
     return out
 
 
@@ -179,23 +192,23 @@ def effective_max_level(base_level: int, max_level: int, width: int, height: int
 
 def pack_levels(images: list[np.ndarray | None]) -> tuple[np.ndarray, np.ndarray]:
     """``texels`` and ``levels`` from each level's image (None where absent): (h, w, 4) or
-    (w, 4) uint8 RGBA, row 0 first."""
+    (w, 4) RGBA integers below 2^16 (bytes for the AoS path), row 0 first."""
     levels = np.zeros((MAX_LEVELS, 3), np.int64)
     parts, offset = [], 0
     for level, image in enumerate(images):
         if image is None:
             continue
-        rgba = np.ascontiguousarray(image, np.uint8)
+        rgba = np.asarray(image)
         if rgba.ndim == 2:
             rgba = rgba[None]
         height, width = rgba.shape[:2]
-        words = np.zeros((height, width), np.uint32)
+        words = np.zeros((height, width), np.uint64)
         for c in range(4):
-            words |= rgba[:, :, c].astype(np.uint32) << np.uint32(CHANNEL_SHIFTS[c])
+            words |= rgba[:, :, c].astype(np.uint64) << np.uint64(16 * c)
         parts.append(words.ravel())
         levels[level] = (offset, width, height)
         offset += width * height
-    texels = np.concatenate(parts) if parts else np.zeros(0, np.uint32)
+    texels = np.concatenate(parts) if parts else np.zeros(0, np.uint64)
     return texels, levels
 
 
@@ -208,7 +221,7 @@ State = namedtuple(
     "State",
     "two_d wrap_s wrap_t mag_filter min_filter mip_filter border min_lod max_lod lod_bias "
     "base last lod_mode apply_min_lod apply_max_lod float_path pot_s pot_t width height "
-    "border_read",
+    "border_read scales",
 )
 
 
@@ -261,6 +274,12 @@ def read_state(sampler: np.ndarray, levels: np.ndarray) -> State:
         np.float32(levels[base, 1]),
         np.float32(levels[base, 2]),
         _uses_border(wrap_s, linear_anywhere) or (two_d and _uses_border(wrap_t, linear_anywhere)),
+        (
+            sampler[S_SCALES],
+            sampler[S_SCALES + 1],
+            sampler[S_SCALES + 2],
+            sampler[S_SCALES + 3],
+        ),
     )
 
 
@@ -430,26 +449,15 @@ def _aos_linear(s: np.float32, n: np.int64, pot: bool, wrap: np.int64) -> tuple:
 
 
 @nb.njit(cache=True, inline="always")
-def _channel(word: np.uint32, c: int) -> np.int64:
-    """Channel c (0 R .. 3 A) of a texel word; c may vary (the shifts step evenly)."""
-    step = CHANNEL_SHIFTS[1] - CHANNEL_SHIFTS[0]
-    shift = np.uint32(CHANNEL_SHIFTS[0] + step * c)
-    return np.int64((word >> shift) & np.uint32(0xFF))
+def _channel(word: np.uint64, c: int) -> np.int64:
+    """Channel c (0 R .. 3 A) of a texel word (or of a filtered one)."""
+    return np.int64((word >> np.uint64(16 * c)) & np.uint64(0xFFFF))
 
 
-# The AoS path filters the four channels of a texel at once, each byte of its word spread
-# to a 16-bit field of a 64-bit integer (``_spread``), where a lerp's products and
-# rounding stay: at most 255 (256 - w) + 255 w + 128.
+# The AoS path filters the four channels of a texel at once, in the 16-bit fields of its
+# word, where a lerp's products and rounding stay: at most 255 (256 - w) + 255 w + 128.
 _FIELDS = np.uint64(0x00FF00FF00FF00FF)
 _HALVES = np.uint64(0x80008000800080)
-
-
-@nb.njit(cache=True, inline="always")
-def _spread(word: np.uint32) -> np.uint64:
-    """The word's bytes, byte k in bits 16k .. 16k + 7."""
-    x = np.uint64(word)
-    x = (x | (x << np.uint64(16))) & np.uint64(0x0000FFFF0000FFFF)
-    return (x | (x << np.uint64(8))) & _FIELDS
 
 
 @nb.njit(cache=True, inline="always")
@@ -481,18 +489,17 @@ def _aos_taps(texels, levels, level, s, t, linear, st: State) -> tuple:
 
 @nb.njit(cache=True, inline="always")
 def _aos_filtered(taps: tuple, two_d: bool) -> np.uint64:
-    """The channels (``_spread``) filtered along s in the first row, then (2D) along t
-    with the second's."""
+    """The channels filtered along s in the first row, then (2D) along t with the
+    second's."""
     words, ws, wt = taps
-    top = _lerp8(ws, _spread(words[0]), _spread(words[1]))
+    top = _lerp8(ws, words[0], words[1])
     if not two_d:
         return top
-    return _lerp8(wt, top, _lerp8(ws, _spread(words[2]), _spread(words[3])))
+    return _lerp8(wt, top, _lerp8(ws, words[2], words[3]))
 
 
 # -- the SoA path: float32 ----------------------------------------------------------------
 
-_INV_255 = np.float32(1.0 / 255.0)
 # NEAREST as the SoA path filters it in a vector that also filters linearly.
 FAKE_NEAREST = 2
 
@@ -585,10 +592,15 @@ def _soa_taps(texels, levels, level, s, t, filters, st: State) -> tuple:
 
 
 @nb.njit(cache=True, inline="always")
-def _soa_value(word: np.uint32, outside: bool, st: State, c: int) -> np.float32:
-    """Channel c of a texel in [0, 1], or the border color's where the wrap mode can read
-    it and the texel is outside the image."""
-    value = np.float32(_channel(word, c)) * _INV_255
+def _soa_value(word: np.uint64, outside: bool, st: State, c: int) -> np.float32:
+    """Channel c of a texel in [0, 1] (its code times the channel's scale, as
+    lp_build_unsigned_norm_to_float converts), or the border color's where the wrap mode
+    can read it and the texel is outside the image."""
+    scale = st.scales[0]
+    scale = st.scales[1] if c == 1 else scale
+    scale = st.scales[2] if c == 2 else scale
+    scale = st.scales[3] if c == 3 else scale
+    value = np.float32(_channel(word, c)) * scale
     border = st.border[0]
     border = st.border[1] if c == 1 else border
     border = st.border[2] if c == 2 else border
@@ -644,8 +656,7 @@ def _sample_aos(texels, levels, st: State, s, t, lod, out, i) -> None:
         filtered = _aos_filtered(taps, st.two_d)
         value = filtered if k == 0 else _lerp8(weight, value, filtered)
     for c in range(4):
-        field = np.uint64(2 * CHANNEL_SHIFTS[c])
-        out[c, i] = np.float32((value >> field) & np.uint64(0xFF)) * _INV_255
+        out[c, i] = np.float32(_channel(value, c)) * _INV_255
 
 
 @nb.njit(cache=True, inline="always")
@@ -676,10 +687,13 @@ def mixes_filters(st: State, minified0: bool, minified1: bool) -> bool:
 
 # A row's scratch (``SCRATCH_ROWS`` float32 rows of at least ``scratch_width(width)``): the
 # coordinates s and t of its pixels and of the other row of their quads, from the first
-# column of the first 4 x 2 block it touches on; each quad's LOD (``quad_lod``: the levels
-# and fraction, and whether it is minified, plus 2 where its block ``mixes_filters``).
-_S, _T, _OTHER_S, _OTHER_T, _LEVEL0, _LEVEL1, _FRACTION, _FLAGS = range(8)
-SCRATCH_ROWS = 8
+# column of the first quad (4 x 2 block) it touches on; each quad's LOD (``quad_lod``: the
+# levels and fraction, and whether it is minified, plus 2 where its block
+# ``mixes_filters``), at its column // 2; and whose LODs those are (``_TAGS``: the
+# primitive's index in two 24-bit halves, the quad row y // 2, the first and the end quad),
+# so that a quad row's second row reuses its first's.
+_S, _T, _OTHER_S, _OTHER_T, _LEVEL0, _LEVEL1, _FRACTION, _FLAGS, _TAGS = range(9)
+SCRATCH_ROWS = 9
 
 
 @nb.njit(cache=True, inline="always")
@@ -698,8 +712,10 @@ def _row_coordinates(terms: tuple, left: int, n: int, fy: np.float32, s_out, t_o
 
 @nb.njit(cache=True, inline="always")
 def _row_lods(terms: tuple, left: int, n: int, y: int, st: State, scratch) -> None:
-    """Each quad's LOD for the row's blocks (n columns from ``left``, a multiple of 4),
-    from the quads' reference pixels (their top row), right and lower neighbours."""
+    """Each quad's LOD for the row's quads (n columns from ``left``, both even; on the SoA
+    path whole 4 x 2 blocks), from the quads' reference pixels (their top row), right and
+    lower neighbours; kept at column // 2."""
+    quads = left >> 1
     other = y - 1 if y & 1 else y + 1
     _row_coordinates(terms, left, n, np.float32(other), scratch[_OTHER_S], scratch[_OTHER_T])
     top_s, top_t = (_OTHER_S, _OTHER_T) if y & 1 else (_S, _T)
@@ -710,12 +726,39 @@ def _row_lods(terms: tuple, left: int, n: int, y: int, st: State, scratch) -> No
             scratch[top_s, j], scratch[top_t, j], scratch[top_s, j + 1], scratch[top_t, j + 1],
             scratch[low_s, j], scratch[low_t, j], st,
         )  # fmt: skip
-        scratch[_LEVEL0, q], scratch[_LEVEL1, q] = level0, level1
-        scratch[_FRACTION, q], scratch[_FLAGS, q] = fraction, minified
-    for q in range(0, n >> 1, 2):  # each block's two quads
+        k = quads + q
+        scratch[_LEVEL0, k], scratch[_LEVEL1, k] = level0, level1
+        scratch[_FRACTION, k], scratch[_FLAGS, k] = fraction, minified
+    if not st.float_path:
+        return
+    for q in range(quads, quads + (n >> 1), 2):  # each block's two quads
         if mixes_filters(st, scratch[_FLAGS, q] != 0, scratch[_FLAGS, q + 1] != 0):
             scratch[_FLAGS, q] += 2
             scratch[_FLAGS, q + 1] += 2
+
+
+@nb.njit(cache=True, inline="always")
+def forget_lods(scratch: np.ndarray) -> None:
+    """Mark the scratch's LODs as no quad's (a new draw's primitives reuse indices)."""
+    scratch[_TAGS, 0] = np.float32(-1.0)
+
+
+@nb.njit(cache=True, inline="always")
+def _lods_known(scratch, t: int, y: int, first: int, end: int) -> bool:
+    """Whether the scratch holds primitive t's LODs of quads first .. end - 1 of row y's
+    quad row."""
+    tags = scratch[_TAGS]
+    return (
+        tags[0] == np.float32(t & 0xFFFFFF) and tags[1] == np.float32(t >> 24)
+        and tags[2] == np.float32(y >> 1) and tags[3] <= first and end <= tags[4]
+    )  # fmt: skip
+
+
+@nb.njit(cache=True, inline="always")
+def _know_lods(scratch, t: int, y: int, first: int, end: int) -> None:
+    tags = scratch[_TAGS]
+    tags[0], tags[1], tags[2] = t & 0xFFFFFF, t >> 24, y >> 1
+    tags[3], tags[4] = first, end
 
 
 @nb.njit(cache=True, inline="always")
@@ -731,9 +774,10 @@ def _cached(function: Any, name: str, allocates: bool = False) -> Any:
     not cached on their own), named after the sources they take code from besides this
     file, which Numba does not check (jit.kernel_cache.sources_stamp): a change there
     compiles it again. Unless it ``allocates``, without Numba's reference counting, which
-    counts each array argument of each call (a row's) with atomic adds."""
+    counts each array argument of each call (a row's) with atomic adds. Its callers inline
+    it (``jit.inlining``): a call passes each array as its fields."""
     function.__qualname__ = f"{name}__{sources_stamp(stages, intrinsics)}"
-    return compile_variant(function, error_model="numpy", _nrt=allocates)
+    return inlined_by_llvm(compile_variant(function, error_model="numpy", _nrt=allocates))
 
 
 @nb.njit(cache=True, inline="always")
@@ -764,14 +808,15 @@ def _bilinear_repeated(texels, levels, level, s, t) -> np.uint64:
 
 
 @nb.njit(cache=True, inline="always")
-def _repeated_row(st: State, first: int, span: int, texels, levels, scratch, out) -> None:
-    """``_sample_aos`` of the span's fragments (from scratch column ``first``) of a
-    texture that ``repeats_linearly``: each level bilinear, the second blended in by the
-    mipmap weight truncated to 1/256 (not read where that is 0)."""
+def _repeated_row(st: State, left: int, first: int, span: int, texels, levels, scratch, out):
+    """``_sample_aos`` of the span's fragments (from scratch column ``first``, the row's
+    column ``left + first``) of a texture that ``repeats_linearly``: each level bilinear,
+    the second blended in by the mipmap weight truncated to 1/256 (not read where that is
+    0)."""
     mip_linear = st.mip_filter == MIP_LINEAR
     for i in range(span):
         j = first + i
-        q = j >> 1
+        q = (left + j) >> 1
         level0, level1 = np.int64(scratch[_LEVEL0, q]), np.int64(scratch[_LEVEL1, q])
         weight = np.int64(scratch[_FRACTION, q] * np.float32(256.0)) if mip_linear else 0
         s, t = scratch[_S, j], scratch[_T, j]
@@ -779,31 +824,35 @@ def _repeated_row(st: State, first: int, span: int, texels, levels, scratch, out
         if weight > 0:
             value = _lerp8(weight, value, _bilinear_repeated(texels, levels, level1, s, t))
         for c in range(4):
-            field = np.uint64(2 * CHANNEL_SHIFTS[c])
-            out[c, i] = np.float32((value >> field) & np.uint64(0xFF)) * _INV_255
+            out[c, i] = np.float32(_channel(value, c)) * _INV_255
 
 
 def _make_row(sample: Any, path: str) -> Any:
     """A row's loop for one path's ``sample`` (``_sample_aos``, ``_sample_soa``)."""
     aos = path == "aos"
 
-    def row(terms, st, x_first, span, y, texels, levels, scratch, out) -> None:
-        left = x_first - (x_first & 3)
-        n = (x_first + span - left + 3) & ~3  # the columns of the blocks the span touches
+    def row(terms, st, t, x_first, span, y, texels, levels, scratch, out) -> None:
+        # The columns of the quads the span touches (of the 4 x 2 blocks, on the SoA path,
+        # whose vectors pair a block's quads: mixes_filters).
+        align = 3 if st.float_path else 1
+        left = x_first - (x_first & align)
+        n = (x_first + span - left + align) & ~align
         _row_coordinates(terms, left, n, np.float32(y), scratch[_S], scratch[_T])
         none = (st.base, st.base, np.float32(0.0), True, False)
-        if st.lod_mode != LOD_NONE:
+        quads = left >> 1
+        if st.lod_mode != LOD_NONE and not _lods_known(scratch, t, y, quads, quads + (n >> 1)):
             _row_lods(terms, left, n, y, st, scratch)
+            _know_lods(scratch, t, y, quads, quads + (n >> 1))
         if aos and repeats_linearly(st):
             if st.lod_mode == LOD_NONE:
-                for q in range(n >> 1):
+                for q in range(quads, quads + (n >> 1)):
                     scratch[_LEVEL0, q] = scratch[_LEVEL1, q] = st.base
                     scratch[_FRACTION, q] = 0.0
-            _repeated_row(st, x_first - left, span, texels, levels, scratch, out)
+            _repeated_row(st, left, x_first - left, span, texels, levels, scratch, out)
             return
         for i in range(span):
             j = x_first - left + i
-            lod = none if st.lod_mode == LOD_NONE else _quad(scratch, j >> 1)
+            lod = none if st.lod_mode == LOD_NONE else _quad(scratch, quads + (j >> 1))
             sample(texels, levels, st, scratch[_S, j], scratch[_T, j], lod, out, i)
 
     return _cached(row, f"row_{path}")
@@ -834,9 +883,9 @@ def sample_row(
     8-wide vectors pair the quads of each 4-column block."""
     terms = read_planes(planes, t, first)
     if st.float_path:
-        _ROW_SOA(terms, st, x_first, span, y, texels, levels, scratch, out)
+        _ROW_SOA(terms, st, t, x_first, span, y, texels, levels, scratch, out)
     else:
-        _ROW_AOS(terms, st, x_first, span, y, texels, levels, scratch, out)
+        _ROW_AOS(terms, st, t, x_first, span, y, texels, levels, scratch, out)
 
 
 sample_row = _cached(sample_row, "sample_row")
@@ -855,7 +904,9 @@ def texture_row(
     out: np.ndarray,
 ) -> None:
     """``sample_row`` from the sampler's slots, with scratch of its own (for tests)."""
-    scratch = np.empty((SCRATCH_ROWS, scratch_width(out.shape[1])), np.float32)
+    # (as wide as a buffer holding the span: the LODs are kept at their columns)
+    scratch = np.empty((SCRATCH_ROWS, scratch_width(x_first + span)), np.float32)
+    forget_lods(scratch)
     st = read_state(sampler, levels)
     sample_row(planes, t, first, x_first, span, y, texels, levels, st, scratch, out)
 
