@@ -74,6 +74,8 @@ def _immediate_samples() -> dict[str, tuple]:
             values = _FLOATS[:size] if suffix in "fd" else (1, 2, 3, 4)[:size]
             samples[f"glTexCoord{size}{suffix}"] = values
             samples[f"glTexCoord{size}{suffix}v"] = (values,)
+            samples[f"glMultiTexCoord{size}{suffix}"] = (E.GL_TEXTURE0, *values)
+            samples[f"glMultiTexCoord{size}{suffix}v"] = (E.GL_TEXTURE0, values)
     for suffix in "sifd":
         corners = (2, 3, 9, 12) if suffix in "si" else (2.0, 3.0, 9.0, 12.0)
         samples[f"glRect{suffix}"] = corners
@@ -344,6 +346,8 @@ SAMPLES: dict[str, tuple] = {
     "glMultTransposeMatrixf": (_MATRIX,),
     "glMultTransposeMatrixd": (_MATRIX,),
     "glGetPointerv": (E.GL_VERTEX_ARRAY_POINTER,),
+    "glActiveTexture": (E.GL_TEXTURE1,),
+    "glClientActiveTexture": (E.GL_TEXTURE1,),
     "glGenTextures": (2,),
     "glBindTexture": (E.GL_TEXTURE_2D, 3),
     "glDeleteTextures": ((3,),),
@@ -896,6 +900,9 @@ def _watched(name: str) -> Callable[[Any], list]:
         "glColor": values(E.GL_CURRENT_COLOR),
         "glNormal": values(E.GL_CURRENT_NORMAL),
         "glTexCoord": values(E.GL_CURRENT_TEXTURE_COORDS),
+        "glMultiTexCoord": values(E.GL_CURRENT_TEXTURE_COORDS),
+        "glActiveTexture": values(E.GL_ACTIVE_TEXTURE),
+        "glClientActiveTexture": values(E.GL_CLIENT_ACTIVE_TEXTURE),
         "glEdgeFlag": values(E.GL_EDGE_FLAG),
         "glLightModel": values(
             E.GL_LIGHT_MODEL_AMBIENT, E.GL_LIGHT_MODEL_TWO_SIDE, E.GL_LIGHT_MODEL_LOCAL_VIEWER

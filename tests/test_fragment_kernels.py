@@ -113,7 +113,7 @@ def test_a_program_without_lighting_compiles_no_lighting_kernel():
         "[] [FragmentKey(shading=0, color_sum=False, polygon_stipple=False, depth_test=True,"
         " alpha_test=False, stencil_test=False, blend=False, blend_src_rgb=1, blend_dst_rgb=0,"
         " blend_src_alpha=1, blend_dst_alpha=0, blend_equation=0, logic_op=False, fog=0,"
-        " antialias=0, texture=False, image_depth=False)]"
+        " antialias=0, texture_units=0, image_depth=False)]"
     )
 
 

@@ -93,10 +93,12 @@ def test_error_checking_off_leaves_errors_in_the_flag(context):
 
 
 def test_unimplemented_commands_are_false_and_name_themselves(context):
-    assert not gl.glActiveTexture
+    assert not gl.glTexImage3D
     assert bool(gl.glVertex3f) and bool(gl.glDrawElements) and bool(gl.glEvalCoord1f)
-    with pytest.raises(NullFunctionError, match="glActiveTexture"):
-        gl.glActiveTexture(gl.GL_TEXTURE0)
+    with pytest.raises(NullFunctionError, match="glTexImage3D"):
+        gl.glTexImage3D(
+            gl.GL_TEXTURE_3D, 0, gl.GL_RGBA, 1, 1, 1, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, None
+        )
 
 
 def test_every_gl1_command_is_present_by_name():

@@ -48,6 +48,26 @@ def set_image(image, filters=(GL_NEAREST, GL_NEAREST), internal=GL_RGBA, fmt=GL_
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filters[1])
 
 
+# An image's client format by its channels.
+_CLIENT_FORMATS = {1: GL_LUMINANCE, 2: GL_LUMINANCE_ALPHA, 3: GL_RGB, 4: GL_RGBA}
+
+
+def unit_texture(
+    unit, image, filters=(GL_NEAREST, GL_NEAREST), mode=GL_MODULATE, internal=GL_RGBA, mipmaps=False
+):
+    """Make texture unit ``unit`` active, with a 2D texture of its own (named unit + 1)
+    holding ``image`` (bytes (height, width[, channels])) stored as ``internal``, its
+    ``filters``, generated mipmaps with ``mipmaps``, environment ``mode``; enabled."""
+    glActiveTexture(GL_TEXTURE0 + unit)
+    glBindTexture(GL_TEXTURE_2D, unit + 1)
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1)
+    glTexParameteri(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, GL_TRUE if mipmaps else GL_FALSE)
+    fmt = _CLIENT_FORMATS[1 if image.ndim == 2 else image.shape[2]]
+    set_image(image, filters, internal, fmt)
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, mode)
+    glEnable(GL_TEXTURE_2D)
+
+
 def new_texture(image, filters=(GL_NEAREST, GL_NEAREST), wrap=GL_REPEAT, internal=GL_RGBA):
     """A new 2D texture object, bound, holding the RGBA ``image`` as level 0."""
     name = glGenTextures(1)

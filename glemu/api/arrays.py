@@ -15,11 +15,12 @@ from typing import Any
 import numpy as np
 
 from ..core import enums as E
+from ..core import state as S
 from ..core.context import Context, current_context
 from ..core.dirty import Dirty
 from ..core.state import ClientArray
 from ..primitive.assembly import TRIANGLE_MODES
-from ..vertex.batch import ATTRIBUTES
+from ..vertex.batch import ATTRIBUTES, texcoord_attribute
 from .command import compile_error, compile_into_primitives, gl_command
 from .convert import GL_DTYPES, Signature, c_array, floats, offset_of, read_values
 from .flush import flush_current
@@ -231,17 +232,28 @@ def _to_float(values: np.ndarray, kind: int, normalized: bool) -> np.ndarray:
 _ARRAY_OF_ATTRIBUTE = {
     "color": E.GL_COLOR_ARRAY,
     "normal": E.GL_NORMAL_ARRAY,
-    "texcoord": E.GL_TEXTURE_COORD_ARRAY,
     "edge_flag": E.GL_EDGE_FLAG_ARRAY,
     "fog_coord": E.GL_FOG_COORD_ARRAY,
     "secondary_color": E.GL_SECONDARY_COLOR_ARRAY,
     "index": E.GL_INDEX_ARRAY,
 }
+_UNIT_OF_TEXCOORD = {texcoord_attribute(unit): unit for unit in range(S.MAX_TEXTURE_UNITS)}
 _DEFAULTS = {
     "color": (0.0, 0.0, 0.0, 1.0),
-    "texcoord": (0.0, 0.0, 0.0, 1.0),
     "secondary_color": (0.0, 0.0, 0.0, 1.0),
+    **dict.fromkeys(_UNIT_OF_TEXCOORD, (0.0, 0.0, 0.0, 1.0)),
 }
+
+
+def _array_of(ctx: Context, name: str) -> ClientArray:
+    """The client array of attribute ``name`` (a texture unit's its own, whichever unit is
+    the client active one)."""
+    unit = _UNIT_OF_TEXCOORD.get(name)
+    if unit is not None:
+        return ctx.texcoord_arrays[unit]
+    return ctx.arrays[_ARRAY_OF_ATTRIBUTE[name]]
+
+
 _NORMALIZED = ("color", "normal", "secondary_color")  # integer components map to [-1, 1] or [0, 1]
 
 
@@ -262,7 +274,7 @@ def fetch_arrays(ctx: Context, indices: np.ndarray) -> dict[str, np.ndarray | No
         positions[:, : vertex.size] = _to_float(_gather(vertex, indices), vertex.type, False)
     fetched["positions"] = positions
     for name, size in ATTRIBUTES:
-        state = ctx.arrays[_ARRAY_OF_ATTRIBUTE[name]]
+        state = _array_of(ctx, name)
         if not state.enabled:
             fetched[name] = None
             continue
@@ -590,7 +602,7 @@ def _element_attributes(ctx: Context, i: int) -> dict[str, tuple]:
     index = np.array([i], dtype=np.int64)
     values: dict[str, tuple] = {}
     for name, size in ATTRIBUTES:
-        state = ctx.arrays[_ARRAY_OF_ATTRIBUTE[name]]
+        state = _array_of(ctx, name)
         if not state.enabled:
             continue
         raw = _gather(state, index)[0].tolist()

@@ -72,18 +72,9 @@ _GROUPS: dict[int, tuple[tuple[str, ...], tuple[int, ...]]] = {
             E.GL_SAMPLE_COVERAGE,
         ),
     ),
-    E.GL_TEXTURE_BIT: (  # and the bound objects' parameters (_bound_parameters)
-        ("texture",),
-        (
-            E.GL_TEXTURE_1D,
-            E.GL_TEXTURE_2D,
-            E.GL_TEXTURE_3D,
-            E.GL_TEXTURE_GEN_S,
-            E.GL_TEXTURE_GEN_T,
-            E.GL_TEXTURE_GEN_R,
-            E.GL_TEXTURE_GEN_Q,
-        ),
-    ),
+    # every unit (with its enables) and the active one; and the bound objects' parameters
+    # (_bound_parameters)
+    E.GL_TEXTURE_BIT: (("texture_units", "active_texture"), ()),
     E.GL_EVAL_BIT: (
         ("evaluation",),
         (
@@ -135,6 +126,7 @@ def _snapshot(ctx: Context, mask: int) -> list[tuple[int, dict[str, Any], dict[i
         # color-sum-not-restored).
         enables = {cap: on for cap, on in ctx.enabled.items() if cap not in _NOT_RESTORED}
         saved.append((E.GL_ENABLE_BIT, {}, enables))
+        saved.append((_UNIT_ENABLES, {"enables": [dict(u.enables) for u in ctx.texture_units]}, {}))
     return saved
 
 
@@ -142,27 +134,32 @@ def _snapshot(ctx: Context, mask: int) -> list[tuple[int, dict[str, Any], dict[i
 # stack too (GL 2.1 table 6.20), restored into the same objects (when they still exist)
 # after the bindings are.
 _BOUND_PARAMETERS = -1
+# GL_ENABLE_BIT's texture units' enables, restored after the groups.
+_UNIT_ENABLES = -2
 
 
-def _restore_texture_unit(ctx: Context, groups: dict[str, Any]) -> None:
+def _restore_texture_units(ctx: Context, groups: dict[str, Any]) -> None:
     """Mesa 22.3 restores the texture group only when a command changed it since the push
-    (PopAttribState), and then sets the environment's LOD bias to 0, whatever it was
+    (PopAttribState), and then sets the environments' LOD bias to 0, whatever it was
     (measured: conformance/MESA_DEVIATIONS.md, texture-bit-lod-bias)."""
-    saved = groups["texture"]
-    if saved.changes != ctx.texture.changes:
-        saved.lod_bias = 0.0
-        ctx.texture = saved
+    saved = groups["texture_units"]
+    if any(old.changes != unit.changes for old, unit in zip(saved, ctx.texture_units, strict=True)):
+        for unit in saved:
+            unit.lod_bias = 0.0
+        ctx.texture_units = saved
+    ctx.select_texture(groups["active_texture"])
 
 
-def _bound_parameters(ctx: Context) -> dict[int, tuple[int, dict]]:
-    return {
-        target: (name, bound_texture(ctx, target).parameters())
-        for target, name in ctx.texture.bound.items()
-    }
+def _bound_parameters(ctx: Context) -> list[tuple[int, int, dict]]:
+    return [
+        (target, name, bound_texture(ctx, target, unit).parameters())
+        for unit in ctx.texture_units
+        for target, name in unit.bound.items()
+    ]
 
 
-def _restore_bound_parameters(ctx: Context, saved: dict[int, tuple[int, dict]]) -> None:
-    for target, (name, parameters) in saved.items():
+def _restore_bound_parameters(ctx: Context, saved: list[tuple[int, int, dict]]) -> None:
+    for target, name, parameters in saved:
         texture = ctx.textures.get(name) if name else ctx.default_textures[target]
         if texture is not None:
             texture.restore(parameters)
@@ -188,8 +185,11 @@ def pop_attrib(ctx: Context) -> None:
             _restore_bound_parameters(ctx, groups)
             continue
         if bit == E.GL_TEXTURE_BIT:
-            _restore_texture_unit(ctx, groups)
-            ctx.enabled.update(caps)
+            _restore_texture_units(ctx, groups)
+            continue
+        if bit == _UNIT_ENABLES:
+            for unit, enables in zip(ctx.texture_units, groups["enables"], strict=True):
+                unit.enables = enables
             continue
         for name, value in groups.items():
             setattr(ctx, name, value)
@@ -210,6 +210,8 @@ def push_client_attrib(ctx: Context, mask: int) -> None:
         # The arrays' data are client memory: the pointers are saved, not the data; and
         # the buffer objects the arrays and the two targets are bound to.
         saved["arrays"] = {key: copy.copy(array) for key, array in ctx.arrays.items()}
+        saved["texcoord_arrays"] = [copy.copy(array) for array in ctx.texcoord_arrays]
+        saved["client_active_texture"] = ctx.client_active_texture
         saved["buffer_names"] = tuple(
             0 if buffer is None else buffer.name
             for buffer in (ctx.array_buffer, ctx.element_buffer)
@@ -226,6 +228,8 @@ def pop_client_attrib(ctx: Context) -> None:
     names = saved.pop("buffer_names", None)
     for name, value in saved.items():
         setattr(ctx, name, value)
+    if "texcoord_arrays" in saved:
+        ctx.select_client_texture(ctx.client_active_texture)
     if names is not None:
         # Mesa binds the targets' buffers again by name (``restore_array_attrib``): one
         # deleted since is made again, empty, while the arrays keep the deleted object.

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from ..core import enums as E
+from ..core import state as S
 from ..core.context import Context
 from ..core.dirty import Dirty
 from .command import gl_command
@@ -22,7 +23,32 @@ CLIENT_ARRAYS = (
 )
 
 
+def unit_capability(ctx: Context, cap: int) -> bool:
+    """A texture unit capability's value on the active unit, as Mesa reads it: past the
+    fixed-function units false, and for texgen with GL_INVALID_OPERATION."""
+    if ctx.active_texture < S.MAX_TEXTURE_UNITS:
+        return ctx.texture.enables[cap]
+    if cap in S.TEXGEN_CAPABILITIES:
+        ctx.set_error(E.GL_INVALID_OPERATION)
+    return False
+
+
+def _set_unit_capability(ctx: Context, cap: int, value: bool) -> None:
+    """glEnable of a texture target or texgen on the active unit (past the fixed-function
+    units, ignored; texgen then sets GL_INVALID_OPERATION, as Mesa's enable.c)."""
+    if ctx.active_texture >= S.MAX_TEXTURE_UNITS:
+        unit_capability(ctx, cap)
+        return
+    unit = ctx.texture
+    if unit.enables[cap] != value:
+        unit.enables[cap] = value
+        unit.changes += 1  # Mesa flags the texture group for glPopAttrib
+
+
 def _set_capability(ctx: Context, cap: int, value: bool) -> None:
+    if cap in S.UNIT_CAPABILITIES:
+        _set_unit_capability(ctx, cap, value)
+        return
     if cap in ctx.arrays:  # Mesa's compatibility profile takes client arrays here too
         ctx.arrays[cap].enabled = value
         return
@@ -62,6 +88,8 @@ def disable(ctx: Context, cap: int) -> None:
 def is_enabled(ctx: Context, cap: int) -> int:
     if refused_in_begin(ctx):
         return 0
+    if cap in S.UNIT_CAPABILITIES:
+        return int(unit_capability(ctx, cap))
     if cap in ctx.enabled:
         return int(ctx.enabled[cap])  # PyOpenGL returns GLboolean results as int
     if cap in ctx.arrays:

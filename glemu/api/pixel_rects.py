@@ -133,7 +133,7 @@ def bitmap(
         y = int(np.floor(F32(F32(ry) + F32(1e-4)) - F32(yorig)))
         pixels = _image(height, width, raster.color)
         pixels[..., IMAGE_DRAWN] = bits
-        draw_rectangle(ctx, (x, y, x + width, y + height), rz, pixels)
+        draw_rectangle(ctx, (x, y, x + width, y + height), rz, pixels, bitmap=True)
     raster.position = (
         float(F32(rx) + F32(xmove)),
         float(F32(ry) + F32(ymove)),

@@ -17,6 +17,7 @@ from ..core import state as S
 from ..core.context import Context
 from ..core.dirty import Dirty
 from ..core.version import __version__
+from ..vertex.batch import texcoord_attribute
 from .command import gl_command
 from .convert import c_integer
 from .flush import flush_current
@@ -64,7 +65,10 @@ STATE: dict[int, tuple[Getter, str]] = {
     # current values
     E.GL_CURRENT_COLOR: (lambda ctx: ctx.current.color, NORMALIZED),
     E.GL_CURRENT_NORMAL: (lambda ctx: ctx.current.normal, NORMALIZED),
-    E.GL_CURRENT_TEXTURE_COORDS: (lambda ctx: ctx.current.texcoord, FLOAT),
+    E.GL_CURRENT_TEXTURE_COORDS: (
+        lambda ctx: getattr(ctx.current, texcoord_attribute(ctx.active_texture)),
+        FLOAT,
+    ),
     E.GL_CURRENT_FOG_COORD: (lambda ctx: ctx.current.fog_coord, FLOAT),
     E.GL_CURRENT_SECONDARY_COLOR: (lambda ctx: ctx.current.secondary_color, NORMALIZED),
     E.GL_CURRENT_INDEX: (lambda ctx: ctx.current.index, FLOAT),
@@ -72,7 +76,10 @@ STATE: dict[int, tuple[Getter, str]] = {
     E.GL_CURRENT_RASTER_POSITION: (lambda ctx: ctx.raster.position, FLOAT),
     E.GL_CURRENT_RASTER_DISTANCE: (lambda ctx: (ctx.raster.distance,), FLOAT),
     E.GL_CURRENT_RASTER_COLOR: (lambda ctx: ctx.raster.color, NORMALIZED),
-    E.GL_CURRENT_RASTER_TEXTURE_COORDS: (lambda ctx: ctx.raster.texcoord, FLOAT),
+    E.GL_CURRENT_RASTER_TEXTURE_COORDS: (
+        lambda ctx: ctx.raster.texcoords[ctx.active_texture],
+        FLOAT,
+    ),
     E.GL_CURRENT_RASTER_POSITION_VALID: (lambda ctx: (ctx.raster.valid,), BOOL),
     E.GL_CURRENT_RASTER_INDEX: (_const(1.0), FLOAT),  # Mesa's constant in an RGBA context
     # transform
@@ -82,7 +89,11 @@ STATE: dict[int, tuple[Getter, str]] = {
     E.GL_TEXTURE_MATRIX: (_matrix(E.GL_TEXTURE), MATRIX),
     E.GL_TRANSPOSE_MODELVIEW_MATRIX: (_transpose_matrix(E.GL_MODELVIEW), MATRIX),
     E.GL_TRANSPOSE_PROJECTION_MATRIX: (_transpose_matrix(E.GL_PROJECTION), MATRIX),
-    E.GL_TRANSPOSE_TEXTURE_MATRIX: (_transpose_matrix(E.GL_TEXTURE), MATRIX),
+    # unit 0's, whichever is active, as Mesa's get table reads it (texture-transpose-unit-0)
+    E.GL_TRANSPOSE_TEXTURE_MATRIX: (
+        lambda ctx: np.asarray(ctx.texture_stacks[0][-1]).reshape(-1),
+        MATRIX,
+    ),
     E.GL_MODELVIEW_STACK_DEPTH: (_depth(E.GL_MODELVIEW), INT),
     E.GL_PROJECTION_STACK_DEPTH: (_depth(E.GL_PROJECTION), INT),
     E.GL_TEXTURE_STACK_DEPTH: (_depth(E.GL_TEXTURE), INT),
@@ -224,6 +235,9 @@ STATE: dict[int, tuple[Getter, str]] = {
     E.GL_MAX_LIST_NESTING: (_const(S.MAX_LIST_NESTING), INT),
     E.GL_MAX_TEXTURE_SIZE: (_const(S.MAX_TEXTURE_SIZE), INT),
     E.GL_MAX_TEXTURE_LOD_BIAS: (_const(S.MAX_TEXTURE_LOD_BIAS), FLOAT),
+    E.GL_ACTIVE_TEXTURE: (lambda ctx: (E.GL_TEXTURE0 + ctx.active_texture,), ENUM),
+    E.GL_CLIENT_ACTIVE_TEXTURE: (lambda ctx: (E.GL_TEXTURE0 + ctx.client_active_texture,), ENUM),
+    E.GL_MAX_TEXTURE_UNITS: (_const(S.MAX_TEXTURE_UNITS), INT),
     E.GL_TEXTURE_BINDING_1D: (lambda ctx: (ctx.texture.bound[E.GL_TEXTURE_1D],), INT),
     E.GL_TEXTURE_BINDING_2D: (lambda ctx: (ctx.texture.bound[E.GL_TEXTURE_2D],), INT),
     E.GL_MAX_VIEWPORT_DIMS: (_const(S.MAX_VIEWPORT_DIMS, S.MAX_VIEWPORT_DIMS), INT),
@@ -277,6 +291,12 @@ STATE: dict[int, tuple[Getter, str]] = {
 # Every capability reads back as a boolean, and so does every client array's enable.
 for _cap in S.INITIAL_CAPABILITIES:
     STATE[_cap] = ((lambda cap: lambda ctx: (ctx.enabled[cap],))(_cap), BOOL)
+for _cap in S.UNIT_CAPABILITIES:  # the active unit's (false past the fixed-function units)
+    STATE[_cap] = (
+        (lambda cap: lambda ctx: (ctx.active_texture < S.MAX_TEXTURE_UNITS
+                                  and ctx.texture.enables[cap],))(_cap),
+        BOOL,
+    )  # fmt: skip
 for _array in S.client_arrays():
     STATE[_array] = ((lambda a: lambda ctx: (ctx.arrays[a].enabled,))(_array), BOOL)
 for _pname in S.PixelStoreState().values:
@@ -352,12 +372,26 @@ _CURRENT_VALUES = frozenset(
 )
 
 
+# The state only the units with texture coordinates have, with the error glGet sets past
+# them (Mesa's get.c, measured).
+_COORDINATE_UNIT_STATE = {
+    E.GL_CURRENT_TEXTURE_COORDS: E.GL_INVALID_OPERATION,
+    E.GL_CURRENT_RASTER_TEXTURE_COORDS: E.GL_INVALID_OPERATION,
+    E.GL_TEXTURE_MATRIX: E.GL_INVALID_OPERATION,
+    E.GL_TEXTURE_STACK_DEPTH: E.GL_INVALID_OPERATION,
+    **dict.fromkeys(S.TEXGEN_CAPABILITIES, E.GL_INVALID_VALUE),
+}
+
+
 def get_values(ctx: Context, pname: int, as_type: str) -> np.ndarray | None:
     """The state value ``pname`` converted for glGet{as_type}v, flat; None (and
     GL_INVALID_ENUM) for an unknown name."""
     entry = STATE.get(pname)
     if entry is None:
         ctx.set_error(E.GL_INVALID_ENUM)
+        return None
+    if pname in _COORDINATE_UNIT_STATE and ctx.active_texture >= S.MAX_TEXTURE_UNITS:
+        ctx.set_error(_COORDINATE_UNIT_STATE[pname])
         return None
     getter, kind = entry
     if pname in _CURRENT_VALUES:
@@ -420,10 +454,12 @@ def refused_in_begin(ctx: Context) -> bool:
 # as them (whose commands are the core ones under another name, pyopengl/features.py), and
 # its own per-pixel lighting.
 EXTENSIONS = (
+    "GL_ARB_multitexture",
     "GL_ARB_occlusion_query",
     "GL_ARB_point_parameters",
     "GL_ARB_texture_env_add",
     "GL_ARB_texture_env_combine",
+    "GL_ARB_texture_env_crossbar",
     "GL_ARB_texture_env_dot3",
     "GL_ARB_transpose_matrix",
     "GL_ARB_vertex_buffer_object",

@@ -21,17 +21,18 @@ from typing import Any
 import numpy as np
 
 from ..core import enums as E
+from ..core import state as S
 from ..core.context import Context
 from ..core.dirty import Dirty
 from ..primitive.clip import clip_space_planes
 from ..vertex import matrices as M
+from ..vertex.batch import texcoord_attribute
 from .command import gl_command
 from .convert import SUFFIX_C_TYPES
 from .flush import flush_current
 
 F32 = np.float32
 _ZERO, _ONE = F32(0.0), F32(1.0)
-_GEN = (E.GL_TEXTURE_GEN_S, E.GL_TEXTURE_GEN_T, E.GL_TEXTURE_GEN_R, E.GL_TEXTURE_GEN_Q)
 
 
 def _point(m: np.ndarray, p: tuple) -> tuple:
@@ -82,10 +83,12 @@ def need_eye_coordinates(ctx: Context) -> bool:
                 return True
         if not M.length_preserving(ctx.modelview):
             return True
-    if on[E.GL_TEXTURE_1D] or on[E.GL_TEXTURE_2D] or on[E.GL_TEXTURE_3D]:
-        for i, coordinate in enumerate(_GEN):
-            if on[coordinate] and ctx.texture.gen_modes[i] != E.GL_OBJECT_LINEAR:
-                return True
+    for unit in ctx.texture_units:
+        enables = unit.enables
+        if enables[E.GL_TEXTURE_1D] or enables[E.GL_TEXTURE_2D] or enables[E.GL_TEXTURE_3D]:
+            for i, coordinate in enumerate(S.TEXGEN_CAPABILITIES):
+                if enables[coordinate] and unit.gen_modes[i] != E.GL_OBJECT_LINEAR:
+                    return True
     return ctx.point.attenuated
 
 
@@ -199,17 +202,16 @@ def _shade(ctx: Context, vertex: tuple, normal: tuple, eye_space: bool) -> tuple
     return _clamped((*diffuse, diffuse_alpha)), _clamped((*specular, _ONE))
 
 
-def _texgen(ctx: Context, obj: tuple, eye: tuple, normal: tuple, texcoord: list) -> None:
-    """Mesa's ``compute_texgen`` for the raster position: the enabled coordinates of
+def _texgen(unit: S.TextureState, obj: tuple, eye: tuple, normal: tuple, texcoord: list) -> None:
+    """Mesa's ``compute_texgen`` for the raster position: the unit's enabled coordinates of
     ``texcoord`` generated (the sphere map from ``normal`` as the raster position has it)."""
-    unit = ctx.texture
     u = _normalized(eye[:3])
     two_nu = F32(2.0) * _dot3(normal, u)
     r = tuple(uc - nc * two_nu for uc, nc in zip(u, normal, strict=True))
     m = (r[0] * r[0] + r[1] * r[1]) + (r[2] + _ONE) * (r[2] + _ONE)
     m_inverse = F32(0.5) * (_ONE / np.sqrt(m)) if m > _ZERO else _ZERO
-    for i, gen in enumerate(_GEN):
-        if not ctx.enabled[gen]:
+    for i, gen in enumerate(S.TEXGEN_CAPABILITIES):
+        if not unit.enables[gen]:
             continue
         mode = unit.gen_modes[i]
         if mode == E.GL_OBJECT_LINEAR:
@@ -273,10 +275,16 @@ def _raster_pos(ctx: Context, x: float, y: float, z: float, w: float) -> None:
         else:
             raster.color = tuple(current.color)
             raster.secondary_color = tuple(current.secondary_color)
-        texcoord = list(_f32(current.texcoord))
-        if any(ctx.enabled[gen] for gen in _GEN):
-            _texgen(ctx, obj, eye, normal, texcoord)
-        raster.texcoord = tuple(float(c) for c in _point(ctx.texture_matrix, tuple(texcoord)))
+        # Every unit's: generated where its texgen is on, through its texture matrix
+        # (whether or not it applies a texture: Mesa's rastpos.c).
+        texcoords = []
+        for k, unit in enumerate(ctx.texture_units):
+            texcoord = list(_f32(getattr(current, texcoord_attribute(k))))
+            if any(unit.enables[gen] for gen in S.TEXGEN_CAPABILITIES):
+                _texgen(unit, obj, eye, normal, texcoord)
+            matrix = ctx.texture_stacks[k][-1]
+            texcoords.append(tuple(float(c) for c in _point(matrix, tuple(texcoord))))
+        raster.texcoords = tuple(texcoords)
     raster.valid = True
     _select(ctx)
 
@@ -298,7 +306,9 @@ def _window_pos(ctx: Context, x: float, y: float, z: float, w: float = 1.0) -> N
     raster.distance = float(current.fog_coord[0]) if coordinate else 0.0
     raster.color = _clamped(current.color)
     raster.secondary_color = _clamped(current.secondary_color)
-    raster.texcoord = tuple(current.texcoord)
+    raster.texcoords = tuple(
+        tuple(getattr(current, texcoord_attribute(k))) for k in range(S.MAX_TEXTURE_UNITS)
+    )
     _select(ctx)
 
 

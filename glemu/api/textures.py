@@ -26,12 +26,40 @@ from .convert import clamped01_each, parameter_floats, read_values
 from .lighting import int_query
 from .queries import refused_in_begin, round_half_away
 
+# -- units --------------------------------------------------------------------------------
+
+
+@gl_command("glActiveTexture", "enum", dirties=Dirty.NONE)
+def active_texture(ctx: Context, texture: int) -> None:
+    """The unit texture commands, texture enables and the texture matrix commands address:
+    one of the 192 Mesa's llvmpipe has (the first 8 with fixed-function state)."""
+    unit = texture - E.GL_TEXTURE0
+    if not 0 <= unit < S.MAX_COMBINED_TEXTURE_IMAGE_UNITS:
+        ctx.set_error(E.GL_INVALID_ENUM)
+        return
+    if unit != ctx.active_texture:
+        ctx.select_texture(unit)
+        ctx.texture.changes += 1  # Mesa flags the texture group for glPopAttrib
+
+
+@gl_command("glClientActiveTexture", "enum", compiled=False, dirties=Dirty.NONE)
+def client_active_texture(ctx: Context, texture: int) -> None:
+    """The unit whose texture coordinate array glTexCoordPointer and the client state
+    commands address: one of the 8 with coordinates."""
+    unit = texture - E.GL_TEXTURE0
+    if not 0 <= unit < S.MAX_TEXTURE_UNITS:
+        ctx.set_error(E.GL_INVALID_ENUM)
+        return
+    ctx.select_client_texture(unit)
+
+
 # -- objects ------------------------------------------------------------------------------
 
 
-def bound_texture(ctx: Context, target: int) -> TextureObject:
-    """The object bound to ``target`` (one of S.TEXTURE_TARGETS) of the active unit."""
-    name = ctx.texture.bound[target]
+def bound_texture(ctx: Context, target: int, unit: S.TextureState | None = None) -> TextureObject:
+    """The object bound to ``target`` (one of S.TEXTURE_TARGETS) of ``unit``, by default
+    the active unit."""
+    name = (unit or ctx.texture).bound[target]
     return ctx.textures[name] if name else ctx.default_textures[target]
 
 
@@ -94,9 +122,10 @@ def delete_textures(ctx: Context, count: int, names: Any) -> None:
         return
     for name in _names(count, names):
         if name and ctx.textures.pop(name, None) is not None:
-            for target, bound in ctx.texture.bound.items():
-                if bound == name:
-                    ctx.texture.bound[target] = 0
+            for unit in (*ctx.texture_units, *ctx.image_units.values()):
+                for target, bound in unit.bound.items():
+                    if bound == name:
+                        unit.bound[target] = 0
 
 
 @gl_command("glIsTexture", "uint", compiled=False, allowed_in_begin=True, dirties=Dirty.NONE)
@@ -416,7 +445,18 @@ def _gen_convert(vector: bool, integer: bool):
     return convert
 
 
+def _past_coordinate_units(ctx: Context) -> bool:
+    """Texgen and the texture coordinates' state exist for the first 8 units: past them
+    their commands and queries set GL_INVALID_OPERATION (Mesa's ``texgen.c``, measured)."""
+    if ctx.active_texture < S.MAX_TEXTURE_UNITS:
+        return False
+    ctx.set_error(E.GL_INVALID_OPERATION)
+    return True
+
+
 def _tex_gen(ctx: Context, coord: int, pname: int, values: tuple) -> None:
+    if _past_coordinate_units(ctx):
+        return
     if coord not in _COORDINATE_MODES:
         ctx.set_error(E.GL_INVALID_ENUM)
         return
@@ -463,6 +503,8 @@ glTexGendv = gl_command(
 
 
 def _tex_gen_values(ctx: Context, coord: int, pname: int) -> tuple | None:
+    if _past_coordinate_units(ctx):
+        return None
     if coord in _COORDINATE_MODES:
         index = S.TEXTURE_COORDINATES.index(coord)
         texture = ctx.texture

@@ -17,7 +17,7 @@ from ..core import enums as E
 from ..core.context import CURRENT, Context
 from ..core.dirty import Dirty
 from ..primitive.draw import begin_primitive, draw, end_primitive
-from ..vertex.batch import VertexBatch
+from ..vertex.batch import VertexBatch, texcoord_attribute
 from .command import gl_command
 from .convert import (
     SUFFIX_C_TYPES,
@@ -303,24 +303,49 @@ def _vertex_variant(name: str, size: int, suffix: str, vector: bool) -> Callable
     return vertex
 
 
+def _set_attribute(attribute: str, values: tuple, fill: tuple) -> None:
+    """``values`` padded by ``fill`` as the current value of ``attribute`` (as glColor3f
+    sets it: the current value's numbers are floats), or its event in the vertex sink."""
+    sink = CURRENT.sink
+    if sink is None:
+        setattr(CURRENT.context.current, attribute, tuple(map(float, values)) + fill)
+    else:
+        getattr(sink, attribute).extend((len(sink.positions),) + values + fill)
+
+
 def _attribute_variant(
     name: str, attribute: str, size: int, suffix: str, vector: bool, fill: tuple
 ) -> Callable[..., None]:
-    """glColor3ub & co.: convert, pad to the attribute's full size, set as current (as
-    glColor3f does; the current value's numbers are floats)."""
+    """glColor3ub & co.: convert, pad to the attribute's full size, set as current."""
     normalized = attribute in ("color", "normal", "secondary_color")
     values_of = _values_of(name, size, suffix, normalized, vector)
 
     def set_attribute(*args: Any) -> None:
-        values = values_of(*args)
-        sink = CURRENT.sink
-        if sink is None:
-            setattr(CURRENT.context.current, attribute, tuple(map(float, values)) + fill)
-        else:
-            getattr(sink, attribute).extend((len(sink.positions),) + values + fill)
+        _set_attribute(attribute, values_of(*args), fill)
 
     set_attribute.__name__ = set_attribute.__qualname__ = name
     return set_attribute
+
+
+# glMultiTexCoord's unit: Mesa's vbo takes it from the target's low 3 bits, whatever the
+# target (no error; GL_TEXTURE9 sets unit 1's, measured).
+_UNIT_ATTRIBUTES = tuple(texcoord_attribute(unit) for unit in range(8))
+_TARGET = Signature("glMultiTexCoord", "enum")
+
+
+def _multi_texcoord_variant(
+    name: str, size: int, suffix: str, vector: bool, fill: tuple
+) -> Callable[..., None]:
+    """glMultiTexCoord{1234}{sifd}[v]: glTexCoord's forms for the unit ``target`` names."""
+    values_of = _values_of(name, size, suffix, False, vector)
+
+    def set_texcoord(target: Any, *args: Any) -> None:
+        if type(target) is not int:
+            (target,) = _TARGET((target,))
+        _set_attribute(_UNIT_ATTRIBUTES[target & 7], values_of(*args), fill)
+
+    set_texcoord.__name__ = set_texcoord.__qualname__ = name
+    return set_texcoord
 
 
 def _variants() -> dict[str, Callable[..., None]]:
@@ -339,6 +364,8 @@ def _variants() -> dict[str, Callable[..., None]]:
                 name = f"glTexCoord{size}{suffix}{'v' if vector else ''}"
                 fill = (0.0, 0.0, 1.0)[size - 1 :] if size < 4 else ()
                 table[name] = _attribute_variant(name, "texcoord", size, suffix, vector, fill)
+                name = f"glMultiTexCoord{size}{suffix}{'v' if vector else ''}"
+                table[name] = _multi_texcoord_variant(name, size, suffix, vector, fill)
     for size in (3, 4):
         for suffix in TYPE_SUFFIXES:
             for vector in (False, True):

@@ -120,7 +120,12 @@ class Context:
         self.fog = S.FogState()
         self.evaluation = S.EvalState()
         self.eval_maps = S.initial_eval_maps()  # by target (in no attribute group)
-        self.texture = S.TextureState()
+        # The fixed-function texture units, and past them the units glActiveTexture also
+        # selects, which only bind textures (made when first selected).
+        self.texture_units = [S.TextureState() for _ in range(S.MAX_TEXTURE_UNITS)]
+        self.image_units: dict[int, S.TextureState] = {}
+        self.active_texture = 0  # glActiveTexture's unit (GL_TEXTURE_BIT)
+        self.client_active_texture = 0  # glClientActiveTexture's (client state)
         # Texture objects by name; name 0 is each target's default texture (GL 2.1 3.8.12).
         self.textures: dict[int, TextureObject] = {}
         self.default_textures = {target: TextureObject(0, target) for target in S.TEXTURE_TARGETS}
@@ -139,6 +144,12 @@ class Context:
         self.feedback = S.FeedbackState()
         self.enabled: dict[int, bool] = dict(S.INITIAL_CAPABILITIES)
         self.arrays: dict[int, S.ClientArray] = S.client_arrays()
+        # Each unit's texture coordinate array; arrays[GL_TEXTURE_COORD_ARRAY] is the client
+        # active unit's (``select_client_texture``).
+        self.texcoord_arrays = [
+            self.arrays[E.GL_TEXTURE_COORD_ARRAY],
+            *(S.ClientArray(size=4) for _ in range(S.MAX_TEXTURE_UNITS - 1)),
+        ]
         # Buffer objects (client state: glPushClientAttrib's vertex array bit saves the
         # bindings) and occlusion queries, with the query counting now and its samples.
         self.buffers: NameTable[BufferObject] = NameTable()
@@ -149,15 +160,18 @@ class Context:
 
         self.attrib_stack: list = []  # glPushAttrib's saved groups
         self.client_attrib_stack: list = []
+        # Each unit's texture matrix stack; stacks[GL_TEXTURE] is the active unit's
+        # (``select_texture``), as Mesa's CurrentStack.
+        self.texture_stacks = [[identity()] for _ in range(S.MAX_TEXTURE_UNITS)]
         self.stacks: dict[int, list[np.ndarray]] = {
             E.GL_MODELVIEW: [identity()],
             E.GL_PROJECTION: [identity()],
-            E.GL_TEXTURE: [identity()],
+            E.GL_TEXTURE: self.texture_stacks[0],
         }
-        # Whether the texture matrix applies (Mesa's _TexMatEnabled), and what the state
-        # validation decides it from (api/ops.py: validate_state): a texture matrix command
-        # since the last (_NEW_TEXTURE_MATRIX), the texture state it last saw.
-        self.texture_matrix_applied = False
+        # Whether each unit's texture matrix applies (Mesa's _TexMatEnabled), and what the
+        # state validation decides it from (api/ops.py: validate_state): a texture matrix
+        # command since the last (_NEW_TEXTURE_MATRIX), the texture state it last saw.
+        self.texture_matrix_applied = [False] * S.MAX_TEXTURE_UNITS
         self.texture_matrix_flagged = False
         self.texture_state_seen: tuple | None = None
 
@@ -279,21 +293,54 @@ class Context:
     def modelview(self) -> np.ndarray:
         return self.stacks[E.GL_MODELVIEW][-1]
 
+    # -- texture units -------------------------------------------------------------------
+
+    @property
+    def texture(self) -> S.TextureState:
+        """The active texture unit's state."""
+        unit = self.active_texture
+        if unit < S.MAX_TEXTURE_UNITS:
+            return self.texture_units[unit]
+        return self.image_units.setdefault(unit, S.TextureState())
+
+    def select_texture(self, unit: int) -> None:
+        """glActiveTexture's effect: ``unit`` becomes the active unit, its matrix stack the
+        texture stack (past the fixed-function units, one nothing reads: Mesa's matrix
+        commands there set no error, its queries do)."""
+        self.active_texture = unit
+        fixed = unit < S.MAX_TEXTURE_UNITS
+        self.stacks[E.GL_TEXTURE] = self.texture_stacks[unit] if fixed else [identity()]
+
+    def select_client_texture(self, unit: int) -> None:
+        """glClientActiveTexture's effect: arrays[GL_TEXTURE_COORD_ARRAY] is ``unit``'s."""
+        self.client_active_texture = unit
+        self.arrays[E.GL_TEXTURE_COORD_ARRAY] = self.texcoord_arrays[unit]
+
     @property
     def texture_matrix(self) -> np.ndarray:
         return self.stacks[E.GL_TEXTURE][-1]
 
-    def applied_texture(self) -> TextureObject | None:
-        """The texture the unit applies (GL 2.1 section 3.8.16), as Mesa's texture state
-        finds it: the first complete one bound to an enabled target, 2D before 1D; None
-        when there is none (the fragment's color is then left as it is)."""
+    def applied_texture(self, unit: int) -> TextureObject | None:
+        """The texture unit ``unit`` applies (GL 2.1 section 3.8.16), as Mesa's texture
+        state finds it: the first complete one bound to an enabled target, 2D before 1D;
+        None when there is none (the unit then leaves the fragment's color as it is)."""
+        state = self.texture_units[unit]
         for target in (E.GL_TEXTURE_2D, E.GL_TEXTURE_1D):
-            if self.enabled[target]:
-                name = self.texture.bound[target]
+            if state.enables[target]:
+                name = state.bound[target]
                 texture = self.textures[name] if name else self.default_textures[target]
                 if texture.complete():
                     return texture
         return None
+
+    def applied_units(self) -> list[tuple[int, TextureObject]]:
+        """The units that apply a texture, in order, each with its texture."""
+        applied = []
+        for unit in range(S.MAX_TEXTURE_UNITS):
+            texture = self.applied_texture(unit)
+            if texture is not None:
+                applied.append((unit, texture))
+        return applied
 
     @property
     def projection(self) -> np.ndarray:

@@ -32,11 +32,18 @@ class CurrentState:
 
     color: tuple = (1.0, 1.0, 1.0, 1.0)
     normal: tuple = (0.0, 0.0, 1.0)
-    texcoord: tuple = (0.0, 0.0, 0.0, 1.0)
+    texcoord: tuple = (0.0, 0.0, 0.0, 1.0)  # unit 0's; texcoord1 ... texcoord7 the others'
     edge_flag: tuple = (1.0,)
     fog_coord: tuple = (0.0,)
     secondary_color: tuple = (0.0, 0.0, 0.0, 1.0)  # glSecondaryColor3's, alpha 1 as Mesa's
     index: tuple = (1.0,)  # glIndex's color index: stored, drawn with no effect (RGBA)
+    texcoord1: tuple = (0.0, 0.0, 0.0, 1.0)
+    texcoord2: tuple = (0.0, 0.0, 0.0, 1.0)
+    texcoord3: tuple = (0.0, 0.0, 0.0, 1.0)
+    texcoord4: tuple = (0.0, 0.0, 0.0, 1.0)
+    texcoord5: tuple = (0.0, 0.0, 0.0, 1.0)
+    texcoord6: tuple = (0.0, 0.0, 0.0, 1.0)
+    texcoord7: tuple = (0.0, 0.0, 0.0, 1.0)
 
 
 @dataclass
@@ -50,7 +57,8 @@ class RasterState:
     distance: float = 0.0
     color: tuple = (1.0, 1.0, 1.0, 1.0)
     secondary_color: tuple = (0.0, 0.0, 0.0, 1.0)
-    texcoord: tuple = (0.0, 0.0, 0.0, 1.0)
+    # each fixed-function unit's texture coordinates
+    texcoords: tuple = ((0.0, 0.0, 0.0, 1.0),) * 8
     valid: bool = True
 
 
@@ -452,12 +460,22 @@ class PixelStoreState:
 
 
 # Texturing's limits, Mesa 22.3 llvmpipe's: 2D textures up to 16384 texels a side (15
-# levels), one fixed-function texture unit in GL 1.1 terms (multitexture is not built yet).
+# levels); 8 fixed-function texture units (GL_MAX_TEXTURE_UNITS, GL_MAX_TEXTURE_COORDS),
+# each with its texture coordinates, environment, texgen and texture matrix stack, and 192
+# units glActiveTexture selects (GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS), which past the
+# eighth only bind textures (measured).
+MAX_TEXTURE_UNITS = 8
+MAX_COMBINED_TEXTURE_IMAGE_UNITS = 192
 MAX_TEXTURE_LEVELS = 15
 MAX_TEXTURE_SIZE = 1 << (MAX_TEXTURE_LEVELS - 1)
 MAX_TEXTURE_LOD_BIAS = 16.0
 TEXTURE_TARGETS = (E.GL_TEXTURE_1D, E.GL_TEXTURE_2D)
 TEXTURE_COORDINATES = (E.GL_S, E.GL_T, E.GL_R, E.GL_Q)
+# The capabilities each unit has of its own (glEnable applies them to the active unit).
+TEXGEN_CAPABILITIES = (
+    E.GL_TEXTURE_GEN_S, E.GL_TEXTURE_GEN_T, E.GL_TEXTURE_GEN_R, E.GL_TEXTURE_GEN_Q,
+)  # fmt: skip
+UNIT_CAPABILITIES = (E.GL_TEXTURE_1D, E.GL_TEXTURE_2D, E.GL_TEXTURE_3D, *TEXGEN_CAPABILITIES)
 
 
 def _initial_planes() -> list:
@@ -467,18 +485,19 @@ def _initial_planes() -> list:
 
 @dataclass
 class TextureState:
-    """GL_TEXTURE_BIT's unit state (the enables are capabilities; the bound objects'
-    parameters are saved with it by glPushAttrib): the names bound to each target, the
+    """A texture unit's part of GL_TEXTURE_BIT (the bound objects' parameters are saved
+    with it by glPushAttrib): the names bound to each target, the unit's enables, the
     environment, and texgen for s, t, r, q. The texture objects themselves are the
     context's (``Context.textures``)."""
 
     bound: dict = field(default_factory=lambda: dict.fromkeys(TEXTURE_TARGETS, 0))
+    enables: dict = field(default_factory=lambda: dict.fromkeys(UNIT_CAPABILITIES, False))
     env_mode: int = E.GL_MODULATE
     env_color: tuple = (0.0, 0.0, 0.0, 0.0)
     lod_bias: float = 0.0  # the environment's (GL_TEXTURE_FILTER_CONTROL)
     combine: CombineState = COMBINE_DEFAULTS  # GL_COMBINE's functions, sources, operands
-    # Calls that changed the group (Mesa's PopAttribState: glPopAttrib restores the group
-    # only when it changed since the push; api/attrib.py)
+    # Calls that changed the unit's state (Mesa's PopAttribState: glPopAttrib restores the
+    # group only when it changed since the push; api/attrib.py)
     changes: int = 0
     gen_modes: list = field(default_factory=lambda: [E.GL_EYE_LINEAR] * 4)
     object_planes: list = field(default_factory=_initial_planes)
@@ -517,13 +536,6 @@ INITIAL_CAPABILITIES: dict[int, bool] = {
     E.GL_SAMPLE_COVERAGE: False,
     E.GL_SCISSOR_TEST: False,
     E.GL_STENCIL_TEST: False,
-    E.GL_TEXTURE_1D: False,
-    E.GL_TEXTURE_2D: False,
-    E.GL_TEXTURE_3D: False,
-    E.GL_TEXTURE_GEN_Q: False,
-    E.GL_TEXTURE_GEN_R: False,
-    E.GL_TEXTURE_GEN_S: False,
-    E.GL_TEXTURE_GEN_T: False,
     **{E.GL_LIGHT0 + i: False for i in range(8)},
     **{E.GL_CLIP_PLANE0 + i: False for i in range(MAX_CLIP_PLANES)},
     **{E.GL_MAP1_COLOR_4 + i: False for i in range(9)},

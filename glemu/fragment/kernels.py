@@ -32,7 +32,7 @@ from ..jit.kernel_cache import compile_variant, name_variant, sources_stamp
 from ..jit.threads import run_parts, thread_count
 from ..texture import environment as environment_module
 from ..texture import sampling as sampling_module
-from ..texture.environment import Combine, combine_row, derived_combine
+from ..texture.environment import MAX_UNITS, Combine, combine_row, derived_combine
 from ..texture.sampling import (
     MAX_LEVELS,
     SAMPLER_WIDTH,
@@ -155,14 +155,37 @@ _FOLDED = tuple(
 _FOLDED_0, _FOLDED_1, _FOLDED_2, _FOLDED_3, _FOLDED_4 = _FOLDED
 
 
+@nb.njit(cache=True, inline="always")
+def sample_units(planes, t, first, x_first, span, y, texels, levels, samplers, st, scratch, texel):
+    """Each unit's filtered texels of the row into texel[u] (the units' coordinates are 4
+    planes each from ``first``; ``st`` is unit 0's state, read once a draw, the others'
+    read at each row)."""
+    sample_row(planes, t, first, x_first, span, y, texels[0], levels[0], st, scratch[0], texel[0])
+    for u in range(1, len(texels)):
+        unit_state = read_state(samplers[u], levels[u])
+        sample_row(
+            planes, t, first + 4 * u, x_first, span, y, texels[u], levels[u], unit_state,
+            scratch[u], texel[u],
+        )  # fmt: skip
+
+
 def texture_colors(
-    planes, t, first, x_first, span, y, texels, levels, st, scratch, texel, env_colors,
-    combine, values,
+    planes, t, first, x_first, span, y, texels, levels, samplers, st, scratch, texel,
+    env_colors, combines, primary, values,
 ):  # fmt: skip
-    """values[:, :span] textured: combined by ``combine`` with the unit's filtered texels
-    (planes ``first`` on are s, t, r, q; ``st``, ``scratch``: ``sample_row``'s). A function
-    of its own, compiled once and called by every textured variant, whatever its combiner."""
-    sample_row(planes, t, first, x_first, span, y, texels, levels, st, scratch, texel[0])
+    """values[:, :span] textured: combined by each unit's combiner of ``combines`` in turn
+    with the units' filtered texels (``sample_units``), ``primary`` holding the fragments'
+    colors for the units after the first. A function of its own, compiled once (for each
+    number of units) and called by every textured variant, whatever its combiners."""
+    sample_units(planes, t, first, x_first, span, y, texels, levels, samplers, st, scratch, texel)
+    if len(combines) > 1:
+        for c in range(4):
+            for i in range(span):
+                primary[c, i] = values[c, i]
+        for u in range(len(combines)):
+            combine_row(combines[u], u, values, primary, texel, env_colors, span)
+        return
+    combine = combines[0]
     if combine == _FOLDED_0:
         combine_row(_FOLDED_0, 0, values, values, texel, env_colors, span)
     elif combine == _FOLDED_1:
@@ -233,22 +256,26 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
     image_depth = key.image_depth  # the image's depths are the fragments'
     # What kills or tests after the colors comes first.
     colors_first = alpha_on or antialiased or image
-    textured = key.texture
+    units = key.texture_units
+    textured = units > 0
     # Textured, the primary color is combined with the texel before the secondary is added.
     primary_planes = 4 if textured else color_planes
 
     def draw_rows(
         edges, bounds, planes, live, faces, stippled, material_rows,
         stipple, depth_func, depth_write, kept, ops, fog, lights, model, materials,
-        texels, levels, sampler, env_colors, combine, pixels, color, depth, stencil,
+        texels, levels, samplers, env_colors, combines, pixels, color, depth, stencil,
         samples, work, row_start, row_stop,
     ):  # fmt: skip
         width = color.shape[1]
-        texel, scratch = work.texel, work.texture  # the unit's filtered texels, its scratch
+        # the units' filtered texels, their scratch, the fragments' colors kept for them
+        texel, scratch, primary = work.texel, work.texture, work.primary
         if textured:
-            st = read_state(sampler, levels)  # the sampler's state, read once a draw
-            forget_lods(scratch)  # (the last draw's, of primitives of the same indices)
-        texture_first = planes.shape[1] - 4 - fog_on  # s, t, r, q: before the fog coordinate
+            st = read_state(samplers[0], levels[0])  # unit 0's state, read once a draw
+            for u in range(units):
+                forget_lods(scratch[u])  # (the last draw's, of primitives of the same indices)
+        # each unit's s, t, r, q: before the fog coordinate
+        texture_first = planes.shape[1] - 4 * units - fog_on
         depth_flat = depth.reshape(-1)
         stencil_flat = stencil.reshape(-1)
         color32 = color.view(np.uint32).reshape(-1)
@@ -290,7 +317,8 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
                         if textured:  # the alpha only: the combiner's reads only alphas
                             texture_colors(
                                 planes, t, texture_first, x_first, span, y, texels, levels,
-                                st, scratch, texel, env_colors, combine, values,
+                                samplers, st, scratch, texel, env_colors, combines, primary,
+                                values,
                             )  # fmt: skip
                     else:
                         if image:  # (1/w, which the fog reads, is 1)
@@ -306,7 +334,8 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
                         if textured:
                             texture_colors(
                                 planes, t, texture_first, x_first, span, y, texels, levels,
-                                st, scratch, texel, env_colors, combine, values,
+                                samplers, st, scratch, texel, env_colors, combines, primary,
+                                values,
                             )  # fmt: skip
                             if color_planes == 8:
                                 add_secondary(planes, t, x_first, span, fy, rw, values, flat)
@@ -335,9 +364,9 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
                 if phong:
                     inverse_w(planes, t, x_first, span, fy, rw)
                     if textured and not colors_first:  # (else texture_colors filtered them)
-                        sample_row(
-                            planes, t, texture_first, x_first, span, y, texels, levels, st,
-                            scratch, texel[0],
+                        sample_units(
+                            planes, t, texture_first, x_first, span, y, texels, levels,
+                            samplers, st, scratch, texel,
                         )  # fmt: skip
                     for i in range(span):
                         if not passed[i]:
@@ -347,15 +376,15 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
                                 points, lit, at, rows, sides, gathered,
                                 lights, model, materials, color32, kept32, ops,
                                 blend_on, blend, logic_on, combine_pixel, factors, fog_on, fog,
-                                textured, combine, gathered_texels, env_colors,
+                                textured, combines, gathered_texels, env_colors,
                             )  # fmt: skip
                             gathered = np.int64(0)
                         load_fragment(
                             points, gathered, planes, t, np.float32(x_first + i), fy, rw[i]
                         )
-                        if textured:
+                        for u in range(units):
                             for c in range(4):
-                                gathered_texels[0, c, gathered] = texel[0, c, i]
+                                gathered_texels[u, c, gathered] = texel[u, c, i]
                         at[gathered] = base + np.uint64(i)
                         rows[gathered], sides[gathered] = material_rows[t], faces[t]
                         if fog_on:
@@ -371,7 +400,8 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
                     if textured:
                         texture_colors(
                             planes, t, texture_first, x_first, span, y, texels, levels,
-                            st, scratch, texel, env_colors, combine, values,
+                            samplers, st, scratch, texel, env_colors, combines, primary,
+                            values,
                         )  # fmt: skip
                         if color_planes == 8:
                             add_secondary(planes, t, x_first, span, fy, rw, values, flat)
@@ -390,7 +420,8 @@ def _make_band_kernel(key: FragmentKey) -> Callable[..., None]:
             light_fragments(
                 points, lit, at, rows, sides, gathered,
                 lights, model, materials, color32, kept32, ops, blend_on, blend, logic_on,
-                combine_pixel, factors, fog_on, fog, textured, combine, gathered_texels, env_colors,
+                combine_pixel, factors, fog_on, fog, textured, combines, gathered_texels,
+                env_colors,
             )  # fmt: skip
 
     named = name_variant(draw_rows, key, _STAGES_STAMP)
@@ -404,8 +435,9 @@ class RowWork(NamedTuple):
     """A kernel's scratch, one per thread (``row_work``): a row's values (``ROW_PAD`` past
     the widest span), the texture's, and per-pixel lighting's batch."""
 
-    texel: np.ndarray  # (1, 4, width + ROW_PAD) the unit's filtered texels
-    texture: np.ndarray  # (SCRATCH_ROWS, scratch_width) the sampler's
+    texel: np.ndarray  # (MAX_UNITS, 4, width + ROW_PAD) the units' filtered texels
+    texture: np.ndarray  # (MAX_UNITS, SCRATCH_ROWS, scratch_width) the sampler's, a unit's each
+    primary: np.ndarray  # (4, width + ROW_PAD) the fragments' colors, for units after the first
     depths: np.ndarray
     passed: np.ndarray
     rw: np.ndarray
@@ -430,8 +462,9 @@ def row_work(width: int) -> RowWork:
     if work is None or work.values.shape[1] != width + ROW_PAD:
         row = width + ROW_PAD
         work = _work.arrays = RowWork(
-            np.empty((1, 4, row), np.float32),
-            np.empty((SCRATCH_ROWS, scratch_width(width)), np.float32),
+            np.empty((MAX_UNITS, 4, row), np.float32),
+            np.empty((MAX_UNITS, SCRATCH_ROWS, scratch_width(width)), np.float32),
+            np.empty((4, row), np.float32),
             np.empty(row, np.uint32),
             np.empty(row, np.bool_),
             np.empty(row, np.float32),
@@ -443,7 +476,7 @@ def row_work(width: int) -> RowWork:
             np.empty(PHONG_BATCH, np.int64),
             np.empty(PHONG_BATCH, np.int64),
             np.empty(PHONG_BATCH, np.float32),
-            np.empty((1, 4, PHONG_BATCH), np.float32),
+            np.empty((MAX_UNITS, 4, PHONG_BATCH), np.float32),
         )
     return work
 
@@ -476,13 +509,36 @@ _NO_PIXELS = np.zeros((1, 1, IMAGE_WIDTH), np.float32)
 
 class TextureDraw(NamedTuple):
     """A draw's texture unit: the texture's levels and sampler (``texture.sampling``), its
-    combiner (``texture.environment``) and environment color."""
+    combiner (``texture.environment``: its crossbar sources name the units by their place
+    among the draw's) and environment color."""
 
     texels: np.ndarray  # uint64 words of every level (``sampling.pack_levels``)
     levels: np.ndarray  # (MAX_LEVELS, 3) int64
     sampler: np.ndarray  # (SAMPLER_WIDTH,) float32
     combine: Combine
-    env_colors: np.ndarray  # (1, 4) float32
+    env_color: np.ndarray  # (4,) float32
+
+
+class _UnitArguments(NamedTuple):
+    """The kernel's arguments for a draw's units (one unit's worth of zeros for none)."""
+
+    texels: tuple  # each unit's TextureDraw.texels
+    levels: np.ndarray  # (units, MAX_LEVELS, 3)
+    samplers: np.ndarray  # (units, SAMPLER_WIDTH)
+    env_colors: np.ndarray  # (units, 4)
+    combines: tuple  # each unit's Combine
+
+
+def _unit_arguments(units: tuple[TextureDraw, ...]) -> _UnitArguments:
+    if not units:
+        units = (_NO_TEXTURE,)
+    return _UnitArguments(
+        tuple(unit.texels for unit in units),
+        np.stack([unit.levels for unit in units]),
+        np.stack([unit.sampler for unit in units]),
+        np.stack([unit.env_color for unit in units]),
+        tuple(unit.combine for unit in units),
+    )
 
 
 _NO_TEXTURE = TextureDraw(
@@ -490,7 +546,7 @@ _NO_TEXTURE = TextureDraw(
     np.zeros((MAX_LEVELS, 3), np.int64),
     np.zeros(SAMPLER_WIDTH, np.float32),
     Combine(*[0] * len(Combine._fields)),
-    np.zeros((1, 4), np.float32),
+    np.zeros(4, np.float32),
 )
 
 
@@ -685,7 +741,7 @@ class Fragments:
         threads: int | None = None,
         stipple: np.ndarray | None = None,
         ops: FragmentOps = NO_OPS,
-        texture: TextureDraw | None = None,
+        textures: tuple[TextureDraw, ...] = (),
         samples: np.ndarray | None = None,
     ) -> None:
         pattern = _NO_STIPPLE if stipple is None else stipple
@@ -710,7 +766,8 @@ class Fragments:
         self.ops = pack_ops(ops)
         self.fog_mode = FOG_OFF if ops.fog is None else FOG_MODES[ops.fog[0]]
         self.fog = pack_fog(ops.fog)
-        self.texture = texture
+        self.textures = textures  # the units that apply a texture, in order
+        self.unit_arguments = _unit_arguments(textures)
         # Each row's count of fragments passing the tests (occlusion queries'), int64.
         self.samples = np.zeros(depth.shape[0], np.int64) if samples is None else samples
 
@@ -741,7 +798,7 @@ class Fragments:
             logic_op=self.logic_op,
             fog=self.fog_mode,
             antialias=antialias,
-            texture=self.texture is not None,
+            texture_units=len(self.textures),
             image_depth=image_depth,
             **self.blend_choices,
         )
@@ -761,7 +818,7 @@ class Fragments:
             self._run_into(color, key, prims, lights, model, materials, rows, pixels, samples)
 
     def _run_into(self, color, key, prims, lights, model, materials, rows, pixels, samples) -> None:
-        texture = self.texture or _NO_TEXTURE
+        units = self.unit_arguments
         run_parts(
             band_kernel(key),
             color.shape[0],
@@ -781,11 +838,11 @@ class Fragments:
             lights,
             model,
             materials,
-            texture.texels,
-            texture.levels,
-            texture.sampler,
-            texture.env_colors,
-            texture.combine,
+            units.texels,
+            units.levels,
+            units.samplers,
+            units.env_colors,
+            units.combines,
             _NO_PIXELS if pixels is None else pixels,
             color,
             self.depth,

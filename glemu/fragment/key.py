@@ -39,5 +39,5 @@ class FragmentKey(NamedTuple):
     logic_op: bool = False  # GL_COLOR_LOGIC_OP on
     fog: int = 0  # GL_FOG's mode when on (stages.FOG_*), FOG_OFF when off
     antialias: int = AA_OFF  # smooth lines (AA_LINE) or points (AA_POINT)
-    texture: bool = False  # the texture unit applies a texture (its combiner is a value)
+    texture_units: int = 0  # the units that apply a texture (their combiners are values)
     image_depth: bool = False  # SHADE_IMAGE: the image's depths are the fragments' z

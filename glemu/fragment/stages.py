@@ -884,18 +884,18 @@ def lit_alpha(planes, t, x_first, span, fy, rw, face, material, model, values) -
 @nb.njit(cache=True, inline="always")
 def light_fragments(
     points, lit, at, rows, sides, count, lights, model, materials, color32, kept, ops,
-    blend_on, blend, logic_on, combine_pixel, factors, fog_on, fog, textured, combine, texels,
+    blend_on, blend, logic_on, combine_pixel, factors, fog_on, fog, textured, combines, texels,
     env_colors,
 ) -> None:  # fmt: skip
     """Light the ``count`` gathered fragments, each with its primitive's material row and
     face, and write them (``store_word``, blended or combined by the logic op through
-    ``combine_pixel``, ``pixel_combiner``'s): primary (``textured``: combined with the
-    fragment's texel, texels[0, :, k]) plus secondary, each clamped, in float32, fogged by
-    their ``factors`` (``fog_on``)."""
+    ``combine_pixel``, ``pixel_combiner``'s): primary (``textured``: combined by the units'
+    ``combines`` with the fragment's texels, texels[:, :, k]) plus secondary, each clamped,
+    in float32, fogged by their ``factors`` (``fog_on``)."""
     load_terms(points, count, materials, rows, sides, model)
     shade_points(points, count, lights, model, lit)
     if textured:
-        combine_lit(combine, lit, texels, count, env_colors)
+        combine_lit(combines, lit, texels, count, env_colors)
     state, constant = blend_state(ops, blend), blend_color(ops)
     zero, one = 0.0, 1.0
     for k in range(count):

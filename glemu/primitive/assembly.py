@@ -18,6 +18,12 @@ import numpy as np
 from ..core import enums as E
 from .clip import EDGE_0, EDGE_1, EDGE_2, RESET_STIPPLE
 
+# Quads drawn by a display list: vbo_save turns them into triangles when the list is
+# compiled (``u_indices``' quads for the last-vertex convention), split along the
+# 2nd-4th diagonal whether or not they are clipped (measured: Mesa's list and immediate
+# quads differ in smooth shading). Not a GL enum: the pipeline's own mode.
+LISTED_QUADS = 0x10007
+
 TRIANGLE_MODES = frozenset(
     {
         E.GL_TRIANGLES,
@@ -26,8 +32,15 @@ TRIANGLE_MODES = frozenset(
         E.GL_QUADS,
         E.GL_QUAD_STRIP,
         E.GL_POLYGON,
+        LISTED_QUADS,
     }
 )
+
+
+def as_listed(mode: int) -> int:
+    """The mode a display list draws ``mode``'s primitives as."""
+    return LISTED_QUADS if mode == E.GL_QUADS else mode
+
 
 LINE_MODES = frozenset({E.GL_LINES, E.GL_LINE_STRIP, E.GL_LINE_LOOP})
 
@@ -63,10 +76,10 @@ def triangles(mode: int, n: int, clipping: bool) -> np.ndarray:
     elif mode == E.GL_TRIANGLE_FAN:
         i = np.arange(max(n - 2, 0))
         tris = np.stack([np.zeros_like(i), i + 1, i + 2], axis=1)
-    elif mode == E.GL_QUADS:
+    elif mode in (E.GL_QUADS, LISTED_QUADS):
         q = np.arange(0, n - 3, 4)
         last = q + 3  # both halves are flat shaded from the 4th vertex
-        if clipping:
+        if clipping or mode == LISTED_QUADS:
             # draw_decompose: (0, 1, 3), (1, 2, 3), split along the 2nd-4th diagonal.
             halves = [(q, q + 1, last), (q + 1, q + 2, last)]
         else:
@@ -112,8 +125,8 @@ def triangle_flags(mode: int, n: int) -> np.ndarray:
     edge of the primitive (not a quad's or polygon's diagonal), and clip.RESET_STIPPLE
     where the primitive starts (the line stipple of unfilled edges restarts there)."""
     all_edges = EDGE_0 | EDGE_1 | EDGE_2 | RESET_STIPPLE
-    if mode in (E.GL_QUADS, E.GL_QUAD_STRIP):
-        count = len(np.arange(0, n - 3, 4 if mode == E.GL_QUADS else 2))
+    if mode in (E.GL_QUADS, LISTED_QUADS, E.GL_QUAD_STRIP):
+        count = len(np.arange(0, n - 3, 2 if mode == E.GL_QUAD_STRIP else 4))
         # (0, 1, 3): 0-1 and 3-0; (1, 2, 3): 1-2 and 2-3.
         flags = np.tile([RESET_STIPPLE | EDGE_0 | EDGE_2, EDGE_0 | EDGE_1], count)
         return _read_only(flags.astype(np.int64))

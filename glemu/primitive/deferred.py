@@ -16,6 +16,7 @@ from ..core import enums as E
 from ..core.context import Context
 from ..vertex import lighting as L
 from ..vertex.batch import Vertices
+from .assembly import as_listed
 from .runs import ImmediateRun, Spans
 from .triangles import TriangleBatches, draw_triangles
 
@@ -52,6 +53,8 @@ def defer(
     n = len(vertices)
     if not n:
         return
+    if ctx.list_depth:
+        modes = tuple(as_listed(mode) for mode in modes)
     # Matrix commands and glMaterial let batches wait, so each batch keeps the matrices and
     # the material it was given; batches are drawn together only under one projection.
     # The matrices themselves are kept: matrix commands replace a stack's matrix, never

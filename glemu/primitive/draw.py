@@ -9,7 +9,7 @@ import numpy as np
 from ..core import enums as E
 from ..core.context import Context
 from ..vertex.batch import Vertices
-from .assembly import LINE_MODES, TRIANGLE_MODES
+from .assembly import LINE_MODES, TRIANGLE_MODES, as_listed
 from .deferred import MAX_DEFERRED_VERTICES, defer, make_room, settle_tail, wait
 from .points_lines import draw_lines, draw_points
 from .runs import ImmediateRun
@@ -80,7 +80,7 @@ def end_primitive(ctx: Context, run: ImmediateRun, mode: int) -> None:
         count = run.end(ctx)
         if not count:
             return
-        run.modes.append(mode)
+        run.modes.append(as_listed(mode) if ctx.list_depth else mode)
         run.counts.append(count)
         run.vertices += count
         if waiting and waiting[-1] is run:

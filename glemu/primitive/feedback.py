@@ -49,7 +49,7 @@ def vertex_values(
 def raster_token(ctx: Context, token: int) -> None:
     """A pixel rectangle's token and the raster position's vertex (its w as kept)."""
     raster = ctx.raster
-    vertex = vertex_values(ctx, [raster.position], [raster.color], [raster.texcoord])
+    vertex = vertex_values(ctx, [raster.position], [raster.color], [raster.texcoords[0]])
     ctx.feedback.write(np.concatenate([np.float32([token]), vertex[0]]))
 
 

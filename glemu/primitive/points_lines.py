@@ -116,4 +116,4 @@ def draw_lines(ctx: Context, mode: int, vertices: Vertices) -> None:
 
 def _texcoords(shaded: Shaded) -> int | None:
     """Where the texture coordinates are among the front values, None without them."""
-    return 4 * shaded.colors if shaded.texture else None
+    return 4 * shaded.colors if shaded.texture_units else None

@@ -1,10 +1,11 @@
 """Pixel rectangles (glBitmap, glDrawPixels, glCopyPixels) drawn as Mesa's state tracker
 draws them: a screen-aligned quad of two triangles whose fragments take the texel of the
 rectangle's image their centers sample (NEAREST, CLAMP_TO_EDGE), through the draw's
-fragment stage: texturing with the current texture coordinates (a constant, not the raster
-position's), fog with a fog coordinate of 0 (the pass-through vertex shader writes none),
-then the tests, blending and masks. The quad is clipped to the framebuffer and scissor
-box only, not to the viewport (Mesa draws it with a viewport of the whole framebuffer).
+fragment stage: texturing with the current texture coordinates (constants, not the raster
+position's; see ``_texcoords``), fog with a fog coordinate of 0 (the pass-through vertex
+shader writes none), then the tests, blending and masks. The quad is clipped to the
+framebuffer and scissor box only, not to the viewport (Mesa draws it with a viewport of the
+whole framebuffer).
 A depth image's fragments take its depths, without texturing and fog; a stencil image is
 written straight into the stencil buffer through the write mask (Mesa's stencil-export
 program, with the tests off and no color written)."""
@@ -14,11 +15,13 @@ from __future__ import annotations
 import numba as nb
 import numpy as np
 
+from ..core import state as S
 from ..core.context import Context
 from ..fragment.kernels import row_span
 from ..fragment.key import SHADE_IMAGE, SHADE_INTERPOLATED
 from ..fragment.stages import FOG_OFF, image_texel
 from ..raster.triangles import CULL_NONE, SetUp, setup_triangles, window_positions
+from ..vertex.batch import texcoord_attribute
 from .window import fragments, framebuffer_rect
 
 F32 = np.float32
@@ -75,14 +78,16 @@ def draw_rectangle(
     z: float,
     pixels: np.ndarray,
     image_depth: bool = False,
+    bitmap: bool = False,
 ) -> None:
     """Draw the quad ``corners`` (x0, y0, x1, y1: GL window coordinates, y up; x1 < x0 or
     y1 < y0 mirrors it) at the raster position's window z ``z``, each fragment colored by
     the texel of ``pixels`` (float32 (rows, columns, stages.IMAGE_WIDTH), row 0 at y0) its
     center falls on; with ``image_depth`` at the texel's depth, untextured and unfogged."""
     draw = fragments(ctx, color_stages=not image_depth)
-    textured = draw.texture is not None
-    trailing = [*ctx.current.texcoord] * textured + [0.0] * (draw.fog_mode != FOG_OFF)
+    units = [unit for unit, _ in ctx.applied_units()] if draw.textures else []
+    trailing = [c for unit in units for c in _texcoords(ctx, unit, bitmap)]
+    trailing += [0.0] * (draw.fog_mode != FOG_OFF)
     prims = _quad(ctx, corners, z, trailing)
     draw.run(
         prims,
@@ -90,6 +95,20 @@ def draw_rectangle(
         pixels=np.ascontiguousarray(pixels, np.float32),
         image_depth=image_depth,
     )
+
+
+def _texcoords(ctx: Context, unit: int, bitmap: bool) -> tuple:
+    """A textured unit's coordinates for a pixel rectangle. Mesa's fragment program reads
+    the current ones where the fixed-function vertex stage would not make them vary (a
+    constant of the program): for a bitmap every unit's, for DrawPixels and CopyPixels
+    unit 0's. Elsewhere it reads a coordinate the state tracker's vertex shader never
+    writes (a unit with texgen on; DrawPixels' other units), and the unit takes the raster
+    position's, as the specification says (MESA_DEVIATIONS.md: pixel-rectangle-texcoords)."""
+    state = ctx.texture_units[unit]
+    generated = any(state.enables[cap] for cap in S.TEXGEN_CAPABILITIES)
+    if not generated and (bitmap or unit == 0):
+        return getattr(ctx.current, texcoord_attribute(unit))
+    return ctx.raster.texcoords[unit]
 
 
 @nb.njit(cache=True)

@@ -20,7 +20,7 @@ from ..raster import triangles as raster
 from ..vertex.batch import Vertices
 from ..vertex.stage import vertex_stage
 from . import feedback
-from .assembly import batch_triangles, triangle_flags
+from .assembly import LISTED_QUADS, batch_triangles, triangle_flags
 from .clip import EDGE_0, EDGE_1, EDGE_2, FRUSTUM_PLANES, RESET_STIPPLE, clip_triangles, outside
 from .polygon_modes import FILL, LINE, POINT, PolygonModes, draw_polygons
 from .runs import Spans
@@ -68,6 +68,7 @@ _FLAGGED_MODES = frozenset(
     {
         E.GL_TRIANGLES,
         E.GL_QUADS,
+        LISTED_QUADS,
         E.GL_POLYGON,
         E.GL_TRIANGLE_STRIP,
         E.GL_TRIANGLE_FAN,
@@ -328,7 +329,7 @@ def draw_triangles(ctx: Context, deferred: list[TriangleBatches]) -> None:
                 colors=shaded.colors,
                 two_sided=shaded.two_sided,
                 trailing=shaded.trailing,
-                texture=shaded.texture,
+                texture=shaded.texture_units > 0,
             )
             return
         draw_polygons(

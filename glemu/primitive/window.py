@@ -8,10 +8,11 @@ import numpy as np
 from ..core import enums as E
 from ..core.context import Context
 from ..core.dirty import FRAGMENT_STATE
+from ..core.state import TextureState
 from ..core.textures import TextureObject
 from ..fragment.kernels import FragmentOps, Fragments, TextureDraw
 from ..raster import triangles as raster
-from ..texture.environment import derived_combine
+from ..texture.environment import derived_combine, placed
 from ..texture.sampling import S_FLOAT_PATH, pack_levels, pack_sampler
 from .clip import clip_space_planes, planes_with
 
@@ -104,19 +105,26 @@ def _fragments(ctx: Context, color_stages: bool) -> Fragments:
         threads=ctx.threads,
         stipple=ctx.polygon_stipple.pattern,
         ops=_fragment_ops(ctx, color_stages),
-        texture=_texture_draw(ctx) if color_stages else None,
+        textures=_texture_draws(ctx) if color_stages else (),
         samples=fb.samples,
     )
 
 
-def _texture_draw(ctx: Context) -> TextureDraw | None:
-    """The unit's texture as the fragment kernels take it, None when it applies none."""
-    texture = ctx.applied_texture()
-    if texture is None:
-        return None
+def _texture_draws(ctx: Context) -> tuple[TextureDraw, ...]:
+    """The units that apply a texture, in order, as the fragment kernels take them."""
+    applied = ctx.applied_units()
+    places = {unit: place for place, (unit, _) in enumerate(applied)}
+    return tuple(
+        _texture_draw(ctx.texture_units[unit], texture, place, places)
+        for place, (unit, texture) in enumerate(applied)
+    )
+
+
+def _texture_draw(
+    unit: TextureState, texture: TextureObject, place: int, places: dict[int, int]
+) -> TextureDraw:
     base = texture.levels[texture.base_level]
     last = texture.base_level + texture.level_count() - 1
-    unit = ctx.texture
     sampler = pack_sampler(
         1 if texture.target == E.GL_TEXTURE_1D else 2,
         texture.wrap_s,
@@ -139,9 +147,8 @@ def _texture_draw(ctx: Context) -> TextureDraw | None:
     if texture.packed is None or texture.packed[0] != version:
         texture.packed = (version, _packed_levels(texture, version[1]))
     texels, levels = texture.packed[1]
-    combine = derived_combine(unit.env_mode, base.base, unit.combine)
-    env_colors = np.array([unit.env_color], np.float32)
-    return TextureDraw(texels, levels, sampler, combine, env_colors)
+    combine = placed(derived_combine(unit.env_mode, base.base, unit.combine), place, places)
+    return TextureDraw(texels, levels, sampler, combine, np.array(unit.env_color, np.float32))
 
 
 def _packed_levels(texture: TextureObject, float_path: bool) -> tuple[np.ndarray, np.ndarray]:

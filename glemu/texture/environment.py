@@ -256,20 +256,24 @@ def derived_combine(
     )
 
 
-def units_read(combine: Combine, unit: int) -> set[int]:
-    """The texture units whose texels unit ``unit``'s combiner reads."""
-    sources = combine[RGB_SOURCES : RGB_SOURCES + 4] + combine[ALPHA_SOURCES : ALPHA_SOURCES + 4]
-    return {unit if s == SRC_TEXTURE else s - SRC_UNIT0 for s in sources if s in _TEXEL_SOURCES}
+def placed(combine: Combine, place: int, places: dict[int, int]) -> Combine:
+    """The combiner of the unit at ``place`` among a draw's units that apply a texture
+    (``places``: each such unit's place by its number), as the kernels take it: its
+    crossbar sources name units by their places, its own as GL_TEXTURE, and a unit that
+    applies none reads as zeros (``ff_fragment_shader.c: load_texture``)."""
 
+    def source(s: int) -> int:
+        if not SRC_UNIT0 <= s < SRC_UNIT0 + MAX_UNITS:
+            return s
+        other = places.get(s - SRC_UNIT0)
+        if other is None:
+            return SRC_ZERO
+        return SRC_TEXTURE if other == place else SRC_UNIT0 + other
 
-_TEXEL_SOURCES = (SRC_TEXTURE, *range(SRC_UNIT0, SRC_UNIT0 + MAX_UNITS))
-
-
-def reads_primary(combine: Combine) -> bool:
-    """Whether the combiner reads GL_PRIMARY_COLOR: a unit after the first that does needs
-    the fragments' incoming colors kept apart from the previous unit's results."""
-    sources = combine[RGB_SOURCES : RGB_SOURCES + 4] + combine[ALPHA_SOURCES : ALPHA_SOURCES + 4]
-    return SRC_PRIMARY in sources
+    fields = list(combine)
+    for at in (*range(RGB_SOURCES, RGB_SOURCES + 4), *range(ALPHA_SOURCES, ALPHA_SOURCES + 4)):
+        fields[at] = source(fields[at])
+    return Combine(*fields)
 
 
 # -- the combiner in float32 ---------------------------------------------------------------
@@ -515,12 +519,12 @@ def combine_row(combine, unit, values, primary, texels, env_colors, span) -> Non
 
 
 @nb.njit(cache=True)
-def combine_lit(combine, lit, texels, count, env_colors) -> None:
-    """Unit 0's combiner on ``count`` fragments lit per pixel: lit[0:4, :count] (float64,
-    the lit primary colors) clamped to float32 and replaced by the results; ``texels``
-    (1, 4, >= count) the fragments' filtered texels. A function of its own, as kernels'
-    texture_colors is: compiled once, not into every per-pixel lighting variant."""
-    env = (env_colors[0, 0], env_colors[0, 1], env_colors[0, 2], env_colors[0, 3])
+def combine_lit(combines, lit, texels, count, env_colors) -> None:
+    """The units' combiners (``combines``, in turn) on ``count`` fragments lit per pixel:
+    lit[0:4, :count] (float64, the lit primary colors) clamped to float32 and replaced by
+    the results; ``texels`` (units, 4, >= count) the fragments' filtered texels. A function
+    of its own, as kernels' texture_colors is: compiled once, not into every per-pixel
+    lighting variant."""
     for k in range(count):
         primary = (
             np.float32(min(max(lit[0, k], 0.0), 1.0)),
@@ -528,7 +532,10 @@ def combine_lit(combine, lit, texels, count, env_colors) -> None:
             np.float32(min(max(lit[2, k], 0.0), 1.0)),
             np.float32(min(max(lit[3, k], 0.0), 1.0)),
         )
-        out = combine_fragment(combine, 0, primary, primary, texels, k, env)
+        out = primary
+        for u in range(len(combines)):
+            env = (env_colors[u, 0], env_colors[u, 1], env_colors[u, 2], env_colors[u, 3])
+            out = combine_fragment(combines[u], u, out, primary, texels, k, env)
         for c in range(4):
             lit[c, k] = out[c]
 

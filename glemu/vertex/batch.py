@@ -24,7 +24,13 @@ ATTRIBUTES: tuple[tuple[str, int], ...] = (
     ("fog_coord", 1),
     ("secondary_color", 4),
     ("index", 1),  # glIndex's (kept with the vertices as Mesa's vbo keeps it; never drawn)
+    *((f"texcoord{unit}", 4) for unit in range(1, 8)),  # texture units 1-7's (glMultiTexCoord)
 )
+
+
+def texcoord_attribute(unit: int) -> str:
+    """The attribute of texture unit ``unit``'s coordinates."""
+    return f"texcoord{unit}" if unit else "texcoord"
 
 
 # glMaterial between glBegin and glEnd: events that change some of both faces' packed
@@ -46,6 +52,13 @@ class Vertices:
     fog_coord: np.ndarray  # (n, 1), glFogCoord's (GL 1.4)
     secondary_color: np.ndarray  # (n, 4), glSecondaryColor's (GL 1.4)
     index: np.ndarray  # (n, 1), glIndex's color index (no effect in RGBA)
+    texcoord1: np.ndarray  # (n, 4) each: texture units 1-7's coordinates
+    texcoord2: np.ndarray
+    texcoord3: np.ndarray
+    texcoord4: np.ndarray
+    texcoord5: np.ndarray
+    texcoord6: np.ndarray
+    texcoord7: np.ndarray
     # (n, 34) both faces' materials per vertex when glMaterial changed them in the batch,
     # else None: the lighting state's material holds for every vertex.
     material: np.ndarray | None = None

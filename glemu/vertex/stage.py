@@ -18,7 +18,7 @@ from ..raster import triangles as raster
 from . import lighting as L
 from . import matrices as M
 from . import texcoords as T
-from .batch import Vertices
+from .batch import Vertices, texcoord_attribute
 
 
 @dataclass(frozen=True)
@@ -27,20 +27,21 @@ class Shaded:
 
     clip: np.ndarray  # (n, 4), float32 values
     # (n, 4 * colors per face [* 2 faces]), or (n, PHONG_WIDTH); then the ``trailing``
-    # values: with ``texture`` the texture coordinates, with ``fog`` the fog coordinate
+    # values: the texture coordinates of ``texture_units`` units, with ``fog`` the fog
+    # coordinate
     attributes: np.ndarray
     shading: int  # fragment.key.SHADE_*
     colors: int = 1  # RGBA colors per face: 2 with a separate specular color
     two_sided: bool = False
     phong: tuple | None = None  # (lights, model, materials (k, 2, 17), each vertex's row)
-    texture: bool = False  # whether the texture coordinates (s, t, r, q) follow
+    texture_units: int = 0  # how many units' texture coordinates (s, t, r, q each) follow
     fog: bool = False
 
     @property
     def trailing(self) -> int:
         """The values after the colors: the texture coordinates, then the fog coordinate
         (never flat, the same for both faces)."""
-        return 4 * self.texture + self.fog
+        return 4 * self.texture_units + self.fog
 
     def front_values(self) -> np.ndarray:
         """What lines and points take: the front colors, then the trailing values."""
@@ -91,8 +92,17 @@ def vertex_stage(
     lit = ctx.enabled[E.GL_LIGHTING]
     fogged = ctx.enabled[E.GL_FOG]
     fog_by_depth = fogged and ctx.fog.coord_src == E.GL_FRAGMENT_DEPTH
-    textured = ctx.applied_texture() is not None
-    gen_modes = T.generated_modes(ctx.enabled, ctx.texture) if textured else []
+    # The units whose coordinates follow: those that apply a texture; under GL_FEEDBACK,
+    # unit 0 only, which it reports, its vertices' own coordinates when it applies none
+    # (Mesa's program then writes them unchanged: no texgen, no texture matrix).
+    units = [unit for unit, _ in ctx.applied_units()]
+    if ctx.render_mode == E.GL_FEEDBACK:
+        units = [0] if 0 in units else []
+        units_modes = [T.generated_modes(ctx.texture_units[0])] if units else [[None] * 4]
+        units = [0]
+    else:
+        units_modes = [T.generated_modes(ctx.texture_units[unit]) for unit in units]
+    gen_modes = [mode for modes in units_modes for mode in modes]
     eye_texgen = any(mode not in (None, E.GL_OBJECT_LINEAR) for mode in gen_modes)
     eye32 = None  # eye space: for lighting, fog by depth, texgen from eye space
     if lit or fog_by_depth or eye_texgen:
@@ -102,16 +112,22 @@ def vertex_stage(
     if lit or T.needs_normals(gen_modes):
         normals = _eye_normals(ctx, vertices.normal, ranges)
     texcoords = None
-    if textured:
-        texcoords = T.texture_coordinates(
-            vertices.texcoord, gen_modes, ctx.texture,
-            ctx.texture_matrix if ctx.texture_matrix_applied else None, positions, eye32,
-            normals,
-        )  # fmt: skip
-    elif ctx.render_mode == E.GL_FEEDBACK:
-        # Feedback reports the vertices' own coordinates when no texture applies (Mesa's
-        # program then writes them unchanged: no texgen, no texture matrix).
-        texcoords = np.array(np.broadcast_to(vertices.texcoord, (len(positions), 4)), np.float32)
+    if units:
+        texcoords = np.concatenate(
+            [
+                T.texture_coordinates(
+                    getattr(vertices, texcoord_attribute(unit)),
+                    modes,
+                    ctx.texture_units[unit],
+                    ctx.texture_stacks[unit][-1] if ctx.texture_matrix_applied[unit] else None,
+                    positions,
+                    eye32,
+                    normals,
+                )  # fmt: skip
+                for unit, modes in zip(units, units_modes, strict=True)
+            ],
+            axis=1,
+        )
     if not lit:
         return _with_trailing(_unlit(ctx, vertices, clip, shading), texcoords, fog)
 
@@ -199,7 +215,10 @@ def _with_trailing(shaded: Shaded, texcoords: np.ndarray | None, fog: np.ndarray
         return shaded
     attributes = np.concatenate([shaded.attributes, *parts], axis=1)
     return dataclasses.replace(
-        shaded, attributes=attributes, texture=texcoords is not None, fog=fog is not None
+        shaded,
+        attributes=attributes,
+        texture_units=0 if texcoords is None else texcoords.shape[1] // 4,
+        fog=fog is not None,
     )
 
 

@@ -12,15 +12,15 @@ from ..core import enums as E
 from ..core import state as S
 from . import matrices as M
 
-_GEN_CAPABILITIES = (E.GL_TEXTURE_GEN_S, E.GL_TEXTURE_GEN_T, E.GL_TEXTURE_GEN_R, E.GL_TEXTURE_GEN_Q)
 # The modes that read the eye-space normal (and, but for the normal map, the position).
 _NORMAL_MODES = frozenset({E.GL_SPHERE_MAP, E.GL_REFLECTION_MAP, E.GL_NORMAL_MAP})
 
 
-def generated_modes(enabled: dict[int, bool], texture: S.TextureState) -> list[int | None]:
-    """Each of s, t, r, q's texgen mode, None where its texgen is off."""
+def generated_modes(texture: S.TextureState) -> list[int | None]:
+    """Each of the unit's s, t, r, q's texgen mode, None where its texgen is off."""
     return [
-        texture.gen_modes[k] if enabled[cap] else None for k, cap in enumerate(_GEN_CAPABILITIES)
+        texture.gen_modes[k] if texture.enables[cap] else None
+        for k, cap in enumerate(S.TEXGEN_CAPABILITIES)
     ]
 
 

@@ -210,6 +210,12 @@ BAD_INTERNAL_FORMATS = [0, 5, *_enums("GL_COLOR_INDEX", "GL_BGRA"), 0x1234, 0x7F
 # it makes of the indices, uninitialized memory (color-index-texture-unpacked-twice);
 # probes_textures.py: color_index_images compares it under states that stay inside.)
 IMAGE_FORMATS = _by_value(sorted(FORMAT_SWIZZLES))
+# glMultiTexCoord's targets: units 0-3, and ones whose low 3 bits name a unit (Mesa's vbo
+# reads only those bits).
+MULTI_TEXCOORD_TARGETS = [
+    *_enums("GL_TEXTURE0", "GL_TEXTURE1", "GL_TEXTURE3", "GL_TEXTURE9"),
+    0x1234,
+]
 BAD_IMAGE_FORMATS = [*_enums("GL_DEPTH_COMPONENT", "GL_STENCIL_INDEX", "GL_INTENSITY"), 0x1234]
 IMAGE_TYPES = _by_value(sorted(ARRAY_TYPES))
 IMAGE_TYPES += _by_value(sorted(PACKED_TYPES))
@@ -497,7 +503,9 @@ class Safety:
 
 
 _EVALUATIONS_2D = ("glEvalCoord2", "glEvalPoint2", "glEvalMesh2")
-_ATTRIBUTES = ("glColor", "glNormal", "glTexCoord", "glEdgeFlag", "glIndex", "glMaterial")
+_ATTRIBUTES = (
+    "glColor", "glNormal", "glTexCoord", "glMultiTexCoord", "glEdgeFlag", "glIndex", "glMaterial",
+)  # fmt: skip
 _NOT_ATTRIBUTES = ("glColorMaterial", "glColorMask", "glIndexMask")
 
 
@@ -793,6 +801,15 @@ class Generator:
         elif kind == 2:
             suffix = rng.choice(("b", "s", "i", "f", "d"))
             name, args = f"glNormal3{suffix}", values(3, suffix)
+        elif kind == 3 and rng.random() < 0.3:
+            # Four components only: the shrinking of glTexCoord's (texcoord-shrunk-twice-
+            # keeps-components) is followed for unit 0's calls alone.
+            suffix = rng.choice("sifd")
+            target = rng.choice(MULTI_TEXCOORD_TARGETS)
+            name, args = f"glMultiTexCoord4{suffix}", values(4, suffix)
+            if vector:
+                return [(name + "v", (target, args))]
+            return [(name, (target, *args))]
         elif kind == 3:
             size, suffix = rng.randint(1, 4), rng.choice("sifd")
             name, args = f"glTexCoord{size}{suffix}", values(size, suffix)
@@ -1417,6 +1434,15 @@ class Generator:
         dtype = _WORD_DTYPES[packed.word_bits] if packed else _DTYPES.get(kind, "uint8")
         return Ramp(dtype, TEXELS_BYTES // _itemsize(dtype), self.rng.randrange(256))
 
+    def unit(self) -> Enum | int:
+        """A texture unit for glActiveTexture and glClientActiveTexture: mostly the first
+        few; past the 8 with coordinates, and a bad one, now and then; never past 31, where
+        Mesa's texture matrix commands write past its stacks."""
+        rng = self.rng
+        if rng.random() < 0.85:
+            return Enum(f"GL_TEXTURE{rng.choice((0, 0, 1, 2, 3, 7))}")
+        return rng.choice((Enum("GL_TEXTURE8"), Enum("GL_TEXTURE31"), 0x1234, 0))
+
     def image_arguments(self, dims: int, target: int) -> tuple[tuple, Ramp | None]:
         """Sizes and data of a glTexImage: small images with data, and now and then a large
         one with a NULL image or a proxy target (Mesa would read past the memory given)."""
@@ -1441,6 +1467,8 @@ class Generator:
         r = rng.random()
         dims = rng.choice((1, 2, 2))
         stem = f"{dims}D"
+        if r < 0.04:
+            return [(rng.choice(("glActiveTexture", "glClientActiveTexture")), (self.unit(),))]
         if r < 0.08:
             return [("glBindTexture", (self.texture_target(), rng.choice((*TEXTURE_NAMES, 99))))]
         if r < 0.11:

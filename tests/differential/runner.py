@@ -51,7 +51,7 @@ PROLOGUE: list[Call] = [
 QUERIED_PNAMES = sorted(STATE)
 LIGHT_PNAMES = sorted(_LIGHT_PARAMETERS)
 MATERIAL_PNAMES = sorted(p for p in _MATERIAL_PARAMETERS if p != E.GL_AMBIENT_AND_DIFFUSE)
-CAPABILITIES = sorted(S.INITIAL_CAPABILITIES) + sorted(S.client_arrays())
+CAPABILITIES = sorted([*S.INITIAL_CAPABILITIES, *S.UNIT_CAPABILITIES]) + sorted(S.client_arrays())
 MAX_LIST_NAME = 8  # the names sequences define lists under
 
 
