@@ -228,6 +228,7 @@ def test_extension_queries_answer_for_glemu():
         "from OpenGL.GL.VERSION.GL_2_0 import glInitGl20VERSION, glCreateShader\n"
         "from OpenGL.GL.WIN.phong_shading import glInitPhongShadingWIN, GL_PHONG_WIN\n"
         "from OpenGL.GL.ARB.multitexture import glInitMultitextureARB, glActiveTextureARB\n"
+        "from OpenGL.GL.ARB.vertex_program import glGenProgramsARB\n"
         "from OpenGL.GL.VERSION.GL_1_1 import glVertexPointer\n"
         "from OpenGL import GL\n"
         "names = ('GL_VERSION_GL_1_1', 'GL_VERSION_GL_1_5', 'GL_VERSION_GL_2_0', \n"
@@ -240,14 +241,14 @@ def test_extension_queries_answer_for_glemu():
         "import glemu\n"
         "glemu.Context(4, 4).make_current()\n"
         "either = alternate(glActiveTextureARB, glVertexPointer)\n"
-        "neither = alternate('glNothing', glActiveTextureARB, glCreateShader)\n"
+        "neither = alternate('glNothing', glGenProgramsARB, glCreateShader)\n"
         "result = [before, answers(), hasExtension(b'GL_WIN_phong_shading'),\n"
         "          glVertexPointer is GL.glVertexPointer, bool(glBindBuffer),\n"
         "          GL_PHONG_WIN, bool(either), bool(neither), neither.__name__]"
     )
     assert result == [
         [True, False, False, False, False, False, True, False, False, False, False],
-        [True, True, False, True, False, False, True, True, False, True, False],
+        [True, True, False, True, True, False, True, True, False, True, True],
         True,
         True,  # what glemu implements is glemu's entry point
         True,  # glBindBuffer: GL 1.5's, glemu's

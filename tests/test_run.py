@@ -94,11 +94,12 @@ def test_pyopengl_switches_and_extension_probing(tmp_path):
     done = glemu_run(str(PROGRAMS / "probing.py"), cwd=tmp_path)
     assert done.stdout.splitlines() == [
         "error True",
-        "multitexture False False",
+        "multitexture True True",
+        "vertex program False False",
         "fbo False",
         "array (2, 3) vbo VBO",
-        "null glActiveTextureARB is not implemented by glemu "
-        "(GL_ARB_multitexture is not available)",
+        "null glGenProgramsARB is not implemented by glemu "
+        "(GL_ARB_vertex_program is not available)",
     ]
     assert done.returncode == 1 and "ended after 0 frame(s)" in done.stderr
 
@@ -120,7 +121,7 @@ def test_glemu_draws_no_numbers_from_the_global_generators(tmp_path):
     "program,expected",
     [
         ("raises.py", ["Traceback", 'raises.py", line 9, in display', "ValueError: boom"]),
-        ("unimplemented.py", ["NullFunctionError: glActiveTexture is not implemented by glemu"]),
+        ("unimplemented.py", ["NullFunctionError: glGenProgramsARB is not implemented by glemu"]),
         (
             "bad_argument.py",
             ["TypeError: glutInitWindowSize: the width must be an integer, not str 'wide'"],

@@ -71,6 +71,15 @@ def _reciprocal(low: float, high: float) -> float:
         return float(F32(1.0) / (F32(high) - F32(low)))
 
 
+def _not_unit_0(ctx: Context) -> bool:
+    """GL 1.3 section F.2.13, as Mesa's map1 and map2 check it: a map is defined only while
+    texture unit 0 is active (GL_INVALID_OPERATION otherwise, whatever the target)."""
+    if ctx.active_texture == 0:
+        return False
+    ctx.set_error(E.GL_INVALID_OPERATION)
+    return True
+
+
 def _map1(
     ctx: Context, target: int, u1: float, u2: float, stride: int, order: int, points: Any
 ) -> None:
@@ -88,6 +97,8 @@ def _map1(
         return
     if stride < k and not replayed:
         ctx.set_error(E.GL_INVALID_VALUE)
+        return
+    if _not_unit_0(ctx):
         return
     if target not in S.MAP1_TARGETS:
         ctx.set_error(E.GL_INVALID_ENUM)
@@ -131,6 +142,8 @@ def _map2(
         return
     if (ustride < k or vstride < k) and not replayed:
         ctx.set_error(E.GL_INVALID_VALUE)
+        return
+    if _not_unit_0(ctx):
         return
     if target not in S.MAP2_TARGETS:
         ctx.set_error(E.GL_INVALID_ENUM)

@@ -383,6 +383,10 @@ glTexEnviv = gl_command(
 
 
 def _tex_env_values(ctx: Context, target: int, pname: int) -> tuple | None:
+    """The value glGetTexEnv reads; None where it writes none (GL_TEXTURE_ENV past the
+    fixed-function units: Mesa's reads nothing and sets no error)."""
+    if target == E.GL_TEXTURE_ENV and ctx.active_texture >= S.MAX_TEXTURE_UNITS:
+        return None
     texture = ctx.texture
     if target == E.GL_TEXTURE_ENV and pname == E.GL_TEXTURE_ENV_MODE:
         return (texture.env_mode,)

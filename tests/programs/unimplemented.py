@@ -1,12 +1,13 @@
-"""A GLUT program calling a GL command glemu does not implement (glActiveTexture)."""
+"""A GLUT program calling a GL command glemu does not implement (glGenProgramsARB)."""
 
 from OpenGL.GL import *
+from OpenGL.GL.ARB.vertex_program import glGenProgramsARB
 from OpenGL.GLUT import *
 
 
 def display():
     glClear(GL_COLOR_BUFFER_BIT)
-    glActiveTexture(GL_TEXTURE0)
+    glGenProgramsARB(1)
     glutSwapBuffers()
 
 
