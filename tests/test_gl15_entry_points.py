@@ -12,10 +12,7 @@ _MULTITEXCOORDS = {f"glMultiTexCoord{n}{t}{v}" for n in "1234" for t in "dfis" f
 WAITING = {
     "multitexture": {"glActiveTexture", "glClientActiveTexture", *_MULTITEXCOORDS},
     "3D textures": {"glTexImage3D", "glTexSubImage3D", "glCopyTexSubImage3D"},
-    "compressed textures": {
-        *(f"glCompressedTex{kind}Image{n}D" for kind in ("", "Sub") for n in "123"),
-        "glGetCompressedTexImage",
-    },
+    "3D compressed textures": {"glCompressedTexImage3D", "glCompressedTexSubImage3D"},
 }  # fmt: skip
 
 

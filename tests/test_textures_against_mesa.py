@@ -33,6 +33,22 @@ def test_probe_agrees_with_mesa(mesa, probe):
     assert_same_observations(run_glemu(name), mesa.run(name))
 
 
+@pytest.mark.parametrize(
+    "probe", ["generic_formats", "specific_formats", "compressed_errors", "compressed_in_lists"]
+)
+def test_compressed_probe_agrees_with_mesa(mesa, probe):
+    name = f"probes_compressed:{probe}"
+    assert_same_observations(run_glemu(name), mesa.run(name))
+
+
+def test_compressed_formats_listed_are_mesas_that_glemu_has(mesa):
+    """llvmpipe also lists FXT1 and the ETC2/EAC formats, which glemu does not decode."""
+    count, listed = run_glemu("probes_compressed:listed_formats")
+    mesa_count, mesa_listed = mesa.run("probes_compressed:listed_formats")
+    assert count == len(listed) and mesa_count == len(mesa_listed)
+    assert listed == [f for f in mesa_listed if f in (0x83F0, 0x83F2, 0x83F3)] == listed
+
+
 def _checks_across(image, cells, size):
     """How many times the color changes along the middle row of each cell."""
     row = image[size // 2, :, :3].astype(int)

@@ -26,6 +26,7 @@ from ..api import attrib as _attrib
 from ..api import buffer_objects as _buffer_objects
 from ..api import buffers as _buffers
 from ..api import clipping as _clipping
+from ..api import compressed as _compressed
 from ..api import evaluators as _evaluators
 from ..api import fog as _fog
 from ..api import fragment_ops as _fragment_ops
@@ -83,6 +84,7 @@ for _module in (
     _accum,
     _textures,
     _teximage,
+    _compressed,
     _pixel_rects,
     _pixel_transfer,
     _selection,
@@ -290,6 +292,41 @@ glTexImage2D = _image_upload(_teximage.glTexImage2D, 9, 3, range(3, 5))  # width
 glTexSubImage1D = _image_upload(_teximage.glTexSubImage1D, 7, 2, range(2, 4))  # x, width
 glTexSubImage2D = _image_upload(_teximage.glTexSubImage2D, 9, 3, range(2, 6))  # x, y, w, h
 glDrawPixels = _image_upload(_pixel_rects.draw_pixels, 5, 3, range(0, 2))  # width, height
+
+
+def _dimensions_as_ints(raw: Callable[..., Any], dimensions: range) -> Callable[..., Any]:
+    """A compressed image command as PyOpenGL wraps it (``compressedImageFunction``): the
+    sizes and offsets at ``dimensions`` taken as ints where they are floats (rounded, as
+    ``images.asIntConverter``), no pack state set."""
+
+    def call(*args: Any) -> Any:
+        return raw(
+            *(
+                int(round(value)) if i in dimensions and isinstance(value, float) else value
+                for i, value in enumerate(args)
+            )
+        )
+
+    call.__name__ = call.__qualname__ = raw.__name__
+    call.signature = raw.signature  # type: ignore[attr-defined]
+    return call
+
+
+glCompressedTexImage1D = _dimensions_as_ints(_compressed.compressed_tex_image_1d, range(3, 4))
+glCompressedTexImage2D = _dimensions_as_ints(_compressed.glCompressedTexImage2D, range(3, 5))
+glCompressedTexSubImage1D = _dimensions_as_ints(
+    _compressed.compressed_tex_sub_image_1d, range(2, 4)
+)
+glCompressedTexSubImage2D = _dimensions_as_ints(_compressed.glCompressedTexSubImage2D, range(2, 6))
+
+
+def glGetCompressedTexImage(target: Any, level: Any, img: Any = None) -> None:
+    """PyOpenGL 4.0's: the level's bytes into ``img``, else into an array it makes of
+    GL_TEXTURE_COMPRESSED_IMAGE_SIZE bytes and drops; returns None."""
+    if img is None:
+        size = int(glGetTexLevelParameteriv(target, level, GL_TEXTURE_COMPRESSED_IMAGE_SIZE))
+        img = np.zeros(size, np.uint8)
+    return _compressed.get_compressed_tex_image(target, level, img)
 
 
 _IMAGE_SUFFIXES = {

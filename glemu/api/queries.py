@@ -17,6 +17,7 @@ from ..core import state as S
 from ..core.context import Context
 from ..core.dirty import Dirty
 from ..core.version import __version__
+from ..pixels import compressed
 from .command import gl_command
 from .convert import c_integer
 from .flush import flush_current
@@ -224,6 +225,8 @@ STATE: dict[int, tuple[Getter, str]] = {
     E.GL_MAX_LIST_NESTING: (_const(S.MAX_LIST_NESTING), INT),
     E.GL_MAX_TEXTURE_SIZE: (_const(S.MAX_TEXTURE_SIZE), INT),
     E.GL_MAX_TEXTURE_LOD_BIAS: (_const(S.MAX_TEXTURE_LOD_BIAS), FLOAT),
+    E.GL_NUM_COMPRESSED_TEXTURE_FORMATS: (_const(len(compressed.LISTED)), INT),
+    E.GL_COMPRESSED_TEXTURE_FORMATS: (_const(*compressed.LISTED), ENUM),
     E.GL_TEXTURE_BINDING_1D: (lambda ctx: (ctx.texture.bound[E.GL_TEXTURE_1D],), INT),
     E.GL_TEXTURE_BINDING_2D: (lambda ctx: (ctx.texture.bound[E.GL_TEXTURE_2D],), INT),
     E.GL_MAX_VIEWPORT_DIMS: (_const(S.MAX_VIEWPORT_DIMS, S.MAX_VIEWPORT_DIMS), INT),
@@ -441,8 +444,11 @@ EXTENSIONS = (
     "GL_EXT_secondary_color",
     "GL_EXT_separate_specular_color",
     "GL_EXT_stencil_wrap",
+    "GL_EXT_texture_compression_latc",
+    "GL_EXT_texture_compression_s3tc",
     "GL_EXT_texture_env_add",
     "GL_EXT_texture_lod_bias",
+    "GL_S3_s3tc",
     "GL_SGIS_generate_mipmap",
     "GL_SGIS_texture_edge_clamp",
     "GL_WIN_phong_shading",

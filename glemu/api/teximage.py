@@ -23,7 +23,7 @@ from ..core.context import Context, current_context
 from ..core.dirty import Dirty
 from ..core.textures import TextureObject
 from ..framebuffer.buffers import read_rectangle
-from ..pixels import formats, mipmap, teximage, transfer, unpack
+from ..pixels import compressed, formats, mipmap, teximage, transfer, unpack
 from ..pixels.formats import SIZE_QUERIES
 from .buffers import client_bytes as output_bytes
 from .command import gl_command
@@ -93,13 +93,22 @@ def _tex_image(
     if border not in (0, 1) or width < 0 or height < 0:
         ctx.set_error(E.GL_INVALID_VALUE)
         return
-    # Mesa's order: the format and type, then the internal format, then their agreement.
-    base = formats.internal_base(internal)
+    # Mesa's order: the format and type, then the internal format, then their agreement,
+    # then a compressed format's target and border.
+    upload = compressed.upload_format(internal, dims)
+    packed = None if upload is None else upload[1]
+    base = formats.internal_base(internal if upload is None else upload[0])
+    base = packed.base if packed is not None else base
     error = formats.format_type_error(fmt, kind)
     if error == E.GL_NO_ERROR and base is None:
         error = E.GL_INVALID_VALUE
     if error == E.GL_NO_ERROR:
         error = formats.teximage_format_error(base, fmt, kind)
+    if error == E.GL_NO_ERROR and packed is not None and internal not in compressed.GENERIC:
+        if dims == 1:  # no compressed 1D textures
+            error = E.GL_INVALID_ENUM
+        elif border != 0:
+            error = E.GL_INVALID_OPERATION
     if error != E.GL_NO_ERROR:
         ctx.set_error(error)
         return
@@ -111,7 +120,13 @@ def _tex_image(
             ctx.set_error(E.GL_INVALID_VALUE)
         return
     width, height, store = teximage.strip_border(width, height, border, store, dims)
-    if proxy:  # sizes and formats only: no texels
+    if upload is not None and packed is None:
+        internal = upload[0]  # a generic format stored uncompressed: its base format
+    if packed is not None:
+        image = _compressed_upload(
+            ctx, packed, proxy, width, height, fmt, kind, data, store
+        )  # fmt: skip
+    elif proxy:  # sizes and formats only: no texels
         image = teximage.proxy_level(internal, base, width, height, fmt, kind, store)
     else:
         image = teximage.store_image(
@@ -119,6 +134,21 @@ def _tex_image(
             _index_rgba(ctx),
         )  # fmt: skip
     _set_level(texture, level, image)
+
+
+def _compressed_upload(
+    ctx: Context, packed: compressed.CompressedFormat, proxy: bool, width: int, height: int,
+    fmt: int, kind: int, data: np.ndarray | None, store: dict,
+) -> teximage.StoredLevel:  # fmt: skip
+    """The level of client data Mesa compresses: converted into the base format's 8-bit
+    storage (as any upload is), then encoded (``compressed.encoded_level``)."""
+    if proxy:
+        return compressed.CompressedLevel.proxy(packed, width, height)
+    eight_bit = teximage.store_image(
+        compressed.EIGHT_BIT[packed.base], packed.base, width, height, fmt, kind, data, store,
+        _transfer(ctx), _index_rgba(ctx),
+    )  # fmt: skip
+    return compressed.encoded_level(packed, eight_bit)
 
 
 def _transfer(ctx: Context) -> teximage.RgbaOps | None:
@@ -233,6 +263,17 @@ def _tex_sub_image(
     if not _inside(image, x, y, width, height):
         ctx.set_error(E.GL_INVALID_VALUE)
         return
+    if compressed.misaligned(image, x, y, width, height):
+        ctx.set_error(E.GL_INVALID_OPERATION)
+        return
+    if isinstance(image, compressed.CompressedLevel):
+        if data is not None and width and height:
+            sub = _compressed_upload(
+                ctx, image.format, False, width, height, fmt, kind, data, store
+            )
+            image.write_blocks(x, y, width, height, sub.blocks)
+            _level_changed(texture, level)
+        return
     teximage.store_subimage(
         image, x, y, width, height, fmt, kind, data, store, _transfer(ctx),
         _index_rgba(ctx),
@@ -342,6 +383,7 @@ _LEVEL_PARAMETERS = frozenset(
         E.GL_TEXTURE_INTERNAL_FORMAT,
         E.GL_TEXTURE_DEPTH_SIZE,
         E.GL_TEXTURE_COMPRESSED,
+        E.GL_TEXTURE_COMPRESSED_IMAGE_SIZE,
         *SIZE_QUERIES,
     }
 )
@@ -365,8 +407,16 @@ def level_parameter(ctx: Context, target: int, level: int, pname: int) -> tuple 
     image = texture.levels[level]
     if pname == E.GL_TEXTURE_INTERNAL_FORMAT:
         return (E.GL_RGBA if image is None else image.internal,)
+    packed = isinstance(image, compressed.CompressedLevel)
+    if pname == E.GL_TEXTURE_COMPRESSED_IMAGE_SIZE:  # (measured: an empty level's too)
+        if not packed or target in PROXIES:
+            ctx.set_error(E.GL_INVALID_OPERATION)
+            return None
+        return (image.image_size(),)
     if image is None:
         return (0,)
+    if pname == E.GL_TEXTURE_COMPRESSED:
+        return (int(packed),)
     if pname in SIZE_QUERIES:
         return (image.sizes()[SIZE_QUERIES.index(pname)],)
     return (
@@ -429,4 +479,6 @@ def get_tex_image(
     if error != E.GL_NO_ERROR:
         ctx.set_error(error)
         return
+    if isinstance(image, compressed.CompressedLevel):
+        image = image.read_back()
     teximage.get_image(image, fmt, kind, target_bytes, ctx.pixel_store.values)

@@ -1,0 +1,176 @@
+"""Compressed texture images (GL 2.1 section 3.8.3): glCompressedTexImage1D/2D,
+glCompressedTexSubImage1D/2D and glGetCompressedTexImage, with Mesa 22.3's checks in its
+order (``teximage.c``: ``compressed_texture_error_check``, ``compressed_subtexture_error_check``;
+``texgetimage.c``: ``getcompressedteximage_error_check``); the formats are
+``pixels.compressed``'s. Mesa compresses no 1D texture: glCompressedTexImage1D and
+glCompressedTexSubImage1D are always GL_INVALID_ENUM. The 3D forms wait for 3D textures.
+
+PyOpenGL 4.0 (``GL/images.py: compressedImageFunction``) drops the ``imageSize`` argument and
+passes the byte count of ``data`` (``ArrayDatatype.arrayByteCount``: a list has none, its
+TypeError; None is a NULL pointer of 0 bytes), with the sizes and offsets given as floats
+rounded to ints; its glGetCompressedTexImage writes into the array given (else one it makes
+of GL_TEXTURE_COMPRESSED_IMAGE_SIZE bytes) and returns None.
+"""
+
+from __future__ import annotations
+
+import ctypes
+from typing import Any
+
+import numpy as np
+
+from ..core import enums as E
+from ..core.context import Context
+from ..core.dirty import Dirty
+from ..pixels import compressed
+from .buffers import client_bytes as output_bytes
+from .command import gl_command
+from .teximage import PROXIES, _image_target, _level_in_range, _set_level, _size_legal
+from .textures import bound_texture
+
+
+def _data(data: Any) -> tuple[int, np.ndarray | None]:
+    """The image size PyOpenGL computes for ``data`` and its bytes (None: NULL)."""
+    if data is None:
+        return 0, None
+    if isinstance(data, str):
+        data = data.encode("utf-8")
+    if isinstance(data, bytes | bytearray | memoryview | ctypes.Array):
+        raw = np.frombuffer(data, np.uint8).copy()
+    elif isinstance(data, np.ndarray):
+        raw = np.ascontiguousarray(data).reshape(-1).view(np.uint8).copy()
+    else:
+        raise TypeError("this type has no size")  # arrayByteCount of a list or a number
+    return raw.size, raw
+
+
+def _image_convert(*args: Any) -> tuple:
+    *head, data = args
+    return (*head, *_data(data))
+
+
+def _compressed_image(
+    ctx: Context, target: int, level: int, internal: int, width: int, height: int,
+    border: int, size: int, data: np.ndarray | None,
+) -> None:  # fmt: skip
+    texture = _image_target(ctx, target, 2, proxies=True)
+    if texture is None:
+        return
+    fmt = compressed.compressed_format(internal)
+    if fmt is None:
+        ctx.set_error(E.GL_INVALID_ENUM)
+        return
+    if not _level_in_range(ctx, level):
+        return
+    if border != 0:
+        ctx.set_error(E.GL_INVALID_OPERATION)
+        return
+    if size != compressed.image_size(fmt, max(width, 0), max(height, 0)) or min(width, height) < 0:
+        ctx.set_error(E.GL_INVALID_VALUE)
+        return
+    proxy = target in PROXIES
+    if not _size_legal(level, width, height, 0, 2):
+        if proxy:
+            _set_level(texture, level, None)
+        else:
+            ctx.set_error(E.GL_INVALID_VALUE)
+        return
+    if proxy:
+        image = compressed.CompressedLevel.proxy(fmt, width, height)
+    else:
+        blocks = np.zeros(size, np.uint8) if data is None else data[:size]
+        image = compressed.CompressedLevel(fmt, width, height, blocks)
+    _set_level(texture, level, image)
+
+
+def _not_proxy(values: tuple) -> bool:
+    """A proxy's glCompressedTexImage is executed at once, as Mesa's save_ function does."""
+    return values[0] not in PROXIES
+
+
+glCompressedTexImage2D = gl_command(
+    "glCompressedTexImage2D", "enum int enum sizei sizei int pointer", convert=_image_convert,
+    compiled=_not_proxy, dirties=Dirty.TEXTURE,
+)(_compressed_image)  # fmt: skip
+
+
+@gl_command(
+    "glCompressedTexImage1D", "enum int enum sizei int pointer", convert=_image_convert,
+    compiled=_not_proxy, dirties=Dirty.TEXTURE,
+)  # fmt: skip
+def compressed_tex_image_1d(ctx: Context, *args: Any) -> None:
+    """Mesa compresses no 1D texture (``_mesa_target_can_be_compressed``)."""
+    ctx.set_error(E.GL_INVALID_ENUM)
+
+
+def _compressed_sub_image(
+    ctx: Context, target: int, level: int, x: int, y: int, width: int, height: int,
+    internal: int, size: int, data: np.ndarray | None,
+) -> None:  # fmt: skip
+    if target not in (E.GL_TEXTURE_2D,):
+        ctx.set_error(E.GL_INVALID_ENUM)
+        return
+    fmt = compressed.compressed_format(internal)
+    if fmt is None or internal in compressed.ALIASES:
+        generic = internal in compressed.GENERIC
+        ctx.set_error(E.GL_INVALID_ENUM if generic else E.GL_INVALID_OPERATION)
+        return
+    if not _level_in_range(ctx, level):
+        return
+    if size != compressed.image_size(fmt, max(width, 0), max(height, 0)):
+        ctx.set_error(E.GL_INVALID_VALUE)
+        return
+    texture = bound_texture(ctx, target)
+    image = texture.levels[level]
+    if image is None or image.internal != fmt.enum:
+        ctx.set_error(E.GL_INVALID_OPERATION)
+        return
+    if min(width, height) < 0 or not compressed.inside(image, x, y, width, height):
+        ctx.set_error(E.GL_INVALID_VALUE)
+        return
+    if compressed.misaligned(image, x, y, width, height):
+        ctx.set_error(E.GL_INVALID_OPERATION)
+        return
+    if data is not None and width and height:
+        image.write_blocks(x, y, width, height, data[:size])
+        texture.changed()
+
+
+glCompressedTexSubImage2D = gl_command(
+    "glCompressedTexSubImage2D", "enum int int int sizei sizei enum pointer",
+    convert=_image_convert, dirties=Dirty.TEXTURE,
+)(_compressed_sub_image)  # fmt: skip
+
+
+@gl_command(
+    "glCompressedTexSubImage1D", "enum int int sizei enum pointer", convert=_image_convert,
+    dirties=Dirty.TEXTURE,
+)  # fmt: skip
+def compressed_tex_sub_image_1d(ctx: Context, *args: Any) -> None:
+    """Mesa has no compressed 1D texture (``compressed_subtexture_target_check``)."""
+    ctx.set_error(E.GL_INVALID_ENUM)
+
+
+@gl_command(
+    "glGetCompressedTexImage", "enum int pointer",
+    convert=lambda target, level, img: (target, level, None if img is None else output_bytes(img)),
+    compiled=False, dirties=Dirty.NONE,
+)  # fmt: skip
+def get_compressed_tex_image(
+    ctx: Context, target: int, level: int, target_bytes: np.ndarray | None
+) -> None:
+    """The level's block bytes into the client memory ``target_bytes``."""
+    if target not in (E.GL_TEXTURE_1D, E.GL_TEXTURE_2D):
+        ctx.set_error(E.GL_INVALID_ENUM)
+        return
+    if not _level_in_range(ctx, level):
+        return
+    image = bound_texture(ctx, target).levels[level]
+    if image is None or not isinstance(image, compressed.CompressedLevel):
+        # (measured: a level never given GL_INVALID_VALUE, an uncompressed one
+        # GL_INVALID_OPERATION)
+        ctx.set_error(E.GL_INVALID_VALUE if image is None else E.GL_INVALID_OPERATION)
+        return
+    if target_bytes is not None:
+        count = min(image.blocks.size, target_bytes.size)
+        target_bytes[:count] = image.blocks[:count]

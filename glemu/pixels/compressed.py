@@ -1,0 +1,646 @@
+"""Compressed texture images (GL 1.3, EXT_texture_compression_s3tc, EXT_texture_compression_latc)
+as Mesa 22.3 llvmpipe keeps them: the client's 4 x 4 blocks as given (``CompressedLevel.blocks``,
+what glGetCompressedTexImage returns) and their texels decoded once, as llvmpipe's sampler
+decodes them (``lp_bld_format_s3tc.c``), into the storage codes the sampler reads.
+
+Decoding, measured on OSMesa (random blocks, NEAREST and GL_CLAMP draws and glGetTexImage):
+the 4-color palette is ``c0 + floor(85 * (c1 - c0) / 256)`` and ``c0 + floor(85 * (c1 - c0) /
+128)`` (``lp_build_lerp23``), not the 2/3-1/3 of the specification; the 3-color one's middle
+entry rounds up (``pavgb``); DXT5/LATC interpolation weights are ``(2331 * k) >> 6`` (7
+steps) and ``(3264 * k) >> 6`` (5 steps) over 256. glGetTexImage reads the same texels but
+for LATC2, which Mesa reads back through ``util_format``'s exact-division decoder.
+
+Uploads of uncompressed data into a compressed format (glTexImage with GL_COMPRESSED_RGB &
+co. or a specific format, glTexSubImage) are encoded as Mesa's texstore encodes them: the
+libtxc_dxtn encoder of ``util/format/texcompress_s3tc_tmp.h`` and the RGTC one of
+``util/texcompress_rgtc_tmp.h`` (``encode_blocks``).
+"""
+
+from __future__ import annotations
+
+from typing import NamedTuple
+
+import numba
+import numpy as np
+
+from ..core import enums as E
+from .formats import STORAGE, StorageFormat
+from .teximage import StoredLevel
+
+# The extensions' enums (glemu's enums are GL 1.5's).
+GL_RGB_S3TC, GL_RGB4_S3TC, GL_RGBA_S3TC, GL_RGBA4_S3TC = 0x83A0, 0x83A1, 0x83A2, 0x83A3
+DXT1, DXT1_RGBA, DXT3, DXT5 = 0x83F0, 0x83F1, 0x83F2, 0x83F3
+_LATC1, _LATC2 = 0x8C70, 0x8C72  # GL_COMPRESSED_LUMINANCE(_ALPHA)_LATC1/2_EXT
+
+
+class CompressedFormat(NamedTuple):
+    """A compressed format: its GL enum (what GL_TEXTURE_INTERNAL_FORMAT reports), bytes per
+    4 x 4 block, base format, the storage its decoded texels are kept in, the six *_SIZE
+    values Mesa reports (``formats.SIZE_QUERIES``' order) and its block layout: ``color``
+    (DXT1's four colors; ``punch``: the 3-color mode's black is transparent), an explicit
+    4-bit alpha block (DXT3) or interpolated 8-bit channels (DXT5's alpha, LATC)."""
+
+    enum: int
+    block_bytes: int
+    base: int
+    storage: StorageFormat
+    sizes: tuple[int, ...]
+    layout: str
+
+
+FORMATS: dict[int, CompressedFormat] = {
+    f.enum: f
+    for f in (
+        CompressedFormat(
+            DXT1, 8, E.GL_RGB, STORAGE["R8G8B8X8_UNORM"],
+            (4, 4, 4, 0, 0, 0), "dxt1",
+        ),
+        CompressedFormat(
+            DXT1_RGBA, 8, E.GL_RGBA, STORAGE["R8G8B8A8_UNORM"],
+            (4, 4, 4, 4, 0, 0), "dxt1a",
+        ),
+        CompressedFormat(
+            DXT3, 16, E.GL_RGBA, STORAGE["R8G8B8A8_UNORM"],
+            (4, 4, 4, 4, 0, 0), "dxt3",
+        ),
+        CompressedFormat(
+            DXT5, 16, E.GL_RGBA, STORAGE["R8G8B8A8_UNORM"],
+            (4, 4, 4, 4, 0, 0), "dxt5",
+        ),
+        CompressedFormat(
+            _LATC1, 8, E.GL_LUMINANCE, STORAGE["L8_UNORM"], (0, 0, 0, 0, 8, 0), "latc1"
+        ),
+        CompressedFormat(
+            _LATC2, 16, E.GL_LUMINANCE_ALPHA, STORAGE["L8A8_UNORM"], (0, 0, 0, 8, 8, 0),
+            "latc2",
+        ),
+    )
+}  # fmt: skip
+
+# GL_S3_s3tc's internal formats: names of DXT1 and DXT3 (st_format.c's lists).
+ALIASES = {
+    GL_RGB_S3TC: DXT1,
+    GL_RGB4_S3TC: DXT1,
+    GL_RGBA_S3TC: DXT3,
+    GL_RGBA4_S3TC: DXT3,
+}
+
+# The generic compressed internal formats: the format llvmpipe takes for each (st_format.c:
+# the first of its list the driver samples; measured), or for A and I, which have no
+# compressed format, the uncompressed one (then GL_TEXTURE_INTERNAL_FORMAT reports the base
+# format, texparam.c). On 1D targets every one is its base format (st_ChooseTextureFormat).
+GENERIC: dict[int, tuple[int, int]] = {
+    E.GL_COMPRESSED_RGB: (E.GL_RGB, DXT1),
+    E.GL_COMPRESSED_RGBA: (E.GL_RGBA, DXT5),
+    E.GL_COMPRESSED_LUMINANCE: (E.GL_LUMINANCE, _LATC1),
+    E.GL_COMPRESSED_LUMINANCE_ALPHA: (E.GL_LUMINANCE_ALPHA, _LATC2),
+    E.GL_COMPRESSED_ALPHA: (E.GL_ALPHA, E.GL_ALPHA),
+    E.GL_COMPRESSED_INTENSITY: (E.GL_INTENSITY, E.GL_INTENSITY),
+}
+
+# GL_COMPRESSED_TEXTURE_FORMATS: llvmpipe's list (FXT1, DXT1 RGB, DXT3, DXT5, the ETC2/EAC
+# formats) less the formats glemu does not have, in its order.
+LISTED = (
+    DXT1,
+    DXT3,
+    DXT5,
+)
+
+
+def compressed_format(internal: int) -> CompressedFormat | None:
+    """The compressed format an internal format names (an alias included), else None."""
+    return FORMATS.get(ALIASES.get(internal, internal))
+
+
+def blocks_across(width: int, height: int) -> tuple[int, int]:
+    return (width + 3) // 4, (height + 3) // 4
+
+
+def image_size(fmt: CompressedFormat, width: int, height: int) -> int:
+    """The bytes of a width x height image (Mesa's _mesa_format_image_size)."""
+    across, down = blocks_across(width, height)
+    return across * down * fmt.block_bytes
+
+
+# -- decoding ---------------------------------------------------------------------------
+
+
+def _expand_565(c: np.ndarray) -> np.ndarray:
+    r = ((c >> 8) & 0xF8) | ((c >> 13) & 7)
+    g = ((c >> 3) & 0xFC) | ((c >> 9) & 3)
+    b = ((c << 3) & 0xF8) | ((c >> 2) & 7)
+    return np.stack([r, g, b], -1)
+
+
+def _words(blocks: np.ndarray, start: int, count: int) -> np.ndarray:
+    """Little-endian words of ``count`` bytes from byte ``start`` of each block (int64)."""
+    b = blocks[:, start : start + count].astype(np.int64)
+    return sum(b[:, k] << (8 * k) for k in range(count))
+
+
+def _color_texels(blocks: np.ndarray, layout: str) -> np.ndarray:
+    """(blocks, 16, 4) RGBA of the color half of DXT blocks (lp_build_lerp23's palette)."""
+    c0, c1 = _words(blocks, 0, 2), _words(blocks, 2, 2)
+    e0, e1 = _expand_565(c0), _expand_565(c1)
+    delta = e1 - e0
+    four = c0 > c1 if layout in ("dxt1", "dxt1a") else np.ones(len(blocks), bool)
+    palette = np.zeros((len(blocks), 4, 4), np.int64)
+    palette[..., 3] = 255
+    palette[:, 0, :3], palette[:, 1, :3] = e0, e1
+    palette[:, 2, :3] = np.where(four[:, None], e0 + (85 * delta >> 8), (e0 + e1 + 1) >> 1)
+    palette[:, 3, :3] = np.where(four[:, None], e0 + (85 * delta >> 7), 0)
+    if layout == "dxt1a":
+        palette[:, 3, 3] = np.where(four, 255, 0)
+    codes = (_words(blocks, 4, 4)[:, None] >> (2 * np.arange(16))) & 3
+    return np.take_along_axis(palette, codes[:, :, None], 1)
+
+
+def _channel_texels(blocks: np.ndarray, start: int, exact: bool) -> np.ndarray:
+    """(blocks, 16) values of the interpolated 8-bit channel at byte ``start`` (DXT5's alpha,
+    LATC's L and A): llvmpipe's weights, or util_format's exact division (``exact``)."""
+    a0 = blocks[:, start : start + 1].astype(np.int64)
+    a1 = blocks[:, start + 1 : start + 2].astype(np.int64)
+    code = (_words(blocks, start + 2, 6)[:, None] >> (3 * np.arange(16))) & 7
+    seven = a0 > a1
+    if exact:
+        interp = np.where(
+            seven,
+            (a0 * (8 - code) + a1 * (code - 1)) // 7,
+            (a0 * (6 - code) + a1 * (code - 1)) // 5,
+        )
+    else:
+        weight = np.where(seven, (2331 * (code - 1)) >> 6, (3264 * (code - 1)) >> 6)
+        interp = a0 + ((a1 - a0) * weight >> 8)
+    value = np.where(code > 1, interp, np.where(code == 0, a0, a1))
+    value = np.where(~seven & (code == 6), 0, value)
+    return np.where(~seven & (code == 7), 255, value)
+
+
+def _block_texels(fmt: CompressedFormat, blocks: np.ndarray, exact: bool) -> np.ndarray:
+    """(blocks, 16, channels) storage codes of whole blocks, texels in row order."""
+    if fmt.layout.startswith("dxt"):
+        rgba = _color_texels(blocks[:, -8:], fmt.layout)
+        if fmt.layout == "dxt3":
+            rgba[..., 3] = ((_words(blocks, 0, 8)[:, None] >> (4 * np.arange(16))) & 15) * 17
+        elif fmt.layout == "dxt5":
+            rgba[..., 3] = _channel_texels(blocks, 0, False)
+        return rgba
+    return np.stack(
+        [_channel_texels(blocks, 8 * k, exact) for k in range(fmt.block_bytes // 8)], -1
+    )
+
+
+def decode(
+    fmt: CompressedFormat, blocks: np.ndarray, width: int, height: int, exact: bool = False
+) -> np.ndarray:
+    """The (height, width, channels) int64 codes of an image's flat block bytes."""
+    across, down = blocks_across(width, height)
+    texels = _block_texels(fmt, blocks.reshape(across * down, fmt.block_bytes), exact)
+    channels = texels.shape[-1]
+    image = texels.reshape(down, across, 4, 4, channels).transpose(0, 2, 1, 3, 4)
+    return image.reshape(down * 4, across * 4, channels)[:height, :width].copy()
+
+
+class CompressedLevel(StoredLevel):
+    """A compressed texture image: a StoredLevel of the decoded texels (``internal`` the
+    compressed format's enum, as GL_TEXTURE_INTERNAL_FORMAT reports it) that also keeps the
+    format and the image's block bytes (flat uint8, row of blocks after row)."""
+
+    format: CompressedFormat
+    blocks: np.ndarray
+
+    def __new__(
+        cls, fmt: CompressedFormat, width: int, height: int, blocks: np.ndarray
+    ) -> CompressedLevel:
+        level = super().__new__(
+            cls, fmt.enum, fmt.base, fmt.storage, _sampled_codes(fmt, blocks, width, height)
+        )
+        level.format = fmt
+        level.blocks = blocks
+        return level
+
+    @classmethod
+    def proxy(cls, fmt: CompressedFormat, width: int, height: int) -> CompressedLevel:
+        """What a proxy records: sizes and format, no texels (``teximage.proxy_level``)."""
+        channels = len(fmt.storage.kinds)
+        codes = np.broadcast_to(np.zeros(1, np.int64), (height, width, channels))
+        level = StoredLevel.__new__(cls, fmt.enum, fmt.base, fmt.storage, codes)
+        level.format = fmt
+        level.blocks = np.zeros(0, np.uint8)
+        return level
+
+    def sizes(self) -> tuple[int, ...]:
+        return self.format.sizes
+
+    def image_size(self) -> int:
+        return self.blocks.size
+
+    def read_back(self) -> StoredLevel:
+        """The texels glGetTexImage reads (LATC2's through util_format's decoder)."""
+        if self.format.layout != "latc2":
+            return self
+        codes = decode(self.format, self.blocks, self.width, self.height, exact=True)
+        return StoredLevel(self.internal, self.base, self.storage, codes)
+
+    def write_blocks(self, x: int, y: int, width: int, height: int, data: np.ndarray) -> None:
+        """glCompressedTexSubImage: blocks of a width x height region at (x, y), both
+        multiples of 4 (or reaching the image's edge), put in and decoded."""
+        across = blocks_across(self.width, self.height)[0]
+        sub_across, sub_down = blocks_across(width, height)
+        size = self.format.block_bytes
+        mine = self.blocks.reshape(-1, across, size)
+        mine[y // 4 : y // 4 + sub_down, x // 4 : x // 4 + sub_across] = data.reshape(
+            sub_down, sub_across, size
+        )
+        self.codes[...] = _sampled_codes(self.format, self.blocks, self.width, self.height)
+
+
+def inside(level: StoredLevel, x: int, y: int, width: int, height: int) -> bool:
+    """Whether a sub-image lies within the level (Mesa's error_check_subtexture_dimensions)."""
+    return x >= 0 and y >= 0 and x + width <= level.width and y + height <= level.height
+
+
+def misaligned(level: StoredLevel, x: int, y: int, width: int, height: int) -> bool:
+    """Whether a sub-image of a compressed level leaves the 4 x 4 blocks' grid: an offset
+    not a multiple of 4, or a size not one that does not reach the level's edge
+    (GL_INVALID_OPERATION in Mesa); never for an uncompressed level."""
+    if not isinstance(level, CompressedLevel):
+        return False
+    if x % 4 or y % 4:
+        return True
+    return (width % 4 != 0 and x + width != level.width) or (
+        height % 4 != 0 and y + height != level.height
+    )
+
+
+# The uncompressed internal format Mesa's texstore converts client data into before it
+# encodes it (RGB_UNORM8, RGBA8, R8 for L, RG8 for LA: the base format's 8-bit storage).
+EIGHT_BIT = {
+    E.GL_RGB: E.GL_RGB8,
+    E.GL_RGBA: E.GL_RGBA8,
+    E.GL_LUMINANCE: E.GL_LUMINANCE8,
+    E.GL_LUMINANCE_ALPHA: E.GL_LUMINANCE8_ALPHA8,
+}
+
+
+def upload_format(internal: int, dims: int) -> tuple[int, CompressedFormat | None] | None:
+    """What a glTexImage of ``internal`` stores: (the internal format an uncompressed image
+    takes, or the compressed format's enum; the compressed format or None), or None when
+    ``internal`` names no compressed format (generic or specific)."""
+    generic = GENERIC.get(internal)
+    if generic is not None:
+        base, chosen = generic
+        fmt = FORMATS.get(chosen)
+        return (base, None) if dims == 1 or fmt is None else (fmt.enum, fmt)
+    fmt = compressed_format(internal)
+    return None if fmt is None else (fmt.enum, fmt)
+
+
+def encoded_level(fmt: CompressedFormat, eight_bit: StoredLevel) -> CompressedLevel:
+    """The compressed level Mesa stores of an image converted into ``EIGHT_BIT[fmt.base]``."""
+    codes = eight_bit.codes[..., :3] if fmt.base == E.GL_RGB else eight_bit.codes
+    return CompressedLevel(fmt, eight_bit.width, eight_bit.height, encode_blocks(fmt, codes))
+
+
+def _sampled_codes(fmt: CompressedFormat, blocks: np.ndarray, width: int, height: int):
+    codes = decode(fmt, blocks, width, height)
+    if fmt.storage.padded:
+        codes[..., 3] = 255
+    return codes
+
+
+# -- encoding (Mesa's texstore of compressed formats) -------------------------------------
+
+
+@numba.njit(cache=True)
+def _div(a: int, b: int) -> int:
+    """C's integer division (toward zero)."""
+    q = abs(a) // abs(b)
+    return q if (a >= 0) == (b > 0) else -q
+
+
+@numba.njit(cache=True)
+def _key565(c: np.ndarray) -> int:
+    return (c[0] & 0xF8) << 8 | (c[1] & 0xFC) << 3 | c[2] >> 3
+
+
+@numba.njit(cache=True)
+def _nearest(src: np.ndarray, cv: np.ndarray, count: int) -> tuple:
+    """The first of ``count`` palette colors nearest a pixel by libtxc_dxtn's weighted
+    distance (red 4, green 16, blue 1), its error and its per-channel differences."""
+    best, enc = 0xFFFFFFFF, 0
+    dr = dg = db = 0
+    for c in range(count):
+        r, g, b = src[0] - cv[c, 0], src[1] - cv[c, 1], src[2] - cv[c, 2]
+        error = r * r * 4 + g * g * 16 + b * b
+        if error < best:
+            best, enc, dr, dg, db = error, c, r, g, b
+    return enc, best, dr, dg, db
+
+
+@numba.njit(cache=True)
+def _base_color_search(src: np.ndarray, best: np.ndarray, nx: int, ny: int) -> None:
+    """libtxc_dxtn's fancybasecolorsearch: move the two base colors by the block's mean
+    error toward each, then apart if they would encode alike."""
+    test = np.empty((2, 3), np.int64)
+    first = 0 if _key565(best[0]) < _key565(best[1]) else 1
+    test[0], test[1] = best[first], best[1 - first]
+    cv = np.empty((4, 3), np.int64)
+    for i in range(3):
+        cv[0, i], cv[1, i] = test[0, i], test[1, i]
+        cv[2, i] = (test[0, i] * 2 + test[1, i]) // 3
+        cv[3, i] = (test[0, i] + test[1, i] * 2) // 3
+    lin = np.zeros((2, 3), np.int64)
+    counts = np.zeros(2, np.int64)
+    shares = ((3, 0), (0, 3), (2, 1), (1, 2))  # each palette entry's weight of each base
+    for j in range(ny):
+        for i in range(nx):
+            enc, _, dr, dg, db = _nearest(src[j, i], cv, 4)
+            for k in range(2):
+                share = shares[enc][k]
+                lin[k, 0] += share * dr
+                lin[k, 1] += share * dg
+                lin[k, 2] += share * db
+                counts[k] += share
+    for k in range(2):
+        counts[k] = max(counts[k], 1)
+        for i in range(3):
+            test[k, i] = min(max(test[k, i] + _div(lin[k, i], counts[k]), 0), 255)
+    if (
+        abs(test[0, 0] - test[1, 0]) < 8
+        and abs(test[0, 1] - test[1, 1]) < 4
+        and abs(test[0, 2] - test[1, 2]) < 8
+    ):
+        dred = abs(test[0, 0] - test[1, 0])
+        dgreen = 2 * abs(test[0, 1] - test[1, 1])
+        dblue = abs(test[0, 2] - test[1, 2])
+        largest = max(dred, dgreen, dblue)
+        if largest > 0:
+            factor = 2 if largest > 4 else (3 if largest > 2 else 4)
+            hi, lo = (1, 0) if test[1, 1] >= test[0, 1] else (0, 1)
+            test[hi, 1] = min(test[hi, 1] + factor * dgreen, 255)
+            # (libtxc_dxtn compares the high color's red with the low one's green here)
+            k = hi if test[hi, 0] - test[lo, 1] > 0 else lo
+            test[k, 0] = min(test[k, 0] + factor * dred, 255)
+            k = hi if test[hi, 2] - test[lo, 2] > 0 else lo
+            test[k, 2] = min(test[k, 2] + factor * dblue, 255)
+    # (libtxc_dxtn's second key shifts the whole of the other color's bits by 3)
+    other = ((test[1, 0] & 0xF8) << 8 | (test[1, 1] & 0xFC) << 3 | test[1, 2]) >> 3
+    first = 0 if _key565(test[0]) < other else 1
+    best[0], best[1] = test[first], test[1 - first]
+
+
+@numba.njit(cache=True)
+def _store_color_block(
+    out: np.ndarray, src: np.ndarray, best: np.ndarray, nx: int, ny: int, kind: int, alpha: bool
+) -> None:
+    """libtxc_dxtn's storedxtencodedblock: the 4-color encoding, or for DXT1 the 3-color
+    one when it errs less (always when a pixel is transparent). ``kind``: 0 DXT1 RGB, 1 DXT1
+    RGBA, 2 DXT3/5."""
+    masks = (0xF8, 0xFC, 0xF8)
+    for k in range(2):
+        for i in range(3):
+            best[k, i] &= masks[i]
+    color0, color1 = _key565(best[0]), _key565(best[1])
+    if color0 < color1:
+        color0, color1 = color1, color0
+        swap = best[0].copy()
+        best[0] = best[1]
+        best[1] = swap
+    cv = np.empty((4, 3), np.int64)
+    for i in range(3):
+        cv[0, i], cv[1, i] = best[0, i], best[1, i]
+        cv[2, i] = (best[0, i] * 2 + best[1, i]) // 3
+        cv[3, i] = (best[0, i] + best[1, i] * 2) // 3
+    error, bits = 0, 0
+    for j in range(ny):
+        for i in range(nx):
+            enc, pixel_error, _, _, _ = _nearest(src[j, i], cv, 4)
+            error += pixel_error
+            bits |= enc << (2 * (j * 4 + i))
+    error2, bits2 = 0xFFFFFFFF, 0
+    if kind < 2:
+        for i in range(3):
+            cv[2, i] = (best[0, i] + best[1, i]) // 2
+            cv[3, i] = 0
+        error2 = 0
+        for j in range(ny):
+            for i in range(nx):
+                if kind == 1 and src[j, i, 3] <= 127:
+                    enc, pixel_error = 3, 0
+                else:
+                    enc, pixel_error, _, _, _ = _nearest(src[j, i], cv, 3)
+                    enc = enc if enc > 1 else enc ^ 1
+                error2 += pixel_error
+                bits2 |= enc << (2 * (j * 4 + i))
+    if error > error2 or alpha:
+        color0, color1, bits = color1, color0, bits2
+    out[0], out[1], out[2], out[3] = color0 & 0xFF, color0 >> 8, color1 & 0xFF, color1 >> 8
+    for k in range(4):
+        out[4 + k] = (bits >> (8 * k)) & 0xFF
+
+
+@numba.njit(cache=True)
+def _color_block(out: np.ndarray, src: np.ndarray, nx: int, ny: int, kind: int) -> None:
+    """libtxc_dxtn's encodedxtcolorblockfaster: the darkest and brightest pixels (by the
+    weighted length) as base colors, improved, then encoded."""
+    low = high = src[0, 0, 0] ** 2 * 4 + src[0, 0, 1] ** 2 * 16 + src[0, 0, 2] ** 2
+    best = np.empty((2, 3), np.int64)
+    best[0], best[1] = src[0, 0, :3], src[0, 0, :3]
+    alpha = False
+    for j in range(ny):
+        for i in range(nx):
+            if kind != 1 or src[j, i, 3] > 127:
+                value = src[j, i, 0] ** 2 * 4 + src[j, i, 1] ** 2 * 16 + src[j, i, 2] ** 2
+                if value > high:
+                    high = value
+                    best[1] = src[j, i, :3]
+                elif value < low:
+                    low = value
+                    best[0] = src[j, i, :3]
+            else:
+                alpha = True
+    _base_color_search(src, best, nx, ny)
+    _store_color_block(out, src, best, nx, ny, kind, alpha)
+
+
+@numba.njit(cache=True)
+def _channel_block(out: np.ndarray, values: np.ndarray, nx: int, ny: int, rgtc: bool) -> None:
+    """DXT5's alpha block (libtxc_dxtn's encodedxt5alpha) or an RGTC/LATC channel
+    (encode_rgtc_ubyte, which also takes the shortcut for one value): the best of three
+    encodings by squared error. ``values``: the block's 4 x 4 channel."""
+    base0, base1 = 255, 0
+    has_min = has_max = False
+    for j in range(ny):
+        for i in range(nx):
+            v = values[j, i]
+            if v == 0:
+                has_min = True
+            elif v == 255:
+                has_max = True
+            else:
+                base1, base0 = max(base1, v), min(base0, v)
+    single = base0 > base1 and not (has_min and has_max)
+    if single or (rgtc and base0 == base1 and not has_min and not has_max):
+        out[0] = values[0, 0]  # out[1] is left as it was (Mesa: the texture's memory)
+        out[2:8] = 0
+        return
+    use0 = 0 if has_min else base0
+    use1 = 255 if has_max else base1
+    cuts = np.empty(7, np.int64)
+    for k in range(7):
+        cuts[k] = (use0 * (2 * k + 1) + use1 * (14 - (2 * k + 1))) // 14
+    enc1 = np.zeros(16, np.int64)
+    enc2 = np.zeros(16, np.int64)
+    enc3 = np.zeros(16, np.int64)
+    error1, error2, error3 = 0, 0xFFFFFFFF, 0xFFFFFFFF
+    order1 = (0, 2, 3, 4, 5, 6, 7)
+    for j in range(ny):
+        for i in range(nx):
+            v = values[j, i]
+            enc, target = 1, use0
+            for k in range(7):
+                if v > cuts[k]:
+                    enc = order1[k]
+                    target = use1 if k == 0 else (use1 * (7 - k) + use0 * k) // 7
+                    break
+            enc1[4 * j + i] = enc
+            error1 += (v - target) ** 2
+    test0, test1 = 0, 0
+    if error1 >= 32:
+        error2 = _five_step(values, nx, ny, base0, base1, enc2, True)
+        if error2 > 96 and error1 > 96:
+            test0, test1 = 255, 0
+            spread = _div(base1 - base0, 28)
+            for j in range(ny):
+                for i in range(nx):
+                    v = values[j, i]
+                    if v > test1 and v < 255 - spread:
+                        test1 = v
+                    if v < test0 and v > spread:
+                        test0 = v
+            if test1 <= test0:
+                test0, test1 = 1, 254
+            for k in range(5):
+                cuts[k] = _div(test0 * (10 - (2 * k + 1)) + test1 * (2 * k + 1), 10)
+            lin0 = lin1 = 0
+            n0 = n1 = 0
+            for j in range(ny):
+                for i in range(nx):
+                    v = values[j, i]
+                    if v <= test0 // 2 or v > (255 + test1) // 2:
+                        continue
+                    if v <= cuts[0]:
+                        lin0 += v - test0
+                        n0 += 1
+                        continue
+                    placed = False
+                    for k in range(1, 5):
+                        if v <= cuts[k]:
+                            step = v - (test0 * (5 - k) + test1 * k) // 5
+                            lin0 += step
+                            lin1 += step
+                            n0 += 1
+                            n1 += 1
+                            placed = True
+                            break
+                    if not placed:
+                        lin1 += v - test1
+                        n1 += 1
+            test0 = max(test0 + _div(lin0, max(n0, 1)), 0)
+            test1 = min(test1 + _div(lin1, max(n1, 1)), 255)
+            error3 = _five_step(values, nx, ny, test0, test1, enc3, False)
+    if error1 <= error2 and error1 <= error3:
+        _write_channel(out, use1, use0, enc1)
+    elif error2 <= error3:
+        _write_channel(out, base0, base1, enc2)
+    else:
+        _write_channel(out, test0 & 0xFF, test1 & 0xFF, enc3)
+
+
+@numba.njit(cache=True)
+def _five_step(
+    values: np.ndarray, nx: int, ny: int, low: int, high: int, enc: np.ndarray, exact_ends: bool
+) -> int:
+    """The 5-step encoding between ``low`` and ``high`` (with codes 6 and 7 for 0 and 255:
+    for the values 0 and 255 themselves when ``exact_ends``, else for those nearer them than
+    to the range) and its squared error."""
+    cuts = np.empty(5, np.int64)
+    for k in range(5):
+        cuts[k] = _div(low * (10 - (2 * k + 1)) + high * (2 * k + 1), 10)
+    error = 0
+    for j in range(ny):
+        for i in range(nx):
+            v = values[j, i]
+            if (v == 0) if exact_ends else (v <= low // 2):
+                code, distance = 6, 0 if exact_ends else v
+            elif (v == 255) if exact_ends else (v > _div(255 + high, 2)):
+                code, distance = 7, 0 if exact_ends else 255 - v
+            elif v <= cuts[0]:
+                code, distance = 0, v - low
+            else:
+                code, distance = 1, v - high
+                for k in range(1, 5):
+                    if v <= cuts[k]:
+                        code, distance = k + 1, v - _div(low * (5 - k) + high * k, 5)
+                        break
+            enc[4 * j + i] = code
+            error += distance * distance
+    return error
+
+
+@numba.njit(cache=True)
+def _write_channel(out: np.ndarray, first: int, second: int, enc: np.ndarray) -> None:
+    out[0], out[1] = first, second
+    for half in range(2):
+        e = enc[8 * half : 8 * half + 8]
+        o = 2 + 3 * half
+        out[o] = (e[0] | e[1] << 3 | (e[2] & 3) << 6) & 0xFF
+        out[o + 1] = (e[2] >> 2 | e[3] << 1 | e[4] << 4 | (e[5] & 1) << 7) & 0xFF
+        out[o + 2] = (e[5] >> 1 | e[6] << 2 | e[7] << 5) & 0xFF
+
+
+@numba.njit(cache=True)
+def _encode(image: np.ndarray, layout: int, block_bytes: int, out: np.ndarray) -> None:
+    """Every block of ``image`` (height, width, channels int64) into ``out``. ``layout``: 0
+    DXT1 RGB, 1 DXT1 RGBA, 2 DXT3, 3 DXT5, 4 LATC1, 5 LATC2. The pixels of a block past the
+    image's edge keep the previous block's (Mesa's encoders reuse one 4 x 4 array)."""
+    height, width, channels = image.shape
+    src = np.zeros((4, 4, 4), np.int64)
+    n = 0
+    for y in range(0, height, 4):
+        ny = min(4, height - y)
+        for x in range(0, width, 4):
+            nx = min(4, width - x)
+            for j in range(ny):
+                for i in range(nx):
+                    for c in range(channels):
+                        src[j, i, c] = image[y + j, x + i, c]
+            block = out[n * block_bytes : (n + 1) * block_bytes]
+            if layout <= 1:
+                _color_block(block, src, nx, ny, layout)
+            elif layout == 2:
+                for k in range(8):
+                    j, i = k // 2, 2 * (k % 2)
+                    block[k] = (src[j, i, 3] >> 4) | (src[j, i + 1, 3] & 0xF0)
+                _color_block(block[8:], src, nx, ny, 2)
+            elif layout == 3:
+                _channel_block(block, src[:, :, 3].copy(), nx, ny, False)
+                _color_block(block[8:], src, nx, ny, 2)
+            else:
+                for c in range(channels):
+                    _channel_block(block[8 * c : 8 * c + 8], src[:, :, c].copy(), nx, ny, True)
+            n += 1
+
+
+_LAYOUTS = {"dxt1": 0, "dxt1a": 1, "dxt3": 2, "dxt5": 3, "latc1": 4, "latc2": 5}
+
+
+def encode_blocks(fmt: CompressedFormat, codes: np.ndarray) -> np.ndarray:
+    """The flat block bytes Mesa's encoder makes of 8-bit codes (height, width, channels:
+    RGB or RGBA for DXT, L or LA for LATC)."""
+    height, width = codes.shape[:2]
+    out = np.zeros(image_size(fmt, width, height), np.uint8)
+    if out.size:
+        _encode(np.ascontiguousarray(codes, np.int64), _LAYOUTS[fmt.layout], fmt.block_bytes, out)
+    return out

@@ -1,0 +1,235 @@
+"""Probes of compressed textures, run on glemu and on Mesa (tests/test_textures_against_mesa.py):
+the formats listed, the generic formats' choices and encodings, S3TC and LATC blocks decoded
+(glGetTexImage), glGetCompressedTexImage, sub-images, errors and display lists. Each takes the
+GL namespace and returns its observations."""
+
+from __future__ import annotations
+
+import hashlib
+
+import numpy as np
+from probes_state import _attempt
+
+DXT1, DXT1_RGBA, DXT3, DXT5 = 0x83F0, 0x83F1, 0x83F2, 0x83F3
+LATC1, LATC2 = 0x8C70, 0x8C72
+BLOCK_BYTES = {DXT1: 8, DXT1_RGBA: 8, DXT3: 16, DXT5: 16, LATC1: 8, LATC2: 16}
+GENERIC = [
+    "GL_COMPRESSED_RGB",
+    "GL_COMPRESSED_RGBA",
+    "GL_COMPRESSED_ALPHA",
+    "GL_COMPRESSED_LUMINANCE",
+    "GL_COMPRESSED_LUMINANCE_ALPHA",
+    "GL_COMPRESSED_INTENSITY",
+]
+SIZES = ["RED", "GREEN", "BLUE", "ALPHA", "LUMINANCE", "INTENSITY"]
+
+
+def _digest(array) -> str:
+    return hashlib.sha1(np.ascontiguousarray(array).tobytes()).hexdigest()
+
+
+def _level(gl, target=None, level=0):
+    """The level's queries, its compressed bytes and its RGBA texels."""
+    target = target or gl.GL_TEXTURE_2D
+    query = lambda p: int(gl.glGetTexLevelParameteriv(target, level, p))  # noqa: E731
+    out = {
+        "compressed": query(gl.GL_TEXTURE_COMPRESSED),
+        "internal": query(gl.GL_TEXTURE_INTERNAL_FORMAT),
+        "width": query(gl.GL_TEXTURE_WIDTH),
+        "height": query(gl.GL_TEXTURE_HEIGHT),
+        "sizes": [query(getattr(gl, f"GL_TEXTURE_{c}_SIZE")) for c in SIZES],
+    }
+    if out["compressed"]:
+        size = query(gl.GL_TEXTURE_COMPRESSED_IMAGE_SIZE)
+        blocks = np.zeros(size, np.uint8)
+        out["returned"] = gl.glGetCompressedTexImage(target, level, blocks)
+        if out["width"] % 4 == 0 and out["height"] % 4 == 0:  # (past the edge: undefined)
+            out["blocks"] = _digest(blocks)
+    texels = np.zeros((out["height"], out["width"], 4), np.uint8)
+    gl.glGetTexImage(target, level, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, texels)
+    out["texels"] = texels.tolist() if texels.size <= 64 else _digest(texels)
+    out["error"] = gl.glGetError()
+    return out
+
+
+def _image(width, height, seed, channels=4):
+    rng = np.random.default_rng(seed)
+    smooth = np.linspace(0, 255, width * height * channels).reshape(height, width, channels)
+    noise = rng.integers(-40, 40, (height, width, channels))
+    image = np.clip(smooth + noise, 0, 255).astype(np.uint8)
+    image[: height // 2, : width // 2, -1] = 255  # opaque, transparent and in-between alphas
+    image[height // 2 :, width // 2 :, -1] = (
+        rng.integers(0, 2, (height - height // 2, width - width // 2)) * 255
+    )
+    return image
+
+
+def listed_formats(gl):
+    """GL_NUM_COMPRESSED_TEXTURE_FORMATS and GL_COMPRESSED_TEXTURE_FORMATS."""
+    count = int(gl.glGetIntegerv(gl.GL_NUM_COMPRESSED_TEXTURE_FORMATS))
+    return count, np.asarray(gl.glGetIntegerv(gl.GL_COMPRESSED_TEXTURE_FORMATS)).tolist()
+
+
+def generic_formats(gl):
+    """The generic formats under each hint: the format chosen and, for the compressed ones,
+    Mesa's encoding of random and smooth images (sizes 16, 6 x 6, 2 x 1), from RGBA, RGB,
+    luminance and float data."""
+    gl.glBindTexture(gl.GL_TEXTURE_2D, 1)
+    out = [int(gl.glGetIntegerv(gl.GL_TEXTURE_COMPRESSION_HINT))]
+    for hint in ("GL_NICEST", "GL_FASTEST", "GL_DONT_CARE"):
+        gl.glHint(gl.GL_TEXTURE_COMPRESSION_HINT, getattr(gl, hint))
+        out.append(int(gl.glGetIntegerv(gl.GL_TEXTURE_COMPRESSION_HINT)))
+        for name in GENERIC:
+            for seed, (w, h) in enumerate(((16, 16), (6, 6), (2, 1), (32, 8))):
+                image = _image(w, h, seed)
+                gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, getattr(gl, name), w, h, 0, gl.GL_RGBA,
+                                gl.GL_UNSIGNED_BYTE, image)  # fmt: skip
+                out.append((name, w, h, _level(gl)))
+    for fmt, kind, data in (
+        (gl.GL_RGB, gl.GL_UNSIGNED_BYTE, _image(16, 16, 7, 3)),
+        (gl.GL_LUMINANCE, gl.GL_UNSIGNED_BYTE, _image(16, 16, 8, 1)),
+        (gl.GL_RGBA, gl.GL_FLOAT, _image(16, 16, 9).astype(np.float32) / 255),
+        (gl.GL_LUMINANCE_ALPHA, gl.GL_UNSIGNED_BYTE, _image(16, 16, 10, 2)),
+    ):
+        for name in GENERIC:
+            gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, getattr(gl, name), 16, 16, 0, fmt, kind, data)
+            out.append((name, int(fmt), _level(gl)))
+    # 1D textures are never compressed
+    for name in GENERIC:
+        gl.glBindTexture(gl.GL_TEXTURE_1D, 2)
+        gl.glTexImage1D(gl.GL_TEXTURE_1D, 0, getattr(gl, name), 8, 0, gl.GL_RGBA,
+                        gl.GL_UNSIGNED_BYTE, _image(8, 1, 3))  # fmt: skip
+        out.append((name, "1D", _level(gl, gl.GL_TEXTURE_1D)))
+    return out
+
+
+def specific_formats(gl):
+    """Random blocks of each format through glCompressedTexImage2D (sizes 16 x 16, 5 x 7
+    and 1 x 1), read back; uncompressed data uploaded into each; sub-images of both kinds."""
+    gl.glBindTexture(gl.GL_TEXTURE_2D, 1)
+    rng = np.random.default_rng(3)
+    out = []
+    for fmt, block in BLOCK_BYTES.items():
+        for w, h in ((16, 16), (5, 7), (1, 1)):
+            blocks = rng.integers(0, 256, ((w + 3) // 4) * ((h + 3) // 4) * block, np.uint8)
+            out.append(_attempt(gl, gl.glCompressedTexImage2D, gl.GL_TEXTURE_2D, 0, fmt, w, h,
+                                0, blocks))  # fmt: skip
+            out.append((fmt, w, h, _level(gl)))
+        gl.glCompressedTexImage2D(gl.GL_TEXTURE_2D, 0, fmt, 16, 16, 0, bytes(16 * block))
+        sub = rng.integers(0, 256, 2 * block, np.uint8)
+        out.append(_attempt(gl, gl.glCompressedTexSubImage2D, gl.GL_TEXTURE_2D, 0, 4, 8, 8, 4,
+                            fmt, sub))  # fmt: skip
+        out.append(_level(gl))
+        out.append(_attempt(gl, gl.glTexSubImage2D, gl.GL_TEXTURE_2D, 0, 8, 0, 8, 4, gl.GL_RGBA,
+                            gl.GL_UNSIGNED_BYTE, _image(8, 4, 5)))  # fmt: skip
+        out.append(_level(gl))
+        gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, fmt, 12, 8, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE,
+                        _image(12, 8, 6))  # fmt: skip
+        out.append((fmt, "uploaded", _level(gl)))
+    for alias in (0x83A0, 0x83A1, 0x83A2, 0x83A3):  # GL_S3_s3tc's
+        gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, alias, 8, 8, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE,
+                        _image(8, 8, 4))  # fmt: skip
+        out.append((alias, _level(gl), gl.glGetError()))
+        out.append(_attempt(gl, gl.glCompressedTexImage2D, gl.GL_TEXTURE_2D, 0, alias, 4, 4, 0,
+                            bytes(16)))  # fmt: skip
+    return out
+
+
+def compressed_errors(gl):
+    """Each failing call's error and the level after it."""
+    t2 = gl.GL_TEXTURE_2D
+    gl.glBindTexture(t2, 1)
+    gl.glCompressedTexImage2D(t2, 0, DXT1, 8, 8, 0, bytes(32))
+
+    def state():
+        return _level(gl)
+
+    calls = [
+        (gl.glCompressedTexImage2D, t2, 0, DXT1, 8, 8, 0, bytes(31)),
+        (gl.glCompressedTexImage2D, t2, 0, DXT1, 8, 8, 1, bytes(32)),
+        (gl.glCompressedTexImage2D, t2, 0, gl.GL_RGBA, 8, 8, 0, bytes(32)),
+        (gl.glCompressedTexImage2D, t2, 0, gl.GL_COMPRESSED_RGB, 8, 8, 0, bytes(32)),
+        (gl.glCompressedTexImage2D, t2, -1, DXT1, 8, 8, 0, bytes(32)),
+        (gl.glCompressedTexImage2D, t2, 20, DXT1, 8, 8, 0, bytes(32)),
+        (gl.glCompressedTexImage2D, t2, 0, 0x1234, 8, 8, 0, bytes(32)),
+        (gl.glCompressedTexImage2D, gl.GL_TEXTURE_1D, 0, DXT1, 8, 8, 0, bytes(32)),
+        (gl.glCompressedTexImage2D, t2, 0, DXT1, -4, 8, 0, bytes(32)),
+        (gl.glCompressedTexImage2D, t2, 0, DXT1, 8192, 4, 0, bytes(8 * 2048)),
+        (gl.glCompressedTexImage1D, gl.GL_TEXTURE_1D, 0, DXT1, 8, 0, bytes(16)),
+        (gl.glCompressedTexImage1D, t2, 0, DXT1, 8, 0, bytes(16)),
+        (gl.glCompressedTexSubImage1D, gl.GL_TEXTURE_1D, 0, 0, 4, DXT1, bytes(8)),
+        (gl.glCompressedTexSubImage2D, t2, 0, 2, 0, 4, 4, DXT1, bytes(8)),
+        (gl.glCompressedTexSubImage2D, t2, 0, 0, 0, 3, 4, DXT1, bytes(8)),
+        (gl.glCompressedTexSubImage2D, t2, 0, 4, 4, 4, 4, DXT1, bytes(8)),
+        (gl.glCompressedTexSubImage2D, t2, 0, 4, 4, 8, 4, DXT1, bytes(16)),
+        (gl.glCompressedTexSubImage2D, t2, 0, 0, 0, 4, 4, DXT1, bytes(9)),
+        (gl.glCompressedTexSubImage2D, t2, 0, 0, 0, 4, 4, DXT5, bytes(16)),
+        (gl.glCompressedTexSubImage2D, t2, 0, 0, 0, 4, 4, gl.GL_COMPRESSED_RGB, bytes(8)),
+        (gl.glCompressedTexSubImage2D, t2, 0, 0, 0, 4, 4, gl.GL_RGBA, bytes(8)),
+        (gl.glCompressedTexSubImage2D, t2, 3, 0, 0, 4, 4, DXT1, bytes(8)),
+        (gl.glCompressedTexSubImage2D, t2, -1, 0, 0, 4, 4, DXT1, bytes(8)),
+        (gl.glCompressedTexSubImage2D, t2, 0, -4, 0, 4, 4, DXT1, bytes(8)),
+        (gl.glCompressedTexSubImage2D, gl.GL_TEXTURE_1D, 0, 0, 0, 4, 4, DXT1, bytes(8)),
+        (gl.glCompressedTexSubImage2D, t2, 0, 4.0, 4.4, 4.0, 3.6, DXT1, bytes(8)),
+        (gl.glTexSubImage2D, t2, 0, 2, 0, 4, 4, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, bytes(64)),
+        (gl.glTexSubImage2D, t2, 0, 0, 0, 4, 2, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, bytes(32)),
+        (gl.glTexSubImage2D, t2, 0, 4, 6, 4, 2, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, bytes(32)),
+        (gl.glTexImage2D, t2, 0, DXT1, 8, 8, 1, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, bytes(400)),
+        (
+            gl.glTexImage1D,
+            gl.GL_TEXTURE_1D,
+            0,
+            DXT1,
+            8,
+            0,
+            gl.GL_RGBA,
+            gl.GL_UNSIGNED_BYTE,
+            bytes(32),
+        ),
+        (gl.glGetCompressedTexImage, t2, 1, np.zeros(8, np.uint8)),
+        (gl.glGetCompressedTexImage, t2, -1, np.zeros(8, np.uint8)),
+        (gl.glGetCompressedTexImage, gl.GL_PROXY_TEXTURE_2D, 0, np.zeros(8, np.uint8)),
+        (gl.glGetTexLevelParameteriv, t2, 1, gl.GL_TEXTURE_COMPRESSED_IMAGE_SIZE),
+        (gl.glCompressedTexImage2D, gl.GL_PROXY_TEXTURE_2D, 0, DXT5, 8, 8, 0, bytes(64)),
+        (gl.glGetTexLevelParameteriv, gl.GL_PROXY_TEXTURE_2D, 0, gl.GL_TEXTURE_COMPRESSED),
+        (gl.glGetTexLevelParameteriv, gl.GL_PROXY_TEXTURE_2D, 0, gl.GL_TEXTURE_INTERNAL_FORMAT),
+        (
+            gl.glGetTexLevelParameteriv,
+            gl.GL_PROXY_TEXTURE_2D,
+            0,
+            gl.GL_TEXTURE_COMPRESSED_IMAGE_SIZE,
+        ),
+        (gl.glCompressedTexImage2D, t2, 0, DXT1, 8, 8, 0, None),
+        (gl.glCompressedTexImage2D, t2, 0, DXT1, 0, 0, 0, None),
+    ]
+    out = [(f.__name__, _attempt(gl, f, *args), gl.glGetError(), state()) for f, *args in calls]
+    gl.glTexImage2D(t2, 0, gl.GL_RGBA, 4, 4, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, bytes(64))
+    out.append(_attempt(gl, gl.glGetCompressedTexImage, t2, 0, np.zeros(8, np.uint8)))
+    out.append(_attempt(gl, gl.glGetTexLevelParameteriv, t2, 0,
+                        gl.GL_TEXTURE_COMPRESSED_IMAGE_SIZE))  # fmt: skip
+    out.append(_attempt(gl, gl.glCompressedTexSubImage2D, t2, 0, 0, 0, 4, 4, DXT1, bytes(8)))
+    return out
+
+
+def compressed_in_lists(gl):
+    """glCompressedTexImage2D and glCompressedTexSubImage2D compiled into a list (the data
+    kept as it was when compiled), a proxy's executed at once; GL_COMPILE_AND_EXECUTE."""
+    t2 = gl.GL_TEXTURE_2D
+    gl.glBindTexture(t2, 1)
+    data = np.random.default_rng(5).integers(0, 256, 64, np.uint8)
+    first = gl.glGenLists(2)
+    gl.glNewList(first, gl.GL_COMPILE)
+    gl.glCompressedTexImage2D(t2, 0, DXT5, 8, 8, 0, data)
+    gl.glCompressedTexSubImage2D(t2, 0, 4, 4, 4, 4, DXT5, data[:16])
+    gl.glCompressedTexImage2D(gl.GL_PROXY_TEXTURE_2D, 0, DXT1, 8, 8, 0, bytes(32))
+    gl.glCompressedTexImage2D(t2, 1, DXT5, 8, 8, 0, bytes(3))
+    gl.glEndList()
+    out = [gl.glGetError(), _level(gl)]
+    proxy = int(gl.glGetTexLevelParameteriv(gl.GL_PROXY_TEXTURE_2D, 0, gl.GL_TEXTURE_WIDTH))
+    data[:] = 0
+    out += [proxy, _attempt(gl, gl.glCallList, first), _level(gl)]
+    gl.glNewList(first + 1, gl.GL_COMPILE_AND_EXECUTE)
+    gl.glCompressedTexImage2D(t2, 0, DXT1, 4, 4, 0, bytes(range(8)))
+    gl.glEndList()
+    out += [_level(gl)]
+    return out
