@@ -1,0 +1,23 @@
+"""DXT1, DXT1 RGBA, DXT3 and DXT5 textures of fixed random blocks, nearest and bilinear, blended."""
+
+import numpy as np
+from OpenGL.GL import *
+
+from texture_images import begin_frame, textured_square
+
+WIDTH, HEIGHT = 256, 128
+FORMATS = ((0x83F0, 8), (0x83F1, 8), (0x83F2, 16), (0x83F3, 16))  # DXT1, DXT1 RGBA, DXT3, DXT5
+
+
+def draw():
+    begin_frame((0.2, 0.4, 0.2, 1), GL_REPLACE)
+    glEnable(GL_BLEND)
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA)
+    for column, (fmt, block) in enumerate(FORMATS):
+        blocks = np.random.default_rng(column).integers(0, 256, 16 * block, np.uint8)
+        glCompressedTexImage2D(GL_TEXTURE_2D, 0, fmt, 16, 16, 0, blocks)
+        for row, fil in enumerate((GL_NEAREST, GL_LINEAR)):
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, fil)
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, fil)
+            glViewport(64 * column, 64 * row, 64, 64)
+            textured_square()
