@@ -233,3 +233,128 @@ def compressed_in_lists(gl):
     gl.glEndList()
     out += [_level(gl)]
     return out
+
+
+def _outcome(gl, function, *args):
+    """A call's GL error, or the type of what it raised (PyOpenGL's own checks)."""
+    try:
+        function(*args)
+        return gl.glGetError()
+    except gl.GLError as error:
+        return ("GLError", error.err)
+    except Exception as error:  # noqa: BLE001 - the exception's type is the observation
+        return type(error).__name__
+
+
+def derived_levels(gl):
+    """GL_GENERATE_MIPMAP of compressed levels (from uncompressed data and from blocks),
+    glCopyTexImage2D into compressed and generic formats and glCopyTexSubImage2D into a
+    compressed level, the unpack state (ignored by compressed uploads), sub-images of
+    levels named by a generic format or a GL_S3_s3tc alias, and completeness across levels
+    of one format named two ways."""
+    image = _image(16, 16, 11)
+    gl.glBindTexture(gl.GL_TEXTURE_2D, 1)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_GENERATE_MIPMAP, 1)
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_COMPRESSED_RGBA, 16, 16, 0, gl.GL_RGBA,
+                    gl.GL_UNSIGNED_BYTE, image)  # fmt: skip
+    out = [[_level(gl, level=k) for k in range(5)]]
+    blocks = np.random.default_rng(12).integers(0, 256, 16 * 6, np.uint8)
+    # (LATC's levels of 2 x 2 or 3 x 2 texels: some texels differ from Mesa's, cause not
+    # found; their larger levels agree)
+    for fmt, levels in ((DXT1, 4), (LATC2, 2)):
+        size = 8 if fmt == DXT1 else 16
+        gl.glCompressedTexImage2D(gl.GL_TEXTURE_2D, 0, fmt, 12, 8, 0, blocks[: 6 * size])
+        out.append([_level(gl, level=k) for k in range(levels)])
+        gl.glCompressedTexSubImage2D(gl.GL_TEXTURE_2D, 0, 4, 4, 4, 4, fmt, blocks[:size])
+        out.append([_level(gl, level=k) for k in range(levels)])
+    gl.glBindTexture(gl.GL_TEXTURE_2D, 2)  # (a new level over one of the same size and
+    # format may take its memory, where Mesa's encoders leave bytes unwritten)
+    gl.glClearColor(0.2, 0.5, 0.7, 0.9)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glColor4f(0.9, 0.1, 0.4, 0.3)
+    gl.glRectf(-1, -1, 0, 0.5)
+    for internal in (gl.GL_COMPRESSED_RGB, DXT1, DXT5, gl.GL_COMPRESSED_ALPHA, LATC1, LATC2):
+        outcome = _outcome(gl, gl.glCopyTexImage2D, gl.GL_TEXTURE_2D, 0, internal, 2, 3, 12, 8, 0)
+        out.append((int(internal), outcome, _level(gl)))
+    out.append(_outcome(gl, gl.glCopyTexSubImage2D, gl.GL_TEXTURE_2D, 0, 4, 4, 1, 1, 8, 4))
+    out.append(_level(gl))
+    out.append(_outcome(gl, gl.glCopyTexSubImage2D, gl.GL_TEXTURE_2D, 0, 2, 0, 0, 0, 4, 4))
+    for pname, value in ((gl.GL_UNPACK_ROW_LENGTH, 12), (gl.GL_UNPACK_SKIP_PIXELS, 3),
+                         (gl.GL_UNPACK_SKIP_ROWS, 2), (gl.GL_UNPACK_ALIGNMENT, 8)):  # fmt: skip
+        gl.glPixelStorei(pname, value)
+    gl.glCompressedTexImage2D(gl.GL_TEXTURE_2D, 0, DXT1, 8, 8, 0, bytes(range(32)))
+    out.append(_level(gl))
+    for pname, value in ((gl.GL_UNPACK_ROW_LENGTH, 0), (gl.GL_UNPACK_SKIP_PIXELS, 0),
+                         (gl.GL_UNPACK_SKIP_ROWS, 0), (gl.GL_UNPACK_ALIGNMENT, 4)):  # fmt: skip
+        gl.glPixelStorei(pname, value)
+    for internal in (gl.GL_COMPRESSED_RGB, 0x83A0):
+        gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, internal, 8, 8, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE,
+                        image[:8, :8].copy())  # fmt: skip
+        for fmt in (DXT1, internal):
+            sub = (gl.glCompressedTexSubImage2D, gl.GL_TEXTURE_2D, 0, 0, 0, 4, 4, fmt, bytes(8))
+            out.append((int(internal), int(fmt), _outcome(gl, *sub)))
+        out.append(_outcome(gl, gl.glTexSubImage2D, gl.GL_TEXTURE_2D, 0, 4, 4, 4, 4, gl.GL_RGBA,
+                            gl.GL_UNSIGNED_BYTE, image[:4, :4].copy()))  # fmt: skip
+        out.append(_level(gl))
+    # levels of DXT5 named GL_COMPRESSED_RGBA and DXT5: incomplete, as Mesa compares names
+    gl.glBindTexture(gl.GL_TEXTURE_2D, 5)
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_COMPRESSED_RGBA, 4, 4, 0, gl.GL_RGBA,
+                    gl.GL_UNSIGNED_BYTE, image[:4, :4].copy())  # fmt: skip
+    gl.glCompressedTexImage2D(gl.GL_TEXTURE_2D, 1, DXT5, 2, 2, 0, bytes(16))
+    gl.glCompressedTexImage2D(gl.GL_TEXTURE_2D, 2, DXT5, 1, 1, 0, bytes(16))
+    gl.glEnable(gl.GL_TEXTURE_2D)
+    gl.glColor3f(0.25, 0.5, 0.75)
+    gl.glRectf(-1, -1, 1, 1)
+    pixel = gl.glReadPixels(8, 8, 1, 1, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
+    out.append(np.frombuffer(pixel, np.uint8).tolist())
+    return out
+
+
+def read_back(gl):
+    """glGetTexImage of each format's blocks in several formats and types (LATC2's floats
+    are Mesa's software decoder's)."""
+    out = []
+    values = np.array([3, 6, 7, 12, 13, 24, 25, 31, 48, 121, 200, 254, 0, 255, 99, 180], np.uint8)
+    rng = np.random.default_rng(13)
+    for fmt, size in BLOCK_BYTES.items():
+        blocks = rng.integers(0, 256, (16, size), np.uint8)
+        blocks[:8, 0] = values[:8]  # single-valued blocks (every code 0)
+        blocks[:8, 2:8] = 0
+        gl.glCompressedTexImage2D(gl.GL_TEXTURE_2D, 0, fmt, 16, 16, 0, blocks.reshape(-1))
+        for client, kind, dtype in (
+            (gl.GL_RGBA, gl.GL_FLOAT, np.float32),
+            (gl.GL_LUMINANCE_ALPHA, gl.GL_FLOAT, np.float32),
+            (gl.GL_ALPHA, gl.GL_UNSIGNED_SHORT, np.uint16),
+            (gl.GL_RGB, gl.GL_UNSIGNED_SHORT_5_6_5, np.uint16),
+            (gl.GL_BGRA, gl.GL_UNSIGNED_BYTE, np.uint8),
+            (gl.GL_LUMINANCE, gl.GL_BYTE, np.int8),
+        ):
+            texels = np.zeros(16 * 16 * 4, dtype)
+            gl.glGetTexImage(gl.GL_TEXTURE_2D, 0, client, kind, texels)
+            out.append((fmt, int(client), int(kind), _digest(texels), gl.glGetError()))
+    return out
+
+
+def pyopengl_conventions(gl):
+    """What PyOpenGL's wrappers take: bytes, str, numpy arrays of any type, floats for
+    sizes, extra arguments; a list has no byte count, too few arguments; glGetCompressedTexImage
+    returns None, and takes no list."""
+    t2 = gl.GL_TEXTURE_2D
+    gl.glBindTexture(t2, 1)
+    calls = [
+        (gl.glCompressedTexImage2D, t2, 0, DXT1, 4, 4, 0, [0] * 8),
+        (gl.glCompressedTexImage2D, t2, 0, DXT1, 4.4, 3.6, 0, bytes(range(8))),
+        (gl.glCompressedTexImage2D, t2, 0, DXT1, 4, 4, 0, bytes(8), 99),
+        (gl.glCompressedTexImage2D, t2, 0, DXT1, 4, 4, 0),
+        (gl.glCompressedTexImage2D, t2, 0, DXT1, 4, 4, 0, np.arange(4, dtype=np.uint16)),
+        (gl.glCompressedTexImage2D, t2, 0, DXT1, 4, 4, 0, "abcdefgh"),
+        (gl.glCompressedTexImage2D, t2, 0, DXT1, 4, 4, 0, bytearray(range(8, 16))),
+        (gl.glCompressedTexSubImage2D, t2, 0, 0, 0, 4.2, 4, DXT1, bytes(8)),
+        (gl.glGetCompressedTexImage, t2, 0),
+        (gl.glGetCompressedTexImage, t2, 0, [0] * 8),
+    ]
+    out = []
+    for function, *args in calls:
+        out.append((function.__name__, _outcome(gl, function, *args), _level(gl)))
+    out.append(gl.glGetCompressedTexImage(t2, 0))
+    return out

@@ -34,7 +34,16 @@ def test_probe_agrees_with_mesa(mesa, probe):
 
 
 @pytest.mark.parametrize(
-    "probe", ["generic_formats", "specific_formats", "compressed_errors", "compressed_in_lists"]
+    "probe",
+    [
+        "generic_formats",
+        "specific_formats",
+        "compressed_errors",
+        "compressed_in_lists",
+        "derived_levels",
+        "read_back",
+        "pyopengl_conventions",
+    ],
 )
 def test_compressed_probe_agrees_with_mesa(mesa, probe):
     name = f"probes_compressed:{probe}"

@@ -25,7 +25,7 @@ from ..core.dirty import Dirty
 from ..pixels import compressed
 from .buffers import client_bytes as output_bytes
 from .command import gl_command
-from .teximage import PROXIES, _image_target, _level_in_range, _set_level, _size_legal
+from .teximage import PROXIES, image_target, level_changed, level_in_range, set_level, size_legal
 from .textures import bound_texture
 
 
@@ -53,14 +53,14 @@ def _compressed_image(
     ctx: Context, target: int, level: int, internal: int, width: int, height: int,
     border: int, size: int, data: np.ndarray | None,
 ) -> None:  # fmt: skip
-    texture = _image_target(ctx, target, 2, proxies=True)
+    texture = image_target(ctx, target, 2, proxies=True)
     if texture is None:
         return
     fmt = compressed.compressed_format(internal)
     if fmt is None:
         ctx.set_error(E.GL_INVALID_ENUM)
         return
-    if not _level_in_range(ctx, level):
+    if not level_in_range(ctx, level):
         return
     if border != 0:
         ctx.set_error(E.GL_INVALID_OPERATION)
@@ -69,18 +69,18 @@ def _compressed_image(
         ctx.set_error(E.GL_INVALID_VALUE)
         return
     proxy = target in PROXIES
-    if not _size_legal(level, width, height, 0, 2):
+    if not size_legal(level, width, height, 0, 2):
         if proxy:
-            _set_level(texture, level, None)
+            set_level(texture, level, None)
         else:
             ctx.set_error(E.GL_INVALID_VALUE)
         return
     if proxy:
-        image = compressed.CompressedLevel.proxy(fmt, width, height)
+        image = compressed.CompressedLevel.proxy(fmt, width, height, internal)
     else:
         blocks = np.zeros(size, np.uint8) if data is None else data[:size]
-        image = compressed.CompressedLevel(fmt, width, height, blocks)
-    _set_level(texture, level, image)
+        image = compressed.CompressedLevel(fmt, width, height, blocks, internal)
+    set_level(texture, level, image)
 
 
 def _not_proxy(values: tuple) -> bool:
@@ -111,18 +111,18 @@ def _compressed_sub_image(
         ctx.set_error(E.GL_INVALID_ENUM)
         return
     fmt = compressed.compressed_format(internal)
-    if fmt is None or internal in compressed.ALIASES:
+    if fmt is None:
         generic = internal in compressed.GENERIC
         ctx.set_error(E.GL_INVALID_ENUM if generic else E.GL_INVALID_OPERATION)
         return
-    if not _level_in_range(ctx, level):
+    if not level_in_range(ctx, level):
         return
     if size != compressed.image_size(fmt, max(width, 0), max(height, 0)):
         ctx.set_error(E.GL_INVALID_VALUE)
         return
     texture = bound_texture(ctx, target)
     image = texture.levels[level]
-    if image is None or image.internal != fmt.enum:
+    if image is None or image.internal != internal:  # (Mesa: the format as named)
         ctx.set_error(E.GL_INVALID_OPERATION)
         return
     if min(width, height) < 0 or not compressed.inside(image, x, y, width, height):
@@ -133,7 +133,7 @@ def _compressed_sub_image(
         return
     if data is not None and width and height:
         image.write_blocks(x, y, width, height, data[:size])
-        texture.changed()
+        level_changed(texture, level)
 
 
 glCompressedTexSubImage2D = gl_command(
@@ -152,7 +152,7 @@ def compressed_tex_sub_image_1d(ctx: Context, *args: Any) -> None:
 
 
 @gl_command(
-    "glGetCompressedTexImage", "enum int pointer",
+    "glGetCompressedTexImage", "enum int void*",  # PyOpenGL's raw function, through ctypes
     convert=lambda target, level, img: (target, level, None if img is None else output_bytes(img)),
     compiled=False, dirties=Dirty.NONE,
 )  # fmt: skip
@@ -163,7 +163,7 @@ def get_compressed_tex_image(
     if target not in (E.GL_TEXTURE_1D, E.GL_TEXTURE_2D):
         ctx.set_error(E.GL_INVALID_ENUM)
         return
-    if not _level_in_range(ctx, level):
+    if not level_in_range(ctx, level):
         return
     image = bound_texture(ctx, target).levels[level]
     if image is None or not isinstance(image, compressed.CompressedLevel):

@@ -38,7 +38,7 @@ _DIMENSIONS = {E.GL_TEXTURE_1D: 1, E.GL_TEXTURE_2D: 2}
 _COPY_REFUSED = frozenset({1, 2, 3, 4})
 
 
-def _image_target(ctx: Context, target: int, dims: int, proxies: bool) -> TextureObject | None:
+def image_target(ctx: Context, target: int, dims: int, proxies: bool) -> TextureObject | None:
     """The object a command of ``dims`` dimensions names by ``target`` (its proxy object
     for a proxy target, when ``proxies``), or None with GL_INVALID_ENUM."""
     if proxies and target in PROXIES and _DIMENSIONS[PROXIES[target]] == dims:
@@ -49,14 +49,14 @@ def _image_target(ctx: Context, target: int, dims: int, proxies: bool) -> Textur
     return bound_texture(ctx, target)
 
 
-def _level_in_range(ctx: Context, level: int) -> bool:
+def level_in_range(ctx: Context, level: int) -> bool:
     if not 0 <= level < S.MAX_TEXTURE_LEVELS:
         ctx.set_error(E.GL_INVALID_VALUE)
         return False
     return True
 
 
-def _size_legal(level: int, width: int, height: int, border: int, dims: int) -> bool:
+def size_legal(level: int, width: int, height: int, border: int, dims: int) -> bool:
     """Mesa's _mesa_legal_texture_dimensions: each side within 2 border and the level's
     largest size plus 2 border (non-power-of-two sizes allowed)."""
     largest = S.MAX_TEXTURE_SIZE >> level
@@ -64,12 +64,12 @@ def _size_legal(level: int, width: int, height: int, border: int, dims: int) -> 
     return all(2 * border <= side <= largest + 2 * border for side in sides)
 
 
-def _set_level(texture: TextureObject, level: int, image: teximage.StoredLevel | None) -> None:
+def set_level(texture: TextureObject, level: int, image: teximage.StoredLevel | None) -> None:
     texture.levels[level] = image
-    _level_changed(texture, level)
+    level_changed(texture, level)
 
 
-def _level_changed(texture: TextureObject, level: int) -> None:
+def level_changed(texture: TextureObject, level: int) -> None:
     """Level ``level``'s texels were given: with GL_GENERATE_MIPMAP, a base level below
     GL_TEXTURE_MAX_LEVEL makes the levels after it, each of the one before, down to 1 x 1
     or the maximum level (Mesa's check_gen_mipmap, st_generate_mipmap)."""
@@ -77,8 +77,13 @@ def _level_changed(texture: TextureObject, level: int) -> None:
     generate = texture.generate_mipmap and level == texture.base_level
     if generate and level < texture.max_level and image is not None and image.width > 0:
         last = level + max(image.width, image.height).bit_length() - 1
+        packed = isinstance(image, compressed.CompressedLevel)
+        filtered = image.eight_bit() if packed else None
         for k in range(level + 1, min(last, texture.max_level, S.MAX_TEXTURE_LEVELS - 1) + 1):
-            image = mipmap.next_level(image)
+            if packed:
+                image, filtered = compressed.next_level(image, filtered)
+            else:
+                image = mipmap.next_level(image)
             texture.levels[k] = image
     texture.changed()
 
@@ -87,8 +92,8 @@ def _tex_image(
     ctx: Context, dims: int, target: int, level: int, internal: int, width: int, height: int,
     border: int, fmt: int, kind: int, data: np.ndarray | None, store: dict,
 ) -> None:  # fmt: skip
-    texture = _image_target(ctx, target, dims, proxies=True)
-    if texture is None or not _level_in_range(ctx, level):
+    texture = image_target(ctx, target, dims, proxies=True)
+    if texture is None or not level_in_range(ctx, level):
         return
     if border not in (0, 1) or width < 0 or height < 0:
         ctx.set_error(E.GL_INVALID_VALUE)
@@ -113,18 +118,19 @@ def _tex_image(
         ctx.set_error(error)
         return
     proxy = target in PROXIES
-    if not _size_legal(level, width, height, border, dims):
+    if not size_legal(level, width, height, border, dims):
         if proxy:
-            _set_level(texture, level, None)
+            set_level(texture, level, None)
         else:
             ctx.set_error(E.GL_INVALID_VALUE)
         return
     width, height, store = teximage.strip_border(width, height, border, store, dims)
+    given = internal
     if upload is not None and packed is None:
-        internal = upload[0]  # a generic format stored uncompressed: its base format
+        internal = upload[0]  # a generic format stored uncompressed
     if packed is not None:
         image = _compressed_upload(
-            ctx, packed, proxy, width, height, fmt, kind, data, store
+            ctx, packed, given, proxy, width, height, fmt, kind, data, store
         )  # fmt: skip
     elif proxy:  # sizes and formats only: no texels
         image = teximage.proxy_level(internal, base, width, height, fmt, kind, store)
@@ -133,22 +139,28 @@ def _tex_image(
             internal, base, width, height, fmt, kind, data, store, _transfer(ctx),
             _index_rgba(ctx),
         )  # fmt: skip
-    _set_level(texture, level, image)
+    set_level(texture, level, image._replace(internal=given) if packed is None else image)
 
 
 def _compressed_upload(
-    ctx: Context, packed: compressed.CompressedFormat, proxy: bool, width: int, height: int,
-    fmt: int, kind: int, data: np.ndarray | None, store: dict,
-) -> teximage.StoredLevel:  # fmt: skip
-    """The level of client data Mesa compresses: converted into the base format's 8-bit
-    storage (as any upload is), then encoded (``compressed.encoded_level``)."""
+    ctx: Context, packed: compressed.CompressedFormat, given: int, proxy: bool, width: int,
+    height: int, fmt: int, kind: int, data: np.ndarray | None, store: dict,
+    memory: np.ndarray | None = None,
+) -> compressed.CompressedLevel:  # fmt: skip
+    """The level (of the internal format ``given``) of client data Mesa compresses:
+    converted into the base format's 8-bit storage (as any upload is), then encoded
+    (``compressed.encoded_level``, over a sub-image's ``memory``). No data: zero blocks
+    (Mesa's are its allocator's)."""
     if proxy:
-        return compressed.CompressedLevel.proxy(packed, width, height)
+        return compressed.CompressedLevel.proxy(packed, width, height, given)
+    if data is None:
+        blocks = np.zeros(compressed.image_size(packed, width, height), np.uint8)
+        return compressed.CompressedLevel(packed, width, height, blocks, given)
     eight_bit = teximage.store_image(
         compressed.EIGHT_BIT[packed.base], packed.base, width, height, fmt, kind, data, store,
         _transfer(ctx), _index_rgba(ctx),
     )  # fmt: skip
-    return compressed.encoded_level(packed, eight_bit)
+    return compressed.encoded_level(packed, eight_bit, given, memory)
 
 
 def _transfer(ctx: Context) -> teximage.RgbaOps | None:
@@ -224,8 +236,8 @@ def _existing_level(
 ) -> tuple[TextureObject, teximage.StoredLevel] | None:
     """The defined image a sub-image command names, or None with its error; ``sizes``
     negative is GL_INVALID_VALUE before a missing level (glTexSubImage's order in Mesa)."""
-    texture = _image_target(ctx, target, dims, proxies=False)
-    if texture is None or not _level_in_range(ctx, level):
+    texture = image_target(ctx, target, dims, proxies=False)
+    if texture is None or not level_in_range(ctx, level):
         return None
     if min(sizes, default=0) < 0:
         ctx.set_error(E.GL_INVALID_VALUE)
@@ -268,17 +280,19 @@ def _tex_sub_image(
         return
     if isinstance(image, compressed.CompressedLevel):
         if data is not None and width and height:
+            memory = image.region_blocks(x, y, width, height)
             sub = _compressed_upload(
-                ctx, image.format, False, width, height, fmt, kind, data, store
-            )
+                ctx, image.format, image.internal, False, width, height, fmt, kind, data, store,
+                memory,
+            )  # fmt: skip
             image.write_blocks(x, y, width, height, sub.blocks)
-            _level_changed(texture, level)
+            level_changed(texture, level)
         return
     teximage.store_subimage(
         image, x, y, width, height, fmt, kind, data, store, _transfer(ctx),
         _index_rgba(ctx),
     )  # fmt: skip
-    _level_changed(texture, level)
+    level_changed(texture, level)
 
 
 glTexSubImage1D = gl_command(
@@ -306,31 +320,42 @@ def _copy_tex_image(
     ctx: Context, dims: int, target: int, level: int, internal: int, x: int, y: int,
     width: int, height: int, border: int,
 ) -> None:  # fmt: skip
-    texture = _image_target(ctx, target, dims, proxies=False)
-    if texture is None or not _level_in_range(ctx, level):
+    texture = image_target(ctx, target, dims, proxies=False)
+    if texture is None or not level_in_range(ctx, level):
         return
     # Mesa's order: the border, the internal format, then the sizes.
     if border not in (0, 1):
         ctx.set_error(E.GL_INVALID_VALUE)
         return
-    base = formats.internal_base(internal)
+    upload = compressed.upload_format(internal, dims)
+    packed = None if upload is None else upload[1]
+    base = formats.internal_base(internal if upload is None else upload[0])
+    base = packed.base if packed is not None else base
     if base is None or internal in _COPY_REFUSED:
         ctx.set_error(E.GL_INVALID_ENUM)
+        return
+    if packed is not None and internal not in compressed.GENERIC and dims == 1:
+        ctx.set_error(E.GL_INVALID_ENUM)  # no compressed 1D textures
         return
     if ctx.pixel_mode.read_buffer == E.GL_NONE:  # no source (Mesa 22.3 crashes here)
         ctx.set_error(E.GL_INVALID_OPERATION)
         return
-    if not _size_legal(level, width, height, border, dims):
+    if not size_legal(level, width, height, border, dims):
         ctx.set_error(E.GL_INVALID_VALUE)
         return
     inner = (width - 2 * border, height - 2 * border if dims == 2 else 1)
     pixels = _framebuffer_rgba(ctx, x + border, y + border if dims == 2 else y, *inner)
+    stored = compressed.EIGHT_BIT[base] if packed is not None else internal
+    if upload is not None and packed is None:
+        stored = upload[0]  # a generic format stored uncompressed
     image = teximage.store_image(
-        internal, base, pixels.shape[1], pixels.shape[0], E.GL_RGBA, E.GL_UNSIGNED_BYTE,
+        stored, base, pixels.shape[1], pixels.shape[0], E.GL_RGBA, E.GL_UNSIGNED_BYTE,
         None, ctx.pixel_store.values,
     )  # fmt: skip
     teximage.copy_image(image, 0, 0, pixels, _transfer(ctx))
-    _set_level(texture, level, image)
+    if packed is not None:  # Mesa's fallback copy: the pixels stored as a glTexSubImage
+        image = compressed.encoded_level(packed, image, internal)
+    set_level(texture, level, image._replace(internal=internal) if packed is None else image)
 
 
 glCopyTexImage1D = gl_command(
@@ -354,12 +379,27 @@ def _copy_tex_sub_image(
     if not _inside(image, xoffset, yoffset, width, height):
         ctx.set_error(E.GL_INVALID_VALUE)
         return
+    if compressed.misaligned(image, xoffset, yoffset, width, height):
+        ctx.set_error(E.GL_INVALID_OPERATION)
+        return
     if ctx.pixel_mode.read_buffer == E.GL_NONE:
         ctx.set_error(E.GL_INVALID_OPERATION)
         return
     pixels = _framebuffer_rgba(ctx, x, y, width, height)
-    teximage.copy_image(image, xoffset, yoffset, pixels, _transfer(ctx))
-    _level_changed(texture, level)
+    if isinstance(image, compressed.CompressedLevel):
+        if width and height:
+            base = image.base
+            eight_bit = teximage.store_image(
+                compressed.EIGHT_BIT[base], base, width, height, E.GL_RGBA,
+                E.GL_UNSIGNED_BYTE, None, ctx.pixel_store.values,
+            )  # fmt: skip
+            teximage.copy_image(eight_bit, 0, 0, pixels, _transfer(ctx))
+            memory = image.region_blocks(xoffset, yoffset, width, height)
+            sub = compressed.encoded_level(image.format, eight_bit, memory=memory)
+            image.write_blocks(xoffset, yoffset, width, height, sub.blocks)
+    else:
+        teximage.copy_image(image, xoffset, yoffset, pixels, _transfer(ctx))
+    level_changed(texture, level)
 
 
 glCopyTexSubImage1D = gl_command(
@@ -399,14 +439,14 @@ def level_parameter(ctx: Context, target: int, level: int, pname: int) -> tuple 
     else:
         ctx.set_error(E.GL_INVALID_ENUM)
         return None
-    if not _level_in_range(ctx, level):
+    if not level_in_range(ctx, level):
         return None
     if pname not in _LEVEL_PARAMETERS:
         ctx.set_error(E.GL_INVALID_ENUM)
         return None
     image = texture.levels[level]
     if pname == E.GL_TEXTURE_INTERNAL_FORMAT:
-        return (E.GL_RGBA if image is None else image.internal,)
+        return (E.GL_RGBA if image is None else compressed.reported(image),)
     packed = isinstance(image, compressed.CompressedLevel)
     if pname == E.GL_TEXTURE_COMPRESSED_IMAGE_SIZE:  # (measured: an empty level's too)
         if not packed or target in PROXIES:
@@ -465,7 +505,7 @@ def get_tex_image(
     if target not in _DIMENSIONS:
         ctx.set_error(E.GL_INVALID_ENUM)
         return
-    if not _level_in_range(ctx, level):
+    if not level_in_range(ctx, level):
         return
     # Mesa checks the format and type before it looks for the level (texgetimage.c).
     error = formats.format_type_error(fmt, kind)
@@ -479,6 +519,8 @@ def get_tex_image(
     if error != E.GL_NO_ERROR:
         ctx.set_error(error)
         return
+    words = None
     if isinstance(image, compressed.CompressedLevel):
+        words = compressed.blit_words(image, fmt, kind)
         image = image.read_back()
-    teximage.get_image(image, fmt, kind, target_bytes, ctx.pixel_store.values)
+    teximage.get_image(image, fmt, kind, target_bytes, ctx.pixel_store.values, words)

@@ -24,8 +24,9 @@ import numba
 import numpy as np
 
 from ..core import enums as E
-from .formats import STORAGE, StorageFormat
-from .teximage import StoredLevel
+from . import convert
+from .formats import FORMAT_SWIZZLES, PACKED_TYPES, STORAGE, StorageFormat
+from .teximage import StoredLevel, get_values
 
 # The extensions' enums (glemu's enums are GL 1.5's).
 GL_RGB_S3TC, GL_RGB4_S3TC, GL_RGBA_S3TC, GL_RGBA4_S3TC = 0x83A0, 0x83A1, 0x83A2, 0x83A3
@@ -202,29 +203,33 @@ def decode(
 
 
 class CompressedLevel(StoredLevel):
-    """A compressed texture image: a StoredLevel of the decoded texels (``internal`` the
-    compressed format's enum, as GL_TEXTURE_INTERNAL_FORMAT reports it) that also keeps the
-    format and the image's block bytes (flat uint8, row of blocks after row)."""
+    """A compressed texture image: a StoredLevel of the decoded texels that also keeps the
+    format and the image's block bytes (flat uint8, row of blocks after row). ``internal``
+    is the internal format as the program named it (a generic one, an alias, or the
+    format's enum), which completeness and glCompressedTexSubImage compare, as Mesa's
+    InternalFormat; GL_TEXTURE_INTERNAL_FORMAT reports the format's enum (``reported``)."""
 
     format: CompressedFormat
     blocks: np.ndarray
 
     def __new__(
-        cls, fmt: CompressedFormat, width: int, height: int, blocks: np.ndarray
-    ) -> CompressedLevel:
-        level = super().__new__(
-            cls, fmt.enum, fmt.base, fmt.storage, _sampled_codes(fmt, blocks, width, height)
-        )
+        cls, fmt: CompressedFormat, width: int, height: int, blocks: np.ndarray,
+        given: int | None = None,
+    ) -> CompressedLevel:  # fmt: skip
+        codes = _sampled_codes(fmt, blocks, width, height)
+        level = super().__new__(cls, given or fmt.enum, fmt.base, fmt.storage, codes)
         level.format = fmt
         level.blocks = blocks
         return level
 
     @classmethod
-    def proxy(cls, fmt: CompressedFormat, width: int, height: int) -> CompressedLevel:
+    def proxy(
+        cls, fmt: CompressedFormat, width: int, height: int, given: int | None = None
+    ) -> CompressedLevel:
         """What a proxy records: sizes and format, no texels (``teximage.proxy_level``)."""
         channels = len(fmt.storage.kinds)
         codes = np.broadcast_to(np.zeros(1, np.int64), (height, width, channels))
-        level = StoredLevel.__new__(cls, fmt.enum, fmt.base, fmt.storage, codes)
+        level = StoredLevel.__new__(cls, given or fmt.enum, fmt.base, fmt.storage, codes)
         level.format = fmt
         level.blocks = np.zeros(0, np.uint8)
         return level
@@ -235,24 +240,102 @@ class CompressedLevel(StoredLevel):
     def image_size(self) -> int:
         return self.blocks.size
 
+    def eight_bit(self) -> np.ndarray:
+        """The (height, width, channels) 8-bit image glGetTexImage gives of the level in its
+        base format (GL_RGB, GL_RGBA, GL_LUMINANCE, GL_LUMINANCE_ALPHA), which Mesa's
+        mipmap generation filters (``generate_mipmap_compressed``)."""
+        if self.format.layout == "latc2":
+            return decode(self.format, self.blocks, self.width, self.height, exact=True)
+        return self.codes[..., :3] if self.base == E.GL_RGB else self.codes
+
     def read_back(self) -> StoredLevel:
-        """The texels glGetTexImage reads (LATC2's through util_format's decoder)."""
+        """The texels glGetTexImage reads: the sampler's (DXT1's as RGBA8 data: Mesa decodes
+        into an RGBA8 image, so a 10-bit type gets its 8 bits replicated), but LATC2's, which
+        Mesa decodes in
+        software (``get_tex_rgba_compressed``: util_format's exact-division decoder) into an
+        RGBA float image (L, 0, 0, A) that it then converts as float data (measured: its
+        floats are c / 255, not the c * (1 / 255) of an 8-bit storage read back)."""
+        if self.format.layout == "dxt1":  # read from RGBA8, as Mesa's blit decodes into it
+            return StoredLevel(self.internal, self.base, STORAGE["R8G8B8A8_UNORM"], self.codes)
         if self.format.layout != "latc2":
             return self
-        codes = decode(self.format, self.blocks, self.width, self.height, exact=True)
-        return StoredLevel(self.internal, self.base, self.storage, codes)
+        la = decode(self.format, self.blocks, self.width, self.height, exact=True)
+        rgba = np.zeros((self.height, self.width, 4), np.float32)
+        rgba[..., 0], rgba[..., 3] = la[..., 0], la[..., 1]
+        return StoredLevel(self.internal, E.GL_RGBA, _FLOAT_RGBA, rgba / np.float32(255))
 
-    def write_blocks(self, x: int, y: int, width: int, height: int, data: np.ndarray) -> None:
-        """glCompressedTexSubImage: blocks of a width x height region at (x, y), both
-        multiples of 4 (or reaching the image's edge), put in and decoded."""
+    def _region(self, x: int, y: int, width: int, height: int) -> np.ndarray:
+        """The (rows, columns, bytes) view of the blocks of a region at (x, y), both
+        multiples of 4 (its sizes too, or reaching the image's edge)."""
         across = blocks_across(self.width, self.height)[0]
         sub_across, sub_down = blocks_across(width, height)
-        size = self.format.block_bytes
-        mine = self.blocks.reshape(-1, across, size)
-        mine[y // 4 : y // 4 + sub_down, x // 4 : x // 4 + sub_across] = data.reshape(
-            sub_down, sub_across, size
-        )
+        mine = self.blocks.reshape(-1, across, self.format.block_bytes)
+        return mine[y // 4 : y // 4 + sub_down, x // 4 : x // 4 + sub_across]
+
+    def region_blocks(self, x: int, y: int, width: int, height: int) -> np.ndarray:
+        """A copy of the region's block bytes, flat."""
+        return self._region(x, y, width, height).reshape(-1).copy()
+
+    def write_blocks(self, x: int, y: int, width: int, height: int, data: np.ndarray) -> None:
+        """glCompressedTexSubImage: the flat block bytes of a region put in, decoded."""
+        region = self._region(x, y, width, height)
+        region[...] = data.reshape(region.shape)
         self.codes[...] = _sampled_codes(self.format, self.blocks, self.width, self.height)
+
+
+def blit_words(level: CompressedLevel, fmt: int, kind: int) -> np.ndarray | None:
+    """glGetTexImage of a level Mesa reads back by a blit (all but LATC2) into a packed
+    type: the texels (as ``get_values`` reads them in GL_RGBA) written as llvmpipe writes
+    a render target of the type's fields (``convert.render_target_codes``: 8 bits to 5
+    truncated, measured), then packed; None for another type."""
+    packed = PACKED_TYPES.get(kind)
+    if packed is None or level.format.layout == "latc2":
+        return None
+    rgba = get_values(level.read_back(), E.GL_RGBA, E.GL_UNSIGNED_BYTE).astype(np.int64)
+    swizzle = FORMAT_SWIZZLES[fmt]
+    order = [swizzle.index(i) for i in range(len(packed.widths))]
+    colors = rgba[..., order]
+    kinds = tuple(("unorm", w) for w in packed.widths)
+    if max(packed.widths) > 8:  # a 16-bit blend takes the sampler's floats
+        colors = convert.to_float(colors, "u8")
+    codes = convert.render_target_codes(colors, kinds)
+    word = np.zeros(codes.shape[:2], np.int64)
+    for j, shift in enumerate(packed.shifts()):
+        word |= codes[..., j] << shift
+    return word.astype(f"u{packed.word_bits // 8}")
+
+
+def reported(level: StoredLevel) -> int:
+    """GL_TEXTURE_INTERNAL_FORMAT (texparam.c): a compressed level's format, the base format
+    of a generic one stored uncompressed, else the internal format as given."""
+    if isinstance(level, CompressedLevel):
+        return level.format.enum
+    generic = GENERIC.get(level.internal)
+    return level.internal if generic is None else generic[0]
+
+
+def next_level(level: CompressedLevel, image: np.ndarray) -> tuple[CompressedLevel, np.ndarray]:
+    """GL_GENERATE_MIPMAP's next level of a compressed one, as Mesa's
+    ``generate_mipmap_compressed`` makes it: the 8-bit ``image`` of the level before
+    (``eight_bit``, then each filtered one) box-filtered with truncation (``do_row``:
+    ``(a + b + c + d) / 4``; one row or column of a side that stays 1), then encoded. The
+    level and the filtered image, which the level after it is made of."""
+    height, width = image.shape[:2]
+    rows = np.arange(max(height // 2, 1)) * (2 if height > 1 else 1)
+    columns = np.arange(max(width // 2, 1)) * (2 if width > 1 else 1)
+    below = rows + (1 if height > 1 else 0)
+    right = columns + (1 if width > 1 else 0)
+    wide = image.astype(np.int64)
+    total = (
+        wide[rows][:, columns] + wide[rows][:, right] + wide[below][:, columns]
+        + wide[below][:, right]
+    )  # fmt: skip
+    filtered = total // 4
+    fmt = level.format
+    blocks = encode_blocks(fmt, filtered)
+    return CompressedLevel(fmt, filtered.shape[1], filtered.shape[0], blocks, level.internal), (
+        filtered
+    )
 
 
 def inside(level: StoredLevel, x: int, y: int, width: int, height: int) -> bool:
@@ -273,6 +356,9 @@ def misaligned(level: StoredLevel, x: int, y: int, width: int, height: int) -> b
     )
 
 
+# The RGBA float image Mesa's software glGetTexImage decompresses into.
+_FLOAT_RGBA = StorageFormat("R32G32B32A32_FLOAT", E.GL_RGBA, ("f32",) * 4)
+
 # The uncompressed internal format Mesa's texstore converts client data into before it
 # encodes it (RGB_UNORM8, RGBA8, R8 for L, RG8 for LA: the base format's 8-bit storage).
 EIGHT_BIT = {
@@ -283,23 +369,36 @@ EIGHT_BIT = {
 }
 
 
+# The storage of the generic formats llvmpipe stores uncompressed: A8 and I8 (st_format.c
+# lists GL_COMPRESSED_ALPHA and _INTENSITY with the 8-bit sized formats).
+_UNCOMPRESSED = {E.GL_ALPHA: E.GL_ALPHA8, E.GL_INTENSITY: E.GL_INTENSITY8}
+
+
 def upload_format(internal: int, dims: int) -> tuple[int, CompressedFormat | None] | None:
-    """What a glTexImage of ``internal`` stores: (the internal format an uncompressed image
-    takes, or the compressed format's enum; the compressed format or None), or None when
-    ``internal`` names no compressed format (generic or specific)."""
+    """What a glTexImage or glCopyTexImage of ``internal`` stores: (the internal format
+    whose storage an uncompressed image takes, None) or (the format's enum, the compressed
+    format), or None when ``internal`` names no compressed format (generic or specific).
+    On a 1D target a generic format is its base format, unsized (st_ChooseTextureFormat)."""
     generic = GENERIC.get(internal)
     if generic is not None:
         base, chosen = generic
         fmt = FORMATS.get(chosen)
-        return (base, None) if dims == 1 or fmt is None else (fmt.enum, fmt)
+        if dims == 1:
+            return base, None
+        return (_UNCOMPRESSED[base], None) if fmt is None else (fmt.enum, fmt)
     fmt = compressed_format(internal)
     return None if fmt is None else (fmt.enum, fmt)
 
 
-def encoded_level(fmt: CompressedFormat, eight_bit: StoredLevel) -> CompressedLevel:
-    """The compressed level Mesa stores of an image converted into ``EIGHT_BIT[fmt.base]``."""
+def encoded_level(
+    fmt: CompressedFormat, eight_bit: StoredLevel, given: int | None = None,
+    memory: np.ndarray | None = None,
+) -> CompressedLevel:  # fmt: skip
+    """The compressed level Mesa stores of an image converted into ``EIGHT_BIT[fmt.base]``
+    (``given``: the internal format named; ``memory``: see ``encode_blocks``)."""
     codes = eight_bit.codes[..., :3] if fmt.base == E.GL_RGB else eight_bit.codes
-    return CompressedLevel(fmt, eight_bit.width, eight_bit.height, encode_blocks(fmt, codes))
+    blocks = encode_blocks(fmt, codes, memory)
+    return CompressedLevel(fmt, eight_bit.width, eight_bit.height, blocks, given)
 
 
 def _sampled_codes(fmt: CompressedFormat, blocks: np.ndarray, width: int, height: int):
@@ -636,11 +735,14 @@ def _encode(image: np.ndarray, layout: int, block_bytes: int, out: np.ndarray) -
 _LAYOUTS = {"dxt1": 0, "dxt1a": 1, "dxt3": 2, "dxt5": 3, "latc1": 4, "latc2": 5}
 
 
-def encode_blocks(fmt: CompressedFormat, codes: np.ndarray) -> np.ndarray:
+def encode_blocks(
+    fmt: CompressedFormat, codes: np.ndarray, memory: np.ndarray | None = None
+) -> np.ndarray:
     """The flat block bytes Mesa's encoder makes of 8-bit codes (height, width, channels:
-    RGB or RGBA for DXT, L or LA for LATC)."""
+    RGB or RGBA for DXT, L or LA for LATC), written over ``memory``, the bytes there
+    before (a sub-image's: a channel of one value keeps its second byte), else zeros."""
     height, width = codes.shape[:2]
-    out = np.zeros(image_size(fmt, width, height), np.uint8)
+    out = np.zeros(image_size(fmt, width, height), np.uint8) if memory is None else memory.copy()
     if out.size:
         _encode(np.ascontiguousarray(codes, np.int64), _LAYOUTS[fmt.layout], fmt.block_bytes, out)
     return out

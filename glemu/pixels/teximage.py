@@ -345,9 +345,11 @@ def get_image(
     kind: int,
     target: np.ndarray,
     store: Mapping[int, int],
+    values: np.ndarray | None = None,
 ) -> None:
     """glGetTexImage: the level packed into the flat uint8 client memory ``target`` under the
-    GL_PACK_* values ``store`` (rows as ``unpack.write_rows`` writes them). GL_COLOR_INDEX,
+    GL_PACK_* values ``store`` (rows as ``unpack.write_rows`` writes them); ``values``: its
+    texels in the format and type already, where they are not ``get_values``'. GL_COLOR_INDEX,
     for which Mesa's ``_mesa_format_convert`` has no format, packs one byte per texel at
     each row's start, whatever the type: 1 where the texel's red (as glGetTexImage reads
     it) is 1, else 0 (measured over every storage)."""
@@ -357,7 +359,7 @@ def get_image(
         values = (get_values(level, E.GL_RED, E.GL_FLOAT)[..., 0] >= 1).astype(np.uint8)
         item = 1 if kind == E.GL_BITMAP else convert.numpy_type(ARRAY_TYPES[kind]).itemsize
     else:
-        values = get_values(level, fmt, kind)
+        values = get_values(level, fmt, kind) if values is None else values
         item = values.dtype.itemsize
     if kind == E.GL_BITMAP:
         first, row_bytes = bitmap_layout(store, "PACK", level.width)
