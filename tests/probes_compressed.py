@@ -358,3 +358,16 @@ def pyopengl_conventions(gl):
         out.append((function.__name__, _outcome(gl, function, *args), _level(gl)))
     out.append(gl.glGetCompressedTexImage(t2, 0))
     return out
+
+
+def palette_example(gl):
+    """The DXT5 block of conformance/mesa_deviations.toml's s3tc-palette-approximated: color0
+    0xF81F, color1 0x07E0, every texel code 2; alpha0 200, alpha1 10, every code 4."""
+    alpha = bytes([200, 10]) + sum(4 << (3 * i) for i in range(16)).to_bytes(6, "little")
+    color = bytes([0x1F, 0xF8, 0xE0, 0x07]) + sum(2 << (2 * i) for i in range(16)).to_bytes(
+        4, "little"
+    )
+    gl.glCompressedTexImage2D(gl.GL_TEXTURE_2D, 0, DXT5, 4, 4, 0, alpha + color)
+    texels = np.zeros(64, np.uint8)
+    gl.glGetTexImage(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, texels)
+    return texels[:4].tolist()

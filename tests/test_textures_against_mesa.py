@@ -36,6 +36,7 @@ def test_probe_agrees_with_mesa(mesa, probe):
 @pytest.mark.parametrize(
     "probe",
     [
+        "listed_formats",
         "generic_formats",
         "specific_formats",
         "compressed_errors",
@@ -43,19 +44,12 @@ def test_probe_agrees_with_mesa(mesa, probe):
         "derived_levels",
         "read_back",
         "pyopengl_conventions",
+        "palette_example",
     ],
 )
 def test_compressed_probe_agrees_with_mesa(mesa, probe):
     name = f"probes_compressed:{probe}"
     assert_same_observations(run_glemu(name), mesa.run(name))
-
-
-def test_compressed_formats_listed_are_mesas_that_glemu_has(mesa):
-    """llvmpipe also lists FXT1 and the ETC2/EAC formats, which glemu does not decode."""
-    count, listed = run_glemu("probes_compressed:listed_formats")
-    mesa_count, mesa_listed = mesa.run("probes_compressed:listed_formats")
-    assert count == len(listed) and mesa_count == len(mesa_listed)
-    assert listed == [f for f in mesa_listed if f in (0x83F0, 0x83F2, 0x83F3)] == listed
 
 
 def _checks_across(image, cells, size):

@@ -99,13 +99,13 @@ GENERIC: dict[int, tuple[int, int]] = {
     E.GL_COMPRESSED_INTENSITY: (E.GL_INTENSITY, E.GL_INTENSITY),
 }
 
-# GL_COMPRESSED_TEXTURE_FORMATS: llvmpipe's list (FXT1, DXT1 RGB, DXT3, DXT5, the ETC2/EAC
-# formats) less the formats glemu does not have, in its order.
+# GL_COMPRESSED_TEXTURE_FORMATS, llvmpipe's list as it is (measured): FXT1 RGB and RGBA,
+# DXT1 RGB, DXT3, DXT5, then ETC2 RGB8, RGBA8, R11, RG11, signed R11, signed RG11 and
+# RGB8 with punch-through alpha. glemu takes the DXT ones only (the others are
+# GL_INVALID_ENUM: ARCHITECTURE.md, "Not built yet").
 LISTED = (
-    DXT1,
-    DXT3,
-    DXT5,
-)
+    0x86B0, 0x86B1, DXT1, DXT3, DXT5, 0x9274, 0x9278, 0x9270, 0x9272, 0x9271, 0x9273, 0x9276,
+)  # fmt: skip
 
 
 def compressed_format(internal: int) -> CompressedFormat | None:
