@@ -45,6 +45,7 @@ def warm_up() -> None:
     scene(_every_fragment_variant)
     scene(_common_blended_variants)
     scene(_text_and_images)
+    scene(_compressed_image)
 
 
 def _lit_spheres(gl: Any, glu: Any, shading: int) -> None:
@@ -130,6 +131,14 @@ def _text_and_images(gl: Any) -> None:
         gl.glWindowPos2i(2, 2)
         gl.glBitmap(8, 2, 0.0, 0.0, 9.0, 0.0, bytes((0x3C, 0xFF)))
         gl.glDrawPixels(2, 2, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, bytes(range(16)))
+
+
+def _compressed_image(gl: Any) -> None:
+    """An image Mesa compresses on upload: the encoders (``pixels.compressed``), one
+    signature for every format."""
+    image = bytes(range(64))
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_COMPRESSED_RGBA, 4, 4, 0, gl.GL_RGBA,
+                    gl.GL_UNSIGNED_BYTE, image)  # fmt: skip
 
 
 def _common_blended_variants(gl: Any) -> None:
