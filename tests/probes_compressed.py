@@ -259,8 +259,8 @@ def derived_levels(gl):
                     gl.GL_UNSIGNED_BYTE, image)  # fmt: skip
     out = [[_level(gl, level=k) for k in range(5)]]
     blocks = np.random.default_rng(12).integers(0, 256, 16 * 6, np.uint8)
-    # (LATC's levels of 2 x 2 or 3 x 2 texels: some texels differ from Mesa's, cause not
-    # found; their larger levels agree)
+    # (LATC2's levels of 3 x 2 texels and less: Mesa's vary from run to run,
+    # narrow-image-compressed-from-memory-past-it)
     for fmt, levels in ((DXT1, 4), (LATC2, 2)):
         size = 8 if fmt == DXT1 else 16
         gl.glCompressedTexImage2D(gl.GL_TEXTURE_2D, 0, fmt, 12, 8, 0, blocks[: 6 * size])

@@ -13,7 +13,7 @@ def draw():
     image = gradient(64, 64)
     image[16:48, 16:48] = random_image(32, 32, 4, seed=8)
     glTexParameteri(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, GL_TRUE)
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 3)  # (glemu's 2 x 2 levels are not Mesa's)
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 3)  # (narrower levels vary in Mesa)
     glTexImage2D(GL_TEXTURE_2D, 0, GL_COMPRESSED_RGBA, 64, 64, 0, GL_RGBA, GL_UNSIGNED_BYTE, image)
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR)
     glMatrixMode(GL_PROJECTION)
