@@ -10,10 +10,11 @@ entry rounds up (``pavgb``); DXT5/LATC interpolation weights are ``(2331 * k) >>
 steps) and ``(3264 * k) >> 6`` (5 steps) over 256. glGetTexImage reads the same texels but
 for LATC2, which Mesa reads back through ``util_format``'s exact-division decoder.
 
-Uploads of uncompressed data into a compressed format (glTexImage with GL_COMPRESSED_RGB &
-co. or a specific format, glTexSubImage) are encoded as Mesa's texstore encodes them: the
-libtxc_dxtn encoder of ``util/format/texcompress_s3tc_tmp.h`` and the RGTC one of
-``util/texcompress_rgtc_tmp.h`` (``encode_blocks``).
+Uncompressed data stored into a compressed format (glTexImage with GL_COMPRESSED_RGB & co. or
+a specific format, glTexSubImage, the copies, GL_GENERATE_MIPMAP's levels) is encoded as
+Mesa's texstore encodes it: the libtxc_dxtn encoder of ``util/format/texcompress_s3tc_tmp.h``
+and the RGTC one of ``util/texcompress_rgtc_tmp.h`` (``encode_blocks``), byte for byte for
+images 4 or more texels wide (narrower ones: ``narrow-image-compressed-from-memory-past-it``).
 """
 
 from __future__ import annotations
@@ -37,9 +38,10 @@ _LATC1, _LATC2 = 0x8C70, 0x8C72  # GL_COMPRESSED_LUMINANCE(_ALPHA)_LATC1/2_EXT
 class CompressedFormat(NamedTuple):
     """A compressed format: its GL enum (what GL_TEXTURE_INTERNAL_FORMAT reports), bytes per
     4 x 4 block, base format, the storage its decoded texels are kept in, the six *_SIZE
-    values Mesa reports (``formats.SIZE_QUERIES``' order) and its block layout: ``color``
-    (DXT1's four colors; ``punch``: the 3-color mode's black is transparent), an explicit
-    4-bit alpha block (DXT3) or interpolated 8-bit channels (DXT5's alpha, LATC)."""
+    values Mesa reports (``formats.SIZE_QUERIES``' order) and its block layout: ``dxt1``
+    (a color block), ``dxt1a`` (one whose 3-color mode's black is transparent), ``dxt3`` (an
+    explicit 4-bit alpha block, then a color block), ``dxt5`` (an interpolated alpha block,
+    then a color block), ``latc1`` and ``latc2`` (one or two interpolated 8-bit channels)."""
 
     enum: int
     block_bytes: int
@@ -251,10 +253,9 @@ class CompressedLevel(StoredLevel):
     def read_back(self) -> StoredLevel:
         """The texels glGetTexImage reads: the sampler's (DXT1's as RGBA8 data: Mesa decodes
         into an RGBA8 image, so a 10-bit type gets its 8 bits replicated), but LATC2's, which
-        Mesa decodes in
-        software (``get_tex_rgba_compressed``: util_format's exact-division decoder) into an
-        RGBA float image (L, 0, 0, A) that it then converts as float data (measured: its
-        floats are c / 255, not the c * (1 / 255) of an 8-bit storage read back)."""
+        Mesa decodes in software (``get_tex_rgba_compressed``: util_format's exact-division
+        decoder) into an RGBA float image (L, 0, 0, A) that it then converts as float data
+        (measured: its floats are c / 255, not the c * (1 / 255) of an 8-bit storage)."""
         if self.format.layout == "dxt1":  # read from RGBA8, as Mesa's blit decodes into it
             return StoredLevel(self.internal, self.base, STORAGE["R8G8B8A8_UNORM"], self.codes)
         if self.format.layout != "latc2":
