@@ -1,11 +1,11 @@
-"""DXT1, DXT1 RGBA, DXT3 and DXT5 textures of fixed random blocks, nearest and bilinear, blended."""
+"""DXT1, DXT1 RGBA, DXT3, DXT5 textures of fixed random blocks: nearest, bilinear, GL_CLAMP."""
 
 import numpy as np
 from OpenGL.GL import *
 
 from texture_images import begin_frame, textured_square
 
-WIDTH, HEIGHT = 256, 128
+WIDTH, HEIGHT = 256, 192
 FORMATS = ((0x83F0, 8), (0x83F1, 8), (0x83F2, 16), (0x83F3, 16))  # DXT1, DXT1 RGBA, DXT3, DXT5
 
 
@@ -16,8 +16,13 @@ def draw():
     for column, (fmt, block) in enumerate(FORMATS):
         blocks = np.random.default_rng(column).integers(0, 256, 16 * block, np.uint8)
         glCompressedTexImage2D(GL_TEXTURE_2D, 0, fmt, 16, 16, 0, blocks)
-        for row, fil in enumerate((GL_NEAREST, GL_LINEAR)):
+        # the 8-bit sampler (nearest, bilinear), then the float one (GL_CLAMP, bilinear)
+        for row, (fil, wrap) in enumerate(
+            ((GL_NEAREST, GL_REPEAT), (GL_LINEAR, GL_REPEAT), (GL_LINEAR, GL_CLAMP))
+        ):
             glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, fil)
             glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, fil)
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, wrap)
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, wrap)
             glViewport(64 * column, 64 * row, 64, 64)
-            textured_square()
+            textured_square(-0.1, -0.1, 1.1, 1.1)
