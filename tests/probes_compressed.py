@@ -12,7 +12,11 @@ from probes_state import _attempt
 
 DXT1, DXT1_RGBA, DXT3, DXT5 = 0x83F0, 0x83F1, 0x83F2, 0x83F3
 LATC1, LATC2 = 0x8C70, 0x8C72
-BLOCK_BYTES = {DXT1: 8, DXT1_RGBA: 8, DXT3: 16, DXT5: 16, LATC1: 8, LATC2: 16}
+ETC2_RGB8, ETC2_RGBA8, ETC2_PUNCH = 0x9274, 0x9278, 0x9276
+BLOCK_BYTES = {
+    DXT1: 8, DXT1_RGBA: 8, DXT3: 16, DXT5: 16, LATC1: 8, LATC2: 16,
+    ETC2_RGB8: 8, ETC2_RGBA8: 16, ETC2_PUNCH: 8,
+}  # fmt: skip
 GENERIC = [
     "GL_COMPRESSED_RGB",
     "GL_COMPRESSED_RGBA",
@@ -123,9 +127,9 @@ def specific_formats(gl):
         out.append(_attempt(gl, gl.glTexSubImage2D, gl.GL_TEXTURE_2D, 0, 8, 0, 8, 4, gl.GL_RGBA,
                             gl.GL_UNSIGNED_BYTE, _image(8, 4, 5)))  # fmt: skip
         out.append(_level(gl))
-        gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, fmt, 12, 8, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE,
-                        _image(12, 8, 6))  # fmt: skip
-        out.append((fmt, "uploaded", _level(gl)))
+        upload = (gl.glTexImage2D, gl.GL_TEXTURE_2D, 0, fmt, 12, 8, 0, gl.GL_RGBA)
+        outcome = _attempt(gl, *upload, gl.GL_UNSIGNED_BYTE, _image(12, 8, 6))
+        out.append((fmt, "uploaded", outcome, _level(gl)))
     for alias in (0x83A0, 0x83A1, 0x83A2, 0x83A3):  # GL_S3_s3tc's
         gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, alias, 8, 8, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE,
                         _image(8, 8, 4))  # fmt: skip
@@ -267,13 +271,25 @@ def derived_levels(gl):
         out.append([_level(gl, level=k) for k in range(levels)])
         gl.glCompressedTexSubImage2D(gl.GL_TEXTURE_2D, 0, 4, 4, 4, 4, fmt, blocks[:size])
         out.append([_level(gl, level=k) for k in range(levels)])
+    # ETC2: Mesa cannot generate its levels (GL_OUT_OF_MEMORY; their blocks undefined)
+    gl.glBindTexture(gl.GL_TEXTURE_2D, 3)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_GENERATE_MIPMAP, 1)
+    etc2 = (gl.glCompressedTexImage2D, gl.GL_TEXTURE_2D, 0, ETC2_RGBA8, 8, 8, 0, blocks[:64])
+    out.append(_outcome(gl, *etc2))
+    out.append(_outcome(gl, gl.glCompressedTexSubImage2D, gl.GL_TEXTURE_2D, 0, 4, 4, 4, 4,
+                        ETC2_RGBA8, blocks[:16]))  # fmt: skip
+    for k in (1, 2):
+        query = (gl.glGetTexLevelParameteriv, gl.GL_TEXTURE_2D, k)
+        out.append([int(query[0](*query[1:], p)) for p in (gl.GL_TEXTURE_WIDTH,
+                    gl.GL_TEXTURE_COMPRESSED, gl.GL_TEXTURE_INTERNAL_FORMAT)])  # fmt: skip
     gl.glBindTexture(gl.GL_TEXTURE_2D, 2)  # (a new level over one of the same size and
     # format may take its memory, where Mesa's encoders leave bytes unwritten)
     gl.glClearColor(0.2, 0.5, 0.7, 0.9)
     gl.glClear(gl.GL_COLOR_BUFFER_BIT)
     gl.glColor4f(0.9, 0.1, 0.4, 0.3)
     gl.glRectf(-1, -1, 0, 0.5)
-    for internal in (gl.GL_COMPRESSED_RGB, DXT1, DXT5, gl.GL_COMPRESSED_ALPHA, LATC1, LATC2):
+    for internal in (gl.GL_COMPRESSED_RGB, DXT1, DXT5, gl.GL_COMPRESSED_ALPHA, LATC1, LATC2,
+                     ETC2_RGB8):  # fmt: skip
         outcome = _outcome(gl, gl.glCopyTexImage2D, gl.GL_TEXTURE_2D, 0, internal, 2, 3, 12, 8, 0)
         out.append((int(internal), outcome, _level(gl)))
     out.append(_outcome(gl, gl.glCopyTexSubImage2D, gl.GL_TEXTURE_2D, 0, 4, 4, 1, 1, 8, 4))

@@ -81,6 +81,19 @@ def _compressed_image(
         blocks = np.zeros(size, np.uint8) if data is None else data[:size]
         image = compressed.CompressedLevel(fmt, width, height, blocks, internal)
     set_level(texture, level, image)
+    if not proxy:
+        _generation_failed(ctx, texture, level)
+
+
+def _generation_failed(ctx: Context, texture: Any, level: int) -> None:
+    """Mesa cannot make GL_GENERATE_MIPMAP's levels of an ETC2 image (it does not compress
+    into ETC2): GL_OUT_OF_MEMORY, the levels made of undefined blocks (measured; glemu's are
+    zero)."""
+    image = texture.levels[level]
+    generate = texture.generate_mipmap and level == texture.base_level
+    if generate and level < texture.max_level and not compressed.encodable(image.format):
+        if image.width > 0:
+            ctx.set_error(E.GL_OUT_OF_MEMORY)
 
 
 def _not_proxy(values: tuple) -> bool:
@@ -134,6 +147,7 @@ def _compressed_sub_image(
     if data is not None and width and height:
         image.write_blocks(x, y, width, height, data[:size])
         level_changed(texture, level)
+        _generation_failed(ctx, texture, level)
 
 
 glCompressedTexSubImage2D = gl_command(

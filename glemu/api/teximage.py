@@ -112,7 +112,7 @@ def _tex_image(
     if error == E.GL_NO_ERROR and packed is not None and internal not in compressed.GENERIC:
         if dims == 1:  # no compressed 1D textures
             error = E.GL_INVALID_ENUM
-        elif border != 0:
+        elif border != 0 or not compressed.encodable(packed):
             error = E.GL_INVALID_OPERATION
     if error != E.GL_NO_ERROR:
         ctx.set_error(error)
@@ -275,7 +275,7 @@ def _tex_sub_image(
     if not _inside(image, x, y, width, height):
         ctx.set_error(E.GL_INVALID_VALUE)
         return
-    if compressed.misaligned(image, x, y, width, height):
+    if compressed.misaligned(image, x, y, width, height) or not compressed.encodable_level(image):
         ctx.set_error(E.GL_INVALID_OPERATION)
         return
     if isinstance(image, compressed.CompressedLevel):
@@ -334,9 +334,13 @@ def _copy_tex_image(
     if base is None or internal in _COPY_REFUSED:
         ctx.set_error(E.GL_INVALID_ENUM)
         return
-    if packed is not None and internal not in compressed.GENERIC and dims == 1:
-        ctx.set_error(E.GL_INVALID_ENUM)  # no compressed 1D textures
-        return
+    if packed is not None and internal not in compressed.GENERIC:
+        if dims == 1:  # no compressed 1D textures
+            ctx.set_error(E.GL_INVALID_ENUM)
+            return
+        if border != 0 or not compressed.encodable(packed):
+            ctx.set_error(E.GL_INVALID_OPERATION)
+            return
     if ctx.pixel_mode.read_buffer == E.GL_NONE:  # no source (Mesa 22.3 crashes here)
         ctx.set_error(E.GL_INVALID_OPERATION)
         return
@@ -379,7 +383,8 @@ def _copy_tex_sub_image(
     if not _inside(image, xoffset, yoffset, width, height):
         ctx.set_error(E.GL_INVALID_VALUE)
         return
-    if compressed.misaligned(image, xoffset, yoffset, width, height):
+    misaligned = compressed.misaligned(image, xoffset, yoffset, width, height)
+    if misaligned or not compressed.encodable_level(image):
         ctx.set_error(E.GL_INVALID_OPERATION)
         return
     if ctx.pixel_mode.read_buffer == E.GL_NONE:

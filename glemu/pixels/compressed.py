@@ -1,7 +1,9 @@
-"""Compressed texture images (GL 1.3, EXT_texture_compression_s3tc, EXT_texture_compression_latc)
-as Mesa 22.3 llvmpipe keeps them: the client's 4 x 4 blocks as given (``CompressedLevel.blocks``,
-what glGetCompressedTexImage returns) and their texels decoded once, as llvmpipe's sampler
-decodes them (``lp_bld_format_s3tc.c``), into the storage codes the sampler reads.
+"""Compressed texture images (GL 1.3, EXT_texture_compression_s3tc, EXT_texture_compression_latc,
+ETC2 RGB8, RGBA8 and punch-through alpha) as Mesa 22.3 llvmpipe keeps them: the client's 4 x 4
+blocks as given (``CompressedLevel.blocks``, what glGetCompressedTexImage returns) and their
+texels decoded once, as llvmpipe's sampler decodes them (``lp_bld_format_s3tc.c``; ETC2, which
+llvmpipe does not sample, as the state tracker decodes it on upload, ``texcompress_etc.c``),
+into the storage codes the sampler reads.
 
 Decoding, measured on OSMesa (random blocks, NEAREST and GL_CLAMP draws and glGetTexImage):
 the 4-color palette is ``c0 + floor(85 * (c1 - c0) / 256)`` and ``c0 + floor(85 * (c1 - c0) /
@@ -33,6 +35,7 @@ from .teximage import StoredLevel, get_values
 GL_RGB_S3TC, GL_RGB4_S3TC, GL_RGBA_S3TC, GL_RGBA4_S3TC = 0x83A0, 0x83A1, 0x83A2, 0x83A3
 DXT1, DXT1_RGBA, DXT3, DXT5 = 0x83F0, 0x83F1, 0x83F2, 0x83F3
 _LATC1, _LATC2 = 0x8C70, 0x8C72  # GL_COMPRESSED_LUMINANCE(_ALPHA)_LATC1/2_EXT
+ETC2_RGB8, ETC2_RGBA8, ETC2_PUNCH = 0x9274, 0x9278, 0x9276  # GL_COMPRESSED_RGB8_ETC2 & co.
 
 
 class CompressedFormat(NamedTuple):
@@ -77,6 +80,17 @@ FORMATS: dict[int, CompressedFormat] = {
             _LATC2, 16, E.GL_LUMINANCE_ALPHA, STORAGE["L8A8_UNORM"], (0, 0, 0, 8, 8, 0),
             "latc2",
         ),
+        CompressedFormat(
+            ETC2_RGB8, 8, E.GL_RGB, STORAGE["R8G8B8X8_UNORM"], (8, 8, 8, 0, 0, 0), "etc2",
+        ),
+        CompressedFormat(
+            ETC2_RGBA8, 16, E.GL_RGBA, STORAGE["R8G8B8A8_UNORM"], (8, 8, 8, 8, 0, 0),
+            "etc2_eac",
+        ),
+        CompressedFormat(
+            ETC2_PUNCH, 8, E.GL_RGBA, STORAGE["R8G8B8A8_UNORM"], (8, 8, 8, 1, 0, 0),
+            "etc2_punch",
+        ),
     )
 }  # fmt: skip
 
@@ -103,8 +117,9 @@ GENERIC: dict[int, tuple[int, int]] = {
 
 # GL_COMPRESSED_TEXTURE_FORMATS, llvmpipe's list as it is (measured): FXT1 RGB and RGBA,
 # DXT1 RGB, DXT3, DXT5, then ETC2 RGB8, RGBA8, R11, RG11, signed R11, signed RG11 and
-# RGB8 with punch-through alpha. glemu takes the DXT ones only (the others are
-# GL_INVALID_ENUM: ARCHITECTURE.md, "Not built yet").
+# RGB8 with punch-through alpha. glemu takes all but FXT1 and the R11/RG11 ones (GL 3.0's
+# red and red-green base formats), which are GL_INVALID_ENUM (ARCHITECTURE.md, "Not built
+# yet").
 LISTED = (
     0x86B0, 0x86B1, DXT1, DXT3, DXT5, 0x9274, 0x9278, 0x9270, 0x9272, 0x9271, 0x9273, 0x9276,
 )  # fmt: skip
@@ -181,6 +196,10 @@ def _channel_texels(blocks: np.ndarray, start: int, exact: bool) -> np.ndarray:
 
 def _block_texels(fmt: CompressedFormat, blocks: np.ndarray, exact: bool) -> np.ndarray:
     """(blocks, 16, channels) storage codes of whole blocks, texels in row order."""
+    if fmt.layout.startswith("etc2"):
+        rgba = np.zeros((len(blocks), 16, 4), np.int64)
+        _etc2_blocks(np.ascontiguousarray(blocks), _ETC2_LAYOUTS[fmt.layout], rgba)
+        return rgba
     if fmt.layout.startswith("dxt"):
         rgba = _color_texels(blocks[:, -8:], fmt.layout)
         if fmt.layout == "dxt3":
@@ -333,7 +352,10 @@ def next_level(level: CompressedLevel, image: np.ndarray) -> tuple[CompressedLev
     )  # fmt: skip
     filtered = total // 4
     fmt = level.format
-    blocks = encode_blocks(fmt, filtered)
+    if not encodable(fmt):  # (Mesa fails, GL_OUT_OF_MEMORY; its blocks are undefined)
+        blocks = np.zeros(image_size(fmt, filtered.shape[1], filtered.shape[0]), np.uint8)
+    else:
+        blocks = encode_blocks(fmt, filtered)
     return CompressedLevel(fmt, filtered.shape[1], filtered.shape[0], blocks, level.internal), (
         filtered
     )
@@ -747,3 +769,177 @@ def encode_blocks(
     if out.size:
         _encode(np.ascontiguousarray(codes, np.int64), _LAYOUTS[fmt.layout], fmt.block_bytes, out)
     return out
+
+
+# -- ETC2 (decoded once on upload, as Mesa's state tracker emulates it on llvmpipe) -------
+
+_ETC1_MODIFIERS = np.array(
+    [[2, 8, -2, -8], [5, 17, -5, -17], [9, 29, -9, -29], [13, 42, -13, -42],
+     [18, 60, -18, -60], [24, 80, -24, -80], [33, 106, -33, -106], [47, 183, -47, -183]],
+    np.int64,
+)  # fmt: skip
+_NON_OPAQUE_MODIFIERS = _ETC1_MODIFIERS * np.array([0, 1, 0, 1], np.int64)
+_ETC2_DISTANCES = np.array([3, 6, 11, 16, 23, 32, 41, 64], np.int64)
+_ALPHA_MODIFIERS = np.array(
+    [[-3, -6, -9, -15, 2, 5, 8, 14], [-3, -7, -10, -13, 2, 6, 9, 12],
+     [-2, -5, -8, -13, 1, 4, 7, 12], [-2, -4, -6, -13, 1, 3, 5, 12],
+     [-3, -6, -8, -12, 2, 5, 7, 11], [-3, -7, -9, -11, 2, 6, 8, 10],
+     [-4, -7, -8, -11, 3, 6, 7, 10], [-3, -5, -8, -11, 2, 4, 7, 10],
+     [-2, -6, -8, -10, 1, 5, 7, 9], [-2, -5, -8, -10, 1, 4, 7, 9],
+     [-2, -4, -8, -10, 1, 3, 7, 9], [-2, -5, -7, -10, 1, 4, 6, 9],
+     [-3, -4, -7, -10, 2, 3, 6, 9], [-1, -2, -3, -10, 0, 1, 2, 9],
+     [-4, -6, -8, -9, 3, 5, 7, 8], [-3, -5, -7, -9, 2, 4, 6, 8]],
+    np.int64,
+)  # fmt: skip
+_DIFFERENCES = np.array([0, 1, 2, 3, -4, -3, -2, -1], np.int64)
+
+
+@numba.njit(cache=True)
+def _clamp8(x: int) -> int:
+    return min(max(x, 0), 255)
+
+
+@numba.njit(cache=True)
+def _extend4(x: int) -> int:
+    return (x << 4) | x
+
+
+@numba.njit(cache=True)
+def _etc2_colors(src: np.ndarray, punch: bool, out: np.ndarray) -> None:
+    """One ETC2 RGB block's 16 texels (texel (x, y) at 4y + x) as Mesa's
+    ``etc2_rgb8_parse_block`` and ``etc2_rgb8_fetch_texel`` make them; ``punch``: the
+    punch-through alpha format (alpha 0 or 255 into ``out[:, 3]``)."""
+    s = src.astype(np.int64)
+    red = (s[0] >> 3) + _DIFFERENCES[s[0] & 7]
+    green = (s[1] >> 3) + _DIFFERENCES[s[1] & 7]
+    blue = (s[2] >> 3) + _DIFFERENCES[s[2] & 7]
+    opaque = (s[3] & 2) != 0 if punch else True
+    differential = (s[3] & 2) != 0
+    indices = (s[4] << 24) | (s[5] << 16) | (s[6] << 8) | s[7]
+    base = np.zeros((3, 3), np.int64)
+    paint = np.zeros((4, 3), np.int64)
+    mode = 0  # 0 individual or differential, 1 T or H, 2 planar
+    if not differential and not punch:  # individual
+        for i in range(3):
+            base[0, i] = (s[i] & 0xF0) | (s[i] >> 4)
+            base[1, i] = _extend4(s[i] & 0xF)
+    elif red < 0 or red > 31:  # T
+        mode = 1
+        base[0, 0] = _extend4((((s[0] >> 3) & 3) << 2) | (s[0] & 3))
+        base[0, 1], base[0, 2] = _extend4(s[1] >> 4), _extend4(s[1] & 0xF)
+        base[1, 0], base[1, 1] = _extend4(s[2] >> 4), _extend4(s[2] & 0xF)
+        base[1, 2] = _extend4(s[3] >> 4)
+        distance = _ETC2_DISTANCES[(((s[3] >> 2) & 3) << 1) | (s[3] & 1)]
+        for i in range(3):
+            paint[0, i] = base[0, i]
+            paint[1, i] = _clamp8(base[1, i] + distance)
+            paint[2, i] = base[1, i]
+            paint[3, i] = _clamp8(base[1, i] - distance)
+    elif green < 0 or green > 31:  # H
+        mode = 1
+        base[0, 0] = _extend4((s[0] >> 3) & 0xF)
+        base[0, 1] = _extend4(((s[0] & 7) << 1) | ((s[1] >> 4) & 1))
+        base[0, 2] = _extend4((s[1] & 8) | ((s[1] & 3) << 1) | ((s[2] >> 7) & 1))
+        base[1, 0] = _extend4((s[2] >> 3) & 0xF)
+        base[1, 1] = _extend4(((s[2] & 7) << 1) | ((s[3] >> 7) & 1))
+        base[1, 2] = _extend4((s[3] >> 3) & 0xF)
+        first = (base[0, 0] << 16) + (base[0, 1] << 8) + base[0, 2]
+        second = (base[1, 0] << 16) + (base[1, 1] << 8) + base[1, 2]
+        distance = _ETC2_DISTANCES[(s[3] & 4) | ((s[3] & 1) << 1) | int(first >= second)]
+        for i in range(3):
+            paint[0, i] = _clamp8(base[0, i] + distance)
+            paint[1, i] = _clamp8(base[0, i] - distance)
+            paint[2, i] = _clamp8(base[1, i] + distance)
+            paint[3, i] = _clamp8(base[1, i] - distance)
+    elif blue < 0 or blue > 31:  # planar
+        mode = 2
+        opaque = True
+        six = (s[0] >> 1) & 0x3F
+        base[0, 0] = (six << 2) | (six >> 4)
+        seven = ((s[0] & 1) << 6) | ((s[1] >> 1) & 0x3F)
+        base[0, 1] = (seven << 1) | (seven >> 6)
+        six = ((s[1] & 1) << 5) | (s[2] & 0x18) | ((s[2] & 3) << 1) | ((s[3] >> 7) & 1)
+        base[0, 2] = (six << 2) | (six >> 4)
+        six = ((s[3] & 0x7C) >> 1) | (s[3] & 1)
+        base[1, 0] = (six << 2) | (six >> 4)
+        seven = (s[4] >> 1) & 0x7F
+        base[1, 1] = (seven << 1) | (seven >> 6)
+        six = ((s[4] & 1) << 5) | ((s[5] >> 3) & 0x1F)
+        base[1, 2] = (six << 2) | (six >> 4)
+        six = ((s[5] & 7) << 3) | ((s[6] >> 5) & 7)
+        base[2, 0] = (six << 2) | (six >> 4)
+        seven = ((s[6] & 0x1F) << 2) | ((s[7] >> 6) & 3)
+        base[2, 1] = (seven << 1) | (seven >> 6)
+        six = s[7] & 0x3F
+        base[2, 2] = (six << 2) | (six >> 4)
+    else:  # differential
+        for i in range(3):
+            base[0, i] = (s[i] & 0xF8) | (s[i] >> 5)
+            five = ((s[i] >> 3) + _DIFFERENCES[s[i] & 7]) & 0xFF
+            base[1, i] = ((five << 3) | (five >> 2)) & 0xFF
+    tables = _ETC1_MODIFIERS if opaque else _NON_OPAQUE_MODIFIERS
+    flipped = (s[3] & 1) != 0
+    for y in range(4):
+        for x in range(4):
+            t = 4 * y + x
+            bit = y + x * 4
+            idx = ((indices >> (15 + bit)) & 2) | ((indices >> bit) & 1)
+            out[t, 3] = 255
+            if mode == 2:
+                for i in range(3):
+                    out[t, i] = _clamp8(
+                        (x * (base[1, i] - base[0, i]) + y * (base[2, i] - base[0, i])
+                         + 4 * base[0, i] + 2) >> 2
+                    )  # fmt: skip
+                continue
+            if punch and not opaque and idx == 2:
+                out[t, 0] = out[t, 1] = out[t, 2] = out[t, 3] = 0
+                continue
+            if mode == 1:
+                for i in range(3):
+                    out[t, i] = paint[idx, i]
+                continue
+            half = int(y >= 2) if flipped else int(x >= 2)
+            table = (s[3] >> 5) & 7 if half == 0 else (s[3] >> 2) & 7
+            for i in range(3):
+                out[t, i] = _clamp8(base[half, i] + tables[table, idx])
+
+
+@numba.njit(cache=True)
+def _etc2_alpha(src: np.ndarray, out: np.ndarray) -> None:
+    """An EAC alpha block into ``out[:, 3]`` (``etc2_alpha8_fetch_texel``)."""
+    s = src.astype(np.int64)
+    word = 0
+    for k in range(2, 8):
+        word = (word << 8) | s[k]
+    for y in range(4):
+        for x in range(4):
+            idx = (word >> (((3 - y) + (3 - x) * 4) * 3)) & 7
+            out[4 * y + x, 3] = _clamp8(s[0] + _ALPHA_MODIFIERS[s[1] & 0xF, idx] * (s[1] >> 4))
+
+
+@numba.njit(cache=True)
+def _etc2_blocks(blocks: np.ndarray, layout: int, out: np.ndarray) -> None:
+    """Every block's texels: ``layout`` 0 RGB8, 1 RGBA8 (EAC alpha, then the colors), 2 RGB8
+    with punch-through alpha."""
+    for b in range(blocks.shape[0]):
+        if layout == 1:
+            _etc2_colors(blocks[b, 8:], False, out[b])
+            _etc2_alpha(blocks[b, :8], out[b])
+        else:
+            _etc2_colors(blocks[b], layout == 2, out[b])
+
+
+_ETC2_LAYOUTS = {"etc2": 0, "etc2_eac": 1, "etc2_punch": 2}
+
+
+def encodable(fmt: CompressedFormat) -> bool:
+    """Whether Mesa compresses uncompressed data into the format (not ETC2:
+    ``_mesa_format_no_online_compression``, GL_INVALID_OPERATION)."""
+    return not fmt.layout.startswith("etc2")
+
+
+def encodable_level(level: StoredLevel) -> bool:
+    """Whether glTexSubImage and glCopyTexSubImage may store into the level (not into an
+    ETC2 one: GL_INVALID_OPERATION, after the sub-image's bounds and alignment)."""
+    return not isinstance(level, CompressedLevel) or encodable(level.format)

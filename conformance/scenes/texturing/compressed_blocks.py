@@ -1,12 +1,14 @@
-"""DXT1, DXT1 RGBA, DXT3, DXT5 textures of fixed random blocks: nearest, bilinear, GL_CLAMP."""
+"""DXT1/DXT1 RGBA/DXT3/DXT5 and ETC2 RGB8/RGBA8/punch-through random blocks, 3 samplers."""
 
 import numpy as np
 from OpenGL.GL import *
 
 from texture_images import begin_frame, textured_square
 
-WIDTH, HEIGHT = 256, 192
-FORMATS = ((0x83F0, 8), (0x83F1, 8), (0x83F2, 16), (0x83F3, 16))  # DXT1, DXT1 RGBA, DXT3, DXT5
+WIDTH, HEIGHT = 448, 192
+# DXT1, DXT1 RGBA, DXT3, DXT5; ETC2 RGB8, RGBA8, RGB8 with punch-through alpha
+FORMATS = ((0x83F0, 8), (0x83F1, 8), (0x83F2, 16), (0x83F3, 16), (0x9274, 8), (0x9278, 16),
+           (0x9276, 8))  # fmt: skip
 
 
 def draw():
