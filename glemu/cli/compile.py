@@ -134,11 +134,12 @@ def _text_and_images(gl: Any) -> None:
 
 
 def _compressed_image(gl: Any) -> None:
-    """An image Mesa compresses on upload: the encoders (``pixels.compressed``), one
-    signature for every format."""
+    """An image Mesa compresses on upload and an ETC2 one: the encoders and the ETC2 decoder
+    (``pixels.compressed``), one signature for every format."""
     image = bytes(range(64))
     gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_COMPRESSED_RGBA, 4, 4, 0, gl.GL_RGBA,
                     gl.GL_UNSIGNED_BYTE, image)  # fmt: skip
+    gl.glCompressedTexImage2D(gl.GL_TEXTURE_2D, 0, 0x9278, 4, 4, 0, image[:16])  # ETC2 RGBA8
 
 
 def _common_blended_variants(gl: Any) -> None:
