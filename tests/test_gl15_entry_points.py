@@ -10,10 +10,7 @@ from glemu.core.errors import Unimplemented
 # The stand-ins still there, by the work they wait for.
 WAITING = {
     "3D textures": {"glTexImage3D", "glTexSubImage3D", "glCopyTexSubImage3D"},
-    "compressed textures": {
-        *(f"glCompressedTex{kind}Image{n}D" for kind in ("", "Sub") for n in "123"),
-        "glGetCompressedTexImage",
-    },
+    "3D compressed textures": {"glCompressedTexImage3D", "glCompressedTexSubImage3D"},
 }  # fmt: skip
 
 

@@ -33,6 +33,25 @@ def test_probe_agrees_with_mesa(mesa, probe):
     assert_same_observations(run_glemu(name), mesa.run(name))
 
 
+@pytest.mark.parametrize(
+    "probe",
+    [
+        "listed_formats",
+        "generic_formats",
+        "specific_formats",
+        "compressed_errors",
+        "compressed_in_lists",
+        "derived_levels",
+        "read_back",
+        "pyopengl_conventions",
+        "palette_example",
+    ],
+)
+def test_compressed_probe_agrees_with_mesa(mesa, probe):
+    name = f"probes_compressed:{probe}"
+    assert_same_observations(run_glemu(name), mesa.run(name))
+
+
 def _checks_across(image, cells, size):
     """How many times the color changes along the middle row of each cell."""
     row = image[size // 2, :, :3].astype(int)
