@@ -77,7 +77,7 @@ def test_the_tester_finds_and_shrinks_a_planted_bug(mesa_unchecked, monkeypatch)
     dropped = ("glLineWidth", "glMaterialf", "glMateriali")
     calls = [
         (name, args)
-        for name, args in generator.generate(5, 1, 40)[0]
+        for name, args in generator.generate(6, 1, 40)[0]
         if name not in dropped and not (name.endswith("Pointer") and args[-2] < 0)
     ]
     calls.insert(_outside_begin_and_lists(calls), ("glLineWidth", (3.0,)))
