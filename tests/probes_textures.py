@@ -681,3 +681,204 @@ def generated_mipmaps_1d(gl):
             texels = gl.glGetTexImage(gl.GL_TEXTURE_1D, level, gl.GL_RGBA, gl.GL_FLOAT)
             out.append((int(internal), width, level, np.asarray(texels).tobytes()))
     return out
+
+
+def _image3(seed, depth, height, width, components):
+    shape = (depth, height, width, components)
+    return np.random.default_rng(seed).integers(0, 256, shape, np.uint8)
+
+
+def texture_3d_state(gl):
+    """GL_TEXTURE_3D's binding, enable, wrap r and limits, through GL_TEXTURE_BIT and
+    GL_ENABLE_BIT."""
+    t3 = gl.GL_TEXTURE_3D
+    queries = (
+        "GL_TEXTURE_BINDING_3D", "GL_TEXTURE_3D", "GL_MAX_3D_TEXTURE_SIZE",
+        "GL_UNPACK_IMAGE_HEIGHT", "GL_UNPACK_SKIP_IMAGES", "GL_PACK_IMAGE_HEIGHT",
+        "GL_PACK_SKIP_IMAGES",
+    )  # fmt: skip
+
+    def state():
+        return [_shown(gl, gl.glGetIntegerv, getattr(gl, name)) for name in queries] + [
+            _shown(gl, gl.glIsEnabled, t3),
+            _shown(gl, gl.glGetTexParameteriv, t3, gl.GL_TEXTURE_WRAP_R),
+            _shown(gl, gl.glGetTexParameterfv, t3, gl.GL_TEXTURE_MIN_FILTER),
+        ]
+
+    calls = [
+        (gl.glBindTexture, t3, 4),
+        (gl.glBindTexture, gl.GL_TEXTURE_2D, 4),
+        (gl.glTexParameteri, t3, gl.GL_TEXTURE_WRAP_R, gl.GL_CLAMP),
+        (gl.glTexParameteri, t3, gl.GL_TEXTURE_WRAP_R, gl.GL_LINEAR),
+        (gl.glEnable, t3),
+        (gl.glPixelStorei, gl.GL_UNPACK_IMAGE_HEIGHT, 3),
+        (gl.glPixelStorei, gl.GL_UNPACK_SKIP_IMAGES, 2),
+        (gl.glPixelStorei, gl.GL_UNPACK_SKIP_IMAGES, -1),
+        (gl.glPixelStoref, gl.GL_PACK_IMAGE_HEIGHT, 5.0),
+        (gl.glPixelStorei, gl.GL_PACK_SKIP_IMAGES, 1),
+        (gl.glPushAttrib, gl.GL_TEXTURE_BIT | gl.GL_ENABLE_BIT),
+        (gl.glBindTexture, t3, 6),
+        (gl.glDisable, t3),
+        (gl.glTexParameteri, t3, gl.GL_TEXTURE_MIN_FILTER, gl.GL_LINEAR),
+        (gl.glPopAttrib,),
+        (gl.glDeleteTextures, [4]),
+    ]
+    return [state()] + _each_attempt(gl, calls, state)
+
+
+def teximage_3d_errors(gl):
+    """glTexImage3D, glTexSubImage3D and glCopyTexSubImage3D's errors, proxies, the level
+    limits and the level queries after each."""
+    t3, rgba, ubyte = gl.GL_TEXTURE_3D, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE
+    proxy = gl.GL_PROXY_TEXTURE_3D
+    data = _image3(1, 4, 4, 4, 4)
+
+    def levels(target, level):
+        return [
+            _shown(gl, gl.glGetTexLevelParameteriv, target, level, getattr(gl, p))
+            for p in (
+                "GL_TEXTURE_WIDTH",
+                "GL_TEXTURE_HEIGHT",
+                "GL_TEXTURE_DEPTH",
+                "GL_TEXTURE_INTERNAL_FORMAT",
+                "GL_TEXTURE_BORDER",
+                "GL_TEXTURE_RED_SIZE",
+            )  # fmt: skip
+        ]
+
+    calls = [
+        (gl.glTexImage3D, t3, 0, rgba, 4, 4, 4, 0, rgba, ubyte, data),
+        (gl.glTexImage3D, gl.GL_TEXTURE_2D, 0, rgba, 4, 4, 4, 0, rgba, ubyte, data),
+        (gl.glTexImage2D, t3, 0, rgba, 4, 4, 0, rgba, ubyte, data),
+        (gl.glTexImage3D, t3, -1, rgba, 4, 4, 4, 0, rgba, ubyte, data),
+        (gl.glTexImage3D, t3, 11, rgba, 1, 1, 1, 0, rgba, ubyte, data),
+        (gl.glTexImage3D, t3, 11, rgba, 1, 1, 2, 0, rgba, ubyte, data),
+        (gl.glTexImage3D, t3, 12, rgba, 1, 1, 1, 0, rgba, ubyte, data),
+        (gl.glTexImage3D, t3, 0, rgba, 4, 4, -1, 0, rgba, ubyte, data),
+        (gl.glTexImage3D, t3, 0, rgba, 4, 4, 4, 2, rgba, ubyte, data),
+        (gl.glTexImage3D, t3, 0, 0x1234, 4, 4, 4, 0, rgba, ubyte, data),
+        (gl.glTexImage3D, t3, 0, rgba, 4, 4, 4, 0, 0x1234, ubyte, data),
+        (gl.glTexImage3D, t3, 0, rgba, 2049, 1, 1, 0, rgba, ubyte, None),
+        (gl.glTexImage3D, t3, 0, rgba, 1, 1, 2049, 0, rgba, ubyte, None),
+        (gl.glTexImage3D, t3, 0, rgba, 4, 4, 0, 0, rgba, ubyte, None),
+        (gl.glTexImage3D, proxy, 0, rgba, 2049, 1, 1, 0, rgba, ubyte, None),
+        (gl.glTexImage3D, proxy, 0, rgba, 2048, 2048, 2, 0, rgba, ubyte, None),
+        (gl.glTexImage3D, proxy, 0, rgba, 1024, 1024, 1024, 0, rgba, ubyte, None),
+        (gl.glTexImage3D, proxy, 0, gl.GL_RGBA16, 512, 512, 512, 0, rgba, ubyte, None),
+        (gl.glTexImage3D, proxy, 0, gl.GL_LUMINANCE8, 1024, 1024, 1024, 0, rgba, ubyte, None),
+        (gl.glTexImage3D, proxy, 0, rgba, 6, 6, 6, 1, rgba, ubyte, None),
+        (gl.glTexImage3D, t3, 0, rgba, 3, 5, 2, 0, rgba, ubyte, data),
+        (gl.glTexImage3D, t3, 0, rgba, 6, 6, 6, 1, rgba, ubyte, _image3(2, 6, 6, 6, 4)),
+        (gl.glTexSubImage3D, t3, 0, 1, 1, 1, 2, 2, 2, rgba, ubyte, data),
+        (gl.glTexSubImage3D, t3, 0, 1, 1, 3, 2, 2, 2, rgba, ubyte, data),
+        (gl.glTexSubImage3D, t3, 0, 0, 0, -1, 1, 1, 1, rgba, ubyte, data),
+        (gl.glTexSubImage3D, t3, 0, 0, 0, 0, 1, 1, -1, rgba, ubyte, data),
+        (gl.glTexSubImage3D, t3, 1, 0, 0, 0, 1, 1, 1, rgba, ubyte, data),
+        (gl.glTexSubImage3D, gl.GL_TEXTURE_2D, 0, 0, 0, 0, 1, 1, 1, rgba, ubyte, data),
+        (gl.glCopyTexSubImage3D, t3, 0, 0, 0, 3, 0, 0, 4, 4),
+        (gl.glCopyTexSubImage3D, t3, 0, 0, 0, 4, 0, 0, 4, 4),
+        (gl.glCopyTexSubImage3D, t3, 0, 2, 2, 0, 0, 0, 4, 4),
+        (gl.glCopyTexSubImage3D, t3, 3, 0, 0, 0, 0, 0, 1, 1),
+        (gl.glCopyTexSubImage3D, gl.GL_TEXTURE_2D, 0, 0, 0, 0, 0, 0, 4, 4),
+        (gl.glGetTexLevelParameteriv, t3, 12, gl.GL_TEXTURE_WIDTH),
+        (gl.glGetTexLevelParameteriv, t3, 11, gl.GL_TEXTURE_WIDTH),
+        (gl.glGetTexImage, t3, 12, rgba, ubyte),
+        (gl.glGetTexImage, proxy, 0, rgba, ubyte),
+    ]
+    return [
+        (function.__name__, _attempt(gl, function, *args), _attempt(gl, gl.glGetError)[1])
+        + (tuple(levels(proxy, 0)) + tuple(levels(t3, 0)) + tuple(levels(t3, 1)),)
+        for function, *args in calls
+    ]
+
+
+def teximage_3d_contents(gl):
+    """3D images under the unpack and pack image state (IMAGE_HEIGHT, SKIP_IMAGES, with
+    rows, skips and alignment), sub-images, copies into slices, other formats and a
+    display list's copy, read back by glGetTexImage."""
+    t3, ubyte = gl.GL_TEXTURE_3D, gl.GL_UNSIGNED_BYTE
+    gl.glBindTexture(t3, 3)
+    data = _image3(5, 6, 5, 5, 4)
+    out = []
+    store = gl.glPixelStorei
+    gl.glTexImage3D(t3, 0, gl.GL_RGBA, 3, 2, 3, 0, gl.GL_RGBA, ubyte, data)
+    out.append(_shown(gl, gl.glGetTexImage, t3, 0, gl.GL_RGBA, ubyte))
+    store(gl.GL_UNPACK_IMAGE_HEIGHT, 4)
+    store(gl.GL_UNPACK_SKIP_IMAGES, 1)
+    store(gl.GL_UNPACK_SKIP_ROWS, 1)
+    store(gl.GL_UNPACK_SKIP_PIXELS, 1)
+    store(gl.GL_UNPACK_ROW_LENGTH, 5)
+    gl.glTexImage3D(t3, 0, gl.GL_RGB, 3, 2, 3, 0, gl.GL_RGBA, ubyte, data)
+    out.append(_shown(gl, gl.glGetTexImage, t3, 0, gl.GL_RGBA, ubyte))
+    store(gl.GL_UNPACK_ALIGNMENT, 8)
+    store(gl.GL_UNPACK_ROW_LENGTH, 0)
+    gl.glTexSubImage3D(t3, 0, 1, 0, 1, 2, 2, 2, gl.GL_RGB, ubyte, data)
+    out.append(_shown(gl, gl.glGetTexImage, t3, 0, gl.GL_RGBA, ubyte))
+    # swapped: each slice's copy from its start, read without skips (Mesa's copy has none)
+    for name, value in (("SWAP_BYTES", 1), ("SKIP_ROWS", 0), ("SKIP_PIXELS", 0),
+                        ("SKIP_IMAGES", 0), ("IMAGE_HEIGHT", 3)):  # fmt: skip
+        store(getattr(gl, f"GL_UNPACK_{name}"), value)
+    gl.glTexImage3D(t3, 1, gl.GL_RGBA, 2, 2, 2, 0, gl.GL_RGBA, gl.GL_UNSIGNED_SHORT, data)
+    out.append(_shown(gl, gl.glGetTexImage, t3, 1, gl.GL_RGBA, gl.GL_FLOAT))
+    for name, value in (("SWAP_BYTES", 0), ("ALIGNMENT", 4), ("SKIP_ROWS", 0),
+                        ("SKIP_PIXELS", 0), ("SKIP_IMAGES", 0), ("IMAGE_HEIGHT", 0)):  # fmt: skip
+        store(getattr(gl, f"GL_UNPACK_{name}"), value)
+    gl.glTexImage3D(t3, 2, gl.GL_LUMINANCE_ALPHA, 2, 1, 3, 0, gl.GL_RGBA, ubyte, data)
+    out.append(_shown(gl, gl.glGetTexImage, t3, 2, gl.GL_RGBA, ubyte))
+    out.append(_shown(gl, gl.glGetTexImage, t3, 2, gl.GL_LUMINANCE, gl.GL_FLOAT))
+    gl.glTexImage3D(t3, 3, gl.GL_RGB5, 2, 2, 2, 0, gl.GL_RGBA, gl.GL_FLOAT, data / 255.0)
+    out.append(_shown(gl, gl.glGetTexImage, t3, 3, gl.GL_RGBA, ubyte))
+    # the pack image state (into an array of our own, larger than the image)
+    target = np.full(400, 7, np.uint8)
+    store(gl.GL_PACK_IMAGE_HEIGHT, 3)
+    store(gl.GL_PACK_SKIP_IMAGES, 1)
+    store(gl.GL_PACK_ALIGNMENT, 2)
+    gl.glGetTexImage(t3, 0, gl.GL_RGB, ubyte, target)
+    out.append(target.tolist())
+    store(gl.GL_PACK_IMAGE_HEIGHT, 0)
+    store(gl.GL_PACK_SKIP_IMAGES, 0)
+    store(gl.GL_PACK_ALIGNMENT, 4)
+    # copies into slices
+    gl.glClearColor(0.2, 0.4, 0.6, 0.8)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glCopyTexSubImage3D(t3, 0, 1, 0, 2, 13, 14, 2, 2)
+    out.append(_shown(gl, gl.glGetTexImage, t3, 0, gl.GL_RGBA, ubyte))
+    # compiled: the image unpacked when compiled
+    store(gl.GL_UNPACK_IMAGE_HEIGHT, 3)
+    store(gl.GL_UNPACK_SKIP_IMAGES, 1)
+    store(gl.GL_UNPACK_ALIGNMENT, 1)
+    gl.glNewList(1, gl.GL_COMPILE)
+    gl.glTexImage3D(t3, 0, gl.GL_RGBA, 2, 2, 2, 0, gl.GL_RGBA, ubyte, data)
+    gl.glTexSubImage3D(t3, 0, 1, 1, 1, 1, 1, 1, gl.GL_RGBA, ubyte, data[1:])
+    gl.glEndList()
+    store(gl.GL_UNPACK_IMAGE_HEIGHT, 0)
+    store(gl.GL_UNPACK_SKIP_IMAGES, 0)
+    gl.glCallList(1)
+    out.append(_shown(gl, gl.glGetTexImage, t3, 0, gl.GL_RGBA, ubyte))
+    out.append(_shown(gl, gl.glGetTexImagef, t3, 0, gl.GL_RGBA))
+    out.append(_shown(gl, gl.glGetTexLevelParameterfv, t3, 0, gl.GL_TEXTURE_DEPTH))
+    return out
+
+
+def generated_mipmaps_3d(gl):
+    """GL_GENERATE_MIPMAP of 3D textures: each level's slices blends of the two slices of
+    the level before that their r falls between, of cubes, NPOT and thin boxes, 8-bit,
+    packed and 16-bit storages."""
+    t3 = gl.GL_TEXTURE_3D
+    rng = np.random.default_rng(12)
+    cases = [
+        (4, 4, 4, gl.GL_RGBA), (5, 3, 6, gl.GL_RGB), (2, 2, 7, gl.GL_LUMINANCE),
+        (8, 2, 3, gl.GL_RGB5), (4, 4, 5, gl.GL_RGBA16), (1, 1, 9, gl.GL_ALPHA),
+    ]  # fmt: skip
+    out = []
+    for name, (width, height, depth, internal) in enumerate(cases, start=1):
+        image = rng.integers(0, 256, (depth, height, width, 4), dtype=np.uint8)
+        gl.glBindTexture(t3, name)
+        gl.glTexParameteri(t3, gl.GL_GENERATE_MIPMAP, gl.GL_TRUE)
+        gl.glTexImage3D(
+            t3, 0, internal, width, height, depth, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, image
+        )
+        for level in range(5):
+            out.append(_shown(gl, gl.glGetTexLevelParameteriv, t3, level, gl.GL_TEXTURE_DEPTH))
+            out.append(_shown(gl, gl.glGetTexImage, t3, level, gl.GL_RGBA, gl.GL_UNSIGNED_SHORT))
+    return out

@@ -11,7 +11,6 @@ _MULTITEXCOORDS = {f"glMultiTexCoord{n}{t}{v}" for n in "1234" for t in "dfis" f
 # The stand-ins still there, by the work they wait for.
 WAITING = {
     "multitexture": {"glActiveTexture", "glClientActiveTexture", *_MULTITEXCOORDS},
-    "3D textures": {"glTexImage3D", "glTexSubImage3D", "glCopyTexSubImage3D"},
     "compressed textures": {
         *(f"glCompressedTex{kind}Image{n}D" for kind in ("", "Sub") for n in "123"),
         "glGetCompressedTexImage",

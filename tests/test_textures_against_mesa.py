@@ -24,6 +24,10 @@ PROBES = [
     "copied_images",
     "images_1d",
     "generated_mipmaps_1d",
+    "texture_3d_state",
+    "teximage_3d_errors",
+    "teximage_3d_contents",
+    "generated_mipmaps_3d",
 ]
 
 

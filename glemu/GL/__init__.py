@@ -289,6 +289,8 @@ glTexImage1D = _image_upload(_teximage.glTexImage1D, 8, 2, range(3, 4))  # width
 glTexImage2D = _image_upload(_teximage.glTexImage2D, 9, 3, range(3, 5))  # width, height
 glTexSubImage1D = _image_upload(_teximage.glTexSubImage1D, 7, 2, range(2, 4))  # x, width
 glTexSubImage2D = _image_upload(_teximage.glTexSubImage2D, 9, 3, range(2, 6))  # x, y, w, h
+glTexImage3D = _image_upload(_teximage.glTexImage3D, 10, 4, range(3, 6))  # w, h, d
+glTexSubImage3D = _image_upload(_teximage.glTexSubImage3D, 11, 4, range(2, 8))  # x .. d
 glDrawPixels = _image_upload(_pixel_rects.draw_pixels, 5, 3, range(0, 2))  # width, height
 
 
@@ -329,6 +331,8 @@ for _suffix, _kind in _IMAGE_SUFFIXES.items():
     globals()[f"glTexImage2D{_suffix}"] = _typed_upload(glTexImage2D, _kind, 2, 3, 6)
     globals()[f"glTexSubImage1D{_suffix}"] = _typed_upload(glTexSubImage1D, _kind, 1, 3, 5)
     globals()[f"glTexSubImage2D{_suffix}"] = _typed_upload(glTexSubImage2D, _kind, 2, 4, 6)
+    globals()[f"glTexImage3D{_suffix}"] = _typed_upload(glTexImage3D, _kind, 3, 3, 6)
+    globals()[f"glTexSubImage3D{_suffix}"] = _typed_upload(glTexSubImage3D, _kind, 3, 5, 7)
     globals()[f"glDrawPixels{_suffix}"] = _typed_upload(glDrawPixels, _kind, 2, 0, 2)
 
 
@@ -342,7 +346,7 @@ def glGetTexImage(
 ) -> Any:
     """A texture level as PyOpenGL returns it: into ``array`` when given; else into an
     array it makes of the level's size (its glGetTexLevelParameteriv queries), shaped
-    (width, height[, components]) after the pack state of its rank, as bytes for
+    (width, height[, depth][, components]) after the pack state of its rank, as bytes for
     GL_UNSIGNED_BYTE."""
     if array is not None:
         _teximage.get_tex_image(target, level, format, type, array)
@@ -350,6 +354,8 @@ def glGetTexImage(
     dims = [int(glGetTexLevelParameteriv(target, level, GL_TEXTURE_WIDTH))]
     if target != GL_TEXTURE_1D:
         dims.append(int(glGetTexLevelParameteriv(target, level, GL_TEXTURE_HEIGHT)))
+        if target != GL_TEXTURE_2D:
+            dims.append(int(glGetTexLevelParameteriv(target, level, GL_TEXTURE_DEPTH)))
     for pname, value in {**_image_data.TRANSFER_MODE, **_image_data.PACKING[len(dims) + 1]}.items():
         glPixelStorei(pname, value)
     components = _FORMAT_COMPONENTS.get(format)

@@ -17,10 +17,12 @@ against both on Mesa 22.3:
 - Before the call it sets pack (not unpack) state: GL_PACK_SWAP_BYTES and GL_PACK_LSB_FIRST
   to 0, and the packing of the image's rank (``PACKING``): a 2D upload sets
   GL_PACK_SKIP_IMAGES, GL_PACK_IMAGE_HEIGHT to 0 and GL_PACK_ALIGNMENT to 1; a 1D one
-  GL_PACK_ROW_LENGTH, GL_PACK_SKIP_ROWS to 0 and GL_PACK_ALIGNMENT to 1. The values stay.
-- The typed forms ``gl{TexImage,TexSubImage}{1D,2D}{b,s,i,ub,us,ui,f}`` and
-  ``glDrawPixels{b,s,i,ub,us,ui,f}`` (no ``d``; no 3D) drop the width, height and type
-  arguments: the type is the suffix's, width = shape[0], height = shape[1] of the converted
+  GL_PACK_ROW_LENGTH, GL_PACK_SKIP_ROWS to 0 and GL_PACK_ALIGNMENT to 1; a 3D one
+  GL_PACK_ALIGNMENT to 1 only. The values stay.
+- The typed forms ``gl{TexImage,TexSubImage}{1D,2D,3D}{b,s,i,ub,us,ui,f}`` and
+  ``glDrawPixels{b,s,i,ub,us,ui,f}`` (no ``d``) drop the width, height (, depth) and type
+  arguments: the type is the suffix's, width = shape[0], height = shape[1] (depth =
+  shape[2]) of the converted
   array (``typed_image_size``; so a numpy image of shape (rows, columns, 4) is read as
   ``rows`` pixels wide). bytes have no shape (TypeError), a 1D array none for a height
   (IndexError). glTexImage2Dub(target, level, internalformat, border, format, pixels).
@@ -53,6 +55,7 @@ ARRAY_TYPE_OF = {
 PACKING = {
     2: {E.GL_PACK_ROW_LENGTH: 0, E.GL_PACK_SKIP_ROWS: 0, E.GL_PACK_ALIGNMENT: 1},
     3: {E.GL_PACK_SKIP_IMAGES: 0, E.GL_PACK_IMAGE_HEIGHT: 0, E.GL_PACK_ALIGNMENT: 1},
+    4: {E.GL_PACK_ALIGNMENT: 1},
 }
 TRANSFER_MODE = {E.GL_PACK_SWAP_BYTES: 0, E.GL_PACK_LSB_FIRST: 0}
 
@@ -82,7 +85,8 @@ def client_bytes(pixels: Any, kind: int, argument: int = 9) -> np.ndarray | None
 
 
 def typed_image_size(pixels: Any, kind: int, rank: int) -> tuple[int, ...]:
-    """The width (and height, for ``rank`` 2) a typed form derives from its array."""
+    """The width (and height, depth, for ``rank`` 2, 3) a typed form derives from its
+    array."""
     shape = array_shape(
         c_array(pixels, _dtype(kind)) if not isinstance(pixels, ctypes.Array) else pixels
     )

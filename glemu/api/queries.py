@@ -226,6 +226,8 @@ STATE: dict[int, tuple[Getter, str]] = {
     E.GL_MAX_TEXTURE_LOD_BIAS: (_const(S.MAX_TEXTURE_LOD_BIAS), FLOAT),
     E.GL_TEXTURE_BINDING_1D: (lambda ctx: (ctx.texture.bound[E.GL_TEXTURE_1D],), INT),
     E.GL_TEXTURE_BINDING_2D: (lambda ctx: (ctx.texture.bound[E.GL_TEXTURE_2D],), INT),
+    E.GL_TEXTURE_BINDING_3D: (lambda ctx: (ctx.texture.bound[E.GL_TEXTURE_3D],), INT),
+    E.GL_MAX_3D_TEXTURE_SIZE: (_const(S.MAX_3D_TEXTURE_SIZE), INT),
     E.GL_MAX_VIEWPORT_DIMS: (_const(S.MAX_VIEWPORT_DIMS, S.MAX_VIEWPORT_DIMS), INT),
     # glDrawRangeElements' recommended limits: Mesa's Const.MaxArrayLockSize
     E.GL_MAX_ELEMENTS_VERTICES: (_const(3000), INT),
@@ -441,6 +443,7 @@ EXTENSIONS = (
     "GL_EXT_secondary_color",
     "GL_EXT_separate_specular_color",
     "GL_EXT_stencil_wrap",
+    "GL_EXT_texture3D",
     "GL_EXT_texture_env_add",
     "GL_EXT_texture_lod_bias",
     "GL_SGIS_generate_mipmap",

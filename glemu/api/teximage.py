@@ -1,13 +1,16 @@
-"""Texture images (GL 2.1 sections 3.8.1-3.8.3, 6.1.4): glTexImage1D/2D and their proxies,
-glTexSubImage1D/2D, glCopyTexImage1D/2D, glCopyTexSubImage1D/2D, glGetTexImage and
-glGetTexLevelParameter, with Mesa 22.3's checks in its order (``teximage.c``:
-``texture_error_check``, then the size). The texels are stored as llvmpipe stores them
-(``pixels.teximage``); a border is stripped, as Mesa's state tracker does.
+"""Texture images (GL 2.1 sections 3.8.1-3.8.3, 6.1.4): glTexImage1D/2D/3D and their
+proxies, glTexSubImage1D/2D/3D, glCopyTexImage1D/2D, glCopyTexSubImage1D/2D/3D,
+glGetTexImage and glGetTexLevelParameter, with Mesa 22.3's checks in its order
+(``teximage.c``: ``texture_error_check``, then the size). The texels are stored as
+llvmpipe stores them (``pixels.teximage``); a border is stripped, as Mesa's state tracker
+does.
 
 Measured on OSMesa: a size beyond the level's limit is GL_INVALID_VALUE, or for a proxy an
 empty proxy level; an unknown internal format GL_INVALID_VALUE for glTexImage, but
 GL_INVALID_ENUM for glCopyTexImage; a sub-image of a level never specified
-GL_INVALID_OPERATION. An empty level reads back width 0 and internal format GL_RGBA.
+GL_INVALID_OPERATION. An empty level reads back width 0 and internal format GL_RGBA. A
+texture llvmpipe could not allocate (``_fits``: more than 2 GiB with every level) is
+GL_OUT_OF_MEMORY, or an empty proxy level.
 """
 
 from __future__ import annotations
@@ -31,8 +34,16 @@ from .image_data import client_bytes
 from .lighting import int_query
 from .textures import bound_texture
 
-PROXIES = {E.GL_PROXY_TEXTURE_1D: E.GL_TEXTURE_1D, E.GL_PROXY_TEXTURE_2D: E.GL_TEXTURE_2D}
-_DIMENSIONS = {E.GL_TEXTURE_1D: 1, E.GL_TEXTURE_2D: 2}
+PROXIES = {
+    E.GL_PROXY_TEXTURE_1D: E.GL_TEXTURE_1D,
+    E.GL_PROXY_TEXTURE_2D: E.GL_TEXTURE_2D,
+    E.GL_PROXY_TEXTURE_3D: E.GL_TEXTURE_3D,
+}
+_DIMENSIONS = {E.GL_TEXTURE_1D: 1, E.GL_TEXTURE_2D: 2, E.GL_TEXTURE_3D: 3}
+# llvmpipe's largest resource (LP_MAX_TEXTURE_SIZE), its rows' alignment (a cache line) and
+# its levels' (64 bytes).
+_LARGEST_RESOURCE = 2 << 30
+_ROW_ALIGNMENT = _LEVEL_ALIGNMENT = 64
 # glCopyTexImage takes the named internal formats only, not GL 1.0's component counts
 # (GL 2.1 section 3.8.2; Mesa: GL_INVALID_ENUM).
 _COPY_REFUSED = frozenset({1, 2, 3, 4})
@@ -49,19 +60,37 @@ def _image_target(ctx: Context, target: int, dims: int, proxies: bool) -> Textur
     return bound_texture(ctx, target)
 
 
-def _level_in_range(ctx: Context, level: int) -> bool:
-    if not 0 <= level < S.MAX_TEXTURE_LEVELS:
+def _level_in_range(ctx: Context, level: int, dims: int = 2) -> bool:
+    """Whether ``level`` is one of the target's (12 for 3D textures, else 15); if not,
+    GL_INVALID_VALUE."""
+    if not 0 <= level < (S.MAX_3D_TEXTURE_LEVELS if dims == 3 else S.MAX_TEXTURE_LEVELS):
         ctx.set_error(E.GL_INVALID_VALUE)
         return False
     return True
 
 
-def _size_legal(level: int, width: int, height: int, border: int, dims: int) -> bool:
+def _size_legal(level: int, sides: tuple[int, ...], border: int) -> bool:
     """Mesa's _mesa_legal_texture_dimensions: each side within 2 border and the level's
     largest size plus 2 border (non-power-of-two sizes allowed)."""
-    largest = S.MAX_TEXTURE_SIZE >> level
-    sides = (width, height) if dims == 2 else (width,)
+    largest = (S.MAX_3D_TEXTURE_SIZE if len(sides) == 3 else S.MAX_TEXTURE_SIZE) >> level
     return all(2 * border <= side <= largest + 2 * border for side in sides)
+
+
+def _fits(storage: formats.StorageFormat, sides: tuple[int, ...]) -> bool:
+    """Whether llvmpipe can make the texture a level of these sides would be the base of
+    (st_TestProxyTexImage: every level down to 1, as the proxy's minification filter
+    mipmaps; llvmpipe_can_create_resource): its rows aligned to 4 texels and a cache line,
+    but for 1D images its images to 4 rows, its levels to 64 bytes, 2 GiB at most."""
+    if min(sides) == 0:
+        return True
+    width, height, depth = (*sides, 1, 1)[:3]
+    total = 0
+    for level in range(max(sides).bit_length()):
+        w, h, d = (max(side >> level, 1) for side in (width, height, depth))
+        row = -(-(-(-w // 4) * 4 * storage.texel_bytes) // _ROW_ALIGNMENT) * _ROW_ALIGNMENT
+        rows = h if len(sides) == 1 else -(-h // 4) * 4
+        total += -(-(row * rows * d) // _LEVEL_ALIGNMENT) * _LEVEL_ALIGNMENT
+    return total <= _LARGEST_RESOURCE
 
 
 def _set_level(texture: TextureObject, level: int, image: teximage.StoredLevel | None) -> None:
@@ -76,7 +105,7 @@ def _level_changed(texture: TextureObject, level: int) -> None:
     image = texture.levels[level]
     generate = texture.generate_mipmap and level == texture.base_level
     if generate and level < texture.max_level and image is not None and image.width > 0:
-        last = level + max(image.width, image.height).bit_length() - 1
+        last = level + max(image.width, image.height, image.depth).bit_length() - 1
         for k in range(level + 1, min(last, texture.max_level, S.MAX_TEXTURE_LEVELS - 1) + 1):
             image = mipmap.next_level(image)
             texture.levels[k] = image
@@ -85,12 +114,12 @@ def _level_changed(texture: TextureObject, level: int) -> None:
 
 def _tex_image(
     ctx: Context, dims: int, target: int, level: int, internal: int, width: int, height: int,
-    border: int, fmt: int, kind: int, data: np.ndarray | None, store: dict,
+    depth: int, border: int, fmt: int, kind: int, data: np.ndarray | None, store: dict,
 ) -> None:  # fmt: skip
     texture = _image_target(ctx, target, dims, proxies=True)
-    if texture is None or not _level_in_range(ctx, level):
+    if texture is None or not _level_in_range(ctx, level, dims):
         return
-    if border not in (0, 1) or width < 0 or height < 0:
+    if border not in (0, 1) or width < 0 or height < 0 or depth < 0:
         ctx.set_error(E.GL_INVALID_VALUE)
         return
     # Mesa's order: the format and type, then the internal format, then their agreement.
@@ -104,20 +133,31 @@ def _tex_image(
         ctx.set_error(error)
         return
     proxy = target in PROXIES
-    if not _size_legal(level, width, height, border, dims):
+    sides = (width, height, depth)[:dims]
+    legal = _size_legal(level, sides, border)
+    storage = formats.choose_storage(internal, fmt, kind, bool(store[E.GL_UNPACK_SWAP_BYTES]))
+    fits = not legal or _fits(storage, sides)
+    if not (legal and fits):
         if proxy:
             _set_level(texture, level, None)
         else:
-            ctx.set_error(E.GL_INVALID_VALUE)
+            ctx.set_error(E.GL_INVALID_VALUE if not legal else E.GL_OUT_OF_MEMORY)
         return
+    if proxy:  # sizes and formats only, border included (Mesa strips real images' only)
+        image = teximage.proxy_level(internal, base, storage, sides, border)
+        _set_level(texture, level, image)
+        return
+    bordered_height = height
     width, height, store = teximage.strip_border(width, height, border, store, dims)
-    if proxy:  # sizes and formats only: no texels
-        image = teximage.proxy_level(internal, base, width, height, fmt, kind, store)
-    else:
-        image = teximage.store_image(
-            internal, base, width, height, fmt, kind, data, store, _transfer(ctx),
-            _index_rgba(ctx),
-        )  # fmt: skip
+    slices = None
+    if dims == 3:  # the border's slices skipped too
+        slices = depth - 2 * border
+        store[E.GL_UNPACK_IMAGE_HEIGHT] = store[E.GL_UNPACK_IMAGE_HEIGHT] or bordered_height
+        store[E.GL_UNPACK_SKIP_IMAGES] += border
+    image = teximage.store_image(
+        internal, base, width, height, fmt, kind, data, store, _transfer(ctx),
+        _index_rgba(ctx), slices,
+    )  # fmt: skip
     _set_level(texture, level, image)
 
 
@@ -143,6 +183,8 @@ _LIST_UNPACK = {
     E.GL_UNPACK_SKIP_PIXELS: 0,
     E.GL_UNPACK_SWAP_BYTES: 0,
     E.GL_UNPACK_LSB_FIRST: 0,
+    E.GL_UNPACK_IMAGE_HEIGHT: 0,
+    E.GL_UNPACK_SKIP_IMAGES: 0,
 }
 
 
@@ -150,19 +192,28 @@ def _image_convert(dims: int, width_at: int):
     """The arguments of an image command as it is called (its width the ``width_at``-th):
     the client's bytes and the GL_UNPACK_* state. Compiled into a list, as Mesa's
     ``save_TexImage*`` keeps it, the image is a copy of its rows packed one after the other
-    (``unpack.list_copy``), executed under the default unpack state: GL unpacks the image
-    when the command is compiled (GL_COMPILE_AND_EXECUTE executes that copy too, where
-    Mesa executes the client's image: the same texels, but for GL_COLOR_INDEX data)."""
+    (``unpack.list_copy``; a 3D image's slices one after the other), executed under the
+    default unpack state: GL unpacks the image when the command is compiled
+    (GL_COMPILE_AND_EXECUTE executes that copy too, where Mesa executes the client's
+    image: the same texels, but for GL_COLOR_INDEX data)."""
 
     def convert(*args: Any) -> tuple:
         *head, fmt, kind, pixels = args
         data = client_bytes(pixels, kind)
         ctx = current_context()
         store = dict(ctx.pixel_store.values)
-        width, height = head[width_at], head[width_at + 1] if dims == 2 else 1
+        width, height = head[width_at], head[width_at + 1] if dims > 1 else 1
+        depth = head[width_at + 2] if dims == 3 else 1
         if ctx.compiling is not None and data is not None:
-            if formats.format_type_error(fmt, kind) == E.GL_NO_ERROR and min(width, height) > 0:
-                data = unpack.list_copy(data, width, height, fmt, kind, store)
+            error = formats.format_type_error(fmt, kind)
+            if error == E.GL_NO_ERROR and min(width, height, depth) > 0:
+                slices = unpack.image_slices(data, width, height, depth, fmt, kind, store, "UNPACK")
+                if dims < 3:
+                    slices = [(data, store)]
+                data = np.concatenate(
+                    [unpack.list_copy(part, width, height, fmt, kind, values)
+                     for part, values in slices]
+                )  # fmt: skip
                 store = {**store, **_LIST_UNPACK}
             else:
                 data = None  # nothing kept (Mesa's unpack_image: the command's error stays)
@@ -181,11 +232,17 @@ glTexImage1D = gl_command(
     "glTexImage1D", "enum int int sizei int enum enum pointer", convert=_image_convert(1, 3),
     compiled=_not_proxy, dirties=Dirty.TEXTURE,
 )(lambda ctx, dims, target, level, internal, width, border, fmt, kind, data, store: _tex_image(
-    ctx, dims, target, level, internal, width, 1, border, fmt, kind, data, store
+    ctx, dims, target, level, internal, width, 1, 1, border, fmt, kind, data, store
 ))  # fmt: skip
 glTexImage2D = gl_command(
     "glTexImage2D", "enum int int sizei sizei int enum enum pointer", convert=_image_convert(2, 3),
     compiled=_not_proxy, dirties=Dirty.TEXTURE,
+)(lambda ctx, dims, target, level, internal, width, height, *rest: _tex_image(
+    ctx, dims, target, level, internal, width, height, 1, *rest
+))  # fmt: skip
+glTexImage3D = gl_command(
+    "glTexImage3D", "enum int int sizei sizei sizei int enum enum pointer",
+    convert=_image_convert(3, 3), compiled=_not_proxy, dirties=Dirty.TEXTURE,
 )(_tex_image)  # fmt: skip
 
 
@@ -195,7 +252,7 @@ def _existing_level(
     """The defined image a sub-image command names, or None with its error; ``sizes``
     negative is GL_INVALID_VALUE before a missing level (glTexSubImage's order in Mesa)."""
     texture = _image_target(ctx, target, dims, proxies=False)
-    if texture is None or not _level_in_range(ctx, level):
+    if texture is None or not _level_in_range(ctx, level, dims):
         return None
     if min(sizes, default=0) < 0:
         ctx.set_error(E.GL_INVALID_VALUE)
@@ -207,22 +264,23 @@ def _existing_level(
     return texture, image
 
 
-def _inside(image: teximage.StoredLevel, x: int, y: int, width: int, height: int) -> bool:
+def _inside(
+    image: teximage.StoredLevel, x: int, y: int, width: int, height: int, z: int = 0,
+    depth: int = 1,
+) -> bool:  # fmt: skip
     return (
-        width >= 0
-        and height >= 0
-        and x >= 0
-        and y >= 0
+        min(width, height, depth, x, y, z) >= 0
         and x + width <= image.width
         and y + height <= image.height
+        and z + depth <= image.depth
     )
 
 
 def _tex_sub_image(
-    ctx: Context, dims: int, target: int, level: int, x: int, y: int, width: int, height: int,
-    fmt: int, kind: int, data: np.ndarray | None, store: dict,
+    ctx: Context, dims: int, target: int, level: int, x: int, y: int, z: int, width: int,
+    height: int, depth: int, fmt: int, kind: int, data: np.ndarray | None, store: dict,
 ) -> None:  # fmt: skip
-    found = _existing_level(ctx, target, level, dims, (width, height))
+    found = _existing_level(ctx, target, level, dims, (width, height, depth))
     if found is None:
         return
     texture, image = found
@@ -230,12 +288,12 @@ def _tex_sub_image(
     if error != E.GL_NO_ERROR:
         ctx.set_error(error)
         return
-    if not _inside(image, x, y, width, height):
+    if not _inside(image, x, y, width, height, z, depth):
         ctx.set_error(E.GL_INVALID_VALUE)
         return
     teximage.store_subimage(
         image, x, y, width, height, fmt, kind, data, store, _transfer(ctx),
-        _index_rgba(ctx),
+        _index_rgba(ctx), z, depth,
     )  # fmt: skip
     _level_changed(texture, level)
 
@@ -244,11 +302,17 @@ glTexSubImage1D = gl_command(
     "glTexSubImage1D", "enum int int sizei enum enum pointer", convert=_image_convert(1, 3),
     dirties=Dirty.TEXTURE,
 )(lambda ctx, dims, target, level, x, width, fmt, kind, data, store: _tex_sub_image(
-    ctx, dims, target, level, x, 0, width, 1, fmt, kind, data, store
+    ctx, dims, target, level, x, 0, 0, width, 1, 1, fmt, kind, data, store
 ))  # fmt: skip
 glTexSubImage2D = gl_command(
     "glTexSubImage2D", "enum int int int sizei sizei enum enum pointer",
     convert=_image_convert(2, 4), dirties=Dirty.TEXTURE,
+)(lambda ctx, dims, target, level, x, y, width, height, *rest: _tex_sub_image(
+    ctx, dims, target, level, x, y, 0, width, height, 1, *rest
+))  # fmt: skip
+glTexSubImage3D = gl_command(
+    "glTexSubImage3D", "enum int int int int sizei sizei sizei enum enum pointer",
+    convert=_image_convert(3, 5), dirties=Dirty.TEXTURE,
 )(_tex_sub_image)  # fmt: skip
 
 
@@ -279,7 +343,7 @@ def _copy_tex_image(
     if ctx.pixel_mode.read_buffer == E.GL_NONE:  # no source (Mesa 22.3 crashes here)
         ctx.set_error(E.GL_INVALID_OPERATION)
         return
-    if not _size_legal(level, width, height, border, dims):
+    if not _size_legal(level, (width, height)[:dims], border):
         ctx.set_error(E.GL_INVALID_VALUE)
         return
     inner = (width - 2 * border, height - 2 * border if dims == 2 else 1)
@@ -303,36 +367,43 @@ glCopyTexImage2D = gl_command(
 
 
 def _copy_tex_sub_image(
-    ctx: Context, dims: int, target: int, level: int, xoffset: int, yoffset: int, x: int,
-    y: int, width: int, height: int,
+    ctx: Context, dims: int, target: int, level: int, xoffset: int, yoffset: int,
+    zoffset: int, x: int, y: int, width: int, height: int,
 ) -> None:  # fmt: skip
     found = _existing_level(ctx, target, level, dims)
     if found is None:
         return
     texture, image = found
-    if not _inside(image, xoffset, yoffset, width, height):
+    if not _inside(image, xoffset, yoffset, width, height, zoffset):
         ctx.set_error(E.GL_INVALID_VALUE)
         return
     if ctx.pixel_mode.read_buffer == E.GL_NONE:
         ctx.set_error(E.GL_INVALID_OPERATION)
         return
     pixels = _framebuffer_rgba(ctx, x, y, width, height)
-    teximage.copy_image(image, xoffset, yoffset, pixels, _transfer(ctx))
+    into = image.slice(zoffset) if image.three_d else image
+    teximage.copy_image(into, xoffset, yoffset, pixels, _transfer(ctx))
     _level_changed(texture, level)
 
 
 glCopyTexSubImage1D = gl_command(
     "glCopyTexSubImage1D", "enum int int int int sizei", dirties=Dirty.TEXTURE
 )(lambda ctx, target, level, xoffset, x, y, width: _copy_tex_sub_image(
-    ctx, 1, target, level, xoffset, 0, x, y, width, 1
+    ctx, 1, target, level, xoffset, 0, 0, x, y, width, 1
 ))  # fmt: skip
 glCopyTexSubImage2D = gl_command(
     "glCopyTexSubImage2D", "enum int int int int int sizei sizei", dirties=Dirty.TEXTURE
-)(lambda ctx, *args: _copy_tex_sub_image(ctx, 2, *args))  # fmt: skip
+)(lambda ctx, target, level, xoffset, yoffset, *rest: _copy_tex_sub_image(
+    ctx, 2, target, level, xoffset, yoffset, 0, *rest
+))  # fmt: skip
+glCopyTexSubImage3D = gl_command(
+    "glCopyTexSubImage3D", "enum int int int int int int sizei sizei", dirties=Dirty.TEXTURE
+)(lambda ctx, *args: _copy_tex_sub_image(ctx, 3, *args))  # fmt: skip
 
 
 # -- queries ------------------------------------------------------------------------------
 
+_THREE_D = (E.GL_TEXTURE_3D, E.GL_PROXY_TEXTURE_3D)
 _LEVEL_PARAMETERS = frozenset(
     {
         E.GL_TEXTURE_WIDTH,
@@ -357,7 +428,7 @@ def level_parameter(ctx: Context, target: int, level: int, pname: int) -> tuple 
     else:
         ctx.set_error(E.GL_INVALID_ENUM)
         return None
-    if not _level_in_range(ctx, level):
+    if not _level_in_range(ctx, level, 3 if target in _THREE_D else 2):
         return None
     if pname not in _LEVEL_PARAMETERS:
         ctx.set_error(E.GL_INVALID_ENUM)
@@ -373,7 +444,8 @@ def level_parameter(ctx: Context, target: int, level: int, pname: int) -> tuple 
         {
             E.GL_TEXTURE_WIDTH: image.width,
             E.GL_TEXTURE_HEIGHT: image.height,
-            E.GL_TEXTURE_DEPTH: 1,
+            E.GL_TEXTURE_DEPTH: image.depth,
+            E.GL_TEXTURE_BORDER: image.border,
         }.get(pname, 0),
     )
 
@@ -415,7 +487,7 @@ def get_tex_image(
     if target not in _DIMENSIONS:
         ctx.set_error(E.GL_INVALID_ENUM)
         return
-    if not _level_in_range(ctx, level):
+    if not _level_in_range(ctx, level, _DIMENSIONS[target]):
         return
     # Mesa checks the format and type before it looks for the level (texgetimage.c).
     error = formats.format_type_error(fmt, kind)

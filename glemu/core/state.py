@@ -442,7 +442,7 @@ class PixelStoreState:
             E.GL_UNPACK_SWAP_BYTES: 0,
             E.GL_PACK_LSB_FIRST: 0,
             E.GL_UNPACK_LSB_FIRST: 0,
-            # 3D images only (none in glemu): kept to be read back
+            # 3D images only (pixels/unpack.image_slices)
             E.GL_PACK_IMAGE_HEIGHT: 0,
             E.GL_UNPACK_IMAGE_HEIGHT: 0,
             E.GL_PACK_SKIP_IMAGES: 0,
@@ -455,8 +455,11 @@ class PixelStoreState:
 # levels), one fixed-function texture unit in GL 1.1 terms (multitexture is not built yet).
 MAX_TEXTURE_LEVELS = 15
 MAX_TEXTURE_SIZE = 1 << (MAX_TEXTURE_LEVELS - 1)
+# 3D textures: up to 2048 texels a side, 12 levels (llvmpipe's LP_MAX_TEXTURE_3D_LEVELS).
+MAX_3D_TEXTURE_LEVELS = 12
+MAX_3D_TEXTURE_SIZE = 1 << (MAX_3D_TEXTURE_LEVELS - 1)
 MAX_TEXTURE_LOD_BIAS = 16.0
-TEXTURE_TARGETS = (E.GL_TEXTURE_1D, E.GL_TEXTURE_2D)
+TEXTURE_TARGETS = (E.GL_TEXTURE_1D, E.GL_TEXTURE_2D, E.GL_TEXTURE_3D)
 TEXTURE_COORDINATES = (E.GL_S, E.GL_T, E.GL_R, E.GL_Q)
 
 

@@ -77,20 +77,21 @@ class TextureObject:
             return 0
         if self.min_filter not in MIPMAP_FILTERS:
             return 1
-        last = self.base_level + max(base.width, base.height).bit_length() - 1
+        last = self.base_level + max(base.width, base.height, base.depth).bit_length() - 1
         return min(last, self.max_level, MAX_TEXTURE_LEVELS - 1) - self.base_level + 1
 
     def complete(self) -> bool:
         """Whether the object is complete for its filters (section 3.8.10): a base level
         of positive size, and with a mipmap filter every level to the last with half the
-        size of the one before (each side at least 1) and the base level's format."""
+        size of the one before (each side at least 1; a 3D image's depth too) and the base
+        level's format."""
         if self.base_level > self.max_level:
             return False
         count = self.level_count()
         if count == 0:
             return False
         base = self.levels[self.base_level]
-        if base.width == 0 or base.height == 0:
+        if base.width == 0 or base.height == 0 or base.depth == 0:
             return False
         for k in range(1, count):
             level: Any = self.levels[self.base_level + k]
@@ -98,6 +99,7 @@ class TextureObject:
                 level is None
                 or level.width != max(base.width >> k, 1)
                 or level.height != max(base.height >> k, 1)
+                or level.depth != max(base.depth >> k, 1)
                 or level.internal != base.internal
             ):
                 return False

@@ -147,6 +147,11 @@ class StorageFormat(NamedTuple):
         return max(k[1] if isinstance(k, tuple) else int(k[1:]) for k in self.kinds)
 
     @property
+    def texel_bytes(self) -> int:
+        """The bytes of one texel (gallium's block size)."""
+        return sum(k[1] if isinstance(k, tuple) else int(k[1:]) for k in self.kinds) // 8
+
+    @property
     def array(self) -> bool:
         """An array format (whole bytes per channel), as Mesa's conversions tell them."""
         return all(isinstance(k, str) for k in self.kinds)

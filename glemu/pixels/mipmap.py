@@ -47,8 +47,28 @@ def _lerp_float(x: np.ndarray, y: np.ndarray, weight: np.ndarray) -> np.ndarray:
     return (x + weight * (y - x)).astype(np.float32)
 
 
+def _depth_taps(size: int, source: int, eight_bit: bool) -> tuple:
+    """``_taps`` along a 3D image's depth: util_blitter draws each of the ``size`` slices
+    sampling the source at r = (z * (source / size) + 0.5 / size * source) / source (the
+    step and the sum in float32, the offset in double), linearly."""
+    step = np.float32(source) / np.float32(size)
+    offset = np.float32(0.5 / size * source)
+    layers = (np.arange(size, dtype=np.float32) * step + offset).astype(np.float32)
+    r = layers / np.float32(source)
+    if eight_bit:
+        fixed = np.rint(r * np.float32(source * 256)).astype(np.int64) - 128
+        first, weight = fixed >> 8, fixed & 255
+    else:
+        u = (r * np.float32(source) - np.float32(0.5)).astype(np.float32)
+        first = np.floor(u).astype(np.int64)
+        weight = (u - np.floor(u)).astype(np.float32)
+    return np.clip(first, 0, source - 1), np.clip(first + 1, 0, source - 1), weight
+
+
 def next_level(source: StoredLevel) -> StoredLevel:
-    """The level after ``source``: half its size (each side at least 1), in its format."""
+    """The level after ``source``: half its size (each side at least 1), in its format; a
+    3D level's slices each the blend of the two source slices its r falls between (the
+    3D sampler's last lerp)."""
     height, width = max(source.height // 2, 1), max(source.width // 2, 1)
     kinds = source.storage.kinds
     eight_bit = source.storage.bits <= 8
@@ -65,9 +85,22 @@ def next_level(source: StoredLevel) -> StoredLevel:
         channels = [convert.to_float(source.codes[..., j], k) for j, k in enumerate(kinds)]
         lerp = _lerp_float
     texels = np.stack(channels, axis=-1)
-    rows0, rows1 = texels[y0], texels[y1]
-    top = lerp(rows0[:, x0], rows0[:, x1], wx)
-    bottom = lerp(rows1[:, x0], rows1[:, x1], wx)
-    blended = lerp(top, bottom, wy)
+
+    def bilinear(image: np.ndarray) -> np.ndarray:
+        rows0, rows1 = image[y0], image[y1]
+        top = lerp(rows0[:, x0], rows0[:, x1], wx)
+        bottom = lerp(rows1[:, x0], rows1[:, x1], wx)
+        return lerp(top, bottom, wy)
+
+    if source.three_d:
+        z0, z1, wz = _depth_taps(max(source.depth // 2, 1), source.depth, eight_bit)
+        blended = np.stack(
+            [
+                lerp(bilinear(texels[a]), bilinear(texels[b]), w)
+                for a, b, w in zip(z0, z1, wz, strict=True)
+            ]
+        )
+    else:
+        blended = bilinear(texels)
     codes = convert.render_target_codes(blended, kinds)
     return source._replace(codes=codes)

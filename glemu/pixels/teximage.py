@@ -28,7 +28,14 @@ from .formats import (
     channel_sizes,
     choose_storage,
 )
-from .unpack import bitmap_layout, layout, read_components, read_index_run, write_rows
+from .unpack import (
+    bitmap_layout,
+    image_slices,
+    layout,
+    read_components,
+    read_index_run,
+    write_rows,
+)
 
 # The RGBA channel each storage channel of a base format holds (L and I take R).
 _STORED_CHANNELS = {
@@ -63,20 +70,34 @@ _RGBA_SOURCES = (E.GL_FLOAT, E.GL_UNSIGNED_BYTE, E.GL_UNSIGNED_INT_8_8_8_8_REV)
 class StoredLevel(NamedTuple):
     """One texture image: the internal format as given (GL_TEXTURE_INTERNAL_FORMAT reports
     it: 3 stays 3), its base format, the storage llvmpipe chose, and the (height, width,
-    channels) int64 codes of that storage."""
+    channels) int64 codes of that storage; a 3D image's are (depth, height, width,
+    channels), its slices one after another (``slice``)."""
 
     internal: int
     base: int
     storage: StorageFormat
     codes: np.ndarray
+    border: int = 0  # a proxy's (Mesa strips other images' borders)
 
     @property
     def width(self) -> int:
-        return self.codes.shape[1]
+        return self.codes.shape[-2]
 
     @property
     def height(self) -> int:
-        return self.codes.shape[0]
+        return self.codes.shape[-3]
+
+    @property
+    def depth(self) -> int:
+        return self.codes.shape[0] if self.codes.ndim == 4 else 1
+
+    @property
+    def three_d(self) -> bool:
+        return self.codes.ndim == 4
+
+    def slice(self, z: int) -> StoredLevel:
+        """Slice z of a 3D image as a 2D image of its own (a view: writes go through)."""
+        return self._replace(codes=self.codes[z])
 
     def sizes(self) -> tuple[int, ...]:
         """GL_TEXTURE_{RED,GREEN,BLUE,ALPHA,LUMINANCE,INTENSITY}_SIZE."""
@@ -84,7 +105,7 @@ class StoredLevel(NamedTuple):
 
     def _sampled(self, values: np.ndarray, one: object) -> list:
         return [
-            values[..., i] if i < ZERO else np.full(self.codes.shape[:2], one * (i == ONE))
+            values[..., i] if i < ZERO else np.full(self.codes.shape[:-1], one * (i == ONE))
             for i in _SAMPLED[self.base]
         ]
 
@@ -227,29 +248,33 @@ def store_image(
     store: Mapping[int, int],
     transfer: RgbaOps | None = None,
     index_rgba: IndexOps | None = None,
+    depth: int | None = None,
 ) -> StoredLevel:
-    """The level a glTexImage1D/2D of an error-free ``internal`` (base ``base``),
-    ``fmt``/``kind`` data stores, under the GL_UNPACK_* values ``store`` (and the pixel
-    ``transfer``, see ``_stored``; color indices through ``index_rgba``). ``data`` None
-    leaves the texels zero (Mesa leaves them undefined: whatever its allocator gives)."""
+    """The level a glTexImage1D/2D (a ``depth`` given: 3D) of an error-free ``internal``
+    (base ``base``), ``fmt``/``kind`` data stores, under the GL_UNPACK_* values ``store``
+    (and the pixel ``transfer``, see ``_stored``; color indices through ``index_rgba``).
+    ``data`` None leaves the texels zero (Mesa leaves them undefined: whatever its
+    allocator gives)."""
     storage = choose_storage(internal, fmt, kind, bool(store[E.GL_UNPACK_SWAP_BYTES]))
-    level = StoredLevel(
-        internal, base, storage, np.zeros((height, width, len(storage.kinds)), np.int64)
-    )
+    shape = (height, width) if depth is None else (depth, height, width)
+    level = StoredLevel(internal, base, storage, np.zeros((*shape, len(storage.kinds)), np.int64))
     if data is not None:
-        store_subimage(level, 0, 0, width, height, fmt, kind, data, store, transfer, index_rgba)
+        store_subimage(
+            level, 0, 0, width, height, fmt, kind, data, store, transfer, index_rgba, 0,
+            depth or 1,
+        )  # fmt: skip
     return level
 
 
 def proxy_level(
-    internal: int, base: int, width: int, height: int, fmt: int, kind: int,
-    store: Mapping[int, int],
-) -> StoredLevel:  # fmt: skip
-    """What a proxy glTexImage records: the level's sizes and storage, its codes a
-    read-only view of one zero (no memory for the texels a proxy never has)."""
-    storage = choose_storage(internal, fmt, kind, bool(store[E.GL_UNPACK_SWAP_BYTES]))
-    codes = np.broadcast_to(np.zeros(1, np.int64), (height, width, len(storage.kinds)))
-    return StoredLevel(internal, base, storage, codes)
+    internal: int, base: int, storage: StorageFormat, sides: tuple[int, ...], border: int
+) -> StoredLevel:
+    """What a proxy glTexImage records: the level's sides (1, 2 or 3, border included, as
+    Mesa keeps a proxy's), border and storage, its codes a read-only view of one zero (no
+    memory for the texels a proxy never has)."""
+    shape = (1, *sides) if len(sides) == 1 else tuple(reversed(sides))
+    codes = np.broadcast_to(np.zeros(1, np.int64), (*shape, len(storage.kinds)))
+    return StoredLevel(internal, base, storage, codes, border)
 
 
 def store_subimage(
@@ -264,11 +289,22 @@ def store_subimage(
     store: Mapping[int, int],
     transfer: RgbaOps | None = None,
     index_rgba: IndexOps | None = None,
+    z: int = 0,
+    depth: int = 1,
 ) -> None:
     """glTexSubImage's texels written into ``level`` at (x, y) (row y = the client's first
-    row), converted into its storage as glTexImage converts."""
+    row; of a 3D level, ``depth`` slices from slice z), converted into its storage as
+    glTexImage converts."""
     if data is None:
         return  # a NULL pointer: nothing read, nothing changed
+    if level.three_d:
+        slices = image_slices(data, width, height, depth, fmt, kind, store, "UNPACK")
+        for k, (part, values) in enumerate(slices):
+            store_subimage(
+                level.slice(z + k), x, y, width, height, fmt, kind, part, values, transfer,
+                index_rgba,
+            )  # fmt: skip
+        return
     values, kinds, fmt_read, rgba_source = _client_components(
         data, width, height, fmt, kind, store, index_rgba
     )
@@ -350,7 +386,15 @@ def get_image(
     GL_PACK_* values ``store`` (rows as ``unpack.write_rows`` writes them). GL_COLOR_INDEX,
     for which Mesa's ``_mesa_format_convert`` has no format, packs one byte per texel at
     each row's start, whatever the type: 1 where the texel's red (as glGetTexImage reads
-    it) is 1, else 0 (measured over every storage)."""
+    it) is 1, else 0 (measured over every storage). A 3D level is packed slice by slice
+    (``unpack.image_slices``)."""
+    if level.three_d:
+        slices = image_slices(
+            target, level.width, level.height, level.depth, fmt, kind, store, "PACK"
+        )
+        for z, (part, values) in enumerate(slices):
+            get_image(level.slice(z), fmt, kind, part, values)
+        return
     swap = bool(store[E.GL_PACK_SWAP_BYTES])
     pixel_bytes = bytes_per_pixel(fmt, kind)
     if fmt == E.GL_COLOR_INDEX:

@@ -28,6 +28,33 @@ def layout(store: Mapping[int, int], prefix: str, width: int, pixel_bytes: int) 
     return value("SKIP_ROWS") * row_bytes + value("SKIP_PIXELS") * pixel_bytes, row_bytes
 
 
+def image_slices(
+    data: np.ndarray | None,
+    width: int,
+    height: int,
+    depth: int,
+    fmt: int,
+    kind: int,
+    store: Mapping[int, int],
+    prefix: str,
+) -> list[tuple[np.ndarray | None, dict[int, int]]]:
+    """A 3D image's slices as 2D images: for each, the client memory from its start (the
+    slices IMAGE_HEIGHT rows apart, else ``height``) and the GL_PACK_* or GL_UNPACK_*
+    values (``prefix``) that place it there, SKIP_IMAGES counted into its SKIP_ROWS. Mesa
+    stores and reads 3D images so, slice by slice (``_mesa_store_texsubimage``,
+    ``_mesa_image_address``), each slice's swapped copy made from its start."""
+    name = lambda key: getattr(E, f"GL_{prefix}_{key}")  # noqa: E731
+    if kind == E.GL_BITMAP:
+        row_bytes = bitmap_layout(store, prefix, width)[1]
+    else:
+        row_bytes = layout(store, prefix, width, bytes_per_pixel(fmt, kind))[1]
+    image_rows = store[name("IMAGE_HEIGHT")] or height
+    values = dict(store)
+    values[name("SKIP_ROWS")] += store[name("SKIP_IMAGES")] * image_rows
+    stride = row_bytes * image_rows
+    return [(None if data is None else data[k * stride :], values) for k in range(depth)]
+
+
 def _swapped_copy(
     data: np.ndarray, height: int, row_bytes: int, length: int, item: int
 ) -> np.ndarray:
