@@ -229,6 +229,10 @@ def _image(seed, height, width, components):
     return np.random.default_rng(seed).integers(0, 256, (height, width, components), np.uint8)
 
 
+def _level_queries(gl, target, level, pnames):
+    return [_shown(gl, gl.glGetTexLevelParameteriv, target, level, getattr(gl, p)) for p in pnames]
+
+
 def teximage_errors(gl):
     """glTexImage, glTexSubImage and glCopyTexImage's errors, in Mesa's order, and what
     proxies and the level queries then say."""
@@ -237,18 +241,10 @@ def teximage_errors(gl):
     proxy = gl.GL_PROXY_TEXTURE_2D
 
     def levels(target, level):
-        return [
-            _shown(gl, gl.glGetTexLevelParameteriv, target, level, getattr(gl, p))
-            for p in (
-                "GL_TEXTURE_WIDTH",
-                "GL_TEXTURE_HEIGHT",
-                "GL_TEXTURE_INTERNAL_FORMAT",
-                "GL_TEXTURE_BORDER",
-                "GL_TEXTURE_RED_SIZE",
-                "GL_TEXTURE_ALPHA_SIZE",
-                "GL_TEXTURE_LUMINANCE_SIZE",
-            )
-        ]
+        pnames = ("GL_TEXTURE_WIDTH", "GL_TEXTURE_HEIGHT", "GL_TEXTURE_INTERNAL_FORMAT",
+                  "GL_TEXTURE_BORDER", "GL_TEXTURE_RED_SIZE", "GL_TEXTURE_ALPHA_SIZE",
+                  "GL_TEXTURE_LUMINANCE_SIZE")  # fmt: skip
+        return _level_queries(gl, target, level, pnames)
 
     calls = [
         (gl.glTexImage2D, t2, 0, rgba, 4, 4, 0, rgba, ubyte, data),
@@ -734,17 +730,10 @@ def teximage_3d_errors(gl):
     data = _image3(1, 4, 4, 4, 4)
 
     def levels(target, level):
-        return [
-            _shown(gl, gl.glGetTexLevelParameteriv, target, level, getattr(gl, p))
-            for p in (
-                "GL_TEXTURE_WIDTH",
-                "GL_TEXTURE_HEIGHT",
-                "GL_TEXTURE_DEPTH",
-                "GL_TEXTURE_INTERNAL_FORMAT",
-                "GL_TEXTURE_BORDER",
-                "GL_TEXTURE_RED_SIZE",
-            )  # fmt: skip
-        ]
+        pnames = ("GL_TEXTURE_WIDTH", "GL_TEXTURE_HEIGHT", "GL_TEXTURE_DEPTH",
+                  "GL_TEXTURE_INTERNAL_FORMAT", "GL_TEXTURE_BORDER",
+                  "GL_TEXTURE_RED_SIZE")  # fmt: skip
+        return _level_queries(gl, target, level, pnames)
 
     calls = [
         (gl.glTexImage3D, t3, 0, rgba, 4, 4, 4, 0, rgba, ubyte, data),

@@ -26,14 +26,20 @@ from .teximage import StoredLevel
 
 def _taps(size: int, source: int, eight_bit: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The first and second texel and the weight of the second that each of ``size``
-    pixels samples along a side of ``source`` texels: 8-bit (in 1/256) for the 8-bit
-    sampler, else the float32 fraction of the float sampler."""
+    pixels samples along a side of ``source`` texels (``_taps_at`` their centers)."""
     centers = (np.arange(size, dtype=np.float32) + np.float32(0.5)) / np.float32(size)
+    return _taps_at(centers, source, eight_bit)
+
+
+def _taps_at(coords: np.ndarray, source: int, eight_bit: bool) -> tuple:
+    """The first and second texel and the weight of the second that the sampler reads at
+    each float32 coordinate in [0, 1] along a side of ``source`` texels: 8-bit (in 1/256)
+    for the 8-bit sampler, else the float32 fraction of the float sampler."""
     if eight_bit:
-        fixed = np.rint(centers * np.float32(source) * np.float32(256)).astype(np.int64) - 128
+        fixed = np.rint(coords * np.float32(source) * np.float32(256)).astype(np.int64) - 128
         first, weight = fixed >> 8, fixed & 255
     else:
-        u = (centers * np.float32(source) - np.float32(0.5)).astype(np.float32)
+        u = (coords * np.float32(source) - np.float32(0.5)).astype(np.float32)
         first = np.floor(u).astype(np.int64)
         weight = (u - np.floor(u)).astype(np.float32)
     return np.clip(first, 0, source - 1), np.clip(first + 1, 0, source - 1), weight
@@ -50,19 +56,11 @@ def _lerp_float(x: np.ndarray, y: np.ndarray, weight: np.ndarray) -> np.ndarray:
 def _depth_taps(size: int, source: int, eight_bit: bool) -> tuple:
     """``_taps`` along a 3D image's depth: util_blitter draws each of the ``size`` slices
     sampling the source at r = (z * (source / size) + 0.5 / size * source) / source (the
-    step and the sum in float32, the offset in double), linearly."""
+    step and the sum in float32, the offset in double)."""
     step = np.float32(source) / np.float32(size)
     offset = np.float32(0.5 / size * source)
     layers = (np.arange(size, dtype=np.float32) * step + offset).astype(np.float32)
-    r = layers / np.float32(source)
-    if eight_bit:
-        fixed = np.rint(r * np.float32(source * 256)).astype(np.int64) - 128
-        first, weight = fixed >> 8, fixed & 255
-    else:
-        u = (r * np.float32(source) - np.float32(0.5)).astype(np.float32)
-        first = np.floor(u).astype(np.int64)
-        weight = (u - np.floor(u)).astype(np.float32)
-    return np.clip(first, 0, source - 1), np.clip(first + 1, 0, source - 1), weight
+    return _taps_at(layers / np.float32(source), source, eight_bit)
 
 
 def next_level(source: StoredLevel) -> StoredLevel:
