@@ -17,12 +17,14 @@ import numpy as np
 def draw_textured(gl, scene: dict) -> np.ndarray:
     """The scene drawn into the current context: its RGBA image, top row first."""
     width, height = gl.glGetIntegerv(gl.GL_VIEWPORT)[2:4]
-    target = gl.GL_TEXTURE_2D if scene["dims"] == 2 else gl.GL_TEXTURE_1D
+    target = (gl.GL_TEXTURE_1D, gl.GL_TEXTURE_2D, gl.GL_TEXTURE_3D)[scene["dims"] - 1]
     gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
     rgba, ubyte = gl.GL_RGBA, gl.GL_UNSIGNED_BYTE
     internal = scene.get("internal", rgba)
-    for level, w, h, data in scene["levels"]:
-        if scene["dims"] == 2:
+    for level, w, h, data, *depth in scene["levels"]:  # (a 3D level's depth last)
+        if scene["dims"] == 3:
+            gl.glTexImage3D(target, level, internal, w, h, depth[0], 0, rgba, ubyte, data)
+        elif scene["dims"] == 2:
             gl.glTexImage2D(target, level, internal, w, h, 0, rgba, ubyte, data)
         else:
             gl.glTexImage1D(target, level, internal, w, 0, rgba, ubyte, data)

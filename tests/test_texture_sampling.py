@@ -13,7 +13,7 @@ import math
 
 import numpy as np
 import pytest
-from texture_replay import floor, quad, replay, texture_image
+from texture_replay import floor, quad, replay, texture_image, texture_volume, with_r
 
 from glemu.core import enums as E
 from glemu.texture import sampling as S
@@ -38,10 +38,11 @@ BORDER = (0.2, 0.4, 0.6, 0.8)
 
 
 def params(wrap="repeat", min_filter="lml", mag_filter=E.GL_LINEAR, **extra) -> list:
-    """glTexParameter pairs: both wraps, the filters, a border color, then ``extra``."""
+    """glTexParameter pairs: the wraps, the filters, a border color, then ``extra``."""
     out = [
         (E.GL_TEXTURE_WRAP_S, WRAPS[wrap]),
         (E.GL_TEXTURE_WRAP_T, WRAPS[wrap]),
+        (E.GL_TEXTURE_WRAP_R, WRAPS[wrap]),
         (E.GL_TEXTURE_MIN_FILTER, MIN_FILTERS[min_filter]),
         (E.GL_TEXTURE_MAG_FILTER, mag_filter),
         (E.GL_TEXTURE_BORDER_COLOR, BORDER),
@@ -57,6 +58,17 @@ def chain(width: int, height: int, seed: int, dims: int = 2) -> list:
         if width == 1 and height == 1:
             return levels
         width, height, level = max(width // 2, 1), max(height // 2, 1), level + 1
+
+
+def chain_3d(width: int, height: int, depth: int, seed: int) -> list:
+    """Random 3D images for every level from width x height x depth down to 1 x 1 x 1."""
+    levels, level = [], 0
+    while True:
+        levels.append((level, width, height, texture_volume(width, height, depth, seed), depth))
+        if width == height == depth == 1:
+            return levels
+        width, height, depth = max(width // 2, 1), max(height // 2, 1), max(depth // 2, 1)
+        level, seed = level + 1, seed + 1
 
 
 def turned(vertices: list, angle: float, q: float = 1.0, shift=(0.0, 0.0)) -> list:
@@ -173,6 +185,40 @@ def test_one_dimensional_textures(mesa):
                 scenes[f"{width} {wrap} {name} quad"] = scene(levels, parameters, flat, dims=1)
         bias = params("repeat", "lml", lod_bias=0.4)
         scenes[f"{width} bias"] = scene(levels, bias, FLOOR, dims=1)
+    assert_all_match(mesa, scenes, 64)
+
+
+def test_3d_textures_magnified(mesa):
+    """3D textures magnified over a quad whose r runs across it beyond [0, 1]: power-of-two
+    and NPOT volumes, each wrap mode on every axis, the r wrap alone off the AoS path."""
+    scenes = {}
+    for size in ((4, 4, 4), (3, 5, 6), (2, 3, 1)):
+        image = [(0, size[0], size[1], texture_volume(*size, 3), size[2])]
+        triangles = with_r(quad(-0.9, -0.8, 0.95, 0.9, -0.3, -0.2, 1.4, 1.3), 0.7, -0.6, 0.2)
+        for wrap in WRAPS:
+            for name in ("nearest", "linear"):
+                filters = params(wrap, name, MIN_FILTERS[name])
+                scenes[f"{size} {wrap} {name}"] = scene(image, filters, triangles, dims=3)
+        for name in ("nearest", "linear"):
+            only_r = params("repeat", name, MIN_FILTERS[name]) + [(E.GL_TEXTURE_WRAP_R, E.GL_CLAMP)]
+            scenes[f"{size} clamp r {name}"] = scene(image, only_r, triangles, dims=3)
+    assert_all_match(mesa, scenes, 64)
+
+
+def test_3d_textures_mipmapped(mesa):
+    """3D mipmaps on the perspective floor, r changing across and into the distance (rho's
+    third term), cubes and boxes, every minification filter, both paths."""
+    scenes = {}
+    floor_r = with_r(FLOOR, 0.4, 0.3, 0.1)
+    for size in ((16, 16, 16), (16, 8, 32), (8, 8, 2)):
+        levels = chain_3d(*size, 40)
+        for wrap in ("repeat", "edge", "clamp", "mirror"):
+            for name in MIN_FILTERS:
+                for mag in (E.GL_NEAREST, E.GL_LINEAR):
+                    scenes[f"{size} {wrap} {name} {mag:#x}"] = scene(
+                        levels, params(wrap, name, mag), floor_r, dims=3
+                    )
+        scenes[f"{size} bias"] = scene(levels, params("repeat", "lml", lod_bias=0.7), floor_r, 3)
     assert_all_match(mesa, scenes, 64)
 
 

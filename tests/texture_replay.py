@@ -27,6 +27,7 @@ from glemu.texture.sampling import (
 DEFAULTS = {
     E.GL_TEXTURE_WRAP_S: E.GL_REPEAT,
     E.GL_TEXTURE_WRAP_T: E.GL_REPEAT,
+    E.GL_TEXTURE_WRAP_R: E.GL_REPEAT,
     E.GL_TEXTURE_MIN_FILTER: E.GL_NEAREST_MIPMAP_LINEAR,
     E.GL_TEXTURE_MAG_FILTER: E.GL_LINEAR,
     E.GL_TEXTURE_BORDER_COLOR: (0.0, 0.0, 0.0, 0.0),
@@ -42,14 +43,14 @@ def scene_sampler(scene: dict) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """texels, levels and sampler for the scene's texture and parameters."""
     images: list = [None] * 15
     base_format = scene.get("internal", E.GL_RGBA)
-    for level, w, h, data in scene["levels"]:
-        rgba = np.frombuffer(data, np.uint8).reshape(h, w, 4)
+    for level, w, h, data, *depth in scene["levels"]:  # (a 3D level's depth last)
+        rgba = np.frombuffer(data, np.uint8).reshape(*depth, h, w, 4)
         images[level] = expand_base_format(rgba, base_format)
     texels, levels = pack_levels(images)
     p = dict(DEFAULTS)
     p.update(scene["params"])
     base = p[E.GL_TEXTURE_BASE_LEVEL]
-    last = effective_max_level(base, p[E.GL_TEXTURE_MAX_LEVEL], levels[base, 1], levels[base, 2])
+    last = effective_max_level(base, p[E.GL_TEXTURE_MAX_LEVEL], *levels[base, 1:4])
     sampler = pack_sampler(
         scene["dims"],
         p[E.GL_TEXTURE_WRAP_S],
@@ -64,6 +65,7 @@ def scene_sampler(scene: dict) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         base,
         last,
         base_format,
+        wrap_r=p[E.GL_TEXTURE_WRAP_R],
     )
     return texels, levels, sampler
 
@@ -123,6 +125,17 @@ def texture_image(width: int, height: int, seed: int) -> bytes:
     """A random RGBA image, row 0 first."""
     rng = np.random.default_rng(seed)
     return rng.integers(0, 256, (height, width, 4), np.uint8).tobytes()
+
+
+def texture_volume(width: int, height: int, depth: int, seed: int) -> bytes:
+    """A random RGBA 3D image, slice 0 first."""
+    rng = np.random.default_rng(seed)
+    return rng.integers(0, 256, (depth, height, width, 4), np.uint8).tobytes()
+
+
+def with_r(vertices: list, a: float, b: float, c: float) -> list:
+    """The vertices given r = a s + b t + c (in projective form: times q)."""
+    return [(x, y, z, w, s, t, a * s + b * t + c * q, q) for x, y, z, w, s, t, _, q in vertices]
 
 
 def solid_levels(width: int, height: int, count: int, seed: int = 0) -> list:

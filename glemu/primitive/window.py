@@ -109,6 +109,9 @@ def _fragments(ctx: Context, color_stages: bool) -> Fragments:
     )
 
 
+_DIMENSIONS = {E.GL_TEXTURE_1D: 1, E.GL_TEXTURE_2D: 2, E.GL_TEXTURE_3D: 3}
+
+
 def _texture_draw(ctx: Context) -> TextureDraw | None:
     """The unit's texture as the fragment kernels take it, None when it applies none."""
     texture = ctx.applied_texture()
@@ -118,7 +121,7 @@ def _texture_draw(ctx: Context) -> TextureDraw | None:
     last = texture.base_level + texture.level_count() - 1
     unit = ctx.texture
     sampler = pack_sampler(
-        1 if texture.target == E.GL_TEXTURE_1D else 2,
+        _DIMENSIONS[texture.target],
         texture.wrap_s,
         texture.wrap_t,
         texture.min_filter,
@@ -133,6 +136,7 @@ def _texture_draw(ctx: Context) -> TextureDraw | None:
         base.base,
         base.storage.bits <= 8,
         base.code_scales(),
+        texture.wrap_r,
     )
     # The texels as the sampler's path reads them: packed once per object version and path.
     version = (texture.version, bool(sampler[S_FLOAT_PATH]))

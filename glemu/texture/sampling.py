@@ -3,28 +3,34 @@
 Inputs, packed in Python by ``pack_levels`` and ``pack_sampler``:
 
 * ``texels``: np.uint64, every level one after another, row-major, row 0 the image's first
-  row (t = 0), each word a texel's channels expanded by base format, channel c (R, G, B, A)
-  in bits 16c .. 16c + 15: for the AoS path 8-bit values (the fields its lerps compute in,
+  row (t = 0), a 3D level's slices one after another (slice 0 at r = 0), each word a
+  texel's channels expanded by base format, channel c (R, G, B, A) in bits 16c ..
+  16c + 15: for the AoS path 8-bit values (the fields its lerps compute in,
   ``_lerp8``), for the SoA path the storage's codes, which it reads times the sampler's
   channel scales (``S_SCALES``).
-* ``levels``: np.int64 (MAX_LEVELS, 3): each level's offset into ``texels``, width and
-  height (1 for 1D); width 0 where a level is absent.
+* ``levels``: np.int64 (MAX_LEVELS, 4): each level's offset into ``texels``, width,
+  height (1 for 1D) and depth (1 but for 3D); width 0 where a level is absent.
 * ``sampler``: np.float32 (SAMPLER_WIDTH,), the slots S_* below.
 
 The model (MESA_NOTES_TIER2 sections 1-4, and what the tests measured):
 
-* Coordinates: perspective-correct s, t, q at the pixel center, projected as s * (1 / q).
+* Coordinates: perspective-correct s, t (, r), q at the pixel center, projected as
+  s * (1 / q).
 * One LOD per 2x2 quad of the buffer as stored (columns 2i, 2i+1, rows 2k, 2k+1 counted
   down), from its pixel (2i, 2k) and the differences to its right and lower neighbours,
   in texels of the base level: rho^2 = max(dsx^2 + dtx^2, dsy^2 + dty^2) (1D: rho =
-  max(|dsx|, |dsy|) w). Without bias or LOD clamps, nearest levels come from the float
-  exponent of rho^2 (round half up of log2 rho), and a quad is minified where rho^2 > 1;
+  max(|dsx|, |dsy|) w; 3D: (dsx^2 + dtx^2) + drx^2 and the same along y). Without bias
+  or LOD clamps, nearest levels come from the float exponent of rho^2 (round half up of
+  log2 rho), and a quad is minified where rho^2 > 1;
   otherwise lod = 0.5 fast_log2(rho^2) + bias, clamped to the LOD range, minified where
   lod > 0, its level rounded to even (nearest) or floored with the fraction (linear).
 * Filtering: REPEAT and CLAMP_TO_EDGE (on every axis used) take llvmpipe's AoS path, 8-bit
   fixed point with weights in 1/256; GL_CLAMP, CLAMP_TO_BORDER and MIRRORED_REPEAT its SoA
   path, in float32 with the border color where a texel falls outside the image.
 * A magnified quad samples the base level with the magnification filter.
+* 3D textures: each level's two slices about r filtered as a 2D image, then blended by
+  r's weight (the third lerp), on either path; their rows are rows of their own
+  (``_make_row``'s ``three_d``), so the 1D and 2D rows have no code for r.
 """
 
 from __future__ import annotations
@@ -66,7 +72,8 @@ S_MIN_LOD, S_MAX_LOD, S_LOD_BIAS = 10, 11, 12
 S_BASE_LEVEL, S_LAST_LEVEL = 13, 14  # the base level and the effective max level
 S_LOD_MODE, S_APPLY_MIN_LOD, S_APPLY_MAX_LOD, S_FLOAT_PATH = 15, 16, 17, 18
 S_SCALES = 19  # 4 slots: what the SoA path multiplies each channel's code by
-SAMPLER_WIDTH = 23
+S_WRAP_R = 23
+SAMPLER_WIDTH = 24
 _INV_255 = np.float32(1.0 / 255.0)
 # A channel of 8 bits as the SoA path reads it: code x (1 / 255) in float32.
 UNORM8_SCALES = (_INV_255,) * 4
@@ -116,16 +123,21 @@ def pack_sampler(
     base_format: int = E.GL_RGBA,
     fits_8_bits: bool = True,
     scales: tuple = UNORM8_SCALES,
+    wrap_r: int = E.GL_REPEAT,
 ) -> np.ndarray:
-    """The sampler array from GL's values: ``dims`` 1 or 2, the wrap and filter enums, the
+    """The sampler array from GL's values: ``dims`` 1, 2 or 3, the wrap and filter enums, the
     border color as glTexParameter gave it, GL_TEXTURE_MIN_LOD / MAX_LOD, the texture's
     and the environment's GL_TEXTURE_LOD_BIAS, GL_TEXTURE_BASE_LEVEL, the effective max
     level (``effective_max_level``) and the texture's base format, by which the border
     color is expanded as the texels are (``expand_base_format``; measured); whether every
-    channel of the storage has 8 bits or fewer, and the SoA path's channel scales."""
+    channel of the storage has 8 bits or fewer, the SoA path's channel scales, and (3D)
+    the wrap along r."""
     image, mip = _MIN_FILTERS[min_filter]
     mag = _MAG_FILTERS[mag_filter]
-    wraps = (_WRAP_CODES[wrap_s], _WRAP_CODES[wrap_t] if dims == 2 else WRAP_REPEAT)
+    wraps = tuple(
+        _WRAP_CODES[wrap] if axis < dims else WRAP_REPEAT
+        for axis, wrap in enumerate((wrap_s, wrap_t, wrap_r))
+    )
     if last_level <= 0:
         mip = MIP_NONE  # llvmpipe's level_zero_only: a view of level 0 alone has no mipmaps
     bias = quantized_bias(texture_lod_bias, env_lod_bias)
@@ -145,7 +157,7 @@ def pack_sampler(
         mode = LOD_GENERAL if general else LOD_FAST
     out = np.zeros(SAMPLER_WIDTH, np.float32)
     out[S_DIMS] = dims
-    out[S_WRAP_S], out[S_WRAP_T] = wraps
+    out[S_WRAP_S], out[S_WRAP_T], out[S_WRAP_R] = wraps
     out[S_MAG_FILTER], out[S_MIN_FILTER], out[S_MIP_FILTER] = mag, image, mip
     border = np.clip(np.asarray(border_color, np.float32), 0.0, 1.0)
     out[S_BORDER : S_BORDER + 4] = expand_base_format(border, base_format)
@@ -159,7 +171,7 @@ def pack_sampler(
     # The AoS path takes REPEAT and CLAMP_TO_EDGE only (lp_is_simple_wrap_mode), of a
     # storage whose channels fit 8-bit unorm ones (util_format_fits_8unorm).
     simple = (WRAP_REPEAT, WRAP_CLAMP_TO_EDGE)
-    out[S_FLOAT_PATH] = not (wraps[0] in simple and wraps[1] in simple and fits_8_bits)
+    out[S_FLOAT_PATH] = not (all(wrap in simple for wrap in wraps) and fits_8_bits)
     out[S_SCALES : S_SCALES + 4] = scales
     return out
 
@@ -184,30 +196,31 @@ def expand_base_format(rgba: np.ndarray, base_format: int) -> np.ndarray:
     return np.stack(channels, axis=-1)
 
 
-def effective_max_level(base_level: int, max_level: int, width: int, height: int) -> int:
+def effective_max_level(
+    base_level: int, max_level: int, width: int, height: int, depth: int = 1
+) -> int:
     """The last level a complete texture samples: GL_TEXTURE_MAX_LEVEL, or the base level
-    plus log2 of the base image's larger side, whichever is lower."""
-    return min(max_level, base_level + int(max(width, height, 1)).bit_length() - 1)
+    plus log2 of the base image's largest side, whichever is lower."""
+    return min(max_level, base_level + int(max(width, height, depth, 1)).bit_length() - 1)
 
 
 def pack_levels(images: list[np.ndarray | None]) -> tuple[np.ndarray, np.ndarray]:
-    """``texels`` and ``levels`` from each level's image (None where absent): (h, w, 4) or
-    (w, 4) RGBA integers below 2^16 (bytes for the AoS path), row 0 first."""
-    levels = np.zeros((MAX_LEVELS, 3), np.int64)
+    """``texels`` and ``levels`` from each level's image (None where absent): (d, h, w, 4),
+    (h, w, 4) or (w, 4) RGBA integers below 2^16 (bytes for the AoS path), row 0 first."""
+    levels = np.zeros((MAX_LEVELS, 4), np.int64)
     parts, offset = [], 0
     for level, image in enumerate(images):
         if image is None:
             continue
         rgba = np.asarray(image)
-        if rgba.ndim == 2:
-            rgba = rgba[None]
-        height, width = rgba.shape[:2]
-        words = np.zeros((height, width), np.uint64)
+        rgba = rgba.reshape((1,) * (4 - rgba.ndim) + rgba.shape)
+        depth, height, width = rgba.shape[:3]
+        words = np.zeros((depth, height, width), np.uint64)
         for c in range(4):
-            words |= rgba[:, :, c].astype(np.uint64) << np.uint64(16 * c)
+            words |= rgba[..., c].astype(np.uint64) << np.uint64(16 * c)
         parts.append(words.ravel())
-        levels[level] = (offset, width, height)
-        offset += width * height
+        levels[level] = (offset, width, height, depth)
+        offset += width * height * depth
     texels = np.concatenate(parts) if parts else np.zeros(0, np.uint64)
     return texels, levels
 
@@ -221,7 +234,7 @@ State = namedtuple(
     "State",
     "two_d wrap_s wrap_t mag_filter min_filter mip_filter border min_lod max_lod lod_bias "
     "base last lod_mode apply_min_lod apply_max_lod float_path pot_s pot_t width height "
-    "border_read scales",
+    "border_read scales three_d wrap_r pot_r depth",
 )
 
 
@@ -238,9 +251,11 @@ def _uses_border(wrap: np.int64, linear_anywhere: bool) -> bool:
 
 @nb.njit(error_model="numpy")
 def read_state(sampler: np.ndarray, levels: np.ndarray) -> State:
-    """The sampler's slots, typed, and what follows from them and the base level."""
-    two_d = sampler[S_DIMS] == 2
+    """The sampler's slots, typed, and what follows from them and the base level
+    (``two_d``: a t axis, of 2D and 3D textures)."""
+    two_d, three_d = sampler[S_DIMS] >= 2, sampler[S_DIMS] == 3
     wrap_s, wrap_t = np.int64(sampler[S_WRAP_S]), np.int64(sampler[S_WRAP_T])
+    wrap_r = np.int64(sampler[S_WRAP_R])
     mag, image = np.int64(sampler[S_MAG_FILTER]), np.int64(sampler[S_MIN_FILTER])
     base = np.int64(sampler[S_BASE_LEVEL])
     linear_anywhere = mag == FILTER_LINEAR or image == FILTER_LINEAR
@@ -273,25 +288,32 @@ def read_state(sampler: np.ndarray, levels: np.ndarray) -> State:
         _power_of_two(levels[base, 2]),
         np.float32(levels[base, 1]),
         np.float32(levels[base, 2]),
-        _uses_border(wrap_s, linear_anywhere) or (two_d and _uses_border(wrap_t, linear_anywhere)),
+        _uses_border(wrap_s, linear_anywhere)
+        or (two_d and _uses_border(wrap_t, linear_anywhere))
+        or (three_d and _uses_border(wrap_r, linear_anywhere)),
         (
             sampler[S_SCALES],
             sampler[S_SCALES + 1],
             sampler[S_SCALES + 2],
             sampler[S_SCALES + 3],
         ),
+        three_d,
+        wrap_r,
+        _power_of_two(levels[base, 3]),
+        np.float32(levels[base, 3]),
     )
 
 
 @nb.njit(cache=True, inline="always")
 def read_planes(planes: np.ndarray, t: int, first: int) -> tuple:
-    """The terms (a0, dadx, dady) of primitive t's 1/w, s, t and q planes."""
-    at = (PLANE_INVERSE_W, first, first + 1, first + 3)
+    """The terms (a0, dadx, dady) of primitive t's 1/w, s, t, q and r planes."""
+    at = (PLANE_INVERSE_W, first, first + 1, first + 3, first + 2)
     return (
         (planes[t, at[0], 0], planes[t, at[0], 1], planes[t, at[0], 2]),
         (planes[t, at[1], 0], planes[t, at[1], 1], planes[t, at[1], 2]),
         (planes[t, at[2], 0], planes[t, at[2], 1], planes[t, at[2], 2]),
         (planes[t, at[3], 0], planes[t, at[3], 1], planes[t, at[3], 2]),
+        (planes[t, at[4], 0], planes[t, at[4], 1], planes[t, at[4], 2]),
     )
 
 
@@ -319,6 +341,14 @@ def coordinates(terms: tuple, fx: np.float32, fy: np.float32) -> tuple:
 
 
 @nb.njit(cache=True, inline="always")
+def r_coordinate(terms: tuple, fx: np.float32, fy: np.float32) -> np.float32:
+    """r / q at a pixel center, as ``coordinates`` projects s and t."""
+    w = np.float32(1.0) / _plane_at(terms[0], fx, fy)
+    q = _plane_at(terms[3], fx, fy) * w
+    return (_plane_at(terms[4], fx, fy) * w) * (np.float32(1.0) / q)
+
+
+@nb.njit(cache=True, inline="always")
 def _exponent(x: np.float32, bias: int) -> np.int32:
     """lp_build_extract_exponent: the float's biased exponent field less 127, plus ``bias``."""
     return np.int32(((bits32_of(x) >> 23) & 0xFF) - 127 + bias)
@@ -343,15 +373,34 @@ def quad_lod(
 ) -> tuple:
     """The quad's (level0, level1, fraction, minified) from its reference pixel's
     coordinates (s0, t0), its right neighbour's and its lower neighbour's."""
-    base, last, mode, mip = st.base, st.last, st.lod_mode, st.mip_filter
-    if mode == LOD_NONE:
-        return base, base, np.float32(0.0), True
     if st.two_d:  # rho squared, without the max-abs approximation
         dsx, dsy = (s1 - s0) * st.width, (s2 - s0) * st.width
         dtx, dty = (t1 - t0) * st.height, (t2 - t0) * st.height
         rho = max(dsx * dsx + dtx * dtx, dsy * dsy + dty * dty)
     else:
         rho = max(abs(s1 - s0), abs(s2 - s0)) * st.width
+    return _lod_of_rho(rho, st)
+
+
+@nb.njit(cache=True, inline="always")
+def quad_lod_3d(
+    s0: np.float32, t0: np.float32, r0: np.float32, s1: np.float32, t1: np.float32,
+    r1: np.float32, s2: np.float32, t2: np.float32, r2: np.float32, st: State,
+) -> tuple:  # fmt: skip
+    """``quad_lod`` of a 3D texture: rho squared sums r's term after s's and t's."""
+    dsx, dsy = (s1 - s0) * st.width, (s2 - s0) * st.width
+    dtx, dty = (t1 - t0) * st.height, (t2 - t0) * st.height
+    drx, dry = (r1 - r0) * st.depth, (r2 - r0) * st.depth
+    rho = max((dsx * dsx + dtx * dtx) + drx * drx, (dsy * dsy + dty * dty) + dry * dry)
+    return _lod_of_rho(rho, st)
+
+
+@nb.njit(cache=True, inline="always")
+def _lod_of_rho(rho: np.float32, st: State) -> tuple:
+    """The quad's (level0, level1, fraction, minified) from its rho (squared but in 1D)."""
+    base, last, mode, mip = st.base, st.last, st.lod_mode, st.mip_filter
+    if mode == LOD_NONE:
+        return base, base, np.float32(0.0), True
     if mode == LOD_FAST:
         if st.two_d:  # round(log2 sqrt(x)) = (exponent(x) + 1) >> 1
             ipart = np.int64(_exponent(rho, 1) >> 1)
@@ -474,7 +523,13 @@ def _aos_taps(texels, levels, level, s, t, linear, st: State) -> tuple:
     """The texel words a level's filter reads, (row 0: left, right; row 1: left, right),
     and the weights along s and t in 1/256. NEAREST reads one texel four times with
     weights 0, which the lerps return unchanged."""
-    offset, width, height = levels[level, 0], levels[level, 1], levels[level, 2]
+    return _aos_slice_taps(texels, levels, level, levels[level, 0], s, t, linear, st)
+
+
+@nb.njit(cache=True, inline="always")
+def _aos_slice_taps(texels, levels, level, offset, s, t, linear, st: State) -> tuple:
+    """``_aos_taps`` of the image at ``offset`` (a 3D level's slice)."""
+    width, height = levels[level, 1], levels[level, 2]
     zero = np.int64(0)
     if linear:
         i0, i1, ws = _aos_linear(s, width, st.pot_s, st.wrap_s)
@@ -496,6 +551,33 @@ def _aos_filtered(taps: tuple, two_d: bool) -> np.uint64:
     if not two_d:
         return top
     return _lerp8(wt, top, _lerp8(ws, words[2], words[3]))
+
+
+@nb.njit(cache=True, inline="always")
+def _slice_offsets(levels, level, k0: np.int64, k1: np.int64) -> tuple:
+    """Where a 3D level's slices k0 and k1 start in ``texels`` (each index clamped into
+    the image, so that no input reads outside)."""
+    offset, depth = levels[level, 0], levels[level, 3]
+    area = levels[level, 1] * levels[level, 2]
+    return offset + _inside(k0, depth) * area, offset + _inside(k1, depth) * area
+
+
+@nb.njit(cache=True, inline="always")
+def _aos_filtered_3d(texels, levels, level, s, t, r, linear, st: State) -> np.uint64:
+    """A 3D level filtered on the AoS path: the slice about r (NEAREST), or the two slices
+    each bilinear, then lerped by r's weight (lp_build_reduce_filter_3d's order)."""
+    depth = levels[level, 3]
+    if linear:
+        k0, k1, wr = _aos_linear(r, depth, st.pot_r, st.wrap_r)
+    else:
+        k0 = k1 = _aos_nearest(r, depth, st.pot_r, st.wrap_r)
+        wr = np.int64(0)
+    near, far = _slice_offsets(levels, level, k0, k1)
+    value = _aos_filtered(_aos_slice_taps(texels, levels, level, near, s, t, linear, st), True)
+    if not linear:
+        return value
+    other = _aos_filtered(_aos_slice_taps(texels, levels, level, far, s, t, linear, st), True)
+    return _lerp8(wr, value, other)
 
 
 # -- the SoA path: float32 ----------------------------------------------------------------
@@ -572,7 +654,14 @@ def _soa_taps(texels, levels, level, s, t, filters, st: State) -> tuple:
     image, and the float weights along s and t; ``filters`` FILTER_NEAREST (one texel
     four times, weights 0), FILTER_LINEAR, or FAKE_NEAREST (NEAREST through the linear
     code's weights)."""
-    offset, width, height = levels[level, 0], levels[level, 1], levels[level, 2]
+    return _soa_slice_taps(texels, levels, level, levels[level, 0], False, s, t, filters, st)
+
+
+@nb.njit(cache=True, inline="always")
+def _soa_slice_taps(texels, levels, level, offset, outside_r, s, t, filters, st) -> tuple:
+    """``_soa_taps`` of the image at ``offset`` (a 3D level's slice, whose texels all lie
+    outside the image where ``outside_r``)."""
+    width, height = levels[level, 1], levels[level, 2]
     zero, none = np.float32(0.0), np.int64(0)
     if filters == FILTER_NEAREST:
         x0 = x1 = _soa_nearest(s, width, st.pot_s, st.wrap_s)
@@ -585,7 +674,7 @@ def _soa_taps(texels, levels, level, s, t, filters, st: State) -> tuple:
             _soa_linear(t, height, st.pot_t, st.wrap_t, fake) if st.two_d else (none, none, zero)
         )
     out_x0, out_x1 = (x0 < 0) | (x0 >= width), (x1 < 0) | (x1 >= width)
-    out_y0, out_y1 = (y0 < 0) | (y0 >= height), (y1 < 0) | (y1 >= height)
+    out_y0, out_y1 = (y0 < 0) | (y0 >= height) | outside_r, (y1 < 0) | (y1 >= height) | outside_r
     words = _fetch(texels, offset, width, height, x0, x1, y0, y1)
     outside = (out_x0 | out_y0, out_x1 | out_y0, out_x0 | out_y1, out_x1 | out_y1)
     return words, outside, ws, wt
@@ -623,6 +712,22 @@ def _soa_filtered(taps: tuple, st: State, c: int) -> np.float32:
     return _lerp(wt, top, bottom)
 
 
+@nb.njit(cache=True, inline="always")
+def _soa_slices(texels, levels, level, s, t, r, filters, st: State) -> tuple:
+    """The taps of a 3D level's two slices about r (one for NEAREST), and r's weight."""
+    depth = levels[level, 3]
+    if filters == FILTER_NEAREST:
+        z0 = z1 = _soa_nearest(r, depth, st.pot_r, st.wrap_r)
+        wr = np.float32(0.0)
+    else:
+        z0, z1, wr = _soa_linear(r, depth, st.pot_r, st.wrap_r, filters == FAKE_NEAREST)
+    near, far = _slice_offsets(levels, level, z0, z1)
+    out0, out1 = (z0 < 0) | (z0 >= depth), (z1 < 0) | (z1 >= depth)
+    taps0 = _soa_slice_taps(texels, levels, level, near, out0, s, t, filters, st)
+    taps1 = _soa_slice_taps(texels, levels, level, far, out1, s, t, filters, st)
+    return taps0, taps1, wr
+
+
 # -- sampling a fragment, and a row -------------------------------------------------------
 
 
@@ -643,34 +748,46 @@ def _filters(st: State, lod: tuple) -> tuple:
 
 
 @nb.njit(cache=True, inline="always")
-def _sample_aos(texels, levels, st: State, s, t, lod, out, i) -> None:
-    """The filtered texel at (s, t) on the AoS path into out[0:4, i], in [0, 1]: each
-    level filtered in 8 bits, the second blended in by the mipmap weight truncated to
-    1/256 (not read where that is 0)."""
+def _sample_aos(texels, levels, st: State, s, t, r, three_d, lod, out, i) -> None:
+    """The filtered texel at (s, t) (``three_d``, a constant of the row: (s, t, r)) on
+    the AoS path into out[0:4, i], in [0, 1]: each level filtered in 8 bits, the second
+    blended in by the mipmap weight truncated to 1/256 (not read where that is 0)."""
     level0, level1, linear, mip_linear = _filters(st, lod)
     weight = np.int64(lod[2] * np.float32(256.0))
     count = 2 if mip_linear and weight > 0 else 1
     value = np.uint64(0)
     for k in range(count):  # (one copy of the filter's code for both levels)
-        taps = _aos_taps(texels, levels, level0 if k == 0 else level1, s, t, linear, st)
-        filtered = _aos_filtered(taps, st.two_d)
+        level = level0 if k == 0 else level1
+        if three_d:
+            filtered = _aos_filtered_3d(texels, levels, level, s, t, r, linear, st)
+        else:
+            filtered = _aos_filtered(_aos_taps(texels, levels, level, s, t, linear, st), st.two_d)
         value = filtered if k == 0 else _lerp8(weight, value, filtered)
     for c in range(4):
         out[c, i] = np.float32(_channel(value, c)) * _INV_255
 
 
 @nb.njit(cache=True, inline="always")
-def _sample_soa(texels, levels, st: State, s, t, lod, out, i) -> None:
-    """The filtered texel at (s, t) on the SoA path into out[0:4, i], in [0, 1]: each
-    level filtered in float, the second blended in by the mipmap fraction."""
+def _sample_soa(texels, levels, st: State, s, t, r, three_d, lod, out, i) -> None:
+    """The filtered texel at (s, t) (``three_d``, a constant of the row: (s, t, r)) on
+    the SoA path into out[0:4, i], in [0, 1]: each level filtered in float (a 3D level's
+    slices each bilinear, then lerped by r's weight), the second level blended in by the
+    mipmap fraction."""
     level0, level1, linear, mip_linear = _filters(st, lod)
     filters = FILTER_LINEAR if linear else (FAKE_NEAREST if lod[4] else FILTER_NEAREST)
     fraction = lod[2]
     count = 2 if mip_linear and fraction > np.float32(0.0) else 1
     for k in range(count):
-        taps = _soa_taps(texels, levels, level0 if k == 0 else level1, s, t, filters, st)
+        level = level0 if k == 0 else level1
+        if three_d:
+            taps, far, wr = _soa_slices(texels, levels, level, s, t, r, filters, st)
+        else:
+            taps = _soa_taps(texels, levels, level, s, t, filters, st)
+            far, wr = taps, np.float32(0.0)
         for c in range(4):
             value = _soa_filtered(taps, st, c)
+            if three_d and filters != FILTER_NEAREST:
+                value = _lerp(wr, value, _soa_filtered(far, st, c))
             out[c, i] = value if k == 0 else _lerp(fraction, out[c, i], value)
 
 
@@ -686,14 +803,15 @@ def mixes_filters(st: State, minified0: bool, minified1: bool) -> bool:
 
 
 # A row's scratch (``SCRATCH_ROWS`` float32 rows of at least ``scratch_width(width)``): the
-# coordinates s and t of its pixels and of the other row of their quads, from the first
+# coordinates s and t (and of 3D textures r) of its pixels and of the other row of their
+# quads, from the first
 # column of the first quad (4 x 2 block) it touches on; each quad's LOD (``quad_lod``: the
 # levels and fraction, and whether it is minified, plus 2 where its block
 # ``mixes_filters``), at its column // 2; and whose LODs those are (``_TAGS``: the
 # primitive's index in two 24-bit halves, the quad row y // 2, the first and the end quad),
 # so that a quad row's second row reuses its first's.
-_S, _T, _OTHER_S, _OTHER_T, _LEVEL0, _LEVEL1, _FRACTION, _FLAGS, _TAGS = range(9)
-SCRATCH_ROWS = 9
+_S, _T, _OTHER_S, _OTHER_T, _LEVEL0, _LEVEL1, _FRACTION, _FLAGS, _TAGS, _R, _OTHER_R = range(11)
+SCRATCH_ROWS = 11
 
 
 @nb.njit(cache=True, inline="always")
@@ -711,21 +829,39 @@ def _row_coordinates(terms: tuple, left: int, n: int, fy: np.float32, s_out, t_o
 
 
 @nb.njit(cache=True, inline="always")
-def _row_lods(terms: tuple, left: int, n: int, y: int, st: State, scratch) -> None:
+def _row_r(terms: tuple, left: int, n: int, fy: np.float32, r_out) -> None:
+    """r at the n pixel centers of row fy from column ``left`` on."""
+    for j in range(n):
+        r_out[j] = r_coordinate(terms, np.float32(left + j), fy)
+
+
+@nb.njit(cache=True, inline="always")
+def _row_lods(terms: tuple, left: int, n: int, y: int, st: State, scratch, three_d) -> None:
     """Each quad's LOD for the row's quads (n columns from ``left``, both even; on the SoA
     path whole 4 x 2 blocks), from the quads' reference pixels (their top row), right and
-    lower neighbours; kept at column // 2."""
+    lower neighbours; kept at column // 2. ``three_d`` (a constant of the row): from s, t
+    and r."""
     quads = left >> 1
     other = y - 1 if y & 1 else y + 1
     _row_coordinates(terms, left, n, np.float32(other), scratch[_OTHER_S], scratch[_OTHER_T])
+    if three_d:
+        _row_r(terms, left, n, np.float32(other), scratch[_OTHER_R])
     top_s, top_t = (_OTHER_S, _OTHER_T) if y & 1 else (_S, _T)
     low_s, low_t = (_S, _T) if y & 1 else (_OTHER_S, _OTHER_T)
+    top_r, low_r = (_OTHER_R, _R) if y & 1 else (_R, _OTHER_R)
     for q in range(n >> 1):
         j = 2 * q
-        level0, level1, fraction, minified = quad_lod(
-            scratch[top_s, j], scratch[top_t, j], scratch[top_s, j + 1], scratch[top_t, j + 1],
-            scratch[low_s, j], scratch[low_t, j], st,
-        )  # fmt: skip
+        if three_d:
+            level0, level1, fraction, minified = quad_lod_3d(
+                scratch[top_s, j], scratch[top_t, j], scratch[top_r, j],
+                scratch[top_s, j + 1], scratch[top_t, j + 1], scratch[top_r, j + 1],
+                scratch[low_s, j], scratch[low_t, j], scratch[low_r, j], st,
+            )  # fmt: skip
+        else:
+            level0, level1, fraction, minified = quad_lod(
+                scratch[top_s, j], scratch[top_t, j], scratch[top_s, j + 1],
+                scratch[top_t, j + 1], scratch[low_s, j], scratch[low_t, j], st,
+            )  # fmt: skip
         k = quads + q
         scratch[_LEVEL0, k], scratch[_LEVEL1, k] = level0, level1
         scratch[_FRACTION, k], scratch[_FLAGS, k] = fraction, minified
@@ -769,15 +905,17 @@ def _quad(scratch, q: int) -> tuple:
     return level0, level1, scratch[_FRACTION, q], flags & 1 != 0, flags & 2 != 0
 
 
-def _cached(function: Any, name: str, allocates: bool = False) -> Any:
+def _cached(function: Any, name: str, allocates: bool = False, inlined: bool = True) -> Any:
     """``function`` compiled once into Numba's cache with the helpers it calls (which are
     not cached on their own), named after the sources they take code from besides this
     file, which Numba does not check (jit.kernel_cache.sources_stamp): a change there
     compiles it again. Unless it ``allocates``, without Numba's reference counting, which
-    counts each array argument of each call (a row's) with atomic adds. Its callers inline
-    it (``jit.inlining``): a call passes each array as its fields."""
+    counts each array argument of each call (a row's) with atomic adds. Unless not
+    ``inlined``, its callers inline it (``jit.inlining``): a call passes each array as its
+    fields."""
     function.__qualname__ = f"{name}__{sources_stamp(stages, intrinsics)}"
-    return inlined_by_llvm(compile_variant(function, error_model="numpy", _nrt=allocates))
+    compiled = compile_variant(function, error_model="numpy", _nrt=allocates)
+    return inlined_by_llvm(compiled) if inlined else compiled
 
 
 @nb.njit(cache=True, inline="always")
@@ -827,8 +965,10 @@ def _repeated_row(st: State, left: int, first: int, span: int, texels, levels, s
             out[c, i] = np.float32(_channel(value, c)) * _INV_255
 
 
-def _make_row(sample: Any, path: str) -> Any:
-    """A row's loop for one path's ``sample`` (``_sample_aos``, ``_sample_soa``)."""
+def _make_row(sample: Any, path: str, three_d: bool = False) -> Any:
+    """A row's loop for one path's ``sample`` (``_sample_aos``, ``_sample_soa``), of 1D and
+    2D textures or (``three_d``) of 3D ones. The 3D rows are not inlined into the fragment
+    kernels (each variant would optimize their code again): they are called."""
     aos = path == "aos"
 
     def row(terms, st, t, x_first, span, y, texels, levels, scratch, out) -> None:
@@ -838,12 +978,14 @@ def _make_row(sample: Any, path: str) -> Any:
         left = x_first - (x_first & align)
         n = (x_first + span - left + align) & ~align
         _row_coordinates(terms, left, n, np.float32(y), scratch[_S], scratch[_T])
+        if three_d:
+            _row_r(terms, left, n, np.float32(y), scratch[_R])
         none = (st.base, st.base, np.float32(0.0), True, False)
         quads = left >> 1
         if st.lod_mode != LOD_NONE and not _lods_known(scratch, t, y, quads, quads + (n >> 1)):
-            _row_lods(terms, left, n, y, st, scratch)
+            _row_lods(terms, left, n, y, st, scratch, three_d)
             _know_lods(scratch, t, y, quads, quads + (n >> 1))
-        if aos and repeats_linearly(st):
+        if aos and not three_d and repeats_linearly(st):
             if st.lod_mode == LOD_NONE:
                 for q in range(quads, quads + (n >> 1)):
                     scratch[_LEVEL0, q] = scratch[_LEVEL1, q] = st.base
@@ -853,13 +995,17 @@ def _make_row(sample: Any, path: str) -> Any:
         for i in range(span):
             j = x_first - left + i
             lod = none if st.lod_mode == LOD_NONE else _quad(scratch, quads + (j >> 1))
-            sample(texels, levels, st, scratch[_S, j], scratch[_T, j], lod, out, i)
+            r = scratch[_R, j] if three_d else np.float32(0.0)
+            sample(texels, levels, st, scratch[_S, j], scratch[_T, j], r, three_d, lod, out, i)
 
-    return _cached(row, f"row_{path}")
+    suffix = "_3d" if three_d else ""
+    return _cached(row, f"row_{path}{suffix}", inlined=not three_d)
 
 
 _ROW_AOS = _make_row(_sample_aos, "aos")
 _ROW_SOA = _make_row(_sample_soa, "soa")
+_ROW_AOS_3D = _make_row(_sample_aos, "aos", three_d=True)
+_ROW_SOA_3D = _make_row(_sample_soa, "soa", three_d=True)
 
 
 def sample_row(
@@ -882,7 +1028,12 @@ def sample_row(
     from the planes whether or not they are inside the primitive or the span; llvmpipe's
     8-wide vectors pair the quads of each 4-column block."""
     terms = read_planes(planes, t, first)
-    if st.float_path:
+    if st.three_d:
+        if st.float_path:
+            _ROW_SOA_3D(terms, st, t, x_first, span, y, texels, levels, scratch, out)
+        else:
+            _ROW_AOS_3D(terms, st, t, x_first, span, y, texels, levels, scratch, out)
+    elif st.float_path:
         _ROW_SOA(terms, st, t, x_first, span, y, texels, levels, scratch, out)
     else:
         _ROW_AOS(terms, st, t, x_first, span, y, texels, levels, scratch, out)
