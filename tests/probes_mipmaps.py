@@ -15,8 +15,10 @@ STORE = [
     f"GL_{direction}_{name}"
     for direction in ("UNPACK", "PACK")
     for name in ("ALIGNMENT", "ROW_LENGTH", "SKIP_ROWS", "SKIP_PIXELS", "LSB_FIRST", "SWAP_BYTES")
+    + ("SKIP_IMAGES", "IMAGE_HEIGHT")
 ]
 _PACK_DEFAULTS = {"GL_PACK_ROW_LENGTH": 0, "GL_PACK_SKIP_ROWS": 0, "GL_PACK_SKIP_PIXELS": 0}
+_PACK_DEFAULTS.update(GL_PACK_SKIP_IMAGES=0, GL_PACK_IMAGE_HEIGHT=0)
 SENTINEL = 0xA5  # what gluScaleImage's output memory holds where nothing is written
 _SPECIALS = np.array([0.0, 1.0, 0.5, -0.0, np.nan, np.inf, -np.inf, 2.0, -1.0, 1e10, 3e-40])
 
@@ -90,6 +92,7 @@ _LEVEL_QUERIES = (
     "GL_TEXTURE_ALPHA_SIZE",
     "GL_TEXTURE_LUMINANCE_SIZE",
     "GL_TEXTURE_INTENSITY_SIZE",
+    "GL_TEXTURE_DEPTH",
 )
 
 
@@ -104,7 +107,8 @@ def _texels(gl, target, level) -> list[int]:
 def _levels(gl, target) -> list:
     """Each level's parameters, and the texels of those that have an image."""
     levels = []
-    for level in range(15):  # 0 to 14: GL_MAX_TEXTURE_SIZE is 2^14
+    # 0 to 14: GL_MAX_TEXTURE_SIZE is 2^14; 3D: 0 to 11, GL_MAX_3D_TEXTURE_SIZE 2^11
+    for level in range(12 if target == gl.GL_TEXTURE_3D else 15):
         values = [
             int(gl.glGetTexLevelParameteriv(target, level, getattr(gl, name)))
             for name in _LEVEL_QUERIES
@@ -124,7 +128,8 @@ def build(gl, case: dict):
         case["type"], case["bytes"], case["seed"], case.get("specials"), case.get("values")
     )
     _set_store(gl, case.get("store", {}))
-    sizes = (case["width"],) + ((case["height"],) if "2D" in case["function"] else ())
+    sizes = (case["width"],) + ((case["height"],) if "1D" not in case["function"] else ())
+    sizes += (case["depth"],) if "3D" in case["function"] else ()
     levels = tuple(case["levels"]) if "Levels" in case["function"] else ()
     result = getattr(glu, case["function"])(
         getattr(gl, case["target"]),

@@ -270,6 +270,3 @@ def test_wrong_arguments_raise_instead_of_crashing():
         glu.gluPickMatrix(1.0, 1.0, 2.0, 2.0, (0, 0, 8))
     with pytest.raises(ValueError):
         glu.gluQuadricCallback(glu.gluNewQuadric(), glu.GLU_BEGIN, print)
-    assert not glu.gluBuild3DMipmaps
-    with pytest.raises(glemu.NullFunctionError, match="gluBuild3DMipmaps"):
-        glu.gluBuild3DMipmaps(0, 0, 1, 1, 1, 0, 0, None)

@@ -495,6 +495,134 @@ BUILD_ERRORS = [
 ]
 
 
+# -- the 3D builds ----------------------------------------------------------------------------
+
+# (Not a level one texel high and more than two deep after another such: libGLU keeps its
+# image size, and halving it reads past the level's memory.)
+_SIZES_3D = [(4, 4, 4), (8, 2, 4), (1, 1, 8), (4, 1, 2), (1, 4, 4), (2, 2, 1), (2, 8, 1)]
+_SIZES_3D += [(5, 3, 6), (3, 3, 3), (6, 2, 5), (1, 1, 1), (16, 4, 2)]
+
+
+def build_case_3d(function, fmt, kind, size, store=None, seed=0, **extra):
+    """A 3D build's case; the unpack alignment 1 unless the store says (libGLU uploads its
+    levels unpadded: under a larger alignment Mesa reads past the memory it wrote)."""
+    store = {"GL_UNPACK_ALIGNMENT": 1, **(store or {})}
+    width, height, depth = size
+    image = (store.get("GL_UNPACK_IMAGE_HEIGHT", 0) or height) + store.get("GL_UNPACK_SKIP_ROWS", 0)
+    images = depth + store.get("GL_UNPACK_SKIP_IMAGES", 0) + 1
+    return {
+        "function": function,
+        "target": "GL_TEXTURE_3D",
+        "internal": _INTERNAL_OF_TYPE.get(kind) or _INTERNAL.get(fmt, "GL_RGB16"),
+        "format": fmt,
+        "type": kind,
+        "width": width,
+        "height": height,
+        "depth": depth,
+        "store": store,
+        "seed": seed,
+        "bytes": images * _memory_for(width, image, store, "UNPACK"),
+        **extra,
+    }
+
+
+def _defined_3d(kind: str, size: tuple[int, int, int]) -> bool:
+    """Whether libGLU's halvings of the levels from ``size`` (fitted to powers of two) read
+    only memory it wrote: a packed type's slice one texel wide or high steps two images a
+    pixel, past the level (halveImagePackedPixelSlice), and once a level is one texel high
+    libGLU keeps its image size, too large for the next level's slices."""
+    width, height, depth = (_nearest_power(side) for side in size)
+    row, image = width, width * height
+    while depth > 1:
+        if image != row * height or (kind in PACKED and (width == 1) != (height == 1)):
+            return False
+        if width > 1:
+            width, row = width // 2, row // 2
+        if height > 1:
+            height, image = height // 2, row * (height // 2)
+        depth //= 2
+    return True
+
+
+_COMBOS_3D = [(fmt, kind) for fmt in _BUILD_FORMATS[:6] for kind in _build_types(fmt)]
+BUILD_3D = [
+    build_case_3d("gluBuild3DMipmaps", fmt, kind, _SIZES_3D[seed % len(_SIZES_3D)], seed=seed)
+    for seed, (fmt, kind) in enumerate(
+        itertools.product(["GL_RGBA", "GL_RGB", "GL_LUMINANCE"], ARRAY_TYPES)
+    )
+] + [
+    build_case_3d("gluBuild3DMipmaps", fmt, kind, size, seed=seed)
+    for seed, (fmt, kind) in enumerate(_COMBOS_3D)
+    for size in [_SIZES_3D[(seed * 5) % len(_SIZES_3D)]]
+    if _defined_3d(kind, size)
+]
+_STORES_3D = [
+    {"GL_UNPACK_ALIGNMENT": 4},
+    {"GL_UNPACK_ALIGNMENT": 8},
+    {"GL_UNPACK_ROW_LENGTH": 7, "GL_UNPACK_SKIP_ROWS": 2, "GL_UNPACK_SKIP_PIXELS": 1},
+    {"GL_UNPACK_IMAGE_HEIGHT": 6, "GL_UNPACK_SKIP_IMAGES": 2},
+    {"GL_UNPACK_SWAP_BYTES": 1},
+    # (the scaled image is written under the pack state into memory of its size: a pack
+    # row length or skips would write past it, in libGLU too)
+    {"GL_PACK_SWAP_BYTES": 1},
+]
+STORES_3D = [
+    build_case_3d(function, fmt, kind, size, store=store, seed=seed, levels=(0, 0, 9))
+    for seed, (function, store, (fmt, kind), size) in enumerate(
+        itertools.product(
+            ["gluBuild3DMipmaps", "gluBuild3DMipmapLevels"],
+            _STORES_3D,
+            [("GL_RGBA", "GL_UNSIGNED_BYTE"), ("GL_RGB", "GL_FLOAT"), ("GL_RGBA", "GL_SHORT")],
+            [(4, 4, 4), (4, 2, 8), (5, 3, 2)],
+        )
+    )
+    if (function == "gluBuild3DMipmaps" or size != (5, 3, 2)) and _defined_3d(kind, size)
+]
+LEVELS_3D = [
+    build_case_3d("gluBuild3DMipmapLevels", fmt, kind, size, levels=levels, seed=seed)
+    for seed, ((fmt, kind), size, levels) in enumerate(
+        itertools.product(
+            [("GL_RGBA", "GL_UNSIGNED_BYTE"), ("GL_RGB", "GL_UNSIGNED_SHORT_5_6_5")],
+            [(8, 4, 2), (4, 4, 1), (1, 2, 8), (3, 4, 2)],
+            [(0, 0, 3), (0, 1, 2), (2, 2, 5), (1, 3, 4), (0, 0, 0), (-1, 0, 2)],
+        )
+    )
+    if _defined_3d(kind, size)
+]
+ERRORS_3D = [
+    build_case_3d(function, fmt, kind, size, **extra)
+    for function, fmt, kind, size, extra in [
+        ("gluBuild3DMipmaps", "GL_RGB", "GL_BITMAP", (4, 4, 4), {}),
+        ("gluBuild3DMipmaps", "GL_COLOR_INDEX", "GL_BITMAP", (4, 4, 4), {}),
+        ("gluBuild3DMipmaps", "GL_RGB", "GL_UNSIGNED_BYTE", (4, 0, 4), {}),
+        ("gluBuild3DMipmaps", "GL_RGB", "GL_UNSIGNED_BYTE", (4, 4, -1), {}),
+        ("gluBuild3DMipmaps", "GL_RGB", "GL_DOUBLE", (4, 4, 4), {}),
+        ("gluBuild3DMipmaps", "GL_RGBA", "GL_UNSIGNED_SHORT_5_6_5", (4, 4, 4), {}),
+        ("gluBuild3DMipmapLevels", "GL_RGB", "GL_UNSIGNED_BYTE", (4, 4, 4), {"levels": (0, 0, 3)}),
+        ("gluBuild3DMipmapLevels", "GL_RGB", "GL_UNSIGNED_BYTE", (3, 5, 6), {"levels": (0, 0, 0)}),
+        ("gluBuild3DMipmaps", "GL_RGB", "GL_UNSIGNED_BYTE", (4, 4, 4), {"internal": 0}),
+        (
+            "gluBuild3DMipmaps",
+            "GL_RGB",
+            "GL_UNSIGNED_BYTE",
+            (4, 4, 4),
+            {"target": "GL_TEXTURE_2D", "bind": "GL_TEXTURE_3D"},
+        ),
+        ("gluBuild3DMipmaps", "GL_RGB", "GL_UNSIGNED_BYTE", (3000, 1, 1), {}),
+    ]
+]
+
+
+@pytest.mark.parametrize(
+    "cases",
+    [BUILD_3D, STORES_3D, LEVELS_3D, ERRORS_3D],
+    ids=["every-type", "pixel-stores", "levels", "errors"],
+)
+def test_3d_builds_are_libglus(mesa, cases):
+    ours, theirs = run_cases(mesa, build, cases)
+    assert_all_same(cases, ours, theirs)
+
+
 def test_scale_errors_are_libglus(mesa):
     ours, theirs = run_cases(mesa, scale, SCALE_ERRORS)
     assert_all_same(SCALE_ERRORS, ours, theirs)

@@ -5,13 +5,12 @@ GLU is a client of the GL API, as libGLU is: every function here calls ``glemu.G
 points (so it works inside display lists) and nothing inside the pipeline. The geometry and
 matrices are SGI libGLU 9.0's, value for value (see :mod:`.quadrics` and :mod:`.projection`);
 the calling conventions are PyOpenGL's (gluProject returns a tuple and takes the current
-matrices by default; gluErrorString returns bytes). gluScaleImage and the 1D and 2D mipmap
-builds are libGLU's computation byte for byte (see :mod:`.images` and :mod:`.mipmaps`),
-called as PyOpenGL 4.0 calls libGLU's: straight through ctypes. The polygon tessellator is
-libGLU's ``libtess``, with PyOpenGL's callback conventions (see :mod:`.tessellator`);
-the NURBS renderer is libGLU's ``libnurbs`` for curves and surfaces, trimmed or not (see
-:mod:`.nurbs`). The other GLU 1.3 functions (3D mipmaps) are present by name, false, and
-raise ``NullFunctionError``.
+matrices by default; gluErrorString returns bytes). gluScaleImage and the 1D, 2D and 3D
+mipmap builds are libGLU's computation byte for byte (see :mod:`.images` and
+:mod:`.mipmaps`), called as PyOpenGL 4.0 calls libGLU's: straight through ctypes. The
+polygon tessellator is libGLU's ``libtess``, with PyOpenGL's callback conventions (see
+:mod:`.tessellator`); the NURBS renderer is libGLU's ``libnurbs`` for curves and surfaces,
+trimmed or not (see :mod:`.nurbs`).
 """
 
 # ruff: noqa: F403, N802, N803 - a GLU namespace: star exports and GLU's names
@@ -29,7 +28,7 @@ from ..api.arrays import raw_memory as _raw_memory
 from ..api.command import library_calls as _library_calls
 from ..api.convert import Signature as _Signature
 from ..api.image_data import client_bytes as _client_bytes
-from ..core.errors import Error, GLError, NullFunctionError, Unimplemented  # noqa: F401 - re-exported, as PyOpenGL's
+from ..core.errors import Error, GLError, NullFunctionError  # noqa: F401 - re-exported, as PyOpenGL's
 from ..GL import GLboolean, GLdouble, GLenum, GLfloat, GLint, GLsizei, GLubyte, GLvoid  # noqa: F401
 from . import mipmaps as _mipmaps
 from . import projection as _projection
@@ -260,6 +259,7 @@ _C_GL = SimpleNamespace(
     glPixelStorei=_GL.glPixelStorei,
     glTexImage1D=_teximage.glTexImage1D,
     glTexImage2D=_teximage.glTexImage2D,
+    glTexImage3D=_teximage.glTexImage3D,
 )
 
 
@@ -372,20 +372,44 @@ def gluBuild2DMipmapLevels(
     return _mipmaps.build(_C_GL, target, internalFormat, size, format, type, memory, levels)
 
 
-# -- the rest of GLU 1.3: present by name, false, and an error when called --------------
+@_through_ctypes("enum int sizei sizei sizei enum enum void*")
+def gluBuild3DMipmaps(
+    target: int,
+    internalFormat: int,
+    width: int,
+    height: int,
+    depth: int,
+    format: int,
+    type: int,
+    data: Any,
+) -> int:
+    """Every level of a 3D texture from an image of any size; 0 or a GLU error code."""
+    memory = _raw_memory(data)
+    size = (width, height, depth)
+    return _mipmaps.build_3d(_C_GL, target, internalFormat, size, format, type, memory)
 
 
-class _Unimplemented(Unimplemented):
-    """A GLU function glemu does not implement: false, and NullFunctionError when called."""
+@_through_ctypes("enum int sizei sizei sizei enum enum int int int void*")
+def gluBuild3DMipmapLevels(
+    target: int,
+    internalFormat: int,
+    width: int,
+    height: int,
+    depth: int,
+    format: int,
+    type: int,
+    level: int,
+    base: int,
+    max: int,
+    data: Any,
+) -> int:
+    """Levels ``base`` to ``max`` of a 3D texture whose image (a power of two on its
+    largest side) is level ``level``; 0 or a GLU error code."""
+    memory = _raw_memory(data)
+    levels = (level, base, max)
+    size = (width, height, depth)
+    return _mipmaps.build_3d(_C_GL, target, internalFormat, size, format, type, memory, levels)
 
-    kind = "GLU function"
-
-
-for _name in (
-    "gluBuild3DMipmapLevels",
-    "gluBuild3DMipmaps",
-):
-    globals()[_name] = _Unimplemented(_name)
 
 # What ``from OpenGL.GLU import *`` gives, for what glemu has: the GLU names, the GL types
 # and errors PyOpenGL's GLU module re-exports, and of the modules and helpers its namespace

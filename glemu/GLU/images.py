@@ -552,3 +552,121 @@ def _steps(size_in: int, size_out: int) -> tuple[np.ndarray, np.ndarray]:
         for s, (pixel, covered) in enumerate(box):
             index[i, s], part[i, s] = pixel, covered
     return index, part
+
+
+# -- the 3D builds' images ------------------------------------------------------------------
+
+
+def _read_at(memory: np.ndarray, offsets: np.ndarray, dtype: np.dtype) -> np.ndarray:
+    """The elements of ``dtype`` at byte ``offsets`` of flat memory (any alignment), zeros
+    past its end."""
+    spread = offsets[..., None] + np.arange(dtype.itemsize)
+    return np.ascontiguousarray(_take(memory, spread)).view(dtype)[..., 0]
+
+
+def _grid3(depth: int, height: int, width: int, steps: tuple[int, int, int]) -> np.ndarray:
+    d, h, w = np.ogrid[:depth, :height, :width]
+    return d * steps[0] + h * steps[1] + w * steps[2]
+
+
+def _starts_3d(
+    width: int, height: int, depth: int, pixel: int, row: int, image: int, packed: bool
+) -> tuple[np.ndarray, tuple[int, ...]]:
+    """Where halveImage3D (``packed``: halveImagePackedPixel3D) starts each output pixel in
+    the bytes of its input, stepping as libGLU's pointer steps (its pads computed as if no
+    row were padded, its packed slices stepping two images a pixel), and the offsets of
+    the pixels it averages from there: (depth, height, width) starts, pixels of ``pixel``
+    bytes, rows ``row`` and images ``image`` bytes apart."""
+    hw, hh, hd = width // 2, height // 2, depth // 2
+    row_pad = row - width * pixel
+    if width == 1 and height == 1:  # a column
+        step = 2 * image if packed else pixel + row
+        return _grid3(hd, 1, 1, (step, 0, 0)), (0, image)
+    if height == 1:  # a horizontal slice
+        steps = (
+            (2 * image * hw, 0, 2 * image)
+            if packed
+            else (hw * 2 * pixel + row_pad + row, 0, 2 * pixel)
+        )
+        return _grid3(hd, 1, hw, steps), (0, pixel, image, image + pixel)
+    if width == 1:  # a vertical slice
+        if packed:
+            steps = (2 * image * hh, 2 * image, 0)
+        else:
+            line = pixel + row_pad + row
+            steps = (hh * line + image - width * height * pixel + image, line, 0)
+        return _grid3(hd, hh, 1, steps), (0, row, image, image + row)
+    line = hw * 2 * pixel + row_pad + row
+    image_step = hh * line + image + (0 if packed else image - width * height * pixel)
+    box = (0, pixel, row, row + pixel)
+    return _grid3(hd, hh, hw, (image_step, line, 2 * pixel)), (*box, *(image + o for o in box))
+
+
+@np.errstate(over="ignore", invalid="ignore")
+def halve_3d(
+    memory: np.ndarray,
+    fmt: int,
+    kind: int,
+    size: tuple[int, int, int],
+    row: int,
+    image: int,
+    swapped: bool,
+) -> np.ndarray:
+    """The next level of a 3D image of ``size`` (width, height, depth) from flat memory
+    (rows ``row``, images ``image`` bytes apart), as gluBuild3DMipmapLevelsCore halves it:
+    of one slice, the 2D halving (``halve``); else each output pixel the mean of the 8 (of
+    a side of 1: 4, of a column: 2) it covers, summed in double, divided, and truncated into
+    the type (packed pixels: in float, shoved); ``swapped``: libGLU's swap, which on x86
+    converts a float's word by value. The output's elements, tight."""
+    width, height, depth = size
+    dtype, group = element_type(kind), group_elements(fmt, kind)
+    if depth == 1:
+        elements = _elements(memory, 0, dtype)
+        flat = TypedImage(elements, kind, group, width, height, row)
+        return halve(flat, swapped)
+    packed = kind in PACKED_TYPES
+    starts, taps = _starts_3d(width, height, depth, dtype.itemsize * group, row, image, packed)
+    if packed:
+        total = _f32(0)
+        for tap in taps:
+            total = total + _extract(_read_at(memory, starts + tap, dtype), kind)
+        return _shove(total / _f32(len(taps)), kind).reshape(-1)
+    starts = starts[..., None] + np.arange(group) * dtype.itemsize
+    total = 0.0
+    for tap in taps:
+        if swapped and kind == E.GL_FLOAT:  # (GLfloat) of the word
+            values = _read_at(memory, starts + tap, np.dtype(np.uint32)).astype(_f32)
+        else:
+            values = _read_at(memory, starts + tap, dtype)
+        total = total + values.astype(np.float64)
+    mean = total / float(len(taps))
+    if kind == E.GL_FLOAT:
+        return mean.astype(_f32).reshape(-1)
+    return _c_truncate(mean, dtype).reshape(-1)
+
+
+def scale16_3d(image: np.ndarray, width: int, height: int, depth: int) -> np.ndarray:
+    """scaleInternal3D: libGLU's (depth, height, width, components) 16-bit image scaled to
+    ``width`` x ``height`` x ``depth`` as ``scale16`` scales one (no halving shortcut): each
+    box summed in float over the input pixels it covers, slices outermost, each weighted by
+    x part * y part * z part."""
+    depth_in, height_in, width_in = image.shape[:3]
+    z_index, z_part = _steps(depth_in, depth)
+    y_index, y_part = _steps(height_in, height)
+    x_index, x_part = _steps(width_in, width)
+    values = image.astype(_f32)
+    total = np.zeros((depth, height, width, image.shape[3]), _f32)
+    volume = np.zeros((depth, height, width), _f32)
+    for a in range(z_index.shape[1]):
+        for b in range(y_index.shape[1]):
+            for c in range(x_index.shape[1]):
+                part = (x_part[None, None, :, c] * y_part[None, :, b, None]) * z_part[
+                    :, a, None, None
+                ]
+                volume = volume + part
+                pixels = values[
+                    z_index[:, a, None, None], y_index[None, :, b, None], x_index[None, None, :, c]
+                ]
+                total = total + pixels * part[..., None]
+    mean = (total.astype(np.float64) + 0.5) / volume.astype(np.float64)[..., None]
+    return _c_truncate(mean, np.dtype(np.uint16))

@@ -1,5 +1,6 @@
-"""gluScaleImage and the mipmap builds (gluBuild1DMipmaps, gluBuild2DMipmaps and their
-*Levels forms) as SGI libGLU 9.0 makes them (``src/libutil/mipmap.c``).
+"""gluScaleImage and the mipmap builds (gluBuild1DMipmaps, gluBuild2DMipmaps,
+gluBuild3DMipmaps and their *Levels forms) as SGI libGLU 9.0 makes them
+(``src/libutil/mipmap.c``).
 
 Each is a function of a GL namespace of C entry points (``glemu.GLU`` passes glemu's, the
 image uploads without the pack state PyOpenGL's wrappers set) and makes the calls libGLU
@@ -8,9 +9,8 @@ makes, in its order: it reads the pixel store state, sizes the texture with prox
 the unpack state back. The image arithmetic is ``images``'. Where libGLU uploads an image
 that Mesa reads past (a level's rows not padded to GL_UNPACK_ALIGNMENT: the first level it
 computes is uploaded as it is; a packed type's 1D levels, which it filters as one
-component), the same bytes are uploaded here, and Mesa's reads past them read zeros.
-
-The 3D builds need glTexImage3D, which glemu lacks: they are not here.
+component; every computed 3D level), the same bytes are uploaded here, and Mesa's reads
+past them read zeros.
 """
 
 from __future__ import annotations
@@ -23,6 +23,7 @@ import numpy as np
 
 from ..core import enums as E
 from ..pixels.formats import FORMAT_COMPONENTS
+from ..pixels.unpack import image_slices, layout
 from . import images
 from .constants import (
     GLU_INVALID_ENUM,
@@ -38,6 +39,12 @@ _STORE = tuple(
     getattr(E, f"GL_{direction}_{name}")
     for direction in ("UNPACK", "PACK")
     for name in ("ALIGNMENT", "ROW_LENGTH", "SKIP_ROWS", "SKIP_PIXELS", "LSB_FIRST", "SWAP_BYTES")
+)
+# retrieveStoreModes3D's, besides.
+_STORE_3D = tuple(
+    getattr(E, f"GL_{direction}_{name}")
+    for direction in ("UNPACK", "PACK")
+    for name in ("SKIP_IMAGES", "IMAGE_HEIGHT")
 )
 _ALIGNMENTS = (E.GL_UNPACK_ALIGNMENT, E.GL_PACK_ALIGNMENT)
 # What libGLU restores after a build, in its order.
@@ -68,17 +75,21 @@ def _queried(value: Any, default: int) -> int:
     return default if value is None else int(value)
 
 
-def pixel_store(gl: Any) -> dict[int, int]:
-    """The pixel store values libGLU reads (retrieveStoreModes)."""
+def pixel_store(gl: Any, three_d: bool = False) -> dict[int, int]:
+    """The pixel store values libGLU reads (retrieveStoreModes; ``three_d``:
+    retrieveStoreModes3D, the image height and skipped images too)."""
     return {
         pname: _queried(gl.glGetIntegerv(pname), 4 if pname in _ALIGNMENTS else 0)
-        for pname in _STORE
+        for pname in _STORE + (_STORE_3D if three_d else ())
     }
 
 
 def _restore(gl: Any, store: Mapping[int, int]) -> None:
     for pname in _RESTORED:
         gl.glPixelStorei(pname, store[pname])
+    if E.GL_UNPACK_IMAGE_HEIGHT in store:  # a 3D build's
+        gl.glPixelStorei(E.GL_UNPACK_SKIP_IMAGES, store[E.GL_UNPACK_SKIP_IMAGES])
+        gl.glPixelStorei(E.GL_UNPACK_IMAGE_HEIGHT, store[E.GL_UNPACK_IMAGE_HEIGHT])
 
 
 def _unpack_16bit(gl: Any) -> None:
@@ -395,3 +406,148 @@ def _build_2d_bitmap(
         level_width, level_height = max(level_width // 2, 1), max(level_height // 2, 1)
     _restore(gl, store)
     return 0
+
+
+# -- the 3D builds --------------------------------------------------------------------------
+
+
+def closest_fit_3d(
+    gl: Any, size: tuple[int, int, int], internal: int, fmt: int, kind: int
+) -> tuple[int, int, int]:
+    """closestFit3D: the nearest power-of-two sizes, halved until a PROXY_TEXTURE_3D of
+    their level 1 fits (whatever the GL version); 1 x 1 x 1 when even that does not."""
+    fit = tuple(_nearest_power(side) for side in size)
+    while True:
+        one = tuple(side >> 1 if side > 1 else side for side in fit)
+        gl.glTexImage3D(E.GL_PROXY_TEXTURE_3D, 1, internal, *one, 0, fmt, kind, None)
+        if _queried(gl.glGetTexLevelParameteriv(E.GL_PROXY_TEXTURE_3D, 1, E.GL_TEXTURE_WIDTH), 0):
+            return fit
+        if fit == (1, 1, 1):
+            return fit
+        fit = one
+
+
+def build_3d(
+    gl: Any,
+    target: int,
+    internal: int,
+    size: tuple[int, int, int],
+    fmt: int,
+    kind: int,
+    data: np.ndarray | None,
+    levels: Levels | None = None,
+) -> int:
+    """gluBuild3DMipmaps (``levels`` None: the size from ``closest_fit_3d``, every level)
+    or gluBuild3DMipmapLevels (``levels``: the image's level number and the range
+    uploaded; the largest side's log2 gives the last level); 0 or a GLU error code."""
+    error = check_arguments(fmt, kind)
+    if error:
+        return error
+    if min(size) < 1:
+        return GLU_INVALID_VALUE
+    if kind == E.GL_BITMAP:
+        return GLU_INVALID_ENUM
+    if levels is None:
+        fit = closest_fit_3d(gl, size, internal, fmt, kind)
+        levels = (0, 0, max(_log2(side) for side in fit))
+    else:
+        fit = size
+        if not _legal_levels(levels, max(_log2(side) for side in size) + levels[0]):
+            return GLU_INVALID_VALUE
+    return _build_3d(gl, target, internal, size, fit, fmt, kind, levels, data)
+
+
+def _build_3d(
+    gl: Any,
+    target: int,
+    internal: int,
+    size: tuple[int, int, int],
+    fit: tuple[int, int, int],
+    fmt: int,
+    kind: int,
+    levels: Levels,
+    data: np.ndarray | None,
+) -> int:
+    """gluBuild3DMipmapLevelsCore: the levels in the client's own type. The client's image
+    is addressed by its unpack state (its first pixel past the skips, rows ROW_LENGTH
+    apart, images IMAGE_HEIGHT rows apart), but uploaded, when of the fitted size, with
+    the skips, row length and image height set to 0 (GL then reads it with rows of its
+    width); any other size is scaled to the fitted one first (``_scaled_3d``). Each level
+    is then the one before halved (``images.halve_3d``), uploaded as it is under the
+    client's alignment, with libGLU's row and image sizes: the image size is not halved
+    along with the rows once the height is 1."""
+    first_level, base, top = levels
+    last = max(_log2(side) for side in fit) + first_level
+    store = pixel_store(gl, three_d=True)
+    item = images.element_type(kind).itemsize
+    pixel = item * images.group_elements(fmt, kind)
+    first, row = layout(store, "UNPACK", size[0], pixel)
+    image = (store[E.GL_UNPACK_IMAGE_HEIGHT] or size[1]) * row
+    first += store[E.GL_UNPACK_SKIP_IMAGES] * image
+    client = np.zeros(0, np.uint8) if data is None else data[first:]
+    swapped = bool(store[E.GL_UNPACK_SWAP_BYTES]) and item > 1
+    for pname in (E.GL_UNPACK_SKIP_ROWS, E.GL_UNPACK_SKIP_PIXELS, E.GL_UNPACK_ROW_LENGTH):
+        gl.glPixelStorei(pname, 0)
+    gl.glPixelStorei(E.GL_UNPACK_SKIP_IMAGES, 0)
+    gl.glPixelStorei(E.GL_UNPACK_IMAGE_HEIGHT, 0)
+    level = first_level
+    if size == fit:
+        if base <= level <= top:
+            gl.glTexImage3D(target, level, internal, *size, 0, fmt, kind, client.tobytes())
+        if last == 0:
+            _restore(gl, store)
+            return 0
+        source = images.halve_3d(client, fmt, kind, size, row, image, swapped).view(np.uint8)
+        fit = tuple(max(side // 2, 1) for side in size)
+        level += 1
+    else:
+        source = _scaled_3d(gl, client, size, fit, fmt, kind)
+    row = fit[0] * pixel
+    image = row * fit[1]
+    gl.glPixelStorei(E.GL_UNPACK_SWAP_BYTES, 0)
+    if base <= level <= top:
+        gl.glTexImage3D(target, level, internal, *fit, 0, fmt, kind, source.tobytes())
+    width, height, depth = fit
+    for computed in range(level + 1, last + 1):
+        halved = images.halve_3d(source, fmt, kind, (width, height, depth), row, image, False)
+        source = halved.view(np.uint8)
+        if width > 1:
+            width, row = width // 2, row // 2
+        if height > 1:
+            height, image = height // 2, row * (height // 2)
+        depth = max(depth // 2, 1)
+        if base <= computed <= top:
+            gl.glTexImage3D(
+                target, computed, internal, width, height, depth, 0, fmt, kind, source.tobytes()
+            )
+    _restore(gl, store)
+    return 0
+
+
+def _scaled_3d(
+    gl: Any,
+    client: np.ndarray,
+    size: tuple[int, int, int],
+    fit: tuple[int, int, int],
+    fmt: int,
+    kind: int,
+) -> np.ndarray:
+    """gluScaleImage3D as the build calls it: the client's image (from its first pixel,
+    under the unpack state the build has just set: no skips, rows of its width) read into
+    libGLU's 16-bit image slice by slice, scaled (``images.scale16_3d``) and written in
+    the client's type under the client's GL_PACK_* state into a buffer of the fitted
+    image's bytes (what lies past them, where the pack state pads rows, is lost)."""
+    store = pixel_store(gl, three_d=True)
+    slices = image_slices(client, *size, fmt, kind, store, "UNPACK")
+    before = np.stack(
+        [images.read_image16(part, *size[:2], fmt, kind, values) for part, values in slices]
+    )
+    after = images.scale16_3d(before, *fit)
+    pixel = images.element_type(kind).itemsize * images.group_elements(fmt, kind)
+    first, row = layout(store, "PACK", fit[0], pixel)
+    stride = (store[E.GL_PACK_IMAGE_HEIGHT] or fit[1]) * row
+    needed = first + (store[E.GL_PACK_SKIP_IMAGES] + fit[2]) * stride + row
+    memory = np.zeros(max(needed, 0), np.uint8)
+    for z, (part, values) in enumerate(image_slices(memory, *fit, fmt, kind, store, "PACK")):
+        images.write_image16(after[z], fmt, kind, values, part)
+    return memory[: pixel * fit[0] * fit[1] * fit[2]]
