@@ -846,6 +846,12 @@ def teximage_3d_contents(gl):
     out.append(_shown(gl, gl.glGetTexImage, t3, 0, gl.GL_RGBA, ubyte))
     out.append(_shown(gl, gl.glGetTexImagef, t3, 0, gl.GL_RGBA))
     out.append(_shown(gl, gl.glGetTexLevelParameterfv, t3, 0, gl.GL_TEXTURE_DEPTH))
+    # PyOpenGL's typed forms: the sizes from the array's shape (width, height, depth)
+    gl.glTexImage3Dub(t3, 4, gl.GL_RGBA, 0, gl.GL_RGBA, np.ascontiguousarray(data[:3, :2, :1]))
+    gl.glTexSubImage3Df(t3, 4, 1, 0, 0, gl.GL_RGB, np.full((2, 1, 1, 3), 0.5, np.float32))
+    out.append(_shown(gl, gl.glGetTexImage, t3, 4, gl.GL_RGBA, ubyte))
+    out += [_shown(gl, gl.glGetTexLevelParameteriv, t3, 4, getattr(gl, f"GL_TEXTURE_{side}"))
+            for side in ("WIDTH", "HEIGHT", "DEPTH")]  # fmt: skip
     return out
 
 
