@@ -54,3 +54,34 @@ def draw_textured(gl, scene: dict) -> np.ndarray:
 
 def max_texture_size(gl) -> int:
     return int(gl.glGetIntegerv(gl.GL_MAX_TEXTURE_SIZE))
+
+
+def draw_cube(gl, scene: dict) -> np.ndarray:
+    """A cube map scene drawn into the current context: its six faces' levels random (the
+    seed, the base size, the levels), its parameters, REPLACE, the triangles' (s, t, r, q)
+    directions; its RGBA image, top row first."""
+    width, height = gl.glGetIntegerv(gl.GL_VIEWPORT)[2:4]
+    cube = gl.GL_TEXTURE_CUBE_MAP
+    rng = np.random.default_rng(scene["seed"])
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    for level in range(scene["levels"]):
+        size = max(scene["size"] >> level, 1)
+        for face in range(6):
+            data = rng.integers(0, 256, (size, size, 4), np.uint8)
+            gl.glTexImage2D(gl.GL_TEXTURE_CUBE_MAP_POSITIVE_X + face, level, gl.GL_RGBA, size,
+                            size, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, data)  # fmt: skip
+    for pname, value in scene["params"]:
+        gl.glTexParameteri(cube, pname, value)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
+    gl.glEnable(cube)
+    gl.glClearColor(0.0, 0.0, 0.0, 0.0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glBegin(gl.GL_TRIANGLES)
+    for x, y, z, w, s, t, r, q in scene["triangles"]:
+        gl.glTexCoord4f(s, t, r, q)
+        gl.glVertex4f(x, y, z, w)
+    gl.glEnd()
+    gl.glFinish()
+    data = gl.glReadPixels(0, 0, width, height, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
+    image = np.frombuffer(bytes(data), np.uint8).reshape(height, width, 4)
+    return np.ascontiguousarray(image[::-1])

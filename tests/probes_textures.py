@@ -877,3 +877,59 @@ def generated_mipmaps_3d(gl):
             out.append(_shown(gl, gl.glGetTexLevelParameteriv, t3, level, gl.GL_TEXTURE_DEPTH))
             out.append(_shown(gl, gl.glGetTexImage, t3, level, gl.GL_RGBA, gl.GL_UNSIGNED_SHORT))
     return out
+
+
+def cube_map_images(gl):
+    """Cube maps: the binding and enable, each face's images, sub-images, copies and
+    readback, the square rule, the proxy, level queries of faces, and the errors of
+    GL_TEXTURE_CUBE_MAP where a face is wanted."""
+    cube, rgba, ubyte = gl.GL_TEXTURE_CUBE_MAP, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE
+    px, nz = gl.GL_TEXTURE_CUBE_MAP_POSITIVE_X, gl.GL_TEXTURE_CUBE_MAP_NEGATIVE_Z
+    proxy = gl.GL_PROXY_TEXTURE_CUBE_MAP
+    data = _image(7, 4, 4, 4)
+
+    def state():
+        return [
+            _shown(gl, gl.glGetIntegerv, gl.GL_TEXTURE_BINDING_CUBE_MAP),
+            _shown(gl, gl.glGetIntegerv, gl.GL_MAX_CUBE_MAP_TEXTURE_SIZE),
+            _shown(gl, gl.glIsEnabled, cube),
+            _shown(gl, gl.glGetTexParameteriv, cube, gl.GL_TEXTURE_WRAP_S),
+            *_level_queries(gl, px + 2, 0, ("GL_TEXTURE_WIDTH", "GL_TEXTURE_INTERNAL_FORMAT")),
+            *_level_queries(gl, proxy, 0, ("GL_TEXTURE_WIDTH", "GL_TEXTURE_BORDER")),
+        ]
+
+    calls = [
+        (gl.glBindTexture, cube, 3),
+        (gl.glBindTexture, gl.GL_TEXTURE_2D, 3),
+        (gl.glBindTexture, px, 3),
+        (gl.glEnable, cube),
+        (gl.glTexParameteri, cube, gl.GL_TEXTURE_WRAP_S, gl.GL_CLAMP_TO_EDGE),
+        (gl.glTexParameteri, px, gl.GL_TEXTURE_WRAP_S, gl.GL_CLAMP_TO_EDGE),
+        (gl.glTexImage2D, cube, 0, rgba, 4, 4, 0, rgba, ubyte, data),
+        (gl.glTexImage2D, px + 2, 0, rgba, 4, 2, 0, rgba, ubyte, data),
+        (gl.glTexImage2D, px + 2, 0, gl.GL_RGB5, 4, 4, 0, rgba, ubyte, data),
+        (gl.glTexImage2D, nz, 1, rgba, 2, 2, 0, rgba, ubyte, data),
+        (gl.glTexImage2D, proxy, 0, rgba, 8, 4, 0, rgba, ubyte, None),
+        (gl.glTexImage2D, proxy, 0, rgba, 8, 8, 1, rgba, ubyte, None),
+        (gl.glTexImage2D, proxy, 0, rgba, 16385, 16385, 0, rgba, ubyte, None),
+        (gl.glTexImage1D, px, 0, rgba, 4, 0, rgba, ubyte, data),
+        (gl.glTexImage3D, px, 0, rgba, 4, 4, 4, 0, rgba, ubyte, None),
+        (gl.glTexSubImage2D, px + 2, 0, 1, 1, 2, 2, rgba, ubyte, data),
+        (gl.glTexSubImage2D, px + 3, 0, 1, 1, 2, 2, rgba, ubyte, data),
+        (gl.glTexSubImage2D, cube, 0, 1, 1, 2, 2, rgba, ubyte, data),
+        (gl.glCopyTexImage2D, px + 4, 0, gl.GL_RGB, 2, 3, 4, 4, 0),
+        (gl.glCopyTexImage2D, px + 4, 0, gl.GL_RGB, 2, 3, 4, 2, 0),
+        (gl.glCopyTexSubImage2D, px + 4, 0, 1, 0, 0, 0, 2, 2),
+        (gl.glCopyTexImage2D, cube, 0, gl.GL_RGB, 2, 3, 4, 4, 0),
+        (gl.glGetTexImage, px + 2, 0, rgba, ubyte),
+        (gl.glGetTexImage, px + 4, 0, rgba, ubyte),
+        (gl.glGetTexImage, cube, 0, rgba, ubyte),
+        (gl.glGetTexLevelParameteriv, cube, 0, gl.GL_TEXTURE_WIDTH),
+        (gl.glPushAttrib, gl.GL_TEXTURE_BIT | gl.GL_ENABLE_BIT),
+        (gl.glBindTexture, cube, 5),
+        (gl.glDisable, cube),
+        (gl.glPopAttrib,),
+    ]
+    gl.glClearColor(0.3, 0.6, 0.9, 1.0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    return [state()] + _each_attempt(gl, calls, state)

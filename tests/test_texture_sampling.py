@@ -222,6 +222,76 @@ def test_3d_textures_mipmapped(mesa):
     assert_all_match(mesa, scenes, 64)
 
 
+def _directions(corners: list, q: float = 1.0) -> list:
+    """Two triangles over the window whose corners point the ``corners`` directions (the
+    bottom left, bottom right, top right, top left), each (s, t, r) times q."""
+    xy = ((-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0))
+    v = [
+        (x, y, 0.0, 1.0, s * q, t * q, r * q, q)
+        for (x, y), (s, t, r) in zip(xy, corners, strict=True)
+    ]
+    return [v[0], v[1], v[2], v[0], v[2], v[3]]
+
+
+def assert_cubes_match(mesa, scenes: dict, size: int) -> None:
+    """Every cube map scene drawn by Mesa and by glemu (the whole pipeline), equal in
+    every pixel."""
+    import probes_texture
+
+    import glemu
+
+    names = list(scenes)
+    references = mesa.run_each(
+        "probes_texture:draw_cube", [(scenes[n],) for n in names], size, size
+    )
+    failures = []
+    for name, reference in zip(names, references, strict=True):
+        assert reference[..., :3].any(), f"{name}: Mesa drew nothing"
+        glemu.Context(size, size).make_current()
+        ours = probes_texture.draw_cube(glemu.GL, scenes[name])
+        difference = np.abs(ours.astype(int) - reference.astype(int))
+        if difference.max() > 0:
+            off = int((difference.max(axis=2) > 0).sum())
+            failures.append(f"{name}: max difference {difference.max()}, {off} pixels")
+    assert not failures, "\n".join(failures)
+
+
+# Directions sweeping across faces and their edges, magnified, and a wide sweep whose
+# faces are minified (one quad's LOD from its reference pixel's face).
+CUBE_VIEWS = {
+    "front": _directions([(-0.8, -0.7, 1.0), (0.9, -0.6, 1.0), (0.7, 0.8, 1.0), (-0.6, 0.9, 1.0)]),
+    "edges": _directions(
+        [(-1.0, -0.4, 0.3), (0.5, -1.0, -0.2), (1.0, 0.6, -0.5), (-0.3, 1.0, 0.9)]
+    ),
+    "sweep": _directions(
+        [(-3.0, -2.0, 1.0), (3.0, -1.0, -2.0), (2.0, 3.0, -1.0), (-1.0, 2.0, 3.0)], q=2.0
+    ),
+    "corner": _directions(
+        [(1.0, 1.0, 1.0), (1.0, -1.0, 1.0), (-1.0, -1.0, -1.0), (-1.0, 1.0, 1.0)]
+    ),
+}
+
+
+def test_cube_maps(mesa):
+    """Cube maps: each face chosen per pixel and its (s, t) as llvmpipe's cube lookup
+    computes them, every wrap on the faces (AoS: repeat, edge; SoA: the others), nearest
+    and linear, and mipmapped with the LOD from the reference pixel's face derivatives."""
+    scenes = {}
+    for view, triangles in CUBE_VIEWS.items():
+        for wrap in WRAPS:
+            for name in ("nearest", "linear", "nmn", "lml", "nml"):
+                filters = [(E.GL_TEXTURE_WRAP_S, WRAPS[wrap]), (E.GL_TEXTURE_WRAP_T, WRAPS[wrap])]
+                filters += [(E.GL_TEXTURE_MIN_FILTER, MIN_FILTERS[name])]
+                filters += [
+                    (E.GL_TEXTURE_MAG_FILTER, E.GL_NEAREST if name == "nml" else E.GL_LINEAR)
+                ]
+                scene = dict(
+                    seed=len(scenes), size=16, levels=5, params=filters, triangles=triangles
+                )
+                scenes[f"{view} {wrap} {name}"] = scene
+    assert_cubes_match(mesa, scenes, 64)
+
+
 def test_border_color(mesa):
     """The border color, given in and out of [0, 1], where GL_CLAMP and CLAMP_TO_BORDER
     read it (GL_CLAMP with NEAREST never does)."""

@@ -28,6 +28,7 @@ PROBES = [
     "teximage_3d_errors",
     "teximage_3d_contents",
     "generated_mipmaps_3d",
+    "cube_map_images",
 ]
 
 

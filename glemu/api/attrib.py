@@ -78,6 +78,7 @@ _GROUPS: dict[int, tuple[tuple[str, ...], tuple[int, ...]]] = {
             E.GL_TEXTURE_1D,
             E.GL_TEXTURE_2D,
             E.GL_TEXTURE_3D,
+            E.GL_TEXTURE_CUBE_MAP,
             E.GL_TEXTURE_GEN_S,
             E.GL_TEXTURE_GEN_T,
             E.GL_TEXTURE_GEN_R,

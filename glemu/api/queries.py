@@ -228,6 +228,11 @@ STATE: dict[int, tuple[Getter, str]] = {
     E.GL_TEXTURE_BINDING_2D: (lambda ctx: (ctx.texture.bound[E.GL_TEXTURE_2D],), INT),
     E.GL_TEXTURE_BINDING_3D: (lambda ctx: (ctx.texture.bound[E.GL_TEXTURE_3D],), INT),
     E.GL_MAX_3D_TEXTURE_SIZE: (_const(S.MAX_3D_TEXTURE_SIZE), INT),
+    E.GL_TEXTURE_BINDING_CUBE_MAP: (
+        lambda ctx: (ctx.texture.bound[E.GL_TEXTURE_CUBE_MAP],),
+        INT,
+    ),
+    E.GL_MAX_CUBE_MAP_TEXTURE_SIZE: (_const(S.MAX_TEXTURE_SIZE), INT),
     E.GL_MAX_VIEWPORT_DIMS: (_const(S.MAX_VIEWPORT_DIMS, S.MAX_VIEWPORT_DIMS), INT),
     # glDrawRangeElements' recommended limits: Mesa's Const.MaxArrayLockSize
     E.GL_MAX_ELEMENTS_VERTICES: (_const(3000), INT),

@@ -82,7 +82,12 @@ def need_eye_coordinates(ctx: Context) -> bool:
                 return True
         if not M.length_preserving(ctx.modelview):
             return True
-    if on[E.GL_TEXTURE_1D] or on[E.GL_TEXTURE_2D] or on[E.GL_TEXTURE_3D]:
+    if (
+        on[E.GL_TEXTURE_1D]
+        or on[E.GL_TEXTURE_2D]
+        or on[E.GL_TEXTURE_3D]
+        or on[E.GL_TEXTURE_CUBE_MAP]
+    ):
         for i, coordinate in enumerate(_GEN):
             if on[coordinate] and ctx.texture.gen_modes[i] != E.GL_OBJECT_LINEAR:
                 return True

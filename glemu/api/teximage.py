@@ -38,8 +38,18 @@ PROXIES = {
     E.GL_PROXY_TEXTURE_1D: E.GL_TEXTURE_1D,
     E.GL_PROXY_TEXTURE_2D: E.GL_TEXTURE_2D,
     E.GL_PROXY_TEXTURE_3D: E.GL_TEXTURE_3D,
+    E.GL_PROXY_TEXTURE_CUBE_MAP: E.GL_TEXTURE_CUBE_MAP,
 }
-_DIMENSIONS = {E.GL_TEXTURE_1D: 1, E.GL_TEXTURE_2D: 2, E.GL_TEXTURE_3D: 3}
+# The image targets by dimensions: a cube map's are its faces (GL_TEXTURE_CUBE_MAP names
+# none).
+_DIMENSIONS = {
+    E.GL_TEXTURE_1D: 1,
+    E.GL_TEXTURE_2D: 2,
+    E.GL_TEXTURE_3D: 3,
+    E.GL_TEXTURE_CUBE_MAP: 2,
+    **dict.fromkeys(S.CUBE_FACES, 2),
+}
+_SQUARE = frozenset({*S.CUBE_FACES, E.GL_PROXY_TEXTURE_CUBE_MAP})
 # llvmpipe's largest resource (LP_MAX_TEXTURE_SIZE), its rows' alignment (a cache line) and
 # its levels' (64 bytes).
 _LARGEST_RESOURCE = 2 << 30
@@ -49,14 +59,22 @@ _ROW_ALIGNMENT = _LEVEL_ALIGNMENT = 64
 _COPY_REFUSED = frozenset({1, 2, 3, 4})
 
 
-def _image_target(ctx: Context, target: int, dims: int, proxies: bool) -> TextureObject | None:
+def _image_target(ctx: Context, target: int, dims: int, proxies: bool) -> Any:
     """The object a command of ``dims`` dimensions names by ``target`` (its proxy object
-    for a proxy target, when ``proxies``), or None with GL_INVALID_ENUM."""
+    for a proxy target, when ``proxies``; a cube map's face for a face), or None with
+    GL_INVALID_ENUM."""
     if proxies and target in PROXIES and _DIMENSIONS[PROXIES[target]] == dims:
         return ctx.proxy_textures[target]
-    if _DIMENSIONS.get(target) != dims:
+    if _DIMENSIONS.get(target) != dims or target == E.GL_TEXTURE_CUBE_MAP:
         ctx.set_error(E.GL_INVALID_ENUM)
         return None
+    return _target_object(ctx, target)
+
+
+def _target_object(ctx: Context, target: int) -> Any:
+    """The bound object of an image target: for a cube map face, that face."""
+    if target in S.CUBE_FACES:
+        return bound_texture(ctx, E.GL_TEXTURE_CUBE_MAP).face(target - S.CUBE_FACES[0])
     return bound_texture(ctx, target)
 
 
@@ -69,10 +87,12 @@ def _level_in_range(ctx: Context, level: int, dims: int = 2) -> bool:
     return True
 
 
-def _size_legal(level: int, sides: tuple[int, ...], border: int) -> bool:
+def _size_legal(level: int, sides: tuple[int, ...], border: int, target: int = 0) -> bool:
     """Mesa's _mesa_legal_texture_dimensions: each side within 2 border and the level's
-    largest size plus 2 border (non-power-of-two sizes allowed)."""
+    largest size plus 2 border (non-power-of-two sizes allowed); a cube map's square."""
     largest = (S.MAX_3D_TEXTURE_SIZE if len(sides) == 3 else S.MAX_TEXTURE_SIZE) >> level
+    if target in _SQUARE and sides[0] != sides[-1]:
+        return False
     return all(2 * border <= side <= largest + 2 * border for side in sides)
 
 
@@ -134,7 +154,7 @@ def _tex_image(
         return
     proxy = target in PROXIES
     sides = (width, height, depth)[:dims]
-    legal = _size_legal(level, sides, border)
+    legal = _size_legal(level, sides, border, target)
     storage = formats.choose_storage(internal, fmt, kind, bool(store[E.GL_UNPACK_SWAP_BYTES]))
     fits = not legal or _fits(storage, sides)
     if not (legal and fits):
@@ -343,7 +363,7 @@ def _copy_tex_image(
     if ctx.pixel_mode.read_buffer == E.GL_NONE:  # no source (Mesa 22.3 crashes here)
         ctx.set_error(E.GL_INVALID_OPERATION)
         return
-    if not _size_legal(level, (width, height)[:dims], border):
+    if not _size_legal(level, (width, height)[:dims], border, target):
         ctx.set_error(E.GL_INVALID_VALUE)
         return
     inner = (width - 2 * border, height - 2 * border if dims == 2 else 1)
@@ -423,8 +443,8 @@ def level_parameter(ctx: Context, target: int, level: int, pname: int) -> tuple 
     texture = None
     if target in PROXIES:
         texture = ctx.proxy_textures[target]
-    elif target in _DIMENSIONS:
-        texture = bound_texture(ctx, target)
+    elif target in _DIMENSIONS and target != E.GL_TEXTURE_CUBE_MAP:
+        texture = _target_object(ctx, target)
     else:
         ctx.set_error(E.GL_INVALID_ENUM)
         return None
@@ -484,7 +504,7 @@ def get_tex_image(
     ctx: Context, target: int, level: int, fmt: int, kind: int, target_bytes: np.ndarray
 ) -> None:
     """The level's texels into the client memory ``target_bytes`` under GL_PACK_*."""
-    if target not in _DIMENSIONS:
+    if target not in _DIMENSIONS or target == E.GL_TEXTURE_CUBE_MAP:
         ctx.set_error(E.GL_INVALID_ENUM)
         return
     if not _level_in_range(ctx, level, _DIMENSIONS[target]):
@@ -494,7 +514,7 @@ def get_tex_image(
     if error != E.GL_NO_ERROR:
         ctx.set_error(error)
         return
-    image = bound_texture(ctx, target).levels[level]
+    image = _target_object(ctx, target).levels[level]
     if image is None:
         return
     error = formats.teximage_format_error(image.base, fmt, kind)

@@ -77,7 +77,7 @@ def bind_texture(ctx: Context, target: int, name: int) -> None:
         if texture is None:  # a name never generated is made an object (compatibility)
             texture = ctx.textures[name] = TextureObject(name)
         if texture.target == 0:
-            texture.target = target
+            texture.take_target(target)
         elif texture.target != target:
             ctx.set_error(E.GL_INVALID_OPERATION)
             return

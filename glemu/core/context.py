@@ -126,7 +126,12 @@ class Context:
         self.default_textures = {target: TextureObject(0, target) for target in S.TEXTURE_TARGETS}
         self.proxy_textures = {
             proxy: TextureObject(0, proxy)
-            for proxy in (E.GL_PROXY_TEXTURE_1D, E.GL_PROXY_TEXTURE_2D, E.GL_PROXY_TEXTURE_3D)
+            for proxy in (
+                E.GL_PROXY_TEXTURE_1D,
+                E.GL_PROXY_TEXTURE_2D,
+                E.GL_PROXY_TEXTURE_3D,
+                E.GL_PROXY_TEXTURE_CUBE_MAP,
+            )
         }
         self.hints = S.HintState()
         self.list_state = S.ListState()
@@ -285,9 +290,10 @@ class Context:
 
     def applied_texture(self) -> TextureObject | None:
         """The texture the unit applies (GL 2.1 section 3.8.16), as Mesa's texture state
-        finds it: the first complete one bound to an enabled target, 3D before 2D before
-        1D; None when there is none (the fragment's color is then left as it is)."""
-        for target in (E.GL_TEXTURE_3D, E.GL_TEXTURE_2D, E.GL_TEXTURE_1D):
+        finds it: the first complete one bound to an enabled target, the cube map before
+        3D before 2D before 1D; None when there is none (the fragment's color is then
+        left as it is)."""
+        for target in (E.GL_TEXTURE_CUBE_MAP, E.GL_TEXTURE_3D, E.GL_TEXTURE_2D, E.GL_TEXTURE_1D):
             if self.enabled[target]:
                 name = self.texture.bound[target]
                 texture = self.textures[name] if name else self.default_textures[target]

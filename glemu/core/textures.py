@@ -20,7 +20,7 @@ MIPMAP_FILTERS = frozenset(
 )
 
 
-_NOT_PARAMETERS = frozenset({"name", "target", "levels", "version", "packed"})
+_NOT_PARAMETERS = frozenset({"name", "target", "levels", "faces", "version", "packed"})
 
 
 @dataclass
@@ -34,6 +34,8 @@ class TextureObject:
     name: int
     target: int = 0
     levels: list = field(default_factory=lambda: [None] * MAX_TEXTURE_LEVELS)
+    # A cube map's six faces' levels (``levels`` the first's); empty for other targets.
+    faces: list = field(default_factory=list)
     min_filter: int = E.GL_NEAREST_MIPMAP_LINEAR
     mag_filter: int = E.GL_LINEAR
     wrap_s: int = E.GL_REPEAT
@@ -54,6 +56,20 @@ class TextureObject:
     version: int = 0
     # What the fragment stage made of the images, with the version it was made at.
     packed: Any = field(default=None, repr=False, compare=False)
+
+    def __post_init__(self) -> None:
+        if self.target in (E.GL_TEXTURE_CUBE_MAP, E.GL_PROXY_TEXTURE_CUBE_MAP):
+            self.take_target(self.target)
+
+    def take_target(self, target: int) -> None:
+        """The object's target, given when it is first bound (a cube map gets its faces)."""
+        self.target = target
+        if target in (E.GL_TEXTURE_CUBE_MAP, E.GL_PROXY_TEXTURE_CUBE_MAP) and not self.faces:
+            self.faces = [self.levels] + [[None] * MAX_TEXTURE_LEVELS for _ in range(5)]
+
+    def face(self, k: int) -> CubeFace:
+        """Face k of a cube map as the image commands take it (``CubeFace``)."""
+        return CubeFace(self, k)
 
     def changed(self) -> None:
         self.version += 1
@@ -84,7 +100,8 @@ class TextureObject:
         """Whether the object is complete for its filters (section 3.8.10): a base level
         of positive size, and with a mipmap filter every level to the last with half the
         size of the one before (each side at least 1; a 3D image's depth too) and the base
-        level's format."""
+        level's format; a cube map's faces each so, and cube complete: square, of one size
+        and internal format."""
         if self.base_level > self.max_level:
             return False
         count = self.level_count()
@@ -93,14 +110,34 @@ class TextureObject:
         base = self.levels[self.base_level]
         if base.width == 0 or base.height == 0 or base.depth == 0:
             return False
-        for k in range(1, count):
-            level: Any = self.levels[self.base_level + k]
-            if (
-                level is None
-                or level.width != max(base.width >> k, 1)
-                or level.height != max(base.height >> k, 1)
-                or level.depth != max(base.depth >> k, 1)
-                or level.internal != base.internal
+        for levels in self.faces or [self.levels]:  # a cube map: each face, square, alike
+            face = levels[self.base_level]
+            if self.faces and (
+                face is None
+                or face.width != base.height
+                or (face.width, face.height, face.internal)
+                != (base.width, base.height, base.internal)
             ):
                 return False
+            for k in range(1, count):
+                level: Any = levels[self.base_level + k]
+                if (
+                    level is None
+                    or level.width != max(base.width >> k, 1)
+                    or level.height != max(base.height >> k, 1)
+                    or level.depth != max(base.depth >> k, 1)
+                    or level.internal != base.internal
+                ):
+                    return False
         return True
+
+
+class CubeFace:
+    """One face of a cube map as glTexImage2D & co. change it: its own levels, the cube
+    map's parameters and version (every other attribute is the cube map's)."""
+
+    def __init__(self, cube: TextureObject, k: int) -> None:
+        self.cube, self.levels = cube, cube.faces[k]
+
+    def __getattr__(self, name: str) -> Any:
+        return getattr(self.cube, name)

@@ -109,7 +109,7 @@ def _fragments(ctx: Context, color_stages: bool) -> Fragments:
     )
 
 
-_DIMENSIONS = {E.GL_TEXTURE_1D: 1, E.GL_TEXTURE_2D: 2, E.GL_TEXTURE_3D: 3}
+_DIMENSIONS = {E.GL_TEXTURE_1D: 1, E.GL_TEXTURE_2D: 2, E.GL_TEXTURE_3D: 3, E.GL_TEXTURE_CUBE_MAP: 2}
 
 
 def _texture_draw(ctx: Context) -> TextureDraw | None:
@@ -137,6 +137,7 @@ def _texture_draw(ctx: Context) -> TextureDraw | None:
         base.storage.bits <= 8,
         base.code_scales(),
         texture.wrap_r,
+        texture.target == E.GL_TEXTURE_CUBE_MAP,
     )
     # The texels as the sampler's path reads them: packed once per object version and path.
     version = (texture.version, bool(sampler[S_FLOAT_PATH]))
@@ -151,14 +152,12 @@ def _texture_draw(ctx: Context) -> TextureDraw | None:
 def _packed_levels(texture: TextureObject, float_path: bool) -> tuple[np.ndarray, np.ndarray]:
     """The complete texture's levels from its base level on, as the sampler's texels: for
     its float path the storage's codes (``StoredLevel.sampled_codes``), else 8-bit values
-    (``rgba8``)."""
+    (``rgba8``); a cube map's six faces of a level as the slices of one image."""
     images: list = [None] * len(texture.levels)
     for level in range(texture.base_level, texture.base_level + texture.level_count()):
-        image = texture.levels[level]
-        if float_path:
-            images[level] = image.sampled_codes()
-        else:
-            images[level] = image.rgba8()
+        faces = [levels[level] for levels in texture.faces or [texture.levels]]
+        texels = [face.sampled_codes() if float_path else face.rgba8() for face in faces]
+        images[level] = np.stack(texels) if texture.faces else texels[0]
     return pack_levels(images)
 
 

@@ -73,7 +73,10 @@ S_BASE_LEVEL, S_LAST_LEVEL = 13, 14  # the base level and the effective max leve
 S_LOD_MODE, S_APPLY_MIN_LOD, S_APPLY_MAX_LOD, S_FLOAT_PATH = 15, 16, 17, 18
 S_SCALES = 19  # 4 slots: what the SoA path multiplies each channel's code by
 S_WRAP_R = 23
-SAMPLER_WIDTH = 24
+S_CUBE = 24  # a cube map: its faces are the levels' six slices
+SAMPLER_WIDTH = 25
+# The rows' kinds of texture: 1D and 2D, 3D, cube maps.
+ROWS_2D, ROWS_3D, ROWS_CUBE = 0, 1, 2
 _INV_255 = np.float32(1.0 / 255.0)
 # A channel of 8 bits as the SoA path reads it: code x (1 / 255) in float32.
 UNORM8_SCALES = (_INV_255,) * 4
@@ -124,20 +127,23 @@ def pack_sampler(
     fits_8_bits: bool = True,
     scales: tuple = UNORM8_SCALES,
     wrap_r: int = E.GL_REPEAT,
+    cube: bool = False,
 ) -> np.ndarray:
     """The sampler array from GL's values: ``dims`` 1, 2 or 3, the wrap and filter enums, the
     border color as glTexParameter gave it, GL_TEXTURE_MIN_LOD / MAX_LOD, the texture's
     and the environment's GL_TEXTURE_LOD_BIAS, GL_TEXTURE_BASE_LEVEL, the effective max
     level (``effective_max_level``) and the texture's base format, by which the border
     color is expanded as the texels are (``expand_base_format``; measured); whether every
-    channel of the storage has 8 bits or fewer, the SoA path's channel scales, and (3D)
-    the wrap along r."""
+    channel of the storage has 8 bits or fewer, the SoA path's channel scales, (3D) the
+    wrap along r, and whether it samples a cube map (``dims`` 2: its faces' images)."""
     image, mip = _MIN_FILTERS[min_filter]
     mag = _MAG_FILTERS[mag_filter]
     wraps = tuple(
         _WRAP_CODES[wrap] if axis < dims else WRAP_REPEAT
         for axis, wrap in enumerate((wrap_s, wrap_t, wrap_r))
     )
+    if cube:  # llvmpipe clamps a cube map's faces to their edges, whatever the wraps
+        wraps = (WRAP_CLAMP_TO_EDGE, WRAP_CLAMP_TO_EDGE, WRAP_REPEAT)
     if last_level <= 0:
         mip = MIP_NONE  # llvmpipe's level_zero_only: a view of level 0 alone has no mipmaps
     bias = quantized_bias(texture_lod_bias, env_lod_bias)
@@ -172,7 +178,10 @@ def pack_sampler(
     # storage whose channels fit 8-bit unorm ones (util_format_fits_8unorm).
     simple = (WRAP_REPEAT, WRAP_CLAMP_TO_EDGE)
     out[S_FLOAT_PATH] = not (all(wrap in simple for wrap in wraps) and fits_8_bits)
+    if cube and mip != MIP_NONE and image != mag:  # (a LOD per pixel: AoS takes one filter)
+        out[S_FLOAT_PATH] = True
     out[S_SCALES : S_SCALES + 4] = scales
+    out[S_CUBE] = cube
     return out
 
 
@@ -234,7 +243,7 @@ State = namedtuple(
     "State",
     "two_d wrap_s wrap_t mag_filter min_filter mip_filter border min_lod max_lod lod_bias "
     "base last lod_mode apply_min_lod apply_max_lod float_path pot_s pot_t width height "
-    "border_read scales three_d wrap_r pot_r depth",
+    "border_read scales three_d wrap_r pot_r depth cube",
 )
 
 
@@ -301,6 +310,7 @@ def read_state(sampler: np.ndarray, levels: np.ndarray) -> State:
         wrap_r,
         _power_of_two(levels[base, 3]),
         np.float32(levels[base, 3]),
+        sampler[S_CUBE] != 0,
     )
 
 
@@ -392,6 +402,87 @@ def quad_lod_3d(
     dtx, dty = (t1 - t0) * st.height, (t2 - t0) * st.height
     drx, dry = (r1 - r0) * st.depth, (r2 - r0) * st.depth
     rho = max((dsx * dsx + dtx * dtx) + drx * drx, (dsy * dsy + dty * dty) + dry * dry)
+    return _lod_of_rho(rho, st)
+
+
+@nb.njit(cache=True, inline="always")
+def _negative(x: np.float32) -> bool:
+    """The sign bit (llvmpipe's cube lookup mirrors by it: -0.0 is negative)."""
+    return bits32_of(x) < 0
+
+
+@nb.njit(cache=True, inline="always")
+def _major(s, t, r, on_s: bool, on_r: bool):
+    """lp_build_select3: r's value where r is the major axis, else s's or t's."""
+    return r if on_r else (s if on_s else t)
+
+
+@nb.njit(cache=True, inline="always")
+def _face_axes(s: np.float32, t: np.float32, r: np.float32) -> tuple:
+    """lp_build_cube_lookup's face selection: whether s is larger than t, whether r is at
+    least the larger (z over y over x on ties), the major coordinate and its sign."""
+    on_s = abs(s) > abs(t)
+    on_r = abs(r) >= max(abs(s), abs(t))
+    ma = _major(s, t, r, on_s, on_r)
+    return on_s, on_r, ma, _negative(ma)
+
+
+@nb.njit(cache=True, inline="always")
+def _minor(s, t, r, on_s: bool, on_r: bool, negative: bool) -> tuple:
+    """The face's (sc, tc) of a vector (or of its derivatives): x faces (-+r, -t), y faces
+    (s, +-r), z faces (+-s, -t), the signs mirrored by the major axis' sign."""
+    flip = np.float32(-1.0) if negative else np.float32(1.0)
+    sc = _major(-r * flip, s, s * flip, on_s, on_r)
+    tc = _major(-t, r * flip, -t, on_s, on_r)
+    return sc, tc
+
+
+@nb.njit(cache=True, inline="always")
+def cube_face(s: np.float32, t: np.float32, r: np.float32, derivs: bool) -> tuple:
+    """(s, t) on the face and the face (0 +X, 1 -X, .. 5 -Z) a direction samples:
+    sc * (0.5 / |ma|) + 0.5; llvmpipe's path with derivatives takes |0.5 * (1 / ma)|,
+    infinite where ma is 0, the other 0."""
+    on_s, on_r, ma, negative = _face_axes(s, t, r)
+    sc, tc = _minor(s, t, r, on_s, on_r, negative)
+    if derivs:
+        half = abs(np.float32(0.5) * (np.float32(1.0) / ma))
+    else:
+        half = np.float32(0.5) / abs(ma) if abs(ma) > np.float32(0.0) else np.float32(0.0)
+    axis = 2 if on_r else (0 if on_s else 1)
+    face = 2 * axis + (1 if negative else 0)
+    return sc * half + np.float32(0.5), tc * half + np.float32(0.5), np.float32(face)
+
+
+@nb.njit(cache=True, inline="always")
+def quad_lod_cube(
+    s0: np.float32, t0: np.float32, r0: np.float32, s1: np.float32, t1: np.float32,
+    r1: np.float32, s2: np.float32, t2: np.float32, r2: np.float32, st: State,
+) -> tuple:  # fmt: skip
+    """``quad_lod`` of a cube map: ``cube_lod`` of the reference pixel, its differences
+    to its right and lower neighbours."""
+    return cube_lod(s0, t0, r0, (s1 - s0, t1 - t0, r1 - r0), (s2 - s0, t2 - t0, r2 - r0), st)
+
+
+@nb.njit(cache=True, inline="always")
+def cube_lod(s0, t0, r0, along_x: tuple, along_y: tuple, st: State) -> tuple:
+    """A cube map pixel's LOD (lp_build_cube_lookup's derivatives): the direction's
+    derivatives along x and y taken onto its face, ds = 0.5 (dsc - sc dma / ma) / ma, rho
+    squared of them in texels of the base level (infinite or NaN: 0)."""
+    on_s, on_r, ma, negative = _face_axes(s0, t0, r0)
+    sc, tc = _minor(s0, t0, r0, on_s, on_r, negative)
+    inverse = np.float32(1.0) / ma
+    half = np.float32(0.5) * inverse
+    rho = np.float32(0.0)
+    for k in range(2):  # along x, then y
+        ds, dt, dr = along_x if k == 0 else along_y
+        dsc, dtc = _minor(ds, dt, dr, on_s, on_r, negative)
+        over = _major(ds, dt, dr, on_s, on_r) * inverse
+        face_ds = (dsc - over * sc) * half * st.width
+        face_dt = (dtc - over * tc) * half * st.height
+        squared = face_ds * face_ds + face_dt * face_dt
+        rho = squared if k == 0 else (rho if rho > squared else squared)  # (maxps)
+    if rho != rho or abs(rho) == np.float32(np.inf):
+        rho = np.float32(0.0)
     return _lod_of_rho(rho, st)
 
 
@@ -748,18 +839,30 @@ def _filters(st: State, lod: tuple) -> tuple:
 
 
 @nb.njit(cache=True, inline="always")
-def _sample_aos(texels, levels, st: State, s, t, r, three_d, lod, out, i) -> None:
-    """The filtered texel at (s, t) (``three_d``, a constant of the row: (s, t, r)) on
-    the AoS path into out[0:4, i], in [0, 1]: each level filtered in 8 bits, the second
-    blended in by the mipmap weight truncated to 1/256 (not read where that is 0)."""
+def _face_offset(levels, level, face: np.float32) -> np.int64:
+    """Where a cube map level's face starts in ``texels`` (the face clamped into 0 .. 5)."""
+    area = levels[level, 1] * levels[level, 2]
+    return levels[level, 0] + _inside(np.int64(face), 6) * area
+
+
+@nb.njit(cache=True, inline="always")
+def _sample_aos(texels, levels, st: State, s, t, r, kind, lod, out, i) -> None:
+    """The filtered texel at (s, t) (``kind``, a constant of the row: ROWS_3D (s, t, r),
+    ROWS_CUBE (s, t) on face r) on the AoS path into out[0:4, i], in [0, 1]: each level
+    filtered in 8 bits, the second blended in by the mipmap weight truncated to 1/256 (not
+    read where that is 0)."""
     level0, level1, linear, mip_linear = _filters(st, lod)
     weight = np.int64(lod[2] * np.float32(256.0))
     count = 2 if mip_linear and weight > 0 else 1
     value = np.uint64(0)
     for k in range(count):  # (one copy of the filter's code for both levels)
         level = level0 if k == 0 else level1
-        if three_d:
+        if kind == ROWS_3D:
             filtered = _aos_filtered_3d(texels, levels, level, s, t, r, linear, st)
+        elif kind == ROWS_CUBE:
+            face = _face_offset(levels, level, r)
+            taps = _aos_slice_taps(texels, levels, level, face, s, t, linear, st)
+            filtered = _aos_filtered(taps, True)
         else:
             filtered = _aos_filtered(_aos_taps(texels, levels, level, s, t, linear, st), st.two_d)
         value = filtered if k == 0 else _lerp8(weight, value, filtered)
@@ -768,11 +871,12 @@ def _sample_aos(texels, levels, st: State, s, t, r, three_d, lod, out, i) -> Non
 
 
 @nb.njit(cache=True, inline="always")
-def _sample_soa(texels, levels, st: State, s, t, r, three_d, lod, out, i) -> None:
-    """The filtered texel at (s, t) (``three_d``, a constant of the row: (s, t, r)) on
-    the SoA path into out[0:4, i], in [0, 1]: each level filtered in float (a 3D level's
-    slices each bilinear, then lerped by r's weight), the second level blended in by the
-    mipmap fraction."""
+def _sample_soa(texels, levels, st: State, s, t, r, kind, lod, out, i) -> None:
+    """The filtered texel at (s, t) (``kind`` as ``_sample_aos`` takes it) on the SoA path
+    into out[0:4, i], in [0, 1]: each level filtered in float (a 3D level's slices each
+    bilinear, then lerped by r's weight), the second level blended in by the mipmap
+    fraction."""
+    three_d = kind == ROWS_3D
     level0, level1, linear, mip_linear = _filters(st, lod)
     filters = FILTER_LINEAR if linear else (FAKE_NEAREST if lod[4] else FILTER_NEAREST)
     fraction = lod[2]
@@ -781,6 +885,10 @@ def _sample_soa(texels, levels, st: State, s, t, r, three_d, lod, out, i) -> Non
         level = level0 if k == 0 else level1
         if three_d:
             taps, far, wr = _soa_slices(texels, levels, level, s, t, r, filters, st)
+        elif kind == ROWS_CUBE:
+            face = _face_offset(levels, level, r)
+            taps = _soa_slice_taps(texels, levels, level, face, False, s, t, filters, st)
+            far, wr = taps, np.float32(0.0)
         else:
             taps = _soa_taps(texels, levels, level, s, t, filters, st)
             far, wr = taps, np.float32(0.0)
@@ -836,22 +944,28 @@ def _row_r(terms: tuple, left: int, n: int, fy: np.float32, r_out) -> None:
 
 
 @nb.njit(cache=True, inline="always")
-def _row_lods(terms: tuple, left: int, n: int, y: int, st: State, scratch, three_d) -> None:
+def _row_lods(terms: tuple, left: int, n: int, y: int, st: State, scratch, kind) -> None:
     """Each quad's LOD for the row's quads (n columns from ``left``, both even; on the SoA
     path whole 4 x 2 blocks), from the quads' reference pixels (their top row), right and
-    lower neighbours; kept at column // 2. ``three_d`` (a constant of the row): from s, t
-    and r."""
+    lower neighbours; kept at column // 2. ``kind`` (a constant of the row): ROWS_3D from
+    s, t and r, ROWS_CUBE from the directions onto the reference pixel's face."""
     quads = left >> 1
     other = y - 1 if y & 1 else y + 1
     _row_coordinates(terms, left, n, np.float32(other), scratch[_OTHER_S], scratch[_OTHER_T])
-    if three_d:
+    if kind != ROWS_2D:
         _row_r(terms, left, n, np.float32(other), scratch[_OTHER_R])
     top_s, top_t = (_OTHER_S, _OTHER_T) if y & 1 else (_S, _T)
     low_s, low_t = (_S, _T) if y & 1 else (_OTHER_S, _OTHER_T)
     top_r, low_r = (_OTHER_R, _R) if y & 1 else (_R, _OTHER_R)
     for q in range(n >> 1):
         j = 2 * q
-        if three_d:
+        if kind == ROWS_CUBE:
+            level0, level1, fraction, minified = quad_lod_cube(
+                scratch[top_s, j], scratch[top_t, j], scratch[top_r, j],
+                scratch[top_s, j + 1], scratch[top_t, j + 1], scratch[top_r, j + 1],
+                scratch[low_s, j], scratch[low_t, j], scratch[low_r, j], st,
+            )  # fmt: skip
+        elif kind == ROWS_3D:
             level0, level1, fraction, minified = quad_lod_3d(
                 scratch[top_s, j], scratch[top_t, j], scratch[top_r, j],
                 scratch[top_s, j + 1], scratch[top_t, j + 1], scratch[top_r, j + 1],
@@ -871,6 +985,54 @@ def _row_lods(terms: tuple, left: int, n: int, y: int, st: State, scratch, three
         if mixes_filters(st, scratch[_FLAGS, q] != 0, scratch[_FLAGS, q + 1] != 0):
             scratch[_FLAGS, q] += 2
             scratch[_FLAGS, q + 1] += 2
+
+
+@nb.njit(cache=True, inline="always")
+def _cube_pixel_lods(terms: tuple, left: int, n: int, y: int, st: State, scratch) -> None:
+    """A mipmapped cube map's LOD of each pixel (llvmpipe takes one a pixel there), from
+    its own direction and its quad's differences (lp_build_ddx and ddy: along x its row's,
+    along y its column's), kept at its column (from ``left``, n columns); on the SoA path a
+    4 x 2 block filters through the linear code where any of its pixels wants LINEAR and
+    the filters differ (lp_build_sample_general), flagged as ``mixes_filters`` flags."""
+    other = y - 1 if y & 1 else y + 1
+    _row_coordinates(terms, left, n, np.float32(other), scratch[_OTHER_S], scratch[_OTHER_T])
+    _row_r(terms, left, n, np.float32(other), scratch[_OTHER_R])
+    mine_on_top = not y & 1
+    top = (_S, _T, _R) if mine_on_top else (_OTHER_S, _OTHER_T, _OTHER_R)
+    low = (_OTHER_S, _OTHER_T, _OTHER_R) if mine_on_top else (_S, _T, _R)
+    for q in range(n >> 1):
+        j = 2 * q
+        corners = (
+            (scratch[top[0], j], scratch[top[1], j], scratch[top[2], j]),
+            (scratch[top[0], j + 1], scratch[top[1], j + 1], scratch[top[2], j + 1]),
+            (scratch[low[0], j], scratch[low[1], j], scratch[low[2], j]),
+            (scratch[low[0], j + 1], scratch[low[1], j + 1], scratch[low[2], j + 1]),
+        )  # TL, TR, BL, BR
+        for k in range(4):
+            s0, t0, r0 = corners[k]
+            left_k, right_k = corners[k & 2], corners[(k & 2) + 1]
+            up_k, down_k = corners[k & 1], corners[(k & 1) + 2]
+            along_x = (right_k[0] - left_k[0], right_k[1] - left_k[1], right_k[2] - left_k[2])
+            along_y = (down_k[0] - up_k[0], down_k[1] - up_k[1], down_k[2] - up_k[2])
+            level0, level1, fraction, minified = cube_lod(s0, t0, r0, along_x, along_y, st)
+            column = j + (k & 1)
+            if (k < 2) == mine_on_top:
+                scratch[_LEVEL0, left + column], scratch[_LEVEL1, left + column] = level0, level1
+                scratch[_FRACTION, left + column] = fraction
+                scratch[_FLAGS, left + column] = minified
+            else:  # the other row's pixel: only whether minified (its s no longer needed)
+                scratch[_OTHER_S, column] = minified
+    if not st.float_path or st.min_filter == st.mag_filter:
+        return
+    for block in range(0, n, 4):
+        linear = False
+        for c in range(block, block + 4):
+            for minified in (scratch[_FLAGS, left + c] != 0, scratch[_OTHER_S, c] != 0):
+                wanted = st.min_filter if minified else st.mag_filter
+                linear = linear or wanted == FILTER_LINEAR
+        if linear:
+            for c in range(block, block + 4):
+                scratch[_FLAGS, left + c] += 2
 
 
 @nb.njit(cache=True, inline="always")
@@ -965,10 +1127,12 @@ def _repeated_row(st: State, left: int, first: int, span: int, texels, levels, s
             out[c, i] = np.float32(_channel(value, c)) * _INV_255
 
 
-def _make_row(sample: Any, path: str, three_d: bool = False) -> Any:
+def _make_row(sample: Any, path: str, kind: int = ROWS_2D) -> Any:
     """A row's loop for one path's ``sample`` (``_sample_aos``, ``_sample_soa``), of 1D and
-    2D textures or (``three_d``) of 3D ones. The 3D rows are not inlined into the fragment
-    kernels (each variant would optimize their code again): they are called."""
+    2D textures, 3D ones or cube maps (``kind``). The 3D and cube rows are not inlined into
+    the fragment kernels (each variant would optimize their code again): they are called.
+    A cube row finds its quads' LODs from the directions, then each fragment's face and
+    the (s, t) on it (``cube_face``), kept in the scratch in place of the direction."""
     aos = path == "aos"
 
     def row(terms, st, t, x_first, span, y, texels, levels, scratch, out) -> None:
@@ -978,14 +1142,23 @@ def _make_row(sample: Any, path: str, three_d: bool = False) -> Any:
         left = x_first - (x_first & align)
         n = (x_first + span - left + align) & ~align
         _row_coordinates(terms, left, n, np.float32(y), scratch[_S], scratch[_T])
-        if three_d:
+        if kind != ROWS_2D:
             _row_r(terms, left, n, np.float32(y), scratch[_R])
         none = (st.base, st.base, np.float32(0.0), True, False)
         quads = left >> 1
-        if st.lod_mode != LOD_NONE and not _lods_known(scratch, t, y, quads, quads + (n >> 1)):
-            _row_lods(terms, left, n, y, st, scratch, three_d)
+        per_pixel = kind == ROWS_CUBE and st.mip_filter != MIP_NONE
+        if per_pixel:
+            _cube_pixel_lods(terms, left, n, y, st, scratch)
+        elif st.lod_mode != LOD_NONE and not _lods_known(scratch, t, y, quads, quads + (n >> 1)):
+            _row_lods(terms, left, n, y, st, scratch, kind)
             _know_lods(scratch, t, y, quads, quads + (n >> 1))
-        if aos and not three_d and repeats_linearly(st):
+        if kind == ROWS_CUBE:  # (lp_build_cube_lookup takes derivatives where LODs are)
+            derivs = st.lod_mode != LOD_NONE and st.lod_mode != LOD_FIXED
+            for j in range(x_first - left, x_first - left + span):
+                scratch[_S, j], scratch[_T, j], scratch[_R, j] = cube_face(
+                    scratch[_S, j], scratch[_T, j], scratch[_R, j], derivs
+                )
+        if aos and kind == ROWS_2D and repeats_linearly(st):
             if st.lod_mode == LOD_NONE:
                 for q in range(quads, quads + (n >> 1)):
                     scratch[_LEVEL0, q] = scratch[_LEVEL1, q] = st.base
@@ -994,18 +1167,23 @@ def _make_row(sample: Any, path: str, three_d: bool = False) -> Any:
             return
         for i in range(span):
             j = x_first - left + i
-            lod = none if st.lod_mode == LOD_NONE else _quad(scratch, quads + (j >> 1))
-            r = scratch[_R, j] if three_d else np.float32(0.0)
-            sample(texels, levels, st, scratch[_S, j], scratch[_T, j], r, three_d, lod, out, i)
+            if st.lod_mode == LOD_NONE:
+                lod = none
+            else:
+                lod = _quad(scratch, left + j if per_pixel else quads + (j >> 1))
+            r = scratch[_R, j] if kind != ROWS_2D else np.float32(0.0)
+            sample(texels, levels, st, scratch[_S, j], scratch[_T, j], r, kind, lod, out, i)
 
-    suffix = "_3d" if three_d else ""
-    return _cached(row, f"row_{path}{suffix}", inlined=not three_d)
+    suffix = ("", "_3d", "_cube")[kind]
+    return _cached(row, f"row_{path}{suffix}", inlined=kind == ROWS_2D)
 
 
 _ROW_AOS = _make_row(_sample_aos, "aos")
 _ROW_SOA = _make_row(_sample_soa, "soa")
-_ROW_AOS_3D = _make_row(_sample_aos, "aos", three_d=True)
-_ROW_SOA_3D = _make_row(_sample_soa, "soa", three_d=True)
+_ROW_AOS_3D = _make_row(_sample_aos, "aos", ROWS_3D)
+_ROW_SOA_3D = _make_row(_sample_soa, "soa", ROWS_3D)
+_ROW_AOS_CUBE = _make_row(_sample_aos, "aos", ROWS_CUBE)
+_ROW_SOA_CUBE = _make_row(_sample_soa, "soa", ROWS_CUBE)
 
 
 def sample_row(
@@ -1028,7 +1206,12 @@ def sample_row(
     from the planes whether or not they are inside the primitive or the span; llvmpipe's
     8-wide vectors pair the quads of each 4-column block."""
     terms = read_planes(planes, t, first)
-    if st.three_d:
+    if st.cube:
+        if st.float_path:
+            _ROW_SOA_CUBE(terms, st, t, x_first, span, y, texels, levels, scratch, out)
+        else:
+            _ROW_AOS_CUBE(terms, st, t, x_first, span, y, texels, levels, scratch, out)
+    elif st.three_d:
         if st.float_path:
             _ROW_SOA_3D(terms, st, t, x_first, span, y, texels, levels, scratch, out)
         else:
