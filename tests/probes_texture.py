@@ -38,6 +38,12 @@ def draw_textured(gl, scene: dict) -> np.ndarray:
     gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
     gl.glTexEnvf(gl.GL_TEXTURE_FILTER_CONTROL, gl.GL_TEXTURE_LOD_BIAS, scene.get("env_bias", 0.0))
     gl.glEnable(target)
+    return _drawn(gl, scene, width, height)
+
+
+def _drawn(gl, scene: dict, width: int, height: int) -> np.ndarray:
+    """The scene's triangles drawn over a cleared window in its color, read back top row
+    first."""
     gl.glClearColor(0.0, 0.0, 0.0, 0.0)
     gl.glClear(gl.GL_COLOR_BUFFER_BIT)
     gl.glColor4f(*scene.get("color", (1.0, 1.0, 1.0, 1.0)))
@@ -74,14 +80,4 @@ def draw_cube(gl, scene: dict) -> np.ndarray:
         gl.glTexParameteri(cube, pname, value)
     gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
     gl.glEnable(cube)
-    gl.glClearColor(0.0, 0.0, 0.0, 0.0)
-    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
-    gl.glBegin(gl.GL_TRIANGLES)
-    for x, y, z, w, s, t, r, q in scene["triangles"]:
-        gl.glTexCoord4f(s, t, r, q)
-        gl.glVertex4f(x, y, z, w)
-    gl.glEnd()
-    gl.glFinish()
-    data = gl.glReadPixels(0, 0, width, height, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
-    image = np.frombuffer(bytes(data), np.uint8).reshape(height, width, 4)
-    return np.ascontiguousarray(image[::-1])
+    return _drawn(gl, scene, width, height)

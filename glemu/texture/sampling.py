@@ -959,18 +959,16 @@ def _row_lods(terms: tuple, left: int, n: int, y: int, st: State, scratch, kind)
     top_r, low_r = (_OTHER_R, _R) if y & 1 else (_R, _OTHER_R)
     for q in range(n >> 1):
         j = 2 * q
-        if kind == ROWS_CUBE:
-            level0, level1, fraction, minified = quad_lod_cube(
+        if kind != ROWS_2D:
+            pixels = (
                 scratch[top_s, j], scratch[top_t, j], scratch[top_r, j],
                 scratch[top_s, j + 1], scratch[top_t, j + 1], scratch[top_r, j + 1],
-                scratch[low_s, j], scratch[low_t, j], scratch[low_r, j], st,
+                scratch[low_s, j], scratch[low_t, j], scratch[low_r, j],
             )  # fmt: skip
-        elif kind == ROWS_3D:
-            level0, level1, fraction, minified = quad_lod_3d(
-                scratch[top_s, j], scratch[top_t, j], scratch[top_r, j],
-                scratch[top_s, j + 1], scratch[top_t, j + 1], scratch[top_r, j + 1],
-                scratch[low_s, j], scratch[low_t, j], scratch[low_r, j], st,
-            )  # fmt: skip
+            if kind == ROWS_CUBE:
+                level0, level1, fraction, minified = quad_lod_cube(*pixels, st)
+            else:
+                level0, level1, fraction, minified = quad_lod_3d(*pixels, st)
         else:
             level0, level1, fraction, minified = quad_lod(
                 scratch[top_s, j], scratch[top_t, j], scratch[top_s, j + 1],

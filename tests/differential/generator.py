@@ -200,7 +200,8 @@ READBACK = 8192  # bytes of the buffer glReadPixels writes: 4 x 4 floats under a
 TEXTURE_TARGETS = _enums("GL_TEXTURE_1D", "GL_TEXTURE_2D")
 # (Not GL_TEXTURE_3D: the image memory (TEXELS_BYTES) and the readbacks are sized for 1D and
 # 2D images, and a 3D one of IMAGE_SIZES would have Mesa read past them; probes_textures.py
-# compares 3D images. Not the cube map: Mesa has it, glemu will with issue 21.)
+# compares 3D images. Not the cube map either: its faces want square images, which the
+# image arguments do not make; probes_textures.py: cube_map_images.)
 BAD_TEXTURE_TARGETS = [*_enums("GL_TEXTURE", "GL_TEXTURE_ENV", "GL_PROXY_TEXTURE_1D"), *BAD_ENUMS]
 TEXTURE_NAMES = (0, 1, 2, 3, 4, 5)
 PROXY_TARGETS = {1: Enum("GL_PROXY_TEXTURE_1D"), 2: Enum("GL_PROXY_TEXTURE_2D")}
