@@ -9,7 +9,6 @@ from glemu.core.errors import Unimplemented
 
 # The stand-ins still there, by the work they wait for.
 WAITING = {
-    "3D textures": {"glTexImage3D", "glTexSubImage3D", "glCopyTexSubImage3D"},
     "3D compressed textures": {"glCompressedTexImage3D", "glCompressedTexSubImage3D"},
 }  # fmt: skip
 

@@ -13,7 +13,7 @@ import math
 
 import numpy as np
 import pytest
-from texture_replay import floor, quad, replay, texture_image
+from texture_replay import floor, quad, replay, texture_image, texture_volume, with_r
 
 from glemu.core import enums as E
 from glemu.texture import sampling as S
@@ -38,10 +38,11 @@ BORDER = (0.2, 0.4, 0.6, 0.8)
 
 
 def params(wrap="repeat", min_filter="lml", mag_filter=E.GL_LINEAR, **extra) -> list:
-    """glTexParameter pairs: both wraps, the filters, a border color, then ``extra``."""
+    """glTexParameter pairs: the wraps, the filters, a border color, then ``extra``."""
     out = [
         (E.GL_TEXTURE_WRAP_S, WRAPS[wrap]),
         (E.GL_TEXTURE_WRAP_T, WRAPS[wrap]),
+        (E.GL_TEXTURE_WRAP_R, WRAPS[wrap]),
         (E.GL_TEXTURE_MIN_FILTER, MIN_FILTERS[min_filter]),
         (E.GL_TEXTURE_MAG_FILTER, mag_filter),
         (E.GL_TEXTURE_BORDER_COLOR, BORDER),
@@ -57,6 +58,17 @@ def chain(width: int, height: int, seed: int, dims: int = 2) -> list:
         if width == 1 and height == 1:
             return levels
         width, height, level = max(width // 2, 1), max(height // 2, 1), level + 1
+
+
+def chain_3d(width: int, height: int, depth: int, seed: int) -> list:
+    """Random 3D images for every level from width x height x depth down to 1 x 1 x 1."""
+    levels, level = [], 0
+    while True:
+        levels.append((level, width, height, texture_volume(width, height, depth, seed), depth))
+        if width == height == depth == 1:
+            return levels
+        width, height, depth = max(width // 2, 1), max(height // 2, 1), max(depth // 2, 1)
+        level, seed = level + 1, seed + 1
 
 
 def turned(vertices: list, angle: float, q: float = 1.0, shift=(0.0, 0.0)) -> list:
@@ -174,6 +186,110 @@ def test_one_dimensional_textures(mesa):
         bias = params("repeat", "lml", lod_bias=0.4)
         scenes[f"{width} bias"] = scene(levels, bias, FLOOR, dims=1)
     assert_all_match(mesa, scenes, 64)
+
+
+def test_3d_textures_magnified(mesa):
+    """3D textures magnified over a quad whose r runs across it beyond [0, 1]: power-of-two
+    and NPOT volumes, each wrap mode on every axis, the r wrap alone off the AoS path."""
+    scenes = {}
+    for size in ((4, 4, 4), (3, 5, 6), (2, 3, 1)):
+        image = [(0, size[0], size[1], texture_volume(*size, 3), size[2])]
+        triangles = with_r(quad(-0.9, -0.8, 0.95, 0.9, -0.3, -0.2, 1.4, 1.3), 0.7, -0.6, 0.2)
+        for wrap in WRAPS:
+            for name in ("nearest", "linear"):
+                filters = params(wrap, name, MIN_FILTERS[name])
+                scenes[f"{size} {wrap} {name}"] = scene(image, filters, triangles, dims=3)
+        for name in ("nearest", "linear"):
+            only_r = params("repeat", name, MIN_FILTERS[name]) + [(E.GL_TEXTURE_WRAP_R, E.GL_CLAMP)]
+            scenes[f"{size} clamp r {name}"] = scene(image, only_r, triangles, dims=3)
+    assert_all_match(mesa, scenes, 64)
+
+
+def test_3d_textures_mipmapped(mesa):
+    """3D mipmaps on the perspective floor, r changing across and into the distance (rho's
+    third term), cubes and boxes, every minification filter, both paths."""
+    scenes = {}
+    floor_r = with_r(FLOOR, 0.4, 0.3, 0.1)
+    for size in ((16, 16, 16), (16, 8, 32), (8, 8, 2)):
+        levels = chain_3d(*size, 40)
+        for wrap in ("repeat", "edge", "clamp", "mirror"):
+            for name in MIN_FILTERS:
+                for mag in (E.GL_NEAREST, E.GL_LINEAR):
+                    scenes[f"{size} {wrap} {name} {mag:#x}"] = scene(
+                        levels, params(wrap, name, mag), floor_r, dims=3
+                    )
+        scenes[f"{size} bias"] = scene(levels, params("repeat", "lml", lod_bias=0.7), floor_r, 3)
+    assert_all_match(mesa, scenes, 64)
+
+
+def _directions(corners: list, q: float = 1.0) -> list:
+    """Two triangles over the window whose corners point the ``corners`` directions (the
+    bottom left, bottom right, top right, top left), each (s, t, r) times q."""
+    xy = ((-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0))
+    v = [
+        (x, y, 0.0, 1.0, s * q, t * q, r * q, q)
+        for (x, y), (s, t, r) in zip(xy, corners, strict=True)
+    ]
+    return [v[0], v[1], v[2], v[0], v[2], v[3]]
+
+
+def assert_cubes_match(mesa, scenes: dict, size: int) -> None:
+    """Every cube map scene drawn by Mesa and by glemu (the whole pipeline), equal in
+    every pixel."""
+    import probes_texture
+
+    import glemu
+
+    names = list(scenes)
+    references = mesa.run_each(
+        "probes_texture:draw_cube", [(scenes[n],) for n in names], size, size
+    )
+    failures = []
+    for name, reference in zip(names, references, strict=True):
+        assert reference[..., :3].any(), f"{name}: Mesa drew nothing"
+        glemu.Context(size, size).make_current()
+        ours = probes_texture.draw_cube(glemu.GL, scenes[name])
+        difference = np.abs(ours.astype(int) - reference.astype(int))
+        if difference.max() > 0:
+            off = int((difference.max(axis=2) > 0).sum())
+            failures.append(f"{name}: max difference {difference.max()}, {off} pixels")
+    assert not failures, "\n".join(failures)
+
+
+# Directions sweeping across faces and their edges, magnified, and a wide sweep whose
+# faces are minified (one quad's LOD from its reference pixel's face).
+CUBE_VIEWS = {
+    "front": _directions([(-0.8, -0.7, 1.0), (0.9, -0.6, 1.0), (0.7, 0.8, 1.0), (-0.6, 0.9, 1.0)]),
+    "edges": _directions(
+        [(-1.0, -0.4, 0.3), (0.5, -1.0, -0.2), (1.0, 0.6, -0.5), (-0.3, 1.0, 0.9)]
+    ),
+    "sweep": _directions(
+        [(-3.0, -2.0, 1.0), (3.0, -1.0, -2.0), (2.0, 3.0, -1.0), (-1.0, 2.0, 3.0)], q=2.0
+    ),
+    "corner": _directions(
+        [(1.0, 1.0, 1.0), (1.0, -1.0, 1.0), (-1.0, -1.0, -1.0), (-1.0, 1.0, 1.0)]
+    ),
+}
+
+
+def test_cube_maps(mesa):
+    """Cube maps: each face chosen per pixel and its (s, t) as llvmpipe's cube lookup
+    computes them, every wrap on the faces (AoS: repeat, edge; SoA: the others), nearest
+    and linear, and mipmapped with the LOD from the reference pixel's face derivatives."""
+    scenes = {}
+    for view, triangles in CUBE_VIEWS.items():
+        for wrap in WRAPS:
+            for name in ("nearest", "linear", "nmn", "lml", "nml"):
+                filters = [(E.GL_TEXTURE_WRAP_S, WRAPS[wrap]), (E.GL_TEXTURE_WRAP_T, WRAPS[wrap])]
+                filters += [(E.GL_TEXTURE_MIN_FILTER, MIN_FILTERS[name])]
+                filters += [
+                    (E.GL_TEXTURE_MAG_FILTER, E.GL_NEAREST if name == "nml" else E.GL_LINEAR)
+                ]
+                scene = dict(
+                    seed=len(scenes), size=16, levels=5, params=filters, triangles=triangles
+                )
+                scenes[f"{view} {wrap} {name}"] = scene
+    assert_cubes_match(mesa, scenes, 64)
 
 
 def test_border_color(mesa):

@@ -69,7 +69,7 @@ def _compressed_image(
         ctx.set_error(E.GL_INVALID_VALUE)
         return
     proxy = target in PROXIES
-    if not size_legal(level, width, height, 0, 2):
+    if not size_legal(level, (width, height), 0, target):
         if proxy:
             set_level(texture, level, None)
         else:

@@ -85,7 +85,7 @@ def need_eye_coordinates(ctx: Context) -> bool:
             return True
     for unit in ctx.texture_units:
         enables = unit.enables
-        if enables[E.GL_TEXTURE_1D] or enables[E.GL_TEXTURE_2D] or enables[E.GL_TEXTURE_3D]:
+        if any(enables[target] for target in S.TEXTURE_TARGETS):
             for i, coordinate in enumerate(S.TEXGEN_CAPABILITIES):
                 if enables[coordinate] and unit.gen_modes[i] != E.GL_OBJECT_LINEAR:
                     return True

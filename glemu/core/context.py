@@ -131,7 +131,12 @@ class Context:
         self.default_textures = {target: TextureObject(0, target) for target in S.TEXTURE_TARGETS}
         self.proxy_textures = {
             proxy: TextureObject(0, proxy)
-            for proxy in (E.GL_PROXY_TEXTURE_1D, E.GL_PROXY_TEXTURE_2D)
+            for proxy in (
+                E.GL_PROXY_TEXTURE_1D,
+                E.GL_PROXY_TEXTURE_2D,
+                E.GL_PROXY_TEXTURE_3D,
+                E.GL_PROXY_TEXTURE_CUBE_MAP,
+            )
         }
         self.hints = S.HintState()
         self.list_state = S.ListState()
@@ -322,10 +327,11 @@ class Context:
 
     def applied_texture(self, unit: int) -> TextureObject | None:
         """The texture unit ``unit`` applies (GL 2.1 section 3.8.16), as Mesa's texture
-        state finds it: the first complete one bound to an enabled target, 2D before 1D;
-        None when there is none (the unit then leaves the fragment's color as it is)."""
+        state finds it: the first complete one bound to an enabled target, the cube map
+        before 3D before 2D before 1D; None when there is none (the unit then leaves the
+        fragment's color as it is)."""
         state = self.texture_units[unit]
-        for target in (E.GL_TEXTURE_2D, E.GL_TEXTURE_1D):
+        for target in (E.GL_TEXTURE_CUBE_MAP, E.GL_TEXTURE_3D, E.GL_TEXTURE_2D, E.GL_TEXTURE_1D):
             if state.enables[target]:
                 name = state.bound[target]
                 texture = self.textures[name] if name else self.default_textures[target]

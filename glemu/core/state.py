@@ -450,7 +450,7 @@ class PixelStoreState:
             E.GL_UNPACK_SWAP_BYTES: 0,
             E.GL_PACK_LSB_FIRST: 0,
             E.GL_UNPACK_LSB_FIRST: 0,
-            # 3D images only (none in glemu): kept to be read back
+            # 3D images only (pixels/unpack.image_slices)
             E.GL_PACK_IMAGE_HEIGHT: 0,
             E.GL_UNPACK_IMAGE_HEIGHT: 0,
             E.GL_PACK_SKIP_IMAGES: 0,
@@ -468,14 +468,21 @@ MAX_TEXTURE_UNITS = 8
 MAX_COMBINED_TEXTURE_IMAGE_UNITS = 192
 MAX_TEXTURE_LEVELS = 15
 MAX_TEXTURE_SIZE = 1 << (MAX_TEXTURE_LEVELS - 1)
+# 3D textures: up to 2048 texels a side, 12 levels (llvmpipe's LP_MAX_TEXTURE_3D_LEVELS).
+MAX_3D_TEXTURE_LEVELS = 12
+MAX_3D_TEXTURE_SIZE = 1 << (MAX_3D_TEXTURE_LEVELS - 1)
 MAX_TEXTURE_LOD_BIAS = 16.0
-TEXTURE_TARGETS = (E.GL_TEXTURE_1D, E.GL_TEXTURE_2D)
+TEXTURE_TARGETS = (E.GL_TEXTURE_1D, E.GL_TEXTURE_2D, E.GL_TEXTURE_3D, E.GL_TEXTURE_CUBE_MAP)
+# A cube map's faces, each a 2D image target of glTexImage2D & co., in Mesa's face order.
+CUBE_FACES = tuple(range(E.GL_TEXTURE_CUBE_MAP_POSITIVE_X, E.GL_TEXTURE_CUBE_MAP_NEGATIVE_Z + 1))
 TEXTURE_COORDINATES = (E.GL_S, E.GL_T, E.GL_R, E.GL_Q)
 # The capabilities each unit has of its own (glEnable applies them to the active unit).
 TEXGEN_CAPABILITIES = (
     E.GL_TEXTURE_GEN_S, E.GL_TEXTURE_GEN_T, E.GL_TEXTURE_GEN_R, E.GL_TEXTURE_GEN_Q,
 )  # fmt: skip
-UNIT_CAPABILITIES = (E.GL_TEXTURE_1D, E.GL_TEXTURE_2D, E.GL_TEXTURE_3D, *TEXGEN_CAPABILITIES)
+UNIT_CAPABILITIES = (
+    E.GL_TEXTURE_1D, E.GL_TEXTURE_2D, E.GL_TEXTURE_3D, E.GL_TEXTURE_CUBE_MAP, *TEXGEN_CAPABILITIES,
+)  # fmt: skip
 
 
 def _initial_planes() -> list:
