@@ -393,11 +393,11 @@ def quad_lod(
 
 
 @nb.njit(cache=True, inline="always")
-def quad_lod_3d(
-    s0: np.float32, t0: np.float32, r0: np.float32, s1: np.float32, t1: np.float32,
-    r1: np.float32, s2: np.float32, t2: np.float32, r2: np.float32, st: State,
-) -> tuple:  # fmt: skip
-    """``quad_lod`` of a 3D texture: rho squared sums r's term after s's and t's."""
+def quad_lod_3d(pixels: tuple, st: State) -> tuple:
+    """``quad_lod`` of a 3D texture, from ``pixels`` (s0, t0, r0, s1, .. r2: the reference
+    pixel's, its right and its lower neighbour's coordinates): rho squared sums r's term
+    after s's and t's."""
+    s0, t0, r0, s1, t1, r1, s2, t2, r2 = pixels
     dsx, dsy = (s1 - s0) * st.width, (s2 - s0) * st.width
     dtx, dty = (t1 - t0) * st.height, (t2 - t0) * st.height
     drx, dry = (r1 - r0) * st.depth, (r2 - r0) * st.depth
@@ -454,12 +454,11 @@ def cube_face(s: np.float32, t: np.float32, r: np.float32, derivs: bool) -> tupl
 
 
 @nb.njit(cache=True, inline="always")
-def quad_lod_cube(
-    s0: np.float32, t0: np.float32, r0: np.float32, s1: np.float32, t1: np.float32,
-    r1: np.float32, s2: np.float32, t2: np.float32, r2: np.float32, st: State,
-) -> tuple:  # fmt: skip
-    """``quad_lod`` of a cube map: ``cube_lod`` of the reference pixel, its differences
-    to its right and lower neighbours."""
+def quad_lod_cube(pixels: tuple, st: State) -> tuple:
+    """``quad_lod`` of a cube map, from ``pixels`` as ``quad_lod_3d`` takes them:
+    ``cube_lod`` of the reference pixel, its differences to its right and lower
+    neighbours."""
+    s0, t0, r0, s1, t1, r1, s2, t2, r2 = pixels
     return cube_lod(s0, t0, r0, (s1 - s0, t1 - t0, r1 - r0), (s2 - s0, t2 - t0, r2 - r0), st)
 
 
@@ -966,9 +965,9 @@ def _row_lods(terms: tuple, left: int, n: int, y: int, st: State, scratch, kind)
                 scratch[low_s, j], scratch[low_t, j], scratch[low_r, j],
             )  # fmt: skip
             if kind == ROWS_CUBE:
-                level0, level1, fraction, minified = quad_lod_cube(*pixels, st)
+                level0, level1, fraction, minified = quad_lod_cube(pixels, st)
             else:
-                level0, level1, fraction, minified = quad_lod_3d(*pixels, st)
+                level0, level1, fraction, minified = quad_lod_3d(pixels, st)
         else:
             level0, level1, fraction, minified = quad_lod(
                 scratch[top_s, j], scratch[top_t, j], scratch[top_s, j + 1],
