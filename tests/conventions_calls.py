@@ -34,13 +34,15 @@ _STIPPLE = bytes(range(128))
 
 
 _IMAGE_SUFFIXES = ("b", "ub", "s", "us", "i", "ui", "f")
+_DXT1 = 0x83F0  # GL_COMPRESSED_RGB_S3TC_DXT1_EXT
 _INDEX = ("s", "i", "f", "d", "ub")
 _IMAGE_DTYPES = dict(zip(_IMAGE_SUFFIXES, ("i1", "u1", "i2", "u2", "i4", "u4", "f4"), strict=True))
 
 
 def _typed_image(suffix: str, rank: int) -> np.ndarray:
-    """An RGBA image for a typed upload: 1 pixel (1D) or 1 x 1 (2D) of the suffix's type."""
-    shape = (1, 4) if rank == 1 else (1, 1, 4)
+    """An RGBA image for a typed upload: 1 pixel (1D), 1 x 1 (2D) or 1 x 1 x 1 (3D) of the
+    suffix's type."""
+    shape = (*(1,) * rank, 4)
     values = np.array(_components(suffix, 4), np.float64)
     return values.reshape(shape).astype(_IMAGE_DTYPES[suffix])
 
@@ -438,6 +440,60 @@ SAMPLES: dict[str, tuple] = {
         f"glTexSubImage2D{suffix}": (E.GL_TEXTURE_2D, 0, 0, 1, E.GL_RGBA, _typed_image(suffix, 2))
         for suffix in _IMAGE_SUFFIXES
     },
+    "glTexImage3D": (
+        E.GL_TEXTURE_3D,
+        0,
+        E.GL_RGBA,
+        1,
+        1,
+        2,
+        0,
+        E.GL_RGBA,
+        E.GL_UNSIGNED_BYTE,
+        bytes(range(8)),
+    ),
+    "glTexSubImage3D": (
+        E.GL_TEXTURE_3D,
+        0,
+        1,
+        0,
+        1,
+        1,
+        1,
+        1,
+        E.GL_RGBA,
+        E.GL_UNSIGNED_BYTE,
+        bytes(4),
+    ),
+    "glCopyTexSubImage3D": (E.GL_TEXTURE_3D, 0, 0, 1, 1, 2, 3, 1, 1),
+    **{
+        f"glTexImage3D{suffix}": (
+            E.GL_TEXTURE_3D,
+            0,
+            E.GL_RGBA,
+            0,
+            E.GL_RGBA,
+            _typed_image(suffix, 3),
+        )
+        for suffix in _IMAGE_SUFFIXES
+    },
+    **{
+        f"glTexSubImage3D{suffix}": (
+            E.GL_TEXTURE_3D,
+            0,
+            0,
+            1,
+            1,
+            E.GL_RGBA,
+            _typed_image(suffix, 3),
+        )
+        for suffix in _IMAGE_SUFFIXES
+    },
+    "glCompressedTexImage1D": (E.GL_TEXTURE_1D, 0, _DXT1, 4, 0, bytes(8)),
+    "glCompressedTexImage2D": (E.GL_TEXTURE_2D, 0, _DXT1, 4, 4, 0, bytes(range(8))),
+    "glCompressedTexSubImage1D": (E.GL_TEXTURE_1D, 0, 0, 4, _DXT1, bytes(8)),
+    "glCompressedTexSubImage2D": (E.GL_TEXTURE_2D, 0, 0, 0, 4, 4, _DXT1, bytes(range(8, 16))),
+    "glGetCompressedTexImage": (E.GL_TEXTURE_2D, 0, np.zeros(8, np.uint8)),
     "glGetTexLevelParameteriv": (E.GL_TEXTURE_2D, 0, E.GL_TEXTURE_WIDTH),
     "glGetTexLevelParameterfv": (E.GL_TEXTURE_2D, 0, E.GL_TEXTURE_HEIGHT),
 }
@@ -466,6 +522,11 @@ def _setup(gl: Any, name: str) -> None:
         gl.glTexImage2D(
             gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 2, 2, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, data
         )
+        gl.glTexImage3D(
+            gl.GL_TEXTURE_3D, 0, gl.GL_RGBA, 2, 2, 2, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, data * 2
+        )
+    elif name.startswith(("glCompressedTexSubImage", "glGetCompressedTexImage")):
+        gl.glCompressedTexImage2D(gl.GL_TEXTURE_2D, 0, _DXT1, 4, 4, 0, bytes(range(8)))
     elif name in (
         "glDeleteTextures",
         "glIsTexture",

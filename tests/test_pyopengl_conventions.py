@@ -93,12 +93,10 @@ def test_error_checking_off_leaves_errors_in_the_flag(context):
 
 
 def test_unimplemented_commands_are_false_and_name_themselves(context):
-    assert not gl.glTexImage3D
+    assert not gl.glCompressedTexImage3D
     assert bool(gl.glVertex3f) and bool(gl.glDrawElements) and bool(gl.glEvalCoord1f)
-    with pytest.raises(NullFunctionError, match="glTexImage3D"):
-        gl.glTexImage3D(
-            gl.GL_TEXTURE_3D, 0, gl.GL_RGBA, 1, 1, 1, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, None
-        )
+    with pytest.raises(NullFunctionError, match="glCompressedTexImage3D"):
+        gl.glCompressedTexImage3D(gl.GL_TEXTURE_3D, 0, 0x83F0, 4, 4, 1, 0, bytes(8))
 
 
 def test_every_gl1_command_is_present_by_name():
