@@ -306,7 +306,10 @@ class Context:
         unit = self.active_texture
         if unit < S.MAX_TEXTURE_UNITS:
             return self.texture_units[unit]
-        return self.image_units.setdefault(unit, S.TextureState())
+        state = self.image_units.get(unit)
+        if state is None:
+            state = self.image_units[unit] = S.TextureState()
+        return state
 
     def select_texture(self, unit: int) -> None:
         """glActiveTexture's effect: ``unit`` becomes the active unit, its matrix stack the

@@ -97,9 +97,8 @@ def vertex_stage(
     # (Mesa's program then writes them unchanged: no texgen, no texture matrix).
     units = [unit for unit, _ in ctx.applied_units()]
     if ctx.render_mode == E.GL_FEEDBACK:
-        units = [0] if 0 in units else []
-        units_modes = [T.generated_modes(ctx.texture_units[0])] if units else [[None] * 4]
-        units = [0]
+        generated = T.generated_modes(ctx.texture_units[0]) if 0 in units else [None] * 4
+        units, units_modes = [0], [generated]
     else:
         units_modes = [T.generated_modes(ctx.texture_units[unit]) for unit in units]
     gen_modes = [mode for modes in units_modes for mode in modes]
