@@ -50,6 +50,29 @@ from ..jit.inlining import inlined_by_llvm
 from ..jit.intrinsics import bits32_of, float32_of, fma32
 from ..jit.kernel_cache import compile_variant, sources_stamp
 
+# The code the sampler's compiled functions take from other modules than this one.
+_STAMP = sources_stamp(stages, intrinsics)
+
+
+def _cached(function: Any, name: str, allocates: bool = False, inlined: bool = True) -> Any:
+    """``function`` compiled once into Numba's cache with the helpers it calls, named after
+    the sources they take code from besides this file, which Numba does not check
+    (jit.kernel_cache.sources_stamp): a change there compiles it again. Unless it
+    ``allocates``, without Numba's reference counting, which counts each array argument of
+    each call (a row's) with atomic adds. Unless not ``inlined``, its callers inline it
+    (``jit.inlining``): a call passes each array as its fields."""
+    function.__qualname__ = f"{name}__{_STAMP}"
+    compiled = compile_variant(function, error_model="numpy", _nrt=allocates)
+    return inlined_by_llvm(compiled) if inlined else compiled
+
+
+def _linked(function: Any) -> Any:
+    """A helper of the rows ``_cached`` on its own, which LLVM inlines into its callers:
+    Numba's ``inline="always"`` types a callee's code again at each call site, and the
+    helpers it inlines in turn, so the rows' nested calls took minutes to compile."""
+    return _cached(function, function.__name__)
+
+
 # llvmpipe's GL_MAX_TEXTURE_SIZE is 16384: levels 0 .. 14.
 MAX_LEVELS = 15
 
@@ -371,7 +394,7 @@ def fast_log2(x: np.float32) -> np.float32:
     return np.float32(mantissa - np.float32(1.0)) + np.float32(_exponent(x, 0))
 
 
-@nb.njit(cache=True, inline="always")
+@_linked
 def quad_lod(
     s0: np.float32,
     t0: np.float32,
@@ -392,7 +415,7 @@ def quad_lod(
     return _lod_of_rho(rho, st)
 
 
-@nb.njit(cache=True, inline="always")
+@_linked
 def quad_lod_3d(pixels: tuple, st: State) -> tuple:
     """``quad_lod`` of a 3D texture, from ``pixels`` (s0, t0, r0, s1, .. r2: the reference
     pixel's, its right and its lower neighbour's coordinates): rho squared sums r's term
@@ -437,7 +460,7 @@ def _minor(s, t, r, on_s: bool, on_r: bool, negative: bool) -> tuple:
     return sc, tc
 
 
-@nb.njit(cache=True, inline="always")
+@_linked
 def cube_face(s: np.float32, t: np.float32, r: np.float32, derivs: bool) -> tuple:
     """(s, t) on the face and the face (0 +X, 1 -X, .. 5 -Z) a direction samples:
     sc * (0.5 / |ma|) + 0.5; llvmpipe's path with derivatives takes |0.5 * (1 / ma)|,
@@ -453,7 +476,7 @@ def cube_face(s: np.float32, t: np.float32, r: np.float32, derivs: bool) -> tupl
     return sc * half + np.float32(0.5), tc * half + np.float32(0.5), np.float32(face)
 
 
-@nb.njit(cache=True, inline="always")
+@_linked
 def quad_lod_cube(pixels: tuple, st: State) -> tuple:
     """``quad_lod`` of a cube map, from ``pixels`` as ``quad_lod_3d`` takes them:
     ``cube_lod`` of the reference pixel, its differences to its right and lower
@@ -462,7 +485,7 @@ def quad_lod_cube(pixels: tuple, st: State) -> tuple:
     return cube_lod(s0, t0, r0, (s1 - s0, t1 - t0, r1 - r0), (s2 - s0, t2 - t0, r2 - r0), st)
 
 
-@nb.njit(cache=True, inline="always")
+@_linked
 def cube_lod(s0, t0, r0, along_x: tuple, along_y: tuple, st: State) -> tuple:
     """A cube map pixel's LOD (lp_build_cube_lookup's derivatives): the direction's
     derivatives along x and y taken onto its face, ds = 0.5 (dsc - sc dma / ma) / ma, rho
@@ -616,7 +639,7 @@ def _aos_taps(texels, levels, level, s, t, linear, st: State) -> tuple:
     return _aos_slice_taps(texels, levels, level, levels[level, 0], s, t, linear, st)
 
 
-@nb.njit(cache=True, inline="always")
+@_linked
 def _aos_slice_taps(texels, levels, level, offset, s, t, linear, st: State) -> tuple:
     """``_aos_taps`` of the image at ``offset`` (a 3D level's slice)."""
     width, height = levels[level, 1], levels[level, 2]
@@ -652,7 +675,7 @@ def _slice_offsets(levels, level, k0: np.int64, k1: np.int64) -> tuple:
     return offset + _inside(k0, depth) * area, offset + _inside(k1, depth) * area
 
 
-@nb.njit(cache=True, inline="always")
+@_linked
 def _aos_filtered_3d(texels, levels, level, s, t, r, linear, st: State) -> np.uint64:
     """A 3D level filtered on the AoS path: the slice about r (NEAREST), or the two slices
     each bilinear, then lerped by r's weight (lp_build_reduce_filter_3d's order)."""
@@ -747,7 +770,7 @@ def _soa_taps(texels, levels, level, s, t, filters, st: State) -> tuple:
     return _soa_slice_taps(texels, levels, level, levels[level, 0], False, s, t, filters, st)
 
 
-@nb.njit(cache=True, inline="always")
+@_linked
 def _soa_slice_taps(texels, levels, level, offset, outside_r, s, t, filters, st) -> tuple:
     """``_soa_taps`` of the image at ``offset`` (a 3D level's slice, whose texels all lie
     outside the image where ``outside_r``)."""
@@ -787,7 +810,7 @@ def _soa_value(word: np.uint64, outside: bool, st: State, c: int) -> np.float32:
     return border if outside and st.border_read else value
 
 
-@nb.njit(cache=True, inline="always")
+@_linked
 def _soa_filtered(taps: tuple, st: State, c: int) -> np.float32:
     """Channel c filtered along s in the first row, then (2D) along t with the second's."""
     words, outside, ws, wt = taps
@@ -802,7 +825,7 @@ def _soa_filtered(taps: tuple, st: State, c: int) -> np.float32:
     return _lerp(wt, top, bottom)
 
 
-@nb.njit(cache=True, inline="always")
+@_linked
 def _soa_slices(texels, levels, level, s, t, r, filters, st: State) -> tuple:
     """The taps of a 3D level's two slices about r (one for NEAREST), and r's weight."""
     depth = levels[level, 3]
@@ -844,7 +867,7 @@ def _face_offset(levels, level, face: np.float32) -> np.int64:
     return levels[level, 0] + _inside(np.int64(face), 6) * area
 
 
-@nb.njit(cache=True, inline="always")
+@_linked
 def _sample_aos(texels, levels, st: State, s, t, r, kind, lod, out, i) -> None:
     """The filtered texel at (s, t) (``kind``, a constant of the row: ROWS_3D (s, t, r),
     ROWS_CUBE (s, t) on face r) on the AoS path into out[0:4, i], in [0, 1]: each level
@@ -869,7 +892,7 @@ def _sample_aos(texels, levels, st: State, s, t, r, kind, lod, out, i) -> None:
         out[c, i] = np.float32(_channel(value, c)) * _INV_255
 
 
-@nb.njit(cache=True, inline="always")
+@_linked
 def _sample_soa(texels, levels, st: State, s, t, r, kind, lod, out, i) -> None:
     """The filtered texel at (s, t) (``kind`` as ``_sample_aos`` takes it) on the SoA path
     into out[0:4, i], in [0, 1]: each level filtered in float (a 3D level's slices each
@@ -942,7 +965,7 @@ def _row_r(terms: tuple, left: int, n: int, fy: np.float32, r_out) -> None:
         r_out[j] = r_coordinate(terms, np.float32(left + j), fy)
 
 
-@nb.njit(cache=True, inline="always")
+@_linked
 def _row_lods(terms: tuple, left: int, n: int, y: int, st: State, scratch, kind) -> None:
     """Each quad's LOD for the row's quads (n columns from ``left``, both even; on the SoA
     path whole 4 x 2 blocks), from the quads' reference pixels (their top row), right and
@@ -984,7 +1007,7 @@ def _row_lods(terms: tuple, left: int, n: int, y: int, st: State, scratch, kind)
             scratch[_FLAGS, q + 1] += 2
 
 
-@nb.njit(cache=True, inline="always")
+@_linked
 def _cube_pixel_lods(terms: tuple, left: int, n: int, y: int, st: State, scratch) -> None:
     """A mipmapped cube map's LOD of each pixel (llvmpipe takes one a pixel there), from
     its own direction and its quad's differences (lp_build_ddx and ddy: along x its row's,
@@ -1064,19 +1087,6 @@ def _quad(scratch, q: int) -> tuple:
     return level0, level1, scratch[_FRACTION, q], flags & 1 != 0, flags & 2 != 0
 
 
-def _cached(function: Any, name: str, allocates: bool = False, inlined: bool = True) -> Any:
-    """``function`` compiled once into Numba's cache with the helpers it calls (which are
-    not cached on their own), named after the sources they take code from besides this
-    file, which Numba does not check (jit.kernel_cache.sources_stamp): a change there
-    compiles it again. Unless it ``allocates``, without Numba's reference counting, which
-    counts each array argument of each call (a row's) with atomic adds. Unless not
-    ``inlined``, its callers inline it (``jit.inlining``): a call passes each array as its
-    fields."""
-    function.__qualname__ = f"{name}__{sources_stamp(stages, intrinsics)}"
-    compiled = compile_variant(function, error_model="numpy", _nrt=allocates)
-    return inlined_by_llvm(compiled) if inlined else compiled
-
-
 @nb.njit(cache=True, inline="always")
 def repeats_linearly(st: State) -> bool:
     """Whether the AoS path filters every fragment alike: a 2D texture of power-of-two
@@ -1104,7 +1114,7 @@ def _bilinear_repeated(texels, levels, level, s, t) -> np.uint64:
     return _aos_filtered((words, ws, wt), True)
 
 
-@nb.njit(cache=True, inline="always")
+@_linked
 def _repeated_row(st: State, left: int, first: int, span: int, texels, levels, scratch, out):
     """``_sample_aos`` of the span's fragments (from scratch column ``first``, the row's
     column ``left + first``) of a texture that ``repeats_linearly``: each level bilinear,
