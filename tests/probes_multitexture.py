@@ -258,3 +258,29 @@ def crossbar_sources(gl):
         ]
 
     return _each_attempt(gl, calls, state)
+
+
+def refused_coordinates(gl):
+    """glMultiTexCoord calls PyOpenGL refuses (a wrong type in each position, too few
+    arguments): the error's type and text, which number the target as argument 1, and the
+    unit's coordinates unchanged."""
+    calls = [
+        (gl.glMultiTexCoord2f, (gl.GL_TEXTURE1, "x", 1.0)),
+        (gl.glMultiTexCoord2i, (gl.GL_TEXTURE1, 1, "y")),
+        (gl.glMultiTexCoord3d, ("unit", 1.0, 2.0, 3.0)),
+        (gl.glMultiTexCoord1d, (gl.GL_TEXTURE1, None)),
+        (gl.glMultiTexCoord2f, (gl.GL_TEXTURE1, 1.0)),
+        (gl.glMultiTexCoord4s, ()),
+        (gl.glMultiTexCoord2s, (gl.GL_TEXTURE1, 1, 2, 3)),  # (the extra one dropped)
+    ]
+    observed = []
+    for command, args in calls:
+        try:
+            command(*args)
+            observed.append("called")
+        except Exception as error:  # noqa: BLE001 - what is raised is the observation
+            observed.append(f"{type(error).__name__}: {error}")
+    gl.glActiveTexture(gl.GL_TEXTURE1)
+    observed.append(gl.glGetFloatv(gl.GL_CURRENT_TEXTURE_COORDS).tolist())
+    gl.glActiveTexture(gl.GL_TEXTURE0)
+    return observed

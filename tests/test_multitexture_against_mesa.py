@@ -12,6 +12,7 @@ PROBES = [
     "attrib_units",
     "units_in_lists",
     "crossbar_sources",
+    "refused_coordinates",
 ]
 
 

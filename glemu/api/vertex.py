@@ -336,13 +336,23 @@ _TARGET = Signature("glMultiTexCoord", "enum")
 def _multi_texcoord_variant(
     name: str, size: int, suffix: str, vector: bool, fill: tuple
 ) -> Callable[..., None]:
-    """glMultiTexCoord{1234}{sifd}[v]: glTexCoord's forms for the unit ``target`` names."""
+    """glMultiTexCoord{1234}{sifd}[v]: glTexCoord's forms for the unit ``target`` names. A
+    refused call is checked again whole, so that the error numbers its arguments (and
+    counts them) as PyOpenGL's does, the target first."""
     values_of = _values_of(name, size, suffix, False, vector)
+    c_type = SUFFIX_C_TYPES[suffix]
+    spec = f"{c_type}[{size}]" if vector else " ".join([c_type] * size)
+    whole = Signature(name, f"enum {spec}")
 
-    def set_texcoord(target: Any, *args: Any) -> None:
-        if type(target) is not int:
-            (target,) = _TARGET((target,))
-        _set_attribute(_UNIT_ATTRIBUTES[target & 7], values_of(*args), fill)
+    def set_texcoord(*args: Any) -> None:
+        try:
+            target, values = args[0], values_of(*args[1:])
+            if type(target) is not int:
+                (target,) = _TARGET((target,))
+        except Exception:
+            whole(args)
+            raise  # (what the whole call's check takes)
+        _set_attribute(_UNIT_ATTRIBUTES[target & 7], values, fill)
 
     set_texcoord.__name__ = set_texcoord.__qualname__ = name
     return set_texcoord
