@@ -21,9 +21,6 @@ from glemu.core.errors import NullFunctionError
 
 # Where glemu does not do what PyOpenGL does, and why.
 KNOWN_DIFFERENCES = {
-    # glemu's to fix: the GLError of a glCompressedTexImage (here the 1D forms, always
-    # GL_INVALID_ENUM) carries the call's arguments, where PyOpenGL 4.0's wrapper also has
-    # the imageSize it computed from the data.
     # A number where client memory is expected: PyOpenGL makes a ctypes number of it, which
     # its pointer conversion refuses for the 8- and 16-bit types only (ArgumentError or
     # TypeError); glemu takes it as one element, as PyOpenGL does for the others.
@@ -40,24 +37,6 @@ KNOWN_DIFFERENCES = {
     ("glDeleteBuffers", "argument 1 as ctypes array"): "a numpy-made ctypes float array",
     ("glDeleteQueries", "argument 1 as ctypes array"): "a numpy-made ctypes float array",
 }
-# glemu's to fix: the GLError of a glCompressedTexImage (the 1D forms are always
-# GL_INVALID_ENUM) carries the call's arguments, where PyOpenGL 4.0's wrapper also has the
-# imageSize it computed from the data.
-KNOWN_DIFFERENCES.update(
-    {
-        (name, variant): "no imageSize in the GLError's arguments"
-        for name, enums in (
-            ("glCompressedTexImage1D", "0124"),
-            ("glCompressedTexSubImage1D", "014"),
-        )
-        for variant, _ in variants(name)
-        # (refused before the call, as PyOpenGL refuses them: too few, a float enum or level,
-        # a boolean level)
-        if variant not in {"one fewer", *(f"argument {k} as np.bool_" for k in (1, 2, 4))}
-        and variant not in {f"argument {k} as float" for k in enums}
-    }
-)
-
 # What PyOpenGL 4.0 changed from 3.1.10, where glemu does as 4.0 does (each checked on glemu
 # alone below): under 3.1 these entry points are not compared.
 PYOPENGL_31_CHANGES = {

@@ -321,14 +321,16 @@ def raise_pending_error(
     c_args: tuple,
     result: Any = None,
     output: Callable[..., Any] | None = None,
+    passed: Callable[..., tuple] | None = None,
 ) -> None:
     """PyOpenGL's check after a call: read the error flag and raise what it held, with
     what PyOpenGL's GLError carries for the call ``entry(*args)``: a command ctypes calls
     has its arguments as given in ``cArguments`` and its result; a Wrapper's has the
     converted arguments in all three tuples (``c_args``, its arrays as C arrays, but a
     ctypes array as it was given: PyOpenGL's handler passes one on unconverted; an output
-    array not given is ``output(*c_args)``, the one PyOpenGL makes) and the C function's
-    result, None."""
+    array not given is ``output(*c_args)``, the one PyOpenGL makes; where the Wrapper
+    passes the C function arguments of its own, ``cArguments`` is ``passed(*c_args)``)
+    and the C function's result, None."""
     if (
         ctx.error_flag
         and Settings.error_checking
@@ -348,6 +350,8 @@ def raise_pending_error(
         py_args = c_args
         if output is not None and len(c_args) < signature.count:
             py_args, c_args = c_args + (_NOT_GIVEN,), c_args + (output(*c_args),)
+        if passed is not None:
+            c_args = passed(*c_args)
         raise GLError(code, None, c_args, entry, py_args, c_args)
 
 
@@ -388,6 +392,7 @@ def gl_command(
     exact: bool = False,
     bare: bool = False,
     output: Callable[..., Any] | None = None,
+    passed: Callable[..., tuple] | None = None,
     dirties: Dirty,
     validates: bool = False,
 ) -> Callable[[Callable[..., Any]], Callable[..., Any]]:
@@ -404,7 +409,9 @@ def gl_command(
     mark the commands PyOpenGL defines as Python functions of their C parameters and wraps
     without converters (see
     ``convert.Signature``). A query's ``output(*c_args)`` is the array PyOpenGL makes for
-    its values, which a GLError shows.
+    its values, which a GLError shows; ``passed(*c_args)`` what a Wrapper passes the C
+    function where it adds arguments of its own (the imageSize of glCompressedTexImage),
+    which its GLError's ``cArgs`` and ``cArguments`` show.
     """
     opens, closes = brackets == "begin", brackets == "end"
     signature = Signature(name, params, exact, bare)
@@ -425,7 +432,7 @@ def gl_command(
                 kept = compiled if isinstance(compiled, bool) else compiled(values)
                 result = run_command(ctx, command, values, kept)
                 if ctx.error_flag:
-                    raise_pending_error(ctx, entry, signature, args, c_args, result, output)
+                    raise_pending_error(ctx, entry, signature, args, c_args, result, output, passed)
                 return result
             except BaseException:
                 # Whatever raised (bad arguments, an interrupt, glemu itself, the GLError),

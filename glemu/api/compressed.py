@@ -49,6 +49,12 @@ def _image_convert(*args: Any) -> tuple:
     return (*head, *_data(data))
 
 
+def _passed(*args: Any) -> tuple:
+    """What PyOpenGL's wrapper passes the C function: the data's size before the data."""
+    *head, data = args
+    return (*head, _data(data)[0], data)
+
+
 def _compressed_image(
     ctx: Context, target: int, level: int, internal: int, width: int, height: int,
     border: int, size: int, data: np.ndarray | None,
@@ -103,13 +109,13 @@ def _not_proxy(values: tuple) -> bool:
 
 glCompressedTexImage2D = gl_command(
     "glCompressedTexImage2D", "enum int enum sizei sizei int pointer", convert=_image_convert,
-    compiled=_not_proxy, dirties=Dirty.TEXTURE,
+    passed=_passed, compiled=_not_proxy, dirties=Dirty.TEXTURE,
 )(_compressed_image)  # fmt: skip
 
 
 @gl_command(
     "glCompressedTexImage1D", "enum int enum sizei int pointer", convert=_image_convert,
-    compiled=_not_proxy, dirties=Dirty.TEXTURE,
+    passed=_passed, compiled=_not_proxy, dirties=Dirty.TEXTURE,
 )  # fmt: skip
 def compressed_tex_image_1d(ctx: Context, *args: Any) -> None:
     """Mesa compresses no 1D texture (``_mesa_target_can_be_compressed``)."""
@@ -152,13 +158,13 @@ def _compressed_sub_image(
 
 glCompressedTexSubImage2D = gl_command(
     "glCompressedTexSubImage2D", "enum int int int sizei sizei enum pointer",
-    convert=_image_convert, dirties=Dirty.TEXTURE,
+    convert=_image_convert, passed=_passed, dirties=Dirty.TEXTURE,
 )(_compressed_sub_image)  # fmt: skip
 
 
 @gl_command(
     "glCompressedTexSubImage1D", "enum int int sizei enum pointer", convert=_image_convert,
-    dirties=Dirty.TEXTURE,
+    passed=_passed, dirties=Dirty.TEXTURE,
 )  # fmt: skip
 def compressed_tex_sub_image_1d(ctx: Context, *args: Any) -> None:
     """Mesa has no compressed 1D texture (``compressed_subtexture_target_check``)."""
