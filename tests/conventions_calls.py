@@ -493,6 +493,8 @@ SAMPLES: dict[str, tuple] = {
     "glCompressedTexImage2D": (E.GL_TEXTURE_2D, 0, _DXT1, 4, 4, 0, bytes(range(8))),
     "glCompressedTexSubImage1D": (E.GL_TEXTURE_1D, 0, 0, 4, _DXT1, bytes(8)),
     "glCompressedTexSubImage2D": (E.GL_TEXTURE_2D, 0, 0, 0, 4, 4, _DXT1, bytes(range(8, 16))),
+    "glCompressedTexImage3D": (E.GL_TEXTURE_3D, 0, _DXT1, 4, 4, 1, 0, bytes(8)),
+    "glCompressedTexSubImage3D": (E.GL_TEXTURE_3D, 0, 0, 0, 0, 4, 4, 1, _DXT1, bytes(8)),
     "glGetCompressedTexImage": (E.GL_TEXTURE_2D, 0, np.zeros(8, np.uint8)),
     "glGetTexLevelParameteriv": (E.GL_TEXTURE_2D, 0, E.GL_TEXTURE_WIDTH),
     "glGetTexLevelParameterfv": (E.GL_TEXTURE_2D, 0, E.GL_TEXTURE_HEIGHT),

@@ -49,7 +49,8 @@ def _level(gl, target=None, level=0):
         out["returned"] = gl.glGetCompressedTexImage(target, level, blocks)
         if out["width"] % 4 == 0 and out["height"] % 4 == 0:  # (past the edge: undefined)
             out["blocks"] = _digest(blocks)
-    texels = np.zeros((out["height"], out["width"], 4), np.uint8)
+    depth = query(gl.GL_TEXTURE_DEPTH)  # (a 3D image's slices are read too)
+    texels = np.zeros((depth, out["height"], out["width"], 4), np.uint8)
     gl.glGetTexImage(target, level, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, texels)
     out["texels"] = texels.tolist() if texels.size <= 64 else _digest(texels)
     out["error"] = gl.glGetError()
@@ -387,3 +388,63 @@ def palette_example(gl):
     texels = np.zeros(64, np.uint8)
     gl.glGetTexImage(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, texels)
     return texels[:4].tolist()
+
+
+def cube_and_3d_forms(gl):
+    """Compressed cube map faces (each face's image and sub-image, glGetCompressedTexImage
+    of a face), and the 3D forms Mesa 22.3 refuses: glCompressedTexImage3D on every target,
+    glCompressedTexSubImage3D, glTexImage3D of a compressed format, glGetCompressedTexImage
+    of 3D levels, missing and uncompressed."""
+    cube, t3 = gl.GL_TEXTURE_CUBE_MAP, gl.GL_TEXTURE_3D
+    faces = [gl.GL_TEXTURE_CUBE_MAP_POSITIVE_X + k for k in range(6)]
+    gl.glBindTexture(cube, gl.glGenTextures(1))
+    out = []
+    for k, face in enumerate(faces):
+        blocks = _image(8, 8, 20 + k)[:2].reshape(-1)[:32]  # (any 32 bytes are 4 blocks)
+        out.append(_attempt(gl, gl.glCompressedTexImage2D, face, 0, DXT1, 8, 8, 0, blocks))
+    out.append(_attempt(gl, gl.glCompressedTexSubImage2D, faces[4], 0, 4, 0, 4, 4, DXT1,
+                        bytes(range(8))))  # fmt: skip
+    out += [_level(gl, face) for face in faces]
+    calls = [
+        (gl.glCompressedTexImage2D, cube, 0, DXT1, 8, 8, 0, bytes(32)),
+        (gl.glCompressedTexImage2D, faces[0], 0, DXT1, 8, 4, 0, bytes(16)),
+        (gl.glCompressedTexImage2D, gl.GL_PROXY_TEXTURE_CUBE_MAP, 0, DXT5, 8, 8, 0, bytes(64)),
+        (gl.glGetTexLevelParameteriv, gl.GL_PROXY_TEXTURE_CUBE_MAP, 0, gl.GL_TEXTURE_COMPRESSED),
+        (gl.glCompressedTexSubImage2D, cube, 0, 0, 0, 4, 4, DXT1, bytes(8)),
+        (gl.glCompressedTexSubImage2D, faces[1], 1, 0, 0, 4, 4, DXT1, bytes(8)),
+        (gl.glCompressedTexSubImage2D, faces[1], 0, 0, 0, 4, 4, DXT5, bytes(16)),
+        (gl.glGetCompressedTexImage, cube, 0, np.zeros(32, np.uint8)),
+        (gl.glGetCompressedTexImage, faces[2], 1, np.zeros(32, np.uint8)),
+    ]
+    for target in (t3, gl.GL_PROXY_TEXTURE_3D, gl.GL_TEXTURE_2D, gl.GL_TEXTURE_1D, cube, 0x1234):
+        calls.append((gl.glCompressedTexImage3D, target, 0, DXT1, 4, 4, 2, 0, bytes(16)))
+    calls.append((gl.glCompressedTexImage3D, t3, 99, 0x1234, -1, 4, 1, 5, bytes(8)))
+    gl.glBindTexture(t3, gl.glGenTextures(1))
+    calls.append((gl.glGetCompressedTexImage, t3, 0, np.zeros(32, np.uint8)))
+    calls.append((gl.glTexImage3D, t3, 0, gl.GL_RGBA, 4, 4, 2, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE,
+                  bytes(128)))  # fmt: skip
+    calls.append((gl.glGetCompressedTexImage, t3, 0, np.zeros(32, np.uint8)))
+    calls.append((gl.glGetCompressedTexImage, t3, 1, np.zeros(32, np.uint8)))
+    for target in (t3, gl.GL_TEXTURE_2D, gl.GL_TEXTURE_1D, faces[0], gl.GL_PROXY_TEXTURE_3D):
+        calls.append((gl.glCompressedTexSubImage3D, target, 0, 0, 0, 0, 4, 4, 1, DXT1, bytes(8)))
+    for fmt in (gl.GL_RGBA, 0x1234, LATC1):
+        calls.append((gl.glCompressedTexSubImage3D, t3, 0, 0, 0, 0, 4, 4, 1, fmt, bytes(8)))
+    calls.append((gl.glCompressedTexSubImage3D, t3, 99, 0, 0, 0, -4, 4, 1, DXT1, bytes(7)))
+    image = bytes(range(128))
+    for internal in (DXT1, DXT3, DXT5, LATC1, LATC2):
+        calls.append((gl.glTexImage3D, t3, 0, internal, 4, 4, 2, 0, gl.GL_RGBA,
+                      gl.GL_UNSIGNED_BYTE, image))  # fmt: skip
+    calls.append(
+        (gl.glTexImage3D, t3, 99, DXT1, 4, 4, 2, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, image)
+    )
+    calls.append(
+        (gl.glTexImage3D, t3, 0, DXT1, -4, 4, 2, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, image)
+    )
+    calls.append((gl.glTexImage3D, t3, 0, DXT1, 4, 4, 2, 0, 0x1234, gl.GL_UNSIGNED_BYTE, image))
+    calls.append((gl.glTexImage3D, gl.GL_PROXY_TEXTURE_3D, 0, DXT1, 4, 4, 2, 0, gl.GL_RGBA,
+                  gl.GL_UNSIGNED_BYTE, None))  # fmt: skip
+    calls.append((gl.glGetTexLevelParameteriv, gl.GL_PROXY_TEXTURE_3D, 0, gl.GL_TEXTURE_WIDTH))
+    for function, *args in calls:
+        out.append((function.__name__, _attempt(gl, function, *args), gl.glGetError()))
+    out.append(_level(gl, t3))
+    return out

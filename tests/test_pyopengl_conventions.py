@@ -93,16 +93,18 @@ def test_error_checking_off_leaves_errors_in_the_flag(context):
 
 
 def test_unimplemented_commands_are_false_and_name_themselves(context):
-    assert not gl.glCompressedTexImage3D
+    import glemu.GLUT as glut
+
+    assert not glut.glutEnterGameMode
     assert bool(gl.glVertex3f) and bool(gl.glDrawElements) and bool(gl.glEvalCoord1f)
-    with pytest.raises(NullFunctionError, match="glCompressedTexImage3D"):
-        gl.glCompressedTexImage3D(gl.GL_TEXTURE_3D, 0, 0x83F0, 4, 4, 1, 0, bytes(8))
+    with pytest.raises(NullFunctionError, match="glutEnterGameMode"):
+        glut.glutEnterGameMode()
 
 
 def test_every_gl1_command_is_present_by_name():
     from glemu.core.enums import COMMANDS
 
-    missing = [name for name in COMMANDS if not hasattr(gl, name)]
+    missing = [name for name in COMMANDS if not getattr(gl, name, None)]  # (a stand-in: false)
     assert missing == []
     assert len(COMMANDS) > 400
 

@@ -50,6 +50,7 @@ def test_probe_agrees_with_mesa(mesa, probe):
         "read_back",
         "pyopengl_conventions",
         "palette_example",
+        "cube_and_3d_forms",
     ],
 )
 def test_compressed_probe_agrees_with_mesa(mesa, probe):

@@ -3,9 +3,8 @@
 
 Entry points come from ``glemu.api``; this module adds PyOpenGL's return types and shapes,
 its suffix-less aliases (``glVertex``, ``glColor``, ``glRotate``, ...), its typed helpers
-(``glVertexPointerf``, ``glDrawElementsui``, ``glReadPixelsub``, ...), the ctypes type names
-(``GLfloat``, ``GLfloat_4``, ...), and for every other GL 1.x command a stand-in that is
-false and raises ``NullFunctionError`` naming it.
+(``glVertexPointerf``, ``glDrawElementsui``, ``glReadPixelsub``, ...) and the ctypes type
+names (``GLfloat``, ``GLfloat_4``, ...). Every GL 1.0-1.5 command is implemented.
 """
 
 # ruff: noqa: F403, F405, N802 - a GL namespace: star exports and GL's names
@@ -50,12 +49,10 @@ from ..api.command import gl_command as _gl_command
 from ..api.convert import Signature as _Signature
 from ..api.convert import array_shape as _array_shape
 from ..api.convert import c_array as _c_array
-from ..core import enums as _enums
 from ..core import state as _state
 from ..core.dirty import Dirty as _Dirty
 from ..core.enums import *
 from ..core.errors import Error, GLError, NullFunctionError  # noqa: F401 - exported, as PyOpenGL does
-from ..core.errors import Unimplemented as _Unimplemented
 from ..pixels import formats as _formats
 from ..pyopengl import constants as _constants
 from ..pyopengl import selection as _records
@@ -320,6 +317,10 @@ glCompressedTexSubImage1D = _dimensions_as_ints(
     _compressed.compressed_tex_sub_image_1d, range(2, 4)
 )
 glCompressedTexSubImage2D = _dimensions_as_ints(_compressed.glCompressedTexSubImage2D, range(2, 6))
+glCompressedTexImage3D = _dimensions_as_ints(_compressed.compressed_tex_image_3d, range(3, 6))
+glCompressedTexSubImage3D = _dimensions_as_ints(
+    _compressed.compressed_tex_sub_image_3d, range(2, 8)
+)
 
 
 def glGetCompressedTexImage(target: Any, level: Any, img: Any = None) -> None:
@@ -1076,21 +1077,6 @@ globals().update({n: getattr(_constants, n) for n in _constants.TYPES if n not i
 
 # -- everything else of GL 1.x: present by name, false, and an error when called --------
 
-
-# PyOpenGL's own names over commands glemu does not implement: its aliases and typed forms.
-_PYOPENGL_HELPERS = (
-    "glTexParameter",
-    *(f"glGetTexImage{s}" for s in ("b", "d", "f", "i", "s", "ub", "ui", "us")),
-    *(
-        f"gl{stem}{n}D{s}"
-        for stem in ("TexImage", "TexSubImage")
-        for n in (1, 2, 3)
-        for s in ("b", "f", "i", "s", "ub", "ui", "us")
-    ),
-)
-for _name in (*_enums.COMMANDS, *_PYOPENGL_HELPERS):
-    if _name not in globals():
-        globals()[_name] = _Unimplemented(_name)
 
 # -- what else PyOpenGL's namespace binds --------------------------------------------------
 # PyOpenGL's OpenGL.GL has no __all__, so a star import of it also binds what it imported,

@@ -1,9 +1,11 @@
-"""Compressed texture images (GL 2.1 section 3.8.3): glCompressedTexImage1D/2D,
-glCompressedTexSubImage1D/2D and glGetCompressedTexImage, with Mesa 22.3's checks in its
+"""Compressed texture images (GL 2.1 section 3.8.3): glCompressedTexImage1D/2D/3D,
+glCompressedTexSubImage1D/2D/3D and glGetCompressedTexImage, with Mesa 22.3's checks in its
 order (``teximage.c``: ``compressed_texture_error_check``, ``compressed_subtexture_error_check``;
 ``texgetimage.c``: ``getcompressedteximage_error_check``); the formats are
 ``pixels.compressed``'s. Mesa compresses no 1D texture: glCompressedTexImage1D and
-glCompressedTexSubImage1D are always GL_INVALID_ENUM. The 3D forms wait for 3D textures.
+glCompressedTexSubImage1D are always GL_INVALID_ENUM; and no 3D texture given compressed:
+glCompressedTexImage3D is GL_INVALID_ENUM, glCompressedTexSubImage3D GL_INVALID_OPERATION
+on GL_TEXTURE_3D. Cube map faces are 2D images as GL_TEXTURE_2D's are.
 
 PyOpenGL 4.0 (``GL/images.py: compressedImageFunction``) drops the ``imageSize`` argument and
 passes the byte count of ``data`` (``ArrayDatatype.arrayByteCount``: a list has none, its
@@ -20,13 +22,13 @@ from typing import Any
 import numpy as np
 
 from ..core import enums as E
+from ..core import state as S
 from ..core.context import Context
 from ..core.dirty import Dirty
 from ..pixels import compressed
 from .buffers import client_bytes as output_bytes
 from .command import gl_command
 from .teximage import PROXIES, image_target, level_changed, level_in_range, set_level, size_legal
-from .textures import bound_texture
 
 
 def _data(data: Any) -> tuple[int, np.ndarray | None]:
@@ -126,8 +128,8 @@ def _compressed_sub_image(
     ctx: Context, target: int, level: int, x: int, y: int, width: int, height: int,
     internal: int, size: int, data: np.ndarray | None,
 ) -> None:  # fmt: skip
-    if target not in (E.GL_TEXTURE_2D,):
-        ctx.set_error(E.GL_INVALID_ENUM)
+    texture = image_target(ctx, target, 2, proxies=False)  # (a cube map's face)
+    if texture is None:
         return
     fmt = compressed.compressed_format(internal)
     if fmt is None:
@@ -139,7 +141,6 @@ def _compressed_sub_image(
     if size != compressed.image_size(fmt, max(width, 0), max(height, 0)):
         ctx.set_error(E.GL_INVALID_VALUE)
         return
-    texture = bound_texture(ctx, target)
     image = texture.levels[level]
     if image is None or image.internal != internal:  # (Mesa: the format as named)
         ctx.set_error(E.GL_INVALID_OPERATION)
@@ -172,6 +173,35 @@ def compressed_tex_sub_image_1d(ctx: Context, *args: Any) -> None:
 
 
 @gl_command(
+    "glCompressedTexImage3D", "enum int enum sizei sizei sizei int pointer",
+    convert=_image_convert, passed=_passed, compiled=_not_proxy, dirties=Dirty.TEXTURE,
+)  # fmt: skip
+def compressed_tex_image_3d(ctx: Context, *args: Any) -> None:
+    """Mesa 22.3 takes no compressed 3D image (``_mesa_target_can_be_compressed``; only
+    a 2D array, a GL 3.0 target, could be), whatever the arguments."""
+    ctx.set_error(E.GL_INVALID_ENUM)
+
+
+@gl_command(
+    "glCompressedTexSubImage3D", "enum int int int int sizei sizei sizei enum pointer",
+    convert=_image_convert, passed=_passed, dirties=Dirty.TEXTURE,
+)  # fmt: skip
+def compressed_tex_sub_image_3d(ctx: Context, target: int, *args: Any) -> None:
+    """Mesa's ``compressed_subtexture_target_check``: no format is compressed in 3D
+    (GL_INVALID_OPERATION, before any other check), another target GL_INVALID_ENUM."""
+    ctx.set_error(E.GL_INVALID_OPERATION if target == E.GL_TEXTURE_3D else E.GL_INVALID_ENUM)
+
+
+# The images glGetCompressedTexImage reads, by their dimensions.
+_GET_DIMENSIONS = {
+    E.GL_TEXTURE_1D: 1,
+    E.GL_TEXTURE_2D: 2,
+    E.GL_TEXTURE_3D: 3,
+    **dict.fromkeys(S.CUBE_FACES, 2),
+}
+
+
+@gl_command(
     "glGetCompressedTexImage", "enum int void*",  # PyOpenGL's raw function, through ctypes
     convert=lambda target, level, img: (target, level, None if img is None else output_bytes(img)),
     compiled=False, dirties=Dirty.NONE,
@@ -180,16 +210,21 @@ def get_compressed_tex_image(
     ctx: Context, target: int, level: int, target_bytes: np.ndarray | None
 ) -> None:
     """The level's block bytes into the client memory ``target_bytes``."""
-    if target not in (E.GL_TEXTURE_1D, E.GL_TEXTURE_2D):
+    dims = _GET_DIMENSIONS.get(target)
+    if dims is None:
         ctx.set_error(E.GL_INVALID_ENUM)
         return
-    if not level_in_range(ctx, level):
+    if not level_in_range(ctx, level, dims):
         return
-    image = bound_texture(ctx, target).levels[level]
-    if image is None or not isinstance(image, compressed.CompressedLevel):
-        # (measured: a level never given GL_INVALID_VALUE, an uncompressed one
-        # GL_INVALID_OPERATION)
-        ctx.set_error(E.GL_INVALID_VALUE if image is None else E.GL_INVALID_OPERATION)
+    image = image_target(ctx, target, dims, proxies=False).levels[level]
+    if image is None:
+        # Mesa checks the call's sizes, a missing level's 0 x 0 x 0: a 1D image's height
+        # and a 2D one's depth must be 1, a 3D one's or a face's pass (then nothing).
+        if target in (E.GL_TEXTURE_1D, E.GL_TEXTURE_2D):
+            ctx.set_error(E.GL_INVALID_VALUE)
+        return
+    if not isinstance(image, compressed.CompressedLevel):
+        ctx.set_error(E.GL_INVALID_OPERATION)
         return
     if target_bytes is not None:
         count = min(image.blocks.size, target_bytes.size)

@@ -159,7 +159,7 @@ def _tex_image(
     if error == E.GL_NO_ERROR:
         error = formats.teximage_format_error(base, fmt, kind)
     if error == E.GL_NO_ERROR and packed is not None and internal not in compressed.GENERIC:
-        if dims == 1:  # no compressed 1D textures
+        if dims != 2:  # no compressed 1D textures, nor (Mesa 22.3) 3D ones
             error = E.GL_INVALID_ENUM
         elif border != 0 or not compressed.encodable(packed):
             error = E.GL_INVALID_OPERATION

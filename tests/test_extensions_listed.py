@@ -1,22 +1,9 @@
-"""Every GL 1.0-1.5 entry point of glemu.GL is implemented, but those of the features other
-issues build (each listed with what it waits for)."""
+"""Each extension glemu lists has all its commands (every GL 1.0-1.5 entry point is
+implemented: tests/test_pyopengl_conventions.py)."""
 
 from __future__ import annotations
 
 import glemu.GL as gl
-from glemu.core.enums import COMMANDS
-from glemu.core.errors import Unimplemented
-
-# The stand-ins still there, by the work they wait for.
-WAITING = {
-    "3D compressed textures": {"glCompressedTexImage3D", "glCompressedTexSubImage3D"},
-}  # fmt: skip
-
-
-def test_only_the_entry_points_of_other_issues_are_stand_ins():
-    stand_ins = {name for name in COMMANDS if isinstance(getattr(gl, name), Unimplemented)}
-    waiting = set().union(*WAITING.values())
-    assert stand_ins == waiting, (sorted(stand_ins - waiting), sorted(waiting - stand_ins))
 
 
 def test_every_extension_listed_has_all_its_commands():
