@@ -401,12 +401,14 @@ def upload_format(internal: int, dims: int) -> tuple[int, CompressedFormat | Non
     """What a glTexImage or glCopyTexImage of ``internal`` stores: (the internal format
     whose storage an uncompressed image takes, None) or (the format's enum, the compressed
     format), or None when ``internal`` names no compressed format (generic or specific).
-    On a 1D target a generic format is its base format, unsized (st_ChooseTextureFormat)."""
+    On a 1D target a generic format is its base format, unsized (st_ChooseTextureFormat);
+    on a 3D one too, where Mesa compresses each slice (not built: glemu's compressed levels
+    are 2D; ARCHITECTURE.md, "Not built yet")."""
     generic = GENERIC.get(internal)
     if generic is not None:
         base, chosen = generic
         fmt = FORMATS.get(chosen)
-        if dims == 1:
+        if dims != 2:
             return base, None
         return (_UNCOMPRESSED[base], None) if fmt is None else (fmt.enum, fmt)
     fmt = compressed_format(internal)
