@@ -467,6 +467,7 @@ EXTENSIONS = (
     "GL_ARB_multitexture",
     "GL_ARB_occlusion_query",
     "GL_ARB_point_parameters",
+    "GL_ARB_texture_compression",
     "GL_ARB_texture_cube_map",
     "GL_ARB_texture_env_add",
     "GL_ARB_texture_env_combine",
