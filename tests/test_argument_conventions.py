@@ -13,6 +13,7 @@ import numpy as np
 import pytest
 from conftest import assert_matches_mesa, assert_same_observations
 from conventions_calls import SAMPLES, run_cases, variants
+from reference_pyopengl import is_3
 
 import glemu
 import glemu.GL as gl
@@ -55,17 +56,9 @@ PYOPENGL_31_CHANGES = {
     # 3.1's (OpenGL/GL/pointers.py) returns the array last given for the pointer, or a
     # c_void_p; 4.0's returns the pointer as a numpy uint64 (not measured under 3.1).
     "glGetPointerv": "a numpy uint64, not the array given or a c_void_p",
+    # 3.1's wrapper calls glget.glGetTexLevelParameteriv, which 3.1 lacks: AttributeError.
+    "glGetCompressedTexImage": "the image's bytes, not an AttributeError",
 }
-
-
-def _pyopengl_3(mesa) -> bool:
-    return mesa.run("test_argument_conventions:pyopengl_version").startswith("3.")
-
-
-def pyopengl_version(gl) -> str:
-    import OpenGL
-
-    return OpenGL.__version__
 
 
 @pytest.fixture(scope="session")  # once, whatever the order (conftest.py)
@@ -79,7 +72,7 @@ def observations(mesa):
         glemu.Context(16, 16).make_current()
         ours[name] = run_cases(gl, name)
     theirs = dict(zip(names, mesa.collect(), strict=True))
-    return ours, theirs, _pyopengl_3(mesa)
+    return ours, theirs, is_3(mesa)
 
 
 def test_every_entry_point_glemu_implements_is_sampled():

@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 from conftest import assert_matches_mesa, assert_same_observations, run_glemu
+from reference_pyopengl import is_3
 from scenes_texture_matrix import AFTER_POP, CELL, SCENES
 
 PROBES = [
@@ -54,6 +55,11 @@ def test_probe_agrees_with_mesa(mesa, probe):
     ],
 )
 def test_compressed_probe_agrees_with_mesa(mesa, probe):
+    if probe != "listed_formats" and is_3(mesa):
+        pytest.skip(
+            "PyOpenGL 3.1's glGetCompressedTexImage raises AttributeError (its wrapper calls "
+            "glget.glGetTexLevelParameteriv, which 3.1 lacks): the probes read levels by it"
+        )
     name = f"probes_compressed:{probe}"
     assert_same_observations(run_glemu(name), mesa.run(name))
 
