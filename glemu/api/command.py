@@ -329,7 +329,8 @@ def raise_pending_error(
     converted arguments in all three tuples (``c_args``, its arrays as C arrays, but a
     ctypes array as it was given: PyOpenGL's handler passes one on unconverted; an output
     array not given is ``output(*c_args)``, the one PyOpenGL makes; where the Wrapper
-    passes the C function arguments of its own, ``cArguments`` is ``passed(*c_args)``)
+    passes the C function arguments of its own, ``cArgs`` and ``cArguments`` are
+    ``passed(*c_args)``)
     and the C function's result, None."""
     if (
         ctx.error_flag

@@ -22,13 +22,20 @@ from typing import Any
 import numpy as np
 
 from ..core import enums as E
-from ..core import state as S
 from ..core.context import Context
 from ..core.dirty import Dirty
 from ..pixels import compressed
 from .buffers import client_bytes as output_bytes
 from .command import gl_command
-from .teximage import PROXIES, image_target, level_changed, level_in_range, set_level, size_legal
+from .teximage import (
+    PROXIES,
+    image_dimensions,
+    image_target,
+    level_changed,
+    level_in_range,
+    set_level,
+    size_legal,
+)
 
 
 def _data(data: Any) -> tuple[int, np.ndarray | None]:
@@ -192,15 +199,6 @@ def compressed_tex_sub_image_3d(ctx: Context, target: int, *args: Any) -> None:
     ctx.set_error(E.GL_INVALID_OPERATION if target == E.GL_TEXTURE_3D else E.GL_INVALID_ENUM)
 
 
-# The images glGetCompressedTexImage reads, by their dimensions.
-_GET_DIMENSIONS = {
-    E.GL_TEXTURE_1D: 1,
-    E.GL_TEXTURE_2D: 2,
-    E.GL_TEXTURE_3D: 3,
-    **dict.fromkeys(S.CUBE_FACES, 2),
-}
-
-
 @gl_command(
     "glGetCompressedTexImage", "enum int void*",  # PyOpenGL's raw function, through ctypes
     convert=lambda target, level, img: (target, level, None if img is None else output_bytes(img)),
@@ -210,7 +208,7 @@ def get_compressed_tex_image(
     ctx: Context, target: int, level: int, target_bytes: np.ndarray | None
 ) -> None:
     """The level's block bytes into the client memory ``target_bytes``."""
-    dims = _GET_DIMENSIONS.get(target)
+    dims = image_dimensions(target)
     if dims is None:
         ctx.set_error(E.GL_INVALID_ENUM)
         return

@@ -59,13 +59,19 @@ _ROW_ALIGNMENT = _LEVEL_ALIGNMENT = 64
 _COPY_REFUSED = frozenset({1, 2, 3, 4})
 
 
+def image_dimensions(target: int) -> int | None:
+    """The dimensions of the images ``target`` names (a cube map's face: 2), or None where
+    it names none (GL_TEXTURE_CUBE_MAP, a proxy, any other enum)."""
+    return None if target == E.GL_TEXTURE_CUBE_MAP else _DIMENSIONS.get(target)
+
+
 def image_target(ctx: Context, target: int, dims: int, proxies: bool) -> Any:
     """The object a command of ``dims`` dimensions names by ``target`` (its proxy object
     for a proxy target, when ``proxies``; a cube map's face for a face), or None with
     GL_INVALID_ENUM."""
     if proxies and target in PROXIES and _DIMENSIONS[PROXIES[target]] == dims:
         return ctx.proxy_textures[target]
-    if _DIMENSIONS.get(target) != dims or target == E.GL_TEXTURE_CUBE_MAP:
+    if image_dimensions(target) != dims:
         ctx.set_error(E.GL_INVALID_ENUM)
         return None
     return _target_object(ctx, target)
