@@ -609,7 +609,7 @@ def copied_images(gl):
     rng = np.random.default_rng(4)
     gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
     gl.glDrawPixels(16, 16, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, _image(4, 16, 16, 4))
-    internals = [i for i in sorted(formats.INTERNAL_FORMATS) if i not in (1, 2, 3, 4)]
+    internals = [i for i in sorted(formats.COLOR_INTERNAL_FORMATS) if i not in (1, 2, 3, 4)]
     out = []
 
     def read(target):

@@ -106,7 +106,7 @@ def test_every_internal_format_stores_as_mesa(mesa):
             [],
             reads,
         )  # fmt: skip
-        for internal in sorted(formats.INTERNAL_FORMATS)
+        for internal in sorted(formats.COLOR_INTERNAL_FORMATS)
         for fmt, kind in PAIRS
     ]
     theirs = mesa.run_each("probes_pixels:tex_images", [(cases,)])[0]
@@ -129,7 +129,7 @@ def test_10_bit_codes_into_16_bits_as_mesa(mesa):
     reads = [(E.GL_RGBA, E.GL_UNSIGNED_SHORT, TIGHT, 1024 * 8)]
     cases = [
         (internal, 32, 32, 0, fmt, kind, _every_10_bit_code(kind), TIGHT, [], reads)
-        for internal in sorted(formats.INTERNAL_FORMATS)
+        for internal in sorted(formats.COLOR_INTERNAL_FORMATS)
         for kind in (E.GL_UNSIGNED_INT_10_10_10_2, E.GL_UNSIGNED_INT_2_10_10_10_REV)
         for fmt in (E.GL_RGBA, E.GL_BGRA)
         if formats.choose_storage(internal, fmt, kind, False).bits == 16

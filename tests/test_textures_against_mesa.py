@@ -64,6 +64,14 @@ def test_compressed_probe_agrees_with_mesa(mesa, probe):
     assert_same_observations(run_glemu(name), mesa.run(name))
 
 
+@pytest.mark.parametrize(
+    "probe", ["uploads", "transfer_and_swapping", "copies", "sub_images_and_errors"]
+)
+def test_depth_texture_probe_agrees_with_mesa(mesa, probe):
+    name = f"probes_depth:{probe}"
+    assert_same_observations(run_glemu(name), mesa.run(name))
+
+
 def _checks_across(image, cells, size):
     """How many times the color changes along the middle row of each cell."""
     row = image[size // 2, :, :3].astype(int)

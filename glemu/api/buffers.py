@@ -10,8 +10,8 @@ from ..core import enums as E
 from ..core.context import Context
 from ..core.dirty import Dirty
 from ..framebuffer.accum import clear_value as accum_clear_value
-from ..framebuffer.buffers import DEPTH_MAX, depth_to_unorm24, float_to_unorm8
-from ..pixels import convert, teximage, transfer
+from ..framebuffer.buffers import depth_to_unorm24, float_to_unorm8
+from ..pixels import convert, depth, teximage, transfer
 from ..pixels.formats import ARRAY_TYPES, PACKED_TYPES, STORAGE
 from .command import gl_command
 from .convert import GL_DTYPES, clamped01_each
@@ -204,10 +204,6 @@ _COMPONENT_TYPES = (
 )
 
 
-def _trunc_int(values: np.ndarray) -> np.ndarray:
-    return np.trunc(values).astype(np.int64)
-
-
 def _color_to_type(u8: np.ndarray, kind: int) -> np.ndarray:
     """8-bit color channels as Mesa's packing converts them: wider unsigned types repeat
     the byte, signed types are the unsigned value halved, floats u * (1/255) in float32."""
@@ -230,9 +226,8 @@ def _color_to_type(u8: np.ndarray, kind: int) -> np.ndarray:
 def _depth_to_type(ctx: Context, z24: np.ndarray, kind: int) -> np.ndarray:
     """24-bit depth as Mesa's glReadPixels converts it (measured against Mesa 22.3): the
     32-bit form repeats the high bits (its fast path: no depth scale or bias, no byte swap);
-    the others go through the float depth, scaled, biased and clamped
-    (``_mesa_pack_depth_span``), then truncated or rounded, the signed ones by Mesa's old
-    (2c + 1) / (2^b - 1) inverse."""
+    the others go through the float depth, scaled, biased and clamped, as
+    ``_mesa_pack_depth_span`` (``depth.client_values``)."""
     mode = ctx.pixel_mode
     scaled = mode.depth_scale != 1.0 or mode.depth_bias != 0.0
     if (
@@ -242,19 +237,8 @@ def _depth_to_type(ctx: Context, z24: np.ndarray, kind: int) -> np.ndarray:
     ):
         z = z24.astype(np.uint64)
         return ((z << 8) | (z >> 16)).astype(np.uint32)
-    zf = transfer.depth_scale_bias(mode, (z24 / DEPTH_MAX).astype(np.float32))
-    if kind == E.GL_FLOAT:
-        return zf
-    z = zf.astype(np.float64)
-    converted = {
-        E.GL_UNSIGNED_INT: lambda: _trunc_int(z * 4294967295.0) & 0xFFFFFFFF,
-        E.GL_UNSIGNED_BYTE: lambda: _trunc_int(zf * np.float32(255.0)),
-        E.GL_INT: lambda: _trunc_int(z * 2147483647.0),
-        E.GL_UNSIGNED_SHORT: lambda: np.rint(z * 65535.0).astype(np.int64),
-        E.GL_SHORT: lambda: (_trunc_int(z * 65535.0) - 1) // 2,
-        E.GL_BYTE: lambda: (_trunc_int(z * 255.0) - 1) // 2,
-    }[kind]()
-    return np.maximum(converted, 0).astype(GL_DTYPES[kind])  # C's division: (0 - 1) / 2 = 0
+    zf = transfer.depth_scale_bias(mode, depth.texel_floats(z24, 24))
+    return depth.client_values(zf, kind)
 
 
 def _color_values(ctx: Context, u8: np.ndarray, fmt: int, kind: int) -> np.ndarray:

@@ -27,6 +27,7 @@ from ..core.dirty import Dirty
 from ..core.textures import TextureObject
 from ..framebuffer.buffers import read_rectangle
 from ..pixels import compressed, formats, mipmap, teximage, transfer, unpack
+from ..pixels.depth import client_values, copied_codes, scaled_copied_codes, texel_floats
 from ..pixels.formats import SIZE_QUERIES
 from .buffers import client_bytes as output_bytes
 from .command import gl_command
@@ -164,6 +165,8 @@ def _tex_image(
         error = E.GL_INVALID_VALUE
     if error == E.GL_NO_ERROR:
         error = formats.teximage_format_error(base, fmt, kind)
+    if error == E.GL_NO_ERROR and base == E.GL_DEPTH_COMPONENT and dims == 3:
+        error = E.GL_INVALID_OPERATION  # (_mesa_legal_texture_base_format_for_target)
     if error == E.GL_NO_ERROR and packed is not None and internal not in compressed.GENERIC:
         if dims != 2:  # no compressed 1D textures, nor (Mesa 22.3) 3D ones
             error = E.GL_INVALID_ENUM
@@ -210,7 +213,7 @@ def _tex_image(
             store[E.GL_UNPACK_SKIP_IMAGES] += border
         image = teximage.store_image(
             internal, base, width, height, fmt, kind, data, store, _transfer(ctx),
-            _index_rgba(ctx), slices,
+            _index_rgba(ctx), slices, _depth_transfer(ctx),
         )._replace(internal=given)  # fmt: skip
     set_level(texture, level, image)
 
@@ -240,6 +243,11 @@ def _transfer(ctx: Context) -> teximage.RgbaOps | None:
     if not mode.transfer_ops:
         return None
     return functools.partial(transfer.rgba_transfer_cpu, mode, ctx.pixel_maps)
+
+
+def _depth_transfer(ctx: Context) -> tuple[float, float]:
+    """GL_DEPTH_SCALE and GL_DEPTH_BIAS, which a depth texture's upload goes through."""
+    return ctx.pixel_mode.depth_scale, ctx.pixel_mode.depth_bias
 
 
 def _index_rgba(ctx: Context) -> teximage.IndexOps:
@@ -377,7 +385,7 @@ def _tex_sub_image(
         return
     teximage.store_subimage(
         image, x, y, width, height, fmt, kind, data, store, _transfer(ctx),
-        _index_rgba(ctx), z, depth,
+        _index_rgba(ctx), z, depth, _depth_transfer(ctx),
     )  # fmt: skip
     level_changed(texture, level)
 
@@ -409,6 +417,35 @@ def _framebuffer_rgba(ctx: Context, x: int, y: int, width: int, height: int) -> 
     return read_rectangle(source, x, y, width, height)
 
 
+def _copy_source_missing(ctx: Context, base: int) -> bool:
+    """Whether the buffer a copy into a texture of ``base`` reads is missing: the depth
+    buffer for a depth texture, else the read color buffer (GL_NONE: Mesa 22.3 crashes)."""
+    if base == E.GL_DEPTH_COMPONENT:
+        return not ctx.has_depth_buffer
+    return ctx.pixel_mode.read_buffer == E.GL_NONE
+
+
+def _copy_into(
+    ctx: Context, image: teximage.StoredLevel, x0: int, y0: int, x: int, y: int,
+    width: int, height: int,
+) -> None:  # fmt: skip
+    """The framebuffer rectangle at (x, y) stored into ``image`` at (x0, y0): a depth
+    texture's from the depth buffer (``copied_codes``; ``scaled_copied_codes`` under
+    GL_DEPTH_SCALE or GL_DEPTH_BIAS), a color one's from the read buffer
+    (``teximage.copy_image``)."""
+    if image.depth_bits:
+        z24 = read_rectangle(ctx.framebuffer.depth, x, y, width, height)
+        scale, bias = _depth_transfer(ctx)
+        if scale == 1.0 and bias == 0.0:
+            codes = copied_codes(z24, image.depth_bits)
+        else:  # (Mesa's software copy, in integers)
+            codes = scaled_copied_codes(z24, image.depth_bits, scale, bias)
+        image.codes[y0 : y0 + height, x0 : x0 + width, 0] = codes
+        return
+    pixels = _framebuffer_rgba(ctx, x, y, width, height)
+    teximage.copy_image(image, x0, y0, pixels, _transfer(ctx))
+
+
 def _copy_tex_image(
     ctx: Context, dims: int, target: int, level: int, internal: int, x: int, y: int,
     width: int, height: int, border: int,
@@ -434,22 +471,20 @@ def _copy_tex_image(
         if border != 0 or not compressed.encodable(packed):
             ctx.set_error(E.GL_INVALID_OPERATION)
             return
-    if ctx.pixel_mode.read_buffer == E.GL_NONE:  # no source (Mesa 22.3 crashes here)
+    if _copy_source_missing(ctx, base):
         ctx.set_error(E.GL_INVALID_OPERATION)
         return
     if not size_legal(level, (width, height)[:dims], border, target):
         ctx.set_error(E.GL_INVALID_VALUE)
         return
     inner = (width - 2 * border, height - 2 * border if dims == 2 else 1)
-    pixels = _framebuffer_rgba(ctx, x + border, y + border if dims == 2 else y, *inner)
     stored = compressed.EIGHT_BIT[base] if packed is not None else internal
     if upload is not None and packed is None:
         stored = upload[0]  # a generic format stored uncompressed
-    image = teximage.store_image(
-        stored, base, pixels.shape[1], pixels.shape[0], E.GL_RGBA, E.GL_UNSIGNED_BYTE,
-        None, ctx.pixel_store.values,
-    )  # fmt: skip
-    teximage.copy_image(image, 0, 0, pixels, _transfer(ctx))
+    # (no client format and type: an unsized depth format takes Mesa's default, 24 bits)
+    fmt = E.GL_DEPTH_COMPONENT if base == E.GL_DEPTH_COMPONENT else E.GL_RGBA
+    image = teximage.store_image(stored, base, *inner, fmt, E.GL_NONE, None, ctx.pixel_store.values)
+    _copy_into(ctx, image, 0, 0, x + border, y + border if dims == 2 else y, *inner)
     if packed is not None:  # Mesa's fallback copy: the pixels stored as a glTexSubImage
         image = compressed.encoded_level(packed, image, internal)
     set_level(texture, level, image._replace(internal=internal) if packed is None else image)
@@ -480,11 +515,11 @@ def _copy_tex_sub_image(
     if misaligned or not compressed.encodable_level(image):
         ctx.set_error(E.GL_INVALID_OPERATION)
         return
-    if ctx.pixel_mode.read_buffer == E.GL_NONE:
+    if _copy_source_missing(ctx, image.base):
         ctx.set_error(E.GL_INVALID_OPERATION)
         return
-    pixels = _framebuffer_rgba(ctx, x, y, width, height)
     if isinstance(image, compressed.CompressedLevel):
+        pixels = _framebuffer_rgba(ctx, x, y, width, height)
         if width and height:
             base = image.base
             eight_bit = teximage.store_image(
@@ -497,7 +532,7 @@ def _copy_tex_sub_image(
             image.write_blocks(xoffset, yoffset, width, height, sub.blocks)
     else:
         into = image.slice(zoffset) if image.three_d else image
-        teximage.copy_image(into, xoffset, yoffset, pixels, _transfer(ctx))
+        _copy_into(ctx, into, xoffset, yoffset, x, y, width, height)
     level_changed(texture, level)
 
 
@@ -564,6 +599,8 @@ def level_parameter(ctx: Context, target: int, level: int, pname: int) -> tuple 
         return (int(packed),)
     if pname in SIZE_QUERIES:
         return (image.sizes()[SIZE_QUERIES.index(pname)],)
+    if pname == E.GL_TEXTURE_DEPTH_SIZE:
+        return (formats.depth_size(image.storage),)
     return (
         {
             E.GL_TEXTURE_WIDTH: image.width,
@@ -599,6 +636,18 @@ def get_tex_level_parameterfv(
     return None if values is None else np.array(values, np.float32)
 
 
+def _depth_values(ctx: Context, image: teximage.StoredLevel, kind: int) -> np.ndarray:
+    """A depth texture's texels as glGetTexImage gives them in a client type: its codes
+    as they are into the type of their width (Mesa's memcpy: GL_UNSIGNED_SHORT of 16 bits,
+    GL_UNSIGNED_INT of 32; not under GL_PACK_SWAP_BYTES), else as floats, scaled and biased,
+    then converted (``_mesa_pack_depth_span``)."""
+    bits, codes = image.depth_bits, image.codes[..., 0]
+    swap = ctx.pixel_store.values[E.GL_PACK_SWAP_BYTES]
+    if not swap and (bits, kind) in ((16, E.GL_UNSIGNED_SHORT), (32, E.GL_UNSIGNED_INT)):
+        return codes.astype(np.uint16 if bits == 16 else np.uint32)
+    return client_values(transfer.depth_scale_bias(ctx.pixel_mode, texel_floats(codes, bits)), kind)
+
+
 @gl_command(
     "glGetTexImage", "enum int enum enum void*",  # PyOpenGL's wrapper calls it through ctypes
     convert=lambda target, level, fmt, kind, array: (target, level, fmt, kind, output_bytes(array)),
@@ -625,7 +674,7 @@ def get_tex_image(
     if error != E.GL_NO_ERROR:
         ctx.set_error(error)
         return
-    words = None
+    words = _depth_values(ctx, image, kind) if image.depth_bits else None
     if isinstance(image, compressed.CompressedLevel):
         words = compressed.blit_words(image, fmt, kind)
         image = image.read_back()

@@ -166,6 +166,7 @@ def _formats(*formats: StorageFormat) -> dict[str, StorageFormat]:
 
 
 _L, _A, _LA, _I = E.GL_LUMINANCE, E.GL_ALPHA, E.GL_LUMINANCE_ALPHA, E.GL_INTENSITY
+_D = E.GL_DEPTH_COMPONENT
 STORAGE = _formats(
     StorageFormat("R8G8B8A8_UNORM", E.GL_RGBA, ("u8",) * 4),
     StorageFormat("R8G8B8X8_UNORM", E.GL_RGB, ("u8",) * 4, True),
@@ -188,10 +189,14 @@ STORAGE = _formats(
     StorageFormat("B2G3R3_UNORM", E.GL_RGB, _unorm(3, 3, 2)),
     StorageFormat("R10G10B10A2_UNORM", E.GL_RGBA, _unorm(10, 10, 10, 2)),
     StorageFormat("R10G10B10X2_UNORM", E.GL_RGB, _unorm(10, 10, 10, 2), True),
+    # Depth textures' (glemu.pixels.depth): their codes in the first channel.
+    StorageFormat("Z16_UNORM", E.GL_DEPTH_COMPONENT, ("u16",)),
+    StorageFormat("Z24X8_UNORM", E.GL_DEPTH_COMPONENT, _unorm(24, 8), True),
+    StorageFormat("Z32_UNORM", E.GL_DEPTH_COMPONENT, ("u32",)),
 )
 
-# Each internal format of GL 1.1: its base format and the storage format_map's list gives
-# it on llvmpipe (the *_SIZE queries of every one measured).
+# Each internal format of GL 1.1, and the depth formats of GL 1.4: its base format and the
+# storage format_map's list gives it on llvmpipe (the *_SIZE queries of every one measured).
 _INTERNAL: dict[int, tuple[int, str]] = {
     **dict.fromkeys((1, _L, E.GL_LUMINANCE4, E.GL_LUMINANCE8), (_L, "L8_UNORM")),
     **dict.fromkeys((E.GL_LUMINANCE12, E.GL_LUMINANCE16), (_L, "L16_UNORM")),
@@ -216,15 +221,22 @@ _INTERNAL: dict[int, tuple[int, str]] = {
     E.GL_RGB5_A1: (E.GL_RGBA, "B5G5R5A1_UNORM"),
     E.GL_RGB10_A2: (E.GL_RGBA, "R10G10B10A2_UNORM"),
     **dict.fromkeys((E.GL_RGBA12, E.GL_RGBA16), (E.GL_RGBA, "R16G16B16A16_UNORM")),
+    **dict.fromkeys((_D, E.GL_DEPTH_COMPONENT24), (_D, "Z24X8_UNORM")),
+    E.GL_DEPTH_COMPONENT16: (_D, "Z16_UNORM"),
+    E.GL_DEPTH_COMPONENT32: (_D, "Z32_UNORM"),
 }
 INTERNAL_FORMATS = frozenset(_INTERNAL)
+COLOR_INTERNAL_FORMATS = frozenset(i for i, (base, _) in _INTERNAL.items() if base != _D)
 
 # st_ChooseTextureFormat: an unsized internal format takes the storage that matches the
 # client's format and (unsigned) type exactly, when llvmpipe samples one and its base is
 # the internal format (measured: GL_RGBA with GL_UNSIGNED_SHORT data is stored in 16 bits,
-# GL_RGB with GL_UNSIGNED_SHORT_5_6_5 in 5/6/5; not under GL_UNPACK_SWAP_BYTES).
-_UNSIZED = frozenset({_L, _A, _LA, _I, E.GL_RGB, E.GL_RGBA})
+# GL_RGB with GL_UNSIGNED_SHORT_5_6_5 in 5/6/5, GL_DEPTH_COMPONENT with GL_UNSIGNED_SHORT
+# in 16 bits; not under GL_UNPACK_SWAP_BYTES).
+_UNSIZED = frozenset({_L, _A, _LA, _I, E.GL_RGB, E.GL_RGBA, _D})
 _MATCHING: dict[tuple[int, int], str] = {
+    (_D, E.GL_UNSIGNED_SHORT): "Z16_UNORM",
+    (_D, E.GL_UNSIGNED_INT): "Z32_UNORM",
     (E.GL_RGBA, E.GL_UNSIGNED_SHORT): "R16G16B16A16_UNORM",
     (_L, E.GL_UNSIGNED_SHORT): "L16_UNORM",
     (_A, E.GL_UNSIGNED_SHORT): "A16_UNORM",
@@ -292,7 +304,13 @@ _CHANNEL_QUERIES = {
     _A: (3,),
     _I: (5,),
     _LA: (4, 3),
+    _D: (),  # GL_TEXTURE_DEPTH_SIZE instead (``depth_size``)
 }
+
+
+def depth_size(storage: StorageFormat) -> int:
+    """GL_TEXTURE_DEPTH_SIZE of a level in ``storage``: its depth bits, 0 for a color one."""
+    return storage.bits if storage.base == _D else 0
 
 
 def channel_sizes(storage: StorageFormat) -> tuple[int, ...]:

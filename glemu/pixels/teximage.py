@@ -15,7 +15,7 @@ from typing import NamedTuple
 import numpy as np
 
 from ..core import enums as E
-from . import convert
+from . import convert, depth
 from .formats import (
     ARRAY_TYPES,
     FORMAT_COMPONENTS,
@@ -125,16 +125,29 @@ class StoredLevel(NamedTuple):
         )
         return np.stack(self._sampled(widened, 255), axis=-1).astype(np.uint8)
 
+    @property
+    def depth_bits(self) -> int:
+        """A depth texture's bits (16, 24 or 32), 0 for a color one."""
+        return self.storage.bits if self.base == E.GL_DEPTH_COMPONENT else 0
+
     def sampled_codes(self) -> np.ndarray:
         """The codes llvmpipe's float sampler (``lp_bld_sample_soa``) reads, (height, width,
         4) int64, spread by base format; times ``code_scales`` they are the channels'
-        floats. A constant channel (the alpha of RGB and L, the colors of A) is 1 (or 0)."""
+        floats. A constant channel (the alpha of RGB and L, the colors of A) is 1 (or 0).
+        A depth texture's are its depth's alone, in the first (``depth.sampled_codes``:
+        up to 24 bits), the sampler spreading them by GL_DEPTH_TEXTURE_MODE."""
+        if self.depth_bits:
+            out = np.zeros((*self.codes.shape[:-1], 4), np.int64)
+            out[..., 0] = depth.sampled_codes(self.codes[..., 0], self.depth_bits)
+            return out
         return np.stack(self._sampled(self.codes, 1), axis=-1).astype(np.int64)
 
     def code_scales(self) -> tuple:
         """What the float sampler multiplies each channel of ``sampled_codes`` by:
         ``convert.unorm_scale`` of its bits, 1 for a constant channel (so that it reads
         exactly the 1.0 or 0.0 the format's swizzle gives)."""
+        if self.depth_bits:
+            return (depth.sampled_scale(self.depth_bits),) + (np.float32(1),) * 3
         return tuple(
             convert.unorm_scale(convert.kind_bits(self.storage.kinds[i]))
             if i < ZERO
@@ -248,20 +261,21 @@ def store_image(
     store: Mapping[int, int],
     transfer: RgbaOps | None = None,
     index_rgba: IndexOps | None = None,
-    depth: int | None = None,
+    slices: int | None = None,
+    depth_transfer: tuple[float, float] = (1.0, 0.0),
 ) -> StoredLevel:
-    """The level a glTexImage1D/2D (a ``depth`` given: 3D) of an error-free ``internal``
+    """The level a glTexImage1D/2D (``slices`` given: 3D) of an error-free ``internal``
     (base ``base``), ``fmt``/``kind`` data stores, under the GL_UNPACK_* values ``store``
-    (and the pixel ``transfer``, see ``_stored``; color indices through ``index_rgba``).
-    ``data`` None leaves the texels zero (Mesa leaves them undefined: whatever its
-    allocator gives)."""
+    (and the pixel ``transfer``, see ``_stored``; color indices through ``index_rgba``;
+    depths under GL_DEPTH_SCALE and GL_DEPTH_BIAS, ``depth_transfer``). ``data`` None
+    leaves the texels zero (Mesa leaves them undefined: whatever its allocator gives)."""
     storage = choose_storage(internal, fmt, kind, bool(store[E.GL_UNPACK_SWAP_BYTES]))
-    shape = (height, width) if depth is None else (depth, height, width)
+    shape = (height, width) if slices is None else (slices, height, width)
     level = StoredLevel(internal, base, storage, np.zeros((*shape, len(storage.kinds)), np.int64))
     if data is not None:
         store_subimage(
             level, 0, 0, width, height, fmt, kind, data, store, transfer, index_rgba, 0,
-            depth or 1,
+            slices or 1, depth_transfer,
         )  # fmt: skip
     return level
 
@@ -290,15 +304,25 @@ def store_subimage(
     transfer: RgbaOps | None = None,
     index_rgba: IndexOps | None = None,
     z: int = 0,
-    depth: int = 1,
+    slices: int = 1,
+    depth_transfer: tuple[float, float] = (1.0, 0.0),
 ) -> None:
     """glTexSubImage's texels written into ``level`` at (x, y) (row y = the client's first
-    row; of a 3D level, ``depth`` slices from slice z), converted into its storage as
-    glTexImage converts."""
+    row; of a 3D level, ``slices`` slices from slice z), converted into its storage as
+    glTexImage converts (a depth texture's by ``depth.stored_codes``)."""
     if data is None:
         return  # a NULL pointer: nothing read, nothing changed
+    if level.depth_bits:
+        values, _ = read_components(data, width, height, fmt, kind, store)
+        raw, _ = read_components(data, width, height, fmt, kind, _unswapped(store))
+        swapped = bool(store[E.GL_UNPACK_SWAP_BYTES])
+        codes = depth.stored_codes(
+            values[..., 0], raw[..., 0], kind, level.depth_bits, *depth_transfer, swapped
+        )
+        level.codes[y : y + height, x : x + width, 0] = codes
+        return
     if level.three_d:
-        slices = image_slices(data, width, height, depth, fmt, kind, store, "UNPACK")
+        slices = image_slices(data, width, height, slices, fmt, kind, store, "UNPACK")
         for k, (part, values) in enumerate(slices):
             store_subimage(
                 level.slice(z + k), x, y, width, height, fmt, kind, part, values, transfer,
@@ -313,6 +337,10 @@ def store_subimage(
     level.codes[y : y + height, x : x + width] = _stored(
         level, values, kinds, fmt_read, rgba_source, transfer
     )
+
+
+def _unswapped(store: Mapping[int, int]) -> dict[int, int]:
+    return {**store, E.GL_UNPACK_SWAP_BYTES: 0}
 
 
 def strip_border(
