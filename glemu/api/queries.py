@@ -464,9 +464,11 @@ def refused_in_begin(ctx: Context) -> bool:
 # as them (whose commands are the core ones under another name, pyopengl/features.py), and
 # its own per-pixel lighting.
 EXTENSIONS = (
+    "GL_ARB_depth_texture",
     "GL_ARB_multitexture",
     "GL_ARB_occlusion_query",
     "GL_ARB_point_parameters",
+    "GL_ARB_shadow",
     "GL_ARB_texture_compression",
     "GL_ARB_texture_cube_map",
     "GL_ARB_texture_env_add",

@@ -128,6 +128,10 @@ def _texture_draw(
 ) -> TextureDraw:
     base = texture.levels[texture.base_level]
     last = texture.base_level + texture.level_count() - 1
+    # A depth texture is sampled, and combined, as its GL_DEPTH_TEXTURE_MODE's base format.
+    depth = base.base == E.GL_DEPTH_COMPONENT
+    env_base = texture.depth_mode if depth else base.base
+    compares = depth and texture.compare_mode == E.GL_COMPARE_R_TO_TEXTURE
     sampler = pack_sampler(
         _DIMENSIONS[texture.target],
         texture.wrap_s,
@@ -146,13 +150,15 @@ def _texture_draw(
         base.code_scales(),
         texture.wrap_r,
         texture.target == E.GL_TEXTURE_CUBE_MAP,
+        texture.depth_mode if depth else None,
+        texture.compare_func if compares else None,
     )
     # The texels as the sampler's path reads them: packed once per object version and path.
     version = (texture.version, bool(sampler[S_FLOAT_PATH]))
     if texture.packed is None or texture.packed[0] != version:
         texture.packed = (version, _packed_levels(texture, version[1]))
     texels, levels = texture.packed[1]
-    combine = placed(derived_combine(unit.env_mode, base.base, unit.combine), place, places)
+    combine = placed(derived_combine(unit.env_mode, env_base, unit.combine), place, places)
     return TextureDraw(texels, levels, sampler, combine, np.array(unit.env_color, np.float32))
 
 

@@ -97,9 +97,16 @@ S_LOD_MODE, S_APPLY_MIN_LOD, S_APPLY_MAX_LOD, S_FLOAT_PATH = 15, 16, 17, 18
 S_SCALES = 19  # 4 slots: what the SoA path multiplies each channel's code by
 S_WRAP_R = 23
 S_CUBE = 24  # a cube map: its faces are the levels' six slices
-SAMPLER_WIDTH = 25
-# The rows' kinds of texture: 1D and 2D, 3D, cube maps.
-ROWS_2D, ROWS_3D, ROWS_CUBE = 0, 1, 2
+S_DEPTH_MODE = 25  # a depth texture's GL_DEPTH_TEXTURE_MODE (DEPTH_*), else DEPTH_NONE
+S_COMPARE = 26  # its GL_TEXTURE_COMPARE_FUNC less GL_NEVER when it compares, else COMPARE_NONE
+SAMPLER_WIDTH = 27
+# The rows' kinds of texture: 1D and 2D, 3D, cube maps, 1D and 2D depth textures.
+ROWS_2D, ROWS_3D, ROWS_CUBE, ROWS_DEPTH = 0, 1, 2, 3
+# What a depth texture's value v is as RGBA: (v, v, v, 1), (v, v, v, v), (0, 0, 0, v).
+DEPTH_NONE, DEPTH_LUMINANCE, DEPTH_INTENSITY, DEPTH_ALPHA = -1, 0, 1, 2
+_DEPTH_MODES = {E.GL_LUMINANCE: DEPTH_LUMINANCE, E.GL_INTENSITY: DEPTH_INTENSITY}
+_DEPTH_MODES[E.GL_ALPHA] = DEPTH_ALPHA
+COMPARE_NONE = -1
 _INV_255 = np.float32(1.0 / 255.0)
 # A channel of 8 bits as the SoA path reads it: code x (1 / 255) in float32.
 UNORM8_SCALES = (_INV_255,) * 4
@@ -151,6 +158,8 @@ def pack_sampler(
     scales: tuple = UNORM8_SCALES,
     wrap_r: int = E.GL_REPEAT,
     cube: bool = False,
+    depth_mode: int | None = None,
+    compare_func: int | None = None,
 ) -> np.ndarray:
     """The sampler array from GL's values: ``dims`` 1, 2 or 3, the wrap and filter enums, the
     border color as glTexParameter gave it, GL_TEXTURE_MIN_LOD / MAX_LOD, the texture's
@@ -158,7 +167,10 @@ def pack_sampler(
     level (``effective_max_level``) and the texture's base format, by which the border
     color is expanded as the texels are (``expand_base_format``; measured); whether every
     channel of the storage has 8 bits or fewer, the SoA path's channel scales, (3D) the
-    wrap along r, and whether it samples a cube map (``dims`` 2: its faces' images)."""
+    wrap along r, and whether it samples a cube map (``dims`` 2: its faces' images); a
+    depth texture's GL_DEPTH_TEXTURE_MODE and, when it compares (GL_TEXTURE_COMPARE_MODE
+    GL_COMPARE_R_TO_TEXTURE), its GL_TEXTURE_COMPARE_FUNC (its border color's red is the
+    border's depth)."""
     image, mip = _MIN_FILTERS[min_filter]
     mag = _MAG_FILTERS[mag_filter]
     wraps = tuple(
@@ -189,6 +201,8 @@ def pack_sampler(
     out[S_WRAP_S], out[S_WRAP_T], out[S_WRAP_R] = wraps
     out[S_MAG_FILTER], out[S_MIN_FILTER], out[S_MIP_FILTER] = mag, image, mip
     border = np.clip(np.asarray(border_color, np.float32), 0.0, 1.0)
+    if depth_mode is not None:
+        base_format = E.GL_LUMINANCE  # (the border's first slot holds its depth: red)
     out[S_BORDER : S_BORDER + 4] = expand_base_format(border, base_format)
     out[S_MIN_LOD], out[S_MAX_LOD], out[S_LOD_BIAS] = low, high, bias
     base_level = min(max(base_level, 0), MAX_LEVELS - 1)
@@ -205,6 +219,8 @@ def pack_sampler(
         out[S_FLOAT_PATH] = True
     out[S_SCALES : S_SCALES + 4] = scales
     out[S_CUBE] = cube
+    out[S_DEPTH_MODE] = DEPTH_NONE if depth_mode is None else _DEPTH_MODES[depth_mode]
+    out[S_COMPARE] = COMPARE_NONE if compare_func is None else compare_func - E.GL_NEVER
     return out
 
 
@@ -266,7 +282,7 @@ State = namedtuple(
     "State",
     "two_d wrap_s wrap_t mag_filter min_filter mip_filter border min_lod max_lod lod_bias "
     "base last lod_mode apply_min_lod apply_max_lod float_path pot_s pot_t width height "
-    "border_read scales three_d wrap_r pot_r depth cube",
+    "border_read scales three_d wrap_r pot_r depth cube depth_mode compare",
 )
 
 
@@ -334,6 +350,8 @@ def read_state(sampler: np.ndarray, levels: np.ndarray) -> State:
         _power_of_two(levels[base, 3]),
         np.float32(levels[base, 3]),
         sampler[S_CUBE] != 0,
+        np.int64(sampler[S_DEPTH_MODE]),
+        np.int64(sampler[S_COMPARE]),
     )
 
 
@@ -841,6 +859,75 @@ def _soa_slices(texels, levels, level, s, t, r, filters, st: State) -> tuple:
     return taps0, taps1, wr
 
 
+# -- depth textures: SoA only --------------------------------------------------------------
+
+_DEPTH_CODE = np.uint64(0xFFFFFF)
+
+
+@nb.njit(cache=True, inline="always")
+def _depth_at(word: np.uint64, outside: bool, st: State) -> np.float32:
+    """A depth texel's value (its code, up to 24 bits, times the scale), or the border's
+    depth where the wrap mode can read it and the texel is outside the image."""
+    if outside and st.border_read:
+        return st.border[0]
+    return np.float32(word & _DEPTH_CODE) * st.scales[0]
+
+
+@nb.njit(cache=True, inline="always")
+def _passes(ref: np.float32, depth: np.float32, func: np.int64) -> bool:
+    """ref FUNC depth, ordered (NaN fails) but for GL_NOTEQUAL (lp_build_sample_comparefunc;
+    ``func`` the enum less GL_NEVER)."""
+    if func == 0:
+        return False
+    if func == 1:
+        return ref < depth
+    if func == 2:
+        return ref == depth
+    if func == 3:
+        return ref <= depth
+    if func == 4:
+        return ref > depth
+    if func == 5:
+        return not ref == depth
+    if func == 6:
+        return ref >= depth
+    return True
+
+
+@nb.njit(cache=True, inline="always")
+def _mask_lerp(weight: np.float32, pass0: bool, pass1: bool) -> np.float32:
+    """lp_build_masklerp: the weights of the texels that pass, summed (w, 1 - w)."""
+    zero = np.float32(0.0)
+    return (weight if pass1 else zero) + ((np.float32(1.0) - weight) if pass0 else zero)
+
+
+@_linked
+def _depth_filtered(taps: tuple, st: State, ref: np.float32) -> np.float32:
+    """A depth texture's filtered value: comparing, each texel compared with the clamped
+    reference first and the results filtered (``_mask_lerp`` along s, then lerped along
+    t: lp_build_masklerp2d); else the depths filtered as a color's channel."""
+    words, outside, ws, wt = taps
+    d0, d1 = _depth_at(words[0], outside[0], st), _depth_at(words[1], outside[1], st)
+    d2, d3 = _depth_at(words[2], outside[2], st), _depth_at(words[3], outside[3], st)
+    if st.compare == COMPARE_NONE:
+        top = _lerp(ws, d0, d1)
+        return _lerp(wt, top, _lerp(ws, d2, d3)) if st.two_d else top
+    ref = min(max(ref, np.float32(0.0)), np.float32(1.0))  # (a unorm format's reference)
+    func = st.compare
+    top = _mask_lerp(ws, _passes(ref, d0, func), _passes(ref, d1, func))
+    if not st.two_d:
+        return top
+    return _lerp(wt, top, _mask_lerp(ws, _passes(ref, d2, func), _passes(ref, d3, func)))
+
+
+@nb.njit(cache=True, inline="always")
+def _depth_channel(value: np.float32, mode: np.int64, c: int) -> np.float32:
+    """Channel c of a depth value by GL_DEPTH_TEXTURE_MODE (the sampler view's swizzle)."""
+    if c == 3:
+        return np.float32(1.0) if mode == DEPTH_LUMINANCE else value
+    return np.float32(0.0) if mode == DEPTH_ALPHA else value
+
+
 # -- sampling a fragment, and a row -------------------------------------------------------
 
 
@@ -897,12 +984,14 @@ def _sample_soa(texels, levels, st: State, s, t, r, kind, lod, out, i) -> None:
     """The filtered texel at (s, t) (``kind`` as ``_sample_aos`` takes it) on the SoA path
     into out[0:4, i], in [0, 1]: each level filtered in float (a 3D level's slices each
     bilinear, then lerped by r's weight), the second level blended in by the mipmap
-    fraction."""
+    fraction. A depth texture's (ROWS_DEPTH: r the reference) by ``_depth_filtered``, then
+    spread by its GL_DEPTH_TEXTURE_MODE."""
     three_d = kind == ROWS_3D
     level0, level1, linear, mip_linear = _filters(st, lod)
     filters = FILTER_LINEAR if linear else (FAKE_NEAREST if lod[4] else FILTER_NEAREST)
     fraction = lod[2]
     count = 2 if mip_linear and fraction > np.float32(0.0) else 1
+    depth = np.float32(0.0)
     for k in range(count):
         level = level0 if k == 0 else level1
         if three_d:
@@ -914,11 +1003,18 @@ def _sample_soa(texels, levels, st: State, s, t, r, kind, lod, out, i) -> None:
         else:
             taps = _soa_taps(texels, levels, level, s, t, filters, st)
             far, wr = taps, np.float32(0.0)
+        if kind == ROWS_DEPTH:
+            value = _depth_filtered(taps, st, r)
+            depth = value if k == 0 else _lerp(fraction, depth, value)
+            continue
         for c in range(4):
             value = _soa_filtered(taps, st, c)
             if three_d and filters != FILTER_NEAREST:
                 value = _lerp(wr, value, _soa_filtered(far, st, c))
             out[c, i] = value if k == 0 else _lerp(fraction, out[c, i], value)
+    if kind == ROWS_DEPTH:
+        for c in range(4):
+            out[c, i] = _depth_channel(depth, st.depth_mode, c)
 
 
 @nb.njit(cache=True, inline="always")
@@ -970,18 +1066,20 @@ def _row_lods(terms: tuple, left: int, n: int, y: int, st: State, scratch, kind)
     """Each quad's LOD for the row's quads (n columns from ``left``, both even; on the SoA
     path whole 4 x 2 blocks), from the quads' reference pixels (their top row), right and
     lower neighbours; kept at column // 2. ``kind`` (a constant of the row): ROWS_3D from
-    s, t and r, ROWS_CUBE from the directions onto the reference pixel's face."""
+    s, t and r, ROWS_CUBE from the directions onto the reference pixel's face, the others
+    from s and t."""
     quads = left >> 1
     other = y - 1 if y & 1 else y + 1
     _row_coordinates(terms, left, n, np.float32(other), scratch[_OTHER_S], scratch[_OTHER_T])
-    if kind != ROWS_2D:
+    directions = kind == ROWS_3D or kind == ROWS_CUBE
+    if directions:
         _row_r(terms, left, n, np.float32(other), scratch[_OTHER_R])
     top_s, top_t = (_OTHER_S, _OTHER_T) if y & 1 else (_S, _T)
     low_s, low_t = (_S, _T) if y & 1 else (_OTHER_S, _OTHER_T)
     top_r, low_r = (_OTHER_R, _R) if y & 1 else (_R, _OTHER_R)
     for q in range(n >> 1):
         j = 2 * q
-        if kind != ROWS_2D:
+        if directions:
             pixels = (
                 scratch[top_s, j], scratch[top_t, j], scratch[top_r, j],
                 scratch[top_s, j + 1], scratch[top_t, j + 1], scratch[top_r, j + 1],
@@ -1136,10 +1234,12 @@ def _repeated_row(st: State, left: int, first: int, span: int, texels, levels, s
 
 def _make_row(sample: Any, path: str, kind: int = ROWS_2D) -> Any:
     """A row's loop for one path's ``sample`` (``_sample_aos``, ``_sample_soa``), of 1D and
-    2D textures, 3D ones or cube maps (``kind``). The 3D and cube rows are not inlined into
-    the fragment kernels (each variant would optimize their code again): they are called.
-    A cube row finds its quads' LODs from the directions, then each fragment's face and
-    the (s, t) on it (``cube_face``), kept in the scratch in place of the direction."""
+    2D textures, 3D ones, cube maps or depth textures (``kind``). The rows but the first
+    are not inlined into the fragment kernels (each variant would optimize their code
+    again): they are called. A cube row finds its quads' LODs from the directions, then
+    each fragment's face and the (s, t) on it (``cube_face``), kept in the scratch in place
+    of the direction. A depth row's reference is r / q, of a 1D texture t / q (Mesa's
+    fixed-function shader takes the coordinate after the texture's: ff_fragment_shader.c)."""
     aos = path == "aos"
 
     def row(terms, st, t, x_first, span, y, texels, levels, scratch, out) -> None:
@@ -1179,9 +1279,11 @@ def _make_row(sample: Any, path: str, kind: int = ROWS_2D) -> Any:
             else:
                 lod = _quad(scratch, left + j if per_pixel else quads + (j >> 1))
             r = scratch[_R, j] if kind != ROWS_2D else np.float32(0.0)
+            if kind == ROWS_DEPTH and not st.two_d:  # a 1D depth texture's reference: t
+                r = scratch[_T, j]
             sample(texels, levels, st, scratch[_S, j], scratch[_T, j], r, kind, lod, out, i)
 
-    suffix = ("", "_3d", "_cube")[kind]
+    suffix = ("", "_3d", "_cube", "_depth")[kind]
     return _cached(row, f"row_{path}{suffix}", inlined=kind == ROWS_2D)
 
 
@@ -1191,6 +1293,7 @@ _ROW_AOS_3D = _make_row(_sample_aos, "aos", ROWS_3D)
 _ROW_SOA_3D = _make_row(_sample_soa, "soa", ROWS_3D)
 _ROW_AOS_CUBE = _make_row(_sample_aos, "aos", ROWS_CUBE)
 _ROW_SOA_CUBE = _make_row(_sample_soa, "soa", ROWS_CUBE)
+_ROW_SOA_DEPTH = _make_row(_sample_soa, "soa", ROWS_DEPTH)
 
 
 def sample_row(
@@ -1213,7 +1316,9 @@ def sample_row(
     from the planes whether or not they are inside the primitive or the span; llvmpipe's
     8-wide vectors pair the quads of each 4-column block."""
     terms = read_planes(planes, t, first)
-    if st.cube:
+    if st.depth_mode != DEPTH_NONE:
+        _ROW_SOA_DEPTH(terms, st, t, x_first, span, y, texels, levels, scratch, out)
+    elif st.cube:
         if st.float_path:
             _ROW_SOA_CUBE(terms, st, t, x_first, span, y, texels, levels, scratch, out)
         else:
