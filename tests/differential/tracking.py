@@ -373,6 +373,9 @@ class Tracker:
         attribute = _attribute(name)
         if attribute is not None:
             return [attribute]
+        if name.startswith("glMultiTexCoord"):  # vbo_save's unit: the target's low 3 bits
+            unit = int(args[0]) & 7
+            return [("texcoord" if unit == 0 else ("texcoord", unit), int(name[15]))]
         if name.startswith("glMaterial"):
             face, pname = int(args[0]), int(args[1])
             faces = _FACES.get(face, ())
