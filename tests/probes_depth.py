@@ -197,3 +197,34 @@ def sub_images_and_errors(gl):
         got = int(gl.glGetTexParameteriv(gl.GL_TEXTURE_2D, getattr(gl, pname)))
         out[f"{pname} {value}"] = [outcome, got]
     return out
+
+
+def generated_mipmaps(gl):
+    """GL_GENERATE_MIPMAP of each depth format: every level of the chain read back as
+    floats (not the earlier image's levels past it, which Mesa leaves in storage it no
+    longer has). Power-of-two sizes: an NPOT level is one code off here and there
+    (generated-mipmap-16-bit-npot-tie)."""
+    gl.glBindTexture(gl.GL_TEXTURE_2D, gl.glGenTextures(1))
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_GENERATE_MIPMAP, gl.GL_TRUE)
+    rng = np.random.default_rng(12)
+    out = {}
+    for internal in INTERNAL:
+        for width, height in ((8, 8), (16, 2), (1, 4)):
+            depths = rng.random(width * height).astype(np.float32)
+            gl.glTexImage2D(
+                gl.GL_TEXTURE_2D, 0, getattr(gl, internal), width, height, 0,
+                gl.GL_DEPTH_COMPONENT, gl.GL_FLOAT, depths,
+            )  # fmt: skip
+            levels = []
+            for level in range(max(width, height).bit_length()):
+                size = [
+                    int(gl.glGetTexLevelParameteriv(gl.GL_TEXTURE_2D, level, p))
+                    for p in (gl.GL_TEXTURE_WIDTH, gl.GL_TEXTURE_HEIGHT)
+                ]
+                values = np.zeros(size[0] * size[1], np.float32)
+                gl.glGetTexImage(
+                    gl.GL_TEXTURE_2D, level, gl.GL_DEPTH_COMPONENT, gl.GL_FLOAT, values
+                )
+                levels.append([size, values.tolist()])
+            out[f"{internal} {width}x{height}"] = levels
+    return out

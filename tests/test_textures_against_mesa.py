@@ -65,7 +65,8 @@ def test_compressed_probe_agrees_with_mesa(mesa, probe):
 
 
 @pytest.mark.parametrize(
-    "probe", ["uploads", "transfer_and_swapping", "copies", "sub_images_and_errors"]
+    "probe",
+    ["uploads", "transfer_and_swapping", "copies", "sub_images_and_errors", "generated_mipmaps"],
 )
 def test_depth_texture_probe_agrees_with_mesa(mesa, probe):
     name = f"probes_depth:{probe}"

@@ -641,7 +641,7 @@ def _depth_values(ctx: Context, image: teximage.StoredLevel, kind: int) -> np.nd
     as they are into the type of their width (Mesa's memcpy: GL_UNSIGNED_SHORT of 16 bits,
     GL_UNSIGNED_INT of 32; not under GL_PACK_SWAP_BYTES), else as floats, scaled and biased,
     then converted (``_mesa_pack_depth_span``)."""
-    bits, codes = image.depth_bits, image.codes[..., 0]
+    bits, codes = image.depth_bits, np.ascontiguousarray(image.codes[..., 0])
     swap = ctx.pixel_store.values[E.GL_PACK_SWAP_BYTES]
     if not swap and (bits, kind) in ((16, E.GL_UNSIGNED_SHORT), (32, E.GL_UNSIGNED_INT)):
         return codes.astype(np.uint16 if bits == 16 else np.uint32)

@@ -89,12 +89,17 @@ def stored_codes(
 def copied_codes(z24: np.ndarray, bits: int) -> np.ndarray:
     """Depth buffer values (24-bit codes) as glCopyTexImage stores them in a ``bits``-bit
     depth storage: llvmpipe's blit samples the buffer (code x float32(1 / (2^24 - 1)))
-    and writes the float as a depth buffer of the storage converts it
+    and writes the float (``written_codes``). Measured over 161 codes into each (1 in 3 of
+    them moves by one)."""
+    return written_codes(np.asarray(z24, np.int64).astype(F32) * convert.unorm_scale(24), bits)
+
+
+def written_codes(depth: np.ndarray, bits: int) -> np.ndarray:
+    """Float depths in [0, 1] as llvmpipe writes them into a depth buffer of ``bits``
     (``lp_build_clamped_float_to_unsigned_norm``): 16 bits by the float magic of
     ``convert.clamped_float_to_unorm``, 24 by x (2^24 - 1) rounded to even, 32 by
-    trunc(x 2^31) doubled, less its top bit (so that 1.0 gives 2^32 - 1). Measured over
-    161 codes into each (1 in 3 of them moves by one)."""
-    z = np.asarray(z24, np.int64).astype(F32) * convert.unorm_scale(24)
+    trunc(x 2^31) doubled, less its top bit (so that 1.0 gives 2^32 - 1)."""
+    z = np.asarray(depth, F32)
     if bits == 16:
         return convert.clamped_float_to_unorm(z, 16)
     if bits == 24:
@@ -129,6 +134,11 @@ def sampled_codes(codes: np.ndarray, bits: int) -> np.ndarray:
     23 bits (their float is exact)."""
     codes = np.asarray(codes, np.int64)
     return codes >> 9 if bits == 32 else codes
+
+
+def sampled_floats(codes: np.ndarray, bits: int) -> np.ndarray:
+    """Depth codes as the sampler reads them: ``sampled_codes`` x ``sampled_scale``."""
+    return sampled_codes(codes, bits).astype(F32) * sampled_scale(bits)
 
 
 def sampled_scale(bits: int) -> np.float32:

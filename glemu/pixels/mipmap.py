@@ -13,14 +13,15 @@ bits, truncated into 5, 6 and 10, and shifted and multiplied into 3 and 2. Measu
 against glGetTexImage of every level (squares, NPOT and one-texel-high sizes, 1D and 2D;
 every 8-bit base format and every packed storage, 4-4-4-4, 4-4, 5-5-5-1, 5-6-5, 3-3-2,
 10-10-10-2, and 16 bits: exact, but for a tie in NPOT 16-bit levels,
-generated-mipmap-16-bit-npot-tie).
+generated-mipmap-16-bit-npot-tie). A depth texture's levels are blended by the float sampler
+and written as a depth buffer of the storage (``depth.written_codes``).
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from . import convert
+from . import convert, depth
 from .teximage import StoredLevel
 
 
@@ -73,7 +74,10 @@ def next_level(source: StoredLevel) -> StoredLevel:
     x0, x1, wx = _taps(width, source.width, eight_bit)
     y0, y1, wy = _taps(height, source.height, eight_bit)
     wx, wy = wx[None, :, None], wy[:, None, None]
-    if eight_bit:
+    if source.depth_bits:  # the depths as the float sampler reads them
+        channels = [depth.sampled_floats(source.codes[..., 0], source.depth_bits)]
+        lerp = _lerp_float
+    elif eight_bit:
         channels = [
             convert.unorm_to_unorm(source.codes[..., j], convert.kind_bits(k), 8)
             for j, k in enumerate(kinds)
@@ -100,5 +104,9 @@ def next_level(source: StoredLevel) -> StoredLevel:
         )
     else:
         blended = bilinear(texels)
-    codes = convert.render_target_codes(blended, kinds)
+    if source.depth_bits:  # written as a depth buffer of the storage (X8 zero)
+        codes = np.zeros((*blended.shape[:-1], len(kinds)), np.int64)
+        codes[..., 0] = depth.written_codes(blended[..., 0], source.depth_bits)
+    else:
+        codes = convert.render_target_codes(blended, kinds)
     return source._replace(codes=codes)
