@@ -400,6 +400,15 @@ def r_coordinate(terms: tuple, fx: np.float32, fy: np.float32) -> np.float32:
 
 
 @nb.njit(cache=True, inline="always")
+def q_reference(terms: tuple, fx: np.float32, fy: np.float32) -> np.float32:
+    """q / q at a pixel center, projected as ``coordinates`` projects s and t: a depth cube
+    map's reference (about 1)."""
+    w = np.float32(1.0) / _plane_at(terms[0], fx, fy)
+    q = _plane_at(terms[3], fx, fy) * w
+    return q * (np.float32(1.0) / q)
+
+
+@nb.njit(cache=True, inline="always")
 def _exponent(x: np.float32, bias: int) -> np.int32:
     """lp_build_extract_exponent: the float's biased exponent field less 127, plus ``bias``."""
     return np.int32(((bits32_of(x) >> 23) & 0xFF) - 127 + bias)
@@ -955,9 +964,10 @@ def _face_offset(levels, level, face: np.float32) -> np.int64:
 
 
 @_linked
-def _sample_aos(texels, levels, st: State, s, t, r, kind, lod, out, i) -> None:
+def _sample_aos(texels, levels, st: State, s, t, r, ref, kind, lod, out, i) -> None:
     """The filtered texel at (s, t) (``kind``, a constant of the row: ROWS_3D (s, t, r),
-    ROWS_CUBE (s, t) on face r) on the AoS path into out[0:4, i], in [0, 1]: each level
+    ROWS_CUBE (s, t) on face r; ``ref`` a depth texture's reference, which this path never
+    samples) on the AoS path into out[0:4, i], in [0, 1]: each level
     filtered in 8 bits, the second blended in by the mipmap weight truncated to 1/256 (not
     read where that is 0)."""
     level0, level1, linear, mip_linear = _filters(st, lod)
@@ -980,13 +990,14 @@ def _sample_aos(texels, levels, st: State, s, t, r, kind, lod, out, i) -> None:
 
 
 @_linked
-def _sample_soa(texels, levels, st: State, s, t, r, kind, lod, out, i) -> None:
+def _sample_soa(texels, levels, st: State, s, t, r, ref, kind, lod, out, i) -> None:
     """The filtered texel at (s, t) (``kind`` as ``_sample_aos`` takes it) on the SoA path
     into out[0:4, i], in [0, 1]: each level filtered in float (a 3D level's slices each
     bilinear, then lerped by r's weight), the second level blended in by the mipmap
-    fraction. A depth texture's (ROWS_DEPTH: r the reference) by ``_depth_filtered``, then
-    spread by its GL_DEPTH_TEXTURE_MODE."""
+    fraction. A depth texture's (ROWS_DEPTH, or a ROWS_CUBE depth cube map) by
+    ``_depth_filtered`` against ``ref``, then spread by its GL_DEPTH_TEXTURE_MODE."""
     three_d = kind == ROWS_3D
+    depth_texture = kind == ROWS_DEPTH or (kind == ROWS_CUBE and st.depth_mode != DEPTH_NONE)
     level0, level1, linear, mip_linear = _filters(st, lod)
     filters = FILTER_LINEAR if linear else (FAKE_NEAREST if lod[4] else FILTER_NEAREST)
     fraction = lod[2]
@@ -1003,8 +1014,8 @@ def _sample_soa(texels, levels, st: State, s, t, r, kind, lod, out, i) -> None:
         else:
             taps = _soa_taps(texels, levels, level, s, t, filters, st)
             far, wr = taps, np.float32(0.0)
-        if kind == ROWS_DEPTH:
-            value = _depth_filtered(taps, st, r)
+        if depth_texture:
+            value = _depth_filtered(taps, st, ref)
             depth = value if k == 0 else _lerp(fraction, depth, value)
             continue
         for c in range(4):
@@ -1012,7 +1023,7 @@ def _sample_soa(texels, levels, st: State, s, t, r, kind, lod, out, i) -> None:
             if three_d and filters != FILTER_NEAREST:
                 value = _lerp(wr, value, _soa_filtered(far, st, c))
             out[c, i] = value if k == 0 else _lerp(fraction, out[c, i], value)
-    if kind == ROWS_DEPTH:
+    if depth_texture:
         for c in range(4):
             out[c, i] = _depth_channel(depth, st.depth_mode, c)
 
@@ -1238,8 +1249,9 @@ def _make_row(sample: Any, path: str, kind: int = ROWS_2D) -> Any:
     are not inlined into the fragment kernels (each variant would optimize their code
     again): they are called. A cube row finds its quads' LODs from the directions, then
     each fragment's face and the (s, t) on it (``cube_face``), kept in the scratch in place
-    of the direction. A depth row's reference is r / q, of a 1D texture t / q (Mesa's
-    fixed-function shader takes the coordinate after the texture's: ff_fragment_shader.c)."""
+    of the direction. A depth row's reference is r / q, of a 1D texture t / q, of a depth
+    cube map q / q (Mesa's fixed-function shader takes the coordinate after the texture's:
+    ff_fragment_shader.c)."""
     aos = path == "aos"
 
     def row(terms, st, t, x_first, span, y, texels, levels, scratch, out) -> None:
@@ -1279,9 +1291,13 @@ def _make_row(sample: Any, path: str, kind: int = ROWS_2D) -> Any:
             else:
                 lod = _quad(scratch, left + j if per_pixel else quads + (j >> 1))
             r = scratch[_R, j] if kind != ROWS_2D else np.float32(0.0)
+            ref = r
             if kind == ROWS_DEPTH and not st.two_d:  # a 1D depth texture's reference: t
-                r = scratch[_T, j]
-            sample(texels, levels, st, scratch[_S, j], scratch[_T, j], r, kind, lod, out, i)
+                ref = scratch[_T, j]
+            elif kind == ROWS_CUBE and st.depth_mode != DEPTH_NONE:
+                ref = q_reference(terms, np.float32(left + j), np.float32(y))
+            s_j, t_j = scratch[_S, j], scratch[_T, j]
+            sample(texels, levels, st, s_j, t_j, r, ref, kind, lod, out, i)
 
     suffix = ("", "_3d", "_cube", "_depth")[kind]
     return _cached(row, f"row_{path}{suffix}", inlined=kind == ROWS_2D)
@@ -1316,7 +1332,7 @@ def sample_row(
     from the planes whether or not they are inside the primitive or the span; llvmpipe's
     8-wide vectors pair the quads of each 4-column block."""
     terms = read_planes(planes, t, first)
-    if st.depth_mode != DEPTH_NONE:
+    if st.depth_mode != DEPTH_NONE and not st.cube:
         _ROW_SOA_DEPTH(terms, st, t, x_first, span, y, texels, levels, scratch, out)
     elif st.cube:
         if st.float_path:
