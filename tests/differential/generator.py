@@ -205,21 +205,21 @@ TEXTURE_TARGETS = _enums("GL_TEXTURE_1D", "GL_TEXTURE_2D")
 BAD_TEXTURE_TARGETS = [*_enums("GL_TEXTURE", "GL_TEXTURE_ENV", "GL_PROXY_TEXTURE_1D"), *BAD_ENUMS]
 TEXTURE_NAMES = (0, 1, 2, 3, 4, 5)
 PROXY_TARGETS = {1: Enum("GL_PROXY_TEXTURE_1D"), 2: Enum("GL_PROXY_TEXTURE_2D")}
+# (The depth formats too; not the float formats: Mesa has them, glemu has not yet.)
 INTERNAL_FORMAT_CHOICES = _by_value(sorted(INTERNAL_FORMATS))
-# (Not GL_DEPTH_COMPONENT nor the float formats: Mesa has them, glemu has not yet; depth
-# textures are issue 21's.)
 BAD_INTERNAL_FORMATS = [0, 5, *_enums("GL_COLOR_INDEX", "GL_BGRA"), 0x1234, 0x7FFFFFFF]
 # (Not GL_COLOR_INDEX data: under most unpack states Mesa reads past the end of the RGBA image
 # it makes of the indices, uninitialized memory (color-index-texture-unpacked-twice);
 # probes_textures.py: color_index_images compares it under states that stay inside.)
-IMAGE_FORMATS = _by_value(sorted(FORMAT_SWIZZLES))
+# The color formats, and depth data for depth textures.
+IMAGE_FORMATS = _by_value(sorted(FORMAT_SWIZZLES)) + _enums("GL_DEPTH_COMPONENT")
 # glMultiTexCoord's targets: units 0-3, and ones whose low 3 bits name a unit (Mesa's vbo
 # reads only those bits).
 MULTI_TEXCOORD_TARGETS = [
     *_enums("GL_TEXTURE0", "GL_TEXTURE1", "GL_TEXTURE3", "GL_TEXTURE9"),
     0x1234,
 ]
-BAD_IMAGE_FORMATS = [*_enums("GL_DEPTH_COMPONENT", "GL_STENCIL_INDEX", "GL_INTENSITY"), 0x1234]
+BAD_IMAGE_FORMATS = [*_enums("GL_STENCIL_INDEX", "GL_INTENSITY"), 0x1234]
 IMAGE_TYPES = _by_value(sorted(ARRAY_TYPES))
 IMAGE_TYPES += _by_value(sorted(PACKED_TYPES))
 BAD_IMAGE_TYPES = [*_enums("GL_BITMAP", "GL_DOUBLE"), 0x1234]
