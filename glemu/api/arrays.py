@@ -264,9 +264,12 @@ def _padded(name: str, size: int, values: np.ndarray) -> np.ndarray:
     return full
 
 
-def fetch_arrays(ctx: Context, indices: np.ndarray) -> dict[str, np.ndarray | None]:
+def fetch_arrays(
+    ctx: Context, indices: np.ndarray, texture_units: set[int] | None = None
+) -> dict[str, np.ndarray | None]:
     """Positions and the enabled attributes at ``indices``, full size (n, 4), (n, 3) ...;
-    a disabled attribute is None (it takes the current value when drawn)."""
+    a disabled attribute is None (it takes the current value when drawn), and so is the
+    coordinate array of a unit not in ``texture_units`` when they are given."""
     fetched: dict[str, np.ndarray | None] = {}
     vertex = ctx.arrays[E.GL_VERTEX_ARRAY]
     positions = np.tile(np.array([0.0, 0.0, 0.0, 1.0]), (len(indices), 1))
@@ -275,7 +278,9 @@ def fetch_arrays(ctx: Context, indices: np.ndarray) -> dict[str, np.ndarray | No
     fetched["positions"] = positions
     for name, size in ATTRIBUTES:
         state = _array_of(ctx, name)
-        if not state.enabled:
+        unit = _UNIT_OF_TEXCOORD.get(name)
+        unread = texture_units is not None and unit is not None and unit not in texture_units
+        if not state.enabled or unread:
             fetched[name] = None
             continue
         raw = _gather(state, indices)
@@ -331,21 +336,36 @@ def _validated(ctx: Context, error: int) -> bool:
     return True
 
 
+# The fewest vertices each mode draws something of (gallium's u_trim_pipe_prim).
+_FEWEST_VERTICES = {
+    E.GL_POINTS: 1, E.GL_LINES: 2, E.GL_LINE_LOOP: 2, E.GL_LINE_STRIP: 2, E.GL_TRIANGLES: 3,
+    E.GL_TRIANGLE_STRIP: 3, E.GL_TRIANGLE_FAN: 3, E.GL_QUADS: 4, E.GL_QUAD_STRIP: 4,
+    E.GL_POLYGON: 3,
+}  # fmt: skip
+
+
 def _draw_indices(ctx: Context, mode: int, indices: np.ndarray, indexed: bool) -> None:
     """Draw the array elements at ``indices`` (``indexed``: glDrawElements', which may
-    repeat)."""
+    repeat). Drawn at once, a primitive of too few vertices to draw anything reads no
+    array (llvmpipe trims it away first), and the coordinates of a unit that applies no
+    texture are not read (Mesa's fixed-function vertex program has no such input): an
+    array enabled with a NULL pointer is read by neither."""
     if ctx.primitive_mode is not None:
         ctx.set_error(E.GL_INVALID_OPERATION)
         return
     if not ctx.arrays[E.GL_VERTEX_ARRAY].enabled and ctx.compiling is not None:
         return  # vbo_save stores glArrayElement calls: no vertex without positions
+    if ctx.compiling is None and len(indices) < _FEWEST_VERTICES.get(mode, 1):
+        return
     # Drawn at once without the vertex array, every vertex is at the origin (0, 0, 0, 1),
     # as Mesa draws it (the spec draws nothing; MESA_DEVIATIONS.md).
     distinct, elements = _distinct(mode, indices) if indexed else (indices, None)
-    fetched = fetch_arrays(ctx, distinct)
     if ctx.compiling is None:
+        units = {unit for unit, _ in ctx.applied_units()}
+        fetched = fetch_arrays(ctx, distinct, units)
         draw_vertices(ctx, mode, vertices_of(fetched, ctx.current_values()), elements)
         return
+    fetched = fetch_arrays(ctx, distinct)
     last_values, first_values = {}, {}
     if len(indices):
         last_values = _element_attributes(ctx, int(indices[-1]))

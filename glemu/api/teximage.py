@@ -268,6 +268,13 @@ _LIST_UNPACK = {
 }
 
 
+# What _mesa_bytes_per_pixel sizes besides the valid formats and types: GL_RGB with the
+# 10-10-10-2 types (GL_EXT_texture_type_2_10_10_10_REV's).
+_RGB_10_BIT_SIZED = frozenset(
+    (E.GL_RGB, kind) for kind in (E.GL_UNSIGNED_INT_10_10_10_2, E.GL_UNSIGNED_INT_2_10_10_10_REV)
+)
+
+
 def _image_convert(dims: int, width_at: int):
     """The arguments of an image command as it is called (its width the ``width_at``-th):
     the client's bytes and the GL_UNPACK_* state. Compiled into a list, as Mesa's
@@ -275,7 +282,10 @@ def _image_convert(dims: int, width_at: int):
     (``unpack.list_copy``; a 3D image's slices one after the other), executed under the
     default unpack state: GL unpacks the image when the command is compiled
     (GL_COMPILE_AND_EXECUTE executes that copy too, where Mesa executes the client's
-    image: the same texels, but for GL_COLOR_INDEX data)."""
+    image: the same texels, but for GL_COLOR_INDEX data). A 3D image of no slices but
+    rows, of a format and type ``_mesa_bytes_per_pixel`` sizes, is GL_OUT_OF_MEMORY there
+    (``unpack_image``: ``_mesa_unpack_image`` gives it nothing to keep; measured); a proxy's
+    is executed, not compiled."""
 
     def convert(*args: Any) -> tuple:
         *head, fmt, kind, pixels = args
@@ -296,6 +306,9 @@ def _image_convert(dims: int, width_at: int):
                 )  # fmt: skip
                 store = {**store, **_LIST_UNPACK}
             else:
+                sized = error == E.GL_NO_ERROR or (fmt, kind) in _RGB_10_BIT_SIZED
+                if sized and min(width, height) > 0 and head[0] not in PROXIES:  # depth <= 0
+                    ctx.set_error(E.GL_OUT_OF_MEMORY)
                 data = None  # nothing kept (Mesa's unpack_image: the command's error stays)
         return (dims, *head, fmt, kind, data, store)
 
@@ -668,8 +681,8 @@ def get_tex_image(
         ctx.set_error(error)
         return
     image = _target_object(ctx, target).levels[level]
-    if image is None:
-        return
+    if image is None or 0 in (image.width, image.height, image.depth):
+        return  # nothing to read: no error for the format (getteximage_error_check)
     error = formats.teximage_format_error(image.base, fmt, kind)
     if error != E.GL_NO_ERROR:
         ctx.set_error(error)

@@ -275,7 +275,7 @@ def store_image(
     if data is not None:
         store_subimage(
             level, 0, 0, width, height, fmt, kind, data, store, transfer, index_rgba, 0,
-            slices or 1, depth_transfer,
+            1 if slices is None else slices, depth_transfer,
         )  # fmt: skip
     return level
 

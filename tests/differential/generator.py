@@ -26,6 +26,7 @@ from glemu.api.textures import MIN_FILTERS, WRAP_MODES
 from glemu.core import enums as E
 from glemu.core import state as S
 from glemu.fragment.kernels import STENCIL_OP_CODES
+from glemu.pixels import compressed
 from glemu.pixels.formats import ARRAY_TYPES, FORMAT_SWIZZLES, INTERNAL_FORMATS, PACKED_TYPES
 from glemu.texture import environment as env
 
@@ -198,10 +199,9 @@ READBACK = 8192  # bytes of the buffer glReadPixels writes: 4 x 4 floats under a
 
 # Textures: the targets (bad ones too), the names sequences bind, and image arguments.
 TEXTURE_TARGETS = _enums("GL_TEXTURE_1D", "GL_TEXTURE_2D")
-# (Not GL_TEXTURE_3D: the image memory (TEXELS_BYTES) and the readbacks are sized for 1D and
-# 2D images, and a 3D one of IMAGE_SIZES would have Mesa read past them; probes_textures.py
-# compares 3D images. Not the cube map either: its faces want square images, which the
-# image arguments do not make; probes_textures.py: cube_map_images.)
+# (3D images and cube map faces have calls of their own, ``texture_images_beyond_2d``: a 3D
+# image of IMAGE_SIZES would have Mesa read past the image memory (TEXELS_BYTES), and faces
+# want square images.)
 BAD_TEXTURE_TARGETS = [*_enums("GL_TEXTURE", "GL_TEXTURE_ENV", "GL_PROXY_TEXTURE_1D"), *BAD_ENUMS]
 TEXTURE_NAMES = (0, 1, 2, 3, 4, 5)
 PROXY_TARGETS = {1: Enum("GL_PROXY_TEXTURE_1D"), 2: Enum("GL_PROXY_TEXTURE_2D")}
@@ -227,6 +227,18 @@ _WORD_DTYPES = {8: "uint8", 16: "uint16", 32: "uint32"}
 # Sizes an image with data may have (the memory given holds the largest under any unpack
 # state), sizes only a NULL image or a proxy may have, and levels.
 IMAGE_SIZES = (0, 1, 2, 3, 4, 5, 8, 16, -1)
+# A 3D image's sides: two texels and a border at most stay inside TEXELS_BYTES under any
+# unpack state the generator sets (skips and lengths of 8 at most).
+SIDES_3D = (0, 1, 1, 2, 2, -1)
+CUBE_FACES = _enums(
+    *(f"GL_TEXTURE_CUBE_MAP_{s}_{a}" for a in "XYZ" for s in ("POSITIVE", "NEGATIVE"))
+)
+TARGETS_3D = _enums("GL_TEXTURE_3D", "GL_PROXY_TEXTURE_3D")
+# The compressed formats glemu takes, their GL_S3_s3tc names, and the generic ones. (Not
+# FXT1 nor the EAC R11/RG11 formats, which llvmpipe lists and takes: glemu has them not yet.)
+COMPRESSED_FORMATS = _by_value(
+    sorted({*compressed.FORMATS, *compressed.ALIASES, *compressed.GENERIC})
+)
 LARGE_SIZES = (64, 2048, 16384, 16385, 1 << 20)
 LEVELS = (0, 0, 0, 1, 2, 3, 4, -1, 14, 15, 16)
 BORDERS = (0, 0, 0, 0, 1, 2, -1)
@@ -596,6 +608,7 @@ class Generator:
             (3, self.arrays),
             (2, self.clip_plane),
             (6, self.textures),
+            (2, self.texture_images_beyond_2d),
             (3, self.buffers),
             (2, self.buffer_block),
             (2, self.occlusion),
@@ -1463,6 +1476,59 @@ class Generator:
         fmt = self.pick(IMAGE_FORMATS, BAD_IMAGE_FORMATS, 0.06)
         return (*sizes, rng.choice(BORDERS), fmt, kind), data
 
+    def texture_images_beyond_2d(self) -> list[Call]:
+        """3D images, cube map faces and compressed images, valid or not, small enough for
+        the image memory; not glGetCompressedTexImage (the bytes Mesa's encoders leave
+        unwritten: probes_compressed.py compares it)."""
+        rng = self.rng
+        r = rng.random()
+        level, border = rng.choice(LEVELS), rng.choice(BORDERS)
+        kind = self.pick(IMAGE_TYPES, BAD_IMAGE_TYPES, 0.06)
+        fmt = self.pick(IMAGE_FORMATS, BAD_IMAGE_FORMATS, 0.06)
+        data = None if rng.random() < 0.1 else self.texels(kind)
+        internal = self.pick(INTERNAL_FORMAT_CHOICES, BAD_INTERNAL_FORMATS, 0.06)
+        if r < 0.25:
+            target = self.pick(TARGETS_3D, BAD_TEXTURE_TARGETS, 0.08)
+            sizes = tuple(rng.choice(SIDES_3D) for _ in range(3))
+            return [("glTexImage3D", (target, level, internal, *sizes, border, fmt, kind, data))]
+        if r < 0.4:
+            target = self.pick(TARGETS_3D[:1], BAD_TEXTURE_TARGETS, 0.08)
+            offsets = tuple(rng.choice((0, 0, 1, -1, 3)) for _ in range(3))
+            sizes = tuple(rng.choice(SIDES_3D) for _ in range(3))
+            return [("glTexSubImage3D", (target, level, *offsets, *sizes, fmt, kind, data))]
+        if r < 0.48:
+            target = self.pick(TARGETS_3D[:1], BAD_TEXTURE_TARGETS, 0.08)
+            offsets = tuple(rng.choice((0, 0, 1, -1, 3)) for _ in range(3))
+            corner = tuple(rng.choice((0, 0, 2, -3, 12)) for _ in range(2))
+            sizes = tuple(rng.choice(SIDES_3D) for _ in range(2))
+            return [("glCopyTexSubImage3D", (target, level, *offsets, *corner, *sizes))]
+        face = self.pick(CUBE_FACES, [Enum("GL_TEXTURE_CUBE_MAP"), *BAD_TEXTURE_TARGETS], 0.08)
+        side = rng.choice(IMAGE_SIZES)
+        height = side if rng.random() < 0.9 else rng.choice(IMAGE_SIZES)
+        if r < 0.68:
+            return [
+                ("glTexImage2D", (face, level, internal, side, height, border, fmt, kind, data))
+            ]
+        if r < 0.75:
+            corner = tuple(rng.choice((0, 0, 2, -3, 12)) for _ in range(2))
+            args = (face, level, internal, *corner, side, height, border)
+            return [("glCopyTexImage2D", args)]
+        # Compressed: a 2D texture's or a face's image of blocks, their bytes (PyOpenGL's
+        # imageSize) right or wrong.
+        target = face if rng.random() < 0.3 else self.texture_target()
+        internal = self.pick(COMPRESSED_FORMATS, BAD_INTERNAL_FORMATS, 0.08)
+        width, height = rng.choice((4, 8, 1, 2, 5, 0, -1)), rng.choice((4, 8, 1, 3, 0))
+        packed = compressed.compressed_format(internal)
+        size = compressed.image_size(packed, max(width, 0), height) if packed else 64
+        size = size if rng.random() < 0.8 else rng.choice((0, max(size - 1, 0), size + 8))
+        blocks = Ramp("uint8", size, rng.randrange(256))
+        if r < 0.9:
+            args = (target, level, internal, width, height, border, blocks)
+            return [("glCompressedTexImage2D", args)]
+        offsets = tuple(rng.choice((0, 0, 4, 2, -4)) for _ in range(2))
+        args = (target, level, *offsets, width, height, internal, blocks)
+        return [("glCompressedTexSubImage2D", args)]
+
     def textures(self) -> list[Call]:
         """Texture objects, images (glTexImage, glTexSubImage and the copies), parameters,
         the environment and texgen, their queries, and textured quads read back."""
@@ -1572,21 +1638,29 @@ class Generator:
             return (f"glGetTexGen{suffix}v", (self.pick(GEN_COORDS), self.pick(GEN_PNAMES)))
         fmt = self.pick(IMAGE_FORMATS, BAD_IMAGE_FORMATS, 0.06)
         kind = self.pick(IMAGE_TYPES, BAD_IMAGE_TYPES, 0.06)
-        args = (self.texture_target(), rng.choice(LEVELS), fmt, kind, Out(TEXTURE_READBACK))
+        target = (
+            self.texture_target()
+            if rng.random() < 0.7
+            else rng.choice((*TARGETS_3D[:1], *CUBE_FACES))
+        )
+        args = (target, rng.choice(LEVELS), fmt, kind, Out(TEXTURE_READBACK))
         return ("glGetTexImage", args)
 
     def textured_quad(self) -> list[Call]:
         """A quad over most of the window with texture coordinates past [0, 1], under
         whatever texture state the sequence built, read back."""
         rng = self.rng
-        target = rng.choice(TEXTURE_TARGETS)
+        target = rng.choice(
+            (*TEXTURE_TARGETS, *TEXTURE_TARGETS, *_enums("GL_TEXTURE_3D", "GL_TEXTURE_CUBE_MAP"))
+        )
         low, high = rng.choice(((0.0, 1.0), (-0.5, 1.5), (0.25, 0.75), (-2.0, 3.0)))
         corners = ((-0.9, -0.8), (0.9, -0.8), (0.8, 0.9), (-0.8, 0.9))
         coords = ((low, low), (high, low), (high, high), (low, high))
+        depths = (low, 0.5, high, 0.5)  # r: a 3D texture's slices, a cube map's direction
         calls: list[Call] = [("glEnable", (target,)), ("glBegin", (Enum("GL_QUADS"),))]
-        for (x, y), (s, t) in zip(corners, coords, strict=True):
+        for (x, y), (s, t), r in zip(corners, coords, depths, strict=True):
             q = rng.choice((1.0, 1.0, 2.0, 0.5))
-            calls += [("glTexCoord4f", (s * q, t * q, 0.0, q)), ("glVertex2f", (x, y))]
+            calls += [("glTexCoord4f", (s * q, t * q, r * q, q)), ("glVertex2f", (x, y))]
         calls += [
             ("glEnd", ()),
             (
