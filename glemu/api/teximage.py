@@ -268,13 +268,6 @@ _LIST_UNPACK = {
 }
 
 
-# What _mesa_bytes_per_pixel sizes besides the valid formats and types: GL_RGB with the
-# 10-10-10-2 types (GL_EXT_texture_type_2_10_10_10_REV's).
-_RGB_10_BIT_SIZED = frozenset(
-    (E.GL_RGB, kind) for kind in (E.GL_UNSIGNED_INT_10_10_10_2, E.GL_UNSIGNED_INT_2_10_10_10_REV)
-)
-
-
 def _image_convert(dims: int, width_at: int):
     """The arguments of an image command as it is called (its width the ``width_at``-th):
     the client's bytes and the GL_UNPACK_* state. Compiled into a list, as Mesa's
@@ -306,8 +299,8 @@ def _image_convert(dims: int, width_at: int):
                 )  # fmt: skip
                 store = {**store, **_LIST_UNPACK}
             else:
-                sized = error == E.GL_NO_ERROR or (fmt, kind) in _RGB_10_BIT_SIZED
-                if sized and min(width, height) > 0 and head[0] not in PROXIES:  # depth <= 0
+                unpacked = formats.mesa_sizes(fmt, kind) and min(width, height) > 0
+                if unpacked and depth <= 0 and head[0] not in PROXIES:
                     ctx.set_error(E.GL_OUT_OF_MEMORY)
                 data = None  # nothing kept (Mesa's unpack_image: the command's error stays)
         return (dims, *head, fmt, kind, data, store)

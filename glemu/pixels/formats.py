@@ -97,6 +97,45 @@ def bytes_per_pixel(fmt: int, kind: int) -> int:
     return FORMAT_COMPONENTS[fmt] * int(ARRAY_TYPES[kind][1:]) // 8
 
 
+# _mesa_bytes_per_pixel's formats of GL 1.x (its _mesa_components_in_format: GL_INTENSITY
+# among them) and the formats it sizes each packed type for (GL_BGR with the 5-6-5 and
+# 3-3-2 types, GL_RGB with the 32-bit ones, which glTexImage's checks refuse).
+_SIZED_FORMATS = frozenset(
+    {
+        E.GL_COLOR_INDEX, E.GL_STENCIL_INDEX, E.GL_DEPTH_COMPONENT, E.GL_RED, E.GL_GREEN,
+        E.GL_BLUE, E.GL_ALPHA, E.GL_LUMINANCE, E.GL_INTENSITY, E.GL_LUMINANCE_ALPHA,
+        E.GL_RGB, E.GL_BGR, E.GL_RGBA, E.GL_BGRA,
+    }
+)  # fmt: skip
+_RGB_BGR, _RGBA_BGRA = frozenset({E.GL_RGB, E.GL_BGR}), frozenset({E.GL_RGBA, E.GL_BGRA})
+_SIZED_PACKED = {
+    **dict.fromkeys(
+        (E.GL_UNSIGNED_BYTE_3_3_2, E.GL_UNSIGNED_BYTE_2_3_3_REV, E.GL_UNSIGNED_SHORT_5_6_5,
+         E.GL_UNSIGNED_SHORT_5_6_5_REV), _RGB_BGR,
+    ),
+    **dict.fromkeys(
+        (E.GL_UNSIGNED_SHORT_4_4_4_4, E.GL_UNSIGNED_SHORT_4_4_4_4_REV,
+         E.GL_UNSIGNED_SHORT_5_5_5_1, E.GL_UNSIGNED_SHORT_1_5_5_5_REV), _RGBA_BGRA,
+    ),
+    **dict.fromkeys(
+        (E.GL_UNSIGNED_INT_8_8_8_8, E.GL_UNSIGNED_INT_8_8_8_8_REV,
+         E.GL_UNSIGNED_INT_10_10_10_2, E.GL_UNSIGNED_INT_2_10_10_10_REV),
+        _RGBA_BGRA | {E.GL_RGB},
+    ),
+}  # fmt: skip
+
+
+def mesa_sizes(fmt: int, kind: int) -> bool:
+    """Whether Mesa's ``_mesa_bytes_per_pixel`` gives ``fmt``/``kind`` pixels a size (what
+    a display list's copy of an image is made by), looser than ``format_type_error``."""
+    if fmt not in _SIZED_FORMATS:
+        return False
+    packed = _SIZED_PACKED.get(kind)
+    if packed is not None:
+        return fmt in packed
+    return kind == E.GL_BITMAP or kind in _TYPES
+
+
 def format_type_error(fmt: int, kind: int) -> int:
     """Mesa's ``_mesa_error_check_format_and_type`` for GL 1.x's formats and types (what
     glTexImage, glDrawPixels and glReadPixels check first), or GL_NO_ERROR: a packed type
