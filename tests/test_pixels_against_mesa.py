@@ -35,7 +35,7 @@ def glemu_results(cases: list) -> list:
     results = []
     for internal, width, height, border, fmt, kind, data, unpack, subs, reads in cases:
         base = formats.internal_base(internal)
-        w, h, values = teximage.strip_border(width, height, border, store("UNPACK", unpack))
+        w, h, _, values = teximage.strip_border(width, height, 1, border, store("UNPACK", unpack))
         raw = np.frombuffer(data, np.uint8)
         level = teximage.store_image(internal, base, w, h, fmt, kind, raw, values)
         errors = [E.GL_NO_ERROR]

@@ -198,19 +198,14 @@ def _tex_image(
             image = teximage.proxy_level(internal, base, storage, sides, border)
         set_level(texture, level, image)
         return
-    bordered_height = height
-    width, height, store = teximage.strip_border(width, height, border, store, dims)
+    width, height, depth, store = teximage.strip_border(width, height, depth, border, store)
     given = internal
     if upload is not None and packed is None:
         internal = upload[0]  # a generic format stored uncompressed
     if packed is not None:
         image = _compressed_upload(ctx, packed, given, width, height, fmt, kind, data, store)
     else:
-        slices = None
-        if dims == 3:  # the border's slices skipped too
-            slices = depth - 2 * border
-            store[E.GL_UNPACK_IMAGE_HEIGHT] = store[E.GL_UNPACK_IMAGE_HEIGHT] or bordered_height
-            store[E.GL_UNPACK_SKIP_IMAGES] += border
+        slices = depth if dims == 3 else None
         image = teximage.store_image(
             internal, base, width, height, fmt, kind, data, store, _transfer(ctx),
             _index_rgba(ctx), slices, _depth_transfer(ctx),

@@ -345,6 +345,11 @@ def _env_convert(vector: bool, integer: bool):
 
 
 def _tex_env(ctx: Context, target: int, pname: int, values: tuple) -> None:
+    """glTexEnv; of GL_TEXTURE_ENV past the fixed-function units nothing, whatever the
+    parameter (Mesa's _mesa_texenvfv_indexed returns there before it checks the pname;
+    measured: no error)."""
+    if target == E.GL_TEXTURE_ENV and ctx.active_texture >= S.MAX_TEXTURE_UNITS:
+        return
     texture = ctx.texture
     if target == E.GL_TEXTURE_ENV and pname == E.GL_TEXTURE_ENV_MODE:
         mode = env_mode(values[0])

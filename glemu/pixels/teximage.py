@@ -344,21 +344,27 @@ def _unswapped(store: Mapping[int, int]) -> dict[int, int]:
 
 
 def strip_border(
-    width: int, height: int, border: int, store: Mapping[int, int], dims: int = 2
-) -> tuple[int, int, dict[int, int]]:
+    width: int, height: int, depth: int, border: int, store: Mapping[int, int]
+) -> tuple[int, int, int, dict[int, int]]:
     """Mesa's state tracker stores no border (teximage.c: ``strip_texture_border``): a
     bordered image is stored without its outer texels, read with the unpack state moved
-    past them; GL_TEXTURE_WIDTH/HEIGHT then report the inner size and GL_TEXTURE_BORDER 0.
-    The (width, height, unpack values) to store with."""
+    past them; GL_TEXTURE_WIDTH/HEIGHT/DEPTH then report the inner size and
+    GL_TEXTURE_BORDER 0. The width always loses its border, the height and the depth only
+    from 3 on (a 1D image's height of 1 stays; measured: 8 x 2 with a border is 6 x 2).
+    The (width, height, depth, unpack values) to store with."""
     values = dict(store)
     if border:
         values[E.GL_UNPACK_ROW_LENGTH] = values[E.GL_UNPACK_ROW_LENGTH] or width
+        values[E.GL_UNPACK_IMAGE_HEIGHT] = values.get(E.GL_UNPACK_IMAGE_HEIGHT, 0) or height
         values[E.GL_UNPACK_SKIP_PIXELS] += border
         width -= 2 * border
-        if dims > 1:
+        if height >= 3:
             values[E.GL_UNPACK_SKIP_ROWS] += border
             height -= 2 * border
-    return width, height, values
+        if depth >= 3:
+            values[E.GL_UNPACK_SKIP_IMAGES] += border
+            depth -= 2 * border
+    return width, height, depth, values
 
 
 def _client_kinds(fmt: int, kind: int) -> tuple:
