@@ -1,7 +1,8 @@
 """Probes of depth textures, run on glemu and on Mesa (tests/test_textures_against_mesa.py): the
 storage each internal format and client type gets, every client type stored and read back
-(GL_DEPTH_SCALE and GL_DEPTH_BIAS, byte swapping), copies from the depth buffer, sub-images and
-errors. Each takes the GL namespace and returns its observations."""
+(GL_DEPTH_SCALE and GL_DEPTH_BIAS, byte swapping), copies from the depth buffer, sub-images,
+errors, generated mipmaps and PyOpenGL's forms of the data. Each takes the GL namespace and
+returns its observations."""
 
 from __future__ import annotations
 
@@ -227,4 +228,24 @@ def generated_mipmaps(gl):
                 )
                 levels.append([size, values.tolist()])
             out[f"{internal} {width}x{height}"] = levels
+    return out
+
+
+def pyopengl_forms(gl):
+    """Depth data as PyOpenGL takes it (a list, nested lists, bytes, float64 arrays), and
+    glGetTexImage's returned array of a depth texture."""
+    gl.glBindTexture(gl.GL_TEXTURE_2D, gl.glGenTextures(1))
+    out = {}
+    for name, kind, data in (
+        ("list", gl.GL_FLOAT, [0.1, 0.2, 0.3, 0.9]),
+        ("nested", gl.GL_FLOAT, [[0.5, 0.25], [1.0, 0.0]]),
+        ("bytes", gl.GL_UNSIGNED_SHORT, np.array([1000, 2000, 65535, 7], np.uint16).tobytes()),
+        ("float64", gl.GL_FLOAT, np.array([0.3, 0.6, 0.9, 0.1])),
+    ):
+        gl.glTexImage2D(
+            gl.GL_TEXTURE_2D, 0, gl.GL_DEPTH_COMPONENT24, 2, 2, 0, gl.GL_DEPTH_COMPONENT, kind,
+            data,
+        )  # fmt: skip
+        returned = gl.glGetTexImage(gl.GL_TEXTURE_2D, 0, gl.GL_DEPTH_COMPONENT, gl.GL_FLOAT)
+        out[name] = [np.asarray(returned).tolist(), list(np.shape(returned)), gl.glGetError()]
     return out

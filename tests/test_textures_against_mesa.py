@@ -66,7 +66,14 @@ def test_compressed_probe_agrees_with_mesa(mesa, probe):
 
 @pytest.mark.parametrize(
     "probe",
-    ["uploads", "transfer_and_swapping", "copies", "sub_images_and_errors", "generated_mipmaps"],
+    [
+        "uploads",
+        "transfer_and_swapping",
+        "copies",
+        "sub_images_and_errors",
+        "generated_mipmaps",
+        "pyopengl_forms",
+    ],
 )
 def test_depth_texture_probe_agrees_with_mesa(mesa, probe):
     name = f"probes_depth:{probe}"
