@@ -314,8 +314,12 @@ def store_subimage(
         return  # a NULL pointer: nothing read, nothing changed
     if level.depth_bits:
         values, _ = read_components(data, width, height, fmt, kind, store)
-        raw, _ = read_components(data, width, height, fmt, kind, _unswapped(store))
         swapped = bool(store[E.GL_UNPACK_SWAP_BYTES])
+        raw = (
+            read_components(data, width, height, fmt, kind, _unswapped(store))[0]
+            if swapped
+            else values
+        )
         codes = depth.stored_codes(
             values[..., 0], raw[..., 0], kind, level.depth_bits, *depth_transfer, swapped
         )
