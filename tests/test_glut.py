@@ -257,12 +257,19 @@ def test_scripted_keys_come_between_frames(session):
 
 
 def test_leave_main_loop_exits_or_returns_as_freeglut(session):
+    closed = []
     glut.glutDisplayFunc(lambda: (glut.glutSwapBuffers(), glut.glutLeaveMainLoop()))
+    glut.glutCloseFunc(lambda: closed.append(glut.glutGetWindow()))
     stop = run_main_loop(glut.Policy(5))
     assert isinstance(stop, SystemExit) and stop.code == 0  # freeglut exits by default
+    # fgDeinitialize destroyed the window (its close callback ran) and GLUT with it
+    assert closed == [1] and glut.glutGet(glut.GLUT_INIT_STATE) == 0
+    glut.glutInit()
+    glut.glutCreateWindow(b"again")
+    glut.glutDisplayFunc(lambda: (glut.glutSwapBuffers(), glut.glutLeaveMainLoop()))
     glut.glutSetOption(glut.GLUT_ACTION_ON_WINDOW_CLOSE, glut.GLUT_ACTION_GLUTMAINLOOP_RETURNS)
-    glut.glutPostRedisplay()
     assert run_main_loop(glut.Policy(5)) is None
+    assert glut.SESSION.windows == {}
 
 
 def test_several_windows_have_their_own_contexts(session):

@@ -178,6 +178,7 @@ EXAMPLE_FRAMES = {
     "shapes": (1,),
     "vbo_torus": (1,),
     "shadows": (1,),
+    "viewer": (1,),
 }
 # arguments for the reference comparison: the shading example uses per-pixel lighting
 # where the GL offers GL_WIN_phong_shading (glemu does, Mesa does not); --portable makes

@@ -20,6 +20,7 @@ from ..core.errors import GLUTError, Unimplemented
 from . import _fonts, _shapes
 from ._api import *
 from ._api import CALLBACK_SETTERS
+from ._desktop import DesktopUnavailable, open_desktop
 from ._fonts import *
 from ._session import (
     SESSION,
@@ -219,6 +220,7 @@ __all__ = (
     [n for n in globals() if n.startswith(("glut", "GLUT_"))]
     + LEAKED
     + [
+        "DesktopUnavailable",
         "GLUTError",
         "KeyEvent",
         "MouseEvent",
@@ -226,5 +228,6 @@ __all__ = (
         "ProgramStopped",
         "SESSION",
         "Window",
+        "open_desktop",
     ]
 )

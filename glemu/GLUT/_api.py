@@ -1,7 +1,8 @@
-"""GLUT's entry points (freeglut 3.4 with PyOpenGL's calling conventions), offscreen.
+"""GLUT's entry points (freeglut 3.4 with PyOpenGL's calling conventions).
 
-Window-system calls a headless run cannot honour (resizing, full screen, cursors, icons,
-overlays) are accepted and recorded or ignored; see :mod:`._session` for the loop.
+On the desktop (:mod:`._desktop`) the window-system calls act on the windows; offscreen,
+those a headless run cannot honour (resizing, full screen, cursors, icons, overlays) are
+accepted and recorded or ignored. See :mod:`._session` for the loop.
 """
 
 # ruff: noqa: N802, N803 - GLUT's names
@@ -24,6 +25,8 @@ from ._session import (
     Menu,
     Window,
 )
+
+MAX_MENU_BUTTONS = 5  # freeglut's FREEGLUT_MAX_MENUS
 
 
 def _int(name: str, what: str, value: Any) -> int:
@@ -171,7 +174,10 @@ def glutGetWindow() -> int:
 
 
 def glutSetWindowTitle(title: Any) -> None:
-    SESSION.require_window("glutSetWindowTitle").title = _text(title)
+    window = SESSION.require_window("glutSetWindowTitle")
+    window.title = _text(title)
+    if SESSION.desktop is not None:
+        SESSION.desktop.set_title(window.id, window.title)
 
 
 def glutSetIconTitle(title: Any) -> None:
@@ -180,39 +186,67 @@ def glutSetIconTitle(title: Any) -> None:
 
 def glutPositionWindow(x: Any, y: Any) -> None:
     window = SESSION.require_window("glutPositionWindow")
-    window.x, window.y = _int("glutPositionWindow", "x", x), _int("glutPositionWindow", "y", y)
+    x, y = _int("glutPositionWindow", "x", x), _int("glutPositionWindow", "y", y)
+    if SESSION.desktop is not None:
+        SESSION.desktop.move(window.id, x, y)  # its configure event tells the program
+    else:
+        window.x, window.y = x, y
 
 
 def glutReshapeWindow(width: Any, height: Any) -> None:
-    """Ignored: a window keeps the size it was created with (or ``--size``), so that the
-    frames of a run all have one size."""
-    SESSION.require_window("glutReshapeWindow")
-    _int("glutReshapeWindow", "the width", width)
-    _int("glutReshapeWindow", "the height", height)
+    """On the desktop, the window is resized and the program's reshape callback told;
+    offscreen this is ignored: a window keeps the size it was created with (or
+    ``--size``), so that the frames of a run all have one size."""
+    window = SESSION.require_window("glutReshapeWindow")
+    width = _int("glutReshapeWindow", "the width", width)
+    height = _int("glutReshapeWindow", "the height", height)
+    if SESSION.desktop is not None:
+        SESSION.desktop.resize(window.id, max(1, width), max(1, height))
 
 
-def _window_call(name: str) -> Callable[..., None]:
+def _window_call(name: str, act: Callable[[Any, Window], None]) -> Callable[..., None]:
     def call(*args: Any) -> None:
-        SESSION.require_window(name)
+        window = SESSION.require_window(name)
+        if SESSION.desktop is not None:
+            act(SESSION.desktop, window)
 
     call.__name__ = call.__qualname__ = name
-    call.__doc__ = "Accepted and ignored: a headless window has no screen to change."
+    call.__doc__ = "Acts on the window on the desktop; offscreen, accepted and ignored."
     return call
 
 
-glutFullScreen = _window_call("glutFullScreen")
-glutLeaveFullScreen = _window_call("glutLeaveFullScreen")
-glutFullScreenToggle = _window_call("glutFullScreenToggle")
-glutShowWindow = _window_call("glutShowWindow")
-glutHideWindow = _window_call("glutHideWindow")
-glutIconifyWindow = _window_call("glutIconifyWindow")
-glutPushWindow = _window_call("glutPushWindow")
-glutPopWindow = _window_call("glutPopWindow")
-glutWarpPointer = _window_call("glutWarpPointer")
+def _full_screen(on: bool | None) -> Callable[[Any, Window], None]:
+    def act(desktop: Any, window: Window) -> None:
+        if window.parent:
+            return  # freeglut takes only top-level windows to full screen
+        window.full_screen = not window.full_screen if on is None else on
+        desktop.full_screen(window.id, window.full_screen)
+
+    return act
+
+
+glutFullScreen = _window_call("glutFullScreen", _full_screen(True))
+glutLeaveFullScreen = _window_call("glutLeaveFullScreen", _full_screen(False))
+glutFullScreenToggle = _window_call("glutFullScreenToggle", _full_screen(None))
+glutShowWindow = _window_call("glutShowWindow", lambda d, w: d.set_state(w.id, "normal"))
+glutHideWindow = _window_call("glutHideWindow", lambda d, w: d.set_state(w.id, "withdrawn"))
+glutIconifyWindow = _window_call("glutIconifyWindow", lambda d, w: d.set_state(w.id, "iconic"))
+glutPushWindow = _window_call("glutPushWindow", lambda d, w: d.restack(w.id, False))
+glutPopWindow = _window_call("glutPopWindow", lambda d, w: d.restack(w.id, True))
+
+
+def glutWarpPointer(x: Any, y: Any) -> None:
+    window = SESSION.require_window("glutWarpPointer")
+    x, y = _int("glutWarpPointer", "x", x), _int("glutWarpPointer", "y", y)
+    if SESSION.desktop is not None:
+        SESSION.desktop.warp_pointer(window.id, x, y)
 
 
 def glutSetCursor(cursor: Any) -> None:
-    SESSION.require_window("glutSetCursor").cursor = _int("glutSetCursor", "the cursor", cursor)
+    window = SESSION.require_window("glutSetCursor")
+    window.cursor = _int("glutSetCursor", "the cursor", cursor)
+    if SESSION.desktop is not None:
+        SESSION.desktop.set_cursor(window.id, window.cursor)
 
 
 def glutSetWindowData(data: Any) -> None:
@@ -286,6 +320,27 @@ WINDOW_CALLBACKS = {
     "glutTabletButtonFunc": "tablet_button",
 }
 CALLBACK_SETTERS = {name: _window_callback(name, key) for name, key in WINDOW_CALLBACKS.items()}
+_set_window_status = CALLBACK_SETTERS["glutWindowStatusFunc"]
+_set_visibility = CALLBACK_SETTERS["glutVisibilityFunc"]
+
+
+def glutVisibilityFunc(callback: Any) -> None:
+    """freeglut's visibility callback is a window status callback that tells visible
+    (GLUT_FULLY_RETAINED, GLUT_PARTIALLY_RETAINED) from not: it replaces the window
+    status callback, and a later glutWindowStatusFunc replaces it."""
+    _set_visibility(callback)
+    if callback is None:
+        _set_window_status(None)
+        return
+
+    def status(state: int) -> None:
+        hidden = state in (C.GLUT_HIDDEN, C.GLUT_FULLY_COVERED)
+        callback(C.GLUT_NOT_VISIBLE if hidden else C.GLUT_VISIBLE)
+
+    _set_window_status(status)
+
+
+CALLBACK_SETTERS["glutVisibilityFunc"] = glutVisibilityFunc
 
 
 def glutIdleFunc(callback: Any) -> None:
@@ -334,7 +389,7 @@ def glutLeaveMainLoop() -> None:
 # -- queries -----------------------------------------------------------------------------
 
 
-def glutGet(what: Any) -> int:
+def glutGet(what: Any) -> int:  # noqa: C901 - one table of queries
     what = _int("glutGet", "the query", what)
     session = SESSION
     if what == C.GLUT_INIT_STATE:
@@ -358,7 +413,7 @@ def glutGet(what: Any) -> int:
         C.GLUT_WINDOW_BORDER_WIDTH: 0,
         C.GLUT_WINDOW_HEADER_HEIGHT: 0,
         C.GLUT_DIRECT_RENDERING: 1,
-        C.GLUT_FULL_SCREEN: 0,
+        C.GLUT_FULL_SCREEN: int(session.current.full_screen) if session.current else 0,
         C.GLUT_RENDERING_CONTEXT: C.GLUT_CREATE_NEW_CONTEXT,
     }
     if what in init:
@@ -403,11 +458,13 @@ def glutGet(what: Any) -> int:
 
 def glutDeviceGet(what: Any) -> int:
     what = _int("glutDeviceGet", "the query", what)
+    window = SESSION.current
     return {
         C.GLUT_HAS_KEYBOARD: 1,
         C.GLUT_HAS_MOUSE: 1,
         C.GLUT_NUM_MOUSE_BUTTONS: 3,
-        C.GLUT_DEVICE_KEY_REPEAT: C.GLUT_KEY_REPEAT_DEFAULT,
+        C.GLUT_DEVICE_KEY_REPEAT: SESSION.key_repeat,
+        C.GLUT_DEVICE_IGNORE_KEY_REPEAT: int(window.ignore_key_repeat) if window else 0,
     }.get(what, 0)
 
 
@@ -417,7 +474,12 @@ def glutLayerGet(what: Any) -> int:
 
 
 def glutGetModifiers() -> int:
-    return 0  # scripted keys come without modifiers
+    """The Shift, Ctrl and Alt keys held at the input event whose callback is running."""
+    SESSION.require_init("glutGetModifiers")
+    if SESSION.modifiers is None:
+        SESSION.warning("glutGetModifiers() called outside an input callback")
+        return 0
+    return SESSION.modifiers
 
 
 def glutExtensionSupported(name: Any) -> int:
@@ -429,10 +491,19 @@ def glutExtensionSupported(name: Any) -> int:
 
 
 def glutIgnoreKeyRepeat(ignore: Any) -> None:
-    """Accepted: scripted keys do not repeat."""
+    """Whether the current window skips auto-repeated keys (scripted keys never repeat)."""
+    window = SESSION.require_window("glutIgnoreKeyRepeat")
+    window.ignore_key_repeat = bool(_int("glutIgnoreKeyRepeat", "the flag", ignore))
 
 
-glutSetKeyRepeat = glutIgnoreKeyRepeat
+def glutSetKeyRepeat(mode: Any) -> None:
+    """Auto-repeated keys on or off for every window (scripted keys never repeat)."""
+    SESSION.require_init("glutSetKeyRepeat")
+    mode = _int("glutSetKeyRepeat", "the mode", mode)
+    if mode not in (C.GLUT_KEY_REPEAT_OFF, C.GLUT_KEY_REPEAT_ON, C.GLUT_KEY_REPEAT_DEFAULT):
+        raise GLUTError(f"Invalid glutSetKeyRepeat mode: {mode}")
+    off = mode == C.GLUT_KEY_REPEAT_OFF
+    SESSION.key_repeat = C.GLUT_KEY_REPEAT_OFF if off else C.GLUT_KEY_REPEAT_ON
 
 
 def glutReportErrors() -> None:
@@ -506,11 +577,28 @@ def glutDestroyMenu(menu: Any) -> None:
 
 
 def glutAttachMenu(button: Any) -> None:
-    """Accepted: no pointer opens a menu in a headless run."""
-    _menu("glutAttachMenu")
+    """The current menu opens when ``button`` is pressed in the current window (on the
+    desktop: offscreen no pointer opens it). Without a current window or menu, nothing
+    (freeglut_return_if_fail)."""
+    _attach("glutAttachMenu", button, True)
 
 
-glutDetachMenu = glutAttachMenu
+def glutDetachMenu(button: Any) -> None:
+    _attach("glutDetachMenu", button, False)
+
+
+def _attach(name: str, button: Any, attach: bool) -> None:
+    SESSION.require_init(name)
+    button = _int(name, "the button", button)
+    window, menu = SESSION.current, SESSION.current_menu
+    if window is None or menu is None or not 0 <= button < MAX_MENU_BUTTONS:
+        return
+    if SESSION.active_menu is not None:
+        raise GLUTError("Menu manipulation not allowed while menus in use.")
+    if attach:
+        window.menus[button] = menu.id
+    else:
+        window.menus.pop(button, None)
 
 
 def glutSetMenuData(data: Any) -> None:

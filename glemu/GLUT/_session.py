@@ -1,13 +1,18 @@
-"""GLUT's state and main loop, offscreen: windows are glemu contexts, time is program time.
+"""GLUT's state and main loop: windows are glemu contexts, offscreen or on the desktop.
 
 A window is a :class:`glemu.Context` of the window's size with GLUT's bookkeeping (title,
 position, display mode, callbacks, pending work). The main loop follows freeglut 3.4's
 ``glutMainLoop``: each pass runs the due timers, then each window's pending work (the first
 reshape, visibility, display when posted), then the idle callback; with nothing to do it
-would sleep until the next timer, and here it moves program time forward instead.
+would sleep until the next timer, and offscreen it moves program time forward instead.
 
 *Program time* is what ``glutGet(GLUT_ELAPSED_TIME)`` reports: milliseconds of
 ``time.monotonic()`` since ``glutInit`` plus the waits that were skipped.
+
+On the desktop (:attr:`Session.desktop`, :mod:`._desktop`: ``glemu run --window``,
+``GLEMU_WINDOW=1``) time is wall time and nothing is skipped: each pass first delivers the
+window system's events (:mod:`._x11_input`), the wait sleeps until an event or the next
+timer, each frame is shown as it ends, and the program runs until its windows are closed.
 
 Frames end at ``glutSwapBuffers`` in a double-buffered window and at ``glFlush``/``glFinish``
 in a single-buffered one (:func:`end_frame`). What happens then is the :class:`Policy`'s
@@ -20,15 +25,19 @@ from __future__ import annotations
 
 import heapq
 import itertools
+import os
 import sys
 import time
+from collections import deque
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
 from ..core.context import Context, release_current
 from ..core.errors import GLUTError
+from . import _x11_input
 from . import constants as C
+from ._desktop import DesktopUnavailable, open_desktop
 
 SCREEN_SIZE = (1280, 1024)  # what glutGet(GLUT_SCREEN_WIDTH/HEIGHT) reports
 SCREEN_MM = (339, 271)  # the same at 96 dpi
@@ -103,6 +112,20 @@ class Window:
     mapped: bool = False
     cursor: int = C.GLUT_CURSOR_INHERIT
     data: Any = None
+    menus: dict[int, int] = field(default_factory=dict)  # button -> menu id (glutAttachMenu)
+    ignore_key_repeat: bool = False  # glutIgnoreKeyRepeat
+    # On the desktop: whether freeglut would draw the window (its State.Visible), the
+    # pointer's last position in it, the geometry its callbacks were last told (x, y,
+    # width, height: freeglut's State, zero before the first configure), whether an
+    # auto-repeated key is being skipped, and when its last frames ended (for --fps).
+    visible: bool = True
+    pointer: tuple[int, int] = (0, 0)
+    told: tuple[int, int, int, int] = (0, 0, 0, 0)
+    key_repeating: bool = False
+    key_texts: dict[int, str] = field(default_factory=dict)  # Tk's text of each key pressed
+    frame_ends: deque = field(default_factory=lambda: deque(maxlen=120))
+    rate_shown: float = 0.0  # when the title last showed the frame rate
+    full_screen: bool = False
 
     @property
     def width(self) -> int:
@@ -159,6 +182,14 @@ class Session:
         self.keys: list[KeyEvent | MouseEvent | None] = []
         self.buttons_down: set[int] = set()  # the scripted mouse buttons held
         self.focus: Window | None = None
+        self.key_repeat = C.GLUT_KEY_REPEAT_ON  # glutSetKeyRepeat's
+        self.modifiers: int | None = None  # glutGetModifiers' inside an input callback
+        self.active_menu: tuple[Window, int] | None = None  # a menu open: its window, button
+        if getattr(self, "desktop", None) is not None:
+            self.desktop.destroy()
+        self.desktop: Any = None  # the _desktop.Desktop the windows are shown on
+        self.want_desktop = os.environ.get("GLEMU_WINDOW") == "1"
+        self.show_rate = False  # the frame rate in each window's title (glemu run --fps)
 
     # -- time ---------------------------------------------------------------------------
 
@@ -214,22 +245,66 @@ class Session:
             window.context.on_flush = lambda: self.end_frame(window)
         if self.focus is None:
             self.focus = window
+        desktop = self.open_desktop()
+        if desktop is not None:
+            # its configure event and the window system's status events stand for the
+            # first reshape and the map
+            window.reshape_pending, window.mapped = False, True
+            placed = parent != 0 or min(x, y) >= 0
+            desktop.open(
+                window.id,
+                title,
+                (window.x, window.y, window.width, window.height),
+                parent=parent,
+                placed=placed,
+            )
         self.make_current(window)
         return window.id
+
+    def open_desktop(self) -> Any:
+        """The desktop the windows are shown on, opened at the first window when
+        GLEMU_WINDOW=1 asks for it; None offscreen."""
+        if self.desktop is None and self.want_desktop:
+            try:
+                self.desktop = open_desktop()
+            except DesktopUnavailable as exc:
+                raise GLUTError(f"GLEMU_WINDOW=1: {exc}") from None
+        return self.desktop
 
     def make_current(self, window: Window) -> None:
         self.current = window
         window.context.make_current()
 
     def destroy_window(self, window: Window) -> None:
+        """freeglut's fgDestroyWindow: the children first, then the window's close
+        callback (glutCloseFunc), with the window current, then the window."""
         for child in [w for w in self.windows.values() if w.parent == window.id]:
             self.destroy_window(child)
+        current = self.current
+        if window.callbacks.get("close") is not None:
+            self.call(window, "close")
+            if current is not None and current.id in self.windows and current is not window:
+                self.make_current(current)
+        if self.active_menu is not None and self.active_menu[0] is window:
+            self.menu_closed()
         self.windows.pop(window.id, None)
+        if self.desktop is not None:
+            self.desktop.close(window.id)
         if self.current is window:
             self.current = None
             release_current()
         if self.focus is window:
             self.focus = next(iter(self.windows.values()), None)
+
+    def close_window(self, window: Window) -> None:
+        """The window manager closed the window: freeglut destroys it, then does what
+        GLUT_ACTION_ON_WINDOW_CLOSE says."""
+        self.destroy_window(window)
+        action = self.options.get(C.GLUT_ACTION_ON_WINDOW_CLOSE)
+        if action == C.GLUT_ACTION_EXIT:
+            raise SystemExit(0)  # freeglut's exit(0)
+        if action == C.GLUT_ACTION_GLUTMAINLOOP_RETURNS:
+            self.running = False
 
     # -- frames -------------------------------------------------------------------------
 
@@ -241,11 +316,25 @@ class Session:
         self.passes_since_frame = 0
         self.key_due = True
         self.focus = window
+        if self.desktop is not None and window.id in self.desktop.surfaces:
+            self.desktop.show(window.id, window.context.shown())
+            if self.show_rate:
+                self.show_frame_rate(window)
         policy = self.policy
         if policy.on_frame is not None:
             policy.on_frame(window, self.frames)
         if policy.frames is not None and self.frames >= policy.frames:
             raise ProgramStopped(f"stopped after frame {self.frames}", 0)
+
+    def show_frame_rate(self, window: Window) -> None:
+        """The window's frames per second over its last frames, in its title, at most
+        every half second."""
+        ends = window.frame_ends
+        ends.append(time.monotonic())
+        if len(ends) > 1 and (len(ends) == 2 or ends[-1] - window.rate_shown > 0.5):
+            rate = (len(ends) - 1) / max(ends[-1] - ends[0], 1e-6)
+            self.desktop.show_frame_rate(window.id, rate)
+            window.rate_shown = ends[-1]
 
     # -- the main loop ------------------------------------------------------------------
 
@@ -257,6 +346,14 @@ class Session:
         self.make_current(window)
         callback(*args)
         return True
+
+    def call_with_modifiers(self, window: Window, name: str, active: int, *args: Any) -> bool:
+        """``call`` from an input event: glutGetModifiers answers ``active`` inside."""
+        self.modifiers = active
+        try:
+            return self.call(window, name, *args)
+        finally:
+            self.modifiers = None
 
     def main_loop(self) -> None:
         self.require_init("glutMainLoop")
@@ -275,12 +372,30 @@ class Session:
             else:
                 self.wait_for_events()
         self.running = False
-        if self.options.get(C.GLUT_ACTION_ON_WINDOW_CLOSE) == C.GLUT_ACTION_EXIT:
+        action = self.options.get(C.GLUT_ACTION_ON_WINDOW_CLOSE)
+        self.deinitialize()
+        if action == C.GLUT_ACTION_EXIT:
             raise SystemExit(0)  # freeglut calls exit(0) when the loop ends
 
+    def deinitialize(self) -> None:
+        """fgDeinitialize, as glutMainLoop ends: every window is destroyed (its close
+        callback runs) and GLUT is uninitialized, so a program may call glutInit again.
+        The run's policy, frame count and desktop stay."""
+        for window in [w for w in self.windows.values() if not w.parent]:
+            if window.id in self.windows:
+                self.destroy_window(window)
+        kept = self.desktop, self.want_desktop, self.show_rate, self.frames
+        self.desktop = None  # not closed by reset
+        self.reset()
+        self.desktop, self.want_desktop, self.show_rate, self.frames = kept
+
     def loop_event(self) -> None:
-        """One pass: scripted input, due timers, each window's pending work."""
-        self.check_frame_limit()
+        """One pass: the window system's events or scripted input, due timers, each
+        window's pending work."""
+        if self.desktop is not None:
+            self.deliver_window_events()
+        else:
+            self.check_frame_limit()
         if self.key_due and self.keys:
             self.deliver_key()
         now = self.now_ms()
@@ -301,15 +416,114 @@ class Session:
                 GL.glViewport(0, 0, window.width, window.height)
         if not window.mapped:
             window.mapped = True
-            self.call(window, "visibility", C.GLUT_VISIBLE)
             self.call(window, "window_status", C.GLUT_FULLY_RETAINED)
-        if window.redisplay and window.callbacks.get("display") is not None:
+        if window.redisplay and window.visible and window.callbacks.get("display") is not None:
             window.redisplay = False
             self.call(window, "display")
 
+    def deliver_window_events(self) -> None:
+        """Every event the desktop has, to the callbacks (freeglut reads X's queue dry)."""
+        desktop = self.desktop
+        desktop.pump()
+        while desktop.events and self.desktop is desktop:
+            _x11_input.deliver(self, desktop.events.popleft())
+
+    def configured(self, window: Window, x: int, y: int, width: int, height: int) -> None:
+        """A configure event: the position callback if the window moved, the buffers and
+        the reshape callback (or freeglut's default glViewport) if it was resized, then
+        a redisplay (fghOnPositionNotify, fghOnReshapeNotify)."""
+        told_x, told_y, told_width, told_height = window.told
+        window.x, window.y = x, y
+        window.told = (x, y, width, height)
+        if (x, y) != (told_x, told_y):
+            current = self.current
+            self.call(window, "position", x, y)
+            if current is not None and current.id in self.windows:
+                self.make_current(current)
+        if (width, height) != (told_width, told_height) and width > 0 and height > 0:
+            if (width, height) != (window.width, window.height):
+                window.context.resize(width, height)
+            self.reshape(window)
+            window.redisplay = True
+
+    def reshape(self, window: Window) -> None:
+        if not self.call(window, "reshape", window.width, window.height):
+            self.make_current(window)
+            from .. import GL
+
+            GL.glViewport(0, 0, window.width, window.height)
+
+    def check_menu(self, window: Window, button: int, pressed: bool, x: int, y: int) -> bool:
+        """fgCheckActiveMenu: whether a button event opens (or closes) a menu instead of
+        reaching the mouse callback. The menu itself is Tk's, which takes the pointer
+        while open, so a press here with a menu open is one outside it."""
+        handled = False
+        if self.active_menu is not None:
+            handled = window is self.active_menu[0]
+            self.menu_closed()
+        menu_id = window.menus.get(button)
+        if pressed and menu_id in self.menus and 0 < x < window.width and 0 < y < window.height:
+            self.open_menu(window, button, menu_id, x, y)
+            handled = True
+        return handled
+
+    def open_menu(self, window: Window, button: int, menu_id: int, x: int, y: int) -> None:
+        def tree(menu: Menu, seen: tuple[int, ...]) -> list:
+            entries = []
+            for label, value, submenu in menu.entries:
+                inner = self.menus.get(value) if submenu else None
+                if submenu and (inner is None or value in seen):
+                    continue
+                below = tree(inner, (*seen, value)) if inner is not None else None
+                entries.append((label, value, below, menu.id))
+            return entries
+
+        self.active_menu = (window, button)
+        self.report_menu(window, C.GLUT_MENU_IN_USE, x, y)
+        self.desktop.popup_menu(window.id, tree(self.menus[menu_id], (menu_id,)), x, y)
+
+    def menu_closed(self) -> None:
+        """The open menu is gone (fgDeactivateMenu): the menu status callback says so."""
+        if self.active_menu is None:
+            return
+        window, _ = self.active_menu
+        self.active_menu = None
+        if window.id in self.windows:
+            self.report_menu(window, C.GLUT_MENU_NOT_IN_USE, *window.pointer)
+
+    def report_menu(self, window: Window, status: int, x: int, y: int) -> None:
+        if self.menu_status is not None:
+            current = self.current
+            self.make_current(window)
+            self.menu_status(status, x, y)
+            if current is not None and current.id in self.windows:
+                self.make_current(current)
+
+    def menu_chosen(self, window: Window, menu_id: int, value: int) -> None:
+        """An entry of a menu was chosen: the menu closes, then its callback runs with
+        the window it was opened in current and the menu current (fgCheckActiveMenu)."""
+        self.menu_closed()
+        menu = self.menus.get(menu_id)
+        if menu is None or menu.callback is None or window.id not in self.windows:
+            return
+        current, current_menu = self.current, self.current_menu
+        self.make_current(window)
+        self.current_menu = menu
+        menu.callback(value)
+        if current is not None and current.id in self.windows:
+            self.make_current(current)
+        if current_menu is None or current_menu.id in self.menus:
+            self.current_menu = current_menu
+
     def wait_for_events(self) -> None:
-        """Nothing is running: what a real loop would sleep for happens at once."""
-        if any(w.redisplay for w in self.windows.values()):
+        """Nothing is running: offscreen, what a real loop would sleep for happens at
+        once; on the desktop, a sleep until an event comes or the next timer is due."""
+        if any(w.redisplay and (w.visible or self.desktop is None) for w in self.windows.values()):
+            return
+        if self.desktop is not None:
+            wait = self.timers[0][0] - self.now_ms() if self.timers else float("inf")
+            if wait > 0:
+                self.desktop.pump(wait)
             return
         if self.keys:
             self.key_due = True
@@ -344,22 +558,23 @@ class Session:
         window = self.focus if self.focus is not None and self.focus.id in self.windows else None
         if event is None or window is None:
             return
+        call = self.call_with_modifiers  # scripted events come without modifiers
         if isinstance(event, MouseEvent):
             if event.button is None:
                 motion = "motion" if self.buttons_down else "passive_motion"
-                self.call(window, motion, event.x, event.y)
+                call(window, motion, 0, event.x, event.y)
             for state in event.states:
                 if state == C.GLUT_DOWN:
                     self.buttons_down.add(event.button)
                 else:
                     self.buttons_down.discard(event.button)
-                self.call(window, "mouse", event.button, state, event.x, event.y)
+                call(window, "mouse", 0, event.button, state, event.x, event.y)
         elif event.key is not None:
-            self.call(window, "keyboard", event.key, 0, 0)
-            self.call(window, "keyboard_up", event.key, 0, 0)
+            call(window, "keyboard", 0, event.key, 0, 0)
+            call(window, "keyboard_up", 0, event.key, 0, 0)
         else:
-            self.call(window, "special", event.special, 0, 0)
-            self.call(window, "special_up", event.special, 0, 0)
+            call(window, "special", 0, event.special, 0, 0)
+            call(window, "special_up", 0, event.special, 0, 0)
 
 
 SESSION = Session()

@@ -10,6 +10,11 @@ status is 0. The program's own errors give their traceback and status 1, as Pyth
 a frame is stopped after ``--max-frame-time`` seconds of program time, one that waits for
 input that will never come is stopped at once, and any program is stopped after
 ``--timeout`` seconds of wall time (status 124), wherever it is.
+
+With ``--window`` each GLUT window is a window of the desktop (:mod:`glemu.GLUT._desktop`)
+that shows each frame as it ends and takes the user's input, in wall time; the program runs
+until its windows are closed (or ``--frames`` have been shown, or ``--timeout``), and ``-o``
+saves every frame for a pattern, else the ``--frame``-th or the last one shown.
 """
 
 from __future__ import annotations
@@ -198,6 +203,8 @@ def run_program(
     keys: str = "",
     max_frame_time: float = 10.0,
     timeout: float | None = None,
+    window: bool = False,
+    fps: bool = False,
 ) -> RunResult:
     """Run the program in this process and save its frames; see the module's docstring.
 
@@ -205,7 +212,9 @@ def run_program(
     ``frame``-th when ``frame`` is given. The process's ``sys.argv``, ``sys.path`` and
     ``__main__`` are the program's while it runs and are put back afterwards. ``timeout``
     (seconds of wall time, from the main thread only) stops the program with status 124;
-    the frames saved until then stay.
+    the frames saved until then stay. ``window`` shows the windows on the desktop (with
+    the frame rate in their titles if ``fps``), and the program runs until they close
+    unless ``frames`` is given.
     """
     from .. import pyopengl_hook
     from ..GLUT import SESSION, Policy, ProgramStopped
@@ -216,36 +225,57 @@ def run_program(
     if not program.is_file():
         problem = "is not a file" if program.exists() else "does not exist"
         return RunResult(2, 0, message=f"the program {program} {problem}: give its .py file")
-    total = frames if frames is not None else (frame or 1)
-    if total < 1 or (frame is not None and not 1 <= frame <= total):
+    total = frames if frames is not None else (frame or (None if window else 1))
+    if total is not None and (total < 1 or (frame is not None and not 1 <= frame <= total)):
         return RunResult(2, 0, message=f"--frame {frame} is not among the {total} frames run")
-    saved = [frame] if frame is not None else list(range(1, total + 1))
     try:
-        paths = _outputs(output, program, saved)
-        for path in dict.fromkeys(paths.values()):
+        if window:
+            saved, path_of, keep_last = _window_outputs(output, program, frame, total)
+        else:
+            saved, keep_last = [frame] if frame is not None else list(range(1, total + 1)), None
+            path_of = _outputs(output, program, saved).get
+        wanted = [path_of(n) for n in saved or [1]] + [keep_last]
+        for path in dict.fromkeys(p for p in wanted if p is not None):
             options.image_output(path)
         events = parse_keys(keys) if keys else []
     except (ValueError, options.UsageError) as exc:
         return RunResult(2, 0, message=str(exc))
+    desktop = None
+    if window:
+        from ..GLUT import DesktopUnavailable, open_desktop
+
+        try:
+            desktop = open_desktop()
+        except DesktopUnavailable as exc:
+            return RunResult(2, 0, message=f"--window: {exc}")
 
     pyopengl_hook.install()
     result = RunResult(0, 0)
+    last_shown: list = []  # the last frame (window, rgb) when it is saved at the end
+
+    def save(path: Path, rgb: Any, number: int) -> None:
+        try:
+            path.parent.mkdir(parents=True, exist_ok=True)
+            _save_rgb(rgb, path)
+        except OSError as exc:  # glemu's failure, not the program's: no traceback
+            raise ProgramStopped(f"cannot write {path}: {exc.strerror or exc}", 1) from None
+        result.written.append(path)
+        print(f"wrote {path} (frame {number}, {rgb.shape[1]}x{rgb.shape[0]})")
 
     def on_frame(window, number: int) -> None:
         result.frames = number
-        path = paths.get(number)
+        path = path_of(number)
         if path is not None:
-            try:
-                path.parent.mkdir(parents=True, exist_ok=True)
-                window.context.save_png(path)
-            except OSError as exc:  # glemu's failure, not the program's: no traceback
-                raise ProgramStopped(f"cannot write {path}: {exc.strerror or exc}", 1) from None
-            result.written.append(path)
-            print(f"wrote {path} (frame {number}, {window.width}x{window.height})")
+            save(path, window.context.read_rgb(), number)
+        elif keep_last is not None:
+            last_shown[:] = [window.context.read_rgb(), number]
 
     SESSION.reset()
     SESSION.policy = Policy(total, on_frame, events, max_frame_time)
     SESSION.size_override = size
+    SESSION.want_desktop = window
+    SESSION.desktop = desktop
+    SESSION.show_rate = fps
     saved_argv, saved_path = sys.argv, list(sys.path)
     sys.argv = [str(program), *args]
     sys.path.insert(0, str(program.resolve().parent))
@@ -274,13 +304,43 @@ def run_program(
         sys.argv, sys.path[:] = saved_argv, saved_path
         SESSION.policy = Policy()
         SESSION.size_override = None
-    missing = [n for n in saved if paths[n] not in result.written]
+        if SESSION.desktop is not None:  # the windows go when the program ends
+            SESSION.desktop.destroy()
+            SESSION.desktop, SESSION.want_desktop = None, False
+    if keep_last is not None and last_shown:
+        save(keep_last, *last_shown)
+    if window:
+        return result
+    missing = [n for n in saved if path_of(n) not in result.written]
     if result.status == 0 and missing:
         result.status = 1
         result.message = (
             f"the program ended after {result.frames} frame(s); frame {missing[0]} was asked for"
         )
     return result
+
+
+def _window_outputs(
+    output: str | None, program: Path, frame: int | None, total: int | None
+) -> tuple[list[int], Any, Path | None]:
+    """--window's frames to save: (the frames whose absence is an error, frame number ->
+    path or None, the path the last frame shown is written to when the program ends)."""
+    if output is None and frame is None:
+        return [], lambda n: None, None
+    if frame is not None:
+        return [frame], _outputs(output, program, [frame]).get, None
+    if "{" in output:
+        _outputs(output, program, [1])  # the pattern checked
+        return [], lambda n: Path(output.format(n)) if total is None or n <= total else None, None
+    return [], lambda n: None, Path(output)
+
+
+def _save_rgb(rgb: Any, path: Path) -> None:
+    from PIL import Image
+
+    from ..core.files import save_image
+
+    save_image(Image.fromarray(rgb, "RGB"), path)
 
 
 def _glemu_frame(filename: str) -> bool:
@@ -311,8 +371,8 @@ def print_program_traceback(exc: BaseException) -> None:
 
 
 OPTIONS = {"-o": True, "--output": True, "--frames": True, "--frame": True, "--size": True,
-           "--keys": True, "--max-frame-time": True, "--timeout": True, "-h": False,
-           "--help": False}  # fmt: skip
+           "--keys": True, "--max-frame-time": True, "--timeout": True, "--window": False,
+           "--fps": False, "-h": False, "--help": False}  # fmt: skip
 
 
 def reorder(tokens: list[str]) -> list[str]:
@@ -372,10 +432,19 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--timeout",
         type=options.timeout,
-        default=TIMEOUT,
+        default=False,  # not given: TIMEOUT, or never with --window
         metavar="SECONDS",
         help=f"stop the program after this long in wall time, wherever it is (default "
-        f"{TIMEOUT:g}; 0: never)",
+        f"{TIMEOUT:g}, with --window never; 0: never)",
+    )
+    parser.add_argument(
+        "--window",
+        action="store_true",
+        help="show each GLUT window on the desktop (through Tk) and take its keyboard and "
+        "mouse; the program runs until its windows are closed",
+    )
+    parser.add_argument(
+        "--fps", action="store_true", help="with --window: the frame rate in each window's title"
     )
 
 
@@ -394,6 +463,11 @@ def _end_process_after(seconds: float, message: str) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    if args.timeout is False:
+        args.timeout = None if args.window else TIMEOUT
+    if args.fps and not args.window:
+        print("glemu run: --fps shows the frame rate in a window: give --window", file=sys.stderr)
+        return 2
     if args.timeout is not None:
         _end_process_after(
             args.timeout + GRACE,
@@ -410,6 +484,8 @@ def run(args: argparse.Namespace) -> int:
         keys=args.keys,
         max_frame_time=args.max_frame_time,
         timeout=args.timeout,
+        window=args.window,
+        fps=args.fps,
     )
     if result.message:
         print(f"glemu run: {result.message}", file=sys.stderr)

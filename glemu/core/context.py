@@ -355,6 +355,20 @@ class Context:
     def projection(self) -> np.ndarray:
         return self.stacks[E.GL_PROJECTION][-1]
 
+    def resize(self, width: int, height: int) -> None:
+        """Give the context buffers of a new size, as a window system does when its window
+        is resized: what was drawn is drawn first, the new buffers are cleared to zero, and
+        no GL state changes (the viewport and scissor box stay as they were, as in Mesa)."""
+        width, height = int(width), int(height)
+        if not (1 <= width <= MAX_CONTEXT_SIZE and 1 <= height <= MAX_CONTEXT_SIZE):
+            raise ValueError(
+                f"context size {width}x{height} is outside 1..{MAX_CONTEXT_SIZE} in each direction"
+            )
+        old = self.framebuffer  # draws the waiting batches into the old buffers
+        self._framebuffer = Framebuffer(
+            width, height, double_buffer=self.double_buffer, accum=old.accum is not None
+        )
+
     # -- color buffers -------------------------------------------------------------------
 
     def color_buffers(self, buffer: int) -> list[np.ndarray]:
