@@ -293,3 +293,28 @@ def test_common_blend_states_make_keys_of_their_own():
         assert keys == {
             FragmentKey(SHADE_INTERPOLATED, False, False, False, logic_op=enable is gl.glEnable)
         }
+
+
+def test_two_processes_saving_overloads_at_once_keep_each_with_its_code(tmp_path):
+    """Two processes add an overload each to one function's cache at once (an empty cache,
+    two workers): the second, having read the index before the first wrote it, saves its
+    overload whole while the first writes its data. Every entry the index keeps must name
+    its own code. (Numba numbered data files by the first number free in the index it
+    read: both took 1, and the index named the first's code under the second's signature.)"""
+    from numba.core.caching import IndexDataCacheFile
+
+    first, second = (IndexDataCacheFile(str(tmp_path), "f-1.py311", "stamp") for _ in range(2))
+    write = first._save_data
+
+    def write_meanwhile(name, data):
+        second._load_index = dict  # what it read: nothing yet
+        second.save(("signature 2",), "code 2")
+        write(name, data)
+
+    first._save_data = write_meanwhile
+    first.save(("signature 1",), "code 1")
+    reader = IndexDataCacheFile(str(tmp_path), "f-1.py311", "stamp")
+    kept = reader._load_index()
+    assert kept, "the index keeps an entry"
+    for key in kept:
+        assert reader.load(key) == "code " + key[0].split()[-1], key

@@ -188,10 +188,29 @@ def uses_temporary_folder() -> bool:
     return _Place.temporary
 
 
+def _save_by_key(self: caching.IndexDataCacheFile, key: tuple, data: Any) -> None:
+    """Numba's ``IndexDataCacheFile.save``, with each overload's data file named after
+    its index key instead of the first number free in the index: two processes compiling
+    two signatures of one function at once (``_channel``'s literal channels, on an empty
+    cache) read the same index, both took data file 5, and the index then named the other
+    signature's code, which a third process loaded ("Invalid use of ... _channel"). Named
+    by key, a lost race loses an index entry (compiled again later), never pairs an entry
+    with other code. The data is written before the index names it."""
+    digest = hashlib.sha256(repr(key).encode()).hexdigest()[:16]
+    name = f"{self._index_name[: -len('.nbi')]}.{digest}.nbc"
+    self._save_data(name, data)
+    overloads = self._load_index()
+    if overloads.get(key) != name:
+        overloads[key] = name
+        self._save_index(overloads)
+
+
 def install() -> None:
-    """Put glemu's locator first in Numba's list, and listen for compilations (once)."""
+    """Put glemu's locator first in Numba's list, name cached overloads by their keys,
+    and listen for compilations (once)."""
     if GlemuLocator not in caching.CacheImpl._locator_classes:
         caching.CacheImpl._locator_classes.insert(0, GlemuLocator)
+        caching.IndexDataCacheFile.save = _save_by_key
         _say_at_first_compilation()
 
 
@@ -224,11 +243,11 @@ def _named_index_key(function: Any, signature: Any, codegen: Any) -> tuple:
 
 def name_variant(function: Any, key: NamedTuple, stamp: str = "") -> Any:
     """``function``, a kernel variant about to be compiled for ``key``, named after the
-    key, so that Numba caches each variant under an index file of its own. Variants sharing
-    one index (Numba writes it without a lock), two processes each compiling another at
-    once could each take the same data file, and the index then names the other's code.
-    Each field is named by its words' initials (``blend_src_rgb=6``: ``bsr6``): with whole
-    names the files' names passed the file system's 255 bytes. ``stamp``
+    key, so that Numba caches each variant under an index file of its own (one index for
+    every variant, rewritten whole by each process that adds one without a lock, would
+    lose entries whenever two compile at once). Each field is named by its words'
+    initials (``blend_src_rgb=6``: ``bsr6``): with whole names the files' names passed the
+    file system's 255 bytes. ``stamp``
     (``sources_stamp``) names the code the variant is compiled from."""
     fields = key._asdict()
     initials = ["".join(word[0] for word in field.split("_")) for field in fields]
