@@ -7,6 +7,7 @@ from __future__ import annotations
 import ctypes
 import json
 import os
+import select
 import shutil
 import subprocess
 import sys
@@ -24,6 +25,7 @@ PROGRAM = HERE / "programs" / "window_events.py"
 TITLE = "^glemu window events$"
 TIMEOUT = 120
 HOLD = 0.15  # seconds a held key is down
+WAIT = 30  # seconds an awaited callback may take to come
 
 
 @pytest.fixture(scope="module")
@@ -53,7 +55,7 @@ def start(display: Xvfb, under: str, program: Path, *args: str, title: str = TIT
     process = subprocess.Popen(
         command, env=display.env(), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True
     )
-    process.records = []  # what it printed, as read so far
+    process.records, process.unread = [], ""  # what it printed, as read so far
     try:
         window = xdotool(display, "search", "--sync", "--name", title).split()[0]
     except BaseException:
@@ -65,10 +67,17 @@ def start(display: Xvfb, under: str, program: Path, *args: str, title: str = TIT
 
 def read_until(process: subprocess.Popen, wanted: dict) -> None:
     """Read the program's records until one equal to ``wanted`` has come."""
-    deadline = time.monotonic() + TIMEOUT
+    deadline = time.monotonic() + WAIT
+    descriptor = process.stdout.fileno()  # read past the text wrapper, which would buffer
     while not process.records or process.records[-1] != wanted:
-        line = process.stdout.readline()
-        assert line and time.monotonic() < deadline, f"no {wanted} from the program"
+        if "\n" not in process.unread:
+            left = deadline - time.monotonic()
+            ready = left > 0 and select.select([descriptor], [], [], left)[0]
+            more = os.read(descriptor, 65536).decode() if ready else ""
+            assert more, f"no {wanted} from the program; it printed {process.records[-5:]}"
+            process.unread += more
+            continue
+        line, process.unread = process.unread.split("\n", 1)
         if line.startswith("{"):
             process.records.append(json.loads(line))
 
@@ -81,6 +90,7 @@ def finish(process: subprocess.Popen, ends: bool) -> tuple[list[dict], str]:
     except subprocess.TimeoutExpired:
         process.terminate()
         out, err = process.communicate(timeout=TIMEOUT)
+    out = getattr(process, "unread", "") + out
     lines = [json.loads(line) for line in out.splitlines() if line.startswith("{")]
     return getattr(process, "records", []) + lines, err
 
@@ -90,6 +100,11 @@ def session(display: Xvfb, under: str, steps: list[tuple], *args: str) -> list[d
     to arrive: ``("sleep", s)`` waits, ``("hold", key)`` holds a key for HOLD seconds,
     ``("close",)`` is the window manager's close button."""
     process, window = start(display, under, PROGRAM, *args)
+    second = (
+        xdotool(display, "search", "--sync", "--name", TITLE[:-1] + " 2$")
+        if "--two" in args
+        else None
+    )
     read_until(process, {"cb": "display", "args": [], "win": 1})  # ready for input
     time.sleep(0.3)
     ends = steps[-1] in (("key", "q"), ("close",))
@@ -105,7 +120,8 @@ def session(display: Xvfb, under: str, steps: list[tuple], *args: str) -> list[d
             time.sleep(HOLD)
             xdotool(display, "keyup", step[1])
         else:
-            xdotool(display, *[window if part == "WINDOW" else part for part in step])
+            names = {"WINDOW": window, "WINDOW2": second}
+            xdotool(display, *[names.get(part, part) for part in step])
         time.sleep(0.2)
     if not ends:
         read_until(process, {"cb": "keyboard_up", "args": ["z", 5, 5], "mod": 0, "win": 1})
@@ -137,6 +153,8 @@ SCENARIOS = {
     # change or the key's release, is the X server's business)
     "reshape-position-leave": ([move(30, 40), ("hold", "r"), ("hold", "p"), ("key", "q")], ()),
     "window-manager-close": ([move(30, 40), ("close",)], ()),
+    "two-windows": ([move(30, 40), ("key", "a"), ("mousemove", "--window", "WINDOW2", 50, 60),
+                     ("key", "b"), ("click", 1), move(30, 40), ("key", "c")], ("--two",)),
     "ignored-key-repeat": ([move(30, 40), ("keydown", "a"), ("sleep", 1.0), ("keyup", "a"),
                             ("key", "b")], ("--no-repeat",)),
 }  # fmt: skip
@@ -224,6 +242,60 @@ def test_menus_open_on_their_button_and_call_back(display):
         ("mouse", [0, 0, 50, 60]), ("mouse", [0, 1, 50, 60]),
     ]  # fmt: skip
     assert all(r["win"] == 1 for r in records if r["cb"] == "menu")
+
+
+def test_window_calls_act_on_the_window(display):
+    """glutFullScreen and glutLeaveFullScreen (reshaped each time), glutHideWindow and
+    glutShowWindow (the window status callback told), glutSetWindowTitle and glutSetCursor,
+    on the desktop (Xvfb has no window manager, so full screen is the screen's size)."""
+    process, window = start(display, "glemu", PROGRAM)
+    try:
+        read_until(process, {"cb": "display", "args": [], "win": 1})
+        xdotool(display, "mousemove", 30, 40)
+
+        def press(key: str, *then: dict) -> None:
+            xdotool(display, "key", key)
+            for record in then:
+                read_until(process, record)
+
+        def size() -> tuple[int, int]:
+            shell = xdotool(display, "getwindowgeometry", "--shell", window)
+            place = dict(line.split("=") for line in shell.splitlines())
+            return int(place["WIDTH"]), int(place["HEIGHT"])
+
+        press("f", {"cb": "reshape", "args": [1280, 1024], "win": 1})
+        assert size() == (1280, 1024)
+        press("l", {"cb": "reshape", "args": [240, 180], "win": 1})
+        assert size() == (240, 180)
+        press("t")
+        deadline = time.monotonic() + 10
+        while xdotool(display, "getwindowname", window) != "renamed":
+            assert time.monotonic() < deadline, "the title did not change"
+            time.sleep(0.1)
+        press("c")
+        press("h", {"cb": "status", "args": [0], "win": 1})  # GLUT_HIDDEN
+        read_until(process, {"cb": "status", "args": [1], "win": 1})  # shown by the timer
+        read_until(process, {"cb": "display", "args": [], "win": 1})
+    finally:
+        records, err = finish(process, ends=False)
+    assert "Traceback" not in err, err
+
+
+def test_slow_frames_still_take_input_and_close(display):
+    """Frames of 0.4 s, one after another from the idle callback: input comes between
+    them, and the close button ends the program after the frame it came in."""
+    process, window = start(display, "glemu", PROGRAM, "--slow")
+    read_until(process, {"cb": "display", "args": [], "win": 1})
+    xdotool(display, "mousemove", 30, 40)
+    xdotool(display, "key", "a")
+    read_until(process, {"cb": "keyboard_up", "args": ["a", 30, 40], "mod": 0, "win": 1})
+    frames = sum(r["cb"] == "display" for r in process.records)
+    close_window(display, window)
+    records, err = finish(process, ends=True)
+    assert process.returncode == 0, err
+    assert [r["cb"] for r in records][-2:] == ["close", "end"]
+    # the frame under way when the close came (and one begun as it was sent), no more
+    assert sum(r["cb"] == "display" for r in records) - frames <= 2
 
 
 def test_the_window_shows_the_frame_drawn_offscreen(display, tmp_path):

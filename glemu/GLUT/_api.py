@@ -228,9 +228,26 @@ def _full_screen(on: bool | None) -> Callable[[Any, Window], None]:
 glutFullScreen = _window_call("glutFullScreen", _full_screen(True))
 glutLeaveFullScreen = _window_call("glutLeaveFullScreen", _full_screen(False))
 glutFullScreenToggle = _window_call("glutFullScreenToggle", _full_screen(None))
-glutShowWindow = _window_call("glutShowWindow", lambda d, w: d.set_state(w.id, "normal"))
-glutHideWindow = _window_call("glutHideWindow", lambda d, w: d.set_state(w.id, "withdrawn"))
-glutIconifyWindow = _window_call("glutIconifyWindow", lambda d, w: d.set_state(w.id, "iconic"))
+
+
+def _visibility(name: str, state: str) -> Callable[[], None]:
+    def call() -> None:
+        window = SESSION.require_window(name)
+        window.redisplay = state == "normal"  # freeglut posts a display, or takes it back
+        if SESSION.desktop is not None:
+            SESSION.desktop.set_state(window.id, state)
+
+    call.__name__ = call.__qualname__ = name
+    call.__doc__ = (
+        "On the desktop, the window shown, hidden or iconified; either way its "
+        "display posted or taken back, as freeglut's work list does."
+    )
+    return call
+
+
+glutShowWindow = _visibility("glutShowWindow", "normal")
+glutHideWindow = _visibility("glutHideWindow", "withdrawn")
+glutIconifyWindow = _visibility("glutIconifyWindow", "iconic")
 glutPushWindow = _window_call("glutPushWindow", lambda d, w: d.restack(w.id, False))
 glutPopWindow = _window_call("glutPopWindow", lambda d, w: d.restack(w.id, True))
 

@@ -185,6 +185,7 @@ class Desktop:
         self.windows_of[str(label)] = window
         self.events.appendleft(InputEvent("configure", window, x, y, width=width, height=height))
         self._bind(window, label, top)
+        self.root.update_idletasks()  # mapped now, as freeglut maps a window it creates
 
     def _bind(self, window: int, label: Any, top: Any) -> None:
         def key(kind: str) -> Any:

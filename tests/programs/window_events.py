@@ -1,17 +1,22 @@
 """A GLUT program that prints every callback it gets, one JSON line each, to compare what
 glemu's desktop windows deliver with what real freeglut delivers (tests/test_window.py).
 
-    python3 window_events.py [--wheel] [--no-repeat] [--menu] [--subwindow]
+    python3 window_events.py [--wheel] [--no-repeat] [--menu] [--subwindow] [--two] [--slow]
 
 Input callbacks also print glutGetModifiers(); every line names the current window.
 ``--wheel`` registers glutMouseWheelFunc, ``--no-repeat`` calls glutIgnoreKeyRepeat(1),
 ``--menu`` attaches a menu with a submenu to the right button, ``--subwindow`` adds a
-subwindow with callbacks of its own. Typing ``q`` leaves the main loop (the program then
-prints "end"); ``r`` asks for glutReshapeWindow(200, 150), ``p`` glutPositionWindow(30, 40).
+subwindow with callbacks of its own, ``--two`` a second top-level window ("glemu window
+events 2", at 300, 0), ``--slow`` makes each frame take 0.4 s and redraws from the idle
+callback. Typing ``q`` leaves the main loop (the program then prints "end"); ``r`` asks for
+glutReshapeWindow(200, 150), ``p`` glutPositionWindow(30, 40), ``f`` glutFullScreen, ``l``
+glutLeaveFullScreen, ``h`` glutHideWindow (and a timer shows it again 0.5 s later), ``t``
+glutSetWindowTitle("renamed"), ``c`` glutSetCursor(GLUT_CURSOR_CROSSHAIR).
 """
 
 import json
 import sys
+import time
 
 from OpenGL.GL import GL_COLOR_BUFFER_BIT, glClear, glClearColor, glColor3f, glRectf
 from OpenGL.GLUT import *  # noqa: F403
@@ -28,8 +33,13 @@ def log(name, *args):
     print(json.dumps(record), flush=True)
 
 
+SLOW = "--slow" in sys.argv
+
+
 def display():
     log("display")
+    if SLOW:
+        time.sleep(0.4)
     glClearColor(0.2, 0.3, 0.4, 1.0)
     glClear(GL_COLOR_BUFFER_BIT)
     glColor3f(1.0, 0.8, 0.1)
@@ -45,6 +55,18 @@ def keyboard(key, x, y):
         glutReshapeWindow(200, 150)
     elif key == b"p":
         glutPositionWindow(30, 40)
+    elif key == b"f":
+        glutFullScreen()
+    elif key == b"l":
+        glutLeaveFullScreen()
+    elif key == b"h":
+        window = glutGetWindow()
+        glutHideWindow()
+        glutTimerFunc(500, lambda value: (glutSetWindow(value), glutShowWindow()), window)
+    elif key == b"t":
+        glutSetWindowTitle(b"renamed")
+    elif key == b"c":
+        glutSetCursor(GLUT_CURSOR_CROSSHAIR)
 
 
 def register(prefix=""):
@@ -88,6 +110,12 @@ def main():
     if "--subwindow" in options:
         glutCreateSubWindow(1, 120, 90, 100, 80)
         register("sub_")
+    if "--two" in options:
+        glutInitWindowPosition(300, 0)
+        glutCreateWindow(b"glemu window events 2")
+        register("two_")
+    if SLOW:
+        glutIdleFunc(glutPostRedisplay)
     glutMainLoop()
     print(json.dumps({"cb": "end"}), flush=True)
 
