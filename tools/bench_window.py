@@ -4,9 +4,11 @@
 
 Draws the frames of a lit teapot offscreen, then the same frames each shown in a desktop
 window (glemu.GLUT's Tk window: Pillow's ImageTk copy, then Tk's event processing, which
-puts it on screen), and prints the milliseconds per frame of both and the difference; then
-the ways of putting a frame into a Tk photo image that were weighed (Pillow's ImageTk, and
-Tk's own PPM reader through ``data=`` and ``put``), each alone. Without a DISPLAY it starts
+puts it on screen), and prints the milliseconds per frame of both and the difference (which
+includes the X server's work, on the same cores as the renderer's threads), then what the
+showing itself takes in glemu's process; then the ways of putting a frame into a Tk photo
+image that were weighed (Pillow's ImageTk, and Tk's own PPM reader through ``data=`` and
+``put``), each alone. Without a DISPLAY it starts
 an Xvfb (Debian's xvfb). Run it on an idle machine: it times wall clock.
 """
 
@@ -78,10 +80,21 @@ def main() -> int:
         offscreen(0), shown(0)  # compiled and the window mapped
         alone = per_frame(args.frames, offscreen)
         with_window = per_frame(args.frames, shown)
+        parts: dict[str, list[float]] = {"copy into Tk": [], "Tk's events and redraw": []}
+        for i in range(args.frames):
+            offscreen(i)  # drawn (the waiting batches too)
+            start = time.perf_counter()
+            desktop.show(1, context.shown())
+            copied = time.perf_counter()
+            desktop.pump()
+            parts["copy into Tk"].append(copied - start)
+            parts["Tk's events and redraw"].append(time.perf_counter() - copied)
         print(f"{width}x{height}, {args.frames} frames, median of 5 runs")
         print(f"  offscreen        {alone:7.2f} ms/frame")
         print(f"  in the window    {with_window:7.2f} ms/frame")
-        print(f"  showing a frame  {with_window - alone:7.2f} ms")
+        print(f"  difference       {with_window - alone:7.2f} ms (the X server's work included)")
+        for name, times in parts.items():
+            print(f"    {name:24s} {statistics.median(times) * 1000:6.2f} ms (median)")
 
         frame = context.shown()
         label = desktop.surfaces[1].label
