@@ -36,6 +36,9 @@ PROGRAMS = HERE / "programs"
 CORPUS = PROGRAMS / "corpus"
 MANIFEST = CORPUS / "corpus.toml"
 WORKERS = 2  # the machines have 2 cores
+# freeglut's XOpenDisplay failed for one program of the 64 in two suite runs so far ("failed to
+# open display ':90'", the server up before and after): the reference run is tried again.
+DISPLAY_ATTEMPTS = 3
 # seconds for one run: no program may hang the suite. A textured program compiles its
 # fragment variants on a cold cache (30-40 s of CPU each) while the other worker and the
 # corpus's other programs share the two cores: lesson 26 took more than 120 s so.
@@ -175,14 +178,20 @@ def run_program(program: Program, display: Xvfb, work: Path) -> Outcome:
         error = last_line(done.stderr or done.stdout)
         return Outcome(error, output, False, time.monotonic() - start)
     try:
-        reference = subprocess.run(
-            [sys.executable, "-c", FREEGLUT, program.seed, program.clock, str(HERE), program.size,
-             str(theirs), str(program.frame), str(program.path), *program.args],
-            cwd=program.path.parent, env=display.env(), capture_output=True, text=True,
-            timeout=TIMEOUT,
-        )  # fmt: skip
-        failed = reference.returncode != 0
-        why = last_line(reference.stderr)
+        for attempt in range(DISPLAY_ATTEMPTS):
+            reference = subprocess.run(
+                [sys.executable, "-c", FREEGLUT, program.seed, program.clock, str(HERE),
+                 program.size, str(theirs), str(program.frame), str(program.path),
+                 *program.args],
+                cwd=program.path.parent, env=display.env(), capture_output=True, text=True,
+                timeout=TIMEOUT,
+            )  # fmt: skip
+            failed = reference.returncode != 0
+            why = last_line(reference.stderr)
+            if not (failed and "failed to open display" in why):
+                break
+            output += f"\n(freeglut's attempt {attempt + 1}: {why})"
+            time.sleep(1.0)
     except subprocess.TimeoutExpired:
         failed, why = True, f"did not end within {TIMEOUT} s"
     if failed:

@@ -25,7 +25,7 @@ PROGRAM = HERE / "programs" / "window_events.py"
 TITLE = "^glemu window events$"
 TIMEOUT = 120
 HOLD = 0.15  # seconds a held key is down
-WAIT = 30  # seconds an awaited callback may take to come
+WAIT = 120  # seconds an awaited callback may take (a first frame compiles on an empty cache)
 
 
 @pytest.fixture(scope="module")
@@ -39,7 +39,7 @@ def display():
 def xdotool(display: Xvfb, *args: object) -> str:
     done = subprocess.run(
         ["xdotool", *map(str, args)], env=display.env(), capture_output=True, text=True,
-        timeout=30,
+        timeout=TIMEOUT,
     )  # fmt: skip
     assert done.returncode == 0, done.stderr
     return done.stdout.strip()
@@ -345,9 +345,11 @@ def test_glemu_window_env_opens_windows_for_installed_programs(display, tmp_path
     env = {**display.env(), "GLEMU_WINDOW": "1"}
     process = subprocess.Popen([sys.executable, str(script)], env=env, stdout=subprocess.PIPE,
                                stderr=subprocess.PIPE, text=True)  # fmt: skip
+    process.records, process.unread = [], ""
     xdotool(display, "search", "--sync", "--name", TITLE)
-    time.sleep(0.5)
+    read_until(process, {"cb": "display", "args": [], "win": 1})
     xdotool(display, "mousemove", 30, 40)
+    read_until(process, {"cb": "passive", "args": [30, 40], "mod": 0, "win": 1})
     xdotool(display, "key", "q")  # leaves the main loop
     records, err = finish(process, ends=True)
     assert process.returncode == 0, err

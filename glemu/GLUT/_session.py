@@ -245,7 +245,7 @@ class Session:
             window.context.on_flush = lambda: self.end_frame(window)
         if self.focus is None:
             self.focus = window
-        desktop = self.open_desktop()
+        desktop = self.ensure_desktop()
         if desktop is not None:
             # its configure event and the window system's status events stand for the
             # first reshape and the map
@@ -261,7 +261,7 @@ class Session:
         self.make_current(window)
         return window.id
 
-    def open_desktop(self) -> Any:
+    def ensure_desktop(self) -> Any:
         """The desktop the windows are shown on, opened at the first window when
         GLEMU_WINDOW=1 asks for it; None offscreen."""
         if self.desktop is None and self.want_desktop:
@@ -302,7 +302,8 @@ class Session:
         self.destroy_window(window)
         action = self.options.get(C.GLUT_ACTION_ON_WINDOW_CLOSE)
         if action == C.GLUT_ACTION_EXIT:
-            raise SystemExit(0)  # freeglut's exit(0)
+            self.deinitialize()  # the other windows' close callbacks, then exit(0)
+            raise SystemExit(0)
         if action == C.GLUT_ACTION_GLUTMAINLOOP_RETURNS:
             self.running = False
 
