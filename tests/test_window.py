@@ -90,9 +90,9 @@ def finish(process: subprocess.Popen, ends: bool) -> tuple[list[dict], str]:
     except subprocess.TimeoutExpired:
         process.terminate()
         out, err = process.communicate(timeout=TIMEOUT)
-    out = getattr(process, "unread", "") + out
+    out = process.unread + out
     lines = [json.loads(line) for line in out.splitlines() if line.startswith("{")]
-    return getattr(process, "records", []) + lines, err
+    return process.records + lines, err
 
 
 def session(display: Xvfb, under: str, steps: list[tuple], *args: str) -> list[dict]:

@@ -361,9 +361,6 @@ class Desktop:
             surface.restore_geometry = ""
         top.attributes("-fullscreen", on)
 
-    def is_full_screen(self, window: int) -> bool:
-        return bool(self.surfaces[window].restore_geometry)
-
     def set_state(self, window: int, state: str) -> None:
         """``"normal"`` (shown), ``"withdrawn"`` (hidden) or ``"iconic"``."""
         surface = self.surfaces[window]

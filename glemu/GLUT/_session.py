@@ -519,7 +519,7 @@ class Session:
     def wait_for_events(self) -> None:
         """Nothing is running: offscreen, what a real loop would sleep for happens at
         once; on the desktop, a sleep until an event comes or the next timer is due."""
-        if any(w.redisplay and (w.visible or self.desktop is None) for w in self.windows.values()):
+        if any(w.redisplay and w.visible for w in self.windows.values()):
             return
         if self.desktop is not None:
             wait = self.timers[0][0] - self.now_ms() if self.timers else float("inf")

@@ -251,7 +251,7 @@ def run_program(
 
     pyopengl_hook.install()
     result = RunResult(0, 0)
-    last_shown: list = []  # the last frame (window, rgb) when it is saved at the end
+    last_shown: list = []  # the last frame's (rgb, number), when it is saved at the end
 
     def save(path: Path, rgb: Any, number: int) -> None:
         try:
